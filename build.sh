@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# Orogen's one entry point for developers and CI.
+#   ./build.sh run [ARGS...]   install missing Debian packages, build Release into build/, start orogen
+#   ./build.sh test            install, build Release (build/) and ASan+UBSan (build/asan/), run every test
+#   ./build.sh bench [FILTER]  install, build Release, run the Google Benchmark programs
+#   ./build.sh build           install and build Release only
+# Re-running is incremental: packages already installed are not touched, builds are incremental.
+set -euo pipefail
+cd "$(dirname "$(readlink -f "$0")")"
+ROOT=$PWD
+
+# The one list of Debian 12 packages Orogen needs to build, run and test.
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config
+  libtbb-dev libhwy-dev libcli11-dev libfmt-dev nlohmann-json3-dev
+  libtinyxml2-dev libopenimageio-dev libtinygltf-dev
+  libglm-dev libvulkan-dev glslang-tools mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
+  libglfw3-dev libimgui-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth
+)
+
+JOBS=$(nproc 2>/dev/null || echo 2)
+
+log() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
+
+install_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+    fi
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  log "installing Debian packages: ${missing[*]}"
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "error: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+    sudo=(sudo)
+  fi
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build_release() {
+  log "building Release into build/"
+  cmake -S "$ROOT" -B "$ROOT/build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$ROOT/build" -j "$JOBS"
+}
+
+build_asan() {
+  log "building the core and io tests with AddressSanitizer + UndefinedBehaviorSanitizer into build/asan/"
+  cmake -S "$ROOT" -B "$ROOT/build/asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOROGEN_SANITIZE=ON \
+    -DOROGEN_WITH_RENDER=OFF -DOROGEN_WITH_UI=OFF -DOROGEN_WITH_APP=OFF -DOROGEN_WITH_BENCH=OFF >/dev/null
+  cmake --build "$ROOT/build/asan" -j "$JOBS"
+}
+
+cmd=${1:-run}
+[ $# -gt 0 ] && shift
+case "$cmd" in
+  build)
+    install_packages
+    build_release
+    ;;
+  run)
+    install_packages
+    build_release
+    if [ -z "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ] && [ "$#" -eq 0 ]; then
+      log "no display found (DISPLAY and WAYLAND_DISPLAY are unset): rendering the default terrain headless"
+      exec "$ROOT/build/orogen" render -o "$ROOT/orogen-default.png"
+    fi
+    exec "$ROOT/build/orogen" "$@"
+    ;;
+  test)
+    install_packages
+    build_release
+    build_asan
+    export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
+    status=0
+    log "ctest: Release tree (unit, CLI, render, GUI smoke)"
+    ctest --test-dir "$ROOT/build" --output-on-failure -j "$JOBS" --timeout 900 || status=1
+    log "ctest: sanitizer tree (core and io under ASan + UBSan)"
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      ctest --test-dir "$ROOT/build/asan" --output-on-failure -j "$JOBS" --timeout 900 || status=1
+    [ $status -eq 0 ] && log "all tests passed" || log "TESTS FAILED"
+    exit $status
+    ;;
+  bench)
+    install_packages
+    build_release
+    for b in "$ROOT"/build/bench/*_bench; do
+      log "$(basename "$b")"
+      "$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true ${1:+--benchmark_filter="$1"}
+    done
+    ;;
+  *)
+    echo "usage: ./build.sh [run [ARGS...] | test | bench [FILTER] | build]" >&2
+    exit 2
+    ;;
+esac

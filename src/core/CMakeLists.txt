@@ -1,0 +1,6 @@
+# orogen_core: pure C++ (standard library, oneTBB for threads, Highway for SIMD). No graphics, no files.
+file(GLOB_RECURSE OROGEN_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(orogen_core STATIC ${OROGEN_CORE_SOURCES})
+target_include_directories(orogen_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(orogen_core PUBLIC Threads::Threads TBB::tbb PRIVATE hwy::hwy)
+orogen_project_target(orogen_core)

@@ -1,0 +1,133 @@
+#include "core/document.hpp"
+
+#include <cmath>
+
+namespace orogen {
+
+Status TerrainSettings::validate() const {
+  const auto size = [](const char* what, int v) -> Status {
+    if (v < kMinSize || v > kMaxSize)
+      return Error::usage(std::string(what) + " " + std::to_string(v) + ": must be between " +
+                          std::to_string(kMinSize) + " and " + std::to_string(kMaxSize));
+    return {};
+  };
+  OROGEN_TRY(size("width", width));
+  OROGEN_TRY(size("height", height));
+  if (!std::isfinite(sizeMetres) || sizeMetres < 1.0 || sizeMetres > 1.0e7)
+    return Error::usage("terrain size " + std::to_string(sizeMetres) + " m: must be between 1 and 1e7 m");
+  if (!std::isfinite(maxHeightMetres) || maxHeightMetres < 0.01 || maxHeightMetres > 1.0e5)
+    return Error::usage("max height " + std::to_string(maxHeightMetres) +
+                        " m: must be between 0.01 and 100000 m");
+  return {};
+}
+
+Error unknownNodeType(std::string_view type) {
+  std::string known;
+  for (const NodeType* t : NodeRegistry::instance().all()) {
+    if (!known.empty()) known += ", ";
+    known += t->type();
+  }
+  return Error::usage("unknown node type '" + std::string(type) + "' (known: " + known + ")");
+}
+
+bool isValidNodeId(std::string_view id) {
+  if (id.empty() || id.size() > 64) return false;
+  for (char c : id)
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-'))
+      return false;
+  return true;
+}
+
+std::string Document::uniqueId(std::string_view base) const {
+  std::string id(base);
+  for (int n = 2; findNode(id); ++n) id = std::string(base) + "-" + std::to_string(n);
+  return id;
+}
+
+Result<Node> Document::makeNode(std::string_view type) const {
+  const NodeType* t = NodeRegistry::instance().find(type);
+  if (!t) return unknownNodeType(type);
+  Node n;
+  n.id = uniqueId(t->type());
+  n.name = std::string(t->label());
+  n.type = t;
+  n.params = ParamSet(t->schema());
+  return n;
+}
+
+Result<Node*> Document::addNode(std::string_view type) {
+  auto n = makeNode(type);
+  if (!n) return std::move(n).error();
+  nodes.push_back(std::move(n).value());
+  return &nodes.back();
+}
+
+int Document::indexOf(std::string_view id) const {
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    if (nodes[i].id == id) return int(i);
+  return -1;
+}
+
+Node* Document::findNode(std::string_view id) {
+  const int i = indexOf(id);
+  return i < 0 ? nullptr : &nodes[std::size_t(i)];
+}
+
+const Node* Document::findNode(std::string_view id) const {
+  const int i = indexOf(id);
+  return i < 0 ? nullptr : &nodes[std::size_t(i)];
+}
+
+Result<const Node*> Document::findByIdOrName(std::string_view idOrName) const {
+  if (const Node* n = findNode(idOrName)) return n;
+  const Node* found = nullptr;
+  for (const Node& n : nodes) {
+    if (n.name != idOrName) continue;
+    if (found) return Error::usage("node name '" + std::string(idOrName) + "' is ambiguous; use the node id");
+    found = &n;
+  }
+  if (!found) {
+    std::string ids;
+    for (const Node& n : nodes) ids += (ids.empty() ? "" : ", ") + n.id;
+    return Error::usage("no node with id or name '" + std::string(idOrName) + "' (ids: " + ids + ")");
+  }
+  return found;
+}
+
+Status Document::applySetting(std::string_view assignment) {
+  const auto eq = assignment.find('=');
+  const auto key = assignment.substr(0, eq);
+  const auto dot = key.rfind('.');
+  if (eq == std::string_view::npos || dot == std::string_view::npos || dot == 0 || dot + 1 == key.size())
+    return Error::usage("setting '" + std::string(assignment) + "': expected NODE.KEY=VALUE");
+  const auto nodeName = key.substr(0, dot);
+  const auto param = key.substr(dot + 1);
+  auto found = findByIdOrName(nodeName);
+  if (!found) return std::move(found).error();
+  Node& node = nodes[std::size_t(indexOf((*found)->id))];
+  auto st = node.params.setFromText(param, assignment.substr(eq + 1));
+  if (!st) return std::move(st.error().inNode(node.id));
+  return {};
+}
+
+Status Document::validate() const {
+  OROGEN_TRY(terrain.validate());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const Node& n = nodes[i];
+    if (!isValidNodeId(n.id))
+      return Error::usage("node id '" + n.id + "' is not valid: use 1-64 letters, digits, '_' or '-'");
+    if (!n.type) return Error::usage("node has no type").inNode(n.id);
+    for (std::size_t j = 0; j < i; ++j)
+      if (nodes[j].id == n.id) return Error::usage("duplicate node id").inNode(n.id);
+    for (const std::string* link : {&n.inputs.input, &n.inputs.input2, &n.inputs.mask}) {
+      if (link->empty()) continue;
+      const int k = indexOf(*link);
+      if (k < 0) return Error::usage("input '" + *link + "' names no node").inNode(n.id);
+      if (std::size_t(k) >= i)
+        return Error::usage("input '" + *link + "' must be a node above this one").inNode(n.id);
+    }
+  }
+  return {};
+}
+
+}  // namespace orogen

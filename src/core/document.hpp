@@ -1,0 +1,84 @@
+// Document: the single source of truth for one terrain. Plain data: copyable (a snapshot for a worker is a
+// copy), comparable and serialisable (src/io/project.hpp). The editor changes it only through commands.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/heightmap.hpp"
+#include "core/node.hpp"
+#include "core/params.hpp"
+
+namespace orogen {
+
+struct TerrainSettings {
+  int width = 1025;
+  int height = 1025;
+  double sizeMetres = 10000.0;      // X extent of the terrain
+  double maxHeightMetres = 2000.0;  // metres that normalised height 1.0 stands for
+  std::uint32_t seed = 1;           // global seed, mixed into every node's seed
+
+  WorldExtent extent() const { return {sizeMetres, maxHeightMetres}; }
+  Status validate() const;  // sizes in [2, 16385], extents positive and finite
+  bool operator==(const TerrainSettings&) const = default;
+};
+
+// Links to other nodes, by id. An empty `input` means "the enabled node above this one" (the stack).
+struct NodeInputs {
+  std::string input;   // primary input
+  std::string input2;  // second input (combiners)
+  std::string mask;    // optional mask limiting where this node applies
+  bool operator==(const NodeInputs&) const = default;
+};
+
+struct Node {
+  std::string id;    // stable, unique within the document; [A-Za-z0-9_-]+
+  std::string name;  // display name (free text)
+  const NodeType* type = nullptr;
+  bool enabled = true;
+  ParamSet params;
+  NodeInputs inputs;
+
+  std::string_view typeName() const { return type ? type->type() : std::string_view("?"); }
+  bool operator==(const Node& o) const {
+    return id == o.id && name == o.name && type == o.type && enabled == o.enabled && params == o.params &&
+           inputs == o.inputs;
+  }
+};
+
+class Document {
+ public:
+  TerrainSettings terrain;
+  std::vector<Node> nodes;
+
+  // Appends a node of `type` with default parameters, a fresh id derived from the type name ("fbm",
+  // "fbm-2", ...) and the type's label as name. Fails for an unknown type (naming the known ones).
+  Result<Node*> addNode(std::string_view type);
+  // A node built like addNode() but not inserted (for commands that insert it elsewhere).
+  Result<Node> makeNode(std::string_view type) const;
+
+  Node* findNode(std::string_view id);
+  const Node* findNode(std::string_view id) const;
+  int indexOf(std::string_view id) const;  // -1 if absent
+  // By id, else by a unique display name. Errors say which (unknown, or ambiguous name).
+  Result<const Node*> findByIdOrName(std::string_view idOrName) const;
+
+  std::string uniqueId(std::string_view base) const;
+
+  // Applies "NODE.KEY=VALUE" (NODE: id or unique name), validated against the schema.
+  Status applySetting(std::string_view assignment);
+
+  // Structural checks: unique valid ids, every node has a type, inputs name nodes above the node.
+  Status validate() const;
+
+  bool operator==(const Document&) const = default;
+};
+
+// "unknown node type 'x' (known: constant, perlin, ...)"
+Error unknownNodeType(std::string_view type);
+bool isValidNodeId(std::string_view id);
+
+}  // namespace orogen

@@ -1,0 +1,178 @@
+#include "core/evaluator.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "core/hash.hpp"
+
+namespace orogen {
+
+std::shared_ptr<const Heightmap> EvalCache::find(std::uint64_t key) const {
+  auto it = entries_.find(key);
+  return it == entries_.end() ? nullptr : it->second;
+}
+
+void EvalCache::store(std::uint64_t key, std::shared_ptr<const Heightmap> map) {
+  entries_[key] = std::move(map);
+}
+
+void EvalCache::retainOnly(const std::vector<std::uint64_t>& keys) {
+  for (auto it = entries_.begin(); it != entries_.end();) {
+    if (std::find(keys.begin(), keys.end(), it->first) == keys.end())
+      it = entries_.erase(it);
+    else
+      ++it;
+  }
+}
+
+void blendInto(BlendMode mode, float weight, const Heightmap& input, Heightmap& field, RowRunner& rows) {
+  const int w = field.width();
+  const float wt = weight;
+  rows.forRows(field.height(), [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* in = input.row(y);
+      float* f = field.row(y);
+      switch (mode) {
+        case BlendMode::Replace:
+          for (int x = 0; x < w; ++x) f[x] = in[x] + (f[x] - in[x]) * wt;
+          break;
+        case BlendMode::Add:
+          for (int x = 0; x < w; ++x) f[x] = in[x] + f[x] * wt;
+          break;
+        case BlendMode::Subtract:
+          for (int x = 0; x < w; ++x) f[x] = in[x] - f[x] * wt;
+          break;
+        case BlendMode::Multiply:
+          for (int x = 0; x < w; ++x) f[x] = in[x] * (1.0f + (f[x] - 1.0f) * wt);
+          break;
+        case BlendMode::Max:
+          for (int x = 0; x < w; ++x) f[x] = in[x] + (std::max(in[x], f[x]) - in[x]) * wt;
+          break;
+        case BlendMode::Min:
+          for (int x = 0; x < w; ++x) f[x] = in[x] + (std::min(in[x], f[x]) - in[x]) * wt;
+          break;
+      }
+    }
+  });
+}
+
+namespace {
+
+void applyMask(const Heightmap& input, const Heightmap& mask, Heightmap& out, RowRunner& rows) {
+  const int w = out.width();
+  rows.forRows(out.height(), [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* in = input.row(y);
+      const float* m = mask.row(y);
+      float* o = out.row(y);
+      for (int x = 0; x < w; ++x) o[x] = in[x] + (o[x] - in[x]) * std::clamp(m[x], 0.0f, 1.0f);
+    }
+  });
+}
+
+std::uint64_t nodeKey(const TerrainSettings& t, int width, int height, const Node& n, std::uint64_t in1,
+                      std::uint64_t in2, std::uint64_t mask) {
+  Hasher h;
+  h.add(std::uint64_t(width)).add(std::uint64_t(height)).add(t.sizeMetres).add(t.maxHeightMetres);
+  h.add(std::uint64_t(t.seed)).add(n.typeName());
+  for (double v : n.params.values()) h.add(v);
+  h.add(in1).add(in2).add(mask);
+  return h.value();
+}
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
+  const auto t0 = Clock::now();
+  OROGEN_TRY(doc.validate());
+  TerrainSettings terrain = doc.terrain;
+  if (opt.width > 0) terrain.width = opt.width;
+  if (opt.height > 0) terrain.height = opt.height;
+  OROGEN_TRY(terrain.validate());
+  const int W = terrain.width, H = terrain.height;
+
+  RowRunner rows(opt.threads, opt.cancel);
+  if (opt.progress) rows.setProgress(opt.progress);
+
+  struct Output {
+    std::shared_ptr<const Heightmap> map;
+    std::uint64_t key = 0;
+  };
+  std::vector<Output> outputs(doc.nodes.size());
+  auto zero = std::make_shared<const Heightmap>(W, H, terrain.extent());
+  std::vector<std::uint64_t> usedKeys;
+  EvalResult result;
+
+  std::size_t enabledCount = 0;
+  for (const Node& n : doc.nodes) enabledCount += n.enabled;
+  std::size_t done = 0;
+
+  int previous = -1;  // index of the last enabled node (the stack input)
+  const auto resolve = [&](const std::string& id, bool stackDefault) -> Output {
+    if (id.empty()) {
+      if (stackDefault && previous >= 0) return outputs[std::size_t(previous)];
+      return {};
+    }
+    return outputs[std::size_t(doc.indexOf(id))];  // validate() guaranteed it is above
+  };
+
+  for (std::size_t i = 0; i < doc.nodes.size(); ++i) {
+    const Node& node = doc.nodes[i];
+    if (!node.enabled) continue;
+    const auto tn = Clock::now();
+    const NodeType& type = *node.type;
+    const NodeCategory cat = type.category();
+
+    Output in1 = resolve(node.inputs.input, true);
+    Output in2 = resolve(node.inputs.input2, false);
+    Output mask = resolve(node.inputs.mask, false);
+    if (cat == NodeCategory::Combiner && !in2.map)
+      return Error::usage("combiner needs a second input (input2)").inNode(node.id);
+    const Heightmap& input = in1.map ? *in1.map : *zero;
+
+    const std::uint64_t key = nodeKey(terrain, W, H, node, in1.key, in2.key, mask.key);
+    std::shared_ptr<const Heightmap> out = opt.cache ? opt.cache->find(key) : nullptr;
+    const bool cached = out != nullptr;
+    if (!out) {
+      rows.setProgressSpan(float(done) / float(enabledCount), float(done + 1) / float(enabledCount));
+      auto field = std::make_shared<Heightmap>(W, H, terrain.extent());
+      const int seedIndex = node.params.indexOf(kSeedKey);
+      const std::uint64_t seed =
+          seedIndex >= 0 ? mixSeed(terrain.seed, std::uint64_t(node.params.values()[std::size_t(seedIndex)]))
+                         : mixSeed(terrain.seed, 0);
+      NodeRunContext ctx{node.params, terrain, seed, &input, in2.map.get(), rows};
+      auto st = type.run(ctx, *field);
+      if (!st) {
+        if (st.error().isCancelled()) return Error::cancelled();
+        return std::move(st.error().inNode(node.id));
+      }
+      if (cat == NodeCategory::Generator)
+        blendInto(BlendMode(node.params.getInt(kBlendKey)), node.params.getFloat(kWeightKey), input, *field,
+                  rows);
+      if (mask.map) applyMask(input, *mask.map, *field, rows);
+      if (rows.cancelled()) return Error::cancelled();
+      out = std::move(field);
+      if (opt.cache) opt.cache->store(key, out);
+    }
+    usedKeys.push_back(key);
+    outputs[i] = {out, key};
+    previous = int(i);
+    ++done;
+    result.timings.push_back({node.id, msSince(tn), cached});
+  }
+  if (opt.cache) opt.cache->retainOnly(usedKeys);
+
+  result.heightmap = previous >= 0 ? outputs[std::size_t(previous)].map : zero;
+  result.stats = computeStats(*result.heightmap, &rows);
+  if (rows.cancelled()) return Error::cancelled();
+  if (opt.progress) opt.progress(1.0f);
+  result.totalMilliseconds = msSince(t0);
+  return result;
+}
+
+}  // namespace orogen

@@ -1,0 +1,66 @@
+// Evaluation: Document -> Heightmap, on worker threads, cancellable, with progress and a node cache.
+//
+// Thread safety: evaluate() may run on any thread; the document is read only (pass a snapshot copy from
+// the editor). An EvalCache must not be shared by two evaluations running at the same time.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/document.hpp"
+#include "core/heightmap.hpp"
+#include "core/parallel.hpp"
+#include "core/stats.hpp"
+
+namespace orogen {
+
+// Remembers each node's output from the last evaluation, keyed by the hash of everything that output
+// depends on (terrain settings, the node's type and values, and its inputs' keys). Re-evaluating a document
+// whose first k nodes did not change reuses their results.
+class EvalCache {
+ public:
+  std::shared_ptr<const Heightmap> find(std::uint64_t key) const;
+  void store(std::uint64_t key, std::shared_ptr<const Heightmap> map);
+  // Keeps only the given keys (the last evaluation's chain), so memory stays bounded.
+  void retainOnly(const std::vector<std::uint64_t>& keys);
+  void clear() { entries_.clear(); }
+  std::size_t size() const { return entries_.size(); }
+
+ private:
+  std::unordered_map<std::uint64_t, std::shared_ptr<const Heightmap>> entries_;
+};
+
+struct EvalOptions {
+  int threads = 0;                     // <= 0: all hardware threads
+  const CancelToken* cancel = nullptr;  // optional
+  ProgressFn progress;                 // optional, called from worker threads with [0, 1]
+  EvalCache* cache = nullptr;          // optional
+  // Override the document's resolution (e.g. a fast low-resolution preview); 0 = the document's.
+  int width = 0;
+  int height = 0;
+};
+
+struct NodeTiming {
+  std::string nodeId;
+  double milliseconds = 0.0;
+  bool cached = false;
+};
+
+struct EvalResult {
+  std::shared_ptr<const Heightmap> heightmap;
+  HeightStats stats;
+  std::vector<NodeTiming> timings;  // one per enabled node, in document order
+  double totalMilliseconds = 0.0;
+};
+
+// Evaluates the document's enabled nodes in order. The output is the last enabled node's result (a flat
+// zero map if there is none). Errors carry the node id; a cancel returns Error::cancelled() promptly.
+Result<EvalResult> evaluate(const Document& document, const EvalOptions& options = {});
+
+// Combines a generator's field with its input (both normalised), as the evaluator does: exposed for tests.
+void blendInto(BlendMode mode, float weight, const Heightmap& input, Heightmap& field, RowRunner& rows);
+
+}  // namespace orogen

@@ -1,0 +1,67 @@
+// Heightmap: the core's one data type for terrain.
+//
+// Memory layout: float32, row-major, data[y * width + x]. Row 0 is the north edge (world -Z), column 0 the
+// west edge (world -X). Heights are normalised: 1.0 == the document's maximum height (maxHeightMetres);
+// values may leave [0, 1] (a filter can push them out), exporters and the UI convert to metres.
+//
+// World extents: the terrain is sizeMetres wide along X; pixels are square, so the spacing between samples
+// is sizeMetres / (width - 1) and the Z extent is spacing * (height - 1).
+//
+// Thread safety: a const Heightmap may be read from any number of threads.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace orogen {
+
+inline constexpr int kMinSize = 2;
+inline constexpr int kMaxSize = 16385;
+
+struct WorldExtent {
+  double sizeMetres = 10000.0;      // X extent (west to east)
+  double maxHeightMetres = 2000.0;  // metres that height 1.0 stands for
+};
+
+class Heightmap {
+ public:
+  Heightmap() = default;
+  // Allocates width x height samples set to `fill`. Sizes must be in [kMinSize, kMaxSize] (asserted).
+  Heightmap(int width, int height, WorldExtent extent = {}, float fill = 0.0f);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  std::size_t sampleCount() const { return data_.size(); }
+  bool empty() const { return data_.empty(); }
+  const WorldExtent& extent() const { return extent_; }
+  void setExtent(const WorldExtent& extent) { extent_ = extent; }
+
+  // Metres between neighbouring samples (same along X and Z).
+  double spacingMetres() const { return extent_.sizeMetres / double(width_ - 1); }
+  double depthMetres() const { return spacingMetres() * double(height_ - 1); }
+
+  float& at(int x, int y) { return data_[std::size_t(y) * std::size_t(width_) + std::size_t(x)]; }
+  float at(int x, int y) const { return data_[std::size_t(y) * std::size_t(width_) + std::size_t(x)]; }
+  float* row(int y) { return data_.data() + std::size_t(y) * std::size_t(width_); }
+  const float* row(int y) const { return data_.data() + std::size_t(y) * std::size_t(width_); }
+  std::span<float> data() { return data_; }
+  std::span<const float> data() const { return data_; }
+
+  // Bilinear sample at fractional pixel coordinates, clamped to the edges.
+  float sampleBilinear(double x, double y) const;
+  // A copy resampled to a new size (bilinear), keeping the world extent.
+  Heightmap resampled(int width, int height) const;
+
+  bool operator==(const Heightmap& other) const {
+    return width_ == other.width_ && height_ == other.height_ && data_ == other.data_;
+  }
+
+ private:
+  int width_ = 0;
+  int height_ = 0;
+  WorldExtent extent_;
+  std::vector<float> data_;
+};
+
+}  // namespace orogen

@@ -1,0 +1,84 @@
+// Node types: the unit every generator, filter, combiner and erosion step plugs in as.
+//
+// A NodeType is stateless and const: run() may be called from several threads for different evaluations
+// at once. Per-sample work happens inside run() in tight (SIMD) loops; there is one virtual call per node
+// evaluation, never per sample.
+//
+// How a node's output is formed (the evaluator does the generic parts, see evaluator.hpp):
+//   Generator: run() writes a fresh field into `out`; the evaluator then combines it with the node's input
+//              using the common `blend` and `weight` parameters (replace, add, subtract, multiply, max, min).
+//   Filter:    run() writes f(input) into `out`.
+//   Combiner:  run() writes f(input, input2) into `out`.
+// Any node may have a mask input: out = input + (out - input) * clamp(mask, 0, 1).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/heightmap.hpp"
+#include "core/params.hpp"
+
+namespace orogen {
+
+class RowRunner;
+struct TerrainSettings;
+
+enum class NodeCategory { Generator, Filter, Combiner };
+std::string_view categoryName(NodeCategory c);
+
+struct NodeRunContext {
+  const ParamSet& params;           // this node's values (schema: NodeType::params() + common params)
+  const TerrainSettings& terrain;   // document settings (size, world extent, global seed)
+  std::uint64_t seed;               // node's own `seed` parameter mixed with the global seed (0 if none)
+  const Heightmap* input = nullptr;   // primary input; never null for filters and combiners
+  const Heightmap* input2 = nullptr;  // second input; never null for combiners
+  RowRunner& rows;                  // parallel row loops with cancellation and progress
+};
+
+class NodeType {
+ public:
+  virtual ~NodeType() = default;
+
+  virtual std::string_view type() const = 0;   // stable id used in files: "fbm"
+  virtual std::string_view label() const = 0;  // "fBm (octave Perlin)"
+  virtual std::string_view help() const = 0;   // one line for menus, tooltips and docs
+  virtual NodeCategory category() const = 0;
+  // The type's own parameters. The full schema (NodeType::schema()) adds the common ones.
+  virtual std::span<const ParamSpec> ownParams() const = 0;
+
+  // Fills `out` (already allocated at the document size, world extent set, zero-filled).
+  // Use ctx.rows.forRows() for the per-row work; return Error::cancelled() if it returns false.
+  virtual Status run(const NodeRunContext& ctx, Heightmap& out) const = 0;
+
+  // Own parameters followed by the common ones for this category (`blend`, `weight` for generators).
+  // Built once, lives as long as the type.
+  std::span<const ParamSpec> schema() const;
+
+ private:
+  mutable std::vector<ParamSpec> schema_;  // lazily built by schema(); guarded by a once-flag in the registry
+  friend class NodeRegistry;
+};
+
+// Common generator parameters (present in every generator's schema).
+enum class BlendMode { Replace = 0, Add, Subtract, Multiply, Max, Min };
+inline constexpr std::string_view kBlendKey = "blend";
+inline constexpr std::string_view kWeightKey = "weight";
+inline constexpr std::string_view kSeedKey = "seed";
+
+// All node types, registered once at start-up (registry.cpp lists them).
+class NodeRegistry {
+ public:
+  static const NodeRegistry& instance();
+
+  const NodeType* find(std::string_view type) const;
+  std::span<const NodeType* const> all() const { return types_; }
+
+ private:
+  NodeRegistry();
+  std::vector<const NodeType*> types_;
+};
+
+}  // namespace orogen

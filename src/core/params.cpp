@@ -1,0 +1,178 @@
+#include "core/params.hpp"
+
+#include <cassert>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+namespace orogen {
+namespace {
+
+std::string formatNumber(double v) {
+  char buf[64];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  assert(ec == std::errc());
+  return std::string(buf, end);
+}
+
+}  // namespace
+
+std::string_view paramTypeName(ParamType type) {
+  switch (type) {
+    case ParamType::Int: return "int";
+    case ParamType::Float: return "float";
+    case ParamType::Bool: return "bool";
+    case ParamType::Enum: return "enum";
+  }
+  return "?";
+}
+
+std::string ParamSpec::allowedRange() const {
+  switch (type) {
+    case ParamType::Bool: return "true or false";
+    case ParamType::Enum: {
+      std::string s = "one of: ";
+      for (std::size_t i = 0; i < choices.size(); ++i) {
+        if (i) s += ", ";
+        s += choices[i];
+      }
+      return s;
+    }
+    case ParamType::Int: return "an integer between " + formatNumber(min) + " and " + formatNumber(max);
+    case ParamType::Float: return "between " + formatNumber(min) + " and " + formatNumber(max);
+  }
+  return {};
+}
+
+ParamSpec floatParam(std::string_view key, std::string_view label, double min, double max, double def,
+                     std::string_view unit, std::string_view help) {
+  return ParamSpec{key, label, ParamType::Float, min, max, def, unit, help, {}, false};
+}
+
+ParamSpec intParam(std::string_view key, std::string_view label, int min, int max, int def,
+                   std::string_view help) {
+  return ParamSpec{key, label, ParamType::Int, double(min), double(max), double(def), "", help, {}, false};
+}
+
+ParamSpec seedParam(std::string_view key, std::string_view label) {
+  return ParamSpec{key,   label, ParamType::Int,
+                   0.0,   4294967295.0,
+                   0.0,   "",
+                   "Random seed; mixed with the document's global seed", {}, true};
+}
+
+ParamSpec boolParam(std::string_view key, std::string_view label, bool def, std::string_view help) {
+  return ParamSpec{key, label, ParamType::Bool, 0.0, 1.0, def ? 1.0 : 0.0, "", help, {}, false};
+}
+
+ParamSpec enumParam(std::string_view key, std::string_view label, std::vector<std::string_view> choices,
+                    int def, std::string_view help) {
+  const double max = double(choices.size()) - 1.0;
+  return ParamSpec{key, label, ParamType::Enum, 0.0, max, double(def), "", help, std::move(choices), false};
+}
+
+Status validateParam(const ParamSpec& spec, double value) {
+  const auto bad = [&](std::string what) {
+    return Error::usage(what + ": must be " + spec.allowedRange()).forParameter(std::string(spec.key));
+  };
+  if (!std::isfinite(value)) return bad("value " + formatNumber(value) + " is not a finite number");
+  if (spec.type != ParamType::Float && value != std::floor(value))
+    return bad("value " + formatNumber(value) + " is not a whole number");
+  if (value < spec.min || value > spec.max) return bad("value " + formatNumber(value) + " is out of range");
+  return {};
+}
+
+Result<double> parseParamValue(const ParamSpec& spec, std::string_view text) {
+  const auto bad = [&]() -> Result<double> {
+    return Error::usage("value '" + std::string(text) + "' is not valid: must be " + spec.allowedRange())
+        .forParameter(std::string(spec.key));
+  };
+  if (spec.type == ParamType::Bool) {
+    if (text == "true" || text == "1" || text == "on" || text == "yes") return 1.0;
+    if (text == "false" || text == "0" || text == "off" || text == "no") return 0.0;
+    return bad();
+  }
+  if (spec.type == ParamType::Enum) {
+    for (std::size_t i = 0; i < spec.choices.size(); ++i)
+      if (spec.choices[i] == text) return double(i);
+  }
+  double v = 0.0;
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  if (first != last && *first == '+') ++first;
+  auto [ptr, ec] = std::from_chars(first, last, v);
+  if (ec != std::errc() || ptr != last) return bad();
+  OROGEN_TRY(validateParam(spec, v));
+  return v;
+}
+
+std::string formatParamValue(const ParamSpec& spec, double value) {
+  switch (spec.type) {
+    case ParamType::Bool: return value != 0.0 ? "true" : "false";
+    case ParamType::Enum: {
+      const auto i = std::size_t(value);
+      return i < spec.choices.size() ? std::string(spec.choices[i]) : formatNumber(value);
+    }
+    case ParamType::Int:
+    case ParamType::Float: return formatNumber(value);
+  }
+  return formatNumber(value);
+}
+
+ParamSet::ParamSet(std::span<const ParamSpec> schema) : schema_(schema) {
+  values_.reserve(schema.size());
+  for (const auto& spec : schema) values_.push_back(spec.defaultValue);
+}
+
+int ParamSet::indexOf(std::string_view key) const {
+  for (std::size_t i = 0; i < schema_.size(); ++i)
+    if (schema_[i].key == key) return int(i);
+  return -1;
+}
+
+const ParamSpec* ParamSet::spec(std::string_view key) const {
+  const int i = indexOf(key);
+  return i < 0 ? nullptr : &schema_[std::size_t(i)];
+}
+
+double ParamSet::get(std::string_view key) const {
+  const int i = indexOf(key);
+  assert(i >= 0 && "ParamSet::get: key is not in this node type's schema");
+  return values_[std::size_t(i)];
+}
+
+namespace {
+Error unknownKey(std::span<const ParamSpec> schema, std::string_view key) {
+  std::string known;
+  for (const auto& s : schema) {
+    if (!known.empty()) known += ", ";
+    known += s.key;
+  }
+  return Error::usage("unknown parameter (known: " + known + ")").forParameter(std::string(key));
+}
+}  // namespace
+
+Status ParamSet::set(std::string_view key, double value) {
+  const int i = indexOf(key);
+  if (i < 0) return unknownKey(schema_, key);
+  OROGEN_TRY(validateParam(schema_[std::size_t(i)], value));
+  values_[std::size_t(i)] = value;
+  return {};
+}
+
+Status ParamSet::setFromText(std::string_view key, std::string_view text) {
+  const int i = indexOf(key);
+  if (i < 0) return unknownKey(schema_, key);
+  auto v = parseParamValue(schema_[std::size_t(i)], text);
+  if (!v) return std::move(v).error();
+  values_[std::size_t(i)] = *v;
+  return {};
+}
+
+void ParamSet::resetToDefault(std::string_view key) {
+  const int i = indexOf(key);
+  assert(i >= 0 && "ParamSet::resetToDefault: key is not in this node type's schema");
+  values_[std::size_t(i)] = schema_[std::size_t(i)].defaultValue;
+}
+
+}  // namespace orogen

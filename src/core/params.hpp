@@ -1,0 +1,88 @@
+// Parameter schema and values.
+//
+// Each node type declares its parameters once, as a table of ParamSpec. The editor's sliders, the XML
+// reader/writer, `--set node.key=value`, validation and docs/nodes.md are all generated from that table.
+// Values are stored as double in schema order (ints, bools and enum indices are exact in a double).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace orogen {
+
+enum class ParamType { Int, Float, Bool, Enum };
+
+std::string_view paramTypeName(ParamType type);
+
+struct ParamSpec {
+  std::string_view key;    // stable identifier used in files and on the command line ("octaves")
+  std::string_view label;  // shown in the UI ("Octaves")
+  ParamType type = ParamType::Float;
+  double min = 0.0;        // inclusive; for Enum: 0
+  double max = 1.0;        // inclusive; for Enum: choices.size() - 1; for Bool: 1
+  double defaultValue = 0.0;
+  std::string_view unit;   // "m", "per km", "" ...
+  std::string_view help;   // one line, shown as tooltip and in docs/nodes.md
+  std::vector<std::string_view> choices;  // Enum only: the names of the values, index == value
+  bool isSeed = false;     // the editor shows a dice button
+
+  // "between 1 and 16" / "one of: replace, add, ..." / "true or false"
+  std::string allowedRange() const;
+};
+
+// Convenience builders for readable schema tables.
+ParamSpec floatParam(std::string_view key, std::string_view label, double min, double max, double def,
+                     std::string_view unit, std::string_view help);
+ParamSpec intParam(std::string_view key, std::string_view label, int min, int max, int def,
+                   std::string_view help);
+ParamSpec seedParam(std::string_view key = "seed", std::string_view label = "Seed");
+ParamSpec boolParam(std::string_view key, std::string_view label, bool def, std::string_view help);
+ParamSpec enumParam(std::string_view key, std::string_view label, std::vector<std::string_view> choices,
+                    int def, std::string_view help);
+
+// Checks one value against its spec: finite, in range, integral for Int/Bool/Enum.
+Status validateParam(const ParamSpec& spec, double value);
+
+// Parses text for a parameter: numbers, "true"/"false" for bools, choice names (or indices) for enums.
+Result<double> parseParamValue(const ParamSpec& spec, std::string_view text);
+
+// Canonical text for files: shortest decimal that round-trips, "true"/"false", enum choice names.
+std::string formatParamValue(const ParamSpec& spec, double value);
+
+// The values of one node, in schema order. The schema outlives the set (it is static per node type).
+class ParamSet {
+ public:
+  ParamSet() = default;
+  explicit ParamSet(std::span<const ParamSpec> schema);  // every value at its default
+
+  std::span<const ParamSpec> schema() const { return schema_; }
+  std::span<const double> values() const { return values_; }
+
+  // Index of `key` in the schema, or -1.
+  int indexOf(std::string_view key) const;
+  const ParamSpec* spec(std::string_view key) const;
+
+  // Typed reads. The key must exist in the schema (asserted: a typo is a programmer error).
+  double get(std::string_view key) const;
+  float getFloat(std::string_view key) const { return float(get(key)); }
+  int getInt(std::string_view key) const { return int(get(key)); }
+  bool getBool(std::string_view key) const { return get(key) != 0.0; }
+
+  // Validated writes; errors name the parameter and the allowed range (the caller adds the node).
+  Status set(std::string_view key, double value);
+  Status setFromText(std::string_view key, std::string_view text);
+  void resetToDefault(std::string_view key);
+
+  bool operator==(const ParamSet& other) const { return values_ == other.values_; }
+
+ private:
+  std::span<const ParamSpec> schema_;
+  std::vector<double> values_;
+};
+
+}  // namespace orogen

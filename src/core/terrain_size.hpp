@@ -1,0 +1,32 @@
+// Terrain sizes as users type them: "1025", "2049x1025", or an engine preset ("unreal-2017", "unity-1025").
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace orogen {
+
+struct TerrainSize {
+  int width = 0;
+  int height = 0;
+};
+
+struct EnginePreset {
+  std::string_view name;  // "unreal-2017"
+  int size;
+};
+
+// Unreal's recommended landscape sizes and Unity's 2^n+1 sizes up to 4097.
+std::vector<EnginePreset> enginePresets();
+
+// Parses N, WxH or a preset name. Errors are usage errors "TEXT: what is allowed" (callers prefix the flag).
+Result<TerrainSize> parseTerrainSize(std::string_view text);
+
+// Empty if fine; otherwise a warning such as "2000x2000 is not an Unreal landscape size (nearest: 2017);
+// not a Unity size (nearest: 2049)" -- shown for sizes engines reject when they are likely targets.
+std::string engineSizeWarning(TerrainSize size);
+
+}  // namespace orogen

@@ -1,0 +1,100 @@
+#include "io/atomic_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <random>
+
+namespace orogen::io {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<bool> gFailForTesting{false};
+
+fs::path temporaryPathFor(const fs::path& path) {
+  std::random_device rd;
+  const auto tag = std::to_string(rd()) + std::to_string(::getpid());
+  fs::path tmp = path;
+  tmp += ".tmp-" + tag;
+  return tmp;
+}
+
+Status syncFile(const fs::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return Error(std::string("cannot reopen to flush: ") + std::strerror(errno)).inFile(path.string());
+  const int rc = ::fsync(fd);
+  ::close(fd);
+  if (rc != 0) return Error(std::string("cannot flush to disk: ") + std::strerror(errno)).inFile(path.string());
+  return {};
+}
+
+Status finish(const fs::path& path, const fs::path& tmp, const AtomicWriteOptions& options) {
+  std::error_code ec;
+  if (auto st = syncFile(tmp); !st) {
+    fs::remove(tmp, ec);
+    return st;
+  }
+  if (gFailForTesting.load()) {
+    fs::remove(tmp, ec);
+    return Error("simulated failure before rename").inFile(path.string());
+  }
+  if (options.keepBackup && fs::exists(path, ec)) {
+    fs::path bak = path;
+    bak += ".bak";
+    fs::copy_file(path, bak, fs::copy_options::overwrite_existing, ec);
+    if (ec) {
+      fs::remove(tmp, ec);
+      return Error("cannot keep a backup as " + bak.string() + ": " + ec.message()).inFile(path.string());
+    }
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    return Error("cannot replace the file: " + ec.message()).inFile(path.string());
+  }
+  return {};
+}
+
+}  // namespace
+
+void setAtomicWriteFailureForTesting(bool fail) { gFailForTesting.store(fail); }
+
+Status writePathAtomically(const fs::path& path, const std::function<Status(const fs::path&)>& write,
+                           const AtomicWriteOptions& options) {
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    return Error("cannot write: folder " + dir.string() + " does not exist").inFile(path.string());
+  const fs::path tmp = temporaryPathFor(path);
+  Status st = write(tmp);
+  if (!st) {
+    fs::remove(tmp, ec);
+    st.error().inFile(path.string());
+    return st;
+  }
+  if (!fs::exists(tmp, ec)) return Error("the writer produced no file").inFile(path.string());
+  return finish(path, tmp, options);
+}
+
+Status writeFileAtomically(const fs::path& path, const std::function<Status(std::ostream&)>& write,
+                           const AtomicWriteOptions& options) {
+  return writePathAtomically(
+      path,
+      [&](const fs::path& tmp) -> Status {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) return Error(std::string("cannot create file: ") + std::strerror(errno)).inFile(path.string());
+        OROGEN_TRY(write(out));
+        out.flush();
+        if (!out) return Error("write failed (disk full?)").inFile(path.string());
+        return {};
+      },
+      options);
+}
+
+}  // namespace orogen::io

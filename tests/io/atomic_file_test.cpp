@@ -1,0 +1,87 @@
+#include "io/atomic_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace orogen::io {
+namespace {
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct AtomicFile : ::testing::Test {
+  fs::path dir;
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("orogen-atomic-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override {
+    setAtomicWriteFailureForTesting(false);
+    fs::remove_all(dir);
+  }
+  std::size_t fileCount() const {
+    return std::size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+  }
+};
+
+Status writeText(const fs::path& p, const std::string& text, AtomicWriteOptions o = {}) {
+  return writeFileAtomically(
+      p,
+      [&](std::ostream& out) -> Status {
+        out << text;
+        return {};
+      },
+      o);
+}
+
+TEST_F(AtomicFile, WritesAndReplaces) {
+  const auto p = dir / "a.txt";
+  ASSERT_TRUE(writeText(p, "one"));
+  EXPECT_EQ(slurp(p), "one");
+  ASSERT_TRUE(writeText(p, "two", {.keepBackup = true}));
+  EXPECT_EQ(slurp(p), "two");
+  EXPECT_EQ(slurp(dir / "a.txt.bak"), "one");
+  EXPECT_EQ(fileCount(), 2u) << "no temporary files left behind";
+}
+
+TEST_F(AtomicFile, FailureBeforeRenameKeepsOldFile) {
+  const auto p = dir / "a.txt";
+  ASSERT_TRUE(writeText(p, "precious"));
+  setAtomicWriteFailureForTesting(true);
+  auto st = writeText(p, "half-written");
+  ASSERT_FALSE(st);
+  EXPECT_EQ(st.error().context().file, p.string());
+  EXPECT_EQ(slurp(p), "precious");
+  EXPECT_EQ(fileCount(), 1u);
+}
+
+TEST_F(AtomicFile, WriterErrorKeepsOldFile) {
+  const auto p = dir / "a.txt";
+  ASSERT_TRUE(writeText(p, "precious"));
+  auto st = writeFileAtomically(p, [](std::ostream& out) -> Status {
+    out << "partial";
+    return Error("encoder failed");
+  });
+  ASSERT_FALSE(st);
+  EXPECT_EQ(st.error().describe(), p.string() + ": encoder failed");
+  EXPECT_EQ(slurp(p), "precious");
+  EXPECT_EQ(fileCount(), 1u);
+}
+
+TEST_F(AtomicFile, MissingFolderIsAClearError) {
+  auto st = writeText(dir / "no" / "such" / "a.txt", "x");
+  ASSERT_FALSE(st);
+  EXPECT_NE(st.error().message().find("does not exist"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace orogen::io
