@@ -76,6 +76,7 @@ std::uint64_t nodeKey(const TerrainSettings& t, int width, int height, const Nod
   h.add(std::uint64_t(width)).add(std::uint64_t(height)).add(t.sizeMetres).add(t.maxHeightMetres);
   h.add(std::uint64_t(t.seed)).add(n.typeName());
   for (double v : n.params.values()) h.add(v);
+  for (const std::string& s : n.params.texts()) h.add(std::string_view(s));
   h.add(in1).add(in2).add(mask);
   return h.value();
 }

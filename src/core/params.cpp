@@ -23,6 +23,7 @@ std::string_view paramTypeName(ParamType type) {
     case ParamType::Float: return "float";
     case ParamType::Bool: return "bool";
     case ParamType::Enum: return "enum";
+    case ParamType::Text: return "text";
   }
   return "?";
 }
@@ -30,6 +31,7 @@ std::string_view paramTypeName(ParamType type) {
 std::string ParamSpec::allowedRange() const {
   switch (type) {
     case ParamType::Bool: return "true or false";
+    case ParamType::Text: return "any text";
     case ParamType::Enum: {
       std::string s = "one of: ";
       for (std::size_t i = 0; i < choices.size(); ++i) {
@@ -71,7 +73,12 @@ ParamSpec enumParam(std::string_view key, std::string_view label, std::vector<st
   return ParamSpec{key, label, ParamType::Enum, 0.0, max, double(def), "", help, std::move(choices), false};
 }
 
+ParamSpec textParam(std::string_view key, std::string_view label, std::string_view help) {
+  return ParamSpec{key, label, ParamType::Text, 0.0, 0.0, 0.0, "", help, {}, false};
+}
+
 Status validateParam(const ParamSpec& spec, double value) {
+  if (spec.type == ParamType::Text) return {};
   const auto bad = [&](std::string what) {
     return Error::usage(what + ": must be " + spec.allowedRange()).forParameter(std::string(spec.key));
   };
@@ -114,14 +121,47 @@ std::string formatParamValue(const ParamSpec& spec, double value) {
       return i < spec.choices.size() ? std::string(spec.choices[i]) : formatNumber(value);
     }
     case ParamType::Int:
-    case ParamType::Float: return formatNumber(value);
+    case ParamType::Float:
+    case ParamType::Text: return formatNumber(value);
   }
   return formatNumber(value);
 }
 
+namespace {
+Error unknownKey(std::span<const ParamSpec> schema, std::string_view key);
+}  // namespace
+
 ParamSet::ParamSet(std::span<const ParamSpec> schema) : schema_(schema) {
   values_.reserve(schema.size());
   for (const auto& spec : schema) values_.push_back(spec.defaultValue);
+  texts_.resize(schema.size());
+}
+
+const std::string& ParamSet::getText(std::string_view key) const {
+  const int i = indexOf(key);
+  assert(i >= 0 && "ParamSet::getText: key is not in this node type's schema");
+  return texts_[std::size_t(i)];
+}
+
+Status ParamSet::setText(std::string_view key, std::string text) {
+  const int i = indexOf(key);
+  if (i < 0) return unknownKey(schema_, key);
+  if (schema_[std::size_t(i)].type != ParamType::Text)
+    return setFromText(key, text);
+  texts_[std::size_t(i)] = std::move(text);
+  return {};
+}
+
+std::string ParamSet::format(std::size_t index) const {
+  assert(index < schema_.size());
+  if (schema_[index].type == ParamType::Text) return texts_[index];
+  return formatParamValue(schema_[index], values_[index]);
+}
+
+std::string ParamSet::format(std::string_view key) const {
+  const int i = indexOf(key);
+  assert(i >= 0 && "ParamSet::format: key is not in this node type's schema");
+  return format(std::size_t(i));
 }
 
 int ParamSet::indexOf(std::string_view key) const {
@@ -163,6 +203,10 @@ Status ParamSet::set(std::string_view key, double value) {
 Status ParamSet::setFromText(std::string_view key, std::string_view text) {
   const int i = indexOf(key);
   if (i < 0) return unknownKey(schema_, key);
+  if (schema_[std::size_t(i)].type == ParamType::Text) {
+    texts_[std::size_t(i)] = std::string(text);
+    return {};
+  }
   auto v = parseParamValue(schema_[std::size_t(i)], text);
   if (!v) return std::move(v).error();
   values_[std::size_t(i)] = *v;

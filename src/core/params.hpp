@@ -15,7 +15,7 @@
 
 namespace orogen {
 
-enum class ParamType { Int, Float, Bool, Enum };
+enum class ParamType { Int, Float, Bool, Enum, Text };  // Text: a string, e.g. a file path
 
 std::string_view paramTypeName(ParamType type);
 
@@ -44,6 +44,8 @@ ParamSpec seedParam(std::string_view key = "seed", std::string_view label = "See
 ParamSpec boolParam(std::string_view key, std::string_view label, bool def, std::string_view help);
 ParamSpec enumParam(std::string_view key, std::string_view label, std::vector<std::string_view> choices,
                     int def, std::string_view help);
+// A text parameter (default empty), e.g. a file path. Its numeric value is unused.
+ParamSpec textParam(std::string_view key, std::string_view label, std::string_view help);
 
 // Checks one value against its spec: finite, in range, integral for Int/Bool/Enum.
 Status validateParam(const ParamSpec& spec, double value);
@@ -67,6 +69,14 @@ class ParamSet {
   int indexOf(std::string_view key) const;
   const ParamSpec* spec(std::string_view key) const;
 
+  // Text of a Text parameter (empty for others).
+  std::span<const std::string> texts() const { return texts_; }
+  const std::string& getText(std::string_view key) const;
+  Status setText(std::string_view key, std::string text);
+  // Canonical text of any parameter (formatParamValue, or the string of a Text parameter).
+  std::string format(std::string_view key) const;
+  std::string format(std::size_t index) const;
+
   // Typed reads. The key must exist in the schema (asserted: a typo is a programmer error).
   double get(std::string_view key) const;
   float getFloat(std::string_view key) const { return float(get(key)); }
@@ -78,11 +88,12 @@ class ParamSet {
   Status setFromText(std::string_view key, std::string_view text);
   void resetToDefault(std::string_view key);
 
-  bool operator==(const ParamSet& other) const { return values_ == other.values_; }
+  bool operator==(const ParamSet& other) const { return values_ == other.values_ && texts_ == other.texts_; }
 
  private:
   std::span<const ParamSpec> schema_;
   std::vector<double> values_;
+  std::vector<std::string> texts_;  // parallel to values_; only Text parameters use it
 };
 
 }  // namespace orogen
