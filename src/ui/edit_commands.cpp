@@ -1,0 +1,138 @@
+#include "ui/edit_commands.hpp"
+
+#include <algorithm>
+
+namespace orogen::ui::cmd {
+
+namespace {
+
+Result<Node*> find(Document& doc, const std::string& id) {
+  Node* n = doc.findNode(id);
+  if (!n) return Error("no node '" + id + "' (it was removed)");
+  return n;
+}
+
+}  // namespace
+
+EditCommand addNode(Node node, int index) {
+  std::string desc = "Add " + node.name;
+  return {std::move(desc), {}, [node = std::move(node), index](Document& doc) -> Status {
+            if (doc.findNode(node.id)) return Error("a node with id '" + node.id + "' already exists");
+            const int n = int(doc.nodes.size());
+            const int at = index < 0 || index > n ? n : index;
+            doc.nodes.insert(doc.nodes.begin() + at, node);
+            return {};
+          }};
+}
+
+EditCommand removeNode(std::string id) {
+  return {"Remove " + id, {}, [id](Document& doc) -> Status {
+            const int i = doc.indexOf(id);
+            if (i < 0) return Error("no node '" + id + "' (it was removed)");
+            doc.nodes.erase(doc.nodes.begin() + i);
+            for (Node& n : doc.nodes)
+              for (std::string* link : {&n.inputs.input, &n.inputs.input2, &n.inputs.mask})
+                if (*link == id) link->clear();
+            return {};
+          }};
+}
+
+EditCommand duplicateNode(std::string id, std::string newId) {
+  return {"Duplicate " + id, {}, [id, newId](Document& doc) -> Status {
+            const int i = doc.indexOf(id);
+            if (i < 0) return Error("no node '" + id + "' (it was removed)");
+            if (doc.findNode(newId)) return Error("a node with id '" + newId + "' already exists");
+            Node copy = doc.nodes[std::size_t(i)];
+            copy.id = newId;
+            copy.name += " copy";
+            doc.nodes.insert(doc.nodes.begin() + i + 1, std::move(copy));
+            return {};
+          }};
+}
+
+EditCommand renameNode(std::string id, std::string name) {
+  return {"Rename " + id, "rename:" + id, [id, name](Document& doc) -> Status {
+            auto n = find(doc, id);
+            if (!n) return std::move(n).error();
+            (*n)->name = name;
+            return {};
+          }};
+}
+
+EditCommand moveNode(std::string id, int delta) {
+  return {std::string(delta < 0 ? "Move up " : "Move down ") + id, {}, [id, delta](Document& doc) -> Status {
+            const int i = doc.indexOf(id);
+            if (i < 0) return Error("no node '" + id + "' (it was removed)");
+            const int j = std::clamp(i + delta, 0, int(doc.nodes.size()) - 1);
+            if (i == j) return {};
+            Node moved = std::move(doc.nodes[std::size_t(i)]);
+            doc.nodes.erase(doc.nodes.begin() + i);
+            doc.nodes.insert(doc.nodes.begin() + j, std::move(moved));
+            if (auto st = doc.validate(); !st)
+              return Error("cannot move '" + id + "' there: " + st.error().describe());
+            return {};
+          }};
+}
+
+EditCommand setEnabled(std::string id, bool enabled) {
+  return {std::string(enabled ? "Enable " : "Disable ") + id, {}, [id, enabled](Document& doc) -> Status {
+            auto n = find(doc, id);
+            if (!n) return std::move(n).error();
+            (*n)->enabled = enabled;
+            return {};
+          }};
+}
+
+EditCommand setParam(std::string id, std::string key, double value) {
+  std::string desc = "Set " + id + "." + key;
+  std::string merge = "param:" + id + "." + key;
+  return {std::move(desc), std::move(merge), [id, key, value](Document& doc) -> Status {
+            auto n = find(doc, id);
+            if (!n) return std::move(n).error();
+            auto st = (*n)->params.set(key, value);
+            if (!st) return std::move(st.error().inNode(id));
+            return {};
+          }};
+}
+
+EditCommand setText(std::string id, std::string key, std::string text) {
+  std::string desc = "Set " + id + "." + key;
+  std::string merge = "text:" + id + "." + key;
+  return {std::move(desc), std::move(merge), [id, key, text](Document& doc) -> Status {
+            auto n = find(doc, id);
+            if (!n) return std::move(n).error();
+            auto st = (*n)->params.setText(key, text);
+            if (!st) return std::move(st.error().inNode(id));
+            return {};
+          }};
+}
+
+EditCommand resetParam(std::string id, std::string key) {
+  return {"Reset " + id + "." + key, {}, [id, key](Document& doc) -> Status {
+            auto n = find(doc, id);
+            if (!n) return std::move(n).error();
+            if ((*n)->params.indexOf(key) < 0) return Error("no parameter '" + key + "'").inNode(id);
+            (*n)->params.resetToDefault(key);
+            return {};
+          }};
+}
+
+EditCommand setTerrain(TerrainSettings settings, std::string mergeKey) {
+  return {"Change terrain settings", mergeKey.empty() ? std::string() : "terrain:" + mergeKey,
+          [settings](Document& doc) -> Status {
+            OROGEN_TRY(settings.validate());
+            doc.terrain = settings;
+            return {};
+          }};
+}
+
+EditCommand setInputs(std::string id, NodeInputs inputs) {
+  return {"Link inputs of " + id, {}, [id, inputs](Document& doc) -> Status {
+            auto n = find(doc, id);
+            if (!n) return std::move(n).error();
+            (*n)->inputs = inputs;
+            return {};
+          }};
+}
+
+}  // namespace orogen::ui::cmd

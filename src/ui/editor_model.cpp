@@ -1,0 +1,260 @@
+#include "ui/editor_model.hpp"
+
+#include "ui/edit_commands.hpp"
+
+namespace fs = std::filesystem;
+
+namespace orogen::ui {
+
+EditorModel::EditorModel(ProjectCodec codec, Options options)
+    : codec_(std::move(codec)),
+      options_(std::move(options)),
+      autosave_(options_.autosaveQuiet),
+      scheduler_(options_.eval) {
+  if (!options_.configDir.empty()) {
+    settings_ = EditorSettings::load(options_.configDir / "editor.ini");
+    recovery_.emplace(options_.configDir);
+  }
+}
+
+EditorModel::~EditorModel() { scheduler_.cancelAll(); }
+
+void EditorModel::setStatus(std::string message, bool isError) {
+  status_ = std::move(message);
+  statusIsError_ = isError;
+}
+
+Status EditorModel::execute(const EditCommand& command) {
+  auto st = history_.execute(command);
+  if (!st) {
+    setStatus(command.description + ": " + st.error().describe(), true);
+    return st;
+  }
+  lastEdit_ = EvalClock::now();
+  fixSelection();
+  return {};
+}
+
+void EditorModel::applyQueued() {
+  // Actions and commands may queue more; take the lists first.
+  auto commands = std::move(queued_);
+  queued_.clear();
+  auto actions = std::move(queuedActions_);
+  queuedActions_.clear();
+  for (const EditCommand& c : commands) (void)execute(c);
+  for (auto& a : actions) a();
+}
+
+bool EditorModel::undo() {
+  const std::string what = history_.undoDescription();
+  if (!history_.undo()) return false;
+  lastEdit_ = EvalClock::now();
+  fixSelection();
+  setStatus("Undid " + what);
+  return true;
+}
+
+bool EditorModel::redo() {
+  const std::string what = history_.redoDescription();
+  if (!history_.redo()) return false;
+  lastEdit_ = EvalClock::now();
+  fixSelection();
+  setStatus("Redid " + what);
+  return true;
+}
+
+void EditorModel::endInteraction() {
+  history_.closeMerge();
+  interacting_ = false;
+  lastEdit_ = EvalClock::now();
+}
+
+void EditorModel::fixSelection() {
+  if (!selected_.empty() && document().findNode(selected_)) return;
+  selected_ = document().nodes.empty() ? std::string() : document().nodes.back().id;
+}
+
+Status EditorModel::addNode(std::string_view type) {
+  auto node = document().makeNode(type);
+  if (!node) return std::move(node).error();
+  const int sel = document().indexOf(selected_);
+  const std::string id = node->id;
+  OROGEN_TRY(execute(cmd::addNode(std::move(node).value(), sel < 0 ? -1 : sel + 1)));
+  selected_ = id;
+  return {};
+}
+
+Status EditorModel::removeSelected() {
+  if (!selectedNode()) return Error("no node selected");
+  const int i = document().indexOf(selected_);
+  OROGEN_TRY(execute(cmd::removeNode(selected_)));
+  const auto& nodes = document().nodes;
+  if (!nodes.empty()) selected_ = nodes[std::size_t(std::min<int>(std::max(i - 1, 0), int(nodes.size()) - 1))].id;
+  return {};
+}
+
+Status EditorModel::duplicateSelected() {
+  if (!selectedNode()) return Error("no node selected");
+  const std::string newId = document().uniqueId(selectedNode()->typeName());
+  OROGEN_TRY(execute(cmd::duplicateNode(selected_, newId)));
+  selected_ = newId;
+  return {};
+}
+
+void EditorModel::setView(const ViewSettings& view, bool marksModified) {
+  if (view == view_) return;
+  view_ = view;
+  if (marksModified) {
+    viewModified_ = true;
+    ++viewRevision_;
+  }
+}
+
+std::string EditorModel::windowTitle() const {
+  const std::string name = projectPath_.empty() ? "untitled" : projectPath_.filename().string();
+  return name + (dirty() ? "*" : "") + " - Orogen";
+}
+
+void EditorModel::newDocument(Document document, std::optional<ViewSettings> view) {
+  history_.reset(std::move(document));
+  view_ = view.value_or(ViewSettings{});
+  viewModified_ = false;
+  projectPath_.clear();
+  selected_.clear();
+  fixSelection();
+  lastEdit_ = EvalClock::now();
+}
+
+Status EditorModel::open(const fs::path& path) {
+  if (!codec_.load) return Error("this build cannot read project files");
+  auto project = codec_.load(path);
+  if (!project) {
+    setStatus("Open failed: " + project.error().describe(), true);
+    return std::move(project).error();
+  }
+  newDocument(std::move(project->document), project->view);
+  projectPath_ = path;
+  settings_.addRecent(path);
+  setStatus("Opened " + path.string());
+  return {};
+}
+
+Status EditorModel::save() {
+  if (projectPath_.empty()) return Error::usage("the project has no file name yet: use Save As");
+  return saveAs(projectPath_);
+}
+
+Status EditorModel::saveAs(const fs::path& path) {
+  if (!codec_.save) return Error("this build cannot write project files");
+  if (auto st = codec_.save(path, document(), &view_); !st) {
+    setStatus("Save failed: " + st.error().describe(), true);
+    return st;
+  }
+  history_.markSaved();
+  viewModified_ = false;
+  projectPath_ = path;
+  settings_.addRecent(path);
+  if (recovery_) recovery_->discard();
+  setStatus("Saved " + path.string());
+  return {};
+}
+
+Status EditorModel::saveSettings() const {
+  if (options_.configDir.empty()) return {};
+  return settings_.save(options_.configDir / "editor.ini");
+}
+
+bool EditorModel::recoveryAvailable() const { return recovery_ && recovery_->exists(); }
+
+Status EditorModel::restoreRecovery() {
+  if (!recovery_) return Error("no recovery file");
+  if (!codec_.parse) return Error("this build cannot read project files");
+  auto contents = recovery_->read();
+  if (!contents) return std::move(contents).error();
+  auto project = codec_.parse(contents->text, recovery_->projectFile().string());
+  if (!project) return std::move(project).error();
+  history_.reset(std::move(project->document), /*markClean=*/false);
+  view_ = project->view.value_or(ViewSettings{});
+  viewModified_ = false;
+  projectPath_ = contents->originalPath;
+  selected_.clear();
+  fixSelection();
+  lastEdit_ = EvalClock::now();
+  setStatus("Restored unsaved work from the recovery file");
+  return {};
+}
+
+void EditorModel::discardRecovery() {
+  if (recovery_) recovery_->discard();
+}
+
+bool EditorModel::autosave(EvalClock::time_point now) {
+  if (!recovery_ || !codec_.toText) return false;
+  if (!dirty()) {
+    if (recoveryWritten_) {
+      recovery_->discard();
+      recoveryWritten_ = false;
+    }
+    return false;
+  }
+  if (!autosave_.update(history_.revision() + viewRevision_, dirty(), now)) return false;
+  if (auto st = recovery_->write(codec_.toText(document(), &view_), projectPath_.string()); !st) {
+    setStatus("Autosave failed: " + st.error().describe(), true);
+    return false;
+  }
+  recoveryWritten_ = true;
+  return true;
+}
+
+void EditorModel::shutdown() {
+  scheduler_.cancelAll();
+  if (recovery_) recovery_->discard();
+  (void)saveSettings();
+}
+
+bool EditorModel::update() {
+  bool changed = false;
+  if (auto out = scheduler_.takeResult()) {
+    if (out->result.ok()) {
+      EvalResult& r = out->result.value();
+      terrain_.serial += 1;
+      terrain_.revision = out->revision;
+      terrain_.quality = out->quality;
+      terrain_.heightmap = std::move(r.heightmap);
+      terrain_.stats = r.stats;
+      terrain_.timings = std::move(r.timings);
+      terrain_.evalMilliseconds = out->evalMilliseconds;
+      terrain_.requested = out->requested;
+      changed = true;
+      if (statusIsError_ && status_.starts_with("Evaluation failed")) setStatus("");
+    } else {
+      setStatus("Evaluation failed: " + out->result.error().describe(), true);
+    }
+  }
+  const std::uint64_t rev = history_.revision();
+  const EvalQuality quality = interacting_ ? EvalQuality::Preview : EvalQuality::Full;
+  if (rev != submittedRevision_ || (quality == EvalQuality::Full && submittedQuality_ == EvalQuality::Preview)) {
+    scheduler_.submit(document(), rev, quality, lastEdit_);
+    submittedRevision_ = rev;
+    submittedQuality_ = quality;
+  }
+  return changed;
+}
+
+void EditorModel::waitForTerrain() {
+  (void)update();
+  scheduler_.waitIdle();
+  (void)update();
+}
+
+bool EditorModel::terrainUpToDate() const {
+  return terrain_.serial > 0 && terrain_.revision == history_.revision() && terrain_.quality == EvalQuality::Full;
+}
+
+void EditorModel::presented(std::uint64_t serial, EvalClock::time_point now) {
+  if (serial <= presentedSerial_ || serial != terrain_.serial) return;
+  presentedSerial_ = serial;
+  lastLatencyMs_ = std::chrono::duration<double, std::milli>(now - terrain_.requested).count();
+}
+
+}  // namespace orogen::ui

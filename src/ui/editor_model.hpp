@@ -1,0 +1,167 @@
+// EditorModel: everything the editor does, without a window. The ImGui panels only read it and queue
+// commands; tests drive the same API.
+//
+//   - the document lives in a CommandStack (undo/redo, dirty flag against the last save);
+//   - commands queued while the UI draws are applied by applyQueued() after the UI pass (the UI never
+//     mutates the document while drawing);
+//   - update() hands the document to the EvalScheduler whenever it changed (a low-resolution preview while a
+//     slider is dragged, full resolution otherwise) and picks up finished heightmaps;
+//   - file operations go through a ProjectCodec (io's XML format in the app; a stub in some tests);
+//   - autosave writes a recovery file a little after each change; a clean exit removes it.
+//
+// Threads: UI thread only (the scheduler owns the worker).
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/document.hpp"
+#include "core/view_settings.hpp"
+#include "ui/command_stack.hpp"
+#include "ui/editor_settings.hpp"
+#include "ui/eval_scheduler.hpp"
+
+namespace orogen::ui {
+
+struct ProjectData {
+  Document document;
+  std::optional<ViewSettings> view;
+};
+
+// How projects are read and written (io/project.hpp in the app: projectCodecFromIo()).
+struct ProjectCodec {
+  std::function<Result<ProjectData>(const std::filesystem::path&)> load;
+  std::function<Result<ProjectData>(const std::string& text, const std::string& fileName)> parse;
+  std::function<std::string(const Document&, const ViewSettings*)> toText;
+  std::function<Status(const std::filesystem::path&, const Document&, const ViewSettings*)> save;
+};
+
+// The latest heightmap shown by the editor.
+struct TerrainResult {
+  std::uint64_t serial = 0;  // increases with every new result
+  std::uint64_t revision = 0;
+  EvalQuality quality = EvalQuality::Full;
+  std::shared_ptr<const Heightmap> heightmap;
+  HeightStats stats;
+  std::vector<NodeTiming> timings;
+  double evalMilliseconds = 0.0;
+  EvalClock::time_point requested;  // when the edit that asked for it happened
+};
+
+class EditorModel {
+ public:
+  struct Options {
+    std::filesystem::path configDir;  // settings and recovery; empty = no persistence
+    EvalScheduler::Options eval;
+    std::chrono::milliseconds autosaveQuiet{2000};
+  };
+  EditorModel(ProjectCodec codec, Options options);
+  ~EditorModel();
+
+  // ---- document and history
+  const Document& document() const { return history_.document(); }
+  const CommandStack& history() const { return history_; }
+  // Applies now (tests, and applyQueued()). Errors also go to the status line.
+  Status execute(const EditCommand& command);
+  // Queues for applyQueued() (UI code while drawing).
+  void queue(EditCommand command) { queued_.push_back(std::move(command)); }
+  void queue(std::function<void()> action) { queuedActions_.push_back(std::move(action)); }
+  void applyQueued();
+  bool undo();
+  bool redo();
+  // A slider drag ended: the next edit is a new undo step, and the terrain refines to full resolution.
+  void endInteraction();
+  // True while a slider is held (evaluations are previews). The UI sets it each frame.
+  void setInteracting(bool interacting) { interacting_ = interacting; }
+
+  // Adds a node of `type` below the selected one (or at the end) and selects it.
+  Status addNode(std::string_view type);
+  Status removeSelected();
+  Status duplicateSelected();
+
+  // ---- selection (not part of the document, not undoable)
+  const std::string& selectedId() const { return selected_; }
+  void select(std::string id) { selected_ = std::move(id); }
+  const Node* selectedNode() const { return document().findNode(selected_); }
+
+  // ---- view settings (saved in the project; a change marks the project modified but is not an undo step)
+  const ViewSettings& view() const { return view_; }
+  void setView(const ViewSettings& view, bool marksModified = true);
+
+  // ---- files
+  const std::filesystem::path& projectPath() const { return projectPath_; }
+  bool dirty() const { return history_.dirty() || viewModified_; }
+  // "name* - Orogen" ("untitled" before the first save).
+  std::string windowTitle() const;
+  void newDocument(Document document, std::optional<ViewSettings> view = std::nullopt);
+  // On error the current document is kept and the error returned (the UI shows it in a modal).
+  Status open(const std::filesystem::path& path);
+  Status save();  // to projectPath(); error if there is none
+  Status saveAs(const std::filesystem::path& path);
+
+  // ---- settings and recovery
+  EditorSettings& settings() { return settings_; }
+  Status saveSettings() const;
+  // True when the last session left a recovery file.
+  bool recoveryAvailable() const;
+  Status restoreRecovery();  // loads it as an unsaved document
+  void discardRecovery();
+  // Writes the recovery file when the autosave timer says so; returns true if it wrote.
+  bool autosave(EvalClock::time_point now = EvalClock::now());
+  // Clean exit: removes the recovery file and saves the settings.
+  void shutdown();
+
+  // ---- evaluation
+  // Submits work if the document changed, picks up a finished result. Returns true if the terrain changed.
+  bool update();
+  const TerrainResult& terrain() const { return terrain_; }
+  EvalStatus evalStatus() const { return scheduler_.status(); }
+  EvalScheduler& scheduler() { return scheduler_; }
+  // Blocks until the scheduler is idle and picks up the result (tests, --frames).
+  void waitForTerrain();
+  // The newest full-resolution result matches the document (nothing left to do).
+  bool terrainUpToDate() const;
+  // Edit-to-screen latency: the UI calls presented(serial) when a result first appears on screen.
+  void presented(std::uint64_t serial, EvalClock::time_point now = EvalClock::now());
+  double lastLatencyMilliseconds() const { return lastLatencyMs_; }
+
+  // ---- status line
+  const std::string& statusMessage() const { return status_; }
+  bool statusIsError() const { return statusIsError_; }
+  void setStatus(std::string message, bool isError = false);
+
+ private:
+  void fixSelection();
+
+  ProjectCodec codec_;
+  Options options_;
+  CommandStack history_;
+  std::vector<EditCommand> queued_;
+  std::vector<std::function<void()>> queuedActions_;
+  std::string selected_;
+  ViewSettings view_;
+  bool viewModified_ = false;
+  std::uint64_t viewRevision_ = 0;
+  bool recoveryWritten_ = false;
+  std::filesystem::path projectPath_;
+  EditorSettings settings_;
+  std::optional<RecoveryFile> recovery_;
+  AutosaveTimer autosave_;
+  bool interacting_ = false;
+  EvalScheduler scheduler_;
+  std::uint64_t submittedRevision_ = ~std::uint64_t(0);
+  EvalQuality submittedQuality_ = EvalQuality::Full;
+  EvalClock::time_point lastEdit_ = EvalClock::now();
+  TerrainResult terrain_;
+  std::uint64_t presentedSerial_ = 0;
+  double lastLatencyMs_ = 0.0;
+  std::string status_;
+  bool statusIsError_ = false;
+};
+
+}  // namespace orogen::ui

@@ -1,0 +1,138 @@
+#include "ui/editor_settings.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "io/atomic_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace orogen::ui {
+
+fs::path configDir() {
+  if (const char* d = std::getenv("OROGEN_CONFIG_DIR"); d && *d) return d;
+  if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x) return fs::path(x) / "orogen";
+  if (const char* h = std::getenv("HOME"); h && *h) return fs::path(h) / ".config" / "orogen";
+  return fs::path(".orogen");
+}
+
+void EditorSettings::addRecent(const fs::path& path) {
+  std::error_code ec;
+  fs::path abs = fs::absolute(path, ec);
+  if (ec) abs = path;
+  abs = abs.lexically_normal();
+  const std::string s = abs.string();
+  removeRecent(s);
+  recentFiles.insert(recentFiles.begin(), s);
+  if (recentFiles.size() > kMaxRecent) recentFiles.resize(kMaxRecent);
+  lastFolder = abs.parent_path().string();
+}
+
+void EditorSettings::removeRecent(const std::string& path) {
+  recentFiles.erase(std::remove(recentFiles.begin(), recentFiles.end(), path), recentFiles.end());
+}
+
+EditorSettings EditorSettings::load(const fs::path& file) {
+  EditorSettings s;
+  std::ifstream in(file);
+  if (!in) return s;
+  std::string line;
+  const auto toInt = [](const std::string& v, int lo, int hi, int fallback) {
+    char* end = nullptr;
+    const long n = std::strtol(v.c_str(), &end, 10);
+    if (v.empty() || *end != '\0' || n < lo || n > hi) return fallback;
+    return int(n);
+  };
+  while (std::getline(in, line)) {
+    const auto eq = line.find('=');
+    if (eq == std::string::npos || line.starts_with('#')) continue;
+    const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
+    if (key == "window_width") s.windowWidth = toInt(value, 200, 16384, s.windowWidth);
+    else if (key == "window_height") s.windowHeight = toInt(value, 150, 16384, s.windowHeight);
+    else if (key == "vsync") s.vsync = value != "0";
+    else if (key == "recent" && !value.empty() && s.recentFiles.size() < kMaxRecent) s.recentFiles.push_back(value);
+    else if (key == "last_folder") s.lastFolder = value;
+  }
+  return s;
+}
+
+Status EditorSettings::save(const fs::path& file) const {
+  std::error_code ec;
+  fs::create_directories(file.parent_path(), ec);
+  if (ec) return Error("cannot create folder '" + file.parent_path().string() + "': " + ec.message());
+  return io::writeFileAtomically(file, [&](std::ostream& out) -> Status {
+    out << "# Orogen editor settings\n";
+    out << "window_width=" << windowWidth << "\nwindow_height=" << windowHeight << "\n";
+    out << "vsync=" << (vsync ? 1 : 0) << "\n";
+    out << "last_folder=" << lastFolder << "\n";
+    for (const std::string& r : recentFiles) out << "recent=" << r << "\n";
+    return {};
+  });
+}
+
+RecoveryFile::RecoveryFile(fs::path dir) : dir_(std::move(dir)) {}
+
+bool RecoveryFile::exists() const {
+  std::error_code ec;
+  return fs::is_regular_file(projectFile(), ec);
+}
+
+Result<RecoveryFile::Contents> RecoveryFile::read() const {
+  std::ifstream in(projectFile(), std::ios::binary);
+  if (!in) return Error("cannot read the recovery file '" + projectFile().string() + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  Contents c;
+  c.text = ss.str();
+  std::ifstream p(dir_ / "recovery.path");
+  if (p) std::getline(p, c.originalPath);
+  return c;
+}
+
+Status RecoveryFile::write(const std::string& projectText, const std::string& originalPath) const {
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) return Error("cannot create folder '" + dir_.string() + "': " + ec.message());
+  OROGEN_TRY(io::writeFileAtomically(dir_ / "recovery.path", [&](std::ostream& out) -> Status {
+    out << originalPath << "\n";
+    return {};
+  }));
+  return io::writeFileAtomically(projectFile(), [&](std::ostream& out) -> Status {
+    out << projectText;
+    return {};
+  });
+}
+
+void RecoveryFile::discard() const {
+  std::error_code ec;
+  fs::remove(projectFile(), ec);
+  fs::remove(dir_ / "recovery.path", ec);
+}
+
+bool AutosaveTimer::update(std::uint64_t revision, bool dirty, Clock::time_point now) {
+  if (revision != seenRevision_) {
+    seenRevision_ = revision;
+    if (!pending_) firstChange_ = now;
+    lastChange_ = now;
+    pending_ = dirty && revision != savedRevision_;
+  }
+  if (!dirty) pending_ = false;
+  if (!pending_) return false;
+  if (now - lastChange_ >= quiet_ || now - firstChange_ >= maxDelay_) {
+    pending_ = false;
+    savedRevision_ = revision;
+    return true;
+  }
+  return false;
+}
+
+std::chrono::milliseconds AutosaveTimer::timeToNext(Clock::time_point now) const {
+  if (!pending_) return std::chrono::hours(1);
+  const auto a = lastChange_ + quiet_ - now, b = firstChange_ + maxDelay_ - now;
+  return std::max(std::chrono::milliseconds(0), std::chrono::duration_cast<std::chrono::milliseconds>(std::min(a, b)));
+}
+
+}  // namespace orogen::ui

@@ -1,0 +1,183 @@
+#include "ui/command_stack.hpp"
+
+#include <gtest/gtest.h>
+
+#include "ui/edit_commands.hpp"
+
+namespace orogen::ui {
+namespace {
+
+Document oneConstant() {
+  Document d;
+  d.terrain.width = d.terrain.height = 33;
+  EXPECT_TRUE(d.addNode("constant").ok());
+  return d;
+}
+
+TEST(CommandStack, ExecuteUndoRedoRestoresExactDocuments) {
+  CommandStack s(oneConstant());
+  const Document before = s.document();
+  ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", 0.25)).ok());
+  EXPECT_DOUBLE_EQ(s.document().nodes[0].params.get("height"), 0.25);
+  EXPECT_EQ(s.undoDescription(), "Set constant.height");
+  EXPECT_TRUE(s.dirty());
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.document(), before);
+  EXPECT_FALSE(s.dirty());
+  EXPECT_EQ(s.redoDescription(), "Set constant.height");
+  ASSERT_TRUE(s.redo());
+  EXPECT_DOUBLE_EQ(s.document().nodes[0].params.get("height"), 0.25);
+  EXPECT_FALSE(s.redo());
+}
+
+TEST(CommandStack, SliderDragMergesIntoOneStepUntilClosed) {
+  CommandStack s(oneConstant());
+  for (double v : {0.1, 0.2, 0.3, 0.4}) ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", v)).ok());
+  EXPECT_EQ(s.undoCount(), 1u);
+  s.closeMerge();
+  ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", 0.9)).ok());
+  EXPECT_EQ(s.undoCount(), 2u);
+  ASSERT_TRUE(s.undo());
+  EXPECT_DOUBLE_EQ(s.document().nodes[0].params.get("height"), 0.4);
+  ASSERT_TRUE(s.undo());
+  EXPECT_DOUBLE_EQ(s.document().nodes[0].params.get("height"), 0.5);  // the default
+}
+
+TEST(CommandStack, DifferentParametersDoNotMerge) {
+  CommandStack s(oneConstant());
+  ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", 0.1)).ok());
+  ASSERT_TRUE(s.execute(cmd::setParam("constant", "weight", 0.5)).ok());
+  EXPECT_EQ(s.undoCount(), 2u);
+}
+
+TEST(CommandStack, DragBackToStartLeavesNoStep) {
+  CommandStack s(oneConstant());
+  ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", 0.3)).ok());
+  ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", 0.5)).ok());
+  EXPECT_EQ(s.undoCount(), 0u);
+  EXPECT_FALSE(s.dirty());
+}
+
+TEST(CommandStack, FailedCommandChangesNothing) {
+  CommandStack s(oneConstant());
+  const Document before = s.document();
+  const std::uint64_t rev = s.revision();
+  auto st = s.execute(cmd::setParam("constant", "height", 99.0));  // out of range
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.error().describe().find("height"), std::string::npos);
+  EXPECT_EQ(s.document(), before);
+  EXPECT_EQ(s.revision(), rev);
+  EXPECT_FALSE(s.canUndo());
+  EXPECT_FALSE(s.execute(cmd::setParam("nope", "height", 0.1)).ok());
+}
+
+TEST(CommandStack, NoOpCommandRecordsNothing) {
+  CommandStack s(oneConstant());
+  ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", 0.5)).ok());
+  EXPECT_FALSE(s.canUndo());
+}
+
+TEST(CommandStack, NewEditDropsRedo) {
+  CommandStack s(oneConstant());
+  ASSERT_TRUE(s.execute(cmd::setEnabled("constant", false)).ok());
+  ASSERT_TRUE(s.undo());
+  ASSERT_TRUE(s.canRedo());
+  ASSERT_TRUE(s.execute(cmd::renameNode("constant", "Base")).ok());
+  EXPECT_FALSE(s.canRedo());
+}
+
+TEST(CommandStack, DirtyTracksTheSavedState) {
+  CommandStack s(oneConstant());
+  EXPECT_FALSE(s.dirty());
+  ASSERT_TRUE(s.execute(cmd::setEnabled("constant", false)).ok());
+  s.markSaved();
+  EXPECT_FALSE(s.dirty());
+  ASSERT_TRUE(s.undo());
+  EXPECT_TRUE(s.dirty());
+  ASSERT_TRUE(s.redo());
+  EXPECT_FALSE(s.dirty());
+  s.reset(oneConstant(), /*markClean=*/false);
+  EXPECT_TRUE(s.dirty());
+  EXPECT_FALSE(s.canUndo());
+}
+
+TEST(CommandStack, LimitDropsOldestSteps) {
+  CommandStack s(oneConstant(), 3);
+  for (int i = 0; i < 5; ++i) {
+    ASSERT_TRUE(s.execute(cmd::setEnabled("constant", i % 2 == 0)).ok());
+  }
+  EXPECT_EQ(s.undoCount(), 3u);
+}
+
+TEST(EditCommands, AddRemoveDuplicateMoveRename) {
+  CommandStack s(oneConstant());
+  auto n = s.document().makeNode("constant");
+  ASSERT_TRUE(n.ok());
+  ASSERT_TRUE(s.execute(cmd::addNode(*n, 0)).ok());
+  ASSERT_EQ(s.document().nodes.size(), 2u);
+  EXPECT_EQ(s.document().nodes[0].id, "constant-2");
+  ASSERT_TRUE(s.execute(cmd::moveNode("constant-2", +1)).ok());
+  EXPECT_EQ(s.document().nodes[1].id, "constant-2");
+  ASSERT_TRUE(s.execute(cmd::duplicateNode("constant", "constant-3")).ok());
+  ASSERT_EQ(s.document().nodes.size(), 3u);
+  EXPECT_EQ(s.document().nodes[1].id, "constant-3");
+  EXPECT_EQ(s.document().nodes[1].name, "Constant copy");
+  ASSERT_TRUE(s.execute(cmd::renameNode("constant-3", "Plateau")).ok());
+  EXPECT_EQ(s.document().nodes[1].name, "Plateau");
+  ASSERT_TRUE(s.execute(cmd::removeNode("constant")).ok());
+  ASSERT_EQ(s.document().nodes.size(), 2u);
+  EXPECT_EQ(s.document().nodes[0].id, "constant-3");
+  EXPECT_EQ(s.undoCount(), 5u);
+  while (s.undo()) {
+  }
+  EXPECT_EQ(s.document(), oneConstant());
+}
+
+TEST(EditCommands, MoveThatBreaksALinkIsRefusedAndRemoveClearsLinks) {
+  Document d = oneConstant();
+  ASSERT_TRUE(d.addNode("constant").ok());
+  d.nodes[1].inputs.mask = "constant";
+  CommandStack s(d);
+  auto st = s.execute(cmd::moveNode("constant-2", -1));
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.error().describe().find("cannot move"), std::string::npos);
+  ASSERT_TRUE(s.execute(cmd::removeNode("constant")).ok());
+  EXPECT_EQ(s.document().nodes[0].inputs.mask, "");
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.document().nodes[1].inputs.mask, "constant");
+}
+
+TEST(EditCommands, SetInputsIsValidated) {
+  Document d = oneConstant();
+  ASSERT_TRUE(d.addNode("constant").ok());
+  CommandStack s(d);
+  EXPECT_FALSE(s.execute(cmd::setInputs("constant", {"constant-2", "", ""})).ok());  // below: refused
+  ASSERT_TRUE(s.execute(cmd::setInputs("constant-2", {"", "", "constant"})).ok());
+  EXPECT_EQ(s.document().nodes[1].inputs.mask, "constant");
+}
+
+TEST(EditCommands, TerrainSettingsValidatedAndMerged) {
+  CommandStack s(oneConstant());
+  TerrainSettings t = s.document().terrain;
+  t.width = 0;
+  EXPECT_FALSE(s.execute(cmd::setTerrain(t)).ok());
+  t.width = 65;
+  t.maxHeightMetres = 1000;
+  ASSERT_TRUE(s.execute(cmd::setTerrain(t, "height")).ok());
+  t.maxHeightMetres = 1500;
+  ASSERT_TRUE(s.execute(cmd::setTerrain(t, "height")).ok());
+  EXPECT_EQ(s.undoCount(), 1u);
+  EXPECT_EQ(s.document().terrain.maxHeightMetres, 1500);
+}
+
+TEST(EditCommands, ResetParam) {
+  CommandStack s(oneConstant());
+  ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", 0.1)).ok());
+  s.closeMerge();
+  ASSERT_TRUE(s.execute(cmd::resetParam("constant", "height")).ok());
+  EXPECT_DOUBLE_EQ(s.document().nodes[0].params.get("height"), 0.5);
+  EXPECT_FALSE(s.execute(cmd::resetParam("constant", "bogus")).ok());
+}
+
+}  // namespace
+}  // namespace orogen::ui

@@ -1,0 +1,247 @@
+#include "ui/editor_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "test_codec.hpp"
+#include "ui/edit_commands.hpp"
+
+#ifdef OROGEN_HAVE_PROJECT_IO
+#include "ui/project_codec.hpp"
+#endif
+
+namespace fs = std::filesystem;
+
+namespace orogen::ui {
+namespace {
+
+fs::path freshDir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("orogen-ui-test-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+Document smallDoc() {
+  Document d;
+  d.terrain.width = d.terrain.height = 65;
+  EXPECT_TRUE(d.addNode("constant").ok());
+  return d;
+}
+
+TEST(EditorModel, AddSetUndoRedoDrivesTheHeightmap) {
+  testing::MemoryCodec mem;
+  EditorModel m(mem.codec(), {});
+  m.newDocument(smallDoc());
+  m.waitForTerrain();
+  ASSERT_TRUE(m.terrainUpToDate());
+  EXPECT_FLOAT_EQ(m.terrain().heightmap->at(10, 10), 0.5f);
+  EXPECT_EQ(m.terrain().heightmap->width(), 65);
+
+  ASSERT_TRUE(m.addNode("constant").ok());
+  EXPECT_EQ(m.selectedId(), "constant-2");
+  ASSERT_TRUE(m.execute(cmd::setParam("constant-2", "blend", 1)).ok());  // add
+  m.endInteraction();
+  ASSERT_TRUE(m.execute(cmd::setParam("constant-2", "height", 0.25)).ok());
+  m.waitForTerrain();
+  ASSERT_TRUE(m.terrainUpToDate());
+  EXPECT_FLOAT_EQ(m.terrain().heightmap->at(3, 7), 0.75f);
+  EXPECT_FLOAT_EQ(m.terrain().stats.max, 0.75f);
+  ASSERT_EQ(m.terrain().timings.size(), 2u);
+
+  EXPECT_EQ(m.history().undoDescription(), "Set constant-2.height");
+  ASSERT_TRUE(m.undo());
+  m.waitForTerrain();
+  EXPECT_FLOAT_EQ(m.terrain().heightmap->at(3, 7), 1.0f);  // 0.5 + 0.5 (default height)
+  ASSERT_TRUE(m.redo());
+  m.waitForTerrain();
+  EXPECT_FLOAT_EQ(m.terrain().heightmap->at(3, 7), 0.75f);
+  EXPECT_EQ(m.history().undoCount(), 3u);
+}
+
+TEST(EditorModel, QueuedCommandsApplyOnlyAfterTheUiPass) {
+  testing::MemoryCodec mem;
+  EditorModel m(mem.codec(), {});
+  m.newDocument(smallDoc());
+  m.queue(cmd::setParam("constant", "height", 0.2));
+  m.queue(cmd::renameNode("constant", "Base"));
+  EXPECT_DOUBLE_EQ(m.document().nodes[0].params.get("height"), 0.5);  // still drawing: unchanged
+  m.applyQueued();
+  EXPECT_DOUBLE_EQ(m.document().nodes[0].params.get("height"), 0.2);
+  EXPECT_EQ(m.document().nodes[0].name, "Base");
+}
+
+TEST(EditorModel, FailedCommandShowsAnErrorAndKeepsTheDocument) {
+  testing::MemoryCodec mem;
+  EditorModel m(mem.codec(), {});
+  m.newDocument(smallDoc());
+  m.queue(cmd::setParam("constant", "height", 7.0));
+  m.applyQueued();
+  EXPECT_TRUE(m.statusIsError());
+  EXPECT_NE(m.statusMessage().find("height"), std::string::npos);
+  EXPECT_FALSE(m.dirty());
+}
+
+TEST(EditorModel, PreviewWhileDraggingThenFullResolution) {
+  testing::MemoryCodec mem;
+  EditorModel::Options o;
+  o.eval.previewMaxSide = 33;
+  EditorModel m(mem.codec(), o);
+  Document d = smallDoc();
+  d.terrain.width = d.terrain.height = 257;
+  m.newDocument(d);
+  m.waitForTerrain();
+  m.setInteracting(true);
+  for (double v : {0.1, 0.2, 0.3}) ASSERT_TRUE(m.execute(cmd::setParam("constant", "height", v)).ok());
+  m.waitForTerrain();
+  EXPECT_EQ(m.terrain().quality, EvalQuality::Preview);
+  EXPECT_EQ(m.terrain().heightmap->width(), 33);
+  EXPECT_FLOAT_EQ(m.terrain().heightmap->at(0, 0), 0.3f);
+  EXPECT_FALSE(m.terrainUpToDate());
+  m.endInteraction();
+  m.waitForTerrain();
+  EXPECT_EQ(m.terrain().quality, EvalQuality::Full);
+  EXPECT_EQ(m.terrain().heightmap->width(), 257);
+  EXPECT_TRUE(m.terrainUpToDate());
+  EXPECT_EQ(m.history().undoCount(), 1u);  // the drag was one step
+}
+
+TEST(EditorModel, SaveOpenDirtyAndTitle) {
+  testing::MemoryCodec mem;
+  EditorModel m(mem.codec(), {});
+  m.newDocument(smallDoc());
+  EXPECT_EQ(m.windowTitle(), "untitled - Orogen");
+  ASSERT_TRUE(m.execute(cmd::setParam("constant", "height", 0.3)).ok());
+  EXPECT_TRUE(m.dirty());
+  EXPECT_EQ(m.windowTitle(), "untitled* - Orogen");
+  EXPECT_FALSE(m.save().ok());  // no file name yet
+  ASSERT_TRUE(m.saveAs("/p/terrain.xml").ok());
+  EXPECT_FALSE(m.dirty());
+  EXPECT_EQ(m.windowTitle(), "terrain.xml - Orogen");
+  EXPECT_DOUBLE_EQ(mem.files["/p/terrain.xml"].document.nodes[0].params.get("height"), 0.3);
+  EXPECT_EQ(m.settings().recentFiles.front(), "/p/terrain.xml");
+
+  ViewSettings v = m.view();
+  v.wireframe = true;
+  m.setView(v);
+  EXPECT_TRUE(m.dirty());
+  ASSERT_TRUE(m.save().ok());
+  EXPECT_TRUE(mem.files["/p/terrain.xml"].view->wireframe);
+
+  mem.failSaves = true;
+  ASSERT_TRUE(m.execute(cmd::renameNode("constant", "X")).ok());
+  EXPECT_FALSE(m.save().ok());
+  EXPECT_TRUE(m.dirty());
+  EXPECT_TRUE(m.statusIsError());
+  mem.failSaves = false;
+
+  // A failed open keeps the current document.
+  const Document before = m.document();
+  EXPECT_FALSE(m.open("/p/missing.xml").ok());
+  EXPECT_EQ(m.document(), before);
+  EXPECT_TRUE(m.dirty());
+
+  ASSERT_TRUE(m.open("/p/terrain.xml").ok());
+  EXPECT_FALSE(m.dirty());
+  EXPECT_FALSE(m.history().canUndo());
+  EXPECT_EQ(m.document().nodes[0].name, "Constant");
+  EXPECT_TRUE(m.view().wireframe);
+}
+
+TEST(EditorModel, AutosaveRecoveryAfterACrash) {
+  const fs::path dir = freshDir("recovery");
+  testing::MemoryCodec mem;
+  EditorModel::Options o;
+  o.configDir = dir;
+  o.autosaveQuiet = std::chrono::milliseconds(0);
+  {
+    EditorModel m(mem.codec(), o);
+    EXPECT_FALSE(m.recoveryAvailable());
+    m.newDocument(smallDoc());
+    EXPECT_FALSE(m.autosave());  // clean: nothing to save
+    ASSERT_TRUE(m.execute(cmd::setParam("constant", "height", 0.125)).ok());
+    EXPECT_TRUE(m.autosave());
+    EXPECT_FALSE(m.autosave());  // nothing new
+    EXPECT_TRUE(fs::exists(dir / "recovery.xml"));
+    // "Crash": no shutdown().
+  }
+  {
+    EditorModel m(mem.codec(), o);
+    ASSERT_TRUE(m.recoveryAvailable());
+    ASSERT_TRUE(m.restoreRecovery().ok());
+    EXPECT_TRUE(m.dirty());
+    EXPECT_DOUBLE_EQ(m.document().nodes[0].params.get("height"), 0.125);
+    m.shutdown();  // clean exit removes it
+    EXPECT_FALSE(m.recoveryAvailable());
+  }
+  {
+    EditorModel m(mem.codec(), o);
+    m.newDocument(smallDoc());
+    ASSERT_TRUE(m.execute(cmd::setEnabled("constant", false)).ok());
+    EXPECT_TRUE(m.autosave());
+    ASSERT_TRUE(m.saveAs((dir / "saved.xml").string()).ok());
+    EXPECT_FALSE(m.recoveryAvailable());  // a save makes the recovery file pointless
+  }
+  fs::remove_all(dir);
+}
+
+TEST(EditorModel, SettingsPersistRecentFilesAndWindowSize) {
+  const fs::path dir = freshDir("settings");
+  testing::MemoryCodec mem;
+  EditorModel::Options o;
+  o.configDir = dir;
+  {
+    EditorModel m(mem.codec(), o);
+    m.newDocument(smallDoc());
+    ASSERT_TRUE(m.saveAs("/a/one.xml").ok());
+    ASSERT_TRUE(m.saveAs("/a/two.xml").ok());
+    m.settings().windowWidth = 1234;
+    m.settings().windowHeight = 777;
+    m.shutdown();
+  }
+  EditorModel m(mem.codec(), o);
+  EXPECT_EQ(m.settings().windowWidth, 1234);
+  EXPECT_EQ(m.settings().windowHeight, 777);
+  ASSERT_EQ(m.settings().recentFiles.size(), 2u);
+  EXPECT_EQ(m.settings().recentFiles[0], "/a/two.xml");
+  EXPECT_EQ(m.settings().lastFolder, "/a");
+  fs::remove_all(dir);
+}
+
+TEST(EditorModel, LatencyIsMeasuredFromTheEdit) {
+  testing::MemoryCodec mem;
+  EditorModel m(mem.codec(), {});
+  m.newDocument(smallDoc());
+  ASSERT_TRUE(m.execute(cmd::setParam("constant", "height", 0.2)).ok());
+  m.waitForTerrain();
+  const auto shown = m.terrain().requested + std::chrono::milliseconds(40);
+  m.presented(m.terrain().serial, shown);
+  EXPECT_NEAR(m.lastLatencyMilliseconds(), 40.0, 1e-6);
+  m.presented(m.terrain().serial, shown + std::chrono::seconds(1));  // only the first presentation counts
+  EXPECT_NEAR(m.lastLatencyMilliseconds(), 40.0, 1e-6);
+}
+
+#ifdef OROGEN_HAVE_PROJECT_IO
+TEST(EditorModel, SavesRealProjectFilesThroughIo) {
+  const fs::path dir = freshDir("io");
+  EditorModel m(projectCodecFromIo(), {});
+  m.newDocument(smallDoc());
+  ASSERT_TRUE(m.execute(cmd::setParam("constant", "height", 0.3)).ok());
+  const fs::path file = dir / "t.xml";
+  ASSERT_TRUE(m.saveAs(file).ok());
+  EXPECT_TRUE(fs::exists(file));
+  const Document saved = m.document();
+  ASSERT_TRUE(m.execute(cmd::setParam("constant", "height", 0.9)).ok());
+  ASSERT_TRUE(m.open(file).ok());
+  EXPECT_EQ(m.document(), saved);
+  std::ofstream(dir / "bad.xml") << "<orogen><nodes>";
+  EXPECT_FALSE(m.open(dir / "bad.xml").ok());
+  EXPECT_EQ(m.document(), saved);
+  fs::remove_all(dir);
+}
+#endif
+
+}  // namespace
+}  // namespace orogen::ui

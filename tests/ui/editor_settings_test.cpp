@@ -1,0 +1,59 @@
+#include "ui/editor_settings.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace orogen::ui {
+namespace {
+
+TEST(EditorSettings, RoundTripAndDefaultsForDamagedFiles) {
+  const fs::path dir = fs::temp_directory_path() / ("orogen-settings-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path file = dir / "sub" / "editor.ini";
+  EXPECT_EQ(EditorSettings::load(file), EditorSettings{});
+  EditorSettings s;
+  s.windowWidth = 800;
+  s.windowHeight = 600;
+  s.vsync = false;
+  for (int i = 0; i < 12; ++i) s.addRecent("/x/f" + std::to_string(i) + ".xml");
+  s.addRecent("/x/f5.xml");
+  ASSERT_EQ(s.recentFiles.size(), EditorSettings::kMaxRecent);
+  EXPECT_EQ(s.recentFiles[0], "/x/f5.xml");
+  EXPECT_EQ(s.recentFiles[1], "/x/f11.xml");
+  ASSERT_TRUE(s.save(file).ok());
+  EXPECT_EQ(EditorSettings::load(file), s);
+
+  std::ofstream(file) << "window_width=-5\nwindow_height=abc\ngarbage\nvsync=0\n";
+  const EditorSettings d = EditorSettings::load(file);
+  EXPECT_EQ(d.windowWidth, 1600);
+  EXPECT_EQ(d.windowHeight, 900);
+  EXPECT_FALSE(d.vsync);
+  fs::remove_all(dir);
+}
+
+TEST(AutosaveTimer, WaitsForQuietButNotForever) {
+  using namespace std::chrono_literals;
+  AutosaveTimer t(2s, 10s);
+  const auto t0 = AutosaveTimer::Clock::now();
+  EXPECT_FALSE(t.update(0, false, t0));
+  EXPECT_FALSE(t.update(1, true, t0));
+  EXPECT_FALSE(t.update(1, true, t0 + 1s));
+  EXPECT_TRUE(t.update(1, true, t0 + 2s));
+  EXPECT_FALSE(t.update(1, true, t0 + 5s));  // nothing new
+  // Continuous edits every second: saved at the 10 s cap.
+  bool saved = false;
+  int at = 0;
+  for (int s = 6; s <= 20 && !saved; ++s) {
+    saved = t.update(std::uint64_t(s), true, t0 + std::chrono::seconds(s));
+    at = s;
+  }
+  EXPECT_TRUE(saved);
+  EXPECT_EQ(at, 16);
+  EXPECT_FALSE(t.update(100, false, t0 + 30s));  // clean: nothing to save
+}
+
+}  // namespace
+}  // namespace orogen::ui
