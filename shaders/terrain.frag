@@ -1,0 +1,100 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "common.glsl"
+
+// Shading: the GLSL twin of src/core/shading.cpp (keep them in step).
+layout(location = 0) in vec3 gWorld;
+layout(location = 1) in vec2 gGrid;
+layout(location = 2) in float gHeight;
+layout(location = 3) flat in vec3 gFaceNormal;
+layout(location = 4) flat in int gFine;
+layout(location = 5) noperspective in vec3 gBary;
+
+layout(push_constant) uniform Push { int lineMode; } pc;  // 1: polygonMode LINE overlay pass
+
+layout(location = 0) out vec4 outColor;
+
+float ss(float e0, float e1, float x) {
+  if (e1 <= e0) return x < e0 ? 0.0 : 1.0;
+  float t = clamp((x - e0) / (e1 - e0), 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+float H(ivec2 c) { return texelFetch(heights, c, 0).r * u.terrain.z; }
+
+// Face normal of the full-resolution grid triangle under grid point g (same diagonals as the full mesh).
+vec3 cellFaceNormal(vec2 g) {
+  ivec2 c = clamp(ivec2(floor(g)), ivec2(0), ivec2(u.grid.xy) - 2);
+  vec2 f = g - vec2(c);
+  float h00 = H(c), h10 = H(c + ivec2(1, 0)), h01 = H(c + ivec2(0, 1)), h11 = H(c + ivec2(1, 1));
+  float dx, dz;
+  if ((c.x & 1) == (c.y & 1)) {  // diagonal (0,0)-(1,1)
+    if (f.x >= f.y) { dx = h10 - h00; dz = h11 - h10; }
+    else            { dx = h11 - h01; dz = h01 - h00; }
+  } else {                       // diagonal (1,0)-(0,1)
+    if (f.x + f.y <= 1.0) { dx = h10 - h00; dz = h01 - h00; }
+    else                  { dx = h11 - h01; dz = h11 - h10; }
+  }
+  return normalize(vec3(-dx / u.grid.z, 1.0, -dz / u.grid.z));
+}
+
+// Bilinear normal from the gradient texture (central differences of the full-resolution heightmap).
+vec3 smoothNormal(vec2 g) {
+  vec2 gc = clamp(g, vec2(0.0), u.grid.xy - 1.0);
+  ivec2 c = min(ivec2(floor(gc)), ivec2(u.grid.xy) - 2);
+  vec2 f = gc - vec2(c);
+  vec2 d00 = texelFetch(gradients, c, 0).rg, d10 = texelFetch(gradients, c + ivec2(1, 0), 0).rg;
+  vec2 d01 = texelFetch(gradients, c + ivec2(0, 1), 0).rg, d11 = texelFetch(gradients, c + ivec2(1, 1), 0).rg;
+  vec2 d = mix(mix(d00, d10, f.x), mix(d01, d11, f.x), f.y) * u.terrain.w;
+  return normalize(vec3(-d.x, 1.0, -d.y));
+}
+
+vec3 heightRamp(float t) {
+  if (t < 0.3) return mix(u.sand.rgb, u.grass.rgb, t / 0.3);
+  if (t < 0.55) return mix(u.grass.rgb, u.dirt.rgb, (t - 0.3) / 0.25);
+  if (t < 0.78) return mix(u.dirt.rgb, u.rock.rgb, (t - 0.55) / 0.23);
+  return mix(u.rock.rgb, u.snow.rgb, min((t - 0.78) / 0.22, 1.0));
+}
+
+vec3 surfaceColour(int mode, float h, vec3 n) {
+  if (mode == 0) {
+    float slope = degrees(acos(clamp(n.y, -1.0, 1.0)));
+    float hb = max(u.misc.x, 0.0) * 0.5;
+    vec3 c = mix(u.sand.rgb, u.grass.rgb, ss(u.thresholds.z - hb, u.thresholds.z + hb, h));
+    c = mix(c, u.snow.rgb, ss(u.thresholds.w - hb, u.thresholds.w + hb, h));
+    float b = max(u.thresholds.y, 0.0);
+    c = mix(c, u.dirt.rgb, ss(u.thresholds.x - 2.0 * b, u.thresholds.x - b, slope));
+    c = mix(c, u.rock.rgb, ss(u.thresholds.x - b, u.thresholds.x, slope));
+    return c;
+  }
+  if (mode == 1) return heightRamp(floor(clamp(h, 0.0, 0.9999) * 10.0) / 9.0);
+  if (mode == 2) return n * 0.5 + 0.5;
+  return vec3(0.7);
+}
+
+void main() {
+  if (pc.lineMode == 1) {
+    outColor = vec4(u.wire.rgb, 1.0);
+    return;
+  }
+  int mode = int(u.eye.w + 0.5);
+  vec3 n;
+  if (u.grid.w > 0.5) n = smoothNormal(gGrid);
+  else if (gFine == 1) n = gFaceNormal;
+  else n = cellFaceNormal(gGrid);
+  vec3 c = surfaceColour(mode, gHeight, n);
+  if (mode != 2) {
+    float light = u.sun.w + (1.0 - u.sun.w) * max(0.0, dot(n, u.sun.xyz));
+    c *= light;
+    float span = max(u.fog.y - u.fog.x, 1e-3);
+    float t = clamp((length(gWorld - u.eye.xyz) - u.fog.x) / span, 0.0, 1.0);
+    c = mix(c, u.background.rgb, clamp(u.fog.z, 0.0, 1.0) * t * t);
+  }
+  if (u.fog.w > 0.5) {
+    vec3 d = fwidth(gBary);
+    vec3 a = smoothstep(vec3(0.0), d * u.misc.y, gBary);
+    float edge = 1.0 - min(min(a.x, a.y), a.z);
+    c = mix(c, u.wire.rgb, edge * u.wire.a);
+  }
+  outColor = vec4(c, 1.0);
+}

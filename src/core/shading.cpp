@@ -1,0 +1,87 @@
+#include "core/shading.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace orogen {
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+
+// Same as the shader's ss(): a smoothstep that tolerates e0 >= e1 (a step then).
+float ss(float e0, float e1, float x) {
+  if (e1 <= e0) return x < e0 ? 0.0f : 1.0f;
+  const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+Rgb mix(const Rgb& a, const Rgb& b, float t) {
+  return {a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t};
+}
+
+Rgb heightRamp(const Palette& p, float t) {
+  // Stops: sand 0, grass 0.3, dirt 0.55, rock 0.78, snow 1.
+  if (t < 0.3f) return mix(p.sand, p.grass, t / 0.3f);
+  if (t < 0.55f) return mix(p.grass, p.dirt, (t - 0.3f) / 0.25f);
+  if (t < 0.78f) return mix(p.dirt, p.rock, (t - 0.55f) / 0.23f);
+  return mix(p.rock, p.snow, std::min((t - 0.78f) / 0.22f, 1.0f));
+}
+
+}  // namespace
+
+Normal sunDirection(const ViewSettings& view) {
+  const float az = view.sunAzimuthDegrees * (kPi / 180.0f);
+  const float el = view.sunElevationDegrees * (kPi / 180.0f);
+  return {std::sin(az) * std::cos(el), std::sin(el), -std::cos(az) * std::cos(el)};
+}
+
+float normalSlopeDegrees(const Normal& n) {
+  return std::acos(std::clamp(n[1], -1.0f, 1.0f)) * (180.0f / kPi);
+}
+
+Rgb surfaceColour(const ViewSettings& view, float height, const Normal& n) {
+  const Palette& p = view.palette;
+  const ShadingThresholds& t = view.thresholds;
+  switch (view.shading) {
+    case ShadingMode::Slope: {
+      const float slope = normalSlopeDegrees(n);
+      const float hb = std::max(t.heightBlend, 0.0f) * 0.5f;
+      Rgb c = mix(p.sand, p.grass, ss(t.sandHeight - hb, t.sandHeight + hb, height));
+      c = mix(c, p.snow, ss(t.snowHeight - hb, t.snowHeight + hb, height));
+      const float b = std::max(t.slopeBlendDegrees, 0.0f);
+      c = mix(c, p.dirt, ss(t.rockSlopeDegrees - 2.0f * b, t.rockSlopeDegrees - b, slope));
+      c = mix(c, p.rock, ss(t.rockSlopeDegrees - b, t.rockSlopeDegrees, slope));
+      return c;
+    }
+    case ShadingMode::Height: {
+      const float h = std::clamp(height, 0.0f, 0.9999f);
+      return heightRamp(p, std::floor(h * 10.0f) / 9.0f);
+    }
+    case ShadingMode::Normals:
+      return {n[0] * 0.5f + 0.5f, n[1] * 0.5f + 0.5f, n[2] * 0.5f + 0.5f};
+    case ShadingMode::Flat:
+      break;
+  }
+  return {0.7f, 0.7f, 0.7f};
+}
+
+Rgb shadeSample(const ViewSettings& view, float height, const Normal& n) {
+  const Rgb c = surfaceColour(view, height, n);
+  if (view.shading == ShadingMode::Normals) return c;
+  const Normal s = sunDirection(view);
+  const float lambert = std::max(0.0f, n[0] * s[0] + n[1] * s[1] + n[2] * s[2]);
+  const float light = view.ambient + (1.0f - view.ambient) * lambert;
+  return {c[0] * light, c[1] * light, c[2] * light};
+}
+
+Rgb applyFog(const ViewSettings& view, const Rgb& c, float f) {
+  return mix(c, view.palette.background, std::clamp(f, 0.0f, 1.0f));
+}
+
+float fogFraction(const ViewSettings& view, float distance, float fogStart, float fogEnd) {
+  const float span = std::max(fogEnd - fogStart, 1e-3f);
+  const float t = std::clamp((distance - fogStart) / span, 0.0f, 1.0f);
+  return std::clamp(view.fogDensity, 0.0f, 1.0f) * t * t;
+}
+
+}  // namespace orogen

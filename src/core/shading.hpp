@@ -1,0 +1,35 @@
+// CPU twin of the terrain fragment shader (shaders/terrain.frag): the colour of one surface sample from its
+// height, normal, the palette, thresholds and the sun. The colour-map exporter uses it so exported maps match
+// the 3D view; the render tests use it to predict pixels. Keep the two in step (tests/render checks it).
+//
+// Colours are the renderer's output values in 0..1 (written to UNORM targets unchanged, no sRGB curve).
+// Thread safety: pure functions.
+#pragma once
+
+#include "core/normals.hpp"
+#include "core/view_settings.hpp"
+
+namespace orogen {
+
+// Unit vector towards the sun in world space (x east, y up, z south) from azimuth/elevation.
+Normal sunDirection(const ViewSettings& view);
+
+// Slope angle in degrees of a unit normal (0 = flat).
+float normalSlopeDegrees(const Normal& n);
+
+// Unlit surface colour for the view's shading mode. `height` is the normalised height (1.0 = max height),
+// `n` the displayed unit normal (heights scaled by the view's exaggeration, as computeNormals(map, ex)).
+Rgb surfaceColour(const ViewSettings& view, float height, const Normal& n);
+
+// Lit colour without fog: surfaceColour * (ambient + (1 - ambient) * max(0, n . sun)); the normals mode is
+// unlit (n * 0.5 + 0.5).
+Rgb shadeSample(const ViewSettings& view, float height, const Normal& n);
+
+// Mixes `c` towards the background colour by `fogFraction` (0..1), as the shader's distance fog does.
+Rgb applyFog(const ViewSettings& view, const Rgb& c, float fogFraction);
+
+// The shader's fog fraction for a fragment at `distance` metres from the eye, where the terrain spans
+// [fogStart, fogEnd] metres from the eye: fogDensity * t^2 with t = clamp((d - start) / (end - start)).
+float fogFraction(const ViewSettings& view, float distance, float fogStart, float fogEnd);
+
+}  // namespace orogen

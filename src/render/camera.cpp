@@ -1,0 +1,87 @@
+#include "render/camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace orogen::render {
+
+TerrainBounds terrainBounds(const Heightmap& map, float exaggeration) {
+  float lo = 0.0f, hi = 0.0f;
+  if (!map.empty()) {
+    const auto [mn, mx] = std::minmax_element(map.data().begin(), map.data().end());
+    lo = *mn;
+    hi = *mx;
+  }
+  const float scale = float(map.extent().maxHeightMetres) * exaggeration;
+  float y0 = lo * scale, y1 = hi * scale;
+  if (y0 > y1) std::swap(y0, y1);
+  if (y1 - y0 < 1e-3f) y1 = y0 + 1e-3f;
+  const float hx = 0.5f * float(map.extent().sizeMetres), hz = 0.5f * float(map.depthMetres());
+  return {{-hx, y0, -hz}, {hx, y1, hz}};
+}
+
+glm::vec3 orbitDirection(float yawDegrees, float pitchDegrees) {
+  const float yaw = glm::radians(yawDegrees), pitch = glm::radians(pitchDegrees);
+  return {-std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch)};
+}
+
+namespace {
+void basis(const OrbitCamera& c, glm::vec3& dir, glm::vec3& right, glm::vec3& up) {
+  dir = orbitDirection(c.yawDegrees, std::clamp(c.pitchDegrees, -89.5f, 89.5f));
+  const glm::vec3 forward = -dir;
+  right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
+  up = glm::cross(right, forward);
+}
+}  // namespace
+
+OrbitCamera resolveCamera(const OrbitCamera& camera, const TerrainBounds& b, float aspect) {
+  OrbitCamera c = camera;
+  if (c.distance > 0.0f) return c;
+  const glm::vec3 target = b.centre();
+  c.targetX = target.x;
+  c.targetY = target.y;
+  c.targetZ = target.z;
+  glm::vec3 dir, right, up;
+  basis(c, dir, right, up);
+  const float tanY = std::tan(glm::radians(std::clamp(c.fovYDegrees, 1.0f, 170.0f)) * 0.5f);
+  const float tanX = tanY * std::max(aspect, 1e-3f);
+  float d = 0.0f;
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 p((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z);
+    const glm::vec3 o = p - target;
+    const float depthOffset = glm::dot(o, -dir);
+    d = std::max({d, std::fabs(glm::dot(o, right)) / tanX - depthOffset, std::fabs(glm::dot(o, up)) / tanY - depthOffset});
+  }
+  c.distance = std::max(d * 1.04f, 1.0f);
+  return c;
+}
+
+CameraMatrices cameraMatrices(const OrbitCamera& c, const TerrainBounds& b, float aspect) {
+  CameraMatrices m;
+  glm::vec3 dir, right, up;
+  basis(c, dir, right, up);
+  const glm::vec3 target(c.targetX, c.targetY, c.targetZ);
+  m.eye = target + dir * std::max(c.distance, 1e-3f);
+  m.view = glm::lookAt(m.eye, target, up);
+  float nearest = 1e30f, farthest = 0.0f;
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 p((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z);
+    const float depth = glm::dot(p - m.eye, -dir);
+    nearest = std::min(nearest, depth);
+    farthest = std::max(farthest, depth);
+  }
+  m.farPlane = std::max(farthest * 1.02f, 10.0f);
+  m.nearPlane = std::max(nearest * 0.98f, m.farPlane * 1e-4f);
+  m.proj = glm::perspective(glm::radians(std::clamp(c.fovYDegrees, 1.0f, 170.0f)), std::max(aspect, 1e-3f), m.nearPlane,
+                            m.farPlane);
+  m.proj[1][1] *= -1.0f;  // Vulkan clip space is y-down
+  m.viewProj = m.proj * m.view;
+  const float centreDistance = glm::length(b.centre() - m.eye);
+  m.fogStart = std::max(0.0f, centreDistance - b.radius());
+  m.fogEnd = centreDistance + b.radius();
+  return m;
+}
+
+}  // namespace orogen::render

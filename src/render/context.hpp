@@ -1,0 +1,97 @@
+// Vulkan context: instance (+ optional validation), physical device choice, logical device, one queue,
+// a command pool. Headless by default; windowed callers (the editor) pass their instance extensions and a
+// surface factory and get a device with VK_KHR_swapchain and a queue that can present to that surface.
+//
+// Device choice: the GPU given by options.gpuIndex, else $OROGEN_GPU, else the first discrete GPU, else
+// integrated, virtual, then CPU (lavapipe). Devices without Vulkan 1.2, geometry shaders, a graphics queue
+// (or present support for the surface) are rejected; the error lists why each one was.
+//
+// Validation: options.validation or OROGEN_VALIDATION=1 enables VK_LAYER_KHRONOS_validation; every message
+// (warning or error) goes to stderr as one "vulkan: ..." line and is counted in validationMessageCount(),
+// which stays readable after the Context is gone (leak reports come out at vkDestroyDevice/Instance).
+//
+// Threads: the Context is used from one thread (the render thread). submitAndWait() blocks.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace orogen::render {
+
+struct ContextOptions {
+  bool validation = false;  // OROGEN_VALIDATION=1 also turns it on
+  int gpuIndex = -1;        // index into vkEnumeratePhysicalDevices; -1: $OROGEN_GPU or automatic
+  std::vector<std::string> instanceExtensions;  // e.g. glfwGetRequiredInstanceExtensions()
+  // Optional: creates the window surface once the instance exists (e.g. glfwCreateWindowSurface). The
+  // Context owns the returned surface (destroys it before the instance).
+  std::function<VkResult(VkInstance, VkSurfaceKHR*)> createSurface;
+  // Where "using GPU ..." and other one-line notes go; default: stderr with an "orogen: " prefix.
+  std::function<void(const std::string&)> log;
+};
+
+struct DeviceInfo {
+  std::string name;          // "llvmpipe (LLVM 15.0.6, 256 bits)"
+  std::string type;          // "discrete", "integrated", "virtual", "cpu", "other"
+  std::uint32_t apiVersion = 0;
+  int index = -1;            // index in vkEnumeratePhysicalDevices
+  bool fillModeNonSolid = false;
+  VkFormat depthFormat = VK_FORMAT_UNDEFINED;
+  std::string apiVersionString() const;
+};
+
+class Context {
+ public:
+  // Errors: no driver ("install mesa-vulkan-drivers"), no suitable GPU (with reasons), --gpu out of range.
+  static Result<std::unique_ptr<Context>> create(const ContextOptions& options = {});
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  VkInstance instance() const { return instance_; }
+  VkPhysicalDevice physicalDevice() const { return physical_; }
+  VkDevice device() const { return device_; }
+  VkQueue queue() const { return queue_; }                  // graphics + transfer (+ present if a surface)
+  std::uint32_t queueFamily() const { return queueFamily_; }
+  VkSurfaceKHR surface() const { return surface_; }          // VK_NULL_HANDLE when headless
+  VkCommandPool commandPool() const { return pool_; }        // RESET_COMMAND_BUFFER allowed
+  const DeviceInfo& deviceInfo() const { return info_; }
+  bool validationEnabled() const { return validation_; }
+
+  // Records `record` into a one-time command buffer, submits it and waits for it to finish.
+  void submitAndWait(const std::function<void(VkCommandBuffer)>& record) const;
+  void waitIdle() const;
+
+  // Memory type index with `typeBits` and `props`; throws VulkanError if none.
+  std::uint32_t memoryType(std::uint32_t typeBits, VkMemoryPropertyFlags props) const;
+
+  // Number of validation messages printed by any Context in this process so far.
+  static int validationMessageCount();
+
+ private:
+  Context() = default;
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkSurfaceKHR surface_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  std::uint32_t queueFamily_ = 0;
+  VkCommandPool pool_ = VK_NULL_HANDLE;
+  DeviceInfo info_;
+  bool validation_ = false;
+  VkPhysicalDeviceMemoryProperties memory_{};
+};
+
+// The message shown when no Vulkan driver is installed (also used by tests).
+inline constexpr const char* kNoDriverHint =
+    "no Vulkan driver found: install the Debian package mesa-vulkan-drivers (software renderer) or your GPU's "
+    "Vulkan driver";
+
+}  // namespace orogen::render

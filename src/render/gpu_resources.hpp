@@ -1,0 +1,78 @@
+// Move-only RAII wrappers for the few GPU objects the renderer allocates (one VkDeviceMemory per resource:
+// the renderer owns a handful of big buffers and images, so no sub-allocator is needed).
+//
+// Lifetime scheme (one for the whole renderer): every Vulkan object is owned by exactly one C++ object whose
+// destructor destroys it; owners are destroyed before the Context (declare the Context first / outlive it).
+// Destroying an object that the GPU may still use is the caller's bug: wait for the queue (Context::waitIdle)
+// or the frame's fence first.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <utility>
+
+namespace orogen::render {
+
+class Context;
+
+class GpuBuffer {
+ public:
+  GpuBuffer() = default;
+  // hostVisible: HOST_VISIBLE|HOST_COHERENT and persistently mapped (mapped() != nullptr); else DEVICE_LOCAL.
+  GpuBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible);
+  ~GpuBuffer() { reset(); }
+  GpuBuffer(GpuBuffer&& o) noexcept { *this = std::move(o); }
+  GpuBuffer& operator=(GpuBuffer&& o) noexcept;
+  GpuBuffer(const GpuBuffer&) = delete;
+  GpuBuffer& operator=(const GpuBuffer&) = delete;
+
+  void reset();
+  VkBuffer handle() const { return buffer_; }
+  VkDeviceSize size() const { return size_; }
+  void* mapped() const { return mapped_; }
+  explicit operator bool() const { return buffer_ != VK_NULL_HANDLE; }
+
+ private:
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkBuffer buffer_ = VK_NULL_HANDLE;
+  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  VkDeviceSize size_ = 0;
+  void* mapped_ = nullptr;
+};
+
+class GpuImage {
+ public:
+  GpuImage() = default;
+  // A 2D device-local image with one mip level and a view (aspect from the format: depth or colour).
+  GpuImage(const Context& ctx, std::uint32_t width, std::uint32_t height, VkFormat format, VkImageUsageFlags usage);
+  ~GpuImage() { reset(); }
+  GpuImage(GpuImage&& o) noexcept { *this = std::move(o); }
+  GpuImage& operator=(GpuImage&& o) noexcept;
+  GpuImage(const GpuImage&) = delete;
+  GpuImage& operator=(const GpuImage&) = delete;
+
+  void reset();
+  VkImage handle() const { return image_; }
+  VkImageView view() const { return view_; }
+  VkFormat format() const { return format_; }
+  std::uint32_t width() const { return width_; }
+  std::uint32_t height() const { return height_; }
+  explicit operator bool() const { return image_ != VK_NULL_HANDLE; }
+
+ private:
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkImage image_ = VK_NULL_HANDLE;
+  VkImageView view_ = VK_NULL_HANDLE;
+  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  VkFormat format_ = VK_FORMAT_UNDEFINED;
+  std::uint32_t width_ = 0, height_ = 0;
+};
+
+// Records a full-image layout transition with a conservative (ALL_COMMANDS) barrier.
+void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
+                     VkImageLayout to);
+
+bool isDepthFormat(VkFormat f);
+
+}  // namespace orogen::render

@@ -1,0 +1,75 @@
+#include "render/headless.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cassert>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "render/context.hpp"
+#include "render/render_target.hpp"
+#include "render/terrain_renderer.hpp"
+
+namespace orogen::render {
+
+RenderResult renderOffscreen(const Context& ctx, const Heightmap& map, const RenderRequest& request) {
+  RenderResult result;
+  TerrainRenderer renderer(ctx);
+  const TerrainUploadStats up = renderer.setTerrain(map, request.mesh, request.view.exaggeration);
+  result.meshMs = up.meshMs;
+  result.uploadMs = up.uploadMs;
+  result.triangles = up.triangles;
+  OffscreenTarget target(ctx, request.width, request.height);
+  double best = 1e30;
+  for (int i = 0; i < std::max(1, request.frames); ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ctx.submitAndWait([&](VkCommandBuffer cmd) { renderer.record(cmd, target.target(), request.view); });
+    best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  result.renderMs = best;
+  result.image.width = request.width;
+  result.image.height = request.height;
+  result.image.rgba = target.readback();
+  return result;
+}
+
+Status writePng(const std::string& path, const Image& image) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path tmp = target.parent_path() / (target.filename().string() + ".tmp.png");
+  auto out = OIIO::ImageOutput::create(tmp.string());
+  if (!out) return Error("cannot write '" + path + "': " + OIIO::geterror());
+  OIIO::ImageSpec spec(int(image.width), int(image.height), 3, OIIO::TypeDesc::UINT8);
+  if (!out->open(tmp.string(), spec)) return Error("cannot write '" + path + "': " + out->geterror());
+  std::vector<std::uint8_t> rgb(std::size_t(image.width) * image.height * 3);
+  for (std::size_t i = 0, n = std::size_t(image.width) * image.height; i < n; ++i)
+    for (int c = 0; c < 3; ++c) rgb[i * 3 + std::size_t(c)] = image.rgba[i * 4 + std::size_t(c)];
+  const bool ok = out->write_image(OIIO::TypeDesc::UINT8, rgb.data());
+  const bool closed = out->close();
+  if (!ok || !closed) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    return Error("cannot write '" + path + "': " + out->geterror());
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) return Error("cannot write '" + path + "': " + ec.message());
+  return {};
+}
+
+double rmse(const Image& a, const Image& b) {
+  assert(a.width == b.width && a.height == b.height && "rmse: images differ in size");
+  double sum = 0.0;
+  const std::size_t n = std::size_t(a.width) * a.height;
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double d = double(a.rgba[i * 4 + std::size_t(c)]) - double(b.rgba[i * 4 + std::size_t(c)]);
+      sum += d * d;
+    }
+  return n ? std::sqrt(sum / double(n * 3)) : 0.0;
+}
+
+}  // namespace orogen::render

@@ -1,0 +1,46 @@
+// One-call headless rendering (the CLI's `orogen render`, tests, benchmarks) and PNG output.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/heightmap.hpp"
+#include "core/view_settings.hpp"
+#include "render/terrain_mesh.hpp"
+
+namespace orogen::render {
+
+class Context;
+
+struct Image {
+  std::uint32_t width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;  // row-major, top row first, 4 bytes per pixel
+};
+
+struct RenderRequest {
+  std::uint32_t width = 1280, height = 720;
+  ViewSettings view;
+  MeshOptions mesh;
+  int frames = 1;  // draws the frame this many times and reports the fastest (timing runs)
+};
+
+struct RenderResult {
+  Image image;
+  double meshMs = 0.0;    // CPU view-mesh build
+  double uploadMs = 0.0;  // textures + mesh upload
+  double renderMs = 0.0;  // one frame: record + submit + wait (fastest of `frames`), no readback
+  std::size_t triangles = 0;
+};
+
+// Uploads `map`, draws it into an offscreen target of the requested size and reads it back.
+RenderResult renderOffscreen(const Context& ctx, const Heightmap& map, const RenderRequest& request);
+
+// Writes the RGB channels of `image` as an 8-bit PNG via OpenImageIO (through a temporary file + rename).
+Status writePng(const std::string& path, const Image& image);
+
+// Root-mean-square difference of the RGB channels, in 0..255 units. Images must have the same size.
+double rmse(const Image& a, const Image& b);
+
+}  // namespace orogen::render

@@ -1,0 +1,121 @@
+#include "render/render_target.hpp"
+
+#include <cstring>
+
+#include "render/context.hpp"
+#include "render/vk_check.hpp"
+
+namespace orogen::render {
+
+VkRenderPass createRenderPass(VkDevice device, VkFormat color, VkFormat depth, bool clear, VkImageLayout finalLayout) {
+  VkAttachmentDescription att[2]{};
+  att[0].format = color;
+  att[0].samples = VK_SAMPLE_COUNT_1_BIT;
+  att[0].loadOp = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+  att[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  att[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  att[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  att[0].initialLayout = clear ? VK_IMAGE_LAYOUT_UNDEFINED : finalLayout;
+  att[0].finalLayout = finalLayout;
+  att[1].format = depth;
+  att[1].samples = VK_SAMPLE_COUNT_1_BIT;
+  att[1].loadOp = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+  att[1].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  att[1].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  att[1].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  att[1].initialLayout = clear ? VK_IMAGE_LAYOUT_UNDEFINED : VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  att[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  VkAttachmentReference colorRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+  VkSubpassDescription sub{};
+  sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  sub.colorAttachmentCount = 1;
+  sub.pColorAttachments = &colorRef;
+  sub.pDepthStencilAttachment = &depthRef;
+  // Conservative external dependencies: whatever came before (uploads, a previous pass, a present acquire)
+  // finishes before this pass touches the attachments; later work (sampling, copies) waits for it.
+  VkSubpassDependency deps[2]{};
+  deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
+  deps[0].dstSubpass = 0;
+  deps[0].srcStageMask = VK_PIPELINE_STAGE_ALL_COMMANDS_BIT;
+  deps[0].dstStageMask = VK_PIPELINE_STAGE_ALL_GRAPHICS_BIT;
+  deps[0].srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
+  deps[0].dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
+  deps[1].srcSubpass = 0;
+  deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
+  deps[1].srcStageMask = VK_PIPELINE_STAGE_ALL_GRAPHICS_BIT;
+  deps[1].dstStageMask = VK_PIPELINE_STAGE_ALL_COMMANDS_BIT;
+  deps[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  deps[1].dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
+  VkRenderPassCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO;
+  info.attachmentCount = 2;
+  info.pAttachments = att;
+  info.subpassCount = 1;
+  info.pSubpasses = &sub;
+  info.dependencyCount = 2;
+  info.pDependencies = deps;
+  VkRenderPass pass = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateRenderPass(device, &info, nullptr, &pass));
+  return pass;
+}
+
+OffscreenTarget::OffscreenTarget(const Context& ctx, std::uint32_t width, std::uint32_t height) : ctx_(ctx) {
+  const VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+  const VkFormat depthFormat = ctx.deviceInfo().depthFormat;
+  color_ = GpuImage(ctx, width, height, colorFormat,
+                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+  depth_ = GpuImage(ctx, width, height, depthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
+  pass_.extent = {width, height};
+  pass_.colorFormat = colorFormat;
+  pass_.depthFormat = depthFormat;
+  pass_.clearPass = createRenderPass(ctx.device(), colorFormat, depthFormat, true, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+  pass_.loadPass = createRenderPass(ctx.device(), colorFormat, depthFormat, false, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+  VkImageView views[2] = {color_.view(), depth_.view()};
+  VkFramebufferCreateInfo fb{};
+  fb.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
+  fb.renderPass = pass_.clearPass;
+  fb.attachmentCount = 2;
+  fb.pAttachments = views;
+  fb.width = width;
+  fb.height = height;
+  fb.layers = 1;
+  VK_CHECK(vkCreateFramebuffer(ctx.device(), &fb, nullptr, &pass_.framebuffer));
+}
+
+OffscreenTarget::~OffscreenTarget() {
+  const VkDevice d = ctx_.device();
+  vkDestroyFramebuffer(d, pass_.framebuffer, nullptr);
+  vkDestroyRenderPass(d, pass_.clearPass, nullptr);
+  vkDestroyRenderPass(d, pass_.loadPass, nullptr);
+}
+
+std::vector<std::uint8_t> OffscreenTarget::readback() const {
+  const VkDeviceSize bytes = VkDeviceSize(width()) * height() * 4;
+  GpuBuffer staging(ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+  ctx_.submitAndWait([&](VkCommandBuffer cmd) {
+    transitionImage(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                    VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {width(), height(), 1};
+    vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.handle(), 1, &region);
+    transitionImage(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    VkBufferMemoryBarrier toHost{};
+    toHost.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
+    toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    toHost.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    toHost.buffer = staging.handle();
+    toHost.size = VK_WHOLE_SIZE;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &toHost, 0,
+                         nullptr);
+  });
+  std::vector<std::uint8_t> out(bytes);
+  std::memcpy(out.data(), staging.mapped(), bytes);
+  return out;
+}
+
+}  // namespace orogen::render

@@ -1,0 +1,55 @@
+// Render targets: a colour + depth framebuffer the TerrainRenderer draws into. Two kinds share one render
+// path: OffscreenTarget (headless renders, screenshots, the editor's 3D view image that ImGui samples) and
+// Swapchain (swapchain.hpp, a window).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "render/gpu_resources.hpp"
+
+namespace orogen::render {
+
+class Context;
+
+// What a renderer needs to draw into a target. clearPass clears colour and depth; loadPass keeps both (to
+// continue a render split across several submissions/frames). Both are compatible with each other.
+struct TargetPass {
+  VkRenderPass clearPass = VK_NULL_HANDLE;
+  VkRenderPass loadPass = VK_NULL_HANDLE;
+  VkFramebuffer framebuffer = VK_NULL_HANDLE;
+  VkExtent2D extent{0, 0};
+  VkFormat colorFormat = VK_FORMAT_UNDEFINED;
+  VkFormat depthFormat = VK_FORMAT_UNDEFINED;
+};
+
+// A colour+depth render pass. clear: load ops CLEAR from UNDEFINED; else LOAD from `finalLayout` (colour) and
+// DEPTH_STENCIL_ATTACHMENT_OPTIMAL (depth). Colour ends in `finalLayout`; depth is stored.
+VkRenderPass createRenderPass(VkDevice device, VkFormat color, VkFormat depth, bool clear, VkImageLayout finalLayout);
+
+// An offscreen colour (R8G8B8A8_UNORM) + depth image pair. After each pass the colour image is in
+// SHADER_READ_ONLY_OPTIMAL: sample it (e.g. ImGui::Image through your own descriptor set) or read it back.
+class OffscreenTarget {
+ public:
+  OffscreenTarget(const Context& ctx, std::uint32_t width, std::uint32_t height);
+  ~OffscreenTarget();
+  OffscreenTarget(const OffscreenTarget&) = delete;
+  OffscreenTarget& operator=(const OffscreenTarget&) = delete;
+
+  const TargetPass& target() const { return pass_; }
+  std::uint32_t width() const { return pass_.extent.width; }
+  std::uint32_t height() const { return pass_.extent.height; }
+  const GpuImage& colorImage() const { return color_; }  // layout SHADER_READ_ONLY_OPTIMAL between passes
+  // Must have been rendered at least once (clearPass) before being read back or sampled.
+  // Copies the colour image to the host: RGBA8, row-major, top row first. Waits for the GPU.
+  std::vector<std::uint8_t> readback() const;
+
+ private:
+  const Context& ctx_;
+  GpuImage color_, depth_;
+  TargetPass pass_;
+};
+
+}  // namespace orogen::render

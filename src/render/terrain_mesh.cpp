@@ -1,0 +1,181 @@
+#include "render/terrain_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace orogen::render {
+namespace {
+
+// RTIN state for one build.
+struct Rtin {
+  const float* h = nullptr;
+  int size = 0;  // grid size 2^n+1
+  std::vector<float> err;
+  std::vector<std::uint32_t> vertexOf;  // grid index -> vertex index + 1 (0 = none)
+  float threshold = 0.0f;
+  MeshData* out = nullptr;
+
+  float H(int x, int y) const { return h[std::size_t(y) * std::size_t(size) + std::size_t(x)]; }
+  float& E(int x, int y) { return err[std::size_t(y) * std::size_t(size) + std::size_t(x)]; }
+
+  // Level-ordered error pass (finest first), equivalent to martini's reverse triangle order: every midpoint's
+  // error is the max of its own interpolation error and those of the midpoints its children split.
+  void computeErrors() {
+    const int t = size - 1;
+    err.assign(std::size_t(size) * std::size_t(size), 0.0f);
+    for (int s = 2; s <= t; s *= 2) {
+      const int hs = s / 2, q = hs / 2;
+      // Edge midpoints of the s-grid: hypotenuses of length s along the axes; children: centres of hs-squares.
+      for (int y = 0; y <= t; y += hs) {
+        const bool horizontalRow = (y % s) == 0;
+        for (int x = horizontalRow ? hs : 0; x <= t; x += s) {
+          float e;
+          if (horizontalRow) {
+            e = std::fabs(0.5f * (H(x - hs, y) + H(x + hs, y)) - H(x, y));
+            if (q >= 1) {
+              if (y - q >= 0) e = std::max({e, E(x - q, y - q), E(x + q, y - q)});
+              if (y + q <= t) e = std::max({e, E(x - q, y + q), E(x + q, y + q)});
+            }
+          } else {
+            e = std::fabs(0.5f * (H(x, y - hs) + H(x, y + hs)) - H(x, y));
+            if (q >= 1) {
+              if (x - q >= 0) e = std::max({e, E(x - q, y - q), E(x - q, y + q)});
+              if (x + q <= t) e = std::max({e, E(x + q, y - q), E(x + q, y + q)});
+            }
+          }
+          E(x, y) = e;
+        }
+      }
+      // Square centres of the s-grid: hypotenuse is the diagonal through the (odd, odd)·s corner.
+      for (int y = hs; y < t; y += s) {
+        const bool oddY = ((y - hs) / s) % 2 == 1;  // square row index parity
+        for (int x = hs; x < t; x += s) {
+          const bool oddX = ((x - hs) / s) % 2 == 1;
+          // Corners: x0 = x-hs (index i), x1 = x+hs (index i+1). The odd-odd corner is at index parity odd.
+          const bool mainDiagonal = (oddX == oddY);  // joins (x-hs, y-hs) and (x+hs, y+hs)
+          const float interp = mainDiagonal ? 0.5f * (H(x - hs, y - hs) + H(x + hs, y + hs))
+                                            : 0.5f * (H(x + hs, y - hs) + H(x - hs, y + hs));
+          float e = std::fabs(interp - H(x, y));
+          e = std::max({e, E(x - hs, y), E(x + hs, y), E(x, y - hs), E(x, y + hs)});
+          E(x, y) = e;
+        }
+      }
+    }
+  }
+
+  std::uint32_t vertex(int x, int y) {
+    std::uint32_t& v = vertexOf[std::size_t(y) * std::size_t(size) + std::size_t(x)];
+    if (v == 0) {
+      out->vertices.push_back(std::uint16_t(x));
+      out->vertices.push_back(std::uint16_t(y));
+      v = std::uint32_t(out->vertices.size() / 2);
+    }
+    return v - 1;
+  }
+
+  // Triangle a, b, c with the right angle at c (hypotenuse a-b).
+  void emit(int ax, int ay, int bx, int by, int cx, int cy) {
+    const int mx = (ax + bx) / 2, my = (ay + by) / 2;
+    if (std::abs(ax - cx) + std::abs(ay - cy) > 1 && E(mx, my) > threshold) {
+      emit(cx, cy, ax, ay, mx, my);
+      emit(bx, by, cx, cy, mx, my);
+    } else {
+      out->indices.push_back(vertex(ax, ay));
+      out->indices.push_back(vertex(bx, by));
+      out->indices.push_back(vertex(cx, cy));
+    }
+  }
+};
+
+void buildGrid(const Heightmap& map, int nx, MeshData& out) {
+  const int w = map.width(), h = map.height();
+  nx = std::clamp(nx, 2, w);
+  int ny = nx == w ? h : std::max(2, int(std::lround(double(h - 1) * double(nx - 1) / double(w - 1))) + 1);
+  ny = std::min(ny, h);
+  std::vector<int> xs(static_cast<std::size_t>(nx)), ys(static_cast<std::size_t>(ny));
+  for (int i = 0; i < nx; ++i) xs[std::size_t(i)] = int(std::lround(double(i) * double(w - 1) / double(nx - 1)));
+  for (int j = 0; j < ny; ++j) ys[std::size_t(j)] = int(std::lround(double(j) * double(h - 1) / double(ny - 1)));
+  out.vertices.resize(std::size_t(nx) * std::size_t(ny) * 2);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t k = (std::size_t(j) * std::size_t(nx) + std::size_t(i)) * 2;
+      out.vertices[k] = std::uint16_t(xs[std::size_t(i)]);
+      out.vertices[k + 1] = std::uint16_t(ys[std::size_t(j)]);
+    }
+  out.indices.resize(std::size_t(nx - 1) * std::size_t(ny - 1) * 6);
+  std::size_t k = 0;
+  for (int j = 0; j + 1 < ny; ++j)
+    for (int i = 0; i + 1 < nx; ++i) {
+      const std::uint32_t v00 = std::uint32_t(j * nx + i), v10 = v00 + 1, v01 = v00 + std::uint32_t(nx), v11 = v01 + 1;
+      // The diagonal joins the (odd, odd) corner to the (even, even) one.
+      const bool main = ((i & 1) == (j & 1));  // corner (i, j) and (i+1, j+1) have equal parity sums
+      if (main) {  // diagonal v00-v11
+        for (std::uint32_t v : {v00, v11, v10, v00, v01, v11}) out.indices[k++] = v;
+      } else {  // diagonal v10-v01
+        for (std::uint32_t v : {v10, v01, v00, v10, v11, v01}) out.indices[k++] = v;
+      }
+    }
+}
+
+}  // namespace
+
+bool isRtinSize(int width, int height) {
+  if (width != height || width < 3) return false;
+  const int t = width - 1;
+  return (t & (t - 1)) == 0;
+}
+
+Result<MeshOptions> parseMeshResolution(const std::string& text) {
+  MeshOptions o;
+  if (text.empty() || text == "auto") return o;
+  if (text == "full") {
+    o.mode = MeshOptions::Mode::Full;
+    return o;
+  }
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (end == text.c_str() || *end != '\0' || v < 2 || v > kMaxSize)
+    return Error::usage(text + ": expected auto, full or a number of samples N in [2, 16385]");
+  o.mode = MeshOptions::Mode::Grid;
+  o.gridResolution = int(v);
+  return o;
+}
+
+MeshData buildTerrainMesh(const Heightmap& map, const MeshOptions& options, float exaggeration) {
+  MeshData out;
+  out.mapWidth = map.width();
+  out.mapHeight = map.height();
+  switch (options.mode) {
+    case MeshOptions::Mode::Full:
+      buildGrid(map, map.width(), out);
+      return out;
+    case MeshOptions::Mode::Grid:
+      buildGrid(map, options.gridResolution, out);
+      return out;
+    case MeshOptions::Mode::Adaptive:
+      break;
+  }
+  if (!isRtinSize(map.width(), map.height())) {
+    buildGrid(map, std::min(map.width(), 257), out);
+    return out;
+  }
+  out.adaptive = true;
+  Rtin r;
+  r.h = map.data().data();
+  r.size = map.width();
+  r.out = &out;
+  r.computeErrors();
+  const float maxErr = options.maxErrorMetres > 0.0f ? options.maxErrorMetres : kDefaultMaxErrorMetres;
+  const float metresPerUnit = float(map.extent().maxHeightMetres) * std::max(std::fabs(exaggeration), 1e-6f);
+  r.threshold = maxErr / metresPerUnit;
+  r.vertexOf.assign(std::size_t(r.size) * std::size_t(r.size), 0u);
+  out.vertices.reserve(1 << 16);
+  out.indices.reserve(1 << 17);
+  const int t = r.size - 1;
+  r.emit(0, 0, t, t, t, 0);
+  r.emit(t, t, 0, 0, 0, t);
+  return out;
+}
+
+}  // namespace orogen::render

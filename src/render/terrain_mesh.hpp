@@ -1,0 +1,54 @@
+// The view mesh of a heightmap (CPU side, no Vulkan): which grid samples become vertices and how they are
+// triangulated. Vertices are grid coordinates (x, y) as uint16 pairs; the vertex shader fetches the height
+// from the height texture, so a height-only change with unchanged topology needs no mesh upload at all.
+//
+// Modes:
+//   Adaptive: an RTIN (right-triangulated irregular network, as in mapbox/martini) over the 2^n+1 grid with a
+//             bounded vertical error; heightmaps that are not square 2^n+1 fall back to a Grid of <= 257².
+//   Grid:     a regular grid of N samples along X (Z follows the aspect), strided over the heightmap.
+//   Full:     every sample (what exports and `--mesh-resolution full` use).
+// Every cell's diagonal joins its (odd, odd) corner to its (even, even) corner in grid units of the mesh, the
+// RTIN's finest pattern, so the full mesh and the RTIN agree where they meet.
+//
+// Thread safety: buildTerrainMesh is a pure function; run it on any thread.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/heightmap.hpp"
+
+namespace orogen::render {
+
+struct MeshOptions {
+  enum class Mode { Adaptive, Grid, Full };
+  Mode mode = Mode::Adaptive;
+  int gridResolution = 0;       // Grid: samples along X, in [2, width]
+  float maxErrorMetres = 0.0f;  // Adaptive: max vertical error in displayed metres; <= 0: kDefaultMaxError
+  bool operator==(const MeshOptions&) const = default;
+};
+
+// Default Adaptive error bound, in metres of displayed height.
+inline constexpr float kDefaultMaxErrorMetres = 1.0f;
+
+// Parses "--mesh-resolution" values: "auto" (Adaptive), "full", or N (Grid, N >= 2).
+Result<MeshOptions> parseMeshResolution(const std::string& text);
+
+struct MeshData {
+  std::vector<std::uint16_t> vertices;  // x0, y0, x1, y1, ... in heightmap samples
+  std::vector<std::uint32_t> indices;   // triangles (winding unspecified: drawn without culling)
+  int mapWidth = 0, mapHeight = 0;      // heightmap size the mesh was built for
+  bool adaptive = false;                // true when the RTIN was used
+  std::size_t triangleCount() const { return indices.size() / 3; }
+  std::size_t vertexCount() const { return vertices.size() / 2; }
+};
+
+// Builds the mesh for `map` viewed with vertical `exaggeration`.
+MeshData buildTerrainMesh(const Heightmap& map, const MeshOptions& options, float exaggeration = 1.0f);
+
+// True when w == h == 2^n + 1 (the RTIN's grid).
+bool isRtinSize(int width, int height);
+
+}  // namespace orogen::render

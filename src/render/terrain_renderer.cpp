@@ -1,0 +1,416 @@
+#include "render/terrain_renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+#include "core/shading.hpp"
+#include "render/context.hpp"
+#include "render/vk_check.hpp"
+
+// SPIR-V compiled from shaders/ at build time (glslangValidator --vn).
+#include <cstdint>
+#include "terrain_frag.spv.h"
+#include "terrain_geom.spv.h"
+#include "terrain_vert.spv.h"
+
+namespace orogen::render {
+namespace {
+
+// std140 twin of shaders/common.glsl's TerrainUniforms.
+struct TerrainUniforms {
+  glm::mat4 viewProj;
+  glm::vec4 eye, terrain, grid, sun, fog, thresholds, misc;
+  glm::vec4 rock, grass, dirt, sand, snow, background, wire;
+};
+static_assert(sizeof(TerrainUniforms) % 16 == 0);
+
+glm::vec4 rgb(const Rgb& c, float a = 1.0f) { return {c[0], c[1], c[2], a}; }
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+VkShaderModule makeModule(VkDevice d, const std::uint32_t* code, std::size_t bytes) {
+  VkShaderModuleCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
+  info.codeSize = bytes;
+  info.pCode = code;
+  VkShaderModule m = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateShaderModule(d, &info, nullptr, &m));
+  return m;
+}
+
+void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkAccessFlags src, VkAccessFlags dst, VkPipelineStageFlags srcStage,
+                   VkPipelineStageFlags dstStage) {
+  VkBufferMemoryBarrier b{};
+  b.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
+  b.srcAccessMask = src;
+  b.dstAccessMask = dst;
+  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.buffer = buffer;
+  b.size = VK_WHOLE_SIZE;
+  vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 1, &b, 0, nullptr);
+}
+
+}  // namespace
+
+TerrainRenderer::TerrainRenderer(const Context& ctx) : ctx_(ctx) {
+  const VkDevice d = ctx.device();
+  VkDescriptorSetLayoutBinding bindings[3]{};
+  bindings[0] = {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
+                 VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  bindings[1] = {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
+                 nullptr};
+  bindings[2] = {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  VkDescriptorSetLayoutCreateInfo sl{};
+  sl.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
+  sl.bindingCount = 3;
+  sl.pBindings = bindings;
+  VK_CHECK(vkCreateDescriptorSetLayout(d, &sl, nullptr, &setLayout_));
+  VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(std::int32_t)};
+  VkPipelineLayoutCreateInfo pl{};
+  pl.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
+  pl.setLayoutCount = 1;
+  pl.pSetLayouts = &setLayout_;
+  pl.pushConstantRangeCount = 1;
+  pl.pPushConstantRanges = &push;
+  VK_CHECK(vkCreatePipelineLayout(d, &pl, nullptr, &layout_));
+  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}};
+  VkDescriptorPoolCreateInfo dp{};
+  dp.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+  dp.maxSets = 1;
+  dp.poolSizeCount = 2;
+  dp.pPoolSizes = sizes;
+  VK_CHECK(vkCreateDescriptorPool(d, &dp, nullptr, &pool_));
+  VkDescriptorSetAllocateInfo da{};
+  da.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
+  da.descriptorPool = pool_;
+  da.descriptorSetCount = 1;
+  da.pSetLayouts = &setLayout_;
+  VK_CHECK(vkAllocateDescriptorSets(d, &da, &set_));
+  VkSamplerCreateInfo si{};
+  si.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
+  si.magFilter = VK_FILTER_NEAREST;
+  si.minFilter = VK_FILTER_NEAREST;
+  si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  si.maxLod = 0.0f;
+  VK_CHECK(vkCreateSampler(d, &si, nullptr, &sampler_));
+  vert_ = makeModule(d, terrain_vert_spv, sizeof(terrain_vert_spv));
+  geom_ = makeModule(d, terrain_geom_spv, sizeof(terrain_geom_spv));
+  frag_ = makeModule(d, terrain_frag_spv, sizeof(terrain_frag_spv));
+  uniforms_ = GpuBuffer(ctx, sizeof(TerrainUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                        false);
+}
+
+TerrainRenderer::~TerrainRenderer() {
+  const VkDevice d = ctx_.device();
+  vkDeviceWaitIdle(d);
+  for (auto& [key, p] : pipelines_) {
+    vkDestroyPipeline(d, p.solid, nullptr);
+    if (p.lines) vkDestroyPipeline(d, p.lines, nullptr);
+    vkDestroyRenderPass(d, p.compatPass, nullptr);
+  }
+  vkDestroyShaderModule(d, vert_, nullptr);
+  vkDestroyShaderModule(d, geom_, nullptr);
+  vkDestroyShaderModule(d, frag_, nullptr);
+  vkDestroySampler(d, sampler_, nullptr);
+  vkDestroyDescriptorPool(d, pool_, nullptr);
+  vkDestroyPipelineLayout(d, layout_, nullptr);
+  vkDestroyDescriptorSetLayout(d, setLayout_, nullptr);
+}
+
+VkPipeline TerrainRenderer::createPipeline(VkRenderPass pass, bool lines) {
+  VkPipelineShaderStageCreateInfo stages[3]{};
+  const VkShaderStageFlagBits bits[3] = {VK_SHADER_STAGE_VERTEX_BIT, VK_SHADER_STAGE_GEOMETRY_BIT, VK_SHADER_STAGE_FRAGMENT_BIT};
+  const VkShaderModule mods[3] = {vert_, geom_, frag_};
+  for (int i = 0; i < 3; ++i) {
+    stages[i].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+    stages[i].stage = bits[i];
+    stages[i].module = mods[i];
+    stages[i].pName = "main";
+  }
+  VkVertexInputBindingDescription binding{0, 2 * sizeof(std::uint16_t), VK_VERTEX_INPUT_RATE_VERTEX};
+  VkVertexInputAttributeDescription attr{0, 0, VK_FORMAT_R16G16_UINT, 0};
+  VkPipelineVertexInputStateCreateInfo vi{};
+  vi.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
+  vi.vertexBindingDescriptionCount = 1;
+  vi.pVertexBindingDescriptions = &binding;
+  vi.vertexAttributeDescriptionCount = 1;
+  vi.pVertexAttributeDescriptions = &attr;
+  VkPipelineInputAssemblyStateCreateInfo ia{};
+  ia.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
+  ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkPipelineViewportStateCreateInfo vp{};
+  vp.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO;
+  vp.viewportCount = 1;
+  vp.scissorCount = 1;
+  VkPipelineRasterizationStateCreateInfo rs{};
+  rs.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
+  rs.polygonMode = lines ? VK_POLYGON_MODE_LINE : VK_POLYGON_MODE_FILL;
+  rs.cullMode = VK_CULL_MODE_NONE;
+  rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  rs.lineWidth = 1.0f;
+  if (lines) {  // pull the lines towards the eye so they win against the solid surface they lie on
+    rs.depthBiasEnable = VK_TRUE;
+    rs.depthBiasConstantFactor = -2.0f;
+    rs.depthBiasSlopeFactor = -1.0f;
+  }
+  VkPipelineMultisampleStateCreateInfo ms{};
+  ms.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO;
+  ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  VkPipelineDepthStencilStateCreateInfo ds{};
+  ds.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO;
+  ds.depthTestEnable = VK_TRUE;
+  ds.depthWriteEnable = lines ? VK_FALSE : VK_TRUE;
+  ds.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+  VkPipelineColorBlendAttachmentState blend{};
+  blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  VkPipelineColorBlendStateCreateInfo cb{};
+  cb.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO;
+  cb.attachmentCount = 1;
+  cb.pAttachments = &blend;
+  const VkDynamicState dyn[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  VkPipelineDynamicStateCreateInfo dy{};
+  dy.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO;
+  dy.dynamicStateCount = 2;
+  dy.pDynamicStates = dyn;
+  VkGraphicsPipelineCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
+  info.stageCount = 3;
+  info.pStages = stages;
+  info.pVertexInputState = &vi;
+  info.pInputAssemblyState = &ia;
+  info.pViewportState = &vp;
+  info.pRasterizationState = &rs;
+  info.pMultisampleState = &ms;
+  info.pDepthStencilState = &ds;
+  info.pColorBlendState = &cb;
+  info.pDynamicState = &dy;
+  info.layout = layout_;
+  info.renderPass = pass;
+  VkPipeline p = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateGraphicsPipelines(ctx_.device(), VK_NULL_HANDLE, 1, &info, nullptr, &p));
+  return p;
+}
+
+const TerrainRenderer::Pipelines& TerrainRenderer::pipelinesFor(VkFormat color, VkFormat depth) {
+  auto it = pipelines_.find({color, depth});
+  if (it != pipelines_.end()) return it->second;
+  Pipelines p;
+  p.compatPass = createRenderPass(ctx_.device(), color, depth, true, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+  p.solid = createPipeline(p.compatPass, false);
+  if (ctx_.deviceInfo().fillModeNonSolid) p.lines = createPipeline(p.compatPass, true);
+  return pipelines_.emplace(std::make_pair(color, depth), p).first->second;
+}
+
+TerrainBounds TerrainRenderer::bounds(float exaggeration) const {
+  const float scale = float(extent_.maxHeightMetres) * exaggeration;
+  float y0 = minHeight_ * scale, y1 = maxHeight_ * scale;
+  if (y0 > y1) std::swap(y0, y1);
+  if (y1 - y0 < 1e-3f) y1 = y0 + 1e-3f;
+  const float spacing = mapWidth_ > 1 ? float(extent_.sizeMetres) / float(mapWidth_ - 1) : 1.0f;
+  const float hx = 0.5f * float(extent_.sizeMetres), hz = 0.5f * spacing * float(std::max(mapHeight_ - 1, 1));
+  return {{-hx, y0, -hz}, {hx, y1, hz}};
+}
+
+OrbitCamera TerrainRenderer::resolvedCamera(const ViewSettings& view, float aspect) const {
+  return resolveCamera(view.camera, bounds(view.exaggeration), aspect);
+}
+
+TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, const MeshOptions& mesh, float exaggeration) {
+  const auto t0 = std::chrono::steady_clock::now();
+  MeshData data = buildTerrainMesh(map, mesh, exaggeration);
+  const double meshMs = msSince(t0);
+  TerrainUploadStats s = setTerrain(map, std::move(data));
+  s.meshMs = meshMs;
+  return s;
+}
+
+void TerrainRenderer::uploadTextures(const Heightmap& map, VkCommandBuffer cmd, GpuBuffer& staging, VkDeviceSize offset) {
+  const int w = map.width(), h = map.height();
+  auto* base = static_cast<std::uint8_t*>(staging.mapped()) + offset;
+  // Layout in staging: gradients (8-byte texels) first, then heights, so both offsets are texel aligned.
+  std::memcpy(base + map.sampleCount() * 2 * sizeof(float), map.data().data(), map.sampleCount() * sizeof(float));
+  // Gradients (central differences, one-sided at the edges, as core/normals.cpp), metres per metre.
+  float* g = reinterpret_cast<float*>(base);
+  const float scale = float(map.extent().maxHeightMetres), spacing = float(map.spacingMetres());
+  for (int y = 0; y < h; ++y) {
+    const int y0 = std::max(0, y - 1), y1 = std::min(h - 1, y + 1);
+    const float* r = map.row(y);
+    const float* r0 = map.row(y0);
+    const float* r1 = map.row(y1);
+    const float invZ = scale / (float(y1 - y0) * spacing);
+    float* out = g + std::size_t(y) * std::size_t(w) * 2;
+    for (int x = 0; x < w; ++x) {
+      const int x0 = std::max(0, x - 1), x1 = std::min(w - 1, x + 1);
+      out[2 * x] = (r[x1] - r[x0]) * scale / (float(x1 - x0) * spacing);
+      out[2 * x + 1] = (r1[x] - r0[x]) * invZ;
+    }
+  }
+  const VkImage images[2] = {heights_.handle(), gradients_.handle()};
+  const VkDeviceSize offsets[2] = {offset + map.sampleCount() * 2 * sizeof(float), offset};
+  for (int i = 0; i < 2; ++i) {
+    transitionImage(cmd, images[i], VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+    VkBufferImageCopy region{};
+    region.bufferOffset = offsets[i];
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {std::uint32_t(w), std::uint32_t(h), 1};
+    vkCmdCopyBufferToImage(cmd, staging.handle(), images[i], VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    transitionImage(cmd, images[i], VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+  }
+}
+
+TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, MeshData mesh) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TerrainUploadStats s;
+  ctx_.waitIdle();
+  const bool sizeChanged = map.width() != mapWidth_ || map.height() != mapHeight_;
+  if (sizeChanged || !heights_) {
+    heights_ = GpuImage(ctx_, std::uint32_t(map.width()), std::uint32_t(map.height()), VK_FORMAT_R32_SFLOAT,
+                        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+    gradients_ = GpuImage(ctx_, std::uint32_t(map.width()), std::uint32_t(map.height()), VK_FORMAT_R32G32_SFLOAT,
+                          VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+  }
+  mapWidth_ = map.width();
+  mapHeight_ = map.height();
+  extent_ = map.extent();
+  const auto [mn, mx] = std::minmax_element(map.data().begin(), map.data().end());
+  minHeight_ = *mn;
+  maxHeight_ = *mx;
+
+  const bool sameTopology = !sizeChanged && mesh.vertices == mesh_.vertices && mesh.indices == mesh_.indices;
+  const VkDeviceSize texBytes = map.sampleCount() * sizeof(float) * 3;
+  const VkDeviceSize vBytes = sameTopology ? 0 : mesh.vertices.size() * sizeof(std::uint16_t);
+  const VkDeviceSize iBytes = sameTopology ? 0 : mesh.indices.size() * sizeof(std::uint32_t);
+  const VkDeviceSize vOffset = (texBytes + 15) & ~VkDeviceSize(15);
+  const VkDeviceSize iOffset = (vOffset + vBytes + 15) & ~VkDeviceSize(15);
+  GpuBuffer staging(ctx_, iOffset + iBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+  if (!sameTopology) {
+    std::memcpy(static_cast<std::uint8_t*>(staging.mapped()) + vOffset, mesh.vertices.data(), vBytes);
+    std::memcpy(static_cast<std::uint8_t*>(staging.mapped()) + iOffset, mesh.indices.data(), iBytes);
+    if (vertices_.size() < vBytes)
+      vertices_ = GpuBuffer(ctx_, vBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+    if (indices_.size() < iBytes)
+      indices_ = GpuBuffer(ctx_, iBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+  }
+  ctx_.submitAndWait([&](VkCommandBuffer cmd) {
+    uploadTextures(map, cmd, staging, 0);
+    if (!sameTopology) {
+      VkBufferCopy v{vOffset, 0, vBytes}, i{iOffset, 0, iBytes};
+      vkCmdCopyBuffer(cmd, staging.handle(), vertices_.handle(), 1, &v);
+      vkCmdCopyBuffer(cmd, staging.handle(), indices_.handle(), 1, &i);
+      bufferBarrier(cmd, vertices_.handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT,
+                    VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_VERTEX_INPUT_BIT);
+      bufferBarrier(cmd, indices_.handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_INDEX_READ_BIT,
+                    VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_VERTEX_INPUT_BIT);
+    }
+  });
+  if (!sameTopology) mesh_ = std::move(mesh);
+  s.meshUploaded = !sameTopology;
+
+  VkDescriptorBufferInfo ub{uniforms_.handle(), 0, sizeof(TerrainUniforms)};
+  VkDescriptorImageInfo hi{sampler_, heights_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkDescriptorImageInfo gi{sampler_, gradients_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkWriteDescriptorSet w[3]{};
+  for (int i = 0; i < 3; ++i) {
+    w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    w[i].dstSet = set_;
+    w[i].dstBinding = std::uint32_t(i);
+    w[i].descriptorCount = 1;
+    w[i].descriptorType = i == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  }
+  w[0].pBufferInfo = &ub;
+  w[1].pImageInfo = &hi;
+  w[2].pImageInfo = &gi;
+  vkUpdateDescriptorSets(ctx_.device(), 3, w, 0, nullptr);
+  s.triangles = mesh_.triangleCount();
+  s.uploadMs = msSince(t0);
+  return s;
+}
+
+void TerrainRenderer::recordUniforms(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view) {
+  const float aspect = float(target.extent.width) / float(std::max(target.extent.height, 1u));
+  const TerrainBounds b = bounds(view.exaggeration);
+  const OrbitCamera cam = resolveCamera(view.camera, b, aspect);
+  const CameraMatrices m = cameraMatrices(cam, b, aspect);
+  const float spacing = float(extent_.sizeMetres) / float(std::max(mapWidth_ - 1, 1));
+  const Normal sun = sunDirection(view);
+  TerrainUniforms u{};
+  u.viewProj = m.viewProj;
+  u.eye = glm::vec4(m.eye, float(int(view.shading)));
+  u.terrain = {float(extent_.sizeMetres), spacing * float(mapHeight_ - 1),
+               float(extent_.maxHeightMetres) * view.exaggeration, view.exaggeration};
+  u.grid = {float(mapWidth_), float(mapHeight_), spacing, view.smoothNormals ? 1.0f : 0.0f};
+  u.sun = {sun[0], sun[1], sun[2], view.ambient};
+  const bool baryWire = view.wireframe && !ctx_.deviceInfo().fillModeNonSolid;
+  u.fog = {m.fogStart, m.fogEnd, view.fogDensity, baryWire ? 1.0f : 0.0f};
+  const ShadingThresholds& t = view.thresholds;
+  u.thresholds = {t.rockSlopeDegrees, t.slopeBlendDegrees, t.sandHeight, t.snowHeight};
+  u.misc = {t.heightBlend, 1.0f, 0.0f, 0.0f};
+  const Palette& p = view.palette;
+  u.rock = rgb(p.rock);
+  u.grass = rgb(p.grass);
+  u.dirt = rgb(p.dirt);
+  u.sand = rgb(p.sand);
+  u.snow = rgb(p.snow);
+  u.background = rgb(p.background);
+  u.wire = {0.08f, 0.08f, 0.08f, 0.8f};
+  bufferBarrier(cmd, uniforms_.handle(), VK_ACCESS_UNIFORM_READ_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                VK_PIPELINE_STAGE_ALL_GRAPHICS_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+  vkCmdUpdateBuffer(cmd, uniforms_.handle(), 0, sizeof(u), &u);
+  bufferBarrier(cmd, uniforms_.handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_UNIFORM_READ_BIT,
+                VK_PIPELINE_STAGE_TRANSFER_BIT,
+                VK_PIPELINE_STAGE_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_GEOMETRY_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
+}
+
+void TerrainRenderer::recordDraw(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view, DrawRange range) {
+  const std::uint32_t total = std::uint32_t(mesh_.triangleCount());
+  if (range.firstTriangle >= total) return;
+  const std::uint32_t count = std::min(range.triangleCount, total - range.firstTriangle);
+  const Pipelines& p = pipelinesFor(target.colorFormat, target.depthFormat);
+  VkViewport vp{0.0f, 0.0f, float(target.extent.width), float(target.extent.height), 0.0f, 1.0f};
+  VkRect2D scissor{{0, 0}, target.extent};
+  vkCmdSetViewport(cmd, 0, 1, &vp);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
+  VkDeviceSize zero = 0;
+  VkBuffer vb = vertices_.handle();
+  vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
+  vkCmdBindIndexBuffer(cmd, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
+  std::int32_t lineMode = 0;
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.solid);
+  vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(lineMode), &lineMode);
+  vkCmdDrawIndexed(cmd, count * 3, 1, range.firstTriangle * 3, 0, 0);
+  if (view.wireframe && p.lines) {
+    lineMode = 1;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.lines);
+    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(lineMode), &lineMode);
+    vkCmdDrawIndexed(cmd, count * 3, 1, range.firstTriangle * 3, 0, 0);
+  }
+}
+
+void TerrainRenderer::record(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view, DrawRange range,
+                             bool clear) {
+  recordUniforms(cmd, target, view);
+  VkClearValue clears[2]{};
+  const Rgb& bg = view.palette.background;
+  clears[0].color = {{bg[0], bg[1], bg[2], 1.0f}};
+  clears[1].depthStencil = {1.0f, 0};
+  VkRenderPassBeginInfo bi{};
+  bi.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+  bi.renderPass = clear ? target.clearPass : target.loadPass;
+  bi.framebuffer = target.framebuffer;
+  bi.renderArea = {{0, 0}, target.extent};
+  bi.clearValueCount = 2;
+  bi.pClearValues = clears;
+  vkCmdBeginRenderPass(cmd, &bi, VK_SUBPASS_CONTENTS_INLINE);
+  recordDraw(cmd, target, view, range);
+  vkCmdEndRenderPass(cmd);
+}
+
+}  // namespace orogen::render

@@ -1,0 +1,104 @@
+// TerrainRenderer: draws one heightmap with the terrain pipeline (vertex -> geometry -> fragment shaders in
+// shaders/) into any TargetPass (OffscreenTarget or Swapchain).
+//
+// Typical use (headless):
+//   TerrainRenderer r(ctx);  r.setTerrain(map, MeshOptions{}, view.exaggeration);
+//   OffscreenTarget t(ctx, 1280, 720);
+//   ctx.submitAndWait([&](VkCommandBuffer cmd) { r.record(cmd, t.target(), view); });
+//   auto rgba = t.readback();
+// Editor: render on demand into an OffscreenTarget and show its colour image with ImGui::Image. To keep
+// each UI frame short on a CPU renderer, split one picture across frames: frame 0 records
+// record(cmd, target, view, {0, n}, /*clear=*/true), frame k records {k*n, n} with clear=false (same view!)
+// until firstTriangle >= triangleCount(). Triangles are in a spatially coherent order (RTIN depth-first).
+//
+// Threads: the render thread only. setTerrain() waits for the queue to go idle (it replaces resources that
+// earlier submissions may still read); record() only records, the caller submits.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <map>
+#include <utility>
+
+#include "core/heightmap.hpp"
+#include "core/view_settings.hpp"
+#include "render/camera.hpp"
+#include "render/gpu_resources.hpp"
+#include "render/render_target.hpp"
+#include "render/terrain_mesh.hpp"
+
+namespace orogen::render {
+
+class Context;
+
+struct DrawRange {
+  std::uint32_t firstTriangle = 0;
+  std::uint32_t triangleCount = UINT32_MAX;  // clamped to what is left
+};
+
+struct TerrainUploadStats {
+  double meshMs = 0.0;      // building the view mesh on the CPU
+  double uploadMs = 0.0;    // normal/height textures + mesh buffers through staging, GPU copy included
+  bool meshUploaded = false;  // false when the topology was unchanged (buffers reused)
+  std::size_t triangles = 0;
+};
+
+class TerrainRenderer {
+ public:
+  explicit TerrainRenderer(const Context& ctx);
+  ~TerrainRenderer();
+  TerrainRenderer(const TerrainRenderer&) = delete;
+  TerrainRenderer& operator=(const TerrainRenderer&) = delete;
+
+  // Uploads the heightmap (height + gradient textures) and (re)builds the view mesh for `exaggeration`
+  // (the adaptive mesh's error bound is in displayed metres). Index/vertex buffers are kept when the mesh
+  // topology did not change (same size in Grid/Full modes; identical RTIN). Waits for the queue to be idle.
+  TerrainUploadStats setTerrain(const Heightmap& map, const MeshOptions& mesh, float exaggeration);
+  // Uploads a mesh built elsewhere (e.g. by buildTerrainMesh on a worker thread) with the heightmap.
+  TerrainUploadStats setTerrain(const Heightmap& map, MeshData mesh);
+
+  bool hasTerrain() const { return triangleCount() > 0; }
+  std::size_t triangleCount() const { return mesh_.triangleCount(); }
+  const MeshData& mesh() const { return mesh_; }
+  // Bounds of the current terrain displayed with `exaggeration`.
+  TerrainBounds bounds(float exaggeration) const;
+  // The camera the renderer will use for `view` at this aspect (fitted when view.camera.distance <= 0).
+  OrbitCamera resolvedCamera(const ViewSettings& view, float aspect) const;
+
+  // Records a whole pass: uniform update (outside any render pass), begin `clear ? clearPass : loadPass`
+  // (clear colour = palette background, depth 1), the triangles of `range`, end. Needs hasTerrain().
+  void record(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view, DrawRange range = {},
+              bool clear = true);
+  // The two halves of record(), for callers that begin the render pass themselves (after recordUniforms).
+  void recordUniforms(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view);
+  void recordDraw(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view, DrawRange range = {});
+
+ private:
+  struct Pipelines {
+    VkRenderPass compatPass = VK_NULL_HANDLE;
+    VkPipeline solid = VK_NULL_HANDLE;
+    VkPipeline lines = VK_NULL_HANDLE;  // polygonMode LINE overlay, if fillModeNonSolid
+  };
+  const Pipelines& pipelinesFor(VkFormat color, VkFormat depth);
+  VkPipeline createPipeline(VkRenderPass pass, bool lines);
+  void uploadTextures(const Heightmap& map, VkCommandBuffer cmd, GpuBuffer& staging, VkDeviceSize offset);
+
+  const Context& ctx_;
+  VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  VkSampler sampler_ = VK_NULL_HANDLE;
+  VkShaderModule vert_ = VK_NULL_HANDLE, geom_ = VK_NULL_HANDLE, frag_ = VK_NULL_HANDLE;
+  std::map<std::pair<VkFormat, VkFormat>, Pipelines> pipelines_;
+  GpuBuffer uniforms_;
+  GpuImage heights_, gradients_;
+  GpuBuffer vertices_, indices_;
+  MeshData mesh_;
+  WorldExtent extent_;
+  int mapWidth_ = 0, mapHeight_ = 0;
+  float minHeight_ = 0.0f, maxHeight_ = 0.0f;
+};
+
+}  // namespace orogen::render

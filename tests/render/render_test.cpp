@@ -1,0 +1,165 @@
+// Headless renderer tests on lavapipe with validation on (see render_test_util.hpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/normals.hpp"
+#include "core/shading.hpp"
+#include "render/context.hpp"
+#include "render/headless.hpp"
+#include "render/terrain_renderer.hpp"
+#include "render_test_util.hpp"
+
+namespace orogen::render::test {
+namespace {
+
+// Looks almost straight down at the terrain's centre from close by, so the terrain fills the frame.
+ViewSettings topDownView(float targetY) {
+  ViewSettings v;
+  v.camera.targetY = targetY;
+  v.camera.yawDegrees = 20.0f;
+  v.camera.pitchDegrees = 75.0f;
+  v.camera.distance = 300.0f;
+  v.fogDensity = 0.0f;
+  return v;
+}
+
+RenderRequest request(const ViewSettings& v, std::uint32_t w = 160, std::uint32_t h = 90) {
+  RenderRequest r;
+  r.width = w;
+  r.height = h;
+  r.view = v;
+  return r;
+}
+
+TEST(Render, FlatHeightmapIsOneUniformColour) {
+  Heightmap map(65, 65, WorldExtent{1000.0, 500.0}, 0.5f);
+  const ViewSettings view = topDownView(250.0f);
+  const Image img = renderOffscreen(context(), map, request(view)).image;
+  maybeSave(img, "flat");
+  const auto want = toBytes(shadeSample(view, 0.5f, Normal{0.0f, 1.0f, 0.0f}));
+  int bad = 0;
+  for (std::uint32_t y = 0; y < img.height; ++y)
+    for (std::uint32_t x = 0; x < img.width; ++x) bad += maxDiff(pixel(img, x, y), want) > 1;
+  EXPECT_EQ(bad, 0) << "want " << want[0] << "," << want[1] << "," << want[2] << " got at centre "
+                    << pixel(img, 80, 45)[0] << "," << pixel(img, 80, 45)[1] << "," << pixel(img, 80, 45)[2];
+}
+
+TEST(Render, SteepRampRendersTheRockColour) {
+  // Heights rise 1732 m over 1000 m: a 60 degree slope, steeper than the rock threshold.
+  Heightmap map(65, 65, WorldExtent{1000.0, 1732.05});
+  for (int y = 0; y < 65; ++y)
+    for (int x = 0; x < 65; ++x) map.at(x, y) = float(x) / 64.0f;
+  ViewSettings view = topDownView(866.0f);
+  view.camera.yawDegrees = 90.0f;  // from the west, looking east at the face rising to the east
+  view.sunAzimuthDegrees = 270.0f;  // lit from the west
+  view.camera.pitchDegrees = 35.0f;
+  view.camera.distance = 500.0f;
+  const Image img = renderOffscreen(context(), map, request(view)).image;
+  maybeSave(img, "ramp");
+  const Normal n = normalAt(map, 32, 32);
+  ASSERT_GT(normalSlopeDegrees(n), view.thresholds.rockSlopeDegrees);
+  const Rgb lit = shadeSample(view, 0.5f, n);
+  const Normal sun = sunDirection(view);
+  const float light = view.ambient + (1.0f - view.ambient) * std::max(0.0f, n[0] * sun[0] + n[1] * sun[1] + n[2] * sun[2]);
+  const Rgb rock = view.palette.rock;
+  EXPECT_EQ(toBytes(lit), toBytes(Rgb{rock[0] * light, rock[1] * light, rock[2] * light}));
+  const auto want = toBytes(lit);
+  int terrain = 0, bad = 0;
+  const auto bg = toBytes(view.palette.background);
+  for (std::uint32_t y = 0; y < img.height; ++y)
+    for (std::uint32_t x = 0; x < img.width; ++x) {
+      const auto p = pixel(img, x, y);
+      if (maxDiff(p, bg) <= 1) continue;
+      ++terrain;
+      bad += maxDiff(p, want) > 1;
+    }
+  EXPECT_GT(terrain, int(img.width * img.height / 3));
+  EXPECT_EQ(bad, 0);
+}
+
+TEST(Render, NormalsModeOfATiltedPlaneMatchesTheCpuNormal) {
+  Heightmap map(33, 33, WorldExtent{1000.0, 400.0});
+  for (int y = 0; y < 33; ++y)
+    for (int x = 0; x < 33; ++x) map.at(x, y) = 0.2f + 0.5f * float(x) / 32.0f + 0.25f * float(y) / 32.0f;
+  for (bool smooth : {false, true}) {
+    ViewSettings view = topDownView(200.0f);
+    view.shading = ShadingMode::Normals;
+    view.smoothNormals = smooth;
+    const Image img = renderOffscreen(context(), map, request(view)).image;
+    maybeSave(img, smooth ? "normals-smooth" : "normals");
+    const auto want = toBytes(shadeSample(view, 0.5f, normalAt(map, 16, 16)));
+    const auto bg = toBytes(view.palette.background);
+    int terrain = 0, bad = 0;
+    for (std::uint32_t y = 0; y < img.height; ++y)
+      for (std::uint32_t x = 0; x < img.width; ++x) {
+        const auto p = pixel(img, x, y);
+        if (maxDiff(p, bg) == 0) continue;
+        ++terrain;
+        bad += maxDiff(p, want) > 1;
+      }
+    EXPECT_GT(terrain, int(img.width * img.height / 2));
+    EXPECT_EQ(bad, 0) << "smooth=" << smooth;
+  }
+}
+
+TEST(Render, WireframeDiffersFromSolid) {
+  const Heightmap map = syntheticTerrain(65);
+  ViewSettings view;
+  RenderRequest r = request(view);
+  const Image solid = renderOffscreen(context(), map, r).image;
+  r.view.wireframe = true;
+  const Image wire = renderOffscreen(context(), map, r).image;
+  maybeSave(solid, "solid");
+  maybeSave(wire, "wireframe");
+  EXPECT_GT(rmse(solid, wire), 5.0);
+}
+
+TEST(Render, OutputHasExactlyTheRequestedSize) {
+  const Heightmap map = syntheticTerrain(33);
+  const Image img = renderOffscreen(context(), map, request(ViewSettings{}, 123, 77)).image;
+  EXPECT_EQ(img.width, 123u);
+  EXPECT_EQ(img.height, 77u);
+  EXPECT_EQ(img.rgba.size(), 123u * 77u * 4u);
+}
+
+TEST(Render, AdaptiveMeshIsCloseToTheFullMesh) {
+  const Heightmap map = syntheticTerrain(257);
+  RenderRequest r = request(ViewSettings{}, 320, 180);
+  const RenderResult adaptive = renderOffscreen(context(), map, r);
+  r.mesh.mode = MeshOptions::Mode::Full;
+  const RenderResult full = renderOffscreen(context(), map, r);
+  maybeSave(adaptive.image, "adaptive");
+  maybeSave(full.image, "full");
+  EXPECT_LT(adaptive.triangles, full.triangles);
+  EXPECT_LT(rmse(adaptive.image, full.image), 3.0);
+}
+
+TEST(Render, SplitRenderEqualsOnePassRender) {
+  const Heightmap map = syntheticTerrain(129);
+  ViewSettings view;
+  Context& ctx = context();
+  TerrainRenderer renderer(ctx);
+  renderer.setTerrain(map, MeshOptions{}, view.exaggeration);
+  OffscreenTarget one(ctx, 160, 90), split(ctx, 160, 90);
+  ctx.submitAndWait([&](VkCommandBuffer cmd) { renderer.record(cmd, one.target(), view); });
+  const std::uint32_t chunk = std::uint32_t(renderer.triangleCount() / 3 + 1);
+  for (std::uint32_t first = 0; first < renderer.triangleCount(); first += chunk)
+    ctx.submitAndWait([&](VkCommandBuffer cmd) { renderer.record(cmd, split.target(), view, {first, chunk}, first == 0); });
+  EXPECT_EQ(one.readback(), split.readback());
+}
+
+TEST(Render, HeightOnlyChangeReusesTheMeshBuffers) {
+  Context& ctx = context();
+  TerrainRenderer renderer(ctx);
+  const Heightmap a = syntheticTerrain(65);
+  Heightmap b = a;
+  for (float& h : b.data()) h *= 0.5f;
+  MeshOptions full;
+  full.mode = MeshOptions::Mode::Full;
+  EXPECT_TRUE(renderer.setTerrain(a, full, 1.0f).meshUploaded);
+  EXPECT_FALSE(renderer.setTerrain(b, full, 1.0f).meshUploaded);
+}
+
+}  // namespace
+}  // namespace orogen::render::test
