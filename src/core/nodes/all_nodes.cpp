@@ -7,6 +7,28 @@ namespace orogen::nodes {
 std::vector<const NodeType*> allNodeTypes() {
   return {
       &constantNode(),
+      &radialNode(),
+      &linearGradientNode(),
+      &clampNode(),
+      &remapNode(),
+      &normaliseNode(),
+      &invertNode(),
+      &powerNode(),
+      &curveNode(),
+      &blurNode(),
+      &sharpenNode(),
+      &whiteNoiseNode(),
+      &quantiseNode(),
+      &heightMaskNode(),
+      &slopeMaskNode(),
+      &mixNode(),
+      &lerpNode(),
+      &addNode(),
+      &subtractNode(),
+      &multiplyNode(),
+      &minNode(),
+      &maxNode(),
+      &joinNode(),
   };
 }
 

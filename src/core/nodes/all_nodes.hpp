@@ -11,6 +11,29 @@ class NodeType;
 namespace orogen::nodes {
 
 const NodeType& constantNode();
+// toolbox (issue 7): shapes, filters, selectors, combiners
+const NodeType& radialNode();
+const NodeType& linearGradientNode();
+const NodeType& clampNode();
+const NodeType& remapNode();
+const NodeType& normaliseNode();
+const NodeType& invertNode();
+const NodeType& powerNode();
+const NodeType& curveNode();
+const NodeType& blurNode();
+const NodeType& sharpenNode();
+const NodeType& whiteNoiseNode();
+const NodeType& quantiseNode();
+const NodeType& heightMaskNode();
+const NodeType& slopeMaskNode();
+const NodeType& mixNode();
+const NodeType& lerpNode();
+const NodeType& addNode();
+const NodeType& subtractNode();
+const NodeType& multiplyNode();
+const NodeType& minNode();
+const NodeType& maxNode();
+const NodeType& joinNode();
 
 std::vector<const NodeType*> allNodeTypes();
 

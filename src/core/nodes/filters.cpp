@@ -1,0 +1,228 @@
+// Value filters: clamp, remap, normalise, invert, power, curve, add white noise, quantise.
+//
+// Heights are in the normalised unit (1 = the document's max height, "× max height"), like `constant`.
+// Each filter is a pure per-sample function of its input (plus, for normalise/invert/power, the input's
+// min and max), so results are identical for any thread count and any resolution of the same terrain.
+#include <array>
+#include <cmath>
+
+#include "core/nodes/toolbox_util.hpp"
+
+namespace orogen::nodes {
+namespace {
+
+using toolbox::ToolboxNode;
+
+constexpr std::string_view kHeightUnit = "× max height";
+
+Status runClamp(const NodeRunContext& ctx, Heightmap& out) {
+  const float lo = ctx.params.getFloat("low"), hi = ctx.params.getFloat("high");
+  if (lo > hi) return Error::usage("low must not exceed high").forParameter("low");
+  return toolbox::mapSamples(ctx, out, [=](float h) { return std::min(std::max(h, lo), hi); });
+}
+
+Status runRemap(const NodeRunContext& ctx, Heightmap& out) {
+  const float f0 = ctx.params.getFloat("from_low"), f1 = ctx.params.getFloat("from_high");
+  const float t0 = ctx.params.getFloat("to_low"), t1 = ctx.params.getFloat("to_high");
+  const bool clamp = ctx.params.getBool("clamp");
+  if (f0 == f1) return Error::usage("from_low and from_high must differ").forParameter("from_high");
+  const float d = f1 - f0;
+  // t = (h - f0) / d is exactly 0 and 1 at the endpoints, and t0*(1-t) + t1*t is then exactly t0 and t1.
+  if (clamp)
+    return toolbox::mapSamples(ctx, out, [=](float h) {
+      const float t = std::min(std::max((h - f0) / d, 0.0f), 1.0f);
+      return t0 * (1.0f - t) + t1 * t;
+    });
+  return toolbox::mapSamples(ctx, out, [=](float h) {
+    const float t = (h - f0) / d;
+    return t0 * (1.0f - t) + t1 * t;
+  });
+}
+
+Status runNormalise(const NodeRunContext& ctx, Heightmap& out) {
+  const float t0 = ctx.params.getFloat("low"), t1 = ctx.params.getFloat("high");
+  auto mm = toolbox::minMax(ctx, *ctx.input);
+  if (!mm) return std::move(mm.error());
+  const float f0 = mm->min, d = mm->max - mm->min;
+  if (!(d > 0.0f)) return toolbox::mapSamples(ctx, out, [=](float) { return t0; });  // flat input
+  return toolbox::mapSamples(ctx, out, [=](float h) {
+    const float t = (h - f0) / d;
+    return t0 * (1.0f - t) + t1 * t;
+  });
+}
+
+Status runInvert(const NodeRunContext& ctx, Heightmap& out) {
+  auto mm = toolbox::minMax(ctx, *ctx.input);
+  if (!mm) return std::move(mm.error());
+  const float lo = mm->min, hi = mm->max;
+  // Mirror about the middle of the input's range: peaks become pits (the highest point becomes exactly the
+  // lowest), the range is kept.
+  return toolbox::mapSamples(ctx, out, [=](float h) { return std::min(std::max(lo + (hi - h), lo), hi); });
+}
+
+Status runPower(const NodeRunContext& ctx, Heightmap& out) {
+  const float p = ctx.params.getFloat("exponent");
+  auto mm = toolbox::minMax(ctx, *ctx.input);
+  if (!mm) return std::move(mm.error());
+  const float lo = mm->min, d = mm->max - mm->min;
+  if (!(d > 0.0f)) return toolbox::mapSamples(ctx, out, [](float h) { return h; });
+  return toolbox::mapSamples(ctx, out, [=](float h) {
+    const float t = std::min(std::max((h - lo) / d, 0.0f), 1.0f);
+    return lo + d * std::pow(t, p);
+  });
+}
+
+// Curve: five control points at inputs 0, 0.25, 0.5, 0.75, 1 (normalised heights), joined by a monotone
+// cubic (Fritsch-Carlson, so it never overshoots between monotone points). Outside [0, 1] the curve
+// continues with slope 1. Evaluated through a 4097-entry table with linear interpolation; control points
+// fall exactly on table entries, so the curve passes through them exactly.
+Status runCurve(const NodeRunContext& ctx, Heightmap& out) {
+  constexpr int kPoints = 5;
+  constexpr int kTable = 4096;
+  std::array<double, kPoints> y{};
+  for (int i = 0; i < kPoints; ++i) {
+    const char key[] = {'y', char('0' + i), 0};
+    y[std::size_t(i)] = ctx.params.get(key);
+  }
+  const double hx = 1.0 / (kPoints - 1);
+  std::array<double, kPoints - 1> slope{};
+  for (int i = 0; i + 1 < kPoints; ++i) slope[std::size_t(i)] = (y[std::size_t(i) + 1] - y[std::size_t(i)]) / hx;
+  std::array<double, kPoints> m{};
+  m[0] = slope[0];
+  m[kPoints - 1] = slope[kPoints - 2];
+  for (int i = 1; i + 1 < kPoints; ++i) {
+    const double a = slope[std::size_t(i) - 1], b = slope[std::size_t(i)];
+    m[std::size_t(i)] = (a * b <= 0.0) ? 0.0 : 2.0 / (1.0 / a + 1.0 / b);  // harmonic mean keeps monotone
+  }
+  std::vector<float> table(kTable + 2);
+  for (int j = 0; j <= kTable; ++j) {
+    const int seg = std::min(j * (kPoints - 1) / kTable, kPoints - 2);
+    const double t = double(j) / kTable * (kPoints - 1) - seg;
+    const double t2 = t * t, t3 = t2 * t;
+    const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
+    const std::size_t s = std::size_t(seg);
+    table[std::size_t(j)] =
+        float(h00 * y[s] + h10 * hx * m[s] + h01 * y[s + 1] + h11 * hx * m[s + 1]);
+  }
+  for (int i = 0; i < kPoints; ++i) table[std::size_t(i * kTable / (kPoints - 1))] = float(y[std::size_t(i)]);
+  table[kTable + 1] = table[kTable];
+  const float y0 = table[0], y1 = table[kTable];
+  const float* tab = table.data();
+  return toolbox::mapSamples(ctx, out, [=](float h) {
+    if (h <= 0.0f) return y0 + h;
+    if (h >= 1.0f) return y1 + (h - 1.0f);
+    const float f = h * float(kTable);
+    const int i = int(f);
+    const float fr = f - float(i);
+    return tab[i] + (tab[i + 1] - tab[i]) * fr;
+  });
+}
+
+Status runWhiteNoise(const NodeRunContext& ctx, Heightmap& out) {
+  const float amp = ctx.params.getFloat("amplitude");
+  const std::uint32_t seed = toolbox::seed32(ctx.seed);
+  const Heightmap& in = *ctx.input;
+  const int w = out.width();
+  return toolbox::forRows(ctx, out.height(), [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* s = in.row(y);
+      float* o = out.row(y);
+      const std::uint32_t rowKey = toolbox::hash32(seed ^ (std::uint32_t(y) * 0x9e3779b9U));
+      for (int x = 0; x < w; ++x) {
+        const float u = toolbox::unitFloat(toolbox::hash32(rowKey + std::uint32_t(x) * 0x85ebca6bU));
+        o[x] = s[x] + amp * (2.0f * u - 1.0f);
+      }
+    }
+  });
+}
+
+Status runQuantise(const NodeRunContext& ctx, Heightmap& out) {
+  const float step = ctx.params.getFloat("step"), offset = ctx.params.getFloat("offset");
+  return toolbox::mapSamples(ctx, out,
+                             [=](float h) { return std::floor((h - offset) / step + 0.5f) * step + offset; });
+}
+
+}  // namespace
+
+const NodeType& clampNode() {
+  static const ToolboxNode node{
+      "clamp", "Clamp", "Limits heights to a range", NodeCategory::Filter,
+      {floatParam("low", "Low", -1.0, 2.0, 0.0, kHeightUnit, "Heights below this become this"),
+       floatParam("high", "High", -1.0, 2.0, 1.0, kHeightUnit, "Heights above this become this")},
+      &runClamp};
+  return node;
+}
+
+const NodeType& remapNode() {
+  static const ToolboxNode node{
+      "remap", "Remap", "Maps heights linearly from one range to another (endpoints exactly)",
+      NodeCategory::Filter,
+      {floatParam("from_low", "From low", -1.0, 2.0, 0.0, kHeightUnit, "Input height mapped to 'to low'"),
+       floatParam("from_high", "From high", -1.0, 2.0, 1.0, kHeightUnit, "Input height mapped to 'to high'"),
+       floatParam("to_low", "To low", -1.0, 2.0, 0.0, kHeightUnit, "Output for 'from low'"),
+       floatParam("to_high", "To high", -1.0, 2.0, 1.0, kHeightUnit, "Output for 'from high'"),
+       boolParam("clamp", "Clamp", false, "Keep the output within the 'to' range")},
+      &runRemap};
+  return node;
+}
+
+const NodeType& normaliseNode() {
+  static const ToolboxNode node{
+      "normalise", "Normalise", "Stretches the input's lowest..highest height onto a range",
+      NodeCategory::Filter,
+      {floatParam("low", "Low", -1.0, 2.0, 0.0, kHeightUnit, "Height the input's minimum maps to"),
+       floatParam("high", "High", -1.0, 2.0, 1.0, kHeightUnit, "Height the input's maximum maps to")},
+      &runNormalise};
+  return node;
+}
+
+const NodeType& invertNode() {
+  static const ToolboxNode node{"invert", "Invert",
+                                "Turns the terrain upside down within its own height range (peaks become pits)",
+                                NodeCategory::Filter, {}, &runInvert};
+  return node;
+}
+
+const NodeType& powerNode() {
+  static const ToolboxNode node{
+      "power", "Power", "Raises heights (within the input's range) to an exponent: >1 widens valleys, <1 peaks",
+      NodeCategory::Filter,
+      {floatParam("exponent", "Exponent", 0.05, 20.0, 2.0, "",
+                  "Above 1: flatter lowlands, sharper peaks; below 1: the opposite")},
+      &runPower};
+  return node;
+}
+
+const NodeType& curveNode() {
+  static const ToolboxNode node{
+      "curve", "Curve", "Reshapes heights with a smooth curve through five control points",
+      NodeCategory::Filter,
+      {floatParam("y0", "Output at 0", -1.0, 2.0, 0.0, kHeightUnit, "Output for input height 0"),
+       floatParam("y1", "Output at 0.25", -1.0, 2.0, 0.25, kHeightUnit, "Output for input height 0.25"),
+       floatParam("y2", "Output at 0.5", -1.0, 2.0, 0.5, kHeightUnit, "Output for input height 0.5"),
+       floatParam("y3", "Output at 0.75", -1.0, 2.0, 0.75, kHeightUnit, "Output for input height 0.75"),
+       floatParam("y4", "Output at 1", -1.0, 2.0, 1.0, kHeightUnit, "Output for input height 1")},
+      &runCurve};
+  return node;
+}
+
+const NodeType& whiteNoiseNode() {
+  static const ToolboxNode node{
+      "white_noise", "White noise", "Adds seeded per-sample random noise (grain; depends on resolution)",
+      NodeCategory::Filter,
+      {floatParam("amplitude", "Amplitude", 0.0, 1.0, 0.01, kHeightUnit, "Largest change of a sample"),
+       seedParam()},
+      &runWhiteNoise};
+  return node;
+}
+
+const NodeType& quantiseNode() {
+  static const ToolboxNode node{
+      "quantise", "Quantise", "Rounds heights to multiples of a step (hard terraces)", NodeCategory::Filter,
+      {floatParam("step", "Step", 0.001, 1.0, 0.05, kHeightUnit, "Height between levels"),
+       floatParam("offset", "Offset", -1.0, 1.0, 0.0, kHeightUnit, "Height of one of the levels")},
+      &runQuantise};
+  return node;
+}
+
+}  // namespace orogen::nodes

@@ -1,0 +1,109 @@
+// Selectors: turn the input terrain into a mask in [0, 1] (for any node's mask input).
+//
+// Height selector: 1 for heights inside [low, high] metres, 0 outside, with a smooth (smoothstep) edge
+// `falloff` metres wide centred on each threshold (mask = 0.5 exactly at `low` and at `high`).
+// Slope selector: the same on the slope angle in degrees, from central differences in world units
+// (metres across / metres up), so the mask does not depend on the resolution.
+#include <cmath>
+
+#include "core/nodes/toolbox_simd.hpp"
+#include "core/nodes/toolbox_util.hpp"
+
+namespace orogen::nodes {
+namespace {
+
+using toolbox::ToolboxNode;
+
+// Band mask: smooth rise centred on lo, smooth fall centred on hi, each `f` wide (f = 0: hard edges).
+// Branch-free so the per-sample loops vectorise.
+struct Band {
+  float rise0, riseInv, fall0, fallInv;
+  Band(float lo, float hi, float f) {
+    const float h = 0.5f * f;
+    const float inv = f > 0.0f ? 1.0f / f : 1e30f;
+    rise0 = lo - h;
+    fall0 = hi - h;
+    riseInv = fallInv = inv;
+  }
+  float operator()(float v) const {
+    const float a = std::min(std::max((v - rise0) * riseInv, 0.0f), 1.0f);
+    const float b = std::min(std::max((v - fall0) * fallInv, 0.0f), 1.0f);
+    return a * a * (3.0f - 2.0f * a) * (1.0f - b * b * (3.0f - 2.0f * b));
+  }
+};
+
+Status bandParams(const NodeRunContext& ctx, float& lo, float& hi, float& f) {
+  lo = ctx.params.getFloat("low");
+  hi = ctx.params.getFloat("high");
+  f = ctx.params.getFloat("falloff");
+  if (lo > hi) return Error::usage("low must not exceed high").forParameter("low");
+  return {};
+}
+
+Status runHeightMask(const NodeRunContext& ctx, Heightmap& out) {
+  float lo, hi, f;
+  OROGEN_TRY(bandParams(ctx, lo, hi, f));
+  const bool invert = ctx.params.getBool("invert");
+  const float metres = float(ctx.input->extent().maxHeightMetres);
+  const Band band(lo, hi, f);
+  const float flip = invert ? 1.0f : 0.0f, sign = invert ? -1.0f : 1.0f;
+  return toolbox::mapSamples(ctx, out, [=](float h) { return flip + sign * band(h * metres); });
+}
+
+Status runSlopeMask(const NodeRunContext& ctx, Heightmap& out) {
+  float lo, hi, f;
+  OROGEN_TRY(bandParams(ctx, lo, hi, f));
+  const bool invert = ctx.params.getBool("invert");
+  const Heightmap& in = *ctx.input;
+  const int W = in.width(), H = in.height();
+  // Height difference (normalised) -> rise over run: metres up / metres across (central: 2 spacings).
+  const float scale = float(in.extent().maxHeightMetres / (2.0 * in.spacingMetres()));
+  const Band band(lo, hi, f);
+  const float flip = invert ? 1.0f : 0.0f, sign = invert ? -1.0f : 1.0f;
+  return toolbox::forRows(ctx, H, [&](int y0, int y1) {
+    std::vector<float> s2(std::size_t(W) + 2);
+    std::vector<float> deg(std::size_t(W) + 2);
+    for (int y = y0; y < y1; ++y) {
+      const float* up = in.row(std::max(y - 1, 0));
+      const float* dn = in.row(std::min(y + 1, H - 1));
+      const float* c = in.row(y);
+      // One-sided differences at the edges cover one spacing instead of two.
+      const float sy = (y == 0 || y == H - 1) ? 2.0f * scale : scale;
+      const auto sq = [](float gx, float gy) { return gx * gx + gy * gy; };
+      s2[0] = sq((c[1] - c[0]) * 2.0f * scale, (dn[0] - up[0]) * sy);
+      for (int x = 1; x + 1 < W; ++x) s2[std::size_t(x)] = sq((c[x + 1] - c[x - 1]) * scale, (dn[x] - up[x]) * sy);
+      s2[std::size_t(W - 1)] = sq((c[W - 1] - c[W - 2]) * 2.0f * scale, (dn[W - 1] - up[W - 1]) * sy);
+      toolbox::atanDegreesOfSqrt(s2.data(), deg.data(), W);
+      float* o = out.row(y);
+      for (int x = 0; x < W; ++x) o[x] = flip + sign * band(deg[std::size_t(x)]);
+    }
+  });
+}
+
+}  // namespace
+
+const NodeType& heightMaskNode() {
+  static const ToolboxNode node{
+      "height_mask", "Height selector", "A mask that is 1 where the input's height is in a band (metres)",
+      NodeCategory::Filter,
+      {floatParam("low", "Low", -20000.0, 20000.0, 1000.0, "m", "Heights above this are selected (mask 0.5 here)"),
+       floatParam("high", "High", -20000.0, 20000.0, 20000.0, "m", "Heights below this are selected (mask 0.5 here)"),
+       floatParam("falloff", "Falloff", 0.0, 20000.0, 100.0, "m", "Width of the soft edge around each threshold"),
+       boolParam("invert", "Invert", false, "Select heights outside the band instead")},
+      &runHeightMask};
+  return node;
+}
+
+const NodeType& slopeMaskNode() {
+  static const ToolboxNode node{
+      "slope_mask", "Slope selector", "A mask that is 1 where the input's slope is in a band (degrees)",
+      NodeCategory::Filter,
+      {floatParam("low", "Low", 0.0, 90.0, 30.0, "°", "Slopes steeper than this are selected (mask 0.5 here)"),
+       floatParam("high", "High", 0.0, 90.0, 90.0, "°", "Slopes gentler than this are selected (mask 0.5 here)"),
+       floatParam("falloff", "Falloff", 0.0, 90.0, 5.0, "°", "Width of the soft edge around each threshold"),
+       boolParam("invert", "Invert", false, "Select slopes outside the band instead")},
+      &runSlopeMask};
+  return node;
+}
+
+}  // namespace orogen::nodes
