@@ -54,7 +54,10 @@ struct ViewSettings {
   float ambient = 0.30f;
   float fogDensity = 0.35f;       // fraction of fog at the far side of the terrain (0 = none)
   bool wireframe = false;
-  bool smoothNormals = false;     // geometry shader: face normals (false) or normals from neighbours
+  // Shading normals: true = smooth, bilinear between per-sample normals (central differences of the full
+  // heightmap); false = faceted, the face normal of each full-resolution grid triangle (the geometry
+  // shader's face normal where the drawn triangle is one cell, the same plane rebuilt per pixel elsewhere).
+  bool smoothNormals = true;
   bool operator==(const ViewSettings&) const = default;
 };
 

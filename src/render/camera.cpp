@@ -19,7 +19,30 @@ TerrainBounds terrainBounds(const Heightmap& map, float exaggeration) {
   if (y0 > y1) std::swap(y0, y1);
   if (y1 - y0 < 1e-3f) y1 = y0 + 1e-3f;
   const float hx = 0.5f * float(map.extent().sizeMetres), hz = 0.5f * float(map.depthMetres());
-  return {{-hx, y0, -hz}, {hx, y1, hz}};
+  TerrainBounds b{{-hx, y0, -hz}, {hx, y1, hz}, terrainFitPoints(map)};
+  for (glm::vec3& p : b.fitPoints) p.y *= scale;
+  return b;
+}
+
+std::vector<glm::vec3> terrainFitPoints(const Heightmap& map) {
+  std::vector<glm::vec3> pts;
+  if (map.empty()) return pts;
+  constexpr int kBlocks = 16;
+  const int w = map.width(), h = map.height();
+  const float spacing = float(map.spacingMetres());
+  const float hx = 0.5f * float(map.extent().sizeMetres), hz = 0.5f * float(map.depthMetres());
+  for (int by = 0; by <= kBlocks; ++by)
+    for (int bx = 0; bx <= kBlocks; ++bx) {
+      // The highest sample around grid point (bx, by) of a kBlocks x kBlocks lattice.
+      const int cx = bx * (w - 1) / kBlocks, cy = by * (h - 1) / kBlocks;
+      const int rx = std::max(1, (w - 1) / (2 * kBlocks)), ry = std::max(1, (h - 1) / (2 * kBlocks));
+      float best = -1e30f;
+      for (int y = std::max(0, cy - ry); y <= std::min(h - 1, cy + ry); y += std::max(1, ry / 4))
+        for (int x = std::max(0, cx - rx); x <= std::min(w - 1, cx + rx); x += std::max(1, rx / 4))
+          best = std::max(best, map.at(x, y));
+      pts.emplace_back(float(cx) * spacing - hx, best, float(cy) * spacing - hz);
+    }
+  return pts;
 }
 
 glm::vec3 orbitDirection(float yawDegrees, float pitchDegrees) {
@@ -48,8 +71,13 @@ OrbitCamera resolveCamera(const OrbitCamera& camera, const TerrainBounds& b, flo
   const float tanY = std::tan(glm::radians(std::clamp(c.fovYDegrees, 1.0f, 170.0f)) * 0.5f);
   const float tanX = tanY * std::max(aspect, 1e-3f);
   float d = 0.0f;
-  for (int i = 0; i < 8; ++i) {
-    const glm::vec3 p((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z);
+  std::vector<glm::vec3> pts = b.fitPoints;
+  for (int i = 0; i < 8; ++i) {  // the box's floor always; its top only when there are no fit points
+    const bool top = (i & 2) != 0;
+    if (top && !b.fitPoints.empty()) continue;
+    pts.emplace_back((i & 1) ? b.max.x : b.min.x, top ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z);
+  }
+  for (const glm::vec3& p : pts) {
     const glm::vec3 o = p - target;
     const float depthOffset = glm::dot(o, -dir);
     d = std::max({d, std::fabs(glm::dot(o, right)) / tanX - depthOffset, std::fabs(glm::dot(o, up)) / tanY - depthOffset});
@@ -82,6 +110,16 @@ CameraMatrices cameraMatrices(const OrbitCamera& c, const TerrainBounds& b, floa
   m.fogStart = std::max(0.0f, centreDistance - b.radius());
   m.fogEnd = centreDistance + b.radius();
   return m;
+}
+
+float adaptiveErrorMetres(const OrbitCamera& camera, const TerrainBounds& b, float aspect, std::uint32_t viewportHeight,
+                          float pixels) {
+  const CameraMatrices m = cameraMatrices(camera, b, aspect);
+  const glm::vec3 nearest = glm::clamp(m.eye, b.min, b.max);
+  const float dist = std::max(glm::length(nearest - m.eye), 0.01f * b.radius());
+  const float metresPerPixel =
+      2.0f * dist * std::tan(glm::radians(std::clamp(camera.fovYDegrees, 1.0f, 170.0f)) * 0.5f) / float(std::max(viewportHeight, 1u));
+  return std::max(0.1f, pixels * metresPerPixel);
 }
 
 }  // namespace orogen::render

@@ -7,6 +7,9 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
+#include <vector>
+
 #include "core/heightmap.hpp"
 #include "core/view_settings.hpp"
 
@@ -14,15 +17,19 @@ namespace orogen::render {
 
 struct TerrainBounds {
   glm::vec3 min{0.0f}, max{0.0f};
+  // Points on the terrain surface (a coarse grid of local maxima) used to frame it tightly; may be empty.
+  std::vector<glm::vec3> fitPoints;
   glm::vec3 centre() const { return 0.5f * (min + max); }
   float radius() const { return 0.5f * glm::length(max - min); }
 };
 
 // Bounds of the displayed terrain (heights scaled by maxHeight * exaggeration).
 TerrainBounds terrainBounds(const Heightmap& map, float exaggeration);
+// Fit points in normalised height units (y = height, not metres): scale y with maxHeight * exaggeration.
+std::vector<glm::vec3> terrainFitPoints(const Heightmap& map);
 
 // The camera as it will be used: when camera.distance <= 0, target = the bounds' centre and distance such
-// that the whole box is in view at this yaw/pitch (a small margin around it).
+// that the whole terrain (its fit points and the box's floor) is in view at this yaw/pitch, with a margin.
 OrbitCamera resolveCamera(const OrbitCamera& camera, const TerrainBounds& bounds, float aspect);
 
 struct CameraMatrices {
@@ -34,6 +41,11 @@ struct CameraMatrices {
 
 // Matrices of a resolved camera (see resolveCamera) for an aspect ratio width / height.
 CameraMatrices cameraMatrices(const OrbitCamera& camera, const TerrainBounds& bounds, float aspect);
+
+// The Adaptive mesh error (metres) that projects to at most `pixels` pixels at the terrain point nearest to
+// the eye of the resolved `camera`, for a viewport `viewportHeight` pixels tall. Never below 0.1 m.
+float adaptiveErrorMetres(const OrbitCamera& camera, const TerrainBounds& bounds, float aspect,
+                          std::uint32_t viewportHeight, float pixels);
 
 // Unit vector from the target towards the eye for yaw/pitch in degrees (yaw 0: eye to the south).
 glm::vec3 orbitDirection(float yawDegrees, float pitchDegrees);

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "render/camera.hpp"
 #include "render/context.hpp"
 #include "render/render_target.hpp"
 #include "render/terrain_renderer.hpp"
@@ -18,7 +19,15 @@ namespace orogen::render {
 RenderResult renderOffscreen(const Context& ctx, const Heightmap& map, const RenderRequest& request) {
   RenderResult result;
   TerrainRenderer renderer(ctx);
-  const TerrainUploadStats up = renderer.setTerrain(map, request.mesh, request.view.exaggeration);
+  MeshOptions mesh = request.mesh;
+  if (mesh.mode == MeshOptions::Mode::Adaptive && mesh.maxErrorMetres <= 0.0f) {
+    const float aspect = float(request.width) / float(std::max(request.height, 1u));
+    const TerrainBounds b = terrainBounds(map, request.view.exaggeration);
+    mesh.maxErrorMetres = adaptiveErrorMetres(resolveCamera(request.view.camera, b, aspect), b, aspect, request.height,
+                                              request.maxErrorPixels);
+  }
+  result.meshErrorMetres = mesh.mode == MeshOptions::Mode::Adaptive ? mesh.maxErrorMetres : 0.0f;
+  const TerrainUploadStats up = renderer.setTerrain(map, mesh, request.view.exaggeration);
   result.meshMs = up.meshMs;
   result.uploadMs = up.uploadMs;
   result.triangles = up.triangles;

@@ -22,7 +22,8 @@ struct Image {
 struct RenderRequest {
   std::uint32_t width = 1280, height = 720;
   ViewSettings view;
-  MeshOptions mesh;
+  MeshOptions mesh;  // Adaptive with maxErrorMetres <= 0: adaptiveErrorMetres(view, maxErrorPixels)
+  float maxErrorPixels = kDefaultMaxErrorPixels;
   int frames = 1;  // draws the frame this many times and reports the fastest (timing runs)
 };
 
@@ -32,6 +33,7 @@ struct RenderResult {
   double uploadMs = 0.0;  // textures + mesh upload
   double renderMs = 0.0;  // one frame: record + submit + wait (fastest of `frames`), no readback
   std::size_t triangles = 0;
+  float meshErrorMetres = 0.0f;  // Adaptive: the bound used
 };
 
 // Uploads `map`, draws it into an offscreen target of the requested size and reads it back.

@@ -26,12 +26,16 @@ struct MeshOptions {
   enum class Mode { Adaptive, Grid, Full };
   Mode mode = Mode::Adaptive;
   int gridResolution = 0;       // Grid: samples along X, in [2, width]
-  float maxErrorMetres = 0.0f;  // Adaptive: max vertical error in displayed metres; <= 0: kDefaultMaxError
+  // Adaptive: max vertical error in displayed metres; <= 0: kDefaultMaxErrorMetres. Pick it from the view
+  // with adaptiveErrorMetres() (camera.hpp) so the error stays below a fraction of a pixel.
+  float maxErrorMetres = 0.0f;
   bool operator==(const MeshOptions&) const = default;
 };
 
-// Default Adaptive error bound, in metres of displayed height.
-inline constexpr float kDefaultMaxErrorMetres = 1.0f;
+// Adaptive error bound used when none is given, in metres of displayed height.
+inline constexpr float kDefaultMaxErrorMetres = 4.0f;
+// Default screen-space bound for adaptiveErrorMetres(): the mesh deviates by at most this many pixels.
+inline constexpr float kDefaultMaxErrorPixels = 0.6f;
 
 // Parses "--mesh-resolution" values: "auto" (Adaptive), "full", or N (Grid, N >= 2).
 Result<MeshOptions> parseMeshResolution(const std::string& text);

@@ -214,7 +214,9 @@ TerrainBounds TerrainRenderer::bounds(float exaggeration) const {
   if (y1 - y0 < 1e-3f) y1 = y0 + 1e-3f;
   const float spacing = mapWidth_ > 1 ? float(extent_.sizeMetres) / float(mapWidth_ - 1) : 1.0f;
   const float hx = 0.5f * float(extent_.sizeMetres), hz = 0.5f * spacing * float(std::max(mapHeight_ - 1, 1));
-  return {{-hx, y0, -hz}, {hx, y1, hz}};
+  TerrainBounds b{{-hx, y0, -hz}, {hx, y1, hz}, fitPoints_};
+  for (glm::vec3& p : b.fitPoints) p.y *= scale;
+  return b;
 }
 
 OrbitCamera TerrainRenderer::resolvedCamera(const ViewSettings& view, float aspect) const {
@@ -282,6 +284,7 @@ TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, MeshData me
   const auto [mn, mx] = std::minmax_element(map.data().begin(), map.data().end());
   minHeight_ = *mn;
   maxHeight_ = *mx;
+  fitPoints_ = terrainFitPoints(map);
 
   const bool sameTopology = !sizeChanged && mesh.vertices == mesh_.vertices && mesh.indices == mesh_.indices;
   const VkDeviceSize texBytes = map.sampleCount() * sizeof(float) * 3;
@@ -289,7 +292,9 @@ TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, MeshData me
   const VkDeviceSize iBytes = sameTopology ? 0 : mesh.indices.size() * sizeof(std::uint32_t);
   const VkDeviceSize vOffset = (texBytes + 15) & ~VkDeviceSize(15);
   const VkDeviceSize iOffset = (vOffset + vBytes + 15) & ~VkDeviceSize(15);
-  GpuBuffer staging(ctx_, iOffset + iBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+  if (staging_.size() < iOffset + iBytes)
+    staging_ = GpuBuffer(ctx_, iOffset + iBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+  GpuBuffer& staging = staging_;
   if (!sameTopology) {
     std::memcpy(static_cast<std::uint8_t*>(staging.mapped()) + vOffset, mesh.vertices.data(), vBytes);
     std::memcpy(static_cast<std::uint8_t*>(staging.mapped()) + iOffset, mesh.indices.data(), iBytes);

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <map>
 #include <utility>
+#include <vector>
 
 #include "core/heightmap.hpp"
 #include "core/view_settings.hpp"
@@ -95,10 +96,12 @@ class TerrainRenderer {
   GpuBuffer uniforms_;
   GpuImage heights_, gradients_;
   GpuBuffer vertices_, indices_;
+  GpuBuffer staging_;  // kept between uploads (grows)
   MeshData mesh_;
   WorldExtent extent_;
   int mapWidth_ = 0, mapHeight_ = 0;
   float minHeight_ = 0.0f, maxHeight_ = 0.0f;
+  std::vector<glm::vec3> fitPoints_;  // normalised heights (terrainFitPoints)
 };
 
 }  // namespace orogen::render

@@ -126,6 +126,7 @@ TEST(Render, OutputHasExactlyTheRequestedSize) {
 TEST(Render, AdaptiveMeshIsCloseToTheFullMesh) {
   const Heightmap map = syntheticTerrain(257);
   RenderRequest r = request(ViewSettings{}, 320, 180);
+  r.maxErrorPixels = 0.3f;  // pixels are big at this size: the budget of the 1280x720 target, in metres
   const RenderResult adaptive = renderOffscreen(context(), map, r);
   r.mesh.mode = MeshOptions::Mode::Full;
   const RenderResult full = renderOffscreen(context(), map, r);

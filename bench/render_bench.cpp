@@ -1,0 +1,148 @@
+// Renderer benchmarks on whatever Vulkan device is chosen (lavapipe here):
+//   BM_BuildViewMesh       CPU RTIN build of the 1025² view mesh
+//   BM_RebuildAndUpload    build + upload (textures, vertex/index buffers through staging), as on each edit
+//   BM_Frame/adaptive|full one 1280x720 frame of the default view (counters: triangles; rmse vs full)
+// Terrain: the alpine preset's stack (ridged 8 octaves + fbm 0.3 added, 12 km, 3000 m) when those node
+// types exist (and OROGEN_BENCH_SYNTHETIC is unset), else a synthetic stand-in.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+
+#include "core/evaluator.hpp"
+#include "render/camera.hpp"
+#include "render/context.hpp"
+#include "render/headless.hpp"
+#include "render/render_target.hpp"
+#include "render/terrain_renderer.hpp"
+
+namespace {
+using namespace orogen;
+using namespace orogen::render;
+
+Heightmap syntheticTerrain(int size) {
+  Heightmap map(size, size, WorldExtent{12000.0, 3000.0});
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const double u = double(x) / (size - 1), v = double(y) / (size - 1);
+      double h = 0.3, amp = 0.25, f = 3.0;
+      for (int o = 0; o < 8; ++o, amp *= 0.5, f *= 2.03) h += amp * std::sin(u * f + o) * std::sin(v * f * 1.1 + 2 * o);
+      map.at(x, y) = float(h);
+    }
+  return map;
+}
+
+const Heightmap& terrain() {
+  static const Heightmap map = [] {
+    Document d;
+    d.terrain.width = d.terrain.height = 1025;
+    d.terrain.sizeMetres = 12000.0;
+    d.terrain.maxHeightMetres = 3000.0;
+    bool ok = !std::getenv("OROGEN_BENCH_SYNTHETIC") && d.addNode("ridged").ok() && d.applySetting("ridged.octaves=8").ok() && d.addNode("fbm").ok() &&
+              d.applySetting("fbm.blend=add").ok() && d.applySetting("fbm.weight=0.3").ok();
+    if (ok) {
+      auto r = evaluate(d);
+      if (r.ok()) return Heightmap(*r->heightmap);
+    }
+    std::fprintf(stderr, "render_bench: ridged/fbm nodes unavailable, using a synthetic terrain\n");
+    return syntheticTerrain(1025);
+  }();
+  return map;
+}
+
+// The Adaptive error the default 1280x720 view uses (as renderOffscreen / `orogen render` pick it).
+MeshOptions defaultViewMesh(const Heightmap& map) {
+  const ViewSettings view;
+  const TerrainBounds b = terrainBounds(map, view.exaggeration);
+  const float aspect = 1280.0f / 720.0f;
+  MeshOptions m;
+  m.maxErrorMetres = adaptiveErrorMetres(resolveCamera(view.camera, b, aspect), b, aspect, 720, kDefaultMaxErrorPixels);
+  return m;
+}
+
+Context* context() {
+  static std::unique_ptr<Context> ctx = [] {
+    ContextOptions o;
+    auto r = Context::create(o);
+    if (!r) {
+      std::fprintf(stderr, "render_bench: %s\n", r.error().describe().c_str());
+      return std::unique_ptr<Context>();
+    }
+    return std::move(r.value());
+  }();
+  return ctx.get();
+}
+
+void BM_BuildViewMesh(benchmark::State& state) {
+  const Heightmap& map = terrain();
+  std::size_t tris = 0;
+  for (auto _ : state) {
+    MeshData m = buildTerrainMesh(map, defaultViewMesh(map));
+    tris = m.triangleCount();
+    benchmark::DoNotOptimize(m);
+  }
+  state.counters["triangles"] = double(tris);
+}
+BENCHMARK(BM_BuildViewMesh)->Unit(benchmark::kMillisecond);
+
+void BM_RebuildAndUpload(benchmark::State& state) {
+  Context* ctx = context();
+  if (!ctx) return state.SkipWithError("no Vulkan device");
+  const Heightmap& map = terrain();
+  Heightmap other = map;  // alternate two terrains so the topology really changes every time
+  for (float& h : other.data()) h *= 0.9f;
+  TerrainRenderer r(*ctx);
+  int i = 0;
+  for (auto _ : state) {
+    const TerrainUploadStats s = r.setTerrain((i++ & 1) ? other : map, defaultViewMesh(map), 1.0f);
+    benchmark::DoNotOptimize(s);
+  }
+}
+BENCHMARK(BM_RebuildAndUpload)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Frame(benchmark::State& state) {
+  Context* ctx = context();
+  if (!ctx) return state.SkipWithError("no Vulkan device");
+  const bool full = state.range(0) == 1;
+  const Heightmap& map = terrain();
+  TerrainRenderer r(*ctx);
+  MeshOptions mesh = defaultViewMesh(map);
+  if (full) mesh.mode = MeshOptions::Mode::Full;
+  if (state.range(1) > 0) mesh.maxErrorMetres = float(state.range(1));  // 0: the default view's bound
+  state.counters["error_m"] = mesh.maxErrorMetres;
+  r.setTerrain(map, mesh, 1.0f);
+  OffscreenTarget target(*ctx, 1280, 720);
+  const ViewSettings view;
+  for (auto _ : state) ctx->submitAndWait([&](VkCommandBuffer cmd) { r.record(cmd, target.target(), view); });
+  state.counters["triangles"] = double(r.triangleCount());
+  if (!full) {
+    static Image reference;
+    RenderRequest req;
+    req.mesh.mode = MeshOptions::Mode::Full;
+    if (reference.rgba.empty()) reference = renderOffscreen(*ctx, map, req).image;
+    const Image mine{1280, 720, target.readback()};
+    state.counters["rmse_vs_full"] = rmse(mine, reference);
+  }
+  state.SetLabel(full ? "full" : "adaptive");
+}
+BENCHMARK(BM_Frame)->Args({0, 0})->Args({1, 0})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+
+}  // namespace
+
+namespace {
+// Fixed per-frame cost (fragment shading, clears) with a 2-triangle flat terrain filling about the same area.
+void BM_FrameFlat(benchmark::State& state) {
+  orogen::render::Context* ctx = context();
+  if (!ctx) return state.SkipWithError("no Vulkan device");
+  orogen::Heightmap map(1025, 1025, orogen::WorldExtent{12000.0, 3000.0}, 0.3f);
+  orogen::render::TerrainRenderer r(*ctx);
+  r.setTerrain(map, orogen::render::MeshOptions{}, 1.0f);
+  orogen::render::OffscreenTarget target(*ctx, 1280, 720);
+  orogen::ViewSettings view;
+  view.smoothNormals = state.range(0) == 1;
+  for (auto _ : state) ctx->submitAndWait([&](VkCommandBuffer cmd) { r.record(cmd, target.target(), view); });
+}
+BENCHMARK(BM_FrameFlat)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+}  // namespace
