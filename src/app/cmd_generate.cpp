@@ -1,38 +1,263 @@
-// orogen generate: evaluate a terrain and export it.
+// orogen generate: evaluate a terrain and export heightmaps, normal/colour maps and meshes.
 #include <CLI/CLI.hpp>
+#include <unistd.h>
 
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "app/commands.hpp"
-#include "core/terrain_size.hpp"
+#include "app/document_args.hpp"
+#include "core/evaluator.hpp"
+#include "core/parallel.hpp"
+#include "io/export.hpp"
+#include "io/project.hpp"
 
 namespace orogen::app {
+namespace fs = std::filesystem;
 namespace {
+
 struct GenerateArgs {
-  std::string project;
-  std::string preset;
-  std::string size;
+  DocumentArgs doc;
   std::string output;
+  std::string normalMap;
+  std::string normalConvention = "opengl";
+  std::string colourMap;
+  bool colourMapLit = false;
+  int bits = 0;
+  std::string normalise = "minmax";
+  bool bigEndian = false;
+  bool flipY = false;
+  int meshResolution = 0;
+  int pngCompression = 1;
+  bool noSidecar = false;
+  bool stats = false;
+  std::string saveProject;
 };
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// "\rgenerating  42%" on stderr once the work has taken over a second, only when stderr is a terminal.
+class ProgressLine {
+ public:
+  explicit ProgressLine(std::string label) : label_(std::move(label)), enabled_(::isatty(2) == 1) {}
+  ~ProgressLine() { clear(); }
+  void update(float fraction) {
+    if (!enabled_) return;
+    const double elapsed = msSince(start_);
+    if (elapsed < 1000.0) return;
+    const int pct = std::clamp(int(fraction * 100.0f), 0, 100);
+    if (pct == last_.load(std::memory_order_relaxed)) return;
+    std::lock_guard lock(mutex_);
+    if (pct <= last_) return;
+    last_ = pct;
+    std::fprintf(stderr, "\r%s %3d%%", label_.c_str(), pct);
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  void setLabel(std::string label) {
+    std::lock_guard lock(mutex_);
+    label_ = std::move(label);
+    last_ = -1;
+  }
+  void clear() {
+    std::lock_guard lock(mutex_);
+    if (shown_) std::fprintf(stderr, "\r\033[K");
+    shown_ = false;
+  }
+
+ private:
+  std::string label_;
+  bool enabled_;
+  Clock::time_point start_ = Clock::now();
+  std::mutex mutex_;
+  std::atomic<int> last_{-1};
+  bool shown_ = false;
+};
+
+Status checkWritable(const std::string& flag, const std::string& file) {
+  const fs::path p(file);
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    return Error(flag + " " + file + ": folder " + dir.string() + " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0) return Error(flag + " " + file + ": folder " + dir.string() + " is not writable");
+  if (fs::is_directory(p, ec)) return Error(flag + " " + file + ": is a folder");
+  return {};
+}
+
+int run(const GenerateArgs& a) {
+  // Check everything that can be checked before spending time on evaluation.
+  auto loaded = buildDocument(a.doc);
+  if (!loaded) return reportError(loaded.error());
+  if (a.output.empty() && a.normalMap.empty() && a.colourMap.empty() && a.saveProject.empty())
+    return reportError(Error::usage("nothing to write: give -o OUT.{png,tif,exr,r16,raw,asc,obj,glb}"));
+  io::HeightExportOptions opt;
+  opt.bits = a.bits;
+  opt.bigEndian = a.bigEndian;
+  opt.flipY = a.flipY;
+  opt.meshResolution = a.meshResolution;
+  opt.pngCompression = a.pngCompression;
+  opt.sidecar = !a.noSidecar;
+  if (a.normalise == "minmax") {
+    opt.normalisation = io::Normalisation::MinMax;
+  } else if (a.normalise == "range") {
+    opt.normalisation = io::Normalisation::Range;
+  } else {
+    return reportError(Error::usage("--normalise " + a.normalise + ": must be minmax or range"));
+  }
+  if (a.normalConvention != "opengl" && a.normalConvention != "directx")
+    return reportError(Error::usage("--normal-convention " + a.normalConvention + ": must be opengl or directx"));
+  if (a.pngCompression < 0 || a.pngCompression > 9)
+    return reportError(Error::usage("--png-compression " + std::to_string(a.pngCompression) + ": must be between 0 and 9"));
+  if (a.meshResolution < 0 || a.meshResolution == 1 || a.meshResolution > kMaxSize)
+    return reportError(Error::usage("--mesh-resolution " + std::to_string(a.meshResolution) +
+                                    ": must be 0 (full) or between 2 and " + std::to_string(kMaxSize)));
+  if (!a.output.empty()) {
+    auto format = io::exportFormatFor(a.output);
+    if (!format) return reportError(Error::usage("-o " + format.error().message()));
+    const int b = a.bits;
+    const auto f = *format;
+    const bool bitsOk = b == 0 || io::isMeshFormat(f) ||
+                        (f == io::ExportFormat::Png && (b == 8 || b == 16)) ||
+                        (f == io::ExportFormat::Tiff && (b == 16 || b == 32)) ||
+                        (f == io::ExportFormat::Exr && b == 32) || (f == io::ExportFormat::Raw && b == 16) ||
+                        (f == io::ExportFormat::Asc && b == 32);
+    if (!bitsOk)
+      return reportError(Error::usage("--bits " + std::to_string(b) + ": " + std::string(io::exportFormatName(f)) +
+                                      " takes " +
+                                      (f == io::ExportFormat::Png    ? "8 or 16"
+                                       : f == io::ExportFormat::Tiff ? "16 or 32"
+                                       : f == io::ExportFormat::Raw  ? "16"
+                                                                     : "32")));
+    if (a.bigEndian && f != io::ExportFormat::Raw)
+      return reportError(Error::usage("--big-endian applies to .r16/.raw output only"));
+    if (auto st = checkWritable("-o", a.output); !st) return reportError(st.error());
+  }
+  for (const auto& [flag, file] : {std::pair{std::string("--normal-map"), a.normalMap},
+                                   std::pair{std::string("--color-map"), a.colourMap}}) {
+    if (file.empty()) continue;
+    if (io::exportFormatFor(file).ok() && *io::exportFormatFor(file) != io::ExportFormat::Png)
+      return reportError(Error::usage(flag + " " + file + ": must be a .png file"));
+    if (!io::exportFormatFor(file).ok()) return reportError(Error::usage(flag + " " + file + ": must be a .png file"));
+    if (auto st = checkWritable(flag, file); !st) return reportError(st.error());
+  }
+  if (!a.saveProject.empty()) {
+    if (auto st = checkWritable("--save-project", a.saveProject); !st) return reportError(st.error());
+  }
+
+  printWarnings(*loaded);
+  const Document& doc = loaded->document;
+
+  if (!a.saveProject.empty()) {
+    const ViewSettings* view = loaded->view ? &*loaded->view : nullptr;
+    if (auto st = io::saveProject(a.saveProject, doc, view); !st) return reportError(st.error());
+  }
+  if (a.output.empty() && a.normalMap.empty() && a.colourMap.empty()) return 0;
+
+  ProgressLine progress("generating");
+  EvalOptions eo;
+  eo.threads = loaded->threads;
+  eo.progress = [&progress](float f) { progress.update(f); };
+  const auto t0 = Clock::now();
+  auto result = evaluate(doc, eo);
+  const double evaluateMs = msSince(t0);
+  if (!result) {
+    progress.clear();
+    Error err = std::move(result).error();
+    if (err.context().file.empty() && !loaded->source.empty() && !loaded->source.starts_with("preset "))
+      err.inFile(loaded->source);
+    return reportError(err);
+  }
+  const Heightmap& map = *result->heightmap;
+
+  progress.setLabel("exporting");
+  const auto t1 = Clock::now();
+  RowRunner rows(loaded->threads);
+  std::vector<std::string> warnings;
+  std::vector<fs::path> written;
+  const auto fail = [&](const Error& e) {
+    progress.clear();
+    // An export that fails part-way leaves no file of this run behind (each file is already atomic).
+    std::error_code ec;
+    for (const fs::path& p : written) fs::remove(p, ec);
+    return reportError(e);
+  };
+  const auto keep = [&](const fs::path& file, const io::ExportResult& r) {
+    written.push_back(file);
+    if (!r.sidecar.empty()) written.push_back(r.sidecar);
+    warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
+  };
+  if (!a.output.empty()) {
+    auto r = io::exportHeightmap(map, a.output, opt, &rows);
+    if (!r) return fail(r.error());
+    keep(a.output, *r);
+  }
+  if (!a.normalMap.empty()) {
+    auto r = io::exportNormalMap(map, a.normalMap,
+                                 a.normalConvention == "directx" ? io::NormalConvention::DirectX
+                                                                 : io::NormalConvention::OpenGl,
+                                 &rows, opt.sidecar);
+    if (!r) return fail(r.error());
+    keep(a.normalMap, *r);
+  }
+  if (!a.colourMap.empty()) {
+    const ViewSettings view = loaded->view ? *loaded->view : ViewSettings{};
+    auto r = io::exportColourMap(map, a.colourMap, view, a.colourMapLit, &rows, opt.sidecar);
+    if (!r) return fail(r.error());
+    keep(a.colourMap, *r);
+  }
+  const double exportMs = msSince(t1);
+  progress.clear();
+  for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
+
+  if (a.stats) {
+    const double mh = doc.terrain.maxHeightMetres;
+    nlohmann::ordered_json j;
+    j["width"] = map.width();
+    j["height"] = map.height();
+    j["threads"] = rows.threads();
+    j["evaluate_ms"] = std::round(evaluateMs * 1000.0) / 1000.0;
+    j["export_ms"] = std::round(exportMs * 1000.0) / 1000.0;
+    j["min"] = double(result->stats.min) * mh;
+    j["max"] = double(result->stats.max) * mh;
+    j["mean"] = result->stats.mean * mh;
+    std::cout << j.dump() << std::endl;
+  }
+  return 0;
+}
+
 }  // namespace
 
 Subcommand addGenerateCommand(CLI::App& root) {
   auto args = std::make_shared<GenerateArgs>();
-  CLI::App* cmd = root.add_subcommand("generate", "Evaluate a terrain and export heightmaps, maps and meshes");
-  cmd->add_option("project", args->project, "Project file (.xml)");
-  cmd->add_option("--preset", args->preset, "Built-in preset name");
-  cmd->add_option("--size", args->size, "N, WxH or an engine preset (unreal-2017, unity-1025, ...)");
-  cmd->add_option("-o,--output", args->output, "Output file");
-  return {cmd, [args]() -> int {
-            if (!args->size.empty()) {
-              auto size = parseTerrainSize(args->size);
-              if (!size) return reportError(Error::usage("--size " + size.error().message()));
-            }
-            std::cerr << "error: orogen generate is not implemented yet\n";
-            return 2;
-          }};
+  CLI::App* cmd = root.add_subcommand(
+      "generate", "Evaluate a terrain and export heightmaps, normal/colour maps and meshes (see docs/export.md)");
+  addDocumentOptions(*cmd, args->doc);
+  cmd->add_option("-o,--output", args->output, "Output: .png .tif .exr .r16 .raw .asc .obj .glb");
+  cmd->add_option("--bits", args->bits, "Sample depth: PNG 16 (or 8), TIFF 16 or 32 (float metres)");
+  cmd->add_option("--normalise", args->normalise,
+                  "Integer formats: minmax (lowest..highest point, default) or range (0..max height)");
+  cmd->add_flag("--big-endian", args->bigEndian, "RAW/R16: big-endian bytes (Unity 'Mac')");
+  cmd->add_flag("--flip-y", args->flipY, "Write row 0 = south instead of north");
+  cmd->add_option("--mesh-resolution", args->meshResolution, "OBJ/GLB: vertices along X (default: full)");
+  cmd->add_option("--png-compression", args->pngCompression, "PNG zlib level 0-9 (default 1)");
+  cmd->add_option("--normal-map", args->normalMap, "Also write a normal map (.png)");
+  cmd->add_option("--normal-convention", args->normalConvention, "opengl (default) or directx");
+  cmd->add_option("--color-map,--colour-map", args->colourMap, "Also write a colour map (.png) in the renderer's palette");
+  cmd->add_flag("--color-map-lit", args->colourMapLit, "Light the colour map with the view's sun");
+  cmd->add_flag("--no-sidecar", args->noSidecar, "Do not write the NAME.json sidecars");
+  cmd->add_flag("--stats", args->stats, "Print one JSON line of statistics on stdout");
+  cmd->add_option("--save-project", args->saveProject, "Also save the resulting document as a project file");
+  return {cmd, [args]() -> int { return run(*args); }};
 }
 
 }  // namespace orogen::app

@@ -1,5 +1,44 @@
-# orogen_io: project files (tinyxml2), heightmap/image import-export (OpenImageIO), mesh export.
-file(GLOB_RECURSE OROGEN_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(orogen_io STATIC ${OROGEN_IO_SOURCES})
-target_link_libraries(orogen_io PUBLIC orogen_core)
+# orogen_io: project files (tinyxml2), heightmap/image import-export (OpenImageIO), mesh export (tinygltf),
+# JSON sidecars (nlohmann-json), built-in presets (assets/presets/*.xml compiled into the library).
+find_package(PkgConfig REQUIRED)
+# Debian's OpenImageIOTargets.cmake lists /usr/include/opencv4 as an include directory and CMake stops when
+# libopencv-dev is absent: use the pkg-config file instead (see DESIGN.md).
+pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(tinyxml2 REQUIRED IMPORTED_TARGET tinyxml2)
+pkg_check_modules(libpng REQUIRED IMPORTED_TARGET libpng16)
+find_package(nlohmann_json REQUIRED)
+find_package(TinyGLTF REQUIRED)
+
+# Presets: every assets/presets/*.xml becomes a string in presets_embedded.cpp, so the binary works alone.
+file(GLOB OROGEN_PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/presets/*.xml)
+set(OROGEN_PRESETS_CPP ${CMAKE_CURRENT_BINARY_DIR}/gen/presets_embedded.cpp)
+add_custom_command(
+  OUTPUT ${OROGEN_PRESETS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${OROGEN_PRESETS_CPP} "-DFILES=${OROGEN_PRESET_FILES}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_presets.cmake
+  DEPENDS ${OROGEN_PRESET_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_presets.cmake
+  COMMENT "Embedding presets"
+  VERBATIM)
+
+# OpenImageIO lives in a module loaded on first use (io/oiio_plugin.hpp): linked into the executable, its
+# ~250 shared libraries cost ~0.35 s at every start. It lands next to the orogen binary.
+add_library(orogen_oiio MODULE ${CMAKE_CURRENT_SOURCE_DIR}/oiio/oiio_module.cpp)
+target_include_directories(orogen_oiio PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(orogen_oiio PRIVATE PkgConfig::OpenImageIO)
+set_target_properties(orogen_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
+orogen_project_target(orogen_oiio)
+
+file(GLOB OROGEN_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(orogen_io STATIC ${OROGEN_IO_SOURCES} ${OROGEN_PRESETS_CPP})
+target_link_libraries(orogen_io PUBLIC orogen_core
+                      nlohmann_json::nlohmann_json  # the JSON sidecars; the CLI prints --stats with it
+                      PRIVATE PkgConfig::tinyxml2 PkgConfig::libpng TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
+add_dependencies(orogen_io orogen_oiio)
+target_compile_definitions(orogen_io PRIVATE OROGEN_OIIO_MODULE_PATH="$<TARGET_FILE:orogen_oiio>")
+# Presets on disk take precedence over the embedded copies (edit them without rebuilding).
+target_compile_definitions(orogen_io PRIVATE OROGEN_SOURCE_PRESET_DIR="${PROJECT_SOURCE_DIR}/assets/presets")
 orogen_project_target(orogen_io)
+
+install(TARGETS orogen_oiio LIBRARY DESTINATION lib/orogen)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/presets/ DESTINATION share/orogen/presets FILES_MATCHING
+        PATTERN "*.xml")

@@ -1,0 +1,80 @@
+#include "app/document_args.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <charconv>
+#include <iostream>
+
+#include "core/terrain_size.hpp"
+#include "io/image_import.hpp"
+#include "io/presets.hpp"
+#include "io/project.hpp"
+
+namespace orogen::app {
+
+void addDocumentOptions(CLI::App& cmd, DocumentArgs& args) {
+  cmd.add_option("project", args.project, "Project file (.xml)");
+  cmd.add_option("--preset", args.preset, "Built-in preset (default: " + std::string(io::kDefaultPreset) + ")");
+  cmd.add_option("--size", args.size, "N, WxH or an engine preset (unreal-2017, unity-1025, ...)");
+  cmd.add_option("--seed", args.seed, "Global seed (0-4294967295)");
+  cmd.add_option("--set", args.sets, "NODE.KEY=VALUE (node id or unique name); repeatable")
+      ->allow_extra_args(false);
+  cmd.add_option("--threads", args.threads, "Worker threads (default: all cores)");
+}
+
+Result<LoadedDocument> buildDocument(const DocumentArgs& args) {
+  if (!args.project.empty() && !args.preset.empty())
+    return Error::usage("give either a project file or --preset, not both");
+  if (args.threads < 0)
+    return Error::usage("--threads " + std::to_string(args.threads) + ": must be 0 (all cores) or more");
+
+  LoadedDocument out;
+  out.threads = args.threads;
+  Result<io::Project> project = Error("");
+  if (!args.project.empty()) {
+    project = io::loadProject(args.project);
+    out.source = args.project;
+    out.baseDir = std::filesystem::path(args.project).parent_path();
+  } else {
+    const std::string name = args.preset.empty() ? std::string(io::kDefaultPreset) : args.preset;
+    project = io::loadPreset(name);
+    out.source = "preset " + name;
+    if (!project && project.error().kind() == Error::Kind::Usage && project.error().context().file.empty())
+      return Error::usage("--preset " + project.error().message());
+  }
+  if (!project) return std::move(project).error();
+  out.document = std::move(project->document);
+  out.view = project->view;
+  Document& doc = out.document;
+
+  if (!args.size.empty()) {
+    auto size = parseTerrainSize(args.size);
+    if (!size) return Error::usage("--size " + size.error().message());
+    doc.terrain.width = size->width;
+    doc.terrain.height = size->height;
+    if (std::string w = engineSizeWarning(*size); !w.empty()) out.warnings.push_back(w);
+  }
+  if (!args.seed.empty()) {
+    std::uint32_t seed = 0;
+    const char* b = args.seed.data();
+    const char* e = b + args.seed.size();
+    auto [p, ec] = std::from_chars(b, e, seed);
+    if (ec != std::errc() || p != e) return Error::usage("--seed " + args.seed + ": must be a whole number between 0 and 4294967295");
+    doc.terrain.seed = seed;
+  }
+  for (const std::string& s : args.sets) {
+    Status st = doc.applySetting(s);
+    if (!st) {
+      Error err = std::move(st.error());
+      return Error::usage("--set " + s + ": " + err.describe());
+    }
+  }
+  io::registerImageLoader(out.baseDir);
+  return out;
+}
+
+void printWarnings(const LoadedDocument& doc) {
+  for (const std::string& w : doc.warnings) std::cerr << "warning: " << w << "\n";
+}
+
+}  // namespace orogen::app

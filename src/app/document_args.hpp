@@ -1,0 +1,58 @@
+// Flags every terrain-producing command takes (`generate`, `render`), and how they become a Document:
+//   [PROJECT.xml | --preset NAME] [--size N|WxH|engine-preset] [--seed N] [--set NODE.KEY=VALUE]... [--threads N]
+//
+// Usage:
+//   auto args = std::make_shared<DocumentArgs>();
+//   addDocumentOptions(*cmd, *args);
+//   ... in the run callback:
+//   auto doc = buildDocument(*args);
+//   if (!doc) return reportError(doc.error());
+//   printWarnings(*doc);
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/document.hpp"
+#include "core/error.hpp"
+#include "core/view_settings.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace orogen::app {
+
+struct DocumentArgs {
+  std::string project;            // positional PROJECT.xml
+  std::string preset;             // --preset NAME
+  std::string size;               // --size N | WxH | engine preset
+  std::string seed;               // --seed N (text: parsed by buildDocument for a clear message)
+  std::vector<std::string> sets;  // --set NODE.KEY=VALUE, in order
+  int threads = 0;                // --threads N (0 = all cores)
+};
+
+// Declares the flags above on `cmd`. `args` must outlive the parse (keep it in a shared_ptr).
+void addDocumentOptions(CLI::App& cmd, DocumentArgs& args);
+
+struct LoadedDocument {
+  Document document;
+  std::optional<ViewSettings> view;  // from the project file, if it had one
+  std::string source;                // "alps.xml" or "preset fbm", for messages
+  std::filesystem::path baseDir;     // folder relative image paths resolve against
+  int threads = 0;                   // validated --threads (0 = all cores)
+  std::vector<std::string> warnings; // e.g. a size an engine rejects; print with printWarnings()
+};
+
+// Loads the project or preset (the default preset, io::kDefaultPreset, when neither is given), then applies
+// --size, --seed and every --set in order, and registers the image loader for the project's folder.
+// Errors are one line: usage errors (bad flag values, PROJECT and --preset together) exit 2; an unreadable
+// or invalid project file exits 1.
+Result<LoadedDocument> buildDocument(const DocumentArgs& args);
+
+// "warning: ..." lines on stderr.
+void printWarnings(const LoadedDocument& doc);
+
+}  // namespace orogen::app

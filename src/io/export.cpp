@@ -1,0 +1,608 @@
+#include "io/export.hpp"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/normals.hpp"
+#include "core/parallel.hpp"
+#if __has_include("core/shading.hpp")  // TODO(io): drop the guard once core/shading lands everywhere
+#include "core/shading.hpp"
+#define OROGEN_IO_HAVE_SHADING 1
+#endif
+#include "io/atomic_file.hpp"
+#include "io/file_util.hpp"
+#include "io/oiio_plugin.hpp"
+#include "io/png_codec.hpp"
+
+namespace orogen::io {
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+// Runs fn(y0, y1) over all rows, in parallel when a runner is given.
+void eachRow(RowRunner* rows, int h, const std::function<void(int, int)>& fn) {
+  if (rows)
+    rows->forRows(h, fn);
+  else
+    fn(0, h);
+}
+
+struct HeightRange {
+  float lo = 0.0f, hi = 0.0f;  // normalised
+};
+
+HeightRange rangeOf(const Heightmap& map) {
+  HeightRange r{INFINITY, -INFINITY};
+  for (float v : map.data()) {
+    r.lo = std::min(r.lo, v);
+    r.hi = std::max(r.hi, v);
+  }
+  if (!std::isfinite(r.lo) || !std::isfinite(r.hi)) r = {0.0f, 0.0f};
+  return r;
+}
+
+Json baseSidecar(const Heightmap& map, const fs::path& path, std::string_view kind, const HeightRange& r) {
+  const double mh = map.extent().maxHeightMetres;
+  Json j;
+  j["generator"] = "orogen";
+  j["file"] = path.filename().string();
+  j["kind"] = kind;
+  j["width"] = map.width();
+  j["height"] = map.height();
+  j["metres_per_pixel"] = map.spacingMetres();
+  j["size_m"] = {{"x", map.extent().sizeMetres}, {"z", map.depthMetres()}};
+  j["min_height_m"] = double(r.lo) * mh;
+  j["max_height_m"] = double(r.hi) * mh;
+  j["max_height_setting_m"] = mh;
+  return j;
+}
+
+Status writeSidecar(const fs::path& path, const Json& j, ExportResult& result) {
+  const fs::path side = sidecarPath(path);
+  const std::string text = j.dump(2) + "\n";
+  OROGEN_TRY(writeFileAtomically(side, [&](std::ostream& out) -> Status {
+    out.write(text.data(), std::streamsize(text.size()));
+    return {};
+  }));
+  result.sidecar = side;
+  return {};
+}
+
+enum class Sample { UInt8, UInt16, Float };
+
+// Writes an image to the temporary path the atomic writer gives us: PNG with libpng, the rest through the
+// OpenImageIO module. `format`: "png", "tiff" or "openexr".
+Status writeImage(const fs::path& path, std::string_view format, int w, int h, int channels, Sample sample,
+                  const void* pixels, int pngCompression = 1) {
+  return writePathAtomically(path, [&](const fs::path& tmp) -> Status {
+    if (format == "png")
+      return writePng(tmp, w, h, channels, sample == Sample::UInt8 ? 8 : 16, pixels, {pngCompression});
+    const OiioSample s = sample == Sample::UInt8 ? OiioSample::UInt8
+                         : sample == Sample::UInt16 ? OiioSample::UInt16 : OiioSample::Float;
+    return oiioWrite(tmp, std::string(format).c_str(), w, h, channels, s, pixels, "zip");
+  });
+}
+
+std::size_t rowIndex(int y, int h, bool flip) { return std::size_t(flip ? h - 1 - y : y); }
+
+struct IntegerEncoding {
+  double lo = 0.0, hi = 1.0;  // normalised heights that map to 0 and the format's maximum
+  std::string mode;
+};
+
+IntegerEncoding integerEncoding(const HeightRange& r, Normalisation n) {
+  if (n == Normalisation::Range) return {0.0, 1.0, "range"};
+  return {double(r.lo), double(r.hi), "minmax"};
+}
+
+// Heights -> unsigned integers 0..maxValue. Returns the number of clipped samples.
+template <class T>
+std::size_t encodeIntegers(const Heightmap& map, const IntegerEncoding& e, double maxValue, bool flip,
+                           std::vector<T>& out, RowRunner* rows) {
+  const int w = map.width(), h = map.height();
+  out.resize(map.sampleCount());
+  const double span = e.hi - e.lo;
+  const float scale = span > 0.0 ? float(maxValue / span) : 0.0f;
+  const float lo = float(e.lo);
+  const float top = float(maxValue);
+  std::vector<std::size_t> clipped(std::size_t(h), 0);
+  eachRow(rows, h, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* src = map.row(y);
+      T* dst = out.data() + rowIndex(y, h, flip) * std::size_t(w);
+      std::size_t c = 0;
+      for (int x = 0; x < w; ++x) {
+        float v = (src[x] - lo) * scale + 0.5f;
+        c += (v < 0.0f) | (v > top + 1.0f);
+        v = std::clamp(v, 0.0f, top);
+        dst[x] = T(v);
+      }
+      clipped[std::size_t(y)] = c;
+    }
+  });
+  std::size_t total = 0;
+  for (std::size_t c : clipped) total += c;
+  return total;
+}
+
+void addEngineScales(Json& j, const Heightmap& map, const IntegerEncoding& e, double maxValue) {
+  const double mh = map.extent().maxHeightMetres;
+  const double loM = e.lo * mh, hiM = e.hi * mh;
+  const double rangeM = hiM - loM;
+  // Unreal: height_cm = location_z + (v - 32768) * z_scale / 128, for 16-bit v.
+  const double zScale = rangeM * 12800.0 / 65535.0;
+  if (maxValue == 65535.0) {
+    j["unreal"] = {{"z_scale", zScale},
+                   {"xy_scale", map.spacingMetres() * 100.0},
+                   {"location_z_cm", loM * 100.0 + 32768.0 * zScale / 128.0}};
+  }
+  // Unity: height = v / max * terrain height, placed at position y.
+  j["unity"] = {{"terrain_width_m", map.extent().sizeMetres},
+                {"terrain_length_m", map.depthMetres()},
+                {"terrain_height_m", rangeM},
+                {"position_y_m", loM},
+                {"heightmap_resolution", map.width()}};
+}
+
+// Rows of text produced in parallel, then written in order.
+Status writeTextRows(const fs::path& path, const std::string& header, int rowCount,
+                     const std::function<void(int, std::string&)>& row, RowRunner* rows,
+                     const std::string& footer = {}) {
+  std::vector<std::string> texts(static_cast<std::size_t>(rowCount));
+  eachRow(rows, rowCount, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) row(y, texts[std::size_t(y)]);
+  });
+  if (rows && rows->cancelled()) return Error::cancelled();
+  return writeFileAtomically(path, [&](std::ostream& out) -> Status {
+    out.write(header.data(), std::streamsize(header.size()));
+    for (const std::string& t : texts) out.write(t.data(), std::streamsize(t.size()));
+    out.write(footer.data(), std::streamsize(footer.size()));
+    return {};
+  });
+}
+
+void appendFloat(std::string& s, float v) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  s.append(buf, r.ptr);
+}
+void appendUint(std::string& s, std::uint64_t v) {
+  char buf[24];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  s.append(buf, r.ptr);
+}
+
+Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, ExportFormat format,
+                                  const HeightExportOptions& opt, RowRunner* rows) {
+  ExportResult result;
+  const HeightRange range = rangeOf(map);
+  const int w = map.width(), h = map.height();
+  const double mh = map.extent().maxHeightMetres;
+  const std::string_view fmtName = exportFormatName(format);
+  int bits = opt.bits;
+  if (bits == 0) bits = format == ExportFormat::Exr ? 32 : 16;
+  const auto badBits = [&](std::string_view allowed) {
+    return Error::usage(std::string(fmtName) + " cannot store " + std::to_string(bits) + "-bit heights (allowed: " +
+                        std::string(allowed) + ")");
+  };
+  switch (format) {
+    case ExportFormat::Png: if (bits != 8 && bits != 16) return badBits("8, 16"); break;
+    case ExportFormat::Tiff: if (bits != 16 && bits != 32) return badBits("16, 32"); break;
+    case ExportFormat::Exr: if (bits != 32) return badBits("32"); break;
+    case ExportFormat::Raw: if (bits != 16) return badBits("16"); break;
+    case ExportFormat::Asc: if (bits != 32 && opt.bits != 0) return badBits("32 (text, metres)"); break;
+    default: break;
+  }
+  if (format == ExportFormat::Asc) bits = 32;
+  Json j = baseSidecar(map, path, "heightmap", range);
+  j["format"] = fmtName;
+  j["orientation"] = {{"row0", opt.flipY ? "south" : "north"}, {"column0", "west"}};
+
+  const bool isFloat = bits == 32;
+  if (isFloat) {
+    j["sample_type"] = format == ExportFormat::Asc ? "text" : "float32";
+    j["normalisation"] = {{"mode", "metres"}};
+    if (format == ExportFormat::Asc) {
+      const double cell = map.spacingMetres();
+      char buf[32];
+      auto r = std::to_chars(buf, buf + sizeof buf, cell);
+      const std::string header = "ncols " + std::to_string(w) + "\nnrows " + std::to_string(h) +
+                                 "\nxllcenter 0\nyllcenter 0\ncellsize " + std::string(buf, r.ptr) +
+                                 "\nNODATA_value -9999\n";
+      OROGEN_TRY(writeTextRows(path, header, h, [&](int y, std::string& s) {
+        const float* src = map.row(int(rowIndex(y, h, opt.flipY)));
+        s.reserve(std::size_t(w) * 10);
+        for (int x = 0; x < w; ++x) {
+          if (x) s += ' ';
+          appendFloat(s, float(double(src[x]) * mh));
+        }
+        s += '\n';
+      }, rows));
+    } else {
+      std::vector<float> metres(map.sampleCount());
+      eachRow(rows, h, [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+          const float* src = map.row(y);
+          float* dst = metres.data() + rowIndex(y, h, opt.flipY) * std::size_t(w);
+          for (int x = 0; x < w; ++x) dst[x] = float(double(src[x]) * mh);
+        }
+      });
+      OROGEN_TRY(writeImage(path, format == ExportFormat::Exr ? "openexr" : "tiff", w, h, 1, Sample::Float,
+                            metres.data()));
+    }
+  } else {
+    const double maxValue = bits == 8 ? 255.0 : 65535.0;
+    const IntegerEncoding enc = integerEncoding(range, opt.normalisation);
+    j["sample_type"] = bits == 8 ? "uint8" : "uint16";
+    j["normalisation"] = {{"mode", enc.mode},
+                          {"value_min", 0},
+                          {"value_max", maxValue},
+                          {"height_at_value_min_m", enc.lo * mh},
+                          {"height_at_value_max_m", enc.hi * mh}};
+    if (format == ExportFormat::Raw) j["byte_order"] = opt.bigEndian ? "big-endian" : "little-endian";
+    std::size_t clipped = 0;
+    if (bits == 8) {
+      std::vector<std::uint8_t> px;
+      clipped = encodeIntegers(map, enc, maxValue, opt.flipY, px, rows);
+      OROGEN_TRY(writeImage(path, "png", w, h, 1, Sample::UInt8, px.data(), opt.pngCompression));
+    } else {
+      std::vector<std::uint16_t> px;
+      clipped = encodeIntegers(map, enc, maxValue, opt.flipY, px, rows);
+      if (format == ExportFormat::Raw) {
+        const bool swap = opt.bigEndian;  // the file order; this build runs on little-endian x86-64/arm64
+        if (swap)
+          for (auto& v : px) v = std::uint16_t((v >> 8) | (v << 8));
+        OROGEN_TRY(writeFileAtomically(path, [&](std::ostream& out) -> Status {
+          out.write(reinterpret_cast<const char*>(px.data()), std::streamsize(px.size() * 2));
+          return {};
+        }));
+      } else {
+        OROGEN_TRY(writeImage(path, format == ExportFormat::Png ? "png" : "tiff", w, h, 1, Sample::UInt16,
+                              px.data(), opt.pngCompression));
+      }
+    }
+    if (clipped)
+      result.warnings.push_back(std::to_string(clipped) + " samples lie outside 0.." +
+                                std::to_string(int(mh)) + " m and were clipped in " + path.filename().string() +
+                                " (use the default minmax normalisation to keep them)");
+    addEngineScales(j, map, enc, maxValue);
+  }
+  j["bits"] = bits;
+  if (opt.sidecar) OROGEN_TRY(writeSidecar(path, j, result));
+  return result;
+}
+
+struct MeshData {
+  int w = 0, h = 0;
+  std::vector<float> positions;  // xyz per vertex
+  std::vector<float> normals;
+  std::vector<float> uvs;        // glTF convention: v = 0 at the north edge
+  float minP[3] = {0, 0, 0}, maxP[3] = {0, 0, 0};
+};
+
+MeshData buildMesh(const Heightmap& full, int resolution, RowRunner* rows) {
+  Heightmap resampled;
+  const Heightmap* map = &full;
+  if (resolution >= 2 && resolution != full.width()) {
+    const int rw = std::min(resolution, kMaxSize);
+    const int rh = std::clamp(int(std::lround(double(full.height() - 1) * double(rw - 1) / double(full.width() - 1))) + 1,
+                              kMinSize, kMaxSize);
+    resampled = full.resampled(rw, rh);
+    map = &resampled;
+  }
+  MeshData m;
+  m.w = map->width();
+  m.h = map->height();
+  const std::size_t n = map->sampleCount();
+  m.positions.resize(n * 3);
+  m.uvs.resize(n * 2);
+  const auto normals = computeNormals(*map, 1.0f, rows);
+  m.normals.resize(n * 3);
+  const double sp = map->spacingMetres();
+  const double halfX = map->extent().sizeMetres / 2.0, halfZ = map->depthMetres() / 2.0;
+  const double mh = map->extent().maxHeightMetres;
+  eachRow(rows, m.h, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* src = map->row(y);
+      for (int x = 0; x < m.w; ++x) {
+        const std::size_t i = std::size_t(y) * std::size_t(m.w) + std::size_t(x);
+        m.positions[i * 3 + 0] = float(double(x) * sp - halfX);
+        m.positions[i * 3 + 1] = float(double(src[x]) * mh);
+        m.positions[i * 3 + 2] = float(double(y) * sp - halfZ);
+        std::memcpy(&m.normals[i * 3], normals[i].data(), sizeof(float) * 3);
+        m.uvs[i * 2 + 0] = float(double(x) / double(m.w - 1));
+        m.uvs[i * 2 + 1] = float(double(y) / double(m.h - 1));
+      }
+    }
+  });
+  const HeightRange r = rangeOf(*map);
+  m.minP[0] = float(-halfX);
+  m.maxP[0] = float(double(m.w - 1) * sp - halfX);
+  m.minP[1] = float(double(r.lo) * mh);
+  m.maxP[1] = float(double(r.hi) * mh);
+  m.minP[2] = float(-halfZ);
+  m.maxP[2] = float(double(m.h - 1) * sp - halfZ);
+  return m;
+}
+
+Status writeObj(const MeshData& m, const fs::path& path, RowRunner* rows) {
+  const std::string header = "# Orogen terrain mesh: metres, +Y up, +X east, +Z south\no terrain\n";
+  // Vertex lines for each row, then face lines for each row of quads.
+  const int faceRows = m.h - 1;
+  return writeTextRows(path, header, m.h + faceRows, [&](int r, std::string& s) {
+    if (r < m.h) {
+      s.reserve(std::size_t(m.w) * 90);
+      for (int x = 0; x < m.w; ++x) {
+        const std::size_t i = std::size_t(r) * std::size_t(m.w) + std::size_t(x);
+        s += "v ";
+        appendFloat(s, m.positions[i * 3]);
+        s += ' ';
+        appendFloat(s, m.positions[i * 3 + 1]);
+        s += ' ';
+        appendFloat(s, m.positions[i * 3 + 2]);
+        s += "\nvn ";
+        appendFloat(s, m.normals[i * 3]);
+        s += ' ';
+        appendFloat(s, m.normals[i * 3 + 1]);
+        s += ' ';
+        appendFloat(s, m.normals[i * 3 + 2]);
+        s += "\nvt ";
+        appendFloat(s, m.uvs[i * 2]);
+        s += ' ';
+        appendFloat(s, 1.0f - m.uvs[i * 2 + 1]);
+        s += '\n';
+      }
+      return;
+    }
+    const int y = r - m.h;
+    s.reserve(std::size_t(m.w) * 120);
+    const auto corner = [&](std::uint64_t idx) {
+      appendUint(s, idx);
+      s += '/';
+      appendUint(s, idx);
+      s += '/';
+      appendUint(s, idx);
+    };
+    for (int x = 0; x + 1 < m.w; ++x) {
+      const std::uint64_t i00 = std::uint64_t(y) * std::uint64_t(m.w) + std::uint64_t(x) + 1;  // 1-based
+      const std::uint64_t i10 = i00 + 1, i01 = i00 + std::uint64_t(m.w), i11 = i01 + 1;
+      s += "f ";
+      corner(i00);
+      s += ' ';
+      corner(i01);
+      s += ' ';
+      corner(i10);
+      s += "\nf ";
+      corner(i10);
+      s += ' ';
+      corner(i01);
+      s += ' ';
+      corner(i11);
+      s += '\n';
+    }
+  }, rows);
+}
+
+Status writeGlb(const MeshData& m, const fs::path& path) {
+  const std::size_t n = std::size_t(m.w) * std::size_t(m.h);
+  const std::size_t quads = std::size_t(m.w - 1) * std::size_t(m.h - 1);
+  const std::size_t bytes = n * (3 + 3 + 2) * 4 + quads * 6 * 4;
+  if (bytes > (std::size_t(1) << 31))
+    return Error::usage("a " + std::to_string(m.w) + "x" + std::to_string(m.h) +
+                        " mesh is too large for .glb (over 2 GiB): choose a lower mesh resolution");
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = "Orogen";
+  tinygltf::Buffer buffer;
+  buffer.data.resize(bytes);
+  unsigned char* p = buffer.data.data();
+  const std::size_t posOff = 0, nrmOff = n * 12, uvOff = n * 24, idxOff = n * 32;
+  std::memcpy(p + posOff, m.positions.data(), n * 12);
+  std::memcpy(p + nrmOff, m.normals.data(), n * 12);
+  std::memcpy(p + uvOff, m.uvs.data(), n * 8);
+  auto* idx = reinterpret_cast<std::uint32_t*>(p + idxOff);
+  std::size_t k = 0;
+  for (int y = 0; y + 1 < m.h; ++y)
+    for (int x = 0; x + 1 < m.w; ++x) {
+      const auto i00 = std::uint32_t(std::size_t(y) * std::size_t(m.w) + std::size_t(x));
+      const auto i10 = i00 + 1, i01 = i00 + std::uint32_t(m.w), i11 = i01 + 1;
+      idx[k++] = i00, idx[k++] = i01, idx[k++] = i10;
+      idx[k++] = i10, idx[k++] = i01, idx[k++] = i11;
+    }
+  model.buffers.push_back(std::move(buffer));
+  const auto view = [&](std::size_t offset, std::size_t length, int target) {
+    tinygltf::BufferView v;
+    v.buffer = 0;
+    v.byteOffset = offset;
+    v.byteLength = length;
+    v.target = target;
+    model.bufferViews.push_back(v);
+    return int(model.bufferViews.size() - 1);
+  };
+  const auto accessor = [&](int bufferView, int componentType, std::size_t count, int type) {
+    tinygltf::Accessor a;
+    a.bufferView = bufferView;
+    a.componentType = componentType;
+    a.count = count;
+    a.type = type;
+    model.accessors.push_back(a);
+    return int(model.accessors.size() - 1);
+  };
+  const int pos = accessor(view(posOff, n * 12, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_FLOAT, n,
+                           TINYGLTF_TYPE_VEC3);
+  model.accessors[std::size_t(pos)].minValues = {m.minP[0], m.minP[1], m.minP[2]};
+  model.accessors[std::size_t(pos)].maxValues = {m.maxP[0], m.maxP[1], m.maxP[2]};
+  const int nrm = accessor(view(nrmOff, n * 12, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_FLOAT, n,
+                           TINYGLTF_TYPE_VEC3);
+  const int uv = accessor(view(uvOff, n * 8, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_FLOAT, n,
+                          TINYGLTF_TYPE_VEC2);
+  const int ind = accessor(view(idxOff, quads * 24, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
+                           TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, quads * 6, TINYGLTF_TYPE_SCALAR);
+  tinygltf::Primitive prim;
+  prim.attributes["POSITION"] = pos;
+  prim.attributes["NORMAL"] = nrm;
+  prim.attributes["TEXCOORD_0"] = uv;
+  prim.indices = ind;
+  prim.mode = TINYGLTF_MODE_TRIANGLES;
+  tinygltf::Mesh mesh;
+  mesh.name = "terrain";
+  mesh.primitives.push_back(prim);
+  model.meshes.push_back(mesh);
+  tinygltf::Node node;
+  node.name = "terrain";
+  node.mesh = 0;
+  model.nodes.push_back(node);
+  tinygltf::Scene scene;
+  scene.nodes = {0};
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+  return writeFileAtomically(path, [&](std::ostream& out) -> Status {
+    tinygltf::TinyGLTF gltf;
+    if (!gltf.WriteGltfSceneToStream(&model, out, false, true)) return Error("cannot encode the glTF mesh");
+    return {};
+  });
+}
+
+Result<ExportResult> exportMesh(const Heightmap& map, const fs::path& path, ExportFormat format,
+                                const HeightExportOptions& opt, RowRunner* rows) {
+  if (opt.meshResolution == 1 || opt.meshResolution < 0 || opt.meshResolution > kMaxSize)
+    return Error::usage("mesh resolution " + std::to_string(opt.meshResolution) + ": must be 0 (full) or between " +
+                        std::to_string(kMinSize) + " and " + std::to_string(kMaxSize));
+  const MeshData m = buildMesh(map, opt.meshResolution, rows);
+  if (format == ExportFormat::Obj)
+    OROGEN_TRY(writeObj(m, path, rows));
+  else
+    OROGEN_TRY(writeGlb(m, path));
+  ExportResult result;
+  Json j = baseSidecar(map, path, "mesh", rangeOf(map));
+  j["format"] = exportFormatName(format);
+  j["vertices"] = {{"x", m.w}, {"z", m.h}, {"count", std::size_t(m.w) * std::size_t(m.h)}};
+  j["triangles"] = std::size_t(m.w - 1) * std::size_t(m.h - 1) * 2;
+  j["mesh_metres_per_vertex"] = map.extent().sizeMetres / double(m.w - 1);
+  j["axes"] = {{"up", "+Y"}, {"east", "+X"}, {"south", "+Z"}, {"units", "metres"}, {"origin", "centre"}};
+  if (opt.sidecar) OROGEN_TRY(writeSidecar(path, j, result));
+  return result;
+}
+
+std::uint8_t unorm8(float v) { return std::uint8_t(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); }
+
+}  // namespace
+
+fs::path sidecarPath(const fs::path& path) {
+  fs::path p = path;
+  p += ".json";
+  return p;
+}
+
+Result<ExportFormat> exportFormatFor(const fs::path& path) {
+  const std::string ext = lowerExtension(path);
+  if (ext == ".png") return ExportFormat::Png;
+  if (ext == ".tif" || ext == ".tiff") return ExportFormat::Tiff;
+  if (ext == ".exr") return ExportFormat::Exr;
+  if (ext == ".r16" || ext == ".raw") return ExportFormat::Raw;
+  if (ext == ".asc") return ExportFormat::Asc;
+  if (ext == ".obj") return ExportFormat::Obj;
+  if (ext == ".glb") return ExportFormat::Glb;
+  return Error::usage(path.string() + ": unknown output extension '" + ext +
+                      "' (known: .png, .tif, .tiff, .exr, .r16, .raw, .asc, .obj, .glb)");
+}
+
+std::string_view exportFormatName(ExportFormat f) {
+  switch (f) {
+    case ExportFormat::Png: return "png";
+    case ExportFormat::Tiff: return "tiff";
+    case ExportFormat::Exr: return "exr";
+    case ExportFormat::Raw: return "raw";
+    case ExportFormat::Asc: return "asc";
+    case ExportFormat::Obj: return "obj";
+    case ExportFormat::Glb: return "glb";
+  }
+  return "?";
+}
+
+bool isMeshFormat(ExportFormat f) { return f == ExportFormat::Obj || f == ExportFormat::Glb; }
+
+Result<ExportResult> exportHeightmap(const Heightmap& map, const fs::path& path, const HeightExportOptions& options,
+                                     RowRunner* rows) {
+  auto format = exportFormatFor(path);
+  if (!format) return std::move(format).error();
+  if (map.empty()) return Error("nothing to export: the heightmap is empty").inFile(path.string());
+  if (options.pngCompression < 0 || options.pngCompression > 9)
+    return Error::usage("PNG compression " + std::to_string(options.pngCompression) + ": must be between 0 and 9");
+  if (isMeshFormat(*format)) return exportMesh(map, path, *format, options, rows);
+  return exportRaster(map, path, *format, options, rows);
+}
+
+Result<ExportResult> exportNormalMap(const Heightmap& map, const fs::path& path, NormalConvention convention,
+                                     RowRunner* rows, bool sidecar) {
+  if (lowerExtension(path) != ".png") return Error::usage(path.string() + ": normal maps are written as .png");
+  const int w = map.width(), h = map.height();
+  const auto normals = computeNormals(map, 1.0f, rows);
+  std::vector<std::uint8_t> px(map.sampleCount() * 3);
+  const float gSign = convention == NormalConvention::OpenGl ? -1.0f : 1.0f;  // world z points south
+  eachRow(rows, h, [&](int y0, int y1) {
+    for (std::size_t i = std::size_t(y0) * std::size_t(w); i < std::size_t(y1) * std::size_t(w); ++i) {
+      const Normal& n = normals[i];
+      px[i * 3 + 0] = unorm8(n[0] * 0.5f + 0.5f);
+      px[i * 3 + 1] = unorm8(gSign * n[2] * 0.5f + 0.5f);
+      px[i * 3 + 2] = unorm8(n[1] * 0.5f + 0.5f);
+    }
+  });
+  OROGEN_TRY(writeImage(path, "png", w, h, 3, Sample::UInt8, px.data()));
+  ExportResult result;
+  Json j = baseSidecar(map, path, "normal-map", rangeOf(map));
+  j["format"] = "png";
+  j["bits"] = 8;
+  j["convention"] = convention == NormalConvention::OpenGl ? "opengl" : "directx";
+  j["channels"] = {{"r", "+X east"},
+                   {"g", convention == NormalConvention::OpenGl ? "north (-Z)" : "south (+Z)"},
+                   {"b", "+Y up"}};
+  j["orientation"] = {{"row0", "north"}, {"column0", "west"}};
+  if (sidecar) OROGEN_TRY(writeSidecar(path, j, result));
+  return result;
+}
+
+Result<ExportResult> exportColourMap(const Heightmap& map, const fs::path& path, const ViewSettings& view, bool lit,
+                                     RowRunner* rows, bool sidecar) {
+  if (lowerExtension(path) != ".png") return Error::usage(path.string() + ": colour maps are written as .png");
+#ifndef OROGEN_IO_HAVE_SHADING
+  (void)view, (void)lit, (void)rows, (void)sidecar;
+  return Error("colour maps need core/shading (not in this build)");
+#else
+  const int w = map.width(), h = map.height();
+  const auto normals = computeNormals(map, view.exaggeration, rows);
+  std::vector<std::uint8_t> px(map.sampleCount() * 3);
+  eachRow(rows, h, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* src = map.row(y);
+      for (int x = 0; x < w; ++x) {
+        const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+        const Rgb c = lit ? shadeSample(view, src[x], normals[i]) : surfaceColour(view, src[x], normals[i]);
+        px[i * 3 + 0] = unorm8(c[0]);
+        px[i * 3 + 1] = unorm8(c[1]);
+        px[i * 3 + 2] = unorm8(c[2]);
+      }
+    }
+  });
+  OROGEN_TRY(writeImage(path, "png", w, h, 3, Sample::UInt8, px.data()));
+  ExportResult result;
+  Json j = baseSidecar(map, path, "colour-map", rangeOf(map));
+  j["format"] = "png";
+  j["bits"] = 8;
+  j["shading"] = kShadingModeNames[std::size_t(view.shading)];
+  j["lit"] = lit;
+  j["orientation"] = {{"row0", "north"}, {"column0", "west"}};
+  if (sidecar) OROGEN_TRY(writeSidecar(path, j, result));
+  return result;
+#endif
+}
+
+}  // namespace orogen::io

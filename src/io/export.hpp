@@ -1,0 +1,76 @@
+// Heightmap, normal-map, colour-map and mesh export. Every file is written atomically (a failed export leaves
+// no partial file and keeps any previous file) and gets a JSON sidecar PATH.json ("x.png" -> "x.png.json")
+// describing size, scale, height range and how to reproduce the terrain at true scale in Unreal and Unity.
+// The user-facing guide is docs/export.md; orientation and units are:
+//
+//   - raster files: row 0 is the north edge (world -Z), column 0 the west edge (world -X), unless flipY;
+//   - integer heights (PNG, 16-bit TIFF, RAW): 0..65535 (or 0..255) spans the terrain's lowest..highest point
+//     (Normalisation::MinMax, the default: full precision) or 0..maxHeightMetres (Normalisation::Range);
+//   - float heights (32-bit TIFF, EXR) and .asc: metres;
+//   - meshes: metres, +Y up, +X east, +Z south, centred on the origin; counter-clockwise front faces seen from
+//     above; UV (0,0) at the north-west corner in glTF (v down) and (0,1) in OBJ (v up).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/heightmap.hpp"
+#include "core/view_settings.hpp"
+
+namespace orogen {
+class RowRunner;
+}
+
+namespace orogen::io {
+
+enum class ExportFormat { Png, Tiff, Exr, Raw, Asc, Obj, Glb };
+
+// From the file extension: .png .tif/.tiff .exr .r16/.raw .asc .obj .glb (case-insensitive). Unknown
+// extensions give a usage error listing the known ones.
+Result<ExportFormat> exportFormatFor(const std::filesystem::path& path);
+std::string_view exportFormatName(ExportFormat f);  // "png", "tiff", ...
+bool isMeshFormat(ExportFormat f);
+
+enum class Normalisation { MinMax, Range };
+
+struct HeightExportOptions {
+  int bits = 0;  // 0: the format's default. PNG: 16 (or 8); TIFF: 16 (or 32 = float metres); EXR: 32; RAW: 16
+  Normalisation normalisation = Normalisation::MinMax;  // integer formats only
+  bool bigEndian = false;     // RAW only (Unity "Mac" byte order)
+  bool flipY = false;         // raster formats: write row 0 = south instead of north
+  int meshResolution = 0;     // meshes: vertices along X (0 = one per sample); Z follows the aspect ratio
+  int pngCompression = 1;     // zlib level 0-9 (1: fast, and heightmaps barely shrink at higher levels)
+  bool sidecar = true;        // write PATH.json
+};
+
+struct ExportResult {
+  std::filesystem::path sidecar;      // empty if none written
+  std::vector<std::string> warnings;  // e.g. samples clipped by Normalisation::Range
+};
+
+// Writes `map` (heights normalised, 1.0 == map.extent().maxHeightMetres) to `path` in the format its
+// extension names. `rows` (optional) parallelises the conversion.
+Result<ExportResult> exportHeightmap(const Heightmap& map, const std::filesystem::path& path,
+                                     const HeightExportOptions& options = {}, RowRunner* rows = nullptr);
+
+enum class NormalConvention { OpenGl, DirectX };  // green = north (OpenGL, +Y up) or south (DirectX)
+
+// 8-bit RGB PNG of world-space normals: R = east, G = north (OpenGL) or south (DirectX), B = up,
+// each mapped from [-1, 1] to [0, 255].
+Result<ExportResult> exportNormalMap(const Heightmap& map, const std::filesystem::path& path,
+                                     NormalConvention convention = NormalConvention::OpenGl,
+                                     RowRunner* rows = nullptr, bool sidecar = true);
+
+// 8-bit RGB PNG with the renderer's palette (core/shading.hpp): unlit surface colour, or lit by the view's
+// sun and ambient when `lit`.
+Result<ExportResult> exportColourMap(const Heightmap& map, const std::filesystem::path& path,
+                                     const ViewSettings& view, bool lit = false, RowRunner* rows = nullptr,
+                                     bool sidecar = true);
+
+// The sidecar path for an export: "x.png" -> "x.png.json".
+std::filesystem::path sidecarPath(const std::filesystem::path& path);
+
+}  // namespace orogen::io

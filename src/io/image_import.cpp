@@ -1,0 +1,210 @@
+#include "io/image_import.hpp"
+
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <list>
+#include <memory>
+#include <mutex>
+
+#include "io/file_util.hpp"
+#include "io/oiio_plugin.hpp"
+
+namespace orogen::io {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(4) << 30;  // 4 GiB
+
+Error tooLarge(const std::string& file, long long w, long long h) {
+  return Error("image is " + std::to_string(w) + "x" + std::to_string(h) + ": heightmaps must be between " +
+               std::to_string(kMinSize) + "x" + std::to_string(kMinSize) + " and " + std::to_string(kMaxSize) +
+               "x" + std::to_string(kMaxSize))
+      .inFile(file);
+}
+
+bool sizeOk(long long w, long long h) { return w >= kMinSize && h >= kMinSize && w <= kMaxSize && h <= kMaxSize; }
+
+Result<Heightmap> loadWithOiio(const fs::path& path) {
+  auto img = oiioRead(path, kMaxSize);
+  if (!img) return std::move(img).error();
+  if (!sizeOk(img->width, img->height)) return tooLarge(path.string(), img->width, img->height);
+  WorldExtent ext;
+  ext.maxHeightMetres = img->isFloat ? 1.0 : 0.0;
+  Heightmap map(img->width, img->height, ext);
+  float* out = map.data().data();
+  for (std::size_t i = 0; i < map.sampleCount(); ++i) out[i] = std::isfinite(img->pixels[i]) ? img->pixels[i] : 0.0f;
+  return map;
+}
+
+Result<Heightmap> loadRaw(const fs::path& path, int w, int h, bool bigEndian) {
+  const std::string file = path.string();
+  auto bytes = readFileBytes(path, kMaxFileBytes);
+  if (!bytes) return std::move(bytes).error();
+  const std::size_t n = bytes->size();
+  if (w <= 0 || h <= 0) {
+    // A square 16-bit grid: side = sqrt(bytes / 2).
+    const auto side = (long long)std::llround(std::sqrt(double(n) / 2.0));
+    if (side * side * 2 != (long long)n)
+      return Error("RAW file of " + std::to_string(n) +
+                   " bytes is not a square 16-bit grid: give its width and height")
+          .inFile(file);
+    w = h = int(std::min<long long>(side, kMaxSize + 1));
+    if (!sizeOk(side, side)) return tooLarge(file, side, side);
+  }
+  if (!sizeOk(w, h)) return tooLarge(file, w, h);
+  const std::size_t samples = std::size_t(w) * std::size_t(h);
+  WorldExtent ext;
+  ext.maxHeightMetres = 0.0;
+  Heightmap map(w, h, ext);
+  float* out = map.data().data();
+  const auto* b = reinterpret_cast<const unsigned char*>(bytes->data());
+  if (n == samples * 2) {
+    for (std::size_t i = 0; i < samples; ++i) {
+      const unsigned v = bigEndian ? (unsigned(b[2 * i]) << 8) | b[2 * i + 1] : (unsigned(b[2 * i + 1]) << 8) | b[2 * i];
+      out[i] = float(double(v) / 65535.0);
+    }
+  } else if (n == samples) {
+    for (std::size_t i = 0; i < samples; ++i) out[i] = float(double(b[i]) / 255.0);
+  } else {
+    return Error("RAW file has " + std::to_string(n) + " bytes; a " + std::to_string(w) + "x" + std::to_string(h) +
+                 " grid needs " + std::to_string(samples * 2) + " (16-bit) or " + std::to_string(samples) +
+                 " (8-bit)")
+        .inFile(file);
+  }
+  return map;
+}
+
+// ESRI ASCII grid: a header (ncols, nrows, xllcorner|xllcenter, yllcorner|yllcenter, cellsize,
+// optional NODATA_value) then nrows lines of ncols numbers, the first line being the north edge.
+Result<Heightmap> loadAsc(const fs::path& path) {
+  const std::string file = path.string();
+  auto bytes = readFileBytes(path, kMaxFileBytes);
+  if (!bytes) return std::move(bytes).error();
+  const char* p = bytes->data();
+  const char* end = p + bytes->size();
+  int line = 1;
+  const auto skipSpace = [&] {
+    while (p < end && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n' || *p == ',')) {
+      if (*p == '\n') ++line;
+      ++p;
+    }
+  };
+  const auto bad = [&](const std::string& what) { return Error("ESRI ASCII grid: " + what).inFile(file, line); };
+  long long ncols = -1, nrows = -1;
+  double cellsize = -1.0, nodata = 0.0;
+  bool hasNodata = false;
+  for (;;) {
+    skipSpace();
+    if (p >= end || !std::isalpha(static_cast<unsigned char>(*p))) break;
+    const char* k = p;
+    while (p < end && (std::isalnum(static_cast<unsigned char>(*p)) || *p == '_')) ++p;
+    std::string key(k, p);
+    std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    skipSpace();
+    double v = 0.0;
+    auto r = std::from_chars(p, end, v);
+    if (r.ec != std::errc() || !std::isfinite(v)) return bad("header '" + key + "' needs a number");
+    p = r.ptr;
+    if (key == "ncols") ncols = (long long)v;
+    else if (key == "nrows") nrows = (long long)v;
+    else if (key == "cellsize") cellsize = v;
+    else if (key == "nodata_value") { nodata = v; hasNodata = true; }
+    else if (key != "xllcorner" && key != "yllcorner" && key != "xllcenter" && key != "yllcenter")
+      return bad("unknown header '" + key + "'");
+  }
+  if (ncols < 0 || nrows < 0) return bad("missing ncols or nrows");
+  if (!sizeOk(ncols, nrows)) return tooLarge(file, ncols, nrows);
+  WorldExtent ext;
+  ext.maxHeightMetres = 1.0;
+  if (cellsize > 0.0 && cellsize * double(ncols - 1) >= 1.0) ext.sizeMetres = cellsize * double(ncols - 1);
+  Heightmap map(int(ncols), int(nrows), ext);
+  float* out = map.data().data();
+  const std::size_t samples = map.sampleCount();
+  std::vector<std::size_t> missing;
+  float lowest = INFINITY;
+  for (std::size_t i = 0; i < samples; ++i) {
+    skipSpace();
+    double v = 0.0;
+    auto r = std::from_chars(p, end, v);
+    if (r.ec != std::errc())
+      return bad(p >= end ? "file ends after " + std::to_string(i) + " of " + std::to_string(samples) + " values"
+                          : "expected a number");
+    p = r.ptr;
+    if ((hasNodata && v == nodata) || !std::isfinite(v)) {
+      missing.push_back(i);
+      continue;
+    }
+    out[i] = float(v);
+    lowest = std::min(lowest, out[i]);
+  }
+  skipSpace();
+  if (p != end) return bad("more values than ncols x nrows");
+  // NODATA cells become the lowest valid height (or 0 if there is none).
+  for (std::size_t i : missing) out[i] = std::isfinite(lowest) ? lowest : 0.0f;
+  return map;
+}
+
+fs::path resolve(const std::string& path, const fs::path& baseDir) {
+  fs::path p(path);
+  if (p.is_relative() && !baseDir.empty()) p = baseDir / p;
+  return p;
+}
+
+struct CacheEntry {
+  std::string key;
+  std::shared_ptr<const Heightmap> map;
+};
+
+}  // namespace
+
+Result<Heightmap> importHeightmap(const ImageLoadRequest& req, const fs::path& baseDir) {
+  if (req.path.empty()) return Error::usage("no image file given");
+  const fs::path path = resolve(req.path, baseDir);
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return Error("no such file").inFile(path.string());
+  const std::string ext = lowerExtension(path);
+  if (ext == ".asc") return loadAsc(path);
+  if (ext == ".raw" || ext == ".r16") return loadRaw(path, req.rawWidth, req.rawHeight, req.rawBigEndian);
+  return loadWithOiio(path);
+}
+
+void registerImageLoader(const fs::path& baseDir) {
+  struct Cache {
+    std::mutex mutex;
+    std::list<CacheEntry> entries;  // most recent first, at most 4
+  };
+  auto cache = std::make_shared<Cache>();
+  setImageLoader([baseDir, cache](const ImageLoadRequest& req) -> Result<Heightmap> {
+    const fs::path path = resolve(req.path, baseDir);
+    std::error_code ec;
+    const auto size = fs::file_size(path, ec);
+    const auto mtime = fs::last_write_time(path, ec);
+    std::string key;
+    if (!ec)
+      key = fs::absolute(path, ec).string() + "|" + std::to_string(size) + "|" +
+            std::to_string(mtime.time_since_epoch().count()) + "|" + std::to_string(req.rawWidth) + "x" +
+            std::to_string(req.rawHeight) + (req.rawBigEndian ? "be" : "le");
+    if (!key.empty()) {
+      std::lock_guard lock(cache->mutex);
+      for (auto it = cache->entries.begin(); it != cache->entries.end(); ++it)
+        if (it->key == key) {
+          cache->entries.splice(cache->entries.begin(), cache->entries, it);
+          return *it->map;
+        }
+    }
+    auto map = importHeightmap(req, baseDir);
+    if (map && !key.empty()) {
+      std::lock_guard lock(cache->mutex);
+      cache->entries.push_front({key, std::make_shared<const Heightmap>(*map)});
+      if (cache->entries.size() > 4) cache->entries.pop_back();
+    }
+    return map;
+  });
+}
+
+}  // namespace orogen::io

@@ -1,0 +1,251 @@
+#include "io/project.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "core/evaluator.hpp"
+#include "io/atomic_file.hpp"
+#include "io/io_test_util.hpp"
+#include "io/presets.hpp"
+
+namespace orogen::io {
+namespace {
+namespace fs = std::filesystem;
+using test::slurp;
+using test::spit;
+
+#define ASSERT_TRUE_NOEXIT(x) EXPECT_TRUE(bool(x))
+
+Document sampleDocument() {
+  Document d;
+  d.terrain.width = 65;
+  d.terrain.height = 33;
+  d.terrain.sizeMetres = 1234.5;
+  d.terrain.maxHeightMetres = 987.25;
+  d.terrain.seed = 4000000000u;
+  ASSERT_TRUE_NOEXIT(d.addNode("constant"));
+  ASSERT_TRUE_NOEXIT(d.addNode("constant"));
+  Node* a = &d.nodes[0];  // (pointers from addNode() are invalidated by the next addNode())
+  Node* b = &d.nodes[1];
+  a->name = "Base \"quoted\" <&> tab\tnewline\nend";
+  EXPECT_TRUE(a->params.set("height", 0.1));
+  b->enabled = false;
+  EXPECT_TRUE(b->params.setFromText("blend", "add"));
+  EXPECT_TRUE(b->params.set("weight", 0.3333333333333333));
+  b->inputs.input = a->id;
+  b->inputs.mask = a->id;
+  return d;
+}
+
+TEST(Project, RoundTripIsByteIdenticalAndEqual) {
+  const Document d = sampleDocument();
+  ViewSettings view;
+  view.camera.yawDegrees = 12.345678f;
+  view.palette.rock = {0.1f, 0.2f, 0.3f};
+  view.shading = ShadingMode::Height;
+  view.wireframe = true;
+  const std::string xml = projectToXml(d, &view);
+  auto p = parseProject(xml, "a.xml");
+  ASSERT_TRUE(p) << p.error().describe();
+  EXPECT_EQ(p->document, d);
+  ASSERT_TRUE(p->view.has_value());
+  EXPECT_EQ(*p->view, view);
+  EXPECT_EQ(projectToXml(p->document, &*p->view), xml);
+  // Without a view, no <view> element, and none comes back.
+  auto q = parseProject(projectToXml(d), "b.xml");
+  ASSERT_TRUE(q);
+  EXPECT_FALSE(q->view.has_value());
+}
+
+TEST(Project, OneParameterChangeIsOneLineDiff) {
+  Document d = sampleDocument();
+  const std::string before = projectToXml(d);
+  ASSERT_TRUE(d.nodes[0].params.set("height", 0.7));
+  const std::string after = projectToXml(d);
+  std::istringstream a(before), b(after);
+  std::string la, lb;
+  int diffs = 0, lines = 0;
+  while (std::getline(a, la) && std::getline(b, lb)) {
+    ++lines;
+    diffs += la != lb;
+  }
+  EXPECT_EQ(diffs, 1);
+  EXPECT_GT(lines, 5);
+}
+
+TEST(Project, LoadThenEvaluateGivesIdenticalHeights) {
+  const Document d = sampleDocument();
+  auto p = parseProject(projectToXml(d), "a.xml");
+  ASSERT_TRUE(p);
+  auto r1 = evaluate(d);
+  auto r2 = evaluate(p->document);
+  ASSERT_TRUE(r1 && r2);
+  EXPECT_EQ(*r1->heightmap, *r2->heightmap);
+}
+
+std::string errorOf(const std::string& xml) {
+  auto p = parseProject(xml, "t.xml");
+  EXPECT_FALSE(p) << "expected an error for:\n" << xml;
+  return p ? std::string() : p.error().describe();
+}
+
+const char* kHead = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<orogen-project version=\"1\">\n";
+
+TEST(ProjectErrors, MalformedXmlNamesTheLine) {
+  const std::string e = errorOf(std::string(kHead) + "  <terrain width=\"65\"/>\n  <node id=\"a\" type=\"constant\">\n</orogen-project>\n");
+  EXPECT_EQ(e.rfind("t.xml:", 0), 0u) << e;
+  EXPECT_NE(e.find("malformed XML"), std::string::npos) << e;
+  EXPECT_NE(e.find("t.xml:4:"), std::string::npos) << e;
+  EXPECT_EQ(errorOf(""), "t.xml: malformed XML: the file is empty");
+}
+
+TEST(ProjectErrors, UnknownNodeType) {
+  const std::string e =
+      errorOf(std::string(kHead) + "  <terrain/>\n\n  <node id=\"x\" type=\"fractal\" name=\"X\"/>\n</orogen-project>\n");
+  EXPECT_EQ(e.rfind("t.xml:5: node 'x': unknown node type 'fractal' (known: constant", 0), 0u) << e;
+}
+
+TEST(ProjectErrors, UnknownAndOutOfRangeParameters) {
+  const std::string unknown = errorOf(std::string(kHead) +
+                                      "  <node id=\"a\" type=\"constant\">\n    <param key=\"hieght\" value=\"1\"/>\n"
+                                      "  </node>\n</orogen-project>\n");
+  EXPECT_EQ(unknown.rfind("t.xml:4: node 'a': parameter 'hieght': unknown parameter (known: height", 0), 0u)
+      << unknown;
+  const std::string range = errorOf(std::string(kHead) +
+                                    "  <node id=\"a\" type=\"constant\">\n    <param key=\"height\" value=\"5\"/>\n"
+                                    "  </node>\n</orogen-project>\n");
+  EXPECT_EQ(range, "t.xml:4: node 'a': parameter 'height': value 5 is out of range: must be between -1 and 2");
+  const std::string nan = errorOf(std::string(kHead) +
+                                  "  <node id=\"a\" type=\"constant\">\n    <param key=\"height\" value=\"nan\"/>\n"
+                                  "  </node>\n</orogen-project>\n");
+  EXPECT_EQ(nan.rfind("t.xml:4: node 'a': parameter 'height': ", 0), 0u) << nan;
+}
+
+TEST(ProjectErrors, MissingInputId) {
+  const std::string e = errorOf(std::string(kHead) + "  <node id=\"a\" type=\"constant\"/>\n" +
+                                "  <node id=\"b\" type=\"constant\" input=\"zzz\"/>\n</orogen-project>\n");
+  EXPECT_EQ(e.rfind("t.xml:4: node 'b': input 'zzz' names no node above this one", 0), 0u) << e;
+  // An input that names a node *below* is refused too (the stack is evaluated top to bottom).
+  const std::string below = errorOf(std::string(kHead) + "  <node id=\"a\" type=\"constant\" mask=\"b\"/>\n" +
+                                    "  <node id=\"b\" type=\"constant\"/>\n</orogen-project>\n");
+  EXPECT_EQ(below.rfind("t.xml:3: node 'a': mask 'b' names no node above", 0), 0u) << below;
+}
+
+TEST(ProjectErrors, NewerFormatVersion) {
+  const std::string e = errorOf("<?xml version=\"1.0\"?>\n\n<orogen-project version=\"2\">\n</orogen-project>\n");
+  EXPECT_EQ(e, "t.xml:3: format version 2 is newer than this Orogen reads (1): update Orogen to open this file");
+}
+
+TEST(ProjectErrors, OtherMistakes) {
+  EXPECT_NE(errorOf("<svg/>").find("not an Orogen project"), std::string::npos);
+  EXPECT_NE(errorOf(std::string(kHead) + "  <terrain widht=\"3\"/>\n</orogen-project>").find(
+                "t.xml:3: <terrain>: unknown attribute 'widht'"),
+            std::string::npos);
+  EXPECT_NE(errorOf(std::string(kHead) + "  <terrain width=\"1\"/>\n</orogen-project>").find(
+                "t.xml:3: <terrain> width=\"1\": must be a number between 2 and 16385"),
+            std::string::npos);
+  EXPECT_NE(errorOf(std::string(kHead) + "  <node id=\"a\" type=\"constant\"/>\n  <node id=\"a\" type=\"constant\"/>\n</orogen-project>")
+                .find("t.xml:4: duplicate node id 'a'"),
+            std::string::npos);
+  EXPECT_NE(errorOf(std::string(kHead) + "  <nodes/>\n</orogen-project>").find("t.xml:3: unknown element <nodes>"),
+            std::string::npos);
+  EXPECT_NE(errorOf(std::string(kHead) + "  <node id=\"a b\" type=\"constant\"/>\n</orogen-project>").find("not valid"),
+            std::string::npos);
+}
+
+struct ProjectFiles : test::TempDirTest {};
+
+TEST_F(ProjectFiles, SaveKeepsBackupAndLoadsBack) {
+  const fs::path file = dir / "t.xml";
+  Document d = sampleDocument();
+  ASSERT_TRUE(saveProject(file, d));
+  EXPECT_FALSE(fs::exists(dir / "t.xml.bak"));
+  const std::string first = slurp(file);
+  ASSERT_TRUE(d.nodes[0].params.set("height", 0.9));
+  ASSERT_TRUE(saveProject(file, d));
+  EXPECT_EQ(slurp(dir / "t.xml.bak"), first);
+  auto p = loadProject(file);
+  ASSERT_TRUE(p) << p.error().describe();
+  EXPECT_EQ(p->document, d);
+  // load -> save -> same bytes
+  ASSERT_TRUE(saveProject(dir / "u.xml", p->document));
+  EXPECT_EQ(slurp(dir / "u.xml"), slurp(file));
+}
+
+TEST_F(ProjectFiles, FailedSaveLeavesTheOldFileUntouched) {
+  const fs::path file = dir / "t.xml";
+  Document d = sampleDocument();
+  ASSERT_TRUE(saveProject(file, d));
+  const std::string before = slurp(file);
+  ASSERT_TRUE(d.nodes[0].params.set("height", 0.9));
+  setAtomicWriteFailureForTesting(true);
+  const Status st = saveProject(file, d);
+  setAtomicWriteFailureForTesting(false);
+  EXPECT_FALSE(st);
+  EXPECT_EQ(slurp(file), before);
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  // Into a folder that does not exist: an error naming the file.
+  const Status missing = saveProject(dir / "nope" / "t.xml", d);
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().describe().find("does not exist"), std::string::npos);
+}
+
+TEST_F(ProjectFiles, LoadErrorsNameTheFile) {
+  auto missing = loadProject(dir / "absent.xml");
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().describe().find("absent.xml"), std::string::npos);
+  spit(dir / "bad.xml", "<orogen-project version=\"1\">\n<node id=\"a\" type=\"x\"/>\n</orogen-project>\n");
+  auto bad = loadProject(dir / "bad.xml");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().describe().rfind((dir / "bad.xml").string() + ":2: node 'a': unknown node type 'x'", 0), 0u)
+      << bad.error().describe();
+  EXPECT_EQ(bad.error().exitCode(), 1);
+}
+
+TEST(Presets, EveryPresetLoadsRoundTripsAndEvaluates) {
+  const auto names = presetNames();
+  for (const char* required : {"perlin", "fbm", "ridged", "inverse-ridged", "diamond-square", "midpoint", "terrace",
+                               "alpine", "rolling-hills", "rice-terraces"})
+    EXPECT_NE(std::find(names.begin(), names.end(), required), names.end()) << required;
+  EXPECT_NE(std::find(names.begin(), names.end(), std::string(kDefaultPreset)), names.end());
+  for (const std::string& name : names) {
+    SCOPED_TRACE(name);
+    const std::string_view xml = embeddedPresetXml(name);
+    ASSERT_FALSE(xml.empty());
+    auto p = parseProject(xml, name + ".xml");
+    ASSERT_TRUE(p) << p.error().describe();
+    // Presets are stored in canonical form, so a save reproduces them byte for byte.
+    EXPECT_EQ(projectToXml(p->document, p->view ? &*p->view : nullptr), xml);
+    auto loaded = loadPreset(name);
+    ASSERT_TRUE(loaded) << loaded.error().describe();
+    EvalOptions opt;
+    opt.width = 33;
+    opt.height = 33;
+    auto r = evaluate(loaded->document, opt);
+    ASSERT_TRUE(r) << r.error().describe();
+    EXPECT_GT(r->stats.max, r->stats.min) << "a flat preset";
+  }
+}
+
+TEST(Presets, SeedAlgorithmPresetsUseTheAlgorithmAsNodeId) {
+  for (const char* name : {"perlin", "fbm", "ridged", "inverse-ridged", "diamond-square", "midpoint", "terrace"}) {
+    auto p = loadPreset(name);
+    ASSERT_TRUE(p) << p.error().describe();
+    const Node* n = p->document.findNode(name);
+    ASSERT_NE(n, nullptr) << name;
+    EXPECT_EQ(n->typeName(), name);
+  }
+}
+
+TEST(Presets, UnknownPresetListsTheKnownOnes) {
+  auto p = loadPreset("atlantis");
+  ASSERT_FALSE(p);
+  EXPECT_EQ(p.error().exitCode(), 2);
+  EXPECT_NE(p.error().message().find("unknown preset 'atlantis' (known: "), std::string::npos);
+  EXPECT_NE(p.error().message().find("fbm"), std::string::npos);
+  EXPECT_FALSE(loadPreset("../etc/passwd"));
+}
+
+}  // namespace
+}  // namespace orogen::io
