@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <mutex>
 
 #include "core/hash.hpp"
 
@@ -58,6 +59,62 @@ void blendInto(BlendMode mode, float weight, const Heightmap& input, Heightmap& 
 
 namespace {
 
+// Recycles heightmap buffers between evaluations. A fresh 4097^2 map costs its page faults (tens of
+// milliseconds on a VM, more than the noise itself); a recycled one only needs a parallel zero fill. Maps
+// handed out return here when their last shared_ptr goes (node outputs, cache entries, results). Bounded:
+// at most kMaxSpares idle maps and kMaxBytes idle memory. Thread-safe.
+class MapPool {
+ public:
+  static MapPool& instance() {
+    static MapPool* pool = new MapPool;  // never destroyed: maps may be released during static destruction
+    return *pool;
+  }
+
+  // A zero-filled w x h map with `extent` (the fill runs on `rows`; after a cancel it may be incomplete).
+  std::shared_ptr<Heightmap> acquire(int w, int h, const WorldExtent& extent, RowRunner& rows) {
+    std::unique_ptr<Heightmap> map;
+    {
+      std::lock_guard lock(mutex_);
+      for (auto it = spares_.begin(); it != spares_.end(); ++it) {
+        if ((*it)->width() == w && (*it)->height() == h) {
+          map = std::move(*it);
+          spares_.erase(it);
+          bytes_ -= bytesOf(*map);
+          break;
+        }
+      }
+    }
+    if (map) {
+      map->setExtent(extent);
+      rows.forRows(h, [&](int y0, int y1) { std::fill(map->row(y0), map->row(y0) + std::size_t(y1 - y0) * std::size_t(w), 0.0f); });
+    } else {
+      map = std::make_unique<Heightmap>(w, h, extent);
+    }
+    return std::shared_ptr<Heightmap>(map.release(), [](Heightmap* m) { instance().release(m); });
+  }
+
+ private:
+  static constexpr std::size_t kMaxSpares = 4;
+  static constexpr std::size_t kMaxBytes = std::size_t(320) << 20;
+  static std::size_t bytesOf(const Heightmap& m) { return m.sampleCount() * sizeof(float); }
+
+  void release(Heightmap* m) {
+    std::unique_ptr<Heightmap> owned(m);
+    std::lock_guard lock(mutex_);
+    if (bytesOf(*m) > kMaxBytes) return;
+    while (!spares_.empty() && (spares_.size() >= kMaxSpares || bytes_ + bytesOf(*m) > kMaxBytes)) {
+      bytes_ -= bytesOf(*spares_.front());  // drop the oldest
+      spares_.erase(spares_.begin());
+    }
+    bytes_ += bytesOf(*m);
+    spares_.push_back(std::move(owned));
+  }
+
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<Heightmap>> spares_;
+  std::size_t bytes_ = 0;
+};
+
 void applyMask(const Heightmap& input, const Heightmap& mask, Heightmap& out, RowRunner& rows) {
   const int w = out.width();
   rows.forRows(out.height(), [&](int y0, int y1) {
@@ -105,7 +162,11 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
     std::uint64_t key = 0;
   };
   std::vector<Output> outputs(doc.nodes.size());
-  auto zero = std::make_shared<const Heightmap>(W, H, terrain.extent());
+  std::shared_ptr<const Heightmap> zero;  // flat input for a first node, allocated only if one needs it
+  const auto zeroMap = [&]() -> const Heightmap& {
+    if (!zero) zero = MapPool::instance().acquire(W, H, terrain.extent(), rows);
+    return *zero;
+  };
   std::vector<std::uint64_t> usedKeys;
   EvalResult result;
 
@@ -134,28 +195,35 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
     Output mask = resolve(node.inputs.mask, false);
     if (cat == NodeCategory::Combiner && !in2.map)
       return Error::usage("combiner needs a second input (input2)").inNode(node.id);
-    const Heightmap& input = in1.map ? *in1.map : *zero;
+    const BlendMode blendMode =
+        cat == NodeCategory::Generator ? BlendMode(node.params.getInt(kBlendKey)) : BlendMode::Replace;
+    const float blendWeight = cat == NodeCategory::Generator ? node.params.getFloat(kWeightKey) : 1.0f;
+    // Replace at full weight ignores the input: a generator on top of the stack then needs no zero map.
+    const bool replaces = cat == NodeCategory::Generator && blendMode == BlendMode::Replace && blendWeight == 1.0f;
+    const Heightmap* inputPtr = in1.map ? in1.map.get() : nullptr;
+    if (!inputPtr && (!replaces || mask.map)) inputPtr = &zeroMap();
 
     const std::uint64_t key = nodeKey(terrain, W, H, node, in1.key, in2.key, mask.key);
     std::shared_ptr<const Heightmap> out = opt.cache ? opt.cache->find(key) : nullptr;
     const bool cached = out != nullptr;
     if (!out) {
       rows.setProgressSpan(float(done) / float(enabledCount), float(done + 1) / float(enabledCount));
-      auto field = std::make_shared<Heightmap>(W, H, terrain.extent());
+      auto field = MapPool::instance().acquire(W, H, terrain.extent(), rows);
+      if (rows.cancelled()) return Error::cancelled();
       const int seedIndex = node.params.indexOf(kSeedKey);
       const std::uint64_t seed =
           seedIndex >= 0 ? mixSeed(terrain.seed, std::uint64_t(node.params.values()[std::size_t(seedIndex)]))
                          : mixSeed(terrain.seed, 0);
-      NodeRunContext ctx{node.params, terrain, seed, &input, in2.map.get(), rows};
+      // Generators ignore ctx.input; filters get the flat map when they have no input.
+      const Heightmap* ctxInput = inputPtr ? inputPtr : (cat == NodeCategory::Generator ? nullptr : &zeroMap());
+      NodeRunContext ctx{node.params, terrain, seed, ctxInput, in2.map.get(), rows};
       auto st = type.run(ctx, *field);
       if (!st) {
         if (st.error().isCancelled()) return Error::cancelled();
         return std::move(st.error().inNode(node.id));
       }
-      if (cat == NodeCategory::Generator)
-        blendInto(BlendMode(node.params.getInt(kBlendKey)), node.params.getFloat(kWeightKey), input, *field,
-                  rows);
-      if (mask.map) applyMask(input, *mask.map, *field, rows);
+      if (cat == NodeCategory::Generator && !replaces) blendInto(blendMode, blendWeight, *inputPtr, *field, rows);
+      if (mask.map) applyMask(*inputPtr, *mask.map, *field, rows);
       if (rows.cancelled()) return Error::cancelled();
       out = std::move(field);
       if (opt.cache) opt.cache->store(key, out);
@@ -168,6 +236,7 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
   }
   if (opt.cache) opt.cache->retainOnly(usedKeys);
 
+  if (previous < 0) zeroMap();
   result.heightmap = previous >= 0 ? outputs[std::size_t(previous)].map : zero;
   result.stats = computeStats(*result.heightmap, &rows);
   if (rows.cancelled()) return Error::cancelled();

@@ -48,6 +48,8 @@ class NodeType {
   virtual NodeCategory category() const = 0;
   // The type's own parameters. The full schema (NodeType::schema()) adds the common ones.
   virtual std::span<const ParamSpec> ownParams() const = 0;
+  // Optional longer notes (Markdown paragraph) for docs/nodes.md: algorithm, size handling, caveats.
+  virtual std::string_view notes() const { return {}; }
 
   // Fills `out` (already allocated at the document size, world extent set, zero-filled).
   // Use ctx.rows.forRows() for the per-row work; return Error::cancelled() if it returns false.

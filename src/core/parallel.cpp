@@ -23,9 +23,10 @@ RowRunner::~RowRunner() = default;
 
 bool RowRunner::forRows(int rows, const std::function<void(int, int)>& fn) {
   if (cancelled()) return false;
-  // About 8 blocks per thread, at least 4 rows each: small enough for prompt cancels, large enough
-  // to keep scheduling overhead negligible.
-  const int grain = std::max(4, rows / (threads_ * 8));
+  // At least 8 blocks per thread and at most 16 rows per block: a cancel request is seen within one block
+  // (well under 50 ms even for 8-octave noise at 16385 wide), and a block is still large enough to keep
+  // scheduling overhead negligible. Blocks only decide which rows a task computes, never the result.
+  const int grain = std::clamp(rows / (threads_ * 8), 1, 16);
   std::atomic<int> done{0};
   arena_->arena.execute([&] {
     oneapi::tbb::parallel_for(

@@ -7,6 +7,13 @@ namespace orogen::nodes {
 std::vector<const NodeType*> allNodeTypes() {
   return {
       &constantNode(),
+      &perlinNode(),
+      &fbmNode(),
+      &ridgedNode(),
+      &inverseRidgedNode(),
+      &diamondSquareNode(),
+      &midpointNode(),
+      &terraceNode(),
       &radialNode(),
       &linearGradientNode(),
       &clampNode(),

@@ -11,6 +11,14 @@ class NodeType;
 namespace orogen::nodes {
 
 const NodeType& constantNode();
+// heightmap core (issue 3): noise, subdivision and terracing
+const NodeType& perlinNode();
+const NodeType& fbmNode();
+const NodeType& ridgedNode();
+const NodeType& inverseRidgedNode();
+const NodeType& diamondSquareNode();
+const NodeType& midpointNode();
+const NodeType& terraceNode();
 // toolbox (issue 7): shapes, filters, selectors, combiners
 const NodeType& radialNode();
 const NodeType& linearGradientNode();

@@ -1,0 +1,72 @@
+#include "core/node_docs.hpp"
+
+#include <string_view>
+
+#include "core/node.hpp"
+#include "core/params.hpp"
+
+namespace orogen {
+namespace {
+
+std::string cell(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out.empty() ? "" : out;
+}
+
+}  // namespace
+
+std::string nodesReferenceMarkdown() {
+  std::string md;
+  md += "# Node reference\n\n";
+  md += "Generated from each node type's parameter schema by `nodesReferenceMarkdown()` "
+        "(`src/core/node_docs.cpp`); do not edit by hand. Regenerate with\n"
+        "`OROGEN_UPDATE_DOCS=1 OROGEN_SOURCE_DIR=$PWD <build>/tests/core/core_tests "
+        "--gtest_filter='NodeDocs.*'` (the core test `NodeDocs.UpToDate` fails while this file is stale).\n\n";
+  md += "Heights are normalised: 1 = the document's maximum height. Noise nodes sample world coordinates "
+        "(metres), so a document keeps its landforms at any resolution. Every parameter can be set from "
+        "the command line as `--set NODE.KEY=VALUE`.\n";
+  const auto& reg = NodeRegistry::instance();
+  for (NodeCategory cat : {NodeCategory::Generator, NodeCategory::Filter, NodeCategory::Combiner}) {
+    bool any = false;
+    for (const NodeType* t : reg.all()) any = any || t->category() == cat;
+    if (!any) continue;
+    switch (cat) {
+      case NodeCategory::Generator:
+        md += "\n## Generators\n\nA generator writes a fresh field and combines it with the node above it "
+              "through `blend` and `weight`.\n";
+        break;
+      case NodeCategory::Filter: md += "\n## Filters\n\nA filter transforms the output of its input node.\n"; break;
+      case NodeCategory::Combiner: md += "\n## Combiners\n\nA combiner merges its input with `input2`.\n"; break;
+    }
+    for (const NodeType* t : reg.all()) {
+      if (t->category() != cat) continue;
+      md += "\n### `";
+      md += t->type();
+      md += "`: ";
+      md += t->label();
+      md += "\n\n";
+      md += t->help();
+      md += ".\n";
+      if (!t->notes().empty()) {
+        md += "\n";
+        md += t->notes();
+        md += "\n";
+      }
+      md += "\n| key | label | type | allowed | default | unit | help |\n";
+      md += "| --- | --- | --- | --- | --- | --- | --- |\n";
+      for (const ParamSpec& p : t->schema()) {
+        md += "| `" + std::string(p.key) + "` | " + cell(p.label) + " | " + std::string(paramTypeName(p.type)) +
+              " | " + cell(p.allowedRange()) + " | " +
+              (p.type == ParamType::Text ? std::string() : "`" + formatParamValue(p, p.defaultValue) + "`") +
+              " | " + cell(p.unit) + " | " + cell(p.help) + " |\n";
+      }
+    }
+  }
+  return md;
+}
+
+}  // namespace orogen

@@ -1,0 +1,37 @@
+// Diamond-square: Fournier-Fussell-Carpenter subdivision: square centres, then diamond centres, displaced by a shrinking random amount.
+//
+// Size handling: generated on the smallest (2^n + 1)^2 grid covering the requested W x H, then the
+// top-left W x H samples are kept (cropped, never resampled), so any size works and 2^n + 1 sizes use the
+// whole grid. Displacements are hashed from world-lattice positions: deterministic for any thread count.
+// See core/noise/subdivision.hpp.
+#include "core/nodes/all_nodes.hpp"
+#include "core/nodes/subdivision_node.hpp"
+
+namespace orogen::nodes {
+namespace {
+
+class DiamondSquareNode final : public NodeType {
+ public:
+  std::string_view type() const override { return "diamond-square"; }
+  std::string_view label() const override { return "Diamond-square"; }
+  std::string_view help() const override { return "Fournier-Fussell-Carpenter subdivision: square centres, then diamond centres, displaced by a shrinking random amount"; }
+  NodeCategory category() const override { return NodeCategory::Generator; }
+  std::span<const ParamSpec> ownParams() const override { return params_; }
+  std::string_view notes() const override {
+    return "Sizes: diamond-square needs a square grid of 2^n+1 samples. Any other W×H is generated at the smallest 2^n+1 ≥ max(W, H) and the top-left W×H samples are kept (cropped, not resampled, so roughness and spacing are what was asked for). The four corners get seeded random heights that the algorithm never changes. Displacements are hashed from positions on a fixed 16385-sample lattice, so the result does not depend on threads and a 2^n+1 map equals the next finer map at their shared samples. `tileable` wraps neighbours and hashes: a 2^n+1 result joins seamlessly with copies of itself. Output = `elevation` + `amplitude` × raw / bound, where the bound (sum of all level amplitudes) keeps it within `elevation` ± `amplitude`.";
+  }
+
+  Status run(const NodeRunContext& ctx, Heightmap& out) const override { return runSubdivision(ctx, true, out); }
+
+ private:
+  const std::vector<ParamSpec> params_ = subdivisionParams();
+};
+
+}  // namespace
+
+const NodeType& diamondSquareNode() {
+  static const DiamondSquareNode node;
+  return node;
+}
+
+}  // namespace orogen::nodes

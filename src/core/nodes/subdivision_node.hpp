@@ -1,0 +1,12 @@
+// Shared driver of the diamond-square and midpoint nodes: generates the (2^n + 1)^2 grid, crops it to the
+// requested size and maps raw values to heights (see core/noise/subdivision.hpp for the size handling).
+#pragma once
+
+#include "core/node.hpp"
+
+namespace orogen::nodes {
+
+std::vector<ParamSpec> subdivisionParams();
+Status runSubdivision(const NodeRunContext& ctx, bool diamondSquare, Heightmap& out);
+
+}  // namespace orogen::nodes

@@ -1,0 +1,171 @@
+#include <bit>
+#include <cmath>
+
+#include "core/hash.hpp"
+#include "core/noise/fractal.hpp"
+#include "core/noise/fractal_kernel.hpp"
+
+namespace orogen::noise {
+namespace detail {
+namespace {
+
+float flipSign(float v, std::uint32_t signBits) {
+  return std::bit_cast<float>(std::bit_cast<std::uint32_t>(v) ^ (signBits & kSignBit));
+}
+bool negative(std::uint32_t bits) { return (bits & kSignBit) != 0; }
+
+// Same operations as Grad() in fractal_simd.cpp.
+float grad(std::uint32_t h, float dx, float dy) {
+  const float a = flipSign(dx, h);
+  const float b = flipSign(dy, h << 1);
+  const float axis = negative(h << 3) ? b : a;
+  return negative(h << 2) ? axis : a + b;
+}
+
+float minf(float a, float b) { return a < b ? a : b; }
+float maxf(float a, float b) { return a > b ? a : b; }
+
+// Integer part of a double as a lattice index modulo 2^32 (defined for any finite value).
+std::uint32_t wrapIndex(double integral) {
+  if (!std::isfinite(integral)) return 0;
+  return std::uint32_t(std::int64_t(std::fmod(integral, 4294967296.0)));
+}
+
+}  // namespace
+
+void fractalRowScalar(const RowJob& job) {
+  for (int x = 0; x < job.width; ++x) {
+    const float vx = float(x);
+    float sum = 0.0f, weight = 1.0f;
+    for (int k = 0; k < job.octaves; ++k) {
+      const OctaveRow& o = job.oct[k];
+      const float t = o.frac0 + vx * o.dfrac;
+      const float ft = std::floor(t);
+      const float fx = t - ft;
+      std::uint32_t xi = std::uint32_t(std::int32_t(ft)) + o.x0;
+      if (o.dxInt != 0) xi = xi + std::uint32_t(x) * o.dxInt;
+      const std::uint32_t hx0 = xi * kPrimeX;
+      const std::uint32_t hx1 = hx0 + kPrimeX;
+      const std::uint32_t h00 = (hx0 ^ o.yh0) * kHashMul;
+      const std::uint32_t h10 = (hx1 ^ o.yh0) * kHashMul;
+      const std::uint32_t h01 = (hx0 ^ o.yh1) * kHashMul;
+      const std::uint32_t h11 = (hx1 ^ o.yh1) * kHashMul;
+      const float fx1 = fx - 1.0f;
+      const float n00 = grad(h00, fx, o.fy);
+      const float n10 = grad(h10, fx1, o.fy);
+      const float n01 = grad(h01, fx, o.fy1);
+      const float n11 = grad(h11, fx1, o.fy1);
+      const float u = fade(fx);
+      const float a = n00 + u * (n10 - n00);
+      const float b = n01 + u * (n11 - n01);
+      const float n = a + o.v * (b - a);
+      if (job.kind == FractalKind::Fbm) {
+        sum = sum + n * o.amp;
+      } else {
+        float s = job.ridgeOffset - std::fabs(n);
+        s = s * s;
+        s = s * weight;
+        sum = sum + s * o.amp;
+        weight = minf(maxf(s * job.ridgeGain, 0.0f), 1.0f);
+      }
+    }
+    job.out[x] = job.bias + sum * job.scale;
+  }
+}
+
+// Splits a lattice coordinate into index (mod 2^32) and fraction.
+void splitCoord(double c, std::uint32_t& index, float& frac) {
+  if (!std::isfinite(c)) c = 0.0;
+  const double f = std::floor(c);
+  index = wrapIndex(f);
+  frac = float(c - f);
+  if (frac >= 1.0f) frac = std::nextafter(1.0f, 0.0f);  // c - f rounded up to 1 in float
+}
+
+std::uint32_t octaveSeed(std::uint64_t seed, int k) { return std::uint32_t(mix64(seed + std::uint64_t(k))); }
+
+OctaveRow octaveRow(double freqPerMetre, double spacing, double ox, double oy, int y, std::uint32_t seed,
+                    float amp) {
+  OctaveRow o;
+  float frac0 = 0.0f, dfrac = 0.0f, fy = 0.0f;
+  std::uint32_t yi = 0;
+  splitCoord(ox * freqPerMetre, o.x0, frac0);
+  splitCoord(spacing * freqPerMetre, o.dxInt, dfrac);
+  splitCoord(oy * freqPerMetre + double(y) * (spacing * freqPerMetre), yi, fy);
+  o.frac0 = frac0;
+  o.dfrac = dfrac;
+  o.yh0 = (yi * kPrimeY) ^ seed;
+  o.yh1 = ((yi + 1u) * kPrimeY) ^ seed;
+  o.fy = fy;
+  o.fy1 = fy - 1.0f;
+  o.v = fade(fy);
+  o.amp = amp;
+  return o;
+}
+
+}  // namespace detail
+
+void fractalRow(const FractalSettings& s, double spacingMetres, int y, int width, float* out) {
+  using namespace detail;
+  const int octaves = s.octaves < 1 ? 1 : (s.octaves > kMaxOctaves ? kMaxOctaves : s.octaves);
+  OctaveRow oct[kMaxOctaves];
+  double freq = s.frequencyPerKm / 1000.0, amp = 1.0, ampSum = 0.0;
+  for (int k = 0; k < octaves; ++k) {
+    oct[k] = octaveRow(freq, spacingMetres, s.offsetXMetres, s.offsetYMetres, y, octaveSeed(s.seed, k),
+                       float(amp));
+    ampSum += double(float(amp));
+    freq *= s.lacunarity;
+    amp *= s.persistence;
+  }
+  RowJob job;
+  job.kind = s.kind;
+  job.octaves = octaves;
+  job.oct = oct;
+  job.ridgeOffset = float(s.ridgeOffset);
+  job.ridgeGain = float(s.ridgeGain);
+  job.width = width;
+  job.out = out;
+  switch (s.kind) {
+    case FractalKind::Fbm:
+      job.scale = float(s.amplitude / ampSum);
+      job.bias = float(s.elevation);
+      break;
+    case FractalKind::Ridged:
+      job.scale = float(s.amplitude / (s.ridgeOffset * s.ridgeOffset * ampSum));
+      job.bias = float(s.elevation);
+      break;
+    case FractalKind::InverseRidged:
+      job.scale = float(-s.amplitude / (s.ridgeOffset * s.ridgeOffset * ampSum));
+      job.bias = float(s.elevation + s.amplitude);
+      break;
+  }
+  if (scalarForced())
+    fractalRowScalar(job);
+  else
+    fractalRowSimd(job);
+}
+
+float perlin(double x, double y, std::uint32_t seed) {
+  using namespace detail;
+  OctaveRow o;
+  float fx0 = 0.0f;
+  splitCoord(x, o.x0, fx0);
+  o.frac0 = fx0;
+  std::uint32_t yi = 0;
+  float fy = 0.0f;
+  splitCoord(y, yi, fy);
+  o.yh0 = (yi * kPrimeY) ^ seed;
+  o.yh1 = ((yi + 1u) * kPrimeY) ^ seed;
+  o.fy = fy;
+  o.fy1 = fy - 1.0f;
+  o.v = fade(fy);
+  float out = 0.0f;
+  RowJob job;
+  job.oct = &o;
+  job.width = 1;
+  job.out = &out;
+  fractalRowScalar(job);
+  return out;
+}
+
+}  // namespace orogen::noise

@@ -1,0 +1,168 @@
+// SIMD kernels for fractal noise rows, compiled once per Highway target (foreach_target.h) and chosen at
+// run time: one binary uses AVX-512 where present and runs on any x86-64. Same operation order as the
+// scalar reference in fractal.cpp (see fractal_kernel.hpp); never MulAdd.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "core/noise/fractal_simd.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+
+#include <hwy/highway.h>
+
+#include "core/noise/fractal_kernel.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace orogen::noise::detail::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+template <class DF, class VF = hn::Vec<DF>, class VU = hn::Vec<hn::RebindToUnsigned<DF>>>
+HWY_INLINE VF Grad(DF df, VU h, VF dx, VF dy) {
+  const hn::RebindToUnsigned<DF> du;
+  const VU sign = hn::Set(du, kSignBit);
+  const VF a = hn::Xor(dx, hn::BitCast(df, hn::And(h, sign)));
+  const VF b = hn::Xor(dy, hn::BitCast(df, hn::And(hn::ShiftLeft<1>(h), sign)));
+  // Select by a hash bit through an integer compare: IfNegativeThenElse on bit-cast floats is wrong on some
+  // targets (HWY_SCALAR compares NaN patterns as floats; SSSE3 blends without blendv need full masks).
+  const hn::RebindToSigned<DF> di;
+  const auto zero = hn::Zero(di);
+  const auto useB = hn::RebindMask(df, hn::Lt(hn::BitCast(di, hn::ShiftLeft<3>(h)), zero));
+  const auto isAxis = hn::RebindMask(df, hn::Lt(hn::BitCast(di, hn::ShiftLeft<2>(h)), zero));
+  const VF axis = hn::IfThenElse(useB, b, a);
+  return hn::IfThenElse(isAxis, axis, hn::Add(a, b));
+}
+
+template <FractalKind kKind>
+HWY_INLINE void RowT(const RowJob& job) {
+  const hn::ScalableTag<float> df;
+  const hn::RebindToSigned<decltype(df)> di;
+  const hn::RebindToUnsigned<decltype(df)> du;
+  using VF = hn::Vec<decltype(df)>;
+  using VU = hn::Vec<decltype(du)>;
+  const int N = int(hn::Lanes(df));
+  const VF one = hn::Set(df, 1.0f), zero = hn::Zero(df);
+  const VF c6 = hn::Set(df, 6.0f), c15 = hn::Set(df, 15.0f), c10 = hn::Set(df, 10.0f);
+  const VU primeX = hn::Set(du, kPrimeX), hashMul = hn::Set(du, kHashMul);
+  const VF offset = hn::Set(df, job.ridgeOffset), gain = hn::Set(df, job.ridgeGain);
+  const VF scale = hn::Set(df, job.scale), bias = hn::Set(df, job.bias);
+  HWY_ALIGN float tail[hn::MaxLanes(df)];
+
+  for (int x = 0; x < job.width; x += N) {
+    const auto vi = hn::Iota(di, x);
+    const VF vx = hn::ConvertTo(df, vi);
+    VF sum = zero, weight = one;
+    for (int k = 0; k < job.octaves; ++k) {
+      const OctaveRow& o = job.oct[k];
+      const VF t = hn::Add(hn::Set(df, o.frac0), hn::Mul(vx, hn::Set(df, o.dfrac)));
+      const VF ft = hn::Floor(t);
+      const VF fx = hn::Sub(t, ft);
+      VU xi = hn::Add(hn::BitCast(du, hn::ConvertTo(di, ft)), hn::Set(du, o.x0));
+      if (o.dxInt != 0) xi = hn::Add(xi, hn::Mul(hn::BitCast(du, vi), hn::Set(du, o.dxInt)));
+      const VU hx0 = hn::Mul(xi, primeX);
+      const VU hx1 = hn::Add(hx0, primeX);
+      const VU yh0 = hn::Set(du, o.yh0), yh1 = hn::Set(du, o.yh1);
+      const VU h00 = hn::Mul(hn::Xor(hx0, yh0), hashMul);
+      const VU h10 = hn::Mul(hn::Xor(hx1, yh0), hashMul);
+      const VU h01 = hn::Mul(hn::Xor(hx0, yh1), hashMul);
+      const VU h11 = hn::Mul(hn::Xor(hx1, yh1), hashMul);
+      const VF fx1 = hn::Sub(fx, one);
+      const VF fy = hn::Set(df, o.fy), fy1 = hn::Set(df, o.fy1);
+      const VF n00 = Grad(df, h00, fx, fy);
+      const VF n10 = Grad(df, h10, fx1, fy);
+      const VF n01 = Grad(df, h01, fx, fy1);
+      const VF n11 = Grad(df, h11, fx1, fy1);
+      // fade(fx) = fx*fx*fx*(fx*(fx*6-15)+10), in the scalar reference's order
+      const VF u = hn::Mul(hn::Mul(hn::Mul(fx, fx), fx),
+                           hn::Add(hn::Mul(fx, hn::Sub(hn::Mul(fx, c6), c15)), c10));
+      const VF a = hn::Add(n00, hn::Mul(u, hn::Sub(n10, n00)));
+      const VF b = hn::Add(n01, hn::Mul(u, hn::Sub(n11, n01)));
+      const VF n = hn::Add(a, hn::Mul(hn::Set(df, o.v), hn::Sub(b, a)));
+      if constexpr (kKind == FractalKind::Fbm) {
+        sum = hn::Add(sum, hn::Mul(n, hn::Set(df, o.amp)));
+      } else {
+        VF s = hn::Sub(offset, hn::Abs(n));
+        s = hn::Mul(s, s);
+        s = hn::Mul(s, weight);
+        sum = hn::Add(sum, hn::Mul(s, hn::Set(df, o.amp)));
+        weight = hn::Min(hn::Max(hn::Mul(s, gain), zero), one);
+      }
+    }
+    const VF r = hn::Add(bias, hn::Mul(sum, scale));
+    if (x + N <= job.width) {
+      hn::StoreU(r, df, job.out + x);
+    } else {
+      hn::Store(r, df, tail);
+      for (int i = 0; i < job.width - x; ++i) job.out[x + i] = tail[i];
+    }
+  }
+}
+
+void FractalRowImpl(const RowJob& job) {
+  if (job.kind == FractalKind::Fbm)
+    RowT<FractalKind::Fbm>(job);
+  else
+    RowT<FractalKind::Ridged>(job);  // inverse ridged differs only in bias/scale
+}
+
+const char* TargetNameImpl() { return hwy::TargetName(HWY_TARGET); }
+
+}  // namespace orogen::noise::detail::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+#include <atomic>
+
+namespace orogen::noise {
+namespace detail {
+
+HWY_EXPORT(FractalRowImpl);
+HWY_EXPORT(TargetNameImpl);
+
+namespace {
+std::atomic<bool> gScalarForced{false};
+}
+
+bool scalarForced() { return gScalarForced.load(std::memory_order_relaxed); }
+
+void fractalRowSimd(const RowJob& job) { HWY_DYNAMIC_DISPATCH(FractalRowImpl)(job); }
+
+}  // namespace detail
+
+std::vector<std::string> simdTargets() {
+  std::vector<std::string> names;
+  hwy::SetSupportedTargetsForTest(0);
+  std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
+  // SupportedAndGeneratedTargets lists lowest bit first, which is the best target on x86.
+  for (int64_t t : targets) names.emplace_back(hwy::TargetName(t));
+  names.emplace_back("scalar");
+  return names;
+}
+
+bool forceSimdTarget(std::string_view name) {
+  if (name.empty()) {
+    detail::gScalarForced = false;
+    hwy::SetSupportedTargetsForTest(0);
+    hwy::GetChosenTarget().Update(hwy::SupportedTargets());
+    return true;
+  }
+  if (name == "scalar") {
+    detail::gScalarForced = true;
+    return true;
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  for (int64_t t : hwy::SupportedAndGeneratedTargets()) {
+    if (name == hwy::TargetName(t)) {
+      detail::gScalarForced = false;
+      hwy::SetSupportedTargetsForTest(t);
+      hwy::GetChosenTarget().Update(hwy::SupportedTargets());
+      return true;
+    }
+  }
+  hwy::GetChosenTarget().Update(hwy::SupportedTargets());
+  return false;
+}
+
+std::string activeSimdTarget() {
+  if (detail::scalarForced()) return "scalar";
+  return HWY_DYNAMIC_DISPATCH(detail::TargetNameImpl)();
+}
+
+}  // namespace orogen::noise
+#endif  // HWY_ONCE
