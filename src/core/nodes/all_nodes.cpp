@@ -36,6 +36,7 @@ std::vector<const NodeType*> allNodeTypes() {
       &minNode(),
       &maxNode(),
       &joinNode(),
+      &imageNode(),
   };
 }
 

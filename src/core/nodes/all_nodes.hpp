@@ -42,6 +42,8 @@ const NodeType& multiplyNode();
 const NodeType& minNode();
 const NodeType& maxNode();
 const NodeType& joinNode();
+// import (issue 4): a heightmap file, decoded by the loader src/io registers
+const NodeType& imageNode();
 
 std::vector<const NodeType*> allNodeTypes();
 
