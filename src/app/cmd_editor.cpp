@@ -2,19 +2,45 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <memory>
 
 #include "app/commands.hpp"
 #include "app/version.hpp"
 
+#ifdef OROGEN_HAVE_UI
+#include "ui/editor_app.hpp"
+#endif
+
 namespace orogen::app {
 
+#ifdef OROGEN_HAVE_UI
+Subcommand addEditorCommand(CLI::App& root) {
+  auto launch = std::make_shared<ui::EditorLaunch>();
+  root.add_option("project", launch->project, "Project file to open in the editor (default: a built-in terrain)");
+  root.add_option("--preset", launch->preset, "Start the editor from a built-in preset (e.g. fbm, alpine)");
+  root.add_option("--frames", launch->frames,
+                  "Run the editor for N frames once the terrain is on screen, then exit (tests, screenshots)")
+      ->check(CLI::Range(1, 1000000));
+  root.add_option("--screenshot", launch->screenshot, "With --frames: save the whole window as PNG before exiting");
+  root.add_option("--edit", launch->edits,
+                  "With --frames: apply NODE.KEY=VALUE as an undoable edit once the terrain is shown")
+      ->take_all();
+  root.add_flag("--validate", launch->validation, "Enable the Vulkan validation layer (or OROGEN_VALIDATION=1)");
+  root.add_option("--window-width", launch->width, "Window width (default: the remembered size, 1600)")
+      ->check(CLI::Range(200, 16384));
+  root.add_option("--window-height", launch->height, "Window height (default: the remembered size, 900)")
+      ->check(CLI::Range(150, 16384));
+  return {nullptr, [launch]() -> int { return ui::runEditor(*launch); }};
+}
+#else
 Subcommand addEditorCommand(CLI::App&) {
   return {nullptr, []() -> int {
             std::cout << "Orogen " << kVersion << " - procedural terrain editor.\n"
-                      << "The interactive editor is not available in this build yet; see orogen --help for "
-                         "the command line.\n";
-            return 0;
+                      << "This build has no interactive editor (configured without the renderer or the UI); see "
+                         "orogen --help for the command line.\n";
+            return 1;
           }};
 }
+#endif
 
 }  // namespace orogen::app

@@ -10,3 +10,14 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/src/io/project.cpp)
   target_compile_definitions(orogen_editor_model PUBLIC OROGEN_HAVE_PROJECT_IO=1)
 endif()
 orogen_project_target(orogen_editor_model)
+
+# orogen_ui: the window, the ImGui panels and the 3D viewport on top of the model and the renderer.
+if(TARGET orogen_render)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(OROGEN_IMGUI REQUIRED IMPORTED_TARGET imgui)
+  pkg_check_modules(OROGEN_GLFW REQUIRED IMPORTED_TARGET glfw3)
+  add_library(orogen_ui STATIC editor_app.cpp panels.cpp platform_glfw.cpp viewport.cpp window_renderer.cpp)
+  target_link_libraries(orogen_ui PUBLIC orogen_editor_model orogen_render orogen_io
+                        PRIVATE PkgConfig::OROGEN_IMGUI PkgConfig::OROGEN_GLFW)
+  orogen_project_target(orogen_ui)
+endif()

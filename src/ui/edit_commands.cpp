@@ -135,4 +135,22 @@ EditCommand setInputs(std::string id, NodeInputs inputs) {
           }};
 }
 
+Result<EditCommand> fromAssignment(const Document& doc, std::string_view assignment) {
+  const auto eq = assignment.find('=');
+  const auto key = assignment.substr(0, eq);
+  const auto dot = key.rfind('.');
+  if (eq == std::string_view::npos || dot == std::string_view::npos || dot == 0 || dot + 1 == key.size())
+    return Error::usage("setting '" + std::string(assignment) + "': expected NODE.KEY=VALUE");
+  auto node = doc.findByIdOrName(key.substr(0, dot));
+  if (!node) return std::move(node).error();
+  const std::string param(key.substr(dot + 1));
+  const ParamSpec* spec = (*node)->params.spec(param);
+  if (!spec) return Error::usage("no parameter '" + param + "'").inNode((*node)->id);
+  const std::string_view text = assignment.substr(eq + 1);
+  if (spec->type == ParamType::Text) return setText((*node)->id, param, std::string(text));
+  auto v = parseParamValue(*spec, text);
+  if (!v) return std::move(v.error().inNode((*node)->id).forParameter(param));
+  return setParam((*node)->id, param, *v);
+}
+
 }  // namespace orogen::ui::cmd

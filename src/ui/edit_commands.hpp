@@ -27,5 +27,7 @@ EditCommand resetParam(std::string id, std::string key);
 // Replaces the terrain settings; `mergeKey` lets a drag on one field merge ("terrain.size").
 EditCommand setTerrain(TerrainSettings settings, std::string mergeKey = {});
 EditCommand setInputs(std::string id, NodeInputs inputs);
+// "NODE.KEY=VALUE" (NODE: id or unique name; VALUE as in files) as a setParam/setText command.
+Result<EditCommand> fromAssignment(const Document& doc, std::string_view assignment);
 
 }  // namespace orogen::ui::cmd

@@ -106,6 +106,7 @@ class EditorModel {
 
   // ---- settings and recovery
   EditorSettings& settings() { return settings_; }
+  const EditorSettings& settings() const { return settings_; }
   Status saveSettings() const;
   // True when the last session left a recovery file.
   bool recoveryAvailable() const;

@@ -1,3 +1,16 @@
 # Editor model tests: headless (no window, no Vulkan), the same command API the ImGui panels use.
 orogen_gtest(ui_model_tests SOURCES command_stack_test.cpp editor_model_test.cpp eval_scheduler_test.cpp
              editor_settings_test.cpp LIBS orogen_editor_model LABELS ui)
+
+# GUI smoke test: the real editor under Xvfb on lavapipe with validation on (tests/ui/gui_smoke.sh).
+find_program(OROGEN_XVFB_RUN xvfb-run)
+if(TARGET orogen_ui AND TARGET orogen AND OROGEN_XVFB_RUN)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(OROGEN_STB REQUIRED IMPORTED_TARGET stb)
+  add_executable(gui_shot_check gui_shot_check.cpp)
+  target_link_libraries(gui_shot_check PRIVATE PkgConfig::OROGEN_STB)
+  orogen_project_target(gui_shot_check)
+  add_test(NAME gui.smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_smoke.sh $<TARGET_FILE:orogen>
+                                  $<TARGET_FILE:gui_shot_check> ${CMAKE_CURRENT_BINARY_DIR}/gui-smoke)
+  set_tests_properties(gui.smoke PROPERTIES LABELS gui TIMEOUT 240)
+endif()

@@ -181,3 +181,21 @@ TEST(EditCommands, ResetParam) {
 
 }  // namespace
 }  // namespace orogen::ui
+
+namespace orogen::ui {
+namespace {
+
+TEST(EditCommands, FromAssignment) {
+  CommandStack s(oneConstant());
+  auto c = cmd::fromAssignment(s.document(), "constant.height=0.75");
+  ASSERT_TRUE(c.ok());
+  ASSERT_TRUE(s.execute(*c).ok());
+  EXPECT_DOUBLE_EQ(s.document().nodes[0].params.get("height"), 0.75);
+  EXPECT_FALSE(cmd::fromAssignment(s.document(), "constant.nope=1").ok());
+  EXPECT_FALSE(cmd::fromAssignment(s.document(), "ghost.height=1").ok());
+  EXPECT_FALSE(cmd::fromAssignment(s.document(), "constant.height").ok());
+  EXPECT_FALSE(cmd::fromAssignment(s.document(), "constant.height=abc").ok());
+}
+
+}  // namespace
+}  // namespace orogen::ui

@@ -1,0 +1,22 @@
+// The editor's main loop: `orogen [PROJECT]` (src/app/cmd_editor.cpp parses the flags).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace orogen::ui {
+
+struct EditorLaunch {
+  std::string project;         // project file to open; empty: the default preset (or `preset`)
+  std::string preset;          // built-in preset to start from instead of a file
+  int frames = 0;              // > 0: run this many frames (after the terrain is on screen), then exit
+  std::string screenshot;      // with frames: save the whole window here before exiting
+  std::vector<std::string> edits;  // NODE.KEY=VALUE applied as commands once the first terrain is shown
+  bool validation = false;     // Vulkan validation layer (also OROGEN_VALIDATION=1)
+  int width = 0, height = 0;   // window size override (else the remembered one, default 1600x900)
+};
+
+// Runs the editor; returns the process exit code. Without a display it prints one line and returns 1.
+int runEditor(const EditorLaunch& launch);
+
+}  // namespace orogen::ui

@@ -1,0 +1,56 @@
+// The editor's ImGui panels. They read the EditorModel and queue commands/actions on it; they never change
+// the document while drawing (EditorModel::applyQueued() runs after the UI pass).
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "ui/editor_model.hpp"
+#include "ui/viewport.hpp"
+
+namespace orogen::ui {
+
+// Application requests the panels make (the loop in editor_app.cpp carries them out).
+struct UiRequests {
+  bool quit = false;
+  bool screenshot = false;        // F12 / File > Export screenshot with an empty path: next frame
+  std::string screenshotPath;     // where to save the window screenshot
+  bool frameTerrain = false;      // F / View > Frame terrain
+  bool vsyncChanged = false;
+};
+
+// State of the panels that is not part of the document (kept between frames).
+struct UiState {
+  // Pending file dialog / confirmation.
+  enum class Dialog { None, Open, SaveAs, ExportHeightmap, ExportScreenshot };
+  Dialog dialog = Dialog::None;
+  bool openDialogPopup = false;
+  std::string pathBuffer;
+  std::function<void()> afterConfirm;  // what to do once unsaved changes are dealt with
+  bool openConfirmPopup = false;
+  std::string errorTitle, errorText;   // shown in a modal (load errors)
+  bool openErrorPopup = false;
+  bool openRecoveryPopup = false;
+  bool quitAfterSave = false;
+  bool sliderActive = false;           // a parameter slider is held this frame
+  bool wasSliderActive = false;
+  char renameBuffer[128] = {};
+  std::string renaming;                // node id being renamed
+  float sidebarWidth = 390.0f;
+  // Viewport rectangle (framebuffer pixels) computed by drawEditor().
+  float viewX = 0, viewY = 0, viewW = 0, viewH = 0;
+  bool viewportHovered = false;
+  bool viewportActive = false;  // a mouse button went down on the 3D view and is held
+  // Info panel numbers provided by the loop.
+  double frameMs = 0.0, cpuFrameMs = 0.0, gpuWaitMs = 0.0;
+  int exportBits = 16;
+};
+
+// Draws the whole UI for one frame. `makeDefault` builds the document File > New starts from.
+void drawEditor(EditorModel& model, UiState& ui, UiRequests& requests, const Viewport3D& viewport,
+                const std::function<Document()>& makeDefault);
+
+// Runs `action` now if the document is saved, else after asking (Save / Discard / Cancel).
+void confirmUnsaved(EditorModel& model, UiState& ui, std::function<void()> action);
+
+}  // namespace orogen::ui

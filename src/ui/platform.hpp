@@ -1,0 +1,55 @@
+// The editor's window (GLFW). platform_glfw.cpp is the only file that includes GLFW; everything else sees
+// this small interface. Also owns the ImGui GLFW backend (input, cursor, clipboard).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace orogen::ui {
+
+// Key codes for ImGui::IsKeyPressed with the GLFW backend (io.KeysDown is indexed by GLFW key codes, which
+// are ASCII for letters and digits).
+namespace key {
+inline constexpr int kF = 'F', kN = 'N', kO = 'O', kS = 'S', kY = 'Y', kZ = 'Z', kQ = 'Q';
+inline constexpr int kF12 = 301, kEscape = 256;
+}  // namespace key
+
+class Window {
+ public:
+  // Creates a resizable window without a GL context. Errors: no display, GLFW without Vulkan support.
+  static Result<std::unique_ptr<Window>> create(int width, int height, const std::string& title);
+  ~Window();
+  Window(const Window&) = delete;
+  Window& operator=(const Window&) = delete;
+
+  static bool displayAvailable();  // DISPLAY or WAYLAND_DISPLAY set
+  static std::vector<std::string> requiredInstanceExtensions();  // after create()
+  VkResult createSurface(VkInstance instance, VkSurfaceKHR* surface) const;
+
+  void initImGui();      // ImGui_ImplGlfw_InitForVulkan (after ImGui::CreateContext)
+  void shutdownImGui();
+  void newImGuiFrame();
+
+  // Waits for input or for `timeoutSeconds` (< 0: forever; 0: just polls).
+  void waitEvents(double timeoutSeconds);
+  static void postEmptyEvent();  // wakes waitEvents() from any thread
+  bool shouldClose() const;
+  void setShouldClose(bool close);
+  void setTitle(const std::string& title);
+  void framebufferSize(int& width, int& height) const;  // pixels; 0x0 when minimised
+  void windowSize(int& width, int& height) const;       // screen coordinates (saved in the settings)
+  float contentScale() const;                           // HiDPI factor (1 on a normal screen)
+  bool iconified() const;
+
+ private:
+  Window() = default;
+  void* handle_ = nullptr;  // GLFWwindow*
+  bool imgui_ = false;
+};
+
+}  // namespace orogen::ui

@@ -1,0 +1,106 @@
+// The only file that includes GLFW (docs/architecture.md: platform glue thin and in one place).
+#include "ui/platform.hpp"
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+
+#include <cstdlib>
+#include <mutex>
+
+namespace orogen::ui {
+
+namespace {
+GLFWwindow* win(void* h) { return static_cast<GLFWwindow*>(h); }
+
+std::string& lastGlfwError() {
+  static std::string e;
+  return e;
+}
+void onGlfwError(int code, const char* description) {
+  lastGlfwError() = "GLFW error " + std::to_string(code) + ": " + (description ? description : "?");
+}
+}  // namespace
+
+bool Window::displayAvailable() {
+  const char* d = std::getenv("DISPLAY");
+  const char* w = std::getenv("WAYLAND_DISPLAY");
+  return (d && *d) || (w && *w);
+}
+
+Result<std::unique_ptr<Window>> Window::create(int width, int height, const std::string& title) {
+  glfwSetErrorCallback(onGlfwError);
+  if (!glfwInit()) return Error("cannot open a window: " + lastGlfwError());
+  if (!glfwVulkanSupported()) {
+    glfwTerminate();
+    return Error("cannot open a window: GLFW found no Vulkan loader/driver (install mesa-vulkan-drivers)");
+  }
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+  glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+  GLFWwindow* w = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  if (!w) {
+    glfwTerminate();
+    return Error("cannot open a window: " + lastGlfwError());
+  }
+  std::unique_ptr<Window> window(new Window());
+  window->handle_ = w;
+  return window;
+}
+
+Window::~Window() {
+  if (imgui_) shutdownImGui();
+  if (handle_) glfwDestroyWindow(win(handle_));
+  glfwTerminate();
+}
+
+std::vector<std::string> Window::requiredInstanceExtensions() {
+  std::uint32_t n = 0;
+  const char** names = glfwGetRequiredInstanceExtensions(&n);
+  std::vector<std::string> out;
+  for (std::uint32_t i = 0; i < n; ++i) out.emplace_back(names[i]);
+  return out;
+}
+
+VkResult Window::createSurface(VkInstance instance, VkSurfaceKHR* surface) const {
+  return glfwCreateWindowSurface(instance, win(handle_), nullptr, surface);
+}
+
+void Window::initImGui() {
+  ImGui_ImplGlfw_InitForVulkan(win(handle_), true);
+  imgui_ = true;
+}
+
+void Window::shutdownImGui() {
+  if (!imgui_) return;
+  ImGui_ImplGlfw_Shutdown();
+  imgui_ = false;
+}
+
+void Window::newImGuiFrame() { ImGui_ImplGlfw_NewFrame(); }
+
+void Window::waitEvents(double timeoutSeconds) {
+  if (timeoutSeconds == 0.0)
+    glfwPollEvents();
+  else if (timeoutSeconds < 0.0)
+    glfwWaitEvents();
+  else
+    glfwWaitEventsTimeout(timeoutSeconds);
+}
+
+void Window::postEmptyEvent() { glfwPostEmptyEvent(); }
+bool Window::shouldClose() const { return glfwWindowShouldClose(win(handle_)); }
+void Window::setShouldClose(bool close) { glfwSetWindowShouldClose(win(handle_), close ? GLFW_TRUE : GLFW_FALSE); }
+void Window::setTitle(const std::string& title) { glfwSetWindowTitle(win(handle_), title.c_str()); }
+void Window::framebufferSize(int& width, int& height) const { glfwGetFramebufferSize(win(handle_), &width, &height); }
+void Window::windowSize(int& width, int& height) const { glfwGetWindowSize(win(handle_), &width, &height); }
+bool Window::iconified() const { return glfwGetWindowAttrib(win(handle_), GLFW_ICONIFIED) != 0; }
+
+float Window::contentScale() const {
+  float x = 1.0f, y = 1.0f;
+  glfwGetWindowContentScale(win(handle_), &x, &y);
+  return x > 0.0f ? x : 1.0f;
+}
+
+}  // namespace orogen::ui

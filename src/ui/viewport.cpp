@@ -1,0 +1,236 @@
+#include "ui/viewport.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "render/camera.hpp"
+#include "render/context.hpp"
+
+namespace orogen::ui {
+
+namespace {
+std::uint64_t nowNs() {
+  return std::uint64_t(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count());
+}
+constexpr int kCoarseGrid = 129;
+}  // namespace
+
+Viewport3D::Viewport3D(const render::Context& ctx) : ctx_(ctx), coarse_(ctx), fine_(ctx) {}
+
+Viewport3D::~Viewport3D() {
+  if (building_) building_->mesh.wait();
+  ctx_.waitIdle();
+}
+
+void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, bool preview, float exaggeration) {
+  if (!map) return;
+  // Quick picture: a coarse grid over a small copy (the upload of a 257² map is cheap).
+  constexpr int kQuickSide = 257;
+  const Heightmap* quick = map.get();
+  Heightmap small;
+  if (std::max(map->width(), map->height()) > kQuickSide) {
+    const double s = double(kQuickSide - 1) / double(std::max(map->width(), map->height()) - 1);
+    small = map->resampled(std::max(2, int(std::lround((map->width() - 1) * s)) + 1),
+                           std::max(2, int(std::lround((map->height() - 1) * s)) + 1));
+    quick = &small;
+  }
+  render::MeshOptions coarse;
+  coarse.mode = render::MeshOptions::Mode::Grid;
+  coarse.gridResolution = std::min(kCoarseGrid, quick->width());
+  const render::TerrainUploadStats c = coarse_.setTerrain(*quick, coarse, exaggeration);
+  stats_.coarseTriangles = c.triangles;
+  map_ = map;
+  mapIsPreview_ = preview;
+  meshExaggeration_ = exaggeration;
+  bounds_ = render::terrainBounds(*map, exaggeration);
+  ++terrainVersion_;
+  backKey_.reset();
+  if (!preview) {
+    if (building_)
+      fineQueued_ = true;
+    else
+      startFineBuild();
+  }
+}
+
+void Viewport3D::startFineBuild() {
+  fineQueued_ = false;
+  FineJob job;
+  job.map = map_;
+  job.exaggeration = meshExaggeration_;
+  job.version = terrainVersion_;
+  std::shared_ptr<const Heightmap> map = map_;
+  const float ex = meshExaggeration_;
+  job.mesh = std::async(std::launch::async, [map, ex] {
+    const auto t0 = std::chrono::steady_clock::now();
+    render::MeshData m = render::buildTerrainMesh(*map, render::MeshOptions{}, ex);
+    return std::make_pair(std::move(m),
+                          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  });
+  building_ = std::move(job);
+}
+
+void Viewport3D::pollFineBuild() {
+  if (!building_ || building_->mesh.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  auto [mesh, ms] = building_->mesh.get();
+  if (building_->version == terrainVersion_) {
+    const render::TerrainUploadStats f = fine_.setTerrain(*building_->map, std::move(mesh));
+    stats_.fineTriangles = f.triangles;
+    stats_.meshMs = ms;
+    stats_.uploadMs = f.uploadMs;
+    fineVersion_ = building_->version;
+  }
+  building_.reset();
+  if (fineQueued_ && !mapIsPreview_) startFineBuild();
+}
+
+ViewSettings Viewport3D::withCamera(const ViewSettings& view, float aspect) const {
+  // Resolve a fitted camera once from the full map, so the quick and the fine pictures agree exactly.
+  ViewSettings v = view;
+  if (v.camera.distance <= 0.0f && map_) v.camera = render::resolveCamera(v.camera, bounds_, aspect);
+  return v;
+}
+
+void Viewport3D::ensureTarget(std::unique_ptr<render::OffscreenTarget>& t, std::uint32_t w, std::uint32_t h) {
+  if (t && t->width() == w && t->height() == h) return;
+  ctx_.waitIdle();  // the old image may still be read by an earlier frame
+  t = std::make_unique<render::OffscreenTarget>(ctx_, w, h);
+}
+
+void Viewport3D::frameTime(double ms) {
+  if (!chunkedLastFrame_) return;
+  // Keep chunked frames near 25 ms: scale the budget, smoothly, within sane bounds.
+  const double target = 25.0;
+  const double ratio = std::clamp(target / std::max(ms, 1.0), 0.5, 1.5);
+  budget_ = std::uint32_t(std::clamp(double(budget_) * ratio, 4000.0, 4.0e6));
+  stats_.triangleBudget = budget_;
+}
+
+bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint32_t width, std::uint32_t height,
+                        bool cameraMoving) {
+  chunkedLastFrame_ = false;
+  stats_.triangleBudget = budget_;
+  if (!hasTerrain() || width == 0 || height == 0) {
+    busy_ = false;
+    return false;
+  }
+  if (view.exaggeration != meshExaggeration_ && map_) {
+    // The adaptive mesh's error bound is in displayed metres: rebuild for the new exaggeration.
+    setTerrain(map_, mapIsPreview_, view.exaggeration);
+  }
+  pollFineBuild();
+  const ViewSettings resolved = withCamera(view, float(width) / float(height));
+  const bool fineWanted = fineVersion_ == terrainVersion_ && !cameraMoving && fine_.hasTerrain();
+  Key wanted{resolved, width, height, terrainVersion_, fineWanted};
+
+  Key quick = wanted;
+  quick.fine = false;
+  if (frontKey_ && *frontKey_ == wanted) {
+    busy_ = building_.has_value();  // keep polling until the fine mesh arrives
+    return false;
+  }
+  if (!frontKey_ || !(*frontKey_ == quick)) {
+    // The screen shows an outdated picture: replace it this frame.
+    backKey_.reset();
+    if (fineWanted && fine_.triangleCount() <= budget_) {  // small enough for one frame: draw it directly
+      ensureTarget(back_, width, height);
+      fine_.record(cmd, back_->target(), resolved, {}, true);
+      std::swap(front_, back_);
+      frontKey_ = wanted;
+      frontFine_ = true;
+      frontVersion_ = terrainVersion_;
+      busy_ = false;
+      return true;
+    }
+    ensureTarget(back_, cameraMoving ? std::max(1u, width / 2) : width, cameraMoving ? std::max(1u, height / 2) : height);
+    coarse_.record(cmd, back_->target(), resolved, {}, true);
+    std::swap(front_, back_);
+    frontKey_ = quick;
+    frontFine_ = false;
+    frontVersion_ = terrainVersion_;
+    busy_ = fineWanted || building_.has_value();
+    return true;
+  }
+
+  // Refine: continue (or start) the fine picture in the back image.
+  if (!backKey_ || !(*backKey_ == wanted)) {
+    ensureTarget(back_, width, height);
+    backKey_ = wanted;
+    progress_ = 0;
+    pictureFrames_ = 0;
+    pictureStart_ = nowNs();
+  }
+  const std::uint32_t total = std::uint32_t(fine_.triangleCount());
+  fine_.record(cmd, back_->target(), resolved, {progress_, budget_}, progress_ == 0);
+  progress_ = std::min(total, progress_ + budget_);
+  ++pictureFrames_;
+  chunkedLastFrame_ = true;
+  if (progress_ < total) {
+    busy_ = true;
+    return false;
+  }
+  std::swap(front_, back_);
+  frontKey_ = wanted;
+  frontFine_ = true;
+  frontVersion_ = terrainVersion_;
+  backKey_.reset();
+  busy_ = false;
+  stats_.lastPictureFrames = pictureFrames_;
+  stats_.lastPictureMs = double(nowNs() - pictureStart_) * 1e-6;
+  return true;
+}
+
+OrbitCamera Viewport3D::resolvedCamera(const ViewSettings& view, float aspect) const {
+  return withCamera(view, aspect).camera;
+}
+
+std::optional<glm::vec3> Viewport3D::pick(const ViewSettings& view, float aspect, float u, float v) const {
+  if (!map_) return std::nullopt;
+  const render::TerrainBounds& b = bounds_;
+  const OrbitCamera cam = withCamera(view, aspect).camera;
+  const render::CameraMatrices m = render::cameraMatrices(cam, b, aspect);
+  const glm::mat4 inv = glm::inverse(m.viewProj);
+  const float x = u * 2.0f - 1.0f, y = v * 2.0f - 1.0f;  // Vulkan clip space: y down
+  glm::vec4 p0 = inv * glm::vec4(x, y, 0.0f, 1.0f), p1 = inv * glm::vec4(x, y, 1.0f, 1.0f);
+  const glm::vec3 a = glm::vec3(p0) / p0.w, bpt = glm::vec3(p1) / p1.w;
+  const glm::vec3 dir = glm::normalize(bpt - a);
+
+  const Heightmap& map = *map_;
+  const double X = map.extent().sizeMetres, spacing = map.spacingMetres();
+  const double Z = map.depthMetres();
+  const float scale = float(map.extent().maxHeightMetres) * view.exaggeration;
+  const auto heightAt = [&](const glm::vec3& p, bool& inside) {
+    const double gx = (double(p.x) + X / 2) / spacing, gy = (double(p.z) + Z / 2) / spacing;
+    inside = gx >= 0 && gy >= 0 && gx <= map.width() - 1 && gy <= map.height() - 1;
+    return inside ? map.sampleBilinear(gx, gy) * scale : 0.0f;
+  };
+  // March from the near plane through the terrain's bounding box, then bisect the crossing.
+  const float step = float(spacing) * 0.5f;
+  const float maxT = glm::length(bpt - a);
+  float prevT = 0.0f;
+  bool wasAbove = true;
+  for (float t = 0.0f; t < maxT; t += step) {
+    const glm::vec3 p = a + dir * t;
+    if (p.y < b.min.y - 1.0f && dir.y < 0.0f) break;  // below the terrain's lowest point
+    bool inside = false;
+    const float h = heightAt(p, inside);
+    const bool above = !inside || p.y > h;
+    if (!above && wasAbove && inside) {
+      float lo = prevT, hi = t;
+      for (int i = 0; i < 20; ++i) {
+        const float mid = 0.5f * (lo + hi);
+        bool in = false;
+        const glm::vec3 q = a + dir * mid;
+        (q.y > heightAt(q, in) ? lo : hi) = mid;
+      }
+      return a + dir * hi;
+    }
+    wasAbove = above;
+    prevT = t;
+  }
+  return std::nullopt;
+}
+
+}  // namespace orogen::ui

@@ -1,0 +1,118 @@
+// Viewport3D: the editor's 3D view, rendered on demand into a cached offscreen image.
+//
+// Nothing is drawn while nothing changes. When the terrain, the view settings or the viewport size change,
+// a new picture is rendered into the back image while the front image stays on screen:
+//   1. a quick picture with the coarse renderer (a 129-sample grid mesh over a 257² copy of the heightmap,
+//      one frame), shown at once, then
+//   2. the full adaptive mesh, split across frames (at most `triangleBudget` triangles per frame, adapted to
+//      keep frames near 25 ms on a CPU renderer), shown when complete.
+// The full mesh is built on a helper thread (it takes ~100 ms at 1025²), so a new terrain reaches the
+// screen after one small upload and one cheap frame.
+// While the camera is dragged only step 1 runs (at the coarse mesh and half resolution).
+// Slider previews (low-resolution heightmaps) go to the coarse renderer only.
+//
+// Threads: render thread. The Context must outlive the viewport.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <future>
+#include <memory>
+#include <optional>
+
+#include <glm/glm.hpp>
+
+#include "core/heightmap.hpp"
+#include "core/view_settings.hpp"
+#include "render/render_target.hpp"
+#include "render/terrain_renderer.hpp"
+
+namespace orogen::ui {
+
+struct ViewportStats {
+  double meshMs = 0.0, uploadMs = 0.0;  // last terrain upload (both renderers)
+  std::size_t fineTriangles = 0, coarseTriangles = 0;
+  double lastPictureMs = 0.0;           // first chunk to completion of the last fine picture
+  int lastPictureFrames = 0;
+  std::uint32_t triangleBudget = 0;
+};
+
+class Viewport3D {
+ public:
+  explicit Viewport3D(const render::Context& ctx);
+  ~Viewport3D();
+
+  // New terrain. Preview maps go to the coarse renderer only; full ones also start a fine mesh build.
+  // Waits for the GPU (the coarse renderer's resources are replaced).
+  void setTerrain(const std::shared_ptr<const Heightmap>& map, bool preview, float exaggeration);
+  bool hasTerrain() const { return coarse_.hasTerrain(); }
+
+  // Records this frame's share of the picture for `view` at `width` x `height` pixels into `cmd` (outside
+  // any render pass). `cameraMoving`: camera being dragged (cheap pictures only). Returns true when the
+  // front image changed this frame.
+  bool record(VkCommandBuffer cmd, const ViewSettings& view, std::uint32_t width, std::uint32_t height,
+              bool cameraMoving);
+  // True while a picture is still being refined (the caller keeps drawing frames).
+  bool busy() const { return busy_; }
+  // The image to show (null before the first picture).
+  const render::GpuImage* frontImage() const { return front_ ? &front_->colorImage() : nullptr; }
+  // Terrain serial-like counter of what the front image shows (incremented on setTerrain()).
+  std::uint64_t frontTerrainVersion() const { return frontVersion_; }
+  std::uint64_t terrainVersion() const { return terrainVersion_; }
+  bool frontIsFine() const { return frontFine_; }
+
+  // Feedback for the per-frame triangle budget: the last frame's wall time in ms.
+  void frameTime(double ms);
+  const ViewportStats& stats() const { return stats_; }
+
+  // Camera helpers for the controller (use the full terrain when present).
+  OrbitCamera resolvedCamera(const ViewSettings& view, float aspect) const;
+  // Ray cast from normalised viewport coordinates (0..1, y down) against the heightmap. World metres.
+  std::optional<glm::vec3> pick(const ViewSettings& view, float aspect, float u, float v) const;
+
+ private:
+  struct Key {
+    ViewSettings view;
+    std::uint32_t width = 0, height = 0;
+    std::uint64_t terrain = 0;
+    bool fine = false;
+    bool operator==(const Key&) const = default;
+  };
+  void ensureTarget(std::unique_ptr<render::OffscreenTarget>& t, std::uint32_t w, std::uint32_t h);
+  void startFineBuild();
+  void pollFineBuild();
+  ViewSettings withCamera(const ViewSettings& view, float aspect) const;
+
+  struct FineJob {
+    std::shared_ptr<const Heightmap> map;
+    float exaggeration = 1.0f;
+    std::uint64_t version = 0;
+    std::future<std::pair<render::MeshData, double>> mesh;  // mesh and its build time in ms
+  };
+  std::optional<FineJob> building_;
+  bool fineQueued_ = false;  // a newer full terrain waits for building_ to finish
+  std::uint64_t fineVersion_ = 0;  // terrainVersion_ the fine renderer holds
+  render::TerrainBounds bounds_;   // of map_ at meshExaggeration_ (camera fitting)
+
+  const render::Context& ctx_;
+  render::TerrainRenderer coarse_;
+  render::TerrainRenderer fine_;
+  std::shared_ptr<const Heightmap> map_;  // what the renderers show (the fine one when available)
+  bool mapIsPreview_ = false;
+  float meshExaggeration_ = 1.0f;
+  std::unique_ptr<render::OffscreenTarget> front_, back_;
+  std::optional<Key> frontKey_;
+  std::optional<Key> backKey_;   // the fine picture in progress in back_
+  std::uint32_t progress_ = 0;   // triangles of backKey_ drawn so far
+  int pictureFrames_ = 0;
+  std::uint64_t pictureStart_ = 0;
+  bool busy_ = false;
+  bool frontFine_ = false;
+  std::uint64_t terrainVersion_ = 0, frontVersion_ = 0;
+  std::uint32_t budget_ = 30000;
+  bool chunkedLastFrame_ = false;
+  ViewportStats stats_;
+};
+
+}  // namespace orogen::ui
