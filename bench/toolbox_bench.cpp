@@ -75,7 +75,7 @@ void sizes(benchmark::internal::Benchmark* b) {
 
 // Shapes
 TOOLBOX_BENCH(Radial, "radial");
-TOOLBOX_BENCH(LinearGradient, "linear_gradient");
+TOOLBOX_BENCH(LinearGradient, "linear-gradient");
 // Filters
 TOOLBOX_BENCH(Clamp, "clamp");
 TOOLBOX_BENCH(Remap, "remap");
@@ -83,10 +83,10 @@ TOOLBOX_BENCH(Normalise, "normalise");
 TOOLBOX_BENCH(Invert, "invert");
 TOOLBOX_BENCH(Power, "power");
 TOOLBOX_BENCH(Curve, "curve");
-TOOLBOX_BENCH(WhiteNoise, "white_noise");
+TOOLBOX_BENCH(WhiteNoise, "white-noise");
 TOOLBOX_BENCH(Quantise, "quantise");
-TOOLBOX_BENCH(HeightMask, "height_mask");
-TOOLBOX_BENCH(SlopeMask, "slope_mask");
+TOOLBOX_BENCH(HeightMask, "height-mask");
+TOOLBOX_BENCH(SlopeMask, "slope-mask");
 // Blur at radius 8 px: 8 * spacing metres (the issue's target: 4097² at 8 px <= 80 ms with both cores).
 void BM_Blur8px(benchmark::State& state) {
   const double spacing = 10000.0 / double(state.range(0) - 1);
@@ -104,5 +104,18 @@ TOOLBOX_BENCH(Multiply, "multiply");
 TOOLBOX_BENCH(Min, "min");
 TOOLBOX_BENCH(Max, "max");
 TOOLBOX_BENCH(Join, "join");
+
+// Generators
+TOOLBOX_BENCH(Simplex8, "simplex");
+TOOLBOX_BENCH(Simplex1, "simplex", "octaves", 1);
+TOOLBOX_BENCH(ValueNoise8, "value-noise");
+TOOLBOX_BENCH(ValueNoise1, "value-noise", "octaves", 1);
+TOOLBOX_BENCH(WorleyF1, "worley");
+TOOLBOX_BENCH(WorleyF2MinusF1, "worley", "value", 2);
+TOOLBOX_BENCH(Voronoi, "voronoi");
+TOOLBOX_BENCH(VoronoiCones, "voronoi", "mode", 1);
+TOOLBOX_BENCH(Warp, "warp");
+// Reference in the same run: the core's fBm with one octave (issue 7: Worley F1 within 3x of it).
+TOOLBOX_BENCH(FbmOctave1Reference, "fbm", "octaves", 1);
 
 }  // namespace

@@ -47,7 +47,7 @@ TEST(ToolboxLerp, MaskPicksBetweenInputs) {
   d.terrain.height = 5;
   ASSERT_TRUE(d.addNode("constant"));
   ASSERT_TRUE(d.addNode("constant"));
-  ASSERT_TRUE(d.addNode("linear_gradient"));  // the mask: 0 in the west .. 1 in the east
+  ASSERT_TRUE(d.addNode("linear-gradient"));  // the mask: 0 in the west .. 1 in the east
   ASSERT_TRUE(d.nodes[0].params.set("height", 0.2));
   ASSERT_TRUE(d.nodes[1].params.set("height", 0.9));
   const std::string ia = d.nodes[0].id, ib = d.nodes[1].id, im = d.nodes[2].id;
@@ -134,7 +134,7 @@ TEST(ToolboxRadial, ProfilesPeakAtTheCentreAndReachZeroAtTheRadius) {
 
 TEST(ToolboxLinearGradient, RunsFromLowToHighAlongTheDirection) {
   const auto grad = [](double dir) {
-    return runOk({"linear_gradient", [=](ParamSet& p) {
+    return runOk({"linear-gradient", [=](ParamSet& p) {
                     ASSERT_TRUE(p.set("direction", dir));
                     ASSERT_TRUE(p.set("low", 0.2));
                     ASSERT_TRUE(p.set("high", 0.7));

@@ -156,7 +156,7 @@ TEST(ToolboxSimd, BlurAndSlopeBitIdenticalOnEverySimdTarget) {
   std::vector<Heightmap> blurs, slopes;
   const auto names = forEachSimdTarget([&](const std::string&) {
     blurs.push_back(runOk({"blur", blur, &in}));
-    slopes.push_back(runOk({"slope_mask", slope, &in}));
+    slopes.push_back(runOk({"slope-mask", slope, &in}));
   });
   ASSERT_FALSE(blurs.empty());
   EXPECT_GT(maxOf(slopes[0]), 0.1f);
@@ -180,12 +180,12 @@ TEST(ToolboxSharpen, ExaggeratesDetailKeepsFlatAndMean) {
 
 TEST(ToolboxWhiteNoise, StaysWithinAmplitudeAndIsCentred) {
   Heightmap flat(128, 128, {}, 0.5f);
-  const Heightmap out = runOk({"white_noise", [](ParamSet& p) { ASSERT_TRUE(p.set("amplitude", 0.1)); }, &flat});
+  const Heightmap out = runOk({"white-noise", [](ParamSet& p) { ASSERT_TRUE(p.set("amplitude", 0.1)); }, &flat});
   EXPECT_GE(minOf(out), 0.4f);
   EXPECT_LE(maxOf(out), 0.6f);
   EXPECT_NEAR(mean(out), 0.5, 0.002);
   EXPECT_GT(stddev(out), 0.05);  // uniform on [-0.1, 0.1]: sd 0.0577
-  RunSpec other{"white_noise", [](ParamSet& p) { ASSERT_TRUE(p.set("amplitude", 0.1)); }, &flat};
+  RunSpec other{"white-noise", [](ParamSet& p) { ASSERT_TRUE(p.set("amplitude", 0.1)); }, &flat};
   other.seed = 2;
   EXPECT_NE(runOk(other), out);
 }
@@ -210,7 +210,7 @@ TEST(ToolboxHeightMask, ZeroBelowOneAboveWithTheFalloff) {
   Heightmap in(201, 3, {10000.0, 2000.0});
   for (int y = 0; y < 3; ++y)
     for (int x = 0; x < 201; ++x) in.at(x, y) = float(x) / 200.0f;
-  const Heightmap m = runOk({"height_mask", [](ParamSet& p) {
+  const Heightmap m = runOk({"height-mask", [](ParamSet& p) {
                                ASSERT_TRUE(p.set("low", 1000.0));
                                ASSERT_TRUE(p.set("falloff", 200.0));
                              },
@@ -224,7 +224,7 @@ TEST(ToolboxHeightMask, ZeroBelowOneAboveWithTheFalloff) {
   EXPECT_NEAR(m.at(100, 1), 0.5f, 1e-6f);  // 1000 m: the middle of the falloff
   EXPECT_GT(m.at(95, 1), 0.0f);
   EXPECT_LT(m.at(105, 1), 1.0f);
-  const Heightmap inv = runOk({"height_mask", [](ParamSet& p) {
+  const Heightmap inv = runOk({"height-mask", [](ParamSet& p) {
                                  ASSERT_TRUE(p.set("low", 1000.0));
                                  ASSERT_TRUE(p.set("invert", 1));
                                },
@@ -236,9 +236,9 @@ TEST(ToolboxHeightMask, ZeroBelowOneAboveWithTheFalloff) {
 TEST(ToolboxSlopeMask, SelectsByAngleInDegrees) {
   // A plane rising 2000 m over 10 km: atan(0.2) = 11.31 degrees everywhere, at any resolution.
   for (int size : {33, 129}) {
-    const Heightmap plane = runOk({"linear_gradient", nullptr, nullptr, nullptr, size, size, {10000.0, 2000.0}});
+    const Heightmap plane = runOk({"linear-gradient", nullptr, nullptr, nullptr, size, size, {10000.0, 2000.0}});
     const auto sel = [&](double lo) {
-      return runOk({"slope_mask", [=](ParamSet& p) {
+      return runOk({"slope-mask", [=](ParamSet& p) {
                       ASSERT_TRUE(p.set("low", lo));
                       ASSERT_TRUE(p.set("falloff", 1.0));
                     },
@@ -253,7 +253,7 @@ TEST(ToolboxSlopeMask, SelectsByAngleInDegrees) {
 }
 
 TEST(ToolboxSlopeMask, RejectsLowAboveHigh) {
-  auto r = runNode({"slope_mask", [](ParamSet& p) { ASSERT_TRUE(p.set("low", 50.0)); ASSERT_TRUE(p.set("high", 20.0)); }});
+  auto r = runNode({"slope-mask", [](ParamSet& p) { ASSERT_TRUE(p.set("low", 50.0)); ASSERT_TRUE(p.set("high", 20.0)); }});
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message().find("low"), std::string::npos);
 }

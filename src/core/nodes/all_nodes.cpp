@@ -36,6 +36,11 @@ std::vector<const NodeType*> allNodeTypes() {
       &minNode(),
       &maxNode(),
       &joinNode(),
+      &simplexNode(),
+      &valueNoiseNode(),
+      &worleyNode(),
+      &voronoiNode(),
+      &warpNode(),
       &imageNode(),
   };
 }

@@ -42,6 +42,11 @@ const NodeType& multiplyNode();
 const NodeType& minNode();
 const NodeType& maxNode();
 const NodeType& joinNode();
+const NodeType& simplexNode();
+const NodeType& valueNoiseNode();
+const NodeType& worleyNode();
+const NodeType& voronoiNode();
+const NodeType& warpNode();
 // import (issue 4): a heightmap file, decoded by the loader src/io registers
 const NodeType& imageNode();
 

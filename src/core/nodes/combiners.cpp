@@ -79,7 +79,11 @@ const NodeType& lerpNode() {
   static const ToolboxNode node{
       "lerp", "Lerp by mask",
       "Input where the mask is 0, input 2 where it is 1 (connect the mask input; without one: input 2)",
-      NodeCategory::Combiner, {}, &runLerp};
+      NodeCategory::Combiner, {}, &runLerp,
+      "\"Lerp by mask\" is a combiner whose own output is input 2; the mask input (any node above) then "
+      "does the lerp through the evaluator's mask step, out = input + (input 2 - input) × clamp(mask, "
+      "0, 1). So the three inputs are input (mask 0), input 2 (mask 1) and the mask. Without a mask "
+      "the result is input 2."};
   return node;
 }
 
@@ -122,7 +126,11 @@ const NodeType& joinNode() {
        floatParam("width", "Width", 0.0, 100000.0, 1000.0, "m", "Width of the blend band (0 = hard edge)"),
        floatParam("direction", "Direction", -180.0, 180.0, 0.0, "°",
                   "Direction from input to input 2: 0 = towards east, 90 = towards south")},
-      &runJoin};
+      &runJoin,
+      "Signed distance d (metres) from a straight line across the terrain: the line's normal points "
+      "along `direction` and crosses the terrain centre at `position` 0.5 (0 and 1: the terrain's far "
+      "edges along that direction). out = input + (input 2 - input) × smoothstep(-width/2, width/2, "
+      "d): input on the negative side, input 2 on the positive side, exactly half-way on the line."};
   return node;
 }
 

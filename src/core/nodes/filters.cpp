@@ -162,7 +162,10 @@ const NodeType& remapNode() {
        floatParam("to_low", "To low", -1.0, 2.0, 0.0, kHeightUnit, "Output for 'from low'"),
        floatParam("to_high", "To high", -1.0, 2.0, 1.0, kHeightUnit, "Output for 'from high'"),
        boolParam("clamp", "Clamp", false, "Keep the output within the 'to' range")},
-      &runRemap};
+      &runRemap,
+      "out = to_low + (to_high - to_low) × t with t = (h - from_low) / (from_high - from_low), "
+      "computed so that from_low and from_high map exactly onto to_low and to_high. Without `clamp` "
+      "heights outside the from range extrapolate linearly."};
   return node;
 }
 
@@ -172,14 +175,18 @@ const NodeType& normaliseNode() {
       NodeCategory::Filter,
       {floatParam("low", "Low", -1.0, 2.0, 0.0, kHeightUnit, "Height the input's minimum maps to"),
        floatParam("high", "High", -1.0, 2.0, 1.0, kHeightUnit, "Height the input's maximum maps to")},
-      &runNormalise};
+      &runNormalise,
+      "Maps the input's minimum exactly to `low` and its maximum exactly to `high` (linear in "
+      "between). A flat input becomes `low` everywhere."};
   return node;
 }
 
 const NodeType& invertNode() {
   static const ToolboxNode node{"invert", "Invert",
                                 "Turns the terrain upside down within its own height range (peaks become pits)",
-                                NodeCategory::Filter, {}, &runInvert};
+                                NodeCategory::Filter, {}, &runInvert,
+      "out = min + (max - h) with the input's own min and max: the highest point becomes exactly the "
+      "lowest and the range is kept."};
   return node;
 }
 
@@ -189,7 +196,9 @@ const NodeType& powerNode() {
       NodeCategory::Filter,
       {floatParam("exponent", "Exponent", 0.05, 20.0, 2.0, "",
                   "Above 1: flatter lowlands, sharper peaks; below 1: the opposite")},
-      &runPower};
+      &runPower,
+      "t = (h - min) / (max - min) over the input's range, out = min + (max - min) × t^`exponent`: the "
+      "lowest and highest points stay where they are."};
   return node;
 }
 
@@ -202,17 +211,22 @@ const NodeType& curveNode() {
        floatParam("y2", "Output at 0.5", -1.0, 2.0, 0.5, kHeightUnit, "Output for input height 0.5"),
        floatParam("y3", "Output at 0.75", -1.0, 2.0, 0.75, kHeightUnit, "Output for input height 0.75"),
        floatParam("y4", "Output at 1", -1.0, 2.0, 1.0, kHeightUnit, "Output for input height 1")},
-      &runCurve};
+      &runCurve,
+      "A monotone cubic (Fritsch-Carlson) through (0, `y0`), (0.25, `y1`), (0.5, `y2`), (0.75, `y3`), "
+      "(1, `y4`) in normalised heights; it does not overshoot between monotone points and passes "
+      "exactly through the control points. Below 0 and above 1 it continues with slope 1."};
   return node;
 }
 
 const NodeType& whiteNoiseNode() {
   static const ToolboxNode node{
-      "white_noise", "White noise", "Adds seeded per-sample random noise (grain; depends on resolution)",
+      "white-noise", "White noise", "Adds seeded per-sample random noise (grain; depends on resolution)",
       NodeCategory::Filter,
       {floatParam("amplitude", "Amplitude", 0.0, 1.0, 0.01, kHeightUnit, "Largest change of a sample"),
        seedParam()},
-      &runWhiteNoise};
+      &runWhiteNoise,
+      "Adds amplitude × u with u uniform in [-1, 1) from a seeded hash of the sample's row and column. "
+      "This is the only toolbox node whose look depends on the resolution (one value per sample)."};
   return node;
 }
 
@@ -221,7 +235,9 @@ const NodeType& quantiseNode() {
       "quantise", "Quantise", "Rounds heights to multiples of a step (hard terraces)", NodeCategory::Filter,
       {floatParam("step", "Step", 0.001, 1.0, 0.05, kHeightUnit, "Height between levels"),
        floatParam("offset", "Offset", -1.0, 1.0, 0.0, kHeightUnit, "Height of one of the levels")},
-      &runQuantise};
+      &runQuantise,
+      "out = offset + step × round((h - offset) / step): every output is a level, at most step/2 from "
+      "its input. For soft steps use `terrace`."};
   return node;
 }
 

@@ -179,7 +179,11 @@ const NodeType& blurNode() {
       NodeCategory::Filter,
       {floatParam("radius", "Radius", 0.0, 10000.0, 100.0, "m",
                   "Reach of the kernel (3 standard deviations); detail smaller than this is smoothed away")},
-      &runBlur};
+      &runBlur,
+      "Separable Gaussian with σ = `radius` / 3 (the kernel reaches `radius`, converted to samples "
+      "with the terrain's spacing, so the result does not depend on the resolution), weights "
+      "normalised to sum 1, edges clamped. A flat field stays flat and the mean is kept (up to edge "
+      "effects). Highway SIMD, bit-identical on every target."};
   return node;
 }
 
@@ -188,7 +192,8 @@ const NodeType& sharpenNode() {
       "sharpen", "Sharpen", "Exaggerates detail smaller than a radius (unsharp mask)", NodeCategory::Filter,
       {floatParam("radius", "Radius", 0.0, 10000.0, 50.0, "m", "Size of the detail to exaggerate"),
        floatParam("amount", "Amount", 0.0, 10.0, 1.0, "", "0 = no change; 1 doubles the fine detail")},
-      &runSharpen};
+      &runSharpen,
+      "Unsharp mask: out = h + `amount` × (h - blur(h, `radius`)). Flat areas are unchanged."};
   return node;
 }
 

@@ -84,25 +84,32 @@ Status runSlopeMask(const NodeRunContext& ctx, Heightmap& out) {
 
 const NodeType& heightMaskNode() {
   static const ToolboxNode node{
-      "height_mask", "Height selector", "A mask that is 1 where the input's height is in a band (metres)",
+      "height-mask", "Height selector", "A mask that is 1 where the input's height is in a band (metres)",
       NodeCategory::Filter,
       {floatParam("low", "Low", -20000.0, 20000.0, 1000.0, "m", "Heights above this are selected (mask 0.5 here)"),
        floatParam("high", "High", -20000.0, 20000.0, 20000.0, "m", "Heights below this are selected (mask 0.5 here)"),
        floatParam("falloff", "Falloff", 0.0, 20000.0, 100.0, "m", "Width of the soft edge around each threshold"),
        boolParam("invert", "Invert", false, "Select heights outside the band instead")},
-      &runHeightMask};
+      &runHeightMask,
+      "mask = smoothstep over [`low` - f/2, `low` + f/2] × (1 - smoothstep over [`high` - f/2, `high` "
+      "+ f/2]) with f = `falloff`, heights in metres (normalised height × max height): 0 below low - "
+      "f/2, exactly 0.5 at low, 1 from low + f/2 up to high - f/2. Use it as another node's mask "
+      "input."};
   return node;
 }
 
 const NodeType& slopeMaskNode() {
   static const ToolboxNode node{
-      "slope_mask", "Slope selector", "A mask that is 1 where the input's slope is in a band (degrees)",
+      "slope-mask", "Slope selector", "A mask that is 1 where the input's slope is in a band (degrees)",
       NodeCategory::Filter,
       {floatParam("low", "Low", 0.0, 90.0, 30.0, "°", "Slopes steeper than this are selected (mask 0.5 here)"),
        floatParam("high", "High", 0.0, 90.0, 90.0, "°", "Slopes gentler than this are selected (mask 0.5 here)"),
        floatParam("falloff", "Falloff", 0.0, 90.0, 5.0, "°", "Width of the soft edge around each threshold"),
        boolParam("invert", "Invert", false, "Select slopes outside the band instead")},
-      &runSlopeMask};
+      &runSlopeMask,
+      "The slope angle (degrees) from central differences in metres (one-sided at the edges), then the "
+      "same band as the height selector on the angle. Because the gradient is measured in metres per "
+      "metre, the same terrain gives the same mask at any resolution."};
   return node;
 }
 

@@ -84,17 +84,23 @@ const NodeType& radialNode() {
        floatParam("radius", "Radius", 1.0, 1000000.0, 4000.0, "m", "Distance at which the shape reaches 0"),
        floatParam("falloff", "Falloff", 0.0, 1.0, 0.5, "× radius", "Island: width of the soft shore"),
        floatParam("height", "Height", -1.0, 2.0, 1.0, "× max height", "Height at the centre")},
-      &runRadial};
+      &runRadial,
+      "t = distance from the centre / `radius`. gradient: 1 - smoothstep(t) (a dome with flat top and "
+      "foot); cone: max(1 - t, 0); island: 1 up to t = 1 - `falloff`, then a smoothstep down to 0 at t "
+      "= 1. Output = `height` × profile; 0 beyond the radius. Distances are in metres, so the shape "
+      "does not depend on the resolution."};
   return node;
 }
 
 const NodeType& linearGradientNode() {
   static const ToolboxNode node{
-      "linear_gradient", "Linear gradient", "A straight slope across the whole terrain", NodeCategory::Generator,
+      "linear-gradient", "Linear gradient", "A straight slope across the whole terrain", NodeCategory::Generator,
       {floatParam("direction", "Direction", -180.0, 180.0, 0.0, "°", "Uphill direction: 0 = east, 90 = south"),
        floatParam("low", "Low", -1.0, 2.0, 0.0, "× max height", "Height at the downhill edge"),
        floatParam("high", "High", -1.0, 2.0, 1.0, "× max height", "Height at the uphill edge")},
-      &runLinearGradient};
+      &runLinearGradient,
+      "A plane rising along `direction` from `low` at the first terrain corner reached to `high` at "
+      "the last one (so the extremes sit exactly on the terrain's edge or corner)."};
   return node;
 }
 

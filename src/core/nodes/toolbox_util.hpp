@@ -24,18 +24,21 @@ class ToolboxNode final : public NodeType {
  public:
   using RunFn = Status (*)(const NodeRunContext&, Heightmap&);
   ToolboxNode(std::string_view type, std::string_view label, std::string_view help, NodeCategory category,
-              std::vector<ParamSpec> params, RunFn run)
-      : type_(type), label_(label), help_(help), category_(category), params_(std::move(params)), run_(run) {}
+              std::vector<ParamSpec> params, RunFn run, std::string_view notes = {})
+      : type_(type), label_(label), help_(help), notes_(notes), category_(category), params_(std::move(params)),
+        run_(run) {}
 
   std::string_view type() const override { return type_; }
   std::string_view label() const override { return label_; }
   std::string_view help() const override { return help_; }
   NodeCategory category() const override { return category_; }
   std::span<const ParamSpec> ownParams() const override { return params_; }
+  // Longer notes for docs/nodes.md (overrides NodeType::notes()).
+  std::string_view notes() const { return notes_; }
   Status run(const NodeRunContext& ctx, Heightmap& out) const override { return run_(ctx, out); }
 
  private:
-  std::string_view type_, label_, help_;
+  std::string_view type_, label_, help_, notes_;
   NodeCategory category_;
   std::vector<ParamSpec> params_;
   RunFn run_;

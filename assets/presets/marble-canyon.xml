@@ -1,0 +1,34 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<orogen-project version="1">
+  <terrain width="1025" height="1025" size-m="8000" max-height-m="900" seed="1"/>
+  <node id="ridges" type="simplex" name="Warped ridges" enabled="true">
+    <param key="fractal" value="ridged"/>
+    <param key="octaves" value="6"/>
+    <param key="frequency" value="0.35"/>
+    <param key="lacunarity" value="2"/>
+    <param key="persistence" value="0.5"/>
+    <param key="amplitude" value="0.5"/>
+    <param key="elevation" value="0.5"/>
+    <param key="warp" value="900"/>
+    <param key="warp_frequency" value="0.25"/>
+    <param key="offset_x" value="0"/>
+    <param key="offset_y" value="0"/>
+    <param key="seed" value="0"/>
+    <param key="blend" value="replace"/>
+    <param key="weight" value="1"/>
+  </node>
+  <node id="canyons" type="invert" name="Canyons" enabled="true"/>
+  <node id="strata" type="quantise" name="Strata" enabled="true">
+    <param key="step" value="0.07"/>
+    <param key="offset" value="0"/>
+  </node>
+  <node id="soften" type="blur" name="Soften ledges" enabled="true">
+    <param key="radius" value="40"/>
+  </node>
+  <node id="marble" type="warp" name="Marble swirl" enabled="true">
+    <param key="strength" value="260"/>
+    <param key="frequency" value="0.9"/>
+    <param key="octaves" value="4"/>
+    <param key="seed" value="0"/>
+  </node>
+</orogen-project>

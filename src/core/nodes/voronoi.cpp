@@ -1,0 +1,140 @@
+// Voronoi tessellation: a set number of cell sites scattered over the terrain with a minimum spacing
+// (dart throwing in world metres), each sample taking its nearest site's random height (plateaus) or a
+// cone from the site (1) down to the cell border (0).
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/hash.hpp"
+#include "core/nodes/fractal_node.hpp"
+#include "core/nodes/toolbox_noise.hpp"
+#include "core/nodes/toolbox_util.hpp"
+
+namespace orogen::nodes {
+namespace toolbox {
+
+std::vector<VoronoiSite> voronoiSites(double sizeX, double sizeZ, int cells, double minRadius, std::uint64_t seed) {
+  std::vector<VoronoiSite> sites;
+  sites.reserve(std::size_t(cells));
+  const double minDist2 = 4.0 * minRadius * minRadius;
+  // Background grid for the spacing test: cell side <= 2 * minRadius, so a conflict is within 2 cells.
+  const double g = std::max(2.0 * minRadius, std::sqrt(sizeX * sizeZ / std::max(cells, 1)) * 0.5);
+  const int gw = std::max(1, int(std::ceil(sizeX / g))), gh = std::max(1, int(std::ceil(sizeZ / g)));
+  std::vector<std::vector<int>> grid(std::size_t(gw) * std::size_t(gh));
+  const int reach = int(std::ceil(2.0 * minRadius / g));
+  std::uint64_t state = seed;
+  const auto next = [&] {
+    state = mix64(state);
+    return double(state >> 11) * (1.0 / 9007199254740992.0);
+  };
+  const long maxTries = 40L * cells + 100;
+  for (long t = 0; t < maxTries && int(sites.size()) < cells; ++t) {
+    const double x = next() * sizeX, z = next() * sizeZ;
+    const float h = float(next());
+    const int gx = std::min(int(x / g), gw - 1), gz = std::min(int(z / g), gh - 1);
+    bool ok = true;
+    for (int j = std::max(0, gz - reach); ok && j <= std::min(gh - 1, gz + reach); ++j)
+      for (int i = std::max(0, gx - reach); ok && i <= std::min(gw - 1, gx + reach); ++i)
+        for (int s : grid[std::size_t(j) * std::size_t(gw) + std::size_t(i)]) {
+          const double dx = sites[std::size_t(s)].x - x, dz = sites[std::size_t(s)].z - z;
+          if (dx * dx + dz * dz < minDist2) {
+            ok = false;
+            break;
+          }
+        }
+    if (!ok) continue;
+    grid[std::size_t(gz) * std::size_t(gw) + std::size_t(gx)].push_back(int(sites.size()));
+    sites.push_back({x, z, h});
+  }
+  return sites;
+}
+
+}  // namespace toolbox
+
+namespace {
+
+Status runVoronoi(const NodeRunContext& ctx, Heightmap& out) {
+  const int W = out.width(), H = out.height();
+  const double sp = out.spacingMetres(), sizeX = out.extent().sizeMetres, sizeZ = out.depthMetres();
+  const bool cones = ctx.params.getInt("mode") == 1;
+  const auto sites =
+      toolbox::voronoiSites(sizeX, sizeZ, ctx.params.getInt("cells"), ctx.params.get("min_radius"), ctx.seed);
+  const float amp = ctx.params.getFloat("amplitude"), elev = ctx.params.getFloat("elevation");
+  // Bucket grid of about one site per bucket; rings of buckets are searched outwards until no closer
+  // site can exist, so the nearest (and second-nearest) site is exact.
+  const double b = std::sqrt(sizeX * sizeZ / double(sites.size()));
+  const int bw = std::max(1, int(std::ceil(sizeX / b))), bh = std::max(1, int(std::ceil(sizeZ / b)));
+  std::vector<std::vector<int>> buckets(std::size_t(bw) * std::size_t(bh));
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    const int gx = std::clamp(int(sites[i].x / b), 0, bw - 1), gz = std::clamp(int(sites[i].z / b), 0, bh - 1);
+    buckets[std::size_t(gz) * std::size_t(bw) + std::size_t(gx)].push_back(int(i));
+  }
+  const int maxRing = std::max(bw, bh);
+  return toolbox::forRows(ctx, H, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      float* o = out.row(y);
+      const double pz = double(y) * sp;
+      const int cz = std::clamp(int(pz / b), 0, bh - 1);
+      for (int x = 0; x < W; ++x) {
+        const double px = double(x) * sp;
+        const int cx = std::clamp(int(px / b), 0, bw - 1);
+        double d1 = std::numeric_limits<double>::infinity(), d2 = d1;
+        int best = 0;
+        for (int r = 0; r <= maxRing; ++r) {
+          for (int j = cz - r; j <= cz + r; ++j) {
+            if (j < 0 || j >= bh) continue;
+            const bool edgeRow = (j == cz - r || j == cz + r);
+            for (int i = cx - r; i <= cx + r; i += (edgeRow ? 1 : 2 * r)) {
+              if (i >= 0 && i < bw)
+                for (int s : buckets[std::size_t(j) * std::size_t(bw) + std::size_t(i)]) {
+                  const double dx = sites[std::size_t(s)].x - px, dz = sites[std::size_t(s)].z - pz;
+                  const double d = dx * dx + dz * dz;
+                  if (d < d1) {
+                    d2 = d1;
+                    d1 = d;
+                    best = s;
+                  } else if (d < d2) {
+                    d2 = d;
+                  }
+                }
+              if (r == 0) break;
+            }
+          }
+          // Buckets of ring r+1 are at least r * b away from this sample.
+          const double reach = double(r) * b;
+          if (d2 <= reach * reach) break;
+        }
+        float v;
+        if (cones) {
+          const double f1 = std::sqrt(d1), f2 = std::isfinite(d2) ? std::sqrt(d2) : f1 + b;
+          v = float(1.0 - 2.0 * f1 / std::max(f1 + f2, 1e-12));
+        } else {
+          v = sites[std::size_t(best)].height;
+        }
+        o[x] = elev + amp * v;
+      }
+    }
+  });
+}
+
+}  // namespace
+
+const NodeType& voronoiNode() {
+  static const toolbox::ToolboxNode node{
+      "voronoi", "Voronoi cells", "Scattered cells, each a flat plateau of random height or a cone",
+      NodeCategory::Generator,
+      {enumParam("mode", "Mode", {"plateaus", "cones"}, 0,
+                 "plateaus: each cell one random height; cones: 1 at the cell's site falling to 0 at its border"),
+       intParam("cells", "Cells", 1, 100000, 64, "Number of cells over the whole terrain"),
+       floatParam("min_radius", "Minimum cell radius", 0.0, 100000.0, 200.0, "m",
+                  "Sites are at least twice this far apart, so every cell contains a disc of this radius"),
+       amplitudeParam(1.0), elevationParam(0.0), seedParam()},
+      &runVoronoi,
+      "Sites are placed by dart throwing over the terrain's world extent (seeded, at most 40 tries per cell): "
+      "if `min_radius` is too large for `cells` to fit, fewer cells are made. Because the sites are in "
+      "metres, the same document at any resolution has the same cells. Cones: 1 - 2·F1/(F1 + F2), exactly 0 "
+      "on the borders between cells. Output = `elevation` + `amplitude` × value."};
+  return node;
+}
+
+}  // namespace orogen::nodes

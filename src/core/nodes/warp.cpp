@@ -1,0 +1,58 @@
+// Domain warp filter: resamples its input at positions displaced by a smooth noise field ("perturbation"),
+// bending straight features into marble-like swirls. The displacement is the core's Perlin fBm
+// (noise::fractalRow, SIMD) in world metres, so the result does not depend on the resolution.
+#include <cmath>
+#include <vector>
+
+#include "core/hash.hpp"
+#include "core/nodes/fractal_node.hpp"
+#include "core/nodes/toolbox_util.hpp"
+#include "core/noise/fractal.hpp"
+
+namespace orogen::nodes {
+namespace {
+
+Status runWarp(const NodeRunContext& ctx, Heightmap& out) {
+  const Heightmap& in = *ctx.input;
+  const int W = out.width(), H = out.height();
+  const double sp = out.spacingMetres();
+  noise::FractalSettings fx;
+  fx.kind = noise::FractalKind::Fbm;
+  fx.octaves = ctx.params.getInt("octaves");
+  fx.frequencyPerKm = ctx.params.get("frequency");
+  fx.amplitude = 1.0;
+  fx.elevation = 0.0;
+  noise::FractalSettings fy = fx;
+  fx.seed = mix64(ctx.seed ^ 0x5857u);
+  fy.seed = mix64(ctx.seed ^ 0x5957u);
+  const float strengthPx = float(ctx.params.get("strength") / sp);
+  return toolbox::forRows(ctx, H, [&](int y0, int y1) {
+    std::vector<float> dx(static_cast<std::size_t>(W)), dy(static_cast<std::size_t>(W));
+    for (int y = y0; y < y1; ++y) {
+      noise::fractalRow(fx, sp, y, W, dx.data());
+      noise::fractalRow(fy, sp, y, W, dy.data());
+      float* o = out.row(y);
+      for (int x = 0; x < W; ++x)
+        o[x] = in.sampleBilinear(double(float(x) + dx[std::size_t(x)] * strengthPx),
+                                 double(float(y) + dy[std::size_t(x)] * strengthPx));
+    }
+  });
+}
+
+}  // namespace
+
+const NodeType& warpNode() {
+  static const toolbox::ToolboxNode node{
+      "warp", "Domain warp", "Bends the terrain by moving where each point is sampled (marble-like swirls)",
+      NodeCategory::Filter,
+      {floatParam("strength", "Strength", 0.0, 100000.0, 300.0, "m", "Largest displacement of a sample"),
+       floatParam("frequency", "Frequency", 0.01, 200.0, 0.5, "per km", "Frequency of the displacement noise"),
+       intParam("octaves", "Octaves", 1, noise::kMaxOctaves, 3, "Detail of the displacement field"),
+       seedParam()},
+      &runWarp,
+      "out(p) = in(p + strength × (n₁(p), n₂(p))) with n₁, n₂ two independent Perlin fBm fields in [-1, 1] "
+      "(world coordinates), sampled bilinearly and clamped at the terrain's edges."};
+  return node;
+}
+
+}  // namespace orogen::nodes
