@@ -72,6 +72,23 @@ TEST(ToolboxNoise, NodesIdenticalOnEverySimdTarget) {
   }
 }
 
+TEST(ToolboxNoise, ExtremeParametersStayFinite) {
+  for (const char* type : {"simplex", "value-noise", "worley"}) {
+    const Heightmap m = runOk(gen(type, [](ParamSet& p) {
+      ASSERT_TRUE(p.set("octaves", 16));
+      ASSERT_TRUE(p.set("lacunarity", 4.0));
+      ASSERT_TRUE(p.set("offset_x", -1.0e7));
+      ASSERT_TRUE(p.set("offset_y", 1.0e7));
+      ASSERT_TRUE(p.set("warp", 5000.0));
+      if (p.indexOf("frequency") >= 0) { ASSERT_TRUE(p.set("frequency", 200.0)); }
+      if (p.indexOf("cell_size") >= 0) { ASSERT_TRUE(p.set("cell_size", 1.0)); }
+    }, 40, 20));
+    EXPECT_TRUE(allFinite(m)) << type;
+    EXPECT_GE(minOf(m), -1.0f) << type;
+    EXPECT_LE(maxOf(m), 2.0f) << type;
+  }
+}
+
 TEST(ToolboxNoise, ValueAndSimplexStayInRange) {
   for (const char* type : {"simplex", "value-noise"})
     for (const char* fractal : {"fbm", "billow", "ridged"}) {
@@ -202,6 +219,36 @@ TEST(ToolboxVoronoi, SitesKeepTheMinimumRadiusAndCount) {
       EXPECT_GE(std::hypot(sites[i].x - sites[j].x, sites[i].z - sites[j].z), 600.0);
   }
   EXPECT_LT(tb::voronoiSites(1000.0, 1000.0, 500, 200.0, 1).size(), 50u) << "cannot fit: fewer cells";
+}
+
+TEST(ToolboxVoronoi, MatchesBruteForceNearestSites) {
+  const auto set = [](const char* mode) {
+    return [=](ParamSet& p) {
+      ASSERT_TRUE(p.setFromText("mode", mode));
+      ASSERT_TRUE(p.set("cells", 40));
+      ASSERT_TRUE(p.set("min_radius", 30.0));
+    };
+  };
+  const Heightmap plateaus = runOk(gen("voronoi", set("plateaus"))), cones = runOk(gen("voronoi", set("cones")));
+  const auto sites = tb::voronoiSites(kExt.sizeMetres, 960.0, 40, 30.0, 1);  // RunSpec's seed is 1
+  ASSERT_EQ(sites.size(), 40u);
+  for (int y = 0; y < plateaus.height(); y += 3)
+    for (int x = 0; x < plateaus.width(); x += 3) {
+      double d1 = 1e300, d2 = 1e300;
+      float h = 0.0f;
+      for (const auto& s : sites) {
+        const double d = std::hypot(s.x - x * 10.0, s.z - y * 10.0);
+        if (d < d1) {
+          d2 = d1;
+          d1 = d;
+          h = s.height;
+        } else if (d < d2) {
+          d2 = d;
+        }
+      }
+      ASSERT_EQ(plateaus.at(x, y), h) << x << "," << y;
+      ASSERT_NEAR(cones.at(x, y), 1.0 - 2.0 * d1 / (d1 + d2), 1e-5) << x << "," << y;
+    }
 }
 
 TEST(ToolboxVoronoi, PlateausHaveOneHeightPerCellConesPeakAtSites) {

@@ -5,6 +5,7 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -381,8 +382,11 @@ Status runNoise(const NodeRunContext& ctx, const NoiseSettings& s, Heightmap& ou
             BasisJob job{&s, u.data(), v.data(), 0, 0, seeds[std::size_t(k)], 0, n.data()};
             const double Y = (double(y) * sp + s.offsetYMetres) * f;
             const float step = float(sp * f), ff = float(f);
-            for (int x0 = 0; x0 < W; x0 += kChunk) {
-              const int cn = std::min(kChunk, W - x0);
+            // Keep in-chunk lattice offsets small (< ~2^20 cells) even for absurdly fine octaves, so the
+            // float coordinates stay exact enough and their floor fits an int32.
+            const int chunk = int(std::clamp(1048576.0 / std::max(sp * f, 1e-9), 1.0, double(kChunk)));
+            for (int x0 = 0; x0 < W; x0 += chunk) {
+              const int cn = std::min(chunk, W - x0);
               const double X = (double(x0) * sp + s.offsetXMetres) * f;
               job.n = cn;
               if (!skew) {

@@ -1,4 +1,4 @@
-// Parameter specs shared by the toolbox noise nodes (simplex, value_noise, worley, warp).
+// Parameter specs shared by the toolbox noise nodes (simplex, value-noise, worley).
 #pragma once
 
 #include "core/params.hpp"

@@ -33,8 +33,8 @@ class ToolboxNode final : public NodeType {
   std::string_view help() const override { return help_; }
   NodeCategory category() const override { return category_; }
   std::span<const ParamSpec> ownParams() const override { return params_; }
-  // Longer notes for docs/nodes.md (overrides NodeType::notes()).
-  std::string_view notes() const { return notes_; }
+  // Longer notes for docs/nodes.md.
+  std::string_view notes() const override { return notes_; }
   Status run(const NodeRunContext& ctx, Heightmap& out) const override { return run_(ctx, out); }
 
  private:

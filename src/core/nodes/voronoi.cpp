@@ -1,8 +1,10 @@
 // Voronoi tessellation: a set number of cell sites scattered over the terrain with a minimum spacing
 // (dart throwing in world metres), each sample taking its nearest site's random height (plateaus) or a
 // cone from the site (1) down to the cell border (0).
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "core/hash.hpp"
@@ -60,8 +62,9 @@ Status runVoronoi(const NodeRunContext& ctx, Heightmap& out) {
   const auto sites =
       toolbox::voronoiSites(sizeX, sizeZ, ctx.params.getInt("cells"), ctx.params.get("min_radius"), ctx.seed);
   const float amp = ctx.params.getFloat("amplitude"), elev = ctx.params.getFloat("elevation");
-  // Bucket grid of about one site per bucket; rings of buckets are searched outwards until no closer
-  // site can exist, so the nearest (and second-nearest) site is exact.
+  // Bucket grid of about one site per bucket. Each bucket gets the list of sites that can be the nearest
+  // or second-nearest for some point inside it: F2 anywhere in the bucket is at most F2 at a corner plus
+  // the bucket's diagonal, so every site farther than that from the bucket is skipped. Exact.
   const double b = std::sqrt(sizeX * sizeZ / double(sites.size()));
   const int bw = std::max(1, int(std::ceil(sizeX / b))), bh = std::max(1, int(std::ceil(sizeZ / b)));
   std::vector<std::vector<int>> buckets(std::size_t(bw) * std::size_t(bh));
@@ -70,39 +73,80 @@ Status runVoronoi(const NodeRunContext& ctx, Heightmap& out) {
     buckets[std::size_t(gz) * std::size_t(bw) + std::size_t(gx)].push_back(int(i));
   }
   const int maxRing = std::max(bw, bh);
+  // Exact second-nearest squared distance at a point: rings of buckets outwards until no closer site exists.
+  const auto secondNearest2 = [&](double px, double pz) {
+    const int cx = std::clamp(int(px / b), 0, bw - 1), cz = std::clamp(int(pz / b), 0, bh - 1);
+    double d1 = std::numeric_limits<double>::infinity(), d2 = d1;
+    for (int r = 0; r <= maxRing; ++r) {
+      for (int j = cz - r; j <= cz + r; ++j) {
+        if (j < 0 || j >= bh) continue;
+        const bool edgeRow = (j == cz - r || j == cz + r);
+        for (int i = cx - r; i <= cx + r; i += (edgeRow || r == 0 ? 1 : 2 * r)) {
+          if (i < 0 || i >= bw) continue;
+          for (int s : buckets[std::size_t(j) * std::size_t(bw) + std::size_t(i)]) {
+            const double dx = sites[std::size_t(s)].x - px, dz = sites[std::size_t(s)].z - pz;
+            const double d = dx * dx + dz * dz;
+            if (d < d1) {
+              d2 = d1;
+              d1 = d;
+            } else if (d < d2) {
+              d2 = d;
+            }
+          }
+        }
+      }
+      const double reach = double(r) * b;  // buckets of ring r+1 are at least this far away
+      if (d2 <= reach * reach) break;
+    }
+    return d2;
+  };
+  // Candidate lists on a finer grid (up to 4x4 per bucket, at most ~1M cells): a small diagonal keeps the
+  // bound tight, so a sample tests only a handful of sites.
+  const int fine = std::clamp(int(std::sqrt(1048576.0 / double(bw * bh))), 1, 4);
+  const double c = b / fine;
+  const int cw = bw * fine, ch = bh * fine;
+  std::vector<std::vector<int>> candidates(std::size_t(cw) * std::size_t(ch));
+  OROGEN_TRY(toolbox::forRows(ctx, ch, [&](int j0, int j1) {
+    for (int j = j0; j < j1; ++j)
+      for (int i = 0; i < cw; ++i) {
+        const double x0 = i * c, z0 = j * c, x1 = x0 + c, z1 = z0 + c;
+        double f2 = std::numeric_limits<double>::infinity();
+        for (const auto& [px, pz] : {std::pair{x0, z0}, std::pair{x1, z0}, std::pair{x0, z1}, std::pair{x1, z1}})
+          f2 = std::min(f2, secondNearest2(px, pz));
+        const double bound = std::sqrt(f2) + c * std::sqrt(2.0);
+        auto& list = candidates[std::size_t(j) * std::size_t(cw) + std::size_t(i)];
+        const int bi = i / fine, bj = j / fine;
+        const int reachB = std::isfinite(bound) ? int(std::ceil(bound / b)) + 1 : maxRing;
+        for (int jj = std::max(0, bj - reachB); jj <= std::min(bh - 1, bj + reachB); ++jj)
+          for (int ii = std::max(0, bi - reachB); ii <= std::min(bw - 1, bi + reachB); ++ii)
+            for (int s : buckets[std::size_t(jj) * std::size_t(bw) + std::size_t(ii)]) {
+              const double dx = std::max({x0 - sites[std::size_t(s)].x, 0.0, sites[std::size_t(s)].x - x1});
+              const double dz = std::max({z0 - sites[std::size_t(s)].z, 0.0, sites[std::size_t(s)].z - z1});
+              if (dx * dx + dz * dz <= bound * bound) list.push_back(s);
+            }
+        std::sort(list.begin(), list.end());
+      }
+  }));
   return toolbox::forRows(ctx, H, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       float* o = out.row(y);
       const double pz = double(y) * sp;
-      const int cz = std::clamp(int(pz / b), 0, bh - 1);
+      const int cz = std::clamp(int(pz / c), 0, ch - 1);
       for (int x = 0; x < W; ++x) {
         const double px = double(x) * sp;
-        const int cx = std::clamp(int(px / b), 0, bw - 1);
+        const int cx = std::clamp(int(px / c), 0, cw - 1);
         double d1 = std::numeric_limits<double>::infinity(), d2 = d1;
         int best = 0;
-        for (int r = 0; r <= maxRing; ++r) {
-          for (int j = cz - r; j <= cz + r; ++j) {
-            if (j < 0 || j >= bh) continue;
-            const bool edgeRow = (j == cz - r || j == cz + r);
-            for (int i = cx - r; i <= cx + r; i += (edgeRow ? 1 : 2 * r)) {
-              if (i >= 0 && i < bw)
-                for (int s : buckets[std::size_t(j) * std::size_t(bw) + std::size_t(i)]) {
-                  const double dx = sites[std::size_t(s)].x - px, dz = sites[std::size_t(s)].z - pz;
-                  const double d = dx * dx + dz * dz;
-                  if (d < d1) {
-                    d2 = d1;
-                    d1 = d;
-                    best = s;
-                  } else if (d < d2) {
-                    d2 = d;
-                  }
-                }
-              if (r == 0) break;
-            }
+        for (int s : candidates[std::size_t(cz) * std::size_t(cw) + std::size_t(cx)]) {
+          const double dx = sites[std::size_t(s)].x - px, dz = sites[std::size_t(s)].z - pz;
+          const double d = dx * dx + dz * dz;
+          if (d < d1) {
+            d2 = d1;
+            d1 = d;
+            best = s;
+          } else if (d < d2) {
+            d2 = d;
           }
-          // Buckets of ring r+1 are at least r * b away from this sample.
-          const double reach = double(r) * b;
-          if (d2 <= reach * reach) break;
         }
         float v;
         if (cones) {
