@@ -9,17 +9,10 @@ namespace orogen::noise {
 namespace detail {
 namespace {
 
-float flipSign(float v, std::uint32_t signBits) {
-  return std::bit_cast<float>(std::bit_cast<std::uint32_t>(v) ^ (signBits & kSignBit));
-}
-bool negative(std::uint32_t bits) { return (bits & kSignBit) != 0; }
-
 // Same operations as Grad() in fractal_simd.cpp.
 float grad(std::uint32_t h, float dx, float dy) {
-  const float a = flipSign(dx, h);
-  const float b = flipSign(dy, h << 1);
-  const float axis = negative(h << 3) ? b : a;
-  return negative(h << 2) ? axis : a + b;
+  const std::uint32_t i = h >> 29;
+  return kGradX[i] * dx + kGradY[i] * dy;
 }
 
 float minf(float a, float b) { return a < b ? a : b; }
@@ -84,14 +77,21 @@ void splitCoord(double c, std::uint32_t& index, float& frac) {
 
 std::uint32_t octaveSeed(std::uint64_t seed, int k) { return std::uint32_t(mix64(seed + std::uint64_t(k))); }
 
+// Octave k > 0 is shifted by a seed-derived fraction of a cell, so the lattices of successive octaves do
+// not all meet at the world origin (there every octave is 0, which would print a grid of equal spots).
+double octaveShift(std::uint32_t octaveSeed, int k, int axis) {
+  if (k == 0) return 0.0;  // octave 0 is the plain Perlin noise
+  return double(mix64(std::uint64_t(octaveSeed) * 2 + std::uint64_t(axis)) >> 11) * 0x1.0p-53;
+}
+
 OctaveRow octaveRow(double freqPerMetre, double spacing, double ox, double oy, int y, std::uint32_t seed,
-                    float amp) {
+                    float amp, int k) {
   OctaveRow o;
   float frac0 = 0.0f, dfrac = 0.0f, fy = 0.0f;
   std::uint32_t yi = 0;
-  splitCoord(ox * freqPerMetre, o.x0, frac0);
+  splitCoord(ox * freqPerMetre + octaveShift(seed, k, 0), o.x0, frac0);
   splitCoord(spacing * freqPerMetre, o.dxInt, dfrac);
-  splitCoord(oy * freqPerMetre + double(y) * (spacing * freqPerMetre), yi, fy);
+  splitCoord(oy * freqPerMetre + octaveShift(seed, k, 1) + double(y) * (spacing * freqPerMetre), yi, fy);
   o.frac0 = frac0;
   o.dfrac = dfrac;
   o.yh0 = (yi * kPrimeY) ^ seed;
@@ -112,7 +112,7 @@ void fractalRow(const FractalSettings& s, double spacingMetres, int y, int width
   double freq = s.frequencyPerKm / 1000.0, amp = 1.0, ampSum = 0.0;
   for (int k = 0; k < octaves; ++k) {
     oct[k] = octaveRow(freq, spacingMetres, s.offsetXMetres, s.offsetYMetres, y, octaveSeed(s.seed, k),
-                       float(amp));
+                       float(amp), k);
     ampSum += double(float(amp));
     freq *= s.lacunarity;
     amp *= s.persistence;

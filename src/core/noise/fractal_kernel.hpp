@@ -8,11 +8,14 @@
 
 namespace orogen::noise::detail {
 
-// Lattice hash constants: (x * kPrimeX ^ y * kPrimeY ^ seed) * kHashMul, gradient from the top 4 bits.
+// Lattice hash constants: (x * kPrimeX ^ y * kPrimeY ^ seed) * kHashMul, gradient from the top 3 bits.
 inline constexpr std::uint32_t kPrimeX = 501125321u;
 inline constexpr std::uint32_t kPrimeY = 1136930381u;
 inline constexpr std::uint32_t kHashMul = 0x27d4eb2du;
 inline constexpr std::uint32_t kSignBit = 0x80000000u;
+// The eight gradients, indexed by the hash's top three bits: four diagonals, then four axes.
+inline constexpr float kGradX[8] = {1.0f, -1.0f, 1.0f, -1.0f, 1.0f, -1.0f, 0.0f, 0.0f};
+inline constexpr float kGradY[8] = {1.0f, 1.0f, -1.0f, -1.0f, 0.0f, 0.0f, 1.0f, -1.0f};
 
 // One octave of one row, prepared in double precision by the caller. Sample x of the row lies at lattice
 // coordinate (x0 + x * dxInt + floor(t)) + frac(t) with t = frac0 + float(x) * dfrac (all integers mod 2^32).

@@ -13,20 +13,33 @@ HWY_BEFORE_NAMESPACE();
 namespace orogen::noise::detail::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+// Gradient (gx, gy) = kGradX/Y[h >> 29], dotted with (dx, dy): gx * dx + gy * dy. Eight-entry tables:
+// one permute per table on 8- and 16-lane targets, two half lookups on 4-lane targets, a plain load on
+// HWY_SCALAR. The values and the arithmetic are the same everywhere.
 template <class DF, class VF = hn::Vec<DF>, class VU = hn::Vec<hn::RebindToUnsigned<DF>>>
-HWY_INLINE VF Grad(DF df, VU h, VF dx, VF dy) {
-  const hn::RebindToUnsigned<DF> du;
-  const VU sign = hn::Set(du, kSignBit);
-  const VF a = hn::Xor(dx, hn::BitCast(df, hn::And(h, sign)));
-  const VF b = hn::Xor(dy, hn::BitCast(df, hn::And(hn::ShiftLeft<1>(h), sign)));
-  // Select by a hash bit through an integer compare: IfNegativeThenElse on bit-cast floats is wrong on some
-  // targets (HWY_SCALAR compares NaN patterns as floats; SSSE3 blends without blendv need full masks).
+HWY_INLINE VF Grad(DF df, VU h, VF dx, VF dy, VF tx, VF ty) {
   const hn::RebindToSigned<DF> di;
-  const auto zero = hn::Zero(di);
-  const auto useB = hn::RebindMask(df, hn::Lt(hn::BitCast(di, hn::ShiftLeft<3>(h)), zero));
-  const auto isAxis = hn::RebindMask(df, hn::Lt(hn::BitCast(di, hn::ShiftLeft<2>(h)), zero));
-  const VF axis = hn::IfThenElse(useB, b, a);
-  return hn::IfThenElse(isAxis, axis, hn::Add(a, b));
+  const auto idx = hn::BitCast(di, hn::ShiftRight<29>(h));
+  VF gx, gy;
+#if HWY_TARGET == HWY_SCALAR
+  (void)tx;
+  (void)ty;
+  const int i = hn::GetLane(idx);
+  gx = hn::Set(df, kGradX[i]);
+  gy = hn::Set(df, kGradY[i]);
+#else
+  if constexpr (hn::MaxLanes(DF()) >= 8) {
+    const auto ind = hn::IndicesFromVec(df, idx);
+    gx = hn::TableLookupLanes(tx, ind);
+    gy = hn::TableLookupLanes(ty, ind);
+  } else {  // 4 lanes: tx/ty hold entries 0..3; entries 4..7 come from a second table
+    const auto lo = hn::IndicesFromVec(df, hn::And(idx, hn::Set(di, 3)));
+    const auto high = hn::RebindMask(df, hn::Gt(idx, hn::Set(di, 3)));
+    gx = hn::IfThenElse(high, hn::TableLookupLanes(hn::LoadU(df, kGradX + 4), lo), hn::TableLookupLanes(tx, lo));
+    gy = hn::IfThenElse(high, hn::TableLookupLanes(hn::LoadU(df, kGradY + 4), lo), hn::TableLookupLanes(ty, lo));
+  }
+#endif
+  return hn::Add(hn::Mul(gx, dx), hn::Mul(gy, dy));
 }
 
 template <FractalKind kKind>
@@ -40,6 +53,14 @@ HWY_INLINE void RowT(const RowJob& job) {
   const VF one = hn::Set(df, 1.0f), zero = hn::Zero(df);
   const VF c6 = hn::Set(df, 6.0f), c15 = hn::Set(df, 15.0f), c10 = hn::Set(df, 10.0f);
   const VU primeX = hn::Set(du, kPrimeX), hashMul = hn::Set(du, kHashMul);
+  // Gradient tables, repeated to fill a vector (only lanes 0..7 are ever indexed).
+  HWY_ALIGN float gradX[hn::MaxLanes(df) > 8 ? hn::MaxLanes(df) : 8];
+  HWY_ALIGN float gradY[hn::MaxLanes(df) > 8 ? hn::MaxLanes(df) : 8];
+  for (size_t i = 0; i < (hn::MaxLanes(df) > 8 ? hn::MaxLanes(df) : 8); ++i) {
+    gradX[i] = kGradX[i % 8];
+    gradY[i] = kGradY[i % 8];
+  }
+  const VF tx = hn::Load(df, gradX), ty = hn::Load(df, gradY);
   const VF offset = hn::Set(df, job.ridgeOffset), gain = hn::Set(df, job.ridgeGain);
   const VF scale = hn::Set(df, job.scale), bias = hn::Set(df, job.bias);
   HWY_ALIGN float tail[hn::MaxLanes(df)];
@@ -64,10 +85,10 @@ HWY_INLINE void RowT(const RowJob& job) {
       const VU h11 = hn::Mul(hn::Xor(hx1, yh1), hashMul);
       const VF fx1 = hn::Sub(fx, one);
       const VF fy = hn::Set(df, o.fy), fy1 = hn::Set(df, o.fy1);
-      const VF n00 = Grad(df, h00, fx, fy);
-      const VF n10 = Grad(df, h10, fx1, fy);
-      const VF n01 = Grad(df, h01, fx, fy1);
-      const VF n11 = Grad(df, h11, fx1, fy1);
+      const VF n00 = Grad(df, h00, fx, fy, tx, ty);
+      const VF n10 = Grad(df, h10, fx1, fy, tx, ty);
+      const VF n01 = Grad(df, h01, fx, fy1, tx, ty);
+      const VF n11 = Grad(df, h11, fx1, fy1, tx, ty);
       // fade(fx) = fx*fx*fx*(fx*(fx*6-15)+10), in the scalar reference's order
       const VF u = hn::Mul(hn::Mul(hn::Mul(fx, fx), fx),
                            hn::Add(hn::Mul(fx, hn::Sub(hn::Mul(fx, c6), c15)), c10));
@@ -126,12 +147,14 @@ void fractalRowSimd(const RowJob& job) { HWY_DYNAMIC_DISPATCH(FractalRowImpl)(jo
 }  // namespace detail
 
 std::vector<std::string> simdTargets() {
-  std::vector<std::string> names;
-  hwy::SetSupportedTargetsForTest(0);
-  std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
-  // SupportedAndGeneratedTargets lists lowest bit first, which is the best target on x86.
-  for (int64_t t : targets) names.emplace_back(hwy::TargetName(t));
-  names.emplace_back("scalar");
+  // Listed once, before any forcing (a forced target would hide the others).
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    // SupportedAndGeneratedTargets lists lowest bit first, which is the best target on x86.
+    for (int64_t t : hwy::SupportedAndGeneratedTargets()) n.emplace_back(hwy::TargetName(t));
+    n.emplace_back("scalar");
+    return n;
+  }();
   return names;
 }
 
