@@ -154,7 +154,7 @@ int runLoop(const EditorLaunch& launch) {
       ui.openErrorPopup = true;
     }
   }
-  if (!scripted && model.recoveryAvailable()) ui.openRecoveryPopup = true;
+  if (!mo.configDir.empty() && model.recoveryAvailable()) ui.openRecoveryPopup = true;
 
   const int winW = launch.width > 0 ? launch.width : model.settings().windowWidth;
   const int winH = launch.height > 0 ? launch.height : model.settings().windowHeight;
@@ -210,6 +210,20 @@ int runLoop(const EditorLaunch& launch) {
     auto lastFrame = Clock::now();
     bool redraw = true;
     const bool trace = std::getenv("OROGEN_EDITOR_TRACE") != nullptr;  // one line per frame on stderr
+    // Submits new work (the document changed) and uploads a finished heightmap.
+    const auto pollTerrain = [&] {
+      if (!model.update() || !model.terrain().heightmap) return;
+      const auto t0 = Clock::now();
+      vp.setTerrain(model.terrain().heightmap, model.terrain().quality == EvalQuality::Preview,
+                    model.view().exaggeration);
+      shownSerial = model.terrain().serial;
+      shownVersion = vp.terrainVersion();
+      finePendingVersion = model.terrain().quality == EvalQuality::Full ? shownVersion : 0;
+      if (trace)
+        std::fprintf(stderr, "terrain: eval %.1f ms, taken %.1f ms after the edit, quick upload %.1f ms\n",
+                     model.terrain().evalMilliseconds, msBetween(model.terrain().requested, t0),
+                     msBetween(t0, Clock::now()));
+    };
 
     while (true) {
       // 1. wait (idle) or poll (work in progress)
@@ -240,13 +254,7 @@ int runLoop(const EditorLaunch& launch) {
       }
 
       // 2. new terrain from the worker
-      if (model.update() && model.terrain().heightmap) {
-        vp.setTerrain(model.terrain().heightmap, model.terrain().quality == EvalQuality::Preview,
-                      model.view().exaggeration);
-        shownSerial = model.terrain().serial;
-        shownVersion = vp.terrainVersion();
-        finePendingVersion = model.terrain().quality == EvalQuality::Full ? shownVersion : 0;
-      }
+      pollTerrain();
 
       // 3. UI
       ImGui_ImplVulkan_NewFrame();
@@ -257,7 +265,7 @@ int runLoop(const EditorLaunch& launch) {
       req.frameTerrain = false;
       ImGui::Render();
 
-      // 4. apply what the UI asked for
+      // 4. apply what the UI asked for, and hand a changed document to the worker at once
       model.applyQueued();
       if (req.quit) break;
       if (req.vsyncChanged) {
@@ -285,16 +293,37 @@ int runLoop(const EditorLaunch& launch) {
         title = t;
       }
 
+      pollTerrain();
+
       // 5. draw
       const bool settled = model.terrainUpToDate() && !model.evalStatus().busy && !vp.busy() && editsApplied &&
                            vp.frontTerrainVersion() == shownVersion && vp.frontIsFine();
       const bool lastScripted = scripted && framesDone + 1 >= launch.frames && settled;
+      if (req.screenshot && req.shotWidth > 0 && model.terrain().heightmap) {
+        // The 3D view alone at a chosen size: a separate offscreen render of the full mesh.
+        render::RenderRequest rr;
+        rr.width = std::uint32_t(req.shotWidth);
+        rr.height = std::uint32_t(req.shotHeight);
+        rr.view = model.view();
+        const render::RenderResult res = render::renderOffscreen(ctx, *model.terrain().heightmap, rr);
+        const std::string path = req.screenshotPath.empty() ? defaultScreenshotPath(model) : req.screenshotPath;
+        if (auto st = render::writePng(path, res.image); !st)
+          model.setStatus("Screenshot failed: " + st.error().describe(), true);
+        else
+          model.setStatus("Saved " + std::to_string(rr.width) + "x" + std::to_string(rr.height) + " view " + path);
+        req = UiRequests{};
+      }
       const bool wantShot = req.screenshot || (lastScripted && !launch.screenshot.empty());
       const auto cpuEnd = Clock::now();
+      double tAcquire = 0, tRecord = 0, tSubmit = 0;
+      auto tb = Clock::now();
       if (VkCommandBuffer cmd = wr.beginFrame()) {
+        tAcquire = msBetween(tb, Clock::now());
+        tb = Clock::now();
         if (presentPending) {  // the frame that showed a new terrain has finished on the GPU
           model.presented(presentPending);
           latencies.push_back(model.lastLatencyMilliseconds());
+          if (trace) std::fprintf(stderr, "terrain: on screen %.1f ms after the edit\n", model.lastLatencyMilliseconds());
           presentPending = 0;
         }
         vp.record(cmd, model.view(), std::uint32_t(std::max(ui.viewW, 0.0f)), std::uint32_t(std::max(ui.viewH, 0.0f)),
@@ -313,7 +342,10 @@ int runLoop(const EditorLaunch& launch) {
         const Rgb& bg = model.view().palette.background;
         const float clear[3] = {bg[0], bg[1], bg[2]};
         render::Image shot;
+        tRecord = msBetween(tb, Clock::now());
+        tb = Clock::now();
         wr.endFrame(ImGui::GetDrawData(), blit, clear, wantShot ? &shot : nullptr);
+        tSubmit = msBetween(tb, Clock::now());
         if (wantShot) {
           const std::string path = !req.screenshotPath.empty() ? req.screenshotPath
                                    : (lastScripted && !launch.screenshot.empty()) ? launch.screenshot
@@ -341,9 +373,11 @@ int runLoop(const EditorLaunch& launch) {
       ui.gpuWaitMs = wr.lastGpuMilliseconds();
       vp.frameTime(frameMs);
       if (trace)
-        std::fprintf(stderr, "frame: %.1f ms (cpu %.1f, gpu wait %.1f) eval busy %d view busy %d budget %u\n", frameMs,
-                     ui.cpuFrameMs, ui.gpuWaitMs, int(model.evalStatus().busy), int(vp.busy()),
-                     vp.stats().triangleBudget);
+        std::fprintf(stderr,
+                     "frame: %.1f ms (ui %.1f, begin %.1f [gpu wait %.1f], record %.1f, submit+present %.1f) eval "
+                     "busy %d view busy %d budget %u\n",
+                     frameMs, ui.cpuFrameMs, tAcquire, ui.gpuWaitMs, tRecord, tSubmit, int(model.evalStatus().busy),
+                     int(vp.busy()), vp.stats().triangleBudget);
       const bool measuring = scripted ? editsApplied && !launch.edits.empty() : true;
       if (measuring && (es.busy || model.evalStatus().busy || vp.busy())) {
         maxFrameMsBusy = std::max(maxFrameMsBusy, frameMs);

@@ -14,6 +14,7 @@ EditorModel::EditorModel(ProjectCodec codec, Options options)
   if (!options_.configDir.empty()) {
     settings_ = EditorSettings::load(options_.configDir / "editor.ini");
     recovery_.emplace(options_.configDir);
+    recoveryUndecided_ = recovery_->exists();
   }
 }
 
@@ -180,16 +181,19 @@ Status EditorModel::restoreRecovery() {
   selected_.clear();
   fixSelection();
   lastEdit_ = EvalClock::now();
+  recoveryUndecided_ = false;
+  recoveryWritten_ = true;  // it now holds this session's unsaved work
   setStatus("Restored unsaved work from the recovery file");
   return {};
 }
 
 void EditorModel::discardRecovery() {
   if (recovery_) recovery_->discard();
+  recoveryUndecided_ = false;
 }
 
 bool EditorModel::autosave(EvalClock::time_point now) {
-  if (!recovery_ || !codec_.toText) return false;
+  if (!recovery_ || !codec_.toText || recoveryUndecided_) return false;
   if (!dirty()) {
     if (recoveryWritten_) {
       recovery_->discard();
@@ -208,7 +212,7 @@ bool EditorModel::autosave(EvalClock::time_point now) {
 
 void EditorModel::shutdown() {
   scheduler_.cancelAll();
-  if (recovery_) recovery_->discard();
+  if (recovery_ && !recoveryUndecided_) recovery_->discard();  // an unanswered restore offer stays
   (void)saveSettings();
 }
 

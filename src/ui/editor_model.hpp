@@ -114,7 +114,7 @@ class EditorModel {
   void discardRecovery();
   // Writes the recovery file when the autosave timer says so; returns true if it wrote.
   bool autosave(EvalClock::time_point now = EvalClock::now());
-  // Clean exit: removes the recovery file and saves the settings.
+  // Clean exit: removes the recovery file (unless a restore offer is still unanswered), saves the settings.
   void shutdown();
 
   // ---- evaluation
@@ -149,6 +149,7 @@ class EditorModel {
   bool viewModified_ = false;
   std::uint64_t viewRevision_ = 0;
   bool recoveryWritten_ = false;
+  bool recoveryUndecided_ = false;  // a previous session's recovery file awaits restore/discard
   std::filesystem::path projectPath_;
   EditorSettings settings_;
   std::optional<RecoveryFile> recovery_;

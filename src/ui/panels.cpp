@@ -537,6 +537,16 @@ void drawModals(EditorModel& m, UiState& ui, UiRequests& req) {
       ImGui::RadioButton("32-bit float (TIFF)", &ui.exportBits, 32);
       ImGui::TextDisabled("A JSON sidecar (PATH.json) with the scale is written next to it.");
     }
+    if (ui.dialog == UiState::Dialog::ExportScreenshot) {
+      ImGui::RadioButton("Whole window (UI included)", &ui.shotMode, 0);
+      ImGui::SameLine();
+      ImGui::RadioButton("3D view at", &ui.shotMode, 1);
+      ImGui::SameLine();
+      ImGui::SetNextItemWidth(160);
+      ImGui::InputInt2("pixels", ui.shotSize);
+      ui.shotSize[0] = std::clamp(ui.shotSize[0], 16, 8192);
+      ui.shotSize[1] = std::clamp(ui.shotSize[1], 16, 8192);
+    }
     if (ImGui::Button("OK") || enter) {
       ImGui::CloseCurrentPopup();
       const std::string path = ui.pathBuffer;
@@ -545,6 +555,8 @@ void drawModals(EditorModel& m, UiState& ui, UiRequests& req) {
       if (d == UiState::Dialog::ExportScreenshot) {
         req.screenshot = true;
         req.screenshotPath = path;
+        req.shotWidth = ui.shotMode == 1 ? ui.shotSize[0] : 0;
+        req.shotHeight = ui.shotMode == 1 ? ui.shotSize[1] : 0;
         m.settings().lastFolder = std::filesystem::path(path).parent_path().string();
       } else {
         m.queue([&m, &ui, path, d] {
@@ -652,6 +664,7 @@ void handleShortcuts(EditorModel& m, UiState& ui, UiRequests& req, const std::fu
   if (ImGui::IsKeyPressed(key::kF12, false)) {
     req.screenshot = true;
     req.screenshotPath.clear();
+    req.shotWidth = req.shotHeight = 0;
   }
   if (io.WantTextInput) return;
   if (io.KeyCtrl) {

@@ -15,6 +15,7 @@ struct UiRequests {
   bool quit = false;
   bool screenshot = false;        // F12 / File > Export screenshot with an empty path: next frame
   std::string screenshotPath;     // where to save the window screenshot
+  int shotWidth = 0, shotHeight = 0;  // > 0: render only the 3D view at this size (offscreen) instead
   bool frameTerrain = false;      // F / View > Frame terrain
   bool vsyncChanged = false;
 };
@@ -44,6 +45,8 @@ struct UiState {
   // Info panel numbers provided by the loop.
   double frameMs = 0.0, cpuFrameMs = 0.0, gpuWaitMs = 0.0;
   int exportBits = 16;
+  int shotMode = 0;                    // 0: whole window, 1: 3D view at shotSize
+  int shotSize[2] = {1920, 1080};
 };
 
 // Draws the whole UI for one frame. `makeDefault` builds the document File > New starts from.

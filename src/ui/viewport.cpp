@@ -101,10 +101,10 @@ void Viewport3D::ensureTarget(std::unique_ptr<render::OffscreenTarget>& t, std::
 
 void Viewport3D::frameTime(double ms) {
   if (!chunkedLastFrame_) return;
-  // Keep chunked frames near 25 ms: scale the budget, smoothly, within sane bounds.
-  const double target = 25.0;
-  const double ratio = std::clamp(target / std::max(ms, 1.0), 0.5, 1.5);
-  budget_ = std::uint32_t(std::clamp(double(budget_) * ratio, 4000.0, 4.0e6));
+  // Keep chunked frames near 25 ms. Frame time also holds the UI and the present, so only shrink the budget
+  // when frames are clearly too long, and never below what a CPU renderer draws in ~20 ms.
+  if (ms > 45.0) budget_ = std::max<std::uint32_t>(25000, std::uint32_t(budget_ * 0.8));
+  else if (ms < 18.0) budget_ = std::min<std::uint32_t>(4000000, std::uint32_t(budget_ * 1.5));
   stats_.triangleBudget = budget_;
 }
 

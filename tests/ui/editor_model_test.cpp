@@ -245,3 +245,40 @@ TEST(EditorModel, SavesRealProjectFilesThroughIo) {
 
 }  // namespace
 }  // namespace orogen::ui
+
+namespace orogen::ui {
+namespace {
+
+TEST(EditorModel, UnansweredRestoreOfferKeepsTheRecoveryFile) {
+  const fs::path dir = freshDir("undecided");
+  testing::MemoryCodec mem;
+  EditorModel::Options o;
+  o.configDir = dir;
+  o.autosaveQuiet = std::chrono::milliseconds(0);
+  {
+    EditorModel m(mem.codec(), o);
+    m.newDocument(smallDoc());
+    ASSERT_TRUE(m.execute(cmd::setParam("constant", "height", 0.25)).ok());
+    ASSERT_TRUE(m.autosave());
+  }
+  {
+    EditorModel m(mem.codec(), o);
+    ASSERT_TRUE(m.recoveryAvailable());
+    m.newDocument(smallDoc());
+    ASSERT_TRUE(m.execute(cmd::setParam("constant", "height", 0.75)).ok());
+    EXPECT_FALSE(m.autosave());  // must not overwrite the old work before the user decides
+    m.shutdown();
+    EXPECT_TRUE(m.recoveryAvailable());
+  }
+  {
+    EditorModel m(mem.codec(), o);
+    ASSERT_TRUE(m.restoreRecovery().ok());
+    EXPECT_DOUBLE_EQ(m.document().nodes[0].params.get("height"), 0.25);
+    m.discardRecovery();
+    EXPECT_FALSE(m.recoveryAvailable());
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace orogen::ui
