@@ -228,7 +228,8 @@ int runLoop(const EditorLaunch& launch) {
     while (true) {
       // 1. wait (idle) or poll (work in progress)
       const EvalStatus es = model.evalStatus();
-      const bool animating = scripted || vp.busy() || presentPending != 0 || redraw;
+      // Scripted runs poll too, except while the worker evaluates (as an interactive session would wait).
+      const bool animating = (scripted && !es.busy) || vp.busy() || presentPending != 0 || redraw;
       if (animating)
         window.waitEvents(0.0);
       else if (es.busy)
@@ -337,8 +338,10 @@ int runLoop(const EditorLaunch& launch) {
           fineLatency = msBetween(model.terrain().requested, Clock::now());
           finePendingVersion = 0;
         }
-        ViewportBlit blit{vp.frontImage(), std::int32_t(ui.viewX), std::int32_t(ui.viewY), std::int32_t(ui.viewW),
-                          std::int32_t(ui.viewH)};
+        // Cover whole pixels (floor/ceil): the panels draw over the seams, so no pixel is left undefined.
+        const std::int32_t bx = std::int32_t(std::floor(ui.viewX)), by = std::int32_t(std::floor(ui.viewY));
+        ViewportBlit blit{vp.frontImage(), bx, by, std::int32_t(std::ceil(ui.viewX + ui.viewW)) - bx,
+                          std::int32_t(std::ceil(ui.viewY + ui.viewH)) - by, true};
         const Rgb& bg = model.view().palette.background;
         const float clear[3] = {bg[0], bg[1], bg[2]};
         render::Image shot;

@@ -14,7 +14,7 @@ std::uint64_t nowNs() {
   return std::uint64_t(
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count());
 }
-constexpr int kCoarseGrid = 129;
+constexpr int kCoarseGrid = 97;  // ~18k triangles: one cheap frame on lavapipe
 }  // namespace
 
 Viewport3D::Viewport3D(const render::Context& ctx) : ctx_(ctx), coarse_(ctx), fine_(ctx) {}
@@ -47,12 +47,9 @@ void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, bool pr
   bounds_ = render::terrainBounds(*map, exaggeration);
   ++terrainVersion_;
   backKey_.reset();
-  if (!preview) {
-    if (building_)
-      fineQueued_ = true;
-    else
-      startFineBuild();
-  }
+  // The fine mesh is built once the quick picture is on its way (pollFineBuild), so the build does not
+  // compete with it for the CPU (on lavapipe the GPU is the CPU too).
+  fineQueued_ = !preview;
 }
 
 void Viewport3D::startFineBuild() {
@@ -73,6 +70,8 @@ void Viewport3D::startFineBuild() {
 }
 
 void Viewport3D::pollFineBuild() {
+  const bool quickShown = frontKey_ && frontKey_->terrain == terrainVersion_;
+  if (!building_ && fineQueued_ && !mapIsPreview_ && quickShown) startFineBuild();
   if (!building_ || building_->mesh.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
   auto [mesh, ms] = building_->mesh.get();
   if (building_->version == terrainVersion_) {
@@ -83,7 +82,6 @@ void Viewport3D::pollFineBuild() {
     fineVersion_ = building_->version;
   }
   building_.reset();
-  if (fineQueued_ && !mapIsPreview_) startFineBuild();
 }
 
 ViewSettings Viewport3D::withCamera(const ViewSettings& view, float aspect) const {
@@ -128,7 +126,7 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
   Key quick = wanted;
   quick.fine = false;
   if (frontKey_ && *frontKey_ == wanted) {
-    busy_ = building_.has_value();  // keep polling until the fine mesh arrives
+    busy_ = building_.has_value() || fineQueued_;  // keep polling until the fine mesh arrives
     return false;
   }
   if (!frontKey_ || !(*frontKey_ == quick)) {
@@ -150,7 +148,7 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
     frontKey_ = quick;
     frontFine_ = false;
     frontVersion_ = terrainVersion_;
-    busy_ = fineWanted || building_.has_value();
+    busy_ = fineWanted || building_.has_value() || fineQueued_;
     return true;
   }
 

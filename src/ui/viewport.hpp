@@ -2,7 +2,7 @@
 //
 // Nothing is drawn while nothing changes. When the terrain, the view settings or the viewport size change,
 // a new picture is rendered into the back image while the front image stays on screen:
-//   1. a quick picture with the coarse renderer (a 129-sample grid mesh over a 257² copy of the heightmap,
+//   1. a quick picture with the coarse renderer (a 97-sample grid mesh over a 257² copy of the heightmap,
 //      one frame), shown at once, then
 //   2. the full adaptive mesh, split across frames (at most `triangleBudget` triangles per frame, adapted to
 //      keep frames near 25 ms on a CPU renderer), shown when complete.

@@ -287,13 +287,15 @@ void WindowRenderer::endFrame(ImDrawData* drawData, const ViewportBlit& blit, co
   clear.float32[2] = clearColor[2];
   clear.float32[3] = 1.0f;
   VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  vkCmdClearColorImage(cmd_, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &clear, 1, &range);
-
   // Clip the destination to the framebuffer (blits need in-bounds regions).
   const std::int32_t W = std::int32_t(extent_.width), H = std::int32_t(extent_.height);
   const std::int32_t x0 = std::clamp(blit.x, 0, W), y0 = std::clamp(blit.y, 0, H);
   const std::int32_t x1 = std::clamp(blit.x + blit.width, 0, W), y1 = std::clamp(blit.y + blit.height, 0, H);
-  if (blit.image && *blit.image && x1 > x0 && y1 > y0 && blit.width > 0 && blit.height > 0) {
+  const bool haveBlit = blit.image && *blit.image && x1 > x0 && y1 > y0 && blit.width > 0 && blit.height > 0;
+  // The opaque ImGui panels cover everything but the viewport, which the blit fills: clear only without one
+  // (or when asked to, for a screenshot), saving a full-window fill per frame on a CPU renderer.
+  if (!haveBlit || !blit.coversRest) vkCmdClearColorImage(cmd_, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &clear, 1, &range);
+  if (haveBlit) {
     const VkImage src = blit.image->handle();
     const double sx = double(blit.image->width()) / double(blit.width);
     const double sy = double(blit.image->height()) / double(blit.height);

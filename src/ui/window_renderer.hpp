@@ -29,6 +29,7 @@ class Window;
 struct ViewportBlit {
   const render::GpuImage* image = nullptr;  // colour image in SHADER_READ_ONLY_OPTIMAL (OffscreenTarget)
   std::int32_t x = 0, y = 0, width = 0, height = 0;  // destination rectangle in framebuffer pixels
+  bool coversRest = false;  // the UI draws opaque panels over everything outside the rectangle (no clear)
 };
 
 class WindowRenderer {
