@@ -119,8 +119,10 @@ void noiseRows(benchmark::State& state, orogen::noise::FractalKind kind) {
 }
 void BM_Fbm8Rows(benchmark::State& state) { noiseRows(state, orogen::noise::FractalKind::Fbm); }
 void BM_Ridged8Rows(benchmark::State& state) { noiseRows(state, orogen::noise::FractalKind::Ridged); }
-BENCHMARK(BM_Fbm8Rows)->Args({1025, 1})->Args({1025, 2})->Args({4097, 2})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Ridged8Rows)->Args({1025, 1})->Args({1025, 2})->Unit(benchmark::kMillisecond);
+// CPU column: process CPU time (all threads). On a busy shared machine wall time is not the work done;
+// with two free cores the 2-thread wall time is about CPU / 2.
+BENCHMARK(BM_Fbm8Rows)->Args({1025, 1})->Args({1025, 2})->Args({4097, 2})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Ridged8Rows)->Args({1025, 1})->Args({1025, 2})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 // The same through forced SIMD targets (0 = best available, then AVX2, SSE4, scalar reference).
 void BM_Fbm8Target(benchmark::State& state) {
@@ -174,10 +176,10 @@ void BM_EvaluateDiamondSquare(benchmark::State& state) {
   evaluateDoc(state, doc(int(state.range(0)), {"diamond-square"}));
 }
 void BM_EvaluateMidpoint(benchmark::State& state) { evaluateDoc(state, doc(int(state.range(0)), {"midpoint"})); }
-BENCHMARK(BM_EvaluateFbm8)->Args({1025, 1})->Args({1025, 2})->Args({4097, 2})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_EvaluateRidged8)->Args({1025, 1})->Args({1025, 2})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_EvaluateDiamondSquare)->Args({1025, 2})->Args({4097, 1})->Args({4097, 2})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_EvaluateMidpoint)->Args({4097, 2})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EvaluateFbm8)->Args({1025, 1})->Args({1025, 2})->Args({4097, 2})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EvaluateRidged8)->Args({1025, 1})->Args({1025, 2})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EvaluateDiamondSquare)->Args({1025, 2})->Args({4097, 1})->Args({4097, 2})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EvaluateMidpoint)->Args({4097, 2})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 // Terracing alone: the node's run() on a prepared 4097^2 input.
 void BM_TerraceNode(benchmark::State& state) {
@@ -195,7 +197,7 @@ void BM_TerraceNode(benchmark::State& state) {
     benchmark::DoNotOptimize(out.row(0));
   }
 }
-BENCHMARK(BM_TerraceNode)->Args({4097, 2, 0})->Args({4097, 2, 1})->Args({4097, 1, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TerraceNode)->Args({4097, 2, 0})->Args({4097, 2, 1})->Args({4097, 1, 0})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 // A 3-node stack (fbm, ridged added, terrace): full evaluation vs. re-evaluation after changing only the
 // last node with a cache (must cost about the terrace node alone, plus stats).
@@ -223,6 +225,6 @@ void BM_Stack3(benchmark::State& state) {
   state.counters["terrace_ms"] = benchmark::Counter(lastNode / double(state.iterations()));
   state.SetLabel(cached ? "cached: only terrace re-runs" : "uncached: all three nodes");
 }
-BENCHMARK(BM_Stack3)->Args({1025, 0})->Args({1025, 1})->Args({4097, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Stack3)->Args({1025, 0})->Args({1025, 1})->Args({4097, 1})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

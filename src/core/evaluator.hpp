@@ -2,6 +2,13 @@
 //
 // Thread safety: evaluate() may run on any thread; the document is read only (pass a snapshot copy from
 // the editor). An EvalCache must not be shared by two evaluations running at the same time.
+//
+// Memory: node outputs come from a small process-wide pool of recycled maps (at most 4 idle maps and
+// 320 MiB), so repeated evaluations at one size do not pay fresh page faults; a map returns to the pool when
+// its last shared_ptr (result, cache entry) is dropped.
+//
+// Cost: every enabled node not found in the cache runs once (one virtual call; rows in parallel blocks of
+// at most 16 rows, so a cancel is seen within one block); stats are computed once on the final map.
 #pragma once
 
 #include <cstdint>

@@ -16,7 +16,6 @@ float grad(std::uint32_t h, float dx, float dy) {
 }
 
 float minf(float a, float b) { return a < b ? a : b; }
-float maxf(float a, float b) { return a > b ? a : b; }
 
 // Integer part of a double as a lattice index modulo 2^32 (defined for any finite value).
 std::uint32_t wrapIndex(double integral) {
@@ -59,7 +58,7 @@ void fractalRowScalar(const RowJob& job) {
         s = s * s;
         s = s * weight;
         sum = sum + s * o.amp;
-        weight = minf(maxf(s * job.ridgeGain, 0.0f), 1.0f);
+        weight = minf(s * job.ridgeGain, 1.0f);  // s >= 0 and gain >= 0: no lower clamp needed
       }
     }
     job.out[x] = job.bias + sum * job.scale;

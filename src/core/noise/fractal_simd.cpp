@@ -102,7 +102,7 @@ HWY_INLINE void RowT(const RowJob& job) {
         s = hn::Mul(s, s);
         s = hn::Mul(s, weight);
         sum = hn::Add(sum, hn::Mul(s, hn::Set(df, o.amp)));
-        weight = hn::Min(hn::Max(hn::Mul(s, gain), zero), one);
+        weight = hn::Min(hn::Mul(s, gain), one);  // s >= 0 and gain >= 0: no lower clamp needed
       }
     }
     const VF r = hn::Add(bias, hn::Mul(sum, scale));
