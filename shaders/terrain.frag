@@ -5,7 +5,7 @@
 // Shading: the GLSL twin of src/core/shading.cpp (keep them in step).
 layout(location = 0) in vec3 gWorld;
 layout(location = 1) in vec2 gGrid;
-layout(location = 2) in float gHeight;
+layout(location = 2) in float gHeight;  // normalised, interpolated over the drawn triangle
 layout(location = 3) flat in vec3 gFaceNormal;
 layout(location = 4) flat in int gFine;
 layout(location = 5) noperspective in vec3 gBary;
@@ -38,15 +38,37 @@ vec3 cellFaceNormal(vec2 g) {
   return normalize(vec3(-dx / u.grid.z, 1.0, -dz / u.grid.z));
 }
 
-// Bilinear normal from the gradient texture (central differences of the full-resolution heightmap).
+// Smooth normal from the gradient mip chain (central differences of the full-resolution heightmap, box
+// filtered per level): trilinear filtering matches the pixel footprint, so distant detail does not sparkle.
+// The mip level follows the footprint of the drawn surface (derivatives of gGrid, not of the corrected point).
 vec3 smoothNormal(vec2 g) {
+  vec2 scale = 1.0 / u.grid.xy;
+  vec2 d = textureGrad(gradients, (g + 0.5) * scale, dFdx(gGrid) * scale, dFdy(gGrid) * scale).rg * u.terrain.w;
+  return normalize(vec3(-d.x, 1.0, -d.y));
+}
+
+// Bilinear full-resolution height (metres, exaggerated) at grid point g.
+float heightAt(vec2 g) {
   vec2 gc = clamp(g, vec2(0.0), u.grid.xy - 1.0);
   ivec2 c = min(ivec2(floor(gc)), ivec2(u.grid.xy) - 2);
   vec2 f = gc - vec2(c);
-  vec2 d00 = texelFetch(gradients, c, 0).rg, d10 = texelFetch(gradients, c + ivec2(1, 0), 0).rg;
-  vec2 d01 = texelFetch(gradients, c + ivec2(0, 1), 0).rg, d11 = texelFetch(gradients, c + ivec2(1, 1), 0).rg;
-  vec2 d = mix(mix(d00, d10, f.x), mix(d01, d11, f.x), f.y) * u.terrain.w;
-  return normalize(vec3(-d.x, 1.0, -d.y));
+  float h00 = H(c), h10 = H(c + ivec2(1, 0)), h01 = H(c + ivec2(0, 1)), h11 = H(c + ivec2(1, 1));
+  return mix(mix(h00, h10, f.x), mix(h01, h11, f.x), f.y);
+}
+
+// The drawn (view) mesh deviates from the heightmap by up to its error bound, so the eye ray meets it a
+// little off the true surface. One Newton step along the ray towards the full-resolution surface moves the
+// shading sample back to where the full mesh would have been hit (the view mesh then only shifts
+// silhouettes). Returns the corrected grid point; `h` receives the true height there (metres).
+vec2 correctedGrid(out float h) {
+  vec3 r = normalize(gWorld - u.eye.xyz);
+  float delta = heightAt(gGrid) - gWorld.y;
+  vec2 grad = texelFetch(gradients, ivec2(clamp(gGrid + 0.5, vec2(0.0), u.grid.xy - 1.0)), 0).rg * u.terrain.w;
+  float slope = r.y - dot(grad, r.xz);  // d/dt of (ray height - terrain height)
+  float t = slope < -0.05 ? clamp(delta / slope, -u.misc.z, u.misc.z) : 0.0;
+  vec2 g = gGrid + t * r.xz / u.grid.z;
+  h = heightAt(g);
+  return g;
 }
 
 vec3 heightRamp(float t) {
@@ -78,11 +100,14 @@ void main() {
     return;
   }
   int mode = int(u.eye.w + 0.5);
+  float hTrue;
+  vec2 g = gFine == 1 ? gGrid : correctedGrid(hTrue);
+  float height = gFine == 1 ? gHeight : hTrue / max(u.terrain.z, 1e-6);
   vec3 n;
-  if (u.grid.w > 0.5) n = smoothNormal(gGrid);
+  if (u.grid.w > 0.5) n = smoothNormal(g);
   else if (gFine == 1) n = gFaceNormal;
-  else n = cellFaceNormal(gGrid);
-  vec3 c = surfaceColour(mode, gHeight, n);
+  else n = cellFaceNormal(g);
+  vec3 c = surfaceColour(mode, height, n);
   if (mode != 2) {
     float light = u.sun.w + (1.0 - u.sun.w) * max(0.0, dot(n, u.sun.xyz));
     c *= light;

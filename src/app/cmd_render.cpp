@@ -1,30 +1,202 @@
-// orogen render: render a terrain headless to a PNG.
+// orogen render: render a terrain headless to a PNG (no display, no window system).
 #include <CLI/CLI.hpp>
 
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/document_args.hpp"
+#include "core/evaluator.hpp"
+#include "io/export.hpp"
+
+#if defined(OROGEN_HAVE_RENDER)
+#include "render/camera.hpp"
+#include "render/context.hpp"
+#include "render/headless.hpp"
+#include "render/terrain_mesh.hpp"
+#include "render/vk_check.hpp"
+#endif
 
 namespace orogen::app {
 namespace {
+namespace fs = std::filesystem;
+
 struct RenderArgs {
-  std::string project;
-  std::string preset;
+  DocumentArgs doc;
   std::string output;
+  int width = 1280;
+  int height = 720;
+  std::string camera;     // yaw,pitch,distance
+  std::string shading;    // slope|height|normals|flat
+  bool wireframe = false;
+  double exaggeration = 0.0;  // 0: the project's (or 1)
+  std::string heightmap;  // also write the heightmap here
+  std::string meshResolution = "auto";
+  bool stats = false;
+  bool validate = false;
+  int gpu = -1;
+  int frames = 1;
+  float meshErrorPixels = 0.0f;  // 0: render::kDefaultMaxErrorPixels
 };
+
+#if defined(OROGEN_HAVE_RENDER)
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string jsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) continue;
+    out += c;
+  }
+  return out + "\"";
+}
+
+Status parseCamera(const std::string& text, OrbitCamera& cam) {
+  float v[3];
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%f,%f,%f%c", &v[0], &v[1], &v[2], &tail) != 3 || !std::isfinite(v[0]) ||
+      !std::isfinite(v[1]) || !std::isfinite(v[2]))
+    return Error::usage("--camera " + text + ": expected YAW,PITCH,DISTANCE in degrees, degrees, metres (0 = fit)");
+  if (v[1] < -89.0f || v[1] > 89.0f) return Error::usage("--camera " + text + ": pitch must be between -89 and 89");
+  if (v[2] < 0.0f) return Error::usage("--camera " + text + ": distance must be >= 0 (0 = fit the terrain)");
+  cam.yawDegrees = v[0];
+  cam.pitchDegrees = v[1];
+  cam.distance = v[2];
+  return {};
+}
+
+int run(const RenderArgs& a) {
+  // Check the flags before evaluating anything.
+  if (a.output.empty()) return reportError(Error::usage("-o SHOT.png is required"));
+  if (fs::path(a.output).extension() != ".png") return reportError(Error::usage("-o " + a.output + ": must be a .png file"));
+  if (a.width < 1 || a.width > 16384) return reportError(Error::usage("--width " + std::to_string(a.width) + ": must be between 1 and 16384"));
+  if (a.height < 1 || a.height > 16384) return reportError(Error::usage("--height " + std::to_string(a.height) + ": must be between 1 and 16384"));
+  if (a.frames < 1 || a.frames > 1000) return reportError(Error::usage("--frames must be between 1 and 1000"));
+  auto mesh = render::parseMeshResolution(a.meshResolution);
+  if (!mesh) return reportError(Error::usage("--mesh-resolution " + mesh.error().message()));
+  if (a.exaggeration < 0.0 || !std::isfinite(a.exaggeration) || a.exaggeration > 100.0)
+    return reportError(Error::usage("--exaggeration " + std::to_string(a.exaggeration) + ": must be > 0 and <= 100"));
+  if (!a.heightmap.empty()) {
+    auto f = io::exportFormatFor(a.heightmap);
+    if (!f) return reportError(Error::usage("--heightmap " + f.error().message()));
+  }
+
+  auto loaded = buildDocument(a.doc);
+  if (!loaded) return reportError(loaded.error());
+  printWarnings(*loaded);
+  ViewSettings view = loaded->view ? *loaded->view : ViewSettings{};
+  if (!a.camera.empty()) {
+    if (auto st = parseCamera(a.camera, view.camera); !st) return reportError(st.error());
+  }
+  if (!a.shading.empty()) {
+    bool found = false;
+    for (std::size_t i = 0; i < kShadingModeNames.size(); ++i)
+      if (a.shading == kShadingModeNames[i]) {
+        view.shading = ShadingMode(int(i));
+        found = true;
+      }
+    if (!found) return reportError(Error::usage("--shading " + a.shading + ": must be slope, height, normals or flat"));
+  }
+  if (a.wireframe) view.wireframe = true;
+  if (a.exaggeration > 0.0) view.exaggeration = float(a.exaggeration);
+
+  EvalOptions eo;
+  eo.threads = loaded->threads;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto result = evaluate(loaded->document, eo);
+  const double evaluateMs = msSince(t0);
+  if (!result) return reportError(result.error());
+  const Heightmap& map = *result->heightmap;
+  if (!a.heightmap.empty()) {
+    auto r = io::exportHeightmap(map, a.heightmap);
+    if (!r) return reportError(r.error());
+  }
+
+  // A camera given with a distance orbits the terrain's centre (a fitted camera finds its own target).
+  if (view.camera.distance > 0.0f && a.camera.size()) {
+    OrbitCamera fit = view.camera;
+    fit.distance = 0.0f;
+    const float aspect = float(a.width) / float(a.height);
+    fit = render::resolveCamera(fit, render::terrainBounds(map, view.exaggeration), aspect);
+    view.camera.targetX = fit.targetX;
+    view.camera.targetY = fit.targetY;
+    view.camera.targetZ = fit.targetZ;
+  }
+
+  render::ContextOptions co;
+  co.validation = a.validate;
+  co.gpuIndex = a.gpu;
+  auto ctx = render::Context::create(co);
+  if (!ctx) return reportError(ctx.error());
+  render::RenderRequest req;
+  req.width = std::uint32_t(a.width);
+  req.height = std::uint32_t(a.height);
+  req.view = view;
+  req.mesh = *mesh;
+  req.frames = a.frames;
+  if (a.meshErrorPixels > 0.0f) req.maxErrorPixels = a.meshErrorPixels;
+  const render::RenderResult rendered = render::renderOffscreen(**ctx, map, req);
+  if (auto st = render::writePng(a.output, rendered.image); !st) return reportError(st.error());
+  if (a.stats) {
+    std::ostringstream js;
+    js.setf(std::ios::fixed);
+    js.precision(2);
+    js << "{\"evaluate_ms\":" << evaluateMs << ",\"mesh_ms\":" << rendered.meshMs << ",\"upload_ms\":" << rendered.uploadMs
+       << ",\"render_ms\":" << rendered.renderMs << ",\"triangles\":" << rendered.triangles
+       << ",\"mesh_error_m\":" << rendered.meshErrorMetres << ",\"width\":" << a.width << ",\"height\":" << a.height
+       << ",\"heightmap\":\"" << map.width() << "x" << map.height() << "\",\"device\":" << jsonString((*ctx)->deviceInfo().name)
+       << "}";
+    std::cout << js.str() << std::endl;
+  }
+  const bool validated = (*ctx)->validationEnabled();
+  ctx->reset();  // destroy now so leak reports (if any) are counted below
+  if (validated && render::Context::validationMessageCount() > 0)
+    return reportError(Error(std::to_string(render::Context::validationMessageCount()) +
+                             " Vulkan validation message(s) (see the 'vulkan:' lines above)"));
+  return 0;
+}
+#endif
 }  // namespace
 
 Subcommand addRenderCommand(CLI::App& root) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = root.add_subcommand("render", "Render a terrain headless to a PNG (no display needed)");
-  cmd->add_option("project", args->project, "Project file (.xml)");
-  cmd->add_option("--preset", args->preset, "Built-in preset name");
-  cmd->add_option("-o,--output", args->output, "Output PNG");
-  return {cmd, []() -> int {
-            std::cerr << "error: orogen render is not implemented yet\n";
-            return 2;
+  addDocumentOptions(*cmd, args->doc);
+  cmd->add_option("-o,--output", args->output, "Output PNG (exactly --width x --height pixels)");
+  cmd->add_option("--width", args->width, "Image width in pixels (default 1280)");
+  cmd->add_option("--height", args->height, "Image height in pixels (default 720)");
+  cmd->add_option("--camera", args->camera, "YAW,PITCH,DISTANCE: degrees, degrees, metres (0 = fit); default -45,35,0");
+  cmd->add_option("--shading", args->shading, "slope (default), height, normals or flat");
+  cmd->add_flag("--wireframe", args->wireframe, "Overlay the drawn triangles");
+  cmd->add_option("--exaggeration", args->exaggeration, "Vertical exaggeration (default 1)");
+  cmd->add_option("--heightmap", args->heightmap, "Also write the evaluated heightmap (any `generate -o` format)");
+  cmd->add_option("--mesh-resolution", args->meshResolution,
+                  "auto (error-bounded adaptive mesh, default), full (every sample) or N samples along X");
+  cmd->add_flag("--stats", args->stats, "Print one JSON line: evaluate_ms, mesh_ms, render_ms, triangles, device");
+  cmd->add_flag("--validate", args->validate, "Enable Vulkan validation (also OROGEN_VALIDATION=1); fails on any message");
+  cmd->add_option("--gpu", args->gpu, "Vulkan device index (also OROGEN_GPU); default: prefer a discrete GPU");
+  cmd->add_option("--frames", args->frames, "Draw the frame N times and report the fastest render_ms (timing)");
+  cmd->add_option("--mesh-error", args->meshErrorPixels,
+                  "Adaptive mesh: max geometric error in pixels of the output (default 0.8)");
+  return {cmd, [args]() -> int {
+#if defined(OROGEN_HAVE_RENDER)
+            try {
+              return run(*args);
+            } catch (const render::VulkanError& e) {
+              return reportError(Error(e.what()));
+            }
+#else
+            return reportError(Error("this orogen was built without the renderer (OROGEN_WITH_RENDER=OFF)"));
+#endif
           }};
 }
 

@@ -53,14 +53,14 @@ void GpuBuffer::reset() {
 }
 
 GpuImage::GpuImage(const Context& ctx, std::uint32_t width, std::uint32_t height, VkFormat format,
-                   VkImageUsageFlags usage)
-    : device_(ctx.device()), format_(format), width_(width), height_(height) {
+                   VkImageUsageFlags usage, std::uint32_t mipLevels)
+    : mipLevels_(mipLevels), device_(ctx.device()), format_(format), width_(width), height_(height) {
   VkImageCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO;
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = format;
   info.extent = {width, height, 1};
-  info.mipLevels = 1;
+  info.mipLevels = mipLevels;
   info.arrayLayers = 1;
   info.samples = VK_SAMPLE_COUNT_1_BIT;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -83,7 +83,7 @@ GpuImage::GpuImage(const Context& ctx, std::uint32_t width, std::uint32_t height
   view.format = format;
   view.subresourceRange = {
       static_cast<VkImageAspectFlags>(isDepthFormat(format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT),
-      0, 1, 0, 1};
+      0, mipLevels, 0, 1};
   VK_CHECK(vkCreateImageView(device_, &view, nullptr, &view_));
 }
 
@@ -97,6 +97,7 @@ GpuImage& GpuImage::operator=(GpuImage&& o) noexcept {
     format_ = std::exchange(o.format_, VK_FORMAT_UNDEFINED);
     width_ = std::exchange(o.width_, 0);
     height_ = std::exchange(o.height_, 0);
+    mipLevels_ = std::exchange(o.mipLevels_, 1);
   }
   return *this;
 }
@@ -111,7 +112,7 @@ void GpuImage::reset() {
 }
 
 void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
-                     VkImageLayout to) {
+                     VkImageLayout to, std::uint32_t mipLevels) {
   VkImageMemoryBarrier b{};
   b.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
   b.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
@@ -121,7 +122,7 @@ void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspe
   b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   b.image = image;
-  b.subresourceRange = {aspect, 0, 1, 0, 1};
+  b.subresourceRange = {aspect, 0, mipLevels, 0, 1};
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0, nullptr,
                        0, nullptr, 1, &b);
 }

@@ -44,8 +44,9 @@ class GpuBuffer {
 class GpuImage {
  public:
   GpuImage() = default;
-  // A 2D device-local image with one mip level and a view (aspect from the format: depth or colour).
-  GpuImage(const Context& ctx, std::uint32_t width, std::uint32_t height, VkFormat format, VkImageUsageFlags usage);
+  // A 2D device-local image with `mipLevels` levels and a view of all of them (aspect from the format).
+  GpuImage(const Context& ctx, std::uint32_t width, std::uint32_t height, VkFormat format, VkImageUsageFlags usage,
+           std::uint32_t mipLevels = 1);
   ~GpuImage() { reset(); }
   GpuImage(GpuImage&& o) noexcept { *this = std::move(o); }
   GpuImage& operator=(GpuImage&& o) noexcept;
@@ -58,9 +59,11 @@ class GpuImage {
   VkFormat format() const { return format_; }
   std::uint32_t width() const { return width_; }
   std::uint32_t height() const { return height_; }
+  std::uint32_t mipLevels() const { return mipLevels_; }
   explicit operator bool() const { return image_ != VK_NULL_HANDLE; }
 
  private:
+  std::uint32_t mipLevels_ = 1;
   VkDevice device_ = VK_NULL_HANDLE;
   VkImage image_ = VK_NULL_HANDLE;
   VkImageView view_ = VK_NULL_HANDLE;
@@ -69,9 +72,9 @@ class GpuImage {
   std::uint32_t width_ = 0, height_ = 0;
 };
 
-// Records a full-image layout transition with a conservative (ALL_COMMANDS) barrier.
+// Records a layout transition of all mip levels with a conservative (ALL_COMMANDS) barrier.
 void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
-                     VkImageLayout to);
+                     VkImageLayout to, std::uint32_t mipLevels = 1);
 
 bool isDepthFormat(VkFormat f);
 

@@ -35,7 +35,7 @@ struct MeshOptions {
 // Adaptive error bound used when none is given, in metres of displayed height.
 inline constexpr float kDefaultMaxErrorMetres = 4.0f;
 // Default screen-space bound for adaptiveErrorMetres(): the mesh deviates by at most this many pixels.
-inline constexpr float kDefaultMaxErrorPixels = 0.6f;
+inline constexpr float kDefaultMaxErrorPixels = 0.8f;
 
 // Parses "--mesh-resolution" values: "auto" (Adaptive), "full", or N (Grid, N >= 2).
 Result<MeshOptions> parseMeshResolution(const std::string& text);

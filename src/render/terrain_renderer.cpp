@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <glm/gtc/packing.hpp>
+
 #include "core/shading.hpp"
 #include "render/context.hpp"
 #include "render/vk_check.hpp"
@@ -99,6 +101,11 @@ TerrainRenderer::TerrainRenderer(const Context& ctx) : ctx_(ctx) {
   si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
   si.maxLod = 0.0f;
   VK_CHECK(vkCreateSampler(d, &si, nullptr, &sampler_));
+  si.magFilter = VK_FILTER_LINEAR;
+  si.minFilter = VK_FILTER_LINEAR;
+  si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+  si.maxLod = VK_LOD_CLAMP_NONE;
+  VK_CHECK(vkCreateSampler(d, &si, nullptr, &linearSampler_));
   vert_ = makeModule(d, terrain_vert_spv, sizeof(terrain_vert_spv));
   geom_ = makeModule(d, terrain_geom_spv, sizeof(terrain_geom_spv));
   frag_ = makeModule(d, terrain_frag_spv, sizeof(terrain_frag_spv));
@@ -118,6 +125,7 @@ TerrainRenderer::~TerrainRenderer() {
   vkDestroyShaderModule(d, geom_, nullptr);
   vkDestroyShaderModule(d, frag_, nullptr);
   vkDestroySampler(d, sampler_, nullptr);
+  vkDestroySampler(d, linearSampler_, nullptr);
   vkDestroyDescriptorPool(d, pool_, nullptr);
   vkDestroyPipelineLayout(d, layout_, nullptr);
   vkDestroyDescriptorSetLayout(d, setLayout_, nullptr);
@@ -232,13 +240,33 @@ TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, const MeshO
   return s;
 }
 
-void TerrainRenderer::uploadTextures(const Heightmap& map, VkCommandBuffer cmd, GpuBuffer& staging, VkDeviceSize offset) {
+namespace {
+std::uint32_t mipCount(int w, int h) {
+  std::uint32_t n = 1;
+  while ((w > 1 || h > 1)) {
+    w = std::max(1, w / 2);
+    h = std::max(1, h / 2);
+    ++n;
+  }
+  return n;
+}
+}  // namespace
+
+VkDeviceSize TerrainRenderer::textureBytes(int w, int h) {
+  VkDeviceSize bytes = 0;
+  for (std::uint32_t l = 0, n = mipCount(w, h); l < n; ++l, w = std::max(1, w / 2), h = std::max(1, h / 2))
+    bytes += VkDeviceSize(w) * VkDeviceSize(h) * 4;  // R16G16_SFLOAT gradients
+  return bytes;
+}
+
+void TerrainRenderer::uploadTextures(const Heightmap& map, VkCommandBuffer cmd, GpuBuffer& staging) {
   const int w = map.width(), h = map.height();
-  auto* base = static_cast<std::uint8_t*>(staging.mapped()) + offset;
-  // Layout in staging: gradients (8-byte texels) first, then heights, so both offsets are texel aligned.
-  std::memcpy(base + map.sampleCount() * 2 * sizeof(float), map.data().data(), map.sampleCount() * sizeof(float));
-  // Gradients (central differences, one-sided at the edges, as core/normals.cpp), metres per metre.
-  float* g = reinterpret_cast<float*>(base);
+  auto* base = static_cast<std::uint8_t*>(staging.mapped());
+  const VkDeviceSize gradBytes = textureBytes(w, h);
+  std::memcpy(base + gradBytes, map.data().data(), map.sampleCount() * sizeof(float));
+  // Level 0: central differences (one-sided at the edges, as core/normals.cpp) in metres per metre; each
+  // further level is a 2x2 box average, so distant terrain is shaded with its filtered normal (no sparkle).
+  std::vector<float> level(map.sampleCount() * 2);
   const float scale = float(map.extent().maxHeightMetres), spacing = float(map.spacingMetres());
   for (int y = 0; y < h; ++y) {
     const int y0 = std::max(0, y - 1), y1 = std::min(h - 1, y + 1);
@@ -246,25 +274,58 @@ void TerrainRenderer::uploadTextures(const Heightmap& map, VkCommandBuffer cmd, 
     const float* r0 = map.row(y0);
     const float* r1 = map.row(y1);
     const float invZ = scale / (float(y1 - y0) * spacing);
-    float* out = g + std::size_t(y) * std::size_t(w) * 2;
+    float* out = level.data() + std::size_t(y) * std::size_t(w) * 2;
     for (int x = 0; x < w; ++x) {
       const int x0 = std::max(0, x - 1), x1 = std::min(w - 1, x + 1);
       out[2 * x] = (r[x1] - r[x0]) * scale / (float(x1 - x0) * spacing);
       out[2 * x + 1] = (r1[x] - r0[x]) * invZ;
     }
   }
-  const VkImage images[2] = {heights_.handle(), gradients_.handle()};
-  const VkDeviceSize offsets[2] = {offset + map.sampleCount() * 2 * sizeof(float), offset};
-  for (int i = 0; i < 2; ++i) {
-    transitionImage(cmd, images[i], VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+  const std::uint32_t levels = gradients_.mipLevels();
+  std::vector<VkBufferImageCopy> regions;
+  VkDeviceSize offset = 0;
+  int lw = w, lh = h;
+  for (std::uint32_t l = 0; l < levels; ++l) {
+    auto* dst = reinterpret_cast<std::uint32_t*>(base + offset);
+    for (std::size_t i = 0, n = std::size_t(lw) * std::size_t(lh); i < n; ++i)
+      dst[i] = glm::packHalf2x16(glm::vec2(level[2 * i], level[2 * i + 1]));
     VkBufferImageCopy region{};
-    region.bufferOffset = offsets[i];
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {std::uint32_t(w), std::uint32_t(h), 1};
-    vkCmdCopyBufferToImage(cmd, staging.handle(), images[i], VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-    transitionImage(cmd, images[i], VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    region.bufferOffset = offset;
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, 1};
+    region.imageExtent = {std::uint32_t(lw), std::uint32_t(lh), 1};
+    regions.push_back(region);
+    offset += VkDeviceSize(lw) * VkDeviceSize(lh) * 4;
+    if (l + 1 == levels) break;
+    const int nw = std::max(1, lw / 2), nh = std::max(1, lh / 2);
+    std::vector<float> next(std::size_t(nw) * std::size_t(nh) * 2);
+    for (int y = 0; y < nh; ++y)
+      for (int x = 0; x < nw; ++x)
+        for (int c = 0; c < 2; ++c) {
+          const int xa = std::min(2 * x, lw - 1), xb = std::min(2 * x + 1, lw - 1);
+          const int ya = std::min(2 * y, lh - 1), yb = std::min(2 * y + 1, lh - 1);
+          auto at = [&](int xx, int yy) { return level[(std::size_t(yy) * std::size_t(lw) + std::size_t(xx)) * 2 + std::size_t(c)]; };
+          next[(std::size_t(y) * std::size_t(nw) + std::size_t(x)) * 2 + std::size_t(c)] =
+              0.25f * (at(xa, ya) + at(xb, ya) + at(xa, yb) + at(xb, yb));
+        }
+    level.swap(next);
+    lw = nw;
+    lh = nh;
   }
+  transitionImage(cmd, gradients_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, levels);
+  vkCmdCopyBufferToImage(cmd, staging.handle(), gradients_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         std::uint32_t(regions.size()), regions.data());
+  transitionImage(cmd, gradients_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, levels);
+  transitionImage(cmd, heights_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+  VkBufferImageCopy hr{};
+  hr.bufferOffset = gradBytes;
+  hr.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  hr.imageExtent = {std::uint32_t(w), std::uint32_t(h), 1};
+  vkCmdCopyBufferToImage(cmd, staging.handle(), heights_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &hr);
+  transitionImage(cmd, heights_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
 }
 
 TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, MeshData mesh) {
@@ -275,8 +336,8 @@ TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, MeshData me
   if (sizeChanged || !heights_) {
     heights_ = GpuImage(ctx_, std::uint32_t(map.width()), std::uint32_t(map.height()), VK_FORMAT_R32_SFLOAT,
                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
-    gradients_ = GpuImage(ctx_, std::uint32_t(map.width()), std::uint32_t(map.height()), VK_FORMAT_R32G32_SFLOAT,
-                          VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+    gradients_ = GpuImage(ctx_, std::uint32_t(map.width()), std::uint32_t(map.height()), VK_FORMAT_R16G16_SFLOAT,
+                          VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, mipCount(map.width(), map.height()));
   }
   mapWidth_ = map.width();
   mapHeight_ = map.height();
@@ -287,7 +348,7 @@ TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, MeshData me
   fitPoints_ = terrainFitPoints(map);
 
   const bool sameTopology = !sizeChanged && mesh.vertices == mesh_.vertices && mesh.indices == mesh_.indices;
-  const VkDeviceSize texBytes = map.sampleCount() * sizeof(float) * 3;
+  const VkDeviceSize texBytes = textureBytes(map.width(), map.height()) + map.sampleCount() * sizeof(float);
   const VkDeviceSize vBytes = sameTopology ? 0 : mesh.vertices.size() * sizeof(std::uint16_t);
   const VkDeviceSize iBytes = sameTopology ? 0 : mesh.indices.size() * sizeof(std::uint32_t);
   const VkDeviceSize vOffset = (texBytes + 15) & ~VkDeviceSize(15);
@@ -304,7 +365,7 @@ TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, MeshData me
       indices_ = GpuBuffer(ctx_, iBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
   }
   ctx_.submitAndWait([&](VkCommandBuffer cmd) {
-    uploadTextures(map, cmd, staging, 0);
+    uploadTextures(map, cmd, staging);
     if (!sameTopology) {
       VkBufferCopy v{vOffset, 0, vBytes}, i{iOffset, 0, iBytes};
       vkCmdCopyBuffer(cmd, staging.handle(), vertices_.handle(), 1, &v);
@@ -320,7 +381,7 @@ TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, MeshData me
 
   VkDescriptorBufferInfo ub{uniforms_.handle(), 0, sizeof(TerrainUniforms)};
   VkDescriptorImageInfo hi{sampler_, heights_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkDescriptorImageInfo gi{sampler_, gradients_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkDescriptorImageInfo gi{linearSampler_, gradients_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   VkWriteDescriptorSet w[3]{};
   for (int i = 0; i < 3; ++i) {
     w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
@@ -356,7 +417,7 @@ void TerrainRenderer::recordUniforms(VkCommandBuffer cmd, const TargetPass& targ
   u.fog = {m.fogStart, m.fogEnd, view.fogDensity, baryWire ? 1.0f : 0.0f};
   const ShadingThresholds& t = view.thresholds;
   u.thresholds = {t.rockSlopeDegrees, t.slopeBlendDegrees, t.sandHeight, t.snowHeight};
-  u.misc = {t.heightBlend, 1.0f, 0.0f, 0.0f};
+  u.misc = {t.heightBlend, 1.0f, 8.0f * spacing, 0.0f};
   const Palette& p = view.palette;
   u.rock = rgb(p.rock);
   u.grass = rgb(p.grass);

@@ -83,14 +83,17 @@ class TerrainRenderer {
   };
   const Pipelines& pipelinesFor(VkFormat color, VkFormat depth);
   VkPipeline createPipeline(VkRenderPass pass, bool lines);
-  void uploadTextures(const Heightmap& map, VkCommandBuffer cmd, GpuBuffer& staging, VkDeviceSize offset);
+  // Fills staging (gradient mips as half floats, then heights) and records the copies.
+  void uploadTextures(const Heightmap& map, VkCommandBuffer cmd, GpuBuffer& staging);
+  static VkDeviceSize textureBytes(int width, int height);
 
   const Context& ctx_;
   VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
-  VkSampler sampler_ = VK_NULL_HANDLE;
+  VkSampler sampler_ = VK_NULL_HANDLE;        // nearest: heights (texelFetch)
+  VkSampler linearSampler_ = VK_NULL_HANDLE;  // trilinear: the gradient mip chain
   VkShaderModule vert_ = VK_NULL_HANDLE, geom_ = VK_NULL_HANDLE, frag_ = VK_NULL_HANDLE;
   std::map<std::pair<VkFormat, VkFormat>, Pipelines> pipelines_;
   GpuBuffer uniforms_;

@@ -6,12 +6,18 @@ set(OROGEN_RENDER_TEST_ENV
     "XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg)
 
-add_executable(render_tests render_test.cpp mesh_test.cpp render_test_util.cpp)
-target_link_libraries(render_tests PRIVATE orogen_render GTest::gtest GTest::gtest_main)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OROGEN_RTEST_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+add_executable(render_tests render_test.cpp mesh_test.cpp golden_test.cpp render_test_util.cpp)
+target_link_libraries(render_tests PRIVATE orogen_render orogen_io PkgConfig::OROGEN_RTEST_OIIO GTest::gtest
+                                           GTest::gtest_main)
 target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 orogen_project_target(render_tests)
-gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS render
-                     ENVIRONMENT "${OROGEN_RENDER_TEST_ENV};OROGEN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+# The ICD pin and XDG_RUNTIME_DIR are set by render_test_util.cpp itself (unless already set): a list in
+# gtest_discover_tests' ENVIRONMENT property does not survive its quoting.
+target_compile_definitions(render_tests PRIVATE OROGEN_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
+                                                OROGEN_TEST_XDG_DIR="${CMAKE_CURRENT_BINARY_DIR}/xdg")
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS render)
 
 # The window path: GLFW + swapchain under a virtual X server.
 find_package(glfw3 QUIET)
@@ -20,7 +26,25 @@ if(glfw3_FOUND AND OROGEN_XVFB_RUN)
   add_executable(swapchain_smoke swapchain_smoke.cpp render_test_util.cpp)
   target_link_libraries(swapchain_smoke PRIVATE orogen_render glfw GTest::gtest)
   target_include_directories(swapchain_smoke PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(swapchain_smoke PRIVATE OROGEN_TEST_XDG_DIR="${CMAKE_CURRENT_BINARY_DIR}/xdg")
   orogen_project_target(swapchain_smoke)
   add_test(NAME render.swapchain_smoke COMMAND ${OROGEN_XVFB_RUN} -a $<TARGET_FILE:swapchain_smoke>)
   set_tests_properties(render.swapchain_smoke PROPERTIES LABELS render ENVIRONMENT "${OROGEN_RENDER_TEST_ENV}")
+endif()
+
+# CLI: `orogen render` honours --size and --width/--height exactly; no Vulkan driver -> exit 1 + install hint.
+if(TARGET orogen)
+  add_test(NAME render.cli_sizes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_sizes.sh $<TARGET_FILE:orogen>
+                                          ${CMAKE_CURRENT_BINARY_DIR}/cli)
+  add_test(NAME render.cli_no_driver
+           COMMAND ${CMAKE_COMMAND} -E env VK_ICD_FILENAMES=/nonexistent.json XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg
+                   ${OROGEN_EXPECT} 1 "^error: no Vulkan driver found: install the Debian package mesa-vulkan-drivers"
+                   -- $<TARGET_FILE:orogen> render --size 33 -o ${CMAKE_CURRENT_BINARY_DIR}/no-driver.png)
+  add_test(NAME render.cli_bad_shading
+           COMMAND ${OROGEN_EXPECT} 2 "^error: --shading shiny: must be slope, height, normals or flat$" --lines 1
+                   -- $<TARGET_FILE:orogen> render --size 33 --shading shiny -o ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+  add_test(NAME render.cli_needs_output
+           COMMAND ${OROGEN_EXPECT} 2 "^error: -o SHOT.png is required$" --lines 1 -- $<TARGET_FILE:orogen> render)
+  set_tests_properties(render.cli_sizes render.cli_no_driver render.cli_bad_shading render.cli_needs_output
+                       PROPERTIES LABELS "render;cli" ENVIRONMENT "${OROGEN_RENDER_TEST_ENV}")
 endif()

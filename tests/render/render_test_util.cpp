@@ -31,6 +31,9 @@ const bool kRegistered = [] {
 Context& context() {
   auto& ctx = holder();
   if (!ctx) {
+    // Pin lavapipe and keep the loader quiet, unless the caller chose otherwise.
+    setenv("VK_ICD_FILENAMES", "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json", 0);
+    setenv("XDG_RUNTIME_DIR", OROGEN_TEST_XDG_DIR, 0);
     ContextOptions o;
     o.validation = true;
     o.log = [](const std::string&) {};

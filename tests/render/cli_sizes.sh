@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# cli_sizes.sh OROGEN OUTDIR: `orogen render` writes exactly --width x --height pixels, evaluates at --size
+# (checked through --heightmap and the --stats line), draws a wireframe that differs from the solid picture,
+# and passes validation (--validate fails the run on any message).
+set -euo pipefail
+orogen=$1; out=$2
+mkdir -p "$out"
+png_size() {  # prints WxH from the PNG header (IHDR)
+  local w h
+  w=$(od -An -tu1 -j16 -N4 "$1" | awk '{print $1*16777216+$2*65536+$3*256+$4}')
+  h=$(od -An -tu1 -j20 -N4 "$1" | awk '{print $1*16777216+$2*65536+$3*256+$4}')
+  echo "${w}x${h}"
+}
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+stats=$("$orogen" render --validate --size 65 --width 123 --height 45 -o "$out/solid.png" --stats --heightmap "$out/h.png")
+echo "$stats"
+[ "$(png_size "$out/solid.png")" = "123x45" ] || fail "solid.png is $(png_size "$out/solid.png"), want 123x45"
+[ "$(png_size "$out/h.png")" = "65x65" ] || fail "h.png is $(png_size "$out/h.png"), want 65x65"
+echo "$stats" | grep -Eq '^\{"evaluate_ms":[0-9.]+,"mesh_ms":[0-9.]+,.*"render_ms":[0-9.]+,.*"device":"[^"]+"\}$' ||
+  fail "--stats line malformed"
+echo "$stats" | grep -q '"heightmap":"65x65"' || fail "--size 65 not honoured"
+
+"$orogen" render --validate --size 65 --width 123 --height 45 --wireframe -o "$out/wire.png" >/dev/null
+[ "$(png_size "$out/wire.png")" = "123x45" ] || fail "wire.png has the wrong size"
+cmp -s "$out/solid.png" "$out/wire.png" && fail "wireframe render equals the solid render"
+
+"$orogen" render --validate --size 33x17 --width 64 --height 200 --camera 30,60,0 --shading height -o "$out/tall.png" >/dev/null
+[ "$(png_size "$out/tall.png")" = "64x200" ] || fail "tall.png is $(png_size "$out/tall.png"), want 64x200"
+echo "ok"
