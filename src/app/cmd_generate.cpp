@@ -17,6 +17,7 @@
 #include "app/document_args.hpp"
 #include "core/evaluator.hpp"
 #include "core/parallel.hpp"
+#include "core/terrain_size.hpp"
 #include "io/export.hpp"
 #include "io/project.hpp"
 
@@ -63,10 +64,14 @@ class ProgressLine {
     std::fflush(stderr);
     shown_ = true;
   }
-  void setLabel(std::string label) {
+  // Starts a phase without a percentage ("exporting"), shown at once if a progress line is already up.
+  void setPhase(std::string label) {
     std::lock_guard lock(mutex_);
     label_ = std::move(label);
-    last_ = -1;
+    if (shown_) {
+      std::fprintf(stderr, "\r%s...\033[K", label_.c_str());
+      std::fflush(stderr);
+    }
   }
   void clear() {
     std::lock_guard lock(mutex_);
@@ -154,8 +159,15 @@ int run(const GenerateArgs& a) {
     if (auto st = checkWritable("--save-project", a.saveProject); !st) return reportError(st.error());
   }
 
-  printWarnings(*loaded);
   const Document& doc = loaded->document;
+  if (a.doc.size.empty() && !a.output.empty()) {
+    // Sizes an engine would reject matter for the engine formats even when they come from the project.
+    const auto f = io::exportFormatFor(a.output);
+    if (f && (*f == io::ExportFormat::Png || *f == io::ExportFormat::Raw))
+      if (std::string w = engineSizeWarning({doc.terrain.width, doc.terrain.height}); !w.empty())
+        loaded->warnings.push_back(w);
+  }
+  printWarnings(*loaded);
 
   if (!a.saveProject.empty()) {
     const ViewSettings* view = loaded->view ? &*loaded->view : nullptr;
@@ -179,7 +191,7 @@ int run(const GenerateArgs& a) {
   }
   const Heightmap& map = *result->heightmap;
 
-  progress.setLabel("exporting");
+  progress.setPhase("exporting");
   const auto t1 = Clock::now();
   RowRunner rows(loaded->threads);
   std::vector<std::string> warnings;

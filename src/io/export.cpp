@@ -12,10 +12,7 @@
 
 #include "core/normals.hpp"
 #include "core/parallel.hpp"
-#if __has_include("core/shading.hpp")  // TODO(io): drop the guard once core/shading lands everywhere
 #include "core/shading.hpp"
-#define OROGEN_IO_HAVE_SHADING 1
-#endif
 #include "io/atomic_file.hpp"
 #include "io/file_util.hpp"
 #include "io/oiio_plugin.hpp"
@@ -573,10 +570,6 @@ Result<ExportResult> exportNormalMap(const Heightmap& map, const fs::path& path,
 Result<ExportResult> exportColourMap(const Heightmap& map, const fs::path& path, const ViewSettings& view, bool lit,
                                      RowRunner* rows, bool sidecar) {
   if (lowerExtension(path) != ".png") return Error::usage(path.string() + ": colour maps are written as .png");
-#ifndef OROGEN_IO_HAVE_SHADING
-  (void)view, (void)lit, (void)rows, (void)sidecar;
-  return Error("colour maps need core/shading (not in this build)");
-#else
   const int w = map.width(), h = map.height();
   const auto normals = computeNormals(map, view.exaggeration, rows);
   std::vector<std::uint8_t> px(map.sampleCount() * 3);
@@ -602,7 +595,6 @@ Result<ExportResult> exportColourMap(const Heightmap& map, const fs::path& path,
   j["orientation"] = {{"row0", "north"}, {"column0", "west"}};
   if (sidecar) OROGEN_TRY(writeSidecar(path, j, result));
   return result;
-#endif
 }
 
 }  // namespace orogen::io

@@ -16,3 +16,51 @@ orogen_cli_test(generate_zero_size 2 "^error: --size 0: must be between 2 and 16
                 -- ${O} generate --size 0)
 orogen_cli_test(generate_bad_size_text 2 "^error: --size big: expected N, WxH" --lines 1
                 -- ${O} generate --size big)
+
+# ---- orogen generate (issue 4) ------------------------------------------------------------------------
+set(GEN_OUT ${CMAKE_CURRENT_BINARY_DIR}/generate-out)
+file(MAKE_DIRECTORY ${GEN_OUT})
+set(GEN_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+orogen_cli_test(generate_png_stats 0
+                "^\\{\"width\":65,\"height\":65,\"threads\":1,\"evaluate_ms\":[0-9.]+,\"export_ms\":[0-9.]+,\"min\":[0-9.e+-]+,\"max\":[0-9.e+-]+,\"mean\":[0-9.e+-]+\\}$"
+                --lines 1 -- ${O} generate --preset fbm --size 65 --threads 1 --stats -o ${GEN_OUT}/fbm.png)
+orogen_cli_test(generate_set_by_id 0 "^$" -- ${O} generate --preset fbm --size 33 --set fbm.octaves=8 -o ${GEN_OUT}/o8.png)
+orogen_cli_test(generate_set_by_name 0 "^$" -- ${O} generate --preset alpine --size 33 --set Ridges.octaves=3 -o ${GEN_OUT}/a.exr)
+orogen_cli_test(generate_every_format 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_formats.sh ${O} ${GEN_OUT})
+orogen_cli_test(generate_engine_size_warning 0 "^warning: 1000 is not an Unreal landscape size \\(nearest: 505 or 1009\\)"
+                -- ${O} generate --preset fbm --size 1000 --save-project ${GEN_OUT}/w.xml)
+orogen_cli_test(generate_engine_preset_size 0 "^$" -- ${O} generate --preset fbm --size unity-33 -o ${GEN_OUT}/u.r16 --big-endian)
+orogen_cli_test(generate_project_file 0 "^$" -- ${O} generate ${GEN_DATA}/two_nodes.xml -o ${GEN_OUT}/p.png)
+orogen_cli_test(generate_unknown_extension 2 "^error: -o .*x\\.bmp: unknown output extension '\\.bmp' \\(known: \\.png" --lines 1
+                -- ${O} generate --preset fbm --size 33 -o ${GEN_OUT}/x.bmp)
+orogen_cli_test(generate_bad_set_value 2 "^error: --set fbm.octaves=99: node 'fbm': parameter 'octaves': value 99 is out of range" --lines 1
+                -- ${O} generate --preset fbm --size 33 --set fbm.octaves=99 -o ${GEN_OUT}/x.png)
+orogen_cli_test(generate_bad_set_key 2 "^error: --set fbm.octaevs=3: node 'fbm': parameter 'octaevs': unknown parameter \\(known: octaves" --lines 1
+                -- ${O} generate --preset fbm --size 33 --set fbm.octaevs=3 -o ${GEN_OUT}/x.png)
+orogen_cli_test(generate_bad_set_node 2 "^error: --set nope.x=1: no node with id or name 'nope'" --lines 1
+                -- ${O} generate --preset fbm --size 33 --set nope.x=1 -o ${GEN_OUT}/x.png)
+orogen_cli_test(generate_bad_set_syntax 2 "^error: --set octaves: setting 'octaves': expected NODE.KEY=VALUE" --lines 1
+                -- ${O} generate --preset fbm --set octaves -o ${GEN_OUT}/x.png)
+orogen_cli_test(generate_unknown_preset 2 "^error: --preset unknown preset 'atlantis' \\(known: .*fbm" --lines 1
+                -- ${O} generate --preset atlantis -o ${GEN_OUT}/x.png)
+orogen_cli_test(generate_project_and_preset 2 "^error: give either a project file or --preset, not both$" --lines 1
+                -- ${O} generate ${GEN_DATA}/two_nodes.xml --preset fbm -o ${GEN_OUT}/x.png)
+orogen_cli_test(generate_bad_seed 2 "^error: --seed -1: must be a whole number between 0 and 4294967295$" --lines 1
+                -- ${O} generate --preset fbm --seed -1 -o ${GEN_OUT}/x.png)
+orogen_cli_test(generate_bad_threads 2 "^error: --threads -2: must be 0 \\(all cores\\) or more$" --lines 1
+                -- ${O} generate --preset fbm --threads -2 -o ${GEN_OUT}/x.png)
+orogen_cli_test(generate_bad_bits 2 "^error: --bits 8: tiff takes 16 or 32$" --lines 1
+                -- ${O} generate --preset fbm --bits 8 -o ${GEN_OUT}/x.tif)
+orogen_cli_test(generate_nothing_to_write 2 "^error: nothing to write" --lines 1 -- ${O} generate --preset fbm)
+orogen_cli_test(generate_missing_project 1 "^error: .*absent\\.xml: cannot open project" --lines 1
+                -- ${O} generate ${GEN_DATA}/absent.xml -o ${GEN_OUT}/x.png)
+orogen_cli_test(generate_malformed_project 1 "^error: .*malformed\\.xml:4: malformed XML" --lines 1
+                -- ${O} generate ${GEN_DATA}/malformed.xml -o ${GEN_OUT}/x.png)
+orogen_cli_test(generate_unknown_node_type 1 "^error: .*unknown_type\\.xml:4: node 'hills': unknown node type 'fractal' \\(known: " --lines 1
+                -- ${O} generate ${GEN_DATA}/unknown_type.xml -o ${GEN_OUT}/x.png)
+# Unwritable output: exit 1, one line, and nothing (not even a temporary file) is left behind.
+orogen_cli_test(generate_unwritable_folder 1 "^error: -o /nonexistent-orogen/x\\.png: folder /nonexistent-orogen does not exist$" --lines 1
+                -- ${O} generate --preset fbm --size 33 -o /nonexistent-orogen/x.png)
+orogen_cli_test(generate_unwritable_leaves_nothing 0 "^rc=1 left=0$"
+                -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_unwritable.sh ${O} ${GEN_OUT})
+orogen_cli_test(generate_help_lists_flags 0 "--normal-map" -- ${O} generate --help)

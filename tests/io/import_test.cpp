@@ -12,6 +12,11 @@
 #include "io/io_test_util.hpp"
 #include "io/project.hpp"
 
+// LeakSanitizer: OpenImageIO 2.4 keeps copies of per-image error strings it never frees (inside
+// ImageInput::geterror); that is the library's, not ours. Only read when the test runs under LSan.
+extern "C" const char* __lsan_default_suppressions();
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOpenImageIO\n"; }
+
 namespace orogen::io {
 namespace {
 namespace fs = std::filesystem;
