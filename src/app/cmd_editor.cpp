@@ -25,6 +25,8 @@ Subcommand addEditorCommand(CLI::App& root) {
   root.add_option("--edit", launch->edits,
                   "With --frames: apply NODE.KEY=VALUE as an undoable edit once the terrain is shown")
       ->take_all();
+  root.add_option("--drag", launch->drag,
+                  "With --frames: simulate a slider drag NODE.KEY=FROM:TO:FRAMES (previews, then one undo step)");
   root.add_flag("--validate", launch->validation, "Enable the Vulkan validation layer (or OROGEN_VALIDATION=1)");
   root.add_option("--window-width", launch->width, "Window width (default: the remembered size, 1600)")
       ->check(CLI::Range(200, 16384));

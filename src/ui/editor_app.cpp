@@ -197,6 +197,30 @@ int runLoop(const EditorLaunch& launch) {
     std::string title;
     int framesDone = 0;
     bool editsApplied = launch.edits.empty();
+    struct Drag {
+      std::string node, key;
+      double from = 0, to = 0;
+      int frames = 1;
+    };
+    std::optional<Drag> drag;
+    int dragFrame = -1;
+    bool dragDone = false;
+    if (!launch.drag.empty()) {
+      Drag d;
+      const auto dot = launch.drag.find('.'), eq = launch.drag.find('=');
+      int n = 0;
+      if (dot == std::string::npos || eq == std::string::npos || eq < dot ||
+          std::sscanf(launch.drag.c_str() + eq + 1, "%lf:%lf:%d%n", &d.from, &d.to, &d.frames, &n) != 3 ||
+          d.frames < 1) {
+        std::cerr << "error: --drag " << launch.drag << ": expected NODE.KEY=FROM:TO:FRAMES\n";
+        return 2;
+      }
+      d.node = launch.drag.substr(0, dot);
+      d.key = launch.drag.substr(dot + 1, eq - dot - 1);
+      drag = d;
+    }
+    double dragMaxMs = 0, dragSumMs = 0;
+    int dragFrames = 0, previewsShown = 0;
     std::uint64_t shownSerial = 0;   // model terrain serial uploaded to the viewport
     std::uint64_t shownVersion = 0;  // viewport terrain version for it
     std::uint64_t presentPending = 0;
@@ -218,6 +242,7 @@ int runLoop(const EditorLaunch& launch) {
                     model.view().exaggeration);
       shownSerial = model.terrain().serial;
       shownVersion = vp.terrainVersion();
+      if (model.terrain().quality == EvalQuality::Preview) ++previewsShown;
       finePendingVersion = model.terrain().quality == EvalQuality::Full ? shownVersion : 0;
       if (trace)
         std::fprintf(stderr, "terrain: eval %.1f ms, taken %.1f ms after the edit, quick upload %.1f ms\n",
@@ -273,7 +298,25 @@ int runLoop(const EditorLaunch& launch) {
         wr.setVsync(model.settings().vsync);
         req.vsyncChanged = false;
       }
-      if (!editsApplied && model.terrainUpToDate() && vp.frontTerrainVersion() == shownVersion && !vp.busy()) {
+      bool draggedThisFrame = false;
+      const bool firstShown = model.terrainUpToDate() && vp.frontTerrainVersion() == shownVersion && !vp.busy();
+      if (dragFrame >= 0 || (drag && dragFrame < 0 && !dragDone && firstShown)) {
+        if (dragFrame < 0) dragFrame = 0;
+        draggedThisFrame = true;
+        const double t = double(dragFrame + 1) / double(drag->frames);
+        const double v = drag->from + (drag->to - drag->from) * t;
+        model.setInteracting(true);
+        if (auto st = model.execute(cmd::setParam(drag->node, drag->key, v)); !st) {
+          std::cerr << "error: --drag: " << st.error().describe() << "\n";
+          exitCode = 1;
+          break;
+        }
+        if (++dragFrame >= drag->frames) {
+          model.endInteraction();
+          dragFrame = -1;
+          dragDone = true;
+        }
+      } else if (!editsApplied && (!drag || dragDone) && firstShown) {
         for (const std::string& e : launch.edits) {
           auto c = cmd::fromAssignment(model.document(), e);
           if (!c) {
@@ -298,6 +341,7 @@ int runLoop(const EditorLaunch& launch) {
 
       // 5. draw
       const bool settled = model.terrainUpToDate() && !model.evalStatus().busy && !vp.busy() && editsApplied &&
+                           (!drag || dragDone) && dragFrame < 0 &&
                            vp.frontTerrainVersion() == shownVersion && vp.frontIsFine();
       const bool lastScripted = scripted && framesDone + 1 >= launch.frames && settled;
       if (req.screenshot && req.shotWidth > 0 && model.terrain().heightmap) {
@@ -381,13 +425,18 @@ int runLoop(const EditorLaunch& launch) {
                      "busy %d view busy %d budget %u\n",
                      frameMs, ui.cpuFrameMs, tAcquire, ui.gpuWaitMs, tRecord, tSubmit, int(model.evalStatus().busy),
                      int(vp.busy()), vp.stats().triangleBudget);
-      const bool measuring = scripted ? editsApplied && !launch.edits.empty() : true;
+      const bool measuring = scripted ? (editsApplied && !launch.edits.empty()) || draggedThisFrame : true;
       if (measuring && (es.busy || model.evalStatus().busy || vp.busy())) {
         maxFrameMsBusy = std::max(maxFrameMsBusy, frameMs);
         sumFrameMsBusy += frameMs;
         ++busyFrames;
       }
       if (measuring) maxCpuMs = std::max(maxCpuMs, ui.cpuFrameMs);
+      if (draggedThisFrame) {
+        dragMaxMs = std::max(dragMaxMs, frameMs);
+        dragSumMs += frameMs;
+        ++dragFrames;
+      }
       (void)model.autosave();
 
       if (scripted) {
@@ -400,6 +449,11 @@ int runLoop(const EditorLaunch& launch) {
         }
       }
     }
+    if (scripted && drag)
+      std::fprintf(stderr,
+                   "orogen: drag of %s.%s over %d frames: frame max %.1f ms avg %.1f ms, %d previews shown\n",
+                   drag->node.c_str(), drag->key.c_str(), dragFrames, dragMaxMs,
+                   dragFrames ? dragSumMs / dragFrames : 0.0, previewsShown);
     if (scripted) {
       double last = latencies.empty() ? 0.0 : latencies.back();
       std::fprintf(stderr,

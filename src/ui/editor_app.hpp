@@ -12,6 +12,9 @@ struct EditorLaunch {
   int frames = 0;              // > 0: run this many frames (after the terrain is on screen), then exit
   std::string screenshot;      // with frames: save the whole window here before exiting
   std::vector<std::string> edits;  // NODE.KEY=VALUE applied as commands once the first terrain is shown
+  // NODE.KEY=FROM:TO:FRAMES: a simulated slider drag (one merged edit per frame, previews while it lasts,
+  // then release) once the first terrain is shown, before `edits`.
+  std::string drag;
   bool validation = false;     // Vulkan validation layer (also OROGEN_VALIDATION=1)
   int width = 0, height = 0;   // window size override (else the remembered one, default 1600x900)
 };

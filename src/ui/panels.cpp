@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <random>
 
 #include "core/node.hpp"
@@ -190,7 +191,23 @@ void drawStack(EditorModel& m, UiState& ui) {
           std::snprintf(ui.renameBuffer, sizeof ui.renameBuffer, "%s", n.name.c_str());
         }
       }
-      if (n.type) helpTooltip((n.id + ": " + std::string(n.type->help())).c_str());
+      // Drag a row onto another to move the node there (one undoable move).
+      if (ImGui::BeginDragDropSource()) {
+        const int from = int(i);
+        ImGui::SetDragDropPayload("OROGEN_NODE", &from, sizeof from);
+        ImGui::Text("Move %s", nodeDisplay(n).c_str());
+        ImGui::EndDragDropSource();
+      }
+      if (ImGui::BeginDragDropTarget()) {
+        if (const ImGuiPayload* p = ImGui::AcceptDragDropPayload("OROGEN_NODE")) {
+          int from = 0;
+          std::memcpy(&from, p->Data, sizeof from);
+          if (from != int(i) && from >= 0 && from < int(doc.nodes.size()))
+            m.queue(cmd::moveNode(doc.nodes[std::size_t(from)].id, int(i) - from));
+        }
+        ImGui::EndDragDropTarget();
+      }
+      if (n.type && ImGui::GetDragDropPayload() == nullptr) helpTooltip((n.id + ": " + std::string(n.type->help())).c_str());
     }
     ImGui::PopID();
   }
