@@ -257,8 +257,8 @@ int runLoop(const EditorLaunch& launch) {
       const bool animating = (scripted && !es.busy) || vp.busy() || presentPending != 0 || redraw;
       if (animating)
         window.waitEvents(0.0);
-      else if (es.busy)
-        window.waitEvents(0.1);  // progress bar
+      else if (es.busy)  // the worker wakes us when done; redraw the progress bar only for long work
+        window.waitEvents(es.runningMilliseconds > 150.0 ? 0.1 : 0.2);
       else
         window.waitEvents(model.dirty() ? 2.5 : -1.0);  // idle; wake up for the autosave when needed
       redraw = false;
