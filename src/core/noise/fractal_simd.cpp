@@ -42,21 +42,67 @@ HWY_INLINE VF Grad(DF df, VU h, VF dx, VF dy, VF tx, VF ty) {
   return hn::Add(hn::Mul(gx, dx), hn::Mul(gy, dy));
 }
 
+// One octave of noise for the lanes at columns vi (as float: vx).
+template <class DF, class VF = hn::Vec<DF>, class VI = hn::Vec<hn::RebindToSigned<DF>>>
+HWY_INLINE VF NoiseOctave(DF df, const OctaveRow& o, VI vi, VF vx, VF tx, VF ty) {
+  const hn::RebindToSigned<DF> di;
+  const hn::RebindToUnsigned<DF> du;
+  using VU = hn::Vec<decltype(du)>;
+  const VF one = hn::Set(df, 1.0f);
+  const VU primeX = hn::Set(du, kPrimeX), hashMul = hn::Set(du, kHashMul);
+  const VF t = hn::Add(hn::Set(df, o.frac0), hn::Mul(vx, hn::Set(df, o.dfrac)));
+  const VF ft = hn::Floor(t);
+  const VF fx = hn::Sub(t, ft);
+  VU xi = hn::Add(hn::BitCast(du, hn::ConvertTo(di, ft)), hn::Set(du, o.x0));
+  if (o.dxInt != 0) xi = hn::Add(xi, hn::Mul(hn::BitCast(du, vi), hn::Set(du, o.dxInt)));
+  const VU hx0 = hn::Mul(xi, primeX);
+  const VU hx1 = hn::Add(hx0, primeX);
+  const VU yh0 = hn::Set(du, o.yh0), yh1 = hn::Set(du, o.yh1);
+  const VU h00 = hn::Mul(hn::Xor(hx0, yh0), hashMul);
+  const VU h10 = hn::Mul(hn::Xor(hx1, yh0), hashMul);
+  const VU h01 = hn::Mul(hn::Xor(hx0, yh1), hashMul);
+  const VU h11 = hn::Mul(hn::Xor(hx1, yh1), hashMul);
+  const VF fx1 = hn::Sub(fx, one);
+  const VF fy = hn::Set(df, o.fy), fy1 = hn::Set(df, o.fy1);
+  const VF n00 = Grad(df, h00, fx, fy, tx, ty);
+  const VF n10 = Grad(df, h10, fx1, fy, tx, ty);
+  const VF n01 = Grad(df, h01, fx, fy1, tx, ty);
+  const VF n11 = Grad(df, h11, fx1, fy1, tx, ty);
+  // fade(fx) = fx*fx*fx*(fx*(fx*6-15)+10), in the scalar reference's order
+  const VF u = hn::Mul(hn::Mul(hn::Mul(fx, fx), fx),
+                       hn::Add(hn::Mul(fx, hn::Sub(hn::Mul(fx, hn::Set(df, 6.0f)), hn::Set(df, 15.0f))),
+                               hn::Set(df, 10.0f)));
+  const VF a = hn::Add(n00, hn::Mul(u, hn::Sub(n10, n00)));
+  const VF b = hn::Add(n01, hn::Mul(u, hn::Sub(n11, n01)));
+  return hn::Add(a, hn::Mul(hn::Set(df, o.v), hn::Sub(b, a)));
+}
+
+// Adds octave value n to the fractal sum (and updates the ridged weight).
+template <FractalKind kKind, class DF, class VF = hn::Vec<DF>>
+HWY_INLINE void Accumulate(DF df, VF n, float amp, VF offset, VF gain, VF& sum, VF& weight) {
+  if constexpr (kKind == FractalKind::Fbm) {
+    sum = hn::Add(sum, hn::Mul(n, hn::Set(df, amp)));
+  } else {
+    VF s = hn::Sub(offset, hn::Abs(n));
+    s = hn::Mul(s, s);
+    s = hn::Mul(s, weight);
+    sum = hn::Add(sum, hn::Mul(s, hn::Set(df, amp)));
+    weight = hn::Min(hn::Mul(s, gain), hn::Set(df, 1.0f));  // s >= 0 and gain >= 0: no lower clamp
+  }
+}
+
 template <FractalKind kKind>
 HWY_INLINE void RowT(const RowJob& job) {
   const hn::ScalableTag<float> df;
   const hn::RebindToSigned<decltype(df)> di;
-  const hn::RebindToUnsigned<decltype(df)> du;
   using VF = hn::Vec<decltype(df)>;
-  using VU = hn::Vec<decltype(du)>;
   const int N = int(hn::Lanes(df));
   const VF one = hn::Set(df, 1.0f), zero = hn::Zero(df);
-  const VF c6 = hn::Set(df, 6.0f), c15 = hn::Set(df, 15.0f), c10 = hn::Set(df, 10.0f);
-  const VU primeX = hn::Set(du, kPrimeX), hashMul = hn::Set(du, kHashMul);
   // Gradient tables, repeated to fill a vector (only lanes 0..7 are ever indexed).
-  HWY_ALIGN float gradX[hn::MaxLanes(df) > 8 ? hn::MaxLanes(df) : 8];
-  HWY_ALIGN float gradY[hn::MaxLanes(df) > 8 ? hn::MaxLanes(df) : 8];
-  for (size_t i = 0; i < (hn::MaxLanes(df) > 8 ? hn::MaxLanes(df) : 8); ++i) {
+  constexpr size_t kTable = hn::MaxLanes(df) > 8 ? hn::MaxLanes(df) : 8;
+  HWY_ALIGN float gradX[kTable];
+  HWY_ALIGN float gradY[kTable];
+  for (size_t i = 0; i < kTable; ++i) {
     gradX[i] = kGradX[i % 8];
     gradY[i] = kGradY[i % 8];
   }
@@ -65,45 +111,29 @@ HWY_INLINE void RowT(const RowJob& job) {
   const VF scale = hn::Set(df, job.scale), bias = hn::Set(df, job.bias);
   HWY_ALIGN float tail[hn::MaxLanes(df)];
 
-  for (int x = 0; x < job.width; x += N) {
+  int x = 0;
+  // Two vectors at a time: independent work to overlap (the ridged weight is a chain across octaves).
+  for (; x + 2 * N <= job.width; x += 2 * N) {
+    const auto vi0 = hn::Iota(di, x), vi1 = hn::Iota(di, x + N);
+    const VF vx0 = hn::ConvertTo(df, vi0), vx1 = hn::ConvertTo(df, vi1);
+    VF sum0 = zero, sum1 = zero, weight0 = one, weight1 = one;
+    for (int k = 0; k < job.octaves; ++k) {
+      const OctaveRow& o = job.oct[k];
+      const VF n0 = NoiseOctave(df, o, vi0, vx0, tx, ty);
+      const VF n1 = NoiseOctave(df, o, vi1, vx1, tx, ty);
+      Accumulate<kKind>(df, n0, o.amp, offset, gain, sum0, weight0);
+      Accumulate<kKind>(df, n1, o.amp, offset, gain, sum1, weight1);
+    }
+    hn::StoreU(hn::Add(bias, hn::Mul(sum0, scale)), df, job.out + x);
+    hn::StoreU(hn::Add(bias, hn::Mul(sum1, scale)), df, job.out + x + N);
+  }
+  for (; x < job.width; x += N) {
     const auto vi = hn::Iota(di, x);
     const VF vx = hn::ConvertTo(df, vi);
     VF sum = zero, weight = one;
     for (int k = 0; k < job.octaves; ++k) {
       const OctaveRow& o = job.oct[k];
-      const VF t = hn::Add(hn::Set(df, o.frac0), hn::Mul(vx, hn::Set(df, o.dfrac)));
-      const VF ft = hn::Floor(t);
-      const VF fx = hn::Sub(t, ft);
-      VU xi = hn::Add(hn::BitCast(du, hn::ConvertTo(di, ft)), hn::Set(du, o.x0));
-      if (o.dxInt != 0) xi = hn::Add(xi, hn::Mul(hn::BitCast(du, vi), hn::Set(du, o.dxInt)));
-      const VU hx0 = hn::Mul(xi, primeX);
-      const VU hx1 = hn::Add(hx0, primeX);
-      const VU yh0 = hn::Set(du, o.yh0), yh1 = hn::Set(du, o.yh1);
-      const VU h00 = hn::Mul(hn::Xor(hx0, yh0), hashMul);
-      const VU h10 = hn::Mul(hn::Xor(hx1, yh0), hashMul);
-      const VU h01 = hn::Mul(hn::Xor(hx0, yh1), hashMul);
-      const VU h11 = hn::Mul(hn::Xor(hx1, yh1), hashMul);
-      const VF fx1 = hn::Sub(fx, one);
-      const VF fy = hn::Set(df, o.fy), fy1 = hn::Set(df, o.fy1);
-      const VF n00 = Grad(df, h00, fx, fy, tx, ty);
-      const VF n10 = Grad(df, h10, fx1, fy, tx, ty);
-      const VF n01 = Grad(df, h01, fx, fy1, tx, ty);
-      const VF n11 = Grad(df, h11, fx1, fy1, tx, ty);
-      // fade(fx) = fx*fx*fx*(fx*(fx*6-15)+10), in the scalar reference's order
-      const VF u = hn::Mul(hn::Mul(hn::Mul(fx, fx), fx),
-                           hn::Add(hn::Mul(fx, hn::Sub(hn::Mul(fx, c6), c15)), c10));
-      const VF a = hn::Add(n00, hn::Mul(u, hn::Sub(n10, n00)));
-      const VF b = hn::Add(n01, hn::Mul(u, hn::Sub(n11, n01)));
-      const VF n = hn::Add(a, hn::Mul(hn::Set(df, o.v), hn::Sub(b, a)));
-      if constexpr (kKind == FractalKind::Fbm) {
-        sum = hn::Add(sum, hn::Mul(n, hn::Set(df, o.amp)));
-      } else {
-        VF s = hn::Sub(offset, hn::Abs(n));
-        s = hn::Mul(s, s);
-        s = hn::Mul(s, weight);
-        sum = hn::Add(sum, hn::Mul(s, hn::Set(df, o.amp)));
-        weight = hn::Min(hn::Mul(s, gain), one);  // s >= 0 and gain >= 0: no lower clamp needed
-      }
+      Accumulate<kKind>(df, NoiseOctave(df, o, vi, vx, tx, ty), o.amp, offset, gain, sum, weight);
     }
     const VF r = hn::Add(bias, hn::Mul(sum, scale));
     if (x + N <= job.width) {
