@@ -472,6 +472,8 @@ int runLoop(const EditorLaunch& launch) {
       model.settings().windowHeight = wh;
     }
     model.shutdown();
+    model.scheduler().setWakeCallback({});  // no glfwPostEmptyEvent after the window is gone
+    model.scheduler().waitIdle();
     ctx.waitIdle();
   }
   window.shutdownImGui();
