@@ -2,8 +2,8 @@
 //   BM_BuildViewMesh       CPU RTIN build of the 1025² view mesh
 //   BM_RebuildAndUpload    build + upload (textures, vertex/index buffers through staging), as on each edit
 //   BM_Frame/adaptive|full one 1280x720 frame of the default view (counters: triangles; rmse vs full)
-// Terrain: the alpine preset's stack (ridged 8 octaves + fbm 0.3 added, 12 km, 3000 m) when those node
-// types exist (and OROGEN_BENCH_SYNTHETIC is unset), else a synthetic stand-in.
+// Terrain: the default preset (io::kDefaultPreset, "alpine") at 1025², or a synthetic stand-in when
+// OROGEN_BENCH_SYNTHETIC is set.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "core/evaluator.hpp"
+#include "io/presets.hpp"
 #include "render/camera.hpp"
 #include "render/context.hpp"
 #include "render/headless.hpp"
@@ -36,17 +37,14 @@ Heightmap syntheticTerrain(int size) {
 
 const Heightmap& terrain() {
   static const Heightmap map = [] {
-    Document d;
-    d.terrain.width = d.terrain.height = 1025;
-    d.terrain.sizeMetres = 12000.0;
-    d.terrain.maxHeightMetres = 3000.0;
-    bool ok = !std::getenv("OROGEN_BENCH_SYNTHETIC") && d.addNode("ridged").ok() && d.applySetting("ridged.octaves=8").ok() && d.addNode("fbm").ok() &&
-              d.applySetting("fbm.blend=add").ok() && d.applySetting("fbm.weight=0.3").ok();
-    if (ok) {
-      auto r = evaluate(d);
+    auto project = std::getenv("OROGEN_BENCH_SYNTHETIC") ? Result<io::Project>(Error("synthetic requested"))
+                                                         : io::loadPreset(io::kDefaultPreset);
+    if (project.ok()) {
+      project->document.terrain.width = project->document.terrain.height = 1025;
+      auto r = evaluate(project->document);
       if (r.ok()) return Heightmap(*r->heightmap);
     }
-    std::fprintf(stderr, "render_bench: ridged/fbm nodes unavailable, using a synthetic terrain\n");
+    std::fprintf(stderr, "render_bench: default preset unavailable, using a synthetic terrain\n");
     return syntheticTerrain(1025);
   }();
   return map;

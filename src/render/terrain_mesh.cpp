@@ -11,8 +11,10 @@ namespace {
 struct Rtin {
   const float* h = nullptr;
   int size = 0;  // grid size 2^n+1
-  std::vector<float> err;
-  std::vector<std::uint32_t> vertexOf;  // grid index -> vertex index + 1 (0 = none)
+  // Scratch reused across builds on this thread (fresh 4 MB buffers per build cost more in page faults
+  // than the whole error pass).
+  std::vector<float>& err;
+  std::vector<std::uint32_t>& vertexOf;  // grid index -> vertex index + 1 (0 = none); all 0 between builds
   float threshold = 0.0f;
   MeshData* out = nullptr;
 
@@ -23,7 +25,9 @@ struct Rtin {
   // error is the max of its own interpolation error and those of the midpoints its children split.
   void computeErrors() {
     const int t = size - 1;
-    err.assign(std::size_t(size) * std::size_t(size), 0.0f);
+    // Every sample but the four corners is some triangle's midpoint and is written before it is read.
+    err.resize(std::size_t(size) * std::size_t(size));
+    E(0, 0) = E(t, 0) = E(0, t) = E(t, t) = 0.0f;
     for (int s = 2; s <= t; s *= 2) {
       const int hs = s / 2, q = hs / 2;
       // Edge midpoints of the s-grid: hypotenuses of length s along the axes; children: centres of hs-squares.
@@ -161,7 +165,9 @@ MeshData buildTerrainMesh(const Heightmap& map, const MeshOptions& options, floa
     return out;
   }
   out.adaptive = true;
-  Rtin r;
+  thread_local std::vector<float> errScratch;
+  thread_local std::vector<std::uint32_t> vertexScratch;
+  Rtin r{nullptr, 0, errScratch, vertexScratch};
   r.h = map.data().data();
   r.size = map.width();
   r.out = &out;
@@ -169,12 +175,15 @@ MeshData buildTerrainMesh(const Heightmap& map, const MeshOptions& options, floa
   const float maxErr = options.maxErrorMetres > 0.0f ? options.maxErrorMetres : kDefaultMaxErrorMetres;
   const float metresPerUnit = float(map.extent().maxHeightMetres) * std::max(std::fabs(exaggeration), 1e-6f);
   r.threshold = maxErr / metresPerUnit;
-  r.vertexOf.assign(std::size_t(r.size) * std::size_t(r.size), 0u);
+  if (r.vertexOf.size() != std::size_t(r.size) * std::size_t(r.size))
+    r.vertexOf.assign(std::size_t(r.size) * std::size_t(r.size), 0u);
   out.vertices.reserve(1 << 16);
   out.indices.reserve(1 << 17);
   const int t = r.size - 1;
   r.emit(0, 0, t, t, t, 0);
   r.emit(t, t, 0, 0, 0, t);
+  for (std::size_t v = 0; v < out.vertices.size(); v += 2)  // leave the scratch all-zero for the next build
+    r.vertexOf[std::size_t(out.vertices[v + 1]) * std::size_t(r.size) + out.vertices[v]] = 0;
   return out;
 }
 

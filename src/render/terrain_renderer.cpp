@@ -266,7 +266,8 @@ void TerrainRenderer::uploadTextures(const Heightmap& map, VkCommandBuffer cmd, 
   std::memcpy(base + gradBytes, map.data().data(), map.sampleCount() * sizeof(float));
   // Level 0: central differences (one-sided at the edges, as core/normals.cpp) in metres per metre; each
   // further level is a 2x2 box average, so distant terrain is shaded with its filtered normal (no sparkle).
-  std::vector<float> level(map.sampleCount() * 2);
+  std::vector<float>& level = gradLevel_;
+  level.resize(map.sampleCount() * 2);
   const float scale = float(map.extent().maxHeightMetres), spacing = float(map.spacingMetres());
   for (int y = 0; y < h; ++y) {
     const int y0 = std::max(0, y - 1), y1 = std::min(h - 1, y + 1);
@@ -297,7 +298,8 @@ void TerrainRenderer::uploadTextures(const Heightmap& map, VkCommandBuffer cmd, 
     offset += VkDeviceSize(lw) * VkDeviceSize(lh) * 4;
     if (l + 1 == levels) break;
     const int nw = std::max(1, lw / 2), nh = std::max(1, lh / 2);
-    std::vector<float> next(std::size_t(nw) * std::size_t(nh) * 2);
+    std::vector<float>& next = gradNext_;
+    next.resize(std::size_t(nw) * std::size_t(nh) * 2);
     for (int y = 0; y < nh; ++y)
       for (int x = 0; x < nw; ++x)
         for (int c = 0; c < 2; ++c) {

@@ -100,6 +100,7 @@ class TerrainRenderer {
   GpuImage heights_, gradients_;
   GpuBuffer vertices_, indices_;
   GpuBuffer staging_;  // kept between uploads (grows)
+  std::vector<float> gradLevel_, gradNext_;  // CPU scratch for the gradient mips (reused: no page faults)
   MeshData mesh_;
   WorldExtent extent_;
   int mapWidth_ = 0, mapHeight_ = 0;
