@@ -201,13 +201,16 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
     // Replace at full weight ignores the input: a generator on top of the stack then needs no zero map.
     const bool replaces = cat == NodeCategory::Generator && blendMode == BlendMode::Replace && blendWeight == 1.0f;
     const Heightmap* inputPtr = in1.map ? in1.map.get() : nullptr;
+    rows.setProgressSpan(float(done) / float(enabledCount), float(done) / float(enabledCount));
     if (!inputPtr && (!replaces || mask.map)) inputPtr = &zeroMap();
 
     const std::uint64_t key = nodeKey(terrain, W, H, node, in1.key, in2.key, mask.key);
     std::shared_ptr<const Heightmap> out = opt.cache ? opt.cache->find(key) : nullptr;
     const bool cached = out != nullptr;
     if (!out) {
-      rows.setProgressSpan(float(done) / float(enabledCount), float(done + 1) / float(enabledCount));
+      // Progress stays monotone: buffer fills report no progress, the node's run() its own span.
+      const float spanBegin = float(done) / float(enabledCount), spanEnd = float(done + 1) / float(enabledCount);
+      rows.setProgressSpan(spanBegin, spanBegin);
       auto field = MapPool::instance().acquire(W, H, terrain.extent(), rows);
       if (rows.cancelled()) return Error::cancelled();
       const int seedIndex = node.params.indexOf(kSeedKey);
@@ -216,6 +219,7 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
                          : mixSeed(terrain.seed, 0);
       // Generators ignore ctx.input; filters get the flat map when they have no input.
       const Heightmap* ctxInput = inputPtr ? inputPtr : (cat == NodeCategory::Generator ? nullptr : &zeroMap());
+      rows.setProgressSpan(spanBegin, spanEnd);
       NodeRunContext ctx{node.params, terrain, seed, ctxInput, in2.map.get(), rows};
       auto st = type.run(ctx, *field);
       if (!st) {
@@ -236,6 +240,7 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
   }
   if (opt.cache) opt.cache->retainOnly(usedKeys);
 
+  rows.setProgressSpan(1.0f, 1.0f);  // stats: progress already at the end
   if (previous < 0) zeroMap();
   result.heightmap = previous >= 0 ? outputs[std::size_t(previous)].map : zero;
   result.stats = computeStats(*result.heightmap, &rows);

@@ -35,8 +35,13 @@ bool RowRunner::forRows(int rows, const std::function<void(int, int)>& fn) {
           if (cancelled()) return;
           fn(r.begin(), r.end());
           const int d = done.fetch_add(r.end() - r.begin(), std::memory_order_relaxed) + (r.end() - r.begin());
-          if (progress_)
-            progress_(progressBegin_ + (progressEnd_ - progressBegin_) * float(d) / float(rows));
+          if (progress_) {
+            const float p = progressBegin_ + (progressEnd_ - progressBegin_) * float(d) / float(rows);
+            float prev = reported_.load(std::memory_order_relaxed);
+            while (p > prev && !reported_.compare_exchange_weak(prev, p, std::memory_order_relaxed)) {
+            }
+            if (p > prev) progress_(p);
+          }
         },
         oneapi::tbb::simple_partitioner());
   });

@@ -41,9 +41,13 @@ class RowRunner {
 
   // Progress reporting: the evaluator tells the runner which slice of total progress the current node owns.
   void setProgress(ProgressFn fn) { progress_ = std::move(fn); }
+  // Reports are non-decreasing: a node that makes several passes (forRows calls) over its span reports
+  // only progress beyond what was already reported (with several threads two reports may still arrive
+  // out of order).
   void setProgressSpan(float begin, float end) {
     progressBegin_ = begin;
     progressEnd_ = end;
+    if (begin > reported_.load(std::memory_order_relaxed)) reported_.store(begin, std::memory_order_relaxed);
   }
 
  private:
@@ -54,6 +58,7 @@ class RowRunner {
   ProgressFn progress_;
   float progressBegin_ = 0.0f;
   float progressEnd_ = 1.0f;
+  std::atomic<float> reported_{0.0f};  // highest progress reported so far
 };
 
 }  // namespace orogen

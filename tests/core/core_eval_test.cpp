@@ -76,14 +76,18 @@ TEST(Progress, StaysInUnitRangeAndReachesOne) {
   std::atomic<bool> outOfRange{false};
   std::atomic<float> last{0.0f};
   EvalOptions opt;
+  opt.threads = 1;  // one thread: reports arrive in order, so they must never go back
+  std::atomic<bool> wentBack{false};
   opt.progress = [&](float p) {
     ++calls;
     if (!(p >= 0.0f && p <= 1.0f)) outOfRange = true;
+    if (p < last.load()) wentBack = true;
     last = p;
   };
   ASSERT_TRUE(evaluate(d, opt));
   EXPECT_GT(calls.load(), 10);
   EXPECT_FALSE(outOfRange.load());
+  EXPECT_FALSE(wentBack.load());
   EXPECT_EQ(last.load(), 1.0f);
 }
 
