@@ -78,10 +78,10 @@ enum class Sample { UInt8, UInt16, Float };
 // Writes an image to the temporary path the atomic writer gives us: PNG with libpng, the rest through the
 // OpenImageIO module. `format`: "png", "tiff" or "openexr".
 Status writeImage(const fs::path& path, std::string_view format, int w, int h, int channels, Sample sample,
-                  const void* pixels, int pngCompression = 1, RowRunner* rows = nullptr) {
+                  const void* pixels, int pngCompression = 1) {
   return writePathAtomically(path, [&](const fs::path& tmp) -> Status {
     if (format == "png")
-      return writePng(tmp, w, h, channels, sample == Sample::UInt8 ? 8 : 16, pixels, {pngCompression, rows});
+      return writePng(tmp, w, h, channels, sample == Sample::UInt8 ? 8 : 16, pixels, {pngCompression});
     const OiioSample s = sample == Sample::UInt8 ? OiioSample::UInt8
                          : sample == Sample::UInt16 ? OiioSample::UInt16 : OiioSample::Float;
     return oiioWrite(tmp, std::string(format).c_str(), w, h, channels, s, pixels, "zip");
@@ -249,7 +249,7 @@ Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, Ex
     if (bits == 8) {
       std::vector<std::uint8_t> px;
       clipped = encodeIntegers(map, enc, maxValue, opt.flipY, px, rows);
-      OROGEN_TRY(writeImage(path, "png", w, h, 1, Sample::UInt8, px.data(), opt.pngCompression, rows));
+      OROGEN_TRY(writeImage(path, "png", w, h, 1, Sample::UInt8, px.data(), opt.pngCompression));
     } else {
       std::vector<std::uint16_t> px;
       clipped = encodeIntegers(map, enc, maxValue, opt.flipY, px, rows);
@@ -263,7 +263,7 @@ Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, Ex
         }));
       } else {
         OROGEN_TRY(writeImage(path, format == ExportFormat::Png ? "png" : "tiff", w, h, 1, Sample::UInt16,
-                              px.data(), opt.pngCompression, rows));
+                              px.data(), opt.pngCompression));
       }
     }
     if (clipped)
@@ -553,7 +553,7 @@ Result<ExportResult> exportNormalMap(const Heightmap& map, const fs::path& path,
       px[i * 3 + 2] = unorm8(n[1] * 0.5f + 0.5f);
     }
   });
-  OROGEN_TRY(writeImage(path, "png", w, h, 3, Sample::UInt8, px.data(), 1, rows));
+  OROGEN_TRY(writeImage(path, "png", w, h, 3, Sample::UInt8, px.data()));
   ExportResult result;
   Json j = baseSidecar(map, path, "normal-map", rangeOf(map));
   j["format"] = "png";
@@ -585,7 +585,7 @@ Result<ExportResult> exportColourMap(const Heightmap& map, const fs::path& path,
       }
     }
   });
-  OROGEN_TRY(writeImage(path, "png", w, h, 3, Sample::UInt8, px.data(), 1, rows));
+  OROGEN_TRY(writeImage(path, "png", w, h, 3, Sample::UInt8, px.data()));
   ExportResult result;
   Json j = baseSidecar(map, path, "colour-map", rangeOf(map));
   j["format"] = "png";

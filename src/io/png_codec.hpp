@@ -1,21 +1,15 @@
-// PNG writing with zlib (internal). The most common export (16-bit heightmaps, 8-bit normal and colour maps)
-// stays fast -- the zlib stream is compressed in strips on all threads -- and does not need OpenImageIO,
-// which is loaded only on demand (oiio_plugin.hpp). Reading PNGs goes through OpenImageIO (libpng).
+// PNG writing with libpng directly (internal). The most common export (16-bit heightmaps, 8-bit normal and
+// colour maps) stays fast and does not need OpenImageIO, which is loaded only on demand (oiio_plugin.hpp).
 #pragma once
 
 #include <filesystem>
 
 #include "core/error.hpp"
 
-namespace orogen {
-class RowRunner;
-}
-
 namespace orogen::io {
 
 struct PngWriteOptions {
-  int compression = 1;          // zlib level 0-9
-  RowRunner* rows = nullptr;    // compress strips in parallel (optional)
+  int compression = 1;  // zlib level 0-9
 };
 
 // Writes `pixels` (row-major, `channels` interleaved 1 = grey or 3 = RGB, 8 or 16 bits per sample in host
