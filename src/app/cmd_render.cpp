@@ -145,7 +145,7 @@ int run(const RenderArgs& a) {
   req.frames = a.frames;
   if (a.meshErrorPixels > 0.0f) req.maxErrorPixels = a.meshErrorPixels;
   const render::RenderResult rendered = render::renderOffscreen(**ctx, map, req);
-  if (auto st = render::writePng(a.output, rendered.image); !st) return reportError(st.error());
+  if (auto st = io::writeRgbaPng(a.output, int(rendered.image.width), int(rendered.image.height), rendered.image.rgba); !st) return reportError(st.error());
   if (a.stats) {
     std::ostringstream js;
     js.setf(std::ios::fixed);

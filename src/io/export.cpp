@@ -3,6 +3,7 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <cassert>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -87,6 +88,19 @@ Status writeImage(const fs::path& path, std::string_view format, int w, int h, i
     return oiioWrite(tmp, std::string(format).c_str(), w, h, channels, s, pixels, "zip");
   });
 }
+
+}  // namespace
+
+Status writeRgbaPng(const fs::path& path, int width, int height, const std::vector<std::uint8_t>& rgba) {
+  const std::size_t n = std::size_t(width) * std::size_t(height);
+  assert(rgba.size() == n * 4 && "writeRgbaPng: rgba must hold width * height * 4 bytes");
+  std::vector<std::uint8_t> rgb(n * 3);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t c = 0; c < 3; ++c) rgb[i * 3 + c] = rgba[i * 4 + c];
+  return writeImage(path, "png", width, height, 3, Sample::UInt8, rgb.data());
+}
+
+namespace {
 
 std::size_t rowIndex(int y, int h, bool flip) { return std::size_t(flip ? h - 1 - y : y); }
 

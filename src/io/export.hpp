@@ -70,6 +70,11 @@ Result<ExportResult> exportColourMap(const Heightmap& map, const std::filesystem
                                      const ViewSettings& view, bool lit = false, RowRunner* rows = nullptr,
                                      bool sidecar = true);
 
+// Writes an 8-bit RGB PNG atomically from RGBA pixels (row-major, top row first, alpha ignored): screenshots
+// and renders. libpng, so writing a picture does not load OpenImageIO.
+Status writeRgbaPng(const std::filesystem::path& path, int width, int height,
+                    const std::vector<std::uint8_t>& rgba);
+
 // The sidecar path for an export: "x.png" -> "x.png.json".
 std::filesystem::path sidecarPath(const std::filesystem::path& path);
 

@@ -1,9 +1,6 @@
 # orogen_render: the Vulkan renderer (headless offscreen target and window swapchain). Links orogen_core;
 # orogen_core never links Vulkan.
 find_package(Vulkan REQUIRED)
-find_package(PkgConfig REQUIRED)
-# OpenImageIO through pkg-config: Debian's OpenImageIOTargets.cmake names /usr/include/opencv4 (DESIGN.md).
-pkg_check_modules(OROGEN_RENDER_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_program(OROGEN_GLSLANG glslangValidator REQUIRED)
 
 # Shaders: GLSL in shaders/ -> SPIR-V as C arrays (glslangValidator --vn) included by terrain_renderer.cpp.
@@ -29,5 +26,5 @@ add_library(orogen_render STATIC ${OROGEN_RENDER_SOURCES} ${OROGEN_SHADER_HEADER
 add_dependencies(orogen_render orogen_shaders)
 target_include_directories(orogen_render PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${OROGEN_SHADER_OUT})
 target_compile_definitions(orogen_render PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
-target_link_libraries(orogen_render PUBLIC orogen_core Vulkan::Vulkan PRIVATE PkgConfig::OROGEN_RENDER_OIIO)
+target_link_libraries(orogen_render PUBLIC orogen_core Vulkan::Vulkan)
 orogen_project_target(orogen_render)

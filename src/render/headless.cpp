@@ -1,7 +1,5 @@
 #include "render/headless.hpp"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cassert>
 #include <chrono>
@@ -43,30 +41,6 @@ RenderResult renderOffscreen(const Context& ctx, const Heightmap& map, const Ren
   result.image.height = request.height;
   result.image.rgba = target.readback();
   return result;
-}
-
-Status writePng(const std::string& path, const Image& image) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path tmp = target.parent_path() / (target.filename().string() + ".tmp.png");
-  auto out = OIIO::ImageOutput::create(tmp.string());
-  if (!out) return Error("cannot write '" + path + "': " + OIIO::geterror());
-  OIIO::ImageSpec spec(int(image.width), int(image.height), 3, OIIO::TypeDesc::UINT8);
-  if (!out->open(tmp.string(), spec)) return Error("cannot write '" + path + "': " + out->geterror());
-  std::vector<std::uint8_t> rgb(std::size_t(image.width) * image.height * 3);
-  for (std::size_t i = 0, n = std::size_t(image.width) * image.height; i < n; ++i)
-    for (int c = 0; c < 3; ++c) rgb[i * 3 + std::size_t(c)] = image.rgba[i * 4 + std::size_t(c)];
-  const bool ok = out->write_image(OIIO::TypeDesc::UINT8, rgb.data());
-  const bool closed = out->close();
-  if (!ok || !closed) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    return Error("cannot write '" + path + "': " + out->geterror());
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) return Error("cannot write '" + path + "': " + ec.message());
-  return {};
 }
 
 double rmse(const Image& a, const Image& b) {

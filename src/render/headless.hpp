@@ -39,8 +39,7 @@ struct RenderResult {
 // Uploads `map`, draws it into an offscreen target of the requested size and reads it back.
 RenderResult renderOffscreen(const Context& ctx, const Heightmap& map, const RenderRequest& request);
 
-// Writes the RGB channels of `image` as an 8-bit PNG via OpenImageIO (through a temporary file + rename).
-Status writePng(const std::string& path, const Image& image);
+// Write a picture with io::writeRgbaPng(path, image.width, image.height, image.rgba).
 
 // Root-mean-square difference of the RGB channels, in 0..255 units. Images must have the same size.
 double rmse(const Image& a, const Image& b);

@@ -19,6 +19,7 @@
 
 #include <glm/glm.hpp>
 
+#include "io/export.hpp"
 #include "io/presets.hpp"
 #include "render/camera.hpp"
 #include "render/context.hpp"
@@ -352,7 +353,7 @@ int runLoop(const EditorLaunch& launch) {
         rr.view = model.view();
         const render::RenderResult res = render::renderOffscreen(ctx, *model.terrain().heightmap, rr);
         const std::string path = req.screenshotPath.empty() ? defaultScreenshotPath(model) : req.screenshotPath;
-        if (auto st = render::writePng(path, res.image); !st)
+        if (auto st = io::writeRgbaPng(path, int(res.image.width), int(res.image.height), res.image.rgba); !st)
           model.setStatus("Screenshot failed: " + st.error().describe(), true);
         else
           model.setStatus("Saved " + std::to_string(rr.width) + "x" + std::to_string(rr.height) + " view " + path);
@@ -397,7 +398,7 @@ int runLoop(const EditorLaunch& launch) {
           const std::string path = !req.screenshotPath.empty() ? req.screenshotPath
                                    : (lastScripted && !launch.screenshot.empty()) ? launch.screenshot
                                                                                   : defaultScreenshotPath(model);
-          if (auto st = render::writePng(path, shot); !st) {
+          if (auto st = io::writeRgbaPng(path, int(shot.width), int(shot.height), shot.rgba); !st) {
             model.setStatus("Screenshot failed: " + st.error().describe(), true);
             if (scripted) {
               std::cerr << "error: " << st.error().describe() << "\n";

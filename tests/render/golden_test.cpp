@@ -12,6 +12,7 @@
 #include <filesystem>
 
 #include "core/evaluator.hpp"
+#include "io/export.hpp"
 #include "io/presets.hpp"
 #include "render/headless.hpp"
 #include "render_test_util.hpp"
@@ -58,7 +59,7 @@ TEST_P(Golden, PresetMatchesItsGoldenImage) {
   maybeSave(img, "golden-" + name);
   const fs::path golden = goldenDir() / (name + ".png");
   if (std::getenv("OROGEN_UPDATE_GOLDEN")) {
-    ASSERT_TRUE(writePng(golden.string(), img).ok());
+    ASSERT_TRUE(io::writeRgbaPng(golden, int(img.width), int(img.height), img.rgba).ok());
     GTEST_SKIP() << "wrote " << golden;
   }
   Image want;

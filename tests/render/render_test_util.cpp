@@ -1,5 +1,7 @@
 #include "render_test_util.hpp"
 
+#include "io/export.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 
@@ -70,7 +72,7 @@ void maybeSave(const Image& img, const std::string& name) {
   const char* dir = std::getenv("OROGEN_TEST_OUTPUT");
   if (!dir || !*dir) return;
   std::filesystem::create_directories(dir);
-  (void)writePng((std::filesystem::path(dir) / (name + ".png")).string(), img);
+  (void)io::writeRgbaPng(std::filesystem::path(dir) / (name + ".png"), int(img.width), int(img.height), img.rgba);
 }
 
 }  // namespace orogen::render::test
