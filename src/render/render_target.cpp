@@ -7,23 +7,33 @@
 
 namespace orogen::render {
 
-VkRenderPass createRenderPass(VkDevice device, VkFormat color, VkFormat depth, bool clear, VkImageLayout finalLayout) {
+namespace {
+
+struct AttachmentOps {
+  VkAttachmentLoadOp colorLoad;
+  VkImageLayout colorInitial;
+  VkAttachmentLoadOp depthLoad;
+  VkImageLayout depthInitial;
+  VkImageLayout colorFinal;
+};
+
+VkRenderPass makeRenderPass(VkDevice device, VkFormat color, VkFormat depth, const AttachmentOps& ops) {
   VkAttachmentDescription att[2]{};
   att[0].format = color;
   att[0].samples = VK_SAMPLE_COUNT_1_BIT;
-  att[0].loadOp = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+  att[0].loadOp = ops.colorLoad;
   att[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   att[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
   att[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  att[0].initialLayout = clear ? VK_IMAGE_LAYOUT_UNDEFINED : finalLayout;
-  att[0].finalLayout = finalLayout;
+  att[0].initialLayout = ops.colorInitial;
+  att[0].finalLayout = ops.colorFinal;
   att[1].format = depth;
   att[1].samples = VK_SAMPLE_COUNT_1_BIT;
-  att[1].loadOp = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+  att[1].loadOp = ops.depthLoad;
   att[1].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   att[1].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
   att[1].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  att[1].initialLayout = clear ? VK_IMAGE_LAYOUT_UNDEFINED : VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  att[1].initialLayout = ops.depthInitial;
   att[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
   VkAttachmentReference colorRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
   VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
@@ -60,6 +70,44 @@ VkRenderPass createRenderPass(VkDevice device, VkFormat color, VkFormat depth, b
   return pass;
 }
 
+}  // namespace
+
+VkRenderPass createRenderPass(VkDevice device, VkFormat color, VkFormat depth, bool clear, VkImageLayout finalLayout) {
+  if (clear)
+    return makeRenderPass(device, color, depth,
+                          {VK_ATTACHMENT_LOAD_OP_CLEAR, VK_IMAGE_LAYOUT_UNDEFINED, VK_ATTACHMENT_LOAD_OP_CLEAR,
+                           VK_IMAGE_LAYOUT_UNDEFINED, finalLayout});
+  return makeRenderPass(device, color, depth,
+                        {VK_ATTACHMENT_LOAD_OP_LOAD, finalLayout, VK_ATTACHMENT_LOAD_OP_LOAD,
+                         VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, finalLayout});
+}
+
+VkRenderPass createOverlayRenderPass(VkDevice device, VkFormat color, VkFormat depth, VkImageLayout colorInitial,
+                                     VkImageLayout finalLayout) {
+  return makeRenderPass(device, color, depth,
+                        {VK_ATTACHMENT_LOAD_OP_LOAD, colorInitial, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+                         VK_IMAGE_LAYOUT_UNDEFINED, finalLayout});
+}
+
+void recordColorReadback(VkCommandBuffer cmd, VkImage image, VkImageLayout layout, VkExtent2D extent, VkBuffer buffer) {
+  transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {extent.width, extent.height, 1};
+  vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &region);
+  transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout);
+  VkBufferMemoryBarrier toHost{};
+  toHost.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
+  toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  toHost.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  toHost.buffer = buffer;
+  toHost.size = VK_WHOLE_SIZE;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &toHost, 0,
+                       nullptr);
+}
+
 OffscreenTarget::OffscreenTarget(const Context& ctx, std::uint32_t width, std::uint32_t height) : ctx_(ctx) {
   const VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
   const VkFormat depthFormat = ctx.deviceInfo().depthFormat;
@@ -94,24 +142,7 @@ std::vector<std::uint8_t> OffscreenTarget::readback() const {
   const VkDeviceSize bytes = VkDeviceSize(width()) * height() * 4;
   GpuBuffer staging(ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
   ctx_.submitAndWait([&](VkCommandBuffer cmd) {
-    transitionImage(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                    VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {width(), height(), 1};
-    vkCmdCopyImageToBuffer(cmd, color_.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.handle(), 1, &region);
-    transitionImage(cmd, color_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-    VkBufferMemoryBarrier toHost{};
-    toHost.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
-    toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-    toHost.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toHost.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    toHost.buffer = staging.handle();
-    toHost.size = VK_WHOLE_SIZE;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &toHost, 0,
-                         nullptr);
+    recordColorReadback(cmd, color_.handle(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, pass_.extent, staging.handle());
   });
   std::vector<std::uint8_t> out(bytes);
   std::memcpy(out.data(), staging.mapped(), bytes);

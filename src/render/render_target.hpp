@@ -29,6 +29,18 @@ struct TargetPass {
 // DEPTH_STENCIL_ATTACHMENT_OPTIMAL (depth). Colour ends in `finalLayout`; depth is stored.
 VkRenderPass createRenderPass(VkDevice device, VkFormat color, VkFormat depth, bool clear, VkImageLayout finalLayout);
 
+// A colour+depth pass that draws over a colour image other commands wrote first (transfers: a clear, a blit):
+// colour LOAD from `colorInitial` (e.g. TRANSFER_DST_OPTIMAL), depth not loaded (DONT_CARE from UNDEFINED, left
+// in DEPTH_STENCIL_ATTACHMENT_OPTIMAL), colour ends in `finalLayout`. Compatible with createRenderPass()'s
+// passes for the same formats (same framebuffers); needs no clear values.
+VkRenderPass createOverlayRenderPass(VkDevice device, VkFormat color, VkFormat depth, VkImageLayout colorInitial,
+                                     VkImageLayout finalLayout);
+
+// Records a copy of a whole single-mip colour image (4 bytes per pixel) into `buffer` (host-visible,
+// >= width*height*4 bytes): `layout` -> TRANSFER_SRC_OPTIMAL, copy, back to `layout`, then a transfer -> host
+// barrier on the buffer. Read the buffer after the command buffer's fence.
+void recordColorReadback(VkCommandBuffer cmd, VkImage image, VkImageLayout layout, VkExtent2D extent, VkBuffer buffer);
+
 // An offscreen colour (R8G8B8A8_UNORM) + depth image pair. After each pass the colour image is in
 // SHADER_READ_ONLY_OPTIMAL: sample it (e.g. ImGui::Image through your own descriptor set) or read it back.
 class OffscreenTarget {

@@ -2,13 +2,22 @@
 
 #include <algorithm>
 #include <cassert>
+#include <chrono>
+#include <cstring>
 
 #include "render/context.hpp"
 #include "render/vk_check.hpp"
 
 namespace orogen::render {
 
-Swapchain::Swapchain(const Context& ctx, VkExtent2D extent, bool vsync) : ctx_(ctx), vsync_(vsync) {
+Swapchain::Swapchain(const Context& ctx, VkExtent2D extent, bool vsync)
+    : Swapchain(ctx, extent, SwapchainOptions{vsync, false, kFramesInFlight}) {}
+
+Swapchain::Swapchain(const Context& ctx, VkExtent2D extent, const SwapchainOptions& options)
+    : ctx_(ctx),
+      vsync_(options.vsync),
+      wantTransfer_(options.transfer),
+      framesInFlight_(std::clamp(options.framesInFlight, 1, kFramesInFlight)) {
   assert(ctx.surface() != VK_NULL_HANDLE && "Swapchain needs a Context created with ContextOptions::createSurface");
   const VkDevice d = ctx.device();
   for (Slot& s : slots_) {
@@ -40,6 +49,7 @@ Swapchain::~Swapchain() {
   }
   if (clearPass_) vkDestroyRenderPass(d, clearPass_, nullptr);
   if (loadPass_) vkDestroyRenderPass(d, loadPass_, nullptr);
+  if (overlayPass_) vkDestroyRenderPass(d, overlayPass_, nullptr);
 }
 
 VkFormat Swapchain::depthFormat() const { return ctx_.deviceInfo().depthFormat; }
@@ -54,6 +64,7 @@ void Swapchain::destroySwapchain() {
   renderDone_.clear();
   images_.clear();
   depth_.reset();
+  usage_ = 0;
   if (swapchain_) vkDestroySwapchainKHR(d, swapchain_, nullptr);
   swapchain_ = VK_NULL_HANDLE;
 }
@@ -90,9 +101,12 @@ void Swapchain::create(VkExtent2D want) {
   if (format_ != chosen.format) {
     if (clearPass_) vkDestroyRenderPass(d, clearPass_, nullptr);
     if (loadPass_) vkDestroyRenderPass(d, loadPass_, nullptr);
+    if (overlayPass_) vkDestroyRenderPass(d, overlayPass_, nullptr);
     format_ = chosen.format;
     clearPass_ = createRenderPass(d, format_, depthFormat(), true, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
     loadPass_ = createRenderPass(d, format_, depthFormat(), false, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+    overlayPass_ = createOverlayRenderPass(d, format_, depthFormat(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                           VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
   }
 
   vkGetPhysicalDeviceSurfacePresentModesKHR(pd, surface, &n, nullptr);
@@ -117,8 +131,10 @@ void Swapchain::create(VkExtent2D want) {
   info.imageColorSpace = chosen.colorSpace;
   info.imageExtent = extent;
   info.imageArrayLayers = 1;
-  info.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
-                    (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT);  // window screenshots
+  // TRANSFER_SRC whenever allowed (window screenshots); TRANSFER_DST on request (blits into the window).
+  usage_ = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+  if (wantTransfer_) usage_ |= caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  info.imageUsage = usage_;
   info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.preTransform = caps.currentTransform;
   info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
@@ -174,7 +190,9 @@ bool Swapchain::beginFrame(Frame& frame) {
   if (!swapchain_) return false;
   Slot& s = slots_[std::size_t(slot_)];
   const VkDevice d = ctx_.device();
+  const auto t0 = std::chrono::steady_clock::now();
   VK_CHECK(vkWaitForFences(d, 1, &s.fence, VK_TRUE, UINT64_MAX));
+  frame.waitMilliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::uint32_t index = 0;
   const VkResult r = vkAcquireNextImageKHR(d, swapchain_, UINT64_MAX, s.acquired, VK_NULL_HANDLE, &index);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) return false;
@@ -190,15 +208,27 @@ bool Swapchain::beginFrame(Frame& frame) {
   frame.target.clearPass = clearPass_;
   frame.target.loadPass = loadPass_;
   frame.target.framebuffer = framebuffers_[index];
+  frame.image = images_[index];
   frame.target.extent = extent_;
   frame.target.colorFormat = format_;
   frame.target.depthFormat = depthFormat();
   return true;
 }
 
-bool Swapchain::endFrame(const Frame& frame) {
+bool Swapchain::endFrame(const Frame& frame) { return endFrame(frame, nullptr); }
+
+bool Swapchain::endFrame(const Frame& frame, std::vector<std::uint8_t>* rgba) {
   Slot& s = slots_[std::size_t(slot_)];
-  slot_ = (slot_ + 1) % kFramesInFlight;
+  slot_ = (slot_ + 1) % framesInFlight_;
+  const VkExtent2D ext = frame.target.extent;
+  GpuBuffer staging;
+  if (rgba) {
+    rgba->clear();
+    if (transferSrc()) {
+      staging = GpuBuffer(ctx_, VkDeviceSize(ext.width) * ext.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+      recordColorReadback(frame.cmd, frame.image, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, ext, staging.handle());
+    }
+  }
   VK_CHECK(vkEndCommandBuffer(frame.cmd));
   const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_ALL_COMMANDS_BIT;
   VkSubmitInfo si{};
@@ -219,6 +249,16 @@ bool Swapchain::endFrame(const Frame& frame) {
   pi.pSwapchains = &swapchain_;
   pi.pImageIndices = &frame.imageIndex;
   const VkResult r = vkQueuePresentKHR(ctx_.queue(), &pi);
+  if (staging) {  // the copy ran before the present in the same submission: wait for it, not for the present
+    VK_CHECK(vkWaitForFences(ctx_.device(), 1, &s.fence, VK_TRUE, UINT64_MAX));
+    rgba->resize(std::size_t(ext.width) * ext.height * 4);
+    std::memcpy(rgba->data(), staging.mapped(), rgba->size());
+    const bool bgr = format_ == VK_FORMAT_B8G8R8A8_UNORM || format_ == VK_FORMAT_B8G8R8A8_SRGB;
+    for (std::size_t i = 0; i < rgba->size(); i += 4) {
+      if (bgr) std::swap((*rgba)[i], (*rgba)[i + 2]);
+      (*rgba)[i + 3] = 255;
+    }
+  }
   if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) return false;
   VK_CHECK(r);
   return true;

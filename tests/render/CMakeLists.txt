@@ -30,6 +30,14 @@ if(glfw3_FOUND AND OROGEN_XVFB_RUN)
   orogen_project_target(swapchain_smoke)
   add_test(NAME render.swapchain_smoke COMMAND ${OROGEN_XVFB_RUN} -a $<TARGET_FILE:swapchain_smoke>)
   set_tests_properties(render.swapchain_smoke PROPERTIES LABELS render ENVIRONMENT "${OROGEN_RENDER_TEST_ENV}")
+  # Transfer-capable swapchain images (the editor's blit + overlay pass + readback), resize, 0x0.
+  add_executable(swapchain_transfer_smoke swapchain_transfer_smoke.cpp render_test_util.cpp)
+  target_link_libraries(swapchain_transfer_smoke PRIVATE orogen_render orogen_io glfw GTest::gtest)
+  target_include_directories(swapchain_transfer_smoke PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(swapchain_transfer_smoke PRIVATE OROGEN_TEST_XDG_DIR="${CMAKE_CURRENT_BINARY_DIR}/xdg")
+  orogen_project_target(swapchain_transfer_smoke)
+  add_test(NAME render.swapchain_transfer_smoke COMMAND ${OROGEN_XVFB_RUN} -a $<TARGET_FILE:swapchain_transfer_smoke>)
+  set_tests_properties(render.swapchain_transfer_smoke PROPERTIES LABELS render ENVIRONMENT "${OROGEN_RENDER_TEST_ENV}")
 endif()
 
 # CLI: `orogen render` honours --size and --width/--height exactly; no Vulkan driver -> exit 1 + install hint.
