@@ -50,14 +50,12 @@ const Heightmap& terrain() {
   return map;
 }
 
-// The Adaptive error the default 1280x720 view uses (as renderOffscreen / `orogen render` pick it).
+// The view mesh of the default 1280x720 view (as renderOffscreen / `orogen render` pick it).
 MeshOptions defaultViewMesh(const Heightmap& map) {
   const ViewSettings view;
   const TerrainBounds b = terrainBounds(map, view.exaggeration);
   const float aspect = 1280.0f / 720.0f;
-  MeshOptions m;
-  m.maxErrorMetres = adaptiveErrorMetres(resolveCamera(view.camera, b, aspect), b, aspect, 720, kDefaultMaxErrorPixels);
-  return m;
+  return viewMeshOptions(resolveCamera(view.camera, b, aspect), b, aspect, 720, kDefaultMaxErrorPixels);
 }
 
 Context* context() {
@@ -108,7 +106,10 @@ void BM_Frame(benchmark::State& state) {
   TerrainRenderer r(*ctx);
   MeshOptions mesh = defaultViewMesh(map);
   if (full) mesh.mode = MeshOptions::Mode::Full;
-  if (state.range(1) > 0) mesh.maxErrorMetres = float(state.range(1));  // 0: the default view's bound
+  if (state.range(1) > 0) {  // a uniform bound in metres instead of the default view-dependent one
+    mesh.maxErrorMetres = float(state.range(1));
+    mesh.viewErrorPerMetre = 0.0f;
+  }
   state.counters["error_m"] = mesh.maxErrorMetres;
   r.setTerrain(map, mesh, 1.0f);
   OffscreenTarget target(*ctx, 1280, 720);

@@ -19,3 +19,8 @@ layout(set = 0, binding = 0, std140) uniform TerrainUniforms {
 
 layout(set = 0, binding = 1) uniform sampler2D heights;    // R32F, normalised heights, texelFetch only
 layout(set = 0, binding = 2) uniform sampler2D gradients;  // RG16F mips: dh/dx, dh/dz in metres/metre (no exaggeration)
+
+// World position (metres) of grid point g with normalised height h (camera.hpp's placement).
+vec3 worldAt(vec2 g, float h) {
+  return vec3(g.x * u.grid.z - 0.5 * u.terrain.x, h * u.terrain.z, g.y * u.grid.z - 0.5 * u.terrain.y);
+}

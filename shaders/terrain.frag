@@ -3,12 +3,12 @@
 #include "common.glsl"
 
 // Shading: the GLSL twin of src/core/shading.cpp (keep them in step).
-layout(location = 0) in vec3 gWorld;
-layout(location = 1) in vec2 gGrid;
-layout(location = 2) in float gHeight;  // normalised, interpolated over the drawn triangle
-layout(location = 3) flat in vec3 gFaceNormal;
-layout(location = 4) flat in int gFine;
-layout(location = 5) noperspective in vec3 gBary;
+layout(location = 0) in vec2 gGrid;
+layout(location = 1) in float gHeight;  // normalised, interpolated over the drawn triangle
+layout(location = 2) flat in vec4 gFace;  // face normal, fine flag (terrain.geom)
+#ifdef OROGEN_BARY_WIREFRAME
+layout(location = 3) noperspective in vec3 gBary;
+#endif
 
 layout(push_constant) uniform Push { int lineMode; } pc;  // 1: polygonMode LINE overlay pass
 
@@ -22,20 +22,24 @@ float ss(float e0, float e1, float x) {
 
 float H(ivec2 c) { return texelFetch(heights, c, 0).r * u.terrain.z; }
 
-// Face normal of the full-resolution grid triangle under grid point g (same diagonals as the full mesh).
-vec3 cellFaceNormal(vec2 g) {
-  ivec2 c = clamp(ivec2(floor(g)), ivec2(0), ivec2(u.grid.xy) - 2);
-  vec2 f = g - vec2(c);
+// The full-resolution mesh's triangle under grid point g (same diagonals as the full mesh): returns its
+// height there (metres, exaggerated) and its slope `d` (dh/dx, dh/dz in metres per metre).
+float meshSurface(vec2 g, out vec2 d) {
+  vec2 gc = clamp(g, vec2(0.0), u.grid.xy - 1.0);
+  ivec2 c = clamp(ivec2(floor(gc)), ivec2(0), ivec2(u.grid.xy) - 2);
+  vec2 f = gc - vec2(c);
   float h00 = H(c), h10 = H(c + ivec2(1, 0)), h01 = H(c + ivec2(0, 1)), h11 = H(c + ivec2(1, 1));
-  float dx, dz;
+  float dx, dz, h;
   if ((c.x & 1) == (c.y & 1)) {  // diagonal (0,0)-(1,1)
     if (f.x >= f.y) { dx = h10 - h00; dz = h11 - h10; }
     else            { dx = h11 - h01; dz = h01 - h00; }
+    h = h00 + dx * f.x + dz * f.y;
   } else {                       // diagonal (1,0)-(0,1)
-    if (f.x + f.y <= 1.0) { dx = h10 - h00; dz = h01 - h00; }
-    else                  { dx = h11 - h01; dz = h11 - h10; }
+    if (f.x + f.y <= 1.0) { dx = h10 - h00; dz = h01 - h00; h = h00 + dx * f.x + dz * f.y; }
+    else                  { dx = h11 - h01; dz = h11 - h10; h = h11 - dx * (1.0 - f.x) - dz * (1.0 - f.y); }
   }
-  return normalize(vec3(-dx / u.grid.z, 1.0, -dz / u.grid.z));
+  d = vec2(dx, dz) / u.grid.z;
+  return h;
 }
 
 // Smooth normal from the gradient mip chain (central differences of the full-resolution heightmap, box
@@ -47,27 +51,24 @@ vec3 smoothNormal(vec2 g) {
   return normalize(vec3(-d.x, 1.0, -d.y));
 }
 
-// Bilinear full-resolution height (metres, exaggerated) at grid point g.
-float heightAt(vec2 g) {
-  vec2 gc = clamp(g, vec2(0.0), u.grid.xy - 1.0);
-  ivec2 c = min(ivec2(floor(gc)), ivec2(u.grid.xy) - 2);
-  vec2 f = gc - vec2(c);
-  float h00 = H(c), h10 = H(c + ivec2(1, 0)), h01 = H(c + ivec2(0, 1)), h11 = H(c + ivec2(1, 1));
-  return mix(mix(h00, h10, f.x), mix(h01, h11, f.x), f.y);
-}
-
 // The drawn (view) mesh deviates from the heightmap by up to its error bound, so the eye ray meets it a
-// little off the true surface. One Newton step along the ray towards the full-resolution surface moves the
-// shading sample back to where the full mesh would have been hit (the view mesh then only shifts
-// silhouettes). Returns the corrected grid point; `h` receives the true height there (metres).
-vec2 correctedGrid(out float h) {
-  vec3 r = normalize(gWorld - u.eye.xyz);
-  float delta = heightAt(gGrid) - gWorld.y;
-  vec2 grad = texelFetch(gradients, ivec2(clamp(gGrid + 0.5, vec2(0.0), u.grid.xy - 1.0)), 0).rg * u.terrain.w;
-  float slope = r.y - dot(grad, r.xz);  // d/dt of (ray height - terrain height)
-  float t = slope < -0.05 ? clamp(delta / slope, -u.misc.z, u.misc.z) : 0.0;
-  vec2 g = gGrid + t * r.xz / u.grid.z;
-  h = heightAt(g);
+// little off the full-resolution surface. Newton steps along the ray against the full mesh's triangles (exact
+// once a step stays in one triangle) move the shading sample to where the full mesh would have been hit (the
+// view mesh then only shifts silhouettes). Returns the corrected grid point; `h` receives the full mesh's
+// height there (metres) and `n` its face normal.
+vec2 correctedGrid(vec3 world, out float h, out vec3 n) {
+  vec3 r = normalize(world - u.eye.xyz);
+  vec2 g = gGrid, d;
+  float t = 0.0;
+  h = meshSurface(g, d);
+  for (int i = 0; i < 2; ++i) {
+    float slope = r.y - dot(d, r.xz);  // d/dt of (ray height - surface height)
+    if (slope > -0.05) break;          // grazing or facing away: keep the last point
+    t = clamp(t + (h - (world.y + t * r.y)) / slope, -u.misc.z, u.misc.z);
+    g = gGrid + t * r.xz / u.grid.z;
+    h = meshSurface(g, d);
+  }
+  n = normalize(vec3(-d.x, 1.0, -d.y));
   return g;
 }
 
@@ -100,26 +101,31 @@ void main() {
     return;
   }
   int mode = int(u.eye.w + 0.5);
-  float hTrue;
-  vec2 g = gFine == 1 ? gGrid : correctedGrid(hTrue);
-  float height = gFine == 1 ? gHeight : hTrue / max(u.terrain.z, 1e-6);
-  vec3 n;
+  vec3 world = worldAt(gGrid, gHeight);
+  float height = gHeight;
+  vec2 g = gGrid;
+  vec3 n = gFace.xyz;
+  if (gFace.w < 0.5) {
+    float hTrue;
+    g = correctedGrid(world, hTrue, n);
+    height = hTrue / max(u.terrain.z, 1e-6);
+  }
   if (u.grid.w > 0.5) n = smoothNormal(g);
-  else if (gFine == 1) n = gFaceNormal;
-  else n = cellFaceNormal(g);
   vec3 c = surfaceColour(mode, height, n);
   if (mode != 2) {
     float light = u.sun.w + (1.0 - u.sun.w) * max(0.0, dot(n, u.sun.xyz));
     c *= light;
     float span = max(u.fog.y - u.fog.x, 1e-3);
-    float t = clamp((length(gWorld - u.eye.xyz) - u.fog.x) / span, 0.0, 1.0);
+    float t = clamp((length(world - u.eye.xyz) - u.fog.x) / span, 0.0, 1.0);
     c = mix(c, u.background.rgb, clamp(u.fog.z, 0.0, 1.0) * t * t);
   }
+#ifdef OROGEN_BARY_WIREFRAME
   if (u.fog.w > 0.5) {
     vec3 d = fwidth(gBary);
     vec3 a = smoothstep(vec3(0.0), d * u.misc.y, gBary);
     float edge = 1.0 - min(min(a.x, a.y), a.z);
     c = mix(c, u.wire.rgb, edge * u.wire.a);
   }
+#endif
   outColor = vec4(c, 1.0);
 }

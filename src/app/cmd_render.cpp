@@ -186,7 +186,7 @@ Subcommand addRenderCommand(CLI::App& root) {
   cmd->add_option("--gpu", args->gpu, "Vulkan device index (also OROGEN_GPU); default: prefer a discrete GPU");
   cmd->add_option("--frames", args->frames, "Draw the frame N times and report the fastest render_ms (timing)");
   cmd->add_option("--mesh-error", args->meshErrorPixels,
-                  "Adaptive mesh: max geometric error in pixels of the output (default 0.8)");
+                  "Adaptive mesh: max geometric error in pixels of the output at each point's distance (default 0.5)");
   return {cmd, [args]() -> int {
 #if defined(OROGEN_HAVE_RENDER)
             try {

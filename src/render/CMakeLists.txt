@@ -8,15 +8,25 @@ set(OROGEN_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
 set(OROGEN_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/gen)
 file(GLOB OROGEN_SHADER_INCLUDES CONFIGURE_DEPENDS ${OROGEN_SHADER_DIR}/*.glsl)
 set(OROGEN_SHADER_HEADERS)
-foreach(stage vert geom frag)
-  set(out ${OROGEN_SHADER_OUT}/terrain_${stage}.spv.h)
+# name:stage[:define]. The *_bary variants draw the wireframe from barycentrics (no fillModeNonSolid).
+foreach(spec vert:vert geom:geom frag:frag geom_bary:geom:OROGEN_BARY_WIREFRAME frag_bary:frag:OROGEN_BARY_WIREFRAME)
+  string(REPLACE ":" ";" parts ${spec})
+  list(GET parts 0 name)
+  list(GET parts 1 stage)
+  set(defs)
+  list(LENGTH parts n)
+  if(n GREATER 2)
+    list(GET parts 2 d)
+    set(defs -D${d})
+  endif()
+  set(out ${OROGEN_SHADER_OUT}/terrain_${name}.spv.h)
   add_custom_command(
     OUTPUT ${out}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${OROGEN_SHADER_OUT}
-    COMMAND ${OROGEN_GLSLANG} -V --target-env vulkan1.2 --quiet --vn terrain_${stage}_spv -o ${out}
+    COMMAND ${OROGEN_GLSLANG} -V --target-env vulkan1.2 --quiet ${defs} --vn terrain_${name}_spv -o ${out}
             ${OROGEN_SHADER_DIR}/terrain.${stage}
     DEPENDS ${OROGEN_SHADER_DIR}/terrain.${stage} ${OROGEN_SHADER_INCLUDES}
-    COMMENT "glslangValidator terrain.${stage}")
+    COMMENT "glslangValidator terrain.${stage} ${defs}")
   list(APPEND OROGEN_SHADER_HEADERS ${out})
 endforeach()
 add_custom_target(orogen_shaders DEPENDS ${OROGEN_SHADER_HEADERS})

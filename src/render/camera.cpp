@@ -122,4 +122,18 @@ float adaptiveErrorMetres(const OrbitCamera& camera, const TerrainBounds& b, flo
   return std::max(0.1f, pixels * metresPerPixel);
 }
 
+MeshOptions viewMeshOptions(const OrbitCamera& camera, const TerrainBounds& b, float aspect, std::uint32_t viewportHeight,
+                            float pixels) {
+  MeshOptions o;
+  o.mode = MeshOptions::Mode::Adaptive;
+  o.maxErrorMetres = adaptiveErrorMetres(camera, b, aspect, viewportHeight, pixels);
+  const float fovY = glm::radians(std::clamp(camera.fovYDegrees, 1.0f, 170.0f));
+  o.viewErrorPerMetre = pixels * 2.0f * std::tan(fovY * 0.5f) / float(std::max(viewportHeight, 1u));
+  const glm::vec3 eye = cameraMatrices(camera, b, aspect).eye;
+  o.eyeX = eye.x;
+  o.eyeY = eye.y;
+  o.eyeZ = eye.z;
+  return o;
+}
+
 }  // namespace orogen::render

@@ -12,6 +12,7 @@
 
 #include "core/heightmap.hpp"
 #include "core/view_settings.hpp"
+#include "render/terrain_mesh.hpp"
 
 namespace orogen::render {
 
@@ -46,6 +47,11 @@ CameraMatrices cameraMatrices(const OrbitCamera& camera, const TerrainBounds& bo
 // the eye of the resolved `camera`, for a viewport `viewportHeight` pixels tall. Never below 0.1 m.
 float adaptiveErrorMetres(const OrbitCamera& camera, const TerrainBounds& bounds, float aspect,
                           std::uint32_t viewportHeight, float pixels);
+
+// The view-dependent Adaptive mesh for a resolved `camera`: every sample's error bound projects to at most
+// `pixels` pixels at its distance from the eye (maxErrorMetres: the bound at the nearest terrain point).
+MeshOptions viewMeshOptions(const OrbitCamera& camera, const TerrainBounds& bounds, float aspect,
+                            std::uint32_t viewportHeight, float pixels);
 
 // Unit vector from the target towards the eye for yaw/pitch in degrees (yaw 0: eye to the south).
 glm::vec3 orbitDirection(float yawDegrees, float pitchDegrees);

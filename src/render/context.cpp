@@ -210,6 +210,7 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   ctx->info_.type = typeName(props.deviceType);
   ctx->info_.apiVersion = props.apiVersion;
   ctx->info_.index = chosen.index;
+  if (options.withoutFillModeNonSolid) supported.fillModeNonSolid = VK_FALSE;
   ctx->info_.fillModeNonSolid = supported.fillModeNonSolid == VK_TRUE;
   for (VkFormat f : {VK_FORMAT_D32_SFLOAT, VK_FORMAT_X8_D24_UNORM_PACK32, VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D16_UNORM}) {
     VkFormatProperties fp;

@@ -32,6 +32,8 @@ struct ContextOptions {
   // Optional: creates the window surface once the instance exists (e.g. glfwCreateWindowSurface). The
   // Context owns the returned surface (destroys it before the instance).
   std::function<VkResult(VkInstance, VkSurfaceKHR*)> createSurface;
+  // Behave as a device without fillModeNonSolid (the barycentric wireframe path), for tests.
+  bool withoutFillModeNonSolid = false;
   // Where "using GPU ..." and other one-line notes go; default: stderr with an "orogen: " prefix.
   std::function<void(const std::string&)> log;
 };

@@ -21,8 +21,8 @@ RenderResult renderOffscreen(const Context& ctx, const Heightmap& map, const Ren
   if (mesh.mode == MeshOptions::Mode::Adaptive && mesh.maxErrorMetres <= 0.0f) {
     const float aspect = float(request.width) / float(std::max(request.height, 1u));
     const TerrainBounds b = terrainBounds(map, request.view.exaggeration);
-    mesh.maxErrorMetres = adaptiveErrorMetres(resolveCamera(request.view.camera, b, aspect), b, aspect, request.height,
-                                              request.maxErrorPixels);
+    mesh = viewMeshOptions(resolveCamera(request.view.camera, b, aspect), b, aspect, request.height,
+                           request.maxErrorPixels);
   }
   result.meshErrorMetres = mesh.mode == MeshOptions::Mode::Adaptive ? mesh.maxErrorMetres : 0.0f;
   const TerrainUploadStats up = renderer.setTerrain(map, mesh, request.view.exaggeration);
@@ -30,6 +30,7 @@ RenderResult renderOffscreen(const Context& ctx, const Heightmap& map, const Ren
   result.uploadMs = up.uploadMs;
   result.triangles = up.triangles;
   OffscreenTarget target(ctx, request.width, request.height);
+  renderer.preparePipelines(target.target());  // shader compilation is not part of the frame time
   double best = 1e30;
   for (int i = 0; i < std::max(1, request.frames); ++i) {
     const auto t0 = std::chrono::steady_clock::now();

@@ -22,7 +22,7 @@ struct Image {
 struct RenderRequest {
   std::uint32_t width = 1280, height = 720;
   ViewSettings view;
-  MeshOptions mesh;  // Adaptive with maxErrorMetres <= 0: adaptiveErrorMetres(view, maxErrorPixels)
+  MeshOptions mesh;  // Adaptive with maxErrorMetres <= 0: viewMeshOptions(view, maxErrorPixels)
   float maxErrorPixels = kDefaultMaxErrorPixels;
   int frames = 1;  // draws the frame this many times and reports the fastest (timing runs)
 };

@@ -15,8 +15,25 @@ struct Rtin {
   // than the whole error pass).
   std::vector<float>& err;
   std::vector<std::uint32_t>& vertexOf;  // grid index -> vertex index + 1 (0 = none); all 0 between builds
-  float threshold = 0.0f;
+  float threshold = 0.0f;  // least error bound, normalised height units
   MeshData* out = nullptr;
+  // View-dependent bound (errorPerCell > 0): threshold(m) = max(threshold, errorPerCell * D(m)) with D a
+  // lower bound of the eye's distance (in cells) to the terrain around midpoint m, shrunk by kLipschitz times
+  // the triangle's leg. A split at m needs splits at the right-angle corners p of both triangles on that
+  // hypotenuse (|p - m| = leg / sqrt 2, parent leg = leg * sqrt 2): E(p) >= E(m) by computeErrors, and the
+  // shrink makes threshold(p) <= threshold(m) whenever kLipschitz >= (1/sqrt 2) / (sqrt 2 - 1) = 1.707, so
+  // the RTIN stays conforming (no cracks) exactly as with one global threshold.
+  static constexpr float kLipschitz = 1.75f;
+  float errorPerCell = 0.0f;          // normalised height units per cell of distance
+  float eyeX = 0.0f, eyeY = 0.0f;     // eye over the grid, in cells
+  float eyeAbove = 0.0f;              // eye's height above the highest sample (below the lowest), cells, >= 0
+
+  float thresholdAt(int mx, int my, float legCells) const {
+    if (errorPerCell <= 0.0f) return threshold;
+    const float dx = float(mx) - eyeX, dy = float(my) - eyeY;
+    const float d = std::sqrt(dx * dx + dy * dy + eyeAbove * eyeAbove) - kLipschitz * legCells;
+    return std::max(threshold, errorPerCell * d);
+  }
 
   float H(int x, int y) const { return h[std::size_t(y) * std::size_t(size) + std::size_t(x)]; }
   float& E(int x, int y) { return err[std::size_t(y) * std::size_t(size) + std::size_t(x)]; }
@@ -81,7 +98,8 @@ struct Rtin {
   // Triangle a, b, c with the right angle at c (hypotenuse a-b).
   void emit(int ax, int ay, int bx, int by, int cx, int cy) {
     const int mx = (ax + bx) / 2, my = (ay + by) / 2;
-    if (std::abs(ax - cx) + std::abs(ay - cy) > 1 && E(mx, my) > threshold) {
+    const int lx = ax - cx, ly = ay - cy;
+    if (std::abs(lx) + std::abs(ly) > 1 && E(mx, my) > thresholdAt(mx, my, std::sqrt(float(lx * lx + ly * ly)))) {
       emit(cx, cy, ax, ay, mx, my);
       emit(bx, by, cx, cy, mx, my);
     } else {
@@ -175,6 +193,16 @@ MeshData buildTerrainMesh(const Heightmap& map, const MeshOptions& options, floa
   const float maxErr = options.maxErrorMetres > 0.0f ? options.maxErrorMetres : kDefaultMaxErrorMetres;
   const float metresPerUnit = float(map.extent().maxHeightMetres) * std::max(std::fabs(exaggeration), 1e-6f);
   r.threshold = maxErr / metresPerUnit;
+  if (options.viewErrorPerMetre > 0.0f) {
+    const float spacing = float(map.spacingMetres());
+    r.errorPerCell = options.viewErrorPerMetre * spacing / metresPerUnit;
+    r.eyeX = (options.eyeX + 0.5f * float(map.extent().sizeMetres)) / spacing;
+    r.eyeY = (options.eyeZ + 0.5f * float(map.depthMetres())) / spacing;
+    const auto [lo, hi] = std::minmax_element(map.data().begin(), map.data().end());
+    const float scale = float(map.extent().maxHeightMetres) * exaggeration;  // world metres per unit (signed)
+    const float y0 = std::min(*lo * scale, *hi * scale), y1 = std::max(*lo * scale, *hi * scale);
+    r.eyeAbove = std::max({0.0f, options.eyeY - y1, y0 - options.eyeY}) / spacing;
+  }
   if (r.vertexOf.size() != std::size_t(r.size) * std::size_t(r.size))
     r.vertexOf.assign(std::size_t(r.size) * std::size_t(r.size), 0u);
   out.vertices.reserve(1 << 16);

@@ -29,13 +29,21 @@ struct MeshOptions {
   // Adaptive: max vertical error in displayed metres; <= 0: kDefaultMaxErrorMetres. Pick it from the view
   // with adaptiveErrorMetres() (camera.hpp) so the error stays below a fraction of a pixel.
   float maxErrorMetres = 0.0f;
+  // Adaptive, view-dependent when viewErrorPerMetre > 0 (viewMeshOptions() in camera.hpp fills these): the
+  // bound at a sample is viewErrorPerMetre times its distance from the eye (world metres, camera.hpp), so it
+  // projects to the same number of pixels everywhere and distant terrain gets far fewer triangles; it is
+  // never below maxErrorMetres. Distances are conservative (see terrain_mesh.cpp), so the mesh stays
+  // crack-free. Such a mesh belongs to one view: rebuild it when the camera moves.
+  float viewErrorPerMetre = 0.0f;
+  float eyeX = 0.0f, eyeY = 0.0f, eyeZ = 0.0f;
   bool operator==(const MeshOptions&) const = default;
 };
 
 // Adaptive error bound used when none is given, in metres of displayed height.
 inline constexpr float kDefaultMaxErrorMetres = 4.0f;
-// Default screen-space bound for adaptiveErrorMetres(): the mesh deviates by at most this many pixels.
-inline constexpr float kDefaultMaxErrorPixels = 0.8f;
+// Default screen-space bound for viewMeshOptions(): the mesh deviates by at most this many pixels (0.5 keeps
+// the default 1280x720 view within RMSE 3/255 of the full mesh, docs/rendering.md).
+inline constexpr float kDefaultMaxErrorPixels = 0.5f;
 
 // Parses "--mesh-resolution" values: "auto" (Adaptive), "full", or N (Grid, N >= 2).
 Result<MeshOptions> parseMeshResolution(const std::string& text);

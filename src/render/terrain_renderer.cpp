@@ -7,6 +7,10 @@
 
 #include <glm/gtc/packing.hpp>
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
 #include "core/shading.hpp"
 #include "render/context.hpp"
 #include "render/vk_check.hpp"
@@ -14,7 +18,9 @@
 // SPIR-V compiled from shaders/ at build time (glslangValidator --vn).
 #include <cstdint>
 #include "terrain_frag.spv.h"
+#include "terrain_frag_bary.spv.h"
 #include "terrain_geom.spv.h"
+#include "terrain_geom_bary.spv.h"
 #include "terrain_vert.spv.h"
 
 namespace orogen::render {
@@ -107,8 +113,13 @@ TerrainRenderer::TerrainRenderer(const Context& ctx) : ctx_(ctx) {
   si.maxLod = VK_LOD_CLAMP_NONE;
   VK_CHECK(vkCreateSampler(d, &si, nullptr, &linearSampler_));
   vert_ = makeModule(d, terrain_vert_spv, sizeof(terrain_vert_spv));
-  geom_ = makeModule(d, terrain_geom_spv, sizeof(terrain_geom_spv));
-  frag_ = makeModule(d, terrain_frag_spv, sizeof(terrain_frag_spv));
+  if (ctx.deviceInfo().fillModeNonSolid) {  // wireframe as a polygonMode LINE pass
+    geom_ = makeModule(d, terrain_geom_spv, sizeof(terrain_geom_spv));
+    frag_ = makeModule(d, terrain_frag_spv, sizeof(terrain_frag_spv));
+  } else {  // wireframe from barycentrics
+    geom_ = makeModule(d, terrain_geom_bary_spv, sizeof(terrain_geom_bary_spv));
+    frag_ = makeModule(d, terrain_frag_bary_spv, sizeof(terrain_frag_bary_spv));
+  }
   uniforms_ = GpuBuffer(ctx, sizeof(TerrainUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                         false);
 }
@@ -241,6 +252,23 @@ TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, const MeshO
 }
 
 namespace {
+// Converts n floats to IEEE half floats (round to nearest even): F16C where the CPU has it.
+#if defined(__x86_64__) || defined(__i386__)
+__attribute__((target("avx,f16c"))) void packHalvesF16C(const float* src, std::uint16_t* dst, std::size_t n) {
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8)
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + i), _mm256_cvtps_ph(_mm256_loadu_ps(src + i), _MM_FROUND_TO_NEAREST_INT));
+  for (; i < n; ++i) dst[i] = std::uint16_t(glm::packHalf1x16(src[i]));
+}
+#endif
+void packHalves(const float* src, std::uint16_t* dst, std::size_t n) {
+#if defined(__x86_64__) || defined(__i386__)
+  static const bool f16c = __builtin_cpu_supports("f16c");
+  if (f16c) return packHalvesF16C(src, dst, n);
+#endif
+  for (std::size_t i = 0; i < n; ++i) dst[i] = std::uint16_t(glm::packHalf1x16(src[i]));
+}
+
 std::uint32_t mipCount(int w, int h) {
   std::uint32_t n = 1;
   while ((w > 1 || h > 1)) {
@@ -275,21 +303,24 @@ void TerrainRenderer::uploadTextures(const Heightmap& map, VkCommandBuffer cmd, 
     const float* r0 = map.row(y0);
     const float* r1 = map.row(y1);
     const float invZ = scale / (float(y1 - y0) * spacing);
+    const float invX = scale / (2.0f * spacing), invEdge = scale / spacing;
     float* out = level.data() + std::size_t(y) * std::size_t(w) * 2;
-    for (int x = 0; x < w; ++x) {
-      const int x0 = std::max(0, x - 1), x1 = std::min(w - 1, x + 1);
-      out[2 * x] = (r[x1] - r[x0]) * scale / (float(x1 - x0) * spacing);
-      out[2 * x + 1] = (r1[x] - r0[x]) * invZ;
+    if (w == 1) {
+      out[0] = 0.0f;
+      out[1] = (r1[0] - r0[0]) * invZ;
+      continue;
     }
+    out[0] = (r[1] - r[0]) * invEdge;
+    for (int x = 1; x + 1 < w; ++x) out[2 * x] = (r[x + 1] - r[x - 1]) * invX;
+    out[2 * (w - 1)] = (r[w - 1] - r[w - 2]) * invEdge;
+    for (int x = 0; x < w; ++x) out[2 * x + 1] = (r1[x] - r0[x]) * invZ;
   }
   const std::uint32_t levels = gradients_.mipLevels();
   std::vector<VkBufferImageCopy> regions;
   VkDeviceSize offset = 0;
   int lw = w, lh = h;
   for (std::uint32_t l = 0; l < levels; ++l) {
-    auto* dst = reinterpret_cast<std::uint32_t*>(base + offset);
-    for (std::size_t i = 0, n = std::size_t(lw) * std::size_t(lh); i < n; ++i)
-      dst[i] = glm::packHalf2x16(glm::vec2(level[2 * i], level[2 * i + 1]));
+    packHalves(level.data(), reinterpret_cast<std::uint16_t*>(base + offset), std::size_t(lw) * std::size_t(lh) * 2);
     VkBufferImageCopy region{};
     region.bufferOffset = offset;
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, 1};
@@ -300,15 +331,18 @@ void TerrainRenderer::uploadTextures(const Heightmap& map, VkCommandBuffer cmd, 
     const int nw = std::max(1, lw / 2), nh = std::max(1, lh / 2);
     std::vector<float>& next = gradNext_;
     next.resize(std::size_t(nw) * std::size_t(nh) * 2);
-    for (int y = 0; y < nh; ++y)
-      for (int x = 0; x < nw; ++x)
-        for (int c = 0; c < 2; ++c) {
-          const int xa = std::min(2 * x, lw - 1), xb = std::min(2 * x + 1, lw - 1);
-          const int ya = std::min(2 * y, lh - 1), yb = std::min(2 * y + 1, lh - 1);
-          auto at = [&](int xx, int yy) { return level[(std::size_t(yy) * std::size_t(lw) + std::size_t(xx)) * 2 + std::size_t(c)]; };
-          next[(std::size_t(y) * std::size_t(nw) + std::size_t(x)) * 2 + std::size_t(c)] =
-              0.25f * (at(xa, ya) + at(xb, ya) + at(xa, yb) + at(xb, yb));
-        }
+    for (int y = 0; y < nh; ++y) {
+      // 2x2 boxes (the last row/column repeats where a side is 1 sample long).
+      const float* ra = level.data() + std::size_t(std::min(2 * y, lh - 1)) * std::size_t(lw) * 2;
+      const float* rb = level.data() + std::size_t(std::min(2 * y + 1, lh - 1)) * std::size_t(lw) * 2;
+      float* o = next.data() + std::size_t(y) * std::size_t(nw) * 2;
+      const std::size_t dx = lw > 1 ? 2 : 0;
+      for (int x = 0; x < nw; ++x) {
+        const std::size_t i = std::size_t(lw > 1 ? 2 * x : 0) * 2;
+        o[2 * x] = 0.25f * (ra[i] + ra[i + dx] + rb[i] + rb[i + dx]);
+        o[2 * x + 1] = 0.25f * (ra[i + 1] + ra[i + dx + 1] + rb[i + 1] + rb[i + dx + 1]);
+      }
+    }
     level.swap(next);
     lw = nw;
     lh = nh;

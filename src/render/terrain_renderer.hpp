@@ -71,6 +71,8 @@ class TerrainRenderer {
   // (clear colour = palette background, depth 1), the triangles of `range`, end. Needs hasTerrain().
   void record(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view, DrawRange range = {},
               bool clear = true);
+  // Creates (compiles) the pipelines for `target`'s formats now instead of in the first record().
+  void preparePipelines(const TargetPass& target) { pipelinesFor(target.colorFormat, target.depthFormat); }
   // The two halves of record(), for callers that begin the render pass themselves (after recordUniforms).
   void recordUniforms(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view);
   void recordDraw(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view, DrawRange range = {});

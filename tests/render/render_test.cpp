@@ -115,6 +115,28 @@ TEST(Render, WireframeDiffersFromSolid) {
   EXPECT_GT(rmse(solid, wire), 5.0);
 }
 
+TEST(Render, BarycentricWireframeWithoutFillModeNonSolid) {
+  // Devices without fillModeNonSolid draw the wireframe from barycentrics (the *_bary shader variants).
+  ContextOptions o;
+  o.validation = true;
+  o.withoutFillModeNonSolid = true;
+  o.log = [](const std::string&) {};
+  auto made = Context::create(o);
+  ASSERT_TRUE(made) << made.error().describe();
+  Context& ctx = *made.value();
+  ASSERT_FALSE(ctx.deviceInfo().fillModeNonSolid);
+  const Heightmap map = syntheticTerrain(65);
+  RenderRequest r = request(ViewSettings{});
+  const Image solid = renderOffscreen(ctx, map, r).image;
+  r.view.wireframe = true;
+  const Image bary = renderOffscreen(ctx, map, r).image;
+  const Image lines = renderOffscreen(context(), map, r).image;  // polygonMode LINE
+  maybeSave(bary, "wireframe-bary");
+  EXPECT_EQ(rmse(solid, renderOffscreen(context(), map, request(ViewSettings{})).image), 0.0);
+  EXPECT_GT(rmse(solid, bary), 5.0);
+  EXPECT_LT(rmse(bary, lines), rmse(solid, lines));  // the same edges drawn either way
+}
+
 TEST(Render, OutputHasExactlyTheRequestedSize) {
   const Heightmap map = syntheticTerrain(33);
   const Image img = renderOffscreen(context(), map, request(ViewSettings{}, 123, 77)).image;
