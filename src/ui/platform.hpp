@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/error.hpp"
@@ -46,10 +47,18 @@ class Window {
   float contentScale() const;                           // HiDPI factor (1 on a normal screen)
   bool iconified() const;
 
+  // Test hook for the GUI tests (tests/ui/gui_resize.sh): with OROGEN_TEST_WINDOW_SIZES="WxH,WxH,..." in the
+  // environment at create(), each call resizes the window to the next size in the list (screen
+  // coordinates), printing "orogen: test resize to WxH" on stderr, until the list is used up. Without the
+  // variable it does nothing. The WindowRenderer calls it at the start of each frame.
+  void applyTestResize();
+
  private:
   Window() = default;
   void* handle_ = nullptr;  // GLFWwindow*
   bool imgui_ = false;
+  std::vector<std::pair<int, int>> testSizes_;  // OROGEN_TEST_WINDOW_SIZES, next first
+  std::size_t testSizeNext_ = 0;
 };
 
 }  // namespace orogen::ui

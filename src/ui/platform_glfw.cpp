@@ -6,6 +6,7 @@
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <mutex>
 
@@ -46,6 +47,19 @@ Result<std::unique_ptr<Window>> Window::create(int width, int height, const std:
   }
   std::unique_ptr<Window> window(new Window());
   window->handle_ = w;
+  if (const char* sizes = std::getenv("OROGEN_TEST_WINDOW_SIZES")) {
+    const char* p = sizes;
+    while (*p) {
+      int sw = 0, sh = 0, used = 0;
+      if (std::sscanf(p, "%dx%d%n", &sw, &sh, &used) != 2 || sw <= 0 || sh <= 0) {
+        std::fprintf(stderr, "orogen: warning: OROGEN_TEST_WINDOW_SIZES: cannot read \"%s\"\n", p);
+        break;
+      }
+      window->testSizes_.emplace_back(sw, sh);
+      p += used;
+      if (*p == ',') ++p;
+    }
+  }
   return window;
 }
 
@@ -96,6 +110,13 @@ void Window::setTitle(const std::string& title) { glfwSetWindowTitle(win(handle_
 void Window::framebufferSize(int& width, int& height) const { glfwGetFramebufferSize(win(handle_), &width, &height); }
 void Window::windowSize(int& width, int& height) const { glfwGetWindowSize(win(handle_), &width, &height); }
 bool Window::iconified() const { return glfwGetWindowAttrib(win(handle_), GLFW_ICONIFIED) != 0; }
+
+void Window::applyTestResize() {
+  if (testSizeNext_ >= testSizes_.size()) return;
+  const auto [w, h] = testSizes_[testSizeNext_++];
+  std::fprintf(stderr, "orogen: test resize to %dx%d\n", w, h);
+  glfwSetWindowSize(win(handle_), w, h);  // X11: framebufferSize() asks the server, so it sees the new size
+}
 
 float Window::contentScale() const {
   float x = 1.0f, y = 1.0f;

@@ -1,14 +1,17 @@
-// WindowRenderer: the editor window's swapchain, one frame in flight, and the ImGui Vulkan backend.
+// WindowRenderer: the editor window's frames on a render::Swapchain (one frame in flight) and the ImGui
+// Vulkan backend.
 //
 // Frame: beginFrame() waits for the previous frame, acquires a swapchain image and opens a command buffer
 // (the caller records its offscreen 3D passes into it); endFrame() clears the swapchain image, blits the
 // cached 3D view image into the viewport rectangle (ImGui 1.86's Vulkan backend cannot sample user
-// textures, so the viewport window is transparent and the picture goes underneath), draws ImGui on top,
-// submits and presents. Out-of-date or resized swapchains are recreated; a minimised window (0x0) skips
-// frames.
+// textures, so the viewport window is transparent and the picture goes underneath), draws ImGui on top
+// (Swapchain::overlayRenderPass), submits and presents. Out-of-date, suboptimal or resized swapchains are
+// recreated at the next beginFrame(); a minimised window (0x0) skips frames. Swapchain images without
+// TRANSFER_DST (a surface that forbids it): the UI is drawn on a cleared window without the 3D view, with a
+// warning on stderr.
 //
-// This is editor glue on top of render::Context (render/ has no window target with a transfer-capable
-// swapchain yet): it only uses render's public API.
+// Everything Vulkan-generic (swapchain, render passes, readback) is render::Swapchain's; this file is editor
+// glue only.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -19,6 +22,7 @@
 #include "render/context.hpp"
 #include "render/gpu_resources.hpp"
 #include "render/headless.hpp"
+#include "render/swapchain.hpp"
 
 struct ImDrawData;
 
@@ -46,31 +50,21 @@ class WindowRenderer {
   void endFrame(ImDrawData* drawData, const ViewportBlit& blit, const float clearColor[3],
                 render::Image* screenshot = nullptr);
 
-  VkExtent2D extent() const { return extent_; }
+  VkExtent2D extent() const { return swapchain_.valid() ? swapchain_.extent() : VkExtent2D{0, 0}; }
   void setVsync(bool vsync);
   // Milliseconds beginFrame() waited for the previous frame's GPU work (Info panel).
   double lastGpuMilliseconds() const { return lastGpuMs_; }
 
  private:
-  void createSwapchain();
-  void destroySwapchain();
+  void recordViewportBlit(VkCommandBuffer cmd, VkImage target, const ViewportBlit& blit, const float clearColor[3]);
 
   const render::Context& ctx_;
   Window& window_;
   bool vsync_;
-  VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
-  VkFormat format_ = VK_FORMAT_UNDEFINED;
-  VkExtent2D extent_{0, 0};
-  std::vector<VkImage> images_;
-  std::vector<VkImageView> views_;
-  std::vector<VkFramebuffer> framebuffers_;
-  std::vector<VkSemaphore> renderDone_;  // one per swapchain image
-  VkRenderPass pass_ = VK_NULL_HANDLE;
+  render::Swapchain swapchain_;
+  render::Swapchain::Frame frame_;
+  VkExtent2D requested_{0, 0};  // framebuffer size the swapchain was last made for
   VkDescriptorPool imguiPool_ = VK_NULL_HANDLE;
-  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-  VkFence fence_ = VK_NULL_HANDLE;
-  VkSemaphore acquired_ = VK_NULL_HANDLE;
-  std::uint32_t imageIndex_ = 0;
   bool recreate_ = false;
   bool frameOpen_ = false;
   bool imguiReady_ = false;

@@ -13,4 +13,8 @@ if(TARGET orogen_ui AND TARGET orogen AND OROGEN_XVFB_RUN)
   add_test(NAME gui.smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_smoke.sh $<TARGET_FILE:orogen>
                                   $<TARGET_FILE:gui_shot_check> ${CMAKE_CURRENT_BINARY_DIR}/gui-smoke)
   set_tests_properties(gui.smoke PROPERTIES LABELS gui TIMEOUT 240)
+  # The same under window resizes during the run (swapchain recreation with the 3D view and ImGui).
+  add_test(NAME gui.resize COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_resize.sh $<TARGET_FILE:orogen>
+                                   $<TARGET_FILE:gui_shot_check> ${CMAKE_CURRENT_BINARY_DIR}/gui-resize)
+  set_tests_properties(gui.resize PROPERTIES LABELS gui TIMEOUT 240)
 endif()
