@@ -1,6 +1,7 @@
 #include "render/render_target.hpp"
 
 #include <cstring>
+#include <utility>
 
 #include "render/context.hpp"
 #include "render/vk_check.hpp"
@@ -108,8 +109,8 @@ void recordColorReadback(VkCommandBuffer cmd, VkImage image, VkImageLayout layou
                        nullptr);
 }
 
-OffscreenTarget::OffscreenTarget(const Context& ctx, std::uint32_t width, std::uint32_t height) : ctx_(ctx) {
-  const VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+OffscreenTarget::OffscreenTarget(const Context& ctx, std::uint32_t width, std::uint32_t height, VkFormat colorFormat)
+    : ctx_(ctx) {
   const VkFormat depthFormat = ctx.deviceInfo().depthFormat;
   color_ = GpuImage(ctx, width, height, colorFormat,
                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
@@ -146,6 +147,8 @@ std::vector<std::uint8_t> OffscreenTarget::readback() const {
   });
   std::vector<std::uint8_t> out(bytes);
   std::memcpy(out.data(), staging.mapped(), bytes);
+  if (pass_.colorFormat == VK_FORMAT_B8G8R8A8_UNORM)
+    for (std::size_t i = 0; i < out.size(); i += 4) std::swap(out[i], out[i + 2]);
   return out;
 }
 

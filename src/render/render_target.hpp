@@ -41,11 +41,13 @@ VkRenderPass createOverlayRenderPass(VkDevice device, VkFormat color, VkFormat d
 // barrier on the buffer. Read the buffer after the command buffer's fence.
 void recordColorReadback(VkCommandBuffer cmd, VkImage image, VkImageLayout layout, VkExtent2D extent, VkBuffer buffer);
 
-// An offscreen colour (R8G8B8A8_UNORM) + depth image pair. After each pass the colour image is in
-// SHADER_READ_ONLY_OPTIMAL: sample it (e.g. ImGui::Image through your own descriptor set) or read it back.
+// An offscreen colour (R8G8B8A8_UNORM, or B8G8R8A8_UNORM to match a window's swapchain so the picture can be
+// copied into it without a blit) + depth image pair. After each pass the colour image is in
+// SHADER_READ_ONLY_OPTIMAL: sample it, copy it, or read it back.
 class OffscreenTarget {
  public:
-  OffscreenTarget(const Context& ctx, std::uint32_t width, std::uint32_t height);
+  OffscreenTarget(const Context& ctx, std::uint32_t width, std::uint32_t height,
+                  VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM);
   ~OffscreenTarget();
   OffscreenTarget(const OffscreenTarget&) = delete;
   OffscreenTarget& operator=(const OffscreenTarget&) = delete;
@@ -55,7 +57,8 @@ class OffscreenTarget {
   std::uint32_t height() const { return pass_.extent.height; }
   const GpuImage& colorImage() const { return color_; }  // layout SHADER_READ_ONLY_OPTIMAL between passes
   // Must have been rendered at least once (clearPass) before being read back or sampled.
-  // Copies the colour image to the host: RGBA8, row-major, top row first. Waits for the GPU.
+  // Copies the colour image to the host: RGBA8 (BGRA images are swizzled), row-major, top row first. Waits
+  // for the GPU.
   std::vector<std::uint8_t> readback() const;
 
  private:

@@ -192,6 +192,7 @@ int runLoop(const EditorLaunch& launch) {
   {
     WindowRenderer wr(ctx, window, model.settings().vsync);
     Viewport3D vp(ctx);
+    vp.setColorFormat(wr.colorFormat());
     CameraController camera;
     model.scheduler().setWakeCallback([] { Window::postEmptyEvent(); });
 
@@ -372,7 +373,12 @@ int runLoop(const EditorLaunch& launch) {
           if (trace) std::fprintf(stderr, "terrain: on screen %.1f ms after the edit\n", model.lastLatencyMilliseconds());
           presentPending = 0;
         }
-        vp.record(cmd, model.view(), std::uint32_t(std::max(ui.viewW, 0.0f)), std::uint32_t(std::max(ui.viewH, 0.0f)),
+        // The viewport's whole-pixel rectangle (floor/ceil: the panels draw over the seams, so no pixel is left
+        // undefined); the picture is rendered at exactly this size so it is copied, not scaled.
+        const std::int32_t bx = std::int32_t(std::floor(ui.viewX)), by = std::int32_t(std::floor(ui.viewY));
+        const std::int32_t bw = std::max(0, std::int32_t(std::ceil(ui.viewX + ui.viewW)) - bx);
+        const std::int32_t bh = std::max(0, std::int32_t(std::ceil(ui.viewY + ui.viewH)) - by);
+        vp.record(cmd, model.view(), std::uint32_t(ui.viewW > 0.0f ? bw : 0), std::uint32_t(ui.viewH > 0.0f ? bh : 0),
                   camera.dragging);
         if (vp.frontTerrainVersion() == shownVersion && shownSerial != 0 && shownSerial == model.terrain().serial &&
             model.terrain().quality == EvalQuality::Full) {
@@ -383,10 +389,7 @@ int runLoop(const EditorLaunch& launch) {
           fineLatency = msBetween(model.terrain().requested, Clock::now());
           finePendingVersion = 0;
         }
-        // Cover whole pixels (floor/ceil): the panels draw over the seams, so no pixel is left undefined.
-        const std::int32_t bx = std::int32_t(std::floor(ui.viewX)), by = std::int32_t(std::floor(ui.viewY));
-        ViewportBlit blit{vp.frontImage(), bx, by, std::int32_t(std::ceil(ui.viewX + ui.viewW)) - bx,
-                          std::int32_t(std::ceil(ui.viewY + ui.viewH)) - by, true};
+        ViewportBlit blit{vp.frontImage(), bx, by, bw, bh, true};
         const Rgb& bg = model.view().palette.background;
         const float clear[3] = {bg[0], bg[1], bg[2]};
         render::Image shot;

@@ -92,9 +92,9 @@ ViewSettings Viewport3D::withCamera(const ViewSettings& view, float aspect) cons
 }
 
 void Viewport3D::ensureTarget(std::unique_ptr<render::OffscreenTarget>& t, std::uint32_t w, std::uint32_t h) {
-  if (t && t->width() == w && t->height() == h) return;
+  if (t && t->width() == w && t->height() == h && t->target().colorFormat == format_) return;
   ctx_.waitIdle();  // the old image may still be read by an earlier frame
-  t = std::make_unique<render::OffscreenTarget>(ctx_, w, h);
+  t = std::make_unique<render::OffscreenTarget>(ctx_, w, h, format_);
 }
 
 void Viewport3D::frameTime(double ms) {
@@ -142,7 +142,10 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
       busy_ = false;
       return true;
     }
-    ensureTarget(back_, cameraMoving ? std::max(1u, width / 2) : width, cameraMoving ? std::max(1u, height / 2) : height);
+    // Camera drags and slider previews change the picture every frame: half resolution (a quarter of the
+    // fragment work, which dominates on a CPU renderer), scaled up when shown.
+    const bool cheap = cameraMoving || mapIsPreview_;
+    ensureTarget(back_, cheap ? std::max(1u, width / 2) : width, cheap ? std::max(1u, height / 2) : height);
     coarse_.record(cmd, back_->target(), resolved, {}, true);
     std::swap(front_, back_);
     frontKey_ = quick;

@@ -47,6 +47,8 @@ class Viewport3D {
   // Waits for the GPU (the coarse renderer's resources are replaced).
   void setTerrain(const std::shared_ptr<const Heightmap>& map, bool preview, float exaggeration);
   bool hasTerrain() const { return coarse_.hasTerrain(); }
+  // Colour format of the pictures (the window's, so they are copied into it without a blit).
+  void setColorFormat(VkFormat format) { format_ = format; }
 
   // Records this frame's share of the picture for `view` at `width` x `height` pixels into `cmd` (outside
   // any render pass). `cameraMoving`: camera being dragged (cheap pictures only). Returns true when the
@@ -101,6 +103,7 @@ class Viewport3D {
   std::shared_ptr<const Heightmap> map_;  // what the renderers show (the fine one when available)
   bool mapIsPreview_ = false;
   float meshExaggeration_ = 1.0f;
+  VkFormat format_ = VK_FORMAT_R8G8B8A8_UNORM;
   std::unique_ptr<render::OffscreenTarget> front_, back_;
   std::optional<Key> frontKey_;
   std::optional<Key> backKey_;   // the fine picture in progress in back_

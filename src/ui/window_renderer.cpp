@@ -138,16 +138,28 @@ void WindowRenderer::recordViewportBlit(VkCommandBuffer cmd, VkImage image, cons
   const double sy = double(blit.image->height()) / double(blit.height);
   render::transitionImage(cmd, src, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-  VkImageBlit region{};
-  region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.srcOffsets[0] = {std::int32_t((x0 - blit.x) * sx), std::int32_t((y0 - blit.y) * sy), 0};
-  region.srcOffsets[1] = {std::min(std::int32_t(blit.image->width()), std::int32_t(std::ceil((x1 - blit.x) * sx))),
-                          std::min(std::int32_t(blit.image->height()), std::int32_t(std::ceil((y1 - blit.y) * sy))), 1};
-  region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.dstOffsets[0] = {x0, y0, 0};
-  region.dstOffsets[1] = {x1, y1, 1};
-  vkCmdBlitImage(cmd, src, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                 &region, VK_FILTER_LINEAR);
+  if (blit.image->format() == swapchain_.colorFormat() && blit.image->width() == std::uint32_t(blit.width) &&
+      blit.image->height() == std::uint32_t(blit.height)) {
+    // Same size and format: a plain copy (a memcpy on a CPU renderer; a filtered blit costs a draw).
+    VkImageCopy copy{};
+    copy.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    copy.srcOffset = {x0 - blit.x, y0 - blit.y, 0};
+    copy.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    copy.dstOffset = {x0, y0, 0};
+    copy.extent = {std::uint32_t(x1 - x0), std::uint32_t(y1 - y0), 1};
+    vkCmdCopyImage(cmd, src, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+  } else {
+    VkImageBlit region{};
+    region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.srcOffsets[0] = {std::int32_t((x0 - blit.x) * sx), std::int32_t((y0 - blit.y) * sy), 0};
+    region.srcOffsets[1] = {std::min(std::int32_t(blit.image->width()), std::int32_t(std::ceil((x1 - blit.x) * sx))),
+                            std::min(std::int32_t(blit.image->height()), std::int32_t(std::ceil((y1 - blit.y) * sy))), 1};
+    region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.dstOffsets[0] = {x0, y0, 0};
+    region.dstOffsets[1] = {x1, y1, 1};
+    vkCmdBlitImage(cmd, src, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                   &region, VK_FILTER_LINEAR);
+  }
   render::transitionImage(cmd, src, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
 }

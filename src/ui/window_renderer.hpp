@@ -51,6 +51,8 @@ class WindowRenderer {
                 render::Image* screenshot = nullptr);
 
   VkExtent2D extent() const { return swapchain_.valid() ? swapchain_.extent() : VkExtent2D{0, 0}; }
+  // The window's colour format: render the viewport image in it so endFrame() copies instead of blitting.
+  VkFormat colorFormat() const { return swapchain_.colorFormat(); }
   void setVsync(bool vsync);
   // Milliseconds beginFrame() waited for the previous frame's GPU work (Info panel).
   double lastGpuMilliseconds() const { return lastGpuMs_; }
