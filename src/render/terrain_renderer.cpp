@@ -364,6 +364,47 @@ void TerrainRenderer::uploadTextures(const Heightmap& map, VkCommandBuffer cmd, 
                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
 }
 
+void TerrainRenderer::uploadMesh(VkCommandBuffer cmd, const MeshData& mesh, VkDeviceSize offset) {
+  // Callers make staging_ large enough: vertices at `offset`, indices after them (16-byte aligned).
+  const VkDeviceSize vBytes = mesh.vertices.size() * sizeof(std::uint16_t);
+  const VkDeviceSize iBytes = mesh.indices.size() * sizeof(std::uint32_t);
+  const VkDeviceSize iOffset = (offset + vBytes + 15) & ~VkDeviceSize(15);
+  std::memcpy(static_cast<std::uint8_t*>(staging_.mapped()) + offset, mesh.vertices.data(), vBytes);
+  std::memcpy(static_cast<std::uint8_t*>(staging_.mapped()) + iOffset, mesh.indices.data(), iBytes);
+  if (vertices_.size() < vBytes)
+    vertices_ = GpuBuffer(ctx_, vBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+  if (indices_.size() < iBytes)
+    indices_ = GpuBuffer(ctx_, iBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+  VkBufferCopy v{offset, 0, vBytes}, i{iOffset, 0, iBytes};
+  vkCmdCopyBuffer(cmd, staging_.handle(), vertices_.handle(), 1, &v);
+  vkCmdCopyBuffer(cmd, staging_.handle(), indices_.handle(), 1, &i);
+  bufferBarrier(cmd, vertices_.handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT,
+                VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_VERTEX_INPUT_BIT);
+  bufferBarrier(cmd, indices_.handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_INDEX_READ_BIT,
+                VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_VERTEX_INPUT_BIT);
+}
+
+TerrainUploadStats TerrainRenderer::updateMesh(MeshData mesh) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TerrainUploadStats s;
+  if (mesh.mapWidth != mapWidth_ || mesh.mapHeight != mapHeight_ || mesh.indices.empty()) {
+    s.triangles = mesh_.triangleCount();
+    return s;  // not for this heightmap: keep what is there
+  }
+  ctx_.waitIdle();
+  const bool same = mesh.vertices == mesh_.vertices && mesh.indices == mesh_.indices;
+  if (!same) {
+    const VkDeviceSize bytes = mesh.vertices.size() * sizeof(std::uint16_t) + 16 + mesh.indices.size() * sizeof(std::uint32_t);
+    if (staging_.size() < bytes) staging_ = GpuBuffer(ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+    ctx_.submitAndWait([&](VkCommandBuffer cmd) { uploadMesh(cmd, mesh, 0); });
+    mesh_ = std::move(mesh);
+  }
+  s.meshUploaded = !same;
+  s.triangles = mesh_.triangleCount();
+  s.uploadMs = msSince(t0);
+  return s;
+}
+
 TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, MeshData mesh) {
   const auto t0 = std::chrono::steady_clock::now();
   TerrainUploadStats s;
@@ -391,26 +432,9 @@ TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, MeshData me
   const VkDeviceSize iOffset = (vOffset + vBytes + 15) & ~VkDeviceSize(15);
   if (staging_.size() < iOffset + iBytes)
     staging_ = GpuBuffer(ctx_, iOffset + iBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
-  GpuBuffer& staging = staging_;
-  if (!sameTopology) {
-    std::memcpy(static_cast<std::uint8_t*>(staging.mapped()) + vOffset, mesh.vertices.data(), vBytes);
-    std::memcpy(static_cast<std::uint8_t*>(staging.mapped()) + iOffset, mesh.indices.data(), iBytes);
-    if (vertices_.size() < vBytes)
-      vertices_ = GpuBuffer(ctx_, vBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
-    if (indices_.size() < iBytes)
-      indices_ = GpuBuffer(ctx_, iBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
-  }
   ctx_.submitAndWait([&](VkCommandBuffer cmd) {
-    uploadTextures(map, cmd, staging);
-    if (!sameTopology) {
-      VkBufferCopy v{vOffset, 0, vBytes}, i{iOffset, 0, iBytes};
-      vkCmdCopyBuffer(cmd, staging.handle(), vertices_.handle(), 1, &v);
-      vkCmdCopyBuffer(cmd, staging.handle(), indices_.handle(), 1, &i);
-      bufferBarrier(cmd, vertices_.handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT,
-                    VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_VERTEX_INPUT_BIT);
-      bufferBarrier(cmd, indices_.handle(), VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_INDEX_READ_BIT,
-                    VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_VERTEX_INPUT_BIT);
-    }
+    uploadTextures(map, cmd, staging_);
+    if (!sameTopology) uploadMesh(cmd, mesh, vOffset);
   });
   if (!sameTopology) mesh_ = std::move(mesh);
   s.meshUploaded = !sameTopology;

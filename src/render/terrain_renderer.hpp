@@ -59,6 +59,10 @@ class TerrainRenderer {
   // Uploads a mesh built elsewhere (e.g. by buildTerrainMesh on a worker thread) with the heightmap.
   TerrainUploadStats setTerrain(const Heightmap& map, MeshData mesh);
 
+  // Replaces only the mesh (same heightmap, e.g. a view-dependent mesh for a new camera): no texture upload.
+  // Waits for the queue to be idle. Needs hasTerrain() and a mesh built for the current heightmap's size.
+  TerrainUploadStats updateMesh(MeshData mesh);
+
   bool hasTerrain() const { return triangleCount() > 0; }
   std::size_t triangleCount() const { return mesh_.triangleCount(); }
   const MeshData& mesh() const { return mesh_; }
@@ -73,6 +77,7 @@ class TerrainRenderer {
               bool clear = true);
   // Creates (compiles) the pipelines for `target`'s formats now instead of in the first record().
   void preparePipelines(const TargetPass& target) { pipelinesFor(target.colorFormat, target.depthFormat); }
+  void preparePipelines(VkFormat color, VkFormat depth) { pipelinesFor(color, depth); }
   // The two halves of record(), for callers that begin the render pass themselves (after recordUniforms).
   void recordUniforms(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view);
   void recordDraw(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view, DrawRange range = {});
@@ -88,6 +93,8 @@ class TerrainRenderer {
   // Fills staging (gradient mips as half floats, then heights) and records the copies.
   void uploadTextures(const Heightmap& map, VkCommandBuffer cmd, GpuBuffer& staging);
   static VkDeviceSize textureBytes(int width, int height);
+  // Stages and records the copy of `mesh`'s buffers (growing them as needed) at `offset` in staging_.
+  void uploadMesh(VkCommandBuffer cmd, const MeshData& mesh, VkDeviceSize offset);
 
   const Context& ctx_;
   VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;

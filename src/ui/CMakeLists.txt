@@ -16,8 +16,11 @@ if(TARGET orogen_render)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(OROGEN_IMGUI REQUIRED IMPORTED_TARGET imgui)
   pkg_check_modules(OROGEN_GLFW REQUIRED IMPORTED_TARGET glfw3)
-  add_library(orogen_ui STATIC editor_app.cpp panels.cpp platform_glfw.cpp viewport.cpp window_renderer.cpp)
+  # X11 + MIT-SHM (libx11-dev, libxext-dev): x11_present.cpp, the software-device present path.
+  pkg_check_modules(OROGEN_X11 REQUIRED IMPORTED_TARGET x11 xext)
+  add_library(orogen_ui STATIC editor_app.cpp panels.cpp platform_glfw.cpp viewport.cpp window_renderer.cpp
+                               x11_present.cpp)
   target_link_libraries(orogen_ui PUBLIC orogen_editor_model orogen_render orogen_io
-                        PRIVATE PkgConfig::OROGEN_IMGUI PkgConfig::OROGEN_GLFW)
+                        PRIVATE PkgConfig::OROGEN_IMGUI PkgConfig::OROGEN_GLFW PkgConfig::OROGEN_X11)
   orogen_project_target(orogen_ui)
 endif()

@@ -46,6 +46,8 @@ class Window {
   void windowSize(int& width, int& height) const;       // screen coordinates (saved in the settings)
   float contentScale() const;                           // HiDPI factor (1 on a normal screen)
   bool iconified() const;
+  // The X11 Display* and Window of this window; false on other window systems.
+  bool x11Handles(void*& display, unsigned long& window) const;
 
   // Test hook for the GUI tests (tests/ui/gui_resize.sh): with OROGEN_TEST_WINDOW_SIZES="WxH,WxH,..." in the
   // environment at create(), each call resizes the window to the next size in the list (screen

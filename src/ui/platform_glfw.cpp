@@ -3,6 +3,8 @@
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
+#define GLFW_EXPOSE_NATIVE_X11
+#include <GLFW/glfw3native.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 
@@ -122,6 +124,12 @@ float Window::contentScale() const {
   float x = 1.0f, y = 1.0f;
   glfwGetWindowContentScale(win(handle_), &x, &y);
   return x > 0.0f ? x : 1.0f;
+}
+
+bool Window::x11Handles(void*& display, unsigned long& window) const {
+  display = glfwGetX11Display();
+  window = display ? static_cast<unsigned long>(glfwGetX11Window(win(handle_))) : 0;
+  return display && window;
 }
 
 }  // namespace orogen::ui

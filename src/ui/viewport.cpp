@@ -47,9 +47,15 @@ void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, bool pr
   bounds_ = render::terrainBounds(*map, exaggeration);
   ++terrainVersion_;
   backKey_.reset();
-  // The fine mesh is built once the quick picture is on its way (pollFineBuild), so the build does not
-  // compete with it for the CPU (on lavapipe the GPU is the CPU too).
-  fineQueued_ = !preview;
+  // The fine mesh is built once the quick picture is on its way (record() queues it, pollFineBuild starts
+  // it), so the build does not compete with it for the CPU (on lavapipe the GPU is the CPU too).
+  fineQueued_ = false;
+}
+
+void Viewport3D::setColorFormat(VkFormat format) {
+  format_ = format;
+  coarse_.preparePipelines(format, ctx_.deviceInfo().depthFormat);
+  fine_.preparePipelines(format, ctx_.deviceInfo().depthFormat);
 }
 
 void Viewport3D::startFineBuild() {
@@ -58,11 +64,12 @@ void Viewport3D::startFineBuild() {
   job.map = map_;
   job.exaggeration = meshExaggeration_;
   job.version = terrainVersion_;
+  job.options = fineDesired_;
   std::shared_ptr<const Heightmap> map = map_;
   const float ex = meshExaggeration_;
-  job.mesh = std::async(std::launch::async, [map, ex] {
+  job.mesh = std::async(std::launch::async, [map, ex, options = job.options] {
     const auto t0 = std::chrono::steady_clock::now();
-    render::MeshData m = render::buildTerrainMesh(*map, render::MeshOptions{}, ex);
+    render::MeshData m = render::buildTerrainMesh(*map, options, ex);
     return std::make_pair(std::move(m),
                           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   });
@@ -74,12 +81,16 @@ void Viewport3D::pollFineBuild() {
   if (!building_ && fineQueued_ && !mapIsPreview_ && quickShown) startFineBuild();
   if (!building_ || building_->mesh.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
   auto [mesh, ms] = building_->mesh.get();
-  if (building_->version == terrainVersion_) {
-    const render::TerrainUploadStats f = fine_.setTerrain(*building_->map, std::move(mesh));
+  if (building_->version == terrainVersion_ && building_->options == fineDesired_) {
+    // Same heightmap as the fine renderer holds (the camera moved): the mesh alone.
+    const render::TerrainUploadStats f = fineVersion_ == building_->version && fine_.hasTerrain()
+                                             ? fine_.updateMesh(std::move(mesh))
+                                             : fine_.setTerrain(*building_->map, std::move(mesh));
     stats_.fineTriangles = f.triangles;
     stats_.meshMs = ms;
     stats_.uploadMs = f.uploadMs;
     fineVersion_ = building_->version;
+    fineOptions_ = building_->options;
   }
   building_.reset();
 }
@@ -99,9 +110,9 @@ void Viewport3D::ensureTarget(std::unique_ptr<render::OffscreenTarget>& t, std::
 
 void Viewport3D::frameTime(double ms) {
   if (!chunkedLastFrame_) return;
-  // Keep chunked frames near 25 ms. Frame time also holds the UI and the present, so only shrink the budget
-  // when frames are clearly too long, and never below what a CPU renderer draws in ~20 ms.
-  if (ms > 45.0) budget_ = std::max<std::uint32_t>(25000, std::uint32_t(budget_ * 0.8));
+  // Keep chunked frames near 25 ms (>= 30 fps). Frame time also holds the UI and the present, so shrink the
+  // budget only when frames are too long, and never below what a CPU renderer draws in a few ms.
+  if (ms > 33.0) budget_ = std::max<std::uint32_t>(8000, std::uint32_t(budget_ * 0.75));
   else if (ms < 18.0) budget_ = std::min<std::uint32_t>(4000000, std::uint32_t(budget_ * 1.5));
   stats_.triangleBudget = budget_;
 }
@@ -118,9 +129,21 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
     // The adaptive mesh's error bound is in displayed metres: rebuild for the new exaggeration.
     setTerrain(map_, mapIsPreview_, view.exaggeration);
   }
+  const float aspect = float(width) / float(height);
+  const ViewSettings resolved = withCamera(view, aspect);
+  std::optional<render::MeshOptions> desired;  // the fine mesh for this view (none while the camera moves)
+  if (!cameraMoving && map_) {
+    desired = render::viewMeshOptions(resolved.camera, bounds_, aspect, height, render::kDefaultMaxErrorPixels);
+    const bool ready = fineVersion_ == terrainVersion_ && fineOptions_ == *desired && fine_.hasTerrain();
+    const bool underway = building_ && building_->version == terrainVersion_ && building_->options == *desired;
+    if (!ready && !underway && !mapIsPreview_) {
+      fineDesired_ = *desired;
+      fineQueued_ = true;
+    }
+  }
   pollFineBuild();
-  const ViewSettings resolved = withCamera(view, float(width) / float(height));
-  const bool fineWanted = fineVersion_ == terrainVersion_ && !cameraMoving && fine_.hasTerrain();
+  const bool fineWanted =
+      desired && fineVersion_ == terrainVersion_ && fineOptions_ == *desired && fine_.hasTerrain();
   Key wanted{resolved, width, height, terrainVersion_, fineWanted};
 
   Key quick = wanted;

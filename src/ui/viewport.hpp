@@ -6,10 +6,11 @@
 //      one frame), shown at once, then
 //   2. the full adaptive mesh, split across frames (at most `triangleBudget` triangles per frame, adapted to
 //      keep frames near 25 ms on a CPU renderer), shown when complete.
-// The full mesh is built on a helper thread (it takes ~100 ms at 1025²), so a new terrain reaches the
-// screen after one small upload and one cheap frame.
+// The full mesh is view-dependent (render::viewMeshOptions: 0.5 px at every distance for this camera and
+// viewport size), built on a helper thread, so a new terrain reaches the screen after one small upload and
+// one cheap frame; when the camera stops at a new place only the mesh is rebuilt and uploaded.
 // While the camera is dragged only step 1 runs (at the coarse mesh and half resolution).
-// Slider previews (low-resolution heightmaps) go to the coarse renderer only.
+// Slider previews (low-resolution heightmaps) go to the coarse renderer only, also at half resolution.
 //
 // Threads: render thread. The Context must outlive the viewport.
 #pragma once
@@ -48,7 +49,8 @@ class Viewport3D {
   void setTerrain(const std::shared_ptr<const Heightmap>& map, bool preview, float exaggeration);
   bool hasTerrain() const { return coarse_.hasTerrain(); }
   // Colour format of the pictures (the window's, so they are copied into it without a blit).
-  void setColorFormat(VkFormat format) { format_ = format; }
+  // Also compiles both renderers' pipelines for it now (tens of ms each on a CPU device), not mid-session.
+  void setColorFormat(VkFormat format);
 
   // Records this frame's share of the picture for `view` at `width` x `height` pixels into `cmd` (outside
   // any render pass). `cameraMoving`: camera being dragged (cheap pictures only). Returns true when the
@@ -90,11 +92,14 @@ class Viewport3D {
     std::shared_ptr<const Heightmap> map;
     float exaggeration = 1.0f;
     std::uint64_t version = 0;
+    render::MeshOptions options;  // view-dependent: for one camera and viewport size
     std::future<std::pair<render::MeshData, double>> mesh;  // mesh and its build time in ms
   };
   std::optional<FineJob> building_;
   bool fineQueued_ = false;  // a newer full terrain waits for building_ to finish
   std::uint64_t fineVersion_ = 0;  // terrainVersion_ the fine renderer holds
+  render::MeshOptions fineOptions_;  // the view its mesh was built for
+  render::MeshOptions fineDesired_;  // the view the next build is for
   render::TerrainBounds bounds_;   // of map_ at meshExaggeration_ (camera fitting)
 
   const render::Context& ctx_;

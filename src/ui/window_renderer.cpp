@@ -4,11 +4,18 @@
 #include <backends/imgui_impl_vulkan.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <utility>
 
+#include "render/render_target.hpp"
 #include "render/vk_check.hpp"
 #include "ui/platform.hpp"
+#include "ui/x11_present.hpp"
 
 namespace orogen::ui {
 
@@ -34,19 +41,51 @@ render::SwapchainOptions swapchainOptions(bool vsync) {
   return o;
 }
 
+// Software devices keep their pictures in host memory: show them through MIT-SHM (see the header).
+std::unique_ptr<ShmPresenter> makeShmPresenter(const render::Context& ctx, const Window& window) {
+  const char* mode = std::getenv("OROGEN_PRESENT");
+  const std::string m = mode ? mode : "";
+  if (m == "swapchain" || (m != "shm" && ctx.deviceInfo().type != "cpu")) return nullptr;
+  void* display = nullptr;
+  unsigned long xwindow = 0;
+  std::string why = "not an X11 window";
+  std::unique_ptr<ShmPresenter> p;
+  if (window.x11Handles(display, xwindow)) p = ShmPresenter::create(display, xwindow, why);
+  if (p) std::fprintf(stderr, "orogen: presenting through MIT-SHM (software Vulkan device)\n");
+  else std::fprintf(stderr, "orogen: presenting through the Vulkan swapchain (no MIT-SHM present: %s)\n", why.c_str());
+  return p;
+}
+
 }  // namespace
 
 WindowRenderer::WindowRenderer(const render::Context& ctx, Window& window, bool vsync)
-    : ctx_(ctx),
-      window_(window),
-      vsync_(vsync),
-      swapchain_(ctx, framebufferExtent(window), swapchainOptions(vsync)),
-      requested_(framebufferExtent(window)) {
-  if (!swapchain_.valid())
-    throw render::VulkanError(VK_ERROR_INITIALIZATION_FAILED, "window has no size", __FILE__, __LINE__);
-  if (!swapchain_.transferDst())
-    std::fprintf(stderr, "orogen: warning: this window surface cannot take blits (no TRANSFER_DST swapchain "
-                         "images): the 3D view is not shown\n");
+    : ctx_(ctx), window_(window), vsync_(vsync), shm_(makeShmPresenter(ctx, window)), requested_(framebufferExtent(window)) {
+  VkRenderPass imguiPass = VK_NULL_HANDLE;
+  std::uint32_t images = 2;
+  if (shm_) {
+    sw_.pass = render::createOverlayRenderPass(ctx_.device(), VK_FORMAT_B8G8R8A8_UNORM, ctx_.deviceInfo().depthFormat,
+                                               VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    VkCommandBufferAllocateInfo ai{};
+    ai.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
+    ai.commandPool = ctx_.commandPool();
+    ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    ai.commandBufferCount = 1;
+    VK_CHECK(vkAllocateCommandBuffers(ctx_.device(), &ai, &sw_.cmd));
+    VkFenceCreateInfo fi{};
+    fi.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
+    VK_CHECK(vkCreateFence(ctx_.device(), &fi, nullptr, &sw_.fence));
+    imguiPass = sw_.pass;
+  } else {
+    swapchain_ = std::make_unique<render::Swapchain>(ctx, framebufferExtent(window), swapchainOptions(vsync));
+    if (!swapchain_->valid())
+      throw render::VulkanError(VK_ERROR_INITIALIZATION_FAILED, "window has no size", __FILE__, __LINE__);
+    if (!swapchain_->transferDst())
+      std::fprintf(stderr, "orogen: warning: this window surface cannot take blits (no TRANSFER_DST swapchain "
+                           "images): the 3D view is not shown\n");
+    // All of the swapchain's passes are compatible: the pipeline works in whichever endFrame() uses.
+    imguiPass = swapchain_->overlayRenderPass();
+    images = std::max<std::uint32_t>(2, swapchain_->imageCount());
+  }
 
   VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16}};
   VkDescriptorPoolCreateInfo pi{};
@@ -57,7 +96,6 @@ WindowRenderer::WindowRenderer(const render::Context& ctx, Window& window, bool 
   pi.pPoolSizes = sizes;
   VK_CHECK(vkCreateDescriptorPool(ctx_.device(), &pi, nullptr, &imguiPool_));
 
-  const std::uint32_t images = std::max<std::uint32_t>(2, swapchain_.imageCount());
   ImGui_ImplVulkan_InitInfo info{};
   info.Instance = ctx_.instance();
   info.PhysicalDevice = ctx_.physicalDevice();
@@ -70,21 +108,91 @@ WindowRenderer::WindowRenderer(const render::Context& ctx, Window& window, bool 
   info.ImageCount = images;
   info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
   info.CheckVkResultFn = checkImGuiVk;
-  // All of the swapchain's passes are compatible: the pipeline works in whichever endFrame() uses.
-  ImGui_ImplVulkan_Init(&info, swapchain_.overlayRenderPass());
+  ImGui_ImplVulkan_Init(&info, imguiPass);
   imguiReady_ = true;
   ctx_.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
   ImGui_ImplVulkan_DestroyFontUploadObjects();
+  warmUpScaledBlit();
+}
+
+void WindowRenderer::warmUpScaledBlit() {
+  // A software device compiles its blit shader on the first scaled blit (tens of ms): do one tiny blit now,
+  // so the first camera drag or slider preview (half-resolution pictures, scaled up) does not stall.
+  const VkFormat f = colorFormat();
+  const VkImageUsageFlags use =
+      VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;  // (a view)
+  // Odd sizes: the compiled variant depends on whether sizes are powers of two, and real ones are not.
+  render::GpuImage a(ctx_, 5, 3, f, use), b(ctx_, 9, 7, f, use);
+  ctx_.submitAndWait([&](VkCommandBuffer cmd) {
+    render::transitionImage(cmd, a.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                            VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    render::transitionImage(cmd, b.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                            VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+    VkImageBlit region{};
+    region.srcSubresource = region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.srcOffsets[1] = {5, 3, 1};
+    region.dstOffsets[1] = {9, 7, 1};
+    vkCmdBlitImage(cmd, a.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, b.handle(),
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_LINEAR);
+  });
 }
 
 WindowRenderer::~WindowRenderer() {
   ctx_.waitIdle();
   if (imguiReady_) ImGui_ImplVulkan_Shutdown();
   if (imguiPool_) vkDestroyDescriptorPool(ctx_.device(), imguiPool_, nullptr);
+  destroySoftwareTarget();
+  const VkDevice d = ctx_.device();
+  if (sw_.pass) vkDestroyRenderPass(d, sw_.pass, nullptr);
+  if (sw_.fence) vkDestroyFence(d, sw_.fence, nullptr);
+  if (sw_.cmd) vkFreeCommandBuffers(d, ctx_.commandPool(), 1, &sw_.cmd);
+}
+
+VkExtent2D WindowRenderer::extent() const {
+  if (shm_) return sw_.extent;
+  return swapchain_->valid() ? swapchain_->extent() : VkExtent2D{0, 0};
+}
+
+VkFormat WindowRenderer::colorFormat() const { return shm_ ? VK_FORMAT_B8G8R8A8_UNORM : swapchain_->colorFormat(); }
+
+void WindowRenderer::destroySoftwareTarget() {
+  if (sw_.framebuffer) vkDestroyFramebuffer(ctx_.device(), sw_.framebuffer, nullptr);
+  sw_.framebuffer = VK_NULL_HANDLE;
+  sw_.color = {};
+  sw_.depth = {};
+  sw_.pixels = {};
+  sw_.extent = {0, 0};
+}
+
+bool WindowRenderer::ensureSoftwareTarget(VkExtent2D extent) {
+  if (sw_.framebuffer && !(sw_.extent != extent)) return true;
+  ctx_.waitIdle();
+  destroySoftwareTarget();
+  sw_.color = render::GpuImage(ctx_, extent.width, extent.height, VK_FORMAT_B8G8R8A8_UNORM,
+                               VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                                   VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+  sw_.depth = render::GpuImage(ctx_, extent.width, extent.height, ctx_.deviceInfo().depthFormat,
+                               VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
+  sw_.pixels = render::GpuBuffer(ctx_, VkDeviceSize(extent.width) * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+  VkImageView views[2] = {sw_.color.view(), sw_.depth.view()};
+  VkFramebufferCreateInfo fb{};
+  fb.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
+  fb.renderPass = sw_.pass;
+  fb.attachmentCount = 2;
+  fb.pAttachments = views;
+  fb.width = extent.width;
+  fb.height = extent.height;
+  fb.layers = 1;
+  VK_CHECK(vkCreateFramebuffer(ctx_.device(), &fb, nullptr, &sw_.framebuffer));
+  sw_.extent = extent;
+  return true;
 }
 
 void WindowRenderer::setVsync(bool vsync) {
-  if (vsync == vsync_) return;
+  if (vsync == vsync_ || shm_) {
+    vsync_ = vsync;
+    return;
+  }
   vsync_ = vsync;
   recreate_ = true;
 }
@@ -94,15 +202,25 @@ VkCommandBuffer WindowRenderer::beginFrame() {
   window_.applyTestResize();
   const VkExtent2D fb = framebufferExtent(window_);
   if (fb.width == 0 || fb.height == 0) return VK_NULL_HANDLE;  // minimised: draw nothing (the caller waits)
-  if (recreate_ || !swapchain_.valid() || fb != requested_) {
-    const std::uint32_t images = swapchain_.imageCount();
-    swapchain_.recreate(fb, vsync_);  // waits for the GPU
+  if (shm_) {  // endFrame() waited for the previous frame already
+    ensureSoftwareTarget(fb);
+    VK_CHECK(vkResetCommandBuffer(sw_.cmd, 0));
+    VkCommandBufferBeginInfo bi{};
+    bi.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
+    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_CHECK(vkBeginCommandBuffer(sw_.cmd, &bi));
+    frameOpen_ = true;
+    return sw_.cmd;
+  }
+  if (recreate_ || !swapchain_->valid() || fb != requested_) {
+    const std::uint32_t images = swapchain_->imageCount();
+    swapchain_->recreate(fb, vsync_);  // waits for the GPU
     requested_ = fb;
     recreate_ = false;
-    if (!swapchain_.valid()) return VK_NULL_HANDLE;
-    if (swapchain_.imageCount() != images) ImGui_ImplVulkan_SetMinImageCount(std::max<std::uint32_t>(2, swapchain_.imageCount()));
+    if (!swapchain_->valid()) return VK_NULL_HANDLE;
+    if (swapchain_->imageCount() != images) ImGui_ImplVulkan_SetMinImageCount(std::max<std::uint32_t>(2, swapchain_->imageCount()));
   }
-  if (!swapchain_.beginFrame(frame_)) {  // out of date: recreate next time
+  if (!swapchain_->beginFrame(frame_)) {  // out of date: recreate next time
     recreate_ = true;
     return VK_NULL_HANDLE;
   }
@@ -111,12 +229,11 @@ VkCommandBuffer WindowRenderer::beginFrame() {
   return frame_.cmd;
 }
 
-void WindowRenderer::recordViewportBlit(VkCommandBuffer cmd, VkImage image, const ViewportBlit& blit,
-                                        const float clearColor[3]) {
+void WindowRenderer::recordViewportBlit(VkCommandBuffer cmd, VkImage image, VkExtent2D ext, VkFormat format,
+                                        const ViewportBlit& blit, const float clearColor[3]) {
   render::transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
   // Clip the destination to the framebuffer (blits need in-bounds regions).
-  const VkExtent2D ext = frame_.target.extent;
   const std::int32_t W = std::int32_t(ext.width), H = std::int32_t(ext.height);
   const std::int32_t x0 = std::clamp(blit.x, 0, W), y0 = std::clamp(blit.y, 0, H);
   const std::int32_t x1 = std::clamp(blit.x + blit.width, 0, W), y1 = std::clamp(blit.y + blit.height, 0, H);
@@ -138,7 +255,7 @@ void WindowRenderer::recordViewportBlit(VkCommandBuffer cmd, VkImage image, cons
   const double sy = double(blit.image->height()) / double(blit.height);
   render::transitionImage(cmd, src, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-  if (blit.image->format() == swapchain_.colorFormat() && blit.image->width() == std::uint32_t(blit.width) &&
+  if (blit.image->format() == format && blit.image->width() == std::uint32_t(blit.width) &&
       blit.image->height() == std::uint32_t(blit.height)) {
     // Same size and format: a plain copy (a memcpy on a CPU renderer; a filtered blit costs a draw).
     VkImageCopy copy{};
@@ -168,19 +285,31 @@ void WindowRenderer::endFrame(ImDrawData* drawData, const ViewportBlit& blit, co
                               render::Image* screenshot) {
   if (!frameOpen_) return;
   frameOpen_ = false;
-  const VkCommandBuffer cmd = frame_.cmd;
   VkRenderPassBeginInfo rb{};
   rb.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+  if (shm_) {
+    const VkCommandBuffer cmd = sw_.cmd;
+    recordViewportBlit(cmd, sw_.color.handle(), sw_.extent, VK_FORMAT_B8G8R8A8_UNORM, blit, clearColor);
+    rb.renderPass = sw_.pass;  // LOAD from TRANSFER_DST_OPTIMAL, ends in TRANSFER_SRC_OPTIMAL
+    rb.framebuffer = sw_.framebuffer;
+    rb.renderArea = {{0, 0}, sw_.extent};
+    vkCmdBeginRenderPass(cmd, &rb, VK_SUBPASS_CONTENTS_INLINE);
+    if (drawData) ImGui_ImplVulkan_RenderDrawData(drawData, cmd);
+    vkCmdEndRenderPass(cmd);
+    presentSoftware(screenshot);
+    return;
+  }
+  const VkCommandBuffer cmd = frame_.cmd;
   rb.framebuffer = frame_.target.framebuffer;
   rb.renderArea = {{0, 0}, frame_.target.extent};
   VkClearValue clears[2]{};
-  if (swapchain_.transferDst()) {
-    recordViewportBlit(cmd, frame_.image, blit, clearColor);
-    rb.renderPass = swapchain_.overlayRenderPass();  // LOAD from TRANSFER_DST_OPTIMAL, ends in PRESENT_SRC_KHR
+  if (swapchain_->transferDst()) {
+    recordViewportBlit(cmd, frame_.image, frame_.target.extent, swapchain_->colorFormat(), blit, clearColor);
+    rb.renderPass = swapchain_->overlayRenderPass();  // LOAD from TRANSFER_DST_OPTIMAL, ends in PRESENT_SRC_KHR
   } else {  // no blits into this window: the pass clears, and the 3D view is missing
     clears[0].color = {{clearColor[0], clearColor[1], clearColor[2], 1.0f}};
     clears[1].depthStencil = {1.0f, 0};
-    rb.renderPass = swapchain_.renderPass();
+    rb.renderPass = swapchain_->renderPass();
     rb.clearValueCount = 2;
     rb.pClearValues = clears;
   }
@@ -190,14 +319,45 @@ void WindowRenderer::endFrame(ImDrawData* drawData, const ViewportBlit& blit, co
 
   bool ok = true;
   if (screenshot) {
-    ok = swapchain_.endFrame(frame_, &screenshot->rgba);  // waits; empty without TRANSFER_SRC
+    ok = swapchain_->endFrame(frame_, &screenshot->rgba);  // waits; empty without TRANSFER_SRC
     const bool have = !screenshot->rgba.empty();
     screenshot->width = have ? frame_.target.extent.width : 0;
     screenshot->height = have ? frame_.target.extent.height : 0;
   } else {
-    ok = swapchain_.endFrame(frame_);
+    ok = swapchain_->endFrame(frame_);
   }
   if (!ok) recreate_ = true;  // out of date or suboptimal: recreate at the next beginFrame()
+}
+
+void WindowRenderer::presentSoftware(render::Image* screenshot) {
+  const VkCommandBuffer cmd = sw_.cmd;
+  render::recordColorReadback(cmd, sw_.color.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, sw_.extent,
+                              sw_.pixels.handle());
+  VK_CHECK(vkEndCommandBuffer(cmd));
+  VkSubmitInfo si{};
+  si.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
+  si.commandBufferCount = 1;
+  si.pCommandBuffers = &cmd;
+  VK_CHECK(vkResetFences(ctx_.device(), 1, &sw_.fence));
+  VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &si, sw_.fence));
+  const auto t0 = std::chrono::steady_clock::now();
+  VK_CHECK(vkWaitForFences(ctx_.device(), 1, &sw_.fence, VK_TRUE, UINT64_MAX));
+  lastGpuMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const std::size_t bytes = std::size_t(sw_.extent.width) * sw_.extent.height * 4;
+  const auto* src = static_cast<const std::uint8_t*>(sw_.pixels.mapped());
+  if (std::uint8_t* dst = shm_->pixels(sw_.extent.width, sw_.extent.height)) {
+    std::memcpy(dst, src, bytes);
+    shm_->present();
+  }
+  if (screenshot) {
+    screenshot->width = sw_.extent.width;
+    screenshot->height = sw_.extent.height;
+    screenshot->rgba.assign(src, src + bytes);
+    for (std::size_t i = 0; i < bytes; i += 4) {
+      std::swap(screenshot->rgba[i], screenshot->rgba[i + 2]);
+      screenshot->rgba[i + 3] = 255;
+    }
+  }
 }
 
 }  // namespace orogen::ui

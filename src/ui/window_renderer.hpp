@@ -1,22 +1,27 @@
-// WindowRenderer: the editor window's frames on a render::Swapchain (one frame in flight) and the ImGui
-// Vulkan backend.
+// WindowRenderer: the editor window's frames and the ImGui Vulkan backend, one frame in flight.
 //
-// Frame: beginFrame() waits for the previous frame, acquires a swapchain image and opens a command buffer
-// (the caller records its offscreen 3D passes into it); endFrame() clears the swapchain image, blits the
-// cached 3D view image into the viewport rectangle (ImGui 1.86's Vulkan backend cannot sample user
-// textures, so the viewport window is transparent and the picture goes underneath), draws ImGui on top
-// (Swapchain::overlayRenderPass), submits and presents. Out-of-date, suboptimal or resized swapchains are
-// recreated at the next beginFrame(); a minimised window (0x0) skips frames. Swapchain images without
-// TRANSFER_DST (a surface that forbids it): the UI is drawn on a cleared window without the 3D view, with a
-// warning on stderr.
+// Frame: beginFrame() waits for the previous frame and opens a command buffer (the caller records its
+// offscreen 3D passes into it); endFrame() puts the cached 3D view image into the viewport rectangle (a copy
+// when size and format match, else a blit; ImGui 1.86's Vulkan backend cannot sample user textures, so the
+// viewport window is transparent and the picture goes underneath), draws ImGui on top and shows the frame.
+// A minimised window (0x0) skips frames.
 //
-// Everything Vulkan-generic (swapchain, render passes, readback) is render::Swapchain's; this file is editor
-// glue only.
+// Two ways to show a frame:
+//   - the Vulkan swapchain (render::Swapchain, overlay pass; out-of-date, suboptimal or resized swapchains
+//     are recreated at the next beginFrame()). Swapchain images without TRANSFER_DST: the UI is drawn on a
+//     cleared window without the 3D view, with a warning on stderr;
+//   - for software devices (lavapipe) on X11: the frame is drawn into a host image, read back and put into
+//     the window through MIT-SHM (x11_present.hpp), about 15x cheaper there than Mesa 22's software
+//     swapchain present. OROGEN_PRESENT=swapchain|shm overrides the choice; without MIT-SHM (e.g. a remote
+//     display) the swapchain is used. vsync does not apply to this path (X11 has no vblank to wait for).
+//
+// Everything Vulkan-generic (swapchain, render passes, readback) is render's; this file is editor glue.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "render/context.hpp"
@@ -29,6 +34,7 @@ struct ImDrawData;
 namespace orogen::ui {
 
 class Window;
+class ShmPresenter;
 
 struct ViewportBlit {
   const render::GpuImage* image = nullptr;  // colour image in SHADER_READ_ONLY_OPTIMAL (OffscreenTarget)
@@ -50,22 +56,40 @@ class WindowRenderer {
   void endFrame(ImDrawData* drawData, const ViewportBlit& blit, const float clearColor[3],
                 render::Image* screenshot = nullptr);
 
-  VkExtent2D extent() const { return swapchain_.valid() ? swapchain_.extent() : VkExtent2D{0, 0}; }
+  VkExtent2D extent() const;
   // The window's colour format: render the viewport image in it so endFrame() copies instead of blitting.
-  VkFormat colorFormat() const { return swapchain_.colorFormat(); }
+  VkFormat colorFormat() const;
   void setVsync(bool vsync);
   // Milliseconds beginFrame() waited for the previous frame's GPU work (Info panel).
   double lastGpuMilliseconds() const { return lastGpuMs_; }
+  // True when frames go through MIT-SHM instead of a Vulkan swapchain.
+  bool softwarePresent() const { return shm_ != nullptr; }
 
  private:
-  void recordViewportBlit(VkCommandBuffer cmd, VkImage target, const ViewportBlit& blit, const float clearColor[3]);
+  void recordViewportBlit(VkCommandBuffer cmd, VkImage target, VkExtent2D extent, VkFormat format,
+                          const ViewportBlit& blit, const float clearColor[3]);
+  bool ensureSoftwareTarget(VkExtent2D extent);
+  void destroySoftwareTarget();
+  void presentSoftware(render::Image* screenshot);
+  void warmUpScaledBlit();
 
   const render::Context& ctx_;
   Window& window_;
   bool vsync_;
-  render::Swapchain swapchain_;
+  std::unique_ptr<ShmPresenter> shm_;          // software present; null: the swapchain
+  std::unique_ptr<render::Swapchain> swapchain_;
   render::Swapchain::Frame frame_;
   VkExtent2D requested_{0, 0};  // framebuffer size the swapchain was last made for
+  // Software present: the window's picture (colour + depth), its pass and a host copy of it.
+  struct Software {
+    render::GpuImage color, depth;
+    VkRenderPass pass = VK_NULL_HANDLE;  // overlay: colour LOAD from TRANSFER_DST, ends in TRANSFER_SRC
+    VkFramebuffer framebuffer = VK_NULL_HANDLE;
+    render::GpuBuffer pixels;  // host-visible readback, B G R A rows
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VkFence fence = VK_NULL_HANDLE;
+    VkExtent2D extent{0, 0};
+  } sw_;
   VkDescriptorPool imguiPool_ = VK_NULL_HANDLE;
   bool recreate_ = false;
   bool frameOpen_ = false;

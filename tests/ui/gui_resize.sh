@@ -20,6 +20,13 @@ cat "$OUT/log.txt"
 fail() { echo "gui_resize: FAIL: $*"; exit 1; }
 [ "$rc" -eq 0 ] || fail "orogen exited with $rc"
 ! grep -q '^vulkan:' "$OUT/log.txt" || fail "validation messages (lines starting with vulkan:)"
+# Frames reach the window through MIT-SHM on lavapipe under X11, or through the Vulkan swapchain when
+# OROGEN_PRESENT=swapchain (ctest runs both: gui.*_swapchain).
+if [ "${OROGEN_PRESENT:-}" = swapchain ]; then
+  ! grep -q 'presenting through MIT-SHM' "$OUT/log.txt" || fail "OROGEN_PRESENT=swapchain did not use the swapchain"
+else
+  grep -q 'presenting through MIT-SHM' "$OUT/log.txt" || fail "lavapipe on X11 did not present through MIT-SHM"
+fi
 [ "$(grep -c '^orogen: test resize to ' "$OUT/log.txt")" -eq 3 ] || fail "the window was not resized 3 times"
 [ -s "$OUT/editor.png" ] || fail "no screenshot"
 "$CHECK" "$OUT/editor.png" 380 >"$OUT/check.txt"

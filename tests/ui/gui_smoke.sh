@@ -18,6 +18,13 @@ cat "$OUT/log.txt"
 fail() { echo "gui_smoke: FAIL: $*"; exit 1; }
 [ "$rc" -eq 0 ] || fail "orogen exited with $rc"
 ! grep -q '^vulkan:' "$OUT/log.txt" || fail "validation messages (lines starting with vulkan:)"
+# Frames reach the window through MIT-SHM on lavapipe under X11, or through the Vulkan swapchain when
+# OROGEN_PRESENT=swapchain (ctest runs both: gui.*_swapchain).
+if [ "${OROGEN_PRESENT:-}" = swapchain ]; then
+  ! grep -q 'presenting through MIT-SHM' "$OUT/log.txt" || fail "OROGEN_PRESENT=swapchain did not use the swapchain"
+else
+  grep -q 'presenting through MIT-SHM' "$OUT/log.txt" || fail "lavapipe on X11 did not present through MIT-SHM"
+fi
 grep -q 'edits 1; undo steps 2;' "$OUT/log.txt" || fail "the drag and the edit were not two undo steps"
 grep -Eq 'drag of fbm.frequency over [0-9]+ frames: .* [1-9][0-9]* previews shown' "$OUT/log.txt" ||
   fail "the drag showed no preview"
