@@ -269,6 +269,10 @@ void packHalves(const float* src, std::uint16_t* dst, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) dst[i] = std::uint16_t(glm::packHalf1x16(src[i]));
 }
 
+// Buffers grow with headroom: a slightly bigger mesh next time must not mean a fresh allocation (on a CPU
+// device every fresh page of it is faulted in again on first use, ~10 ms per 10 MB here).
+VkDeviceSize grown(VkDeviceSize bytes) { return bytes + bytes / 2; }
+
 std::uint32_t mipCount(int w, int h) {
   std::uint32_t n = 1;
   while ((w > 1 || h > 1)) {
@@ -287,14 +291,12 @@ VkDeviceSize TerrainRenderer::textureBytes(int w, int h) {
   return bytes;
 }
 
-void TerrainRenderer::uploadTextures(const Heightmap& map, VkCommandBuffer cmd, GpuBuffer& staging) {
+void TerrainRenderer::fillGradients(const Heightmap& map, std::uint16_t* out, std::vector<float>& level,
+                                    std::vector<float>& next) {
   const int w = map.width(), h = map.height();
-  auto* base = static_cast<std::uint8_t*>(staging.mapped());
-  const VkDeviceSize gradBytes = textureBytes(w, h);
-  std::memcpy(base + gradBytes, map.data().data(), map.sampleCount() * sizeof(float));
+  auto* base = reinterpret_cast<std::uint8_t*>(out);
   // Level 0: central differences (one-sided at the edges, as core/normals.cpp) in metres per metre; each
   // further level is a 2x2 box average, so distant terrain is shaded with its filtered normal (no sparkle).
-  std::vector<float>& level = gradLevel_;
   level.resize(map.sampleCount() * 2);
   const float scale = float(map.extent().maxHeightMetres), spacing = float(map.spacingMetres());
   for (int y = 0; y < h; ++y) {
@@ -315,21 +317,14 @@ void TerrainRenderer::uploadTextures(const Heightmap& map, VkCommandBuffer cmd, 
     out[2 * (w - 1)] = (r[w - 1] - r[w - 2]) * invEdge;
     for (int x = 0; x < w; ++x) out[2 * x + 1] = (r1[x] - r0[x]) * invZ;
   }
-  const std::uint32_t levels = gradients_.mipLevels();
-  std::vector<VkBufferImageCopy> regions;
+  const std::uint32_t levels = mipCount(w, h);
   VkDeviceSize offset = 0;
   int lw = w, lh = h;
   for (std::uint32_t l = 0; l < levels; ++l) {
     packHalves(level.data(), reinterpret_cast<std::uint16_t*>(base + offset), std::size_t(lw) * std::size_t(lh) * 2);
-    VkBufferImageCopy region{};
-    region.bufferOffset = offset;
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, 1};
-    region.imageExtent = {std::uint32_t(lw), std::uint32_t(lh), 1};
-    regions.push_back(region);
     offset += VkDeviceSize(lw) * VkDeviceSize(lh) * 4;
     if (l + 1 == levels) break;
     const int nw = std::max(1, lw / 2), nh = std::max(1, lh / 2);
-    std::vector<float>& next = gradNext_;
     next.resize(std::size_t(nw) * std::size_t(nh) * 2);
     for (int y = 0; y < nh; ++y) {
       // 2x2 boxes (the last row/column repeats where a side is 1 sample long).
@@ -347,6 +342,24 @@ void TerrainRenderer::uploadTextures(const Heightmap& map, VkCommandBuffer cmd, 
     lw = nw;
     lh = nh;
   }
+}
+
+void TerrainRenderer::recordTextureCopies(VkCommandBuffer cmd, int w, int h) {
+  // staging_: the gradient mip chain from offset 0 (fillGradients' layout), then the heights.
+  const std::uint32_t levels = gradients_.mipLevels();
+  std::vector<VkBufferImageCopy> regions;
+  VkDeviceSize offset = 0;
+  for (std::uint32_t l = 0, lw = std::uint32_t(w), lh = std::uint32_t(h); l < levels;
+       ++l, lw = std::max(1u, lw / 2), lh = std::max(1u, lh / 2)) {
+    VkBufferImageCopy region{};
+    region.bufferOffset = offset;
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, 1};
+    region.imageExtent = {lw, lh, 1};
+    regions.push_back(region);
+    offset += VkDeviceSize(lw) * VkDeviceSize(lh) * 4;
+  }
+  const VkDeviceSize gradBytes = textureBytes(w, h);
+  GpuBuffer& staging = staging_;
   transitionImage(cmd, gradients_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, levels);
   vkCmdCopyBufferToImage(cmd, staging.handle(), gradients_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
@@ -372,9 +385,9 @@ void TerrainRenderer::uploadMesh(VkCommandBuffer cmd, const MeshData& mesh, VkDe
   std::memcpy(static_cast<std::uint8_t*>(staging_.mapped()) + offset, mesh.vertices.data(), vBytes);
   std::memcpy(static_cast<std::uint8_t*>(staging_.mapped()) + iOffset, mesh.indices.data(), iBytes);
   if (vertices_.size() < vBytes)
-    vertices_ = GpuBuffer(ctx_, vBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+    vertices_ = GpuBuffer(ctx_, grown(vBytes), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
   if (indices_.size() < iBytes)
-    indices_ = GpuBuffer(ctx_, iBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+    indices_ = GpuBuffer(ctx_, grown(iBytes), VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
   VkBufferCopy v{offset, 0, vBytes}, i{iOffset, 0, iBytes};
   vkCmdCopyBuffer(cmd, staging_.handle(), vertices_.handle(), 1, &v);
   vkCmdCopyBuffer(cmd, staging_.handle(), indices_.handle(), 1, &i);
@@ -395,7 +408,7 @@ TerrainUploadStats TerrainRenderer::updateMesh(MeshData mesh) {
   const bool same = mesh.vertices == mesh_.vertices && mesh.indices == mesh_.indices;
   if (!same) {
     const VkDeviceSize bytes = mesh.vertices.size() * sizeof(std::uint16_t) + 16 + mesh.indices.size() * sizeof(std::uint32_t);
-    if (staging_.size() < bytes) staging_ = GpuBuffer(ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+    if (staging_.size() < bytes) staging_ = GpuBuffer(ctx_, grown(bytes), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
     ctx_.submitAndWait([&](VkCommandBuffer cmd) { uploadMesh(cmd, mesh, 0); });
     mesh_ = std::move(mesh);
   }
@@ -405,7 +418,30 @@ TerrainUploadStats TerrainRenderer::updateMesh(MeshData mesh) {
   return s;
 }
 
+TerrainTextures TerrainRenderer::prepareTextures(const Heightmap& map) {
+  TerrainTextures t;
+  t.width = map.width();
+  t.height = map.height();
+  t.gradients.resize(std::size_t(textureBytes(t.width, t.height) / sizeof(std::uint16_t)));
+  thread_local std::vector<float> level, next;  // scratch reused across calls on this thread
+  fillGradients(map, t.gradients.data(), level, next);
+  const auto [mn, mx] = std::minmax_element(map.data().begin(), map.data().end());
+  t.minHeight = *mn;
+  t.maxHeight = *mx;
+  t.fitPoints = terrainFitPoints(map);
+  return t;
+}
+
 TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, MeshData mesh) {
+  return upload(map, std::move(mesh), nullptr);
+}
+
+TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, MeshData mesh, const TerrainTextures& textures) {
+  if (textures.width != map.width() || textures.height != map.height()) return upload(map, std::move(mesh), nullptr);
+  return upload(map, std::move(mesh), &textures);
+}
+
+TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData mesh, const TerrainTextures* prepared) {
   const auto t0 = std::chrono::steady_clock::now();
   TerrainUploadStats s;
   ctx_.waitIdle();
@@ -419,10 +455,16 @@ TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, MeshData me
   mapWidth_ = map.width();
   mapHeight_ = map.height();
   extent_ = map.extent();
-  const auto [mn, mx] = std::minmax_element(map.data().begin(), map.data().end());
-  minHeight_ = *mn;
-  maxHeight_ = *mx;
-  fitPoints_ = terrainFitPoints(map);
+  if (prepared) {
+    minHeight_ = prepared->minHeight;
+    maxHeight_ = prepared->maxHeight;
+    fitPoints_ = prepared->fitPoints;
+  } else {
+    const auto [mn, mx] = std::minmax_element(map.data().begin(), map.data().end());
+    minHeight_ = *mn;
+    maxHeight_ = *mx;
+    fitPoints_ = terrainFitPoints(map);
+  }
 
   const bool sameTopology = !sizeChanged && mesh.vertices == mesh_.vertices && mesh.indices == mesh_.indices;
   const VkDeviceSize texBytes = textureBytes(map.width(), map.height()) + map.sampleCount() * sizeof(float);
@@ -431,9 +473,16 @@ TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, MeshData me
   const VkDeviceSize vOffset = (texBytes + 15) & ~VkDeviceSize(15);
   const VkDeviceSize iOffset = (vOffset + vBytes + 15) & ~VkDeviceSize(15);
   if (staging_.size() < iOffset + iBytes)
-    staging_ = GpuBuffer(ctx_, iOffset + iBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+    staging_ = GpuBuffer(ctx_, grown(iOffset + iBytes), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+  auto* base = static_cast<std::uint8_t*>(staging_.mapped());
+  const VkDeviceSize gradBytes = textureBytes(map.width(), map.height());
+  if (prepared)
+    std::memcpy(base, prepared->gradients.data(), gradBytes);
+  else
+    fillGradients(map, reinterpret_cast<std::uint16_t*>(base), gradLevel_, gradNext_);
+  std::memcpy(base + gradBytes, map.data().data(), map.sampleCount() * sizeof(float));
   ctx_.submitAndWait([&](VkCommandBuffer cmd) {
-    uploadTextures(map, cmd, staging_);
+    recordTextureCopies(cmd, map.width(), map.height());
     if (!sameTopology) uploadMesh(cmd, mesh, vOffset);
   });
   if (!sameTopology) mesh_ = std::move(mesh);

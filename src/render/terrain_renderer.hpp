@@ -45,6 +45,15 @@ struct TerrainUploadStats {
   std::size_t triangles = 0;
 };
 
+// The CPU half of a terrain upload (gradient mip chain as half floats, height range, framing points), made
+// by TerrainRenderer::prepareTextures on any thread so the render thread only copies it.
+struct TerrainTextures {
+  int width = 0, height = 0;
+  std::vector<std::uint16_t> gradients;  // RG16F, all mip levels one after the other
+  float minHeight = 0.0f, maxHeight = 0.0f;
+  std::vector<glm::vec3> fitPoints;  // terrainFitPoints()
+};
+
 class TerrainRenderer {
  public:
   explicit TerrainRenderer(const Context& ctx);
@@ -58,6 +67,10 @@ class TerrainRenderer {
   TerrainUploadStats setTerrain(const Heightmap& map, const MeshOptions& mesh, float exaggeration);
   // Uploads a mesh built elsewhere (e.g. by buildTerrainMesh on a worker thread) with the heightmap.
   TerrainUploadStats setTerrain(const Heightmap& map, MeshData mesh);
+  // The same with textures prepared on a worker thread (prepareTextures(map)): only copies here.
+  TerrainUploadStats setTerrain(const Heightmap& map, MeshData mesh, const TerrainTextures& textures);
+  // Thread-safe, pure CPU: what setTerrain would compute for `map`.
+  static TerrainTextures prepareTextures(const Heightmap& map);
 
   // Replaces only the mesh (same heightmap, e.g. a view-dependent mesh for a new camera): no texture upload.
   // Waits for the queue to be idle. Needs hasTerrain() and a mesh built for the current heightmap's size.
@@ -90,8 +103,12 @@ class TerrainRenderer {
   };
   const Pipelines& pipelinesFor(VkFormat color, VkFormat depth);
   VkPipeline createPipeline(VkRenderPass pass, bool lines);
-  // Fills staging (gradient mips as half floats, then heights) and records the copies.
-  void uploadTextures(const Heightmap& map, VkCommandBuffer cmd, GpuBuffer& staging);
+  TerrainUploadStats upload(const Heightmap& map, MeshData mesh, const TerrainTextures* prepared);
+  // Writes the gradient mip chain of `map` as half floats to `out` (textureBytes() bytes; scratch reused).
+  static void fillGradients(const Heightmap& map, std::uint16_t* out, std::vector<float>& level,
+                            std::vector<float>& next);
+  // Records the copies of staging_ (gradient mips from offset 0, then the heights) into the textures.
+  void recordTextureCopies(VkCommandBuffer cmd, int width, int height);
   static VkDeviceSize textureBytes(int width, int height);
   // Stages and records the copy of `mesh`'s buffers (growing them as needed) at `offset` in staging_.
   void uploadMesh(VkCommandBuffer cmd, const MeshData& mesh, VkDeviceSize offset);

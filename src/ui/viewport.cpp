@@ -67,11 +67,15 @@ void Viewport3D::startFineBuild() {
   job.options = fineDesired_;
   std::shared_ptr<const Heightmap> map = map_;
   const float ex = meshExaggeration_;
-  job.mesh = std::async(std::launch::async, [map, ex, options = job.options] {
+  const bool textures = fineVersion_ != terrainVersion_ || !fine_.hasTerrain();
+  // The CPU work of the whole upload happens here, off the render thread; it only copies afterwards.
+  job.mesh = std::async(std::launch::async, [map, ex, textures, options = job.options] {
     const auto t0 = std::chrono::steady_clock::now();
-    render::MeshData m = render::buildTerrainMesh(*map, options, ex);
-    return std::make_pair(std::move(m),
-                          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    FineJob::Result r;
+    r.mesh = render::buildTerrainMesh(*map, options, ex);
+    if (textures) r.textures = render::TerrainRenderer::prepareTextures(*map);
+    r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return r;
   });
   building_ = std::move(job);
 }
@@ -80,14 +84,15 @@ void Viewport3D::pollFineBuild() {
   const bool quickShown = frontKey_ && frontKey_->terrain == terrainVersion_;
   if (!building_ && fineQueued_ && !mapIsPreview_ && quickShown) startFineBuild();
   if (!building_ || building_->mesh.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
-  auto [mesh, ms] = building_->mesh.get();
+  FineJob::Result r = building_->mesh.get();
   if (building_->version == terrainVersion_ && building_->options == fineDesired_) {
     // Same heightmap as the fine renderer holds (the camera moved): the mesh alone.
-    const render::TerrainUploadStats f = fineVersion_ == building_->version && fine_.hasTerrain()
-                                             ? fine_.updateMesh(std::move(mesh))
-                                             : fine_.setTerrain(*building_->map, std::move(mesh));
+    const render::TerrainUploadStats f =
+        fineVersion_ == building_->version && fine_.hasTerrain() ? fine_.updateMesh(std::move(r.mesh))
+        : r.textures ? fine_.setTerrain(*building_->map, std::move(r.mesh), *r.textures)
+                     : fine_.setTerrain(*building_->map, std::move(r.mesh));
     stats_.fineTriangles = f.triangles;
-    stats_.meshMs = ms;
+    stats_.meshMs = r.ms;
     stats_.uploadMs = f.uploadMs;
     fineVersion_ = building_->version;
     fineOptions_ = building_->options;
@@ -103,8 +108,18 @@ ViewSettings Viewport3D::withCamera(const ViewSettings& view, float aspect) cons
 }
 
 void Viewport3D::ensureTarget(std::unique_ptr<render::OffscreenTarget>& t, std::uint32_t w, std::uint32_t h) {
-  if (t && t->width() == w && t->height() == h && t->target().colorFormat == format_) return;
-  ctx_.waitIdle();  // the old image may still be read by an earlier frame
+  const auto fits = [&](const std::unique_ptr<render::OffscreenTarget>& x) {
+    return x && x->width() == w && x->height() == h && x->target().colorFormat == format_;
+  };
+  if (fits(t)) return;
+  // Half-resolution previews and full pictures alternate: keep the other size as a spare, so switching
+  // costs no allocation (fresh image memory is slow to fault in on a CPU device).
+  if (fits(spare_)) {
+    std::swap(t, spare_);
+    return;
+  }
+  ctx_.waitIdle();  // the old images may still be read by an earlier frame
+  spare_ = std::move(t);
   t = std::make_unique<render::OffscreenTarget>(ctx_, w, h, format_);
 }
 
@@ -112,8 +127,8 @@ void Viewport3D::frameTime(double ms) {
   if (!chunkedLastFrame_) return;
   // Keep chunked frames near 25 ms (>= 30 fps). Frame time also holds the UI and the present, so shrink the
   // budget only when frames are too long, and never below what a CPU renderer draws in a few ms.
-  if (ms > 33.0) budget_ = std::max<std::uint32_t>(8000, std::uint32_t(budget_ * 0.75));
-  else if (ms < 18.0) budget_ = std::min<std::uint32_t>(4000000, std::uint32_t(budget_ * 1.5));
+  if (ms > 30.0) budget_ = std::max<std::uint32_t>(8000, std::uint32_t(budget_ * 0.7));
+  else if (ms < 15.0) budget_ = std::min<std::uint32_t>(4000000, std::uint32_t(budget_ * 1.25));
   stats_.triangleBudget = budget_;
 }
 

@@ -93,7 +93,12 @@ class Viewport3D {
     float exaggeration = 1.0f;
     std::uint64_t version = 0;
     render::MeshOptions options;  // view-dependent: for one camera and viewport size
-    std::future<std::pair<render::MeshData, double>> mesh;  // mesh and its build time in ms
+    struct Result {
+      render::MeshData mesh;
+      std::optional<render::TerrainTextures> textures;  // when the fine renderer holds another heightmap
+      double ms = 0.0;                                  // build time
+    };
+    std::future<Result> mesh;
   };
   std::optional<FineJob> building_;
   bool fineQueued_ = false;  // a newer full terrain waits for building_ to finish
@@ -109,7 +114,7 @@ class Viewport3D {
   bool mapIsPreview_ = false;
   float meshExaggeration_ = 1.0f;
   VkFormat format_ = VK_FORMAT_R8G8B8A8_UNORM;
-  std::unique_ptr<render::OffscreenTarget> front_, back_;
+  std::unique_ptr<render::OffscreenTarget> front_, back_, spare_;
   std::optional<Key> frontKey_;
   std::optional<Key> backKey_;   // the fine picture in progress in back_
   std::uint32_t progress_ = 0;   // triangles of backKey_ drawn so far
@@ -118,7 +123,7 @@ class Viewport3D {
   bool busy_ = false;
   bool frontFine_ = false;
   std::uint64_t terrainVersion_ = 0, frontVersion_ = 0;
-  std::uint32_t budget_ = 30000;
+  std::uint32_t budget_ = 16000;
   bool chunkedLastFrame_ = false;
   ViewportStats stats_;
 };
