@@ -184,5 +184,40 @@ TEST(Render, HeightOnlyChangeReusesTheMeshBuffers) {
   EXPECT_FALSE(renderer.setTerrain(b, full, 1.0f).meshUploaded);
 }
 
+// The editor's path: textures prepared on another thread, later only the view mesh replaced. Both must
+// draw exactly what a plain setTerrain of the same mesh draws.
+TEST(Render, PreparedTexturesAndMeshUpdatesMatchAFullUpload) {
+  Context& ctx = context();
+  const Heightmap map = syntheticTerrain(129);
+  const ViewSettings view;
+  OffscreenTarget target(ctx, 160, 90);
+  const auto draw = [&](TerrainRenderer& r) {
+    ctx.submitAndWait([&](VkCommandBuffer cmd) { r.record(cmd, target.target(), view); });
+    return Image{160, 90, target.readback()};
+  };
+  const TerrainBounds b = terrainBounds(map, 1.0f);
+  const float aspect = 160.0f / 90.0f;
+  const MeshOptions here = viewMeshOptions(resolveCamera(view.camera, b, aspect), b, aspect, 90, 0.5f);
+  OrbitCamera elsewhere = resolveCamera(view.camera, b, aspect);
+  elsewhere.yawDegrees += 120.0f;
+  elsewhere.distance *= 0.5f;
+  const MeshOptions there = viewMeshOptions(elsewhere, b, aspect, 90, 0.5f);
+
+  TerrainRenderer plain(ctx), prepared(ctx);
+  plain.setTerrain(map, here, 1.0f);
+  const TerrainUploadStats p = prepared.setTerrain(map, buildTerrainMesh(map, here), TerrainRenderer::prepareTextures(map));
+  EXPECT_EQ(p.triangles, plain.triangleCount());
+  EXPECT_EQ(rmse(draw(plain), draw(prepared)), 0.0);
+
+  MeshData other = buildTerrainMesh(map, there);
+  ASSERT_NE(other.indices, prepared.mesh().indices);
+  const TerrainUploadStats u = prepared.updateMesh(other);
+  EXPECT_TRUE(u.meshUploaded);
+  EXPECT_EQ(u.triangles, other.triangleCount());
+  plain.setTerrain(map, std::move(other));
+  EXPECT_EQ(rmse(draw(plain), draw(prepared)), 0.0);
+  EXPECT_FALSE(prepared.updateMesh(buildTerrainMesh(syntheticTerrain(65), there)).meshUploaded);  // wrong size
+}
+
 }  // namespace
 }  // namespace orogen::render::test
