@@ -345,7 +345,7 @@ int runLoop(const EditorLaunch& launch) {
       const bool settled = model.terrainUpToDate() && !model.evalStatus().busy && !vp.busy() && editsApplied &&
                            (!drag || dragDone) && dragFrame < 0 &&
                            vp.frontTerrainVersion() == shownVersion && vp.frontIsFine();
-      const bool lastScripted = scripted && framesDone + 1 >= launch.frames && settled;
+      const bool lastScripted = scripted && framesDone + 1 >= launch.frames && settled && !window.testInputPending();
       if (req.screenshot && req.shotWidth > 0 && model.terrain().heightmap) {
         // The 3D view alone at a chosen size: a separate offscreen render of the full mesh.
         render::RenderRequest rr;
@@ -468,6 +468,9 @@ int runLoop(const EditorLaunch& launch) {
                    busyFrames ? sumFrameMsBusy / busyFrames : 0.0, busyFrames, maxCpuMs,
                    model.terrain().evalMilliseconds, vp.stats().lastPictureMs, vp.stats().lastPictureFrames,
                    vp.stats().fineTriangles);
+      const OrbitCamera& c = model.view().camera;
+      std::fprintf(stderr, "orogen: camera yaw %.2f pitch %.2f distance %.1f target %.1f,%.1f,%.1f\n", c.yawDegrees,
+                   c.pitchDegrees, c.distance, c.targetX, c.targetY, c.targetZ);
     }
     int ww = 0, wh = 0;
     window.windowSize(ww, wh);

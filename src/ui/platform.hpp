@@ -54,6 +54,13 @@ class Window {
   // coordinates), printing "orogen: test resize to WxH" on stderr, until the list is used up. Without the
   // variable it does nothing. The WindowRenderer calls it at the start of each frame.
   void applyTestResize();
+  // Test hook for tests/ui/gui_camera.sh: with OROGEN_TEST_INPUT="STEP; STEP; ..." at create(), each call
+  // (once per frame) feeds the next step to the window as real X11 input, so it goes through GLFW, the ImGui
+  // backend and the camera controller like a person's: "move X Y" (pointer to window pixel X,Y), "down B" /
+  // "up B" (button 1 left, 2 middle, 3 right), "wheel N" (N notches, > 0 zooms in), "click2" (a
+  // double-click of button 1), "key C" (a letter key), "wait" (nothing this frame). X11 only.
+  void applyTestInput();
+  bool testInputPending() const { return testInputNext_ < testInput_.size(); }
 
  private:
   Window() = default;
@@ -61,6 +68,8 @@ class Window {
   bool imgui_ = false;
   std::vector<std::pair<int, int>> testSizes_;  // OROGEN_TEST_WINDOW_SIZES, next first
   std::size_t testSizeNext_ = 0;
+  std::vector<std::string> testInput_;  // OROGEN_TEST_INPUT steps
+  std::size_t testInputNext_ = 0;
 };
 
 }  // namespace orogen::ui

@@ -8,8 +8,10 @@
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <mutex>
 
 namespace orogen::ui {
@@ -60,6 +62,29 @@ Result<std::unique_ptr<Window>> Window::create(int width, int height, const std:
       window->testSizes_.emplace_back(sw, sh);
       p += used;
       if (*p == ',') ++p;
+    }
+  }
+  if (const char* steps = std::getenv("OROGEN_TEST_INPUT")) {
+    std::string all = steps, step;
+    for (std::size_t a = 0; a <= all.size(); ++a) {
+      if (a == all.size() || all[a] == ';') {
+        const auto b = step.find_first_not_of(' '), e = step.find_last_not_of(' ');
+        if (b != std::string::npos) {
+          // A key press or a double-click spans frames (ImGui reads key and button state once per frame).
+          const std::string one = step.substr(b, e - b + 1);
+          if (one == "click2") {
+            for (const char* s2 : {"down 1", "up 1", "down 1", "up 1"}) window->testInput_.push_back(s2);
+          } else if (one.rfind("key ", 0) == 0) {
+            window->testInput_.push_back("keydown " + one.substr(4));
+            window->testInput_.push_back("keyup " + one.substr(4));
+          } else {
+            window->testInput_.push_back(one);
+          }
+        }
+        step.clear();
+      } else {
+        step += all[a];
+      }
     }
   }
   return window;
@@ -118,6 +143,74 @@ void Window::applyTestResize() {
   const auto [w, h] = testSizes_[testSizeNext_++];
   std::fprintf(stderr, "orogen: test resize to %dx%d\n", w, h);
   glfwSetWindowSize(win(handle_), w, h);  // X11: framebufferSize() asks the server, so it sees the new size
+}
+
+namespace {
+// Sends one synthetic button event (press or release) to `w` at the pointer's position.
+void sendButton(Display* d, ::Window w, unsigned button, bool press) {
+  ::Window root = 0, child = 0;
+  int rx = 0, ry = 0, x = 0, y = 0;
+  unsigned mask = 0;
+  XQueryPointer(d, w, &root, &child, &rx, &ry, &x, &y, &mask);
+  XEvent ev{};
+  ev.xbutton.type = press ? ButtonPress : ButtonRelease;
+  ev.xbutton.display = d;
+  ev.xbutton.window = w;
+  ev.xbutton.root = root;
+  ev.xbutton.time = CurrentTime;
+  ev.xbutton.x = x;
+  ev.xbutton.y = y;
+  ev.xbutton.x_root = rx;
+  ev.xbutton.y_root = ry;
+  ev.xbutton.button = button;
+  ev.xbutton.same_screen = True;
+  XSendEvent(d, w, True, press ? ButtonPressMask : ButtonReleaseMask, &ev);
+}
+void sendKey(Display* d, ::Window w, KeySym sym, bool press) {
+  XEvent ev{};
+  ev.xkey.type = press ? KeyPress : KeyRelease;
+  ev.xkey.display = d;
+  ev.xkey.window = w;
+  ev.xkey.root = DefaultRootWindow(d);
+  ev.xkey.time = CurrentTime;
+  ev.xkey.keycode = XKeysymToKeycode(d, sym);
+  ev.xkey.same_screen = True;
+  XSendEvent(d, w, True, press ? KeyPressMask : KeyReleaseMask, &ev);
+}
+}  // namespace
+
+void Window::applyTestInput() {
+  if (testInputNext_ >= testInput_.size()) return;
+  const std::string step = testInput_[testInputNext_++];
+  Display* d = glfwGetX11Display();
+  const ::Window w = d ? glfwGetX11Window(win(handle_)) : 0;
+  if (!w) {
+    std::fprintf(stderr, "orogen: warning: OROGEN_TEST_INPUT needs an X11 window\n");
+    testInputNext_ = testInput_.size();
+    return;
+  }
+  int a = 0, b = 0;
+  char c = 0;
+  if (std::sscanf(step.c_str(), "move %d %d", &a, &b) == 2) {
+    XWarpPointer(d, None, w, 0, 0, 0, 0, a, b);  // the server moves the pointer: MotionNotify + XQueryPointer
+  } else if (std::sscanf(step.c_str(), "down %d", &a) == 1 && a >= 1 && a <= 3) {
+    sendButton(d, w, unsigned(a), true);
+  } else if (std::sscanf(step.c_str(), "up %d", &a) == 1 && a >= 1 && a <= 3) {
+    sendButton(d, w, unsigned(a), false);
+  } else if (std::sscanf(step.c_str(), "wheel %d", &a) == 1) {
+    for (int i = 0; i < std::abs(a); ++i) {  // X11 wheel: buttons 4 (up, zoom in) and 5 (down)
+      sendButton(d, w, a > 0 ? 4u : 5u, true);
+      sendButton(d, w, a > 0 ? 4u : 5u, false);
+    }
+  } else if ((std::sscanf(step.c_str(), "keydown %c", &c) == 1 || std::sscanf(step.c_str(), "keyup %c", &c) == 1) &&
+             std::isalpha(static_cast<unsigned char>(c))) {
+    const KeySym sym = XStringToKeysym(std::string(1, char(std::tolower(c))).c_str());
+    sendKey(d, w, sym, step.rfind("keydown", 0) == 0);
+  } else if (step != "wait") {
+    std::fprintf(stderr, "orogen: warning: OROGEN_TEST_INPUT: cannot read step \"%s\"\n", step.c_str());
+  }
+  XFlush(d);
+  std::fprintf(stderr, "orogen: test input %s\n", step.c_str());
 }
 
 float Window::contentScale() const {

@@ -200,6 +200,7 @@ void WindowRenderer::setVsync(bool vsync) {
 VkCommandBuffer WindowRenderer::beginFrame() {
   lastGpuMs_ = 0.0;
   window_.applyTestResize();
+  window_.applyTestInput();
   const VkExtent2D fb = framebufferExtent(window_);
   if (fb.width == 0 || fb.height == 0) return VK_NULL_HANDLE;  // minimised: draw nothing (the caller waits)
   if (shm_) {  // endFrame() waited for the previous frame already

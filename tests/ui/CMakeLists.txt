@@ -17,6 +17,10 @@ if(TARGET orogen_ui AND TARGET orogen AND OROGEN_XVFB_RUN)
   add_test(NAME gui.resize COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_resize.sh $<TARGET_FILE:orogen>
                                    $<TARGET_FILE:gui_shot_check> ${CMAKE_CURRENT_BINARY_DIR}/gui-resize)
   set_tests_properties(gui.resize PROPERTIES LABELS gui TIMEOUT 240)
+  # Orbit, zoom, pan, F and double-click driven by real X11 input.
+  add_test(NAME gui.camera COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_camera.sh $<TARGET_FILE:orogen>
+                                   ${CMAKE_CURRENT_BINARY_DIR}/gui-camera)
+  set_tests_properties(gui.camera PROPERTIES LABELS gui TIMEOUT 300)
   # The same through the Vulkan swapchain (the path GPUs and non-X11 windows take).
   add_test(NAME gui.smoke_swapchain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_smoke.sh $<TARGET_FILE:orogen>
                                             $<TARGET_FILE:gui_shot_check> ${CMAKE_CURRENT_BINARY_DIR}/gui-smoke-sc)
