@@ -41,7 +41,7 @@ struct RenderArgs {
   bool stats = false;
   bool validate = false;
   int gpu = -1;
-  int frames = 1;
+  int frames = -1;  // -1: 1, or 10 with --stats (the first frames compile shaders and warm memory on a CPU device)
   float meshErrorPixels = 0.0f;  // 0: render::kDefaultMaxErrorPixels
 };
 
@@ -80,7 +80,8 @@ int run(const RenderArgs& a) {
   if (fs::path(a.output).extension() != ".png") return reportError(Error::usage("-o " + a.output + ": must be a .png file"));
   if (a.width < 1 || a.width > 16384) return reportError(Error::usage("--width " + std::to_string(a.width) + ": must be between 1 and 16384"));
   if (a.height < 1 || a.height > 16384) return reportError(Error::usage("--height " + std::to_string(a.height) + ": must be between 1 and 16384"));
-  if (a.frames < 1 || a.frames > 1000) return reportError(Error::usage("--frames must be between 1 and 1000"));
+  const int frames = a.frames == -1 ? (a.stats ? 10 : 1) : a.frames;
+  if (frames < 1 || frames > 1000) return reportError(Error::usage("--frames must be between 1 and 1000"));
   auto mesh = render::parseMeshResolution(a.meshResolution);
   if (!mesh) return reportError(Error::usage("--mesh-resolution " + mesh.error().message()));
   if (a.exaggeration < 0.0 || !std::isfinite(a.exaggeration) || a.exaggeration > 100.0)
@@ -142,7 +143,7 @@ int run(const RenderArgs& a) {
   req.height = std::uint32_t(a.height);
   req.view = view;
   req.mesh = *mesh;
-  req.frames = a.frames;
+  req.frames = frames;
   if (a.meshErrorPixels > 0.0f) req.maxErrorPixels = a.meshErrorPixels;
   const render::RenderResult rendered = render::renderOffscreen(**ctx, map, req);
   if (auto st = io::writeRgbaPng(a.output, int(rendered.image.width), int(rendered.image.height), rendered.image.rgba); !st) return reportError(st.error());
@@ -151,7 +152,8 @@ int run(const RenderArgs& a) {
     js.setf(std::ios::fixed);
     js.precision(2);
     js << "{\"evaluate_ms\":" << evaluateMs << ",\"mesh_ms\":" << rendered.meshMs << ",\"upload_ms\":" << rendered.uploadMs
-       << ",\"render_ms\":" << rendered.renderMs << ",\"triangles\":" << rendered.triangles
+       << ",\"render_ms\":" << rendered.renderMs << ",\"first_frame_ms\":" << rendered.firstFrameMs
+       << ",\"frames\":" << frames << ",\"triangles\":" << rendered.triangles
        << ",\"mesh_error_m\":" << rendered.meshErrorMetres << ",\"width\":" << a.width << ",\"height\":" << a.height
        << ",\"heightmap\":\"" << map.width() << "x" << map.height() << "\",\"device\":" << jsonString((*ctx)->deviceInfo().name)
        << "}";
@@ -184,7 +186,9 @@ Subcommand addRenderCommand(CLI::App& root) {
   cmd->add_flag("--stats", args->stats, "Print one JSON line: evaluate_ms, mesh_ms, render_ms, triangles, device");
   cmd->add_flag("--validate", args->validate, "Enable Vulkan validation (also OROGEN_VALIDATION=1); fails on any message");
   cmd->add_option("--gpu", args->gpu, "Vulkan device index (also OROGEN_GPU); default: prefer a discrete GPU");
-  cmd->add_option("--frames", args->frames, "Draw the frame N times and report the fastest render_ms (timing)");
+  cmd->add_option("--frames", args->frames,
+                  "Draw the frame N times and report the fastest render_ms (default 1; 10 with --stats, whose "
+                  "first_frame_ms also counts shader compilation on a CPU device)");
   cmd->add_option("--mesh-error", args->meshErrorPixels,
                   "Adaptive mesh: max geometric error in pixels of the output at each point's distance (default 0.5)");
   return {cmd, [args]() -> int {

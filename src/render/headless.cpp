@@ -35,7 +35,9 @@ RenderResult renderOffscreen(const Context& ctx, const Heightmap& map, const Ren
   for (int i = 0; i < std::max(1, request.frames); ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     ctx.submitAndWait([&](VkCommandBuffer cmd) { renderer.record(cmd, target.target(), request.view); });
-    best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (i == 0) result.firstFrameMs = ms;
+    best = std::min(best, ms);
   }
   result.renderMs = best;
   result.image.width = request.width;
