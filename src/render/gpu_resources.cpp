@@ -111,6 +111,19 @@ void GpuImage::reset() {
   memory_ = VK_NULL_HANDLE;
 }
 
+void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkAccessFlags src, VkAccessFlags dst, VkPipelineStageFlags srcStage,
+                   VkPipelineStageFlags dstStage) {
+  VkBufferMemoryBarrier b{};
+  b.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
+  b.srcAccessMask = src;
+  b.dstAccessMask = dst;
+  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.buffer = buffer;
+  b.size = VK_WHOLE_SIZE;
+  vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 1, &b, 0, nullptr);
+}
+
 void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
                      VkImageLayout to, std::uint32_t mipLevels) {
   VkImageMemoryBarrier b{};

@@ -72,6 +72,10 @@ class GpuImage {
   std::uint32_t width_ = 0, height_ = 0;
 };
 
+// Records a whole-buffer memory barrier (no queue family transfer).
+void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkAccessFlags src, VkAccessFlags dst,
+                   VkPipelineStageFlags srcStage, VkPipelineStageFlags dstStage);
+
 // Records a layout transition of all mip levels with a conservative (ALL_COMMANDS) barrier.
 void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
                      VkImageLayout to, std::uint32_t mipLevels = 1);

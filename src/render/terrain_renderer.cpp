@@ -50,19 +50,6 @@ VkShaderModule makeModule(VkDevice d, const std::uint32_t* code, std::size_t byt
   return m;
 }
 
-void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkAccessFlags src, VkAccessFlags dst, VkPipelineStageFlags srcStage,
-                   VkPipelineStageFlags dstStage) {
-  VkBufferMemoryBarrier b{};
-  b.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
-  b.srcAccessMask = src;
-  b.dstAccessMask = dst;
-  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.buffer = buffer;
-  b.size = VK_WHOLE_SIZE;
-  vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 1, &b, 0, nullptr);
-}
-
 }  // namespace
 
 TerrainRenderer::TerrainRenderer(const Context& ctx) : ctx_(ctx) {
