@@ -112,24 +112,16 @@ CameraMatrices cameraMatrices(const OrbitCamera& c, const TerrainBounds& b, floa
   return m;
 }
 
-float adaptiveErrorMetres(const OrbitCamera& camera, const TerrainBounds& b, float aspect, std::uint32_t viewportHeight,
-                          float pixels) {
-  const CameraMatrices m = cameraMatrices(camera, b, aspect);
-  const glm::vec3 nearest = glm::clamp(m.eye, b.min, b.max);
-  const float dist = std::max(glm::length(nearest - m.eye), 0.01f * b.radius());
-  const float metresPerPixel =
-      2.0f * dist * std::tan(glm::radians(std::clamp(camera.fovYDegrees, 1.0f, 170.0f)) * 0.5f) / float(std::max(viewportHeight, 1u));
-  return std::max(0.1f, pixels * metresPerPixel);
-}
-
 MeshOptions viewMeshOptions(const OrbitCamera& camera, const TerrainBounds& b, float aspect, std::uint32_t viewportHeight,
                             float pixels) {
+  const glm::vec3 eye = cameraMatrices(camera, b, aspect).eye;
+  const float fovY = glm::radians(std::clamp(camera.fovYDegrees, 1.0f, 170.0f));
   MeshOptions o;
   o.mode = MeshOptions::Mode::Adaptive;
-  o.maxErrorMetres = adaptiveErrorMetres(camera, b, aspect, viewportHeight, pixels);
-  const float fovY = glm::radians(std::clamp(camera.fovYDegrees, 1.0f, 170.0f));
   o.viewErrorPerMetre = pixels * 2.0f * std::tan(fovY * 0.5f) / float(std::max(viewportHeight, 1u));
-  const glm::vec3 eye = cameraMatrices(camera, b, aspect).eye;
+  // The least bound: the one at the terrain point nearest to the eye (never below 0.1 m).
+  const float nearest = std::max(glm::length(glm::clamp(eye, b.min, b.max) - eye), 0.01f * b.radius());
+  o.maxErrorMetres = std::max(0.1f, pixels * (2.0f * nearest * std::tan(fovY * 0.5f) / float(std::max(viewportHeight, 1u))));
   o.eyeX = eye.x;
   o.eyeY = eye.y;
   o.eyeZ = eye.z;

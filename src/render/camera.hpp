@@ -43,13 +43,9 @@ struct CameraMatrices {
 // Matrices of a resolved camera (see resolveCamera) for an aspect ratio width / height.
 CameraMatrices cameraMatrices(const OrbitCamera& camera, const TerrainBounds& bounds, float aspect);
 
-// The Adaptive mesh error (metres) that projects to at most `pixels` pixels at the terrain point nearest to
-// the eye of the resolved `camera`, for a viewport `viewportHeight` pixels tall. Never below 0.1 m.
-float adaptiveErrorMetres(const OrbitCamera& camera, const TerrainBounds& bounds, float aspect,
-                          std::uint32_t viewportHeight, float pixels);
-
-// The view-dependent Adaptive mesh for a resolved `camera`: every sample's error bound projects to at most
-// `pixels` pixels at its distance from the eye (maxErrorMetres: the bound at the nearest terrain point).
+// The view-dependent Adaptive mesh for a resolved `camera` and a viewport `viewportHeight` pixels tall: every
+// sample's error bound projects to at most `pixels` pixels at its distance from the eye (maxErrorMetres: the
+// bound at the terrain point nearest to the eye, never below 0.1 m).
 MeshOptions viewMeshOptions(const OrbitCamera& camera, const TerrainBounds& bounds, float aspect,
                             std::uint32_t viewportHeight, float pixels);
 

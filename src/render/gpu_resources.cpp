@@ -10,6 +10,18 @@ bool isDepthFormat(VkFormat f) {
          f == VK_FORMAT_D32_SFLOAT_S8_UINT || f == VK_FORMAT_X8_D24_UNORM_PACK32;
 }
 
+namespace {
+VkDeviceMemory allocateMemory(const Context& ctx, const VkMemoryRequirements& req, VkMemoryPropertyFlags props) {
+  VkMemoryAllocateInfo alloc{};
+  alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
+  alloc.allocationSize = req.size;
+  alloc.memoryTypeIndex = ctx.memoryType(req.memoryTypeBits, props);
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VK_CHECK(vkAllocateMemory(ctx.device(), &alloc, nullptr, &memory));
+  return memory;
+}
+}  // namespace
+
 GpuBuffer::GpuBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible)
     : device_(ctx.device()), size_(size) {
   VkBufferCreateInfo info{};
@@ -20,13 +32,8 @@ GpuBuffer::GpuBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags u
   VK_CHECK(vkCreateBuffer(device_, &info, nullptr, &buffer_));
   VkMemoryRequirements req;
   vkGetBufferMemoryRequirements(device_, buffer_, &req);
-  VkMemoryAllocateInfo alloc{};
-  alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-  alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = ctx.memoryType(
-      req.memoryTypeBits, hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                                      : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory_));
+  memory_ = allocateMemory(ctx, req, hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                                 : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_, 0));
   if (hostVisible) VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
 }
@@ -70,11 +77,7 @@ GpuImage::GpuImage(const Context& ctx, std::uint32_t width, std::uint32_t height
   VK_CHECK(vkCreateImage(device_, &info, nullptr, &image_));
   VkMemoryRequirements req;
   vkGetImageMemoryRequirements(device_, image_, &req);
-  VkMemoryAllocateInfo alloc{};
-  alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-  alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = ctx.memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory_));
+  memory_ = allocateMemory(ctx, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
   VkImageViewCreateInfo view{};
   view.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;

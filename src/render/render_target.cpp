@@ -101,6 +101,17 @@ void recordColorReadback(VkCommandBuffer cmd, VkImage image, VkImageLayout layou
                 VK_PIPELINE_STAGE_HOST_BIT);
 }
 
+std::vector<std::uint8_t> toRgba(const void* src, VkExtent2D extent, VkFormat format, bool opaque) {
+  const auto* p = static_cast<const std::uint8_t*>(src);
+  std::vector<std::uint8_t> out(p, p + std::size_t(extent.width) * extent.height * 4);
+  const bool bgr = format == VK_FORMAT_B8G8R8A8_UNORM || format == VK_FORMAT_B8G8R8A8_SRGB;
+  for (std::size_t i = 0; i < out.size(); i += 4) {
+    if (bgr) std::swap(out[i], out[i + 2]);
+    if (opaque) out[i + 3] = 255;
+  }
+  return out;
+}
+
 OffscreenTarget::OffscreenTarget(const Context& ctx, std::uint32_t width, std::uint32_t height, VkFormat colorFormat)
     : ctx_(ctx) {
   const VkFormat depthFormat = ctx.deviceInfo().depthFormat;
@@ -137,11 +148,7 @@ std::vector<std::uint8_t> OffscreenTarget::readback() const {
   ctx_.submitAndWait([&](VkCommandBuffer cmd) {
     recordColorReadback(cmd, color_.handle(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, pass_.extent, staging.handle());
   });
-  std::vector<std::uint8_t> out(bytes);
-  std::memcpy(out.data(), staging.mapped(), bytes);
-  if (pass_.colorFormat == VK_FORMAT_B8G8R8A8_UNORM)
-    for (std::size_t i = 0; i < out.size(); i += 4) std::swap(out[i], out[i + 2]);
-  return out;
+  return toRgba(staging.mapped(), pass_.extent, pass_.colorFormat, false);
 }
 
 }  // namespace orogen::render

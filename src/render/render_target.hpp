@@ -41,6 +41,10 @@ VkRenderPass createOverlayRenderPass(VkDevice device, VkFormat color, VkFormat d
 // barrier on the buffer. Read the buffer after the command buffer's fence.
 void recordColorReadback(VkCommandBuffer cmd, VkImage image, VkImageLayout layout, VkExtent2D extent, VkBuffer buffer);
 
+// Host copy of read-back pixels (`src`: width*height*4 bytes of an 8-bit RGBA or BGRA `format`) as RGBA8,
+// alpha 255 when `opaque` (swapchain images may leave alpha undefined).
+std::vector<std::uint8_t> toRgba(const void* src, VkExtent2D extent, VkFormat format, bool opaque);
+
 // An offscreen colour (R8G8B8A8_UNORM, or B8G8R8A8_UNORM to match a window's swapchain so the picture can be
 // copied into it without a blit) + depth image pair. After each pass the colour image is in
 // SHADER_READ_ONLY_OPTIMAL: sample it, copy it, or read it back.

@@ -251,13 +251,7 @@ bool Swapchain::endFrame(const Frame& frame, std::vector<std::uint8_t>* rgba) {
   const VkResult r = vkQueuePresentKHR(ctx_.queue(), &pi);
   if (staging) {  // the copy ran before the present in the same submission: wait for it, not for the present
     VK_CHECK(vkWaitForFences(ctx_.device(), 1, &s.fence, VK_TRUE, UINT64_MAX));
-    rgba->resize(std::size_t(ext.width) * ext.height * 4);
-    std::memcpy(rgba->data(), staging.mapped(), rgba->size());
-    const bool bgr = format_ == VK_FORMAT_B8G8R8A8_UNORM || format_ == VK_FORMAT_B8G8R8A8_SRGB;
-    for (std::size_t i = 0; i < rgba->size(); i += 4) {
-      if (bgr) std::swap((*rgba)[i], (*rgba)[i + 2]);
-      (*rgba)[i + 3] = 255;
-    }
+    *rgba = toRgba(staging.mapped(), ext, format_, true);
   }
   if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) return false;
   VK_CHECK(r);

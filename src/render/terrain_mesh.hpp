@@ -26,8 +26,8 @@ struct MeshOptions {
   enum class Mode { Adaptive, Grid, Full };
   Mode mode = Mode::Adaptive;
   int gridResolution = 0;       // Grid: samples along X, in [2, width]
-  // Adaptive: max vertical error in displayed metres; <= 0: kDefaultMaxErrorMetres. Pick it from the view
-  // with adaptiveErrorMetres() (camera.hpp) so the error stays below a fraction of a pixel.
+  // Adaptive: max vertical error in displayed metres; <= 0: kDefaultMaxErrorMetres. viewMeshOptions()
+  // (camera.hpp) picks it from the view so the error stays below a fraction of a pixel.
   float maxErrorMetres = 0.0f;
   // Adaptive, view-dependent when viewErrorPerMetre > 0 (viewMeshOptions() in camera.hpp fills these): the
   // bound at a sample is viewErrorPerMetre times its distance from the eye (world metres, camera.hpp), so it

@@ -412,11 +412,15 @@ TerrainTextures TerrainRenderer::prepareTextures(const Heightmap& map) {
   t.gradients.resize(std::size_t(textureBytes(t.width, t.height) / sizeof(std::uint16_t)));
   thread_local std::vector<float> level, next;  // scratch reused across calls on this thread
   fillGradients(map, t.gradients.data(), level, next);
+  describe(map, t);
+  return t;
+}
+
+void TerrainRenderer::describe(const Heightmap& map, TerrainTextures& t) {
   const auto [mn, mx] = std::minmax_element(map.data().begin(), map.data().end());
   t.minHeight = *mn;
   t.maxHeight = *mx;
   t.fitPoints = terrainFitPoints(map);
-  return t;
 }
 
 TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, MeshData mesh) {
@@ -442,16 +446,12 @@ TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData mesh, 
   mapWidth_ = map.width();
   mapHeight_ = map.height();
   extent_ = map.extent();
-  if (prepared) {
-    minHeight_ = prepared->minHeight;
-    maxHeight_ = prepared->maxHeight;
-    fitPoints_ = prepared->fitPoints;
-  } else {
-    const auto [mn, mx] = std::minmax_element(map.data().begin(), map.data().end());
-    minHeight_ = *mn;
-    maxHeight_ = *mx;
-    fitPoints_ = terrainFitPoints(map);
-  }
+  TerrainTextures described;  // without the gradients: those go straight into staging_ below
+  if (!prepared) describe(map, described);
+  const TerrainTextures& d = prepared ? *prepared : described;
+  minHeight_ = d.minHeight;
+  maxHeight_ = d.maxHeight;
+  fitPoints_ = d.fitPoints;
 
   const bool sameTopology = !sizeChanged && mesh.vertices == mesh_.vertices && mesh.indices == mesh_.indices;
   const VkDeviceSize texBytes = textureBytes(map.width(), map.height()) + map.sampleCount() * sizeof(float);

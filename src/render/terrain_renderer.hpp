@@ -104,6 +104,8 @@ class TerrainRenderer {
   const Pipelines& pipelinesFor(VkFormat color, VkFormat depth);
   VkPipeline createPipeline(VkRenderPass pass, bool lines);
   TerrainUploadStats upload(const Heightmap& map, MeshData mesh, const TerrainTextures* prepared);
+  // The height range and framing points of `map` into `t` (everything but the gradients).
+  static void describe(const Heightmap& map, TerrainTextures& t);
   // Writes the gradient mip chain of `map` as half floats to `out` (textureBytes() bytes; scratch reused).
   static void fillGradients(const Heightmap& map, std::uint16_t* out, std::vector<float>& level,
                             std::vector<float>& next);

@@ -164,8 +164,8 @@ void WindowRenderer::destroySoftwareTarget() {
   sw_.extent = {0, 0};
 }
 
-bool WindowRenderer::ensureSoftwareTarget(VkExtent2D extent) {
-  if (sw_.framebuffer && !(sw_.extent != extent)) return true;
+void WindowRenderer::ensureSoftwareTarget(VkExtent2D extent) {
+  if (sw_.framebuffer && !(sw_.extent != extent)) return;
   ctx_.waitIdle();
   destroySoftwareTarget();
   sw_.color = render::GpuImage(ctx_, extent.width, extent.height, VK_FORMAT_B8G8R8A8_UNORM,
@@ -185,7 +185,6 @@ bool WindowRenderer::ensureSoftwareTarget(VkExtent2D extent) {
   fb.layers = 1;
   VK_CHECK(vkCreateFramebuffer(ctx_.device(), &fb, nullptr, &sw_.framebuffer));
   sw_.extent = extent;
-  return true;
 }
 
 void WindowRenderer::setVsync(bool vsync) {
@@ -353,11 +352,7 @@ void WindowRenderer::presentSoftware(render::Image* screenshot) {
   if (screenshot) {
     screenshot->width = sw_.extent.width;
     screenshot->height = sw_.extent.height;
-    screenshot->rgba.assign(src, src + bytes);
-    for (std::size_t i = 0; i < bytes; i += 4) {
-      std::swap(screenshot->rgba[i], screenshot->rgba[i + 2]);
-      screenshot->rgba[i + 3] = 255;
-    }
+    screenshot->rgba = render::toRgba(src, sw_.extent, VK_FORMAT_B8G8R8A8_UNORM, true);
   }
 }
 

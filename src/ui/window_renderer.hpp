@@ -68,7 +68,7 @@ class WindowRenderer {
  private:
   void recordViewportBlit(VkCommandBuffer cmd, VkImage target, VkExtent2D extent, VkFormat format,
                           const ViewportBlit& blit, const float clearColor[3]);
-  bool ensureSoftwareTarget(VkExtent2D extent);
+  void ensureSoftwareTarget(VkExtent2D extent);
   void destroySoftwareTarget();
   void presentSoftware(render::Image* screenshot);
   void warmUpScaledBlit();
