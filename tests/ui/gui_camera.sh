@@ -11,10 +11,8 @@
 set -u
 BIN=$1 OUT=$2
 rm -rf "$OUT" && mkdir -p "$OUT"
-export VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json
-export OROGEN_VALIDATION=1
-export OROGEN_CONFIG_DIR="$OUT/config"
-export XDG_RUNTIME_DIR="$OUT/runtime" && mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
+. "$(dirname "$0")/gui_common.sh"
+gui_env "$OUT"
 fail() { echo "gui_camera: FAIL: $*"; exit 1; }
 # run NAME STEPS: prints the "yaw pitch distance tx ty tz" of the final camera
 run() {

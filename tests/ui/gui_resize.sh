@@ -8,10 +8,8 @@
 set -u
 BIN=$1 CHECK=$2 OUT=$3
 rm -rf "$OUT" && mkdir -p "$OUT"
-export VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json
-export OROGEN_VALIDATION=1
-export OROGEN_CONFIG_DIR="$OUT/config"
-export XDG_RUNTIME_DIR="$OUT/runtime" && mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
+. "$(dirname "$0")/gui_common.sh"
+gui_env "$OUT"
 export OROGEN_TEST_WINDOW_SIZES="900x600,1500x860,1040x720"
 timeout 180 xvfb-run -a -s "-screen 0 1600x900x24" "$BIN" --preset fbm --frames 8 --window-width 1280 \
   --window-height 800 --edit fbm.octaves=5 --screenshot "$OUT/editor.png" >"$OUT/log.txt" 2>&1
@@ -20,15 +18,7 @@ cat "$OUT/log.txt"
 fail() { echo "gui_resize: FAIL: $*"; exit 1; }
 [ "$rc" -eq 0 ] || fail "orogen exited with $rc"
 ! grep -q '^vulkan:' "$OUT/log.txt" || fail "validation messages (lines starting with vulkan:)"
-# Frames reach the window through MIT-SHM on lavapipe under X11, or through the Vulkan swapchain when
-# OROGEN_PRESENT=swapchain (ctest runs both: gui.*_swapchain).
-if [ "${OROGEN_PRESENT:-}" = swapchain ]; then
-  ! grep -q 'presenting through MIT-SHM' "$OUT/log.txt" || fail "OROGEN_PRESENT=swapchain did not use the swapchain"
-elif grep -q 'no MIT-SHM present:' "$OUT/log.txt"; then
-  echo "note: this X server/container cannot share memory with orogen; the swapchain path was tested instead"
-else
-  grep -q 'presenting through MIT-SHM' "$OUT/log.txt" || fail "lavapipe on X11 did not present through MIT-SHM"
-fi
+check_present "$OUT/log.txt"
 [ "$(grep -c '^orogen: test resize to ' "$OUT/log.txt")" -eq 3 ] || fail "the window was not resized 3 times"
 [ -s "$OUT/editor.png" ] || fail "no screenshot"
 "$CHECK" "$OUT/editor.png" 380 >"$OUT/check.txt"
