@@ -1,8 +1,5 @@
 // Swapchain smoke test (run under xvfb-run by ctest): a GLFW window, a Context with its surface, a few frames
 // of the terrain, a resize (recreate), more frames, clean shutdown with zero validation messages.
-#define GLFW_INCLUDE_VULKAN
-#include <GLFW/glfw3.h>
-
 #include <cstdio>
 #include <memory>
 
@@ -10,17 +7,13 @@
 #include "render/swapchain.hpp"
 #include "render/terrain_renderer.hpp"
 #include "render_test_util.hpp"
+#include "window_test_util.hpp"
 
 using namespace orogen;
 using namespace orogen::render;
+using orogen::render::test::framebufferSize;
 
 namespace {
-VkExtent2D framebufferSize(GLFWwindow* w) {
-  int fw = 0, fh = 0;
-  glfwGetFramebufferSize(w, &fw, &fh);
-  return {std::uint32_t(fw), std::uint32_t(fh)};
-}
-
 int drawFrames(Swapchain& sc, TerrainRenderer& r, GLFWwindow* win, int n) {
   int presented = 0;
   for (int i = 0; i < n * 4 && presented < n; ++i) {
@@ -48,13 +41,7 @@ int main() {
   if (!win) return 1;
   int result = 0;
   {
-    ContextOptions o;
-    o.validation = true;
-    std::uint32_t n = 0;
-    const char** exts = glfwGetRequiredInstanceExtensions(&n);
-    for (std::uint32_t i = 0; i < n; ++i) o.instanceExtensions.emplace_back(exts[i]);
-    o.createSurface = [win](VkInstance inst, VkSurfaceKHR* s) { return glfwCreateWindowSurface(inst, win, nullptr, s); };
-    auto ctx = Context::create(o);
+    auto ctx = test::windowContext(win);
     if (!ctx) {
       std::fprintf(stderr, "swapchain_smoke: %s\n", ctx.error().describe().c_str());
       return 1;

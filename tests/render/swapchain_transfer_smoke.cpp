@@ -3,9 +3,6 @@
 // swapchain image with a transfer (Frame::image), draws the terrain in a corner of it with the overlay pass
 // (colour LOAD from TRANSFER_DST_OPTIMAL), reads it back with endFrame(f, &rgba) and checks the pixels; a
 // resize in between (recreate), zero validation messages.
-#define GLFW_INCLUDE_VULKAN
-#include <GLFW/glfw3.h>
-
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -14,17 +11,13 @@
 #include "render/swapchain.hpp"
 #include "render/terrain_renderer.hpp"
 #include "render_test_util.hpp"
+#include "window_test_util.hpp"
 
 using namespace orogen;
 using namespace orogen::render;
+using orogen::render::test::framebufferSize;
 
 namespace {
-VkExtent2D framebufferSize(GLFWwindow* w) {
-  int fw = 0, fh = 0;
-  glfwGetFramebufferSize(w, &fw, &fh);
-  return {std::uint32_t(fw), std::uint32_t(fh)};
-}
-
 int failures = 0;
 void check(bool ok, const char* what) {
   if (!ok) {
@@ -88,13 +81,7 @@ int main() {
   GLFWwindow* win = glfwCreateWindow(160, 100, "orogen swapchain transfer smoke", nullptr, nullptr);
   if (!win) return 1;
   {
-    ContextOptions o;
-    o.validation = true;
-    std::uint32_t n = 0;
-    const char** exts = glfwGetRequiredInstanceExtensions(&n);
-    for (std::uint32_t i = 0; i < n; ++i) o.instanceExtensions.emplace_back(exts[i]);
-    o.createSurface = [win](VkInstance inst, VkSurfaceKHR* s) { return glfwCreateWindowSurface(inst, win, nullptr, s); };
-    auto ctx = Context::create(o);
+    auto ctx = test::windowContext(win);
     if (!ctx) {
       std::fprintf(stderr, "swapchain_transfer_smoke: %s\n", ctx.error().describe().c_str());
       return 1;
