@@ -353,18 +353,15 @@ Status writeObj(const MeshData& m, const fs::path& path, RowRunner* rows) {
       s.reserve(std::size_t(m.w) * 90);
       for (int x = 0; x < m.w; ++x) {
         const std::size_t i = std::size_t(r) * std::size_t(m.w) + std::size_t(x);
-        s += "v ";
-        appendFloat(s, m.positions[i * 3]);
-        s += ' ';
-        appendFloat(s, m.positions[i * 3 + 1]);
-        s += ' ';
-        appendFloat(s, m.positions[i * 3 + 2]);
-        s += "\nvn ";
-        appendFloat(s, m.normals[i * 3]);
-        s += ' ';
-        appendFloat(s, m.normals[i * 3 + 1]);
-        s += ' ';
-        appendFloat(s, m.normals[i * 3 + 2]);
+        const auto vec3 = [&](const char* tag, const float* v) {
+          s += tag;
+          for (int c = 0; c < 3; ++c) {
+            if (c) s += ' ';
+            appendFloat(s, v[c]);
+          }
+        };
+        vec3("v ", &m.positions[i * 3]);
+        vec3("\nvn ", &m.normals[i * 3]);
         s += "\nvt ";
         appendFloat(s, m.uvs[i * 2]);
         s += ' ';
