@@ -173,6 +173,10 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
   std::size_t enabledCount = 0;
   for (const Node& n : doc.nodes) enabledCount += n.enabled;
   std::size_t done = 0;
+  // Node k's run() reports progress over [k, k + 1] / enabledCount of kNodesShare; 1.0 is reported once, at
+  // the very end (after the last node's blend and mask and the stats), so 1.0 means "done".
+  constexpr float kNodesShare = 0.99f;
+  const auto progressAt = [&](std::size_t nodes) { return kNodesShare * float(nodes) / float(enabledCount); };
 
   int previous = -1;  // index of the last enabled node (the stack input)
   const auto resolve = [&](const std::string& id, bool stackDefault) -> Output {
@@ -201,7 +205,7 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
     // Replace at full weight ignores the input: a generator on top of the stack then needs no zero map.
     const bool replaces = cat == NodeCategory::Generator && blendMode == BlendMode::Replace && blendWeight == 1.0f;
     const Heightmap* inputPtr = in1.map ? in1.map.get() : nullptr;
-    rows.setProgressSpan(float(done) / float(enabledCount), float(done) / float(enabledCount));
+    rows.setProgressSpan(progressAt(done), progressAt(done));
     if (!inputPtr && (!replaces || mask.map)) inputPtr = &zeroMap();
 
     const std::uint64_t key = nodeKey(terrain, W, H, node, in1.key, in2.key, mask.key);
@@ -209,7 +213,7 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
     const bool cached = out != nullptr;
     if (!out) {
       // Progress stays monotone: buffer fills report no progress, the node's run() its own span.
-      const float spanBegin = float(done) / float(enabledCount), spanEnd = float(done + 1) / float(enabledCount);
+      const float spanBegin = progressAt(done), spanEnd = progressAt(done + 1);
       rows.setProgressSpan(spanBegin, spanBegin);
       auto field = MapPool::instance().acquire(W, H, terrain.extent(), rows);
       if (rows.cancelled()) return Error::cancelled();
@@ -240,7 +244,7 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
   }
   if (opt.cache) opt.cache->retainOnly(usedKeys);
 
-  rows.setProgressSpan(1.0f, 1.0f);  // stats: progress already at the end
+  rows.setProgressSpan(kNodesShare, kNodesShare);  // stats: no reports of their own
   if (previous < 0) zeroMap();
   result.heightmap = previous >= 0 ? outputs[std::size_t(previous)].map : zero;
   result.stats = computeStats(*result.heightmap, &rows);

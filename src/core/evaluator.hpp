@@ -43,7 +43,9 @@ class EvalCache {
 struct EvalOptions {
   int threads = 0;                     // <= 0: all hardware threads
   const CancelToken* cancel = nullptr;  // optional
-  ProgressFn progress;                 // optional, called from worker threads with [0, 1]
+  // Optional, called from worker threads with [0, 1]: rises while nodes run (node k of n within
+  // [k, k + 1] / n of 0.99), and 1.0 comes once, after the last node has finished.
+  ProgressFn progress;
   EvalCache* cache = nullptr;          // optional
   // Override the document's resolution (e.g. a fast low-resolution preview); 0 = the document's.
   int width = 0;

@@ -125,16 +125,55 @@ TEST(Cache, ChangingTheLastNodeReevaluatesOnlyIt) {
   EXPECT_EQ(cache.size(), 3u);
 }
 
-TEST(Timings, OnePerNodeNonNegative) {
-  auto r = evaluate(threeNodeStack());
-  ASSERT_TRUE(r);
-  ASSERT_EQ(r->timings.size(), 3u);
-  double sum = 0;
-  for (const auto& t : r->timings) {
-    EXPECT_GE(t.milliseconds, 0.0);
-    sum += t.milliseconds;
-  }
-  EXPECT_GE(r->totalMilliseconds, sum * 0.99);
+TEST(Timings, OnePerEnabledNodeInOrderWithCachedFlagsAndASumWithinTheTotal) {
+  // Big enough that every node does measurable work; a disabled node in the middle gets no timing.
+  Document d = oneNode("fbm", 513, 513, {"octaves=6"});
+  ASSERT_TRUE(d.addNode("perlin"));
+  d.nodes.back().enabled = false;
+  ASSERT_TRUE(d.addNode("ridged"));
+  ASSERT_TRUE(d.applySetting("ridged.blend=add"));
+  ASSERT_TRUE(d.addNode("terrace"));
+  const std::vector<std::string> ids = {"fbm", "ridged", "terrace"};
+  EvalCache cache;
+  EvalOptions opt;
+  opt.cache = &cache;
+  const auto check = [&](const EvalResult& r, const std::vector<bool>& cached, const char* what) {
+    SCOPED_TRACE(what);
+    ASSERT_EQ(r.timings.size(), ids.size()) << "one timing per enabled node";
+    double sum = 0;
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      const NodeTiming& t = r.timings[i];
+      EXPECT_EQ(t.nodeId, ids[i]) << "timing " << i << ": document order";
+      EXPECT_EQ(t.cached, cached[i]) << t.nodeId;
+      EXPECT_GE(t.milliseconds, 0.0) << t.nodeId;
+      if (!t.cached) {
+        EXPECT_GT(t.milliseconds, 0.05) << t.nodeId << " did real work at 513x513";
+      }
+      sum += t.milliseconds;
+    }
+    // The node runs are disjoint parts of the evaluation (a little slack for rounding only).
+    EXPECT_LE(sum, r.totalMilliseconds + 1e-6) << "per-node times add up to more than the whole";
+    EXPECT_GT(r.totalMilliseconds, 0.0);
+  };
+  auto first = evaluate(d, opt);
+  ASSERT_TRUE(first);
+  check(*first, {false, false, false}, "first evaluation");
+  auto again = evaluate(d, opt);
+  ASSERT_TRUE(again);
+  check(*again, {true, true, true}, "unchanged: everything from the cache");
+  ASSERT_TRUE(d.applySetting("terrace.steps=5"));
+  auto edited = evaluate(d, opt);
+  ASSERT_TRUE(edited);
+  check(*edited, {true, true, false}, "last node edited");
+  ASSERT_TRUE(d.applySetting("ridged.weight=0.4"));
+  auto middle = evaluate(d, opt);
+  ASSERT_TRUE(middle);
+  check(*middle, {true, false, false}, "middle node edited");
+  // The disabled node does not count even when enabled ones around it change; without a cache nothing is
+  // cached.
+  auto fresh = evaluate(d);
+  ASSERT_TRUE(fresh);
+  check(*fresh, {false, false, false}, "no cache");
 }
 
 TEST(Stats, BitIdenticalForAnyThreadCountAndMatchesDirectSums) {

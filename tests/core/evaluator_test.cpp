@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <mutex>
+#include <thread>
+#include <vector>
 
 namespace orogen {
 namespace {
@@ -106,13 +110,133 @@ TEST(Evaluator, CancelReturnsCancelled) {
   EXPECT_TRUE(r.error().isCancelled());
 }
 
-TEST(Evaluator, ProgressReachesOne) {
-  auto d = twoConstants(0.5, 0.25, "add");
-  std::atomic<float> last{0.0f};
-  EvalOptions opt;
-  opt.progress = [&](float p) { last.store(p); };
-  ASSERT_TRUE(evaluate(d, opt));
-  EXPECT_FLOAT_EQ(last.load(), 1.0f);
+// One log of what happened during an evaluation, in the order it happened: node runs starting and finishing
+// (seen from inside the node) and progress reports.
+struct EvalEvent {
+  enum Kind { Start, Finish, Progress } kind;
+  int node = -1;  // Start/Finish: which run (0 = the first node run)
+  float progress = 0.0f;
+};
+
+class EventLog {
+ public:
+  void add(EvalEvent e) {
+    std::lock_guard lock(mutex_);
+    events_.push_back(e);
+  }
+  int nextRun() {
+    std::lock_guard lock(mutex_);
+    return runs_++;
+  }
+  std::vector<EvalEvent> events() const {
+    std::lock_guard lock(mutex_);
+    return events_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<EvalEvent> events_;
+  int runs_ = 0;
+};
+
+// A filter (input + 0.125) that logs when its run starts and when it returns, and computes its rows in many
+// blocks that take a little time each, so the runner reports progress while it runs.
+class LoggingFilter final : public NodeType {
+ public:
+  explicit LoggingFilter(EventLog& log) : log_(log) {}
+  std::string_view type() const override { return "test-logging-filter"; }
+  std::string_view label() const override { return "Logging filter (test)"; }
+  std::string_view help() const override { return "test only"; }
+  NodeCategory category() const override { return NodeCategory::Filter; }
+  std::span<const ParamSpec> ownParams() const override { return {}; }
+  Status run(const NodeRunContext& ctx, Heightmap& out) const override {
+    const int run = log_.nextRun();
+    log_.add({EvalEvent::Start, run, 0.0f});
+    const bool ok = ctx.rows.forRows(out.height(), [&](int y0, int y1) {
+      for (int y = y0; y < y1; ++y)
+        for (int x = 0; x < out.width(); ++x) out.row(y)[x] = ctx.input->row(y)[x] + 0.125f;
+      std::this_thread::sleep_for(std::chrono::microseconds(300));
+    });
+    log_.add({EvalEvent::Finish, run, 0.0f});
+    return ok ? Status{} : Status(Error::cancelled());
+  }
+
+ private:
+  EventLog& log_;
+};
+
+Document loggingStack(const NodeType& type, int nodes) {
+  Document d;
+  d.terrain.width = 65;
+  d.terrain.height = 64;
+  for (int i = 0; i < nodes; ++i) {
+    Node n;
+    n.id = "log" + std::to_string(i);
+    n.name = n.id;
+    n.type = &type;
+    n.params = ParamSet(type.schema());
+    d.nodes.push_back(std::move(n));
+  }
+  return d;
+}
+
+TEST(Evaluator, ProgressRisesWhileNodesRunAndReachesOneOnlyAfterTheLastNode) {
+  constexpr int kNodes = 3;
+  for (const int threads : {1, 3}) {
+    SCOPED_TRACE("threads " + std::to_string(threads));
+    EventLog log;
+    const LoggingFilter type(log);
+    const Document d = loggingStack(type, kNodes);
+    EvalOptions opt;
+    opt.threads = threads;
+    opt.progress = [&](float p) { log.add({EvalEvent::Progress, -1, p}); };
+    auto r = evaluate(d, opt);
+    ASSERT_TRUE(r) << r.error().describe();
+    EXPECT_FLOAT_EQ(r->heightmap->at(7, 9), 0.375f) << "three filters ran";
+
+    const std::vector<EvalEvent> events = log.events();
+    int running = -1;        // the node run in progress, or -1
+    int finished = 0;        // node runs finished so far
+    float last = -1.0f;      // the last progress value reported
+    int ones = 0;            // reports of 1.0
+    std::vector<int> distinctPerNode(kNodes, 0);
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      const EvalEvent& e = events[i];
+      if (e.kind == EvalEvent::Start) {
+        EXPECT_EQ(running, -1) << "event " << i << ": two node runs at once";
+        EXPECT_EQ(e.node, finished) << "event " << i << ": nodes run in document order";
+        running = e.node;
+      } else if (e.kind == EvalEvent::Finish) {
+        EXPECT_EQ(e.node, running) << "event " << i;
+        running = -1;
+        ++finished;
+      } else {
+        EXPECT_GE(e.progress, 0.0f) << "event " << i;
+        EXPECT_LE(e.progress, 1.0f) << "event " << i;
+        if (threads == 1) {
+          EXPECT_GT(e.progress, last) << "event " << i << ": one thread: strictly increasing";
+        }
+        if (e.progress >= 1.0f) {
+          ++ones;
+          EXPECT_EQ(finished, kNodes) << "event " << i << ": progress reached 1 while node run " << running
+                                      << " was still running (" << finished << " of " << kNodes << " finished)";
+        } else if (running >= 0) {
+          // While node k runs, progress lies within node k's share of the whole.
+          EXPECT_GE(e.progress, float(running) / kNodes - 0.05f) << "event " << i << ", node " << running;
+          EXPECT_LE(e.progress, float(running + 1) / kNodes) << "event " << i << ", node " << running;
+          if (e.progress > last) ++distinctPerNode[std::size_t(running)];
+        }
+        last = std::max(last, e.progress);
+      }
+    }
+    EXPECT_EQ(finished, kNodes);
+    EXPECT_EQ(ones, 1) << "exactly one report of 1.0";
+    ASSERT_FALSE(events.empty());
+    EXPECT_EQ(events.back().kind, EvalEvent::Progress) << "the last event is the final progress report";
+    EXPECT_EQ(events.back().progress, 1.0f);
+    for (int k = 0; k < kNodes; ++k)
+      EXPECT_GE(distinctPerNode[std::size_t(k)], 3) << "node " << k << ": progress rose while it ran";
+  }
 }
 
 TEST(Evaluator, ResolutionOverride) {
