@@ -125,14 +125,61 @@ TEST(DiamondSquare, KeepsItsCornerSeeds) {
     EXPECT_EQ(g[std::size_t(n * n - 1)], noise::latticeRandom(L, L, 1234));
     const double bound = noise::subdivisionBound(0.6);
     for (float v : g) ASSERT_LE(std::abs(v), bound + 1e-4);
+    // The range is the grid's min and max.
+    noise::SubdivisionRange r;
+    ASSERT_TRUE(noise::subdivisionRange(g.data(), n, n, n, rows, r));
+    EXPECT_EQ(r.lo, *std::min_element(g.begin(), g.end()));
+    EXPECT_EQ(r.hi, *std::max_element(g.begin(), g.end()));
   }
-  // Through the node: corners are elevation + amplitude * seed / bound.
+  // Through the node: the corners keep their seeds' order, mapped linearly with the rest of the map.
   Document d = oneNode("diamond-square", 33, 33, {"amplitude=1", "elevation=0", "roughness=0.5"});
   const Heightmap m = eval(d);
   const std::uint64_t seed = mixSeed(d.terrain.seed, 0);
-  const float scale = float(1.0 / noise::subdivisionBound(0.5));
-  EXPECT_EQ(m.at(0, 0), 0.0f + noise::latticeRandom(0, 0, seed) * scale);
-  EXPECT_EQ(m.at(32, 32), 0.0f + noise::latticeRandom(16384, 16384, seed) * scale);
+  const float c00 = noise::latticeRandom(0, 0, seed), c11 = noise::latticeRandom(16384, 16384, seed);
+  EXPECT_EQ(m.at(0, 0) < m.at(32, 32), c00 < c11);
+}
+
+// Amplitude is the swing the user gets: the map spans elevation -/+ amplitude, for any size (2^n+1 or
+// cropped), seed, roughness and algorithm. (The old scaling divided by the worst-case bound: a swing of
+// 0.35-0.8 of this, e.g. about 0.7 x amplitude instead of 2 x amplitude at roughness 0.55.)
+TEST(DiamondSquare, SwingMatchesAmplitude) {
+  struct Size {
+    int w, h;
+  };
+  for (const char* type : {"diamond-square", "midpoint"})
+    for (Size size : {Size{65, 65}, Size{257, 257}, Size{300, 180}, Size{1025, 1025}})
+      for (std::uint32_t seed : {1u, 2u, 77u})
+        for (const char* rough : {"0.3", "0.55", "0.9"}) {
+          Document d = oneNode(type, size.w, size.h,
+                               {std::string("roughness=") + rough, "amplitude=0.3", "elevation=0.4"});
+          d.terrain.seed = seed;
+          const Heightmap m = eval(d);
+          auto [mn, mx] = minMax(m);
+          const std::string what = std::string(type) + " " + std::to_string(size.w) + "x" +
+                                   std::to_string(size.h) + " seed " + std::to_string(seed) + " roughness " +
+                                   rough;
+          EXPECT_NEAR(mx - mn, 0.6, 1e-4) << what;
+          EXPECT_NEAR(mn, 0.1, 1e-4) << what;
+          EXPECT_NEAR(mx, 0.7, 1e-4) << what;
+        }
+  // Amplitude scales the swing linearly, elevation shifts it.
+  const Heightmap a = eval(oneNode("diamond-square", 129, 129, {"amplitude=1", "elevation=0"}));
+  const Heightmap b = eval(oneNode("diamond-square", 129, 129, {"amplitude=0.25", "elevation=0.5"}));
+  for (std::size_t i = 0; i < a.sampleCount(); ++i) ASSERT_NEAR(b.data()[i], 0.5f + 0.25f * a.data()[i], 1e-6);
+  auto [mn, mx] = minMax(a);
+  EXPECT_NEAR(mn, -1.0f, 1e-5);
+  EXPECT_NEAR(mx, 1.0f, 1e-5);
+}
+
+// Fits b = s * a + t from the two extremes of a and returns the largest deviation from it.
+double affineMisfit(const std::vector<float>& a, const std::vector<float>& b) {
+  const auto [lo, hi] = std::minmax_element(a.begin(), a.end());
+  const std::size_t il = std::size_t(lo - a.begin()), ih = std::size_t(hi - a.begin());
+  const double s = (double(b[ih]) - double(b[il])) / (double(*hi) - double(*lo));
+  const double t = double(b[il]) - s * double(*lo);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(s * double(a[i]) + t - double(b[i])));
+  return worst;
 }
 
 TEST(DiamondSquare, RangeRoughnessAndAnySize) {
@@ -141,10 +188,10 @@ TEST(DiamondSquare, RangeRoughnessAndAnySize) {
     const Heightmap rough = eval(oneNode(type, 129, 129, {"roughness=0.8"}));
     for (const Heightmap* m : {&smooth, &rough}) {
       auto [mn, mx] = minMax(*m);
-      EXPECT_GE(mn, 0.0f) << type;
-      EXPECT_LE(mx, 1.0f) << type;
+      EXPECT_GE(mn, -1e-6f) << type;
+      EXPECT_LE(mx, 1.0f + 1e-6f) << type;
     }
-    // Roughness: neighbouring samples differ more.
+    // Roughness: neighbouring samples differ more (at the same swing).
     const auto meanStep = [](const Heightmap& m) {
       double s = 0;
       for (int y = 0; y < m.height(); ++y)
@@ -152,12 +199,17 @@ TEST(DiamondSquare, RangeRoughnessAndAnySize) {
       return s / double(m.sampleCount());
     };
     EXPECT_GT(meanStep(rough), 3.0 * meanStep(smooth)) << type;
-    // A non-2^n+1, non-square size is the top-left crop of the next 2^n+1 grid.
+    // A non-2^n+1, non-square size is the top-left crop of the next 2^n+1 grid (scaled to its own range).
     const Heightmap crop = eval(oneNode(type, 100, 60, {"roughness=0.8"}));
     ASSERT_EQ(crop.width(), 100);
     ASSERT_EQ(crop.height(), 60);
+    std::vector<float> full, part;
     for (int y = 0; y < 60; ++y)
-      for (int x = 0; x < 100; ++x) ASSERT_EQ(crop.at(x, y), rough.at(x, y)) << type << " " << x << "," << y;
+      for (int x = 0; x < 100; ++x) {
+        full.push_back(rough.at(x, y));
+        part.push_back(crop.at(x, y));
+      }
+    EXPECT_LT(affineMisfit(full, part), 1e-5) << type;
   }
 }
 
@@ -173,11 +225,27 @@ TEST(DiamondSquare, TileableEdgesMatch) {
 }
 
 TEST(DiamondSquare, FinerGridSharesTheCoarseGridsSamples) {
-  for (const char* type : {"diamond-square", "midpoint"}) {
-    const Heightmap coarse = eval(oneNode(type, 129, 129));
-    const Heightmap fine = eval(oneNode(type, 257, 257));
+  RowRunner rows(2);
+  for (bool diamond : {true, false}) {
+    // Raw grids: bit-identical at the shared samples.
+    noise::SubdivisionSettings s;
+    s.diamondSquare = diamond;
+    s.seed = 99;
+    std::vector<float> coarse(129 * 129), fine(257 * 257);
+    ASSERT_TRUE(noise::subdivide(s, 129, coarse.data(), rows));
+    ASSERT_TRUE(noise::subdivide(s, 257, fine.data(), rows));
     for (int y = 0; y < 129; ++y)
-      for (int x = 0; x < 129; ++x) ASSERT_EQ(coarse.at(x, y), fine.at(2 * x, 2 * y)) << type;
+      for (int x = 0; x < 129; ++x)
+        ASSERT_EQ(coarse[std::size_t(y * 129 + x)], fine[std::size_t(2 * y * 257 + 2 * x)]) << diamond;
+  }
+  // Through the nodes (each map scaled by its own range): the same heights within 0.5% of the swing.
+  for (const char* type : {"diamond-square", "midpoint"}) {
+    const Heightmap coarse = eval(oneNode(type, 257, 257));
+    const Heightmap fine = eval(oneNode(type, 1025, 1025));
+    double worst = 0.0;
+    for (int y = 0; y < 257; ++y)
+      for (int x = 0; x < 257; ++x) worst = std::max(worst, double(std::abs(coarse.at(x, y) - fine.at(4 * x, 4 * y))));
+    EXPECT_LT(worst, 0.005) << type;  // swing 1 (amplitude 0.5)
   }
 }
 

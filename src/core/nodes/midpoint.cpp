@@ -18,7 +18,7 @@ class MidpointNode final : public NodeType {
   NodeCategory category() const override { return NodeCategory::Generator; }
   std::span<const ParamSpec> ownParams() const override { return params_; }
   std::string_view notes() const override {
-    return "Like `diamond-square` but each edge midpoint averages only its edge's two endpoints (square subdivision), which shows the grid's axes more. Sizes: generated at the smallest 2^n+1 ≥ max(W, H) and cropped to the top-left W×H (not resampled). Corners keep their seeded heights; `tileable` makes 2^n+1 results seamless. Output within `elevation` ± `amplitude`.";
+    return "Like `diamond-square` but each edge midpoint averages only its edge's two endpoints (square subdivision), which shows the grid's axes more. Sizes: generated at the smallest 2^n+1 ≥ max(W, H) and cropped to the top-left W×H (not resampled). Corners keep their seeded raw heights; `tileable` makes 2^n+1 results seamless. Amplitude as for `diamond-square`: the map spans exactly `elevation` ± `amplitude` (its actual raw range is mapped onto it).";
   }
 
   Status run(const NodeRunContext& ctx, Heightmap& out) const override { return runSubdivision(ctx, false, out); }

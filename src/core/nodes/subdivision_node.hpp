@@ -1,5 +1,5 @@
 // Shared driver of the diamond-square and midpoint nodes: generates the (2^n + 1)^2 grid, crops it to the
-// requested size and maps raw values to heights (see core/noise/subdivision.hpp for the size handling).
+// requested size and maps the kept samples' raw range onto elevation ± amplitude (see core/noise/subdivision.hpp for the size handling).
 #pragma once
 
 #include "core/node.hpp"

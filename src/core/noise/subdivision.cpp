@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cstddef>
+#include <vector>
 
 #include "core/hash.hpp"
 #include "core/parallel.hpp"
@@ -45,6 +46,29 @@ double subdivisionBound(double roughness) {
     a *= roughness;
   }
   return sum;
+}
+
+bool subdivisionRange(const float* g, int stride, int w, int h, RowRunner& rows, SubdivisionRange& out) {
+  assert(w >= 1 && h >= 1 && stride >= w && "subdivisionRange: bad extent");
+  std::vector<SubdivisionRange> perRow(static_cast<std::size_t>(h));
+  if (!rows.forRows(h, [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+          const float* row = g + std::size_t(y) * std::size_t(stride);
+          float lo = row[0], hi = row[0];
+          for (int x = 1; x < w; ++x) {
+            lo = row[x] < lo ? row[x] : lo;
+            hi = row[x] > hi ? row[x] : hi;
+          }
+          perRow[std::size_t(y)] = {lo, hi};
+        }
+      }))
+    return false;
+  out = perRow[0];
+  for (const SubdivisionRange& r : perRow) {
+    out.lo = r.lo < out.lo ? r.lo : out.lo;
+    out.hi = r.hi > out.hi ? r.hi : out.hi;
+  }
+  return true;
 }
 
 bool subdivide(const SubdivisionSettings& s, int n, float* g, RowRunner& rows) {
