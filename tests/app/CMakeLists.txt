@@ -24,13 +24,15 @@ set(GEN_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 orogen_cli_test(generate_png_stats 0
                 "^\\{\"width\":65,\"height\":65,\"threads\":1,\"evaluate_ms\":[0-9.]+,\"export_ms\":[0-9.]+,\"min\":[0-9.e+-]+,\"max\":[0-9.e+-]+,\"mean\":[0-9.e+-]+\\}$"
                 --lines 1 -- ${O} generate --preset fbm --size 65 --threads 1 --stats -o ${GEN_OUT}/fbm.png)
-orogen_cli_test(generate_set_by_id 0 "^$" -- ${O} generate --preset fbm --size 33 --set fbm.octaves=8 -o ${GEN_OUT}/o8.png)
-orogen_cli_test(generate_set_by_name 0 "^$" -- ${O} generate --preset alpine --size 33 --set Ridges.octaves=3 -o ${GEN_OUT}/a.exr)
+# These check the output (generate_checks.sh): the heights, sizes, bytes and project contents, not the exit code.
+set(GEN_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/generate_checks.sh ${O} ${GEN_OUT} ${GEN_DATA})
+orogen_cli_test(generate_set_by_id 0 "^ok$" -- ${GEN_CHECKS} set_by_id)
+orogen_cli_test(generate_set_by_name 0 "^ok$" -- ${GEN_CHECKS} set_by_name)
 orogen_cli_test(generate_every_format 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_formats.sh ${O} ${GEN_OUT})
 orogen_cli_test(generate_engine_size_warning 0 "^warning: 1000 is not an Unreal landscape size \\(nearest: 505 or 1009\\)"
                 -- ${O} generate --preset fbm --size 1000 --save-project ${GEN_OUT}/w.xml)
-orogen_cli_test(generate_engine_preset_size 0 "^$" -- ${O} generate --preset fbm --size unity-33 -o ${GEN_OUT}/u.r16 --big-endian)
-orogen_cli_test(generate_project_file 0 "^$" -- ${O} generate ${GEN_DATA}/two_nodes.xml -o ${GEN_OUT}/p.png)
+orogen_cli_test(generate_engine_preset_size 0 "^ok$" -- ${GEN_CHECKS} engine_preset_size)
+orogen_cli_test(generate_project_file 0 "^ok$" -- ${GEN_CHECKS} project_file)
 orogen_cli_test(generate_unknown_extension 2 "^error: -o .*x\\.bmp: unknown output extension '\\.bmp' \\(known: \\.png" --lines 1
                 -- ${O} generate --preset fbm --size 33 -o ${GEN_OUT}/x.bmp)
 orogen_cli_test(generate_bad_set_value 2 "^error: --set fbm.octaves=99: node 'fbm': parameter 'octaves': value 99 is out of range" --lines 1
@@ -58,9 +60,15 @@ orogen_cli_test(generate_malformed_project 1 "^error: .*malformed\\.xml:4: malfo
                 -- ${O} generate ${GEN_DATA}/malformed.xml -o ${GEN_OUT}/x.png)
 orogen_cli_test(generate_unknown_node_type 1 "^error: .*unknown_type\\.xml:4: node 'hills': unknown node type 'fractal' \\(known: " --lines 1
                 -- ${O} generate ${GEN_DATA}/unknown_type.xml -o ${GEN_OUT}/x.png)
-# Unwritable output: exit 1, one line, and nothing (not even a temporary file) is left behind.
+# Unwritable output: exit 1, one line, and nothing (not even a temporary file) is left behind where the write
+# was aimed (generate_unwritable.sh: targets that fail for root too).
 orogen_cli_test(generate_unwritable_folder 1 "^error: -o /nonexistent-orogen/x\\.png: folder /nonexistent-orogen does not exist$" --lines 1
                 -- ${O} generate --preset fbm --size 33 -o /nonexistent-orogen/x.png)
-orogen_cli_test(generate_unwritable_leaves_nothing 0 "^rc=1 left=0$"
+orogen_cli_test(generate_unwritable_leaves_nothing 0 "^ok$"
                 -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_unwritable.sh ${O} ${GEN_OUT})
+# Known bug (issue 11 report): when a heightmap's sidecar cannot be written, exportHeightmap has already
+# written the heightmap and the CLI does not remove it (x.png stays). Enable when fixed.
+orogen_cli_test(generate_sidecar_failure_leaves_nothing 0 "^ok$"
+                -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_unwritable.sh ${O} ${GEN_OUT}/strict --strict-sidecar)
+set_tests_properties(cli.generate_sidecar_failure_leaves_nothing PROPERTIES DISABLED TRUE)
 orogen_cli_test(generate_help_lists_flags 0 "--normal-map" -- ${O} generate --help)
