@@ -1,6 +1,7 @@
 #include "io/export.hpp"
 
 #include <gtest/gtest.h>
+#include <png.h>  // decodes the normal maps' three channels (orogen_io links libpng)
 #include <tiny_gltf.h>
 #include <unistd.h>
 
@@ -197,26 +198,76 @@ TEST_F(Export, RangeNormalisationClipsAndWarns) {
   EXPECT_NEAR(back->at(0, 0), 0.5f, 1.0 / 65535.0);
 }
 
+// An 8-bit RGB PNG decoded with libpng's simplified API: all three channels, row-major.
+struct RgbImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> px;
+  int at(int x, int y, int c) const { return px[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 3 + std::size_t(c)]; }
+};
+
+RgbImage readRgbPng(const fs::path& path) {
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  RgbImage out;
+  if (!png_image_begin_read_from_file(&img, path.c_str())) {
+    ADD_FAILURE() << path << ": " << img.message;
+    return out;
+  }
+  EXPECT_EQ(img.format & PNG_FORMAT_FLAG_COLOR, PNG_FORMAT_FLAG_COLOR) << path << ": not a colour PNG";
+  EXPECT_EQ(img.format & PNG_FORMAT_FLAG_ALPHA, 0u) << path << ": has alpha";
+  img.format = PNG_FORMAT_RGB;
+  out.width = int(img.width);
+  out.height = int(img.height);
+  out.px.resize(PNG_IMAGE_SIZE(img));
+  if (!png_image_finish_read(&img, nullptr, out.px.data(), 0, nullptr)) {
+    ADD_FAILURE() << path << ": " << img.message;
+    png_image_free(&img);
+    out = {};
+  }
+  return out;
+}
+
 TEST_F(Export, NormalMapConventions) {
-  // Heights rise to the east and to the north.
+  // Heights rise to the east and to the north: normals face west, south (world +Z) and up.
   Heightmap m(17, 17, WorldExtent{160.0, 100.0});
   for (int y = 0; y < 17; ++y)
     for (int x = 0; x < 17; ++x) m.at(x, y) = 0.01f * float(x) + 0.02f * float(16 - y);
   ASSERT_TRUE(exportNormalMap(m, dir / "gl.png", NormalConvention::OpenGl));
   ASSERT_TRUE(exportNormalMap(m, dir / "dx.png", NormalConvention::DirectX));
   EXPECT_EQ(sidecar(dir / "gl.png")["convention"], "opengl");
-  // Read the RGB back through the OpenImageIO module (importHeightmap gives channel 0 only), so check the
-  // file header and compare against the expected encoding through a small decode of channel 0 (R).
-  ImageLoadRequest req;
-  req.path = (dir / "gl.png").string();
-  auto r = importHeightmap(req);
-  ASSERT_TRUE(r);
-  const Normal n = normalAt(m, 8, 8);
-  EXPECT_LT(n[0], 0.0f);  // faces west (downhill)
-  EXPECT_NEAR(r->at(8, 8) * 255.0f, std::round((n[0] * 0.5f + 0.5f) * 255.0f), 0.51f);
-  const std::string gl = slurp(dir / "gl.png"), dx = slurp(dir / "dx.png");
-  EXPECT_EQ(int(gl[25]), 2);  // RGB
-  EXPECT_NE(gl, dx);
+  EXPECT_EQ(sidecar(dir / "dx.png")["convention"], "directx");
+  const RgbImage gl = readRgbPng(dir / "gl.png"), dx = readRgbPng(dir / "dx.png");
+  ASSERT_EQ(gl.width, 17);
+  ASSERT_EQ(gl.height, 17);
+  ASSERT_EQ(dx.width, 17);
+  ASSERT_EQ(dx.height, 17);
+  const auto encode = [](float v) { return std::round((v * 0.5f + 0.5f) * 255.0f); };
+  const auto decode = [](int c) { return float(c) / 255.0f * 2.0f - 1.0f; };
+  for (int y = 0; y < 17; ++y)
+    for (int x = 0; x < 17; ++x) {
+      SCOPED_TRACE("pixel " + std::to_string(x) + "," + std::to_string(y));
+      const Normal n = normalAt(m, x, y);  // world: +X east, +Y up, +Z south
+      // R = east and B = up in both conventions; G = north (-Z) in OpenGL, south (+Z) in DirectX.
+      EXPECT_NEAR(gl.at(x, y, 0), encode(n[0]), 0.51);
+      EXPECT_NEAR(gl.at(x, y, 1), encode(-n[2]), 0.51);
+      EXPECT_NEAR(gl.at(x, y, 2), encode(n[1]), 0.51);
+      EXPECT_NEAR(dx.at(x, y, 0), encode(n[0]), 0.51);
+      EXPECT_NEAR(dx.at(x, y, 1), encode(n[2]), 0.51);
+      EXPECT_NEAR(dx.at(x, y, 2), encode(n[1]), 0.51);
+      EXPECT_EQ(gl.at(x, y, 0), dx.at(x, y, 0)) << "red is the same in both";
+      EXPECT_EQ(gl.at(x, y, 2), dx.at(x, y, 2)) << "blue is the same in both";
+      EXPECT_NEAR(gl.at(x, y, 1) + dx.at(x, y, 1), 255, 1) << "green flips between the conventions";
+      // The decoded vectors are unit normals facing west, up, and south (OpenGL green down, DirectX up).
+      for (const RgbImage* img : {&gl, &dx}) {
+        const float r = decode(img->at(x, y, 0)), g = decode(img->at(x, y, 1)), b = decode(img->at(x, y, 2));
+        EXPECT_NEAR(std::sqrt(r * r + g * g + b * b), 1.0f, 0.02f);
+        EXPECT_LT(r, -0.05f) << "faces west";
+        EXPECT_GT(b, 0.5f) << "faces up";
+      }
+      EXPECT_LT(gl.at(x, y, 1), 128 - 10) << "OpenGL green: the normal points away from north";
+      EXPECT_GT(dx.at(x, y, 1), 128 + 10) << "DirectX green: the normal points south";
+      if (HasFailure()) return;  // one pixel's report is enough
+    }
   EXPECT_FALSE(exportNormalMap(m, dir / "n.tif"));
 }
 
