@@ -1,14 +1,14 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="1">
-  <terrain width="1025" height="1025" size-m="8000" max-height-m="900" seed="1"/>
+  <terrain width="1025" height="1025" size-m="8000" max-height-m="1300" seed="1"/>
   <node id="ridges" type="simplex" name="Warped ridges" enabled="true">
     <param key="fractal" value="ridged"/>
     <param key="octaves" value="6"/>
     <param key="frequency" value="0.35"/>
     <param key="lacunarity" value="2"/>
     <param key="persistence" value="0.5"/>
-    <param key="amplitude" value="0.5"/>
-    <param key="elevation" value="0.5"/>
+    <param key="amplitude" value="0.35"/>
+    <param key="elevation" value="0.4"/>
     <param key="warp" value="900"/>
     <param key="warp_frequency" value="0.25"/>
     <param key="offset_x" value="0"/>
@@ -19,7 +19,7 @@
   </node>
   <node id="canyons" type="invert" name="Canyons" enabled="true"/>
   <node id="strata" type="quantise" name="Strata" enabled="true">
-    <param key="step" value="0.07"/>
+    <param key="step" value="0.049"/>
     <param key="offset" value="0"/>
   </node>
   <node id="soften" type="blur" name="Soften ledges" enabled="true">

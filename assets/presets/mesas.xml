@@ -1,11 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="1">
-  <terrain width="1025" height="1025" size-m="10000" max-height-m="700" seed="1"/>
+  <terrain width="1025" height="1025" size-m="10000" max-height-m="980" seed="1"/>
   <node id="plateaus" type="voronoi" name="Plateaus" enabled="true">
     <param key="mode" value="plateaus"/>
     <param key="cells" value="36"/>
     <param key="min_radius" value="500"/>
-    <param key="amplitude" value="0.7"/>
+    <param key="amplitude" value="0.5"/>
     <param key="elevation" value="0.1"/>
     <param key="seed" value="0"/>
     <param key="blend" value="replace"/>
@@ -22,7 +22,7 @@
     <param key="offset_y" value="0"/>
     <param key="seed" value="0"/>
     <param key="blend" value="add"/>
-    <param key="weight" value="0.25"/>
+    <param key="weight" value="0.18"/>
   </node>
   <node id="steps" type="terrace" name="Terraces" enabled="true">
     <param key="steps" value="7"/>

@@ -1,11 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="1">
-  <terrain width="1025" height="1025" size-m="10000" max-height-m="1500" seed="1"/>
+  <terrain width="1025" height="1025" size-m="6000" max-height-m="1800" seed="1"/>
   <node id="midpoint" type="midpoint" name="Midpoint displacement" enabled="true">
     <param key="roughness" value="0.55"/>
     <param key="tileable" value="false"/>
-    <param key="amplitude" value="0.5"/>
-    <param key="elevation" value="0.5"/>
+    <param key="amplitude" value="0.42"/>
+    <param key="elevation" value="0.42"/>
     <param key="seed" value="0"/>
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>

@@ -1,10 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="1">
-  <terrain width="1025" height="1025" size-m="10000" max-height-m="1500" seed="1"/>
+  <terrain width="1025" height="1025" size-m="10000" max-height-m="2000" seed="1"/>
   <node id="perlin" type="perlin" name="Perlin" enabled="true">
     <param key="frequency" value="0.4"/>
-    <param key="amplitude" value="0.5"/>
-    <param key="elevation" value="0.5"/>
+    <param key="amplitude" value="0.3"/>
+    <param key="elevation" value="0.38"/>
     <param key="offset_x" value="0"/>
     <param key="offset_y" value="0"/>
     <param key="seed" value="0"/>

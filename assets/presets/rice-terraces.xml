@@ -1,13 +1,13 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="1">
-  <terrain width="1025" height="1025" size-m="3000" max-height-m="400" seed="1"/>
+  <terrain width="1025" height="1025" size-m="3000" max-height-m="800" seed="1"/>
   <node id="slopes" type="fbm" name="Slopes" enabled="true">
     <param key="octaves" value="5"/>
     <param key="frequency" value="0.5"/>
     <param key="lacunarity" value="2"/>
     <param key="persistence" value="0.5"/>
-    <param key="amplitude" value="0.9"/>
-    <param key="elevation" value="0.5"/>
+    <param key="amplitude" value="0.6"/>
+    <param key="elevation" value="0.4"/>
     <param key="offset_x" value="0"/>
     <param key="offset_y" value="0"/>
     <param key="seed" value="0"/>
@@ -15,7 +15,7 @@
     <param key="weight" value="1"/>
   </node>
   <node id="paddies" type="terrace" name="Paddies" enabled="true">
-    <param key="steps" value="24"/>
+    <param key="steps" value="14"/>
     <param key="smoothness" value="0.15"/>
     <param key="uneven" value="0"/>
     <param key="seed" value="0"/>

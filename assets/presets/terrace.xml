@@ -1,13 +1,13 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="1">
-  <terrain width="1025" height="1025" size-m="10000" max-height-m="1000" seed="1"/>
+  <terrain width="1025" height="1025" size-m="4000" max-height-m="2500" seed="1"/>
   <node id="base" type="fbm" name="Base" enabled="true">
-    <param key="octaves" value="5"/>
-    <param key="frequency" value="0.3"/>
+    <param key="octaves" value="4"/>
+    <param key="frequency" value="0.35"/>
     <param key="lacunarity" value="2"/>
     <param key="persistence" value="0.5"/>
     <param key="amplitude" value="0.5"/>
-    <param key="elevation" value="0.5"/>
+    <param key="elevation" value="0.35"/>
     <param key="offset_x" value="0"/>
     <param key="offset_y" value="0"/>
     <param key="seed" value="0"/>
@@ -15,8 +15,8 @@
     <param key="weight" value="1"/>
   </node>
   <node id="terrace" type="terrace" name="Terrace" enabled="true">
-    <param key="steps" value="8"/>
-    <param key="smoothness" value="0.25"/>
+    <param key="steps" value="6"/>
+    <param key="smoothness" value="0.12"/>
     <param key="uneven" value="0"/>
     <param key="seed" value="0"/>
   </node>
