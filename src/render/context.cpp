@@ -80,6 +80,16 @@ std::string DeviceInfo::apiVersionString() const {
 int Context::validationMessageCount() { return gValidationMessages.load(); }
 
 Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) {
+  // The boundary of the renderer's error scheme for the Context: Vulkan failures (VulkanError) become an
+  // Error here; whatever was created before is destroyed by its owner (ctx) during unwinding.
+  try {
+    return createImpl(options);
+  } catch (const VulkanError& e) {
+    return Error(e.what());
+  }
+}
+
+Result<std::unique_ptr<Context>> Context::createImpl(const ContextOptions& options) {
   std::unique_ptr<Context> ctx(new Context());
   const auto log = options.log ? options.log : [](const std::string& s) { std::cerr << "orogen: " << s << "\n"; };
   ctx->validation_ = options.validation || envFlag("OROGEN_VALIDATION");
@@ -119,26 +129,35 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   ici.ppEnabledLayerNames = layers.data();
   VkDebugUtilsMessengerCreateInfoEXT dbg = messengerInfo();
   if (ctx->validation_) ici.pNext = &dbg;  // also covers vkCreateInstance / vkDestroyInstance
-  const VkResult ir = vkCreateInstance(&ici, nullptr, &ctx->instance_);
+  VkInstance instance = VK_NULL_HANDLE;
+  const VkResult ir = tryCreate("vkCreateInstance", [&] { return vkCreateInstance(&ici, nullptr, &instance); },
+                                VK_ERROR_INITIALIZATION_FAILED);
   if (ir == VK_ERROR_INCOMPATIBLE_DRIVER) return Error(kNoDriverHint);
   if (ir == VK_ERROR_EXTENSION_NOT_PRESENT)
     return Error("the Vulkan driver lacks an instance extension this program needs (window system support?)");
   if (ir != VK_SUCCESS) return Error(std::string("vkCreateInstance failed: ") + vkResultName(ir));
+  ctx->instance_ = UniqueInstance(nullptr, instance);
   if (ctx->validation_) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(ctx->instance_, "vkCreateDebugUtilsMessengerEXT"));
-    if (create) VK_CHECK(create(ctx->instance_, &dbg, nullptr, &ctx->messenger_));
+        vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+    if (create)
+      ctx->messenger_ = createHandle<UniqueDebugMessenger>(
+          instance, "vkCreateDebugUtilsMessengerEXT",
+          [&](VkDebugUtilsMessengerEXT* out) { return create(instance, &dbg, nullptr, out); });
   }
   if (options.createSurface) {
-    const VkResult sr = options.createSurface(ctx->instance_, &ctx->surface_);
+    VkSurfaceKHR surface = VK_NULL_HANDLE;
+    const VkResult sr = tryCreate("window surface", [&] { return options.createSurface(instance, &surface); },
+                                  VK_ERROR_INITIALIZATION_FAILED);
     if (sr != VK_SUCCESS) return Error(std::string("could not create a window surface: ") + vkResultName(sr));
+    ctx->surface_ = UniqueSurface(instance, surface);
   }
 
   // ---- physical device
   std::uint32_t count = 0;
-  vkEnumeratePhysicalDevices(ctx->instance_, &count, nullptr);
+  vkEnumeratePhysicalDevices(instance, &count, nullptr);
   std::vector<VkPhysicalDevice> devices(count);
-  if (count) vkEnumeratePhysicalDevices(ctx->instance_, &count, devices.data());
+  if (count) vkEnumeratePhysicalDevices(instance, &count, devices.data());
   if (devices.empty()) return Error(kNoDriverHint);
 
   int wanted = options.gpuIndex;
@@ -161,7 +180,7 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   };
   std::vector<Candidate> ok;
   std::string reasons;
-  const bool wantSwapchain = ctx->surface_ != VK_NULL_HANDLE;
+  const bool wantSwapchain = bool(ctx->surface_);
   for (int i = 0; i < int(devices.size()); ++i) {
     if (wanted >= 0 && i != wanted) continue;
     VkPhysicalDeviceProperties p;
@@ -182,7 +201,7 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
         if (!(qs[q].queueFlags & VK_QUEUE_GRAPHICS_BIT)) continue;
         if (wantSwapchain) {
           VkBool32 present = VK_FALSE;
-          vkGetPhysicalDeviceSurfaceSupportKHR(devices[i], q, ctx->surface_, &present);
+          vkGetPhysicalDeviceSurfaceSupportKHR(devices[i], q, ctx->surface_.get(), &present);
           if (!present) continue;
         }
         family = q;
@@ -242,44 +261,30 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   dci.pEnabledFeatures = &features;
   dci.enabledExtensionCount = std::uint32_t(devExt.size());
   dci.ppEnabledExtensionNames = devExt.data();
-  const VkResult dr = vkCreateDevice(ctx->physical_, &dci, nullptr, &ctx->device_);
-  if (dr != VK_SUCCESS) return Error(std::string("vkCreateDevice failed: ") + vkResultName(dr));
-  vkGetDeviceQueue(ctx->device_, ctx->queueFamily_, 0, &ctx->queue_);
+  ctx->device_ = createHandle<UniqueDevice>(
+      nullptr, "vkCreateDevice", [&](VkDevice* out) { return vkCreateDevice(ctx->physical_, &dci, nullptr, out); },
+      VK_ERROR_INITIALIZATION_FAILED);
+  const VkDevice device = ctx->device_.get();
+  vkGetDeviceQueue(device, ctx->queueFamily_, 0, &ctx->queue_);
   VkCommandPoolCreateInfo pci{};
   pci.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO;
   pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   pci.queueFamilyIndex = ctx->queueFamily_;
-  VK_CHECK(vkCreateCommandPool(ctx->device_, &pci, nullptr, &ctx->pool_));
+  ctx->pool_ = createDeviceHandle<UniqueCommandPool>(device, vkCreateCommandPool, pci, "vkCreateCommandPool (context)");
   return ctx;
 }
 
 Context::~Context() {
-  if (device_) {
-    vkDeviceWaitIdle(device_);
-    if (pool_) vkDestroyCommandPool(device_, pool_, nullptr);
-    vkDestroyDevice(device_, nullptr);
-  }
-  if (instance_) {
-    if (surface_) vkDestroySurfaceKHR(instance_, surface_, nullptr);
-    if (messenger_) {
-      auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-          vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-      if (destroy) destroy(instance_, messenger_, nullptr);
-    }
-    vkDestroyInstance(instance_, nullptr);
-  }
+  // The members destroy themselves (pool, device, surface, messenger, instance); only wait for the GPU here.
+  if (device_) vkDeviceWaitIdle(device_.get());
 }
 
 void Context::waitIdle() const { VK_CHECK(vkQueueWaitIdle(queue_)); }
 
 void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) const {
-  VkCommandBufferAllocateInfo ai{};
-  ai.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
-  ai.commandPool = pool_;
-  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  ai.commandBufferCount = 1;
-  VkCommandBuffer cmd = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateCommandBuffers(device_, &ai, &cmd));
+  const VkDevice device = device_.get();
+  const UniqueCommandBuffer owned = allocateCommandBuffer(device, pool_.get(), "vkAllocateCommandBuffers (submitAndWait)");
+  const VkCommandBuffer cmd = owned.get();
   VkCommandBufferBeginInfo bi{};
   bi.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
@@ -288,17 +293,13 @@ void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) 
   VK_CHECK(vkEndCommandBuffer(cmd));
   VkFenceCreateInfo fi{};
   fi.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
-  VkFence fence = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateFence(device_, &fi, nullptr, &fence));
+  const UniqueFence fence = createDeviceHandle<UniqueFence>(device, vkCreateFence, fi, "vkCreateFence (submitAndWait)");
   VkSubmitInfo si{};
   si.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
   si.commandBufferCount = 1;
   si.pCommandBuffers = &cmd;
-  const VkResult r = vkQueueSubmit(queue_, 1, &si, fence);
-  const VkResult w = r == VK_SUCCESS ? vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX) : r;
-  vkDestroyFence(device_, fence, nullptr);
-  vkFreeCommandBuffers(device_, pool_, 1, &cmd);
-  VK_CHECK(w);
+  VK_CHECK(vkQueueSubmit(queue_, 1, &si, fence.get()));
+  VK_CHECK(vkWaitForFences(device, 1, fence.address(), VK_TRUE, UINT64_MAX));
 }
 
 std::uint32_t Context::memoryType(std::uint32_t typeBits, VkMemoryPropertyFlags props) const {

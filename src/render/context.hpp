@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "render/vk_handle.hpp"
 
 namespace orogen::render {
 
@@ -50,19 +51,21 @@ struct DeviceInfo {
 
 class Context {
  public:
-  // Errors: no driver ("install mesa-vulkan-drivers"), no suitable GPU (with reasons), --gpu out of range.
+  // Errors: no driver ("install mesa-vulkan-drivers"), no suitable GPU (with reasons), --gpu out of range,
+  // and any Vulkan failure while creating it (one line naming the step). Never throws: everything created
+  // before a failure is destroyed again (vk_handle.hpp).
   static Result<std::unique_ptr<Context>> create(const ContextOptions& options = {});
   ~Context();
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
 
-  VkInstance instance() const { return instance_; }
+  VkInstance instance() const { return instance_.get(); }
   VkPhysicalDevice physicalDevice() const { return physical_; }
-  VkDevice device() const { return device_; }
+  VkDevice device() const { return device_.get(); }
   VkQueue queue() const { return queue_; }                  // graphics + transfer (+ present if a surface)
   std::uint32_t queueFamily() const { return queueFamily_; }
-  VkSurfaceKHR surface() const { return surface_; }          // VK_NULL_HANDLE when headless
-  VkCommandPool commandPool() const { return pool_; }        // RESET_COMMAND_BUFFER allowed
+  VkSurfaceKHR surface() const { return surface_.get(); }    // VK_NULL_HANDLE when headless
+  VkCommandPool commandPool() const { return pool_.get(); }  // RESET_COMMAND_BUFFER allowed
   const DeviceInfo& deviceInfo() const { return info_; }
   bool validationEnabled() const { return validation_; }
 
@@ -78,14 +81,17 @@ class Context {
 
  private:
   Context() = default;
-  VkInstance instance_ = VK_NULL_HANDLE;
-  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
-  VkSurfaceKHR surface_ = VK_NULL_HANDLE;
+  static Result<std::unique_ptr<Context>> createImpl(const ContextOptions& options);
+  // Declaration order is destruction order reversed: the pool before the device, the device before the
+  // surface and the messenger, those before the instance.
+  UniqueInstance instance_;
+  UniqueDebugMessenger messenger_;
+  UniqueSurface surface_;
   VkPhysicalDevice physical_ = VK_NULL_HANDLE;
-  VkDevice device_ = VK_NULL_HANDLE;
+  UniqueDevice device_;
   VkQueue queue_ = VK_NULL_HANDLE;
   std::uint32_t queueFamily_ = 0;
-  VkCommandPool pool_ = VK_NULL_HANDLE;
+  UniqueCommandPool pool_;
   DeviceInfo info_;
   bool validation_ = false;
   VkPhysicalDeviceMemoryProperties memory_{};

@@ -11,39 +11,41 @@ bool isDepthFormat(VkFormat f) {
 }
 
 namespace {
-VkDeviceMemory allocateMemory(const Context& ctx, const VkMemoryRequirements& req, VkMemoryPropertyFlags props) {
+UniqueDeviceMemory allocateMemory(const Context& ctx, const VkMemoryRequirements& req, VkMemoryPropertyFlags props,
+                                  const char* what, const std::source_location& loc) {
   VkMemoryAllocateInfo alloc{};
   alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
   alloc.allocationSize = req.size;
   alloc.memoryTypeIndex = ctx.memoryType(req.memoryTypeBits, props);
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateMemory(ctx.device(), &alloc, nullptr, &memory));
-  return memory;
+  return createDeviceHandle<UniqueDeviceMemory>(ctx.device(), vkAllocateMemory, alloc, what, loc);
 }
 }  // namespace
 
-GpuBuffer::GpuBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible)
-    : device_(ctx.device()), size_(size) {
+GpuBuffer::GpuBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible,
+                     std::source_location loc)
+    : size_(size) {
+  const VkDevice device = ctx.device();
   VkBufferCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
   info.size = size;
   info.usage = usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  VK_CHECK(vkCreateBuffer(device_, &info, nullptr, &buffer_));
+  buffer_ = createDeviceHandle<UniqueBuffer>(device, vkCreateBuffer, info, "vkCreateBuffer", loc);
   VkMemoryRequirements req;
-  vkGetBufferMemoryRequirements(device_, buffer_, &req);
-  memory_ = allocateMemory(ctx, req, hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                                                 : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_, 0));
-  if (hostVisible) VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
+  vkGetBufferMemoryRequirements(device, buffer_.get(), &req);
+  memory_ = allocateMemory(ctx, req,
+                           hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                       : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+                           "vkAllocateMemory (buffer)", loc);
+  VK_CHECK(vkBindBufferMemory(device, buffer_.get(), memory_.get(), 0));
+  if (hostVisible) VK_CHECK(vkMapMemory(device, memory_.get(), 0, VK_WHOLE_SIZE, 0, &mapped_));
 }
 
 GpuBuffer& GpuBuffer::operator=(GpuBuffer&& o) noexcept {
   if (this != &o) {
     reset();
-    device_ = std::exchange(o.device_, VK_NULL_HANDLE);
-    buffer_ = std::exchange(o.buffer_, VK_NULL_HANDLE);
-    memory_ = std::exchange(o.memory_, VK_NULL_HANDLE);
+    memory_ = std::move(o.memory_);
+    buffer_ = std::move(o.buffer_);
     size_ = std::exchange(o.size_, 0);
     mapped_ = std::exchange(o.mapped_, nullptr);
   }
@@ -51,17 +53,16 @@ GpuBuffer& GpuBuffer::operator=(GpuBuffer&& o) noexcept {
 }
 
 void GpuBuffer::reset() {
-  if (buffer_) vkDestroyBuffer(device_, buffer_, nullptr);
-  if (memory_) vkFreeMemory(device_, memory_, nullptr);
-  buffer_ = VK_NULL_HANDLE;
-  memory_ = VK_NULL_HANDLE;
+  buffer_.reset();
+  memory_.reset();  // unmaps
   mapped_ = nullptr;
   size_ = 0;
 }
 
 GpuImage::GpuImage(const Context& ctx, std::uint32_t width, std::uint32_t height, VkFormat format,
-                   VkImageUsageFlags usage, std::uint32_t mipLevels)
-    : mipLevels_(mipLevels), device_(ctx.device()), format_(format), width_(width), height_(height) {
+                   VkImageUsageFlags usage, std::uint32_t mipLevels, std::source_location loc)
+    : mipLevels_(mipLevels), format_(format), width_(width), height_(height) {
+  const VkDevice device = ctx.device();
   VkImageCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO;
   info.imageType = VK_IMAGE_TYPE_2D;
@@ -74,29 +75,28 @@ GpuImage::GpuImage(const Context& ctx, std::uint32_t width, std::uint32_t height
   info.usage = usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VK_CHECK(vkCreateImage(device_, &info, nullptr, &image_));
+  image_ = createDeviceHandle<UniqueImage>(device, vkCreateImage, info, "vkCreateImage", loc);
   VkMemoryRequirements req;
-  vkGetImageMemoryRequirements(device_, image_, &req);
-  memory_ = allocateMemory(ctx, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
+  vkGetImageMemoryRequirements(device, image_.get(), &req);
+  memory_ = allocateMemory(ctx, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, "vkAllocateMemory (image)", loc);
+  VK_CHECK(vkBindImageMemory(device, image_.get(), memory_.get(), 0));
   VkImageViewCreateInfo view{};
   view.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;
-  view.image = image_;
+  view.image = image_.get();
   view.viewType = VK_IMAGE_VIEW_TYPE_2D;
   view.format = format;
   view.subresourceRange = {
       static_cast<VkImageAspectFlags>(isDepthFormat(format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT),
       0, mipLevels, 0, 1};
-  VK_CHECK(vkCreateImageView(device_, &view, nullptr, &view_));
+  view_ = createDeviceHandle<UniqueImageView>(device, vkCreateImageView, view, "vkCreateImageView (image)", loc);
 }
 
 GpuImage& GpuImage::operator=(GpuImage&& o) noexcept {
   if (this != &o) {
     reset();
-    device_ = std::exchange(o.device_, VK_NULL_HANDLE);
-    image_ = std::exchange(o.image_, VK_NULL_HANDLE);
-    view_ = std::exchange(o.view_, VK_NULL_HANDLE);
-    memory_ = std::exchange(o.memory_, VK_NULL_HANDLE);
+    memory_ = std::move(o.memory_);
+    image_ = std::move(o.image_);
+    view_ = std::move(o.view_);
     format_ = std::exchange(o.format_, VK_FORMAT_UNDEFINED);
     width_ = std::exchange(o.width_, 0);
     height_ = std::exchange(o.height_, 0);
@@ -106,12 +106,9 @@ GpuImage& GpuImage::operator=(GpuImage&& o) noexcept {
 }
 
 void GpuImage::reset() {
-  if (view_) vkDestroyImageView(device_, view_, nullptr);
-  if (image_) vkDestroyImage(device_, image_, nullptr);
-  if (memory_) vkFreeMemory(device_, memory_, nullptr);
-  view_ = VK_NULL_HANDLE;
-  image_ = VK_NULL_HANDLE;
-  memory_ = VK_NULL_HANDLE;
+  view_.reset();
+  image_.reset();
+  memory_.reset();
 }
 
 void bufferBarrier(VkCommandBuffer cmd, VkBuffer buffer, VkAccessFlags src, VkAccessFlags dst, VkPipelineStageFlags srcStage,

@@ -1,8 +1,9 @@
 // Move-only RAII wrappers for the few GPU objects the renderer allocates (one VkDeviceMemory per resource:
 // the renderer owns a handful of big buffers and images, so no sub-allocator is needed).
 //
-// Lifetime scheme (one for the whole renderer): every Vulkan object is owned by exactly one C++ object whose
-// destructor destroys it; owners are destroyed before the Context (declare the Context first / outlive it).
+// Lifetime scheme (one for the whole renderer, vk_handle.hpp): every Vulkan object is owned by exactly one
+// UniqueHandle whose destructor destroys it; these two are built from them. Owners are destroyed before the
+// Context (declare the Context first / outlive it).
 // Destroying an object that the GPU may still use is the caller's bug: wait for the queue (Context::waitIdle)
 // or the frame's fence first.
 #pragma once
@@ -10,7 +11,10 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <source_location>
 #include <utility>
+
+#include "render/vk_handle.hpp"
 
 namespace orogen::render {
 
@@ -20,7 +24,9 @@ class GpuBuffer {
  public:
   GpuBuffer() = default;
   // hostVisible: HOST_VISIBLE|HOST_COHERENT and persistently mapped (mapped() != nullptr); else DEVICE_LOCAL.
-  GpuBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible);
+  // Throws VulkanError naming the caller's file and line (`loc`); nothing leaks.
+  GpuBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible,
+            std::source_location loc = std::source_location::current());
   ~GpuBuffer() { reset(); }
   GpuBuffer(GpuBuffer&& o) noexcept { *this = std::move(o); }
   GpuBuffer& operator=(GpuBuffer&& o) noexcept;
@@ -28,15 +34,14 @@ class GpuBuffer {
   GpuBuffer& operator=(const GpuBuffer&) = delete;
 
   void reset();
-  VkBuffer handle() const { return buffer_; }
+  VkBuffer handle() const { return buffer_.get(); }
   VkDeviceSize size() const { return size_; }
   void* mapped() const { return mapped_; }
-  explicit operator bool() const { return buffer_ != VK_NULL_HANDLE; }
+  explicit operator bool() const { return bool(buffer_); }
 
  private:
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkBuffer buffer_ = VK_NULL_HANDLE;
-  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  UniqueDeviceMemory memory_;  // declared first: freed after the buffer
+  UniqueBuffer buffer_;
   VkDeviceSize size_ = 0;
   void* mapped_ = nullptr;
 };
@@ -46,7 +51,7 @@ class GpuImage {
   GpuImage() = default;
   // A 2D device-local image with `mipLevels` levels and a view of all of them (aspect from the format).
   GpuImage(const Context& ctx, std::uint32_t width, std::uint32_t height, VkFormat format, VkImageUsageFlags usage,
-           std::uint32_t mipLevels = 1);
+           std::uint32_t mipLevels = 1, std::source_location loc = std::source_location::current());
   ~GpuImage() { reset(); }
   GpuImage(GpuImage&& o) noexcept { *this = std::move(o); }
   GpuImage& operator=(GpuImage&& o) noexcept;
@@ -54,20 +59,19 @@ class GpuImage {
   GpuImage& operator=(const GpuImage&) = delete;
 
   void reset();
-  VkImage handle() const { return image_; }
-  VkImageView view() const { return view_; }
+  VkImage handle() const { return image_.get(); }
+  VkImageView view() const { return view_.get(); }
   VkFormat format() const { return format_; }
   std::uint32_t width() const { return width_; }
   std::uint32_t height() const { return height_; }
   std::uint32_t mipLevels() const { return mipLevels_; }
-  explicit operator bool() const { return image_ != VK_NULL_HANDLE; }
+  explicit operator bool() const { return bool(image_); }
 
  private:
   std::uint32_t mipLevels_ = 1;
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkImage image_ = VK_NULL_HANDLE;
-  VkImageView view_ = VK_NULL_HANDLE;
-  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  UniqueDeviceMemory memory_;  // destroyed in reverse: view, image, memory
+  UniqueImage image_;
+  UniqueImageView view_;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   std::uint32_t width_ = 0, height_ = 0;
 };

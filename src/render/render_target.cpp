@@ -18,7 +18,7 @@ struct AttachmentOps {
   VkImageLayout colorFinal;
 };
 
-VkRenderPass makeRenderPass(VkDevice device, VkFormat color, VkFormat depth, const AttachmentOps& ops) {
+UniqueRenderPass makeRenderPass(VkDevice device, VkFormat color, VkFormat depth, const AttachmentOps& ops) {
   VkAttachmentDescription att[2]{};
   att[0].format = color;
   att[0].samples = VK_SAMPLE_COUNT_1_BIT;
@@ -66,14 +66,12 @@ VkRenderPass makeRenderPass(VkDevice device, VkFormat color, VkFormat depth, con
   info.pSubpasses = &sub;
   info.dependencyCount = 2;
   info.pDependencies = deps;
-  VkRenderPass pass = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateRenderPass(device, &info, nullptr, &pass));
-  return pass;
+  return createDeviceHandle<UniqueRenderPass>(device, vkCreateRenderPass, info, "vkCreateRenderPass");
 }
 
 }  // namespace
 
-VkRenderPass createRenderPass(VkDevice device, VkFormat color, VkFormat depth, bool clear, VkImageLayout finalLayout) {
+UniqueRenderPass createRenderPass(VkDevice device, VkFormat color, VkFormat depth, bool clear, VkImageLayout finalLayout) {
   if (clear)
     return makeRenderPass(device, color, depth,
                           {VK_ATTACHMENT_LOAD_OP_CLEAR, VK_IMAGE_LAYOUT_UNDEFINED, VK_ATTACHMENT_LOAD_OP_CLEAR,
@@ -83,11 +81,25 @@ VkRenderPass createRenderPass(VkDevice device, VkFormat color, VkFormat depth, b
                          VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, finalLayout});
 }
 
-VkRenderPass createOverlayRenderPass(VkDevice device, VkFormat color, VkFormat depth, VkImageLayout colorInitial,
-                                     VkImageLayout finalLayout) {
+UniqueRenderPass createOverlayRenderPass(VkDevice device, VkFormat color, VkFormat depth, VkImageLayout colorInitial,
+                                         VkImageLayout finalLayout) {
   return makeRenderPass(device, color, depth,
                         {VK_ATTACHMENT_LOAD_OP_LOAD, colorInitial, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
                          VK_IMAGE_LAYOUT_UNDEFINED, finalLayout});
+}
+
+UniqueFramebuffer createFramebuffer(VkDevice device, VkRenderPass pass, VkImageView color, VkImageView depth,
+                                    VkExtent2D extent, const char* what) {
+  VkImageView views[2] = {color, depth};
+  VkFramebufferCreateInfo fb{};
+  fb.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
+  fb.renderPass = pass;
+  fb.attachmentCount = 2;
+  fb.pAttachments = views;
+  fb.width = extent.width;
+  fb.height = extent.height;
+  fb.layers = 1;
+  return createDeviceHandle<UniqueFramebuffer>(device, vkCreateFramebuffer, fb, what);
 }
 
 void recordColorReadback(VkCommandBuffer cmd, VkImage image, VkImageLayout layout, VkExtent2D extent, VkBuffer buffer) {
@@ -121,25 +133,13 @@ OffscreenTarget::OffscreenTarget(const Context& ctx, std::uint32_t width, std::u
   pass_.extent = {width, height};
   pass_.colorFormat = colorFormat;
   pass_.depthFormat = depthFormat;
-  pass_.clearPass = createRenderPass(ctx.device(), colorFormat, depthFormat, true, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-  pass_.loadPass = createRenderPass(ctx.device(), colorFormat, depthFormat, false, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-  VkImageView views[2] = {color_.view(), depth_.view()};
-  VkFramebufferCreateInfo fb{};
-  fb.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
-  fb.renderPass = pass_.clearPass;
-  fb.attachmentCount = 2;
-  fb.pAttachments = views;
-  fb.width = width;
-  fb.height = height;
-  fb.layers = 1;
-  VK_CHECK(vkCreateFramebuffer(ctx.device(), &fb, nullptr, &pass_.framebuffer));
-}
-
-OffscreenTarget::~OffscreenTarget() {
-  const VkDevice d = ctx_.device();
-  vkDestroyFramebuffer(d, pass_.framebuffer, nullptr);
-  vkDestroyRenderPass(d, pass_.clearPass, nullptr);
-  vkDestroyRenderPass(d, pass_.loadPass, nullptr);
+  clearPass_ = createRenderPass(ctx.device(), colorFormat, depthFormat, true, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+  loadPass_ = createRenderPass(ctx.device(), colorFormat, depthFormat, false, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+  framebuffer_ = createFramebuffer(ctx.device(), clearPass_.get(), color_.view(), depth_.view(), {width, height},
+                                   "vkCreateFramebuffer (offscreen target)");
+  pass_.clearPass = clearPass_.get();
+  pass_.loadPass = loadPass_.get();
+  pass_.framebuffer = framebuffer_.get();
 }
 
 std::vector<std::uint8_t> OffscreenTarget::readback() const {

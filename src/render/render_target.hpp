@@ -9,12 +9,13 @@
 #include <vector>
 
 #include "render/gpu_resources.hpp"
+#include "render/vk_handle.hpp"
 
 namespace orogen::render {
 
 class Context;
 
-// What a renderer needs to draw into a target. clearPass clears colour and depth; loadPass keeps both (to
+// What a renderer needs to draw into a target (handles borrowed from the target, which owns them). clearPass clears colour and depth; loadPass keeps both (to
 // continue a render split across several submissions/frames). Both are compatible with each other.
 struct TargetPass {
   VkRenderPass clearPass = VK_NULL_HANDLE;
@@ -27,14 +28,18 @@ struct TargetPass {
 
 // A colour+depth render pass. clear: load ops CLEAR from UNDEFINED; else LOAD from `finalLayout` (colour) and
 // DEPTH_STENCIL_ATTACHMENT_OPTIMAL (depth). Colour ends in `finalLayout`; depth is stored.
-VkRenderPass createRenderPass(VkDevice device, VkFormat color, VkFormat depth, bool clear, VkImageLayout finalLayout);
+UniqueRenderPass createRenderPass(VkDevice device, VkFormat color, VkFormat depth, bool clear, VkImageLayout finalLayout);
 
 // A colour+depth pass that draws over a colour image other commands wrote first (transfers: a clear, a blit):
 // colour LOAD from `colorInitial` (e.g. TRANSFER_DST_OPTIMAL), depth not loaded (DONT_CARE from UNDEFINED, left
 // in DEPTH_STENCIL_ATTACHMENT_OPTIMAL), colour ends in `finalLayout`. Compatible with createRenderPass()'s
 // passes for the same formats (same framebuffers); needs no clear values.
-VkRenderPass createOverlayRenderPass(VkDevice device, VkFormat color, VkFormat depth, VkImageLayout colorInitial,
-                                     VkImageLayout finalLayout);
+UniqueRenderPass createOverlayRenderPass(VkDevice device, VkFormat color, VkFormat depth, VkImageLayout colorInitial,
+                                         VkImageLayout finalLayout);
+
+// A framebuffer with a colour and a depth view.
+UniqueFramebuffer createFramebuffer(VkDevice device, VkRenderPass pass, VkImageView color, VkImageView depth,
+                                    VkExtent2D extent, const char* what);
 
 // Records a copy of a whole single-mip colour image (4 bytes per pixel) into `buffer` (host-visible,
 // >= width*height*4 bytes): `layout` -> TRANSFER_SRC_OPTIMAL, copy, back to `layout`, then a transfer -> host
@@ -52,7 +57,6 @@ class OffscreenTarget {
  public:
   OffscreenTarget(const Context& ctx, std::uint32_t width, std::uint32_t height,
                   VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM);
-  ~OffscreenTarget();
   OffscreenTarget(const OffscreenTarget&) = delete;
   OffscreenTarget& operator=(const OffscreenTarget&) = delete;
 
@@ -68,7 +72,9 @@ class OffscreenTarget {
  private:
   const Context& ctx_;
   GpuImage color_, depth_;
-  TargetPass pass_;
+  UniqueRenderPass clearPass_, loadPass_;
+  UniqueFramebuffer framebuffer_;  // destroyed first, then the passes, then the images
+  TargetPass pass_;                // borrowed copies of the handles above
 };
 
 }  // namespace orogen::render

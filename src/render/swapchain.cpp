@@ -21,52 +21,32 @@ Swapchain::Swapchain(const Context& ctx, VkExtent2D extent, const SwapchainOptio
   assert(ctx.surface() != VK_NULL_HANDLE && "Swapchain needs a Context created with ContextOptions::createSurface");
   const VkDevice d = ctx.device();
   for (Slot& s : slots_) {
-    VkCommandBufferAllocateInfo ai{};
-    ai.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
-    ai.commandPool = ctx.commandPool();
-    ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    ai.commandBufferCount = 1;
-    VK_CHECK(vkAllocateCommandBuffers(d, &ai, &s.cmd));
+    s.cmd = allocateCommandBuffer(d, ctx.commandPool(), "vkAllocateCommandBuffers (swapchain frame)");
     VkFenceCreateInfo fi{};
     fi.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
     fi.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-    VK_CHECK(vkCreateFence(d, &fi, nullptr, &s.fence));
+    s.fence = createDeviceHandle<UniqueFence>(d, vkCreateFence, fi, "vkCreateFence (swapchain frame)");
     VkSemaphoreCreateInfo si{};
     si.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO;
-    VK_CHECK(vkCreateSemaphore(d, &si, nullptr, &s.acquired));
+    s.acquired = createDeviceHandle<UniqueSemaphore>(d, vkCreateSemaphore, si, "vkCreateSemaphore (image acquired)");
   }
   create(extent);
 }
 
 Swapchain::~Swapchain() {
-  const VkDevice d = ctx_.device();
-  vkDeviceWaitIdle(d);
-  destroySwapchain();
-  for (Slot& s : slots_) {
-    vkFreeCommandBuffers(d, ctx_.commandPool(), 1, &s.cmd);
-    vkDestroyFence(d, s.fence, nullptr);
-    vkDestroySemaphore(d, s.acquired, nullptr);
-  }
-  if (clearPass_) vkDestroyRenderPass(d, clearPass_, nullptr);
-  if (loadPass_) vkDestroyRenderPass(d, loadPass_, nullptr);
-  if (overlayPass_) vkDestroyRenderPass(d, overlayPass_, nullptr);
+  vkDeviceWaitIdle(ctx_.device());  // then the members destroy themselves
 }
 
 VkFormat Swapchain::depthFormat() const { return ctx_.deviceInfo().depthFormat; }
 
 void Swapchain::destroySwapchain() {
-  const VkDevice d = ctx_.device();
-  for (VkFramebuffer f : framebuffers_) vkDestroyFramebuffer(d, f, nullptr);
-  for (VkImageView v : views_) vkDestroyImageView(d, v, nullptr);
-  for (VkSemaphore s : renderDone_) vkDestroySemaphore(d, s, nullptr);
+  renderDone_.clear();
   framebuffers_.clear();
   views_.clear();
-  renderDone_.clear();
   images_.clear();
+  swapchain_.reset();
   depth_.reset();
   usage_ = 0;
-  if (swapchain_) vkDestroySwapchainKHR(d, swapchain_, nullptr);
-  swapchain_ = VK_NULL_HANDLE;
 }
 
 void Swapchain::create(VkExtent2D want) {
@@ -98,15 +78,13 @@ void Swapchain::create(VkExtent2D want) {
       chosen = f;
       break;
     }
-  if (format_ != chosen.format) {
-    if (clearPass_) vkDestroyRenderPass(d, clearPass_, nullptr);
-    if (loadPass_) vkDestroyRenderPass(d, loadPass_, nullptr);
-    if (overlayPass_) vkDestroyRenderPass(d, overlayPass_, nullptr);
-    format_ = chosen.format;
-    clearPass_ = createRenderPass(d, format_, depthFormat(), true, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
-    loadPass_ = createRenderPass(d, format_, depthFormat(), false, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
-    overlayPass_ = createOverlayRenderPass(d, format_, depthFormat(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+  if (format_ != chosen.format || !overlayPass_) {
+    format_ = VK_FORMAT_UNDEFINED;  // until all three exist (a failure part-way leaves no stale pass in use)
+    clearPass_ = createRenderPass(d, chosen.format, depthFormat(), true, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+    loadPass_ = createRenderPass(d, chosen.format, depthFormat(), false, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+    overlayPass_ = createOverlayRenderPass(d, chosen.format, depthFormat(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                            VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+    format_ = chosen.format;
   }
 
   vkGetPhysicalDeviceSurfacePresentModesKHR(pd, surface, &n, nullptr);
@@ -142,10 +120,10 @@ void Swapchain::create(VkExtent2D want) {
     info.compositeAlpha = VkCompositeAlphaFlagBitsKHR(caps.supportedCompositeAlpha & -caps.supportedCompositeAlpha);
   info.presentMode = mode;
   info.clipped = VK_TRUE;
-  VK_CHECK(vkCreateSwapchainKHR(d, &info, nullptr, &swapchain_));
-  vkGetSwapchainImagesKHR(d, swapchain_, &n, nullptr);
+  swapchain_ = createDeviceHandle<UniqueSwapchain>(d, vkCreateSwapchainKHR, info, "vkCreateSwapchainKHR");
+  vkGetSwapchainImagesKHR(d, swapchain_.get(), &n, nullptr);
   images_.resize(n);
-  vkGetSwapchainImagesKHR(d, swapchain_, &n, images_.data());
+  vkGetSwapchainImagesKHR(d, swapchain_.get(), &n, images_.data());
   depth_ = GpuImage(ctx_, extent.width, extent.height, depthFormat(), VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
   for (VkImage img : images_) {
     VkImageViewCreateInfo vi{};
@@ -154,26 +132,12 @@ void Swapchain::create(VkExtent2D want) {
     vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
     vi.format = format_;
     vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkImageView view = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateImageView(d, &vi, nullptr, &view));
-    views_.push_back(view);
-    VkImageView att[2] = {view, depth_.view()};
-    VkFramebufferCreateInfo fb{};
-    fb.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
-    fb.renderPass = clearPass_;
-    fb.attachmentCount = 2;
-    fb.pAttachments = att;
-    fb.width = extent.width;
-    fb.height = extent.height;
-    fb.layers = 1;
-    VkFramebuffer f = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateFramebuffer(d, &fb, nullptr, &f));
-    framebuffers_.push_back(f);
+    views_.push_back(createDeviceHandle<UniqueImageView>(d, vkCreateImageView, vi, "vkCreateImageView (swapchain image)"));
+    framebuffers_.push_back(createFramebuffer(d, clearPass_.get(), views_.back().get(), depth_.view(), extent,
+                                              "vkCreateFramebuffer (swapchain image)"));
     VkSemaphoreCreateInfo si{};
     si.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO;
-    VkSemaphore s = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateSemaphore(d, &si, nullptr, &s));
-    renderDone_.push_back(s);
+    renderDone_.push_back(createDeviceHandle<UniqueSemaphore>(d, vkCreateSemaphore, si, "vkCreateSemaphore (render done)"));
   }
 }
 
@@ -191,23 +155,23 @@ bool Swapchain::beginFrame(Frame& frame) {
   Slot& s = slots_[std::size_t(slot_)];
   const VkDevice d = ctx_.device();
   const auto t0 = std::chrono::steady_clock::now();
-  VK_CHECK(vkWaitForFences(d, 1, &s.fence, VK_TRUE, UINT64_MAX));
+  VK_CHECK(vkWaitForFences(d, 1, s.fence.address(), VK_TRUE, UINT64_MAX));
   frame.waitMilliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::uint32_t index = 0;
-  const VkResult r = vkAcquireNextImageKHR(d, swapchain_, UINT64_MAX, s.acquired, VK_NULL_HANDLE, &index);
+  const VkResult r = vkAcquireNextImageKHR(d, swapchain_.get(), UINT64_MAX, s.acquired.get(), VK_NULL_HANDLE, &index);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) return false;
   if (r != VK_SUBOPTIMAL_KHR) VK_CHECK(r);
-  VK_CHECK(vkResetFences(d, 1, &s.fence));
-  VK_CHECK(vkResetCommandBuffer(s.cmd, 0));
+  VK_CHECK(vkResetFences(d, 1, s.fence.address()));
+  VK_CHECK(vkResetCommandBuffer(s.cmd.get(), 0));
   VkCommandBufferBeginInfo bi{};
   bi.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  VK_CHECK(vkBeginCommandBuffer(s.cmd, &bi));
+  VK_CHECK(vkBeginCommandBuffer(s.cmd.get(), &bi));
   frame.imageIndex = index;
-  frame.cmd = s.cmd;
-  frame.target.clearPass = clearPass_;
-  frame.target.loadPass = loadPass_;
-  frame.target.framebuffer = framebuffers_[index];
+  frame.cmd = s.cmd.get();
+  frame.target.clearPass = clearPass_.get();
+  frame.target.loadPass = loadPass_.get();
+  frame.target.framebuffer = framebuffers_[index].get();
   frame.image = images_[index];
   frame.target.extent = extent_;
   frame.target.colorFormat = format_;
@@ -234,23 +198,23 @@ bool Swapchain::endFrame(const Frame& frame, std::vector<std::uint8_t>* rgba) {
   VkSubmitInfo si{};
   si.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
   si.waitSemaphoreCount = 1;
-  si.pWaitSemaphores = &s.acquired;
+  si.pWaitSemaphores = s.acquired.address();
   si.pWaitDstStageMask = &waitStage;
   si.commandBufferCount = 1;
   si.pCommandBuffers = &frame.cmd;
   si.signalSemaphoreCount = 1;
-  si.pSignalSemaphores = &renderDone_[frame.imageIndex];
-  VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &si, s.fence));
+  si.pSignalSemaphores = renderDone_[frame.imageIndex].address();
+  VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &si, s.fence.get()));
   VkPresentInfoKHR pi{};
   pi.sType = VK_STRUCTURE_TYPE_PRESENT_INFO_KHR;
   pi.waitSemaphoreCount = 1;
-  pi.pWaitSemaphores = &renderDone_[frame.imageIndex];
+  pi.pWaitSemaphores = renderDone_[frame.imageIndex].address();
   pi.swapchainCount = 1;
-  pi.pSwapchains = &swapchain_;
+  pi.pSwapchains = swapchain_.address();
   pi.pImageIndices = &frame.imageIndex;
   const VkResult r = vkQueuePresentKHR(ctx_.queue(), &pi);
   if (staging) {  // the copy ran before the present in the same submission: wait for it, not for the present
-    VK_CHECK(vkWaitForFences(ctx_.device(), 1, &s.fence, VK_TRUE, UINT64_MAX));
+    VK_CHECK(vkWaitForFences(ctx_.device(), 1, s.fence.address(), VK_TRUE, UINT64_MAX));
     *rgba = toRgba(staging.mapped(), ext, format_, true);
   }
   if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) return false;

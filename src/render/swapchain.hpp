@@ -74,14 +74,14 @@ class Swapchain {
   void recreate(VkExtent2D extent, bool vsync);
 
   VkExtent2D extent() const { return extent_; }
-  bool valid() const { return swapchain_ != VK_NULL_HANDLE; }  // false while minimised (0x0)
+  bool valid() const { return bool(swapchain_); }  // false while minimised (0x0)
   VkFormat colorFormat() const { return format_; }
   VkFormat depthFormat() const;
-  VkRenderPass renderPass() const { return clearPass_; }  // clears colour+depth, ends in PRESENT_SRC_KHR
-  VkRenderPass loadRenderPass() const { return loadPass_; }
+  VkRenderPass renderPass() const { return clearPass_.get(); }  // clears colour+depth, ends in PRESENT_SRC_KHR
+  VkRenderPass loadRenderPass() const { return loadPass_.get(); }
   // Colour LOAD from TRANSFER_DST_OPTIMAL, depth not loaded, ends in PRESENT_SRC_KHR: a pass after transfers
   // into Frame::image (needs transferDst()). Compatible with renderPass() (ImGui_ImplVulkan_Init can take it).
-  VkRenderPass overlayRenderPass() const { return overlayPass_; }
+  VkRenderPass overlayRenderPass() const { return overlayPass_.get(); }
   bool transferDst() const { return (usage_ & VK_IMAGE_USAGE_TRANSFER_DST_BIT) != 0; }  // of the current images
   bool transferSrc() const { return (usage_ & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) != 0; }
   int framesInFlight() const { return framesInFlight_; }
@@ -97,22 +97,24 @@ class Swapchain {
   bool wantTransfer_ = false;
   int framesInFlight_ = kFramesInFlight;
   VkImageUsageFlags usage_ = 0;
-  VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   VkExtent2D extent_{0, 0};
-  VkRenderPass clearPass_ = VK_NULL_HANDLE, loadPass_ = VK_NULL_HANDLE, overlayPass_ = VK_NULL_HANDLE;
-  std::vector<VkImage> images_;
-  std::vector<VkImageView> views_;
-  std::vector<VkFramebuffer> framebuffers_;
-  std::vector<VkSemaphore> renderDone_;  // one per image
-  GpuImage depth_;
+  // Owners, destroyed in reverse order: per-image objects, the swapchain, the depth image, the frame slots,
+  // the passes.
+  UniqueRenderPass clearPass_, loadPass_, overlayPass_;
   struct Slot {
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    VkFence fence = VK_NULL_HANDLE;
-    VkSemaphore acquired = VK_NULL_HANDLE;
+    UniqueCommandBuffer cmd;
+    UniqueFence fence;
+    UniqueSemaphore acquired;
   };
   std::array<Slot, kFramesInFlight> slots_{};
   int slot_ = 0;
+  GpuImage depth_;
+  UniqueSwapchain swapchain_;
+  std::vector<VkImage> images_;  // owned by swapchain_
+  std::vector<UniqueImageView> views_;
+  std::vector<UniqueFramebuffer> framebuffers_;
+  std::vector<UniqueSemaphore> renderDone_;  // one per image
 };
 
 }  // namespace orogen::render

@@ -40,14 +40,12 @@ double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-VkShaderModule makeModule(VkDevice d, const std::uint32_t* code, std::size_t bytes) {
+UniqueShaderModule makeModule(VkDevice d, const std::uint32_t* code, std::size_t bytes) {
   VkShaderModuleCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
   info.codeSize = bytes;
   info.pCode = code;
-  VkShaderModule m = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateShaderModule(d, &info, nullptr, &m));
-  return m;
+  return createDeviceHandle<UniqueShaderModule>(d, vkCreateShaderModule, info, "vkCreateShaderModule (terrain)");
 }
 
 }  // namespace
@@ -64,28 +62,30 @@ TerrainRenderer::TerrainRenderer(const Context& ctx) : ctx_(ctx) {
   sl.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
   sl.bindingCount = 3;
   sl.pBindings = bindings;
-  VK_CHECK(vkCreateDescriptorSetLayout(d, &sl, nullptr, &setLayout_));
+  setLayout_ = createDeviceHandle<UniqueDescriptorSetLayout>(d, vkCreateDescriptorSetLayout, sl,
+                                                             "vkCreateDescriptorSetLayout (terrain)");
   VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(std::int32_t)};
   VkPipelineLayoutCreateInfo pl{};
   pl.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
   pl.setLayoutCount = 1;
-  pl.pSetLayouts = &setLayout_;
+  pl.pSetLayouts = setLayout_.address();
   pl.pushConstantRangeCount = 1;
   pl.pPushConstantRanges = &push;
-  VK_CHECK(vkCreatePipelineLayout(d, &pl, nullptr, &layout_));
+  layout_ = createDeviceHandle<UniquePipelineLayout>(d, vkCreatePipelineLayout, pl, "vkCreatePipelineLayout (terrain)");
   VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}};
   VkDescriptorPoolCreateInfo dp{};
   dp.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
   dp.maxSets = 1;
   dp.poolSizeCount = 2;
   dp.pPoolSizes = sizes;
-  VK_CHECK(vkCreateDescriptorPool(d, &dp, nullptr, &pool_));
+  pool_ = createDeviceHandle<UniqueDescriptorPool>(d, vkCreateDescriptorPool, dp, "vkCreateDescriptorPool (terrain)");
   VkDescriptorSetAllocateInfo da{};
   da.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
-  da.descriptorPool = pool_;
+  da.descriptorPool = pool_.get();
   da.descriptorSetCount = 1;
-  da.pSetLayouts = &setLayout_;
-  VK_CHECK(vkAllocateDescriptorSets(d, &da, &set_));
+  da.pSetLayouts = setLayout_.address();
+  const VkResult ar = tryCreate("vkAllocateDescriptorSets (terrain)", [&] { return vkAllocateDescriptorSets(d, &da, &set_); });
+  if (ar != VK_SUCCESS) throw VulkanError(ar, "vkAllocateDescriptorSets (terrain)", __FILE__, __LINE__);
   VkSamplerCreateInfo si{};
   si.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
   si.magFilter = VK_FILTER_NEAREST;
@@ -93,12 +93,12 @@ TerrainRenderer::TerrainRenderer(const Context& ctx) : ctx_(ctx) {
   si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
   si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
   si.maxLod = 0.0f;
-  VK_CHECK(vkCreateSampler(d, &si, nullptr, &sampler_));
+  sampler_ = createDeviceHandle<UniqueSampler>(d, vkCreateSampler, si, "vkCreateSampler (heights)");
   si.magFilter = VK_FILTER_LINEAR;
   si.minFilter = VK_FILTER_LINEAR;
   si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
   si.maxLod = VK_LOD_CLAMP_NONE;
-  VK_CHECK(vkCreateSampler(d, &si, nullptr, &linearSampler_));
+  linearSampler_ = createDeviceHandle<UniqueSampler>(d, vkCreateSampler, si, "vkCreateSampler (gradients)");
   vert_ = makeModule(d, terrain_vert_spv, sizeof(terrain_vert_spv));
   if (ctx.deviceInfo().fillModeNonSolid) {  // wireframe as a polygonMode LINE pass
     geom_ = makeModule(d, terrain_geom_spv, sizeof(terrain_geom_spv));
@@ -112,27 +112,13 @@ TerrainRenderer::TerrainRenderer(const Context& ctx) : ctx_(ctx) {
 }
 
 TerrainRenderer::~TerrainRenderer() {
-  const VkDevice d = ctx_.device();
-  vkDeviceWaitIdle(d);
-  for (auto& [key, p] : pipelines_) {
-    vkDestroyPipeline(d, p.solid, nullptr);
-    if (p.lines) vkDestroyPipeline(d, p.lines, nullptr);
-    vkDestroyRenderPass(d, p.compatPass, nullptr);
-  }
-  vkDestroyShaderModule(d, vert_, nullptr);
-  vkDestroyShaderModule(d, geom_, nullptr);
-  vkDestroyShaderModule(d, frag_, nullptr);
-  vkDestroySampler(d, sampler_, nullptr);
-  vkDestroySampler(d, linearSampler_, nullptr);
-  vkDestroyDescriptorPool(d, pool_, nullptr);
-  vkDestroyPipelineLayout(d, layout_, nullptr);
-  vkDestroyDescriptorSetLayout(d, setLayout_, nullptr);
+  vkDeviceWaitIdle(ctx_.device());  // then the members destroy themselves
 }
 
-VkPipeline TerrainRenderer::createPipeline(VkRenderPass pass, bool lines) {
+UniquePipeline TerrainRenderer::createPipeline(VkRenderPass pass, bool lines) {
   VkPipelineShaderStageCreateInfo stages[3]{};
   const VkShaderStageFlagBits bits[3] = {VK_SHADER_STAGE_VERTEX_BIT, VK_SHADER_STAGE_GEOMETRY_BIT, VK_SHADER_STAGE_FRAGMENT_BIT};
-  const VkShaderModule mods[3] = {vert_, geom_, frag_};
+  const VkShaderModule mods[3] = {vert_.get(), geom_.get(), frag_.get()};
   for (int i = 0; i < 3; ++i) {
     stages[i].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     stages[i].stage = bits[i];
@@ -196,21 +182,23 @@ VkPipeline TerrainRenderer::createPipeline(VkRenderPass pass, bool lines) {
   info.pDepthStencilState = &ds;
   info.pColorBlendState = &cb;
   info.pDynamicState = &dy;
-  info.layout = layout_;
+  info.layout = layout_.get();
   info.renderPass = pass;
-  VkPipeline p = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateGraphicsPipelines(ctx_.device(), VK_NULL_HANDLE, 1, &info, nullptr, &p));
-  return p;
+  const VkDevice d = ctx_.device();
+  return createHandle<UniquePipeline>(d, lines ? "vkCreateGraphicsPipelines (terrain lines)" : "vkCreateGraphicsPipelines (terrain)",
+                                      [&](VkPipeline* out) {
+                                        return vkCreateGraphicsPipelines(d, VK_NULL_HANDLE, 1, &info, nullptr, out);
+                                      });
 }
 
 const TerrainRenderer::Pipelines& TerrainRenderer::pipelinesFor(VkFormat color, VkFormat depth) {
   auto it = pipelines_.find({color, depth});
   if (it != pipelines_.end()) return it->second;
-  Pipelines p;
+  Pipelines p;  // on a failure part-way its destructor releases what was made
   p.compatPass = createRenderPass(ctx_.device(), color, depth, true, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-  p.solid = createPipeline(p.compatPass, false);
-  if (ctx_.deviceInfo().fillModeNonSolid) p.lines = createPipeline(p.compatPass, true);
-  return pipelines_.emplace(std::make_pair(color, depth), p).first->second;
+  p.solid = createPipeline(p.compatPass.get(), false);
+  if (ctx_.deviceInfo().fillModeNonSolid) p.lines = createPipeline(p.compatPass.get(), true);
+  return pipelines_.emplace(std::make_pair(color, depth), std::move(p)).first->second;
 }
 
 TerrainBounds TerrainRenderer::bounds(float exaggeration) const {
@@ -476,8 +464,8 @@ TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData mesh, 
   s.meshUploaded = !sameTopology;
 
   VkDescriptorBufferInfo ub{uniforms_.handle(), 0, sizeof(TerrainUniforms)};
-  VkDescriptorImageInfo hi{sampler_, heights_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkDescriptorImageInfo gi{linearSampler_, gradients_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkDescriptorImageInfo hi{sampler_.get(), heights_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkDescriptorImageInfo gi{linearSampler_.get(), gradients_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   VkWriteDescriptorSet w[3]{};
   for (int i = 0; i < 3; ++i) {
     w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
@@ -539,19 +527,19 @@ void TerrainRenderer::recordDraw(VkCommandBuffer cmd, const TargetPass& target, 
   VkRect2D scissor{{0, 0}, target.extent};
   vkCmdSetViewport(cmd, 0, 1, &vp);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set_, 0, nullptr);
   VkDeviceSize zero = 0;
   VkBuffer vb = vertices_.handle();
   vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
   vkCmdBindIndexBuffer(cmd, indices_.handle(), 0, VK_INDEX_TYPE_UINT32);
   std::int32_t lineMode = 0;
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.solid);
-  vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(lineMode), &lineMode);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.solid.get());
+  vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(lineMode), &lineMode);
   vkCmdDrawIndexed(cmd, count * 3, 1, range.firstTriangle * 3, 0, 0);
   if (view.wireframe && p.lines) {
     lineMode = 1;
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.lines);
-    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(lineMode), &lineMode);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.lines.get());
+    vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(lineMode), &lineMode);
     vkCmdDrawIndexed(cmd, count * 3, 1, range.firstTriangle * 3, 0, 0);
   }
 }

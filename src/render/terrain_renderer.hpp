@@ -28,6 +28,7 @@
 #include "render/gpu_resources.hpp"
 #include "render/render_target.hpp"
 #include "render/terrain_mesh.hpp"
+#include "render/vk_handle.hpp"
 
 namespace orogen::render {
 
@@ -56,7 +57,7 @@ struct TerrainTextures {
 
 class TerrainRenderer {
  public:
-  explicit TerrainRenderer(const Context& ctx);
+  explicit TerrainRenderer(const Context& ctx);  // throws VulkanError (nothing leaks)
   ~TerrainRenderer();
   TerrainRenderer(const TerrainRenderer&) = delete;
   TerrainRenderer& operator=(const TerrainRenderer&) = delete;
@@ -97,12 +98,12 @@ class TerrainRenderer {
 
  private:
   struct Pipelines {
-    VkRenderPass compatPass = VK_NULL_HANDLE;
-    VkPipeline solid = VK_NULL_HANDLE;
-    VkPipeline lines = VK_NULL_HANDLE;  // polygonMode LINE overlay, if fillModeNonSolid
+    UniqueRenderPass compatPass;
+    UniquePipeline solid;
+    UniquePipeline lines;  // polygonMode LINE overlay, if fillModeNonSolid
   };
   const Pipelines& pipelinesFor(VkFormat color, VkFormat depth);
-  VkPipeline createPipeline(VkRenderPass pass, bool lines);
+  UniquePipeline createPipeline(VkRenderPass pass, bool lines);
   TerrainUploadStats upload(const Heightmap& map, MeshData mesh, const TerrainTextures* prepared);
   // The height range and framing points of `map` into `t` (everything but the gradients).
   static void describe(const Heightmap& map, TerrainTextures& t);
@@ -116,13 +117,14 @@ class TerrainRenderer {
   void uploadMesh(VkCommandBuffer cmd, const MeshData& mesh, VkDeviceSize offset);
 
   const Context& ctx_;
-  VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
-  VkSampler sampler_ = VK_NULL_HANDLE;        // nearest: heights (texelFetch)
-  VkSampler linearSampler_ = VK_NULL_HANDLE;  // trilinear: the gradient mip chain
-  VkShaderModule vert_ = VK_NULL_HANDLE, geom_ = VK_NULL_HANDLE, frag_ = VK_NULL_HANDLE;
+  // Owners: destroyed in reverse declaration order after ~TerrainRenderer waited for the device.
+  UniqueDescriptorSetLayout setLayout_;
+  UniquePipelineLayout layout_;
+  UniqueDescriptorPool pool_;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;  // freed with pool_
+  UniqueSampler sampler_;        // nearest: heights (texelFetch)
+  UniqueSampler linearSampler_;  // trilinear: the gradient mip chain
+  UniqueShaderModule vert_, geom_, frag_;
   std::map<std::pair<VkFormat, VkFormat>, Pipelines> pipelines_;
   GpuBuffer uniforms_;
   GpuImage heights_, gradients_;

@@ -32,9 +32,18 @@ const char* vkResultName(VkResult r) {
   }
 }
 
+namespace {
+// "src/render/context.cpp" rather than the build machine's absolute path.
+std::string shortPath(const char* file) {
+  const std::string f = file;
+  const std::size_t at = f.rfind("/src/");
+  return at == std::string::npos ? f : f.substr(at + 1);
+}
+}  // namespace
+
 VulkanError::VulkanError(VkResult result, const char* expr, const char* file, int line)
     : std::runtime_error(std::string("Vulkan call failed with ") + vkResultName(result) + ": " + expr + " (" +
-                         file + ":" + std::to_string(line) + ")"),
+                         shortPath(file) + ":" + std::to_string(line) + ")"),
       result_(result) {}
 
 }  // namespace orogen::render

@@ -65,16 +65,11 @@ WindowRenderer::WindowRenderer(const render::Context& ctx, Window& window, bool 
   if (shm_) {
     sw_.pass = render::createOverlayRenderPass(ctx_.device(), VK_FORMAT_B8G8R8A8_UNORM, ctx_.deviceInfo().depthFormat,
                                                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-    VkCommandBufferAllocateInfo ai{};
-    ai.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
-    ai.commandPool = ctx_.commandPool();
-    ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    ai.commandBufferCount = 1;
-    VK_CHECK(vkAllocateCommandBuffers(ctx_.device(), &ai, &sw_.cmd));
+    sw_.cmd = render::allocateCommandBuffer(ctx_.device(), ctx_.commandPool(), "vkAllocateCommandBuffers (window frame)");
     VkFenceCreateInfo fi{};
     fi.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
-    VK_CHECK(vkCreateFence(ctx_.device(), &fi, nullptr, &sw_.fence));
-    imguiPass = sw_.pass;
+    sw_.fence = render::createDeviceHandle<render::UniqueFence>(ctx_.device(), vkCreateFence, fi, "vkCreateFence (window frame)");
+    imguiPass = sw_.pass.get();
   } else {
     swapchain_ = std::make_unique<render::Swapchain>(ctx, framebufferExtent(window), swapchainOptions(vsync));
     if (!swapchain_->valid())
@@ -94,7 +89,8 @@ WindowRenderer::WindowRenderer(const render::Context& ctx, Window& window, bool 
   pi.maxSets = 16;
   pi.poolSizeCount = 1;
   pi.pPoolSizes = sizes;
-  VK_CHECK(vkCreateDescriptorPool(ctx_.device(), &pi, nullptr, &imguiPool_));
+  imguiPool_ = render::createDeviceHandle<render::UniqueDescriptorPool>(ctx_.device(), vkCreateDescriptorPool, pi,
+                                                                       "vkCreateDescriptorPool (ImGui)");
 
   ImGui_ImplVulkan_InitInfo info{};
   info.Instance = ctx_.instance();
@@ -102,14 +98,15 @@ WindowRenderer::WindowRenderer(const render::Context& ctx, Window& window, bool 
   info.Device = ctx_.device();
   info.QueueFamily = ctx_.queueFamily();
   info.Queue = ctx_.queue();
-  info.DescriptorPool = imguiPool_;
+  info.DescriptorPool = imguiPool_.get();
   info.Subpass = 0;
   info.MinImageCount = images;
   info.ImageCount = images;
   info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
   info.CheckVkResultFn = checkImGuiVk;
-  ImGui_ImplVulkan_Init(&info, imguiPass);
-  imguiReady_ = true;
+  if (!ImGui_ImplVulkan_Init(&info, imguiPass))
+    throw render::VulkanError(VK_ERROR_INITIALIZATION_FAILED, "ImGui_ImplVulkan_Init", __FILE__, __LINE__);
+  imgui_.ready = true;
   ctx_.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
   ImGui_ImplVulkan_DestroyFontUploadObjects();
   warmUpScaledBlit();
@@ -137,15 +134,12 @@ void WindowRenderer::warmUpScaledBlit() {
   });
 }
 
+WindowRenderer::ImGuiBackend::~ImGuiBackend() {
+  if (ready) ImGui_ImplVulkan_Shutdown();
+}
+
 WindowRenderer::~WindowRenderer() {
-  ctx_.waitIdle();
-  if (imguiReady_) ImGui_ImplVulkan_Shutdown();
-  if (imguiPool_) vkDestroyDescriptorPool(ctx_.device(), imguiPool_, nullptr);
-  destroySoftwareTarget();
-  const VkDevice d = ctx_.device();
-  if (sw_.pass) vkDestroyRenderPass(d, sw_.pass, nullptr);
-  if (sw_.fence) vkDestroyFence(d, sw_.fence, nullptr);
-  if (sw_.cmd) vkFreeCommandBuffers(d, ctx_.commandPool(), 1, &sw_.cmd);
+  vkDeviceWaitIdle(ctx_.device());  // then the members destroy themselves (ImGui backend first)
 }
 
 VkExtent2D WindowRenderer::extent() const {
@@ -156,8 +150,7 @@ VkExtent2D WindowRenderer::extent() const {
 VkFormat WindowRenderer::colorFormat() const { return shm_ ? VK_FORMAT_B8G8R8A8_UNORM : swapchain_->colorFormat(); }
 
 void WindowRenderer::destroySoftwareTarget() {
-  if (sw_.framebuffer) vkDestroyFramebuffer(ctx_.device(), sw_.framebuffer, nullptr);
-  sw_.framebuffer = VK_NULL_HANDLE;
+  sw_.framebuffer.reset();
   sw_.color = {};
   sw_.depth = {};
   sw_.pixels = {};
@@ -174,16 +167,8 @@ void WindowRenderer::ensureSoftwareTarget(VkExtent2D extent) {
   sw_.depth = render::GpuImage(ctx_, extent.width, extent.height, ctx_.deviceInfo().depthFormat,
                                VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
   sw_.pixels = render::GpuBuffer(ctx_, VkDeviceSize(extent.width) * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-  VkImageView views[2] = {sw_.color.view(), sw_.depth.view()};
-  VkFramebufferCreateInfo fb{};
-  fb.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
-  fb.renderPass = sw_.pass;
-  fb.attachmentCount = 2;
-  fb.pAttachments = views;
-  fb.width = extent.width;
-  fb.height = extent.height;
-  fb.layers = 1;
-  VK_CHECK(vkCreateFramebuffer(ctx_.device(), &fb, nullptr, &sw_.framebuffer));
+  sw_.framebuffer = render::createFramebuffer(ctx_.device(), sw_.pass.get(), sw_.color.view(), sw_.depth.view(), extent,
+                                             "vkCreateFramebuffer (window picture)");
   sw_.extent = extent;
 }
 
@@ -204,13 +189,13 @@ VkCommandBuffer WindowRenderer::beginFrame() {
   if (fb.width == 0 || fb.height == 0) return VK_NULL_HANDLE;  // minimised: draw nothing (the caller waits)
   if (shm_) {  // endFrame() waited for the previous frame already
     ensureSoftwareTarget(fb);
-    VK_CHECK(vkResetCommandBuffer(sw_.cmd, 0));
+    VK_CHECK(vkResetCommandBuffer(sw_.cmd.get(), 0));
     VkCommandBufferBeginInfo bi{};
     bi.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
     bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    VK_CHECK(vkBeginCommandBuffer(sw_.cmd, &bi));
+    VK_CHECK(vkBeginCommandBuffer(sw_.cmd.get(), &bi));
     frameOpen_ = true;
-    return sw_.cmd;
+    return sw_.cmd.get();
   }
   if (recreate_ || !swapchain_->valid() || fb != requested_) {
     const std::uint32_t images = swapchain_->imageCount();
@@ -288,10 +273,10 @@ void WindowRenderer::endFrame(ImDrawData* drawData, const ViewportBlit& blit, co
   VkRenderPassBeginInfo rb{};
   rb.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
   if (shm_) {
-    const VkCommandBuffer cmd = sw_.cmd;
+    const VkCommandBuffer cmd = sw_.cmd.get();
     recordViewportBlit(cmd, sw_.color.handle(), sw_.extent, VK_FORMAT_B8G8R8A8_UNORM, blit, clearColor);
-    rb.renderPass = sw_.pass;  // LOAD from TRANSFER_DST_OPTIMAL, ends in TRANSFER_SRC_OPTIMAL
-    rb.framebuffer = sw_.framebuffer;
+    rb.renderPass = sw_.pass.get();  // LOAD from TRANSFER_DST_OPTIMAL, ends in TRANSFER_SRC_OPTIMAL
+    rb.framebuffer = sw_.framebuffer.get();
     rb.renderArea = {{0, 0}, sw_.extent};
     vkCmdBeginRenderPass(cmd, &rb, VK_SUBPASS_CONTENTS_INLINE);
     if (drawData) ImGui_ImplVulkan_RenderDrawData(drawData, cmd);
@@ -330,7 +315,7 @@ void WindowRenderer::endFrame(ImDrawData* drawData, const ViewportBlit& blit, co
 }
 
 void WindowRenderer::presentSoftware(render::Image* screenshot) {
-  const VkCommandBuffer cmd = sw_.cmd;
+  const VkCommandBuffer cmd = sw_.cmd.get();
   render::recordColorReadback(cmd, sw_.color.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, sw_.extent,
                               sw_.pixels.handle());
   VK_CHECK(vkEndCommandBuffer(cmd));
@@ -338,10 +323,10 @@ void WindowRenderer::presentSoftware(render::Image* screenshot) {
   si.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
   si.commandBufferCount = 1;
   si.pCommandBuffers = &cmd;
-  VK_CHECK(vkResetFences(ctx_.device(), 1, &sw_.fence));
-  VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &si, sw_.fence));
+  VK_CHECK(vkResetFences(ctx_.device(), 1, sw_.fence.address()));
+  VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &si, sw_.fence.get()));
   const auto t0 = std::chrono::steady_clock::now();
-  VK_CHECK(vkWaitForFences(ctx_.device(), 1, &sw_.fence, VK_TRUE, UINT64_MAX));
+  VK_CHECK(vkWaitForFences(ctx_.device(), 1, sw_.fence.address(), VK_TRUE, UINT64_MAX));
   lastGpuMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const std::size_t bytes = std::size_t(sw_.extent.width) * sw_.extent.height * 4;
   const auto* src = static_cast<const std::uint8_t*>(sw_.pixels.mapped());

@@ -28,6 +28,7 @@
 #include "render/gpu_resources.hpp"
 #include "render/headless.hpp"
 #include "render/swapchain.hpp"
+#include "render/vk_handle.hpp"
 
 struct ImDrawData;
 
@@ -44,6 +45,7 @@ struct ViewportBlit {
 
 class WindowRenderer {
  public:
+  // Throws render::VulkanError (the editor's top level reports it); nothing created before a failure leaks.
   WindowRenderer(const render::Context& ctx, Window& window, bool vsync);
   ~WindowRenderer();
   WindowRenderer(const WindowRenderer&) = delete;
@@ -80,20 +82,28 @@ class WindowRenderer {
   std::unique_ptr<render::Swapchain> swapchain_;
   render::Swapchain::Frame frame_;
   VkExtent2D requested_{0, 0};  // framebuffer size the swapchain was last made for
-  // Software present: the window's picture (colour + depth), its pass and a host copy of it.
+  // Software present: the window's picture (colour + depth), its pass and a host copy of it (owners, destroyed
+  // in reverse order).
   struct Software {
     render::GpuImage color, depth;
-    VkRenderPass pass = VK_NULL_HANDLE;  // overlay: colour LOAD from TRANSFER_DST, ends in TRANSFER_SRC
-    VkFramebuffer framebuffer = VK_NULL_HANDLE;
+    render::UniqueRenderPass pass;  // overlay: colour LOAD from TRANSFER_DST, ends in TRANSFER_SRC
+    render::UniqueFramebuffer framebuffer;
     render::GpuBuffer pixels;  // host-visible readback, B G R A rows
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    VkFence fence = VK_NULL_HANDLE;
+    render::UniqueCommandBuffer cmd;
+    render::UniqueFence fence;
     VkExtent2D extent{0, 0};
   } sw_;
-  VkDescriptorPool imguiPool_ = VK_NULL_HANDLE;
+  render::UniqueDescriptorPool imguiPool_;
+  // ImGui_ImplVulkan_Shutdown() once initialised; declared after the pool so it runs before the pool goes.
+  struct ImGuiBackend {
+    bool ready = false;
+    ImGuiBackend() = default;
+    ImGuiBackend(const ImGuiBackend&) = delete;
+    ImGuiBackend& operator=(const ImGuiBackend&) = delete;
+    ~ImGuiBackend();
+  } imgui_;
   bool recreate_ = false;
   bool frameOpen_ = false;
-  bool imguiReady_ = false;
   double lastGpuMs_ = 0.0;
 };
 

@@ -19,6 +19,16 @@ target_compile_definitions(render_tests PRIVATE OROGEN_GOLDEN_DIR="${PROJECT_SOU
                                                 OROGEN_TEST_XDG_DIR="${CMAKE_CURRENT_BINARY_DIR}/xdg")
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS render)
 
+# Failure injection (OROGEN_TEST_FAIL_AT / render::faultinject): every creation point of start-up, the
+# offscreen target, the terrain renderer and pipelines, and a whole headless render fails once in turn; each
+# must report one error line and leave zero validation messages. Its own process: it makes many Contexts.
+add_executable(render_fault_tests fault_test.cpp render_test_util.cpp)
+target_link_libraries(render_fault_tests PRIVATE orogen_render orogen_io GTest::gtest GTest::gtest_main)
+target_include_directories(render_fault_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+orogen_project_target(render_fault_tests)
+target_compile_definitions(render_fault_tests PRIVATE OROGEN_TEST_XDG_DIR="${CMAKE_CURRENT_BINARY_DIR}/xdg")
+gtest_discover_tests(render_fault_tests TEST_PREFIX render. DISCOVERY_TIMEOUT 120 PROPERTIES LABELS render)
+
 # The window path: GLFW + swapchain under a virtual X server.
 find_package(glfw3 QUIET)
 find_program(OROGEN_XVFB_RUN xvfb-run)
@@ -53,6 +63,11 @@ if(TARGET orogen)
                    -- $<TARGET_FILE:orogen> render --size 33 --shading shiny -o ${CMAKE_CURRENT_BINARY_DIR}/x.png)
   add_test(NAME render.cli_needs_output
            COMMAND ${OROGEN_EXPECT} 2 "^error: -o SHOT.png is required$" --lines 1 -- $<TARGET_FILE:orogen> render)
+  # A Vulkan failure at any creation point of `orogen render --validate`: exit 1, one "error: ..." line, no
+  # validation message (nothing leaked), for every point until the run succeeds; also by step name.
+  add_test(NAME render.cli_fail_at COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_fail_at.sh $<TARGET_FILE:orogen>
+                                            ${CMAKE_CURRENT_BINARY_DIR}/cli-fail)
   set_tests_properties(render.cli_sizes render.cli_no_driver render.cli_bad_shading render.cli_needs_output
+                       render.cli_fail_at
                        PROPERTIES LABELS "render;cli" ENVIRONMENT "${OROGEN_RENDER_TEST_ENV}")
 endif()
