@@ -10,13 +10,19 @@ if(TARGET orogen_ui AND TARGET orogen AND OROGEN_XVFB_RUN)
   add_executable(gui_shot_check gui_shot_check.cpp)
   target_link_libraries(gui_shot_check PRIVATE PkgConfig::OROGEN_STB)
   orogen_project_target(gui_shot_check)
+  # Can this process present through MIT-SHM on the test's X server? (gui_common.sh: check_present)
+  pkg_check_modules(OROGEN_GUI_X11 REQUIRED IMPORTED_TARGET x11 xext)
+  add_executable(gui_shm_probe gui_shm_probe.cpp)
+  target_link_libraries(gui_shm_probe PRIVATE PkgConfig::OROGEN_GUI_X11)
+  orogen_project_target(gui_shm_probe)
+  set(OROGEN_GUI_PROBE_ENV OROGEN_SHM_PROBE=$<TARGET_FILE:gui_shm_probe>)
   add_test(NAME gui.smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_smoke.sh $<TARGET_FILE:orogen>
                                   $<TARGET_FILE:gui_shot_check> ${CMAKE_CURRENT_BINARY_DIR}/gui-smoke)
-  set_tests_properties(gui.smoke PROPERTIES LABELS gui TIMEOUT 240)
+  set_tests_properties(gui.smoke PROPERTIES LABELS gui TIMEOUT 240 ENVIRONMENT ${OROGEN_GUI_PROBE_ENV})
   # The same under window resizes during the run (swapchain recreation with the 3D view and ImGui).
   add_test(NAME gui.resize COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_resize.sh $<TARGET_FILE:orogen>
                                    $<TARGET_FILE:gui_shot_check> ${CMAKE_CURRENT_BINARY_DIR}/gui-resize)
-  set_tests_properties(gui.resize PROPERTIES LABELS gui TIMEOUT 240)
+  set_tests_properties(gui.resize PROPERTIES LABELS gui TIMEOUT 240 ENVIRONMENT ${OROGEN_GUI_PROBE_ENV})
   # Orbit, zoom, pan, F and double-click driven by real X11 input.
   add_test(NAME gui.camera COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_camera.sh $<TARGET_FILE:orogen>
                                    ${CMAKE_CURRENT_BINARY_DIR}/gui-camera)

@@ -11,7 +11,7 @@ rm -rf "$OUT" && mkdir -p "$OUT"
 . "$(dirname "$0")/gui_common.sh"
 gui_env "$OUT"
 export OROGEN_TEST_WINDOW_SIZES="900x600,1500x860,1040x720"
-timeout 180 xvfb-run -a -s "-screen 0 1600x900x24" "$BIN" --preset fbm --frames 8 --window-width 1280 \
+gui_xvfb 180 1600x900x24 "$BIN" --preset fbm --frames 8 --window-width 1280 \
   --window-height 800 --edit fbm.octaves=5 --screenshot "$OUT/editor.png" >"$OUT/log.txt" 2>&1
 rc=$?
 cat "$OUT/log.txt"

@@ -8,7 +8,7 @@ BIN=$1 CHECK=$2 OUT=$3
 rm -rf "$OUT" && mkdir -p "$OUT"
 . "$(dirname "$0")/gui_common.sh"
 gui_env "$OUT"
-timeout 180 xvfb-run -a -s "-screen 0 1280x800x24" "$BIN" --preset fbm --frames 5 --window-width 1280 \
+gui_xvfb 180 1280x800x24 "$BIN" --preset fbm --frames 5 --window-width 1280 \
   --window-height 800 --drag fbm.frequency=0.25:0.35:4 --edit fbm.octaves=5 --screenshot "$OUT/editor.png" \
   >"$OUT/log.txt" 2>&1
 rc=$?
