@@ -48,6 +48,15 @@ if(glfw3_FOUND AND OROGEN_XVFB_RUN)
   orogen_project_target(swapchain_transfer_smoke)
   add_test(NAME render.swapchain_transfer_smoke COMMAND ${OROGEN_XVFB_RUN} -a $<TARGET_FILE:swapchain_transfer_smoke>)
   set_tests_properties(render.swapchain_transfer_smoke PROPERTIES LABELS render ENVIRONMENT "${OROGEN_RENDER_TEST_ENV}")
+  # Failure injection on the window path: windowed Context, transfer Swapchain and a frame, every creation
+  # point in turn (one error line, zero validation messages each).
+  add_executable(swapchain_fault_smoke swapchain_fault_smoke.cpp render_test_util.cpp)
+  target_link_libraries(swapchain_fault_smoke PRIVATE orogen_render orogen_io glfw GTest::gtest)
+  target_include_directories(swapchain_fault_smoke PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(swapchain_fault_smoke PRIVATE OROGEN_TEST_XDG_DIR="${CMAKE_CURRENT_BINARY_DIR}/xdg")
+  orogen_project_target(swapchain_fault_smoke)
+  add_test(NAME render.swapchain_fault_smoke COMMAND ${OROGEN_XVFB_RUN} -a $<TARGET_FILE:swapchain_fault_smoke>)
+  set_tests_properties(render.swapchain_fault_smoke PROPERTIES LABELS render ENVIRONMENT "${OROGEN_RENDER_TEST_ENV}")
 endif()
 
 # CLI: `orogen render` honours --size and --width/--height exactly; no Vulkan driver -> exit 1 + install hint.
