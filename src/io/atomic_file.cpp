@@ -75,6 +75,13 @@ Status writePathAtomically(const fs::path& path, const std::function<Status(cons
   Status st = write(tmp);
   if (!st) {
     fs::remove(tmp, ec);
+    const Error& e = st.error();
+    if (e.context().file == tmp.string()) {
+      // The writer named the file it was given: the user knows the target, never the temporary name.
+      Error named(e.message(), e.kind());
+      named.inFile(path.string(), e.context().line).inNode(e.context().node).forParameter(e.context().parameter);
+      return named;
+    }
     st.error().inFile(path.string());
     return st;
   }

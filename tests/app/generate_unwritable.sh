@@ -27,6 +27,7 @@ run() {
   [ "$rc" = 1 ] || fail "$name: exit code $rc, expected 1"
   [ "$(printf '%s\n' "$out" | grep -c '')" = 1 ] || fail "$name: expected one line of output"
   printf '%s\n' "$out" | grep -q '^error: ' || fail "$name: the output is not an error line"
+  case $out in *.tmp-*) fail "$name: the error names a temporary file, not the target" ;; esac
 }
 
 d=$root/parent-is-file; mkdir -p "$d"; printf keep >"$d/file"

@@ -77,6 +77,21 @@ TEST_F(AtomicFile, WriterErrorKeepsOldFile) {
   EXPECT_EQ(fileCount(), 1u);
 }
 
+TEST_F(AtomicFile, WriterErrorsNameTheTargetNotTheTemporaryFile) {
+  const auto p = dir / "a.png";
+  fs::path given;
+  auto st = writePathAtomically(p, [&](const fs::path& tmp) -> Status {
+    given = tmp;
+    std::ofstream(tmp) << "partial";
+    return Error("cannot create file: File name too long").inFile(tmp.string());  // as the PNG writer does
+  });
+  ASSERT_FALSE(st);
+  EXPECT_NE(given, p) << "the writer gets a temporary path beside the target";
+  EXPECT_EQ(given.parent_path(), p.parent_path());
+  EXPECT_EQ(st.error().describe(), p.string() + ": cannot create file: File name too long");
+  EXPECT_EQ(fileCount(), 0u) << "the temporary file is removed";
+}
+
 TEST_F(AtomicFile, MissingFolderIsAClearError) {
   auto st = writeText(dir / "no" / "such" / "a.txt", "x");
   ASSERT_FALSE(st);
