@@ -1,5 +1,9 @@
-// Device failures: VK_CHECK(expr) throws orogen::render::VulkanError naming the VkResult, file and line.
-// Callers at the top (the CLI, the editor loop) catch it and report one line; user errors never go this way.
+// The renderer's one error scheme for device failures: VK_CHECK(expr) (and the creation helpers of
+// vk_handle.hpp) throw orogen::render::VulkanError naming the call or step, the VkResult, file and line, as one
+// line. It becomes an orogen::Error only at the boundary: Context::create() returns Result (it converts its own
+// VulkanErrors and never throws); everything else made from a Context throws, and the entry points (the
+// `orogen render` command, runEditor) catch it and print "error: ..." (exit 1). User errors never go this way.
+// Owners (vk_handle.hpp) make every throw leak-free.
 #pragma once
 
 #include <vulkan/vulkan.h>
