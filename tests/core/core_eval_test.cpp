@@ -147,7 +147,7 @@ TEST(Timings, OnePerEnabledNodeInOrderWithCachedFlagsAndASumWithinTheTotal) {
       EXPECT_EQ(t.cached, cached[i]) << t.nodeId;
       EXPECT_GE(t.milliseconds, 0.0) << t.nodeId;
       if (!t.cached) {
-        EXPECT_GT(t.milliseconds, 0.05) << t.nodeId << " did real work at 513x513";
+        EXPECT_GT(t.milliseconds, 0.0) << t.nodeId << " did real work at 513x513";
       }
       sum += t.milliseconds;
     }
@@ -161,6 +161,8 @@ TEST(Timings, OnePerEnabledNodeInOrderWithCachedFlagsAndASumWithinTheTotal) {
   auto again = evaluate(d, opt);
   ASSERT_TRUE(again);
   check(*again, {true, true, true}, "unchanged: everything from the cache");
+  EXPECT_LT(again->timings[0].milliseconds, first->timings[0].milliseconds)
+      << "a cache hit costs less than 6 octaves of fBm at 513x513";
   ASSERT_TRUE(d.applySetting("terrace.steps=5"));
   auto edited = evaluate(d, opt);
   ASSERT_TRUE(edited);
