@@ -140,8 +140,8 @@ TEST(DiamondSquare, KeepsItsCornerSeeds) {
 }
 
 // Amplitude is the swing the user gets: the map spans elevation -/+ amplitude, for any size (2^n+1 or
-// cropped), seed, roughness and algorithm. (The old scaling divided by the worst-case bound: a swing of
-// 0.35-0.8 of this, e.g. about 0.7 x amplitude instead of 2 x amplitude at roughness 0.55.)
+// cropped), seed, roughness and algorithm. (The old scaling divided by the worst-case bound: a fifth to a
+// half of this swing, e.g. about 0.7 x amplitude instead of 2 x amplitude at roughness 0.55.)
 TEST(DiamondSquare, SwingMatchesAmplitude) {
   struct Size {
     int w, h;

@@ -42,9 +42,9 @@ int subdivisionGridSize(int width, int height);
 float latticeRandom(std::uint32_t x, std::uint32_t y, std::uint64_t seed);
 
 // Bound on |raw value| for the given roughness (sum of all level amplitudes of a 16385 grid). A worst case
-// that real maps never come near (their raw swing is 0.4-0.95 of twice it, less the rougher): the nodes
-// used to divide by it, which flattened the default diamond-square map to a third of its amplitude. Scaling
-// now uses subdivisionRange().
+// that real maps never come near (their raw swing is 0.4-0.95 times it, not the 2 times it spans; the
+// rougher, the less): the nodes used to divide by it, which gave the default diamond-square map about a
+// third of the swing `amplitude` promised. Scaling now uses subdivisionRange().
 double subdivisionBound(double roughness);
 
 struct SubdivisionRange {
