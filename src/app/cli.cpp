@@ -7,6 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/version.hpp"
+#include "io/image_import.hpp"
 
 namespace orogen::app {
 
@@ -16,6 +17,8 @@ int reportError(const Error& e) {
 }
 
 int runCli(int argc, char** argv) {
+  // Every entry point (generate, render, the editor) evaluates documents with the same node behaviour.
+  io::registerImageLoader();
   CLI::App app{"Orogen " + std::string(kVersion) + " - procedural terrain editor", "orogen"};
   app.set_version_flag("--version", "orogen " + std::string(kVersion));
   app.require_subcommand(0, 1);

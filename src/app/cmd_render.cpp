@@ -33,9 +33,10 @@ struct RenderArgs {
   int width = 1280;
   int height = 720;
   std::string camera;     // yaw,pitch,distance
-  std::string shading;    // slope|height|normals|flat
+  std::string shading;       // shading.mode (empty: the project's)
   bool wireframe = false;
-  double exaggeration = 0.0;  // 0: the project's (or 1)
+  std::string exaggeration;  // shading.exaggeration (empty: the project's, or 1)
+  std::vector<std::string> viewSets;  // --view GROUP.KEY=VALUE
   std::string heightmap;  // also write the heightmap here
   std::string meshResolution = "auto";
   bool stats = false;
@@ -84,8 +85,26 @@ int run(const RenderArgs& a) {
   if (frames < 1 || frames > 1000) return reportError(Error::usage("--frames must be between 1 and 1000"));
   auto mesh = render::parseMeshResolution(a.meshResolution);
   if (!mesh) return reportError(Error::usage("--mesh-resolution " + mesh.error().message()));
-  if (a.exaggeration < 0.0 || !std::isfinite(a.exaggeration) || a.exaggeration > 100.0)
-    return reportError(Error::usage("--exaggeration " + std::to_string(a.exaggeration) + ": must be > 0 and <= 100"));
+  // View flags go through the view field table (core/view_settings.hpp), as the project file does.
+  std::vector<std::pair<const ViewField*, std::string>> viewEdits;  // applied over the project's view below
+  const auto viewFlag = [&](const std::string& flag, const char* field, const std::string& value) -> Status {
+    const ViewField* f = findViewField(field);
+    ViewSettings probe;
+    if (auto st = setViewField(probe, *f, value); !st) return Error::usage(flag + " " + st.error().message());
+    viewEdits.emplace_back(f, value);
+    return {};
+  };
+  if (!a.shading.empty())
+    if (auto st = viewFlag("--shading", "shading.mode", a.shading); !st) return reportError(st.error());
+  if (!a.exaggeration.empty())
+    if (auto st = viewFlag("--exaggeration", "shading.exaggeration", a.exaggeration); !st) return reportError(st.error());
+  for (const std::string& s : a.viewSets) {
+    const auto eq = s.find('=');
+    const std::string name = s.substr(0, eq);
+    if (eq == std::string::npos || !findViewField(name))
+      return reportError(Error::usage("--view " + s + ": expected GROUP.KEY=VALUE with GROUP.KEY one of: " + viewFieldNames()));
+    if (auto st = viewFlag("--view " + name + ":", name.c_str(), s.substr(eq + 1)); !st) return reportError(st.error());
+  }
   if (!a.heightmap.empty()) {
     auto f = io::exportFormatFor(a.heightmap);
     if (!f) return reportError(Error::usage("--heightmap " + f.error().message()));
@@ -98,17 +117,8 @@ int run(const RenderArgs& a) {
   if (!a.camera.empty()) {
     if (auto st = parseCamera(a.camera, view.camera); !st) return reportError(st.error());
   }
-  if (!a.shading.empty()) {
-    bool found = false;
-    for (std::size_t i = 0; i < kShadingModeNames.size(); ++i)
-      if (a.shading == kShadingModeNames[i]) {
-        view.shading = ShadingMode(int(i));
-        found = true;
-      }
-    if (!found) return reportError(Error::usage("--shading " + a.shading + ": must be slope, height, normals or flat"));
-  }
+  for (const auto& [field, value] : viewEdits) (void)setViewField(view, *field, value);  // checked above
   if (a.wireframe) view.wireframe = true;
-  if (a.exaggeration > 0.0) view.exaggeration = float(a.exaggeration);
 
   EvalOptions eo;
   eo.threads = loaded->threads;
@@ -177,15 +187,20 @@ Subcommand addRenderCommand(CLI::App& root) {
   cmd->add_option("--width", args->width, "Image width in pixels (default 1280)");
   cmd->add_option("--height", args->height, "Image height in pixels (default 720)");
   cmd->add_option("--camera", args->camera, "YAW,PITCH,DISTANCE: degrees, degrees, metres (0 = fit); default -45,35,0");
-  cmd->add_option("--shading", args->shading, "slope (default), height, normals or flat");
+  cmd->add_option("--shading", args->shading, "Shading mode: " + findViewField("shading.mode")->allowedRange());
   cmd->add_flag("--wireframe", args->wireframe, "Overlay the drawn triangles");
-  cmd->add_option("--exaggeration", args->exaggeration, "Vertical exaggeration (default 1)");
+  cmd->add_option("--exaggeration", args->exaggeration,
+                  "Vertical exaggeration (default 1): " + findViewField("shading.exaggeration")->allowedRange());
+  cmd->add_option("--view", args->viewSets,
+                  "GROUP.KEY=VALUE: any view setting of the project file's <view> (e.g. sun.elevation=12, "
+                  "shading.fog=0); repeatable. Fields: " + viewFieldNames())
+      ->allow_extra_args(false);
   cmd->add_option("--heightmap", args->heightmap, "Also write the evaluated heightmap (any `generate -o` format)");
   cmd->add_option("--mesh-resolution", args->meshResolution,
                   "auto (error-bounded adaptive mesh, default), full (every sample) or N samples along X");
   cmd->add_flag("--stats", args->stats, "Print one JSON line: evaluate_ms, mesh_ms, render_ms, triangles, device");
   cmd->add_flag("--validate", args->validate, "Enable Vulkan validation (also OROGEN_VALIDATION=1); fails on any message");
-  cmd->add_option("--gpu", args->gpu, "Vulkan device index (also OROGEN_GPU); default: prefer a discrete GPU");
+  addGpuOption(*cmd, args->gpu);
   cmd->add_option("--frames", args->frames,
                   "Draw the frame N times and report the fastest render_ms (default 1; 10 with --stats, whose "
                   "first_frame_ms also counts shader compilation on a CPU device)");

@@ -34,7 +34,7 @@ Result<LoadedDocument> buildDocument(const DocumentArgs& args) {
   if (!args.project.empty()) {
     project = io::loadProject(args.project);
     out.source = args.project;
-    out.baseDir = std::filesystem::path(args.project).parent_path();
+    out.document.baseDir = std::filesystem::path(args.project).parent_path().string();
   } else {
     const std::string name = args.preset.empty() ? std::string(io::kDefaultPreset) : args.preset;
     project = io::loadPreset(name);
@@ -43,7 +43,9 @@ Result<LoadedDocument> buildDocument(const DocumentArgs& args) {
       return Error::usage("--preset " + project.error().message());
   }
   if (!project) return std::move(project).error();
+  const std::string baseDir = std::move(out.document.baseDir);
   out.document = std::move(project->document);
+  out.document.baseDir = baseDir;
   out.view = project->view;
   Document& doc = out.document;
 
@@ -69,8 +71,12 @@ Result<LoadedDocument> buildDocument(const DocumentArgs& args) {
       return Error::usage("--set " + s + ": " + err.describe());
     }
   }
-  io::registerImageLoader(out.baseDir);
   return out;
+}
+
+void addGpuOption(CLI::App& cmd, int& gpu) {
+  cmd.add_option("--gpu", gpu, "Vulkan device index (also OROGEN_GPU); default: prefer a discrete GPU")
+      ->check(CLI::NonNegativeNumber);
 }
 
 void printWarnings(const LoadedDocument& doc) {

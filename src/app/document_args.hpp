@@ -41,7 +41,6 @@ struct LoadedDocument {
   Document document;
   std::optional<ViewSettings> view;  // from the project file, if it had one
   std::string source;                // "alps.xml" or "preset fbm", for messages
-  std::filesystem::path baseDir;     // folder relative image paths resolve against
   int threads = 0;                   // validated --threads (0 = all cores)
   std::vector<std::string> warnings; // e.g. a size an engine rejects; print with printWarnings()
 };
@@ -54,5 +53,8 @@ Result<LoadedDocument> buildDocument(const DocumentArgs& args);
 
 // "warning: ..." lines on stderr.
 void printWarnings(const LoadedDocument& doc);
+
+// --gpu N: the Vulkan device index, on every command that chooses a device (render, the editor).
+void addGpuOption(CLI::App& cmd, int& gpu);
 
 }  // namespace orogen::app

@@ -13,9 +13,9 @@ Status TerrainSettings::validate() const {
   };
   OROGEN_TRY(size("width", width));
   OROGEN_TRY(size("height", height));
-  if (!std::isfinite(sizeMetres) || sizeMetres < 1.0 || sizeMetres > 1.0e7)
+  if (!std::isfinite(sizeMetres) || sizeMetres < kMinWorldMetres || sizeMetres > kMaxWorldMetres)
     return Error::usage("terrain size " + std::to_string(sizeMetres) + " m: must be between 1 and 1e7 m");
-  if (!std::isfinite(maxHeightMetres) || maxHeightMetres < 0.01 || maxHeightMetres > 1.0e5)
+  if (!std::isfinite(maxHeightMetres) || maxHeightMetres < kMinMaxHeightMetres || maxHeightMetres > kMaxMaxHeightMetres)
     return Error::usage("max height " + std::to_string(maxHeightMetres) +
                         " m: must be between 0.01 and 100000 m");
   return {};
@@ -94,18 +94,22 @@ Result<const Node*> Document::findByIdOrName(std::string_view idOrName) const {
   return found;
 }
 
-Status Document::applySetting(std::string_view assignment) {
-  const auto eq = assignment.find('=');
-  const auto key = assignment.substr(0, eq);
+Result<Assignment> parseAssignment(std::string_view text) {
+  const auto eq = text.find('=');
+  const auto key = text.substr(0, eq);
   const auto dot = key.rfind('.');
   if (eq == std::string_view::npos || dot == std::string_view::npos || dot == 0 || dot + 1 == key.size())
-    return Error::usage("setting '" + std::string(assignment) + "': expected NODE.KEY=VALUE");
-  const auto nodeName = key.substr(0, dot);
-  const auto param = key.substr(dot + 1);
-  auto found = findByIdOrName(nodeName);
+    return Error::usage("setting '" + std::string(text) + "': expected NODE.KEY=VALUE");
+  return Assignment{key.substr(0, dot), key.substr(dot + 1), text.substr(eq + 1)};
+}
+
+Status Document::applySetting(std::string_view assignment) {
+  auto a = parseAssignment(assignment);
+  if (!a) return std::move(a).error();
+  auto found = findByIdOrName(a->node);
   if (!found) return std::move(found).error();
   Node& node = nodes[std::size_t(indexOf((*found)->id))];
-  auto st = node.params.setFromText(param, assignment.substr(eq + 1));
+  auto st = node.params.setFromText(a->key, a->value);
   if (!st) return std::move(st.error().inNode(node.id));
   return {};
 }

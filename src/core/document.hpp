@@ -14,6 +14,10 @@
 
 namespace orogen {
 
+// The allowed ranges of the terrain settings, stated once for validate(), the project file and the editor.
+inline constexpr double kMinWorldMetres = 1.0, kMaxWorldMetres = 1.0e7;      // sizeMetres
+inline constexpr double kMinMaxHeightMetres = 0.01, kMaxMaxHeightMetres = 1.0e5;  // maxHeightMetres
+
 struct TerrainSettings {
   int width = 1025;
   int height = 1025;
@@ -53,6 +57,10 @@ class Document {
  public:
   TerrainSettings terrain;
   std::vector<Node> nodes;
+  // The folder relative file paths of the document (image nodes) resolve against: the project file's folder.
+  // Not saved in the file; set by whoever knows where the document lives (the CLI from the project path,
+  // the editor from its project path at each evaluation). Empty: the current folder.
+  std::string baseDir;
 
   // Appends a node of `type` with default parameters, a fresh id derived from the type name ("fbm",
   // "fbm-2", ...) and the type's label as name. Fails for an unknown type (naming the known ones).
@@ -74,8 +82,16 @@ class Document {
   // Structural checks: unique valid ids, every node has a type, inputs name nodes above the node.
   Status validate() const;
 
-  bool operator==(const Document&) const = default;
+  // Equal content (baseDir is where the document lives, not what it is).
+  bool operator==(const Document& o) const { return terrain == o.terrain && nodes == o.nodes; }
 };
+
+// "NODE.KEY=VALUE" split into its parts (NODE: an id or name, which may itself contain dots; KEY: the text
+// after the last dot before '='). The one parser of this syntax: --set, the editor's --edit and --drag.
+struct Assignment {
+  std::string_view node, key, value;
+};
+Result<Assignment> parseAssignment(std::string_view text);
 
 // "unknown node type 'x' (known: constant, perlin, ...)"
 Error unknownNodeType(std::string_view type);

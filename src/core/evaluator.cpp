@@ -128,8 +128,9 @@ void applyMask(const Heightmap& input, const Heightmap& mask, Heightmap& out, Ro
 }
 
 std::uint64_t nodeKey(const TerrainSettings& t, int width, int height, const Node& n, std::uint64_t in1,
-                      std::uint64_t in2, std::uint64_t mask) {
+                      std::uint64_t in2, std::uint64_t mask, std::string_view baseDir) {
   Hasher h;
+  h.add(baseDir);  // the same relative image path in another project folder is another file
   h.add(std::uint64_t(width)).add(std::uint64_t(height)).add(t.sizeMetres).add(t.maxHeightMetres);
   h.add(std::uint64_t(t.seed)).add(n.typeName());
   for (double v : n.params.values()) h.add(v);
@@ -208,7 +209,7 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
     rows.setProgressSpan(progressAt(done), progressAt(done));
     if (!inputPtr && (!replaces || mask.map)) inputPtr = &zeroMap();
 
-    const std::uint64_t key = nodeKey(terrain, W, H, node, in1.key, in2.key, mask.key);
+    const std::uint64_t key = nodeKey(terrain, W, H, node, in1.key, in2.key, mask.key, doc.baseDir);
     std::shared_ptr<const Heightmap> out = opt.cache ? opt.cache->find(key) : nullptr;
     const bool cached = out != nullptr;
     if (!out) {
@@ -224,7 +225,7 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
       // Generators ignore ctx.input; filters get the flat map when they have no input.
       const Heightmap* ctxInput = inputPtr ? inputPtr : (cat == NodeCategory::Generator ? nullptr : &zeroMap());
       rows.setProgressSpan(spanBegin, spanEnd);
-      NodeRunContext ctx{node.params, terrain, seed, ctxInput, in2.map.get(), rows};
+      NodeRunContext ctx{node.params, terrain, seed, ctxInput, in2.map.get(), rows, doc.baseDir};
       auto st = type.run(ctx, *field);
       if (!st) {
         if (st.error().isCancelled()) return Error::cancelled();

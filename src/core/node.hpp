@@ -1,4 +1,4 @@
-// Node types: the unit every generator, filter, combiner and erosion step plugs in as.
+// Node types: the unit every generator, filter and combiner plugs in as.
 //
 // A NodeType is stateless and const: run() may be called from several threads for different evaluations
 // at once. Per-sample work happens inside run() in tight (SIMD) loops; there is one virtual call per node
@@ -36,6 +36,7 @@ struct NodeRunContext {
   const Heightmap* input = nullptr;   // primary input; never null for filters and combiners
   const Heightmap* input2 = nullptr;  // second input; never null for combiners
   RowRunner& rows;                  // parallel row loops with cancellation and progress
+  std::string_view baseDir = {};    // Document::baseDir: where relative file paths resolve
 };
 
 class NodeType {
@@ -56,11 +57,12 @@ class NodeType {
   virtual Status run(const NodeRunContext& ctx, Heightmap& out) const = 0;
 
   // Own parameters followed by the common ones for this category (`blend`, `weight` for generators).
-  // Built once, lives as long as the type.
+  // Built once by the NodeRegistry's constructor (a function-local static: thread-safe), lives as long as the
+  // type.
   std::span<const ParamSpec> schema() const;
 
  private:
-  mutable std::vector<ParamSpec> schema_;  // lazily built by schema(); guarded by a once-flag in the registry
+  mutable std::vector<ParamSpec> schema_;  // filled by NodeRegistry::NodeRegistry() (node.cpp)
   friend class NodeRegistry;
 };
 
@@ -70,7 +72,7 @@ inline constexpr std::string_view kBlendKey = "blend";
 inline constexpr std::string_view kWeightKey = "weight";
 inline constexpr std::string_view kSeedKey = "seed";
 
-// All node types, registered once at start-up (registry.cpp lists them).
+// All node types, registered once on first use (nodes/all_nodes.cpp lists them).
 class NodeRegistry {
  public:
   static const NodeRegistry& instance();

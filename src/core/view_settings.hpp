@@ -1,15 +1,24 @@
 // View settings: how a terrain is looked at and shaded. Plain data shared by the renderer (which draws with
 // it), the project file (which saves it when written from the editor) and the colour-map exporter (which
 // reproduces the renderer's palette on the CPU). The renderer's shaders read the same fields as uniforms.
+//
+// Every field is declared once in viewFields() (group, key, label, type, range, default), the way node
+// parameters are: the project file's <view> reader and writer, the editor's View panel, `orogen render
+// --view GROUP.KEY=VALUE` (and its --shading/--exaggeration shortcuts) and validateView() all use that table.
 #pragma once
 
 #include <array>
+#include <span>
+#include <string>
 #include <string_view>
+
+#include "core/error.hpp"
 
 namespace orogen {
 
 enum class ShadingMode { Slope = 0, Height, Normals, Flat };
 inline constexpr std::array<std::string_view, 4> kShadingModeNames = {"slope", "height", "normals", "flat"};
+inline constexpr std::array<std::string_view, 4> kShadingModeLabels = {"Slope", "Height", "Normals", "Flat"};
 
 using Rgb = std::array<float, 3>;  // linear 0..1
 
@@ -60,5 +69,47 @@ struct ViewSettings {
   bool smoothNormals = true;
   bool operator==(const ViewSettings&) const = default;
 };
+
+// ---- the table of view fields
+
+enum class ViewFieldType { Float, Bool, Colour, Choice };
+
+struct ViewField {
+  std::string_view group;  // the project file's element under <view>: camera, shading, sun, palette, thresholds
+  std::string_view key;    // its attribute; `orogen render --view GROUP.KEY=VALUE`
+  std::string_view label;  // the View panel's label
+  ViewFieldType type = ViewFieldType::Float;
+  double min = 0.0, max = 0.0;  // Float: the allowed range, the same in the file, the panel and the flags
+  std::string_view format;      // Float: printf format of the panel's slider ("%.2fx")
+  std::string_view help;
+  bool inPanel = true;          // false: set by the camera controller (mouse), not by a slider
+  bool logarithmic = false;     // Float: the slider is logarithmic
+  // Accessors (one is set, by type).
+  float& (*number)(ViewSettings&) = nullptr;
+  bool& (*flag)(ViewSettings&) = nullptr;
+  Rgb& (*colour)(ViewSettings&) = nullptr;
+  ShadingMode& (*choice)(ViewSettings&) = nullptr;  // Choice: names kShadingModeNames, labels kShadingModeLabels
+
+  std::string name() const { return std::string(group) + "." + std::string(key); }  // "shading.fog"
+  std::string allowedRange() const;  // "a number between 0 and 1", "one of: slope, height, normals, flat", ...
+};
+
+// Every view field, in file order, grouped by `group` (groups in the order camera, shading, sun, palette,
+// thresholds).
+std::span<const ViewField> viewFields();
+// Looks up "GROUP.KEY" (e.g. "sun.elevation"); nullptr if unknown.
+const ViewField* findViewField(std::string_view name);
+// All "GROUP.KEY" names, comma-separated (for error messages).
+std::string viewFieldNames();
+
+// Sets a field from text as files and flags write it: numbers ("0.5"), true/false, "R G B" (each 0..1),
+// a choice name. Errors say what is allowed (the caller adds where: file and line, or the flag).
+Status setViewField(ViewSettings& view, const ViewField& field, std::string_view text);
+// The text setViewField() reads back to the same value (shortest round-trip numbers).
+std::string formatViewField(const ViewSettings& view, const ViewField& field);
+// Every field within its range (after edits from code; files and flags are checked as they are read).
+Status validateView(const ViewSettings& view);
+// The Markdown table of every field (docs/file-format.md holds it; a test keeps it up to date).
+std::string viewFieldsMarkdown();
 
 }  // namespace orogen

@@ -173,13 +173,14 @@ Result<Heightmap> importHeightmap(const ImageLoadRequest& req, const fs::path& b
   return loadWithOiio(path);
 }
 
-void registerImageLoader(const fs::path& baseDir) {
+void registerImageLoader() {
   struct Cache {
     std::mutex mutex;
     std::list<CacheEntry> entries;  // most recent first, at most 4
   };
   auto cache = std::make_shared<Cache>();
-  setImageLoader([baseDir, cache](const ImageLoadRequest& req) -> Result<Heightmap> {
+  setImageLoader([cache](const ImageLoadRequest& req) -> Result<Heightmap> {
+    const fs::path baseDir(req.baseDir);
     const fs::path path = resolve(req.path, baseDir);
     std::error_code ec;
     const auto size = fs::file_size(path, ec);

@@ -21,8 +21,9 @@ namespace orogen::io {
 Result<Heightmap> importHeightmap(const ImageLoadRequest& request, const std::filesystem::path& baseDir = {});
 
 // Registers importHeightmap (with a small cache of recently decoded files) as the core's image loader
-// (orogen::setImageLoader), resolving relative paths against `baseDir`. Call before evaluating a document
-// that has image nodes; call again when the project folder changes. Not thread-safe against evaluation.
-void registerImageLoader(const std::filesystem::path& baseDir = {});
+// (orogen::setImageLoader); relative paths resolve against each request's baseDir (Document::baseDir).
+// The program calls it once at start (app::runCli), before anything evaluates. Not thread-safe against
+// evaluation.
+void registerImageLoader();
 
 }  // namespace orogen::io

@@ -51,11 +51,6 @@ struct Writer {
     appendEscaped(out, value);
     out += '"';
   }
-  void attr(std::string_view name, float v) {
-    char buf[32];
-    auto r = std::to_chars(buf, buf + sizeof buf, v);
-    attr(name, std::string_view(buf, std::size_t(r.ptr - buf)));
-  }
   void attr(std::string_view name, double v) {
     char buf[32];
     auto r = std::to_chars(buf, buf + sizeof buf, v);
@@ -63,16 +58,7 @@ struct Writer {
   }
   void attr(std::string_view name, long long v) { attr(name, std::string_view(std::to_string(v))); }
   void attr(std::string_view name, bool v) { attr(name, std::string_view(v ? "true" : "false")); }
-  void attr(std::string_view name, const Rgb& c) {
-    std::string s;
-    for (int i = 0; i < 3; ++i) {
-      char buf[32];
-      auto r = std::to_chars(buf, buf + sizeof buf, c[std::size_t(i)]);
-      if (i) s += ' ';
-      s.append(buf, r.ptr);
-    }
-    attr(name, std::string_view(s));
-  }
+
   void closeEmpty() { out += "/>\n"; }
   void closeOpen() { out += ">\n"; }
   void end(int indent, std::string_view element) {
@@ -83,45 +69,23 @@ struct Writer {
   }
 };
 
+// The groups of the view field table, in file order.
+std::vector<std::string_view> viewGroups() {
+  std::vector<std::string_view> groups;
+  for (const ViewField& f : viewFields())
+    if (groups.empty() || groups.back() != f.group) groups.push_back(f.group);
+  return groups;
+}
+
 void writeView(Writer& w, const ViewSettings& v) {
   w.open(1, "view");
   w.closeOpen();
-  w.open(2, "camera");
-  w.attr("target-x", v.camera.targetX);
-  w.attr("target-y", v.camera.targetY);
-  w.attr("target-z", v.camera.targetZ);
-  w.attr("yaw", v.camera.yawDegrees);
-  w.attr("pitch", v.camera.pitchDegrees);
-  w.attr("distance", v.camera.distance);
-  w.attr("fov-y", v.camera.fovYDegrees);
-  w.closeEmpty();
-  w.open(2, "shading");
-  w.attr("mode", kShadingModeNames[std::size_t(v.shading)]);
-  w.attr("exaggeration", v.exaggeration);
-  w.attr("ambient", v.ambient);
-  w.attr("fog", v.fogDensity);
-  w.attr("wireframe", v.wireframe);
-  w.attr("smooth-normals", v.smoothNormals);
-  w.closeEmpty();
-  w.open(2, "sun");
-  w.attr("azimuth", v.sunAzimuthDegrees);
-  w.attr("elevation", v.sunElevationDegrees);
-  w.closeEmpty();
-  w.open(2, "palette");
-  w.attr("rock", v.palette.rock);
-  w.attr("grass", v.palette.grass);
-  w.attr("dirt", v.palette.dirt);
-  w.attr("sand", v.palette.sand);
-  w.attr("snow", v.palette.snow);
-  w.attr("background", v.palette.background);
-  w.closeEmpty();
-  w.open(2, "thresholds");
-  w.attr("rock-slope", v.thresholds.rockSlopeDegrees);
-  w.attr("slope-blend", v.thresholds.slopeBlendDegrees);
-  w.attr("sand-height", v.thresholds.sandHeight);
-  w.attr("snow-height", v.thresholds.snowHeight);
-  w.attr("height-blend", v.thresholds.heightBlend);
-  w.closeEmpty();
+  for (std::string_view group : viewGroups()) {
+    w.open(2, group);
+    for (const ViewField& f : viewFields())
+      if (f.group == group) w.attr(f.key, std::string_view(formatViewField(v, f)));
+    w.closeEmpty();
+  }
   w.end(1, "view");
 }
 
@@ -137,6 +101,10 @@ class Reader {
 
   // Every attribute of `e` must be in `known`.
   Status checkAttributes(const tx::XMLElement* e, std::initializer_list<std::string_view> known) const {
+    return checkAttributesIn(e, known);
+  }
+  template <class List>
+  Status checkAttributesIn(const tx::XMLElement* e, const List& known) const {
     for (const tx::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
       bool ok = false;
       for (auto k : known) ok = ok || k == a->Name();
@@ -153,6 +121,10 @@ class Reader {
   // Every child element of `e` must be in `known`; each may appear at most once unless `repeatable`.
   Status checkChildren(const tx::XMLElement* e, std::initializer_list<std::string_view> known,
                        std::string_view repeatable = {}) const {
+    return checkChildrenIn(e, known, repeatable);
+  }
+  template <class List>
+  Status checkChildrenIn(const tx::XMLElement* e, const List& known, std::string_view repeatable = {}) const {
     std::vector<std::string_view> seen;
     for (const tx::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
       const std::string_view name = c->Name();
@@ -217,35 +189,15 @@ class Reader {
     return {};
   }
 
-  Status colour(const tx::XMLElement* e, const char* name, Rgb& out) const {
-    const char* text = e->Attribute(name);
-    if (!text) return {};
-    const std::string_view s(text);
-    Rgb c{};
-    const char* p = s.data();
-    const char* end = s.data() + s.size();
-    for (int i = 0; i < 3; ++i) {
-      while (p < end && *p == ' ') ++p;
-      auto r = std::from_chars(p, end, c[std::size_t(i)]);
-      if (r.ec != std::errc() || !(c[std::size_t(i)] >= 0.0f && c[std::size_t(i)] <= 1.0f))
-        return fail(e, "<palette> " + std::string(name) + "=\"" + std::string(s) +
-                           "\": expected three numbers between 0 and 1 (\"R G B\")");
-      p = r.ptr;
-    }
-    while (p < end && *p == ' ') ++p;
-    if (p != end)
-      return fail(e, "<palette> " + std::string(name) + "=\"" + std::string(s) + "\": expected three numbers");
-    out = c;
-    return {};
-  }
+
 
   Status terrain(const tx::XMLElement* e, TerrainSettings& t) const {
     OROGEN_TRY(checkAttributes(e, {"width", "height", "size-m", "max-height-m", "seed"}));
     OROGEN_TRY(checkChildren(e, {}));
     OROGEN_TRY(number(e, "width", t.width, kMinSize, kMaxSize));
     OROGEN_TRY(number(e, "height", t.height, kMinSize, kMaxSize));
-    OROGEN_TRY(number(e, "size-m", t.sizeMetres, 1.0, 1.0e7));
-    OROGEN_TRY(number(e, "max-height-m", t.maxHeightMetres, 0.01, 1.0e5));
+    OROGEN_TRY(number(e, "size-m", t.sizeMetres, kMinWorldMetres, kMaxWorldMetres));
+    OROGEN_TRY(number(e, "max-height-m", t.maxHeightMetres, kMinMaxHeightMetres, kMaxMaxHeightMetres));
     OROGEN_TRY(number(e, "seed", t.seed, 0.0, 4294967295.0));
     return {};
   }
@@ -301,59 +253,25 @@ class Reader {
     return {};
   }
 
+  // <view>: one element per group of the view field table (core/view_settings.hpp), one attribute per field.
   Status view(const tx::XMLElement* e, ViewSettings& v) const {
     OROGEN_TRY(checkAttributes(e, {}));
-    OROGEN_TRY(checkChildren(e, {"camera", "shading", "sun", "palette", "thresholds"}));
-    constexpr double big = 1.0e9;
-    if (const auto* c = e->FirstChildElement("camera")) {
-      OROGEN_TRY(checkAttributes(c, {"target-x", "target-y", "target-z", "yaw", "pitch", "distance", "fov-y"}));
-      OROGEN_TRY(number(c, "target-x", v.camera.targetX, -big, big));
-      OROGEN_TRY(number(c, "target-y", v.camera.targetY, -big, big));
-      OROGEN_TRY(number(c, "target-z", v.camera.targetZ, -big, big));
-      OROGEN_TRY(number(c, "yaw", v.camera.yawDegrees, -360.0, 360.0));
-      OROGEN_TRY(number(c, "pitch", v.camera.pitchDegrees, -90.0, 90.0));
-      OROGEN_TRY(number(c, "distance", v.camera.distance, 0.0, big));
-      OROGEN_TRY(number(c, "fov-y", v.camera.fovYDegrees, 1.0, 179.0));
-    }
-    if (const auto* s = e->FirstChildElement("shading")) {
-      OROGEN_TRY(checkAttributes(s, {"mode", "exaggeration", "ambient", "fog", "wireframe", "smooth-normals"}));
-      if (const char* mode = s->Attribute("mode")) {
-        bool found = false;
-        for (std::size_t i = 0; i < kShadingModeNames.size(); ++i)
-          if (kShadingModeNames[i] == mode) {
-            v.shading = ShadingMode(i);
-            found = true;
-          }
-        if (!found)
-          return fail(s, "<shading> mode=\"" + std::string(mode) + "\": must be one of: slope, height, normals, flat");
+    const std::vector<std::string_view> groups = viewGroups();
+    OROGEN_TRY(checkChildrenIn(e, groups));
+    for (std::string_view group : groups) {
+      const tx::XMLElement* g = e->FirstChildElement(std::string(group).c_str());
+      if (!g) continue;
+      std::vector<std::string_view> keys;
+      for (const ViewField& f : viewFields())
+        if (f.group == group) keys.push_back(f.key);
+      OROGEN_TRY(checkAttributesIn(g, keys));
+      for (const ViewField& f : viewFields()) {
+        if (f.group != group) continue;
+        const char* text = g->Attribute(std::string(f.key).c_str());
+        if (!text) continue;
+        if (auto st = setViewField(v, f, text); !st)
+          return fail(g, "<" + std::string(group) + "> " + std::string(f.key) + "=" + st.error().message());
       }
-      OROGEN_TRY(number(s, "exaggeration", v.exaggeration, 0.0, 100.0));
-      OROGEN_TRY(number(s, "ambient", v.ambient, 0.0, 1.0));
-      OROGEN_TRY(number(s, "fog", v.fogDensity, 0.0, 1.0));
-      OROGEN_TRY(boolean(s, "wireframe", v.wireframe));
-      OROGEN_TRY(boolean(s, "smooth-normals", v.smoothNormals));
-    }
-    if (const auto* s = e->FirstChildElement("sun")) {
-      OROGEN_TRY(checkAttributes(s, {"azimuth", "elevation"}));
-      OROGEN_TRY(number(s, "azimuth", v.sunAzimuthDegrees, -360.0, 360.0));
-      OROGEN_TRY(number(s, "elevation", v.sunElevationDegrees, -90.0, 90.0));
-    }
-    if (const auto* p = e->FirstChildElement("palette")) {
-      OROGEN_TRY(checkAttributes(p, {"rock", "grass", "dirt", "sand", "snow", "background"}));
-      OROGEN_TRY(colour(p, "rock", v.palette.rock));
-      OROGEN_TRY(colour(p, "grass", v.palette.grass));
-      OROGEN_TRY(colour(p, "dirt", v.palette.dirt));
-      OROGEN_TRY(colour(p, "sand", v.palette.sand));
-      OROGEN_TRY(colour(p, "snow", v.palette.snow));
-      OROGEN_TRY(colour(p, "background", v.palette.background));
-    }
-    if (const auto* t = e->FirstChildElement("thresholds")) {
-      OROGEN_TRY(checkAttributes(t, {"rock-slope", "slope-blend", "sand-height", "snow-height", "height-blend"}));
-      OROGEN_TRY(number(t, "rock-slope", v.thresholds.rockSlopeDegrees, 0.0, 90.0));
-      OROGEN_TRY(number(t, "slope-blend", v.thresholds.slopeBlendDegrees, 0.0, 90.0));
-      OROGEN_TRY(number(t, "sand-height", v.thresholds.sandHeight, -10.0, 10.0));
-      OROGEN_TRY(number(t, "snow-height", v.thresholds.snowHeight, -10.0, 10.0));
-      OROGEN_TRY(number(t, "height-blend", v.thresholds.heightBlend, 0.0, 10.0));
     }
     return {};
   }

@@ -30,8 +30,6 @@ Heightmap ramp(int w, int h, WorldExtent ext = {1000.0, 400.0}) {
   return m;
 }
 
-struct Import : test::TempDirTest {};
-
 Document imageDocument(int w, int h, const std::string& path, double maxHeight = 400.0) {
   Document d;
   d.terrain.width = w;
@@ -43,13 +41,25 @@ Document imageDocument(int w, int h, const std::string& path, double maxHeight =
   return d;
 }
 
+struct Import : test::TempDirTest {
+  void SetUp() override {
+    TempDirTest::SetUp();
+    registerImageLoader();  // as app::runCli does once for every command and the editor
+  }
+  // An image node document living in `dir` (its relative paths resolve there).
+  Document imageDocument(int w, int h, const std::string& path, double maxHeight = 400.0) const {
+    Document d = orogen::io::imageDocument(w, h, path, maxHeight);
+    d.baseDir = dir.string();
+    return d;
+  }
+};
+
 TEST_F(Import, ImageNodeReproducesAnExportedMap) {
   const Heightmap src = ramp(33, 17);
   HeightExportOptions range;
   range.normalisation = Normalisation::Range;  // 0..65535 == 0..max height, so heights come back as they were
   ASSERT_TRUE(exportHeightmap(src, dir / "h.png", range));
   ASSERT_TRUE(exportHeightmap(src, dir / "h.exr"));
-  registerImageLoader(dir);  // relative paths resolve against the project folder
   for (const char* name : {"h.png", "h.exr"}) {
     SCOPED_TRACE(name);
     auto r = evaluate(imageDocument(33, 17, name));
@@ -61,13 +71,11 @@ TEST_F(Import, ImageNodeReproducesAnExportedMap) {
   auto exr = evaluate(imageDocument(33, 17, "h.exr", 800.0));
   ASSERT_TRUE(exr);
   EXPECT_NEAR(exr->heightmap->at(5, 5), src.at(5, 5) / 2.0f, 1e-6);
-  registerImageLoader();
 }
 
 TEST_F(Import, ResamplesToTheDocumentSizeAndFlips) {
   const Heightmap src = ramp(65, 65);
   ASSERT_TRUE(exportHeightmap(src, dir / "h.exr"));
-  registerImageLoader(dir);
   auto r = evaluate(imageDocument(17, 9, (dir / "h.exr").string()));
   ASSERT_TRUE(r) << r.error().describe();
   EXPECT_NEAR(r->heightmap->at(0, 0), src.at(0, 0), 1e-6);
@@ -85,18 +93,15 @@ TEST_F(Import, ResamplesToTheDocumentSizeAndFlips) {
   ASSERT_TRUE(s);
   EXPECT_NEAR(s->stats.min, 0.0f, 1e-6);
   EXPECT_NEAR(s->stats.max, 1.0f, 1e-6);
-  registerImageLoader();
 }
 
 TEST_F(Import, ImageNodeErrorsNameNodeAndFile) {
-  registerImageLoader(dir);
   auto none = evaluate(imageDocument(9, 9, ""));
   ASSERT_FALSE(none);
   EXPECT_EQ(none.error().describe(), "node 'image': parameter 'path': no file chosen: set the 'path' parameter");
   auto missing = evaluate(imageDocument(9, 9, "gone.png"));
   ASSERT_FALSE(missing);
   EXPECT_EQ(missing.error().describe(), (dir / "gone.png").string() + ": node 'image': no such file");
-  registerImageLoader();
 }
 
 TEST_F(Import, ImageNodeSurvivesAProjectRoundTrip) {

@@ -247,5 +247,27 @@ TEST(Presets, UnknownPresetListsTheKnownOnes) {
   EXPECT_FALSE(loadPreset("../etc/passwd"));
 }
 
+// Regression (issue 11): <view> values are checked against the view field table, the same ranges the View
+// panel and `orogen render` use (the reader took exaggeration up to 100 and sand height +-10).
+TEST(Project, ViewValuesOutsideTheTablesRangeNameTheFileLineAndRange) {
+  const std::string head = "<orogen-project version=\"1\">\n  <terrain width=\"33\" height=\"33\"/>\n  <view>\n";
+  auto p = parseProject(head + "    <shading exaggeration=\"60\"/>\n  </view>\n</orogen-project>\n", "v.xml");
+  ASSERT_FALSE(p);
+  EXPECT_EQ(p.error().describe(), "v.xml:4: <shading> exaggeration=\"60\": must be a number between 0.1 and 50");
+  auto q = parseProject(head + "    <thresholds sand-height=\"10\"/>\n  </view>\n</orogen-project>\n", "v.xml");
+  ASSERT_FALSE(q);
+  EXPECT_NE(q.error().describe().find("must be a number between -1 and 2"), std::string::npos) << q.error().describe();
+  auto r = parseProject(head + "    <shading mode=\"shiny\"/>\n  </view>\n</orogen-project>\n", "v.xml");
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().describe(), "v.xml:4: <shading> mode=\"shiny\": must be one of: slope, height, normals, flat");
+  auto s = parseProject(head + "    <sun glow=\"1\"/>\n  </view>\n</orogen-project>\n", "v.xml");
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().describe().find("unknown attribute 'glow' (known: azimuth, elevation)"), std::string::npos)
+      << s.error().describe();
+  auto ok = parseProject(head + "    <shading exaggeration=\"50\"/>\n  </view>\n</orogen-project>\n", "v.xml");
+  ASSERT_TRUE(ok) << ok.error().describe();
+  EXPECT_FLOAT_EQ(ok->view->exaggeration, 50.0f);
+}
+
 }  // namespace
 }  // namespace orogen::io

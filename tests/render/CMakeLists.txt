@@ -67,16 +67,26 @@ if(TARGET orogen)
            COMMAND ${CMAKE_COMMAND} -E env VK_ICD_FILENAMES=/nonexistent.json XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg
                    ${OROGEN_EXPECT} 1 "^error: no Vulkan driver found: install the Debian package mesa-vulkan-drivers"
                    -- $<TARGET_FILE:orogen> render --size 33 -o ${CMAKE_CURRENT_BINARY_DIR}/no-driver.png)
+  # View flags are checked against the view field table, with the ranges the project file and the panel use.
   add_test(NAME render.cli_bad_shading
-           COMMAND ${OROGEN_EXPECT} 2 "^error: --shading shiny: must be slope, height, normals or flat$" --lines 1
+           COMMAND ${OROGEN_EXPECT} 2 "^error: --shading \"shiny\": must be one of: slope, height, normals, flat$" --lines 1
                    -- $<TARGET_FILE:orogen> render --size 33 --shading shiny -o ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+  add_test(NAME render.cli_bad_exaggeration
+           COMMAND ${OROGEN_EXPECT} 2 "^error: --exaggeration \"60\": must be a number between 0.1 and 50$" --lines 1
+                   -- $<TARGET_FILE:orogen> render --size 33 --exaggeration 60 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+  add_test(NAME render.cli_bad_view
+           COMMAND ${OROGEN_EXPECT} 2 "^error: --view sun.elevation: \"0\": must be a number between 1 and 90$" --lines 1
+                   -- $<TARGET_FILE:orogen> render --size 33 --view sun.elevation=0 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+  add_test(NAME render.cli_unknown_view
+           COMMAND ${OROGEN_EXPECT} 2 "^error: --view glow=1: expected GROUP.KEY=VALUE with GROUP.KEY one of: camera.target-x, .*sun.elevation" --lines 1
+                   -- $<TARGET_FILE:orogen> render --size 33 --view glow=1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png)
   add_test(NAME render.cli_needs_output
            COMMAND ${OROGEN_EXPECT} 2 "^error: -o SHOT.png is required$" --lines 1 -- $<TARGET_FILE:orogen> render)
   # A Vulkan failure at any creation point of `orogen render --validate`: exit 1, one "error: ..." line, no
   # validation message (nothing leaked), for every point until the run succeeds; also by step name.
   add_test(NAME render.cli_fail_at COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_fail_at.sh $<TARGET_FILE:orogen>
                                             ${CMAKE_CURRENT_BINARY_DIR}/cli-fail)
-  set_tests_properties(render.cli_sizes render.cli_no_driver render.cli_bad_shading render.cli_needs_output
-                       render.cli_fail_at
+  set_tests_properties(render.cli_sizes render.cli_no_driver render.cli_bad_shading render.cli_bad_exaggeration
+                       render.cli_bad_view render.cli_unknown_view render.cli_needs_output render.cli_fail_at
                        PROPERTIES LABELS "render;cli" ENVIRONMENT "${OROGEN_RENDER_TEST_ENV}")
 endif()

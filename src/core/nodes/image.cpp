@@ -34,9 +34,10 @@ class ImageNode final : public NodeType {
     const std::string& path = ctx.params.getText("path");
     if (path.empty()) return Error::usage("no file chosen: set the 'path' parameter").forParameter("path");
     const ImageLoader& loader = imageLoader();
-    if (!loader) return Error("image loading is not available in this program");
+    if (!loader) return Error("image loading is not available in this program (no loader registered)");
     ImageLoadRequest req;
     req.path = path;
+    req.baseDir = std::string(ctx.baseDir);
     req.rawWidth = ctx.params.getInt("raw_width");
     req.rawHeight = ctx.params.getInt("raw_height");
     req.rawBigEndian = ctx.params.getBool("big_endian");
