@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/document_args.hpp"
 #include "app/version.hpp"
 
 #ifdef OROGEN_HAVE_UI
@@ -28,6 +29,7 @@ Subcommand addEditorCommand(CLI::App& root) {
   root.add_option("--drag", launch->drag,
                   "With --frames: simulate a slider drag NODE.KEY=FROM:TO:FRAMES (previews, then one undo step)");
   root.add_flag("--validate", launch->validation, "Enable the Vulkan validation layer (or OROGEN_VALIDATION=1)");
+  addGpuOption(root, launch->gpu);
   root.add_option("--window-width", launch->width, "Window width (default: the remembered size, 1600)")
       ->check(CLI::Range(200, 16384));
   root.add_option("--window-height", launch->height, "Window height (default: the remembered size, 900)")

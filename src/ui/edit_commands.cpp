@@ -51,7 +51,7 @@ EditCommand duplicateNode(std::string id, std::string newId) {
 }
 
 EditCommand renameNode(std::string id, std::string name) {
-  return {"Rename " + id, "rename:" + id, [id, name](Document& doc) -> Status {
+  return {"Rename " + id, {}, [id, name](Document& doc) -> Status {
             auto n = find(doc, id);
             if (!n) return std::move(n).error();
             (*n)->name = name;
@@ -83,10 +83,10 @@ EditCommand setEnabled(std::string id, bool enabled) {
           }};
 }
 
-EditCommand setParam(std::string id, std::string key, double value) {
+EditCommand setParam(std::string id, std::string key, double value, Merge merge) {
   std::string desc = "Set " + id + "." + key;
-  std::string merge = "param:" + id + "." + key;
-  return {std::move(desc), std::move(merge), [id, key, value](Document& doc) -> Status {
+  std::string mergeKey = merge == Merge::Drag ? "param:" + id + "." + key : std::string();
+  return {std::move(desc), std::move(mergeKey), [id, key, value](Document& doc) -> Status {
             auto n = find(doc, id);
             if (!n) return std::move(n).error();
             auto st = (*n)->params.set(key, value);
@@ -96,9 +96,7 @@ EditCommand setParam(std::string id, std::string key, double value) {
 }
 
 EditCommand setText(std::string id, std::string key, std::string text) {
-  std::string desc = "Set " + id + "." + key;
-  std::string merge = "text:" + id + "." + key;
-  return {std::move(desc), std::move(merge), [id, key, text](Document& doc) -> Status {
+  return {"Set " + id + "." + key, {}, [id, key, text](Document& doc) -> Status {
             auto n = find(doc, id);
             if (!n) return std::move(n).error();
             auto st = (*n)->params.setText(key, text);
@@ -117,8 +115,8 @@ EditCommand resetParam(std::string id, std::string key) {
           }};
 }
 
-EditCommand setTerrain(TerrainSettings settings, std::string mergeKey) {
-  return {"Change terrain settings", mergeKey.empty() ? std::string() : "terrain:" + mergeKey,
+EditCommand setTerrain(TerrainSettings settings, std::string dragKey) {
+  return {"Change terrain settings", dragKey.empty() ? std::string() : "terrain:" + dragKey,
           [settings](Document& doc) -> Status {
             OROGEN_TRY(settings.validate());
             doc.terrain = settings;
@@ -136,17 +134,14 @@ EditCommand setInputs(std::string id, NodeInputs inputs) {
 }
 
 Result<EditCommand> fromAssignment(const Document& doc, std::string_view assignment) {
-  const auto eq = assignment.find('=');
-  const auto key = assignment.substr(0, eq);
-  const auto dot = key.rfind('.');
-  if (eq == std::string_view::npos || dot == std::string_view::npos || dot == 0 || dot + 1 == key.size())
-    return Error::usage("setting '" + std::string(assignment) + "': expected NODE.KEY=VALUE");
-  auto node = doc.findByIdOrName(key.substr(0, dot));
+  auto a = parseAssignment(assignment);
+  if (!a) return std::move(a).error();
+  auto node = doc.findByIdOrName(a->node);
   if (!node) return std::move(node).error();
-  const std::string param(key.substr(dot + 1));
+  const std::string param(a->key);
   const ParamSpec* spec = (*node)->params.spec(param);
   if (!spec) return Error::usage("no parameter '" + param + "'").inNode((*node)->id);
-  const std::string_view text = assignment.substr(eq + 1);
+  const std::string_view text = a->value;
   if (spec->type == ParamType::Text) return setText((*node)->id, param, std::string(text));
   auto v = parseParamValue(*spec, text);
   if (!v) return std::move(v.error().inNode((*node)->id).forParameter(param));

@@ -20,12 +20,18 @@ EditCommand renameNode(std::string id, std::string name);
 // Moves the node `delta` places up (negative) or down; fails if that would put an input below its user.
 EditCommand moveNode(std::string id, int delta);
 EditCommand setEnabled(std::string id, bool enabled);
-// Sets one parameter. Consecutive edits of the same parameter merge into one undo step (a slider drag).
-EditCommand setParam(std::string id, std::string key, double value);
+// How an edit joins the undo history. Only the frames of one continuous drag of one control (a slider held,
+// or a field being typed into) merge: a click, a toggle, a pick or a Dice roll is always its own step.
+enum class Merge { Separate, Drag };
+// Sets one parameter. With Merge::Drag, consecutive edits of the same parameter merge into one undo step until
+// the drag ends (EditorModel::endInteraction / CommandStack::closeMerge).
+EditCommand setParam(std::string id, std::string key, double value, Merge merge = Merge::Separate);
+// Sets a text parameter (one undo step: the panel commits a text field when it loses focus).
 EditCommand setText(std::string id, std::string key, std::string text);
 EditCommand resetParam(std::string id, std::string key);
-// Replaces the terrain settings; `mergeKey` lets a drag on one field merge ("terrain.size").
-EditCommand setTerrain(TerrainSettings settings, std::string mergeKey = {});
+// Replaces the terrain settings. `dragKey` (non-empty only while one field is dragged, e.g. "size") merges the
+// frames of that drag into one undo step; empty: a step of its own.
+EditCommand setTerrain(TerrainSettings settings, std::string dragKey = {});
 EditCommand setInputs(std::string id, NodeInputs inputs);
 // "NODE.KEY=VALUE" (NODE: id or unique name; VALUE as in files) as a setParam/setText command.
 Result<EditCommand> fromAssignment(const Document& doc, std::string_view assignment);

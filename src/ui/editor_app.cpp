@@ -1,10 +1,11 @@
-// The editor loop. Per frame:
-//   1. wait for input (idle: glfwWaitEvents, nothing is drawn while nothing changes) or poll while a 3D
-//      picture is being refined / an evaluation runs;
-//   2. pick up a finished heightmap from the worker (EvalScheduler) and upload it;
-//   3. build the ImGui frame (panels queue commands), handle the camera;
-//   4. apply the queued commands (after the UI pass: the UI never mutates the document while drawing);
-//   5. record this frame's share of the 3D picture + the UI, present; autosave.
+// The editor loop (EditorSession::run). Per frame, each a named step:
+//   1. waitForWork: wait for input (idle: glfwWaitEvents, nothing is drawn while nothing changes) or poll
+//      while a 3D picture is being refined / an evaluation or export runs;
+//   2. pollTerrain: pick up a finished heightmap from the worker (EvalScheduler) and upload it;
+//   3. buildUi: the ImGui frame (panels queue commands), the camera;
+//   4. applyRequests: the queued commands (after the UI pass: the UI never mutates the document while
+//      drawing), quit, vsync; runScriptedEdits: the --drag / --edit test actions;
+//   5. drawFrame: this frame's share of the 3D picture + the UI, present, screenshots; recordMetrics; autosave.
 #include "ui/editor_app.hpp"
 
 #include <imgui.h>
@@ -133,29 +134,419 @@ std::string defaultScreenshotPath(const EditorModel& m) {
   }
 }
 
+// --drag NODE.KEY=FROM:TO:FRAMES, parsed.
+struct DragScript {
+  std::string node, key;
+  double from = 0, to = 0;
+  int frames = 1;
+};
+
+Result<DragScript> parseDrag(const std::string& text) {
+  const auto bad = [&] { return Error::usage("--drag " + text + ": expected NODE.KEY=FROM:TO:FRAMES"); };
+  auto a = parseAssignment(text);
+  if (!a) return bad();
+  DragScript d;
+  d.node = a->node;
+  d.key = a->key;
+  int n = 0;
+  const std::string value(a->value);
+  if (std::sscanf(value.c_str(), "%lf:%lf:%d%n", &d.from, &d.to, &d.frames, &n) != 3 || n != int(value.size()) ||
+      d.frames < 1)
+    return bad();
+  return d;
+}
+
+// The numbers a scripted run (--frames) prints at the end.
+struct ScriptMetrics {
+  double dragMaxMs = 0, dragSumMs = 0;
+  int dragFrames = 0, previewsShown = 0;
+  double maxFrameMsBusy = 0.0, sumFrameMsBusy = 0.0;
+  int busyFrames = 0;
+  double maxCpuMs = 0.0;
+  std::vector<double> latencies;
+  double fineLatency = 0.0;
+};
+
+// One editor session: the window, the Vulkan context, the model and the per-frame steps of the loop.
+class EditorSession {
+ public:
+  // `makeDefault` builds the document File > New starts from.
+  EditorSession(const EditorLaunch& launch, EditorModel& model, Window& window, render::Context& ctx,
+                std::function<Document()> makeDefault)
+      : launch_(launch), scripted_(launch.frames > 0), model_(model), window_(window), ctx_(ctx),
+        makeDefault_(std::move(makeDefault)), wr_(ctx, window, model.settings().vsync), vp_(ctx) {
+    vp_.setColorFormat(wr_.colorFormat());
+    model_.setWakeCallback([] { Window::postEmptyEvent(); });
+  }
+  ~EditorSession() {
+    model_.shutdown();
+    model_.setWakeCallback({});  // no glfwPostEmptyEvent after the window is gone
+    model_.scheduler().waitIdle();
+    ctx_.waitIdle();
+  }
+
+  UiState& ui() { return ui_; }
+
+  // Runs frames until the user quits or the script ends; returns the exit code.
+  int run() {
+    if (!launch_.drag.empty()) {
+      auto d = parseDrag(launch_.drag);
+      if (!d) {
+        std::cerr << "error: " << d.error().describe() << "\n";
+        return 2;
+      }
+      drag_ = *d;
+    }
+    scriptStart_ = lastFrame_ = Clock::now();
+    while (true) {
+      waitForWork();
+      const auto frameStart = Clock::now();
+      if (window_.shouldClose()) {
+        if (model_.dirty() && !scripted_) {
+          window_.setShouldClose(false);
+          confirmUnsaved(model_, ui_, [this] { req_.quit = true; });
+        } else {
+          break;
+        }
+      }
+      int fbw = 0, fbh = 0;
+      window_.framebufferSize(fbw, fbh);
+      if ((fbw == 0 || fbh == 0) && !scripted_) {
+        window_.waitEvents(-1.0);  // minimised: sleep until something happens
+        continue;
+      }
+      pollTerrain();
+      buildUi();
+      if (!applyRequests()) break;
+      const bool draggedThisFrame = runScriptedEdits();
+      if (exitCode_ != 0) break;
+      pollTerrain();
+      const bool last = scripted_ && framesDone_ + 1 >= launch_.frames && settled() && !window_.testInputPending();
+      renderOffscreenShot();
+      const auto cpuEnd = Clock::now();
+      drawFrame(last);
+      recordMetrics(frameStart, cpuEnd, draggedThisFrame);
+      (void)model_.autosave();
+      if (scripted_ && scriptedStep(last)) break;
+    }
+    if (scripted_) printScriptReport();
+    rememberWindowSize();
+    return exitCode_;
+  }
+
+ private:
+  // 1. Wait for input (idle: nothing is drawn while nothing changes) or poll while work is in progress.
+  void waitForWork() {
+    const EvalStatus es = model_.evalStatus();
+    busyAtFrameStart_ = es.busy;
+    // Scripted runs poll too, except while the worker evaluates (as an interactive session would wait).
+    const bool animating = (scripted_ && !es.busy) || vp_.busy() || presentPending_ != 0 || redraw_;
+    if (animating)
+      window_.waitEvents(0.0);
+    else if (es.busy || model_.exportState().busy)  // workers wake us when done; redraw only for progress bars
+      window_.waitEvents(es.runningMilliseconds > 150.0 || model_.exportState().busy ? 0.1 : 0.2);
+    else
+      window_.waitEvents(model_.dirty() ? 2.5 : -1.0);  // idle; wake up for the autosave when needed
+    redraw_ = false;
+  }
+
+  // 2. A finished heightmap from the worker goes to the viewport (and a changed document to the worker).
+  void pollTerrain() {
+    if (!model_.update() || !model_.terrain().heightmap || model_.terrain().serial == uploadedSerial_) return;
+    const auto t0 = Clock::now();
+    const bool preview = model_.terrain().quality == EvalQuality::Preview;
+    vp_.setTerrain(model_.terrain().heightmap, preview, model_.view().exaggeration);
+    uploadedSerial_ = model_.terrain().serial;
+    shownSerial_ = model_.terrain().serial;
+    shownVersion_ = vp_.terrainVersion();
+    if (preview) ++metrics_.previewsShown;
+    finePendingVersion_ = preview ? 0 : shownVersion_;
+    if (trace_)
+      std::fprintf(stderr, "terrain: eval %.1f ms, taken %.1f ms after the edit, quick upload %.1f ms\n",
+                   model_.terrain().evalMilliseconds, msBetween(model_.terrain().requested, t0),
+                   msBetween(t0, Clock::now()));
+  }
+
+  // 3. The ImGui frame: panels queue commands; the camera follows the mouse.
+  void buildUi() {
+    ImGui_ImplVulkan_NewFrame();
+    window_.newImGuiFrame();
+    ImGui::NewFrame();
+    drawEditor(model_, ui_, req_, vp_, makeDefault_);
+    if (auto v = camera_.update(model_.view(), ui_, vp_, req_.frameTerrain)) model_.setView(*v, false);
+    req_.frameTerrain = false;
+    ImGui::Render();
+  }
+
+  // 4. What the UI asked for: queued commands (after the UI pass), quit, vsync. False: quit.
+  bool applyRequests() {
+    model_.applyQueued();
+    if (req_.quit) return false;
+    if (req_.vsyncChanged) {
+      wr_.setVsync(model_.settings().vsync);
+      req_.vsyncChanged = false;
+    }
+    if (const std::string t = model_.windowTitle(); t != title_) {
+      window_.setTitle(t);
+      title_ = t;
+    }
+    return true;
+  }
+
+  // The terrain of the current document is on screen (or its evaluation failed, which the UI shows).
+  bool firstShown() const {
+    if (!model_.terrainSettled() || vp_.busy()) return false;
+    return model_.evaluationError() || vp_.frontTerrainVersion() == shownVersion_;
+  }
+
+  // Nothing left to do for a scripted run's last frame.
+  bool settled() const {
+    if (!model_.terrainSettled() || model_.evalStatus().busy || vp_.busy() || !editsApplied_ ||
+        (drag_ && !dragDone_) || dragFrame_ >= 0 || model_.exportState().busy)
+      return false;
+    if (model_.evaluationError() && !vp_.hasTerrain()) return true;  // nothing to refine: the error is shown
+    return vp_.frontTerrainVersion() == shownVersion_ && vp_.frontIsFine();
+  }
+
+  // Scripted test actions (--drag, then --edit) once the first terrain is shown. True: a drag frame.
+  bool runScriptedEdits() {
+    if (dragFrame_ >= 0 || (drag_ && dragFrame_ < 0 && !dragDone_ && firstShown())) {
+      if (dragFrame_ < 0) dragFrame_ = 0;
+      const double t = double(dragFrame_ + 1) / double(drag_->frames);
+      const double v = drag_->from + (drag_->to - drag_->from) * t;
+      model_.setInteracting(true);
+      if (auto st = model_.execute(cmd::setParam(drag_->node, drag_->key, v, cmd::Merge::Drag)); !st) {
+        std::cerr << "error: --drag: " << st.error().describe() << "\n";
+        exitCode_ = 1;
+        return true;
+      }
+      if (++dragFrame_ >= drag_->frames) {
+        model_.endInteraction();
+        dragFrame_ = -1;
+        dragDone_ = true;
+      }
+      return true;
+    }
+    if (!editsApplied_ && (!drag_ || dragDone_) && firstShown()) {
+      for (const std::string& e : launch_.edits) {
+        auto c = cmd::fromAssignment(model_.document(), e);
+        if (!c) {
+          std::cerr << "error: --edit " << e << ": " << c.error().describe() << "\n";
+          exitCode_ = 2;
+          break;
+        }
+        if (auto st = model_.execute(*c); !st) {
+          std::cerr << "error: --edit " << e << ": " << st.error().describe() << "\n";
+          exitCode_ = 1;
+        }
+      }
+      editsApplied_ = true;
+    }
+    return false;
+  }
+
+  // File > Export Screenshot at a chosen size: a separate offscreen render of the 3D view alone.
+  void renderOffscreenShot() {
+    if (!req_.screenshot || req_.shotWidth <= 0 || !model_.terrain().heightmap) return;
+    render::RenderRequest rr;
+    rr.width = std::uint32_t(req_.shotWidth);
+    rr.height = std::uint32_t(req_.shotHeight);
+    rr.view = model_.view();
+    const render::RenderResult res = render::renderOffscreen(ctx_, *model_.terrain().heightmap, rr);
+    const std::string path = req_.screenshotPath.empty() ? defaultScreenshotPath(model_) : req_.screenshotPath;
+    if (auto st = io::writeRgbaPng(path, int(res.image.width), int(res.image.height), res.image.rgba); !st)
+      model_.setStatus("Screenshot failed: " + st.error().describe(), true);
+    else
+      model_.setStatus("Saved " + std::to_string(rr.width) + "x" + std::to_string(rr.height) + " view " + path);
+    req_ = UiRequests{};
+  }
+
+  // 5. Record this frame's share of the 3D picture and the UI, present; the window screenshot if asked.
+  void drawFrame(bool lastScripted) {
+    const bool wantShot = req_.screenshot || (lastScripted && !launch_.screenshot.empty());
+    auto tb = Clock::now();
+    VkCommandBuffer cmd = wr_.beginFrame();
+    if (!cmd) return;
+    tAcquire_ = msBetween(tb, Clock::now());
+    tb = Clock::now();
+    if (presentPending_) {  // the frame that showed a new terrain has finished on the GPU
+      model_.presented(presentPending_);
+      metrics_.latencies.push_back(model_.lastLatencyMilliseconds());
+      if (trace_) std::fprintf(stderr, "terrain: on screen %.1f ms after the edit\n", model_.lastLatencyMilliseconds());
+      presentPending_ = 0;
+    }
+    // The viewport's whole-pixel rectangle (floor/ceil: the panels draw over the seams, so no pixel is left
+    // undefined); the picture is rendered at exactly this size so it is copied, not scaled.
+    const std::int32_t bx = std::int32_t(std::floor(ui_.viewX)), by = std::int32_t(std::floor(ui_.viewY));
+    const std::int32_t bw = std::max(0, std::int32_t(std::ceil(ui_.viewX + ui_.viewW)) - bx);
+    const std::int32_t bh = std::max(0, std::int32_t(std::ceil(ui_.viewY + ui_.viewH)) - by);
+    vp_.record(cmd, model_.view(), std::uint32_t(ui_.viewW > 0.0f ? bw : 0), std::uint32_t(ui_.viewH > 0.0f ? bh : 0),
+               camera_.dragging);
+    if (vp_.frontTerrainVersion() == shownVersion_ && shownSerial_ != 0 && shownSerial_ == model_.terrain().serial &&
+        model_.terrain().quality == EvalQuality::Full) {
+      presentPending_ = shownSerial_;
+      shownSerial_ = 0;
+    }
+    if (finePendingVersion_ && vp_.frontTerrainVersion() == finePendingVersion_ && vp_.frontIsFine()) {
+      metrics_.fineLatency = msBetween(model_.terrain().requested, Clock::now());
+      finePendingVersion_ = 0;
+    }
+    ViewportBlit blit{vp_.frontImage(), bx, by, bw, bh, true};
+    const Rgb& bg = model_.view().palette.background;
+    const float clear[3] = {bg[0], bg[1], bg[2]};
+    render::Image shot;
+    tRecord_ = msBetween(tb, Clock::now());
+    tb = Clock::now();
+    wr_.endFrame(ImGui::GetDrawData(), blit, clear, wantShot ? &shot : nullptr);
+    tSubmit_ = msBetween(tb, Clock::now());
+    if (wantShot) saveWindowShot(shot, lastScripted);
+  }
+
+  void saveWindowShot(const render::Image& shot, bool lastScripted) {
+    const std::string path = !req_.screenshotPath.empty()                       ? req_.screenshotPath
+                             : (lastScripted && !launch_.screenshot.empty()) ? launch_.screenshot
+                                                                              : defaultScreenshotPath(model_);
+    if (auto st = io::writeRgbaPng(path, int(shot.width), int(shot.height), shot.rgba); !st) {
+      model_.setStatus("Screenshot failed: " + st.error().describe(), true);
+      if (scripted_) {
+        std::cerr << "error: " << st.error().describe() << "\n";
+        exitCode_ = 1;
+      }
+    } else {
+      model_.setStatus("Saved screenshot " + path);
+    }
+    req_.screenshot = false;
+    req_.screenshotPath.clear();
+    redraw_ = true;
+  }
+
+  // Frame-to-frame time while work is in progress (UI responsiveness) and the CPU time of the UI pass.
+  void recordMetrics(Clock::time_point frameStart, Clock::time_point cpuEnd, bool draggedThisFrame) {
+    const auto now = Clock::now();
+    const double frameMs = msBetween(lastFrame_, now);
+    lastFrame_ = now;
+    ui_.frameMs = frameMs;
+    ui_.cpuFrameMs = msBetween(frameStart, cpuEnd);
+    ui_.gpuWaitMs = wr_.lastGpuMilliseconds();
+    vp_.frameTime(frameMs);
+    if (trace_)
+      std::fprintf(stderr,
+                   "frame: %.1f ms (ui %.1f, begin %.1f [gpu wait %.1f], record %.1f, submit+present %.1f) eval "
+                   "busy %d view busy %d budget %u\n",
+                   frameMs, ui_.cpuFrameMs, tAcquire_, ui_.gpuWaitMs, tRecord_, tSubmit_, int(model_.evalStatus().busy),
+                   int(vp_.busy()), vp_.stats().triangleBudget);
+    const bool measuring = scripted_ ? (editsApplied_ && !launch_.edits.empty()) || draggedThisFrame : true;
+    const bool working = busyAtFrameStart_ || model_.evalStatus().busy || vp_.busy() || model_.exportState().busy;
+    if (measuring && working) {
+      metrics_.maxFrameMsBusy = std::max(metrics_.maxFrameMsBusy, frameMs);
+      metrics_.sumFrameMsBusy += frameMs;
+      ++metrics_.busyFrames;
+    }
+    if (measuring) metrics_.maxCpuMs = std::max(metrics_.maxCpuMs, ui_.cpuFrameMs);
+    if (draggedThisFrame) {
+      metrics_.dragMaxMs = std::max(metrics_.dragMaxMs, frameMs);
+      metrics_.dragSumMs += frameMs;
+      ++metrics_.dragFrames;
+    }
+  }
+
+  // Counts a scripted frame; true when the run is over (the last frame, or the 120 s limit).
+  bool scriptedStep(bool last) {
+    if (settled() || framesDone_ + 1 < launch_.frames) ++framesDone_;
+    if (last) {
+      if (const Error* e = model_.evaluationError()) {  // shown in the window; the run still fails
+        std::cerr << "error: evaluation failed: " << e->describe() << "\n";
+        if (exitCode_ == 0) exitCode_ = 1;
+      }
+      return true;
+    }
+    if (msBetween(scriptStart_, Clock::now()) > 120000.0) {
+      std::cerr << "error: --frames: the terrain was not ready after 120 s\n";
+      exitCode_ = 1;
+      return true;
+    }
+    return false;
+  }
+
+  void printScriptReport() const {
+    const ScriptMetrics& m = metrics_;
+    if (drag_)
+      std::fprintf(stderr,
+                   "orogen: drag of %s.%s over %d frames: frame max %.1f ms avg %.1f ms, %d previews shown\n",
+                   drag_->node.c_str(), drag_->key.c_str(), m.dragFrames, m.dragMaxMs,
+                   m.dragFrames ? m.dragSumMs / m.dragFrames : 0.0, m.previewsShown);
+    const double last = m.latencies.empty() ? 0.0 : m.latencies.back();
+    std::fprintf(stderr,
+                 "orogen: editor ran %d frames; edits %zu; undo steps %zu; last edit-to-screen %.1f ms (refined %.1f ms); "
+                 "frames while working (after the edit) max %.1f ms avg %.1f ms over %d frames; UI pass max %.1f ms; "
+                 "eval %.1f ms; 3D picture %.1f ms over %d frames, %zu triangles\n",
+                 framesDone_, launch_.edits.size(), model_.history().undoCount(), last, m.fineLatency, m.maxFrameMsBusy,
+                 m.busyFrames ? m.sumFrameMsBusy / m.busyFrames : 0.0, m.busyFrames, m.maxCpuMs,
+                 model_.terrain().evalMilliseconds, vp_.stats().lastPictureMs, vp_.stats().lastPictureFrames,
+                 vp_.stats().fineTriangles);
+    const OrbitCamera& c = model_.view().camera;
+    std::fprintf(stderr, "orogen: camera yaw %.2f pitch %.2f distance %.1f target %.1f,%.1f,%.1f\n", c.yawDegrees,
+                 c.pitchDegrees, c.distance, c.targetX, c.targetY, c.targetZ);
+  }
+
+  void rememberWindowSize() {
+    int ww = 0, wh = 0;
+    window_.windowSize(ww, wh);
+    if (ww > 0 && wh > 0 && launch_.width <= 0) {
+      model_.settings().windowWidth = ww;
+      model_.settings().windowHeight = wh;
+    }
+  }
+
+  const EditorLaunch& launch_;
+  const bool scripted_;
+  EditorModel& model_;
+  Window& window_;
+  render::Context& ctx_;
+  const std::function<Document()> makeDefault_;
+  WindowRenderer wr_;
+  Viewport3D vp_;
+  CameraController camera_;
+  UiState ui_;
+  UiRequests req_;
+  std::string title_;
+  int exitCode_ = 0;
+  int framesDone_ = 0;
+  bool editsApplied_ = launch_.edits.empty();
+  std::optional<DragScript> drag_;
+  int dragFrame_ = -1;
+  bool dragDone_ = false;
+  std::uint64_t uploadedSerial_ = 0;  // model terrain serial uploaded to the viewport
+  std::uint64_t shownSerial_ = 0;     // ... waiting to be presented (edit-to-screen latency)
+  std::uint64_t shownVersion_ = 0;    // viewport terrain version for it
+  std::uint64_t presentPending_ = 0;
+  std::uint64_t finePendingVersion_ = 0;
+  bool busyAtFrameStart_ = false;
+  bool redraw_ = true;
+  const bool trace_ = std::getenv("OROGEN_EDITOR_TRACE") != nullptr;  // one line per frame on stderr
+  double tAcquire_ = 0, tRecord_ = 0, tSubmit_ = 0;
+  ScriptMetrics metrics_;
+  Clock::time_point scriptStart_, lastFrame_;
+};
+
 int runLoop(const EditorLaunch& launch) {
   const bool scripted = launch.frames > 0;
   EditorModel::Options mo;
   mo.configDir = configDir();
   if (scripted && !std::getenv("OROGEN_CONFIG_DIR")) mo.configDir.clear();  // test runs leave no trace
   EditorModel model(projectCodecFromIo(), mo);
-  UiState ui;
-  UiRequests req;
 
   // Document first (a load error is shown in a modal over the default terrain).
   const ProjectData def = defaultProject(launch.preset);
   model.newDocument(def.document, def.view);
   const std::string preset = launch.preset;
-  const std::function<Document()> makeDefault = [preset] { return defaultProject(preset).document; };
+  std::optional<Error> openError;
   if (!launch.project.empty()) {
     if (auto st = model.open(launch.project); !st) {
       std::cerr << "error: " << st.error().describe() << "\n";
-      ui.errorTitle = "Could not open the project";
-      ui.errorText = st.error().describe();
-      ui.openErrorPopup = true;
+      openError = st.error();
     }
   }
-  if (!mo.configDir.empty() && model.recoveryAvailable()) ui.openRecoveryPopup = true;
 
   const int winW = launch.width > 0 ? launch.width : model.settings().windowWidth;
   const int winH = launch.height > 0 ? launch.height : model.settings().windowHeight;
@@ -168,12 +559,13 @@ int runLoop(const EditorLaunch& launch) {
 
   render::ContextOptions co;
   co.validation = launch.validation;
+  co.gpuIndex = launch.gpu;
   co.instanceExtensions = Window::requiredInstanceExtensions();
   co.createSurface = [&window](VkInstance inst, VkSurfaceKHR* s) { return window.createSurface(inst, s); };
   auto ctxResult = render::Context::create(co);
   if (!ctxResult) {
     std::cerr << "error: " << ctxResult.error().describe() << "\n";
-    return 1;
+    return ctxResult.error().exitCode();
   }
   render::Context& ctx = **ctxResult;
 
@@ -190,298 +582,14 @@ int runLoop(const EditorLaunch& launch) {
   window.initImGui();
   int exitCode = 0;
   {
-    WindowRenderer wr(ctx, window, model.settings().vsync);
-    Viewport3D vp(ctx);
-    vp.setColorFormat(wr.colorFormat());
-    CameraController camera;
-    model.scheduler().setWakeCallback([] { Window::postEmptyEvent(); });
-
-    std::string title;
-    int framesDone = 0;
-    bool editsApplied = launch.edits.empty();
-    struct Drag {
-      std::string node, key;
-      double from = 0, to = 0;
-      int frames = 1;
-    };
-    std::optional<Drag> drag;
-    int dragFrame = -1;
-    bool dragDone = false;
-    if (!launch.drag.empty()) {
-      Drag d;
-      const auto dot = launch.drag.find('.'), eq = launch.drag.find('=');
-      int n = 0;
-      if (dot == std::string::npos || eq == std::string::npos || eq < dot ||
-          std::sscanf(launch.drag.c_str() + eq + 1, "%lf:%lf:%d%n", &d.from, &d.to, &d.frames, &n) != 3 ||
-          d.frames < 1) {
-        std::cerr << "error: --drag " << launch.drag << ": expected NODE.KEY=FROM:TO:FRAMES\n";
-        return 2;
-      }
-      d.node = launch.drag.substr(0, dot);
-      d.key = launch.drag.substr(dot + 1, eq - dot - 1);
-      drag = d;
+    EditorSession session(launch, model, window, ctx, [preset] { return defaultProject(preset).document; });
+    if (openError) {
+      session.ui().errorTitle = "Could not open the project";
+      session.ui().errorText = openError->describe();
+      session.ui().openErrorPopup = true;
     }
-    double dragMaxMs = 0, dragSumMs = 0;
-    int dragFrames = 0, previewsShown = 0;
-    std::uint64_t shownSerial = 0;   // model terrain serial uploaded to the viewport
-    std::uint64_t shownVersion = 0;  // viewport terrain version for it
-    std::uint64_t presentPending = 0;
-    double maxFrameMsBusy = 0.0, sumFrameMsBusy = 0.0;
-    int busyFrames = 0;
-    double maxCpuMs = 0.0;
-    std::vector<double> latencies;
-    double fineLatency = 0.0;
-    std::uint64_t finePendingVersion = 0;
-    const auto scriptStart = Clock::now();
-    auto lastFrame = Clock::now();
-    bool redraw = true;
-    const bool trace = std::getenv("OROGEN_EDITOR_TRACE") != nullptr;  // one line per frame on stderr
-    // Submits new work (the document changed) and uploads a finished heightmap.
-    const auto pollTerrain = [&] {
-      if (!model.update() || !model.terrain().heightmap) return;
-      const auto t0 = Clock::now();
-      vp.setTerrain(model.terrain().heightmap, model.terrain().quality == EvalQuality::Preview,
-                    model.view().exaggeration);
-      shownSerial = model.terrain().serial;
-      shownVersion = vp.terrainVersion();
-      if (model.terrain().quality == EvalQuality::Preview) ++previewsShown;
-      finePendingVersion = model.terrain().quality == EvalQuality::Full ? shownVersion : 0;
-      if (trace)
-        std::fprintf(stderr, "terrain: eval %.1f ms, taken %.1f ms after the edit, quick upload %.1f ms\n",
-                     model.terrain().evalMilliseconds, msBetween(model.terrain().requested, t0),
-                     msBetween(t0, Clock::now()));
-    };
-
-    while (true) {
-      // 1. wait (idle) or poll (work in progress)
-      const EvalStatus es = model.evalStatus();
-      // Scripted runs poll too, except while the worker evaluates (as an interactive session would wait).
-      const bool animating = (scripted && !es.busy) || vp.busy() || presentPending != 0 || redraw;
-      if (animating)
-        window.waitEvents(0.0);
-      else if (es.busy)  // the worker wakes us when done; redraw the progress bar only for long work
-        window.waitEvents(es.runningMilliseconds > 150.0 ? 0.1 : 0.2);
-      else
-        window.waitEvents(model.dirty() ? 2.5 : -1.0);  // idle; wake up for the autosave when needed
-      redraw = false;
-      const auto frameStart = Clock::now();
-
-      if (window.shouldClose()) {
-        if (model.dirty() && !scripted) {
-          window.setShouldClose(false);
-          confirmUnsaved(model, ui, [&req] { req.quit = true; });
-        } else {
-          break;
-        }
-      }
-      int fbw = 0, fbh = 0;
-      window.framebufferSize(fbw, fbh);
-      if ((fbw == 0 || fbh == 0) && !scripted) {
-        window.waitEvents(-1.0);  // minimised: sleep until something happens
-        continue;
-      }
-
-      // 2. new terrain from the worker
-      pollTerrain();
-
-      // 3. UI
-      ImGui_ImplVulkan_NewFrame();
-      window.newImGuiFrame();
-      ImGui::NewFrame();
-      drawEditor(model, ui, req, vp, makeDefault);
-      if (auto v = camera.update(model.view(), ui, vp, req.frameTerrain)) model.setView(*v, false);
-      req.frameTerrain = false;
-      ImGui::Render();
-
-      // 4. apply what the UI asked for, and hand a changed document to the worker at once
-      model.applyQueued();
-      if (req.quit) break;
-      if (req.vsyncChanged) {
-        wr.setVsync(model.settings().vsync);
-        req.vsyncChanged = false;
-      }
-      bool draggedThisFrame = false;
-      const bool firstShown = model.terrainUpToDate() && vp.frontTerrainVersion() == shownVersion && !vp.busy();
-      if (dragFrame >= 0 || (drag && dragFrame < 0 && !dragDone && firstShown)) {
-        if (dragFrame < 0) dragFrame = 0;
-        draggedThisFrame = true;
-        const double t = double(dragFrame + 1) / double(drag->frames);
-        const double v = drag->from + (drag->to - drag->from) * t;
-        model.setInteracting(true);
-        if (auto st = model.execute(cmd::setParam(drag->node, drag->key, v)); !st) {
-          std::cerr << "error: --drag: " << st.error().describe() << "\n";
-          exitCode = 1;
-          break;
-        }
-        if (++dragFrame >= drag->frames) {
-          model.endInteraction();
-          dragFrame = -1;
-          dragDone = true;
-        }
-      } else if (!editsApplied && (!drag || dragDone) && firstShown) {
-        for (const std::string& e : launch.edits) {
-          auto c = cmd::fromAssignment(model.document(), e);
-          if (!c) {
-            std::cerr << "error: --edit " << e << ": " << c.error().describe() << "\n";
-            exitCode = 2;
-            break;
-          }
-          if (auto st = model.execute(*c); !st) {
-            std::cerr << "error: --edit " << e << ": " << st.error().describe() << "\n";
-            exitCode = 1;
-          }
-        }
-        editsApplied = true;
-        if (exitCode != 0) break;
-      }
-      if (const std::string t = model.windowTitle(); t != title) {
-        window.setTitle(t);
-        title = t;
-      }
-
-      pollTerrain();
-
-      // 5. draw
-      const bool settled = model.terrainUpToDate() && !model.evalStatus().busy && !vp.busy() && editsApplied &&
-                           (!drag || dragDone) && dragFrame < 0 &&
-                           vp.frontTerrainVersion() == shownVersion && vp.frontIsFine();
-      const bool lastScripted = scripted && framesDone + 1 >= launch.frames && settled && !window.testInputPending();
-      if (req.screenshot && req.shotWidth > 0 && model.terrain().heightmap) {
-        // The 3D view alone at a chosen size: a separate offscreen render of the full mesh.
-        render::RenderRequest rr;
-        rr.width = std::uint32_t(req.shotWidth);
-        rr.height = std::uint32_t(req.shotHeight);
-        rr.view = model.view();
-        const render::RenderResult res = render::renderOffscreen(ctx, *model.terrain().heightmap, rr);
-        const std::string path = req.screenshotPath.empty() ? defaultScreenshotPath(model) : req.screenshotPath;
-        if (auto st = io::writeRgbaPng(path, int(res.image.width), int(res.image.height), res.image.rgba); !st)
-          model.setStatus("Screenshot failed: " + st.error().describe(), true);
-        else
-          model.setStatus("Saved " + std::to_string(rr.width) + "x" + std::to_string(rr.height) + " view " + path);
-        req = UiRequests{};
-      }
-      const bool wantShot = req.screenshot || (lastScripted && !launch.screenshot.empty());
-      const auto cpuEnd = Clock::now();
-      double tAcquire = 0, tRecord = 0, tSubmit = 0;
-      auto tb = Clock::now();
-      if (VkCommandBuffer cmd = wr.beginFrame()) {
-        tAcquire = msBetween(tb, Clock::now());
-        tb = Clock::now();
-        if (presentPending) {  // the frame that showed a new terrain has finished on the GPU
-          model.presented(presentPending);
-          latencies.push_back(model.lastLatencyMilliseconds());
-          if (trace) std::fprintf(stderr, "terrain: on screen %.1f ms after the edit\n", model.lastLatencyMilliseconds());
-          presentPending = 0;
-        }
-        // The viewport's whole-pixel rectangle (floor/ceil: the panels draw over the seams, so no pixel is left
-        // undefined); the picture is rendered at exactly this size so it is copied, not scaled.
-        const std::int32_t bx = std::int32_t(std::floor(ui.viewX)), by = std::int32_t(std::floor(ui.viewY));
-        const std::int32_t bw = std::max(0, std::int32_t(std::ceil(ui.viewX + ui.viewW)) - bx);
-        const std::int32_t bh = std::max(0, std::int32_t(std::ceil(ui.viewY + ui.viewH)) - by);
-        vp.record(cmd, model.view(), std::uint32_t(ui.viewW > 0.0f ? bw : 0), std::uint32_t(ui.viewH > 0.0f ? bh : 0),
-                  camera.dragging);
-        if (vp.frontTerrainVersion() == shownVersion && shownSerial != 0 && shownSerial == model.terrain().serial &&
-            model.terrain().quality == EvalQuality::Full) {
-          presentPending = shownSerial;
-          shownSerial = 0;
-        }
-        if (finePendingVersion && vp.frontTerrainVersion() == finePendingVersion && vp.frontIsFine()) {
-          fineLatency = msBetween(model.terrain().requested, Clock::now());
-          finePendingVersion = 0;
-        }
-        ViewportBlit blit{vp.frontImage(), bx, by, bw, bh, true};
-        const Rgb& bg = model.view().palette.background;
-        const float clear[3] = {bg[0], bg[1], bg[2]};
-        render::Image shot;
-        tRecord = msBetween(tb, Clock::now());
-        tb = Clock::now();
-        wr.endFrame(ImGui::GetDrawData(), blit, clear, wantShot ? &shot : nullptr);
-        tSubmit = msBetween(tb, Clock::now());
-        if (wantShot) {
-          const std::string path = !req.screenshotPath.empty() ? req.screenshotPath
-                                   : (lastScripted && !launch.screenshot.empty()) ? launch.screenshot
-                                                                                  : defaultScreenshotPath(model);
-          if (auto st = io::writeRgbaPng(path, int(shot.width), int(shot.height), shot.rgba); !st) {
-            model.setStatus("Screenshot failed: " + st.error().describe(), true);
-            if (scripted) {
-              std::cerr << "error: " << st.error().describe() << "\n";
-              exitCode = 1;
-            }
-          } else {
-            model.setStatus("Saved screenshot " + path);
-          }
-          req.screenshot = false;
-          req.screenshotPath.clear();
-          redraw = true;
-        }
-      }
-      // Timing: frame-to-frame while work is in progress (UI responsiveness), CPU time of the UI pass.
-      const auto now = Clock::now();
-      const double frameMs = msBetween(lastFrame, now);
-      lastFrame = now;
-      ui.frameMs = frameMs;
-      ui.cpuFrameMs = msBetween(frameStart, cpuEnd);
-      ui.gpuWaitMs = wr.lastGpuMilliseconds();
-      vp.frameTime(frameMs);
-      if (trace)
-        std::fprintf(stderr,
-                     "frame: %.1f ms (ui %.1f, begin %.1f [gpu wait %.1f], record %.1f, submit+present %.1f) eval "
-                     "busy %d view busy %d budget %u\n",
-                     frameMs, ui.cpuFrameMs, tAcquire, ui.gpuWaitMs, tRecord, tSubmit, int(model.evalStatus().busy),
-                     int(vp.busy()), vp.stats().triangleBudget);
-      const bool measuring = scripted ? (editsApplied && !launch.edits.empty()) || draggedThisFrame : true;
-      if (measuring && (es.busy || model.evalStatus().busy || vp.busy())) {
-        maxFrameMsBusy = std::max(maxFrameMsBusy, frameMs);
-        sumFrameMsBusy += frameMs;
-        ++busyFrames;
-      }
-      if (measuring) maxCpuMs = std::max(maxCpuMs, ui.cpuFrameMs);
-      if (draggedThisFrame) {
-        dragMaxMs = std::max(dragMaxMs, frameMs);
-        dragSumMs += frameMs;
-        ++dragFrames;
-      }
-      (void)model.autosave();
-
-      if (scripted) {
-        if (settled || framesDone + 1 < launch.frames) ++framesDone;
-        if (lastScripted) break;
-        if (msBetween(scriptStart, Clock::now()) > 120000.0) {
-          std::cerr << "error: --frames: the terrain was not ready after 120 s\n";
-          exitCode = 1;
-          break;
-        }
-      }
-    }
-    if (scripted && drag)
-      std::fprintf(stderr,
-                   "orogen: drag of %s.%s over %d frames: frame max %.1f ms avg %.1f ms, %d previews shown\n",
-                   drag->node.c_str(), drag->key.c_str(), dragFrames, dragMaxMs,
-                   dragFrames ? dragSumMs / dragFrames : 0.0, previewsShown);
-    if (scripted) {
-      double last = latencies.empty() ? 0.0 : latencies.back();
-      std::fprintf(stderr,
-                   "orogen: editor ran %d frames; edits %zu; undo steps %zu; last edit-to-screen %.1f ms (refined %.1f ms); "
-                   "frames while working (after the edit) max %.1f ms avg %.1f ms over %d frames; UI pass max %.1f ms; "
-                   "eval %.1f ms; 3D picture %.1f ms over %d frames, %zu triangles\n",
-                   framesDone, launch.edits.size(), model.history().undoCount(), last, fineLatency, maxFrameMsBusy,
-                   busyFrames ? sumFrameMsBusy / busyFrames : 0.0, busyFrames, maxCpuMs,
-                   model.terrain().evalMilliseconds, vp.stats().lastPictureMs, vp.stats().lastPictureFrames,
-                   vp.stats().fineTriangles);
-      const OrbitCamera& c = model.view().camera;
-      std::fprintf(stderr, "orogen: camera yaw %.2f pitch %.2f distance %.1f target %.1f,%.1f,%.1f\n", c.yawDegrees,
-                   c.pitchDegrees, c.distance, c.targetX, c.targetY, c.targetZ);
-    }
-    int ww = 0, wh = 0;
-    window.windowSize(ww, wh);
-    if (ww > 0 && wh > 0 && launch.width <= 0) {
-      model.settings().windowWidth = ww;
-      model.settings().windowHeight = wh;
-    }
-    model.shutdown();
-    model.scheduler().setWakeCallback({});  // no glfwPostEmptyEvent after the window is gone
-    model.scheduler().waitIdle();
-    ctx.waitIdle();
+    if (!mo.configDir.empty() && model.recoveryAvailable()) session.ui().openRecoveryPopup = true;
+    exitCode = session.run();
   }
   window.shutdownImGui();
   ImGui::DestroyContext();

@@ -16,6 +16,7 @@ struct EditorLaunch {
   // then release) once the first terrain is shown, before `edits`.
   std::string drag;
   bool validation = false;     // Vulkan validation layer (also OROGEN_VALIDATION=1)
+  int gpu = -1;                // Vulkan device index (--gpu); -1: $OROGEN_GPU or automatic
   int width = 0, height = 0;   // window size override (else the remembered one, default 1600x900)
 };
 

@@ -212,6 +212,7 @@ bool EditorModel::autosave(EvalClock::time_point now) {
 
 void EditorModel::shutdown() {
   scheduler_.cancelAll();
+  export_.wait();  // a running export finishes: the user asked for that file
   if (recovery_ && !recoveryUndecided_) recovery_->discard();  // an unanswered restore offer stays
   (void)saveSettings();
 }
@@ -231,16 +232,25 @@ bool EditorModel::update() {
       terrain_.requested = out->requested;
       changed = true;
       if (statusIsError_ && status_.starts_with("Evaluation failed")) setStatus("");
+      evalError_.reset();
     } else {
+      // Shown on the status line, in the viewport and on the node in the stack; the last good terrain stays.
+      evalError_ = EvalFailure{out->revision, out->quality, out->result.error()};
       setStatus("Evaluation failed: " + out->result.error().describe(), true);
+      changed = true;
     }
   }
   const std::uint64_t rev = history_.revision();
   const EvalQuality quality = interacting_ ? EvalQuality::Preview : EvalQuality::Full;
-  if (rev != submittedRevision_ || (quality == EvalQuality::Full && submittedQuality_ == EvalQuality::Preview)) {
-    scheduler_.submit(document(), rev, quality, lastEdit_);
+  const std::string baseDir = documentFolder();
+  if (rev != submittedRevision_ || baseDir != submittedBaseDir_ ||
+      (quality == EvalQuality::Full && submittedQuality_ == EvalQuality::Preview)) {
+    Document snapshot = document();
+    snapshot.baseDir = baseDir;  // image paths resolve against the project's folder, as in `orogen generate`
+    scheduler_.submit(std::move(snapshot), rev, quality, lastEdit_);
     submittedRevision_ = rev;
     submittedQuality_ = quality;
+    submittedBaseDir_ = baseDir;
   }
   return changed;
 }
@@ -251,6 +261,18 @@ void EditorModel::waitForTerrain() {
   (void)update();
 }
 
+std::string EditorModel::documentFolder() const {
+  return projectPath_.empty() ? std::string() : projectPath_.parent_path().string();
+}
+
+const Error* EditorModel::evaluationError() const {
+  if (!evalError_ || evalError_->revision != history_.revision()) return nullptr;
+  if (evalError_->quality == EvalQuality::Preview && !interacting_) return nullptr;  // a full run follows
+  return &evalError_->error;
+}
+
+bool EditorModel::terrainSettled() const { return terrainUpToDate() || evaluationError() != nullptr; }
+
 bool EditorModel::terrainUpToDate() const {
   return terrain_.serial > 0 && terrain_.revision == history_.revision() && terrain_.quality == EvalQuality::Full;
 }
@@ -259,6 +281,49 @@ void EditorModel::presented(std::uint64_t serial, EvalClock::time_point now) {
   if (serial <= presentedSerial_ || serial != terrain_.serial) return;
   presentedSerial_ = serial;
   lastLatencyMs_ = std::chrono::duration<double, std::milli>(now - terrain_.requested).count();
+}
+
+Status EditorModel::startExport(const std::filesystem::path& path, const io::HeightExportOptions& options) {
+  std::shared_ptr<const Heightmap> map = terrain_.heightmap;
+  if (!map) return Error("there is no terrain to export yet");
+  if (terrain_.quality != EvalQuality::Full) return Error("the terrain is still a preview; export when it is ready");
+  if (export_.state().busy) return Error("an export is still running (" + export_.state().label + ")");
+  if (auto f = io::exportFormatFor(path); !f) return std::move(f).error();
+  exportPath_ = path;
+  auto result = std::make_shared<io::ExportResult>();
+  exportResult_ = result;
+  const int threads = options_.eval.threads;
+  export_.start("Exporting " + path.filename().string(),
+                [map, path, options, result](RowRunner& rows) -> Status {
+                  auto r = io::exportHeightmap(*map, path, options, &rows);
+                  if (!r) return std::move(r).error();
+                  *result = std::move(*r);
+                  return {};
+                },
+                threads);
+  setStatus("Exporting " + path.string() + "...");
+  return {};
+}
+
+std::optional<Status> EditorModel::takeExportResult() {
+  std::optional<Status> st = export_.takeFinished();
+  if (!st) return st;
+  if (!*st) {
+    setStatus("Export failed: " + st->error().describe(), true);
+  } else {
+    settings_.lastFolder = exportPath_.parent_path().string();
+    std::string msg = "Exported " + exportPath_.string();
+    if (exportResult_ && !exportResult_->sidecar.empty()) msg += " (+ " + exportResult_->sidecar.filename().string() + ")";
+    if (exportResult_)
+      for (const std::string& w : exportResult_->warnings) msg += "; warning: " + w;
+    setStatus(std::move(msg));
+  }
+  return st;
+}
+
+void EditorModel::setWakeCallback(std::function<void()> wake) {
+  scheduler_.setWakeCallback(wake);
+  export_.setWakeCallback(std::move(wake));
 }
 
 }  // namespace orogen::ui

@@ -22,6 +22,8 @@
 
 #include "core/document.hpp"
 #include "core/view_settings.hpp"
+#include "io/export.hpp"
+#include "ui/background_task.hpp"
 #include "ui/command_stack.hpp"
 #include "ui/editor_settings.hpp"
 #include "ui/eval_scheduler.hpp"
@@ -127,9 +129,27 @@ class EditorModel {
   void waitForTerrain();
   // The newest full-resolution result matches the document (nothing left to do).
   bool terrainUpToDate() const;
+  // The evaluation of the current document failed (e.g. an image node whose file is missing): the error,
+  // naming the node and parameter; null when the last evaluation succeeded or one is still to come.
+  const Error* evaluationError() const;
+  // Nothing more will arrive for the current document: it is up to date, or its evaluation failed.
+  bool terrainSettled() const;
+  // The folder relative paths of the document resolve against (the project file's; "" when untitled).
+  std::string documentFolder() const;
   // Edit-to-screen latency: the UI calls presented(serial) when a result first appears on screen.
   void presented(std::uint64_t serial, EvalClock::time_point now = EvalClock::now());
   double lastLatencyMilliseconds() const { return lastLatencyMs_; }
+
+  // ---- heightmap export, on a worker thread (a 4097^2 export takes seconds; the UI keeps drawing)
+  // Starts writing the current heightmap to `path` (format from the extension, JSON sidecar beside it).
+  // Errors at once when there is no terrain yet or an export is still running.
+  Status startExport(const std::filesystem::path& path, const io::HeightExportOptions& options);
+  BackgroundTask::State exportState() const { return export_.state(); }
+  // The finished export's outcome, once; it is also put on the status line ("Exported ..." or the error).
+  std::optional<Status> takeExportResult();
+  // Blocks until a running export has finished (tests, quitting).
+  void waitForExport() { export_.wait(); }
+  void setWakeCallback(std::function<void()> wake);
 
   // ---- status line
   const std::string& statusMessage() const { return status_; }
@@ -157,6 +177,13 @@ class EditorModel {
   bool interacting_ = false;
   EvalScheduler scheduler_;
   std::uint64_t submittedRevision_ = ~std::uint64_t(0);
+  std::string submittedBaseDir_;
+  struct EvalFailure {
+    std::uint64_t revision;
+    EvalQuality quality;
+    Error error;
+  };
+  std::optional<EvalFailure> evalError_;
   EvalQuality submittedQuality_ = EvalQuality::Full;
   EvalClock::time_point lastEdit_ = EvalClock::now();
   TerrainResult terrain_;
@@ -164,6 +191,9 @@ class EditorModel {
   double lastLatencyMs_ = 0.0;
   std::string status_;
   bool statusIsError_ = false;
+  std::filesystem::path exportPath_;
+  std::shared_ptr<io::ExportResult> exportResult_;  // written by the export job, read after it finished
+  BackgroundTask export_;  // last: joined before the members its job reads are destroyed
 };
 
 }  // namespace orogen::ui

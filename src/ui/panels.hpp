@@ -32,9 +32,7 @@ struct UiState {
   std::string errorTitle, errorText;   // shown in a modal (load errors)
   bool openErrorPopup = false;
   bool openRecoveryPopup = false;
-  bool quitAfterSave = false;
   bool sliderActive = false;           // a parameter slider is held this frame
-  bool wasSliderActive = false;
   char renameBuffer[128] = {};
   std::string renaming;                // node id being renamed
   float sidebarWidth = 390.0f;

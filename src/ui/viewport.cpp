@@ -20,7 +20,7 @@ constexpr int kCoarseGrid = 97;  // ~18k triangles: one cheap frame on lavapipe
 Viewport3D::Viewport3D(const render::Context& ctx) : ctx_(ctx), coarse_(ctx), fine_(ctx) {}
 
 Viewport3D::~Viewport3D() {
-  if (building_) building_->mesh.wait();
+  if (building_ && building_->mesh.valid()) building_->mesh.wait();
   ctx_.waitIdle();
 }
 
@@ -84,20 +84,23 @@ void Viewport3D::pollFineBuild() {
   const bool quickShown = frontKey_ && frontKey_->terrain == terrainVersion_;
   if (!building_ && fineQueued_ && !mapIsPreview_ && quickShown) startFineBuild();
   if (!building_ || building_->mesh.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
-  FineJob::Result r = building_->mesh.get();
-  if (building_->version == terrainVersion_ && building_->options == fineDesired_) {
+  // Take the job out first: if the upload below throws (a device error), no consumed future stays behind for
+  // the destructor to wait on.
+  FineJob job = std::move(*building_);
+  building_.reset();
+  FineJob::Result r = job.mesh.get();
+  if (job.version == terrainVersion_ && job.options == fineDesired_) {
     // Same heightmap as the fine renderer holds (the camera moved): the mesh alone.
     const render::TerrainUploadStats f =
-        fineVersion_ == building_->version && fine_.hasTerrain() ? fine_.updateMesh(std::move(r.mesh))
-        : r.textures ? fine_.setTerrain(*building_->map, std::move(r.mesh), *r.textures)
-                     : fine_.setTerrain(*building_->map, std::move(r.mesh));
+        fineVersion_ == job.version && fine_.hasTerrain() ? fine_.updateMesh(std::move(r.mesh))
+        : r.textures ? fine_.setTerrain(*job.map, std::move(r.mesh), *r.textures)
+                     : fine_.setTerrain(*job.map, std::move(r.mesh));
     stats_.fineTriangles = f.triangles;
     stats_.meshMs = r.ms;
     stats_.uploadMs = f.uploadMs;
-    fineVersion_ = building_->version;
-    fineOptions_ = building_->options;
+    fineVersion_ = job.version;
+    fineOptions_ = job.options;
   }
-  building_.reset();
 }
 
 ViewSettings Viewport3D::withCamera(const ViewSettings& view, float aspect) const {

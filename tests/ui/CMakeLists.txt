@@ -27,6 +27,16 @@ if(TARGET orogen_ui AND TARGET orogen AND OROGEN_XVFB_RUN)
   add_test(NAME gui.camera COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_camera.sh $<TARGET_FILE:orogen>
                                    ${CMAKE_CURRENT_BINARY_DIR}/gui-camera)
   set_tests_properties(gui.camera PROPERTIES LABELS gui TIMEOUT 300)
+  # The image node in the editor: a project that generate evaluates shows; a missing file ends the run with
+  # the error instead of a 120 s wait.
+  add_test(NAME gui.image_node COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_image_node.sh $<TARGET_FILE:orogen>
+                                       ${CMAKE_CURRENT_BINARY_DIR}/gui-image-node)
+  set_tests_properties(gui.image_node PROPERTIES LABELS gui TIMEOUT 300)
+  # --gpu on the editor too (it read only OROGEN_GPU): an index past the devices is a usage error.
+  add_test(NAME gui.bad_gpu COMMAND ${OROGEN_XVFB_RUN} -a ${OROGEN_EXPECT} 2 "^error: --gpu 7: only 1 Vulkan device" --lines 1
+                                    -- $<TARGET_FILE:orogen> --gpu 7 --frames 1)
+  set_tests_properties(gui.bad_gpu PROPERTIES LABELS gui TIMEOUT 60
+                       ENVIRONMENT "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}")
   # The same through the Vulkan swapchain (the path GPUs and non-X11 windows take).
   add_test(NAME gui.smoke_swapchain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_smoke.sh $<TARGET_FILE:orogen>
                                             $<TARGET_FILE:gui_shot_check> ${CMAKE_CURRENT_BINARY_DIR}/gui-smoke-sc)
@@ -34,4 +44,11 @@ if(TARGET orogen_ui AND TARGET orogen AND OROGEN_XVFB_RUN)
                                              $<TARGET_FILE:gui_shot_check> ${CMAKE_CURRENT_BINARY_DIR}/gui-resize-sc)
   set_tests_properties(gui.smoke_swapchain gui.resize_swapchain PROPERTIES LABELS gui TIMEOUT 240
                        ENVIRONMENT OROGEN_PRESENT=swapchain)
+endif()
+
+# The panels driven headless: an ImGui context without a window or GPU (tests/ui/panels_test.cpp).
+if(TARGET orogen_ui)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(OROGEN_TEST_IMGUI REQUIRED IMPORTED_TARGET imgui)
+  orogen_gtest(ui_panel_tests SOURCES panels_test.cpp LIBS orogen_ui PkgConfig::OROGEN_TEST_IMGUI LABELS ui)
 endif()

@@ -32,10 +32,11 @@ TEST(CommandStack, ExecuteUndoRedoRestoresExactDocuments) {
 
 TEST(CommandStack, SliderDragMergesIntoOneStepUntilClosed) {
   CommandStack s(oneConstant());
-  for (double v : {0.1, 0.2, 0.3, 0.4}) ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", v)).ok());
+  for (double v : {0.1, 0.2, 0.3, 0.4})
+    ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", v, cmd::Merge::Drag)).ok());
   EXPECT_EQ(s.undoCount(), 1u);
   s.closeMerge();
-  ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", 0.9)).ok());
+  ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", 0.9, cmd::Merge::Drag)).ok());
   EXPECT_EQ(s.undoCount(), 2u);
   ASSERT_TRUE(s.undo());
   EXPECT_DOUBLE_EQ(s.document().nodes[0].params.get("height"), 0.4);
@@ -50,10 +51,40 @@ TEST(CommandStack, DifferentParametersDoNotMerge) {
   EXPECT_EQ(s.undoCount(), 2u);
 }
 
+// Regression (issue 11): every setParam carried a merge key, so two Dice clicks, two checkbox toggles or two
+// combo picks of one parameter became one undo step. Only a drag (Merge::Drag) may merge.
+TEST(CommandStack, SeparateEditsOfOneControlAreSeparateSteps) {
+  CommandStack s(oneConstant());
+  ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", 0.1)).ok());  // e.g. a Dice click
+  ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", 0.2)).ok());  // and another
+  EXPECT_EQ(s.undoCount(), 2u);
+  ASSERT_TRUE(s.execute(cmd::renameNode("constant", "a")).ok());
+  ASSERT_TRUE(s.execute(cmd::renameNode("constant", "b")).ok());
+  EXPECT_EQ(s.undoCount(), 4u);
+  TerrainSettings t = s.document().terrain;
+  t.seed = 5;
+  ASSERT_TRUE(s.execute(cmd::setTerrain(t)).ok());  // two seed rolls
+  t.seed = 6;
+  ASSERT_TRUE(s.execute(cmd::setTerrain(t)).ok());
+  EXPECT_EQ(s.undoCount(), 6u);
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.document().terrain.seed, 5u);
+}
+
+TEST(CommandStack, SeparateTextEditsAreSeparateSteps) {
+  Document d;
+  d.terrain.width = d.terrain.height = 33;
+  ASSERT_TRUE(d.addNode("image").ok());
+  CommandStack s(d);
+  ASSERT_TRUE(s.execute(cmd::setText("image", "path", "a.png")).ok());
+  ASSERT_TRUE(s.execute(cmd::setText("image", "path", "b.png")).ok());
+  EXPECT_EQ(s.undoCount(), 2u);
+}
+
 TEST(CommandStack, DragBackToStartLeavesNoStep) {
   CommandStack s(oneConstant());
-  ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", 0.3)).ok());
-  ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", 0.5)).ok());
+  ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", 0.3, cmd::Merge::Drag)).ok());
+  ASSERT_TRUE(s.execute(cmd::setParam("constant", "height", 0.5, cmd::Merge::Drag)).ok());
   EXPECT_EQ(s.undoCount(), 0u);
   EXPECT_FALSE(s.dirty());
 }

@@ -9,6 +9,7 @@
 #include "ui/edit_commands.hpp"
 
 #ifdef OROGEN_HAVE_PROJECT_IO
+#include "io/image_import.hpp"
 #include "ui/project_codec.hpp"
 #endif
 
@@ -94,7 +95,8 @@ TEST(EditorModel, PreviewWhileDraggingThenFullResolution) {
   m.newDocument(d);
   m.waitForTerrain();
   m.setInteracting(true);
-  for (double v : {0.1, 0.2, 0.3}) ASSERT_TRUE(m.execute(cmd::setParam("constant", "height", v)).ok());
+  for (double v : {0.1, 0.2, 0.3})
+    ASSERT_TRUE(m.execute(cmd::setParam("constant", "height", v, cmd::Merge::Drag)).ok());
   m.waitForTerrain();
   EXPECT_EQ(m.terrain().quality, EvalQuality::Preview);
   EXPECT_EQ(m.terrain().heightmap->width(), 33);
@@ -279,6 +281,103 @@ TEST(EditorModel, UnansweredRestoreOfferKeepsTheRecoveryFile) {
   }
   fs::remove_all(dir);
 }
+
+// Regression (issue 11): File > Export Heightmap ran io::exportHeightmap on the UI thread (seconds for 4097^2).
+// Now it runs on a worker: startExport() returns at once, the model keeps evaluating edits meanwhile, and
+// the outcome arrives on the status line.
+TEST(EditorModel, ExportRunsOnAWorkerWhileTheEditorKeepsWorking) {
+  testing::MemoryCodec mem;
+  EditorModel m(mem.codec(), {});
+  Document d = smallDoc();
+  d.terrain.width = d.terrain.height = 2049;
+  m.newDocument(d);
+  m.waitForTerrain();
+  ASSERT_TRUE(m.terrainUpToDate());
+  const fs::path dir = freshDir("export");
+  EXPECT_FALSE(m.startExport(dir / "h.xyz", {}).ok()) << "an unknown format is refused at once";
+  ASSERT_TRUE(m.startExport(dir / "h.tif", {}).ok());
+  EXPECT_TRUE(m.exportState().busy) << "startExport() returned before the export finished";
+  EXPECT_NE(m.exportState().label.find("h.tif"), std::string::npos);
+  EXPECT_FALSE(m.startExport(dir / "other.png", {}).ok()) << "one export at a time";
+  // The editor keeps working meanwhile: an edit is evaluated while the file is written.
+  ASSERT_TRUE(m.execute(cmd::setParam("constant", "height", 0.25)).ok());
+  m.waitForTerrain();
+  EXPECT_FLOAT_EQ(m.terrain().heightmap->at(7, 7), 0.25f);
+  m.waitForExport();
+  auto st = m.takeExportResult();
+  ASSERT_TRUE(st.has_value());
+  EXPECT_TRUE(st->ok()) << st->error().describe();
+  EXPECT_FALSE(m.takeExportResult().has_value()) << "the outcome is handed over once";
+  EXPECT_TRUE(fs::exists(dir / "h.tif"));
+  EXPECT_TRUE(fs::exists(dir / "h.tif.json"));
+  EXPECT_EQ(m.statusMessage().rfind("Exported " + (dir / "h.tif").string(), 0), 0u) << m.statusMessage();
+  EXPECT_FALSE(m.statusIsError());
+  EXPECT_FLOAT_EQ(m.exportState().progress, 1.0f);
+  fs::remove_all(dir);
+}
+
+TEST(EditorModel, ExportErrorsReachTheStatusLine) {
+  testing::MemoryCodec mem;
+  EditorModel m(mem.codec(), {});
+  EXPECT_FALSE(m.startExport("/tmp/x.png", {}).ok()) << "no terrain yet";
+  m.newDocument(smallDoc());
+  m.waitForTerrain();
+  const fs::path dir = freshDir("export-error");
+  std::ofstream(dir / "file") << "x";
+  ASSERT_TRUE(m.startExport(dir / "file" / "h.png", {}).ok());  // the parent is a file: fails on the worker
+  m.waitForExport();
+  auto st = m.takeExportResult();
+  ASSERT_TRUE(st.has_value());
+  EXPECT_FALSE(st->ok());
+  EXPECT_TRUE(m.statusIsError());
+  EXPECT_NE(m.statusMessage().find("Export failed"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// Regression (issue 11): an evaluation error (e.g. an image node whose file is missing) left the editor
+// waiting for a terrain that never came. Now the error is the settled state of the document, naming the node.
+TEST(EditorModel, FailingNodeIsASettledStateWithItsError) {
+  testing::MemoryCodec mem;
+  EditorModel m(mem.codec(), {});
+  Document d;
+  d.terrain.width = d.terrain.height = 33;
+  ASSERT_TRUE(d.addNode("image").ok());  // no path chosen: the node fails
+  m.newDocument(d);
+  m.waitForTerrain();
+  EXPECT_FALSE(m.terrainUpToDate());
+  ASSERT_NE(m.evaluationError(), nullptr);
+  EXPECT_TRUE(m.terrainSettled());
+  EXPECT_EQ(m.evaluationError()->context().node, "image");
+  EXPECT_TRUE(m.statusIsError());
+  // Fixing the node clears it.
+  ASSERT_TRUE(m.execute(cmd::setEnabled("image", false)).ok());
+  m.waitForTerrain();
+  EXPECT_EQ(m.evaluationError(), nullptr);
+}
+
+#ifdef OROGEN_HAVE_PROJECT_IO
+// The editor resolves an image node's relative path against the project's folder, as `orogen generate` does.
+TEST(EditorModel, ImageNodePathsResolveAgainstTheProjectFolder) {
+  io::registerImageLoader();  // as app::runCli does for every command and the editor
+  const fs::path dir = freshDir("image-folder");
+  Heightmap h(9, 9, {1000.0, 100.0});
+  for (float& v : h.data()) v = 0.75f;
+  io::HeightExportOptions range;
+  range.normalisation = io::Normalisation::Range;
+  ASSERT_TRUE(io::exportHeightmap(h, dir / "dem.png", range));
+  Document d;
+  d.terrain.width = d.terrain.height = 9;
+  Node* n = *d.addNode("image");
+  ASSERT_TRUE(n->params.setText("path", "dem.png"));
+  EditorModel m(projectCodecFromIo(), {});
+  m.newDocument(d);
+  ASSERT_TRUE(m.saveAs(dir / "p.xml").ok());
+  m.waitForTerrain();
+  ASSERT_TRUE(m.terrainUpToDate()) << (m.evaluationError() ? m.evaluationError()->describe() : "");
+  EXPECT_NEAR(m.terrain().heightmap->at(4, 4), 0.75f, 1e-4);
+  fs::remove_all(dir);
+}
+#endif
 
 }  // namespace
 }  // namespace orogen::ui

@@ -1,0 +1,74 @@
+// Info: timings, mesh statistics, height range, histogram and a 2D preview of the heightmap.
+#include "ui/panels_internal.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace orogen::ui::panels {
+
+namespace {
+
+void drawHeightPreview(const TerrainResult& r, float side) {
+  static std::uint64_t cachedSerial = 0;
+  static std::vector<ImU32> colours;
+  constexpr int N = 64;
+  if (!r.heightmap) return;
+  if (cachedSerial != r.serial) {
+    cachedSerial = r.serial;
+    colours.assign(N * N, 0);
+    const Heightmap& h = *r.heightmap;
+    const float lo = r.stats.min, span = std::max(r.stats.max - r.stats.min, 1e-6f);
+    for (int y = 0; y < N; ++y)
+      for (int x = 0; x < N; ++x) {
+        const float v = h.sampleBilinear(double(x) * (h.width() - 1) / (N - 1), double(y) * (h.height() - 1) / (N - 1));
+        const int g = std::clamp(int((v - lo) / span * 255.0f), 0, 255);
+        colours[std::size_t(y * N + x)] = IM_COL32(g, g, g, 255);
+      }
+  }
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float c = side / N;
+  for (int y = 0; y < N; ++y)
+    for (int x = 0; x < N; ++x)
+      dl->AddRectFilled(ImVec2(p.x + x * c, p.y + y * c), ImVec2(p.x + (x + 1) * c + 0.5f, p.y + (y + 1) * c + 0.5f),
+                        colours[std::size_t(y * N + x)]);
+  ImGui::Dummy(ImVec2(side, side));
+  helpTooltip("Heightmap (north up), black = lowest, white = highest");
+}
+
+}  // namespace
+
+void drawInfo(EditorModel& m, UiState& ui, const Viewport3D& vp) {
+  const TerrainResult& r = m.terrain();
+  const double H = m.document().terrain.maxHeightMetres;
+  ImGui::Text("Edit to screen: %.0f ms", m.lastLatencyMilliseconds());
+  ImGui::Text("Evaluation: %.1f ms (%s, %dx%d)", r.evalMilliseconds,
+              r.quality == EvalQuality::Preview ? "preview" : "full", r.heightmap ? r.heightmap->width() : 0,
+              r.heightmap ? r.heightmap->height() : 0);
+  if (ImGui::TreeNode("Per node")) {
+    for (const NodeTiming& t : r.timings)
+      ImGui::Text("%-20s %7.1f ms%s", t.nodeId.c_str(), t.milliseconds, t.cached ? " (cached)" : "");
+    ImGui::TreePop();
+  }
+  const ViewportStats& s = vp.stats();
+  ImGui::Text("Mesh %.1f ms, upload %.1f ms", s.meshMs, s.uploadMs);
+  ImGui::Text("Triangles: %zu (quick view %zu)", s.fineTriangles, s.coarseTriangles);
+  ImGui::Text("3D picture: %.0f ms over %d frames", s.lastPictureMs, s.lastPictureFrames);
+  ImGui::Text("Frame %.1f ms (UI %.1f ms, GPU wait %.1f ms)", ui.frameMs, ui.cpuFrameMs, ui.gpuWaitMs);
+  if (r.heightmap) {
+    ImGui::Text("Height min %.0f m, max %.0f m, mean %.0f m", double(r.stats.min) * H, double(r.stats.max) * H,
+                r.stats.mean * H);
+    float hist[HeightStats::kBins];
+    for (int i = 0; i < HeightStats::kBins; ++i) hist[i] = float(r.stats.histogram[std::size_t(i)]);
+    ImGui::PlotHistogram("##hist", hist, HeightStats::kBins, 0, "height histogram", 0.0f, FLT_MAX,
+                         ImVec2(ImGui::GetContentRegionAvail().x, 60));
+    drawHeightPreview(r, std::min(ImGui::GetContentRegionAvail().x, 160.0f));
+  }
+}
+
+}  // namespace orogen::ui::panels

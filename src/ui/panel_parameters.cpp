@@ -1,0 +1,134 @@
+// The selected node's parameters (from its ParamSpec table) and its input/mask links.
+#include "ui/panels_internal.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include "core/node.hpp"
+#include "ui/edit_commands.hpp"
+
+namespace orogen::ui::panels {
+
+namespace {
+
+void drawLinkCombo(EditorModel& m, const Node& node, const char* label, const std::string& current,
+                   const char* emptyName, int which) {
+  const Document& doc = m.document();
+  const int self = doc.indexOf(node.id);
+  const Node* cur = current.empty() ? nullptr : doc.findNode(current);
+  const std::string preview = cur ? nodeDisplay(*cur) + " (" + cur->id + ")" : std::string(emptyName);
+  if (ImGui::BeginCombo(label, preview.c_str())) {
+    const auto choose = [&](const std::string& id) {
+      NodeInputs in = node.inputs;
+      (which == 0 ? in.input : which == 1 ? in.input2 : in.mask) = id;
+      m.queue(cmd::setInputs(node.id, in));
+    };
+    if (ImGui::Selectable(emptyName, current.empty())) choose("");
+    for (int i = 0; i < self; ++i) {
+      const Node& o = doc.nodes[std::size_t(i)];
+      const std::string l = nodeDisplay(o) + " (" + o.id + ")";
+      if (ImGui::Selectable(l.c_str(), current == o.id)) choose(o.id);
+    }
+    ImGui::EndCombo();
+  }
+}
+
+}  // namespace
+
+void drawParameters(EditorModel& m, UiState& ui) {
+  const Node* node = m.selectedNode();
+  if (!node) {
+    ImGui::TextDisabled("Select a node in the stack.");
+    return;
+  }
+  ImGui::Text("%s", nodeDisplay(*node).c_str());
+  ImGui::SameLine();
+  ImGui::TextDisabled("(%s, id %s)", std::string(node->typeName()).c_str(), node->id.c_str());
+  if (node->type) ImGui::TextWrapped("%s", std::string(node->type->help()).c_str());
+  if (const Error* err = m.evaluationError(); err && err->context().node == node->id) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+    ImGui::TextWrapped("%s", err->describe().c_str());
+    ImGui::PopStyleColor();
+  }
+  const ParamSet& ps = node->params;
+  const auto schema = ps.schema();
+  ImGui::PushItemWidth(std::max(120.0f, ImGui::GetContentRegionAvail().x - 150.0f * ImGui::GetIO().FontGlobalScale));
+  for (std::size_t i = 0; i < schema.size(); ++i) {
+    const ParamSpec& spec = schema[i];
+    const std::string key(spec.key), label(spec.label);
+    const std::string tip = std::string(spec.help) + (spec.help.empty() ? "" : "\n") + spec.allowedRange() +
+                            (spec.type == ParamType::Float || spec.type == ParamType::Int ? "\nCtrl+click to type" : "");
+    const double value = ps.values()[i];
+    ImGui::PushID(key.c_str());
+    switch (spec.type) {
+      case ParamType::Float: {
+        double v = value;
+        std::string fmt = "%.3f";
+        if (!spec.unit.empty()) fmt += " " + std::string(spec.unit);
+        if (ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &v, &spec.min, &spec.max, fmt.c_str(),
+                                ImGuiSliderFlags_AlwaysClamp) && v != value)
+          m.queue(cmd::setParam(node->id, key, v, cmd::Merge::Drag));
+        trackSlider(ui, m);
+        break;
+      }
+      case ParamType::Int: {
+        if (spec.isSeed) {
+          // Seed parameters span the file's whole range (params.cpp seedParam: 0..4294967295).
+          if (auto s = seedControl(label.c_str(), "Dice", std::uint32_t(value), ui, m))
+            m.queue(cmd::setParam(node->id, key, double(s->value), s->merge));
+        } else {
+          int v = int(value);
+          if (ImGui::SliderInt(label.c_str(), &v, int(spec.min), int(spec.max), "%d", ImGuiSliderFlags_AlwaysClamp) &&
+              v != int(value))
+            m.queue(cmd::setParam(node->id, key, double(v), cmd::Merge::Drag));
+          trackSlider(ui, m);
+        }
+        break;
+      }
+      case ParamType::Bool: {
+        bool v = value != 0.0;
+        if (ImGui::Checkbox(label.c_str(), &v)) m.queue(cmd::setParam(node->id, key, v ? 1.0 : 0.0));
+        break;
+      }
+      case ParamType::Enum: {
+        const int cur = int(value);
+        const std::string prev = cur >= 0 && cur < int(spec.choices.size()) ? std::string(spec.choices[std::size_t(cur)]) : "?";
+        if (ImGui::BeginCombo(label.c_str(), prev.c_str())) {
+          for (std::size_t c = 0; c < spec.choices.size(); ++c)
+            if (ImGui::Selectable(std::string(spec.choices[c]).c_str(), int(c) == cur))
+              m.queue(cmd::setParam(node->id, key, double(c)));
+          ImGui::EndCombo();
+        }
+        break;
+      }
+      case ParamType::Text: {
+        std::string text = ps.texts()[i];
+        ImGui::InputText(label.c_str(), &text);
+        if (ImGui::IsItemDeactivatedAfterEdit()) m.queue(cmd::setText(node->id, key, text));
+        break;
+      }
+    }
+    helpTooltip(tip.c_str());
+    if (spec.type != ParamType::Text && value != spec.defaultValue) {
+      ImGui::SameLine();
+      if (ImGui::SmallButton("R")) m.queue(cmd::resetParam(node->id, key));
+      helpTooltip("Reset to the default");
+    }
+    ImGui::PopID();
+  }
+  ImGui::PopItemWidth();
+
+  if (ImGui::TreeNode("Inputs")) {
+    const bool combiner = node->type && node->type->category() == NodeCategory::Combiner;
+    drawLinkCombo(m, *node, "Input", node->inputs.input, "(node above)", 0);
+    if (combiner) drawLinkCombo(m, *node, "Input 2", node->inputs.input2, "(none)", 1);
+    drawLinkCombo(m, *node, "Mask", node->inputs.mask, "(none)", 2);
+    ImGui::TreePop();
+  }
+}
+
+}  // namespace orogen::ui::panels
