@@ -63,13 +63,20 @@ Json baseSidecar(const Heightmap& map, const fs::path& path, std::string_view ki
   return j;
 }
 
+// Writes PATH.json for the file just written at `path`. An export is the file and its sidecar together: if
+// the sidecar cannot be written, the file is removed again, so a failed export leaves nothing behind.
 Status writeSidecar(const fs::path& path, const Json& j, ExportResult& result) {
   const fs::path side = sidecarPath(path);
   const std::string text = j.dump(2) + "\n";
-  OROGEN_TRY(writeFileAtomically(side, [&](std::ostream& out) -> Status {
+  Status st = writeFileAtomically(side, [&](std::ostream& out) -> Status {
     out.write(text.data(), std::streamsize(text.size()));
     return {};
-  }));
+  });
+  if (!st) {
+    std::error_code ec;
+    fs::remove(path, ec);
+    return st;
+  }
   result.sidecar = side;
   return {};
 }

@@ -66,9 +66,4 @@ orogen_cli_test(generate_unwritable_folder 1 "^error: -o /nonexistent-orogen/x\\
                 -- ${O} generate --preset fbm --size 33 -o /nonexistent-orogen/x.png)
 orogen_cli_test(generate_unwritable_leaves_nothing 0 "^ok$"
                 -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_unwritable.sh ${O} ${GEN_OUT})
-# Known bug (issue 11 report): when a heightmap's sidecar cannot be written, exportHeightmap has already
-# written the heightmap and the CLI does not remove it (x.png stays). Enable when fixed.
-orogen_cli_test(generate_sidecar_failure_leaves_nothing 0 "^ok$"
-                -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_unwritable.sh ${O} ${GEN_OUT}/strict --strict-sidecar)
-set_tests_properties(cli.generate_sidecar_failure_leaves_nothing PROPERTIES DISABLED TRUE)
 orogen_cli_test(generate_help_lists_flags 0 "--normal-map" -- ${O} generate --help)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# generate_unwritable.sh OROGEN OUTDIR [--strict-sidecar]: outputs that cannot be written give exit 1, one
+# generate_unwritable.sh OROGEN OUTDIR: outputs that cannot be written give exit 1, one
 # error line, and leave nothing behind exactly where the write was aimed (atomic saves put a temporary file
 # beside the target, io/atomic_file.cpp). Tests run as root, where permissions stop nothing, so the cases are
 # ones no permission bit decides:
@@ -7,12 +7,12 @@
 #   no-temp-name    -o DIR/<240 chars>.png: the target's name is legal, its temporary file's is too long, so
 #                   the temporary file cannot be created in DIR;
 #   sidecar-blocked -o DIR/x.png where DIR/x.png.json is a folder: the heightmap and the sidecar's temporary
-#                   file are written, then the sidecar cannot replace the folder: no temporary file may stay.
-#                   With --strict-sidecar nothing of the run may stay, x.png included;
+#                   file are written, then the sidecar cannot replace the folder: nothing of the run may
+#                   stay, x.png included (an export is the file and its sidecar), and no temporary file;
 #   read-only       (only when not root) -o DIR/x.png where DIR is mode 555.
 # Prints one line per case and "ok" when all pass.
 set -u
-o=$1; root=$2/unwritable; strict=${3:-}
+o=$1; root=$2/unwritable
 rm -rf "$root"; mkdir -p "$root"
 bad=0
 fail() { echo "FAIL: $*"; bad=1; }
@@ -45,9 +45,7 @@ run sidecar-blocked "$d" "$d/x.png"
 case " $left " in *.tmp-*) fail "sidecar-blocked: a temporary file was left: [$left]" ;; esac
 [ "$(listing "$d/x.png.json")" = inside ] && [ "$(cat "$d/x.png.json/inside")" = keep ] ||
   fail "sidecar-blocked: the folder in the way was changed"
-if [ "$strict" = --strict-sidecar ]; then
-  [ "$left" = x.png.json ] || fail "sidecar-blocked: $d holds [$left], expected [x.png.json] (nothing of this run)"
-fi
+[ "$left" = x.png.json ] || fail "sidecar-blocked: $d holds [$left], expected [x.png.json] (nothing of this run)"
 
 d=$root/read-only; mkdir -p "$d"; chmod 555 "$d"
 if touch "$d/probe" 2>/dev/null; then

@@ -358,5 +358,21 @@ TEST_F(Export, UnknownExtensionAndFailuresLeaveNoFile) {
   EXPECT_NE(missing.error().describe().find("does not exist"), std::string::npos);
 }
 
+// An export is the file and its sidecar: when the sidecar cannot be written (here a folder is in its place),
+// the export fails and the file it had written is removed again (it was left behind before).
+TEST_F(Export, FailedSidecarLeavesNoHeightmap) {
+  for (const char* name : {"b.png", "b.tif", "b.r16", "b.obj"}) {
+    SCOPED_TRACE(name);
+    fs::create_directories(dir / (std::string(name) + ".json") / "keep");
+    auto r = exportHeightmap(map, dir / name);
+    ASSERT_FALSE(r);
+    EXPECT_FALSE(fs::exists(dir / name));
+    EXPECT_TRUE(fs::is_directory(dir / (std::string(name) + ".json") / "keep")) << "the folder in the way is untouched";
+  }
+  fs::create_directories(dir / "n.png.json" / "keep");
+  EXPECT_FALSE(exportNormalMap(map, dir / "n.png"));
+  EXPECT_FALSE(fs::exists(dir / "n.png"));
+}
+
 }  // namespace
 }  // namespace orogen::io
