@@ -1,12 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="1">
-  <terrain width="1025" height="1025" size-m="5000" max-height-m="1000" seed="1"/>
+  <terrain width="1025" height="1025" size-m="5000" max-height-m="900" seed="1"/>
   <node id="hills" type="fbm" name="Hills" enabled="true">
-    <param key="octaves" value="4"/>
-    <param key="frequency" value="0.25"/>
+    <param key="octaves" value="3"/>
+    <param key="frequency" value="0.45"/>
     <param key="lacunarity" value="2"/>
     <param key="persistence" value="0.5"/>
-    <param key="amplitude" value="0.7"/>
+    <param key="amplitude" value="0.6"/>
     <param key="elevation" value="0.35"/>
     <param key="offset_x" value="0"/>
     <param key="offset_y" value="0"/>
