@@ -47,7 +47,7 @@ struct EvalStatus {
   std::uint64_t jobsStarted = 0;
   std::uint64_t jobsCancelled = 0;
   std::uint64_t jobsFinished = 0;
-  int maxConcurrent = 0;       // most evaluations ever running at once (1 by construction; tests check it)
+  int maxConcurrent = 0;       // most evaluations ever running at once (one worker: 1)
 };
 
 class EvalScheduler {

@@ -154,75 +154,70 @@ TEST(Panels, NodeSeedDiceIsOneUndoStepEach) {
   EXPECT_EQ(m.history().undoCount(), 3u);
 }
 
+// An untitled document with an unsaved edit (seed 7), a quit waiting on the unsaved-changes dialog, and Save
+// chosen there: the Save As dialog is open.
+struct UntitledQuit {
+  testing::MemoryCodec mem;
+  EditorModel m{mem.codec(), {}};
+  UiState ui;
+  UiRequests req;
+  HeadlessImGui gui;
+  bool quit = false;
+
+  void draw() {
+    gui.frame([&] { panels::drawModals(m, ui, req); });
+    m.applyQueued();
+  }
+  std::function<void()> drawFn() {
+    return [this] { draw(); };
+  }
+  void chooseSave() {
+    m.newDocument(seededDoc(1));
+    TerrainSettings t = m.document().terrain;
+    t.seed = 7;
+    ASSERT_TRUE(m.execute(cmd::setTerrain(t)).ok());
+    ASSERT_TRUE(m.dirty());
+    confirmUnsaved(m, ui, [this] { quit = true; });
+    draw();  // the dialog opens
+    gui.press("Unsaved changes", "Save");
+    draw();
+    draw();  // Save As opens
+    ASSERT_EQ(ui.dialog, UiState::Dialog::SaveAs);
+    EXPECT_FALSE(quit);
+  }
+};
+
 // Regression (issue 11): choosing Save in the unsaved-changes dialog of an untitled document opened Save As
 // and dropped the action (quit, open) that asked.
 TEST(Panels, SaveOnAnUntitledDocumentContinuesThePendingActionAfterSaveAs) {
-  testing::MemoryCodec mem;
-  EditorModel m(mem.codec(), {});
-  m.newDocument(seededDoc(1));
-  TerrainSettings t = m.document().terrain;
-  t.seed = 7;
-  ASSERT_TRUE(m.execute(cmd::setTerrain(t)).ok());
-  ASSERT_TRUE(m.dirty());
-  UiState ui;
-  UiRequests req;
-  HeadlessImGui gui;
-  bool quit = false;
-  confirmUnsaved(m, ui, [&] { quit = true; });
-  const auto draw = [&] {
-    gui.frame([&] { panels::drawModals(m, ui, req); });
-    m.applyQueued();
-  };
-  draw();  // the dialog opens
-  gui.press("Unsaved changes", "Save");
-  draw();
-  draw();  // Save As opens
-  ASSERT_EQ(ui.dialog, UiState::Dialog::SaveAs);
-  EXPECT_FALSE(quit);
-  gui.retype("/p/saved.xml", draw);  // the path field has the focus: type the name, Enter
-  draw();
-  EXPECT_TRUE(mem.files.count("/p/saved.xml")) << "the document was saved";
-  EXPECT_EQ(mem.files["/p/saved.xml"].document.terrain.seed, 7u);
-  EXPECT_TRUE(quit) << "the quit that asked ran after the save";
-  EXPECT_FALSE(m.dirty());
+  UntitledQuit s;
+  ASSERT_NO_FATAL_FAILURE(s.chooseSave());
+  s.gui.retype("/p/saved.xml", s.drawFn());  // the path field has the focus: type the name, Enter
+  s.draw();
+  EXPECT_TRUE(s.mem.files.count("/p/saved.xml")) << "the document was saved";
+  EXPECT_EQ(s.mem.files["/p/saved.xml"].document.terrain.seed, 7u);
+  EXPECT_TRUE(s.quit) << "the quit that asked ran after the save";
+  EXPECT_FALSE(s.m.dirty());
 }
 
 TEST(Panels, CancellingSaveAsKeepsTheDocumentAndDropsThePendingAction) {
-  testing::MemoryCodec mem;
-  EditorModel m(mem.codec(), {});
-  m.newDocument(seededDoc(1));
-  TerrainSettings t = m.document().terrain;
-  t.seed = 9;
-  ASSERT_TRUE(m.execute(cmd::setTerrain(t)).ok());
-  UiState ui;
-  UiRequests req;
-  HeadlessImGui gui;
-  bool quit = false;
-  confirmUnsaved(m, ui, [&] { quit = true; });
-  const auto draw = [&] {
-    gui.frame([&] { panels::drawModals(m, ui, req); });
-    m.applyQueued();
-  };
-  draw();
-  gui.press("Unsaved changes", "Save");
-  draw();
-  draw();
-  ASSERT_EQ(ui.dialog, UiState::Dialog::SaveAs);
-  gui.press("File", "Cancel");
-  draw();
-  draw();
-  EXPECT_FALSE(quit);
-  EXPECT_TRUE(m.dirty());
-  EXPECT_EQ(m.document().terrain.seed, 9u);
-  EXPECT_TRUE(mem.files.empty());
+  UntitledQuit s;
+  ASSERT_NO_FATAL_FAILURE(s.chooseSave());
+  s.gui.press("File", "Cancel");
+  s.draw();
+  s.draw();
+  EXPECT_FALSE(s.quit);
+  EXPECT_TRUE(s.m.dirty());
+  EXPECT_EQ(s.m.document().terrain.seed, 7u);
+  EXPECT_TRUE(s.mem.files.empty());
   // A later Save As from the menu does not run the cancelled quit.
-  ui.dialog = UiState::Dialog::SaveAs;
-  ui.openDialogPopup = true;
-  draw();
-  gui.retype("/p/later.xml", draw);
-  draw();
-  EXPECT_TRUE(mem.files.count("/p/later.xml"));
-  EXPECT_FALSE(quit);
+  s.ui.dialog = UiState::Dialog::SaveAs;
+  s.ui.openDialogPopup = true;
+  s.draw();
+  s.gui.retype("/p/later.xml", s.drawFn());
+  s.draw();
+  EXPECT_TRUE(s.mem.files.count("/p/later.xml"));
+  EXPECT_FALSE(s.quit);
 }
 
 }  // namespace
