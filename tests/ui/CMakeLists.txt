@@ -37,6 +37,13 @@ if(TARGET orogen_ui AND TARGET orogen AND OROGEN_XVFB_RUN)
                                     -- $<TARGET_FILE:orogen> --gpu 7 --frames 1)
   set_tests_properties(gui.bad_gpu PROPERTIES LABELS gui TIMEOUT 60
                        ENVIRONMENT "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}")
+  # Failure injection at the editor's Vulkan creation points (every 9th): one error line, nothing leaked.
+  add_test(NAME gui.fault COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_fault.sh $<TARGET_FILE:orogen>
+                                  ${CMAKE_CURRENT_BINARY_DIR}/gui-fault)
+  add_test(NAME gui.fault_swapchain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_fault.sh $<TARGET_FILE:orogen>
+                                            ${CMAKE_CURRENT_BINARY_DIR}/gui-fault-sc)
+  set_tests_properties(gui.fault PROPERTIES LABELS gui TIMEOUT 600)
+  set_tests_properties(gui.fault_swapchain PROPERTIES LABELS gui TIMEOUT 600 ENVIRONMENT OROGEN_PRESENT=swapchain)
   # The same through the Vulkan swapchain (the path GPUs and non-X11 windows take).
   add_test(NAME gui.smoke_swapchain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_smoke.sh $<TARGET_FILE:orogen>
                                             $<TARGET_FILE:gui_shot_check> ${CMAKE_CURRENT_BINARY_DIR}/gui-smoke-sc)
