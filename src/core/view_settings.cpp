@@ -86,11 +86,11 @@ const std::vector<ViewField>& fields() {
     num("thresholds", "slope-blend", "Slope blend", 0.0, 45.0, "%.0f deg", [](ViewSettings& v) -> float& { return v.thresholds.slopeBlendDegrees; },
         "width of the grass-to-rock transition"),
     num("thresholds", "sand-height", "Sand height", -1.0, 2.0, "%.2f", [](ViewSettings& v) -> float& { return v.thresholds.sandHeight; },
-        "relative height (0 = the lowest point, 1 = the highest) below which gentle ground is sand"),
+        "height, as a fraction of the max height setting (1 = max-height-m), below which gentle ground is sand"),
     num("thresholds", "snow-height", "Snow height", -1.0, 2.0, "%.2f", [](ViewSettings& v) -> float& { return v.thresholds.snowHeight; },
-        "relative height (0 = the lowest point, 1 = the highest) above which gentle ground is snow; above 1: none"),
+        "height, as a fraction of the max height setting (1 = max-height-m), above which gentle ground is snow; above 1: none"),
     num("thresholds", "height-blend", "Height blend", 0.0, 1.0, "%.2f", [](ViewSettings& v) -> float& { return v.thresholds.heightBlend; },
-        "width of the height transitions, in relative height"),
+        "width of the height transitions, as a fraction of the max height setting"),
   };
   return kFields;
 }
