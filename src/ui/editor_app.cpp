@@ -165,6 +165,8 @@ struct ScriptMetrics {
   double maxCpuMs = 0.0;
   std::vector<double> latencies;
   double fineLatency = 0.0;
+  double exportMaxMs = 0.0;
+  int exportFrames = 0;  // frames drawn while an export ran
 };
 
 // One editor session: the window, the Vulkan context, the model and the per-frame steps of the loop.
@@ -219,6 +221,7 @@ class EditorSession {
       buildUi();
       if (!applyRequests()) break;
       const bool draggedThisFrame = runScriptedEdits();
+      if (scripted_) runScriptedExport();
       if (exitCode_ != 0) break;
       pollTerrain();
       const bool last = scripted_ && framesDone_ + 1 >= launch_.frames && settled() && !window_.testInputPending();
@@ -302,10 +305,37 @@ class EditorSession {
   // Nothing left to do for a scripted run's last frame.
   bool settled() const {
     if (!model_.terrainSettled() || model_.evalStatus().busy || vp_.busy() || !editsApplied_ ||
-        (drag_ && !dragDone_) || dragFrame_ >= 0 || model_.exportState().busy)
+        (drag_ && !dragDone_) || dragFrame_ >= 0 || model_.exportState().busy || exportPending())
       return false;
     if (model_.evaluationError() && !vp_.hasTerrain()) return true;  // nothing to refine: the error is shown
     return vp_.frontTerrainVersion() == shownVersion_ && vp_.frontIsFine();
+  }
+
+  // --export given and not yet handed to the worker, or its outcome not yet taken.
+  bool exportPending() const { return !launch_.exportPath.empty() && !exportDone_; }
+
+  // --export: once the edits are on screen, the heightmap export as File > Export starts it (on the worker);
+  // the frames keep coming while it runs. Its outcome reaches the status line (the panels show errors).
+  void runScriptedExport() {
+    if (launch_.exportPath.empty() || exportDone_) return;
+    if (!exportStarted_) {
+      if (!editsApplied_ || (drag_ && !dragDone_) || !model_.terrainUpToDate() || !firstShown()) return;
+      if (auto st = model_.startExport(launch_.exportPath, {}); !st) {
+        std::cerr << "error: --export " << launch_.exportPath << ": " << st.error().describe() << "\n";
+        exitCode_ = 1;
+        exportDone_ = true;
+        return;
+      }
+      exportStarted_ = true;
+      return;
+    }
+    if (model_.exportState().busy) return;
+    exportDone_ = true;
+    (void)model_.takeExportResult();  // unless the panels took it this frame; either way it is on the status line
+    if (!model_.statusMessage().starts_with("Exported ")) {
+      std::cerr << "error: --export " << launch_.exportPath << ": " << model_.statusMessage() << "\n";
+      exitCode_ = 1;
+    }
   }
 
   // Scripted test actions (--drag, then --edit) once the first terrain is shown. True: a drag frame.
@@ -443,6 +473,10 @@ class EditorSession {
       ++metrics_.busyFrames;
     }
     if (measuring) metrics_.maxCpuMs = std::max(metrics_.maxCpuMs, ui_.cpuFrameMs);
+    if (model_.exportState().busy) {
+      metrics_.exportMaxMs = std::max(metrics_.exportMaxMs, frameMs);
+      ++metrics_.exportFrames;
+    }
     if (draggedThisFrame) {
       metrics_.dragMaxMs = std::max(metrics_.dragMaxMs, frameMs);
       metrics_.dragSumMs += frameMs;
@@ -475,6 +509,9 @@ class EditorSession {
                    "orogen: drag of %s.%s over %d frames: frame max %.1f ms avg %.1f ms, %d previews shown\n",
                    drag_->node.c_str(), drag_->key.c_str(), m.dragFrames, m.dragMaxMs,
                    m.dragFrames ? m.dragSumMs / m.dragFrames : 0.0, m.previewsShown);
+    if (!launch_.exportPath.empty())
+      std::fprintf(stderr, "orogen: export of %s: %d frames drawn while it ran, frame max %.1f ms; %s\n",
+                   launch_.exportPath.c_str(), m.exportFrames, m.exportMaxMs, model_.statusMessage().c_str());
     const double last = m.latencies.empty() ? 0.0 : m.latencies.back();
     std::fprintf(stderr,
                  "orogen: editor ran %d frames; edits %zu; undo steps %zu; last edit-to-screen %.1f ms (refined %.1f ms); "
@@ -516,6 +553,7 @@ class EditorSession {
   std::optional<DragScript> drag_;
   int dragFrame_ = -1;
   bool dragDone_ = false;
+  bool exportStarted_ = false, exportDone_ = false;
   std::uint64_t uploadedSerial_ = 0;  // model terrain serial uploaded to the viewport
   std::uint64_t shownSerial_ = 0;     // ... waiting to be presented (edit-to-screen latency)
   std::uint64_t shownVersion_ = 0;    // viewport terrain version for it

@@ -37,6 +37,10 @@ if(TARGET orogen_ui AND TARGET orogen AND OROGEN_XVFB_RUN)
                                     -- $<TARGET_FILE:orogen> --gpu 7 --frames 1)
   set_tests_properties(gui.bad_gpu PROPERTIES LABELS gui TIMEOUT 60
                        ENVIRONMENT "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}")
+  # File > Export of a 4097^2 terrain runs on a worker: frames keep coming while it runs.
+  add_test(NAME gui.export COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_export.sh $<TARGET_FILE:orogen>
+                                   ${CMAKE_CURRENT_BINARY_DIR}/gui-export)
+  set_tests_properties(gui.export PROPERTIES LABELS gui TIMEOUT 300)
   # Failure injection at the editor's Vulkan creation points (every 9th): one error line, nothing leaked.
   add_test(NAME gui.fault COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_fault.sh $<TARGET_FILE:orogen>
                                   ${CMAKE_CURRENT_BINARY_DIR}/gui-fault)
