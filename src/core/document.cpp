@@ -14,7 +14,8 @@ Status TerrainSettings::validate() const {
   OROGEN_TRY(size("width", width));
   OROGEN_TRY(size("height", height));
   if (!std::isfinite(sizeMetres) || sizeMetres < kMinWorldMetres || sizeMetres > kMaxWorldMetres)
-    return Error::usage("terrain size " + std::to_string(sizeMetres) + " m: must be between 1 and 1e7 m");
+    return Error::usage("terrain size " + std::to_string(sizeMetres) + " m: must be between " +
+                        std::to_string(int(kMinWorldMetres)) + " and " + std::to_string(int(kMaxWorldMetres)) + " m");
   if (!std::isfinite(maxHeightMetres) || maxHeightMetres < kMinMaxHeightMetres || maxHeightMetres > kMaxMaxHeightMetres)
     return Error::usage("max height " + std::to_string(maxHeightMetres) +
                         " m: must be between 0.01 and 100000 m");

@@ -1,6 +1,7 @@
 #include "core/view_settings.hpp"
 
 #include <charconv>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -23,12 +24,18 @@ ViewField num(std::string_view group, std::string_view key, std::string_view lab
               std::string_view format, float& (*get)(ViewSettings&), std::string_view help = {}, bool inPanel = true,
               bool logarithmic = false) {
   ViewField f = field(group, key, label, T::Float, help);
-  f.min = min;
-  f.max = max;
+  f.min = f.sliderMin = min;
+  f.max = f.sliderMax = max;
   f.format = format;
   f.inPanel = inPanel;
   f.logarithmic = logarithmic;
   f.number = get;
+  return f;
+}
+// The panel's slider spans [lo, hi]; typed values (Ctrl+click) may use the whole allowed range.
+ViewField slider(ViewField f, double lo, double hi) {
+  f.sliderMin = lo;
+  f.sliderMax = hi;
   return f;
 }
 ViewField flag(std::string_view group, std::string_view key, std::string_view label, bool& (*get)(ViewSettings&),
@@ -51,19 +58,19 @@ const std::vector<ViewField>& fields() {
     num("camera", "target-y", "Target Y", -kFar, kFar, "%.1f m", [](ViewSettings& v) -> float& { return v.camera.targetY; }, "orbit target, metres up", false),
     num("camera", "target-z", "Target Z", -kFar, kFar, "%.1f m", [](ViewSettings& v) -> float& { return v.camera.targetZ; }, "orbit target, metres south of the centre", false),
     num("camera", "yaw", "Yaw", -360.0, 360.0, "%.1f deg", [](ViewSettings& v) -> float& { return v.camera.yawDegrees; }, "degrees; 0 looks north", false),
-    num("camera", "pitch", "Pitch", -89.0, 89.0, "%.1f deg", [](ViewSettings& v) -> float& { return v.camera.pitchDegrees; }, "degrees above the horizon", false),
+    num("camera", "pitch", "Pitch", -90.0, 90.0, "%.1f deg", [](ViewSettings& v) -> float& { return v.camera.pitchDegrees; }, "degrees above the horizon", false),
     num("camera", "distance", "Distance", 0.0, kFar, "%.0f m", [](ViewSettings& v) -> float& { return v.camera.distance; },
         "metres from the target; 0 = fit the terrain", false),
-    num("camera", "fov-y", "Field of view", 5.0, 150.0, "%.0f deg", [](ViewSettings& v) -> float& { return v.camera.fovYDegrees; },
-        "vertical field of view"),
+    slider(num("camera", "fov-y", "Field of view", 1.0, 179.0, "%.0f deg", [](ViewSettings& v) -> float& { return v.camera.fovYDegrees; },
+        "vertical field of view"), 10.0, 120.0),
     [] {
       ViewField f = field("shading", "mode", "Shading", T::Choice,
                           "slope: rock on steep faces, sand low, snow high; height: colour by height; normals; flat");
       f.choice = [](ViewSettings& v) -> ShadingMode& { return v.shading; };
       return f;
     }(),
-    num("shading", "exaggeration", "Exaggeration", 0.1, 50.0, "%.2fx", [](ViewSettings& v) -> float& { return v.exaggeration; },
-        "vertical exaggeration of the displayed terrain", true, true),
+    slider(num("shading", "exaggeration", "Exaggeration", 0.0, 100.0, "%.2fx", [](ViewSettings& v) -> float& { return v.exaggeration; },
+        "vertical exaggeration of the displayed terrain", true, true), 0.1, 10.0),
     num("shading", "ambient", "Ambient", 0.0, 1.0, "%.2f", [](ViewSettings& v) -> float& { return v.ambient; },
         "light that reaches faces turned away from the sun"),
     num("shading", "fog", "Fog", 0.0, 1.0, "%.2f", [](ViewSettings& v) -> float& { return v.fogDensity; },
@@ -71,10 +78,10 @@ const std::vector<ViewField>& fields() {
     flag("shading", "wireframe", "Wireframe", [](ViewSettings& v) -> bool& { return v.wireframe; }, "overlay the drawn triangles"),
     flag("shading", "smooth-normals", "Smooth normals", [](ViewSettings& v) -> bool& { return v.smoothNormals; },
          "bilinear per-sample normals; off: the faceted normal of each grid triangle"),
-    num("sun", "azimuth", "Sun azimuth", 0.0, 360.0, "%.0f deg", [](ViewSettings& v) -> float& { return v.sunAzimuthDegrees; },
-        "compass bearing the light comes from (135 = south-east)"),
-    num("sun", "elevation", "Sun elevation", 1.0, 90.0, "%.0f deg", [](ViewSettings& v) -> float& { return v.sunElevationDegrees; },
-        "degrees above the horizon"),
+    slider(num("sun", "azimuth", "Sun azimuth", -360.0, 360.0, "%.0f deg", [](ViewSettings& v) -> float& { return v.sunAzimuthDegrees; },
+        "compass bearing the light comes from (135 = south-east)"), 0.0, 360.0),
+    slider(num("sun", "elevation", "Sun elevation", -90.0, 90.0, "%.0f deg", [](ViewSettings& v) -> float& { return v.sunElevationDegrees; },
+        "degrees above the horizon"), 1.0, 90.0),
     colour("rock", "Rock", [](ViewSettings& v) -> Rgb& { return v.palette.rock; }),
     colour("grass", "Grass", [](ViewSettings& v) -> Rgb& { return v.palette.grass; }),
     colour("dirt", "Dirt", [](ViewSettings& v) -> Rgb& { return v.palette.dirt; }),
@@ -83,14 +90,14 @@ const std::vector<ViewField>& fields() {
     colour("background", "Background", [](ViewSettings& v) -> Rgb& { return v.palette.background; }),
     num("thresholds", "rock-slope", "Rock slope", 0.0, 90.0, "%.0f deg", [](ViewSettings& v) -> float& { return v.thresholds.rockSlopeDegrees; },
         "faces steeper than this are rock"),
-    num("thresholds", "slope-blend", "Slope blend", 0.0, 45.0, "%.0f deg", [](ViewSettings& v) -> float& { return v.thresholds.slopeBlendDegrees; },
-        "width of the grass-to-rock transition"),
-    num("thresholds", "sand-height", "Sand height", -1.0, 2.0, "%.2f", [](ViewSettings& v) -> float& { return v.thresholds.sandHeight; },
-        "height, as a fraction of the max height setting (1 = max-height-m), below which gentle ground is sand"),
-    num("thresholds", "snow-height", "Snow height", -1.0, 2.0, "%.2f", [](ViewSettings& v) -> float& { return v.thresholds.snowHeight; },
-        "height, as a fraction of the max height setting (1 = max-height-m), above which gentle ground is snow; above 1: none"),
-    num("thresholds", "height-blend", "Height blend", 0.0, 1.0, "%.2f", [](ViewSettings& v) -> float& { return v.thresholds.heightBlend; },
-        "width of the height transitions, as a fraction of the max height setting"),
+    slider(num("thresholds", "slope-blend", "Slope blend", 0.0, 90.0, "%.0f deg", [](ViewSettings& v) -> float& { return v.thresholds.slopeBlendDegrees; },
+        "width of the grass-to-rock transition"), 0.0, 45.0),
+    slider(num("thresholds", "sand-height", "Sand height", -10.0, 10.0, "%.2f", [](ViewSettings& v) -> float& { return v.thresholds.sandHeight; },
+        "height, as a fraction of the max height setting (1 = max-height-m), below which gentle ground is sand"), 0.0, 1.0),
+    slider(num("thresholds", "snow-height", "Snow height", -10.0, 10.0, "%.2f", [](ViewSettings& v) -> float& { return v.thresholds.snowHeight; },
+        "height, as a fraction of the max height setting (1 = max-height-m), above which gentle ground is snow; above 1: none"), 0.0, 1.5),
+    slider(num("thresholds", "height-blend", "Height blend", 0.0, 10.0, "%.2f", [](ViewSettings& v) -> float& { return v.thresholds.heightBlend; },
+        "width of the height transitions, as a fraction of the max height setting"), 0.0, 0.5),
   };
   return kFields;
 }
@@ -196,6 +203,16 @@ std::string formatViewField(const ViewSettings& view, const ViewField& f) {
     case T::Choice: return std::string(kShadingModeNames[std::size_t(f.choice(v))]);
   }
   return {};
+}
+
+void clampView(ViewSettings& view) {
+  ViewSettings defaults;
+  for (const ViewField& f : fields()) {
+    if (f.type != T::Float) continue;
+    float& x = f.number(view);
+    if (!std::isfinite(x)) x = f.number(defaults);
+    x = std::clamp(x, float(f.min), float(f.max));
+  }
 }
 
 Status validateView(const ViewSettings& view) {

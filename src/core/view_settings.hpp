@@ -80,6 +80,8 @@ struct ViewField {
   std::string_view label;  // the View panel's label
   ViewFieldType type = ViewFieldType::Float;
   double min = 0.0, max = 0.0;  // Float: the allowed range, the same in the file, the panel and the flags
+  double sliderMin = 0.0, sliderMax = 0.0;  // Float: the span of the panel's slider (within min..max; typed
+                                            // values, Ctrl+click, may use the whole allowed range)
   std::string_view format;      // Float: printf format of the panel's slider ("%.2fx")
   std::string_view help;
   bool inPanel = true;          // false: set by the camera controller (mouse), not by a slider
@@ -109,6 +111,9 @@ Status setViewField(ViewSettings& view, const ViewField& field, std::string_view
 std::string formatViewField(const ViewSettings& view, const ViewField& field);
 // Every field within its range (after edits from code; files and flags are checked as they are read).
 Status validateView(const ViewSettings& view);
+// Brings every number into its allowed range (non-finite values become the default). The editor applies it to
+// every view it keeps, so whatever it saves, the file reader accepts.
+void clampView(ViewSettings& view);
 // The Markdown table of every field (docs/file-format.md holds it; a test keeps it up to date).
 std::string viewFieldsMarkdown();
 

@@ -1,12 +1,18 @@
 #include "ui/background_task.hpp"
 
 #include <algorithm>
+#include <exception>
 
 namespace orogen::ui {
 
 BackgroundTask::~BackgroundTask() {
   cancel_.cancel();
   if (thread_.joinable()) thread_.join();
+}
+
+void BackgroundTask::setWakeCallback(std::function<void()> wake) {
+  std::lock_guard lock(mutex_);
+  wake_ = std::move(wake);
 }
 
 bool BackgroundTask::start(std::string label, Job job, int threads) {
@@ -28,14 +34,21 @@ bool BackgroundTask::start(std::string label, Job job, int threads) {
       while (p > cur && !progress_.compare_exchange_weak(cur, p, std::memory_order_relaxed)) {
       }
     });
-    Status st = job(rows);
+    Status st;
+    try {
+      st = job(rows);
+    } catch (const std::exception& e) {  // e.g. out of memory: an error for the user, not std::terminate
+      st = Error(std::string("unexpected failure: ") + e.what());
+    }
+    std::function<void()> wake;
     {
       std::lock_guard lock(mutex_);
       finished_ = std::move(st);
+      wake = wake_;
     }
     progress_.store(1.0f);
     running_.store(false);
-    if (wake_) wake_();
+    if (wake) wake();
   });
   return true;
 }

@@ -35,7 +35,7 @@ class BackgroundTask {
   BackgroundTask(const BackgroundTask&) = delete;
   BackgroundTask& operator=(const BackgroundTask&) = delete;
 
-  void setWakeCallback(std::function<void()> wake) { wake_ = std::move(wake); }
+  void setWakeCallback(std::function<void()> wake);
   // Starts `job` on its own thread with a RowRunner of `threads` (0: all cores). False if one is running.
   bool start(std::string label, Job job, int threads = 0);
   State state() const;

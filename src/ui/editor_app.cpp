@@ -181,10 +181,16 @@ class EditorSession {
     model_.setWakeCallback([] { Window::postEmptyEvent(); });
   }
   ~EditorSession() {
-    model_.shutdown();
+    // A clean exit removes the recovery file and saves the settings; after a device error (an exception out
+    // of run()) the autosave of unsaved work stays for the next start to offer.
+    if (cleanExit_)
+      model_.shutdown();
+    else
+      model_.scheduler().cancelAll();
+    model_.waitForExport();
     model_.setWakeCallback({});  // no glfwPostEmptyEvent after the window is gone
     model_.scheduler().waitIdle();
-    ctx_.waitIdle();
+    (void)vkDeviceWaitIdle(ctx_.device());  // a destructor must not throw, whatever the device says
   }
 
   UiState& ui() { return ui_; }
@@ -234,6 +240,7 @@ class EditorSession {
     }
     if (scripted_) printScriptReport();
     rememberWindowSize();
+    cleanExit_ = true;
     return exitCode_;
   }
 
@@ -315,7 +322,7 @@ class EditorSession {
   bool exportPending() const { return !launch_.exportPath.empty() && !exportDone_; }
 
   // --export: once the edits are on screen, the heightmap export as File > Export starts it (on the worker);
-  // the frames keep coming while it runs. Its outcome reaches the status line (the panels show errors).
+  // the frames keep coming while it runs. The panels show its outcome; the run fails if it failed.
   void runScriptedExport() {
     if (launch_.exportPath.empty() || exportDone_) return;
     if (!exportStarted_) {
@@ -331,9 +338,10 @@ class EditorSession {
     }
     if (model_.exportState().busy) return;
     exportDone_ = true;
-    (void)model_.takeExportResult();  // unless the panels took it this frame; either way it is on the status line
-    if (!model_.statusMessage().starts_with("Exported ")) {
-      std::cerr << "error: --export " << launch_.exportPath << ": " << model_.statusMessage() << "\n";
+    (void)model_.takeExportResult();  // unless the panels took it this frame
+    if (const auto& st = model_.lastExportResult(); !st || !*st) {
+      std::cerr << "error: --export " << launch_.exportPath << ": "
+                << (st ? st->error().describe() : std::string("no outcome")) << "\n";
       exitCode_ = 1;
     }
   }
@@ -554,6 +562,7 @@ class EditorSession {
   int dragFrame_ = -1;
   bool dragDone_ = false;
   bool exportStarted_ = false, exportDone_ = false;
+  bool cleanExit_ = false;  // run() returned (no exception)
   std::uint64_t uploadedSerial_ = 0;  // model terrain serial uploaded to the viewport
   std::uint64_t shownSerial_ = 0;     // ... waiting to be presented (edit-to-screen latency)
   std::uint64_t shownVersion_ = 0;    // viewport terrain version for it

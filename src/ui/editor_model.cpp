@@ -103,8 +103,10 @@ Status EditorModel::duplicateSelected() {
 }
 
 void EditorModel::setView(const ViewSettings& view, bool marksModified) {
-  if (view == view_) return;
-  view_ = view;
+  ViewSettings v = view;
+  clampView(v);  // within the view table's ranges: what is saved always loads again
+  if (v == view_) return;
+  view_ = v;
   if (marksModified) {
     viewModified_ = true;
     ++viewRevision_;
@@ -235,7 +237,7 @@ bool EditorModel::update() {
       evalError_.reset();
     } else {
       // Shown on the status line, in the viewport and on the node in the stack; the last good terrain stays.
-      evalError_ = EvalFailure{out->revision, out->quality, out->result.error()};
+      evalError_ = EvalFailure{out->revision, out->quality, submittedBaseDir_, out->result.error()};
       setStatus("Evaluation failed: " + out->result.error().describe(), true);
       changed = true;
     }
@@ -266,7 +268,8 @@ std::string EditorModel::documentFolder() const {
 }
 
 const Error* EditorModel::evaluationError() const {
-  if (!evalError_ || evalError_->revision != history_.revision()) return nullptr;
+  if (!evalError_ || evalError_->revision != history_.revision() || evalError_->baseDir != documentFolder())
+    return nullptr;  // an older document, or the project moved (Save As): its evaluation is still to come
   if (evalError_->quality == EvalQuality::Preview && !interacting_) return nullptr;  // a full run follows
   return &evalError_->error;
 }
@@ -286,14 +289,16 @@ void EditorModel::presented(std::uint64_t serial, EvalClock::time_point now) {
 Status EditorModel::startExport(const std::filesystem::path& path, const io::HeightExportOptions& options) {
   std::shared_ptr<const Heightmap> map = terrain_.heightmap;
   if (!map) return Error("there is no terrain to export yet");
-  if (terrain_.quality != EvalQuality::Full) return Error("the terrain is still a preview; export when it is ready");
+  if (!terrainUpToDate())
+    return Error("the terrain is still being generated for the last edit; export when it is ready");
   if (export_.state().busy) return Error("an export is still running (" + export_.state().label + ")");
+  lastExport_.reset();
   if (auto f = io::exportFormatFor(path); !f) return std::move(f).error();
   exportPath_ = path;
   auto result = std::make_shared<io::ExportResult>();
   exportResult_ = result;
   const int threads = options_.eval.threads;
-  export_.start("Exporting " + path.filename().string(),
+  (void)export_.start("Exporting " + path.filename().string(),  // not busy: checked above
                 [map, path, options, result](RowRunner& rows) -> Status {
                   auto r = io::exportHeightmap(*map, path, options, &rows);
                   if (!r) return std::move(r).error();
@@ -308,6 +313,7 @@ Status EditorModel::startExport(const std::filesystem::path& path, const io::Hei
 std::optional<Status> EditorModel::takeExportResult() {
   std::optional<Status> st = export_.takeFinished();
   if (!st) return st;
+  lastExport_ = st;
   if (!*st) {
     setStatus("Export failed: " + st->error().describe(), true);
   } else {

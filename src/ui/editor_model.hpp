@@ -91,7 +91,8 @@ class EditorModel {
   void select(std::string id) { selected_ = std::move(id); }
   const Node* selectedNode() const { return document().findNode(selected_); }
 
-  // ---- view settings (saved in the project; a change marks the project modified but is not an undo step)
+  // ---- view settings (saved in the project; a change marks the project modified but is not an undo step;
+  //      numbers are clamped to the view table's ranges, core/view_settings.hpp)
   const ViewSettings& view() const { return view_; }
   void setView(const ViewSettings& view, bool marksModified = true);
 
@@ -147,6 +148,8 @@ class EditorModel {
   BackgroundTask::State exportState() const { return export_.state(); }
   // The finished export's outcome, once; it is also put on the status line ("Exported ..." or the error).
   std::optional<Status> takeExportResult();
+  // The outcome of the last export taken by takeExportResult() (kept; scripted runs read it).
+  const std::optional<Status>& lastExportResult() const { return lastExport_; }
   // Blocks until a running export has finished (tests, quitting).
   void waitForExport() { export_.wait(); }
   void setWakeCallback(std::function<void()> wake);
@@ -181,6 +184,7 @@ class EditorModel {
   struct EvalFailure {
     std::uint64_t revision;
     EvalQuality quality;
+    std::string baseDir;  // the folder it was evaluated in
     Error error;
   };
   std::optional<EvalFailure> evalError_;
@@ -192,6 +196,7 @@ class EditorModel {
   std::string status_;
   bool statusIsError_ = false;
   std::filesystem::path exportPath_;
+  std::optional<Status> lastExport_;
   std::shared_ptr<io::ExportResult> exportResult_;  // written by the export job, read after it finished
   BackgroundTask export_;  // last: joined before the members its job reads are destroyed
 };

@@ -20,9 +20,11 @@ void drawViewField(const ViewField& f, ViewSettings& v) {
     case ViewFieldType::Float: {
       float& x = f.number(v);
       const std::string fmt(f.format);
-      ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp;
-      if (f.logarithmic) flags |= ImGuiSliderFlags_Logarithmic;
-      ImGui::SliderFloat(label.c_str(), &x, float(f.min), float(f.max), fmt.c_str(), flags);
+      // The slider spans the field's usual values; a typed value (Ctrl+click) may use the whole allowed range,
+      // and is clamped to it, so the project file saved from here always loads again.
+      ImGuiSliderFlags flags = f.logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None;
+      ImGui::SliderFloat(label.c_str(), &x, float(f.sliderMin), float(f.sliderMax), fmt.c_str(), flags);
+      x = std::clamp(x, float(f.min), float(f.max));
       break;
     }
     case ViewFieldType::Bool: ImGui::Checkbox(label.c_str(), &f.flag(v)); break;

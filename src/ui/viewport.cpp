@@ -21,7 +21,7 @@ Viewport3D::Viewport3D(const render::Context& ctx) : ctx_(ctx), coarse_(ctx), fi
 
 Viewport3D::~Viewport3D() {
   if (building_ && building_->mesh.valid()) building_->mesh.wait();
-  ctx_.waitIdle();
+  (void)vkDeviceWaitIdle(ctx_.device());  // not ctx_.waitIdle(): a destructor must not throw (device lost)
 }
 
 void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, bool preview, float exaggeration) {

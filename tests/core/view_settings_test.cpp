@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -40,20 +41,30 @@ TEST(ViewFields, DefaultsAreInRangeAndEveryFieldRoundTrips) {
   EXPECT_EQ(findViewField("shading"), nullptr);
 }
 
-// Regression (issue 11): the file reader took exaggeration 0..100 while the panel offered 0.1..5, sand height
-// +-10 against 0..1; one table now states each range once.
+// Regression (issue 11): the file reader took exaggeration 0..100 while the panel offered 0.1..5 (and typed
+// values beyond either), sand height +-10 against 0..1. One table now states each field's allowed range (what
+// project files have always accepted, so old files load) and, inside it, the span of the panel's slider.
 TEST(ViewFields, TheRangesUsersMeetAreTheTablesRanges) {
   const ViewField* ex = findViewField("shading.exaggeration");
   ASSERT_NE(ex, nullptr);
-  EXPECT_DOUBLE_EQ(ex->min, 0.1);
-  EXPECT_DOUBLE_EQ(ex->max, 50.0);
+  EXPECT_DOUBLE_EQ(ex->min, 0.0);
+  EXPECT_DOUBLE_EQ(ex->max, 100.0);
+  EXPECT_GE(ex->sliderMin, ex->min);
+  EXPECT_LE(ex->sliderMax, ex->max);
   ViewSettings v;
-  EXPECT_TRUE(setViewField(v, *ex, "50").ok());
-  EXPECT_FALSE(setViewField(v, *ex, "60").ok());
-  EXPECT_FALSE(setViewField(v, *ex, "0").ok());
+  EXPECT_TRUE(setViewField(v, *ex, "100").ok());
+  EXPECT_FALSE(setViewField(v, *ex, "150").ok());
+  EXPECT_FALSE(setViewField(v, *ex, "-1").ok());
   const ViewField* sand = findViewField("thresholds.sand-height");
   ASSERT_NE(sand, nullptr);
-  EXPECT_FALSE(setViewField(v, *sand, "10").ok());
+  EXPECT_TRUE(setViewField(v, *sand, "10").ok()) << "files saved with sand-height 10 still load";
+  EXPECT_FALSE(setViewField(v, *sand, "11").ok());
+  for (const ViewField& f : viewFields())
+    if (f.type == ViewFieldType::Float) {
+      EXPECT_LE(f.min, f.sliderMin) << f.name();
+      EXPECT_LT(f.sliderMin, f.sliderMax) << f.name();
+      EXPECT_LE(f.sliderMax, f.max) << f.name();
+    }
   const ViewField* mode = findViewField("shading.mode");
   ASSERT_NE(mode, nullptr);
   auto bad = setViewField(v, *mode, "shiny");
@@ -67,10 +78,15 @@ TEST(ViewFields, TheRangesUsersMeetAreTheTablesRanges) {
   EXPECT_EQ(v.palette.rock, (Rgb{0.25f, 0.5f, 1.0f}));
   EXPECT_FALSE(setViewField(v, *rock, "0.25 0.5").ok());
   EXPECT_FALSE(setViewField(v, *rock, "0.25 0.5 2").ok());
-  v.exaggeration = 80.0f;  // set from code past the range
+  v.exaggeration = 800.0f;  // set from code past the range
   auto st = validateView(v);
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.error().message().find("shading.exaggeration"), std::string::npos) << st.error().message();
+  v.sunElevationDegrees = std::nanf("");
+  clampView(v);
+  EXPECT_FLOAT_EQ(v.exaggeration, 100.0f);
+  EXPECT_FLOAT_EQ(v.sunElevationDegrees, ViewSettings{}.sunElevationDegrees);
+  EXPECT_TRUE(validateView(v).ok());
 }
 
 // docs/file-format.md lists the view fields as the table states them. Regenerate with

@@ -247,16 +247,15 @@ TEST(Presets, UnknownPresetListsTheKnownOnes) {
   EXPECT_FALSE(loadPreset("../etc/passwd"));
 }
 
-// Regression (issue 11): <view> values are checked against the view field table, the same ranges the View
-// panel and `orogen render` use (the reader took exaggeration up to 100 and sand height +-10).
+// <view> values are checked against the view field table, the ranges the View panel and `orogen render` use.
 TEST(Project, ViewValuesOutsideTheTablesRangeNameTheFileLineAndRange) {
   const std::string head = "<orogen-project version=\"1\">\n  <terrain width=\"33\" height=\"33\"/>\n  <view>\n";
-  auto p = parseProject(head + "    <shading exaggeration=\"60\"/>\n  </view>\n</orogen-project>\n", "v.xml");
+  auto p = parseProject(head + "    <shading exaggeration=\"160\"/>\n  </view>\n</orogen-project>\n", "v.xml");
   ASSERT_FALSE(p);
-  EXPECT_EQ(p.error().describe(), "v.xml:4: <shading> exaggeration=\"60\": must be a number between 0.1 and 50");
-  auto q = parseProject(head + "    <thresholds sand-height=\"10\"/>\n  </view>\n</orogen-project>\n", "v.xml");
+  EXPECT_EQ(p.error().describe(), "v.xml:4: <shading> exaggeration=\"160\": must be a number between 0 and 100");
+  auto q = parseProject(head + "    <thresholds sand-height=\"11\"/>\n  </view>\n</orogen-project>\n", "v.xml");
   ASSERT_FALSE(q);
-  EXPECT_NE(q.error().describe().find("must be a number between -1 and 2"), std::string::npos) << q.error().describe();
+  EXPECT_NE(q.error().describe().find("must be a number between -10 and 10"), std::string::npos) << q.error().describe();
   auto r = parseProject(head + "    <shading mode=\"shiny\"/>\n  </view>\n</orogen-project>\n", "v.xml");
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().describe(), "v.xml:4: <shading> mode=\"shiny\": must be one of: slope, height, normals, flat");
@@ -264,9 +263,13 @@ TEST(Project, ViewValuesOutsideTheTablesRangeNameTheFileLineAndRange) {
   ASSERT_FALSE(s);
   EXPECT_NE(s.error().describe().find("unknown attribute 'glow' (known: azimuth, elevation)"), std::string::npos)
       << s.error().describe();
-  auto ok = parseProject(head + "    <shading exaggeration=\"50\"/>\n  </view>\n</orogen-project>\n", "v.xml");
+  // What project files have always accepted still loads (an old editor could save these by typing a value).
+  auto ok = parseProject(head + "    <shading exaggeration=\"100\"/>\n    <sun azimuth=\"-30\" elevation=\"-5\"/>\n"
+                         "    <thresholds snow-height=\"5\" height-blend=\"10\" slope-blend=\"90\"/>\n"
+                         "  </view>\n</orogen-project>\n", "v.xml");
   ASSERT_TRUE(ok) << ok.error().describe();
-  EXPECT_FLOAT_EQ(ok->view->exaggeration, 50.0f);
+  EXPECT_FLOAT_EQ(ok->view->exaggeration, 100.0f);
+  EXPECT_FLOAT_EQ(ok->view->thresholds.snowHeight, 5.0f);
 }
 
 }  // namespace

@@ -72,11 +72,11 @@ if(TARGET orogen)
            COMMAND ${OROGEN_EXPECT} 2 "^error: --shading \"shiny\": must be one of: slope, height, normals, flat$" --lines 1
                    -- $<TARGET_FILE:orogen> render --size 33 --shading shiny -o ${CMAKE_CURRENT_BINARY_DIR}/x.png)
   add_test(NAME render.cli_bad_exaggeration
-           COMMAND ${OROGEN_EXPECT} 2 "^error: --exaggeration \"60\": must be a number between 0.1 and 50$" --lines 1
-                   -- $<TARGET_FILE:orogen> render --size 33 --exaggeration 60 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+           COMMAND ${OROGEN_EXPECT} 2 "^error: --exaggeration \"160\": must be a number between 0 and 100$" --lines 1
+                   -- $<TARGET_FILE:orogen> render --size 33 --exaggeration 160 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png)
   add_test(NAME render.cli_bad_view
-           COMMAND ${OROGEN_EXPECT} 2 "^error: --view sun.elevation: \"0\": must be a number between 1 and 90$" --lines 1
-                   -- $<TARGET_FILE:orogen> render --size 33 --view sun.elevation=0 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+           COMMAND ${OROGEN_EXPECT} 2 "^error: --view sun.elevation: \"95\": must be a number between -90 and 90$" --lines 1
+                   -- $<TARGET_FILE:orogen> render --size 33 --view sun.elevation=95 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png)
   add_test(NAME render.cli_unknown_view
            COMMAND ${OROGEN_EXPECT} 2 "^error: --view glow=1: expected GROUP.KEY=VALUE with GROUP.KEY one of: camera.target-x, .*sun.elevation" --lines 1
                    -- $<TARGET_FILE:orogen> render --size 33 --view glow=1 -o ${CMAKE_CURRENT_BINARY_DIR}/x.png)

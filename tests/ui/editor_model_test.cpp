@@ -356,6 +356,27 @@ TEST(EditorModel, FailingNodeIsASettledStateWithItsError) {
 }
 
 #ifdef OROGEN_HAVE_PROJECT_IO
+// Regression (issue 11): the View panel let a typed value past the file's range into the view (e.g. an
+// exaggeration of 500), and the project saved with it no longer opened. Views are clamped to the table's ranges.
+TEST(EditorModel, AViewTheEditorSavesAlwaysLoadsAgain) {
+  const fs::path dir = freshDir("view-range");
+  EditorModel m(projectCodecFromIo(), {});
+  m.newDocument(smallDoc());
+  ViewSettings v;
+  v.exaggeration = 500.0f;
+  v.thresholds.sandHeight = -40.0f;
+  m.setView(v);
+  EXPECT_FLOAT_EQ(m.view().exaggeration, 100.0f);
+  ASSERT_TRUE(m.saveAs(dir / "v.xml").ok());
+  EditorModel other(projectCodecFromIo(), {});
+  ASSERT_TRUE(other.open(dir / "v.xml").ok()) << other.statusMessage();
+  EXPECT_FLOAT_EQ(other.view().exaggeration, 100.0f);
+  EXPECT_FLOAT_EQ(other.view().thresholds.sandHeight, -10.0f);
+  fs::remove_all(dir);
+}
+#endif
+
+#ifdef OROGEN_HAVE_PROJECT_IO
 // The editor resolves an image node's relative path against the project's folder, as `orogen generate` does.
 TEST(EditorModel, ImageNodePathsResolveAgainstTheProjectFolder) {
   io::registerImageLoader();  // as app::runCli does for every command and the editor

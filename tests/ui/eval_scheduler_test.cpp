@@ -28,7 +28,7 @@ class ProbeFilter final : public NodeType {
     bool timedOut = false;
     bool finished = false;
   };
-  static constexpr auto kSafetyTimeout = 5s;
+  static constexpr auto kSafetyTimeout = 30s;  // only turns a hang into a failure (loaded or sanitizer CI)
 
   std::string_view type() const override { return "test-probe"; }
   std::string_view label() const override { return "Probe (test)"; }
