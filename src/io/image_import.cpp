@@ -162,9 +162,9 @@ struct CacheEntry {
 
 }  // namespace
 
-Result<Heightmap> importHeightmap(const ImageLoadRequest& req, const fs::path& baseDir) {
+Result<Heightmap> importHeightmap(const ImageLoadRequest& req) {
   if (req.path.empty()) return Error::usage("no image file given");
-  const fs::path path = resolve(req.path, baseDir);
+  const fs::path path = resolve(req.path, req.baseDir);
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return Error("no such file").inFile(path.string());
   const std::string ext = lowerExtension(path);
@@ -180,8 +180,7 @@ void registerImageLoader() {
   };
   auto cache = std::make_shared<Cache>();
   setImageLoader([cache](const ImageLoadRequest& req) -> Result<Heightmap> {
-    const fs::path baseDir(req.baseDir);
-    const fs::path path = resolve(req.path, baseDir);
+    const fs::path path = resolve(req.path, req.baseDir);
     std::error_code ec;
     const auto size = fs::file_size(path, ec);
     const auto mtime = fs::last_write_time(path, ec);
@@ -198,7 +197,7 @@ void registerImageLoader() {
           return *it->map;
         }
     }
-    auto map = importHeightmap(req, baseDir);
+    auto map = importHeightmap(req);
     if (map && !key.empty()) {
       std::lock_guard lock(cache->mutex);
       cache->entries.push_front({key, std::make_shared<const Heightmap>(*map)});

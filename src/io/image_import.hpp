@@ -17,8 +17,8 @@
 
 namespace orogen::io {
 
-// Loads `request.path` (relative paths resolve against `baseDir`; empty = the current folder).
-Result<Heightmap> importHeightmap(const ImageLoadRequest& request, const std::filesystem::path& baseDir = {});
+// Loads `request.path` (relative paths resolve against `request.baseDir`; empty = the current folder).
+Result<Heightmap> importHeightmap(const ImageLoadRequest& request);
 
 // Registers importHeightmap (with a small cache of recently decoded files) as the core's image loader
 // (orogen::setImageLoader); relative paths resolve against each request's baseDir (Document::baseDir).
