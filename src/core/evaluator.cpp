@@ -130,7 +130,11 @@ void applyMask(const Heightmap& input, const Heightmap& mask, Heightmap& out, Ro
 std::uint64_t nodeKey(const TerrainSettings& t, int width, int height, const Node& n, std::uint64_t in1,
                       std::uint64_t in2, std::uint64_t mask, std::string_view baseDir) {
   Hasher h;
-  h.add(baseDir);  // the same relative image path in another project folder is another file
+  // A node that names a file (a text parameter: the image node's path) reads another file in another project
+  // folder; the folder does not matter to the others, so moving a project re-reads only its files.
+  bool namesFile = false;
+  for (const std::string& s : n.params.texts()) namesFile |= !s.empty();
+  if (namesFile) h.add(baseDir);
   h.add(std::uint64_t(width)).add(std::uint64_t(height)).add(t.sizeMetres).add(t.maxHeightMetres);
   h.add(std::uint64_t(t.seed)).add(n.typeName());
   for (double v : n.params.values()) h.add(v);

@@ -1,4 +1,5 @@
 #include "core/evaluator.hpp"
+#include "core/image_source.hpp"
 
 #include <gtest/gtest.h>
 
@@ -97,6 +98,36 @@ TEST(Evaluator, CacheReusesUnchangedPrefix) {
   EXPECT_FALSE(r2->timings[1].cached);
   EXPECT_FLOAT_EQ(r2->heightmap->at(0, 0), 0.625f);
   EXPECT_EQ(cache.size(), 2u);
+}
+
+// The project folder (Document::baseDir) keys only the nodes that name files: moving a project (Save As
+// elsewhere) re-reads its images but not the nodes that read nothing.
+TEST(Evaluator, BaseFolderKeysOnlyNodesThatNameFiles) {
+  setImageLoader([](const ImageLoadRequest& req) -> Result<Heightmap> {
+    Heightmap m(5, 5, {1000.0, 0.0});
+    for (float& v : m.data()) v = req.baseDir == "a" ? 0.25f : 0.5f;  // another folder, another file
+    return m;
+  });
+  Document d;
+  d.terrain.width = d.terrain.height = 17;
+  ASSERT_TRUE(d.addNode("constant").ok());
+  Node* img = *d.addNode("image");
+  ASSERT_TRUE(img->params.setText("path", "dem.png"));
+  ASSERT_TRUE(img->params.setFromText("blend", "add"));
+  EvalCache cache;
+  EvalOptions opt;
+  opt.cache = &cache;
+  d.baseDir = "a";
+  auto r1 = evaluate(d, opt);
+  d.baseDir = "b";
+  auto r2 = evaluate(d, opt);
+  setImageLoader({});
+  ASSERT_TRUE(r1) << r1.error().describe();
+  ASSERT_TRUE(r2) << r2.error().describe();
+  EXPECT_TRUE(r2->timings[0].cached) << "the constant reads no file: the folder does not matter to it";
+  EXPECT_FALSE(r2->timings[1].cached) << "the image node's file is another one in another folder";
+  EXPECT_FLOAT_EQ(r1->heightmap->at(3, 3), 0.75f);
+  EXPECT_FLOAT_EQ(r2->heightmap->at(3, 3), 1.0f);
 }
 
 TEST(Evaluator, CancelReturnsCancelled) {
