@@ -31,10 +31,11 @@ Result<LoadedDocument> buildDocument(const DocumentArgs& args) {
   LoadedDocument out;
   out.threads = args.threads;
   Result<io::Project> project = Error("");
+  std::string baseDir;  // a preset has none: relative paths resolve against the current folder
   if (!args.project.empty()) {
     project = io::loadProject(args.project);
     out.source = args.project;
-    out.document.baseDir = std::filesystem::path(args.project).parent_path().string();
+    baseDir = std::filesystem::path(args.project).parent_path().string();
   } else {
     const std::string name = args.preset.empty() ? std::string(io::kDefaultPreset) : args.preset;
     project = io::loadPreset(name);
@@ -43,9 +44,8 @@ Result<LoadedDocument> buildDocument(const DocumentArgs& args) {
       return Error::usage("--preset " + project.error().message());
   }
   if (!project) return std::move(project).error();
-  const std::string baseDir = std::move(out.document.baseDir);
   out.document = std::move(project->document);
-  out.document.baseDir = baseDir;
+  out.document.baseDir = std::move(baseDir);
   out.view = project->view;
   Document& doc = out.document;
 

@@ -58,7 +58,6 @@ struct Writer {
   }
   void attr(std::string_view name, long long v) { attr(name, std::string_view(std::to_string(v))); }
   void attr(std::string_view name, bool v) { attr(name, std::string_view(v ? "true" : "false")); }
-
   void closeEmpty() { out += "/>\n"; }
   void closeOpen() { out += ">\n"; }
   void end(int indent, std::string_view element) {
@@ -188,8 +187,6 @@ class Reader {
     }
     return {};
   }
-
-
 
   Status terrain(const tx::XMLElement* e, TerrainSettings& t) const {
     OROGEN_TRY(checkAttributes(e, {"width", "height", "size-m", "max-height-m", "seed"}));
