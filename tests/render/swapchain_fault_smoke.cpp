@@ -30,18 +30,7 @@ void fail(int at, const std::string& what) {
 bool oneFrame(Swapchain& sc) {
   Swapchain::Frame f;
   if (!sc.beginFrame(f)) return false;
-  transitionImage(f.cmd, f.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
-  VkClearColorValue c{};
-  const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  vkCmdClearColorImage(f.cmd, f.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &c, 1, &range);
-  VkRenderPassBeginInfo rb{};
-  rb.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
-  rb.renderPass = sc.overlayRenderPass();
-  rb.framebuffer = f.target.framebuffer;
-  rb.renderArea = {{0, 0}, f.target.extent};
-  vkCmdBeginRenderPass(f.cmd, &rb, VK_SUBPASS_CONTENTS_INLINE);
-  vkCmdEndRenderPass(f.cmd);
+  test::recordClearedFrame(sc, f, VkClearColorValue{});
   std::vector<std::uint8_t> rgba;
   return sc.endFrame(f, &rgba) && !rgba.empty();
 }

@@ -37,22 +37,12 @@ int clearedFrames(Swapchain& sc, GLFWwindow* win, int n) {
       sc.recreate(framebufferSize(win));
       continue;
     }
-    transitionImage(f.cmd, f.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
     VkClearColorValue c{};
     c.float32[0] = 64.0f / 255.0f;
     c.float32[1] = 128.0f / 255.0f;
     c.float32[2] = 192.0f / 255.0f;
     c.float32[3] = 1.0f;
-    const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    vkCmdClearColorImage(f.cmd, f.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &c, 1, &range);
-    VkRenderPassBeginInfo rb{};
-    rb.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
-    rb.renderPass = sc.overlayRenderPass();
-    rb.framebuffer = f.target.framebuffer;
-    rb.renderArea = {{0, 0}, f.target.extent};
-    vkCmdBeginRenderPass(f.cmd, &rb, VK_SUBPASS_CONTENTS_INLINE);
-    vkCmdEndRenderPass(f.cmd);
+    test::recordClearedFrame(sc, f, c);
     std::vector<std::uint8_t> rgba;
     const bool presented = sc.endFrame(f, &rgba);
     const VkExtent2D e = f.target.extent;
