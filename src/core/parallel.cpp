@@ -35,17 +35,23 @@ bool RowRunner::forRows(int rows, const std::function<void(int, int)>& fn) {
           if (cancelled()) return;
           fn(r.begin(), r.end());
           const int d = done.fetch_add(r.end() - r.begin(), std::memory_order_relaxed) + (r.end() - r.begin());
-          if (progress_) {
-            const float p = progressBegin_ + (progressEnd_ - progressBegin_) * float(d) / float(rows);
-            float prev = reported_.load(std::memory_order_relaxed);
-            while (p > prev && !reported_.compare_exchange_weak(prev, p, std::memory_order_relaxed)) {
-            }
-            if (p > prev) progress_(p);
-          }
+          if (progress_) reportAbsolute(progressBegin_ + (progressEnd_ - progressBegin_) * float(d) / float(rows));
         },
         oneapi::tbb::simple_partitioner());
   });
   return !cancelled();
+}
+
+void RowRunner::reportAbsolute(float p) {
+  float prev = reported_.load(std::memory_order_relaxed);
+  while (p > prev && !reported_.compare_exchange_weak(prev, p, std::memory_order_relaxed)) {
+  }
+  if (p > prev) progress_(p);
+}
+
+void RowRunner::report(float fraction) {
+  if (!progress_) return;
+  reportAbsolute(spanBegin_ + (spanEnd_ - spanBegin_) * std::clamp(fraction, 0.0f, 1.0f));
 }
 
 }  // namespace orogen

@@ -45,10 +45,20 @@ class RowRunner {
   // only progress beyond what was already reported (with several threads two reports may still arrive
   // out of order).
   void setProgressSpan(float begin, float end) {
-    progressBegin_ = begin;
-    progressEnd_ = end;
+    spanBegin_ = progressBegin_ = begin;
+    spanEnd_ = progressEnd_ = end;
     if (begin > reported_.load(std::memory_order_relaxed)) reported_.store(begin, std::memory_order_relaxed);
   }
+
+  // For nodes with several passes: the following forRows() calls report over [from, to] (fractions of the
+  // span the evaluator gave the current node), e.g. pass k of n: setStage(k / n, (k + 1) / n).
+  void setStage(float from, float to) {
+    progressBegin_ = spanBegin_ + (spanEnd_ - spanBegin_) * from;
+    progressEnd_ = spanBegin_ + (spanEnd_ - spanBegin_) * to;
+  }
+  // Reports `fraction` [0, 1] of the current node's work directly (serial loops, batches). Reports stay
+  // non-decreasing. Thread-safe.
+  void report(float fraction);
 
  private:
   int threads_;
@@ -56,7 +66,10 @@ class RowRunner {
   struct Arena;  // a oneTBB task_arena limited to threads_ (pimpl keeps TBB out of headers)
   std::unique_ptr<Arena> arena_;
   ProgressFn progress_;
-  float progressBegin_ = 0.0f;
+  void reportAbsolute(float p);
+  float spanBegin_ = 0.0f;  // the node's span (setProgressSpan)
+  float spanEnd_ = 1.0f;
+  float progressBegin_ = 0.0f;  // the current stage within it (setStage)
   float progressEnd_ = 1.0f;
   std::atomic<float> reported_{0.0f};  // highest progress reported so far
 };
