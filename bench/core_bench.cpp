@@ -1,3 +1,4 @@
+#include <array>
 // Heightmap core benchmarks (issue 3). Run (Release):
 //   build-core/bench/core_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Compare ratios within one run: the baselines below run in the same binary, so the ratios hold on any
@@ -193,7 +194,7 @@ void BM_TerraceNode(benchmark::State& state) {
   orogen::Heightmap out(n, n, d.terrain.extent());
   for (auto _ : state) {
     orogen::NodeRunContext ctx{params, d.terrain, 1, input->heightmap.get(), nullptr, rows};
-    auto st = type->run(ctx, out);
+    auto st = type->run(ctx, std::array<orogen::Heightmap*, 1>{&out});
     benchmark::DoNotOptimize(out.row(0));
   }
 }

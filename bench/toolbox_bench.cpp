@@ -1,3 +1,4 @@
+#include <array>
 // Toolbox node benchmarks at 1025² and 4097²: each node alone (run() on a prepared input, without the
 // evaluator's allocation and stats), with 1 and 2 threads.
 //   build-*/bench/toolbox_bench --benchmark_filter='Blur' --benchmark_repetitions=5
@@ -56,7 +57,7 @@ void runType(benchmark::State& state, const char* type, const char* key = nullpt
   RowRunner rows(threads);
   NodeRunContext ctx{params, terrain, 1, &a, &b, rows};
   for (auto _ : state) {
-    auto st = t->run(ctx, out);
+    auto st = t->run(ctx, std::array<orogen::Heightmap*, 1>{&out});
     benchmark::DoNotOptimize(out.data().data());
     if (!st) state.SkipWithError("run failed");
   }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<orogen-project version="1">
+<orogen-project version="2">
   <terrain width="1025" height="1025" size-m="12000" max-height-m="3000" seed="1"/>
   <node id="ridges" type="ridged" name="Ridges" enabled="true">
     <param key="octaves" value="8"/>

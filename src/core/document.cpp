@@ -124,15 +124,45 @@ Status Document::validate() const {
     if (!n.type) return Error::usage("node has no type").inNode(n.id);
     for (std::size_t j = 0; j < i; ++j)
       if (nodes[j].id == n.id) return Error::usage("duplicate node id").inNode(n.id);
-    for (const std::string* link : {&n.inputs.input, &n.inputs.input2, &n.inputs.mask}) {
-      if (link->empty()) continue;
-      const int k = indexOf(*link);
-      if (k < 0) return Error::usage("input '" + *link + "' names no node").inNode(n.id);
-      if (std::size_t(k) >= i)
-        return Error::usage("input '" + *link + "' must be a node above this one").inNode(n.id);
+    for (const SlotSpec& slot : allSlots()) {
+      const PortRef& link = n.link(slot.slot);
+      if (!link.empty()) OROGEN_TRY(validateLink(n, i, slot.slot, link));
     }
   }
   return {};
+}
+
+Status Document::validateLink(const Node& n, std::size_t position, Slot slot, const PortRef& link) const {
+  const SlotSpec& spec = slotSpec(slot);
+  if (n.type && !n.type->hasSlot(slot)) {
+    std::string keys;
+    for (const SlotSpec& s : n.type->inputSlots()) keys += (keys.empty() ? "" : ", ") + std::string(s.key);
+    return Error::usage("a " + std::string(n.typeName()) + " node has no " + std::string(spec.key) + " (it has: " +
+                        keys + ")")
+        .inNode(n.id);
+  }
+  const int k = indexOf(link.node);
+  const std::string what = std::string(spec.key) + " '" + link.text() + "'";
+  if (k < 0 || std::size_t(k) >= position)
+    return Error::usage(what + " names no node above this one (links refer to earlier nodes)").inNode(n.id);
+  const NodeType* producer = nodes[std::size_t(k)].type;
+  if (producer && producer->outputIndex(link.port) < 0) {
+    std::string ports;
+    for (const PortSpec& p : producer->outputs()) ports += (ports.empty() ? "" : ", ") + std::string(p.name);
+    return Error::usage(what + ": a " + std::string(producer->type()) + " node has no port '" + link.port +
+                        "' (ports: " + ports + ")")
+        .inNode(n.id);
+  }
+  return {};
+}
+
+PortRef PortRef::parse(std::string_view text) {
+  PortRef r;
+  const auto colon = text.find(':');
+  r.node = std::string(text.substr(0, colon));
+  if (colon != std::string_view::npos) r.port = std::string(text.substr(colon + 1));
+  if (r.port == kHeightPort) r.port.clear();
+  return r;
 }
 
 }  // namespace orogen

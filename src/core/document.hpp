@@ -30,26 +30,33 @@ struct TerrainSettings {
   bool operator==(const TerrainSettings&) const = default;
 };
 
-// Links to other nodes, by id. An empty `input` means "the enabled node above this one" (the stack).
-struct NodeInputs {
-  std::string input;   // primary input
-  std::string input2;  // second input (combiners)
-  std::string mask;    // optional mask limiting where this node applies
-  bool operator==(const NodeInputs&) const = default;
-};
+// A link to a node's output: `NODE` (its height) or `NODE:PORT` in files, on the command line and in the
+// editor. Node ids cannot contain ':', so the text is unambiguous.
+struct PortRef {
+  std::string node;  // node id; empty: no link (for the `input` slot: the enabled node above, the stack)
+  std::string port;  // output port name; empty: `height`
 
+  bool empty() const { return node.empty(); }
+  std::string text() const { return port.empty() ? node : node + ":" + port; }
+  // Splits at the first ':'. "NODE:height" is normalised to plain NODE (so equal links compare equal).
+  static PortRef parse(std::string_view text);
+  bool operator==(const PortRef&) const = default;
+};
 struct Node {
   std::string id;    // stable, unique within the document; [A-Za-z0-9_-]+
   std::string name;  // display name (free text)
   const NodeType* type = nullptr;
   bool enabled = true;
   ParamSet params;
-  NodeInputs inputs;
+  std::array<PortRef, kSlotCount> links;  // by Slot; only the type's inputSlots() may be set
+
+  const PortRef& link(Slot slot) const { return links[std::size_t(slot)]; }
+  PortRef& link(Slot slot) { return links[std::size_t(slot)]; }
 
   std::string_view typeName() const { return type ? type->type() : std::string_view("?"); }
   bool operator==(const Node& o) const {
     return id == o.id && name == o.name && type == o.type && enabled == o.enabled && params == o.params &&
-           inputs == o.inputs;
+           links == o.links;
   }
 };
 
@@ -79,8 +86,12 @@ class Document {
   // Applies "NODE.KEY=VALUE" (NODE: id or unique name), validated against the schema.
   Status applySetting(std::string_view assignment);
 
-  // Structural checks: unique valid ids, every node has a type, inputs name nodes above the node.
+  // Structural checks: unique valid ids, every node has a type, links only in the type's slots, naming a
+  // node above this one and a port that node's type has.
   Status validate() const;
+  // Checks one link of `consumer`, a node at `position` (the nodes above it: [0, position)), as validate()
+  // does: for edits before they are applied and for readers before the node is added.
+  Status validateLink(const Node& consumer, std::size_t position, Slot slot, const PortRef& link) const;
 
   // Equal content (baseDir is where the document lives, not what it is).
   bool operator==(const Document& o) const { return terrain == o.terrain && nodes == o.nodes; }

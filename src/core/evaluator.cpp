@@ -3,19 +3,18 @@
 #include <algorithm>
 #include <chrono>
 #include <mutex>
+#include <vector>
 
 #include "core/hash.hpp"
 
 namespace orogen {
 
-std::shared_ptr<const Heightmap> EvalCache::find(std::uint64_t key) const {
+const EvalCache::Maps* EvalCache::find(std::uint64_t key) const {
   auto it = entries_.find(key);
-  return it == entries_.end() ? nullptr : it->second;
+  return it == entries_.end() ? nullptr : &it->second;
 }
 
-void EvalCache::store(std::uint64_t key, std::shared_ptr<const Heightmap> map) {
-  entries_[key] = std::move(map);
-}
+void EvalCache::store(std::uint64_t key, Maps maps) { entries_[key] = std::move(maps); }
 
 void EvalCache::retainOnly(const std::vector<std::uint64_t>& keys) {
   for (auto it = entries_.begin(); it != entries_.end();) {
@@ -127,8 +126,14 @@ void applyMask(const Heightmap& input, const Heightmap& mask, Heightmap& out, Ro
   });
 }
 
-std::uint64_t nodeKey(const TerrainSettings& t, int width, int height, const Node& n, std::uint64_t in1,
-                      std::uint64_t in2, std::uint64_t mask, std::string_view baseDir) {
+// An input as the node's key sees it: the producer's key and the port it reads.
+struct InputKey {
+  std::uint64_t key = 0;
+  int port = 0;
+};
+
+std::uint64_t nodeKey(const TerrainSettings& t, int width, int height, const Node& n,
+                      const std::array<InputKey, kSlotCount>& inputs, std::string_view baseDir) {
   Hasher h;
   // A node that names a file (a text parameter: the image node's path) reads another file in another project
   // folder; the folder does not matter to the others, so moving a project re-reads only its files.
@@ -139,7 +144,7 @@ std::uint64_t nodeKey(const TerrainSettings& t, int width, int height, const Nod
   h.add(std::uint64_t(t.seed)).add(n.typeName());
   for (double v : n.params.values()) h.add(v);
   for (const std::string& s : n.params.texts()) h.add(std::string_view(s));
-  h.add(in1).add(in2).add(mask);
+  for (const InputKey& in : inputs) h.add(in.key).add(std::uint64_t(in.port));
   return h.value();
 }
 
@@ -163,7 +168,7 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
   if (opt.progress) rows.setProgress(opt.progress);
 
   struct Output {
-    std::shared_ptr<const Heightmap> map;
+    EvalCache::Maps maps;  // by port; empty until the node has run
     std::uint64_t key = 0;
   };
   std::vector<Output> outputs(doc.nodes.size());
@@ -175,6 +180,32 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
   std::vector<std::uint64_t> usedKeys;
   EvalResult result;
 
+  // Which ports of each node someone reads (links of enabled nodes, the requested outputs); height always.
+  std::vector<std::vector<bool>> wanted(doc.nodes.size());
+  for (std::size_t i = 0; i < doc.nodes.size(); ++i) wanted[i].assign(doc.nodes[i].type->outputs().size(), false);
+  const auto want = [&](const PortRef& ref) {
+    const int k = doc.indexOf(ref.node);
+    if (k >= 0) wanted[std::size_t(k)][std::size_t(doc.nodes[std::size_t(k)].type->outputIndex(ref.port))] = true;
+  };
+  for (const Node& n : doc.nodes)
+    if (n.enabled)
+      for (const PortRef& link : n.links)
+        if (!link.empty()) want(link);
+  for (const PortRef& ref : opt.outputs) {
+    const int k = doc.indexOf(ref.node);
+    if (k < 0) return Error::usage("no node '" + ref.node + "' to take output '" + ref.text() + "' from");
+    const Node& n = doc.nodes[std::size_t(k)];
+    if (!n.enabled) return Error::usage("output '" + ref.text() + "': the node is disabled").inNode(n.id);
+    if (n.type->outputIndex(ref.port) < 0) {
+      std::string ports;
+      for (const PortSpec& p : n.type->outputs()) ports += (ports.empty() ? "" : ", ") + std::string(p.name);
+      return Error::usage("a " + std::string(n.typeName()) + " node has no port '" + ref.port + "' (ports: " + ports +
+                          ")")
+          .inNode(n.id);
+    }
+    want(ref);
+  }
+
   std::size_t enabledCount = 0;
   for (const Node& n : doc.nodes) enabledCount += n.enabled;
   std::size_t done = 0;
@@ -184,12 +215,19 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
   const auto progressAt = [&](std::size_t nodes) { return kNodesShare * float(nodes) / float(enabledCount); };
 
   int previous = -1;  // index of the last enabled node (the stack input)
-  const auto resolve = [&](const std::string& id, bool stackDefault) -> Output {
-    if (id.empty()) {
-      if (stackDefault && previous >= 0) return outputs[std::size_t(previous)];
+  struct Input {
+    std::shared_ptr<const Heightmap> map;
+    InputKey key;
+  };
+  const auto resolve = [&](const PortRef& link, bool stackDefault) -> Input {
+    if (link.empty()) {
+      if (stackDefault && previous >= 0) return {outputs[std::size_t(previous)].maps[0], {outputs[std::size_t(previous)].key, 0}};
       return {};
     }
-    return outputs[std::size_t(doc.indexOf(id))];  // validate() guaranteed it is above
+    const std::size_t k = std::size_t(doc.indexOf(link.node));  // validate() guaranteed it is above
+    if (outputs[k].maps.empty()) return {};                     // a disabled node: no input
+    const int port = doc.nodes[k].type->outputIndex(link.port);
+    return {outputs[k].maps[std::size_t(port)], {outputs[k].key, port}};
   };
 
   for (std::size_t i = 0; i < doc.nodes.size(); ++i) {
@@ -199,9 +237,9 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
     const NodeType& type = *node.type;
     const NodeCategory cat = type.category();
 
-    Output in1 = resolve(node.inputs.input, true);
-    Output in2 = resolve(node.inputs.input2, false);
-    Output mask = resolve(node.inputs.mask, false);
+    const Input in1 = resolve(node.link(Slot::Input), true);
+    const Input in2 = resolve(node.link(Slot::Input2), false);
+    const Input mask = resolve(node.link(Slot::Mask), false);
     if (cat == NodeCategory::Combiner && !in2.map)
       return Error::usage("combiner needs a second input (input2)").inNode(node.id);
     const BlendMode blendMode =
@@ -213,14 +251,27 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
     rows.setProgressSpan(progressAt(done), progressAt(done));
     if (!inputPtr && (!replaces || mask.map)) inputPtr = &zeroMap();
 
-    const std::uint64_t key = nodeKey(terrain, W, H, node, in1.key, in2.key, mask.key, doc.baseDir);
-    std::shared_ptr<const Heightmap> out = opt.cache ? opt.cache->find(key) : nullptr;
-    const bool cached = out != nullptr;
-    if (!out) {
+    const std::uint64_t key = nodeKey(terrain, W, H, node, {in1.key, in2.key, mask.key}, doc.baseDir);
+    const std::vector<bool>& ports = wanted[i];
+    EvalCache::Maps maps;
+    if (const EvalCache::Maps* hit = opt.cache ? opt.cache->find(key) : nullptr) {
+      bool complete = true;  // a cached run that skipped a port now wanted runs again
+      for (std::size_t p = 0; p < ports.size(); ++p) complete &= !ports[p] || (*hit)[p] != nullptr;
+      if (complete) maps = *hit;
+    }
+    const bool cached = !maps.empty();
+    if (!cached) {
+      if (opt.nodeStarted) opt.nodeStarted(node);
       // Progress stays monotone: buffer fills report no progress, the node's run() its own span.
       const float spanBegin = progressAt(done), spanEnd = progressAt(done + 1);
       rows.setProgressSpan(spanBegin, spanBegin);
-      auto field = MapPool::instance().acquire(W, H, terrain.extent(), rows);
+      std::vector<std::shared_ptr<Heightmap>> fields(ports.size());
+      std::vector<Heightmap*> out(ports.size(), nullptr);
+      for (std::size_t p = 0; p < ports.size(); ++p) {
+        if (p != 0 && !ports[p]) continue;
+        fields[p] = MapPool::instance().acquire(W, H, terrain.extent(), rows);
+        out[p] = fields[p].get();
+      }
       if (rows.cancelled()) return Error::cancelled();
       const int seedIndex = node.params.indexOf(kSeedKey);
       const std::uint64_t seed =
@@ -230,19 +281,20 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
       const Heightmap* ctxInput = inputPtr ? inputPtr : (cat == NodeCategory::Generator ? nullptr : &zeroMap());
       rows.setProgressSpan(spanBegin, spanEnd);
       NodeRunContext ctx{node.params, terrain, seed, ctxInput, in2.map.get(), rows, doc.baseDir};
-      auto st = type.run(ctx, *field);
+      auto st = type.run(ctx, out);
       if (!st) {
         if (st.error().isCancelled()) return Error::cancelled();
         return std::move(st.error().inNode(node.id));
       }
-      if (cat == NodeCategory::Generator && !replaces) blendInto(blendMode, blendWeight, *inputPtr, *field, rows);
-      if (mask.map) applyMask(*inputPtr, *mask.map, *field, rows);
+      Heightmap& field = *fields[0];
+      if (cat == NodeCategory::Generator && !replaces) blendInto(blendMode, blendWeight, *inputPtr, field, rows);
+      if (mask.map) applyMask(*inputPtr, *mask.map, field, rows);
       if (rows.cancelled()) return Error::cancelled();
-      out = std::move(field);
-      if (opt.cache) opt.cache->store(key, out);
+      maps.assign(fields.begin(), fields.end());
+      if (opt.cache) opt.cache->store(key, maps);
     }
     usedKeys.push_back(key);
-    outputs[i] = {out, key};
+    outputs[i] = {std::move(maps), key};
     previous = int(i);
     ++done;
     result.timings.push_back({node.id, msSince(tn), cached});
@@ -251,7 +303,11 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
 
   rows.setProgressSpan(kNodesShare, kNodesShare);  // stats: no reports of their own
   if (previous < 0) zeroMap();
-  result.heightmap = previous >= 0 ? outputs[std::size_t(previous)].map : zero;
+  result.heightmap = previous >= 0 ? outputs[std::size_t(previous)].maps[0] : zero;
+  for (const PortRef& ref : opt.outputs) {
+    const std::size_t k = std::size_t(doc.indexOf(ref.node));
+    result.outputs.push_back(outputs[k].maps[std::size_t(doc.nodes[k].type->outputIndex(ref.port))]);
+  }
   result.stats = computeStats(*result.heightmap, &rows);
   if (rows.cancelled()) return Error::cancelled();
   if (opt.progress) opt.progress(1.0f);

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -24,20 +25,22 @@
 
 namespace orogen {
 
-// Remembers each node's output from the last evaluation, keyed by the hash of everything that output
-// depends on (terrain settings, the node's type and values, and its inputs' keys). Re-evaluating a document
+// Remembers each node's outputs (all its computed ports) from the last evaluation, keyed by the hash of
+// everything they depend on (terrain settings, the node's type and values, its inputs' keys and ports). Re-evaluating a document
 // whose first k nodes did not change reuses their results.
 class EvalCache {
  public:
-  std::shared_ptr<const Heightmap> find(std::uint64_t key) const;
-  void store(std::uint64_t key, std::shared_ptr<const Heightmap> map);
+  // A node's outputs, by port index (NodeType::outputs()); null for a port that was not computed.
+  using Maps = std::vector<std::shared_ptr<const Heightmap>>;
+  const Maps* find(std::uint64_t key) const;
+  void store(std::uint64_t key, Maps maps);
   // Keeps only the given keys (the last evaluation's chain), so memory stays bounded.
   void retainOnly(const std::vector<std::uint64_t>& keys);
   void clear() { entries_.clear(); }
   std::size_t size() const { return entries_.size(); }
 
  private:
-  std::unordered_map<std::uint64_t, std::shared_ptr<const Heightmap>> entries_;
+  std::unordered_map<std::uint64_t, Maps> entries_;
 };
 
 struct EvalOptions {
@@ -50,6 +53,12 @@ struct EvalOptions {
   // Override the document's resolution (e.g. a fast low-resolution preview); 0 = the document's.
   int width = 0;
   int height = 0;
+  // Node outputs wanted besides the final height (exports of NODE:PORT, the editor showing a port):
+  // returned in EvalResult::outputs, in this order. Each must name an enabled node and one of its ports.
+  std::vector<PortRef> outputs;
+  // Optional, called on the evaluating thread when a node starts to run (not for cached nodes): progress
+  // lines name the node being worked on.
+  std::function<void(const Node&)> nodeStarted;
 };
 
 struct NodeTiming {
@@ -61,6 +70,7 @@ struct NodeTiming {
 struct EvalResult {
   std::shared_ptr<const Heightmap> heightmap;
   HeightStats stats;
+  std::vector<std::shared_ptr<const Heightmap>> outputs;  // EvalOptions::outputs, in order
   std::vector<NodeTiming> timings;  // one per enabled node, in document order
   double totalMilliseconds = 0.0;
 };

@@ -13,6 +13,48 @@ std::string_view categoryName(NodeCategory c) {
   return "?";
 }
 
+namespace {
+constexpr std::array<SlotSpec, kSlotCount> kSlots{{
+    {Slot::Input, "input", "Input", "The node this one works on (empty: the enabled node above)"},
+    {Slot::Input2, "input2", "Second input", "The other node a combiner combines with its input"},
+    {Slot::Mask, "mask", "Mask", "Where this node applies: 0..1 (the node's height port is blended by it)"},
+}};
+constexpr std::array<SlotSpec, 2> kSingleInputSlots{{kSlots[0], kSlots[2]}};
+constexpr PortSpec kHeightPortSpec{kHeightPort, "Height", "The node's terrain (normalised height)"};
+}  // namespace
+
+std::span<const SlotSpec> allSlots() { return kSlots; }
+const SlotSpec& slotSpec(Slot slot) { return kSlots[std::size_t(slot)]; }
+std::optional<Slot> findSlot(std::string_view key) {
+  for (const SlotSpec& s : kSlots)
+    if (s.key == key) return s.slot;
+  return std::nullopt;
+}
+
+std::span<const SlotSpec> NodeType::inputSlots() const {
+  if (category() == NodeCategory::Combiner) return kSlots;
+  return kSingleInputSlots;
+}
+
+bool NodeType::hasSlot(Slot slot) const {
+  for (const SlotSpec& s : inputSlots())
+    if (s.slot == slot) return true;
+  return false;
+}
+
+std::span<const PortSpec> NodeType::outputs() const {
+  if (outputs_.empty()) return {&kHeightPortSpec, 1};
+  return outputs_;
+}
+
+int NodeType::outputIndex(std::string_view port) const {
+  if (port.empty()) return 0;
+  const auto ports = outputs();
+  for (std::size_t i = 0; i < ports.size(); ++i)
+    if (ports[i].name == port) return int(i);
+  return -1;
+}
+
 std::span<const ParamSpec> NodeType::schema() const { return schema_; }
 
 static std::vector<ParamSpec> commonParams(NodeCategory c) {
@@ -32,6 +74,8 @@ NodeRegistry::NodeRegistry() {
     auto& schema = t->schema_;
     schema.assign(t->ownParams().begin(), t->ownParams().end());
     for (auto& p : commonParams(t->category())) schema.push_back(std::move(p));
+    t->outputs_.assign(1, kHeightPortSpec);
+    t->outputs_.insert(t->outputs_.end(), t->ownOutputs().begin(), t->ownOutputs().end());
   }
 }
 

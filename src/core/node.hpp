@@ -10,10 +10,18 @@
 //   Filter:    run() writes f(input) into `out`.
 //   Combiner:  run() writes f(input, input2) into `out`.
 // Any node may have a mask input: out = input + (out - input) * clamp(mask, 0, 1).
+//
+// Ports. A node type declares its inputs (slots: `input`, `input2`, `mask`, by category) and its outputs
+// (ports) as tables, like its parameters. Output port 0 is always `height`; a type may add named ports,
+// typically 0..1 masks such as the erosion nodes' `flow`. Any input of any node may name `NODE:PORT`
+// (plain `NODE` = its height); blend and mask apply to the height port only.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -28,6 +36,28 @@ struct TerrainSettings;
 
 enum class NodeCategory { Generator, Filter, Combiner };
 std::string_view categoryName(NodeCategory c);
+
+// The input slots a node can have. A node type lists the ones it uses (NodeType::inputSlots()).
+enum class Slot { Input = 0, Input2 = 1, Mask = 2 };
+inline constexpr std::size_t kSlotCount = 3;
+struct SlotSpec {
+  Slot slot;
+  std::string_view key;    // in files, on the command line and in the editor: "input", "input2", "mask"
+  std::string_view label;  // "Input", "Second input", "Mask"
+  std::string_view help;
+};
+// Every slot, in order (index == Slot value).
+std::span<const SlotSpec> allSlots();
+const SlotSpec& slotSpec(Slot slot);
+std::optional<Slot> findSlot(std::string_view key);
+
+// An output of a node type. Port 0 of every type is `height`.
+struct PortSpec {
+  std::string_view name;   // stable, used in NODE:PORT links and exports: "flow"; [a-z0-9-]+
+  std::string_view label;  // "Flow"
+  std::string_view help;   // one line: what the field holds and its range ("0..1: where water ran")
+};
+inline constexpr std::string_view kHeightPort = "height";
 
 struct NodeRunContext {
   const ParamSet& params;           // this node's values (schema: NodeType::params() + common params)
@@ -52,9 +82,24 @@ class NodeType {
   // Optional longer notes (Markdown paragraph) for docs/nodes.md: algorithm, size handling, caveats.
   virtual std::string_view notes() const { return {}; }
 
-  // Fills `out` (already allocated at the document size, world extent set, zero-filled).
+  // Output ports beyond `height` (none by default).
+  virtual std::span<const PortSpec> ownOutputs() const { return {}; }
+  // Input slots this type uses. Default by category: generators input (what they blend onto) + mask,
+  // filters input + mask, combiners input + input2 + mask.
+  virtual std::span<const SlotSpec> inputSlots() const;
+
+  // Fills the outputs: out[i] is outputs()[i] (out.size() == outputs().size()), each allocated at the
+  // document size with the world extent set and zero-filled. out[0] (height) is never null; the other ports
+  // are null when nothing asked for them in this evaluation (skip their work).
   // Use ctx.rows.forRows() for the per-row work; return Error::cancelled() if it returns false.
-  virtual Status run(const NodeRunContext& ctx, Heightmap& out) const = 0;
+  virtual Status run(const NodeRunContext& ctx, std::span<Heightmap* const> out) const = 0;
+
+  // `height` followed by ownOutputs(). Built by the NodeRegistry like schema() (a type outside the
+  // registry, e.g. a test's, has `height` only).
+  std::span<const PortSpec> outputs() const;
+  // Index of a port in outputs(): "" and "height" are 0; -1 if the type has no such port.
+  int outputIndex(std::string_view port) const;
+  bool hasSlot(Slot slot) const;
 
   // Own parameters followed by the common ones for this category (`blend`, `weight` for generators).
   // Built once by the NodeRegistry's constructor (a function-local static: thread-safe), lives as long as the
@@ -63,6 +108,7 @@ class NodeType {
 
  private:
   mutable std::vector<ParamSpec> schema_;  // filled by NodeRegistry::NodeRegistry() (node.cpp)
+  mutable std::vector<PortSpec> outputs_;  // likewise
   friend class NodeRegistry;
 };
 

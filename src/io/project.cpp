@@ -218,17 +218,12 @@ class Reader {
     n.name = e->Attribute("name") ? e->Attribute("name") : std::string(n.type->label());
     OROGEN_TRY(boolean(e, "enabled", n.enabled));
     n.params = ParamSet(n.type->schema());
-    for (const char* link : {"input", "input2", "mask"}) {
-      const char* v = e->Attribute(link);
-      if (!v) continue;
-      std::string& slot = std::strcmp(link, "input") == 0    ? n.inputs.input
-                          : std::strcmp(link, "input2") == 0 ? n.inputs.input2
-                                                             : n.inputs.mask;
-      slot = v;
-      if (slot.empty()) continue;
-      if (!doc.findNode(slot))
-        return fail(e, "node '" + n.id + "': " + link + " '" + slot +
-                           "' names no node above this one (inputs must refer to earlier nodes)");
+    for (const SlotSpec& slot : allSlots()) {
+      const char* v = e->Attribute(std::string(slot.key).c_str());
+      if (!v || !*v) continue;
+      n.link(slot.slot) = PortRef::parse(v);
+      auto st = doc.validateLink(n, doc.nodes.size(), slot.slot, n.link(slot.slot));
+      if (!st) return fail(e, "node '" + n.id + "': " + st.error().message());
     }
     std::vector<std::string_view> seen;
     for (const tx::XMLElement* p = e->FirstChildElement("param"); p; p = p->NextSiblingElement("param")) {
@@ -372,9 +367,8 @@ std::string projectToXml(const Document& doc, const ViewSettings* view) {
     w.attr("type", n.typeName());
     w.attr("name", std::string_view(n.name));
     w.attr("enabled", n.enabled);
-    if (!n.inputs.input.empty()) w.attr("input", std::string_view(n.inputs.input));
-    if (!n.inputs.input2.empty()) w.attr("input2", std::string_view(n.inputs.input2));
-    if (!n.inputs.mask.empty()) w.attr("mask", std::string_view(n.inputs.mask));
+    for (const SlotSpec& slot : allSlots())
+      if (!n.link(slot.slot).empty()) w.attr(slot.key, std::string_view(n.link(slot.slot).text()));
     const auto schema = n.params.schema();
     if (schema.empty()) {
       w.closeEmpty();

@@ -17,7 +17,7 @@
 
 namespace orogen::io {
 
-inline constexpr int kProjectFormatVersion = 1;  // the newest version this build reads and writes
+inline constexpr int kProjectFormatVersion = 2;  // the newest version this build reads and writes (1: no ports)
 
 struct Project {
   Document document;

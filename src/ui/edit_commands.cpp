@@ -31,8 +31,8 @@ EditCommand removeNode(std::string id) {
             if (i < 0) return Error("no node '" + id + "' (it was removed)");
             doc.nodes.erase(doc.nodes.begin() + i);
             for (Node& n : doc.nodes)
-              for (std::string* link : {&n.inputs.input, &n.inputs.input2, &n.inputs.mask})
-                if (*link == id) link->clear();
+              for (PortRef& link : n.links)
+                if (link.node == id) link = {};
             return {};
           }};
 }
@@ -124,11 +124,15 @@ EditCommand setTerrain(TerrainSettings settings, std::string dragKey) {
           }};
 }
 
-EditCommand setInputs(std::string id, NodeInputs inputs) {
-  return {"Link inputs of " + id, {}, [id, inputs](Document& doc) -> Status {
-            auto n = find(doc, id);
-            if (!n) return std::move(n).error();
-            (*n)->inputs = inputs;
+EditCommand setLink(std::string id, Slot slot, PortRef link) {
+  const std::string what = std::string(slotSpec(slot).key) + " of " + id;
+  return {link.empty() ? "Unlink " + what : "Link " + what + " to " + link.text(), {},
+          [id, slot, link](Document& doc) -> Status {
+            const int i = doc.indexOf(id);
+            if (i < 0) return Error("no node '" + id + "' (it was removed)");
+            Node& n = doc.nodes[std::size_t(i)];
+            if (!link.empty()) OROGEN_TRY(doc.validateLink(n, std::size_t(i), slot, link));
+            n.link(slot) = link;
             return {};
           }};
 }

@@ -32,7 +32,9 @@ EditCommand resetParam(std::string id, std::string key);
 // Replaces the terrain settings. `dragKey` (non-empty only while one field is dragged, e.g. "size") merges the
 // frames of that drag into one undo step; empty: a step of its own.
 EditCommand setTerrain(TerrainSettings settings, std::string dragKey = {});
-EditCommand setInputs(std::string id, NodeInputs inputs);
+// Links one input slot of node `id` to NODE[:PORT] (an empty link: none, or for `input` the node above).
+// Refused (nothing changes) if the link names no node above, or a port the node's type lacks.
+EditCommand setLink(std::string id, Slot slot, PortRef link);
 // "NODE.KEY=VALUE" (NODE: id or unique name; VALUE as in files) as a setParam/setText command.
 Result<EditCommand> fromAssignment(const Document& doc, std::string_view assignment);
 

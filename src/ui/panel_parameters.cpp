@@ -15,26 +15,38 @@ namespace orogen::ui::panels {
 
 namespace {
 
-void drawLinkCombo(EditorModel& m, const Node& node, const char* label, const std::string& current,
-                   const char* emptyName, int which) {
+// "Name (id)" for a node's height, "Name (id) : port" for its other outputs.
+std::string linkDisplay(const Node& n, std::string_view port) {
+  std::string s = nodeDisplay(n) + " (" + n.id + ")";
+  if (!port.empty() && port != kHeightPort) s += " : " + std::string(port);
+  return s;
+}
+
+// A picker for one input slot: every output port of every node above.
+void drawLinkCombo(EditorModel& m, const Node& node, const SlotSpec& slot) {
   const Document& doc = m.document();
   const int self = doc.indexOf(node.id);
-  const Node* cur = current.empty() ? nullptr : doc.findNode(current);
-  const std::string preview = cur ? nodeDisplay(*cur) + " (" + cur->id + ")" : std::string(emptyName);
-  if (ImGui::BeginCombo(label, preview.c_str())) {
-    const auto choose = [&](const std::string& id) {
-      NodeInputs in = node.inputs;
-      (which == 0 ? in.input : which == 1 ? in.input2 : in.mask) = id;
-      m.queue(cmd::setInputs(node.id, in));
-    };
-    if (ImGui::Selectable(emptyName, current.empty())) choose("");
+  const PortRef& current = node.link(slot.slot);
+  const Node* cur = current.empty() ? nullptr : doc.findNode(current.node);
+  const char* emptyName = slot.slot == Slot::Input ? "(node above)" : "(none)";
+  const std::string preview = cur ? linkDisplay(*cur, current.port) : std::string(emptyName);
+  const std::string label(slot.label);
+  if (ImGui::BeginCombo(label.c_str(), preview.c_str())) {
+    if (ImGui::Selectable(emptyName, current.empty())) m.queue(cmd::setLink(node.id, slot.slot, {}));
     for (int i = 0; i < self; ++i) {
       const Node& o = doc.nodes[std::size_t(i)];
-      const std::string l = nodeDisplay(o) + " (" + o.id + ")";
-      if (ImGui::Selectable(l.c_str(), current == o.id)) choose(o.id);
+      for (const PortSpec& port : o.type->outputs()) {
+        const PortRef ref{o.id, port.name == kHeightPort ? std::string() : std::string(port.name)};
+        ImGui::PushID(i);
+        if (ImGui::Selectable(linkDisplay(o, port.name).c_str(), current == ref))
+          m.queue(cmd::setLink(node.id, slot.slot, ref));
+        if (ImGui::IsItemHovered() && !port.help.empty()) ImGui::SetTooltip("%s", std::string(port.help).c_str());
+        ImGui::PopID();
+      }
     }
     ImGui::EndCombo();
   }
+  helpTooltip(std::string(slot.help).c_str());
 }
 
 }  // namespace
@@ -123,10 +135,8 @@ void drawParameters(EditorModel& m, UiState& ui) {
   ImGui::PopItemWidth();
 
   if (ImGui::TreeNode("Inputs")) {
-    const bool combiner = node->type && node->type->category() == NodeCategory::Combiner;
-    drawLinkCombo(m, *node, "Input", node->inputs.input, "(node above)", 0);
-    if (combiner) drawLinkCombo(m, *node, "Input 2", node->inputs.input2, "(none)", 1);
-    drawLinkCombo(m, *node, "Mask", node->inputs.mask, "(none)", 2);
+    if (node->type)
+      for (const SlotSpec& slot : node->type->inputSlots()) drawLinkCombo(m, *node, slot);
     ImGui::TreePop();
   }
 }

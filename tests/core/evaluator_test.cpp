@@ -73,8 +73,8 @@ TEST(Evaluator, MaskLimitsWhereANodeApplies) {
   std::swap(d.nodes[1], d.nodes[2]);  // order: base, mask, adder
   d.nodes[1].params = ParamSet(d.nodes[1].type->schema());
   ASSERT_TRUE(d.nodes[1].params.set("height", 0.0));
-  d.nodes[2].inputs.input = d.nodes[0].id;
-  d.nodes[2].inputs.mask = d.nodes[1].id;
+  d.nodes[2].link(Slot::Input) = PortRef::parse(d.nodes[0].id);
+  d.nodes[2].link(Slot::Mask) = PortRef::parse(d.nodes[1].id);
   ASSERT_TRUE(d.validate());
   EXPECT_FLOAT_EQ(evalAt(d), 0.5f) << "mask 0: node has no effect";
   ASSERT_TRUE(d.nodes[1].params.set("height", 1.0));
@@ -180,7 +180,8 @@ class LoggingFilter final : public NodeType {
   std::string_view help() const override { return "test only"; }
   NodeCategory category() const override { return NodeCategory::Filter; }
   std::span<const ParamSpec> ownParams() const override { return {}; }
-  Status run(const NodeRunContext& ctx, Heightmap& out) const override {
+  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> outputs) const override {
+    Heightmap& out = *outputs[0];
     const int run = log_.nextRun();
     log_.add({EvalEvent::Start, run, 0.0f});
     const bool ok = ctx.rows.forRows(out.height(), [&](int y0, int y1) {

@@ -53,7 +53,8 @@ inline Result<Heightmap> runNode(const RunSpec& s) {
   Heightmap out(terrain.width, terrain.height, ext);
   RowRunner rows(s.threads);
   NodeRunContext ctx{params, terrain, s.seed, s.input ? s.input : &zero, s.input2 ? s.input2 : &zero, rows};
-  auto st = t.run(ctx, out);
+  Heightmap* outputs[] = {&out};
+  auto st = t.run(ctx, outputs);
   if (!st) return std::move(st.error());
   return out;
 }

@@ -32,8 +32,8 @@ Document sampleDocument() {
   b->enabled = false;
   EXPECT_TRUE(b->params.setFromText("blend", "add"));
   EXPECT_TRUE(b->params.set("weight", 0.3333333333333333));
-  b->inputs.input = a->id;
-  b->inputs.mask = a->id;
+  b->link(Slot::Input) = PortRef::parse(a->id);
+  b->link(Slot::Mask) = PortRef::parse(a->id);
   return d;
 }
 
@@ -132,8 +132,17 @@ TEST(ProjectErrors, MissingInputId) {
 }
 
 TEST(ProjectErrors, NewerFormatVersion) {
-  const std::string e = errorOf("<?xml version=\"1.0\"?>\n\n<orogen-project version=\"2\">\n</orogen-project>\n");
-  EXPECT_EQ(e, "t.xml:3: format version 2 is newer than this Orogen reads (1): update Orogen to open this file");
+  const std::string e = errorOf("<?xml version=\"1.0\"?>\n\n<orogen-project version=\"3\">\n</orogen-project>\n");
+  EXPECT_EQ(e, "t.xml:3: format version 3 is newer than this Orogen reads (2): update Orogen to open this file");
+}
+
+TEST(ProjectErrors, LinkToAPortTheNodeLacks) {
+  const std::string e = errorOf(std::string(kHead) + "  <node id=\"a\" type=\"constant\"/>\n" +
+                                "  <node id=\"b\" type=\"constant\" mask=\"a:flow\"/>\n</orogen-project>\n");
+  EXPECT_EQ(e, "t.xml:4: node 'b': mask 'a:flow': a constant node has no port 'flow' (ports: height)") << e;
+  const std::string slot = errorOf(std::string(kHead) + "  <node id=\"a\" type=\"constant\"/>\n" +
+                                   "  <node id=\"b\" type=\"constant\" input2=\"a\"/>\n</orogen-project>\n");
+  EXPECT_EQ(slot, "t.xml:4: node 'b': a constant node has no input2 (it has: input, mask)") << slot;
 }
 
 TEST(ProjectErrors, OtherMistakes) {

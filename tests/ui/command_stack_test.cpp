@@ -167,24 +167,32 @@ TEST(EditCommands, AddRemoveDuplicateMoveRename) {
 TEST(EditCommands, MoveThatBreaksALinkIsRefusedAndRemoveClearsLinks) {
   Document d = oneConstant();
   ASSERT_TRUE(d.addNode("constant").ok());
-  d.nodes[1].inputs.mask = "constant";
+  d.nodes[1].link(Slot::Mask) = PortRef::parse("constant");
   CommandStack s(d);
   auto st = s.execute(cmd::moveNode("constant-2", -1));
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.error().describe().find("cannot move"), std::string::npos);
   ASSERT_TRUE(s.execute(cmd::removeNode("constant")).ok());
-  EXPECT_EQ(s.document().nodes[0].inputs.mask, "");
+  EXPECT_EQ(s.document().nodes[0].link(Slot::Mask).text(), "");
   ASSERT_TRUE(s.undo());
-  EXPECT_EQ(s.document().nodes[1].inputs.mask, "constant");
+  EXPECT_EQ(s.document().nodes[1].link(Slot::Mask).text(), "constant");
 }
 
-TEST(EditCommands, SetInputsIsValidated) {
+TEST(EditCommands, SetLinkIsValidated) {
   Document d = oneConstant();
   ASSERT_TRUE(d.addNode("constant").ok());
+  ASSERT_TRUE(d.addNode("add").ok());
   CommandStack s(d);
-  EXPECT_FALSE(s.execute(cmd::setInputs("constant", {"constant-2", "", ""})).ok());  // below: refused
-  ASSERT_TRUE(s.execute(cmd::setInputs("constant-2", {"", "", "constant"})).ok());
-  EXPECT_EQ(s.document().nodes[1].inputs.mask, "constant");
+  EXPECT_FALSE(s.execute(cmd::setLink("constant", Slot::Input, PortRef::parse("constant-2"))).ok());  // below
+  EXPECT_FALSE(s.execute(cmd::setLink("constant-2", Slot::Mask, PortRef::parse("constant:flow"))).ok());  // no port
+  EXPECT_FALSE(s.execute(cmd::setLink("constant-2", Slot::Input2, PortRef::parse("constant"))).ok());  // no slot
+  EXPECT_FALSE(s.canUndo());
+  ASSERT_TRUE(s.execute(cmd::setLink("constant-2", Slot::Mask, PortRef::parse("constant:height"))).ok());
+  EXPECT_EQ(s.document().nodes[1].link(Slot::Mask).text(), "constant");  // ":height" is the plain link
+  ASSERT_TRUE(s.execute(cmd::setLink("add", Slot::Input2, PortRef::parse("constant"))).ok());
+  EXPECT_EQ(s.document().nodes[2].link(Slot::Input2).text(), "constant");
+  s.undo();
+  EXPECT_TRUE(s.document().nodes[2].link(Slot::Input2).empty());
 }
 
 TEST(EditCommands, TerrainSettingsValidatedAndMerged) {

@@ -36,7 +36,8 @@ class ProbeFilter final : public NodeType {
   NodeCategory category() const override { return NodeCategory::Filter; }
   std::span<const ParamSpec> ownParams() const override { return {}; }
 
-  Status run(const NodeRunContext& ctx, Heightmap& out) const override {
+  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> outputs) const override {
+    Heightmap& out = *outputs[0];
     const std::uint32_t tag = ctx.terrain.seed;
     std::size_t me = 0;
     {
@@ -242,7 +243,7 @@ TEST(EvalScheduler, ErrorsAreReportedAndWakeIsCalled) {
   std::atomic<int> wakes{0};
   s.setWakeCallback([&] { ++wakes; });
   Document bad = bigDoc(33, 1);
-  bad.nodes[0].inputs.input = "missing";
+  bad.nodes[0].link(Slot::Input) = PortRef::parse("missing");
   s.submit(bad, 1, EvalQuality::Full);
   s.waitIdle();
   auto out = s.takeResult();

@@ -15,7 +15,8 @@ class ConstantNode final : public NodeType {
   NodeCategory category() const override { return NodeCategory::Generator; }
   std::span<const ParamSpec> ownParams() const override { return params_; }
 
-  Status run(const NodeRunContext& ctx, Heightmap& out) const override {
+  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> outputs) const override {
+    Heightmap& out = *outputs[0];
     const float h = ctx.params.getFloat("height");
     const int w = out.width();
     if (!ctx.rows.forRows(out.height(), [&](int y0, int y1) {

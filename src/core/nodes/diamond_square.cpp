@@ -21,7 +21,9 @@ class DiamondSquareNode final : public NodeType {
     return "Sizes: diamond-square needs a square grid of 2^n+1 samples. Any other W×H is generated at the smallest 2^n+1 ≥ max(W, H) and the top-left W×H samples are kept (cropped, not resampled, so roughness and spacing are what was asked for). The four corners get seeded random heights that the algorithm never changes. Displacements are hashed from positions on a fixed 16385-sample lattice, so the result does not depend on threads and a 2^n+1 map has the same landforms as the next finer map at their shared samples. `tileable` wraps neighbours and hashes: a 2^n+1 result joins seamlessly with copies of itself. Amplitude: the raw heights' actual range over the kept samples is mapped onto `elevation` ± `amplitude`, so the map's lowest sample is exactly `elevation` - `amplitude` and its highest `elevation` + `amplitude` (a swing of 2 × `amplitude` × max height) for every size, seed and roughness; roughness changes the texture, not the height. Each map is scaled by its own range, so a 2^n+1 map and a finer one agree at shared samples up to that scale (within 0.5% at roughness ≤ 0.6).";
   }
 
-  Status run(const NodeRunContext& ctx, Heightmap& out) const override { return runSubdivision(ctx, true, out); }
+  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> out) const override {
+    return runSubdivision(ctx, true, *out[0]);
+  }
 
  private:
   const std::vector<ParamSpec> params_ = subdivisionParams();

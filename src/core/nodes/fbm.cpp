@@ -17,7 +17,8 @@ class FbmNode final : public NodeType {
     return "Sum of `octaves` Perlin layers; octave k has frequency `frequency` × `lacunarity`^k and weight `persistence`^k, each with its own seed. The sum is divided by the sum of the weights, so the output stays within `elevation` ± `amplitude`; with one octave it is exactly the `perlin` node.";
   }
 
-  Status run(const NodeRunContext& ctx, Heightmap& out) const override {
+  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> outputs) const override {
+    Heightmap& out = *outputs[0];
     return runFractal(ctx, fractalSettings(ctx, noise::FractalKind::Fbm), out);
   }
 

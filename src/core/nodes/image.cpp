@@ -30,7 +30,8 @@ class ImageNode final : public NodeType {
            "Resampling is bilinear, corner to corner. Relative paths are relative to the project's folder.";
   }
 
-  Status run(const NodeRunContext& ctx, Heightmap& out) const override {
+  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> outputs) const override {
+    Heightmap& out = *outputs[0];
     const std::string& path = ctx.params.getText("path");
     if (path.empty()) return Error::usage("no file chosen: set the 'path' parameter").forParameter("path");
     const ImageLoader& loader = imageLoader();

@@ -17,7 +17,8 @@ class InverseRidgedNode final : public NodeType {
     return "The ridged multifractal flipped: output = `elevation` + `amplitude` × (1 - ridged), in [`elevation`, `elevation` + `amplitude`]. Same parameters as `ridged`.";
   }
 
-  Status run(const NodeRunContext& ctx, Heightmap& out) const override {
+  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> outputs) const override {
+    Heightmap& out = *outputs[0];
     return runFractal(ctx, fractalSettings(ctx, noise::FractalKind::InverseRidged), out);
   }
 

@@ -21,7 +21,9 @@ class MidpointNode final : public NodeType {
     return "Like `diamond-square` but each edge midpoint averages only its edge's two endpoints (square subdivision), which shows the grid's axes more. Sizes: generated at the smallest 2^n+1 ≥ max(W, H) and cropped to the top-left W×H (not resampled). Corners keep their seeded raw heights; `tileable` makes 2^n+1 results seamless. Amplitude as for `diamond-square`: the map spans exactly `elevation` ± `amplitude` (its actual raw range is mapped onto it).";
   }
 
-  Status run(const NodeRunContext& ctx, Heightmap& out) const override { return runSubdivision(ctx, false, out); }
+  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> out) const override {
+    return runSubdivision(ctx, false, *out[0]);
+  }
 
  private:
   const std::vector<ParamSpec> params_ = subdivisionParams();

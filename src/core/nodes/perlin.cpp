@@ -17,7 +17,8 @@ class PerlinNode final : public NodeType {
     return "Improved gradient noise (Perlin 2002): quintic fade, eight gradient directions, gradients chosen by a seeded hash of the lattice cell (a seeded permutation without a table, so SIMD lanes need no gathers and nothing repeats every 256 cells). Output = `elevation` + `amplitude` × noise, noise in [-1, 1] and exactly 0 at lattice points. Sampled in world metres: `frequency` cells per km.";
   }
 
-  Status run(const NodeRunContext& ctx, Heightmap& out) const override {
+  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> outputs) const override {
+    Heightmap& out = *outputs[0];
     return runFractal(ctx, fractalSettings(ctx, noise::FractalKind::Fbm), out);
   }
 

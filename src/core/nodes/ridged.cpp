@@ -17,7 +17,8 @@ class RidgedNode final : public NodeType {
     return "Musgrave's ridged multifractal: per octave signal = (`offset` - \\|noise\\|)², multiplied by a weight = clamp(previous signal × `sharpness`, 0, 1), weighted by `persistence`^k and summed; normalised by `offset`² × the sum of weights into [0, 1]. Output = `elevation` + `amplitude` × that, so it is never below `elevation`.";
   }
 
-  Status run(const NodeRunContext& ctx, Heightmap& out) const override {
+  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> outputs) const override {
+    Heightmap& out = *outputs[0];
     return runFractal(ctx, fractalSettings(ctx, noise::FractalKind::Ridged), out);
   }
 

@@ -34,7 +34,8 @@ class TerraceNode final : public NodeType {
     return "The input's [min, max] is split into `steps` bands (evenly, or with band edges moved by up to 0.45 band × `uneven`, by seed). A sample at fraction f of band k becomes level_k + (level_{k+1} - level_k) × clamp((f - (1 - `smoothness`)) / `smoothness`, 0, 1): a plateau, then a straight ramp to the next level. With `smoothness` 0 there are at most `steps` plateau heights; with 1 the input passes through. The output is a monotone function of the input and stays within the input's range.";
   }
 
-  Status run(const NodeRunContext& ctx, Heightmap& out) const override {
+  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> outputs) const override {
+    Heightmap& out = *outputs[0];
     const Heightmap& in = *ctx.input;
     const int w = out.width(), h = out.height();
     const int steps = ctx.params.getInt("steps");

@@ -35,7 +35,7 @@ class ToolboxNode final : public NodeType {
   std::span<const ParamSpec> ownParams() const override { return params_; }
   // Longer notes for docs/nodes.md.
   std::string_view notes() const override { return notes_; }
-  Status run(const NodeRunContext& ctx, Heightmap& out) const override { return run_(ctx, out); }
+  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> out) const override { return run_(ctx, *out[0]); }
 
  private:
   std::string_view type_, label_, help_, notes_;
