@@ -41,7 +41,39 @@ struct GenerateArgs {
   bool noSidecar = false;
   bool stats = false;
   std::string saveProject;
+  std::vector<std::string> exports;  // --export NODE[:PORT]=FILE
 };
+
+// One --export: a node's output (resolved to its id) and the file it goes to.
+struct PortExport {
+  PortRef ref;
+  std::string file;
+  bool mask = false;  // not the height port
+};
+
+Result<PortExport> parseExport(const Document& doc, const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    return Error::usage("--export " + text + ": expected NODE[:PORT]=FILE");
+  PortRef ref = PortRef::parse(std::string_view(text).substr(0, eq));
+  auto node = doc.findByIdOrName(ref.node);
+  if (!node) return Error::usage("--export " + text + ": " + node.error().message());
+  ref.node = (*node)->id;
+  const NodeType& type = *(*node)->type;
+  if (type.outputIndex(ref.port) < 0) {
+    std::string ports;
+    for (const PortSpec& p : type.outputs()) ports += (ports.empty() ? "" : ", ") + std::string(p.name);
+    return Error::usage("--export " + text + ": a " + std::string(type.type()) + " node has no port '" + ref.port +
+                        "' (ports: " + ports + ")");
+  }
+  if (!(*node)->enabled) return Error::usage("--export " + text + ": node '" + ref.node + "' is disabled");
+  PortExport e{ref, text.substr(eq + 1), !ref.port.empty()};
+  auto format = io::exportFormatFor(e.file);
+  if (!format) return Error::usage("--export " + format.error().message());
+  if (e.mask && io::isMeshFormat(*format))
+    return Error::usage("--export " + text + ": " + ref.text() + " is a 0..1 mask, not heights: use an image format");
+  return e;
+}
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
@@ -60,9 +92,17 @@ class ProgressLine {
     std::lock_guard lock(mutex_);
     if (pct <= last_) return;
     last_ = pct;
-    std::fprintf(stderr, "\r%s %3d%%", label_.c_str(), pct);
+    if (node_.empty())
+      std::fprintf(stderr, "\r%s %3d%%\033[K", label_.c_str(), pct);
+    else
+      std::fprintf(stderr, "\r%s %3d%% (%s)\033[K", label_.c_str(), pct, node_.c_str());
     std::fflush(stderr);
     shown_ = true;
+  }
+  // The node being worked on, shown after the percentage.
+  void setNode(std::string node) {
+    std::lock_guard lock(mutex_);
+    node_ = std::move(node);
   }
   // Starts a phase without a percentage ("exporting"), shown at once if a progress line is already up.
   void setPhase(std::string label) {
@@ -81,6 +121,7 @@ class ProgressLine {
 
  private:
   std::string label_;
+  std::string node_;
   bool enabled_;
   Clock::time_point start_ = Clock::now();
   std::mutex mutex_;
@@ -103,7 +144,7 @@ int run(const GenerateArgs& a) {
   // Check everything that can be checked before spending time on evaluation.
   auto loaded = buildDocument(a.doc);
   if (!loaded) return reportError(loaded.error());
-  if (a.output.empty() && a.normalMap.empty() && a.colourMap.empty() && a.saveProject.empty())
+  if (a.output.empty() && a.normalMap.empty() && a.colourMap.empty() && a.saveProject.empty() && a.exports.empty())
     return reportError(Error::usage("nothing to write: give -o OUT.{png,tif,exr,r16,raw,asc,obj,glb}"));
   io::HeightExportOptions opt;
   opt.bits = a.bits;
@@ -160,6 +201,13 @@ int run(const GenerateArgs& a) {
   }
 
   const Document& doc = loaded->document;
+  std::vector<PortExport> portExports;
+  for (const std::string& text : a.exports) {
+    auto e = parseExport(doc, text);
+    if (!e) return reportError(e.error());
+    if (auto st = checkWritable("--export", e->file); !st) return reportError(st.error());
+    portExports.push_back(std::move(e).value());
+  }
   if (a.doc.size.empty() && !a.output.empty()) {
     // Sizes an engine would reject matter for the engine formats even when they come from the project.
     const auto f = io::exportFormatFor(a.output);
@@ -173,12 +221,14 @@ int run(const GenerateArgs& a) {
     const ViewSettings* view = loaded->view ? &*loaded->view : nullptr;
     if (auto st = io::saveProject(a.saveProject, doc, view); !st) return reportError(st.error());
   }
-  if (a.output.empty() && a.normalMap.empty() && a.colourMap.empty()) return 0;
+  if (a.output.empty() && a.normalMap.empty() && a.colourMap.empty() && portExports.empty()) return 0;
 
   ProgressLine progress("generating");
   EvalOptions eo;
   eo.threads = loaded->threads;
   eo.progress = [&progress](float f) { progress.update(f); };
+  eo.nodeStarted = [&progress](const Node& n) { progress.setNode(n.id); };
+  for (const PortExport& e : portExports) eo.outputs.push_back(e.ref);
   const auto t0 = Clock::now();
   auto result = evaluate(doc, eo);
   const double evaluateMs = msSince(t0);
@@ -227,6 +277,15 @@ int run(const GenerateArgs& a) {
     if (!r) return fail(r.error());
     keep(a.colourMap, *r);
   }
+  for (std::size_t i = 0; i < portExports.size(); ++i) {
+    const PortExport& e = portExports[i];
+    io::HeightExportOptions po = opt;
+    po.source = e.ref.text();
+    po.mask = e.mask;
+    auto r = io::exportHeightmap(*result->outputs[i], e.file, po, &rows);
+    if (!r) return fail(r.error());
+    keep(e.file, *r);
+  }
   const double exportMs = msSince(t1);
   progress.clear();
   for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
@@ -269,6 +328,9 @@ Subcommand addGenerateCommand(CLI::App& root) {
   cmd->add_flag("--no-sidecar", args->noSidecar, "Do not write the NAME.json sidecars");
   cmd->add_flag("--stats", args->stats, "Print one JSON line of statistics on stdout");
   cmd->add_option("--save-project", args->saveProject, "Also save the resulting document as a project file");
+  cmd->add_option("--export", args->exports,
+                  "NODE[:PORT]=FILE: also write a node's output (its height, or a port such as "
+                  "stream-power:flow, a 0..1 mask) in any heightmap format, with its sidecar (repeatable)");
   return {cmd, [args]() -> int { return run(*args); }};
 }
 

@@ -220,7 +220,8 @@ Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, Ex
     default: break;
   }
   if (format == ExportFormat::Asc) bits = 32;
-  Json j = baseSidecar(map, path, "heightmap", range);
+  Json j = baseSidecar(map, path, opt.mask ? "mask" : "heightmap", range);
+  if (!opt.source.empty()) j["source"] = opt.source;
   j["format"] = fmtName;
   j["orientation"] = {{"row0", opt.flipY ? "south" : "north"}, {"column0", "west"}};
 
@@ -498,6 +499,7 @@ Result<ExportResult> exportMesh(const Heightmap& map, const fs::path& path, Expo
     OROGEN_TRY(writeGlb(m, path));
   ExportResult result;
   Json j = baseSidecar(map, path, "mesh", rangeOf(map));
+  if (!opt.source.empty()) j["source"] = opt.source;
   j["format"] = exportFormatName(format);
   j["vertices"] = {{"x", m.w}, {"z", m.h}, {"count", std::size_t(m.w) * std::size_t(m.h)}};
   j["triangles"] = std::size_t(m.w - 1) * std::size_t(m.h - 1) * 2;
@@ -552,7 +554,19 @@ Result<ExportResult> exportHeightmap(const Heightmap& map, const fs::path& path,
   if (map.empty()) return Error("nothing to export: the heightmap is empty").inFile(path.string());
   if (options.pngCompression < 0 || options.pngCompression > 9)
     return Error::usage("PNG compression " + std::to_string(options.pngCompression) + ": must be between 0 and 9");
-  if (isMeshFormat(*format)) return exportMesh(map, path, *format, options, rows);
+  if (isMeshFormat(*format)) {
+    if (options.mask)
+      return Error::usage(path.string() + ": " + options.source + " is a 0..1 mask, not heights: write it as an image");
+    return exportMesh(map, path, *format, options, rows);
+  }
+  if (options.mask) {
+    // Stored as values 0..1: the same map with a "maximum height" of 1, encoded over the full range.
+    Heightmap unit = map;
+    unit.setExtent({map.extent().sizeMetres, 1.0});
+    HeightExportOptions o = options;
+    o.normalisation = Normalisation::Range;
+    return exportRaster(unit, path, *format, o, rows);
+  }
   return exportRaster(map, path, *format, options, rows);
 }
 

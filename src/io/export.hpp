@@ -44,6 +44,10 @@ struct HeightExportOptions {
   int meshResolution = 0;     // meshes: vertices along X (0 = one per sample); Z follows the aspect ratio
   int pngCompression = 1;     // zlib level 0-9 (1: fast, and heightmaps barely shrink at higher levels)
   bool sidecar = true;        // write PATH.json
+  std::string source;         // what is written, "NODE" or "NODE:PORT" (sidecar "source"); empty: the terrain
+  // A 0..1 mask (a node port such as erosion flow) rather than heights: float formats store 0..1, integer
+  // formats map 0..1 onto their full range, the sidecar's kind is "mask". Not for meshes.
+  bool mask = false;
 };
 
 struct ExportResult {
