@@ -262,10 +262,10 @@ class EditorSession {
 
   // 2. A finished heightmap from the worker goes to the viewport (and a changed document to the worker).
   void pollTerrain() {
-    if (!model_.update() || !model_.terrain().heightmap || model_.terrain().serial == uploadedSerial_) return;
+    if (!model_.update() || !model_.terrain().shown || model_.terrain().serial == uploadedSerial_) return;
     const auto t0 = Clock::now();
     const bool preview = model_.terrain().quality == EvalQuality::Preview;
-    vp_.setTerrain(model_.terrain().heightmap, preview, model_.view().exaggeration);
+    vp_.setTerrain(model_.terrain().shown, preview, model_.view().exaggeration);
     uploadedSerial_ = model_.terrain().serial;
     shownSerial_ = model_.terrain().serial;
     shownVersion_ = vp_.terrainVersion();
@@ -385,12 +385,12 @@ class EditorSession {
 
   // File > Export Screenshot at a chosen size: a separate offscreen render of the 3D view alone.
   void renderOffscreenShot() {
-    if (!req_.screenshot || req_.shotWidth <= 0 || !model_.terrain().heightmap) return;
+    if (!req_.screenshot || req_.shotWidth <= 0 || !model_.terrain().shown) return;
     render::RenderRequest rr;
     rr.width = std::uint32_t(req_.shotWidth);
     rr.height = std::uint32_t(req_.shotHeight);
     rr.view = model_.view();
-    const render::RenderResult res = render::renderOffscreen(ctx_, *model_.terrain().heightmap, rr);
+    const render::RenderResult res = render::renderOffscreen(ctx_, *model_.terrain().shown, rr);
     const std::string path = req_.screenshotPath.empty() ? defaultScreenshotPath(model_) : req_.screenshotPath;
     if (auto st = io::writeRgbaPng(path, int(res.image.width), int(res.image.height), res.image.rgba); !st)
       model_.setStatus("Screenshot failed: " + st.error().describe(), true);

@@ -228,6 +228,8 @@ bool EditorModel::update() {
       terrain_.revision = out->revision;
       terrain_.quality = out->quality;
       terrain_.heightmap = std::move(r.heightmap);
+      terrain_.shownOutput = out->outputs.empty() ? PortRef{} : out->outputs.front();
+      terrain_.shown = r.outputs.empty() ? terrain_.heightmap : r.outputs.front();
       terrain_.stats = r.stats;
       terrain_.timings = std::move(r.timings);
       terrain_.evalMilliseconds = out->evalMilliseconds;
@@ -242,20 +244,45 @@ bool EditorModel::update() {
       changed = true;
     }
   }
+  if (!shownOutput_.empty()) {
+    const Node* n = document().findNode(shownOutput_.node);
+    if (!n || !n->enabled || n->type->outputIndex(shownOutput_.port) < 0) {
+      setStatus("Showing the final terrain: " + shownOutput_.text() + " is no longer there");
+      shownOutput_ = {};
+    }
+  }
   const std::uint64_t rev = history_.revision();
   const EvalQuality quality = interacting_ ? EvalQuality::Preview : EvalQuality::Full;
   const std::string baseDir = documentFolder();
-  if (rev != submittedRevision_ || baseDir != submittedBaseDir_ ||
+  if (rev != submittedRevision_ || baseDir != submittedBaseDir_ || shownOutput_ != submittedOutput_ ||
       (quality == EvalQuality::Full && submittedQuality_ == EvalQuality::Preview)) {
     Document snapshot = document();
     snapshot.baseDir = baseDir;  // image paths resolve against the project's folder, as in `orogen generate`
-    scheduler_.submit(std::move(snapshot), rev, quality, lastEdit_);
+    std::vector<PortRef> outputs;
+    if (!shownOutput_.empty()) outputs.push_back(shownOutput_);
+    scheduler_.submit(std::move(snapshot), rev, quality, lastEdit_, std::move(outputs));
     submittedRevision_ = rev;
     submittedQuality_ = quality;
     submittedBaseDir_ = baseDir;
+    submittedOutput_ = shownOutput_;
+    cancelled_ = false;
   }
   return changed;
 }
+
+void EditorModel::cancelEvaluation() {
+  if (!scheduler_.status().busy) return;
+  scheduler_.cancelAll();
+  cancelled_ = true;
+  setStatus("Evaluation cancelled: showing the last finished terrain (Generate runs it again)");
+}
+
+void EditorModel::evaluateAgain() {
+  submittedRevision_ = ~std::uint64_t(0);  // the next update() submits
+  if (statusMessage().starts_with("Evaluation cancelled")) setStatus("");
+}
+
+void EditorModel::showOutput(PortRef output) { shownOutput_ = std::move(output); }
 
 void EditorModel::waitForTerrain() {
   (void)update();
@@ -277,7 +304,8 @@ const Error* EditorModel::evaluationError() const {
 bool EditorModel::terrainSettled() const { return terrainUpToDate() || evaluationError() != nullptr; }
 
 bool EditorModel::terrainUpToDate() const {
-  return terrain_.serial > 0 && terrain_.revision == history_.revision() && terrain_.quality == EvalQuality::Full;
+  return terrain_.serial > 0 && terrain_.revision == history_.revision() && terrain_.quality == EvalQuality::Full &&
+         terrain_.shownOutput == shownOutput_;
 }
 
 void EditorModel::presented(std::uint64_t serial, EvalClock::time_point now) {

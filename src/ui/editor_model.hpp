@@ -48,7 +48,10 @@ struct TerrainResult {
   std::uint64_t serial = 0;  // increases with every new result
   std::uint64_t revision = 0;
   EvalQuality quality = EvalQuality::Full;
-  std::shared_ptr<const Heightmap> heightmap;
+  std::shared_ptr<const Heightmap> heightmap;  // the final terrain
+  // What the viewport and the 2D preview show: `heightmap`, or the output EditorModel::showOutput() named.
+  std::shared_ptr<const Heightmap> shown;
+  PortRef shownOutput;  // empty: the final terrain
   HeightStats stats;
   std::vector<NodeTiming> timings;
   double evalMilliseconds = 0.0;
@@ -135,6 +138,16 @@ class EditorModel {
   const Error* evaluationError() const;
   // Nothing more will arrive for the current document: it is up to date, or its evaluation failed.
   bool terrainSettled() const;
+  // Stops the running evaluation (the status bar's Cancel); nothing more runs for this document until it
+  // changes or evaluateAgain() is called. The last finished terrain stays on screen.
+  void cancelEvaluation();
+  void evaluateAgain();
+  bool evaluationCancelled() const { return cancelled_; }
+  // The viewport and the 2D preview show a node's output (NODE or NODE:PORT, e.g. an erosion node's `flow`)
+  // instead of the final terrain; an empty ref: the final terrain. Not an edit of the document (not undone,
+  // not saved). If the node goes away or is disabled, the view falls back to the final terrain.
+  void showOutput(PortRef output);
+  const PortRef& shownOutput() const { return shownOutput_; }
   // The folder relative paths of the document resolve against (the project file's; "" when untitled).
   std::string documentFolder() const;
   // Edit-to-screen latency: the UI calls presented(serial) when a result first appears on screen.
@@ -189,6 +202,9 @@ class EditorModel {
   };
   std::optional<EvalFailure> evalError_;
   EvalQuality submittedQuality_ = EvalQuality::Full;
+  PortRef shownOutput_;
+  PortRef submittedOutput_;
+  bool cancelled_ = false;
   EvalClock::time_point lastEdit_ = EvalClock::now();
   TerrainResult terrain_;
   std::uint64_t presentedSerial_ = 0;

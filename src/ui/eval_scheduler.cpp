@@ -34,13 +34,16 @@ std::pair<int, int> EvalScheduler::previewSize(const TerrainSettings& t, int max
 }
 
 std::uint64_t EvalScheduler::submit(Document document, std::uint64_t revision, EvalQuality quality,
-                                    EvalClock::time_point requested) {
+                                    EvalClock::time_point requested, std::vector<PortRef> outputs) {
   std::lock_guard lock(mutex_);
   const std::uint64_t ticket = nextTicket_++;
-  pending_ = Job{std::move(document), ticket, revision, quality, requested};
-  // The running job is stale now. A full one may take long: cancel it. A preview is short: let it finish
-  // so that a continuous drag still produces pictures.
-  if (running_ && runningQuality_ == EvalQuality::Full) cancel_.cancel();
+  pending_ = Job{std::move(document), ticket, revision, quality, requested, std::move(outputs)};
+  // The running job is stale now: cancel it, unless it is a preview that started moments ago (a fast preview
+  // is left to finish so that a continuous drag still produces pictures; a slow one, e.g. an erosion node's,
+  // is cancelled like a full job).
+  const bool youngPreview = runningQuality_ == EvalQuality::Preview &&
+                            EvalClock::now() - runningSince_ < std::chrono::milliseconds(options_.previewGraceMs);
+  if (running_ && !youngPreview) cancel_.cancel();
   wakeWorker_.notify_all();
   return ticket;
 }
@@ -66,6 +69,7 @@ EvalStatus EvalScheduler::status() const {
   s.busy = running_ || pending_.has_value();
   s.progress = running_ ? progress_.load() : 0.0f;
   s.quality = running_ ? runningQuality_ : (pending_ ? pending_->quality : EvalQuality::Full);
+  if (running_) s.node = runningNode_;
   s.runningMilliseconds =
       running_ ? std::chrono::duration<double, std::milli>(EvalClock::now() - runningSince_).count() : 0.0;
   return s;
@@ -86,6 +90,7 @@ void EvalScheduler::run() {
     running_ = true;
     runningQuality_ = job.quality;
     runningSince_ = EvalClock::now();
+    runningNode_.clear();
     cancel_.reset();
     progress_ = 0.0f;
     ++counters_.jobsStarted;
@@ -96,6 +101,11 @@ void EvalScheduler::run() {
     eo.threads = options_.threads;
     eo.cancel = &cancel_;
     eo.progress = [this](float p) { progress_.store(p, std::memory_order_relaxed); };
+    eo.nodeStarted = [this](const Node& n) {
+      std::lock_guard nodeLock(mutex_);
+      runningNode_ = n.name.empty() ? n.id : n.name;
+    };
+    eo.outputs = job.outputs;
     if (job.quality == EvalQuality::Preview) {
       const auto [w, h] = previewSize(job.document.terrain, options_.previewMaxSide);
       eo.width = w;
@@ -116,7 +126,8 @@ void EvalScheduler::run() {
       ++counters_.jobsCancelled;
     } else {
       ++counters_.jobsFinished;
-      finished_ = EvalOutput{job.ticket, job.revision, job.quality, std::move(result), job.requested, ms};
+      finished_ = EvalOutput{job.ticket, job.revision, job.quality, std::move(result), job.requested, ms,
+                             std::move(job.outputs)};
     }
     // Wake the consumer before reporting idle, so waitIdle() returning implies the wake happened.
     if (std::function<void()> wake = wake_; wake && !cancelled) {

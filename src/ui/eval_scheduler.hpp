@@ -1,7 +1,7 @@
 // EvalScheduler: evaluates documents on one worker thread for the editor.
 //
-//   - latest wins: a submit() replaces any request still waiting, and cancels a running full-resolution job
-//     (a running preview is short and is left to finish, so a slider drag keeps showing new pictures);
+//   - latest wins: a submit() replaces any request still waiting, and cancels the running job (except a
+//     preview younger than Options::previewGraceMs, left to finish so a slider drag keeps showing pictures);
 //   - never two evaluations at once (one worker), so never two for the same target;
 //   - preview then refine: a Preview request evaluates at a reduced resolution (EvalOptions width/height);
 //     the caller submits Full when the drag ends. Preview and full keep separate EvalCaches (a cache keeps
@@ -20,7 +20,9 @@
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "core/evaluator.hpp"
 
@@ -37,6 +39,7 @@ struct EvalOutput {
   Result<EvalResult> result{Error("not evaluated")};
   EvalClock::time_point requested;  // when submit() was called
   double evalMilliseconds = 0.0;    // worker time for this job
+  std::vector<PortRef> outputs;     // the outputs asked for (result->outputs holds them)
 };
 
 struct EvalStatus {
@@ -44,6 +47,7 @@ struct EvalStatus {
   float progress = 0.0f;       // of the running job, [0, 1]
   double runningMilliseconds = 0.0;  // how long the running job has run
   EvalQuality quality = EvalQuality::Full;
+  std::string node;            // the node the running job is working on (empty: none yet, or cached)
   std::uint64_t jobsStarted = 0;
   std::uint64_t jobsCancelled = 0;
   std::uint64_t jobsFinished = 0;
@@ -55,6 +59,8 @@ class EvalScheduler {
   struct Options {
     int threads = 0;            // EvalOptions::threads
     int previewMaxSide = 257;   // preview resolution: the document's, scaled down to at most this side
+    // A submit() cancels the running job, except a preview that has run less than this (left to finish).
+    int previewGraceMs = 100;
   };
   EvalScheduler();
   explicit EvalScheduler(Options options);
@@ -64,9 +70,10 @@ class EvalScheduler {
 
   void setWakeCallback(std::function<void()> wake);
 
-  // Queues an evaluation of `document` (a copy). Returns its ticket (increasing).
+  // Queues an evaluation of `document` (a copy), also returning the node `outputs` named (EvalOptions::outputs).
+  // Returns its ticket (increasing).
   std::uint64_t submit(Document document, std::uint64_t revision, EvalQuality quality,
-                       EvalClock::time_point requested = EvalClock::now());
+                       EvalClock::time_point requested = EvalClock::now(), std::vector<PortRef> outputs = {});
   // Cancels the running and waiting jobs.
   void cancelAll();
 
@@ -87,6 +94,7 @@ class EvalScheduler {
     std::uint64_t revision = 0;
     EvalQuality quality = EvalQuality::Full;
     EvalClock::time_point requested;
+    std::vector<PortRef> outputs;
   };
   void run();
 
@@ -98,6 +106,7 @@ class EvalScheduler {
   bool running_ = false;
   EvalQuality runningQuality_ = EvalQuality::Full;
   EvalClock::time_point runningSince_;
+  std::string runningNode_;
   std::optional<EvalOutput> finished_;
   std::uint64_t nextTicket_ = 1;
   std::uint64_t lastTaken_ = 0;

@@ -17,12 +17,14 @@ void drawHeightPreview(const TerrainResult& r, float side) {
   static std::uint64_t cachedSerial = 0;
   static std::vector<ImU32> colours;
   constexpr int N = 64;
-  if (!r.heightmap) return;
+  if (!r.shown) return;
   if (cachedSerial != r.serial) {
     cachedSerial = r.serial;
     colours.assign(N * N, 0);
-    const Heightmap& h = *r.heightmap;
-    const float lo = r.stats.min, span = std::max(r.stats.max - r.stats.min, 1e-6f);
+    const Heightmap& h = *r.shown;
+    // The final terrain from its lowest to its highest sample; a port (a 0..1 mask) from 0 to 1.
+    const bool mask = !r.shownOutput.port.empty();
+    const float lo = mask ? 0.0f : r.stats.min, span = mask ? 1.0f : std::max(r.stats.max - r.stats.min, 1e-6f);
     for (int y = 0; y < N; ++y)
       for (int x = 0; x < N; ++x) {
         const float v = h.sampleBilinear(double(x) * (h.width() - 1) / (N - 1), double(y) * (h.height() - 1) / (N - 1));
@@ -38,7 +40,8 @@ void drawHeightPreview(const TerrainResult& r, float side) {
       dl->AddRectFilled(ImVec2(p.x + x * c, p.y + y * c), ImVec2(p.x + (x + 1) * c + 0.5f, p.y + (y + 1) * c + 0.5f),
                         colours[std::size_t(y * N + x)]);
   ImGui::Dummy(ImVec2(side, side));
-  helpTooltip("Heightmap (north up), black = lowest, white = highest");
+  helpTooltip(r.shownOutput.port.empty() ? "Heightmap (north up), black = lowest, white = highest"
+                                          : "The shown port (north up), black = 0, white = 1");
 }
 
 }  // namespace

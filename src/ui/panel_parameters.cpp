@@ -49,6 +49,24 @@ void drawLinkCombo(EditorModel& m, const Node& node, const SlotSpec& slot) {
   helpTooltip(std::string(slot.help).c_str());
 }
 
+// Which of this node's outputs the viewport and the 2D preview show (or the final terrain).
+void drawShowOutputCombo(EditorModel& m, const Node& node) {
+  const PortRef& shown = m.shownOutput();
+  const bool mine = !shown.empty() && shown.node == node.id;
+  const std::string preview = mine ? std::string(node.type->outputs()[std::size_t(node.type->outputIndex(shown.port))].label)
+                                   : std::string("(final terrain)");
+  if (ImGui::BeginCombo("Show", preview.c_str())) {
+    if (ImGui::Selectable("(final terrain)", !mine)) m.showOutput({});
+    for (const PortSpec& port : node.type->outputs()) {
+      const PortRef ref{node.id, port.name == kHeightPort ? std::string() : std::string(port.name)};
+      if (ImGui::Selectable(std::string(port.label).c_str(), mine && shown == ref)) m.showOutput(ref);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(port.help).c_str());
+    }
+    ImGui::EndCombo();
+  }
+  helpTooltip("Show one of this node's outputs in the 3D view and the 2D preview instead of the final terrain");
+}
+
 }  // namespace
 
 void drawParameters(EditorModel& m, UiState& ui) {
@@ -133,6 +151,8 @@ void drawParameters(EditorModel& m, UiState& ui) {
     ImGui::PopID();
   }
   ImGui::PopItemWidth();
+
+  if (node->type && node->enabled) drawShowOutputCombo(m, *node);
 
   if (ImGui::TreeNode("Inputs")) {
     if (node->type)

@@ -25,13 +25,30 @@ void drawStatusBar(EditorModel& m, const ImVec2& pos, const ImVec2& size) {
   if (ex.busy) {
     ImGui::ProgressBar(ex.progress, ImVec2(160, 0), "Exporting...");
   } else if (es.busy && es.runningMilliseconds > 150.0) {
-    ImGui::ProgressBar(es.progress, ImVec2(160, 0), "Generating...");
+    // Long work (an erosion node): which node, how far, and a way out.
+    char label[96];
+    std::snprintf(label, sizeof label, "%s %.0f%%", es.node.empty() ? "Generating" : es.node.c_str(),
+                  double(es.progress) * 100.0);
+    ImGui::ProgressBar(es.progress, ImVec2(160, 0), label);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Cancel")) m.cancelEvaluation();
+    helpTooltip("Stop this evaluation; the last finished terrain stays on screen");
   } else if (es.busy) {
     ImGui::Text("Generating%s", es.quality == EvalQuality::Preview ? " preview" : "");
+  } else if (m.evaluationCancelled()) {
+    if (ImGui::SmallButton("Generate")) m.evaluateAgain();
+    helpTooltip("The evaluation was cancelled: run it again");
   } else {
     ImGui::Text(m.terrainUpToDate() ? "Ready" : (m.terrain().quality == EvalQuality::Preview ? "Preview" : "Ready"));
   }
-  ImGui::SameLine(190);
+  if (!m.shownOutput().empty()) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(0.5f, 0.8f, 1.0f, 1.0f), "showing %s", m.shownOutput().text().c_str());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("x")) m.showOutput({});
+    helpTooltip("Show the final terrain again");
+  }
+  ImGui::SameLine(std::max(ImGui::GetCursorPosX() + 10.0f, 260.0f));
   ImGui::Text("eval %.0f ms | edit to screen %.0f ms", m.terrain().evalMilliseconds, m.lastLatencyMilliseconds());
   ImGui::SameLine();
   ImGui::Text("| %s", m.dirty() ? "unsaved changes *" : "saved");

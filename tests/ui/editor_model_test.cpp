@@ -355,6 +355,34 @@ TEST(EditorModel, FailingNodeIsASettledStateWithItsError) {
   EXPECT_EQ(m.evaluationError(), nullptr);
 }
 
+TEST(EditorModel, ShowsANodesOutputInsteadOfTheFinalTerrain) {
+  testing::MemoryCodec mem;
+  EditorModel m(mem.codec(), {});
+  Document d;
+  d.terrain.width = d.terrain.height = 33;
+  ASSERT_TRUE(d.addNode("constant").ok());
+  ASSERT_TRUE(d.addNode("constant").ok());
+  ASSERT_TRUE(d.nodes[0].params.set("height", 0.25).ok());
+  ASSERT_TRUE(d.nodes[1].params.set("height", 0.75).ok());
+  m.newDocument(d);
+  m.waitForTerrain();
+  EXPECT_FLOAT_EQ(m.terrain().shown->at(3, 3), 0.75f);
+  m.showOutput(PortRef::parse("constant"));
+  EXPECT_FALSE(m.terrainUpToDate());
+  m.waitForTerrain();
+  EXPECT_TRUE(m.terrainUpToDate());
+  EXPECT_FLOAT_EQ(m.terrain().shown->at(3, 3), 0.25f);      // the first node's height
+  EXPECT_FLOAT_EQ(m.terrain().heightmap->at(3, 3), 0.75f);  // exports and stats still use the final terrain
+  EXPECT_EQ(m.terrain().shownOutput, PortRef::parse("constant"));
+  EXPECT_FALSE(m.history().canUndo()) << "choosing what to show is not an edit";
+  // The shown node goes away: back to the final terrain, with a note on the status line.
+  ASSERT_TRUE(m.execute(cmd::setEnabled("constant", false)).ok());
+  m.waitForTerrain();
+  EXPECT_TRUE(m.shownOutput().empty());
+  EXPECT_FLOAT_EQ(m.terrain().shown->at(3, 3), 0.75f);
+  EXPECT_NE(m.statusMessage().find("no longer there"), std::string::npos) << m.statusMessage();
+}
+
 #ifdef OROGEN_HAVE_PROJECT_IO
 // Regression (issue 11): the View panel let a typed value past the file's range into the view (e.g. an
 // exaggeration of 500), and the project saved with it no longer opened. Views are clamped to the table's ranges.

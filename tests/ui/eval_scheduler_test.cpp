@@ -226,6 +226,24 @@ TEST(EvalScheduler, NoTwoEvaluationsAtOnceAndSubmitDoesNotWaitForTheRunningJob) 
   EXPECT_EQ(s.status().maxConcurrent, 1);
 }
 
+TEST(EvalScheduler, ASlowRunningPreviewIsCancelledByANewerSubmit) {
+  ProbeFilter probe;
+  EvalScheduler s;  // grace 100 ms
+  probe.hold(1);
+  probe.release(2);
+  s.submit(probeDoc(probe, 1), 1, EvalQuality::Preview);
+  ASSERT_TRUE(probe.waitStarted(1));
+  std::this_thread::sleep_for(250ms);  // a slow preview (an erosion node)
+  s.submit(probeDoc(probe, 2), 2, EvalQuality::Preview);
+  EXPECT_TRUE(probe.waitCancelSeen(1)) << "the slow stale preview was left running";
+  probe.release(1);
+  s.waitIdle();
+  auto out = s.takeResult();
+  ASSERT_TRUE(out.has_value());
+  EXPECT_EQ(out->revision, 2u);
+  EXPECT_EQ(s.status().jobsCancelled, 1u);
+}
+
 TEST(EvalScheduler, PreviewRunsAtReducedResolution) {
   EvalScheduler::Options o;
   o.previewMaxSide = 65;
