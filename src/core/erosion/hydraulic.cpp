@@ -1,0 +1,420 @@
+// Droplet hydraulic erosion (see hydraulic.hpp for the model, determinism and memory).
+//
+// Performance notes: float math in map units (normalised height, volumes in height x samples^2), every
+// world-unit conversion folded into a few per-run constants; the brush is a precomputed stamp of
+// contiguous row spans (clipped and renormalised only within `R` of the edge); no allocation per step;
+// four droplets of a tile are stepped in rotation so that their dependency chains overlap; floor() is an
+// int conversion of non-negative positions.
+#include "core/erosion/hydraulic.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace orogen::erosion {
+namespace {
+
+constexpr std::uint64_t kBatch = 1u << 16;  // droplets per batch (fixed: never from the thread count)
+constexpr int kGroup = 4;                   // droplets stepped in rotation per tile
+constexpr int kCancelEvery = 64;            // droplets between cancel checks (~50 us)
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+// Brush: rows dy in [-R, R], row k spans dx in [-hw[k], hw[k]], weights contiguous per row.
+struct Brush {
+  int R = 0;
+  std::vector<int> hw;           // 2R+1
+  std::vector<int> rowStart;     // 2R+1, into w
+  std::vector<float> w;          // normalised to sum 1
+  std::vector<float> raw;        // un-normalised (for the clipped path)
+};
+
+Brush makeBrush(double radiusPx) {
+  Brush b;
+  if (!(radiusPx >= 1.0)) {  // below one sample: the nearest node only
+    b.hw = {0};
+    b.rowStart = {0};
+    b.w = {1.0f};
+    b.raw = {1.0f};
+    return b;
+  }
+  b.R = std::max(0, int(std::ceil(radiusPx)) - 1);
+  while (b.R + 1 < radiusPx) ++b.R;  // largest |d| < radiusPx
+  double sum = 0.0;
+  std::vector<double> wd;
+  for (int dy = -b.R; dy <= b.R; ++dy) {
+    int hw = 0;
+    while (hw + 1 <= b.R && double((hw + 1) * (hw + 1) + dy * dy) < radiusPx * radiusPx) ++hw;
+    if (double(dy * dy) >= radiusPx * radiusPx) hw = -1;  // empty row (cannot happen with R chosen above)
+    b.hw.push_back(hw);
+    b.rowStart.push_back(int(wd.size()));
+    for (int dx = -hw; dx <= hw; ++dx) {
+      const double v = 1.0 - std::sqrt(double(dx * dx + dy * dy)) / radiusPx;
+      wd.push_back(v);
+      sum += v;
+    }
+  }
+  for (double v : wd) {
+    b.w.push_back(float(v / sum));
+    b.raw.push_back(float(v));
+  }
+  return b;
+}
+
+struct Totals {
+  double eroded = 0, deposited = 0, off = 0, suspended = 0;
+};
+
+struct Droplet {
+  float x, y, dx, dy, v, w, s;
+  int life;
+};
+
+struct Sim {
+  int W = 0, H = 0;
+  float* map = nullptr;
+  float* flow = nullptr;
+  float inertia = 0, gradMul = 0, capSlope = 0, minCap = 0, cVol = 0, erode = 0, deposit = 0, evapKeep = 1,
+        gScale = 0, clampScale = 0, water0 = 1, speed0 = 1;
+  int nSteps = 0;
+  Brush brush;
+
+  enum StepResult { kAlive, kDied, kOff };
+
+  void erodeAt(int cx, int cy, float e) const {
+    const Brush& b = brush;
+    const int R = b.R;
+    if (cx >= R && cy >= R && cx + R < W && cy + R < H) {
+      for (int k = 0; k <= 2 * R; ++k) {
+        const int hw = b.hw[std::size_t(k)];
+        float* row = map + std::size_t(cy + k - R) * std::size_t(W) + std::size_t(cx - hw);
+        const float* wt = b.w.data() + b.rowStart[std::size_t(k)];
+        for (int j = 0; j <= 2 * hw; ++j) row[j] -= e * wt[j];
+      }
+      return;
+    }
+    float sum = 0.0f;  // clipped at the edge: renormalise over the cells inside
+    for (int k = 0; k <= 2 * R; ++k) {
+      const int y = cy + k - R, hw = b.hw[std::size_t(k)];
+      if (y < 0 || y >= H) continue;
+      for (int j = 0; j <= 2 * hw; ++j) {
+        const int x = cx - hw + j;
+        if (x >= 0 && x < W) sum += b.raw[std::size_t(b.rowStart[std::size_t(k)] + j)];
+      }
+    }
+    const float scale = e / sum;
+    for (int k = 0; k <= 2 * R; ++k) {
+      const int y = cy + k - R, hw = b.hw[std::size_t(k)];
+      if (y < 0 || y >= H) continue;
+      float* row = map + std::size_t(y) * std::size_t(W);
+      for (int j = 0; j <= 2 * hw; ++j) {
+        const int x = cx - hw + j;
+        if (x >= 0 && x < W) row[x] -= scale * b.raw[std::size_t(b.rowStart[std::size_t(k)] + j)];
+      }
+    }
+  }
+
+  template <bool kFlow>
+  inline StepResult step(Droplet& d, Totals& t) const {
+    const int ix = int(d.x), iy = int(d.y);  // d.x, d.y in [0, W-1) x [0, H-1): int() is floor
+    const float fx = d.x - float(ix), fy = d.y - float(iy);
+    const std::size_t i0 = std::size_t(iy) * std::size_t(W) + std::size_t(ix);
+    float* m = map + i0;
+    const float nw = m[0], ne = m[1], sw = m[W], se = m[W + 1];
+    const float gx = (ne - nw) * (1.0f - fy) + (se - sw) * fy;
+    const float gy = (sw - nw) * (1.0f - fx) + (se - ne) * fx;
+    const float h = nw * (1.0f - fx) * (1.0f - fy) + ne * fx * (1.0f - fy) + sw * (1.0f - fx) * fy + se * fx * fy;
+    if (!(std::fabs(h) <= FLT_MAX)) return kDied;  // a NaN/inf corner
+    const int cx = ix + (fx >= 0.5f ? 1 : 0), cy = iy + (fy >= 0.5f ? 1 : 0);
+    if constexpr (kFlow) flow[std::size_t(cy) * std::size_t(W) + std::size_t(cx)] += d.w;
+
+    float dx = d.dx * inertia - gx * gradMul;
+    float dy = d.dy * inertia - gy * gradMul;
+    const float len2 = dx * dx + dy * dy;
+    if (!(len2 > 0.0f)) return kDied;  // not moving (flat, no momentum)
+    const float inv = 1.0f / std::sqrt(len2);
+    dx *= inv;
+    dy *= inv;
+    const float nx = d.x + dx, ny = d.y + dy;
+    if (!(nx >= 0.0f && nx < float(W - 1) && ny >= 0.0f && ny < float(H - 1))) return kOff;
+
+    const int jx = int(nx), jy = int(ny);
+    const float gx2 = nx - float(jx), gy2 = ny - float(jy);
+    const float* n = map + std::size_t(jy) * std::size_t(W) + std::size_t(jx);
+    const float newH = n[0] * (1.0f - gx2) * (1.0f - gy2) + n[1] * gx2 * (1.0f - gy2) + n[W] * (1.0f - gx2) * gy2 +
+                       n[W + 1] * gx2 * gy2;
+    const float dh = newH - h;
+    if (!(std::fabs(dh) <= FLT_MAX)) return kDied;
+
+    const float cterm = capSlope * (-dh) * d.v * d.w;
+    const float cap = (cterm > minCap ? cterm : minCap) * cVol;
+    if (d.s > cap || dh > 0.0f) {
+      const float a = dh > 0.0f ? (dh < d.s ? dh : d.s) : (d.s - cap) * deposit;
+      d.s -= a;
+      m[0] += a * (1.0f - fx) * (1.0f - fy);
+      m[1] += a * fx * (1.0f - fy);
+      m[W] += a * (1.0f - fx) * fy;
+      m[W + 1] += a * fx * fy;
+      t.deposited += double(a);
+    } else {
+      const float want = (cap - d.s) * erode, limit = -dh * clampScale;
+      const float e = want < limit ? want : limit;
+      if (e > 0.0f) {
+        erodeAt(cx, cy, e);
+        d.s += e;
+        t.eroded += double(e);
+      }
+    }
+    const float v2 = d.v * d.v - dh * gScale;
+    d.v = std::sqrt(v2 > 0.0f ? v2 : 0.0f);
+    d.w *= evapKeep;
+    d.x = nx;
+    d.y = ny;
+    d.dx = dx;
+    d.dy = dy;
+    return ++d.life >= nSteps ? kDied : kAlive;
+  }
+
+  // Runs the droplets starting at pos[2i], pos[2i+1] (i in [0, n)) in order; false if cancelled.
+  template <bool kFlow>
+  bool runTile(const float* pos, int n, Totals& t, const RowRunner& rows) const {
+    Droplet slot[kGroup];
+    bool live[kGroup] = {};
+    int next = 0, active = 0, started = 0;
+    auto start = [&](int g) {
+      if (next >= n || nSteps <= 0) {
+        live[g] = false;
+        return;
+      }
+      slot[g] = Droplet{pos[2 * next], pos[2 * next + 1], 0.0f, 0.0f, speed0, water0, 0.0f, 0};
+      ++next;
+      live[g] = true;
+      ++active;
+    };
+    for (int g = 0; g < kGroup; ++g) start(g);
+    while (active > 0) {
+      for (int g = 0; g < kGroup; ++g) {
+        if (!live[g]) continue;
+        const StepResult r = step<kFlow>(slot[g], t);
+        if (r == kAlive) continue;
+        (r == kOff ? t.off : t.suspended) += double(slot[g].s);
+        --active;
+        if (++started % kCancelEvery == 0 && rows.cancelled()) return false;
+        start(g);
+      }
+    }
+    return true;
+  }
+};
+
+Status checkParams(const HydraulicParams& p) {
+  const double v[] = {p.dropletsPerKm2, p.radiusMetres, p.inertia,      p.capacity,     p.minCapacity,
+                      p.erodeSpeed,     p.depositSpeed, p.evaporation,  p.gravity,      p.maxLifetime,
+                      p.initialWater,   p.initialSpeed, double(p.seed)};
+  static_assert(std::size(kHydraulicParamInfo) == std::size(v));
+  for (std::size_t i = 0; i < std::size(v); ++i) {
+    const ErosionParamInfo& info = kHydraulicParamInfo[i];
+    if (!(v[i] >= info.min && v[i] <= info.max))
+      return Error::usage("value " + std::to_string(v[i]) + " outside [" + std::to_string(info.min) + ", " +
+                          std::to_string(info.max) + "]")
+          .forParameter(info.key);
+  }
+  return {};
+}
+
+// Max of f(i) >= 0 over the map, rows in parallel, exact (max is order independent).
+template <class F>
+float parallelMax(RowRunner& rows, int W, int H, F f) {
+  std::vector<float> rowMax(std::size_t(H), 0.0f);
+  rows.forRows(H, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      float m = 0.0f;
+      for (int x = 0; x < W; ++x) {
+        const float v = f(std::size_t(y) * std::size_t(W) + std::size_t(x));
+        m = v > m ? v : m;
+      }
+      rowMax[std::size_t(y)] = m;
+    }
+  });
+  return *std::max_element(rowMax.begin(), rowMax.end());
+}
+
+}  // namespace
+
+std::uint64_t dropletCount(const HydraulicParams& p, const Heightmap& height) {
+  const double km2 = height.extent().sizeMetres * height.depthMetres() * 1e-6;
+  const double n = std::round(p.dropletsPerKm2 * km2);
+  return n > 0.0 ? std::uint64_t(n) : 0;
+}
+
+double dropletsPerKm2FromPerPixel(double dropletsPerPixel, const Heightmap& height) {
+  const double s = height.spacingMetres();
+  return dropletsPerPixel / (s * s * 1e-6);
+}
+
+Result<HydraulicReport> hydraulic(const HydraulicParams& p, Heightmap& height, const HydraulicMaps& maps,
+                                  RowRunner& rows) {
+  OROGEN_TRY(checkParams(p));
+  const int W = height.width(), H = height.height();
+  for (Heightmap* m : {maps.flow, maps.erosion, maps.deposition})
+    if (m && (m->width() != W || m->height() != H)) return Error("hydraulic: output map size differs from the height's");
+  if (rows.cancelled()) return Error::cancelled();
+
+  const double s = height.spacingMetres(), Hm = height.extent().maxHeightMetres, L = kReferenceStepMetres;
+  const double k = s / L;  // steps of 10 m per step
+  Sim sim;
+  sim.W = W;
+  sim.H = H;
+  sim.map = height.data().data();
+  sim.flow = maps.flow ? maps.flow->data().data() : nullptr;
+  const double inertia = std::pow(p.inertia, k);
+  sim.inertia = float(inertia);
+  sim.gradMul = float((1.0 - inertia) * Hm / s);
+  sim.capSlope = float(p.capacity * Hm / s);
+  sim.minCap = float(p.minCapacity);
+  sim.cVol = float(L * L * L / (Hm * s * s));
+  sim.erode = float(1.0 - std::pow(1.0 - p.erodeSpeed, k));
+  sim.deposit = float(1.0 - std::pow(1.0 - p.depositSpeed, k));
+  sim.evapKeep = float(std::pow(1.0 - p.evaporation, k));
+  sim.gScale = float(p.gravity * Hm / L);
+  sim.clampScale = float((L / s) * (L / s));
+  sim.water0 = float(p.initialWater);
+  sim.speed0 = float(p.initialSpeed);
+  const double steps = std::round(p.maxLifetime / s);
+  sim.nSteps = int(std::min(steps, 1.0e8));
+  sim.brush = makeBrush(p.radiusMetres / s);
+
+  // Keep the input for the net erosion / deposition masks (in the first mask asked for).
+  Heightmap* orig = maps.erosion ? maps.erosion : maps.deposition;
+  const std::size_t count = height.sampleCount();
+  if (orig) std::memcpy(orig->data().data(), height.data().data(), count * sizeof(float));
+  if (maps.flow) std::fill(maps.flow->data().begin(), maps.flow->data().end(), 0.0f);
+
+  // Tiles: a droplet reaches at most `reach` samples from its start, so tiles of the same colour
+  // (2 tiles apart) never touch the same cell when T >= 2 * reach.
+  const long long reach = (long long)(sim.nSteps) + sim.brush.R + 2;
+  const int T = int(std::min<long long>(std::max<long long>(2 * reach, 16), std::max(W, H)));
+  const int ntx = (W + T - 1) / T, nty = (H + T - 1) / T, ntiles = ntx * nty;
+  std::vector<int> colourTiles[4];
+  for (int ty = 0; ty < nty; ++ty)
+    for (int tx = 0; tx < ntx; ++tx) colourTiles[(tx & 1) + 2 * (ty & 1)].push_back(ty * ntx + tx);
+
+  const std::uint64_t total = dropletCount(p, height);
+  const std::uint64_t batches = (total + kBatch - 1) / kBatch;
+  std::vector<float> pos(2 * std::size_t(std::min<std::uint64_t>(total, kBatch)));
+  std::vector<float> sorted(pos.size());
+  std::vector<int> tileOf(pos.size() / 2), tileBegin(std::size_t(ntiles) + 1);
+  std::vector<Totals> tileTotals(static_cast<std::size_t>(ntiles));
+  Totals sum;
+  const std::uint64_t seedHash = splitmix64(p.seed ^ 0x6a09e667f3bcc909ull);
+  const float spanX = float(W - 1), spanY = float(H - 1);
+  const float maxX = std::nextafter(spanX, 0.0f), maxY = std::nextafter(spanY, 0.0f);
+
+  for (std::uint64_t b = 0; b < batches; ++b) {
+    const std::uint64_t first = b * kBatch;
+    const int n = int(std::min<std::uint64_t>(kBatch, total - first));
+    std::fill(tileBegin.begin(), tileBegin.end(), 0);
+    for (int i = 0; i < n; ++i) {
+      const std::uint64_t r = splitmix64(seedHash + first + std::uint64_t(i));
+      // 24-bit uniforms in [0, 1), scaled into [0, W-1) x [0, H-1).
+      const float x = std::min(float(r >> 40) * (1.0f / 16777216.0f) * spanX, maxX);
+      const float y = std::min(float((r >> 16) & 0xffffffu) * (1.0f / 16777216.0f) * spanY, maxY);
+      pos[2 * std::size_t(i)] = x;
+      pos[2 * std::size_t(i) + 1] = y;
+      const int t = std::min(int(y) / T, nty - 1) * ntx + std::min(int(x) / T, ntx - 1);
+      tileOf[std::size_t(i)] = t;
+      ++tileBegin[std::size_t(t) + 1];
+    }
+    for (int t = 0; t < ntiles; ++t) tileBegin[std::size_t(t) + 1] += tileBegin[std::size_t(t)];
+    {
+      std::vector<int> fillPos(tileBegin.begin(), tileBegin.end() - 1);
+      for (int i = 0; i < n; ++i) {
+        const int d = fillPos[std::size_t(tileOf[std::size_t(i)])]++;
+        sorted[2 * std::size_t(d)] = pos[2 * std::size_t(i)];
+        sorted[2 * std::size_t(d) + 1] = pos[2 * std::size_t(i) + 1];
+      }
+    }
+    for (int c = 0; c < 4; ++c) {
+      const std::vector<int>& list = colourTiles[c];
+      const double phase = double(b * 4 + std::uint64_t(c)), phases = double(batches * 4);
+      rows.setStage(float(0.95 * phase / phases), float(0.95 * (phase + 1.0) / phases));
+      const bool ok = rows.forRows(int(list.size()), [&](int i0, int i1) {
+        for (int i = i0; i < i1; ++i) {
+          const int t = list[std::size_t(i)];
+          const int a = tileBegin[std::size_t(t)], e = tileBegin[std::size_t(t) + 1];
+          Totals& tt = tileTotals[std::size_t(t)];
+          tt = Totals{};
+          if (a == e) continue;
+          const float* tp = sorted.data() + 2 * std::size_t(a);
+          const bool done = sim.flow ? sim.runTile<true>(tp, e - a, tt, rows) : sim.runTile<false>(tp, e - a, tt, rows);
+          if (!done) return;
+        }
+      });
+      if (!ok || rows.cancelled()) {
+        rows.setStage(0.0f, 1.0f);
+        return Error::cancelled();
+      }
+      for (int t : list) {  // fixed order
+        const Totals& tt = tileTotals[std::size_t(t)];
+        sum.eroded += tt.eroded;
+        sum.deposited += tt.deposited;
+        sum.off += tt.off;
+        sum.suspended += tt.suspended;
+      }
+    }
+  }
+
+  // Masks.
+  rows.setStage(0.95f, 1.0f);
+  float* h = height.data().data();
+  if (maps.flow) {
+    float* f = maps.flow->data().data();
+    const float mx = parallelMax(rows, W, H, [&](std::size_t i) { return f[i]; });
+    const float inv = mx > 0.0f ? 1.0f / std::log1p(mx) : 0.0f;
+    rows.forRows(H, [&](int y0, int y1) {
+      for (std::size_t i = std::size_t(y0) * W; i < std::size_t(y1) * W; ++i) f[i] = std::log1p(f[i]) * inv;
+    });
+  }
+  if (orig) {
+    float* o = orig->data().data();
+    float* er = maps.erosion ? maps.erosion->data().data() : nullptr;
+    float* de = maps.deposition ? maps.deposition->data().data() : nullptr;
+    rows.forRows(H, [&](int y0, int y1) {
+      for (std::size_t i = std::size_t(y0) * W; i < std::size_t(y1) * W; ++i) {
+        float net = h[i] - o[i];
+        if (!(std::fabs(net) <= FLT_MAX)) net = 0.0f;
+        if (de) de[i] = net > 0.0f ? net : 0.0f;
+        if (er) er[i] = net < 0.0f ? -net : 0.0f;
+      }
+    });
+    for (float* m : {er, de}) {
+      if (!m) continue;
+      const float mx = parallelMax(rows, W, H, [&](std::size_t i) { return m[i]; });
+      const float inv = mx > 0.0f ? 1.0f / mx : 0.0f;
+      rows.forRows(H, [&](int y0, int y1) {
+        for (std::size_t i = std::size_t(y0) * W; i < std::size_t(y1) * W; ++i) m[i] = std::min(m[i] * inv, 1.0f);
+      });
+    }
+  }
+  rows.setStage(0.0f, 1.0f);
+  if (rows.cancelled()) return Error::cancelled();
+
+  const double vol = Hm * s * s;
+  HydraulicReport rep;
+  rep.eroded = sum.eroded * vol;
+  rep.deposited = sum.deposited * vol;
+  rep.carriedOff = sum.off * vol;
+  rep.suspended = sum.suspended * vol;
+  rep.droplets = total;
+  return rep;
+}
+
+}  // namespace orogen::erosion
