@@ -378,9 +378,10 @@ Result<HydraulicReport> hydraulic(const HydraulicParams& p, Heightmap& height, c
   if (maps.flow) {
     float* f = maps.flow->data().data();
     const float mx = parallelMax(rows, W, H, [&](std::size_t i) { return f[i]; });
-    const float inv = mx > 0.0f ? 1.0f / std::log1p(mx) : 0.0f;
+    const float lmx = std::log1p(mx);
     rows.forRows(H, [&](int y0, int y1) {
-      for (std::size_t i = std::size_t(y0) * W; i < std::size_t(y1) * W; ++i) f[i] = std::log1p(f[i]) * inv;
+      for (std::size_t i = std::size_t(y0) * W; i < std::size_t(y1) * W; ++i)
+        f[i] = mx > 0.0f ? std::min(std::log1p(f[i]) / lmx, 1.0f) : 0.0f;
     });
   }
   if (orig) {
@@ -398,14 +399,14 @@ Result<HydraulicReport> hydraulic(const HydraulicParams& p, Heightmap& height, c
     for (float* m : {er, de}) {
       if (!m) continue;
       const float mx = parallelMax(rows, W, H, [&](std::size_t i) { return m[i]; });
-      const float inv = mx > 0.0f ? 1.0f / mx : 0.0f;
-      rows.forRows(H, [&](int y0, int y1) {
-        for (std::size_t i = std::size_t(y0) * W; i < std::size_t(y1) * W; ++i) m[i] = std::min(m[i] * inv, 1.0f);
+      rows.forRows(H, [&](int y0, int y1) {  // a division, so that the maximum maps to exactly 1
+        for (std::size_t i = std::size_t(y0) * W; i < std::size_t(y1) * W; ++i) m[i] = mx > 0.0f ? m[i] / mx : 0.0f;
       });
     }
   }
   rows.setStage(0.0f, 1.0f);
   if (rows.cancelled()) return Error::cancelled();
+  rows.report(1.0f);
 
   const double vol = Hm * s * s;
   HydraulicReport rep;

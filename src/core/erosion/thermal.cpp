@@ -253,13 +253,13 @@ Result<ThermalReport> thermal(const ThermalParams& p, Heightmap& height, Heightm
       }
     });
     const float mx = *std::max_element(rowMax.begin(), rowMax.end());
-    const float inv = mx > 0.0f ? 1.0f / mx : 0.0f;
-    rows.forRows(H, [&](int y0, int y1) {
-      for (std::size_t i = std::size_t(y0) * W; i < std::size_t(y1) * W; ++i) t[i] = std::min(t[i] * inv, 1.0f);
+    rows.forRows(H, [&](int y0, int y1) {  // a division, so that the maximum maps to exactly 1
+      for (std::size_t i = std::size_t(y0) * W; i < std::size_t(y1) * W; ++i) t[i] = mx > 0.0f ? t[i] / mx : 0.0f;
     });
   }
   rows.setStage(0.0f, 1.0f);
   if (rows.cancelled()) return Error::cancelled();
+  rows.report(1.0f);
   ThermalReport rep;
   rep.moved = moved * Hm * s * s;
   rep.iterations = p.iterations;
