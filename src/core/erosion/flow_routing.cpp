@@ -1,0 +1,341 @@
+#include "core/erosion/flow_routing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <queue>
+#include <tuple>
+
+namespace orogen::erosion {
+namespace {
+
+constexpr double kInvSqrt2 = 0.70710678118654752440;
+constexpr int kChunks = 64;  // fixed: the stack layout must not depend on the thread count
+
+// Neighbour order N, S, W, E, NW, NE, SW, SE (dx, dy).
+constexpr int kDx[8] = {0, 0, -1, 1, -1, 1, -1, 1};
+constexpr int kDy[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
+
+template <class T>
+void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, RowRunner& rows) {
+  std::int32_t off[8];
+  for (int k = 0; k < 8; ++k) off[k] = kDy[k] * w + kDx[k];
+  rows.forRows(hh, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const std::int32_t rowBase = std::int32_t(y) * w;
+      if (y == 0 || y == hh - 1) {
+        for (int x = 0; x < w; ++x) rcv[rowBase + x] = rowBase + x;
+        continue;
+      }
+      rcv[rowBase] = rowBase;
+      rcv[rowBase + w - 1] = rowBase + w - 1;
+      for (int x = 1; x < w - 1; ++x) {
+        const std::int32_t i = rowBase + x;
+        const double hi = double(h[i]);
+        double best = 0.0;
+        std::int32_t r = i;
+        for (int k = 0; k < 4; ++k) {
+          const double s = hi - double(h[i + off[k]]);
+          if (s > best) {
+            best = s;
+            r = i + off[k];
+          }
+        }
+        for (int k = 4; k < 8; ++k) {
+          const double s = (hi - double(h[i + off[k]])) * kInvSqrt2;
+          if (s > best) {
+            best = s;
+            r = i + off[k];
+          }
+        }
+        rcv[i] = r;
+      }
+    }
+  });
+}
+
+// Depth-first from `root`, appending every cell of its tree to `out` (receivers before donors).
+inline void appendTree(std::int32_t root, int w, int hh, const std::int32_t* rcv, std::vector<std::int32_t>& out,
+                       std::vector<std::int32_t>& todo) {
+  out.push_back(root);
+  todo.clear();
+  todo.push_back(root);
+  while (!todo.empty()) {
+    const std::int32_t c = todo.back();
+    todo.pop_back();
+    const int x = c % w, y = c / w;
+    if (x > 0 && y > 0 && x < w - 1 && y < hh - 1) {
+      for (int k = 0; k < 8; ++k) {
+        const std::int32_t n = c + kDy[k] * w + kDx[k];
+        if (rcv[n] == c && n != c) {
+          out.push_back(n);
+          todo.push_back(n);
+        }
+      }
+    } else {
+      for (int k = 0; k < 8; ++k) {
+        const int nx = x + kDx[k], ny = y + kDy[k];
+        if (nx <= 0 || ny <= 0 || nx >= w - 1 || ny >= hh - 1) continue;  // edge cells are never donors
+        const std::int32_t n = ny * w + nx;
+        if (rcv[n] == c) {
+          out.push_back(n);
+          todo.push_back(n);
+        }
+      }
+    }
+  }
+}
+
+struct Link {
+  double weight;
+  std::int32_t a, b;  // basin labels (0 = the outlets)
+  std::int32_t ca, cb;  // the cells either side of the pass (ca in basin a)
+};
+
+// Basin graph + MST + carving (Cordonnier et al. 2019). Changes receivers so every cell reaches an edge.
+template <class T>
+int resolvePits(const T* h, int w, int hh, FlowGraph& g) {
+  std::int32_t* rcv = g.receiver.data();
+  std::vector<std::int32_t> pits;
+  for (int y = 1; y < hh - 1; ++y)
+    for (int x = 1; x < w - 1; ++x) {
+      const std::int32_t i = y * w + x;
+      if (rcv[i] == i) pits.push_back(i);
+    }
+  if (pits.empty()) return 0;
+  std::vector<std::int32_t>& label = g.scratchLabel;  // all 0 on entry
+  // Cells of each pit basin, basins one after another.
+  std::vector<std::int32_t> cells, todo, basinStart;
+  cells.reserve(pits.size() * 8);
+  for (std::size_t p = 0; p < pits.size(); ++p) {
+    basinStart.push_back(std::int32_t(cells.size()));
+    appendTree(pits[p], w, hh, rcv, cells, todo);
+  }
+  basinStart.push_back(std::int32_t(cells.size()));
+  for (std::size_t p = 0; p < pits.size(); ++p)
+    for (std::int32_t k = basinStart[p]; k < basinStart[p + 1]; ++k) label[std::size_t(cells[std::size_t(k)])] = std::int32_t(p + 1);
+
+  // Candidate passes: every pair of neighbouring cells in different basins, seen from the pit-basin side
+  // (a pair of two pit basins once, from the lower label).
+  std::vector<Link> links;
+  for (std::int32_t c : cells) {
+    const std::int32_t lc = label[std::size_t(c)];
+    const int x = c % w, y = c / w;
+    for (int k = 0; k < 8; ++k) {
+      const std::int32_t n = (y + kDy[k]) * w + (x + kDx[k]);  // interior cell: all neighbours exist
+      const std::int32_t ln = label[std::size_t(n)];
+      if (ln == lc || (ln != 0 && ln < lc)) continue;
+      links.push_back({std::max(double(h[c]), double(h[n])), lc, ln, c, n});
+    }
+  }
+  std::sort(links.begin(), links.end(), [](const Link& p, const Link& q) {
+    return std::tie(p.weight, p.ca, p.cb) < std::tie(q.weight, q.ca, q.cb);
+  });
+  // Kruskal.
+  const std::size_t nb = pits.size() + 1;
+  std::vector<std::int32_t> parent(nb);
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto find = [&](std::int32_t v) {
+    while (parent[std::size_t(v)] != v) {
+      parent[std::size_t(v)] = parent[std::size_t(parent[std::size_t(v)])];
+      v = parent[std::size_t(v)];
+    }
+    return v;
+  };
+  std::vector<std::int32_t> adjStart(nb + 1, 0);
+  std::vector<Link> tree;
+  tree.reserve(nb);
+  for (const Link& l : links) {
+    const std::int32_t ra = find(l.a), rb = find(l.b);
+    if (ra == rb) continue;
+    parent[std::size_t(ra)] = rb;
+    tree.push_back(l);
+    if (tree.size() + 1 == nb) break;
+  }
+  // Orient from basin 0 (breadth first) and carve each pit basin towards its parent.
+  for (const Link& l : tree) {
+    ++adjStart[std::size_t(l.a) + 1];
+    ++adjStart[std::size_t(l.b) + 1];
+  }
+  for (std::size_t i = 0; i < nb; ++i) adjStart[i + 1] += adjStart[i];
+  std::vector<std::int32_t> adj(std::size_t(adjStart[nb]));
+  {
+    std::vector<std::int32_t> fill(adjStart.begin(), adjStart.end() - 1);
+    for (std::int32_t t = 0; t < std::int32_t(tree.size()); ++t) {
+      adj[std::size_t(fill[std::size_t(tree[std::size_t(t)].a)]++)] = t;
+      adj[std::size_t(fill[std::size_t(tree[std::size_t(t)].b)]++)] = t;
+    }
+  }
+  std::vector<char> seen(nb, 0);
+  std::vector<std::int32_t> queue{0};
+  seen[0] = 1;
+  for (std::size_t qi = 0; qi < queue.size(); ++qi) {
+    const std::int32_t v = queue[qi];
+    for (std::int32_t e = adjStart[std::size_t(v)]; e < adjStart[std::size_t(v) + 1]; ++e) {
+      const Link& l = tree[std::size_t(adj[std::size_t(e)])];
+      const std::int32_t u = l.a == v ? l.b : l.a;
+      if (seen[std::size_t(u)]) continue;
+      seen[std::size_t(u)] = 1;
+      queue.push_back(u);
+      // Pass cell inside basin u, its neighbour in the parent basin v.
+      std::int32_t cur = l.a == u ? l.ca : l.cb;
+      std::int32_t prev = l.a == u ? l.cb : l.ca;
+      const std::int32_t pit = pits[std::size_t(u) - 1];
+      while (cur != pit) {
+        const std::int32_t next = rcv[cur];
+        rcv[cur] = prev;
+        prev = cur;
+        cur = next;
+      }
+      rcv[pit] = prev;
+    }
+  }
+  for (std::int32_t c : cells) label[std::size_t(c)] = 0;
+  return int(pits.size());
+}
+
+template <class T>
+Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
+  const std::size_t n = std::size_t(w) * std::size_t(hh);
+  g.width = w;
+  g.height = hh;
+  g.receiver.resize(n);
+  g.stack.resize(n);
+  if (g.scratchLabel.size() != n) g.scratchLabel.assign(n, 0);
+  computeReceivers(h, w, hh, g.receiver.data(), rows);
+  if (rows.cancelled()) return Error::cancelled();
+  g.pitsResolved = resolvePits(h, w, hh, g);
+  if (rows.cancelled()) return Error::cancelled();
+
+  // Outlets in a fixed order: row 0, last row, then the west and east columns of the rows between.
+  std::vector<std::int32_t> roots;
+  roots.reserve(std::size_t(2 * w + 2 * hh));
+  for (int x = 0; x < w; ++x) roots.push_back(x);
+  for (int x = 0; x < w; ++x) roots.push_back((hh - 1) * w + x);
+  for (int y = 1; y < hh - 1; ++y) {
+    roots.push_back(y * w);
+    roots.push_back(y * w + w - 1);
+  }
+  const int chunks = std::min<int>(kChunks, int(roots.size()));
+  g.scratchChunks.resize(std::size_t(chunks));
+  const std::int32_t* rcv = g.receiver.data();
+  rows.forRows(chunks, [&](int c0, int c1) {
+    std::vector<std::int32_t> todo;
+    for (int c = c0; c < c1; ++c) {
+      std::vector<std::int32_t>& out = g.scratchChunks[std::size_t(c)];
+      out.clear();
+      const std::size_t r0 = roots.size() * std::size_t(c) / std::size_t(chunks);
+      const std::size_t r1 = roots.size() * std::size_t(c + 1) / std::size_t(chunks);
+      for (std::size_t r = r0; r < r1; ++r) appendTree(roots[r], w, hh, rcv, out, todo);
+    }
+  });
+  if (rows.cancelled()) return Error::cancelled();
+  g.chunkStart.assign(std::size_t(chunks) + 1, 0);
+  for (int c = 0; c < chunks; ++c)
+    g.chunkStart[std::size_t(c) + 1] = g.chunkStart[std::size_t(c)] + std::int32_t(g.scratchChunks[std::size_t(c)].size());
+  assert(std::size_t(g.chunkStart.back()) == n && "flow routing: a cell does not reach an outlet");
+  rows.forRows(chunks, [&](int c0, int c1) {
+    for (int c = c0; c < c1; ++c)
+      std::copy(g.scratchChunks[std::size_t(c)].begin(), g.scratchChunks[std::size_t(c)].end(),
+                g.stack.begin() + g.chunkStart[std::size_t(c)]);
+  });
+  if (rows.cancelled()) return Error::cancelled();
+  return {};
+}
+
+}  // namespace
+
+Status routeFlow(const Heightmap& height, FlowGraph& graph, RowRunner& rows) {
+  return routeImpl(height.data().data(), height.width(), height.height(), graph, rows);
+}
+
+Status routeFlow(std::span<const double> height, int width, int heightRows, FlowGraph& graph, RowRunner& rows) {
+  assert(height.size() == std::size_t(width) * std::size_t(heightRows));
+  return routeImpl(height.data(), width, heightRows, graph, rows);
+}
+
+void drainageCells(const FlowGraph& g, std::vector<std::uint32_t>& cells, RowRunner& rows) {
+  cells.resize(g.size());
+  std::uint32_t* a = cells.data();
+  const std::int32_t* rcv = g.receiver.data();
+  const std::int32_t* st = g.stack.data();
+  rows.forRows(g.chunkCount(), [&](int c0, int c1) {
+    for (int c = c0; c < c1; ++c) {
+      const std::int32_t b = g.chunkStart[std::size_t(c)], e = g.chunkStart[std::size_t(c) + 1];
+      for (std::int32_t k = b; k < e; ++k) a[st[k]] = 1;
+      for (std::int32_t k = e - 1; k >= b; --k) {
+        const std::int32_t i = st[k];
+        if (rcv[i] != i) a[rcv[i]] += a[i];
+      }
+    }
+  });
+}
+
+void drainageArea(const FlowGraph& g, double cellAreaM2, std::vector<double>& area, RowRunner& rows) {
+  std::vector<std::uint32_t> cells;
+  drainageCells(g, cells, rows);
+  area.resize(cells.size());
+  rows.forRows(g.height, [&](int y0, int y1) {
+    for (std::size_t i = std::size_t(y0) * std::size_t(g.width); i < std::size_t(y1) * std::size_t(g.width); ++i)
+      area[i] = double(cells[i]) * cellAreaM2;
+  });
+}
+
+Status fillDepressions(Heightmap& height, bool epsilon, RowRunner& rows) {
+  const int w = height.width(), hh = height.height();
+  float* h = height.data().data();
+  using Item = std::pair<float, std::int32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;  // ties: lower index first
+  std::vector<std::int32_t> pit;                                         // cells at the current level
+  std::vector<char> closed(height.sampleCount(), 0);
+  for (int y = 0; y < hh; ++y)
+    for (int x = 0; x < w; ++x)
+      if (x == 0 || y == 0 || x == w - 1 || y == hh - 1) {
+        const std::int32_t i = y * w + x;
+        closed[std::size_t(i)] = 1;
+        open.push({h[i], i});
+      }
+  std::size_t done = 0;
+  while (!open.empty() || !pit.empty()) {
+    std::int32_t c;
+    if (!pit.empty()) {
+      c = pit.back();
+      pit.pop_back();
+    } else {
+      c = open.top().second;
+      open.pop();
+    }
+    if ((++done & 0xFFFF) == 0 && rows.cancelled()) return Error::cancelled();
+    const int x = c % w, y = c / w;
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kDx[k], ny = y + kDy[k];
+      if (nx < 0 || ny < 0 || nx >= w || ny >= hh) continue;
+      const std::int32_t n = ny * w + nx;
+      if (closed[std::size_t(n)]) continue;
+      closed[std::size_t(n)] = 1;
+      const float level = epsilon ? std::nextafter(h[c], std::numeric_limits<float>::infinity()) : h[c];
+      if (h[n] <= level) {
+        h[n] = level;
+        pit.push_back(n);
+      } else {
+        open.push({h[n], n});
+      }
+    }
+  }
+  return {};
+}
+
+std::size_t countPits(const Heightmap& height) {
+  const int w = height.width(), hh = height.height();
+  std::size_t pits = 0;
+  for (int y = 1; y < hh - 1; ++y)
+    for (int x = 1; x < w - 1; ++x) {
+      const float v = height.at(x, y);
+      bool lowest = true;
+      for (int k = 0; k < 8 && lowest; ++k) lowest = v < height.at(x + kDx[k], y + kDy[k]);
+      pits += lowest ? 1 : 0;
+    }
+  return pits;
+}
+
+}  // namespace orogen::erosion

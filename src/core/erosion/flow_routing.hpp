@@ -1,0 +1,81 @@
+// Single-flow-direction (D8) routing with depressions handled, the Braun & Willett (2013) stack order and
+// drainage area. Used by the stream-power solver (stream_power.hpp), terrain analysis
+// (analysis/geomorphometry.hpp) and the fill/flow nodes.
+//
+// Receivers: each interior cell drains to its steepest-descent neighbour among the 8, slope weighted by
+// distance ((h_i - h_n) / d, d = spacing or spacing * sqrt 2); ties keep the first neighbour in the fixed
+// order N, S, W, E, NW, NE, SW, SE. All four edges are outlets (base level): receiver[i] == i.
+//
+// Depressions: interior cells without a strictly lower neighbour (pits, flats) are resolved with the basin
+// graph of Cordonnier, Bovy & Braun (2019), "carve" variant: every pit's basin is linked to its neighbour
+// basins through its lowest pass (max of the two cells' heights), a minimum spanning tree (Kruskal) rooted at
+// the outlets picks the spill route, and the receivers along the path from the pass down to the pit are
+// reversed so the basin drains through the pass. Chosen over priority-flood (Barnes et al. 2014) for speed:
+// a priority-flood costs O(N log N) heap work on every call, the basin graph costs one parallel D8 pass
+// plus work proportional to the cells of the (usually few) pit basins, which is what makes a stream-power
+// step of a few milliseconds possible. The surface itself is not changed (see fillDepressions for that).
+//
+// Stack: cells in an order where every cell comes after its receiver (outlet trees, depth first), built in
+// parallel over fixed groups of outlets ("chunks"); each chunk holds complete trees, so a pass over one
+// chunk touches no cell of another (consumers may process chunks in parallel and stay deterministic).
+//
+// Determinism: receivers are computed per cell; pits are gathered in row order; spanning-tree ties are
+// broken by cell index; chunks do not depend on the thread count. The result is bit-identical for any
+// number of threads.
+//
+// Memory: receiver + stack (8 bytes a cell) plus scratch kept in the graph (a basin label, 4 bytes a cell,
+// and lists proportional to the pit basins) so repeated calls allocate nothing.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/heightmap.hpp"
+#include "core/parallel.hpp"
+
+namespace orogen::erosion {
+
+struct FlowGraph {
+  int width = 0;
+  int height = 0;
+  std::vector<std::int32_t> receiver;    // receiver[i] == i: outlet (edge cell)
+  std::vector<std::int32_t> stack;       // every cell after its receiver (size width * height)
+  std::vector<std::int32_t> chunkStart;  // stack[chunkStart[k], chunkStart[k + 1]): complete outlet trees
+  int pitsResolved = 0;                  // interior local minima (incl. flat cells) rerouted by the last call
+
+  std::size_t size() const { return receiver.size(); }
+  int chunkCount() const { return chunkStart.empty() ? 0 : int(chunkStart.size()) - 1; }
+  // Distance from cell i to its receiver in units of the grid spacing: 1, sqrt 2, or 0 for an outlet.
+  double receiverDistance(std::int32_t i) const {
+    const std::int32_t d = receiver[std::size_t(i)] - i;
+    if (d == 0) return 0.0;
+    return (d == 1 || d == -1 || d == width || d == -width) ? 1.0 : 1.4142135623730951;
+  }
+
+  // Scratch reused between calls (not part of the result).
+  std::vector<std::int32_t> scratchLabel;  // 0 everywhere between calls
+  std::vector<std::vector<std::int32_t>> scratchChunks;
+};
+
+// Routes flow over `height` (only the values matter; spacing is uniform). Fills receiver, stack and
+// chunkStart. Returns Error::cancelled() if the runner was cancelled.
+Status routeFlow(const Heightmap& height, FlowGraph& graph, RowRunner& rows);
+// The same on a double-precision grid (row-major, width * height values), for solvers working in metres.
+Status routeFlow(std::span<const double> height, int width, int heightRows, FlowGraph& graph, RowRunner& rows);
+
+// Drainage area in cells (each cell counts itself): exact integers, so order-independent.
+void drainageCells(const FlowGraph& graph, std::vector<std::uint32_t>& cells, RowRunner& rows);
+// Drainage area in m^2 = cells upstream (self included) * cellAreaM2 (cellAreaM2 = spacing^2).
+void drainageArea(const FlowGraph& graph, double cellAreaM2, std::vector<double>& area, RowRunner& rows);
+
+// Priority-flood depression filling (Barnes, Lehman & Mulla 2014, Priority-Flood + epsilon): every interior
+// cell is raised to at least its spill level; with `epsilon` flats get the smallest float increments
+// (std::nextafter) so every cell has a strictly lower path to the edge. O(N log N), serial.
+Status fillDepressions(Heightmap& height, bool epsilon, RowRunner& rows);
+
+// Interior cells strictly lower than all 8 neighbours on the raw surface (edges excluded).
+std::size_t countPits(const Heightmap& height);
+
+}  // namespace orogen::erosion

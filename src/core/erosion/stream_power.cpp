@@ -1,0 +1,232 @@
+#include "core/erosion/stream_power.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace orogen::erosion {
+namespace {
+constexpr double kFillMetres = 1e-6;   // a filled cell sits this far above its receiver
+constexpr double kNewtonTol = 1e-6;    // metres
+constexpr std::size_t kLut = 4096;     // count^m tabulated below this many cells
+}  // namespace
+
+const std::vector<StreamPowerParamInfo>& streamPowerParamTable() {
+  static const std::vector<StreamPowerParamInfo> t = {
+      {"uplift", "m/yr", 0.0, 0.1, 5.0e-4, "Rock uplift rate U of every interior cell (edges are base level)"},
+      {"erodibility", "m^(1-2m)/yr", 0.0, 1.0e-2, 2.0e-5, "Stream-power coefficient K: higher cuts valleys faster"},
+      {"m", "-", 0.0, 2.0, 0.45, "Drainage-area exponent m (steady-state concavity is m/n)"},
+      {"n", "-", 0.5, 4.0, 1.0, "Slope exponent n (1 = linear, solved directly; else Newton iterations)"},
+      {"diffusivity", "m^2/yr", 0.0, 10.0, 2.0e-3, "Hillslope diffusivity D: rounds ridges and fills small pits"},
+      {"time_step", "yr", 1.0, 1.0e7, 2.0e4, "Implicit time step (incision is unconditionally stable)"},
+      {"duration", "yr", 0.0, 1.0e9, 2.0e6, "Simulated time; steps = ceil(duration / time_step)"},
+  };
+  return t;
+}
+
+Status validate(const StreamPowerParams& p) {
+  const double v[] = {p.upliftMetresPerYear, p.erodibility, p.m, p.n, p.diffusivity, p.timeStepYears, p.durationYears};
+  const auto& t = streamPowerParamTable();
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (!(v[i] >= t[i].min && v[i] <= t[i].max))
+      return Error::usage("value " + std::to_string(v[i]) + " is out of range (" + std::to_string(t[i].min) + " to " +
+                          std::to_string(t[i].max) + ")")
+          .forParameter(t[i].key);
+  return {};
+}
+
+StreamPowerSolver::StreamPowerSolver(const StreamPowerParams& params, int width, int height, double spacingMetres)
+    : p_(params), w_(width), hh_(height), dx_(spacingMetres) {
+  h_.assign(std::size_t(w_) * std::size_t(hh_), 0.0);
+  const double r = p_.diffusivity * p_.timeStepYears / (dx_ * dx_);
+  substeps_ = p_.diffusivity > 0.0 ? std::max(1, int(std::ceil(r / 0.2))) : 0;
+  powLut_.resize(kLut);
+  for (std::size_t c = 0; c < kLut; ++c) powLut_[c] = std::pow(double(c), p_.m);
+}
+
+Status StreamPowerSolver::step(RowRunner& rows) {
+  const double dt = p_.timeStepYears;
+  const double uplift = p_.upliftMetresPerYear * dt;
+  double* h = h_.data();
+  // Uplift first (interior only): routing sees the uplifted surface, as the incision does.
+  if (uplift != 0.0)
+    rows.forRows(hh_ - 2, [&](int y0, int y1) {
+      for (int y = y0 + 1; y < y1 + 1; ++y) {
+        double* r = h + std::size_t(y) * std::size_t(w_);
+        for (int x = 1; x < w_ - 1; ++x) r[x] += uplift;
+      }
+    });
+  if (rows.cancelled()) return Error::cancelled();
+  OROGEN_TRY(routeFlow(std::span<const double>(h_), w_, hh_, graph_, rows));
+
+  // Drainage area and incision per chunk (complete outlet trees).
+  cells_.resize(h_.size());
+  std::uint32_t* a = cells_.data();
+  const std::int32_t* rcv = graph_.receiver.data();
+  const std::int32_t* st = graph_.stack.data();
+  const double cellArea = dx_ * dx_;
+  const double kdtAm = p_.erodibility * dt * std::pow(cellArea, p_.m);  // K dt (cellArea)^m
+  const bool linear = p_.n == 1.0;
+  const double fOrth = kdtAm / std::pow(dx_, p_.n);
+  const double fDiag = kdtAm / std::pow(dx_ * std::sqrt(2.0), p_.n);
+  const double m = p_.m, nExp = p_.n;
+  const double* lut = powLut_.data();
+  const int w = w_;
+  rows.forRows(graph_.chunkCount(), [&](int c0, int c1) {
+    for (int c = c0; c < c1; ++c) {
+      const std::int32_t b = graph_.chunkStart[std::size_t(c)], e = graph_.chunkStart[std::size_t(c) + 1];
+      for (std::int32_t k = b; k < e; ++k) a[st[k]] = 1;
+      for (std::int32_t k = e - 1; k >= b; --k) {
+        const std::int32_t i = st[k];
+        if (rcv[i] != i) a[rcv[i]] += a[i];
+      }
+      if (p_.erodibility == 0.0) continue;
+      for (std::int32_t k = b; k < e; ++k) {
+        const std::int32_t i = st[k];
+        const std::int32_t r = rcv[i];
+        if (r == i) continue;
+        const double hr = h[r];
+        const double h0 = h[i];
+        if (h0 <= hr) {  // on a carved path inside a depression: fill
+          h[i] = hr + kFillMetres;
+          continue;
+        }
+        const std::int32_t d = r - i;
+        const bool orth = d == 1 || d == -1 || d == w || d == -w;
+        const std::uint32_t cnt = a[i];
+        const double am = cnt < kLut ? lut[cnt] : std::pow(double(cnt), m);
+        const double f = (orth ? fOrth : fDiag) * am;
+        if (linear) {
+          h[i] = (h0 + f * hr) / (1.0 + f);
+        } else {
+          const double d0 = h0 - hr;
+          double dk = d0;
+          for (int it = 0; it < 50; ++it) {
+            const double fd = f * std::pow(dk, nExp);
+            const double res = dk + fd - d0;
+            if (std::abs(res) <= kNewtonTol) break;
+            const double next = dk - res / (1.0 + nExp * fd / dk);
+            dk = next > 0.0 ? next : 0.5 * dk;
+          }
+          h[i] = hr + dk;
+        }
+      }
+    }
+  });
+  if (rows.cancelled()) return Error::cancelled();
+
+  // Hillslope diffusion: explicit FTCS substeps; edges stay at base level.
+  if (substeps_ > 0) {
+    tmp_.resize(h_.size());
+    const double r = p_.diffusivity * dt / double(substeps_) / (dx_ * dx_);
+    for (int s = 0; s < substeps_; ++s) {
+      const double* src = h_.data();
+      double* dst = tmp_.data();
+      rows.forRows(hh_, [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+          const std::size_t o = std::size_t(y) * std::size_t(w_);
+          if (y == 0 || y == hh_ - 1) {
+            std::copy(src + o, src + o + std::size_t(w_), dst + o);
+            continue;
+          }
+          dst[o] = src[o];
+          dst[o + std::size_t(w_) - 1] = src[o + std::size_t(w_) - 1];
+          for (std::size_t i = o + 1; i < o + std::size_t(w_) - 1; ++i) {
+            const double lap = src[i - 1] + src[i + 1] + src[i - std::size_t(w_)] + src[i + std::size_t(w_)] - 4.0 * src[i];
+            dst[i] = src[i] + r * lap;
+          }
+        }
+      });
+      if (rows.cancelled()) return Error::cancelled();
+      h_.swap(tmp_);
+    }
+  }
+  return {};
+}
+
+Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap& height, const StreamPowerMaps& maps,
+                                      RowRunner& rows) {
+  OROGEN_TRY(validate(params));
+  const int w = height.width(), hh = height.height();
+  if ((maps.flow && (maps.flow->width() != w || maps.flow->height() != hh)) ||
+      (maps.erosion && (maps.erosion->width() != w || maps.erosion->height() != hh)))
+    return Error("stream power: output maps must match the height map's size");
+  const double zScale = height.extent().maxHeightMetres;
+  if (!(zScale > 0.0)) return Error("stream power: the terrain's maximum height must be above 0 m");
+  const double dx = height.spacingMetres();
+  StreamPowerSolver solver(params, w, hh, dx);
+  std::vector<double>& hm = solver.metres();
+  const float* in = height.data().data();
+  rows.forRows(hh, [&](int y0, int y1) {
+    for (std::size_t i = std::size_t(y0) * std::size_t(w); i < std::size_t(y1) * std::size_t(w); ++i) hm[i] = double(in[i]) * zScale;
+  });
+  if (rows.cancelled()) return Error::cancelled();
+
+  StreamPowerReport rep;
+  rep.steps = params.durationYears > 0.0 ? int(std::ceil(params.durationYears / params.timeStepYears - 1e-9)) : 0;
+  rep.diffusionSubsteps = solver.diffusionSubsteps();
+  for (int s = 0; s < rep.steps; ++s) {
+    if (rows.cancelled()) return Error::cancelled();
+    OROGEN_TRY(solver.step(rows));
+    rows.report(float(s + 1) / float(rep.steps));
+  }
+  rep.years = double(rep.steps) * params.timeStepYears;
+  rep.pitsResolvedLastStep = solver.pitsResolvedLastStep();
+
+  // Outputs. Erosion: h_start + U t - h_end on interior cells.
+  const double upliftTotal = params.upliftMetresPerYear * rep.years;
+  std::vector<double> eroded;
+  if (maps.erosion) eroded.assign(hm.size(), 0.0);
+  std::vector<double> rowMax(std::size_t(hh), 0.0), rowSum(std::size_t(hh), 0.0);
+  rows.forRows(hh, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      double mx = 0.0, sum = 0.0;
+      for (int x = 0; x < w; ++x) {
+        const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+        const bool edge = x == 0 || y == 0 || x == w - 1 || y == hh - 1;
+        const double start = double(in[i]) * zScale;
+        sum += hm[i] - start;
+        if (maps.erosion && !edge) {
+          const double e = std::max(0.0, start + upliftTotal - hm[i]);
+          eroded[i] = e;
+          mx = std::max(mx, e);
+        }
+      }
+      rowMax[std::size_t(y)] = mx;
+      rowSum[std::size_t(y)] = sum;
+    }
+  });
+  if (rows.cancelled()) return Error::cancelled();
+  double total = 0.0;
+  for (int y = 0; y < hh; ++y) {  // fixed order
+    rep.maxErosionMetres = std::max(rep.maxErosionMetres, rowMax[std::size_t(y)]);
+    total += rowSum[std::size_t(y)];
+  }
+  rep.meanHeightChangeMetres = total / double(hm.size());
+  if (maps.erosion) {
+    const double inv = rep.maxErosionMetres > 0.0 ? 1.0 / rep.maxErosionMetres : 0.0;
+    float* out = maps.erosion->data().data();
+    rows.forRows(hh, [&](int y0, int y1) {
+      for (std::size_t i = std::size_t(y0) * std::size_t(w); i < std::size_t(y1) * std::size_t(w); ++i) out[i] = float(eroded[i] * inv);
+    });
+  }
+  if (maps.flow) {
+    FlowGraph g;
+    OROGEN_TRY(routeFlow(std::span<const double>(hm), w, hh, g, rows));
+    std::vector<std::uint32_t> cells;
+    drainageCells(g, cells, rows);
+    const double invLogN = 1.0 / std::log(double(hm.size()));
+    float* out = maps.flow->data().data();
+    rows.forRows(hh, [&](int y0, int y1) {
+      for (std::size_t i = std::size_t(y0) * std::size_t(w); i < std::size_t(y1) * std::size_t(w); ++i)
+        out[i] = float(std::log(double(cells[i])) * invLogN);
+    });
+  }
+  if (rows.cancelled()) return Error::cancelled();
+  // Serial so a cancel cannot leave `height` half written.
+  float* outH = height.data().data();
+  const double inv = 1.0 / zScale;
+  for (std::size_t i = 0; i < hm.size(); ++i) outH[i] = float(hm[i] * inv);
+  return rep;
+}
+
+}  // namespace orogen::erosion

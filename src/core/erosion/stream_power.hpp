@@ -1,0 +1,110 @@
+// Landscape evolution by detachment-limited stream power and hillslope diffusion:
+//
+//   dh/dt = U - K A^m S^n + D lap(h)
+//
+// Scheme (per time step dt): uplift every interior cell by U dt (the edges are base level and stay put);
+// route flow (flow_routing.hpp: D8, depressions carved through their passes); drainage area A in m^2;
+// incision solved implicitly in stack order, receivers first (Braun & Willett 2013, eq. 21-23):
+//   n == 1:  h_i = (h_i* + F h_r) / (1 + F),  F = K dt A_i^m / L_ir^n
+//   n != 1:  Newton iterations on d = h_i - h_r:  d + F d^n = h_i* - h_r  (|residual| < 1e-6 m)
+// where h_r is the receiver's new height and L_ir the distance to it. A cell whose receiver is not lower
+// (inside a depression on its carved path to the pass) is filled to just above it (h_r + 1e-6 m): lakes fill
+// (as with sediment) instead of persisting. Then linear diffusion D lap(h), explicit five-point FTCS in
+// ceil(D dt / (0.2 spacing^2)) substeps, so each substep satisfies D dt_sub / spacing^2 <= 0.2 (stable:
+// the limit is 0.25).
+//
+// Units: metres and years internally, in double precision (height * maxHeightMetres); the spacing is the
+// Heightmap's (sizeMetres / (width - 1)).
+//
+// Determinism: routing is deterministic (flow_routing.hpp); drainage area is an integer count; incision
+// runs per stack chunk (complete outlet trees, written only by their own task); diffusion writes each cell
+// from the previous substep. Bit-identical for any thread count.
+//
+// Memory beyond the in/out heightmap: about 22 bytes a cell (double heights, a double diffusion buffer
+// when D > 0, receivers, stack, drainage counts, basin labels), e.g. 23 MiB at 1025^2, 370 MiB at 4097^2.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/heightmap.hpp"
+#include "core/erosion/flow_routing.hpp"
+#include "core/parallel.hpp"
+
+namespace orogen::erosion {
+
+struct StreamPowerParams {
+  double upliftMetresPerYear = 5.0e-4;  // U
+  double erodibility = 2.0e-5;          // K, in m^(1-2m) / yr for n == 1
+  double m = 0.45;                      // area exponent
+  double n = 1.0;                       // slope exponent
+  double diffusivity = 2.0e-3;          // D, m^2 / yr
+  double timeStepYears = 2.0e4;
+  double durationYears = 2.0e6;         // steps = ceil(duration / timeStep)
+};
+
+// One row of the parameter table (for the node's ParamSpec): key, unit, range, default, help.
+struct StreamPowerParamInfo {
+  const char* key;
+  const char* unit;
+  double min;
+  double max;
+  double defaultValue;
+  const char* help;
+};
+const std::vector<StreamPowerParamInfo>& streamPowerParamTable();
+// Checks every value against the table; errors name the parameter (Error::usage, forParameter(key)).
+Status validate(const StreamPowerParams& p);
+
+// Optional extra outputs, sized like the height map (the caller allocates; nullptr = not wanted).
+struct StreamPowerMaps {
+  // Drainage area of the final surface, log-scaled to 0..1: log(A / cellArea) / log(width * height),
+  // i.e. 0 = a cell that drains only itself, 1 = the whole grid through one cell.
+  Heightmap* flow = nullptr;
+  // Material removed over the run, (h_start + U t - h_end) in metres, clamped at 0 and divided by its
+  // maximum over the map (0..1; all zero when nothing was eroded). Edges are 0.
+  Heightmap* erosion = nullptr;
+};
+
+struct StreamPowerReport {
+  int steps = 0;
+  double years = 0.0;
+  int diffusionSubsteps = 0;      // per step
+  double maxErosionMetres = 0.0;  // the maximum behind the erosion map
+  double meanHeightChangeMetres = 0.0;
+  int pitsResolvedLastStep = 0;
+};
+
+// Evolves `height` in place (normalised heights; extent() gives sizeMetres and maxHeightMetres). Reports
+// progress per step (rows.report(step / steps)); returns Error::cancelled() within one step (a forRows block
+// inside a step). `height` is unchanged when cancelled or invalid.
+Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap& height, const StreamPowerMaps& maps,
+                                      RowRunner& rows);
+
+// The pieces, for benchmarks and tests: state for repeated steps on one grid.
+class StreamPowerSolver {
+ public:
+  StreamPowerSolver(const StreamPowerParams& params, int width, int height, double spacingMetres);
+  StreamPowerSolver(const StreamPowerSolver&) = delete;
+  StreamPowerSolver& operator=(const StreamPowerSolver&) = delete;
+  std::vector<double>& metres() { return h_; }  // current heights in metres, row-major
+  // One time step: uplift, routing, drainage area, incision, diffusion.
+  Status step(RowRunner& rows);
+  const std::vector<std::uint32_t>& drainageCells() const { return cells_; }
+  int diffusionSubsteps() const { return substeps_; }
+  int pitsResolvedLastStep() const { return graph_.pitsResolved; }
+  const FlowGraph& graph() const { return graph_; }
+
+ private:
+  StreamPowerParams p_;
+  int w_, hh_;
+  double dx_;
+  int substeps_;
+  std::vector<double> h_, tmp_;
+  std::vector<std::uint32_t> cells_;
+  std::vector<double> powLut_;  // count^m for small counts
+  FlowGraph graph_;
+};
+
+}  // namespace orogen::erosion
