@@ -156,6 +156,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
   StreamPowerSolver solver(params, w, hh, dx);
   std::vector<double>& hm = solver.metres();
   const float* in = height.data().data();
+  rows.setStage(0.0f, 0.0f);  // set-up reports nothing
   rows.forRows(hh, [&](int y0, int y1) {
     for (std::size_t i = std::size_t(y0) * std::size_t(w); i < std::size_t(y1) * std::size_t(w); ++i) hm[i] = double(in[i]) * zScale;
   });
@@ -166,9 +167,12 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
   rep.diffusionSubsteps = solver.diffusionSubsteps();
   for (int s = 0; s < rep.steps; ++s) {
     if (rows.cancelled()) return Error::cancelled();
+    // The step's parallel passes report within its slice; the step's end reports (s + 1) / steps.
+    rows.setStage(float(s) / float(rep.steps), float(s + 1) / float(rep.steps));
     OROGEN_TRY(solver.step(rows));
     rows.report(float(s + 1) / float(rep.steps));
   }
+  rows.setStage(1.0f, 1.0f);  // the output passes below add nothing
   rep.years = double(rep.steps) * params.timeStepYears;
   rep.pitsResolvedLastStep = solver.pitsResolvedLastStep();
 

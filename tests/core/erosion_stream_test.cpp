@@ -1,0 +1,276 @@
+// Flow routing and stream-power physics (src/core/erosion). Small grids: this also runs under ASan+UBSan.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/erosion/flow_routing.hpp"
+#include "core/erosion/stream_power.hpp"
+#include "terrain_fixtures.hpp"
+
+namespace orogen::erosion {
+namespace {
+
+std::vector<std::int32_t> stackPositions(const FlowGraph& g) {
+  std::vector<std::int32_t> pos(g.size(), -1);
+  for (std::size_t k = 0; k < g.stack.size(); ++k) pos[std::size_t(g.stack[k])] = std::int32_t(k);
+  return pos;
+}
+
+bool isEdge(const FlowGraph& g, std::int32_t i) {
+  const int x = i % g.width, y = i / g.width;
+  return x == 0 || y == 0 || x == g.width - 1 || y == g.height - 1;
+}
+
+// Every cell appears once in the stack, after its receiver; outlets are exactly the edge cells.
+void expectValidGraph(const FlowGraph& g) {
+  const auto pos = stackPositions(g);
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    ASSERT_GE(pos[i], 0) << "cell " << i << " missing from the stack";
+    const std::int32_t r = g.receiver[i];
+    if (isEdge(g, std::int32_t(i))) {
+      ASSERT_EQ(r, std::int32_t(i));
+      continue;
+    }
+    ASSERT_NE(r, std::int32_t(i)) << "interior cell " << i << " is an outlet";
+    ASSERT_LE(std::abs(r % g.width - std::int32_t(i) % g.width), 1);
+    ASSERT_LE(std::abs(r / g.width - std::int32_t(i) / g.width), 1) << "receiver is not a neighbour";
+    ASSERT_LT(pos[std::size_t(r)], pos[i]) << "donor " << i << " before its receiver " << r;
+  }
+}
+
+TEST(FlowRouting, TiltedPlaneAreaIsUpslopeCellsInColumn) {
+  const int w = 33, h = 41;
+  Heightmap plane = fixtures::tiltedPlane(w, h);
+  RowRunner rows(2);
+  FlowGraph g;
+  ASSERT_TRUE(routeFlow(plane, g, rows));
+  expectValidGraph(g);
+  const double cellArea = std::pow(plane.spacingMetres(), 2);
+  std::vector<double> area;
+  drainageArea(g, cellArea, area, rows);
+  for (int y = 0; y < h - 1; ++y)
+    for (int x = 1; x < w - 1; ++x) {
+      // Interior cells drain north down their column; row 0 receives the whole column (rows 0..h-2).
+      const double cells = y == 0 ? double(h - 1) : double(h - 1 - y);
+      ASSERT_DOUBLE_EQ(area[std::size_t(y * w + x)], cells * cellArea) << x << "," << y;
+    }
+}
+
+TEST(FlowRouting, ConeAreaGrowsAsTheEnclosedDisc) {
+  const int n = 129;
+  Heightmap c = fixtures::cone(n);
+  RowRunner rows(2);
+  FlowGraph g;
+  ASSERT_TRUE(routeFlow(c, g, rows));
+  expectValidGraph(g);
+  std::vector<std::uint32_t> cells;
+  drainageCells(g, cells, rows);
+  const double ctr = 0.5 * (n - 1);
+  const auto radius = [&](std::int32_t i) { return std::hypot(i % n - ctr, i / n - ctr); };
+  for (double r0 : {8.0, 16.0, 32.0, 48.0}) {
+    // Flow leaving the disc of radius r0 (cells inside whose receiver is outside) carries exactly the
+    // cells inside: everything on a cone drains outwards.
+    double inside = 0.0, crossing = 0.0;
+    // Per cell on the rim: the analytic contributing area of an annulus sector, pi r0^2 / (2 pi r0) per
+    // cell of contour, i.e. r0 / 2 cells; D8 concentrates flow along 8 directions, so compare the mean.
+    double rimSum = 0.0;
+    int rimCount = 0;
+    for (std::int32_t i = 0; i < n * n; ++i) {
+      const double ri = radius(i);
+      if (ri < r0) {
+        inside += 1.0;
+        if (radius(g.receiver[std::size_t(i)]) >= r0) crossing += cells[std::size_t(i)];
+      }
+      if (ri >= r0 && ri < r0 + 1.0) {
+        rimSum += cells[std::size_t(i)];
+        ++rimCount;
+      }
+    }
+    EXPECT_DOUBLE_EQ(crossing, inside) << "r0 " << r0;
+    const double meanRim = rimSum / rimCount;
+    const double analytic = (M_PI * (r0 + 1.0) * (r0 + 1.0)) / rimCount;  // the disc through the rim, shared by its cells
+    EXPECT_NEAR(meanRim / analytic, 1.0, 0.25) << "r0 " << r0 << " mean rim area " << meanRim << " analytic " << analytic;
+  }
+}
+
+TEST(FlowRouting, OutletAreasSumToTheWholeGrid) {
+  Heightmap m = fixtures::noiseTerrain(129, 7);
+  RowRunner rows(2);
+  FlowGraph g;
+  ASSERT_TRUE(routeFlow(m, g, rows));
+  EXPECT_GT(g.pitsResolved, 0) << "a noise map has pits: the test should exercise the basin graph";
+  expectValidGraph(g);
+  const double cellArea = std::pow(m.spacingMetres(), 2);
+  std::vector<double> area;
+  drainageArea(g, cellArea, area, rows);
+  double outlets = 0.0;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (g.receiver[i] == std::int32_t(i)) outlets += area[i];
+  EXPECT_NEAR(outlets, double(g.size()) * cellArea, 1e-6 * double(g.size()) * cellArea);
+}
+
+TEST(FlowRouting, PitInABowlDrainsToTheEdge) {
+  const int n = 65;
+  Heightmap bowl(n, n);
+  const double c = 0.5 * (n - 1);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const double r = std::hypot(x - c, y - c) / c;
+      bowl.at(x, y) = float(0.5 + 0.3 * r * r);        // a bowl: lowest at the centre
+      if (r > 0.9) bowl.at(x, y) = float(0.2 + r * 0.1);  // a rim falling away to the edge
+    }
+  RowRunner rows(1);
+  FlowGraph g;
+  ASSERT_TRUE(routeFlow(bowl, g, rows));
+  EXPECT_GE(g.pitsResolved, 1);
+  expectValidGraph(g);
+  // The centre's path reaches an edge cell.
+  std::int32_t i = std::int32_t(c) * n + std::int32_t(c);
+  int steps = 0;
+  while (g.receiver[std::size_t(i)] != i && steps < n * n) {
+    i = g.receiver[std::size_t(i)];
+    ++steps;
+  }
+  EXPECT_TRUE(isEdge(g, i));
+  std::vector<std::uint32_t> cells;
+  drainageCells(g, cells, rows);
+  EXPECT_GT(cells[std::size_t(i)], std::uint32_t(n * n / 2)) << "the whole bowl drains out through one pass";
+}
+
+TEST(FlowRouting, FillLeavesNoPitsAndThreadsAgree) {
+  Heightmap m = fixtures::noiseTerrain(97, 3);
+  EXPECT_GT(countPits(m), 0u);
+  RowRunner rows(1);
+  Heightmap filled = m;
+  ASSERT_TRUE(fillDepressions(filled, true, rows));
+  EXPECT_EQ(countPits(filled), 0u);
+  for (std::size_t i = 0; i < m.sampleCount(); ++i) ASSERT_GE(filled.data()[i], m.data()[i]);
+  FlowGraph g1, g8;
+  RowRunner r8(8);
+  ASSERT_TRUE(routeFlow(m, g1, rows));
+  ASSERT_TRUE(routeFlow(m, g8, r8));
+  EXPECT_EQ(g1.receiver, g8.receiver);
+  EXPECT_EQ(g1.stack, g8.stack);
+}
+
+// Steady state of dh/dt = U - K A^m S^n: S = (U/K)^(1/n) A^(-m/n). Fit log S = a + b log A on the cells.
+struct Fit {
+  double slope = 0.0, intercept = 0.0;
+};
+Fit fitLine(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = double(x.size());
+  const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n, my = std::accumulate(y.begin(), y.end(), 0.0) / n;
+  double sxy = 0.0, sxx = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+  }
+  return {sxy / sxx, my - sxy / sxx * mx};
+}
+
+void expectSteadyState(double m, double nExp) {
+  StreamPowerParams p;
+  p.upliftMetresPerYear = 1e-3;
+  p.erodibility = nExp == 1.0 ? 2e-5 : 2e-7;
+  p.m = m;
+  p.n = nExp;
+  p.diffusivity = 0.0;
+  p.timeStepYears = 5e4;
+  const int n = 49;
+  Heightmap init = fixtures::noiseTerrain(n, 11, 3.0, 3, {4800.0, 100.0});
+  for (float& v : init.data()) v *= 0.01f;
+  StreamPowerSolver s(p, n, n, init.spacingMetres());
+  for (std::size_t i = 0; i < init.sampleCount(); ++i) s.metres()[i] = double(init.data()[i]) * 100.0;
+  RowRunner rows(2);
+  double change = 0.0;
+  for (int step = 0; step < 3000; ++step) {
+    const std::vector<double> before = s.metres();
+    ASSERT_TRUE(s.step(rows));
+    change = 0.0;
+    for (std::size_t i = 0; i < before.size(); ++i) change = std::max(change, std::abs(s.metres()[i] - before[i]));
+    if (change < 1e-9) break;
+  }
+  ASSERT_LT(change, 1e-6) << "not at steady state";
+  const FlowGraph& g = s.graph();
+  const double dx = init.spacingMetres();
+  std::vector<double> la, ls;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const std::int32_t r = g.receiver[i];
+    if (r == std::int32_t(i)) continue;
+    const double slope = (s.metres()[i] - s.metres()[std::size_t(r)]) / (g.receiverDistance(std::int32_t(i)) * dx);
+    ASSERT_GT(slope, 0.0);
+    la.push_back(std::log(double(s.drainageCells()[i]) * dx * dx));
+    ls.push_back(std::log(slope));
+  }
+  const Fit f = fitLine(la, ls);
+  EXPECT_NEAR(-f.slope, m / nExp, 0.1 * m / nExp) << "concavity";
+  const double prefactor = std::pow(p.upliftMetresPerYear / p.erodibility, 1.0 / nExp);
+  EXPECT_NEAR(std::exp(f.intercept) / prefactor, 1.0, 0.1) << "steepness (U/K)^(1/n)";
+}
+
+TEST(StreamPower, SteadyStateFollowsFlintsLawLinear) { expectSteadyState(0.5, 1.0); }
+TEST(StreamPower, SteadyStateFollowsFlintsLawNonLinear) { expectSteadyState(0.6, 1.5); }
+
+TEST(StreamPower, BitIdenticalForOneTwoEightThreads) {
+  StreamPowerParams p;
+  p.durationYears = 20 * p.timeStepYears;
+  p.diffusivity = 0.2;  // several diffusion substeps
+  const Heightmap init = fixtures::noiseTerrain(129, 5);
+  Heightmap ref;
+  Heightmap refFlow, refErosion;
+  for (int threads : {1, 2, 8}) {
+    Heightmap h = init, flow(129, 129), erosion(129, 129);
+    RowRunner rows(threads);
+    auto r = streamPower(p, h, {&flow, &erosion}, rows);
+    ASSERT_TRUE(r) << r.error().describe();
+    EXPECT_GT(r->diffusionSubsteps, 1);
+    if (threads == 1) {
+      ref = h;
+      refFlow = flow;
+      refErosion = erosion;
+      EXPECT_FALSE(h == init);
+    } else {
+      EXPECT_TRUE(h == ref) << threads << " threads";
+      EXPECT_TRUE(flow == refFlow) << threads << " threads";
+      EXPECT_TRUE(erosion == refErosion) << threads << " threads";
+    }
+  }
+  for (float v : refFlow.data()) ASSERT_TRUE(v >= 0.0f && v <= 1.0f);
+  for (float v : refErosion.data()) ASSERT_TRUE(v >= 0.0f && v <= 1.0f);
+  EXPECT_FLOAT_EQ(*std::max_element(refErosion.data().begin(), refErosion.data().end()), 1.0f);
+}
+
+TEST(StreamPower, CancelStopsWithinAStepAndLeavesTheMapAlone) {
+  StreamPowerParams p;
+  p.durationYears = 1000 * p.timeStepYears;
+  const Heightmap init = fixtures::noiseTerrain(65, 2);
+  Heightmap h = init;
+  CancelToken token;
+  RowRunner rows(2, &token);
+  float last = 0.0f;
+  rows.setProgress([&](float f) {
+    last = f;
+    if (f >= 0.003f) token.cancel();  // after 3 of 1000 steps
+  });
+  auto r = streamPower(p, h, {}, rows);
+  ASSERT_FALSE(r);
+  EXPECT_TRUE(r.error().isCancelled());
+  EXPECT_LT(last, 0.01f);
+  EXPECT_TRUE(h == init);
+}
+
+TEST(StreamPower, RejectsOutOfRangeParameters) {
+  StreamPowerParams p;
+  p.n = 9.0;
+  Heightmap h = fixtures::noiseTerrain(17, 1);
+  RowRunner rows(1);
+  auto r = streamPower(p, h, {}, rows);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().context().parameter, "n");
+  EXPECT_EQ(streamPowerParamTable().size(), 7u);
+}
+
+}  // namespace
+}  // namespace orogen::erosion
