@@ -16,8 +16,10 @@ constexpr int kChunks = 64;  // fixed: the stack layout must not depend on the t
 constexpr int kDx[8] = {0, 0, -1, 1, -1, 1, -1, 1};
 constexpr int kDy[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
 
+// Also counts, per row, the interior cells left without a lower neighbour (pits and flats).
 template <class T>
-void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, RowRunner& rows) {
+void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, std::vector<std::int32_t>& rowPits, RowRunner& rows) {
+  rowPits.assign(std::size_t(hh), 0);
   std::int32_t off[8];
   for (int k = 0; k < 8; ++k) off[k] = kDy[k] * w + kDx[k];
   rows.forRows(hh, [&](int y0, int y1) {
@@ -29,6 +31,7 @@ void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, RowRunner& r
       }
       rcv[rowBase] = rowBase;
       rcv[rowBase + w - 1] = rowBase + w - 1;
+      std::int32_t pits = 0;
       for (int x = 1; x < w - 1; ++x) {
         const std::int32_t i = rowBase + x;
         const double hi = double(h[i]);
@@ -49,38 +52,42 @@ void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, RowRunner& r
           }
         }
         rcv[i] = r;
+        pits += r == i ? 1 : 0;
       }
+      rowPits[std::size_t(y)] = pits;
     }
   });
 }
 
-// Depth-first from `root`, appending every cell of its tree to `out` (receivers before donors).
+// Depth-first from `root`, appending every cell of its tree to `out` (receivers before donors). Only the
+// root may be an edge cell: edge cells are outlets, never donors, so every other cell has 8 neighbours.
 inline void appendTree(std::int32_t root, int w, int hh, const std::int32_t* rcv, std::vector<std::int32_t>& out,
                        std::vector<std::int32_t>& todo) {
   out.push_back(root);
   todo.clear();
-  todo.push_back(root);
+  const int rx = root % w, ry = root / w;
+  if (rx > 0 && ry > 0 && rx < w - 1 && ry < hh - 1) {
+    todo.push_back(root);
+  } else {
+    for (int k = 0; k < 8; ++k) {
+      const int nx = rx + kDx[k], ny = ry + kDy[k];
+      if (nx <= 0 || ny <= 0 || nx >= w - 1 || ny >= hh - 1) continue;
+      const std::int32_t n = ny * w + nx;
+      if (rcv[n] == root) {
+        out.push_back(n);
+        todo.push_back(n);
+      }
+    }
+  }
+  const std::int32_t off[8] = {-w, w, -1, 1, -w - 1, -w + 1, w - 1, w + 1};
   while (!todo.empty()) {
     const std::int32_t c = todo.back();
     todo.pop_back();
-    const int x = c % w, y = c / w;
-    if (x > 0 && y > 0 && x < w - 1 && y < hh - 1) {
-      for (int k = 0; k < 8; ++k) {
-        const std::int32_t n = c + kDy[k] * w + kDx[k];
-        if (rcv[n] == c && n != c) {
-          out.push_back(n);
-          todo.push_back(n);
-        }
-      }
-    } else {
-      for (int k = 0; k < 8; ++k) {
-        const int nx = x + kDx[k], ny = y + kDy[k];
-        if (nx <= 0 || ny <= 0 || nx >= w - 1 || ny >= hh - 1) continue;  // edge cells are never donors
-        const std::int32_t n = ny * w + nx;
-        if (rcv[n] == c) {
-          out.push_back(n);
-          todo.push_back(n);
-        }
+    for (int k = 0; k < 8; ++k) {
+      const std::int32_t n = c + off[k];
+      if (rcv[n] == c && n != c) {
+        out.push_back(n);
+        todo.push_back(n);
       }
     }
   }
@@ -94,11 +101,11 @@ struct Link {
 
 // Basin graph + MST + carving (Cordonnier et al. 2019). Changes receivers so every cell reaches an edge.
 template <class T>
-int resolvePits(const T* h, int w, int hh, FlowGraph& g) {
+int resolvePits(const T* h, int w, int hh, const std::vector<std::int32_t>& rowPits, FlowGraph& g) {
   std::int32_t* rcv = g.receiver.data();
   std::vector<std::int32_t> pits;
   for (int y = 1; y < hh - 1; ++y)
-    for (int x = 1; x < w - 1; ++x) {
+    for (int x = 1; x < w - 1 && rowPits[std::size_t(y)] > 0; ++x) {
       const std::int32_t i = y * w + x;
       if (rcv[i] == i) pits.push_back(i);
     }
@@ -120,9 +127,8 @@ int resolvePits(const T* h, int w, int hh, FlowGraph& g) {
   std::vector<Link> links;
   for (std::int32_t c : cells) {
     const std::int32_t lc = label[std::size_t(c)];
-    const int x = c % w, y = c / w;
     for (int k = 0; k < 8; ++k) {
-      const std::int32_t n = (y + kDy[k]) * w + (x + kDx[k]);  // interior cell: all neighbours exist
+      const std::int32_t n = c + kDy[k] * w + kDx[k];  // interior cell: all neighbours exist
       const std::int32_t ln = label[std::size_t(n)];
       if (ln == lc || (ln != 0 && ln < lc)) continue;
       links.push_back({std::max(double(h[c]), double(h[n])), lc, ln, c, n});
@@ -202,9 +208,10 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
   g.receiver.resize(n);
   g.stack.resize(n);
   if (g.scratchLabel.size() != n) g.scratchLabel.assign(n, 0);
-  computeReceivers(h, w, hh, g.receiver.data(), rows);
+  std::vector<std::int32_t> rowPits;
+  computeReceivers(h, w, hh, g.receiver.data(), rowPits, rows);
   if (rows.cancelled()) return Error::cancelled();
-  g.pitsResolved = resolvePits(h, w, hh, g);
+  g.pitsResolved = resolvePits(h, w, hh, rowPits, g);
   if (rows.cancelled()) return Error::cancelled();
 
   // Outlets in a fixed order: row 0, last row, then the west and east columns of the rows between.

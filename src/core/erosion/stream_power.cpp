@@ -16,7 +16,7 @@ const std::vector<StreamPowerParamInfo>& streamPowerParamTable() {
       {"erodibility", "m^(1-2m)/yr", 0.0, 1.0e-2, 2.0e-5, "Stream-power coefficient K: higher cuts valleys faster"},
       {"m", "-", 0.0, 2.0, 0.45, "Drainage-area exponent m (steady-state concavity is m/n)"},
       {"n", "-", 0.5, 4.0, 1.0, "Slope exponent n (1 = linear, solved directly; else Newton iterations)"},
-      {"diffusivity", "m^2/yr", 0.0, 10.0, 2.0e-3, "Hillslope diffusivity D: rounds ridges and fills small pits"},
+      {"diffusivity", "m^2/yr", 0.0, 10.0, 1.0e-3, "Hillslope diffusivity D: rounds ridges and fills small pits"},
       {"time_step", "yr", 1.0, 1.0e7, 2.0e4, "Implicit time step (incision is unconditionally stable)"},
       {"duration", "yr", 0.0, 1.0e9, 2.0e6, "Simulated time; steps = ceil(duration / time_step)"},
   };
@@ -38,7 +38,7 @@ StreamPowerSolver::StreamPowerSolver(const StreamPowerParams& params, int width,
     : p_(params), w_(width), hh_(height), dx_(spacingMetres) {
   h_.assign(std::size_t(w_) * std::size_t(hh_), 0.0);
   const double r = p_.diffusivity * p_.timeStepYears / (dx_ * dx_);
-  substeps_ = p_.diffusivity > 0.0 ? std::max(1, int(std::ceil(r / 0.2))) : 0;
+  substeps_ = p_.diffusivity > 0.0 ? std::max(1, int(std::ceil(r / 0.25 - 1e-12))) : 0;
   powLut_.resize(kLut);
   for (std::size_t c = 0; c < kLut; ++c) powLut_[c] = std::pow(double(c), p_.m);
 }
@@ -58,7 +58,36 @@ Status StreamPowerSolver::step(RowRunner& rows) {
   if (rows.cancelled()) return Error::cancelled();
   OROGEN_TRY(routeFlow(std::span<const double>(h_), w_, hh_, graph_, rows));
 
+  // Hillslope diffusion: explicit FTCS substeps; edges stay at base level. Diffusion runs between routing
+  // and incision (operator splitting with the routing of the step's start): the incision pass then fills
+  // any pit the diffusion made (the fill rule), so the next step's routing starts without pits.
+  if (substeps_ > 0) {
+    tmp_.resize(h_.size());
+    const double r = p_.diffusivity * dt / double(substeps_) / (dx_ * dx_);
+    for (int s = 0; s < substeps_; ++s) {
+      const double* src = h_.data();
+      double* dst = tmp_.data();
+      rows.forRows(hh_, [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+          const std::size_t o = std::size_t(y) * std::size_t(w_);
+          if (y == 0 || y == hh_ - 1) {
+            std::copy(src + o, src + o + std::size_t(w_), dst + o);
+            continue;
+          }
+          dst[o] = src[o];
+          dst[o + std::size_t(w_) - 1] = src[o + std::size_t(w_) - 1];
+          for (std::size_t i = o + 1; i < o + std::size_t(w_) - 1; ++i) {
+            const double lap = src[i - 1] + src[i + 1] + src[i - std::size_t(w_)] + src[i + std::size_t(w_)] - 4.0 * src[i];
+            dst[i] = src[i] + r * lap;
+          }
+        }
+      });
+      if (rows.cancelled()) return Error::cancelled();
+      h_.swap(tmp_);
+    }
+  }
   // Drainage area and incision per chunk (complete outlet trees).
+  h = h_.data();  // diffusion swapped the buffers
   cells_.resize(h_.size());
   std::uint32_t* a = cells_.data();
   const std::int32_t* rcv = graph_.receiver.data();
@@ -114,32 +143,6 @@ Status StreamPowerSolver::step(RowRunner& rows) {
   });
   if (rows.cancelled()) return Error::cancelled();
 
-  // Hillslope diffusion: explicit FTCS substeps; edges stay at base level.
-  if (substeps_ > 0) {
-    tmp_.resize(h_.size());
-    const double r = p_.diffusivity * dt / double(substeps_) / (dx_ * dx_);
-    for (int s = 0; s < substeps_; ++s) {
-      const double* src = h_.data();
-      double* dst = tmp_.data();
-      rows.forRows(hh_, [&](int y0, int y1) {
-        for (int y = y0; y < y1; ++y) {
-          const std::size_t o = std::size_t(y) * std::size_t(w_);
-          if (y == 0 || y == hh_ - 1) {
-            std::copy(src + o, src + o + std::size_t(w_), dst + o);
-            continue;
-          }
-          dst[o] = src[o];
-          dst[o + std::size_t(w_) - 1] = src[o + std::size_t(w_) - 1];
-          for (std::size_t i = o + 1; i < o + std::size_t(w_) - 1; ++i) {
-            const double lap = src[i - 1] + src[i + 1] + src[i - std::size_t(w_)] + src[i + std::size_t(w_)] - 4.0 * src[i];
-            dst[i] = src[i] + r * lap;
-          }
-        }
-      });
-      if (rows.cancelled()) return Error::cancelled();
-      h_.swap(tmp_);
-    }
-  }
   return {};
 }
 

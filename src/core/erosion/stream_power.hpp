@@ -9,9 +9,10 @@
 //   n != 1:  Newton iterations on d = h_i - h_r:  d + F d^n = h_i* - h_r  (|residual| < 1e-6 m)
 // where h_r is the receiver's new height and L_ir the distance to it. A cell whose receiver is not lower
 // (inside a depression on its carved path to the pass) is filled to just above it (h_r + 1e-6 m): lakes fill
-// (as with sediment) instead of persisting. Then linear diffusion D lap(h), explicit five-point FTCS in
-// ceil(D dt / (0.2 spacing^2)) substeps, so each substep satisfies D dt_sub / spacing^2 <= 0.2 (stable:
-// the limit is 0.25).
+// (as with sediment) instead of persisting. Linear diffusion D lap(h) runs after routing and before
+// incision (so incision fills the pits diffusion makes, and routing never meets more than a few): explicit
+// five-point FTCS in ceil(D dt / (0.25 spacing^2)) substeps, so each substep satisfies
+// D dt_sub / spacing^2 <= 0.25, the FTCS stability limit in 2-D.
 //
 // Units: metres and years internally, in double precision (height * maxHeightMetres); the spacing is the
 // Heightmap's (sizeMetres / (width - 1)).
@@ -39,7 +40,7 @@ struct StreamPowerParams {
   double erodibility = 2.0e-5;          // K, in m^(1-2m) / yr for n == 1
   double m = 0.45;                      // area exponent
   double n = 1.0;                       // slope exponent
-  double diffusivity = 2.0e-3;          // D, m^2 / yr
+  double diffusivity = 1.0e-3;          // D, m^2 / yr
   double timeStepYears = 2.0e4;
   double durationYears = 2.0e6;         // steps = ceil(duration / timeStep)
 };

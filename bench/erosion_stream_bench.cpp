@@ -1,0 +1,65 @@
+// Stream-power erosion and flow routing (src/core/erosion). Run (Release):
+//   ./build/bench/erosion_stream_bench --benchmark_filter='StreamPower|FlowRouting' --benchmark_repetitions=5
+//       --benchmark_report_aggregates_only=true
+// BM_StreamPowerStep/SIZE/THREADS: one implicit step (uplift, routing with pits, drainage area, incision,
+// diffusion) on a 10 km x 2000 m noise terrain, 20 steps in (rivers formed), default parameters.
+// BM_StreamPowerBaselineStep/SIZE: the serial double-precision fastscapelib port (stream_power_baseline.hpp).
+#include <benchmark/benchmark.h>
+
+#include "../tests/core/terrain_fixtures.hpp"
+#include "core/erosion/flow_routing.hpp"
+#include "core/erosion/stream_power.hpp"
+#include "stream_power_baseline.hpp"
+
+namespace {
+using namespace orogen;
+
+Heightmap terrain(int size) { return fixtures::noiseTerrain(size, 1, 4.0, 8); }
+
+void BM_StreamPowerStep(benchmark::State& state) {
+  const int size = int(state.range(0));
+  RowRunner rows(int(state.range(1)));
+  const Heightmap init = terrain(size);
+  erosion::StreamPowerParams p;
+  erosion::StreamPowerSolver s(p, size, size, init.spacingMetres());
+  for (std::size_t i = 0; i < init.sampleCount(); ++i) s.metres()[i] = double(init.data()[i]) * init.extent().maxHeightMetres;
+  for (int k = 0; k < 20; ++k) (void)s.step(rows);
+  for (auto _ : state) {
+    auto st = s.step(rows);
+    benchmark::DoNotOptimize(st);
+  }
+  state.counters["pits"] = s.pitsResolvedLastStep();
+  state.counters["substeps"] = s.diffusionSubsteps();
+}
+BENCHMARK(BM_StreamPowerStep)->Args({1025, 1})->Args({1025, 2})->Args({4097, 1})->Args({4097, 2})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_StreamPowerBaselineStep(benchmark::State& state) {
+  const int size = int(state.range(0));
+  const Heightmap init = terrain(size);
+  erosion::StreamPowerParams p;
+  bench::FastscapeBaseline b(size, size, init.spacingMetres(), p.erodibility, p.m, p.n, p.upliftMetresPerYear);
+  // Start from the filled surface (the baseline resolves no pits).
+  Heightmap filled = init;
+  RowRunner rows(1);
+  (void)erosion::fillDepressions(filled, true, rows);
+  for (std::size_t i = 0; i < init.sampleCount(); ++i) b.elevation[i] = double(filled.data()[i]) * init.extent().maxHeightMetres;
+  for (int k = 0; k < 3; ++k) b.step(p.timeStepYears);
+  for (auto _ : state) b.step(p.timeStepYears);
+}
+BENCHMARK(BM_StreamPowerBaselineStep)->Arg(1025)->Arg(4097)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_FlowRouting(benchmark::State& state) {
+  const int size = int(state.range(0));
+  RowRunner rows(int(state.range(1)));
+  const Heightmap m = terrain(size);
+  erosion::FlowGraph g;
+  for (auto _ : state) {
+    auto st = erosion::routeFlow(m, g, rows);
+    benchmark::DoNotOptimize(st);
+  }
+  state.counters["pits"] = g.pitsResolved;
+}
+BENCHMARK(BM_FlowRouting)->Args({1025, 1})->Args({1025, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
