@@ -1,4 +1,4 @@
-// The orogen command line: `orogen [PROJECT] | generate | render`, parsed with CLI11.
+// The orogen command line: `orogen [PROJECT] | generate | render | analyze`, parsed with CLI11.
 //
 // Exit codes: 0 ok, 1 runtime error, 2 bad usage. A user error is one line on stderr:
 // "error: WHAT: what is allowed".

@@ -93,6 +93,41 @@ inline void appendTree(std::int32_t root, int w, int hh, const std::int32_t* rcv
   }
 }
 
+// As appendTree, reading donors from a bit mask per cell (bit k: neighbour k drains here).
+inline void appendTreeMasked(std::int32_t root, int w, const std::uint8_t* donors, std::vector<std::int32_t>& out,
+                             std::vector<std::int32_t>& todo) {
+  const std::int32_t off[8] = {-w, w, -1, 1, -w - 1, -w + 1, w - 1, w + 1};
+  out.push_back(root);
+  todo.clear();
+  todo.push_back(root);
+  while (!todo.empty()) {
+    const std::int32_t c = todo.back();
+    todo.pop_back();
+    for (unsigned m = donors[c]; m != 0; m &= m - 1) {
+      const std::int32_t n = c + off[__builtin_ctz(m)];
+      out.push_back(n);
+      todo.push_back(n);
+    }
+  }
+}
+
+// donors[c] bit k set when neighbour k of c has c as its receiver (edge cells are never donors).
+void computeDonorMasks(const std::int32_t* rcv, int w, int hh, std::uint8_t* donors, RowRunner& rows) {
+  rows.forRows(hh, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < w; ++x) {
+        const std::int32_t c = y * w + x;
+        unsigned m = 0;
+        for (int k = 0; k < 8; ++k) {
+          const int nx = x + kDx[k], ny = y + kDy[k];
+          if (nx <= 0 || ny <= 0 || nx >= w - 1 || ny >= hh - 1) continue;
+          m |= unsigned(rcv[ny * w + nx] == c) << k;
+        }
+        donors[c] = std::uint8_t(m);
+      }
+  });
+}
+
 struct Link {
   double weight;
   std::int32_t a, b;  // basin labels (0 = the outlets)
@@ -226,6 +261,10 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
   const int chunks = std::min<int>(kChunks, int(roots.size()));
   g.scratchChunks.resize(std::size_t(chunks));
   const std::int32_t* rcv = g.receiver.data();
+  g.scratchDonors.resize(n);
+  computeDonorMasks(rcv, w, hh, g.scratchDonors.data(), rows);
+  if (rows.cancelled()) return Error::cancelled();
+  const std::uint8_t* donors = g.scratchDonors.data();
   rows.forRows(chunks, [&](int c0, int c1) {
     std::vector<std::int32_t> todo;
     for (int c = c0; c < c1; ++c) {
@@ -233,7 +272,7 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
       out.clear();
       const std::size_t r0 = roots.size() * std::size_t(c) / std::size_t(chunks);
       const std::size_t r1 = roots.size() * std::size_t(c + 1) / std::size_t(chunks);
-      for (std::size_t r = r0; r < r1; ++r) appendTree(roots[r], w, hh, rcv, out, todo);
+      for (std::size_t r = r0; r < r1; ++r) appendTreeMasked(roots[r], w, donors, out, todo);
     }
   });
   if (rows.cancelled()) return Error::cancelled();

@@ -23,7 +23,8 @@
 // broken by cell index; chunks do not depend on the thread count. The result is bit-identical for any
 // number of threads.
 //
-// Memory: receiver + stack (8 bytes a cell) plus scratch kept in the graph (a basin label, 4 bytes a cell,
+// Memory: receiver + stack (8 bytes a cell) plus scratch kept in the graph (a basin label and a donor
+// mask, 5 bytes a cell, a second copy of the stack in chunks, 4 bytes a cell,
 // and lists proportional to the pit basins) so repeated calls allocate nothing.
 #pragma once
 
@@ -56,6 +57,7 @@ struct FlowGraph {
 
   // Scratch reused between calls (not part of the result).
   std::vector<std::int32_t> scratchLabel;  // 0 everywhere between calls
+  std::vector<std::uint8_t> scratchDonors; // bit k: neighbour k drains into the cell
   std::vector<std::vector<std::int32_t>> scratchChunks;
 };
 
