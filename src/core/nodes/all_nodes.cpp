@@ -42,6 +42,9 @@ std::vector<const NodeType*> allNodeTypes() {
       &voronoiNode(),
       &warpNode(),
       &imageNode(),
+      &hydraulicNode(),
+      &thermalNode(),
+      &streamPowerNode(),
   };
 }
 

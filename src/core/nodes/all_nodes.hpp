@@ -49,6 +49,10 @@ const NodeType& voronoiNode();
 const NodeType& warpNode();
 // import (issue 4): a heightmap file, decoded by the loader src/io registers
 const NodeType& imageNode();
+// Erosion (erosion_nodes.cpp): filters with extra output ports (flow, erosion, deposition, talus).
+const NodeType& hydraulicNode();
+const NodeType& thermalNode();
+const NodeType& streamPowerNode();
 
 std::vector<const NodeType*> allNodeTypes();
 

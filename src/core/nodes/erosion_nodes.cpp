@@ -1,0 +1,225 @@
+// Erosion nodes: thin wrappers that map a node's parameters onto the algorithms in core/erosion/ and its
+// output ports onto their optional maps. Each is a filter: it erodes its input (copied into the height
+// port first); a mask limits where the result applies, as for any node.
+#include <algorithm>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/erosion/hydraulic.hpp"
+#include "core/erosion/stream_power.hpp"
+#include "core/erosion/thermal.hpp"
+#include "core/node.hpp"
+#include "core/nodes/all_nodes.hpp"
+
+namespace orogen::nodes {
+namespace {
+
+// A parameter whose range, default and help come from an algorithm's table (erosion::ErosionParamInfo).
+struct Field {
+  std::string_view key, label;
+  int info;  // index into the algorithm's table
+  ParamType type = ParamType::Float;
+};
+
+std::vector<ParamSpec> specsFrom(std::span<const Field> fields, std::span<const erosion::ErosionParamInfo> info) {
+  std::vector<ParamSpec> out;
+  for (const Field& f : fields) {
+    const erosion::ErosionParamInfo& i = info[std::size_t(f.info)];
+    ParamSpec s = floatParam(f.key, f.label, i.min, i.max, i.def, i.unit, i.help);
+    s.type = f.type;
+    out.push_back(s);
+  }
+  return out;
+}
+
+void copyInput(const NodeRunContext& ctx, Heightmap& out) {
+  const Heightmap& in = *ctx.input;
+  ctx.rows.forRows(out.height(), [&](int y0, int y1) {
+    std::copy(in.row(y0), in.row(y0) + std::size_t(y1 - y0) * std::size_t(out.width()), out.row(y0));
+  });
+}
+
+// ---- hydraulic (droplets)
+
+constexpr std::array<Field, 12> kHydraulicFields{{
+    {"droplets", "Droplets", 0},
+    {"radius", "Erosion radius", 1},
+    {"inertia", "Inertia", 2},
+    {"capacity", "Sediment capacity", 3},
+    {"min_capacity", "Minimum capacity", 4},
+    {"erode_speed", "Erode speed", 5},
+    {"deposit_speed", "Deposit speed", 6},
+    {"evaporation", "Evaporation", 7},
+    {"gravity", "Gravity", 8},
+    {"lifetime", "Lifetime", 9},
+    {"initial_water", "Initial water", 10},
+    {"initial_speed", "Initial speed", 11},
+}};
+
+constexpr std::array<PortSpec, 3> kHydraulicPorts{{
+    {"flow", "Flow", "0..1: where water ran (log of the droplets' water passing each sample, over its maximum)"},
+    {"erosion", "Erosion", "0..1: material removed (over its maximum)"},
+    {"deposition", "Deposition", "0..1: material laid down (over its maximum)"},
+}};
+
+class HydraulicNode final : public NodeType {
+ public:
+  HydraulicNode() {
+    params_ = specsFrom(kHydraulicFields, erosion::kHydraulicParamInfo);
+    params_.push_back(seedParam());
+  }
+  std::string_view type() const override { return "hydraulic"; }
+  std::string_view label() const override { return "Hydraulic erosion"; }
+  std::string_view help() const override {
+    return "Droplets run downhill, picking up sediment and laying it down: gullies, channels, fans";
+  }
+  NodeCategory category() const override { return NodeCategory::Filter; }
+  std::span<const ParamSpec> ownParams() const override { return params_; }
+  std::span<const PortSpec> ownOutputs() const override { return kHydraulicPorts; }
+  std::string_view notes() const override {
+    return "The droplet model of Beyer (2015), in world units: the droplet count is a density (per km²), the "
+           "brush radius and the lifetime are in metres and the per-step rates refer to 10 m of path, so a 513² "
+           "preview and a 2049² final look alike. Droplets run in fixed batches and spatial tiles (never in thread "
+           "order): bit-identical for any thread count. See docs/erosion.md.";
+  }
+
+  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> out) const override {
+    const ParamSet& p = ctx.params;
+    erosion::HydraulicParams hp;
+    hp.dropletsPerKm2 = p.get("droplets");
+    hp.radiusMetres = p.get("radius");
+    hp.inertia = p.get("inertia");
+    hp.capacity = p.get("capacity");
+    hp.minCapacity = p.get("min_capacity");
+    hp.erodeSpeed = p.get("erode_speed");
+    hp.depositSpeed = p.get("deposit_speed");
+    hp.evaporation = p.get("evaporation");
+    hp.gravity = p.get("gravity");
+    hp.maxLifetime = p.get("lifetime");
+    hp.initialWater = p.get("initial_water");
+    hp.initialSpeed = p.get("initial_speed");
+    hp.seed = ctx.seed & 0xffffffffu;  // the node seed mixed with the terrain seed (the algorithm takes 32 bits)
+    copyInput(ctx, *out[0]);
+    auto r = erosion::hydraulic(hp, *out[0], {out[1], out[2], out[3]}, ctx.rows);
+    if (!r) return std::move(r).error();
+    return {};
+  }
+
+ private:
+  std::vector<ParamSpec> params_;
+};
+
+// ---- thermal (talus)
+
+constexpr std::array<Field, 3> kThermalFields{{
+    {"talus", "Talus angle", 0},
+    {"iterations", "Iterations", 1, ParamType::Int},
+    {"strength", "Strength", 2},
+}};
+
+constexpr std::array<PortSpec, 1> kThermalPorts{{
+    {"talus", "Talus", "0..1: where material came to rest (over its maximum): scree at the foot of slopes"},
+}};
+
+class ThermalNode final : public NodeType {
+ public:
+  ThermalNode() : params_(specsFrom(kThermalFields, erosion::kThermalParamInfo)) {}
+  std::string_view type() const override { return "thermal"; }
+  std::string_view label() const override { return "Thermal erosion"; }
+  std::string_view help() const override {
+    return "Material slides down where the slope is steeper than the talus angle: scree slopes, softened cliffs";
+  }
+  NodeCategory category() const override { return NodeCategory::Filter; }
+  std::span<const ParamSpec> ownParams() const override { return params_; }
+  std::span<const PortSpec> ownOutputs() const override { return kThermalPorts; }
+  std::string_view notes() const override {
+    return "Slopes are measured in metres per metre, so the talus angle is a true angle at every resolution. "
+           "Jacobi iterations (each sample gathers from a frozen copy): bit-identical for any thread count; "
+           "the edges are closed and the volume is conserved. See docs/erosion.md.";
+  }
+
+  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> out) const override {
+    erosion::ThermalParams tp;
+    tp.talusDegrees = ctx.params.get("talus");
+    tp.iterations = ctx.params.getInt("iterations");
+    tp.strength = ctx.params.get("strength");
+    copyInput(ctx, *out[0]);
+    auto r = erosion::thermal(tp, *out[0], out[1], ctx.rows);
+    if (!r) return std::move(r).error();
+    return {};
+  }
+
+ private:
+  std::vector<ParamSpec> params_;
+};
+
+// ---- stream power (fluvial landscape evolution)
+
+constexpr std::array<PortSpec, 2> kStreamPowerPorts{{
+    {"flow", "Flow", "0..1: drainage area, log(A / cell area) / log(cells): the river network"},
+    {"erosion", "Erosion", "0..1: material removed over the run (over its maximum)"},
+}};
+
+class StreamPowerNode final : public NodeType {
+ public:
+  StreamPowerNode() {
+    const std::array<std::string_view, 7> labels{"Uplift", "Erodibility K", "Area exponent m", "Slope exponent n",
+                                                 "Diffusivity", "Time step", "Duration"};
+    const auto& table = erosion::streamPowerParamTable();
+    for (std::size_t i = 0; i < table.size(); ++i) {
+      const auto& t = table[i];
+      params_.push_back(floatParam(t.key, labels[i], t.min, t.max, t.defaultValue, t.unit, t.help));
+    }
+  }
+  std::string_view type() const override { return "stream-power"; }
+  std::string_view label() const override { return "Stream-power erosion"; }
+  std::string_view help() const override {
+    return "Landscape evolution: uplift, rivers cutting by the stream-power law and hillslope diffusion (dendritic "
+           "valleys)";
+  }
+  NodeCategory category() const override { return NodeCategory::Filter; }
+  std::span<const ParamSpec> ownParams() const override { return params_; }
+  std::span<const PortSpec> ownOutputs() const override { return kStreamPowerPorts; }
+  std::string_view notes() const override {
+    return "dh/dt = U − K·A^m·S^n + D·∇²h, solved with the implicit O(n) scheme of Braun & Willett (2013) on D8 "
+           "steepest-descent flow with depressions carved through their passes; the terrain's edges are base "
+           "level. Heights in metres, times in years. See docs/erosion.md.";
+  }
+
+  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> out) const override {
+    const ParamSet& p = ctx.params;
+    erosion::StreamPowerParams sp;
+    sp.upliftMetresPerYear = p.get("uplift");
+    sp.erodibility = p.get("erodibility");
+    sp.m = p.get("m");
+    sp.n = p.get("n");
+    sp.diffusivity = p.get("diffusivity");
+    sp.timeStepYears = p.get("time_step");
+    sp.durationYears = p.get("duration");
+    copyInput(ctx, *out[0]);
+    auto r = erosion::streamPower(sp, *out[0], {out[1], out[2]}, ctx.rows);
+    if (!r) return std::move(r).error();
+    return {};
+  }
+
+ private:
+  std::vector<ParamSpec> params_;
+};
+
+}  // namespace
+
+const NodeType& hydraulicNode() {
+  static const HydraulicNode node;
+  return node;
+}
+const NodeType& thermalNode() {
+  static const ThermalNode node;
+  return node;
+}
+const NodeType& streamPowerNode() {
+  static const StreamPowerNode node;
+  return node;
+}
+
+}  // namespace orogen::nodes
