@@ -28,7 +28,11 @@ std::string nodesReferenceMarkdown() {
         "--gtest_filter='NodeDocs.*'` (the core test `NodeDocs.UpToDate` fails while this file is stale).\n\n";
   md += "Heights are normalised: 1 = the document's maximum height. Noise nodes sample world coordinates "
         "(metres), so a document keeps its landforms at any resolution. Every parameter can be set from "
-        "the command line as `--set NODE.KEY=VALUE`.\n";
+        "the command line as `--set NODE.KEY=VALUE`.\n\n"
+        "**Ports.** Every node has the output port `height`; some have more (the erosion nodes' masks). An "
+        "input, second input or mask may name `NODE` (its height) or `NODE:PORT`, in the project file, in the "
+        "editor's pickers and in `orogen generate --export NODE[:PORT]=FILE`. Masks are 0..1 fields; a mask "
+        "input limits a node: out = input + (node - input) × clamp(mask, 0, 1).\n";
   const auto& reg = NodeRegistry::instance();
   for (NodeCategory cat : {NodeCategory::Generator, NodeCategory::Filter, NodeCategory::Combiner}) {
     bool any = false;
@@ -56,6 +60,14 @@ std::string nodesReferenceMarkdown() {
         md += t->notes();
         md += "\n";
       }
+      md += "\nInputs: ";
+      for (const SlotSpec& slot : t->inputSlots())
+        md += std::string(&slot == t->inputSlots().data() ? "" : ", ") + "`" + std::string(slot.key) + "`";
+      md += ". Output ports: ";
+      for (const PortSpec& port : t->outputs())
+        md += std::string(&port == t->outputs().data() ? "" : "; ") + "`" + std::string(port.name) + "` (" +
+              cell(port.help) + ")";
+      md += ".\n";
       md += "\n| key | label | type | allowed | default | unit | help |\n";
       md += "| --- | --- | --- | --- | --- | --- | --- |\n";
       for (const ParamSpec& p : t->schema()) {

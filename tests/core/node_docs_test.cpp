@@ -22,6 +22,10 @@ TEST(NodeDocs, ListsEveryNodeAndParameter) {
   }
   EXPECT_NE(md.find("| `octaves` | Octaves | int | an integer between 1 and 16 | `8` |"), std::string::npos);
   EXPECT_NE(md.find("cropped"), std::string::npos) << "diamond-square size handling is documented";
+  for (const NodeType* t : NodeRegistry::instance().all())
+    for (const PortSpec& port : t->outputs())
+      EXPECT_NE(md.find("`" + std::string(port.name) + "` ("), std::string::npos) << t->type() << ":" << port.name;
+  EXPECT_NE(md.find("Output ports: `height` (The node's terrain (normalised height)); `flow` ("), std::string::npos);
 }
 
 TEST(NodeDocs, UpToDate) {
