@@ -67,3 +67,6 @@ orogen_cli_test(generate_unwritable_folder 1 "^error: -o /nonexistent-orogen/x\\
 orogen_cli_test(generate_unwritable_leaves_nothing 0 "^ok$"
                 -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_unwritable.sh ${O} ${GEN_OUT})
 orogen_cli_test(generate_help_lists_flags 0 "--normal-map" -- ${O} generate --help)
+
+# ---- node ports (issue 12): --export NODE[:PORT]=FILE for every erosion port and image format
+orogen_cli_test(generate_export_ports 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_ports.sh ${O} ${GEN_OUT} ${GEN_DATA})
