@@ -60,7 +60,7 @@ class EvalScheduler {
     int threads = 0;            // EvalOptions::threads
     int previewMaxSide = 257;   // preview resolution: the document's, scaled down to at most this side
     // A submit() cancels the running job, except a preview that has run less than this (left to finish).
-    int previewGraceMs = 100;
+    int previewGraceMs = 250;
   };
   EvalScheduler();
   explicit EvalScheduler(Options options);

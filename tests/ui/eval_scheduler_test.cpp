@@ -228,12 +228,12 @@ TEST(EvalScheduler, NoTwoEvaluationsAtOnceAndSubmitDoesNotWaitForTheRunningJob) 
 
 TEST(EvalScheduler, ASlowRunningPreviewIsCancelledByANewerSubmit) {
   ProbeFilter probe;
-  EvalScheduler s;  // grace 100 ms
+  EvalScheduler s;  // grace 250 ms
   probe.hold(1);
   probe.release(2);
   s.submit(probeDoc(probe, 1), 1, EvalQuality::Preview);
   ASSERT_TRUE(probe.waitStarted(1));
-  std::this_thread::sleep_for(250ms);  // a slow preview (an erosion node)
+  std::this_thread::sleep_for(400ms);  // a slow preview (an erosion node)
   s.submit(probeDoc(probe, 2), 2, EvalQuality::Preview);
   EXPECT_TRUE(probe.waitCancelSeen(1)) << "the slow stale preview was left running";
   probe.release(1);
