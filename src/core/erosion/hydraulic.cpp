@@ -35,7 +35,28 @@ struct Brush {
   std::vector<int> rowStart;     // 2R+1, into w
   std::vector<float> w;          // normalised to sum 1
   std::vector<float> raw;        // un-normalised (for the clipped path)
+  // The same weights as a (2R+1) x 4*vecs square with zeros outside the disc and in the padding (the
+  // padding reaches `pad` columns right of the disc), for the interior path: 4 lanes at a time.
+  int vecs = 1, pad = 0;
+  std::vector<float> sq;
 };
+
+// GCC vector of 4 floats at any float alignment (it aliases float, unlike a memcpy, which aliases all).
+typedef float V4 __attribute__((vector_size(16), aligned(4)));
+inline V4 loadV4(const float* p) { return *reinterpret_cast<const V4*>(p); }
+inline void storeV4(float* p, V4 v) { *reinterpret_cast<V4*>(p) = v; }
+
+void finishSquare(Brush& b) {
+  const int side = 2 * b.R + 1;
+  b.vecs = (side + 3) / 4;
+  b.pad = 4 * b.vecs - side;
+  b.sq.assign(std::size_t(side) * std::size_t(4 * b.vecs), 0.0f);
+  for (int k = 0; k < side; ++k) {
+    const int hw = b.hw[std::size_t(k)];
+    for (int j = 0; j <= 2 * hw; ++j)
+      b.sq[std::size_t(k) * std::size_t(4 * b.vecs) + std::size_t(b.R - hw + j)] = b.w[std::size_t(b.rowStart[std::size_t(k)] + j)];
+  }
+}
 
 Brush makeBrush(double radiusPx) {
   Brush b;
@@ -44,6 +65,7 @@ Brush makeBrush(double radiusPx) {
     b.rowStart = {0};
     b.w = {1.0f};
     b.raw = {1.0f};
+    finishSquare(b);
     return b;
   }
   b.R = std::max(0, int(std::ceil(radiusPx)) - 1);
@@ -66,6 +88,7 @@ Brush makeBrush(double radiusPx) {
     b.w.push_back(float(v / sum));
     b.raw.push_back(float(v));
   }
+  finishSquare(b);
   return b;
 }
 
@@ -85,22 +108,25 @@ struct Sim {
   float inertia = 0, gradMul = 0, capSlope = 0, minCap = 0, cVol = 0, erode = 0, deposit = 0, evapKeep = 1,
         gScale = 0, clampScale = 0, water0 = 1, speed0 = 1;
   int nSteps = 0;
-  Brush brush;
+  // The brush (by pointer and copied fields, so that a Sim is a small trivially copyable value).
+  const Brush* brush = nullptr;
+  int R = 0, vecs = 1;
+  const float* sq = nullptr;
 
   enum StepResult { kAlive, kDied, kOff };
 
   void erodeAt(int cx, int cy, float e) const {
-    const Brush& b = brush;
-    const int R = b.R;
-    if (cx >= R && cy >= R && cx + R < W && cy + R < H) {
-      for (int k = 0; k <= 2 * R; ++k) {
-        const int hw = b.hw[std::size_t(k)];
-        float* row = map + std::size_t(cy + k - R) * std::size_t(W) + std::size_t(cx - hw);
-        const float* wt = b.w.data() + b.rowStart[std::size_t(k)];
-        for (int j = 0; j <= 2 * hw; ++j) row[j] -= e * wt[j];
-      }
+    if (cx >= R && cy >= R && cx - R + 4 * vecs <= W && cy + R < H) {
+      // x - e * 0 == x for every x (NaN and inf included): the zero weights leave their cells alone.
+      const V4 ev = {e, e, e, e};
+      const float* wt = sq;
+      float* row = map + std::size_t(cy - R) * std::size_t(W) + std::size_t(cx - R);
+      const int nv = vecs;
+      for (int k = 0; k <= 2 * R; ++k, row += W)
+        for (int v = 0; v < nv; ++v, wt += 4) storeV4(row + 4 * v, loadV4(row + 4 * v) - ev * loadV4(wt));
       return;
     }
+    const Brush& b = *brush;
     float sum = 0.0f;  // clipped at the edge: renormalise over the cells inside
     for (int k = 0; k <= 2 * R; ++k) {
       const int y = cy + k - R, hw = b.hw[std::size_t(k)];
@@ -184,8 +210,18 @@ struct Sim {
   }
 
   // Runs the droplets starting at pos[2i], pos[2i+1] (i in [0, n)) in order; false if cancelled.
+  // Works on a local copy of the constants: the map's float stores cannot alias them.
   template <bool kFlow>
-  bool runTile(const float* pos, int n, Totals& t, const RowRunner& rows) const {
+  bool runTile(const float* pos, int n, Totals& out, const RowRunner& rows) const {
+    const Sim k = *this;
+    Totals t;
+    const bool ok = k.runTileLocal<kFlow>(pos, n, t, rows);
+    out = t;
+    return ok;
+  }
+
+  template <bool kFlow>
+  bool runTileLocal(const float* pos, int n, Totals& t, const RowRunner& rows) const {
     Droplet slot[kGroup];
     bool live[kGroup] = {};
     int next = 0, active = 0, started = 0;
@@ -290,7 +326,11 @@ Result<HydraulicReport> hydraulic(const HydraulicParams& p, Heightmap& height, c
   sim.speed0 = float(p.initialSpeed);
   const double steps = std::round(p.maxLifetime / s);
   sim.nSteps = int(std::min(steps, 1.0e8));
-  sim.brush = makeBrush(p.radiusMetres / s);
+  const Brush brush = makeBrush(p.radiusMetres / s);
+  sim.brush = &brush;
+  sim.R = brush.R;
+  sim.vecs = brush.vecs;
+  sim.sq = brush.sq.data();
 
   // Keep the input for the net erosion / deposition masks (in the first mask asked for).
   Heightmap* orig = maps.erosion ? maps.erosion : maps.deposition;
@@ -300,7 +340,7 @@ Result<HydraulicReport> hydraulic(const HydraulicParams& p, Heightmap& height, c
 
   // Tiles: a droplet reaches at most `reach` samples from its start, so tiles of the same colour
   // (2 tiles apart) never touch the same cell when T >= 2 * reach.
-  const long long reach = (long long)(sim.nSteps) + sim.brush.R + 2;
+  const long long reach = (long long)(sim.nSteps) + brush.R + brush.pad + 2;
   const int T = int(std::min<long long>(std::max<long long>(2 * reach, 16), std::max(W, H)));
   const int ntx = (W + T - 1) / T, nty = (H + T - 1) / T, ntiles = ntx * nty;
   std::vector<int> colourTiles[4];

@@ -15,6 +15,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -127,7 +128,8 @@ HWY_EXPORT(FinishRow);
 namespace {
 constexpr float kWall = 1e30f;
 constexpr int kSlack = 64;       // floats after each padded row (>= the widest vector)
-constexpr int kChunkRows = 32;   // rows per block (each block recomputes 2 rows of the shed pass)
+constexpr int kChunkRows = 128;  // rows per block
+constexpr int kFused = 5;        // iterations per streaming pass (temporal blocking)
 }  // namespace
 
 Result<ThermalReport> thermal(const ThermalParams& p, Heightmap& height, Heightmap* talus, RowRunner& rows) {
@@ -166,55 +168,66 @@ Result<ThermalReport> thermal(const ThermalParams& p, Heightmap& height, Heightm
   float* dst = scratch.data();
   double moved = 0.0;
 
-  for (int it = 0; it < p.iterations; ++it) {
-    rows.setStage(float(0.98 * it / p.iterations), float(0.98 * (it + 1) / p.iterations));
+  // Passes of up to kFused iterations: a block streams its source rows once; iteration j of the pass
+  // reads rows from iteration j-1's ring (2 rows of halo per iteration and side are recomputed).
+  int done = 0;
+  while (done < p.iterations) {
+    const int mk = std::min(kFused, p.iterations - done);
+    rows.setStage(float(0.98 * done / p.iterations), float(0.98 * (done + mk) / p.iterations));
     const bool ok = rows.forRows(chunks, [&](int c0, int c1) {
-      std::vector<float> buf(P * 11, 0.0f);
-      float* hb = buf.data();          // 4 rows
-      float* fb = hb + 4 * P;          // 3 rows
-      float* ob = fb + 3 * P;          // 3 rows
-      float* res = ob + 3 * P;         // 1 row
+      std::vector<float> buf(P * (10 * std::size_t(mk) + 1), 0.0f);
+      float* res = buf.data() + P * 10 * std::size_t(mk);
       std::vector<float> lanesMoved(std::size_t(std::max(lanes, 1)) + kSlack, 0.0f);
-      auto hrow = [&](int y) { return hb + std::size_t((y + 8) % 4) * P; };
-      auto frow = [&](int y) { return fb + std::size_t((y + 9) % 3) * P; };
-      auto orow = [&](int y) { return ob + std::size_t((y + 9) % 3) * P; };
-      auto loadH = [&](int y) {
-        float* r = hrow(y);
-        if (y < 0 || y >= H) {
-          std::fill(r, r + P, kWall);
-          return;
+      auto mod = [](int y, int m) { return ((y % m) + m) % m; };
+      auto hrow = [&](int j, int y) { return buf.data() + P * (10 * std::size_t(j) + std::size_t(mod(y, 4))); };
+      auto frow = [&](int j, int y) { return buf.data() + P * (10 * std::size_t(j) + 4 + std::size_t(mod(y, 3))); };
+      auto orow = [&](int j, int y) { return buf.data() + P * (10 * std::size_t(j) + 7 + std::size_t(mod(y, 3))); };
+      int y0 = 0, y1 = 0;
+      // Row y of level j's input is in hrow(j, y): shed row y-1, gather row y-2 into level j+1 (or dst).
+      std::function<void(int, int)> push = [&](int j, int y) {
+        const int a = y0 - 2 * (mk - j);
+        if (y >= a + 2) {
+          const int r = y - 1;
+          float* fr = frow(j, r);
+          float* orr = orow(j, r);
+          // Rows of the halo belong to the neighbouring blocks: their outflow is not counted here.
+          float* ml = (r >= y0 && r < y1) ? lanesMoved.data() : lanesMoved.data() + kSlack / 2;
+          shed(hrow(j, r - 1), hrow(j, r), hrow(j, r + 1), W, ta, td, halfStrength, kWall, orr, fr, ml);
+          fr[0] = 0.0f;
+          orr[0] = 0.0f;
+          std::fill(fr + W + 1, fr + P, 0.0f);
+          std::fill(orr + W + 1, orr + P, 0.0f);
         }
-        r[0] = kWall;
-        sanitize(src + std::size_t(y) * std::size_t(W), W, kWall, r + 1);
-        std::fill(r + W + 1, r + P, kWall);
+        if (y < a + 4) return;
+        const int g = y - 2;
+        if (j + 1 < mk) {
+          float* next = hrow(j + 1, g);
+          gather(hrow(j, g - 1), hrow(j, g), hrow(j, g + 1), frow(j, g - 1), frow(j, g), frow(j, g + 1), orow(j, g), W,
+                 ta, td, next + 1);
+          next[0] = kWall;
+          std::fill(next + W + 1, next + P, kWall);
+          push(j + 1, g);
+        } else if (g >= y0 && g < y1) {
+          gather(hrow(j, g - 1), hrow(j, g), hrow(j, g + 1), frow(j, g - 1), frow(j, g), frow(j, g + 1), orow(j, g), W,
+                 ta, td, res);
+          finish(res, hrow(j, g) + 1, src + std::size_t(g) * std::size_t(W), W, kWall,
+                 dst + std::size_t(g) * std::size_t(W));  // walls keep their value
+        }
       };
       for (int c = c0; c < c1; ++c) {
-        const int y0 = c * kChunkRows, y1 = std::min(H, y0 + kChunkRows);
+        y0 = c * kChunkRows;
+        y1 = std::min(H, y0 + kChunkRows);
         std::fill(lanesMoved.begin(), lanesMoved.end(), 0.0f);
-        loadH(y0 - 2);
-        loadH(y0 - 1);
-        loadH(y0);
-        for (int r = y0 - 1; r <= y1; ++r) {
-          loadH(r + 1);
-          float* fr = frow(r);
-          float* orr = orow(r);
-          if (r < 0 || r >= H) {
-            std::fill(fr, fr + P, 0.0f);
-            std::fill(orr, orr + P, 0.0f);
+        for (int y = y0 - 2 * mk; y < y1 + 2 * mk; ++y) {
+          float* r = hrow(0, y);
+          if (y < 0 || y >= H) {
+            std::fill(r, r + P, kWall);  // outside the map: walls
           } else {
-            // Rows y0-1 and y1 belong to the neighbouring blocks: their outflow is not counted here.
-            float* ml = (r >= y0 && r < y1) ? lanesMoved.data() : lanesMoved.data() + kSlack / 2;
-            shed(hrow(r - 1), hrow(r), hrow(r + 1), W, ta, td, halfStrength, kWall, orr, fr, ml);
-            fr[0] = 0.0f;
-            orr[0] = 0.0f;
-            std::fill(fr + W + 1, fr + P, 0.0f);
-            std::fill(orr + W + 1, orr + P, 0.0f);
+            r[0] = kWall;
+            sanitize(src + std::size_t(y) * std::size_t(W), W, kWall, r + 1);
+            std::fill(r + W + 1, r + P, kWall);
           }
-          const int y = r - 1;
-          if (y < y0) continue;
-          gather(hrow(y - 1), hrow(y), hrow(y + 1), frow(y - 1), frow(y), frow(y + 1), orow(y), W, ta, td, res);
-          finish(res, hrow(y) + 1, src + std::size_t(y) * std::size_t(W), W, kWall,
-                 dst + std::size_t(y) * std::size_t(W));  // walls keep their value
+          push(0, y);
         }
         double m = 0.0;
         for (int l = 0; l < lanes; ++l) m += double(lanesMoved[std::size_t(l)]);
@@ -228,6 +241,7 @@ Result<ThermalReport> thermal(const ThermalParams& p, Heightmap& height, Heightm
     }
     for (double m : chunkMoved) moved += m;
     std::swap(src, dst);
+    done += mk;
   }
   rows.setStage(0.98f, 1.0f);
   float* h = height.data().data();
