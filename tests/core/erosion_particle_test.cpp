@@ -169,6 +169,12 @@ TEST(HydraulicErosion, SpeedNeverGoesNaNClimbing) {
   EXPECT_TRUE(std::isfinite(r->eroded) && std::isfinite(r->deposited) && std::isfinite(r->suspended));
 }
 
+TEST(HydraulicErosion, SpeedUpdateClampsAtZero) {
+  EXPECT_EQ(erosion::dropletSpeedAfter(1.0f, 3.0f), 2.0f);
+  EXPECT_EQ(erosion::dropletSpeedAfter(1.0f, -5.0f), 0.0f);  // climbing: stops, no sqrt(-4)
+  EXPECT_EQ(erosion::dropletSpeedAfter(0.0f, -1.0f), 0.0f);
+}
+
 TEST(HydraulicErosion, NonFiniteCellsDoNotSpread) {
   Heightmap h = world(129, 5000.0, 1000.0, hills);
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
@@ -220,7 +226,7 @@ TEST(HydraulicErosion, ProgressIsSmooth) {
   ASSERT_GT(reports.size(), 10u);
   float largestJump = 0.0f, prev = 0.0f;
   for (float f : reports) largestJump = std::max(largestJump, f - prev), prev = f;
-  EXPECT_LT(largestJump, 0.3f);
+  EXPECT_LT(largestJump, 0.1f);
   EXPECT_NEAR(reports.back(), 1.0f, 1e-6);
 }
 
@@ -280,12 +286,12 @@ double resolutionMismatch(int n, int f, double perKm2) {
 }
 
 TEST(HydraulicErosion, ResolutionIndependent129vs513) {
-  EXPECT_LT(resolutionMismatch(129, 4, 2000.0), 0.5);
+  EXPECT_LT(resolutionMismatch(129, 4, 2000.0), 0.3);  // measured 0.183 (RMSE 1.57 m, change 8.59 m RMS)
 }
 
 // Slow (2049^2): run once by hand with --gtest_also_run_disabled_tests.
 TEST(HydraulicErosion, DISABLED_ResolutionIndependent513vs2049) {
-  EXPECT_LT(resolutionMismatch(513, 4, 2000.0), 0.5);
+  EXPECT_LT(resolutionMismatch(513, 4, 2000.0), 0.3);  // measured 0.162 (RMSE 1.45 m, change 8.95 m RMS)
 }
 
 // ---- thermal --------------------------------------------------------------------------------------------

@@ -183,12 +183,17 @@ struct Sim {
     const float cterm = capSlope * (-dh) * d.v * d.w;
     const float cap = (cterm > minCap ? cterm : minCap) * cVol;
     if (d.s > cap || dh > 0.0f) {
-      const float a = dh > 0.0f ? (dh < d.s ? dh : d.s) : (d.s - cap) * deposit;
+      const float fill = dh * clampScale;
+      const float a = dh > 0.0f ? (fill < d.s ? fill : d.s) : (d.s - cap) * deposit;
       d.s -= a;
-      m[0] += a * (1.0f - fx) * (1.0f - fy);
-      m[1] += a * fx * (1.0f - fy);
-      m[W] += a * (1.0f - fx) * fy;
-      m[W + 1] += a * fx * fy;
+      if (R == 0) {  // brush below a sample: bilinear into the cell's four nodes (fills small pits)
+        m[0] += a * (1.0f - fx) * (1.0f - fy);
+        m[1] += a * fx * (1.0f - fy);
+        m[W] += a * (1.0f - fx) * fy;
+        m[W + 1] += a * fx * fy;
+      } else {  // the erosion brush: deposits keep a world-size footprint at any resolution
+        erodeAt(cx, cy, -a);
+      }
       t.deposited += double(a);
     } else {
       const float want = (cap - d.s) * erode, limit = -dh * clampScale;
@@ -199,8 +204,7 @@ struct Sim {
         t.eroded += double(e);
       }
     }
-    const float v2 = d.v * d.v - dh * gScale;
-    d.v = std::sqrt(v2 > 0.0f ? v2 : 0.0f);
+    d.v = dropletSpeedAfter(d.v, -dh * gScale);
     d.w *= evapKeep;
     d.x = nx;
     d.y = ny;

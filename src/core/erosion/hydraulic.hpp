@@ -8,15 +8,17 @@
 //   drop     = height(old) - height(new)                    (metres, > 0 downhill)
 //   speed^2  = max(0, speed^2 + gravity * drop / L)         (never the sqrt of a negative number)
 //   C        = max(capacity * (drop / s) * speed * water, minCapacity) * L^3          [m^3]
-//   uphill (drop < 0):  deposit min(-drop * s^2, sediment)  (fills the pit behind it)
+//   uphill (drop < 0):  deposit min(-drop * L^2, sediment)  (fills the pit behind it)
 //   sediment > C:       deposit (sediment - C) * D,         D = 1 - (1 - depositSpeed)^(s / L)
 //   otherwise:          erode min((C - sediment) * E, drop * L^2),  E = 1 - (1 - erodeSpeed)^(s / L),
 //                       spread over a disc of radiusMetres (weights 1 - r / radius, normalised)
 //   water   *= (1 - evaporation)^(s / L)
 // with L = kReferenceStepMetres (10 m). The rates are "per 10 m of path", so at 10 m spacing the model is
 // Lague's with heights in metres; at other spacings each step applies the same change per metre of path.
-// A droplet lives for maxLifetime metres of path (round(maxLifetime / s) steps), deposits into the four
-// nodes around it (bilinear) and erodes with the brush around its nearest node. Sediment still carried
+// A droplet lives for maxLifetime metres of path (round(maxLifetime / s) steps) and erodes and deposits
+// with the brush around its nearest node; when the brush is below one sample (radius < spacing) it
+// deposits bilinearly into the four nodes around it as in Lague's code. (Deposits must keep the world-size
+// footprint: four-node deposits under a wide brush grow cell-size spikes at fine spacings.) Sediment still carried
 // when it dies is lost ("suspended" in the report, as in Lague's code); sediment carried over the edge is
 // "carriedOff".
 //
@@ -36,6 +38,7 @@
 // totals; the brush is a few hundred floats.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "core/error.hpp"
@@ -90,6 +93,13 @@ struct HydraulicReport {
 std::uint64_t dropletCount(const HydraulicParams& p, const Heightmap& height);
 // Converts "droplets per sample" (Lague's iterations / mapSize^2) to a density for this map's spacing.
 double dropletsPerKm2FromPerPixel(double dropletsPerPixel, const Heightmap& height);
+
+// The speed update: sqrt(max(0, speed^2 + gain)), gain = gravity * drop / L (negative climbing); never the
+// square root of a negative number (a droplet that climbs out of its kinetic energy stops at speed 0).
+inline float dropletSpeedAfter(float speed, float gain) {
+  const float v2 = speed * speed + gain;
+  return std::sqrt(v2 > 0.0f ? v2 : 0.0f);
+}
 
 // Erodes `height` in place. Errors: Usage for out-of-range parameters (HydraulicParamSpec), Cancelled.
 // On cancel `height` is partly eroded and the maps are unspecified.
