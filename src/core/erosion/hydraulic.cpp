@@ -2,9 +2,10 @@
 //
 // Performance notes: float math in map units (normalised height, volumes in height x samples^2), every
 // world-unit conversion folded into a few per-run constants; the brush is a precomputed stamp of
-// contiguous row spans (clipped and renormalised only within `R` of the edge); no allocation per step;
-// four droplets of a tile are stepped in rotation so that their dependency chains overlap; floor() is an
-// int conversion of non-negative positions.
+// padded 4-lane rows (clipped and renormalised only near the edge), unrolled for radii up to 3 samples;
+// no allocation per step; four droplets of a tile are stepped together (reads first, then writes in lane
+// order) so that their long dependency chains overlap (~1.6x); floor() is an int conversion of
+// non-negative positions.
 #include "core/erosion/hydraulic.hpp"
 
 #include <algorithm>
@@ -18,7 +19,8 @@ namespace orogen::erosion {
 namespace {
 
 constexpr std::uint64_t kBatch = 1u << 16;  // droplets per batch (fixed: never from the thread count)
-constexpr int kGroup = 4;                   // droplets stepped in rotation per tile
+constexpr int kGroup = 4;                   // droplets in flight per tile
+constexpr int kLanes = 4;                   // of which stepped together (interleaved chains)
 constexpr int kCancelEvery = 64;            // droplets between cancel checks (~50 us)
 
 std::uint64_t splitmix64(std::uint64_t x) {
@@ -115,13 +117,16 @@ struct Sim {
 
   enum StepResult { kAlive, kDied, kOff };
 
+  // kR >= 0: the brush radius R known at compile time (loops unrolled); -1: any R.
+  template <int kR>
   void erodeAt(int cx, int cy, float e) const {
-    if (cx >= R && cy >= R && cx - R + 4 * vecs <= W && cy + R < H) {
+    const int R = kR >= 0 ? kR : this->R;
+    const int nv = kR >= 0 ? (2 * kR + 4) / 4 : vecs;
+    if (cx >= R && cy >= R && cx - R + 4 * nv <= W && cy + R < H) {
       // x - e * 0 == x for every x (NaN and inf included): the zero weights leave their cells alone.
       const V4 ev = {e, e, e, e};
       const float* wt = sq;
       float* row = map + std::size_t(cy - R) * std::size_t(W) + std::size_t(cx - R);
-      const int nv = vecs;
       for (int k = 0; k <= 2 * R; ++k, row += W)
         for (int v = 0; v < nv; ++v, wt += 4) storeV4(row + 4 * v, loadV4(row + 4 * v) - ev * loadV4(wt));
       return;
@@ -148,69 +153,95 @@ struct Sim {
     }
   }
 
-  template <bool kFlow>
-  inline StepResult step(Droplet& d, Totals& t) const {
-    const int ix = int(d.x), iy = int(d.y);  // d.x, d.y in [0, W-1) x [0, H-1): int() is floor
-    const float fx = d.x - float(ix), fy = d.y - float(iy);
-    const std::size_t i0 = std::size_t(iy) * std::size_t(W) + std::size_t(ix);
-    float* m = map + i0;
-    const float nw = m[0], ne = m[1], sw = m[W], se = m[W + 1];
-    const float gx = (ne - nw) * (1.0f - fy) + (se - sw) * fy;
-    const float gy = (sw - nw) * (1.0f - fx) + (se - ne) * fx;
-    const float h = nw * (1.0f - fx) * (1.0f - fy) + ne * fx * (1.0f - fy) + sw * (1.0f - fx) * fy + se * fx * fy;
-    if (!(std::fabs(h) <= FLT_MAX)) return kDied;  // a NaN/inf corner
-    const int cx = ix + (fx >= 0.5f ? 1 : 0), cy = iy + (fy >= 0.5f ? 1 : 0);
-    if constexpr (kFlow) flow[std::size_t(cy) * std::size_t(W) + std::size_t(cx)] += d.w;
-
-    float dx = d.dx * inertia - gx * gradMul;
-    float dy = d.dy * inertia - gy * gradMul;
-    const float len2 = dx * dx + dy * dy;
-    if (!(len2 > 0.0f)) return kDied;  // not moving (flat, no momentum)
-    const float inv = 1.0f / std::sqrt(len2);
-    dx *= inv;
-    dy *= inv;
-    const float nx = d.x + dx, ny = d.y + dy;
-    if (!(nx >= 0.0f && nx < float(W - 1) && ny >= 0.0f && ny < float(H - 1))) return kOff;
-
-    const int jx = int(nx), jy = int(ny);
-    const float gx2 = nx - float(jx), gy2 = ny - float(jy);
-    const float* n = map + std::size_t(jy) * std::size_t(W) + std::size_t(jx);
-    const float newH = n[0] * (1.0f - gx2) * (1.0f - gy2) + n[1] * gx2 * (1.0f - gy2) + n[W] * (1.0f - gx2) * gy2 +
-                       n[W + 1] * gx2 * gy2;
-    const float dh = newH - h;
-    if (!(std::fabs(dh) <= FLT_MAX)) return kDied;
-
-    const float cterm = capSlope * (-dh) * d.v * d.w;
-    const float cap = (cterm > minCap ? cterm : minCap) * cVol;
-    if (d.s > cap || dh > 0.0f) {
-      const float fill = dh * clampScale;
-      const float a = dh > 0.0f ? (fill < d.s ? fill : d.s) : (d.s - cap) * deposit;
-      d.s -= a;
-      if (R == 0) {  // brush below a sample: bilinear into the cell's four nodes (fills small pits)
-        m[0] += a * (1.0f - fx) * (1.0f - fy);
-        m[1] += a * fx * (1.0f - fy);
-        m[W] += a * (1.0f - fx) * fy;
-        m[W + 1] += a * fx * fy;
-      } else {  // the erosion brush: deposits keep a world-size footprint at any resolution
-        erodeAt(cx, cy, -a);
-      }
-      t.deposited += double(a);
-    } else {
-      const float want = (cap - d.s) * erode, limit = -dh * clampScale;
-      const float e = want < limit ? want : limit;
-      if (e > 0.0f) {
-        erodeAt(cx, cy, e);
-        d.s += e;
-        t.eroded += double(e);
-      }
+  // One step of kLanes droplets at once (their dependency chains interleave). All lanes first read the
+  // map and compute, then lane 0, 1, ... write in order; lanes that are not live compute on a valid old
+  // state and write nothing. res[q]: kAlive, kDied or kOff for live lanes.
+  template <bool kFlow, int kR, int kLanes>
+  inline void stepLanes(Droplet* d, const bool* live, StepResult* res, Totals& t) const {
+    const int R = kR >= 0 ? kR : this->R;
+    float fx[kLanes], fy[kLanes], nx[kLanes], ny[kLanes], dxs[kLanes], dys[kLanes], dh[kLanes], cap[kLanes];
+    int cx[kLanes], cy[kLanes];
+    std::size_t i0[kLanes];
+    bool okH[kLanes];
+    StepResult st[kLanes];
+    for (int q = 0; q < kLanes; ++q) {
+      const int ix = int(d[q].x), iy = int(d[q].y);  // positions in [0, W-1) x [0, H-1): int() is floor
+      fx[q] = d[q].x - float(ix);
+      fy[q] = d[q].y - float(iy);
+      i0[q] = std::size_t(iy) * std::size_t(W) + std::size_t(ix);
+      const float* m = map + i0[q];
+      const float nw = m[0], ne = m[1], sw = m[W], se = m[W + 1];
+      const float gx = (ne - nw) * (1.0f - fy[q]) + (se - sw) * fy[q];
+      const float gy = (sw - nw) * (1.0f - fx[q]) + (se - ne) * fx[q];
+      const float h = nw * (1.0f - fx[q]) * (1.0f - fy[q]) + ne * fx[q] * (1.0f - fy[q]) + sw * (1.0f - fx[q]) * fy[q] +
+                      se * fx[q] * fy[q];
+      okH[q] = std::fabs(h) <= FLT_MAX;  // else a NaN/inf corner
+      cx[q] = ix + (fx[q] >= 0.5f ? 1 : 0);
+      cy[q] = iy + (fy[q] >= 0.5f ? 1 : 0);
+      float dx = d[q].dx * inertia - gx * gradMul;
+      float dy = d[q].dy * inertia - gy * gradMul;
+      const float len2 = dx * dx + dy * dy;
+      const bool moving = len2 > 0.0f;  // else flat, no momentum
+      const float len = std::sqrt(moving ? len2 : 1.0f);
+      dx /= len;
+      dy /= len;
+      dxs[q] = dx;
+      dys[q] = dy;
+      nx[q] = d[q].x + dx;
+      ny[q] = d[q].y + dy;
+      const bool inside = nx[q] >= 0.0f && nx[q] < float(W - 1) && ny[q] >= 0.0f && ny[q] < float(H - 1);
+      const int jx = inside ? int(nx[q]) : ix, jy = inside ? int(ny[q]) : iy;  // outside: read a valid cell
+      const float gx2 = nx[q] - float(jx), gy2 = ny[q] - float(jy);
+      const float* n = map + std::size_t(jy) * std::size_t(W) + std::size_t(jx);
+      const float newH = n[0] * (1.0f - gx2) * (1.0f - gy2) + n[1] * gx2 * (1.0f - gy2) + n[W] * (1.0f - gx2) * gy2 +
+                         n[W + 1] * gx2 * gy2;
+      dh[q] = newH - h;
+      const bool okDh = std::fabs(dh[q]) <= FLT_MAX;
+      st[q] = !okH[q] || !moving ? kDied : !inside ? kOff : !okDh ? kDied : kAlive;
+      const float cterm = capSlope * (-dh[q]) * d[q].v * d[q].w;
+      cap[q] = (cterm > minCap ? cterm : minCap) * cVol;
     }
-    d.v = dropletSpeedAfter(d.v, -dh * gScale);
-    d.w *= evapKeep;
-    d.x = nx;
-    d.y = ny;
-    d.dx = dx;
-    d.dy = dy;
-    return ++d.life >= nSteps ? kDied : kAlive;
+    for (int q = 0; q < kLanes; ++q) {
+      if (!live[q]) continue;
+      if constexpr (kFlow)
+        if (okH[q]) flow[std::size_t(cy[q]) * std::size_t(W) + std::size_t(cx[q])] += d[q].w;
+      if (st[q] != kAlive) {
+        res[q] = st[q];
+        continue;
+      }
+      Droplet& dq = d[q];
+      // Deposit (sediment over capacity, or climbing) or erode; both go through the same brush with a
+      // signed amount, so the common case has no unpredictable branch.
+      const float dhq = dh[q], capq = cap[q];
+      const bool depositing = dq.s > capq || dhq > 0.0f;
+      const float fill = dhq * clampScale;
+      const float a = dhq > 0.0f ? (fill < dq.s ? fill : dq.s) : (dq.s - capq) * deposit;
+      const float want = (capq - dq.s) * erode, limit = -dhq * clampScale;
+      const float e0 = want < limit ? want : limit;
+      const float e = depositing ? 0.0f : (e0 > 0.0f ? e0 : 0.0f);
+      const float dep = depositing ? a : 0.0f;
+      const float change = e - dep;  // exactly e or -dep
+      dq.s += change;
+      t.eroded += double(e);
+      t.deposited += double(dep);
+      if (R == 0 && depositing) {  // brush below a sample: bilinear into the cell's four nodes (fills pits)
+        float* m = map + i0[q];
+        const float ax = fx[q], ay = fy[q];
+        m[0] += dep * (1.0f - ax) * (1.0f - ay);
+        m[1] += dep * ax * (1.0f - ay);
+        m[W] += dep * (1.0f - ax) * ay;
+        m[W + 1] += dep * ax * ay;
+      } else {  // the erosion brush: deposits keep a world-size footprint at any resolution
+        erodeAt<kR>(cx[q], cy[q], change);
+      }
+      dq.v = dropletSpeedAfter(dq.v, -dhq * gScale);
+      dq.w *= evapKeep;
+      dq.x = nx[q];
+      dq.y = ny[q];
+      dq.dx = dxs[q];
+      dq.dy = dys[q];
+      res[q] = ++dq.life >= nSteps ? kDied : kAlive;
+    }
   }
 
   // Runs the droplets starting at pos[2i], pos[2i+1] (i in [0, n)) in order; false if cancelled.
@@ -219,16 +250,24 @@ struct Sim {
   bool runTile(const float* pos, int n, Totals& out, const RowRunner& rows) const {
     const Sim k = *this;
     Totals t;
-    const bool ok = k.runTileLocal<kFlow>(pos, n, t, rows);
+    bool ok;
+    switch (R) {  // the common small brushes unrolled
+      case 0: ok = k.runTileLocal<kFlow, 0>(pos, n, t, rows); break;
+      case 1: ok = k.runTileLocal<kFlow, 1>(pos, n, t, rows); break;
+      case 2: ok = k.runTileLocal<kFlow, 2>(pos, n, t, rows); break;
+      case 3: ok = k.runTileLocal<kFlow, 3>(pos, n, t, rows); break;
+      default: ok = k.runTileLocal<kFlow, -1>(pos, n, t, rows); break;
+    }
     out = t;
     return ok;
   }
 
-  template <bool kFlow>
+  template <bool kFlow, int kR>
   bool runTileLocal(const float* pos, int n, Totals& t, const RowRunner& rows) const {
     Droplet slot[kGroup];
     bool live[kGroup] = {};
     int next = 0, active = 0, started = 0;
+    for (Droplet& d : slot) d = Droplet{0.0f, 0.0f, 0.0f, 0.0f, speed0, water0, 0.0f, 0};  // a valid state
     auto start = [&](int g) {
       if (next >= n || nSteps <= 0) {
         live[g] = false;
@@ -241,11 +280,11 @@ struct Sim {
     };
     for (int g = 0; g < kGroup; ++g) start(g);
     while (active > 0) {
+      StepResult res[kGroup];
+      for (int g = 0; g < kGroup; g += kLanes) stepLanes<kFlow, kR, kLanes>(slot + g, live + g, res + g, t);
       for (int g = 0; g < kGroup; ++g) {
-        if (!live[g]) continue;
-        const StepResult r = step<kFlow>(slot[g], t);
-        if (r == kAlive) continue;
-        (r == kOff ? t.off : t.suspended) += double(slot[g].s);
+        if (!live[g] || res[g] == kAlive) continue;
+        (res[g] == kOff ? t.off : t.suspended) += double(slot[g].s);
         --active;
         if (++started % kCancelEvery == 0 && rows.cancelled()) return false;
         start(g);

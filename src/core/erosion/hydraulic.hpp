@@ -30,7 +30,8 @@
 // run in batches of kBatch; within a batch they are bucketed by start tile (tiles of a size derived from
 // the droplet's maximum reach, never from the thread count) and tiles run in four colour phases (2 x 2
 // checkerboard), so tiles running concurrently are at least one tile apart and cannot touch the same
-// cells. Each tile runs its droplets in index order (four interleaved at a time, in a fixed rotation).
+// cells. Each tile runs its droplets in index order, four in flight: each step all four read the map and
+// compute, then write in lane order (a fixed order; a finished droplet's lane takes the next droplet).
 // Result: bit-identical for any thread count. Maps and report totals are summed in a fixed order.
 //
 // Memory: no full-size scratch map. The erosion/deposition masks, when asked for, hold the input height
