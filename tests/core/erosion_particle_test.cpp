@@ -159,7 +159,7 @@ TEST(HydraulicErosion, SpeedNeverGoesNaNClimbing) {
     const double r = std::hypot(x - 1000.0, z - 1000.0) / 1000.0;
     return 0.9 * r * r;
   });
-  HydraulicParams p = smallParams(20000.0);
+  HydraulicParams p = smallParams(5000.0);
   p.gravity = 100.0;
   p.inertia = 0.9;
   RowRunner rows(2);
