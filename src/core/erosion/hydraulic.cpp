@@ -21,7 +21,6 @@ namespace {
 constexpr std::uint64_t kBatch = 1u << 16;  // droplets per batch (fixed: never from the thread count)
 constexpr int kGroup = 4;                   // droplets in flight per tile
 constexpr int kLanes = 4;                   // of which stepped together (interleaved chains)
-constexpr int kCancelEvery = 64;            // droplets between cancel checks (~50 us)
 
 std::uint64_t splitmix64(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ull;
@@ -110,6 +109,7 @@ struct Sim {
   float inertia = 0, gradMul = 0, capSlope = 0, minCap = 0, cVol = 0, erode = 0, deposit = 0, evapKeep = 1,
         gScale = 0, clampScale = 0, water0 = 1, speed0 = 1;
   int nSteps = 0;
+  int cancelEvery = 64;  // droplets between cancel checks: ~1e6 brush-cell updates (~1 ms) at most
   // The brush (by pointer and copied fields, so that a Sim is a small trivially copyable value).
   const Brush* brush = nullptr;
   int R = 0, vecs = 1;
@@ -286,7 +286,7 @@ struct Sim {
         if (!live[g] || res[g] == kAlive) continue;
         (res[g] == kOff ? t.off : t.suspended) += double(slot[g].s);
         --active;
-        if (++started % kCancelEvery == 0 && rows.cancelled()) return false;
+        if (++started % cancelEvery == 0 && rows.cancelled()) return false;
         start(g);
       }
     }
@@ -374,6 +374,10 @@ Result<HydraulicReport> hydraulic(const HydraulicParams& p, Heightmap& height, c
   sim.R = brush.R;
   sim.vecs = brush.vecs;
   sim.sq = brush.sq.data();
+  {
+    const double work = std::max(1.0, double(sim.nSteps)) * double(brush.sq.size() + 16);
+    sim.cancelEvery = int(std::clamp(1e6 / work, 1.0, 64.0));
+  }
 
   // Keep the input for the net erosion / deposition masks (in the first mask asked for).
   Heightmap* orig = maps.erosion ? maps.erosion : maps.deposition;
