@@ -294,6 +294,31 @@ TEST(HydraulicErosion, DISABLED_ResolutionIndependent513vs2049) {
   EXPECT_LT(resolutionMismatch(513, 4, 2000.0), 0.3);  // measured 0.162 (RMSE 1.45 m, change 8.95 m RMS)
 }
 
+TEST(ErosionEdgeCases, TinyAndNonSquareMaps) {
+  for (auto [w, h] : {std::pair{2, 2}, std::pair{2, 50}, std::pair{37, 5}, std::pair{129, 17}}) {
+    Heightmap m(w, h, WorldExtent{1000.0, 500.0});
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) m.at(x, y) = float(0.5 + 0.3 * std::sin(0.7 * x) * std::cos(0.4 * y));
+    const double before = heightSum(m);
+    RowRunner rows(2);
+    HydraulicParams p = smallParams(20000.0);
+    Heightmap flow(w, h), ero(w, h), dep(w, h);
+    auto r = erosion::hydraulic(p, m, HydraulicMaps{&flow, &ero, &dep}, rows);
+    ASSERT_TRUE(r) << w << "x" << h;
+    EXPECT_TRUE(finiteAll(m) && finiteAll(flow) && finiteAll(ero) && finiteAll(dep)) << w << "x" << h;
+    EXPECT_NEAR(r->eroded, r->deposited + r->carriedOff + r->suspended, 1e-4 * r->eroded + 1e-9);
+    const double mid = heightSum(m);
+    Heightmap talus(w, h);
+    ASSERT_TRUE(erosion::thermal(ThermalParams{20.0, 30, 1.0}, m, &talus, rows)) << w << "x" << h;
+    EXPECT_TRUE(finiteAll(m) && finiteAll(talus)) << w << "x" << h;
+    EXPECT_NEAR(heightSum(m), mid, 1e-5 * std::abs(before));
+  }
+  Heightmap m(16, 16), wrong(8, 8);
+  RowRunner rows(1);
+  EXPECT_FALSE(erosion::hydraulic(HydraulicParams{}, m, HydraulicMaps{&wrong, nullptr, nullptr}, rows));
+  EXPECT_FALSE(erosion::thermal(ThermalParams{}, m, &wrong, rows));
+}
+
 // ---- thermal --------------------------------------------------------------------------------------------
 
 double maxSlope(const Heightmap& h) {
