@@ -17,14 +17,14 @@
 // Lague's with heights in metres; at other spacings each step applies the same change per metre of path.
 // A droplet lives for maxLifetime metres of path (round(maxLifetime / s) steps) and erodes and deposits
 // with the brush around its nearest node; when the brush is below one sample (radius < spacing) it
-// deposits bilinearly into the four nodes around it as in Lague's code. (Deposits must keep the world-size
-// footprint: four-node deposits under a wide brush grow cell-size spikes at fine spacings.) Sediment still carried
-// when it dies is lost ("suspended" in the report, as in Lague's code); sediment carried over the edge is
-// "carriedOff".
+// deposits bilinearly into the four nodes around it as in Lague's code. (Deposits must keep the
+// world-size footprint: four-node deposits under a wide brush grow cell-size spikes at fine spacings.)
+// Sediment still carried when it dies is lost ("suspended" in the report, as in Lague's code); sediment
+// carried over the edge is "carriedOff".
 //
 // Non-finite input: a droplet that reads a NaN/inf cell (or whose position/direction becomes non-finite)
-// stops at once; its sediment is counted as suspended. Such cells are never written by deposition; brush
-// erosion may subtract from them, which leaves them NaN/inf (they do not spread). Masks are 0 there.
+// stops at once; its sediment is counted as suspended. A brush reaching such a cell adds to or subtracts
+// from it, which leaves it NaN/inf: non-finite cells never spread. Masks are 0 there.
 //
 // Determinism: droplet start positions come from a counter-based hash of (seed, droplet index). Droplets
 // run in batches of kBatch; within a batch they are bucketed by start tile (tiles of a size derived from
