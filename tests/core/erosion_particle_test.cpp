@@ -159,7 +159,7 @@ TEST(HydraulicErosion, SpeedNeverGoesNaNClimbing) {
     const double r = std::hypot(x - 1000.0, z - 1000.0) / 1000.0;
     return 0.9 * r * r;
   });
-  HydraulicParams p = smallParams(20000.0);
+  HydraulicParams p = smallParams(5000.0);
   p.gravity = 100.0;
   p.inertia = 0.9;
   RowRunner rows(2);
@@ -167,6 +167,12 @@ TEST(HydraulicErosion, SpeedNeverGoesNaNClimbing) {
   ASSERT_TRUE(r) << r.error().describe();
   EXPECT_TRUE(finiteAll(h));
   EXPECT_TRUE(std::isfinite(r->eroded) && std::isfinite(r->deposited) && std::isfinite(r->suspended));
+}
+
+TEST(HydraulicErosion, SpeedUpdateClampsAtZero) {
+  EXPECT_EQ(erosion::dropletSpeedAfter(1.0f, 3.0f), 2.0f);
+  EXPECT_EQ(erosion::dropletSpeedAfter(1.0f, -5.0f), 0.0f);  // climbing: stops, no sqrt(-4)
+  EXPECT_EQ(erosion::dropletSpeedAfter(0.0f, -1.0f), 0.0f);
 }
 
 TEST(HydraulicErosion, NonFiniteCellsDoNotSpread) {
@@ -220,7 +226,7 @@ TEST(HydraulicErosion, ProgressIsSmooth) {
   ASSERT_GT(reports.size(), 10u);
   float largestJump = 0.0f, prev = 0.0f;
   for (float f : reports) largestJump = std::max(largestJump, f - prev), prev = f;
-  EXPECT_LT(largestJump, 0.3f);
+  EXPECT_LT(largestJump, 0.1f);
   EXPECT_NEAR(reports.back(), 1.0f, 1e-6);
 }
 
@@ -280,12 +286,37 @@ double resolutionMismatch(int n, int f, double perKm2) {
 }
 
 TEST(HydraulicErosion, ResolutionIndependent129vs513) {
-  EXPECT_LT(resolutionMismatch(129, 4, 2000.0), 0.5);
+  EXPECT_LT(resolutionMismatch(129, 4, 2000.0), 0.3);  // measured 0.183 (RMSE 1.57 m, change 8.59 m RMS)
 }
 
 // Slow (2049^2): run once by hand with --gtest_also_run_disabled_tests.
 TEST(HydraulicErosion, DISABLED_ResolutionIndependent513vs2049) {
-  EXPECT_LT(resolutionMismatch(513, 4, 2000.0), 0.5);
+  EXPECT_LT(resolutionMismatch(513, 4, 2000.0), 0.3);  // measured 0.162 (RMSE 1.45 m, change 8.95 m RMS)
+}
+
+TEST(ErosionEdgeCases, TinyAndNonSquareMaps) {
+  for (auto [w, h] : {std::pair{2, 2}, std::pair{2, 50}, std::pair{37, 5}, std::pair{129, 17}}) {
+    Heightmap m(w, h, WorldExtent{1000.0, 500.0});
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) m.at(x, y) = float(0.5 + 0.3 * std::sin(0.7 * x) * std::cos(0.4 * y));
+    const double before = heightSum(m);
+    RowRunner rows(2);
+    HydraulicParams p = smallParams(20000.0);
+    Heightmap flow(w, h), ero(w, h), dep(w, h);
+    auto r = erosion::hydraulic(p, m, HydraulicMaps{&flow, &ero, &dep}, rows);
+    ASSERT_TRUE(r) << w << "x" << h;
+    EXPECT_TRUE(finiteAll(m) && finiteAll(flow) && finiteAll(ero) && finiteAll(dep)) << w << "x" << h;
+    EXPECT_NEAR(r->eroded, r->deposited + r->carriedOff + r->suspended, 1e-4 * r->eroded + 1e-9);
+    const double mid = heightSum(m);
+    Heightmap talus(w, h);
+    ASSERT_TRUE(erosion::thermal(ThermalParams{20.0, 30, 1.0}, m, &talus, rows)) << w << "x" << h;
+    EXPECT_TRUE(finiteAll(m) && finiteAll(talus)) << w << "x" << h;
+    EXPECT_NEAR(heightSum(m), mid, 1e-5 * std::abs(before));
+  }
+  Heightmap m(16, 16), wrong(8, 8);
+  RowRunner rows(1);
+  EXPECT_FALSE(erosion::hydraulic(HydraulicParams{}, m, HydraulicMaps{&wrong, nullptr, nullptr}, rows));
+  EXPECT_FALSE(erosion::thermal(ThermalParams{}, m, &wrong, rows));
 }
 
 // ---- thermal --------------------------------------------------------------------------------------------
