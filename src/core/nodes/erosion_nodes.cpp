@@ -3,6 +3,7 @@
 // port first); a mask limits where the result applies, as for any node.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -114,7 +115,7 @@ class HydraulicNode final : public NodeType {
 
 constexpr std::array<Field, 3> kThermalFields{{
     {"talus", "Talus angle", 0},
-    {"iterations", "Iterations", 1, ParamType::Int},
+    {"iterations", "Iterations (at 10 m spacing)", 1, ParamType::Int},
     {"strength", "Strength", 2},
 }};
 
@@ -134,7 +135,9 @@ class ThermalNode final : public NodeType {
   std::span<const ParamSpec> ownParams() const override { return params_; }
   std::span<const PortSpec> ownOutputs() const override { return kThermalPorts; }
   std::string_view notes() const override {
-    return "Slopes are measured in metres per metre, so the talus angle is a true angle at every resolution. "
+    return "Slopes are measured in metres per metre, so the talus angle is a true angle at every resolution; "
+           "`iterations` counts relaxation steps at 10 m spacing (material moves about one sample per step), so a "
+           "finer map runs proportionally more and relaxes over the same distance in metres. "
            "Jacobi iterations (each sample gathers from a frozen copy): bit-identical for any thread count; "
            "the edges are closed and the volume is conserved. See docs/erosion.md.";
   }
@@ -142,7 +145,11 @@ class ThermalNode final : public NodeType {
   Status run(const NodeRunContext& ctx, std::span<Heightmap* const> out) const override {
     erosion::ThermalParams tp;
     tp.talusDegrees = ctx.params.get("talus");
-    tp.iterations = ctx.params.getInt("iterations");
+    // Material moves about one sample per iteration: `iterations` counts them at the reference spacing
+    // (10 m), so a finer map runs more of them and the slopes relax over the same distance in metres.
+    const double perSpacing = erosion::kReferenceStepMetres / out[0]->spacingMetres();
+    tp.iterations = int(std::min(1.0e6, std::round(ctx.params.get("iterations") * perSpacing)));
+    if (ctx.params.getInt("iterations") > 0) tp.iterations = std::max(tp.iterations, 1);
     tp.strength = ctx.params.get("strength");
     copyInput(ctx, *out[0]);
     auto r = erosion::thermal(tp, *out[0], out[1], ctx.rows);

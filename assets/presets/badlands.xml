@@ -1,0 +1,52 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<orogen-project version="2">
+  <terrain width="1025" height="1025" size-m="3000" max-height-m="500" seed="7"/>
+  <node id="ridged" type="ridged" name="Gullied ridges" enabled="true">
+    <param key="octaves" value="7"/>
+    <param key="frequency" value="1.2"/>
+    <param key="lacunarity" value="2"/>
+    <param key="persistence" value="0.5"/>
+    <param key="offset" value="1"/>
+    <param key="sharpness" value="2"/>
+    <param key="amplitude" value="0.6"/>
+    <param key="elevation" value="0.25"/>
+    <param key="offset_x" value="0"/>
+    <param key="offset_y" value="0"/>
+    <param key="seed" value="0"/>
+    <param key="blend" value="replace"/>
+    <param key="weight" value="1"/>
+  </node>
+  <node id="terrace" type="terrace" name="Strata" enabled="true">
+    <param key="steps" value="9"/>
+    <param key="smoothness" value="0.15"/>
+    <param key="uneven" value="0"/>
+    <param key="seed" value="0"/>
+  </node>
+  <node id="thermal" type="thermal" name="Slumping" enabled="true">
+    <param key="talus" value="38"/>
+    <param key="iterations" value="100"/>
+    <param key="strength" value="0.5"/>
+  </node>
+  <node id="hydraulic" type="hydraulic" name="Rills" enabled="true">
+    <param key="droplets" value="20000"/>
+    <param key="radius" value="30"/>
+    <param key="inertia" value="0.05"/>
+    <param key="capacity" value="2"/>
+    <param key="min_capacity" value="0.01"/>
+    <param key="erode_speed" value="0.3"/>
+    <param key="deposit_speed" value="0.3"/>
+    <param key="evaporation" value="0.01"/>
+    <param key="gravity" value="4"/>
+    <param key="lifetime" value="150"/>
+    <param key="initial_water" value="1"/>
+    <param key="initial_speed" value="1"/>
+    <param key="seed" value="0"/>
+  </node>
+  <view>
+    <camera target-x="0" target-y="0" target-z="0" yaw="-45" pitch="35" distance="0" fov-y="45"/>
+    <shading mode="slope" exaggeration="1.5" ambient="0.3" fog="0.35" wireframe="false" smooth-normals="true"/>
+    <sun azimuth="135" elevation="40"/>
+    <palette rock="0.55 0.36 0.26" grass="0.72 0.55 0.38" dirt="0.64 0.45 0.32" sand="0.8 0.68 0.5" snow="0.9 0.85 0.78" background="0.7 0.76 0.84"/>
+    <thresholds rock-slope="30" slope-blend="8" sand-height="0.1" snow-height="0.99" height-blend="0.04"/>
+  </view>
+</orogen-project>

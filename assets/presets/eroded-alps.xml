@@ -1,0 +1,52 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<orogen-project version="2">
+  <terrain width="1025" height="1025" size-m="12000" max-height-m="3000" seed="1"/>
+  <node id="ridges" type="ridged" name="Ridges" enabled="true">
+    <param key="octaves" value="8"/>
+    <param key="frequency" value="0.12"/>
+    <param key="lacunarity" value="2"/>
+    <param key="persistence" value="0.5"/>
+    <param key="offset" value="1"/>
+    <param key="sharpness" value="2"/>
+    <param key="amplitude" value="0.75"/>
+    <param key="elevation" value="0"/>
+    <param key="offset_x" value="0"/>
+    <param key="offset_y" value="0"/>
+    <param key="seed" value="0"/>
+    <param key="blend" value="replace"/>
+    <param key="weight" value="1"/>
+  </node>
+  <node id="foothills" type="fbm" name="Foothills" enabled="true">
+    <param key="octaves" value="8"/>
+    <param key="frequency" value="0.1"/>
+    <param key="lacunarity" value="2"/>
+    <param key="persistence" value="0.5"/>
+    <param key="amplitude" value="0.5"/>
+    <param key="elevation" value="0.5"/>
+    <param key="offset_x" value="0"/>
+    <param key="offset_y" value="0"/>
+    <param key="seed" value="0"/>
+    <param key="blend" value="add"/>
+    <param key="weight" value="0.35"/>
+  </node>
+  <node id="hydraulic" type="hydraulic" name="Gullies" enabled="true">
+    <param key="droplets" value="15000"/>
+    <param key="radius" value="30"/>
+    <param key="inertia" value="0.05"/>
+    <param key="capacity" value="2"/>
+    <param key="min_capacity" value="0.01"/>
+    <param key="erode_speed" value="0.3"/>
+    <param key="deposit_speed" value="0.3"/>
+    <param key="evaporation" value="0.01"/>
+    <param key="gravity" value="4"/>
+    <param key="lifetime" value="300"/>
+    <param key="initial_water" value="1"/>
+    <param key="initial_speed" value="1"/>
+    <param key="seed" value="0"/>
+  </node>
+  <node id="thermal" type="thermal" name="Scree" enabled="true">
+    <param key="talus" value="38"/>
+    <param key="iterations" value="30"/>
+    <param key="strength" value="0.5"/>
+  </node>
+</orogen-project>

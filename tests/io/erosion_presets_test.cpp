@@ -1,0 +1,111 @@
+// The erosion presets (issue 12): their parameters are in world units, so a coarse preview and a fine
+// evaluation of the same project look alike. Each preset is evaluated at 129² and at 513²; the fine result is
+// downsampled to 129² (a tent filter over the 4 × 4 fine samples of each coarse one) and compared with the
+// coarse result: the RMSE of the heights (metres, and relative to the relief) and the RMSE of the erosion's
+// change (eroded − input) relative to the change's own RMS. docs/erosion.md states the figures, measured
+// with OROGEN_PRINT_FIGURES=1 (the input's own RMSE is printed too: noise octaves finer than a 129² sample
+// alias there, which is not the erosion's doing).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/evaluator.hpp"
+#include "io/presets.hpp"
+
+namespace orogen {
+namespace {
+
+// Tent-filtered downsample of a (c-1)*f+1 map to c x c samples.
+Heightmap downsample(const Heightmap& fine, int coarse) {
+  const int f = (fine.width() - 1) / (coarse - 1);
+  Heightmap out(coarse, coarse, fine.extent());
+  for (int y = 0; y < coarse; ++y)
+    for (int x = 0; x < coarse; ++x) {
+      double sum = 0.0, wsum = 0.0;
+      for (int dy = -(f - 1); dy <= f - 1; ++dy)
+        for (int dx = -(f - 1); dx <= f - 1; ++dx) {
+          const int fx = x * f + dx, fy = y * f + dy;
+          if (fx < 0 || fy < 0 || fx >= fine.width() || fy >= fine.height()) continue;
+          const double w = double(f - std::abs(dx)) * double(f - std::abs(dy));
+          sum += w * double(fine.at(fx, fy));
+          wsum += w;
+        }
+      out.at(x, y) = float(sum / wsum);
+    }
+  return out;
+}
+
+struct Figures {
+  double heightRmseMetres, relief, changeRatio, inputRmseMetres;
+};
+
+// The preset at `size`, with the result of its last node and of the node before the erosion (`before`).
+struct Run {
+  std::shared_ptr<const Heightmap> eroded, input;
+};
+
+Run evaluateAt(const Document& doc, const std::string& before, int size) {
+  EvalOptions o;
+  o.width = o.height = size;
+  o.outputs = {PortRef::parse(before)};
+  auto r = evaluate(doc, o);
+  EXPECT_TRUE(r) << r.error().describe();
+  if (!r) return {};
+  return {r->heightmap, r->outputs[0]};
+}
+
+Figures compare(const std::string& preset, const std::string& before) {
+  auto loaded = io::loadPreset(preset);
+  EXPECT_TRUE(loaded) << loaded.error().describe();
+  if (!loaded) return {};
+  const Document& doc = loaded->document;
+  const double mh = doc.terrain.maxHeightMetres;
+  const Run coarse = evaluateAt(doc, before, 129), fine = evaluateAt(doc, before, 513);
+  if (!coarse.eroded || !fine.eroded) return {};
+  const Heightmap fineEroded = downsample(*fine.eroded, 129), fineInput = downsample(*fine.input, 129);
+  double se = 0.0, sc = 0.0, cc = 0.0, si = 0.0;
+  float lo = INFINITY, hi = -INFINITY;
+  for (int y = 0; y < 129; ++y)
+    for (int x = 0; x < 129; ++x) {
+      const double a = coarse.eroded->at(x, y), b = fineEroded.at(x, y);
+      const double ca = a - coarse.input->at(x, y), cb = b - fineInput.at(x, y);
+      se += (a - b) * (a - b);
+      si += (coarse.input->at(x, y) - fineInput.at(x, y)) * (coarse.input->at(x, y) - fineInput.at(x, y));
+      sc += (ca - cb) * (ca - cb);
+      cc += ca * ca;
+      lo = std::min(lo, float(a));
+      hi = std::max(hi, float(a));
+    }
+  const double n = 129.0 * 129.0;
+  Figures f{std::sqrt(se / n) * mh, double(hi - lo) * mh, std::sqrt(sc / n) / std::max(std::sqrt(cc / n), 1e-12),
+            std::sqrt(si / n) * mh};
+  if (std::getenv("OROGEN_PRINT_FIGURES"))
+    std::printf("%s: height RMSE %.2f m of %.0f m relief (%.2f%%; the input alone %.2f m), change RMSE / change RMS "
+                "%.3f\n",
+                preset.c_str(), f.heightRmseMetres, f.relief, 100.0 * f.heightRmseMetres / f.relief, f.inputRmseMetres,
+                f.changeRatio);
+  return f;
+}
+
+TEST(ErosionPresets, ErodedAlpsLookAlikeAtEveryResolution) {
+  const Figures f = compare("eroded-alps", "foothills");
+  EXPECT_LT(f.heightRmseMetres / f.relief, 0.02);
+  EXPECT_LT(f.changeRatio, 0.6);
+}
+
+TEST(ErosionPresets, BadlandsLookAlikeAtEveryResolution) {
+  const Figures f = compare("badlands", "terrace");
+  EXPECT_LT(f.heightRmseMetres / f.relief, 0.05);  // mostly the input: fine noise octaves alias at 129²
+  EXPECT_LT(f.changeRatio, 0.6);
+}
+
+TEST(ErosionPresets, RiverValleysLookAlikeAtEveryResolution) {
+  const Figures f = compare("river-valleys", "fbm");
+  EXPECT_LT(f.heightRmseMetres / f.relief, 0.05);
+  EXPECT_LT(f.changeRatio, 0.6);
+}
+
+}  // namespace
+}  // namespace orogen
