@@ -67,3 +67,17 @@ orogen_cli_test(generate_unwritable_folder 1 "^error: -o /nonexistent-orogen/x\\
 orogen_cli_test(generate_unwritable_leaves_nothing 0 "^ok$"
                 -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_unwritable.sh ${O} ${GEN_OUT})
 orogen_cli_test(generate_help_lists_flags 0 "--normal-map" -- ${O} generate --help)
+
+# ---- orogen analyze ------------------------------------------------------------------------------------
+orogen_cli_test(analyze_json 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/analyze_checks.sh ${O} ${GEN_OUT})
+orogen_cli_test(analyze_table 0 "concavity theta \\(Flint\\) +[0-9.-]+ .*0\\.4-0\\.6"
+                -- ${O} analyze --preset alpine --size 65)
+orogen_cli_test(help_lists_analyze 0 "^  analyze " -- ${O} --help)
+orogen_cli_test(analyze_missing_file 1 "^error: .*absent\\.png: no such file$" --lines 1
+                -- ${O} analyze ${GEN_DATA}/absent.png)
+orogen_cli_test(analyze_bad_file 1 "^error: .*not_an_image\\.png: cannot read image" --lines 1
+                -- ${O} analyze ${GEN_DATA}/not_an_image.png --json)
+orogen_cli_test(analyze_file_and_preset 2 "^error: give either a heightmap file or --preset, not both$" --lines 1
+                -- ${O} analyze ${GEN_DATA}/not_an_image.png --preset fbm)
+orogen_cli_test(analyze_bad_max_height 2 "^error: --max-height must be above 0" --lines 1
+                -- ${O} analyze --preset fbm --size 33 --max-height -1)
