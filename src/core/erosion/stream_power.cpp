@@ -13,12 +13,12 @@ constexpr std::size_t kLut = 4096;     // count^m tabulated below this many cell
 const std::vector<StreamPowerParamInfo>& streamPowerParamTable() {
   static const std::vector<StreamPowerParamInfo> t = {
       {"uplift", "m/yr", 0.0, 0.1, 5.0e-4, "Rock uplift rate U of every interior cell (edges are base level)"},
-      {"erodibility", "m^(1-2m)/yr", 0.0, 1.0e-2, 2.0e-5, "Stream-power coefficient K: higher cuts valleys faster"},
+      {"erodibility", "m^(1-2m)/yr", 0.0, 1.0e-2, 5.0e-5, "Stream-power coefficient K: higher cuts valleys faster"},
       {"m", "-", 0.0, 2.0, 0.45, "Drainage-area exponent m (steady-state concavity is m/n)"},
       {"n", "-", 0.5, 4.0, 1.0, "Slope exponent n (1 = linear, solved directly; else Newton iterations)"},
       {"diffusivity", "m^2/yr", 0.0, 10.0, 1.0e-3, "Hillslope diffusivity D: rounds ridges and fills small pits"},
       {"time_step", "yr", 1.0, 1.0e7, 2.0e4, "Implicit time step (incision is unconditionally stable)"},
-      {"duration", "yr", 0.0, 1.0e9, 2.0e6, "Simulated time; steps = ceil(duration / time_step)"},
+      {"duration", "yr", 0.0, 1.0e9, 1.0e6, "Simulated time; steps = ceil(duration / time_step)"},
   };
   return t;
 }

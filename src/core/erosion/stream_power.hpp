@@ -37,12 +37,12 @@ namespace orogen::erosion {
 
 struct StreamPowerParams {
   double upliftMetresPerYear = 5.0e-4;  // U
-  double erodibility = 2.0e-5;          // K, in m^(1-2m) / yr for n == 1
+  double erodibility = 5.0e-5;          // K, in m^(1-2m) / yr for n == 1
   double m = 0.45;                      // area exponent
   double n = 1.0;                       // slope exponent
   double diffusivity = 1.0e-3;          // D, m^2 / yr
   double timeStepYears = 2.0e4;
-  double durationYears = 2.0e6;         // steps = ceil(duration / timeStep)
+  double durationYears = 1.0e6;         // steps = ceil(duration / timeStep)
 };
 
 // One row of the parameter table (for the node's ParamSpec): key, unit, range, default, help.
