@@ -113,10 +113,19 @@ inline void appendTreeMasked(std::int32_t root, int w, const std::uint8_t* donor
 
 // donors[c] bit k set when neighbour k of c has c as its receiver (edge cells are never donors).
 void computeDonorMasks(const std::int32_t* rcv, int w, int hh, std::uint8_t* donors, RowRunner& rows) {
+  const std::int32_t off[8] = {-w, w, -1, 1, -w - 1, -w + 1, w - 1, w + 1};
   rows.forRows(hh, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y)
       for (int x = 0; x < w; ++x) {
         const std::int32_t c = y * w + x;
+        if (y >= 2 && y < hh - 2 && x >= 2 && x < w - 2) {  // every neighbour is interior
+          const std::int32_t* r = rcv + c;
+          donors[c] = std::uint8_t(unsigned(r[off[0]] == c) | unsigned(r[off[1]] == c) << 1 | unsigned(r[off[2]] == c) << 2 |
+                                   unsigned(r[off[3]] == c) << 3 | unsigned(r[off[4]] == c) << 4 |
+                                   unsigned(r[off[5]] == c) << 5 | unsigned(r[off[6]] == c) << 6 |
+                                   unsigned(r[off[7]] == c) << 7);
+          continue;
+        }
         unsigned m = 0;
         for (int k = 0; k < 8; ++k) {
           const int nx = x + kDx[k], ny = y + kDy[k];

@@ -100,13 +100,17 @@ Status StreamPowerSolver::step(RowRunner& rows) {
   const double m = p_.m, nExp = p_.n;
   const double* lut = powLut_.data();
   const int w = w_;
+  rows.forRows(hh_, [&](int y0, int y1) {
+    std::fill(a + std::size_t(y0) * std::size_t(w_), a + std::size_t(y1) * std::size_t(w_), 0u);
+  });
   rows.forRows(graph_.chunkCount(), [&](int c0, int c1) {
     for (int c = c0; c < c1; ++c) {
       const std::int32_t b = graph_.chunkStart[std::size_t(c)], e = graph_.chunkStart[std::size_t(c) + 1];
-      for (std::int32_t k = b; k < e; ++k) a[st[k]] = 1;
-      for (std::int32_t k = e - 1; k >= b; --k) {
+      for (std::int32_t k = e - 1; k >= b; --k) {  // donors (later in the stack) have added theirs already
         const std::int32_t i = st[k];
-        if (rcv[i] != i) a[rcv[i]] += a[i];
+        const std::uint32_t ai = a[i] + 1;
+        a[i] = ai;
+        if (rcv[i] != i) a[rcv[i]] += ai;
       }
       if (p_.erodibility == 0.0) continue;
       for (std::int32_t k = b; k < e; ++k) {
