@@ -52,6 +52,10 @@ TEST(Geomorphometry, PitFractionOfNoiseIsPositiveAndOfAFilledMapZero) {
   const TerrainReport filled = analyze(m);
   EXPECT_EQ(filled.pits, 0u);
   EXPECT_EQ(filled.pitFraction, 0.0);
+  // A flat map has no closed pit (a pit is strictly lower than all 8 neighbours), and drains anyway.
+  const TerrainReport flat = analyze(Heightmap(33, 33, {}, 0.5f));
+  EXPECT_EQ(flat.pits, 0u);
+  EXPECT_EQ(flat.depressionsResolved, 31 * 31);
 }
 
 // A stream-power steady state: Flint's law with theta = m / n by construction.
