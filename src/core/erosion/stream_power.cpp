@@ -43,6 +43,13 @@ StreamPowerSolver::StreamPowerSolver(const StreamPowerParams& params, int width,
   for (std::size_t c = 0; c < kLut; ++c) powLut_[c] = std::pow(double(c), p_.m);
 }
 
+Status StreamPowerSolver::route(RowRunner& rows) {
+  OROGEN_TRY(routeFlow(std::span<const double>(h_), w_, hh_, graph_, rows));
+  erosion::drainageCells(graph_, cells_, rows);
+  if (rows.cancelled()) return Error::cancelled();
+  return {};
+}
+
 Status StreamPowerSolver::step(RowRunner& rows) {
   const double dt = p_.timeStepYears;
   const double uplift = p_.upliftMetresPerYear * dt;
@@ -183,24 +190,17 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
   rep.years = double(rep.steps) * params.timeStepYears;
   rep.pitsResolvedLastStep = solver.pitsResolvedLastStep();
 
-  // Outputs. Erosion: h_start + U t - h_end on interior cells.
+  // Outputs. Erosion: h_start + U t - h_end on interior cells (max per row, then in row order).
   const double upliftTotal = params.upliftMetresPerYear * rep.years;
-  std::vector<double> eroded;
-  if (maps.erosion) eroded.assign(hm.size(), 0.0);
+  const auto eroded = [&](std::size_t i) { return std::max(0.0, double(in[i]) * zScale + upliftTotal - hm[i]); };
   std::vector<double> rowMax(std::size_t(hh), 0.0), rowSum(std::size_t(hh), 0.0);
   rows.forRows(hh, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       double mx = 0.0, sum = 0.0;
       for (int x = 0; x < w; ++x) {
         const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-        const bool edge = x == 0 || y == 0 || x == w - 1 || y == hh - 1;
-        const double start = double(in[i]) * zScale;
-        sum += hm[i] - start;
-        if (maps.erosion && !edge) {
-          const double e = std::max(0.0, start + upliftTotal - hm[i]);
-          eroded[i] = e;
-          mx = std::max(mx, e);
-        }
+        sum += hm[i] - double(in[i]) * zScale;
+        if (x > 0 && y > 0 && x < w - 1 && y < hh - 1) mx = std::max(mx, eroded(i));
       }
       rowMax[std::size_t(y)] = mx;
       rowSum[std::size_t(y)] = sum;
@@ -217,14 +217,16 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
     const double inv = rep.maxErosionMetres > 0.0 ? 1.0 / rep.maxErosionMetres : 0.0;
     float* out = maps.erosion->data().data();
     rows.forRows(hh, [&](int y0, int y1) {
-      for (std::size_t i = std::size_t(y0) * std::size_t(w); i < std::size_t(y1) * std::size_t(w); ++i) out[i] = float(eroded[i] * inv);
+      for (int y = y0; y < y1; ++y)
+        for (int x = 0; x < w; ++x) {
+          const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+          out[i] = (x > 0 && y > 0 && x < w - 1 && y < hh - 1) ? float(eroded(i) * inv) : 0.0f;
+        }
     });
   }
   if (maps.flow) {
-    FlowGraph g;
-    OROGEN_TRY(routeFlow(std::span<const double>(hm), w, hh, g, rows));
-    std::vector<std::uint32_t> cells;
-    drainageCells(g, cells, rows);
+    OROGEN_TRY(solver.route(rows));
+    const std::vector<std::uint32_t>& cells = solver.drainageCells();
     const double invLogN = 1.0 / std::log(double(hm.size()));
     float* out = maps.flow->data().data();
     rows.forRows(hh, [&](int y0, int y1) {

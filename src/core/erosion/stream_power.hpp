@@ -21,8 +21,9 @@
 // runs per stack chunk (complete outlet trees, written only by their own task); diffusion writes each cell
 // from the previous substep. Bit-identical for any thread count.
 //
-// Memory beyond the in/out heightmap: about 22 bytes a cell (double heights, a double diffusion buffer
-// when D > 0, receivers, stack, drainage counts, basin labels), e.g. 23 MiB at 1025^2, 370 MiB at 4097^2.
+// Memory beyond the in/out heightmap: about 37 bytes a cell: double heights (8) and diffusion buffer (8,
+// when D > 0), receivers (4), stack (4) and its per-chunk copy (4), drainage counts (4), basin labels (4),
+// donor masks (1); 37 MiB at 1025^2, 592 MiB at 4097^2. The flow and erosion maps reuse these buffers.
 #pragma once
 
 #include <string>
@@ -90,8 +91,10 @@ class StreamPowerSolver {
   StreamPowerSolver(const StreamPowerSolver&) = delete;
   StreamPowerSolver& operator=(const StreamPowerSolver&) = delete;
   std::vector<double>& metres() { return h_; }  // current heights in metres, row-major
-  // One time step: uplift, routing, drainage area, incision, diffusion.
+  // One time step: uplift, routing, diffusion, drainage area, incision.
   Status step(RowRunner& rows);
+  // Routes the current heights and counts their drainage area (drainageCells()), without a step.
+  Status route(RowRunner& rows);
   const std::vector<std::uint32_t>& drainageCells() const { return cells_; }
   int diffusionSubsteps() const { return substeps_; }
   int pitsResolvedLastStep() const { return graph_.pitsResolved; }
