@@ -145,7 +145,9 @@ struct Link {
 
 // Basin graph + MST + carving (Cordonnier et al. 2019). Changes receivers so every cell reaches an edge.
 template <class T>
-int resolvePits(const T* h, int w, int hh, const std::vector<std::int32_t>& rowPits, FlowGraph& g) {
+// Returns the number of pits rerouted, or -1 if cancelled (checked every 1024 pits and between phases,
+// so a cancel is seen within milliseconds even when pit basins cover a 16k map).
+int resolvePits(const T* h, int w, int hh, const std::vector<std::int32_t>& rowPits, FlowGraph& g, RowRunner& rows) {
   std::int32_t* rcv = g.receiver.data();
   std::vector<std::int32_t> pits;
   for (int y = 1; y < hh - 1; ++y)
@@ -161,6 +163,7 @@ int resolvePits(const T* h, int w, int hh, const std::vector<std::int32_t>& rowP
   for (std::size_t p = 0; p < pits.size(); ++p) {
     basinStart.push_back(std::int32_t(cells.size()));
     appendTree(pits[p], w, hh, rcv, cells, todo);
+    if ((p & 1023) == 1023 && rows.cancelled()) return -1;
   }
   basinStart.push_back(std::int32_t(cells.size()));
   for (std::size_t p = 0; p < pits.size(); ++p)
@@ -177,6 +180,10 @@ int resolvePits(const T* h, int w, int hh, const std::vector<std::int32_t>& rowP
       if (ln == lc || (ln != 0 && ln < lc)) continue;
       links.push_back({std::max(double(h[c]), double(h[n])), lc, ln, c, n});
     }
+  }
+  if (rows.cancelled()) {
+    for (std::int32_t c : cells) label[std::size_t(c)] = 0;
+    return -1;
   }
   std::sort(links.begin(), links.end(), [](const Link& p, const Link& q) {
     return std::tie(p.weight, p.ca, p.cb) < std::tie(q.weight, q.ca, q.cb);
@@ -255,8 +262,11 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
   std::vector<std::int32_t> rowPits;
   computeReceivers(h, w, hh, g.receiver.data(), rowPits, rows);
   if (rows.cancelled()) return Error::cancelled();
-  g.pitsResolved = resolvePits(h, w, hh, rowPits, g);
-  if (rows.cancelled()) return Error::cancelled();
+  g.pitsResolved = resolvePits(h, w, hh, rowPits, g, rows);
+  if (g.pitsResolved < 0 || rows.cancelled()) {
+    g.pitsResolved = 0;
+    return Error::cancelled();
+  }
 
   // Outlets in a fixed order: row 0, last row, then the west and east columns of the rows between.
   std::vector<std::int32_t> roots;
