@@ -71,7 +71,15 @@ Heightmap steadyState(double m, double spacing, int n) {
   erosion::StreamPowerSolver s(p, n, n, spacing);
   for (std::size_t i = 0; i < init.sampleCount(); ++i) s.metres()[i] = double(init.data()[i]);
   RowRunner rows(2);
-  for (int step = 0; step < 2000; ++step) EXPECT_TRUE(s.step(rows));
+  std::vector<double> before;
+  for (int step = 0; step < 2000; ++step) {  // until the heights stop changing
+    if (step % 50 == 0) before = s.metres();
+    EXPECT_TRUE(s.step(rows));
+    if (step % 50 != 0) continue;
+    double change = 0.0;
+    for (std::size_t i = 0; i < before.size(); ++i) change = std::max(change, std::abs(s.metres()[i] - before[i]));
+    if (change < 1e-9) break;
+  }
   double top = 0.0;
   for (double v : s.metres()) top = std::max(top, v);
   Heightmap out(n, n, {spacing * (n - 1), top});

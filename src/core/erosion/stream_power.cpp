@@ -136,7 +136,10 @@ Status StreamPowerSolver::step(RowRunner& rows) {
         const double am = cnt < kLut ? lut[cnt] : std::pow(double(cnt), m);
         const double f = (orth ? fOrth : fDiag) * am;
         if (linear) {
-          h[i] = (h0 + f * hr) / (1.0 + f);
+          // 1 / (1 + F) does not depend on the receiver: the division stays off the dependency chain
+          // that runs down the stack (h[i] needs h[r], computed just before).
+          const double inv = 1.0 / (1.0 + f);
+          h[i] = (h0 + f * hr) * inv;
         } else {
           const double d0 = h0 - hr;
           double dk = d0;
