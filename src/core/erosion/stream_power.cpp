@@ -8,6 +8,82 @@ namespace {
 constexpr double kFillMetres = 1e-6;   // a filled cell sits this far above its receiver
 constexpr double kNewtonTol = 1e-6;    // metres
 constexpr std::size_t kLut = 4096;     // count^m tabulated below this many cells
+struct Incision {
+  double* h;
+  std::uint32_t* a;  // drainage cells, zero on entry
+  const std::int32_t* rcv;
+  const std::int32_t* st;
+  const double* lut;  // count^m below kLut
+  double fOrth, fDiag;  // K dt cellArea^m / L^n for the two neighbour distances
+  double m, n;
+  int w;
+  bool linear, erode;
+};
+
+// Drainage area then implicit incision over stack[b, e) (complete outlet trees). Plain locals so the hot
+// loops keep everything in registers.
+void inciseTrees(const Incision& job, std::int32_t b, std::int32_t e) {
+  double* const h = job.h;
+  std::uint32_t* const a = job.a;
+  const std::int32_t* const rcv = job.rcv;
+  const std::int32_t* const st = job.st;
+  for (std::int32_t k = e - 1; k >= b; --k) {  // donors (later in the stack) have added theirs already
+    const std::int32_t i = st[k];
+    const std::uint32_t ai = a[i] + 1;
+    a[i] = ai;
+    if (rcv[i] != i) a[rcv[i]] += ai;
+  }
+  if (!job.erode) return;
+  const double* const lut = job.lut;
+  const double fOrth = job.fOrth, fDiag = job.fDiag, m = job.m, nExp = job.n;
+  const std::int32_t w = job.w;
+  const auto factor = [&](std::int32_t i, std::int32_t r) {
+    const std::int32_t d = r - i;
+    const bool orth = d == 1 || d == -1 || d == w || d == -w;
+    const std::uint32_t cnt = a[i];
+    const double am = cnt < kLut ? lut[cnt] : std::pow(double(cnt), m);
+    return (orth ? fOrth : fDiag) * am;
+  };
+  if (job.linear) {
+    for (std::int32_t k = b; k < e; ++k) {
+      const std::int32_t i = st[k];
+      const std::int32_t r = rcv[i];
+      if (r == i) continue;
+      // F and 1 / (1 + F) do not depend on the receiver: the division stays off the dependency chain
+      // that runs down the stack (h[i] needs h[r], computed just before).
+      const double f = factor(i, r);
+      const double inv = 1.0 / (1.0 + f);
+      const double h0 = h[i];
+      const double hr = h[r];
+      h[i] = h0 <= hr ? hr + kFillMetres  // on a carved path inside a depression: fill
+                      : (h0 + f * hr) * inv;
+    }
+    return;
+  }
+  for (std::int32_t k = b; k < e; ++k) {
+    const std::int32_t i = st[k];
+    const std::int32_t r = rcv[i];
+    if (r == i) continue;
+    const double hr = h[r];
+    const double h0 = h[i];
+    if (h0 <= hr) {
+      h[i] = hr + kFillMetres;
+      continue;
+    }
+    const double f = factor(i, r);
+    const double d0 = h0 - hr;
+    double dk = d0;
+    for (int it = 0; it < 50; ++it) {
+      const double fd = f * std::pow(dk, nExp);
+      const double res = dk + fd - d0;
+      if (std::abs(res) <= kNewtonTol) break;
+      const double next = dk - res / (1.0 + nExp * fd / dk);
+      dk = next > 0.0 ? next : 0.5 * dk;
+    }
+    h[i] = hr + dk;
+  }
+}
+
 }  // namespace
 
 const std::vector<StreamPowerParamInfo>& streamPowerParamTable() {
@@ -110,50 +186,9 @@ Status StreamPowerSolver::step(RowRunner& rows) {
   rows.forRows(hh_, [&](int y0, int y1) {
     std::fill(a + std::size_t(y0) * std::size_t(w_), a + std::size_t(y1) * std::size_t(w_), 0u);
   });
+  const Incision job{h, a, rcv, st, lut, fOrth, fDiag, m, nExp, w, linear, p_.erodibility > 0.0};
   rows.forRows(graph_.chunkCount(), [&](int c0, int c1) {
-    for (int c = c0; c < c1; ++c) {
-      const std::int32_t b = graph_.chunkStart[std::size_t(c)], e = graph_.chunkStart[std::size_t(c) + 1];
-      for (std::int32_t k = e - 1; k >= b; --k) {  // donors (later in the stack) have added theirs already
-        const std::int32_t i = st[k];
-        const std::uint32_t ai = a[i] + 1;
-        a[i] = ai;
-        if (rcv[i] != i) a[rcv[i]] += ai;
-      }
-      if (p_.erodibility == 0.0) continue;
-      for (std::int32_t k = b; k < e; ++k) {
-        const std::int32_t i = st[k];
-        const std::int32_t r = rcv[i];
-        if (r == i) continue;
-        const double hr = h[r];
-        const double h0 = h[i];
-        if (h0 <= hr) {  // on a carved path inside a depression: fill
-          h[i] = hr + kFillMetres;
-          continue;
-        }
-        const std::int32_t d = r - i;
-        const bool orth = d == 1 || d == -1 || d == w || d == -w;
-        const std::uint32_t cnt = a[i];
-        const double am = cnt < kLut ? lut[cnt] : std::pow(double(cnt), m);
-        const double f = (orth ? fOrth : fDiag) * am;
-        if (linear) {
-          // 1 / (1 + F) does not depend on the receiver: the division stays off the dependency chain
-          // that runs down the stack (h[i] needs h[r], computed just before).
-          const double inv = 1.0 / (1.0 + f);
-          h[i] = (h0 + f * hr) * inv;
-        } else {
-          const double d0 = h0 - hr;
-          double dk = d0;
-          for (int it = 0; it < 50; ++it) {
-            const double fd = f * std::pow(dk, nExp);
-            const double res = dk + fd - d0;
-            if (std::abs(res) <= kNewtonTol) break;
-            const double next = dk - res / (1.0 + nExp * fd / dk);
-            dk = next > 0.0 ? next : 0.5 * dk;
-          }
-          h[i] = hr + dk;
-        }
-      }
-    }
+    for (int c = c0; c < c1; ++c) inciseTrees(job, graph_.chunkStart[std::size_t(c)], graph_.chunkStart[std::size_t(c) + 1]);
   });
   if (rows.cancelled()) return Error::cancelled();
 
