@@ -37,19 +37,13 @@ void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, std::vector<
         const double hi = double(h[i]);
         double best = 0.0;
         std::int32_t r = i;
-        for (int k = 0; k < 4; ++k) {
-          const double s = hi - double(h[i + off[k]]);
-          if (s > best) {
-            best = s;
-            r = i + off[k];
-          }
-        }
-        for (int k = 4; k < 8; ++k) {
-          const double s = (hi - double(h[i + off[k]])) * kInvSqrt2;
-          if (s > best) {
-            best = s;
-            r = i + off[k];
-          }
+        // Branch-free argmax (noise makes the branches unpredictable); strict > keeps the first of equals.
+        for (int k = 0; k < 8; ++k) {
+          const double drop = hi - double(h[i + off[k]]);
+          const double s = k < 4 ? drop : drop * kInvSqrt2;
+          const bool better = s > best;
+          best = better ? s : best;
+          r = better ? i + off[k] : r;
         }
         rcv[i] = r;
         pits += r == i ? 1 : 0;
