@@ -170,7 +170,7 @@ int run(const AnalyzeArgs& a) {
 
   std::printf("Terrain analysis of %s: %d x %d samples, %.4g m spacing, %.6g m wide, 1.0 = %.6g m\n\n", source.c_str(),
               r.width, r.height, r.spacingMetres, map.extent().sizeMetres, r.maxHeightMetres);
-  std::printf("  %-28s %-22s    %s\n", "measure", "value", "real landscapes");
+  std::printf("  %-28s %-22s    %s\n", "measure", "value", "real landscapes (ok / lo / hi: inside, below, above)");
   const auto row = [](const char* name, const std::string& value, const char* v, const char* range) {
     std::printf("  %-28s %-22s %s %s\n", name, value.c_str(), v, range);
   };
