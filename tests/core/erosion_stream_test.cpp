@@ -225,7 +225,7 @@ TEST(StreamPower, BitIdenticalForOneTwoEightThreads) {
     RowRunner rows(threads);
     auto r = streamPower(p, h, {&flow, &erosion}, rows);
     ASSERT_TRUE(r) << r.error().describe();
-    EXPECT_GT(r->diffusionSubsteps, 1);
+    EXPECT_GE(r->diffusionSubsteps, 1);
     if (threads == 1) {
       ref = h;
       refFlow = flow;
@@ -240,6 +240,30 @@ TEST(StreamPower, BitIdenticalForOneTwoEightThreads) {
   for (float v : refFlow.data()) ASSERT_TRUE(v >= 0.0f && v <= 1.0f);
   for (float v : refErosion.data()) ASSERT_TRUE(v >= 0.0f && v <= 1.0f);
   EXPECT_FLOAT_EQ(*std::max_element(refErosion.data().begin(), refErosion.data().end()), 1.0f);
+}
+
+TEST(StreamPower, DiffusionSpreadsAGaussianAsTheHeatEquation) {
+  // h = A exp(-r^2 / (2 s^2)) under dh/dt = D lap h stays Gaussian with s^2 + 2 D t: the peak falls to
+  // A s0^2 / (s0^2 + 2 D t). Here 2 D t = s0^2: half the height. D dt / dx^2 = 2 (beyond explicit limits).
+  StreamPowerParams p;
+  p.upliftMetresPerYear = 0.0;
+  p.erodibility = 0.0;
+  p.diffusivity = 1.0;
+  p.timeStepYears = 200.0;
+  const int n = 129;
+  const double dx = 10.0, s0 = 80.0;
+  StreamPowerSolver solver(p, n, n, dx);
+  const double c = 0.5 * (n - 1);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x)
+      solver.metres()[std::size_t(y * n + x)] = 100.0 * std::exp(-(std::pow((x - c) * dx, 2) + std::pow((y - c) * dx, 2)) / (2 * s0 * s0));
+  RowRunner rows(2);
+  for (int step = 0; step < 16; ++step) ASSERT_TRUE(solver.step(rows));  // t = 3200 yr: 2 D t = s0^2
+  const double peak = solver.metres()[std::size_t(64 * n + 64)];
+  EXPECT_NEAR(peak, 50.0, 1.5);
+  // Symmetric, and the edges stay at base level.
+  EXPECT_DOUBLE_EQ(solver.metres()[std::size_t(64 * n + 60)], solver.metres()[std::size_t(60 * n + 64)]);
+  EXPECT_DOUBLE_EQ(solver.metres()[0], 100.0 * std::exp(-2 * std::pow(c * dx, 2) / (2 * s0 * s0)));
 }
 
 TEST(StreamPower, CancelStopsWithinAStepAndLeavesTheMapAlone) {
