@@ -213,10 +213,10 @@ void expectSteadyState(double m, double nExp) {
 TEST(StreamPower, SteadyStateFollowsFlintsLawLinear) { expectSteadyState(0.5, 1.0); }
 TEST(StreamPower, SteadyStateFollowsFlintsLawNonLinear) { expectSteadyState(0.6, 1.5); }
 
-TEST(StreamPower, BitIdenticalForOneTwoEightThreads) {
+void expectBitIdentical(double diffusivity) {
   StreamPowerParams p;
   p.durationYears = 20 * p.timeStepYears;
-  p.diffusivity = 0.2;  // several diffusion substeps
+  p.diffusivity = diffusivity;
   const Heightmap init = fixtures::noiseTerrain(129, 5);
   Heightmap ref;
   Heightmap refFlow, refErosion;
@@ -242,14 +242,19 @@ TEST(StreamPower, BitIdenticalForOneTwoEightThreads) {
   EXPECT_FLOAT_EQ(*std::max_element(refErosion.data().begin(), refErosion.data().end()), 1.0f);
 }
 
-TEST(StreamPower, DiffusionSpreadsAGaussianAsTheHeatEquation) {
-  // h = A exp(-r^2 / (2 s^2)) under dh/dt = D lap h stays Gaussian with s^2 + 2 D t: the peak falls to
-  // A s0^2 / (s0^2 + 2 D t). Here 2 D t = s0^2: half the height. D dt / dx^2 = 2 (beyond explicit limits).
+// D dt / dx^2 = 0.66 (ADI) and 0.16 (explicit) on a 129^2, 10 km grid.
+TEST(StreamPower, BitIdenticalForOneTwoEightThreadsAdi) { expectBitIdentical(0.2); }
+TEST(StreamPower, BitIdenticalForOneTwoEightThreadsExplicit) { expectBitIdentical(0.05); }
+
+// h = A exp(-r^2 / (2 s^2)) under dh/dt = D lap h stays Gaussian with s^2 + 2 D t: the peak falls to
+// A s0^2 / (s0^2 + 2 D t). Here 2 D t = s0^2: half the height. D dt / dx^2 = 2 takes the ADI scheme,
+// 0.2 the explicit one.
+void expectGaussianDiffusion(double timeStep, int steps) {
   StreamPowerParams p;
   p.upliftMetresPerYear = 0.0;
   p.erodibility = 0.0;
   p.diffusivity = 1.0;
-  p.timeStepYears = 200.0;
+  p.timeStepYears = timeStep;
   const int n = 129;
   const double dx = 10.0, s0 = 80.0;
   StreamPowerSolver solver(p, n, n, dx);
@@ -258,13 +263,16 @@ TEST(StreamPower, DiffusionSpreadsAGaussianAsTheHeatEquation) {
     for (int x = 0; x < n; ++x)
       solver.metres()[std::size_t(y * n + x)] = 100.0 * std::exp(-(std::pow((x - c) * dx, 2) + std::pow((y - c) * dx, 2)) / (2 * s0 * s0));
   RowRunner rows(2);
-  for (int step = 0; step < 16; ++step) ASSERT_TRUE(solver.step(rows));  // t = 3200 yr: 2 D t = s0^2
+  for (int step = 0; step < steps; ++step) ASSERT_TRUE(solver.step(rows));  // t = 3200 yr: 2 D t = s0^2
   const double peak = solver.metres()[std::size_t(64 * n + 64)];
   EXPECT_NEAR(peak, 50.0, 1.5);
   // Symmetric, and the edges stay at base level.
   EXPECT_DOUBLE_EQ(solver.metres()[std::size_t(64 * n + 60)], solver.metres()[std::size_t(60 * n + 64)]);
   EXPECT_DOUBLE_EQ(solver.metres()[0], 100.0 * std::exp(-2 * std::pow(c * dx, 2) / (2 * s0 * s0)));
 }
+
+TEST(StreamPower, DiffusionSpreadsAGaussianAsTheHeatEquationAdi) { expectGaussianDiffusion(200.0, 16); }
+TEST(StreamPower, DiffusionSpreadsAGaussianAsTheHeatEquationExplicit) { expectGaussianDiffusion(20.0, 160); }
 
 TEST(StreamPower, CancelStopsWithinAStepAndLeavesTheMapAlone) {
   StreamPowerParams p;

@@ -114,9 +114,119 @@ StreamPowerSolver::StreamPowerSolver(const StreamPowerParams& params, int width,
     : p_(params), w_(width), hh_(height), dx_(spacingMetres) {
   h_.assign(std::size_t(w_) * std::size_t(hh_), 0.0);
   const double r = p_.diffusivity * p_.timeStepYears / (dx_ * dx_);
-  substeps_ = p_.diffusivity > 0.0 ? std::max(1, int(std::ceil(r / 0.25 - 1e-12))) : 0;
+  // ADI is stable for any r; substeps keep r <= 4 for accuracy (the highest mode still decays by >= 0.6 a
+  // substep instead of ringing).
+  // Where one explicit FTCS step is stable (r <= 0.25) it is used instead (a third of ADI's cost).
+  explicitDiffusion_ = r <= 0.25;
+  substeps_ = p_.diffusivity > 0.0 ? (explicitDiffusion_ ? 1 : std::max(1, int(std::ceil(r / 4.0 - 1e-12)))) : 0;
   powLut_.resize(kLut);
   for (std::size_t c = 0; c < kLut; ++c) powLut_[c] = std::pow(double(c), p_.m);
+}
+
+// Thomas-algorithm coefficients for the constant tridiagonal system -q u[i-1] + (1 + 2q) u[i] - q u[i+1] = d[i],
+// i = 0..len-1: cPrime[i] and 1 / denominator[i] of the forward sweep.
+static void thomasCoefficients(double q, int len, std::vector<double>& cPrime, std::vector<double>& invDen) {
+  cPrime.resize(std::size_t(std::max(len, 0)));
+  invDen.resize(std::size_t(std::max(len, 0)));
+  double prev = 0.0;
+  for (int i = 0; i < len; ++i) {
+    const double den = (1.0 + 2.0 * q) + q * prev;  // b - a c'_{i-1}, a = c = -q
+    invDen[std::size_t(i)] = 1.0 / den;
+    prev = -q / den;
+    cPrime[std::size_t(i)] = prev;
+  }
+}
+
+void StreamPowerSolver::diffuseExplicit(RowRunner& rows) {
+  // FTCS five-point stencil, r = D dt / dx^2 <= 0.25 (checked by the constructor): h_ -> tmp_, swapped.
+  const double r = p_.diffusivity * p_.timeStepYears / (dx_ * dx_);
+  const double* src = h_.data();
+  double* dst = tmp_.data();
+  const std::size_t W = std::size_t(w_);
+  rows.forRows(hh_, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const std::size_t o = std::size_t(y) * W;
+      if (y == 0 || y == hh_ - 1) {
+        std::copy(src + o, src + o + W, dst + o);
+        continue;
+      }
+      dst[o] = src[o];
+      dst[o + W - 1] = src[o + W - 1];
+      for (std::size_t i = o + 1; i < o + W - 1; ++i) {
+        const double lap = src[i - 1] + src[i + 1] + src[i - W] + src[i + W] - 4.0 * src[i];
+        dst[i] = src[i] + r * lap;
+      }
+    }
+  });
+  if (!rows.cancelled()) h_.swap(tmp_);
+}
+
+void StreamPowerSolver::diffuseAdi(RowRunner& rows) {
+  // One substep of length dt_sub, q = D dt_sub / (2 dx^2):
+  //   (1 - q dxx) u* = (1 + q dyy) u      rows implicit   (h_ -> tmp_)
+  //   (1 - q dyy) v  = (1 + q dxx) u*     columns implicit (tmp_ -> h_)
+  // Unconditionally stable; edges are fixed (Dirichlet). Rows and column blocks are independent tasks.
+  const double q = 0.5 * p_.diffusivity * p_.timeStepYears / double(substeps_) / (dx_ * dx_);
+  const int w = w_, hh = h_.size() ? hh_ : 0;
+  const std::size_t W = std::size_t(w);
+  if (adiCx_.size() != std::size_t(std::max(w - 2, 0)) || adiQ_ != q) {
+    thomasCoefficients(q, w - 2, adiCx_, adiInvX_);
+    thomasCoefficients(q, hh - 2, adiCy_, adiInvY_);
+    adiQ_ = q;
+  }
+  const double* u = h_.data();
+  double* us = tmp_.data();
+  const double* cx = adiCx_.data();
+  const double* ix = adiInvX_.data();
+  rows.forRows(hh, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const std::size_t o = std::size_t(y) * W;
+      if (y == 0 || y == hh - 1) {
+        std::copy(u + o, u + o + W, us + o);
+        continue;
+      }
+      us[o] = u[o];
+      us[o + W - 1] = u[o + W - 1];
+      // Forward sweep into us[o + 1 .. o + w - 2], unknowns x = 1..w-2 (index i = x - 1).
+      double prev = 0.0;
+      for (int x = 1; x < w - 1; ++x) {
+        const std::size_t i = o + std::size_t(x);
+        double d = u[i] + q * (u[i - W] - 2.0 * u[i] + u[i + W]);
+        if (x == 1) d += q * u[o];
+        if (x == w - 2) d += q * u[o + W - 1];
+        prev = (d + q * prev) * ix[x - 1];
+        us[i] = prev;
+      }
+      for (int x = w - 3; x >= 1; --x) us[o + std::size_t(x)] -= cx[x - 1] * us[o + std::size_t(x) + 1];
+    }
+  });
+  if (rows.cancelled()) return;
+  double* v = h_.data();
+  const double* cy = adiCy_.data();
+  const double* iy = adiInvY_.data();
+  constexpr int kBlock = 32;  // columns per task: rows of the block are contiguous in memory
+  const int blocks = (w - 2 + kBlock - 1) / kBlock;
+  rows.forRows(blocks, [&](int b0, int b1) {
+    for (int b = b0; b < b1; ++b) {
+      const int x0 = 1 + b * kBlock, x1 = std::min(w - 1, x0 + kBlock);
+      for (int y = 1; y < hh - 1; ++y) {
+        const std::size_t o = std::size_t(y) * W;
+        for (int x = x0; x < x1; ++x) {
+          const std::size_t i = o + std::size_t(x);
+          double d = us[i] + q * (us[i - 1] - 2.0 * us[i] + us[i + 1]);
+          if (y == 1) d += q * us[std::size_t(x)];
+          if (y == hh - 2) d += q * us[std::size_t(hh - 1) * W + std::size_t(x)];
+          const double prev = y == 1 ? 0.0 : v[i - W];
+          v[i] = (d + q * prev) * iy[y - 1];
+        }
+      }
+      for (int y = hh - 3; y >= 1; --y) {
+        const std::size_t o = std::size_t(y) * W;
+        for (int x = x0; x < x1; ++x) v[o + std::size_t(x)] -= cy[y - 1] * v[o + W + std::size_t(x)];
+      }
+    }
+  });
+  // Edge rows and columns of v keep their (fixed) values: they are never written above.
 }
 
 Status StreamPowerSolver::route(RowRunner& rows) {
@@ -141,32 +251,15 @@ Status StreamPowerSolver::step(RowRunner& rows) {
   if (rows.cancelled()) return Error::cancelled();
   OROGEN_TRY(routeFlow(std::span<const double>(h_), w_, hh_, graph_, rows));
 
-  // Hillslope diffusion: explicit FTCS substeps; edges stay at base level. Diffusion runs between routing
-  // and incision (operator splitting with the routing of the step's start): the incision pass then fills
-  // any pit the diffusion made (the fill rule), so the next step's routing starts without pits.
+  // Hillslope diffusion: Peaceman-Rachford ADI substeps; edges stay at base level. Diffusion runs between
+  // routing and incision (operator splitting with the routing of the step's start): the incision pass
+  // then fills any pit the diffusion made (the fill rule), so the next step's routing starts without pits.
   if (substeps_ > 0) {
     tmp_.resize(h_.size());
-    const double r = p_.diffusivity * dt / double(substeps_) / (dx_ * dx_);
     for (int s = 0; s < substeps_; ++s) {
-      const double* src = h_.data();
-      double* dst = tmp_.data();
-      rows.forRows(hh_, [&](int y0, int y1) {
-        for (int y = y0; y < y1; ++y) {
-          const std::size_t o = std::size_t(y) * std::size_t(w_);
-          if (y == 0 || y == hh_ - 1) {
-            std::copy(src + o, src + o + std::size_t(w_), dst + o);
-            continue;
-          }
-          dst[o] = src[o];
-          dst[o + std::size_t(w_) - 1] = src[o + std::size_t(w_) - 1];
-          for (std::size_t i = o + 1; i < o + std::size_t(w_) - 1; ++i) {
-            const double lap = src[i - 1] + src[i + 1] + src[i - std::size_t(w_)] + src[i + std::size_t(w_)] - 4.0 * src[i];
-            dst[i] = src[i] + r * lap;
-          }
-        }
-      });
+      if (explicitDiffusion_) diffuseExplicit(rows);
+      else diffuseAdi(rows);
       if (rows.cancelled()) return Error::cancelled();
-      h_.swap(tmp_);
     }
   }
   // Drainage area and incision per chunk (complete outlet trees).

@@ -10,9 +10,11 @@
 // where h_r is the receiver's new height and L_ir the distance to it. A cell whose receiver is not lower
 // (inside a depression on its carved path to the pass) is filled to just above it (h_r + 1e-6 m): lakes fill
 // (as with sediment) instead of persisting. Linear diffusion D lap(h) runs after routing and before
-// incision (so incision fills the pits diffusion makes, and routing never meets more than a few): explicit
-// five-point FTCS in ceil(D dt / (0.25 spacing^2)) substeps, so each substep satisfies
-// D dt_sub / spacing^2 <= 0.25, the FTCS stability limit in 2-D.
+// incision (so incision fills the pits diffusion makes, and routing never meets more than a few):
+// Peaceman-Rachford ADI (rows implicit, then columns implicit; Thomas algorithm), unconditionally
+// stable, in ceil(D dt / (4 spacing^2)) substeps so each has D dt_sub / spacing^2 <= 4 (accuracy: the
+// highest mode is damped, not ringing). Edges fixed (Dirichlet). Where D dt / spacing^2 <= 0.25 one
+// explicit five-point FTCS step is stable and replaces ADI (a third of the cost; the defaults at 1025^2).
 //
 // Units: metres and years internally, in double precision (height * maxHeightMetres); the spacing is the
 // Heightmap's (sizeMetres / (width - 1)).
@@ -108,6 +110,11 @@ class StreamPowerSolver {
   std::vector<double> h_, tmp_;
   std::vector<std::uint32_t> cells_;
   std::vector<double> powLut_;  // count^m for small counts
+  void diffuseAdi(RowRunner& rows);
+  void diffuseExplicit(RowRunner& rows);
+  bool explicitDiffusion_ = false;
+  std::vector<double> adiCx_, adiInvX_, adiCy_, adiInvY_;  // Thomas coefficients along rows and columns
+  double adiQ_ = -1.0;
   FlowGraph graph_;
 };
 
