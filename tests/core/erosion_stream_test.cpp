@@ -271,6 +271,25 @@ void expectGaussianDiffusion(double timeStep, int steps) {
   EXPECT_DOUBLE_EQ(solver.metres()[0], 100.0 * std::exp(-2 * std::pow(c * dx, 2) / (2 * s0 * s0)));
 }
 
+// A plane (in x and y) has no curvature: diffusion between its fixed edges must leave it as it is.
+TEST(StreamPower, DiffusionLeavesAPlaneAlone) {
+  for (double timeStep : {20.0, 500.0}) {  // D dt / dx^2 = 0.2 (explicit) and 5 (ADI, 2 substeps)
+    StreamPowerParams p;
+    p.upliftMetresPerYear = 0.0;
+    p.erodibility = 0.0;
+    p.diffusivity = 1.0;
+    p.timeStepYears = timeStep;
+    const int w = 40, h = 31;
+    StreamPowerSolver solver(p, w, h, 10.0);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) solver.metres()[std::size_t(y * w + x)] = 100.0 + 3.0 * x + 7.0 * y;
+    const std::vector<double> start = solver.metres();
+    RowRunner rows(2);
+    for (int step = 0; step < 10; ++step) ASSERT_TRUE(solver.step(rows));
+    for (std::size_t i = 0; i < start.size(); ++i) ASSERT_NEAR(solver.metres()[i], start[i], 1e-9) << "dt " << timeStep << " cell " << i;
+  }
+}
+
 TEST(StreamPower, DiffusionSpreadsAGaussianAsTheHeatEquationAdi) { expectGaussianDiffusion(200.0, 16); }
 TEST(StreamPower, DiffusionSpreadsAGaussianAsTheHeatEquationExplicit) { expectGaussianDiffusion(20.0, 160); }
 
