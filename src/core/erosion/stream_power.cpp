@@ -251,7 +251,7 @@ Status StreamPowerSolver::step(RowRunner& rows) {
   if (rows.cancelled()) return Error::cancelled();
   OROGEN_TRY(routeFlow(std::span<const double>(h_), w_, hh_, graph_, rows));
 
-  // Hillslope diffusion: Peaceman-Rachford ADI substeps; edges stay at base level. Diffusion runs between
+  // Hillslope diffusion (explicit FTCS or Peaceman-Rachford ADI substeps); edges stay at base level. Between
   // routing and incision (operator splitting with the routing of the step's start): the incision pass
   // then fills any pit the diffusion made (the fill rule), so the next step's routing starts without pits.
   if (substeps_ > 0) {
