@@ -278,15 +278,13 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
   computeDonorMasks(rcv, w, hh, g.scratchDonors.data(), rows);
   if (rows.cancelled()) return Error::cancelled();
   const std::uint8_t* donors = g.scratchDonors.data();
-  rows.forRows(chunks, [&](int c0, int c1) {
-    std::vector<std::int32_t> todo;
-    for (int c = c0; c < c1; ++c) {
-      std::vector<std::int32_t>& out = g.scratchChunks[std::size_t(c)];
-      out.clear();
-      const std::size_t r0 = roots.size() * std::size_t(c) / std::size_t(chunks);
-      const std::size_t r1 = roots.size() * std::size_t(c + 1) / std::size_t(chunks);
-      for (std::size_t r = r0; r < r1; ++r) appendTreeMasked(roots[r], w, donors, out, todo);
-    }
+  forEachChunk(chunks, rows, [&](int c) {
+    thread_local std::vector<std::int32_t> todo;
+    std::vector<std::int32_t>& out = g.scratchChunks[std::size_t(c)];
+    out.clear();
+    const std::size_t r0 = roots.size() * std::size_t(c) / std::size_t(chunks);
+    const std::size_t r1 = roots.size() * std::size_t(c + 1) / std::size_t(chunks);
+    for (std::size_t r = r0; r < r1; ++r) appendTreeMasked(roots[r], w, donors, out, todo);
   });
   if (rows.cancelled()) return Error::cancelled();
   g.chunkStart.assign(std::size_t(chunks) + 1, 0);
@@ -304,6 +302,14 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
 
 }  // namespace
 
+bool forEachChunk(int chunks, RowRunner& rows, const std::function<void(int)>& fn) {
+  // forRows makes blocks of up to 16 "rows": give each chunk 16 rows so every block holds one chunk.
+  constexpr int kSpread = 16;
+  return rows.forRows(chunks * kSpread, [&](int y0, int y1) {
+    for (int c = (y0 + kSpread - 1) / kSpread; c * kSpread < y1; ++c) fn(c);
+  });
+}
+
 Status routeFlow(const Heightmap& height, FlowGraph& graph, RowRunner& rows) {
   return routeImpl(height.data().data(), height.width(), height.height(), graph, rows);
 }
@@ -318,14 +324,12 @@ void drainageCells(const FlowGraph& g, std::vector<std::uint32_t>& cells, RowRun
   std::uint32_t* a = cells.data();
   const std::int32_t* rcv = g.receiver.data();
   const std::int32_t* st = g.stack.data();
-  rows.forRows(g.chunkCount(), [&](int c0, int c1) {
-    for (int c = c0; c < c1; ++c) {
-      const std::int32_t b = g.chunkStart[std::size_t(c)], e = g.chunkStart[std::size_t(c) + 1];
-      for (std::int32_t k = b; k < e; ++k) a[st[k]] = 1;
-      for (std::int32_t k = e - 1; k >= b; --k) {
-        const std::int32_t i = st[k];
-        if (rcv[i] != i) a[rcv[i]] += a[i];
-      }
+  forEachChunk(g.chunkCount(), rows, [&](int c) {
+    const std::int32_t b = g.chunkStart[std::size_t(c)], e = g.chunkStart[std::size_t(c) + 1];
+    for (std::int32_t k = b; k < e; ++k) a[st[k]] = 1;
+    for (std::int32_t k = e - 1; k >= b; --k) {
+      const std::int32_t i = st[k];
+      if (rcv[i] != i) a[rcv[i]] += a[i];
     }
   });
 }

@@ -29,6 +29,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -60,6 +61,10 @@ struct FlowGraph {
   std::vector<std::uint8_t> scratchDonors; // bit k: neighbour k drains into the cell
   std::vector<std::vector<std::int32_t>> scratchChunks;
 };
+
+// Runs fn(chunk) for every chunk of `graph` in parallel, one chunk per task (a chunk may hold a basin of a
+// quarter of the map, so chunks are not grouped into larger tasks). Returns false if cancelled.
+bool forEachChunk(int chunks, RowRunner& rows, const std::function<void(int chunk)>& fn);
 
 // Routes flow over `height` (only the values matter; spacing is uniform). Fills receiver, stack and
 // chunkStart. Returns Error::cancelled() if the runner was cancelled.

@@ -280,8 +280,8 @@ Status StreamPowerSolver::step(RowRunner& rows) {
     std::fill(a + std::size_t(y0) * std::size_t(w_), a + std::size_t(y1) * std::size_t(w_), 0u);
   });
   const Incision job{h, a, rcv, st, lut, fOrth, fDiag, m, nExp, w, linear, p_.erodibility > 0.0};
-  rows.forRows(graph_.chunkCount(), [&](int c0, int c1) {
-    for (int c = c0; c < c1; ++c) inciseTrees(job, graph_.chunkStart[std::size_t(c)], graph_.chunkStart[std::size_t(c) + 1]);
+  forEachChunk(graph_.chunkCount(), rows, [&](int c) {
+    inciseTrees(job, graph_.chunkStart[std::size_t(c)], graph_.chunkStart[std::size_t(c) + 1]);
   });
   if (rows.cancelled()) return Error::cancelled();
 
