@@ -131,11 +131,7 @@ void computeDonorMasks(const std::int32_t* rcv, int w, int hh, std::uint8_t* don
   });
 }
 
-struct Link {
-  double weight;
-  std::int32_t a, b;  // basin labels (0 = the outlets)
-  std::int32_t ca, cb;  // the cells either side of the pass (ca in basin a)
-};
+using Link = FlowGraph::PassLink;
 
 // Basin graph + MST + carving (Cordonnier et al. 2019). Changes receivers so every cell reaches an edge.
 template <class T>
@@ -152,8 +148,11 @@ int resolvePits(const T* h, int w, int hh, const std::vector<std::int32_t>& rowP
   if (pits.empty()) return 0;
   std::vector<std::int32_t>& label = g.scratchLabel;  // all 0 on entry
   // Cells of each pit basin, basins one after another.
-  std::vector<std::int32_t> cells, todo, basinStart;
-  cells.reserve(pits.size() * 8);
+  // Scratch kept in the graph: repeated calls reuse the memory (no page faults, no regrowth copies).
+  std::vector<std::int32_t>& cells = g.scratchCells;
+  cells.clear();
+  std::vector<std::int32_t> todo, basinStart;
+  basinStart.reserve(pits.size() + 1);
   for (std::size_t p = 0; p < pits.size(); ++p) {
     basinStart.push_back(std::int32_t(cells.size()));
     appendTree(pits[p], w, hh, rcv, cells, todo);
@@ -164,16 +163,29 @@ int resolvePits(const T* h, int w, int hh, const std::vector<std::int32_t>& rowP
     for (std::int32_t k = basinStart[p]; k < basinStart[p + 1]; ++k) label[std::size_t(cells[std::size_t(k)])] = std::int32_t(p + 1);
 
   // Candidate passes: every pair of neighbouring cells in different basins, seen from the pit-basin side
-  // (a pair of two pit basins once, from the lower label).
-  std::vector<Link> links;
-  for (std::int32_t c : cells) {
-    const std::int32_t lc = label[std::size_t(c)];
-    for (int k = 0; k < 8; ++k) {
-      const std::int32_t n = c + kDy[k] * w + kDx[k];  // interior cell: all neighbours exist
-      const std::int32_t ln = label[std::size_t(n)];
-      if (ln == lc || (ln != 0 && ln < lc)) continue;
-      links.push_back({std::max(double(h[c]), double(h[n])), lc, ln, c, n});
+  // (a pair of two pit basins once, from the lower label); per basin only the lowest pass to each
+  // neighbour basin is kept (ties by cell index, the order Kruskal uses), so the sort below stays small.
+  std::vector<Link>& links = g.scratchLinks;
+  links.clear();
+  std::vector<Link> local;
+  const auto byNeighbourThenWeight = [](const Link& p, const Link& q) {
+    return std::tie(p.b, p.weight, p.ca, p.cb) < std::tie(q.b, q.weight, q.ca, q.cb);
+  };
+  for (std::size_t p = 0; p < pits.size(); ++p) {
+    local.clear();
+    const std::int32_t lc = std::int32_t(p + 1);
+    for (std::int32_t k = basinStart[p]; k < basinStart[p + 1]; ++k) {
+      const std::int32_t c = cells[std::size_t(k)];
+      for (int j = 0; j < 8; ++j) {
+        const std::int32_t n = c + kDy[j] * w + kDx[j];  // interior cell: all neighbours exist
+        const std::int32_t ln = label[std::size_t(n)];
+        if (ln == lc || (ln != 0 && ln < lc)) continue;
+        local.push_back({std::max(double(h[c]), double(h[n])), lc, ln, c, n});
+      }
     }
+    std::sort(local.begin(), local.end(), byNeighbourThenWeight);
+    for (std::size_t i = 0; i < local.size(); ++i)
+      if (i == 0 || local[i].b != local[i - 1].b) links.push_back(local[i]);
   }
   if (rows.cancelled()) {
     for (std::int32_t c : cells) label[std::size_t(c)] = 0;

@@ -60,6 +60,12 @@ struct FlowGraph {
   std::vector<std::int32_t> scratchLabel;  // 0 everywhere between calls
   std::vector<std::uint8_t> scratchDonors; // bit k: neighbour k drains into the cell
   std::vector<std::vector<std::int32_t>> scratchChunks;
+  struct PassLink {  // a candidate pass between two basins (0 = the outlets), ca in basin a
+    double weight;
+    std::int32_t a, b, ca, cb;
+  };
+  std::vector<PassLink> scratchLinks;
+  std::vector<std::int32_t> scratchCells;  // the cells of the pit basins, basin after basin
 };
 
 // Runs fn(chunk) for every chunk of `graph` in parallel, one chunk per task (a chunk may hold a basin of a
