@@ -172,6 +172,10 @@ int resolvePits(const T* h, int w, int hh, const std::vector<std::int32_t>& rowP
     return std::tie(p.b, p.weight, p.ca, p.cb) < std::tie(q.b, q.weight, q.ca, q.cb);
   };
   for (std::size_t p = 0; p < pits.size(); ++p) {
+    if ((p & 1023) == 1023 && rows.cancelled()) {
+      for (std::int32_t c : cells) label[std::size_t(c)] = 0;
+      return -1;
+    }
     local.clear();
     const std::int32_t lc = std::int32_t(p + 1);
     for (std::int32_t k = basinStart[p]; k < basinStart[p + 1]; ++k) {
@@ -296,7 +300,7 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
     out.clear();
     const std::size_t r0 = roots.size() * std::size_t(c) / std::size_t(chunks);
     const std::size_t r1 = roots.size() * std::size_t(c + 1) / std::size_t(chunks);
-    for (std::size_t r = r0; r < r1; ++r) appendTreeMasked(roots[r], w, donors, out, todo);
+    for (std::size_t r = r0; r < r1 && !rows.cancelled(); ++r) appendTreeMasked(roots[r], w, donors, out, todo);
   });
   if (rows.cancelled()) return Error::cancelled();
   g.chunkStart.assign(std::size_t(chunks) + 1, 0);

@@ -22,12 +22,15 @@ struct Incision {
 
 // Drainage area then implicit incision over stack[b, e) (complete outlet trees). Plain locals so the hot
 // loops keep everything in registers.
-void inciseTrees(const Incision& job, std::int32_t b, std::int32_t e) {
+void inciseTrees(const Incision& job, std::int32_t b, std::int32_t e, const RowRunner& rows) {
+  // A chunk can hold a basin of a quarter of the map: look for a cancel every 64k cells (the result of a
+  // cancelled step is thrown away).
   double* const h = job.h;
   std::uint32_t* const a = job.a;
   const std::int32_t* const rcv = job.rcv;
   const std::int32_t* const st = job.st;
   for (std::int32_t k = e - 1; k >= b; --k) {  // donors (later in the stack) have added theirs already
+    if (((e - k) & 0xFFFF) == 0 && rows.cancelled()) return;
     const std::int32_t i = st[k];
     const std::uint32_t ai = a[i] + 1;
     a[i] = ai;
@@ -46,6 +49,7 @@ void inciseTrees(const Incision& job, std::int32_t b, std::int32_t e) {
   };
   if (job.linear) {
     for (std::int32_t k = b; k < e; ++k) {
+      if (((k - b) & 0xFFFF) == 0xFFFF && rows.cancelled()) return;
       const std::int32_t i = st[k];
       const std::int32_t r = rcv[i];
       if (r == i) continue;
@@ -61,6 +65,7 @@ void inciseTrees(const Incision& job, std::int32_t b, std::int32_t e) {
     return;
   }
   for (std::int32_t k = b; k < e; ++k) {
+    if (((k - b) & 0xFFFF) == 0xFFFF && rows.cancelled()) return;
     const std::int32_t i = st[k];
     const std::int32_t r = rcv[i];
     if (r == i) continue;
@@ -281,7 +286,7 @@ Status StreamPowerSolver::step(RowRunner& rows) {
   });
   const Incision job{h, a, rcv, st, lut, fOrth, fDiag, m, nExp, w, linear, p_.erodibility > 0.0};
   forEachChunk(graph_.chunkCount(), rows, [&](int c) {
-    inciseTrees(job, graph_.chunkStart[std::size_t(c)], graph_.chunkStart[std::size_t(c) + 1]);
+    inciseTrees(job, graph_.chunkStart[std::size_t(c)], graph_.chunkStart[std::size_t(c) + 1], rows);
   });
   if (rows.cancelled()) return Error::cancelled();
 
