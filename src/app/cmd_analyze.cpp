@@ -195,6 +195,7 @@ Subcommand addAnalyzeCommand(CLI::App& root) {
   CLI::App* cmd = root.add_subcommand(
       "analyze", "Measure a terrain (hypsometry, slopes, pits, drainage density, Flint's and Hack's laws)");
   addDocumentOptions(*cmd, args->doc);
+  cmd->get_option("project")->description("Project file (.xml) or heightmap (.png .tif .exr .asc .r16 .raw)");
   cmd->add_flag("--json", args->json, "Print the measures as JSON on stdout");
   cmd->add_option("--size-metres", args->sizeMetres, "Heightmap files: X extent in metres (default: the file's, else 10000)");
   cmd->add_option("--max-height", args->maxHeight, "Integer heightmap files: metres of the top value (default 2000)");
