@@ -170,7 +170,7 @@ int run(const AnalyzeArgs& a) {
 
   std::printf("Terrain analysis of %s: %d x %d samples, %.4g m spacing, %.6g m wide, 1.0 = %.6g m\n\n", source.c_str(),
               r.width, r.height, r.spacingMetres, map.extent().sizeMetres, r.maxHeightMetres);
-  std::printf("  %-28s %-22s    %s\n", "measure", "value", "real landscapes");
+  std::printf("  %-28s %-22s    %s\n", "measure", "value", "real landscapes (ok / lo / hi: inside, below, above)");
   const auto row = [](const char* name, const std::string& value, const char* v, const char* range) {
     std::printf("  %-28s %-22s %s %s\n", name, value.c_str(), v, range);
   };
@@ -195,6 +195,7 @@ Subcommand addAnalyzeCommand(CLI::App& root) {
   CLI::App* cmd = root.add_subcommand(
       "analyze", "Measure a terrain (hypsometry, slopes, pits, drainage density, Flint's and Hack's laws)");
   addDocumentOptions(*cmd, args->doc);
+  cmd->get_option("project")->description("Project file (.xml) or heightmap (.png .tif .exr .asc .r16 .raw)");
   cmd->add_flag("--json", args->json, "Print the measures as JSON on stdout");
   cmd->add_option("--size-metres", args->sizeMetres, "Heightmap files: X extent in metres (default: the file's, else 10000)");
   cmd->add_option("--max-height", args->maxHeight, "Integer heightmap files: metres of the top value (default 2000)");

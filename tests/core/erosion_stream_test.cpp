@@ -213,10 +213,10 @@ void expectSteadyState(double m, double nExp) {
 TEST(StreamPower, SteadyStateFollowsFlintsLawLinear) { expectSteadyState(0.5, 1.0); }
 TEST(StreamPower, SteadyStateFollowsFlintsLawNonLinear) { expectSteadyState(0.6, 1.5); }
 
-TEST(StreamPower, BitIdenticalForOneTwoEightThreads) {
+void expectBitIdentical(double diffusivity) {
   StreamPowerParams p;
   p.durationYears = 20 * p.timeStepYears;
-  p.diffusivity = 0.2;  // several diffusion substeps
+  p.diffusivity = diffusivity;
   const Heightmap init = fixtures::noiseTerrain(129, 5);
   Heightmap ref;
   Heightmap refFlow, refErosion;
@@ -225,7 +225,7 @@ TEST(StreamPower, BitIdenticalForOneTwoEightThreads) {
     RowRunner rows(threads);
     auto r = streamPower(p, h, {&flow, &erosion}, rows);
     ASSERT_TRUE(r) << r.error().describe();
-    EXPECT_GT(r->diffusionSubsteps, 1);
+    EXPECT_GE(r->diffusionSubsteps, 1);
     if (threads == 1) {
       ref = h;
       refFlow = flow;
@@ -241,6 +241,57 @@ TEST(StreamPower, BitIdenticalForOneTwoEightThreads) {
   for (float v : refErosion.data()) ASSERT_TRUE(v >= 0.0f && v <= 1.0f);
   EXPECT_FLOAT_EQ(*std::max_element(refErosion.data().begin(), refErosion.data().end()), 1.0f);
 }
+
+// D dt / dx^2 = 0.66 (ADI) and 0.16 (explicit) on a 129^2, 10 km grid.
+TEST(StreamPower, BitIdenticalForOneTwoEightThreadsAdi) { expectBitIdentical(0.2); }
+TEST(StreamPower, BitIdenticalForOneTwoEightThreadsExplicit) { expectBitIdentical(0.05); }
+
+// h = A exp(-r^2 / (2 s^2)) under dh/dt = D lap h stays Gaussian with s^2 + 2 D t: the peak falls to
+// A s0^2 / (s0^2 + 2 D t). Here 2 D t = s0^2: half the height. D dt / dx^2 = 2 takes the ADI scheme,
+// 0.2 the explicit one.
+void expectGaussianDiffusion(double timeStep, int steps) {
+  StreamPowerParams p;
+  p.upliftMetresPerYear = 0.0;
+  p.erodibility = 0.0;
+  p.diffusivity = 1.0;
+  p.timeStepYears = timeStep;
+  const int n = 129;
+  const double dx = 10.0, s0 = 80.0;
+  StreamPowerSolver solver(p, n, n, dx);
+  const double c = 0.5 * (n - 1);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x)
+      solver.metres()[std::size_t(y * n + x)] = 100.0 * std::exp(-(std::pow((x - c) * dx, 2) + std::pow((y - c) * dx, 2)) / (2 * s0 * s0));
+  RowRunner rows(2);
+  for (int step = 0; step < steps; ++step) ASSERT_TRUE(solver.step(rows));  // t = 3200 yr: 2 D t = s0^2
+  const double peak = solver.metres()[std::size_t(64 * n + 64)];
+  EXPECT_NEAR(peak, 50.0, 1.5);
+  // Symmetric, and the edges stay at base level.
+  EXPECT_DOUBLE_EQ(solver.metres()[std::size_t(64 * n + 60)], solver.metres()[std::size_t(60 * n + 64)]);
+  EXPECT_DOUBLE_EQ(solver.metres()[0], 100.0 * std::exp(-2 * std::pow(c * dx, 2) / (2 * s0 * s0)));
+}
+
+// A plane (in x and y) has no curvature: diffusion between its fixed edges must leave it as it is.
+TEST(StreamPower, DiffusionLeavesAPlaneAlone) {
+  for (double timeStep : {20.0, 500.0}) {  // D dt / dx^2 = 0.2 (explicit) and 5 (ADI, 2 substeps)
+    StreamPowerParams p;
+    p.upliftMetresPerYear = 0.0;
+    p.erodibility = 0.0;
+    p.diffusivity = 1.0;
+    p.timeStepYears = timeStep;
+    const int w = 40, h = 31;
+    StreamPowerSolver solver(p, w, h, 10.0);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) solver.metres()[std::size_t(y * w + x)] = 100.0 + 3.0 * x + 7.0 * y;
+    const std::vector<double> start = solver.metres();
+    RowRunner rows(2);
+    for (int step = 0; step < 10; ++step) ASSERT_TRUE(solver.step(rows));
+    for (std::size_t i = 0; i < start.size(); ++i) ASSERT_NEAR(solver.metres()[i], start[i], 1e-9) << "dt " << timeStep << " cell " << i;
+  }
+}
+
+TEST(StreamPower, DiffusionSpreadsAGaussianAsTheHeatEquationAdi) { expectGaussianDiffusion(200.0, 16); }
+TEST(StreamPower, DiffusionSpreadsAGaussianAsTheHeatEquationExplicit) { expectGaussianDiffusion(20.0, 160); }
 
 TEST(StreamPower, CancelStopsWithinAStepAndLeavesTheMapAlone) {
   StreamPowerParams p;

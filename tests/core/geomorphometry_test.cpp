@@ -52,6 +52,10 @@ TEST(Geomorphometry, PitFractionOfNoiseIsPositiveAndOfAFilledMapZero) {
   const TerrainReport filled = analyze(m);
   EXPECT_EQ(filled.pits, 0u);
   EXPECT_EQ(filled.pitFraction, 0.0);
+  // A flat map has no closed pit (a pit is strictly lower than all 8 neighbours), and drains anyway.
+  const TerrainReport flat = analyze(Heightmap(33, 33, {}, 0.5f));
+  EXPECT_EQ(flat.pits, 0u);
+  EXPECT_EQ(flat.depressionsResolved, 31 * 31);
 }
 
 // A stream-power steady state: Flint's law with theta = m / n by construction.
@@ -67,7 +71,15 @@ Heightmap steadyState(double m, double spacing, int n) {
   erosion::StreamPowerSolver s(p, n, n, spacing);
   for (std::size_t i = 0; i < init.sampleCount(); ++i) s.metres()[i] = double(init.data()[i]);
   RowRunner rows(2);
-  for (int step = 0; step < 2000; ++step) EXPECT_TRUE(s.step(rows));
+  std::vector<double> before;
+  for (int step = 0; step < 2000; ++step) {  // until the heights stop changing
+    if (step % 50 == 0) before = s.metres();
+    EXPECT_TRUE(s.step(rows));
+    if (step % 50 != 0) continue;
+    double change = 0.0;
+    for (std::size_t i = 0; i < before.size(); ++i) change = std::max(change, std::abs(s.metres()[i] - before[i]));
+    if (change < 1e-9) break;
+  }
   double top = 0.0;
   for (double v : s.metres()) top = std::max(top, v);
   Heightmap out(n, n, {spacing * (n - 1), top});

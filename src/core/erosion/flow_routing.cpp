@@ -37,19 +37,13 @@ void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, std::vector<
         const double hi = double(h[i]);
         double best = 0.0;
         std::int32_t r = i;
-        for (int k = 0; k < 4; ++k) {
-          const double s = hi - double(h[i + off[k]]);
-          if (s > best) {
-            best = s;
-            r = i + off[k];
-          }
-        }
-        for (int k = 4; k < 8; ++k) {
-          const double s = (hi - double(h[i + off[k]])) * kInvSqrt2;
-          if (s > best) {
-            best = s;
-            r = i + off[k];
-          }
+        // Branch-free argmax (noise makes the branches unpredictable); strict > keeps the first of equals.
+        for (int k = 0; k < 8; ++k) {
+          const double drop = hi - double(h[i + off[k]]);
+          const double s = k < 4 ? drop : drop * kInvSqrt2;
+          const bool better = s > best;
+          best = better ? s : best;
+          r = better ? i + off[k] : r;
         }
         rcv[i] = r;
         pits += r == i ? 1 : 0;
@@ -113,10 +107,19 @@ inline void appendTreeMasked(std::int32_t root, int w, const std::uint8_t* donor
 
 // donors[c] bit k set when neighbour k of c has c as its receiver (edge cells are never donors).
 void computeDonorMasks(const std::int32_t* rcv, int w, int hh, std::uint8_t* donors, RowRunner& rows) {
+  const std::int32_t off[8] = {-w, w, -1, 1, -w - 1, -w + 1, w - 1, w + 1};
   rows.forRows(hh, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y)
       for (int x = 0; x < w; ++x) {
         const std::int32_t c = y * w + x;
+        if (y >= 2 && y < hh - 2 && x >= 2 && x < w - 2) {  // every neighbour is interior
+          const std::int32_t* r = rcv + c;
+          donors[c] = std::uint8_t(unsigned(r[off[0]] == c) | unsigned(r[off[1]] == c) << 1 | unsigned(r[off[2]] == c) << 2 |
+                                   unsigned(r[off[3]] == c) << 3 | unsigned(r[off[4]] == c) << 4 |
+                                   unsigned(r[off[5]] == c) << 5 | unsigned(r[off[6]] == c) << 6 |
+                                   unsigned(r[off[7]] == c) << 7);
+          continue;
+        }
         unsigned m = 0;
         for (int k = 0; k < 8; ++k) {
           const int nx = x + kDx[k], ny = y + kDy[k];
@@ -128,15 +131,13 @@ void computeDonorMasks(const std::int32_t* rcv, int w, int hh, std::uint8_t* don
   });
 }
 
-struct Link {
-  double weight;
-  std::int32_t a, b;  // basin labels (0 = the outlets)
-  std::int32_t ca, cb;  // the cells either side of the pass (ca in basin a)
-};
+using Link = FlowGraph::PassLink;
 
 // Basin graph + MST + carving (Cordonnier et al. 2019). Changes receivers so every cell reaches an edge.
 template <class T>
-int resolvePits(const T* h, int w, int hh, const std::vector<std::int32_t>& rowPits, FlowGraph& g) {
+// Returns the number of pits rerouted, or -1 if cancelled (checked every 1024 pits and between phases,
+// so a cancel is seen within milliseconds even when pit basins cover a 16k map).
+int resolvePits(const T* h, int w, int hh, const std::vector<std::int32_t>& rowPits, FlowGraph& g, RowRunner& rows) {
   std::int32_t* rcv = g.receiver.data();
   std::vector<std::int32_t> pits;
   for (int y = 1; y < hh - 1; ++y)
@@ -147,27 +148,52 @@ int resolvePits(const T* h, int w, int hh, const std::vector<std::int32_t>& rowP
   if (pits.empty()) return 0;
   std::vector<std::int32_t>& label = g.scratchLabel;  // all 0 on entry
   // Cells of each pit basin, basins one after another.
-  std::vector<std::int32_t> cells, todo, basinStart;
-  cells.reserve(pits.size() * 8);
+  // Scratch kept in the graph: repeated calls reuse the memory (no page faults, no regrowth copies).
+  std::vector<std::int32_t>& cells = g.scratchCells;
+  cells.clear();
+  std::vector<std::int32_t> todo, basinStart;
+  basinStart.reserve(pits.size() + 1);
   for (std::size_t p = 0; p < pits.size(); ++p) {
     basinStart.push_back(std::int32_t(cells.size()));
     appendTree(pits[p], w, hh, rcv, cells, todo);
+    if ((p & 1023) == 1023 && rows.cancelled()) return -1;
   }
   basinStart.push_back(std::int32_t(cells.size()));
   for (std::size_t p = 0; p < pits.size(); ++p)
     for (std::int32_t k = basinStart[p]; k < basinStart[p + 1]; ++k) label[std::size_t(cells[std::size_t(k)])] = std::int32_t(p + 1);
 
   // Candidate passes: every pair of neighbouring cells in different basins, seen from the pit-basin side
-  // (a pair of two pit basins once, from the lower label).
-  std::vector<Link> links;
-  for (std::int32_t c : cells) {
-    const std::int32_t lc = label[std::size_t(c)];
-    for (int k = 0; k < 8; ++k) {
-      const std::int32_t n = c + kDy[k] * w + kDx[k];  // interior cell: all neighbours exist
-      const std::int32_t ln = label[std::size_t(n)];
-      if (ln == lc || (ln != 0 && ln < lc)) continue;
-      links.push_back({std::max(double(h[c]), double(h[n])), lc, ln, c, n});
+  // (a pair of two pit basins once, from the lower label); per basin only the lowest pass to each
+  // neighbour basin is kept (ties by cell index, the order Kruskal uses), so the sort below stays small.
+  std::vector<Link>& links = g.scratchLinks;
+  links.clear();
+  std::vector<Link> local;
+  const auto byNeighbourThenWeight = [](const Link& p, const Link& q) {
+    return std::tie(p.b, p.weight, p.ca, p.cb) < std::tie(q.b, q.weight, q.ca, q.cb);
+  };
+  for (std::size_t p = 0; p < pits.size(); ++p) {
+    if ((p & 1023) == 1023 && rows.cancelled()) {
+      for (std::int32_t c : cells) label[std::size_t(c)] = 0;
+      return -1;
     }
+    local.clear();
+    const std::int32_t lc = std::int32_t(p + 1);
+    for (std::int32_t k = basinStart[p]; k < basinStart[p + 1]; ++k) {
+      const std::int32_t c = cells[std::size_t(k)];
+      for (int j = 0; j < 8; ++j) {
+        const std::int32_t n = c + kDy[j] * w + kDx[j];  // interior cell: all neighbours exist
+        const std::int32_t ln = label[std::size_t(n)];
+        if (ln == lc || (ln != 0 && ln < lc)) continue;
+        local.push_back({std::max(double(h[c]), double(h[n])), lc, ln, c, n});
+      }
+    }
+    std::sort(local.begin(), local.end(), byNeighbourThenWeight);
+    for (std::size_t i = 0; i < local.size(); ++i)
+      if (i == 0 || local[i].b != local[i - 1].b) links.push_back(local[i]);
+  }
+  if (rows.cancelled()) {
+    for (std::int32_t c : cells) label[std::size_t(c)] = 0;
+    return -1;
   }
   std::sort(links.begin(), links.end(), [](const Link& p, const Link& q) {
     return std::tie(p.weight, p.ca, p.cb) < std::tie(q.weight, q.ca, q.cb);
@@ -246,8 +272,11 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
   std::vector<std::int32_t> rowPits;
   computeReceivers(h, w, hh, g.receiver.data(), rowPits, rows);
   if (rows.cancelled()) return Error::cancelled();
-  g.pitsResolved = resolvePits(h, w, hh, rowPits, g);
-  if (rows.cancelled()) return Error::cancelled();
+  g.pitsResolved = resolvePits(h, w, hh, rowPits, g, rows);
+  if (g.pitsResolved < 0 || rows.cancelled()) {
+    g.pitsResolved = 0;
+    return Error::cancelled();
+  }
 
   // Outlets in a fixed order: row 0, last row, then the west and east columns of the rows between.
   std::vector<std::int32_t> roots;
@@ -265,15 +294,13 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
   computeDonorMasks(rcv, w, hh, g.scratchDonors.data(), rows);
   if (rows.cancelled()) return Error::cancelled();
   const std::uint8_t* donors = g.scratchDonors.data();
-  rows.forRows(chunks, [&](int c0, int c1) {
-    std::vector<std::int32_t> todo;
-    for (int c = c0; c < c1; ++c) {
-      std::vector<std::int32_t>& out = g.scratchChunks[std::size_t(c)];
-      out.clear();
-      const std::size_t r0 = roots.size() * std::size_t(c) / std::size_t(chunks);
-      const std::size_t r1 = roots.size() * std::size_t(c + 1) / std::size_t(chunks);
-      for (std::size_t r = r0; r < r1; ++r) appendTreeMasked(roots[r], w, donors, out, todo);
-    }
+  forEachChunk(chunks, rows, [&](int c) {
+    thread_local std::vector<std::int32_t> todo;
+    std::vector<std::int32_t>& out = g.scratchChunks[std::size_t(c)];
+    out.clear();
+    const std::size_t r0 = roots.size() * std::size_t(c) / std::size_t(chunks);
+    const std::size_t r1 = roots.size() * std::size_t(c + 1) / std::size_t(chunks);
+    for (std::size_t r = r0; r < r1 && !rows.cancelled(); ++r) appendTreeMasked(roots[r], w, donors, out, todo);
   });
   if (rows.cancelled()) return Error::cancelled();
   g.chunkStart.assign(std::size_t(chunks) + 1, 0);
@@ -291,6 +318,14 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
 
 }  // namespace
 
+bool forEachChunk(int chunks, RowRunner& rows, const std::function<void(int)>& fn) {
+  // forRows makes blocks of up to 16 "rows": give each chunk 16 rows so every block holds one chunk.
+  constexpr int kSpread = 16;
+  return rows.forRows(chunks * kSpread, [&](int y0, int y1) {
+    for (int c = (y0 + kSpread - 1) / kSpread; c * kSpread < y1; ++c) fn(c);
+  });
+}
+
 Status routeFlow(const Heightmap& height, FlowGraph& graph, RowRunner& rows) {
   return routeImpl(height.data().data(), height.width(), height.height(), graph, rows);
 }
@@ -305,14 +340,12 @@ void drainageCells(const FlowGraph& g, std::vector<std::uint32_t>& cells, RowRun
   std::uint32_t* a = cells.data();
   const std::int32_t* rcv = g.receiver.data();
   const std::int32_t* st = g.stack.data();
-  rows.forRows(g.chunkCount(), [&](int c0, int c1) {
-    for (int c = c0; c < c1; ++c) {
-      const std::int32_t b = g.chunkStart[std::size_t(c)], e = g.chunkStart[std::size_t(c) + 1];
-      for (std::int32_t k = b; k < e; ++k) a[st[k]] = 1;
-      for (std::int32_t k = e - 1; k >= b; --k) {
-        const std::int32_t i = st[k];
-        if (rcv[i] != i) a[rcv[i]] += a[i];
-      }
+  forEachChunk(g.chunkCount(), rows, [&](int c) {
+    const std::int32_t b = g.chunkStart[std::size_t(c)], e = g.chunkStart[std::size_t(c) + 1];
+    for (std::int32_t k = b; k < e; ++k) a[st[k]] = 1;
+    for (std::int32_t k = e - 1; k >= b; --k) {
+      const std::int32_t i = st[k];
+      if (rcv[i] != i) a[rcv[i]] += a[i];
     }
   });
 }

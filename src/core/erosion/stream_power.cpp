@@ -8,17 +8,98 @@ namespace {
 constexpr double kFillMetres = 1e-6;   // a filled cell sits this far above its receiver
 constexpr double kNewtonTol = 1e-6;    // metres
 constexpr std::size_t kLut = 4096;     // count^m tabulated below this many cells
+struct Incision {
+  double* h;
+  std::uint32_t* a;  // drainage cells, zero on entry
+  const std::int32_t* rcv;
+  const std::int32_t* st;
+  const double* lut;  // count^m below kLut
+  double fOrth, fDiag;  // K dt cellArea^m / L^n for the two neighbour distances
+  double m, n;
+  int w;
+  bool linear, erode;
+};
+
+// Drainage area then implicit incision over stack[b, e) (complete outlet trees). Plain locals so the hot
+// loops keep everything in registers.
+void inciseTrees(const Incision& job, std::int32_t b, std::int32_t e, const RowRunner& rows) {
+  // A chunk can hold a basin of a quarter of the map: look for a cancel every 64k cells (the result of a
+  // cancelled step is thrown away).
+  double* const h = job.h;
+  std::uint32_t* const a = job.a;
+  const std::int32_t* const rcv = job.rcv;
+  const std::int32_t* const st = job.st;
+  for (std::int32_t k = e - 1; k >= b; --k) {  // donors (later in the stack) have added theirs already
+    if (((e - k) & 0xFFFF) == 0 && rows.cancelled()) return;
+    const std::int32_t i = st[k];
+    const std::uint32_t ai = a[i] + 1;
+    a[i] = ai;
+    if (rcv[i] != i) a[rcv[i]] += ai;
+  }
+  if (!job.erode) return;
+  const double* const lut = job.lut;
+  const double fOrth = job.fOrth, fDiag = job.fDiag, m = job.m, nExp = job.n;
+  const std::int32_t w = job.w;
+  const auto factor = [&](std::int32_t i, std::int32_t r) {
+    const std::int32_t d = r - i;
+    const bool orth = d == 1 || d == -1 || d == w || d == -w;
+    const std::uint32_t cnt = a[i];
+    const double am = cnt < kLut ? lut[cnt] : std::pow(double(cnt), m);
+    return (orth ? fOrth : fDiag) * am;
+  };
+  if (job.linear) {
+    for (std::int32_t k = b; k < e; ++k) {
+      if (((k - b) & 0xFFFF) == 0xFFFF && rows.cancelled()) return;
+      const std::int32_t i = st[k];
+      const std::int32_t r = rcv[i];
+      if (r == i) continue;
+      // F and 1 / (1 + F) do not depend on the receiver: the division stays off the dependency chain
+      // that runs down the stack (h[i] needs h[r], computed just before).
+      const double f = factor(i, r);
+      const double inv = 1.0 / (1.0 + f);
+      const double h0 = h[i];
+      const double hr = h[r];
+      h[i] = h0 <= hr ? hr + kFillMetres  // on a carved path inside a depression: fill
+                      : (h0 + f * hr) * inv;
+    }
+    return;
+  }
+  for (std::int32_t k = b; k < e; ++k) {
+    if (((k - b) & 0xFFFF) == 0xFFFF && rows.cancelled()) return;
+    const std::int32_t i = st[k];
+    const std::int32_t r = rcv[i];
+    if (r == i) continue;
+    const double hr = h[r];
+    const double h0 = h[i];
+    if (h0 <= hr) {
+      h[i] = hr + kFillMetres;
+      continue;
+    }
+    const double f = factor(i, r);
+    const double d0 = h0 - hr;
+    double dk = d0;
+    for (int it = 0; it < 50; ++it) {
+      const double fd = f * std::pow(dk, nExp);
+      const double res = dk + fd - d0;
+      if (std::abs(res) <= kNewtonTol) break;
+      const double next = dk - res / (1.0 + nExp * fd / dk);
+      dk = next > 0.0 ? next : 0.5 * dk;
+    }
+    h[i] = hr + dk;
+  }
+}
+
 }  // namespace
 
 const std::vector<StreamPowerParamInfo>& streamPowerParamTable() {
   static const std::vector<StreamPowerParamInfo> t = {
       {"uplift", "m/yr", 0.0, 0.1, 5.0e-4, "Rock uplift rate U of every interior cell (edges are base level)"},
-      {"erodibility", "m^(1-2m)/yr", 0.0, 1.0e-2, 2.0e-5, "Stream-power coefficient K: higher cuts valleys faster"},
+      {"erodibility", "m^(1-2m)/yr", 0.0, 1.0e-2, 5.0e-5, "Stream-power coefficient K: higher cuts valleys faster"},
       {"m", "-", 0.0, 2.0, 0.45, "Drainage-area exponent m (steady-state concavity is m/n)"},
       {"n", "-", 0.5, 4.0, 1.0, "Slope exponent n (1 = linear, solved directly; else Newton iterations)"},
       {"diffusivity", "m^2/yr", 0.0, 10.0, 1.0e-3, "Hillslope diffusivity D: rounds ridges and fills small pits"},
       {"time_step", "yr", 1.0, 1.0e7, 2.0e4, "Implicit time step (incision is unconditionally stable)"},
-      {"duration", "yr", 0.0, 1.0e9, 2.0e6, "Simulated time; steps = ceil(duration / time_step)"},
+      {"duration", "yr", 0.0, 1.0e9, 1.0e6, "Simulated time; steps = ceil(duration / time_step)"},
   };
   return t;
 }
@@ -38,9 +119,126 @@ StreamPowerSolver::StreamPowerSolver(const StreamPowerParams& params, int width,
     : p_(params), w_(width), hh_(height), dx_(spacingMetres) {
   h_.assign(std::size_t(w_) * std::size_t(hh_), 0.0);
   const double r = p_.diffusivity * p_.timeStepYears / (dx_ * dx_);
-  substeps_ = p_.diffusivity > 0.0 ? std::max(1, int(std::ceil(r / 0.25 - 1e-12))) : 0;
+  // ADI is stable for any r; substeps keep r <= 4 for accuracy (the highest mode still decays by >= 0.6 a
+  // substep instead of ringing).
+  // Where one explicit FTCS step is stable (r <= 0.25) it is used instead (a third of ADI's cost).
+  explicitDiffusion_ = r <= 0.25;
+  substeps_ = p_.diffusivity > 0.0 ? (explicitDiffusion_ ? 1 : std::max(1, int(std::ceil(r / 4.0 - 1e-12)))) : 0;
   powLut_.resize(kLut);
   for (std::size_t c = 0; c < kLut; ++c) powLut_[c] = std::pow(double(c), p_.m);
+}
+
+// Thomas-algorithm coefficients for the constant tridiagonal system -q u[i-1] + (1 + 2q) u[i] - q u[i+1] = d[i],
+// i = 0..len-1: cPrime[i] and 1 / denominator[i] of the forward sweep.
+static void thomasCoefficients(double q, int len, std::vector<double>& cPrime, std::vector<double>& invDen) {
+  cPrime.resize(std::size_t(std::max(len, 0)));
+  invDen.resize(std::size_t(std::max(len, 0)));
+  double prev = 0.0;
+  for (int i = 0; i < len; ++i) {
+    const double den = (1.0 + 2.0 * q) + q * prev;  // b - a c'_{i-1}, a = c = -q
+    invDen[std::size_t(i)] = 1.0 / den;
+    prev = -q / den;
+    cPrime[std::size_t(i)] = prev;
+  }
+}
+
+void StreamPowerSolver::diffuseExplicit(RowRunner& rows) {
+  // FTCS five-point stencil, r = D dt / dx^2 <= 0.25 (checked by the constructor): h_ -> tmp_, swapped.
+  const double r = p_.diffusivity * p_.timeStepYears / (dx_ * dx_);
+  const double* src = h_.data();
+  double* dst = tmp_.data();
+  const std::size_t W = std::size_t(w_);
+  rows.forRows(hh_, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const std::size_t o = std::size_t(y) * W;
+      if (y == 0 || y == hh_ - 1) {
+        std::copy(src + o, src + o + W, dst + o);
+        continue;
+      }
+      dst[o] = src[o];
+      dst[o + W - 1] = src[o + W - 1];
+      for (std::size_t i = o + 1; i < o + W - 1; ++i) {
+        const double lap = src[i - 1] + src[i + 1] + src[i - W] + src[i + W] - 4.0 * src[i];
+        dst[i] = src[i] + r * lap;
+      }
+    }
+  });
+  if (!rows.cancelled()) h_.swap(tmp_);
+}
+
+void StreamPowerSolver::diffuseAdi(RowRunner& rows) {
+  // One substep of length dt_sub, q = D dt_sub / (2 dx^2):
+  //   (1 - q dxx) u* = (1 + q dyy) u      rows implicit   (h_ -> tmp_)
+  //   (1 - q dyy) v  = (1 + q dxx) u*     columns implicit (tmp_ -> h_)
+  // Unconditionally stable; edges are fixed (Dirichlet). Rows and column blocks are independent tasks.
+  const double q = 0.5 * p_.diffusivity * p_.timeStepYears / double(substeps_) / (dx_ * dx_);
+  const int w = w_, hh = h_.size() ? hh_ : 0;
+  const std::size_t W = std::size_t(w);
+  if (adiCx_.size() != std::size_t(std::max(w - 2, 0)) || adiQ_ != q) {
+    thomasCoefficients(q, w - 2, adiCx_, adiInvX_);
+    thomasCoefficients(q, hh - 2, adiCy_, adiInvY_);
+    adiQ_ = q;
+  }
+  const double* u = h_.data();
+  double* us = tmp_.data();
+  const double* cx = adiCx_.data();
+  const double* ix = adiInvX_.data();
+  rows.forRows(hh, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const std::size_t o = std::size_t(y) * W;
+      if (y == 0 || y == hh - 1) {
+        std::copy(u + o, u + o + W, us + o);
+        continue;
+      }
+      us[o] = u[o];
+      us[o + W - 1] = u[o + W - 1];
+      // Forward sweep into us[o + 1 .. o + w - 2], unknowns x = 1..w-2 (index i = x - 1).
+      double prev = 0.0;
+      for (int x = 1; x < w - 1; ++x) {
+        const std::size_t i = o + std::size_t(x);
+        double d = u[i] + q * (u[i - W] - 2.0 * u[i] + u[i + W]);
+        if (x == 1) d += q * u[o];
+        if (x == w - 2) d += q * u[o + W - 1];
+        prev = (d + q * prev) * ix[x - 1];
+        us[i] = prev;
+      }
+      for (int x = w - 3; x >= 1; --x) us[o + std::size_t(x)] -= cx[x - 1] * us[o + std::size_t(x) + 1];
+    }
+  });
+  if (rows.cancelled()) return;
+  double* v = h_.data();
+  const double* cy = adiCy_.data();
+  const double* iy = adiInvY_.data();
+  constexpr int kBlock = 32;  // columns per task: rows of the block are contiguous in memory
+  const int blocks = (w - 2 + kBlock - 1) / kBlock;
+  rows.forRows(blocks, [&](int b0, int b1) {
+    for (int b = b0; b < b1; ++b) {
+      const int x0 = 1 + b * kBlock, x1 = std::min(w - 1, x0 + kBlock);
+      for (int y = 1; y < hh - 1; ++y) {
+        const std::size_t o = std::size_t(y) * W;
+        for (int x = x0; x < x1; ++x) {
+          const std::size_t i = o + std::size_t(x);
+          double d = us[i] + q * (us[i - 1] - 2.0 * us[i] + us[i + 1]);
+          if (y == 1) d += q * us[std::size_t(x)];
+          if (y == hh - 2) d += q * us[std::size_t(hh - 1) * W + std::size_t(x)];
+          const double prev = y == 1 ? 0.0 : v[i - W];
+          v[i] = (d + q * prev) * iy[y - 1];
+        }
+      }
+      for (int y = hh - 3; y >= 1; --y) {
+        const std::size_t o = std::size_t(y) * W;
+        for (int x = x0; x < x1; ++x) v[o + std::size_t(x)] -= cy[y - 1] * v[o + W + std::size_t(x)];
+      }
+    }
+  });
+  // Edge rows and columns of v keep their (fixed) values: they are never written above.
+}
+
+Status StreamPowerSolver::route(RowRunner& rows) {
+  OROGEN_TRY(routeFlow(std::span<const double>(h_), w_, hh_, graph_, rows));
+  erosion::drainageCells(graph_, cells_, rows);
+  if (rows.cancelled()) return Error::cancelled();
+  return {};
 }
 
 Status StreamPowerSolver::step(RowRunner& rows) {
@@ -58,32 +256,15 @@ Status StreamPowerSolver::step(RowRunner& rows) {
   if (rows.cancelled()) return Error::cancelled();
   OROGEN_TRY(routeFlow(std::span<const double>(h_), w_, hh_, graph_, rows));
 
-  // Hillslope diffusion: explicit FTCS substeps; edges stay at base level. Diffusion runs between routing
-  // and incision (operator splitting with the routing of the step's start): the incision pass then fills
-  // any pit the diffusion made (the fill rule), so the next step's routing starts without pits.
+  // Hillslope diffusion (explicit FTCS or Peaceman-Rachford ADI substeps); edges stay at base level. Between
+  // routing and incision (operator splitting with the routing of the step's start): the incision pass
+  // then fills any pit the diffusion made (the fill rule), so the next step's routing starts without pits.
   if (substeps_ > 0) {
     tmp_.resize(h_.size());
-    const double r = p_.diffusivity * dt / double(substeps_) / (dx_ * dx_);
     for (int s = 0; s < substeps_; ++s) {
-      const double* src = h_.data();
-      double* dst = tmp_.data();
-      rows.forRows(hh_, [&](int y0, int y1) {
-        for (int y = y0; y < y1; ++y) {
-          const std::size_t o = std::size_t(y) * std::size_t(w_);
-          if (y == 0 || y == hh_ - 1) {
-            std::copy(src + o, src + o + std::size_t(w_), dst + o);
-            continue;
-          }
-          dst[o] = src[o];
-          dst[o + std::size_t(w_) - 1] = src[o + std::size_t(w_) - 1];
-          for (std::size_t i = o + 1; i < o + std::size_t(w_) - 1; ++i) {
-            const double lap = src[i - 1] + src[i + 1] + src[i - std::size_t(w_)] + src[i + std::size_t(w_)] - 4.0 * src[i];
-            dst[i] = src[i] + r * lap;
-          }
-        }
-      });
+      if (explicitDiffusion_) diffuseExplicit(rows);
+      else diffuseAdi(rows);
       if (rows.cancelled()) return Error::cancelled();
-      h_.swap(tmp_);
     }
   }
   // Drainage area and incision per chunk (complete outlet trees).
@@ -100,46 +281,12 @@ Status StreamPowerSolver::step(RowRunner& rows) {
   const double m = p_.m, nExp = p_.n;
   const double* lut = powLut_.data();
   const int w = w_;
-  rows.forRows(graph_.chunkCount(), [&](int c0, int c1) {
-    for (int c = c0; c < c1; ++c) {
-      const std::int32_t b = graph_.chunkStart[std::size_t(c)], e = graph_.chunkStart[std::size_t(c) + 1];
-      for (std::int32_t k = b; k < e; ++k) a[st[k]] = 1;
-      for (std::int32_t k = e - 1; k >= b; --k) {
-        const std::int32_t i = st[k];
-        if (rcv[i] != i) a[rcv[i]] += a[i];
-      }
-      if (p_.erodibility == 0.0) continue;
-      for (std::int32_t k = b; k < e; ++k) {
-        const std::int32_t i = st[k];
-        const std::int32_t r = rcv[i];
-        if (r == i) continue;
-        const double hr = h[r];
-        const double h0 = h[i];
-        if (h0 <= hr) {  // on a carved path inside a depression: fill
-          h[i] = hr + kFillMetres;
-          continue;
-        }
-        const std::int32_t d = r - i;
-        const bool orth = d == 1 || d == -1 || d == w || d == -w;
-        const std::uint32_t cnt = a[i];
-        const double am = cnt < kLut ? lut[cnt] : std::pow(double(cnt), m);
-        const double f = (orth ? fOrth : fDiag) * am;
-        if (linear) {
-          h[i] = (h0 + f * hr) / (1.0 + f);
-        } else {
-          const double d0 = h0 - hr;
-          double dk = d0;
-          for (int it = 0; it < 50; ++it) {
-            const double fd = f * std::pow(dk, nExp);
-            const double res = dk + fd - d0;
-            if (std::abs(res) <= kNewtonTol) break;
-            const double next = dk - res / (1.0 + nExp * fd / dk);
-            dk = next > 0.0 ? next : 0.5 * dk;
-          }
-          h[i] = hr + dk;
-        }
-      }
-    }
+  rows.forRows(hh_, [&](int y0, int y1) {
+    std::fill(a + std::size_t(y0) * std::size_t(w_), a + std::size_t(y1) * std::size_t(w_), 0u);
+  });
+  const Incision job{h, a, rcv, st, lut, fOrth, fDiag, m, nExp, w, linear, p_.erodibility > 0.0};
+  forEachChunk(graph_.chunkCount(), rows, [&](int c) {
+    inciseTrees(job, graph_.chunkStart[std::size_t(c)], graph_.chunkStart[std::size_t(c) + 1], rows);
   });
   if (rows.cancelled()) return Error::cancelled();
 
@@ -179,24 +326,17 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
   rep.years = double(rep.steps) * params.timeStepYears;
   rep.pitsResolvedLastStep = solver.pitsResolvedLastStep();
 
-  // Outputs. Erosion: h_start + U t - h_end on interior cells.
+  // Outputs. Erosion: h_start + U t - h_end on interior cells (max per row, then in row order).
   const double upliftTotal = params.upliftMetresPerYear * rep.years;
-  std::vector<double> eroded;
-  if (maps.erosion) eroded.assign(hm.size(), 0.0);
+  const auto eroded = [&](std::size_t i) { return std::max(0.0, double(in[i]) * zScale + upliftTotal - hm[i]); };
   std::vector<double> rowMax(std::size_t(hh), 0.0), rowSum(std::size_t(hh), 0.0);
   rows.forRows(hh, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       double mx = 0.0, sum = 0.0;
       for (int x = 0; x < w; ++x) {
         const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-        const bool edge = x == 0 || y == 0 || x == w - 1 || y == hh - 1;
-        const double start = double(in[i]) * zScale;
-        sum += hm[i] - start;
-        if (maps.erosion && !edge) {
-          const double e = std::max(0.0, start + upliftTotal - hm[i]);
-          eroded[i] = e;
-          mx = std::max(mx, e);
-        }
+        sum += hm[i] - double(in[i]) * zScale;
+        if (x > 0 && y > 0 && x < w - 1 && y < hh - 1) mx = std::max(mx, eroded(i));
       }
       rowMax[std::size_t(y)] = mx;
       rowSum[std::size_t(y)] = sum;
@@ -213,14 +353,16 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
     const double inv = rep.maxErosionMetres > 0.0 ? 1.0 / rep.maxErosionMetres : 0.0;
     float* out = maps.erosion->data().data();
     rows.forRows(hh, [&](int y0, int y1) {
-      for (std::size_t i = std::size_t(y0) * std::size_t(w); i < std::size_t(y1) * std::size_t(w); ++i) out[i] = float(eroded[i] * inv);
+      for (int y = y0; y < y1; ++y)
+        for (int x = 0; x < w; ++x) {
+          const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+          out[i] = (x > 0 && y > 0 && x < w - 1 && y < hh - 1) ? float(eroded(i) * inv) : 0.0f;
+        }
     });
   }
   if (maps.flow) {
-    FlowGraph g;
-    OROGEN_TRY(routeFlow(std::span<const double>(hm), w, hh, g, rows));
-    std::vector<std::uint32_t> cells;
-    drainageCells(g, cells, rows);
+    OROGEN_TRY(solver.route(rows));
+    const std::vector<std::uint32_t>& cells = solver.drainageCells();
     const double invLogN = 1.0 / std::log(double(hm.size()));
     float* out = maps.flow->data().data();
     rows.forRows(hh, [&](int y0, int y1) {

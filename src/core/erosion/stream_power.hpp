@@ -10,9 +10,11 @@
 // where h_r is the receiver's new height and L_ir the distance to it. A cell whose receiver is not lower
 // (inside a depression on its carved path to the pass) is filled to just above it (h_r + 1e-6 m): lakes fill
 // (as with sediment) instead of persisting. Linear diffusion D lap(h) runs after routing and before
-// incision (so incision fills the pits diffusion makes, and routing never meets more than a few): explicit
-// five-point FTCS in ceil(D dt / (0.25 spacing^2)) substeps, so each substep satisfies
-// D dt_sub / spacing^2 <= 0.25, the FTCS stability limit in 2-D.
+// incision (so incision fills the pits diffusion makes, and routing never meets more than a few):
+// Peaceman-Rachford ADI (rows implicit, then columns implicit; Thomas algorithm), unconditionally
+// stable, in ceil(D dt / (4 spacing^2)) substeps so each has D dt_sub / spacing^2 <= 4 (accuracy: the
+// highest mode is damped, not ringing). Edges fixed (Dirichlet). Where D dt / spacing^2 <= 0.25 one
+// explicit five-point FTCS step is stable and replaces ADI (a third of the cost; the defaults at 1025^2).
 //
 // Units: metres and years internally, in double precision (height * maxHeightMetres); the spacing is the
 // Heightmap's (sizeMetres / (width - 1)).
@@ -21,8 +23,9 @@
 // runs per stack chunk (complete outlet trees, written only by their own task); diffusion writes each cell
 // from the previous substep. Bit-identical for any thread count.
 //
-// Memory beyond the in/out heightmap: about 22 bytes a cell (double heights, a double diffusion buffer
-// when D > 0, receivers, stack, drainage counts, basin labels), e.g. 23 MiB at 1025^2, 370 MiB at 4097^2.
+// Memory beyond the in/out heightmap: about 37 bytes a cell: double heights (8) and diffusion buffer (8,
+// when D > 0), receivers (4), stack (4) and its per-chunk copy (4), drainage counts (4), basin labels (4),
+// donor masks (1); 37 MiB at 1025^2, 592 MiB at 4097^2. The flow and erosion maps reuse these buffers.
 #pragma once
 
 #include <string>
@@ -37,12 +40,12 @@ namespace orogen::erosion {
 
 struct StreamPowerParams {
   double upliftMetresPerYear = 5.0e-4;  // U
-  double erodibility = 2.0e-5;          // K, in m^(1-2m) / yr for n == 1
+  double erodibility = 5.0e-5;          // K, in m^(1-2m) / yr for n == 1
   double m = 0.45;                      // area exponent
   double n = 1.0;                       // slope exponent
   double diffusivity = 1.0e-3;          // D, m^2 / yr
   double timeStepYears = 2.0e4;
-  double durationYears = 2.0e6;         // steps = ceil(duration / timeStep)
+  double durationYears = 1.0e6;         // steps = ceil(duration / timeStep)
 };
 
 // One row of the parameter table (for the node's ParamSpec): key, unit, range, default, help.
@@ -90,8 +93,10 @@ class StreamPowerSolver {
   StreamPowerSolver(const StreamPowerSolver&) = delete;
   StreamPowerSolver& operator=(const StreamPowerSolver&) = delete;
   std::vector<double>& metres() { return h_; }  // current heights in metres, row-major
-  // One time step: uplift, routing, drainage area, incision, diffusion.
+  // One time step: uplift, routing, diffusion, drainage area, incision.
   Status step(RowRunner& rows);
+  // Routes the current heights and counts their drainage area (drainageCells()), without a step.
+  Status route(RowRunner& rows);
   const std::vector<std::uint32_t>& drainageCells() const { return cells_; }
   int diffusionSubsteps() const { return substeps_; }
   int pitsResolvedLastStep() const { return graph_.pitsResolved; }
@@ -105,6 +110,11 @@ class StreamPowerSolver {
   std::vector<double> h_, tmp_;
   std::vector<std::uint32_t> cells_;
   std::vector<double> powLut_;  // count^m for small counts
+  void diffuseAdi(RowRunner& rows);
+  void diffuseExplicit(RowRunner& rows);
+  bool explicitDiffusion_ = false;
+  std::vector<double> adiCx_, adiInvX_, adiCy_, adiInvY_;  // Thomas coefficients along rows and columns
+  double adiQ_ = -1.0;
   FlowGraph graph_;
 };
 
