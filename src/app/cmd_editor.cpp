@@ -30,6 +30,8 @@ Subcommand addEditorCommand(CLI::App& root) {
                   "With --frames: simulate a slider drag NODE.KEY=FROM:TO:FRAMES (previews, then one undo step)");
   root.add_option("--export", launch->exportPath,
                   "With --frames: export the heightmap to PATH as File > Export does (a worker; frames go on)");
+  root.add_option("--show", launch->show,
+                  "Show NODE or NODE:PORT (e.g. hydraulic:flow) in the viewport instead of the final terrain");
   root.add_flag("--validate", launch->validation, "Enable the Vulkan validation layer (or OROGEN_VALIDATION=1)");
   addGpuOption(root, launch->gpu);
   root.add_option("--window-width", launch->width, "Window width (default: the remembered size, 1600)")

@@ -55,23 +55,14 @@ Result<PortExport> parseExport(const Document& doc, const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
     return Error::usage("--export " + text + ": expected NODE[:PORT]=FILE");
-  PortRef ref = PortRef::parse(std::string_view(text).substr(0, eq));
-  auto node = doc.findByIdOrName(ref.node);
-  if (!node) return Error::usage("--export " + text + ": " + node.error().message());
-  ref.node = (*node)->id;
-  const NodeType& type = *(*node)->type;
-  if (type.outputIndex(ref.port) < 0) {
-    std::string ports;
-    for (const PortSpec& p : type.outputs()) ports += (ports.empty() ? "" : ", ") + std::string(p.name);
-    return Error::usage("--export " + text + ": a " + std::string(type.type()) + " node has no port '" + ref.port +
-                        "' (ports: " + ports + ")");
-  }
-  if (!(*node)->enabled) return Error::usage("--export " + text + ": node '" + ref.node + "' is disabled");
-  PortExport e{ref, text.substr(eq + 1), !ref.port.empty()};
+  auto ref = doc.findOutput(std::string_view(text).substr(0, eq));
+  if (!ref) return Error::usage("--export " + text + ": " + ref.error().message());
+  if (!doc.findNode(ref->node)->enabled) return Error::usage("--export " + text + ": node '" + ref->node + "' is disabled");
+  PortExport e{*ref, text.substr(eq + 1), !ref->port.empty()};
   auto format = io::exportFormatFor(e.file);
   if (!format) return Error::usage("--export " + format.error().message());
   if (e.mask && io::isMeshFormat(*format))
-    return Error::usage("--export " + text + ": " + ref.text() + " is a 0..1 mask, not heights: use an image format");
+    return Error::usage("--export " + text + ": " + ref->text() + " is a 0..1 mask, not heights: use an image format");
   return e;
 }
 

@@ -95,6 +95,15 @@ Result<const Node*> Document::findByIdOrName(std::string_view idOrName) const {
   return found;
 }
 
+Result<PortRef> Document::findOutput(std::string_view text) const {
+  PortRef ref = PortRef::parse(text);
+  auto node = findByIdOrName(ref.node);
+  if (!node) return std::move(node).error();
+  ref.node = (*node)->id;
+  if ((*node)->type->outputIndex(ref.port) < 0) return noSuchPort(*(*node)->type, ref.port);
+  return ref;
+}
+
 Result<Assignment> parseAssignment(std::string_view text) {
   const auto eq = text.find('=');
   const auto key = text.substr(0, eq);
@@ -146,13 +155,8 @@ Status Document::validateLink(const Node& n, std::size_t position, Slot slot, co
   if (k < 0 || std::size_t(k) >= position)
     return Error::usage(what + " names no node above this one (links refer to earlier nodes)").inNode(n.id);
   const NodeType* producer = nodes[std::size_t(k)].type;
-  if (producer && producer->outputIndex(link.port) < 0) {
-    std::string ports;
-    for (const PortSpec& p : producer->outputs()) ports += (ports.empty() ? "" : ", ") + std::string(p.name);
-    return Error::usage(what + ": a " + std::string(producer->type()) + " node has no port '" + link.port +
-                        "' (ports: " + ports + ")")
-        .inNode(n.id);
-  }
+  if (producer && producer->outputIndex(link.port) < 0)
+    return Error::usage(what + ": " + noSuchPort(*producer, link.port).message()).inNode(n.id);
   return {};
 }
 

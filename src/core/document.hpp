@@ -81,6 +81,10 @@ class Document {
   // By id, else by a unique display name. Errors say which (unknown, or ambiguous name).
   Result<const Node*> findByIdOrName(std::string_view idOrName) const;
 
+  // "NODE" or "NODE:PORT" (NODE: an id or a unique name) as a link by id, checked: the node exists and its
+  // type has the port (errors name the allowed ones). For --export, the editor's --show.
+  Result<PortRef> findOutput(std::string_view text) const;
+
   std::string uniqueId(std::string_view base) const;
 
   // Applies "NODE.KEY=VALUE" (NODE: id or unique name), validated against the schema.

@@ -196,13 +196,7 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
     if (k < 0) return Error::usage("no node '" + ref.node + "' to take output '" + ref.text() + "' from");
     const Node& n = doc.nodes[std::size_t(k)];
     if (!n.enabled) return Error::usage("output '" + ref.text() + "': the node is disabled").inNode(n.id);
-    if (n.type->outputIndex(ref.port) < 0) {
-      std::string ports;
-      for (const PortSpec& p : n.type->outputs()) ports += (ports.empty() ? "" : ", ") + std::string(p.name);
-      return Error::usage("a " + std::string(n.typeName()) + " node has no port '" + ref.port + "' (ports: " + ports +
-                          ")")
-          .inNode(n.id);
-    }
+    if (n.type->outputIndex(ref.port) < 0) return noSuchPort(*n.type, ref.port).inNode(n.id);
     want(ref);
   }
 

@@ -55,6 +55,13 @@ int NodeType::outputIndex(std::string_view port) const {
   return -1;
 }
 
+Error noSuchPort(const NodeType& type, std::string_view port) {
+  std::string ports;
+  for (const PortSpec& p : type.outputs()) ports += (ports.empty() ? "" : ", ") + std::string(p.name);
+  return Error::usage("a " + std::string(type.type()) + " node has no port '" + std::string(port) + "' (ports: " +
+                      ports + ")");
+}
+
 std::span<const ParamSpec> NodeType::schema() const { return schema_; }
 
 static std::vector<ParamSpec> commonParams(NodeCategory c) {

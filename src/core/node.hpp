@@ -112,6 +112,9 @@ class NodeType {
   friend class NodeRegistry;
 };
 
+// "a TYPE node has no port 'PORT' (ports: height, flow, ...)": the one message for a port a type lacks.
+Error noSuchPort(const NodeType& type, std::string_view port);
+
 // Common generator parameters (present in every generator's schema).
 enum class BlendMode { Replace = 0, Add, Subtract, Multiply, Max, Min };
 inline constexpr std::string_view kBlendKey = "blend";

@@ -195,6 +195,14 @@ class EditorSession {
 
   UiState& ui() { return ui_; }
 
+  // --show NODE[:PORT] (NODE: an id or a unique name), checked as the Parameters panel's Show offers it.
+  Status showFromLaunch() {
+    auto ref = model_.document().findOutput(launch_.show);
+    if (!ref) return std::move(ref).error();
+    model_.showOutput(*ref);
+    return {};
+  }
+
   // Runs frames until the user quits or the script ends; returns the exit code.
   int run() {
     if (!launch_.drag.empty()) {
@@ -204,6 +212,12 @@ class EditorSession {
         return 2;
       }
       drag_ = *d;
+    }
+    if (!launch_.show.empty()) {
+      if (auto st = showFromLaunch(); !st) {
+        std::cerr << "error: --show " << launch_.show << ": " << st.error().describe() << "\n";
+        return 2;
+      }
     }
     scriptStart_ = lastFrame_ = Clock::now();
     while (true) {

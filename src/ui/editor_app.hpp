@@ -18,6 +18,7 @@ struct EditorLaunch {
   // With frames: once the edits are shown, export the heightmap here as File > Export does (on the worker,
   // the frames go on meanwhile); the run ends when the file is written.
   std::string exportPath;
+  std::string show;            // NODE or NODE:PORT shown in the viewport instead of the final terrain
   bool validation = false;     // Vulkan validation layer (also OROGEN_VALIDATION=1)
   int gpu = -1;                // Vulkan device index (--gpu); -1: $OROGEN_GPU or automatic
   int width = 0, height = 0;   // window size override (else the remembered one, default 1600x900)
