@@ -219,6 +219,15 @@ void EditorModel::shutdown() {
   (void)saveSettings();
 }
 
+// A 0..1 port shown in the 3D view: as a low relief (kShownMaskRelief of the maximum height at 1), so the slope
+// shading draws its pattern (a river network, scree fans) instead of 1 = a wall of the full maximum height.
+// One pass over the map when a result arrives (about 1 ms at 1025²).
+std::shared_ptr<const Heightmap> EditorModel::maskRelief(const Heightmap& mask) {
+  auto out = std::make_shared<Heightmap>(mask);
+  for (float& v : out->data()) v *= kShownMaskRelief;
+  return out;
+}
+
 bool EditorModel::update() {
   bool changed = false;
   if (auto out = scheduler_.takeResult()) {
@@ -230,6 +239,7 @@ bool EditorModel::update() {
       terrain_.heightmap = std::move(r.heightmap);
       terrain_.shownOutput = out->outputs.empty() ? PortRef{} : out->outputs.front();
       terrain_.shown = r.outputs.empty() ? terrain_.heightmap : r.outputs.front();
+      if (!terrain_.shownOutput.port.empty()) terrain_.shown = maskRelief(*terrain_.shown);
       terrain_.stats = r.stats;
       terrain_.timings = std::move(r.timings);
       terrain_.evalMilliseconds = out->evalMilliseconds;

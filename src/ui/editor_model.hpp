@@ -44,12 +44,16 @@ struct ProjectCodec {
 };
 
 // The latest heightmap shown by the editor.
+// A 0..1 port shown in the 3D view is drawn as a low relief: this fraction of the maximum height at 1.
+inline constexpr float kShownMaskRelief = 0.05f;
+
 struct TerrainResult {
   std::uint64_t serial = 0;  // increases with every new result
   std::uint64_t revision = 0;
   EvalQuality quality = EvalQuality::Full;
   std::shared_ptr<const Heightmap> heightmap;  // the final terrain
-  // What the viewport and the 2D preview show: `heightmap`, or the output EditorModel::showOutput() named.
+  // What the viewport and the 2D preview show: `heightmap`, or the output EditorModel::showOutput() named
+  // (a 0..1 port as a low relief, kShownMaskRelief).
   std::shared_ptr<const Heightmap> shown;
   PortRef shownOutput;  // empty: the final terrain
   HeightStats stats;
@@ -174,6 +178,7 @@ class EditorModel {
 
  private:
   void fixSelection();
+  static std::shared_ptr<const Heightmap> maskRelief(const Heightmap& mask);
 
   ProjectCodec codec_;
   Options options_;

@@ -24,7 +24,7 @@ void drawHeightPreview(const TerrainResult& r, float side) {
     const Heightmap& h = *r.shown;
     // The final terrain from its lowest to its highest sample; a port (a 0..1 mask) from 0 to 1.
     const bool mask = !r.shownOutput.port.empty();
-    const float lo = mask ? 0.0f : r.stats.min, span = mask ? 1.0f : std::max(r.stats.max - r.stats.min, 1e-6f);
+    const float lo = mask ? 0.0f : r.stats.min, span = mask ? kShownMaskRelief : std::max(r.stats.max - r.stats.min, 1e-6f);
     for (int y = 0; y < N; ++y)
       for (int x = 0; x < N; ++x) {
         const float v = h.sampleBilinear(double(x) * (h.width() - 1) / (N - 1), double(y) * (h.height() - 1) / (N - 1));

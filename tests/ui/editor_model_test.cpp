@@ -375,6 +375,13 @@ TEST(EditorModel, ShowsANodesOutputInsteadOfTheFinalTerrain) {
   EXPECT_FLOAT_EQ(m.terrain().heightmap->at(3, 3), 0.75f);  // exports and stats still use the final terrain
   EXPECT_EQ(m.terrain().shownOutput, PortRef::parse("constant"));
   EXPECT_FALSE(m.history().canUndo()) << "choosing what to show is not an edit";
+  // A port (a 0..1 mask) is shown as a low relief.
+  ASSERT_TRUE(m.execute(cmd::addNode(*m.document().makeNode("thermal"))).ok());
+  m.showOutput(PortRef::parse("thermal:talus"));
+  m.waitForTerrain();
+  ASSERT_EQ(m.terrain().shownOutput, PortRef::parse("thermal:talus"));
+  for (float v : m.terrain().shown->data()) ASSERT_TRUE(v >= 0.0f && v <= kShownMaskRelief) << v;
+  m.showOutput(PortRef::parse("constant"));
   // The shown node goes away: back to the final terrain, with a note on the status line.
   ASSERT_TRUE(m.execute(cmd::setEnabled("constant", false)).ok());
   m.waitForTerrain();
