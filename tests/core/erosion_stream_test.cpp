@@ -320,7 +320,12 @@ TEST(StreamPower, RejectsOutOfRangeParameters) {
   auto r = streamPower(p, h, {}, rows);
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().context().parameter, "n");
-  EXPECT_EQ(streamPowerParamTable().size(), 7u);
+  EXPECT_EQ(streamPowerParamTable().size(), 8u);
+  p.n = 1.0;
+  p.channelAreaM2 = -1.0;
+  r = streamPower(p, h, {}, rows);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().context().parameter, "channel_area");
 }
 
 }  // namespace

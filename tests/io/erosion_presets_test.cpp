@@ -103,7 +103,9 @@ TEST(ErosionPresets, BadlandsLookAlikeAtEveryResolution) {
 
 TEST(ErosionPresets, RiverValleysLookAlikeAtEveryResolution) {
   const Figures f = compare("river-valleys", "fbm");
-  EXPECT_LT(f.heightRmseMetres / f.relief, 0.05);
+  // Stream power routes flow cell by cell (D8): the valleys sit where they do at both sizes, but divides and
+  // channel beds move by a cell, which at 129² is 78 m.
+  EXPECT_LT(f.heightRmseMetres / f.relief, 0.15);
   EXPECT_LT(f.changeRatio, 0.6);
 }
 

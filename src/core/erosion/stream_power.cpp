@@ -13,7 +13,8 @@ struct Incision {
   std::uint32_t* a;  // drainage cells, zero on entry
   const std::int32_t* rcv;
   const std::int32_t* st;
-  const double* lut;  // count^m below kLut
+  const double* lut;  // max(count, minCells)^m below kLut
+  double minCells;    // channelAreaM2 / cell area
   double fOrth, fDiag;  // K dt cellArea^m / L^n for the two neighbour distances
   double m, n;
   int w;
@@ -44,7 +45,7 @@ void inciseTrees(const Incision& job, std::int32_t b, std::int32_t e, const RowR
     const std::int32_t d = r - i;
     const bool orth = d == 1 || d == -1 || d == w || d == -w;
     const std::uint32_t cnt = a[i];
-    const double am = cnt < kLut ? lut[cnt] : std::pow(double(cnt), m);
+    const double am = cnt < kLut ? lut[cnt] : std::pow(std::max(double(cnt), job.minCells), m);
     return (orth ? fOrth : fDiag) * am;
   };
   if (job.linear) {
@@ -100,12 +101,16 @@ const std::vector<StreamPowerParamInfo>& streamPowerParamTable() {
       {"diffusivity", "m^2/yr", 0.0, 10.0, 1.0e-3, "Hillslope diffusivity D: rounds ridges and fills small pits"},
       {"time_step", "yr", 1.0, 1.0e7, 2.0e4, "Implicit time step (incision is unconditionally stable)"},
       {"duration", "yr", 0.0, 1.0e9, 1.0e6, "Simulated time; steps = ceil(duration / time_step)"},
+      {"channel_area", "m²", 0.0, 1.0e8, 1.0e4,
+       "Least drainage area incision uses: below it (near divides) slopes follow this area, so any resolution "
+       "whose cells are smaller gives the same valleys"},
   };
   return t;
 }
 
 Status validate(const StreamPowerParams& p) {
-  const double v[] = {p.upliftMetresPerYear, p.erodibility, p.m, p.n, p.diffusivity, p.timeStepYears, p.durationYears};
+  const double v[] = {p.upliftMetresPerYear, p.erodibility, p.m,           p.n,
+                      p.diffusivity,        p.timeStepYears, p.durationYears, p.channelAreaM2};
   const auto& t = streamPowerParamTable();
   for (std::size_t i = 0; i < t.size(); ++i)
     if (!(v[i] >= t[i].min && v[i] <= t[i].max))
@@ -125,7 +130,8 @@ StreamPowerSolver::StreamPowerSolver(const StreamPowerParams& params, int width,
   explicitDiffusion_ = r <= 0.25;
   substeps_ = p_.diffusivity > 0.0 ? (explicitDiffusion_ ? 1 : std::max(1, int(std::ceil(r / 4.0 - 1e-12)))) : 0;
   powLut_.resize(kLut);
-  for (std::size_t c = 0; c < kLut; ++c) powLut_[c] = std::pow(double(c), p_.m);
+  const double minCells = p_.channelAreaM2 / (dx_ * dx_);
+  for (std::size_t c = 0; c < kLut; ++c) powLut_[c] = std::pow(std::max(double(c), minCells), p_.m);
 }
 
 // Thomas-algorithm coefficients for the constant tridiagonal system -q u[i-1] + (1 + 2q) u[i] - q u[i+1] = d[i],
@@ -284,7 +290,8 @@ Status StreamPowerSolver::step(RowRunner& rows) {
   rows.forRows(hh_, [&](int y0, int y1) {
     std::fill(a + std::size_t(y0) * std::size_t(w_), a + std::size_t(y1) * std::size_t(w_), 0u);
   });
-  const Incision job{h, a, rcv, st, lut, fOrth, fDiag, m, nExp, w, linear, p_.erodibility > 0.0};
+  const Incision job{h,     a, rcv, st, lut, p_.channelAreaM2 / (dx_ * dx_), fOrth, fDiag, m, nExp, w, linear,
+                     p_.erodibility > 0.0};
   forEachChunk(graph_.chunkCount(), rows, [&](int c) {
     inciseTrees(job, graph_.chunkStart[std::size_t(c)], graph_.chunkStart[std::size_t(c) + 1], rows);
   });

@@ -46,6 +46,10 @@ struct StreamPowerParams {
   double diffusivity = 1.0e-3;          // D, m^2 / yr
   double timeStepYears = 2.0e4;
   double durationYears = 1.0e6;         // steps = ceil(duration / timeStep)
+  // Incision sees a drainage area of at least this (m²): where less drains (hillslopes near divides) the
+  // slope is set by this area, not by the cell area, so the result does not depend on the resolution
+  // once this is at least the coarsest cell's area (e.g. 6,000 m² for 129² on 10 km).
+  double channelAreaM2 = 1.0e4;
 };
 
 // One row of the parameter table (for the node's ParamSpec): key, unit, range, default, help.

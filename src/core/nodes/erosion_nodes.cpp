@@ -171,8 +171,8 @@ constexpr std::array<PortSpec, 2> kStreamPowerPorts{{
 class StreamPowerNode final : public NodeType {
  public:
   StreamPowerNode() {
-    const std::array<std::string_view, 7> labels{"Uplift", "Erodibility K", "Area exponent m", "Slope exponent n",
-                                                 "Diffusivity", "Time step", "Duration"};
+    const std::array<std::string_view, 8> labels{"Uplift",      "Erodibility K", "Area exponent m", "Slope exponent n",
+                                                 "Diffusivity", "Time step",     "Duration",        "Channel area"};
     const auto& table = erosion::streamPowerParamTable();
     for (std::size_t i = 0; i < table.size(); ++i) {
       const auto& t = table[i];
@@ -204,6 +204,7 @@ class StreamPowerNode final : public NodeType {
     sp.diffusivity = p.get("diffusivity");
     sp.timeStepYears = p.get("time_step");
     sp.durationYears = p.get("duration");
+    sp.channelAreaM2 = p.get("channel_area");
     copyInput(ctx, *out[0]);
     auto r = erosion::streamPower(sp, *out[0], {out[1], out[2]}, ctx.rows);
     if (!r) return std::move(r).error();
