@@ -107,7 +107,11 @@ struct Sim {
   float* map = nullptr;
   float* flow = nullptr;
   float inertia = 0, gradMul = 0, capSlope = 0, minCap = 0, cVol = 0, erode = 0, deposit = 0, evapKeep = 1,
-        gScale = 0, clampScale = 0, water0 = 1, speed0 = 1;
+        gScale = 0, water0 = 1, speed0 = 1;
+  // The erode / uphill-fill limit per unit of drop: volume <= drop * nodeClamp moves no node by more than
+  // the drop (the largest weight a node gets times nodeClamp is <= 1), and never more than the world-unit
+  // drop * L^2. clampIn for a brush inside the map, clampEdge for a clipped (renormalised) one.
+  float clampIn = 0, clampEdge = 0;
   int nSteps = 0;
   int cancelEvery = 64;  // droplets between cancel checks: ~1e6 brush-cell updates (~1 ms) at most
   // The brush (by pointer and copied fields, so that a Sim is a small trivially copyable value).
@@ -214,9 +218,11 @@ struct Sim {
       // signed amount, so the common case has no unpredictable branch.
       const float dhq = dh[q], capq = cap[q];
       const bool depositing = dq.s > capq || dhq > 0.0f;
-      const float fill = dhq * clampScale;
+      const bool whole = kR == 0 || (cx[q] >= R && cy[q] >= R && cx[q] + R < W && cy[q] + R < H);
+      const float nodeClamp = whole ? clampIn : clampEdge;
+      const float fill = dhq * nodeClamp;
       const float a = dhq > 0.0f ? (fill < dq.s ? fill : dq.s) : (dq.s - capq) * deposit;
-      const float want = (capq - dq.s) * erode, limit = -dhq * clampScale;
+      const float want = (capq - dq.s) * erode, limit = -dhq * nodeClamp;
       const float e0 = want < limit ? want : limit;
       const float e = depositing ? 0.0f : (e0 > 0.0f ? e0 : 0.0f);
       const float dep = depositing ? a : 0.0f;
@@ -224,13 +230,13 @@ struct Sim {
       dq.s += change;
       t.eroded += double(e);
       t.deposited += double(dep);
-      if (R == 0 && depositing) {  // brush below a sample: bilinear into the cell's four nodes (fills pits)
+      if (R == 0) {  // brush below a sample: bilinear in the cell's four nodes, eroding and depositing alike
         float* m = map + i0[q];
-        const float ax = fx[q], ay = fy[q];
-        m[0] += dep * (1.0f - ax) * (1.0f - ay);
-        m[1] += dep * ax * (1.0f - ay);
-        m[W] += dep * (1.0f - ax) * ay;
-        m[W + 1] += dep * ax * ay;
+        const float ax = fx[q], ay = fy[q], add = -change;  // exactly -e or dep
+        m[0] += add * (1.0f - ax) * (1.0f - ay);
+        m[1] += add * ax * (1.0f - ay);
+        m[W] += add * (1.0f - ax) * ay;
+        m[W + 1] += add * ax * ay;
       } else {  // the erosion brush: deposits keep a world-size footprint at any resolution
         erodeAt<kR>(cx[q], cy[q], change);
       }
@@ -364,12 +370,31 @@ Result<HydraulicReport> hydraulic(const HydraulicParams& p, Heightmap& height, c
   sim.deposit = float(1.0 - std::pow(1.0 - p.depositSpeed, k));
   sim.evapKeep = float(std::pow(1.0 - p.evaporation, k));
   sim.gScale = float(p.gravity * Hm / L);
-  sim.clampScale = float((L / s) * (L / s));
+  const Brush brush = makeBrush(p.radiusMetres / s);
+  {
+    // drop * L^2 in map units is drop * (L / s)^2: a footprint of (L / s)^2 samples. A smaller footprint
+    // (a brush below ~L in radius, at fine spacings) would move its largest-weight node by more than the
+    // drop (pits and spikes that feed each other without bound), so the limit is also drop / (largest
+    // weight): that node moves by at most the drop, as in Lague's clamp. R = 0: one node (erosion) or
+    // bilinear weights <= 1 (deposits). A clipped brush's largest weight is 1 / (sum of the raw weights
+    // inside), smallest when only the quadrant dx, dy >= 0 is inside (weights fall off with |dx|, |dy|).
+    const double clampScale = (L / s) * (L / s);
+    double edgeSum = 0.0;
+    for (int k = 0; k <= 2 * brush.R; ++k)
+      for (int j = 0; j <= 2 * brush.hw[std::size_t(k)]; ++j) {
+        const double v = double(brush.raw[std::size_t(brush.rowStart[std::size_t(k)] + j)]);
+        const int ddx = j - brush.hw[std::size_t(k)], ddy = k - brush.R;
+        if (ddx >= 0 && ddy >= 0 && ddx < W && ddy < H) edgeSum += v;
+      }
+    // The interior stamp holds the normalised float weights: its largest (the centre) is exact.
+    const double wIn = brush.R == 0 ? 1.0 : double(brush.w[std::size_t(brush.rowStart[std::size_t(brush.R)] + brush.hw[std::size_t(brush.R)])]);
+    sim.clampIn = float(std::min(clampScale, 1.0 / wIn));
+    sim.clampEdge = float(std::min(clampScale, brush.R == 0 ? 1.0 : edgeSum));
+  }
   sim.water0 = float(p.initialWater);
   sim.speed0 = float(p.initialSpeed);
   const double steps = std::round(p.maxLifetime / s);
   sim.nSteps = int(std::min(steps, 1.0e8));
-  const Brush brush = makeBrush(p.radiusMetres / s);
   sim.brush = &brush;
   sim.R = brush.R;
   sim.vecs = brush.vecs;

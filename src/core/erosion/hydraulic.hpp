@@ -8,17 +8,23 @@
 //   drop     = height(old) - height(new)                    (metres, > 0 downhill)
 //   speed^2  = max(0, speed^2 + gravity * drop / L)         (never the sqrt of a negative number)
 //   C        = max(capacity * (drop / s) * speed * water, minCapacity) * L^3          [m^3]
-//   uphill (drop < 0):  deposit min(-drop * L^2, sediment)  (fills the pit behind it)
+//   uphill (drop < 0):  deposit min(-drop * F, sediment)     (fills the pit behind it)
 //   sediment > C:       deposit (sediment - C) * D,         D = 1 - (1 - depositSpeed)^(s / L)
-//   otherwise:          erode min((C - sediment) * E, drop * L^2),  E = 1 - (1 - erodeSpeed)^(s / L),
+//   otherwise:          erode min((C - sediment) * E, drop * F),   E = 1 - (1 - erodeSpeed)^(s / L),
 //                       spread over a disc of radiusMetres (weights 1 - r / radius, normalised)
 //   water   *= (1 - evaporation)^(s / L)
-// with L = kReferenceStepMetres (10 m). The rates are "per 10 m of path", so at 10 m spacing the model is
+// with L = kReferenceStepMetres (10 m) and F = min(L^2, s^2 / wmax) [m^2], wmax the largest weight a node
+// gets (the brush centre; for a brush clipped at the edge the worst case, a quadrant): no node moves by
+// more than the drop (Lague's clamp). Without the s^2 / wmax term a footprint under L^2 (a brush below
+// ~L at fine spacings) moved its centre by up to (L / s)^2 x the drop, and pits and spikes fed each other.
+// The rates are "per 10 m of path", so at 10 m spacing the model is
 // Lague's with heights in metres; at other spacings each step applies the same change per metre of path.
 // A droplet lives for maxLifetime metres of path (round(maxLifetime / s) steps) and erodes and deposits
 // with the brush around its nearest node; when the brush is below one sample (radius < spacing) it
-// deposits bilinearly into the four nodes around it as in Lague's code. (Deposits must keep the
-// world-size footprint: four-node deposits under a wide brush grow cell-size spikes at fine spacings.)
+// erodes and deposits bilinearly in the four nodes around it (deposits as in Lague's code; erosion too, so
+// that a droplet rocking in a pit puts back where it took instead of digging its nearest node). (Deposits
+// must keep the world-size footprint: four-node deposits under a wide brush grow cell-size spikes at fine
+// spacings.)
 // Sediment still carried when it dies is lost ("suspended" in the report, as in Lague's code); sediment
 // carried over the edge is "carriedOff".
 //
