@@ -16,17 +16,6 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="terrace" type="terrace" name="Strata" enabled="true">
-    <param key="steps" value="9"/>
-    <param key="smoothness" value="0.15"/>
-    <param key="uneven" value="0"/>
-    <param key="seed" value="0"/>
-  </node>
-  <node id="thermal" type="thermal" name="Slumping" enabled="true">
-    <param key="talus" value="38"/>
-    <param key="iterations" value="100"/>
-    <param key="strength" value="0.5"/>
-  </node>
   <node id="hydraulic" type="hydraulic" name="Rills" enabled="true">
     <param key="droplets" value="20000"/>
     <param key="radius" value="30"/>
@@ -41,6 +30,21 @@
     <param key="initial_water" value="1"/>
     <param key="initial_speed" value="1"/>
     <param key="seed" value="0"/>
+  </node>
+  <node id="stream-power" type="stream-power" name="Gullies" enabled="true">
+    <param key="uplift" value="0.002"/>
+    <param key="erodibility" value="2e-04"/>
+    <param key="m" value="0.45"/>
+    <param key="n" value="1"/>
+    <param key="diffusivity" value="0.001"/>
+    <param key="time_step" value="20000"/>
+    <param key="duration" value="4e+05"/>
+    <param key="channel_area" value="3000"/>
+  </node>
+  <node id="thermal" type="thermal" name="Slumping" enabled="true">
+    <param key="talus" value="38"/>
+    <param key="iterations" value="100"/>
+    <param key="strength" value="0.5"/>
   </node>
   <view>
     <camera target-x="0" target-y="0" target-z="0" yaw="-45" pitch="35" distance="0" fov-y="45"/>

@@ -30,10 +30,10 @@
     <param key="weight" value="0.35"/>
   </node>
   <node id="hydraulic" type="hydraulic" name="Gullies" enabled="true">
-    <param key="droplets" value="15000"/>
+    <param key="droplets" value="8000"/>
     <param key="radius" value="30"/>
     <param key="inertia" value="0.05"/>
-    <param key="capacity" value="2"/>
+    <param key="capacity" value="1"/>
     <param key="min_capacity" value="0.01"/>
     <param key="erode_speed" value="0.3"/>
     <param key="deposit_speed" value="0.3"/>
@@ -43,6 +43,16 @@
     <param key="initial_water" value="1"/>
     <param key="initial_speed" value="1"/>
     <param key="seed" value="0"/>
+  </node>
+  <node id="stream-power" type="stream-power" name="Valleys" enabled="true">
+    <param key="uplift" value="0.00125"/>
+    <param key="erodibility" value="3e-05"/>
+    <param key="m" value="0.45"/>
+    <param key="n" value="1"/>
+    <param key="diffusivity" value="0.001"/>
+    <param key="time_step" value="20000"/>
+    <param key="duration" value="1e+06"/>
+    <param key="channel_area" value="15000"/>
   </node>
   <node id="thermal" type="thermal" name="Scree" enabled="true">
     <param key="talus" value="38"/>
