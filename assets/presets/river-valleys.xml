@@ -15,14 +15,14 @@
     <param key="weight" value="1"/>
   </node>
   <node id="stream-power" type="stream-power" name="Rivers" enabled="true">
-    <param key="uplift" value="0.003"/>
+    <param key="uplift" value="0.002"/>
     <param key="erodibility" value="1e-04"/>
     <param key="m" value="0.45"/>
     <param key="n" value="1"/>
     <param key="diffusivity" value="0.01"/>
     <param key="time_step" value="20000"/>
     <param key="duration" value="1e+06"/>
-    <param key="channel_area" value="30000"/>
+    <param key="channel_area" value="10000"/>
   </node>
   <view>
     <camera target-x="0" target-y="0" target-z="0" yaw="-45" pitch="35" distance="0" fov-y="45"/>
