@@ -1,6 +1,6 @@
 // Particle (droplet) hydraulic erosion after Beyer 2015, "Implementation of a method for hydraulic
 // erosion" (the model of Sebastian Lague's Hydraulic-Erosion), in world units so that the result does not
-// depend on the resolution. docs/erosion_particle_part.md has the full description.
+// depend on the resolution. docs/erosion.md has the full description.
 //
 // Model (per droplet; one step moves the droplet one sample spacing `s` along its direction):
 //   grad     = bilinear gradient of the terrain in metres per metre

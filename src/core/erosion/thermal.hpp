@@ -1,5 +1,5 @@
 // Thermal erosion (talus slippage): material slides to lower neighbours where the slope exceeds the talus
-// angle. docs/erosion_particle_part.md has the full description.
+// angle. docs/erosion.md has the full description.
 //
 // Model (Olsen 2004 style, 8 neighbours, world units): for cell i and neighbour j at distance d_ij
 // (spacing or spacing * sqrt 2, metres), the excess is x_ij = max(0, h_i - h_j - tan(talus) * d_ij)
