@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -72,12 +73,15 @@ double msSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 // "\rgenerating  42%" on stderr once the work has taken over a second, only when stderr is a terminal.
 class ProgressLine {
  public:
-  explicit ProgressLine(std::string label) : label_(std::move(label)), enabled_(::isatty(2) == 1) {}
+  explicit ProgressLine(std::string label) : label_(std::move(label)), enabled_(::isatty(2) == 1) {
+    // OROGEN_PROGRESS_AFTER_MS: the delay before the line appears (tests set 0 to see it on quick runs).
+    if (const char* ms = std::getenv("OROGEN_PROGRESS_AFTER_MS")) delayMs_ = std::max(0.0, std::atof(ms));
+  }
   ~ProgressLine() { clear(); }
   void update(float fraction) {
     if (!enabled_) return;
     const double elapsed = msSince(start_);
-    if (elapsed < 1000.0) return;
+    if (elapsed < delayMs_) return;
     const int pct = std::clamp(int(fraction * 100.0f), 0, 100);
     if (pct == last_.load(std::memory_order_relaxed)) return;
     std::lock_guard lock(mutex_);
@@ -114,6 +118,7 @@ class ProgressLine {
   std::string label_;
   std::string node_;
   bool enabled_;
+  double delayMs_ = 1000.0;
   Clock::time_point start_ = Clock::now();
   std::mutex mutex_;
   std::atomic<int> last_{-1};

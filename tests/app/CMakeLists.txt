@@ -84,3 +84,4 @@ orogen_cli_test(analyze_file_and_preset 2 "^error: give either a heightmap file 
                 -- ${O} analyze ${GEN_DATA}/not_an_image.png --preset fbm)
 orogen_cli_test(analyze_bad_max_height 2 "^error: --max-height must be above 0" --lines 1
                 -- ${O} analyze --preset fbm --size 33 --max-height -1)
+orogen_cli_test(generate_progress_names_the_node 0 "^ok" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_progress.sh ${O} ${GEN_DATA} ${GEN_OUT})
