@@ -7,5 +7,7 @@
     <param key="duration" value="200000"/>
   </node>
   <node id="hydraulic" type="hydraulic" name="Droplets" enabled="true"/>
-  <node id="thermal" type="thermal" name="Scree" enabled="true" mask="hydraulic:deposition"/>
+  <node id="thermal" type="thermal" name="Scree" enabled="true" mask="hydraulic:deposition">
+    <param key="talus" value="15"/>
+  </node>
 </orogen-project>
