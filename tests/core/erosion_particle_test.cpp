@@ -343,10 +343,11 @@ void expectBoundedForBrushes(std::initializer_list<double> radiiSamples) {
 
 TEST(HydraulicErosion, SmallBrushesStayBounded) { expectBoundedForBrushes({0.25, 0.5, 1.0}); }
 
-// Known open: brushes of 1.5..3 samples at 3 m spacing (2 samples at 6 m) still dig pits past the bound on
-// this terrain (a droplet trapped in a pit ping-pongs between two positions with the same nearest node,
-// eroding more on the way down than it refills on the way up, and keeps its speed). Run by hand.
-TEST(HydraulicErosion, DISABLED_SmallBrushesStayBoundedWider) { expectBoundedForBrushes({1.5, 2.0, 3.0}); }
+// Brushes of 1.5..3 samples: before the turn-back rule (a droplet whose new direction opposes the old does
+// not erode on that step) a droplet trapped in a pit rocked between two positions with the same nearest
+// node, kept its speed (no friction) and dug the pit deeper each swing: min -1.9..-3.1 at 3 m spacing
+// against the bound -0.40.
+TEST(HydraulicErosion, SmallBrushesStayBoundedWider) { expectBoundedForBrushes({1.5, 2.0, 3.0}); }
 
 TEST(ErosionEdgeCases, TinyAndNonSquareMaps) {
   for (auto [w, h] : {std::pair{2, 2}, std::pair{2, 50}, std::pair{37, 5}, std::pair{129, 17}}) {

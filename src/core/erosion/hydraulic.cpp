@@ -166,7 +166,7 @@ struct Sim {
     float fx[kLanes], fy[kLanes], nx[kLanes], ny[kLanes], dxs[kLanes], dys[kLanes], dh[kLanes], cap[kLanes];
     int cx[kLanes], cy[kLanes];
     std::size_t i0[kLanes];
-    bool okH[kLanes];
+    bool okH[kLanes], back[kLanes];
     StepResult st[kLanes];
     for (int q = 0; q < kLanes; ++q) {
       const int ix = int(d[q].x), iy = int(d[q].y);  // positions in [0, W-1) x [0, H-1): int() is floor
@@ -191,6 +191,7 @@ struct Sim {
       dy /= len;
       dxs[q] = dx;
       dys[q] = dy;
+      back[q] = dx * d[q].dx + dy * d[q].dy < 0.0f;  // turned back (see below)
       nx[q] = d[q].x + dx;
       ny[q] = d[q].y + dy;
       const bool inside = nx[q] >= 0.0f && nx[q] < float(W - 1) && ny[q] >= 0.0f && ny[q] < float(H - 1);
@@ -224,7 +225,11 @@ struct Sim {
       const float a = dhq > 0.0f ? (fill < dq.s ? fill : dq.s) : (dq.s - capq) * deposit;
       const float want = (capq - dq.s) * erode, limit = -dhq * nodeClamp;
       const float e0 = want < limit ? want : limit;
-      const float e = depositing ? 0.0f : (e0 > 0.0f ? e0 : 0.0f);
+      // A droplet that turns back (new direction against the old: it overshot the bottom of a pit or trough
+      // and gravity pulls it back) does not erode on that step: it is swinging in a hollow with no outlet,
+      // where water pools, and eroding would only deepen the hollow it rocks in (without bound: the speed
+      // update has no friction). It still deposits as usual.
+      const float e = depositing || back[q] ? 0.0f : (e0 > 0.0f ? e0 : 0.0f);
       const float dep = depositing ? a : 0.0f;
       const float change = e - dep;  // exactly e or -dep
       dq.s += change;

@@ -10,6 +10,7 @@
 //   C        = max(capacity * (drop / s) * speed * water, minCapacity) * L^3          [m^3]
 //   uphill (drop < 0):  deposit min(-drop * F, sediment)     (fills the pit behind it)
 //   sediment > C:       deposit (sediment - C) * D,         D = 1 - (1 - depositSpeed)^(s / L)
+//   turned back (dir . previous dir < 0): no erosion on this step (the deposits above still apply)
 //   otherwise:          erode min((C - sediment) * E, drop * F),   E = 1 - (1 - erodeSpeed)^(s / L),
 //                       spread over a disc of radiusMetres (weights 1 - r / radius, normalised)
 //   water   *= (1 - evaporation)^(s / L)
@@ -17,6 +18,11 @@
 // gets (the brush centre; for a brush clipped at the edge the worst case, a quadrant): no node moves by
 // more than the drop (Lague's clamp). Without the s^2 / wmax term a footprint under L^2 (a brush below
 // ~L at fine spacings) moved its centre by up to (L / s)^2 x the drop, and pits and spikes fed each other.
+// Turn-back rule: a droplet whose new direction opposes its previous one has overshot the bottom of a pit
+// or trough and is swinging in a hollow with no outlet, where water pools; it does not erode on that step.
+// Without it (the speed update has no friction) a droplet trapped in a pit rocked between two positions
+// with the same nearest node for its whole life, eroding more on the way down than it refilled on the way
+// up, and dug the pit without bound (brushes of 1.5..3 samples at 3 m spacing).
 // The rates are "per 10 m of path", so at 10 m spacing the model is
 // Lague's with heights in metres; at other spacings each step applies the same change per metre of path.
 // A droplet lives for maxLifetime metres of path (round(maxLifetime / s) steps) and erodes and deposits
