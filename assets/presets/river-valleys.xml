@@ -20,7 +20,7 @@
     <param key="m" value="0.45"/>
     <param key="n" value="1"/>
     <param key="diffusivity" value="0.01"/>
-    <param key="time_step" value="20000"/>
+    <param key="time_step" value="50000"/>
     <param key="duration" value="1e+06"/>
     <param key="channel_area" value="10000"/>
   </node>
