@@ -160,7 +160,7 @@ Result<DragScript> parseDrag(const std::string& text) {
 struct ScriptMetrics {
   double dragMaxMs = 0, dragSumMs = 0;
   int dragFrames = 0, previewsShown = 0;
-  double maxFrameMsBusy = 0.0, sumFrameMsBusy = 0.0;
+  double maxFrameMsBusy = 0.0, sumFrameMsBusy = 0.0, maxFrameWorkMsBusy = 0.0;
   int busyFrames = 0;
   double maxCpuMs = 0.0;
   std::vector<double> latencies;
@@ -493,6 +493,9 @@ class EditorSession {
       metrics_.maxFrameMsBusy = std::max(metrics_.maxFrameMsBusy, frameMs);
       metrics_.sumFrameMsBusy += frameMs;
       ++metrics_.busyFrames;
+      // What a frame costs once woken (without the wait for the next event or progress redraw): how fast
+      // the editor answers input while the worker evaluates.
+      metrics_.maxFrameWorkMsBusy = std::max(metrics_.maxFrameWorkMsBusy, msBetween(frameStart, now));
     }
     if (measuring) metrics_.maxCpuMs = std::max(metrics_.maxCpuMs, ui_.cpuFrameMs);
     if (model_.exportState().busy) {
@@ -537,10 +540,10 @@ class EditorSession {
     const double last = m.latencies.empty() ? 0.0 : m.latencies.back();
     std::fprintf(stderr,
                  "orogen: editor ran %d frames; edits %zu; undo steps %zu; last edit-to-screen %.1f ms (refined %.1f ms); "
-                 "frames while working (after the edit) max %.1f ms avg %.1f ms over %d frames; UI pass max %.1f ms; "
-                 "eval %.1f ms; 3D picture %.1f ms over %d frames, %zu triangles\n",
+                 "frames while working (after the edit) max %.1f ms avg %.1f ms over %d frames (work per frame max "
+                 "%.1f ms); UI pass max %.1f ms; eval %.1f ms; 3D picture %.1f ms over %d frames, %zu triangles\n",
                  framesDone_, launch_.edits.size(), model_.history().undoCount(), last, m.fineLatency, m.maxFrameMsBusy,
-                 m.busyFrames ? m.sumFrameMsBusy / m.busyFrames : 0.0, m.busyFrames, m.maxCpuMs,
+                 m.busyFrames ? m.sumFrameMsBusy / m.busyFrames : 0.0, m.busyFrames, m.maxFrameWorkMsBusy, m.maxCpuMs,
                  model_.terrain().evalMilliseconds, vp_.stats().lastPictureMs, vp_.stats().lastPictureFrames,
                  vp_.stats().fineTriangles);
     const OrbitCamera& c = model_.view().camera;
