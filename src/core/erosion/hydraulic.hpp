@@ -54,6 +54,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/erosion/param_info.hpp"
 #include "core/error.hpp"
 #include "core/heightmap.hpp"
 #include "core/parallel.hpp"
@@ -121,12 +122,6 @@ Result<HydraulicReport> hydraulic(const HydraulicParams& p, Heightmap& height, c
 
 // Parameter table for the node wrapper's ParamSpec (key, unit, range, default, help). The defaults equal
 // HydraulicParams{}; `seed` is an integer parameter in [0, 2^32).
-struct ErosionParamInfo {
-  const char* key;
-  const char* unit;
-  double min, max, def;
-  const char* help;
-};
 inline constexpr ErosionParamInfo kHydraulicParamInfo[] = {
     {"dropletsPerKm2", "1/km²", 0.0, 1.0e6, 10000.0,
      "Droplets per square kilometre (10,000 ≈ one per sample at 1025² on 10 km); more = deeper erosion"},

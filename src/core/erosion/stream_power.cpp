@@ -92,8 +92,8 @@ void inciseTrees(const Incision& job, std::int32_t b, std::int32_t e, const RowR
 
 }  // namespace
 
-const std::vector<StreamPowerParamInfo>& streamPowerParamTable() {
-  static const std::vector<StreamPowerParamInfo> t = {
+const std::vector<ErosionParamInfo>& streamPowerParamTable() {
+  static const std::vector<ErosionParamInfo> t = {
       {"uplift", "m/yr", 0.0, 0.1, 5.0e-4, "Rock uplift rate U of every interior cell (edges are base level)"},
       {"erodibility", "m^(1-2m)/yr", 0.0, 1.0e-2, 5.0e-5, "Stream-power coefficient K: higher cuts valleys faster"},
       {"m", "-", 0.0, 2.0, 0.45, "Drainage-area exponent m (steady-state concavity is m/n)"},

@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "core/erosion/param_info.hpp"
 #include "core/error.hpp"
 #include "core/heightmap.hpp"
 #include "core/erosion/flow_routing.hpp"
@@ -52,16 +53,9 @@ struct StreamPowerParams {
   double channelAreaM2 = 1.0e4;
 };
 
-// One row of the parameter table (for the node's ParamSpec): key, unit, range, default, help.
-struct StreamPowerParamInfo {
-  const char* key;
-  const char* unit;
-  double min;
-  double max;
-  double defaultValue;
-  const char* help;
-};
-const std::vector<StreamPowerParamInfo>& streamPowerParamTable();
+// The parameter table (for the node's ParamSpec): key, unit, range, default, help; the defaults equal
+// StreamPowerParams{}.
+const std::vector<ErosionParamInfo>& streamPowerParamTable();
 // Checks every value against the table; errors name the parameter (Error::usage, forParameter(key)).
 Status validate(const StreamPowerParams& p);
 

@@ -16,7 +16,7 @@
 // Memory: one scratch map of the height's size (the double buffer) plus a few rows per running task.
 #pragma once
 
-#include "core/erosion/hydraulic.hpp"  // ErosionParamInfo
+#include "core/erosion/param_info.hpp"
 #include "core/error.hpp"
 #include "core/heightmap.hpp"
 #include "core/parallel.hpp"

@@ -163,6 +163,17 @@ class ThermalNode final : public NodeType {
 
 // ---- stream power (fluvial landscape evolution)
 
+constexpr std::array<Field, 8> kStreamPowerFields{{
+    {"uplift", "Uplift", 0},
+    {"erodibility", "Erodibility K", 1},
+    {"m", "Area exponent m", 2},
+    {"n", "Slope exponent n", 3},
+    {"diffusivity", "Diffusivity", 4},
+    {"time_step", "Time step", 5},
+    {"duration", "Duration", 6},
+    {"channel_area", "Channel area", 7},
+}};
+
 constexpr std::array<PortSpec, 2> kStreamPowerPorts{{
     {"flow", "Flow", "0..1: drainage area, log(A / cell area) / log(cells): the river network"},
     {"erosion", "Erosion", "0..1: material removed over the run (over its maximum)"},
@@ -170,15 +181,7 @@ constexpr std::array<PortSpec, 2> kStreamPowerPorts{{
 
 class StreamPowerNode final : public NodeType {
  public:
-  StreamPowerNode() {
-    const std::array<std::string_view, 8> labels{"Uplift",      "Erodibility K", "Area exponent m", "Slope exponent n",
-                                                 "Diffusivity", "Time step",     "Duration",        "Channel area"};
-    const auto& table = erosion::streamPowerParamTable();
-    for (std::size_t i = 0; i < table.size(); ++i) {
-      const auto& t = table[i];
-      params_.push_back(floatParam(t.key, labels[i], t.min, t.max, t.defaultValue, t.unit, t.help));
-    }
-  }
+  StreamPowerNode() : params_(specsFrom(kStreamPowerFields, erosion::streamPowerParamTable())) {}
   std::string_view type() const override { return "stream-power"; }
   std::string_view label() const override { return "Stream-power erosion"; }
   std::string_view help() const override {
