@@ -13,6 +13,7 @@
 
 #include "io/file_util.hpp"
 #include "io/oiio_plugin.hpp"
+#include "io/png_codec.hpp"
 
 namespace orogen::io {
 namespace fs = std::filesystem;
@@ -38,6 +39,19 @@ Result<Heightmap> loadWithOiio(const fs::path& path) {
   Heightmap map(img->width, img->height, ext);
   float* out = map.data().data();
   for (std::size_t i = 0; i < map.sampleCount(); ++i) out[i] = std::isfinite(img->pixels[i]) ? img->pixels[i] : 0.0f;
+  return map;
+}
+
+// PNG through libpng (png_codec.hpp): no OpenImageIO to load for the commonest heightmap format, and no
+// leak on a damaged file (OpenImageIO's PNG reader longjmps over C++ frames).
+Result<Heightmap> loadPng(const fs::path& path) {
+  auto img = readPng(path, kMaxSize);
+  if (!img) return std::move(img).error();
+  if (!sizeOk(img->width, img->height) || img->pixels.empty()) return tooLarge(path.string(), img->width, img->height);
+  WorldExtent ext;
+  ext.maxHeightMetres = 0.0;  // integer samples: no unit of their own
+  Heightmap map(img->width, img->height, ext);
+  std::copy(img->pixels.begin(), img->pixels.end(), map.data().begin());
   return map;
 }
 
@@ -170,6 +184,7 @@ Result<Heightmap> importHeightmap(const ImageLoadRequest& req) {
   const std::string ext = lowerExtension(path);
   if (ext == ".asc") return loadAsc(path);
   if (ext == ".raw" || ext == ".r16") return loadRaw(path, req.rawWidth, req.rawHeight, req.rawBigEndian);
+  if (ext == ".png") return loadPng(path);
   return loadWithOiio(path);
 }
 

@@ -3,7 +3,9 @@
 #include <png.h>
 
 #include <csetjmp>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace orogen::io {
@@ -55,7 +57,94 @@ bool writeRows(std::FILE* file, int w, int h, int channels, int bits, const unsi
   return true;
 }
 
+// The state of one read, outside the frame that calls setjmp (so nothing in it is indeterminate after a
+// longjmp). C-style like writeRows.
+struct PngRead {
+  PngError err;
+  std::FILE* file = nullptr;
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  unsigned char* pixels = nullptr;  // malloc'd
+  png_bytep* rows = nullptr;        // malloc'd
+  png_uint_32 width = 0, height = 0;
+  int channels = 0, bits = 0;
+  std::size_t rowBytes = 0;
+};
+
+bool readRows(PngRead* r, png_uint_32 maxSize) {
+  r->png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &r->err, onPngError, onPngWarning);
+  if (!r->png) {
+    std::snprintf(r->err.message, sizeof r->err.message, "out of memory");
+    return false;
+  }
+  r->info = png_create_info_struct(r->png);
+  if (!r->info) {
+    std::snprintf(r->err.message, sizeof r->err.message, "out of memory");
+    return false;
+  }
+  if (setjmp(r->err.jump)) return false;  // the caller frees everything
+  png_init_io(r->png, r->file);
+  png_read_info(r->png, r->info);
+  r->width = png_get_image_width(r->png, r->info);
+  r->height = png_get_image_height(r->png, r->info);
+  if (r->width > maxSize || r->height > maxSize) return true;  // the caller reports the size, reads no pixel
+  const int colour = png_get_color_type(r->png, r->info);
+  const int depth = png_get_bit_depth(r->png, r->info);
+  if (colour == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(r->png);
+  if (colour == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(r->png);
+  png_set_strip_alpha(r->png);
+  if (depth == 16) png_set_swap(r->png);  // to host (little-endian) order
+  (void)png_set_interlace_handling(r->png);
+  png_read_update_info(r->png, r->info);
+  r->channels = png_get_channels(r->png, r->info);
+  r->bits = png_get_bit_depth(r->png, r->info);
+  r->rowBytes = png_get_rowbytes(r->png, r->info);
+  r->pixels = static_cast<unsigned char*>(std::malloc(r->rowBytes * r->height));
+  r->rows = static_cast<png_bytep*>(std::malloc(sizeof(png_bytep) * r->height));
+  if (!r->pixels || !r->rows) {
+    std::snprintf(r->err.message, sizeof r->err.message, "out of memory");
+    return false;
+  }
+  for (png_uint_32 y = 0; y < r->height; ++y) r->rows[y] = r->pixels + std::size_t(y) * r->rowBytes;
+  png_read_image(r->png, r->rows);
+  png_read_end(r->png, nullptr);
+  return true;
+}
+
 }  // namespace
+
+Result<PngImage> readPng(const std::filesystem::path& path, int maxSize) {
+  PngRead r;
+  r.file = std::fopen(path.c_str(), "rb");
+  if (!r.file) return Error(std::string("cannot open file: ") + std::strerror(errno)).inFile(path.string());
+  const bool ok = readRows(&r, png_uint_32(maxSize));
+  PngImage img;
+  img.width = int(r.width);
+  img.height = int(r.height);
+  if (ok && r.pixels) {
+    img.pixels.resize(std::size_t(r.width) * std::size_t(r.height));
+    const std::size_t step = std::size_t(r.channels) * std::size_t(r.bits / 8);
+    for (png_uint_32 y = 0; y < r.height; ++y) {
+      const unsigned char* row = r.rows[y];
+      float* out = img.pixels.data() + std::size_t(y) * r.width;
+      if (r.bits == 16) {
+        for (png_uint_32 x = 0; x < r.width; ++x) {
+          std::uint16_t v;
+          std::memcpy(&v, row + x * step, 2);
+          out[x] = float(double(v) / 65535.0);
+        }
+      } else {
+        for (png_uint_32 x = 0; x < r.width; ++x) out[x] = float(double(row[x * step]) / 255.0);
+      }
+    }
+  }
+  png_destroy_read_struct(r.png ? &r.png : nullptr, r.info ? &r.info : nullptr, nullptr);
+  std::free(r.rows);
+  std::free(r.pixels);
+  std::fclose(r.file);
+  if (!ok) return Error(std::string("cannot read image: ") + r.err.message).inFile(path.string());
+  return img;
+}
 
 Status writePng(const std::filesystem::path& path, int width, int height, int channels, int bits,
                 const void* pixels, const PngWriteOptions& options) {

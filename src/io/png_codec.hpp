@@ -1,8 +1,9 @@
-// PNG writing with libpng directly (internal). The most common export (16-bit heightmaps, 8-bit normal and
+// PNG reading and writing with libpng directly (internal). The most common export (16-bit heightmaps, 8-bit normal and
 // colour maps) stays fast and does not need OpenImageIO, which is loaded only on demand (oiio_plugin.hpp).
 #pragma once
 
 #include <filesystem>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -16,5 +17,15 @@ struct PngWriteOptions {
 // byte order) to `path` (not atomically: callers go through writePathAtomically).
 Status writePng(const std::filesystem::path& path, int width, int height, int channels, int bits,
                 const void* pixels, const PngWriteOptions& options = {});
+
+struct PngImage {
+  int width = 0, height = 0;
+  std::vector<float> pixels;  // the first channel (grey, or red), row-major, 0..1 of the sample range
+};
+
+// Reads a PNG of any colour type and depth (palette and low-bit grey expanded, alpha dropped, interlacing
+// handled). Larger than maxSize x maxSize: width and height set and no pixels (nothing is decoded). A damaged
+// file gives an error with libpng's message; nothing leaks (libpng's longjmp crosses C frames only).
+Result<PngImage> readPng(const std::filesystem::path& path, int maxSize);
 
 }  // namespace orogen::io
