@@ -160,13 +160,14 @@ Status Document::validateLink(const Node& n, std::size_t position, Slot slot, co
   return {};
 }
 
+PortRef PortRef::to(std::string node, std::string_view port) {
+  return {std::move(node), port == kHeightPort ? std::string() : std::string(port)};
+}
+
 PortRef PortRef::parse(std::string_view text) {
-  PortRef r;
   const auto colon = text.find(':');
-  r.node = std::string(text.substr(0, colon));
-  if (colon != std::string_view::npos) r.port = std::string(text.substr(colon + 1));
-  if (r.port == kHeightPort) r.port.clear();
-  return r;
+  const std::string_view port = colon == std::string_view::npos ? std::string_view() : text.substr(colon + 1);
+  return to(std::string(text.substr(0, colon)), port);
 }
 
 }  // namespace orogen

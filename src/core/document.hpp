@@ -40,6 +40,8 @@ struct PortRef {
   std::string text() const { return port.empty() ? node : node + ":" + port; }
   // Splits at the first ':'. "NODE:height" is normalised to plain NODE (so equal links compare equal).
   static PortRef parse(std::string_view text);
+  // Node `node`'s output `port` (a PortSpec name; "height" becomes the plain link).
+  static PortRef to(std::string node, std::string_view port);
   bool operator==(const PortRef&) const = default;
 };
 struct Node {

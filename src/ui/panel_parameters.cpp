@@ -36,7 +36,7 @@ void drawLinkCombo(EditorModel& m, const Node& node, const SlotSpec& slot) {
     for (int i = 0; i < self; ++i) {
       const Node& o = doc.nodes[std::size_t(i)];
       for (const PortSpec& port : o.type->outputs()) {
-        const PortRef ref{o.id, port.name == kHeightPort ? std::string() : std::string(port.name)};
+        const PortRef ref = PortRef::to(o.id, port.name);
         ImGui::PushID(i);
         if (ImGui::Selectable(linkDisplay(o, port.name).c_str(), current == ref))
           m.queue(cmd::setLink(node.id, slot.slot, ref));
@@ -58,7 +58,7 @@ void drawShowOutputCombo(EditorModel& m, const Node& node) {
   if (ImGui::BeginCombo("Show", preview.c_str())) {
     if (ImGui::Selectable("(final terrain)", !mine)) m.showOutput({});
     for (const PortSpec& port : node.type->outputs()) {
-      const PortRef ref{node.id, port.name == kHeightPort ? std::string() : std::string(port.name)};
+      const PortRef ref = PortRef::to(node.id, port.name);
       if (ImGui::Selectable(std::string(port.label).c_str(), mine && shown == ref)) m.showOutput(ref);
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(port.help).c_str());
     }

@@ -32,7 +32,6 @@ done
 [ "$(side "$d/thermal-height.exr.json" source)" = thermal ] || fail "the height port's source is not 'thermal'"
 hi=$(side "$d/thermal-height.exr.json" max_height_m)
 awk -v hi="$hi" 'BEGIN { exit !(hi > 1 && hi <= 500) }' || fail "the height port's maximum $hi m is not in metres"
-cmp -s "$d/thermal-height.exr" "$d/final.png" && fail "impossible: two formats compare equal"
 # Usage errors name what is allowed, and write nothing.
 msg=$("$o" generate "$data/erosion_small.xml" --export "thermal:flow=$d/x.png" 2>&1); rc=$?
 [ "$rc" = 2 ] || fail "a missing port exited with $rc"

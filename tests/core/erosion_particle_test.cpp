@@ -14,6 +14,7 @@
 #include "core/erosion/hydraulic.hpp"
 #include "core/erosion/thermal.hpp"
 #include "core/parallel.hpp"
+#include "core/terrain_fixtures.hpp"
 
 namespace orogen {
 namespace {
@@ -246,23 +247,11 @@ TEST(HydraulicErosion, RejectsOutOfRangeParameters) {
   EXPECT_FALSE(erosion::hydraulic(p, h, {}, rows));
 }
 
-// The eroded change at fine resolution, box-downsampled by `f` (f odd window of 2f-1 taps, tent weights).
+// The eroded change (out - in) at fine resolution, tent-downsampled by `f`.
 Heightmap downsampleChange(const Heightmap& out, const Heightmap& in, int f) {
-  const int n = (out.width() - 1) / f + 1;
-  Heightmap d(n, n, out.extent());
-  for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) {
-      double s = 0.0, w = 0.0;
-      for (int dy = -f + 1; dy < f; ++dy)
-        for (int dx = -f + 1; dx < f; ++dx) {
-          const int X = std::clamp(x * f + dx, 0, out.width() - 1), Y = std::clamp(y * f + dy, 0, out.height() - 1);
-          const double wt = double(f - std::abs(dx)) * double(f - std::abs(dy));
-          s += wt * (double(out.at(X, Y)) - double(in.at(X, Y)));
-          w += wt;
-        }
-      d.at(x, y) = float(s / w);
-    }
-  return d;
+  Heightmap change = out;
+  for (std::size_t i = 0; i < change.sampleCount(); ++i) change.data()[i] -= in.data()[i];
+  return f == 1 ? change : fixtures::tentDownsample(change, f);
 }
 
 // RMSE(coarse change, downsampled fine change) / RMS(coarse change) for the hills at n and f*(n-1)+1.

@@ -2,6 +2,7 @@
 // fBm, planes, cones. Heights are normalised (1.0 == extent.maxHeightMetres).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -60,6 +61,26 @@ inline Heightmap cone(int size, WorldExtent extent = {}) {
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) m.at(x, y) = float(1.0 - std::hypot(x - c, y - c) / c);
   return m;
+}
+
+// A (c-1)*f+1 map downsampled by f to c samples a side with a tent filter (2f-1 taps each way, weights
+// f-|d|; samples past the edge clamp to it): how a fine result is compared with a coarse one.
+inline Heightmap tentDownsample(const Heightmap& fine, int f) {
+  const int c = (fine.width() - 1) / f + 1;
+  Heightmap d(c, c, fine.extent());
+  for (int y = 0; y < c; ++y)
+    for (int x = 0; x < c; ++x) {
+      double s = 0.0, w = 0.0;
+      for (int dy = -f + 1; dy < f; ++dy)
+        for (int dx = -f + 1; dx < f; ++dx) {
+          const int X = std::clamp(x * f + dx, 0, fine.width() - 1), Y = std::clamp(y * f + dy, 0, fine.height() - 1);
+          const double wt = double(f - std::abs(dx)) * double(f - std::abs(dy));
+          s += wt * double(fine.at(X, Y));
+          w += wt;
+        }
+      d.at(x, y) = float(s / w);
+    }
+  return d;
 }
 
 }  // namespace orogen::fixtures

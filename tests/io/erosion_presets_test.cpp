@@ -1,6 +1,6 @@
 // The erosion presets (issue 12): their parameters are in world units, so a coarse preview and a fine
 // evaluation of the same project look alike. Each preset is evaluated at 129² and at 513²; the fine result is
-// downsampled to 129² (a tent filter over the 4 × 4 fine samples of each coarse one) and compared with the
+// downsampled to 129² (fixtures::tentDownsample, 7 × 7 taps) and compared with the
 // coarse result: the RMSE of the heights (metres, and relative to the relief) and the RMSE of the erosion's
 // change (eroded − input) relative to the change's own RMS. docs/erosion.md states the figures, measured
 // with OROGEN_PRINT_FIGURES=1 (the input's own RMSE is printed too: noise octaves finer than a 129² sample
@@ -12,30 +12,11 @@
 #include <cstdlib>
 
 #include "core/evaluator.hpp"
+#include "core/terrain_fixtures.hpp"
 #include "io/presets.hpp"
 
 namespace orogen {
 namespace {
-
-// Tent-filtered downsample of a (c-1)*f+1 map to c x c samples.
-Heightmap downsample(const Heightmap& fine, int coarse) {
-  const int f = (fine.width() - 1) / (coarse - 1);
-  Heightmap out(coarse, coarse, fine.extent());
-  for (int y = 0; y < coarse; ++y)
-    for (int x = 0; x < coarse; ++x) {
-      double sum = 0.0, wsum = 0.0;
-      for (int dy = -(f - 1); dy <= f - 1; ++dy)
-        for (int dx = -(f - 1); dx <= f - 1; ++dx) {
-          const int fx = x * f + dx, fy = y * f + dy;
-          if (fx < 0 || fy < 0 || fx >= fine.width() || fy >= fine.height()) continue;
-          const double w = double(f - std::abs(dx)) * double(f - std::abs(dy));
-          sum += w * double(fine.at(fx, fy));
-          wsum += w;
-        }
-      out.at(x, y) = float(sum / wsum);
-    }
-  return out;
-}
 
 struct Figures {
   double heightRmseMetres, relief, changeRatio, inputRmseMetres;
@@ -67,7 +48,8 @@ Figures compare(const std::string& preset, const std::string& before) {
   const int c = sizeEnv ? std::atoi(sizeEnv) : 129, fineSize = (c - 1) * 4 + 1;
   const Run coarse = evaluateAt(doc, before, c), fine = evaluateAt(doc, before, fineSize);
   if (!coarse.eroded || !fine.eroded) return {};
-  const Heightmap fineEroded = downsample(*fine.eroded, c), fineInput = downsample(*fine.input, c);
+  const Heightmap fineEroded = fixtures::tentDownsample(*fine.eroded, 4),
+                  fineInput = fixtures::tentDownsample(*fine.input, 4);
   double se = 0.0, sc = 0.0, cc = 0.0, si = 0.0;
   float lo = INFINITY, hi = -INFINITY;
   for (int y = 0; y < c; ++y)
