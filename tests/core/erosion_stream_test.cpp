@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "core/erosion/flow_routing.hpp"
 #include "core/erosion/stream_power.hpp"
 #include "terrain_fixtures.hpp"
+#include "toolbox_test_util.hpp"
 
 namespace orogen::erosion {
 namespace {
@@ -23,9 +25,19 @@ bool isEdge(const FlowGraph& g, std::int32_t i) {
   return x == 0 || y == 0 || x == g.width - 1 || y == g.height - 1;
 }
 
-// Every cell appears once in the stack, after its receiver; outlets are exactly the edge cells.
+// Every cell appears once in the stack, after its receiver; outlets are exactly the edge cells;
+// receiverPos points at the receiver's stack entry; chunkOrder lists every chunk, largest first.
 void expectValidGraph(const FlowGraph& g) {
   const auto pos = stackPositions(g);
+  ASSERT_EQ(g.receiverPos.size(), g.stack.size());
+  for (std::size_t k = 0; k < g.stack.size(); ++k)
+    ASSERT_EQ(g.receiverPos[k], pos[std::size_t(g.receiver[std::size_t(g.stack[k])])]) << "stack entry " << k;
+  std::vector<std::int32_t> order = g.chunkOrder;
+  const auto size = [&](std::int32_t c) { return g.chunkStart[std::size_t(c) + 1] - g.chunkStart[std::size_t(c)]; };
+  for (std::size_t k = 1; k < order.size(); ++k) ASSERT_GE(size(order[k - 1]), size(order[k]));
+  std::sort(order.begin(), order.end());
+  for (int c = 0; c < g.chunkCount(); ++c) ASSERT_EQ(order[std::size_t(c)], c);
+  ASSERT_EQ(order.size(), std::size_t(g.chunkCount()));
   for (std::size_t i = 0; i < g.size(); ++i) {
     ASSERT_GE(pos[i], 0) << "cell " << i << " missing from the stack";
     const std::int32_t r = g.receiver[i];
@@ -139,6 +151,33 @@ TEST(FlowRouting, PitInABowlDrainsToTheEdge) {
   EXPECT_GT(cells[std::size_t(i)], std::uint32_t(n * n / 2)) << "the whole bowl drains out through one pass";
 }
 
+// The double-precision path (the stream-power solver's) picks receivers with Highway; the float path runs the
+// scalar rule. On the same values, with ties (heights rounded to whole metres), flats, NaN cells and a width
+// that leaves a scalar tail, every SIMD target must give the scalar graph.
+TEST(FlowRouting, VectorisedReceiversMatchTheScalarRuleOnEveryTarget) {
+  const Heightmap noise = fixtures::noiseTerrain(67, 3);
+  Heightmap m(67, 41, noise.extent());
+  for (int y = 0; y < 41; ++y)
+    for (int x = 0; x < 67; ++x) m.at(x, y) = std::round(noise.at(x, y) * 40.0f);  // many equal neighbours
+  for (int y = 10; y < 20; ++y)
+    for (int x = 30; x < 45; ++x) m.at(x, y) = 7.0f;  // a flat
+  m.at(12, 9) = std::numeric_limits<float>::quiet_NaN();
+  m.at(50, 30) = std::numeric_limits<float>::quiet_NaN();
+  std::vector<double> d(m.data().begin(), m.data().end());
+  RowRunner rows(2);
+  FlowGraph scalar;
+  ASSERT_TRUE(routeFlow(m, scalar, rows));
+  ASSERT_GT(scalar.pitsResolved, 0);
+  const auto targets = toolbox_test::forEachSimdTarget([&](const std::string& target) {
+    FlowGraph g;
+    ASSERT_TRUE(routeFlow(std::span<const double>(d), 67, 41, g, rows));
+    EXPECT_EQ(g.receiver, scalar.receiver) << target;
+    EXPECT_EQ(g.stack, scalar.stack) << target;
+    EXPECT_EQ(g.pitsResolved, scalar.pitsResolved) << target;
+  });
+  EXPECT_FALSE(targets.empty());
+}
+
 TEST(FlowRouting, FillLeavesNoPitsAndThreadsAgree) {
   Heightmap m = fixtures::noiseTerrain(97, 3);
   EXPECT_GT(countPits(m), 0u);
@@ -193,6 +232,7 @@ void expectSteadyState(double m, double nExp) {
     if (change < 1e-9) break;
   }
   ASSERT_LT(change, 1e-6) << "not at steady state";
+  ASSERT_TRUE(s.route(rows));  // the graph and drainage of the final surface
   const FlowGraph& g = s.graph();
   const double dx = init.spacingMetres();
   std::vector<double> la, ls;

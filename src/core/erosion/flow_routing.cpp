@@ -1,10 +1,14 @@
 #include "core/erosion/flow_routing.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 #include <queue>
 #include <tuple>
+#include <type_traits>
+
+#include "core/erosion/receivers_simd.hpp"
 
 namespace orogen::erosion {
 namespace {
@@ -31,6 +35,10 @@ void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, std::vector<
       }
       rcv[rowBase] = rowBase;
       rcv[rowBase + w - 1] = rowBase + w - 1;
+      if constexpr (std::is_same_v<T, double>) {
+        rowPits[std::size_t(y)] = receiversRow(h, w, y, rcv);
+        continue;
+      }
       std::int32_t pits = 0;
       for (int x = 1; x < w - 1; ++x) {
         const std::int32_t i = rowBase + x;
@@ -87,20 +95,23 @@ inline void appendTree(std::int32_t root, int w, int hh, const std::int32_t* rcv
   }
 }
 
-// As appendTree, reading donors from a bit mask per cell (bit k: neighbour k drains here).
+// As appendTree, reading donors from a bit mask per cell (bit k: neighbour k drains here). Also appends, for
+// every cell, the position of its receiver in `out` (the root's own position for the root).
 inline void appendTreeMasked(std::int32_t root, int w, const std::uint8_t* donors, std::vector<std::int32_t>& out,
-                             std::vector<std::int32_t>& todo) {
+                             std::vector<std::int32_t>& outReceiverPos, std::vector<std::int32_t>& todo) {
   const std::int32_t off[8] = {-w, w, -1, 1, -w - 1, -w + 1, w - 1, w + 1};
-  out.push_back(root);
   todo.clear();
-  todo.push_back(root);
-  while (!todo.empty()) {
-    const std::int32_t c = todo.back();
+  todo.push_back(std::int32_t(out.size()));
+  outReceiverPos.push_back(std::int32_t(out.size()));
+  out.push_back(root);
+  while (!todo.empty()) {  // positions in `out`
+    const std::int32_t p = todo.back();
     todo.pop_back();
+    const std::int32_t c = out[std::size_t(p)];
     for (unsigned m = donors[c]; m != 0; m &= m - 1) {
-      const std::int32_t n = c + off[__builtin_ctz(m)];
-      out.push_back(n);
-      todo.push_back(n);
+      todo.push_back(std::int32_t(out.size()));
+      outReceiverPos.push_back(p);
+      out.push_back(c + off[__builtin_ctz(m)]);
     }
   }
 }
@@ -108,26 +119,35 @@ inline void appendTreeMasked(std::int32_t root, int w, const std::uint8_t* donor
 // donors[c] bit k set when neighbour k of c has c as its receiver (edge cells are never donors).
 void computeDonorMasks(const std::int32_t* rcv, int w, int hh, std::uint8_t* donors, RowRunner& rows) {
   const std::int32_t off[8] = {-w, w, -1, 1, -w - 1, -w + 1, w - 1, w + 1};
+  const auto edgeAware = [&](int x, int y) {
+    const std::int32_t c = y * w + x;
+    unsigned m = 0;
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kDx[k], ny = y + kDy[k];
+      if (nx <= 0 || ny <= 0 || nx >= w - 1 || ny >= hh - 1) continue;
+      m |= unsigned(rcv[ny * w + nx] == c) << k;
+    }
+    donors[c] = std::uint8_t(m);
+  };
   rows.forRows(hh, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y)
-      for (int x = 0; x < w; ++x) {
-        const std::int32_t c = y * w + x;
-        if (y >= 2 && y < hh - 2 && x >= 2 && x < w - 2) {  // every neighbour is interior
-          const std::int32_t* r = rcv + c;
-          donors[c] = std::uint8_t(unsigned(r[off[0]] == c) | unsigned(r[off[1]] == c) << 1 | unsigned(r[off[2]] == c) << 2 |
-                                   unsigned(r[off[3]] == c) << 3 | unsigned(r[off[4]] == c) << 4 |
-                                   unsigned(r[off[5]] == c) << 5 | unsigned(r[off[6]] == c) << 6 |
-                                   unsigned(r[off[7]] == c) << 7);
-          continue;
-        }
-        unsigned m = 0;
-        for (int k = 0; k < 8; ++k) {
-          const int nx = x + kDx[k], ny = y + kDy[k];
-          if (nx <= 0 || ny <= 0 || nx >= w - 1 || ny >= hh - 1) continue;
-          m |= unsigned(rcv[ny * w + nx] == c) << k;
-        }
-        donors[c] = std::uint8_t(m);
+    for (int y = y0; y < y1; ++y) {
+      if (y < 2 || y >= hh - 2 || w < 5) {
+        for (int x = 0; x < w; ++x) edgeAware(x, y);
+        continue;
       }
+      for (int x : {0, 1, w - 2, w - 1}) edgeAware(x, y);
+      // Every neighbour is interior: a branch-free loop over the row the compiler vectorises.
+      const std::int32_t base = y * w;
+      const std::int32_t* r[8];
+      for (int k = 0; k < 8; ++k) r[k] = rcv + base + off[k];
+      std::uint8_t* out = donors + base;
+      for (std::int32_t x = 2; x < w - 2; ++x) {
+        const std::int32_t c = base + x;
+        out[x] = std::uint8_t(unsigned(r[0][x] == c) | unsigned(r[1][x] == c) << 1 | unsigned(r[2][x] == c) << 2 |
+                              unsigned(r[3][x] == c) << 3 | unsigned(r[4][x] == c) << 4 | unsigned(r[5][x] == c) << 5 |
+                              unsigned(r[6][x] == c) << 6 | unsigned(r[7][x] == c) << 7);
+      }
+    }
   });
 }
 
@@ -288,29 +308,46 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
     roots.push_back(y * w + w - 1);
   }
   const int chunks = std::min<int>(kChunks, int(roots.size()));
+  // Build the largest chunks of the last call first (trees change little from one solver step to the next).
+  if (g.chunkOrder.size() != std::size_t(chunks)) {
+    g.chunkOrder.resize(std::size_t(chunks));
+    std::iota(g.chunkOrder.begin(), g.chunkOrder.end(), 0);
+  }
   g.scratchChunks.resize(std::size_t(chunks));
   const std::int32_t* rcv = g.receiver.data();
   g.scratchDonors.resize(n);
   computeDonorMasks(rcv, w, hh, g.scratchDonors.data(), rows);
   if (rows.cancelled()) return Error::cancelled();
   const std::uint8_t* donors = g.scratchDonors.data();
-  forEachChunk(chunks, rows, [&](int c) {
+  g.scratchChunkReceiverPos.resize(std::size_t(chunks));
+  forEachChunk(g.chunkOrder, rows, [&](int c) {
     thread_local std::vector<std::int32_t> todo;
     std::vector<std::int32_t>& out = g.scratchChunks[std::size_t(c)];
+    std::vector<std::int32_t>& outRp = g.scratchChunkReceiverPos[std::size_t(c)];
     out.clear();
+    outRp.clear();
     const std::size_t r0 = roots.size() * std::size_t(c) / std::size_t(chunks);
     const std::size_t r1 = roots.size() * std::size_t(c + 1) / std::size_t(chunks);
-    for (std::size_t r = r0; r < r1 && !rows.cancelled(); ++r) appendTreeMasked(roots[r], w, donors, out, todo);
+    for (std::size_t r = r0; r < r1 && !rows.cancelled(); ++r) appendTreeMasked(roots[r], w, donors, out, outRp, todo);
   });
   if (rows.cancelled()) return Error::cancelled();
   g.chunkStart.assign(std::size_t(chunks) + 1, 0);
   for (int c = 0; c < chunks; ++c)
     g.chunkStart[std::size_t(c) + 1] = g.chunkStart[std::size_t(c)] + std::int32_t(g.scratchChunks[std::size_t(c)].size());
   assert(std::size_t(g.chunkStart.back()) == n && "flow routing: a cell does not reach an outlet");
+  const auto chunkSize = [&](std::int32_t c) { return g.chunkStart[std::size_t(c) + 1] - g.chunkStart[std::size_t(c)]; };
+  std::iota(g.chunkOrder.begin(), g.chunkOrder.end(), 0);
+  std::stable_sort(g.chunkOrder.begin(), g.chunkOrder.end(),
+                   [&](std::int32_t p, std::int32_t q) { return chunkSize(p) > chunkSize(q); });
+  g.receiverPos.resize(n);
   rows.forRows(chunks, [&](int c0, int c1) {
-    for (int c = c0; c < c1; ++c)
-      std::copy(g.scratchChunks[std::size_t(c)].begin(), g.scratchChunks[std::size_t(c)].end(),
-                g.stack.begin() + g.chunkStart[std::size_t(c)]);
+    for (int c = c0; c < c1; ++c) {
+      const std::int32_t start = g.chunkStart[std::size_t(c)];
+      std::copy(g.scratchChunks[std::size_t(c)].begin(), g.scratchChunks[std::size_t(c)].end(), g.stack.begin() + start);
+      const std::vector<std::int32_t>& rp = g.scratchChunkReceiverPos[std::size_t(c)];
+      std::int32_t* dst = g.receiverPos.data() + start;
+      for (std::size_t k = 0; k < rp.size(); ++k) dst[k] = start + rp[k];
+    }
   });
   if (rows.cancelled()) return Error::cancelled();
   return {};
@@ -318,11 +355,15 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
 
 }  // namespace
 
-bool forEachChunk(int chunks, RowRunner& rows, const std::function<void(int)>& fn) {
-  // forRows makes blocks of up to 16 "rows": give each chunk 16 rows so every block holds one chunk.
+bool forEachChunk(std::span<const std::int32_t> order, RowRunner& rows, const std::function<void(int)>& fn) {
+  // One task per thread (forRows blocks hold up to 16 "rows"), each pulling chunks from a shared counter.
   constexpr int kSpread = 16;
-  return rows.forRows(chunks * kSpread, [&](int y0, int y1) {
-    for (int c = (y0 + kSpread - 1) / kSpread; c * kSpread < y1; ++c) fn(c);
+  std::atomic<std::size_t> next{0};
+  return rows.forRows(std::max(1, rows.threads()) * kSpread, [&](int, int) {
+    for (std::size_t k = next++; k < order.size(); k = next++) {
+      if (rows.cancelled()) return;
+      fn(order[k]);
+    }
   });
 }
 
@@ -340,7 +381,7 @@ void drainageCells(const FlowGraph& g, std::vector<std::uint32_t>& cells, RowRun
   std::uint32_t* a = cells.data();
   const std::int32_t* rcv = g.receiver.data();
   const std::int32_t* st = g.stack.data();
-  forEachChunk(g.chunkCount(), rows, [&](int c) {
+  forEachChunk(g.chunkOrder, rows, [&](int c) {
     const std::int32_t b = g.chunkStart[std::size_t(c)], e = g.chunkStart[std::size_t(c) + 1];
     for (std::int32_t k = b; k < e; ++k) a[st[k]] = 1;
     for (std::int32_t k = e - 1; k >= b; --k) {

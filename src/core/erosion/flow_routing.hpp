@@ -23,8 +23,8 @@
 // broken by cell index; chunks do not depend on the thread count. The result is bit-identical for any
 // number of threads.
 //
-// Memory: receiver + stack (8 bytes a cell) plus scratch kept in the graph (a basin label and a donor
-// mask, 5 bytes a cell, a second copy of the stack in chunks, 4 bytes a cell,
+// Memory: receiver + stack + receiverPos (12 bytes a cell) plus scratch kept in the graph (a basin label and a
+// donor mask, 5 bytes a cell, a second copy of the stack and receiver positions in chunks, 8 bytes a cell,
 // and lists proportional to the pit basins) so repeated calls allocate nothing.
 #pragma once
 
@@ -45,6 +45,10 @@ struct FlowGraph {
   std::vector<std::int32_t> receiver;    // receiver[i] == i: outlet (edge cell)
   std::vector<std::int32_t> stack;       // every cell after its receiver (size width * height)
   std::vector<std::int32_t> chunkStart;  // stack[chunkStart[k], chunkStart[k + 1]): complete outlet trees
+  std::vector<std::int32_t> chunkOrder;  // chunk indices, largest chunk first (ties by index)
+  // receiverPos[k]: the stack position of stack[k]'s receiver (k itself for an outlet), so passes in stack
+  // order can keep per-cell values in stack order and read their receiver's value from nearby memory.
+  std::vector<std::int32_t> receiverPos;
   int pitsResolved = 0;                  // interior local minima (incl. flat cells) rerouted by the last call
 
   std::size_t size() const { return receiver.size(); }
@@ -60,6 +64,7 @@ struct FlowGraph {
   std::vector<std::int32_t> scratchLabel;  // 0 everywhere between calls
   std::vector<std::uint8_t> scratchDonors; // bit k: neighbour k drains into the cell
   std::vector<std::vector<std::int32_t>> scratchChunks;
+  std::vector<std::vector<std::int32_t>> scratchChunkReceiverPos;  // receiver positions within each chunk
   struct PassLink {  // a candidate pass between two basins (0 = the outlets), ca in basin a
     double weight;
     std::int32_t a, b, ca, cb;
@@ -68,9 +73,11 @@ struct FlowGraph {
   std::vector<std::int32_t> scratchCells;  // the cells of the pit basins, basin after basin
 };
 
-// Runs fn(chunk) for every chunk of `graph` in parallel, one chunk per task (a chunk may hold a basin of a
-// quarter of the map, so chunks are not grouped into larger tasks). Returns false if cancelled.
-bool forEachChunk(int chunks, RowRunner& rows, const std::function<void(int chunk)>& fn);
+// Runs fn(chunk) for every chunk in `order` in parallel, one chunk per task: the workers take the next
+// chunk of `order` as they become free, so with order = FlowGraph::chunkOrder (largest first) a basin of a
+// quarter of the map starts first instead of last. Chunks are independent: the result does not depend on
+// the order or the thread count. Returns false if cancelled.
+bool forEachChunk(std::span<const std::int32_t> order, RowRunner& rows, const std::function<void(int chunk)>& fn);
 
 // Routes flow over `height` (only the values matter; spacing is uniform). Fills receiver, stack and
 // chunkStart. Returns Error::cancelled() if the runner was cancelled.

@@ -8,11 +8,13 @@ namespace {
 constexpr double kFillMetres = 1e-6;   // a filled cell sits this far above its receiver
 constexpr double kNewtonTol = 1e-6;    // metres
 constexpr std::size_t kLut = 4096;     // count^m tabulated below this many cells
+constexpr std::int32_t kAhead = 32;    // the stack is known: fetch the heights this many cells ahead
 struct Incision {
-  double* h;
-  std::uint32_t* a;  // drainage cells, zero on entry
-  const std::int32_t* rcv;
-  const std::int32_t* st;
+  double* h;               // grid order
+  double* hs;              // the new heights in stack order (scratch)
+  std::uint32_t* a;        // drainage cells in stack order (scratch)
+  const std::int32_t* st;  // stack
+  const std::int32_t* rp;  // stack position of each entry's receiver
   const double* lut;  // max(count, minCells)^m below kLut
   double minCells;    // channelAreaM2 / cell area
   double fOrth, fDiag;  // K dt cellArea^m / L^n for the two neighbour distances
@@ -21,72 +23,88 @@ struct Incision {
   bool linear, erode;
 };
 
-// Drainage area then implicit incision over stack[b, e) (complete outlet trees). Plain locals so the hot
-// loops keep everything in registers.
+// Drainage area then implicit incision over stack[b, e) (complete outlet trees). Everything a cell needs of
+// its receiver (drainage, new height) is kept in stack order, where the receiver sits a few entries
+// earlier: the only scattered access is the cell's own height. Plain locals so the hot loops keep
+// everything in registers.
 void inciseTrees(const Incision& job, std::int32_t b, std::int32_t e, const RowRunner& rows) {
   // A chunk can hold a basin of a quarter of the map: look for a cancel every 64k cells (the result of a
   // cancelled step is thrown away).
   double* const h = job.h;
+  double* const hs = job.hs;
   std::uint32_t* const a = job.a;
-  const std::int32_t* const rcv = job.rcv;
   const std::int32_t* const st = job.st;
+  const std::int32_t* const rp = job.rp;
+  std::fill(a + b, a + e, 0u);
   for (std::int32_t k = e - 1; k >= b; --k) {  // donors (later in the stack) have added theirs already
     if (((e - k) & 0xFFFF) == 0 && rows.cancelled()) return;
-    const std::int32_t i = st[k];
-    const std::uint32_t ai = a[i] + 1;
-    a[i] = ai;
-    if (rcv[i] != i) a[rcv[i]] += ai;
+    const std::uint32_t ak = a[k] + 1;
+    a[k] = ak;
+    if (rp[k] != k) a[rp[k]] += ak;
   }
   if (!job.erode) return;
   const double* const lut = job.lut;
   const double fOrth = job.fOrth, fDiag = job.fDiag, m = job.m, nExp = job.n;
   const std::int32_t w = job.w;
-  const auto factor = [&](std::int32_t i, std::int32_t r) {
+  const auto factor = [&](std::int32_t k, std::int32_t i, std::int32_t r) {
     const std::int32_t d = r - i;
     const bool orth = d == 1 || d == -1 || d == w || d == -w;
-    const std::uint32_t cnt = a[i];
+    const std::uint32_t cnt = a[k];
     const double am = cnt < kLut ? lut[cnt] : std::pow(std::max(double(cnt), job.minCells), m);
     return (orth ? fOrth : fDiag) * am;
   };
   if (job.linear) {
     for (std::int32_t k = b; k < e; ++k) {
       if (((k - b) & 0xFFFF) == 0xFFFF && rows.cancelled()) return;
+      if (k + kAhead < e) __builtin_prefetch(h + st[k + kAhead], 1);
       const std::int32_t i = st[k];
-      const std::int32_t r = rcv[i];
-      if (r == i) continue;
+      const std::int32_t q = rp[k];
+      const double h0 = h[i];
+      if (q == k) {
+        hs[k] = h0;
+        continue;
+      }
       // F and 1 / (1 + F) do not depend on the receiver: the division stays off the dependency chain
       // that runs down the stack (h[i] needs h[r], computed just before).
-      const double f = factor(i, r);
+      const double f = factor(k, i, st[q]);
       const double inv = 1.0 / (1.0 + f);
-      const double h0 = h[i];
-      const double hr = h[r];
-      h[i] = h0 <= hr ? hr + kFillMetres  // on a carved path inside a depression: fill
-                      : (h0 + f * hr) * inv;
+      const double hr = hs[q];
+      const double v = h0 <= hr ? hr + kFillMetres  // on a carved path inside a depression: fill
+                                : (h0 + f * hr) * inv;
+      hs[k] = v;
+      h[i] = v;
     }
     return;
   }
   for (std::int32_t k = b; k < e; ++k) {
     if (((k - b) & 0xFFFF) == 0xFFFF && rows.cancelled()) return;
+    if (k + kAhead < e) __builtin_prefetch(h + st[k + kAhead], 1);
     const std::int32_t i = st[k];
-    const std::int32_t r = rcv[i];
-    if (r == i) continue;
-    const double hr = h[r];
+    const std::int32_t q = rp[k];
     const double h0 = h[i];
-    if (h0 <= hr) {
-      h[i] = hr + kFillMetres;
+    if (q == k) {
+      hs[k] = h0;
       continue;
     }
-    const double f = factor(i, r);
-    const double d0 = h0 - hr;
-    double dk = d0;
-    for (int it = 0; it < 50; ++it) {
-      const double fd = f * std::pow(dk, nExp);
-      const double res = dk + fd - d0;
-      if (std::abs(res) <= kNewtonTol) break;
-      const double next = dk - res / (1.0 + nExp * fd / dk);
-      dk = next > 0.0 ? next : 0.5 * dk;
+    const double hr = hs[q];
+    double v;
+    if (h0 <= hr) {
+      v = hr + kFillMetres;
+    } else {
+      const double f = factor(k, i, st[q]);
+      const double d0 = h0 - hr;
+      double dk = d0;
+      for (int it = 0; it < 50; ++it) {
+        const double fd = f * std::pow(dk, nExp);
+        const double res = dk + fd - d0;
+        if (std::abs(res) <= kNewtonTol) break;
+        const double next = dk - res / (1.0 + nExp * fd / dk);
+        dk = next > 0.0 ? next : 0.5 * dk;
+      }
+      v = hr + dk;
     }
-    h[i] = hr + dk;
+    hs[k] = v;
+    h[i] = v;
   }
 }
 
@@ -241,6 +259,7 @@ void StreamPowerSolver::diffuseAdi(RowRunner& rows) {
 }
 
 Status StreamPowerSolver::route(RowRunner& rows) {
+  std::vector<std::uint32_t>().swap(stackCells_);  // the steps' scratch: give it back before cells_ grows
   OROGEN_TRY(routeFlow(std::span<const double>(h_), w_, hh_, graph_, rows));
   erosion::drainageCells(graph_, cells_, rows);
   if (rows.cancelled()) return Error::cancelled();
@@ -273,26 +292,27 @@ Status StreamPowerSolver::step(RowRunner& rows) {
       if (rows.cancelled()) return Error::cancelled();
     }
   }
-  // Drainage area and incision per chunk (complete outlet trees).
+  // Drainage area and incision per chunk (complete outlet trees), in stack order.
   h = h_.data();  // diffusion swapped the buffers
-  cells_.resize(h_.size());
-  std::uint32_t* a = cells_.data();
-  const std::int32_t* rcv = graph_.receiver.data();
-  const std::int32_t* st = graph_.stack.data();
+  tmp_.resize(h_.size());  // free after the diffusion: the new heights in stack order
+  stackCells_.resize(h_.size());
   const double cellArea = dx_ * dx_;
   const double kdtAm = p_.erodibility * dt * std::pow(cellArea, p_.m);  // K dt (cellArea)^m
-  const bool linear = p_.n == 1.0;
-  const double fOrth = kdtAm / std::pow(dx_, p_.n);
-  const double fDiag = kdtAm / std::pow(dx_ * std::sqrt(2.0), p_.n);
-  const double m = p_.m, nExp = p_.n;
-  const double* lut = powLut_.data();
-  const int w = w_;
-  rows.forRows(hh_, [&](int y0, int y1) {
-    std::fill(a + std::size_t(y0) * std::size_t(w_), a + std::size_t(y1) * std::size_t(w_), 0u);
-  });
-  const Incision job{h,     a, rcv, st, lut, p_.channelAreaM2 / (dx_ * dx_), fOrth, fDiag, m, nExp, w, linear,
+  const Incision job{h,
+                     tmp_.data(),
+                     stackCells_.data(),
+                     graph_.stack.data(),
+                     graph_.receiverPos.data(),
+                     powLut_.data(),
+                     p_.channelAreaM2 / cellArea,
+                     kdtAm / std::pow(dx_, p_.n),
+                     kdtAm / std::pow(dx_ * std::sqrt(2.0), p_.n),
+                     p_.m,
+                     p_.n,
+                     w_,
+                     p_.n == 1.0,
                      p_.erodibility > 0.0};
-  forEachChunk(graph_.chunkCount(), rows, [&](int c) {
+  forEachChunk(graph_.chunkOrder, rows, [&](int c) {
     inciseTrees(job, graph_.chunkStart[std::size_t(c)], graph_.chunkStart[std::size_t(c) + 1], rows);
   });
   if (rows.cancelled()) return Error::cancelled();

@@ -95,7 +95,7 @@ class StreamPowerSolver {
   Status step(RowRunner& rows);
   // Routes the current heights and counts their drainage area (drainageCells()), without a step.
   Status route(RowRunner& rows);
-  const std::vector<std::uint32_t>& drainageCells() const { return cells_; }
+  const std::vector<std::uint32_t>& drainageCells() const { return cells_; }  // as of the last route()
   int diffusionSubsteps() const { return substeps_; }
   int pitsResolvedLastStep() const { return graph_.pitsResolved; }
   const FlowGraph& graph() const { return graph_; }
@@ -106,7 +106,8 @@ class StreamPowerSolver {
   double dx_;
   int substeps_;
   std::vector<double> h_, tmp_;
-  std::vector<std::uint32_t> cells_;
+  std::vector<std::uint32_t> cells_;       // drainage cells in grid order (route())
+  std::vector<std::uint32_t> stackCells_;  // drainage cells in stack order (step(), scratch)
   std::vector<double> powLut_;  // count^m for small counts
   void diffuseAdi(RowRunner& rows);
   void diffuseExplicit(RowRunner& rows);

@@ -1,0 +1,72 @@
+// Highway implementation of receiversRow (see receivers_simd.hpp).
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "core/erosion/receivers_simd.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include "core/erosion/receivers_simd.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace orogen::erosion::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+std::int32_t ReceiversRow(const double* h, int w, int y, std::int32_t* rcv) {
+  constexpr double kInvSqrt2 = 0.70710678118654752440;
+  const std::int32_t off[8] = {-w, w, -1, 1, -w - 1, -w + 1, w - 1, w + 1};
+  const std::int32_t base = std::int32_t(y) * w;
+  std::int32_t pits = 0;
+  int x = 1;
+  const hn::ScalableTag<double> d;
+  const int N = int(hn::Lanes(d));
+  HWY_ALIGN double chosen[HWY_MAX_BYTES / sizeof(double)];
+  const auto zero = hn::Zero(d), invSqrt2 = hn::Set(d, kInvSqrt2);
+  for (; x + N <= w - 1; x += N) {
+    const std::int32_t i = base + x;
+    const auto hi = hn::LoadU(d, h + i);
+    auto best = zero;
+    auto bestOff = zero;  // offsets are small integers: exact in a double
+    for (int k = 0; k < 8; ++k) {
+      const auto drop = hn::Sub(hi, hn::LoadU(d, h + i + off[k]));
+      const auto s = k < 4 ? drop : hn::Mul(drop, invSqrt2);
+      const auto better = hn::Gt(s, best);
+      best = hn::IfThenElse(better, s, best);
+      bestOff = hn::IfThenElse(better, hn::Set(d, double(off[k])), bestOff);
+    }
+    hn::Store(bestOff, d, chosen);
+    for (int j = 0; j < N; ++j) {
+      const std::int32_t o = std::int32_t(chosen[j]);
+      rcv[i + j] = i + j + o;
+      pits += o == 0 ? 1 : 0;
+    }
+  }
+  for (; x < w - 1; ++x) {  // the same rule, scalar
+    const std::int32_t i = base + x;
+    const double hi = h[i];
+    double best = 0.0;
+    std::int32_t r = i;
+    for (int k = 0; k < 8; ++k) {
+      const double drop = hi - h[i + off[k]];
+      const double s = k < 4 ? drop : drop * kInvSqrt2;
+      const bool better = s > best;
+      best = better ? s : best;
+      r = better ? i + off[k] : r;
+    }
+    rcv[i] = r;
+    pits += r == i ? 1 : 0;
+  }
+  return pits;
+}
+
+}  // namespace orogen::erosion::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace orogen::erosion {
+HWY_EXPORT(ReceiversRow);
+
+std::int32_t receiversRow(const double* h, int w, int y, std::int32_t* rcv) {
+  return HWY_DYNAMIC_DISPATCH(ReceiversRow)(h, w, y, rcv);
+}
+
+}  // namespace orogen::erosion
+#endif  // HWY_ONCE

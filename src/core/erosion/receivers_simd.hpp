@@ -1,0 +1,16 @@
+// Steepest-descent (D8) receivers of one grid row, vectorised with Highway (flow_routing.cpp uses it for
+// double-precision grids, the stream-power solver's hot path). Bit-identical to the scalar rule in
+// flow_routing.cpp on every SIMD target: the same exact double subtractions and products, compared
+// strictly in the same neighbour order.
+#pragma once
+
+#include <cstdint>
+
+namespace orogen::erosion {
+
+// Writes rcv[y * w + x] for the interior cells x in [1, w - 1) of row y (1 <= y < hh - 1): the steepest-descent
+// neighbour (first of equals in the order N, S, W, E, NW, NE, SW, SE; diagonal drops divided by sqrt 2), or the
+// cell itself where no neighbour is strictly lower. Returns the number of such cells.
+std::int32_t receiversRow(const double* h, int w, int y, std::int32_t* rcv);
+
+}  // namespace orogen::erosion
