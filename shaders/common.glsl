@@ -7,7 +7,7 @@ layout(set = 0, binding = 0, std140) uniform TerrainUniforms {
   vec4 sun;         // xyz: unit vector towards the sun; w: ambient
   vec4 fog;         // x: fog start (m from eye), y: fog end, z: density, w: barycentric wireframe (0/1)
   vec4 thresholds;  // x: rock slope (deg), y: slope blend (deg), z: sand height, w: snow height
-  vec4 misc;        // x: height blend, y: wireframe line width (px), z: max ray correction (m), w: unused
+  vec4 misc;        // x: height blend, y: wireframe line width (px), z: max ray correction (m), w: sea level (normalised; < -1e29: no sea)
   vec4 rock;
   vec4 grass;
   vec4 dirt;

@@ -95,6 +95,22 @@ vec3 surfaceColour(int mode, float h, vec3 n) {
   return vec3(0.7);
 }
 
+// Water over the lit terrain colour: the twin of shadeWater() in src/core/shading.cpp (constants there).
+// depthM: real metres of water above the surface; its screen derivative widens the shoreline band to at
+// least 1.5 pixels.
+vec3 shadeWater(vec3 lit, vec3 world, float depthM, float depthWidth) {
+  vec3 r = normalize(world - u.eye.xyz);
+  float cosv = max(-r.y, 0.05);
+  float t = exp(-max(depthM, 0.0) / cosv / 6.0);
+  vec3 c = mix(vec3(0.03, 0.13, 0.22), lit * vec3(0.55, 0.85, 0.9), t);
+  float k = 1.0 - cosv;
+  c = mix(c, u.background.rgb, 0.02 + 0.98 * (k * k) * (k * k) * k);
+  float glint = pow(clamp(dot(reflect(r, vec3(0.0, 1.0, 0.0)), u.sun.xyz), 0.0, 1.0), 300.0) * 0.8;
+  c += glint * vec3(1.0, 0.95, 0.85);
+  float foam = 1.0 - ss(0.0, max(0.8, 1.5 * depthWidth), depthM);
+  return mix(c, vec3(0.92, 0.94, 0.95), 0.55 * foam);
+}
+
 void main() {
   if (pc.lineMode == 1) {
     outColor = vec4(u.wire.rgb, 1.0);
@@ -112,9 +128,13 @@ void main() {
   }
   if (u.grid.w > 0.5) n = smoothNormal(g);
   vec3 c = surfaceColour(mode, height, n);
+  // Real metres of sea above this point (no exaggeration); derivatives taken in uniform control flow.
+  float depthM = (u.misc.w - height) * u.terrain.z / max(u.terrain.w, 1e-6);
+  float depthWidth = fwidth(depthM);
   if (mode != 2) {
     float light = u.sun.w + (1.0 - u.sun.w) * max(0.0, dot(n, u.sun.xyz));
     c *= light;
+    if (depthM > 0.0) c = shadeWater(c, world, depthM, depthWidth);
     float span = max(u.fog.y - u.fog.x, 1e-3);
     float t = clamp((length(world - u.eye.xyz) - u.fog.x) / span, 0.0, 1.0);
     c = mix(c, u.background.rgb, clamp(u.fog.z, 0.0, 1.0) * t * t);

@@ -148,6 +148,7 @@ int run(const GenerateArgs& a) {
   opt.flipY = a.flipY;
   opt.meshResolution = a.meshResolution;
   opt.pngCompression = a.pngCompression;
+  if (loaded->document.terrain.hasSea) opt.seaLevelMetres = loaded->document.terrain.seaLevelMetres;
   opt.sidecar = !a.noSidecar;
   if (a.normalise == "minmax") {
     opt.normalisation = io::Normalisation::MinMax;

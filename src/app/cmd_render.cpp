@@ -154,6 +154,7 @@ int run(const RenderArgs& a) {
   req.view = view;
   req.mesh = *mesh;
   req.frames = frames;
+  if (loaded->document.terrain.hasSea) req.seaLevelMetres = loaded->document.terrain.seaLevelMetres;
   if (a.meshErrorPixels > 0.0f) req.maxErrorPixels = a.meshErrorPixels;
   const render::RenderResult rendered = render::renderOffscreen(**ctx, map, req);
   if (auto st = io::writeRgbaPng(a.output, int(rendered.image.width), int(rendered.image.height), rendered.image.rgba); !st) return reportError(st.error());

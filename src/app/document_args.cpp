@@ -17,6 +17,7 @@ void addDocumentOptions(CLI::App& cmd, DocumentArgs& args) {
   cmd.add_option("--preset", args.preset, "Built-in preset (default: " + std::string(io::kDefaultPreset) + ")");
   cmd.add_option("--size", args.size, "N, WxH or an engine preset (unreal-2017, unity-1025, ...)");
   cmd.add_option("--seed", args.seed, "Global seed (0-4294967295)");
+  cmd.add_option("--sea-level", args.seaLevel, "Sea level in metres (-100000 to 100000), or none");
   cmd.add_option("--set", args.sets, "NODE.KEY=VALUE (node id or unique name); repeatable")
       ->allow_extra_args(false);
   cmd.add_option("--threads", args.threads, "Worker threads (default: all cores)");
@@ -63,6 +64,18 @@ Result<LoadedDocument> buildDocument(const DocumentArgs& args) {
     auto [p, ec] = std::from_chars(b, e, seed);
     if (ec != std::errc() || p != e) return Error::usage("--seed " + args.seed + ": must be a whole number between 0 and 4294967295");
     doc.terrain.seed = seed;
+  }
+  if (args.seaLevel == "none") {
+    doc.terrain.hasSea = false;
+  } else if (!args.seaLevel.empty()) {
+    double m = 0.0;
+    const char* b = args.seaLevel.data();
+    const char* e = b + args.seaLevel.size();
+    auto [p, ec] = std::from_chars(b, e, m);
+    if (ec != std::errc() || p != e || !(m >= kMinSeaLevelMetres && m <= kMaxSeaLevelMetres))
+      return Error::usage("--sea-level " + args.seaLevel + ": must be a number of metres between -100000 and 100000, or none");
+    doc.terrain.hasSea = true;
+    doc.terrain.seaLevelMetres = m;
   }
   for (const std::string& s : args.sets) {
     Status st = doc.applySetting(s);

@@ -1,5 +1,6 @@
 // Flags every terrain-producing command takes (`generate`, `render`), and how they become a Document:
-//   [PROJECT.xml | --preset NAME] [--size N|WxH|engine-preset] [--seed N] [--set NODE.KEY=VALUE]... [--threads N]
+//   [PROJECT.xml | --preset NAME] [--size N|WxH|engine-preset] [--seed N] [--sea-level M|none]
+//   [--set NODE.KEY=VALUE]... [--threads N]
 //
 // Usage:
 //   auto args = std::make_shared<DocumentArgs>();
@@ -30,6 +31,7 @@ struct DocumentArgs {
   std::string preset;             // --preset NAME
   std::string size;               // --size N | WxH | engine preset
   std::string seed;               // --seed N (text: parsed by buildDocument for a clear message)
+  std::string seaLevel;           // --sea-level METRES | none
   std::vector<std::string> sets;  // --set NODE.KEY=VALUE, in order
   int threads = 0;                // --threads N (0 = all cores)
 };
@@ -46,7 +48,7 @@ struct LoadedDocument {
 };
 
 // Loads the project or preset (the default preset, io::kDefaultPreset, when neither is given), then applies
-// --size, --seed and every --set in order, and registers the image loader for the project's folder.
+// --size, --seed, --sea-level and every --set in order, and registers the image loader for the project's folder.
 // Errors are one line: usage errors (bad flag values, PROJECT and --preset together) exit 2; an unreadable
 // or invalid project file exits 1.
 Result<LoadedDocument> buildDocument(const DocumentArgs& args);

@@ -19,6 +19,8 @@ Status TerrainSettings::validate() const {
   if (!std::isfinite(maxHeightMetres) || maxHeightMetres < kMinMaxHeightMetres || maxHeightMetres > kMaxMaxHeightMetres)
     return Error::usage("max height " + std::to_string(maxHeightMetres) +
                         " m: must be between 0.01 and 100000 m");
+  if (hasSea && (!std::isfinite(seaLevelMetres) || seaLevelMetres < kMinSeaLevelMetres || seaLevelMetres > kMaxSeaLevelMetres))
+    return Error::usage("sea level " + std::to_string(seaLevelMetres) + " m: must be between -100000 and 100000 m");
   return {};
 }
 

@@ -17,6 +17,7 @@ namespace orogen {
 // The allowed ranges of the terrain settings, stated once for validate(), the project file and the editor.
 inline constexpr double kMinWorldMetres = 1.0, kMaxWorldMetres = 1.0e7;      // sizeMetres
 inline constexpr double kMinMaxHeightMetres = 0.01, kMaxMaxHeightMetres = 1.0e5;  // maxHeightMetres
+inline constexpr double kMinSeaLevelMetres = -1.0e5, kMaxSeaLevelMetres = 1.0e5;    // seaLevelMetres
 
 struct TerrainSettings {
   int width = 1025;
@@ -24,6 +25,9 @@ struct TerrainSettings {
   double sizeMetres = 10000.0;      // X extent of the terrain
   double maxHeightMetres = 2000.0;  // metres that normalised height 1.0 stands for
   std::uint32_t seed = 1;           // global seed, mixed into every node's seed
+  // Sea level (metres, same datum as the heights: 0 = normalised height 0). Off by default: no sea.
+  bool hasSea = false;
+  double seaLevelMetres = 0.0;
 
   WorldExtent extent() const { return {sizeMetres, maxHeightMetres}; }
   Status validate() const;  // sizes in [2, 16385], extents positive and finite

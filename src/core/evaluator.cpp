@@ -142,6 +142,7 @@ std::uint64_t nodeKey(const TerrainSettings& t, int width, int height, const Nod
   if (namesFile) h.add(baseDir);
   h.add(std::uint64_t(width)).add(std::uint64_t(height)).add(t.sizeMetres).add(t.maxHeightMetres);
   h.add(std::uint64_t(t.seed)).add(n.typeName());
+  if (n.type && n.type->usesSeaLevel()) h.add(std::uint64_t(t.hasSea)).add(t.hasSea ? t.seaLevelMetres : 0.0);
   for (double v : n.params.values()) h.add(v);
   for (const std::string& s : n.params.texts()) h.add(std::string_view(s));
   for (const InputKey& in : inputs) h.add(in.key).add(std::uint64_t(in.port));

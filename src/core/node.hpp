@@ -84,6 +84,9 @@ class NodeType {
 
   // Output ports beyond `height` (none by default).
   virtual std::span<const PortSpec> ownOutputs() const { return {}; }
+  // True for types whose result depends on the terrain's sea level (NodeRunContext::terrain): the
+  // evaluator's cache key then includes it, so moving the sea re-runs only these nodes.
+  virtual bool usesSeaLevel() const { return false; }
   // Input slots this type uses. Default by category: generators input (what they blend onto) + mask,
   // filters input + mask, combiners input + input2 + mask.
   virtual std::span<const SlotSpec> inputSlots() const;

@@ -74,6 +74,22 @@ Rgb shadeSample(const ViewSettings& view, float height, const Normal& n) {
   return {c[0] * light, c[1] * light, c[2] * light};
 }
 
+Rgb shadeWater(const ViewSettings& view, const Rgb& litTerrain, float depthMetres, float viewCosine, float sunGlint,
+               float foamMetres) {
+  const float cosv = std::max(viewCosine, 0.05f);
+  const float t = std::exp(-std::max(depthMetres, 0.0f) / cosv / kWaterClarityMetres);
+  const Rgb through = {litTerrain[0] * kWaterShallowTint[0], litTerrain[1] * kWaterShallowTint[1],
+                       litTerrain[2] * kWaterShallowTint[2]};
+  Rgb c = mix(kWaterDeep, through, t);
+  const float k = 1.0f - cosv;
+  const float fresnel = 0.02f + 0.98f * (k * k) * (k * k) * k;
+  c = mix(c, view.palette.background, fresnel);
+  const float glint = std::pow(std::clamp(sunGlint, 0.0f, 1.0f), 300.0f) * 0.8f;
+  c = {c[0] + glint, c[1] + glint * 0.95f, c[2] + glint * 0.85f};
+  const float foam = 1.0f - ss(0.0f, foamMetres, depthMetres);
+  return mix(c, Rgb{0.92f, 0.94f, 0.95f}, 0.55f * foam);
+}
+
 Rgb applyFog(const ViewSettings& view, const Rgb& c, float f) {
   return mix(c, view.palette.background, std::clamp(f, 0.0f, 1.0f));
 }

@@ -25,6 +25,21 @@ Rgb surfaceColour(const ViewSettings& view, float height, const Normal& n);
 // unlit (n * 0.5 + 0.5).
 Rgb shadeSample(const ViewSettings& view, float height, const Normal& n);
 
+// Water (the sea, later lakes and rivers) over a lit terrain colour, the shader's water model:
+//   - absorption over the light's path through the water, depthMetres / viewCosine (real metres, without
+//     exaggeration; viewCosine = cos of the view ray to the vertical, clamped to >= 0.05): the terrain shows
+//     through shallow water tinted, deep water tends to the deep colour (kWaterClarityMetres);
+//   - Fresnel reflection of the sky (the background colour): 0.02 looking straight down, 1 at grazing angles;
+//   - the sun's glint on the flat surface: sunGlint = max(0, reflected view ray . sun) (0 from above);
+//   - a light shoreline band where the water is shallower than foamMetres (the renderer widens it to at least
+//     1.5 pixels so the coast stays readable far away).
+inline constexpr float kWaterClarityMetres = 6.0f;
+inline constexpr float kWaterFoamMetres = 0.8f;
+inline constexpr Rgb kWaterDeep = {0.03f, 0.13f, 0.22f};
+inline constexpr Rgb kWaterShallowTint = {0.55f, 0.85f, 0.9f};
+Rgb shadeWater(const ViewSettings& view, const Rgb& litTerrain, float depthMetres, float viewCosine, float sunGlint,
+               float foamMetres = kWaterFoamMetres);
+
 // Mixes `c` towards the background colour by `fogFraction` (0..1), as the shader's distance fog does.
 Rgb applyFog(const ViewSettings& view, const Rgb& c, float fogFraction);
 

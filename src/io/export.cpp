@@ -222,6 +222,7 @@ Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, Ex
   if (format == ExportFormat::Asc) bits = 32;
   Json j = baseSidecar(map, path, opt.mask ? "mask" : "heightmap", range);
   if (!opt.source.empty()) j["source"] = opt.source;
+  j["sea_level_m"] = opt.seaLevelMetres ? Json(*opt.seaLevelMetres) : Json(nullptr);
   j["format"] = fmtName;
   j["orientation"] = {{"row0", opt.flipY ? "south" : "north"}, {"column0", "west"}};
 
@@ -500,6 +501,7 @@ Result<ExportResult> exportMesh(const Heightmap& map, const fs::path& path, Expo
   ExportResult result;
   Json j = baseSidecar(map, path, "mesh", rangeOf(map));
   if (!opt.source.empty()) j["source"] = opt.source;
+  j["sea_level_m"] = opt.seaLevelMetres ? Json(*opt.seaLevelMetres) : Json(nullptr);
   j["format"] = exportFormatName(format);
   j["vertices"] = {{"x", m.w}, {"z", m.h}, {"count", std::size_t(m.w) * std::size_t(m.h)}};
   j["triangles"] = std::size_t(m.w - 1) * std::size_t(m.h - 1) * 2;

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -48,6 +49,8 @@ struct HeightExportOptions {
   // A 0..1 mask (a node port such as erosion flow) rather than heights: float formats store 0..1, integer
   // formats map 0..1 onto their full range, the sidecar's kind is "mask". Not for meshes.
   bool mask = false;
+  // The terrain's sea level in metres (sidecar "sea_level_m"; null when the terrain has no sea).
+  std::optional<double> seaLevelMetres;
 };
 
 struct ExportResult {

@@ -163,8 +163,8 @@ class Reader {
     const bool parsed = ec == std::errc() && p == s.data() + s.size() && !s.empty();
     if (!parsed || !std::isfinite(double(v)) || double(v) < min || double(v) > max) {
       char lo[32], hi[32];
-      auto r1 = std::to_chars(lo, lo + sizeof lo, min);
-      auto r2 = std::to_chars(hi, hi + sizeof hi, max);
+      auto r1 = std::to_chars(lo, lo + sizeof lo, min, std::chars_format::fixed);
+      auto r2 = std::to_chars(hi, hi + sizeof hi, max, std::chars_format::fixed);
       return fail(e, "<" + std::string(e->Name()) + "> " + name + "=\"" + std::string(s) +
                          "\": must be a number between " + std::string(lo, r1.ptr) + " and " +
                          std::string(hi, r2.ptr));
@@ -189,13 +189,15 @@ class Reader {
   }
 
   Status terrain(const tx::XMLElement* e, TerrainSettings& t) const {
-    OROGEN_TRY(checkAttributes(e, {"width", "height", "size-m", "max-height-m", "seed"}));
+    OROGEN_TRY(checkAttributes(e, {"width", "height", "size-m", "max-height-m", "seed", "sea-level-m"}));
     OROGEN_TRY(checkChildren(e, {}));
     OROGEN_TRY(number(e, "width", t.width, kMinSize, kMaxSize));
     OROGEN_TRY(number(e, "height", t.height, kMinSize, kMaxSize));
     OROGEN_TRY(number(e, "size-m", t.sizeMetres, kMinWorldMetres, kMaxWorldMetres));
     OROGEN_TRY(number(e, "max-height-m", t.maxHeightMetres, kMinMaxHeightMetres, kMaxMaxHeightMetres));
     OROGEN_TRY(number(e, "seed", t.seed, 0.0, 4294967295.0));
+    t.hasSea = e->Attribute("sea-level-m") != nullptr;  // absent: no sea
+    if (t.hasSea) OROGEN_TRY(number(e, "sea-level-m", t.seaLevelMetres, kMinSeaLevelMetres, kMaxSeaLevelMetres));
     return {};
   }
 
@@ -360,6 +362,7 @@ std::string projectToXml(const Document& doc, const ViewSettings* view) {
   w.attr("size-m", doc.terrain.sizeMetres);
   w.attr("max-height-m", doc.terrain.maxHeightMetres);
   w.attr("seed", (long long)doc.terrain.seed);
+  if (doc.terrain.hasSea) w.attr("sea-level-m", doc.terrain.seaLevelMetres);
   w.closeEmpty();
   for (const Node& n : doc.nodes) {
     w.open(1, "node");

@@ -17,6 +17,7 @@ namespace orogen::render {
 RenderResult renderOffscreen(const Context& ctx, const Heightmap& map, const RenderRequest& request) {
   RenderResult result;
   TerrainRenderer renderer(ctx);
+  renderer.setSeaLevel(request.seaLevelMetres);
   MeshOptions mesh = request.mesh;
   if (mesh.mode == MeshOptions::Mode::Adaptive && mesh.maxErrorMetres <= 0.0f) {
     const float aspect = float(request.width) / float(std::max(request.height, 1u));

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct RenderRequest {
   MeshOptions mesh;  // Adaptive with maxErrorMetres <= 0: viewMeshOptions(view, maxErrorPixels)
   float maxErrorPixels = kDefaultMaxErrorPixels;
   int frames = 1;  // draws the frame this many times and reports the fastest (timing runs)
+  std::optional<double> seaLevelMetres;  // the terrain's sea (TerrainSettings), drawn as water
 };
 
 struct RenderResult {

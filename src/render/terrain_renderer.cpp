@@ -501,7 +501,8 @@ void TerrainRenderer::recordUniforms(VkCommandBuffer cmd, const TargetPass& targ
   u.fog = {m.fogStart, m.fogEnd, view.fogDensity, baryWire ? 1.0f : 0.0f};
   const ShadingThresholds& t = view.thresholds;
   u.thresholds = {t.rockSlopeDegrees, t.slopeBlendDegrees, t.sandHeight, t.snowHeight};
-  u.misc = {t.heightBlend, 1.0f, 8.0f * spacing, 0.0f};
+  const float sea = seaLevelMetres_ ? float(*seaLevelMetres_ / extent_.maxHeightMetres) : -1e30f;
+  u.misc = {t.heightBlend, 1.0f, 8.0f * spacing, sea};
   const Palette& p = view.palette;
   u.rock = rgb(p.rock);
   u.grass = rgb(p.grass);

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -77,6 +78,10 @@ class TerrainRenderer {
   // Waits for the queue to be idle. Needs hasTerrain() and a mesh built for the current heightmap's size.
   TerrainUploadStats updateMesh(MeshData mesh);
 
+  // The terrain's sea (TerrainSettings::seaLevelMetres; nullopt: none), drawn as water where it is above
+  // the surface. Takes effect with the next record().
+  void setSeaLevel(std::optional<double> metres) { seaLevelMetres_ = metres; }
+
   bool hasTerrain() const { return triangleCount() > 0; }
   std::size_t triangleCount() const { return mesh_.triangleCount(); }
   const MeshData& mesh() const { return mesh_; }
@@ -97,6 +102,7 @@ class TerrainRenderer {
   void recordDraw(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view, DrawRange range = {});
 
  private:
+  std::optional<double> seaLevelMetres_;
   struct Pipelines {
     UniqueRenderPass compatPass;
     UniquePipeline solid;

@@ -404,6 +404,7 @@ class EditorSession {
     rr.width = std::uint32_t(req_.shotWidth);
     rr.height = std::uint32_t(req_.shotHeight);
     rr.view = model_.view();
+    rr.seaLevelMetres = shownSea();
     const render::RenderResult res = render::renderOffscreen(ctx_, *model_.terrain().shown, rr);
     const std::string path = req_.screenshotPath.empty() ? defaultScreenshotPath(model_) : req_.screenshotPath;
     if (auto st = io::writeRgbaPng(path, int(res.image.width), int(res.image.height), res.image.rgba); !st)
@@ -411,6 +412,13 @@ class EditorSession {
     else
       model_.setStatus("Saved " + std::to_string(rr.width) + "x" + std::to_string(rr.height) + " view " + path);
     req_ = UiRequests{};
+  }
+
+  // The document's sea over the final terrain (none while another output is shown).
+  std::optional<double> shownSea() const {
+    const TerrainSettings& t = model_.document().terrain;
+    if (!t.hasSea || !model_.terrain().shownOutput.node.empty()) return std::nullopt;
+    return t.seaLevelMetres;
   }
 
   // 5. Record this frame's share of the 3D picture and the UI, present; the window screenshot if asked.
@@ -432,6 +440,7 @@ class EditorSession {
     const std::int32_t bx = std::int32_t(std::floor(ui_.viewX)), by = std::int32_t(std::floor(ui_.viewY));
     const std::int32_t bw = std::max(0, std::int32_t(std::ceil(ui_.viewX + ui_.viewW)) - bx);
     const std::int32_t bh = std::max(0, std::int32_t(std::ceil(ui_.viewY + ui_.viewH)) - by);
+    vp_.setSeaLevel(shownSea());
     vp_.record(cmd, model_.view(), std::uint32_t(ui_.viewW > 0.0f ? bw : 0), std::uint32_t(ui_.viewH > 0.0f ? bh : 0),
                camera_.dragging);
     if (vp_.frontTerrainVersion() == shownVersion_ && shownSerial_ != 0 && shownSerial_ == model_.terrain().serial &&

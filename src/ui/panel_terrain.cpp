@@ -54,6 +54,24 @@ void drawTerrain(EditorModel& m, UiState& ui) {
     dragKey = "height";
   }
   trackSlider(ui, m);
+  bool sea = t.hasSea;
+  if (ImGui::Checkbox("Sea", &sea)) {
+    next.hasSea = sea;
+    if (sea && !t.hasSea) next.seaLevelMetres = std::clamp(t.seaLevelMetres, 0.0, t.maxHeightMetres);
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Water up to the sea level: drawn in the view, in the sidecar, read by the coast mask");
+  if (t.hasSea) {
+    ImGui::SameLine();
+    double level = t.seaLevelMetres;
+    const double lo = kMinSeaLevelMetres, hi = kMaxSeaLevelMetres;
+    ImGui::SetNextItemWidth(-1.0f);
+    if (ImGui::DragScalar("##sea-level", ImGuiDataType_Double, &level, 1.0f, &lo, &hi, "sea level %.1f m",
+                          ImGuiSliderFlags_AlwaysClamp)) {
+      next.seaLevelMetres = level;
+      dragKey = "sea";
+    }
+    trackSlider(ui, m);
+  }
   if (auto s = seedControl("Global seed", "Dice##global", t.seed, ui, m)) {
     next.seed = s->value;
     dragKey = s->merge == cmd::Merge::Drag ? "seed" : "";

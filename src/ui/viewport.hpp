@@ -48,6 +48,11 @@ class Viewport3D {
   // Waits for the GPU (the coarse renderer's resources are replaced).
   void setTerrain(const std::shared_ptr<const Heightmap>& map, bool preview, float exaggeration);
   bool hasTerrain() const { return coarse_.hasTerrain(); }
+  // The document's sea (nullopt: none); drawn from the next frame on.
+  void setSeaLevel(std::optional<double> metres) {
+    coarse_.setSeaLevel(metres);
+    fine_.setSeaLevel(metres);
+  }
   // Colour format of the pictures (the window's, so they are copied into it without a blit).
   // Also compiles both renderers' pipelines for it now (tens of ms each on a CPU device), not mid-session.
   void setColorFormat(VkFormat format);

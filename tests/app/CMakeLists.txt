@@ -33,6 +33,7 @@ orogen_cli_test(generate_engine_size_warning 0 "^warning: 1000 is not an Unreal 
                 -- ${O} generate --preset fbm --size 1000 --save-project ${GEN_OUT}/w.xml)
 orogen_cli_test(generate_engine_preset_size 0 "^ok$" -- ${GEN_CHECKS} engine_preset_size)
 orogen_cli_test(generate_project_file 0 "^ok$" -- ${GEN_CHECKS} project_file)
+orogen_cli_test(generate_sea_level 0 "^ok$" -- ${GEN_CHECKS} sea_level)
 orogen_cli_test(generate_unknown_extension 2 "^error: -o .*x\\.bmp: unknown output extension '\\.bmp' \\(known: \\.png" --lines 1
                 -- ${O} generate --preset fbm --size 33 -o ${GEN_OUT}/x.bmp)
 orogen_cli_test(generate_bad_set_value 2 "^error: --set fbm.octaves=99: node 'fbm': parameter 'octaves': value 99 is out of range" --lines 1

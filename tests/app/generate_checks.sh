@@ -9,7 +9,8 @@
 #                      big-endian, the bytes are the little-endian file's swapped, and a known value (a flat
 #                      0.25 of the range: 16384 = 0x4000) reads as 40 00 (00 40 little-endian);
 #   project_file       the project's settings and nodes are used: 33 x 33, base 0.2 of max height 200 m gives
-#                      exactly 40 m with the hills at weight 0, the hills change it, the file's seed 7 is used.
+#                      exactly 40 m with the hills at weight 0, the hills change it, the file's seed 7 is used;
+#   sea_level          --sea-level M reaches the sidecar (sea_level_m) and the saved project; none and a bad value.
 set -u
 o=$1; d=$2/checks; data=$3; case=$4
 mkdir -p "$d"
@@ -100,6 +101,19 @@ project_file)
   gen "$p" --seed 8 -o "$d/p-seed8.png" || bad=1
   same "$d/p.png" "$d/p-seed7.png" || fail "--seed 7 (the project's seed) changed the result: the file's seed was not used"
   ! same "$d/p.png" "$d/p-seed8.png" || fail "--seed 8 changed nothing"
+  ;;
+sea_level)
+  # --sea-level writes the sea to the sidecar and the saved project; without it the sidecar says null.
+  gen --preset fbm --size 33 --sea-level 412.5 -o "$d/sea.png" --save-project "$d/sea.xml" || bad=1
+  grep -q '"sea_level_m": 412.5' "$d/sea.png.json" || fail "sidecar lacks sea_level_m 412.5: $(grep sea "$d/sea.png.json")"
+  grep -q 'sea-level-m="412.5"' "$d/sea.xml" || fail "saved project lacks sea-level-m=412.5"
+  gen "$d/sea.xml" --sea-level none -o "$d/dry.png" || bad=1
+  grep -q '"sea_level_m": null' "$d/dry.png.json" || fail "--sea-level none: sidecar should say null"
+  "$o" generate --preset fbm --size 33 --sea-level 2e5 -o "$d/x.png" 2> "$d/err.txt"
+  rc=$?
+  [ "$rc" = 2 ] || fail "--sea-level 2e5 exited $rc, want 2"
+  grep -q "^error: --sea-level 2e5: must be a number of metres between -100000 and 100000, or none" "$d/err.txt" ||
+    fail "--sea-level 2e5 message: $(cat "$d/err.txt")"
   ;;
 *) fail "unknown case $case" ;;
 esac

@@ -91,6 +91,25 @@ std::string errorOf(const std::string& xml) {
 
 const char* kHead = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<orogen-project version=\"1\">\n";
 
+TEST(Project, SeaLevelRoundTripsAndIsAbsentWithoutASea) {
+  Document d = sampleDocument();
+  const std::string dry = projectToXml(d);
+  EXPECT_EQ(dry.find("sea-level-m"), std::string::npos) << "no sea, no attribute: old readers still load it";
+  d.terrain.hasSea = true;
+  d.terrain.seaLevelMetres = -12.375;
+  const std::string xml = projectToXml(d);
+  EXPECT_NE(xml.find("sea-level-m=\"-12.375\""), std::string::npos) << xml;
+  auto p = parseProject(xml, "s.xml");
+  ASSERT_TRUE(p) << p.error().describe();
+  EXPECT_TRUE(p->document.terrain.hasSea);
+  EXPECT_EQ(p->document.terrain.seaLevelMetres, -12.375);
+  auto q = parseProject(dry, "s.xml");
+  ASSERT_TRUE(q);
+  EXPECT_FALSE(q->document.terrain.hasSea);
+  const std::string e = errorOf(std::string(kHead) + "  <terrain sea-level-m=\"1e6\"/>\n</orogen-project>\n");
+  EXPECT_NE(e.find("sea-level-m=\"1e6\": must be a number between -100000 and 100000"), std::string::npos) << e;
+}
+
 TEST(ProjectErrors, MalformedXmlNamesTheLine) {
   const std::string e = errorOf(std::string(kHead) + "  <terrain width=\"65\"/>\n  <node id=\"a\" type=\"constant\">\n</orogen-project>\n");
   EXPECT_EQ(e.rfind("t.xml:", 0), 0u) << e;

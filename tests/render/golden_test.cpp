@@ -55,6 +55,7 @@ TEST_P(Golden, PresetMatchesItsGoldenImage) {
   req.width = 320;
   req.height = 180;
   req.view = project->view ? *project->view : ViewSettings{};
+  if (doc.terrain.hasSea) req.seaLevelMetres = doc.terrain.seaLevelMetres;
   const Image img = renderOffscreen(context(), *result->heightmap, req).image;
   maybeSave(img, "golden-" + name);
   const fs::path golden = goldenDir() / (name + ".png");

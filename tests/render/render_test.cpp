@@ -45,6 +45,27 @@ TEST(Render, FlatHeightmapIsOneUniformColour) {
                     << pixel(img, 80, 45)[0] << "," << pixel(img, 80, 45)[1] << "," << pixel(img, 80, 45)[2];
 }
 
+// A flat sea floor 10 m under the sea level: the centre pixel (the view ray 75 degrees below the horizon)
+// is the CPU twin's water colour, shadeWater(), and differs clearly from the dry terrain.
+TEST(Render, SeaOverAFlatFloorIsTheTwinsWaterColour) {
+  Heightmap map(65, 65, WorldExtent{1000.0, 500.0}, 0.5f);
+  ViewSettings view = topDownView(250.0f);
+  view.sunElevationDegrees = 30.0f;  // far from the mirror direction of the view: no glint
+  RenderRequest r = request(view);
+  r.seaLevelMetres = 260.0;
+  const Image wet = renderOffscreen(context(), map, r).image;
+  maybeSave(wet, "sea");
+  const Rgb lit = shadeSample(view, 0.5f, Normal{0.0f, 1.0f, 0.0f});
+  const auto want = toBytes(shadeWater(view, lit, 10.0f, std::sin(75.0f * 3.14159265f / 180.0f), 0.0f));
+  const auto got = pixel(wet, 80, 45);
+  EXPECT_LE(maxDiff(got, want), 2) << "want " << want[0] << "," << want[1] << "," << want[2] << " got " << got[0]
+                                   << "," << got[1] << "," << got[2];
+  EXPECT_GT(maxDiff(got, toBytes(lit)), 25) << "the water should not look like the dry floor";
+  r.seaLevelMetres = 240.0;  // below the floor: no water
+  const Image dry = renderOffscreen(context(), map, r).image;
+  EXPECT_LE(maxDiff(pixel(dry, 80, 45), toBytes(lit)), 1);
+}
+
 TEST(Render, SteepRampRendersTheRockColour) {
   // Heights rise 1732 m over 1000 m: a 60 degree slope, steeper than the rock threshold.
   Heightmap map(65, 65, WorldExtent{1000.0, 1732.05});

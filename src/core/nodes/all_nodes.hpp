@@ -53,6 +53,7 @@ const NodeType& imageNode();
 const NodeType& hydraulicNode();
 const NodeType& thermalNode();
 const NodeType& streamPowerNode();
+const NodeType& coastNode();
 
 std::vector<const NodeType*> allNodeTypes();
 
