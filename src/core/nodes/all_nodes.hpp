@@ -53,6 +53,7 @@ const NodeType& imageNode();
 const NodeType& hydraulicNode();
 const NodeType& thermalNode();
 const NodeType& streamPowerNode();
+const NodeType& lsystemNode();
 
 std::vector<const NodeType*> allNodeTypes();
 
