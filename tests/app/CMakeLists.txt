@@ -85,3 +85,16 @@ orogen_cli_test(analyze_file_and_preset 2 "^error: give either a heightmap file 
 orogen_cli_test(analyze_bad_max_height 2 "^error: --max-height must be above 0" --lines 1
                 -- ${O} analyze --preset fbm --size 33 --max-height -1)
 orogen_cli_test(generate_progress_names_the_node 0 "^ok" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_progress.sh ${O} ${GEN_DATA} ${GEN_OUT})
+
+# ---- L-system node (issue 13): the example project, and its rule and cap errors as one line, exit 2
+# (no brackets in these arguments: CMake lists do not split inside [ ])
+orogen_cli_test(generate_lsystem_valleys 0
+                "^\\{\"width\":129,\"height\":129,\"threads\":1,.*\"min\":[0-9.e+-]+,\"max\":[0-9.e+-]+"
+                --lines 1 -- ${O} generate ${GEN_DATA}/lsystem_valleys.xml --size 129 --threads 1 --stats -o ${GEN_OUT}/lsystem.png)
+orogen_cli_test(generate_lsystem_bad_rule 2
+                "^error: .*lsystem_valleys\\.xml: node 'valleys': parameter 'rules': rule 1 'XX=F': the left side must be one symbol \\(found 'X' at character 2\\)$"
+                --lines 1 -- ${O} generate ${GEN_DATA}/lsystem_valleys.xml --size 33 --set valleys.rules=XX=F -o ${GEN_OUT}/x.png)
+orogen_cli_test(generate_lsystem_cap 2
+                "^error: .*parameter 'iterations': the expanded string would exceed the cap of 2000000 symbols at iteration 7 "
+                --lines 1 -- ${O} generate ${GEN_DATA}/lsystem_valleys.xml --size 33 --set valleys.rules=X=XXXXXXXXXX
+                --set valleys.iterations=16 -o ${GEN_OUT}/x.png)
