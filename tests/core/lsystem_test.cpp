@@ -223,6 +223,26 @@ TEST(LSystem, SingleStrokeHasTheProfileInMetresAtAnyResolution) {
   EXPECT_EQ(lo.at(64, 64), 0.25f);  // the peak is the depth
   // The same metres: sample i of 129 is sample 4 i of 513.
   for (int y = 0; y < 129; ++y) EXPECT_NEAR(lo.at(10, y), hi.at(40, 4 * y), 1e-6) << y;
+  // A stroke from far outside (a turtle with a huge step) is clipped exactly: the diagonal y = x + 1000 m.
+  {
+    WorldExtent e;
+    e.sizeMetres = 5120.0;
+    Heightmap far(129, 129, e);
+    RowRunner rows(2);
+    StrokeStyle style;
+    style.widthMetres = 200.0;
+    style.falloffMetres = 300.0;
+    ASSERT_TRUE(rasteriseStrokes({{-1e9, -1e9 + 1000.0, 1e9, 1e9 + 1000.0, 0}, {1e12, 1e12, 2e12, 2e12, 0}}, style,
+                                 nullptr, 0.25f, far, rows));
+    int touched = 0;
+    for (int y = 0; y < 129; ++y)
+      for (int x = 0; x < 129; ++x) {
+        const double d = std::abs(40.0 * y - 40.0 * x - 1000.0) / std::sqrt(2.0);
+        ASSERT_NEAR(far.at(x, y), 0.25f * strokeProfile(float(d), 100.0f, 300.0f), 2e-4) << x << "," << y;
+        touched += far.at(x, y) > 0.0f;
+      }
+    EXPECT_GT(touched, 1000);
+  }
   // Carving: the same shape, negative.
   const Heightmap carve = singleStroke(129, -0.25f);
   for (int y = 0; y < 129; ++y) EXPECT_EQ(carve.at(7, y), -lo.at(7, y)) << y;

@@ -272,14 +272,34 @@ bool rasteriseStrokes(const std::vector<Segment>& segments, const StrokeStyle& s
     const double scale = std::pow(style.widthScale, double(s.level));
     const double r = 0.5 * style.widthMetres * scale * inv, f = style.falloffMetres * scale * inv;
     const double reach = r + f;
-    const double ax = s.x0 * inv, ay = s.y0 * inv, bx = s.x1 * inv, by = s.y1 * inv;
-    if (std::max(ax, bx) + reach < 0.0 || std::min(ax, bx) - reach > double(W - 1) ||
-        std::max(ay, by) + reach < 0.0 || std::min(ay, by) - reach > double(H - 1))
+    double ax = s.x0 * inv, ay = s.y0 * inv, dx = s.x1 * inv - ax, dy = s.y1 * inv - ay;
+    // Clip to the terrain grown by the reach (Liang-Barsky): every sample's nearest point within reach lies
+    // inside, so distances stay exact, and far-off endpoints do not cost float precision.
+    double t0 = 0.0, t1 = 1.0;
+    const auto clip = [&](double p, double q) {  // keeps the part where p * t <= q
+      if (p == 0.0) return q >= 0.0;
+      const double t = q / p;
+      if (p < 0.0)
+        t0 = std::max(t0, t);
+      else
+        t1 = std::min(t1, t);
+      return t0 <= t1;
+    };
+    if (!clip(-dx, ax + reach) || !clip(dx, double(W - 1) + reach - ax) || !clip(-dy, ay + reach) ||
+        !clip(dy, double(H - 1) + reach - ay))
       continue;  // entirely off the terrain
-    const double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
+    ax += t0 * dx;
+    ay += t0 * dy;
+    dx *= t1 - t0;
+    dy *= t1 - t0;
+    const double len2 = dx * dx + dy * dy;
     segs.push_back({float(ax), float(ay), float(dx), float(dy), len2 > 0.0 ? float(1.0 / len2) : 0.0f, float(r),
                     float(f), float(reach)});
   }
+
+  // floor(v) or ceil(v) clamped to [lo, hi] before the conversion (far-off turtles give huge coordinates).
+  const auto floorIn = [](float v, int lo, int hi) { return int(std::floor(std::clamp(v, float(lo), float(hi)))); };
+  const auto ceilIn = [](float v, int lo, int hi) { return int(std::ceil(std::clamp(v, float(lo), float(hi)))); };
 
   // The x range [x0, x1] (samples, unclipped) of the points within `reach` of a segment, for rows in [ylo, yhi].
   const auto xRange = [](const Seg& s, float ylo, float yhi, float& x0, float& x1) {
@@ -307,11 +327,11 @@ bool rasteriseStrokes(const std::vector<Segment>& segments, const StrokeStyle& s
     if ((i & 4095) == 0 && rows.cancelled()) return false;
     const Seg& s = segs[i];
     const float ymin = std::min(s.ay, s.ay + s.dy) - s.reach, ymax = std::max(s.ay, s.ay + s.dy) + s.reach;
-    const int ty0 = std::max(0, int(std::floor(ymin / kTile))), ty1 = std::min(tilesY - 1, int(std::floor(ymax / kTile)));
+    const int ty0 = floorIn(ymin / kTile, 0, tilesY - 1), ty1 = floorIn(ymax / kTile, 0, tilesY - 1);
     for (int ty = ty0; ty <= ty1; ++ty) {
       float x0, x1;
       if (!xRange(s, float(ty * kTile), float(ty * kTile + kTile - 1), x0, x1)) continue;
-      const int tx0 = std::max(0, int(std::floor(x0 / kTile))), tx1 = std::min(tilesX - 1, int(std::floor(x1 / kTile)));
+      const int tx0 = floorIn(x0 / kTile, 0, tilesX - 1), tx1 = floorIn(x1 / kTile, 0, tilesX - 1);
       for (int tx = tx0; tx <= tx1; ++tx) pairs.emplace_back(std::uint32_t(ty * tilesX + tx), std::uint32_t(i));
     }
   }
@@ -338,7 +358,7 @@ bool rasteriseStrokes(const std::vector<Segment>& segments, const StrokeStyle& s
           const Seg& s = segs[list[k]];
           float fx0, fx1;
           if (!xRange(s, py, py, fx0, fx1)) continue;
-          const int x0 = std::max(cx0, int(std::ceil(fx0))), x1 = std::min(cx1, int(std::floor(fx1)));
+          const int x0 = ceilIn(fx0, cx0, cx1 + 1), x1 = floorIn(fx1, cx0 - 1, cx1);
           const float reach2 = s.reach * s.reach;
           for (int x = x0; x <= x1; ++x) {
             const float px = float(x) - s.ax, qy = py - s.ay;
