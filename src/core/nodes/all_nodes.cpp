@@ -46,6 +46,7 @@ std::vector<const NodeType*> allNodeTypes() {
       &thermalNode(),
       &streamPowerNode(),
       &coastNode(),
+      &lsystemNode(),
   };
 }
 

@@ -54,6 +54,7 @@ const NodeType& hydraulicNode();
 const NodeType& thermalNode();
 const NodeType& streamPowerNode();
 const NodeType& coastNode();
+const NodeType& lsystemNode();
 
 std::vector<const NodeType*> allNodeTypes();
 
