@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -18,8 +19,10 @@
 #include "app/document_args.hpp"
 #include "core/evaluator.hpp"
 #include "core/parallel.hpp"
+#include "core/paths/path.hpp"
 #include "core/terrain_size.hpp"
 #include "io/export.hpp"
+#include "io/path_export.hpp"
 #include "io/project.hpp"
 
 namespace orogen::app {
@@ -43,6 +46,7 @@ struct GenerateArgs {
   bool stats = false;
   std::string saveProject;
   std::vector<std::string> exports;  // --export NODE[:PORT]=FILE
+  std::string exportPaths;           // --export-paths FILE.{geojson,csv}
 };
 
 // One --export: a node's output (resolved to its id) and the file it goes to.
@@ -140,7 +144,8 @@ int run(const GenerateArgs& a) {
   // Check everything that can be checked before spending time on evaluation.
   auto loaded = buildDocument(a.doc);
   if (!loaded) return reportError(loaded.error());
-  if (a.output.empty() && a.normalMap.empty() && a.colourMap.empty() && a.saveProject.empty() && a.exports.empty())
+  if (a.output.empty() && a.normalMap.empty() && a.colourMap.empty() && a.saveProject.empty() && a.exports.empty() &&
+      a.exportPaths.empty())
     return reportError(Error::usage("nothing to write: give -o OUT.{png,tif,exr,r16,raw,asc,obj,glb}"));
   io::HeightExportOptions opt;
   opt.bits = a.bits;
@@ -192,6 +197,13 @@ int run(const GenerateArgs& a) {
     if (!io::exportFormatFor(file).ok()) return reportError(Error::usage(flag + " " + file + ": must be a .png file"));
     if (auto st = checkWritable(flag, file); !st) return reportError(st.error());
   }
+  std::optional<io::PathExportFormat> pathFormat;
+  if (!a.exportPaths.empty()) {
+    auto f = io::pathExportFormatFor(a.exportPaths);
+    if (!f) return reportError(Error::usage("--export-paths " + f.error().message()));
+    pathFormat = *f;
+    if (auto st = checkWritable("--export-paths", a.exportPaths); !st) return reportError(st.error());
+  }
   if (!a.saveProject.empty()) {
     if (auto st = checkWritable("--save-project", a.saveProject); !st) return reportError(st.error());
   }
@@ -217,7 +229,29 @@ int run(const GenerateArgs& a) {
     const ViewSettings* view = loaded->view ? &*loaded->view : nullptr;
     if (auto st = io::saveProject(a.saveProject, doc, view); !st) return reportError(st.error());
   }
-  if (a.output.empty() && a.normalMap.empty() && a.colourMap.empty() && portExports.empty()) return 0;
+  if (a.output.empty() && a.normalMap.empty() && a.colourMap.empty() && portExports.empty() && !pathFormat) return 0;
+  // --export-paths: each enabled path node's bed is computed against that node's own input, requested from the
+  // evaluation after the --export outputs (its link, else the enabled node above it, else a flat map).
+  struct PathInput {
+    const Node* node;
+    PortRef input;  // empty: no node above (a flat zero map)
+    int output;     // index into result->outputs; -1 for a flat input
+  };
+  std::vector<PathInput> pathInputs;
+  if (pathFormat) {
+    const Node* above = nullptr;
+    int requested = 0;
+    for (const Node& n : doc.nodes) {
+      if (!n.enabled) continue;
+      if (n.typeName() == "path") {
+        PortRef in = n.link(Slot::Input);
+        if (in.empty() && above) in = PortRef{above->id, ""};
+        const int output = in.empty() ? -1 : int(portExports.size()) + requested++;
+        pathInputs.push_back({&n, in, output});
+      }
+      above = &n;
+    }
+  }
 
   ProgressLine progress("generating");
   EvalOptions eo;
@@ -225,6 +259,8 @@ int run(const GenerateArgs& a) {
   eo.progress = [&progress](float f) { progress.update(f); };
   eo.nodeStarted = [&progress](const Node& n) { progress.setNode(n.id); };
   for (const PortExport& e : portExports) eo.outputs.push_back(e.ref);
+  for (const PathInput& p : pathInputs)
+    if (p.output >= 0) eo.outputs.push_back(p.input);
   const auto t0 = Clock::now();
   auto result = evaluate(doc, eo);
   const double evaluateMs = msSince(t0);
@@ -282,6 +318,24 @@ int run(const GenerateArgs& a) {
     if (!r) return fail(r.error());
     keep(e.file, *r);
   }
+  if (pathFormat) {
+    std::vector<io::PathExport> beds;
+    std::optional<Heightmap> flat;  // the input of a path node with no node above it
+    for (const PathInput& p : pathInputs) {
+      auto bp = paths::pathBedParamsFrom(p.node->params);
+      if (!bp) return fail(bp.error().inNode(p.node->id));  // the evaluation has already reported it
+      io::PathExport e;
+      e.node = p.node->id;
+      e.widthMetres = p.node->params.get("width");
+      e.maxGradePercent = bp->maxGradePercent;
+      e.descendOnly = bp->descendOnly;
+      if (p.output < 0 && !flat) flat.emplace(map.width(), map.height(), map.extent());
+      e.bed = paths::computePathBed(*bp, p.output >= 0 ? *result->outputs[std::size_t(p.output)] : *flat);
+      beds.push_back(std::move(e));
+    }
+    if (auto st = io::writePathExport(a.exportPaths, *pathFormat, beds); !st) return fail(st.error());
+    written.push_back(a.exportPaths);
+  }
   const double exportMs = msSince(t1);
   progress.clear();
   for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
@@ -327,6 +381,9 @@ Subcommand addGenerateCommand(CLI::App& root) {
   cmd->add_option("--export", args->exports,
                   "NODE[:PORT]=FILE: also write a node's output (its height, or a port such as "
                   "stream-power:flow, a 0..1 mask) in any heightmap format, with its sidecar (repeatable)");
+  cmd->add_option("--export-paths", args->exportPaths,
+                  "FILE.geojson or FILE.csv: also write every enabled path node's bed as a polyline in metres "
+                  "(x, y, z; see docs/paths.md)");
   return {cmd, [args]() -> int { return run(*args); }};
 }
 

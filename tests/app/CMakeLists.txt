@@ -71,6 +71,9 @@ orogen_cli_test(generate_help_lists_flags 0 "--normal-map" -- ${O} generate --he
 # ---- node ports (issue 12): --export NODE[:PORT]=FILE for every erosion port and image format
 orogen_cli_test(generate_export_ports 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_ports.sh ${O} ${GEN_OUT} ${GEN_DATA})
 
+# ---- path node (issue 13): --export-paths FILE.{geojson,csv}, the beds' grade along the polylines
+orogen_cli_test(generate_export_paths 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_paths.sh ${O} ${GEN_OUT} ${GEN_DATA})
+
 # ---- orogen analyze ------------------------------------------------------------------------------------
 orogen_cli_test(analyze_json 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/analyze_checks.sh ${O} ${GEN_OUT})
 orogen_cli_test(analyze_table 0 "concavity theta \\(Flint\\) +[0-9.-]+ .*0\\.4-0\\.6"

@@ -45,6 +45,7 @@ std::vector<const NodeType*> allNodeTypes() {
       &hydraulicNode(),
       &thermalNode(),
       &streamPowerNode(),
+      &pathNode(),
   };
 }
 

@@ -53,6 +53,8 @@ const NodeType& imageNode();
 const NodeType& hydraulicNode();
 const NodeType& thermalNode();
 const NodeType& streamPowerNode();
+// Paths (path_node.cpp, core/paths/): a road or trail carved along a spline, with `path` and `banks` ports.
+const NodeType& pathNode();
 
 std::vector<const NodeType*> allNodeTypes();
 
