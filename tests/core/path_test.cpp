@@ -423,6 +423,28 @@ TEST(PathCarve, ResolutionIndependent513And2049) {
   EXPECT_NEAR(coarseArea / fineArea, 1.0, 0.02);
 }
 
+TEST(PathCarve, PointsOutsideTheTerrainAreClipped) {
+  // A straight east-west road from 500 m west of the map to 500 m east of it, along row 128 (y = 1000 m).
+  const Heightmap in = analyticTerrain(257);
+  paths::PathBedParams p;
+  p.points = {{-500, 1000}, {2500, 1000}};
+  p.interpolation = paths::Interpolation::Polyline;
+  const paths::PathBed bed = paths::computePathBed(p, in);
+  ASSERT_FALSE(bed.empty());
+  EXPECT_NEAR(bed.s.back(), 3000.0, 1e-6);
+  paths::CarveParams c;
+  Heightmap out(257, 257, in.extent()), mask(257, 257, in.extent());
+  RowRunner rows(2);
+  ASSERT_TRUE(paths::carvePath(bed, c, in, out, &mask, nullptr, rows));
+  for (int x = 0; x < 257; ++x) {
+    ASSERT_EQ(mask.at(x, 128), 1.0f) << x;
+    ASSERT_EQ(mask.at(x, 120), 0.0f) << x;
+    ASSERT_EQ(out.at(x, 100), in.at(x, 100)) << x;
+  }
+  // West of the map the terrain is read at its edge: the bed there is graded against the edge's heights.
+  for (std::size_t i = 1; i < bed.z.size(); ++i) ASSERT_LE(std::abs(bed.z[i] - bed.z[i - 1]), bed.limit[i]);
+}
+
 // ---- the node, through a document
 
 Document pathDocument(int n, std::string points) {

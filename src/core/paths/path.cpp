@@ -323,7 +323,8 @@ struct SegmentGrid {
     x0 = minx - radius;
     y0 = miny - radius;
     const double w = maxx - minx + 2.0 * radius, h = maxy - miny + 2.0 * radius;
-    cell = std::max({radius, 1e-6, std::sqrt(w * h / double(1 << 22))});
+    // About 4M cells at most (and at most 8192 along either side, for a long thin box).
+    cell = std::max({radius, 1e-6, std::sqrt(w * h / double(1 << 22)), std::max(w, h) / 8192.0});
     gw = int(std::floor(w / cell)) + 1;
     gh = int(std::floor(h / cell)) + 1;
     std::vector<std::uint32_t> count(std::size_t(gw) * std::size_t(gh) + 1, 0);
