@@ -252,7 +252,7 @@ TEST(PathBed, GradeHoldsOnTheProfileAndOnTheCarvedCentreLine) {
     double climbed = -1e9, steepest = 0.0;
     for (std::size_t i = 1; i < bed.z.size(); ++i) {
       const double ds = std::hypot(bed.points[i].x - bed.points[i - 1].x, bed.points[i].y - bed.points[i - 1].y);
-      ASSERT_EQ(bed.limit[i], 0.12 * ds);
+      ASSERT_NEAR(bed.limit[i], 0.12 * ds, 1e-12);
       ASSERT_GE(bed.z[i], bed.z[i - 1] - bed.limit[i]) << i;
       if (descend) {
         ASSERT_LE(bed.z[i], bed.z[i - 1]) << i;

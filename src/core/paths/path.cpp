@@ -1,6 +1,8 @@
 #include "core/paths/path.hpp"
 
 #include <algorithm>
+#include <array>
+#include <utility>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -26,7 +28,11 @@ Error pointError(std::size_t point, std::size_t pos, const std::string& what) {
   return Error::usage("point " + std::to_string(point) + " (character " + std::to_string(pos + 1) + "): " + what);
 }
 
-double dist(PathPoint a, PathPoint b) { return std::hypot(b.x - a.x, b.y - a.y); }
+// Coordinates are within ±1e8 m (parsePathPoints): no overflow, so no need for the slower std::hypot.
+double dist(PathPoint a, PathPoint b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
 
 std::vector<PathPoint> distinct(std::span<const PathPoint> points) {
   std::vector<PathPoint> out;
@@ -45,21 +51,26 @@ Result<std::vector<PathPoint>> parseOrIndex(std::string_view text, std::size_t i
   return pts;
 }
 
-// Centripetal Catmull-Rom (Barry-Goldman) between p1 and p2 at parameter u in [0, 1].
-PathPoint catmullRom(PathPoint p0, PathPoint p1, PathPoint p2, PathPoint p3, double u) {
-  const double t0 = 0.0;
-  const double t1 = t0 + std::sqrt(dist(p0, p1));
-  const double t2 = t1 + std::sqrt(dist(p1, p2));
-  const double t3 = t2 + std::sqrt(dist(p2, p3));
-  const double t = t1 + (t2 - t1) * u;
-  const auto mix = [](PathPoint a, PathPoint b, double ta, double tb, double tt) {
-    const double wa = (tb - tt) / (tb - ta), wb = (tt - ta) / (tb - ta);
-    return PathPoint{a.x * wa + b.x * wb, a.y * wa + b.y * wb};
-  };
-  const PathPoint a1 = mix(p0, p1, t0, t1, t), a2 = mix(p1, p2, t1, t2, t), a3 = mix(p2, p3, t2, t3, t);
-  const PathPoint b1 = mix(a1, a2, t0, t2, t), b2 = mix(a2, a3, t1, t3, t);
-  return mix(b1, b2, t1, t2, t);
-}
+// Centripetal Catmull-Rom (Barry-Goldman) between p1 and p2; the knots depend on the segment only.
+struct CatmullRomSegment {
+  PathPoint p0, p1, p2, p3;
+  double t0 = 0.0, t1, t2, t3;
+  CatmullRomSegment(PathPoint a, PathPoint b, PathPoint c, PathPoint d) : p0(a), p1(b), p2(c), p3(d) {
+    t1 = t0 + std::sqrt(dist(p0, p1));
+    t2 = t1 + std::sqrt(dist(p1, p2));
+    t3 = t2 + std::sqrt(dist(p2, p3));
+  }
+  PathPoint at(double u) const {  // u in [0, 1]
+    const double t = t1 + (t2 - t1) * u;
+    const auto mix = [t](PathPoint a, PathPoint b, double ta, double tb) {
+      const double wa = (tb - t) / (tb - ta), wb = (t - ta) / (tb - ta);
+      return PathPoint{a.x * wa + b.x * wb, a.y * wa + b.y * wb};
+    };
+    const PathPoint a1 = mix(p0, p1, t0, t1), a2 = mix(p1, p2, t1, t2), a3 = mix(p2, p3, t2, t3);
+    const PathPoint b1 = mix(a1, a2, t0, t2), b2 = mix(a2, a3, t1, t3);
+    return mix(b1, b2, t1, t2);
+  }
+};
 
 }  // namespace
 
@@ -178,7 +189,8 @@ std::vector<PathPoint> sampleCurve(std::span<const PathPoint> points, Interpolat
       const PathPoint p0 = i > 0 ? p[i - 1] : PathPoint{2.0 * p1.x - p2.x, 2.0 * p1.y - p2.y};
       const PathPoint p3 = i + 2 < n ? p[i + 2] : PathPoint{2.0 * p2.x - p1.x, 2.0 * p2.y - p1.y};
       const int k = int(std::clamp(std::ceil(dist(p1, p2) / stepMetres * 2.0), 8.0, 65536.0));
-      for (int j = 1; j < k; ++j) dense.push_back(catmullRom(p0, p1, p2, p3, double(j) / double(k)));
+      const CatmullRomSegment seg(p0, p1, p2, p3);
+      for (int j = 1; j < k; ++j) dense.push_back(seg.at(double(j) / double(k)));
       dense.push_back(p2);
     }
   }
@@ -340,10 +352,24 @@ struct SegmentGrid {
     start = count;
     segs.resize(count.back());
     for (std::size_t i = 0; i + 1 < p.size(); ++i) forCells(i, [&](std::size_t c) { segs[count[c]++] = std::uint32_t(i); });
+    near.assign(std::size_t(gw) * std::size_t(gh), 0);
+    for (int cy = 0; cy < gh; ++cy)
+      for (int cx = 0; cx < gw; ++cx) {
+        const std::size_t c = std::size_t(cy) * std::size_t(gw) + std::size_t(cx);
+        if (start[c] == start[c + 1]) continue;
+        for (int qy = std::max(cy - 1, 0); qy <= std::min(cy + 1, gh - 1); ++qy)
+          for (int qx = std::max(cx - 1, 0); qx <= std::min(cx + 1, gw - 1); ++qx)
+            near[std::size_t(qy) * std::size_t(gw) + std::size_t(qx)] = 1;
+      }
   }
+  // 1 where the cell or a neighbour holds a segment: elsewhere no sample is within `radius` of the curve.
+  std::vector<std::uint8_t> near;
   int cellX(double x) const { return std::clamp(int(std::floor((x - x0) / cell)), 0, gw - 1); }
   int cellY(double y) const { return std::clamp(int(std::floor((y - y0) / cell)), 0, gh - 1); }
 };
+
+constexpr std::array<std::pair<int, int>, 9> kNeighbours{
+    {{0, 0}, {-1, 0}, {1, 0}, {0, -1}, {0, 1}, {-1, -1}, {1, -1}, {-1, 1}, {1, 1}}};
 
 }  // namespace
 
@@ -377,11 +403,19 @@ bool carvePath(const PathBed& bed, const CarveParams& c, const Heightmap& input,
         const double x = double(i) * spacing;
         if (x < grid.x0 || x > gx1) continue;
         const int cx = grid.cellX(x);
+        if (!grid.near[std::size_t(cy) * std::size_t(grid.gw) + std::size_t(cx)]) continue;
         double best = radius * radius;
         std::size_t bestSeg = SIZE_MAX;
         double bestU = 0.0;
-        for (int qy = std::max(cy - 1, 0); qy <= std::min(cy + 1, grid.gh - 1); ++qy)
-          for (int qx = std::max(cx - 1, 0); qx <= std::min(cx + 1, grid.gw - 1); ++qx) {
+        // The sample's own cell first, then the neighbours that can still hold a nearer segment (the result does
+        // not depend on the order: ties go to the lowest segment index).
+        for (const auto& [ox, oy] : kNeighbours) {
+            const int qx = cx + ox, qy = cy + oy;
+            if (qx < 0 || qy < 0 || qx >= grid.gw || qy >= grid.gh) continue;
+            const double bx0 = grid.x0 + grid.cell * qx, by0 = grid.y0 + grid.cell * qy;
+            const double bdx = std::max({0.0, bx0 - x, x - (bx0 + grid.cell)});
+            const double bdy = std::max({0.0, by0 - y, y - (by0 + grid.cell)});
+            if (bdx * bdx + bdy * bdy > best) continue;
             const std::size_t cell = std::size_t(qy) * std::size_t(grid.gw) + std::size_t(qx);
             for (std::uint32_t k = grid.start[cell]; k < grid.start[cell + 1]; ++k) {
               const std::size_t s = grid.segs[k];
