@@ -47,6 +47,7 @@ std::vector<const NodeType*> allNodeTypes() {
       &streamPowerNode(),
       &coastNode(),
       &lsystemNode(),
+      &pathNode(),
   };
 }
 

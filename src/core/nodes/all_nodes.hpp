@@ -55,6 +55,8 @@ const NodeType& thermalNode();
 const NodeType& streamPowerNode();
 const NodeType& coastNode();
 const NodeType& lsystemNode();
+// Paths (path_node.cpp, core/paths/): a road or trail carved along a spline, with `path` and `banks` ports.
+const NodeType& pathNode();
 
 std::vector<const NodeType*> allNodeTypes();
 
