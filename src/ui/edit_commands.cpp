@@ -95,8 +95,9 @@ EditCommand setParam(std::string id, std::string key, double value, Merge merge)
           }};
 }
 
-EditCommand setText(std::string id, std::string key, std::string text) {
-  return {"Set " + id + "." + key, {}, [id, key, text](Document& doc) -> Status {
+EditCommand setText(std::string id, std::string key, std::string text, Merge merge) {
+  std::string mergeKey = merge == Merge::Drag ? "text:" + id + "." + key : std::string();
+  return {"Set " + id + "." + key, std::move(mergeKey), [id, key, text](Document& doc) -> Status {
             auto n = find(doc, id);
             if (!n) return std::move(n).error();
             auto st = (*n)->params.setText(key, text);

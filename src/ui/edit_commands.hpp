@@ -26,8 +26,9 @@ enum class Merge { Separate, Drag };
 // Sets one parameter. With Merge::Drag, consecutive edits of the same parameter merge into one undo step until
 // the drag ends (EditorModel::endInteraction / CommandStack::closeMerge).
 EditCommand setParam(std::string id, std::string key, double value, Merge merge = Merge::Separate);
-// Sets a text parameter (one undo step: the panel commits a text field when it loses focus).
-EditCommand setText(std::string id, std::string key, std::string text);
+// Sets a text parameter (one undo step: the panel commits a text field when it loses focus). With
+// Merge::Drag (a path point dragged in the viewport) the frames of the drag merge into one step.
+EditCommand setText(std::string id, std::string key, std::string text, Merge merge = Merge::Separate);
 EditCommand resetParam(std::string id, std::string key);
 // Replaces the terrain settings. `dragKey` (non-empty only while one field is dragged, e.g. "size") merges the
 // frames of that drag into one undo step; empty: a step of its own.

@@ -29,6 +29,7 @@
 #include "ui/edit_commands.hpp"
 #include "ui/editor_model.hpp"
 #include "ui/panels.hpp"
+#include "ui/path_editor.hpp"
 #include "ui/platform.hpp"
 #include "ui/project_codec.hpp"
 #include "ui/viewport.hpp"
@@ -61,8 +62,10 @@ struct CameraController {
   bool dragging = false;
 
   // Returns the new view when the camera moved.
+  // mouseTaken: the path editor holds the mouse (no orbit or pan); pathMode: a path is being edited (a
+  // double-click adds points there, it does not move the orbit target).
   std::optional<ViewSettings> update(const ViewSettings& current, const UiState& ui, const Viewport3D& vp,
-                                     bool frameRequested) {
+                                     bool frameRequested, bool mouseTaken, bool pathMode) {
     ImGuiIO& io = ImGui::GetIO();
     const float aspect = ui.viewW / std::max(ui.viewH, 1.0f);
     ViewSettings v = current;
@@ -74,7 +77,7 @@ struct CameraController {
       v.camera.distance = 0.0f;  // refit
       changed = true;
     }
-    dragging = ui.viewportActive && (io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2]);
+    dragging = ui.viewportActive && !mouseTaken && (io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2]);
     const ImVec2 d = io.MouseDelta;
     if (dragging && (d.x != 0.0f || d.y != 0.0f) && vp.hasTerrain()) {
       resolve();
@@ -111,7 +114,7 @@ struct CameraController {
       v.camera.distance = std::max(v.camera.distance * f, 1.0f);
       changed = true;
     }
-    if (ui.viewportHovered && ImGui::IsMouseDoubleClicked(0) && vp.hasTerrain()) {
+    if (ui.viewportHovered && !pathMode && ImGui::IsMouseDoubleClicked(0) && vp.hasTerrain()) {
       resolve();
       if (auto hit = vp.pick(v, aspect, u, w)) {
         v.camera.targetX = hit->x;
@@ -297,7 +300,9 @@ class EditorSession {
     window_.newImGuiFrame();
     ImGui::NewFrame();
     drawEditor(model_, ui_, req_, vp_, makeDefault_);
-    if (auto v = camera_.update(model_.view(), ui_, vp_, req_.frameTerrain)) model_.setView(*v, false);
+    const bool pathHoldsMouse = paths_.update(model_, ui_, vp_, model_.view());
+    if (auto v = camera_.update(model_.view(), ui_, vp_, req_.frameTerrain, pathHoldsMouse, !paths_.nodeId().empty()))
+      model_.setView(*v, false);
     req_.frameTerrain = false;
     ImGui::Render();
   }
@@ -558,6 +563,9 @@ class EditorSession {
     const OrbitCamera& c = model_.view().camera;
     std::fprintf(stderr, "orogen: camera yaw %.2f pitch %.2f distance %.1f target %.1f,%.1f,%.1f\n", c.yawDegrees,
                  c.pitchDegrees, c.distance, c.targetX, c.targetY, c.targetZ);
+    for (const Node& n : model_.document().nodes)
+      if (n.type && n.type->type() == "path")
+        std::fprintf(stderr, "orogen: path %s points %s\n", n.id.c_str(), n.params.getText("points").c_str());
   }
 
   void rememberWindowSize() {
@@ -578,6 +586,7 @@ class EditorSession {
   WindowRenderer wr_;
   Viewport3D vp_;
   CameraController camera_;
+  PathEditor paths_;
   UiState ui_;
   UiRequests req_;
   std::string title_;

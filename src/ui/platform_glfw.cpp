@@ -77,6 +77,10 @@ Result<std::unique_ptr<Window>> Window::create(int width, int height, const std:
           } else if (one.rfind("key ", 0) == 0) {
             window->testInput_.push_back("keydown " + one.substr(4));
             window->testInput_.push_back("keyup " + one.substr(4));
+          } else if (one.rfind("ctrl ", 0) == 0) {  // "ctrl z": the key with Control held
+            for (const std::string& s2 : {std::string("ctrldown"), "keydown " + one.substr(5), "keyup " + one.substr(5),
+                                          std::string("ctrlup")})
+              window->testInput_.push_back(s2);
           } else {
             window->testInput_.push_back(one);
           }
@@ -202,6 +206,8 @@ void Window::applyTestInput() {
       sendButton(d, w, a > 0 ? 4u : 5u, true);
       sendButton(d, w, a > 0 ? 4u : 5u, false);
     }
+  } else if (step == "ctrldown" || step == "ctrlup") {
+    sendKey(d, w, XK_Control_L, step == "ctrldown");
   } else if ((std::sscanf(step.c_str(), "keydown %c", &c) == 1 || std::sscanf(step.c_str(), "keyup %c", &c) == 1) &&
              std::isalpha(static_cast<unsigned char>(c))) {
     const KeySym sym = XStringToKeysym(std::string(1, char(std::tolower(c))).c_str());

@@ -224,6 +224,29 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
   return true;
 }
 
+std::optional<glm::vec3> Viewport3D::surfacePoint(const ViewSettings& view, double xMetres, double yMetres) const {
+  if (!map_) return std::nullopt;
+  const Heightmap& map = *map_;
+  const double spacing = map.spacingMetres();
+  const double gx = std::clamp(xMetres / spacing, 0.0, double(map.width() - 1));
+  const double gy = std::clamp(yMetres / spacing, 0.0, double(map.height() - 1));
+  const float h = map.sampleBilinear(gx, gy) * float(map.extent().maxHeightMetres) * view.exaggeration;
+  return glm::vec3(float(xMetres - map.extent().sizeMetres / 2), h, float(yMetres - map.depthMetres() / 2));
+}
+
+glm::dvec2 Viewport3D::worldMetres(const glm::vec3& scene) const {
+  if (!map_) return {0.0, 0.0};
+  return {double(scene.x) + map_->extent().sizeMetres / 2, double(scene.z) + map_->depthMetres() / 2};
+}
+
+std::optional<glm::vec2> Viewport3D::project(const ViewSettings& view, float aspect, const glm::vec3& scene) const {
+  if (!map_) return std::nullopt;
+  const render::CameraMatrices m = render::cameraMatrices(withCamera(view, aspect).camera, bounds_, aspect);
+  const glm::vec4 c = m.viewProj * glm::vec4(scene, 1.0f);
+  if (c.w <= 1e-6f) return std::nullopt;
+  return glm::vec2(c.x / c.w * 0.5f + 0.5f, c.y / c.w * 0.5f + 0.5f);  // Vulkan clip space: y down
+}
+
 OrbitCamera Viewport3D::resolvedCamera(const ViewSettings& view, float aspect) const {
   return withCamera(view, aspect).camera;
 }

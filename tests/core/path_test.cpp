@@ -82,6 +82,8 @@ TEST(PathPoints, EditHelpers) {
   EXPECT_EQ(paths::insertionIndexFor(pts, {300, 0}), 3u);
   EXPECT_EQ(paths::insertionIndexFor(pts, {-50, 0}), 0u);
   EXPECT_EQ(paths::insertionIndexFor({}, {1, 1}), 0u);
+  const std::vector<paths::PathPoint> one{{10, 10}};
+  EXPECT_EQ(paths::insertionIndexFor(one, {50, 10}), 1u) << "a second point extends the path from the first";
 }
 
 // ---- curve

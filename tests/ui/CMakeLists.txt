@@ -27,6 +27,10 @@ if(TARGET orogen_ui AND TARGET orogen AND OROGEN_XVFB_RUN)
   add_test(NAME gui.camera COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_camera.sh $<TARGET_FILE:orogen>
                                    ${CMAKE_CURRENT_BINARY_DIR}/gui-camera)
   set_tests_properties(gui.camera PROPERTIES LABELS gui TIMEOUT 300)
+  # Path points added, dragged and undone in the 3D view by real X11 input.
+  add_test(NAME gui.path_edit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_path_edit.sh $<TARGET_FILE:orogen>
+                                      ${CMAKE_CURRENT_BINARY_DIR}/gui-path-edit)
+  set_tests_properties(gui.path_edit PROPERTIES LABELS gui TIMEOUT 300)
   # The image node in the editor: a project that generate evaluates shows; a missing file ends the run with
   # the error instead of a 120 s wait.
   add_test(NAME gui.image_node COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_image_node.sh $<TARGET_FILE:orogen>

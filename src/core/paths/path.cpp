@@ -162,7 +162,7 @@ std::size_t insertionIndexFor(std::span<const PathPoint> points, PathPoint p) {
       best = i;
     }
   }
-  if (dist(points.back(), p) < bestCost) best = points.size();
+  if (dist(points.back(), p) <= bestCost) best = points.size();  // a tie extends the path at its end
   return best;
 }
 

@@ -59,7 +59,8 @@ Result<std::string> insertPathPoint(std::string_view text, std::size_t index, Pa
 Result<std::string> movePathPoint(std::string_view text, std::size_t index, PathPoint p);
 Result<std::string> removePathPoint(std::string_view text, std::size_t index);
 // Where a new point `p` clicked near the path should go: the insertion index that adds the least length to the
-// control polygon (0 = before the first point, size = after the last). 0 for an empty path.
+// control polygon (0 = before the first point, size = after the last; a tie with the end appends, so a second
+// click extends a one-point path from its first point). 0 for an empty path.
 std::size_t insertionIndexFor(std::span<const PathPoint> points, PathPoint p);
 
 // ---- the curve
