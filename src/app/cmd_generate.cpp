@@ -306,7 +306,7 @@ int run(const GenerateArgs& a) {
   }
   if (!a.colourMap.empty()) {
     const ViewSettings view = loaded->view ? *loaded->view : ViewSettings{};
-    auto r = io::exportColourMap(map, a.colourMap, view, a.colourMapLit, &rows, opt.sidecar);
+    auto r = io::exportColourMap(map, a.colourMap, view, a.colourMapLit, &rows, opt.sidecar, opt.seaLevelMetres);
     if (!r) return fail(r.error());
     keep(a.colourMap, *r);
   }

@@ -602,17 +602,22 @@ Result<ExportResult> exportNormalMap(const Heightmap& map, const fs::path& path,
 }
 
 Result<ExportResult> exportColourMap(const Heightmap& map, const fs::path& path, const ViewSettings& view, bool lit,
-                                     RowRunner* rows, bool sidecar) {
+                                     RowRunner* rows, bool sidecar, std::optional<double> seaLevelMetres) {
   if (lowerExtension(path) != ".png") return Error::usage(path.string() + ": colour maps are written as .png");
   const int w = map.width(), h = map.height();
   const auto normals = computeNormals(map, view.exaggeration, rows);
+  const double mh = map.extent().maxHeightMetres;
+  const double sea = seaLevelMetres && mh > 0.0 ? *seaLevelMetres / mh : -INFINITY;  // normalised
+  const Normal sun = sunDirection(view);
   std::vector<std::uint8_t> px(map.sampleCount() * 3);
   eachRow(rows, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float* src = map.row(y);
       for (int x = 0; x < w; ++x) {
         const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-        const Rgb c = lit ? shadeSample(view, src[x], normals[i]) : surfaceColour(view, src[x], normals[i]);
+        Rgb c = lit ? shadeSample(view, src[x], normals[i]) : surfaceColour(view, src[x], normals[i]);
+        // Water as the renderer draws it, seen from straight above (the sun's glint only when lit).
+        if (sea > double(src[x])) c = shadeWater(view, c, float((sea - double(src[x])) * mh), 1.0f, lit ? sun[1] : 0.0f);
         px[i * 3 + 0] = unorm8(c[0]);
         px[i * 3 + 1] = unorm8(c[1]);
         px[i * 3 + 2] = unorm8(c[2]);
@@ -626,6 +631,7 @@ Result<ExportResult> exportColourMap(const Heightmap& map, const fs::path& path,
   j["bits"] = 8;
   j["shading"] = kShadingModeNames[std::size_t(view.shading)];
   j["lit"] = lit;
+  j["sea_level_m"] = seaLevelMetres ? Json(*seaLevelMetres) : Json(nullptr);
   j["orientation"] = {{"row0", "north"}, {"column0", "west"}};
   if (sidecar) OROGEN_TRY(writeSidecar(path, j, result));
   return result;

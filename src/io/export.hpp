@@ -75,7 +75,7 @@ Result<ExportResult> exportNormalMap(const Heightmap& map, const std::filesystem
 // sun and ambient when `lit`.
 Result<ExportResult> exportColourMap(const Heightmap& map, const std::filesystem::path& path,
                                      const ViewSettings& view, bool lit = false, RowRunner* rows = nullptr,
-                                     bool sidecar = true);
+                                     bool sidecar = true, std::optional<double> seaLevelMetres = std::nullopt);
 
 // Writes an 8-bit RGB PNG atomically from RGBA pixels (row-major, top row first, alpha ignored): screenshots
 // and renders. libpng, so writing a picture does not load OpenImageIO.

@@ -285,6 +285,26 @@ TEST_F(Export, ColourMapUsesTheRendererPalette) {
   EXPECT_EQ(sidecar(dir / "c.png")["kind"], "colour-map");
 }
 
+TEST_F(Export, ColourMapDrawsTheSeaAsTheRendererDoes) {
+  Heightmap m(9, 9, WorldExtent{1000.0, 100.0}, 0.2f);  // a flat floor at 20 m
+  m.at(0, 0) = 0.5f;                                    // one dry sample at 50 m
+  ViewSettings view;
+  auto r = exportColourMap(m, dir / "sea.png", view, true, nullptr, true, 30.0);
+  ASSERT_TRUE(r) << r.error().describe();
+  ImageLoadRequest req;
+  req.path = (dir / "sea.png").string();
+  auto back = importHeightmap(req);  // channel 0 = red
+  ASSERT_TRUE(back);
+  const Rgb lit = shadeSample(view, 0.2f, Normal{0.0f, 1.0f, 0.0f});
+  const Rgb want = shadeWater(view, lit, 10.0f, 1.0f, sunDirection(view)[1]);
+  EXPECT_NEAR(back->at(6, 6) * 255.0f, std::round(want[0] * 255.0f), 0.51f);
+  EXPECT_GT(std::abs(want[0] - lit[0]) * 255.0f, 10.0f) << "water should not look like the dry floor";
+  EXPECT_EQ(sidecar(dir / "sea.png")["sea_level_m"], 30.0);
+  auto dry = exportColourMap(m, dir / "dry.png", view, true);
+  ASSERT_TRUE(dry);
+  EXPECT_TRUE(sidecar(dir / "dry.png")["sea_level_m"].is_null());
+}
+
 TEST_F(Export, ObjMeshHasNormalsUvsAndMetres) {
   const fs::path f = dir / "m.obj";
   ASSERT_TRUE(exportHeightmap(map, f));
