@@ -520,5 +520,36 @@ TEST(PathNode, FewerThanTwoPointsPassTheInputThroughAndBadTextIsAnError) {
   EXPECT_EQ(r.error().kind(), Error::Kind::Usage);
 }
 
+// A path's mask, inverted, as the mask of an erosion node after it: the eroded terrain keeps the bed exactly
+// (the erosion applies where the mask is 1, off the path) and still erodes elsewhere.
+TEST(PathNode, InvertedPathMaskProtectsTheBedFromErosionAfterIt) {
+  Document d = pathDocument(129, kPoints);
+  ASSERT_TRUE(d.addNode("invert"));
+  d.nodes.back().id = "off-path";
+  d.nodes.back().link(Slot::Input) = PortRef::parse("path:path");
+  ASSERT_TRUE(d.addNode("thermal"));
+  d.nodes.back().link(Slot::Input) = PortRef::parse("path");
+  d.nodes.back().link(Slot::Mask) = PortRef::parse("off-path");
+  ASSERT_TRUE(d.nodes.back().params.set("talus", 20.0));
+  ASSERT_TRUE(d.validate()) << d.validate().error().describe();
+  EvalOptions o;
+  o.outputs = {PortRef::parse("path"), PortRef::parse("path:path")};
+  auto r = evaluate(d, o);
+  ASSERT_TRUE(r) << r.error().describe();
+  const Heightmap &eroded = *r->heightmap, &carved = *r->outputs[0], &mask = *r->outputs[1];
+  int bed = 0, moved = 0;
+  for (int y = 0; y < 129; ++y)
+    for (int x = 0; x < 129; ++x) {
+      if (mask.at(x, y) == 1.0f) {
+        ASSERT_EQ(eroded.at(x, y), carved.at(x, y)) << x << "," << y << ": the bed was eroded";
+        ++bed;
+      } else if (eroded.at(x, y) != carved.at(x, y)) {
+        ++moved;
+      }
+    }
+  EXPECT_GT(bed, 30);
+  EXPECT_GT(moved, 100) << "the erosion should still act off the path";
+}
+
 }  // namespace
 }  // namespace orogen
