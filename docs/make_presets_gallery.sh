@@ -49,7 +49,8 @@ declare -A about=(
   [river-valleys]="Stream-power landscape evolution on gentle fBm uplands: a dendritic river network with Flint's and Hack's laws (docs/erosion.md)."
   [rolling-hills]="Low-octave fBm with a little Perlin detail: gentle green hills, no peaks."
   [terrace]="fBm terraced into a few tall steps: flat benches separated by steep rock risers."
-  [volcanic-island]="Radial island and volcano cone with ridged flanks, a crater and the sea floor clamped."
+  [volcanic-island]="Radial island and volcano cone with ridged flanks and a crater, in a sea at 60 m (the terrain's sea level): sand beaches, depth-tinted water."
+  [ski-resort]="A mountain with three descend-only ski runs (60, 40 and 30 % maximum grade) carved as U-shaped beds by path nodes (docs/paths.md)."
 )
 
 mkdir -p "$images"

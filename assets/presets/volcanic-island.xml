@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="2">
-  <terrain width="1025" height="1025" size-m="10000" max-height-m="1800" seed="1"/>
+  <terrain width="1025" height="1025" size-m="10000" max-height-m="1800" seed="1" sea-level-m="60"/>
   <node id="island" type="radial" name="Island" enabled="true">
     <param key="profile" value="island"/>
     <param key="center_x" value="0.5"/>
