@@ -17,7 +17,7 @@ layout(set = 0, binding = 0, std140) uniform TerrainUniforms {
   vec4 wire;        // rgb: wireframe colour, a: opacity
 } u;
 
-layout(set = 0, binding = 1) uniform sampler2D heights;    // R32F, normalised heights, texelFetch only
+layout(set = 0, binding = 1) uniform sampler2D heights;    // R32F normalised heights (RG32F: .g the lakes' and rivers' water level, 0 where dry), texelFetch only
 layout(set = 0, binding = 2) uniform sampler2D gradients;  // RG16F mips: dh/dx, dh/dz in metres/metre (no exaggeration)
 
 // World position (metres) of grid point g with normalised height h (camera.hpp's placement).

@@ -22,6 +22,18 @@ float ss(float e0, float e1, float x) {
 
 float H(ivec2 c) { return texelFetch(heights, c, 0).r * u.terrain.z; }
 
+// The lakes' and rivers' water level at grid point g (normalised; 0 where dry and on an R32F texture),
+// bilinear; below -1e29 where all four samples are dry (no water there, whatever the terrain height).
+float waterLevel(vec2 g) {
+  vec2 gc = clamp(g, vec2(0.0), u.grid.xy - 1.0);
+  ivec2 c = clamp(ivec2(floor(gc)), ivec2(0), ivec2(u.grid.xy) - 2);
+  vec2 f = gc - vec2(c);
+  float w00 = texelFetch(heights, c, 0).g, w10 = texelFetch(heights, c + ivec2(1, 0), 0).g;
+  float w01 = texelFetch(heights, c + ivec2(0, 1), 0).g, w11 = texelFetch(heights, c + ivec2(1, 1), 0).g;
+  if (max(max(w00, w10), max(w01, w11)) <= 0.0) return -1e30;
+  return mix(mix(w00, w10, f.x), mix(w01, w11, f.x), f.y);
+}
+
 // The full-resolution mesh's triangle under grid point g (same diagonals as the full mesh): returns its
 // height there (metres, exaggerated) and its slope `d` (dh/dx, dh/dz in metres per metre).
 float meshSurface(vec2 g, out vec2 d) {
@@ -128,8 +140,10 @@ void main() {
   }
   if (u.grid.w > 0.5) n = smoothNormal(g);
   vec3 c = surfaceColour(mode, height, n);
-  // Real metres of sea above this point (no exaggeration); derivatives taken in uniform control flow.
-  float depthM = (u.misc.w - height) * u.terrain.z / max(u.terrain.w, 1e-6);
+  // Real metres of water above this point (no exaggeration): the sea, or a lake's or river's level
+  // (bilinear over the samples, 0 where dry, so the level sinks below the ground at a shore between two
+  // samples and the shoreline is smooth); derivatives taken in uniform control flow.
+  float depthM = (max(u.misc.w, waterLevel(g)) - height) * u.terrain.z / max(u.terrain.w, 1e-6);
   float depthWidth = fwidth(depthM);
   if (mode != 2) {
     float light = u.sun.w + (1.0 - u.sun.w) * max(0.0, dot(n, u.sun.xyz));

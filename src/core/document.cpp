@@ -24,6 +24,12 @@ Status TerrainSettings::validate() const {
   return {};
 }
 
+std::optional<PortRef> Document::waterSource() const {
+  for (auto n = nodes.rbegin(); n != nodes.rend(); ++n)
+    if (n->enabled && n->type && n->type->outputIndex("water") > 0) return PortRef{n->id, "water"};
+  return std::nullopt;
+}
+
 Error unknownNodeType(std::string_view type) {
   std::string known;
   for (const NodeType* t : NodeRegistry::instance().all()) {

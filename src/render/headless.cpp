@@ -18,6 +18,7 @@ RenderResult renderOffscreen(const Context& ctx, const Heightmap& map, const Ren
   RenderResult result;
   TerrainRenderer renderer(ctx);
   renderer.setSeaLevel(request.seaLevelMetres);
+  renderer.setWaterLevels(request.water);
   MeshOptions mesh = request.mesh;
   if (mesh.mode == MeshOptions::Mode::Adaptive && mesh.maxErrorMetres <= 0.0f) {
     const float aspect = float(request.width) / float(std::max(request.height, 1u));

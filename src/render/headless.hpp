@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +28,7 @@ struct RenderRequest {
   float maxErrorPixels = kDefaultMaxErrorPixels;
   int frames = 1;  // draws the frame this many times and reports the fastest (timing runs)
   std::optional<double> seaLevelMetres;  // the terrain's sea (TerrainSettings), drawn as water
+  std::shared_ptr<const Heightmap> water;  // lakes and rivers (Document::waterSource()'s port), or null
 };
 
 struct RenderResult {

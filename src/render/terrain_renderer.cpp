@@ -320,7 +320,8 @@ void TerrainRenderer::fillGradients(const Heightmap& map, std::uint16_t* out, st
 }
 
 void TerrainRenderer::recordTextureCopies(VkCommandBuffer cmd, int w, int h) {
-  // staging_: the gradient mip chain from offset 0 (fillGradients' layout), then the heights.
+  // staging_: the gradient mip chain from offset 0 (fillGradients' layout), then the heights (with the water
+  // levels interleaved when the texture is RG32F: rows are tightly packed in the image's format).
   const std::uint32_t levels = gradients_.mipLevels();
   std::vector<VkBufferImageCopy> regions;
   VkDeviceSize offset = 0;
@@ -425,9 +426,13 @@ TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData mesh, 
   TerrainUploadStats s;
   ctx_.waitIdle();
   const bool sizeChanged = map.width() != mapWidth_ || map.height() != mapHeight_;
-  if (sizeChanged || !heights_) {
-    heights_ = GpuImage(ctx_, std::uint32_t(map.width()), std::uint32_t(map.height()), VK_FORMAT_R32_SFLOAT,
+  const Heightmap* water =
+      water_ && water_->width() == map.width() && water_->height() == map.height() ? water_.get() : nullptr;
+  if (sizeChanged || !heights_ || (water != nullptr) != heightsHaveWater_) {
+    heights_ = GpuImage(ctx_, std::uint32_t(map.width()), std::uint32_t(map.height()),
+                        water ? VK_FORMAT_R32G32_SFLOAT : VK_FORMAT_R32_SFLOAT,
                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+    heightsHaveWater_ = water != nullptr;
     gradients_ = GpuImage(ctx_, std::uint32_t(map.width()), std::uint32_t(map.height()), VK_FORMAT_R16G16_SFLOAT,
                           VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, mipCount(map.width(), map.height()));
   }
@@ -442,7 +447,8 @@ TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData mesh, 
   fitPoints_ = d.fitPoints;
 
   const bool sameTopology = !sizeChanged && mesh.vertices == mesh_.vertices && mesh.indices == mesh_.indices;
-  const VkDeviceSize texBytes = textureBytes(map.width(), map.height()) + map.sampleCount() * sizeof(float);
+  const VkDeviceSize texBytes =
+      textureBytes(map.width(), map.height()) + map.sampleCount() * sizeof(float) * (water ? 2 : 1);
   const VkDeviceSize vBytes = sameTopology ? 0 : mesh.vertices.size() * sizeof(std::uint16_t);
   const VkDeviceSize iBytes = sameTopology ? 0 : mesh.indices.size() * sizeof(std::uint32_t);
   const VkDeviceSize vOffset = (texBytes + 15) & ~VkDeviceSize(15);
@@ -455,7 +461,17 @@ TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData mesh, 
     std::memcpy(base, prepared->gradients.data(), gradBytes);
   else
     fillGradients(map, reinterpret_cast<std::uint16_t*>(base), gradLevel_, gradNext_);
-  std::memcpy(base + gradBytes, map.data().data(), map.sampleCount() * sizeof(float));
+  if (water) {  // interleaved (height, water level)
+    float* dst = reinterpret_cast<float*>(base + gradBytes);
+    const float* h = map.data().data();
+    const float* wl = water->data().data();
+    for (std::size_t i = 0; i < map.sampleCount(); ++i) {
+      dst[2 * i] = h[i];
+      dst[2 * i + 1] = wl[i];
+    }
+  } else {
+    std::memcpy(base + gradBytes, map.data().data(), map.sampleCount() * sizeof(float));
+  }
   ctx_.submitAndWait([&](VkCommandBuffer cmd) {
     recordTextureCopies(cmd, map.width(), map.height());
     if (!sameTopology) uploadMesh(cmd, mesh, vOffset);

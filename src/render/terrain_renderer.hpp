@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -81,6 +82,11 @@ class TerrainRenderer {
   // The terrain's sea (TerrainSettings::seaLevelMetres; nullopt: none), drawn as water where it is above
   // the surface. Takes effect with the next record().
   void setSeaLevel(std::optional<double> metres) { seaLevelMetres_ = metres; }
+  // Lakes and rivers: a water-surface map (normalised heights, 0 where dry; Document::waterSource()) of the
+  // same size as the next setTerrain()'s heightmap, drawn as water where above the surface; null: none. Taken
+  // with the next setTerrain() (a map of another size is ignored). The heights texture then holds it as a
+  // second channel (RG32F instead of R32F).
+  void setWaterLevels(std::shared_ptr<const Heightmap> water) { water_ = std::move(water); }
 
   bool hasTerrain() const { return triangleCount() > 0; }
   std::size_t triangleCount() const { return mesh_.triangleCount(); }
@@ -103,6 +109,8 @@ class TerrainRenderer {
 
  private:
   std::optional<double> seaLevelMetres_;
+  std::shared_ptr<const Heightmap> water_;
+  bool heightsHaveWater_ = false;  // heights_ is RG32F (height, water level)
   struct Pipelines {
     UniqueRenderPass compatPass;
     UniquePipeline solid;

@@ -282,7 +282,7 @@ class EditorSession {
     if (!model_.update() || !model_.terrain().shown || model_.terrain().serial == uploadedSerial_) return;
     const auto t0 = Clock::now();
     const bool preview = model_.terrain().quality == EvalQuality::Preview;
-    vp_.setTerrain(model_.terrain().shown, preview, model_.view().exaggeration);
+    vp_.setTerrain(model_.terrain().shown, model_.terrain().water, preview, model_.view().exaggeration);
     uploadedSerial_ = model_.terrain().serial;
     shownSerial_ = model_.terrain().serial;
     shownVersion_ = vp_.terrainVersion();
@@ -410,6 +410,7 @@ class EditorSession {
     rr.height = std::uint32_t(req_.shotHeight);
     rr.view = model_.view();
     rr.seaLevelMetres = shownSea();
+    rr.water = model_.terrain().water;
     const render::RenderResult res = render::renderOffscreen(ctx_, *model_.terrain().shown, rr);
     const std::string path = req_.screenshotPath.empty() ? defaultScreenshotPath(model_) : req_.screenshotPath;
     if (auto st = io::writeRgbaPng(path, int(res.image.width), int(res.image.height), res.image.rgba); !st)

@@ -237,8 +237,13 @@ bool EditorModel::update() {
       terrain_.revision = out->revision;
       terrain_.quality = out->quality;
       terrain_.heightmap = std::move(r.heightmap);
-      terrain_.shownOutput = out->outputs.empty() ? PortRef{} : out->outputs.front();
-      terrain_.shown = r.outputs.empty() ? terrain_.heightmap : r.outputs.front();
+      const auto layout = requestLayout_.find(out->ticket);
+      const bool hasShown = layout != requestLayout_.end() && layout->second.first;
+      const bool hasWater = layout != requestLayout_.end() && layout->second.second;
+      requestLayout_.erase(requestLayout_.begin(), requestLayout_.upper_bound(out->ticket));
+      terrain_.shownOutput = hasShown ? out->outputs.front() : PortRef{};
+      terrain_.shown = hasShown ? r.outputs.front() : terrain_.heightmap;
+      terrain_.water = hasWater ? r.outputs.back() : nullptr;
       if (!terrain_.shownOutput.port.empty()) terrain_.shown = maskRelief(*terrain_.shown);
       terrain_.stats = r.stats;
       terrain_.timings = std::move(r.timings);
@@ -270,7 +275,10 @@ bool EditorModel::update() {
     snapshot.baseDir = baseDir;  // image paths resolve against the project's folder, as in `orogen generate`
     std::vector<PortRef> outputs;
     if (!shownOutput_.empty()) outputs.push_back(shownOutput_);
-    scheduler_.submit(std::move(snapshot), rev, quality, lastEdit_, std::move(outputs));
+    const std::optional<PortRef> water = shownOutput_.empty() ? snapshot.waterSource() : std::nullopt;
+    if (water) outputs.push_back(*water);
+    const std::uint64_t ticket = scheduler_.submit(std::move(snapshot), rev, quality, lastEdit_, std::move(outputs));
+    requestLayout_[ticket] = {!shownOutput_.empty(), water.has_value()};
     submittedRevision_ = rev;
     submittedQuality_ = quality;
     submittedBaseDir_ = baseDir;

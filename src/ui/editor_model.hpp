@@ -15,6 +15,7 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -56,6 +57,9 @@ struct TerrainResult {
   // (a 0..1 port as a low relief, kShownMaskRelief).
   std::shared_ptr<const Heightmap> shown;
   PortRef shownOutput;  // empty: the final terrain
+  // The lakes' and rivers' water surface (Document::waterSource(), normalised, 0 where dry) while the final
+  // terrain is shown; null otherwise.
+  std::shared_ptr<const Heightmap> water;
   HeightStats stats;
   std::vector<NodeTiming> timings;
   double evalMilliseconds = 0.0;
@@ -209,6 +213,8 @@ class EditorModel {
   EvalQuality submittedQuality_ = EvalQuality::Full;
   PortRef shownOutput_;
   PortRef submittedOutput_;
+  // Per submitted ticket: whether its outputs hold the shown port (first) and the water surface (last).
+  std::map<std::uint64_t, std::pair<bool, bool>> requestLayout_;
   bool cancelled_ = false;
   EvalClock::time_point lastEdit_ = EvalClock::now();
   TerrainResult terrain_;

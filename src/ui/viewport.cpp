@@ -25,7 +25,13 @@ Viewport3D::~Viewport3D() {
 }
 
 void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, bool preview, float exaggeration) {
+  setTerrain(map, nullptr, preview, exaggeration);
+}
+
+void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, const std::shared_ptr<const Heightmap>& water,
+                            bool preview, float exaggeration) {
   if (!map) return;
+  fine_.setWaterLevels(water);  // taken by the fine renderer's next upload, which is of this map
   // Quick picture: a coarse grid over a small copy (the upload of a 257² map is cheap).
   constexpr int kQuickSide = 257;
   const Heightmap* quick = map.get();
@@ -36,6 +42,9 @@ void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, bool pr
                            std::max(2, int(std::lround((map->height() - 1) * s)) + 1));
     quick = &small;
   }
+  coarse_.setWaterLevels(water && (water->width() != quick->width() || water->height() != quick->height())
+                             ? std::make_shared<const Heightmap>(water->resampled(quick->width(), quick->height()))
+                             : water);
   render::MeshOptions coarse;
   coarse.mode = render::MeshOptions::Mode::Grid;
   coarse.gridResolution = std::min(kCoarseGrid, quick->width());

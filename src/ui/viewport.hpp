@@ -47,6 +47,9 @@ class Viewport3D {
   // New terrain. Preview maps go to the coarse renderer only; full ones also start a fine mesh build.
   // Waits for the GPU (the coarse renderer's resources are replaced).
   void setTerrain(const std::shared_ptr<const Heightmap>& map, bool preview, float exaggeration);
+  // The same with the lakes' and rivers' water surface (TerrainResult::water; null: none).
+  void setTerrain(const std::shared_ptr<const Heightmap>& map, const std::shared_ptr<const Heightmap>& water,
+                  bool preview, float exaggeration);
   bool hasTerrain() const { return coarse_.hasTerrain(); }
   // The document's sea (nullopt: none); drawn from the next frame on.
   void setSeaLevel(std::optional<double> metres) {

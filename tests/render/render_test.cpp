@@ -66,6 +66,28 @@ TEST(Render, SeaOverAFlatFloorIsTheTwinsWaterColour) {
   EXPECT_LE(maxDiff(pixel(dry, 80, 45), toBytes(lit)), 1);
 }
 
+// A lake: the water-level map (RG32F heights texture) 10 m above the same floor in the middle, dry (0) at the
+// edges: the centre is the twin's water colour, a dry corner the floor's, and no sea is needed.
+TEST(Render, LakeWaterLevelsAreDrawnAsWater) {
+  Heightmap map(65, 65, WorldExtent{1000.0, 500.0}, 0.5f);
+  auto water = std::make_shared<Heightmap>(65, 65, WorldExtent{1000.0, 500.0}, 0.0f);
+  for (int y = 8; y < 57; ++y)
+    for (int x = 8; x < 57; ++x) water->at(x, y) = 0.52f;  // 260 m: 10 m over the floor
+  ViewSettings view = topDownView(250.0f);
+  view.sunElevationDegrees = 30.0f;
+  RenderRequest r = request(view);
+  r.water = water;
+  const Image img = renderOffscreen(context(), map, r).image;
+  maybeSave(img, "lake");
+  const Rgb lit = shadeSample(view, 0.5f, Normal{0.0f, 1.0f, 0.0f});
+  const auto want = toBytes(shadeWater(view, lit, 10.0f, std::sin(75.0f * 3.14159265f / 180.0f), 0.0f));
+  EXPECT_LE(maxDiff(pixel(img, 80, 45), want), 2);
+  r.water = nullptr;
+  const Image dry = renderOffscreen(context(), map, r).image;
+  EXPECT_LE(maxDiff(pixel(dry, 80, 45), toBytes(lit)), 1);
+  EXPECT_GT(maxDiff(pixel(img, 80, 45), pixel(dry, 80, 45)), 25);
+}
+
 TEST(Render, SteepRampRendersTheRockColour) {
   // Heights rise 1732 m over 1000 m: a 60 degree slope, steeper than the rock threshold.
   Heightmap map(65, 65, WorldExtent{1000.0, 1732.05});
