@@ -9,6 +9,7 @@
 #include "../tests/core/terrain_fixtures.hpp"
 #include "core/erosion/flow_routing.hpp"
 #include "core/erosion/stream_power.hpp"
+#include "core/hydrology/fill.hpp"
 #include "stream_power_baseline.hpp"
 
 namespace {
@@ -42,7 +43,7 @@ void BM_StreamPowerBaselineStep(benchmark::State& state) {
   // Start from the filled surface (the baseline resolves no pits).
   Heightmap filled = init;
   RowRunner rows(1);
-  (void)erosion::fillDepressions(filled, true, rows);
+  (void)hydrology::fillDepressions(filled, true, rows);
   for (std::size_t i = 0; i < init.sampleCount(); ++i) b.elevation[i] = double(filled.data()[i]) * init.extent().maxHeightMetres;
   for (int k = 0; k < 3; ++k) b.step(p.timeStepYears);
   for (auto _ : state) b.step(p.timeStepYears);

@@ -29,6 +29,10 @@ set(GEN_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/generate_checks.sh ${O} ${GEN_OUT} ${
 orogen_cli_test(generate_set_by_id 0 "^ok$" -- ${GEN_CHECKS} set_by_id)
 orogen_cli_test(generate_set_by_name 0 "^ok$" -- ${GEN_CHECKS} set_by_name)
 orogen_cli_test(generate_every_format 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_formats.sh ${O} ${GEN_OUT})
+orogen_cli_test(generate_hydrology_ports 0 "^\\{\"width\":129,\"height\":129," --lines 1
+                -- ${O} generate ${GEN_DATA}/hydrology_small.xml --stats -o ${GEN_OUT}/hydrology.png
+                --export fill:lakes=${GEN_OUT}/lakes.png --export flow:wetness=${GEN_OUT}/wetness.png
+                --export rivers:rivers=${GEN_OUT}/rivers.png --export rivers:water=${GEN_OUT}/water.exr)
 orogen_cli_test(generate_engine_size_warning 0 "^warning: 1000 is not an Unreal landscape size \\(nearest: 505 or 1009\\)"
                 -- ${O} generate --preset fbm --size 1000 --save-project ${GEN_OUT}/w.xml)
 orogen_cli_test(generate_engine_preset_size 0 "^ok$" -- ${GEN_CHECKS} engine_preset_size)

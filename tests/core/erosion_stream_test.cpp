@@ -8,6 +8,7 @@
 
 #include "core/erosion/flow_routing.hpp"
 #include "core/erosion/stream_power.hpp"
+#include "core/hydrology/fill.hpp"
 #include "terrain_fixtures.hpp"
 #include "toolbox_test_util.hpp"
 
@@ -151,9 +152,32 @@ TEST(FlowRouting, PitInABowlDrainsToTheEdge) {
   EXPECT_GT(cells[std::size_t(i)], std::uint32_t(n * n / 2)) << "the whole bowl drains out through one pass";
 }
 
-// The double-precision path (the stream-power solver's) picks receivers with Highway; the float path runs the
-// scalar rule. On the same values, with ties (heights rounded to whole metres), flats, NaN cells and a width
-// that leaves a scalar tail, every SIMD target must give the scalar graph.
+// The steepest-descent rule, scalar: the reference for the vectorised receivers.
+std::vector<std::int32_t> scalarReceivers(const Heightmap& m) {
+  const int w = m.width(), h = m.height();
+  std::vector<std::int32_t> r(m.sampleCount());
+  const int dx[8] = {0, 0, -1, 1, -1, 1, -1, 1}, dy[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::int32_t i = y * w + x;
+      r[std::size_t(i)] = i;
+      if (x == 0 || y == 0 || x == w - 1 || y == h - 1) continue;
+      double best = 0.0;
+      for (int k = 0; k < 8; ++k) {
+        const double drop = double(m.at(x, y)) - double(m.at(x + dx[k], y + dy[k]));
+        const double s = k < 4 ? drop : drop * 0.70710678118654752440;
+        if (s > best) {
+          best = s;
+          r[std::size_t(i)] = (y + dy[k]) * w + x + dx[k];
+        }
+      }
+    }
+  return r;
+}
+
+// Both paths (double precision, the stream-power solver's, and float, the hydrology nodes') pick receivers with
+// Highway. On the same values, with ties (heights rounded to whole metres), flats, NaN cells and a width that
+// leaves a scalar tail, every SIMD target must give the scalar rule's receivers, and both the same graph.
 TEST(FlowRouting, VectorisedReceiversMatchTheScalarRuleOnEveryTarget) {
   const Heightmap noise = fixtures::noiseTerrain(67, 3);
   Heightmap m(67, 41, noise.extent());
@@ -164,16 +188,23 @@ TEST(FlowRouting, VectorisedReceiversMatchTheScalarRuleOnEveryTarget) {
   m.at(12, 9) = std::numeric_limits<float>::quiet_NaN();
   m.at(50, 30) = std::numeric_limits<float>::quiet_NaN();
   std::vector<double> d(m.data().begin(), m.data().end());
+  const std::vector<std::int32_t> reference = scalarReceivers(m);
   RowRunner rows(2);
-  FlowGraph scalar;
-  ASSERT_TRUE(routeFlow(m, scalar, rows));
-  ASSERT_GT(scalar.pitsResolved, 0);
+  FlowGraph first;
+  ASSERT_TRUE(routeFlow(m, first, rows));
+  ASSERT_GT(first.pitsResolved, 0);
   const auto targets = toolbox_test::forEachSimdTarget([&](const std::string& target) {
-    FlowGraph g;
-    ASSERT_TRUE(routeFlow(std::span<const double>(d), 67, 41, g, rows));
-    EXPECT_EQ(g.receiver, scalar.receiver) << target;
-    EXPECT_EQ(g.stack, scalar.stack) << target;
-    EXPECT_EQ(g.pitsResolved, scalar.pitsResolved) << target;
+    FlowGraph gf, gd, sinksF, sinksD;
+    ASSERT_TRUE(routeFlow(m, sinksF, rows, {false, true}));
+    ASSERT_TRUE(routeFlow(std::span<const double>(d), 67, 41, sinksD, rows, {false, true}));
+    EXPECT_TRUE(std::equal(reference.begin(), reference.end(), sinksF.receiver.begin())) << "float, " << target;
+    EXPECT_TRUE(std::equal(reference.begin(), reference.end(), sinksD.receiver.begin())) << "double, " << target;
+    ASSERT_TRUE(routeFlow(m, gf, rows));
+    ASSERT_TRUE(routeFlow(std::span<const double>(d), 67, 41, gd, rows));
+    EXPECT_EQ(gd.receiver, gf.receiver) << target;
+    EXPECT_EQ(gd.stack, gf.stack) << target;
+    EXPECT_EQ(gf.receiver, first.receiver) << target;
+    EXPECT_EQ(gd.pitsResolved, gf.pitsResolved) << target;
   });
   EXPECT_FALSE(targets.empty());
 }
@@ -183,7 +214,7 @@ TEST(FlowRouting, FillLeavesNoPitsAndThreadsAgree) {
   EXPECT_GT(countPits(m), 0u);
   RowRunner rows(1);
   Heightmap filled = m;
-  ASSERT_TRUE(fillDepressions(filled, true, rows));
+  ASSERT_TRUE(hydrology::fillDepressions(filled, true, rows));
   EXPECT_EQ(countPits(filled), 0u);
   for (std::size_t i = 0; i < m.sampleCount(); ++i) ASSERT_GE(filled.data()[i], m.data()[i]);
   FlowGraph g1, g8;

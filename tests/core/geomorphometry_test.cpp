@@ -6,6 +6,7 @@
 #include "core/analysis/geomorphometry.hpp"
 #include "core/erosion/flow_routing.hpp"
 #include "core/erosion/stream_power.hpp"
+#include "core/hydrology/fill.hpp"
 #include "terrain_fixtures.hpp"
 
 namespace orogen::analysis {
@@ -48,7 +49,7 @@ TEST(Geomorphometry, PitFractionOfNoiseIsPositiveAndOfAFilledMapZero) {
   EXPECT_GT(raw.pitFraction, 0.0);
   EXPECT_GT(raw.pits, 0u);
   RowRunner rows(1);
-  ASSERT_TRUE(erosion::fillDepressions(m, true, rows));
+  ASSERT_TRUE(hydrology::fillDepressions(m, true, rows));
   const TerrainReport filled = analyze(m);
   EXPECT_EQ(filled.pits, 0u);
   EXPECT_EQ(filled.pitFraction, 0.0);

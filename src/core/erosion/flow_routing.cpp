@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
+#include <mutex>
 #include <numeric>
-#include <queue>
 #include <tuple>
 #include <type_traits>
 
@@ -20,12 +21,11 @@ constexpr int kChunks = 64;  // fixed: the stack layout must not depend on the t
 constexpr int kDx[8] = {0, 0, -1, 1, -1, 1, -1, 1};
 constexpr int kDy[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
 
-// Also counts, per row, the interior cells left without a lower neighbour (pits and flats).
+// Steepest descent by receiversRow (Highway, the same rule for float and double grids). Also counts, per row,
+// the interior cells left without a lower neighbour (pits and flats).
 template <class T>
 void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, std::vector<std::int32_t>& rowPits, RowRunner& rows) {
   rowPits.assign(std::size_t(hh), 0);
-  std::int32_t off[8];
-  for (int k = 0; k < 8; ++k) off[k] = kDy[k] * w + kDx[k];
   rows.forRows(hh, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const std::int32_t rowBase = std::int32_t(y) * w;
@@ -35,74 +35,20 @@ void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, std::vector<
       }
       rcv[rowBase] = rowBase;
       rcv[rowBase + w - 1] = rowBase + w - 1;
-      if constexpr (std::is_same_v<T, double>) {
-        rowPits[std::size_t(y)] = receiversRow(h, w, y, rcv);
-        continue;
-      }
-      std::int32_t pits = 0;
-      for (int x = 1; x < w - 1; ++x) {
-        const std::int32_t i = rowBase + x;
-        const double hi = double(h[i]);
-        double best = 0.0;
-        std::int32_t r = i;
-        // Branch-free argmax (noise makes the branches unpredictable); strict > keeps the first of equals.
-        for (int k = 0; k < 8; ++k) {
-          const double drop = hi - double(h[i + off[k]]);
-          const double s = k < 4 ? drop : drop * kInvSqrt2;
-          const bool better = s > best;
-          best = better ? s : best;
-          r = better ? i + off[k] : r;
-        }
-        rcv[i] = r;
-        pits += r == i ? 1 : 0;
-      }
-      rowPits[std::size_t(y)] = pits;
+      rowPits[std::size_t(y)] = receiversRow(h, w, y, rcv);
     }
   });
 }
 
-// Depth-first from `root`, appending every cell of its tree to `out` (receivers before donors). Only the
-// root may be an edge cell: edge cells are outlets, never donors, so every other cell has 8 neighbours.
-inline void appendTree(std::int32_t root, int w, int hh, const std::int32_t* rcv, std::vector<std::int32_t>& out,
-                       std::vector<std::int32_t>& todo) {
-  out.push_back(root);
-  todo.clear();
-  const int rx = root % w, ry = root / w;
-  if (rx > 0 && ry > 0 && rx < w - 1 && ry < hh - 1) {
-    todo.push_back(root);
-  } else {
-    for (int k = 0; k < 8; ++k) {
-      const int nx = rx + kDx[k], ny = ry + kDy[k];
-      if (nx <= 0 || ny <= 0 || nx >= w - 1 || ny >= hh - 1) continue;
-      const std::int32_t n = ny * w + nx;
-      if (rcv[n] == root) {
-        out.push_back(n);
-        todo.push_back(n);
-      }
-    }
-  }
-  const std::int32_t off[8] = {-w, w, -1, 1, -w - 1, -w + 1, w - 1, w + 1};
-  while (!todo.empty()) {
-    const std::int32_t c = todo.back();
-    todo.pop_back();
-    for (int k = 0; k < 8; ++k) {
-      const std::int32_t n = c + off[k];
-      if (rcv[n] == c && n != c) {
-        out.push_back(n);
-        todo.push_back(n);
-      }
-    }
-  }
-}
-
-// As appendTree, reading donors from a bit mask per cell (bit k: neighbour k drains here). Also appends, for
+// Depth-first from `root`, appending every cell of its tree to `out` (receivers before donors), reading donors
+// from a bit mask per cell (bit k: neighbour k drains here). Also appends, for
 // every cell, the position of its receiver in `out` (the root's own position for the root).
-inline void appendTreeMasked(std::int32_t root, int w, const std::uint8_t* donors, std::vector<std::int32_t>& out,
-                             std::vector<std::int32_t>& outReceiverPos, std::vector<std::int32_t>& todo) {
+inline void appendTreeMasked(std::int32_t root, int w, const std::uint8_t* donors, HugeVector<std::int32_t>& out,
+                             HugeVector<std::int32_t>* outReceiverPos, std::vector<std::int32_t>& todo) {
   const std::int32_t off[8] = {-w, w, -1, 1, -w - 1, -w + 1, w - 1, w + 1};
   todo.clear();
   todo.push_back(std::int32_t(out.size()));
-  outReceiverPos.push_back(std::int32_t(out.size()));
+  if (outReceiverPos) outReceiverPos->push_back(std::int32_t(out.size()));
   out.push_back(root);
   while (!todo.empty()) {  // positions in `out`
     const std::int32_t p = todo.back();
@@ -110,7 +56,7 @@ inline void appendTreeMasked(std::int32_t root, int w, const std::uint8_t* donor
     const std::int32_t c = out[std::size_t(p)];
     for (unsigned m = donors[c]; m != 0; m &= m - 1) {
       todo.push_back(std::int32_t(out.size()));
-      outReceiverPos.push_back(p);
+      if (outReceiverPos) outReceiverPos->push_back(p);
       out.push_back(c + off[__builtin_ctz(m)]);
     }
   }
@@ -154,9 +100,11 @@ void computeDonorMasks(const std::int32_t* rcv, int w, int hh, std::uint8_t* don
 using Link = FlowGraph::PassLink;
 
 // Basin graph + MST + carving (Cordonnier et al. 2019). Changes receivers so every cell reaches an edge.
-template <class T>
+// Pits that touch at equal height (a flat) form one basin, so a plateau or a flat sea costs one basin, not
+// one per cell; its cells are routed by a breadth-first search over the flat (see flow_routing.hpp).
 // Returns the number of pits rerouted, or -1 if cancelled (checked every 1024 pits and between phases,
 // so a cancel is seen within milliseconds even when pit basins cover a 16k map).
+template <class T>
 int resolvePits(const T* h, int w, int hh, const std::vector<std::int32_t>& rowPits, FlowGraph& g, RowRunner& rows) {
   std::int32_t* rcv = g.receiver.data();
   std::vector<std::int32_t> pits;
@@ -166,60 +114,186 @@ int resolvePits(const T* h, int w, int hh, const std::vector<std::int32_t>& rowP
       if (rcv[i] == i) pits.push_back(i);
     }
   if (pits.empty()) return 0;
-  std::vector<std::int32_t>& label = g.scratchLabel;  // all 0 on entry
-  // Cells of each pit basin, basins one after another.
-  // Scratch kept in the graph: repeated calls reuse the memory (no page faults, no regrowth copies).
-  std::vector<std::int32_t>& cells = g.scratchCells;
-  cells.clear();
-  std::vector<std::int32_t> todo, basinStart;
-  basinStart.reserve(pits.size() + 1);
-  for (std::size_t p = 0; p < pits.size(); ++p) {
-    basinStart.push_back(std::int32_t(cells.size()));
-    appendTree(pits[p], w, hh, rcv, cells, todo);
-    if ((p & 1023) == 1023 && rows.cancelled()) return -1;
-  }
-  basinStart.push_back(std::int32_t(cells.size()));
-  for (std::size_t p = 0; p < pits.size(); ++p)
-    for (std::int32_t k = basinStart[p]; k < basinStart[p + 1]; ++k) label[std::size_t(cells[std::size_t(k)])] = std::int32_t(p + 1);
+  HugeVector<std::int32_t>& label = g.scratchLabel;  // all 0 on entry
+  const std::int32_t off[8] = {-w, w, -1, 1, -w - 1, -w + 1, w - 1, w + 1};
 
-  // Candidate passes: every pair of neighbouring cells in different basins, seen from the pit-basin side
-  // (a pair of two pit basins once, from the lower label); per basin only the lowest pass to each
-  // neighbour basin is kept (ties by cell index, the order Kruskal uses), so the sort below stays small.
-  std::vector<Link>& links = g.scratchLinks;
-  links.clear();
-  std::vector<Link> local;
-  const auto byNeighbourThenWeight = [](const Link& p, const Link& q) {
-    return std::tie(p.b, p.weight, p.ca, p.cb) < std::tie(q.b, q.weight, q.ca, q.cb);
+  // Flats: union the pits that touch a pit of the same height (union by the smaller index: deterministic).
+  // Components are numbered by their first pit in row order; compPits lists each one's pits in row order.
+  const std::size_t np = pits.size();
+  std::vector<std::int32_t> up(np);
+  std::iota(up.begin(), up.end(), 0);
+  const auto findPit = [&](std::int32_t v) {
+    while (up[std::size_t(v)] != v) {
+      up[std::size_t(v)] = up[std::size_t(up[std::size_t(v)])];
+      v = up[std::size_t(v)];
+    }
+    return v;
   };
-  for (std::size_t p = 0; p < pits.size(); ++p) {
-    if ((p & 1023) == 1023 && rows.cancelled()) {
-      for (std::int32_t c : cells) label[std::size_t(c)] = 0;
-      return -1;
+  for (std::size_t p = 0; p < np; ++p) label[std::size_t(pits[p])] = std::int32_t(p + 1);
+  for (std::size_t p = 0; p < np; ++p) {
+    const std::int32_t c = pits[p];
+    for (const std::int32_t o : {std::int32_t(1), w - 1, w, w + 1}) {  // E, SW, S, SE: every touching pair once
+      const std::int32_t n = c + o;
+      const std::int32_t ln = label[std::size_t(n)];
+      if (ln == 0 || !(h[n] == h[c])) continue;
+      const std::int32_t a = findPit(std::int32_t(p)), b = findPit(ln - 1);
+      if (a != b) up[std::size_t(std::max(a, b))] = std::min(a, b);
     }
-    local.clear();
-    const std::int32_t lc = std::int32_t(p + 1);
-    for (std::int32_t k = basinStart[p]; k < basinStart[p + 1]; ++k) {
-      const std::int32_t c = cells[std::size_t(k)];
-      for (int j = 0; j < 8; ++j) {
-        const std::int32_t n = c + kDy[j] * w + kDx[j];  // interior cell: all neighbours exist
-        const std::int32_t ln = label[std::size_t(n)];
-        if (ln == lc || (ln != 0 && ln < lc)) continue;
-        local.push_back({std::max(double(h[c]), double(h[n])), lc, ln, c, n});
-      }
-    }
-    std::sort(local.begin(), local.end(), byNeighbourThenWeight);
-    for (std::size_t i = 0; i < local.size(); ++i)
-      if (i == 0 || local[i].b != local[i - 1].b) links.push_back(local[i]);
   }
+  for (std::size_t p = 0; p < np; ++p) label[std::size_t(pits[p])] = 0;
+  std::vector<std::int32_t> compOf(np), compStart;
+  std::int32_t nComp = 0;
+  {
+    std::vector<std::int32_t> idOfRoot(np, -1);
+    for (std::size_t p = 0; p < np; ++p) {
+      const std::int32_t r = findPit(std::int32_t(p));
+      if (idOfRoot[std::size_t(r)] < 0) idOfRoot[std::size_t(r)] = nComp++;
+      compOf[p] = idOfRoot[std::size_t(r)];
+    }
+  }
+  compStart.assign(std::size_t(nComp) + 1, 0);
+  for (std::size_t p = 0; p < np; ++p) ++compStart[std::size_t(compOf[p]) + 1];
+  for (std::int32_t u = 0; u < nComp; ++u) compStart[std::size_t(u) + 1] += compStart[std::size_t(u)];
+  std::vector<std::int32_t> compPits(np);
+  {
+    std::vector<std::int32_t> fill(compStart.begin(), compStart.end() - 1);
+    for (std::size_t p = 0; p < np; ++p) compPits[std::size_t(fill[std::size_t(compOf[p])]++)] = pits[p];
+  }
+  if (rows.cancelled()) return -1;
+
+  // Label every cell of a pit basin with its basin (component + 1): depth first from the pits over the donors,
+  // in parallel over fixed groups of basins (each writes only its own basins' cells).
+  g.scratchDonors.resize(std::size_t(w) * std::size_t(hh));
+  computeDonorMasks(rcv, w, hh, g.scratchDonors.data(), rows);
+  const std::uint8_t* donors = g.scratchDonors.data();
+  const int groups = std::min<int>(nComp, 1024);
+  rows.forRows(groups, [&](int g0, int g1) {
+    std::vector<std::int32_t> todo;
+    for (int gi = g0; gi < g1 && !rows.cancelled(); ++gi) {
+      const auto u0 = std::int32_t(std::int64_t(nComp) * gi / groups);
+      const auto u1 = std::int32_t(std::int64_t(nComp) * (gi + 1) / groups);
+      for (std::int32_t u = u0; u < u1; ++u)
+        for (std::int32_t k = compStart[std::size_t(u)]; k < compStart[std::size_t(u) + 1]; ++k) {
+          todo.assign(1, compPits[std::size_t(k)]);
+          label[std::size_t(todo[0])] = u + 1;
+          while (!todo.empty()) {
+            const std::int32_t c = todo.back();
+            todo.pop_back();
+            for (unsigned m = donors[c]; m != 0; m &= m - 1) {
+              const std::int32_t d = c + off[__builtin_ctz(m)];
+              label[std::size_t(d)] = u + 1;
+              todo.push_back(d);
+            }
+          }
+        }
+    }
+  });
+  const auto clearLabels = [&] {  // serially after a cancel (forRows would then do nothing)
+    const bool all = rows.forRows(hh, [&](int y0, int y1) {
+      std::fill(label.begin() + std::ptrdiff_t(y0) * w, label.begin() + std::ptrdiff_t(y1) * w, 0);
+    });
+    if (!all) std::fill(label.begin(), label.end(), 0);
+  };
   if (rows.cancelled()) {
-    for (std::int32_t c : cells) label[std::size_t(c)] = 0;
+    clearLabels();
     return -1;
   }
-  std::sort(links.begin(), links.end(), [](const Link& p, const Link& q) {
+
+  // Candidate passes: every pair of neighbouring cells in different basins (each pair once), as a link from
+  // the pit-basin side (between two pit basins, from the lower label); per pair of basins only the lowest
+  // pass is kept (ties by cell index, the order Kruskal uses). Gathered in parallel over fixed blocks of
+  // rows, each keeping its lowest pass per pair in a hash table; the per-pair minimum does not depend on
+  // the blocks.
+  std::vector<Link>& links = g.scratchLinks;
+  links.clear();
+  constexpr int kBlockRows = 16;
+  const int blocks = (hh + kBlockRows - 1) / kBlockRows;
+  std::vector<std::vector<Link>> blockLinks(static_cast<std::size_t>(blocks));
+  const auto better = [](const Link& p, const Link& q) {
     return std::tie(p.weight, p.ca, p.cb) < std::tie(q.weight, q.ca, q.cb);
+  };
+  rows.forRows(blocks, [&](int b0, int b1) {
+    std::vector<std::uint64_t> keys;  // open addressing; 0 = empty (a >= 1)
+    std::vector<std::int32_t> slotOf;
+    for (int bi = b0; bi < b1 && !rows.cancelled(); ++bi) {
+      std::vector<Link>& out = blockLinks[std::size_t(bi)];
+      keys.assign(256, 0);
+      slotOf.assign(256, -1);
+      std::size_t mask = 255;
+      std::uint64_t lastKey = 0;  // boundaries run along rows: most passes belong to the pair just seen
+      std::int32_t lastSlot = -1;
+      const auto add = [&](const Link& l) {
+        const std::uint64_t key = std::uint64_t(std::uint32_t(l.a)) << 32 | std::uint32_t(l.b);
+        if (key == lastKey) {
+          Link& cur = out[std::size_t(lastSlot)];
+          if (better(l, cur)) cur = l;
+          return;
+        }
+        lastKey = key;
+        std::size_t s = std::size_t((key * 0x9E3779B97F4A7C15ull) >> 32) & mask;
+        while (keys[s] != 0 && keys[s] != key) s = (s + 1) & mask;
+        if (keys[s] == key) {
+          lastSlot = slotOf[s];
+          Link& cur = out[std::size_t(lastSlot)];
+          if (better(l, cur)) cur = l;
+          return;
+        }
+        keys[s] = key;
+        lastSlot = slotOf[s] = std::int32_t(out.size());
+        out.push_back(l);
+        if (out.size() * 2 > keys.size()) {  // grow: rehash the block's links
+          keys.assign(keys.size() * 2, 0);
+          slotOf.assign(keys.size(), -1);
+          mask = keys.size() - 1;
+          for (std::size_t j = 0; j < out.size(); ++j) {
+            const std::uint64_t k2 = std::uint64_t(std::uint32_t(out[j].a)) << 32 | std::uint32_t(out[j].b);
+            std::size_t t = std::size_t((k2 * 0x9E3779B97F4A7C15ull) >> 32) & mask;
+            while (keys[t] != 0) t = (t + 1) & mask;
+            keys[t] = k2;
+            slotOf[t] = std::int32_t(j);
+          }
+        }
+      };
+      const int y0 = bi * kBlockRows, y1 = std::min(hh, y0 + kBlockRows);
+      for (int y = y0; y < y1; ++y)
+        for (int x = 0; x < w; ++x) {
+          const std::int32_t c = y * w + x;
+          const std::int32_t lc = label[std::size_t(c)];
+          // E, SW, S, SE: every neighbouring pair once.
+          for (int j : {3, 6, 1, 7}) {
+            const int nx = x + kDx[j], ny = y + kDy[j];
+            if (nx < 0 || nx >= w || ny >= hh) continue;
+            const std::int32_t n = c + off[j];
+            const std::int32_t ln = label[std::size_t(n)];
+            if (ln == lc) continue;
+            const double weight = std::max(double(h[c]), double(h[n]));
+            const bool fromC = ln == 0 || (lc != 0 && lc < ln);
+            add(fromC ? Link{weight, lc, ln, c, n} : Link{weight, ln, lc, n, c});
+          }
+        }
+    }
   });
+  if (rows.cancelled()) {
+    clearLabels();
+    return -1;
+  }
+  {
+    std::size_t total = 0;
+    for (const auto& b : blockLinks) total += b.size();
+    links.reserve(total);
+    for (auto& b : blockLinks) {
+      links.insert(links.end(), b.begin(), b.end());
+      std::vector<Link>().swap(b);
+    }
+  }
+  std::sort(links.begin(), links.end(), [](const Link& p, const Link& q) {
+    return std::tie(p.a, p.b, p.weight, p.ca, p.cb) < std::tie(q.a, q.b, q.weight, q.ca, q.cb);
+  });
+  const auto samePair = [](const Link& p, const Link& q) { return p.a == q.a && p.b == q.b; };
+  links.erase(std::unique(links.begin(), links.end(), samePair), links.end());
+  std::sort(links.begin(), links.end(), better);
   // Kruskal.
-  const std::size_t nb = pits.size() + 1;
+  const std::size_t nb = std::size_t(nComp) + 1;
   std::vector<std::int32_t> parent(nb);
   std::iota(parent.begin(), parent.end(), 0);
   const auto find = [&](std::int32_t v) {
@@ -239,7 +313,8 @@ int resolvePits(const T* h, int w, int hh, const std::vector<std::int32_t>& rowP
     tree.push_back(l);
     if (tree.size() + 1 == nb) break;
   }
-  // Orient from basin 0 (breadth first) and carve each pit basin towards its parent.
+  // Orient from basin 0 (breadth first) and carve each pit basin towards its parent. level[u]: the spill
+  // level of basin u (the highest pass on its way out: max of its pass and its parent's level).
   for (const Link& l : tree) {
     ++adjStart[std::size_t(l.a) + 1];
     ++adjStart[std::size_t(l.b) + 1];
@@ -254,8 +329,30 @@ int resolvePits(const T* h, int w, int hh, const std::vector<std::int32_t>& rowP
     }
   }
   std::vector<char> seen(nb, 0);
+  std::vector<std::int32_t> todo;
+  std::vector<double> level(nb, -std::numeric_limits<double>::infinity());
   std::vector<std::int32_t> queue{0};
   seen[0] = 1;
+  // Breadth first over a flat's pits from the cells already routed (todo), layer by layer, each pit taking
+  // the cell that reached it: first across the layer's straight (N, S, W, E) steps, then its diagonal ones, so
+  // a flat drains straight towards its outlets where it can.
+  const auto routeFlat = [&](std::int32_t lc) {
+    for (std::size_t begin = 0; begin < todo.size();) {
+      const std::size_t end = todo.size();
+      for (const int j0 : {0, 4})
+        for (std::size_t qi = begin; qi < end; ++qi) {
+          const std::int32_t c = todo[qi];
+          for (int j = j0; j < j0 + 4; ++j) {
+            const std::int32_t m = c + off[j];
+            // An unrouted pit of the flat?
+            if (label[std::size_t(m)] != lc || rcv[m] != m || !(h[m] == h[c])) continue;
+            rcv[m] = c;
+            todo.push_back(m);
+          }
+        }
+      begin = end;
+    }
+  };
   for (std::size_t qi = 0; qi < queue.size(); ++qi) {
     const std::int32_t v = queue[qi];
     for (std::int32_t e = adjStart[std::size_t(v)]; e < adjStart[std::size_t(v) + 1]; ++e) {
@@ -263,26 +360,53 @@ int resolvePits(const T* h, int w, int hh, const std::vector<std::int32_t>& rowP
       const std::int32_t u = l.a == v ? l.b : l.a;
       if (seen[std::size_t(u)]) continue;
       seen[std::size_t(u)] = 1;
+      level[std::size_t(u)] = std::max(l.weight, level[std::size_t(v)]);
       queue.push_back(u);
-      // Pass cell inside basin u, its neighbour in the parent basin v.
-      std::int32_t cur = l.a == u ? l.ca : l.cb;
-      std::int32_t prev = l.a == u ? l.cb : l.ca;
-      const std::int32_t pit = pits[std::size_t(u) - 1];
-      while (cur != pit) {
-        const std::int32_t next = rcv[cur];
-        rcv[cur] = prev;
-        prev = cur;
-        cur = next;
+      todo.clear();
+      const std::int32_t p0 = compStart[std::size_t(u) - 1], p1 = compStart[std::size_t(u)];
+      if (p1 - p0 > 1) {
+        // A flat of several pits drains, where it can, over every edge it shares at its own height with
+        // ground that is already routed out no higher (a basin oriented before this one, or one draining
+        // straight to the edge): each pit of the flat then drains to the nearest such edge, not all of them
+        // through one pass. (Its level is then its own height, and its MST pass is one of these edges.)
+        for (std::int32_t k = p0; k < p1; ++k) {
+          const std::int32_t c = compPits[std::size_t(k)];
+          if (rcv[c] != c) continue;
+          for (int j = 0; j < 8; ++j) {
+            const std::int32_t n = c + off[j];
+            const std::int32_t ln = label[std::size_t(n)];
+            if (ln == std::int32_t(u) || !(h[n] == h[c])) continue;
+            if (ln != 0 && !(seen[std::size_t(ln)] && level[std::size_t(ln)] <= double(h[c]))) continue;
+            rcv[c] = n;
+            todo.push_back(c);
+            break;
+          }
+        }
       }
-      rcv[pit] = prev;
+      if (todo.empty()) {
+        // Pass cell inside basin u, its neighbour in the parent basin v: reverse the receivers from the pass
+        // down to the pit it drained to.
+        std::int32_t cur = l.a == u ? l.ca : l.cb;
+        std::int32_t prev = l.a == u ? l.cb : l.ca;
+        while (rcv[cur] != cur) {
+          const std::int32_t next = rcv[cur];
+          rcv[cur] = prev;
+          prev = cur;
+          cur = next;
+        }
+        rcv[cur] = prev;
+        todo.push_back(cur);
+      }
+      routeFlat(std::int32_t(u));
     }
   }
-  for (std::int32_t c : cells) label[std::size_t(c)] = 0;
-  return int(pits.size());
+  clearLabels();
+  return int(np);
 }
 
 template <class T>
-Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
+Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows, RouteOptions options) {
+  const bool resolveDepressions = options.resolveDepressions;
   const std::size_t n = std::size_t(w) * std::size_t(hh);
   g.width = w;
   g.height = hh;
@@ -292,10 +416,14 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
   std::vector<std::int32_t> rowPits;
   computeReceivers(h, w, hh, g.receiver.data(), rowPits, rows);
   if (rows.cancelled()) return Error::cancelled();
-  g.pitsResolved = resolvePits(h, w, hh, rowPits, g, rows);
-  if (g.pitsResolved < 0 || rows.cancelled()) {
-    g.pitsResolved = 0;
-    return Error::cancelled();
+  g.pitsResolved = 0;
+  g.sinks = 0;
+  if (resolveDepressions) {
+    g.pitsResolved = resolvePits(h, w, hh, rowPits, g, rows);
+    if (g.pitsResolved < 0 || rows.cancelled()) {
+      g.pitsResolved = 0;
+      return Error::cancelled();
+    }
   }
 
   // Outlets in a fixed order: row 0, last row, then the west and east columns of the rows between.
@@ -306,6 +434,13 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
   for (int y = 1; y < hh - 1; ++y) {
     roots.push_back(y * w);
     roots.push_back(y * w + w - 1);
+  }
+  if (!resolveDepressions) {  // the pits stay: each is the root of its own tree, after the edges (row order)
+    const std::size_t edgeRoots = roots.size();
+    for (int y = 1; y < hh - 1; ++y)
+      for (int x = 1; x < w - 1 && rowPits[std::size_t(y)] > 0; ++x)
+        if (g.receiver[std::size_t(y * w + x)] == y * w + x) roots.push_back(y * w + x);
+    g.sinks = int(roots.size() - edgeRoots);
   }
   const int chunks = std::min<int>(kChunks, int(roots.size()));
   // Build the largest chunks of the last call first (trees change little from one solver step to the next).
@@ -319,13 +454,13 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
   computeDonorMasks(rcv, w, hh, g.scratchDonors.data(), rows);
   if (rows.cancelled()) return Error::cancelled();
   const std::uint8_t* donors = g.scratchDonors.data();
-  g.scratchChunkReceiverPos.resize(std::size_t(chunks));
+  if (options.receiverPositions) g.scratchChunkReceiverPos.resize(std::size_t(chunks));
   forEachChunk(g.chunkOrder, rows, [&](int c) {
     thread_local std::vector<std::int32_t> todo;
-    std::vector<std::int32_t>& out = g.scratchChunks[std::size_t(c)];
-    std::vector<std::int32_t>& outRp = g.scratchChunkReceiverPos[std::size_t(c)];
+    HugeVector<std::int32_t>& out = g.scratchChunks[std::size_t(c)];
+    HugeVector<std::int32_t>* outRp = options.receiverPositions ? &g.scratchChunkReceiverPos[std::size_t(c)] : nullptr;
     out.clear();
-    outRp.clear();
+    if (outRp) outRp->clear();
     const std::size_t r0 = roots.size() * std::size_t(c) / std::size_t(chunks);
     const std::size_t r1 = roots.size() * std::size_t(c + 1) / std::size_t(chunks);
     for (std::size_t r = r0; r < r1 && !rows.cancelled(); ++r) appendTreeMasked(roots[r], w, donors, out, outRp, todo);
@@ -339,12 +474,18 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
   std::iota(g.chunkOrder.begin(), g.chunkOrder.end(), 0);
   std::stable_sort(g.chunkOrder.begin(), g.chunkOrder.end(),
                    [&](std::int32_t p, std::int32_t q) { return chunkSize(p) > chunkSize(q); });
-  g.receiverPos.resize(n);
+  if (options.receiverPositions) {
+    g.receiverPos.resize(n);
+  } else {
+    HugeVector<std::int32_t>().swap(g.receiverPos);
+    g.scratchChunkReceiverPos.clear();
+  }
   rows.forRows(chunks, [&](int c0, int c1) {
     for (int c = c0; c < c1; ++c) {
       const std::int32_t start = g.chunkStart[std::size_t(c)];
       std::copy(g.scratchChunks[std::size_t(c)].begin(), g.scratchChunks[std::size_t(c)].end(), g.stack.begin() + start);
-      const std::vector<std::int32_t>& rp = g.scratchChunkReceiverPos[std::size_t(c)];
+      if (!options.receiverPositions) continue;
+      const HugeVector<std::int32_t>& rp = g.scratchChunkReceiverPos[std::size_t(c)];
       std::int32_t* dst = g.receiverPos.data() + start;
       for (std::size_t k = 0; k < rp.size(); ++k) dst[k] = start + rp[k];
     }
@@ -354,6 +495,54 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows) {
 }
 
 }  // namespace
+
+namespace {
+
+std::size_t graphBytes(const FlowGraph& g) {
+  std::size_t b = (g.receiver.capacity() + g.stack.capacity() + g.receiverPos.capacity() + g.scratchLabel.capacity()) *
+                      sizeof(std::int32_t) +
+                  g.scratchDonors.capacity();
+  for (const auto& v : g.scratchChunks) b += v.capacity() * sizeof(std::int32_t);
+  for (const auto& v : g.scratchChunkReceiverPos) b += v.capacity() * sizeof(std::int32_t);
+  return b;
+}
+
+struct GraphPool {
+  std::mutex mutex;
+  std::vector<std::unique_ptr<FlowGraph>> idle;  // oldest first
+  static GraphPool& instance() {
+    static GraphPool* pool = new GraphPool;  // never destroyed: leases may end during static destruction
+    return *pool;
+  }
+};
+
+}  // namespace
+
+FlowGraphLease::FlowGraphLease() {
+  GraphPool& pool = GraphPool::instance();
+  std::lock_guard lock(pool.mutex);
+  if (!pool.idle.empty()) {
+    graph_ = std::move(pool.idle.back());  // the most recent: likely the size asked for next
+    pool.idle.pop_back();
+  } else {
+    graph_ = std::make_unique<FlowGraph>();
+  }
+}
+
+FlowGraphLease::~FlowGraphLease() {
+  if (!graph_) return;
+  const std::size_t bytes = graphBytes(*graph_);
+  if (bytes > kMaxIdleBytes) return;
+  GraphPool& pool = GraphPool::instance();
+  std::lock_guard lock(pool.mutex);
+  std::size_t total = bytes;
+  for (const auto& g : pool.idle) total += graphBytes(*g);
+  while (!pool.idle.empty() && (pool.idle.size() >= kMaxIdle || total > kMaxIdleBytes)) {
+    total -= graphBytes(*pool.idle.front());
+    pool.idle.erase(pool.idle.begin());
+  }
+  pool.idle.push_back(std::move(graph_));
+}
 
 bool forEachChunk(std::span<const std::int32_t> order, RowRunner& rows, const std::function<void(int)>& fn) {
   // One task per thread (forRows blocks hold up to 16 "rows"), each pulling chunks from a shared counter.
@@ -367,28 +556,47 @@ bool forEachChunk(std::span<const std::int32_t> order, RowRunner& rows, const st
   });
 }
 
-Status routeFlow(const Heightmap& height, FlowGraph& graph, RowRunner& rows) {
-  return routeImpl(height.data().data(), height.width(), height.height(), graph, rows);
+Status routeFlow(const Heightmap& height, FlowGraph& graph, RowRunner& rows, RouteOptions options) {
+  return routeImpl(height.data().data(), height.width(), height.height(), graph, rows, options);
 }
 
-Status routeFlow(std::span<const double> height, int width, int heightRows, FlowGraph& graph, RowRunner& rows) {
+Status routeFlow(std::span<const double> height, int width, int heightRows, FlowGraph& graph, RowRunner& rows,
+                 RouteOptions options) {
   assert(height.size() == std::size_t(width) * std::size_t(heightRows));
-  return routeImpl(height.data(), width, heightRows, graph, rows);
+  return routeImpl(height.data(), width, heightRows, graph, rows, options);
 }
 
-void drainageCells(const FlowGraph& g, std::vector<std::uint32_t>& cells, RowRunner& rows) {
-  cells.resize(g.size());
-  std::uint32_t* a = cells.data();
+namespace {
+
+template <class T>
+void accumulateCells(const FlowGraph& g, T* a, RowRunner& rows) {
   const std::int32_t* rcv = g.receiver.data();
   const std::int32_t* st = g.stack.data();
   forEachChunk(g.chunkOrder, rows, [&](int c) {
     const std::int32_t b = g.chunkStart[std::size_t(c)], e = g.chunkStart[std::size_t(c) + 1];
-    for (std::int32_t k = b; k < e; ++k) a[st[k]] = 1;
+    for (std::int32_t k = b; k < e; ++k) a[st[k]] = T(1);
     for (std::int32_t k = e - 1; k >= b; --k) {
       const std::int32_t i = st[k];
       if (rcv[i] != i) a[rcv[i]] += a[i];
     }
   });
+}
+
+}  // namespace
+
+void drainageCells(const FlowGraph& g, std::vector<std::uint32_t>& cells, RowRunner& rows) {
+  cells.resize(g.size());
+  accumulateCells(g, cells.data(), rows);
+}
+
+void drainageCells(const FlowGraph& g, std::span<std::uint32_t> cells, RowRunner& rows) {
+  assert(cells.size() == g.size());
+  accumulateCells(g, cells.data(), rows);
+}
+
+void drainageCells(const FlowGraph& g, std::span<double> cells, RowRunner& rows) {
+  assert(cells.size() == g.size());
+  accumulateCells(g, cells.data(), rows);
 }
 
 void drainageArea(const FlowGraph& g, double cellAreaM2, std::vector<double>& area, RowRunner& rows) {
@@ -399,50 +607,6 @@ void drainageArea(const FlowGraph& g, double cellAreaM2, std::vector<double>& ar
     for (std::size_t i = std::size_t(y0) * std::size_t(g.width); i < std::size_t(y1) * std::size_t(g.width); ++i)
       area[i] = double(cells[i]) * cellAreaM2;
   });
-}
-
-Status fillDepressions(Heightmap& height, bool epsilon, RowRunner& rows) {
-  const int w = height.width(), hh = height.height();
-  float* h = height.data().data();
-  using Item = std::pair<float, std::int32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;  // ties: lower index first
-  std::vector<std::int32_t> pit;                                         // cells at the current level
-  std::vector<char> closed(height.sampleCount(), 0);
-  for (int y = 0; y < hh; ++y)
-    for (int x = 0; x < w; ++x)
-      if (x == 0 || y == 0 || x == w - 1 || y == hh - 1) {
-        const std::int32_t i = y * w + x;
-        closed[std::size_t(i)] = 1;
-        open.push({h[i], i});
-      }
-  std::size_t done = 0;
-  while (!open.empty() || !pit.empty()) {
-    std::int32_t c;
-    if (!pit.empty()) {
-      c = pit.back();
-      pit.pop_back();
-    } else {
-      c = open.top().second;
-      open.pop();
-    }
-    if ((++done & 0xFFFF) == 0 && rows.cancelled()) return Error::cancelled();
-    const int x = c % w, y = c / w;
-    for (int k = 0; k < 8; ++k) {
-      const int nx = x + kDx[k], ny = y + kDy[k];
-      if (nx < 0 || ny < 0 || nx >= w || ny >= hh) continue;
-      const std::int32_t n = ny * w + nx;
-      if (closed[std::size_t(n)]) continue;
-      closed[std::size_t(n)] = 1;
-      const float level = epsilon ? std::nextafter(h[c], std::numeric_limits<float>::infinity()) : h[c];
-      if (h[n] <= level) {
-        h[n] = level;
-        pit.push_back(n);
-      } else {
-        open.push({h[n], n});
-      }
-    }
-  }
-  return {};
 }
 
 std::size_t countPits(const Heightmap& height) {

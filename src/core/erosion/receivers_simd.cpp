@@ -6,11 +6,16 @@
 
 #include "core/erosion/receivers_simd.hpp"
 
+#include <type_traits>
+
 HWY_BEFORE_NAMESPACE();
 namespace orogen::erosion::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-std::int32_t ReceiversRow(const double* h, int w, int y, std::int32_t* rcv) {
+// T: double (loaded as is) or float (promoted to double lane by lane: the scalar rule's exact double
+// subtractions).
+template <class T>
+std::int32_t ReceiversRowT(const T* h, int w, int y, std::int32_t* rcv) {
   constexpr double kInvSqrt2 = 0.70710678118654752440;
   const std::int32_t off[8] = {-w, w, -1, 1, -w - 1, -w + 1, w - 1, w + 1};
   const std::int32_t base = std::int32_t(y) * w;
@@ -20,13 +25,20 @@ std::int32_t ReceiversRow(const double* h, int w, int y, std::int32_t* rcv) {
   const int N = int(hn::Lanes(d));
   HWY_ALIGN double chosen[HWY_MAX_BYTES / sizeof(double)];
   const auto zero = hn::Zero(d), invSqrt2 = hn::Set(d, kInvSqrt2);
+  const auto load = [&](const T* p) {
+    if constexpr (std::is_same_v<T, double>) {
+      return hn::LoadU(d, p);
+    } else {
+      return hn::PromoteTo(d, hn::LoadU(hn::Rebind<float, decltype(d)>(), p));
+    }
+  };
   for (; x + N <= w - 1; x += N) {
     const std::int32_t i = base + x;
-    const auto hi = hn::LoadU(d, h + i);
+    const auto hi = load(h + i);
     auto best = zero;
     auto bestOff = zero;  // offsets are small integers: exact in a double
     for (int k = 0; k < 8; ++k) {
-      const auto drop = hn::Sub(hi, hn::LoadU(d, h + i + off[k]));
+      const auto drop = hn::Sub(hi, load(h + i + off[k]));
       const auto s = k < 4 ? drop : hn::Mul(drop, invSqrt2);
       const auto better = hn::Gt(s, best);
       best = hn::IfThenElse(better, s, best);
@@ -41,11 +53,11 @@ std::int32_t ReceiversRow(const double* h, int w, int y, std::int32_t* rcv) {
   }
   for (; x < w - 1; ++x) {  // the same rule, scalar
     const std::int32_t i = base + x;
-    const double hi = h[i];
+    const double hi = double(h[i]);
     double best = 0.0;
     std::int32_t r = i;
     for (int k = 0; k < 8; ++k) {
-      const double drop = hi - h[i + off[k]];
+      const double drop = hi - double(h[i + off[k]]);
       const double s = k < 4 ? drop : drop * kInvSqrt2;
       const bool better = s > best;
       best = better ? s : best;
@@ -57,15 +69,23 @@ std::int32_t ReceiversRow(const double* h, int w, int y, std::int32_t* rcv) {
   return pits;
 }
 
+std::int32_t ReceiversRow(const double* h, int w, int y, std::int32_t* rcv) { return ReceiversRowT(h, w, y, rcv); }
+std::int32_t ReceiversRowF(const float* h, int w, int y, std::int32_t* rcv) { return ReceiversRowT(h, w, y, rcv); }
+
 }  // namespace orogen::erosion::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 namespace orogen::erosion {
 HWY_EXPORT(ReceiversRow);
+HWY_EXPORT(ReceiversRowF);
 
 std::int32_t receiversRow(const double* h, int w, int y, std::int32_t* rcv) {
   return HWY_DYNAMIC_DISPATCH(ReceiversRow)(h, w, y, rcv);
+}
+
+std::int32_t receiversRow(const float* h, int w, int y, std::int32_t* rcv) {
+  return HWY_DYNAMIC_DISPATCH(ReceiversRowF)(h, w, y, rcv);
 }
 
 }  // namespace orogen::erosion

@@ -1,5 +1,5 @@
-// Steepest-descent (D8) receivers of one grid row, vectorised with Highway (flow_routing.cpp uses it for
-// double-precision grids, the stream-power solver's hot path). Bit-identical to the scalar rule in
+// Steepest-descent (D8) receivers of one grid row, vectorised with Highway (flow_routing.cpp uses it for every
+// grid: double precision, the stream-power solver's hot path, and float, the hydrology nodes'). Bit-identical to the scalar rule in
 // flow_routing.cpp on every SIMD target: the same exact double subtractions and products, compared
 // strictly in the same neighbour order.
 #pragma once
@@ -12,5 +12,7 @@ namespace orogen::erosion {
 // neighbour (first of equals in the order N, S, W, E, NW, NE, SW, SE; diagonal drops divided by sqrt 2), or the
 // cell itself where no neighbour is strictly lower. Returns the number of such cells.
 std::int32_t receiversRow(const double* h, int w, int y, std::int32_t* rcv);
+// The same on float heights (each promoted to double, as the scalar rule does): the float grids' path.
+std::int32_t receiversRow(const float* h, int w, int y, std::int32_t* rcv);
 
 }  // namespace orogen::erosion

@@ -45,6 +45,9 @@ std::vector<const NodeType*> allNodeTypes() {
       &hydraulicNode(),
       &thermalNode(),
       &streamPowerNode(),
+      &fillNode(),
+      &flowNode(),
+      &riversNode(),
   };
 }
 

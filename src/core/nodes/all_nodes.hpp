@@ -53,6 +53,10 @@ const NodeType& imageNode();
 const NodeType& hydraulicNode();
 const NodeType& thermalNode();
 const NodeType& streamPowerNode();
+// Hydrology (hydrology_nodes.cpp): depression filling, drainage area, river channels.
+const NodeType& fillNode();
+const NodeType& flowNode();
+const NodeType& riversNode();
 
 std::vector<const NodeType*> allNodeTypes();
 

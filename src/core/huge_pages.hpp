@@ -1,0 +1,58 @@
+// Large buffers backed by transparent huge pages.
+//
+// A fresh buffer costs a page fault per 4 KiB on first touch; on a VM that is often 10-20 µs a fault, so a
+// 4097² map of int32 (64 MiB) costs 0.2-0.3 s before any work is done, more than the work itself for the
+// flow routing. Where the kernel offers transparent huge pages on request (Linux, THP "madvise" or
+// "always"), a buffer advised with MADV_HUGEPAGE before it is touched faults once per 2 MiB instead.
+// Elsewhere this is plain allocation.
+#pragma once
+
+#include <cstddef>
+#include <cstdlib>
+#include <memory>
+#include <new>
+#include <vector>
+
+namespace orogen {
+
+inline constexpr std::size_t kHugePageBytes = std::size_t(2) << 20;
+inline constexpr std::size_t kHugePageMinBytes = std::size_t(4) << 20;  // smaller buffers: std::allocator
+
+// madvise(MADV_HUGEPAGE) on the 2 MiB-aligned part of [p, p + bytes) (no-op off Linux). Call it before the
+// memory is first written.
+void adviseHugePages(void* p, std::size_t bytes);
+
+// A std::allocator that puts buffers of kHugePageMinBytes or more on 2 MiB boundaries and advises huge pages.
+template <class T>
+struct HugePageAllocator {
+  using value_type = T;
+  HugePageAllocator() noexcept = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) noexcept {}
+
+  T* allocate(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < kHugePageMinBytes) return std::allocator<T>().allocate(n);
+    const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+    void* p = std::aligned_alloc(kHugePageBytes, rounded);
+    if (!p) throw std::bad_alloc();
+    adviseHugePages(p, rounded);
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t n) noexcept {
+    if (n * sizeof(T) < kHugePageMinBytes) {
+      std::allocator<T>().deallocate(p, n);
+    } else {
+      std::free(p);
+    }
+  }
+  template <class U>
+  bool operator==(const HugePageAllocator<U>&) const noexcept {
+    return true;
+  }
+};
+
+template <class T>
+using HugeVector = std::vector<T, HugePageAllocator<T>>;
+
+}  // namespace orogen
