@@ -48,6 +48,9 @@ std::vector<const NodeType*> allNodeTypes() {
       &coastNode(),
       &lsystemNode(),
       &pathNode(),
+      &fillNode(),
+      &flowNode(),
+      &riversNode(),
   };
 }
 

@@ -57,6 +57,10 @@ const NodeType& coastNode();
 const NodeType& lsystemNode();
 // Paths (path_node.cpp, core/paths/): a road or trail carved along a spline, with `path` and `banks` ports.
 const NodeType& pathNode();
+// Hydrology (hydrology_nodes.cpp): depression filling, drainage area, river channels.
+const NodeType& fillNode();
+const NodeType& flowNode();
+const NodeType& riversNode();
 
 std::vector<const NodeType*> allNodeTypes();
 
