@@ -623,6 +623,27 @@ TEST(HydrologyNodes, PortsThroughTheEvaluator) {
   EXPECT_EQ(erosion::countPits(*rb.outputs[1]), 0u);
 }
 
+// fill:water is the filled height where the lakes port is above 0 and 0 elsewhere, asked for with or without
+// the lakes port; the document's water source is then the last node with a water port.
+TEST(HydrologyNodes, FillWaterIsTheLakeSurface) {
+  Document d = hydrologyDoc(129, {"fill.min_depth=2"});
+  const EvalResult r = evalPorts(d, {"fill", "fill:lakes", "fill:water"}, 2);
+  const Heightmap &filled = *r.outputs[0], &lakes = *r.outputs[1], &water = *r.outputs[2];
+  std::size_t wet = 0;
+  for (std::size_t i = 0; i < filled.sampleCount(); ++i) {
+    ASSERT_EQ(water.data()[i], lakes.data()[i] > 0.0f ? filled.data()[i] : 0.0f) << i;
+    wet += water.data()[i] > 0.0f ? 1 : 0;
+  }
+  EXPECT_GT(wet, 0u);
+  const EvalResult alone = evalPorts(d, {"fill:water"}, 2);
+  EXPECT_EQ(*alone.outputs[0], water);
+  EXPECT_EQ(d.waterSource(), PortRef::parse("rivers:water"));
+  d.nodes[3].enabled = false;  // rivers off: the lakes are the water
+  EXPECT_EQ(d.waterSource(), PortRef::parse("fill:water"));
+  d.nodes[1].enabled = false;
+  EXPECT_FALSE(d.waterSource().has_value());
+}
+
 TEST(HydrologyNodes, BitIdenticalForAnyThreadCount) {
   struct Case {
     std::vector<std::string> settings;

@@ -23,10 +23,13 @@ void copyInput(const NodeRunContext& ctx, Heightmap& out) {
 
 // ---- fill
 
-constexpr std::array<PortSpec, 1> kFillPorts{{
+constexpr std::array<PortSpec, 2> kFillPorts{{
     {"lakes", "Lakes",
      "0..1: lake depth, clamp((filled - input) * max height / lake_depth, 0, 1); 0 on lakes shallower than "
      "min_depth and everywhere in breach mode"},
+    {"water", "Water",
+     "The lakes' water surface: the filled height (normalised, like the height port) where the lakes port is "
+     "above 0, 0 elsewhere; the 3D view and orogen render draw water there"},
 }};
 
 class FillNode final : public NodeType {
@@ -66,11 +69,28 @@ class FillNode final : public NodeType {
     erosion::FlowGraphLease graph;
     if (ctx.params.getInt("mode") == 1) return hydrology::breachDepressions(*out[0], *graph, ctx.rows);
     OROGEN_TRY(hydrology::fillDepressions(*out[0], true, *graph, ctx.rows));
-    if (!out[1]) return {};
+    if (!out[1] && !out[2]) return {};
     hydrology::LakeParams lp;
     lp.lakeDepthMetres = ctx.params.get("lake_depth");
     lp.minDepthMetres = ctx.params.get("min_depth");
-    return hydrology::lakeMap(*ctx.input, *out[0], *graph, lp, *out[1], ctx.rows);
+    Heightmap scratch;
+    Heightmap* lakes = out[1];
+    if (!lakes) {  // only the water surface was asked for
+      scratch = Heightmap(out[0]->width(), out[0]->height(), out[0]->extent());
+      lakes = &scratch;
+    }
+    OROGEN_TRY(hydrology::lakeMap(*ctx.input, *out[0], *graph, lp, *lakes, ctx.rows));
+    if (!out[2]) return {};
+    const float* filled = out[0]->data().data();
+    const float* depth = lakes->data().data();
+    float* water = out[2]->data().data();
+    const std::size_t w = std::size_t(out[0]->width());
+    if (!ctx.rows.forRows(out[0]->height(), [&](int y0, int y1) {
+          for (std::size_t i = std::size_t(y0) * w; i < std::size_t(y1) * w; ++i)
+            water[i] = depth[i] > 0.0f ? filled[i] : 0.0f;
+        }))
+      return Error::cancelled();
+    return {};
   }
 
  private:
