@@ -122,8 +122,8 @@ int run(const RenderArgs& a) {
 
   EvalOptions eo;
   eo.threads = loaded->threads;
-  const std::optional<PortRef> water = loaded->document.waterSource();  // lakes and rivers, drawn as water
-  if (water) eo.outputs.push_back(*water);
+  const std::vector<PortRef> water = loaded->document.waterSources();  // lakes and rivers, drawn as water
+  eo.outputs.insert(eo.outputs.end(), water.begin(), water.end());
   const auto t0 = std::chrono::steady_clock::now();
   auto result = evaluate(loaded->document, eo);
   const double evaluateMs = msSince(t0);
@@ -157,7 +157,7 @@ int run(const RenderArgs& a) {
   req.mesh = *mesh;
   req.frames = frames;
   if (loaded->document.terrain.hasSea) req.seaLevelMetres = loaded->document.terrain.seaLevelMetres;
-  if (water) req.water = result->outputs.back();
+  req.water = waterSurface(result->outputs);
   if (a.meshErrorPixels > 0.0f) req.maxErrorPixels = a.meshErrorPixels;
   const render::RenderResult rendered = render::renderOffscreen(**ctx, map, req);
   if (auto st = io::writeRgbaPng(a.output, int(rendered.image.width), int(rendered.image.height), rendered.image.rgba); !st) return reportError(st.error());

@@ -24,10 +24,11 @@ Status TerrainSettings::validate() const {
   return {};
 }
 
-std::optional<PortRef> Document::waterSource() const {
-  for (auto n = nodes.rbegin(); n != nodes.rend(); ++n)
-    if (n->enabled && n->type && n->type->outputIndex("water") > 0) return PortRef{n->id, "water"};
-  return std::nullopt;
+std::vector<PortRef> Document::waterSources() const {
+  std::vector<PortRef> out;
+  for (const Node& n : nodes)
+    if (n.enabled && n.type && n.type->outputIndex("water") > 0) out.push_back(PortRef{n.id, "water"});
+  return out;
 }
 
 Error unknownNodeType(std::string_view type) {

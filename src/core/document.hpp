@@ -84,10 +84,10 @@ class Document {
 
   Node* findNode(std::string_view id);
   const Node* findNode(std::string_view id) const;
-  // Where the terrain's lakes and rivers are: the `water` port (normalised water-surface heights, 0 where
-  // dry) of the last enabled node whose type has one (the `rivers` and `fill` nodes), if any. The renderer
-  // draws water there, as it does below the sea level.
-  std::optional<PortRef> waterSource() const;
+  // Where the terrain's lakes and rivers are: the `water` ports (normalised water-surface heights, 0 where
+  // dry) of the enabled nodes whose type has one (the `fill` and `rivers` nodes), in document order. The
+  // renderer draws water where their maximum (waterSurface()) is above the ground, as below the sea level.
+  std::vector<PortRef> waterSources() const;
   int indexOf(std::string_view id) const;  // -1 if absent
   // By id, else by a unique display name. Errors say which (unknown, or ambiguous name).
   Result<const Node*> findByIdOrName(std::string_view idOrName) const;

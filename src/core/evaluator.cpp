@@ -156,6 +156,18 @@ double msSince(Clock::time_point t0) {
 
 }  // namespace
 
+std::shared_ptr<const Heightmap> waterSurface(std::span<const std::shared_ptr<const Heightmap>> maps) {
+  if (maps.empty()) return nullptr;
+  if (maps.size() == 1) return maps[0];
+  auto out = std::make_shared<Heightmap>(*maps[0]);
+  for (std::size_t k = 1; k < maps.size(); ++k) {
+    const float* src = maps[k]->data().data();
+    float* dst = out->data().data();
+    for (std::size_t i = 0; i < out->sampleCount(); ++i) dst[i] = std::max(dst[i], src[i]);
+  }
+  return out;
+}
+
 Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
   const auto t0 = Clock::now();
   OROGEN_TRY(doc.validate());

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -78,6 +79,10 @@ struct EvalResult {
 // Evaluates the document's enabled nodes in order. The output is the last enabled node's result (a flat
 // zero map if there is none). Errors carry the node id; a cancel returns Error::cancelled() promptly.
 Result<EvalResult> evaluate(const Document& document, const EvalOptions& options = {});
+
+// The water surface of several `water` ports (Document::waterSources(), evaluated): their per-sample maximum,
+// null for none (one map is returned as it is).
+std::shared_ptr<const Heightmap> waterSurface(std::span<const std::shared_ptr<const Heightmap>> maps);
 
 // Combines a generator's field with its input (both normalised), as the evaluator does: exposed for tests.
 void blendInto(BlendMode mode, float weight, const Heightmap& input, Heightmap& field, RowRunner& rows);

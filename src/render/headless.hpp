@@ -28,7 +28,7 @@ struct RenderRequest {
   float maxErrorPixels = kDefaultMaxErrorPixels;
   int frames = 1;  // draws the frame this many times and reports the fastest (timing runs)
   std::optional<double> seaLevelMetres;  // the terrain's sea (TerrainSettings), drawn as water
-  std::shared_ptr<const Heightmap> water;  // lakes and rivers (Document::waterSource()'s port), or null
+  std::shared_ptr<const Heightmap> water;  // lakes and rivers (waterSurface() of Document::waterSources()), or null
 };
 
 struct RenderResult {

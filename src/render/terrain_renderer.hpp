@@ -82,7 +82,7 @@ class TerrainRenderer {
   // The terrain's sea (TerrainSettings::seaLevelMetres; nullopt: none), drawn as water where it is above
   // the surface. Takes effect with the next record().
   void setSeaLevel(std::optional<double> metres) { seaLevelMetres_ = metres; }
-  // Lakes and rivers: a water-surface map (normalised heights, 0 where dry; Document::waterSource()) of the
+  // Lakes and rivers: a water-surface map (normalised heights, 0 where dry; waterSurface() of Document::waterSources()) of the
   // same size as the next setTerrain()'s heightmap, drawn as water where above the surface; null: none. Taken
   // with the next setTerrain() (a map of another size is ignored). The heights texture then holds it as a
   // second channel (RG32F instead of R32F).

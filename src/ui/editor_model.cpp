@@ -239,11 +239,11 @@ bool EditorModel::update() {
       terrain_.heightmap = std::move(r.heightmap);
       const auto layout = requestLayout_.find(out->ticket);
       const bool hasShown = layout != requestLayout_.end() && layout->second.first;
-      const bool hasWater = layout != requestLayout_.end() && layout->second.second;
+      const std::size_t waterPorts = layout != requestLayout_.end() ? layout->second.second : 0;
       requestLayout_.erase(requestLayout_.begin(), requestLayout_.upper_bound(out->ticket));
       terrain_.shownOutput = hasShown ? out->outputs.front() : PortRef{};
       terrain_.shown = hasShown ? r.outputs.front() : terrain_.heightmap;
-      terrain_.water = hasWater ? r.outputs.back() : nullptr;
+      terrain_.water = waterSurface(std::span(r.outputs).last(std::min(waterPorts, r.outputs.size())));
       if (!terrain_.shownOutput.port.empty()) terrain_.shown = maskRelief(*terrain_.shown);
       terrain_.stats = r.stats;
       terrain_.timings = std::move(r.timings);
@@ -275,10 +275,10 @@ bool EditorModel::update() {
     snapshot.baseDir = baseDir;  // image paths resolve against the project's folder, as in `orogen generate`
     std::vector<PortRef> outputs;
     if (!shownOutput_.empty()) outputs.push_back(shownOutput_);
-    const std::optional<PortRef> water = shownOutput_.empty() ? snapshot.waterSource() : std::nullopt;
-    if (water) outputs.push_back(*water);
+    const std::vector<PortRef> water = shownOutput_.empty() ? snapshot.waterSources() : std::vector<PortRef>{};
+    outputs.insert(outputs.end(), water.begin(), water.end());
     const std::uint64_t ticket = scheduler_.submit(std::move(snapshot), rev, quality, lastEdit_, std::move(outputs));
-    requestLayout_[ticket] = {!shownOutput_.empty(), water.has_value()};
+    requestLayout_[ticket] = {!shownOutput_.empty(), water.size()};
     submittedRevision_ = rev;
     submittedQuality_ = quality;
     submittedBaseDir_ = baseDir;

@@ -57,8 +57,8 @@ struct TerrainResult {
   // (a 0..1 port as a low relief, kShownMaskRelief).
   std::shared_ptr<const Heightmap> shown;
   PortRef shownOutput;  // empty: the final terrain
-  // The lakes' and rivers' water surface (Document::waterSource(), normalised, 0 where dry) while the final
-  // terrain is shown; null otherwise.
+  // The lakes' and rivers' water surface (waterSurface() of Document::waterSources(), normalised, 0 where
+  // dry) while the final terrain is shown; null otherwise.
   std::shared_ptr<const Heightmap> water;
   HeightStats stats;
   std::vector<NodeTiming> timings;
@@ -213,8 +213,8 @@ class EditorModel {
   EvalQuality submittedQuality_ = EvalQuality::Full;
   PortRef shownOutput_;
   PortRef submittedOutput_;
-  // Per submitted ticket: whether its outputs hold the shown port (first) and the water surface (last).
-  std::map<std::uint64_t, std::pair<bool, bool>> requestLayout_;
+  // Per submitted ticket: whether its outputs hold the shown port (first), and how many water ports follow.
+  std::map<std::uint64_t, std::pair<bool, std::size_t>> requestLayout_;
   bool cancelled_ = false;
   EvalClock::time_point lastEdit_ = EvalClock::now();
   TerrainResult terrain_;

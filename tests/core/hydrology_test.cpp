@@ -637,11 +637,16 @@ TEST(HydrologyNodes, FillWaterIsTheLakeSurface) {
   EXPECT_GT(wet, 0u);
   const EvalResult alone = evalPorts(d, {"fill:water"}, 2);
   EXPECT_EQ(*alone.outputs[0], water);
-  EXPECT_EQ(d.waterSource(), PortRef::parse("rivers:water"));
+  EXPECT_EQ(d.waterSources(), (std::vector<PortRef>{PortRef::parse("fill:water"), PortRef::parse("rivers:water")}));
   d.nodes[3].enabled = false;  // rivers off: the lakes are the water
-  EXPECT_EQ(d.waterSource(), PortRef::parse("fill:water"));
+  EXPECT_EQ(d.waterSources(), std::vector<PortRef>{PortRef::parse("fill:water")});
   d.nodes[1].enabled = false;
-  EXPECT_FALSE(d.waterSource().has_value());
+  EXPECT_TRUE(d.waterSources().empty());
+  // The surface drawn is the maximum of the ports.
+  const EvalResult both = evalPorts(hydrologyDoc(129, {"fill.min_depth=2"}), {"fill:water", "rivers:water"}, 2);
+  const auto surface = waterSurface(both.outputs);
+  for (std::size_t i = 0; i < surface->sampleCount(); ++i)
+    ASSERT_EQ(surface->data()[i], std::max(both.outputs[0]->data()[i], both.outputs[1]->data()[i]));
 }
 
 TEST(HydrologyNodes, BitIdenticalForAnyThreadCount) {
