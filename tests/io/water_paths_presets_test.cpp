@@ -43,5 +43,70 @@ TEST(WaterPathsPresets, SkiRunsNeverClimbAndKeepTheirGrade) {
   }
 }
 
+// Evaluates a preset at `size` with its water ports; returns {terrain, water surface}.
+std::pair<std::shared_ptr<const Heightmap>, std::shared_ptr<const Heightmap>> terrainAndWater(const Document& d, int size) {
+  EvalOptions o;
+  o.width = o.height = size;
+  o.outputs = d.waterSources();
+  auto r = evaluate(d, o);
+  EXPECT_TRUE(r) << r.error().describe();
+  if (!r) return {};
+  return {r->heightmap, waterSurface(r->outputs)};
+}
+
+// lake-district: lakes (the fill node's water surface over the original beds, restored by the min node) cover
+// a good part of the map and are deep, the sea is there, and rivers carry water too.
+TEST(WaterPathsPresets, LakeDistrictHasDeepLakesRiversAndSea) {
+  auto p = loadPreset("lake-district");
+  ASSERT_TRUE(p) << p.error().describe();
+  const Document& d = p->document;
+  ASSERT_TRUE(d.terrain.hasSea);
+  ASSERT_EQ(d.waterSources().size(), 2u);
+  auto [h, w] = terrainAndWater(d, 257);
+  ASSERT_TRUE(h && w);
+  const double mh = d.terrain.maxHeightMetres, sea = d.terrain.seaLevelMetres / mh;
+  std::size_t lake = 0, deep = 0, sea_ = 0;
+  for (std::size_t i = 0; i < h->sampleCount(); ++i) {
+    const double depth = (double(w->data()[i]) - double(h->data()[i])) * mh;
+    if (w->data()[i] > 0.0f && depth > 0.0) ++lake;
+    if (depth > 10.0) ++deep;
+    if (double(h->data()[i]) < sea) ++sea_;
+  }
+  const double n = double(h->sampleCount());
+  EXPECT_GT(lake / n, 0.05) << "lakes should cover a good part of a lake district";
+  EXPECT_LT(lake / n, 0.5);
+  EXPECT_GT(deep, 0.3 * double(lake)) << "the lakes keep their beds: most of them are deeper than 10 m";
+  EXPECT_GT(sea_, 0u);
+}
+
+// river-coast: drowned river valleys (the sea floods the low valleys) fed by river channels that carry water.
+TEST(WaterPathsPresets, RiverCoastHasRiversReachingTheSea) {
+  auto p = loadPreset("river-coast");
+  ASSERT_TRUE(p) << p.error().describe();
+  const Document& d = p->document;
+  ASSERT_TRUE(d.terrain.hasSea);
+  auto [h, w] = terrainAndWater(d, 257);
+  ASSERT_TRUE(h && w);
+  const double mh = d.terrain.maxHeightMetres, sea = d.terrain.seaLevelMetres / mh;
+  std::size_t river = 0, sea_ = 0, riverBySea = 0;
+  for (int y = 1; y < 256; ++y)
+    for (int x = 1; x < 256; ++x) {
+      const float hv = h->at(x, y);
+      if (double(hv) < sea) ++sea_;
+      if (w->at(x, y) > hv && double(hv) >= sea) {
+        ++river;
+        bool nearSea = false;
+        for (int k = -1; k <= 1; ++k)
+          for (int j = -1; j <= 1; ++j) nearSea |= double(h->at(x + j, y + k)) < sea;
+        riverBySea += nearSea ? 1 : 0;
+      }
+    }
+  const double n = 255.0 * 255.0;
+  EXPECT_GT(sea_ / n, 0.01);
+  EXPECT_LT(sea_ / n, 0.3);
+  EXPECT_GT(river, 200u) << "river channels with water above their beds";
+  EXPECT_GT(riverBySea, 0u) << "a river should reach the sea";
+}
+
 }  // namespace
 }  // namespace orogen::io

@@ -49,13 +49,16 @@ TEST_P(Golden, PresetMatchesItsGoldenImage) {
   ASSERT_TRUE(project.ok()) << project.error().describe();
   Document doc = project->document;
   doc.terrain.width = doc.terrain.height = 129;
-  auto result = evaluate(doc);
+  EvalOptions eo;
+  eo.outputs = doc.waterSources();  // lakes and rivers, drawn as water as orogen render does
+  auto result = evaluate(doc, eo);
   ASSERT_TRUE(result.ok()) << result.error().describe();
   RenderRequest req;
   req.width = 320;
   req.height = 180;
   req.view = project->view ? *project->view : ViewSettings{};
   if (doc.terrain.hasSea) req.seaLevelMetres = doc.terrain.seaLevelMetres;
+  req.water = waterSurface(result->outputs);
   const Image img = renderOffscreen(context(), *result->heightmap, req).image;
   maybeSave(img, "golden-" + name);
   const fs::path golden = goldenDir() / (name + ".png");
