@@ -50,6 +50,8 @@ declare -A about=(
   [rolling-hills]="Low-octave fBm with a little Perlin detail: gentle green hills, no peaks."
   [terrace]="fBm terraced into a few tall steps: flat benches separated by steep rock risers."
   [volcanic-island]="Radial island and volcano cone with ridged flanks and a crater, in a sea at 60 m (the terrain's sea level): sand beaches, depth-tinted water."
+  [lake-district]="Fells and hills with their basins filled into lakes (fill:water over the restored beds), rivers between them and a sea at 180 m (docs/water-and-paths.md)."
+  [river-coast]="Stream-power river valleys with river channels carrying water, drowned by a sea at 390 m into a ria coast (docs/water-and-paths.md)."
   [ski-resort]="A mountain with three descend-only ski runs (60, 40 and 30 % maximum grade) carved as U-shaped beds by path nodes (docs/paths.md)."
 )
 

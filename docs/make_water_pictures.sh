@@ -17,6 +17,10 @@ r() { echo "+ orogen $*" >&2; "$orogen" "$@"; }
 r render --preset volcanic-island --width 640 --height 360 -o "$out/island.png"
 r render --preset alpine --sea-level 1450 --width 640 --height 360 --camera=-30,12,9000 -o "$out/alps-sea-low.png"
 r render --preset alpine --sea-level 1450 --width 640 --height 360 --camera=0,89,0 -o "$out/alps-sea-top.png"
+# The water presets.
+r render --preset lake-district --width 640 --height 360 -o "$out/lake-district.png"
+r render --preset river-coast --width 640 --height 360 -o "$out/river-coast.png"
+r render --preset river-coast --width 640 --height 360 --camera=-100,25,3500 -o "$out/river-coast-low.png"
 # The ski runs: the terrain, and the three runs' bed masks side by side (white = bed).
 r render --preset ski-resort --width 640 --height 360 --camera=-20,55,0 --view shading.smooth-normals=true -o "$out/ski-resort.png"
 r generate --preset ski-resort --size 513 --export black-run:path="$tmp/a.png" --export red-run:path="$tmp/b.png" \
