@@ -10,16 +10,10 @@
 #include "core/hydrology/rivers.hpp"
 #include "core/node.hpp"
 #include "core/nodes/all_nodes.hpp"
+#include "core/nodes/node_util.hpp"
 
 namespace orogen::nodes {
 namespace {
-
-void copyInput(const NodeRunContext& ctx, Heightmap& out) {
-  const Heightmap& in = *ctx.input;
-  ctx.rows.forRows(out.height(), [&](int y0, int y1) {
-    std::copy(in.row(y0), in.row(y0) + std::size_t(y1 - y0) * std::size_t(out.width()), out.row(y0));
-  });
-}
 
 // ---- fill
 

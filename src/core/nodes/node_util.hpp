@@ -1,0 +1,20 @@
+// Helpers shared by the node implementations.
+#pragma once
+
+#include <algorithm>
+
+#include "core/node.hpp"
+#include "core/parallel.hpp"
+
+namespace orogen::nodes {
+
+// Copies the node's primary input into `out` (same size), row blocks in parallel: for filters that then work
+// on their output in place (erosion, hydrology).
+inline void copyInput(const NodeRunContext& ctx, Heightmap& out) {
+  const Heightmap& in = *ctx.input;
+  ctx.rows.forRows(out.height(), [&](int y0, int y1) {
+    std::copy(in.row(y0), in.row(y0) + std::size_t(y1 - y0) * std::size_t(out.width()), out.row(y0));
+  });
+}
+
+}  // namespace orogen::nodes
