@@ -80,7 +80,11 @@ case "$cmd" in
     log "ctest: Release tree (unit, CLI, render, GUI smoke)"
     ctest --test-dir "$ROOT/build" --output-on-failure -j "$JOBS" --timeout 900 || status=1
     log "ctest: sanitizer tree (core and io under ASan + UBSan)"
-    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    # intercept_tls_get_addr=0: GCC 12's LeakSanitizer misreads the dynamic TLS of a dlopen'ed library on
+    # Debian 12's glibc (a DTLS range starting at 0x1f90) and its tracer segfaults after the tests pass
+    # (google/sanitizers#1409); the EXR import loads liborogen_oiio.so. Leaks are still checked, only dynamic
+    # TLS blocks are not scanned as roots.
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       ctest --test-dir "$ROOT/build/asan" --output-on-failure -j "$JOBS" --timeout 900 || status=1
     [ $status -eq 0 ] && log "all tests passed" || log "TESTS FAILED"
     exit $status
