@@ -54,9 +54,10 @@ bool PathEditor::update(EditorModel& m, const UiState& ui, const Viewport3D& vp,
   const float w = (io.MousePos.y - r0.y) / std::max(r1.y - r0.y, 1.0f);
 
   std::vector<std::optional<ImVec2>> screen(pts.size());
+  const glm::mat4 viewProj = vp.viewProjection(view, aspect);  // once a frame, not once a point
   for (std::size_t i = 0; i < pts.size(); ++i)
     if (auto sp = vp.surfacePoint(view, pts[i].x, pts[i].y))
-      if (auto uv = vp.project(view, aspect, *sp)) screen[i] = toScreen(*uv);
+      if (auto uv = Viewport3D::project(viewProj, *sp)) screen[i] = toScreen(*uv);
 
   // The handle under the mouse.
   if (dragging_ < 0) {

@@ -248,10 +248,12 @@ glm::dvec2 Viewport3D::worldMetres(const glm::vec3& scene) const {
   return {double(scene.x) + map_->extent().sizeMetres / 2, double(scene.z) + map_->depthMetres() / 2};
 }
 
-std::optional<glm::vec2> Viewport3D::project(const ViewSettings& view, float aspect, const glm::vec3& scene) const {
-  if (!map_) return std::nullopt;
-  const render::CameraMatrices m = render::cameraMatrices(withCamera(view, aspect).camera, bounds_, aspect);
-  const glm::vec4 c = m.viewProj * glm::vec4(scene, 1.0f);
+glm::mat4 Viewport3D::viewProjection(const ViewSettings& view, float aspect) const {
+  return render::cameraMatrices(withCamera(view, aspect).camera, bounds_, aspect).viewProj;
+}
+
+std::optional<glm::vec2> Viewport3D::project(const glm::mat4& viewProjection, const glm::vec3& scene) {
+  const glm::vec4 c = viewProjection * glm::vec4(scene, 1.0f);
   if (c.w <= 1e-6f) return std::nullopt;
   return glm::vec2(c.x / c.w * 0.5f + 0.5f, c.y / c.w * 0.5f + 0.5f);  // Vulkan clip space: y down
 }
@@ -272,11 +274,11 @@ std::optional<glm::vec3> Viewport3D::pick(const ViewSettings& view, float aspect
   const glm::vec3 dir = glm::normalize(bpt - a);
 
   const Heightmap& map = *map_;
-  const double X = map.extent().sizeMetres, spacing = map.spacingMetres();
-  const double Z = map.depthMetres();
+  const double spacing = map.spacingMetres();
   const float scale = float(map.extent().maxHeightMetres) * view.exaggeration;
   const auto heightAt = [&](const glm::vec3& p, bool& inside) {
-    const double gx = (double(p.x) + X / 2) / spacing, gy = (double(p.z) + Z / 2) / spacing;
+    const glm::dvec2 m = worldMetres(p);
+    const double gx = m.x / spacing, gy = m.y / spacing;
     inside = gx >= 0 && gy >= 0 && gx <= map.width() - 1 && gy <= map.height() - 1;
     return inside ? map.sampleBilinear(gx, gy) * scale : 0.0f;
   };

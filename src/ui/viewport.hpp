@@ -82,10 +82,12 @@ class Viewport3D {
   OrbitCamera resolvedCamera(const ViewSettings& view, float aspect) const;
   // Ray cast from normalised viewport coordinates (0..1, y down) against the heightmap. World metres.
   std::optional<glm::vec3> pick(const ViewSettings& view, float aspect, float u, float v) const;
-  // The scene point on the shown terrain over world metres (x east, y south, from the north-west corner),
-  // and where a scene point lands in the view (0..1 across and down; nullopt behind the camera).
+  // The scene point on the shown terrain over world metres (x east, y south, from the north-west corner).
   std::optional<glm::vec3> surfacePoint(const ViewSettings& view, double xMetres, double yMetres) const;
-  std::optional<glm::vec2> project(const ViewSettings& view, float aspect, const glm::vec3& scene) const;
+  // The view-projection matrix of this frame's camera (compute it once, then project() each point with it).
+  glm::mat4 viewProjection(const ViewSettings& view, float aspect) const;
+  // Where a scene point lands in the view (0..1 across and down); nullopt behind the camera.
+  static std::optional<glm::vec2> project(const glm::mat4& viewProjection, const glm::vec3& scene);
   // World metres of a scene point (the inverse of surfacePoint's placement).
   glm::dvec2 worldMetres(const glm::vec3& scene) const;
 
