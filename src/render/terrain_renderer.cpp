@@ -413,15 +413,22 @@ void TerrainRenderer::describe(const Heightmap& map, TerrainTextures& t) {
 }
 
 TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, MeshData mesh) {
-  return upload(map, std::move(mesh), nullptr);
+  return upload(map, &mesh, nullptr);
 }
 
 TerrainUploadStats TerrainRenderer::setTerrain(const Heightmap& map, MeshData mesh, const TerrainTextures& textures) {
-  if (textures.width != map.width() || textures.height != map.height()) return upload(map, std::move(mesh), nullptr);
-  return upload(map, std::move(mesh), &textures);
+  if (textures.width != map.width() || textures.height != map.height()) return upload(map, &mesh, nullptr);
+  return upload(map, &mesh, &textures);
 }
 
-TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData mesh, const TerrainTextures* prepared) {
+std::optional<TerrainUploadStats> TerrainRenderer::retexture(const Heightmap& map, const TerrainTextures& textures) {
+  if (!hasTerrain() || map.width() != mapWidth_ || map.height() != mapHeight_ || textures.width != map.width() ||
+      textures.height != map.height())
+    return std::nullopt;
+  return upload(map, nullptr, &textures);
+}
+
+TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData* mesh, const TerrainTextures* prepared) {
   const auto t0 = std::chrono::steady_clock::now();
   TerrainUploadStats s;
   ctx_.waitIdle();
@@ -446,11 +453,12 @@ TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData mesh, 
   maxHeight_ = d.maxHeight;
   fitPoints_ = d.fitPoints;
 
-  const bool sameTopology = !sizeChanged && mesh.vertices == mesh_.vertices && mesh.indices == mesh_.indices;
+  const bool sameTopology =
+      !mesh || (!sizeChanged && mesh->vertices == mesh_.vertices && mesh->indices == mesh_.indices);
   const VkDeviceSize texBytes =
       textureBytes(map.width(), map.height()) + map.sampleCount() * sizeof(float) * (water ? 2 : 1);
-  const VkDeviceSize vBytes = sameTopology ? 0 : mesh.vertices.size() * sizeof(std::uint16_t);
-  const VkDeviceSize iBytes = sameTopology ? 0 : mesh.indices.size() * sizeof(std::uint32_t);
+  const VkDeviceSize vBytes = sameTopology ? 0 : mesh->vertices.size() * sizeof(std::uint16_t);
+  const VkDeviceSize iBytes = sameTopology ? 0 : mesh->indices.size() * sizeof(std::uint32_t);
   const VkDeviceSize vOffset = (texBytes + 15) & ~VkDeviceSize(15);
   const VkDeviceSize iOffset = (vOffset + vBytes + 15) & ~VkDeviceSize(15);
   if (staging_.size() < iOffset + iBytes)
@@ -474,9 +482,9 @@ TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData mesh, 
   }
   ctx_.submitAndWait([&](VkCommandBuffer cmd) {
     recordTextureCopies(cmd, map.width(), map.height());
-    if (!sameTopology) uploadMesh(cmd, mesh, vOffset);
+    if (!sameTopology) uploadMesh(cmd, *mesh, vOffset);
   });
-  if (!sameTopology) mesh_ = std::move(mesh);
+  if (!sameTopology) mesh_ = std::move(*mesh);
   s.meshUploaded = !sameTopology;
 
   VkDescriptorBufferInfo ub{uniforms_.handle(), 0, sizeof(TerrainUniforms)};
@@ -535,13 +543,14 @@ void TerrainRenderer::recordUniforms(VkCommandBuffer cmd, const TargetPass& targ
                 VK_PIPELINE_STAGE_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_GEOMETRY_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
 }
 
-void TerrainRenderer::recordDraw(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view, DrawRange range) {
+void TerrainRenderer::recordDraw(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view, DrawRange range,
+                                 const VkRect2D* region) {
   const std::uint32_t total = std::uint32_t(mesh_.triangleCount());
   if (range.firstTriangle >= total) return;
   const std::uint32_t count = std::min(range.triangleCount, total - range.firstTriangle);
   const Pipelines& p = pipelinesFor(target.colorFormat, target.depthFormat);
   VkViewport vp{0.0f, 0.0f, float(target.extent.width), float(target.extent.height), 0.0f, 1.0f};
-  VkRect2D scissor{{0, 0}, target.extent};
+  const VkRect2D scissor = region ? *region : VkRect2D{{0, 0}, target.extent};
   vkCmdSetViewport(cmd, 0, 1, &vp);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &set_, 0, nullptr);
@@ -562,7 +571,7 @@ void TerrainRenderer::recordDraw(VkCommandBuffer cmd, const TargetPass& target, 
 }
 
 void TerrainRenderer::record(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view, DrawRange range,
-                             bool clear) {
+                             bool clear, const VkRect2D* region) {
   recordUniforms(cmd, target, view);
   VkClearValue clears[2]{};
   const Rgb& bg = view.palette.background;
@@ -570,13 +579,23 @@ void TerrainRenderer::record(VkCommandBuffer cmd, const TargetPass& target, cons
   clears[1].depthStencil = {1.0f, 0};
   VkRenderPassBeginInfo bi{};
   bi.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
-  bi.renderPass = clear ? target.clearPass : target.loadPass;
+  bi.renderPass = clear && !region ? target.clearPass : target.loadPass;
   bi.framebuffer = target.framebuffer;
-  bi.renderArea = {{0, 0}, target.extent};
+  bi.renderArea = region ? *region : VkRect2D{{0, 0}, target.extent};
   bi.clearValueCount = 2;
   bi.pClearValues = clears;
   vkCmdBeginRenderPass(cmd, &bi, VK_SUBPASS_CONTENTS_INLINE);
-  recordDraw(cmd, target, view, range);
+  if (region && clear) {  // clear the region only: the rest of the picture stays
+    VkClearAttachment ca[2]{};
+    ca[0].aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
+    ca[0].colorAttachment = 0;
+    ca[0].clearValue = clears[0];
+    ca[1].aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT;
+    ca[1].clearValue = clears[1];
+    VkClearRect cr{*region, 0, 1};
+    vkCmdClearAttachments(cmd, 2, ca, 1, &cr);
+  }
+  recordDraw(cmd, target, view, range, region);
   vkCmdEndRenderPass(cmd);
 }
 

@@ -75,6 +75,12 @@ class TerrainRenderer {
   // Thread-safe, pure CPU: what setTerrain would compute for `map`.
   static TerrainTextures prepareTextures(const Heightmap& map);
 
+  // Replaces the heightmap's textures (prepareTextures(map) of a map of the current size) and keeps the mesh:
+  // its vertices take the new heights from the texture and the fragment stage shades the new surface (its
+  // ray correction covers the mesh's deviation from it, up to the correction limit), so an edit shows at full
+  // resolution before a mesh for the new heights is built. nullopt (nothing changed) for another size or
+  // before the first setTerrain(). Waits for the queue to be idle.
+  std::optional<TerrainUploadStats> retexture(const Heightmap& map, const TerrainTextures& textures);
   // Replaces only the mesh (same heightmap, e.g. a view-dependent mesh for a new camera): no texture upload.
   // Waits for the queue to be idle. Needs hasTerrain() and a mesh built for the current heightmap's size.
   TerrainUploadStats updateMesh(MeshData mesh);
@@ -98,14 +104,17 @@ class TerrainRenderer {
 
   // Records a whole pass: uniform update (outside any render pass), begin `clear ? clearPass : loadPass`
   // (clear colour = palette background, depth 1), the triangles of `range`, end. Needs hasTerrain().
+  // `region` (within the target): only those pixels are cleared (if `clear`) and drawn; the rest of the
+  // target keeps its colour and depth (a partial redraw where the terrain changed).
   void record(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view, DrawRange range = {},
-              bool clear = true);
+              bool clear = true, const VkRect2D* region = nullptr);
   // Creates (compiles) the pipelines for `target`'s formats now instead of in the first record().
   void preparePipelines(const TargetPass& target) { pipelinesFor(target.colorFormat, target.depthFormat); }
   void preparePipelines(VkFormat color, VkFormat depth) { pipelinesFor(color, depth); }
   // The two halves of record(), for callers that begin the render pass themselves (after recordUniforms).
   void recordUniforms(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view);
-  void recordDraw(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view, DrawRange range = {});
+  void recordDraw(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view, DrawRange range = {},
+                  const VkRect2D* region = nullptr);
 
  private:
   std::optional<double> seaLevelMetres_;
@@ -118,7 +127,8 @@ class TerrainRenderer {
   };
   const Pipelines& pipelinesFor(VkFormat color, VkFormat depth);
   UniquePipeline createPipeline(VkRenderPass pass, bool lines);
-  TerrainUploadStats upload(const Heightmap& map, MeshData mesh, const TerrainTextures* prepared);
+  // mesh: null keeps the current one.
+  TerrainUploadStats upload(const Heightmap& map, MeshData* mesh, const TerrainTextures* prepared);
   // The height range and framing points of `map` into `t` (everything but the gradients).
   static void describe(const Heightmap& map, TerrainTextures& t);
   // Writes the gradient mip chain of `map` as half floats to `out` (textureBytes() bytes; scratch reused).

@@ -59,7 +59,10 @@ ProjectData defaultProject(const std::string& preset) {
 
 // Orbit / pan / zoom / pick on the 3D view, from ImGui's mouse state.
 struct CameraController {
+  // The camera is being dragged: a button held over the view has moved it since the press (a click that does
+  // not move, e.g. one adding a path point, keeps the full-quality picture).
   bool dragging = false;
+  bool held = false;
 
   // Returns the new view when the camera moved.
   // mouseTaken: the path editor holds the mouse (no orbit or pan); pathMode: a path is being edited (a
@@ -77,9 +80,12 @@ struct CameraController {
       v.camera.distance = 0.0f;  // refit
       changed = true;
     }
-    dragging = ui.viewportActive && !mouseTaken && (io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2]);
+    const bool wasHeld = held;
+    held = ui.viewportActive && !mouseTaken && (io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2]);
     const ImVec2 d = io.MouseDelta;
-    if (dragging && (d.x != 0.0f || d.y != 0.0f) && vp.hasTerrain()) {
+    const bool moves = held && (d.x != 0.0f || d.y != 0.0f) && vp.hasTerrain();
+    dragging = held && (moves || (wasHeld && dragging));
+    if (moves) {
       resolve();
       if (io.MouseDown[0] && !io.KeyShift) {
         v.camera.yawDegrees = std::fmod(v.camera.yawDegrees - d.x * 0.3f, 360.0f);
@@ -167,7 +173,8 @@ struct ScriptMetrics {
   int busyFrames = 0;
   double maxCpuMs = 0.0;
   std::vector<double> latencies;
-  double fineLatency = 0.0;
+  double fineLatency = 0.0;   // ... until the full-resolution picture is on screen
+  double exactLatency = 0.0;  // ... until it is drawn with a mesh built for the new heights
   double exportMaxMs = 0.0;
   int exportFrames = 0;  // frames drawn while an export ran
 };
@@ -182,6 +189,7 @@ class EditorSession {
         makeDefault_(std::move(makeDefault)), wr_(ctx, window, model.settings().vsync), vp_(ctx) {
     vp_.setColorFormat(wr_.colorFormat());
     model_.setWakeCallback([] { Window::postEmptyEvent(); });
+    vp_.setWakeCallback([] { Window::postEmptyEvent(); });  // vp_ (and its jobs) end before the window
   }
   ~EditorSession() {
     // A clean exit removes the recovery file and saves the settings; after a device error (an exception out
@@ -267,9 +275,15 @@ class EditorSession {
     const EvalStatus es = model_.evalStatus();
     busyAtFrameStart_ = es.busy;
     // Scripted runs poll too, except while the worker evaluates (as an interactive session would wait).
-    const bool animating = (scripted_ && !es.busy) || vp_.busy() || presentPending_ != 0 || redraw_;
+    // A viewport waiting on its helper thread has nothing to draw: sleep until that thread wakes us (on a CPU
+    // renderer drawing idle frames would take the CPU from it).
+    const bool viewWaits = vp_.waitingOnJob();
+    const bool animating =
+        (scripted_ && !es.busy && !viewWaits) || (vp_.busy() && !viewWaits) || presentPending_ != 0 || redraw_;
     if (animating)
       window_.waitEvents(0.0);
+    else if (viewWaits)
+      window_.waitEvents(0.1);
     else if (es.busy || model_.exportState().busy)  // workers wake us when done; redraw only for progress bars
       window_.waitEvents(es.runningMilliseconds > 150.0 || model_.exportState().busy ? 0.1 : 0.2);
     else
@@ -287,7 +301,7 @@ class EditorSession {
     shownSerial_ = model_.terrain().serial;
     shownVersion_ = vp_.terrainVersion();
     if (preview) ++metrics_.previewsShown;
-    finePendingVersion_ = preview ? 0 : shownVersion_;
+    finePendingVersion_ = exactPendingVersion_ = preview ? 0 : shownVersion_;
     if (trace_)
       std::fprintf(stderr, "terrain: eval %.1f ms, taken %.1f ms after the edit, quick upload %.1f ms\n",
                    model_.terrain().evalMilliseconds, msBetween(model_.terrain().requested, t0),
@@ -458,6 +472,10 @@ class EditorSession {
       metrics_.fineLatency = msBetween(model_.terrain().requested, Clock::now());
       finePendingVersion_ = 0;
     }
+    if (exactPendingVersion_ && vp_.frontTerrainVersion() == exactPendingVersion_ && vp_.frontIsExact()) {
+      metrics_.exactLatency = msBetween(model_.terrain().requested, Clock::now());
+      exactPendingVersion_ = 0;
+    }
     ViewportBlit blit{vp_.frontImage(), bx, by, bw, bh, true};
     const Rgb& bg = model_.view().palette.background;
     const float clear[3] = {bg[0], bg[1], bg[2]};
@@ -554,13 +572,14 @@ class EditorSession {
                    launch_.exportPath.c_str(), m.exportFrames, m.exportMaxMs, model_.statusMessage().c_str());
     const double last = m.latencies.empty() ? 0.0 : m.latencies.back();
     std::fprintf(stderr,
-                 "orogen: editor ran %d frames; edits %zu; undo steps %zu; last edit-to-screen %.1f ms (refined %.1f ms); "
+                 "orogen: editor ran %d frames; edits %zu; undo steps %zu; last edit-to-screen %.1f ms (refined %.1f ms, exact mesh %.1f ms); "
                  "frames while working (after the edit) max %.1f ms avg %.1f ms over %d frames (work per frame max "
-                 "%.1f ms); UI pass max %.1f ms; eval %.1f ms; 3D picture %.1f ms over %d frames, %zu triangles\n",
-                 framesDone_, launch_.edits.size(), model_.history().undoCount(), last, m.fineLatency, m.maxFrameMsBusy,
+                 "%.1f ms); UI pass max %.1f ms; eval %.1f ms; 3D picture %.1f ms over %d frames, %zu triangles, %d retextured, %d redrawn in part (last %.0f %% of the picture)\n",
+                 framesDone_, launch_.edits.size(), model_.history().undoCount(), last, m.fineLatency, m.exactLatency, m.maxFrameMsBusy,
                  m.busyFrames ? m.sumFrameMsBusy / m.busyFrames : 0.0, m.busyFrames, m.maxFrameWorkMsBusy, m.maxCpuMs,
                  model_.terrain().evalMilliseconds, vp_.stats().lastPictureMs, vp_.stats().lastPictureFrames,
-                 vp_.stats().fineTriangles);
+                 vp_.stats().fineTriangles, vp_.stats().retextures, vp_.stats().partialRedraws,
+                 100.0 * vp_.stats().lastPartialPixels);
     const OrbitCamera& c = model_.view().camera;
     std::fprintf(stderr, "orogen: camera yaw %.2f pitch %.2f distance %.1f target %.1f,%.1f,%.1f\n", c.yawDegrees,
                  c.pitchDegrees, c.distance, c.targetX, c.targetY, c.targetZ);
@@ -603,7 +622,7 @@ class EditorSession {
   std::uint64_t shownSerial_ = 0;     // ... waiting to be presented (edit-to-screen latency)
   std::uint64_t shownVersion_ = 0;    // viewport terrain version for it
   std::uint64_t presentPending_ = 0;
-  std::uint64_t finePendingVersion_ = 0;
+  std::uint64_t finePendingVersion_ = 0, exactPendingVersion_ = 0;
   bool busyAtFrameStart_ = false;
   bool redraw_ = true;
   const bool trace_ = std::getenv("OROGEN_EDITOR_TRACE") != nullptr;  // one line per frame on stderr

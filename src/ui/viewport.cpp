@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "render/camera.hpp"
 #include "render/context.hpp"
@@ -15,12 +16,20 @@ std::uint64_t nowNs() {
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count());
 }
 constexpr int kCoarseGrid = 97;  // ~18k triangles: one cheap frame on lavapipe
+
+// The same footprint, and floor and top within 1 % of the height span.
+bool closeBounds(const render::TerrainBounds& a, const render::TerrainBounds& b) {
+  const float tol = 0.01f * std::max(a.max.y - a.min.y, 1e-3f);
+  return a.min.x == b.min.x && a.max.x == b.max.x && a.min.z == b.min.z && a.max.z == b.max.z &&
+         std::abs(a.min.y - b.min.y) <= tol && std::abs(a.max.y - b.max.y) <= tol;
+}
 }  // namespace
 
 Viewport3D::Viewport3D(const render::Context& ctx) : ctx_(ctx), coarse_(ctx), fine_(ctx) {}
 
 Viewport3D::~Viewport3D() {
   if (building_ && building_->mesh.valid()) building_->mesh.wait();
+  if (retexture_ && retexture_->result.valid()) retexture_->result.wait();
   (void)vkDeviceWaitIdle(ctx_.device());  // not ctx_.waitIdle(): a destructor must not throw (device lost)
 }
 
@@ -31,6 +40,7 @@ void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, bool pr
 void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, const std::shared_ptr<const Heightmap>& water,
                             bool preview, float exaggeration) {
   if (!map) return;
+  water_ = water;
   fine_.setWaterLevels(water);  // taken by the fine renderer's next upload, which is of this map
   // Quick picture: a coarse grid over a small copy (the upload of a 257² map is cheap).
   constexpr int kQuickSide = 257;
@@ -50,15 +60,172 @@ void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, const s
   coarse.gridResolution = std::min(kCoarseGrid, quick->width());
   const render::TerrainUploadStats c = coarse_.setTerrain(*quick, coarse, exaggeration);
   stats_.coarseTriangles = c.triangles;
+  const bool sameExaggeration = exaggeration == meshExaggeration_;
+  const bool hadMap = map_ != nullptr;
   map_ = map;
   mapIsPreview_ = preview;
   meshExaggeration_ = exaggeration;
-  bounds_ = render::terrainBounds(*map, exaggeration);
+  // A fitted camera keeps its framing when the new terrain's box barely differs from the shown one (an edit
+  // such as a path carved): a view that moved with every edit would jump, and need a new view mesh.
+  render::TerrainBounds b = render::terrainBounds(*map, exaggeration);
+  const bool reframe = !sameExaggeration || !hadMap || !closeBounds(bounds_, b);
+  if (reframe) bounds_ = std::move(b);
   ++terrainVersion_;
   backKey_.reset();
   // The fine mesh is built once the quick picture is on its way (record() queues it, pollFineBuild starts
   // it), so the build does not compete with it for the CPU (on lavapipe the GPU is the CPU too).
   fineQueued_ = false;
+  if (!preview && sameExaggeration) startRetexture();
+}
+
+bool Viewport3D::startRetexture() {
+  if (retexture_ || !fine_.hasTerrain() || fineOptions_ != fineDesired_ || fine_.mesh().mapWidth != map_->width() ||
+      fine_.mesh().mapHeight != map_->height())
+    return false;
+  RetextureJob job;
+  job.map = map_;
+  job.version = terrainVersion_;
+  job.result = std::async(std::launch::async, [map = map_, water = water_, old = fineMap_, oldWater = fineWater_,
+                                               wake = wake_] {
+    RetextureJob::Result r;
+    struct Wake {  // on every way out
+      const std::function<void()>& fn;
+      ~Wake() {
+        if (fn) fn();
+      }
+    } wakeAtEnd{wake};
+    r.textures = render::TerrainRenderer::prepareTextures(*map);
+    const bool comparable = old && old->width() == map->width() && old->height() == map->height() &&
+                            (water != nullptr) == (oldWater != nullptr) &&
+                            (!water || (water->width() == map->width() && water->height() == map->height() &&
+                                        oldWater->width() == map->width() && oldWater->height() == map->height()));
+    if (!comparable) return r;
+    GridRect c{map->width(), map->height(), -1, -1};
+    for (int y = 0; y < map->height(); ++y) {
+      const float *a = map->row(y), *b = old->row(y);
+      const float *wa = water ? water->row(y) : nullptr, *wb = water ? oldWater->row(y) : nullptr;
+      int first = -1, last = -1;
+      for (int x = 0; x < map->width(); ++x)
+        if (a[x] != b[x] || (wa && wa[x] != wb[x])) {
+          if (first < 0) first = x;
+          last = x;
+        }
+      if (first < 0) continue;
+      c = {std::min(c.x0, first), std::min(c.y0, y), std::max(c.x1, last), std::max(c.y1, y)};
+    }
+    r.changed = c;
+    return r;
+  });
+  retexture_ = std::move(job);
+  return true;
+}
+
+void Viewport3D::pollRetexture() {
+  if (!retexture_ || retexture_->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  RetextureJob job = std::move(*retexture_);
+  retexture_.reset();
+  const RetextureJob::Result r = job.result.get();
+  if (job.version != terrainVersion_) return;  // a newer terrain came meanwhile (and took the quick path)
+  const std::shared_ptr<const Heightmap> old = fineMap_;
+  const std::uint64_t base = fineVersion_;
+  const auto f = fine_.retexture(*job.map, r.textures);
+  if (!f) {
+    ++stats_.retextureMisses;
+    return;
+  }
+  stats_.uploadMs = f->uploadMs;
+  fineVersion_ = job.version;
+  fineMap_ = job.map;
+  fineWater_ = water_;
+  fineMeshStale_ = true;  // record() queues the mesh for these heights once their picture is on screen
+  ++stats_.retextures;
+  dirty_.reset();
+  if (!r.changed || !old) return;
+  DirtyRegion d;
+  d.version = job.version;
+  d.base = base;
+  d.baseMesh = fineMeshSerial_;
+  const Heightmap& map = *job.map;
+  if (!r.changed->empty()) {
+    // Pixels change where the surface moved: over every mesh triangle with a vertex on a changed sample
+    // (its whole face moves), and around the changed samples by the reach of the fragment stage's reads (the
+    // ray correction's 8 samples, the gradients' stencil; the coarse gradient mips add a pixel or two, the
+    // screen margin of dirtyPixels()).
+    const GridRect& c = *r.changed;
+    constexpr int kReach = 10;
+    GridRect g{std::max(0, c.x0 - kReach), std::max(0, c.y0 - kReach), std::min(map.width() - 1, c.x1 + kReach),
+               std::min(map.height() - 1, c.y1 + kReach)};
+    const render::MeshData& mesh = fine_.mesh();
+    const auto inside = [&](std::uint32_t v) {
+      const int x = mesh.vertices[2 * v], y = mesh.vertices[2 * v + 1];
+      return x >= c.x0 && x <= c.x1 && y >= c.y0 && y <= c.y1;
+    };
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+      const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], e = mesh.indices[t + 2];
+      if (!inside(a) && !inside(b) && !inside(e)) continue;
+      for (std::uint32_t v : {a, b, e}) {
+        const int x = mesh.vertices[2 * v], y = mesh.vertices[2 * v + 1];
+        g = {std::min(g.x0, x), std::min(g.y0, y), std::max(g.x1, x), std::max(g.y1, y)};
+      }
+    }
+    d.rect = g;
+    d.old = old;
+  }
+  dirty_ = d;
+}
+
+std::optional<VkRect2D> Viewport3D::dirtyPixels(const DirtyRegion& d, const ViewSettings& view, std::uint32_t width,
+                                                std::uint32_t height) const {
+  if (d.rect.empty()) return VkRect2D{{0, 0}, {0, 0}};
+  const Heightmap& map = *map_;
+  const double spacing = map.spacingMetres();
+  const float scale = float(map.extent().maxHeightMetres) * meshExaggeration_;
+  const glm::mat4 vpm = viewProjection(view, float(width) / float(height));
+  const auto scene = [&](double gx, double gy, float h) {
+    return glm::vec3(float(gx * spacing - map.extent().sizeMetres / 2), h * scale, float(gy * spacing - map.depthMetres() / 2));
+  };
+  // Distant pixels shade with coarse gradient mips, whose texels reach further than the changed samples:
+  // widen the region by a few texels of the coarsest level its pixels use (samples per pixel, measured at its
+  // corners along both grid axes).
+  GridRect g = d.rect;
+  double footprint = 1.0;
+  for (int i = 0; i < 4; ++i) {
+    const double gx = (i & 1) ? g.x1 : g.x0, gy = (i & 2) ? g.y1 : g.y0;
+    const float h = map.at(int(gx), int(gy));
+    const auto p = project(vpm, scene(gx, gy, h)), px = project(vpm, scene(gx + 1, gy, h)),
+               py = project(vpm, scene(gx, gy + 1, h));
+    if (!p || !px || !py) return std::nullopt;
+    const glm::vec2 s{float(width), float(height)};
+    const float ax = glm::length((*px - *p) * s), ay = glm::length((*py - *p) * s);  // pixels per sample
+    footprint = std::max(footprint, 1.0 / std::max(double(std::min(ax, ay)), 1e-3));
+  }
+  const int reach = int(std::ceil(4.0 * std::min(footprint, 1e4)));
+  g = {std::max(0, g.x0 - reach), std::max(0, g.y0 - reach), std::min(map.width() - 1, g.x1 + reach),
+       std::min(map.height() - 1, g.y1 + reach)};
+  // The box of the old and new surfaces (and water) over the region.
+  float lo = std::numeric_limits<float>::max(), hi = std::numeric_limits<float>::lowest();
+  for (const Heightmap* m : {map_.get(), d.old.get(), water_.get()}) {
+    if (!m || m->width() != map.width() || m->height() != map.height()) continue;
+    for (int y = g.y0; y <= g.y1; ++y) {
+      const auto [mn, mx] = std::minmax_element(m->row(y) + g.x0, m->row(y) + g.x1 + 1);
+      lo = std::min(lo, *mn);
+      hi = std::max(hi, *mx);
+    }
+  }
+  float x0 = 2.0f, y0 = 2.0f, x1 = -1.0f, y1 = -1.0f;
+  for (int i = 0; i < 8; ++i) {
+    const auto q = project(vpm, scene((i & 1) ? g.x1 : g.x0, (i & 2) ? g.y1 : g.y0, (i & 4) ? hi : lo));
+    if (!q) return std::nullopt;  // behind the camera: the box's picture is not bounded by its corners
+    x0 = std::min(x0, q->x), x1 = std::max(x1, q->x), y0 = std::min(y0, q->y), y1 = std::max(y1, q->y);
+  }
+  constexpr float kMarginPx = 2.0f;
+  const int px0 = std::max(0, int(std::floor(x0 * float(width) - kMarginPx)));
+  const int py0 = std::max(0, int(std::floor(y0 * float(height) - kMarginPx)));
+  const int px1 = std::min(int(width), int(std::ceil(x1 * float(width) + kMarginPx)));
+  const int py1 = std::min(int(height), int(std::ceil(y1 * float(height) + kMarginPx)));
+  if (px1 <= px0 || py1 <= py0) return VkRect2D{{0, 0}, {0, 0}};  // off screen
+  if (double(px1 - px0) * double(py1 - py0) > 0.5 * double(width) * double(height)) return std::nullopt;
+  return VkRect2D{{px0, py0}, {std::uint32_t(px1 - px0), std::uint32_t(py1 - py0)}};
 }
 
 void Viewport3D::setColorFormat(VkFormat format) {
@@ -78,12 +245,13 @@ void Viewport3D::startFineBuild() {
   const float ex = meshExaggeration_;
   const bool textures = fineVersion_ != terrainVersion_ || !fine_.hasTerrain();
   // The CPU work of the whole upload happens here, off the render thread; it only copies afterwards.
-  job.mesh = std::async(std::launch::async, [map, ex, textures, options = job.options] {
+  job.mesh = std::async(std::launch::async, [map, ex, textures, options = job.options, wake = wake_] {
     const auto t0 = std::chrono::steady_clock::now();
     FineJob::Result r;
     r.mesh = render::buildTerrainMesh(*map, options, ex);
     if (textures) r.textures = render::TerrainRenderer::prepareTextures(*map);
     r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (wake) wake();
     return r;
   });
   building_ = std::move(job);
@@ -107,8 +275,16 @@ void Viewport3D::pollFineBuild() {
     stats_.fineTriangles = f.triangles;
     stats_.meshMs = r.ms;
     stats_.uploadMs = f.uploadMs;
+    if (f.meshUploaded) ++fineMeshSerial_;
+    if (fineVersion_ != job.version) {
+      fineMap_ = job.map;
+      fineWater_ = water_;
+    }
+    // An unchanged mesh: a picture of these heights drawn with it is exact already.
+    else if (frontKey_ && frontKey_->terrain == job.version && frontFine_) frontExact_ = true;
     fineVersion_ = job.version;
     fineOptions_ = job.options;
+    fineMeshStale_ = false;
   }
 }
 
@@ -147,6 +323,7 @@ void Viewport3D::frameTime(double ms) {
 bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint32_t width, std::uint32_t height,
                         bool cameraMoving) {
   chunkedLastFrame_ = false;
+  waitingOnJob_ = false;
   stats_.triangleBudget = budget_;
   if (!hasTerrain() || width == 0 || height == 0) {
     busy_ = false;
@@ -154,14 +331,16 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
   }
   if (view.exaggeration != meshExaggeration_ && map_) {
     // The adaptive mesh's error bound is in displayed metres: rebuild for the new exaggeration.
-    setTerrain(map_, mapIsPreview_, view.exaggeration);
+    setTerrain(map_, water_, mapIsPreview_, view.exaggeration);
   }
+  pollRetexture();
   const float aspect = float(width) / float(height);
   const ViewSettings resolved = withCamera(view, aspect);
   std::optional<render::MeshOptions> desired;  // the fine mesh for this view (none while the camera moves)
   if (!cameraMoving && map_) {
     desired = render::viewMeshOptions(resolved.camera, bounds_, aspect, height, render::kDefaultMaxErrorPixels);
-    const bool ready = fineVersion_ == terrainVersion_ && fineOptions_ == *desired && fine_.hasTerrain();
+    const bool ready =
+        fineVersion_ == terrainVersion_ && fineOptions_ == *desired && fine_.hasTerrain() && !fineMeshStale_;
     const bool underway = building_ && building_->version == terrainVersion_ && building_->options == *desired;
     if (!ready && !underway && !mapIsPreview_) {
       fineDesired_ = *desired;
@@ -171,15 +350,26 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
   pollFineBuild();
   const bool fineWanted =
       desired && fineVersion_ == terrainVersion_ && fineOptions_ == *desired && fine_.hasTerrain();
-  Key wanted{resolved, width, height, terrainVersion_, fineWanted};
+  Key wanted{resolved, width, height, terrainVersion_, fineWanted, fineWanted ? fineMeshSerial_ : 0};
 
-  Key quick = wanted;
-  quick.fine = false;
   if (frontKey_ && *frontKey_ == wanted) {
     busy_ = building_.has_value() || fineQueued_;  // keep polling until the fine mesh arrives
+    waitingOnJob_ = building_.has_value();
     return false;
   }
-  if (!frontKey_ || !(*frontKey_ == quick)) {
+  const bool sameFrame = frontKey_ && frontKey_->view == resolved && frontKey_->width == width &&
+                         frontKey_->height == height;
+  if (retexture_ && retexture_->version == terrainVersion_ && sameFrame && frontFine_ && !cameraMoving) {
+    busy_ = true;  // the fine renderer gets this terrain's textures in a moment: keep the fine picture up
+    waitingOnJob_ = true;
+    return false;
+  }
+  // Refine in the back image while the front stays: the front is this frame's quick picture, or a fine one of
+  // this frame drawn with an earlier mesh or of an earlier terrain, and the fine renderer is ready.
+  const bool refine = fineWanted && sameFrame &&
+                      (frontKey_->terrain == terrainVersion_ ? !frontKey_->fine || frontKey_->mesh != wanted.mesh
+                                                             : frontFine_);
+  if (!refine) {
     // The screen shows an outdated picture: replace it this frame.
     backKey_.reset();
     if (fineWanted && fine_.triangleCount() <= budget_) {  // small enough for one frame: draw it directly
@@ -188,8 +378,9 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
       std::swap(front_, back_);
       frontKey_ = wanted;
       frontFine_ = true;
+      frontExact_ = !fineMeshStale_;
       frontVersion_ = terrainVersion_;
-      busy_ = false;
+      busy_ = building_.has_value() || fineQueued_;
       return true;
     }
     // Camera drags and slider previews change the picture every frame: half resolution (a quarter of the
@@ -198,6 +389,9 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
     ensureTarget(back_, cheap ? std::max(1u, width / 2) : width, cheap ? std::max(1u, height / 2) : height);
     coarse_.record(cmd, back_->target(), resolved, {}, true);
     std::swap(front_, back_);
+    Key quick = wanted;
+    quick.fine = false;
+    quick.mesh = 0;
     frontKey_ = quick;
     frontFine_ = false;
     frontVersion_ = terrainVersion_;
@@ -205,6 +399,28 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
     return true;
   }
 
+  // A retextured terrain whose change covers a small part of the picture: redraw that part of the front
+  // picture (it shows the terrain the change was measured against, drawn with the same mesh).
+  if (partialRedraws_ && dirty_ && dirty_->version == terrainVersion_ && frontFine_ && frontKey_->terrain == dirty_->base &&
+      frontKey_->mesh == dirty_->baseMesh && fineMeshStale_) {
+    const std::optional<VkRect2D> px = dirtyPixels(*dirty_, resolved, width, height);
+    dirty_.reset();
+    if (px && fine_.triangleCount() <= std::size_t(budget_) * 8) {
+      if (px->extent.width > 0) fine_.record(cmd, front_->target(), resolved, {}, true, &*px);
+      frontKey_ = wanted;
+      frontExact_ = false;
+      frontVersion_ = terrainVersion_;
+      backKey_.reset();
+      ++stats_.partialRedraws;
+      stats_.lastPartialPixels = double(px->extent.width) * double(px->extent.height) / (double(width) * double(height));
+      stats_.partialX = px->offset.x;
+      stats_.partialY = px->offset.y;
+      stats_.partialW = int(px->extent.width);
+      stats_.partialH = int(px->extent.height);
+      busy_ = building_.has_value() || fineQueued_;
+      return true;
+    }
+  }
   // Refine: continue (or start) the fine picture in the back image.
   if (!backKey_ || !(*backKey_ == wanted)) {
     ensureTarget(back_, width, height);
@@ -225,9 +441,10 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
   std::swap(front_, back_);
   frontKey_ = wanted;
   frontFine_ = true;
+  frontExact_ = !fineMeshStale_;
   frontVersion_ = terrainVersion_;
   backKey_.reset();
-  busy_ = false;
+  busy_ = building_.has_value() || fineQueued_;
   stats_.lastPictureFrames = pictureFrames_;
   stats_.lastPictureMs = double(nowNs() - pictureStart_) * 1e-6;
   return true;

@@ -9,6 +9,10 @@
 // The full mesh is view-dependent (render::viewMeshOptions: 0.5 px at every distance for this camera and
 // viewport size), built on a helper thread, so a new terrain reaches the screen after one small upload and
 // one cheap frame; when the camera stops at a new place only the mesh is rebuilt and uploaded.
+// A full terrain of the same size as the one on screen, for the same view (an edit such as a path point moved),
+// skips step 1: its textures are prepared on a helper thread and given to the fine renderer, which draws the
+// new surface at full resolution over its current mesh (step 2, while the old picture stays on screen); the
+// mesh for the new heights is built afterwards and the picture redrawn with it.
 // While the camera is dragged only step 1 runs (at the coarse mesh and half resolution).
 // Slider previews (low-resolution heightmaps) go to the coarse renderer only, also at half resolution.
 //
@@ -18,6 +22,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <functional>
 #include <future>
 #include <memory>
 #include <optional>
@@ -37,6 +42,11 @@ struct ViewportStats {
   double lastPictureMs = 0.0;           // first chunk to completion of the last fine picture
   int lastPictureFrames = 0;
   std::uint32_t triangleBudget = 0;
+  int retextures = 0;      // full terrains drawn first over the previous fine mesh (retexture())
+  int retextureMisses = 0;  // ... of them the fine renderer did not take (another size)
+  int partialRedraws = 0;   // ... of them redrawn only where they changed
+  double lastPartialPixels = 0.0;  // the last one's share of the picture (0..1)
+  int partialX = 0, partialY = 0, partialW = 0, partialH = 0;  // ... and its pixels
 };
 
 class Viewport3D {
@@ -67,12 +77,24 @@ class Viewport3D {
               bool cameraMoving);
   // True while a picture is still being refined (the caller keeps drawing frames).
   bool busy() const { return busy_; }
+  // Busy only until a helper thread's job (a mesh, textures) ends: nothing to draw before then, so the caller
+  // may sleep; the wake callback is called from that thread when the job ends.
+  bool waitingOnJob() const { return busy_ && waitingOnJob_; }
+  // Called from helper threads (e.g. glfwPostEmptyEvent); set before the first setTerrain().
+  void setWakeCallback(std::function<void()> wake) { wake_ = std::move(wake); }
   // The image to show (null before the first picture).
   const render::GpuImage* frontImage() const { return front_ ? &front_->colorImage() : nullptr; }
   // Terrain serial-like counter of what the front image shows (incremented on setTerrain()).
   std::uint64_t frontTerrainVersion() const { return frontVersion_; }
   std::uint64_t terrainVersion() const { return terrainVersion_; }
   bool frontIsFine() const { return frontFine_; }
+  // The front picture is fine and drawn with a mesh built for its own heights (not an earlier terrain's).
+  bool frontIsExact() const { return frontFine_ && frontExact_; }
+
+  // Tests: the front picture as RGBA8 (waits for the GPU); partial redraws off (a retextured terrain is then
+  // redrawn whole, in the back image, as any other).
+  std::vector<std::uint8_t> readFront() const { return front_ ? front_->readback() : std::vector<std::uint8_t>{}; }
+  void setPartialRedraws(bool on) { partialRedraws_ = on; }
 
   // Feedback for the per-frame triangle budget: the last frame's wall time in ms.
   void frameTime(double ms);
@@ -97,11 +119,16 @@ class Viewport3D {
     std::uint32_t width = 0, height = 0;
     std::uint64_t terrain = 0;
     bool fine = false;
+    std::uint64_t mesh = 0;  // fine: fineMeshSerial_ of the mesh drawn
     bool operator==(const Key&) const = default;
   };
   void ensureTarget(std::unique_ptr<render::OffscreenTarget>& t, std::uint32_t w, std::uint32_t h);
   void startFineBuild();
   void pollFineBuild();
+  // Starts the retexture job for map_ if the fine renderer can take it (same size, same exaggeration, a
+  // finished mesh for the current view); false if not.
+  bool startRetexture();
+  void pollRetexture();
   ViewSettings withCamera(const ViewSettings& view, float aspect) const;
 
   struct FineJob {
@@ -117,6 +144,38 @@ class Viewport3D {
     std::future<Result> mesh;
   };
   std::optional<FineJob> building_;
+  // Samples [x0, x1] x [y0, y1] (inclusive) of a heightmap; empty when x0 > x1.
+  struct GridRect {
+    int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+    bool empty() const { return x0 > x1 || y0 > y1; }
+  };
+  struct RetextureJob {
+    std::shared_ptr<const Heightmap> map;
+    std::uint64_t version = 0;
+    struct Result {
+      render::TerrainTextures textures;
+      std::optional<GridRect> changed;  // samples whose height or water level differ from the fine renderer's
+                                        // current map; nullopt: not comparable (redraw everything)
+    };
+    std::future<Result> result;
+  };
+  // Where the retextured terrain differs from the picture on screen: the part of it to redraw.
+  struct DirtyRegion {
+    std::uint64_t version = 0;   // terrainVersion_ of the retextured terrain
+    std::uint64_t base = 0;      // the terrain version the front picture must show (fine, mesh baseMesh)
+    std::uint64_t baseMesh = 0;
+    GridRect rect;               // samples whose pixels may change (empty: none)
+    std::shared_ptr<const Heightmap> old;  // the map the front picture shows
+  };
+  std::optional<DirtyRegion> dirty_;
+  // The pixels of a `width` x `height` picture of `view` the dirty region covers (with a margin); nullopt
+  // when it is most of the picture or partly behind the camera (redraw it all).
+  std::optional<VkRect2D> dirtyPixels(const DirtyRegion& d, const ViewSettings& view, std::uint32_t width,
+                                      std::uint32_t height) const;
+  std::shared_ptr<const Heightmap> fineMap_, fineWater_;  // what the fine renderer's textures hold
+  std::optional<RetextureJob> retexture_;
+  bool fineMeshStale_ = false;  // the fine mesh was built for an earlier terrain (retextured since)
+  std::uint64_t fineMeshSerial_ = 0;  // incremented when the fine renderer's mesh changes
   bool fineQueued_ = false;  // a newer full terrain waits for building_ to finish
   std::uint64_t fineVersion_ = 0;  // terrainVersion_ the fine renderer holds
   render::MeshOptions fineOptions_;  // the view its mesh was built for
@@ -126,6 +185,7 @@ class Viewport3D {
   const render::Context& ctx_;
   render::TerrainRenderer coarse_;
   render::TerrainRenderer fine_;
+  std::shared_ptr<const Heightmap> water_;  // its lakes' and rivers' water surface (null: none)
   std::shared_ptr<const Heightmap> map_;  // what the renderers show (the fine one when available)
   bool mapIsPreview_ = false;
   float meshExaggeration_ = 1.0f;
@@ -137,7 +197,11 @@ class Viewport3D {
   int pictureFrames_ = 0;
   std::uint64_t pictureStart_ = 0;
   bool busy_ = false;
+  bool waitingOnJob_ = false;
+  bool partialRedraws_ = true;
+  std::function<void()> wake_;
   bool frontFine_ = false;
+  bool frontExact_ = false;
   std::uint64_t terrainVersion_ = 0, frontVersion_ = 0;
   std::uint32_t budget_ = 16000;
   bool chunkedLastFrame_ = false;

@@ -90,3 +90,13 @@ if(TARGET orogen)
                        render.cli_bad_view render.cli_unknown_view render.cli_needs_output render.cli_fail_at
                        PROPERTIES LABELS "render;cli" ENVIRONMENT "${OROGEN_RENDER_TEST_ENV}")
 endif()
+
+# The editor's 3D view (Viewport3D, orogen_ui) headless: progressive pictures, retexturing, partial redraws.
+if(TARGET orogen_ui)
+  add_executable(viewport_tests viewport_test.cpp render_test_util.cpp)
+  target_link_libraries(viewport_tests PRIVATE orogen_ui orogen_render orogen_io GTest::gtest GTest::gtest_main)
+  target_include_directories(viewport_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  orogen_project_target(viewport_tests)
+  target_compile_definitions(viewport_tests PRIVATE OROGEN_TEST_XDG_DIR="${CMAKE_CURRENT_BINARY_DIR}/xdg")
+  gtest_discover_tests(viewport_tests TEST_PREFIX render. DISCOVERY_TIMEOUT 120 PROPERTIES LABELS render)
+endif()
