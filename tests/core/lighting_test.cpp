@@ -1,0 +1,178 @@
+// Sun shadows and ambient occlusion (src/core/lighting/lighting.hpp).
+#include "core/lighting/lighting.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+namespace orogen::lighting {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kSpacing = 10.0;        // metres between samples
+constexpr double kMetresPerUnit = 100.0;  // metres of height 1.0
+constexpr int kSize = 129;
+
+// A flat plane at 0 with one 1-sample-wide wall of height `wall` (normalised): a column (north-south) at x,
+// or a row (east-west) at y.
+Heightmap wallMap(bool column, int at, float wall) {
+  Heightmap m(kSize, kSize);
+  for (int i = 0; i < kSize; ++i) {
+    if (column) {
+      m.at(at, i) = wall;
+    } else {
+      m.at(i, at) = wall;
+    }
+  }
+  return m;
+}
+
+struct WallCase {
+  double azimuth;  // the sun's compass bearing
+  bool column;     // the wall is a column (else a row)
+  int at;          // its column or row
+  int stepX, stepY;  // one step along the shadow (away from the sun), from the wall at (64, 64) or (at, 64)
+  double stepsPerMetre;  // shadow steps per metre of shadow along the sun direction
+};
+
+// Counts the shadowed samples (visibility < 0.5) walking away from the sun from the wall, and checks that
+// the rest of that walk, and the sun side of the wall, are lit.
+void checkWallShadow(const WallCase& c, double elevation) {
+  const float wall = 0.5f;  // 50 m
+  const Heightmap map = wallMap(c.column, c.at, wall);
+  const Heightmap shadow = sunShadow(map, kSpacing, kMetresPerUnit, c.azimuth, elevation, 2);
+  const int x0 = c.column ? c.at : 64, y0 = c.column ? 64 : c.at;
+  SCOPED_TRACE(testing::Message() << "azimuth " << c.azimuth << " elevation " << elevation);
+  EXPECT_EQ(shadow.at(x0, y0), 1.0f) << "the wall's top is lit";
+  int shadowed = 0;
+  int i = 1;
+  for (; x0 + i * c.stepX >= 0 && x0 + i * c.stepX < kSize && y0 + i * c.stepY >= 0 && y0 + i * c.stepY < kSize;
+       ++i) {
+    if (shadow.at(x0 + i * c.stepX, y0 + i * c.stepY) >= 0.5f) break;
+    ++shadowed;
+  }
+  const double expected = double(wall) * kMetresPerUnit / std::tan(elevation * kPi / 180.0) * c.stepsPerMetre;
+  EXPECT_NEAR(double(shadowed), expected, 1.0) << "shadow length in samples";
+  // Beyond the shadow's soft edge (one more sample) the plane is lit again, fully.
+  for (i += 1; x0 + i * c.stepX >= 0 && x0 + i * c.stepX < kSize && y0 + i * c.stepY >= 0 &&
+               y0 + i * c.stepY < kSize;
+       ++i)
+    ASSERT_EQ(shadow.at(x0 + i * c.stepX, y0 + i * c.stepY), 1.0f) << "lit beyond the shadow, step " << i;
+  // The sun side of the wall is lit.
+  for (int j = 1; j < 20; ++j) {
+    const int x = x0 - j * c.stepX, y = y0 - j * c.stepY;
+    if (x < 0 || x >= kSize || y < 0 || y >= kSize) break;
+    ASSERT_EQ(shadow.at(x, y), 1.0f) << "sun side, step " << j;
+  }
+}
+
+TEST(Lighting, WallShadowLengthIsHeightOverTanElevation) {
+  const double diagonal = 1.0 / (kSpacing * std::sqrt(2.0));  // one diagonal step per sqrt(2) samples
+  const double az120 = std::sin(120.0 * kPi / 180.0) / kSpacing;  // columns per metre along the sun direction
+  const WallCase cases[] = {
+      {90.0, true, 110, -1, 0, 1.0 / kSpacing},   // from the east: shadow to the west
+      {270.0, true, 18, 1, 0, 1.0 / kSpacing},    // from the west
+      {0.0, false, 18, 0, 1, 1.0 / kSpacing},     // from the north: shadow to the south (rows grow south)
+      {180.0, false, 110, 0, -1, 1.0 / kSpacing}, // from the south
+      {135.0, false, 110, -1, -1, diagonal},      // from the south-east: shadow to the north-west
+      {315.0, false, 18, 1, 1, diagonal},         // from the north-west
+      {45.0, true, 110, -1, 1, diagonal},         // from the north-east, a north-south wall
+      {120.0, true, 110, -1, 0, az120},           // off the axes and diagonals: interpolated lines
+  };
+  for (const WallCase& c : cases)
+    for (double elevation : {20.0, 35.0, 50.0, 70.0}) checkWallShadow(c, elevation);
+}
+
+TEST(Lighting, SunAtTheZenithCastsNoShadow) {
+  const Heightmap map = wallMap(true, 64, 0.5f);
+  for (double az : {0.0, 90.0, 135.0, 200.0}) {
+    const Heightmap s = sunShadow(map, kSpacing, kMetresPerUnit, az, 90.0, 2);
+    for (float v : s.data()) ASSERT_EQ(v, 1.0f);
+  }
+}
+
+TEST(Lighting, FlatPlaneIsLitAndOpenEverywhere) {
+  const Heightmap plane(97, 75, {}, 0.3f);
+  for (double az : {0.0, 45.0, 90.0, 123.0, 200.0, 301.0})
+    for (double el : {0.5, 10.0, 45.0, 89.5}) {
+      const Heightmap s = sunShadow(plane, kSpacing, kMetresPerUnit, az, el, 2);
+      ASSERT_EQ(s.width(), plane.width());
+      ASSERT_EQ(s.height(), plane.height());
+      for (float v : s.data()) ASSERT_EQ(v, 1.0f) << "azimuth " << az << " elevation " << el;
+    }
+  // Full resolution (radius within kAoMaxSteps samples) and the coarse grid (a radius of 100 samples).
+  for (double radius : {30.0, 150.0, 1000.0})
+    for (int directions : {8, 5, 1}) {
+      const Heightmap ao = ambientOcclusion(plane, kSpacing, kMetresPerUnit, radius, directions, 2);
+      ASSERT_EQ(ao.width(), plane.width());
+      ASSERT_EQ(ao.height(), plane.height());
+      for (float v : ao.data()) ASSERT_EQ(v, 1.0f) << "radius " << radius << " directions " << directions;
+    }
+}
+
+// A V-shaped valley along y centred at x = 64, `depth` deep (normalised), 8 samples to each rim, flat beyond.
+Heightmap valley(float depth) {
+  Heightmap m(kSize, 65);
+  for (int y = 0; y < m.height(); ++y)
+    for (int x = 0; x < kSize; ++x) m.at(x, y) = depth * float(std::min(std::abs(x - 64), 8)) / 8.0f;
+  return m;
+}
+
+TEST(Lighting, ValleyBottomIsDarkerThanItsRimsAndDarkerTheDeeper) {
+  for (double radius : {150.0, 600.0}) {  // full resolution; the coarse grid
+    SCOPED_TRACE(testing::Message() << "radius " << radius);
+    float previous = 1.0f;
+    for (float depth : {0.2f, 0.4f, 0.8f, 1.6f}) {  // side slopes 0.25, 0.5, 1, 2
+      const Heightmap ao = ambientOcclusion(valley(depth), kSpacing, kMetresPerUnit, radius, 8, 2);
+      const float bottom = ao.at(64, 32), rimWest = ao.at(56, 32), rimEast = ao.at(72, 32);
+      EXPECT_LT(bottom, rimWest - 0.01f) << "depth " << depth;
+      EXPECT_LT(bottom, rimEast - 0.01f) << "depth " << depth;
+      EXPECT_LT(bottom, previous) << "deeper valleys are darker, depth " << depth;
+      EXPECT_GT(ao.at(4, 32), 0.99f) << "far from the valley the sky is open";
+      previous = bottom;
+    }
+  }
+}
+
+// A rough deterministic terrain: a few sines and a hashed jitter.
+Heightmap roughTerrain(int w, int h) {
+  Heightmap m(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      std::uint32_t k = std::uint32_t(x) * 73856093u ^ std::uint32_t(y) * 19349663u;
+      k = (k ^ (k >> 13)) * 0x5bd1e995u;
+      const double jitter = double(k >> 8) / double(1u << 24);
+      m.at(x, y) = float(0.5 + 0.25 * std::sin(x * 0.07) * std::cos(y * 0.05) + 0.1 * std::sin(x * 0.31 + y * 0.23) +
+                         0.02 * jitter);
+    }
+  return m;
+}
+
+bool bitIdentical(const Heightmap& a, const Heightmap& b) {
+  return a.width() == b.width() && a.height() == b.height() &&
+         std::memcmp(a.data().data(), b.data().data(), a.sampleCount() * sizeof(float)) == 0;
+}
+
+TEST(Lighting, BitIdenticalForAnyThreadCount) {
+  const Heightmap map = roughTerrain(301, 257);
+  for (double az : {17.0, 90.0, 200.0, 315.0}) {
+    const Heightmap one = sunShadow(map, kSpacing, kMetresPerUnit, az, 12.0, 1);
+    double dark = 0.0;
+    for (float v : one.data()) dark += 1.0 - double(v);
+    EXPECT_GT(dark, 100.0) << "the test terrain casts shadows, azimuth " << az;
+    for (int threads : {2, 8}) EXPECT_TRUE(bitIdentical(one, sunShadow(map, kSpacing, kMetresPerUnit, az, 12.0, threads)));
+  }
+  for (double radius : {80.0, 500.0})
+    for (int directions : {8, 7}) {
+      const Heightmap one = ambientOcclusion(map, kSpacing, kMetresPerUnit, radius, directions, 1);
+      for (int threads : {2, 8})
+        EXPECT_TRUE(bitIdentical(one, ambientOcclusion(map, kSpacing, kMetresPerUnit, radius, directions, threads)))
+            << "radius " << radius << " directions " << directions << " threads " << threads;
+    }
+}
+
+}  // namespace
+}  // namespace orogen::lighting
