@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/huge_pages.hpp"
 #include "core/parallel.hpp"
 
 namespace orogen::lighting {
@@ -15,7 +16,7 @@ constexpr double kPi = 3.14159265358979323846;
 // Height of a line step outside the map: never an occluder (finite, so differences never make NaN).
 constexpr float kNoTerrain = -1e30f;
 // Lines per block: the fixed unit of parallel work (never depends on the thread count).
-constexpr int kBlock = 64;
+constexpr int kBlock = 256;
 
 // A row-major grid of floats: the map as it is, or transposed (rows = map columns).
 struct Grid {
@@ -25,7 +26,9 @@ struct Grid {
   const float* row(int r) const { return data + std::size_t(r) * std::size_t(cols); }
 };
 
-// dst (cols x rows) = transpose of src (rows x cols), in 32 x 32 tiles, parallel over tile columns.
+// dst (cols x rows) = (or += when `add`) transpose of src (rows x cols), in 32 x 32 tiles, parallel over
+// tile columns.
+template <bool add = false>
 void transpose(const float* src, int rows, int cols, float* dst, RowRunner& runner) {
   constexpr int kTile = 32;
   const int tiles = (cols + kTile - 1) / kTile;
@@ -36,7 +39,14 @@ void transpose(const float* src, int rows, int cols, float* dst, RowRunner& runn
         const int r1 = std::min(rows, r0 + kTile);
         for (int c = c0; c < c1; ++c) {
           float* d = dst + std::size_t(c) * std::size_t(rows);
-          for (int r = r0; r < r1; ++r) d[r] = src[std::size_t(r) * std::size_t(cols) + std::size_t(c)];
+          for (int r = r0; r < r1; ++r) {
+            const float v = src[std::size_t(r) * std::size_t(cols) + std::size_t(c)];
+            if constexpr (add) {
+              d[r] += v;
+            } else {
+              d[r] = v;
+            }
+          }
         }
       }
     }
@@ -205,7 +215,7 @@ class Grids {
  private:
   const Heightmap& map_;
   RowRunner& runner_;
-  std::vector<float> transposed_;
+  HugeVector<float> transposed_;
 };
 
 int blockCount(const Frame& f) { return (f.lineCount + kBlock - 1) / kBlock; }
@@ -232,23 +242,25 @@ void awayFrom(double azimuthDegrees, double& mx, double& my) {
 Heightmap occlusionAtLevel(const Heightmap& map, double spacing, double metresPerUnit, double radius,
                            int directions, RowRunner& runner) {
   Grids grids(map, runner);
-  std::vector<float> accMap(map.sampleCount(), 0.0f), accTransposed;
+  // Sums of the directions' values: in the output for passes along y, in a transposed buffer along x.
+  Heightmap out(map.width(), map.height(), map.extent(), 0.0f);
+  HugeVector<float> accTransposed;
   const bool paired = directions % 2 == 0;
   const int passes = paired ? directions / 2 : directions;
+  float open = 0.0f;  // directions without any step within the radius (an open horizon: 1 each)
   for (int d = 0; d < passes; ++d) {
     double mx, my;
     awayFrom(360.0 * double(d) / double(directions), mx, my);
     const Frame f = makeFrame(map.width(), map.height(), spacing, mx, my);
     const int steps = std::min(kAoMaxSteps, int(std::floor(radius / f.stepMetres + 1e-9)));
     if (steps < 1) {
-      // No step within the radius: an open horizon, 1 per direction of the pass.
-      for (float& v : accMap) v += paired ? 2.0f : 1.0f;
+      open += paired ? 2.0f : 1.0f;
       continue;
     }
     std::vector<float> invStep(std::size_t(steps) + 1, 0.0f);
     for (int s = 1; s <= steps; ++s) invStep[std::size_t(s)] = float(metresPerUnit / (double(s) * f.stepMetres));
     if (f.transposed && accTransposed.empty()) accTransposed.assign(map.sampleCount(), 0.0f);
-    float* acc = f.transposed ? accTransposed.data() : accMap.data();
+    float* acc = f.transposed ? accTransposed.data() : out.data().data();
     const Grid g = grids.get(f.transposed);
     forBlocks(f, runner, [&](int j0, int n) {
       if (paired) {
@@ -258,21 +270,13 @@ Heightmap occlusionAtLevel(const Heightmap& map, double spacing, double metresPe
       }
     });
   }
-  Heightmap out(map.width(), map.height(), map.extent());
-  std::vector<float> back;
-  if (!accTransposed.empty()) {
-    back.resize(map.sampleCount());
-    transpose(accTransposed.data(), map.width(), map.height(), back.data(), runner);
-  }
+  if (!accTransposed.empty())
+    transpose<true>(accTransposed.data(), map.width(), map.height(), out.data().data(), runner);
   const float count = float(directions);
   runner.forRows(map.height(), [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
-      const std::size_t base = std::size_t(y) * std::size_t(map.width());
       float* o = out.row(y);
-      for (int x = 0; x < map.width(); ++x) {
-        const std::size_t i = base + std::size_t(x);
-        o[x] = (back.empty() ? accMap[i] : accMap[i] + back[i]) / count;
-      }
+      for (int x = 0; x < map.width(); ++x) o[x] = (o[x] + open) / count;
     }
   });
   return out;
@@ -283,7 +287,7 @@ Heightmap occlusionAtLevel(const Heightmap& map, double spacing, double metresPe
 Heightmap downsample(const Heightmap& map, int width, int height, int half, RowRunner& runner) {
   const int w = map.width(), h = map.height();
   const double sx = double(w - 1) / double(width - 1), sy = double(h - 1) / double(height - 1);
-  std::vector<float> mid(std::size_t(h) * std::size_t(width));  // h rows x width columns
+  HugeVector<float> mid(std::size_t(h) * std::size_t(width));  // h rows x width columns
   runner.forRows(h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float* src = map.row(y);
@@ -330,7 +334,7 @@ Heightmap sunShadow(const Heightmap& map, double spacingMetres, double metresPer
   Grids grids(map, runner);
   const Grid g = grids.get(f.transposed);
   Heightmap out(map.width(), map.height(), map.extent());
-  std::vector<float> canonical(f.transposed ? map.sampleCount() : 0);
+  HugeVector<float> canonical(f.transposed ? map.sampleCount() : 0);
   float* dst = f.transposed ? canonical.data() : out.data().data();
   forBlocks(f, runner, [&](int j0, int n) { shadowBlock(g, f, j0, n, c, dst); });
   if (f.transposed) transpose(canonical.data(), map.width(), map.height(), out.data().data(), runner);
@@ -355,11 +359,31 @@ Heightmap ambientOcclusion(const Heightmap& map, double spacingMetres, double me
   const double coarseSpacing = spacingMetres * double(map.width() - 1) / double(w - 1);
   const Heightmap ao = occlusionAtLevel(coarse, coarseSpacing, metresPerUnit, radiusMetres, directions, runner);
   Heightmap out(map.width(), map.height(), map.extent());
+  // Bilinear upsampling (as Heightmap::sampleBilinear), separable: per column a coarse cell and weight.
   const double sx = double(w - 1) / double(map.width() - 1), sy = double(h - 1) / double(map.height() - 1);
+  std::vector<int> cell(std::size_t(map.width()));
+  std::vector<float> weight(std::size_t(map.width()));
+  for (int x = 0; x < map.width(); ++x) {
+    const double p = std::clamp(double(x) * sx, 0.0, double(w - 1));
+    const int c = std::min(int(p), w - 2);
+    cell[std::size_t(x)] = c;
+    weight[std::size_t(x)] = float(p - c);
+  }
   runner.forRows(map.height(), [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
+      const double p = std::clamp(double(y) * sy, 0.0, double(h - 1));
+      const int r = std::min(int(p), h - 2);
+      const float fy = float(p - r);
+      const float* top = ao.row(r);
+      const float* bottom = ao.row(r + 1);
       float* o = out.row(y);
-      for (int x = 0; x < map.width(); ++x) o[x] = ao.sampleBilinear(double(x) * sx, double(y) * sy);
+      for (int x = 0; x < map.width(); ++x) {
+        const int c = cell[std::size_t(x)];
+        const float fx = weight[std::size_t(x)];
+        const float t = top[c] + (top[c + 1] - top[c]) * fx;
+        const float b = bottom[c] + (bottom[c + 1] - bottom[c]) * fx;
+        o[x] = t + (b - t) * fy;
+      }
     }
   });
   return out;
