@@ -66,6 +66,19 @@ void BM_ShadowAndAO(benchmark::State& state) {
   }
 }
 
+// The most expensive radius at full resolution: kAoMaxSteps samples (150 m at 1025, 39 m at 4097).
+// Arguments: {size, threads, radius in metres}.
+void BM_AmbientOcclusionFullResolution(benchmark::State& state) {
+  const orogen::Heightmap& map = terrain(int(state.range(0)));
+  for (auto _ : state) {
+    auto a = orogen::lighting::ambientOcclusion(map, map.spacingMetres(), map.extent().maxHeightMetres,
+                                                double(state.range(2)), 8, int(state.range(1)));
+    benchmark::DoNotOptimize(a.data().data());
+  }
+}
+BENCHMARK(BM_AmbientOcclusionFullResolution)
+    ->Args({1025, 1, 150})->Args({1025, 2, 150})->Args({4097, 2, 39})->UseRealTime()->Unit(benchmark::kMillisecond);
+
 // Wall time (the targets are wall-clock on two cores).
 #define OROGEN_LIGHTING_ARGS \
   ->Args({1025, 1})->Args({1025, 2})->Args({4097, 1})->Args({4097, 2})->UseRealTime()->Unit(benchmark::kMillisecond)

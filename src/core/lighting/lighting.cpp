@@ -18,39 +18,21 @@ constexpr float kNoTerrain = -1e30f;
 // Lines per block: the fixed unit of parallel work (never depends on the thread count).
 constexpr int kBlock = 256;
 
-// A row-major grid of floats: the map as it is, or transposed (rows = map columns).
-struct Grid {
-  int rows = 0;
-  int cols = 0;
-  const float* data = nullptr;
-  const float* row(int r) const { return data + std::size_t(r) * std::size_t(cols); }
+// The map in canonical coordinates: element (r, c) at data[r * rowStride + c * colStride]. Either the map as it
+// is (rows = map rows), or transposed (rows = map columns: rowStride 1, colStride width) when lines run
+// along x: no copy, and still cache-friendly, as a block of lines reads and writes the same few hundred
+// cache lines for 16 steps in a row.
+template <class T>
+struct View {
+  T* data = nullptr;
+  std::ptrdiff_t rowStride = 0;
+  std::ptrdiff_t colStride = 1;
+  T* row(int r) const { return data + std::ptrdiff_t(r) * rowStride; }
 };
 
-// dst (cols x rows) = (or += when `add`) transpose of src (rows x cols), in 32 x 32 tiles, parallel over
-// tile columns.
-template <bool add = false>
-void transpose(const float* src, int rows, int cols, float* dst, RowRunner& runner) {
-  constexpr int kTile = 32;
-  const int tiles = (cols + kTile - 1) / kTile;
-  runner.forRows(tiles, [&](int t0, int t1) {
-    for (int t = t0; t < t1; ++t) {
-      const int c0 = t * kTile, c1 = std::min(cols, c0 + kTile);
-      for (int r0 = 0; r0 < rows; r0 += kTile) {
-        const int r1 = std::min(rows, r0 + kTile);
-        for (int c = c0; c < c1; ++c) {
-          float* d = dst + std::size_t(c) * std::size_t(rows);
-          for (int r = r0; r < r1; ++r) {
-            const float v = src[std::size_t(r) * std::size_t(cols) + std::size_t(c)];
-            if constexpr (add) {
-              d[r] += v;
-            } else {
-              d[r] = v;
-            }
-          }
-        }
-      }
-    }
-  });
+template <class T>
+View<T> viewOf(T* data, int width, bool transposed) {
+  return transposed ? View<T>{data, 1, width} : View<T>{data, width, 1};
 }
 
 // The parallel lines of one direction, in the canonical grid (the map, or its transpose when the major axis
@@ -104,36 +86,48 @@ Frame makeFrame(int width, int height, double spacing, double mx, double my) {
 }
 
 // Heights of lines j0 .. j0 + n - 1 at canonical row `r` (linear across the row), kNoTerrain off the map.
-void lineHeights(const Grid& g, int r, int j0, int n, int k, float phi, float* hl) {
+void lineHeights(View<const float> g, int cols, int r, int j0, int n, int k, float phi, float* hl) {
   const float* row = g.row(r);
+  const std::ptrdiff_t cs = g.colStride;
   const int qa = j0 + k;  // left sample of line j0
-  const int iLo = std::clamp(-qa, 0, n);                 // first line with q >= 0
-  const int iHi = std::clamp(g.cols - 1 - qa, iLo, n);   // first line with q >= cols - 1
-  for (int i = 0; i < iLo; ++i) hl[i] = qa + i == -1 ? row[0] : kNoTerrain;
-  for (int i = iLo; i < iHi; ++i) {
-    const float a = row[qa + i];
-    hl[i] = a + (row[qa + i + 1] - a) * phi;
+  const int iLo = std::clamp(-qa, 0, n);                // first line with q >= 0
+  const int iHi = std::clamp(cols - 1 - qa, iLo, n);    // first line with q >= cols - 1
+  const float first = row[0], last = row[std::ptrdiff_t(cols - 1) * cs];
+  for (int i = 0; i < iLo; ++i) hl[i] = qa + i == -1 ? first : kNoTerrain;
+  if (cs == 1) {
+    for (int i = iLo; i < iHi; ++i) {
+      const float a = row[qa + i];
+      hl[i] = a + (row[qa + i + 1] - a) * phi;
+    }
+  } else {
+    for (int i = iLo; i < iHi; ++i) {
+      const float* p = row + std::ptrdiff_t(qa + i) * cs;
+      hl[i] = p[0] + (p[cs] - p[0]) * phi;
+    }
   }
-  for (int i = iHi; i < n; ++i) hl[i] = qa + i == g.cols - 1 ? row[g.cols - 1] : kNoTerrain;
+  for (int i = iHi; i < n; ++i) hl[i] = qa + i == cols - 1 ? last : kNoTerrain;
 }
 
 // Samples of canonical row u from line values v[0 .. n] of lines j0 .. j0 + n: out (= the canonical output
 // row) gets the interpolation of the two lines each sample lies between. Accumulates when `add`.
 template <bool add>
-void emitRow(int cols, int j0, int n, int k, float phi, const float* v, float* out) {
+void emitRow(View<float> out, int cols, int r, int j0, int n, int k, float phi, const float* v) {
+  float* row = out.row(r);
+  const std::ptrdiff_t cs = out.colStride;
   const int c0 = j0 + k + 1;  // column of owner 0
   const int iLo = std::clamp(-c0, 0, n), iHi = std::clamp(cols - c0, iLo, n);
   for (int i = iLo; i < iHi; ++i) {
     const float value = v[i + 1] + (v[i] - v[i + 1]) * phi;
+    float& o = row[std::ptrdiff_t(c0 + i) * cs];
     if constexpr (add) {
-      out[c0 + i] += value;
+      o += value;
     } else {
-      out[c0 + i] = value;
+      o = value;
     }
   }
 }
 
-void shadowBlock(const Grid& g, const Frame& f, int j0, int n, double c, float* out) {
+void shadowBlock(View<const float> g, const Frame& f, int j0, int n, double c, View<float> out) {
   std::vector<float> hl(std::size_t(n) + 1), best(std::size_t(n) + 1, kNoTerrain), vis(std::size_t(n) + 1);
   const float invC = float(1.0 / c);
   for (int u = 0; u < f.rows; ++u) {
@@ -141,21 +135,21 @@ void shadowBlock(const Grid& g, const Frame& f, int j0, int n, double c, float* 
     float phi;
     f.at(u, k, phi);
     const int r = f.gridRow(u);
-    lineHeights(g, r, j0, n + 1, k, phi, hl.data());
+    lineHeights(g, f.cols, r, j0, n + 1, k, phi, hl.data());
     const float along = float(double(u) * c);
     for (int i = 0; i <= n; ++i) {
       const float h = hl[i] + along;
       vis[i] = std::clamp(0.5f + (h - best[i]) * invC, 0.0f, 1.0f);
       best[i] = std::max(best[i], h);
     }
-    emitRow<false>(f.cols, j0, n, k, phi, vis.data(), out + std::size_t(r) * std::size_t(f.cols));
+    emitRow<false>(out, f.cols, r, j0, n, k, phi, vis.data());
   }
 }
 
 // Horizons of lines j0 .. j0 + n over `steps` steps: toward smaller u (`ahead`, the look direction) and, when
 // `both`, toward larger u (the opposite direction). Each is turned into 1 / (1 + T^2) and added to `acc`.
 template <bool both>
-void aoBlock(const Grid& g, const Frame& f, int j0, int n, int steps, const float* invStep, float* acc) {
+void aoBlock(View<const float> g, const Frame& f, int j0, int n, int steps, const float* invStep, View<float> acc) {
   const std::size_t w = std::size_t(n) + 1, ring = std::size_t(steps) + 1;
   std::vector<float> heights(w * ring), behind(both ? w * ring : 0), ahead(w), ao(w);
   const auto emit = [&](int u, const float* slope) {
@@ -163,7 +157,7 @@ void aoBlock(const Grid& g, const Frame& f, int j0, int n, int steps, const floa
     int k;
     float phi;
     f.at(u, k, phi);
-    emitRow<true>(f.cols, j0, n, k, phi, ao.data(), acc + std::size_t(f.gridRow(u)) * std::size_t(f.cols));
+    emitRow<true>(acc, f.cols, f.gridRow(u), j0, n, k, phi, ao.data());
   };
   for (int u = 0; u < f.rows; ++u) {
     int k;
@@ -171,7 +165,7 @@ void aoBlock(const Grid& g, const Frame& f, int j0, int n, int steps, const floa
     f.at(u, k, phi);
     const std::size_t slot = std::size_t(u) % ring;
     float* const hu = heights.data() + slot * w;
-    lineHeights(g, f.gridRow(u), j0, int(w), k, phi, hu);
+    lineHeights(g, f.cols, f.gridRow(u), j0, int(w), k, phi, hu);
     std::fill(ahead.begin(), ahead.end(), 0.0f);
     if constexpr (both) std::fill_n(behind.data() + slot * w, w, 0.0f);
     for (int s = 1; s <= std::min(steps, u); ++s) {
@@ -199,25 +193,6 @@ void aoBlock(const Grid& g, const Frame& f, int j0, int n, int steps, const floa
   }
 }
 
-// The map, and its transpose made on first use.
-class Grids {
- public:
-  Grids(const Heightmap& map, RowRunner& runner) : map_(map), runner_(runner) {}
-  Grid get(bool transposed) {
-    if (!transposed) return {map_.height(), map_.width(), map_.data().data()};
-    if (transposed_.empty()) {
-      transposed_.resize(map_.sampleCount());
-      transpose(map_.data().data(), map_.height(), map_.width(), transposed_.data(), runner_);
-    }
-    return {map_.width(), map_.height(), transposed_.data()};
-  }
-
- private:
-  const Heightmap& map_;
-  RowRunner& runner_;
-  HugeVector<float> transposed_;
-};
-
 int blockCount(const Frame& f) { return (f.lineCount + kBlock - 1) / kBlock; }
 
 // Runs fn(j0, n) for each block of owner lines, in parallel.
@@ -241,10 +216,8 @@ void awayFrom(double azimuthDegrees, double& mx, double& my) {
 // AO at the map's own resolution (radius within kAoMaxSteps steps or capped to them).
 Heightmap occlusionAtLevel(const Heightmap& map, double spacing, double metresPerUnit, double radius,
                            int directions, RowRunner& runner) {
-  Grids grids(map, runner);
-  // Sums of the directions' values: in the output for passes along y, in a transposed buffer along x.
+  // Sums of the directions' values.
   Heightmap out(map.width(), map.height(), map.extent(), 0.0f);
-  HugeVector<float> accTransposed;
   const bool paired = directions % 2 == 0;
   const int passes = paired ? directions / 2 : directions;
   float open = 0.0f;  // directions without any step within the radius (an open horizon: 1 each)
@@ -259,9 +232,8 @@ Heightmap occlusionAtLevel(const Heightmap& map, double spacing, double metresPe
     }
     std::vector<float> invStep(std::size_t(steps) + 1, 0.0f);
     for (int s = 1; s <= steps; ++s) invStep[std::size_t(s)] = float(metresPerUnit / (double(s) * f.stepMetres));
-    if (f.transposed && accTransposed.empty()) accTransposed.assign(map.sampleCount(), 0.0f);
-    float* acc = f.transposed ? accTransposed.data() : out.data().data();
-    const Grid g = grids.get(f.transposed);
+    const View<const float> g = viewOf(map.data().data(), map.width(), f.transposed);
+    const View<float> acc = viewOf(out.data().data(), map.width(), f.transposed);
     forBlocks(f, runner, [&](int j0, int n) {
       if (paired) {
         aoBlock<true>(g, f, j0, n, steps, invStep.data(), acc);
@@ -270,8 +242,6 @@ Heightmap occlusionAtLevel(const Heightmap& map, double spacing, double metresPe
       }
     });
   }
-  if (!accTransposed.empty())
-    transpose<true>(accTransposed.data(), map.width(), map.height(), out.data().data(), runner);
   const float count = float(directions);
   runner.forRows(map.height(), [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
@@ -331,13 +301,10 @@ Heightmap sunShadow(const Heightmap& map, double spacingMetres, double metresPer
   awayFrom(azimuthDegrees, mx, my);
   const Frame f = makeFrame(map.width(), map.height(), spacingMetres, mx, my);
   const double c = f.stepMetres * std::tan(elevationDegrees * (kPi / 180.0)) / metresPerUnit;
-  Grids grids(map, runner);
-  const Grid g = grids.get(f.transposed);
+  const View<const float> g = viewOf(map.data().data(), map.width(), f.transposed);
   Heightmap out(map.width(), map.height(), map.extent());
-  HugeVector<float> canonical(f.transposed ? map.sampleCount() : 0);
-  float* dst = f.transposed ? canonical.data() : out.data().data();
+  const View<float> dst = viewOf(out.data().data(), map.width(), f.transposed);
   forBlocks(f, runner, [&](int j0, int n) { shadowBlock(g, f, j0, n, c, dst); });
-  if (f.transposed) transpose(canonical.data(), map.width(), map.height(), out.data().data(), runner);
   return out;
 }
 

@@ -15,8 +15,9 @@
 // direction's major axis (x or y), the height at each step linearly interpolated across the minor axis.
 // All lines of one direction are parallel and one sample apart, so every sample lies between two lines; its
 // value is the two lines' values interpolated at its position (a one-sample soft edge across the direction,
-// none along it). The map is transposed first when the major axis is x, so each step reads one row.
-// Cost: O(width * height) per direction, independent of shadow length.
+// none along it). Lines along x read the map column-wise in blocks of 256 lines (no transposed copy).
+// Cost: O(width * height) per direction, independent of shadow length; memory: the output only (plus a
+// quarter-size-or-less coarse map for AO with a large radius).
 #pragma once
 
 #include "core/heightmap.hpp"
