@@ -79,8 +79,12 @@ int run(const RenderArgs& a) {
   // Check the flags before evaluating anything.
   if (a.output.empty()) return reportError(Error::usage("-o SHOT.png is required"));
   if (fs::path(a.output).extension() != ".png") return reportError(Error::usage("-o " + a.output + ": must be a .png file"));
-  if (a.width < 1 || a.width > 16384) return reportError(Error::usage("--width " + std::to_string(a.width) + ": must be between 1 and 16384"));
-  if (a.height < 1 || a.height > 16384) return reportError(Error::usage("--height " + std::to_string(a.height) + ": must be between 1 and 16384"));
+  // Up to render::kMaxRenderSize (8192) a side; beyond the device's limits (or 2048) drawn in tiles.
+  const int maxSize = int(render::kMaxRenderSize);
+  if (a.width < 1 || a.width > maxSize)
+    return reportError(Error::usage("--width " + std::to_string(a.width) + ": must be between 1 and " + std::to_string(maxSize)));
+  if (a.height < 1 || a.height > maxSize)
+    return reportError(Error::usage("--height " + std::to_string(a.height) + ": must be between 1 and " + std::to_string(maxSize)));
   const int frames = a.frames == -1 ? (a.stats ? 10 : 1) : a.frames;
   if (frames < 1 || frames > 1000) return reportError(Error::usage("--frames must be between 1 and 1000"));
   auto mesh = render::parseMeshResolution(a.meshResolution);
@@ -168,7 +172,7 @@ int run(const RenderArgs& a) {
     js << "{\"evaluate_ms\":" << evaluateMs << ",\"mesh_ms\":" << rendered.meshMs << ",\"upload_ms\":" << rendered.uploadMs
        << ",\"render_ms\":" << rendered.renderMs << ",\"first_frame_ms\":" << rendered.firstFrameMs
        << ",\"frames\":" << frames << ",\"triangles\":" << rendered.triangles
-       << ",\"mesh_error_m\":" << rendered.meshErrorMetres << ",\"width\":" << a.width << ",\"height\":" << a.height
+       << ",\"mesh_error_m\":" << rendered.meshErrorMetres << ",\"tiles\":" << rendered.tiles << ",\"width\":" << a.width << ",\"height\":" << a.height
        << ",\"heightmap\":\"" << map.width() << "x" << map.height() << "\",\"device\":" << jsonString((*ctx)->deviceInfo().name)
        << "}";
     std::cout << js.str() << std::endl;
@@ -188,8 +192,8 @@ Subcommand addRenderCommand(CLI::App& root) {
   CLI::App* cmd = root.add_subcommand("render", "Render a terrain headless to a PNG (no display needed)");
   addDocumentOptions(*cmd, args->doc);
   cmd->add_option("-o,--output", args->output, "Output PNG (exactly --width x --height pixels)");
-  cmd->add_option("--width", args->width, "Image width in pixels (default 1280)");
-  cmd->add_option("--height", args->height, "Image height in pixels (default 720)");
+  cmd->add_option("--width", args->width, "Image width in pixels (default 1280, at most 8192; drawn in tiles beyond 2048 or the GPU's limit)");
+  cmd->add_option("--height", args->height, "Image height in pixels (default 720, at most 8192)");
   cmd->add_option("--camera", args->camera, "YAW,PITCH,DISTANCE: degrees, degrees, metres (0 = fit); default -45,35,0");
   cmd->add_option("--shading", args->shading, "Shading mode: " + findViewField("shading.mode")->allowedRange());
   cmd->add_flag("--wireframe", args->wireframe, "Overlay the drawn triangles");

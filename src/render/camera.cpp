@@ -112,6 +112,20 @@ CameraMatrices cameraMatrices(const OrbitCamera& c, const TerrainBounds& b, floa
   return m;
 }
 
+glm::mat4 tileClip(std::uint32_t pictureWidth, std::uint32_t pictureHeight, std::int32_t offsetX, std::int32_t offsetY,
+                   std::uint32_t tileWidth, std::uint32_t tileHeight) {
+  // Picture NDC x maps to pixel (x + 1) / 2 * W; the tile's NDC is that pixel, less the offset, over the
+  // tile's width: x * W / w + (W - 2 * offset - w) / w (times clip w, so the matrix works in clip space).
+  // The same for y (Vulkan NDC y = -1 is the top row).
+  glm::mat4 m(1.0f);
+  const double W = pictureWidth, H = pictureHeight, w = tileWidth, h = tileHeight;
+  m[0][0] = float(W / w);
+  m[3][0] = float((W - 2.0 * offsetX - w) / w);
+  m[1][1] = float(H / h);
+  m[3][1] = float((H - 2.0 * offsetY - h) / h);
+  return m;
+}
+
 MeshOptions viewMeshOptions(const OrbitCamera& camera, const TerrainBounds& b, float aspect, std::uint32_t viewportHeight,
                             float pixels) {
   const glm::vec3 eye = cameraMatrices(camera, b, aspect).eye;

@@ -49,6 +49,13 @@ CameraMatrices cameraMatrices(const OrbitCamera& camera, const TerrainBounds& bo
 MeshOptions viewMeshOptions(const OrbitCamera& camera, const TerrainBounds& bounds, float aspect,
                             std::uint32_t viewportHeight, float pixels);
 
+// Clip-space transform from a projection for a whole picture (pictureWidth x pictureHeight pixels) to the
+// projection of its tile of tileWidth x tileHeight pixels whose top-left pixel is (offsetX, offsetY): an
+// off-centre frustum, multiplied on the left of viewProj. Rasterising the tiles gives the picture's pixels
+// (up to rounding of the positions); the identity when the tile is the picture.
+glm::mat4 tileClip(std::uint32_t pictureWidth, std::uint32_t pictureHeight, std::int32_t offsetX, std::int32_t offsetY,
+                   std::uint32_t tileWidth, std::uint32_t tileHeight);
+
 // Unit vector from the target towards the eye for yaw/pitch in degrees (yaw 0: eye to the south).
 glm::vec3 orbitDirection(float yawDegrees, float pitchDegrees);
 

@@ -29,7 +29,15 @@ struct RenderRequest {
   int frames = 1;  // draws the frame this many times and reports the fastest (timing runs)
   std::optional<double> seaLevelMetres;  // the terrain's sea (TerrainSettings), drawn as water
   std::shared_ptr<const Heightmap> water;  // lakes and rivers (waterSurface() of Document::waterSources()), or null
+  // Largest side of one rendered tile, in pixels; 0: automatic (the device's image and framebuffer limits, at
+  // most kAutoTileSize). A larger picture is drawn tile by tile into one target of at most this size, each
+  // tile with an off-centre projection of the whole picture's camera and the same view mesh (built once
+  // for the picture's size), so the tiled picture equals the untiled one.
+  std::uint32_t maxTileSize = 0;
 };
+
+inline constexpr std::uint32_t kAutoTileSize = 2048;
+inline constexpr std::uint32_t kMaxRenderSize = 8192;  // largest picture side renderOffscreen accepts
 
 struct RenderResult {
   Image image;
@@ -39,9 +47,11 @@ struct RenderResult {
   double firstFrameMs = 0.0;  // the first of them (on a CPU device it compiles shader variants)
   std::size_t triangles = 0;
   float meshErrorMetres = 0.0f;  // Adaptive: the bound used
+  int tiles = 1;                 // tiles drawn (1: the picture in one pass)
 };
 
-// Uploads `map`, draws it into an offscreen target of the requested size and reads it back.
+// Uploads `map`, draws it into an offscreen target of the requested size (tiled when larger than the tile
+// size) and reads it back. Sizes in [1, kMaxRenderSize] (asserted; the CLI checks them).
 RenderResult renderOffscreen(const Context& ctx, const Heightmap& map, const RenderRequest& request);
 
 // Write a picture with io::writeRgbaPng(path, image.width, image.height, image.rgba).

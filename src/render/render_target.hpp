@@ -24,6 +24,11 @@ struct TargetPass {
   VkExtent2D extent{0, 0};
   VkFormat colorFormat = VK_FORMAT_UNDEFINED;
   VkFormat depthFormat = VK_FORMAT_UNDEFINED;
+  // A tile of a larger picture (tiled screenshots): the picture's size and this target's top-left pixel in
+  // it; the renderer frames the camera for the picture and draws this part of it (an off-centre projection,
+  // tileClip() in camera.hpp). picture 0 x 0: the target is the whole picture.
+  VkExtent2D picture{0, 0};
+  VkOffset2D tileOffset{0, 0};
 };
 
 // A colour+depth render pass. clear: load ops CLEAR from UNDEFINED; else LOAD from `finalLayout` (colour) and

@@ -500,14 +500,19 @@ TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData mesh, 
 }
 
 void TerrainRenderer::recordUniforms(VkCommandBuffer cmd, const TargetPass& target, const ViewSettings& view) {
-  const float aspect = float(target.extent.width) / float(std::max(target.extent.height, 1u));
+  const bool tile = target.picture.width > 0 && target.picture.height > 0;  // a tile of a larger picture
+  const VkExtent2D picture = tile ? target.picture : target.extent;
+  const float aspect = float(picture.width) / float(std::max(picture.height, 1u));
   const TerrainBounds b = bounds(view.exaggeration);
   const OrbitCamera cam = resolveCamera(view.camera, b, aspect);
   const CameraMatrices m = cameraMatrices(cam, b, aspect);
   const float spacing = float(extent_.sizeMetres) / float(std::max(mapWidth_ - 1, 1));
   const Normal sun = sunDirection(view);
   TerrainUniforms u{};
-  u.viewProj = m.viewProj;
+  u.viewProj = tile ? tileClip(picture.width, picture.height, target.tileOffset.x, target.tileOffset.y,
+                               target.extent.width, target.extent.height) *
+                          m.viewProj
+                    : m.viewProj;
   u.eye = glm::vec4(m.eye, float(int(view.shading)));
   u.terrain = {float(extent_.sizeMetres), spacing * float(mapHeight_ - 1),
                float(extent_.maxHeightMetres) * view.exaggeration, view.exaggeration};

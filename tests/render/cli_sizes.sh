@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # cli_sizes.sh OROGEN OUTDIR: `orogen render` writes exactly --width x --height pixels, evaluates at --size
 # (checked through --heightmap and the --stats line), draws a wireframe that differs from the solid picture,
-# and passes validation (--validate fails the run on any message).
+# and passes validation (--validate fails the run on any message); sizes beyond 8192 are usage errors.
 set -euo pipefail
 orogen=$1; out=$2
 mkdir -p "$out"
@@ -27,4 +27,14 @@ cmp -s "$out/solid.png" "$out/wire.png" && fail "wireframe render equals the sol
 
 "$orogen" render --validate --size 33x17 --width 64 --height 200 --camera 30,60,0 --shading height -o "$out/tall.png" >/dev/null
 [ "$(png_size "$out/tall.png")" = "64x200" ] || fail "tall.png is $(png_size "$out/tall.png"), want 64x200"
+# The largest picture is 8192 a side: beyond it a usage error (exit 2) naming the limit, before any work.
+for flag in --width --height; do
+  set +e
+  msg=$("$orogen" render --size 33 $flag 8193 -o "$out/big.png" 2>&1 >/dev/null)
+  rc=$?
+  set -e
+  [ "$rc" = 2 ] || fail "$flag 8193 exited $rc, want 2"
+  echo "$msg" | grep -q "between 1 and 8192" || fail "$flag 8193: message '$msg' does not name the limit"
+  [ -e "$out/big.png" ] && fail "$flag 8193 wrote a picture"
+done
 echo "ok"
