@@ -151,6 +151,51 @@ Heightmap roughTerrain(int w, int h) {
   return m;
 }
 
+// Brute force: marches from the sample towards the sun in quarter-sample steps over the bilinear surface;
+// shadowed when a point rises above the ray by more than `margin` metres.
+bool bruteForceShadowed(const Heightmap& m, int x, int y, double az, double el, double margin) {
+  const double dx = std::sin(az * kPi / 180.0), dy = -std::cos(az * kPi / 180.0), tanEl = std::tan(el * kPi / 180.0);
+  const double h0 = m.at(x, y) * kMetresPerUnit;
+  for (double t = 0.25;; t += 0.25) {
+    const double px = x + t * dx, py = y + t * dy;
+    if (px < 0.0 || py < 0.0 || px > m.width() - 1 || py > m.height() - 1) return false;
+    if (m.sampleBilinear(px, py) * kMetresPerUnit > h0 + t * kSpacing * tanEl + margin) return true;
+  }
+}
+
+// The sweep agrees with a brute-force ray march everywhere except within a sample of a shadow edge.
+TEST(Lighting, ShadowAgreesWithABruteForceRayMarch) {
+  Heightmap map(97, 81);
+  for (int y = 0; y < map.height(); ++y)
+    for (int x = 0; x < map.width(); ++x)
+      map.at(x, y) = float(1.0 + 0.8 * std::sin(x * 0.11) * std::cos(y * 0.09) + 0.4 * std::sin(x * 0.05 + y * 0.13));
+  for (double az : {0.0, 90.0, 135.0, 200.0, 250.0, 333.0})
+    for (double el : {8.0, 25.0}) {
+      const Heightmap s = sunShadow(map, kSpacing, kMetresPerUnit, az, el, 2);
+      int shadowed = 0, disagree = 0, awayFromEdges = 0;
+      for (int y = 1; y + 1 < map.height(); ++y)
+        for (int x = 1; x + 1 < map.width(); ++x) {
+          const bool brute = bruteForceShadowed(map, x, y, az, el, 0.0);
+          shadowed += brute;
+          if (brute == (s.at(x, y) < 0.5f)) continue;
+          ++disagree;
+          // Allowed only at an edge: a neighbour the brute force sees the other way, or a near-tie (the ray
+          // grazes the surface within half a step's rise).
+          bool edge = std::abs(s.at(x, y) - 0.5f) < 0.5f;
+          for (int j = -1; j <= 1 && !edge; ++j)
+            for (int i = -1; i <= 1 && !edge; ++i) edge = bruteForceShadowed(map, x + i, y + j, az, el, 0.0) != brute;
+          const double graze = 0.5 * kSpacing * std::tan(el * kPi / 180.0);
+          edge = edge || bruteForceShadowed(map, x, y, az, el, graze) != bruteForceShadowed(map, x, y, az, el, -graze);
+          if (!edge) ++awayFromEdges;
+        }
+      SCOPED_TRACE(testing::Message() << "azimuth " << az << " elevation " << el << ": " << shadowed << " shadowed, "
+                                      << disagree << " disagree");
+      EXPECT_GT(shadowed, 100) << "the terrain casts shadows";
+      EXPECT_EQ(awayFromEdges, 0);
+      EXPECT_LT(disagree, shadowed / 10 + 5);
+    }
+}
+
 bool bitIdentical(const Heightmap& a, const Heightmap& b) {
   return a.width() == b.width() && a.height() == b.height() &&
          std::memcmp(a.data().data(), b.data().data(), a.sampleCount() * sizeof(float)) == 0;
