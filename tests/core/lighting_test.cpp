@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 namespace orogen::lighting {
@@ -194,6 +195,33 @@ TEST(Lighting, ShadowAgreesWithABruteForceRayMarch) {
       EXPECT_EQ(awayFromEdges, 0);
       EXPECT_LT(disagree, shadowed / 10 + 5);
     }
+}
+
+// Small and thin maps, extreme angles and radii: the output has the input's size, values finite in [0, 1].
+TEST(Lighting, EdgeCasesStayInRange) {
+  const auto inRange = [](const Heightmap& m, int w, int h) {
+    if (m.width() != w || m.height() != h) return false;
+    for (float v : m.data())
+      if (!(v >= 0.0f && v <= 1.0f)) return false;
+    return true;
+  };
+  for (auto [w, h] : {std::pair{2, 2}, {2, 9}, {9, 2}, {3, 3}, {17, 5}}) {
+    Heightmap map(w, h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) map.at(x, y) = float((x * 7 + y * 3) % 5) * 0.2f;
+    for (double az : {0.0, 44.9, 45.0, 90.0, 179.99, 225.0, 359.0, -30.0, 720.0})
+      for (double el : {-5.0, 0.0, 0.001, 30.0, 89.999, 90.0, 120.0})
+        ASSERT_TRUE(inRange(sunShadow(map, kSpacing, kMetresPerUnit, az, el, 2), w, h))
+            << w << "x" << h << " azimuth " << az << " elevation " << el;
+    for (double radius : {-1.0, 0.0, 5.0, 10.0, 100.0, 1e6})
+      for (int directions : {1, 2, 3, 8, 16})
+        ASSERT_TRUE(inRange(ambientOcclusion(map, kSpacing, kMetresPerUnit, radius, directions, 2), w, h))
+            << w << "x" << h << " radius " << radius << " directions " << directions;
+  }
+  // Elevation 0 or below: no direct sun at all.
+  const Heightmap plane(9, 9, {}, 0.5f);
+  const Heightmap down = sunShadow(plane, kSpacing, kMetresPerUnit, 90.0, 0.0, 1);
+  for (float v : down.data()) ASSERT_EQ(v, 0.0f);
 }
 
 bool bitIdentical(const Heightmap& a, const Heightmap& b) {
