@@ -104,6 +104,12 @@ TEST(Lighting, FlatPlaneIsLitAndOpenEverywhere) {
       ASSERT_EQ(s.height(), plane.height());
       for (float v : s.data()) ASSERT_EQ(v, 1.0f) << "azimuth " << az << " elevation " << el;
     }
+  // A grazing sun over fine samples and tall units: the step's rise (2e-8 units) is below a float's
+  // resolution of the heights, so the horizon test must not round it away.
+  for (double el : {0.01, 0.1}) {
+    const Heightmap s = sunShadow(plane, 1.0, 8000.0, 123.0, el, 2);
+    for (float v : s.data()) ASSERT_EQ(v, 1.0f) << "grazing elevation " << el;
+  }
   // Full resolution (radius within kAoMaxSteps samples) and the coarse grid (a radius of 100 samples).
   for (double radius : {30.0, 150.0, 1000.0})
     for (int directions : {8, 5, 1}) {

@@ -36,7 +36,7 @@ View<T> viewOf(T* data, int width, bool transposed) {
 }
 
 // The parallel lines of one direction, in the canonical grid (the map, or its transpose when the major axis
-// is x). Lines march over canonical rows u = 0..rows-1 (grid row canonicalRow(u)); line j crosses row u at
+// is x). Lines march over canonical rows u = 0..rows-1 (grid row gridRow(u)); line j crosses row u at
 // canonical column j + u * slope. All lines of a row share k = floor(u * slope) and phi = u * slope - k, so
 // line j lies at column j + k + phi, and sample column c lies between lines c - k - 1 (weight phi) and
 // c - k (weight 1 - phi): "owner" line j writes column j + k + 1.
@@ -85,27 +85,29 @@ Frame makeFrame(int width, int height, double spacing, double mx, double my) {
   return f;
 }
 
-// Heights of lines j0 .. j0 + n - 1 at canonical row `r` (linear across the row), kNoTerrain off the map.
-void lineHeights(View<const float> g, int cols, int r, int j0, int n, int k, float phi, float* hl) {
+// Heights of lines j0 .. j0 + n - 1 at canonical row `r` (linear across the row, computed in T), kNoTerrain
+// off the map.
+template <class T>
+void lineHeights(View<const float> g, int cols, int r, int j0, int n, int k, float phi, T* hl) {
   const float* row = g.row(r);
   const std::ptrdiff_t cs = g.colStride;
   const int qa = j0 + k;  // left sample of line j0
   const int iLo = std::clamp(-qa, 0, n);                // first line with q >= 0
   const int iHi = std::clamp(cols - 1 - qa, iLo, n);    // first line with q >= cols - 1
-  const float first = row[0], last = row[std::ptrdiff_t(cols - 1) * cs];
-  for (int i = 0; i < iLo; ++i) hl[i] = qa + i == -1 ? first : kNoTerrain;
+  const T first = row[0], last = row[std::ptrdiff_t(cols - 1) * cs], w = phi, none = kNoTerrain;
+  for (int i = 0; i < iLo; ++i) hl[i] = qa + i == -1 ? first : none;
   if (cs == 1) {
     for (int i = iLo; i < iHi; ++i) {
-      const float a = row[qa + i];
-      hl[i] = a + (row[qa + i + 1] - a) * phi;
+      const T a = row[qa + i];
+      hl[i] = a + (T(row[qa + i + 1]) - a) * w;
     }
   } else {
     for (int i = iLo; i < iHi; ++i) {
       const float* p = row + std::ptrdiff_t(qa + i) * cs;
-      hl[i] = p[0] + (p[cs] - p[0]) * phi;
+      hl[i] = T(p[0]) + (T(p[cs]) - T(p[0])) * w;
     }
   }
-  for (int i = iHi; i < n; ++i) hl[i] = qa + i == cols - 1 ? last : kNoTerrain;
+  for (int i = iHi; i < n; ++i) hl[i] = qa + i == cols - 1 ? last : none;
 }
 
 // Samples of canonical row u from line values v[0 .. n] of lines j0 .. j0 + n: out (= the canonical output
@@ -128,18 +130,21 @@ void emitRow(View<float> out, int cols, int r, int j0, int n, int k, float phi, 
 }
 
 void shadowBlock(View<const float> g, const Frame& f, int j0, int n, double c, View<float> out) {
-  std::vector<float> hl(std::size_t(n) + 1), best(std::size_t(n) + 1, kNoTerrain), vis(std::size_t(n) + 1);
-  const float invC = float(1.0 / c);
+  // Heights and the running maximum in double: at a grazing sun the rise per step (c) can be far below a
+  // float's resolution of the heights.
+  std::vector<double> hl(std::size_t(n) + 1), best(std::size_t(n) + 1, double(kNoTerrain));
+  std::vector<float> vis(std::size_t(n) + 1);
+  const double invC = 1.0 / c;
   for (int u = 0; u < f.rows; ++u) {
     int k;
     float phi;
     f.at(u, k, phi);
     const int r = f.gridRow(u);
     lineHeights(g, f.cols, r, j0, n + 1, k, phi, hl.data());
-    const float along = float(double(u) * c);
+    const double along = double(u) * c;
     for (int i = 0; i <= n; ++i) {
-      const float h = hl[i] + along;
-      vis[i] = std::clamp(0.5f + (h - best[i]) * invC, 0.0f, 1.0f);
+      const double h = hl[i] + along;
+      vis[i] = float(std::clamp(0.5 + (h - best[i]) * invC, 0.0, 1.0));
       best[i] = std::max(best[i], h);
     }
     emitRow<false>(out, f.cols, r, j0, n, k, phi, vis.data());

@@ -30,8 +30,9 @@ namespace orogen::lighting {
 // Each line runs away from the sun keeping the running maximum M of h + t * tan(elevation) over the points
 // already passed (t = metres along the line). A point at height h, t is lit when h + t * tan(elevation)
 // >= M: exact for the surface that is linear along the line between steps (a horizon test, no bias, no
-// acne: a lit plane is exactly 1). The edge is softened over one step along the line: visibility =
-// clamp(0.5 + (h + t * tan - M) / (step * tan)), so a shadow's area is right to a fraction of a sample.
+// acne: a lit plane is exactly 1, also at a grazing sun, as the test runs in double). The edge is softened
+// over one step along the line: visibility = clamp(0.5 + (h + t * tan - M) / (step * tan)), so a shadow's
+// area is right to a fraction of a sample.
 // Elevation >= 90: all 1. Elevation <= 0 (the sun at or below the horizon): all 0.
 Heightmap sunShadow(const Heightmap& map, double spacingMetres, double metresPerUnit, double azimuthDegrees,
                     double elevationDegrees, int threads = 0);
