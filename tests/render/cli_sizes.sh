@@ -27,6 +27,11 @@ cmp -s "$out/solid.png" "$out/wire.png" && fail "wireframe render equals the sol
 
 "$orogen" render --validate --size 33x17 --width 64 --height 200 --camera 30,60,0 --shading height -o "$out/tall.png" >/dev/null
 [ "$(png_size "$out/tall.png")" = "64x200" ] || fail "tall.png is $(png_size "$out/tall.png"), want 64x200"
+# Wider than the automatic tile (2048): drawn in two tiles, still exactly the requested size.
+stats=$("$orogen" render --validate --size 33 --width 2100 --height 24 -o "$out/wide.png" --stats --frames 1)
+[ "$(png_size "$out/wide.png")" = "2100x24" ] || fail "wide.png is $(png_size "$out/wide.png"), want 2100x24"
+echo "$stats" | grep -q '"tiles":2,' || fail "2100 wide: not drawn in 2 tiles: $stats"
+
 # The largest picture is 8192 a side: beyond it a usage error (exit 2) naming the limit, before any work.
 for flag in --width --height; do
   set +e
