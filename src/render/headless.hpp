@@ -43,7 +43,7 @@ struct RenderResult {
   Image image;
   double meshMs = 0.0;    // CPU view-mesh build
   double uploadMs = 0.0;  // textures + mesh upload
-  double renderMs = 0.0;  // one frame: record + submit + wait (fastest of `frames`), no readback
+  double renderMs = 0.0;  // one frame: record + submit + wait (fastest of `frames`; tiled: all tiles), no readback
   double firstFrameMs = 0.0;  // the first of them (on a CPU device it compiles shader variants)
   std::size_t triangles = 0;
   float meshErrorMetres = 0.0f;  // Adaptive: the bound used
