@@ -139,19 +139,29 @@ void main() {
     height = hTrue / max(u.terrain.z, 1e-6);
   }
   if (u.grid.w > 0.5) n = smoothNormal(g);
-  vec3 c = surfaceColour(mode, height, n);
+  // Lighting and albedo textures at the corrected point, filtered over the drawn surface's footprint.
+  vec2 scale = 1.0 / u.grid.xy;
+  vec2 dgx = dFdx(gGrid) * scale, dgy = dFdy(gGrid) * scale;
+  vec2 lit = textureGrad(lighting, (g + 0.5) * scale, dgx, dgy).rg;
+  vec3 painted = textureGrad(albedo, (g + 0.5) * scale, dgx, dgy).rgb;
+  vec3 c = mode == 0 && u.skyHorizon.w > 0.5 ? painted : surfaceColour(mode, height, n);
   // Real metres of water above this point (no exaggeration): the sea, or a lake's or river's level
   // (bilinear over the samples, 0 where dry, so the level sinks below the ground at a shore between two
   // samples and the shoreline is smooth); derivatives taken in uniform control flow.
   float depthM = (max(u.misc.w, waterLevel(g)) - height) * u.terrain.z / max(u.terrain.w, 1e-6);
   float depthWidth = fwidth(depthM);
   if (mode != 2) {
-    float light = u.sun.w + (1.0 - u.sun.w) * max(0.0, dot(n, u.sun.xyz));
-    c *= light;
+    // Sky light (occluded by the terrain around) plus the sun's (blocked by the terrain's shadow): the twin of
+    // shadeSample() in src/core/shading.cpp.
+    float shadow = u.sunColour.w > 0.5 ? lit.r : 1.0;
+    float ao = u.ambientColour.w > 0.5 ? lit.g : 1.0;
+    float direct = (1.0 - u.sun.w) * max(0.0, dot(n, u.sun.xyz)) * shadow;
+    c *= u.sun.w * ao * u.ambientColour.rgb + direct * u.sunColour.rgb;
     if (depthM > 0.0) c = shadeWater(c, world, depthM, depthWidth);
+    // Aerial perspective: haze of the sky's colour along the view ray, growing with distance.
     float span = max(u.fog.y - u.fog.x, 1e-3);
     float t = clamp((length(world - u.eye.xyz) - u.fog.x) / span, 0.0, 1.0);
-    c = mix(c, u.background.rgb, clamp(u.fog.z, 0.0, 1.0) * t * t);
+    c = mix(c, skyColour(normalize(world - u.eye.xyz)), clamp(u.fog.z, 0.0, 1.0) * t * t);
   }
 #ifdef OROGEN_BARY_WIREFRAME
   if (u.fog.w > 0.5) {

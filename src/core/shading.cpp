@@ -65,13 +65,58 @@ Rgb surfaceColour(const ViewSettings& view, float height, const Normal& n) {
   return {0.7f, 0.7f, 0.7f};
 }
 
-Rgb shadeSample(const ViewSettings& view, float height, const Normal& n) {
-  const Rgb c = surfaceColour(view, height, n);
+Rgb sunColour(const ViewSettings& view) {
+  if (!view.sky) return {1.0f, 1.0f, 1.0f};
+  const float el = view.sunElevationDegrees;
+  const float warm = 1.0f - ss(2.0f, 25.0f, el);  // 1 at sunrise, 0 from 25 degrees up
+  const float dim = ss(-4.0f, 2.0f, el);           // the sun sets
+  const Rgb c = mix(Rgb{1.0f, 0.97f, 0.92f}, Rgb{1.0f, 0.62f, 0.34f}, warm);
+  return {c[0] * dim, c[1] * dim, c[2] * dim};
+}
+
+Rgb skyHorizonColour(const ViewSettings& view) {
+  const float warm = 1.0f - ss(0.0f, 20.0f, view.sunElevationDegrees);
+  return mix(view.palette.background, Rgb{0.86f, 0.62f, 0.48f}, 0.45f * warm);
+}
+Rgb skyZenithColour(const ViewSettings& view) {
+  const Rgb& b = view.palette.background;
+  return {b[0] * 0.45f, b[1] * 0.6f, std::min(1.0f, b[2] * 0.95f)};
+}
+
+Rgb ambientColour(const ViewSettings& view) {
+  if (!view.sky) return {1.0f, 1.0f, 1.0f};
+  const Rgb z = skyZenithColour(view);
+  const float m = std::max({z[0], z[1], z[2], 1e-3f});
+  return mix(Rgb{1.0f, 1.0f, 1.0f}, Rgb{z[0] / m, z[1] / m, z[2] / m}, 0.35f);
+}
+
+Rgb skyGroundColour(const ViewSettings& view) {
+  const Rgb h = skyHorizonColour(view);
+  return {h[0] * 0.62f, h[1] * 0.66f, h[2] * 0.72f};
+}
+
+Rgb skyColour(const ViewSettings& view, const Normal& d) {
+  if (!view.sky) return view.palette.background;
+  // Above the horizon towards the zenith, below it towards a darker ground haze (an editor's camera mostly
+  // looks down past the terrain's edge).
+  Rgb c = d[1] >= 0.0f ? mix(skyHorizonColour(view), skyZenithColour(view), std::sqrt(std::min(d[1], 1.0f)))
+                       : mix(skyHorizonColour(view), skyGroundColour(view), std::sqrt(std::min(-d[1], 1.0f)));
+  const Normal s = sunDirection(view);
+  const float cs = std::max(0.0f, d[0] * s[0] + d[1] * s[1] + d[2] * s[2]);
+  const Rgb sc = sunColour(view);
+  const float glow = 0.35f * std::pow(cs, 48.0f) + (cs > 0.9995f ? 1.0f : 0.0f);
+  return {std::min(1.0f, c[0] + glow * sc[0]), std::min(1.0f, c[1] + glow * sc[1]), std::min(1.0f, c[2] + glow * sc[2])};
+}
+
+Rgb shadeSample(const ViewSettings& view, float height, const Normal& n, float shadow, float ao, const Rgb* albedo) {
+  const Rgb c = albedo && view.shading == ShadingMode::Slope ? *albedo : surfaceColour(view, height, n);
   if (view.shading == ShadingMode::Normals) return c;
   const Normal s = sunDirection(view);
   const float lambert = std::max(0.0f, n[0] * s[0] + n[1] * s[1] + n[2] * s[2]);
-  const float light = view.ambient + (1.0f - view.ambient) * lambert;
-  return {c[0] * light, c[1] * light, c[2] * light};
+  const Rgb sun = sunColour(view), amb = ambientColour(view);
+  const float direct = (1.0f - view.ambient) * lambert * shadow, sky = view.ambient * ao;
+  return {c[0] * (sky * amb[0] + direct * sun[0]), c[1] * (sky * amb[1] + direct * sun[1]),
+          c[2] * (sky * amb[2] + direct * sun[2])};
 }
 
 Rgb shadeWater(const ViewSettings& view, const Rgb& litTerrain, float depthMetres, float viewCosine, float sunGlint,
@@ -90,8 +135,8 @@ Rgb shadeWater(const ViewSettings& view, const Rgb& litTerrain, float depthMetre
   return mix(c, Rgb{0.92f, 0.94f, 0.95f}, 0.55f * foam);
 }
 
-Rgb applyFog(const ViewSettings& view, const Rgb& c, float f) {
-  return mix(c, view.palette.background, std::clamp(f, 0.0f, 1.0f));
+Rgb applyFog(const ViewSettings& view, const Rgb& c, float f, const Normal& viewDir) {
+  return mix(c, skyColour(view, viewDir), std::clamp(f, 0.0f, 1.0f));
 }
 
 float fogFraction(const ViewSettings& view, float distance, float fogStart, float fogEnd) {

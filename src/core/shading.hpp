@@ -21,9 +21,25 @@ float normalSlopeDegrees(const Normal& n);
 // `n` the displayed unit normal (heights scaled by the view's exaggeration, as computeNormals(map, ex)).
 Rgb surfaceColour(const ViewSettings& view, float height, const Normal& n);
 
-// Lit colour without fog: surfaceColour * (ambient + (1 - ambient) * max(0, n . sun)); the normals mode is
-// unlit (n * 0.5 + 0.5).
-Rgb shadeSample(const ViewSettings& view, float height, const Normal& n);
+// The light: the sun's colour (white high up, warming towards orange below ~25 degrees, dimming below the
+// horizon) and the ambient light of the sky (white tinted by the sky's zenith colour). With the sky off: white
+// both (the look before sky and shadows).
+Rgb sunColour(const ViewSettings& view);
+Rgb ambientColour(const ViewSettings& view);
+// The sky seen along unit direction `dir` (world space, y up): a gradient from the horizon colour (the
+// palette's background, warmed at dawn and dusk) to a deeper zenith above, and to a darker ground haze below,
+// with the sun's glow and disc. With the sky off: the background colour in every direction.
+Rgb skyColour(const ViewSettings& view, const Normal& dir);
+// Its stops (the renderer's uniforms): the horizon, the zenith, and the ground haze straight down.
+Rgb skyHorizonColour(const ViewSettings& view);
+Rgb skyZenithColour(const ViewSettings& view);
+Rgb skyGroundColour(const ViewSettings& view);
+
+// Lit colour without fog: surface * (ambient * ao * ambientColour + (1 - ambient) * max(0, n . sun) * shadow *
+// sunColour), surface = `albedo` when given (material layers in slope mode) else surfaceColour(); `shadow` and
+// `ao` (0..1, core/lighting) are 1 where they are off. The normals mode is unlit (n * 0.5 + 0.5).
+Rgb shadeSample(const ViewSettings& view, float height, const Normal& n, float shadow = 1.0f, float ao = 1.0f,
+                const Rgb* albedo = nullptr);
 
 // Water (the sea, later lakes and rivers) over a lit terrain colour, the shader's water model:
 //   - absorption over the light's path through the water, depthMetres / viewCosine (real metres, without
@@ -40,8 +56,9 @@ inline constexpr Rgb kWaterShallowTint = {0.55f, 0.85f, 0.9f};
 Rgb shadeWater(const ViewSettings& view, const Rgb& litTerrain, float depthMetres, float viewCosine, float sunGlint,
                float foamMetres = kWaterFoamMetres);
 
-// Mixes `c` towards the background colour by `fogFraction` (0..1), as the shader's distance fog does.
-Rgb applyFog(const ViewSettings& view, const Rgb& c, float fogFraction);
+// Mixes `c` towards the sky's colour along the view ray `viewDir` (the haze; the background colour with the
+// sky off) by `fogFraction` (0..1), as the shader's distance fog does.
+Rgb applyFog(const ViewSettings& view, const Rgb& c, float fogFraction, const Normal& viewDir);
 
 // The shader's fog fraction for a fragment at `distance` metres from the eye, where the terrain spans
 // [fogStart, fogEnd] metres from the eye: fogDensity * t^2 with t = clamp((d - start) / (end - start)).

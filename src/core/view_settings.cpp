@@ -82,6 +82,14 @@ const std::vector<ViewField>& fields() {
         "compass bearing the light comes from (135 = south-east)"), 0.0, 360.0),
     slider(num("sun", "elevation", "Sun elevation", -90.0, 90.0, "%.0f deg", [](ViewSettings& v) -> float& { return v.sunElevationDegrees; },
         "degrees above the horizon"), 1.0, 90.0),
+    flag("sun", "shadows", "Shadows", [](ViewSettings& v) -> bool& { return v.shadows; },
+         "the terrain's own shadows, exact for the heightfield"),
+    flag("sun", "ambient-occlusion", "Ambient occlusion", [](ViewSettings& v) -> bool& { return v.ambientOcclusion; },
+         "darken valleys and crevices by the sky they do not see"),
+    slider(num("sun", "ao-radius", "AO radius", 1.0, 1.0e5, "%.0f m", [](ViewSettings& v) -> float& { return v.aoRadiusMetres; },
+        "metres around each point searched for the horizon (ambient occlusion)", true, true), 10.0, 5000.0),
+    flag("sun", "sky", "Sky", [](ViewSettings& v) -> bool& { return v.sky; },
+         "a sky gradient with the sun behind the terrain, and haze of the sky's colour; off: the background colour"),
     colour("rock", "Rock", [](ViewSettings& v) -> Rgb& { return v.palette.rock; }),
     colour("grass", "Grass", [](ViewSettings& v) -> Rgb& { return v.palette.grass; }),
     colour("dirt", "Dirt", [](ViewSettings& v) -> Rgb& { return v.palette.dirt; }),
@@ -221,6 +229,17 @@ Status validateView(const ViewSettings& view) {
     if (auto st = setViewField(copy, f, formatViewField(view, f)); !st)
       return Error::usage("view " + f.name() + " " + st.error().message());
   return {};
+}
+
+void setTimeOfDay(ViewSettings& view, float hours, float maxElevationDegrees) {
+  const float h = std::clamp(hours, 0.0f, 24.0f);
+  view.sunAzimuthDegrees = std::fmod(90.0f + (h - 6.0f) * 15.0f + 360.0f, 360.0f);  // east at 6, south at noon
+  view.sunElevationDegrees = std::clamp(maxElevationDegrees * std::sin((h - 6.0f) / 12.0f * 3.14159265f), -90.0f, 90.0f);
+}
+
+float timeOfDay(const ViewSettings& view) {
+  const float az = std::fmod(std::fmod(view.sunAzimuthDegrees, 360.0f) + 360.0f, 360.0f);
+  return std::clamp(6.0f + (az - 90.0f) / 15.0f, 6.0f, 18.0f);
 }
 
 std::string viewFieldsMarkdown() {

@@ -62,6 +62,12 @@ struct ViewSettings {
   float sunElevationDegrees = 40.0f;
   float ambient = 0.30f;
   float fogDensity = 0.35f;       // fraction of fog at the far side of the terrain (0 = none)
+  // Light from the heightfield (core/lighting): the terrain's own shadows from the sun and ambient occlusion
+  // of the sky (horizon-based, within aoRadiusMetres); the sky gradient behind the terrain and as the haze.
+  bool shadows = true;
+  bool ambientOcclusion = true;
+  float aoRadiusMetres = 300.0f;
+  bool sky = true;
   bool wireframe = false;
   // Shading normals: true = smooth, bilinear between per-sample normals (central differences of the full
   // heightmap); false = faceted, the face normal of each full-resolution grid triangle (the geometry
@@ -69,6 +75,13 @@ struct ViewSettings {
   bool smoothNormals = true;
   bool operator==(const ViewSettings&) const = default;
 };
+
+// The sun at `hours` (0..24) of a day at mid latitude, for the time-of-day control: rises in the east at 6,
+// stands in the south at noon at maxElevationDegrees, sets in the west at 18 (below the horizon outside).
+// Sets sunAzimuthDegrees and sunElevationDegrees.
+void setTimeOfDay(ViewSettings& view, float hours, float maxElevationDegrees = 60.0f);
+// The inverse: the hour the sun's azimuth stands for (6..18 on the day side), for the control's position.
+float timeOfDay(const ViewSettings& view);
 
 // ---- the table of view fields
 

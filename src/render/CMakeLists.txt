@@ -8,25 +8,27 @@ set(OROGEN_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
 set(OROGEN_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/gen)
 file(GLOB OROGEN_SHADER_INCLUDES CONFIGURE_DEPENDS ${OROGEN_SHADER_DIR}/*.glsl)
 set(OROGEN_SHADER_HEADERS)
-# name:stage[:define]. The *_bary variants draw the wireframe from barycentrics (no fillModeNonSolid).
-foreach(spec vert:vert geom:geom frag:frag geom_bary:geom:OROGEN_BARY_WIREFRAME frag_bary:frag:OROGEN_BARY_WIREFRAME)
+# name:file[:define]. The *_bary variants draw the wireframe from barycentrics (no fillModeNonSolid).
+foreach(spec terrain_vert:terrain.vert terrain_geom:terrain.geom terrain_frag:terrain.frag
+             terrain_geom_bary:terrain.geom:OROGEN_BARY_WIREFRAME terrain_frag_bary:terrain.frag:OROGEN_BARY_WIREFRAME
+             sky_vert:sky.vert sky_frag:sky.frag)
   string(REPLACE ":" ";" parts ${spec})
   list(GET parts 0 name)
-  list(GET parts 1 stage)
+  list(GET parts 1 file)
   set(defs)
   list(LENGTH parts n)
   if(n GREATER 2)
     list(GET parts 2 d)
     set(defs -D${d})
   endif()
-  set(out ${OROGEN_SHADER_OUT}/terrain_${name}.spv.h)
+  set(out ${OROGEN_SHADER_OUT}/${name}.spv.h)
   add_custom_command(
     OUTPUT ${out}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${OROGEN_SHADER_OUT}
-    COMMAND ${OROGEN_GLSLANG} -V --target-env vulkan1.2 --quiet ${defs} --vn terrain_${name}_spv -o ${out}
-            ${OROGEN_SHADER_DIR}/terrain.${stage}
-    DEPENDS ${OROGEN_SHADER_DIR}/terrain.${stage} ${OROGEN_SHADER_INCLUDES}
-    COMMENT "glslangValidator terrain.${stage} ${defs}")
+    COMMAND ${OROGEN_GLSLANG} -V --target-env vulkan1.2 --quiet ${defs} --vn ${name}_spv -o ${out}
+            ${OROGEN_SHADER_DIR}/${file}
+    DEPENDS ${OROGEN_SHADER_DIR}/${file} ${OROGEN_SHADER_INCLUDES}
+    COMMENT "glslangValidator ${file} ${defs}")
   list(APPEND OROGEN_SHADER_HEADERS ${out})
 endforeach()
 add_custom_target(orogen_shaders DEPENDS ${OROGEN_SHADER_HEADERS})

@@ -45,6 +45,13 @@ RenderResult renderOffscreen(const Context& ctx, const Heightmap& map, const Ren
   }
   result.meshErrorMetres = mesh.mode == MeshOptions::Mode::Adaptive ? mesh.maxErrorMetres : 0.0f;
   const TerrainUploadStats up = renderer.setTerrain(map, mesh, request.view.exaggeration);
+  const auto tl = std::chrono::steady_clock::now();
+  renderer.setLighting(TerrainRenderer::prepareLighting(map, LightingParams::of(request.view)));
+  result.lightingMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tl).count();
+  if (request.albedo) {
+    const TerrainAlbedo a = TerrainRenderer::prepareAlbedo(map.width(), map.height(), *request.albedo);
+    renderer.setAlbedo(&a);
+  }
   result.meshMs = up.meshMs;
   result.uploadMs = up.uploadMs;
   result.triangles = up.triangles;

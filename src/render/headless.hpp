@@ -29,6 +29,9 @@ struct RenderRequest {
   int frames = 1;  // draws the frame this many times and reports the fastest (timing runs)
   std::optional<double> seaLevelMetres;  // the terrain's sea (TerrainSettings), drawn as water
   std::shared_ptr<const Heightmap> water;  // lakes and rivers (waterSurface() of Document::waterSources()), or null
+  // The material layers' colour (layerAlbedo of the document's layers: 3 floats per sample of the map), or
+  // null: slope shading paints the view's palette.
+  std::shared_ptr<const std::vector<float>> albedo;
   // Largest side of one rendered tile, in pixels; 0: automatic (the device's image and framebuffer limits, at
   // most kAutoTileSize). A larger picture is drawn tile by tile into one target of at most this size, each
   // tile with an off-centre projection of the whole picture's camera and the same view mesh (built once
@@ -43,6 +46,7 @@ struct RenderResult {
   Image image;
   double meshMs = 0.0;    // CPU view-mesh build
   double uploadMs = 0.0;  // textures + mesh upload
+  double lightingMs = 0.0;  // sun shadows and ambient occlusion (core/lighting) + their upload
   double renderMs = 0.0;  // one frame: record + submit + wait (fastest of `frames`; tiled: all tiles), no readback
   double firstFrameMs = 0.0;  // the first of them (on a CPU device it compiles shader variants)
   std::size_t triangles = 0;

@@ -17,6 +17,8 @@
 
 // SPIR-V compiled from shaders/ at build time (glslangValidator --vn).
 #include <cstdint>
+#include "sky_frag.spv.h"
+#include "sky_vert.spv.h"
 #include "terrain_frag.spv.h"
 #include "terrain_frag_bary.spv.h"
 #include "terrain_geom.spv.h"
@@ -31,6 +33,8 @@ struct TerrainUniforms {
   glm::mat4 viewProj;
   glm::vec4 eye, terrain, grid, sun, fog, thresholds, misc;
   glm::vec4 rock, grass, dirt, sand, snow, background, wire;
+  glm::vec4 sunColour, ambientColour, skyHorizon, skyZenith, skyGround;
+  glm::mat4 invViewProj;
 };
 static_assert(sizeof(TerrainUniforms) % 16 == 0);
 
@@ -52,15 +56,17 @@ UniqueShaderModule makeModule(VkDevice d, const std::uint32_t* code, std::size_t
 
 TerrainRenderer::TerrainRenderer(const Context& ctx) : ctx_(ctx) {
   const VkDevice d = ctx.device();
-  VkDescriptorSetLayoutBinding bindings[3]{};
+  VkDescriptorSetLayoutBinding bindings[5]{};
   bindings[0] = {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
                  VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   bindings[1] = {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
                  nullptr};
   bindings[2] = {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  bindings[3] = {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  bindings[4] = {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   VkDescriptorSetLayoutCreateInfo sl{};
   sl.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-  sl.bindingCount = 3;
+  sl.bindingCount = 5;
   sl.pBindings = bindings;
   setLayout_ = createDeviceHandle<UniqueDescriptorSetLayout>(d, vkCreateDescriptorSetLayout, sl,
                                                              "vkCreateDescriptorSetLayout (terrain)");
@@ -72,7 +78,7 @@ TerrainRenderer::TerrainRenderer(const Context& ctx) : ctx_(ctx) {
   pl.pushConstantRangeCount = 1;
   pl.pPushConstantRanges = &push;
   layout_ = createDeviceHandle<UniquePipelineLayout>(d, vkCreatePipelineLayout, pl, "vkCreatePipelineLayout (terrain)");
-  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}};
+  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4}};
   VkDescriptorPoolCreateInfo dp{};
   dp.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
   dp.maxSets = 1;
@@ -107,31 +113,43 @@ TerrainRenderer::TerrainRenderer(const Context& ctx) : ctx_(ctx) {
     geom_ = makeModule(d, terrain_geom_bary_spv, sizeof(terrain_geom_bary_spv));
     frag_ = makeModule(d, terrain_frag_bary_spv, sizeof(terrain_frag_bary_spv));
   }
+  skyVert_ = makeModule(d, sky_vert_spv, sizeof(sky_vert_spv));
+  skyFrag_ = makeModule(d, sky_frag_spv, sizeof(sky_frag_spv));
   uniforms_ = GpuBuffer(ctx, sizeof(TerrainUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                         false);
+  setLighting({});  // open sky, no shadows, until a lighting texture comes
+  setAlbedo(nullptr);
 }
 
 TerrainRenderer::~TerrainRenderer() {
   vkDeviceWaitIdle(ctx_.device());  // then the members destroy themselves
 }
 
-UniquePipeline TerrainRenderer::createPipeline(VkRenderPass pass, bool lines) {
+UniquePipeline TerrainRenderer::createSkyPipeline(VkRenderPass pass) { return createPipeline(pass, false, true); }
+
+UniquePipeline TerrainRenderer::createPipeline(VkRenderPass pass, bool lines, bool sky) {
   VkPipelineShaderStageCreateInfo stages[3]{};
   const VkShaderStageFlagBits bits[3] = {VK_SHADER_STAGE_VERTEX_BIT, VK_SHADER_STAGE_GEOMETRY_BIT, VK_SHADER_STAGE_FRAGMENT_BIT};
   const VkShaderModule mods[3] = {vert_.get(), geom_.get(), frag_.get()};
+  const std::uint32_t stageCount = sky ? 2 : 3;
   for (int i = 0; i < 3; ++i) {
     stages[i].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     stages[i].stage = bits[i];
     stages[i].module = mods[i];
     stages[i].pName = "main";
   }
+  if (sky) {  // vertex + fragment only, no vertex input: a triangle over the target
+    stages[0].module = skyVert_.get();
+    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+    stages[1].module = skyFrag_.get();
+  }
   VkVertexInputBindingDescription binding{0, 2 * sizeof(std::uint16_t), VK_VERTEX_INPUT_RATE_VERTEX};
   VkVertexInputAttributeDescription attr{0, 0, VK_FORMAT_R16G16_UINT, 0};
   VkPipelineVertexInputStateCreateInfo vi{};
   vi.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
-  vi.vertexBindingDescriptionCount = 1;
+  vi.vertexBindingDescriptionCount = sky ? 0 : 1;
   vi.pVertexBindingDescriptions = &binding;
-  vi.vertexAttributeDescriptionCount = 1;
+  vi.vertexAttributeDescriptionCount = sky ? 0 : 1;
   vi.pVertexAttributeDescriptions = &attr;
   VkPipelineInputAssemblyStateCreateInfo ia{};
   ia.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
@@ -157,7 +175,7 @@ UniquePipeline TerrainRenderer::createPipeline(VkRenderPass pass, bool lines) {
   VkPipelineDepthStencilStateCreateInfo ds{};
   ds.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO;
   ds.depthTestEnable = VK_TRUE;
-  ds.depthWriteEnable = lines ? VK_FALSE : VK_TRUE;
+  ds.depthWriteEnable = lines || sky ? VK_FALSE : VK_TRUE;
   ds.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
   VkPipelineColorBlendAttachmentState blend{};
   blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
@@ -172,7 +190,7 @@ UniquePipeline TerrainRenderer::createPipeline(VkRenderPass pass, bool lines) {
   dy.pDynamicStates = dyn;
   VkGraphicsPipelineCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
-  info.stageCount = 3;
+  info.stageCount = stageCount;
   info.pStages = stages;
   info.pVertexInputState = &vi;
   info.pInputAssemblyState = &ia;
@@ -185,7 +203,9 @@ UniquePipeline TerrainRenderer::createPipeline(VkRenderPass pass, bool lines) {
   info.layout = layout_.get();
   info.renderPass = pass;
   const VkDevice d = ctx_.device();
-  return createHandle<UniquePipeline>(d, lines ? "vkCreateGraphicsPipelines (terrain lines)" : "vkCreateGraphicsPipelines (terrain)",
+  return createHandle<UniquePipeline>(d, sky ? "vkCreateGraphicsPipelines (sky)"
+                                         : lines ? "vkCreateGraphicsPipelines (terrain lines)"
+                                                 : "vkCreateGraphicsPipelines (terrain)",
                                       [&](VkPipeline* out) {
                                         return vkCreateGraphicsPipelines(d, VK_NULL_HANDLE, 1, &info, nullptr, out);
                                       });
@@ -198,6 +218,7 @@ const TerrainRenderer::Pipelines& TerrainRenderer::pipelinesFor(VkFormat color, 
   p.compatPass = createRenderPass(ctx_.device(), color, depth, true, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
   p.solid = createPipeline(p.compatPass.get(), false);
   if (ctx_.deviceInfo().fillModeNonSolid) p.lines = createPipeline(p.compatPass.get(), true);
+  p.sky = createSkyPipeline(p.compatPass.get());
   return pipelines_.emplace(std::make_pair(color, depth), std::move(p)).first->second;
 }
 
@@ -487,21 +508,11 @@ TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData* mesh,
   if (!sameTopology) mesh_ = std::move(*mesh);
   s.meshUploaded = !sameTopology;
 
-  VkDescriptorBufferInfo ub{uniforms_.handle(), 0, sizeof(TerrainUniforms)};
-  VkDescriptorImageInfo hi{sampler_.get(), heights_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkDescriptorImageInfo gi{linearSampler_.get(), gradients_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkWriteDescriptorSet w[3]{};
-  for (int i = 0; i < 3; ++i) {
-    w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-    w[i].dstSet = set_;
-    w[i].dstBinding = std::uint32_t(i);
-    w[i].descriptorCount = 1;
-    w[i].descriptorType = i == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  if (sizeChanged) {  // lighting and albedo of another size no longer fit
+    setLighting({});
+    setAlbedo(nullptr);
   }
-  w[0].pBufferInfo = &ub;
-  w[1].pImageInfo = &hi;
-  w[2].pImageInfo = &gi;
-  vkUpdateDescriptorSets(ctx_.device(), 3, w, 0, nullptr);
+  bindSet();
   s.triangles = mesh_.triangleCount();
   s.uploadMs = msSince(t0);
   return s;
@@ -540,6 +551,13 @@ void TerrainRenderer::recordUniforms(VkCommandBuffer cmd, const TargetPass& targ
   u.snow = rgb(p.snow);
   u.background = rgb(p.background);
   u.wire = {0.08f, 0.08f, 0.08f, 0.8f};
+  const LightingParams want = LightingParams::of(view);
+  u.sunColour = rgb(sunColour(view), lighting_.shadows && want.shadows ? 1.0f : 0.0f);
+  u.ambientColour = rgb(ambientColour(view), lighting_.ambientOcclusion && want.ambientOcclusion ? 1.0f : 0.0f);
+  u.skyHorizon = rgb(skyHorizonColour(view), hasAlbedo_ ? 1.0f : 0.0f);
+  u.skyZenith = rgb(skyZenithColour(view), view.sky ? 1.0f : 0.0f);
+  u.skyGround = rgb(skyGroundColour(view));
+  u.invViewProj = glm::inverse(u.viewProj);  // of the tile's clip space (sky rays)
   bufferBarrier(cmd, uniforms_.handle(), VK_ACCESS_UNIFORM_READ_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_ALL_GRAPHICS_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
   vkCmdUpdateBuffer(cmd, uniforms_.handle(), 0, sizeof(u), &u);
@@ -572,6 +590,10 @@ void TerrainRenderer::recordDraw(VkCommandBuffer cmd, const TargetPass& target, 
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.lines.get());
     vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(lineMode), &lineMode);
     vkCmdDrawIndexed(cmd, count * 3, 1, range.firstTriangle * 3, 0, 0);
+  }
+  if (view.sky && range.firstTriangle + count == total) {  // the picture's last chunk: the sky behind it
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.sky.get());
+    vkCmdDraw(cmd, 3, 1, 0, 0);
   }
 }
 

@@ -21,6 +21,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -57,6 +58,31 @@ struct TerrainTextures {
   std::vector<glm::vec3> fitPoints;  // terrainFitPoints()
 };
 
+// What the lighting texture of a heightmap depends on (the sun only when shadows are on).
+struct LightingParams {
+  bool shadows = false, ambientOcclusion = false;
+  float azimuthDegrees = 0.0f, elevationDegrees = 0.0f;  // shadows
+  float aoRadiusMetres = 0.0f;                           // ambient occlusion
+  float exaggeration = 1.0f;                             // heights as displayed
+  bool any() const { return shadows || ambientOcclusion; }
+  bool operator==(const LightingParams&) const = default;
+  static LightingParams of(const ViewSettings& view);
+};
+
+// The CPU half of a lighting upload (core/lighting's sun shadow and ambient occlusion as an RG8 mip chain),
+// made by TerrainRenderer::prepareLighting on any thread.
+struct TerrainLighting {
+  LightingParams params;
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> texels;  // RG8, all mip levels one after the other; empty: none (lit, open sky)
+};
+
+// The material layers' colour (core/materials layerAlbedo) as an RGBA8 mip chain (TerrainRenderer::prepareAlbedo).
+struct TerrainAlbedo {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> texels;
+};
+
 class TerrainRenderer {
  public:
   explicit TerrainRenderer(const Context& ctx);  // throws VulkanError (nothing leaks)
@@ -84,6 +110,19 @@ class TerrainRenderer {
   // Replaces only the mesh (same heightmap, e.g. a view-dependent mesh for a new camera): no texture upload.
   // Waits for the queue to be idle. Needs hasTerrain() and a mesh built for the current heightmap's size.
   TerrainUploadStats updateMesh(MeshData mesh);
+
+  // Thread-safe, pure CPU: the lighting texture of `map` for `params` (empty texels when !params.any()).
+  static TerrainLighting prepareLighting(const Heightmap& map, const LightingParams& params, int threads = 0);
+  // Uploads lighting prepared for the current heightmap's size (waits for the queue to be idle); another size
+  // or empty texels: none (every point lit, open sky). A new heightmap size drops it.
+  void setLighting(const TerrainLighting& lighting);
+  const LightingParams& lighting() const { return lighting_; }
+  // Thread-safe, pure CPU: `rgb` (3 floats per sample, linear 0..1) of a width x height map as a texture.
+  static TerrainAlbedo prepareAlbedo(int width, int height, std::span<const float> rgb);
+  // Slope shading paints this albedo (the current heightmap's size; null or another size: the palette). A new
+  // heightmap size drops it. Waits for the queue to be idle.
+  void setAlbedo(const TerrainAlbedo* albedo);
+  bool hasAlbedo() const { return hasAlbedo_; }
 
   // The terrain's sea (TerrainSettings::seaLevelMetres; nullopt: none), drawn as water where it is above
   // the surface. Takes effect with the next record().
@@ -120,13 +159,22 @@ class TerrainRenderer {
   std::optional<double> seaLevelMetres_;
   std::shared_ptr<const Heightmap> water_;
   bool heightsHaveWater_ = false;  // heights_ is RG32F (height, water level)
+  LightingParams lighting_;        // what lightingImage_ holds (none: the 1x1 white texel)
+  bool hasAlbedo_ = false;
+  // Uploads `texels` (a mip chain of `bytesPerTexel` texels) into `image` (made anew for another size or
+  // format) and rebinds the set; empty texels: the 1x1 `fallback` texel.
+  void uploadTexture(GpuImage& image, VkFormat format, int width, int height, int bytesPerTexel,
+                     const std::vector<std::uint8_t>& texels, const std::uint8_t* fallback);
+  void bindSet();  // writes every binding of set_ (after an image was replaced)
+  UniquePipeline createSkyPipeline(VkRenderPass pass);
   struct Pipelines {
     UniqueRenderPass compatPass;
     UniquePipeline solid;
     UniquePipeline lines;  // polygonMode LINE overlay, if fillModeNonSolid
+    UniquePipeline sky;    // the sky behind the terrain (a triangle at the far plane)
   };
   const Pipelines& pipelinesFor(VkFormat color, VkFormat depth);
-  UniquePipeline createPipeline(VkRenderPass pass, bool lines);
+  UniquePipeline createPipeline(VkRenderPass pass, bool lines, bool sky = false);
   // mesh: null keeps the current one.
   TerrainUploadStats upload(const Heightmap& map, MeshData* mesh, const TerrainTextures* prepared);
   // The height range and framing points of `map` into `t` (everything but the gradients).
@@ -148,10 +196,10 @@ class TerrainRenderer {
   VkDescriptorSet set_ = VK_NULL_HANDLE;  // freed with pool_
   UniqueSampler sampler_;        // nearest: heights (texelFetch)
   UniqueSampler linearSampler_;  // trilinear: the gradient mip chain
-  UniqueShaderModule vert_, geom_, frag_;
+  UniqueShaderModule vert_, geom_, frag_, skyVert_, skyFrag_;
   std::map<std::pair<VkFormat, VkFormat>, Pipelines> pipelines_;
   GpuBuffer uniforms_;
-  GpuImage heights_, gradients_;
+  GpuImage heights_, gradients_, lightingImage_, albedoImage_;
   GpuBuffer vertices_, indices_;
   GpuBuffer staging_;  // kept between uploads (grows)
   std::vector<float> gradLevel_, gradNext_;  // CPU scratch for the gradient mips (reused: no page faults)

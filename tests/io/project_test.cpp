@@ -289,7 +289,7 @@ TEST(Project, ViewValuesOutsideTheTablesRangeNameTheFileLineAndRange) {
   EXPECT_EQ(r.error().describe(), "v.xml:4: <shading> mode=\"shiny\": must be one of: slope, height, normals, flat");
   auto s = parseProject(head + "    <sun glow=\"1\"/>\n  </view>\n</orogen-project>\n", "v.xml");
   ASSERT_FALSE(s);
-  EXPECT_NE(s.error().describe().find("unknown attribute 'glow' (known: azimuth, elevation)"), std::string::npos)
+  EXPECT_NE(s.error().describe().find("unknown attribute 'glow' (known: azimuth, elevation, shadows, ambient-occlusion, ao-radius, sky)"), std::string::npos)
       << s.error().describe();
   // What project files have always accepted still loads (an old editor could save these by typing a value).
   auto ok = parseProject(head + "    <shading exaggeration=\"100\"/>\n    <sun azimuth=\"-30\" elevation=\"-5\"/>\n"

@@ -7,6 +7,7 @@
 #include "core/shading.hpp"
 #include "render/context.hpp"
 #include "render/headless.hpp"
+#include "render/camera.hpp"
 #include "render/terrain_renderer.hpp"
 #include "render_test_util.hpp"
 
@@ -43,6 +44,80 @@ TEST(Render, FlatHeightmapIsOneUniformColour) {
     for (std::uint32_t x = 0; x < img.width; ++x) bad += maxDiff(pixel(img, x, y), want) > 1;
   EXPECT_EQ(bad, 0) << "want " << want[0] << "," << want[1] << "," << want[2] << " got at centre "
                     << pixel(img, 80, 45)[0] << "," << pixel(img, 80, 45)[1] << "," << pixel(img, 80, 45)[2];
+}
+
+// Where a scene point (world metres, camera.hpp's placement) lands in a picture of `map` seen with `view`.
+std::pair<std::uint32_t, std::uint32_t> pixelOf(const Heightmap& map, const ViewSettings& view, const RenderRequest& r,
+                                                glm::vec3 scene) {
+  const float aspect = float(r.width) / float(r.height);
+  const TerrainBounds b = terrainBounds(map, view.exaggeration);
+  const CameraMatrices m = cameraMatrices(resolveCamera(view.camera, b, aspect), b, aspect);
+  const glm::vec4 c = m.viewProj * glm::vec4(scene, 1.0f);
+  return {std::uint32_t((c.x / c.w * 0.5f + 0.5f) * float(r.width)), std::uint32_t((c.y / c.w * 0.5f + 0.5f) * float(r.height))};
+}
+
+// A 100 m wall (one sample wide, north to south) on a plane, the sun in the east at 45 degrees: the plane is
+// the twin's shadowed colour 50 m west of the wall and its lit colour 150 m west of it and east of it (the
+// shadow is 100 m / tan 45 = 100 m long; core/lighting's tests measure it to a sample).
+TEST(Render, AWallCastsItsShadowOnThePlane) {
+  Heightmap map(129, 129, WorldExtent{1280.0, 200.0}, 0.0f);
+  for (int y = 0; y < 129; ++y) map.at(64, y) = 0.5f;
+  ViewSettings view = topDownView(0.0f);
+  view.camera.pitchDegrees = 89.0f;
+  view.camera.yawDegrees = 0.0f;
+  view.camera.distance = 900.0f;
+  view.sunAzimuthDegrees = 90.0f;
+  view.sunElevationDegrees = 45.0f;
+  view.ambientOcclusion = false;
+  const RenderRequest r = request(view, 160, 120);
+  const Image img = renderOffscreen(context(), map, r).image;
+  maybeSave(img, "wall_shadow");
+  const Normal up{0.0f, 1.0f, 0.0f};
+  const auto lit = toBytes(shadeSample(view, 0.0f, up));
+  const auto dark = toBytes(shadeSample(view, 0.0f, up, 0.0f));
+  ASSERT_GT(maxDiff(lit, dark), 40);
+  for (float z : {-150.0f, 0.0f, 150.0f}) {
+    const auto [sx, sy] = pixelOf(map, view, r, {-50.0f, 0.0f, z});
+    const auto [lx, ly] = pixelOf(map, view, r, {-150.0f, 0.0f, z});
+    const auto [ex, ey] = pixelOf(map, view, r, {80.0f, 0.0f, z});
+    EXPECT_LE(maxDiff(pixel(img, sx, sy), dark), 2) << "50 m west of the wall at z " << z;
+    EXPECT_LE(maxDiff(pixel(img, lx, ly), lit), 2) << "150 m west of the wall at z " << z;
+    EXPECT_LE(maxDiff(pixel(img, ex, ey), lit), 2) << "east of the wall at z " << z;
+  }
+  view.shadows = false;  // off: lit everywhere
+  const RenderRequest off = request(view, 160, 120);
+  const Image plain = renderOffscreen(context(), map, off).image;
+  const auto [sx, sy] = pixelOf(map, view, off, {-50.0f, 0.0f, 0.0f});
+  EXPECT_LE(maxDiff(pixel(plain, sx, sy), lit), 2);
+}
+
+// Behind the terrain the sky: the twin's skyColour along each pixel's view ray, not the flat background.
+TEST(Render, TheSkyBehindTheTerrainIsTheTwinsGradient) {
+  Heightmap map(33, 33, WorldExtent{100.0, 50.0}, 0.0f);
+  ViewSettings view;
+  view.camera.pitchDegrees = 5.0f;  // looking nearly level: the horizon crosses the picture
+  view.camera.distance = 400.0f;
+  const RenderRequest r = request(view, 160, 90);
+  const Image img = renderOffscreen(context(), map, r).image;
+  maybeSave(img, "sky");
+  const float aspect = float(r.width) / float(r.height);
+  const TerrainBounds b = terrainBounds(map, view.exaggeration);
+  const CameraMatrices m = cameraMatrices(resolveCamera(view.camera, b, aspect), b, aspect);
+  const glm::mat4 inv = glm::inverse(m.viewProj);
+  int checked = 0;
+  for (std::uint32_t y : {2u, 20u, 40u, 85u})
+    for (std::uint32_t x : {3u, 80u, 155u}) {
+      const float nx = (float(x) + 0.5f) / float(r.width) * 2.0f - 1.0f, ny = (float(y) + 0.5f) / float(r.height) * 2.0f - 1.0f;
+      const glm::vec4 a = inv * glm::vec4(nx, ny, 0.0f, 1.0f), e = inv * glm::vec4(nx, ny, 1.0f, 1.0f);
+      const glm::vec3 d = glm::normalize(glm::vec3(e) / e.w - glm::vec3(a) / a.w);
+      const auto want = toBytes(skyColour(view, Normal{d.x, d.y, d.z}));
+      const auto got = pixel(img, x, y);
+      if (maxDiff(got, toBytes(shadeSample(view, 0.0f, Normal{0.0f, 1.0f, 0.0f}))) <= 3) continue;  // the terrain
+      EXPECT_LE(maxDiff(got, want), 2) << "pixel " << x << "," << y;
+      ++checked;
+    }
+  EXPECT_GE(checked, 8);
+  EXPECT_GT(maxDiff(pixel(img, 80, 2), pixel(img, 80, 40)), 10) << "the sky should be a gradient";
 }
 
 // A flat sea floor 10 m under the sea level: the centre pixel (the view ray 75 degrees below the horizon)
@@ -98,6 +173,8 @@ TEST(Render, SteepRampRendersTheRockColour) {
   view.sunAzimuthDegrees = 270.0f;  // lit from the west
   view.camera.pitchDegrees = 35.0f;
   view.camera.distance = 500.0f;
+  view.ambientOcclusion = false;  // the ramp's own horizon would darken it: the palette and sun alone here
+  view.sky = false;               // a uniform background to tell the terrain from
   const Image img = renderOffscreen(context(), map, request(view)).image;
   maybeSave(img, "ramp");
   const Normal n = normalAt(map, 32, 32);
