@@ -30,6 +30,7 @@ Viewport3D::Viewport3D(const render::Context& ctx) : ctx_(ctx), coarse_(ctx), fi
 Viewport3D::~Viewport3D() {
   if (building_ && building_->mesh.valid()) building_->mesh.wait();
   if (retexture_ && retexture_->result.valid()) retexture_->result.wait();
+  if (relight_ && relight_->lighting.valid()) relight_->lighting.wait();
   (void)vkDeviceWaitIdle(ctx_.device());  // not ctx_.waitIdle(): a destructor must not throw (device lost)
 }
 
@@ -59,6 +60,8 @@ void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, const s
   coarse.mode = render::MeshOptions::Mode::Grid;
   coarse.gridResolution = std::min(kCoarseGrid, quick->width());
   const render::TerrainUploadStats c = coarse_.setTerrain(*quick, coarse, exaggeration);
+  quickMap_ = quick == map.get() ? map : std::make_shared<const Heightmap>(std::move(small));
+  coarse_.setLighting(render::TerrainRenderer::prepareLighting(*quickMap_, lightWanted_));
   stats_.coarseTriangles = c.triangles;
   const bool sameExaggeration = exaggeration == meshExaggeration_;
   const bool hadMap = map_ != nullptr;
@@ -228,6 +231,28 @@ std::optional<VkRect2D> Viewport3D::dirtyPixels(const DirtyRegion& d, const View
   return VkRect2D{{px0, py0}, {std::uint32_t(px1 - px0), std::uint32_t(py1 - py0)}};
 }
 
+void Viewport3D::startRelight() {
+  RelightJob job;
+  job.version = fineVersion_;
+  job.params = lightWanted_;
+  job.lighting = std::async(std::launch::async, [map = fineMap_, params = lightWanted_, wake = wake_] {
+    render::TerrainLighting l = render::TerrainRenderer::prepareLighting(*map, params);
+    if (wake) wake();
+    return l;
+  });
+  relight_ = std::move(job);
+}
+
+void Viewport3D::pollRelight() {
+  if (!relight_ || relight_->lighting.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  RelightJob job = std::move(*relight_);
+  relight_.reset();
+  render::TerrainLighting l = job.lighting.get();
+  if (job.version != fineVersion_ || !(job.params == lightWanted_)) return;  // outdated: the next frame asks anew
+  fine_.setLighting(l);
+  ++fineMeshSerial_;
+}
+
 void Viewport3D::setColorFormat(VkFormat format) {
   format_ = format;
   coarse_.preparePipelines(format, ctx_.deviceInfo().depthFormat);
@@ -244,12 +269,16 @@ void Viewport3D::startFineBuild() {
   std::shared_ptr<const Heightmap> map = map_;
   const float ex = meshExaggeration_;
   const bool textures = fineVersion_ != terrainVersion_ || !fine_.hasTerrain();
+  job.light = lightWanted_;
+  const bool light = textures || fineLightVersion_ != terrainVersion_ || !(fine_.lighting() == lightWanted_);
   // The CPU work of the whole upload happens here, off the render thread; it only copies afterwards.
-  job.mesh = std::async(std::launch::async, [map, ex, textures, options = job.options, wake = wake_] {
+  job.mesh = std::async(std::launch::async, [map, ex, textures, light, params = job.light, options = job.options,
+                                             wake = wake_] {
     const auto t0 = std::chrono::steady_clock::now();
     FineJob::Result r;
     r.mesh = render::buildTerrainMesh(*map, options, ex);
     if (textures) r.textures = render::TerrainRenderer::prepareTextures(*map);
+    if (light) r.lighting = render::TerrainRenderer::prepareLighting(*map, params);
     r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (wake) wake();
     return r;
@@ -276,12 +305,18 @@ void Viewport3D::pollFineBuild() {
     stats_.meshMs = r.ms;
     stats_.uploadMs = f.uploadMs;
     if (f.meshUploaded) ++fineMeshSerial_;
+    if (r.lighting) {
+      fine_.setLighting(*r.lighting);
+      fineLightVersion_ = job.version;
+      ++fineMeshSerial_;  // the picture changes with its light too
+    }
     if (fineVersion_ != job.version) {
       fineMap_ = job.map;
       fineWater_ = water_;
     }
-    // An unchanged mesh: a picture of these heights drawn with it is exact already.
-    else if (frontKey_ && frontKey_->terrain == job.version && frontFine_) frontExact_ = true;
+    // An unchanged mesh and light: a picture of these heights drawn with them is exact already.
+    if (!f.meshUploaded && !r.lighting && frontKey_ && frontKey_->terrain == job.version && frontFine_)
+      frontExact_ = true;
     fineVersion_ = job.version;
     fineOptions_ = job.options;
     fineMeshStale_ = false;
@@ -334,13 +369,17 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
     setTerrain(map_, water_, mapIsPreview_, view.exaggeration);
   }
   pollRetexture();
+  lightWanted_ = render::LightingParams::of(view);
+  if (!(coarse_.lighting() == lightWanted_) && quickMap_)  // the quick map is small: relit at once
+    coarse_.setLighting(render::TerrainRenderer::prepareLighting(*quickMap_, lightWanted_));
+  pollRelight();
   const float aspect = float(width) / float(height);
   const ViewSettings resolved = withCamera(view, aspect);
   std::optional<render::MeshOptions> desired;  // the fine mesh for this view (none while the camera moves)
   if (!cameraMoving && map_) {
     desired = render::viewMeshOptions(resolved.camera, bounds_, aspect, height, render::kDefaultMaxErrorPixels);
-    const bool ready =
-        fineVersion_ == terrainVersion_ && fineOptions_ == *desired && fine_.hasTerrain() && !fineMeshStale_;
+    const bool ready = fineVersion_ == terrainVersion_ && fineOptions_ == *desired && fine_.hasTerrain() &&
+                       !fineMeshStale_ && fineLightVersion_ == terrainVersion_;
     const bool underway = building_ && building_->version == terrainVersion_ && building_->options == *desired;
     if (!ready && !underway && !mapIsPreview_) {
       fineDesired_ = *desired;
@@ -348,8 +387,12 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
     }
   }
   pollFineBuild();
-  const bool fineWanted =
-      desired && fineVersion_ == terrainVersion_ && fineOptions_ == *desired && fine_.hasTerrain();
+  // A new sun (or exaggeration) for the terrain the fine renderer holds: only its light is recomputed.
+  if (!relight_ && !building_ && !retexture_ && fine_.hasTerrain() && fineVersion_ == terrainVersion_ &&
+      fineLightVersion_ == terrainVersion_ && !(fine_.lighting() == lightWanted_))
+    startRelight();
+  const bool fineWanted = desired && fineVersion_ == terrainVersion_ && fineOptions_ == *desired &&
+                          fine_.hasTerrain() && fine_.lighting() == lightWanted_;
   Key wanted{resolved, width, height, terrainVersion_, fineWanted, fineWanted ? fineMeshSerial_ : 0};
 
   if (frontKey_ && *frontKey_ == wanted) {
@@ -378,7 +421,7 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
       std::swap(front_, back_);
       frontKey_ = wanted;
       frontFine_ = true;
-      frontExact_ = !fineMeshStale_;
+      frontExact_ = !fineMeshStale_ && fineLightVersion_ == terrainVersion_;
       frontVersion_ = terrainVersion_;
       busy_ = building_.has_value() || fineQueued_;
       return true;
@@ -441,7 +484,7 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
   std::swap(front_, back_);
   frontKey_ = wanted;
   frontFine_ = true;
-  frontExact_ = !fineMeshStale_;
+  frontExact_ = !fineMeshStale_ && fineLightVersion_ == terrainVersion_;
   frontVersion_ = terrainVersion_;
   backKey_.reset();
   busy_ = building_.has_value() || fineQueued_;

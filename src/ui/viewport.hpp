@@ -136,9 +136,11 @@ class Viewport3D {
     float exaggeration = 1.0f;
     std::uint64_t version = 0;
     render::MeshOptions options;  // view-dependent: for one camera and viewport size
+    render::LightingParams light;  // the light it computes, if it does
     struct Result {
       render::MeshData mesh;
       std::optional<render::TerrainTextures> textures;  // when the fine renderer holds another heightmap
+      std::optional<render::TerrainLighting> lighting;  // when its light is not for these heights and view
       double ms = 0.0;                                  // build time
     };
     std::future<Result> mesh;
@@ -174,8 +176,20 @@ class Viewport3D {
                                       std::uint32_t height) const;
   std::shared_ptr<const Heightmap> fineMap_, fineWater_;  // what the fine renderer's textures hold
   std::optional<RetextureJob> retexture_;
+  // The fine renderer's light for a new sun or exaggeration (same heights).
+  struct RelightJob {
+    std::uint64_t version = 0;  // fineVersion_ it is for
+    render::LightingParams params;
+    std::future<render::TerrainLighting> lighting;
+  };
+  std::optional<RelightJob> relight_;
+  void startRelight();
+  void pollRelight();
+  render::LightingParams lightWanted_;  // the last record()'s view's
+  std::uint64_t fineLightVersion_ = 0;  // the terrain version the fine renderer's light was computed for
+  std::shared_ptr<const Heightmap> quickMap_;  // what the coarse renderer holds
   bool fineMeshStale_ = false;  // the fine mesh was built for an earlier terrain (retextured since)
-  std::uint64_t fineMeshSerial_ = 0;  // incremented when the fine renderer's mesh changes
+  std::uint64_t fineMeshSerial_ = 0;  // incremented when the fine renderer's mesh or light changes
   bool fineQueued_ = false;  // a newer full terrain waits for building_ to finish
   std::uint64_t fineVersion_ = 0;  // terrainVersion_ the fine renderer holds
   render::MeshOptions fineOptions_;  // the view its mesh was built for

@@ -113,5 +113,30 @@ TEST(Viewport, TheCameraKeepsItsFramingWhenAnEditBarelyChangesTheTerrain) {
   EXPECT_NE(vp.resolvedCamera(view, float(kW) / float(kH)), c0);
 }
 
+// A new sun relights the terrain on screen (its shadows and the fine picture follow), to exactly the picture
+// a view that started with that sun draws.
+TEST(Viewport, ANewSunRelightsTheTerrainAsAFreshViewWould) {
+  const auto a = std::make_shared<const Heightmap>(syntheticTerrain(257, 4000.0, 1000.0));
+  ViewSettings morning, evening;
+  morning.sunAzimuthDegrees = 100.0f;
+  morning.sunElevationDegrees = 20.0f;
+  evening.sunAzimuthDegrees = 260.0f;
+  evening.sunElevationDegrees = 12.0f;
+  ui::Viewport3D vp(context());
+  vp.setColorFormat(VK_FORMAT_R8G8B8A8_UNORM);
+  vp.setTerrain(a, false, 1.0f);
+  ASSERT_TRUE(drawUntil(vp, morning, [&] { return !vp.busy() && vp.frontIsExact(); }));
+  const Image before = front(vp);
+  ASSERT_TRUE(drawUntil(vp, evening, [&] { return !vp.busy() && vp.frontIsExact(); }));
+  const Image relit = front(vp);
+  ui::Viewport3D fresh(context());
+  fresh.setColorFormat(VK_FORMAT_R8G8B8A8_UNORM);
+  fresh.setTerrain(a, false, 1.0f);
+  ASSERT_TRUE(drawUntil(fresh, evening, [&] { return !fresh.busy() && fresh.frontIsExact(); }));
+  maybeSave(relit, "viewport_relit");
+  EXPECT_GT(differing(before, relit, 8, false), int(kW * kH / 10));
+  EXPECT_EQ(differing(relit, front(fresh), 0), 0);
+}
+
 }  // namespace
 }  // namespace orogen::render::test
