@@ -147,6 +147,18 @@ Status Document::validate() const {
       if (!link.empty()) OROGEN_TRY(validateLink(n, i, slot.slot, link));
     }
   }
+  OROGEN_TRY(validateMaterials(materials));
+  for (const MaterialLayer& m : materials) OROGEN_TRY(validateMaterialMask(m));
+  return {};
+}
+
+Status Document::validateMaterialMask(const MaterialLayer& layer) const {
+  if (layer.mask.empty()) return {};
+  const std::string what = "material layer '" + layer.name + "': mask '" + layer.mask.text() + "'";
+  auto ref = findOutput(layer.mask.text());
+  if (!ref) return Error::usage(what + ": " + ref.error().message());
+  if (ref->node != layer.mask.node)
+    return Error::usage(what + ": name the node by its id ('" + ref->node + "')");
   return {};
 }
 

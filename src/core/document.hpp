@@ -10,8 +10,10 @@
 
 #include "core/error.hpp"
 #include "core/heightmap.hpp"
+#include "core/materials/materials.hpp"
 #include "core/node.hpp"
 #include "core/params.hpp"
+#include "core/port_ref.hpp"
 
 namespace orogen {
 
@@ -35,20 +37,6 @@ struct TerrainSettings {
   bool operator==(const TerrainSettings&) const = default;
 };
 
-// A link to a node's output: `NODE` (its height) or `NODE:PORT` in files, on the command line and in the
-// editor. Node ids cannot contain ':', so the text is unambiguous.
-struct PortRef {
-  std::string node;  // node id; empty: no link (for the `input` slot: the enabled node above, the stack)
-  std::string port;  // output port name; empty: `height`
-
-  bool empty() const { return node.empty(); }
-  std::string text() const { return port.empty() ? node : node + ":" + port; }
-  // Splits at the first ':'. "NODE:height" is normalised to plain NODE (so equal links compare equal).
-  static PortRef parse(std::string_view text);
-  // Node `node`'s output `port` (a PortSpec name; "height" becomes the plain link).
-  static PortRef to(std::string node, std::string_view port);
-  bool operator==(const PortRef&) const = default;
-};
 struct Node {
   std::string id;    // stable, unique within the document; [A-Za-z0-9_-]+
   std::string name;  // display name (free text)
@@ -71,6 +59,9 @@ class Document {
  public:
   TerrainSettings terrain;
   std::vector<Node> nodes;
+  // Surface material layers, bottom (the base) first (core/materials/materials.hpp). They do not change the
+  // heightmap and are not part of any node's cache key.
+  std::vector<MaterialLayer> materials;
   // The folder relative file paths of the document (image nodes) resolve against: the project file's folder.
   // Not saved in the file; set by whoever knows where the document lives (the CLI from the project path,
   // the editor from its project path at each evaluation). Empty: the current folder.
@@ -102,14 +93,18 @@ class Document {
   Status applySetting(std::string_view assignment);
 
   // Structural checks: unique valid ids, every node has a type, links only in the type's slots, naming a
-  // node above this one and a port that node's type has.
+  // node above this one and a port that node's type has; the material layers (validateMaterials() and each
+  // mask through validateMaterialMask()).
   Status validate() const;
   // Checks one link of `consumer`, a node at `position` (the nodes above it: [0, position)), as validate()
   // does: for edits before they are applied and for readers before the node is added.
   Status validateLink(const Node& consumer, std::size_t position, Slot slot, const PortRef& link) const;
+  // Checks a material layer's mask (when set) as findOutput() does: it names an existing node by id and a
+  // port its type has. Errors name the layer. For validate(), the project reader and edits.
+  Status validateMaterialMask(const MaterialLayer& layer) const;
 
   // Equal content (baseDir is where the document lives, not what it is).
-  bool operator==(const Document& o) const { return terrain == o.terrain && nodes == o.nodes; }
+  bool operator==(const Document& o) const { return terrain == o.terrain && nodes == o.nodes && materials == o.materials; }
 };
 
 // "NODE.KEY=VALUE" split into its parts (NODE: an id or name, which may itself contain dots; KEY: the text
