@@ -18,12 +18,14 @@
 #include "app/commands.hpp"
 #include "app/document_args.hpp"
 #include "core/evaluator.hpp"
+#include "core/materials/materials.hpp"
 #include "core/parallel.hpp"
 #include "core/paths/path.hpp"
 #include "core/terrain_size.hpp"
 #include "io/export.hpp"
 #include "io/path_export.hpp"
 #include "io/project.hpp"
+#include "io/splat_export.hpp"
 
 namespace orogen::app {
 namespace fs = std::filesystem;
@@ -47,6 +49,7 @@ struct GenerateArgs {
   std::string saveProject;
   std::vector<std::string> exports;  // --export NODE[:PORT]=FILE
   std::string exportPaths;           // --export-paths FILE.{geojson,csv}
+  std::string splatMaps;             // --splat-maps PREFIX
 };
 
 // One --export: a node's output (resolved to its id) and the file it goes to.
@@ -145,7 +148,7 @@ int run(const GenerateArgs& a) {
   auto loaded = buildDocument(a.doc);
   if (!loaded) return reportError(loaded.error());
   if (a.output.empty() && a.normalMap.empty() && a.colourMap.empty() && a.saveProject.empty() && a.exports.empty() &&
-      a.exportPaths.empty())
+      a.exportPaths.empty() && a.splatMaps.empty())
     return reportError(Error::usage("nothing to write: give -o OUT.{png,tif,exr,r16,raw,asc,obj,glb}"));
   io::HeightExportOptions opt;
   opt.bits = a.bits;
@@ -208,6 +211,8 @@ int run(const GenerateArgs& a) {
   if (!a.saveProject.empty()) {
     if (auto st = checkWritable("--save-project", a.saveProject); !st) return reportError(st.error());
   }
+  if (!a.splatMaps.empty())
+    if (auto st = io::checkSplatExport(loaded->document.materials, a.splatMaps); !st) return reportError(st.error());
 
   const Document& doc = loaded->document;
   std::vector<PortExport> portExports;
@@ -230,7 +235,9 @@ int run(const GenerateArgs& a) {
     const ViewSettings* view = loaded->view ? &*loaded->view : nullptr;
     if (auto st = io::saveProject(a.saveProject, doc, view); !st) return reportError(st.error());
   }
-  if (a.output.empty() && a.normalMap.empty() && a.colourMap.empty() && portExports.empty() && !pathFormat) return 0;
+  if (a.output.empty() && a.normalMap.empty() && a.colourMap.empty() && portExports.empty() && !pathFormat &&
+      a.splatMaps.empty())
+    return 0;
   // --export-paths: each enabled path node's bed is computed against that node's own input, requested from the
   // evaluation after the --export outputs (its link, else the enabled node above it, else a flat map).
   struct PathInput {
@@ -262,6 +269,11 @@ int run(const GenerateArgs& a) {
   for (const PortExport& e : portExports) eo.outputs.push_back(e.ref);
   for (const PathInput& p : pathInputs)
     if (p.output >= 0) eo.outputs.push_back(p.input);
+  // The material layers' masks, for the splat maps and the colour map (after the outputs above).
+  const bool wantLayers = !doc.materials.empty() && (!a.splatMaps.empty() || !a.colourMap.empty());
+  const std::size_t firstMask = eo.outputs.size();
+  if (wantLayers)
+    for (PortRef& m : materialMaskOutputs(doc)) eo.outputs.push_back(std::move(m));
   const auto t0 = Clock::now();
   auto result = evaluate(doc, eo);
   const double evaluateMs = msSince(t0);
@@ -304,11 +316,25 @@ int run(const GenerateArgs& a) {
     if (!r) return fail(r.error());
     keep(a.normalMap, *r);
   }
+  LayerWeights layerWeights;
+  if (wantLayers) {
+    const std::vector<const Heightmap*> masks = layerMasks(doc, result->outputs, firstMask);
+    layerWeights = computeLayerWeights(doc.materials, doc.terrain, map, masks, loaded->threads);
+  }
   if (!a.colourMap.empty()) {
     const ViewSettings view = loaded->view ? *loaded->view : ViewSettings{};
-    auto r = io::exportColourMap(map, a.colourMap, view, a.colourMapLit, &rows, opt.sidecar, opt.seaLevelMetres);
+    std::vector<float> albedo;
+    if (wantLayers) albedo = layerAlbedo(doc.materials, layerWeights, doc.terrain.seed, map.spacingMetres(), loaded->threads);
+    auto r = io::exportColourMap(map, a.colourMap, view, a.colourMapLit, &rows, opt.sidecar, opt.seaLevelMetres, albedo);
     if (!r) return fail(r.error());
     keep(a.colourMap, *r);
+  }
+  if (!a.splatMaps.empty()) {
+    io::SplatExportOptions so;
+    so.flipY = a.flipY;
+    auto r = io::exportSplatMaps(doc.materials, layerWeights, map, a.splatMaps, so, &rows);
+    if (!r) return fail(r.error());
+    written.insert(written.end(), r->files.begin(), r->files.end());
   }
   for (std::size_t i = 0; i < portExports.size(); ++i) {
     const PortExport& e = portExports[i];
@@ -382,6 +408,9 @@ Subcommand addGenerateCommand(CLI::App& root) {
   cmd->add_option("--export", args->exports,
                   "NODE[:PORT]=FILE: also write a node's output (its height, or a port such as "
                   "stream-power:flow, a 0..1 mask) in any heightmap format, with its sidecar (repeatable)");
+  cmd->add_option("--splat-maps", args->splatMaps,
+                  "PREFIX: also write the material layers' weights: PREFIX_splat0.png... (RGBA, four layers "
+                  "each, Unity), PREFIX_LAYER.png (grayscale, Unreal) and PREFIX.json (see docs/materials.md)");
   cmd->add_option("--export-paths", args->exportPaths,
                   "FILE.geojson or FILE.csv: also write every enabled path node's bed as a polyline in metres "
                   "(x, y, z; see docs/paths.md)");

@@ -68,6 +68,10 @@ Rgb surfaceColour(const ViewSettings& view, float height, const Normal& n) {
 Rgb shadeSample(const ViewSettings& view, float height, const Normal& n) {
   const Rgb c = surfaceColour(view, height, n);
   if (view.shading == ShadingMode::Normals) return c;
+  return shadeAlbedo(view, c, n);
+}
+
+Rgb shadeAlbedo(const ViewSettings& view, const Rgb& c, const Normal& n) {
   const Normal s = sunDirection(view);
   const float lambert = std::max(0.0f, n[0] * s[0] + n[1] * s[1] + n[2] * s[2]);
   const float light = view.ambient + (1.0f - view.ambient) * lambert;

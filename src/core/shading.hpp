@@ -25,6 +25,10 @@ Rgb surfaceColour(const ViewSettings& view, float height, const Normal& n);
 // unlit (n * 0.5 + 0.5).
 Rgb shadeSample(const ViewSettings& view, float height, const Normal& n);
 
+// `albedo` lit as shadeSample() lights the palette: albedo * (ambient + (1 - ambient) * max(0, n . sun)). For
+// the material layers' colours (core/materials: layerAlbedo).
+Rgb shadeAlbedo(const ViewSettings& view, const Rgb& albedo, const Normal& n);
+
 // Water (the sea, later lakes and rivers) over a lit terrain colour, the shader's water model:
 //   - absorption over the light's path through the water, depthMetres / viewCosine (real metres, without
 //     exaggeration; viewCosine = cos of the view ray to the vertical, clamped to >= 0.05): the terrain shows

@@ -602,8 +602,10 @@ Result<ExportResult> exportNormalMap(const Heightmap& map, const fs::path& path,
 }
 
 Result<ExportResult> exportColourMap(const Heightmap& map, const fs::path& path, const ViewSettings& view, bool lit,
-                                     RowRunner* rows, bool sidecar, std::optional<double> seaLevelMetres) {
+                                     RowRunner* rows, bool sidecar, std::optional<double> seaLevelMetres,
+                                     std::span<const float> albedo) {
   if (lowerExtension(path) != ".png") return Error::usage(path.string() + ": colour maps are written as .png");
+  assert((albedo.empty() || albedo.size() == map.sampleCount() * 3) && "exportColourMap: albedo of another size");
   const int w = map.width(), h = map.height();
   const auto normals = computeNormals(map, view.exaggeration, rows);
   const double mh = map.extent().maxHeightMetres;
@@ -615,7 +617,13 @@ Result<ExportResult> exportColourMap(const Heightmap& map, const fs::path& path,
       const float* src = map.row(y);
       for (int x = 0; x < w; ++x) {
         const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-        Rgb c = lit ? shadeSample(view, src[x], normals[i]) : surfaceColour(view, src[x], normals[i]);
+        Rgb c;
+        if (!albedo.empty()) {
+          const Rgb a{albedo[i * 3], albedo[i * 3 + 1], albedo[i * 3 + 2]};
+          c = lit ? shadeAlbedo(view, a, normals[i]) : a;
+        } else {
+          c = lit ? shadeSample(view, src[x], normals[i]) : surfaceColour(view, src[x], normals[i]);
+        }
         // Water as the renderer draws it, seen from straight above (the sun's glint only when lit).
         if (sea > double(src[x])) c = shadeWater(view, c, float((sea - double(src[x])) * mh), 1.0f, lit ? sun[1] : 0.0f);
         px[i * 3 + 0] = unorm8(c[0]);
@@ -629,7 +637,7 @@ Result<ExportResult> exportColourMap(const Heightmap& map, const fs::path& path,
   Json j = baseSidecar(map, path, "colour-map", rangeOf(map));
   j["format"] = "png";
   j["bits"] = 8;
-  j["shading"] = kShadingModeNames[std::size_t(view.shading)];
+  j["shading"] = albedo.empty() ? std::string(kShadingModeNames[std::size_t(view.shading)]) : std::string("materials");
   j["lit"] = lit;
   j["sea_level_m"] = seaLevelMetres ? Json(*seaLevelMetres) : Json(nullptr);
   j["orientation"] = {{"row0", "north"}, {"column0", "west"}};

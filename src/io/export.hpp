@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -72,10 +73,13 @@ Result<ExportResult> exportNormalMap(const Heightmap& map, const std::filesystem
                                      RowRunner* rows = nullptr, bool sidecar = true);
 
 // 8-bit RGB PNG with the renderer's palette (core/shading.hpp): unlit surface colour, or lit by the view's
-// sun and ambient when `lit`.
+// sun and ambient when `lit`. With `albedo` (the material layers' colours, core/materials layerAlbedo: 3
+// floats per sample, row-major) the surface colour is the albedo instead of the palette (lit by
+// shadeAlbedo); the sidecar's "shading" is then "materials".
 Result<ExportResult> exportColourMap(const Heightmap& map, const std::filesystem::path& path,
                                      const ViewSettings& view, bool lit = false, RowRunner* rows = nullptr,
-                                     bool sidecar = true, std::optional<double> seaLevelMetres = std::nullopt);
+                                     bool sidecar = true, std::optional<double> seaLevelMetres = std::nullopt,
+                                     std::span<const float> albedo = {});
 
 // Writes an 8-bit RGB PNG atomically from RGBA pixels (row-major, top row first, alpha ignored): screenshots
 // and renders. libpng, so writing a picture does not load OpenImageIO.

@@ -46,7 +46,8 @@ bool writeRows(std::FILE* file, int w, int h, int channels, int bits, const unsi
   // Heightmaps are smooth: the Up filter makes neighbouring rows cheap to code, and skipping the adaptive
   // filter search keeps a 2049x2049 16-bit map well under a second.
   png_set_filter(png, PNG_FILTER_TYPE_BASE, level == 0 ? PNG_FILTER_NONE : PNG_FILTER_UP);
-  png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), bits, channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB,
+  png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), bits,
+               channels == 1 ? PNG_COLOR_TYPE_GRAY : channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   if (bits == 16) png_set_swap(png);  // PNG is big-endian; our samples are in host (little-endian) order
@@ -148,7 +149,7 @@ Result<PngImage> readPng(const std::filesystem::path& path, int maxSize) {
 
 Status writePng(const std::filesystem::path& path, int width, int height, int channels, int bits,
                 const void* pixels, const PngWriteOptions& options) {
-  if ((channels != 1 && channels != 3) || (bits != 8 && bits != 16))
+  if ((channels != 1 && channels != 3 && channels != 4) || (bits != 8 && bits != 16))
     return Error("PNG writer: unsupported layout").inFile(path.string());
   std::FILE* file = std::fopen(path.c_str(), "wb");
   if (!file) return Error(std::string("cannot create file: ") + std::strerror(errno)).inFile(path.string());
@@ -160,6 +161,32 @@ Status writePng(const std::filesystem::path& path, int width, int height, int ch
   if (!ok) return Error(std::string("cannot write PNG: ") + err.message).inFile(path.string());
   if (!flushed || !closed) return Error("write failed (disk full?)").inFile(path.string());
   return {};
+}
+
+}  // namespace orogen::io
+
+namespace orogen::io {
+
+Result<PngBytes> readPngBytes(const std::filesystem::path& path) {
+  png_image image;
+  std::memset(&image, 0, sizeof image);
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str()))
+    return Error(std::string("cannot read image: ") + image.message).inFile(path.string());
+  PngBytes out;
+  out.width = int(image.width);
+  out.height = int(image.height);
+  const bool grey = (image.format & PNG_FORMAT_FLAG_COLOR) == 0;
+  const bool alpha = (image.format & PNG_FORMAT_FLAG_ALPHA) != 0;
+  image.format = grey ? (alpha ? PNG_FORMAT_GA : PNG_FORMAT_GRAY) : (alpha ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB);
+  out.channels = int(PNG_IMAGE_SAMPLE_CHANNELS(image.format));
+  out.pixels.resize(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, out.pixels.data(), 0, nullptr)) {
+    Error e = Error(std::string("cannot read image: ") + image.message).inFile(path.string());
+    png_image_free(&image);
+    return e;
+  }
+  return out;
 }
 
 }  // namespace orogen::io

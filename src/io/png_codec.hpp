@@ -2,6 +2,7 @@
 // colour maps) stays fast and does not need OpenImageIO, which is loaded only on demand (oiio_plugin.hpp).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <vector>
 
@@ -13,7 +14,7 @@ struct PngWriteOptions {
   int compression = 1;  // zlib level 0-9
 };
 
-// Writes `pixels` (row-major, `channels` interleaved 1 = grey or 3 = RGB, 8 or 16 bits per sample in host
+// Writes `pixels` (row-major, `channels` interleaved 1 = grey, 3 = RGB or 4 = RGBA, 8 or 16 bits per sample in host
 // byte order) to `path` (not atomically: callers go through writePathAtomically).
 Status writePng(const std::filesystem::path& path, int width, int height, int channels, int bits,
                 const void* pixels, const PngWriteOptions& options = {});
@@ -27,5 +28,13 @@ struct PngImage {
 // handled). Larger than maxSize x maxSize: width and height set and no pixels (nothing is decoded). A damaged
 // file gives an error with libpng's message; nothing leaks (libpng's longjmp crosses C frames only).
 Result<PngImage> readPng(const std::filesystem::path& path, int maxSize);
+
+// Reads an 8-bit PNG's samples as stored: every channel interleaved (grey, grey+alpha, RGB or RGBA), alpha
+// kept. For checking exported weight maps (tests, tools); 16-bit files are reduced to 8 bits.
+struct PngBytes {
+  int width = 0, height = 0, channels = 0;
+  std::vector<std::uint8_t> pixels;
+};
+Result<PngBytes> readPngBytes(const std::filesystem::path& path);
 
 }  // namespace orogen::io

@@ -247,6 +247,35 @@ class Reader {
     return {};
   }
 
+  // <materials>: <layer> children, bottom (base) first; attributes from core/materials (the field table).
+  // Masks resolve against the nodes read so far (all of them: <materials> follows the nodes).
+  Status materials(const tx::XMLElement* e, const Document& doc, std::vector<MaterialLayer>& out) const {
+    OROGEN_TRY(checkAttributes(e, {}));
+    OROGEN_TRY(checkChildren(e, {"layer"}, "layer"));
+    const std::vector<std::string_view> keys = materialAttributeKeys();
+    for (const tx::XMLElement* p = e->FirstChildElement("layer"); p; p = p->NextSiblingElement("layer")) {
+      OROGEN_TRY(checkAttributesIn(p, keys));
+      OROGEN_TRY(checkChildren(p, {}));
+      MaterialLayer m;
+      const char* name = p->Attribute("name");
+      if (!name) return fail(p, "<layer> needs a name attribute");
+      const std::string who = "material layer '" + std::string(name) + "': ";
+      for (std::string_view key : keys) {
+        const char* text = p->Attribute(std::string(key).c_str());
+        if (!text) continue;
+        if (auto st = setMaterialAttribute(m, key, text); !st) return fail(p, who + st.error().message());
+      }
+      for (const MaterialLayer& o : out)
+        if (o.name == m.name) return fail(p, who + "duplicate name");
+      if (auto st = validateMaterials(std::span<const MaterialLayer>(&m, 1)); !st) return fail(p, st.error().message());
+      if (!m.mask.empty())  // a hand-written file may name the node by its unique display name
+        if (auto ref = doc.findOutput(m.mask.text())) m.mask = *ref;
+      if (auto st = doc.validateMaterialMask(m); !st) return fail(p, st.error().message());
+      out.push_back(std::move(m));
+    }
+    return {};
+  }
+
   // <view>: one element per group of the view field table (core/view_settings.hpp), one attribute per field.
   Status view(const tx::XMLElement* e, ViewSettings& v) const {
     OROGEN_TRY(checkAttributes(e, {}));
@@ -315,7 +344,7 @@ Result<Project> parseProject(std::string_view xml, const std::string& fileName) 
     return r.fail(root, "format version " + std::to_string(v) + " is newer than this Orogen reads (" +
                             std::to_string(kProjectFormatVersion) + "): update Orogen to open this file");
   OROGEN_TRY(r.checkAttributes(root, {"version"}));
-  OROGEN_TRY(r.checkChildren(root, {"terrain", "node", "view"}, "node"));
+  OROGEN_TRY(r.checkChildren(root, {"terrain", "node", "materials", "view"}, "node"));
 
   Project project;
   Document& doc = project.document;
@@ -325,6 +354,7 @@ Result<Project> parseProject(std::string_view xml, const std::string& fileName) 
     OROGEN_TRY(r.node(e, doc, n));
     doc.nodes.push_back(std::move(n));
   }
+  if (const auto* e = root->FirstChildElement("materials")) OROGEN_TRY(r.materials(e, doc, doc.materials));
   if (const auto* e = root->FirstChildElement("view")) {
     ViewSettings view;
     OROGEN_TRY(r.view(e, view));
@@ -385,6 +415,16 @@ std::string projectToXml(const Document& doc, const ViewSettings* view) {
       w.closeEmpty();
     }
     w.end(1, "node");
+  }
+  if (!doc.materials.empty()) {
+    w.open(1, "materials");
+    w.closeOpen();
+    for (const MaterialLayer& m : doc.materials) {
+      w.open(2, "layer");
+      for (const auto& [key, text] : materialAttributes(m)) w.attr(key, std::string_view(text));
+      w.closeEmpty();
+    }
+    w.end(1, "materials");
   }
   if (view) writeView(w, *view);
   w.end(0, "orogen-project");
