@@ -46,6 +46,12 @@
     <param key="iterations" value="100"/>
     <param key="strength" value="0.5"/>
   </node>
+  <materials>
+    <layer name="clay" colour="0.66 0.5 0.38" tint="0.2" noise-scale-m="30"/>
+    <layer name="rock" colour="0.72 0.56 0.42" tint="0.15" slope-min-deg="30" slope-soft-deg="8" noise="0.4" noise-scale-m="15"/>
+    <layer name="sediment" colour="0.78 0.7 0.56" opacity="0.9" mask="hydraulic:deposition"/>
+    <layer name="wet" colour="0.45 0.38 0.3" slope-max-deg="6" slope-soft-deg="6" opacity="0.6" mask="stream-power:flow"/>
+  </materials>
   <view>
     <camera target-x="0" target-y="0" target-z="0" yaw="-45" pitch="35" distance="0" fov-y="45"/>
     <shading mode="slope" exaggeration="1.5" ambient="0.3" fog="0.35" wireframe="false" smooth-normals="true"/>

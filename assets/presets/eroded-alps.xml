@@ -59,4 +59,11 @@
     <param key="iterations" value="30"/>
     <param key="strength" value="0.5"/>
   </node>
+  <materials>
+    <layer name="grass" colour="0.27 0.42 0.18" tint="0.25" noise-scale-m="80"/>
+    <layer name="wet" colour="0.22 0.26 0.19" slope-max-deg="8" slope-soft-deg="6" opacity="0.7" mask="stream-power:flow"/>
+    <layer name="rock" colour="0.42 0.39 0.36" tint="0.15" slope-min-deg="34" slope-soft-deg="10" noise="0.5" noise-scale-m="40"/>
+    <layer name="scree" colour="0.56 0.53 0.49" tint="0.1" opacity="0.9" mask="hydraulic:deposition"/>
+    <layer name="snow" colour="0.94 0.95 0.97" height-min-m="2000" height-soft-m="300" slope-max-deg="42" slope-soft-deg="10" noise="0.5" noise-scale-m="60"/>
+  </materials>
 </orogen-project>

@@ -48,6 +48,13 @@
   <node id="beds" type="min" name="Lake beds" enabled="true" input="rivers" input2="hills">
     <param key="weight" value="1"/>
   </node>
+  <materials>
+    <layer name="grass" colour="0.3 0.45 0.2" tint="0.25" noise-scale-m="80"/>
+    <layer name="sand" colour="0.7 0.66 0.5" height-max-m="190" height-soft-m="10"/>
+    <layer name="heather" colour="0.4 0.33 0.3" tint="0.2" height-min-m="450" height-soft-m="150" noise="0.5" noise-scale-m="60"/>
+    <layer name="rock" colour="0.42 0.4 0.38" tint="0.15" slope-min-deg="32" slope-soft-deg="8" noise="0.4" noise-scale-m="40"/>
+    <layer name="riverbed" colour="0.42 0.4 0.33" opacity="0.9" mask="rivers:rivers"/>
+  </materials>
   <view>
     <camera target-x="0" target-y="0" target-z="0" yaw="-35" pitch="40" distance="0" fov-y="45"/>
     <shading mode="slope" exaggeration="1" ambient="0.3" fog="0.35" wireframe="false" smooth-normals="true"/>

@@ -31,4 +31,9 @@
     <param key="octaves" value="4"/>
     <param key="seed" value="0"/>
   </node>
+  <materials>
+    <layer name="marble" colour="0.85 0.83 0.8" tint="0.1"/>
+    <layer name="sediment" colour="0.6 0.5 0.4" slope-max-deg="15" slope-soft-deg="8" noise="0.5" noise-scale-m="30"/>
+    <layer name="scrub" colour="0.4 0.42 0.28" slope-max-deg="6" slope-soft-deg="4" noise="0.8" opacity="0.6"/>
+  </materials>
 </orogen-project>

@@ -33,4 +33,9 @@
   <node id="soften" type="blur" name="Soften" enabled="true">
     <param key="radius" value="60"/>
   </node>
+  <materials>
+    <layer name="sand" colour="0.8 0.6 0.42" tint="0.15" noise-scale-m="60"/>
+    <layer name="cliff" colour="0.62 0.36 0.24" tint="0.2" slope-min-deg="35" slope-soft-deg="10" noise="0.4" noise-scale-m="20"/>
+    <layer name="scrub" colour="0.45 0.42 0.28" slope-max-deg="8" slope-soft-deg="6" noise="0.8" noise-scale-m="40" opacity="0.6"/>
+  </materials>
 </orogen-project>

@@ -20,4 +20,8 @@
     <param key="uneven" value="0"/>
     <param key="seed" value="0"/>
   </node>
+  <materials>
+    <layer name="paddy" colour="0.35 0.5 0.2" tint="0.2" noise-scale-m="20"/>
+    <layer name="bank" colour="0.45 0.38 0.26" slope-min-deg="15" slope-soft-deg="10"/>
+  </materials>
 </orogen-project>

@@ -40,4 +40,9 @@
     <param key="low" value="0.05"/>
     <param key="high" value="0.95"/>
   </node>
+  <materials>
+    <layer name="grass" colour="0.27 0.42 0.18" tint="0.25" noise-scale-m="80"/>
+    <layer name="rock" colour="0.42 0.39 0.36" tint="0.15" slope-min-deg="40" slope-soft-deg="10" noise="0.5" noise-scale-m="40"/>
+    <layer name="snow" colour="0.94 0.95 0.97" height-min-m="1800" height-soft-m="300" slope-max-deg="42" slope-soft-deg="10" noise="0.5" noise-scale-m="60"/>
+  </materials>
 </orogen-project>

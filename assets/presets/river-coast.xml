@@ -35,6 +35,12 @@
     <param key="water_fill" value="0.8"/>
     <param key="lake_area" value="0.25"/>
   </node>
+  <materials>
+    <layer name="grass" colour="0.29 0.44 0.2" tint="0.25" noise-scale-m="80"/>
+    <layer name="sand" colour="0.76 0.7 0.52" height-max-m="400" height-soft-m="20"/>
+    <layer name="rock" colour="0.42 0.39 0.36" tint="0.15" slope-min-deg="26" slope-soft-deg="8" noise="0.4" noise-scale-m="40"/>
+    <layer name="riverbed" colour="0.45 0.42 0.35" opacity="0.9" mask="channels:rivers"/>
+  </materials>
   <view>
     <camera target-x="0" target-y="0" target-z="0" yaw="-45" pitch="35" distance="0" fov-y="45"/>
     <shading mode="slope" exaggeration="1.5" ambient="0.3" fog="0.35" wireframe="false" smooth-normals="true"/>

@@ -24,6 +24,11 @@
     <param key="duration" value="1e+06"/>
     <param key="channel_area" value="10000"/>
   </node>
+  <materials>
+    <layer name="grass" colour="0.29 0.44 0.2" tint="0.25" noise-scale-m="80"/>
+    <layer name="rock" colour="0.42 0.39 0.36" tint="0.15" slope-min-deg="26" slope-soft-deg="8" noise="0.4" noise-scale-m="40"/>
+    <layer name="alluvium" colour="0.36 0.34 0.25" slope-max-deg="5" slope-soft-deg="6" opacity="0.7" mask="stream-power:flow"/>
+  </materials>
   <view>
     <camera target-x="0" target-y="0" target-z="0" yaw="-45" pitch="35" distance="0" fov-y="45"/>
     <shading mode="slope" exaggeration="1.5" ambient="0.3" fog="0.35" wireframe="false" smooth-normals="true"/>

@@ -24,4 +24,9 @@
     <param key="blend" value="add"/>
     <param key="weight" value="0.1"/>
   </node>
+  <materials>
+    <layer name="grass" colour="0.3 0.46 0.2" tint="0.3" noise-scale-m="60"/>
+    <layer name="meadow" colour="0.42 0.5 0.22" slope-max-deg="10" slope-soft-deg="8" noise="0.7" noise-scale-m="80" opacity="0.7"/>
+    <layer name="earth" colour="0.45 0.38 0.27" slope-min-deg="22" slope-soft-deg="8" noise="0.5" noise-scale-m="30"/>
+  </materials>
 </orogen-project>

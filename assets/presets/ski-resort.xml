@@ -72,6 +72,12 @@
     <param key="descend_only" value="true"/>
     <param key="smoothing" value="50"/>
   </node>
+  <materials>
+    <layer name="grass" colour="0.27 0.42 0.18" tint="0.25" noise-scale-m="60"/>
+    <layer name="rock" colour="0.42 0.39 0.36" tint="0.15" slope-min-deg="36" slope-soft-deg="8" noise="0.4" noise-scale-m="30"/>
+    <layer name="snow" colour="0.94 0.95 0.97" height-min-m="700" height-soft-m="200" slope-max-deg="40" slope-soft-deg="8" noise="0.5" noise-scale-m="40"/>
+    <layer name="piste" colour="0.98 0.98 1" mask="black-run:path"/>
+  </materials>
   <view>
     <camera target-x="0" target-y="0" target-z="0" yaw="-20" pitch="32" distance="0" fov-y="45"/>
     <shading mode="slope" exaggeration="1" ambient="0.3" fog="0.35" wireframe="false" smooth-normals="true"/>

@@ -50,4 +50,10 @@
     <param key="low" value="0"/>
     <param key="high" value="1"/>
   </node>
+  <materials>
+    <layer name="sand" colour="0.76 0.7 0.52" tint="0.1"/>
+    <layer name="grass" colour="0.26 0.42 0.17" tint="0.3" height-min-m="75" height-soft-m="30" slope-max-deg="30" slope-soft-deg="8" noise="0.4" noise-scale-m="60"/>
+    <layer name="rock" colour="0.3 0.28 0.27" tint="0.15" slope-min-deg="24" slope-soft-deg="8" noise="0.4" noise-scale-m="40"/>
+    <layer name="ash" colour="0.22 0.21 0.21" tint="0.1" height-min-m="700" height-soft-m="250" noise="0.5" noise-scale-m="80"/>
+  </materials>
 </orogen-project>
