@@ -33,6 +33,8 @@ EditCommand removeNode(std::string id) {
             for (Node& n : doc.nodes)
               for (PortRef& link : n.links)
                 if (link.node == id) link = {};
+            for (MaterialLayer& m : doc.materials)
+              if (m.mask.node == id) m.mask = {};
             return {};
           }};
 }
@@ -121,6 +123,16 @@ EditCommand setTerrain(TerrainSettings settings, std::string dragKey) {
           [settings](Document& doc) -> Status {
             OROGEN_TRY(settings.validate());
             doc.terrain = settings;
+            return {};
+          }};
+}
+
+EditCommand setMaterials(std::vector<MaterialLayer> layers, std::string dragKey) {
+  return {"Change material layers", dragKey.empty() ? std::string() : "materials:" + dragKey,
+          [layers = std::move(layers)](Document& doc) -> Status {
+            OROGEN_TRY(validateMaterials(layers));
+            for (const MaterialLayer& m : layers) OROGEN_TRY(doc.validateMaterialMask(m));
+            doc.materials = layers;
             return {};
           }};
 }

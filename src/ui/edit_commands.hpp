@@ -12,7 +12,8 @@ namespace orogen::ui::cmd {
 
 // Inserts `node` (e.g. from Document::makeNode) at `index` (clamped; -1 = at the end).
 EditCommand addNode(Node node, int index = -1);
-// Removes the node; links of other nodes that named it fall back to their defaults (the stack / none).
+// Removes the node; links of other nodes that named it fall back to their defaults (the stack / none), and
+// material layer masks that named it are cleared.
 EditCommand removeNode(std::string id);
 // Inserts a copy below the node with a fresh id (`newId`, from Document::uniqueId) and the name "NAME copy".
 EditCommand duplicateNode(std::string id, std::string newId);
@@ -33,6 +34,10 @@ EditCommand resetParam(std::string id, std::string key);
 // Replaces the terrain settings. `dragKey` (non-empty only while one field is dragged, e.g. "size") merges the
 // frames of that drag into one undo step; empty: a step of its own.
 EditCommand setTerrain(TerrainSettings settings, std::string dragKey = {});
+// Replaces the material layers (core/materials). Refused (nothing changes) if a layer is invalid
+// (validateMaterials) or its mask names no node or a port its type lacks. `dragKey` as for setTerrain (e.g.
+// "2:opacity" while layer 2's opacity slider is dragged).
+EditCommand setMaterials(std::vector<MaterialLayer> layers, std::string dragKey = {});
 // Links one input slot of node `id` to NODE[:PORT] (an empty link: none, or for `input` the node above).
 // Refused (nothing changes) if the link names no node above, or a port the node's type lacks.
 EditCommand setLink(std::string id, Slot slot, PortRef link);

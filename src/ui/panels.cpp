@@ -92,6 +92,7 @@ void drawEditor(EditorModel& m, UiState& ui, UiRequests& req, const Viewport3D& 
   if (ImGui::CollapsingHeader("Stack", ImGuiTreeNodeFlags_DefaultOpen)) drawStack(m, ui);
   if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) drawParameters(m, ui);
   if (ImGui::CollapsingHeader("Terrain", ImGuiTreeNodeFlags_DefaultOpen)) drawTerrain(m, ui);
+  if (ImGui::CollapsingHeader("Materials")) drawMaterials(m, ui);
   if (ImGui::CollapsingHeader("View")) drawView(m, ui);
   if (ImGui::CollapsingHeader("Info", ImGuiTreeNodeFlags_DefaultOpen)) drawInfo(m, ui, vp);
   ImGui::PopItemWidth();

@@ -43,6 +43,7 @@ void handleShortcuts(EditorModel& m, UiState& ui, UiRequests& req, const std::fu
 void drawStack(EditorModel& m, UiState& ui);
 void drawParameters(EditorModel& m, UiState& ui);
 void drawTerrain(EditorModel& m, UiState& ui);
+void drawMaterials(EditorModel& m, UiState& ui);
 void drawView(EditorModel& m, UiState& ui);
 void drawInfo(EditorModel& m, UiState& ui, const Viewport3D& vp);
 void drawModals(EditorModel& m, UiState& ui, UiRequests& req);

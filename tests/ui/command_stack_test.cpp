@@ -236,5 +236,45 @@ TEST(EditCommands, FromAssignment) {
   EXPECT_FALSE(cmd::fromAssignment(s.document(), "constant.height=abc").ok());
 }
 
+TEST(EditCommands, MaterialsValidatedMergedAndMasksClearedWithTheirNode) {
+  Document d = oneConstant();
+  ASSERT_TRUE(d.addNode("hydraulic").ok());
+  CommandStack s(d);
+  MaterialLayer grass, wet;
+  grass.name = "grass";
+  wet.name = "wet";
+  wet.mask = PortRef::parse("hydraulic:flow");
+  ASSERT_TRUE(s.execute(cmd::setMaterials({grass, wet})).ok());
+  EXPECT_EQ(s.document().materials.size(), 2u);
+  // Refused: a bad name, a mask naming no node or a missing port; nothing changes.
+  auto bad = s.document().materials;
+  bad[1].name = "wet beds";
+  EXPECT_FALSE(s.execute(cmd::setMaterials(bad)).ok());
+  bad = s.document().materials;
+  bad[1].mask = PortRef::parse("nosuch:flow");
+  EXPECT_FALSE(s.execute(cmd::setMaterials(bad)).ok());
+  bad[1].mask = PortRef::parse("constant:flow");
+  EXPECT_FALSE(s.execute(cmd::setMaterials(bad)).ok());
+  EXPECT_EQ(s.document().materials[1].mask.text(), "hydraulic:flow");
+  EXPECT_EQ(s.undoCount(), 1u);
+  // Frames of one drag merge into one step; a new drag key is a new step.
+  auto next = s.document().materials;
+  next[1].opacity = 0.5f;
+  ASSERT_TRUE(s.execute(cmd::setMaterials(next, "1:opacity")).ok());
+  next[1].opacity = 0.25f;
+  ASSERT_TRUE(s.execute(cmd::setMaterials(next, "1:opacity")).ok());
+  EXPECT_EQ(s.undoCount(), 2u);
+  EXPECT_EQ(s.document().materials[1].opacity, 0.25f);
+  s.undo();
+  EXPECT_EQ(s.document().materials[1].opacity, 1.0f);
+  s.redo();
+  // Removing the mask's node clears the mask (the document stays valid).
+  ASSERT_TRUE(s.execute(cmd::removeNode("hydraulic")).ok());
+  EXPECT_TRUE(s.document().materials[1].mask.empty());
+  EXPECT_TRUE(s.document().validate().ok());
+  s.undo();
+  EXPECT_EQ(s.document().materials[1].mask.text(), "hydraulic:flow");
+}
+
 }  // namespace
 }  // namespace orogen::ui

@@ -99,6 +99,29 @@ TEST(Panels, TerrainDiceRollsTheWholeSeedRangeOneUndoStepEach) {
   EXPECT_EQ(m.history().undoCount(), std::size_t(kRolls)) << "each roll is its own undo step";
 }
 
+TEST(Panels, MaterialsAddLayerIsOneUndoStepEachAndTheFirstIsTheBase) {
+  testing::MemoryCodec mem;
+  EditorModel m(mem.codec(), {});
+  m.newDocument(seededDoc(1));
+  UiState ui;
+  HeadlessImGui gui;
+  gui.frame([&] { panels::drawMaterials(m, ui); });
+  for (int i = 0; i < 2; ++i) {
+    gui.press("test", "Add layer");
+    gui.frame([&] { panels::drawMaterials(m, ui); });
+    gui.frame([&] { panels::drawMaterials(m, ui); });
+    m.applyQueued();
+  }
+  ASSERT_EQ(m.document().materials.size(), 2u);
+  EXPECT_EQ(m.document().materials[0].name, "layer-1");
+  EXPECT_EQ(m.document().materials[1].name, "layer-2");
+  EXPECT_EQ(m.document().materials[0].slopeMinDegrees, 0.0f) << "the base";
+  EXPECT_EQ(m.document().materials[1].slopeMinDegrees, 35.0f) << "a new layer on top starts as steep ground";
+  EXPECT_EQ(m.history().undoCount(), 2u);
+  m.undo();
+  EXPECT_EQ(m.document().materials.size(), 1u);
+}
+
 TEST(Panels, SeedFieldTakesAndShowsSeedsAbove2To31) {
   testing::MemoryCodec mem;
   EditorModel m(mem.codec(), {});
