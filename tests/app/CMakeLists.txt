@@ -106,3 +106,6 @@ orogen_cli_test(generate_lsystem_cap 2
                 "^error: .*parameter 'iterations': the expanded string would exceed the cap of 2000000 symbols at iteration 7 "
                 --lines 1 -- ${O} generate ${GEN_DATA}/lsystem_valleys.xml --size 33 --set valleys.rules=X=XXXXXXXXXX
                 --set valleys.iterations=16 -o ${GEN_OUT}/x.png)
+
+# ---- splat maps (issue 14): alpine's layers as normalised weight maps -----------------------------------
+orogen_cli_test(generate_splat_maps 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/splat_checks.sh ${O} ${GEN_OUT})
