@@ -165,7 +165,8 @@ std::vector<MaterialLayer> busyLayers() {
 }
 
 Heightmap hills() {
-  return mapOf([](int x, int y) { return 500.0 + 400.0 * std::sin(x * 0.15) * std::cos(y * 0.11) + 3.0 * x; });
+  // Slopes 0..~50 degrees and heights ~440..750 m: every rule of busyLayers() is partial somewhere.
+  return mapOf([](int x, int y) { return 500.0 + 60.0 * std::sin(x * 0.15) * std::cos(y * 0.11) + 3.0 * x; });
 }
 Heightmap ramps() {
   Heightmap m(kN, kN, terrain().extent());
@@ -191,7 +192,7 @@ TEST(MaterialWeights, WeightsSumToOneEverywhere) {
     }
     ASSERT_NEAR(sum, 1.0f, 1e-5f) << i;
   }
-  EXPECT_GT(partial, 100) << "the terrain should mix layers somewhere";
+  EXPECT_GT(partial, 400) << "the terrain should mix layers in many places";
 }
 
 TEST(MaterialWeights, NoiseBreaksUpOnlyTheSoftEdge) {
