@@ -172,6 +172,25 @@ Status setMaterialAttribute(MaterialLayer& m, std::string_view key, std::string_
   return Error::usage("unknown material attribute '" + std::string(key) + "' (known: " + known + ")");
 }
 
+std::string materialFieldsMarkdown() {
+  std::string s = "| attribute | allowed | default | meaning |\n| --- | --- | --- | --- |\n";
+  const MaterialLayer d;
+  s += "| `name` | 1-40 of `A-Z a-z 0-9 _ -`, unique | (required) | the layer's name; part of the splat-map file names |\n";
+  s += "| `colour` | three numbers between 0 and 1 (\"R G B\") | `" + numberText(d.colour[0]) + " " + numberText(d.colour[1]) +
+       " " + numberText(d.colour[2]) + "` | linear colour (always written) |\n";
+  for (const MaterialField& f : materialFields()) {
+    std::string allowed = "a number between " + numberText(f.min) + " and " + numberText(f.max);
+    if (f.key == "height-max-m") allowed += ", at least `height-min-m`";
+    if (f.key == "slope-max-deg") allowed += ", at least `slope-min-deg`";
+    s += "| `" + std::string(f.key) + "` | " + allowed + " | `" + numberText(materialFieldDefault(f)) + "` | " +
+         std::string(f.help) + " |\n";
+  }
+  s += "| `mask` | a link `NODE` or `NODE:PORT` to any node's output (by id; a hand-written unique display name is "
+       "read and saved as the id) | none | 0..1, multiplies the coverage, e.g. `hydraulic:flow` |\n";
+  s += "| `invert-mask` | `true` or `false` | `false` | use 1 - mask |\n";
+  return s;
+}
+
 bool isValidMaterialName(std::string_view name) {
   if (name.empty() || name.size() > kMaxMaterialNameLength) return false;
   for (char c : name)

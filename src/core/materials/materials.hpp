@@ -81,6 +81,10 @@ std::vector<std::string_view> materialAttributeKeys();
 std::vector<std::pair<std::string_view, std::string>> materialAttributes(const MaterialLayer& layer);
 Status setMaterialAttribute(MaterialLayer& layer, std::string_view key, std::string_view text);
 
+// The <layer> attribute table of docs/file-format.md (attribute, allowed, default, meaning), from the field
+// table; a test keeps the doc in step (OROGEN_UPDATE_DOCS=1 regenerates it).
+std::string materialFieldsMarkdown();
+
 // A name is 1..40 of A-Z a-z 0-9 _ - (it becomes part of the splat-map file names).
 bool isValidMaterialName(std::string_view name);
 // Checks names (valid, unique), ranges (min <= max, finite, softness >= 0, 0..1 fields) and colours; errors
