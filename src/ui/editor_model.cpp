@@ -237,13 +237,23 @@ bool EditorModel::update() {
       terrain_.revision = out->revision;
       terrain_.quality = out->quality;
       terrain_.heightmap = std::move(r.heightmap);
-      const auto layout = requestLayout_.find(out->ticket);
-      const bool hasShown = layout != requestLayout_.end() && layout->second.first;
-      const std::size_t waterPorts = layout != requestLayout_.end() ? layout->second.second : 0;
+      const auto found = requestLayout_.find(out->ticket);
+      const RequestLayout layout = found != requestLayout_.end() ? found->second : RequestLayout{};
       requestLayout_.erase(requestLayout_.begin(), requestLayout_.upper_bound(out->ticket));
+      const bool hasShown = layout.shown;
+      const std::size_t firstWater = hasShown ? 1 : 0;
+      const std::size_t waterPorts = std::min(layout.waterPorts, r.outputs.size() - std::min(firstWater, r.outputs.size()));
       terrain_.shownOutput = hasShown ? out->outputs.front() : PortRef{};
       terrain_.shown = hasShown ? r.outputs.front() : terrain_.heightmap;
-      terrain_.water = waterSurface(std::span(r.outputs).last(std::min(waterPorts, r.outputs.size())));
+      terrain_.water = waterSurface(std::span(r.outputs).subspan(std::min(firstWater, r.outputs.size()), waterPorts));
+      terrain_.materials = layout.document ? layout.document->materials : std::vector<MaterialLayer>{};
+      terrain_.materialMasks.assign(terrain_.materials.size(), nullptr);
+      if (layout.document && !hasShown) {
+        const std::vector<const Heightmap*> masks = layerMasks(*layout.document, r.outputs, firstWater + waterPorts);
+        for (std::size_t l = 0; l < masks.size(); ++l)
+          for (const auto& o : r.outputs)
+            if (o.get() == masks[l]) terrain_.materialMasks[l] = o;
+      }
       if (!terrain_.shownOutput.port.empty()) terrain_.shown = maskRelief(*terrain_.shown);
       terrain_.stats = r.stats;
       terrain_.timings = std::move(r.timings);
@@ -277,8 +287,12 @@ bool EditorModel::update() {
     if (!shownOutput_.empty()) outputs.push_back(shownOutput_);
     const std::vector<PortRef> water = shownOutput_.empty() ? snapshot.waterSources() : std::vector<PortRef>{};
     outputs.insert(outputs.end(), water.begin(), water.end());
+    // The material layers' masks, after the water (while the final terrain is shown).
+    if (shownOutput_.empty())
+      for (PortRef& mask : materialMaskOutputs(snapshot)) outputs.push_back(std::move(mask));
+    auto evaluated = std::make_shared<const Document>(snapshot);
     const std::uint64_t ticket = scheduler_.submit(std::move(snapshot), rev, quality, lastEdit_, std::move(outputs));
-    requestLayout_[ticket] = {!shownOutput_.empty(), water.size()};
+    requestLayout_[ticket] = {!shownOutput_.empty(), water.size(), std::move(evaluated)};
     submittedRevision_ = rev;
     submittedQuality_ = quality;
     submittedBaseDir_ = baseDir;

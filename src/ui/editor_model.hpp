@@ -60,6 +60,10 @@ struct TerrainResult {
   // The lakes' and rivers' water surface (waterSurface() of Document::waterSources(), normalised, 0 where
   // dry) while the final terrain is shown; null otherwise.
   std::shared_ptr<const Heightmap> water;
+  // The evaluated document's material layers and, per layer, its evaluated mask (null where it has none, or
+  // while a port is shown): the inputs of computeLayerWeights(materials, ..., *heightmap, masks).
+  std::vector<MaterialLayer> materials;
+  std::vector<std::shared_ptr<const Heightmap>> materialMasks;
   HeightStats stats;
   std::vector<NodeTiming> timings;
   double evalMilliseconds = 0.0;
@@ -213,8 +217,14 @@ class EditorModel {
   EvalQuality submittedQuality_ = EvalQuality::Full;
   PortRef shownOutput_;
   PortRef submittedOutput_;
-  // Per submitted ticket: whether its outputs hold the shown port (first), and how many water ports follow.
-  std::map<std::uint64_t, std::pair<bool, std::size_t>> requestLayout_;
+  // Per submitted ticket: whether its outputs hold the shown port (first), how many water ports follow, and
+  // the evaluated document (for its material layers, whose mask ports come last).
+  struct RequestLayout {
+    bool shown = false;
+    std::size_t waterPorts = 0;
+    std::shared_ptr<const Document> document;
+  };
+  std::map<std::uint64_t, RequestLayout> requestLayout_;
   bool cancelled_ = false;
   EvalClock::time_point lastEdit_ = EvalClock::now();
   TerrainResult terrain_;

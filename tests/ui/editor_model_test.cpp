@@ -32,6 +32,39 @@ Document smallDoc() {
   return d;
 }
 
+TEST(EditorModel, TerrainResultCarriesTheMaterialLayersAndTheirEvaluatedMasks) {
+  testing::MemoryCodec mem;
+  EditorModel m(mem.codec(), {});
+  Document d = smallDoc();
+  ASSERT_TRUE(d.addNode("fbm").ok());
+  ASSERT_TRUE(d.addNode("hydraulic").ok());
+  d.terrain.hasSea = true;  // no water ports, but the layout must still line up
+  MaterialLayer grass, scree, rock;
+  grass.name = "grass";
+  scree.name = "scree";
+  scree.mask = PortRef::parse("hydraulic:deposition");
+  rock.name = "rock";
+  rock.slopeMinDegrees = 30.0f;
+  d.materials = {grass, scree, rock};
+  m.newDocument(d);
+  m.waitForTerrain();
+  ASSERT_TRUE(m.terrainUpToDate());
+  const TerrainResult& t = m.terrain();
+  ASSERT_EQ(t.materials, d.materials);
+  ASSERT_EQ(t.materialMasks.size(), 3u);
+  EXPECT_EQ(t.materialMasks[0], nullptr);
+  ASSERT_NE(t.materialMasks[1], nullptr);
+  EXPECT_EQ(t.materialMasks[1]->width(), t.heightmap->width());
+  EXPECT_NE(t.materialMasks[1], t.heightmap);
+  EXPECT_EQ(t.materialMasks[2], nullptr);
+  // An edit of the layers alone reaches the next result.
+  auto next = d.materials;
+  next[2].opacity = 0.5f;
+  ASSERT_TRUE(m.execute(cmd::setMaterials(next)).ok());
+  m.waitForTerrain();
+  EXPECT_EQ(m.terrain().materials[2].opacity, 0.5f);
+}
+
 TEST(EditorModel, AddSetUndoRedoDrivesTheHeightmap) {
   testing::MemoryCodec mem;
   EditorModel m(mem.codec(), {});
