@@ -12,6 +12,7 @@
 #include "io/png_codec.hpp"
 #include "io/presets.hpp"
 #include "io/project.hpp"
+#include "io/export.hpp"
 #include "io/splat_export.hpp"
 
 namespace orogen::io {
@@ -303,6 +304,33 @@ TEST_F(SplatExport, ClearErrorsAndNothingWritten) {
   EXPECT_EQ(folder.error().kind(), Error::Kind::Usage);
   EXPECT_NE(folder.error().message().find("does not exist"), std::string::npos);
   EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST_F(SplatExport, ColourMapPaintsTheLayersAlbedo) {
+  const Heightmap map = rampAndFlat();
+  MaterialLayer red = layer("red"), blue = layer("blue");
+  red.colour = {1.0f, 0.0f, 0.0f};
+  blue.colour = {0.0f, 0.0f, 1.0f};
+  blue.slopeMinDegrees = 40.0f;
+  const std::vector<MaterialLayer> layers = {red, blue};
+  const LayerWeights w = computeLayerWeights(layers, terrainOf(map), map, {});
+  const std::vector<float> albedo = layerAlbedo(layers, w, 1, map.spacingMetres());
+  ViewSettings view;
+  auto r = exportColourMap(map, dir / "c.png", view, false, nullptr, true, std::nullopt, albedo);
+  ASSERT_TRUE(r) << r.error().describe();
+  const PngBytes c = read(dir / "c.png");
+  ASSERT_EQ(c.channels, 3);
+  const auto px = [&](int x, int y, int k) { return int(c.pixels[std::size_t(y * kN + x) * 3 + std::size_t(k)]); };
+  EXPECT_EQ(px(2, 5, 0), 255);  // flat: red
+  EXPECT_EQ(px(2, 5, 2), 0);
+  EXPECT_EQ(px(kN - 3, 5, 0), 0);  // the 60-degree ramp: blue
+  EXPECT_EQ(px(kN - 3, 5, 2), 255);
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "c.png.json"))["shading"], "materials");
+  // Lit: the flat part takes the sun as the palette does (ambient + (1 - ambient) * sin(elevation)).
+  ASSERT_TRUE(exportColourMap(map, dir / "lit.png", view, true, nullptr, false, std::nullopt, albedo));
+  const PngBytes lit = read(dir / "lit.png");
+  const float light = view.ambient + (1.0f - view.ambient) * std::sin(view.sunElevationDegrees * float(M_PI) / 180.0f);
+  EXPECT_NEAR(lit.pixels[std::size_t(5 * kN + 2) * 3], light * 255.0f, 1.0f);
 }
 
 TEST(PresetMaterials, AlpineAndVolcanicIslandCarryTheIssuesLayers) {
