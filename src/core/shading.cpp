@@ -111,6 +111,10 @@ Rgb skyColour(const ViewSettings& view, const Normal& d) {
 Rgb shadeSample(const ViewSettings& view, float height, const Normal& n, float shadow, float ao, const Rgb* albedo) {
   const Rgb c = albedo && view.shading == ShadingMode::Slope ? *albedo : surfaceColour(view, height, n);
   if (view.shading == ShadingMode::Normals) return c;
+  return shadeAlbedo(view, c, n, shadow, ao);
+}
+
+Rgb shadeAlbedo(const ViewSettings& view, const Rgb& c, const Normal& n, float shadow, float ao) {
   const Normal s = sunDirection(view);
   const float lambert = std::max(0.0f, n[0] * s[0] + n[1] * s[1] + n[2] * s[2]);
   const Rgb sun = sunColour(view), amb = ambientColour(view);

@@ -41,6 +41,10 @@ Rgb skyGroundColour(const ViewSettings& view);
 Rgb shadeSample(const ViewSettings& view, float height, const Normal& n, float shadow = 1.0f, float ao = 1.0f,
                 const Rgb* albedo = nullptr);
 
+// `albedo` lit as shadeSample() lights the palette (sun and sky light, shadow and ambient occlusion). For the
+// material layers' colours (core/materials: layerAlbedo).
+Rgb shadeAlbedo(const ViewSettings& view, const Rgb& albedo, const Normal& n, float shadow = 1.0f, float ao = 1.0f);
+
 // Water (the sea, later lakes and rivers) over a lit terrain colour, the shader's water model:
 //   - absorption over the light's path through the water, depthMetres / viewCosine (real metres, without
 //     exaggeration; viewCosine = cos of the view ray to the vertical, clamped to >= 0.05): the terrain shows
