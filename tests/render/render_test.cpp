@@ -192,27 +192,34 @@ TEST(Render, OutputHasExactlyTheRequestedSize) {
 // projection each, they equal the picture drawn in one pass.
 TEST(Render, TiledRenderEqualsTheWholePicture) {
   const Heightmap map = syntheticTerrain(65);
-  RenderRequest r = request(ViewSettings{}, 96, 64);
-  const RenderResult whole = renderOffscreen(context(), map, r);
-  r.maxTileSize = 40;  // 3 x 2 tiles; the last column and row of tiles reach past the picture
-  const RenderResult tiled = renderOffscreen(context(), map, r);
-  maybeSave(whole.image, "tiles_whole");
-  maybeSave(tiled.image, "tiles_tiled");
-  EXPECT_EQ(whole.tiles, 1);
-  EXPECT_EQ(tiled.tiles, 6);
-  EXPECT_EQ(tiled.triangles, whole.triangles) << "one view mesh, built for the whole picture";
-  ASSERT_EQ(tiled.image.width, 96u);
-  ASSERT_EQ(tiled.image.height, 64u);
-  ASSERT_EQ(tiled.image.rgba.size(), whole.image.rgba.size());
-  std::size_t differing = 0;
-  for (std::size_t i = 0; i < whole.image.rgba.size(); i += 4)
-    if (whole.image.rgba[i] != tiled.image.rgba[i] || whole.image.rgba[i + 1] != tiled.image.rgba[i + 1] ||
-        whole.image.rgba[i + 2] != tiled.image.rgba[i + 2])
-      ++differing;
-  EXPECT_LT(rmse(whole.image, tiled.image), 1.0) << differing << " pixels differ";
-  EXPECT_LE(differing, whole.image.rgba.size() / 4 / 100) << "at most 1 % of the pixels differ (edge rounding)";
-  // The terrain is in the picture (not a uniform background), so the comparison means something.
-  EXPECT_NE(pixel(whole.image, 48, 32), pixel(whole.image, 0, 0));
+  // Solid; the wireframe overlay (lines); a sea (its shoreline band is sized from screen derivatives).
+  for (int variant = 0; variant < 3; ++variant) {
+    SCOPED_TRACE(testing::Message() << "variant " << variant);
+    ViewSettings view;
+    view.wireframe = variant == 1;
+    RenderRequest r = request(view, 96, 64);
+    if (variant == 2) r.seaLevelMetres = 700.0;
+    const RenderResult whole = renderOffscreen(context(), map, r);
+    r.maxTileSize = 40;  // 3 x 2 tiles; the last column and row of tiles reach past the picture
+    const RenderResult tiled = renderOffscreen(context(), map, r);
+    maybeSave(whole.image, "tiles_whole_" + std::to_string(variant));
+    maybeSave(tiled.image, "tiles_tiled_" + std::to_string(variant));
+    EXPECT_EQ(whole.tiles, 1);
+    EXPECT_EQ(tiled.tiles, 6);
+    EXPECT_EQ(tiled.triangles, whole.triangles) << "one view mesh, built for the whole picture";
+    ASSERT_EQ(tiled.image.width, 96u);
+    ASSERT_EQ(tiled.image.height, 64u);
+    ASSERT_EQ(tiled.image.rgba.size(), whole.image.rgba.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < whole.image.rgba.size(); i += 4)
+      if (whole.image.rgba[i] != tiled.image.rgba[i] || whole.image.rgba[i + 1] != tiled.image.rgba[i + 1] ||
+          whole.image.rgba[i + 2] != tiled.image.rgba[i + 2])
+        ++differing;
+    EXPECT_LT(rmse(whole.image, tiled.image), 1.0) << differing << " pixels differ";
+    EXPECT_LE(differing, whole.image.rgba.size() / 4 / 100) << "at most 1 % of the pixels differ (edge rounding)";
+    // The terrain is in the picture (not a uniform background), so the comparison means something.
+    EXPECT_NE(pixel(whole.image, 48, 32), pixel(whole.image, 0, 0));
+  }
 }
 
 TEST(Render, AdaptiveMeshIsCloseToTheFullMesh) {
