@@ -152,49 +152,58 @@ void shadowBlock(View<const float> g, const Frame& f, int j0, int n, double c, V
 }
 
 // Horizons of lines j0 .. j0 + n over `steps` steps: toward smaller u (`ahead`, the look direction) and, when
-// `both`, toward larger u (the opposite direction). Each is turned into 1 / (1 + T^2) and added to `acc`.
+// `both`, toward larger u (the opposite direction). Each is turned into 1 / (1 + T^2); their sum is added to
+// `acc`.
 template <bool both>
 void aoBlock(View<const float> g, const Frame& f, int j0, int n, int steps, const float* invStep, View<float> acc) {
   const std::size_t w = std::size_t(n) + 1, ring = std::size_t(steps) + 1;
-  std::vector<float> heights(w * ring), behind(both ? w * ring : 0), ahead(w), ao(w);
-  const auto emit = [&](int u, const float* slope) {
-    for (std::size_t i = 0; i < w; ++i) ao[i] = 1.0f / (1.0f + slope[i] * slope[i]);
+  // Per ring slot (row u % ring): heights, the horizon toward smaller u (complete once u is reached) and,
+  // when `both`, toward larger u (complete `steps` rows later; the row is then emitted with both at once).
+  std::vector<float> heights(w * ring), ahead(both ? w * ring : w), behind(both ? w * ring : 0), ao(w);
+  const auto emit = [&](int u, const float* a, const float* b) {
+    if constexpr (both) {
+      for (std::size_t i = 0; i < w; ++i) ao[i] = 1.0f / (1.0f + a[i] * a[i]) + 1.0f / (1.0f + b[i] * b[i]);
+    } else {
+      for (std::size_t i = 0; i < w; ++i) ao[i] = 1.0f / (1.0f + a[i] * a[i]);
+    }
     int k;
     float phi;
     f.at(u, k, phi);
     emitRow<true>(acc, f.cols, f.gridRow(u), j0, n, k, phi, ao.data());
   };
+  const auto slotOf = [&](int u) { return std::size_t(u) % ring * w; };
   for (int u = 0; u < f.rows; ++u) {
     int k;
     float phi;
     f.at(u, k, phi);
-    const std::size_t slot = std::size_t(u) % ring;
-    float* const hu = heights.data() + slot * w;
+    float* const hu = heights.data() + slotOf(u);
+    float* const au = ahead.data() + (both ? slotOf(u) : 0);
     lineHeights(g, f.cols, f.gridRow(u), j0, int(w), k, phi, hu);
-    std::fill(ahead.begin(), ahead.end(), 0.0f);
-    if constexpr (both) std::fill_n(behind.data() + slot * w, w, 0.0f);
+    std::fill_n(au, w, 0.0f);
+    if constexpr (both) std::fill_n(behind.data() + slotOf(u), w, 0.0f);
     for (int s = 1; s <= std::min(steps, u); ++s) {
-      const std::size_t ps = std::size_t(u - s) % ring;
-      const float* hp = heights.data() + ps * w;
+      const float* hp = heights.data() + slotOf(u - s);
       const float inv = invStep[s];
       if constexpr (both) {
-        float* bp = behind.data() + ps * w;
+        float* bp = behind.data() + slotOf(u - s);
         for (std::size_t i = 0; i < w; ++i) {
           const float d = (hp[i] - hu[i]) * inv;
-          ahead[i] = std::max(ahead[i], d);
+          au[i] = std::max(au[i], d);
           bp[i] = std::max(bp[i], -d);
         }
       } else {
-        for (std::size_t i = 0; i < w; ++i) ahead[i] = std::max(ahead[i], (hp[i] - hu[i]) * inv);
+        for (std::size_t i = 0; i < w; ++i) au[i] = std::max(au[i], (hp[i] - hu[i]) * inv);
       }
     }
-    emit(u, ahead.data());
     if constexpr (both) {
-      if (u >= steps) emit(u - steps, behind.data() + (std::size_t(u - steps) % ring) * w);
+      if (u >= steps) emit(u - steps, ahead.data() + slotOf(u - steps), behind.data() + slotOf(u - steps));
+    } else {
+      emit(u, au, nullptr);
     }
   }
   if constexpr (both) {
-    for (int u = std::max(0, f.rows - steps); u < f.rows; ++u) emit(u, behind.data() + (std::size_t(u) % ring) * w);
+    for (int u = std::max(0, f.rows - steps); u < f.rows; ++u)
+      emit(u, ahead.data() + slotOf(u), behind.data() + slotOf(u));
   }
 }
 
