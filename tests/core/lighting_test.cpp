@@ -144,6 +144,27 @@ TEST(Lighting, ValleyBottomIsDarkerThanItsRimsAndDarkerTheDeeper) {
   }
 }
 
+// Each direction of a pair sees its own side: a wall 3 samples to the north, or (mirrored) to the south, or to
+// the east or west, darkens a sample equally; 6 samples away, less.
+TEST(Lighting, OcclusionSeesEachDirectionsOwnSide) {
+  for (int directions : {2, 4, 8}) {
+    SCOPED_TRACE(testing::Message() << directions << " directions");
+    float reference = -1.0f;
+    for (auto [column, offset] : {std::pair{false, -3}, {false, 3}, {true, -3}, {true, 3}}) {
+      if (directions == 2 && column) continue;  // north and south only
+      const Heightmap map = wallMap(column, 64 + offset, 0.5f);
+      const float near = ambientOcclusion(map, kSpacing, kMetresPerUnit, 120.0, directions, 2).at(64, 64);
+      const float far =
+          ambientOcclusion(wallMap(column, 64 + 2 * offset, 0.5f), kSpacing, kMetresPerUnit, 120.0, directions, 2)
+              .at(64, 64);
+      EXPECT_LT(near, 0.99f) << "wall at " << (column ? "column" : "row") << " offset " << offset;
+      EXPECT_LT(near, far) << "a nearer wall is darker, offset " << offset;
+      if (reference < 0.0f) reference = near;
+      EXPECT_NEAR(near, reference, 1e-6) << "mirrored walls darken equally, offset " << offset;
+    }
+  }
+}
+
 // A rough deterministic terrain: a few sines and a hashed jitter.
 Heightmap roughTerrain(int w, int h) {
   Heightmap m(w, h);
