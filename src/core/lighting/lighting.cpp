@@ -142,11 +142,15 @@ void shadowBlock(View<const float> g, const Frame& f, int j0, int n, double c, V
     const int r = f.gridRow(u);
     lineHeights(g, f.cols, r, j0, n + 1, k, phi, hl.data());
     const double along = double(u) * c;
-    for (int i = 0; i <= n; ++i) {
-      const double h = hl[i] + along;
-      vis[i] = float(std::clamp(0.5 + (h - best[i]) * invC, 0.0, 1.0));
-      best[i] = std::max(best[i], h);
+    double* const __restrict hr = hl.data();
+    double* const __restrict br = best.data();
+    for (int i = 0; i <= n; ++i) {  // two loops, so that each vectorises
+      const double h = hr[i] + along;
+      const double rise = (h - br[i]) * invC;
+      br[i] = std::max(br[i], h);
+      hr[i] = rise;
     }
+    for (int i = 0; i <= n; ++i) vis[i] = float(std::min(1.0, std::max(0.0, 0.5 + hr[i])));
     emitRow<false>(out, f.cols, r, j0, n, k, phi, vis.data());
   }
 }
