@@ -55,7 +55,7 @@
   <view>
     <camera target-x="0" target-y="0" target-z="0" yaw="-45" pitch="35" distance="0" fov-y="45"/>
     <shading mode="slope" exaggeration="1.5" ambient="0.3" fog="0.35" wireframe="false" smooth-normals="true"/>
-    <sun azimuth="135" elevation="40"/>
+    <sun azimuth="135" elevation="40" shadows="true" ambient-occlusion="true" ao-radius="300" sky="true"/>
     <palette rock="0.55 0.36 0.26" grass="0.72 0.55 0.38" dirt="0.64 0.45 0.32" sand="0.8 0.68 0.5" snow="0.9 0.85 0.78" background="0.7 0.76 0.84"/>
     <thresholds rock-slope="30" slope-blend="8" sand-height="0.1" snow-height="0.99" height-blend="0.04"/>
   </view>

@@ -58,7 +58,7 @@
   <view>
     <camera target-x="0" target-y="0" target-z="0" yaw="-35" pitch="40" distance="0" fov-y="45"/>
     <shading mode="slope" exaggeration="1" ambient="0.3" fog="0.35" wireframe="false" smooth-normals="true"/>
-    <sun azimuth="135" elevation="40"/>
+    <sun azimuth="135" elevation="40" shadows="true" ambient-occlusion="true" ao-radius="300" sky="true"/>
     <palette rock="0.42 0.38 0.35" grass="0.29 0.45 0.2" dirt="0.5 0.43 0.3" sand="0.76 0.7 0.5" snow="0.95 0.96 0.98" background="0.62 0.72 0.84"/>
     <thresholds rock-slope="35" slope-blend="8" sand-height="0.06" snow-height="0.95" height-blend="0.04"/>
   </view>

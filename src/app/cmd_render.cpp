@@ -13,6 +13,7 @@
 #include "app/commands.hpp"
 #include "app/document_args.hpp"
 #include "core/evaluator.hpp"
+#include "core/materials/materials.hpp"
 #include "io/export.hpp"
 
 #if defined(OROGEN_HAVE_RENDER)
@@ -128,6 +129,7 @@ int run(const RenderArgs& a) {
   eo.threads = loaded->threads;
   const std::vector<PortRef> water = loaded->document.waterSources();  // lakes and rivers, drawn as water
   eo.outputs.insert(eo.outputs.end(), water.begin(), water.end());
+  for (PortRef& m : materialMaskOutputs(loaded->document)) eo.outputs.push_back(std::move(m));  // layer masks
   const auto t0 = std::chrono::steady_clock::now();
   auto result = evaluate(loaded->document, eo);
   const double evaluateMs = msSince(t0);
@@ -161,7 +163,13 @@ int run(const RenderArgs& a) {
   req.mesh = *mesh;
   req.frames = frames;
   if (loaded->document.terrain.hasSea) req.seaLevelMetres = loaded->document.terrain.seaLevelMetres;
-  req.water = waterSurface(result->outputs);
+  req.water = waterSurface(std::span(result->outputs).first(water.size()));
+  if (!loaded->document.materials.empty()) {
+    const Document& doc = loaded->document;
+    const std::vector<const Heightmap*> masks = layerMasks(doc, result->outputs, water.size());
+    req.albedo = std::make_shared<const std::vector<float>>(
+        materialAlbedo(doc.materials, doc.terrain, map, masks, loaded->threads));
+  }
   if (a.meshErrorPixels > 0.0f) req.maxErrorPixels = a.meshErrorPixels;
   const render::RenderResult rendered = render::renderOffscreen(**ctx, map, req);
   if (auto st = io::writeRgbaPng(a.output, int(rendered.image.width), int(rendered.image.height), rendered.image.rgba); !st) return reportError(st.error());

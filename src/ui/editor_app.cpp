@@ -296,7 +296,15 @@ class EditorSession {
     if (!model_.update() || !model_.terrain().shown || model_.terrain().serial == uploadedSerial_) return;
     const auto t0 = Clock::now();
     const bool preview = model_.terrain().quality == EvalQuality::Preview;
-    vp_.setTerrain(model_.terrain().shown, model_.terrain().water, preview, model_.view().exaggeration);
+    std::shared_ptr<const Viewport3D::Materials> materials;
+    if (!model_.terrain().materials.empty() && model_.terrain().shownOutput.node.empty()) {
+      auto m = std::make_shared<Viewport3D::Materials>();
+      m->layers = model_.terrain().materials;
+      m->masks = model_.terrain().materialMasks;
+      m->terrain = model_.terrain().terrainSettings;
+      materials = std::move(m);
+    }
+    vp_.setTerrain(model_.terrain().shown, model_.terrain().water, preview, model_.view().exaggeration, materials);
     uploadedSerial_ = model_.terrain().serial;
     shownSerial_ = model_.terrain().serial;
     shownVersion_ = vp_.terrainVersion();

@@ -247,6 +247,7 @@ bool EditorModel::update() {
       terrain_.shown = hasShown ? r.outputs.front() : terrain_.heightmap;
       terrain_.water = waterSurface(std::span(r.outputs).subspan(std::min(firstWater, r.outputs.size()), waterPorts));
       terrain_.materials = layout.document ? layout.document->materials : std::vector<MaterialLayer>{};
+      if (layout.document) terrain_.terrainSettings = layout.document->terrain;
       terrain_.materialMasks.assign(terrain_.materials.size(), nullptr);
       if (layout.document && !hasShown) {
         const std::vector<const Heightmap*> masks = layerMasks(*layout.document, r.outputs, firstWater + waterPorts);

@@ -64,6 +64,7 @@ struct TerrainResult {
   // while a port is shown): the inputs of computeLayerWeights(materials, ..., *heightmap, masks).
   std::vector<MaterialLayer> materials;
   std::vector<std::shared_ptr<const Heightmap>> materialMasks;
+  TerrainSettings terrainSettings;  // the evaluated document's (the layers' heights in metres, their seed)
   HeightStats stats;
   std::vector<NodeTiming> timings;
   double evalMilliseconds = 0.0;

@@ -51,6 +51,12 @@ void drawView(EditorModel& m, UiState& ui) {
   // The common fields first; the palette and thresholds folded away.
   for (const ViewField& f : viewFields())
     if (f.inPanel && f.group != "palette" && f.group != "thresholds") drawViewField(f, v);
+  // The sun by the hour: moves it across the sky (east at 6, south at noon, west at 18) and, through its
+  // elevation, warms its light at dawn and dusk.
+  float hour = timeOfDay(v);
+  if (ImGui::SliderFloat("Time of day", &hour, 6.0f, 18.0f, "%.1f h")) setTimeOfDay(v, hour);
+  helpTooltip("moves the sun: sunrise in the east at 6, noon in the south, sunset in the west at 18; sets the sun's "
+              "azimuth and elevation, and the light warms at a low sun");
   if (ImGui::TreeNode("Palette and thresholds")) {
     for (const ViewField& f : viewFields())
       if (f.inPanel && (f.group == "palette" || f.group == "thresholds")) drawViewField(f, v);

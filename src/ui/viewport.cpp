@@ -38,10 +38,28 @@ void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, bool pr
   setTerrain(map, nullptr, preview, exaggeration);
 }
 
+render::TerrainAlbedo Viewport3D::albedoFor(const Heightmap& map, const Materials* materials) {
+  if (!materials || materials->layers.empty()) return {map.width(), map.height(), {}};
+  std::vector<Heightmap> resampled;  // masks of another size (the quick copy's)
+  resampled.reserve(materials->masks.size());
+  std::vector<const Heightmap*> masks;
+  for (const auto& m : materials->masks) {
+    if (m && (m->width() != map.width() || m->height() != map.height())) {
+      resampled.push_back(m->resampled(map.width(), map.height()));
+      masks.push_back(&resampled.back());
+    } else {
+      masks.push_back(m.get());
+    }
+  }
+  const std::vector<float> rgb = materialAlbedo(materials->layers, materials->terrain, map, masks);
+  return render::TerrainRenderer::prepareAlbedo(map.width(), map.height(), rgb);
+}
+
 void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, const std::shared_ptr<const Heightmap>& water,
-                            bool preview, float exaggeration) {
+                            bool preview, float exaggeration, std::shared_ptr<const Materials> materials) {
   if (!map) return;
   water_ = water;
+  materials_ = std::move(materials);
   fine_.setWaterLevels(water);  // taken by the fine renderer's next upload, which is of this map
   // Quick picture: a coarse grid over a small copy (the upload of a 257² map is cheap).
   constexpr int kQuickSide = 257;
@@ -62,6 +80,10 @@ void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, const s
   const render::TerrainUploadStats c = coarse_.setTerrain(*quick, coarse, exaggeration);
   quickMap_ = quick == map.get() ? map : std::make_shared<const Heightmap>(std::move(small));
   coarse_.setLighting(render::TerrainRenderer::prepareLighting(*quickMap_, lightWanted_));
+  {
+    const render::TerrainAlbedo a = albedoFor(*quickMap_, materials_.get());
+    coarse_.setAlbedo(&a);
+  }
   stats_.coarseTriangles = c.triangles;
   const bool sameExaggeration = exaggeration == meshExaggeration_;
   const bool hadMap = map_ != nullptr;
@@ -271,14 +293,16 @@ void Viewport3D::startFineBuild() {
   const bool textures = fineVersion_ != terrainVersion_ || !fine_.hasTerrain();
   job.light = lightWanted_;
   const bool light = textures || fineLightVersion_ != terrainVersion_ || !(fine_.lighting() == lightWanted_);
+  const bool paint = textures || fineAlbedoVersion_ != terrainVersion_;
   // The CPU work of the whole upload happens here, off the render thread; it only copies afterwards.
-  job.mesh = std::async(std::launch::async, [map, ex, textures, light, params = job.light, options = job.options,
-                                             wake = wake_] {
+  job.mesh = std::async(std::launch::async, [map, ex, textures, light, paint, params = job.light, options = job.options,
+                                             materials = materials_, wake = wake_] {
     const auto t0 = std::chrono::steady_clock::now();
     FineJob::Result r;
     r.mesh = render::buildTerrainMesh(*map, options, ex);
     if (textures) r.textures = render::TerrainRenderer::prepareTextures(*map);
     if (light) r.lighting = render::TerrainRenderer::prepareLighting(*map, params);
+    if (paint) r.albedo = albedoFor(*map, materials.get());
     r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (wake) wake();
     return r;
@@ -310,12 +334,17 @@ void Viewport3D::pollFineBuild() {
       fineLightVersion_ = job.version;
       ++fineMeshSerial_;  // the picture changes with its light too
     }
+    if (r.albedo) {
+      fine_.setAlbedo(&*r.albedo);
+      fineAlbedoVersion_ = job.version;
+      ++fineMeshSerial_;
+    }
     if (fineVersion_ != job.version) {
       fineMap_ = job.map;
       fineWater_ = water_;
     }
     // An unchanged mesh and light: a picture of these heights drawn with them is exact already.
-    if (!f.meshUploaded && !r.lighting && frontKey_ && frontKey_->terrain == job.version && frontFine_)
+    if (!f.meshUploaded && !r.lighting && !r.albedo && frontKey_ && frontKey_->terrain == job.version && frontFine_)
       frontExact_ = true;
     fineVersion_ = job.version;
     fineOptions_ = job.options;
@@ -366,7 +395,7 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
   }
   if (view.exaggeration != meshExaggeration_ && map_) {
     // The adaptive mesh's error bound is in displayed metres: rebuild for the new exaggeration.
-    setTerrain(map_, water_, mapIsPreview_, view.exaggeration);
+    setTerrain(map_, water_, mapIsPreview_, view.exaggeration, materials_);
   }
   pollRetexture();
   lightWanted_ = render::LightingParams::of(view);
@@ -379,7 +408,8 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
   if (!cameraMoving && map_) {
     desired = render::viewMeshOptions(resolved.camera, bounds_, aspect, height, render::kDefaultMaxErrorPixels);
     const bool ready = fineVersion_ == terrainVersion_ && fineOptions_ == *desired && fine_.hasTerrain() &&
-                       !fineMeshStale_ && fineLightVersion_ == terrainVersion_;
+                       !fineMeshStale_ && fineLightVersion_ == terrainVersion_ &&
+                       fineAlbedoVersion_ == terrainVersion_;
     const bool underway = building_ && building_->version == terrainVersion_ && building_->options == *desired;
     if (!ready && !underway && !mapIsPreview_) {
       fineDesired_ = *desired;
@@ -421,7 +451,7 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
       std::swap(front_, back_);
       frontKey_ = wanted;
       frontFine_ = true;
-      frontExact_ = !fineMeshStale_ && fineLightVersion_ == terrainVersion_;
+      frontExact_ = !fineMeshStale_ && fineLightVersion_ == terrainVersion_ && fineAlbedoVersion_ == terrainVersion_;
       frontVersion_ = terrainVersion_;
       busy_ = building_.has_value() || fineQueued_;
       return true;
@@ -484,7 +514,7 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
   std::swap(front_, back_);
   frontKey_ = wanted;
   frontFine_ = true;
-  frontExact_ = !fineMeshStale_ && fineLightVersion_ == terrainVersion_;
+  frontExact_ = !fineMeshStale_ && fineLightVersion_ == terrainVersion_ && fineAlbedoVersion_ == terrainVersion_;
   frontVersion_ = terrainVersion_;
   backKey_.reset();
   busy_ = building_.has_value() || fineQueued_;

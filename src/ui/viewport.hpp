@@ -29,7 +29,9 @@
 
 #include <glm/glm.hpp>
 
+#include "core/document.hpp"
 #include "core/heightmap.hpp"
+#include "core/materials/materials.hpp"
 #include "core/view_settings.hpp"
 #include "render/render_target.hpp"
 #include "render/terrain_renderer.hpp"
@@ -57,9 +59,15 @@ class Viewport3D {
   // New terrain. Preview maps go to the coarse renderer only; full ones also start a fine mesh build.
   // Waits for the GPU (the coarse renderer's resources are replaced).
   void setTerrain(const std::shared_ptr<const Heightmap>& map, bool preview, float exaggeration);
-  // The same with the lakes' and rivers' water surface (TerrainResult::water; null: none).
+  // The same with the lakes' and rivers' water surface (TerrainResult::water; null: none) and the material
+  // layers slope shading paints (null or no layers: the view's palette).
+  struct Materials {
+    std::vector<MaterialLayer> layers;
+    std::vector<std::shared_ptr<const Heightmap>> masks;  // per layer, of `map`'s size (null: none)
+    TerrainSettings terrain;
+  };
   void setTerrain(const std::shared_ptr<const Heightmap>& map, const std::shared_ptr<const Heightmap>& water,
-                  bool preview, float exaggeration);
+                  bool preview, float exaggeration, std::shared_ptr<const Materials> materials = nullptr);
   bool hasTerrain() const { return coarse_.hasTerrain(); }
   // The document's sea (nullopt: none); drawn from the next frame on.
   void setSeaLevel(std::optional<double> metres) {
@@ -141,6 +149,7 @@ class Viewport3D {
       render::MeshData mesh;
       std::optional<render::TerrainTextures> textures;  // when the fine renderer holds another heightmap
       std::optional<render::TerrainLighting> lighting;  // when its light is not for these heights and view
+      std::optional<render::TerrainAlbedo> albedo;      // when its albedo is not for this terrain (empty: none)
       double ms = 0.0;                                  // build time
     };
     std::future<Result> mesh;
@@ -187,6 +196,11 @@ class Viewport3D {
   void pollRelight();
   render::LightingParams lightWanted_;  // the last record()'s view's
   std::uint64_t fineLightVersion_ = 0;  // the terrain version the fine renderer's light was computed for
+  std::uint64_t fineAlbedoVersion_ = 0;  // ... and its albedo
+  std::shared_ptr<const Materials> materials_;  // map_'s
+  // The albedo texture of `map` (its size) for `materials` (masks resampled to the map's size); empty
+  // texels without layers.
+  static render::TerrainAlbedo albedoFor(const Heightmap& map, const Materials* materials);
   std::shared_ptr<const Heightmap> quickMap_;  // what the coarse renderer holds
   bool fineMeshStale_ = false;  // the fine mesh was built for an earlier terrain (retextured since)
   std::uint64_t fineMeshSerial_ = 0;  // incremented when the fine renderer's mesh or light changes

@@ -1,5 +1,6 @@
 // The view field table (core/view_settings.hpp): one declaration of every view setting, used by the project
 // file, the View panel and `orogen render` flags.
+#include "core/shading.hpp"
 #include "core/view_settings.hpp"
 
 #include <gtest/gtest.h>
@@ -113,6 +114,25 @@ TEST(ViewFields, FileFormatDocIsUpToDate) {
   }
   EXPECT_EQ(doc.substr(b + begin.size(), e - b - begin.size()), table)
       << "docs/file-format.md is stale: regenerate it (see this test's comment)";
+}
+
+TEST(ViewSettings, TimeOfDayMovesTheSunFromEastToWestAndWarmsItLow) {
+  ViewSettings v;
+  setTimeOfDay(v, 12.0f, 60.0f);
+  EXPECT_FLOAT_EQ(v.sunAzimuthDegrees, 180.0f);
+  EXPECT_NEAR(v.sunElevationDegrees, 60.0f, 1e-4);
+  setTimeOfDay(v, 6.0f, 60.0f);
+  EXPECT_FLOAT_EQ(v.sunAzimuthDegrees, 90.0f);
+  EXPECT_NEAR(v.sunElevationDegrees, 0.0f, 1e-4);
+  setTimeOfDay(v, 17.5f, 60.0f);
+  EXPECT_FLOAT_EQ(v.sunAzimuthDegrees, 262.5f);
+  EXPECT_NEAR(timeOfDay(v), 17.5f, 1e-4);
+  const Rgb evening = sunColour(v);
+  setTimeOfDay(v, 12.0f, 60.0f);
+  const Rgb noon = sunColour(v);
+  EXPECT_GT(evening[0] / evening[2], 1.5f * noon[0] / noon[2]) << "a low sun is warmer";
+  v.sky = false;
+  EXPECT_EQ(sunColour(v), (Rgb{1.0f, 1.0f, 1.0f})) << "without the sky: white light, the look before";
 }
 
 }  // namespace

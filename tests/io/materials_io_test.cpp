@@ -8,6 +8,7 @@
 
 #include "core/document.hpp"
 #include "core/materials/materials.hpp"
+#include "core/shading.hpp"
 #include "io/io_test_util.hpp"
 #include "io/png_codec.hpp"
 #include "io/presets.hpp"
@@ -326,11 +327,12 @@ TEST_F(SplatExport, ColourMapPaintsTheLayersAlbedo) {
   EXPECT_EQ(px(kN - 3, 5, 0), 0);  // the 60-degree ramp: blue
   EXPECT_EQ(px(kN - 3, 5, 2), 255);
   EXPECT_EQ(nlohmann::json::parse(slurp(dir / "c.png.json"))["shading"], "materials");
-  // Lit: the flat part takes the sun as the palette does (ambient + (1 - ambient) * sin(elevation)).
+  // Lit: the flat part takes the sun and sky light as the palette does (shadeAlbedo, the shader's twin).
   ASSERT_TRUE(exportColourMap(map, dir / "lit.png", view, true, nullptr, false, std::nullopt, albedo));
   const PngBytes lit = read(dir / "lit.png");
-  const float light = view.ambient + (1.0f - view.ambient) * std::sin(view.sunElevationDegrees * float(M_PI) / 180.0f);
-  EXPECT_NEAR(lit.pixels[std::size_t(5 * kN + 2) * 3], light * 255.0f, 1.0f);
+  const Rgb want = shadeAlbedo(view, Rgb{1.0f, 0.0f, 0.0f}, Normal{0.0f, 1.0f, 0.0f});
+  EXPECT_NEAR(lit.pixels[std::size_t(5 * kN + 2) * 3], want[0] * 255.0f, 1.0f);
+  EXPECT_GT(want[0], view.ambient + 0.2f);
 }
 
 TEST(PresetMaterials, AlpineAndVolcanicIslandCarryTheIssuesLayers) {

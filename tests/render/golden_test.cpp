@@ -12,6 +12,7 @@
 #include <filesystem>
 
 #include "core/evaluator.hpp"
+#include "core/materials/materials.hpp"
 #include "io/export.hpp"
 #include "io/presets.hpp"
 #include "render/headless.hpp"
@@ -51,6 +52,8 @@ TEST_P(Golden, PresetMatchesItsGoldenImage) {
   doc.terrain.width = doc.terrain.height = 129;
   EvalOptions eo;
   eo.outputs = doc.waterSources();  // lakes and rivers, drawn as water as orogen render does
+  const std::size_t waterPorts = eo.outputs.size();
+  for (PortRef& m : materialMaskOutputs(doc)) eo.outputs.push_back(std::move(m));  // and the layers' masks
   auto result = evaluate(doc, eo);
   ASSERT_TRUE(result.ok()) << result.error().describe();
   RenderRequest req;
@@ -58,7 +61,10 @@ TEST_P(Golden, PresetMatchesItsGoldenImage) {
   req.height = 180;
   req.view = project->view ? *project->view : ViewSettings{};
   if (doc.terrain.hasSea) req.seaLevelMetres = doc.terrain.seaLevelMetres;
-  req.water = waterSurface(result->outputs);
+  req.water = waterSurface(std::span(result->outputs).first(waterPorts));
+  if (!doc.materials.empty())
+    req.albedo = std::make_shared<const std::vector<float>>(materialAlbedo(
+        doc.materials, doc.terrain, *result->heightmap, layerMasks(doc, result->outputs, waterPorts)));
   const Image img = renderOffscreen(context(), *result->heightmap, req).image;
   maybeSave(img, "golden-" + name);
   const fs::path golden = goldenDir() / (name + ".png");

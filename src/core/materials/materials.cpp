@@ -292,6 +292,13 @@ LayerWeights computeLayerWeights(std::span<const MaterialLayer> layers, const Te
   return out;
 }
 
+std::vector<float> materialAlbedo(std::span<const MaterialLayer> layers, const TerrainSettings& terrain,
+                                  const Heightmap& height, std::span<const Heightmap* const> masks, int threads) {
+  if (layers.empty()) return {};
+  const LayerWeights w = computeLayerWeights(layers, terrain, height, masks, threads);
+  return layerAlbedo(layers, w, terrain.seed, height.spacingMetres(), threads);
+}
+
 std::vector<float> layerAlbedo(std::span<const MaterialLayer> layers, const LayerWeights& weights,
                                std::uint32_t seed, double spacingMetres, int threads) {
   assert(std::size_t(weights.layers) == layers.size() && "layerAlbedo: weights of other layers");

@@ -118,6 +118,11 @@ LayerWeights computeLayerWeights(std::span<const MaterialLayer> layers, const Te
 std::vector<float> layerAlbedo(std::span<const MaterialLayer> layers, const LayerWeights& weights,
                                std::uint32_t seed, double spacingMetres, int threads = 0);
 
+// The albedo of `layers` over `height` in one call: layerAlbedo(layers, computeLayerWeights(...), terrain.seed,
+// height.spacingMetres()); empty without layers. What the renderer paints (orogen render, the editor's view).
+std::vector<float> materialAlbedo(std::span<const MaterialLayer> layers, const TerrainSettings& terrain,
+                                  const Heightmap& height, std::span<const Heightmap* const> masks, int threads = 0);
+
 // The mask ports to evaluate for the document's layers, in layer order: one per layer whose mask is set and
 // names an enabled node (append them to EvalOptions::outputs).
 std::vector<PortRef> materialMaskOutputs(const Document& document);
