@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "core/evaluator.hpp"
+#include "core/materials/materials.hpp"
 #include "io/presets.hpp"
 #include "render/camera.hpp"
 #include "render/context.hpp"
@@ -127,6 +128,53 @@ void BM_Frame(benchmark::State& state) {
   state.SetLabel(full ? "full" : "adaptive");
 }
 BENCHMARK(BM_Frame)->Args({0, 0})->Args({1, 0})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+
+// The default view with the look the editor draws: sun shadows, ambient occlusion, the sky behind and as the
+// haze, and four material layers' albedo (grass, rock, scree, snow, as alpine's). Arg: which parts are on (1
+// shadows + AO, 2 sky, 4 layers; 7 all, 0 none: the palette without light textures, to compare in one run).
+void BM_FrameLook(benchmark::State& state) {
+  Context* ctx = context();
+  if (!ctx) return state.SkipWithError("no Vulkan device");
+  const Heightmap& map = terrain();
+  TerrainRenderer r(*ctx);
+  r.setTerrain(map, defaultViewMesh(map), 1.0f);
+  ViewSettings view;
+  const int parts = int(state.range(0));  // 1: shadows + AO, 2: sky, 4: layers
+  const bool look = parts == 7;
+  view.shadows = view.ambientOcclusion = (parts & 1) != 0;
+  view.sky = (parts & 2) != 0;
+  if (parts & 1) r.setLighting(TerrainRenderer::prepareLighting(map, LightingParams::of(view)));
+  if (parts & 4) {
+    std::vector<MaterialLayer> layers(4);
+    layers[0].name = "grass", layers[0].colour = {0.28f, 0.42f, 0.18f};
+    layers[1].name = "rock", layers[1].colour = {0.42f, 0.38f, 0.35f}, layers[1].slopeMinDegrees = 35.0f,
+    layers[1].slopeSoftDegrees = 8.0f;
+    layers[2].name = "scree", layers[2].colour = {0.55f, 0.52f, 0.48f}, layers[2].slopeMinDegrees = 25.0f,
+    layers[2].slopeMaxDegrees = 35.0f, layers[2].slopeSoftDegrees = 5.0f, layers[2].noise = 0.5f;
+    layers[3].name = "snow", layers[3].colour = {0.95f, 0.96f, 0.98f}, layers[3].heightMinMetres = 1800.0f,
+    layers[3].heightSoftMetres = 200.0f;
+    TerrainSettings t;
+    t.maxHeightMetres = map.extent().maxHeightMetres;
+    t.sizeMetres = map.extent().sizeMetres;
+    const TerrainAlbedo a = TerrainRenderer::prepareAlbedo(map.width(), map.height(), materialAlbedo(layers, t, map, {}));
+    r.setAlbedo(&a);
+  }
+  OffscreenTarget target(*ctx, 1280, 720);
+  for (auto _ : state) ctx->submitAndWait([&](VkCommandBuffer cmd) { r.record(cmd, target.target(), view); });
+  state.SetLabel(look ? "shadows+AO+sky+layers" : parts == 0 ? "palette, no light textures" : "part of the look");
+}
+BENCHMARK(BM_FrameLook)->Arg(0)->Arg(1)->Arg(2)->Arg(4)->Arg(7)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+
+// The light of a terrain change: sun shadows + ambient occlusion at the default view's settings (300 m AO
+// radius), packed as the renderer's RG8 mip chain, on two threads.
+void BM_PrepareLighting(benchmark::State& state) {
+  const int n = int(state.range(0));
+  static Heightmap big;
+  const Heightmap& map = n == 1025 ? terrain() : (big.width() == n ? big : (big = terrain().resampled(n, n)));
+  const LightingParams p = LightingParams::of(ViewSettings{});
+  for (auto _ : state) benchmark::DoNotOptimize(TerrainRenderer::prepareLighting(map, p, 2).texels.data());
+}
+BENCHMARK(BM_PrepareLighting)->Arg(1025)->Arg(4097)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

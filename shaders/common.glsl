@@ -19,20 +19,28 @@ layout(set = 0, binding = 0, std140) uniform TerrainUniforms {
   vec4 ambientColour;  // rgb: the sky's ambient light; w: ambient occlusion from the lighting texture (0/1)
   vec4 skyHorizon;  // rgb: the sky at the horizon; w: slope mode paints the albedo texture (material layers) (0/1)
   vec4 skyZenith;   // rgb: the sky overhead; w: sky on (0/1; off: the background colour everywhere)
-  vec4 skyGround;   // rgb: the ground haze straight down (below the horizon)
+  vec4 skyGround;   // rgb: the ground haze straight down (below the horizon); w: the heights texture holds water levels (0/1)
   mat4 invViewProj;
 } u;
 
 layout(set = 0, binding = 1) uniform sampler2D heights;    // R32F normalised heights (RG32F: .g the lakes' and rivers' water level, 0 where dry), texelFetch only
-layout(set = 0, binding = 2) uniform sampler2D gradients;  // RG16F mips: dh/dx, dh/dz in metres/metre (no exaggeration)
-layout(set = 0, binding = 3) uniform sampler2D lighting;   // RG8 mips: sun visibility, ambient occlusion (core/lighting)
-layout(set = 0, binding = 4) uniform sampler2D albedo;     // RGBA8 mips: the material layers' colour (core/materials)
+// RGBA16F mips: dh/dx, dh/dz in metres/metre (no exaggeration), sun visibility, ambient occlusion
+// (core/lighting): one trilinear fetch gives the smooth normal and the light.
+layout(set = 0, binding = 2) uniform sampler2D gradients;
+layout(set = 0, binding = 3) uniform sampler2D albedo;     // RGBA8 mips: the material layers' colour (core/materials)
 
-// The sky along unit direction d: the twin of skyColour() in src/core/shading.cpp.
+// The haze's colour along unit direction d: the sky's gradient without the sun (the twin of hazeColour() in
+// src/core/shading.cpp).
+vec3 hazeColour(vec3 d) {
+  if (u.skyZenith.w < 0.5) return u.background.rgb;
+  return d.y >= 0.0 ? mix(u.skyHorizon.rgb, u.skyZenith.rgb, sqrt(min(d.y, 1.0)))
+                    : mix(u.skyHorizon.rgb, u.skyGround.rgb, sqrt(min(-d.y, 1.0)));
+}
+
+// The sky along unit direction d, with the sun's glow and disc: the twin of skyColour() in src/core/shading.cpp.
 vec3 skyColour(vec3 d) {
   if (u.skyZenith.w < 0.5) return u.background.rgb;
-  vec3 c = d.y >= 0.0 ? mix(u.skyHorizon.rgb, u.skyZenith.rgb, sqrt(min(d.y, 1.0)))
-                      : mix(u.skyHorizon.rgb, u.skyGround.rgb, sqrt(min(-d.y, 1.0)));
+  vec3 c = hazeColour(d);
   float cs = max(0.0, dot(d, u.sun.xyz));
   float glow = 0.35 * pow(cs, 48.0) + (cs > 0.9995 ? 1.0 : 0.0);
   return min(vec3(1.0), c + glow * u.sunColour.rgb);

@@ -54,12 +54,10 @@ float meshSurface(vec2 g, out vec2 d) {
   return h;
 }
 
-// Smooth normal from the gradient mip chain (central differences of the full-resolution heightmap, box
-// filtered per level): trilinear filtering matches the pixel footprint, so distant detail does not sparkle.
-// The mip level follows the footprint of the drawn surface (derivatives of gGrid, not of the corrected point).
-vec3 smoothNormal(vec2 g) {
-  vec2 scale = 1.0 / u.grid.xy;
-  vec2 d = textureGrad(gradients, (g + 0.5) * scale, dFdx(gGrid) * scale, dFdy(gGrid) * scale).rg * u.terrain.w;
+// Smooth normal from the gradient mip chain's texel (central differences of the full-resolution heightmap,
+// box filtered per level): trilinear filtering matches the pixel footprint, so distant detail does not sparkle.
+vec3 smoothNormal(vec4 surface) {
+  vec2 d = surface.rg * u.terrain.w;
   return normalize(vec3(-d.x, 1.0, -d.y));
 }
 
@@ -138,17 +136,26 @@ void main() {
     g = correctedGrid(world, hTrue, n);
     height = hTrue / max(u.terrain.z, 1e-6);
   }
-  if (u.grid.w > 0.5) n = smoothNormal(g);
-  // Lighting and albedo textures at the corrected point, filtered over the drawn surface's footprint.
+  // The surface texture (gradients and light) and the albedo at the corrected point; the mip level follows the
+  // footprint of the drawn surface (derivatives of gGrid, taken in uniform control flow).
   vec2 scale = 1.0 / u.grid.xy;
   vec2 dgx = dFdx(gGrid) * scale, dgy = dFdy(gGrid) * scale;
-  vec2 lit = textureGrad(lighting, (g + 0.5) * scale, dgx, dgy).rg;
-  vec3 painted = textureGrad(albedo, (g + 0.5) * scale, dgx, dgy).rgb;
-  vec3 c = mode == 0 && u.skyHorizon.w > 0.5 ? painted : surfaceColour(mode, height, n);
+  vec4 surface = textureGrad(gradients, (g + 0.5) * scale, dgx, dgy);
+  vec2 lit = surface.ba;
+  if (u.grid.w > 0.5) n = smoothNormal(surface);
+  vec3 c;
+  if (mode == 0 && u.skyHorizon.w > 0.5) {
+    // Bilinear in the nearest mip level of the footprint (half the texel reads of trilinear filtering; the
+    // layers' colours change slowly, so the level steps do not show).
+    vec2 fx = dgx * u.grid.xy, fy = dgy * u.grid.xy;
+    float lod = 0.5 * log2(max(max(dot(fx, fx), dot(fy, fy)), 1.0));
+    c = textureLod(albedo, (g + 0.5) * scale, floor(lod + 0.5)).rgb;
+  }
+  else c = surfaceColour(mode, height, n);
   // Real metres of water above this point (no exaggeration): the sea, or a lake's or river's level
   // (bilinear over the samples, 0 where dry, so the level sinks below the ground at a shore between two
   // samples and the shoreline is smooth); derivatives taken in uniform control flow.
-  float depthM = (max(u.misc.w, waterLevel(g)) - height) * u.terrain.z / max(u.terrain.w, 1e-6);
+  float depthM = (max(u.misc.w, u.skyGround.w > 0.5 ? waterLevel(g) : -1e30) - height) * u.terrain.z / max(u.terrain.w, 1e-6);
   float depthWidth = fwidth(depthM);
   if (mode != 2) {
     // Sky light (occluded by the terrain around) plus the sun's (blocked by the terrain's shadow): the twin of
@@ -161,7 +168,7 @@ void main() {
     // Aerial perspective: haze of the sky's colour along the view ray, growing with distance.
     float span = max(u.fog.y - u.fog.x, 1e-3);
     float t = clamp((length(world - u.eye.xyz) - u.fog.x) / span, 0.0, 1.0);
-    c = mix(c, skyColour(normalize(world - u.eye.xyz)), clamp(u.fog.z, 0.0, 1.0) * t * t);
+    c = mix(c, hazeColour(normalize(world - u.eye.xyz)), clamp(u.fog.z, 0.0, 1.0) * t * t);
   }
 #ifdef OROGEN_BARY_WIREFRAME
   if (u.fog.w > 0.5) {

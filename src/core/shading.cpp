@@ -95,12 +95,17 @@ Rgb skyGroundColour(const ViewSettings& view) {
   return {h[0] * 0.62f, h[1] * 0.66f, h[2] * 0.72f};
 }
 
-Rgb skyColour(const ViewSettings& view, const Normal& d) {
+Rgb hazeColour(const ViewSettings& view, const Normal& d) {
   if (!view.sky) return view.palette.background;
   // Above the horizon towards the zenith, below it towards a darker ground haze (an editor's camera mostly
   // looks down past the terrain's edge).
-  Rgb c = d[1] >= 0.0f ? mix(skyHorizonColour(view), skyZenithColour(view), std::sqrt(std::min(d[1], 1.0f)))
-                       : mix(skyHorizonColour(view), skyGroundColour(view), std::sqrt(std::min(-d[1], 1.0f)));
+  return d[1] >= 0.0f ? mix(skyHorizonColour(view), skyZenithColour(view), std::sqrt(std::min(d[1], 1.0f)))
+                      : mix(skyHorizonColour(view), skyGroundColour(view), std::sqrt(std::min(-d[1], 1.0f)));
+}
+
+Rgb skyColour(const ViewSettings& view, const Normal& d) {
+  if (!view.sky) return view.palette.background;
+  const Rgb c = hazeColour(view, d);
   const Normal s = sunDirection(view);
   const float cs = std::max(0.0f, d[0] * s[0] + d[1] * s[1] + d[2] * s[2]);
   const Rgb sc = sunColour(view);
@@ -140,7 +145,7 @@ Rgb shadeWater(const ViewSettings& view, const Rgb& litTerrain, float depthMetre
 }
 
 Rgb applyFog(const ViewSettings& view, const Rgb& c, float f, const Normal& viewDir) {
-  return mix(c, skyColour(view, viewDir), std::clamp(f, 0.0f, 1.0f));
+  return mix(c, hazeColour(view, viewDir), std::clamp(f, 0.0f, 1.0f));
 }
 
 float fogFraction(const ViewSettings& view, float distance, float fogStart, float fogEnd) {

@@ -30,6 +30,8 @@ Rgb ambientColour(const ViewSettings& view);
 // palette's background, warmed at dawn and dusk) to a deeper zenith above, and to a darker ground haze below,
 // with the sun's glow and disc. With the sky off: the background colour in every direction.
 Rgb skyColour(const ViewSettings& view, const Normal& dir);
+// The same gradient without the sun: the colour of the haze over distant terrain.
+Rgb hazeColour(const ViewSettings& view, const Normal& dir);
 // Its stops (the renderer's uniforms): the horizon, the zenith, and the ground haze straight down.
 Rgb skyHorizonColour(const ViewSettings& view);
 Rgb skyZenithColour(const ViewSettings& view);
@@ -60,7 +62,7 @@ inline constexpr Rgb kWaterShallowTint = {0.55f, 0.85f, 0.9f};
 Rgb shadeWater(const ViewSettings& view, const Rgb& litTerrain, float depthMetres, float viewCosine, float sunGlint,
                float foamMetres = kWaterFoamMetres);
 
-// Mixes `c` towards the sky's colour along the view ray `viewDir` (the haze; the background colour with the
+// Mixes `c` towards the haze's colour along the view ray `viewDir` (hazeColour; the background colour with the
 // sky off) by `fogFraction` (0..1), as the shader's distance fog does.
 Rgb applyFog(const ViewSettings& view, const Rgb& c, float fogFraction, const Normal& viewDir);
 

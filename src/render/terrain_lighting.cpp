@@ -2,7 +2,10 @@
 // the material layers' albedo), the descriptor set that binds every texture, and the sky pipeline.
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <cstring>
+
+#include <glm/gtc/packing.hpp>
 
 #include "core/lighting/lighting.hpp"
 #include "render/context.hpp"
@@ -107,12 +110,56 @@ TerrainAlbedo TerrainRenderer::prepareAlbedo(int width, int height, std::span<co
 }
 
 void TerrainRenderer::setLighting(const TerrainLighting& lighting) {
-  static const std::uint8_t kOpen[2] = {255, 255};
   const bool fits = lighting.width == mapWidth_ && lighting.height == mapHeight_ && !lighting.texels.empty();
-  static const std::vector<std::uint8_t> kNone;
-  uploadTexture(lightingImage_, VK_FORMAT_R8G8_UNORM, lighting.width, lighting.height, 2,
-                fits ? lighting.texels : kNone, kOpen);
+  lightTexels_ = fits ? lighting.texels : std::vector<std::uint8_t>{};
   lighting_ = fits ? lighting.params : LightingParams{};
+  if (!gradients_ || gradHalves_.empty()) return;  // taken with the first heightmap
+  // Only the surface texture changes: its gradients (kept) interleaved with the new light.
+  const VkDeviceSize bytes = surfaceBytes(mapWidth_, mapHeight_);
+  ctx_.waitIdle();
+  if (staging_.size() < bytes) staging_ = GpuBuffer(ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+  writeSurface(static_cast<std::uint16_t*>(staging_.mapped()));
+  const std::uint32_t levels = gradients_.mipLevels();
+  ctx_.submitAndWait([&](VkCommandBuffer cmd) {
+    std::vector<VkBufferImageCopy> regions;
+    VkDeviceSize offset = 0;
+    for (std::uint32_t l = 0, lw = std::uint32_t(mapWidth_), lh = std::uint32_t(mapHeight_); l < levels;
+         ++l, lw = std::max(1u, lw / 2), lh = std::max(1u, lh / 2)) {
+      VkBufferImageCopy r{};
+      r.bufferOffset = offset;
+      r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, 1};
+      r.imageExtent = {lw, lh, 1};
+      regions.push_back(r);
+      offset += VkDeviceSize(lw) * lh * 8;
+    }
+    transitionImage(cmd, gradients_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, levels);
+    vkCmdCopyBufferToImage(cmd, staging_.handle(), gradients_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                           std::uint32_t(regions.size()), regions.data());
+    transitionImage(cmd, gradients_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, levels);
+  });
+}
+
+VkDeviceSize TerrainRenderer::surfaceBytes(int width, int height) { return 2 * textureBytes(width, height); }
+
+void TerrainRenderer::writeSurface(std::uint16_t* out) const {
+  // gradHalves_: (dh/dx, dh/dz) halves per texel, level after level; lightTexels_: (sun, AO) bytes in the same
+  // order (or none: 1, 1). Out: (dh/dx, dh/dz, sun, AO) halves.
+  static const std::array<std::uint16_t, 256> kHalfOfByte = [] {
+    std::array<std::uint16_t, 256> t{};
+    for (int i = 0; i < 256; ++i) t[std::size_t(i)] = std::uint16_t(glm::packHalf1x16(float(i) / 255.0f));
+    return t;
+  }();
+  const std::size_t texels = gradHalves_.size() / 2;
+  const bool lit = lightTexels_.size() == 2 * texels;
+  const std::uint16_t one = kHalfOfByte[255];
+  for (std::size_t i = 0; i < texels; ++i) {
+    out[4 * i] = gradHalves_[2 * i];
+    out[4 * i + 1] = gradHalves_[2 * i + 1];
+    out[4 * i + 2] = lit ? kHalfOfByte[lightTexels_[2 * i]] : one;
+    out[4 * i + 3] = lit ? kHalfOfByte[lightTexels_[2 * i + 1]] : one;
+  }
 }
 
 void TerrainRenderer::setAlbedo(const TerrainAlbedo* albedo) {
@@ -161,9 +208,9 @@ void TerrainRenderer::uploadTexture(GpuImage& image, VkFormat format, int width,
 
 void TerrainRenderer::bindSet() {
   VkDescriptorBufferInfo ub{uniforms_.handle(), 0, VK_WHOLE_SIZE};
-  const GpuImage* images[4] = {&heights_, &gradients_, &lightingImage_, &albedoImage_};
-  VkDescriptorImageInfo info[4]{};
-  VkWriteDescriptorSet w[5]{};
+  const GpuImage* images[3] = {&heights_, &gradients_, &albedoImage_};
+  VkDescriptorImageInfo info[3]{};
+  VkWriteDescriptorSet w[4]{};
   std::uint32_t n = 0;
   w[n].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
   w[n].dstSet = set_;
@@ -172,7 +219,7 @@ void TerrainRenderer::bindSet() {
   w[n].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
   w[n].pBufferInfo = &ub;
   ++n;
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < 3; ++i) {
     if (!*images[i]) continue;  // not made yet (bound once it is)
     info[i] = {i == 0 ? sampler_.get() : linearSampler_.get(), images[i]->view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     w[n].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;

@@ -56,17 +56,16 @@ UniqueShaderModule makeModule(VkDevice d, const std::uint32_t* code, std::size_t
 
 TerrainRenderer::TerrainRenderer(const Context& ctx) : ctx_(ctx) {
   const VkDevice d = ctx.device();
-  VkDescriptorSetLayoutBinding bindings[5]{};
+  VkDescriptorSetLayoutBinding bindings[4]{};
   bindings[0] = {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
                  VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   bindings[1] = {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
                  nullptr};
   bindings[2] = {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   bindings[3] = {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-  bindings[4] = {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   VkDescriptorSetLayoutCreateInfo sl{};
   sl.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-  sl.bindingCount = 5;
+  sl.bindingCount = 4;
   sl.pBindings = bindings;
   setLayout_ = createDeviceHandle<UniqueDescriptorSetLayout>(d, vkCreateDescriptorSetLayout, sl,
                                                              "vkCreateDescriptorSetLayout (terrain)");
@@ -78,7 +77,7 @@ TerrainRenderer::TerrainRenderer(const Context& ctx) : ctx_(ctx) {
   pl.pushConstantRangeCount = 1;
   pl.pPushConstantRanges = &push;
   layout_ = createDeviceHandle<UniquePipelineLayout>(d, vkCreatePipelineLayout, pl, "vkCreatePipelineLayout (terrain)");
-  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4}};
+  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 3}};
   VkDescriptorPoolCreateInfo dp{};
   dp.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
   dp.maxSets = 1;
@@ -117,8 +116,7 @@ TerrainRenderer::TerrainRenderer(const Context& ctx) : ctx_(ctx) {
   skyFrag_ = makeModule(d, sky_frag_spv, sizeof(sky_frag_spv));
   uniforms_ = GpuBuffer(ctx, sizeof(TerrainUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                         false);
-  setLighting({});  // open sky, no shadows, until a lighting texture comes
-  setAlbedo(nullptr);
+  setAlbedo(nullptr);  // the palette until layers come
 }
 
 TerrainRenderer::~TerrainRenderer() {
@@ -341,8 +339,9 @@ void TerrainRenderer::fillGradients(const Heightmap& map, std::uint16_t* out, st
 }
 
 void TerrainRenderer::recordTextureCopies(VkCommandBuffer cmd, int w, int h) {
-  // staging_: the gradient mip chain from offset 0 (fillGradients' layout), then the heights (with the water
-  // levels interleaved when the texture is RG32F: rows are tightly packed in the image's format).
+  // staging_: the surface mip chain (gradients with the light, RGBA16F: writeSurface) from offset 0, then the
+  // heights (with the water levels interleaved when the texture is RG32F: rows are tightly packed in the image's
+  // format).
   const std::uint32_t levels = gradients_.mipLevels();
   std::vector<VkBufferImageCopy> regions;
   VkDeviceSize offset = 0;
@@ -353,9 +352,9 @@ void TerrainRenderer::recordTextureCopies(VkCommandBuffer cmd, int w, int h) {
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, 1};
     region.imageExtent = {lw, lh, 1};
     regions.push_back(region);
-    offset += VkDeviceSize(lw) * VkDeviceSize(lh) * 4;
+    offset += VkDeviceSize(lw) * VkDeviceSize(lh) * 8;
   }
-  const VkDeviceSize gradBytes = textureBytes(w, h);
+  const VkDeviceSize gradBytes = surfaceBytes(w, h);
   GpuBuffer& staging = staging_;
   transitionImage(cmd, gradients_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, levels);
@@ -461,7 +460,7 @@ TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData* mesh,
                         water ? VK_FORMAT_R32G32_SFLOAT : VK_FORMAT_R32_SFLOAT,
                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
     heightsHaveWater_ = water != nullptr;
-    gradients_ = GpuImage(ctx_, std::uint32_t(map.width()), std::uint32_t(map.height()), VK_FORMAT_R16G16_SFLOAT,
+    gradients_ = GpuImage(ctx_, std::uint32_t(map.width()), std::uint32_t(map.height()), VK_FORMAT_R16G16B16A16_SFLOAT,
                           VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, mipCount(map.width(), map.height()));
   }
   mapWidth_ = map.width();
@@ -476,8 +475,12 @@ TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData* mesh,
 
   const bool sameTopology =
       !mesh || (!sizeChanged && mesh->vertices == mesh_.vertices && mesh->indices == mesh_.indices);
+  if (sizeChanged) {  // lighting and albedo of another size no longer fit
+    lightTexels_.clear();
+    lighting_ = {};
+  }
   const VkDeviceSize texBytes =
-      textureBytes(map.width(), map.height()) + map.sampleCount() * sizeof(float) * (water ? 2 : 1);
+      surfaceBytes(map.width(), map.height()) + map.sampleCount() * sizeof(float) * (water ? 2 : 1);
   const VkDeviceSize vBytes = sameTopology ? 0 : mesh->vertices.size() * sizeof(std::uint16_t);
   const VkDeviceSize iBytes = sameTopology ? 0 : mesh->indices.size() * sizeof(std::uint32_t);
   const VkDeviceSize vOffset = (texBytes + 15) & ~VkDeviceSize(15);
@@ -485,11 +488,14 @@ TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData* mesh,
   if (staging_.size() < iOffset + iBytes)
     staging_ = GpuBuffer(ctx_, grown(iOffset + iBytes), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
   auto* base = static_cast<std::uint8_t*>(staging_.mapped());
-  const VkDeviceSize gradBytes = textureBytes(map.width(), map.height());
-  if (prepared)
-    std::memcpy(base, prepared->gradients.data(), gradBytes);
-  else
-    fillGradients(map, reinterpret_cast<std::uint16_t*>(base), gradLevel_, gradNext_);
+  const VkDeviceSize gradBytes = surfaceBytes(map.width(), map.height());
+  if (prepared) {
+    gradHalves_ = prepared->gradients;
+  } else {
+    gradHalves_.resize(std::size_t(textureBytes(map.width(), map.height()) / sizeof(std::uint16_t)));
+    fillGradients(map, gradHalves_.data(), gradLevel_, gradNext_);
+  }
+  writeSurface(reinterpret_cast<std::uint16_t*>(base));
   if (water) {  // interleaved (height, water level)
     float* dst = reinterpret_cast<float*>(base + gradBytes);
     const float* h = map.data().data();
@@ -508,10 +514,7 @@ TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData* mesh,
   if (!sameTopology) mesh_ = std::move(*mesh);
   s.meshUploaded = !sameTopology;
 
-  if (sizeChanged) {  // lighting and albedo of another size no longer fit
-    setLighting({});
-    setAlbedo(nullptr);
-  }
+  if (sizeChanged) setAlbedo(nullptr);  // another size no longer fits
   bindSet();
   s.triangles = mesh_.triangleCount();
   s.uploadMs = msSince(t0);
@@ -556,7 +559,7 @@ void TerrainRenderer::recordUniforms(VkCommandBuffer cmd, const TargetPass& targ
   u.ambientColour = rgb(ambientColour(view), lighting_.ambientOcclusion && want.ambientOcclusion ? 1.0f : 0.0f);
   u.skyHorizon = rgb(skyHorizonColour(view), hasAlbedo_ ? 1.0f : 0.0f);
   u.skyZenith = rgb(skyZenithColour(view), view.sky ? 1.0f : 0.0f);
-  u.skyGround = rgb(skyGroundColour(view));
+  u.skyGround = rgb(skyGroundColour(view), heightsHaveWater_ ? 1.0f : 0.0f);
   u.invViewProj = glm::inverse(u.viewProj);  // of the tile's clip space (sky rays)
   bufferBarrier(cmd, uniforms_.handle(), VK_ACCESS_UNIFORM_READ_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_ALL_GRAPHICS_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);

@@ -113,8 +113,10 @@ class TerrainRenderer {
 
   // Thread-safe, pure CPU: the lighting texture of `map` for `params` (empty texels when !params.any()).
   static TerrainLighting prepareLighting(const Heightmap& map, const LightingParams& params, int threads = 0);
-  // Uploads lighting prepared for the current heightmap's size (waits for the queue to be idle); another size
-  // or empty texels: none (every point lit, open sky). A new heightmap size drops it.
+  // Uploads lighting prepared for the current heightmap's size (waits for the queue to be idle): the surface
+  // texture (gradients + light) is re-packed from the kept gradients; another size or empty texels: none (every
+  // point lit, open sky). A new heightmap size drops it; a new heightmap of the same size keeps it (until
+  // the caller gives the new one).
   void setLighting(const TerrainLighting& lighting);
   const LightingParams& lighting() const { return lighting_; }
   // Thread-safe, pure CPU: `rgb` (3 floats per sample, linear 0..1) of a width x height map as a texture.
@@ -159,7 +161,13 @@ class TerrainRenderer {
   std::optional<double> seaLevelMetres_;
   std::shared_ptr<const Heightmap> water_;
   bool heightsHaveWater_ = false;  // heights_ is RG32F (height, water level)
-  LightingParams lighting_;        // what lightingImage_ holds (none: the 1x1 white texel)
+  LightingParams lighting_;        // the light in the surface texture (none: lit, open sky)
+  // CPU copies of the surface texture's two halves (RGBA16F: the gradients and the light), so a new light
+  // re-packs it without recomputing the gradients: the RG16F gradient mip chain and the RG8 light chain.
+  std::vector<std::uint16_t> gradHalves_;
+  std::vector<std::uint8_t> lightTexels_;
+  static VkDeviceSize surfaceBytes(int width, int height);  // the RGBA16F chain
+  void writeSurface(std::uint16_t* out) const;            // surfaceBytes() bytes
   bool hasAlbedo_ = false;
   // Uploads `texels` (a mip chain of `bytesPerTexel` texels) into `image` (made anew for another size or
   // format) and rebinds the set; empty texels: the 1x1 `fallback` texel.
@@ -199,7 +207,7 @@ class TerrainRenderer {
   UniqueShaderModule vert_, geom_, frag_, skyVert_, skyFrag_;
   std::map<std::pair<VkFormat, VkFormat>, Pipelines> pipelines_;
   GpuBuffer uniforms_;
-  GpuImage heights_, gradients_, lightingImage_, albedoImage_;
+  GpuImage heights_, gradients_, albedoImage_;  // gradients_: RGBA16F (dh/dx, dh/dz, sun, AO) mips
   GpuBuffer vertices_, indices_;
   GpuBuffer staging_;  // kept between uploads (grows)
   std::vector<float> gradLevel_, gradNext_;  // CPU scratch for the gradient mips (reused: no page faults)
