@@ -174,7 +174,7 @@ void BM_PrepareLighting(benchmark::State& state) {
   const LightingParams p = LightingParams::of(ViewSettings{});
   for (auto _ : state) benchmark::DoNotOptimize(TerrainRenderer::prepareLighting(map, p, 2).texels.data());
 }
-BENCHMARK(BM_PrepareLighting)->Arg(1025)->Arg(4097)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PrepareLighting)->Arg(257)->Arg(1025)->Arg(4097)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -31,6 +31,7 @@ Viewport3D::~Viewport3D() {
   if (building_ && building_->mesh.valid()) building_->mesh.wait();
   if (retexture_ && retexture_->result.valid()) retexture_->result.wait();
   if (relight_ && relight_->lighting.valid()) relight_->lighting.wait();
+  if (quick_ && quick_->result.valid()) quick_->result.wait();
   (void)vkDeviceWaitIdle(ctx_.device());  // not ctx_.waitIdle(): a destructor must not throw (device lost)
 }
 
@@ -79,11 +80,6 @@ void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, const s
   coarse.gridResolution = std::min(kCoarseGrid, quick->width());
   const render::TerrainUploadStats c = coarse_.setTerrain(*quick, coarse, exaggeration);
   quickMap_ = quick == map.get() ? map : std::make_shared<const Heightmap>(std::move(small));
-  coarse_.setLighting(render::TerrainRenderer::prepareLighting(*quickMap_, lightWanted_));
-  {
-    const render::TerrainAlbedo a = albedoFor(*quickMap_, materials_.get());
-    coarse_.setAlbedo(&a);
-  }
   stats_.coarseTriangles = c.triangles;
   const bool sameExaggeration = exaggeration == meshExaggeration_;
   const bool hadMap = map_ != nullptr;
@@ -101,6 +97,42 @@ void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, const s
   // it), so the build does not compete with it for the CPU (on lavapipe the GPU is the CPU too).
   fineQueued_ = false;
   if (!preview && sameExaggeration) startRetexture();
+  pollQuick();  // the quick copy's light and albedo, on the helper thread
+}
+
+void Viewport3D::pollQuick() {
+  if (quick_ && quick_->result.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    QuickJob job = std::move(*quick_);
+    quick_.reset();
+    QuickJob::Result r = job.result.get();
+    if (job.version == terrainVersion_ && job.map == quickMap_) {
+      if (r.lighting) {
+        coarse_.setLighting(*r.lighting);
+        coarseLightVersion_ = job.version;
+      }
+      if (r.albedo) {
+        coarse_.setAlbedo(&*r.albedo);
+        coarseAlbedoVersion_ = job.version;
+      }
+      ++coarseSerial_;  // the quick picture changes with them
+    }
+  }
+  if (quick_ || !quickMap_) return;
+  const bool light = coarseLightVersion_ != terrainVersion_ || !(coarse_.lighting() == lightWanted_);
+  const bool paint = coarseAlbedoVersion_ != terrainVersion_;
+  if (!light && !paint) return;
+  QuickJob job;
+  job.version = terrainVersion_;
+  job.map = quickMap_;
+  job.result = std::async(std::launch::async, [map = quickMap_, params = lightWanted_, light, paint,
+                                               materials = materials_, wake = wake_] {
+    QuickJob::Result r;
+    if (light) r.lighting = render::TerrainRenderer::prepareLighting(*map, params);
+    if (paint) r.albedo = albedoFor(*map, materials.get());
+    if (wake) wake();
+    return r;
+  });
+  quick_ = std::move(job);
 }
 
 bool Viewport3D::startRetexture() {
@@ -399,8 +431,7 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
   }
   pollRetexture();
   lightWanted_ = render::LightingParams::of(view);
-  if (!(coarse_.lighting() == lightWanted_) && quickMap_)  // the quick map is small: relit at once
-    coarse_.setLighting(render::TerrainRenderer::prepareLighting(*quickMap_, lightWanted_));
+  pollQuick();
   pollRelight();
   const float aspect = float(width) / float(height);
   const ViewSettings resolved = withCamera(view, aspect);
@@ -423,11 +454,11 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
     startRelight();
   const bool fineWanted = desired && fineVersion_ == terrainVersion_ && fineOptions_ == *desired &&
                           fine_.hasTerrain() && fine_.lighting() == lightWanted_;
-  Key wanted{resolved, width, height, terrainVersion_, fineWanted, fineWanted ? fineMeshSerial_ : 0};
+  Key wanted{resolved, width, height, terrainVersion_, fineWanted, fineWanted ? fineMeshSerial_ : coarseSerial_};
 
   if (frontKey_ && *frontKey_ == wanted) {
-    busy_ = building_.has_value() || fineQueued_;  // keep polling until the fine mesh arrives
-    waitingOnJob_ = building_.has_value();
+    busy_ = building_.has_value() || fineQueued_ || quick_.has_value();  // keep polling until the jobs end
+    waitingOnJob_ = building_.has_value() || quick_.has_value();
     return false;
   }
   const bool sameFrame = frontKey_ && frontKey_->view == resolved && frontKey_->width == width &&
@@ -464,7 +495,7 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
     std::swap(front_, back_);
     Key quick = wanted;
     quick.fine = false;
-    quick.mesh = 0;
+    quick.mesh = coarseSerial_;
     frontKey_ = quick;
     frontFine_ = false;
     frontVersion_ = terrainVersion_;

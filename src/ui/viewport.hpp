@@ -202,6 +202,21 @@ class Viewport3D {
   // texels without layers.
   static render::TerrainAlbedo albedoFor(const Heightmap& map, const Materials* materials);
   std::shared_ptr<const Heightmap> quickMap_;  // what the coarse renderer holds
+  // The coarse renderer's light and albedo for the quick copy (a few ms: off the render thread too).
+  struct QuickJob {
+    std::uint64_t version = 0;
+    std::shared_ptr<const Heightmap> map;
+    struct Result {
+      std::optional<render::TerrainLighting> lighting;
+      std::optional<render::TerrainAlbedo> albedo;
+    };
+    std::future<Result> result;
+  };
+  std::optional<QuickJob> quick_;
+  std::uint64_t coarseLightVersion_ = 0, coarseAlbedoVersion_ = 0;
+  std::uint64_t coarseSerial_ = 0;  // incremented when the coarse renderer's light or albedo changes
+  // Applies a finished quick job; starts one when the coarse renderer's light or albedo is out of date.
+  void pollQuick();
   bool fineMeshStale_ = false;  // the fine mesh was built for an earlier terrain (retextured since)
   std::uint64_t fineMeshSerial_ = 0;  // incremented when the fine renderer's mesh or light changes
   bool fineQueued_ = false;  // a newer full terrain waits for building_ to finish
