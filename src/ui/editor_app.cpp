@@ -433,6 +433,14 @@ class EditorSession {
     rr.view = model_.view();
     rr.seaLevelMetres = shownSea();
     rr.water = model_.terrain().water;
+    // The layers' colours as the view paints them (its full-resolution albedo texture's level 0).
+    if (const render::TerrainAlbedo* a = vp_.albedo(); a && a->width == model_.terrain().shown->width() &&
+                                                       a->height == model_.terrain().shown->height()) {
+      auto rgb = std::make_shared<std::vector<float>>(std::size_t(a->width) * std::size_t(a->height) * 3);
+      for (std::size_t i = 0; i < rgb->size() / 3; ++i)
+        for (int k = 0; k < 3; ++k) (*rgb)[3 * i + std::size_t(k)] = float(a->texels[4 * i + std::size_t(k)]) / 255.0f;
+      rr.albedo = std::move(rgb);
+    }
     const render::RenderResult res = render::renderOffscreen(ctx_, *model_.terrain().shown, rr);
     const std::string path = req_.screenshotPath.empty() ? defaultScreenshotPath(model_) : req_.screenshotPath;
     if (auto st = io::writeRgbaPng(path, int(res.image.width), int(res.image.height), res.image.rgba); !st)

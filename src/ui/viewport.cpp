@@ -100,6 +100,13 @@ void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, const s
   pollQuick();  // the quick copy's light and albedo, on the helper thread
 }
 
+const render::TerrainAlbedo* Viewport3D::albedo() const {
+  const auto usable = [](const std::shared_ptr<const render::TerrainAlbedo>& a) { return a && !a->texels.empty(); };
+  if (fineAlbedoVersion_ == terrainVersion_ && usable(fineAlbedo_)) return fineAlbedo_.get();
+  if (coarseAlbedoVersion_ == terrainVersion_ && usable(quickAlbedo_)) return quickAlbedo_.get();
+  return nullptr;
+}
+
 void Viewport3D::pollQuick() {
   if (quick_ && quick_->result.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
     QuickJob job = std::move(*quick_);
@@ -111,7 +118,8 @@ void Viewport3D::pollQuick() {
         coarseLightVersion_ = job.version;
       }
       if (r.albedo) {
-        coarse_.setAlbedo(&*r.albedo);
+        quickAlbedo_ = std::make_shared<const render::TerrainAlbedo>(std::move(*r.albedo));
+        coarse_.setAlbedo(quickAlbedo_.get());
         coarseAlbedoVersion_ = job.version;
       }
       ++coarseSerial_;  // the quick picture changes with them
@@ -367,7 +375,8 @@ void Viewport3D::pollFineBuild() {
       ++fineMeshSerial_;  // the picture changes with its light too
     }
     if (r.albedo) {
-      fine_.setAlbedo(&*r.albedo);
+      fineAlbedo_ = std::make_shared<const render::TerrainAlbedo>(std::move(*r.albedo));
+      fine_.setAlbedo(fineAlbedo_.get());
       fineAlbedoVersion_ = job.version;
       ++fineMeshSerial_;
     }

@@ -99,6 +99,11 @@ class Viewport3D {
   // The front picture is fine and drawn with a mesh built for its own heights (not an earlier terrain's).
   bool frontIsExact() const { return frontFine_ && frontExact_; }
 
+  // The material layers' albedo of the current terrain as the view paints it (the full-resolution one once the
+  // fine mesh has it, the quick copy's before; level 0 of the texels is width x height RGBA8), or null (no
+  // layers, or not computed yet). For the 2D preview and screenshots, so they show the same colours.
+  const render::TerrainAlbedo* albedo() const;
+
   // Tests: the front picture as RGBA8 (waits for the GPU); partial redraws off (a retextured terrain is then
   // redrawn whole, in the back image, as any other).
   std::vector<std::uint8_t> readFront() const { return front_ ? front_->readback() : std::vector<std::uint8_t>{}; }
@@ -198,6 +203,7 @@ class Viewport3D {
   std::uint64_t fineLightVersion_ = 0;  // the terrain version the fine renderer's light was computed for
   std::uint64_t fineAlbedoVersion_ = 0;  // ... and its albedo
   std::shared_ptr<const Materials> materials_;  // map_'s
+  std::shared_ptr<const render::TerrainAlbedo> fineAlbedo_, quickAlbedo_;  // what the renderers hold
   // The albedo texture of `map` (its size) for `materials` (masks resampled to the map's size); empty
   // texels without layers.
   static render::TerrainAlbedo albedoFor(const Heightmap& map, const Materials* materials);
