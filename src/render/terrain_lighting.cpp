@@ -119,26 +119,28 @@ void TerrainRenderer::setLighting(const TerrainLighting& lighting) {
   ctx_.waitIdle();
   if (staging_.size() < bytes) staging_ = GpuBuffer(ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
   writeSurface(static_cast<std::uint16_t*>(staging_.mapped()));
-  const std::uint32_t levels = gradients_.mipLevels();
-  ctx_.submitAndWait([&](VkCommandBuffer cmd) {
-    std::vector<VkBufferImageCopy> regions;
-    VkDeviceSize offset = 0;
-    for (std::uint32_t l = 0, lw = std::uint32_t(mapWidth_), lh = std::uint32_t(mapHeight_); l < levels;
-         ++l, lw = std::max(1u, lw / 2), lh = std::max(1u, lh / 2)) {
-      VkBufferImageCopy r{};
-      r.bufferOffset = offset;
-      r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, 1};
-      r.imageExtent = {lw, lh, 1};
-      regions.push_back(r);
-      offset += VkDeviceSize(lw) * lh * 8;
-    }
-    transitionImage(cmd, gradients_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, levels);
-    vkCmdCopyBufferToImage(cmd, staging_.handle(), gradients_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                           std::uint32_t(regions.size()), regions.data());
-    transitionImage(cmd, gradients_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, levels);
-  });
+  ctx_.submitAndWait([&](VkCommandBuffer cmd) { recordMipChainCopy(cmd, staging_.handle(), 0, gradients_, 8); });
+}
+
+void TerrainRenderer::recordMipChainCopy(VkCommandBuffer cmd, VkBuffer buffer, VkDeviceSize offset,
+                                         const GpuImage& image, int bytesPerTexel) {
+  const std::uint32_t levels = image.mipLevels();
+  std::vector<VkBufferImageCopy> regions;
+  for (std::uint32_t l = 0, lw = image.width(), lh = image.height(); l < levels;
+       ++l, lw = std::max(1u, lw / 2), lh = std::max(1u, lh / 2)) {
+    VkBufferImageCopy r{};
+    r.bufferOffset = offset;
+    r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, 1};
+    r.imageExtent = {lw, lh, 1};
+    regions.push_back(r);
+    offset += VkDeviceSize(lw) * lh * VkDeviceSize(bytesPerTexel);
+  }
+  transitionImage(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, levels);
+  vkCmdCopyBufferToImage(cmd, buffer, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         std::uint32_t(regions.size()), regions.data());
+  transitionImage(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, levels);
 }
 
 VkDeviceSize TerrainRenderer::surfaceBytes(int width, int height) { return 2 * textureBytes(width, height); }
@@ -184,25 +186,7 @@ void TerrainRenderer::uploadTexture(GpuImage& image, VkFormat format, int width,
                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, levels);
   if (staging_.size() < bytes) staging_ = GpuBuffer(ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
   std::memcpy(staging_.mapped(), none ? fallback : texels.data(), bytes);
-  ctx_.submitAndWait([&](VkCommandBuffer cmd) {
-    std::vector<VkBufferImageCopy> regions;
-    VkDeviceSize offset = 0;
-    for (std::uint32_t l = 0, lw = std::uint32_t(w), lh = std::uint32_t(h); l < levels;
-         ++l, lw = std::max(1u, lw / 2), lh = std::max(1u, lh / 2)) {
-      VkBufferImageCopy r{};
-      r.bufferOffset = offset;
-      r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, 1};
-      r.imageExtent = {lw, lh, 1};
-      regions.push_back(r);
-      offset += VkDeviceSize(lw) * lh * VkDeviceSize(bytesPerTexel);
-    }
-    transitionImage(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, levels);
-    vkCmdCopyBufferToImage(cmd, staging_.handle(), image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                           std::uint32_t(regions.size()), regions.data());
-    transitionImage(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, levels);
-  });
+  ctx_.submitAndWait([&](VkCommandBuffer cmd) { recordMipChainCopy(cmd, staging_.handle(), 0, image, bytesPerTexel); });
   bindSet();
 }
 

@@ -342,26 +342,9 @@ void TerrainRenderer::recordTextureCopies(VkCommandBuffer cmd, int w, int h) {
   // staging_: the surface mip chain (gradients with the light, RGBA16F: writeSurface) from offset 0, then the
   // heights (with the water levels interleaved when the texture is RG32F: rows are tightly packed in the image's
   // format).
-  const std::uint32_t levels = gradients_.mipLevels();
-  std::vector<VkBufferImageCopy> regions;
-  VkDeviceSize offset = 0;
-  for (std::uint32_t l = 0, lw = std::uint32_t(w), lh = std::uint32_t(h); l < levels;
-       ++l, lw = std::max(1u, lw / 2), lh = std::max(1u, lh / 2)) {
-    VkBufferImageCopy region{};
-    region.bufferOffset = offset;
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, 1};
-    region.imageExtent = {lw, lh, 1};
-    regions.push_back(region);
-    offset += VkDeviceSize(lw) * VkDeviceSize(lh) * 8;
-  }
   const VkDeviceSize gradBytes = surfaceBytes(w, h);
   GpuBuffer& staging = staging_;
-  transitionImage(cmd, gradients_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, levels);
-  vkCmdCopyBufferToImage(cmd, staging.handle(), gradients_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                         std::uint32_t(regions.size()), regions.data());
-  transitionImage(cmd, gradients_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, levels);
+  recordMipChainCopy(cmd, staging.handle(), 0, gradients_, 8);
   transitionImage(cmd, heights_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
   VkBufferImageCopy hr{};

@@ -167,6 +167,10 @@ class TerrainRenderer {
   std::vector<std::uint16_t> gradHalves_;
   std::vector<std::uint8_t> lightTexels_;
   static VkDeviceSize surfaceBytes(int width, int height);  // the RGBA16F chain
+  // Records the copy of a whole mip chain (levels one after the other from `offset`, tightly packed) into
+  // `image`, from UNDEFINED to SHADER_READ_ONLY_OPTIMAL.
+  static void recordMipChainCopy(VkCommandBuffer cmd, VkBuffer buffer, VkDeviceSize offset, const GpuImage& image,
+                                 int bytesPerTexel);
   void writeSurface(std::uint16_t* out) const;            // surfaceBytes() bytes
   bool hasAlbedo_ = false;
   // Uploads `texels` (a mip chain of `bytesPerTexel` texels) into `image` (made anew for another size or
