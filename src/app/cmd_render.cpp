@@ -177,7 +177,7 @@ int run(const RenderArgs& a) {
     std::ostringstream js;
     js.setf(std::ios::fixed);
     js.precision(2);
-    js << "{\"evaluate_ms\":" << evaluateMs << ",\"mesh_ms\":" << rendered.meshMs << ",\"upload_ms\":" << rendered.uploadMs
+    js << "{\"evaluate_ms\":" << evaluateMs << ",\"mesh_ms\":" << rendered.meshMs << ",\"upload_ms\":" << rendered.uploadMs << ",\"lighting_ms\":" << rendered.lightingMs
        << ",\"render_ms\":" << rendered.renderMs << ",\"first_frame_ms\":" << rendered.firstFrameMs
        << ",\"frames\":" << frames << ",\"triangles\":" << rendered.triangles
        << ",\"mesh_error_m\":" << rendered.meshErrorMetres << ",\"tiles\":" << rendered.tiles << ",\"width\":" << a.width << ",\"height\":" << a.height
