@@ -16,6 +16,7 @@ std::uint64_t nowNs() {
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count());
 }
 constexpr int kCoarseGrid = 97;  // ~18k triangles: one cheap frame on lavapipe
+constexpr int kPreviewGrid = 65;  // ~8k: slider previews, drawn every frame of a drag
 
 // The same footprint, and floor and top within 1 % of the height span.
 bool closeBounds(const render::TerrainBounds& a, const render::TerrainBounds& b) {
@@ -77,7 +78,7 @@ void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, const s
                              : water);
   render::MeshOptions coarse;
   coarse.mode = render::MeshOptions::Mode::Grid;
-  coarse.gridResolution = std::min(kCoarseGrid, quick->width());
+  coarse.gridResolution = std::min(preview ? kPreviewGrid : kCoarseGrid, quick->width());
   const render::TerrainUploadStats c = coarse_.setTerrain(*quick, coarse, exaggeration);
   quickMap_ = quick == map.get() ? map : std::make_shared<const Heightmap>(std::move(small));
   stats_.coarseTriangles = c.triangles;
@@ -496,10 +497,11 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
       busy_ = building_.has_value() || fineQueued_;
       return true;
     }
-    // Camera drags and slider previews change the picture every frame: half resolution (a quarter of the
-    // fragment work, which dominates on a CPU renderer), scaled up when shown.
-    const bool cheap = cameraMoving || mapIsPreview_;
-    ensureTarget(back_, cheap ? std::max(1u, width / 2) : width, cheap ? std::max(1u, height / 2) : height);
+    // Camera drags and slider previews change the picture every frame: half resolution for camera drags (a
+    // quarter of the fragment work, which dominates on a CPU renderer), a third for slider previews (with their
+    // smaller grid: a drag frame on lavapipe stays near 30 ms), scaled up when shown.
+    const std::uint32_t div = mapIsPreview_ ? 3u : cameraMoving ? 2u : 1u;
+    ensureTarget(back_, std::max(1u, width / div), std::max(1u, height / div));
     coarse_.record(cmd, back_->target(), resolved, {}, true);
     std::swap(front_, back_);
     Key quick = wanted;

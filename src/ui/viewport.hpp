@@ -14,7 +14,8 @@
 // new surface at full resolution over its current mesh (step 2, while the old picture stays on screen); the
 // mesh for the new heights is built afterwards and the picture redrawn with it.
 // While the camera is dragged only step 1 runs (at the coarse mesh and half resolution).
-// Slider previews (low-resolution heightmaps) go to the coarse renderer only, also at half resolution.
+// Slider previews (low-resolution heightmaps) go to the coarse renderer only, on a 65-sample grid at a third
+// of the resolution (drawn every frame of a drag).
 //
 // Threads: render thread. The Context must outlive the viewport.
 #pragma once
