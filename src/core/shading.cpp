@@ -8,13 +8,6 @@ namespace {
 
 constexpr float kPi = 3.14159265358979f;
 
-// Same as the shader's ss(): a smoothstep that tolerates e0 >= e1 (a step then).
-float ss(float e0, float e1, float x) {
-  if (e1 <= e0) return x < e0 ? 0.0f : 1.0f;
-  const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
-  return t * t * (3.0f - 2.0f * t);
-}
-
 Rgb mix(const Rgb& a, const Rgb& b, float t) {
   return {a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t};
 }
@@ -46,11 +39,11 @@ Rgb surfaceColour(const ViewSettings& view, float height, const Normal& n) {
     case ShadingMode::Slope: {
       const float slope = normalSlopeDegrees(n);
       const float hb = std::max(t.heightBlend, 0.0f) * 0.5f;
-      Rgb c = mix(p.sand, p.grass, ss(t.sandHeight - hb, t.sandHeight + hb, height));
-      c = mix(c, p.snow, ss(t.snowHeight - hb, t.snowHeight + hb, height));
+      Rgb c = mix(p.sand, p.grass, shaderSmoothstep(t.sandHeight - hb, t.sandHeight + hb, height));
+      c = mix(c, p.snow, shaderSmoothstep(t.snowHeight - hb, t.snowHeight + hb, height));
       const float b = std::max(t.slopeBlendDegrees, 0.0f);
-      c = mix(c, p.dirt, ss(t.rockSlopeDegrees - 2.0f * b, t.rockSlopeDegrees - b, slope));
-      c = mix(c, p.rock, ss(t.rockSlopeDegrees - b, t.rockSlopeDegrees, slope));
+      c = mix(c, p.dirt, shaderSmoothstep(t.rockSlopeDegrees - 2.0f * b, t.rockSlopeDegrees - b, slope));
+      c = mix(c, p.rock, shaderSmoothstep(t.rockSlopeDegrees - b, t.rockSlopeDegrees, slope));
       return c;
     }
     case ShadingMode::Height: {
@@ -68,14 +61,14 @@ Rgb surfaceColour(const ViewSettings& view, float height, const Normal& n) {
 Rgb sunColour(const ViewSettings& view) {
   if (!view.sky) return {1.0f, 1.0f, 1.0f};
   const float el = view.sunElevationDegrees;
-  const float warm = 1.0f - ss(2.0f, 25.0f, el);  // 1 at sunrise, 0 from 25 degrees up
-  const float dim = ss(-4.0f, 2.0f, el);           // the sun sets
+  const float warm = 1.0f - shaderSmoothstep(2.0f, 25.0f, el);  // 1 at sunrise, 0 from 25 degrees up
+  const float dim = shaderSmoothstep(-4.0f, 2.0f, el);           // the sun sets
   const Rgb c = mix(Rgb{1.0f, 0.97f, 0.92f}, Rgb{1.0f, 0.62f, 0.34f}, warm);
   return {c[0] * dim, c[1] * dim, c[2] * dim};
 }
 
 Rgb skyHorizonColour(const ViewSettings& view) {
-  const float warm = 1.0f - ss(0.0f, 20.0f, view.sunElevationDegrees);
+  const float warm = 1.0f - shaderSmoothstep(0.0f, 20.0f, view.sunElevationDegrees);
   return mix(view.palette.background, Rgb{0.86f, 0.62f, 0.48f}, 0.45f * warm);
 }
 Rgb skyZenithColour(const ViewSettings& view) {
@@ -140,7 +133,7 @@ Rgb shadeWater(const ViewSettings& view, const Rgb& litTerrain, float depthMetre
   c = mix(c, view.palette.background, fresnel);
   const float glint = std::pow(std::clamp(sunGlint, 0.0f, 1.0f), 300.0f) * 0.8f;
   c = {c[0] + glint, c[1] + glint * 0.95f, c[2] + glint * 0.85f};
-  const float foam = 1.0f - ss(0.0f, foamMetres, depthMetres);
+  const float foam = 1.0f - shaderSmoothstep(0.0f, foamMetres, depthMetres);
   return mix(c, Rgb{0.92f, 0.94f, 0.95f}, 0.55f * foam);
 }
 

@@ -6,10 +6,20 @@
 // Thread safety: pure functions.
 #pragma once
 
+#include <algorithm>
+
 #include "core/normals.hpp"
 #include "core/view_settings.hpp"
 
 namespace orogen {
+
+// The shaders' ss(): a smoothstep from e0 to e1 that tolerates e1 <= e0 (a step at e0 then). Shared by the
+// shading twin and the material layers' soft edges.
+inline float shaderSmoothstep(float e0, float e1, float x) {
+  if (e1 <= e0) return x < e0 ? 0.0f : 1.0f;
+  const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
 
 // Unit vector towards the sun in world space (x east, y up, z south) from azimuth/elevation.
 Normal sunDirection(const ViewSettings& view);

@@ -10,23 +10,17 @@
 #include "core/document.hpp"
 #include "core/hash.hpp"
 #include "core/parallel.hpp"
+#include "core/shading.hpp"
 
 namespace orogen {
 namespace {
 
 constexpr float kDegreesPerRadian = 57.29577951308232f;
 
-// The shader's ss(): a smoothstep that tolerates e0 >= e1 (a step at e0 then).
-float ss(float e0, float e1, float x) {
-  if (e1 <= e0) return x < e0 ? 0.0f : 1.0f;
-  const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
-  return t * t * (3.0f - 2.0f * t);
-}
-
 // 1 inside [lo, hi], soft edges of width `soft` centred on lo and hi.
 float band(float lo, float hi, float soft, float x) {
   const float s = std::max(soft, 0.0f) * 0.5f;
-  return ss(lo - s, lo + s, x) * (1.0f - ss(hi - s, hi + s, x));
+  return shaderSmoothstep(lo - s, lo + s, x) * (1.0f - shaderSmoothstep(hi - s, hi + s, x));
 }
 
 // Value noise on the integer lattice, 0..1, smoothly interpolated; fbm of four octaves, 0..1.
