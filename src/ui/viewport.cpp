@@ -528,10 +528,6 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
       backKey_.reset();
       ++stats_.partialRedraws;
       stats_.lastPartialPixels = double(px->extent.width) * double(px->extent.height) / (double(width) * double(height));
-      stats_.partialX = px->offset.x;
-      stats_.partialY = px->offset.y;
-      stats_.partialW = int(px->extent.width);
-      stats_.partialH = int(px->extent.height);
       busy_ = building_.has_value() || fineQueued_;
       return true;
     }

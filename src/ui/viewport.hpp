@@ -49,7 +49,6 @@ struct ViewportStats {
   int retextureMisses = 0;  // ... of them the fine renderer did not take (another size)
   int partialRedraws = 0;   // ... of them redrawn only where they changed
   double lastPartialPixels = 0.0;  // the last one's share of the picture (0..1)
-  int partialX = 0, partialY = 0, partialW = 0, partialH = 0;  // ... and its pixels
 };
 
 class Viewport3D {
