@@ -3,6 +3,7 @@
 // redrawn only where it changed, and then with its own mesh.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -103,7 +104,11 @@ TEST(Viewport, TheCameraKeepsItsFramingWhenAnEditBarelyChangesTheTerrain) {
   vp.setTerrain(a, false, 1.0f);
   ViewSettings view;
   const OrbitCamera c0 = vp.resolvedCamera(view, float(kW) / float(kH));
-  vp.setTerrain(dug(*a), false, 1.0f);
+  // An edit that raises the highest point by 0.5 % of the height span: a box that moved, within the 1 %.
+  auto raised = std::make_shared<Heightmap>(*dug(*a));
+  const auto [lo, hi] = std::minmax_element(raised->data().begin(), raised->data().end());
+  *hi += 0.005f * (*hi - *lo);
+  vp.setTerrain(raised, false, 1.0f);
   const OrbitCamera c1 = vp.resolvedCamera(view, float(kW) / float(kH));
   EXPECT_EQ(c0, c1);
   // A terrain twice as high is framed anew.
