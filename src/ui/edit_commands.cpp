@@ -165,4 +165,14 @@ Result<EditCommand> fromAssignment(const Document& doc, std::string_view assignm
   return setParam((*node)->id, param, *v);
 }
 
+EditCommand replaceDocument(Document document, std::string description) {
+  return {std::move(description), {}, [document = std::move(document)](Document& doc) -> Status {
+            OROGEN_TRY(document.validate());
+            const std::string baseDir = doc.baseDir;
+            doc = document;
+            doc.baseDir = baseDir;
+            return {};
+          }};
+}
+
 }  // namespace orogen::ui::cmd

@@ -44,4 +44,8 @@ EditCommand setLink(std::string id, Slot slot, PortRef link);
 // "NODE.KEY=VALUE" (NODE: id or unique name; VALUE as in files) as a setParam/setText command.
 Result<EditCommand> fromAssignment(const Document& doc, std::string_view assignment);
 
+// Replaces the whole document (terrain settings, nodes, material layers; baseDir stays the editor's) as one
+// undo step: restoring a history entry (ui/history.hpp). Refused if `document` does not validate().
+EditCommand replaceDocument(Document document, std::string description);
+
 }  // namespace orogen::ui::cmd

@@ -16,6 +16,7 @@ EditorModel::EditorModel(ProjectCodec codec, Options options)
     recovery_.emplace(options_.configDir);
     recoveryUndecided_ = recovery_->exists();
   }
+  applyHistorySettings();
 }
 
 EditorModel::~EditorModel() { scheduler_.cancelAll(); }
@@ -126,6 +127,7 @@ void EditorModel::newDocument(Document document, std::optional<ViewSettings> vie
   selected_.clear();
   fixSelection();
   lastEdit_ = EvalClock::now();
+  loadHistoryFor({});
 }
 
 Status EditorModel::open(const fs::path& path) {
@@ -139,6 +141,7 @@ Status EditorModel::open(const fs::path& path) {
   projectPath_ = path;
   settings_.addRecent(path);
   setStatus("Opened " + path.string());
+  loadHistoryFor(path);  // after the status: its one warning, if any, replaces it
   return {};
 }
 
@@ -155,6 +158,8 @@ Status EditorModel::saveAs(const fs::path& path) {
   }
   history_.markSaved();
   viewModified_ = false;
+  if (auto st = terrainHistory_.moveTo(TerrainHistory::folderFor(path)); !st)
+    setStatus("History not saved: " + st.error().describe(), true);
   projectPath_ = path;
   settings_.addRecent(path);
   if (recovery_) recovery_->discard();
@@ -180,6 +185,7 @@ Status EditorModel::restoreRecovery() {
   view_ = project->view.value_or(ViewSettings{});
   viewModified_ = false;
   projectPath_ = contents->originalPath;
+  loadHistoryFor(projectPath_);
   selected_.clear();
   fixSelection();
   lastEdit_ = EvalClock::now();
@@ -230,7 +236,13 @@ std::shared_ptr<const Heightmap> EditorModel::maskRelief(const Heightmap& mask) 
 
 bool EditorModel::update() {
   bool changed = false;
-  if (auto out = scheduler_.takeResult()) {
+  if (viewedEntry_ && history_.revision() != historyViewRevision_) stopViewingHistory();  // an edit: back to the document
+  std::optional<EvalOutput> out = scheduler_.takeResult();
+  if (out && takeHistoryResult(*out)) {
+    out.reset();
+    changed = true;
+  }
+  if (out) {
     if (out->result.ok()) {
       EvalResult& r = out->result.value();
       terrain_.serial += 1;
@@ -260,9 +272,12 @@ bool EditorModel::update() {
       terrain_.timings = std::move(r.timings);
       terrain_.evalMilliseconds = out->evalMilliseconds;
       terrain_.requested = out->requested;
+      terrain_.historyKey = 0;
+      terrain_.fromCache = false;
       changed = true;
       if (statusIsError_ && status_.starts_with("Evaluation failed")) setStatus("");
       evalError_.reset();
+      if (out->quality == EvalQuality::Full && layout.document) recordTerrain(layout, hasShown, out->evalMilliseconds);
     } else {
       // Shown on the status line, in the viewport and on the node in the stack; the last good terrain stays.
       evalError_ = EvalFailure{out->revision, out->quality, submittedBaseDir_, out->result.error()};
@@ -280,10 +295,19 @@ bool EditorModel::update() {
   const std::uint64_t rev = history_.revision();
   const EvalQuality quality = interacting_ ? EvalQuality::Preview : EvalQuality::Full;
   const std::string baseDir = documentFolder();
-  if (rev != submittedRevision_ || baseDir != submittedBaseDir_ || shownOutput_ != submittedOutput_ ||
-      (quality == EvalQuality::Full && submittedQuality_ == EvalQuality::Preview)) {
+  if (historyTicket_ == 0 &&  // a history entry's evaluation runs first (ui/history.hpp)
+      (rev != submittedRevision_ || baseDir != submittedBaseDir_ || shownOutput_ != submittedOutput_ ||
+       (quality == EvalQuality::Full && submittedQuality_ == EvalQuality::Preview))) {
     Document snapshot = document();
     snapshot.baseDir = baseDir;  // image paths resolve against the project's folder, as in `orogen generate`
+    if (quality == EvalQuality::Full && shownOutput_.empty() && showFromResultCache(snapshot, rev)) {
+      submittedRevision_ = rev;
+      submittedQuality_ = quality;
+      submittedBaseDir_ = baseDir;
+      submittedOutput_ = shownOutput_;
+      cancelled_ = false;
+      return true;
+    }
     std::vector<PortRef> outputs;
     if (!shownOutput_.empty()) outputs.push_back(shownOutput_);
     const std::vector<PortRef> water = shownOutput_.empty() ? snapshot.waterSources() : std::vector<PortRef>{};
@@ -293,6 +317,7 @@ bool EditorModel::update() {
       for (PortRef& mask : materialMaskOutputs(snapshot)) outputs.push_back(std::move(mask));
     auto evaluated = std::make_shared<const Document>(snapshot);
     const std::uint64_t ticket = scheduler_.submit(std::move(snapshot), rev, quality, lastEdit_, std::move(outputs));
+    lastTicket_ = ticket;
     requestLayout_[ticket] = {!shownOutput_.empty(), water.size(), std::move(evaluated)};
     submittedRevision_ = rev;
     submittedQuality_ = quality;
@@ -342,9 +367,9 @@ bool EditorModel::terrainUpToDate() const {
 }
 
 void EditorModel::presented(std::uint64_t serial, EvalClock::time_point now) {
-  if (serial <= presentedSerial_ || serial != terrain_.serial) return;
+  if (serial <= presentedSerial_ || serial != terrain().serial) return;
   presentedSerial_ = serial;
-  lastLatencyMs_ = std::chrono::duration<double, std::milli>(now - terrain_.requested).count();
+  lastLatencyMs_ = std::chrono::duration<double, std::milli>(now - terrain().requested).count();
 }
 
 Status EditorModel::startExport(const std::filesystem::path& path, const io::HeightExportOptions& options) {
@@ -352,6 +377,11 @@ Status EditorModel::startExport(const std::filesystem::path& path, const io::Hei
   if (!map) return Error("there is no terrain to export yet");
   if (!terrainUpToDate())
     return Error("the terrain is still being generated for the last edit; export when it is ready");
+  return startExportOf(std::move(map), path, options);
+}
+
+Status EditorModel::startExportOf(std::shared_ptr<const Heightmap> map, const std::filesystem::path& path,
+                                  const io::HeightExportOptions& options) {
   if (export_.state().busy) return Error("an export is still running (" + export_.state().label + ")");
   lastExport_.reset();
   if (auto f = io::exportFormatFor(path); !f) return std::move(f).error();
@@ -391,6 +421,280 @@ std::optional<Status> EditorModel::takeExportResult() {
 void EditorModel::setWakeCallback(std::function<void()> wake) {
   scheduler_.setWakeCallback(wake);
   export_.setWakeCallback(std::move(wake));
+}
+
+// ---- terrain history (ui/history.hpp, docs/history.md)
+
+namespace {
+std::int64_t unixMillisecondsNow() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+// The outputs the editor asks for with the final terrain: the water ports, then the material layers' masks.
+bool needsExtras(const Document& d) { return !d.waterSources().empty() || !materialMaskOutputs(d).empty(); }
+}  // namespace
+
+void EditorModel::applyHistorySettings() {
+  HistoryLimits limits;
+  limits.maxEntries = std::size_t(std::max(settings_.historyMaxEntries, 1));
+  limits.maxDiskBytes = std::uint64_t(std::max(settings_.historyDiskMiB, 1)) << 20;
+  terrainHistory_.setLimits(limits);
+  resultCache_.setMaxBytes(std::size_t(std::max(settings_.historyCacheMiB, 0)) << 20);
+}
+
+void EditorModel::loadHistoryFor(const fs::path& projectPath) {
+  stopViewingHistory();
+  historyExport_.reset();
+  if (auto warning = terrainHistory_.load(projectPath.empty() ? fs::path() : TerrainHistory::folderFor(projectPath)))
+    setStatus(*warning, true);
+}
+
+std::uint64_t EditorModel::nextSerial() {
+  serialFloor_ = std::max({serialFloor_, terrain_.serial, viewTerrain_ ? viewTerrain_->serial : 0}) + 1;
+  return serialFloor_;
+}
+
+std::optional<Document> EditorModel::historyDocument(const HistoryEntry& entry) {
+  if (!codec_.parse) {
+    setStatus("this build cannot read project files", true);
+    return std::nullopt;
+  }
+  const fs::path name = (terrainHistory_.folder().empty() ? fs::path("history") : terrainHistory_.folder()) /
+                        (std::to_string(entry.id) + ".xml");
+  auto project = codec_.parse(entry.documentText, name.string());
+  if (!project) {
+    setStatus("History entry " + std::to_string(entry.id) + ": " + project.error().describe(), true);
+    return std::nullopt;
+  }
+  Document d = std::move(project->document);
+  d.baseDir = documentFolder();
+  return d;
+}
+
+void EditorModel::recordTerrain(const RequestLayout& layout, bool hasShown, double evalMilliseconds) {
+  const Document& doc = *layout.document;
+  if (!terrain_.heightmap) return;
+  if (!terrain_.fromCache) {
+    auto key = documentContentKey(doc);
+    if (!key) return;
+    terrain_.historyKey = *key;
+    ResultCache::Item item;
+    item.key = *key;
+    item.heightmap = terrain_.heightmap;
+    item.stats = terrain_.stats;
+    item.evalMilliseconds = evalMilliseconds;
+    item.extrasComplete = !hasShown;  // while a port is shown, the water and masks were not evaluated
+    if (!hasShown) {
+      item.water = terrain_.water;
+      item.materialMasks = terrain_.materialMasks;
+    }
+    item.document = layout.document;
+    item.baseDir = doc.baseDir;
+    resultCache_.put(std::move(item));
+  }
+  if (!codec_.toText) return;
+  if (const HistoryEntry* newest = terrainHistory_.newest(); newest && newest->contentKey == terrain_.historyKey) return;
+  HistoryEntry e;
+  e.unixMilliseconds = unixMillisecondsNow();
+  e.contentKey = terrain_.historyKey;
+  e.width = terrain_.heightmap->width();
+  e.height = terrain_.heightmap->height();
+  e.evalMilliseconds = evalMilliseconds;
+  e.thumbnail = makeThumbnail(*terrain_.heightmap, kHistoryThumbnailSize);
+  e.documentText = codec_.toText(doc, nullptr);
+  std::optional<Error> error;
+  (void)terrainHistory_.record(std::move(e), &error);
+  if (error) setStatus("History not saved: " + error->describe(), true);
+}
+
+bool EditorModel::showFromResultCache(const Document& snapshot, std::uint64_t revision) {
+  auto key = documentContentKey(snapshot);
+  if (!key) return false;
+  const bool extras = needsExtras(snapshot);
+  const ResultCache::Item* item = resultCache_.findFor(*key, snapshot, snapshot.baseDir, extras);
+  if (!item) return false;
+  // What the worker still does or holds is for older documents: drop it.
+  scheduler_.cancelAll();
+  staleTicket_ = lastTicket_;
+  requestLayout_.clear();
+  terrain_.serial = nextSerial();
+  terrain_.revision = revision;
+  terrain_.quality = EvalQuality::Full;
+  terrain_.heightmap = item->heightmap;
+  terrain_.shown = item->heightmap;
+  terrain_.shownOutput = {};
+  terrain_.water = extras ? item->water : nullptr;
+  terrain_.materials = snapshot.materials;
+  terrain_.materialMasks = extras ? item->materialMasks
+                                  : std::vector<std::shared_ptr<const Heightmap>>(snapshot.materials.size());
+  terrain_.terrainSettings = snapshot.terrain;
+  terrain_.stats = item->stats;
+  terrain_.timings.clear();
+  terrain_.evalMilliseconds = 0.0;
+  terrain_.requested = lastEdit_;
+  terrain_.historyKey = *key;
+  terrain_.fromCache = true;
+  if (statusIsError_ && status_.starts_with("Evaluation failed")) setStatus("");
+  evalError_.reset();
+  // On screen now: recorded as a terrain the editor showed (unless it is the newest entry already).
+  RequestLayout layout;
+  layout.document = std::make_shared<const Document>(snapshot);
+  recordTerrain(layout, false, item->evalMilliseconds);
+  return true;
+}
+
+void EditorModel::showHistoryItem(const ResultCache::Item& item, const Document& document) {
+  TerrainResult t;
+  t.serial = nextSerial();
+  t.revision = ~std::uint64_t(0);  // no revision of the document
+  t.quality = EvalQuality::Full;
+  t.heightmap = item.heightmap;
+  t.shown = item.heightmap;
+  const bool extras = item.extrasComplete && needsExtras(document);
+  t.water = extras ? item.water : nullptr;
+  t.materials = document.materials;
+  t.materialMasks = extras ? item.materialMasks : std::vector<std::shared_ptr<const Heightmap>>(document.materials.size());
+  t.terrainSettings = document.terrain;
+  t.stats = item.stats;
+  t.requested = viewRequested_;
+  t.historyKey = item.key;
+  t.fromCache = true;
+  viewTerrain_ = std::move(t);
+  serialFloor_ = viewTerrain_->serial;
+}
+
+void EditorModel::evaluateHistoryEntry(const HistoryEntry& entry, const Document& document) {
+  std::vector<PortRef> outputs = document.waterSources();
+  const std::size_t water = outputs.size();
+  for (PortRef& mask : materialMaskOutputs(document)) outputs.push_back(std::move(mask));
+  auto evaluated = std::make_shared<const Document>(document);
+  const std::uint64_t ticket = scheduler_.submit(document, ~std::uint64_t(0), EvalQuality::Full, EvalClock::now(),
+                                                 std::move(outputs));
+  lastTicket_ = ticket;
+  requestLayout_[ticket] = {false, water, std::move(evaluated)};
+  historyTicket_ = ticket;
+  historyTicketEntry_ = entry.id;
+  // That submit cancelled the document's own evaluation if one ran: it is asked for again afterwards.
+  if (!terrainUpToDate()) submittedRevision_ = ~std::uint64_t(0);
+}
+
+bool EditorModel::takeHistoryResult(EvalOutput& out) {
+  if (out.ticket <= staleTicket_) return true;  // superseded by a cached terrain
+  if (historyTicket_ == 0 || out.ticket != historyTicket_) return false;
+  const std::uint64_t id = historyTicketEntry_;
+  historyTicket_ = historyTicketEntry_ = 0;
+  const auto found = requestLayout_.find(out.ticket);
+  const RequestLayout layout = found != requestLayout_.end() ? found->second : RequestLayout{};
+  requestLayout_.erase(requestLayout_.begin(), requestLayout_.upper_bound(out.ticket));
+  if (!out.result.ok() || !layout.document) {
+    setStatus("History entry " + std::to_string(id) + ": evaluation failed: " + out.result.error().describe(), true);
+    historyExport_.reset();
+    return true;
+  }
+  EvalResult& r = out.result.value();
+  const HistoryEntry* entry = terrainHistory_.find(id);
+  auto key = documentContentKey(*layout.document);
+  ResultCache::Item item;
+  item.key = key ? *key : (entry ? entry->contentKey : 0);
+  item.heightmap = r.heightmap;
+  item.stats = r.stats;
+  item.evalMilliseconds = out.evalMilliseconds;
+  item.extrasComplete = true;
+  const std::size_t water = std::min(layout.waterPorts, r.outputs.size());
+  item.water = waterSurface(std::span(r.outputs).subspan(0, water));
+  item.materialMasks.assign(layout.document->materials.size(), nullptr);
+  const std::vector<const Heightmap*> masks = layerMasks(*layout.document, r.outputs, water);
+  for (std::size_t l = 0; l < masks.size() && l < item.materialMasks.size(); ++l)
+    for (const auto& o : r.outputs)
+      if (o.get() == masks[l]) item.materialMasks[l] = o;
+  item.document = layout.document;
+  item.baseDir = layout.document->baseDir;
+  if (viewedEntry_ == id) showHistoryItem(item, *layout.document);
+  std::shared_ptr<const Heightmap> map = item.heightmap;
+  resultCache_.put(std::move(item));
+  if (historyExport_ && historyExport_->id == id) {
+    const HistoryExport ex = *historyExport_;
+    historyExport_.reset();
+    if (auto st = startExportOf(map, ex.path, ex.options); !st) setStatus("Export failed: " + st.error().describe(), true);
+  }
+  return true;
+}
+
+Status EditorModel::viewHistoryEntry(std::uint64_t id) {
+  const HistoryEntry* entry = terrainHistory_.find(id);
+  if (!entry) return Error("no history entry " + std::to_string(id));
+  std::optional<Document> doc = historyDocument(*entry);
+  if (!doc) return Error(status_);
+  viewedEntry_ = id;
+  historyViewRevision_ = history_.revision();
+  viewRequested_ = EvalClock::now();
+  if (const ResultCache::Item* item = resultCache_.findFor(entry->contentKey, *doc, doc->baseDir, needsExtras(*doc))) {
+    if (historyTicket_ && historyTicketEntry_ != id) {  // an older pick still evaluating: not needed now
+      scheduler_.cancelAll();
+      staleTicket_ = std::max(staleTicket_, historyTicket_);
+      historyTicket_ = historyTicketEntry_ = 0;
+      if (!terrainUpToDate()) submittedRevision_ = ~std::uint64_t(0);
+    }
+    showHistoryItem(*item, *doc);
+    return {};
+  }
+  if (historyTicket_ && historyTicketEntry_ == id) return {};  // already on its way
+  evaluateHistoryEntry(*entry, *doc);
+  return {};
+}
+
+void EditorModel::stopViewingHistory() {
+  if (!viewedEntry_ && !viewTerrain_) return;
+  viewedEntry_ = 0;
+  if (historyTicket_ && !historyExport_) {  // its evaluation is no longer wanted
+    scheduler_.cancelAll();
+    staleTicket_ = std::max(staleTicket_, historyTicket_);
+    historyTicket_ = historyTicketEntry_ = 0;
+    if (!terrainUpToDate()) submittedRevision_ = ~std::uint64_t(0);
+  }
+  if (viewTerrain_) {
+    viewTerrain_.reset();
+    terrain_.serial = nextSerial();  // the viewport takes the document's terrain again
+    terrain_.requested = EvalClock::now();
+  }
+}
+
+Status EditorModel::restoreHistoryEntry(std::uint64_t id) {
+  const HistoryEntry* entry = terrainHistory_.find(id);
+  if (!entry) return Error("no history entry " + std::to_string(id));
+  std::optional<Document> doc = historyDocument(*entry);
+  if (!doc) return Error(status_);
+  if (*doc == document()) {
+    stopViewingHistory();
+    setStatus("History entry " + std::to_string(id) + " is the current document");
+    return {};
+  }
+  OROGEN_TRY(execute(cmd::replaceDocument(std::move(*doc), "Restore history entry " + std::to_string(id))));
+  stopViewingHistory();
+  setStatus("Restored history entry " + std::to_string(id) + " (Undo goes back)");
+  return {};
+}
+
+Status EditorModel::exportHistoryEntry(std::uint64_t id, const fs::path& path, const io::HeightExportOptions& options) {
+  const HistoryEntry* entry = terrainHistory_.find(id);
+  if (!entry) return Error("no history entry " + std::to_string(id));
+  if (const ResultCache::Item* item = resultCache_.find(entry->contentKey)) return startExportOf(item->heightmap, path, options);
+  if (export_.state().busy) return Error("an export is still running (" + export_.state().label + ")");
+  if (auto f = io::exportFormatFor(path); !f) return std::move(f).error();
+  std::optional<Document> doc = historyDocument(*entry);
+  if (!doc) return Error(status_);
+  historyExport_ = HistoryExport{id, path, options};
+  if (!(historyTicket_ && historyTicketEntry_ == id)) evaluateHistoryEntry(*entry, *doc);
+  setStatus("Evaluating history entry " + std::to_string(id) + " to export it...");
+  return {};
+}
+
+Status EditorModel::clearHistory() {
+  stopViewingHistory();
+  historyExport_.reset();
+  OROGEN_TRY(terrainHistory_.clear());
+  setStatus("History cleared");
+  return {};
 }
 
 }  // namespace orogen::ui

@@ -28,6 +28,7 @@
 #include "ui/command_stack.hpp"
 #include "ui/editor_settings.hpp"
 #include "ui/eval_scheduler.hpp"
+#include "ui/history.hpp"
 
 namespace orogen::ui {
 
@@ -69,6 +70,10 @@ struct TerrainResult {
   std::vector<NodeTiming> timings;
   double evalMilliseconds = 0.0;
   EvalClock::time_point requested;  // when the edit that asked for it happened
+  // Terrain history (ui/history.hpp): the final heights' content key; fromCache: taken from the result
+  // cache, not evaluated (evalMilliseconds is 0).
+  std::uint64_t historyKey = 0;
+  bool fromCache = false;
 };
 
 class EditorModel {
@@ -139,7 +144,8 @@ class EditorModel {
   // ---- evaluation
   // Submits work if the document changed, picks up a finished result. Returns true if the terrain changed.
   bool update();
-  const TerrainResult& terrain() const { return terrain_; }
+  // The terrain on screen: the document's, or a history entry's while one is viewed (viewHistoryEntry()).
+  const TerrainResult& terrain() const { return viewTerrain_ ? *viewTerrain_ : terrain_; }
   EvalStatus evalStatus() const { return scheduler_.status(); }
   EvalScheduler& scheduler() { return scheduler_; }
   // Blocks until the scheduler is idle and picks up the result (tests, --frames).
@@ -179,6 +185,25 @@ class EditorModel {
   // Blocks until a running export has finished (tests, quitting).
   void waitForExport() { export_.wait(); }
   void setWakeCallback(std::function<void()> wake);
+
+  // ---- terrain history (ui/history.hpp, docs/history.md): every full-resolution terrain, newest last, saved
+  //      beside the project as NAME.history/ (in memory while untitled); their heightmaps in a result cache
+  //      bounded by bytes, so going back to a recent one needs no evaluation.
+  const TerrainHistory& terrainHistory() const { return terrainHistory_; }
+  const ResultCache& resultCache() const { return resultCache_; }
+  // The limits from settings() (history_max_entries, history_disk_mb, history_cache_mb).
+  void applyHistorySettings();
+  // Shows entry `id`'s terrain without changing the document: at once from the result cache, else evaluated
+  // on the worker (historyViewPending()). Any edit of the document goes back to the document's terrain.
+  Status viewHistoryEntry(std::uint64_t id);
+  void stopViewingHistory();                              // "Back": the document's terrain again
+  std::uint64_t viewedHistoryEntry() const { return viewedEntry_; }  // 0: none
+  bool historyViewPending() const { return historyTicket_ != 0; }
+  // Makes entry `id`'s document the current one as one undo step ("Restore history entry N").
+  Status restoreHistoryEntry(std::uint64_t id);
+  // Writes entry `id`'s heightmap as startExport() does; an entry not in the cache is evaluated first.
+  Status exportHistoryEntry(std::uint64_t id, const std::filesystem::path& path, const io::HeightExportOptions& options);
+  Status clearHistory();
 
   // ---- status line
   const std::string& statusMessage() const { return status_; }
@@ -233,6 +258,35 @@ class EditorModel {
   double lastLatencyMs_ = 0.0;
   std::string status_;
   bool statusIsError_ = false;
+  // ---- terrain history
+  std::optional<Document> historyDocument(const HistoryEntry& entry);
+  bool showFromResultCache(const Document& snapshot, std::uint64_t revision);
+  void recordTerrain(const RequestLayout& layout, bool hasShown, double evalMilliseconds);
+  bool takeHistoryResult(EvalOutput& out);
+  void evaluateHistoryEntry(const HistoryEntry& entry, const Document& document);
+  void showHistoryItem(const ResultCache::Item& item, const Document& document);
+  std::uint64_t nextSerial();
+  void loadHistoryFor(const std::filesystem::path& projectPath);
+  Status startExportOf(std::shared_ptr<const Heightmap> map, const std::filesystem::path& path,
+                       const io::HeightExportOptions& options);
+  TerrainHistory terrainHistory_;
+  ResultCache resultCache_;
+  std::optional<TerrainResult> viewTerrain_;  // the viewed entry's terrain (terrain() returns it)
+  std::uint64_t viewedEntry_ = 0;
+  std::uint64_t historyViewRevision_ = 0;  // the document's revision when the viewing started
+  EvalClock::time_point viewRequested_;
+  std::uint64_t historyTicket_ = 0;    // the worker's evaluation of an entry not in the cache (0: none)
+  std::uint64_t historyTicketEntry_ = 0;
+  std::uint64_t lastTicket_ = 0;       // the newest ticket submitted
+  std::uint64_t staleTicket_ = 0;      // results up to this ticket are dropped (a cached terrain replaced them)
+  std::uint64_t serialFloor_ = 0;      // the highest serial a history terrain was shown with
+  struct HistoryExport {
+    std::uint64_t id;
+    std::filesystem::path path;
+    io::HeightExportOptions options;
+  };
+  std::optional<HistoryExport> historyExport_;  // waits for the entry's evaluation
+
   std::filesystem::path exportPath_;
   std::optional<Status> lastExport_;
   std::shared_ptr<io::ExportResult> exportResult_;  // written by the export job, read after it finished

@@ -55,6 +55,9 @@ EditorSettings EditorSettings::load(const fs::path& file) {
     else if (key == "vsync") s.vsync = value != "0";
     else if (key == "recent" && !value.empty() && s.recentFiles.size() < kMaxRecent) s.recentFiles.push_back(value);
     else if (key == "last_folder") s.lastFolder = value;
+    else if (key == "history_max_entries") s.historyMaxEntries = toInt(value, 1, 100000, s.historyMaxEntries);
+    else if (key == "history_disk_mb") s.historyDiskMiB = toInt(value, 1, 1 << 20, s.historyDiskMiB);
+    else if (key == "history_cache_mb") s.historyCacheMiB = toInt(value, 0, 1 << 20, s.historyCacheMiB);
   }
   return s;
 }
@@ -68,6 +71,8 @@ Status EditorSettings::save(const fs::path& file) const {
     out << "window_width=" << windowWidth << "\nwindow_height=" << windowHeight << "\n";
     out << "vsync=" << (vsync ? 1 : 0) << "\n";
     out << "last_folder=" << lastFolder << "\n";
+    out << "history_max_entries=" << historyMaxEntries << "\nhistory_disk_mb=" << historyDiskMiB
+        << "\nhistory_cache_mb=" << historyCacheMiB << "\n";
     for (const std::string& r : recentFiles) out << "recent=" << r << "\n";
     return {};
   });

@@ -23,6 +23,11 @@ struct EditorSettings {
   bool vsync = true;
   std::vector<std::string> recentFiles;  // newest first, absolute paths
   std::string lastFolder;                // folder of the last opened/saved/exported file
+  // Terrain history (ui/history.hpp, docs/history.md): entries kept, the disk its folder may use, and the
+  // memory of the result cache (MiB; 0 keeps no heightmaps).
+  int historyMaxEntries = 100;
+  int historyDiskMiB = 256;
+  int historyCacheMiB = 512;
 
   // Moves `path` (made absolute) to the front of the recent list, trimming to kMaxRecent; sets lastFolder.
   void addRecent(const std::filesystem::path& path);

@@ -67,3 +67,6 @@ if(TARGET orogen_ui)
   pkg_check_modules(OROGEN_TEST_IMGUI REQUIRED IMPORTED_TARGET imgui)
   orogen_gtest(ui_panel_tests SOURCES panels_test.cpp LIBS orogen_ui PkgConfig::OROGEN_TEST_IMGUI LABELS ui)
 endif()
+
+# The terrain history (ui/history.hpp) through the editor model, with io's project format.
+orogen_gtest(ui_history_tests SOURCES history_test.cpp LIBS orogen_editor_model LABELS ui)

@@ -1,0 +1,373 @@
+#include "ui/history.hpp"
+
+#include <algorithm>
+#include <cinttypes>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <system_error>
+
+#include "io/atomic_file.hpp"
+#include "io/file_util.hpp"
+#include "io/project.hpp"
+#include "core/hash.hpp"
+
+namespace fs = std::filesystem;
+
+namespace orogen {
+#if !__has_include("core/thumbnail.hpp")
+// PLACEHOLDER (see history.hpp): nearest-sample grey thumbnail over the map's range.
+Thumbnail makeThumbnail(const Heightmap& map, int size) {
+  Thumbnail t;
+  if (map.empty() || size <= 0) return t;
+  const int w = map.width(), h = map.height();
+  t.width = w >= h ? size : std::max(1, size * w / h);
+  t.height = h >= w ? size : std::max(1, size * h / w);
+  float lo = map.data()[0], hi = lo;
+  for (float v : map.data()) lo = std::min(lo, v), hi = std::max(hi, v);
+  t.min = lo;
+  t.max = hi;
+  t.grey.resize(std::size_t(t.width) * std::size_t(t.height));
+  const float range = hi > lo ? hi - lo : 1.0f;
+  for (int y = 0; y < t.height; ++y)
+    for (int x = 0; x < t.width; ++x) {
+      const float v = map.at(std::min(w - 1, x * w / t.width), std::min(h - 1, y * h / t.height));
+      t.grey[std::size_t(y) * std::size_t(t.width) + std::size_t(x)] =
+          std::uint8_t(std::clamp((v - lo) / range, 0.0f, 1.0f) * 255.0f + 0.5f);
+    }
+  return t;
+}
+#endif
+}  // namespace orogen
+
+namespace orogen::ui {
+
+// PLACEHOLDER until main's "Graph API:" contentKey(): the project text (names included) and the size.
+Result<std::uint64_t> documentContentKey(const Document& document) {
+  Hasher h;
+  h.add(std::string_view(io::projectToXml(document, nullptr)));
+  return h.value();
+}
+
+namespace {
+
+constexpr char kThumbMagic[8] = {'O', 'G', 'T', 'H', 'U', 'M', 'B', '1'};
+constexpr std::uintmax_t kMaxEntryFileBytes = 64ull << 20;
+
+fs::path documentFile(const fs::path& folder, std::uint64_t id) { return folder / (std::to_string(id) + ".xml"); }
+fs::path thumbFile(const fs::path& folder, std::uint64_t id) { return folder / (std::to_string(id) + ".thumb"); }
+
+std::uint64_t thumbBytes(const Thumbnail& t) { return sizeof kThumbMagic + 16 + t.grey.size(); }
+// What one entry takes in its folder: its document and its thumbnail file (the index is not counted).
+std::uint64_t entryBytes(const HistoryEntry& e) { return e.documentText.size() + thumbBytes(e.thumbnail); }
+
+Status writeThumb(const fs::path& path, const Thumbnail& t) {
+  return io::writeFileAtomically(path, [&](std::ostream& out) -> Status {
+    const std::int32_t wh[2] = {t.width, t.height};
+    const float range[2] = {t.min, t.max};
+    out.write(kThumbMagic, sizeof kThumbMagic);
+    out.write(reinterpret_cast<const char*>(wh), sizeof wh);
+    out.write(reinterpret_cast<const char*>(range), sizeof range);
+    out.write(reinterpret_cast<const char*>(t.grey.data()), std::streamsize(t.grey.size()));
+    return {};
+  });
+}
+
+Result<Thumbnail> readThumb(const fs::path& path) {
+  auto bytes = io::readFileBytes(path, 1u << 24);
+  if (!bytes) return std::move(bytes).error();
+  const std::string& b = *bytes;
+  if (b.size() < sizeof kThumbMagic + 16 || std::memcmp(b.data(), kThumbMagic, sizeof kThumbMagic) != 0)
+    return Error(path.string() + ": not an Orogen thumbnail");
+  Thumbnail t;
+  std::int32_t wh[2];
+  float range[2];
+  std::memcpy(wh, b.data() + sizeof kThumbMagic, sizeof wh);
+  std::memcpy(range, b.data() + sizeof kThumbMagic + 8, sizeof range);
+  if (wh[0] < 0 || wh[1] < 0 || wh[0] > 1024 || wh[1] > 1024 ||
+      b.size() != sizeof kThumbMagic + 16 + std::size_t(wh[0]) * std::size_t(wh[1]))
+    return Error(path.string() + ": thumbnail size does not match its " + std::to_string(b.size()) + " bytes");
+  t.width = wh[0];
+  t.height = wh[1];
+  t.min = range[0];
+  t.max = range[1];
+  t.grey.assign(b.begin() + std::ptrdiff_t(sizeof kThumbMagic + 16), b.end());
+  return t;
+}
+
+std::string utcStamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", &tm);
+  return buf;
+}
+
+std::string hex16(std::uint64_t v) {
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016" PRIx64, v);
+  return buf;
+}
+
+}  // namespace
+
+fs::path TerrainHistory::folderFor(const fs::path& projectPath) {
+  return projectPath.parent_path() / (projectPath.stem().string() + ".history");
+}
+
+const HistoryEntry* TerrainHistory::find(std::uint64_t id) const {
+  for (const HistoryEntry& e : entries_)
+    if (e.id == id) return &e;
+  return nullptr;
+}
+
+std::uint64_t TerrainHistory::diskBytes() const {
+  std::uint64_t n = 0;
+  for (const HistoryEntry& e : entries_) n += entryBytes(e);
+  return n;
+}
+
+void TerrainHistory::setLimits(const HistoryLimits& limits) {
+  limits_ = limits;
+  limits_.maxEntries = std::max<std::size_t>(limits_.maxEntries, 1);
+  std::vector<std::uint64_t> dropped;
+  enforceLimits(&dropped);
+  if (!dropped.empty() && !folder_.empty() && writeIndex().ok())
+    for (std::uint64_t id : dropped) removeFiles(id);
+}
+
+void TerrainHistory::enforceLimits(std::vector<std::uint64_t>* dropped) {
+  // The newest entry always stays (a single document larger than the disk cap is still recorded).
+  std::uint64_t bytes = diskBytes();
+  while (entries_.size() > 1 && (entries_.size() > limits_.maxEntries || bytes > limits_.maxDiskBytes)) {
+    bytes -= entryBytes(entries_.front());
+    if (dropped) dropped->push_back(entries_.front().id);
+    entries_.erase(entries_.begin());
+  }
+}
+
+Status TerrainHistory::writeEntry(const HistoryEntry& e) {
+  std::error_code ec;
+  fs::create_directories(folder_, ec);
+  if (ec) return Error("cannot create the history folder '" + folder_.string() + "': " + ec.message());
+  OROGEN_TRY(io::writeFileAtomically(documentFile(folder_, e.id), [&](std::ostream& out) -> Status {
+    out << e.documentText;
+    return {};
+  }));
+  return writeThumb(thumbFile(folder_, e.id), e.thumbnail);
+}
+
+Status TerrainHistory::writeIndex() const {
+  nlohmann::json j;
+  j["format"] = "orogen-history";
+  j["version"] = 1;
+  j["next_id"] = nextId_;
+  nlohmann::json list = nlohmann::json::array();
+  for (const HistoryEntry& e : entries_)
+    list.push_back({{"id", e.id},
+                    {"time_ms", e.unixMilliseconds},
+                    {"content_key", hex16(e.contentKey)},
+                    {"width", e.width},
+                    {"height", e.height},
+                    {"eval_ms", e.evalMilliseconds}});
+  j["entries"] = std::move(list);
+  std::error_code ec;
+  fs::create_directories(folder_, ec);
+  if (ec) return Error("cannot create the history folder '" + folder_.string() + "': " + ec.message());
+  return io::writeFileAtomically(folder_ / kIndexName, [&](std::ostream& out) -> Status {
+    out << j.dump(1) << "\n";
+    return {};
+  });
+}
+
+void TerrainHistory::removeFiles(std::uint64_t id) const {
+  std::error_code ec;
+  fs::remove(documentFile(folder_, id), ec);
+  fs::remove(thumbFile(folder_, id), ec);
+}
+
+const HistoryEntry* TerrainHistory::record(HistoryEntry entry, std::optional<Error>* error) {
+  if (!entries_.empty() && entries_.back().contentKey == entry.contentKey) return nullptr;
+  entry.id = nextId_++;
+  entries_.push_back(std::move(entry));
+  const std::uint64_t id = entries_.back().id;
+  std::vector<std::uint64_t> dropped;
+  enforceLimits(&dropped);
+  if (!folder_.empty()) {
+    Status st = writeEntry(entries_.back());
+    if (st) st = writeIndex();
+    if (st) {
+      for (std::uint64_t d : dropped) removeFiles(d);
+    } else if (error) {
+      *error = st.error();
+    }
+  }
+  return find(id);
+}
+
+Status TerrainHistory::clear() {
+  const std::vector<HistoryEntry> old = std::move(entries_);
+  entries_.clear();
+  if (folder_.empty()) return {};
+  OROGEN_TRY(writeIndex());
+  for (const HistoryEntry& e : old) removeFiles(e.id);
+  return {};
+}
+
+std::optional<std::string> TerrainHistory::load(const fs::path& folder) {
+  entries_.clear();
+  nextId_ = 1;
+  folder_ = folder;
+  if (folder.empty()) return std::nullopt;
+  std::error_code ec;
+  const fs::path indexPath = folder / kIndexName;
+  if (!fs::exists(folder, ec)) return std::nullopt;  // no history yet
+  std::string reason;
+  std::vector<HistoryEntry> loaded;
+  std::uint64_t nextId = 1;
+  [&] {
+    if (!fs::is_directory(folder, ec)) {
+      reason = "it is not a folder";
+      return;
+    }
+    if (!fs::exists(indexPath, ec)) {
+      // A folder without an index holds nothing that was ever listed (the index is written after each entry).
+      return;
+    }
+    auto text = io::readFileBytes(indexPath, kMaxEntryFileBytes);
+    if (!text) {
+      reason = text.error().describe();
+      return;
+    }
+    try {
+      const nlohmann::json j = nlohmann::json::parse(*text);
+      if (j.at("format").get<std::string>() != "orogen-history") throw std::runtime_error("not an Orogen history index");
+      if (j.at("version").get<int>() != 1)
+        throw std::runtime_error("version " + std::to_string(j.at("version").get<int>()) + " (this build reads 1)");
+      nextId = j.at("next_id").get<std::uint64_t>();
+      std::set<std::uint64_t> ids;
+      for (const nlohmann::json& je : j.at("entries")) {
+        HistoryEntry e;
+        e.id = je.at("id").get<std::uint64_t>();
+        if (e.id == 0 || e.id >= nextId || !ids.insert(e.id).second)
+          throw std::runtime_error("entry id " + std::to_string(e.id) + " is repeated or out of range");
+        e.unixMilliseconds = je.at("time_ms").get<std::int64_t>();
+        const std::string key = je.at("content_key").get<std::string>();
+        char* end = nullptr;
+        e.contentKey = std::strtoull(key.c_str(), &end, 16);
+        if (key.size() != 16 || *end != '\0') throw std::runtime_error("bad content_key '" + key + "'");
+        e.width = je.at("width").get<int>();
+        e.height = je.at("height").get<int>();
+        e.evalMilliseconds = je.at("eval_ms").get<double>();
+        auto doc = io::readFileBytes(documentFile(folder, e.id), kMaxEntryFileBytes);
+        if (!doc) throw std::runtime_error(doc.error().describe());
+        e.documentText = std::move(*doc);
+        auto thumb = readThumb(thumbFile(folder, e.id));
+        if (!thumb) throw std::runtime_error(thumb.error().describe());
+        e.thumbnail = std::move(*thumb);
+        loaded.push_back(std::move(e));
+      }
+    } catch (const std::exception& ex) {
+      reason = indexPath.string() + ": " + io::oneLine(ex.what());
+    }
+  }();
+  if (reason.empty()) {
+    entries_ = std::move(loaded);
+    nextId_ = nextId;
+    std::vector<std::uint64_t> dropped;
+    enforceLimits(&dropped);  // the limits may be lower than when it was written
+    if (!dropped.empty() && writeIndex().ok())
+      for (std::uint64_t id : dropped) removeFiles(id);
+    return std::nullopt;
+  }
+  const fs::path aside = folder.string() + ".damaged-" + utcStamp();
+  fs::rename(folder, aside, ec);
+  if (ec) {
+    folder_.clear();  // do not write over what could not be read
+    return "History " + folder.string() + " could not be read (" + reason + ") nor moved aside (" + ec.message() +
+           "): this session's history stays in memory";
+  }
+  return "History " + folder.string() + " could not be read (" + reason + "): moved to " + aside.filename().string() +
+         ", starting an empty history";
+}
+
+Status TerrainHistory::moveTo(const fs::path& folder) {
+  if (folder == folder_) return {};
+  folder_ = folder;
+  if (folder.empty()) return {};
+  std::error_code ec;
+  // Another project's history under that name is replaced, as its project file is (Save As over it).
+  if (fs::exists(folder, ec)) fs::remove_all(folder, ec);
+  for (const HistoryEntry& e : entries_)
+    if (auto st = writeEntry(e); !st) {
+      folder_.clear();
+      return st;
+    }
+  if (auto st = writeIndex(); !st) {
+    folder_.clear();
+    return st;
+  }
+  return {};
+}
+
+// ---- ResultCache
+
+void ResultCache::put(Item item) {
+  std::size_t bytes = item.heightmap ? item.heightmap->sampleCount() * sizeof(float) : 0;
+  if (item.water && item.water != item.heightmap) bytes += item.water->sampleCount() * sizeof(float);
+  for (const auto& m : item.materialMasks)
+    if (m && m != item.heightmap && m != item.water) bytes += m->sampleCount() * sizeof(float);
+  item.bytes = bytes;
+  if (auto it = index_.find(item.key); it != index_.end()) {
+    bytes_ -= it->second->bytes;
+    lru_.erase(it->second);
+    index_.erase(it);
+  }
+  if (bytes > maxBytes_) return;
+  lru_.push_front(std::move(item));
+  index_[lru_.front().key] = lru_.begin();
+  bytes_ += bytes;
+  evict();
+}
+
+const ResultCache::Item* ResultCache::find(std::uint64_t key) {
+  auto it = index_.find(key);
+  if (it == index_.end()) return nullptr;
+  lru_.splice(lru_.begin(), lru_, it->second);
+  return &lru_.front();
+}
+
+const ResultCache::Item* ResultCache::findFor(std::uint64_t key, const Document& document, const std::string& baseDir,
+                                              bool needsExtras) {
+  auto it = index_.find(key);
+  if (it == index_.end()) return nullptr;
+  const Item& item = *it->second;
+  if (needsExtras && !(item.extrasComplete && item.document && *item.document == document && item.baseDir == baseDir))
+    return nullptr;
+  return find(key);
+}
+
+void ResultCache::setMaxBytes(std::size_t maxBytes) {
+  maxBytes_ = maxBytes;
+  evict();
+}
+
+void ResultCache::clear() {
+  lru_.clear();
+  index_.clear();
+  bytes_ = 0;
+}
+
+void ResultCache::evict() {
+  while (bytes_ > maxBytes_ && !lru_.empty()) {
+    bytes_ -= lru_.back().bytes;
+    index_.erase(lru_.back().key);
+    lru_.pop_back();
+  }
+}
+
+}  // namespace orogen::ui

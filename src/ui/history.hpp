@@ -1,0 +1,160 @@
+// The terrain history (issue 15, item 2): every full-resolution terrain the editor shows, with the document
+// that made it, and a memory-bounded cache of their heightmaps keyed by content key. Headless (no ImGui);
+// EditorModel owns one of each (EditorModel::terrainHistory(), resultCache()); docs/history.md.
+//
+//   - TerrainHistory: the entries (oldest first here, newest first in the panel), capped by count and by
+//     the bytes its folder uses; persisted beside the project as NAME.history/ (index.json + per entry the
+//     project text N.xml and the thumbnail N.thumb), every file written atomically. A folder that cannot be
+//     read is renamed aside (NAME.history.damaged-TIMESTAMP) and the history starts empty.
+//   - ResultCache: LRU of evaluated terrains by content key, bounded by bytes (the entries' heightmaps, and
+//     the water and material-mask maps that came with them).
+//
+// Threads: UI thread only.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <list>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/document.hpp"
+#include "core/error.hpp"
+#include "core/heightmap.hpp"
+#include "core/stats.hpp"
+#if __has_include("core/thumbnail.hpp")
+#include "core/thumbnail.hpp"
+#else
+// PLACEHOLDER until main's "Graph API:" commit brings core/thumbnail.hpp (removed at that merge).
+namespace orogen {
+struct Thumbnail {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> grey;
+  float min = 0.0f, max = 0.0f;
+};
+Thumbnail makeThumbnail(const Heightmap& map, int size);
+}  // namespace orogen
+#endif
+
+namespace orogen::ui {
+
+// The content key of `document`'s final heights at its own size (core contentKey()).
+Result<std::uint64_t> documentContentKey(const Document& document);
+
+// Side of the thumbnails the history keeps (a terrain's longer side is scaled to this).
+inline constexpr int kHistoryThumbnailSize = 64;
+
+struct HistoryEntry {
+  std::uint64_t id = 0;             // 1, 2, 3, ... in order of recording; never reused in one history
+  std::int64_t unixMilliseconds = 0;  // wall-clock time it was recorded
+  std::uint64_t contentKey = 0;     // EvalResult::contentKey of its terrain
+  int width = 0, height = 0;        // the evaluated size
+  double evalMilliseconds = 0.0;    // how long its evaluation took
+  Thumbnail thumbnail;
+  std::string documentText;         // the project file text of the evaluated document (ProjectCodec::toText)
+};
+
+struct HistoryLimits {
+  std::size_t maxEntries = 100;
+  std::uint64_t maxDiskBytes = 256ull << 20;  // what NAME.history/ may hold
+};
+
+class TerrainHistory {
+ public:
+  static constexpr const char* kIndexName = "index.json";
+
+  // PROJECT's folder: "dir/NAME.xml" -> "dir/NAME.history".
+  static std::filesystem::path folderFor(const std::filesystem::path& projectPath);
+
+  // Oldest first.
+  const std::vector<HistoryEntry>& entries() const { return entries_; }
+  const HistoryEntry* find(std::uint64_t id) const;
+  const HistoryEntry* newest() const { return entries_.empty() ? nullptr : &entries_.back(); }
+  // The folder entries are saved to; empty: in memory only (an untitled project).
+  const std::filesystem::path& folder() const { return folder_; }
+
+  // Adds `entry` as the newest (its id is assigned here), unless its content key equals the newest entry's
+  // (the same terrain again: returns null). Drops the oldest entries beyond the limits, and writes the entry
+  // and the index when a folder is attached (a write error is returned in `error`; the entry stays in memory).
+  const HistoryEntry* record(HistoryEntry entry, std::optional<Error>* error = nullptr);
+  // Removes every entry (and their files).
+  Status clear();
+
+  void setLimits(const HistoryLimits& limits);
+  const HistoryLimits& limits() const { return limits_; }
+  // Bytes the history's files take on disk (0 in memory).
+  std::uint64_t diskBytes() const;
+
+  // Switches to the history saved in `folder` (a project was opened): the entries in memory are dropped and
+  // the folder's are read. A missing folder is an empty history. A folder that cannot be read (bad index, a
+  // missing or unreadable entry file) is renamed to FOLDER.damaged-YYYYMMDD-HHMMSS and the history starts
+  // empty: the returned string is the one warning to show. Empty `folder`: an empty history in memory.
+  std::optional<std::string> load(const std::filesystem::path& folder);
+  // Keeps the entries in memory and saves them all to `folder` from now on (Save As of a project). Returns
+  // the error of the first write that failed (the history then stays in memory).
+  Status moveTo(const std::filesystem::path& folder);
+
+ private:
+  struct OnDisk {
+    std::uint64_t bytes = 0;  // of its .xml and .thumb files
+  };
+  Status writeEntry(const HistoryEntry& e);
+  Status writeIndex() const;
+  void removeFiles(std::uint64_t id) const;
+  void enforceLimits(std::vector<std::uint64_t>* dropped);
+
+  std::vector<HistoryEntry> entries_;
+  std::unordered_map<std::uint64_t, OnDisk> disk_;
+  std::uint64_t nextId_ = 1;
+  HistoryLimits limits_;
+  std::filesystem::path folder_;
+};
+
+// Evaluated terrains by content key, least recently used dropped first once their bytes pass the limit.
+class ResultCache {
+ public:
+  static constexpr std::size_t kDefaultMaxBytes = std::size_t(512) << 20;
+  struct Item {
+    std::uint64_t key = 0;
+    std::shared_ptr<const Heightmap> heightmap;
+    HeightStats stats;
+    double evalMilliseconds = 0.0;  // what its evaluation took
+    // The outputs the editor evaluated with it (water surface, the material layers' masks) and the document
+    // they belong to: only a lookup for an equal document may use them (the content key covers the final
+    // heights, not the other nodes' ports). extrasComplete: they were evaluated (not while a port was shown).
+    bool extrasComplete = false;
+    std::shared_ptr<const Heightmap> water;
+    std::vector<std::shared_ptr<const Heightmap>> materialMasks;
+    std::shared_ptr<const Document> document;
+    std::string baseDir;
+    std::size_t bytes = 0;  // computed by put()
+  };
+
+  explicit ResultCache(std::size_t maxBytes = kDefaultMaxBytes) : maxBytes_(maxBytes) {}
+  // Adds or replaces the item for its key (it becomes the most recently used); evicts the least recently
+  // used until the bytes fit. An item larger than the whole limit is not kept.
+  void put(Item item);
+  // The item for `key`, marked as used; null when absent.
+  const Item* find(std::uint64_t key);
+  // The item for the terrain of `document` (its content key `key`): needs the extras (water, masks) when the
+  // document has water sources or masked material layers, and then only an item of an equal document counts.
+  const Item* findFor(std::uint64_t key, const Document& document, const std::string& baseDir, bool needsExtras);
+  bool contains(std::uint64_t key) const { return index_.count(key) != 0; }
+  void setMaxBytes(std::size_t maxBytes);
+  std::size_t maxBytes() const { return maxBytes_; }
+  std::size_t bytes() const { return bytes_; }
+  std::size_t size() const { return lru_.size(); }
+  void clear();
+
+ private:
+  void evict();
+  std::list<Item> lru_;  // most recently used first
+  std::unordered_map<std::uint64_t, std::list<Item>::iterator> index_;
+  std::size_t bytes_ = 0;
+  std::size_t maxBytes_;
+};
+
+}  // namespace orogen::ui
