@@ -235,8 +235,9 @@ std::shared_ptr<const Heightmap> EditorModel::maskRelief(const Heightmap& mask) 
 }
 
 bool EditorModel::update() {
-  bool changed = false;
   if (viewedEntry_ && history_.revision() != historyViewRevision_) stopViewingHistory();  // an edit: back to the document
+  // A history entry shown or left since the last call (viewHistoryEntry(), stopViewingHistory()).
+  bool changed = terrain().serial != reportedSerial_;
   std::optional<EvalOutput> out = scheduler_.takeResult();
   if (out && takeHistoryResult(*out)) {
     out.reset();
@@ -306,6 +307,7 @@ bool EditorModel::update() {
       submittedBaseDir_ = baseDir;
       submittedOutput_ = shownOutput_;
       cancelled_ = false;
+      reportedSerial_ = terrain().serial;
       return true;
     }
     std::vector<PortRef> outputs;
@@ -325,6 +327,7 @@ bool EditorModel::update() {
     submittedOutput_ = shownOutput_;
     cancelled_ = false;
   }
+  reportedSerial_ = terrain().serial;
   return changed;
 }
 

@@ -279,7 +279,8 @@ class EditorModel {
   std::uint64_t historyTicketEntry_ = 0;
   std::uint64_t lastTicket_ = 0;       // the newest ticket submitted
   std::uint64_t staleTicket_ = 0;      // results up to this ticket are dropped (a cached terrain replaced them)
-  std::uint64_t serialFloor_ = 0;      // the highest serial a history terrain was shown with
+  std::uint64_t serialFloor_ = 0;
+  std::uint64_t reportedSerial_ = 0;   // terrain().serial when update() last returned      // the highest serial a history terrain was shown with
   struct HistoryExport {
     std::uint64_t id;
     std::filesystem::path path;

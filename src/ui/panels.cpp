@@ -95,6 +95,7 @@ void drawEditor(EditorModel& m, UiState& ui, UiRequests& req, const Viewport3D& 
   if (ImGui::CollapsingHeader("Materials")) drawMaterials(m, ui);
   if (ImGui::CollapsingHeader("View")) drawView(m, ui);
   if (ImGui::CollapsingHeader("Info", ImGuiTreeNodeFlags_DefaultOpen)) drawInfo(m, ui, vp);
+  if (ImGui::CollapsingHeader("History", ImGuiTreeNodeFlags_DefaultOpen)) drawHistory(m, ui);
   ImGui::PopItemWidth();
   // Drag the sidebar's right edge to resize it.
   ui.sidebarWidth = std::clamp(ImGui::GetWindowWidth() / ImGui::GetIO().FontGlobalScale, 260.0f, 900.0f);
@@ -127,6 +128,7 @@ void drawEditor(EditorModel& m, UiState& ui, UiRequests& req, const Viewport3D& 
   }
   ImGui::End();
   ImGui::PopStyleVar();
+  drawHistoryBanner(m, ImVec2(vpPos.x + 10.0f, vpPos.y + 10.0f));
   const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
   ui.viewX = vpPos.x * scale.x;
   ui.viewY = vpPos.y * scale.y;

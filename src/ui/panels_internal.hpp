@@ -47,5 +47,8 @@ void drawMaterials(EditorModel& m, UiState& ui);
 void drawView(EditorModel& m, UiState& ui);
 void drawInfo(EditorModel& m, UiState& ui, const Viewport3D& vp);
 void drawModals(EditorModel& m, UiState& ui, UiRequests& req);
+// The History panel and, while an entry is viewed, the banner over the 3D view (panel_history.cpp).
+void drawHistory(EditorModel& m, UiState& ui);
+void drawHistoryBanner(EditorModel& m, ImVec2 pos);
 
 }  // namespace orogen::ui::panels
