@@ -25,6 +25,7 @@
 #include "io/export.hpp"
 #include "io/path_export.hpp"
 #include "io/project.hpp"
+#include "io/result_cache.hpp"
 #include "io/splat_export.hpp"
 
 namespace orogen::app {
@@ -50,6 +51,8 @@ struct GenerateArgs {
   std::vector<std::string> exports;  // --export NODE[:PORT]=FILE
   std::string exportPaths;           // --export-paths FILE.{geojson,csv}
   std::string splatMaps;             // --splat-maps PREFIX
+  std::string cacheDir;              // --cache DIR (io/result_cache.hpp)
+  int cacheMaxMb = 1024;             // --cache-max-mb N
 };
 
 // One --export: a node's output (resolved to its id) and the file it goes to.
@@ -169,6 +172,14 @@ int run(const GenerateArgs& a) {
     return reportError(Error::usage("--normal-convention " + a.normalConvention + ": must be opengl or directx"));
   if (a.pngCompression < 0 || a.pngCompression > 9)
     return reportError(Error::usage("--png-compression " + std::to_string(a.pngCompression) + ": must be between 0 and 9"));
+  if (a.cacheMaxMb < 1 || a.cacheMaxMb > (1 << 20))
+    return reportError(Error::usage("--cache-max-mb " + std::to_string(a.cacheMaxMb) + ": must be between 1 and " +
+                                    std::to_string(1 << 20)));
+  if (!a.cacheDir.empty()) {
+    std::error_code ec;
+    if (fs::exists(a.cacheDir, ec) && !fs::is_directory(a.cacheDir, ec))
+      return reportError(Error::usage("--cache " + a.cacheDir + ": is not a folder"));
+  }
   if (a.meshResolution < 0 || a.meshResolution == 1 || a.meshResolution > kMaxSize)
     return reportError(Error::usage("--mesh-resolution " + std::to_string(a.meshResolution) +
                                     ": must be 0 (full) or between 2 and " + std::to_string(kMaxSize)));
@@ -275,8 +286,37 @@ int run(const GenerateArgs& a) {
   if (wantLayers)
     for (PortRef& m : materialMaskOutputs(doc)) eo.outputs.push_back(std::move(m));
   const auto t0 = Clock::now();
-  auto result = evaluate(doc, eo);
+  // --cache DIR: the final heights by content key (io/result_cache.hpp). Only a run that needs nothing but the
+  // final heights uses it (node ports, path beds and layer masks are not part of the key): "bypass".
+  const char* cacheState = nullptr;
+  std::optional<std::uint64_t> cacheKey;
+  Result<EvalResult> result{Error("not evaluated")};
+  bool cached = false;
+  if (!a.cacheDir.empty()) {
+    cacheState = eo.outputs.empty() ? "miss" : "bypass";
+    if (auto key = io::resultCacheKey(doc); key && eo.outputs.empty()) cacheKey = *key;
+  }
+  if (cacheKey) {
+    auto hit = io::readCachedResult(a.cacheDir, *cacheKey);
+    if (!hit) {
+      std::cerr << "warning: --cache: " << hit.error().describe() << "; evaluating again\n";
+    } else if (*hit) {
+      EvalResult r;
+      r.stats = (*hit)->stats;
+      r.heightmap = std::make_shared<const Heightmap>(std::move((*hit)->heightmap));
+      result = std::move(r);
+      cached = true;
+      cacheState = "hit";
+    }
+  }
+  if (!cached) result = evaluate(doc, eo);
   const double evaluateMs = msSince(t0);
+  if (cacheKey && !cached && result) {
+    if (auto st = io::writeCachedResult(a.cacheDir, *cacheKey, *result->heightmap, result->stats); !st)
+      std::cerr << "warning: --cache: " << st.error().describe() << "\n";
+    else
+      (void)io::trimResultCache(a.cacheDir, std::uint64_t(a.cacheMaxMb) << 20, *cacheKey);
+  }
   if (!result) {
     progress.clear();
     Error err = std::move(result).error();
@@ -375,6 +415,7 @@ int run(const GenerateArgs& a) {
     j["threads"] = rows.threads();
     j["evaluate_ms"] = std::round(evaluateMs * 1000.0) / 1000.0;
     j["export_ms"] = std::round(exportMs * 1000.0) / 1000.0;
+    if (cacheState) j["cache"] = cacheState;
     j["min"] = double(result->stats.min) * mh;
     j["max"] = double(result->stats.max) * mh;
     j["mean"] = result->stats.mean * mh;
@@ -414,6 +455,11 @@ Subcommand addGenerateCommand(CLI::App& root) {
   cmd->add_option("--export-paths", args->exportPaths,
                   "FILE.geojson or FILE.csv: also write every enabled path node's bed as a polyline in metres "
                   "(x, y, z; see docs/paths.md)");
+  cmd->add_option("--cache", args->cacheDir,
+                  "DIR: reuse the final heights of an unchanged document from DIR (keyed by its content hash), "
+                  "else evaluate and store them there (see docs/export.md)");
+  cmd->add_option("--cache-max-mb", args->cacheMaxMb,
+                  "Most MiB --cache DIR may hold; the least recently used results go first (default 1024)");
   return {cmd, [args]() -> int { return run(*args); }};
 }
 

@@ -12,8 +12,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/file_util.hpp"
-#include "io/project.hpp"
-#include "core/hash.hpp"
+#include "io/result_cache.hpp"
 
 namespace fs = std::filesystem;
 
@@ -45,12 +44,7 @@ Thumbnail makeThumbnail(const Heightmap& map, int size) {
 
 namespace orogen::ui {
 
-// PLACEHOLDER until main's "Graph API:" contentKey(): the project text (names included) and the size.
-Result<std::uint64_t> documentContentKey(const Document& document) {
-  Hasher h;
-  h.add(std::string_view(io::projectToXml(document, nullptr)));
-  return h.value();
-}
+Result<std::uint64_t> documentContentKey(const Document& document) { return io::resultCacheKey(document); }
 
 namespace {
 

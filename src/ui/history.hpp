@@ -41,7 +41,8 @@ Thumbnail makeThumbnail(const Heightmap& map, int size);
 
 namespace orogen::ui {
 
-// The content key of `document`'s final heights at its own size (core contentKey()).
+// The content key of `document`'s final heights at its own size: io::resultCacheKey() (the evaluator's content
+// key and the size and time of the files its image nodes read), as `orogen generate --cache` keys results.
 Result<std::uint64_t> documentContentKey(const Document& document);
 
 // Side of the thumbnails the history keeps (a terrain's longer side is scaled to this).
