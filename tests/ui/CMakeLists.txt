@@ -70,3 +70,10 @@ endif()
 
 # The terrain history (ui/history.hpp) through the editor model, with io's project format.
 orogen_gtest(ui_history_tests SOURCES history_test.cpp LIBS orogen_editor_model LABELS ui)
+
+# The History panel by real X11 input: pick, restore, undo; the history reloads and a damaged one is set aside.
+if(TARGET orogen_ui AND TARGET orogen AND OROGEN_XVFB_RUN)
+  add_test(NAME gui.history COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_history.sh $<TARGET_FILE:orogen>
+                                    ${CMAKE_CURRENT_BINARY_DIR}/gui-history)
+  set_tests_properties(gui.history PROPERTIES LABELS gui TIMEOUT 300)
+endif()
