@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<orogen-project version="2">
+<orogen-project version="3">
   <terrain width="1025" height="1025" size-m="12000" max-height-m="3000" seed="1"/>
   <node id="ridges" type="ridged" name="Ridges" enabled="true">
     <param key="octaves" value="8"/>
@@ -16,7 +16,7 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="foothills" type="fbm" name="Foothills" enabled="true">
+  <node id="foothills" type="fbm" name="Foothills" enabled="true" input="ridges">
     <param key="octaves" value="8"/>
     <param key="frequency" value="0.1"/>
     <param key="lacunarity" value="2"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<orogen-project version="2">
+<orogen-project version="3">
   <terrain width="1025" height="1025" size-m="6000" max-height-m="1800" seed="1"/>
   <node id="diamond-square" type="diamond-square" name="Diamond-square" enabled="true">
     <param key="roughness" value="0.55"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<orogen-project version="2">
+<orogen-project version="3">
   <terrain width="1025" height="1025" size-m="10000" max-height-m="1500" seed="1"/>
   <node id="inverse-ridged" type="inverse-ridged" name="Inverse ridged" enabled="true">
     <param key="octaves" value="6"/>

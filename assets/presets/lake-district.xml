@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<orogen-project version="2">
+<orogen-project version="3">
   <terrain width="1025" height="1025" size-m="12000" max-height-m="900" seed="5" sea-level-m="180"/>
   <node id="fells" type="ridged" name="Fells" enabled="true">
     <param key="octaves" value="6"/>
@@ -16,7 +16,7 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="hills" type="fbm" name="Hills" enabled="true">
+  <node id="hills" type="fbm" name="Hills" enabled="true" input="fells">
     <param key="octaves" value="7"/>
     <param key="frequency" value="0.7"/>
     <param key="lacunarity" value="2"/>
@@ -29,12 +29,12 @@
     <param key="blend" value="add"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="fill" type="fill" name="Lakes" enabled="true">
+  <node id="fill" type="fill" name="Lakes" enabled="true" input="hills">
     <param key="mode" value="fill"/>
     <param key="lake_depth" value="40"/>
     <param key="min_depth" value="12"/>
   </node>
-  <node id="rivers" type="rivers" name="Rivers" enabled="true">
+  <node id="rivers" type="rivers" name="Rivers" enabled="true" input="fill">
     <param key="threshold" value="2"/>
     <param key="width_coef" value="5"/>
     <param key="width_exp" value="0.5"/>

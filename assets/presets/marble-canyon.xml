@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<orogen-project version="2">
+<orogen-project version="3">
   <terrain width="1025" height="1025" size-m="8000" max-height-m="1300" seed="1"/>
   <node id="ridges" type="simplex" name="Warped ridges" enabled="true">
     <param key="fractal" value="ridged"/>
@@ -17,15 +17,15 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="canyons" type="invert" name="Canyons" enabled="true"/>
-  <node id="strata" type="quantise" name="Strata" enabled="true">
+  <node id="canyons" type="invert" name="Canyons" enabled="true" input="ridges"/>
+  <node id="strata" type="quantise" name="Strata" enabled="true" input="canyons">
     <param key="step" value="0.049"/>
     <param key="offset" value="0"/>
   </node>
-  <node id="soften" type="blur" name="Soften ledges" enabled="true">
+  <node id="soften" type="blur" name="Soften ledges" enabled="true" input="strata">
     <param key="radius" value="40"/>
   </node>
-  <node id="marble" type="warp" name="Marble swirl" enabled="true">
+  <node id="marble" type="warp" name="Marble swirl" enabled="true" input="soften">
     <param key="strength" value="260"/>
     <param key="frequency" value="0.9"/>
     <param key="octaves" value="4"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<orogen-project version="2">
+<orogen-project version="3">
   <terrain width="1025" height="1025" size-m="2000" max-height-m="800" seed="1"/>
   <node id="slopes" type="fbm" name="Slopes" enabled="true">
     <param key="octaves" value="5"/>
@@ -14,7 +14,7 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="paddies" type="terrace" name="Paddies" enabled="true">
+  <node id="paddies" type="terrace" name="Paddies" enabled="true" input="slopes">
     <param key="steps" value="14"/>
     <param key="smoothness" value="0.15"/>
     <param key="uneven" value="0"/>

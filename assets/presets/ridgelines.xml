@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<orogen-project version="2">
+<orogen-project version="3">
   <terrain width="1025" height="1025" size-m="12000" max-height-m="2500" seed="1"/>
   <node id="cells" type="worley" name="Cell borders" enabled="true">
     <param key="value" value="f2_minus_f1"/>
@@ -19,11 +19,11 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="crests" type="invert" name="Crest lines" enabled="true"/>
-  <node id="sharpen" type="power" name="Sharper crests" enabled="true">
+  <node id="crests" type="invert" name="Crest lines" enabled="true" input="cells"/>
+  <node id="sharpen" type="power" name="Sharper crests" enabled="true" input="crests">
     <param key="exponent" value="1.8"/>
   </node>
-  <node id="detail" type="fbm" name="Rock detail" enabled="true">
+  <node id="detail" type="fbm" name="Rock detail" enabled="true" input="sharpen">
     <param key="octaves" value="7"/>
     <param key="frequency" value="0.6"/>
     <param key="lacunarity" value="2"/>
@@ -36,7 +36,7 @@
     <param key="blend" value="add"/>
     <param key="weight" value="0.25"/>
   </node>
-  <node id="fit" type="normalise" name="Fit to range" enabled="true">
+  <node id="fit" type="normalise" name="Fit to range" enabled="true" input="detail">
     <param key="low" value="0.05"/>
     <param key="high" value="0.95"/>
   </node>

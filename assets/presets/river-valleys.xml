@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<orogen-project version="2">
+<orogen-project version="3">
   <terrain width="1025" height="1025" size-m="10000" max-height-m="2000" seed="3"/>
   <node id="fbm" type="fbm" name="Uplands" enabled="true">
     <param key="octaves" value="8"/>
@@ -14,7 +14,7 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="stream-power" type="stream-power" name="Rivers" enabled="true">
+  <node id="stream-power" type="stream-power" name="Rivers" enabled="true" input="fbm">
     <param key="uplift" value="0.002"/>
     <param key="erodibility" value="1e-04"/>
     <param key="m" value="0.45"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<orogen-project version="2">
+<orogen-project version="3">
   <terrain width="1025" height="1025" size-m="5000" max-height-m="900" seed="1"/>
   <node id="hills" type="fbm" name="Hills" enabled="true">
     <param key="octaves" value="3"/>
@@ -14,7 +14,7 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="detail" type="perlin" name="Detail" enabled="true">
+  <node id="detail" type="perlin" name="Detail" enabled="true" input="hills">
     <param key="frequency" value="1.5"/>
     <param key="amplitude" value="0.5"/>
     <param key="elevation" value="0.5"/>

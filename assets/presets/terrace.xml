@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<orogen-project version="2">
+<orogen-project version="3">
   <terrain width="1025" height="1025" size-m="4000" max-height-m="2500" seed="1"/>
   <node id="base" type="fbm" name="Base" enabled="true">
     <param key="octaves" value="4"/>
@@ -14,7 +14,7 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="terrace" type="terrace" name="Terrace" enabled="true">
+  <node id="terrace" type="terrace" name="Terrace" enabled="true" input="base">
     <param key="steps" value="6"/>
     <param key="smoothness" value="0.12"/>
     <param key="uneven" value="0"/>

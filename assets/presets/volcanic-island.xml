@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<orogen-project version="2">
+<orogen-project version="3">
   <terrain width="1025" height="1025" size-m="10000" max-height-m="1800" seed="1" sea-level-m="60"/>
   <node id="island" type="radial" name="Island" enabled="true">
     <param key="profile" value="island"/>
@@ -11,7 +11,7 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="volcano" type="radial" name="Volcano" enabled="true">
+  <node id="volcano" type="radial" name="Volcano" enabled="true" input="island">
     <param key="profile" value="cone"/>
     <param key="center_x" value="0.5"/>
     <param key="center_y" value="0.5"/>
@@ -21,7 +21,7 @@
     <param key="blend" value="max"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="flanks" type="ridged" name="Ridged flanks" enabled="true" mask="island">
+  <node id="flanks" type="ridged" name="Ridged flanks" enabled="true" input="volcano" mask="island">
     <param key="octaves" value="7"/>
     <param key="frequency" value="0.6"/>
     <param key="lacunarity" value="2"/>
@@ -36,7 +36,7 @@
     <param key="blend" value="add"/>
     <param key="weight" value="0.6"/>
   </node>
-  <node id="crater" type="radial" name="Crater" enabled="true">
+  <node id="crater" type="radial" name="Crater" enabled="true" input="flanks">
     <param key="profile" value="gradient"/>
     <param key="center_x" value="0.5"/>
     <param key="center_y" value="0.5"/>
@@ -46,7 +46,7 @@
     <param key="blend" value="subtract"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="sea" type="clamp" name="Sea floor" enabled="true">
+  <node id="sea" type="clamp" name="Sea floor" enabled="true" input="crater">
     <param key="low" value="0"/>
     <param key="high" value="1"/>
   </node>

@@ -239,25 +239,20 @@ int run(const GenerateArgs& a) {
       a.splatMaps.empty())
     return 0;
   // --export-paths: each enabled path node's bed is computed against that node's own input, requested from the
-  // evaluation after the --export outputs (its link, else the enabled node above it, else a flat map).
+  // evaluation after the --export outputs (its input link, else a flat map).
   struct PathInput {
     const Node* node;
-    PortRef input;  // empty: no node above (a flat zero map)
+    PortRef input;  // empty: no input (a flat zero map)
     int output;     // index into result->outputs; -1 for a flat input
   };
   std::vector<PathInput> pathInputs;
   if (pathFormat) {
-    const Node* above = nullptr;
     int requested = 0;
     for (const Node& n : doc.nodes) {
-      if (!n.enabled) continue;
-      if (n.typeName() == "path") {
-        PortRef in = n.link(Slot::Input);
-        if (in.empty() && above) in = PortRef{above->id, ""};
-        const int output = in.empty() ? -1 : int(portExports.size()) + requested++;
-        pathInputs.push_back({&n, in, output});
-      }
-      above = &n;
+      if (!n.enabled || n.typeName() != "path") continue;
+      const PortRef in = n.link(Slot::Input);
+      const int output = in.empty() ? -1 : int(portExports.size()) + requested++;
+      pathInputs.push_back({&n, in, output});
     }
   }
 
@@ -347,7 +342,7 @@ int run(const GenerateArgs& a) {
   }
   if (pathFormat) {
     std::vector<io::PathExport> beds;
-    std::optional<Heightmap> flat;  // the input of a path node with no node above it
+    std::optional<Heightmap> flat;  // the input of a path node without one
     for (const PathInput& p : pathInputs) {
       auto bp = paths::pathBedParamsFrom(p.node->params);
       if (!bp) return fail(bp.error().inNode(p.node->id));  // the evaluation has already reported it

@@ -1,5 +1,6 @@
 #include "core/document.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace orogen {
@@ -29,6 +30,13 @@ std::vector<PortRef> Document::waterSources() const {
   for (const Node& n : nodes)
     if (n.enabled && n.type && n.type->outputIndex("water") > 0) out.push_back(PortRef{n.id, "water"});
   return out;
+}
+
+bool Document::evaluatesLike(const Document& o) const {
+  if (!(terrain == o.terrain) || !(materials == o.materials) || nodes.size() != o.nodes.size()) return false;
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    if (!nodes[i].evaluatesLike(o.nodes[i])) return false;
+  return true;
 }
 
 Error unknownNodeType(std::string_view type) {
@@ -68,6 +76,7 @@ Result<Node> Document::makeNode(std::string_view type) const {
 Result<Node*> Document::addNode(std::string_view type) {
   auto n = makeNode(type);
   if (!n) return std::move(n).error();
+  if (!nodes.empty() && n->type->hasSlot(Slot::Input)) n->link(Slot::Input) = PortRef{nodes.back().id, {}};
   nodes.push_back(std::move(n).value());
   return &nodes.back();
 }
@@ -142,14 +151,64 @@ Status Document::validate() const {
     if (!n.type) return Error::usage("node has no type").inNode(n.id);
     for (std::size_t j = 0; j < i; ++j)
       if (nodes[j].id == n.id) return Error::usage("duplicate node id").inNode(n.id);
+  }
+  for (const Node& n : nodes)
     for (const SlotSpec& slot : allSlots()) {
       const PortRef& link = n.link(slot.slot);
-      if (!link.empty()) OROGEN_TRY(validateLink(n, i, slot.slot, link));
+      if (!link.empty()) OROGEN_TRY(validateLink(n, slot.slot, link, false));
     }
-  }
+  // A cycle: depth-first search over the links, the path on the stack names it.
+  enum class Mark { None, OnPath, Done };
+  std::vector<Mark> mark(nodes.size(), Mark::None);
+  std::vector<std::size_t> path;
+  std::string cycle;
+  const auto visit = [&](const auto& self, std::size_t i) -> bool {
+    mark[i] = Mark::OnPath;
+    path.push_back(i);
+    for (const PortRef& link : nodes[i].links) {
+      if (link.empty()) continue;
+      const std::size_t k = std::size_t(indexOf(link.node));
+      if (mark[k] == Mark::OnPath) {
+        const auto from = std::find(path.begin(), path.end(), k);
+        for (auto it = from; it != path.end(); ++it) cycle += nodes[*it].id + " <- ";
+        cycle += nodes[k].id;
+        return true;
+      }
+      if (mark[k] == Mark::None && self(self, k)) return true;
+    }
+    path.pop_back();
+    mark[i] = Mark::Done;
+    return false;
+  };
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    if (mark[i] == Mark::None && visit(visit, i))
+      return Error::usage("the links form a cycle (" + cycle + "): a node cannot depend on its own output")
+          .inNode(nodes[path.front()].id);
   OROGEN_TRY(validateMaterials(materials));
   for (const MaterialLayer& m : materials) OROGEN_TRY(validateMaterialMask(m));
   return {};
+}
+
+bool Document::dependsOn(std::string_view id, std::string_view upstream) const {
+  std::vector<bool> seen(nodes.size(), false);
+  std::vector<std::size_t> todo;
+  const int start = indexOf(id);
+  if (start < 0) return false;
+  todo.push_back(std::size_t(start));
+  while (!todo.empty()) {
+    const Node& n = nodes[todo.back()];
+    todo.pop_back();
+    for (const PortRef& link : n.links) {
+      if (link.empty()) continue;
+      if (link.node == upstream) return true;
+      const int k = indexOf(link.node);
+      if (k >= 0 && !seen[std::size_t(k)]) {
+        seen[std::size_t(k)] = true;
+        todo.push_back(std::size_t(k));
+      }
+    }
+  }
+  return false;
 }
 
 Status Document::validateMaterialMask(const MaterialLayer& layer) const {
@@ -162,7 +221,11 @@ Status Document::validateMaterialMask(const MaterialLayer& layer) const {
   return {};
 }
 
-Status Document::validateLink(const Node& n, std::size_t position, Slot slot, const PortRef& link) const {
+Status Document::validateLink(const Node& n, Slot slot, const PortRef& link) const {
+  return validateLink(n, slot, link, true);
+}
+
+Status Document::validateLink(const Node& n, Slot slot, const PortRef& link, bool checkCycle) const {
   const SlotSpec& spec = slotSpec(slot);
   if (n.type && !n.type->hasSlot(slot)) {
     std::string keys;
@@ -173,11 +236,19 @@ Status Document::validateLink(const Node& n, std::size_t position, Slot slot, co
   }
   const int k = indexOf(link.node);
   const std::string what = std::string(spec.key) + " '" + link.text() + "'";
-  if (k < 0 || std::size_t(k) >= position)
-    return Error::usage(what + " names no node above this one (links refer to earlier nodes)").inNode(n.id);
+  if (k < 0) {
+    std::string ids;
+    for (const Node& o : nodes)
+      if (o.id != n.id) ids += (ids.empty() ? "" : ", ") + o.id;
+    return Error::usage(what + " names no node (nodes: " + (ids.empty() ? "none" : ids) + ")").inNode(n.id);
+  }
   const NodeType* producer = nodes[std::size_t(k)].type;
   if (producer && producer->outputIndex(link.port) < 0)
     return Error::usage(what + ": " + noSuchPort(*producer, link.port).message()).inNode(n.id);
+  if (link.node == n.id) return Error::usage(what + ": a node cannot take its own output").inNode(n.id);
+  if (checkCycle && dependsOn(link.node, n.id))
+    return Error::usage(what + " would form a cycle: '" + link.node + "' already depends on this node's output")
+        .inNode(n.id);
   return {};
 }
 

@@ -20,6 +20,7 @@ namespace orogen {
 // The allowed ranges of the terrain settings, stated once for validate(), the project file and the editor.
 inline constexpr double kMinWorldMetres = 1.0, kMaxWorldMetres = 1.0e7;      // sizeMetres
 inline constexpr double kMinMaxHeightMetres = 0.01, kMaxMaxHeightMetres = 1.0e5;  // maxHeightMetres
+inline constexpr double kMaxCanvasCoordinate = 1.0e6;  // |Node::x|, |Node::y|
 inline constexpr double kMinSeaLevelMetres = -1.0e5, kMaxSeaLevelMetres = 1.0e5;    // seaLevelMetres
 
 struct TerrainSettings {
@@ -44,6 +45,10 @@ struct Node {
   bool enabled = true;
   ParamSet params;
   std::array<PortRef, kSlotCount> links;  // by Slot; only the type's inputSlots() may be set
+  // Where the node's box sits on the graph canvas (canvas units, +y down). Not part of the evaluation (nor of
+  // the content key); `placed` false: no position yet (core/graph_layout places it).
+  float x = 0.0f, y = 0.0f;
+  bool placed = false;
 
   const PortRef& link(Slot slot) const { return links[std::size_t(slot)]; }
   PortRef& link(Slot slot) { return links[std::size_t(slot)]; }
@@ -51,7 +56,11 @@ struct Node {
   std::string_view typeName() const { return type ? type->type() : std::string_view("?"); }
   bool operator==(const Node& o) const {
     return id == o.id && name == o.name && type == o.type && enabled == o.enabled && params == o.params &&
-           links == o.links;
+           links == o.links && x == o.x && y == o.y && placed == o.placed;
+  }
+  // Equal as far as the heights and ports are concerned: everything but the name and the canvas position.
+  bool evaluatesLike(const Node& o) const {
+    return id == o.id && type == o.type && enabled == o.enabled && params == o.params && links == o.links;
   }
 };
 
@@ -68,7 +77,8 @@ class Document {
   std::string baseDir;
 
   // Appends a node of `type` with default parameters, a fresh id derived from the type name ("fbm",
-  // "fbm-2", ...) and the type's label as name. Fails for an unknown type (naming the known ones).
+  // "fbm-2", ...) and the type's label as name, its input linked to the node that was last (a stack: each
+  // node works on the one before; for types with an input). Fails for an unknown type (naming the known ones).
   Result<Node*> addNode(std::string_view type);
   // A node built like addNode() but not inserted (for commands that insert it elsewhere).
   Result<Node> makeNode(std::string_view type) const;
@@ -92,19 +102,31 @@ class Document {
   // Applies "NODE.KEY=VALUE" (NODE: id or unique name), validated against the schema.
   Status applySetting(std::string_view assignment);
 
-  // Structural checks: unique valid ids, every node has a type, links only in the type's slots, naming a
-  // node above this one and a port that node's type has; the material layers (validateMaterials() and each
-  // mask through validateMaterialMask()).
+  // Structural checks: unique valid ids, every node has a type, links only in the type's slots, naming an
+  // existing node and a port that node's type has, and no cycle of links; the material layers
+  // (validateMaterials() and each mask through validateMaterialMask()).
   Status validate() const;
-  // Checks one link of `consumer`, a node at `position` (the nodes above it: [0, position)), as validate()
-  // does: for edits before they are applied and for readers before the node is added.
-  Status validateLink(const Node& consumer, std::size_t position, Slot slot, const PortRef& link) const;
+  // Checks one link of `consumer` (a node of this document, or one about to be added) as validate() does,
+  // including that it would not close a cycle: for edits before they are applied, and for the project reader.
+  Status validateLink(const Node& consumer, Slot slot, const PortRef& link) const;
+  // True when node `id`'s inputs (all slots, transitively) include node `upstream`'s output.
+  bool dependsOn(std::string_view id, std::string_view upstream) const;
+  // The node whose height is the terrain: the last node of the order (disabled nodes pass their input
+  // through, so a disabled last node shows what feeds it). Null for an empty document.
+  const Node* outputNode() const { return nodes.empty() ? nullptr : &nodes.back(); }
   // Checks a material layer's mask (when set) as findOutput() does: it names an existing node by id and a
   // port its type has. Errors name the layer. For validate(), the project reader and edits.
   Status validateMaterialMask(const MaterialLayer& layer) const;
 
+ private:
+  Status validateLink(const Node& consumer, Slot slot, const PortRef& link, bool checkCycle) const;
+
+ public:
   // Equal content (baseDir is where the document lives, not what it is).
   bool operator==(const Document& o) const { return terrain == o.terrain && nodes == o.nodes && materials == o.materials; }
+  // Equal for evaluation and display: the same terrain, materials and nodes up to names and canvas positions
+  // (Node::evaluatesLike). A move on the graph canvas changes the document but needs no new evaluation.
+  bool evaluatesLike(const Document& o) const;
 };
 
 // "NODE.KEY=VALUE" split into its parts (NODE: an id or name, which may itself contain dots; KEY: the text

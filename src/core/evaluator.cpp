@@ -6,15 +6,16 @@
 #include <vector>
 
 #include "core/hash.hpp"
+#include "core/thumbnail.hpp"
 
 namespace orogen {
 
-const EvalCache::Maps* EvalCache::find(std::uint64_t key) const {
+const EvalCache::Entry* EvalCache::find(std::uint64_t key) const {
   auto it = entries_.find(key);
   return it == entries_.end() ? nullptr : &it->second;
 }
 
-void EvalCache::store(std::uint64_t key, Maps maps) { entries_[key] = std::move(maps); }
+void EvalCache::store(std::uint64_t key, Entry entry) { entries_[key] = std::move(entry); }
 
 void EvalCache::retainOnly(const std::vector<std::uint64_t>& keys) {
   for (auto it = entries_.begin(); it != entries_.end();) {
@@ -168,23 +169,139 @@ std::shared_ptr<const Heightmap> waterSurface(std::span<const std::shared_ptr<co
   return out;
 }
 
-Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
-  const auto t0 = Clock::now();
+namespace {
+
+// Where a link's map comes from once disabled nodes are passed through: node `node`'s port `port`, or
+// nothing (node < 0).
+struct Source {
+  int node = -1;
+  int port = 0;
+};
+
+// What an evaluation will do, decided from the document alone (no node runs): which nodes are needed, in
+// which order, what each reads, which ports are wanted, and every node's cache key.
+struct Plan {
+  std::vector<std::size_t> order;                          // needed enabled nodes, inputs first
+  std::vector<std::array<Source, kSlotCount>> inputs;      // by node index
+  std::vector<std::vector<bool>> wanted;                   // by node index, by port
+  std::vector<std::uint64_t> keys;                         // by node index (needed nodes only)
+  Source output;                                           // the terrain
+  std::uint64_t outputKey = 0;
+};
+
+Source resolve(const Document& doc, const PortRef& link) {
+  for (PortRef ref = link;;) {
+    if (ref.empty()) return {};
+    const std::size_t k = std::size_t(doc.indexOf(ref.node));  // validate() guaranteed it exists, no cycle
+    const Node& n = doc.nodes[k];
+    const int port = n.type->outputIndex(ref.port);
+    if (n.enabled) return {int(k), port};
+    if (port != 0) return {};     // a disabled node's own ports: none
+    ref = n.link(Slot::Input);   // its height: what feeds it, passed through
+  }
+}
+
+Result<Plan> makePlan(const Document& doc, const TerrainSettings& terrain, const std::vector<PortRef>& outputs) {
+  const std::size_t n = doc.nodes.size();
+  Plan plan;
+  plan.inputs.resize(n);
+  plan.wanted.resize(n);
+  plan.keys.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    plan.wanted[i].assign(doc.nodes[i].type->outputs().size(), false);
+    for (const SlotSpec& slot : allSlots()) plan.inputs[i][std::size_t(slot.slot)] = resolve(doc, doc.nodes[i].link(slot.slot));
+  }
+  // Needed: what the terrain and the requested outputs read, transitively.
+  std::vector<bool> needed(n, false);
+  std::vector<std::size_t> todo;
+  const auto need = [&](const Source& s) {
+    if (s.node < 0) return;
+    plan.wanted[std::size_t(s.node)][std::size_t(s.port)] = true;
+    if (!needed[std::size_t(s.node)]) {
+      needed[std::size_t(s.node)] = true;
+      todo.push_back(std::size_t(s.node));
+    }
+  };
+  if (const Node* out = doc.outputNode()) plan.output = resolve(doc, PortRef{out->id, {}});
+  need(plan.output);
+  for (const PortRef& ref : outputs) {
+    const int k = doc.indexOf(ref.node);
+    if (k < 0) return Error::usage("no node '" + ref.node + "' to take output '" + ref.text() + "' from");
+    const Node& node = doc.nodes[std::size_t(k)];
+    if (!node.enabled) return Error::usage("output '" + ref.text() + "': the node is disabled").inNode(node.id);
+    const int port = node.type->outputIndex(ref.port);
+    if (port < 0) return noSuchPort(*node.type, ref.port).inNode(node.id);
+    need({k, port});
+  }
+  while (!todo.empty()) {
+    const std::size_t i = todo.back();
+    todo.pop_back();
+    for (const Source& s : plan.inputs[i]) need(s);
+  }
+  // Inputs first; among nodes that are ready, the document's order (a stack evaluates top to bottom).
+  std::vector<int> waiting(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (needed[i])
+      for (const Source& s : plan.inputs[i]) waiting[i] += s.node >= 0;
+  std::vector<bool> done(n, false);
+  for (std::size_t count = std::size_t(std::count(needed.begin(), needed.end(), true)); plan.order.size() < count;) {
+    std::size_t next = n;
+    for (std::size_t i = 0; i < n && next == n; ++i)
+      if (needed[i] && !done[i] && waiting[i] == 0) next = i;
+    if (next == n) return Error::usage("the links form a cycle");  // validate() refuses these first
+    done[next] = true;
+    plan.order.push_back(next);
+    for (std::size_t i = 0; i < n; ++i)
+      if (needed[i] && !done[i])
+        for (const Source& s : plan.inputs[i]) waiting[i] -= s.node == int(next);
+  }
+  for (std::size_t i : plan.order) {
+    std::array<InputKey, kSlotCount> keys{};
+    for (std::size_t s = 0; s < kSlotCount; ++s) {
+      const Source& src = plan.inputs[i][s];
+      if (src.node >= 0) keys[s] = {plan.keys[std::size_t(src.node)], src.port};
+    }
+    plan.keys[i] = nodeKey(terrain, terrain.width, terrain.height, doc.nodes[i], keys, doc.baseDir);
+  }
+  plan.outputKey = plan.output.node >= 0
+                       ? Hasher().add(plan.keys[std::size_t(plan.output.node)]).add(std::uint64_t(plan.output.port)).value()
+                       : Hasher().add(std::string_view("flat")).add(std::uint64_t(terrain.width)).add(std::uint64_t(terrain.height)).value();
+  return plan;
+}
+
+Result<TerrainSettings> evaluatedTerrain(const Document& doc, int width, int height) {
   OROGEN_TRY(doc.validate());
   TerrainSettings terrain = doc.terrain;
-  if (opt.width > 0) terrain.width = opt.width;
-  if (opt.height > 0) terrain.height = opt.height;
+  if (width > 0) terrain.width = width;
+  if (height > 0) terrain.height = height;
   OROGEN_TRY(terrain.validate());
+  return terrain;
+}
+
+}  // namespace
+
+Result<std::uint64_t> contentKey(const Document& doc, int width, int height) {
+  auto terrain = evaluatedTerrain(doc, width, height);
+  if (!terrain) return std::move(terrain).error();
+  auto plan = makePlan(doc, *terrain, {});
+  if (!plan) return std::move(plan).error();
+  return plan->outputKey;
+}
+
+Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
+  const auto t0 = Clock::now();
+  auto terrainOr = evaluatedTerrain(doc, opt.width, opt.height);
+  if (!terrainOr) return std::move(terrainOr).error();
+  const TerrainSettings terrain = *terrainOr;
   const int W = terrain.width, H = terrain.height;
+  auto planOr = makePlan(doc, terrain, opt.outputs);
+  if (!planOr) return std::move(planOr).error();
+  const Plan& plan = *planOr;
 
   RowRunner rows(opt.threads, opt.cancel);
   if (opt.progress) rows.setProgress(opt.progress);
 
-  struct Output {
-    EvalCache::Maps maps;  // by port; empty until the node has run
-    std::uint64_t key = 0;
-  };
-  std::vector<Output> outputs(doc.nodes.size());
+  std::vector<EvalCache::Entry> outputs(doc.nodes.size());  // maps by port; empty until the node has run
   std::shared_ptr<const Heightmap> zero;  // flat input for a first node, allocated only if one needs it
   const auto zeroMap = [&]() -> const Heightmap& {
     if (!zero) zero = MapPool::instance().acquire(W, H, terrain.extent(), rows);
@@ -192,81 +309,50 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
   };
   std::vector<std::uint64_t> usedKeys;
   EvalResult result;
+  result.contentKey = plan.outputKey;
+  if (opt.thumbnailSize > 0) result.thumbnails.resize(doc.nodes.size());
 
-  // Which ports of each node someone reads (links of enabled nodes, the requested outputs); height always.
-  std::vector<std::vector<bool>> wanted(doc.nodes.size());
-  for (std::size_t i = 0; i < doc.nodes.size(); ++i) wanted[i].assign(doc.nodes[i].type->outputs().size(), false);
-  const auto want = [&](const PortRef& ref) {
-    const int k = doc.indexOf(ref.node);
-    if (k >= 0) wanted[std::size_t(k)][std::size_t(doc.nodes[std::size_t(k)].type->outputIndex(ref.port))] = true;
-  };
-  for (const Node& n : doc.nodes)
-    if (n.enabled)
-      for (const PortRef& link : n.links)
-        if (!link.empty()) want(link);
-  for (const PortRef& ref : opt.outputs) {
-    const int k = doc.indexOf(ref.node);
-    if (k < 0) return Error::usage("no node '" + ref.node + "' to take output '" + ref.text() + "' from");
-    const Node& n = doc.nodes[std::size_t(k)];
-    if (!n.enabled) return Error::usage("output '" + ref.text() + "': the node is disabled").inNode(n.id);
-    if (n.type->outputIndex(ref.port) < 0) return noSuchPort(*n.type, ref.port).inNode(n.id);
-    want(ref);
-  }
-
-  std::size_t enabledCount = 0;
-  for (const Node& n : doc.nodes) enabledCount += n.enabled;
+  const std::size_t nodeCount = plan.order.size();
   std::size_t done = 0;
-  // Node k's run() reports progress over [k, k + 1] / enabledCount of kNodesShare; 1.0 is reported once, at
-  // the very end (after the last node's blend and mask and the stats), so 1.0 means "done".
+  // Node k's run() reports progress over [k, k + 1] / nodeCount of kNodesShare; 1.0 is reported once, at the
+  // very end (after the last node's blend and mask and the stats), so 1.0 means "done".
   constexpr float kNodesShare = 0.99f;
-  const auto progressAt = [&](std::size_t nodes) { return kNodesShare * float(nodes) / float(enabledCount); };
-
-  int previous = -1;  // index of the last enabled node (the stack input)
-  struct Input {
-    std::shared_ptr<const Heightmap> map;
-    InputKey key;
-  };
-  const auto resolve = [&](const PortRef& link, bool stackDefault) -> Input {
-    if (link.empty()) {
-      if (stackDefault && previous >= 0) return {outputs[std::size_t(previous)].maps[0], {outputs[std::size_t(previous)].key, 0}};
-      return {};
-    }
-    const std::size_t k = std::size_t(doc.indexOf(link.node));  // validate() guaranteed it is above
-    if (outputs[k].maps.empty()) return {};                     // a disabled node: no input
-    const int port = doc.nodes[k].type->outputIndex(link.port);
-    return {outputs[k].maps[std::size_t(port)], {outputs[k].key, port}};
+  const auto progressAt = [&](std::size_t nodes) { return kNodesShare * float(nodes) / float(nodeCount); };
+  const auto mapOf = [&](const Source& s) -> std::shared_ptr<const Heightmap> {
+    return s.node < 0 ? nullptr : outputs[std::size_t(s.node)].maps[std::size_t(s.port)];
   };
 
-  for (std::size_t i = 0; i < doc.nodes.size(); ++i) {
+  for (const std::size_t i : plan.order) {
     const Node& node = doc.nodes[i];
-    if (!node.enabled) continue;
     const auto tn = Clock::now();
     const NodeType& type = *node.type;
     const NodeCategory cat = type.category();
 
-    const Input in1 = resolve(node.link(Slot::Input), true);
-    const Input in2 = resolve(node.link(Slot::Input2), false);
-    const Input mask = resolve(node.link(Slot::Mask), false);
-    if (cat == NodeCategory::Combiner && !in2.map)
+    const auto& src = plan.inputs[i];
+    const std::shared_ptr<const Heightmap> in1 = mapOf(src[std::size_t(Slot::Input)]);
+    const std::shared_ptr<const Heightmap> in2 = mapOf(src[std::size_t(Slot::Input2)]);
+    const std::shared_ptr<const Heightmap> mask = mapOf(src[std::size_t(Slot::Mask)]);
+    if (cat == NodeCategory::Combiner && !in2)
       return Error::usage("combiner needs a second input (input2)").inNode(node.id);
     const BlendMode blendMode =
         cat == NodeCategory::Generator ? BlendMode(node.params.getInt(kBlendKey)) : BlendMode::Replace;
     const float blendWeight = cat == NodeCategory::Generator ? node.params.getFloat(kWeightKey) : 1.0f;
-    // Replace at full weight ignores the input: a generator on top of the stack then needs no zero map.
+    // Replace at full weight ignores the input: a generator without one then needs no zero map.
     const bool replaces = cat == NodeCategory::Generator && blendMode == BlendMode::Replace && blendWeight == 1.0f;
-    const Heightmap* inputPtr = in1.map ? in1.map.get() : nullptr;
+    const Heightmap* inputPtr = in1 ? in1.get() : nullptr;
     rows.setProgressSpan(progressAt(done), progressAt(done));
-    if (!inputPtr && (!replaces || mask.map)) inputPtr = &zeroMap();
+    if (!inputPtr && (!replaces || mask)) inputPtr = &zeroMap();
 
-    const std::uint64_t key = nodeKey(terrain, W, H, node, {in1.key, in2.key, mask.key}, doc.baseDir);
-    const std::vector<bool>& ports = wanted[i];
-    EvalCache::Maps maps;
-    if (const EvalCache::Maps* hit = opt.cache ? opt.cache->find(key) : nullptr) {
-      bool complete = true;  // a cached run that skipped a port now wanted runs again
-      for (std::size_t p = 0; p < ports.size(); ++p) complete &= !ports[p] || (*hit)[p] != nullptr;
-      if (complete) maps = *hit;
+    const std::uint64_t key = plan.keys[i];
+    const std::vector<bool>& ports = plan.wanted[i];
+    EvalCache::Entry entry;
+    if (const EvalCache::Entry* hit = opt.cache ? opt.cache->find(key) : nullptr) {
+      bool complete = !opt.thumbnailSize || hit->thumbnail;
+      // A cached run that skipped a port now wanted runs again.
+      for (std::size_t p = 0; p < ports.size(); ++p) complete &= !ports[p] || hit->maps[p] != nullptr;
+      if (complete) entry = *hit;
     }
-    const bool cached = !maps.empty();
+    const bool cached = !entry.maps.empty();
     if (!cached) {
       if (opt.nodeStarted) opt.nodeStarted(node);
       // Progress stays monotone: buffer fills report no progress, the node's run() its own span.
@@ -287,7 +373,7 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
       // Generators ignore ctx.input; filters get the flat map when they have no input.
       const Heightmap* ctxInput = inputPtr ? inputPtr : (cat == NodeCategory::Generator ? nullptr : &zeroMap());
       rows.setProgressSpan(spanBegin, spanEnd);
-      NodeRunContext ctx{node.params, terrain, seed, ctxInput, in2.map.get(), rows, doc.baseDir};
+      NodeRunContext ctx{node.params, terrain, seed, ctxInput, in2.get(), rows, doc.baseDir};
       auto st = type.run(ctx, out);
       if (!st) {
         if (st.error().isCancelled()) return Error::cancelled();
@@ -295,22 +381,23 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
       }
       Heightmap& field = *fields[0];
       if (cat == NodeCategory::Generator && !replaces) blendInto(blendMode, blendWeight, *inputPtr, field, rows);
-      if (mask.map) applyMask(*inputPtr, *mask.map, field, rows);
+      if (mask) applyMask(*inputPtr, *mask, field, rows);
       if (rows.cancelled()) return Error::cancelled();
-      maps.assign(fields.begin(), fields.end());
-      if (opt.cache) opt.cache->store(key, maps);
+      entry.maps.assign(fields.begin(), fields.end());
+      if (opt.thumbnailSize > 0) entry.thumbnail = std::make_shared<const Thumbnail>(makeThumbnail(field, opt.thumbnailSize));
+      if (opt.cache) opt.cache->store(key, entry);
     }
     usedKeys.push_back(key);
-    outputs[i] = {std::move(maps), key};
-    previous = int(i);
+    if (opt.thumbnailSize > 0) result.thumbnails[i] = entry.thumbnail;
+    outputs[i] = std::move(entry);
     ++done;
     result.timings.push_back({node.id, msSince(tn), cached});
   }
   if (opt.cache) opt.cache->retainOnly(usedKeys);
 
   rows.setProgressSpan(kNodesShare, kNodesShare);  // stats: no reports of their own
-  if (previous < 0) zeroMap();
-  result.heightmap = previous >= 0 ? outputs[std::size_t(previous)].maps[0] : zero;
+  result.heightmap = plan.output.node >= 0 ? mapOf(plan.output) : nullptr;
+  if (!result.heightmap) result.heightmap = zero ? zero : MapPool::instance().acquire(W, H, terrain.extent(), rows);
   for (const PortRef& ref : opt.outputs) {
     const std::size_t k = std::size_t(doc.indexOf(ref.node));
     result.outputs.push_back(outputs[k].maps[std::size_t(doc.nodes[k].type->outputIndex(ref.port))]);

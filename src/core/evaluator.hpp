@@ -23,6 +23,7 @@
 #include "core/heightmap.hpp"
 #include "core/parallel.hpp"
 #include "core/stats.hpp"
+#include "core/thumbnail.hpp"
 
 namespace orogen {
 
@@ -33,15 +34,19 @@ class EvalCache {
  public:
   // A node's outputs, by port index (NodeType::outputs()); null for a port that was not computed.
   using Maps = std::vector<std::shared_ptr<const Heightmap>>;
-  const Maps* find(std::uint64_t key) const;
-  void store(std::uint64_t key, Maps maps);
+  struct Entry {
+    Maps maps;
+    std::shared_ptr<const Thumbnail> thumbnail;  // of the height port, when EvalOptions::thumbnailSize asked
+  };
+  const Entry* find(std::uint64_t key) const;
+  void store(std::uint64_t key, Entry entry);
   // Keeps only the given keys (the last evaluation's chain), so memory stays bounded.
   void retainOnly(const std::vector<std::uint64_t>& keys);
   void clear() { entries_.clear(); }
   std::size_t size() const { return entries_.size(); }
 
  private:
-  std::unordered_map<std::uint64_t, Maps> entries_;
+  std::unordered_map<std::uint64_t, Entry> entries_;
 };
 
 struct EvalOptions {
@@ -60,6 +65,9 @@ struct EvalOptions {
   // Optional, called on the evaluating thread when a node starts to run (not for cached nodes): progress
   // lines name the node being worked on.
   std::function<void(const Node&)> nodeStarted;
+  // > 0: a Thumbnail of every evaluated node's height at most this many samples on a side
+  // (EvalResult::thumbnails), made when the node runs and kept in the cache with its maps (the graph canvas).
+  int thumbnailSize = 0;
 };
 
 struct NodeTiming {
@@ -72,13 +80,26 @@ struct EvalResult {
   std::shared_ptr<const Heightmap> heightmap;
   HeightStats stats;
   std::vector<std::shared_ptr<const Heightmap>> outputs;  // EvalOptions::outputs, in order
-  std::vector<NodeTiming> timings;  // one per enabled node, in document order
+  std::vector<NodeTiming> timings;  // one per evaluated node, in evaluation order
   double totalMilliseconds = 0.0;
+  // The hash of everything the terrain depends on (contentKey()): equal keys, equal heights.
+  std::uint64_t contentKey = 0;
+  // By document node index (EvalOptions::thumbnailSize > 0): null for a node that did not run (disabled, or
+  // nothing needs its output).
+  std::vector<std::shared_ptr<const Thumbnail>> thumbnails;
 };
 
-// Evaluates the document's enabled nodes in order. The output is the last enabled node's result (a flat
-// zero map if there is none). Errors carry the node id; a cancel returns Error::cancelled() promptly.
+// Evaluates the document: the terrain is the last node's height (Document::outputNode(); a disabled node
+// passes its input through; a flat zero map for an empty document). Only the nodes it and options.outputs
+// need run, inputs first (among ready nodes, in document order). Errors carry the node id; a cancel returns
+// Error::cancelled() promptly.
 Result<EvalResult> evaluate(const Document& document, const EvalOptions& options = {});
+
+// The hash of everything the terrain of `document` at its size (or width x height) depends on: the terrain
+// settings, and the types, values and links of the nodes that feed the output (not names, canvas positions,
+// material layers or unused nodes). Computed without evaluating; equal to EvalResult::contentKey. For the
+// editor's history and `orogen generate --cache`. (A file a node reads counts by its path, not its contents.)
+Result<std::uint64_t> contentKey(const Document& document, int width = 0, int height = 0);
 
 // The water surface of several `water` ports (Document::waterSources(), evaluated): their per-sample maximum,
 // null for none (one map is returned as it is).

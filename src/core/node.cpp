@@ -15,7 +15,7 @@ std::string_view categoryName(NodeCategory c) {
 
 namespace {
 constexpr std::array<SlotSpec, kSlotCount> kSlots{{
-    {Slot::Input, "input", "Input", "The node this one works on (empty: the enabled node above)"},
+    {Slot::Input, "input", "Input", "The node this one works on (empty: none, a flat map)"},
     {Slot::Input2, "input2", "Second input", "The other node a combiner combines with its input"},
     {Slot::Mask, "mask", "Mask", "Where this node applies: 0..1 (the node's height port is blended by it)"},
 }};
@@ -68,7 +68,7 @@ static std::vector<ParamSpec> commonParams(NodeCategory c) {
   std::vector<ParamSpec> out;
   if (c == NodeCategory::Generator) {
     out.push_back(enumParam(kBlendKey, "Blend", {"replace", "add", "subtract", "multiply", "max", "min"}, 0,
-                            "How this generator combines with the node above it"));
+                            "How this generator combines with its input (the node it works on)"));
     out.push_back(floatParam(kWeightKey, "Weight", 0.0, 2.0, 1.0, "",
                              "Strength of this node's contribution (0 = no effect)"));
   }

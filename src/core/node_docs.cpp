@@ -40,8 +40,8 @@ std::string nodesReferenceMarkdown() {
     if (!any) continue;
     switch (cat) {
       case NodeCategory::Generator:
-        md += "\n## Generators\n\nA generator writes a fresh field and combines it with the node above it "
-              "through `blend` and `weight`.\n";
+        md += "\n## Generators\n\nA generator writes a fresh field and combines it with its input (in a stack, the "
+              "node above it) through `blend` and `weight`.\n";
         break;
       case NodeCategory::Filter: md += "\n## Filters\n\nA filter transforms the output of its input node.\n"; break;
       case NodeCategory::Combiner: md += "\n## Combiners\n\nA combiner merges its input with `input2`.\n"; break;

@@ -10,7 +10,7 @@ namespace orogen {
 // A link to a node's output: `NODE` (its height) or `NODE:PORT` in files, on the command line and in the
 // editor. Node ids cannot contain ':', so the text is unambiguous.
 struct PortRef {
-  std::string node;  // node id; empty: no link (for the `input` slot: the enabled node above, the stack)
+  std::string node;  // node id; empty: no link
   std::string port;  // output port name; empty: `height`
 
   bool empty() const { return node.empty(); }

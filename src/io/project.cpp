@@ -93,6 +93,7 @@ void writeView(Writer& w, const ViewSettings& v) {
 class Reader {
  public:
   explicit Reader(const std::string& file) : file_(file) {}
+  void setVersion(int version) { version_ = version; }
 
   Error fail(const tx::XMLElement* e, std::string message) const {
     return Error(std::move(message)).inFile(file_, e ? e->GetLineNum() : 0);
@@ -202,7 +203,10 @@ class Reader {
   }
 
   Status node(const tx::XMLElement* e, const Document& doc, Node& n) const {
-    OROGEN_TRY(checkAttributes(e, {"id", "type", "name", "enabled", "input", "input2", "mask"}));
+    if (version_ >= 3)
+      OROGEN_TRY(checkAttributes(e, {"id", "type", "name", "enabled", "input", "input2", "mask", "x", "y"}));
+    else
+      OROGEN_TRY(checkAttributes(e, {"id", "type", "name", "enabled", "input", "input2", "mask"}));
     OROGEN_TRY(checkChildren(e, {"param"}, "param"));
     const char* id = e->Attribute("id");
     if (!id) return fail(e, "<node> needs an id attribute");
@@ -219,14 +223,21 @@ class Reader {
     }
     n.name = e->Attribute("name") ? e->Attribute("name") : std::string(n.type->label());
     OROGEN_TRY(boolean(e, "enabled", n.enabled));
+    // The canvas position: both or neither (a node without one is placed by layoutGraph()).
+    if ((e->Attribute("x") != nullptr) != (e->Attribute("y") != nullptr))
+      return fail(e, "node '" + n.id + "': give both x and y (its position on the graph canvas) or neither");
+    n.placed = e->Attribute("x") != nullptr;
+    OROGEN_TRY(number(e, "x", n.x, -kMaxCanvasCoordinate, kMaxCanvasCoordinate));
+    OROGEN_TRY(number(e, "y", n.y, -kMaxCanvasCoordinate, kMaxCanvasCoordinate));
     n.params = ParamSet(n.type->schema());
     for (const SlotSpec& slot : allSlots()) {
       const char* v = e->Attribute(std::string(slot.key).c_str());
-      if (!v || !*v) continue;
-      n.link(slot.slot) = PortRef::parse(v);
-      auto st = doc.validateLink(n, doc.nodes.size(), slot.slot, n.link(slot.slot));
-      if (!st) return fail(e, "node '" + n.id + "': " + st.error().message());
+      if (v && *v) n.link(slot.slot) = PortRef::parse(v);
     }
+    // Before version 3 an empty input meant "the enabled node above": the link to the node above (a disabled
+    // node passes its input through, so the chain reads the same nodes).
+    if (version_ < 3 && n.link(Slot::Input).empty() && n.type->hasSlot(Slot::Input) && !doc.nodes.empty())
+      n.link(Slot::Input) = PortRef{doc.nodes.back().id, {}};
     std::vector<std::string_view> seen;
     for (const tx::XMLElement* p = e->FirstChildElement("param"); p; p = p->NextSiblingElement("param")) {
       OROGEN_TRY(checkAttributes(p, {"key", "value"}));
@@ -301,6 +312,7 @@ class Reader {
 
  private:
   const std::string& file_;
+  int version_ = kProjectFormatVersion;
 };
 
 std::string xmlErrorText(tx::XMLError id) {
@@ -349,11 +361,22 @@ Result<Project> parseProject(std::string_view xml, const std::string& fileName) 
   Project project;
   Document& doc = project.document;
   if (const auto* t = root->FirstChildElement("terrain")) OROGEN_TRY(r.terrain(t, doc.terrain));
+  r.setVersion(int(v));
+  std::vector<const tx::XMLElement*> nodeElements;
   for (const auto* e = root->FirstChildElement("node"); e; e = e->NextSiblingElement("node")) {
     Node n;
     OROGEN_TRY(r.node(e, doc, n));
     doc.nodes.push_back(std::move(n));
+    nodeElements.push_back(e);
   }
+  // Links may name any node (also one further down): checked once all are read, at the line of their node.
+  for (std::size_t i = 0; i < doc.nodes.size(); ++i)
+    for (const SlotSpec& slot : allSlots()) {
+      const Node& n = doc.nodes[i];
+      if (n.link(slot.slot).empty()) continue;
+      if (auto st = doc.validateLink(n, slot.slot, n.link(slot.slot)); !st)
+        return r.fail(nodeElements[i], "node '" + n.id + "': " + st.error().message());
+    }
   if (const auto* e = root->FirstChildElement("materials")) OROGEN_TRY(r.materials(e, doc, doc.materials));
   if (const auto* e = root->FirstChildElement("view")) {
     ViewSettings view;
@@ -402,6 +425,10 @@ std::string projectToXml(const Document& doc, const ViewSettings* view) {
     w.attr("enabled", n.enabled);
     for (const SlotSpec& slot : allSlots())
       if (!n.link(slot.slot).empty()) w.attr(slot.key, std::string_view(n.link(slot.slot).text()));
+    if (n.placed) {
+      w.attr("x", (long long)std::lround(n.x));
+      w.attr("y", (long long)std::lround(n.y));
+    }
     const auto schema = n.params.schema();
     if (schema.empty()) {
       w.closeEmpty();

@@ -17,7 +17,9 @@
 
 namespace orogen::io {
 
-inline constexpr int kProjectFormatVersion = 2;  // the newest version this build reads and writes (1: no ports)
+// The newest version this build reads and writes (1: no ports; 2: an empty input is the enabled node above;
+// 3: links are explicit (empty: none) and nodes have canvas positions).
+inline constexpr int kProjectFormatVersion = 3;
 
 struct Project {
   Document document;

@@ -21,6 +21,52 @@ EditCommand addNode(Node node, int index) {
             const int n = int(doc.nodes.size());
             const int at = index < 0 || index > n ? n : index;
             doc.nodes.insert(doc.nodes.begin() + at, node);
+            for (const SlotSpec& slot : allSlots())
+              if (!node.link(slot.slot).empty()) OROGEN_TRY(doc.validateLink(node, slot.slot, node.link(slot.slot)));
+            return {};
+          }};
+}
+
+namespace {
+
+bool readsHeightOf(const Node& n, const std::string& id) {
+  const PortRef& in = n.link(Slot::Input);
+  return in.node == id && in.port.empty();
+}
+
+// Puts the node at `at` into the stack's chain: it works on the node above (when its type has an input), and
+// the node below, if it worked on that one, now works on this one.
+void spliceIn(Document& doc, std::size_t at) {
+  Node& n = doc.nodes[at];
+  const std::string above = at > 0 ? doc.nodes[at - 1].id : std::string();
+  if (n.type->hasSlot(Slot::Input)) n.link(Slot::Input) = PortRef{above, {}};
+  if (at + 1 < doc.nodes.size()) {
+    Node& below = doc.nodes[at + 1];
+    if (below.type->hasSlot(Slot::Input) && (above.empty() ? below.link(Slot::Input).empty() : readsHeightOf(below, above)))
+      below.link(Slot::Input) = PortRef{doc.nodes[at].id, {}};
+  }
+}
+
+// Takes node `id` out of every link: what read its height reads its input instead (as when it is disabled);
+// what read its other ports reads nothing; material masks that named it are cleared.
+void unlinkEverywhere(Document& doc, const std::string& id, const PortRef& input) {
+  for (Node& n : doc.nodes)
+    for (PortRef& link : n.links)
+      if (link.node == id) link = link.port.empty() ? input : PortRef{};
+  for (MaterialLayer& m : doc.materials)
+    if (m.mask.node == id) m.mask = {};
+}
+
+}  // namespace
+
+EditCommand insertNode(Node node, int index) {
+  std::string desc = "Add " + node.name;
+  return {std::move(desc), {}, [node = std::move(node), index](Document& doc) -> Status {
+            if (doc.findNode(node.id)) return Error("a node with id '" + node.id + "' already exists");
+            const int n = int(doc.nodes.size());
+            const std::size_t at = std::size_t(index < 0 || index > n ? n : index);
+            doc.nodes.insert(doc.nodes.begin() + std::ptrdiff_t(at), node);
+            spliceIn(doc, at);
             return {};
           }};
 }
@@ -29,12 +75,9 @@ EditCommand removeNode(std::string id) {
   return {"Remove " + id, {}, [id](Document& doc) -> Status {
             const int i = doc.indexOf(id);
             if (i < 0) return Error("no node '" + id + "' (it was removed)");
+            const PortRef input = doc.nodes[std::size_t(i)].link(Slot::Input);
             doc.nodes.erase(doc.nodes.begin() + i);
-            for (Node& n : doc.nodes)
-              for (PortRef& link : n.links)
-                if (link.node == id) link = {};
-            for (MaterialLayer& m : doc.materials)
-              if (m.mask.node == id) m.mask = {};
+            unlinkEverywhere(doc, id, input);
             return {};
           }};
 }
@@ -47,7 +90,9 @@ EditCommand duplicateNode(std::string id, std::string newId) {
             Node copy = doc.nodes[std::size_t(i)];
             copy.id = newId;
             copy.name += " copy";
+            copy.placed = false;
             doc.nodes.insert(doc.nodes.begin() + i + 1, std::move(copy));
+            spliceIn(doc, std::size_t(i) + 1);
             return {};
           }};
 }
@@ -67,9 +112,14 @@ EditCommand moveNode(std::string id, int delta) {
             if (i < 0) return Error("no node '" + id + "' (it was removed)");
             const int j = std::clamp(i + delta, 0, int(doc.nodes.size()) - 1);
             if (i == j) return {};
+            // Out of the chain where it is (the node below works on its input instead), into the chain where
+            // it goes (it works on its new neighbour above).
             Node moved = std::move(doc.nodes[std::size_t(i)]);
             doc.nodes.erase(doc.nodes.begin() + i);
+            if (std::size_t(i) < doc.nodes.size() && readsHeightOf(doc.nodes[std::size_t(i)], id))
+              doc.nodes[std::size_t(i)].link(Slot::Input) = moved.link(Slot::Input);
             doc.nodes.insert(doc.nodes.begin() + j, std::move(moved));
+            spliceIn(doc, std::size_t(j));
             if (auto st = doc.validate(); !st)
               return Error("cannot move '" + id + "' there: " + st.error().describe());
             return {};
@@ -144,7 +194,7 @@ EditCommand setLink(std::string id, Slot slot, PortRef link) {
             const int i = doc.indexOf(id);
             if (i < 0) return Error("no node '" + id + "' (it was removed)");
             Node& n = doc.nodes[std::size_t(i)];
-            if (!link.empty()) OROGEN_TRY(doc.validateLink(n, std::size_t(i), slot, link));
+            if (!link.empty()) OROGEN_TRY(doc.validateLink(n, slot, link));
             n.link(slot) = link;
             return {};
           }};

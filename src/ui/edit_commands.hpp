@@ -10,15 +10,22 @@
 
 namespace orogen::ui::cmd {
 
-// Inserts `node` (e.g. from Document::makeNode) at `index` (clamped; -1 = at the end).
+// Inserts `node` (e.g. from Document::makeNode) at `index` (clamped; -1 = at the end) with the links it has
+// (checked; none changes elsewhere): the graph canvas's add.
 EditCommand addNode(Node node, int index = -1);
-// Removes the node; links of other nodes that named it fall back to their defaults (the stack / none), and
-// material layer masks that named it are cleared.
+// Inserts `node` at `index` into the stack's chain: it works on the node above (its input), and the node
+// below, if it worked on that one, now works on this one. The stack panel's add.
+EditCommand insertNode(Node node, int index = -1);
+// Removes the node. What read its height reads its input instead (as when it is disabled), what read its
+// other ports reads nothing, and material layer masks that named it are cleared.
 EditCommand removeNode(std::string id);
-// Inserts a copy below the node with a fresh id (`newId`, from Document::uniqueId) and the name "NAME copy".
+// Inserts a copy below the node with a fresh id (`newId`, from Document::uniqueId) and the name "NAME copy",
+// into the stack's chain (insertNode): the copy works on the original, the node below on the copy.
 EditCommand duplicateNode(std::string id, std::string newId);
 EditCommand renameNode(std::string id, std::string name);
-// Moves the node `delta` places up (negative) or down; fails if that would put an input below its user.
+// Moves the node `delta` places up (negative) or down the stack, keeping the chain: the node below it now
+// works on its input, and it works on its new neighbour above (the node below the new place on it, if that
+// one worked on the neighbour). Fails (nothing changes) if that would form a cycle of links.
 EditCommand moveNode(std::string id, int delta);
 EditCommand setEnabled(std::string id, bool enabled);
 // How an edit joins the undo history. Only the frames of one continuous drag of one control (a slider held,
@@ -38,8 +45,8 @@ EditCommand setTerrain(TerrainSettings settings, std::string dragKey = {});
 // (validateMaterials) or its mask names no node or a port its type lacks. `dragKey` as for setTerrain (e.g.
 // "2:opacity" while layer 2's opacity slider is dragged).
 EditCommand setMaterials(std::vector<MaterialLayer> layers, std::string dragKey = {});
-// Links one input slot of node `id` to NODE[:PORT] (an empty link: none, or for `input` the node above).
-// Refused (nothing changes) if the link names no node above, or a port the node's type lacks.
+// Links one input slot of node `id` to NODE[:PORT] (an empty link: none). Refused (nothing changes) if the
+// link names no node, a port the node's type lacks, a slot this node's type lacks, or would form a cycle.
 EditCommand setLink(std::string id, Slot slot, PortRef link);
 // "NODE.KEY=VALUE" (NODE: id or unique name; VALUE as in files) as a setParam/setText command.
 Result<EditCommand> fromAssignment(const Document& doc, std::string_view assignment);

@@ -80,7 +80,7 @@ Status EditorModel::addNode(std::string_view type) {
   if (!node) return std::move(node).error();
   const int sel = document().indexOf(selected_);
   const std::string id = node->id;
-  OROGEN_TRY(execute(cmd::addNode(std::move(node).value(), sel < 0 ? -1 : sel + 1)));
+  OROGEN_TRY(execute(cmd::insertNode(std::move(node).value(), sel < 0 ? -1 : sel + 1)));
   selected_ = id;
   return {};
 }
@@ -234,7 +234,7 @@ bool EditorModel::update() {
     if (out->result.ok()) {
       EvalResult& r = out->result.value();
       terrain_.serial += 1;
-      terrain_.revision = out->revision;
+      terrain_.revision = out->revision == evaluatedRevision_ ? submittedRevision_ : out->revision;
       terrain_.quality = out->quality;
       terrain_.heightmap = std::move(r.heightmap);
       const auto found = requestLayout_.find(out->ticket);
@@ -257,6 +257,12 @@ bool EditorModel::update() {
       }
       if (!terrain_.shownOutput.port.empty()) terrain_.shown = maskRelief(*terrain_.shown);
       terrain_.stats = r.stats;
+      terrain_.contentKey = r.contentKey;
+      if (out->quality == EvalQuality::Full && layout.document) {
+        terrain_.thumbnails.clear();
+        for (std::size_t i = 0; i < r.thumbnails.size() && i < layout.document->nodes.size(); ++i)
+          if (r.thumbnails[i]) terrain_.thumbnails[layout.document->nodes[i].id] = r.thumbnails[i];
+      }
       terrain_.timings = std::move(r.timings);
       terrain_.evalMilliseconds = out->evalMilliseconds;
       terrain_.requested = out->requested;
@@ -265,7 +271,8 @@ bool EditorModel::update() {
       evalError_.reset();
     } else {
       // Shown on the status line, in the viewport and on the node in the stack; the last good terrain stays.
-      evalError_ = EvalFailure{out->revision, out->quality, submittedBaseDir_, out->result.error()};
+      evalError_ = EvalFailure{out->revision == evaluatedRevision_ ? submittedRevision_ : out->revision, out->quality,
+                               submittedBaseDir_, out->result.error()};
       setStatus("Evaluation failed: " + out->result.error().describe(), true);
       changed = true;
     }
@@ -280,6 +287,15 @@ bool EditorModel::update() {
   const std::uint64_t rev = history_.revision();
   const EvalQuality quality = interacting_ ? EvalQuality::Preview : EvalQuality::Full;
   const std::string baseDir = documentFolder();
+  // A move on the graph canvas or a rename changes the document, not its terrain: the submitted evaluation
+  // stands for the new revision too.
+  if (rev != submittedRevision_ && submittedDocument_ && baseDir == submittedBaseDir_ && shownOutput_ == submittedOutput_ &&
+      !(quality == EvalQuality::Full && submittedQuality_ == EvalQuality::Preview) &&
+      document().evaluatesLike(*submittedDocument_)) {
+    if (terrain_.revision == submittedRevision_) terrain_.revision = rev;
+    if (evalError_ && evalError_->revision == submittedRevision_) evalError_->revision = rev;
+    submittedRevision_ = rev;
+  }
   if (rev != submittedRevision_ || baseDir != submittedBaseDir_ || shownOutput_ != submittedOutput_ ||
       (quality == EvalQuality::Full && submittedQuality_ == EvalQuality::Preview)) {
     Document snapshot = document();
@@ -292,6 +308,8 @@ bool EditorModel::update() {
     if (shownOutput_.empty())
       for (PortRef& mask : materialMaskOutputs(snapshot)) outputs.push_back(std::move(mask));
     auto evaluated = std::make_shared<const Document>(snapshot);
+    submittedDocument_ = evaluated;
+    evaluatedRevision_ = rev;
     const std::uint64_t ticket = scheduler_.submit(std::move(snapshot), rev, quality, lastEdit_, std::move(outputs));
     requestLayout_[ticket] = {!shownOutput_.empty(), water.size(), std::move(evaluated)};
     submittedRevision_ = rev;
@@ -312,6 +330,7 @@ void EditorModel::cancelEvaluation() {
 
 void EditorModel::evaluateAgain() {
   submittedRevision_ = ~std::uint64_t(0);  // the next update() submits
+  submittedDocument_.reset();
   if (statusMessage().starts_with("Evaluation cancelled")) setStatus("");
 }
 

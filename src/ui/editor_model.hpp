@@ -19,6 +19,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "core/document.hpp"
@@ -66,6 +67,10 @@ struct TerrainResult {
   std::vector<std::shared_ptr<const Heightmap>> materialMasks;
   TerrainSettings terrainSettings;  // the evaluated document's (the layers' heights in metres, their seed)
   HeightStats stats;
+  std::uint64_t contentKey = 0;  // EvalResult::contentKey: equal keys, equal heights
+  // Each evaluated node's height as a thumbnail (EvalScheduler::Options::thumbnailSize), by node id: from
+  // the newest full-resolution result (previews keep the previous ones).
+  std::unordered_map<std::string, std::shared_ptr<const Thumbnail>> thumbnails;
   std::vector<NodeTiming> timings;
   double evalMilliseconds = 0.0;
   EvalClock::time_point requested;  // when the edit that asked for it happened
@@ -206,7 +211,9 @@ class EditorModel {
   AutosaveTimer autosave_;
   bool interacting_ = false;
   EvalScheduler scheduler_;
-  std::uint64_t submittedRevision_ = ~std::uint64_t(0);
+  std::uint64_t submittedRevision_ = ~std::uint64_t(0);  // the newest revision the submitted job stands for
+  std::uint64_t evaluatedRevision_ = ~std::uint64_t(0);  // the revision it was submitted at
+  std::shared_ptr<const Document> submittedDocument_;
   std::string submittedBaseDir_;
   struct EvalFailure {
     std::uint64_t revision;

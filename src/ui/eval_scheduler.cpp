@@ -113,6 +113,7 @@ void EvalScheduler::run() {
       eo.cache = &previewCache_;
     } else {
       eo.cache = &fullCache_;
+      eo.thumbnailSize = options_.thumbnailSize;
     }
     const auto t0 = EvalClock::now();
     Result<EvalResult> result = evaluate(job.document, eo);

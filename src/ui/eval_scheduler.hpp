@@ -61,6 +61,9 @@ class EvalScheduler {
     int previewMaxSide = 257;   // preview resolution: the document's, scaled down to at most this side
     // A submit() cancels the running job, except a preview that has run less than this (left to finish).
     int previewGraceMs = 250;
+    // Full evaluations make a thumbnail of each node's height this many samples on a side (the graph
+    // canvas), on the worker, kept in its cache with the node's maps; 0: none.
+    int thumbnailSize = 64;
   };
   EvalScheduler();
   explicit EvalScheduler(Options options);

@@ -16,6 +16,22 @@ void helpTooltip(const char* text) {
   if (text && *text && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
 }
 
+void drawThumbnail(ImDrawList* dl, ImVec2 min, ImVec2 max, const Thumbnail& t, int maxCells) {
+  if (t.width < 1 || t.height < 1 || max.x <= min.x || max.y <= min.y) return;
+  const float w = max.x - min.x, h = max.y - min.y;
+  const int cx = std::clamp(std::min({t.width, maxCells, int(w / 2.0f)}), 1, t.width);
+  const int cy = std::clamp(std::min({t.height, maxCells, int(h / 2.0f)}), 1, t.height);
+  for (int y = 0; y < cy; ++y) {
+    const float y0 = min.y + h * float(y) / float(cy), y1 = min.y + h * float(y + 1) / float(cy);
+    const int ty = y * t.height / cy;
+    for (int x = 0; x < cx; ++x) {
+      const std::uint8_t g = t.at(x * t.width / cx, ty);
+      dl->AddRectFilled(ImVec2(min.x + w * float(x) / float(cx), y0), ImVec2(min.x + w * float(x + 1) / float(cx), y1),
+                        IM_COL32(g, g, g, 255));
+    }
+  }
+}
+
 std::string nodeDisplay(const Node& n) { return n.name.empty() ? n.id : n.name; }
 
 void openPathDialog(EditorModel& model, UiState& ui, UiState::Dialog d, const std::string& fileName) {

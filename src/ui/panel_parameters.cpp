@@ -22,19 +22,20 @@ std::string linkDisplay(const Node& n, std::string_view port) {
   return s;
 }
 
-// A picker for one input slot: every output port of every node above.
+// A picker for one input slot: every output port of every other node that does not depend on this one (a
+// link from those would form a cycle).
 void drawLinkCombo(EditorModel& m, const Node& node, const SlotSpec& slot) {
   const Document& doc = m.document();
-  const int self = doc.indexOf(node.id);
   const PortRef& current = node.link(slot.slot);
   const Node* cur = current.empty() ? nullptr : doc.findNode(current.node);
-  const char* emptyName = slot.slot == Slot::Input ? "(node above)" : "(none)";
+  const char* emptyName = "(none)";
   const std::string preview = cur ? linkDisplay(*cur, current.port) : std::string(emptyName);
   const std::string label(slot.label);
   if (ImGui::BeginCombo(label.c_str(), preview.c_str())) {
     if (ImGui::Selectable(emptyName, current.empty())) m.queue(cmd::setLink(node.id, slot.slot, {}));
-    for (int i = 0; i < self; ++i) {
+    for (int i = 0; i < int(doc.nodes.size()); ++i) {
       const Node& o = doc.nodes[std::size_t(i)];
+      if (o.id == node.id || doc.dependsOn(o.id, node.id)) continue;
       for (const PortSpec& port : o.type->outputs()) {
         const PortRef ref = PortRef::to(o.id, port.name);
         ImGui::PushID(i);

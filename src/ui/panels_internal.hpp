@@ -9,6 +9,7 @@
 
 #include <imgui.h>
 
+#include "core/thumbnail.hpp"
 #include "ui/edit_commands.hpp"
 #include "ui/panels.hpp"
 
@@ -16,6 +17,9 @@ namespace orogen::ui::panels {
 
 // ---- shared helpers (panel_common.cpp)
 void helpTooltip(const char* text);
+// Draws `t` into [min, max] (stretched) as grey cells, at most `maxCells` on a side (fewer when the picture
+// is small on screen: about one cell per 2 pixels), so many thumbnails stay cheap to draw.
+void drawThumbnail(ImDrawList* dl, ImVec2 min, ImVec2 max, const Thumbnail& t, int maxCells = 64);
 std::string nodeDisplay(const Node& n);
 void openPathDialog(EditorModel& model, UiState& ui, UiState::Dialog d, const std::string& fileName);
 void showError(UiState& ui, std::string title, std::string text);

@@ -71,6 +71,7 @@ TEST(Evaluator, MaskLimitsWhereANodeApplies) {
   Document d = twoConstants(0.5, 0.25, "add");
   ASSERT_TRUE(d.addNode("constant"));  // the mask: 0 everywhere
   std::swap(d.nodes[1], d.nodes[2]);  // order: base, mask, adder
+  d.nodes[1].link(Slot::Input) = {};  // the mask stands alone
   d.nodes[1].params = ParamSet(d.nodes[1].type->schema());
   ASSERT_TRUE(d.nodes[1].params.set("height", 0.0));
   d.nodes[2].link(Slot::Input) = PortRef::parse(d.nodes[0].id);
@@ -207,6 +208,7 @@ Document loggingStack(const NodeType& type, int nodes) {
     n.name = n.id;
     n.type = &type;
     n.params = ParamSet(type.schema());
+    if (i > 0) n.link(Slot::Input) = PortRef{d.nodes.back().id, {}};  // a stack: each works on the one before
     d.nodes.push_back(std::move(n));
   }
   return d;

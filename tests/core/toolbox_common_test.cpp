@@ -106,6 +106,7 @@ TEST(ToolboxResolution, WorldCoordinateNodesDoNotDependOnResolution) {
       if ((*n)->type->category() == NodeCategory::Combiner) {
         ASSERT_TRUE(d.addNode("linear-gradient"));
         std::swap(d.nodes[1], d.nodes[2]);  // radial, gradient, combiner
+        d.nodes[1].link(Slot::Input) = {};  // the gradient stands alone
         d.nodes[2].link(Slot::Input) = PortRef::parse(d.nodes[0].id);
         d.nodes[2].link(Slot::Input2) = PortRef::parse(d.nodes[1].id);
       }

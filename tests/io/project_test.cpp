@@ -143,16 +143,62 @@ TEST(ProjectErrors, UnknownAndOutOfRangeParameters) {
 TEST(ProjectErrors, MissingInputId) {
   const std::string e = errorOf(std::string(kHead) + "  <node id=\"a\" type=\"constant\"/>\n" +
                                 "  <node id=\"b\" type=\"constant\" input=\"zzz\"/>\n</orogen-project>\n");
-  EXPECT_EQ(e.rfind("t.xml:4: node 'b': input 'zzz' names no node above this one", 0), 0u) << e;
-  // An input that names a node *below* is refused too (the stack is evaluated top to bottom).
-  const std::string below = errorOf(std::string(kHead) + "  <node id=\"a\" type=\"constant\" mask=\"b\"/>\n" +
-                                    "  <node id=\"b\" type=\"constant\"/>\n</orogen-project>\n");
-  EXPECT_EQ(below.rfind("t.xml:3: node 'a': mask 'b' names no node above", 0), 0u) << below;
+  EXPECT_EQ(e, "t.xml:4: node 'b': input 'zzz' names no node (nodes: a)") << e;
+}
+
+const char* kHead3 = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<orogen-project version=\"3\">\n";
+
+TEST(Project, LinksMayNameANodeFurtherDownButNotFormACycle) {
+  // A link to a node below is fine (evaluation runs inputs first, whatever the order).
+  auto below = parseProject(std::string(kHead3) + "  <node id=\"a\" type=\"blur\" input=\"b\"/>\n" +
+                                "  <node id=\"b\" type=\"constant\"/>\n</orogen-project>\n", "t.xml");
+  ASSERT_TRUE(below.ok()) << below.error().describe();
+  EXPECT_EQ(below->document.nodes[0].link(Slot::Input).node, "b");
+  const std::string cycle = errorOf(std::string(kHead3) + "  <node id=\"a\" type=\"blur\" input=\"b\"/>\n" +
+                                    "  <node id=\"b\" type=\"blur\" input=\"a\"/>\n</orogen-project>\n");
+  EXPECT_EQ(cycle, "t.xml:3: node 'a': input 'b' would form a cycle: 'b' already depends on this node's output") << cycle;
+  const std::string self = errorOf(std::string(kHead3) + "  <node id=\"a\" type=\"blur\" input=\"a\"/>\n</orogen-project>\n");
+  EXPECT_EQ(self, "t.xml:3: node 'a': input 'a': a node cannot take its own output") << self;
+}
+
+TEST(Project, OldFilesLinkEachEmptyInputToTheNodeAboveAndVersion3KeepsItEmpty) {
+  const std::string body = "  <node id=\"a\" type=\"constant\"/>\n  <node id=\"b\" type=\"blur\"/>\n"
+                           "  <node id=\"c\" type=\"ridged\"/>\n</orogen-project>\n";
+  auto old = parseProject(std::string(kHead) + body, "t.xml");
+  ASSERT_TRUE(old.ok()) << old.error().describe();
+  EXPECT_TRUE(old->document.nodes[0].link(Slot::Input).empty());  // nothing above the first
+  EXPECT_EQ(old->document.nodes[1].link(Slot::Input).node, "a");
+  EXPECT_EQ(old->document.nodes[2].link(Slot::Input).node, "b");  // a generator blends with its input
+  auto v3 = parseProject(std::string(kHead3) + body, "t.xml");
+  ASSERT_TRUE(v3.ok()) << v3.error().describe();
+  for (const Node& n : v3->document.nodes) EXPECT_TRUE(n.link(Slot::Input).empty()) << n.id;
+  // Saved, the old file's links are written out, so it reads the same as version 3.
+  auto again = parseProject(projectToXml(old->document, nullptr), "t.xml");
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->document, old->document);
 }
 
 TEST(ProjectErrors, NewerFormatVersion) {
-  const std::string e = errorOf("<?xml version=\"1.0\"?>\n\n<orogen-project version=\"3\">\n</orogen-project>\n");
-  EXPECT_EQ(e, "t.xml:3: format version 3 is newer than this Orogen reads (2): update Orogen to open this file");
+  const std::string e = errorOf("<?xml version=\"1.0\"?>\n\n<orogen-project version=\"4\">\n</orogen-project>\n");
+  EXPECT_EQ(e, "t.xml:3: format version 4 is newer than this Orogen reads (3): update Orogen to open this file");
+}
+
+TEST(ProjectErrors, CanvasPositionsNeedBothCoordinatesAndAreRefusedInOldFiles) {
+  EXPECT_EQ(errorOf(std::string(kHead3) + "  <node id=\"a\" type=\"constant\" x=\"4\"/>\n</orogen-project>\n"),
+            "t.xml:3: node 'a': give both x and y (its position on the graph canvas) or neither");
+  EXPECT_EQ(errorOf(std::string(kHead3) + "  <node id=\"a\" type=\"constant\" x=\"4\" y=\"2e7\"/>\n</orogen-project>\n")
+                .rfind("t.xml:3: <node> y=\"2e7\": must be a number between -1000000", 0),
+            0u);
+  EXPECT_EQ(errorOf(std::string(kHead) + "  <node id=\"a\" type=\"constant\" x=\"4\" y=\"2\"/>\n</orogen-project>\n")
+                .rfind("t.xml:3: <node>: unknown attribute 'x'", 0),
+            0u);
+  auto ok = parseProject(std::string(kHead3) + "  <node id=\"a\" type=\"constant\" x=\"-40\" y=\"120\"/>\n</orogen-project>\n", "t.xml");
+  ASSERT_TRUE(ok.ok()) << ok.error().describe();
+  EXPECT_TRUE(ok->document.nodes[0].placed);
+  EXPECT_EQ(ok->document.nodes[0].x, -40.0f);
+  EXPECT_EQ(ok->document.nodes[0].y, 120.0f);
+  const std::string text = projectToXml(ok->document, nullptr);
+  EXPECT_NE(text.find("<node id=\"a\" type=\"constant\" name=\"Constant\" enabled=\"true\" x=\"-40\" y=\"120\">"), std::string::npos) << text;
 }
 
 TEST(ProjectErrors, LinkToAPortTheNodeLacks) {

@@ -409,7 +409,7 @@ TEST(EditorModel, ShowsANodesOutputInsteadOfTheFinalTerrain) {
   EXPECT_EQ(m.terrain().shownOutput, PortRef::parse("constant"));
   EXPECT_FALSE(m.history().canUndo()) << "choosing what to show is not an edit";
   // A port (a 0..1 mask) is shown as a low relief.
-  ASSERT_TRUE(m.execute(cmd::addNode(*m.document().makeNode("thermal"))).ok());
+  ASSERT_TRUE(m.execute(cmd::insertNode(*m.document().makeNode("thermal"))).ok());
   m.showOutput(PortRef::parse("thermal:talus"));
   m.waitForTerrain();
   ASSERT_EQ(m.terrain().shownOutput, PortRef::parse("thermal:talus"));

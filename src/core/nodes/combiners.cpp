@@ -80,7 +80,7 @@ const NodeType& lerpNode() {
       "lerp", "Lerp by mask",
       "Input where the mask is 0, input 2 where it is 1 (connect the mask input; without one: input 2)",
       NodeCategory::Combiner, {}, &runLerp,
-      "\"Lerp by mask\" is a combiner whose own output is input 2; the mask input (any node above) then "
+      "\"Lerp by mask\" is a combiner whose own output is input 2; the mask input (any node) then "
       "does the lerp through the evaluator's mask step, out = input + (input 2 - input) × clamp(mask, "
       "0, 1). So the three inputs are input (mask 0), input 2 (mask 1) and the mask. Without a mask "
       "the result is input 2."};
