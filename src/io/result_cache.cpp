@@ -11,7 +11,7 @@
 
 #include "core/hash.hpp"
 #include "io/atomic_file.hpp"
-#include "io/project.hpp"
+#include "core/evaluator.hpp"
 
 namespace fs = std::filesystem;
 
@@ -52,12 +52,13 @@ std::uint64_t checksum(const char* data, std::size_t n) {
 }  // namespace
 
 Result<std::uint64_t> resultCacheKey(const Document& document) {
-  // PLACEHOLDER until main's "Graph API:" contentKey(): the project text (names included) and the size.
+  auto key = contentKey(document);
+  if (!key) return std::move(key).error();
   Hasher h;
-  h.add(std::string_view(projectToXml(document, nullptr)));
-  h.add(std::uint64_t(document.terrain.width)).add(std::uint64_t(document.terrain.height));
+  bool images = false;
   for (const Node& n : document.nodes) {
     if (!n.enabled || n.typeName() != "image") continue;
+    images = true;
     fs::path p = n.params.getText("path");
     if (p.is_relative() && !document.baseDir.empty()) p = fs::path(document.baseDir) / p;
     std::error_code ec;
@@ -67,7 +68,8 @@ Result<std::uint64_t> resultCacheKey(const Document& document) {
         .add(std::uint64_t(ec ? ~0ull : size))
         .add(std::uint64_t(mtime.time_since_epoch().count()));
   }
-  return h.value();
+  if (!images) return *key;  // the evaluator's content key as it is
+  return h.add(*key).value();
 }
 
 fs::path resultCacheFile(const fs::path& dir, std::uint64_t key) {

@@ -81,7 +81,7 @@ Status EditorModel::addNode(std::string_view type) {
   if (!node) return std::move(node).error();
   const int sel = document().indexOf(selected_);
   const std::string id = node->id;
-  OROGEN_TRY(execute(cmd::addNode(std::move(node).value(), sel < 0 ? -1 : sel + 1)));
+  OROGEN_TRY(execute(cmd::insertNode(std::move(node).value(), sel < 0 ? -1 : sel + 1)));
   selected_ = id;
   return {};
 }
@@ -247,7 +247,7 @@ bool EditorModel::update() {
     if (out->result.ok()) {
       EvalResult& r = out->result.value();
       terrain_.serial += 1;
-      terrain_.revision = out->revision;
+      terrain_.revision = out->revision == evaluatedRevision_ ? submittedRevision_ : out->revision;
       terrain_.quality = out->quality;
       terrain_.heightmap = std::move(r.heightmap);
       const auto found = requestLayout_.find(out->ticket);
@@ -270,10 +270,15 @@ bool EditorModel::update() {
       }
       if (!terrain_.shownOutput.port.empty()) terrain_.shown = maskRelief(*terrain_.shown);
       terrain_.stats = r.stats;
+      terrain_.contentKey = r.contentKey;
+      if (out->quality == EvalQuality::Full && layout.document) {
+        terrain_.thumbnails.clear();
+        for (std::size_t i = 0; i < r.thumbnails.size() && i < layout.document->nodes.size(); ++i)
+          if (r.thumbnails[i]) terrain_.thumbnails[layout.document->nodes[i].id] = r.thumbnails[i];
+      }
       terrain_.timings = std::move(r.timings);
       terrain_.evalMilliseconds = out->evalMilliseconds;
       terrain_.requested = out->requested;
-      terrain_.historyKey = 0;
       terrain_.fromCache = false;
       changed = true;
       if (statusIsError_ && status_.starts_with("Evaluation failed")) setStatus("");
@@ -281,7 +286,8 @@ bool EditorModel::update() {
       if (out->quality == EvalQuality::Full && layout.document) recordTerrain(layout, hasShown, out->evalMilliseconds);
     } else {
       // Shown on the status line, in the viewport and on the node in the stack; the last good terrain stays.
-      evalError_ = EvalFailure{out->revision, out->quality, submittedBaseDir_, out->result.error()};
+      evalError_ = EvalFailure{out->revision == evaluatedRevision_ ? submittedRevision_ : out->revision, out->quality,
+                               submittedBaseDir_, out->result.error()};
       setStatus("Evaluation failed: " + out->result.error().describe(), true);
       changed = true;
     }
@@ -296,12 +302,23 @@ bool EditorModel::update() {
   const std::uint64_t rev = history_.revision();
   const EvalQuality quality = interacting_ ? EvalQuality::Preview : EvalQuality::Full;
   const std::string baseDir = documentFolder();
+  // A move on the graph canvas or a rename changes the document, not its terrain: the submitted evaluation
+  // stands for the new revision too.
+  if (rev != submittedRevision_ && submittedDocument_ && baseDir == submittedBaseDir_ && shownOutput_ == submittedOutput_ &&
+      !(quality == EvalQuality::Full && submittedQuality_ == EvalQuality::Preview) &&
+      document().evaluatesLike(*submittedDocument_)) {
+    if (terrain_.revision == submittedRevision_) terrain_.revision = rev;
+    if (evalError_ && evalError_->revision == submittedRevision_) evalError_->revision = rev;
+    submittedRevision_ = rev;
+  }
   if (historyTicket_ == 0 &&  // a history entry's evaluation runs first (ui/history.hpp)
       (rev != submittedRevision_ || baseDir != submittedBaseDir_ || shownOutput_ != submittedOutput_ ||
        (quality == EvalQuality::Full && submittedQuality_ == EvalQuality::Preview))) {
     Document snapshot = document();
     snapshot.baseDir = baseDir;  // image paths resolve against the project's folder, as in `orogen generate`
     if (quality == EvalQuality::Full && shownOutput_.empty() && showFromResultCache(snapshot, rev)) {
+      submittedDocument_ = std::make_shared<const Document>(snapshot);
+      evaluatedRevision_ = rev;
       submittedRevision_ = rev;
       submittedQuality_ = quality;
       submittedBaseDir_ = baseDir;
@@ -318,6 +335,8 @@ bool EditorModel::update() {
     if (shownOutput_.empty())
       for (PortRef& mask : materialMaskOutputs(snapshot)) outputs.push_back(std::move(mask));
     auto evaluated = std::make_shared<const Document>(snapshot);
+    submittedDocument_ = evaluated;
+    evaluatedRevision_ = rev;
     const std::uint64_t ticket = scheduler_.submit(std::move(snapshot), rev, quality, lastEdit_, std::move(outputs));
     lastTicket_ = ticket;
     requestLayout_[ticket] = {!shownOutput_.empty(), water.size(), std::move(evaluated)};
@@ -340,6 +359,7 @@ void EditorModel::cancelEvaluation() {
 
 void EditorModel::evaluateAgain() {
   submittedRevision_ = ~std::uint64_t(0);  // the next update() submits
+  submittedDocument_.reset();
   if (statusMessage().starts_with("Evaluation cancelled")) setStatus("");
 }
 
@@ -485,6 +505,7 @@ void EditorModel::recordTerrain(const RequestLayout& layout, bool hasShown, doub
     item.key = *key;
     item.heightmap = terrain_.heightmap;
     item.stats = terrain_.stats;
+    item.contentKey = terrain_.contentKey;
     item.evalMilliseconds = evalMilliseconds;
     item.extrasComplete = !hasShown;  // while a port is shown, the water and masks were not evaluated
     if (!hasShown) {
@@ -536,6 +557,7 @@ bool EditorModel::showFromResultCache(const Document& snapshot, std::uint64_t re
   terrain_.evalMilliseconds = 0.0;
   terrain_.requested = lastEdit_;
   terrain_.historyKey = *key;
+  terrain_.contentKey = item->contentKey;
   terrain_.fromCache = true;
   if (statusIsError_ && status_.starts_with("Evaluation failed")) setStatus("");
   evalError_.reset();
@@ -561,6 +583,7 @@ void EditorModel::showHistoryItem(const ResultCache::Item& item, const Document&
   t.stats = item.stats;
   t.requested = viewRequested_;
   t.historyKey = item.key;
+  t.contentKey = item.contentKey;
   t.fromCache = true;
   viewTerrain_ = std::move(t);
   serialFloor_ = viewTerrain_->serial;
@@ -578,7 +601,7 @@ void EditorModel::evaluateHistoryEntry(const HistoryEntry& entry, const Document
   historyTicket_ = ticket;
   historyTicketEntry_ = entry.id;
   // That submit cancelled the document's own evaluation if one ran: it is asked for again afterwards.
-  if (!terrainUpToDate()) submittedRevision_ = ~std::uint64_t(0);
+  if (!terrainUpToDate()) evaluateAgain();  // submitted again afterwards
 }
 
 bool EditorModel::takeHistoryResult(EvalOutput& out) {
@@ -601,6 +624,7 @@ bool EditorModel::takeHistoryResult(EvalOutput& out) {
   item.key = key ? *key : (entry ? entry->contentKey : 0);
   item.heightmap = r.heightmap;
   item.stats = r.stats;
+  item.contentKey = r.contentKey;
   item.evalMilliseconds = out.evalMilliseconds;
   item.extrasComplete = true;
   const std::size_t water = std::min(layout.waterPorts, r.outputs.size());
@@ -636,7 +660,7 @@ Status EditorModel::viewHistoryEntry(std::uint64_t id) {
       scheduler_.cancelAll();
       staleTicket_ = std::max(staleTicket_, historyTicket_);
       historyTicket_ = historyTicketEntry_ = 0;
-      if (!terrainUpToDate()) submittedRevision_ = ~std::uint64_t(0);
+      if (!terrainUpToDate()) evaluateAgain();  // submitted again afterwards
     }
     showHistoryItem(*item, *doc);
     return {};
@@ -653,7 +677,7 @@ void EditorModel::stopViewingHistory() {
     scheduler_.cancelAll();
     staleTicket_ = std::max(staleTicket_, historyTicket_);
     historyTicket_ = historyTicketEntry_ = 0;
-    if (!terrainUpToDate()) submittedRevision_ = ~std::uint64_t(0);
+    if (!terrainUpToDate()) evaluateAgain();  // submitted again afterwards
   }
   if (viewTerrain_) {
     viewTerrain_.reset();

@@ -16,31 +16,6 @@
 
 namespace fs = std::filesystem;
 
-namespace orogen {
-#if !__has_include("core/thumbnail.hpp")
-// PLACEHOLDER (see history.hpp): nearest-sample grey thumbnail over the map's range.
-Thumbnail makeThumbnail(const Heightmap& map, int size) {
-  Thumbnail t;
-  if (map.empty() || size <= 0) return t;
-  const int w = map.width(), h = map.height();
-  t.width = w >= h ? size : std::max(1, size * w / h);
-  t.height = h >= w ? size : std::max(1, size * h / w);
-  float lo = map.data()[0], hi = lo;
-  for (float v : map.data()) lo = std::min(lo, v), hi = std::max(hi, v);
-  t.min = lo;
-  t.max = hi;
-  t.grey.resize(std::size_t(t.width) * std::size_t(t.height));
-  const float range = hi > lo ? hi - lo : 1.0f;
-  for (int y = 0; y < t.height; ++y)
-    for (int x = 0; x < t.width; ++x) {
-      const float v = map.at(std::min(w - 1, x * w / t.width), std::min(h - 1, y * h / t.height));
-      t.grey[std::size_t(y) * std::size_t(t.width) + std::size_t(x)] =
-          std::uint8_t(std::clamp((v - lo) / range, 0.0f, 1.0f) * 255.0f + 0.5f);
-    }
-  return t;
-}
-#endif
-}  // namespace orogen
 
 namespace orogen::ui {
 

@@ -25,19 +25,7 @@
 #include "core/error.hpp"
 #include "core/heightmap.hpp"
 #include "core/stats.hpp"
-#if __has_include("core/thumbnail.hpp")
 #include "core/thumbnail.hpp"
-#else
-// PLACEHOLDER until main's "Graph API:" commit brings core/thumbnail.hpp (removed at that merge).
-namespace orogen {
-struct Thumbnail {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> grey;
-  float min = 0.0f, max = 0.0f;
-};
-Thumbnail makeThumbnail(const Heightmap& map, int size);
-}  // namespace orogen
-#endif
 
 namespace orogen::ui {
 
@@ -51,7 +39,7 @@ inline constexpr int kHistoryThumbnailSize = 64;
 struct HistoryEntry {
   std::uint64_t id = 0;             // 1, 2, 3, ... in order of recording; never reused in one history
   std::int64_t unixMilliseconds = 0;  // wall-clock time it was recorded
-  std::uint64_t contentKey = 0;     // EvalResult::contentKey of its terrain
+  std::uint64_t contentKey = 0;     // its terrain's io::resultCacheKey() (= EvalResult::contentKey without image nodes)
   int width = 0, height = 0;        // the evaluated size
   double evalMilliseconds = 0.0;    // how long its evaluation took
   Thumbnail thumbnail;
@@ -122,6 +110,7 @@ class ResultCache {
     std::uint64_t key = 0;
     std::shared_ptr<const Heightmap> heightmap;
     HeightStats stats;
+    std::uint64_t contentKey = 0;   // EvalResult::contentKey (the key above also covers image files)
     double evalMilliseconds = 0.0;  // what its evaluation took
     // The outputs the editor evaluated with it (water surface, the material layers' masks) and the document
     // they belong to: only a lookup for an equal document may use them (the content key covers the final

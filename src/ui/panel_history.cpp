@@ -38,21 +38,6 @@ std::string clockText(std::int64_t unixMs) {
   return buf;
 }
 
-// The thumbnail as filled rectangles (ImGui 1.86's Vulkan backend samples no user textures), at most 32
-// cells a side so a list of them stays cheap to draw.
-void thumbnailRects(ImDrawList* dl, ImVec2 min, ImVec2 max, const Thumbnail& t) {
-  dl->AddRectFilled(min, max, IM_COL32(30, 30, 30, 255));
-  if (t.width <= 0 || t.height <= 0 || t.grey.size() < std::size_t(t.width) * std::size_t(t.height)) return;
-  const int cw = std::min(t.width, 32), ch = std::min(t.height, 32);
-  const float sx = (max.x - min.x) / float(cw), sy = (max.y - min.y) / float(ch);
-  for (int y = 0; y < ch; ++y)
-    for (int x = 0; x < cw; ++x) {
-      const int g = t.grey[std::size_t(y * t.height / ch) * std::size_t(t.width) + std::size_t(x * t.width / cw)];
-      dl->AddRectFilled(ImVec2(min.x + x * sx, min.y + y * sy), ImVec2(min.x + (x + 1) * sx + 0.5f, min.y + (y + 1) * sy + 0.5f),
-                        IM_COL32(g, g, g, 255));
-    }
-}
-
 void select(EditorModel& m, std::uint64_t id) {
   state().selected = id;
   m.queue([&m, id] { (void)m.viewHistoryEntry(id); });
@@ -101,7 +86,8 @@ void drawHistory(EditorModel& m, UiState& ui) {
       if (ImGui::Selectable("##entry", e.id == s.selected, ImGuiSelectableFlags_None, ImVec2(0, rowH)))
         select(m, e.id);
       ImDrawList* dl = ImGui::GetWindowDrawList();
-      thumbnailRects(dl, ImVec2(p.x + 2, p.y + 2), ImVec2(p.x + rowH - 2, p.y + rowH - 2), e.thumbnail);
+      // At most 32 cells a side: a list of them stays cheap to draw.
+      drawThumbnail(dl, ImVec2(p.x + 2, p.y + 2), ImVec2(p.x + rowH - 2, p.y + rowH - 2), e.thumbnail, 32);
       char line1[96], line2[96];
       std::snprintf(line1, sizeof line1, "#%llu  %s  %dx%d", static_cast<unsigned long long>(e.id),
                     clockText(e.unixMilliseconds).c_str(), e.width, e.height);

@@ -113,6 +113,7 @@ TEST(History, RestoreIsOneUndoStepAndReproducesTheContentKeyFromTheCache) {
   EXPECT_TRUE(m.terrain().fromCache);
   EXPECT_EQ(m.evalStatus().jobsStarted, jobsBefore);  // no evaluation
   EXPECT_EQ(m.terrain().historyKey, third.contentKey);
+  EXPECT_EQ(m.terrain().contentKey, third.contentKey);  // EvalResult::contentKey (no image nodes here)
   EXPECT_EQ(heightsHash(*m.terrain().heightmap), hashes[3]);
   // What is on screen is recorded as the newest entry (a copy of entry 4), once.
   ASSERT_EQ(m.terrainHistory().entries().size(), 12u);
@@ -135,6 +136,7 @@ TEST(History, RestoreIsOneUndoStepAndReproducesTheContentKeyFromTheCache) {
   EXPECT_GT(m.evalStatus().jobsStarted, jobsBefore);
   EXPECT_EQ(heightsHash(*m.terrain().heightmap), hashes[1]);
   EXPECT_EQ(m.terrain().historyKey, m.terrainHistory().find(2)->contentKey);
+  EXPECT_EQ(m.terrain().contentKey, m.terrainHistory().find(2)->contentKey);
 }
 
 TEST(History, ViewingAnEntryShowsItsTerrainWithoutChangingTheDocument) {
