@@ -17,9 +17,13 @@ EditorModel::EditorModel(ProjectCodec codec, Options options)
     recoveryUndecided_ = recovery_->exists();
   }
   applyHistorySettings();
+  terrainHistory_.setDeferredWrites(true);  // written by autosave() at the end of the frame (flushHistory())
 }
 
-EditorModel::~EditorModel() { scheduler_.cancelAll(); }
+EditorModel::~EditorModel() {
+  scheduler_.cancelAll();
+  flushHistory();
+}
 
 void EditorModel::setStatus(std::string message, bool isError) {
   status_ = std::move(message);
@@ -201,6 +205,7 @@ void EditorModel::discardRecovery() {
 }
 
 bool EditorModel::autosave(EvalClock::time_point now) {
+  flushHistory();
   if (!recovery_ || !codec_.toText || recoveryUndecided_) return false;
   if (!dirty()) {
     if (recoveryWritten_) {
@@ -220,6 +225,7 @@ bool EditorModel::autosave(EvalClock::time_point now) {
 
 void EditorModel::shutdown() {
   scheduler_.cancelAll();
+  flushHistory();
   export_.wait();  // a running export finishes: the user asked for that file
   if (recovery_ && !recoveryUndecided_) recovery_->discard();  // an unanswered restore offer stays
   (void)saveSettings();
@@ -456,6 +462,10 @@ std::int64_t unixMillisecondsNow() {
 // The outputs the editor asks for with the final terrain: the water ports, then the material layers' masks.
 bool needsExtras(const Document& d) { return !d.waterSources().empty() || !materialMaskOutputs(d).empty(); }
 }  // namespace
+
+void EditorModel::flushHistory() {
+  if (auto st = terrainHistory_.flush(); !st) setStatus("History not saved: " + st.error().describe(), true);
+}
 
 void EditorModel::applyHistorySettings() {
   HistoryLimits limits;

@@ -199,6 +199,9 @@ class EditorModel {
   const ResultCache& resultCache() const { return resultCache_; }
   // The limits from settings() (history_max_entries, history_disk_mb, history_cache_mb).
   void applyHistorySettings();
+  // Writes the entries recorded since the last call (autosave(), shutdown() and the destructor call it: the
+  // files are not written while a new terrain is on its way to the screen).
+  void flushHistory();
   // Shows entry `id`'s terrain without changing the document: at once from the result cache, else evaluated
   // on the worker (historyViewPending()). Any edit of the document goes back to the document's terrain.
   Status viewHistoryEntry(std::uint64_t id);

@@ -167,20 +167,33 @@ const HistoryEntry* TerrainHistory::record(HistoryEntry entry, std::optional<Err
   std::vector<std::uint64_t> dropped;
   enforceLimits(&dropped);
   if (!folder_.empty()) {
-    Status st = writeEntry(entries_.back());
-    if (st) st = writeIndex();
-    if (st) {
-      for (std::uint64_t d : dropped) removeFiles(d);
-    } else if (error) {
-      *error = st.error();
-    }
+    unwritten_.push_back(id);
+    droppedOnDisk_.insert(droppedOnDisk_.end(), dropped.begin(), dropped.end());
+    if (!deferWrites_)
+      if (auto st = flush(); !st && error) *error = st.error();
   }
   return find(id);
+}
+
+Status TerrainHistory::flush() {
+  if (folder_.empty() || (unwritten_.empty() && droppedOnDisk_.empty())) return {};
+  const std::vector<std::uint64_t> ids = std::move(unwritten_);
+  unwritten_.clear();
+  for (std::uint64_t id : ids)
+    if (const HistoryEntry* e = find(id))  // not dropped by the caps meanwhile
+      OROGEN_TRY(writeEntry(*e));
+  OROGEN_TRY(writeIndex());
+  for (std::uint64_t d : droppedOnDisk_) removeFiles(d);
+  droppedOnDisk_.clear();
+  return {};
 }
 
 Status TerrainHistory::clear() {
   const std::vector<HistoryEntry> old = std::move(entries_);
   entries_.clear();
+  unwritten_.clear();
+  for (std::uint64_t d : droppedOnDisk_) removeFiles(d);
+  droppedOnDisk_.clear();
   if (folder_.empty()) return {};
   OROGEN_TRY(writeIndex());
   for (const HistoryEntry& e : old) removeFiles(e.id);
@@ -188,7 +201,10 @@ Status TerrainHistory::clear() {
 }
 
 std::optional<std::string> TerrainHistory::load(const fs::path& folder) {
+  (void)flush();  // what the previous folder still waits for
   entries_.clear();
+  unwritten_.clear();
+  droppedOnDisk_.clear();
   nextId_ = 1;
   folder_ = folder;
   if (folder.empty()) return std::nullopt;
@@ -265,7 +281,10 @@ std::optional<std::string> TerrainHistory::load(const fs::path& folder) {
 }
 
 Status TerrainHistory::moveTo(const fs::path& folder) {
-  if (folder == folder_) return {};
+  if (folder == folder_) return flush();
+  (void)flush();
+  unwritten_.clear();
+  droppedOnDisk_.clear();
   folder_ = folder;
   if (folder.empty()) return {};
   std::error_code ec;

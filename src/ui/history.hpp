@@ -71,6 +71,11 @@ class TerrainHistory {
   const HistoryEntry* record(HistoryEntry entry, std::optional<Error>* error = nullptr);
   // Removes every entry (and their files).
   Status clear();
+  // With deferred writes (the editor), record() only queues the files: flush() writes them (the editor calls
+  // it at the end of a frame, after the new terrain went to the screen, and when it closes or switches
+  // projects). Without, record() writes at once.
+  void setDeferredWrites(bool defer) { deferWrites_ = defer; }
+  Status flush();
 
   void setLimits(const HistoryLimits& limits);
   const HistoryLimits& limits() const { return limits_; }
@@ -87,16 +92,15 @@ class TerrainHistory {
   Status moveTo(const std::filesystem::path& folder);
 
  private:
-  struct OnDisk {
-    std::uint64_t bytes = 0;  // of its .xml and .thumb files
-  };
   Status writeEntry(const HistoryEntry& e);
   Status writeIndex() const;
   void removeFiles(std::uint64_t id) const;
   void enforceLimits(std::vector<std::uint64_t>* dropped);
 
   std::vector<HistoryEntry> entries_;
-  std::unordered_map<std::uint64_t, OnDisk> disk_;
+  std::vector<std::uint64_t> unwritten_;     // recorded, files not written yet (deferred writes)
+  std::vector<std::uint64_t> droppedOnDisk_;  // dropped by the caps, files still to delete after the index
+  bool deferWrites_ = false;
   std::uint64_t nextId_ = 1;
   HistoryLimits limits_;
   std::filesystem::path folder_;

@@ -186,6 +186,7 @@ TEST(History, ReloadsAfterARestart) {
     hashes = tenEdits(m);
     saved = m.terrainHistory().entries();
     ASSERT_EQ(saved.size(), 11u);
+    m.flushHistory();  // the editor calls it at the end of each frame
     EXPECT_TRUE(fs::exists(dir / "peaks.history" / "index.json"));
     EXPECT_TRUE(fs::exists(dir / "peaks.history" / "1.xml"));
     EXPECT_TRUE(fs::exists(dir / "peaks.history" / "11.thumb"));
@@ -228,6 +229,7 @@ TEST(History, TheCapsEvictTheOldest) {
   ASSERT_TRUE(m.saveAs(dir / "c.xml").ok());
   m.waitForTerrain();
   tenEdits(m);
+  m.flushHistory();
   const auto& e = m.terrainHistory().entries();
   ASSERT_EQ(e.size(), 3u);
   EXPECT_EQ(e[0].id, 9u);
@@ -303,6 +305,7 @@ TEST(History, ADamagedFolderIsSetAsideWithOneWarningAndTheProjectOpens) {
   m.waitForTerrain();
   EXPECT_TRUE(m.terrainUpToDate());
   EXPECT_EQ(m.terrainHistory().entries().size(), 1u);
+  m.flushHistory();
   EXPECT_TRUE(fs::exists(dir / "d.history" / "index.json"));
 
   // A missing entry file is damage too.
