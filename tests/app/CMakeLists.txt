@@ -111,7 +111,7 @@ orogen_cli_test(generate_lsystem_cap 2
 orogen_cli_test(generate_splat_maps 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/splat_checks.sh ${O} ${GEN_OUT})
 
 # ---- orogen generate --cache DIR (issue 15 item 4, io/result_cache.hpp) ---------------------------------
-foreach(case hit corrupt evict)
+foreach(case hit corrupt image evict)
   orogen_cli_test(generate_cache_${case} 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_cache.sh ${O} ${GEN_OUT} ${case})
 endforeach()
 orogen_cli_test(generate_cache_max_mb_zero 2 "^error: --cache-max-mb 0: must be between 1 and 1048576$" --lines 1

@@ -5,6 +5,8 @@
 #            a changed --set misses and gets a file of its own; --export NODE (a port) bypasses the cache;
 #   corrupt  a damaged cache file gives one warning, is evaluated again (same heights) and rewritten, so the
 #            next run hits;
+#   image    a project whose image node reads dem.png: unchanged it hits; dem.png rewritten with other heights
+#            (the document unchanged, the file's size or time not) misses and gives the new heights;
 #   evict    --cache-max-mb 1 keeps the folder within 1 MiB: the least recently used results go first.
 set -u
 o=$1; d=$2/cache-$3; case=$3
@@ -52,6 +54,23 @@ case $case in
     s=$(gen c) || bad=1
     [ "$(state "$s")" = hit ] || fail "after the rewrite: want a hit: $s"
     cmp -s "$d/a/h.png" "$d/c/h.png" || fail "after the rewrite: the heights differ"
+    ;;
+  image)
+    mkdir -p "$d/p"
+    "$o" generate --preset fbm --size 65 -o "$d/p/dem.png" >/dev/null || fail "could not write dem.png"
+    printf '%s\n' '<?xml version="1.0" encoding="UTF-8"?>' '<orogen-project version="1">' \
+      '  <terrain width="65" height="65" size-m="2000" max-height-m="500" seed="1"/>' \
+      '  <node id="dem" type="image" name="DEM">' '    <param key="path" value="dem.png"/>' '  </node>' \
+      '</orogen-project>' >"$d/p/image.xml"
+    img() { mkdir -p "$d/$1"; "$o" generate "$d/p/image.xml" --cache "$d/c" --stats -o "$d/$1/h.r16" 2>"$d/$1/err.txt"; }
+    s1=$(img a) || fail "image project: $(cat "$d/a/err.txt")"
+    s2=$(img b) || bad=1
+    [ "$(state "$s1")" = miss ] && [ "$(state "$s2")" = hit ] || fail "image project: want miss then hit: $s1 / $s2"
+    sleep 1.1  # a new modification time whatever the file system's resolution
+    "$o" generate --preset fbm --size 65 --seed 9 -o "$d/p/dem.png" >/dev/null || fail "could not rewrite dem.png"
+    s3=$(img c) || bad=1
+    [ "$(state "$s3")" = miss ] || fail "image rewritten: want a miss: $s3"
+    cmp -s "$d/a/h.r16" "$d/c/h.r16" && fail "image rewritten: the old heights were written"
     ;;
   evict)
     # 129^2 floats = 66 KiB per file: 1 MiB holds 15 of them; 20 different seeds leave at most 15.
