@@ -536,9 +536,30 @@ void EditorModel::recordTerrain(const RequestLayout& layout, bool hasShown, doub
   e.evalMilliseconds = evalMilliseconds;
   e.thumbnail = makeThumbnail(*terrain_.heightmap, kHistoryThumbnailSize);
   e.documentText = codec_.toText(doc, nullptr);
+  e.heights = terrain_.heightmap;
+  e.heightStats = terrain_.stats;
   std::optional<Error> error;
   (void)terrainHistory_.record(std::move(e), &error);
   if (error) setStatus("History not saved: " + error->describe(), true);
+}
+
+const ResultCache::Item* EditorModel::historyHeights(std::uint64_t key, const Document& document) {
+  // The newest entries' heights saved beside the project (NAME.history/heights/): a few ms to read at 1025².
+  auto saved = terrainHistory_.readHeights(key);
+  if (!saved) {
+    setStatus("History: " + saved.error().describe() + "; evaluating it again", true);
+    return nullptr;
+  }
+  if (!*saved) return nullptr;
+  ResultCache::Item item;
+  item.key = key;
+  item.heightmap = std::make_shared<const Heightmap>(std::move((*saved)->heightmap));
+  item.stats = (*saved)->stats;
+  if (auto ck = contentKey(document)) item.contentKey = *ck;
+  item.document = std::make_shared<const Document>(document);
+  item.baseDir = document.baseDir;
+  resultCache_.put(std::move(item));
+  return resultCache_.find(key);
 }
 
 bool EditorModel::showFromResultCache(const Document& snapshot, std::uint64_t revision) {
@@ -546,6 +567,7 @@ bool EditorModel::showFromResultCache(const Document& snapshot, std::uint64_t re
   if (!key) return false;
   const bool extras = needsExtras(snapshot);
   const ResultCache::Item* item = resultCache_.findFor(*key, snapshot, snapshot.baseDir, extras);
+  if (!item && !extras) item = historyHeights(*key, snapshot);
   if (!item) return false;
   // What the worker still does or holds is for older documents: drop it.
   scheduler_.cancelAll();
@@ -676,6 +698,11 @@ Status EditorModel::viewHistoryEntry(std::uint64_t id) {
     return {};
   }
   if (historyTicket_ && historyTicketEntry_ == id) return {};  // already on its way
+  if (!needsExtras(*doc))
+    if (const ResultCache::Item* item = historyHeights(entry->contentKey, *doc)) {
+      showHistoryItem(*item, *doc);
+      return {};
+    }
   evaluateHistoryEntry(*entry, *doc);
   return {};
 }

@@ -272,6 +272,7 @@ class EditorModel {
   // ---- terrain history
   std::optional<Document> historyDocument(const HistoryEntry& entry);
   bool showFromResultCache(const Document& snapshot, std::uint64_t revision);
+  const ResultCache::Item* historyHeights(std::uint64_t key, const Document& document);
   void recordTerrain(const RequestLayout& layout, bool hasShown, double evalMilliseconds);
   bool takeHistoryResult(EvalOutput& out);
   void evaluateHistoryEntry(const HistoryEntry& entry, const Document& document);

@@ -162,6 +162,7 @@ void TerrainHistory::removeFiles(std::uint64_t id) const {
 const HistoryEntry* TerrainHistory::record(HistoryEntry entry, std::optional<Error>* error) {
   if (!entries_.empty() && entries_.back().contentKey == entry.contentKey) return nullptr;
   entry.id = nextId_++;
+  if (folder_.empty()) entry.heights.reset();  // nowhere to save them: memory is the ResultCache's
   entries_.push_back(std::move(entry));
   const std::uint64_t id = entries_.back().id;
   std::vector<std::uint64_t> dropped;
@@ -179,13 +180,45 @@ Status TerrainHistory::flush() {
   if (folder_.empty() || (unwritten_.empty() && droppedOnDisk_.empty())) return {};
   const std::vector<std::uint64_t> ids = std::move(unwritten_);
   unwritten_.clear();
+  bool heights = false;
   for (std::uint64_t id : ids)
-    if (const HistoryEntry* e = find(id))  // not dropped by the caps meanwhile
-      OROGEN_TRY(writeEntry(*e));
+    for (HistoryEntry& e : entries_)
+      if (e.id == id) {  // not dropped by the caps meanwhile
+        OROGEN_TRY(writeEntry(e));
+        if (e.heights && entries_.size() - std::size_t(&e - entries_.data()) <= kHeightsKept) {
+          OROGEN_TRY(io::writeCachedResult(folder_ / "heights", e.contentKey, *e.heights, e.heightStats));
+          heights = true;
+        }
+        e.heights.reset();
+      }
   OROGEN_TRY(writeIndex());
   for (std::uint64_t d : droppedOnDisk_) removeFiles(d);
   droppedOnDisk_.clear();
+  if (heights) pruneHeights();
   return {};
+}
+
+void TerrainHistory::pruneHeights() const {
+  // Only the newest kHeightsKept entries' heights, and only what fits beside the entries in the disk cap.
+  const fs::path dir = folder_ / "heights";
+  std::set<std::uint64_t> keep;
+  for (std::size_t i = entries_.size(); i > 0 && keep.size() < kHeightsKept; --i) keep.insert(entries_[i - 1].contentKey);
+  std::error_code ec;
+  for (const auto& f : fs::directory_iterator(dir, ec)) {
+    const std::string name = f.path().filename().string();
+    char* end = nullptr;
+    const std::uint64_t key = std::strtoull(name.c_str(), &end, 16);
+    if (f.path().extension() == ".orc" && std::string(end) == ".orc" && keep.count(key)) continue;
+    fs::remove(f.path(), ec);
+  }
+  const std::uint64_t used = diskBytes();
+  const std::uint64_t budget = used < limits_.maxDiskBytes ? limits_.maxDiskBytes - used : 0;
+  (void)io::trimResultCache(dir, budget, entries_.empty() ? 0 : entries_.back().contentKey);
+}
+
+Result<std::optional<io::CachedResult>> TerrainHistory::readHeights(std::uint64_t key) const {
+  if (folder_.empty()) return std::optional<io::CachedResult>{};
+  return io::readCachedResult(folder_ / "heights", key);
 }
 
 Status TerrainHistory::clear() {
@@ -197,6 +230,8 @@ Status TerrainHistory::clear() {
   if (folder_.empty()) return {};
   OROGEN_TRY(writeIndex());
   for (const HistoryEntry& e : old) removeFiles(e.id);
+  std::error_code ec;
+  fs::remove_all(folder_ / "heights", ec);
   return {};
 }
 

@@ -26,6 +26,7 @@
 #include "core/heightmap.hpp"
 #include "core/stats.hpp"
 #include "core/thumbnail.hpp"
+#include "io/result_cache.hpp"
 
 namespace orogen::ui {
 
@@ -44,7 +45,14 @@ struct HistoryEntry {
   double evalMilliseconds = 0.0;    // how long its evaluation took
   Thumbnail thumbnail;
   std::string documentText;         // the project file text of the evaluated document (ProjectCodec::toText)
+  // Given to record(): the heights, saved by flush() as heights/KEY.orc for the newest kHeightsKept entries
+  // (then released: the ResultCache is what holds heights in memory).
+  std::shared_ptr<const Heightmap> heights;
+  HeightStats heightStats;
 };
+
+// How many of the newest entries keep their heights on disk (NAME.history/heights/, within the disk cap).
+inline constexpr std::size_t kHeightsKept = 8;
 
 struct HistoryLimits {
   std::size_t maxEntries = 100;
@@ -76,6 +84,9 @@ class TerrainHistory {
   // projects). Without, record() writes at once.
   void setDeferredWrites(bool defer) { deferWrites_ = defer; }
   Status flush();
+  // The heights saved for content key `key` (heights/KEY.orc), if this history has them. An error: the file
+  // is damaged (io::readCachedResult).
+  Result<std::optional<io::CachedResult>> readHeights(std::uint64_t key) const;
 
   void setLimits(const HistoryLimits& limits);
   const HistoryLimits& limits() const { return limits_; }
@@ -96,6 +107,7 @@ class TerrainHistory {
   Status writeIndex() const;
   void removeFiles(std::uint64_t id) const;
   void enforceLimits(std::vector<std::uint64_t>* dropped);
+  void pruneHeights() const;
 
   std::vector<HistoryEntry> entries_;
   std::vector<std::uint64_t> unwritten_;     // recorded, files not written yet (deferred writes)

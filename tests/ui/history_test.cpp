@@ -204,19 +204,33 @@ TEST(History, ReloadsAfterARestart) {
     EXPECT_EQ(loaded[i].thumbnail.grey, saved[i].thumbnail.grey);
     EXPECT_EQ(loaded[i].evalMilliseconds, saved[i].evalMilliseconds);
   }
-  // The project reopened at its saved state (entry 1's document); restoring entry 7 evaluates it again.
-  m.waitForTerrain();
+  // The newest kHeightsKept entries' heights were saved: entry 7's come from the disk, no evaluation.
+  int files = 0;
+  for (const auto& f : fs::directory_iterator(dir / "peaks.history" / "heights")) files += f.path().extension() == ".orc";
+  EXPECT_EQ(files, int(kHeightsKept));
+  m.waitForTerrain();  // the project reopened at its saved state (entry 1's document)
+  const std::uint64_t jobs = m.evalStatus().jobsStarted;
   ASSERT_TRUE(m.restoreHistoryEntry(7).ok());
   m.waitForTerrain();
+  EXPECT_TRUE(m.terrain().fromCache);
+  EXPECT_EQ(m.evalStatus().jobsStarted, jobs);
   EXPECT_EQ(heightsHash(*m.terrain().heightmap), hashes[6]);
   EXPECT_EQ(m.terrain().historyKey, saved[6].contentKey);
-  // New entries continue the ids: 12 the reopened project's terrain (entry 1's), 13 entry 7's, 14 an edit.
+  EXPECT_EQ(m.terrain().contentKey, saved[6].contentKey);
+  // Entry 2's were not kept (older than the newest 8): it evaluates again, to the same heights.
+  ASSERT_TRUE(m.restoreHistoryEntry(2).ok());
+  m.waitForTerrain();
+  EXPECT_FALSE(m.terrain().fromCache);
+  EXPECT_EQ(heightsHash(*m.terrain().heightmap), hashes[1]);
+  // New entries continue the ids: 12 the reopened project's terrain (entry 1's), 13 entry 7's, 14 entry 2's,
+  // 15 an edit.
   ASSERT_TRUE(m.execute(cmd::setParam("fbm", "frequency", 6.0)).ok());
   m.waitForTerrain();
-  ASSERT_EQ(m.terrainHistory().entries().size(), 14u);
+  ASSERT_EQ(m.terrainHistory().entries().size(), 15u);
   EXPECT_EQ(m.terrainHistory().find(12)->contentKey, saved[0].contentKey);
   EXPECT_EQ(m.terrainHistory().find(13)->contentKey, saved[6].contentKey);
-  EXPECT_EQ(m.terrainHistory().newest()->id, 14u);
+  EXPECT_EQ(m.terrainHistory().find(14)->contentKey, saved[1].contentKey);
+  EXPECT_EQ(m.terrainHistory().newest()->id, 15u);
   fs::remove_all(dir);
 }
 
