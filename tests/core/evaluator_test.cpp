@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -65,6 +66,136 @@ TEST(Evaluator, DisabledNodesAreSkipped) {
   auto r = evaluate(d);
   ASSERT_TRUE(r);
   EXPECT_EQ(r->timings.size(), 1u);
+}
+
+// The graph: links name any node (inputs run first), a disabled node passes its input through, nodes
+// nothing reads do not run, and the last node is the terrain.
+TEST(EvaluatorGraph, InputsRunFirstWhateverTheOrderAndUnusedNodesDoNotRun) {
+  Document d;
+  d.terrain.width = d.terrain.height = 33;
+  Node* add = *d.addNode("constant");  // a generator adding 0.25 to its input, which is further down
+  ASSERT_TRUE(add->params.set("height", 0.25));
+  ASSERT_TRUE(add->params.setFromText("blend", "add"));
+  Node* unused = *d.addNode("constant");
+  unused->link(Slot::Input) = {};
+  Node* base = *d.addNode("constant");
+  base->link(Slot::Input) = {};
+  ASSERT_TRUE(base->params.set("height", 0.5));
+  d.nodes[0].link(Slot::Input) = PortRef{d.nodes[2].id, {}};
+  Node* out = *d.addNode("blur");
+  out->link(Slot::Input) = PortRef{d.nodes[0].id, {}};
+  ASSERT_TRUE(d.validate()) << d.validate().error().describe();
+  auto r = evaluate(d);
+  ASSERT_TRUE(r) << r.error().describe();
+  EXPECT_FLOAT_EQ(r->heightmap->at(5, 5), 0.75f);
+  ASSERT_EQ(r->timings.size(), 3u) << "the unused node does not run";
+  EXPECT_EQ(r->timings[0].nodeId, d.nodes[2].id);  // the base first, though it is third in the order
+  EXPECT_EQ(r->timings[1].nodeId, d.nodes[0].id);
+  EXPECT_EQ(r->timings[2].nodeId, d.nodes[3].id);
+}
+
+TEST(EvaluatorGraph, ADisabledNodePassesItsInputThroughAndADisabledLastNodeShowsWhatFeedsIt) {
+  auto d = twoConstants(0.5, 0.25, "add");
+  ASSERT_TRUE(d.addNode("constant"));  // a third: replace with 0.9
+  ASSERT_TRUE(d.nodes[2].params.set("height", 0.9));
+  EXPECT_FLOAT_EQ(evalAt(d), 0.9f);
+  d.nodes[2].enabled = false;  // the last node: its input (the adder) is the terrain
+  EXPECT_FLOAT_EQ(evalAt(d), 0.75f);
+  d.nodes[1].enabled = false;  // and through the adder to the first
+  EXPECT_FLOAT_EQ(evalAt(d), 0.5f);
+}
+
+TEST(EvaluatorGraph, ACycleIsRefusedNamingIt) {
+  auto d = twoConstants(0.5, 0.25, "add");
+  d.nodes[0].link(Slot::Input) = PortRef{d.nodes[1].id, {}};
+  const Status st = d.validate();
+  ASSERT_FALSE(st);
+  EXPECT_NE(st.error().message().find("cycle (constant <- constant-2 <- constant)"), std::string::npos)
+      << st.error().message();
+  EXPECT_FALSE(evaluate(d));
+  d.nodes[0].link(Slot::Input) = PortRef{d.nodes[0].id, {}};
+  EXPECT_NE(d.validate().error().message().find("cannot take its own output"), std::string::npos);
+}
+
+TEST(EvaluatorGraph, TheContentKeyFollowsTheHeightsNotNamesPositionsOrUnusedNodes) {
+  auto d = twoConstants(0.5, 0.25, "add");
+  auto r = evaluate(d);
+  ASSERT_TRUE(r);
+  const std::uint64_t key = *contentKey(d);
+  EXPECT_EQ(r->contentKey, key);
+  Document moved = d;
+  moved.nodes[0].name = "renamed";
+  moved.nodes[0].x = 300.0f;
+  moved.nodes[0].placed = true;
+  EXPECT_EQ(*contentKey(moved), key);
+  Document extra = d;
+  ASSERT_TRUE(extra.addNode("ridged"));
+  std::swap(extra.nodes[1], extra.nodes[2]);  // the ridged node in the middle, read by nothing
+  extra.nodes[1].link(Slot::Input) = {};
+  EXPECT_EQ(*contentKey(extra), key);
+  Document changed = d;
+  ASSERT_TRUE(changed.nodes[0].params.set("height", 0.4));
+  EXPECT_NE(*contentKey(changed), key);
+  EXPECT_NE(*contentKey(d, 33, 33), key) << "the size counts";
+  Document none;
+  EXPECT_NE(*contentKey(none), key);
+}
+
+TEST(EvaluatorGraph, ThumbnailsOfEveryEvaluatedNodeComeFromTheCacheWhenItDidNotRun) {
+  Document d;
+  d.terrain.width = 129;
+  d.terrain.height = 65;
+  ASSERT_TRUE(d.addNode("linear-gradient"));
+  ASSERT_TRUE(d.addNode("blur"));
+  ASSERT_TRUE(d.addNode("constant"));
+  d.nodes[1].enabled = false;
+  EvalCache cache;
+  EvalOptions opt;
+  opt.cache = &cache;
+  opt.thumbnailSize = 32;
+  auto r = evaluate(d, opt);
+  ASSERT_TRUE(r) << r.error().describe();
+  ASSERT_EQ(r->thumbnails.size(), 3u);
+  ASSERT_TRUE(r->thumbnails[0]);
+  EXPECT_FALSE(r->thumbnails[1]) << "a disabled node runs nowhere";
+  ASSERT_TRUE(r->thumbnails[2]);
+  const Thumbnail& t = *r->thumbnails[0];
+  EXPECT_EQ(t.width, 32);
+  EXPECT_EQ(t.height, 16);  // the aspect kept
+  // The gradient's thumbnail: its range from black to white (box-filtered cells).
+  const Heightmap grad = [&] {
+    Document g;
+    g.terrain = d.terrain;
+    g.nodes.push_back(d.nodes[0]);
+    return *evaluate(g)->heightmap;
+  }();
+  EXPECT_EQ(*r->thumbnails[0], makeThumbnail(grad, 32));
+  auto [lo, hi] = std::minmax_element(t.grey.begin(), t.grey.end());
+  EXPECT_LT(*lo, 16);  // cell means: near black and white at the ends of the ramp
+  EXPECT_GT(*hi, 239);
+  ASSERT_TRUE(d.nodes[2].params.set("height", 0.3));
+  auto again = evaluate(d, opt);
+  ASSERT_TRUE(again);
+  EXPECT_TRUE(again->timings[0].cached);
+  EXPECT_EQ(again->thumbnails[0], r->thumbnails[0]) << "the cached node keeps its thumbnail";
+  EXPECT_NE(again->thumbnails[2], r->thumbnails[2]);
+}
+
+TEST(Thumbnail, BoxFilteredGreyOverTheMapsRange) {
+  Heightmap m(4, 2);
+  const float v[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+  for (int i = 0; i < 8; ++i) m.at(i % 4, i / 4) = v[i];
+  const Thumbnail t = makeThumbnail(m, 2);
+  ASSERT_EQ(t.width, 2);
+  ASSERT_EQ(t.height, 1);
+  EXPECT_EQ(t.min, 0.0f);
+  EXPECT_EQ(t.max, 7.0f);
+  // Cell 0 averages 0, 1, 4, 5 (2.5 of 7: 91), cell 1 averages 2, 3, 6, 7 (4.5: 164).
+  EXPECT_EQ(t.at(0, 0), 91);
+  EXPECT_EQ(t.at(1, 0), 164);
+  const Thumbnail flat = makeThumbnail(Heightmap(3, 3, {}, 0.5f), 8);
+  EXPECT_EQ(flat.width, 3);
+  EXPECT_EQ(flat.grey, std::vector<std::uint8_t>(9, 128));
 }
 
 TEST(Evaluator, MaskLimitsWhereANodeApplies) {

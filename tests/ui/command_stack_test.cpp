@@ -164,6 +164,81 @@ TEST(EditCommands, AddRemoveDuplicateMoveRename) {
   EXPECT_EQ(s.document(), oneConstant());
 }
 
+// Three nodes as the graph canvas sees them: a and b generators, c a blur reading b.
+Document threeNodes() {
+  Document d;
+  d.terrain.width = d.terrain.height = 33;
+  EXPECT_TRUE(d.addNode("constant").ok());
+  EXPECT_TRUE(d.addNode("ridged").ok());
+  EXPECT_TRUE(d.addNode("blur").ok());
+  return d;  // constant <- ridged <- blur (addNode chains)
+}
+
+TEST(EditCommands, ConnectDisconnectAndRefuseACycleEachUndoable) {
+  CommandStack s(threeNodes());
+  const Document start = s.document();
+  // Connect: the blur's mask to the constant (a node two up), then its input to a node it did not read.
+  ASSERT_TRUE(s.execute(cmd::setLink("blur", Slot::Mask, PortRef::parse("constant"))).ok());
+  EXPECT_EQ(s.document().findNode("blur")->link(Slot::Mask).node, "constant");
+  EXPECT_EQ(s.undoDescription(), "Link mask of blur to constant");
+  // Disconnect.
+  ASSERT_TRUE(s.execute(cmd::setLink("ridged", Slot::Input, {})).ok());
+  EXPECT_TRUE(s.document().findNode("ridged")->link(Slot::Input).empty());
+  EXPECT_EQ(s.undoDescription(), "Unlink input of ridged");
+  // A cycle: the constant reading the blur, which reads (through its mask) the constant. Refused, nothing
+  // changes, no step recorded.
+  const Document before = s.document();
+  const Status cycle = s.execute(cmd::setLink("constant", Slot::Input, PortRef::parse("blur")));
+  ASSERT_FALSE(cycle.ok());
+  EXPECT_EQ(cycle.error().message(), "input 'blur' would form a cycle: 'blur' already depends on this node's output");
+  EXPECT_EQ(s.document(), before);
+  EXPECT_EQ(s.undoCount(), 2u);
+  // Itself, a missing node, a port it lacks, a slot its type lacks: refused too.
+  EXPECT_FALSE(s.execute(cmd::setLink("blur", Slot::Input, PortRef::parse("blur"))).ok());
+  EXPECT_FALSE(s.execute(cmd::setLink("blur", Slot::Input, PortRef::parse("nothing"))).ok());
+  EXPECT_FALSE(s.execute(cmd::setLink("blur", Slot::Input, PortRef::parse("ridged:flow"))).ok());
+  EXPECT_FALSE(s.execute(cmd::setLink("blur", Slot::Input2, PortRef::parse("ridged"))).ok());
+  EXPECT_EQ(s.undoCount(), 2u);
+  // A link to a node further down the order is fine (no cycle): the constant now works on the blur...
+  ASSERT_TRUE(s.execute(cmd::setLink("blur", Slot::Mask, {})).ok());
+  ASSERT_TRUE(s.execute(cmd::setLink("constant", Slot::Input, PortRef::parse("blur"))).ok());
+  EXPECT_TRUE(s.document().validate());
+  // Undo and redo each step exactly.
+  const Document after = s.document();
+  for (int i = 0; i < 4; ++i) ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.document(), start);
+  for (int i = 0; i < 4; ++i) ASSERT_TRUE(s.redo());
+  EXPECT_EQ(s.document(), after);
+}
+
+TEST(EditCommands, StackEditsKeepTheChain) {
+  CommandStack s(threeNodes());
+  // Insert between the ridged and the blur: works on the ridged, the blur now works on it.
+  auto n = s.document().makeNode("terrace");
+  ASSERT_TRUE(n.ok());
+  ASSERT_TRUE(s.execute(cmd::insertNode(*n, 2)).ok());
+  EXPECT_EQ(s.document().findNode("terrace")->link(Slot::Input).node, "ridged");
+  EXPECT_EQ(s.document().findNode("blur")->link(Slot::Input).node, "terrace");
+  // Move it up one: out of the chain (the blur reads the ridged again), in above the ridged.
+  ASSERT_TRUE(s.execute(cmd::moveNode("terrace", -1)).ok());
+  EXPECT_EQ(s.document().nodes[1].id, "terrace");
+  EXPECT_EQ(s.document().findNode("terrace")->link(Slot::Input).node, "constant");
+  EXPECT_EQ(s.document().findNode("ridged")->link(Slot::Input).node, "terrace");
+  EXPECT_EQ(s.document().findNode("blur")->link(Slot::Input).node, "ridged");
+  // Remove it: what read it reads its input.
+  ASSERT_TRUE(s.execute(cmd::removeNode("terrace")).ok());
+  EXPECT_EQ(s.document().findNode("ridged")->link(Slot::Input).node, "constant");
+  EXPECT_EQ(s.document(), threeNodes());
+  // The canvas's add keeps the node's own links (none) and changes nothing else.
+  auto lone = s.document().makeNode("terrace");
+  ASSERT_TRUE(s.execute(cmd::addNode(*lone, 2)).ok());
+  EXPECT_TRUE(s.document().findNode("terrace")->link(Slot::Input).empty());
+  EXPECT_EQ(s.document().findNode("blur")->link(Slot::Input).node, "ridged");
+  // Duplicate: the copy works on the original, the node below on the copy.
+  ASSERT_TRUE(s.execute(cmd::duplicateNode("ridged", "ridged-2")).ok());
+  EXPECT_EQ(s.document().findNode("ridged-2")->link(Slot::Input).node, "ridged");
+}
+
 TEST(EditCommands, MoveThatBreaksALinkIsRefusedAndRemoveClearsLinks) {
   Document d = oneConstant();
   ASSERT_TRUE(d.addNode("constant").ok());

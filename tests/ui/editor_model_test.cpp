@@ -95,6 +95,37 @@ TEST(EditorModel, AddSetUndoRedoDrivesTheHeightmap) {
   EXPECT_EQ(m.history().undoCount(), 3u);
 }
 
+TEST(EditorModel, MovingOrRenamingANodeChangesTheDocumentButNeedsNoEvaluation) {
+  testing::MemoryCodec mem;
+  EditorModel m(mem.codec(), {});
+  m.newDocument(smallDoc());
+  m.waitForTerrain();
+  const std::uint64_t jobs = m.evalStatus().jobsStarted;
+  const std::uint64_t serial = m.terrain().serial;
+  ASSERT_TRUE(m.terrain().thumbnails.count("constant")) << "each node's thumbnail reaches the editor";
+  EditCommand move{"Move", {}, [](Document& d) -> Status {
+                     d.nodes[0].x = 240.0f;
+                     d.nodes[0].y = -60.0f;
+                     d.nodes[0].placed = true;
+                     return {};
+                   }};
+  ASSERT_TRUE(m.execute(move).ok());
+  ASSERT_TRUE(m.execute(cmd::renameNode("constant", "Plateau")).ok());
+  EXPECT_TRUE(m.dirty());
+  m.waitForTerrain();
+  EXPECT_EQ(m.evalStatus().jobsStarted, jobs) << "no evaluation for a move";
+  EXPECT_EQ(m.terrain().serial, serial);
+  EXPECT_TRUE(m.terrainUpToDate());
+  EXPECT_TRUE(m.terrainSettled());
+  ASSERT_TRUE(m.execute(cmd::setParam("constant", "height", 0.25)).ok());  // a real change still evaluates
+  m.waitForTerrain();
+  EXPECT_EQ(m.evalStatus().jobsStarted, jobs + 1);
+  EXPECT_FLOAT_EQ(m.terrain().heightmap->at(1, 1), 0.25f);
+  ASSERT_TRUE(m.undo());  // undoing back to an evaluated state evaluates it again (the cache makes it cheap)
+  m.waitForTerrain();
+  EXPECT_FLOAT_EQ(m.terrain().heightmap->at(1, 1), 0.5f);
+}
+
 TEST(EditorModel, QueuedCommandsApplyOnlyAfterTheUiPass) {
   testing::MemoryCodec mem;
   EditorModel m(mem.codec(), {});
