@@ -27,8 +27,11 @@ Status TerrainSettings::validate() const {
 
 std::vector<PortRef> Document::waterSources() const {
   std::vector<PortRef> out;
+  const Node* terrainNode = outputNode();
   for (const Node& n : nodes)
-    if (n.enabled && n.type && n.type->outputIndex("water") > 0) out.push_back(PortRef{n.id, "water"});
+    if (n.enabled && n.type && n.type->outputIndex("water") > 0 &&
+        (&n == terrainNode || dependsOn(terrainNode->id, n.id)))
+      out.push_back(PortRef{n.id, "water"});
   return out;
 }
 

@@ -86,7 +86,8 @@ class Document {
   Node* findNode(std::string_view id);
   const Node* findNode(std::string_view id) const;
   // Where the terrain's lakes and rivers are: the `water` ports (normalised water-surface heights, 0 where
-  // dry) of the enabled nodes whose type has one (the `fill` and `rivers` nodes), in document order. The
+  // dry) of the enabled nodes whose type has one (the `fill` and `rivers` nodes) and that the terrain reads
+  // (the output node or one it depends on: a node off to the side on the canvas floods nothing), in document order. The
   // renderer draws water where their maximum (waterSurface()) is above the ground, as below the sea level.
   std::vector<PortRef> waterSources() const;
   int indexOf(std::string_view id) const;  // -1 if absent

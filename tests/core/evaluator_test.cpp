@@ -181,6 +181,21 @@ TEST(EvaluatorGraph, ThumbnailsOfEveryEvaluatedNodeComeFromTheCacheWhenItDidNotR
   EXPECT_NE(again->thumbnails[2], r->thumbnails[2]);
 }
 
+TEST(EvaluatorGraph, OnlyWaterTheTerrainReadsIsWater) {
+  Document d;
+  ASSERT_TRUE(d.addNode("ridged"));
+  ASSERT_TRUE(d.addNode("fill"));     // reads the ridges; the blur below reads it: its lakes are the terrain's
+  ASSERT_TRUE(d.addNode("blur"));
+  ASSERT_EQ(d.waterSources(), std::vector<PortRef>{PortRef::parse("fill:water")});
+  ASSERT_TRUE(d.addNode("fill"));     // a second fill off to the side: the terrain does not read it
+  d.nodes.back().link(Slot::Input) = PortRef::parse("ridged");
+  std::swap(d.nodes[2], d.nodes[3]);  // order: ridged, fill, fill-2, blur (the terrain)
+  ASSERT_TRUE(d.validate());
+  EXPECT_EQ(d.waterSources(), std::vector<PortRef>{PortRef::parse("fill:water")});
+  d.nodes[3].link(Slot::Input) = PortRef::parse("fill-2");  // now the terrain reads the second one only
+  EXPECT_EQ(d.waterSources(), std::vector<PortRef>{PortRef::parse("fill-2:water")});
+}
+
 TEST(Thumbnail, BoxFilteredGreyOverTheMapsRange) {
   Heightmap m(4, 2);
   const float v[8] = {0, 1, 2, 3, 4, 5, 6, 7};
