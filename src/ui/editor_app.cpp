@@ -652,6 +652,8 @@ int runLoop(const EditorLaunch& launch) {
   EditorModel::Options mo;
   mo.configDir = configDir();
   if (scripted && !std::getenv("OROGEN_CONFIG_DIR")) mo.configDir.clear();  // test runs leave no trace
+  // ... nor a NAME.history/ beside the project (docs/history.md), unless a test asks for it.
+  mo.historyOnDisk = !scripted || std::getenv("OROGEN_HISTORY_ON_DISK") != nullptr;
   EditorModel model(projectCodecFromIo(), mo);
 
   // Document first (a load error is shown in a modal over the default terrain).

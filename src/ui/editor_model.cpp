@@ -162,7 +162,7 @@ Status EditorModel::saveAs(const fs::path& path) {
   }
   history_.markSaved();
   viewModified_ = false;
-  if (auto st = terrainHistory_.moveTo(TerrainHistory::folderFor(path)); !st)
+  if (auto st = terrainHistory_.moveTo(options_.historyOnDisk ? TerrainHistory::folderFor(path) : fs::path()); !st)
     setStatus("History not saved: " + st.error().describe(), true);
   projectPath_ = path;
   settings_.addRecent(path);
@@ -478,7 +478,8 @@ void EditorModel::applyHistorySettings() {
 void EditorModel::loadHistoryFor(const fs::path& projectPath) {
   stopViewingHistory();
   historyExport_.reset();
-  if (auto warning = terrainHistory_.load(projectPath.empty() ? fs::path() : TerrainHistory::folderFor(projectPath)))
+  const bool onDisk = !projectPath.empty() && options_.historyOnDisk;
+  if (auto warning = terrainHistory_.load(onDisk ? TerrainHistory::folderFor(projectPath) : fs::path()))
     setStatus(*warning, true);
 }
 

@@ -88,6 +88,9 @@ class EditorModel {
     std::filesystem::path configDir;  // settings and recovery; empty = no persistence
     EvalScheduler::Options eval;
     std::chrono::milliseconds autosaveQuiet{2000};
+    // The terrain history is saved beside the project (NAME.history/); false: in memory only (scripted runs,
+    // which leave no trace unless OROGEN_HISTORY_ON_DISK is set).
+    bool historyOnDisk = true;
   };
   EditorModel(ProjectCodec codec, Options options);
   ~EditorModel();

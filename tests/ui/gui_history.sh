@@ -8,7 +8,8 @@
 #          without the click, the restore or the undo those entries are not there;
 #   run 2: the editor opened again reads that history (the opened terrain, entry 1's, becomes entry 5);
 #   run 3: a damaged index is set aside as p.history.damaged-*, the project still opens and a new history
-#          starts (entry 1).
+#          starts (entry 1);
+#   run 4: without OROGEN_HISTORY_ON_DISK a scripted run leaves no q.history/ beside its project.
 #   gui_history.sh OROGEN OUT_DIR
 set -u
 BIN=$1 OUT=$2
@@ -21,7 +22,7 @@ fail() { echo "gui_history: FAIL: $*"; exit 1; }
 run() {
   local name=$1 steps=$2
   shift 2
-  OROGEN_EDITOR_TRACE=1 OROGEN_TEST_INPUT="$steps" timeout 180 xvfb-run -a -s "-screen 0 1600x900x24" "$BIN" \
+  OROGEN_HISTORY_ON_DISK=1 OROGEN_EDITOR_TRACE=1 OROGEN_TEST_INPUT="$steps" timeout 180 xvfb-run -a -s "-screen 0 1600x900x24" "$BIN" \
     "$OUT/p.xml" --frames 3 --window-width 1600 --window-height 900 "$@" >"$OUT/$name.txt" 2>&1 ||
     { tail -20 "$OUT/$name.txt"; fail "$name: orogen failed"; }
   ! grep -q '^vulkan:' "$OUT/$name.txt" || { grep '^vulkan:' "$OUT/$name.txt" | head; fail "$name: validation messages"; }
@@ -58,4 +59,9 @@ n=$(ls -d "$OUT"/p.history.damaged-* 2>/dev/null | wc -l)
 [ -f "$(ls -d "$OUT"/p.history.damaged-*)/5.xml" ] || fail "run 3: the damaged history's files were not kept"
 [ "$(ids)" = "1 " ] || fail "run 3: want a new history with entry 1, have $(ids)"
 echo "run 3: damaged index set aside as $(basename "$(ls -d "$OUT"/p.history.damaged-*)"), new history $(ids)"
+cp "$OUT/p.xml" "$OUT/q.xml"
+timeout 180 xvfb-run -a -s "-screen 0 1600x900x24" "$BIN" "$OUT/q.xml" --frames 3 --edit fbm.octaves=4 \
+  >"$OUT/plain.txt" 2>&1 || { tail -5 "$OUT/plain.txt"; fail "run 4: orogen failed"; }
+[ ! -e "$OUT/q.history" ] || fail "run 4: a scripted run without OROGEN_HISTORY_ON_DISK wrote q.history/"
+echo "run 4: no q.history/ from a plain scripted run"
 echo ok

@@ -18,7 +18,7 @@ for r in $(seq 1 "$RUNS"); do
   steps="$(waits 150) move 150 500; wheel -30; $(waits 5) move 150 810; down 1; up 1; $(waits "$GAP")"
   steps="$steps move 689 44; down 1; up 1; $(waits "$GAP") ctrl z; $(waits "$GAP")"
   echo "run $r, $(uptime | sed 's/.*\(load average\)/\1/')"
-  OROGEN_EDITOR_TRACE=1 OROGEN_TEST_INPUT="$steps" timeout 180 xvfb-run -a -s "-screen 0 1600x900x24" "$BIN" "$OUT/p.xml" \
+  OROGEN_HISTORY_ON_DISK=1 OROGEN_EDITOR_TRACE=1 OROGEN_TEST_INPUT="$steps" timeout 180 xvfb-run -a -s "-screen 0 1600x900x24" "$BIN" "$OUT/p.xml" \
     --frames 3 --window-width 1600 --window-height 900 --edit fbm.octaves=5 >"$OUT/run$r.txt" 2>&1
   echo "  on screen (ms) after open, edit, pick, restore, undo:" \
     $(sed -n 's/^terrain: on screen \([0-9.]*\) ms after the edit$/\1/p' "$OUT/run$r.txt" | tr '\n' ' ')
