@@ -24,7 +24,8 @@ int runCli(int argc, char** argv) {
   app.require_subcommand(0, 1);
 
   const Subcommand editor = addEditorCommand(app);
-  const Subcommand subcommands[] = {addGenerateCommand(app), addRenderCommand(app), addAnalyzeCommand(app)};
+  const Subcommand subcommands[] = {addGenerateCommand(app), addRenderCommand(app), addAnalyzeCommand(app),
+                                     addCompareCommand(app)};
 
   try {
     app.parse(argc, argv);

@@ -23,6 +23,7 @@ struct Subcommand {
 Subcommand addGenerateCommand(CLI::App& root);  // cmd_generate.cpp
 Subcommand addRenderCommand(CLI::App& root);    // cmd_render.cpp
 Subcommand addAnalyzeCommand(CLI::App& root);   // cmd_analyze.cpp
+Subcommand addCompareCommand(CLI::App& root);   // cmd_compare.cpp
 Subcommand addEditorCommand(CLI::App& root);    // cmd_editor.cpp: `orogen [PROJECT]`, the default
 
 // Prints "error: <describe()>" on stderr and returns the error's exit code.

@@ -26,6 +26,7 @@
 #include "render/context.hpp"
 #include "render/headless.hpp"
 #include "render/vk_check.hpp"
+#include "ui/comparison.hpp"
 #include "ui/edit_commands.hpp"
 #include "ui/editor_model.hpp"
 #include "ui/panels.hpp"
@@ -249,12 +250,14 @@ class EditorSession {
         continue;
       }
       pollTerrain();
+      pollComparison();
       buildUi();
       if (!applyRequests()) break;
       const bool draggedThisFrame = runScriptedEdits();
       if (scripted_) runScriptedExport();
       if (exitCode_ != 0) break;
       pollTerrain();
+      pollComparison();
       const bool last = scripted_ && framesDone_ + 1 >= launch_.frames && settled() && !window_.testInputPending();
       renderOffscreenShot();
       const auto cpuEnd = Clock::now();
@@ -277,12 +280,13 @@ class EditorSession {
     // Scripted runs poll too, except while the worker evaluates (as an interactive session would wait).
     // A viewport waiting on its helper thread has nothing to draw: sleep until that thread wakes us (on a CPU
     // renderer drawing idle frames would take the CPU from it).
-    const bool viewWaits = vp_.waitingOnJob();
+    const bool viewsBusy = (vp_.busy() && !vp_.waitingOnJob()) || (vpB_ && vpB_->busy() && !vpB_->waitingOnJob());
+    const bool viewWaits = !viewsBusy && (vp_.waitingOnJob() || (vpB_ && vpB_->waitingOnJob()));
     const bool animating =
-        (scripted_ && !es.busy && !viewWaits) || (vp_.busy() && !viewWaits) || presentPending_ != 0 || redraw_;
+        (scripted_ && !es.busy && !viewWaits) || viewsBusy || presentPending_ != 0 || redraw_ || ui_.compare->loading();
     if (animating)
       window_.waitEvents(0.0);
-    else if (viewWaits)
+    else if (viewWaits || ui_.compare->loading())
       window_.waitEvents(0.1);
     else if (es.busy || model_.exportState().busy)  // workers wake us when done; redraw only for progress bars
       window_.waitEvents(es.runningMilliseconds > 150.0 || model_.exportState().busy ? 0.1 : 0.2);
@@ -293,7 +297,10 @@ class EditorSession {
 
   // 2. A finished heightmap from the worker goes to the viewport (and a changed document to the worker).
   void pollTerrain() {
-    if (!model_.update() || !model_.terrain().shown || model_.terrain().serial == uploadedSerial_) return;
+    const bool changed = model_.update();
+    if (ui_.compare->active()) return;  // the comparison's terrains are on screen (pollComparison)
+    if ((!changed && !reupload_) || !model_.terrain().shown || model_.terrain().serial == uploadedSerial_) return;
+    reupload_ = false;
     const auto t0 = Clock::now();
     const bool preview = model_.terrain().quality == EvalQuality::Preview;
     std::shared_ptr<const Viewport3D::Materials> materials;
@@ -316,15 +323,82 @@ class EditorSession {
                    msBetween(t0, Clock::now()));
   }
 
+  // 2b. Comparison mode (ui/comparison.hpp): A, B or the difference in the viewport, B also in a second
+  // viewport (the right half) while side by side; exit puts the current terrain back.
+  void pollComparison() {
+    const Comparison& c = *ui_.compare;
+    if (!c.active()) {
+      if (compareShown_ != 0) {
+        compareShown_ = 0;
+        vpB_.reset();
+        uploadedSerial_ = 0;
+        reupload_ = true;
+        pollTerrain();
+      }
+      return;
+    }
+    const float ex = model_.view().exaggeration;
+    if (c.serial() == compareShown_ && ex == compareExaggeration_) return;
+    compareShown_ = c.serial();
+    compareExaggeration_ = ex;
+    const auto materialsOf = [](const ComparisonSide& s) -> std::shared_ptr<const Viewport3D::Materials> {
+      if (s.materials.empty()) return nullptr;
+      auto m = std::make_shared<Viewport3D::Materials>();
+      m->layers = s.materials;
+      m->masks = s.materialMasks;
+      m->terrain = s.terrain;
+      return m;
+    };
+    const bool diff = c.mode() == Comparison::Mode::Difference;
+    const ComparisonSide& main = c.mode() == Comparison::Mode::BOnly ? c.b() : c.a();
+    std::shared_ptr<const Viewport3D::Materials> mats = materialsOf(main);
+    if (diff) {  // A's heights painted with B - A (resampled to whichever map the viewport paints)
+      auto m = std::make_shared<Viewport3D::Materials>();
+      m->terrain = main.terrain;
+      m->paint = [d = c.difference(), r = c.legendRange()](int w, int h) { return Comparison::albedoOf(*d, r, w, h); };
+      mats = std::move(m);
+    }
+    vp_.setTerrain(main.heights, diff ? nullptr : main.water, false, ex, mats);
+    shownVersion_ = vp_.terrainVersion();
+    if (c.mode() == Comparison::Mode::SideBySide) {
+      if (!vpB_) {  // its cost (pipelines, textures, pictures) only while side by side
+        vpB_ = std::make_unique<Viewport3D>(ctx_);
+        vpB_->setColorFormat(wr_.colorFormat());
+        vpB_->setWakeCallback([] { Window::postEmptyEvent(); });
+      }
+      vpB_->setTerrain(c.b().heights, c.b().water, false, ex, materialsOf(c.b()));
+    } else {
+      vpB_.reset();
+    }
+  }
+
+  // The sea of what the viewport shows: the document's, or while comparing the side's (none in the difference).
+  std::optional<double> seaOf(const TerrainSettings& t) const {
+    return t.hasSea ? std::optional<double>(t.seaLevelMetres) : std::nullopt;
+  }
+
   // 3. The ImGui frame: panels queue commands; the camera follows the mouse.
   void buildUi() {
     ImGui_ImplVulkan_NewFrame();
     window_.newImGuiFrame();
     ImGui::NewFrame();
     drawEditor(model_, ui_, req_, vp_, makeDefault_);
-    const bool pathHoldsMouse = paths_.update(model_, ui_, vp_, model_.view());
-    if (auto v = camera_.update(model_.view(), ui_, vp_, req_.frameTerrain, pathHoldsMouse, !paths_.nodeId().empty()))
-      model_.setView(*v, false);
+    const bool comparing = ui_.compare->active();
+    const bool pathHoldsMouse = !comparing && paths_.update(model_, ui_, vp_, model_.view());
+    std::optional<ViewSettings> moved;
+    if (vpB_) {  // side by side: one camera for both halves (orbit either, both move); picks in the half under the mouse
+      UiState half = ui_;
+      half.viewW = std::floor(ui_.viewW * 0.5f);
+      const bool right = ImGui::GetIO().MousePos.x * ImGui::GetIO().DisplayFramebufferScale.x >= ui_.viewX + half.viewW;
+      if (right) {
+        half.viewX += half.viewW;
+        half.viewW = ui_.viewW - half.viewW;
+      }
+      moved = camera_.update(model_.view(), half, right ? *vpB_ : vp_, req_.frameTerrain, false, false);
+    } else {
+      moved = camera_.update(model_.view(), ui_, vp_, req_.frameTerrain, pathHoldsMouse, !comparing && !paths_.nodeId().empty());
+    }
+    if (moved) model_.setView(*moved, false);
     req_.frameTerrain = false;
     ImGui::Render();
   }
@@ -354,6 +428,9 @@ class EditorSession {
   bool settled() const {
     if (!model_.terrainSettled() || model_.evalStatus().busy || vp_.busy() || !editsApplied_ ||
         (drag_ && !dragDone_) || dragFrame_ >= 0 || model_.exportState().busy || exportPending())
+      return false;
+    if (ui_.compare->loading() || (vpB_ && (vpB_->busy() || !vpB_->frontIsFine() ||
+                                            vpB_->frontTerrainVersion() != vpB_->terrainVersion())))
       return false;
     if (model_.evaluationError() && !vp_.hasTerrain()) return true;  // nothing to refine: the error is shown
     return vp_.frontTerrainVersion() == shownVersion_ && vp_.frontIsFine();
@@ -476,9 +553,21 @@ class EditorSession {
     const std::int32_t bx = std::int32_t(std::floor(ui_.viewX)), by = std::int32_t(std::floor(ui_.viewY));
     const std::int32_t bw = std::max(0, std::int32_t(std::ceil(ui_.viewX + ui_.viewW)) - bx);
     const std::int32_t bh = std::max(0, std::int32_t(std::ceil(ui_.viewY + ui_.viewH)) - by);
-    vp_.setSeaLevel(shownSea());
-    vp_.record(cmd, model_.view(), std::uint32_t(ui_.viewW > 0.0f ? bw : 0), std::uint32_t(ui_.viewH > 0.0f ? bh : 0),
+    const Comparison& cmp = *ui_.compare;
+    if (!cmp.active())
+      vp_.setSeaLevel(shownSea());
+    else
+      vp_.setSeaLevel(cmp.mode() == Comparison::Mode::Difference ? std::nullopt
+                      : seaOf((cmp.mode() == Comparison::Mode::BOnly ? cmp.b() : cmp.a()).terrain));
+    // Side by side: the left half shows A, the right half B (vpB_), with the same view.
+    const std::int32_t bwA = vpB_ ? bw / 2 : bw;
+    vp_.record(cmd, model_.view(), std::uint32_t(ui_.viewW > 0.0f ? bwA : 0), std::uint32_t(ui_.viewH > 0.0f ? bh : 0),
                camera_.dragging);
+    if (vpB_) {
+      vpB_->setSeaLevel(seaOf(cmp.b().terrain));
+      vpB_->record(cmd, model_.view(), std::uint32_t(ui_.viewW > 0.0f ? bw - bwA : 0),
+                   std::uint32_t(ui_.viewH > 0.0f ? bh : 0), camera_.dragging);
+    }
     if (vp_.frontTerrainVersion() == shownVersion_ && shownSerial_ != 0 && shownSerial_ == model_.terrain().serial &&
         model_.terrain().quality == EvalQuality::Full) {
       presentPending_ = shownSerial_;
@@ -492,13 +581,14 @@ class EditorSession {
       metrics_.exactLatency = msBetween(model_.terrain().requested, Clock::now());
       exactPendingVersion_ = 0;
     }
-    ViewportBlit blit{vp_.frontImage(), bx, by, bw, bh, true};
+    ViewportBlit blit{vp_.frontImage(), bx, by, bwA, bh, true};
+    const ViewportBlit blitB{vpB_ ? vpB_->frontImage() : nullptr, bx + bwA, by, bw - bwA, bh, true};
     const Rgb& bg = model_.view().palette.background;
     const float clear[3] = {bg[0], bg[1], bg[2]};
     render::Image shot;
     tRecord_ = msBetween(tb, Clock::now());
     tb = Clock::now();
-    wr_.endFrame(ImGui::GetDrawData(), blit, clear, wantShot ? &shot : nullptr);
+    wr_.endFrame(ImGui::GetDrawData(), blit, clear, wantShot ? &shot : nullptr, vpB_ ? &blitB : nullptr);
     tSubmit_ = msBetween(tb, Clock::now());
     if (wantShot) saveWindowShot(shot, lastScripted);
   }
@@ -530,6 +620,7 @@ class EditorSession {
     ui_.cpuFrameMs = msBetween(frameStart, cpuEnd);
     ui_.gpuWaitMs = wr_.lastGpuMilliseconds();
     vp_.frameTime(frameMs);
+    if (vpB_) vpB_->frameTime(frameMs);
     if (trace_)
       std::fprintf(stderr,
                    "frame: %.1f ms (ui %.1f, begin %.1f [gpu wait %.1f], record %.1f, submit+present %.1f) eval "
@@ -596,6 +687,16 @@ class EditorSession {
                  model_.terrain().evalMilliseconds, vp_.stats().lastPictureMs, vp_.stats().lastPictureFrames,
                  vp_.stats().fineTriangles, vp_.stats().retextures, vp_.stats().partialRedraws,
                  100.0 * vp_.stats().lastPartialPixels);
+    if (const Comparison& cmp = *ui_.compare; cmp.active()) {
+      const compare::DifferenceStats& s = cmp.stats();
+      std::fprintf(stderr,
+                   "orogen: compare %s, A %s, B %s: mean %.4f m, max %.4f m, min %.4f m, rmse %.4f m, legend %g m, "
+                   "%d x %d, second view %s\n",
+                   Comparison::modeName(cmp.mode()), cmp.a().label.c_str(), cmp.b().label.c_str(), s.meanMetres,
+                   s.maxMetres, s.minMetres, s.rmseMetres, cmp.legendRange(), s.width, s.height, vpB_ ? "on" : "off");
+    } else {
+      std::fprintf(stderr, "orogen: compare off, second view %s\n", vpB_ ? "on" : "off");
+    }
     const OrbitCamera& c = model_.view().camera;
     std::fprintf(stderr, "orogen: camera yaw %.2f pitch %.2f distance %.1f target %.1f,%.1f,%.1f\n", c.yawDegrees,
                  c.pitchDegrees, c.distance, c.targetX, c.targetY, c.targetZ);
@@ -621,6 +722,10 @@ class EditorSession {
   const std::function<Document()> makeDefault_;
   WindowRenderer wr_;
   Viewport3D vp_;
+  std::unique_ptr<Viewport3D> vpB_;  // comparison side by side: B in the right half (null otherwise)
+  std::uint64_t compareShown_ = 0;   // Comparison::serial() the viewports show (0: the normal view)
+  float compareExaggeration_ = 0.0f;
+  bool reupload_ = false;            // put the current terrain back into the viewport (after a comparison)
   CameraController camera_;
   PathEditor paths_;
   UiState ui_;

@@ -57,6 +57,7 @@ void drawMenuBar(EditorModel& m, UiState& ui, UiRequests& req, const std::functi
   }
   if (ImGui::BeginMenu("View")) {
     if (ImGui::MenuItem("Frame terrain", "F")) req.frameTerrain = true;
+    if (ImGui::MenuItem("Compare...", nullptr, ui.compareOpen)) ui.compareOpen = !ui.compareOpen;
     bool vsync = m.settings().vsync;
     if (ImGui::MenuItem("Vsync", nullptr, &vsync)) {
       m.settings().vsync = vsync;

@@ -125,8 +125,10 @@ void drawEditor(EditorModel& m, UiState& ui, UiRequests& req, const Viewport3D& 
     ImGui::SetCursorPos(ImVec2(20, 20));
     ImGui::TextDisabled("Generating terrain...");
   }
+  drawCompareOverlay(ui, vpPos, vpSize);
   ImGui::End();
   ImGui::PopStyleVar();
+  drawCompare(m, ui, vpPos);
   const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
   ui.viewX = vpPos.x * scale.x;
   ui.viewY = vpPos.y * scale.y;

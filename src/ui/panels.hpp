@@ -3,8 +3,10 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 
+#include "ui/comparison.hpp"
 #include "ui/editor_model.hpp"
 #include "ui/viewport.hpp"
 
@@ -45,6 +47,15 @@ struct UiState {
   int exportBits = 16;
   int shotMode = 0;                    // 0: whole window, 1: 3D view at shotSize
   int shotSize[2] = {1920, 1080};
+  // Comparison mode (View > Compare..., the Compare window of panel_compare.cpp; the loop shows it).
+  std::shared_ptr<Comparison> compare = std::make_shared<Comparison>();
+  bool compareOpen = false;
+  bool compareInit = false;           // sources filled in from the document
+  int compareSource[2] = {0, 0};      // A, B: 0 the current terrain, 1 a project file
+  std::string comparePath[2];
+  std::string compareError;
+  bool compareLive[2] = {false, false};  // A, B are the current terrain: they follow its new results
+  std::uint64_t compareCurrentSerial = 0;  // TerrainResult::serial they show
 };
 
 // Draws the whole UI for one frame. `makeDefault` builds the document File > New starts from.

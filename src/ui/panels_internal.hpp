@@ -47,5 +47,11 @@ void drawMaterials(EditorModel& m, UiState& ui);
 void drawView(EditorModel& m, UiState& ui);
 void drawInfo(EditorModel& m, UiState& ui, const Viewport3D& vp);
 void drawModals(EditorModel& m, UiState& ui, UiRequests& req);
+// The difference legend's place in the 3D view (pixels from its right and top edge) and size (GUI tests look
+// for its colours there).
+inline constexpr float kLegendRight = 120.0f, kLegendTop = 60.0f, kLegendWidth = 22.0f, kLegendHeight = 240.0f;
+// The Compare window (panel_compare.cpp) and what it draws over the 3D view (labels, the difference's legend).
+void drawCompare(EditorModel& m, UiState& ui, const ImVec2& viewPos);
+void drawCompareOverlay(const UiState& ui, const ImVec2& viewPos, const ImVec2& viewSize);
 
 }  // namespace orogen::ui::panels

@@ -41,6 +41,8 @@ void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, bool pr
 }
 
 render::TerrainAlbedo Viewport3D::albedoFor(const Heightmap& map, const Materials* materials) {
+  if (materials && materials->paint)
+    return render::TerrainRenderer::prepareAlbedo(map.width(), map.height(), materials->paint(map.width(), map.height()));
   if (!materials || materials->layers.empty()) return {map.width(), map.height(), {}};
   std::vector<Heightmap> resampled;  // masks of another size (the quick copy's)
   resampled.reserve(materials->masks.size());

@@ -65,6 +65,9 @@ class Viewport3D {
     std::vector<MaterialLayer> layers;
     std::vector<std::shared_ptr<const Heightmap>> masks;  // per layer, of `map`'s size (null: none)
     TerrainSettings terrain;
+    // Instead of the layers: this albedo (0..1 RGB, 3 floats per sample, row-major) for a map of width x height
+    // (the full terrain or its quick copy), computed on the helper threads; e.g. the comparison's difference.
+    std::function<std::vector<float>(int width, int height)> paint;
   };
   void setTerrain(const std::shared_ptr<const Heightmap>& map, const std::shared_ptr<const Heightmap>& water,
                   bool preview, float exaggeration, std::shared_ptr<const Materials> materials = nullptr);

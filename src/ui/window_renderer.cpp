@@ -215,17 +215,22 @@ VkCommandBuffer WindowRenderer::beginFrame() {
 }
 
 void WindowRenderer::recordViewportBlit(VkCommandBuffer cmd, VkImage image, VkExtent2D ext, VkFormat format,
-                                        const ViewportBlit& blit, const float clearColor[3]) {
+                                        const ViewportBlit& blit, const float clearColor[3], const ViewportBlit* second) {
   render::transitionImage(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
   // Clip the destination to the framebuffer (blits need in-bounds regions).
   const std::int32_t W = std::int32_t(ext.width), H = std::int32_t(ext.height);
-  const std::int32_t x0 = std::clamp(blit.x, 0, W), y0 = std::clamp(blit.y, 0, H);
-  const std::int32_t x1 = std::clamp(blit.x + blit.width, 0, W), y1 = std::clamp(blit.y + blit.height, 0, H);
-  const bool haveBlit = blit.image && *blit.image && x1 > x0 && y1 > y0 && blit.width > 0 && blit.height > 0;
+  const auto usable = [&](const ViewportBlit& b) {
+    const std::int32_t x0 = std::clamp(b.x, 0, W), y0 = std::clamp(b.y, 0, H);
+    const std::int32_t x1 = std::clamp(b.x + b.width, 0, W), y1 = std::clamp(b.y + b.height, 0, H);
+    return b.image && *b.image && x1 > x0 && y1 > y0 && b.width > 0 && b.height > 0;
+  };
+  const bool haveBlit = usable(blit);
+  const bool haveSecond = second && usable(*second);
   // The opaque ImGui panels cover everything but the viewport, which the blit fills: clear only without one
-  // (or when asked to), saving a full-window fill per frame on a CPU renderer.
-  if (!haveBlit || !blit.coversRest) {
+  // (or when asked to), saving a full-window fill per frame on a CPU renderer. A second picture (the
+  // comparison's right half) must be there too when the first claims to cover the rest.
+  if (!haveBlit || !blit.coversRest || (second && !haveSecond)) {
     VkClearColorValue clear{};
     clear.float32[0] = clearColor[0];
     clear.float32[1] = clearColor[1];
@@ -234,7 +239,15 @@ void WindowRenderer::recordViewportBlit(VkCommandBuffer cmd, VkImage image, VkEx
     const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
     vkCmdClearColorImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &clear, 1, &range);
   }
-  if (!haveBlit) return;
+  if (haveBlit) recordCopy(cmd, image, ext, format, blit);
+  if (haveSecond) recordCopy(cmd, image, ext, format, *second);
+}
+
+void WindowRenderer::recordCopy(VkCommandBuffer cmd, VkImage image, VkExtent2D ext, VkFormat format,
+                                const ViewportBlit& blit) {
+  const std::int32_t W = std::int32_t(ext.width), H = std::int32_t(ext.height);
+  const std::int32_t x0 = std::clamp(blit.x, 0, W), y0 = std::clamp(blit.y, 0, H);
+  const std::int32_t x1 = std::clamp(blit.x + blit.width, 0, W), y1 = std::clamp(blit.y + blit.height, 0, H);
   const VkImage src = blit.image->handle();
   const double sx = double(blit.image->width()) / double(blit.width);
   const double sy = double(blit.image->height()) / double(blit.height);
@@ -267,14 +280,14 @@ void WindowRenderer::recordViewportBlit(VkCommandBuffer cmd, VkImage image, VkEx
 }
 
 void WindowRenderer::endFrame(ImDrawData* drawData, const ViewportBlit& blit, const float clearColor[3],
-                              render::Image* screenshot) {
+                              render::Image* screenshot, const ViewportBlit* second) {
   if (!frameOpen_) return;
   frameOpen_ = false;
   VkRenderPassBeginInfo rb{};
   rb.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
   if (shm_) {
     const VkCommandBuffer cmd = sw_.cmd.get();
-    recordViewportBlit(cmd, sw_.color.handle(), sw_.extent, VK_FORMAT_B8G8R8A8_UNORM, blit, clearColor);
+    recordViewportBlit(cmd, sw_.color.handle(), sw_.extent, VK_FORMAT_B8G8R8A8_UNORM, blit, clearColor, second);
     rb.renderPass = sw_.pass.get();  // LOAD from TRANSFER_DST_OPTIMAL, ends in TRANSFER_SRC_OPTIMAL
     rb.framebuffer = sw_.framebuffer.get();
     rb.renderArea = {{0, 0}, sw_.extent};
@@ -289,7 +302,7 @@ void WindowRenderer::endFrame(ImDrawData* drawData, const ViewportBlit& blit, co
   rb.renderArea = {{0, 0}, frame_.target.extent};
   VkClearValue clears[2]{};
   if (swapchain_->transferDst()) {
-    recordViewportBlit(cmd, frame_.image, frame_.target.extent, swapchain_->colorFormat(), blit, clearColor);
+    recordViewportBlit(cmd, frame_.image, frame_.target.extent, swapchain_->colorFormat(), blit, clearColor, second);
     rb.renderPass = swapchain_->overlayRenderPass();  // LOAD from TRANSFER_DST_OPTIMAL, ends in PRESENT_SRC_KHR
   } else {  // no blits into this window: the pass clears, and the 3D view is missing
     clears[0].color = {{clearColor[0], clearColor[1], clearColor[2], 1.0f}};

@@ -54,9 +54,10 @@ class WindowRenderer {
   // Null when no frame can be drawn now (minimised, swapchain being recreated): skip this frame.
   VkCommandBuffer beginFrame();
   // Finishes the frame begun by beginFrame(). With `screenshot`, waits and copies the presented picture
-  // (the whole window, UI included) into it.
+  // (the whole window, UI included) into it. `second`: another picture beside the first (the comparison's
+  // side-by-side view).
   void endFrame(ImDrawData* drawData, const ViewportBlit& blit, const float clearColor[3],
-                render::Image* screenshot = nullptr);
+                render::Image* screenshot = nullptr, const ViewportBlit* second = nullptr);
 
   VkExtent2D extent() const;
   // The window's colour format: render the viewport image in it so endFrame() copies instead of blitting.
@@ -69,7 +70,8 @@ class WindowRenderer {
 
  private:
   void recordViewportBlit(VkCommandBuffer cmd, VkImage target, VkExtent2D extent, VkFormat format,
-                          const ViewportBlit& blit, const float clearColor[3]);
+                          const ViewportBlit& blit, const float clearColor[3], const ViewportBlit* second);
+  void recordCopy(VkCommandBuffer cmd, VkImage target, VkExtent2D extent, VkFormat format, const ViewportBlit& blit);
   void ensureSoftwareTarget(VkExtent2D extent);
   void destroySoftwareTarget();
   void presentSoftware(render::Image* screenshot);

@@ -109,3 +109,26 @@ orogen_cli_test(generate_lsystem_cap 2
 
 # ---- splat maps (issue 14): alpine's layers as normalised weight maps -----------------------------------
 orogen_cli_test(generate_splat_maps 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/splat_checks.sh ${O} ${GEN_OUT})
+
+# ---- orogen compare (issue 15): B - A of two terrains, a difference image with a legend, JSON stats ----------
+set(CMP_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/compare_checks.sh ${O} ${GEN_OUT})
+orogen_cli_test(compare_self_is_zero 0 "^ok$" -- ${CMP_CHECKS} self)
+orogen_cli_test(compare_one_parameter 0 "^ok$" -- ${CMP_CHECKS} one_param)
+orogen_cli_test(help_lists_compare 0 "^  compare " -- ${O} --help)
+orogen_cli_test(compare_no_output 2 "^error: nothing to write: give -o DIFF\\.png and/or --stats$" --lines 1
+                -- ${O} compare fbm fbm --size 33)
+orogen_cli_test(compare_missing_b 2 "^error: b is required" --lines 1 -- ${O} compare fbm -o ${GEN_OUT}/x.png)
+orogen_cli_test(compare_missing_file 1 "^error: A: .*absent\\.xml: cannot open project" --lines 1
+                -- ${O} compare ${GEN_DATA}/absent.xml fbm -o ${GEN_OUT}/x.png)
+orogen_cli_test(compare_unknown_preset 2 "^error: B: atlantis: unknown preset 'atlantis' \\(known: .*fbm" --lines 1
+                -- ${O} compare fbm atlantis --size 33 --stats)
+orogen_cli_test(compare_bad_extension 2 "^error: -o .*x\\.bmp: the difference image is a PNG \\(\\.png\\)$" --lines 1
+                -- ${O} compare fbm fbm -o ${GEN_OUT}/x.bmp)
+orogen_cli_test(compare_bad_range 2 "^error: --range must be above 0 and at most 1000000" --lines 1
+                -- ${O} compare fbm fbm --size 33 --stats --range -1)
+orogen_cli_test(compare_different_extents 2 "^error: A is 1000 m wide, B is 10000 m: terrains of different sizes in metres are not compared$"
+                --lines 1 -- ${O} compare ${GEN_DATA}/two_nodes.xml fbm --stats)
+orogen_cli_test(compare_bad_set_b 2 "^error: B: --set fbm.octaves=99: node 'fbm': parameter 'octaves': value 99 is out of range" --lines 1
+                -- ${O} compare fbm fbm --size 33 --set-b fbm.octaves=99 --stats)
+orogen_cli_test(compare_unwritable 1 "^error: /nonexistent-orogen/d\\.png: cannot write: folder /nonexistent-orogen does not exist$" --lines 1
+                -- ${O} compare fbm fbm --size 33 -o /nonexistent-orogen/d.png)

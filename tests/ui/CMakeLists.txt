@@ -1,6 +1,6 @@
 # Editor model tests: headless (no window, no Vulkan), the same command API the ImGui panels use.
 orogen_gtest(ui_model_tests SOURCES command_stack_test.cpp editor_model_test.cpp eval_scheduler_test.cpp
-             editor_settings_test.cpp LIBS orogen_editor_model LABELS ui)
+             editor_settings_test.cpp comparison_test.cpp LIBS orogen_editor_model LABELS ui)
 
 # GUI smoke test: the real editor under Xvfb on lavapipe with validation on (tests/ui/gui_smoke.sh).
 find_program(OROGEN_XVFB_RUN xvfb-run)
@@ -16,6 +16,13 @@ if(TARGET orogen_ui AND TARGET orogen AND OROGEN_XVFB_RUN)
   target_link_libraries(gui_shm_probe PRIVATE PkgConfig::OROGEN_GUI_X11)
   orogen_project_target(gui_shm_probe)
   set(OROGEN_GUI_PROBE_ENV OROGEN_SHM_PROBE=$<TARGET_FILE:gui_shm_probe>)
+  # Comparison mode (issue 15): View > Compare..., difference and side by side, by real X11 input.
+  add_executable(gui_compare_check gui_compare_check.cpp)
+  target_link_libraries(gui_compare_check PRIVATE PkgConfig::OROGEN_STB)
+  orogen_project_target(gui_compare_check)
+  add_test(NAME gui.compare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_compare.sh $<TARGET_FILE:orogen>
+                                    $<TARGET_FILE:gui_compare_check> ${CMAKE_CURRENT_BINARY_DIR}/gui-compare)
+  set_tests_properties(gui.compare PROPERTIES LABELS gui TIMEOUT 600)
   add_test(NAME gui.smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_smoke.sh $<TARGET_FILE:orogen>
                                   $<TARGET_FILE:gui_shot_check> ${CMAKE_CURRENT_BINARY_DIR}/gui-smoke)
   set_tests_properties(gui.smoke PROPERTIES LABELS gui TIMEOUT 240 ENVIRONMENT ${OROGEN_GUI_PROBE_ENV})
