@@ -5,12 +5,19 @@
 //   halves SHOT X0 Y0 X1 Y1    the view rectangle split at its middle: both halves show a terrain (many colours,
 //                              a good share differing from the half's top-right corner) and the halves differ
 //                              (A and B are different terrains);
-//   tint SHOT X0 Y0 X1 Y1 MIN MAX
-//                              the share of strongly red or blue pixels (|R - B| > 60 with G below both ends'
-//                              mean: the ramp's hues, not the sky's or grass's) in the rectangle is in [MIN, MAX].
+//   saturation SHOT X0 Y0 X1 Y1 MIN MAX
+//                              the mean saturation (max - min channel) in the rectangle is in [MIN, MAX] (a
+//                              terrain painted white is grey in the light; the palette's grass and rock are not);
+//   tinted SHOT ZERO X0 Y0 X1 Y1 MIN
+//                              against ZERO (the same view of a zero difference: the same geometry and light,
+//                              white paint), at least MIN of the rectangle's pixels are redder (R - B up by > 12)
+//                              and at least MIN bluer: B above and below A coloured as the ramp says.
+//   moved SHOT OTHER X0 Y0 X1 Y1
+//                              the two screenshots differ in the rectangle (mean |difference| > 2 per pixel).
 // Prints what it measured; exit 0 when it holds, 1 when not, 2 on bad usage.
 #include <stb_image.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -85,21 +92,64 @@ int main(int argc, char** argv) {
                 l.colours, l.terrainShare, r.colours, r.terrainShare, diff);
     ok = l.colours > 150 && l.terrainShare > 0.15 && r.colours > 150 && r.terrainShare > 0.15 && diff > 2.0;
     if (!ok) std::printf("gui_compare_check: the two halves do not both show (different) terrains\n");
-  } else if (mode == "tint" && argc == 9) {
+  } else if (mode == "saturation" && argc == 9) {
     const int x0 = arg(3), y0 = arg(4), x1 = arg(5), y1 = arg(6);
     const double lo = std::atof(argv[7]), hi = std::atof(argv[8]);
-    long tinted = 0, total = 0;
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) {
+    double sum = 0.0;
+    long total = 0;
+    for (int y = y0; y < y1; y += 2)
+      for (int x = x0; x < x1; x += 2) {
         const unsigned char* p = at(x, y);
-        const bool red = p[0] > p[2] + 60 && p[1] < p[0] - 40;
-        const bool blue = p[2] > p[0] + 60 && p[1] < p[2] - 20 && p[1] > p[0];
-        tinted += red || blue;
+        sum += std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]});
         ++total;
       }
-    const double share = total ? double(tinted) / double(total) : 0.0;
-    std::printf("gui_compare_check: red or blue share %.3f (want %.3f..%.3f)\n", share, lo, hi);
-    ok = share >= lo && share <= hi;
+    const double mean = total ? sum / double(total) : 0.0;
+    std::printf("gui_compare_check: mean saturation (max - min channel) %.1f (want %.1f..%.1f)\n", mean, lo, hi);
+    ok = mean >= lo && mean <= hi;
+  } else if (mode == "tinted" && argc == 9) {
+    int w2 = 0, h2 = 0, n2 = 0;
+    unsigned char* zero = stbi_load(argv[3], &w2, &h2, &n2, 3);
+    if (!zero || w2 != w || h2 != h) {
+      std::fprintf(stderr, "gui_compare_check: cannot read %s (or another size)\n", argv[3]);
+      stbi_image_free(px);
+      return 1;
+    }
+    const int x0 = arg(4), y0 = arg(5), x1 = arg(6), y1 = arg(7);
+    const double lo = std::atof(argv[8]);
+    long redder = 0, bluer = 0, total = 0;
+    for (int y = y0; y < y1; y += 2)
+      for (int x = x0; x < x1; x += 2) {
+        const unsigned char *p = at(x, y), *q = zero + (std::size_t(y) * std::size_t(w) + std::size_t(x)) * 3;
+        const int t = (p[0] - p[2]) - (q[0] - q[2]);
+        redder += t > 12;
+        bluer += t < -12;
+        ++total;
+      }
+    stbi_image_free(zero);
+    const double r = total ? double(redder) / double(total) : 0.0, b = total ? double(bluer) / double(total) : 0.0;
+    std::printf("gui_compare_check: against the zero difference: redder %.3f, bluer %.3f (want each >= %.3f)\n", r, b, lo);
+    ok = r >= lo && b >= lo;
+  } else if (mode == "moved" && argc == 8) {
+    int w2 = 0, h2 = 0, n2 = 0;
+    unsigned char* other = stbi_load(argv[3], &w2, &h2, &n2, 3);
+    if (!other || w2 != w || h2 != h) {
+      std::fprintf(stderr, "gui_compare_check: cannot read %s (or another size)\n", argv[3]);
+      stbi_image_free(px);
+      return 1;
+    }
+    const int x0 = arg(4), y0 = arg(5), x1 = arg(6), y1 = arg(7);
+    double diff = 0.0;
+    long cnt = 0;
+    for (int y = y0; y < y1; y += 2)
+      for (int x = x0; x < x1; x += 2) {
+        const unsigned char *p = at(x, y), *q = other + (std::size_t(y) * std::size_t(w) + std::size_t(x)) * 3;
+        diff += std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]);
+        ++cnt;
+      }
+    stbi_image_free(other);
+    diff = cnt ? diff / double(cnt) : 0.0;
+    std::printf("gui_compare_check: mean |difference| of the two pictures in %d,%d..%d,%d: %.1f\n", x0, y0, x1, y1, diff);
+    ok = diff > 2.0;
   } else {
     std::fprintf(stderr, "gui_compare_check: bad arguments for %s\n", mode.c_str());
     stbi_image_free(px);
