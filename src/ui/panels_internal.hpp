@@ -53,5 +53,8 @@ inline constexpr float kLegendRight = 120.0f, kLegendTop = 60.0f, kLegendWidth =
 // The Compare window (panel_compare.cpp) and what it draws over the 3D view (labels, the difference's legend).
 void drawCompare(EditorModel& m, UiState& ui, const ImVec2& viewPos);
 void drawCompareOverlay(const UiState& ui, const ImVec2& viewPos, const ImVec2& viewSize);
+// The History panel and, while an entry is viewed, the banner over the 3D view (panel_history.cpp).
+void drawHistory(EditorModel& m, UiState& ui);
+void drawHistoryBanner(EditorModel& m, ImVec2 pos);
 
 }  // namespace orogen::ui::panels
