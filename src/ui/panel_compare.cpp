@@ -1,4 +1,5 @@
-// The Compare window (View > Compare...): pick A and B (the current terrain or a project file), the view (side
+// The Compare window (View > Compare...): pick A and B (the current terrain, a project file or a history entry,
+// re-evaluated from its document on a worker), the view (side
 // by side, difference, A only, B only), the legend's range; the statistics of B - A; Exit. And what comparison
 // mode draws over the 3D view: the sides' labels and the difference's legend in metres. The loop
 // (editor_app.cpp) puts the terrains into the viewports.
@@ -6,6 +7,7 @@
 #include <imgui_stdlib.h>
 
 #include <cstdio>
+#include <ctime>
 #include <future>
 
 #include "io/project.hpp"
@@ -22,7 +24,9 @@ std::optional<ComparisonSide> currentSide(const EditorModel& m) {
   const TerrainResult& t = m.terrain();
   if (!t.heightmap || t.quality != EvalQuality::Full || !m.terrainUpToDate()) return std::nullopt;
   ComparisonSide s;
-  s.label = m.dirty() ? "Current *" : "Current";
+  s.label = m.viewedHistoryEntry() != 0 ? "History #" + std::to_string(m.viewedHistoryEntry()) + " (viewed)"
+            : m.dirty()                     ? "Current *"
+                                            : "Current";
   s.heights = t.heightmap;
   s.terrain = t.terrainSettings;
   if (t.shownOutput.empty()) {
@@ -45,6 +49,37 @@ std::future<Result<ComparisonSide>> fileSide(const std::string& path) {
   });
 }
 
+std::string entryLabel(const HistoryEntry& e) {
+  const std::time_t t = std::time_t(e.unixMilliseconds / 1000);
+  std::tm tm{};
+  localtime_r(&t, &tm);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%H:%M:%S", &tm);
+  return "History #" + std::to_string(e.id) + " " + buf;
+}
+
+// A history entry's terrain: its document (the project text it keeps) evaluated on a worker thread.
+std::future<Result<ComparisonSide>> historySide(const EditorModel& m, std::uint64_t id) {
+  const HistoryEntry* e = m.terrainHistory().find(id);
+  if (!e)
+    return std::async(std::launch::deferred, [id]() -> Result<ComparisonSide> {
+      return Error::usage("history entry #" + std::to_string(id) + " is not in the history");
+    });
+  std::string text = e->documentText, label = entryLabel(*e);
+  std::string baseDir = m.projectPath().parent_path().string();
+  return std::async(std::launch::async, [text = std::move(text), label = std::move(label), baseDir]() -> Result<ComparisonSide> {
+    auto p = io::parseProject(text, label);
+    if (!p) return std::move(p).error();
+    Document doc = std::move(p->document);
+    doc.baseDir = baseDir;  // image paths resolve against the project's folder, as for the document
+    return evaluateSide(doc, label);
+  });
+}
+
+std::future<Result<ComparisonSide>> sideFor(const EditorModel& m, const UiState& ui, int i) {
+  return ui.compareSource[i] == 2 ? historySide(m, ui.compareEntry[i]) : fileSide(ui.comparePath[i]);
+}
+
 void startComparison(EditorModel& m, UiState& ui) {
   ui.compareError.clear();
   const auto cur = currentSide(m);
@@ -53,22 +88,22 @@ void startComparison(EditorModel& m, UiState& ui) {
     return;
   }
   Comparison& c = *ui.compare;
-  const bool fileA = ui.compareSource[0] == 1, fileB = ui.compareSource[1] == 1;
+  const bool fileA = ui.compareSource[0] != 0, fileB = ui.compareSource[1] != 0;  // a file or an entry
   ui.compareLive[0] = !fileA;
   ui.compareLive[1] = !fileB;
   ui.compareCurrentSerial = m.terrain().serial;
   if (!fileA && !fileB) {
     if (auto st = c.start(*cur, *cur); !st) ui.compareError = st.error().describe();
   } else if (fileA && fileB) {
-    c.request(fileSide(ui.comparePath[0]), fileSide(ui.comparePath[1]));
+    c.request(sideFor(m, ui, 0), sideFor(m, ui, 1));
   } else if (fileA) {
-    c.request(fileSide(ui.comparePath[0]), *cur);
+    c.request(sideFor(m, ui, 0), *cur);
   } else {
-    c.request(*cur, fileSide(ui.comparePath[1]));
+    c.request(*cur, sideFor(m, ui, 1));
   }
 }
 
-void sourceRow(const char* side, int i, UiState& ui) {
+void sourceRow(const char* side, int i, UiState& ui, const EditorModel& m) {
   ImGui::PushID(i);
   ImGui::TextUnformatted(side);
   ImGui::SameLine(30);
@@ -76,10 +111,31 @@ void sourceRow(const char* side, int i, UiState& ui) {
   helpTooltip("The terrain of the document being edited (its last full-resolution result)");
   ImGui::SameLine();
   ImGui::RadioButton("Project file", &ui.compareSource[i], 1);
+  const std::vector<HistoryEntry>& entries = m.terrainHistory().entries();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(entries.empty());
+  ImGui::RadioButton("History", &ui.compareSource[i], 2);
+  ImGui::EndDisabled();
+  helpTooltip("A terrain from the history (its document evaluated again)");
   if (ui.compareSource[i] == 1) {
     ImGui::SetNextItemWidth(400);
     ImGui::InputText("##path", &ui.comparePath[i]);
     helpTooltip("A project file (.xml), evaluated at its own settings");
+  } else if (ui.compareSource[i] == 2) {
+    const HistoryEntry* chosen = m.terrainHistory().find(ui.compareEntry[i]);
+    if (!chosen && !entries.empty()) {
+      chosen = &entries.back();
+      ui.compareEntry[i] = chosen->id;
+    }
+    ImGui::SetNextItemWidth(400);
+    if (ImGui::BeginCombo("##entry", chosen ? entryLabel(*chosen).c_str() : "(no entries)")) {
+      for (auto it = entries.rbegin(); it != entries.rend(); ++it) {  // newest first, as the History panel
+        char text[96];
+        std::snprintf(text, sizeof text, "%s  %dx%d", entryLabel(*it).c_str(), it->width, it->height);
+        if (ImGui::Selectable(text, it->id == ui.compareEntry[i])) ui.compareEntry[i] = it->id;
+      }
+      ImGui::EndCombo();
+    }
   }
   ImGui::PopID();
 }
@@ -112,8 +168,8 @@ void drawCompare(EditorModel& m, UiState& ui, const ImVec2& viewPos) {
   ImGui::Begin("Compare", &open,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoCollapse);
-  sourceRow("A", 0, ui);
-  sourceRow("B", 1, ui);
+  sourceRow("A", 0, ui, m);
+  sourceRow("B", 1, ui, m);
   ImGui::BeginDisabled(c.loading());
   if (ImGui::Button(c.loading() ? "Loading..." : c.active() ? "Compare again" : "Compare")) startComparison(m, ui);
   ImGui::EndDisabled();

@@ -51,7 +51,8 @@ struct UiState {
   std::shared_ptr<Comparison> compare = std::make_shared<Comparison>();
   bool compareOpen = false;
   bool compareInit = false;           // sources filled in from the document
-  int compareSource[2] = {0, 0};      // A, B: 0 the current terrain, 1 a project file
+  int compareSource[2] = {0, 0};      // A, B: 0 the current terrain, 1 a project file, 2 a history entry
+  std::uint64_t compareEntry[2] = {0, 0};  // ... its id (TerrainHistory)
   std::string comparePath[2];
   std::string compareError;
   bool compareLive[2] = {false, false};  // A, B are the current terrain: they follow its new results

@@ -8,6 +8,7 @@
 #               red-white-blue ramp, the terrain is painted white (grey in the light, unlike the palette);
 #   difference  the same with the edit: the statistics are not zero and against `zero` (the same geometry and
 #               light) parts of the terrain are redder and parts bluer;
+#   history     A = history entry #1 (the terrain as opened) against the edit: the same statistics as `difference`;
 #   side        Side by side, then Compare: the second viewport is on, both halves show a terrain and differ;
 #   orbit       side by side and a left-drag of (100, 40) px in the right half: the one camera orbits to yaw -75
 #               pitch 47 (as gui_camera.sh), and the left half moved too (its pixels differ from `side`'s);
@@ -55,6 +56,15 @@ grep -q '^orogen: compare Difference, A p.xml, B Current \*: .*second view off$'
 [ "$(stat "$c" rmse)" != 0.0000 ] || fail "difference: the edit gave a zero difference"
 "$CHECK" legend "$OUT/difference.png" $LEGEND || fail "difference: legend"
 "$CHECK" tinted "$OUT/difference.png" "$OUT/zero.png" $TERRAIN 0.03 || fail "difference: the terrain is not coloured by B - A"
+
+# History (branch history's TerrainHistory): entry #1 is the opened terrain, #2 the edited one. A = History, the
+# combo's second row (#1, newest first), against the current terrain: the same numbers as the saved file gave.
+pick_entry1="wait; wait; wait; wait; wait; wait; wait; wait; move 635 65; wait; down 1; up 1; wait; move 600 88; wait; down 1; up 1; wait; move 484 130; wait; down 1; up 1; wait"
+rm -rf "$OUT/p.history"  # the runs above recorded theirs beside the project
+h=$(run history edit "$open_compare; $pick_entry1; $press_compare; $away")
+echo "history: $h"
+grep -q '^orogen: compare Difference, A History #1 [0-9:]*, B Current \*: ' <<<"$h" || fail "history: A is not history entry #1"
+[ "${h#*: mean}" = "${c#*: mean}" ] || fail "history: entry #1 against the edit differs from the saved file against it"
 
 c=$(run side edit "$open_compare; $side_by_side; $press_compare; $away")
 echo "side: $c"
