@@ -114,6 +114,7 @@ orogen_cli_test(generate_splat_maps 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/spla
 set(CMP_CHECKS ${CMAKE_CURRENT_SOURCE_DIR}/compare_checks.sh ${O} ${GEN_OUT})
 orogen_cli_test(compare_self_is_zero 0 "^ok$" -- ${CMP_CHECKS} self)
 orogen_cli_test(compare_one_parameter 0 "^ok$" -- ${CMP_CHECKS} one_param)
+orogen_cli_test(compare_resampled 0 "^ok$" -- ${CMP_CHECKS} resampled)
 orogen_cli_test(help_lists_compare 0 "^  compare " -- ${O} --help)
 orogen_cli_test(compare_no_output 2 "^error: nothing to write: give -o DIFF\\.png and/or --stats$" --lines 1
                 -- ${O} compare fbm fbm --size 33)

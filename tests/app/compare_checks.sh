@@ -7,7 +7,9 @@
 #   one_param  fbm against fbm with fbm.octaves=3 on B: the --stats match the statistics of B - A computed from
 #              the two terrains exported by `orogen generate` as .asc (float metres), within 1e-3 m (the grids
 #              hold float32 metres), and every map pixel is the ramp colour of its sample's difference (within
-#              one level: the grids' rounding); --range 50 gives range_m 50.
+#              one level: the grids' rounding); --range 50 gives range_m 50;
+#   resampled  fbm saved at 65^2 against itself saved at 33^2: B is resampled onto A's grid (65x65 in the stats,
+#              b_resampled, a note on stderr), the difference small but not zero; the other way round 33x33.
 set -u
 o=$1; d=$2/compare; case=$3
 mkdir -p "$d"
@@ -130,6 +132,19 @@ one_param)
   r=$("$o" compare fbm fbm --size 33 --set-b fbm.octaves=3 --stats --range 50 | sed -n 's/.*"range_m":\([^,]*\),.*/\1/p')
   echo "--range 50: range_m $r"
   [ "$r" = 50.0 ] || fail "--range 50 gave range_m '$r'"
+  ;;
+resampled)
+  "$o" generate --preset fbm --size 65 --save-project "$d/fine.xml" >/dev/null || fail "save fine.xml"
+  "$o" generate --preset fbm --size 33 --save-project "$d/coarse.xml" >/dev/null || fail "save coarse.xml"
+  out=$("$o" compare "$d/fine.xml" "$d/coarse.xml" --stats 2>"$d/resampled.err") || fail "orogen compare exited with $?"
+  echo "$out"; cat "$d/resampled.err"
+  grep -q '"width":65,"height":65,.*"b_resampled":true}$' <<<"$out" || fail "B was not compared on A's 65x65 grid"
+  grep -qx "note: B (33x33) resampled bilinearly onto A's 65x65 grid" "$d/resampled.err" || fail "no note on stderr"
+  # The same terrain sampled coarser: close, not equal (fbm's finest octaves are lost at 33^2).
+  awk -v r="$(sed -n 's/.*"rmse_m":\([^,]*\),.*/\1/p' <<<"$out")" 'BEGIN { exit !(r > 0 && r < 200) }' ||
+    fail "rmse of the coarser sampling of the same terrain out of (0, 200) m"
+  out=$("$o" compare "$d/coarse.xml" "$d/fine.xml" --stats 2>/dev/null) || fail "orogen compare exited with $?"
+  grep -q '"width":33,"height":33,.*"b_resampled":true}$' <<<"$out" || fail "the other way round: not on A's 33x33 grid"
   ;;
 *) fail "unknown case $case" ;;
 esac
