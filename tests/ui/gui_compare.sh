@@ -12,7 +12,8 @@
 #   side        Side by side, then Compare: the second viewport is on, both halves show a terrain and differ;
 #   orbit       side by side and a left-drag of (100, 40) px in the right half: the one camera orbits to yaw -75
 #               pitch 47 (as gui_camera.sh), and the left half moved too (its pixels differ from `side`'s);
-#   exit        Compare, then Exit: "compare off", the second viewport gone, no legend, the palette's colours back.
+#   exit        Compare, then Exit: "compare off", the second viewport gone, no legend, the palette's colours back;
+#   bonly/aonly B only is the same picture as `exit` (the current terrain in the normal view), A only is not.
 #   gui_compare.sh OROGEN GUI_COMPARE_CHECK OUT_DIR
 set -u
 BIN=$1 CHECK=$2 OUT=$3
@@ -85,4 +86,13 @@ echo "exit: $c"
 [ "$c" = "orogen: compare off, second view off" ] || fail "exit: still comparing"
 ! "$CHECK" legend "$OUT/exit.png" $LEGEND >/dev/null || fail "exit: the legend is still drawn"
 "$CHECK" saturation "$OUT/exit.png" $TERRAIN 28 255 || fail "exit: the terrain is not in the palette's colours again"
+# A only and B only: B (the current terrain) alone is the normal view of it (`exit`); A (the saved file) is not.
+c=$(run bonly edit "$open_compare; move 708 157; wait; down 1; up 1; wait; $press_compare; $away")
+echo "bonly: $c"
+grep -q '^orogen: compare B only, .*second view off$' <<<"$c" || fail "bonly: not B only"
+"$CHECK" same "$OUT/bonly.png" "$OUT/exit.png" $TERRAIN || fail "bonly: B only is not the current terrain's view"
+c=$(run aonly edit "$open_compare; move 634 157; wait; down 1; up 1; wait; $press_compare; $away")
+echo "aonly: $c"
+grep -q '^orogen: compare A only, .*second view off$' <<<"$c" || fail "aonly: not A only"
+"$CHECK" moved "$OUT/aonly.png" "$OUT/exit.png" $TERRAIN || fail "aonly: A only shows the current terrain"
 echo "gui_compare: ok"

@@ -13,7 +13,8 @@
 //                              white paint), at least MIN of the rectangle's pixels are redder (R - B up by > 12)
 //                              and at least MIN bluer: B above and below A coloured as the ramp says.
 //   moved SHOT OTHER X0 Y0 X1 Y1
-//                              the two screenshots differ in the rectangle (mean |difference| > 2 per pixel).
+//                              the two screenshots differ in the rectangle (mean |difference| > 2 per pixel);
+//   same SHOT OTHER X0 Y0 X1 Y1  ... or do not (mean |difference| < 2).
 // Prints what it measured; exit 0 when it holds, 1 when not, 2 on bad usage.
 #include <stb_image.h>
 
@@ -129,7 +130,7 @@ int main(int argc, char** argv) {
     const double r = total ? double(redder) / double(total) : 0.0, b = total ? double(bluer) / double(total) : 0.0;
     std::printf("gui_compare_check: against the zero difference: redder %.3f, bluer %.3f (want each >= %.3f)\n", r, b, lo);
     ok = r >= lo && b >= lo;
-  } else if (mode == "moved" && argc == 8) {
+  } else if ((mode == "moved" || mode == "same") && argc == 8) {
     int w2 = 0, h2 = 0, n2 = 0;
     unsigned char* other = stbi_load(argv[3], &w2, &h2, &n2, 3);
     if (!other || w2 != w || h2 != h) {
@@ -149,7 +150,7 @@ int main(int argc, char** argv) {
     stbi_image_free(other);
     diff = cnt ? diff / double(cnt) : 0.0;
     std::printf("gui_compare_check: mean |difference| of the two pictures in %d,%d..%d,%d: %.1f\n", x0, y0, x1, y1, diff);
-    ok = diff > 2.0;
+    ok = mode == "moved" ? diff > 2.0 : diff < 2.0;
   } else {
     std::fprintf(stderr, "gui_compare_check: bad arguments for %s\n", mode.c_str());
     stbi_image_free(px);
