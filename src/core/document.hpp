@@ -44,6 +44,10 @@ struct Node {
   bool enabled = true;
   ParamSet params;
   std::array<PortRef, kSlotCount> links;  // by Slot; only the type's inputSlots() may be set
+  // Where the node's box sits on the graph canvas (canvas units, +y down). Not part of the evaluation (nor of
+  // the content key); `placed` false: no position yet (core/graph_layout places it).
+  float x = 0.0f, y = 0.0f;
+  bool placed = false;
 
   const PortRef& link(Slot slot) const { return links[std::size_t(slot)]; }
   PortRef& link(Slot slot) { return links[std::size_t(slot)]; }
@@ -51,7 +55,7 @@ struct Node {
   std::string_view typeName() const { return type ? type->type() : std::string_view("?"); }
   bool operator==(const Node& o) const {
     return id == o.id && name == o.name && type == o.type && enabled == o.enabled && params == o.params &&
-           links == o.links;
+           links == o.links && x == o.x && y == o.y && placed == o.placed;
   }
 };
 
