@@ -21,6 +21,7 @@ EditCommand addNode(Node node, int index) {
             const int n = int(doc.nodes.size());
             const int at = index < 0 || index > n ? n : index;
             doc.nodes.insert(doc.nodes.begin() + at, node);
+            layoutGraph(doc);  // a node without a canvas position gets one
             return {};
           }};
 }
@@ -163,6 +164,94 @@ Result<EditCommand> fromAssignment(const Document& doc, std::string_view assignm
   auto v = parseParamValue(*spec, text);
   if (!v) return std::move(v.error().inNode((*node)->id).forParameter(param));
   return setParam((*node)->id, param, *v);
+}
+
+// ---- the graph canvas
+
+EditCommand moveNodes(std::vector<std::pair<std::string, Vec2>> positions) {
+  std::string ids;
+  for (const auto& [id, p] : positions) ids += (ids.empty() ? "" : ",") + id;
+  std::string desc = positions.size() == 1 ? "Move " + ids : "Move " + std::to_string(positions.size()) + " nodes";
+  return {std::move(desc), "move:" + ids, [positions = std::move(positions)](Document& doc) -> Status {
+            for (const auto& [id, p] : positions) {
+              auto n = find(doc, id);
+              if (!n) return std::move(n).error();
+              (*n)->x = p.x;
+              (*n)->y = p.y;
+              (*n)->placed = true;
+            }
+            return {};
+          }};
+}
+
+EditCommand removeNodes(std::vector<std::string> ids) {
+  std::string desc = ids.size() == 1 ? "Remove " + ids.front() : "Remove " + std::to_string(ids.size()) + " nodes";
+  return {std::move(desc), {}, [ids = std::move(ids)](Document& doc) -> Status {
+            for (const std::string& id : ids) OROGEN_TRY(removeNode(id).apply(doc));
+            return {};
+          }};
+}
+
+std::vector<std::string> duplicateIds(const Document& doc, const std::vector<std::string>& ids) {
+  Document scratch;  // ids only: the document's and those handed out so far
+  const auto take = [&scratch](std::string id) {
+    Node n;
+    n.id = std::move(id);
+    scratch.nodes.push_back(std::move(n));
+  };
+  for (const Node& n : doc.nodes) take(n.id);
+  std::vector<std::string> out;
+  for (const std::string& id : ids) {
+    const Node* n = doc.findNode(id);
+    out.push_back(scratch.uniqueId(n ? n->typeName() : std::string_view("node")));
+    take(out.back());
+  }
+  return out;
+}
+
+EditCommand duplicateNodes(std::vector<std::string> ids, std::vector<std::string> newIds) {
+  std::string desc = ids.size() == 1 ? "Duplicate " + ids.front() : "Duplicate " + std::to_string(ids.size()) + " nodes";
+  return {std::move(desc), {}, [ids = std::move(ids), newIds = std::move(newIds)](Document& doc) -> Status {
+            if (ids.empty()) return {};
+            if (newIds.size() != ids.size()) return Error("duplicate: one new id per node");
+            std::vector<int> at;
+            for (std::size_t k = 0; k < ids.size(); ++k) {
+              const int i = doc.indexOf(ids[k]);
+              if (i < 0) return Error("no node '" + ids[k] + "' (it was removed)");
+              if (doc.findNode(newIds[k])) return Error("a node with id '" + newIds[k] + "' already exists");
+              at.push_back(i);
+            }
+            // The copies in document order, so a copy's link to another copy names a node above it.
+            std::vector<std::size_t> order(ids.size());
+            for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+            std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return at[a] < at[b]; });
+            std::vector<Node> copies;
+            for (std::size_t k : order) {
+              Node copy = doc.nodes[std::size_t(at[k])];
+              copy.id = newIds[k];
+              copy.name += " copy";
+              for (PortRef& link : copy.links)
+                for (std::size_t j = 0; j < ids.size(); ++j)
+                  if (!link.empty() && link.node == ids[j]) link.node = newIds[j];
+              copy.x += graph::kGridStep;
+              copy.y += graph::kGridStep;
+              copy.placed = true;
+              copies.push_back(std::move(copy));
+            }
+            const int last = *std::max_element(at.begin(), at.end());
+            int insertAt = last + 1;
+            if (insertAt == int(doc.nodes.size())) insertAt = last;  // keep the terrain output node last
+            doc.nodes.insert(doc.nodes.begin() + insertAt, std::make_move_iterator(copies.begin()),
+                             std::make_move_iterator(copies.end()));
+            return {};
+          }};
+}
+
+EditCommand sequence(std::string description, std::vector<EditCommand> commands) {
+  return {std::move(description), {}, [commands = std::move(commands)](Document& doc) -> Status {
+            for (const EditCommand& c : commands) OROGEN_TRY(c.apply(doc));
+            return {};
+          }};
 }
 
 }  // namespace orogen::ui::cmd

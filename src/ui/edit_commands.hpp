@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "core/document.hpp"
+#include "core/graph_layout.hpp"
 #include "ui/command_stack.hpp"
 
 namespace orogen::ui::cmd {
@@ -43,5 +44,21 @@ EditCommand setMaterials(std::vector<MaterialLayer> layers, std::string dragKey 
 EditCommand setLink(std::string id, Slot slot, PortRef link);
 // "NODE.KEY=VALUE" (NODE: id or unique name; VALUE as in files) as a setParam/setText command.
 Result<EditCommand> fromAssignment(const Document& doc, std::string_view assignment);
+
+// ---- the graph canvas (src/ui/panel_graph.cpp)
+// Moves nodes on the canvas (and marks them placed). The frames of one drag of the same nodes merge into one
+// undo step (until EditorModel::endInteraction). Refused if a node is missing.
+EditCommand moveNodes(std::vector<std::pair<std::string, Vec2>> positions);
+// Removes the nodes, as removeNode() each (links to them and layer masks naming them are cleared): one step.
+EditCommand removeNodes(std::vector<std::string> ids);
+// The ids duplicateNodes(ids, ...) should get: fresh, from each node's type (Document::uniqueId), distinct.
+std::vector<std::string> duplicateIds(const Document& doc, const std::vector<std::string>& ids);
+// Copies the nodes as one step: copy k gets newIds[k] and the name "NAME copy", keeps its inputs, except
+// that a link to another copied node names that node's copy; the copies sit one grid step (graph::kGridStep)
+// right of and below their originals, and go after the last original in the document order (before it when
+// that is the last node, so the terrain output stays the same).
+EditCommand duplicateNodes(std::vector<std::string> ids, std::vector<std::string> newIds);
+// Several commands as one undo step (applied in order; any error leaves the document unchanged).
+EditCommand sequence(std::string description, std::vector<EditCommand> commands);
 
 }  // namespace orogen::ui::cmd
