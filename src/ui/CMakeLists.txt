@@ -1,7 +1,8 @@
 # orogen_editor_model: the editor without a window (commands, undo, evaluation scheduling, settings,
 # autosave). Builds and tests headless: no Vulkan, GLFW or ImGui.
 add_library(orogen_editor_model STATIC
-  background_task.cpp command_stack.cpp edit_commands.cpp editor_model.cpp editor_settings.cpp eval_scheduler.cpp)
+  background_task.cpp command_stack.cpp edit_commands.cpp editor_model.cpp editor_settings.cpp eval_scheduler.cpp
+  graph_canvas.cpp)
 target_include_directories(orogen_editor_model PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orogen_editor_model PUBLIC orogen_core orogen_io Threads::Threads)
 # The io-backed project codec, once io's project format exists in the tree.
@@ -20,7 +21,7 @@ if(TARGET orogen_render)
   pkg_check_modules(OROGEN_X11 REQUIRED IMPORTED_TARGET x11 xext)
   add_library(orogen_ui STATIC editor_app.cpp panels.cpp panel_common.cpp panel_menu.cpp panel_stack.cpp
                                panel_parameters.cpp panel_terrain.cpp panel_materials.cpp panel_view.cpp panel_info.cpp
-                               panel_dialogs.cpp platform_glfw.cpp path_editor.cpp viewport.cpp window_renderer.cpp
+                               panel_dialogs.cpp panel_graph.cpp platform_glfw.cpp path_editor.cpp viewport.cpp window_renderer.cpp
                                x11_present.cpp)
   target_link_libraries(orogen_ui PUBLIC orogen_editor_model orogen_render orogen_io
                         PRIVATE PkgConfig::OROGEN_IMGUI PkgConfig::OROGEN_GLFW PkgConfig::OROGEN_X11)

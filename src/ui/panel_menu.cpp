@@ -57,6 +57,7 @@ void drawMenuBar(EditorModel& m, UiState& ui, UiRequests& req, const std::functi
   }
   if (ImGui::BeginMenu("View")) {
     if (ImGui::MenuItem("Frame terrain", "F")) req.frameTerrain = true;
+    ImGui::MenuItem("Graph canvas", nullptr, &ui.graph.visible);
     bool vsync = m.settings().vsync;
     if (ImGui::MenuItem("Vsync", nullptr, &vsync)) {
       m.settings().vsync = vsync;
@@ -90,7 +91,7 @@ void handleShortcuts(EditorModel& m, UiState& ui, UiRequests& req, const std::fu
     if (ImGui::IsKeyPressed(key::kO, false))
       confirmUnsaved(m, ui, [&m, &ui] { openPathDialog(m, ui, UiState::Dialog::Open, ""); });
     if (ImGui::IsKeyPressed(key::kQ, false)) confirmUnsaved(m, ui, [&req] { req.quit = true; });
-  } else if (ImGui::IsKeyPressed(key::kF, false) && !io.WantCaptureKeyboard) {
+  } else if (ImGui::IsKeyPressed(key::kF, false) && !io.WantCaptureKeyboard && !ui.graph.focused) {
     req.frameTerrain = true;
   }
 }

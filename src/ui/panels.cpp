@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "ui/panels_internal.hpp"
 
@@ -132,6 +133,26 @@ void drawEditor(EditorModel& m, UiState& ui, UiRequests& req, const Viewport3D& 
   ui.viewY = vpPos.y * scale.y;
   ui.viewW = vpSize.x * scale.x;
   ui.viewH = vpSize.y * scale.y;
+
+  // The graph canvas: a window over the lower part of the 3D view (moved, resized or closed at will; View >
+  // Graph canvas brings it back), back at its place when the main window changes size.
+  if (ui.graph.visible) {
+    const bool relayout = ui.graph.laidOutFor.x != size.x || ui.graph.laidOutFor.y != size.y;
+    ui.graph.laidOutFor = {size.x, size.y};
+    const float h = std::round(vpSize.y * 0.4f);
+    ImGui::SetNextWindowPos(ImVec2(vpPos.x + 6.0f, vpPos.y + vpSize.y - h - 6.0f), relayout ? ImGuiCond_Always : ImGuiCond_Appearing);
+    ImGui::SetNextWindowSize(ImVec2(vpSize.x - 12.0f, h), relayout ? ImGuiCond_Always : ImGuiCond_Appearing);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(2, 2));
+    if (ImGui::Begin("Graph", &ui.graph.visible,
+                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoSavedSettings))
+      drawGraphCanvas(m, ui);
+    else
+      ui.graph.focused = false;
+    ImGui::End();
+    ImGui::PopStyleVar();
+  } else {
+    ui.graph.focused = false;
+  }
 
   if (auto st = m.takeExportResult(); st && !*st) showError(ui, "Export failed", st->error().describe());
   drawStatusBar(m, ImVec2(work.x, work.y + size.y - statusH), ImVec2(size.x, statusH));

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "ui/editor_model.hpp"
+#include "ui/graph_canvas.hpp"
 #include "ui/viewport.hpp"
 
 namespace orogen::ui {
@@ -45,6 +46,7 @@ struct UiState {
   int exportBits = 16;
   int shotMode = 0;                    // 0: whole window, 1: 3D view at shotSize
   int shotSize[2] = {1920, 1080};
+  canvas::State graph;  // the graph canvas (panel_graph.cpp): view, drags, selection, add menu
 };
 
 // Draws the whole UI for one frame. `makeDefault` builds the document File > New starts from.

@@ -46,6 +46,8 @@ void drawTerrain(EditorModel& m, UiState& ui);
 void drawMaterials(EditorModel& m, UiState& ui);
 void drawView(EditorModel& m, UiState& ui);
 void drawInfo(EditorModel& m, UiState& ui, const Viewport3D& vp);
+// The graph canvas inside the current window (panel_graph.cpp).
+void drawGraphCanvas(EditorModel& m, UiState& ui);
 void drawModals(EditorModel& m, UiState& ui, UiRequests& req);
 
 }  // namespace orogen::ui::panels

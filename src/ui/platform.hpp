@@ -58,7 +58,8 @@ class Window {
   // (once per frame) feeds the next step to the window as real X11 input, so it goes through GLFW, the ImGui
   // backend and the camera controller like a person's: "move X Y" (pointer to window pixel X,Y), "down B" /
   // "up B" (button 1 left, 2 middle, 3 right), "wheel N" (N notches, > 0 zooms in), "click2" (a
-  // double-click of button 1), "key C" (a letter key), "ctrl C" (the key with Control held), "wait" (nothing this frame). X11 only.
+  // double-click of button 1), "key C" (a letter key, or an X keysym name: "key Delete"), "type WORD" (one key
+  // per letter), "ctrl C" (the key with Control held), "wait" (nothing this frame). X11 only.
   void applyTestInput();
   bool testInputPending() const { return testInputNext_ < testInput_.size(); }
 

@@ -74,6 +74,11 @@ Result<std::unique_ptr<Window>> Window::create(int width, int height, const std:
           const std::string one = step.substr(b, e - b + 1);
           if (one == "click2") {
             for (const char* s2 : {"down 1", "up 1", "down 1", "up 1"}) window->testInput_.push_back(s2);
+          } else if (one.rfind("type ", 0) == 0) {  // "type terrace": one key press per letter
+            for (char ch : one.substr(5)) {
+              window->testInput_.push_back(std::string("keydown ") + ch);
+              window->testInput_.push_back(std::string("keyup ") + ch);
+            }
           } else if (one.rfind("key ", 0) == 0) {
             window->testInput_.push_back("keydown " + one.substr(4));
             window->testInput_.push_back("keyup " + one.substr(4));
@@ -210,8 +215,11 @@ void Window::applyTestInput() {
     sendKey(d, w, XK_Control_L, step == "ctrldown");
   } else if ((std::sscanf(step.c_str(), "keydown %c", &c) == 1 || std::sscanf(step.c_str(), "keyup %c", &c) == 1) &&
              std::isalpha(static_cast<unsigned char>(c))) {
-    const KeySym sym = XStringToKeysym(std::string(1, char(std::tolower(c))).c_str());
-    sendKey(d, w, sym, step.rfind("keydown", 0) == 0);
+    // A letter, or an X keysym name: "key Delete", "key Return".
+    const std::string name = step.substr(step.find(' ') + 1);
+    const KeySym sym = XStringToKeysym(name.size() == 1 ? std::string(1, char(std::tolower(c))).c_str() : name.c_str());
+    if (sym == NoSymbol) std::fprintf(stderr, "orogen: warning: OROGEN_TEST_INPUT: no key \"%s\"\n", name.c_str());
+    else sendKey(d, w, sym, step.rfind("keydown", 0) == 0);
   } else if (step != "wait") {
     std::fprintf(stderr, "orogen: warning: OROGEN_TEST_INPUT: cannot read step \"%s\"\n", step.c_str());
   }

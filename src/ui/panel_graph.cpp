@@ -1,0 +1,471 @@
+// The graph canvas: the document's nodes as boxes (a thumbnail of each output, input and output ports) and
+// its links as curves, on Dear ImGui's draw lists. Pan (middle/right drag), zoom (wheel, toward the
+// cursor), box select, drag nodes, connect/detach links by dragging between ports, Delete, Ctrl+D, add a
+// node from the right-click menu, F frames the graph. Every change is one command (edit_commands.hpp);
+// the pure logic (transform, hit tests, link rules) is graph_canvas.hpp.
+#include "ui/panels_internal.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+
+#include "core/graph_layout.hpp"
+#include "core/node.hpp"
+#include "ui/edit_commands.hpp"
+#include "ui/graph_canvas.hpp"
+#include "ui/platform.hpp"
+
+namespace orogen::ui::panels {
+
+namespace {
+
+using canvas::PortHit;
+using canvas::State;
+
+ImVec2 im(Vec2 v) { return ImVec2(v.x, v.y); }
+Vec2 vec(ImVec2 v) { return {v.x, v.y}; }
+
+ImU32 rgba(int r, int g, int b, float a) { return IM_COL32(r, g, b, int(std::clamp(a, 0.0f, 1.0f) * 255.0f)); }
+
+ImU32 headerColour(const NodeType* t, float a) {
+  if (!t) return rgba(90, 90, 90, a);
+  switch (t->category()) {
+    case NodeCategory::Generator: return rgba(56, 104, 66, a);
+    case NodeCategory::Filter: return rgba(52, 82, 128, a);
+    case NodeCategory::Combiner: return rgba(128, 86, 46, a);
+  }
+  return rgba(90, 90, 90, a);
+}
+
+ImU32 slotColour(Slot s, float a) {
+  switch (s) {
+    case Slot::Input: return rgba(220, 220, 220, a);
+    case Slot::Input2: return rgba(235, 200, 110, a);
+    case Slot::Mask: return rgba(190, 140, 230, a);
+  }
+  return rgba(220, 220, 220, a);
+}
+
+ImU32 portColour(int port, float a) { return port == 0 ? rgba(220, 220, 220, a) : rgba(110, 190, 240, a); }
+
+bool contains(const std::vector<std::string>& ids, const std::string& id) {
+  return std::find(ids.begin(), ids.end(), id) != ids.end();
+}
+
+bool matches(const NodeType& t, const std::string& filter) {
+  if (filter.empty()) return true;
+  const auto lower = [](std::string_view s) {
+    std::string out(s);
+    for (char& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+  };
+  const std::string f = lower(filter);
+  return lower(t.type()).find(f) != std::string::npos || lower(t.label()).find(f) != std::string::npos;
+}
+
+// The document the canvas shows: the model's, or a copy with a layout for nodes that have no position yet.
+const Document& shownDocument(EditorModel& m, State& st) {
+  const std::uint64_t rev = m.history().revision();
+  if (rev != st.layoutRevision) {
+    st.layoutRevision = rev;
+    const auto& nodes = m.document().nodes;
+    st.usesLayoutCopy = std::any_of(nodes.begin(), nodes.end(), [](const Node& n) { return !n.placed; });
+    if (st.usesLayoutCopy) {
+      st.layoutCopy = m.document();
+      layoutGraph(st.layoutCopy);
+    } else {
+      st.layoutCopy = Document{};
+    }
+  }
+  return st.usesLayoutCopy ? st.layoutCopy : m.document();
+}
+
+// A canvas edit of a document with unplaced nodes (shown where the layout copy puts them) first places
+// them there, in the same undo step, so they do not jump when the edit changes the layout's obstacles.
+EditCommand withLayout(const State& st, const Document& doc, EditCommand command) {
+  if (!st.usesLayoutCopy) return command;
+  std::vector<std::pair<std::string, Vec2>> shown;
+  for (const Node& n : doc.nodes)
+    if (!n.placed)
+      if (const Node* c = st.layoutCopy.findNode(n.id)) shown.emplace_back(n.id, Vec2{c->x, c->y});
+  if (shown.empty()) return command;
+  std::string description = command.description, mergeKey = command.mergeKey;
+  EditCommand both = cmd::sequence(std::move(description), {cmd::moveNodes(std::move(shown)), std::move(command)});
+  both.mergeKey = std::move(mergeKey);
+  return both;
+}
+
+// The add menu: a search field and the matching node types by category; the new node goes where the menu
+// opened, before the last node of the order (the terrain output stays the same).
+void drawAddMenu(EditorModel& m, State& st) {
+  ImGui::SetNextWindowSizeConstraints(ImVec2(240, 0), ImVec2(420, 380));  // a long list scrolls
+  if (!ImGui::BeginPopup("graph-add")) return;
+  if (st.menuJustOpened) {
+    ImGui::SetKeyboardFocusHere();
+    st.menuJustOpened = false;
+  }
+  const bool enter = ImGui::InputTextWithHint("##graph-search", "search node types", &st.search,
+                                              ImGuiInputTextFlags_EnterReturnsTrue);
+  const NodeType* pick = nullptr;
+  const NodeType* first = nullptr;
+  for (NodeCategory cat : {NodeCategory::Generator, NodeCategory::Filter, NodeCategory::Combiner}) {
+    bool header = false;
+    for (const NodeType* t : NodeRegistry::instance().all()) {
+      if (t->category() != cat || !matches(*t, st.search)) continue;
+      if (!header) {
+        ImGui::TextDisabled("%s", std::string(categoryName(cat)).c_str());
+        header = true;
+      }
+      if (!first) first = t;
+      const std::string label = std::string(t->label()) + "##graph-" + std::string(t->type());
+      if (ImGui::MenuItem(label.c_str())) pick = t;
+      helpTooltip(std::string(t->help()).c_str());
+    }
+  }
+  if (!first) ImGui::TextDisabled("no node type matches");
+  if (enter && first) pick = first;
+  if (pick) {
+    auto node = m.document().makeNode(pick->type());
+    if (node) {
+      Node n = std::move(node).value();
+      const Vec2 at = canvas::snapToGrid(st.menuAt);
+      n.x = at.x;
+      n.y = at.y;
+      n.placed = true;
+      const int count = int(m.document().nodes.size());
+      EditCommand add = withLayout(st, m.document(), cmd::addNode(n, count > 0 ? count - 1 : -1));
+      m.queue([&m, &st, add, id = n.id] {
+        if (m.execute(add)) {
+          m.select(id);
+          st.selection = {id};
+        }
+      });
+    }
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+}  // namespace
+
+void drawGraphCanvas(EditorModel& m, UiState& ui) {
+  State& st = ui.graph;
+  ImGuiIO& io = ImGui::GetIO();
+  const Document& doc = shownDocument(m, st);
+  const std::size_t n = doc.nodes.size();
+  st.focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
+
+  // The selection follows the stack's (EditorModel::select); ids that went away drop out.
+  std::erase_if(st.selection, [&doc](const std::string& id) { return doc.findNode(id) == nullptr; });
+  if (m.selectedId() != st.lastPrimary) {
+    st.lastPrimary = m.selectedId();
+    if (!contains(st.selection, m.selectedId()))
+      st.selection = m.selectedId().empty() ? std::vector<std::string>{} : std::vector<std::string>{m.selectedId()};
+  }
+
+  const ImVec2 originI = ImGui::GetCursorScreenPos();
+  const ImVec2 sizeI(std::max(ImGui::GetContentRegionAvail().x, 1.0f), std::max(ImGui::GetContentRegionAvail().y, 1.0f));
+  const Vec2 origin = vec(originI), size = vec(sizeI);
+  ImGui::InvisibleButton("##graph-canvas", sizeI,
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                             ImGuiButtonFlags_MouseButtonMiddle);
+  const bool hovered = ImGui::IsItemHovered();
+  const bool active = ImGui::IsItemActive();
+  canvas::View& view = st.view;
+
+  const auto bounds = canvas::graphBounds(doc);
+  if ((!st.framed || st.frameRequested) && bounds) {
+    view.frame(*bounds, size);
+    st.framed = true;
+  }
+  st.frameRequested = false;
+
+  const Vec2 mouse = vec(io.MousePos);
+  const Vec2 mc = view.toCanvas(mouse, origin);
+  const float portRadius = 9.0f / view.zoom;  // canvas units: 9 screen pixels
+
+  // ---- pan and zoom
+  if (hovered && io.MouseWheel != 0.0f) view.zoomAt(mouse, origin, std::pow(1.15f, io.MouseWheel));
+  if (active && (ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f) || ImGui::IsMouseDragging(ImGuiMouseButton_Right, 2.0f)))
+    view.pan = {view.pan.x + io.MouseDelta.x, view.pan.y + io.MouseDelta.y};
+  // A right click that did not pan opens the add menu where it was.
+  if (hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Right) && io.MouseDragMaxDistanceSqr[1] < 16.0f &&
+      st.drag == State::Drag::None) {
+    st.menuAt = mc;
+    st.search.clear();
+    st.menuJustOpened = true;
+    ImGui::OpenPopup("graph-add");
+  }
+
+  // ---- left button: ports (links), nodes (select, drag), empty space (box select)
+  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && st.drag == State::Drag::None) {
+    st.dragStart = mc;
+    st.dragMoved = false;
+    st.detached.reset();
+    if (const auto port = canvas::hitPort(doc, mc, portRadius)) {
+      st.drag = State::Drag::Link;
+      st.linkFrom = *port;
+      if (!port->output) {
+        const Node& consumer = doc.nodes[std::size_t(port->node)];
+        if (const auto from = canvas::producerPort(doc, consumer.link(port->slot))) {
+          st.linkFrom = *from;  // dragging the link off its input: the producer's end stays
+          st.detached = canvas::LinkHit{port->node, port->slot};
+        }
+      }
+    } else if (const int hit = canvas::hitNode(doc, mc); hit >= 0) {
+      const std::string id = doc.nodes[std::size_t(hit)].id;
+      if (io.KeyCtrl) {
+        if (contains(st.selection, id))
+          std::erase(st.selection, id);
+        else
+          st.selection.push_back(id);
+      } else if (!contains(st.selection, id)) {
+        st.selection = {id};
+      }
+      if (contains(st.selection, id)) {
+        m.queue([&m, id] { m.select(id); });
+        st.drag = State::Drag::Nodes;
+        st.dragOrigins.clear();
+        for (const std::string& s : st.selection)
+          if (const Node* sn = doc.findNode(s)) st.dragOrigins.emplace_back(s, Vec2{sn->x, sn->y});
+        // The clicked node first: its snapped position sets the offset of all.
+        std::stable_partition(st.dragOrigins.begin(), st.dragOrigins.end(),
+                              [&id](const auto& o) { return o.first == id; });
+      }
+    } else {
+      st.drag = State::Drag::Box;
+      if (!io.KeyCtrl) st.selection.clear();
+    }
+  }
+
+  if (st.drag == State::Drag::Nodes && ImGui::IsMouseDown(ImGuiMouseButton_Left) && !st.dragOrigins.empty()) {
+    if (std::hypot(mc.x - st.dragStart.x, mc.y - st.dragStart.y) * view.zoom > 3.0f) st.dragMoved = true;
+    if (st.dragMoved) {
+      const Vec2 first = st.dragOrigins.front().second;
+      const Vec2 snapped = canvas::snapToGrid({first.x + mc.x - st.dragStart.x, first.y + mc.y - st.dragStart.y});
+      const Vec2 d{snapped.x - first.x, snapped.y - first.y};
+      std::vector<std::pair<std::string, Vec2>> positions;
+      bool changed = false;
+      for (const auto& [id, p] : st.dragOrigins) {
+        positions.emplace_back(id, Vec2{p.x + d.x, p.y + d.y});
+        const Node* cur = doc.findNode(id);
+        changed |= !cur || cur->x != p.x + d.x || cur->y != p.y + d.y || !cur->placed;
+      }
+      if (changed) m.queue(withLayout(st, m.document(), cmd::moveNodes(std::move(positions))));
+    }
+  }
+
+  if (st.drag != State::Drag::None && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    switch (st.drag) {
+      case State::Drag::Nodes:
+        if (st.dragMoved) m.queue([&m] { m.endInteraction(); });  // the drag is one undo step
+        break;
+      case State::Drag::Box: {
+        const auto ids = canvas::boxSelect(doc, canvas::spanned(st.dragStart, mc));
+        for (const std::string& id : ids)
+          if (!contains(st.selection, id)) st.selection.push_back(id);
+        if (!st.selection.empty() && !contains(st.selection, m.selectedId())) {
+          const std::string id = st.selection.front();
+          m.queue([&m, id] { m.select(id); });
+        }
+        break;
+      }
+      case State::Drag::Link: {
+        const auto target = canvas::hitPort(doc, mc, portRadius);
+        const bool sameInput = target && st.detached && !target->output && target->node == st.detached->node &&
+                               target->slot == st.detached->slot;
+        if (sameInput) break;
+        if (target && !(*target == st.linkFrom)) {
+          auto edit = canvas::connection(doc, st.linkFrom, *target);
+          if (!edit) {
+            m.setStatus("Link refused: " + edit.error().describe(), true);
+          } else if (st.detached) {
+            const std::string from = doc.nodes[std::size_t(st.detached->node)].id;
+            m.queue(withLayout(st, m.document(),
+                               cmd::sequence("Move link to " + edit->consumer,
+                                             {cmd::setLink(from, st.detached->slot, {}),
+                                              cmd::setLink(edit->consumer, edit->slot, edit->link)})));
+          } else {
+            m.queue(withLayout(st, m.document(), cmd::setLink(edit->consumer, edit->slot, edit->link)));
+          }
+        } else if (!target && st.detached) {
+          m.queue(withLayout(st, m.document(),
+                             cmd::setLink(doc.nodes[std::size_t(st.detached->node)].id, st.detached->slot, {})));
+        }
+        break;
+      }
+      case State::Drag::None: break;
+    }
+    st.drag = State::Drag::None;
+    st.detached.reset();
+  }
+
+  // ---- keys while the canvas has focus
+  if (st.focused && !io.WantTextInput && !st.selection.empty()) {
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false)) {
+      m.queue(withLayout(st, m.document(), cmd::removeNodes(st.selection)));
+      st.selection.clear();
+    } else if (io.KeyCtrl && ImGui::IsKeyPressed('D', false)) {
+      std::vector<std::string> ids;
+      for (const Node& node : doc.nodes)  // document order
+        if (contains(st.selection, node.id)) ids.push_back(node.id);
+      const std::vector<std::string> copies = cmd::duplicateIds(m.document(), ids);
+      EditCommand dup = withLayout(st, m.document(), cmd::duplicateNodes(ids, copies));
+      m.queue([&m, &st, dup, copies] {
+        if (m.execute(dup)) {
+          st.selection = copies;
+          m.select(copies.back());
+        }
+      });
+    }
+  }
+  if (st.focused && !io.WantTextInput && !io.KeyCtrl && ImGui::IsKeyPressed(key::kF, false) && bounds)
+    view.frame(*bounds, size);
+
+  drawAddMenu(m, st);
+
+  // ---- drawing
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 endI(originI.x + sizeI.x, originI.y + sizeI.y);
+  dl->PushClipRect(originI, endI, true);
+  dl->AddRectFilled(originI, endI, IM_COL32(22, 24, 28, 255));
+  // Grid: a line every 5 grid steps, while they are at least 16 px apart.
+  const float gridPx = graph::kGridStep * 5.0f * view.zoom;
+  if (gridPx >= 16.0f) {
+    for (float x = std::fmod(view.pan.x, gridPx); x < size.x; x += gridPx)
+      dl->AddLine(ImVec2(origin.x + x, origin.y), ImVec2(origin.x + x, origin.y + size.y), IM_COL32(34, 37, 43, 255));
+    for (float y = std::fmod(view.pan.y, gridPx); y < size.y; y += gridPx)
+      dl->AddLine(ImVec2(origin.x, origin.y + y), ImVec2(origin.x + size.x, origin.y + y), IM_COL32(34, 37, 43, 255));
+  }
+  // What is on screen, in canvas units (culling).
+  const canvas::Rect visible{view.toCanvas(origin, origin), view.toCanvas({origin.x + size.x, origin.y + size.y}, origin)};
+  const float z = view.zoom;
+  const float thick = std::clamp(2.0f * z, 1.0f, 3.0f);
+
+  // Links under the boxes.
+  const auto hoveredLink = hovered && st.drag == State::Drag::None ? canvas::hitLink(doc, mc, 6.0f / z) : std::nullopt;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Node& c = doc.nodes[i];
+    if (!c.type) continue;
+    for (const SlotSpec& s : c.type->inputSlots()) {
+      const PortRef& link = c.link(s.slot);
+      if (link.empty()) continue;
+      if (st.detached && st.detached->node == int(i) && st.detached->slot == s.slot) continue;  // being dragged
+      const auto from = canvas::producerPort(doc, link);
+      if (!from) continue;
+      const auto cv = canvas::linkCurve(canvas::portPosition(doc.nodes[std::size_t(from->node)], *from),
+                                        canvas::portPosition(c, PortHit{int(i), false, s.slot, 0}));
+      const canvas::Rect hull{{std::min({cv[0].x, cv[1].x, cv[2].x, cv[3].x}), std::min({cv[0].y, cv[1].y, cv[2].y, cv[3].y})},
+                              {std::max({cv[0].x, cv[1].x, cv[2].x, cv[3].x}), std::max({cv[0].y, cv[1].y, cv[2].y, cv[3].y})}};
+      if (!hull.overlaps(visible)) continue;
+      const bool hot = hoveredLink && hoveredLink->node == int(i) && hoveredLink->slot == s.slot;
+      const float a = c.enabled ? 0.85f : 0.35f;
+      dl->AddBezierCubic(im(view.toScreen(cv[0], origin)), im(view.toScreen(cv[1], origin)),
+                         im(view.toScreen(cv[2], origin)), im(view.toScreen(cv[3], origin)),
+                         hot ? rgba(255, 210, 90, 1.0f) : (from->port == 0 ? slotColour(s.slot, a) : portColour(1, a)),
+                         hot ? thick + 1.5f : thick, z < 0.35f ? 8 : 0);
+    }
+  }
+
+  const Error* evalError = m.evaluationError();
+  const std::string& outputId = doc.nodes.empty() ? std::string() : doc.nodes.back().id;
+  ImFont* font = ImGui::GetFont();
+  const float fontPx = ImGui::GetFontSize() * std::min(z, 1.6f);
+  int drawn = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Node& node = doc.nodes[i];
+    const canvas::Rect box = canvas::nodeBox(node);
+    if (!box.overlaps(visible)) continue;  // off screen
+    ++drawn;
+    const float a = node.enabled ? 1.0f : 0.4f;  // disabled nodes dimmed
+    const ImVec2 p0 = im(view.toScreen(box.min, origin)), p1 = im(view.toScreen(box.max, origin));
+    const float round = std::min(4.0f * z, 4.0f);
+    const float headerBottom = p0.y + graph::kHeaderHeight * z;
+    dl->AddRectFilled(p0, p1, rgba(40, 43, 50, 0.95f * a), round);
+    dl->AddRectFilled(p0, ImVec2(p1.x, headerBottom), headerColour(node.type, a), round, ImDrawFlags_RoundCornersTop);
+    const bool selected = contains(st.selection, node.id);
+    const bool failed = evalError && evalError->context().node == node.id;
+    if (node.id == outputId) {  // the terrain output: a second frame and a tag
+      dl->AddRect(ImVec2(p0.x - 4 * z, p0.y - 4 * z), ImVec2(p1.x + 4 * z, p1.y + 4 * z), rgba(90, 200, 255, a), round,
+                  0, std::max(1.5f * z, 1.0f));
+      if (fontPx >= 6.0f)
+        dl->AddText(font, fontPx, ImVec2(p0.x, p0.y - fontPx - 6 * z), rgba(90, 200, 255, a), "terrain output");
+    }
+    if (failed) dl->AddRect(p0, p1, rgba(255, 90, 80, 1.0f), round, 0, 2.0f);
+    if (selected)
+      dl->AddRect(p0, p1, node.id == m.selectedId() ? rgba(255, 205, 70, 1.0f) : rgba(230, 180, 60, 0.8f), round, 0,
+                  node.id == m.selectedId() ? 2.5f : 1.5f);
+    else if (!failed)
+      dl->AddRect(p0, p1, rgba(70, 74, 84, a), round);
+    if (fontPx >= 6.0f) {
+      const std::string title = (failed ? "(!) " : "") + nodeDisplay(node) + (node.enabled ? "" : " (off)");
+      const ImVec4 clip(p0.x, p0.y, p1.x - 4 * z, headerBottom);
+      dl->AddText(font, fontPx, ImVec2(p0.x + 6 * z, p0.y + (graph::kHeaderHeight * z - fontPx) * 0.5f),
+                  rgba(240, 240, 240, a), title.c_str(), nullptr, 0.0f, &clip);
+    }
+    if (node.type) {
+      const float r = std::max(4.5f * z, 2.0f);
+      const bool labels = fontPx >= 9.0f;
+      const float labelPx = fontPx * 0.85f;
+      const auto slots = node.type->inputSlots();
+      for (std::size_t k = 0; k < slots.size(); ++k) {
+        const PortHit port{int(i), false, slots[k].slot, 0};
+        const ImVec2 q = im(view.toScreen(canvas::portPosition(node, port), origin));
+        const bool linked = !node.link(slots[k].slot).empty();
+        if (linked)
+          dl->AddCircleFilled(q, r, slotColour(slots[k].slot, a), 12);
+        else
+          dl->AddCircle(q, r, slotColour(slots[k].slot, a), 12, 1.5f);
+        if (labels)
+          dl->AddText(font, labelPx, ImVec2(q.x + r + 3 * z, q.y - labelPx * 0.5f), rgba(190, 190, 195, a),
+                      std::string(slots[k].key).c_str());
+      }
+      const auto outputs = node.type->outputs();
+      for (std::size_t k = 0; k < outputs.size(); ++k) {
+        const PortHit port{int(i), true, Slot::Input, int(k)};
+        const ImVec2 q = im(view.toScreen(canvas::portPosition(node, port), origin));
+        dl->AddCircleFilled(q, r, portColour(int(k), a), 12);
+        if (labels) {
+          const std::string name(outputs[k].name);
+          const float w = font->CalcTextSizeA(labelPx, 1e9f, 0.0f, name.c_str()).x;
+          dl->AddText(font, labelPx, ImVec2(q.x - r - 3 * z - w, q.y - labelPx * 0.5f), rgba(190, 190, 195, a),
+                      name.c_str());
+        }
+      }
+    }
+    // The output's thumbnail (from the worker; a grey square until the node's first result arrives).
+    const Vec2 to = graph::thumbnailOffset(node.type);
+    const ImVec2 t0 = im(view.toScreen({node.x + to.x, node.y + to.y}, origin));
+    const ImVec2 t1(t0.x + graph::kThumbnailSize * z, t0.y + graph::kThumbnailSize * z);
+    dl->AddRectFilled(t0, t1, rgba(60, 62, 68, a));
+  }
+
+  // The link being dragged, from its fixed port to the cursor.
+  if (st.drag == State::Drag::Link && st.linkFrom.node >= 0 && std::size_t(st.linkFrom.node) < n) {
+    const Vec2 fixed = canvas::portPosition(doc.nodes[std::size_t(st.linkFrom.node)], st.linkFrom);
+    const auto cv = st.linkFrom.output ? canvas::linkCurve(fixed, mc) : canvas::linkCurve(mc, fixed);
+    dl->AddBezierCubic(im(view.toScreen(cv[0], origin)), im(view.toScreen(cv[1], origin)),
+                       im(view.toScreen(cv[2], origin)), im(view.toScreen(cv[3], origin)), rgba(255, 210, 90, 1.0f),
+                       thick + 0.5f, 0);
+  }
+  if (st.drag == State::Drag::Box) {
+    const ImVec2 b0 = im(view.toScreen(st.dragStart, origin)), b1 = io.MousePos;
+    dl->AddRectFilled(ImVec2(std::min(b0.x, b1.x), std::min(b0.y, b1.y)), ImVec2(std::max(b0.x, b1.x), std::max(b0.y, b1.y)),
+                      IM_COL32(255, 205, 70, 40));
+    dl->AddRect(ImVec2(std::min(b0.x, b1.x), std::min(b0.y, b1.y)), ImVec2(std::max(b0.x, b1.x), std::max(b0.y, b1.y)),
+                IM_COL32(255, 205, 70, 160));
+  }
+  char info[160];
+  std::snprintf(info, sizeof info, "%zu nodes (%d drawn), zoom %.0f%%  |  right-click: add  F: frame all  Del  Ctrl+D", n,
+                drawn, double(z) * 100.0);
+  dl->AddText(ImVec2(origin.x + 8, origin.y + size.y - ImGui::GetFontSize() - 6), IM_COL32(150, 150, 160, 255), info);
+  if (n == 0)
+    dl->AddText(ImVec2(origin.x + 20, origin.y + 20), IM_COL32(170, 170, 180, 255), "Empty: right-click to add a node");
+  dl->PopClipRect();
+}
+
+}  // namespace orogen::ui::panels
