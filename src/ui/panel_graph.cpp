@@ -332,6 +332,7 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 endI(originI.x + sizeI.x, originI.y + sizeI.y);
   dl->PushClipRect(originI, endI, true);
+  const int vtxStart = dl->VtxBuffer.Size;
   dl->AddRectFilled(originI, endI, IM_COL32(22, 24, 28, 255));
   // Grid: a line every 5 grid steps, while they are at least 16 px apart.
   const float gridPx = graph::kGridStep * 5.0f * view.zoom;
@@ -345,6 +346,12 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
   const canvas::Rect visible{view.toCanvas(origin, origin), view.toCanvas({origin.x + size.x, origin.y + size.y}, origin)};
   const float z = view.zoom;
   const float thick = std::clamp(2.0f * z, 1.0f, 3.0f);
+  // Level of detail: small boxes (a zoomed-out graph of hundreds of nodes) are plain rectangles with square
+  // ports, links a few straight segments, all without anti-aliasing fringes (each fringe is more triangles
+  // for a software rasteriser to set up); tiny ones have no ports at all.
+  const bool coarse = z < 0.5f, tiny = z < 0.3f;
+  const ImDrawListFlags savedFlags = dl->Flags;
+  if (coarse) dl->Flags &= ~(ImDrawListFlags_AntiAliasedLines | ImDrawListFlags_AntiAliasedLinesUseTex | ImDrawListFlags_AntiAliasedFill);
 
   // Links under the boxes.
   const auto hoveredLink = hovered && st.drag == State::Drag::None ? canvas::hitLink(doc, mc, 6.0f / z) : std::nullopt;
@@ -367,7 +374,7 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
       dl->AddBezierCubic(im(view.toScreen(cv[0], origin)), im(view.toScreen(cv[1], origin)),
                          im(view.toScreen(cv[2], origin)), im(view.toScreen(cv[3], origin)),
                          hot ? rgba(255, 210, 90, 1.0f) : (from->port == 0 ? slotColour(s.slot, a) : portColour(1, a)),
-                         hot ? thick + 1.5f : thick, z < 0.35f ? 8 : 0);
+                         hot ? thick + 1.5f : thick, tiny ? 6 : coarse ? 10 : 0);
     }
   }
 
@@ -383,7 +390,7 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
     ++drawn;
     const float a = node.enabled ? 1.0f : 0.4f;  // disabled nodes dimmed
     const ImVec2 p0 = im(view.toScreen(box.min, origin)), p1 = im(view.toScreen(box.max, origin));
-    const float round = std::min(4.0f * z, 4.0f);
+    const float round = coarse ? 0.0f : std::min(4.0f * z, 4.0f);
     const float headerBottom = p0.y + graph::kHeaderHeight * z;
     dl->AddRectFilled(p0, p1, rgba(40, 43, 50, 0.95f * a), round);
     dl->AddRectFilled(p0, ImVec2(p1.x, headerBottom), headerColour(node.type, a), round, ImDrawFlags_RoundCornersTop);
@@ -399,7 +406,7 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
     if (selected)
       dl->AddRect(p0, p1, node.id == m.selectedId() ? rgba(255, 205, 70, 1.0f) : rgba(230, 180, 60, 0.8f), round, 0,
                   node.id == m.selectedId() ? 2.5f : 1.5f);
-    else if (!failed)
+    else if (!failed && !coarse)
       dl->AddRect(p0, p1, rgba(70, 74, 84, a), round);
     if (fontPx >= 6.0f) {
       const std::string title = (failed ? "(!) " : "") + nodeDisplay(node) + (node.enabled ? "" : " (off)");
@@ -407,8 +414,16 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
       dl->AddText(font, fontPx, ImVec2(p0.x + 6 * z, p0.y + (graph::kHeaderHeight * z - fontPx) * 0.5f),
                   rgba(240, 240, 240, a), title.c_str(), nullptr, 0.0f, &clip);
     }
-    if (node.type) {
+    if (node.type && !tiny) {
       const float r = std::max(4.5f * z, 2.0f);
+      const auto dot = [&](ImVec2 q, ImU32 col, bool filled) {
+        if (coarse)
+          dl->AddRectFilled(ImVec2(q.x - r, q.y - r), ImVec2(q.x + r, q.y + r), col);
+        else if (filled)
+          dl->AddCircleFilled(q, r, col, 12);
+        else
+          dl->AddCircle(q, r, col, 12, 1.5f);
+      };
       const bool labels = fontPx >= 9.0f;
       const float labelPx = fontPx * 0.85f;
       const auto slots = node.type->inputSlots();
@@ -416,10 +431,7 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
         const PortHit port{int(i), false, slots[k].slot, 0};
         const ImVec2 q = im(view.toScreen(canvas::portPosition(node, port), origin));
         const bool linked = !node.link(slots[k].slot).empty();
-        if (linked)
-          dl->AddCircleFilled(q, r, slotColour(slots[k].slot, a), 12);
-        else
-          dl->AddCircle(q, r, slotColour(slots[k].slot, a), 12, 1.5f);
+        dot(q, slotColour(slots[k].slot, a), linked);
         if (labels)
           dl->AddText(font, labelPx, ImVec2(q.x + r + 3 * z, q.y - labelPx * 0.5f), rgba(190, 190, 195, a),
                       std::string(slots[k].key).c_str());
@@ -428,7 +440,7 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
       for (std::size_t k = 0; k < outputs.size(); ++k) {
         const PortHit port{int(i), true, Slot::Input, int(k)};
         const ImVec2 q = im(view.toScreen(canvas::portPosition(node, port), origin));
-        dl->AddCircleFilled(q, r, portColour(int(k), a), 12);
+        dot(q, portColour(int(k), a), true);
         if (labels) {
           const std::string name(outputs[k].name);
           const float w = font->CalcTextSizeA(labelPx, 1e9f, 0.0f, name.c_str()).x;
@@ -459,9 +471,11 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
     dl->AddRect(ImVec2(std::min(b0.x, b1.x), std::min(b0.y, b1.y)), ImVec2(std::max(b0.x, b1.x), std::max(b0.y, b1.y)),
                 IM_COL32(255, 205, 70, 160));
   }
+  dl->Flags = savedFlags;
   char info[160];
-  std::snprintf(info, sizeof info, "%zu nodes (%d drawn), zoom %.0f%%  |  right-click: add  F: frame all  Del  Ctrl+D", n,
-                drawn, double(z) * 100.0);
+  std::snprintf(info, sizeof info,
+                "%zu nodes (%d drawn), zoom %.0f%%, %d vertices  |  right-click: add  F: frame all  Del  Ctrl+D", n,
+                drawn, double(z) * 100.0, dl->VtxBuffer.Size - vtxStart);
   dl->AddText(ImVec2(origin.x + 8, origin.y + size.y - ImGui::GetFontSize() - 6), IM_COL32(150, 150, 160, 255), info);
   if (n == 0)
     dl->AddText(ImVec2(origin.x + 20, origin.y + 20), IM_COL32(170, 170, 180, 255), "Empty: right-click to add a node");
