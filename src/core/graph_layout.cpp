@@ -39,7 +39,7 @@ struct Box {
 
 }  // namespace
 
-int layoutGraph(Document& doc) {
+int layoutGraph(Document& doc, std::string_view only) {
   const std::size_t n = doc.nodes.size();
   std::map<std::string, std::size_t, std::less<>> index;
   for (std::size_t i = 0; i < n; ++i) index.emplace(doc.nodes[i].id, i);
@@ -91,7 +91,7 @@ int layoutGraph(Document& doc) {
   int placed = 0;
   for (std::size_t i = 0; i < n; ++i) {
     Node& node = doc.nodes[i];
-    if (node.placed) continue;
+    if (node.placed || (!only.empty() && node.id != only)) continue;
     const Vec2 s = graph::boxSize(node.type);
     const float x = float(depth[i]) * (graph::kBoxWidth + graph::kColumnGap);
     float y = columnTop[depth[i]];

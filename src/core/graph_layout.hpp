@@ -13,6 +13,7 @@
 #pragma once
 
 #include <span>
+#include <string_view>
 
 namespace orogen {
 
@@ -52,7 +53,8 @@ Vec2 thumbnailOffset(const NodeType* type);
 // sources along the links (a node without inputs is in column 0, a node in column c + 1 of its deepest
 // input), rows in document order within a column; a box that would overlap any other box (placed before
 // or by this call) moves down below it. Positions are whole canvas units. Placed nodes do not move.
-// Returns how many nodes it placed.
-int layoutGraph(Document& doc);
+// Returns how many nodes it placed. With `only` (a node id), places that node alone (if unplaced), the
+// other unplaced nodes neither move nor count as obstacles: a command that adds one node changes no other.
+int layoutGraph(Document& doc, std::string_view only = {});
 
 }  // namespace orogen

@@ -23,7 +23,7 @@ EditCommand addNode(Node node, int index) {
             doc.nodes.insert(doc.nodes.begin() + at, node);
             for (const SlotSpec& slot : allSlots())
               if (!node.link(slot.slot).empty()) OROGEN_TRY(doc.validateLink(node, slot.slot, node.link(slot.slot)));
-            layoutGraph(doc);  // a node without a canvas position gets one
+            layoutGraph(doc, node.id);  // without a canvas position it gets one (no other node moves)
             return {};
           }};
 }
@@ -68,7 +68,7 @@ EditCommand insertNode(Node node, int index) {
             const std::size_t at = std::size_t(index < 0 || index > n ? n : index);
             doc.nodes.insert(doc.nodes.begin() + std::ptrdiff_t(at), node);
             spliceIn(doc, at);
-            layoutGraph(doc);  // a node without a canvas position gets one
+            layoutGraph(doc, node.id);  // without a canvas position it gets one (no other node moves)
             return {};
           }};
 }
@@ -95,7 +95,7 @@ EditCommand duplicateNode(std::string id, std::string newId) {
             copy.placed = false;
             doc.nodes.insert(doc.nodes.begin() + i + 1, std::move(copy));
             spliceIn(doc, std::size_t(i) + 1);
-            layoutGraph(doc);  // the copy gets a canvas position of its own
+            layoutGraph(doc, newId);  // the copy gets a canvas position of its own
             return {};
           }};
 }

@@ -10,9 +10,11 @@
 namespace orogen {
 namespace {
 
+// A node without links (Document::addNode chains it to the node above; these tests link explicitly).
 Node& add(Document& d, std::string_view type) {
   auto n = d.addNode(type);
   EXPECT_TRUE(n) << type;
+  (*n)->links = {};
   return **n;
 }
 
@@ -106,6 +108,21 @@ TEST(GraphLayout, PlacedNodesStayAndNewOnesGoAroundThem) {
   EXPECT_EQ(d.findNode("perlin")->x, 0.0f);
   EXPECT_EQ(d.findNode("perlin")->y, 0.0f);
   EXPECT_EQ(d.findNode("ridged")->y, 5.0f);
+  expectNoOverlap(d);
+}
+
+TEST(GraphLayout, OnlyOneNodeLeavesTheOthersUnplaced) {
+  Document d;
+  add(d, "fbm");
+  add(d, "terrace").link(Slot::Input) = PortRef::to("fbm", "height");
+  add(d, "perlin");
+  EXPECT_EQ(layoutGraph(d, "terrace"), 1);
+  EXPECT_TRUE(d.findNode("terrace")->placed);
+  EXPECT_EQ(d.findNode("terrace")->x, graph::kBoxWidth + graph::kColumnGap) << "its column from its depth";
+  EXPECT_FALSE(d.findNode("fbm")->placed);
+  EXPECT_FALSE(d.findNode("perlin")->placed);
+  EXPECT_EQ(layoutGraph(d, "terrace"), 0) << "already placed";
+  EXPECT_EQ(layoutGraph(d), 2);
   expectNoOverlap(d);
 }
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "io/project.hpp"
 #include "ui/command_stack.hpp"
 #include "ui/edit_commands.hpp"
 
@@ -266,6 +267,45 @@ TEST(GraphCanvas, AddNodeWithoutAPositionGetsOneThatOverlapsNothing) {
     if (o.id == "ridged") continue;
     EXPECT_FALSE(canvas::nodeBox(o).overlaps(canvas::nodeBox(*r))) << o.id;
   }
+}
+
+TEST(GraphCanvas, PositionsRoundTripThroughTheProjectFile) {
+  const Document d = chain();
+  auto back = io::parseProject(io::projectToXml(d), "chain.xml");
+  ASSERT_TRUE(back) << back.error().describe();
+  ASSERT_EQ(back->document.nodes.size(), d.nodes.size());
+  for (std::size_t i = 0; i < d.nodes.size(); ++i) {
+    EXPECT_TRUE(back->document.nodes[i].placed);
+    EXPECT_EQ(back->document.nodes[i].x, d.nodes[i].x);
+    EXPECT_EQ(back->document.nodes[i].y, d.nodes[i].y);
+  }
+  EXPECT_EQ(back->document, d);
+}
+
+// A file from before the canvas (version 2: no positions, an empty input is the node above) opens laid out.
+TEST(GraphCanvas, AnOldFileGetsALayoutWithoutOverlaps) {
+  std::string xml = "<?xml version=\"1.0\"?>\n<orogen-project version=\"2\">\n"
+                    "  <terrain width=\"33\" height=\"33\"/>\n";
+  for (const char* n : {"fbm", "terrace", "hydraulic", "perlin", "ridged", "blur", "clamp", "invert"})
+    xml += std::string("  <node id=\"") + n + "\" type=\"" + n + "\"/>\n";
+  xml += "  <node id=\"mix\" type=\"add\" input2=\"fbm\" mask=\"hydraulic:flow\"/>\n</orogen-project>\n";
+  auto p = io::parseProject(xml, "old.xml");
+  ASSERT_TRUE(p) << p.error().describe();
+  const Document& d = p->document;
+  ASSERT_EQ(d.nodes.size(), 9u);
+  for (std::size_t i = 0; i < d.nodes.size(); ++i) {
+    EXPECT_TRUE(d.nodes[i].placed) << d.nodes[i].id;
+    for (std::size_t j = i + 1; j < d.nodes.size(); ++j)
+      EXPECT_FALSE(canvas::nodeBox(d.nodes[i]).overlaps(canvas::nodeBox(d.nodes[j])))
+          << d.nodes[i].id << " and " << d.nodes[j].id;
+  }
+  // The chain the old file meant (each input the node above) sets the columns.
+  EXPECT_LT(d.findNode("fbm")->x, d.findNode("terrace")->x);
+  EXPECT_LT(d.findNode("terrace")->x, d.findNode("hydraulic")->x);
+  // Saved, the positions are in the file, and it reads back the same.
+  auto again = io::parseProject(io::projectToXml(d), "new.xml");
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->document, d);
 }
 
 }  // namespace
