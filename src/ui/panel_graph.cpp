@@ -453,7 +453,14 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
     const Vec2 to = graph::thumbnailOffset(node.type);
     const ImVec2 t0 = im(view.toScreen({node.x + to.x, node.y + to.y}, origin));
     const ImVec2 t1(t0.x + graph::kThumbnailSize * z, t0.y + graph::kThumbnailSize * z);
-    dl->AddRectFilled(t0, t1, rgba(60, 62, 68, a));
+    const auto thumb = m.terrain().thumbnails.find(node.id);
+    if (thumb != m.terrain().thumbnails.end() && thumb->second) {
+      // About one cell per 4 pixels, at most 16 x 16: a zoomed-out graph of hundreds of nodes stays cheap.
+      drawThumbnail(dl, t0, t1, *thumb->second, std::clamp(int((t1.x - t0.x) / 4.0f), 1, 16));
+      if (!node.enabled) dl->AddRectFilled(t0, t1, rgba(40, 43, 50, 0.6f));
+    } else {
+      dl->AddRectFilled(t0, t1, rgba(60, 62, 68, a));
+    }
   }
 
   // The link being dragged, from its fixed port to the cursor.
@@ -476,7 +483,11 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
   std::snprintf(info, sizeof info,
                 "%zu nodes (%d drawn), zoom %.0f%%, %d vertices  |  right-click: add  F: frame all  Del  Ctrl+D", n,
                 drawn, double(z) * 100.0, dl->VtxBuffer.Size - vtxStart);
-  dl->AddText(ImVec2(origin.x + 8, origin.y + size.y - ImGui::GetFontSize() - 6), IM_COL32(150, 150, 160, 255), info);
+  const ImVec2 infoAt(origin.x + 8, origin.y + size.y - ImGui::GetFontSize() - 6);
+  const ImVec2 infoSize = ImGui::CalcTextSize(info);
+  dl->AddRectFilled(ImVec2(infoAt.x - 4, infoAt.y - 2), ImVec2(infoAt.x + infoSize.x + 4, infoAt.y + infoSize.y + 2),
+                    IM_COL32(22, 24, 28, 220));
+  dl->AddText(infoAt, IM_COL32(150, 150, 160, 255), info);
   if (n == 0)
     dl->AddText(ImVec2(origin.x + 20, origin.y + 20), IM_COL32(170, 170, 180, 255), "Empty: right-click to add a node");
   dl->PopClipRect();
