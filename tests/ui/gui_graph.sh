@@ -11,6 +11,7 @@
 #   refuse: then Out's output dragged onto Hills' input (a cycle) and Terracing's output onto Hills' output
 #     (output to output) change nothing; dragging Out's input link off to empty space unlinks it (one
 #     step); Ctrl+D duplicates the selected Terracing (keeping its input: terrace-2 reads hills);
+#   move: dragging Hills' header moves it on the grid, one undo step, saved in the file;
 #   delete: a box drawn from empty space over Hills selects it, Delete removes it: Out has no input left.
 #   gui_graph.sh OROGEN OUT_DIR
 set -u
@@ -62,6 +63,14 @@ echo "refuse: undo steps $steps; $(grep '<node' "$OUT/refuse.xml" | tr -s ' ' | 
 [ "$(input_of "$OUT/refuse.xml" terrace)" = hills ] || fail "refuse: Terracing lost its input"
 [ -z "$(input_of "$OUT/refuse.xml" out)" ] || fail "refuse: the link dragged off Out's input is still there"
 [ "$(input_of "$OUT/refuse.xml" terrace-2)" = hills ] || fail "refuse: Ctrl+D should copy Terracing with its input"
+
+# move: Hills dragged by its header 60 px right and 40 px down (snapped to the 20-unit grid at zoom 1): one
+# undo step for the whole drag, and the new position in the saved file.
+drag="move 850 645; wait; down 1; move 860 650; move 880 660; move 900 672; move 910 685; wait; up 1; wait"
+steps=$(run move "$drag; $save")
+echo "move: undo steps $steps; $(node "$OUT/move.xml" hills | tr -s ' ')"
+[ "$steps" = 1 ] || fail "move: want 1 undo step for the drag, got '$steps'"
+node "$OUT/move.xml" hills | grep -q 'x="60" y="40"' || fail "move: Hills should be saved at x=60 y=40"
 
 box="move 700 600; wait; down 1; move 760 650; move 880 700; wait; up 1; wait; key Delete; wait"
 steps=$(run delete "$box; $save")
