@@ -144,7 +144,8 @@ void drawEditor(EditorModel& m, UiState& ui, UiRequests& req, const Viewport3D& 
     ImGui::SetNextWindowSize(ImVec2(vpSize.x - 12.0f, h), relayout ? ImGuiCond_Always : ImGuiCond_Appearing);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(2, 2));
     if (ImGui::Begin("Graph", &ui.graph.visible,
-                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoSavedSettings))
+                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoSavedSettings |
+                         ImGuiWindowFlags_NoFocusOnAppearing))
       drawGraphCanvas(m, ui);
     else
       ui.graph.focused = false;
