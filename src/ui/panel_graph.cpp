@@ -333,7 +333,7 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
   const ImVec2 endI(originI.x + sizeI.x, originI.y + sizeI.y);
   dl->PushClipRect(originI, endI, true);
   const int vtxStart = dl->VtxBuffer.Size;
-  dl->AddRectFilled(originI, endI, IM_COL32(22, 24, 28, 255));
+  // The background is the window's own (panels.cpp sets its colour): one fill of the area less per frame.
   // Grid: a line every 5 grid steps, while they are at least 16 px apart.
   const float gridPx = graph::kGridStep * 5.0f * view.zoom;
   if (gridPx >= 16.0f) {

@@ -143,6 +143,7 @@ void drawEditor(EditorModel& m, UiState& ui, UiRequests& req, const Viewport3D& 
     ImGui::SetNextWindowPos(ImVec2(vpPos.x + 6.0f, vpPos.y + vpSize.y - h - 6.0f), relayout ? ImGuiCond_Always : ImGuiCond_Appearing);
     ImGui::SetNextWindowSize(ImVec2(vpSize.x - 12.0f, h), relayout ? ImGuiCond_Always : ImGuiCond_Appearing);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(2, 2));
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(22, 24, 28, 255));  // the canvas's background
     if (ImGui::Begin("Graph", &ui.graph.visible,
                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoSavedSettings |
                          ImGuiWindowFlags_NoFocusOnAppearing))
@@ -150,6 +151,7 @@ void drawEditor(EditorModel& m, UiState& ui, UiRequests& req, const Viewport3D& 
     else
       ui.graph.focused = false;
     ImGui::End();
+    ImGui::PopStyleColor();
     ImGui::PopStyleVar();
   } else {
     ui.graph.focused = false;
