@@ -67,5 +67,8 @@ std::vector<std::string> duplicateIds(const Document& doc, const std::vector<std
 EditCommand duplicateNodes(std::vector<std::string> ids, std::vector<std::string> newIds);
 // Several commands as one undo step (applied in order; any error leaves the document unchanged).
 EditCommand sequence(std::string description, std::vector<EditCommand> commands);
+// Replaces the whole document (terrain settings, nodes, material layers; baseDir stays the editor's) as one
+// undo step: restoring a history entry (ui/history.hpp). Refused if `document` does not validate().
+EditCommand replaceDocument(Document document, std::string description);
 
 }  // namespace orogen::ui::cmd
