@@ -302,6 +302,10 @@ EditCommand duplicateNodes(std::vector<std::string> ids, std::vector<std::string
 EditCommand sequence(std::string description, std::vector<EditCommand> commands) {
   return {std::move(description), {}, [commands = std::move(commands)](Document& doc) -> Status {
             for (const EditCommand& c : commands) OROGEN_TRY(c.apply(doc));
+            return {};
+          }};
+}
+
 EditCommand replaceDocument(Document document, std::string description) {
   return {std::move(description), {}, [document = std::move(document)](Document& doc) -> Status {
             OROGEN_TRY(document.validate());
