@@ -9,6 +9,7 @@
 #include <initializer_list>
 #include <sstream>
 
+#include "core/graph_layout.hpp"
 #include "io/atomic_file.hpp"
 
 namespace orogen::io {
@@ -387,6 +388,9 @@ Result<Project> parseProject(std::string_view xml, const std::string& fileName) 
     Error err = std::move(st.error());
     return std::move(err.inFile(fileName, root->GetLineNum()).withKind(Error::Kind::Runtime));
   }
+  // Files before version 3 have no canvas positions: lay them out (core/graph_layout.hpp). A newer file's
+  // unplaced nodes stay so (the canvas shows them where layoutGraph() would put them), so it reads back as written.
+  if (v < 3) layoutGraph(doc);
   return project;
 }
 

@@ -8,6 +8,7 @@
 
 #include "ui/comparison.hpp"
 #include "ui/editor_model.hpp"
+#include "ui/graph_canvas.hpp"
 #include "ui/viewport.hpp"
 
 namespace orogen::ui {
@@ -47,6 +48,7 @@ struct UiState {
   int exportBits = 16;
   int shotMode = 0;                    // 0: whole window, 1: 3D view at shotSize
   int shotSize[2] = {1920, 1080};
+  canvas::State graph;  // the graph canvas (panel_graph.cpp): view, drags, selection, add menu
   // Comparison mode (View > Compare..., the Compare window of panel_compare.cpp; the loop shows it).
   std::shared_ptr<Comparison> compare = std::make_shared<Comparison>();
   bool compareOpen = false;

@@ -50,6 +50,8 @@ void drawTerrain(EditorModel& m, UiState& ui);
 void drawMaterials(EditorModel& m, UiState& ui);
 void drawView(EditorModel& m, UiState& ui);
 void drawInfo(EditorModel& m, UiState& ui, const Viewport3D& vp);
+// The graph canvas inside the current window (panel_graph.cpp).
+void drawGraphCanvas(EditorModel& m, UiState& ui);
 void drawModals(EditorModel& m, UiState& ui, UiRequests& req);
 // The difference legend's place in the 3D view (pixels from its right and top edge) and size (GUI tests look
 // for its colours there).
