@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="3">
   <terrain width="1025" height="1025" size-m="12000" max-height-m="3000" seed="1"/>
-  <node id="ridges" type="ridged" name="Ridges" enabled="true">
+  <node id="ridges" type="ridged" name="Ridges" enabled="true" x="0" y="0">
     <param key="octaves" value="8"/>
     <param key="frequency" value="0.12"/>
     <param key="lacunarity" value="2"/>
@@ -16,7 +16,7 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="foothills" type="fbm" name="Foothills" enabled="true" input="ridges">
+  <node id="foothills" type="fbm" name="Foothills" enabled="true" input="ridges" x="220" y="0">
     <param key="octaves" value="8"/>
     <param key="frequency" value="0.1"/>
     <param key="lacunarity" value="2"/>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="3">
   <terrain width="1025" height="1025" size-m="3000" max-height-m="500" seed="7"/>
-  <node id="ridged" type="ridged" name="Gullied ridges" enabled="true">
+  <node id="ridged" type="ridged" name="Gullied ridges" enabled="true" x="0" y="0">
     <param key="octaves" value="7"/>
     <param key="frequency" value="1.2"/>
     <param key="lacunarity" value="2"/>
@@ -16,7 +16,7 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="hydraulic" type="hydraulic" name="Rills" enabled="true" input="ridged">
+  <node id="hydraulic" type="hydraulic" name="Rills" enabled="true" input="ridged" x="220" y="0">
     <param key="droplets" value="20000"/>
     <param key="radius" value="30"/>
     <param key="inertia" value="0.05"/>
@@ -31,7 +31,7 @@
     <param key="initial_speed" value="1"/>
     <param key="seed" value="0"/>
   </node>
-  <node id="stream-power" type="stream-power" name="Gullies" enabled="true" input="hydraulic">
+  <node id="stream-power" type="stream-power" name="Gullies" enabled="true" input="hydraulic" x="440" y="0">
     <param key="uplift" value="0.002"/>
     <param key="erodibility" value="2e-04"/>
     <param key="m" value="0.45"/>
@@ -41,7 +41,7 @@
     <param key="duration" value="4e+05"/>
     <param key="channel_area" value="3000"/>
   </node>
-  <node id="thermal" type="thermal" name="Slumping" enabled="true" input="stream-power">
+  <node id="thermal" type="thermal" name="Slumping" enabled="true" input="stream-power" x="660" y="0">
     <param key="talus" value="38"/>
     <param key="iterations" value="100"/>
     <param key="strength" value="0.5"/>

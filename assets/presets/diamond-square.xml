@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="3">
   <terrain width="1025" height="1025" size-m="6000" max-height-m="1800" seed="1"/>
-  <node id="diamond-square" type="diamond-square" name="Diamond-square" enabled="true">
+  <node id="diamond-square" type="diamond-square" name="Diamond-square" enabled="true" x="0" y="0">
     <param key="roughness" value="0.55"/>
     <param key="tileable" value="false"/>
     <param key="amplitude" value="0.42"/>

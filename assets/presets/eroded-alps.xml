@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="3">
   <terrain width="1025" height="1025" size-m="12000" max-height-m="3000" seed="1"/>
-  <node id="ridges" type="ridged" name="Ridges" enabled="true">
+  <node id="ridges" type="ridged" name="Ridges" enabled="true" x="0" y="0">
     <param key="octaves" value="8"/>
     <param key="frequency" value="0.12"/>
     <param key="lacunarity" value="2"/>
@@ -16,7 +16,7 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="foothills" type="fbm" name="Foothills" enabled="true" input="ridges">
+  <node id="foothills" type="fbm" name="Foothills" enabled="true" input="ridges" x="220" y="0">
     <param key="octaves" value="8"/>
     <param key="frequency" value="0.1"/>
     <param key="lacunarity" value="2"/>
@@ -29,7 +29,7 @@
     <param key="blend" value="add"/>
     <param key="weight" value="0.35"/>
   </node>
-  <node id="hydraulic" type="hydraulic" name="Gullies" enabled="true" input="foothills">
+  <node id="hydraulic" type="hydraulic" name="Gullies" enabled="true" input="foothills" x="440" y="0">
     <param key="droplets" value="8000"/>
     <param key="radius" value="30"/>
     <param key="inertia" value="0.05"/>
@@ -44,7 +44,7 @@
     <param key="initial_speed" value="1"/>
     <param key="seed" value="0"/>
   </node>
-  <node id="stream-power" type="stream-power" name="Valleys" enabled="true" input="hydraulic">
+  <node id="stream-power" type="stream-power" name="Valleys" enabled="true" input="hydraulic" x="660" y="0">
     <param key="uplift" value="0.00125"/>
     <param key="erodibility" value="3e-05"/>
     <param key="m" value="0.45"/>
@@ -54,7 +54,7 @@
     <param key="duration" value="1e+06"/>
     <param key="channel_area" value="15000"/>
   </node>
-  <node id="thermal" type="thermal" name="Scree" enabled="true" input="stream-power">
+  <node id="thermal" type="thermal" name="Scree" enabled="true" input="stream-power" x="880" y="0">
     <param key="talus" value="38"/>
     <param key="iterations" value="30"/>
     <param key="strength" value="0.5"/>

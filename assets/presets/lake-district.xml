@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="3">
   <terrain width="1025" height="1025" size-m="12000" max-height-m="900" seed="5" sea-level-m="180"/>
-  <node id="fells" type="ridged" name="Fells" enabled="true">
+  <node id="fells" type="ridged" name="Fells" enabled="true" x="0" y="0">
     <param key="octaves" value="6"/>
     <param key="frequency" value="0.45"/>
     <param key="lacunarity" value="2"/>
@@ -16,7 +16,7 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="hills" type="fbm" name="Hills" enabled="true" input="fells">
+  <node id="hills" type="fbm" name="Hills" enabled="true" input="fells" x="220" y="0">
     <param key="octaves" value="7"/>
     <param key="frequency" value="0.7"/>
     <param key="lacunarity" value="2"/>
@@ -29,12 +29,12 @@
     <param key="blend" value="add"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="fill" type="fill" name="Lakes" enabled="true" input="hills">
+  <node id="fill" type="fill" name="Lakes" enabled="true" input="hills" x="440" y="0">
     <param key="mode" value="fill"/>
     <param key="lake_depth" value="40"/>
     <param key="min_depth" value="12"/>
   </node>
-  <node id="rivers" type="rivers" name="Rivers" enabled="true" input="fill">
+  <node id="rivers" type="rivers" name="Rivers" enabled="true" input="fill" x="660" y="0">
     <param key="threshold" value="2"/>
     <param key="width_coef" value="5"/>
     <param key="width_exp" value="0.5"/>
@@ -45,7 +45,7 @@
     <param key="water_fill" value="0.8"/>
     <param key="lake_area" value="0.25"/>
   </node>
-  <node id="beds" type="min" name="Lake beds" enabled="true" input="rivers" input2="hills">
+  <node id="beds" type="min" name="Lake beds" enabled="true" input="rivers" input2="hills" x="880" y="0">
     <param key="weight" value="1"/>
   </node>
   <materials>

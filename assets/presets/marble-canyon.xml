@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="3">
   <terrain width="1025" height="1025" size-m="8000" max-height-m="1300" seed="1"/>
-  <node id="ridges" type="simplex" name="Warped ridges" enabled="true">
+  <node id="ridges" type="simplex" name="Warped ridges" enabled="true" x="0" y="0">
     <param key="fractal" value="ridged"/>
     <param key="octaves" value="6"/>
     <param key="frequency" value="0.35"/>
@@ -17,15 +17,15 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="canyons" type="invert" name="Canyons" enabled="true" input="ridges"/>
-  <node id="strata" type="quantise" name="Strata" enabled="true" input="canyons">
+  <node id="canyons" type="invert" name="Canyons" enabled="true" input="ridges" x="220" y="0"/>
+  <node id="strata" type="quantise" name="Strata" enabled="true" input="canyons" x="440" y="0">
     <param key="step" value="0.049"/>
     <param key="offset" value="0"/>
   </node>
-  <node id="soften" type="blur" name="Soften ledges" enabled="true" input="strata">
+  <node id="soften" type="blur" name="Soften ledges" enabled="true" input="strata" x="660" y="0">
     <param key="radius" value="40"/>
   </node>
-  <node id="marble" type="warp" name="Marble swirl" enabled="true" input="soften">
+  <node id="marble" type="warp" name="Marble swirl" enabled="true" input="soften" x="880" y="0">
     <param key="strength" value="260"/>
     <param key="frequency" value="0.9"/>
     <param key="octaves" value="4"/>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="3">
   <terrain width="1025" height="1025" size-m="2000" max-height-m="800" seed="1"/>
-  <node id="slopes" type="fbm" name="Slopes" enabled="true">
+  <node id="slopes" type="fbm" name="Slopes" enabled="true" x="0" y="0">
     <param key="octaves" value="5"/>
     <param key="frequency" value="0.5"/>
     <param key="lacunarity" value="2"/>
@@ -14,7 +14,7 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="paddies" type="terrace" name="Paddies" enabled="true" input="slopes">
+  <node id="paddies" type="terrace" name="Paddies" enabled="true" input="slopes" x="220" y="0">
     <param key="steps" value="14"/>
     <param key="smoothness" value="0.15"/>
     <param key="uneven" value="0"/>

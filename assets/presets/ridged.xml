@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="3">
   <terrain width="1025" height="1025" size-m="10000" max-height-m="2500" seed="1"/>
-  <node id="ridged" type="ridged" name="Ridged" enabled="true">
+  <node id="ridged" type="ridged" name="Ridged" enabled="true" x="0" y="0">
     <param key="octaves" value="6"/>
     <param key="frequency" value="0.3"/>
     <param key="lacunarity" value="2"/>

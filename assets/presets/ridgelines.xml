@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="3">
   <terrain width="1025" height="1025" size-m="12000" max-height-m="2500" seed="1"/>
-  <node id="cells" type="worley" name="Cell borders" enabled="true">
+  <node id="cells" type="worley" name="Cell borders" enabled="true" x="0" y="0">
     <param key="value" value="f2_minus_f1"/>
     <param key="metric" value="euclidean"/>
     <param key="cell_size" value="2500"/>
@@ -19,11 +19,11 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="crests" type="invert" name="Crest lines" enabled="true" input="cells"/>
-  <node id="sharpen" type="power" name="Sharper crests" enabled="true" input="crests">
+  <node id="crests" type="invert" name="Crest lines" enabled="true" input="cells" x="220" y="0"/>
+  <node id="sharpen" type="power" name="Sharper crests" enabled="true" input="crests" x="440" y="0">
     <param key="exponent" value="1.8"/>
   </node>
-  <node id="detail" type="fbm" name="Rock detail" enabled="true" input="sharpen">
+  <node id="detail" type="fbm" name="Rock detail" enabled="true" input="sharpen" x="660" y="0">
     <param key="octaves" value="7"/>
     <param key="frequency" value="0.6"/>
     <param key="lacunarity" value="2"/>
@@ -36,7 +36,7 @@
     <param key="blend" value="add"/>
     <param key="weight" value="0.25"/>
   </node>
-  <node id="fit" type="normalise" name="Fit to range" enabled="true" input="detail">
+  <node id="fit" type="normalise" name="Fit to range" enabled="true" input="detail" x="880" y="0">
     <param key="low" value="0.05"/>
     <param key="high" value="0.95"/>
   </node>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="3">
   <terrain width="1025" height="1025" size-m="10000" max-height-m="2000" seed="3" sea-level-m="390"/>
-  <node id="fbm" type="fbm" name="Uplands" enabled="true">
+  <node id="fbm" type="fbm" name="Uplands" enabled="true" x="0" y="0">
     <param key="octaves" value="8"/>
     <param key="frequency" value="0.3"/>
     <param key="lacunarity" value="2"/>
@@ -14,7 +14,7 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="stream-power" type="stream-power" name="Rivers" enabled="true" input="fbm">
+  <node id="stream-power" type="stream-power" name="Rivers" enabled="true" input="fbm" x="220" y="0">
     <param key="uplift" value="0.002"/>
     <param key="erodibility" value="1e-04"/>
     <param key="m" value="0.45"/>
@@ -24,7 +24,7 @@
     <param key="duration" value="1e+06"/>
     <param key="channel_area" value="10000"/>
   </node>
-  <node id="channels" type="rivers" name="Channels" enabled="true" input="stream-power">
+  <node id="channels" type="rivers" name="Channels" enabled="true" input="stream-power" x="440" y="0">
     <param key="threshold" value="1.5"/>
     <param key="width_coef" value="5"/>
     <param key="width_exp" value="0.5"/>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="3">
   <terrain width="1025" height="1025" size-m="5000" max-height-m="900" seed="1"/>
-  <node id="hills" type="fbm" name="Hills" enabled="true">
+  <node id="hills" type="fbm" name="Hills" enabled="true" x="0" y="0">
     <param key="octaves" value="3"/>
     <param key="frequency" value="0.45"/>
     <param key="lacunarity" value="2"/>
@@ -14,7 +14,7 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="detail" type="perlin" name="Detail" enabled="true" input="hills">
+  <node id="detail" type="perlin" name="Detail" enabled="true" input="hills" x="220" y="0">
     <param key="frequency" value="1.5"/>
     <param key="amplitude" value="0.5"/>
     <param key="elevation" value="0.5"/>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="3">
   <terrain width="1025" height="1025" size-m="4000" max-height-m="1500" seed="3"/>
-  <node id="mountain" type="radial" name="Mountain" enabled="true">
+  <node id="mountain" type="radial" name="Mountain" enabled="true" x="0" y="0">
     <param key="profile" value="cone"/>
     <param key="center_x" value="0.5"/>
     <param key="center_y" value="0.5"/>
@@ -11,7 +11,7 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="ridges" type="ridged" name="Ridges" enabled="true" input="mountain">
+  <node id="ridges" type="ridged" name="Ridges" enabled="true" input="mountain" x="220" y="0">
     <param key="octaves" value="6"/>
     <param key="frequency" value="1.1"/>
     <param key="lacunarity" value="2"/>
@@ -26,7 +26,7 @@
     <param key="blend" value="add"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="detail" type="fbm" name="Detail" enabled="true" input="ridges">
+  <node id="detail" type="fbm" name="Detail" enabled="true" input="ridges" x="440" y="0">
     <param key="octaves" value="7"/>
     <param key="frequency" value="2.5"/>
     <param key="lacunarity" value="2"/>
@@ -39,7 +39,7 @@
     <param key="blend" value="add"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="black-run" type="path" name="Black run" enabled="true" input="detail">
+  <node id="black-run" type="path" name="Black run" enabled="true" input="detail" x="660" y="0">
     <param key="points" value="2000 1950, 2150 1500, 2000 1050, 2300 650, 2250 250"/>
     <param key="interpolation" value="catmull-rom"/>
     <param key="width" value="30"/>
@@ -50,7 +50,7 @@
     <param key="descend_only" value="true"/>
     <param key="smoothing" value="50"/>
   </node>
-  <node id="red-run" type="path" name="Red run" enabled="true" input="black-run">
+  <node id="red-run" type="path" name="Red run" enabled="true" input="black-run" x="880" y="0">
     <param key="points" value="2050 2050, 2450 2250, 2700 2700, 3200 2850, 3450 3300, 3800 3500"/>
     <param key="interpolation" value="catmull-rom"/>
     <param key="width" value="40"/>
@@ -61,7 +61,7 @@
     <param key="descend_only" value="true"/>
     <param key="smoothing" value="50"/>
   </node>
-  <node id="blue-run" type="path" name="Blue run" enabled="true" input="red-run">
+  <node id="blue-run" type="path" name="Blue run" enabled="true" input="red-run" x="1100" y="0">
     <param key="points" value="1950 2050, 1500 2300, 1150 2150, 850 2550, 500 2600, 350 3100, 150 3300"/>
     <param key="interpolation" value="catmull-rom"/>
     <param key="width" value="45"/>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="3">
   <terrain width="1025" height="1025" size-m="10000" max-height-m="1800" seed="1" sea-level-m="60"/>
-  <node id="island" type="radial" name="Island" enabled="true">
+  <node id="island" type="radial" name="Island" enabled="true" x="0" y="0">
     <param key="profile" value="island"/>
     <param key="center_x" value="0.5"/>
     <param key="center_y" value="0.5"/>
@@ -11,7 +11,7 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="volcano" type="radial" name="Volcano" enabled="true" input="island">
+  <node id="volcano" type="radial" name="Volcano" enabled="true" input="island" x="220" y="0">
     <param key="profile" value="cone"/>
     <param key="center_x" value="0.5"/>
     <param key="center_y" value="0.5"/>
@@ -21,7 +21,7 @@
     <param key="blend" value="max"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="flanks" type="ridged" name="Ridged flanks" enabled="true" input="volcano" mask="island">
+  <node id="flanks" type="ridged" name="Ridged flanks" enabled="true" input="volcano" mask="island" x="440" y="0">
     <param key="octaves" value="7"/>
     <param key="frequency" value="0.6"/>
     <param key="lacunarity" value="2"/>
@@ -36,7 +36,7 @@
     <param key="blend" value="add"/>
     <param key="weight" value="0.6"/>
   </node>
-  <node id="crater" type="radial" name="Crater" enabled="true" input="flanks">
+  <node id="crater" type="radial" name="Crater" enabled="true" input="flanks" x="660" y="0">
     <param key="profile" value="gradient"/>
     <param key="center_x" value="0.5"/>
     <param key="center_y" value="0.5"/>
@@ -46,7 +46,7 @@
     <param key="blend" value="subtract"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="sea" type="clamp" name="Sea floor" enabled="true" input="crater">
+  <node id="sea" type="clamp" name="Sea floor" enabled="true" input="crater" x="880" y="0">
     <param key="low" value="0"/>
     <param key="high" value="1"/>
   </node>

@@ -57,8 +57,8 @@ void drawMenuBar(EditorModel& m, UiState& ui, UiRequests& req, const std::functi
   }
   if (ImGui::BeginMenu("View")) {
     if (ImGui::MenuItem("Frame terrain", "F")) req.frameTerrain = true;
-    ImGui::MenuItem("Graph canvas", nullptr, &ui.graph.visible);
     if (ImGui::MenuItem("Compare...", nullptr, ui.compareOpen)) ui.compareOpen = !ui.compareOpen;
+    ImGui::MenuItem("Graph canvas", nullptr, &ui.graph.visible);
     bool vsync = m.settings().vsync;
     if (ImGui::MenuItem("Vsync", nullptr, &vsync)) {
       m.settings().vsync = vsync;

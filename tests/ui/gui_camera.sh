@@ -37,7 +37,10 @@ echo "pan: yaw $y pitch $p distance $d target $tx,$ty,$tz"
 read -r y p d tx ty tz <<<"$(run frame "$orbit; key f; wait")"
 echo "frame: yaw $y distance $d"
 [ "$y" = -75.00 ] && [ "$d" = 0.0 ] || fail "F: want the orbit kept and the distance refitted (0)"
-read -r y p d tx ty tz <<<"$(run pick "move 1000 500; click2; wait")"
+# The double-click waits for the start-up pictures first: its two clicks must fall within ImGui's 0.3 s, and a
+# frame of the first refinement on a loaded machine can take longer than that.
+settle=$(printf 'wait; %.0s' $(seq 30))
+read -r y p d tx ty tz <<<"$(run pick "${settle}move 1000 500; click2; wait")"
 echo "double-click: target $tx,$ty,$tz"
 awk -v y="$ty" 'BEGIN { exit !(y > 521 && y < 1487) }' || fail "double-click: the target is not on the terrain"
 echo "gui_camera: ok"

@@ -25,7 +25,7 @@ fail() { echo "gui_compare: FAIL: $*"; exit 1; }
 # Layout at 1600x900, scale 1: the sidebar is 390 px wide, the menu bar 19 px high, the status bar 31 px; the
 # view is x 390..1600, y 19..869. The Compare window sits at the view's top left + 10 (panel_compare.cpp);
 # the legend at 120 px from the view's right edge, 60 px below its top, 22 x 240 (kLegend* in panels_internal.hpp).
-TERRAIN="750 420 1250 700"  # inside the fitted terrain in the middle of the view
+TERRAIN="750 330 1250 500"  # inside the fitted terrain, above the graph canvas (the lower 40 % of the view)
 LEGEND="1480 79 22 240"
 open_compare="move 113 10; down 1; up 1; wait; wait; move 140 50; wait; down 1; up 1; wait; wait"
 press_compare="move 435 134; wait; down 1; up 1; wait; wait"
