@@ -455,8 +455,8 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
     const ImVec2 t1(t0.x + graph::kThumbnailSize * z, t0.y + graph::kThumbnailSize * z);
     const auto thumb = m.terrain().thumbnails.find(node.id);
     if (thumb != m.terrain().thumbnails.end() && thumb->second) {
-      // About one cell per 5 pixels, at most 12 x 12: a zoomed-out graph of hundreds of nodes stays cheap.
-      drawThumbnail(dl, t0, t1, *thumb->second, std::clamp(int((t1.x - t0.x) / 5.0f), 1, 12));
+      // About one cell per 4 pixels, at most 16 x 16: a zoomed-out graph of hundreds of nodes stays cheap.
+      drawThumbnail(dl, t0, t1, *thumb->second, std::clamp(int((t1.x - t0.x) / 4.0f), 1, 16));
       if (!node.enabled) dl->AddRectFilled(t0, t1, rgba(40, 43, 50, 0.6f));
     } else {
       dl->AddRectFilled(t0, t1, rgba(60, 62, 68, a));
