@@ -82,9 +82,14 @@ Result<std::optional<CachedResult>> readCachedResult(const fs::path& dir, std::u
   const fs::path file = resultCacheFile(dir, key);
   std::error_code ec;
   if (!fs::exists(file, ec)) return std::optional<CachedResult>{};
-  std::ifstream in(file, std::ios::binary);
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) return Error(file.string() + ": cannot open");
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // One read of the whole file (a byte-wise istreambuf_iterator copy took ~50 ms for a 1025² result).
+  const std::streamoff length = in.tellg();
+  if (length < 0) return Error(file.string() + ": cannot read");
+  std::vector<char> bytes(static_cast<std::size_t>(length));
+  in.seekg(0);
+  if (!in.read(bytes.data(), length)) return Error(file.string() + ": cannot read");
   const auto damaged = [&](const std::string& why) { return Error(file.string() + ": damaged cache file (" + why + ")"); };
   if (bytes.size() < sizeof(Header) + 8) return damaged("too short");
   Header h;
