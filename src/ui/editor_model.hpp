@@ -205,6 +205,8 @@ class EditorModel {
   // Writes the entries recorded since the last call (autosave(), shutdown() and the destructor call it: the
   // files are not written while a new terrain is on its way to the screen).
   void flushHistory();
+  // Blocks until the history's heights files are written (tests; the destructor waits too).
+  void waitForHistoryWrites() { terrainHistory_.waitForWrites(); }
   // Shows entry `id`'s terrain without changing the document: at once from the result cache, else evaluated
   // on the worker (historyViewPending()). Any edit of the document goes back to the document's terrain.
   Status viewHistoryEntry(std::uint64_t id);

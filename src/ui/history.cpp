@@ -176,33 +176,18 @@ const HistoryEntry* TerrainHistory::record(HistoryEntry entry, std::optional<Err
   return find(id);
 }
 
-Status TerrainHistory::flush() {
-  if (folder_.empty() || (unwritten_.empty() && droppedOnDisk_.empty())) return {};
-  const std::vector<std::uint64_t> ids = std::move(unwritten_);
-  unwritten_.clear();
-  bool heights = false;
-  for (std::uint64_t id : ids)
-    for (HistoryEntry& e : entries_)
-      if (e.id == id) {  // not dropped by the caps meanwhile
-        OROGEN_TRY(writeEntry(e));
-        if (e.heights && entries_.size() - std::size_t(&e - entries_.data()) <= kHeightsKept) {
-          OROGEN_TRY(io::writeCachedResult(folder_ / "heights", e.contentKey, *e.heights, e.heightStats));
-          heights = true;
-        }
-        e.heights.reset();
-      }
-  OROGEN_TRY(writeIndex());
-  for (std::uint64_t d : droppedOnDisk_) removeFiles(d);
-  droppedOnDisk_.clear();
-  if (heights) pruneHeights();
-  return {};
-}
+namespace {
 
-void TerrainHistory::pruneHeights() const {
-  // Only the newest kHeightsKept entries' heights, and only what fits beside the entries in the disk cap.
-  const fs::path dir = folder_ / "heights";
-  std::set<std::uint64_t> keep;
-  for (std::size_t i = entries_.size(); i > 0 && keep.size() < kHeightsKept; --i) keep.insert(entries_[i - 1].contentKey);
+struct PendingHeights {
+  std::uint64_t key;
+  std::shared_ptr<const Heightmap> heights;
+  HeightStats stats;
+};
+
+// Writes the heights and then keeps only `keep` (the newest entries' keys) within `budget` bytes.
+Status writeHeights(const fs::path& dir, const std::vector<PendingHeights>& pending, const std::set<std::uint64_t>& keep,
+                    std::uint64_t budget, std::uint64_t newest) {
+  for (const PendingHeights& p : pending) OROGEN_TRY(io::writeCachedResult(dir, p.key, *p.heights, p.stats));
   std::error_code ec;
   for (const auto& f : fs::directory_iterator(dir, ec)) {
     const std::string name = f.path().filename().string();
@@ -211,17 +196,59 @@ void TerrainHistory::pruneHeights() const {
     if (f.path().extension() == ".orc" && std::string(end) == ".orc" && keep.count(key)) continue;
     fs::remove(f.path(), ec);
   }
-  const std::uint64_t used = diskBytes();
-  const std::uint64_t budget = used < limits_.maxDiskBytes ? limits_.maxDiskBytes - used : 0;
-  (void)io::trimResultCache(dir, budget, entries_.empty() ? 0 : entries_.back().contentKey);
+  (void)io::trimResultCache(dir, budget, newest);
+  return {};
 }
 
-Result<std::optional<io::CachedResult>> TerrainHistory::readHeights(std::uint64_t key) const {
+}  // namespace
+
+void TerrainHistory::waitForWrites() {
+  if (!heightsWriter_.valid()) return;
+  if (Status st = heightsWriter_.get(); !st) writeError_ = std::move(st.error());
+}
+
+Status TerrainHistory::flush() {
+  waitForWrites();
+  if (writeError_) {
+    Error e = std::move(*writeError_);
+    writeError_.reset();
+    return e;
+  }
+  if (folder_.empty() || (unwritten_.empty() && droppedOnDisk_.empty())) return {};
+  const std::vector<std::uint64_t> ids = std::move(unwritten_);
+  unwritten_.clear();
+  std::vector<PendingHeights> pending;
+  for (std::uint64_t id : ids)
+    for (HistoryEntry& e : entries_)
+      if (e.id == id) {  // not dropped by the caps meanwhile
+        OROGEN_TRY(writeEntry(e));
+        if (e.heights && entries_.size() - std::size_t(&e - entries_.data()) <= kHeightsKept)
+          pending.push_back({e.contentKey, std::move(e.heights), e.heightStats});
+        e.heights.reset();
+      }
+  OROGEN_TRY(writeIndex());
+  for (std::uint64_t d : droppedOnDisk_) removeFiles(d);
+  droppedOnDisk_.clear();
+  if (!pending.empty()) {
+    // Only the newest kHeightsKept entries' heights, and only what fits beside the entries in the disk cap.
+    std::set<std::uint64_t> keep;
+    for (std::size_t i = entries_.size(); i > 0 && keep.size() < kHeightsKept; --i) keep.insert(entries_[i - 1].contentKey);
+    const std::uint64_t used = diskBytes();
+    const std::uint64_t budget = used < limits_.maxDiskBytes ? limits_.maxDiskBytes - used : 0;
+    heightsWriter_ = std::async(std::launch::async, writeHeights, folder_ / "heights", std::move(pending),
+                                std::move(keep), budget, entries_.back().contentKey);
+  }
+  return {};
+}
+
+Result<std::optional<io::CachedResult>> TerrainHistory::readHeights(std::uint64_t key) {
+  waitForWrites();  // its error comes from the next flush()
   if (folder_.empty()) return std::optional<io::CachedResult>{};
   return io::readCachedResult(folder_ / "heights", key);
 }
 
 Status TerrainHistory::clear() {
+  waitForWrites();
   const std::vector<HistoryEntry> old = std::move(entries_);
   entries_.clear();
   unwritten_.clear();
@@ -236,6 +263,7 @@ Status TerrainHistory::clear() {
 }
 
 std::optional<std::string> TerrainHistory::load(const fs::path& folder) {
+  waitForWrites();
   (void)flush();  // what the previous folder still waits for
   entries_.clear();
   unwritten_.clear();
@@ -316,6 +344,7 @@ std::optional<std::string> TerrainHistory::load(const fs::path& folder) {
 }
 
 Status TerrainHistory::moveTo(const fs::path& folder) {
+  waitForWrites();
   if (folder == folder_) return flush();
   (void)flush();
   unwritten_.clear();

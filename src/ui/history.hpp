@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <future>
 #include <list>
 #include <memory>
 #include <optional>
@@ -61,6 +62,10 @@ struct HistoryLimits {
 
 class TerrainHistory {
  public:
+  TerrainHistory() = default;
+  TerrainHistory(TerrainHistory&&) = default;
+  TerrainHistory& operator=(TerrainHistory&&) = default;
+  ~TerrainHistory() { waitForWrites(); }
   static constexpr const char* kIndexName = "index.json";
 
   // PROJECT's folder: "dir/NAME.xml" -> "dir/NAME.history".
@@ -84,9 +89,13 @@ class TerrainHistory {
   // projects). Without, record() writes at once.
   void setDeferredWrites(bool defer) { deferWrites_ = defer; }
   Status flush();
+  // flush() writes the heights files on a thread of its own (a 4097² entry is 64 MiB: no stall of the UI);
+  // whatever reads, clears or moves the folder waits for it first (and the destructor). Its error comes from
+  // the next flush().
+  void waitForWrites();
   // The heights saved for content key `key` (heights/KEY.orc), if this history has them. An error: the file
   // is damaged (io::readCachedResult).
-  Result<std::optional<io::CachedResult>> readHeights(std::uint64_t key) const;
+  Result<std::optional<io::CachedResult>> readHeights(std::uint64_t key);
 
   void setLimits(const HistoryLimits& limits);
   const HistoryLimits& limits() const { return limits_; }
@@ -107,7 +116,6 @@ class TerrainHistory {
   Status writeIndex() const;
   void removeFiles(std::uint64_t id) const;
   void enforceLimits(std::vector<std::uint64_t>* dropped);
-  void pruneHeights() const;
 
   std::vector<HistoryEntry> entries_;
   std::vector<std::uint64_t> unwritten_;     // recorded, files not written yet (deferred writes)
@@ -116,6 +124,8 @@ class TerrainHistory {
   std::uint64_t nextId_ = 1;
   HistoryLimits limits_;
   std::filesystem::path folder_;
+  std::future<Status> heightsWriter_;
+  std::optional<Error> writeError_;  // of the last heights writer, for the next flush()
 };
 
 // Evaluated terrains by content key, least recently used dropped first once their bytes pass the limit.

@@ -231,6 +231,7 @@ TEST(History, ReloadsAfterARestart) {
   EXPECT_EQ(m.terrainHistory().find(13)->contentKey, saved[6].contentKey);
   EXPECT_EQ(m.terrainHistory().find(14)->contentKey, saved[1].contentKey);
   EXPECT_EQ(m.terrainHistory().newest()->id, 15u);
+  m.waitForHistoryWrites();  // the heights files are written on a thread of their own
   fs::remove_all(dir);
 }
 
@@ -286,6 +287,7 @@ TEST(History, TheCapsEvictTheOldest) {
   EXPECT_FALSE(cache.contains(2));
   EXPECT_TRUE(cache.contains(1));
   EXPECT_EQ(cache.bytes(), 3u * 65 * 65 * sizeof(float));
+  m.waitForHistoryWrites();  // the heights files are written on a thread of their own
   fs::remove_all(dir);
 }
 
@@ -328,6 +330,7 @@ TEST(History, ADamagedFolderIsSetAsideWithOneWarningAndTheProjectOpens) {
   ASSERT_TRUE(m2.open(dir / "d.xml").ok());
   EXPECT_NE(m2.statusMessage().find("1.thumb"), std::string::npos) << m2.statusMessage();
   EXPECT_TRUE(m2.terrainHistory().entries().empty());
+  m2.waitForHistoryWrites();  // the heights files are written on a thread of their own
   fs::remove_all(dir);
 }
 
@@ -345,6 +348,7 @@ TEST(History, ExportOfAnEntryWritesItsHeightmap) {
   auto st = m.takeExportResult();
   ASSERT_TRUE(st && *st) << (st ? st->error().describe() : "no export");
   EXPECT_EQ(fs::file_size(dir / "e2.r16"), 65u * 65u * 2u);
+  m.waitForHistoryWrites();  // the heights files are written on a thread of their own
   fs::remove_all(dir);
 }
 
