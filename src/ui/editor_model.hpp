@@ -155,6 +155,9 @@ class EditorModel {
   bool update();
   // The terrain on screen: the document's, or a history entry's while one is viewed (viewHistoryEntry()).
   const TerrainResult& terrain() const { return viewTerrain_ ? *viewTerrain_ : terrain_; }
+  // The document's own newest terrain, also while a history entry is viewed (the graph canvas's thumbnails:
+  // it shows the document's nodes).
+  const TerrainResult& documentTerrain() const { return terrain_; }
   EvalStatus evalStatus() const { return scheduler_.status(); }
   EvalScheduler& scheduler() { return scheduler_; }
   // Blocks until the scheduler is idle and picks up the result (tests, --frames).

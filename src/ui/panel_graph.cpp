@@ -453,8 +453,8 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
     const Vec2 to = graph::thumbnailOffset(node.type);
     const ImVec2 t0 = im(view.toScreen({node.x + to.x, node.y + to.y}, origin));
     const ImVec2 t1(t0.x + graph::kThumbnailSize * z, t0.y + graph::kThumbnailSize * z);
-    const auto thumb = m.terrain().thumbnails.find(node.id);
-    if (thumb != m.terrain().thumbnails.end() && thumb->second) {
+    const auto thumb = m.documentTerrain().thumbnails.find(node.id);
+    if (thumb != m.documentTerrain().thumbnails.end() && thumb->second) {
       // About one cell per 4 pixels, at most 16 x 16: a zoomed-out graph of hundreds of nodes stays cheap.
       drawThumbnail(dl, t0, t1, *thumb->second, std::clamp(int((t1.x - t0.x) / 4.0f), 1, 16));
       if (!node.enabled) dl->AddRectFilled(t0, t1, rgba(40, 43, 50, 0.6f));
