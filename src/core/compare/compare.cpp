@@ -16,6 +16,28 @@ std::string metresText(double v) {
   return buf;
 }
 
+// The running sums of the statistics of a difference (metres), in double.
+struct Moments {
+  double sum = 0.0, sumAbs = 0.0, sumSq = 0.0;
+  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    sum += v;
+    sumAbs += std::abs(v);
+    sumSq += v * v;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  void finish(DifferenceStats& s) const {  // s.samples > 0
+    const double n = double(s.samples);
+    s.meanMetres = sum / n;
+    s.meanAbsMetres = sumAbs / n;
+    s.minMetres = lo;
+    s.maxMetres = hi;
+    s.maxAbsMetres = std::max(std::abs(lo), std::abs(hi));
+    s.rmseMetres = std::sqrt(sumSq / n);
+  }
+};
+
 }  // namespace
 
 DifferenceStats statsOf(const Heightmap& d) {
@@ -24,23 +46,9 @@ DifferenceStats statsOf(const Heightmap& d) {
   s.height = d.height();
   s.samples = d.sampleCount();
   if (d.empty()) return s;
-  double sum = 0.0, sumAbs = 0.0, sumSq = 0.0;
-  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
-  for (float f : d.data()) {
-    const double v = f;
-    sum += v;
-    sumAbs += std::abs(v);
-    sumSq += v * v;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  const double n = double(s.samples);
-  s.meanMetres = sum / n;
-  s.meanAbsMetres = sumAbs / n;
-  s.minMetres = lo;
-  s.maxMetres = hi;
-  s.maxAbsMetres = std::max(std::abs(lo), std::abs(hi));
-  s.rmseMetres = std::sqrt(sumSq / n);
+  Moments m;
+  for (float f : d.data()) m.add(f);
+  m.finish(s);
   return s;
 }
 
@@ -66,24 +74,10 @@ Result<DifferenceStats> differenceStats(const Heightmap& a, const Heightmap& b, 
   s.height = a.height();
   s.samples = a.sampleCount();
   if (a.empty()) return s;
-  double sum = 0.0, sumAbs = 0.0, sumSq = 0.0;
-  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+  Moments m;
   const std::span<const float> pa = a.data(), pb = b.data();
-  for (std::size_t i = 0; i < pa.size(); ++i) {
-    const double v = double(pb[i]) * maxHeightMetres - double(pa[i]) * maxHeightMetres;
-    sum += v;
-    sumAbs += std::abs(v);
-    sumSq += v * v;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  const double n = double(s.samples);
-  s.meanMetres = sum / n;
-  s.meanAbsMetres = sumAbs / n;
-  s.minMetres = lo;
-  s.maxMetres = hi;
-  s.maxAbsMetres = std::max(std::abs(lo), std::abs(hi));
-  s.rmseMetres = std::sqrt(sumSq / n);
+  for (std::size_t i = 0; i < pa.size(); ++i) m.add(double(pb[i]) * maxHeightMetres - double(pa[i]) * maxHeightMetres);
+  m.finish(s);
   return s;
 }
 
