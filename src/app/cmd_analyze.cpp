@@ -109,7 +109,7 @@ int run(const AnalyzeArgs& a) {
     if (!d.preset.empty()) return reportError(Error::usage("give either a heightmap file or --preset, not both"));
     if (!d.size.empty() || !d.seed.empty() || !d.sets.empty())
       return reportError(Error::usage(d.project + ": --size, --seed and --set apply to projects and presets, not heightmap files"));
-    if (d.threads < 0) return reportError(Error::usage("--threads " + std::to_string(d.threads) + ": must be 0 (all cores) or more"));
+    if (auto st = checkThreads(d.threads); !st) return reportError(st.error());
     ImageLoadRequest req;
     req.path = d.project;
     req.rawWidth = rawW;

@@ -1,10 +1,13 @@
 #include "app/document_args.hpp"
 
+#include "core/parallel.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <charconv>
 #include <iostream>
 
+#include "core/parallel.hpp"
 #include "core/terrain_size.hpp"
 #include "io/image_import.hpp"
 #include "io/presets.hpp"
@@ -23,11 +26,17 @@ void addDocumentOptions(CLI::App& cmd, DocumentArgs& args) {
   cmd.add_option("--threads", args.threads, "Worker threads (default: all cores)");
 }
 
+Status checkThreads(int threads) {
+  if (threads < 0 || threads > kMaxThreads)
+    return Error::usage("--threads " + std::to_string(threads) + ": must be between 0 (all cores) and " +
+                        std::to_string(kMaxThreads));
+  return {};
+}
+
 Result<LoadedDocument> buildDocument(const DocumentArgs& args) {
   if (!args.project.empty() && !args.preset.empty())
     return Error::usage("give either a project file or --preset, not both");
-  if (args.threads < 0)
-    return Error::usage("--threads " + std::to_string(args.threads) + ": must be 0 (all cores) or more");
+  OROGEN_TRY(checkThreads(args.threads));
 
   LoadedDocument out;
   out.threads = args.threads;

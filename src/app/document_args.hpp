@@ -51,6 +51,8 @@ struct LoadedDocument {
 // --size, --seed, --sea-level and every --set in order, and registers the image loader for the project's folder.
 // Errors are one line: usage errors (bad flag values, PROJECT and --preset together) exit 2; an unreadable
 // or invalid project file exits 1.
+// --threads N: 0 (all cores) to kMaxThreads; one line naming the range otherwise.
+Status checkThreads(int threads);
 Result<LoadedDocument> buildDocument(const DocumentArgs& args);
 
 // "warning: ..." lines on stderr.

@@ -15,7 +15,7 @@ struct RowRunner::Arena {
 };
 
 RowRunner::RowRunner(int threads, const CancelToken* cancel)
-    : threads_(threads > 0 ? threads : std::max(1, int(std::thread::hardware_concurrency()))),
+    : threads_(std::min(kMaxThreads, threads > 0 ? threads : std::max(1, int(std::thread::hardware_concurrency())))),
       cancel_(cancel),
       arena_(std::make_unique<Arena>(threads_)) {}
 

@@ -24,6 +24,9 @@ class CancelToken {
 // Progress in [0, 1] of the whole evaluation; called from worker threads (keep it cheap, thread-safe).
 using ProgressFn = std::function<void(float)>;
 
+// The most worker threads an evaluation uses (--threads above it is refused; RowRunner clamps to it).
+inline constexpr int kMaxThreads = 1024;
+
 class RowRunner {
  public:
   // threads <= 0: all hardware threads. `cancel` may be null.

@@ -12,6 +12,9 @@ orogen_cli_test(unknown_flag 2 "^error: .*--bogus" --lines 1 -- ${O} --bogus)
 orogen_cli_test(unknown_subcommand 2 "^error: " --lines 1 -- ${O} frobnicate now)
 orogen_cli_test(generate_negative_size 2 "^error: --size -3: must be between 2 and 16385$" --lines 1
                 -- ${O} generate --size -3)
+# --threads beyond kMaxThreads used to crash (a segmentation fault at 100000); now one line and exit 2.
+orogen_cli_test(generate_absurd_threads 2 "^error: --threads 100000: must be between 0 \\(all cores\\) and 1024$" --lines 1
+                -- ${O} generate --preset fbm --size 33 --threads 100000 -o ${CMAKE_CURRENT_BINARY_DIR}/threads.png)
 orogen_cli_test(generate_zero_size 2 "^error: --size 0: must be between 2 and 16385$" --lines 1
                 -- ${O} generate --size 0)
 orogen_cli_test(generate_bad_size_text 2 "^error: --size big: expected N, WxH" --lines 1
@@ -54,7 +57,7 @@ orogen_cli_test(generate_project_and_preset 2 "^error: give either a project fil
                 -- ${O} generate ${GEN_DATA}/two_nodes.xml --preset fbm -o ${GEN_OUT}/x.png)
 orogen_cli_test(generate_bad_seed 2 "^error: --seed -1: must be a whole number between 0 and 4294967295$" --lines 1
                 -- ${O} generate --preset fbm --seed -1 -o ${GEN_OUT}/x.png)
-orogen_cli_test(generate_bad_threads 2 "^error: --threads -2: must be 0 \\(all cores\\) or more$" --lines 1
+orogen_cli_test(generate_bad_threads 2 "^error: --threads -2: must be between 0 \\(all cores\\) and 1024$" --lines 1
                 -- ${O} generate --preset fbm --threads -2 -o ${GEN_OUT}/x.png)
 orogen_cli_test(generate_bad_bits 2 "^error: --bits 8: tiff takes 16 or 32$" --lines 1
                 -- ${O} generate --preset fbm --bits 8 -o ${GEN_OUT}/x.tif)
