@@ -322,14 +322,18 @@ bool EditorModel::update() {
        (quality == EvalQuality::Full && submittedQuality_ == EvalQuality::Preview))) {
     Document snapshot = document();
     snapshot.baseDir = baseDir;  // image paths resolve against the project's folder, as in `orogen generate`
-    if (quality == EvalQuality::Full && shownOutput_.empty() && showFromResultCache(snapshot, rev)) {
-      submittedDocument_ = std::make_shared<const Document>(snapshot);
+    // What this revision's terrain comes from (a job, or the result cache), for the checks above.
+    const auto markSubmitted = [&](std::shared_ptr<const Document> evaluated) {
+      submittedDocument_ = std::move(evaluated);
       evaluatedRevision_ = rev;
       submittedRevision_ = rev;
       submittedQuality_ = quality;
       submittedBaseDir_ = baseDir;
       submittedOutput_ = shownOutput_;
       cancelled_ = false;
+    };
+    if (quality == EvalQuality::Full && shownOutput_.empty() && showFromResultCache(snapshot, rev)) {
+      markSubmitted(std::make_shared<const Document>(snapshot));
       reportedSerial_ = terrain().serial;
       return true;
     }
@@ -341,16 +345,10 @@ bool EditorModel::update() {
     if (shownOutput_.empty())
       for (PortRef& mask : materialMaskOutputs(snapshot)) outputs.push_back(std::move(mask));
     auto evaluated = std::make_shared<const Document>(snapshot);
-    submittedDocument_ = evaluated;
-    evaluatedRevision_ = rev;
     const std::uint64_t ticket = scheduler_.submit(std::move(snapshot), rev, quality, lastEdit_, std::move(outputs));
     lastTicket_ = ticket;
-    requestLayout_[ticket] = {!shownOutput_.empty(), water.size(), std::move(evaluated)};
-    submittedRevision_ = rev;
-    submittedQuality_ = quality;
-    submittedBaseDir_ = baseDir;
-    submittedOutput_ = shownOutput_;
-    cancelled_ = false;
+    requestLayout_[ticket] = {!shownOutput_.empty(), water.size(), evaluated};
+    markSubmitted(std::move(evaluated));
   }
   reportedSerial_ = terrain().serial;
   return changed;
