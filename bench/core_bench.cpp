@@ -16,6 +16,7 @@
 #include "core/evaluator.hpp"
 #include "core/noise/fractal.hpp"
 #include "core/parallel.hpp"
+#include "core/stats.hpp"
 
 namespace {
 
@@ -177,7 +178,18 @@ void BM_EvaluateDiamondSquare(benchmark::State& state) {
   evaluateDoc(state, doc(int(state.range(0)), {"diamond-square"}));
 }
 void BM_EvaluateMidpoint(benchmark::State& state) { evaluateDoc(state, doc(int(state.range(0)), {"midpoint"})); }
-BENCHMARK(BM_EvaluateFbm8)->Args({1025, 1})->Args({1025, 2})->Args({4097, 2})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+// bench/cold_vs_warm.sh compares these (warm: maps recycled between iterations) with a fresh
+// `orogen generate --stats` doing the same work.
+BENCHMARK(BM_EvaluateFbm8)->Args({1025, 1})->Args({1025, 2})->Args({4097, 2})->Args({16385, 2})->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// The evaluation's statistics of the final map (min, max, mean, stddev), and with the editor's histogram.
+void BM_Stats(benchmark::State& state) {
+  const int n = int(state.range(0));
+  auto r = orogen::evaluate(doc(n, {"fbm"}));
+  orogen::RowRunner rows(1);
+  for (auto _ : state) benchmark::DoNotOptimize(orogen::computeStats(*r->heightmap, &rows, state.range(1) != 0));
+}
+BENCHMARK(BM_Stats)->Args({1025, 0})->Args({1025, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EvaluateRidged8)->Args({1025, 1})->Args({1025, 2})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EvaluateDiamondSquare)->Args({1025, 2})->Args({4097, 1})->Args({4097, 2})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EvaluateMidpoint)->Args({4097, 2})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "core/hash.hpp"
@@ -59,10 +60,12 @@ void blendInto(BlendMode mode, float weight, const Heightmap& input, Heightmap& 
 
 namespace {
 
-// Recycles heightmap buffers between evaluations. A fresh 4097^2 map costs its page faults (tens of
-// milliseconds on a VM, more than the noise itself); a recycled one only needs a parallel zero fill. Maps
-// handed out return here when their last shared_ptr goes (node outputs, cache entries, results). Bounded:
-// at most kMaxSpares idle maps and kMaxBytes idle memory. Thread-safe.
+// Recycles heightmap buffers within and between evaluations. A fresh map costs its page faults (a fresh
+// 4097^2 map tens of milliseconds on a VM, more than the noise itself); a recycled one costs nothing, since
+// node outputs are handed out unwritten (a node writes every sample of its outputs). Maps return here when
+// their last shared_ptr goes (node outputs, cache entries, results). While an evaluation runs, every map it
+// frees is kept for its next node (all its maps have one size, so this never raises its peak); when none
+// runs, at most kMaxSpares idle maps and kMaxBytes idle memory stay. Thread-safe.
 class MapPool {
  public:
   static MapPool& instance() {
@@ -70,8 +73,9 @@ class MapPool {
     return *pool;
   }
 
-  // A zero-filled w x h map with `extent` (the fill runs on `rows`; after a cancel it may be incomplete).
-  std::shared_ptr<Heightmap> acquire(int w, int h, const WorldExtent& extent, RowRunner& rows) {
+  // A w x h map with `extent`: zero-filled if `zero`, else with unspecified contents (setUnwrittenMapFill's
+  // value, if set). Fills run on `rows` (after a cancel they may be incomplete).
+  std::shared_ptr<Heightmap> acquire(int w, int h, const WorldExtent& extent, RowRunner& rows, bool zero) {
     std::unique_ptr<Heightmap> map;
     {
       std::lock_guard lock(mutex_);
@@ -84,13 +88,52 @@ class MapPool {
         }
       }
     }
-    if (map) {
+    {
+      std::lock_guard lock(mutex_);
+      peakLive_ = std::max(peakLive_, ++live_);
+    }
+    if (map)
       map->setExtent(extent);
-      rows.forRows(h, [&](int y0, int y1) { std::fill(map->row(y0), map->row(y0) + std::size_t(y1 - y0) * std::size_t(w), 0.0f); });
-    } else {
-      map = std::make_unique<Heightmap>(w, h, extent);
+    else
+      map = std::make_unique<Heightmap>(w, h, extent, Heightmap::Uninitialised{});
+    std::optional<float> fill = zero ? std::optional<float>(0.0f) : std::nullopt;
+    if (!fill) {
+      std::lock_guard lock(mutex_);
+      fill = testFill_;
+    }
+    if (fill) {
+      const float v = *fill;
+      rows.forRows(h, [&](int y0, int y1) { std::fill(map->row(y0), map->row(y0) + std::size_t(y1 - y0) * std::size_t(w), v); });
     }
     return std::shared_ptr<Heightmap>(map.release(), [](Heightmap* m) { instance().release(m); });
+  }
+
+  // An evaluation starts / ends (ends: trims the spares to the idle bounds when none runs any more).
+  void begin() {
+    std::lock_guard lock(mutex_);
+    ++active_;
+  }
+  void end() {
+    std::vector<std::unique_ptr<Heightmap>> dropped;  // freed outside the lock
+    std::lock_guard lock(mutex_);
+    if (--active_ > 0) return;
+    while (!spares_.empty() && (spares_.size() > kMaxSpares || bytes_ > kMaxBytes)) {
+      bytes_ -= bytesOf(*spares_.front());  // the oldest first
+      dropped.push_back(std::move(spares_.front()));
+      spares_.erase(spares_.begin());
+    }
+  }
+  MapCounters counters() {
+    std::lock_guard lock(mutex_);
+    return {live_, peakLive_};
+  }
+  void resetPeak() {
+    std::lock_guard lock(mutex_);
+    peakLive_ = live_;
+  }
+  void setFill(std::optional<float> value) {
+    std::lock_guard lock(mutex_);
+    testFill_ = value;
   }
 
  private:
@@ -101,10 +144,13 @@ class MapPool {
   void release(Heightmap* m) {
     std::unique_ptr<Heightmap> owned(m);
     std::lock_guard lock(mutex_);
-    if (bytesOf(*m) > kMaxBytes) return;
-    while (!spares_.empty() && (spares_.size() >= kMaxSpares || bytes_ + bytesOf(*m) > kMaxBytes)) {
-      bytes_ -= bytesOf(*spares_.front());  // drop the oldest
-      spares_.erase(spares_.begin());
+    --live_;
+    if (active_ == 0) {
+      if (bytesOf(*m) > kMaxBytes) return;
+      while (!spares_.empty() && (spares_.size() >= kMaxSpares || bytes_ + bytesOf(*m) > kMaxBytes)) {
+        bytes_ -= bytesOf(*spares_.front());  // drop the oldest
+        spares_.erase(spares_.begin());
+      }
     }
     bytes_ += bytesOf(*m);
     spares_.push_back(std::move(owned));
@@ -113,6 +159,10 @@ class MapPool {
   std::mutex mutex_;
   std::vector<std::unique_ptr<Heightmap>> spares_;
   std::size_t bytes_ = 0;
+  int active_ = 0;
+  int live_ = 0;  // maps handed out and not yet returned
+  int peakLive_ = 0;
+  std::optional<float> testFill_;
 };
 
 void applyMask(const Heightmap& input, const Heightmap& mask, Heightmap& out, RowRunner& rows) {
@@ -280,12 +330,94 @@ Result<TerrainSettings> evaluatedTerrain(const Document& doc, int width, int hei
 
 }  // namespace
 
+void setUnwrittenMapFill(std::optional<float> value) { MapPool::instance().setFill(value); }
+MapCounters mapCounters() { return MapPool::instance().counters(); }
+void resetMapPeak() { MapPool::instance().resetPeak(); }
+
 Result<std::uint64_t> contentKey(const Document& doc, int width, int height) {
   auto terrain = evaluatedTerrain(doc, width, height);
   if (!terrain) return std::move(terrain).error();
   auto plan = makePlan(doc, *terrain, {});
   if (!plan) return std::move(plan).error();
   return plan->outputKey;
+}
+
+namespace {
+
+// For each node index: the position in plan.order of the last node that reads it, or order.size() for the
+// maps that must outlive the nodes (the terrain, the requested outputs).
+std::vector<std::size_t> lastUses(const Document& doc, const Plan& plan, const std::vector<PortRef>& outputs) {
+  const std::size_t count = plan.order.size();
+  std::vector<std::size_t> last(doc.nodes.size(), 0);
+  for (std::size_t k = 0; k < count; ++k)
+    for (const Source& s : plan.inputs[plan.order[k]])
+      if (s.node >= 0) last[std::size_t(s.node)] = k;
+  if (plan.output.node >= 0) last[std::size_t(plan.output.node)] = count;
+  for (const PortRef& ref : outputs) last[std::size_t(doc.indexOf(ref.node))] = count;
+  return last;
+}
+
+// Replace at full weight ignores the input: a generator without one then needs no flat map.
+bool replacesInput(const Node& n) {
+  return n.type->category() == NodeCategory::Generator && BlendMode(n.params.getInt(kBlendKey)) == BlendMode::Replace &&
+         n.params.getFloat(kWeightKey) == 1.0f;
+}
+
+// A node without an input that still reads one (a filter, a blending generator, a mask) reads a flat map.
+bool needsFlatInput(const Node& n, const std::array<Source, kSlotCount>& in) {
+  return in[std::size_t(Slot::Input)].node < 0 && (!replacesInput(n) || in[std::size_t(Slot::Mask)].node >= 0);
+}
+
+// The maps node i's run gets: its height and the other wanted ports.
+int portMaps(const Plan& plan, std::size_t i) {
+  int maps = 0;
+  for (std::size_t p = 0; p < plan.wanted[i].size(); ++p) maps += p == 0 || plan.wanted[i][p];
+  return maps;
+}
+
+}  // namespace
+
+Result<MemoryEstimate> estimateMemory(const Document& doc, const EvalOptions& opt) {
+  auto terrainOr = evaluatedTerrain(doc, opt.width, opt.height);
+  if (!terrainOr) return std::move(terrainOr).error();
+  const TerrainSettings& terrain = *terrainOr;
+  auto planOr = makePlan(doc, terrain, opt.outputs);
+  if (!planOr) return std::move(planOr).error();
+  const Plan& plan = *planOr;
+  MemoryEstimate e;
+  const std::uint64_t samples = std::uint64_t(terrain.width) * std::uint64_t(terrain.height);
+  e.mapBytes = samples * sizeof(float);
+  const std::vector<std::size_t> last = lastUses(doc, plan, opt.outputs);
+  std::vector<int> alive(doc.nodes.size(), 0);  // maps each node holds now
+  int live = 0;
+  bool zero = false;  // the flat input: counted from the first node that could need one to the end
+  for (std::size_t k = 0; k < plan.order.size(); ++k) {
+    const std::size_t i = plan.order[k];
+    const Node& node = doc.nodes[i];
+    if (!zero && needsFlatInput(node, plan.inputs[i])) {
+      zero = true;
+      ++live;
+    }
+    alive[i] = portMaps(plan, i);
+    live += alive[i];
+    const std::uint64_t bytes =
+        std::uint64_t(live) * e.mapBytes + std::uint64_t(node.type->scratchBytesPerSample() * double(samples));
+    if (bytes > e.peakBytes) {
+      e.peakBytes = bytes;
+      e.peakMaps = live;
+      e.peakNode = node.id;
+    }
+    for (const Source& s : plan.inputs[i])
+      if (s.node >= 0 && last[std::size_t(s.node)] == k) {
+        live -= alive[std::size_t(s.node)];
+        alive[std::size_t(s.node)] = 0;
+      }
+  }
+  if (plan.order.empty()) {
+    e.peakBytes = e.mapBytes;  // the flat terrain
+    e.peakMaps = 1;
+  }
+  return e;
 }
 
 Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
@@ -300,11 +432,18 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
 
   RowRunner rows(opt.threads, opt.cancel);
   if (opt.progress) rows.setProgress(opt.progress);
+  MapPool& pool = MapPool::instance();
+  pool.begin();
+  struct PoolEnd {
+    MapPool& pool;
+    ~PoolEnd() { pool.end(); }
+  } poolEnd{pool};
+  // Declared after poolEnd: the maps this evaluation holds go back to the pool before it trims.
 
   std::vector<EvalCache::Entry> outputs(doc.nodes.size());  // maps by port; empty until the node has run
   std::shared_ptr<const Heightmap> zero;  // flat input for a first node, allocated only if one needs it
   const auto zeroMap = [&]() -> const Heightmap& {
-    if (!zero) zero = MapPool::instance().acquire(W, H, terrain.extent(), rows);
+    if (!zero) zero = pool.acquire(W, H, terrain.extent(), rows, true);
     return *zero;
   };
   std::vector<std::uint64_t> usedKeys;
@@ -314,6 +453,10 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
 
   const std::size_t nodeCount = plan.order.size();
   std::size_t done = 0;
+  // A node's maps are dropped once the last node reading them has run (unless they are the terrain or a
+  // requested output), so they go back to the pool for the next node: memory holds only the maps still
+  // needed, and a fresh process allocates each map once. (A cache keeps its own references.)
+  const std::vector<std::size_t> lastUse = lastUses(doc, plan, opt.outputs);
   // Node k's run() reports progress over [k, k + 1] / nodeCount of kNodesShare; 1.0 is reported once, at the
   // very end (after the last node's blend and mask and the stats), so 1.0 means "done".
   constexpr float kNodesShare = 0.99f;
@@ -337,11 +480,10 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
     const BlendMode blendMode =
         cat == NodeCategory::Generator ? BlendMode(node.params.getInt(kBlendKey)) : BlendMode::Replace;
     const float blendWeight = cat == NodeCategory::Generator ? node.params.getFloat(kWeightKey) : 1.0f;
-    // Replace at full weight ignores the input: a generator without one then needs no zero map.
-    const bool replaces = cat == NodeCategory::Generator && blendMode == BlendMode::Replace && blendWeight == 1.0f;
+    const bool replaces = replacesInput(node);
     const Heightmap* inputPtr = in1 ? in1.get() : nullptr;
     rows.setProgressSpan(progressAt(done), progressAt(done));
-    if (!inputPtr && (!replaces || mask)) inputPtr = &zeroMap();
+    if (needsFlatInput(node, src)) inputPtr = &zeroMap();
 
     const std::uint64_t key = plan.keys[i];
     const std::vector<bool>& ports = plan.wanted[i];
@@ -362,7 +504,7 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
       std::vector<Heightmap*> out(ports.size(), nullptr);
       for (std::size_t p = 0; p < ports.size(); ++p) {
         if (p != 0 && !ports[p]) continue;
-        fields[p] = MapPool::instance().acquire(W, H, terrain.extent(), rows);
+        fields[p] = pool.acquire(W, H, terrain.extent(), rows, type.needsZeroedOutputs());
         out[p] = fields[p].get();
       }
       if (rows.cancelled()) return Error::cancelled();
@@ -390,6 +532,8 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
     usedKeys.push_back(key);
     if (opt.thumbnailSize > 0) result.thumbnails[i] = entry.thumbnail;
     outputs[i] = std::move(entry);
+    for (const Source& s : src)
+      if (s.node >= 0 && lastUse[std::size_t(s.node)] == done) outputs[std::size_t(s.node)].maps.clear();
     ++done;
     result.timings.push_back({node.id, msSince(tn), cached});
   }
@@ -397,12 +541,12 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
 
   rows.setProgressSpan(kNodesShare, kNodesShare);  // stats: no reports of their own
   result.heightmap = plan.output.node >= 0 ? mapOf(plan.output) : nullptr;
-  if (!result.heightmap) result.heightmap = zero ? zero : MapPool::instance().acquire(W, H, terrain.extent(), rows);
+  if (!result.heightmap) result.heightmap = zero ? zero : pool.acquire(W, H, terrain.extent(), rows, true);
   for (const PortRef& ref : opt.outputs) {
     const std::size_t k = std::size_t(doc.indexOf(ref.node));
     result.outputs.push_back(outputs[k].maps[std::size_t(doc.nodes[k].type->outputIndex(ref.port))]);
   }
-  result.stats = computeStats(*result.heightmap, &rows);
+  result.stats = computeStats(*result.heightmap, &rows, opt.histogram);
   if (rows.cancelled()) return Error::cancelled();
   if (opt.progress) opt.progress(1.0f);
   result.totalMilliseconds = msSince(t0);

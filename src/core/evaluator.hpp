@@ -3,9 +3,12 @@
 // Thread safety: evaluate() may run on any thread; the document is read only (pass a snapshot copy from
 // the editor). An EvalCache must not be shared by two evaluations running at the same time.
 //
-// Memory: node outputs come from a small process-wide pool of recycled maps (at most 4 idle maps and
-// 320 MiB), so repeated evaluations at one size do not pay fresh page faults; a map returns to the pool when
-// its last shared_ptr (result, cache entry) is dropped.
+// Memory: node outputs come from a process-wide pool of recycled maps, handed out unwritten (each node
+// writes every sample; see NodeType::needsZeroedOutputs), so repeated evaluations at one size pay neither
+// page faults nor fills. A map returns to the pool when its last shared_ptr (result, cache entry) is dropped;
+// an evaluation drops a node's maps once the last node reading them has run, and reuses them for the next
+// node, so it holds only the maps still needed (estimateMemory() counts them). Between evaluations at most 4
+// idle maps and 320 MiB stay in the pool.
 //
 // Cost: every enabled node not found in the cache runs once (one virtual call; rows in parallel blocks of
 // at most 16 rows, so a cancel is seen within one block); stats are computed once on the final map.
@@ -14,6 +17,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <unordered_map>
@@ -68,6 +72,8 @@ struct EvalOptions {
   // > 0: a Thumbnail of every evaluated node's height at most this many samples on a side
   // (EvalResult::thumbnails), made when the node runs and kept in the cache with its maps (the graph canvas).
   int thumbnailSize = 0;
+  // Also fill EvalResult::stats.histogram (a second pass over the final map; the editor's Info panel shows it).
+  bool histogram = false;
 };
 
 struct NodeTiming {
@@ -78,7 +84,7 @@ struct NodeTiming {
 
 struct EvalResult {
   std::shared_ptr<const Heightmap> heightmap;
-  HeightStats stats;
+  HeightStats stats;  // of the final map; its histogram only with EvalOptions::histogram
   std::vector<std::shared_ptr<const Heightmap>> outputs;  // EvalOptions::outputs, in order
   std::vector<NodeTiming> timings;  // one per evaluated node, in evaluation order
   double totalMilliseconds = 0.0;
@@ -101,9 +107,34 @@ Result<EvalResult> evaluate(const Document& document, const EvalOptions& options
 // editor's history and `orogen generate --cache`. (A file a node reads counts by its path, not its contents.)
 Result<std::uint64_t> contentKey(const Document& document, int width = 0, int height = 0);
 
+// What evaluate(document, options) will hold in memory at its worst moment, from the plan alone (no node
+// runs): the maps alive at once (outputs still to be read, the node's new outputs, a flat input) plus that
+// node's scratch memory. Without a cache; with one, every map stays. For refusing a size the machine cannot
+// hold before the work starts.
+struct MemoryEstimate {
+  std::uint64_t mapBytes = 0;   // one map at the evaluated size
+  std::uint64_t peakBytes = 0;  // maps and scratch at the worst node
+  int peakMaps = 0;             // maps alive then
+  std::string peakNode;         // that node's id (empty: no node runs)
+};
+Result<MemoryEstimate> estimateMemory(const Document& document, const EvalOptions& options = {});
+
 // The water surface of several `water` ports (Document::waterSources(), evaluated): their per-sample maximum,
 // null for none (one map is returned as it is).
 std::shared_ptr<const Heightmap> waterSurface(std::span<const std::shared_ptr<const Heightmap>> maps);
+
+// Tests: fill every unwritten map the evaluator hands a node with `value` first (e.g. NaN), so a node that
+// reads or keeps a sample it did not write shows in its output (EvaluatorPoison.*). Process-wide; nullopt
+// (the default) leaves them unwritten.
+void setUnwrittenMapFill(std::optional<float> value);
+// Maps the evaluator has handed out that are still held (node outputs, cache entries, results), and the most
+// held at once since resetMapPeak(): what estimateMemory() predicts (EvaluatorMemory.*).
+struct MapCounters {
+  int live = 0;
+  int peak = 0;
+};
+MapCounters mapCounters();
+void resetMapPeak();
 
 // Combines a generator's field with its input (both normalised), as the evaluator does: exposed for tests.
 void blendInto(BlendMode mode, float weight, const Heightmap& input, Heightmap& field, RowRunner& rows);

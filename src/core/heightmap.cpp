@@ -13,6 +13,13 @@ Heightmap::Heightmap(int width, int height, WorldExtent extent, float fill)
   data_.assign(std::size_t(width) * std::size_t(height), fill);
 }
 
+Heightmap::Heightmap(int width, int height, WorldExtent extent, Uninitialised)
+    : width_(width), height_(height), extent_(extent) {
+  assert(width >= kMinSize && width <= kMaxSize && height >= kMinSize && height <= kMaxSize &&
+         "Heightmap size out of range; validate sizes with parseTerrainSize() first");
+  data_.resize(std::size_t(width) * std::size_t(height));
+}
+
 float Heightmap::sampleBilinear(double x, double y) const {
   x = std::clamp(x, 0.0, double(width_ - 1));
   y = std::clamp(y, 0.0, double(height_ - 1));

@@ -14,6 +14,8 @@
 #include <span>
 #include <vector>
 
+#include "core/huge_pages.hpp"
+
 namespace orogen {
 
 inline constexpr int kMinSize = 2;
@@ -29,6 +31,11 @@ class Heightmap {
   Heightmap() = default;
   // Allocates width x height samples set to `fill`. Sizes must be in [kMinSize, kMaxSize] (asserted).
   Heightmap(int width, int height, WorldExtent extent = {}, float fill = 0.0f);
+  // Allocates width x height samples and leaves them unwritten: for maps that are written whole before they
+  // are read (the evaluator's node outputs). A map of 4 MiB or more sits on transparent huge pages, so
+  // writing it first costs one page fault per 2 MiB, taken by the threads that write it.
+  struct Uninitialised {};
+  Heightmap(int width, int height, WorldExtent extent, Uninitialised);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -61,7 +68,7 @@ class Heightmap {
   int width_ = 0;
   int height_ = 0;
   WorldExtent extent_;
-  std::vector<float> data_;
+  std::vector<float, UninitHugePageAllocator<float>> data_;
 };
 
 }  // namespace orogen

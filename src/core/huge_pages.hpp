@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <memory>
 #include <new>
+#include <utility>
 #include <vector>
 
 namespace orogen {
@@ -54,5 +55,25 @@ struct HugePageAllocator {
 
 template <class T>
 using HugeVector = std::vector<T, HugePageAllocator<T>>;
+
+// The same allocator, but resize() and the count constructor leave trivial elements uninitialised (the
+// memory is not written, so its pages are first touched by whoever fills them, in parallel). For buffers that
+// are written whole before they are read; everything else uses HugeVector.
+template <class T>
+struct UninitHugePageAllocator : HugePageAllocator<T> {
+  using HugePageAllocator<T>::HugePageAllocator;
+  template <class U>
+  struct rebind {
+    using other = UninitHugePageAllocator<U>;
+  };
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;  // default-initialisation: nothing for float
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
 
 }  // namespace orogen

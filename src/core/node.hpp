@@ -87,13 +87,21 @@ class NodeType {
   // True for types whose result depends on the terrain's sea level (NodeRunContext::terrain): the
   // evaluator's cache key then includes it, so moving the sea re-runs only these nodes.
   virtual bool usesSeaLevel() const { return false; }
+  // True for types whose run() relies on zero-filled outputs (adds into them, or writes only some samples):
+  // the evaluator then fills them first. EvaluatorPoison.* checks every type's answer.
+  virtual bool needsZeroedOutputs() const { return false; }
+  // Memory run() needs besides its outputs, in bytes per sample of the map (flow graphs, queues, copies):
+  // estimateMemory() adds it at this node. Measured at 2049² with its ports asked for, rounded up
+  // (bench/node_memory.sh).
+  virtual double scratchBytesPerSample() const { return 0.0; }
   // Input slots this type uses. Default by category: generators input (what they blend onto) + mask,
   // filters input + mask, combiners input + input2 + mask.
   virtual std::span<const SlotSpec> inputSlots() const;
 
   // Fills the outputs: out[i] is outputs()[i] (out.size() == outputs().size()), each allocated at the
-  // document size with the world extent set and zero-filled. out[0] (height) is never null; the other ports
-  // are null when nothing asked for them in this evaluation (skip their work).
+  // document size with the world extent set, its samples unwritten (recycled or fresh memory; NaN in tests):
+  // run() must write every sample of every output it is given, unless needsZeroedOutputs(). out[0] (height)
+  // is never null; the other ports are null when nothing asked for them in this evaluation (skip their work).
   // Use ctx.rows.forRows() for the per-row work; return Error::cancelled() if it returns false.
   virtual Status run(const NodeRunContext& ctx, std::span<Heightmap* const> out) const = 0;
 

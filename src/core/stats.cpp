@@ -55,7 +55,7 @@ RowSums rowSums(const float* r, int w) {
 
 }  // namespace
 
-HeightStats computeStats(const Heightmap& map, RowRunner* rows) {
+HeightStats computeStats(const Heightmap& map, RowRunner* rows, bool histogram) {
   HeightStats s;
   if (map.empty()) return s;
   const int h = map.height(), w = map.width();
@@ -79,6 +79,7 @@ HeightStats computeStats(const Heightmap& map, RowRunner* rows) {
   const double n = double(map.sampleCount());
   s.mean = sum / n;
   s.stddev = std::sqrt(std::max(0.0, sumSq / n - s.mean * s.mean));
+  if (!histogram) return s;
 
   // Histogram: integer counts per row, added up afterwards (exact, so order does not matter).
   const float mn = s.min;

@@ -19,7 +19,8 @@ struct HeightStats {
   std::array<std::uint32_t, kBins> histogram{};  // kBins equal bins over [min, max]
 };
 
-// Deterministic for any thread count (per-row partial sums are combined in row order).
-HeightStats computeStats(const Heightmap& map, RowRunner* rows = nullptr);
+// Deterministic for any thread count (per-row partial sums are combined in row order). The histogram is a
+// second pass over the map (about as long as the first); without `histogram` it stays all zero.
+HeightStats computeStats(const Heightmap& map, RowRunner* rows = nullptr, bool histogram = true);
 
 }  // namespace orogen

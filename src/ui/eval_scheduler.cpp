@@ -106,6 +106,7 @@ void EvalScheduler::run() {
       runningNode_ = n.name.empty() ? n.id : n.name;
     };
     eo.outputs = job.outputs;
+    eo.histogram = true;  // the Info panel
     if (job.quality == EvalQuality::Preview) {
       const auto [w, h] = previewSize(job.document.terrain, options_.previewMaxSide);
       eo.width = w;

@@ -143,3 +143,7 @@ orogen_cli_test(compare_bad_set_b 2 "^error: B: --set fbm.octaves=99: node 'fbm'
                 -- ${O} compare fbm fbm --size 33 --set-b fbm.octaves=99 --stats)
 orogen_cli_test(compare_unwritable 1 "^error: /nonexistent-orogen/d\\.png: cannot write: folder /nonexistent-orogen does not exist$" --lines 1
                 -- ${O} compare fbm fbm --size 33 -o /nonexistent-orogen/d.png)
+
+# ---- big worlds fail cleanly (issue 16): refused before evaluating when the memory limit is too small
+# (not in the sanitizer tree: ulimit -v and AddressSanitizer's shadow memory do not mix).
+orogen_cli_test(generate_too_big_for_memory 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/memory_checks.sh ${O} ${GEN_OUT}/memory)

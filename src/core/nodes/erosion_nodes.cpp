@@ -65,6 +65,7 @@ class HydraulicNode final : public NodeType {
     params_.push_back(seedParam());
   }
   std::string_view type() const override { return "hydraulic"; }
+  double scratchBytesPerSample() const override { return 5.0; }  // bench/node_memory.sh: 4
   std::string_view label() const override { return "Hydraulic erosion"; }
   std::string_view help() const override {
     return "Droplets run downhill, picking up sediment and laying it down: gullies, channels, fans";
@@ -121,6 +122,7 @@ class ThermalNode final : public NodeType {
  public:
   ThermalNode() : params_(specsFrom(kThermalFields, erosion::kThermalParamInfo)) {}
   std::string_view type() const override { return "thermal"; }
+  double scratchBytesPerSample() const override { return 4.0; }  // bench/node_memory.sh: 2.2-3.1
   std::string_view label() const override { return "Thermal erosion"; }
   std::string_view help() const override {
     return "Material slides down where the slope is steeper than the talus angle: scree slopes, softened cliffs";
@@ -177,6 +179,7 @@ class StreamPowerNode final : public NodeType {
  public:
   StreamPowerNode() : params_(specsFrom(kStreamPowerFields, erosion::streamPowerParamTable())) {}
   std::string_view type() const override { return "stream-power"; }
+  double scratchBytesPerSample() const override { return 56.0; }  // bench/node_memory.sh: 51.6
   std::string_view label() const override { return "Stream-power erosion"; }
   std::string_view help() const override {
     return "Landscape evolution: uplift, rivers cutting by the stream-power law and hillslope diffusion (dendritic "

@@ -38,6 +38,7 @@ class FillNode final : public NodeType {
                        "Lakes shallower than this are filled but left out of the lakes port"),
         } {}
   std::string_view type() const override { return "fill"; }
+  double scratchBytesPerSample() const override { return 28.0; }  // bench/node_memory.sh: 21.8-24.9
   std::string_view label() const override { return "Fill depressions"; }
   std::string_view help() const override {
     return "Fills (or breaches) every closed depression so all ground drains to the map edge; the lakes port "
@@ -61,7 +62,11 @@ class FillNode final : public NodeType {
   Status run(const NodeRunContext& ctx, std::span<Heightmap* const> out) const override {
     copyInput(ctx, *out[0]);
     erosion::FlowGraphLease graph;
-    if (ctx.params.getInt("mode") == 1) return hydrology::breachDepressions(*out[0], *graph, ctx.rows);
+    if (ctx.params.getInt("mode") == 1) {  // breach: no lakes, no water
+      zeroFill(out[1], ctx.rows);
+      zeroFill(out[2], ctx.rows);
+      return hydrology::breachDepressions(*out[0], *graph, ctx.rows);
+    }
     OROGEN_TRY(hydrology::fillDepressions(*out[0], true, *graph, ctx.rows));
     if (!out[1] && !out[2]) return {};
     hydrology::LakeParams lp;
@@ -114,6 +119,7 @@ class FlowNode final : public NodeType {
                       "surface); off: they are sinks"),
         } {}
   std::string_view type() const override { return "flow"; }
+  double scratchBytesPerSample() const override { return 30.0; }  // bench/node_memory.sh: 27.1
   std::string_view label() const override { return "Flow accumulation"; }
   std::string_view help() const override {
     return "Drainage area (where water gathers) and topographic wetness; the height passes through unchanged";
@@ -183,6 +189,7 @@ class RiversNode final : public NodeType {
                        "starts again at the outlet; smaller flats are cut through"),
         } {}
   std::string_view type() const override { return "rivers"; }
+  double scratchBytesPerSample() const override { return 48.0; }  // bench/node_memory.sh: 39.4-42.9
   std::string_view label() const override { return "Rivers"; }
   std::string_view help() const override {
     return "Carves river channels where the drainage area passes a threshold, wider and deeper downstream";
@@ -215,6 +222,7 @@ class RiversNode final : public NodeType {
     rp.waterFill = p.get("water_fill");
     rp.lakeAreaKm2 = p.get("lake_area");
     copyInput(ctx, *out[0]);
+    zeroFill(out[1], ctx.rows);  // the rivers mask is drawn along the channels only
     auto r = hydrology::carveRivers(rp, *out[0], {out[1], out[2]}, ctx.rows);
     if (!r) return std::move(r).error();
     return {};

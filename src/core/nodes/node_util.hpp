@@ -17,4 +17,13 @@ inline void copyInput(const NodeRunContext& ctx, Heightmap& out) {
   });
 }
 
+// Sets every sample of `out` (if not null) to 0, in parallel: for a port a node draws into sparsely (outputs
+// come unwritten, see NodeType::run()).
+inline void zeroFill(Heightmap* out, RowRunner& rows) {
+  if (!out) return;
+  rows.forRows(out->height(), [&](int y0, int y1) {
+    std::fill(out->row(y0), out->row(y0) + std::size_t(y1 - y0) * std::size_t(out->width()), 0.0f);
+  });
+}
+
 }  // namespace orogen::nodes

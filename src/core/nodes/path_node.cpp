@@ -5,6 +5,7 @@
 
 #include "core/node.hpp"
 #include "core/nodes/all_nodes.hpp"
+#include "core/nodes/node_util.hpp"
 #include "core/paths/path.hpp"
 
 namespace orogen::nodes {
@@ -18,6 +19,7 @@ constexpr std::array<PortSpec, 2> kPathPorts{{
 class PathNode final : public NodeType {
  public:
   std::string_view type() const override { return "path"; }
+  double scratchBytesPerSample() const override { return 4.0; }  // bench/node_memory.sh: 3-3.5
   std::string_view label() const override { return "Path"; }
   std::string_view help() const override {
     return "A road, ski run or trail along a spline: a bed of limited grade cut and filled into the input, with banks";
@@ -44,6 +46,8 @@ class PathNode final : public NodeType {
     c.bankMetres = ctx.params.get("bank");
     c.profile = paths::Profile(ctx.params.getInt("profile"));
     c.profileDepthMetres = ctx.params.get("profile_depth");
+    zeroFill(out[1], ctx.rows);  // the path and banks masks are drawn near the curve only
+    zeroFill(out[2], ctx.rows);
     if (!paths::carvePath(bed, c, *ctx.input, *out[0], out[1], out[2], ctx.rows)) return Error::cancelled();
     return {};
   }

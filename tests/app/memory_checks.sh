@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# memory_checks.sh ORIGEN OUTDIR: a world too big for the process's memory limit (ulimit -v) is refused up
+# front with one line (exit 1) and nothing written, quickly (no evaluation); one that fits still works under
+# the same limit.
+set -u
+O=$1; OUT=$2
+mkdir -p "$OUT"; rm -f "$OUT"/big.r16 "$OUT"/fits.r16
+fail() { echo "FAIL: $*"; exit 1; }
+start=$(date +%s%N)
+msg=$( (ulimit -v 1500000; exec "$O" generate --preset alpine --size 16385 -o "$OUT/big.r16") 2>&1); rc=$?
+ms=$(( ($(date +%s%N) - start) / 1000000 ))
+[ "$rc" = 1 ] || fail "exit $rc, expected 1: $msg"
+[ "$(printf '%s\n' "$msg" | grep -c '')" = 1 ] || fail "more than one line: $msg"
+printf '%s\n' "$msg" | grep -Eq "^error: 16385x16385 needs about 2\.0 GiB \(2 maps of 1\.0 GiB at node 'foothills'\), but only [0-9.]+ (GiB|MiB) is available \(ulimit -v\): try a smaller --size$" \
+  || fail "unexpected message: $msg"
+[ ! -e "$OUT/big.r16" ] || fail "a file was written"
+[ "$ms" -lt 5000 ] || fail "took $ms ms: it evaluated before refusing"
+msg=$( (ulimit -v 1500000; exec "$O" generate --preset alpine --size 2049 -o "$OUT/fits.r16") 2>&1) || fail "2049² under the same limit: $msg"
+[ -s "$OUT/fits.r16" ] || fail "2049² wrote nothing"
+echo ok
