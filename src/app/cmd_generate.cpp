@@ -17,6 +17,7 @@
 
 #include "app/commands.hpp"
 #include "app/document_args.hpp"
+#include "app/version.hpp"
 #include "core/evaluator.hpp"
 #include "core/materials/materials.hpp"
 #include "core/parallel.hpp"
@@ -161,6 +162,8 @@ int run(const GenerateArgs& a) {
   opt.pngCompression = a.pngCompression;
   if (loaded->document.terrain.hasSea) opt.seaLevelMetres = loaded->document.terrain.seaLevelMetres;
   opt.sidecar = !a.noSidecar;
+  // The sidecars record the document as evaluated, for `orogen verify` (cmd_verify.cpp).
+  if (opt.sidecar) opt.document = io::makeExportDocument(loaded->document, loaded->view ? &*loaded->view : nullptr, kVersion);
   if (a.normalise == "minmax") {
     opt.normalisation = io::Normalisation::MinMax;
   } else if (a.normalise == "range") {

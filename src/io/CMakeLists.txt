@@ -6,6 +6,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(tinyxml2 REQUIRED IMPORTED_TARGET tinyxml2)
 pkg_check_modules(libpng REQUIRED IMPORTED_TARGET libpng16)
+pkg_check_modules(xxhash REQUIRED IMPORTED_TARGET libxxhash)  # sample hashes (sample_hash.hpp)
 find_package(nlohmann_json REQUIRED)
 find_package(TinyGLTF REQUIRED)
 
@@ -32,7 +33,7 @@ file(GLOB OROGEN_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(orogen_io STATIC ${OROGEN_IO_SOURCES} ${OROGEN_PRESETS_CPP})
 target_link_libraries(orogen_io PUBLIC orogen_core
                       nlohmann_json::nlohmann_json  # the JSON sidecars; the CLI prints --stats with it
-                      PRIVATE PkgConfig::tinyxml2 PkgConfig::libpng TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
+                      PRIVATE PkgConfig::tinyxml2 PkgConfig::libpng PkgConfig::xxhash TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
 add_dependencies(orogen_io orogen_oiio)
 target_compile_definitions(orogen_io PRIVATE OROGEN_OIIO_MODULE_PATH="$<TARGET_FILE:orogen_oiio>")
 # Presets on disk take precedence over the embedded copies (edit them without rebuilding).

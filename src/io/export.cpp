@@ -81,6 +81,10 @@ Status writeSidecar(const fs::path& path, const Json& j, ExportResult& result) {
   return {};
 }
 
+// Sidecar "export", "samples" and "document" of a raster export (defined at the end of this file).
+void addContentHashes(Json& j, const Heightmap& map, ExportFormat format, const HeightExportOptions& opt,
+                      RowRunner* rows);
+
 enum class Sample { UInt8, UInt16, Float };
 
 // Writes an image to the temporary path the atomic writer gives us: PNG with libpng, the rest through the
@@ -296,6 +300,7 @@ Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, Ex
     addEngineScales(j, map, enc, maxValue);
   }
   j["bits"] = bits;
+  if (opt.sidecar) addContentHashes(j, map, format, opt, rows);
   if (opt.sidecar) OROGEN_TRY(writeSidecar(path, j, result));
   return result;
 }
@@ -643,6 +648,112 @@ Result<ExportResult> exportColourMap(const Heightmap& map, const fs::path& path,
   j["orientation"] = {{"row0", "north"}, {"column0", "west"}};
   if (sidecar) OROGEN_TRY(writeSidecar(path, j, result));
   return result;
+}
+
+// ---- Samples as stored, and the sidecar's content hashes (orogen verify, docs/export.md) ---------------
+
+namespace {
+
+int effectiveBits(ExportFormat format, const HeightExportOptions& opt) {
+  if (format == ExportFormat::Asc) return 32;
+  if (opt.bits != 0) return opt.bits;
+  return format == ExportFormat::Exr ? 32 : 16;
+}
+
+// The raster encoding of exportRaster() without the mask step (exportHeightmap() has already applied it).
+Result<EncodedSamples> encodeRaster(const Heightmap& map, ExportFormat format, const HeightExportOptions& opt,
+                                    RowRunner* rows) {
+  if (isMeshFormat(format))
+    return Error::usage(std::string(exportFormatName(format)) + " is a mesh, not a raster of samples");
+  const int bits = effectiveBits(format, opt);
+  EncodedSamples s;
+  s.format = std::string(exportFormatName(format));
+  s.width = map.width();
+  s.height = map.height();
+  const int w = map.width(), h = map.height();
+  const double mh = map.extent().maxHeightMetres;
+  if (bits == 32) {
+    // Float metres: 32-bit TIFF, EXR, and .asc (whose text is each float's shortest exact decimal).
+    s.type = SampleType::Float32;
+    s.resize();
+    eachRow(rows, h, [&](int y0, int y1) {
+      for (int y = y0; y < y1; ++y) {
+        const float* src = map.row(y);
+        std::uint8_t* dst = s.bytes.data() + rowIndex(y, h, opt.flipY) * std::size_t(w) * 4;
+        for (int x = 0; x < w; ++x) {
+          const float v = float(double(src[x]) * mh);
+          std::memcpy(dst + std::size_t(x) * 4, &v, 4);
+        }
+      }
+    });
+    return s;
+  }
+  if (bits != 8 && bits != 16) return Error::usage(std::to_string(bits) + "-bit samples are not a raster export");
+  const double maxValue = bits == 8 ? 255.0 : 65535.0;
+  const IntegerEncoding enc = integerEncoding(rangeOf(map), opt.normalisation);
+  s.metresAtZero = enc.lo * mh;
+  s.metresPerUnit = (enc.hi - enc.lo) * mh / maxValue;
+  if (bits == 8) {
+    s.type = SampleType::UInt8;
+    std::vector<std::uint8_t> px;
+    encodeIntegers(map, enc, maxValue, opt.flipY, px, rows);
+    s.bytes = std::move(px);
+  } else {
+    s.type = SampleType::UInt16;
+    std::vector<std::uint16_t> px;
+    encodeIntegers(map, enc, maxValue, opt.flipY, px, rows);
+    s.bytes.resize(px.size() * 2);
+    std::memcpy(s.bytes.data(), px.data(), s.bytes.size());  // little-endian host (sample_hash.cpp)
+  }
+  return s;
+}
+
+void addContentHashes(Json& j, const Heightmap& map, ExportFormat format, const HeightExportOptions& opt,
+                      RowRunner* rows) {
+  j["sidecar_version"] = kSidecarVersion;
+  // What verify needs to encode the samples again exactly as they were written.
+  j["export"] = {{"source", opt.source.empty() ? std::string("terrain") : opt.source},
+                 {"mask", opt.mask},
+                 {"bits", effectiveBits(format, opt)},
+                 {"normalise", opt.normalisation == Normalisation::Range ? "range" : "minmax"},
+                 {"flip_y", opt.flipY},
+                 {"big_endian", opt.bigEndian && format == ExportFormat::Raw}};
+  auto samples = encodeRaster(map, format, opt, rows);
+  if (samples) {
+    j["export"]["height_at_value_0_m"] = samples->metresAtZero;
+    j["export"]["metres_per_value"] = samples->metresPerUnit;
+    j["samples"] = {{"algorithm", kSampleHashAlgorithm},
+                    {"hash", hashHex(sampleHash(*samples))},
+                    {"header", sampleHashHeader(*samples)},
+                    {"type", sampleTypeName(samples->type)},
+                    {"count", samples->count()},
+                    {"row_order", opt.flipY ? "south first (file order)" : "north first (file order)"}};
+  }
+  if (opt.document) {
+    const ExportDocument& d = *opt.document;
+    j["document"] = {{"generator_version", d.generatorVersion},
+                     {"content_key", hashHex(d.contentKey)},
+                     {"text_algorithm", kSampleHashAlgorithm},
+                     {"text_hash", hashHex(xxh64(d.projectText))},
+                     {"base_dir", d.baseDir},
+                     {"project", d.projectText}};
+  }
+}
+
+}  // namespace
+
+Result<EncodedSamples> encodeHeightSamples(const Heightmap& map, ExportFormat format,
+                                           const HeightExportOptions& options, RowRunner* rows) {
+  if (map.empty()) return Error("nothing to encode: the heightmap is empty");
+  if (options.mask) {
+    // As exportHeightmap(): values 0..1, encoded over the full range.
+    Heightmap unit = map;
+    unit.setExtent({map.extent().sizeMetres, 1.0});
+    HeightExportOptions o = options;
+    o.normalisation = Normalisation::Range;
+    return encodeRaster(unit, format, o, rows);
+  }
+  return encodeRaster(map, format, options, rows);
 }
 
 }  // namespace orogen::io

@@ -11,16 +11,20 @@
 //     above; UV (0,0) at the north-west corner in glTF (v down) and (0,1) in OBJ (v up).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "core/document.hpp"
 #include "core/error.hpp"
 #include "core/heightmap.hpp"
 #include "core/view_settings.hpp"
+#include "io/sample_hash.hpp"
 
 namespace orogen {
 class RowRunner;
@@ -38,6 +42,18 @@ bool isMeshFormat(ExportFormat f);
 
 enum class Normalisation { MinMax, Range };
 
+// The document an export came from, recorded in its sidecar ("document") so that `orogen verify` can
+// recompute the heights from the sidecar alone.
+struct ExportDocument {
+  std::string projectText;        // io::projectToXml() of the document as evaluated (after --size/--seed/--set)
+  std::uint64_t contentKey = 0;   // core contentKey(document, width, height)
+  std::string baseDir;            // absolute folder relative image paths resolve against (Document::baseDir)
+  std::string generatorVersion;   // e.g. "0.9.0"
+};
+// The record of `document` as it is evaluated (export_document.cpp). `view` (optional) goes into the text.
+std::shared_ptr<const ExportDocument> makeExportDocument(const Document& document, const ViewSettings* view,
+                                                         std::string generatorVersion);
+
 struct HeightExportOptions {
   int bits = 0;  // 0: the format's default. PNG: 16 (or 8); TIFF: 16 (or 32 = float metres); EXR: 32; RAW: 16
   Normalisation normalisation = Normalisation::MinMax;  // integer formats only
@@ -52,6 +68,9 @@ struct HeightExportOptions {
   bool mask = false;
   // The terrain's sea level in metres (sidecar "sea_level_m"; null when the terrain has no sea).
   std::optional<double> seaLevelMetres;
+  // Raster sidecars always carry the samples' hash ("samples", sample_hash.hpp); with a document also
+  // "document" (its project text, text hash and content key) for `orogen verify`.
+  std::shared_ptr<const ExportDocument> document;
 };
 
 struct ExportResult {
@@ -85,6 +104,15 @@ Result<ExportResult> exportColourMap(const Heightmap& map, const std::filesystem
 // and renders. libpng, so writing a picture does not load OpenImageIO.
 Status writeRgbaPng(const std::filesystem::path& path, int width, int height,
                     const std::vector<std::uint8_t>& rgba);
+
+// The samples a raster export of `map` with `options` stores (heightmaps and masks; not meshes), encoded
+// exactly as exportHeightmap() encodes them, in the file's row order: what the sidecar's samples hash covers
+// and what `orogen verify` compares a file with.
+Result<EncodedSamples> encodeHeightSamples(const Heightmap& map, ExportFormat format,
+                                           const HeightExportOptions& options, RowRunner* rows = nullptr);
+
+// Sidecars written before sample hashes have no "samples" (sidecar_version 1); this build writes 2.
+inline constexpr int kSidecarVersion = 2;
 
 // The sidecar path for an export: "x.png" -> "x.png.json".
 std::filesystem::path sidecarPath(const std::filesystem::path& path);

@@ -1,0 +1,23 @@
+// makeExportDocument(): the document an export came from, for its sidecar (export.hpp, orogen verify).
+#include <filesystem>
+
+#include "core/evaluator.hpp"
+#include "io/export.hpp"
+#include "io/project.hpp"
+
+namespace orogen::io {
+
+std::shared_ptr<const ExportDocument> makeExportDocument(const Document& document, const ViewSettings* view,
+                                                         std::string generatorVersion) {
+  auto d = std::make_shared<ExportDocument>();
+  d->projectText = projectToXml(document, view);
+  if (auto key = contentKey(document, document.terrain.width, document.terrain.height)) d->contentKey = *key;
+  std::error_code ec;
+  const std::filesystem::path base = std::filesystem::absolute(
+      document.baseDir.empty() ? std::filesystem::path(".") : std::filesystem::path(document.baseDir), ec);
+  d->baseDir = ec ? document.baseDir : base.lexically_normal().string();
+  d->generatorVersion = std::move(generatorVersion);
+  return d;
+}
+
+}  // namespace orogen::io

@@ -1,0 +1,102 @@
+#include "io/sample_hash.hpp"
+
+#define XXH_STATIC_LINKING_ONLY  // XXH64_state_t on the stack
+#include <xxhash.h>
+
+#include <bit>
+#include <cassert>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+
+namespace orogen::io {
+
+static_assert(std::endian::native == std::endian::little,
+              "sample hashes store samples little-endian: this build assumes a little-endian host");
+
+std::string_view sampleTypeName(SampleType t) {
+  switch (t) {
+    case SampleType::UInt8: return "uint8";
+    case SampleType::UInt16: return "uint16";
+    case SampleType::Float32: return "float32";
+  }
+  return "?";
+}
+
+std::size_t sampleBytes(SampleType t) {
+  switch (t) {
+    case SampleType::UInt8: return 1;
+    case SampleType::UInt16: return 2;
+    case SampleType::Float32: return 4;
+  }
+  return 1;
+}
+
+double EncodedSamples::value(std::size_t i) const {
+  assert(i < count() && bytes.size() == count() * sampleBytes(type));
+  switch (type) {
+    case SampleType::UInt8: return double(bytes[i]);
+    case SampleType::UInt16: {
+      std::uint16_t v;
+      std::memcpy(&v, bytes.data() + i * 2, 2);
+      return double(v);
+    }
+    case SampleType::Float32: {
+      float v;
+      std::memcpy(&v, bytes.data() + i * 4, 4);
+      return double(v);
+    }
+  }
+  return 0.0;
+}
+
+void EncodedSamples::setValue(std::size_t i, double v) {
+  assert(i < count() && bytes.size() == count() * sampleBytes(type));
+  switch (type) {
+    case SampleType::UInt8: bytes[i] = std::uint8_t(v); break;
+    case SampleType::UInt16: {
+      const auto u = std::uint16_t(v);
+      std::memcpy(bytes.data() + i * 2, &u, 2);
+      break;
+    }
+    case SampleType::Float32: {
+      const auto f = float(v);
+      std::memcpy(bytes.data() + i * 4, &f, 4);
+      break;
+    }
+  }
+}
+
+std::string sampleHashHeader(const EncodedSamples& s) {
+  return "orogen-samples 1 " + s.format + " " + std::to_string(s.width) + "x" + std::to_string(s.height) + " " +
+         std::string(sampleTypeName(s.type)) + "\n";
+}
+
+std::uint64_t sampleHash(const EncodedSamples& s) {
+  XXH64_state_t state;
+  XXH64_reset(&state, 0);
+  const std::string header = sampleHashHeader(s);
+  XXH64_update(&state, header.data(), header.size());
+  XXH64_update(&state, s.bytes.data(), s.bytes.size());
+  return XXH64_digest(&state);
+}
+
+std::uint64_t xxh64(std::string_view bytes) { return XXH64(bytes.data(), bytes.size(), 0); }
+
+std::string hashHex(std::uint64_t h) {
+  char buf[17];
+  for (int i = 15; i >= 0; --i, h >>= 4) buf[i] = "0123456789abcdef"[h & 15];
+  buf[16] = 0;
+  return buf;
+}
+
+bool parseHashHex(std::string_view text, std::uint64_t& out) {
+  if (text.size() != 16) return false;
+  std::uint64_t v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v, 16);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size()) return false;
+  out = v;
+  return true;
+}
+
+}  // namespace orogen::io
