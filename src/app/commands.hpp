@@ -24,6 +24,7 @@ Subcommand addGenerateCommand(CLI::App& root);  // cmd_generate.cpp
 Subcommand addRenderCommand(CLI::App& root);    // cmd_render.cpp
 Subcommand addAnalyzeCommand(CLI::App& root);   // cmd_analyze.cpp
 Subcommand addCompareCommand(CLI::App& root);   // cmd_compare.cpp
+Subcommand addVerifyCommand(CLI::App& root);    // cmd_verify.cpp
 Subcommand addEditorCommand(CLI::App& root);    // cmd_editor.cpp: `orogen [PROJECT]`, the default
 
 // Prints "error: <describe()>" on stderr and returns the error's exit code.

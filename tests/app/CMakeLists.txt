@@ -143,3 +143,11 @@ orogen_cli_test(compare_bad_set_b 2 "^error: B: --set fbm.octaves=99: node 'fbm'
                 -- ${O} compare fbm fbm --size 33 --set-b fbm.octaves=99 --stats)
 orogen_cli_test(compare_unwritable 1 "^error: /nonexistent-orogen/d\\.png: cannot write: folder /nonexistent-orogen does not exist$" --lines 1
                 -- ${O} compare fbm fbm --size 33 -o /nonexistent-orogen/d.png)
+
+# ---- orogen verify FILE (issue 16 item 6): sidecar content hashes, heights recomputed from the recorded
+# document (tests/app/verify_checks.sh)
+foreach(case formats edit document input usage)
+  orogen_cli_test(verify_${case} 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/verify_checks.sh ${O} ${GEN_OUT} ${case})
+endforeach()
+orogen_cli_test(help_lists_verify 0 "^  verify " -- ${O} --help)
+orogen_cli_test(verify_no_file_argument 2 "^error: file is required" --lines 1 -- ${O} verify)
