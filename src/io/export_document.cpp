@@ -15,7 +15,9 @@ std::shared_ptr<const ExportDocument> makeExportDocument(const Document& documen
   std::error_code ec;
   const std::filesystem::path base = std::filesystem::absolute(
       document.baseDir.empty() ? std::filesystem::path(".") : std::filesystem::path(document.baseDir), ec);
-  d->baseDir = ec ? document.baseDir : base.lexically_normal().string();
+  std::filesystem::path folder = base.lexically_normal();
+  if (!folder.has_filename() && folder != folder.root_path()) folder = folder.parent_path();  // "a/b/" -> "a/b"
+  d->baseDir = ec ? document.baseDir : folder.string();
   d->generatorVersion = std::move(generatorVersion);
   return d;
 }
