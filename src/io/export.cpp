@@ -83,7 +83,7 @@ Status writeSidecar(const fs::path& path, const Json& j, ExportResult& result) {
 
 // Sidecar "export", "samples" and "document" of a raster export (defined at the end of this file).
 void addContentHashes(Json& j, const Heightmap& map, ExportFormat format, const HeightExportOptions& opt,
-                      RowRunner* rows);
+                      const HeightRange& range, RowRunner* rows);
 
 enum class Sample { UInt8, UInt16, Float };
 
@@ -300,7 +300,7 @@ Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, Ex
     addEngineScales(j, map, enc, maxValue);
   }
   j["bits"] = bits;
-  if (opt.sidecar) addContentHashes(j, map, format, opt, rows);
+  if (opt.sidecar) addContentHashes(j, map, format, opt, range, rows);
   if (opt.sidecar) OROGEN_TRY(writeSidecar(path, j, result));
   return result;
 }
@@ -660,56 +660,72 @@ int effectiveBits(ExportFormat format, const HeightExportOptions& opt) {
   return format == ExportFormat::Exr ? 32 : 16;
 }
 
-// The raster encoding of exportRaster() without the mask step (exportHeightmap() has already applied it).
-Result<EncodedSamples> encodeRaster(const Heightmap& map, ExportFormat format, const HeightExportOptions& opt,
-                                    RowRunner* rows) {
+// The samples exportRaster() stores (without the mask step: exportHeightmap() has already applied it), in
+// file order, little-endian, handed to piece(data, bytes) a block of rows at a time: hashing them needs no
+// full-size buffer (fresh pages cost more than the encoding). Integer samples go through the exporter's own
+// encodeIntegers(), on a copy of each block's rows. `header` gets their description (no bytes); `range` is
+// rangeOf(map).
+template <class Fn>
+Status forStoredSamples(const Heightmap& map, ExportFormat format, const HeightExportOptions& opt,
+                        const HeightRange& range, RowRunner* rows, EncodedSamples& header, Fn&& piece) {
   if (isMeshFormat(format))
     return Error::usage(std::string(exportFormatName(format)) + " is a mesh, not a raster of samples");
   const int bits = effectiveBits(format, opt);
-  EncodedSamples s;
-  s.format = std::string(exportFormatName(format));
-  s.width = map.width();
-  s.height = map.height();
+  if (bits != 8 && bits != 16 && bits != 32)
+    return Error::usage(std::to_string(bits) + "-bit samples are not a raster export");
   const int w = map.width(), h = map.height();
   const double mh = map.extent().maxHeightMetres;
-  if (bits == 32) {
-    // Float metres: 32-bit TIFF, EXR, and .asc (whose text is each float's shortest exact decimal).
-    s.type = SampleType::Float32;
-    s.resize();
-    eachRow(rows, h, [&](int y0, int y1) {
-      for (int y = y0; y < y1; ++y) {
-        const float* src = map.row(y);
-        std::uint8_t* dst = s.bytes.data() + rowIndex(y, h, opt.flipY) * std::size_t(w) * 4;
-        for (int x = 0; x < w; ++x) {
-          const float v = float(double(src[x]) * mh);
-          std::memcpy(dst + std::size_t(x) * 4, &v, 4);
-        }
-      }
-    });
-    return s;
-  }
-  if (bits != 8 && bits != 16) return Error::usage(std::to_string(bits) + "-bit samples are not a raster export");
+  header.format = std::string(exportFormatName(format));
+  header.width = w;
+  header.height = h;
+  header.type = bits == 32 ? SampleType::Float32 : bits == 8 ? SampleType::UInt8 : SampleType::UInt16;
   const double maxValue = bits == 8 ? 255.0 : 65535.0;
-  const IntegerEncoding enc = integerEncoding(rangeOf(map), opt.normalisation);
-  s.metresAtZero = enc.lo * mh;
-  s.metresPerUnit = (enc.hi - enc.lo) * mh / maxValue;
-  if (bits == 8) {
-    s.type = SampleType::UInt8;
-    std::vector<std::uint8_t> px;
-    encodeIntegers(map, enc, maxValue, opt.flipY, px, rows);
-    s.bytes = std::move(px);
-  } else {
-    s.type = SampleType::UInt16;
-    std::vector<std::uint16_t> px;
-    encodeIntegers(map, enc, maxValue, opt.flipY, px, rows);
-    s.bytes.resize(px.size() * 2);
-    std::memcpy(s.bytes.data(), px.data(), s.bytes.size());  // little-endian host (sample_hash.cpp)
+  const IntegerEncoding enc = integerEncoding(range, opt.normalisation);
+  if (bits != 32) {
+    header.metresAtZero = enc.lo * mh;
+    header.metresPerUnit = (enc.hi - enc.lo) * mh / maxValue;
   }
-  return s;
+  const int blockRows = std::min(h, 64);
+  // File rows [r0, r0 + n) are map rows [r0, r0 + n), or with flipY map rows h - r0 - n .. h - r0 - 1 reversed.
+  Heightmap block;                      // integer formats: the block's map rows, encoded with flip = opt.flipY
+  std::vector<std::uint8_t> px8;
+  std::vector<std::uint16_t> px16;
+  std::vector<float> metres;            // float formats
+  if (bits == 32) metres.resize(std::size_t(blockRows) * std::size_t(w));
+  else block = Heightmap(w, blockRows, map.extent());
+  for (int r0 = 0; r0 < h; r0 += blockRows) {
+    const int n = std::min(blockRows, h - r0);
+    const std::size_t rowBytes = std::size_t(w) * sampleBytes(header.type);
+    if (bits == 32) {
+      eachRow(rows, n, [&](int i0, int i1) {
+        for (int i = i0; i < i1; ++i) {
+          const int fileRow = r0 + i;
+          const float* src = map.row(opt.flipY ? h - 1 - fileRow : fileRow);
+          float* dst = metres.data() + std::size_t(i) * std::size_t(w);
+          for (int x = 0; x < w; ++x) dst[x] = float(double(src[x]) * mh);
+        }
+      });
+      piece(metres.data(), std::size_t(n) * rowBytes);  // little-endian host (sample_hash.cpp)
+      continue;
+    }
+    // The block's n map rows, in map order; a short last block fills the rows that come out first.
+    const int firstMapRow = opt.flipY ? h - r0 - n : r0;
+    const int at = opt.flipY ? blockRows - n : 0;
+    for (int i = 0; i < n; ++i)
+      std::memcpy(block.row(at + i), map.row(firstMapRow + i), std::size_t(w) * sizeof(float));
+    if (bits == 8) {
+      encodeIntegers(block, enc, maxValue, opt.flipY, px8, rows);
+      piece(px8.data(), std::size_t(n) * rowBytes);
+    } else {
+      encodeIntegers(block, enc, maxValue, opt.flipY, px16, rows);
+      piece(px16.data(), std::size_t(n) * rowBytes);
+    }
+  }
+  return {};
 }
 
 void addContentHashes(Json& j, const Heightmap& map, ExportFormat format, const HeightExportOptions& opt,
-                      RowRunner* rows) {
+                      const HeightRange& range, RowRunner* rows) {
   j["sidecar_version"] = kSidecarVersion;
   // What verify needs to encode the samples again exactly as they were written.
   j["export"] = {{"source", opt.source.empty() ? std::string("terrain") : opt.source},
@@ -718,17 +734,23 @@ void addContentHashes(Json& j, const Heightmap& map, ExportFormat format, const 
                  {"normalise", opt.normalisation == Normalisation::Range ? "range" : "minmax"},
                  {"flip_y", opt.flipY},
                  {"big_endian", opt.bigEndian && format == ExportFormat::Raw}};
-  auto samples = encodeRaster(map, format, opt, rows);
-  if (samples) {
-    j["export"]["height_at_value_0_m"] = samples->metresAtZero;
-    j["export"]["metres_per_value"] = samples->metresPerUnit;
-    j["samples"] = {{"algorithm", kSampleHashAlgorithm},
-                    {"hash", hashHex(sampleHash(*samples))},
-                    {"header", sampleHashHeader(*samples)},
-                    {"type", sampleTypeName(samples->type)},
-                    {"count", samples->count()},
-                    {"row_order", opt.flipY ? "south first (file order)" : "north first (file order)"}};
+  EncodedSamples header;
+  std::optional<XxhStream> hash;  // begun at the first piece, once `header` is filled in
+  const auto piece = [&](const void* data, std::size_t bytes) {
+    if (!hash) hash.emplace(header);
+    hash->update(data, bytes);
+  };
+  if (!forStoredSamples(map, format, opt, range, rows, header, piece).ok() || !hash) return;
+  if (header.type != SampleType::Float32) {
+    j["export"]["height_at_value_0_m"] = header.metresAtZero;
+    j["export"]["metres_per_value"] = header.metresPerUnit;
   }
+  j["samples"] = {{"algorithm", kSampleHashAlgorithm},
+                  {"hash", hashHex(hash->digest())},
+                  {"header", sampleHashHeader(header)},
+                  {"type", sampleTypeName(header.type)},
+                  {"count", header.count()},
+                  {"row_order", opt.flipY ? "south first (file order)" : "north first (file order)"}};
   if (opt.document) {
     const ExportDocument& d = *opt.document;
     j["document"] = {{"generator_version", d.generatorVersion},
@@ -738,6 +760,19 @@ void addContentHashes(Json& j, const Heightmap& map, ExportFormat format, const 
                      {"base_dir", d.baseDir},
                      {"project", d.projectText}};
   }
+}
+
+Result<EncodedSamples> encodeRaster(const Heightmap& map, ExportFormat format, const HeightExportOptions& opt,
+                                    RowRunner* rows) {
+  EncodedSamples s;
+  std::vector<std::uint8_t> bytes;
+  bytes.reserve(map.sampleCount() * 4);
+  OROGEN_TRY(forStoredSamples(map, format, opt, rangeOf(map), rows, s, [&](const void* data, std::size_t n) {
+    const auto* p = static_cast<const std::uint8_t*>(data);
+    bytes.insert(bytes.end(), p, p + n);
+  }));
+  s.bytes = std::move(bytes);
+  return s;
 }
 
 }  // namespace

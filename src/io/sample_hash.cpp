@@ -1,6 +1,5 @@
 #include "io/sample_hash.hpp"
 
-#define XXH_STATIC_LINKING_ONLY  // XXH64_state_t on the stack
 #include <xxhash.h>
 
 #include <bit>
@@ -8,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <new>
 
 namespace orogen::io {
 
@@ -72,13 +72,26 @@ std::string sampleHashHeader(const EncodedSamples& s) {
          std::string(sampleTypeName(s.type)) + "\n";
 }
 
+XxhStream::XxhStream(const EncodedSamples& header) : state_(XXH64_createState()) {
+  if (!state_) throw std::bad_alloc();
+  auto* st = static_cast<XXH64_state_t*>(state_);
+  XXH64_reset(st, 0);
+  const std::string text = sampleHashHeader(header);
+  XXH64_update(st, text.data(), text.size());
+}
+
+XxhStream::~XxhStream() { XXH64_freeState(static_cast<XXH64_state_t*>(state_)); }
+
+void XxhStream::update(const void* data, std::size_t bytes) {
+  XXH64_update(static_cast<XXH64_state_t*>(state_), data, bytes);
+}
+
+std::uint64_t XxhStream::digest() const { return XXH64_digest(static_cast<const XXH64_state_t*>(state_)); }
+
 std::uint64_t sampleHash(const EncodedSamples& s) {
-  XXH64_state_t state;
-  XXH64_reset(&state, 0);
-  const std::string header = sampleHashHeader(s);
-  XXH64_update(&state, header.data(), header.size());
-  XXH64_update(&state, s.bytes.data(), s.bytes.size());
-  return XXH64_digest(&state);
+  XxhStream h(s);
+  h.update(s.bytes.data(), s.bytes.size());
+  return h.digest();
 }
 
 std::uint64_t xxh64(std::string_view bytes) { return XXH64(bytes.data(), bytes.size(), 0); }

@@ -45,6 +45,20 @@ struct EncodedSamples {
 std::string sampleHashHeader(const EncodedSamples& s);
 // xxh64 of sampleHashHeader(s) followed by s.bytes.
 std::uint64_t sampleHash(const EncodedSamples& s);
+// The same over samples that arrive in pieces, in file order: `header` describes them (its own bytes are
+// not used), then update() with each piece, then digest().
+class XxhStream {
+ public:
+  explicit XxhStream(const EncodedSamples& header);
+  ~XxhStream();
+  XxhStream(const XxhStream&) = delete;
+  XxhStream& operator=(const XxhStream&) = delete;
+  void update(const void* data, std::size_t bytes);
+  std::uint64_t digest() const;
+
+ private:
+  void* state_;  // XXH64_state_t (libxxhash), kept out of this header
+};
 // xxh64 (seed 0) of any bytes: the sidecar's document text hash.
 std::uint64_t xxh64(std::string_view bytes);
 // 16 lowercase hex digits, and back (nullopt-like: false when `text` is not 16 hex digits).

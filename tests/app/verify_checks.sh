@@ -44,7 +44,12 @@ case $case in
     gen --preset fbm --set fbm.octaves=3 --seed 9 -o "$d/r.png" --normalise range || exit 1
     gen "$(dirname "$0")/data/erosion_small.xml" -o "$d/e.png" --export "stream-power:flow=$d/flow.png" \
       --export "stream-power:flow=$d/flow.exr" --export "stream-power=$d/sp.r16" || exit 1
-    for f in a.png a8.png a.tif a32.tif a.exr a.r16 a.raw a.asc r.png e.png flow.png flow.exr sp.r16; do
+    # taller than one block of 64 rows, not a multiple of it, flipped: every sample type
+    for f in t8.png t16.tif t32.tif t.asc; do
+      "$o" generate --preset alpine --size 37x133 --threads 2 --flip-y -o "$d/$f" $([ "$f" = t8.png ] && echo --bits 8) \
+        $([ "$f" = t32.tif ] && echo --bits 32) >"$d/gen.txt" 2>&1 || fail "generate $f: $(cat "$d/gen.txt")"
+    done
+    for f in a.png a8.png a.tif a32.tif a.exr a.r16 a.raw a.asc r.png e.png flow.png flow.exr sp.r16 t8.png t16.tif t32.tif t.asc; do
       expect 0 "$ok_re" "$d/$f"
     done
     j=$("$o" verify --json "$d/a.r16" 2>&1) || fail "verify --json: exit $?: $j"
@@ -52,6 +57,8 @@ case $case in
     printf '%s\n' "$j" | grep -q '"differing_samples":0' || fail "--json: $j"
     grep -q '"project": "<?xml' "$d/a.png.json" || fail "the sidecar has no project text"
     grep -q 'stream-power:flow' "$d/flow.png.json" || fail "the mask's sidecar does not name its source"
+    grep -q 'seed=\\"9\\"' "$d/r.png.json" || fail "the recorded document lacks --seed 9"
+    grep -q 'key=\\"octaves\\" value=\\"3\\"' "$d/r.png.json" || fail "the recorded document lacks --set fbm.octaves=3"
     ;;
   edit)
     gen --preset alpine -o "$d/a.r16" || exit 1

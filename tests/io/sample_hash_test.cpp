@@ -99,12 +99,14 @@ using EncodeSamples = test::TempDirTest;
 
 // The encoding the hash covers is the file's: a RAW export's bytes, in every byte order and orientation.
 TEST_F(EncodeSamples, MatchesRawFileBytes) {
-  const Heightmap m = rampMap(9, 5);
+  // 150 rows: blocks of 64 rows and a short last one (the samples are encoded a block at a time).
+  for (const auto& [mw, mh] : {std::pair{9, 5}, std::pair{7, 150}})
   for (bool flip : {false, true})
     for (bool big : {false, true}) {
       HeightExportOptions o;
       o.flipY = flip;
       o.bigEndian = big;
+      const Heightmap m = rampMap(mw, mh);
       const fs::path p = dir / "x.r16";
       ASSERT_TRUE(exportHeightmap(m, p, o).ok());
       auto s = encodeHeightSamples(m, ExportFormat::Raw, o);
@@ -113,11 +115,12 @@ TEST_F(EncodeSamples, MatchesRawFileBytes) {
       ASSERT_EQ(file.size(), s->bytes.size());
       if (big)
         for (std::size_t i = 0; i + 1 < file.size(); i += 2) std::swap(file[i], file[i + 1]);
-      EXPECT_EQ(0, std::memcmp(file.data(), s->bytes.data(), file.size())) << "flip " << flip << " big " << big;
+      EXPECT_EQ(0, std::memcmp(file.data(), s->bytes.data(), file.size()))
+          << mw << "x" << mh << " flip " << flip << " big " << big;
       // The sidecar records the hash of exactly these samples.
       const auto j = nlohmann::json::parse(test::slurp(sidecarPath(p)));
       EXPECT_EQ(j["samples"]["hash"], hashHex(sampleHash(*s)));
-      EXPECT_EQ(j["samples"]["header"], "orogen-samples 1 raw 9x5 uint16\n");
+      EXPECT_EQ(j["samples"]["header"], "orogen-samples 1 raw " + std::to_string(mw) + "x" + std::to_string(mh) + " uint16\n");
       EXPECT_EQ(j["export"]["flip_y"], flip);
       EXPECT_EQ(j["export"]["big_endian"], big);
       EXPECT_FALSE(j.contains("document"));
@@ -126,6 +129,7 @@ TEST_F(EncodeSamples, MatchesRawFileBytes) {
 
 TEST_F(EncodeSamples, FlipReversesRows) {
   const Heightmap m = rampMap(4, 3);
+  // (float samples; tall maps in blocks: MatchesRawFileBytes and cli.verify_formats)
   HeightExportOptions o;
   auto a = encodeHeightSamples(m, ExportFormat::Exr, o);
   o.flipY = true;
