@@ -8,7 +8,6 @@
 //   exit 2: no such file, no sidecar, a sidecar without hashes (older Orogen) or without a document, a
 //           malformed sidecar (FILE:LINE), a mesh, normal or colour map
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -64,11 +63,13 @@ struct Sidecar {
   }
   // json[group][key] (group empty: top level), of the JSON type `isType` checks.
   template <class Check>
-  Result<const Json*> field(std::string_view group, std::string_view key, Check isType, const char* typeName) const {
+  Result<const Json*> field(std::string_view group, std::string_view key, Check isType,
+                            const char* typeName) const {
     const Json* parent = &json;
     if (!group.empty()) {
       auto g = json.find(std::string(group));
-      if (g == json.end() || !g->is_object()) return malformed("'" + std::string(group) + "' is missing or not an object", group);
+      if (g == json.end() || !g->is_object())
+        return malformed("'" + std::string(group) + "' is missing or not an object", group);
       parent = &*g;
     }
     const std::string name = group.empty() ? std::string(key) : std::string(group) + "." + std::string(key);
@@ -78,22 +79,26 @@ struct Sidecar {
     return &*f;
   }
   Result<std::string> string(std::string_view group, std::string_view key) const {
-    auto f = field(group, key, [](const Json& v) { return v.is_string(); }, "a string");
+    auto f = field(
+        group, key, [](const Json& v) { return v.is_string(); }, "a string");
     if (!f) return std::move(f).error();
     return (*f)->get<std::string>();
   }
   Result<bool> boolean(std::string_view group, std::string_view key) const {
-    auto f = field(group, key, [](const Json& v) { return v.is_boolean(); }, "true or false");
+    auto f = field(
+        group, key, [](const Json& v) { return v.is_boolean(); }, "true or false");
     if (!f) return std::move(f).error();
     return (*f)->get<bool>();
   }
   Result<long long> integer(std::string_view group, std::string_view key) const {
-    auto f = field(group, key, [](const Json& v) { return v.is_number_integer(); }, "a whole number");
+    auto f = field(
+        group, key, [](const Json& v) { return v.is_number_integer(); }, "a whole number");
     if (!f) return std::move(f).error();
     return (*f)->get<long long>();
   }
   Result<double> number(std::string_view group, std::string_view key) const {
-    auto f = field(group, key, [](const Json& v) { return v.is_number(); }, "a number");
+    auto f = field(
+        group, key, [](const Json& v) { return v.is_number(); }, "a number");
     if (!f) return std::move(f).error();
     return (*f)->get<double>();
   }
@@ -112,8 +117,9 @@ Result<Sidecar> readSidecar(const fs::path& file) {
   s.path = io::sidecarPath(file);
   std::error_code ec;
   if (!fs::is_regular_file(s.path, ec))
-    return Error::usage(file.string() + ": no sidecar " + s.path.filename().string() +
-                        " beside it (orogen generate writes one unless --no-sidecar): nothing to verify against");
+    return Error::usage(
+        file.string() + ": no sidecar " + s.path.filename().string() +
+        " beside it (orogen generate writes one unless --no-sidecar): nothing to verify against");
   auto text = io::readFileBytes(s.path, std::uintmax_t(256) << 20);
   if (!text) return std::move(text).error().withKind(Error::Kind::Usage);
   s.text = std::move(text).value();
@@ -122,9 +128,11 @@ Result<Sidecar> readSidecar(const fs::path& file) {
   } catch (const Json::parse_error& e) {
     std::string what = e.what();
     if (const auto colon = what.rfind(": "); colon != std::string::npos) what = what.substr(colon + 2);
-    return Error::usage("malformed sidecar: " + what).inFile(s.path.string(), lineAt(s.text, e.byte ? e.byte - 1 : 0));
+    return Error::usage("malformed sidecar: " + what)
+        .inFile(s.path.string(), lineAt(s.text, e.byte ? e.byte - 1 : 0));
   }
-  if (!s.json.is_object()) return Error::usage("malformed sidecar: not a JSON object").inFile(s.path.string(), 1);
+  if (!s.json.is_object())
+    return Error::usage("malformed sidecar: not a JSON object").inFile(s.path.string(), 1);
   return s;
 }
 
@@ -146,13 +154,15 @@ Result<Recorded> readRecord(const Sidecar& s, const fs::path& file, io::ExportFo
   const std::string side = s.path.filename().string();
   auto generator = s.string("", "generator");
   if (!generator) return std::move(generator).error();
-  if (*generator != "orogen") return s.malformed("generator is '" + *generator + "', not orogen", "generator");
+  if (*generator != "orogen")
+    return s.malformed("generator is '" + *generator + "', not orogen", "generator");
   auto kind = s.string("", "kind");
   if (!kind) return std::move(kind).error();
   r.kind = *kind;
   if (r.kind != "heightmap" && r.kind != "mask")
-    return Error::usage(file.string() + ": a " + r.kind +
-                        " export: orogen verify checks heightmaps and node masks (.png .tif .exr .r16 .raw .asc) only");
+    return Error::usage(
+        file.string() + ": a " + r.kind +
+        " export: orogen verify checks heightmaps and node masks (.png .tif .exr .r16 .raw .asc) only");
   auto fmt = s.string("", "format");
   if (!fmt) return std::move(fmt).error();
   if (*fmt != io::exportFormatName(format))
@@ -160,17 +170,20 @@ Result<Recorded> readRecord(const Sidecar& s, const fs::path& file, io::ExportFo
                         std::string(io::exportFormatName(format)));
   r.format = *fmt;
   if (!s.json.contains("samples"))
-    return Error::usage(side + " has no sample hash: written by an Orogen from before `orogen verify` "
+    return Error::usage(side +
+                        " has no sample hash: written by an Orogen from before `orogen verify` "
                         "(sidecar_version 1); export the file again to verify it");
   if (!s.json.contains("document"))
-    return Error::usage(side + " records no document (exported from the editor?): only files written by "
-                        "`orogen generate` can be recomputed and verified");
+    return Error::usage(side +
+                        " records no document (written by the editor or orogen render --heightmap): "
+                        "only files written by `orogen generate` can be recomputed and verified");
   auto w = s.integer("", "width");
   if (!w) return std::move(w).error();
   auto h = s.integer("", "height");
   if (!h) return std::move(h).error();
   if (*w < kMinSize || *w > kMaxSize || *h < kMinSize || *h > kMaxSize)
-    return s.malformed("width/height " + std::to_string(*w) + "x" + std::to_string(*h) + " out of range", "width");
+    return s.malformed("width/height " + std::to_string(*w) + "x" + std::to_string(*h) + " out of range",
+                       "width");
   r.width = int(*w);
   r.height = int(*h);
 
@@ -183,7 +196,8 @@ Result<Recorded> readRecord(const Sidecar& s, const fs::path& file, io::ExportFo
   if (!bits) return std::move(bits).error();
   auto normalise = s.string("export", "normalise");
   if (!normalise) return std::move(normalise).error();
-  if (*normalise != "minmax" && *normalise != "range") return s.malformed("'export.normalise' must be minmax or range", "normalise");
+  if (*normalise != "minmax" && *normalise != "range")
+    return s.malformed("'export.normalise' must be minmax or range", "normalise");
   auto flip = s.boolean("export", "flip_y");
   if (!flip) return std::move(flip).error();
   auto big = s.boolean("export", "big_endian");
@@ -203,10 +217,14 @@ Result<Recorded> readRecord(const Sidecar& s, const fs::path& file, io::ExportFo
     return s.malformed("'samples.algorithm' is '" + *algorithm + "'; this build knows xxh64", "algorithm");
   auto type = s.string("samples", "type");
   if (!type) return std::move(type).error();
-  if (*type == "uint8") r.type = io::SampleType::UInt8;
-  else if (*type == "uint16") r.type = io::SampleType::UInt16;
-  else if (*type == "float32") r.type = io::SampleType::Float32;
-  else return s.malformed("'samples.type' must be uint8, uint16 or float32", "type");
+  if (*type == "uint8")
+    r.type = io::SampleType::UInt8;
+  else if (*type == "uint16")
+    r.type = io::SampleType::UInt16;
+  else if (*type == "float32")
+    r.type = io::SampleType::Float32;
+  else
+    return s.malformed("'samples.type' must be uint8, uint16 or float32", "type");
   auto hash = s.hash("samples", "hash");
   if (!hash) return std::move(hash).error();
   r.samplesHash = *hash;
@@ -225,7 +243,8 @@ Result<Recorded> readRecord(const Sidecar& s, const fs::path& file, io::ExportFo
 }
 
 // The file's samples as stored, through the image importer (io/image_import.hpp).
-Result<io::EncodedSamples> readFileSamples(const fs::path& file, const Recorded& r, std::size_t& notIntegral) {
+Result<io::EncodedSamples> readFileSamples(const fs::path& file, const Recorded& r,
+                                           std::size_t& notIntegral) {
   ImageLoadRequest req;
   req.path = file.string();
   req.rawWidth = r.width;
@@ -283,7 +302,8 @@ int run(const VerifyArgs& a) {
   auto format = io::exportFormatFor(file);
   if (!format) return reportError(format.error());
   if (io::isMeshFormat(*format))
-    return reportError(Error::usage(file.string() + ": a mesh: orogen verify checks heightmaps and node masks "
+    return reportError(Error::usage(file.string() +
+                                    ": a mesh: orogen verify checks heightmaps and node masks "
                                     "(.png .tif .exr .r16 .raw .asc) only"));
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) return reportError(Error::usage(file.string() + ": no such file"));
@@ -298,14 +318,14 @@ int run(const VerifyArgs& a) {
   std::size_t notIntegral = 0;
   auto stored = readFileSamples(file, r, notIntegral);
   if (!stored)
-    return reportError(Error("changed after export: it no longer reads as the " + std::to_string(r.width) + "x" +
-                             std::to_string(r.height) + " " + r.format + " its sidecar describes (" +
+    return reportError(Error("changed after export: it no longer reads as the " + std::to_string(r.width) +
+                             "x" + std::to_string(r.height) + " " + r.format + " its sidecar describes (" +
                              stored.error().describe() + ")")
                            .inFile(name));
   if (stored->width != r.width || stored->height != r.height)
     return reportError(Error("changed after export: it is " + std::to_string(stored->width) + "x" +
-                             std::to_string(stored->height) + ", its sidecar says " + std::to_string(r.width) + "x" +
-                             std::to_string(r.height))
+                             std::to_string(stored->height) + ", its sidecar says " +
+                             std::to_string(r.width) + "x" + std::to_string(r.height))
                            .inFile(name));
   const std::uint64_t fileHash = io::sampleHash(*stored);
 
@@ -321,11 +341,14 @@ int run(const VerifyArgs& a) {
   eo.threads = a.threads;
   if (r.source != "terrain") {
     auto ref = doc.findOutput(r.source);
-    if (!ref) return reportError(Error("its document has no output " + r.source + ": " + ref.error().message()).inFile(name));
+    if (!ref)
+      return reportError(
+          Error("its document has no output " + r.source + ": " + ref.error().message()).inFile(name));
     eo.outputs.push_back(*ref);
   }
   auto result = evaluate(doc, eo);
-  if (!result) return reportError(Error("its document does not evaluate: " + result.error().describe()).inFile(name));
+  if (!result)
+    return reportError(Error("its document does not evaluate: " + result.error().describe()).inFile(name));
   const Heightmap& map = r.source != "terrain" ? *result->outputs.front() : *result->heightmap;
   RowRunner rows(a.threads);
   auto fresh = io::encodeHeightSamples(map, *format, r.options, &rows);
@@ -339,14 +362,16 @@ int run(const VerifyArgs& a) {
   const bool freshOk = freshHash == r.samplesHash;
   const bool ok = fileOk && textOk && freshOk;
   const bool isFloat = r.type == io::SampleType::Float32;
-  const double perUnit = isFloat ? 1.0 : (fresh->metresPerUnit > 0.0 ? fresh->metresPerUnit : r.metresPerValue);
+  const double perUnit =
+      isFloat ? 1.0 : (fresh->metresPerUnit > 0.0 ? fresh->metresPerUnit : r.metresPerValue);
   const std::string unit = r.kind == "mask" ? " (mask 0..1)" : " m";
   const auto howMuch = [&] {
     if (!sameSize)
-      return "it gives " + std::to_string(fresh->width) + "x" + std::to_string(fresh->height) + " samples, the file has " +
-             std::to_string(stored->width) + "x" + std::to_string(stored->height);
+      return "it gives " + std::to_string(fresh->width) + "x" + std::to_string(fresh->height) +
+             " samples, the file has " + std::to_string(stored->width) + "x" + std::to_string(stored->height);
     if (diff.count == 0) return std::string("the heights it gives match the file's samples");
-    std::string s = std::to_string(diff.count) + " of " + std::to_string(stored->count()) + " samples differ, by up to ";
+    std::string s =
+        std::to_string(diff.count) + " of " + std::to_string(stored->count()) + " samples differ, by up to ";
     if (isFloat) return s + number(diff.maxUnits) + unit;
     return s + number(diff.maxUnits) + (diff.maxUnits == 1.0 ? " file unit (" : " file units (") +
            number(diff.maxUnits * perUnit) + unit + ")";
@@ -365,27 +390,33 @@ int run(const VerifyArgs& a) {
     j["samples"] = stored->count();
     j["differing_samples"] = diff.count;
     j["max_difference_file_units"] = std::isfinite(diff.maxUnits) ? Json(diff.maxUnits) : Json(nullptr);
-    j["max_difference_m"] = std::isfinite(diff.maxUnits) && r.kind != "mask" ? Json(diff.maxUnits * perUnit) : Json(nullptr);
+    j["max_difference_m"] =
+        std::isfinite(diff.maxUnits) && r.kind != "mask" ? Json(diff.maxUnits * perUnit) : Json(nullptr);
     std::cout << j.dump() << std::endl;
   }
   if (!fileOk) {
     std::cerr << "error: " << name << ": changed after export: its samples hash to " << io::hashHex(fileHash)
-              << ", its sidecar recorded " << io::hashHex(r.samplesHash) << " (against its document: " << howMuch()
-              << ")" << (notIntegral ? "; " + std::to_string(notIntegral) + " samples are not " +
-                                           std::string(io::sampleTypeName(r.type)) + " values"
-                                     : std::string())
+              << ", its sidecar recorded " << io::hashHex(r.samplesHash)
+              << " (against its document: " << howMuch() << ")"
+              << (notIntegral ? "; " + std::to_string(notIntegral) + " samples are not " +
+                                    std::string(io::sampleTypeName(r.type)) + " values"
+                              : std::string())
               << "\n";
     return 1;
   }
   if (!textOk) {
     std::cerr << "error: " << sidecar->path.string() << ": its document was changed after export (text xxh64 "
-              << io::hashHex(textHash) << ", recorded " << io::hashHex(r.textHash) << "): " << howMuch() << "\n";
+              << io::hashHex(textHash) << ", recorded " << io::hashHex(r.textHash) << "): " << howMuch()
+              << "\n";
     return 1;
   }
   if (!freshOk) {
     std::cerr << "error: " << name << ": the heights its document gives differ from the export: " << howMuch()
-              << " (samples xxh64 " << io::hashHex(freshHash) << ", recorded " << io::hashHex(r.samplesHash) << ")"
-              << (key && *key != r.contentKey ? "; the document's content key changed too (this Orogen reads it differently)" : "")
+              << " (samples xxh64 " << io::hashHex(freshHash) << ", recorded " << io::hashHex(r.samplesHash)
+              << ")"
+              << (key && *key != r.contentKey
+                      ? "; the document's content key changed too (this Orogen reads it differently)"
+                      : "")
               << "\n";
     return 1;
   }
@@ -399,11 +430,12 @@ int run(const VerifyArgs& a) {
 
 Subcommand addVerifyCommand(CLI::App& root) {
   auto args = std::make_shared<VerifyArgs>();
-  CLI::App* cmd = root.add_subcommand(
-      "verify",
-      "Check an exported heightmap against the document its sidecar records: recompute the heights and compare "
-      "the samples (exit 0 match, 1 differ; see docs/export.md)");
-  cmd->add_option("file", args->file, "An exported heightmap or mask (.png .tif .exr .r16 .raw .asc) with its FILE.json")
+  CLI::App* cmd = root.add_subcommand("verify",
+                                      "Check an exported heightmap against the document its sidecar records: "
+                                      "recompute the heights and compare "
+                                      "the samples (exit 0 match, 1 differ; see docs/export.md)");
+  cmd->add_option("file", args->file,
+                  "An exported heightmap or mask (.png .tif .exr .r16 .raw .asc) with its FILE.json")
       ->required();
   cmd->add_flag("--json", args->json, "Print one JSON object with the hashes and differences on stdout");
   cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)");

@@ -686,13 +686,16 @@ Status forStoredSamples(const Heightmap& map, ExportFormat format, const HeightE
     header.metresPerUnit = (enc.hi - enc.lo) * mh / maxValue;
   }
   const int blockRows = std::min(h, 64);
-  // File rows [r0, r0 + n) are map rows [r0, r0 + n), or with flipY map rows h - r0 - n .. h - r0 - 1 reversed.
-  Heightmap block;                      // integer formats: the block's map rows, encoded with flip = opt.flipY
+  // File rows [r0, r0 + n) are map rows [r0, r0 + n), or with flipY map rows h - r0 - n .. h - r0 - 1
+  // reversed.
+  Heightmap block;  // integer formats: the block's map rows, encoded with flip = opt.flipY
   std::vector<std::uint8_t> px8;
   std::vector<std::uint16_t> px16;
-  std::vector<float> metres;            // float formats
-  if (bits == 32) metres.resize(std::size_t(blockRows) * std::size_t(w));
-  else block = Heightmap(w, blockRows, map.extent());
+  std::vector<float> metres;  // float formats
+  if (bits == 32)
+    metres.resize(std::size_t(blockRows) * std::size_t(w));
+  else
+    block = Heightmap(w, blockRows, map.extent());
   for (int r0 = 0; r0 < h; r0 += blockRows) {
     const int n = std::min(blockRows, h - r0);
     const std::size_t rowBytes = std::size_t(w) * sampleBytes(header.type);

@@ -16,7 +16,8 @@ std::shared_ptr<const ExportDocument> makeExportDocument(const Document& documen
   const std::filesystem::path base = std::filesystem::absolute(
       document.baseDir.empty() ? std::filesystem::path(".") : std::filesystem::path(document.baseDir), ec);
   std::filesystem::path folder = base.lexically_normal();
-  if (!folder.has_filename() && folder != folder.root_path()) folder = folder.parent_path();  // "a/b/" -> "a/b"
+  if (!folder.has_filename() && folder != folder.root_path())
+    folder = folder.parent_path();  // "a/b/" -> "a/b"
   d->baseDir = ec ? document.baseDir : folder.string();
   d->generatorVersion = std::move(generatorVersion);
   return d;

@@ -16,18 +16,24 @@ static_assert(std::endian::native == std::endian::little,
 
 std::string_view sampleTypeName(SampleType t) {
   switch (t) {
-    case SampleType::UInt8: return "uint8";
-    case SampleType::UInt16: return "uint16";
-    case SampleType::Float32: return "float32";
+    case SampleType::UInt8:
+      return "uint8";
+    case SampleType::UInt16:
+      return "uint16";
+    case SampleType::Float32:
+      return "float32";
   }
   return "?";
 }
 
 std::size_t sampleBytes(SampleType t) {
   switch (t) {
-    case SampleType::UInt8: return 1;
-    case SampleType::UInt16: return 2;
-    case SampleType::Float32: return 4;
+    case SampleType::UInt8:
+      return 1;
+    case SampleType::UInt16:
+      return 2;
+    case SampleType::Float32:
+      return 4;
   }
   return 1;
 }
@@ -35,7 +41,8 @@ std::size_t sampleBytes(SampleType t) {
 double EncodedSamples::value(std::size_t i) const {
   assert(i < count() && bytes.size() == count() * sampleBytes(type));
   switch (type) {
-    case SampleType::UInt8: return double(bytes[i]);
+    case SampleType::UInt8:
+      return double(bytes[i]);
     case SampleType::UInt16: {
       std::uint16_t v;
       std::memcpy(&v, bytes.data() + i * 2, 2);
@@ -53,7 +60,9 @@ double EncodedSamples::value(std::size_t i) const {
 void EncodedSamples::setValue(std::size_t i, double v) {
   assert(i < count() && bytes.size() == count() * sampleBytes(type));
   switch (type) {
-    case SampleType::UInt8: bytes[i] = std::uint8_t(v); break;
+    case SampleType::UInt8:
+      bytes[i] = std::uint8_t(v);
+      break;
     case SampleType::UInt16: {
       const auto u = std::uint16_t(v);
       std::memcpy(bytes.data() + i * 2, &u, 2);
@@ -68,8 +77,8 @@ void EncodedSamples::setValue(std::size_t i, double v) {
 }
 
 std::string sampleHashHeader(const EncodedSamples& s) {
-  return "orogen-samples 1 " + s.format + " " + std::to_string(s.width) + "x" + std::to_string(s.height) + " " +
-         std::string(sampleTypeName(s.type)) + "\n";
+  return "orogen-samples 1 " + s.format + " " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+         " " + std::string(sampleTypeName(s.type)) + "\n";
 }
 
 XxhStream::XxhStream(const EncodedSamples& header) : state_(XXH64_createState()) {

@@ -10,7 +10,8 @@
 #              changed", and the samples that differ are counted
 #   input      the document is unchanged but the PNG its image node reads was rewritten: exit 1, "the heights
 #              its document gives differ", with how many samples and by how much
-#   usage      no sidecar, a sidecar without hashes (older Orogen), a malformed sidecar (FILE:LINE), a mesh,
+#   usage      no sidecar, a sidecar without hashes (older Orogen) or without a document (editor exports), a
+#              malformed sidecar (FILE:LINE), a mesh,
 #              a normal map, no such file: exit 2 and one line each
 set -u
 o=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); d=$2/verify-$3; case=$3
@@ -118,6 +119,9 @@ EOF
     gen --preset fbm -o "$d/old.png" || exit 1
     python3 -c "import json,sys; p=sys.argv[1]; j=json.load(open(p)); [j.pop(k) for k in ('samples','document','export','sidecar_version')]; json.dump(j, open(p,'w'), indent=2)" "$d/old.png.json"
     expect 2 '^error: old\.png\.json has no sample hash: written by an Orogen from before `orogen verify`' "$d/old.png"
+    gen --preset fbm -o "$d/nodoc.png" || exit 1
+    python3 -c "import json,sys; p=sys.argv[1]; j=json.load(open(p)); j.pop('document'); json.dump(j, open(p,'w'), indent=2)" "$d/nodoc.png.json"
+    expect 2 '^error: nodoc\.png\.json records no document \(written by the editor or orogen render --heightmap\)' "$d/nodoc.png"
     gen --preset fbm -o "$d/m.png" || exit 1
     head -c 200 "$d/m.png.json" >"$d/m.tmp" && mv "$d/m.tmp" "$d/m.png.json"
     expect 2 '^error: .*m\.png\.json:[0-9]+: malformed sidecar: ' "$d/m.png"

@@ -73,9 +73,9 @@ TEST(SampleHash, OneUlpOrOneUnitChangesIt) {
 
 TEST(SampleHash, RowOrderShapeAndFormatMatter) {
   const auto base = sampleHash(u16(3, 2, {1, 2, 3, 4, 5, 6}));
-  EXPECT_NE(base, sampleHash(u16(3, 2, {4, 5, 6, 1, 2, 3})));           // rows swapped (a flip)
-  EXPECT_NE(base, sampleHash(u16(2, 3, {1, 2, 3, 4, 5, 6})));           // same bytes, another shape
-  EXPECT_NE(base, sampleHash(u16(3, 2, {1, 2, 3, 4, 5, 6}, "png")));    // same samples, another format
+  EXPECT_NE(base, sampleHash(u16(3, 2, {4, 5, 6, 1, 2, 3})));         // rows swapped (a flip)
+  EXPECT_NE(base, sampleHash(u16(2, 3, {1, 2, 3, 4, 5, 6})));         // same bytes, another shape
+  EXPECT_NE(base, sampleHash(u16(3, 2, {1, 2, 3, 4, 5, 6}, "png")));  // same samples, another format
 }
 
 TEST(SampleHash, HexRoundTrip) {
@@ -101,30 +101,31 @@ using EncodeSamples = test::TempDirTest;
 TEST_F(EncodeSamples, MatchesRawFileBytes) {
   // 150 rows: blocks of 64 rows and a short last one (the samples are encoded a block at a time).
   for (const auto& [mw, mh] : {std::pair{9, 5}, std::pair{7, 150}})
-  for (bool flip : {false, true})
-    for (bool big : {false, true}) {
-      HeightExportOptions o;
-      o.flipY = flip;
-      o.bigEndian = big;
-      const Heightmap m = rampMap(mw, mh);
-      const fs::path p = dir / "x.r16";
-      ASSERT_TRUE(exportHeightmap(m, p, o).ok());
-      auto s = encodeHeightSamples(m, ExportFormat::Raw, o);
-      ASSERT_TRUE(s.ok());
-      std::string file = test::slurp(p);
-      ASSERT_EQ(file.size(), s->bytes.size());
-      if (big)
-        for (std::size_t i = 0; i + 1 < file.size(); i += 2) std::swap(file[i], file[i + 1]);
-      EXPECT_EQ(0, std::memcmp(file.data(), s->bytes.data(), file.size()))
-          << mw << "x" << mh << " flip " << flip << " big " << big;
-      // The sidecar records the hash of exactly these samples.
-      const auto j = nlohmann::json::parse(test::slurp(sidecarPath(p)));
-      EXPECT_EQ(j["samples"]["hash"], hashHex(sampleHash(*s)));
-      EXPECT_EQ(j["samples"]["header"], "orogen-samples 1 raw " + std::to_string(mw) + "x" + std::to_string(mh) + " uint16\n");
-      EXPECT_EQ(j["export"]["flip_y"], flip);
-      EXPECT_EQ(j["export"]["big_endian"], big);
-      EXPECT_FALSE(j.contains("document"));
-    }
+    for (bool flip : {false, true})
+      for (bool big : {false, true}) {
+        HeightExportOptions o;
+        o.flipY = flip;
+        o.bigEndian = big;
+        const Heightmap m = rampMap(mw, mh);
+        const fs::path p = dir / "x.r16";
+        ASSERT_TRUE(exportHeightmap(m, p, o).ok());
+        auto s = encodeHeightSamples(m, ExportFormat::Raw, o);
+        ASSERT_TRUE(s.ok());
+        std::string file = test::slurp(p);
+        ASSERT_EQ(file.size(), s->bytes.size());
+        if (big)
+          for (std::size_t i = 0; i + 1 < file.size(); i += 2) std::swap(file[i], file[i + 1]);
+        EXPECT_EQ(0, std::memcmp(file.data(), s->bytes.data(), file.size()))
+            << mw << "x" << mh << " flip " << flip << " big " << big;
+        // The sidecar records the hash of exactly these samples.
+        const auto j = nlohmann::json::parse(test::slurp(sidecarPath(p)));
+        EXPECT_EQ(j["samples"]["hash"], hashHex(sampleHash(*s)));
+        EXPECT_EQ(j["samples"]["header"],
+                  "orogen-samples 1 raw " + std::to_string(mw) + "x" + std::to_string(mh) + " uint16\n");
+        EXPECT_EQ(j["export"]["flip_y"], flip);
+        EXPECT_EQ(j["export"]["big_endian"], big);
+        EXPECT_FALSE(j.contains("document"));
+      }
 }
 
 TEST_F(EncodeSamples, FlipReversesRows) {
@@ -137,7 +138,8 @@ TEST_F(EncodeSamples, FlipReversesRows) {
   ASSERT_TRUE(a.ok() && b.ok());
   ASSERT_EQ(a->type, SampleType::Float32);
   for (int y = 0; y < 3; ++y)
-    for (int x = 0; x < 4; ++x) EXPECT_EQ(a->value(std::size_t(y * 4 + x)), b->value(std::size_t((2 - y) * 4 + x)));
+    for (int x = 0; x < 4; ++x)
+      EXPECT_EQ(a->value(std::size_t(y * 4 + x)), b->value(std::size_t((2 - y) * 4 + x)));
   EXPECT_FLOAT_EQ(float(a->value(0)), float(double(m.at(0, 0)) * 400.0));
   EXPECT_NE(sampleHash(*a), sampleHash(*b));
 }
