@@ -141,7 +141,7 @@ struct Recorded {
   std::string kind, format;
   int width = 0, height = 0;
   io::HeightExportOptions options;
-  std::string source;  // "terrain" or NODE[:PORT]
+  std::string source;  // empty: the final terrain; else NODE[:PORT]
   io::SampleType type = io::SampleType::UInt16;
   std::uint64_t samplesHash = 0;
   std::uint64_t textHash = 0, contentKey = 0;
@@ -187,9 +187,14 @@ Result<Recorded> readRecord(const Sidecar& s, const fs::path& file, io::ExportFo
   r.width = int(*w);
   r.height = int(*h);
 
-  auto source = s.string("export", "source");
+  // null: the document's final terrain; else the --export output NODE or NODE:PORT
+  auto source = s.field(
+      "export", "source", [](const Json& v) { return v.is_null() || v.is_string(); }, "null or a string");
   if (!source) return std::move(source).error();
-  r.source = *source;
+  if ((*source)->is_string()) {
+    r.source = (*source)->get<std::string>();
+    if (r.source.empty()) return s.malformed("'export.source' is empty", "source");
+  }
   auto mask = s.boolean("export", "mask");
   if (!mask) return std::move(mask).error();
   auto bits = s.integer("export", "bits");
@@ -207,7 +212,7 @@ Result<Recorded> readRecord(const Sidecar& s, const fs::path& file, io::ExportFo
   r.options.normalisation = *normalise == "range" ? io::Normalisation::Range : io::Normalisation::MinMax;
   r.options.flipY = *flip;
   r.options.bigEndian = *big;
-  r.options.source = r.source == "terrain" ? std::string() : r.source;
+  r.options.source = r.source;
   if (auto v = s.number("export", "height_at_value_0_m")) r.metresAtZero = *v;
   if (auto v = s.number("export", "metres_per_value")) r.metresPerValue = *v;
 
@@ -339,7 +344,7 @@ int run(const VerifyArgs& a) {
   const auto key = contentKey(doc, doc.terrain.width, doc.terrain.height);
   EvalOptions eo;
   eo.threads = a.threads;
-  if (r.source != "terrain") {
+  if (!r.source.empty()) {
     auto ref = doc.findOutput(r.source);
     if (!ref)
       return reportError(
@@ -349,7 +354,7 @@ int run(const VerifyArgs& a) {
   auto result = evaluate(doc, eo);
   if (!result)
     return reportError(Error("its document does not evaluate: " + result.error().describe()).inFile(name));
-  const Heightmap& map = r.source != "terrain" ? *result->outputs.front() : *result->heightmap;
+  const Heightmap& map = !r.source.empty() ? *result->outputs.front() : *result->heightmap;
   RowRunner rows(a.threads);
   auto fresh = io::encodeHeightSamples(map, *format, r.options, &rows);
   if (!fresh) return reportError(Error(fresh.error().describe()).inFile(name));

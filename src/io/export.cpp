@@ -731,7 +731,8 @@ void addContentHashes(Json& j, const Heightmap& map, ExportFormat format, const 
                       const HeightRange& range, RowRunner* rows) {
   j["sidecar_version"] = kSidecarVersion;
   // What verify needs to encode the samples again exactly as they were written.
-  j["export"] = {{"source", opt.source.empty() ? std::string("terrain") : opt.source},
+  // source null: the document's final terrain (a node id could be "terrain").
+  j["export"] = {{"source", opt.source.empty() ? Json(nullptr) : Json(opt.source)},
                  {"mask", opt.mask},
                  {"bits", effectiveBits(format, opt)},
                  {"normalise", opt.normalisation == Normalisation::Range ? "range" : "minmax"},
