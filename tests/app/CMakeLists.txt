@@ -147,3 +147,11 @@ orogen_cli_test(compare_unwritable 1 "^error: /nonexistent-orogen/d\\.png: canno
 # ---- big worlds fail cleanly (issue 16): refused before evaluating when the memory limit is too small
 # (not in the sanitizer tree: ulimit -v and AddressSanitizer's shadow memory do not mix).
 orogen_cli_test(generate_too_big_for_memory 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/memory_checks.sh ${O} ${GEN_OUT}/memory)
+
+# ---- orogen verify FILE (issue 16 item 6): sidecar content hashes, heights recomputed from the recorded
+# document (tests/app/verify_checks.sh)
+foreach(case formats edit document input usage)
+  orogen_cli_test(verify_${case} 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/verify_checks.sh ${O} ${GEN_OUT} ${case})
+endforeach()
+orogen_cli_test(help_lists_verify 0 "^  verify " -- ${O} --help)
+orogen_cli_test(verify_no_file_argument 2 "^error: file is required" --lines 1 -- ${O} verify)
