@@ -1,4 +1,5 @@
-# orogen_io: project files (tinyxml2), heightmap/image import-export (OpenImageIO), mesh export (tinygltf),
+# orogen_io: project files (tinyxml2), heightmap/image import-export (libpng, libtiff, OpenEXR; OpenImageIO
+# for other image formats, loaded on first use), mesh export (tinygltf),
 # JSON sidecars (nlohmann-json), built-in presets (assets/presets/*.xml compiled into the library).
 find_package(PkgConfig REQUIRED)
 # Debian's OpenImageIOTargets.cmake lists /usr/include/opencv4 as an include directory and CMake stops when
@@ -6,6 +7,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(tinyxml2 REQUIRED IMPORTED_TARGET tinyxml2)
 pkg_check_modules(libpng REQUIRED IMPORTED_TARGET libpng16)
+# TIFF and EXR heightmaps with the libraries OpenImageIO itself uses, linked directly: a few milliseconds at
+# start instead of ~0.5 s to load OpenImageIO's ~250 libraries and initialise it (issue 16).
+pkg_check_modules(libtiff REQUIRED IMPORTED_TARGET libtiff-4)
+pkg_check_modules(OpenEXR REQUIRED IMPORTED_TARGET OpenEXR)
 find_package(nlohmann_json REQUIRED)
 find_package(TinyGLTF REQUIRED)
 
@@ -32,7 +37,8 @@ file(GLOB OROGEN_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(orogen_io STATIC ${OROGEN_IO_SOURCES} ${OROGEN_PRESETS_CPP})
 target_link_libraries(orogen_io PUBLIC orogen_core
                       nlohmann_json::nlohmann_json  # the JSON sidecars; the CLI prints --stats with it
-                      PRIVATE PkgConfig::tinyxml2 PkgConfig::libpng TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
+                      PRIVATE PkgConfig::tinyxml2 PkgConfig::libpng PkgConfig::libtiff PkgConfig::OpenEXR
+                              TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
 add_dependencies(orogen_io orogen_oiio)
 target_compile_definitions(orogen_io PRIVATE OROGEN_OIIO_MODULE_PATH="$<TARGET_FILE:orogen_oiio>")
 # Presets on disk take precedence over the embedded copies (edit them without rebuilding).

@@ -15,9 +15,10 @@
 #include "core/parallel.hpp"
 #include "core/shading.hpp"
 #include "io/atomic_file.hpp"
+#include "io/exr_codec.hpp"
 #include "io/file_util.hpp"
-#include "io/oiio_plugin.hpp"
 #include "io/png_codec.hpp"
+#include "io/tiff_codec.hpp"
 
 namespace orogen::io {
 namespace fs = std::filesystem;
@@ -83,16 +84,18 @@ Status writeSidecar(const fs::path& path, const Json& j, ExportResult& result) {
 
 enum class Sample { UInt8, UInt16, Float };
 
-// Writes an image to the temporary path the atomic writer gives us: PNG with libpng, the rest through the
-// OpenImageIO module. `format`: "png", "tiff" or "openexr".
+// Writes an image to the temporary path the atomic writer gives us, each format with its own library: PNG
+// with libpng, TIFF with libtiff, EXR with OpenEXR (none loads OpenImageIO). `format`: "png", "tiff" or
+// "openexr" (float samples, one channel); `threads` may compress EXR blocks in parallel.
 Status writeImage(const fs::path& path, std::string_view format, int w, int h, int channels, Sample sample,
-                  const void* pixels, int pngCompression = 1) {
+                  const void* pixels, int pngCompression = 1, int threads = 1) {
   return writePathAtomically(path, [&](const fs::path& tmp) -> Status {
-    if (format == "png")
-      return writePng(tmp, w, h, channels, sample == Sample::UInt8 ? 8 : 16, pixels, {pngCompression});
-    const OiioSample s = sample == Sample::UInt8 ? OiioSample::UInt8
-                         : sample == Sample::UInt16 ? OiioSample::UInt16 : OiioSample::Float;
-    return oiioWrite(tmp, std::string(format).c_str(), w, h, channels, s, pixels, "zip");
+    const int bits = sample == Sample::UInt8 ? 8 : sample == Sample::UInt16 ? 16 : 32;
+    if (format == "png") return writePng(tmp, w, h, channels, bits, pixels, {pngCompression});
+    assert(channels == 1 && "writeImage: TIFF and EXR heightmaps have one channel");
+    if (format == "tiff") return writeTiff(tmp, w, h, bits, pixels);
+    assert(sample == Sample::Float && "writeImage: EXR stores float samples");
+    return writeExr(tmp, w, h, static_cast<const float*>(pixels), threads);
   });
 }
 
@@ -256,7 +259,7 @@ Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, Ex
         }
       });
       OROGEN_TRY(writeImage(path, format == ExportFormat::Exr ? "openexr" : "tiff", w, h, 1, Sample::Float,
-                            metres.data()));
+                            metres.data(), 1, rows ? rows->threads() : 1));
     }
   } else {
     const double maxValue = bits == 8 ? 255.0 : 65535.0;

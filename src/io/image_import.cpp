@@ -11,9 +11,11 @@
 #include <memory>
 #include <mutex>
 
+#include "io/exr_codec.hpp"
 #include "io/file_util.hpp"
 #include "io/oiio_plugin.hpp"
 #include "io/png_codec.hpp"
+#include "io/tiff_codec.hpp"
 
 namespace orogen::io {
 namespace fs = std::filesystem;
@@ -30,28 +32,61 @@ Error tooLarge(const std::string& file, long long w, long long h) {
 
 bool sizeOk(long long w, long long h) { return w >= kMinSize && h >= kMinSize && w <= kMaxSize && h <= kMaxSize; }
 
+// A decoded float image as a heightmap: float files in metres, integer files as 0..1 of their range.
+Result<Heightmap> toHeightmap(const fs::path& path, int w, int h, bool isFloat, std::vector<float>& pixels) {
+  if (!sizeOk(w, h) || pixels.empty()) return tooLarge(path.string(), w, h);
+  WorldExtent ext;
+  ext.maxHeightMetres = isFloat ? 1.0 : 0.0;
+  Heightmap map(w, h, ext);
+  float* out = map.data().data();
+  for (std::size_t i = 0; i < map.sampleCount(); ++i) out[i] = std::isfinite(pixels[i]) ? pixels[i] : 0.0f;
+  return map;
+}
+
+// Formats without a codec of their own (JPEG, HDR, TGA, unusual TIFF layouts...): OpenImageIO, loaded on
+// first use (~0.5 s).
 Result<Heightmap> loadWithOiio(const fs::path& path) {
   auto img = oiioRead(path, kMaxSize);
   if (!img) return std::move(img).error();
-  if (!sizeOk(img->width, img->height)) return tooLarge(path.string(), img->width, img->height);
-  WorldExtent ext;
-  ext.maxHeightMetres = img->isFloat ? 1.0 : 0.0;
-  Heightmap map(img->width, img->height, ext);
-  float* out = map.data().data();
-  for (std::size_t i = 0; i < map.sampleCount(); ++i) out[i] = std::isfinite(img->pixels[i]) ? img->pixels[i] : 0.0f;
-  return map;
+  return toHeightmap(path, img->width, img->height, img->isFloat, img->pixels);
+}
+
+// TIFF through libtiff (tiff_codec.hpp); layouts it does not handle go to OpenImageIO.
+Result<Heightmap> loadTiff(const fs::path& path) {
+  DecodedImage img;
+  std::string error;
+  switch (readTiff(path, kMaxSize, img, error)) {
+    case TiffRead::Ok: return toHeightmap(path, img.width, img.height, img.isFloat, img.pixels);
+    case TiffRead::Unsupported: return loadWithOiio(path);
+    case TiffRead::Failed: break;
+  }
+  return Error("cannot read image: " + error).inFile(path.string());
+}
+
+Result<Heightmap> loadExr(const fs::path& path) {
+  auto img = readExr(path, kMaxSize, 4);
+  if (!img) return std::move(img).error();
+  return toHeightmap(path, img->width, img->height, img->isFloat, img->pixels);
 }
 
 // PNG through libpng (png_codec.hpp): no OpenImageIO to load for the commonest heightmap format, and no
 // leak on a damaged file (OpenImageIO's PNG reader longjmps over C++ frames).
 Result<Heightmap> loadPng(const fs::path& path) {
-  auto img = readPng(path, kMaxSize);
-  if (!img) return std::move(img).error();
-  if (!sizeOk(img->width, img->height) || img->pixels.empty()) return tooLarge(path.string(), img->width, img->height);
-  WorldExtent ext;
-  ext.maxHeightMetres = 0.0;  // integer samples: no unit of their own
-  Heightmap map(img->width, img->height, ext);
-  std::copy(img->pixels.begin(), img->pixels.end(), map.data().begin());
+  Heightmap map;
+  int badW = -1, badH = -1;  // a size out of range, seen before decoding
+  auto size = readPngInto(path, kMaxSize, [&](int w, int h) -> float* {
+    if (!sizeOk(w, h)) {
+      badW = w, badH = h;
+      return nullptr;
+    }
+    WorldExtent ext;
+    ext.maxHeightMetres = 0.0;  // integer samples: no unit of their own
+    map = Heightmap(w, h, ext);
+    return map.data().data();
+  });
+  if (badW >= 0) return tooLarge(path.string(), badW, badH);
+  if (!size) return std::move(size).error();
+  if (map.empty()) return tooLarge(path.string(), size->width, size->height);  // over kMaxSize: not decoded
   return map;
 }
 
@@ -185,6 +220,8 @@ Result<Heightmap> importHeightmap(const ImageLoadRequest& req) {
   if (ext == ".asc") return loadAsc(path);
   if (ext == ".raw" || ext == ".r16") return loadRaw(path, req.rawWidth, req.rawHeight, req.rawBigEndian);
   if (ext == ".png") return loadPng(path);
+  if (ext == ".tif" || ext == ".tiff") return loadTiff(path);
+  if (ext == ".exr") return loadExr(path);
   return loadWithOiio(path);
 }
 

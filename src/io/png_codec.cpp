@@ -65,12 +65,28 @@ struct PngRead {
   std::FILE* file = nullptr;
   png_structp png = nullptr;
   png_infop info = nullptr;
-  unsigned char* pixels = nullptr;  // malloc'd
-  png_bytep* rows = nullptr;        // malloc'd
+  unsigned char* pixels = nullptr;  // malloc'd: one row, or the whole image when interlaced
+  png_bytep* rows = nullptr;        // malloc'd (interlaced only)
   png_uint_32 width = 0, height = 0;
   int channels = 0, bits = 0;
   std::size_t rowBytes = 0;
+  const std::function<float*(int, int)>* destination = nullptr;
+  float* out = nullptr;
 };
+
+// The first channel of one decoded row as 0..1 of the sample range.
+void convertRow(const PngRead* r, const unsigned char* row, float* out) {
+  const std::size_t step = std::size_t(r->channels) * std::size_t(r->bits / 8);
+  if (r->bits == 16) {
+    for (png_uint_32 x = 0; x < r->width; ++x) {
+      std::uint16_t v;
+      std::memcpy(&v, row + x * step, 2);
+      out[x] = float(double(v) / 65535.0);
+    }
+  } else {
+    for (png_uint_32 x = 0; x < r->width; ++x) out[x] = float(double(row[x * step]) / 255.0);
+  }
+}
 
 bool readRows(PngRead* r, png_uint_32 maxSize) {
   r->png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &r->err, onPngError, onPngWarning);
@@ -95,55 +111,64 @@ bool readRows(PngRead* r, png_uint_32 maxSize) {
   if (colour == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(r->png);
   png_set_strip_alpha(r->png);
   if (depth == 16) png_set_swap(r->png);  // to host (little-endian) order
-  (void)png_set_interlace_handling(r->png);
+  const int passes = png_set_interlace_handling(r->png);
   png_read_update_info(r->png, r->info);
   r->channels = png_get_channels(r->png, r->info);
   r->bits = png_get_bit_depth(r->png, r->info);
   r->rowBytes = png_get_rowbytes(r->png, r->info);
-  r->pixels = static_cast<unsigned char*>(std::malloc(r->rowBytes * r->height));
-  r->rows = static_cast<png_bytep*>(std::malloc(sizeof(png_bytep) * r->height));
-  if (!r->pixels || !r->rows) {
+  try {
+    r->out = (*r->destination)(int(r->width), int(r->height));
+  } catch (...) {
+    r->out = nullptr;
+  }
+  const bool interlaced = passes > 1;
+  r->pixels = static_cast<unsigned char*>(std::malloc(r->rowBytes * (interlaced ? r->height : 1)));
+  if (interlaced) r->rows = static_cast<png_bytep*>(std::malloc(sizeof(png_bytep) * r->height));
+  if (!r->out || !r->pixels || (interlaced && !r->rows)) {
     std::snprintf(r->err.message, sizeof r->err.message, "out of memory");
     return false;
   }
-  for (png_uint_32 y = 0; y < r->height; ++y) r->rows[y] = r->pixels + std::size_t(y) * r->rowBytes;
-  png_read_image(r->png, r->rows);
+  if (interlaced) {
+    for (png_uint_32 y = 0; y < r->height; ++y) r->rows[y] = r->pixels + std::size_t(y) * r->rowBytes;
+    png_read_image(r->png, r->rows);
+    for (png_uint_32 y = 0; y < r->height; ++y) convertRow(r, r->rows[y], r->out + std::size_t(y) * r->width);
+  } else {
+    // Row by row into the caller's memory: no copy of the whole image.
+    for (png_uint_32 y = 0; y < r->height; ++y) {
+      png_read_row(r->png, r->pixels, nullptr);
+      convertRow(r, r->pixels, r->out + std::size_t(y) * r->width);
+    }
+  }
   png_read_end(r->png, nullptr);
   return true;
 }
 
 }  // namespace
 
-Result<PngImage> readPng(const std::filesystem::path& path, int maxSize) {
+Result<PngSize> readPngInto(const std::filesystem::path& path, int maxSize,
+                            const std::function<float*(int width, int height)>& destination) {
   PngRead r;
+  r.destination = &destination;
   r.file = std::fopen(path.c_str(), "rb");
   if (!r.file) return Error(std::string("cannot open file: ") + std::strerror(errno)).inFile(path.string());
   const bool ok = readRows(&r, png_uint_32(maxSize));
-  PngImage img;
-  img.width = int(r.width);
-  img.height = int(r.height);
-  if (ok && r.pixels) {
-    img.pixels.resize(std::size_t(r.width) * std::size_t(r.height));
-    const std::size_t step = std::size_t(r.channels) * std::size_t(r.bits / 8);
-    for (png_uint_32 y = 0; y < r.height; ++y) {
-      const unsigned char* row = r.rows[y];
-      float* out = img.pixels.data() + std::size_t(y) * r.width;
-      if (r.bits == 16) {
-        for (png_uint_32 x = 0; x < r.width; ++x) {
-          std::uint16_t v;
-          std::memcpy(&v, row + x * step, 2);
-          out[x] = float(double(v) / 65535.0);
-        }
-      } else {
-        for (png_uint_32 x = 0; x < r.width; ++x) out[x] = float(double(row[x * step]) / 255.0);
-      }
-    }
-  }
   png_destroy_read_struct(r.png ? &r.png : nullptr, r.info ? &r.info : nullptr, nullptr);
   std::free(r.rows);
   std::free(r.pixels);
   std::fclose(r.file);
   if (!ok) return Error(std::string("cannot read image: ") + r.err.message).inFile(path.string());
+  return PngSize{int(r.width), int(r.height)};
+}
+
+Result<PngImage> readPng(const std::filesystem::path& path, int maxSize) {
+  PngImage img;
+  auto size = readPngInto(path, maxSize, [&](int w, int h) {
+    img.pixels.resize(std::size_t(w) * std::size_t(h));
+    return img.pixels.data();
+  });
+  if (!size) return std::move(size).error();
+  img.width = size->width;
+  img.height = size->height;
   return img;
 }
 

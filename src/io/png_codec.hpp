@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "core/error.hpp"
@@ -28,6 +29,16 @@ struct PngImage {
 // handled). Larger than maxSize x maxSize: width and height set and no pixels (nothing is decoded). A damaged
 // file gives an error with libpng's message; nothing leaks (libpng's longjmp crosses C frames only).
 Result<PngImage> readPng(const std::filesystem::path& path, int maxSize);
+
+// The same decoder writing straight into the caller's memory: `destination(width, height)` is called once the
+// header is read (and only when the image is at most maxSize a side) and returns room for width * height
+// floats, row-major (or null to stop). A non-interlaced file is decoded row by row into it, with no copy of
+// the whole image. Returns the size read; a larger image returns its size without calling `destination`.
+struct PngSize {
+  int width = 0, height = 0;
+};
+Result<PngSize> readPngInto(const std::filesystem::path& path, int maxSize,
+                            const std::function<float*(int width, int height)>& destination);
 
 // Reads an 8-bit PNG's samples as stored: every channel interleaved (grey, grey+alpha, RGB or RGBA), alpha
 // kept. For checking exported weight maps (tests, tools); 16-bit files are reduced to 8 bits.
