@@ -13,7 +13,7 @@ ROOT=$PWD
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libtbb-dev libhwy-dev libcli11-dev libfmt-dev nlohmann-json3-dev
-  libtinyxml2-dev libopenimageio-dev libtinygltf-dev libpng-dev libtiff-dev libopenexr-dev
+  libtinyxml2-dev libopenimageio-dev libtinygltf-dev libpng-dev libtiff-dev libopenexr-dev libdeflate-dev
   libglm-dev libvulkan-dev glslang-tools mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   libglfw3-dev libimgui-dev libx11-dev libxext-dev libxrandr-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -11,6 +11,8 @@ pkg_check_modules(libpng REQUIRED IMPORTED_TARGET libpng16)
 # start instead of ~0.5 s to load OpenImageIO's ~250 libraries and initialise it (issue 16).
 pkg_check_modules(libtiff REQUIRED IMPORTED_TARGET libtiff-4)
 pkg_check_modules(OpenEXR REQUIRED IMPORTED_TARGET OpenEXR)
+# Their strips and blocks are compressed in parallel with libdeflate (io/deflate_chunks.hpp).
+pkg_check_modules(libdeflate REQUIRED IMPORTED_TARGET libdeflate)
 find_package(nlohmann_json REQUIRED)
 find_package(TinyGLTF REQUIRED)
 
@@ -37,7 +39,7 @@ file(GLOB OROGEN_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(orogen_io STATIC ${OROGEN_IO_SOURCES} ${OROGEN_PRESETS_CPP})
 target_link_libraries(orogen_io PUBLIC orogen_core
                       nlohmann_json::nlohmann_json  # the JSON sidecars; the CLI prints --stats with it
-                      PRIVATE PkgConfig::tinyxml2 PkgConfig::libpng PkgConfig::libtiff PkgConfig::OpenEXR
+                      PRIVATE PkgConfig::tinyxml2 PkgConfig::libpng PkgConfig::libtiff PkgConfig::OpenEXR PkgConfig::libdeflate
                               TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
 add_dependencies(orogen_io orogen_oiio)
 target_compile_definitions(orogen_io PRIVATE OROGEN_OIIO_MODULE_PATH="$<TARGET_FILE:orogen_oiio>")

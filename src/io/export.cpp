@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "core/normals.hpp"
@@ -86,14 +87,14 @@ enum class Sample { UInt8, UInt16, Float };
 
 // Writes an image to the temporary path the atomic writer gives us, each format with its own library: PNG
 // with libpng, TIFF with libtiff, EXR with OpenEXR (none loads OpenImageIO). `format`: "png", "tiff" or
-// "openexr" (float samples, one channel); `threads` may compress EXR blocks in parallel.
+// "openexr" (float samples, one channel); `threads` compress TIFF strips and EXR blocks in parallel.
 Status writeImage(const fs::path& path, std::string_view format, int w, int h, int channels, Sample sample,
                   const void* pixels, int pngCompression = 1, int threads = 1) {
   return writePathAtomically(path, [&](const fs::path& tmp) -> Status {
     const int bits = sample == Sample::UInt8 ? 8 : sample == Sample::UInt16 ? 16 : 32;
     if (format == "png") return writePng(tmp, w, h, channels, bits, pixels, {pngCompression});
     assert(channels == 1 && "writeImage: TIFF and EXR heightmaps have one channel");
-    if (format == "tiff") return writeTiff(tmp, w, h, bits, pixels);
+    if (format == "tiff") return writeTiff(tmp, w, h, bits, pixels, threads);
     assert(sample == Sample::Float && "writeImage: EXR stores float samples");
     return writeExr(tmp, w, h, static_cast<const float*>(pixels), threads);
   });
@@ -112,6 +113,22 @@ Status writeRgbaPng(const fs::path& path, int width, int height, const std::vect
 
 namespace {
 
+// An encoder's output buffer, not zero-filled: every sample is written by the row loops that fill it, which
+// then also fault its fresh pages in, in parallel (zero-filling a 2049^2 buffer first cost ~10 ms per file).
+template <class T>
+class SampleBuffer {
+ public:
+  explicit SampleBuffer(std::size_t n) : data_(new T[n]), size_(n) {}
+  T* data() { return data_.get(); }
+  const T* data() const { return data_.get(); }
+  std::size_t size() const { return size_; }
+  T& operator[](std::size_t i) { return data_[i]; }
+
+ private:
+  std::unique_ptr<T[]> data_;
+  std::size_t size_;
+};
+
 std::size_t rowIndex(int y, int h, bool flip) { return std::size_t(flip ? h - 1 - y : y); }
 
 struct IntegerEncoding {
@@ -127,9 +144,9 @@ IntegerEncoding integerEncoding(const HeightRange& r, Normalisation n) {
 // Heights -> unsigned integers 0..maxValue. Returns the number of clipped samples.
 template <class T>
 std::size_t encodeIntegers(const Heightmap& map, const IntegerEncoding& e, double maxValue, bool flip,
-                           std::vector<T>& out, RowRunner* rows) {
+                           SampleBuffer<T>& out, RowRunner* rows) {
   const int w = map.width(), h = map.height();
-  out.resize(map.sampleCount());
+  assert(out.size() == map.sampleCount());
   const double span = e.hi - e.lo;
   const float scale = span > 0.0 ? float(maxValue / span) : 0.0f;
   const float lo = float(e.lo);
@@ -250,7 +267,7 @@ Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, Ex
         s += '\n';
       }, rows));
     } else {
-      std::vector<float> metres(map.sampleCount());
+      SampleBuffer<float> metres(map.sampleCount());
       eachRow(rows, h, [&](int y0, int y1) {
         for (int y = y0; y < y1; ++y) {
           const float* src = map.row(y);
@@ -273,23 +290,23 @@ Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, Ex
     if (format == ExportFormat::Raw) j["byte_order"] = opt.bigEndian ? "big-endian" : "little-endian";
     std::size_t clipped = 0;
     if (bits == 8) {
-      std::vector<std::uint8_t> px;
+      SampleBuffer<std::uint8_t> px(map.sampleCount());
       clipped = encodeIntegers(map, enc, maxValue, opt.flipY, px, rows);
       OROGEN_TRY(writeImage(path, "png", w, h, 1, Sample::UInt8, px.data(), opt.pngCompression));
     } else {
-      std::vector<std::uint16_t> px;
+      SampleBuffer<std::uint16_t> px(map.sampleCount());
       clipped = encodeIntegers(map, enc, maxValue, opt.flipY, px, rows);
       if (format == ExportFormat::Raw) {
         const bool swap = opt.bigEndian;  // the file order; this build runs on little-endian x86-64/arm64
         if (swap)
-          for (auto& v : px) v = std::uint16_t((v >> 8) | (v << 8));
+          for (std::size_t i = 0; i < px.size(); ++i) px[i] = std::uint16_t((px[i] >> 8) | (px[i] << 8));
         OROGEN_TRY(writeFileAtomically(path, [&](std::ostream& out) -> Status {
           out.write(reinterpret_cast<const char*>(px.data()), std::streamsize(px.size() * 2));
           return {};
         }));
       } else {
         OROGEN_TRY(writeImage(path, format == ExportFormat::Png ? "png" : "tiff", w, h, 1, Sample::UInt16,
-                              px.data(), opt.pngCompression));
+                              px.data(), opt.pngCompression, rows ? rows->threads() : 1));
       }
     }
     if (clipped)
@@ -580,7 +597,7 @@ Result<ExportResult> exportNormalMap(const Heightmap& map, const fs::path& path,
   if (lowerExtension(path) != ".png") return Error::usage(path.string() + ": normal maps are written as .png");
   const int w = map.width(), h = map.height();
   const auto normals = computeNormals(map, 1.0f, rows);
-  std::vector<std::uint8_t> px(map.sampleCount() * 3);
+  SampleBuffer<std::uint8_t> px(map.sampleCount() * 3);
   const float gSign = convention == NormalConvention::OpenGl ? -1.0f : 1.0f;  // world z points south
   eachRow(rows, h, [&](int y0, int y1) {
     for (std::size_t i = std::size_t(y0) * std::size_t(w); i < std::size_t(y1) * std::size_t(w); ++i) {
@@ -614,7 +631,7 @@ Result<ExportResult> exportColourMap(const Heightmap& map, const fs::path& path,
   const double mh = map.extent().maxHeightMetres;
   const double sea = seaLevelMetres && mh > 0.0 ? *seaLevelMetres / mh : -INFINITY;  // normalised
   const Normal sun = sunDirection(view);
-  std::vector<std::uint8_t> px(map.sampleCount() * 3);
+  SampleBuffer<std::uint8_t> px(map.sampleCount() * 3);
   eachRow(rows, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float* src = map.row(y);

@@ -3,19 +3,19 @@
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
-#include <ImfIO.h>
 #include <ImfInputFile.h>
-#include <ImfOutputFile.h>
 #include <ImfThreading.h>
+#include <openexr.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <mutex>
+#include <string>
 #include <thread>
+#include <vector>
 
+#include "io/deflate_chunks.hpp"
 #include "io/file_util.hpp"
 
 namespace orogen::io {
@@ -34,65 +34,84 @@ int poolThreads(int wanted) {
   return std::clamp(wanted, 0, size);
 }
 
-// An output stream that remembers a failed write: OpenEXR writes the line-offset table in OutputFile's
-// destructor and swallows exceptions there, so a full disk would otherwise go unnoticed.
-class FileOut : public Imf::OStream {
- public:
-  explicit FileOut(const fs::path& path) : Imf::OStream(path.c_str()), file_(std::fopen(path.c_str(), "wb")) {
-    if (!file_) openError_ = std::strerror(errno);
-  }
-  ~FileOut() override {
-    if (file_) std::fclose(file_);
-  }
-  bool ok() const { return file_ && !failed_; }
-  const std::string& openError() const { return openError_; }
-  bool close() {
-    const bool flushed = file_ && std::fflush(file_) == 0;
-    const bool closed = file_ && std::fclose(file_) == 0;
-    file_ = nullptr;
-    return flushed && closed && !failed_;
-  }
-  void write(const char c[], int n) override {
-    if (std::fwrite(c, 1, std::size_t(n), file_) != std::size_t(n)) {
-      failed_ = true;
-      throw std::runtime_error("write failed (disk full?)");
-    }
-  }
-  uint64_t tellp() override { return uint64_t(std::ftell(file_)); }
-  void seekp(uint64_t pos) override {
-    if (std::fseek(file_, long(pos), SEEK_SET) != 0) {
-      failed_ = true;
-      throw std::runtime_error("seek failed");
-    }
-  }
+}  // namespace
 
- private:
-  std::FILE* file_;
-  std::string openError_;
-  bool failed_ = false;
-};
+namespace {
+
+// OpenEXR's core library reports errors through a callback: the first message of the current call is kept.
+thread_local std::string tExrMessage;
+extern "C" void onExrError(exr_const_context_t, exr_result_t code, const char* msg) {
+  if (tExrMessage.empty()) tExrMessage = msg && *msg ? msg : exr_get_default_error_message(code);
+}
+
+// What OpenEXR's ZIP compressor does to a block before deflating it (ImfZip.cpp): bytes split into even and
+// odd positions, then each byte replaced by its difference to the previous one (plus 128).
+void zipPredict(const unsigned char* raw, std::size_t n, std::vector<unsigned char>& out) {
+  out.resize(n);
+  unsigned char* t1 = out.data();
+  unsigned char* t2 = out.data() + (n + 1) / 2;
+  for (std::size_t i = 0; i < n; i += 2) {
+    *t1++ = raw[i];
+    if (i + 1 < n) *t2++ = raw[i + 1];
+  }
+  int p = n ? out[0] : 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    const int d = int(out[i]) - p + (128 + 256);
+    p = out[i];
+    out[i] = static_cast<unsigned char>(d);
+  }
+}
+
+constexpr int kZipLines = 16;  // scanlines per ZIP_COMPRESSION block
 
 }  // namespace
 
+// The blocks are compressed here, in parallel with libdeflate (deflate_chunks.hpp), and handed to OpenEXR's
+// core library as they are stored (exr_write_scanline_chunk): its own ZIP encoder is serial zlib, ~1 s for a
+// 2049^2 map on this machine's cores.
 Status writeExr(const fs::path& path, int width, int height, const float* pixels, int threads) {
-  FileOut out(path);
-  if (!out.ok()) return Error("cannot create file: " + out.openError()).inFile(path.string());
-  try {
-    Imf::Header header(width, height);
-    header.compression() = Imf::ZIP_COMPRESSION;
-    header.zipCompressionLevel() = 1;  // as for PNG and TIFF: barely larger, several times faster
-    header.lineOrder() = Imf::INCREASING_Y;
-    header.channels().insert("Y", Imf::Channel(Imf::FLOAT));
-    Imf::FrameBuffer fb;
-    fb.insert("Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(pixels)), sizeof(float),
-                              sizeof(float) * std::size_t(width)));
-    Imf::OutputFile file(out, header, poolThreads(threads));
-    file.setFrameBuffer(fb);
-    file.writePixels(height);
-  } catch (const std::exception& e) {
-    return Error("cannot write EXR: " + oneLine(e.what())).inFile(path.string());
+  const std::size_t rowBytes = std::size_t(width) * sizeof(float);
+  const std::size_t chunks = (std::size_t(height) + kZipLines - 1) / kZipLines;
+  auto packed = deflateChunks(
+      chunks,
+      [&](std::size_t i, std::vector<unsigned char>& raw) {
+        const std::size_t y0 = i * kZipLines, y1 = std::min<std::size_t>(std::size_t(height), y0 + kZipLines);
+        // One float channel, little-endian (OpenEXR's byte order, and this build's): rows as they are.
+        zipPredict(reinterpret_cast<const unsigned char*>(pixels) + y0 * rowBytes, (y1 - y0) * rowBytes, raw);
+      },
+      1, threads, true);
+  if (!packed) return Error("cannot write EXR: " + packed.error().message()).inFile(path.string());
+
+  tExrMessage.clear();
+  exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+  init.error_handler_fn = onExrError;
+  exr_context_t ctx = nullptr;
+  const auto failed = [&](exr_result_t rc) {
+    if (ctx) exr_finish(&ctx);
+    const std::string why = tExrMessage.empty() ? exr_get_default_error_message(rc) : tExrMessage;
+    return Error("cannot write EXR: " + oneLine(why)).inFile(path.string());
+  };
+  exr_result_t rc = exr_start_write(&ctx, path.c_str(), EXR_WRITE_FILE_DIRECTLY, &init);
+  if (rc != EXR_ERR_SUCCESS) return failed(rc);
+  int part = 0;
+  if ((rc = exr_add_part(ctx, "", EXR_STORAGE_SCANLINE, &part)) != EXR_ERR_SUCCESS) return failed(rc);
+  if ((rc = exr_initialize_required_attr_simple(ctx, part, width, height, EXR_COMPRESSION_ZIP)) != EXR_ERR_SUCCESS)
+    return failed(rc);
+  if ((rc = exr_add_channel(ctx, part, "Y", EXR_PIXEL_FLOAT, EXR_PERCEPTUALLY_LINEAR, 1, 1)) != EXR_ERR_SUCCESS)
+    return failed(rc);
+  if ((rc = exr_write_header(ctx)) != EXR_ERR_SUCCESS) return failed(rc);
+  for (std::size_t i = 0; i < chunks; ++i) {
+    const std::vector<unsigned char>& c = (*packed)[i];
+    const std::size_t y0 = i * kZipLines, y1 = std::min<std::size_t>(std::size_t(height), y0 + kZipLines);
+    // A block that does not shrink is stored as its samples (the reader tells by its size).
+    const void* data = c.empty() ? static_cast<const void*>(pixels + y0 * std::size_t(width)) : c.data();
+    const std::size_t size = c.empty() ? (y1 - y0) * rowBytes : c.size();
+    rc = exr_write_scanline_chunk(ctx, part, int(y0), data, size);
+    if (rc != EXR_ERR_SUCCESS) return failed(rc);
   }
-  if (!out.close()) return Error("cannot write EXR: write failed (disk full?)").inFile(path.string());
+  rc = exr_finish(&ctx);
+  ctx = nullptr;
+  if (rc != EXR_ERR_SUCCESS) return failed(rc);
   return {};
 }
 

@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "io/deflate_chunks.hpp"
 #include "io/file_util.hpp"
 
 namespace orogen::io {
@@ -85,13 +86,56 @@ Convert converterFor(std::uint16_t format, std::uint16_t bits) {
 
 }  // namespace
 
-Status writeTiff(const fs::path& path, int width, int height, int bits, const void* pixels) {
+// The strips are predicted and deflated here, in parallel with libdeflate (deflate_chunks.hpp), and written
+// as they are stored (TIFFWriteRawStrip): libtiff's own encoder is serial.
+Status writeTiff(const fs::path& path, int width, int height, int bits, const void* pixels, int threads) {
   if (bits != 8 && bits != 16 && bits != 32) return Error("TIFF writer: unsupported layout").inFile(path.string());
+  const bool isFloat = bits == 32;
+  const std::size_t bytesPerSample = std::size_t(bits / 8);
+  const std::size_t rowBytes = std::size_t(width) * bytesPerSample;
+  const std::size_t strips = (std::size_t(height) + kRowsPerStrip - 1) / kRowsPerStrip;
+  const auto* src = static_cast<const unsigned char*>(pixels);
+  auto packed = deflateChunks(
+      strips,
+      [&](std::size_t s, std::vector<unsigned char>& raw) {
+        const std::size_t y0 = s * kRowsPerStrip, y1 = std::min<std::size_t>(std::size_t(height), y0 + kRowsPerStrip);
+        raw.resize((y1 - y0) * rowBytes);
+        for (std::size_t y = y0; y < y1; ++y) {
+          const unsigned char* in = src + y * rowBytes;
+          unsigned char* out = raw.data() + (y - y0) * rowBytes;
+          if (isFloat) {
+            // PREDICTOR_FLOATINGPOINT (libtiff's fpDiff): the row's bytes as planes, most significant byte first,
+            // then each byte minus the one before it.
+            const std::size_t n = std::size_t(width);
+            for (std::size_t x = 0; x < n; ++x)
+              for (std::size_t b = 0; b < 4; ++b) out[(3 - b) * n + x] = in[x * 4 + b];  // little-endian host
+            for (std::size_t i = rowBytes - 1; i > 0; --i) out[i] = static_cast<unsigned char>(out[i] - out[i - 1]);
+          } else if (bits == 16) {
+            // PREDICTOR_HORIZONTAL: each sample minus the one to its left, modulo 2^16.
+            std::uint16_t prev = 0;
+            for (int x = 0; x < width; ++x) {
+              std::uint16_t v;
+              std::memcpy(&v, in + std::size_t(x) * 2, 2);
+              const std::uint16_t d = std::uint16_t(v - prev);
+              prev = v;
+              std::memcpy(out + std::size_t(x) * 2, &d, 2);
+            }
+          } else {
+            unsigned char prev = 0;
+            for (int x = 0; x < width; ++x) {
+              out[x] = static_cast<unsigned char>(in[x] - prev);
+              prev = in[x];
+            }
+          }
+        }
+      },
+      1, threads, false);
+  if (!packed) return Error("cannot write TIFF: " + packed.error().message()).inFile(path.string());
+
   Messages messages;
   TiffPtr t = open(path, "w", messages);
   if (!t) return Error("cannot create file: " + orDefault(messages, "libtiff cannot open it")).inFile(path.string());
   TIFF* tif = t.get();
-  const bool isFloat = bits == 32;
   TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, std::uint32_t(width));
   TIFFSetField(tif, TIFFTAG_IMAGELENGTH, std::uint32_t(height));
   TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, std::uint16_t(bits));
@@ -103,19 +147,12 @@ Status writeTiff(const fs::path& path, int width, int height, int bits, const vo
   TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, kRowsPerStrip);
   TIFFSetField(tif, TIFFTAG_COMPRESSION, std::uint16_t(COMPRESSION_ADOBE_DEFLATE));
   TIFFSetField(tif, TIFFTAG_PREDICTOR, std::uint16_t(isFloat ? PREDICTOR_FLOATINGPOINT : PREDICTOR_HORIZONTAL));
-  // Level 1: heightmaps shrink barely more at higher levels and take several times longer (as for PNG).
-  TIFFSetField(tif, TIFFTAG_ZIPQUALITY, 1);
   TIFFSetField(tif, TIFFTAG_SOFTWARE, "Orogen");
-  const std::size_t rowBytes = std::size_t(width) * std::size_t(bits / 8);
-  // libtiff's predictor may difference the buffer it is given in place: encode from a copy of each strip.
-  std::vector<unsigned char> strip(rowBytes * kRowsPerStrip);
-  const auto* src = static_cast<const unsigned char*>(pixels);
-  for (std::uint32_t y = 0, s = 0; y < std::uint32_t(height); y += kRowsPerStrip, ++s) {
-    const std::uint32_t rows = std::min(kRowsPerStrip, std::uint32_t(height) - y);
-    const std::size_t bytes = rowBytes * rows;
-    std::memcpy(strip.data(), src + std::size_t(y) * rowBytes, bytes);
-    if (TIFFWriteEncodedStrip(tif, s, strip.data(), tmsize_t(bytes)) < 0)
+  for (std::size_t s = 0; s < strips; ++s) {
+    std::vector<unsigned char>& z = (*packed)[s];
+    if (TIFFWriteRawStrip(tif, std::uint32_t(s), z.data(), tmsize_t(z.size())) < 0)
       return Error("cannot write TIFF: " + orDefault(messages, "write failed (disk full?)")).inFile(path.string());
+    std::vector<unsigned char>().swap(z);  // give each strip's memory back as it is written
   }
   if (!TIFFWriteDirectory(tif))
     return Error("cannot write TIFF: " + orDefault(messages, "write failed (disk full?)")).inFile(path.string());
@@ -150,7 +187,7 @@ TiffRead readTiff(const fs::path& path, int maxSize, DecodedImage& out, std::str
   const Convert convert = converterFor(format, bits);
   const bool plainPhotometric = photometric == PHOTOMETRIC_MINISBLACK || photometric == PHOTOMETRIC_MINISWHITE ||
                                 photometric == PHOTOMETRIC_RGB || photometric == PHOTOMETRIC_SEPARATED;
-  if (!convert || spp < 1 || !plainPhotometric || photometric == PHOTOMETRIC_MINISWHITE) {
+  if (!convert || spp < 1 || spp > 64 || !plainPhotometric || photometric == PHOTOMETRIC_MINISWHITE) {
     error = "unsupported TIFF layout (" + std::to_string(bits) + "-bit samples, format " + std::to_string(format) +
             ", photometric " + std::to_string(photometric) + ")";
     return TiffRead::Unsupported;
@@ -183,13 +220,26 @@ TiffRead readTiff(const fs::path& path, int maxSize, DecodedImage& out, std::str
         }
       }
   } else {
+    // Whole strips (TIFFReadEncodedStrip): one decode call per strip rather than per row.
+    std::uint32_t rowsPerStrip = h;
+    TIFFGetFieldDefaulted(tif, TIFFTAG_ROWSPERSTRIP, &rowsPerStrip);
+    rowsPerStrip = std::clamp<std::uint32_t>(rowsPerStrip, 1, h);
     const tmsize_t lineBytes = TIFFScanlineSize(tif);
-    if (lineBytes <= 0 || std::size_t(lineBytes) < std::size_t(w) * step) return failed("bad scanline size");
-    std::vector<unsigned char> line(static_cast<std::size_t>(lineBytes));
-    for (std::uint32_t y = 0; y < h; ++y) {
-      if (TIFFReadScanline(tif, line.data(), y, 0) < 0) return failed("cannot decode a scanline");
-      float* dst = out.pixels.data() + std::size_t(y) * w;
-      for (std::uint32_t x = 0; x < w; ++x) dst[x] = convert(line.data() + std::size_t(x) * step);
+    const tmsize_t stripBytes = TIFFStripSize(tif);
+    if (lineBytes <= 0 || std::size_t(lineBytes) < std::size_t(w) * step ||
+        stripBytes < lineBytes * tmsize_t(rowsPerStrip))
+      return failed("bad strip size");
+    std::vector<unsigned char> strip(static_cast<std::size_t>(stripBytes));
+    const std::uint32_t strips = (h + rowsPerStrip - 1) / rowsPerStrip;  // of plane 0 when planar
+    for (std::uint32_t s = 0; s < strips; ++s) {
+      const std::uint32_t y0 = s * rowsPerStrip, rows = std::min(rowsPerStrip, h - y0);
+      if (TIFFReadEncodedStrip(tif, s, strip.data(), stripBytes) < lineBytes * tmsize_t(rows))
+        return failed("cannot decode a strip");
+      for (std::uint32_t y = 0; y < rows; ++y) {
+        const unsigned char* line = strip.data() + std::size_t(y) * std::size_t(lineBytes);
+        float* dst = out.pixels.data() + std::size_t(y0 + y) * w;
+        for (std::uint32_t x = 0; x < w; ++x) dst[x] = convert(line + std::size_t(x) * step);
+      }
     }
   }
   if (!messages.first.empty()) return failed("");

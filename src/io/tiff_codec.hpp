@@ -12,8 +12,10 @@ namespace orogen::io {
 
 // One channel, row-major. Written the way OpenImageIO wrote Orogen's TIFFs: minimum-is-black greyscale,
 // 32-row strips, deflate with the horizontal (integer) or floating-point predictor. `bits`: 8 or 16
-// (unsigned integers, host order) or 32 (float). Not atomic: callers go through writePathAtomically.
-Status writeTiff(const std::filesystem::path& path, int width, int height, int bits, const void* pixels);
+// (unsigned integers, host order) or 32 (float); `threads` compress strips in parallel. Not atomic: callers
+// go through writePathAtomically.
+Status writeTiff(const std::filesystem::path& path, int width, int height, int bits, const void* pixels,
+                 int threads = 1);
 
 // A decoded single-channel image: the first channel (grey, or red), row-major.
 struct DecodedImage {
