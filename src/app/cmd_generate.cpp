@@ -1,5 +1,7 @@
 // orogen generate: evaluate a terrain and export heightmaps, normal/colour maps and meshes.
 #include <CLI/CLI.hpp>
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -8,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -333,71 +336,106 @@ int run(const GenerateArgs& a) {
     for (const fs::path& p : written) fs::remove(p, ec);
     return reportError(e);
   };
-  const auto keep = [&](const fs::path& file, const io::ExportResult& r) {
-    written.push_back(file);
-    if (!r.sidecar.empty()) written.push_back(r.sidecar);
-    warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
+  // The encoders run at once (each file is written atomically on its own); their outcomes are then taken in
+  // the order a serial run had, so the first failure reported and the warnings' order stay the same. Beyond
+  // 8193^2 samples they run one after another, so big worlds need no more memory than before.
+  struct Outcome {
+    std::optional<Error> error;
+    std::vector<fs::path> files;
+    std::vector<std::string> warnings;
   };
-  if (!a.output.empty()) {
-    auto r = io::exportHeightmap(map, a.output, opt, &rows);
-    if (!r) return fail(r.error());
-    keep(a.output, *r);
-  }
-  if (!a.normalMap.empty()) {
-    auto r = io::exportNormalMap(map, a.normalMap,
-                                 a.normalConvention == "directx" ? io::NormalConvention::DirectX
-                                                                 : io::NormalConvention::OpenGl,
-                                 &rows, opt.sidecar);
-    if (!r) return fail(r.error());
-    keep(a.normalMap, *r);
-  }
+  std::vector<std::function<Outcome()>> jobs;
+  const auto exported = [](const fs::path& file, Result<io::ExportResult> r) {
+    Outcome o;
+    if (!r) {
+      o.error = r.error();
+      return o;
+    }
+    o.files.push_back(file);
+    if (!r->sidecar.empty()) o.files.push_back(r->sidecar);
+    o.warnings = std::move(r->warnings);
+    return o;
+  };
+  if (!a.output.empty()) jobs.push_back([&] { return exported(a.output, io::exportHeightmap(map, a.output, opt, &rows)); });
+  if (!a.normalMap.empty())
+    jobs.push_back([&] {
+      return exported(a.normalMap, io::exportNormalMap(map, a.normalMap,
+                                                       a.normalConvention == "directx" ? io::NormalConvention::DirectX
+                                                                                       : io::NormalConvention::OpenGl,
+                                                       &rows, opt.sidecar));
+    });
   LayerWeights layerWeights;
   if (wantLayers) {
     const std::vector<const Heightmap*> masks = layerMasks(doc, result->outputs, firstMask);
     layerWeights = computeLayerWeights(doc.materials, doc.terrain, map, masks, loaded->threads);
   }
-  if (!a.colourMap.empty()) {
-    const ViewSettings view = loaded->view ? *loaded->view : ViewSettings{};
-    std::vector<float> albedo;
-    if (wantLayers) albedo = layerAlbedo(doc.materials, layerWeights, doc.terrain.seed, map.spacingMetres(), loaded->threads);
-    auto r = io::exportColourMap(map, a.colourMap, view, a.colourMapLit, &rows, opt.sidecar, opt.seaLevelMetres, albedo);
-    if (!r) return fail(r.error());
-    keep(a.colourMap, *r);
+  if (!a.colourMap.empty())
+    jobs.push_back([&] {
+      const ViewSettings view = loaded->view ? *loaded->view : ViewSettings{};
+      std::vector<float> albedo;
+      if (wantLayers) albedo = layerAlbedo(doc.materials, layerWeights, doc.terrain.seed, map.spacingMetres(), loaded->threads);
+      return exported(a.colourMap,
+                      io::exportColourMap(map, a.colourMap, view, a.colourMapLit, &rows, opt.sidecar, opt.seaLevelMetres, albedo));
+    });
+  if (!a.splatMaps.empty())
+    jobs.push_back([&] {
+      io::SplatExportOptions so;
+      so.flipY = a.flipY;
+      auto r = io::exportSplatMaps(doc.materials, layerWeights, map, a.splatMaps, so, &rows);
+      Outcome o;
+      if (!r) o.error = r.error();
+      else o.files = r->files;
+      return o;
+    });
+  for (std::size_t i = 0; i < portExports.size(); ++i)
+    jobs.push_back([&, i] {
+      const PortExport& e = portExports[i];
+      io::HeightExportOptions po = opt;
+      po.source = e.ref.text();
+      po.mask = e.mask;
+      return exported(e.file, io::exportHeightmap(*result->outputs[i], e.file, po, &rows));
+    });
+  if (pathFormat)
+    jobs.push_back([&] {
+      Outcome o;
+      std::vector<io::PathExport> beds;
+      std::optional<Heightmap> flat;  // the input of a path node without one
+      for (const PathInput& p : pathInputs) {
+        auto bp = paths::pathBedParamsFrom(p.node->params);
+        if (!bp) {
+          o.error = bp.error().inNode(p.node->id);  // the evaluation has already reported it
+          return o;
+        }
+        io::PathExport e;
+        e.node = p.node->id;
+        e.widthMetres = p.node->params.get("width");
+        e.maxGradePercent = bp->maxGradePercent;
+        e.descendOnly = bp->descendOnly;
+        if (p.output < 0 && !flat) flat.emplace(map.width(), map.height(), map.extent());
+        e.bed = paths::computePathBed(*bp, p.output >= 0 ? *result->outputs[std::size_t(p.output)] : *flat);
+        beds.push_back(std::move(e));
+      }
+      if (auto st = io::writePathExport(a.exportPaths, *pathFormat, beds); !st) o.error = st.error();
+      else o.files.push_back(a.exportPaths);
+      return o;
+    });
+  std::vector<Outcome> outcomes(jobs.size());
+  if (jobs.size() > 1 && map.sampleCount() <= std::size_t(8193) * 8193) {
+    tbb::task_arena arena(rows.threads());
+    arena.execute([&] {
+      tbb::task_group group;
+      for (std::size_t i = 0; i < jobs.size(); ++i) group.run([&, i] { outcomes[i] = jobs[i](); });
+      group.wait();
+    });
+  } else {
+    for (std::size_t i = 0; i < jobs.size(); ++i) outcomes[i] = jobs[i]();
   }
-  if (!a.splatMaps.empty()) {
-    io::SplatExportOptions so;
-    so.flipY = a.flipY;
-    auto r = io::exportSplatMaps(doc.materials, layerWeights, map, a.splatMaps, so, &rows);
-    if (!r) return fail(r.error());
-    written.insert(written.end(), r->files.begin(), r->files.end());
+  for (Outcome& o : outcomes) {
+    written.insert(written.end(), o.files.begin(), o.files.end());
+    warnings.insert(warnings.end(), o.warnings.begin(), o.warnings.end());
   }
-  for (std::size_t i = 0; i < portExports.size(); ++i) {
-    const PortExport& e = portExports[i];
-    io::HeightExportOptions po = opt;
-    po.source = e.ref.text();
-    po.mask = e.mask;
-    auto r = io::exportHeightmap(*result->outputs[i], e.file, po, &rows);
-    if (!r) return fail(r.error());
-    keep(e.file, *r);
-  }
-  if (pathFormat) {
-    std::vector<io::PathExport> beds;
-    std::optional<Heightmap> flat;  // the input of a path node without one
-    for (const PathInput& p : pathInputs) {
-      auto bp = paths::pathBedParamsFrom(p.node->params);
-      if (!bp) return fail(bp.error().inNode(p.node->id));  // the evaluation has already reported it
-      io::PathExport e;
-      e.node = p.node->id;
-      e.widthMetres = p.node->params.get("width");
-      e.maxGradePercent = bp->maxGradePercent;
-      e.descendOnly = bp->descendOnly;
-      if (p.output < 0 && !flat) flat.emplace(map.width(), map.height(), map.extent());
-      e.bed = paths::computePathBed(*bp, p.output >= 0 ? *result->outputs[std::size_t(p.output)] : *flat);
-      beds.push_back(std::move(e));
-    }
-    if (auto st = io::writePathExport(a.exportPaths, *pathFormat, beds); !st) return fail(st.error());
-    written.push_back(a.exportPaths);
-  }
+  for (const Outcome& o : outcomes)
+    if (o.error) return fail(*o.error);
   const double exportMs = msSince(t1);
   progress.clear();
   for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";

@@ -143,3 +143,9 @@ orogen_cli_test(compare_bad_set_b 2 "^error: B: --set fbm.octaves=99: node 'fbm'
                 -- ${O} compare fbm fbm --size 33 --set-b fbm.octaves=99 --stats)
 orogen_cli_test(compare_unwritable 1 "^error: /nonexistent-orogen/d\\.png: cannot write: folder /nonexistent-orogen does not exist$" --lines 1
                 -- ${O} compare fbm fbm --size 33 -o /nonexistent-orogen/d.png)
+
+# ---- the encoders of one generate run at once (issue 16 item 2): same bytes, the first failure, nothing left --
+foreach(case same fail_one fail_first)
+  orogen_cli_test(generate_parallel_exports_${case} 0 "^ok$"
+                  -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_parallel_exports.sh ${O} ${GEN_OUT} ${case})
+endforeach()
