@@ -206,7 +206,7 @@ fs::path resolve(const std::string& path, const fs::path& baseDir) {
 
 struct CacheEntry {
   std::string key;
-  std::shared_ptr<const Heightmap> map;
+  std::shared_ptr<const Heightmap> map;  // null after the file's first load (see registerImageLoader)
 };
 
 }  // namespace
@@ -241,18 +241,27 @@ void registerImageLoader() {
       key = fs::absolute(path, ec).string() + "|" + std::to_string(size) + "|" +
             std::to_string(mtime.time_since_epoch().count()) + "|" + std::to_string(req.rawWidth) + "x" +
             std::to_string(req.rawHeight) + (req.rawBigEndian ? "be" : "le");
+    // A file's first load only leaves its key: a one-off evaluation (every `orogen generate`) then pays no
+    // copy of the map into fresh memory, which cost more than decoding a 2049^2 PNG. From the second load on
+    // (the editor evaluating the image node again) the map is kept and later loads are a copy of it.
+    bool seen = false;
     if (!key.empty()) {
       std::lock_guard lock(cache->mutex);
       for (auto it = cache->entries.begin(); it != cache->entries.end(); ++it)
         if (it->key == key) {
           cache->entries.splice(cache->entries.begin(), cache->entries, it);
-          return *it->map;
+          if (it->map) return *it->map;
+          seen = true;
+          break;
         }
     }
     auto map = importHeightmap(req);
     if (map && !key.empty()) {
       std::lock_guard lock(cache->mutex);
-      cache->entries.push_front({key, std::make_shared<const Heightmap>(*map)});
+      auto it = std::find_if(cache->entries.begin(), cache->entries.end(), [&](const CacheEntry& e) { return e.key == key; });
+      if (it == cache->entries.end()) it = cache->entries.insert(cache->entries.begin(), CacheEntry{key, nullptr});
+      if (seen && !it->map) it->map = std::make_shared<const Heightmap>(*map);
+      cache->entries.splice(cache->entries.begin(), cache->entries, it);
       if (cache->entries.size() > 4) cache->entries.pop_back();
     }
     return map;

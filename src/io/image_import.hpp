@@ -20,7 +20,8 @@ namespace orogen::io {
 // Loads `request.path` (relative paths resolve against `request.baseDir`; empty = the current folder).
 Result<Heightmap> importHeightmap(const ImageLoadRequest& request);
 
-// Registers importHeightmap (with a small cache of recently decoded files) as the core's image loader
+// Registers importHeightmap (with a small cache of recently decoded files, kept from a file's second load on)
+// as the core's image loader
 // (orogen::setImageLoader); relative paths resolve against each request's baseDir (Document::baseDir).
 // The program calls it once at start (app::runCli), before anything evaluates. Not thread-safe against
 // evaluation.

@@ -1,12 +1,20 @@
 #include "io/png_codec.hpp"
 
+#include <fcntl.h>
+#include <libdeflate.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <png.h>
 
+#include <algorithm>
 #include <csetjmp>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
+#include <new>
+#include <vector>
 
 namespace orogen::io {
 namespace {
@@ -143,10 +151,160 @@ bool readRows(PngRead* r, png_uint_32 maxSize) {
   return true;
 }
 
+// The fast path for the PNGs heightmaps come in (every file Orogen writes): non-interlaced, 8 or 16 bits,
+// grey, grey+alpha, RGB or RGBA. The file is read whole, every chunk's CRC checked, the IDAT stream inflated
+// by libdeflate (about three times zlib's speed, and it checks the stream's Adler-32 and exact length) and
+// unfiltered here, straight into the caller's memory. Anything else — another layout, an unknown critical
+// chunk, and any damage at all — returns false before `destination` is called, and libpng reads the file
+// (and words the error) as before.
+std::uint32_t be32(const unsigned char* p) {
+  return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | p[3];
+}
+
+int paeth(int a, int b, int c) {
+  const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+  return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+}
+
+bool readPngFast(const std::filesystem::path& path, png_uint_32 maxSize,
+                 const std::function<float*(int, int)>& destination, PngSize& size) {
+  // The file, read whole into memory that is not zero-filled first (fresh pages are what costs here).
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return false;
+  struct stat st {};
+  std::unique_ptr<unsigned char[]> bytes;
+  std::size_t n = 0;
+  if (::fstat(fd, &st) == 0 && st.st_size > 0 && st.st_size < (off_t(1) << 40)) {
+    n = std::size_t(st.st_size);
+    bytes.reset(new (std::nothrow) unsigned char[n]);
+    for (std::size_t got = 0; bytes && got < n;) {
+      const ssize_t r = ::read(fd, bytes.get() + got, n - got);
+      if (r <= 0) {
+        bytes.reset();
+        break;
+      }
+      got += std::size_t(r);
+    }
+  }
+  ::close(fd);
+  static const unsigned char kSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
+  if (!bytes || n < 8 + 25 || std::memcmp(bytes.get(), kSignature, 8) != 0) return false;
+  png_uint_32 w = 0, h = 0;
+  int depth = 0, colour = -1;
+  std::size_t idat = 0;  // the IDAT payloads, moved together at the start of `bytes` as they are met
+  bool header = false, end = false;
+  for (std::size_t at = 8; at + 12 <= n && !end;) {
+    const std::uint32_t len = be32(&bytes[at]);
+    if (len > n - at - 12) return false;  // truncated
+    unsigned char* type = &bytes[at + 4];
+    unsigned char* data = type + 4;
+    const bool critical = (type[0] & 0x20) == 0;
+    if (libdeflate_crc32(0, type, std::size_t(len) + 4) != be32(data + len)) {
+      if (critical) return false;
+    } else if (!header) {
+      if (std::memcmp(type, "IHDR", 4) != 0 || len != 13) return false;
+      w = be32(data);
+      h = be32(data + 4);
+      depth = data[8];
+      colour = data[9];
+      if (w == 0 || h == 0 || data[10] != 0 || data[11] != 0) return false;
+      if (w > maxSize || h > maxSize) {  // the caller reports the size; nothing is decoded
+        size = {int(std::min<png_uint_32>(w, 1u << 30)), int(std::min<png_uint_32>(h, 1u << 30))};
+        return true;
+      }
+      if (data[12] != 0 || (depth != 8 && depth != 16) || (colour != 0 && colour != 2 && colour != 4 && colour != 6))
+        return false;  // interlaced, palette or fewer than 8 bits: libpng
+      header = true;
+    } else if (std::memcmp(type, "IDAT", 4) == 0) {
+      std::memmove(&bytes[idat], data, len);  // idat <= at: the payloads only ever move towards the start
+      idat += len;
+    } else if (std::memcmp(type, "IEND", 4) == 0) {
+      end = true;
+    } else if (critical && std::memcmp(type, "PLTE", 4) != 0) {
+      return false;  // an unknown critical chunk
+    }
+    at += std::size_t(len) + 12;
+  }
+  if (!header || !end || idat == 0) return false;
+  const std::size_t channels = colour == 0 ? 1 : colour == 4 ? 2 : colour == 2 ? 3 : 4;
+  const std::size_t bpp = channels * std::size_t(depth / 8);  // bytes per pixel
+  const std::size_t rowBytes = std::size_t(w) * bpp;
+  const std::size_t stride = rowBytes + 1;  // each row starts with its filter type
+  const std::size_t samples = std::size_t(w) * std::size_t(h);
+  // The stream inflates into the end of the caller's float buffer when it fits there (grey and grey+alpha
+  // 8-bit, grey 16-bit: stride <= 4 w), else into a buffer of its own; either way before the caller's memory
+  // is asked for, so a damaged stream still goes to libpng with nothing written.
+  const bool inPlace = stride <= 4 * std::size_t(w);
+  std::unique_ptr<unsigned char[]> own;
+  float* out = nullptr;
+  unsigned char* raw = nullptr;
+  struct Free {
+    void operator()(libdeflate_decompressor* d) const { libdeflate_free_decompressor(d); }
+  };
+  std::unique_ptr<libdeflate_decompressor, Free> inflater(libdeflate_alloc_decompressor());
+  if (!inflater) return false;
+  if (!inPlace) {
+    own.reset(new (std::nothrow) unsigned char[stride * h]);
+    if (!own) return false;
+    raw = own.get();
+    if (libdeflate_zlib_decompress(inflater.get(), bytes.get(), idat, raw, stride * h, nullptr) != LIBDEFLATE_SUCCESS)
+      return false;  // damaged, or not exactly the image's size
+    for (png_uint_32 y = 0; y < h; ++y)
+      if (raw[std::size_t(y) * stride] > 4) return false;  // an unknown filter
+  }
+  try {
+    out = destination(int(w), int(h));
+  } catch (...) {
+    out = nullptr;
+  }
+  if (!out) return false;
+  if (inPlace) {
+    raw = reinterpret_cast<unsigned char*>(out) + samples * sizeof(float) - stride * h;
+    if (libdeflate_zlib_decompress(inflater.get(), bytes.get(), idat, raw, stride * h, nullptr) != LIBDEFLATE_SUCCESS)
+      return false;  // libpng then reads the file again, into memory asked for again
+    for (png_uint_32 y = 0; y < h; ++y)
+      if (raw[std::size_t(y) * stride] > 4) return false;
+  }
+  bytes.reset();
+  // Unfiltered one row at a time into `cur` (the previous row kept in `prev`), then converted: writing
+  // output row y never reaches raw row y + 1 when the stream sits at the buffer's end (stride <= 4 w).
+  std::vector<unsigned char> cur(rowBytes), prev(rowBytes, 0);
+  for (png_uint_32 y = 0; y < h; ++y) {
+    const unsigned char* in = raw + std::size_t(y) * stride;
+    const int filter = in[0];
+    ++in;
+    for (std::size_t i = 0; i < rowBytes; ++i) {
+      const int a = i >= bpp ? cur[i - bpp] : 0, b = prev[i], c = i >= bpp ? prev[i - bpp] : 0;
+      int v = in[i];
+      switch (filter) {
+        case 1: v += a; break;
+        case 2: v += b; break;
+        case 3: v += (a + b) >> 1; break;
+        case 4: v += paeth(a, b, c); break;
+        default: break;
+      }
+      cur[i] = static_cast<unsigned char>(v);
+    }
+    float* dst = out + std::size_t(y) * w;
+    if (depth == 16) {
+      for (png_uint_32 x = 0; x < w; ++x) {
+        const unsigned char* p = cur.data() + std::size_t(x) * bpp;
+        dst[x] = float(double((unsigned(p[0]) << 8) | p[1]) / 65535.0);
+      }
+    } else {
+      for (png_uint_32 x = 0; x < w; ++x) dst[x] = float(double(cur[std::size_t(x) * bpp]) / 255.0);
+    }
+    cur.swap(prev);
+  }
+  size = {int(w), int(h)};
+  return true;
+}
+
 }  // namespace
 
 Result<PngSize> readPngInto(const std::filesystem::path& path, int maxSize,
                             const std::function<float*(int width, int height)>& destination) {
+  if (PngSize size; readPngFast(path, png_uint_32(maxSize), destination, size)) return size;
   PngRead r;
   r.destination = &destination;
   r.file = std::fopen(path.c_str(), "rb");

@@ -2,11 +2,13 @@
 // trips at every sample depth, files that OpenImageIO (an independent decoder, and the old writer) agrees
 // with sample for sample, and damaged files that give one clear error naming the file (run under ASan+UBSan).
 #include <gtest/gtest.h>
+#include <png.h>
 
 #include <cstring>
 #include <random>
 
 #include "io/exr_codec.hpp"
+#include "core/image_source.hpp"
 #include "io/export.hpp"
 #include "io/image_import.hpp"
 #include "io/io_test_util.hpp"
@@ -196,6 +198,81 @@ TEST_F(Codecs, DamagedFilesGiveOneErrorNamingTheFile) {
       EXPECT_NE(d.find("cannot read image"), std::string::npos) << d;
     }
   }
+}
+
+
+// A PNG written by libpng with the given layout: 16-bit samples (host order) or 8-bit, `channels` 1 or 3.
+void writePngWith(const fs::path& path, int w, int h, int bits, int channels, int interlace, int filters,
+                  const void* pixels) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  png_init_io(png, f);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, filters);
+  png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), bits, channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB,
+               interlace, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  if (bits == 16) png_set_swap(png);
+  const std::size_t stride = std::size_t(w) * std::size_t(channels) * std::size_t(bits / 8);
+  std::vector<png_bytep> rows(static_cast<std::size_t>(h));
+  for (int y = 0; y < h; ++y)
+    rows[std::size_t(y)] = const_cast<png_bytep>(static_cast<const unsigned char*>(pixels) + std::size_t(y) * stride);
+  png_write_image(png, rows.data());
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  std::fclose(f);
+}
+
+// The fast path undoes every PNG filter (libpng's adaptive choice uses all five on such data), at 16-bit
+// grey and 8-bit RGB; the libpng path still reads what the fast path leaves to it (Adam7 interlacing).
+TEST_F(Codecs, PngEveryFilterAndInterlacedAreExact) {
+  const int w = 57, h = 31;
+  const std::size_t n = std::size_t(w) * std::size_t(h);
+  std::vector<std::uint16_t> u16(n);
+  std::vector<std::uint8_t> rgb(n * 3);
+  std::mt19937 rng(11);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t x = i % std::size_t(w), y = i / std::size_t(w);
+    u16[i] = std::uint16_t(x * 900 + y * 1500 + (i % 7 == 0 ? rng() % 4000 : 0));  // smooth, with noise
+    for (std::size_t c = 0; c < 3; ++c) rgb[i * 3 + c] = std::uint8_t(x * 3 + y * (c + 1) + (i % 5 ? 0 : rng() % 60));
+  }
+  for (int interlace : {PNG_INTERLACE_NONE, PNG_INTERLACE_ADAM7}) {
+    SCOPED_TRACE(interlace);
+    writePngWith(dir / "g.png", w, h, 16, 1, interlace, PNG_ALL_FILTERS, u16.data());
+    writePngWith(dir / "c.png", w, h, 8, 3, interlace, PNG_ALL_FILTERS, rgb.data());
+    EXPECT_EQ(int(slurp(dir / "g.png")[28]), interlace);  // IHDR interlace method
+    auto g = importHeightmap({(dir / "g.png").string(), 0, 0, false});
+    ASSERT_TRUE(g) << g.error().describe();
+    for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(std::lround(g->data()[i] * 65535.0), u16[i]) << i;
+    auto c = importHeightmap({(dir / "c.png").string(), 0, 0, false});
+    ASSERT_TRUE(c) << c.error().describe();
+    for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(std::lround(c->data()[i] * 255.0), rgb[i * 3]) << i;  // red
+  }
+}
+
+// The image loader keeps a file's map from its second load on: the first load of every `orogen generate`
+// copies nothing. Told apart by rewriting the file with the same size and time (what the cache key sees).
+TEST_F(Codecs, LoaderCachesAFileFromItsSecondLoad) {
+  registerImageLoader();
+  const fs::path f = dir / "x.r16";
+  const auto write = [&](char byte) {
+    std::error_code ec;
+    const auto when = fs::exists(f) ? fs::last_write_time(f) : fs::file_time_type::clock::now();
+    spit(f, std::string(2 * 9 * 9, byte));
+    fs::last_write_time(f, when, ec);
+  };
+  const auto load = [&] {
+    auto m = imageLoader()({f.string(), 0, 0, false});
+    EXPECT_TRUE(m);
+    return m ? std::lround(m->at(0, 0) * 65535.0) : -1;
+  };
+  write('\x01');
+  EXPECT_EQ(load(), 0x0101);
+  write('\x02');
+  EXPECT_EQ(load(), 0x0202);  // the first load kept no map: read again
+  write('\x03');
+  EXPECT_EQ(load(), 0x0202);  // the second load's map
 }
 
 }  // namespace
