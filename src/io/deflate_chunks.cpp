@@ -7,6 +7,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <atomic>
 #include <memory>
 
@@ -27,20 +28,20 @@ Result<std::vector<std::vector<unsigned char>>> deflateChunks(
         failed = true;
         return;
       }
-      std::vector<unsigned char> raw;
+      // One scratch buffer per task for the stream, so only the compressed bytes are copied out (a buffer of
+      // the bound's size per chunk cost a zero-fill and fresh pages the size of the image).
+      std::vector<unsigned char> raw, scratch;
       for (std::size_t i = r.begin(); i != r.end(); ++i) {
         prepare(i, raw);
-        std::vector<unsigned char>& z = out[i];
-        z.resize(libdeflate_zlib_compress_bound(c.get(), raw.size()));
-        const std::size_t n = libdeflate_zlib_compress(c.get(), raw.data(), raw.size(), z.data(), z.size());
+        const std::size_t bound = libdeflate_zlib_compress_bound(c.get(), raw.size());
+        if (scratch.size() < bound) scratch.resize(bound);
+        const std::size_t n = libdeflate_zlib_compress(c.get(), raw.data(), raw.size(), scratch.data(), bound);
         if (n == 0) {
           failed = true;
           return;
         }
-        if (storeIfLarger && n >= raw.size())
-          std::vector<unsigned char>().swap(z);  // the caller stores the chunk's own bytes
-        else
-          z.resize(n);
+        if (!storeIfLarger || n < raw.size()) out[i].assign(scratch.begin(), scratch.begin() + std::ptrdiff_t(n));
+        // else: left empty, the caller stores the chunk's own bytes
       }
     });
   };
