@@ -12,6 +12,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "core/huge_pages.hpp"
 #include "core/normals.hpp"
 #include "core/parallel.hpp"
 #include "core/shading.hpp"
@@ -115,17 +116,21 @@ namespace {
 
 // An encoder's output buffer, not zero-filled: every sample is written by the row loops that fill it, which
 // then also fault its fresh pages in, in parallel (zero-filling a 2049^2 buffer first cost ~10 ms per file).
+// Large ones sit on transparent huge pages (core/huge_pages.hpp): one fault per 2 MiB instead of per 4 KiB.
 template <class T>
 class SampleBuffer {
  public:
-  explicit SampleBuffer(std::size_t n) : data_(new T[n]), size_(n) {}
-  T* data() { return data_.get(); }
-  const T* data() const { return data_.get(); }
+  explicit SampleBuffer(std::size_t n) : data_(HugePageAllocator<T>().allocate(n)), size_(n) {}
+  ~SampleBuffer() { HugePageAllocator<T>().deallocate(data_, size_); }
+  SampleBuffer(const SampleBuffer&) = delete;
+  SampleBuffer& operator=(const SampleBuffer&) = delete;
+  T* data() { return data_; }
+  const T* data() const { return data_; }
   std::size_t size() const { return size_; }
   T& operator[](std::size_t i) { return data_[i]; }
 
  private:
-  std::unique_ptr<T[]> data_;
+  T* data_;
   std::size_t size_;
 };
 

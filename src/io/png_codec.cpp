@@ -1,5 +1,7 @@
 #include "io/png_codec.hpp"
 
+#include "core/huge_pages.hpp"
+
 #include <fcntl.h>
 #include <libdeflate.h>
 #include <sys/stat.h>
@@ -172,11 +174,18 @@ bool readPngFast(const std::filesystem::path& path, png_uint_32 maxSize,
   const int fd = ::open(path.c_str(), O_RDONLY);
   if (fd < 0) return false;
   struct stat st {};
-  std::unique_ptr<unsigned char[]> bytes;
+  struct FreeBytes {
+    std::size_t n = 0;
+    void operator()(unsigned char* p) const { HugePageAllocator<unsigned char>().deallocate(p, n); }
+  };
+  std::unique_ptr<unsigned char[], FreeBytes> bytes(nullptr, FreeBytes{});
   std::size_t n = 0;
   if (::fstat(fd, &st) == 0 && st.st_size > 0 && st.st_size < (off_t(1) << 40)) {
     n = std::size_t(st.st_size);
-    bytes.reset(new (std::nothrow) unsigned char[n]);
+    try {  // on huge pages when large (core/huge_pages.hpp): a fault per 2 MiB, not per 4 KiB
+      bytes = std::unique_ptr<unsigned char[], FreeBytes>(HugePageAllocator<unsigned char>().allocate(n), FreeBytes{n});
+    } catch (const std::bad_alloc&) {
+    }
     for (std::size_t got = 0; bytes && got < n;) {
       const ssize_t r = ::read(fd, bytes.get() + got, n - got);
       if (r <= 0) {
