@@ -9,15 +9,18 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
+#include "core/huge_pages.hpp"
 #include "core/normals.hpp"
 #include "core/parallel.hpp"
 #include "core/shading.hpp"
 #include "io/atomic_file.hpp"
+#include "io/exr_codec.hpp"
 #include "io/file_util.hpp"
-#include "io/oiio_plugin.hpp"
 #include "io/png_codec.hpp"
+#include "io/tiff_codec.hpp"
 
 namespace orogen::io {
 namespace fs = std::filesystem;
@@ -87,16 +90,18 @@ void addContentHashes(Json& j, const Heightmap& map, ExportFormat format, const 
 
 enum class Sample { UInt8, UInt16, Float };
 
-// Writes an image to the temporary path the atomic writer gives us: PNG with libpng, the rest through the
-// OpenImageIO module. `format`: "png", "tiff" or "openexr".
+// Writes an image to the temporary path the atomic writer gives us, each format with its own library: PNG
+// with libpng, TIFF with libtiff, EXR with OpenEXR (none loads OpenImageIO). `format`: "png", "tiff" or
+// "openexr" (float samples, one channel); `threads` compress TIFF strips and EXR blocks in parallel.
 Status writeImage(const fs::path& path, std::string_view format, int w, int h, int channels, Sample sample,
-                  const void* pixels, int pngCompression = 1) {
+                  const void* pixels, int pngCompression = 1, int threads = 1) {
   return writePathAtomically(path, [&](const fs::path& tmp) -> Status {
-    if (format == "png")
-      return writePng(tmp, w, h, channels, sample == Sample::UInt8 ? 8 : 16, pixels, {pngCompression});
-    const OiioSample s = sample == Sample::UInt8 ? OiioSample::UInt8
-                         : sample == Sample::UInt16 ? OiioSample::UInt16 : OiioSample::Float;
-    return oiioWrite(tmp, std::string(format).c_str(), w, h, channels, s, pixels, "zip");
+    const int bits = sample == Sample::UInt8 ? 8 : sample == Sample::UInt16 ? 16 : 32;
+    if (format == "png") return writePng(tmp, w, h, channels, bits, pixels, {pngCompression});
+    assert(channels == 1 && "writeImage: TIFF and EXR heightmaps have one channel");
+    if (format == "tiff") return writeTiff(tmp, w, h, bits, pixels, threads);
+    assert(sample == Sample::Float && "writeImage: EXR stores float samples");
+    return writeExr(tmp, w, h, static_cast<const float*>(pixels), threads);
   });
 }
 
@@ -113,6 +118,26 @@ Status writeRgbaPng(const fs::path& path, int width, int height, const std::vect
 
 namespace {
 
+// An encoder's output buffer, not zero-filled: every sample is written by the row loops that fill it, which
+// then also fault its fresh pages in, in parallel (zero-filling a 2049^2 buffer first cost ~10 ms per file).
+// Large ones sit on transparent huge pages (core/huge_pages.hpp): one fault per 2 MiB instead of per 4 KiB.
+template <class T>
+class SampleBuffer {
+ public:
+  explicit SampleBuffer(std::size_t n) : data_(HugePageAllocator<T>().allocate(n)), size_(n) {}
+  ~SampleBuffer() { HugePageAllocator<T>().deallocate(data_, size_); }
+  SampleBuffer(const SampleBuffer&) = delete;
+  SampleBuffer& operator=(const SampleBuffer&) = delete;
+  T* data() { return data_; }
+  const T* data() const { return data_; }
+  std::size_t size() const { return size_; }
+  T& operator[](std::size_t i) { return data_[i]; }
+
+ private:
+  T* data_;
+  std::size_t size_;
+};
+
 std::size_t rowIndex(int y, int h, bool flip) { return std::size_t(flip ? h - 1 - y : y); }
 
 struct IntegerEncoding {
@@ -128,9 +153,9 @@ IntegerEncoding integerEncoding(const HeightRange& r, Normalisation n) {
 // Heights -> unsigned integers 0..maxValue. Returns the number of clipped samples.
 template <class T>
 std::size_t encodeIntegers(const Heightmap& map, const IntegerEncoding& e, double maxValue, bool flip,
-                           std::vector<T>& out, RowRunner* rows) {
+                           SampleBuffer<T>& out, RowRunner* rows) {
   const int w = map.width(), h = map.height();
-  out.resize(map.sampleCount());
+  assert(out.size() == map.sampleCount());
   const double span = e.hi - e.lo;
   const float scale = span > 0.0 ? float(maxValue / span) : 0.0f;
   const float lo = float(e.lo);
@@ -251,7 +276,7 @@ Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, Ex
         s += '\n';
       }, rows));
     } else {
-      std::vector<float> metres(map.sampleCount());
+      SampleBuffer<float> metres(map.sampleCount());
       eachRow(rows, h, [&](int y0, int y1) {
         for (int y = y0; y < y1; ++y) {
           const float* src = map.row(y);
@@ -260,7 +285,7 @@ Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, Ex
         }
       });
       OROGEN_TRY(writeImage(path, format == ExportFormat::Exr ? "openexr" : "tiff", w, h, 1, Sample::Float,
-                            metres.data()));
+                            metres.data(), 1, rows ? rows->threads() : 1));
     }
   } else {
     const double maxValue = bits == 8 ? 255.0 : 65535.0;
@@ -274,23 +299,23 @@ Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, Ex
     if (format == ExportFormat::Raw) j["byte_order"] = opt.bigEndian ? "big-endian" : "little-endian";
     std::size_t clipped = 0;
     if (bits == 8) {
-      std::vector<std::uint8_t> px;
+      SampleBuffer<std::uint8_t> px(map.sampleCount());
       clipped = encodeIntegers(map, enc, maxValue, opt.flipY, px, rows);
       OROGEN_TRY(writeImage(path, "png", w, h, 1, Sample::UInt8, px.data(), opt.pngCompression));
     } else {
-      std::vector<std::uint16_t> px;
+      SampleBuffer<std::uint16_t> px(map.sampleCount());
       clipped = encodeIntegers(map, enc, maxValue, opt.flipY, px, rows);
       if (format == ExportFormat::Raw) {
         const bool swap = opt.bigEndian;  // the file order; this build runs on little-endian x86-64/arm64
         if (swap)
-          for (auto& v : px) v = std::uint16_t((v >> 8) | (v << 8));
+          for (std::size_t i = 0; i < px.size(); ++i) px[i] = std::uint16_t((px[i] >> 8) | (px[i] << 8));
         OROGEN_TRY(writeFileAtomically(path, [&](std::ostream& out) -> Status {
           out.write(reinterpret_cast<const char*>(px.data()), std::streamsize(px.size() * 2));
           return {};
         }));
       } else {
         OROGEN_TRY(writeImage(path, format == ExportFormat::Png ? "png" : "tiff", w, h, 1, Sample::UInt16,
-                              px.data(), opt.pngCompression));
+                              px.data(), opt.pngCompression, rows ? rows->threads() : 1));
       }
     }
     if (clipped)
@@ -582,7 +607,7 @@ Result<ExportResult> exportNormalMap(const Heightmap& map, const fs::path& path,
   if (lowerExtension(path) != ".png") return Error::usage(path.string() + ": normal maps are written as .png");
   const int w = map.width(), h = map.height();
   const auto normals = computeNormals(map, 1.0f, rows);
-  std::vector<std::uint8_t> px(map.sampleCount() * 3);
+  SampleBuffer<std::uint8_t> px(map.sampleCount() * 3);
   const float gSign = convention == NormalConvention::OpenGl ? -1.0f : 1.0f;  // world z points south
   eachRow(rows, h, [&](int y0, int y1) {
     for (std::size_t i = std::size_t(y0) * std::size_t(w); i < std::size_t(y1) * std::size_t(w); ++i) {
@@ -616,7 +641,7 @@ Result<ExportResult> exportColourMap(const Heightmap& map, const fs::path& path,
   const double mh = map.extent().maxHeightMetres;
   const double sea = seaLevelMetres && mh > 0.0 ? *seaLevelMetres / mh : -INFINITY;  // normalised
   const Normal sun = sunDirection(view);
-  std::vector<std::uint8_t> px(map.sampleCount() * 3);
+  SampleBuffer<std::uint8_t> px(map.sampleCount() * 3);
   eachRow(rows, h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float* src = map.row(y);
@@ -689,8 +714,9 @@ Status forStoredSamples(const Heightmap& map, ExportFormat format, const HeightE
   // File rows [r0, r0 + n) are map rows [r0, r0 + n), or with flipY map rows h - r0 - n .. h - r0 - 1
   // reversed.
   Heightmap block;  // integer formats: the block's map rows, encoded with flip = opt.flipY
-  std::vector<std::uint8_t> px8;
-  std::vector<std::uint16_t> px16;
+  const std::size_t blockSamples = std::size_t(w) * std::size_t(blockRows);
+  SampleBuffer<std::uint8_t> px8(bits == 8 ? blockSamples : 0);
+  SampleBuffer<std::uint16_t> px16(bits == 16 ? blockSamples : 0);
   std::vector<float> metres;  // float formats
   if (bits == 32)
     metres.resize(std::size_t(blockRows) * std::size_t(w));

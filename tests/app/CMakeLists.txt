@@ -155,3 +155,9 @@ foreach(case formats edit document input usage)
 endforeach()
 orogen_cli_test(help_lists_verify 0 "^  verify " -- ${O} --help)
 orogen_cli_test(verify_no_file_argument 2 "^error: file is required" --lines 1 -- ${O} verify)
+
+# ---- the encoders of one generate run at once (issue 16 item 2): same bytes, the first failure, nothing left --
+foreach(case same fail_one fail_first)
+  orogen_cli_test(generate_parallel_exports_${case} 0 "^ok$"
+                  -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_parallel_exports.sh ${O} ${GEN_OUT} ${case})
+endforeach()
