@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -17,24 +18,43 @@ struct RowSums {
 };
 
 // Eight independent accumulators in a fixed order: fast (no single dependency chain) and deterministic.
+// Lane j takes samples j, j + 8, j + 16, ... of the row, in GCC vector types (two or four SIMD operations
+// per step; the compiler does not find this in the scalar loop). Compiled twice (function multiversioning,
+// chosen once at load): the AVX2 clone holds eight floats or four doubles per register. Every clone does the
+// same operations in the same order (-ffp-contract=off: no FMA), so the bits are the same everywhere.
+using F8 = float __attribute__((vector_size(32)));
+using F4 = float __attribute__((vector_size(16)));
+using D4 = double __attribute__((vector_size(32)));
+
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 RowSums rowSums(const float* r, int w) {
   constexpr int kLanes = 8;
-  float mn[kLanes], mx[kLanes];
-  double sm[kLanes] = {}, sq[kLanes] = {};
-  for (int j = 0; j < kLanes; ++j) {
-    mn[j] = std::numeric_limits<float>::infinity();
-    mx[j] = -std::numeric_limits<float>::infinity();
-  }
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  F8 mn8 = {inf, inf, inf, inf, inf, inf, inf, inf};
+  F8 mx8 = -mn8;
+  D4 smLo = {}, smHi = {}, sqLo = {}, sqHi = {};
   int x = 0;
   for (; x + kLanes <= w; x += kLanes) {
-    for (int j = 0; j < kLanes; ++j) {
-      const float v = r[x + j];
-      mn[j] = std::min(mn[j], v);
-      mx[j] = std::max(mx[j], v);
-      const double d = double(v);
-      sm[j] += d;
-      sq[j] += d * d;
-    }
+    F8 v;
+    std::memcpy(&v, r + x, sizeof v);
+    mn8 = v < mn8 ? v : mn8;
+    mx8 = v > mx8 ? v : mx8;
+    const D4 lo = __builtin_convertvector(F4{v[0], v[1], v[2], v[3]}, D4);
+    const D4 hi = __builtin_convertvector(F4{v[4], v[5], v[6], v[7]}, D4);
+    smLo += lo;
+    smHi += hi;
+    sqLo += lo * lo;
+    sqHi += hi * hi;
+  }
+  float mn[kLanes], mx[kLanes];
+  double sm[kLanes], sq[kLanes];
+  for (int j = 0; j < kLanes; ++j) {
+    mn[j] = mn8[j];
+    mx[j] = mx8[j];
+    sm[j] = j < 4 ? smLo[j] : smHi[j - 4];
+    sq[j] = j < 4 ? sqLo[j] : sqHi[j - 4];
   }
   for (int j = 0; x < w; ++x, ++j) {
     const float v = r[x];
