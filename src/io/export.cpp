@@ -122,21 +122,7 @@ namespace {
 // then also fault its fresh pages in, in parallel (zero-filling a 2049^2 buffer first cost ~10 ms per file).
 // Large ones sit on transparent huge pages (core/huge_pages.hpp): one fault per 2 MiB instead of per 4 KiB.
 template <class T>
-class SampleBuffer {
- public:
-  explicit SampleBuffer(std::size_t n) : data_(HugePageAllocator<T>().allocate(n)), size_(n) {}
-  ~SampleBuffer() { HugePageAllocator<T>().deallocate(data_, size_); }
-  SampleBuffer(const SampleBuffer&) = delete;
-  SampleBuffer& operator=(const SampleBuffer&) = delete;
-  T* data() { return data_; }
-  const T* data() const { return data_; }
-  std::size_t size() const { return size_; }
-  T& operator[](std::size_t i) { return data_[i]; }
-
- private:
-  T* data_;
-  std::size_t size_;
-};
+using SampleBuffer = std::vector<T, UninitHugePageAllocator<T>>;
 
 std::size_t rowIndex(int y, int h, bool flip) { return std::size_t(flip ? h - 1 - y : y); }
 
