@@ -1,4 +1,8 @@
-// orogen [PROJECT]: the interactive editor (the default command).
+// orogen [PROJECT]: the interactive editor (the default command). It takes the document flags of `generate`
+// and `render` (document_args.hpp: PROJECT or --preset, --size, --seed, --sea-level, --set), checked before any
+// window opens, so a bad value is the same one line and exit 2 as there. With --size, --seed, --sea-level or
+// --set the editor opens the project (or preset) and applies them as one undoable edit: an unsaved, modified
+// document (docs/editor.md).
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -17,8 +21,10 @@ namespace orogen::app {
 #ifdef OROGEN_HAVE_UI
 Subcommand addEditorCommand(CLI::App& root) {
   auto launch = std::make_shared<ui::EditorLaunch>();
-  root.add_option("project", launch->project, "Project file to open in the editor (default: a built-in terrain)");
-  root.add_option("--preset", launch->preset, "Start the editor from a built-in preset (e.g. fbm, alpine)");
+  auto doc = std::make_shared<DocumentArgs>();
+  addDocumentOptions(root, *doc, /*withThreads=*/false);
+  root.get_option("project")->description("Project file to open in the editor (default: a built-in terrain)");
+  root.get_option("--preset")->description("Start the editor from a built-in preset (e.g. fbm, alpine)");
   root.add_option("--frames", launch->frames,
                   "Run the editor for N frames once the terrain is on screen, then exit (tests, screenshots)")
       ->check(CLI::Range(1, 1000000));
@@ -38,11 +44,29 @@ Subcommand addEditorCommand(CLI::App& root) {
       ->check(CLI::Range(200, 16384));
   root.add_option("--window-height", launch->height, "Window height (default: the remembered size, 900)")
       ->check(CLI::Range(150, 16384));
-  return {nullptr, [launch]() -> int { return ui::runEditor(*launch); }};
+  return {nullptr, [launch, doc]() -> int {
+            launch->project = doc->project;
+            launch->preset = doc->preset;
+            // A preset or any document flag: build the document as generate does, so bad values are refused
+            // here, before a window opens. A project alone keeps the editor's own error dialog for a file it
+            // cannot read.
+            if (!doc->preset.empty() || hasDocumentChanges(*doc)) {
+              auto loaded = buildDocument(*doc);
+              if (!loaded) return reportError(loaded.error());
+              printWarnings(*loaded);
+              if (hasDocumentChanges(*doc)) launch->document = std::move(loaded->document);
+            }
+            return ui::runEditor(*launch);
+          }};
 }
 #else
-Subcommand addEditorCommand(CLI::App&) {
-  return {nullptr, []() -> int {
+Subcommand addEditorCommand(CLI::App& root) {
+  // The same document flags, so they parse (and are checked) as in a build with the editor.
+  auto doc = std::make_shared<DocumentArgs>();
+  addDocumentOptions(root, *doc, /*withThreads=*/false);
+  return {nullptr, [doc]() -> int {
+            if (!doc->preset.empty() || hasDocumentChanges(*doc))
+              if (auto loaded = buildDocument(*doc); !loaded) return reportError(loaded.error());
             std::cout << "Orogen " << kVersion << " - procedural terrain editor.\n"
                       << "This build has no interactive editor (configured without the renderer or the UI); see "
                          "orogen --help for the command line.\n";

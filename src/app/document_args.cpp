@@ -1,10 +1,12 @@
 #include "app/document_args.hpp"
 
-#include "core/parallel.hpp"
-
 #include <CLI/CLI.hpp>
 
+#include <stdlib.h>
+#include <unistd.h>
+
 #include <charconv>
+#include <filesystem>
 #include <iostream>
 
 #include "core/parallel.hpp"
@@ -15,7 +17,7 @@
 
 namespace orogen::app {
 
-void addDocumentOptions(CLI::App& cmd, DocumentArgs& args) {
+void addDocumentOptions(CLI::App& cmd, DocumentArgs& args, bool withThreads) {
   cmd.add_option("project", args.project, "Project file (.xml)");
   cmd.add_option("--preset", args.preset, "Built-in preset (default: " + std::string(io::kDefaultPreset) + ")");
   cmd.add_option("--size", args.size, "N, WxH or an engine preset (unreal-2017, unity-1025, ...)");
@@ -23,7 +25,11 @@ void addDocumentOptions(CLI::App& cmd, DocumentArgs& args) {
   cmd.add_option("--sea-level", args.seaLevel, "Sea level in metres (-100000 to 100000), or none");
   cmd.add_option("--set", args.sets, "NODE.KEY=VALUE (node id or unique name); repeatable")
       ->allow_extra_args(false);
-  cmd.add_option("--threads", args.threads, "Worker threads (default: all cores)");
+  if (withThreads) cmd.add_option("--threads", args.threads, "Worker threads (default: all cores)");
+}
+
+bool hasDocumentChanges(const DocumentArgs& args) {
+  return !args.size.empty() || !args.seed.empty() || !args.seaLevel.empty() || !args.sets.empty();
 }
 
 Status checkThreads(int threads) {
@@ -94,6 +100,22 @@ Result<LoadedDocument> buildDocument(const DocumentArgs& args) {
     }
   }
   return out;
+}
+
+Status checkWritable(const std::string& flag, const std::string& file) {
+  namespace fs = std::filesystem;
+  const fs::path p(file);
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return Error(flag + " " + file + ": folder " + dir.string() + " does not exist");
+  if (fs::is_directory(p, ec)) return Error(flag + " " + file + ": is a folder");
+  // access(W_OK) says yes to root everywhere (/proc too): create and remove a file there instead.
+  std::string probe = (dir / ".orogen-write-check-XXXXXX").string();
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0) return Error(flag + " " + file + ": folder " + dir.string() + " is not writable");
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return {};
 }
 
 void addGpuOption(CLI::App& cmd, int& gpu) {

@@ -1,6 +1,7 @@
-// Flags every terrain-producing command takes (`generate`, `render`), and how they become a Document:
+// Flags every terrain-producing command takes (`generate`, `render`, `analyze` and the editor, `orogen
+// [PROJECT]`), and how they become a Document:
 //   [PROJECT.xml | --preset NAME] [--size N|WxH|engine-preset] [--seed N] [--sea-level M|none]
-//   [--set NODE.KEY=VALUE]... [--threads N]
+//   [--set NODE.KEY=VALUE]... [--threads N]   (the editor: all but --threads)
 //
 // Usage:
 //   auto args = std::make_shared<DocumentArgs>();
@@ -36,8 +37,12 @@ struct DocumentArgs {
   int threads = 0;                // --threads N (0 = all cores)
 };
 
-// Declares the flags above on `cmd`. `args` must outlive the parse (keep it in a shared_ptr).
-void addDocumentOptions(CLI::App& cmd, DocumentArgs& args);
+// Declares the flags above on `cmd`. `args` must outlive the parse (keep it in a shared_ptr). The editor
+// passes withThreads = false (its worker threads are its own).
+void addDocumentOptions(CLI::App& cmd, DocumentArgs& args, bool withThreads = true);
+
+// True when any of --size, --seed, --sea-level or --set was given (changes to the loaded document).
+bool hasDocumentChanges(const DocumentArgs& args);
 
 struct LoadedDocument {
   Document document;
@@ -54,6 +59,10 @@ struct LoadedDocument {
 // --threads N: 0 (all cores) to kMaxThreads; one line naming the range otherwise.
 Status checkThreads(int threads);
 Result<LoadedDocument> buildDocument(const DocumentArgs& args);
+
+// FILE can be written: its folder exists and is writable, and FILE is not a folder. Errors (exit 1) say
+// "FLAG FILE: folder DIR does not exist" and the like; checked before any work so a failure is one line.
+Status checkWritable(const std::string& flag, const std::string& file);
 
 // "warning: ..." lines on stderr.
 void printWarnings(const LoadedDocument& doc);

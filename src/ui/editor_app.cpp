@@ -697,6 +697,7 @@ class EditorSession {
     } else {
       std::fprintf(stderr, "orogen: compare off, second view %s\n", vpB_ ? "on" : "off");
     }
+    std::fprintf(stderr, "orogen: window title %s\n", model_.windowTitle().c_str());
     const OrbitCamera& c = model_.view().camera;
     std::fprintf(stderr, "orogen: camera yaw %.2f pitch %.2f distance %.1f target %.1f,%.1f,%.1f\n", c.yawDegrees,
                  c.pitchDegrees, c.distance, c.targetX, c.targetY, c.targetZ);
@@ -772,6 +773,12 @@ int runLoop(const EditorLaunch& launch) {
       openError = st.error();
     }
   }
+  // --size, --seed, --sea-level, --set: one undo step over the file's (or preset's) state; the title shows '*'.
+  if (launch.document && !openError)
+    if (auto st = model.execute(cmd::replaceDocument(*launch.document, "Command-line flags")); !st) {
+      std::cerr << "error: " << st.error().describe() << "\n";
+      return st.error().exitCode();
+    }
 
   const int winW = launch.width > 0 ? launch.width : model.settings().windowWidth;
   const int winH = launch.height > 0 ? launch.height : model.settings().windowHeight;

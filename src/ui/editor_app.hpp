@@ -1,14 +1,20 @@
 // The editor's main loop: `orogen [PROJECT]` (src/app/cmd_editor.cpp parses the flags).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "core/document.hpp"
 
 namespace orogen::ui {
 
 struct EditorLaunch {
   std::string project;         // project file to open; empty: the default preset (or `preset`)
   std::string preset;          // built-in preset to start from instead of a file
+  // The project (or preset) with the command line's --size, --seed, --sea-level and --set applied
+  // (app/document_args.hpp): applied over it as one undoable edit, so the editor opens it modified.
+  std::optional<Document> document;
   int frames = 0;              // > 0: run this many frames (after the terrain is on screen), then exit
   std::string screenshot;      // with frames: save the whole window here before exiting
   std::vector<std::string> edits;  // NODE.KEY=VALUE applied as commands once the first terrain is shown

@@ -57,6 +57,10 @@ if(TARGET orogen_ui AND TARGET orogen AND OROGEN_XVFB_RUN)
   add_test(NAME gui.export COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_export.sh $<TARGET_FILE:orogen>
                                    ${CMAKE_CURRENT_BINARY_DIR}/gui-export)
   set_tests_properties(gui.export PROPERTIES LABELS gui TIMEOUT 300)
+  # The editor takes generate's --preset/--size/--seed/--sea-level/--set (issue 16 item 5): the same heights, modified.
+  add_test(NAME gui.document_flags COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_document_flags.sh $<TARGET_FILE:orogen>
+                                           ${CMAKE_CURRENT_BINARY_DIR}/gui-document-flags)
+  set_tests_properties(gui.document_flags PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMENT "${OROGEN_GUI_PROBE_ENV}")
   # Failure injection at the editor's Vulkan creation points (every 9th): one error line, nothing leaked.
   add_test(NAME gui.fault COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_fault.sh $<TARGET_FILE:orogen>
                                   ${CMAKE_CURRENT_BINARY_DIR}/gui-fault)
