@@ -49,9 +49,11 @@ build_release() {
 }
 
 build_asan() {
-  log "building the core and io tests with AddressSanitizer + UndefinedBehaviorSanitizer into build/asan/"
+  # The orogen binary too, without the renderer and the editor (`orogen render` and the editor say they are not
+  # built): the CLI fuzz test (tests/app/cli_fuzz.cmake) runs generate, analyze and compare under the sanitizers.
+  log "building the core and io tests and orogen (no renderer, no editor) with AddressSanitizer + UndefinedBehaviorSanitizer into build/asan/"
   cmake -S "$ROOT" -B "$ROOT/build/asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOROGEN_SANITIZE=ON \
-    -DOROGEN_WITH_RENDER=OFF -DOROGEN_WITH_UI=OFF -DOROGEN_WITH_APP=OFF -DOROGEN_WITH_BENCH=OFF >/dev/null
+    -DOROGEN_WITH_RENDER=OFF -DOROGEN_WITH_UI=OFF -DOROGEN_WITH_APP=ON -DOROGEN_WITH_BENCH=OFF >/dev/null
   cmake --build "$ROOT/build/asan" -j "$JOBS"
 }
 
@@ -79,7 +81,7 @@ case "$cmd" in
     status=0
     log "ctest: Release tree (unit, CLI, render, GUI smoke)"
     ctest --test-dir "$ROOT/build" --output-on-failure -j "$JOBS" --timeout 900 || status=1
-    log "ctest: sanitizer tree (core and io under ASan + UBSan)"
+    log "ctest: sanitizer tree (core and io, and the CLI fuzz test, under ASan + UBSan)"
     # intercept_tls_get_addr=0: GCC 12's LeakSanitizer misreads the dynamic TLS of a dlopen'ed library on
     # Debian 12's glibc (a DTLS range starting at 0x1f90) and its tracer segfaults after the tests pass
     # (google/sanitizers#1409); the EXR import loads liborogen_oiio.so. Leaks are still checked, only dynamic

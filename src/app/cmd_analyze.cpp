@@ -93,8 +93,15 @@ std::string bars(const analysis::Histogram& h) {
 
 int run(const AnalyzeArgs& a) {
   const DocumentArgs& d = a.doc;
-  if (!(a.maxHeight > 0.0) || a.maxHeight > 1e5) return reportError(Error::usage("--max-height must be above 0 and at most 100000 (metres)"));
-  if (a.sizeMetres < 0.0 || a.sizeMetres > 1e7) return reportError(Error::usage("--size-metres must be above 0 and at most 1e7 (0: the file's)"));
+  const auto number = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return std::string(buf);
+  };
+  if (!(a.maxHeight > 0.0) || a.maxHeight > 1e5)
+    return reportError(Error::usage("--max-height " + number(a.maxHeight) + ": must be above 0 and at most 100000 (metres)"));
+  if (!(a.sizeMetres >= 0.0) || a.sizeMetres > 1e7)
+    return reportError(Error::usage("--size-metres " + number(a.sizeMetres) + ": must be above 0 and at most 1e7 (0: the file's)"));
   int rawW = 0, rawH = 0;
   if (!a.rawSize.empty()) {
     char tail = 0;

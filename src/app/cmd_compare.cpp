@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -90,13 +91,22 @@ Status evaluateSide(Side& s, const std::string& which) {
 
 nlohmann::ordered_json num(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
 
+std::string rangeText(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 int run(const CompareArgs& c) {
   if (c.output.empty() && !c.stats)
     return reportError(Error::usage("nothing to write: give -o DIFF.png and/or --stats"));
   if (!c.output.empty() && fs::path(c.output).extension() != ".png")
     return reportError(Error::usage("-o " + c.output + ": the difference image is a PNG (.png)"));
-  if (c.range < 0.0 || c.range > 1e6 || (c.range == 0.0 && std::signbit(c.range)))
-    return reportError(Error::usage("--range must be above 0 and at most 1000000 (metres; 0 or absent: automatic)"));
+  for (const auto& [which, src] : {std::pair{"A", &c.a}, std::pair{"B", &c.b}})
+    if (src->empty()) return reportError(Error::usage(std::string(which) + ": empty: give a project file (.xml) or a preset name"));
+  if (!std::isfinite(c.range) || c.range < 0.0 || c.range > 1e6 || (c.range == 0.0 && std::signbit(c.range)))
+    return reportError(Error::usage("--range " + rangeText(c.range) +
+                                    ": must be above 0 and at most 1000000 (metres; 0 or absent: automatic)"));
 
   auto a = load(c, "A", c.setsA);
   if (!a) return reportError(a.error());

@@ -86,6 +86,13 @@ int run(const RenderArgs& a) {
     return reportError(Error::usage("--width " + std::to_string(a.width) + ": must be between 1 and " + std::to_string(maxSize)));
   if (a.height < 1 || a.height > maxSize)
     return reportError(Error::usage("--height " + std::to_string(a.height) + ": must be between 1 and " + std::to_string(maxSize)));
+  // 0: the default (render::kDefaultMaxErrorPixels); NaN, infinities and negatives were taken as "default" or
+  // as an infinitely coarse mesh.
+  if (a.meshErrorPixels != 0.0f && !(a.meshErrorPixels > 0.0f && a.meshErrorPixels <= 1000.0f)) {
+    char v[32];
+    std::snprintf(v, sizeof v, "%g", double(a.meshErrorPixels));
+    return reportError(Error::usage(std::string("--mesh-error ") + v + ": must be above 0 and at most 1000 (pixels; default 0.5)"));
+  }
   const int frames = a.frames == -1 ? (a.stats ? 10 : 1) : a.frames;
   if (frames < 1 || frames > 1000) return reportError(Error::usage("--frames must be between 1 and 1000"));
   auto mesh = render::parseMeshResolution(a.meshResolution);
@@ -113,7 +120,10 @@ int run(const RenderArgs& a) {
   if (!a.heightmap.empty()) {
     auto f = io::exportFormatFor(a.heightmap);
     if (!f) return reportError(Error::usage("--heightmap " + f.error().message()));
+    if (auto st = checkWritable("--heightmap", a.heightmap); !st) return reportError(st.error());
   }
+  // Before the device is chosen (its "using GPU" line): a folder that is not there is then the only line.
+  if (auto st = checkWritable("-o", a.output); !st) return reportError(st.error());
 
   auto loaded = buildDocument(a.doc);
   if (!loaded) return reportError(loaded.error());

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <limits.h>
 #include <stdlib.h>
 #include <unistd.h>
 
@@ -109,6 +110,8 @@ Status checkWritable(const std::string& flag, const std::string& file) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return Error(flag + " " + file + ": folder " + dir.string() + " does not exist");
   if (fs::is_directory(p, ec)) return Error(flag + " " + file + ": is a folder");
+  if (p.filename().string().size() > NAME_MAX)
+    return Error(flag + " " + file + ": file name too long (at most " + std::to_string(NAME_MAX) + " bytes)");
   // access(W_OK) says yes to root everywhere (/proc too): create and remove a file there instead.
   std::string probe = (dir / ".orogen-write-check-XXXXXX").string();
   const int fd = ::mkstemp(probe.data());

@@ -5,6 +5,11 @@ function(orogen_cli_test name rc regex)
 endfunction()
 
 set(O $<TARGET_FILE:orogen>)
+# ---- the CLI fuzz test (issue 16 item 3): its own file; the only CLI test of the sanitizer tree ----------------
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli_fuzz.cmake)
+if(OROGEN_SANITIZE)
+  return()
+endif()
 orogen_cli_test(help_lists_generate 0 "^  generate " -- ${O} --help)
 orogen_cli_test(help_lists_render 0 "^  render " -- ${O} --help)
 orogen_cli_test(version 0 "^orogen [0-9]+\\.[0-9]+\\.[0-9]+" --lines 1 -- ${O} --version)
@@ -93,7 +98,7 @@ orogen_cli_test(analyze_bad_file 1 "^error: .*not_an_image\\.png: cannot read im
                 -- ${O} analyze ${GEN_DATA}/not_an_image.png --json)
 orogen_cli_test(analyze_file_and_preset 2 "^error: give either a heightmap file or --preset, not both$" --lines 1
                 -- ${O} analyze ${GEN_DATA}/not_an_image.png --preset fbm)
-orogen_cli_test(analyze_bad_max_height 2 "^error: --max-height must be above 0" --lines 1
+orogen_cli_test(analyze_bad_max_height 2 "^error: --max-height -1: must be above 0" --lines 1
                 -- ${O} analyze --preset fbm --size 33 --max-height -1)
 orogen_cli_test(generate_progress_names_the_node 0 "^ok" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_progress.sh ${O} ${GEN_DATA} ${GEN_OUT})
 
@@ -135,7 +140,7 @@ orogen_cli_test(compare_unknown_preset 2 "^error: B: atlantis: unknown preset 'a
                 -- ${O} compare fbm atlantis --size 33 --stats)
 orogen_cli_test(compare_bad_extension 2 "^error: -o .*x\\.bmp: the difference image is a PNG \\(\\.png\\)$" --lines 1
                 -- ${O} compare fbm fbm -o ${GEN_OUT}/x.bmp)
-orogen_cli_test(compare_bad_range 2 "^error: --range must be above 0 and at most 1000000" --lines 1
+orogen_cli_test(compare_bad_range 2 "^error: --range -1: must be above 0 and at most 1000000" --lines 1
                 -- ${O} compare fbm fbm --size 33 --stats --range -1)
 orogen_cli_test(compare_different_extents 2 "^error: A is 1000 m wide, B is 10000 m: terrains of different sizes in metres are not compared$"
                 --lines 1 -- ${O} compare ${GEN_DATA}/two_nodes.xml fbm --stats)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace orogen::erosion {
 namespace {
@@ -110,6 +111,14 @@ void inciseTrees(const Incision& job, std::int32_t b, std::int32_t e, const RowR
 
 }  // namespace
 
+namespace {
+std::string formatYears(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+}  // namespace
+
 const std::vector<ErosionParamInfo>& streamPowerParamTable() {
   static const std::vector<ErosionParamInfo> t = {
       {"uplift", "m/yr", 0.0, 0.1, 5.0e-4, "Rock uplift rate U of every interior cell (edges are base level)"},
@@ -135,6 +144,12 @@ Status validate(const StreamPowerParams& p) {
       return Error::usage("value " + std::to_string(v[i]) + " is out of range (" + std::to_string(t[i].min) + " to " +
                           std::to_string(t[i].max) + ")")
           .forParameter(t[i].key);
+  // Each step costs a full routing pass: 10^9 one-year steps (both in range) would run for days.
+  if (const double steps = std::ceil(p.durationYears / p.timeStepYears - 1e-9); steps > kMaxStreamPowerSteps)
+    return Error::usage("duration " + formatYears(p.durationYears) + " yr / time_step " + formatYears(p.timeStepYears) +
+                        " yr = " + formatYears(steps) + " steps: at most " + std::to_string(kMaxStreamPowerSteps) +
+                        " (raise time_step or lower duration)")
+        .forParameter("duration");
   return {};
 }
 

@@ -53,6 +53,9 @@ struct StreamPowerParams {
   double channelAreaM2 = 1.0e4;
 };
 
+// The most time steps one run may take (ceil(duration / time_step)); more is refused by validate().
+inline constexpr int kMaxStreamPowerSteps = 10000;
+
 // The parameter table (for the node's ParamSpec): key, unit, range, default, help; the defaults equal
 // StreamPowerParams{}.
 const std::vector<ErosionParamInfo>& streamPowerParamTable();
