@@ -17,7 +17,7 @@ PACKAGES=(
   libglm-dev libvulkan-dev glslang-tools mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   libglfw3-dev libimgui-dev libx11-dev libxext-dev libxrandr-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth
+  xvfb xauth python3
 )
 
 JOBS=$(nproc 2>/dev/null || echo 2)
