@@ -212,6 +212,9 @@ def main():
     # A small heightmap for the image node and for analyze's file input.
     subprocess.run([orogen, "generate", "--preset", "fbm", "--size", "33", "--no-sidecar", "-o", image], check=True, env=env,
                    cwd=work)
+    # An export with its sidecar for verify.
+    exported = os.path.join(work, "exported.r16")
+    subprocess.run([orogen, "generate", "--preset", "fbm", "--size", "33", "-o", exported], check=True, env=env, cwd=work)
     counter = [0]
 
     def out(ext=".png"):
@@ -228,6 +231,8 @@ def main():
             return [("--preset", "fbm"), ("--size", "33")]
         if part == "compare":
             return [("a", "fbm"), ("b", "fbm"), ("--size", "33"), ("--stats", None)]
+        if part == "verify":
+            return [("file", exported)]
         if part == "editor":
             return [("--preset", "fbm"), ("--size", "33"), ("--frames", "1"), ("--window-width", "320"),
                     ("--window-height", "200")]
@@ -252,7 +257,7 @@ def main():
                 continue
             n_opts += 1
             pairs0 = [(k, v) for k, v in base(part) if k not in o.names]
-            if o.name in ("project", "a", "b"):
+            if o.name in ("project", "a", "b", "file"):
                 pairs0 = [(k, v) for k, v in pairs0 if k != "--preset"]
             if not o.takes_value:
                 for label, extra in (("alone", [(o.name, None)]), ("twice", [(o.name, None), (o.name, None)])):
