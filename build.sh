@@ -50,7 +50,8 @@ build_release() {
 
 build_asan() {
   # The orogen binary too, without the renderer and the editor (`orogen render` and the editor say they are not
-  # built): the CLI fuzz test (tests/app/cli_fuzz.cmake) runs generate, analyze and compare under the sanitizers.
+  # built): the CLI fuzz test (tests/app/cli_fuzz.cmake) runs generate, analyze, compare and verify under the
+  # sanitizers.
   log "building the core and io tests and orogen (no renderer, no editor) with AddressSanitizer + UndefinedBehaviorSanitizer into build/asan/"
   cmake -S "$ROOT" -B "$ROOT/build/asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOROGEN_SANITIZE=ON \
     -DOROGEN_WITH_RENDER=OFF -DOROGEN_WITH_UI=OFF -DOROGEN_WITH_APP=ON -DOROGEN_WITH_BENCH=OFF >/dev/null
