@@ -19,6 +19,7 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/memory_check.hpp"
 #include "app/document_args.hpp"
 #include "core/analysis/geomorphometry.hpp"
 #include "core/evaluator.hpp"
@@ -139,6 +140,7 @@ int run(const AnalyzeArgs& a) {
     printWarnings(*loaded);
     EvalOptions eo;
     eo.threads = loaded->threads;
+    if (auto st = checkMemory(loaded->document, eo, 0); !st) return reportError(st.error());  // memory_check.hpp
     auto result = evaluate(loaded->document, eo);
     if (!result) return reportError(result.error());
     map = *result->heightmap;

@@ -20,6 +20,7 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/memory_check.hpp"
 #include "app/document_args.hpp"
 #include "core/compare/compare.hpp"
 #include "core/compare/diff_image.hpp"
@@ -83,6 +84,7 @@ Result<Side> load(const CompareArgs& c, const std::string& which, const std::vec
 Status evaluateSide(Side& s, const std::string& which) {
   EvalOptions eo;
   eo.threads = s.doc.threads;
+  if (auto st = checkMemory(s.doc.document, eo, 0); !st) return named(which, st.error());  // memory_check.hpp
   auto result = evaluate(s.doc.document, eo);
   if (!result) return named(which, result.error());
   s.map = result->heightmap;

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/memory_check.hpp"
 #include "app/document_args.hpp"
 #include "core/evaluator.hpp"
 #include "core/materials/materials.hpp"
@@ -140,6 +141,8 @@ int run(const RenderArgs& a) {
   const std::vector<PortRef> water = loaded->document.waterSources();  // lakes and rivers, drawn as water
   eo.outputs.insert(eo.outputs.end(), water.begin(), water.end());
   for (PortRef& m : materialMaskOutputs(loaded->document)) eo.outputs.push_back(std::move(m));  // layer masks
+  // The evaluation's own memory (app/memory_check.hpp); the mesh and textures come on top.
+  if (auto st = checkMemory(loaded->document, eo, 0); !st) return reportError(st.error());
   const auto t0 = std::chrono::steady_clock::now();
   auto result = evaluate(loaded->document, eo);
   const double evaluateMs = msSince(t0);

@@ -1,5 +1,5 @@
-// Refusing a document the machine cannot hold (issue 16: big worlds fail cleanly). Before evaluating, a
-// command adds what the evaluation holds at its worst moment (estimateMemory(): maps alive at once plus a
+// Refusing a document the machine cannot hold (issue 16: big worlds fail cleanly). Before evaluating, every
+// command that evaluates (generate, render, analyze, compare) adds what the evaluation holds at its worst moment (estimateMemory(): maps alive at once plus a
 // node's scratch) and what its exports hold afterwards (the result's maps plus each file's encoding
 // buffers), and stops with one line if that exceeds what this process may use (availableMemory()).
 #pragma once
