@@ -289,14 +289,12 @@ int run(const GenerateArgs& a) {
     for (PortRef& m : materialMaskOutputs(doc)) eo.outputs.push_back(std::move(m));
   // Refuse what this machine cannot hold before any work (the memory the evaluation and the files need).
   {
-    const std::uint64_t samples = std::uint64_t(eo.width > 0 ? eo.width : doc.terrain.width) *
-                                  std::uint64_t(eo.height > 0 ? eo.height : doc.terrain.height);
     double perSample = 0.0;
     for (const std::string* f : {&a.output, &a.normalMap, &a.colourMap})
       if (!f->empty()) perSample += exportBytesPerSample(*f);
     for (const PortExport& e : portExports) perSample += exportBytesPerSample(e.file);
     if (wantLayers) perSample += 4.0 * double(doc.materials.size()) + 8.0;  // layer weights + splat images
-    if (auto st = checkMemory(doc, eo, std::uint64_t(perSample * double(samples))); !st) return reportError(st.error());
+    if (auto st = checkMemory(doc, eo, perSample); !st) return reportError(st.error());
   }
   const auto t0 = Clock::now();
   // --cache DIR: the final heights by content key (io/result_cache.hpp). Only a run that needs nothing but the

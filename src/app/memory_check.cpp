@@ -19,19 +19,20 @@ double exportBytesPerSample(const std::filesystem::path& file) {
   return 8.0;
 }
 
-Result<MemoryNeed> memoryNeed(const Document& doc, const EvalOptions& eo, std::uint64_t exportBytes) {
+Result<MemoryNeed> memoryNeed(const Document& doc, const EvalOptions& eo, double exportBytesPerSample) {
   auto e = estimateMemory(doc, eo);
   if (!e) return std::move(e).error();
   MemoryNeed need;
   need.evaluation = *e;
+  const std::uint64_t exportBytes = std::uint64_t(exportBytesPerSample * double(e->mapBytes / sizeof(float)));
   need.exportBytes = exportBytes;
   const std::uint64_t result = std::uint64_t(1 + eo.outputs.size()) * e->mapBytes;
   need.bytes = std::max(e->peakBytes, result + exportBytes);
   return need;
 }
 
-Status checkMemory(const Document& doc, const EvalOptions& eo, std::uint64_t exportBytes) {
-  auto need = memoryNeed(doc, eo, exportBytes);
+Status checkMemory(const Document& doc, const EvalOptions& eo, double exportBytesPerSample) {
+  auto need = memoryNeed(doc, eo, exportBytesPerSample);
   if (!need) return std::move(need).error();
   const auto available = availableMemory();
   if (!available || need->bytes <= available->bytes) return {};

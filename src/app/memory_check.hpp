@@ -19,17 +19,17 @@ namespace orogen::app {
 double exportBytesPerSample(const std::filesystem::path& file);
 
 // What the work needs: the larger of the evaluation's peak and the result (the terrain and eo.outputs)
-// plus `exportBytes`.
+// plus the exports' `exportBytesPerSample` (a sum of exportBytesPerSample() and the like) per sample.
 struct MemoryNeed {
   MemoryEstimate evaluation;
   std::uint64_t exportBytes = 0;
   std::uint64_t bytes = 0;
 };
-Result<MemoryNeed> memoryNeed(const Document& doc, const EvalOptions& eo, std::uint64_t exportBytes);
+Result<MemoryNeed> memoryNeed(const Document& doc, const EvalOptions& eo, double exportBytesPerSample);
 
 // Ok, or a runtime error (exit 1) naming what is needed, where, and what is available, e.g.
 // "16385x16385 needs about 3.1 GiB (2 maps of 1.0 GiB at node 'foothills'), but only 1.2 GiB is available
 // (MemAvailable): try a smaller --size".
-Status checkMemory(const Document& doc, const EvalOptions& eo, std::uint64_t exportBytes);
+Status checkMemory(const Document& doc, const EvalOptions& eo, double exportBytesPerSample);
 
 }  // namespace orogen::app

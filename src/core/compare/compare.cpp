@@ -38,6 +38,14 @@ struct Moments {
   }
 };
 
+// Both difference functions take two maps on one grid.
+Status sameSize(const Heightmap& a, const Heightmap& b) {
+  if (a.width() != b.width() || a.height() != b.height())
+    return Error::usage("A is " + sizeText(a) + " samples, B is " + sizeText(b) +
+                        ": the sizes must match (resample B onto A's grid first)");
+  return {};
+}
+
 }  // namespace
 
 DifferenceStats statsOf(const Heightmap& d) {
@@ -53,9 +61,7 @@ DifferenceStats statsOf(const Heightmap& d) {
 }
 
 Result<Heightmap> differenceMetres(const Heightmap& a, const Heightmap& b, double maxHeightMetres) {
-  if (a.width() != b.width() || a.height() != b.height())
-    return Error::usage("A is " + sizeText(a) + " samples, B is " + sizeText(b) +
-                        ": the sizes must match (resample B onto A's grid first)");
+  OROGEN_TRY(sameSize(a, b));
   Heightmap d(a.width(), a.height(), a.extent());
   const std::span<const float> pa = a.data(), pb = b.data();
   const std::span<float> pd = d.data();
@@ -65,9 +71,7 @@ Result<Heightmap> differenceMetres(const Heightmap& a, const Heightmap& b, doubl
 }
 
 Result<DifferenceStats> differenceStats(const Heightmap& a, const Heightmap& b, double maxHeightMetres) {
-  if (a.width() != b.width() || a.height() != b.height())
-    return Error::usage("A is " + sizeText(a) + " samples, B is " + sizeText(b) +
-                        ": the sizes must match (resample B onto A's grid first)");
+  OROGEN_TRY(sameSize(a, b));
   // In double straight from the normalised samples (not through the float difference field).
   DifferenceStats s;
   s.width = a.width();
