@@ -28,6 +28,7 @@
 #include "core/parallel.hpp"
 #include "core/stats.hpp"
 #include "core/thumbnail.hpp"
+#include "core/tiling.hpp"
 
 namespace orogen {
 
@@ -72,6 +73,13 @@ struct EvalOptions {
   // > 0: a Thumbnail of every evaluated node's height at most this many samples on a side
   // (EvalResult::thumbnails), made when the node runs and kept in the cache with its maps (the graph canvas).
   int thumbnailSize = 0;
+  // Evaluate a window of the world only (a tile and its halo, core/tiling.hpp): the document's width and
+  // height are then the world's (up to kMaxWorldSize), every map is window.width x window.height at the
+  // world's spacing, placed at window.x0, y0 (WorldExtent). Width 0: the whole world.
+  TileRect window;
+  // With a window: the world's input range for each Reach::Range node, by node id (tileRanges()); a node
+  // missing here uses its window's own.
+  std::unordered_map<std::string, std::pair<float, float>> worldRanges;
   // Also fill EvalResult::stats.histogram (a second pass over the final map; the editor's Info panel shows it).
   bool histogram = false;
 };

@@ -34,7 +34,7 @@ float Heightmap::sampleBilinear(double x, double y) const {
 }
 
 Heightmap Heightmap::resampled(int width, int height) const {
-  Heightmap out(width, height, extent_);
+  Heightmap out(width, height, {widthMetres(), extent_.maxHeightMetres});
   const double sx = width > 1 ? double(width_ - 1) / double(width - 1) : 0.0;
   const double sy = height > 1 ? double(height_ - 1) / double(height - 1) : 0.0;
   for (int y = 0; y < height; ++y) {

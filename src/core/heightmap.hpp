@@ -22,8 +22,13 @@ inline constexpr int kMinSize = 2;
 inline constexpr int kMaxSize = 16385;
 
 struct WorldExtent {
-  double sizeMetres = 10000.0;      // X extent (west to east)
+  double sizeMetres = 10000.0;      // X extent of the world (west to east)
   double maxHeightMetres = 2000.0;  // metres that height 1.0 stands for
+  // A map that is a window of a larger world (a tile and its halo, core/tiling.hpp): the world's samples on a
+  // side (0: the map is the whole world) and the world column and row of the map's sample (0, 0). The spacing
+  // is the world's, so a window's samples sit exactly where the whole world's do.
+  int worldWidth = 0, worldHeight = 0;
+  int originX = 0, originY = 0;
 };
 
 class Heightmap {
@@ -44,9 +49,19 @@ class Heightmap {
   const WorldExtent& extent() const { return extent_; }
   void setExtent(const WorldExtent& extent) { extent_ = extent; }
 
-  // Metres between neighbouring samples (same along X and Z).
-  double spacingMetres() const { return extent_.sizeMetres / double(width_ - 1); }
+  // Metres between neighbouring samples (same along X and Z): the world's.
+  double spacingMetres() const { return extent_.sizeMetres / double(worldWidth() - 1); }
+  // This map's own extents: Z always, X for a window (the whole world's is sizeMetres).
   double depthMetres() const { return spacingMetres() * double(height_ - 1); }
+  double widthMetres() const { return isWindow() ? spacingMetres() * double(width_ - 1) : extent_.sizeMetres; }
+
+  // Where the map sits in its world (a whole-world map: at 0, 0 with the world's size).
+  bool isWindow() const { return extent_.worldWidth > 0; }
+  int worldWidth() const { return isWindow() ? extent_.worldWidth : width_; }
+  int worldHeight() const { return isWindow() ? extent_.worldHeight : height_; }
+  int originX() const { return extent_.originX; }
+  int originY() const { return extent_.originY; }
+  double worldDepthMetres() const { return spacingMetres() * double(worldHeight() - 1); }
 
   float& at(int x, int y) { return data_[std::size_t(y) * std::size_t(width_) + std::size_t(x)]; }
   float at(int x, int y) const { return data_[std::size_t(y) * std::size_t(width_) + std::size_t(x)]; }
@@ -57,7 +72,7 @@ class Heightmap {
 
   // Bilinear sample at fractional pixel coordinates, clamped to the edges.
   float sampleBilinear(double x, double y) const;
-  // A copy resampled to a new size (bilinear), keeping the world extent.
+  // A copy resampled to a new size (bilinear), keeping the world extent (a window's own extent, as a whole).
   Heightmap resampled(int width, int height) const;
 
   bool operator==(const Heightmap& other) const {

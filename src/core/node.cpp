@@ -13,6 +13,16 @@ std::string_view categoryName(NodeCategory c) {
   return "?";
 }
 
+std::string_view reachName(Reach r) {
+  switch (r) {
+    case Reach::Local: return "local";
+    case Reach::Radius: return "radius";
+    case Reach::Range: return "range";
+    case Reach::Global: return "global";
+  }
+  return "?";
+}
+
 namespace {
 constexpr std::array<SlotSpec, kSlotCount> kSlots{{
     {Slot::Input, "input", "Input", "The node this one works on (empty: none, a flat map)"},

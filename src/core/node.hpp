@@ -23,6 +23,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/error.hpp"
@@ -35,6 +36,16 @@ class RowRunner;
 struct TerrainSettings;
 
 enum class NodeCategory { Generator, Filter, Combiner };
+
+// How far a node's output at a sample depends on other samples (tiles, see core/tiling.hpp):
+//   Local:  on the sample's world position and its inputs at the same sample only (noise, shapes, pointwise
+//           filters, combiners);
+//   Radius: on its inputs within NodeType::reachSamples() samples (blur, warp, slope, thermal erosion);
+//   Range:  on the sample and its input's minimum and maximum over the whole world (normalise, remap): tiles
+//           get the world's range from a coarse pass over the whole world;
+//   Global: on the whole input (droplet erosion, flow routing, depression filling).
+enum class Reach { Local, Radius, Range, Global };
+std::string_view reachName(Reach r);
 std::string_view categoryName(NodeCategory c);
 
 // The input slots a node can have. A node type lists the ones it uses (NodeType::inputSlots()).
@@ -67,6 +78,9 @@ struct NodeRunContext {
   const Heightmap* input2 = nullptr;  // second input; never null for combiners
   RowRunner& rows;                  // parallel row loops with cancellation and progress
   std::string_view baseDir = {};    // Document::baseDir: where relative file paths resolve
+  // For Reach::Range types evaluated on a window of the world (a tile): the input's minimum and maximum over
+  // the whole world, from a coarse pass (EvalOptions::worldRanges); null: the input's own.
+  const std::pair<float, float>* worldRange = nullptr;
 };
 
 class NodeType {
@@ -94,6 +108,19 @@ class NodeType {
   // estimateMemory() adds it at this node. Measured at 2049² with its ports asked for, rounded up
   // (bench/node_memory.sh).
   virtual double scratchBytesPerSample() const { return 0.0; }
+  // Its reach (see Reach). Global unless the type says otherwise: a type that claims less must be exact on
+  // tiles (TileEvaluation.* checks every registered type).
+  virtual Reach reach() const { return Reach::Global; }
+  // For Reach::Radius: how many samples away an output sample's inputs may lie, at these values and this
+  // sample spacing (metres). Tile windows grow by it.
+  virtual int reachSamples(const ParamSet& params, double spacingMetres) const {
+    (void)params;
+    (void)spacingMetres;
+    return 0;
+  }
+  // Non-empty: why this type cannot be evaluated in tiles at all (a per-map lattice, say); tile requests
+  // of a document that runs it are refused with this text.
+  virtual std::string_view untileable() const { return {}; }
   // Input slots this type uses. Default by category: generators input (what they blend onto) + mask,
   // filters input + mask, combiners input + input2 + mask.
   virtual std::span<const SlotSpec> inputSlots() const;

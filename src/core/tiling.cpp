@@ -1,0 +1,99 @@
+#include "core/tiling.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "core/node.hpp"
+
+namespace orogen {
+
+namespace {
+// First sample of part k of `parts` along an axis of `samples` (shared edges: part k ends where k+1 starts).
+int partStart(int samples, int parts, int k) { return int(std::int64_t(samples - 1) * k / parts); }
+}  // namespace
+
+Result<TileGrid> makeTileGrid(const TerrainSettings& terrain, int tilesX, int tilesY, int tileSize) {
+  if (tilesX < 1 || tilesY < 1)
+    return Error::usage("--tiles " + std::to_string(tilesX) + "," + std::to_string(tilesY) +
+                        ": must be at least 1,1 tiles");
+  TileGrid g;
+  g.tilesX = tilesX;
+  g.tilesY = tilesY;
+  if (tileSize != 0) {
+    if (tileSize < kMinSize || tileSize > kMaxSize)
+      return Error::usage("--tile-size " + std::to_string(tileSize) + ": must be between " +
+                          std::to_string(kMinSize) + " and " + std::to_string(kMaxSize));
+    const std::int64_t w = std::int64_t(tilesX) * (tileSize - 1) + 1, h = std::int64_t(tilesY) * (tileSize - 1) + 1;
+    if (w > kMaxWorldSize || h > kMaxWorldSize)
+      return Error::usage("--tiles " + std::to_string(tilesX) + "," + std::to_string(tilesY) + " of --tile-size " +
+                          std::to_string(tileSize) + " make a world of " + std::to_string(w) + "x" +
+                          std::to_string(h) + " samples: at most " + std::to_string(kMaxWorldSize) + " on a side");
+    g.worldWidth = int(w);
+    g.worldHeight = int(h);
+  } else {
+    g.worldWidth = terrain.width;
+    g.worldHeight = terrain.height;
+  }
+  // Each tile needs at least 2 samples on a side: (W - 1) / N >= 1.
+  if (tilesX > g.worldWidth - 1 || tilesY > g.worldHeight - 1)
+    return Error::usage("--tiles " + std::to_string(tilesX) + "," + std::to_string(tilesY) + ": a world of " +
+                        std::to_string(g.worldWidth) + "x" + std::to_string(g.worldHeight) +
+                        " samples has room for at most " + std::to_string(g.worldWidth - 1) + "," +
+                        std::to_string(g.worldHeight - 1) + " tiles");
+  const int maxTileW = partStart(g.worldWidth, tilesX, 1) + 1 + 1, maxTileH = partStart(g.worldHeight, tilesY, 1) + 1 + 1;
+  if (maxTileW - 1 > kMaxSize || maxTileH - 1 > kMaxSize)
+    return Error::usage("--tiles " + std::to_string(tilesX) + "," + std::to_string(tilesY) + ": tiles of a " +
+                        std::to_string(g.worldWidth) + "x" + std::to_string(g.worldHeight) +
+                        " world would exceed " + std::to_string(kMaxSize) + " samples on a side: use more tiles");
+  return g;
+}
+
+Result<TileRect> tileRect(const TileGrid& grid, int i, int j) {
+  if (i < 0 || i >= grid.tilesX || j < 0 || j >= grid.tilesY)
+    return Error::usage("--tile " + std::to_string(i) + "," + std::to_string(j) + ": must be within 0,0 and " +
+                        std::to_string(grid.tilesX - 1) + "," + std::to_string(grid.tilesY - 1));
+  TileRect r;
+  r.x0 = partStart(grid.worldWidth, grid.tilesX, i);
+  r.y0 = partStart(grid.worldHeight, grid.tilesY, j);
+  r.width = partStart(grid.worldWidth, grid.tilesX, i + 1) - r.x0 + 1;
+  r.height = partStart(grid.worldHeight, grid.tilesY, j + 1) - r.y0 + 1;
+  return r;
+}
+
+Result<TilingPlan> planTiling(const Document& document, const TileGrid& grid, int overlap) {
+  TilingPlan plan;
+  const Node* terrainNode = document.outputNode();
+  if (!terrainNode) return plan;
+  const double spacing = document.terrain.sizeMetres / double(grid.worldWidth - 1);
+  std::int64_t halo = 0;
+  for (const Node& n : document.nodes) {
+    if (!n.enabled || !n.type || (&n != terrainNode && !document.dependsOn(terrainNode->id, n.id))) continue;
+    if (const std::string_view why = n.type->untileable(); !why.empty())
+      return Error::usage("node '" + n.id + "' (" + std::string(n.type->type()) + ") cannot be tiled: " +
+                          std::string(why));
+    switch (n.type->reach()) {
+      case Reach::Local: break;
+      case Reach::Radius: halo += n.type->reachSamples(n.params, spacing); break;
+      case Reach::Range: plan.rangeNodes.push_back(n.id); break;
+      case Reach::Global: plan.globalNodes.push_back(n.id); break;
+    }
+  }
+  if (!plan.globalNodes.empty()) {
+    plan.needsSeamPass = grid.tilesX * grid.tilesY > 1;
+    const int tileW = partStart(grid.worldWidth, grid.tilesX, 1) + 1;
+    plan.overlapSamples = overlap > 0 ? overlap : std::max(32, tileW / 4);
+    halo += plan.overlapSamples;
+  }
+  plan.haloSamples = int(std::min<std::int64_t>(halo, kMaxWorldSize));
+  return plan;
+}
+
+TileRect tileWindow(const TileGrid& grid, const TilingPlan& plan, const TileRect& tile) {
+  const int h = plan.haloSamples;
+  const int x0 = std::max(0, tile.x0 - h), y0 = std::max(0, tile.y0 - h);
+  const int x1 = std::min(grid.worldWidth - 1, tile.x0 + tile.width - 1 + h);
+  const int y1 = std::min(grid.worldHeight - 1, tile.y0 + tile.height - 1 + h);
+  return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
+}  // namespace orogen
