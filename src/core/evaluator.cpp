@@ -183,7 +183,7 @@ struct InputKey {
   int port = 0;
 };
 
-std::uint64_t nodeKey(const TerrainSettings& t, int width, int height, const Node& n,
+std::uint64_t nodeKey(const TerrainSettings& t, int width, int height, const TileRect& window, const Node& n,
                       const std::array<InputKey, kSlotCount>& inputs, std::string_view baseDir) {
   Hasher h;
   // A node that names a file (a text parameter: the image node's path) reads another file in another project
@@ -192,6 +192,9 @@ std::uint64_t nodeKey(const TerrainSettings& t, int width, int height, const Nod
   for (const std::string& s : n.params.texts()) namesFile |= !s.empty();
   if (namesFile) h.add(baseDir);
   h.add(std::uint64_t(width)).add(std::uint64_t(height)).add(t.sizeMetres).add(t.maxHeightMetres);
+  if (window.width > 0)  // a window of the world: where it is (the whole world's keys are unchanged)
+    h.add(std::string_view("window")).add(std::uint64_t(window.x0)).add(std::uint64_t(window.y0))
+        .add(std::uint64_t(window.width)).add(std::uint64_t(window.height));
   h.add(std::uint64_t(t.seed)).add(n.typeName());
   if (n.type && n.type->usesSeaLevel()) h.add(std::uint64_t(t.hasSea)).add(t.hasSea ? t.seaLevelMetres : 0.0);
   for (double v : n.params.values()) h.add(v);
@@ -251,7 +254,8 @@ Source resolve(const Document& doc, const PortRef& link) {
   }
 }
 
-Result<Plan> makePlan(const Document& doc, const TerrainSettings& terrain, const std::vector<PortRef>& outputs) {
+Result<Plan> makePlan(const Document& doc, const TerrainSettings& terrain, const std::vector<PortRef>& outputs,
+                      const TileRect& window = {}) {
   const std::size_t n = doc.nodes.size();
   Plan plan;
   plan.inputs.resize(n);
@@ -311,21 +315,62 @@ Result<Plan> makePlan(const Document& doc, const TerrainSettings& terrain, const
       const Source& src = plan.inputs[i][s];
       if (src.node >= 0) keys[s] = {plan.keys[std::size_t(src.node)], src.port};
     }
-    plan.keys[i] = nodeKey(terrain, terrain.width, terrain.height, doc.nodes[i], keys, doc.baseDir);
+    plan.keys[i] = nodeKey(terrain, terrain.width, terrain.height, window, doc.nodes[i], keys, doc.baseDir);
   }
+  Hasher flat;
+  flat.add(std::string_view("flat")).add(std::uint64_t(terrain.width)).add(std::uint64_t(terrain.height));
+  if (window.width > 0)
+    flat.add(std::uint64_t(window.x0)).add(std::uint64_t(window.y0)).add(std::uint64_t(window.width)).add(std::uint64_t(window.height));
   plan.outputKey = plan.output.node >= 0
                        ? Hasher().add(plan.keys[std::size_t(plan.output.node)]).add(std::uint64_t(plan.output.port)).value()
-                       : Hasher().add(std::string_view("flat")).add(std::uint64_t(terrain.width)).add(std::uint64_t(terrain.height)).value();
+                       : flat.value();
   return plan;
 }
 
-Result<TerrainSettings> evaluatedTerrain(const Document& doc, int width, int height) {
-  OROGEN_TRY(doc.validate());
+Result<TerrainSettings> evaluatedTerrain(const Document& doc, int width, int height, const TileRect& window = {}) {
+  if (window.width > 0 && (doc.terrain.width > kMaxSize || doc.terrain.height > kMaxSize)) {
+    Document check = doc;  // a world past one map's size: the rest is checked as usual
+    check.terrain.width = std::min(check.terrain.width, kMaxSize);
+    check.terrain.height = std::min(check.terrain.height, kMaxSize);
+    OROGEN_TRY(check.validate());
+  } else {
+    OROGEN_TRY(doc.validate());
+  }
   TerrainSettings terrain = doc.terrain;
   if (width > 0) terrain.width = width;
   if (height > 0) terrain.height = height;
+  if (window.width > 0) {
+    // A window of a world up to kMaxWorldSize: the world's settings are checked at a size validate() takes.
+    if (terrain.width > kMaxWorldSize || terrain.height > kMaxWorldSize)
+      return Error::usage("world of " + std::to_string(terrain.width) + "x" + std::to_string(terrain.height) +
+                          " samples: at most " + std::to_string(kMaxWorldSize) + " on a side");
+    TerrainSettings check = terrain;
+    check.width = std::min(check.width, kMaxSize);
+    check.height = std::min(check.height, kMaxSize);
+    OROGEN_TRY(check.validate());
+    if (window.x0 < 0 || window.y0 < 0 || window.width < kMinSize || window.height < kMinSize ||
+        window.width > kMaxSize || window.height > kMaxSize || window.x0 + window.width > terrain.width ||
+        window.y0 + window.height > terrain.height)
+      return Error::usage("window " + std::to_string(window.width) + "x" + std::to_string(window.height) + " at " +
+                          std::to_string(window.x0) + "," + std::to_string(window.y0) + ": must lie within the " +
+                          std::to_string(terrain.width) + "x" + std::to_string(terrain.height) +
+                          " world, at most " + std::to_string(kMaxSize) + " a side");
+    return terrain;
+  }
   OROGEN_TRY(terrain.validate());
   return terrain;
+}
+
+// The extent of every map an evaluation makes: the world's, placed at the window (if any).
+WorldExtent mapExtent(const TerrainSettings& terrain, const TileRect& window) {
+  WorldExtent e = terrain.extent();
+  if (window.width > 0) {
+    e.worldWidth = terrain.width;
+    e.worldHeight = terrain.height;
+    e.originX = window.x0;
+    e.originY = window.y0;
+  }
+  return e;
 }
 
 }  // namespace
@@ -334,10 +379,10 @@ void setUnwrittenMapFill(std::optional<float> value) { MapPool::instance().setFi
 MapCounters mapCounters() { return MapPool::instance().counters(); }
 void resetMapPeak() { MapPool::instance().resetPeak(); }
 
-Result<std::uint64_t> contentKey(const Document& doc, int width, int height) {
-  auto terrain = evaluatedTerrain(doc, width, height);
+Result<std::uint64_t> contentKey(const Document& doc, int width, int height, const TileRect& window) {
+  auto terrain = evaluatedTerrain(doc, width, height, window);
   if (!terrain) return std::move(terrain).error();
-  auto plan = makePlan(doc, *terrain, {});
+  auto plan = makePlan(doc, *terrain, {}, window);
   if (!plan) return std::move(plan).error();
   return plan->outputKey;
 }
@@ -378,14 +423,16 @@ int portMaps(const Plan& plan, std::size_t i) {
 }  // namespace
 
 Result<MemoryEstimate> estimateMemory(const Document& doc, const EvalOptions& opt) {
-  auto terrainOr = evaluatedTerrain(doc, opt.width, opt.height);
+  auto terrainOr = evaluatedTerrain(doc, opt.width, opt.height, opt.window);
   if (!terrainOr) return std::move(terrainOr).error();
   const TerrainSettings& terrain = *terrainOr;
-  auto planOr = makePlan(doc, terrain, opt.outputs);
+  auto planOr = makePlan(doc, terrain, opt.outputs, opt.window);
   if (!planOr) return std::move(planOr).error();
   const Plan& plan = *planOr;
   MemoryEstimate e;
-  const std::uint64_t samples = std::uint64_t(terrain.width) * std::uint64_t(terrain.height);
+  const std::uint64_t samples = opt.window.width > 0
+                                    ? std::uint64_t(opt.window.width) * std::uint64_t(opt.window.height)
+                                    : std::uint64_t(terrain.width) * std::uint64_t(terrain.height);
   e.mapBytes = samples * sizeof(float);
   const std::vector<std::size_t> last = lastUses(doc, plan, opt.outputs);
   std::vector<int> alive(doc.nodes.size(), 0);  // maps each node holds now
@@ -422,11 +469,13 @@ Result<MemoryEstimate> estimateMemory(const Document& doc, const EvalOptions& op
 
 Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
   const auto t0 = Clock::now();
-  auto terrainOr = evaluatedTerrain(doc, opt.width, opt.height);
+  auto terrainOr = evaluatedTerrain(doc, opt.width, opt.height, opt.window);
   if (!terrainOr) return std::move(terrainOr).error();
   const TerrainSettings terrain = *terrainOr;
-  const int W = terrain.width, H = terrain.height;
-  auto planOr = makePlan(doc, terrain, opt.outputs);
+  const bool windowed = opt.window.width > 0;
+  const int W = windowed ? opt.window.width : terrain.width, H = windowed ? opt.window.height : terrain.height;
+  const WorldExtent extent = mapExtent(terrain, opt.window);
+  auto planOr = makePlan(doc, terrain, opt.outputs, opt.window);
   if (!planOr) return std::move(planOr).error();
   const Plan& plan = *planOr;
 
@@ -443,7 +492,7 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
   std::vector<EvalCache::Entry> outputs(doc.nodes.size());  // maps by port; empty until the node has run
   std::shared_ptr<const Heightmap> zero;  // flat input for a first node, allocated only if one needs it
   const auto zeroMap = [&]() -> const Heightmap& {
-    if (!zero) zero = pool.acquire(W, H, terrain.extent(), rows, true);
+    if (!zero) zero = pool.acquire(W, H, extent, rows, true);
     return *zero;
   };
   std::vector<std::uint64_t> usedKeys;
@@ -504,7 +553,7 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
       std::vector<Heightmap*> out(ports.size(), nullptr);
       for (std::size_t p = 0; p < ports.size(); ++p) {
         if (p != 0 && !ports[p]) continue;
-        fields[p] = pool.acquire(W, H, terrain.extent(), rows, type.needsZeroedOutputs());
+        fields[p] = pool.acquire(W, H, extent, rows, type.needsZeroedOutputs());
         out[p] = fields[p].get();
       }
       if (rows.cancelled()) return Error::cancelled();
@@ -516,7 +565,13 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
       const Heightmap* ctxInput = inputPtr ? inputPtr : (cat == NodeCategory::Generator ? nullptr : &zeroMap());
       rows.setProgressSpan(spanBegin, spanEnd);
       NodeRunContext ctx{node.params, terrain, seed, ctxInput, in2.get(), rows, doc.baseDir};
+      if (windowed && type.reach() == Reach::Range)
+        if (auto r = opt.worldRanges.find(node.id); r != opt.worldRanges.end()) ctx.worldRange = &r->second;
       auto st = type.run(ctx, out);
+      if (st && opt.recordInputRanges && type.reach() == Reach::Range && ctxInput) {
+        const HeightStats s = computeStats(*ctxInput, &rows, false);
+        result.inputRanges[node.id] = {s.min, s.max};
+      }
       if (!st) {
         if (st.error().isCancelled()) return Error::cancelled();
         return std::move(st.error().inNode(node.id));
@@ -541,7 +596,7 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
 
   rows.setProgressSpan(kNodesShare, kNodesShare);  // stats: no reports of their own
   result.heightmap = plan.output.node >= 0 ? mapOf(plan.output) : nullptr;
-  if (!result.heightmap) result.heightmap = zero ? zero : pool.acquire(W, H, terrain.extent(), rows, true);
+  if (!result.heightmap) result.heightmap = zero ? zero : pool.acquire(W, H, extent, rows, true);
   for (const PortRef& ref : opt.outputs) {
     const std::size_t k = std::size_t(doc.indexOf(ref.node));
     result.outputs.push_back(outputs[k].maps[std::size_t(doc.nodes[k].type->outputIndex(ref.port))]);

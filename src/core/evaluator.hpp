@@ -80,6 +80,9 @@ struct EvalOptions {
   // With a window: the world's input range for each Reach::Range node, by node id (tileRanges()); a node
   // missing here uses its window's own.
   std::unordered_map<std::string, std::pair<float, float>> worldRanges;
+  // Record in EvalResult::inputRanges the minimum and maximum of every Reach::Range node's input (the coarse
+  // whole-world pass that gives tiles their worldRanges).
+  bool recordInputRanges = false;
   // Also fill EvalResult::stats.histogram (a second pass over the final map; the editor's Info panel shows it).
   bool histogram = false;
 };
@@ -101,6 +104,8 @@ struct EvalResult {
   // By document node index (EvalOptions::thumbnailSize > 0): null for a node that did not run (disabled, or
   // nothing needs its output).
   std::vector<std::shared_ptr<const Thumbnail>> thumbnails;
+  // EvalOptions::recordInputRanges: each Range node's input minimum and maximum, by node id.
+  std::unordered_map<std::string, std::pair<float, float>> inputRanges;
 };
 
 // Evaluates the document: the terrain is the last node's height (Document::outputNode(); a disabled node
@@ -113,7 +118,8 @@ Result<EvalResult> evaluate(const Document& document, const EvalOptions& options
 // settings, and the types, values and links of the nodes that feed the output (not names, canvas positions,
 // material layers or unused nodes). Computed without evaluating; equal to EvalResult::contentKey. For the
 // editor's history and `orogen generate --cache`. (A file a node reads counts by its path, not its contents.)
-Result<std::uint64_t> contentKey(const Document& document, int width = 0, int height = 0);
+// With a window (a tile's, core/tiling.hpp), the key of that window of the world.
+Result<std::uint64_t> contentKey(const Document& document, int width = 0, int height = 0, const TileRect& window = {});
 
 // What evaluate(document, options) will hold in memory at its worst moment, from the plan alone (no node
 // runs): the maps alive at once (outputs still to be read, the node's new outputs, a flat input) plus that

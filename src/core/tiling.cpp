@@ -80,8 +80,9 @@ Result<TilingPlan> planTiling(const Document& document, const TileGrid& grid, in
   }
   if (!plan.globalNodes.empty()) {
     plan.needsSeamPass = grid.tilesX * grid.tilesY > 1;
-    const int tileW = partStart(grid.worldWidth, grid.tilesX, 1) + 1;
-    plan.overlapSamples = overlap > 0 ? overlap : std::max(32, tileW / 4);
+    // The smallest tile's side; the seam blend needs overlap <= side - 2 (only direct neighbours overlap).
+    const int side = std::min((grid.worldWidth - 1) / grid.tilesX, (grid.worldHeight - 1) / grid.tilesY) + 1;
+    plan.overlapSamples = std::max(0, std::min(overlap > 0 ? overlap : std::max(32, side / 4), side - 2));
     halo += plan.overlapSamples;
   }
   plan.haloSamples = int(std::min<std::int64_t>(halo, kMaxWorldSize));

@@ -15,32 +15,17 @@
 #include "core/document.hpp"
 #include "core/evaluator.hpp"
 #include "core/node.hpp"
+#include "node_variants.hpp"
 
 namespace orogen {
 namespace {
+
+using testing::variantsOf;
 
 // Restores the default (unwritten maps stay unwritten) however a test ends.
 struct FillGuard {
   ~FillGuard() { setUnwrittenMapFill(std::nullopt); }
 };
-
-// base (fbm) and base2 (ridged) feed one node of `type`; every port of that node is requested.
-Document docFor(const NodeType& type) {
-  Document d;
-  d.terrain.width = 65;
-  d.terrain.height = 49;  // not square: row and column mix-ups show
-  (void)d.addNode("fbm");
-  d.nodes.back().id = "base";
-  (void)d.addNode("ridged");
-  d.nodes.back().id = "base2";
-  d.nodes.back().link(Slot::Input) = PortRef{};
-  (void)d.addNode(std::string(type.type()));
-  Node& n = d.nodes.back();
-  n.id = "subject";
-  n.link(Slot::Input) = PortRef{"base", {}};
-  if (type.hasSlot(Slot::Input2)) n.link(Slot::Input2) = PortRef{"base2", {}};
-  return d;
-}
 
 struct Outcome {
   std::string error;                 // empty: evaluated
@@ -64,28 +49,6 @@ Outcome run(const Document& d, const NodeType& type, std::optional<float> fill) 
 
 bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
-}
-
-// The variants of a type's document: defaults, then each enum and bool parameter at each of its values and
-// each number that may be 0 at 0 (the others at their defaults), since a mode or a zero amount may take another
-// path through run() (e.g. the fill node's breach mode).
-std::vector<std::pair<std::string, Document>> variantsOf(const NodeType& type) {
-  std::vector<std::pair<std::string, Document>> out;
-  out.emplace_back("defaults", docFor(type));
-  for (const ParamSpec& p : type.ownParams()) {
-    std::vector<double> values;
-    if (p.type == ParamType::Enum || p.type == ParamType::Bool) {
-      for (double v = p.min; v <= p.max; v += 1.0) values.push_back(v);
-    } else if (p.type != ParamType::Text && p.min == 0.0) {
-      values.push_back(0.0);  // a zero amount (not any minimum: a minimal time step takes minutes)
-    }
-    for (double v : values) {
-      Document d = docFor(type);
-      if (!d.nodes.back().params.set(p.key, v)) continue;
-      out.emplace_back(std::string(p.key) + "=" + std::to_string(v), std::move(d));
-    }
-  }
-  return out;
 }
 
 TEST(EvaluatorPoison, EveryNodeTypeWritesEveryOutputSample) {

@@ -39,7 +39,8 @@ Status runJoin(const NodeRunContext& ctx, Heightmap& out) {
   const Heightmap& a = *ctx.input;
   const Heightmap& b = *ctx.input2;
   const double theta = ctx.params.get("direction") * std::numbers::pi / 180.0;
-  const double sizeX = out.extent().sizeMetres, sizeZ = out.depthMetres(), dx = out.spacingMetres();
+  const double sizeX = out.extent().sizeMetres, sizeZ = out.worldDepthMetres(), dx = out.spacingMetres();
+  const int ox = out.originX(), oy = out.originY();  // world positions: a tile computes the world's samples
   // Unit normal of the line: direction 0 = A in the west, B in the east; 90 = A north, B south.
   const double nx = std::cos(theta), nz = std::sin(theta);
   // Position 0..1 moves the line across the terrain along the normal; 0.5 passes through the centre.
@@ -52,10 +53,10 @@ Status runJoin(const NodeRunContext& ctx, Heightmap& out) {
       const float* pa = a.row(y);
       const float* pb = b.row(y);
       float* o = out.row(y);
-      const float rowD = float((double(y) * dx - 0.5 * sizeZ) * nz - offset);
+      const float rowD = float((double(oy + y) * dx - 0.5 * sizeZ) * nz - offset);
       const float stepD = float(dx * nx), startD = float(-0.5 * sizeX * nx);
       for (int x = 0; x < W; ++x) {
-        const float d = rowD + startD + float(x) * stepD;  // signed distance from the line, metres
+        const float d = rowD + startD + float(ox + x) * stepD;  // signed distance from the line, metres
         const float t = toolbox::smoothstep(-0.5f * width, 0.5f * width, d);
         o[x] = pa[x] + (pb[x] - pa[x]) * t;
       }
@@ -71,7 +72,7 @@ ParamSpec weightParam(double def = 1.0) {
 
 const NodeType& mixNode() {
   static const ToolboxNode node{"mix", "Mix", "Cross-fades from the input to input 2 by a weight",
-                                NodeCategory::Combiner, {weightParam(0.5)}, &runBlendCombiner<BlendMode::Replace>};
+                                NodeCategory::Combiner, {weightParam(0.5)}, &runBlendCombiner<BlendMode::Replace>, {}, Reach::Local};
   return node;
 }
 
@@ -83,37 +84,37 @@ const NodeType& lerpNode() {
       "\"Lerp by mask\" is a combiner whose own output is input 2; the mask input (any node) then "
       "does the lerp through the evaluator's mask step, out = input + (input 2 - input) × clamp(mask, "
       "0, 1). So the three inputs are input (mask 0), input 2 (mask 1) and the mask. Without a mask "
-      "the result is input 2."};
+      "the result is input 2.", Reach::Local};
   return node;
 }
 
 const NodeType& addNode() {
   static const ToolboxNode node{"add", "Add", "Input plus input 2 (times weight)", NodeCategory::Combiner,
-                                {weightParam()}, &runBlendCombiner<BlendMode::Add>};
+                                {weightParam()}, &runBlendCombiner<BlendMode::Add>, {}, Reach::Local};
   return node;
 }
 
 const NodeType& subtractNode() {
   static const ToolboxNode node{"subtract", "Subtract", "Input minus input 2 (times weight)",
-                                NodeCategory::Combiner, {weightParam()}, &runBlendCombiner<BlendMode::Subtract>};
+                                NodeCategory::Combiner, {weightParam()}, &runBlendCombiner<BlendMode::Subtract>, {}, Reach::Local};
   return node;
 }
 
 const NodeType& multiplyNode() {
   static const ToolboxNode node{"multiply", "Multiply", "Input times input 2 (weight fades from 1 to input 2)",
-                                NodeCategory::Combiner, {weightParam()}, &runBlendCombiner<BlendMode::Multiply>};
+                                NodeCategory::Combiner, {weightParam()}, &runBlendCombiner<BlendMode::Multiply>, {}, Reach::Local};
   return node;
 }
 
 const NodeType& minNode() {
   static const ToolboxNode node{"min", "Min", "The lower of input and input 2", NodeCategory::Combiner,
-                                {weightParam()}, &runBlendCombiner<BlendMode::Min>};
+                                {weightParam()}, &runBlendCombiner<BlendMode::Min>, {}, Reach::Local};
   return node;
 }
 
 const NodeType& maxNode() {
   static const ToolboxNode node{"max", "Max", "The higher of input and input 2", NodeCategory::Combiner,
-                                {weightParam()}, &runBlendCombiner<BlendMode::Max>};
+                                {weightParam()}, &runBlendCombiner<BlendMode::Max>, {}, Reach::Local};
   return node;
 }
 
@@ -130,7 +131,7 @@ const NodeType& joinNode() {
       "Signed distance d (metres) from a straight line across the terrain: the line's normal points "
       "along `direction` and crosses the terrain centre at `position` 0.5 (0 and 1: the terrain's far "
       "edges along that direction). out = input + (input 2 - input) × smoothstep(-width/2, width/2, "
-      "d): input on the negative side, input 2 on the positive side, exactly half-way on the line."};
+      "d): input on the negative side, input 2 on the positive side, exactly half-way on the line.", Reach::Local};
   return node;
 }
 

@@ -13,6 +13,7 @@ class ConstantNode final : public NodeType {
   std::string_view label() const override { return "Constant"; }
   std::string_view help() const override { return "A flat field at one height"; }
   NodeCategory category() const override { return NodeCategory::Generator; }
+  Reach reach() const override { return Reach::Local; }
   std::span<const ParamSpec> ownParams() const override { return params_; }
 
   Status run(const NodeRunContext& ctx, std::span<Heightmap* const> outputs) const override {

@@ -12,6 +12,7 @@ class FbmNode final : public NodeType {
   std::string_view label() const override { return "fBm (octave Perlin)"; }
   std::string_view help() const override { return "Fractal Brownian motion: octaves of Perlin noise, each finer and fainter"; }
   NodeCategory category() const override { return NodeCategory::Generator; }
+  Reach reach() const override { return Reach::Local; }
   std::span<const ParamSpec> ownParams() const override { return params_; }
   std::string_view notes() const override {
     return "Sum of `octaves` Perlin layers; octave k has frequency `frequency` × `lacunarity`^k and weight `persistence`^k, each with its own seed. The sum is divided by the sum of the weights, so the output stays within `elevation` ± `amplitude`; with one octave it is exactly the `perlin` node.";

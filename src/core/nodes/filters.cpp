@@ -127,9 +127,10 @@ Status runWhiteNoise(const NodeRunContext& ctx, Heightmap& out) {
     for (int y = y0; y < y1; ++y) {
       const float* s = in.row(y);
       float* o = out.row(y);
-      const std::uint32_t rowKey = toolbox::hash32(seed ^ (std::uint32_t(y) * 0x9e3779b9U));
+      // Hashed from the world sample, so a tile draws the world's grain.
+      const std::uint32_t rowKey = toolbox::hash32(seed ^ (std::uint32_t(out.originY() + y) * 0x9e3779b9U));
       for (int x = 0; x < w; ++x) {
-        const float u = toolbox::unitFloat(toolbox::hash32(rowKey + std::uint32_t(x) * 0x85ebca6bU));
+        const float u = toolbox::unitFloat(toolbox::hash32(rowKey + std::uint32_t(out.originX() + x) * 0x85ebca6bU));
         o[x] = s[x] + amp * (2.0f * u - 1.0f);
       }
     }
@@ -149,7 +150,7 @@ const NodeType& clampNode() {
       "clamp", "Clamp", "Limits heights to a range", NodeCategory::Filter,
       {floatParam("low", "Low", -1.0, 2.0, 0.0, kHeightUnit, "Heights below this become this"),
        floatParam("high", "High", -1.0, 2.0, 1.0, kHeightUnit, "Heights above this become this")},
-      &runClamp};
+      &runClamp, {}, Reach::Local};
   return node;
 }
 
@@ -165,7 +166,7 @@ const NodeType& remapNode() {
       &runRemap,
       "out = to_low + (to_high - to_low) × t with t = (h - from_low) / (from_high - from_low), "
       "computed so that from_low and from_high map exactly onto to_low and to_high. Without `clamp` "
-      "heights outside the from range extrapolate linearly."};
+      "heights outside the from range extrapolate linearly.", Reach::Local};
   return node;
 }
 
@@ -177,7 +178,7 @@ const NodeType& normaliseNode() {
        floatParam("high", "High", -1.0, 2.0, 1.0, kHeightUnit, "Height the input's maximum maps to")},
       &runNormalise,
       "Maps the input's minimum exactly to `low` and its maximum exactly to `high` (linear in "
-      "between). A flat input becomes `low` everywhere."};
+      "between). A flat input becomes `low` everywhere.", Reach::Range};
   return node;
 }
 
@@ -186,7 +187,7 @@ const NodeType& invertNode() {
                                 "Turns the terrain upside down within its own height range (peaks become pits)",
                                 NodeCategory::Filter, {}, &runInvert,
       "out = min + (max - h) with the input's own min and max: the highest point becomes exactly the "
-      "lowest and the range is kept."};
+      "lowest and the range is kept.", Reach::Range};
   return node;
 }
 
@@ -198,7 +199,7 @@ const NodeType& powerNode() {
                   "Above 1: flatter lowlands, sharper peaks; below 1: the opposite")},
       &runPower,
       "t = (h - min) / (max - min) over the input's range, out = min + (max - min) × t^`exponent`: the "
-      "lowest and highest points stay where they are."};
+      "lowest and highest points stay where they are.", Reach::Range};
   return node;
 }
 
@@ -214,7 +215,7 @@ const NodeType& curveNode() {
       &runCurve,
       "A monotone cubic (Fritsch-Carlson) through (0, `y0`), (0.25, `y1`), (0.5, `y2`), (0.75, `y3`), "
       "(1, `y4`) in normalised heights; it does not overshoot between monotone points and passes "
-      "exactly through the control points. Below 0 and above 1 it continues with slope 1."};
+      "exactly through the control points. Below 0 and above 1 it continues with slope 1.", Reach::Local};
   return node;
 }
 
@@ -226,7 +227,7 @@ const NodeType& whiteNoiseNode() {
        seedParam()},
       &runWhiteNoise,
       "Adds amplitude × u with u uniform in [-1, 1) from a seeded hash of the sample's row and column. "
-      "This is the only toolbox node whose look depends on the resolution (one value per sample)."};
+      "This is the only toolbox node whose look depends on the resolution (one value per sample).", Reach::Local};
   return node;
 }
 
@@ -237,7 +238,7 @@ const NodeType& quantiseNode() {
        floatParam("offset", "Offset", -1.0, 1.0, 0.0, kHeightUnit, "Height of one of the levels")},
       &runQuantise,
       "out = offset + step × round((h - offset) / step): every output is a level, at most step/2 from "
-      "its input. For soft steps use `terrace`."};
+      "its input. For soft steps use `terrace`.", Reach::Local};
   return node;
 }
 

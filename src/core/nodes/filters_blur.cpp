@@ -124,7 +124,7 @@ std::vector<float> gaussianWeights(double radiusPx, int R) {
 Status gaussianBlur(const NodeRunContext& ctx, const Heightmap& in, Heightmap& out, double radiusMetres) {
   const int W = in.width(), H = in.height();
   const double radiusPx = radiusMetres / in.spacingMetres();
-  const int R = std::min(int(std::ceil(radiusPx)), std::max(W, H));
+  const int R = std::min(int(std::ceil(radiusPx)), std::max(in.worldWidth(), in.worldHeight()));
   if (radiusPx < 0.5 || R < 1) {
     return forRows(ctx, H, [&](int y0, int y1) {
       std::memcpy(out.row(y0), in.row(y0), sizeof(float) * std::size_t(W) * std::size_t(y1 - y0));
@@ -153,6 +153,11 @@ Status gaussianBlur(const NodeRunContext& ctx, const Heightmap& in, Heightmap& o
 
 namespace {
 using toolbox::ToolboxNode;
+
+// The kernel's half-width in samples (gaussianBlur's R).
+int blurReach(const ParamSet& p, double spacingMetres) {
+  return int(std::min(std::ceil(p.get("radius") / spacingMetres), double(kMaxSize)));
+}
 
 Status runBlur(const NodeRunContext& ctx, Heightmap& out) {
   return toolbox::gaussianBlur(ctx, *ctx.input, out, ctx.params.get("radius"));
@@ -183,7 +188,7 @@ const NodeType& blurNode() {
       "Separable Gaussian with σ = `radius` / 3 (the kernel reaches `radius`, converted to samples "
       "with the terrain's spacing, so the result does not depend on the resolution), weights "
       "normalised to sum 1, edges clamped. A flat field stays flat and the mean is kept (up to edge "
-      "effects). Highway SIMD, bit-identical on every target."};
+      "effects). Highway SIMD, bit-identical on every target.", Reach::Radius, &blurReach};
   return node;
 }
 
@@ -193,7 +198,7 @@ const NodeType& sharpenNode() {
       {floatParam("radius", "Radius", 0.0, 10000.0, 50.0, "m", "Size of the detail to exaggerate"),
        floatParam("amount", "Amount", 0.0, 10.0, 1.0, "", "0 = no change; 1 doubles the fine detail")},
       &runSharpen,
-      "Unsharp mask: out = h + `amount` × (h - blur(h, `radius`)). Flat areas are unchanged."};
+      "Unsharp mask: out = h + `amount` × (h - blur(h, `radius`)). Flat areas are unchanged.", Reach::Radius, &blurReach};
   return node;
 }
 

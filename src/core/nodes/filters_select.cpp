@@ -12,6 +12,9 @@
 namespace orogen::nodes {
 namespace {
 
+// Central differences: one sample each way.
+int oneSample(const ParamSet&, double) { return 1; }
+
 using toolbox::ToolboxNode;
 
 // Band mask: smooth rise centred on lo, smooth fall centred on hi, each `f` wide (f = 0: hard edges).
@@ -94,7 +97,7 @@ const NodeType& heightMaskNode() {
       "mask = smoothstep over [`low` - f/2, `low` + f/2] × (1 - smoothstep over [`high` - f/2, `high` "
       "+ f/2]) with f = `falloff`, heights in metres (normalised height × max height): 0 below low - "
       "f/2, exactly 0.5 at low, 1 from low + f/2 up to high - f/2. Use it as another node's mask "
-      "input."};
+      "input.", Reach::Local};
   return node;
 }
 
@@ -109,7 +112,7 @@ const NodeType& slopeMaskNode() {
       &runSlopeMask,
       "The slope angle (degrees) from central differences in metres (one-sided at the edges), then the "
       "same band as the height selector on the angle. Because the gradient is measured in metres per "
-      "metre, the same terrain gives the same mask at any resolution."};
+      "metre, the same terrain gives the same mask at any resolution.", Reach::Radius, &oneSample};
   return node;
 }
 

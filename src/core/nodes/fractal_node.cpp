@@ -66,9 +66,9 @@ noise::FractalSettings fractalSettings(const NodeRunContext& ctx, noise::Fractal
 
 Status runFractal(const NodeRunContext& ctx, const noise::FractalSettings& s, Heightmap& out) {
   const double spacing = out.spacingMetres();
-  const int w = out.width();
+  const int w = out.width(), ox = out.originX(), oy = out.originY();
   if (!ctx.rows.forRows(out.height(), [&](int y0, int y1) {
-        for (int y = y0; y < y1; ++y) noise::fractalRow(s, spacing, y, w, out.row(y));
+        for (int y = y0; y < y1; ++y) noise::fractalRow(s, spacing, oy + y, w, out.row(y), ox);
       }))
     return Error::cancelled();
   return {};

@@ -21,6 +21,7 @@ class ImageNode final : public NodeType {
     return "A heightmap from a file (PNG, TIFF, EXR, .asc, RAW), resampled to the terrain size";
   }
   NodeCategory category() const override { return NodeCategory::Generator; }
+  Reach reach() const override { return Reach::Local; }
   std::span<const ParamSpec> ownParams() const override { return params_; }
   std::string_view notes() const override {
     return "Row 0 of the file is the north edge, as Orogen's exporters write it (`flip_y` for files written "
@@ -65,19 +66,21 @@ class ImageNode final : public NodeType {
     add = add * scale + ctx.params.getFloat("offset");
     const bool flip = ctx.params.getBool("flip_y");
 
-    const int w = out.width(), h = out.height();
-    const double sx = w > 1 ? double(src.width() - 1) / double(w - 1) : 0.0;
-    const double sy = h > 1 ? double(src.height() - 1) / double(h - 1) : 0.0;
-    const bool same = src.width() == w && src.height() == h;
+    // The file covers the whole world; a tile reads its window of it (world columns and rows).
+    const int w = out.width(), h = out.height(), ox = out.originX(), oy = out.originY();
+    const int ww = out.worldWidth(), wh = out.worldHeight();
+    const double sx = ww > 1 ? double(src.width() - 1) / double(ww - 1) : 0.0;
+    const double sy = wh > 1 ? double(src.height() - 1) / double(wh - 1) : 0.0;
+    const bool same = src.width() == ww && src.height() == wh;
     if (!ctx.rows.forRows(h, [&](int y0, int y1) {
           for (int y = y0; y < y1; ++y) {
             float* o = out.row(y);
-            const int sy0 = flip ? h - 1 - y : y;
+            const int sy0 = flip ? wh - 1 - (oy + y) : oy + y;
             if (same) {
-              const float* s = src.row(sy0);
+              const float* s = src.row(sy0) + ox;
               for (int x = 0; x < w; ++x) o[x] = s[x] * mul + add;
             } else {
-              for (int x = 0; x < w; ++x) o[x] = src.sampleBilinear(double(x) * sx, double(sy0) * sy) * mul + add;
+              for (int x = 0; x < w; ++x) o[x] = src.sampleBilinear(double(ox + x) * sx, double(sy0) * sy) * mul + add;
             }
           }
         }))

@@ -12,6 +12,7 @@ class InverseRidgedNode final : public NodeType {
   std::string_view label() const override { return "Inverse ridged"; }
   std::string_view help() const override { return "Ridged multifractal turned upside down: sharp valleys and gullies between rounded highs"; }
   NodeCategory category() const override { return NodeCategory::Generator; }
+  Reach reach() const override { return Reach::Local; }
   std::span<const ParamSpec> ownParams() const override { return params_; }
   std::string_view notes() const override {
     return "The ridged multifractal flipped: output = `elevation` + `amplitude` × (1 - ridged), in [`elevation`, `elevation` + `amplitude`]. Same parameters as `ridged`.";

@@ -12,6 +12,7 @@ class PerlinNode final : public NodeType {
   std::string_view label() const override { return "Perlin noise"; }
   std::string_view help() const override { return "Improved gradient noise (Perlin 2002): smooth hills of one size"; }
   NodeCategory category() const override { return NodeCategory::Generator; }
+  Reach reach() const override { return Reach::Local; }
   std::span<const ParamSpec> ownParams() const override { return params_; }
   std::string_view notes() const override {
     return "Improved gradient noise (Perlin 2002): quintic fade, eight gradient directions, gradients chosen by a seeded hash of the lattice cell (a seeded permutation without a table, so SIMD lanes need no gathers and nothing repeats every 256 cells). Output = `elevation` + `amplitude` × noise, noise in [-1, 1] and exactly 0 at lattice points. Sampled in world metres: `frequency` cells per km.";

@@ -12,6 +12,7 @@ class RidgedNode final : public NodeType {
   std::string_view label() const override { return "Ridged multifractal"; }
   std::string_view help() const override { return "Musgrave ridged multifractal: sharp mountain ridges, 1 - |noise| sharpened and weighted by the previous octave"; }
   NodeCategory category() const override { return NodeCategory::Generator; }
+  Reach reach() const override { return Reach::Local; }
   std::span<const ParamSpec> ownParams() const override { return params_; }
   std::string_view notes() const override {
     return "Musgrave's ridged multifractal: per octave signal = (`offset` - \\|noise\\|)², multiplied by a weight = clamp(previous signal × `sharpness`, 0, 1), weighted by `persistence`^k and summed; normalised by `offset`² × the sum of weights into [0, 1]. Output = `elevation` + `amplitude` × that, so it is never below `elevation`.";

@@ -30,18 +30,19 @@ Status runRadial(const NodeRunContext& ctx, Heightmap& out) {
   const float height = ctx.params.getFloat("height");
   const double dx = out.spacingMetres();
   const double cx = ctx.params.get("center_x") * out.extent().sizeMetres;
-  const double cz = ctx.params.get("center_y") * out.depthMetres();
+  const double cz = ctx.params.get("center_y") * out.worldDepthMetres();
+  const int ox = out.originX(), oy = out.originY();  // world positions: a tile computes the world's samples
   const float invR = float(1.0 / ctx.params.get("radius"));
   const float plateau = 1.0f - ctx.params.getFloat("falloff");
   const int W = out.width();
   return toolbox::forRows(ctx, out.height(), [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       float* o = out.row(y);
-      const float pz = float(double(y) * dx - cz);
+      const float pz = float(double(oy + y) * dx - cz);
       const float z2 = pz * pz;
       const float x0 = float(-cx), sx = float(dx);
       for (int x = 0; x < W; ++x) {
-        const float px = x0 + float(x) * sx;
+        const float px = x0 + float(ox + x) * sx;
         const float t = std::sqrt(px * px + z2) * invR;
         o[x] = height * radialProfile(profile, t, plateau);
       }
@@ -52,7 +53,8 @@ Status runRadial(const NodeRunContext& ctx, Heightmap& out) {
 Status runLinearGradient(const NodeRunContext& ctx, Heightmap& out) {
   const double theta = ctx.params.get("direction") * std::numbers::pi / 180.0;
   const double nx = std::cos(theta), nz = std::sin(theta);
-  const double sizeX = out.extent().sizeMetres, sizeZ = out.depthMetres(), dx = out.spacingMetres();
+  const double sizeX = out.extent().sizeMetres, sizeZ = out.worldDepthMetres(), dx = out.spacingMetres();
+  const int ox = out.originX(), oy = out.originY();
   // Projection of the terrain's corners onto the direction: the gradient runs from the first corner
   // reached to the last one, so `low` and `high` are met exactly at the terrain's extremes.
   const double reach = 0.5 * (std::abs(nx) * sizeX + std::abs(nz) * sizeZ);
@@ -61,10 +63,10 @@ Status runLinearGradient(const NodeRunContext& ctx, Heightmap& out) {
   return toolbox::forRows(ctx, out.height(), [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       float* o = out.row(y);
-      const double rowT = ((double(y) * dx - 0.5 * sizeZ) * nz + reach - 0.5 * sizeX * nx) / (2.0 * reach);
+      const double rowT = ((double(oy + y) * dx - 0.5 * sizeZ) * nz + reach - 0.5 * sizeX * nx) / (2.0 * reach);
       const float r0 = float(rowT), s = float(dx * nx / (2.0 * reach));
       for (int x = 0; x < W; ++x) {
-        const float t = std::min(std::max(r0 + float(x) * s, 0.0f), 1.0f);
+        const float t = std::min(std::max(r0 + float(ox + x) * s, 0.0f), 1.0f);
         o[x] = low * (1.0f - t) + high * t;
       }
     }
@@ -88,7 +90,7 @@ const NodeType& radialNode() {
       "t = distance from the centre / `radius`. gradient: 1 - smoothstep(t) (a dome with flat top and "
       "foot); cone: max(1 - t, 0); island: 1 up to t = 1 - `falloff`, then a smoothstep down to 0 at t "
       "= 1. Output = `height` × profile; 0 beyond the radius. Distances are in metres, so the shape "
-      "does not depend on the resolution."};
+      "does not depend on the resolution.", Reach::Local};
   return node;
 }
 
@@ -100,7 +102,7 @@ const NodeType& linearGradientNode() {
        floatParam("high", "High", -1.0, 2.0, 1.0, "× max height", "Height at the uphill edge")},
       &runLinearGradient,
       "A plane rising along `direction` from `low` at the first terrain corner reached to `high` at "
-      "the last one (so the extremes sit exactly on the terrain's edge or corner)."};
+      "the last one (so the extremes sit exactly on the terrain's edge or corner).", Reach::Local};
   return node;
 }
 

@@ -28,7 +28,7 @@ const NodeType& simplexNode() {
       "from a seeded lattice hash), scaled by 70 and clamped to [-1, 1]. Fractal: `fbm` sums octaves "
       "weighted by `persistence`^k; `billow` uses 2|n| - 1 (puffy, rounded); `ridged` uses 2(1 - |n|)² - 1 "
       "(sharp crests). Output = `elevation` + `amplitude` × the weighted mean of the octaves. `warp` > 0 "
-      "displaces every sample's position by a Perlin fBm field of that many metres (domain warp)."};
+      "displaces every sample's position by a Perlin fBm field of that many metres (domain warp).", Reach::Local};
   return node;
 }
 

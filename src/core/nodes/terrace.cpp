@@ -29,6 +29,7 @@ class TerraceNode final : public NodeType {
     return "Flat steps with sloped edges, within the input's height range (rice paddies, mesas, strata)";
   }
   NodeCategory category() const override { return NodeCategory::Filter; }
+  Reach reach() const override { return Reach::Range; }
   std::span<const ParamSpec> ownParams() const override { return params_; }
   std::string_view notes() const override {
     return "The input's [min, max] is split into `steps` bands (evenly, or with band edges moved by up to 0.45 band × `uneven`, by seed). A sample at fraction f of band k becomes level_k + (level_{k+1} - level_k) × clamp((f - (1 - `smoothness`)) / `smoothness`, 0, 1): a plateau, then a straight ramp to the next level. With `smoothness` 0 there are at most `steps` plateau heights; with 1 the input passes through. The output is a monotone function of the input and stays within the input's range.";
@@ -65,8 +66,9 @@ class TerraceNode final : public NodeType {
           }
         }))
       return Error::cancelled();
-    const float mn = *std::min_element(rowMin.begin(), rowMin.end());
-    const float mx = *std::max_element(rowMax.begin(), rowMax.end());
+    // On a tile, the world's range (NodeRunContext::worldRange), so every tile cuts the same bands.
+    const float mn = ctx.worldRange ? ctx.worldRange->first : *std::min_element(rowMin.begin(), rowMin.end());
+    const float mx = ctx.worldRange ? ctx.worldRange->second : *std::max_element(rowMax.begin(), rowMax.end());
     const float range = mx - mn;
     if (!(range > 0.0f)) {  // flat input: nothing to terrace
       std::copy(in.data().begin(), in.data().end(), out.data().begin());

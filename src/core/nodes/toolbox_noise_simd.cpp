@@ -330,7 +330,7 @@ void worleyFeature(std::uint32_t cx, std::uint32_t cy, std::uint32_t seed, float
 
 // ---- fractal driver ----------------------------------------------------------------------------------
 Status runNoise(const NodeRunContext& ctx, const NoiseSettings& s, Heightmap& out) {
-  const int W = out.width(), H = out.height();
+  const int W = out.width(), H = out.height(), ox = out.originX(), oy = out.originY();
   const double sp = out.spacingMetres();
   const bool warp = s.warpStrengthMetres > 0.0;
   const bool skew = s.basis == Basis::Simplex;
@@ -368,8 +368,8 @@ Status runNoise(const NodeRunContext& ctx, const NoiseSettings& s, Heightmap& ou
         std::vector<float> acc(static_cast<std::size_t>(W)), u(kChunk), v(kChunk), n(kChunk);
         for (int y = y0; y < y1; ++y) {
           if (warp) {
-            noise::fractalRow(warpX, sp, y, W, wx.data());
-            noise::fractalRow(warpY, sp, y, W, wy.data());
+            noise::fractalRow(warpX, sp, oy + y, W, wx.data(), ox);
+            noise::fractalRow(warpY, sp, oy + y, W, wy.data(), ox);
             for (int x = 0; x < W; ++x) {
               wx[std::size_t(x)] = wx[std::size_t(x)] * strength;
               wy[std::size_t(x)] = wy[std::size_t(x)] * strength;
@@ -380,14 +380,17 @@ Status runNoise(const NodeRunContext& ctx, const NoiseSettings& s, Heightmap& ou
             const double f = freqs[std::size_t(k)];
             const float amp = amps[std::size_t(k)];
             BasisJob job{&s, u.data(), v.data(), 0, 0, seeds[std::size_t(k)], 0, n.data()};
-            const double Y = (double(y) * sp + s.offsetYMetres) * f;
+            const double Y = (double(oy + y) * sp + s.offsetYMetres) * f;
             const float step = float(sp * f), ff = float(f);
             // Keep in-chunk lattice offsets small (< ~2^20 cells) even for absurdly fine octaves, so the
             // float coordinates stay exact enough and their floor fits an int32.
             const int chunk = int(std::clamp(1048576.0 / std::max(sp * f, 1e-9), 1.0, double(kChunk)));
-            for (int x0 = 0; x0 < W; x0 += chunk) {
-              const int cn = std::min(chunk, W - x0);
-              const double X = (double(x0) * sp + s.offsetXMetres) * f;
+            // Chunks start at world columns that are multiples of `chunk`, so a window of the world (a tile)
+            // computes every sample exactly as the whole world does.
+            for (int c0 = (ox / chunk) * chunk; c0 < ox + W; c0 += chunk) {
+              const int first = std::max(c0, ox), skip = first - c0, x0 = first - ox;  // x0: map column
+              const int cn = std::min(c0 + chunk, ox + W) - first;
+              const double X = (double(c0) * sp + s.offsetXMetres) * f;
               job.n = cn;
               if (!skew) {
                 const double bx = std::floor(X), by = std::floor(Y);
@@ -395,7 +398,7 @@ Status runNoise(const NodeRunContext& ctx, const NoiseSettings& s, Heightmap& ou
                 job.baseY = std::uint32_t(std::int64_t(by));
                 const float u0 = float(X - bx), v0 = float(Y - by);
                 for (int i = 0; i < cn; ++i) {
-                  u[std::size_t(i)] = u0 + float(i) * step;
+                  u[std::size_t(i)] = u0 + float(skip + i) * step;
                   v[std::size_t(i)] = v0;
                 }
                 if (warp)
@@ -412,8 +415,8 @@ Status runNoise(const NodeRunContext& ctx, const NoiseSettings& s, Heightmap& ou
                 const float u0 = float(XS - bx), v0 = float(YS - by);
                 const float su = step + step * kF2, sv = step * kF2;
                 for (int i = 0; i < cn; ++i) {
-                  u[std::size_t(i)] = u0 + float(i) * su;
-                  v[std::size_t(i)] = v0 + float(i) * sv;
+                  u[std::size_t(i)] = u0 + float(skip + i) * su;
+                  v[std::size_t(i)] = v0 + float(skip + i) * sv;
                 }
                 if (warp)
                   for (int i = 0; i < cn; ++i) {

@@ -23,10 +23,12 @@ namespace orogen::nodes::toolbox {
 class ToolboxNode final : public NodeType {
  public:
   using RunFn = Status (*)(const NodeRunContext&, Heightmap&);
+  using ReachFn = int (*)(const ParamSet&, double spacingMetres);
   ToolboxNode(std::string_view type, std::string_view label, std::string_view help, NodeCategory category,
-              std::vector<ParamSpec> params, RunFn run, std::string_view notes = {})
+              std::vector<ParamSpec> params, RunFn run, std::string_view notes, Reach reach,
+              ReachFn reachSamples = nullptr)
       : type_(type), label_(label), help_(help), notes_(notes), category_(category), params_(std::move(params)),
-        run_(run) {}
+        run_(run), reach_(reach), reachSamples_(reachSamples) {}
 
   std::string_view type() const override { return type_; }
   std::string_view label() const override { return label_; }
@@ -36,12 +38,18 @@ class ToolboxNode final : public NodeType {
   // Longer notes for docs/nodes.md.
   std::string_view notes() const override { return notes_; }
   Status run(const NodeRunContext& ctx, std::span<Heightmap* const> out) const override { return run_(ctx, *out[0]); }
+  Reach reach() const override { return reach_; }
+  int reachSamples(const ParamSet& params, double spacingMetres) const override {
+    return reachSamples_ ? reachSamples_(params, spacingMetres) : 0;
+  }
 
  private:
   std::string_view type_, label_, help_, notes_;
   NodeCategory category_;
   std::vector<ParamSpec> params_;
   RunFn run_;
+  Reach reach_;
+  ReachFn reachSamples_;
 };
 
 // Runs fn(y0, y1) over all rows of `out`; Error::cancelled() if the runner was cancelled.
@@ -86,7 +94,9 @@ struct MinMax {
   float min = 0.0f;
   float max = 0.0f;
 };
+// A Range node's input on a tile takes the world's (NodeRunContext::worldRange) instead of its own.
 inline Result<MinMax> minMax(const NodeRunContext& ctx, const Heightmap& map) {
+  if (ctx.worldRange && &map == ctx.input) return MinMax{ctx.worldRange->first, ctx.worldRange->second};
   std::vector<float> lo(std::size_t(map.height())), hi(std::size_t(map.height()));
   const int w = map.width();
   OROGEN_TRY(forRows(ctx, map.height(), [&](int y0, int y1) {

@@ -28,7 +28,7 @@ const NodeType& valueNoiseNode() {
       "Each lattice point gets a random value in [-1, 1] from a seeded hash; samples interpolate the four "
       "surrounding values bilinearly after fading the cell fractions (smoothstep or quintic). With one "
       "octave the node passes exactly through those values at lattice points. Fractal and warp options as "
-      "for `simplex`."};
+      "for `simplex`.", Reach::Local};
   return node;
 }
 

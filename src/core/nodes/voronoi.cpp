@@ -57,7 +57,9 @@ namespace {
 
 Status runVoronoi(const NodeRunContext& ctx, Heightmap& out) {
   const int W = out.width(), H = out.height();
-  const double sp = out.spacingMetres(), sizeX = out.extent().sizeMetres, sizeZ = out.depthMetres();
+  // Sites over the whole world and positions in world metres: a tile computes the world's samples.
+  const double sp = out.spacingMetres(), sizeX = out.extent().sizeMetres, sizeZ = out.worldDepthMetres();
+  const int ox = out.originX(), oy = out.originY();
   const bool cones = ctx.params.getInt("mode") == 1;
   const auto sites =
       toolbox::voronoiSites(sizeX, sizeZ, ctx.params.getInt("cells"), ctx.params.get("min_radius"), ctx.seed);
@@ -130,10 +132,10 @@ Status runVoronoi(const NodeRunContext& ctx, Heightmap& out) {
   return toolbox::forRows(ctx, H, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       float* o = out.row(y);
-      const double pz = double(y) * sp;
+      const double pz = double(oy + y) * sp;
       const int cz = std::clamp(int(pz / c), 0, ch - 1);
       for (int x = 0; x < W; ++x) {
-        const double px = double(x) * sp;
+        const double px = double(ox + x) * sp;
         const int cx = std::clamp(int(px / c), 0, cw - 1);
         double d1 = std::numeric_limits<double>::infinity(), d2 = d1;
         int best = 0;
@@ -177,7 +179,7 @@ const NodeType& voronoiNode() {
       "Sites are placed by dart throwing over the terrain's world extent (seeded, at most 40 tries per cell): "
       "if `min_radius` is too large for `cells` to fit, fewer cells are made. Because the sites are in "
       "metres, the same document at any resolution has the same cells. Cones: 1 - 2·F1/(F1 + F2), exactly 0 "
-      "on the borders between cells. Output = `elevation` + `amplitude` × value."};
+      "on the borders between cells. Output = `elevation` + `amplitude` × value.", Reach::Local};
   return node;
 }
 

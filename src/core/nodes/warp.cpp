@@ -8,13 +8,19 @@
 #include "core/nodes/fractal_node.hpp"
 #include "core/nodes/toolbox_util.hpp"
 #include "core/noise/fractal.hpp"
+#include "core/tiling.hpp"
 
 namespace orogen::nodes {
 namespace {
 
+// Samples are displaced by at most `strength`, plus the bilinear neighbour.
+int warpReach(const ParamSet& p, double spacingMetres) {
+  return int(std::min(std::ceil(p.get("strength") / spacingMetres), double(kMaxWorldSize))) + 2;
+}
+
 Status runWarp(const NodeRunContext& ctx, Heightmap& out) {
   const Heightmap& in = *ctx.input;
-  const int W = out.width(), H = out.height();
+  const int W = out.width(), H = out.height(), ox = out.originX(), oy = out.originY();
   const double sp = out.spacingMetres();
   noise::FractalSettings fx;
   fx.kind = noise::FractalKind::Fbm;
@@ -29,12 +35,13 @@ Status runWarp(const NodeRunContext& ctx, Heightmap& out) {
   return toolbox::forRows(ctx, H, [&](int y0, int y1) {
     std::vector<float> dx(static_cast<std::size_t>(W)), dy(static_cast<std::size_t>(W));
     for (int y = y0; y < y1; ++y) {
-      noise::fractalRow(fx, sp, y, W, dx.data());
-      noise::fractalRow(fy, sp, y, W, dy.data());
+      noise::fractalRow(fx, sp, oy + y, W, dx.data(), ox);
+      noise::fractalRow(fy, sp, oy + y, W, dy.data(), ox);
       float* o = out.row(y);
+      // The displaced position in world samples, then in this map's (a window's origin is an exact shift).
       for (int x = 0; x < W; ++x)
-        o[x] = in.sampleBilinear(double(float(x) + dx[std::size_t(x)] * strengthPx),
-                                 double(float(y) + dy[std::size_t(x)] * strengthPx));
+        o[x] = in.sampleBilinear(double(float(ox + x) + dx[std::size_t(x)] * strengthPx) - double(ox),
+                                 double(float(oy + y) + dy[std::size_t(x)] * strengthPx) - double(oy));
     }
   });
 }
@@ -51,7 +58,7 @@ const NodeType& warpNode() {
        seedParam()},
       &runWarp,
       "out(p) = in(p + strength × (n₁(p), n₂(p))) with n₁, n₂ two independent Perlin fBm fields in [-1, 1] "
-      "(world coordinates), sampled bilinearly and clamped at the terrain's edges."};
+      "(world coordinates), sampled bilinearly and clamped at the terrain's edges.", Reach::Radius, &warpReach};
   return node;
 }
 

@@ -34,7 +34,7 @@ const NodeType& worleyNode() {
       "the usual range fills [0, 1] (F1 ×1, F2 ×0.75, F2-F1 ×1; Manhattan ×0.7) and clamped to 1. "
       "Octaves sum finer layers (cell size / `lacunarity`^k, weight `persistence`^k) and divide by the "
       "weights. Output = `elevation` + `amplitude` × value, so with the defaults F1 is exactly 0 at the "
-      "feature points."};
+      "feature points.", Reach::Local};
   return node;
 }
 

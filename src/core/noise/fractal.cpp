@@ -27,7 +27,8 @@ std::uint32_t wrapIndex(double integral) {
 
 void fractalRowScalar(const RowJob& job) {
   for (int x = 0; x < job.width; ++x) {
-    const float vx = float(x);
+    const int wx = job.x0 + x;  // the world column
+    const float vx = float(wx);
     float sum = 0.0f, weight = 1.0f;
     for (int k = 0; k < job.octaves; ++k) {
       const OctaveRow& o = job.oct[k];
@@ -35,7 +36,7 @@ void fractalRowScalar(const RowJob& job) {
       const float ft = std::floor(t);
       const float fx = t - ft;
       std::uint32_t xi = std::uint32_t(std::int32_t(ft)) + o.x0;
-      if (o.dxInt != 0) xi = xi + std::uint32_t(x) * o.dxInt;
+      if (o.dxInt != 0) xi = xi + std::uint32_t(wx) * o.dxInt;
       const std::uint32_t hx0 = xi * kPrimeX;
       const std::uint32_t hx1 = hx0 + kPrimeX;
       const std::uint32_t h00 = (hx0 ^ o.yh0) * kHashMul;
@@ -104,7 +105,7 @@ OctaveRow octaveRow(double freqPerMetre, double spacing, double ox, double oy, i
 
 }  // namespace detail
 
-void fractalRow(const FractalSettings& s, double spacingMetres, int y, int width, float* out) {
+void fractalRow(const FractalSettings& s, double spacingMetres, int y, int width, float* out, int x0) {
   using namespace detail;
   const int octaves = s.octaves < 1 ? 1 : (s.octaves > kMaxOctaves ? kMaxOctaves : s.octaves);
   OctaveRow oct[kMaxOctaves];
@@ -123,6 +124,7 @@ void fractalRow(const FractalSettings& s, double spacingMetres, int y, int width
   job.ridgeOffset = float(s.ridgeOffset);
   job.ridgeGain = float(s.ridgeGain);
   job.width = width;
+  job.x0 = x0;
   job.out = out;
   switch (s.kind) {
     case FractalKind::Fbm:

@@ -52,7 +52,9 @@ struct FractalSettings {
 
 // Fills out[0..width) for row `y` of a map whose samples are `spacingMetres` apart (row 0, column 0 at
 // the world origin plus the settings' offset).
-void fractalRow(const FractalSettings& s, double spacingMetres, int y, int width, float* out);
+// x0: the world column of out[0] (a window of a larger world, a tile): the samples are those of columns
+// x0 .. x0 + width - 1 of the whole row, bit for bit.
+void fractalRow(const FractalSettings& s, double spacingMetres, int y, int width, float* out, int x0 = 0);
 
 // Single-sample Perlin noise at noise-space coordinates (cells), for tests and tools: scalar reference.
 float perlin(double x, double y, std::uint32_t seed);

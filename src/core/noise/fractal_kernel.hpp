@@ -41,6 +41,7 @@ struct RowJob {
   float scale = 1.0f;  // out = bias + sum * scale
   float bias = 0.0f;
   int width = 0;
+  int x0 = 0;  // world column of out[0]
   float* out = nullptr;
 };
 

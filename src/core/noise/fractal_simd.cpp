@@ -114,7 +114,7 @@ HWY_INLINE void RowT(const RowJob& job) {
   int x = 0;
   // Two vectors at a time: independent work to overlap (the ridged weight is a chain across octaves).
   for (; x + 2 * N <= job.width; x += 2 * N) {
-    const auto vi0 = hn::Iota(di, x), vi1 = hn::Iota(di, x + N);
+    const auto vi0 = hn::Iota(di, job.x0 + x), vi1 = hn::Iota(di, job.x0 + x + N);
     const VF vx0 = hn::ConvertTo(df, vi0), vx1 = hn::ConvertTo(df, vi1);
     VF sum0 = zero, sum1 = zero, weight0 = one, weight1 = one;
     for (int k = 0; k < job.octaves; ++k) {
@@ -128,7 +128,7 @@ HWY_INLINE void RowT(const RowJob& job) {
     hn::StoreU(hn::Add(bias, hn::Mul(sum1, scale)), df, job.out + x + N);
   }
   for (; x < job.width; x += N) {
-    const auto vi = hn::Iota(di, x);
+    const auto vi = hn::Iota(di, job.x0 + x);
     const VF vx = hn::ConvertTo(df, vi);
     VF sum = zero, weight = one;
     for (int k = 0; k < job.octaves; ++k) {

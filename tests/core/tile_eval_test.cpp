@@ -1,0 +1,283 @@
+// Tiles (issue 17): a tile of the world evaluated on its own window must be what the whole world has there,
+// as each node type's reach promises (core/tiling.hpp). Every registered type is checked at its defaults and
+// at each of its modes: Local and Radius types bit for bit, Range types bit for bit given the world's range,
+// and the seam pass of Global types gives neighbouring tiles identical shared edges.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "core/evaluator.hpp"
+#include "core/image_source.hpp"
+#include "core/node.hpp"
+#include "core/tile_eval.hpp"
+#include "core/tiling.hpp"
+#include "node_variants.hpp"
+
+namespace orogen {
+namespace {
+
+using testing::docFor;
+using testing::variantsOf;
+
+// Samples of `rect` (world coordinates) from a whole-world map.
+std::vector<float> windowOf(const Heightmap& world, const TileRect& rect) {
+  std::vector<float> out;
+  for (int y = rect.y0; y < rect.y0 + rect.height; ++y)
+    out.insert(out.end(), world.row(y) + rect.x0, world.row(y) + rect.x0 + rect.width);
+  return out;
+}
+
+std::vector<float> samples(const Heightmap& m) { return {m.data().begin(), m.data().end()}; }
+
+bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+// Evaluates every tile of a tilesX x tilesY grid of `doc` and compares each output (height and every port of
+// "subject") with the whole world's. Returns how many tiles differ; `detail` says where first.
+int tilesDiffering(const Document& doc, const NodeType& type, int tilesX, int tilesY, const WorldRanges& ranges,
+                   std::string* detail) {
+  EvalOptions opt;
+  opt.threads = 2;
+  for (const PortSpec& p : type.outputs()) opt.outputs.push_back(PortRef{"subject", std::string(p.name)});
+  auto whole = evaluate(doc, opt);
+  auto grid = makeTileGrid(doc.terrain, tilesX, tilesY);
+  EXPECT_TRUE(grid);
+  auto plan = planTiling(doc, *grid);
+  EXPECT_TRUE(plan);
+  if (!whole) {  // a bad value: the tile gives the same error
+    auto tile = evaluateTileWindow(doc, *grid, *plan, *tileRect(*grid, 0, 0), ranges, opt);
+    if (!tile && tile.error().describe() == whole.error().describe()) return 0;
+    *detail = "whole world: " + whole.error().describe();
+    return -1;
+  }
+  int differing = 0;
+  for (int j = 0; j < tilesY; ++j)
+    for (int i = 0; i < tilesX; ++i) {
+      auto rect = tileRect(*grid, i, j);
+      auto tile = evaluateTileWindow(doc, *grid, *plan, *rect, ranges, opt);
+      if (!tile) {
+        *detail = "tile: " + tile.error().describe();
+        return -1;
+      }
+      bool same = sameBits(samples(cropTo(*tile->heightmap, *rect)), windowOf(*whole->heightmap, *rect));
+      for (std::size_t p = 0; p < whole->outputs.size(); ++p)
+        same &= sameBits(samples(cropTo(*tile->outputs[p], *rect)), windowOf(*whole->outputs[p], *rect));
+      if (!same && detail->empty())
+        *detail = "tile " + std::to_string(i) + "," + std::to_string(j) + " differs from the whole world";
+      differing += !same;
+    }
+  return differing;
+}
+
+TEST(TileGrid, TilesShareTheirEdgeSamples) {
+  TerrainSettings t;
+  t.width = 101;
+  t.height = 51;
+  auto g = makeTileGrid(t, 3, 2);
+  ASSERT_TRUE(g);
+  auto a = tileRect(*g, 0, 0), b = tileRect(*g, 1, 0), c = tileRect(*g, 2, 1);
+  ASSERT_TRUE(a && b && c);
+  EXPECT_EQ(a->x0, 0);
+  EXPECT_EQ(b->x0, a->x0 + a->width - 1);  // shared column
+  EXPECT_EQ(c->x0 + c->width, 101);
+  EXPECT_EQ(c->y0 + c->height, 51);
+  EXPECT_EQ(a->height + c->height - 1, 51);
+  // --tile-size: the world is N * (S - 1) + 1.
+  auto s = makeTileGrid(t, 4, 4, 4097);
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->worldWidth, 16385);
+  auto big = makeTileGrid(t, 16, 16, 4097);
+  ASSERT_TRUE(big);
+  EXPECT_EQ(big->worldWidth, 65537);
+}
+
+TEST(TileGrid, BadRequestsNameWhatIsAllowed) {
+  TerrainSettings t;
+  t.width = t.height = 9;
+  EXPECT_NE(makeTileGrid(t, 0, 1).error().message().find("at least 1,1"), std::string::npos);
+  EXPECT_NE(makeTileGrid(t, 9, 1).error().message().find("at most 8,8 tiles"), std::string::npos);
+  auto g = makeTileGrid(t, 2, 2);
+  ASSERT_TRUE(g);
+  EXPECT_NE(tileRect(*g, 2, 0).error().message().find("within 0,0 and 1,1"), std::string::npos);
+  EXPECT_FALSE(makeTileGrid(t, 2, 2, 1));
+  EXPECT_NE(makeTileGrid(t, 1000, 1000, 4097).error().message().find("at most"), std::string::npos);
+}
+
+// The promise of every Local and Radius type: each tile is bit-identical to the whole world's window, for
+// every port, at the defaults and at every mode.
+TEST(TileEvaluation, LocalAndRadiusTypesMatchTheWholeWorldBitForBit) {
+  // The image node reads a file: a loader that returns a pattern (at the world's size, the direct path, or
+  // smaller, the resampled one).
+  const ImageLoader previous = imageLoader();
+  struct Restore {
+    ImageLoader loader;
+    ~Restore() { setImageLoader(loader); }
+  } restore{previous};
+  setImageLoader([](const ImageLoadRequest& r) -> Result<Heightmap> {
+    const int w = r.path == "same.png" ? 97 : 40, h = r.path == "same.png" ? 71 : 33;
+    Heightmap m(w, h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) m.at(x, y) = float((x * 7 + y * 13) % 29) / 29.0f;
+    return m;
+  });
+  int checked = 0;
+  for (const NodeType* type : NodeRegistry::instance().all()) {
+    if (type->reach() != Reach::Local && type->reach() != Reach::Radius) continue;
+    auto variants = variantsOf(*type, 97, 71);
+    if (type->reach() == Reach::Radius)  // a reach of several samples (the defaults may be under one at 97²)
+      for (const char* key : {"radius", "strength"}) {
+        Document d = docFor(*type, 97, 71);
+        if (d.nodes.back().params.set(key, 900.0)) variants.emplace_back(std::string(key) + "=900", std::move(d));
+      }
+    for (auto [what, d] : variants) {
+      for (const char* file : {"same.png", "small.png"}) {
+        if (type->type() == "image") {
+          ASSERT_TRUE(d.nodes.back().params.setText("path", file));
+        } else if (file != std::string("same.png")) {
+          continue;
+        }
+        SCOPED_TRACE(std::string(type->type()) + " with " + what + " " + file);
+        std::string detail;
+        EXPECT_EQ(tilesDiffering(d, *type, 3, 2, {}, &detail), 0) << detail;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 80);
+}
+
+// Range types (normalise, terrace, ...): given the world's input range, a tile is the whole world's window.
+TEST(TileEvaluation, RangeTypesMatchTheWholeWorldGivenTheWorldsRange) {
+  int checked = 0;
+  for (const NodeType* type : NodeRegistry::instance().all()) {
+    if (type->reach() != Reach::Range) continue;
+    for (const auto& [what, d] : variantsOf(*type, 97, 71)) {
+      SCOPED_TRACE(std::string(type->type()) + " with " + what);
+      auto grid = makeTileGrid(d.terrain, 3, 2);
+      ASSERT_TRUE(grid);
+      auto plan = planTiling(d, *grid);
+      ASSERT_TRUE(plan);
+      ASSERT_EQ(plan->rangeNodes, std::vector<std::string>{"subject"});
+      // The coarse pass at the world's own size is exact.
+      auto ranges = worldRanges(d, *grid, *plan, 97);
+      ASSERT_TRUE(ranges) << ranges.error().describe();
+      ASSERT_EQ(ranges->size(), 1u);
+      std::string detail;
+      EXPECT_EQ(tilesDiffering(d, *type, 3, 2, *ranges, &detail), 0) << detail;
+      // Without it, each tile normalises its own window: tiles differ (the test can fail).
+      detail.clear();
+      if (what == "defaults") {
+        EXPECT_GT(tilesDiffering(d, *type, 3, 2, {}, &detail), 0);
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 4);
+}
+
+TEST(TileEvaluation, WindowsOfALargerWorldThanOneMap) {
+  Document d;
+  (void)d.addNode("fbm");
+  d.terrain.width = d.terrain.height = 65537;  // 16 x 16 tiles of 4097
+  auto grid = makeTileGrid(d.terrain, 16, 16);
+  ASSERT_TRUE(grid);
+  auto plan = planTiling(d, *grid);
+  ASSERT_TRUE(plan);
+  auto rect = tileRect(*grid, 15, 15);
+  ASSERT_TRUE(rect);
+  EXPECT_EQ(rect->x0, 61440);
+  EXPECT_EQ(rect->width, 4097);
+  // A small window far out in the world evaluates (a world past kMaxSize is fine in windows).
+  EvalOptions opt;
+  opt.window = {65000, 65000, 65, 33};
+  auto r = evaluate(d, opt);
+  ASSERT_TRUE(r) << r.error().describe();
+  EXPECT_EQ(r->heightmap->width(), 65);
+  EXPECT_EQ(r->heightmap->originX(), 65000);
+  EXPECT_DOUBLE_EQ(r->heightmap->spacingMetres(), 10000.0 / 65536.0);
+  // And its key is its own.
+  auto k1 = contentKey(d, 0, 0, opt.window);
+  auto k2 = contentKey(d, 0, 0, TileRect{65001, 65000, 65, 33});
+  ASSERT_TRUE(k1 && k2);
+  EXPECT_NE(*k1, *k2);
+  EXPECT_EQ(*k1, r->contentKey);
+}
+
+TEST(TileEvaluation, UntileableTypesAreRefusedByName) {
+  Document d;
+  (void)d.addNode("diamond-square");
+  auto grid = makeTileGrid(d.terrain, 2, 2);
+  ASSERT_TRUE(grid);
+  auto plan = planTiling(d, *grid);
+  ASSERT_FALSE(plan);
+  EXPECT_NE(plan.error().message().find("cannot be tiled"), std::string::npos);
+}
+
+// Global types (erosion, hydrology): pass 1 evaluates overlapping windows, the seam pass blends them. The
+// tiles' shared edges are then identical, and the world they make is close to the whole world's.
+TEST(TileEvaluation, SeamPassGivesGlobalTypesIdenticalEdges) {
+  int checked = 0;
+  for (const NodeType* type : NodeRegistry::instance().all()) {
+    if (type->reach() != Reach::Global || !type->untileable().empty()) continue;
+    SCOPED_TRACE(std::string(type->type()));
+    Document d = docFor(*type, 97, 71);
+    if (type->type() == "coast") {
+      d.terrain.hasSea = true;
+      d.terrain.seaLevelMetres = 600.0;
+    }
+    auto grid = makeTileGrid(d.terrain, 3, 2);
+    ASSERT_TRUE(grid);
+    auto plan = planTiling(d, *grid);
+    ASSERT_TRUE(plan);
+    ASSERT_TRUE(plan->needsSeamPass);
+    std::vector<Heightmap> windows;
+    std::vector<TileRect> tiles;
+    bool ok = true;
+    for (int j = 0; j < 2 && ok; ++j)
+      for (int i = 0; i < 3 && ok; ++i) {
+        auto rect = tileRect(*grid, i, j);
+        auto r = evaluateTileWindow(d, *grid, *plan, *rect, {}, {});
+        ok = bool(r);
+        if (!ok) break;
+        tiles.push_back(*rect);
+        windows.push_back(*r->heightmap);
+      }
+    if (!ok) continue;  // e.g. lsystem without an axiom: an error, whole or tiled
+    std::vector<OverlapWindow> sources;
+    for (std::size_t k = 0; k < windows.size(); ++k) {
+      const Heightmap& w = windows[k];
+      sources.push_back({tiles[k], TileRect{w.originX(), w.originY(), w.width(), w.height()},
+                         [&w](int y, int x, int count, float* out) -> Status {
+                           std::memcpy(out, w.row(y - w.originY()) + (x - w.originX()), std::size_t(count) * 4);
+                           return {};
+                         }});
+    }
+    std::vector<Heightmap> finals;
+    for (const TileRect& t : tiles) {
+      auto f = blendSeams(t, plan->overlapSamples, sources, windows[0].extent());
+      ASSERT_TRUE(f) << f.error().describe();
+      finals.push_back(std::move(*f));
+    }
+    // Shared columns (tile i, i+1) and rows (tile j, j+1) are identical.
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i) {
+        const Heightmap& a = finals[std::size_t(j * 3 + i)];
+        const Heightmap& b = finals[std::size_t(j * 3 + i + 1)];
+        for (int y = 0; y < a.height(); ++y) ASSERT_EQ(a.at(a.width() - 1, y), b.at(0, y)) << "row " << y;
+      }
+    for (int i = 0; i < 3; ++i) {
+      const Heightmap& a = finals[std::size_t(i)];
+      const Heightmap& b = finals[std::size_t(3 + i)];
+      for (int x = 0; x < a.width(); ++x) ASSERT_EQ(a.at(x, a.height() - 1), b.at(x, 0)) << "column " << x;
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 6);
+}
+
+}  // namespace
+}  // namespace orogen
