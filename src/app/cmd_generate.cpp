@@ -21,6 +21,7 @@
 #include "app/commands.hpp"
 #include "app/document_args.hpp"
 #include "app/memory_check.hpp"
+#include "app/tile_jobs.hpp"
 #include "app/version.hpp"
 #include "core/evaluator.hpp"
 #include "core/materials/materials.hpp"
@@ -45,7 +46,8 @@ struct GenerateArgs {
   std::string colourMap;
   bool colourMapLit = false;
   int bits = 0;
-  std::string normalise = "minmax";
+  std::string normalise;  // minmax, or range; default: minmax, range for tiles
+  TileArgs tiles;
   bool bigEndian = false;
   bool flipY = false;
   int meshResolution = 0;
@@ -155,8 +157,24 @@ int run(const GenerateArgs& a) {
   // Check everything that can be checked before spending time on evaluation.
   auto loaded = buildDocument(a.doc);
   if (!loaded) return reportError(loaded.error());
-  if (a.output.empty() && a.normalMap.empty() && a.colourMap.empty() && a.saveProject.empty() && a.exports.empty() &&
-      a.exportPaths.empty() && a.splatMaps.empty())
+  // --tiles N,M --tile I,J: one tile of a tiled world (app/tile_jobs.hpp).
+  std::optional<TileJob> tile;
+  if (tilesRequested(a.tiles)) {
+    auto t = prepareTileJob(a.tiles, loaded->document);
+    if (!t) return reportError(t.error());
+    tile = std::move(*t);
+    for (const auto& [flag, value] : {std::pair{"--normal-map", a.normalMap}, std::pair{"--color-map", a.colourMap},
+                                      std::pair{"--splat-maps", a.splatMaps}, std::pair{"--export-paths", a.exportPaths},
+                                      std::pair{"--cache", a.cacheDir}})
+      if (!value.empty()) return reportError(Error::usage(std::string(flag) + " is not available with --tiles"));
+    if (tile->pass == TilePass::Seam && !a.exports.empty())
+      return reportError(Error::usage("--export is not available with --pass seam (the seam pass blends heights only)"));
+    if (tile->pass == TilePass::Overlap && (!a.output.empty() || !a.exports.empty()))
+      return reportError(Error::usage("--pass overlap writes the tile's overlap to --overlap-dir only: give -o to --pass seam"));
+  }
+  const bool overlapPass = tile && tile->pass == TilePass::Overlap;
+  if (!overlapPass && a.output.empty() && a.normalMap.empty() && a.colourMap.empty() && a.saveProject.empty() &&
+      a.exports.empty() && a.exportPaths.empty() && a.splatMaps.empty())
     return reportError(Error::usage("nothing to write: give -o OUT.{png,tif,exr,r16,raw,asc,obj,glb}"));
   io::HeightExportOptions opt;
   opt.bits = a.bits;
@@ -168,12 +186,24 @@ int run(const GenerateArgs& a) {
   opt.sidecar = !a.noSidecar;
   // The sidecars record the document as evaluated, for `orogen verify` (cmd_verify.cpp).
   if (opt.sidecar) opt.document = io::makeExportDocument(loaded->document, loaded->view ? &*loaded->view : nullptr, kVersion);
-  if (a.normalise == "minmax") {
+  if (opt.sidecar && tile) {
+    // The sidecar's key is the tile's (a plan's resume compares it), its "tile" where it sits.
+    auto d = std::make_shared<io::ExportDocument>(*opt.document);
+    d->contentKey = tile->contentKey;
+    opt.document = d;
+    opt.tile = io::HeightExportOptions::Tile{tile->grid.tilesX, tile->grid.tilesY, tile->i, tile->j,
+                                             tile->pass == TilePass::Seam ? "seam" : "single", tile->plan.overlapSamples};
+  }
+  // Tiles share one height scale (0..max height), so 16-bit tiles line up; minmax would scale each tile alone.
+  const std::string normalise = !a.normalise.empty() ? a.normalise : (tile ? "range" : "minmax");
+  if (tile && normalise == "minmax")
+    return reportError(Error::usage("--normalise minmax would scale every tile by its own range: tiles use range"));
+  if (normalise == "minmax") {
     opt.normalisation = io::Normalisation::MinMax;
-  } else if (a.normalise == "range") {
+  } else if (normalise == "range") {
     opt.normalisation = io::Normalisation::Range;
   } else {
-    return reportError(Error::usage("--normalise " + a.normalise + ": must be minmax or range"));
+    return reportError(Error::usage("--normalise " + normalise + ": must be minmax or range"));
   }
   if (a.normalConvention != "opengl" && a.normalConvention != "directx")
     return reportError(Error::usage("--normal-convention " + a.normalConvention + ": must be opengl or directx"));
@@ -240,7 +270,7 @@ int run(const GenerateArgs& a) {
     if (auto st = checkWritable("--export", e->file); !st) return reportError(st.error());
     portExports.push_back(std::move(e).value());
   }
-  if (a.doc.size.empty() && !a.output.empty()) {
+  if (a.doc.size.empty() && !a.output.empty() && !tile) {
     // Sizes an engine would reject matter for the engine formats even when they come from the project.
     const auto f = io::exportFormatFor(a.output);
     if (f && (*f == io::ExportFormat::Png || *f == io::ExportFormat::Raw))
@@ -253,8 +283,8 @@ int run(const GenerateArgs& a) {
     const ViewSettings* view = loaded->view ? &*loaded->view : nullptr;
     if (auto st = io::saveProject(a.saveProject, doc, view); !st) return reportError(st.error());
   }
-  if (a.output.empty() && a.normalMap.empty() && a.colourMap.empty() && portExports.empty() && !pathFormat &&
-      a.splatMaps.empty())
+  if (!overlapPass && a.output.empty() && a.normalMap.empty() && a.colourMap.empty() && portExports.empty() &&
+      !pathFormat && a.splatMaps.empty())
     return 0;
   // --export-paths: each enabled path node's bed is computed against that node's own input, requested from the
   // evaluation after the --export outputs (its input link, else a flat map).
@@ -294,7 +324,13 @@ int run(const GenerateArgs& a) {
       if (!f->empty()) perSample += exportBytesPerSample(*f);
     for (const PortExport& e : portExports) perSample += exportBytesPerSample(e.file);
     if (wantLayers) perSample += 4.0 * double(doc.materials.size()) + 8.0;  // layer weights + splat images
-    if (auto st = checkMemory(doc, eo, perSample); !st) return reportError(st.error());
+    if (tile) {
+      EvalOptions window = eo;
+      window.window = tile->window;
+      if (auto st = checkMemory(tile->world, window, perSample); !st) return reportError(st.error());
+    } else if (auto st = checkMemory(doc, eo, perSample); !st) {
+      return reportError(st.error());
+    }
   }
   const auto t0 = Clock::now();
   // --cache DIR: the final heights by content key (io/result_cache.hpp). Only a run that needs nothing but the
@@ -320,7 +356,36 @@ int run(const GenerateArgs& a) {
       cacheState = "hit";
     }
   }
-  if (!cached) result = evaluate(doc, eo);
+  if (tile && tile->pass == TilePass::Seam) {
+    // Pass 2: the neighbours' overlaps, blended; no evaluation.
+    auto blended = seamTile(*tile);
+    if (!blended) {
+      progress.clear();
+      return reportError(blended.error());
+    }
+    EvalResult r;
+    r.stats = computeStats(*blended, nullptr, false);
+    r.heightmap = std::make_shared<const Heightmap>(std::move(*blended));
+    result = std::move(r);
+  } else if (tile) {
+    result = evaluateTileJob(*tile, eo);
+    if (result && overlapPass) {
+      progress.clear();
+      if (auto st = writeOverlap(*tile, *result->heightmap); !st) return reportError(st.error());
+    } else if (result) {
+      // The tile out of its window (and its requested ports).
+      EvalResult& r = *result;
+      r.heightmap = std::make_shared<const Heightmap>(cropTo(*r.heightmap, tile->rect));
+      for (auto& m : r.outputs) m = std::make_shared<const Heightmap>(cropTo(*m, tile->rect));
+      r.stats = computeStats(*r.heightmap, nullptr, false);
+      if (tile->plan.needsSeamPass)
+        std::cerr << "warning: node '" << tile->plan.globalNodes.front()
+                  << "' reaches the whole world: neighbouring tiles join exactly only through the seam pass "
+                     "(--pass overlap for every tile, then --pass seam; orogen plan writes both)\n";
+    }
+  } else if (!cached) {
+    result = evaluate(doc, eo);
+  }
   const double evaluateMs = msSince(t0);
   if (cacheKey && !cached && result) {
     if (auto st = io::writeCachedResult(a.cacheDir, *cacheKey, *result->heightmap, result->stats); !st)
@@ -336,6 +401,18 @@ int run(const GenerateArgs& a) {
     return reportError(err);
   }
   const Heightmap& map = *result->heightmap;
+  if (overlapPass) {
+    if (a.stats) {
+      nlohmann::ordered_json j;
+      j["width"] = map.width();
+      j["height"] = map.height();
+      j["threads"] = RowRunner(loaded->threads).threads();
+      j["evaluate_ms"] = std::round(evaluateMs * 1000.0) / 1000.0;
+      j["overlap_file"] = overlapFile(tile->overlapDir, tile->i, tile->j).string();
+      std::cout << j.dump() << std::endl;
+    }
+    return 0;
+  }
 
   progress.setPhase("exporting");
   const auto t1 = Clock::now();
@@ -480,7 +557,7 @@ Subcommand addGenerateCommand(CLI::App& root) {
   cmd->add_option("-o,--output", args->output, "Output: .png .tif .exr .r16 .raw .asc .obj .glb");
   cmd->add_option("--bits", args->bits, "Sample depth: PNG 16 (or 8), TIFF 16 or 32 (float metres)");
   cmd->add_option("--normalise", args->normalise,
-                  "Integer formats: minmax (lowest..highest point, default) or range (0..max height)");
+                  "Integer formats: minmax (lowest..highest point, default) or range (0..max height; tiles always)");
   cmd->add_flag("--big-endian", args->bigEndian, "RAW/R16: big-endian bytes (Unity 'Mac')");
   cmd->add_flag("--flip-y", args->flipY, "Write row 0 = south instead of north");
   cmd->add_option("--mesh-resolution", args->meshResolution, "OBJ/GLB: vertices along X (default: full)");
@@ -506,6 +583,7 @@ Subcommand addGenerateCommand(CLI::App& root) {
                   "else evaluate and store them there (see docs/export.md)");
   cmd->add_option("--cache-max-mb", args->cacheMaxMb,
                   "Most MiB --cache DIR may hold; the least recently used results go first (default 1024)");
+  addTileOptions(*cmd, args->tiles);
   return {cmd, [args]() -> int { return run(*args); }};
 }
 

@@ -16,7 +16,7 @@ namespace orogen {
 using WorldRanges = std::unordered_map<std::string, std::pair<float, float>>;
 
 // The default side of the coarse pass: the world is evaluated at most this many samples on its long side.
-inline constexpr int kRangePassSize = 1025;
+inline constexpr int kRangePassSize = 2049;
 
 // The input range of every Range node of `plan`, from one evaluation of the whole world at most
 // `coarseSize` samples on its long side (the world's own size when it is smaller: then exact). Every tile

@@ -59,7 +59,10 @@ Json baseSidecar(const Heightmap& map, const fs::path& path, std::string_view ki
   j["width"] = map.width();
   j["height"] = map.height();
   j["metres_per_pixel"] = map.spacingMetres();
-  j["size_m"] = {{"x", map.extent().sizeMetres}, {"z", map.depthMetres()}};
+  j["size_m"] = {{"x", map.widthMetres()}, {"z", map.depthMetres()}};
+  if (map.isWindow())  // a tile: where it sits in the world's sample grid
+    j["world"] = {{"width", map.worldWidth()}, {"height", map.worldHeight()}, {"x0", map.originX()}, {"y0", map.originY()},
+                  {"size_m", {{"x", map.extent().sizeMetres}, {"z", map.worldDepthMetres()}}}};
   j["min_height_m"] = double(r.lo) * mh;
   j["max_height_m"] = double(r.hi) * mh;
   j["max_height_setting_m"] = mh;
@@ -178,7 +181,7 @@ void addEngineScales(Json& j, const Heightmap& map, const IntegerEncoding& e, do
                    {"location_z_cm", loM * 100.0 + 32768.0 * zScale / 128.0}};
   }
   // Unity: height = v / max * terrain height, placed at position y.
-  j["unity"] = {{"terrain_width_m", map.extent().sizeMetres},
+  j["unity"] = {{"terrain_width_m", map.widthMetres()},
                 {"terrain_length_m", map.depthMetres()},
                 {"terrain_height_m", rangeM},
                 {"position_y_m", loM},
@@ -237,6 +240,9 @@ Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, Ex
   if (format == ExportFormat::Asc) bits = 32;
   Json j = baseSidecar(map, path, opt.mask ? "mask" : "heightmap", range);
   if (!opt.source.empty()) j["source"] = opt.source;
+  if (opt.tile)
+    j["tile"] = {{"tiles", {opt.tile->tilesX, opt.tile->tilesY}}, {"index", {opt.tile->i, opt.tile->j}},
+                 {"pass", opt.tile->pass}, {"overlap", opt.tile->overlap}};
   j["sea_level_m"] = opt.seaLevelMetres ? Json(*opt.seaLevelMetres) : Json(nullptr);
   j["format"] = fmtName;
   j["orientation"] = {{"row0", opt.flipY ? "south" : "north"}, {"column0", "west"}};
@@ -249,8 +255,16 @@ Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, Ex
       const double cell = map.spacingMetres();
       char buf[32];
       auto r = std::to_chars(buf, buf + sizeof buf, cell);
-      const std::string header = "ncols " + std::to_string(w) + "\nnrows " + std::to_string(h) +
-                                 "\nxllcenter 0\nyllcenter 0\ncellsize " + std::string(buf, r.ptr) +
+      // The south-west sample's centre, the world's at 0,0 (a tile's where it sits in its world).
+      const auto num = [](double v) {
+        char b[32];
+        auto e = std::to_chars(b, b + sizeof b, v);
+        return std::string(b, e.ptr);
+      };
+      const double xll = double(map.originX()) * map.spacingMetres();
+      const double yll = double(map.worldHeight() - map.originY() - h) * map.spacingMetres();
+      const std::string header = "ncols " + std::to_string(w) + "\nnrows " + std::to_string(h) + "\nxllcenter " +
+                                 num(xll) + "\nyllcenter " + num(yll) + "\ncellsize " + std::string(buf, r.ptr) +
                                  "\nNODATA_value -9999\n";
       OROGEN_TRY(writeTextRows(path, header, h, [&](int y, std::string& s) {
         const float* src = map.row(int(rowIndex(y, h, opt.flipY)));
@@ -343,7 +357,7 @@ MeshData buildMesh(const Heightmap& full, int resolution, RowRunner* rows) {
   const auto normals = computeNormals(*map, 1.0f, rows);
   m.normals.resize(n * 3);
   const double sp = map->spacingMetres();
-  const double halfX = map->extent().sizeMetres / 2.0, halfZ = map->depthMetres() / 2.0;
+  const double halfX = map->widthMetres() / 2.0, halfZ = map->depthMetres() / 2.0;
   const double mh = map->extent().maxHeightMetres;
   eachRow(rows, m.h, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
@@ -521,7 +535,7 @@ Result<ExportResult> exportMesh(const Heightmap& map, const fs::path& path, Expo
   j["format"] = exportFormatName(format);
   j["vertices"] = {{"x", m.w}, {"z", m.h}, {"count", std::size_t(m.w) * std::size_t(m.h)}};
   j["triangles"] = std::size_t(m.w - 1) * std::size_t(m.h - 1) * 2;
-  j["mesh_metres_per_vertex"] = map.extent().sizeMetres / double(m.w - 1);
+  j["mesh_metres_per_vertex"] = map.widthMetres() / double(m.w - 1);
   j["axes"] = {{"up", "+Y"}, {"east", "+X"}, {"south", "+Z"}, {"units", "metres"}, {"origin", "centre"}};
   if (opt.sidecar) OROGEN_TRY(writeSidecar(path, j, result));
   return result;
@@ -580,7 +594,9 @@ Result<ExportResult> exportHeightmap(const Heightmap& map, const fs::path& path,
   if (options.mask) {
     // Stored as values 0..1: the same map with a "maximum height" of 1, encoded over the full range.
     Heightmap unit = map;
-    unit.setExtent({map.extent().sizeMetres, 1.0});
+    WorldExtent unitExtent = map.extent();  // a tile keeps its place in the world
+    unitExtent.maxHeightMetres = 1.0;
+    unit.setExtent(unitExtent);
     HeightExportOptions o = options;
     o.normalisation = Normalisation::Range;
     return exportRaster(unit, path, *format, o, rows);
@@ -799,7 +815,9 @@ Result<EncodedSamples> encodeHeightSamples(const Heightmap& map, ExportFormat fo
   if (options.mask) {
     // As exportHeightmap(): values 0..1, encoded over the full range.
     Heightmap unit = map;
-    unit.setExtent({map.extent().sizeMetres, 1.0});
+    WorldExtent unitExtent = map.extent();  // a tile keeps its place in the world
+    unitExtent.maxHeightMetres = 1.0;
+    unit.setExtent(unitExtent);
     HeightExportOptions o = options;
     o.normalisation = Normalisation::Range;
     return encodeRaster(unit, format, o, rows);

@@ -71,6 +71,14 @@ struct HeightExportOptions {
   // Raster sidecars always carry the samples' hash ("samples", sample_hash.hpp); with a document also
   // "document" (its project text, text hash and content key) for `orogen verify`.
   std::shared_ptr<const ExportDocument> document;
+  // A tile of a tiled world (orogen generate --tiles, core/tiling.hpp): recorded in the sidecar ("tile"), whose
+  // document content key is then the tile's.
+  struct Tile {
+    int tilesX = 1, tilesY = 1, i = 0, j = 0;
+    std::string pass;  // "single" (exact) or "seam" (blended over `overlap` samples)
+    int overlap = 0;
+  };
+  std::optional<Tile> tile;
 };
 
 struct ExportResult {

@@ -128,7 +128,7 @@ Result<SplatExportResult> exportSplatMaps(std::span<const MaterialLayer> layers,
   j["width"] = w;
   j["height"] = h;
   j["metres_per_pixel"] = height.spacingMetres();
-  j["size_m"] = {{"x", height.extent().sizeMetres}, {"z", height.depthMetres()}};
+  j["size_m"] = {{"x", height.widthMetres()}, {"z", height.depthMetres()}};
   j["max_height_setting_m"] = mh;
   j["bits"] = 8;
   j["weights"] = "normalised: the layers' weights sum to 255 at every pixel (in the splat files together and in "

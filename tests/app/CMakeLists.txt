@@ -161,6 +161,12 @@ endforeach()
 orogen_cli_test(help_lists_verify 0 "^  verify " -- ${O} --help)
 orogen_cli_test(verify_no_file_argument 2 "^error: file is required" --lines 1 -- ${O} verify)
 
+# ---- tiles (issue 17): one tile of a tiled world, exact for local/radius/range nodes, seam pass for global ones
+# (tests/app/tile_checks.sh, tile_compare.py)
+foreach(case local range global usage)
+  orogen_cli_test(generate_tiles_${case} 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/tile_checks.sh ${O} ${GEN_OUT} ${case})
+endforeach()
+
 # ---- the encoders of one generate run at once (issue 16 item 2): same bytes, the first failure, nothing left --
 foreach(case same fail_one fail_first)
   orogen_cli_test(generate_parallel_exports_${case} 0 "^ok$"

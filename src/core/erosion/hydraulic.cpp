@@ -340,7 +340,7 @@ float parallelMax(RowRunner& rows, int W, int H, F f) {
 }  // namespace
 
 std::uint64_t dropletCount(const HydraulicParams& p, const Heightmap& height) {
-  const double km2 = height.extent().sizeMetres * height.depthMetres() * 1e-6;
+  const double km2 = height.widthMetres() * height.depthMetres() * 1e-6;  // a tile's window: its own area
   const double n = std::round(p.dropletsPerKm2 * km2);
   return n > 0.0 ? std::uint64_t(n) : 0;
 }

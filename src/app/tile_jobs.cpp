@@ -1,0 +1,227 @@
+#include "app/tile_jobs.hpp"
+
+#include <charconv>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "core/hash.hpp"
+#include "io/atomic_file.hpp"
+
+namespace orogen::app {
+namespace fs = std::filesystem;
+namespace {
+
+// "A,B" as two integers; a usage error naming the flag and the form otherwise.
+Result<std::pair<int, int>> parsePair(const std::string& flag, const std::string& text, const char* form) {
+  const auto comma = text.find(',');
+  const auto bad = [&] { return Error::usage(flag + " " + text + ": expected " + form); };
+  if (comma == std::string::npos) return bad();
+  int a = 0, b = 0;
+  const char* s = text.data();
+  const char* end = s + text.size();
+  auto ra = std::from_chars(s, s + comma, a);
+  auto rb = std::from_chars(s + comma + 1, end, b);
+  if (ra.ec != std::errc() || ra.ptr != s + comma || rb.ec != std::errc() || rb.ptr != end) return bad();
+  return std::pair{a, b};
+}
+
+Status checkOverlapDir(const TileJob& job) {
+  std::error_code ec;
+  if (!fs::is_directory(job.overlapDir, ec))
+    return Error("--overlap-dir " + job.overlapDir.string() + ": folder does not exist");
+  return {};
+}
+
+}  // namespace
+
+void addTileOptions(CLI::App& cmd, TileArgs& a) {
+  cmd.add_option("--tiles", a.tiles, "Cut the world into N,M tiles (west-east, north-south); needs --tile");
+  cmd.add_option("--tile", a.tile, "The tile to generate, I,J from 0,0 at the north-west corner");
+  cmd.add_option("--tile-size", a.tileSize,
+                 "Samples on a tile's side (tiles share edges: the world is N*(S-1)+1 wide); default: the document's size is the world's");
+  cmd.add_option("--overlap", a.overlap,
+                 "Global nodes (erosion, hydrology): samples each tile's window overlaps its neighbours (default: a quarter tile, at least 32)");
+  cmd.add_option("--pass", a.pass,
+                 "Global nodes: 'overlap' writes the tile's window to --overlap-dir, 'seam' blends the neighbours' overlaps into -o");
+  cmd.add_option("--overlap-dir", a.overlapDir, "Folder of the overlap files --pass overlap writes and --pass seam reads");
+  cmd.add_option("--range-pass-size", a.rangePassSize,
+                 "Range nodes (normalise, terrace, ...): the world's range comes from the whole world at this many samples a side (default 2049; exact for worlds no larger)");
+}
+
+bool tilesRequested(const TileArgs& a) {
+  return !a.tiles.empty() || !a.tile.empty() || a.tileSize != 0 || a.overlap != 0 || !a.pass.empty() ||
+         !a.overlapDir.empty() || a.rangePassSize != kRangePassSize;
+}
+
+Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc) {
+  if (a.tiles.empty()) return Error::usage("--tile, --tile-size, --overlap and --pass need --tiles N,M");
+  if (a.tile.empty())
+    return Error::usage("--tiles " + a.tiles + " needs --tile I,J (orogen plan writes the job for every tile)");
+  auto n = parsePair("--tiles", a.tiles, "N,M (tiles west-east, north-south), e.g. 4,4");
+  if (!n) return std::move(n).error();
+  auto ij = parsePair("--tile", a.tile, "I,J (0,0 is the north-west tile), e.g. 0,0");
+  if (!ij) return std::move(ij).error();
+  if (a.overlap < 0 || a.overlap > kMaxSize)
+    return Error::usage("--overlap " + std::to_string(a.overlap) + ": must be between 0 (the default) and " +
+                        std::to_string(kMaxSize));
+  if (a.rangePassSize < kMinSize || a.rangePassSize > kMaxSize)
+    return Error::usage("--range-pass-size " + std::to_string(a.rangePassSize) + ": must be between " +
+                        std::to_string(kMinSize) + " and " + std::to_string(kMaxSize));
+  TileJob job;
+  auto grid = makeTileGrid(doc.terrain, n->first, n->second, a.tileSize);
+  if (!grid) return std::move(grid).error();
+  job.grid = *grid;
+  auto rect = tileRect(job.grid, ij->first, ij->second);
+  if (!rect) return std::move(rect).error();
+  job.i = ij->first;
+  job.j = ij->second;
+  job.rect = *rect;
+  auto plan = planTiling(doc, job.grid, a.overlap);
+  if (!plan) return std::move(plan).error();
+  job.plan = std::move(*plan);
+  job.window = tileWindow(job.grid, job.plan, job.rect);
+  if (job.window.width > kMaxSize || job.window.height > kMaxSize)
+    return Error::usage("--tiles " + a.tiles + ": tile " + a.tile + " with its halo is " +
+                        std::to_string(job.window.width) + "x" + std::to_string(job.window.height) +
+                        " samples, more than " + std::to_string(kMaxSize) + ": use more tiles or a smaller --overlap");
+  if (a.pass.empty()) {
+    job.pass = TilePass::Single;
+  } else if (a.pass == "overlap") {
+    job.pass = TilePass::Overlap;
+  } else if (a.pass == "seam") {
+    job.pass = TilePass::Seam;
+  } else {
+    return Error::usage("--pass " + a.pass + ": must be overlap or seam");
+  }
+  if (job.pass != TilePass::Single) {
+    if (!job.plan.needsSeamPass)
+      return Error::usage("--pass " + a.pass +
+                          ": this document has no global node, so each tile is exact in one pass (leave out --pass)");
+    if (a.overlapDir.empty()) return Error::usage("--pass " + a.pass + " needs --overlap-dir DIR");
+    job.overlapDir = a.overlapDir;
+  } else if (!a.overlapDir.empty()) {
+    return Error::usage("--overlap-dir needs --pass overlap or --pass seam");
+  }
+  job.world = doc;
+  job.world.terrain.width = job.grid.worldWidth;
+  job.world.terrain.height = job.grid.worldHeight;
+  auto key = contentKey(job.world, 0, 0, job.window);
+  if (!key) return std::move(key).error();
+  Hasher h;
+  h.add(std::string_view("tile")).add(*key).add(std::uint64_t(job.grid.tilesX)).add(std::uint64_t(job.grid.tilesY));
+  h.add(std::uint64_t(job.i)).add(std::uint64_t(job.j)).add(std::uint64_t(job.plan.overlapSamples));
+  h.add(std::uint64_t(job.pass)).add(std::uint64_t(job.plan.rangeNodes.empty() ? 0 : a.rangePassSize));
+  job.contentKey = h.value();
+  job.rangePassSize = a.rangePassSize;
+  return job;
+}
+
+Result<EvalResult> evaluateTileJob(const TileJob& job, EvalOptions options) {
+  WorldRanges ranges;
+  if (!job.plan.rangeNodes.empty()) {
+    auto r = worldRanges(job.world, job.grid, job.plan, job.rangePassSize, options.threads);
+    if (!r) return std::move(r).error();
+    ranges = std::move(*r);
+  }
+  return evaluateTileWindow(job.world, job.grid, job.plan, job.rect, ranges, std::move(options));
+}
+
+fs::path overlapFile(const fs::path& dir, int i, int j) {
+  return dir / ("overlap_" + std::to_string(i) + "_" + std::to_string(j) + ".f32");
+}
+
+namespace {
+nlohmann::json rectJson(const TileRect& r) { return {r.x0, r.y0, r.width, r.height}; }
+
+// The key every pass-1 job of this plan records: the same for all tiles of one document and grid. (The
+// document's part is the key of its north-west 2x2 window: it covers every node's type, values and links.)
+std::uint64_t planKey(const TileJob& job) {
+  auto whole = contentKey(job.world, 0, 0, TileRect{0, 0, 2, 2});
+  Hasher h;
+  h.add(std::string_view("plan")).add(whole ? *whole : 0).add(std::uint64_t(job.grid.tilesX));
+  h.add(std::uint64_t(job.grid.tilesY)).add(std::uint64_t(job.plan.overlapSamples)).add(std::uint64_t(job.plan.haloSamples));
+  return h.value();
+}
+}  // namespace
+
+Status writeOverlap(const TileJob& job, const Heightmap& window) {
+  OROGEN_TRY(checkOverlapDir(job));
+  const fs::path file = overlapFile(job.overlapDir, job.i, job.j);
+  OROGEN_TRY(io::writeFileAtomically(file, [&](std::ostream& out) -> Status {
+    static_assert(std::endian::native == std::endian::little, "overlap files are little-endian float32");
+    out.write(reinterpret_cast<const char*>(window.data().data()), std::streamsize(window.sampleCount() * sizeof(float)));
+    return {};
+  }));
+  nlohmann::ordered_json j;
+  j["generator"] = "orogen";
+  j["kind"] = "tile-overlap";
+  j["tiles"] = {job.grid.tilesX, job.grid.tilesY};
+  j["tile"] = {job.i, job.j};
+  j["tile_rect"] = rectJson(job.rect);
+  j["window"] = rectJson({window.originX(), window.originY(), window.width(), window.height()});
+  j["overlap"] = job.plan.overlapSamples;
+  j["plan_key"] = std::to_string(planKey(job));
+  const std::string text = j.dump(2) + "\n";
+  return io::writeFileAtomically(fs::path(file) += ".json", [&](std::ostream& out) -> Status {
+    out.write(text.data(), std::streamsize(text.size()));
+    return {};
+  });
+}
+
+Result<Heightmap> seamTile(const TileJob& job) {
+  OROGEN_TRY(checkOverlapDir(job));
+  const std::string want = std::to_string(planKey(job));
+  struct Open {
+    TileRect tile, window;
+    std::shared_ptr<std::ifstream> in;
+    fs::path file;
+  };
+  std::vector<Open> opened;
+  // The tile and its neighbours, in the order of tiles (j, then i): every job blends in the same order.
+  for (int j = std::max(0, job.j - 1); j <= std::min(job.grid.tilesY - 1, job.j + 1); ++j)
+    for (int i = std::max(0, job.i - 1); i <= std::min(job.grid.tilesX - 1, job.i + 1); ++i) {
+      const fs::path file = overlapFile(job.overlapDir, i, j);
+      std::ifstream meta(fs::path(file) += ".json");
+      const std::string where = file.string() + ".json";
+      if (!meta)
+        return Error("seam pass of tile " + std::to_string(job.i) + "," + std::to_string(job.j) + ": " + where +
+                     " is missing (run --pass overlap for tile " + std::to_string(i) + "," + std::to_string(j) + " first)");
+      nlohmann::json m = nlohmann::json::parse(meta, nullptr, false);
+      if (m.is_discarded() || !m.contains("plan_key") || !m.contains("window") || !m.contains("tile_rect"))
+        return Error(where + ": not an Orogen overlap file");
+      if (m["plan_key"] != want)
+        return Error(where + ": written for another document or plan (run --pass overlap for tile " +
+                     std::to_string(i) + "," + std::to_string(j) + " again)");
+      Open o;
+      const auto rect = [](const nlohmann::json& r) { return TileRect{r[0], r[1], r[2], r[3]}; };
+      o.tile = rect(m["tile_rect"]);
+      o.window = rect(m["window"]);
+      o.file = file;
+      o.in = std::make_shared<std::ifstream>(file, std::ios::binary);
+      std::error_code ec;
+      const auto size = fs::file_size(file, ec);
+      if (!*o.in || ec || size != std::uintmax_t(o.window.width) * std::uintmax_t(o.window.height) * sizeof(float))
+        return Error(file.string() + ": missing or not the size its .json gives");
+      opened.push_back(std::move(o));
+    }
+  std::vector<OverlapWindow> windows;
+  for (const Open& o : opened)
+    windows.push_back({o.tile, o.window, [o](int y, int x, int count, float* out) -> Status {
+                         const std::uint64_t at = (std::uint64_t(y - o.window.y0) * std::uint64_t(o.window.width) +
+                                                   std::uint64_t(x - o.window.x0)) * sizeof(float);
+                         o.in->seekg(std::streamoff(at));
+                         o.in->read(reinterpret_cast<char*>(out), std::streamsize(count) * std::streamsize(sizeof(float)));
+                         if (!*o.in) return Error(o.file.string() + ": cannot be read");
+                         return {};
+                       }});
+  WorldExtent e = job.world.terrain.extent();
+  e.worldWidth = job.grid.worldWidth;
+  e.worldHeight = job.grid.worldHeight;
+  e.originX = job.rect.x0;
+  e.originY = job.rect.y0;
+  return blendSeams(job.rect, job.plan.overlapSamples, windows, e);
+}
+
+}  // namespace orogen::app

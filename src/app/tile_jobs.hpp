@@ -1,0 +1,62 @@
+// One tile of a tiled world, as `orogen generate --tiles N,M --tile I,J` runs it (core/tiling.hpp, docs/tiles.md):
+// the flags, the job they describe, and its passes. A document with only local, radius and range nodes needs
+// one pass per tile. One with a global node (erosion, hydrology) needs two: pass 1 (`--pass overlap`) writes
+// the tile's window with its overlap band to the overlap folder; pass 2 (`--pass seam`), once the tile's
+// neighbours have run pass 1, blends the overlaps so shared edges agree exactly, and writes the tile.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "core/document.hpp"
+#include "core/error.hpp"
+#include "core/tile_eval.hpp"
+#include "core/tiling.hpp"
+
+namespace orogen::app {
+
+struct TileArgs {
+  std::string tiles;        // --tiles N,M
+  std::string tile;         // --tile I,J
+  int tileSize = 0;         // --tile-size S (0: the document's size is the world's)
+  int overlap = 0;          // --overlap K (0: the default)
+  std::string pass;         // --pass overlap|seam (empty: one pass)
+  std::string overlapDir;   // --overlap-dir DIR
+  int rangePassSize = kRangePassSize;  // --range-pass-size N
+};
+void addTileOptions(CLI::App& cmd, TileArgs& args);
+bool tilesRequested(const TileArgs& args);
+
+enum class TilePass { Single, Overlap, Seam };
+
+struct TileJob {
+  TileGrid grid;
+  TilingPlan plan;
+  int i = 0, j = 0;
+  TileRect rect;    // the tile
+  TileRect window;  // what pass 1 (or the single pass) evaluates
+  TilePass pass = TilePass::Single;
+  std::filesystem::path overlapDir;
+  Document world;   // the document with the world's size
+  std::uint64_t contentKey = 0;  // of this tile's samples (the window's key, the tile, the pass)
+  int rangePassSize = kRangePassSize;
+};
+
+// Checks the flags against the document (usage errors, exit 2: what is allowed) and describes the job.
+Result<TileJob> prepareTileJob(const TileArgs& args, const Document& document);
+
+// Evaluates the tile's window (with the coarse range pass when the plan has Range nodes).
+Result<EvalResult> evaluateTileJob(const TileJob& job, EvalOptions options);
+
+// Pass 1's file: DIR/overlap_I_J.f32 (the window's samples, float32 little-endian, rows north to south) and
+// DIR/overlap_I_J.json (grid, tile, window, the job's content key), both written atomically.
+std::filesystem::path overlapFile(const std::filesystem::path& dir, int i, int j);
+Status writeOverlap(const TileJob& job, const Heightmap& window);
+
+// Pass 2: the tile from its own and its neighbours' overlaps (runtime error naming a missing or stale one).
+Result<Heightmap> seamTile(const TileJob& job);
+
+}  // namespace orogen::app

@@ -1,0 +1,125 @@
+#!/usr/bin/env bash
+# tile_checks.sh OROGEN OUTDIR CASE: `orogen generate --tiles N,M --tile I,J` (src/app/tile_jobs.cpp,
+# docs/tiles.md). Prints "ok" when every check of CASE passed. Heights are compared through .asc exports
+# (shortest round-trip floats: equal text, equal bits) with tests/app/tile_compare.py.
+#   local    fbm + warp + blur + slope mask (local and radius nodes), 3x2 tiles of an uneven 161x97 world: every
+#            tile is bit-identical to the same window of the whole world; so is a --tile-size world
+#   range    a normalise and a terrace node: with --range-pass-size at the world's size the tiles are exact;
+#            with a coarse pass at half the size (normalise alone) they still join exactly,
+#            within 30 m RMSE (of 1500 m)
+#   global   hydraulic + thermal erosion: pass 1 (--pass overlap) for every tile, then pass 2 (--pass seam):
+#            shared edges identical, RMSE against the whole world within 1.5 x the RMSE between two whole worlds
+#            whose droplets differ only in seed (the erosion's own noise)
+#   usage    bad requests: exit 2, one line naming what is allowed, nothing written
+set -u
+o=$1; d=$2/tiles-$3; case=$3
+here=$(cd "$(dirname "$0")" && pwd)
+rm -rf "$d" && mkdir -p "$d"
+bad=0
+fail() { echo "FAIL: $*"; bad=1; }
+gen() { "$o" generate --threads 2 "$@" >"$d/gen.txt" 2>&1 || { fail "orogen generate $*: $(cat "$d/gen.txt")"; return 1; }; }
+# tiles PROJECT N M [ARGS]: every tile of an N x M grid as d/t_I_J.asc
+tiles() {
+  local p=$1 n=$2 m=$3; shift 3
+  for ((j = 0; j < m; j++)); do for ((i = 0; i < n; i++)); do
+    gen "$p" --tiles "$n,$m" --tile "$i,$j" -o "$d/t_${i}_${j}.asc" "$@" || return 1
+  done; done
+}
+project() {  # project FILE NODES...: a 161x97 world of 8 km with the given <node> lines
+  local f=$1; shift
+  { echo '<?xml version="1.0" encoding="UTF-8"?>'
+    echo '<orogen-project version="3">'
+    echo '  <terrain width="161" height="97" size-m="8000" max-height-m="1500" seed="3"/>'
+    printf '  %s\n' "$@"
+    echo '</orogen-project>'; } > "$f"
+}
+
+case $case in
+local)
+  project "$d/p.xml" '<node id="base" type="fbm"/>' \
+    '<node id="bent" type="warp" input="base"><param key="strength" value="400"/></node>' \
+    '<node id="soft" type="blur" input="bent"><param key="radius" value="300"/></node>' \
+    '<node id="steep" type="slope-mask" input="soft"/>' \
+    '<node id="out" type="lerp" input="soft" input2="bent" mask="steep"/>'
+  gen "$d/p.xml" -o "$d/whole.asc" --no-sidecar
+  tiles "$d/p.xml" 3 2 && python3 "$here/tile_compare.py" "$d/whole.asc" "$d"/t_*.asc >"$d/cmp.txt" ||
+    fail "tiles differ from the whole world: $(grep FAIL "$d/cmp.txt")"
+  # --tile-size: 2 x 2 tiles of 49 make a 97 x 97 world
+  rm -f "$d"/t_*
+  gen "$d/p.xml" --size 97 -o "$d/whole97.asc" --no-sidecar
+  tiles "$d/p.xml" 2 2 --tile-size 49 && python3 "$here/tile_compare.py" "$d/whole97.asc" "$d"/t_*.asc >"$d/cmp.txt" ||
+    fail "--tile-size tiles differ: $(grep FAIL "$d/cmp.txt")"
+  grep -q '"width": 49' "$d/t_1_1.asc.json" || fail "a --tile-size 49 tile is not 49 wide"
+  ;;
+range)
+  project "$d/p.xml" '<node id="base" type="ridged"/>' \
+    '<node id="n" type="normalise" input="base"/>' '<node id="steps" type="terrace" input="n"/>'
+  gen "$d/p.xml" -o "$d/whole.asc" --no-sidecar
+  tiles "$d/p.xml" 3 2 --range-pass-size 161 && python3 "$here/tile_compare.py" "$d/whole.asc" "$d"/t_*.asc >"$d/cmp.txt" ||
+    fail "range tiles with the exact pass differ: $(grep FAIL "$d/cmp.txt")"
+  # A coarse pass (half the world's size) over normalise alone: edges exact, heights close.
+  rm -f "$d"/t_*
+  project "$d/q.xml" '<node id="base" type="ridged"/>' '<node id="n" type="normalise" input="base"/>'
+  gen "$d/q.xml" -o "$d/whole.asc" --no-sidecar
+  tiles "$d/q.xml" 3 2 --range-pass-size 81 &&
+    python3 "$here/tile_compare.py" --edges --rmse 30 "$d/whole.asc" "$d"/t_*.asc >"$d/cmp.txt" ||
+    fail "range tiles with a coarse pass: $(grep FAIL "$d/cmp.txt")"
+  ;;
+global)
+  project "$d/p.xml" '<node id="base" type="ridged"/>' \
+    '<node id="rain" type="hydraulic" input="base"><param key="droplets" value="20000"/></node>' \
+    '<node id="scree" type="thermal" input="rain"/>'
+  gen "$d/p.xml" -o "$d/whole.asc" --no-sidecar
+  mkdir -p "$d/ov"
+  for ((j = 0; j < 2; j++)); do for ((i = 0; i < 3; i++)); do
+    gen "$d/p.xml" --tiles 3,2 --tile "$i,$j" --pass overlap --overlap-dir "$d/ov"
+  done; done
+  [ -f "$d/ov/overlap_2_1.f32" ] || fail "pass 1 wrote no overlap file"
+  for ((j = 0; j < 2; j++)); do for ((i = 0; i < 3; i++)); do
+    gen "$d/p.xml" --tiles 3,2 --tile "$i,$j" --pass seam --overlap-dir "$d/ov" -o "$d/t_${i}_${j}.asc"
+  done; done
+  # The bound: 1.5 x what re-seeding the droplets alone changes in the whole world (the erosion's own noise).
+  floor=$("$o" compare "$d/p.xml" "$d/p.xml" --set-b rain.seed=5 --stats | python3 -c 'import json,sys; print(json.load(sys.stdin)["rmse_m"])')
+  bound=$(python3 -c "print(1.5 * $floor)")
+  python3 "$here/tile_compare.py" --edges --rmse "$bound" "$d/whole.asc" "$d"/t_*.asc >"$d/cmp.txt" ||
+    fail "seam pass (bound $bound m): $(grep FAIL "$d/cmp.txt")"
+  # A pass 2 whose neighbour has not run pass 1: a runtime error naming it.
+  rm "$d/ov/overlap_1_0.f32.json"
+  "$o" generate "$d/p.xml" --tiles 3,2 --tile 0,0 --pass seam --overlap-dir "$d/ov" -o "$d/x.asc" >"$d/err.txt" 2>&1
+  [ $? = 1 ] && grep -q "overlap_1_0.f32.json is missing (run --pass overlap for tile 1,0 first)" "$d/err.txt" ||
+    fail "missing neighbour: $(cat "$d/err.txt")"
+  [ -e "$d/x.asc" ] && fail "a failed seam pass wrote its file"
+  # One pass for a global document: it works, and says that edges need the seam pass.
+  gen "$d/p.xml" --tiles 3,2 --tile 1,1 -o "$d/single.asc"
+  grep -q "warning: node 'rain' reaches the whole world" "$d/gen.txt" || fail "no warning for one pass of a global document"
+  ;;
+usage)
+  # expect REGEX ARGS...: exit 2, one line matching REGEX, nothing written in d/out
+  expect() {
+    local re=$1; shift
+    local out rc
+    mkdir -p "$d/out"
+    out=$("$o" generate "$@" 2>&1); rc=$?
+    [ $rc = 2 ] || fail "generate $*: exit $rc, want 2: $out"
+    [ "$(printf '%s\n' "$out" | grep -c '')" = 1 ] || fail "generate $*: want one line: $out"
+    printf '%s\n' "$out" | grep -Eq -- "$re" || fail "generate $*: /$re/ not in: $out"
+    [ -z "$(ls -A "$d/out")" ] || fail "generate $*: wrote $(ls "$d/out")"
+  }
+  expect '^error: --tiles 0,2: must be at least 1,1 tiles$' --preset fbm --tiles 0,2 --tile 0,0 -o "$d/out/x.png"
+  expect 'room for at most 64,64 tiles' --preset fbm --size 65 --tiles 65,1 --tile 0,0 -o "$d/out/x.png"
+  expect '^error: --tile 4,0: must be within 0,0 and 3,3$' --preset fbm --tiles 4,4 --tile 4,0 -o "$d/out/x.png"
+  expect '^error: --tiles 4,4 needs --tile I,J' --preset fbm --tiles 4,4 -o "$d/out/x.png"
+  expect '^error: --tiles 4: expected N,M' --preset fbm --tiles 4 --tile 0,0 -o "$d/out/x.png"
+  expect '^error: --tile-size 1: must be between 2 and 16385$' --preset fbm --tiles 2,2 --tile 0,0 --tile-size 1 -o "$d/out/x.png"
+  expect 'at most 1048577 on a side' --preset fbm --tiles 100,100 --tile 0,0 --tile-size 16385 -o "$d/out/x.png"
+  expect "^error: node 'diamond-square' \(diamond-square\) cannot be tiled" --preset diamond-square --tiles 2,2 --tile 0,0 -o "$d/out/x.png"
+  expect '^error: --pass seam: this document has no global node' --preset fbm --tiles 2,2 --tile 0,0 --pass seam --overlap-dir "$d" -o "$d/out/x.png"
+  expect '^error: --pass overlap needs --overlap-dir DIR$' --preset eroded-alps --tiles 2,2 --tile 0,0 --pass overlap
+  expect '^error: --pass sideways: must be overlap or seam$' --preset eroded-alps --tiles 2,2 --tile 0,0 --pass sideways -o "$d/out/x.png"
+  expect '^error: --normal-map is not available with --tiles$' --preset fbm --tiles 2,2 --tile 0,0 -o "$d/out/x.png" --normal-map "$d/out/n.png"
+  expect '^error: --normalise minmax would scale every tile' --preset fbm --tiles 2,2 --tile 0,0 -o "$d/out/x.png" --normalise minmax
+  expect '^error: --tile, --tile-size, --overlap and --pass need --tiles N,M$' --preset fbm --tile 0,0 -o "$d/out/x.png"
+  ;;
+*) fail "unknown case $case" ;;
+esac
+[ $bad = 0 ] && echo ok
