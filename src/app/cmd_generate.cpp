@@ -192,7 +192,8 @@ int run(const GenerateArgs& a) {
     d->contentKey = tile->contentKey;
     opt.document = d;
     opt.tile = io::HeightExportOptions::Tile{tile->grid.tilesX, tile->grid.tilesY, tile->i, tile->j,
-                                             tile->pass == TilePass::Seam ? "seam" : "single", tile->plan.overlapSamples};
+                                             tile->pass == TilePass::Seam ? "seam" : "single", tile->plan.overlapSamples,
+                                             a.tiles.tileSize, tile->rangePassSize};
   }
   // Tiles share one height scale (0..max height), so 16-bit tiles line up; minmax would scale each tile alone.
   const std::string normalise = !a.normalise.empty() ? a.normalise : (tile ? "range" : "minmax");

@@ -20,6 +20,7 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/tile_jobs.hpp"
 #include "app/document_args.hpp"
 #include "core/evaluator.hpp"
 #include "core/parallel.hpp"
@@ -147,6 +148,7 @@ struct Recorded {
   std::uint64_t textHash = 0, contentKey = 0;
   std::string project, baseDir;
   double metresAtZero = 0.0, metresPerValue = 1.0;
+  std::optional<TileArgs> tile;  // a tile of a tiled world (generate --tiles): the flags that made it
 };
 
 Result<Recorded> readRecord(const Sidecar& s, const fs::path& file, io::ExportFormat format) {
@@ -244,6 +246,22 @@ Result<Recorded> readRecord(const Sidecar& s, const fs::path& file, io::ExportFo
   if (!key) return std::move(key).error();
   r.contentKey = *key;
   if (auto base = s.string("document", "base_dir")) r.baseDir = *base;
+  if (s.json.contains("tile")) {
+    const auto& t = s.json["tile"];
+    try {
+      if (t.at("pass") != "single")
+        return Error::usage(file.string() + ": a tile blended by the seam pass: verify it by running the plan's "
+                            "passes again (orogen verify re-runs single-pass tiles only)");
+      TileArgs a;
+      a.tiles = std::to_string(int(t.at("tiles").at(0))) + "," + std::to_string(int(t.at("tiles").at(1)));
+      a.tile = std::to_string(int(t.at("index").at(0))) + "," + std::to_string(int(t.at("index").at(1)));
+      a.tileSize = t.at("tile_size");
+      a.rangePassSize = t.at("range_pass_size");
+      r.tile = a;
+    } catch (const nlohmann::json::exception&) {
+      return s.malformed("'tile' must have tiles, index, pass, tile_size and range_pass_size", "tile");
+    }
+  }
   return r;
 }
 
@@ -341,7 +359,13 @@ int run(const VerifyArgs& a) {
   const fs::path sideDir = sidecar->path.has_parent_path() ? sidecar->path.parent_path() : fs::path(".");
   doc.baseDir = !r.baseDir.empty() && fs::is_directory(r.baseDir, ec) ? r.baseDir : sideDir.string();
   const std::uint64_t textHash = io::xxh64(r.project);
-  const auto key = contentKey(doc, doc.terrain.width, doc.terrain.height);
+  std::optional<TileJob> tile;
+  if (r.tile) {
+    auto job = prepareTileJob(*r.tile, doc);
+    if (!job) return reportError(Error("its tile does not evaluate: " + job.error().describe()).inFile(name));
+    tile = std::move(*job);
+  }
+  const auto key = tile ? Result<std::uint64_t>(tile->contentKey) : contentKey(doc, doc.terrain.width, doc.terrain.height);
   EvalOptions eo;
   eo.threads = a.threads;
   if (!r.source.empty()) {
@@ -351,9 +375,13 @@ int run(const VerifyArgs& a) {
           Error("its document has no output " + r.source + ": " + ref.error().message()).inFile(name));
     eo.outputs.push_back(*ref);
   }
-  auto result = evaluate(doc, eo);
+  auto result = tile ? evaluateTileJob(*tile, eo) : evaluate(doc, eo);
   if (!result)
     return reportError(Error("its document does not evaluate: " + result.error().describe()).inFile(name));
+  if (tile) {  // the tile out of its window
+    result->heightmap = std::make_shared<const Heightmap>(cropTo(*result->heightmap, tile->rect));
+    for (auto& m : result->outputs) m = std::make_shared<const Heightmap>(cropTo(*m, tile->rect));
+  }
   const Heightmap& map = !r.source.empty() ? *result->outputs.front() : *result->heightmap;
   RowRunner rows(a.threads);
   auto fresh = io::encodeHeightSamples(map, *format, r.options, &rows);

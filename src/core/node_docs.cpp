@@ -68,6 +68,11 @@ std::string nodesReferenceMarkdown() {
         md += std::string(&port == t->outputs().data() ? "" : "; ") + "`" + std::string(port.name) + "` (" +
               cell(port.help) + ")";
       md += ".\n";
+      // On tiles (docs/tiles.md): what a sample depends on.
+      md += "\nReach on tiles: ";
+      md += reachName(t->reach());
+      if (!t->untileable().empty()) md += " (cannot be tiled: " + std::string(t->untileable()) + ")";
+      md += ".\n";
       md += "\n| key | label | type | allowed | default | unit | help |\n";
       md += "| --- | --- | --- | --- | --- | --- | --- |\n";
       for (const ParamSpec& p : t->schema()) {

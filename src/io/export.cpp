@@ -242,7 +242,8 @@ Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, Ex
   if (!opt.source.empty()) j["source"] = opt.source;
   if (opt.tile)
     j["tile"] = {{"tiles", {opt.tile->tilesX, opt.tile->tilesY}}, {"index", {opt.tile->i, opt.tile->j}},
-                 {"pass", opt.tile->pass}, {"overlap", opt.tile->overlap}};
+                 {"pass", opt.tile->pass}, {"overlap", opt.tile->overlap}, {"tile_size", opt.tile->tileSize},
+                 {"range_pass_size", opt.tile->rangePassSize}};
   j["sea_level_m"] = opt.seaLevelMetres ? Json(*opt.seaLevelMetres) : Json(nullptr);
   j["format"] = fmtName;
   j["orientation"] = {{"row0", opt.flipY ? "south" : "north"}, {"column0", "west"}};

@@ -77,6 +77,8 @@ struct HeightExportOptions {
     int tilesX = 1, tilesY = 1, i = 0, j = 0;
     std::string pass;  // "single" (exact) or "seam" (blended over `overlap` samples)
     int overlap = 0;
+    int tileSize = 0;        // --tile-size (0: the document's size is the world's)
+    int rangePassSize = 0;   // --range-pass-size
   };
   std::optional<Tile> tile;
 };

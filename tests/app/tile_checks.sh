@@ -3,7 +3,8 @@
 # docs/tiles.md). Prints "ok" when every check of CASE passed. Heights are compared through .asc exports
 # (shortest round-trip floats: equal text, equal bits) with tests/app/tile_compare.py.
 #   local    fbm + warp + blur + slope mask (local and radius nodes), 3x2 tiles of an uneven 161x97 world: every
-#            tile is bit-identical to the same window of the whole world; so is a --tile-size world
+#            tile is bit-identical to the same window of the whole world; so is a --tile-size world;
+#            orogen verify re-runs a tile from its sidecar
 #   range    a normalise and a terrace node: with --range-pass-size at the world's size the tiles are exact;
 #            with a coarse pass at half the size (normalise alone) they still join exactly,
 #            within 30 m RMSE (of 1500 m)
@@ -50,6 +51,8 @@ local)
   tiles "$d/p.xml" 2 2 --tile-size 49 && python3 "$here/tile_compare.py" "$d/whole97.asc" "$d"/t_*.asc >"$d/cmp.txt" ||
     fail "--tile-size tiles differ: $(grep FAIL "$d/cmp.txt")"
   grep -q '"width": 49' "$d/t_1_1.asc.json" || fail "a --tile-size 49 tile is not 49 wide"
+  # orogen verify re-runs a tile from its sidecar (the tile's flags are recorded there).
+  "$o" verify "$d/t_1_1.asc" >"$d/verify.txt" 2>&1 || fail "verify of a tile: $(cat "$d/verify.txt")"
   ;;
 range)
   project "$d/p.xml" '<node id="base" type="ridged"/>' \
@@ -83,6 +86,8 @@ global)
   bound=$(python3 -c "print(1.5 * $floor)")
   python3 "$here/tile_compare.py" --edges --rmse "$bound" "$d/whole.asc" "$d"/t_*.asc >"$d/cmp.txt" ||
     fail "seam pass (bound $bound m): $(grep FAIL "$d/cmp.txt")"
+  "$o" verify "$d/t_1_1.asc" >"$d/verify.txt" 2>&1
+  [ $? = 2 ] && grep -q "a tile blended by the seam pass" "$d/verify.txt" || fail "verify of a seam tile: $(cat "$d/verify.txt")"
   # A pass 2 whose neighbour has not run pass 1: a runtime error naming it.
   rm "$d/ov/overlap_1_0.f32.json"
   "$o" generate "$d/p.xml" --tiles 3,2 --tile 0,0 --pass seam --overlap-dir "$d/ov" -o "$d/x.asc" >"$d/err.txt" 2>&1
