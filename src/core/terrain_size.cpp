@@ -8,7 +8,7 @@
 namespace orogen {
 namespace {
 
-constexpr int kUnrealSizes[] = {253, 505, 1009, 2017, 4033, 8129};
+constexpr int kUnrealSizes[] = {127, 253, 505, 1009, 2017, 4033, 8129};
 constexpr int kUnitySizes[] = {33, 65, 129, 257, 513, 1025, 2049, 4097};
 
 bool parseInt(std::string_view s, int& out) {
@@ -52,6 +52,9 @@ std::vector<EnginePreset> enginePresets() {
   for (int s : kUnitySizes) out.push_back({names[i++], s});
   return out;
 }
+
+std::span<const int> unrealLandscapeSizes() { return kUnrealSizes; }
+std::span<const int> unityTerrainSizes() { return kUnitySizes; }
 
 Result<TerrainSize> parseTerrainSize(std::string_view text) {
   const auto range = std::to_string(kMinSize) + " and " + std::to_string(kMaxSize);

@@ -1,6 +1,7 @@
 // Terrain sizes as users type them: "1025", "2049x1025", or an engine preset ("unreal-2017", "unity-1025").
 #pragma once
 
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,6 +22,12 @@ struct EnginePreset {
 
 // Unreal's recommended landscape sizes and Unity's 2^n+1 sizes up to 4097.
 std::vector<EnginePreset> enginePresets();
+
+// The tables behind the presets, ascending. Unreal: the "recommended landscape sizes" of Epic's Landscape
+// Technical Guide, 127 to 8129 (every one is components x sections x quads + 1 with 7..255 quads per section,
+// 1 or 2x2 sections per component). Unity: TerrainData.heightmapResolution's 2^n+1 sizes, 33 to 4097.
+std::span<const int> unrealLandscapeSizes();
+std::span<const int> unityTerrainSizes();
 
 // Parses N, WxH or a preset name. Errors are usage errors "TEXT: what is allowed" (callers prefix the flag).
 Result<TerrainSize> parseTerrainSize(std::string_view text);
