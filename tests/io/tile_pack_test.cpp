@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 
 #include "core/heightmap.hpp"
 #include "io/export.hpp"
+#include "io/image_import.hpp"
 #include "io/io_test_util.hpp"
 
 namespace orogen::io {
@@ -202,6 +204,42 @@ TEST_F(TilePackFiles, UnityTileIsFlippedAndOnTheWorldScale) {
   };
   EXPECT_EQ(sample(0, 0), int(0.75 * 65535 + 0.5));   // file row 0 = the map's south row
   EXPECT_EQ(sample(5, 32), int(0.25 * 65535 + 0.5));  // last file row = north
+}
+
+// Godot: float metres, row 0 north (Terrain3D's -z); Unreal: 16-bit on 0..maxHeight, row 0 north.
+TEST_F(TilePackFiles, GodotTileIsMetresAndUnrealTileIsOnTheWorldScale) {
+  Heightmap m(65, 65, WorldExtent{640.0, 800.0});
+  for (int y = 0; y < 65; ++y)
+    for (int x = 0; x < 65; ++x) m.at(x, y) = 0.5f + 0.25f * float(y) / 64.0f;  // 400 m north .. 600 m south
+  auto g = engineTileFile(TileEngine::Godot, "t", grid(1, 1, 65), 0, 0, {});
+  ASSERT_TRUE(g);
+  HeightExportOptions o = g->options;
+  o.sidecar = false;
+  ASSERT_TRUE(exportHeightmap(m, dir / g->fileName, o));
+  ImageLoadRequest req;
+  req.path = (dir / g->fileName).string();
+  auto back = importHeightmap(req);
+  ASSERT_TRUE(back) << back.error().describe();
+  EXPECT_EQ(back->extent().maxHeightMetres, 1.0);  // metres
+  EXPECT_EQ(back->at(3, 0), 400.0f);
+  EXPECT_EQ(back->at(3, 64), 600.0f);
+
+  auto u = engineTileFile(TileEngine::Unreal, "t", grid(1, 1, 65), 0, 0, {});
+  ASSERT_FALSE(u);  // 65 is no Unreal size
+  Heightmap big(127, 127, WorldExtent{1260.0, 800.0});
+  for (int y = 0; y < 127; ++y)
+    for (int x = 0; x < 127; ++x) big.at(x, y) = 0.5f + 0.25f * float(y) / 126.0f;
+  u = engineTileFile(TileEngine::Unreal, "t", grid(1, 1, 127), 0, 0, {});
+  ASSERT_TRUE(u);
+  o = u->options;
+  o.sidecar = false;
+  ASSERT_TRUE(exportHeightmap(big, dir / u->fileName, o));
+  req.path = (dir / u->fileName).string();
+  back = importHeightmap(req);
+  ASSERT_TRUE(back) << back.error().describe();
+  // 0.5 and 0.75 of the world's range, not the tile's own 0..1.
+  EXPECT_EQ(std::lround(double(back->at(0, 0)) * 65535.0), std::lround(0.5 * 65535.0));
+  EXPECT_EQ(std::lround(double(back->at(0, 126)) * 65535.0), std::lround(0.75 * 65535.0));
 }
 
 TEST_F(TilePackFiles, UnrealSidecar) {
