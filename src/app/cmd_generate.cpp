@@ -153,7 +153,7 @@ Status checkWritable(const std::string& flag, const std::string& file) {
   return {};
 }
 
-int run(const GenerateArgs& a) {
+int run(GenerateArgs a) {  // a copy: --tile-naming names the output
   // Check everything that can be checked before spending time on evaluation.
   auto loaded = buildDocument(a.doc);
   if (!loaded) return reportError(loaded.error());
@@ -199,6 +199,20 @@ int run(const GenerateArgs& a) {
   const std::string normalise = !a.normalise.empty() ? a.normalise : (tile ? "range" : "minmax");
   if (tile && normalise == "minmax")
     return reportError(Error::usage("--normalise minmax would scale every tile by its own range: tiles use range"));
+  // --tile-naming: the engine names the file and sets its encoding; its pack sidecar goes next to it.
+  std::string packName;
+  if (tile && tile->engine != io::TileEngine::None) {
+    if (a.bits != 0 || a.flipY || a.bigEndian || !a.normalise.empty())
+      return reportError(Error::usage("--tile-naming " + a.tiles.tileNaming +
+                                      " sets the format, bits, byte order and row order: leave out --bits, --flip-y, "
+                                      "--big-endian and --normalise"));
+    if (a.output.empty()) return reportError(Error::usage("--tile-naming needs -o DIR/NAME (the pack's folder and name)"));
+    auto out = engineOutput(*tile, a.output, opt);
+    if (!out) return reportError(out.error());
+    packName = fs::path(a.output).filename().string();
+    a.output = out->file.string();
+    opt = out->options;
+  }
   if (normalise == "minmax") {
     opt.normalisation = io::Normalisation::MinMax;
   } else if (normalise == "range") {
@@ -527,6 +541,13 @@ int run(const GenerateArgs& a) {
   }
   for (const Outcome& o : outcomes)
     if (o.error) return fail(*o.error);
+  if (!packName.empty()) {
+    const fs::path dir = fs::path(a.output).parent_path();
+    if (auto st = io::writeTilePackSidecar(dir.empty() ? fs::path(".") : dir, tile->engine, packName, tile->grid,
+                                           tile->world.terrain);
+        !st)
+      return fail(st.error());
+  }
   const double exportMs = msSince(t1);
   progress.clear();
   for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";

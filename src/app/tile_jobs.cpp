@@ -46,17 +46,28 @@ void addTileOptions(CLI::App& cmd, TileArgs& a) {
   cmd.add_option("--pass", a.pass,
                  "Global nodes: 'overlap' writes the tile's window to --overlap-dir, 'seam' blends the neighbours' overlaps into -o");
   cmd.add_option("--overlap-dir", a.overlapDir, "Folder of the overlap files --pass overlap writes and --pass seam reads");
+  cmd.add_option("--tile-naming", a.tileNaming,
+                 "unreal, unity or godot: name, size and encode the tile as that engine's tiled import expects; -o DIR/NAME names the pack (docs/engine-tiles.md)");
   cmd.add_option("--range-pass-size", a.rangePassSize,
                  "Range nodes (normalise, terrace, ...): the world's range comes from the whole world at this many samples a side (default 2049; exact for worlds no larger)");
 }
 
 bool tilesRequested(const TileArgs& a) {
   return !a.tiles.empty() || !a.tile.empty() || a.tileSize != 0 || a.overlap != 0 || !a.pass.empty() ||
-         !a.overlapDir.empty() || a.rangePassSize != kRangePassSize;
+         !a.overlapDir.empty() || a.rangePassSize != kRangePassSize || !a.tileNaming.empty();
 }
 
 Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc) {
-  if (a.tiles.empty()) return Error::usage("--tile, --tile-size, --overlap and --pass need --tiles N,M");
+  if (a.tiles.empty()) {  // name the flag that was given
+    const char* flag = !a.tile.empty()                      ? "--tile"
+                       : a.tileSize != 0                    ? "--tile-size"
+                       : a.overlap != 0                     ? "--overlap"
+                       : !a.pass.empty()                    ? "--pass"
+                       : !a.overlapDir.empty()              ? "--overlap-dir"
+                       : !a.tileNaming.empty()              ? "--tile-naming"
+                                                            : "--range-pass-size";
+    return Error::usage(std::string(flag) + " needs --tiles N,M (and --tile I,J)");
+  }
   if (a.tile.empty())
     return Error::usage("--tiles " + a.tiles + " needs --tile I,J (orogen plan writes the job for every tile)");
   auto n = parsePair("--tiles", a.tiles, "N,M (tiles west-east, north-south), e.g. 4,4");
@@ -104,6 +115,12 @@ Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc) {
   } else if (!a.overlapDir.empty()) {
     return Error::usage("--overlap-dir needs --pass overlap or --pass seam");
   }
+  if (!a.tileNaming.empty()) {
+    auto e = io::parseTileEngine(a.tileNaming);
+    if (!e) return std::move(e).error();
+    job.engine = *e;
+    OROGEN_TRY(io::checkEnginePack(job.engine, job.grid, doc.terrain));
+  }
   job.world = doc;
   job.world.terrain.width = job.grid.worldWidth;
   job.world.terrain.height = job.grid.worldHeight;
@@ -116,6 +133,17 @@ Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc) {
   job.contentKey = h.value();
   job.rangePassSize = a.rangePassSize;
   return job;
+}
+
+Result<EngineOutput> engineOutput(const TileJob& job, const std::string& output, const io::HeightExportOptions& base) {
+  const fs::path out(output);
+  const std::string name = out.filename().string();
+  if (name.empty() || out.has_extension())
+    return Error::usage("-o " + output + ": with --tile-naming, -o names the pack (DIR/NAME, no extension): the " +
+                        std::string(io::tileEngineName(job.engine)) + " file name and format follow");
+  auto f = io::engineTileFile(job.engine, name, job.grid, job.i, job.j, base);
+  if (!f) return std::move(f).error();
+  return EngineOutput{out.parent_path() / f->fileName, f->options};
 }
 
 Result<EvalResult> evaluateTileJob(const TileJob& job, EvalOptions options) {

@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "core/tile_eval.hpp"
 #include "core/tiling.hpp"
+#include "io/tile_pack.hpp"
 
 namespace orogen::app {
 
@@ -26,6 +27,7 @@ struct TileArgs {
   std::string pass;         // --pass overlap|seam (empty: one pass)
   std::string overlapDir;   // --overlap-dir DIR
   int rangePassSize = kRangePassSize;  // --range-pass-size N
+  std::string tileNaming;   // --tile-naming unreal|unity|godot (io/tile_pack.hpp)
 };
 void addTileOptions(CLI::App& cmd, TileArgs& args);
 bool tilesRequested(const TileArgs& args);
@@ -43,10 +45,20 @@ struct TileJob {
   Document world;   // the document with the world's size
   std::uint64_t contentKey = 0;  // of this tile's samples (the window's key, the tile, the pass)
   int rangePassSize = kRangePassSize;
+  io::TileEngine engine = io::TileEngine::None;  // --tile-naming
 };
 
 // Checks the flags against the document (usage errors, exit 2: what is allowed) and describes the job.
 Result<TileJob> prepareTileJob(const TileArgs& args, const Document& document);
+
+// --tile-naming: `-o DIR/NAME` names the pack; the tile's file is DIR/ + the engine's name for it, written
+// with the engine's options (format, bits, byte order, flip; the user's --bits, --flip-y, --big-endian and
+// --normalise are refused with it), and DIR/NAME.pack.json describes the whole pack (every job writes the same).
+struct EngineOutput {
+  std::filesystem::path file;
+  io::HeightExportOptions options;  // `base` with the engine's settings
+};
+Result<EngineOutput> engineOutput(const TileJob& job, const std::string& output, const io::HeightExportOptions& base);
 
 // Evaluates the tile's window (with the coarse range pass when the plan has Range nodes).
 Result<EvalResult> evaluateTileJob(const TileJob& job, EvalOptions options);

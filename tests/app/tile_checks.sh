@@ -11,6 +11,8 @@
 #   global   hydraulic + thermal erosion: pass 1 (--pass overlap) for every tile, then pass 2 (--pass seam):
 #            shared edges identical, RMSE against the whole world within 1.5 x the RMSE between two whole worlds
 #            whose droplets differ only in seed (the erosion's own noise)
+#   packs    --tile-naming unreal|unity|godot: a 2x2 pack per engine, the engine's file names and sizes and one
+#            NAME.pack.json
 #   usage    bad requests: exit 2, one line naming what is allowed, nothing written
 set -u
 o=$1; d=$2/tiles-$3; case=$3
@@ -98,6 +100,36 @@ global)
   gen "$d/p.xml" --tiles 3,2 --tile 1,1 -o "$d/single.asc"
   grep -q "warning: node 'rain' reaches the whole world" "$d/gen.txt" || fail "no warning for one pass of a global document"
   ;;
+packs)
+  # --tile-naming: every tile of a 2 x 2 pack per engine, named and encoded as the engine's tiled import expects,
+  # with one NAME.pack.json
+  for e in unreal unity godot; do
+    mkdir -p "$d/$e"
+    size=127; [ $e = unity ] && size=129; [ $e = godot ] && size=129
+    for j in 0 1; do for i in 0 1; do
+      gen --preset alpine --tiles 2,2 --tile "$i,$j" --tile-size $size --tile-naming $e -o "$d/$e/world"
+    done; done
+    [ -f "$d/$e/world.pack.json" ] || fail "$e: no world.pack.json"
+    python3 - "$d/$e" $e $size <<'PY' || fail "$e pack"
+import json, os, sys
+d, e, size = sys.argv[1], sys.argv[2], int(sys.argv[3])
+pack = json.load(open(os.path.join(d, "world.pack.json")))
+assert pack["engine"] == e and pack["tile_size"] == size, pack
+want = {"unreal": ["world_x0_y0.png", "world_x1_y0.png", "world_x0_y1.png", "world_x1_y1.png"],
+        "unity": ["world_0_0.raw", "world_1_0.raw", "world_0_1.raw", "world_1_1.raw"],
+        "godot": ["world-01-01.exr", "world_00-01.exr", "world-01_00.exr", "world_00_00.exr"]}[e]
+files = sorted(f for f in os.listdir(d) if not f.endswith(".json"))
+assert files == sorted(want), (files, want)
+for f in files:
+    side = json.load(open(os.path.join(d, f + ".json")))
+    assert side["width"] == size and side["height"] == size, (f, side["width"])
+# Unity's z grows north: Orogen's tile (0, 0) (north-west) is Unity's world_0_1.
+side = json.load(open(os.path.join(d, want[0] + ".json")))
+if e == "unity":
+    assert side["tile"]["index"] == [0, 1], side["tile"]
+PY
+  done
+  ;;
 usage)
   # expect REGEX ARGS...: exit 2, one line matching REGEX, nothing written in d/out
   expect() {
@@ -123,7 +155,11 @@ usage)
   expect '^error: --pass sideways: must be overlap or seam$' --preset eroded-alps --tiles 2,2 --tile 0,0 --pass sideways -o "$d/out/x.png"
   expect '^error: --normal-map is not available with --tiles$' --preset fbm --tiles 2,2 --tile 0,0 -o "$d/out/x.png" --normal-map "$d/out/n.png"
   expect '^error: --normalise minmax would scale every tile' --preset fbm --tiles 2,2 --tile 0,0 -o "$d/out/x.png" --normalise minmax
-  expect '^error: --tile, --tile-size, --overlap and --pass need --tiles N,M$' --preset fbm --tile 0,0 -o "$d/out/x.png"
+  expect '^error: --tile needs --tiles N,M \(and --tile I,J\)$' --preset fbm --tile 0,0 -o "$d/out/x.png"
+  expect '^error: --range-pass-size needs --tiles N,M' --preset fbm --range-pass-size 9 -o "$d/out/x.png"
+  expect '^error: -o .*x.png: with --tile-naming, -o names the pack' --preset fbm --tiles 2,2 --tile 0,0 --tile-size 127 --tile-naming unreal -o "$d/out/x.png"
+  expect '^error: --tile-size 1000: Unreal tiles must be one of 127, 253, 505, 1009, 2017, 4033, 8129$' --preset fbm --tiles 2,2 --tile 0,0 --tile-size 1000 --tile-naming unreal -o "$d/out/pack"
+  expect '^error: --tile-naming unity sets the format' --preset fbm --tiles 2,2 --tile 0,0 --tile-size 33 --tile-naming unity -o "$d/out/pack" --bits 16
   ;;
 *) fail "unknown case $case" ;;
 esac
