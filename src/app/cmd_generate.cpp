@@ -20,6 +20,7 @@
 
 #include "app/commands.hpp"
 #include "app/document_args.hpp"
+#include "app/geo_args.hpp"
 #include "app/memory_check.hpp"
 #include "app/version.hpp"
 #include "core/evaluator.hpp"
@@ -58,6 +59,7 @@ struct GenerateArgs {
   std::string splatMaps;             // --splat-maps PREFIX
   std::string cacheDir;              // --cache DIR (io/result_cache.hpp)
   int cacheMaxMb = 1024;             // --cache-max-mb N
+  GeoArgs geo;                       // --crs, --origin, --nodata, --cog, --geotiff (geo_args.hpp)
 };
 
 // One --export: a node's output (resolved to its id) and the file it goes to.
@@ -211,6 +213,8 @@ int run(const GenerateArgs& a) {
       return reportError(Error::usage("--big-endian applies to .r16/.raw output only"));
     if (auto st = checkWritable("-o", a.output); !st) return reportError(st.error());
   }
+  if (auto geo = resolveGeoArgs(a.geo, a.output); !geo) return reportError(geo.error());
+  else opt.geo = std::move(*geo);
   for (const auto& [flag, file] : {std::pair{std::string("--normal-map"), a.normalMap},
                                    std::pair{std::string("--color-map"), a.colourMap}}) {
     if (file.empty()) continue;
@@ -506,6 +510,7 @@ Subcommand addGenerateCommand(CLI::App& root) {
                   "else evaluate and store them there (see docs/export.md)");
   cmd->add_option("--cache-max-mb", args->cacheMaxMb,
                   "Most MiB --cache DIR may hold; the least recently used results go first (default 1024)");
+  addGeoArgs(cmd, &args->geo);
   return {cmd, [args]() -> int { return run(*args); }};
 }
 

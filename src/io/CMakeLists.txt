@@ -36,18 +36,29 @@ target_link_libraries(orogen_oiio PRIVATE PkgConfig::OpenImageIO)
 set_target_properties(orogen_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
 orogen_project_target(orogen_oiio)
 
+# GDAL (GeoTIFF export, DEM import, `orogen stitch`) likewise lives in a module loaded on first use
+# (io/gdal_plugin.hpp): its ~200 shared libraries stay out of every start. `orogen` does not link libgdal
+# (cli.orogen_does_not_link_gdal checks `ldd orogen`).
+pkg_check_modules(gdal REQUIRED IMPORTED_TARGET gdal)
+add_library(orogen_gdal MODULE ${CMAKE_CURRENT_SOURCE_DIR}/gdal/gdal_module.cpp)
+target_include_directories(orogen_gdal PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(orogen_gdal PRIVATE PkgConfig::gdal)
+set_target_properties(orogen_gdal PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
+orogen_project_target(orogen_gdal)
+
 file(GLOB OROGEN_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(orogen_io STATIC ${OROGEN_IO_SOURCES} ${OROGEN_PRESETS_CPP})
 target_link_libraries(orogen_io PUBLIC orogen_core
                       nlohmann_json::nlohmann_json  # the JSON sidecars; the CLI prints --stats with it
                       PRIVATE PkgConfig::tinyxml2 PkgConfig::libpng PkgConfig::libtiff PkgConfig::OpenEXR PkgConfig::libdeflate PkgConfig::xxhash
                               TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
-add_dependencies(orogen_io orogen_oiio)
-target_compile_definitions(orogen_io PRIVATE OROGEN_OIIO_MODULE_PATH="$<TARGET_FILE:orogen_oiio>")
+add_dependencies(orogen_io orogen_oiio orogen_gdal)
+target_compile_definitions(orogen_io PRIVATE OROGEN_OIIO_MODULE_PATH="$<TARGET_FILE:orogen_oiio>"
+                                             OROGEN_GDAL_MODULE_PATH="$<TARGET_FILE:orogen_gdal>")
 # Presets on disk take precedence over the embedded copies (edit them without rebuilding).
 target_compile_definitions(orogen_io PRIVATE OROGEN_SOURCE_PRESET_DIR="${PROJECT_SOURCE_DIR}/assets/presets")
 orogen_project_target(orogen_io)
 
-install(TARGETS orogen_oiio LIBRARY DESTINATION lib/orogen)
+install(TARGETS orogen_oiio orogen_gdal LIBRARY DESTINATION lib/orogen)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/presets/ DESTINATION share/orogen/presets FILES_MATCHING
         PATTERN "*.xml")

@@ -19,6 +19,7 @@
 #include "io/atomic_file.hpp"
 #include "io/exr_codec.hpp"
 #include "io/file_util.hpp"
+#include "io/gdal_plugin.hpp"
 #include "io/png_codec.hpp"
 #include "io/tiff_codec.hpp"
 
@@ -316,6 +317,58 @@ Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, Ex
   return result;
 }
 
+// A georeferenced float32 GeoTIFF through the GDAL module (HeightExportOptions::geo, docs/gis.md).
+Result<ExportResult> exportGeoTiff(const Heightmap& map, const fs::path& path, const HeightExportOptions& opt,
+                                   RowRunner* rows) {
+  const GeoTiffOptions& geo = *opt.geo;
+  if (opt.bits != 0 && opt.bits != 32)
+    return Error::usage("a GeoTIFF stores float32 metres: --bits " + std::to_string(opt.bits) + " does not apply (use 32)");
+  if (opt.flipY) return Error::usage("a GeoTIFF is north-up: --flip-y does not apply");
+  ExportResult result;
+  const HeightRange range = rangeOf(map);
+  const int w = map.width(), h = map.height();
+  const double mh = map.extent().maxHeightMetres;
+  SampleBuffer<float> metres(map.sampleCount());
+  eachRow(rows, h, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* src = map.row(y);
+      float* dst = metres.data() + std::size_t(y) * std::size_t(w);
+      for (int x = 0; x < w; ++x) dst[x] = float(double(src[x]) * mh);
+    }
+  });
+  GdalWriteSpec spec;
+  spec.width = w;
+  spec.height = h;
+  spec.samples = metres.data();
+  spec.geoTransform = geoTransformOf(map, geo);
+  spec.crs = geo.crs.c_str();
+  spec.hasNodata = geo.nodata.has_value();
+  spec.nodata = geo.nodata.value_or(0.0);
+  spec.cog = geo.cog;
+  spec.threads = rows ? rows->threads() : 1;
+  OROGEN_TRY(writePathAtomically(path, [&](const fs::path& tmp) -> Status { return gdalWriteGeoTiff(tmp, spec); }));
+
+  Json j = baseSidecar(map, path, opt.mask ? "mask" : "heightmap", range);
+  if (!opt.source.empty()) j["source"] = opt.source;
+  j["sea_level_m"] = opt.seaLevelMetres ? Json(*opt.seaLevelMetres) : Json(nullptr);
+  j["format"] = exportFormatName(ExportFormat::Tiff);
+  j["orientation"] = {{"row0", "north"}, {"column0", "west"}};
+  j["sample_type"] = "float32";
+  j["normalisation"] = {{"mode", "metres"}};
+  j["bits"] = 32;
+  j["geotiff"] = {{"crs", geo.crs.empty() ? Json(nullptr) : Json(geo.crs)},
+                  {"crs_name", geo.crsName.empty() ? Json(nullptr) : Json(geo.crsName)},
+                  {"origin", {{"x", geo.originX}, {"y", geo.originY}}},
+                  {"nodata", geo.nodata ? Json(*geo.nodata) : Json(nullptr)},
+                  {"cog", geo.cog},
+                  {"geotransform", spec.geoTransform},
+                  {"area_or_point", "Area"},
+                  {"world_origin_sample", {{"column", map.originX()}, {"row", map.originY()}}}};
+  if (opt.sidecar) addContentHashes(j, map, ExportFormat::Tiff, opt, range, rows);
+  if (opt.sidecar) OROGEN_TRY(writeSidecar(path, j, result));
+  return result;
+}
+
 struct MeshData {
   int w = 0, h = 0;
   std::vector<float> positions;  // xyz per vertex
@@ -583,9 +636,22 @@ Result<ExportResult> exportHeightmap(const Heightmap& map, const fs::path& path,
     unit.setExtent({map.extent().sizeMetres, 1.0});
     HeightExportOptions o = options;
     o.normalisation = Normalisation::Range;
+    if (*format == ExportFormat::Tiff && o.geo) {
+      WorldExtent e = map.extent();  // a GeoTIFF keeps the window's place in its world
+      e.maxHeightMetres = 1.0;
+      unit.setExtent(e);
+      return exportGeoTiff(unit, path, o, rows);
+    }
     return exportRaster(unit, path, *format, o, rows);
   }
+  if (*format == ExportFormat::Tiff && options.geo) return exportGeoTiff(map, path, options, rows);
   return exportRaster(map, path, *format, options, rows);
+}
+
+std::array<double, 6> geoTransformOf(const Heightmap& map, const GeoTiffOptions& geo) {
+  const double s = map.spacingMetres();
+  return {geo.originX + (double(map.originX()) - 0.5) * s, s, 0.0, geo.originY - (double(map.originY()) - 0.5) * s,
+          0.0, -s};
 }
 
 Result<ExportResult> exportNormalMap(const Heightmap& map, const fs::path& path, NormalConvention convention,
@@ -666,7 +732,7 @@ Result<ExportResult> exportColourMap(const Heightmap& map, const fs::path& path,
 namespace {
 
 int effectiveBits(ExportFormat format, const HeightExportOptions& opt) {
-  if (format == ExportFormat::Asc) return 32;
+  if (format == ExportFormat::Asc || (format == ExportFormat::Tiff && opt.geo)) return 32;
   if (opt.bits != 0) return opt.bits;
   return format == ExportFormat::Exr ? 32 : 16;
 }

@@ -11,6 +11,7 @@
 //     above; UV (0,0) at the north-west corner in glTF (v down) and (0,1) in OBJ (v up).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -54,6 +55,23 @@ struct ExportDocument {
 std::shared_ptr<const ExportDocument> makeExportDocument(const Document& document, const ViewSettings* view,
                                                          std::string generatorVersion);
 
+// A georeferenced GeoTIFF (docs/gis.md), written through GDAL (io/gdal_plugin.hpp, loaded on first use): float32
+// metres, north-up, each pixel the area centred on its sample, so tiles that share their edge samples overlap by
+// exactly one pixel in a mosaic. The geotransform of a map whose sample (0, 0) is world column/row (ox, oy)
+// (Heightmap::originX/Y; 0, 0 for a whole world) with spacing s:
+//   [originX + (ox - 0.5) * s, s, 0, originY - (oy - 0.5) * s, 0, -s], AREA_OR_POINT=Area.
+struct GeoTiffOptions {
+  std::string crs;           // as given, e.g. "EPSG:32633"; empty: no CRS (a local grid in metres)
+  std::string crsName;       // GDAL's name for it, for the sidecar ("WGS 84 / UTM zone 33N")
+  double originX = 0.0;      // world metres (CRS units) of the world's north-west sample
+  double originY = 0.0;
+  std::optional<double> nodata;
+  bool cog = false;          // Cloud-Optimised GeoTIFF (GDAL's COG driver: tiled, overviews)
+};
+
+// The GDAL geotransform of `map` under `geo` (see GeoTiffOptions).
+std::array<double, 6> geoTransformOf(const Heightmap& map, const GeoTiffOptions& geo);
+
 struct HeightExportOptions {
   int bits = 0;  // 0: the format's default. PNG: 16 (or 8); TIFF: 16 (or 32 = float metres); EXR: 32; RAW: 16
   Normalisation normalisation = Normalisation::MinMax;  // integer formats only
@@ -71,6 +89,9 @@ struct HeightExportOptions {
   // Raster sidecars always carry the samples' hash ("samples", sample_hash.hpp); with a document also
   // "document" (its project text, text hash and content key) for `orogen verify`.
   std::shared_ptr<const ExportDocument> document;
+  // .tif only: a georeferenced float32 GeoTIFF through GDAL instead of libtiff's plain TIFF (bits must be 0 or
+  // 32, no flipY). Other formats ignore it.
+  std::optional<GeoTiffOptions> geo;
 };
 
 struct ExportResult {
