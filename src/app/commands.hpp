@@ -25,6 +25,7 @@ Subcommand addRenderCommand(CLI::App& root);    // cmd_render.cpp
 Subcommand addAnalyzeCommand(CLI::App& root);   // cmd_analyze.cpp
 Subcommand addCompareCommand(CLI::App& root);   // cmd_compare.cpp
 Subcommand addVerifyCommand(CLI::App& root);    // cmd_verify.cpp
+Subcommand addStitchCommand(CLI::App& root);    // cmd_stitch.cpp: GeoTIFF tiles -> VRT or one GeoTIFF
 Subcommand addEditorCommand(CLI::App& root);    // cmd_editor.cpp: `orogen [PROJECT]`, the default
 
 // Prints "error: <describe()>" on stderr and returns the error's exit code.

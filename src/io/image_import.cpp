@@ -13,6 +13,7 @@
 
 #include "io/exr_codec.hpp"
 #include "io/file_util.hpp"
+#include "io/gdal_plugin.hpp"
 #include "io/oiio_plugin.hpp"
 #include "io/png_codec.hpp"
 #include "io/tiff_codec.hpp"
@@ -49,6 +50,92 @@ Result<Heightmap> loadWithOiio(const fs::path& path) {
   auto img = oiioRead(path, kMaxSize);
   if (!img) return std::move(img).error();
   return toHeightmap(path, img->width, img->height, img->isFloat, img->pixels);
+}
+
+// Rasters GDAL reads (DEMs: GeoTIFF, SRTM .hgt, ...) through the GDAL module, loaded on first use. Heights stay
+// in metres (extent().maxHeightMetres == 1) for every sample type but 8-bit, which is a picture's 0..1 as in
+// PNG; a band unit of feet is converted. Nodata and NaN samples become the raster's lowest valid height (0 when
+// there is none). The geotransform's pixel size gives extent().sizeMetres, as .asc's cellsize does (degrees of
+// a geographic raster are converted at its centre latitude).
+Result<Heightmap> loadWithGdal(const fs::path& path) {
+  auto r = gdalRead(path, kMaxSize);
+  if (!r) return std::move(r).error();
+  const GdalRasterInfo& info = r->info;
+  if (!sizeOk(info.width, info.height)) return tooLarge(path.string(), info.width, info.height);
+  const bool picture = info.dataType == "Byte";
+  std::string unit = info.unit;
+  for (char& c : unit) c = char(std::tolower(static_cast<unsigned char>(c)));
+  double toMetres = picture ? 1.0 / 255.0 : 1.0;
+  if (unit == "ft" || unit == "foot" || unit == "feet" || unit == "international foot") toMetres = 0.3048;
+  if (unit == "us-ft" || unit == "us survey foot" || unit == "ftus") toMetres = 1200.0 / 3937.0;
+  WorldExtent ext;
+  ext.maxHeightMetres = picture ? 0.0 : 1.0;
+  if (info.hasGeoTransform) {
+    double dx = std::fabs(info.geoTransform[1]);
+    if (info.geographic) {
+      const double lat = info.geoTransform[3] + info.geoTransform[5] * double(info.height) / 2.0;
+      dx *= 111319.49079327357 * std::cos(lat * 3.14159265358979323846 / 180.0);
+    } else {
+      dx *= info.linearUnitMetres;
+    }
+    if (std::isfinite(dx) && dx * double(info.width - 1) >= 1.0) ext.sizeMetres = dx * double(info.width - 1);
+  }
+  Heightmap map(info.width, info.height, ext);
+  float* out = map.data().data();
+  float lowest = INFINITY;
+  for (float v : r->samples)
+    if (std::isfinite(v)) lowest = std::min(lowest, float(double(v) * toMetres));
+  if (!std::isfinite(lowest)) lowest = 0.0f;
+  for (std::size_t i = 0; i < map.sampleCount(); ++i)
+    out[i] = std::isfinite(r->samples[i]) ? float(double(r->samples[i]) * toMetres) : lowest;
+  return map;
+}
+
+// A TIFF with GeoTIFF tags (or GDAL's nodata tag) in its first directory: a DEM for GDAL, not a picture for
+// libtiff. Only the header and the first directory's tag numbers are read.
+bool isGeoTiff(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[16] = {};
+  if (!in.read(reinterpret_cast<char*>(head), 8)) return false;
+  const bool le = head[0] == 'I' && head[1] == 'I';
+  if (!le && !(head[0] == 'M' && head[1] == 'M')) return false;
+  const auto u16 = [le](const unsigned char* b) { return le ? unsigned(b[0]) | unsigned(b[1]) << 8 : unsigned(b[1]) | unsigned(b[0]) << 8; };
+  const auto u64 = [le](const unsigned char* b, int n) {
+    std::uint64_t v = 0;
+    for (int i = 0; i < n; ++i) v |= std::uint64_t(b[le ? i : n - 1 - i]) << (8 * i);
+    return v;
+  };
+  const unsigned magic = u16(head + 2);
+  const bool big = magic == 43;
+  if (magic != 42 && !big) return false;
+  std::uint64_t ifd = 0;
+  if (big) {
+    if (!in.read(reinterpret_cast<char*>(head + 8), 8)) return false;
+    ifd = u64(head + 8, 8);
+  } else {
+    ifd = u64(head + 4, 4);
+  }
+  in.seekg(std::streamoff(ifd));
+  unsigned char cnt[8] = {};
+  if (!in.read(reinterpret_cast<char*>(cnt), big ? 8 : 2)) return false;
+  const std::uint64_t n = std::min<std::uint64_t>(big ? u64(cnt, 8) : u16(cnt), 4096);
+  const int entry = big ? 20 : 12;
+  std::vector<unsigned char> tags(std::size_t(n) * std::size_t(entry));
+  if (!in.read(reinterpret_cast<char*>(tags.data()), std::streamsize(tags.size()))) return false;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const unsigned tag = u16(tags.data() + i * std::uint64_t(entry));
+    // ModelPixelScale, ModelTiepoint, ModelTransformation, GeoKeyDirectory, GDAL_NODATA
+    if (tag == 33550 || tag == 33922 || tag == 34264 || tag == 34735 || tag == 42113) return true;
+  }
+  return false;
+}
+
+// Extensions of DEM formats no codec of Orogen's own reads: straight to GDAL.
+bool isGdalExtension(const std::string& ext) {
+  for (const char* e : {".hgt", ".dem", ".dt0", ".dt1", ".dt2", ".bil", ".bt", ".ter", ".grd", ".nc", ".img", ".adf",
+                        ".flt", ".vrt", ".xyz"})
+    if (ext == e) return true;
+  return false;
 }
 
 // TIFF through libtiff (tiff_codec.hpp); layouts it does not handle go to OpenImageIO.
@@ -220,9 +307,14 @@ Result<Heightmap> importHeightmap(const ImageLoadRequest& req) {
   if (ext == ".asc") return loadAsc(path);
   if (ext == ".raw" || ext == ".r16") return loadRaw(path, req.rawWidth, req.rawHeight, req.rawBigEndian);
   if (ext == ".png") return loadPng(path);
-  if (ext == ".tif" || ext == ".tiff") return loadTiff(path);
+  if (ext == ".tif" || ext == ".tiff") return isGeoTiff(path) ? loadWithGdal(path) : loadTiff(path);
   if (ext == ".exr") return loadExr(path);
-  return loadWithOiio(path);
+  if (isGdalExtension(ext)) return loadWithGdal(path);
+  // Anything else: OpenImageIO's pictures, then any raster GDAL reads; the first error if neither does.
+  auto oiio = loadWithOiio(path);
+  if (oiio) return oiio;
+  if (auto gdal = loadWithGdal(path)) return gdal;
+  return oiio;
 }
 
 void registerImageLoader() {

@@ -166,3 +166,15 @@ foreach(case same fail_one fail_first)
   orogen_cli_test(generate_parallel_exports_${case} 0 "^ok$"
                   -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_parallel_exports.sh ${O} ${GEN_OUT} ${case})
 endforeach()
+
+# ---- GeoTIFF, DEM import and orogen stitch (issue 17 item 3, docs/gis.md): read back with gdal-bin's tools;
+# each case in its own mktemp -d folder (gis_checks.sh)
+foreach(case geotiff_info geotiff_cog geotiff_bad_crs geotiff_dem_import stitch_vrt stitch_tif stitch_refuses)
+  orogen_cli_test(${case} 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/gis_checks.sh ${O} ${case})
+endforeach()
+# GDAL stays out of start-up: `ldd orogen` lists no libgdal, and only a GeoTIFF export loads it.
+orogen_cli_test(orogen_does_not_link_gdal 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/gis_checks.sh ${O} no_gdal_at_start)
+orogen_cli_test(help_lists_stitch 0 "^  stitch " -- ${O} --help)
+orogen_cli_test(stitch_not_a_folder 2 "^error: .*absent: not a folder$" --lines 1 -- ${O} stitch ${GEN_DATA}/absent -o x.vrt)
+orogen_cli_test(stitch_bad_extension 2 "^error: -o x\\.png: the mosaic is a \\.vrt \\(GDAL VRT\\) or a \\.tif \\(one GeoTIFF\\)$" --lines 1
+                -- ${O} stitch ${GEN_DATA} -o x.png)

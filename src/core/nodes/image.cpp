@@ -1,4 +1,4 @@
-// Image: a heightmap loaded from a file (PNG 8/16-bit, TIFF, EXR, ESRI .asc, RAW/R16), resampled to the
+// Image: a heightmap loaded from a file (PNG 8/16-bit, TIFF, EXR, ESRI .asc, RAW/R16, DEMs through GDAL), resampled to the
 // document size, so generated detail can be stacked on real elevation data. The core knows nothing of files:
 // it asks the loader that src/io registers (core/image_source.hpp, io::registerImageLoader()).
 #include <algorithm>
@@ -27,7 +27,11 @@ class ImageNode final : public NodeType {
            "south-up). With `fit` = auto, files in metres (float TIFF, EXR, .asc) keep their heights (metres / "
            "the terrain's max height) and integer files (PNG, TIFF, RAW) map 0..65535 (or 0..255) to 0..1; "
            "`stretch` maps the file's lowest..highest sample to 0..1. Then `scale` and `offset` apply. "
-           "Resampling is bilinear, corner to corner. Relative paths are relative to the project's folder.";
+           "Resampling is bilinear, corner to corner. Relative paths are relative to the project's folder. "
+           "DEMs (GeoTIFFs with georeferencing, SRTM .hgt, .dem, any other raster GDAL reads) are read through "
+           "GDAL, loaded on first use: their heights are metres (any sample type but 8-bit; feet are converted), "
+           "nodata and NaN samples become the raster's lowest height, and the geotransform's pixel size is the "
+           "loaded map's spacing (`orogen analyze FILE` shows it); see docs/gis.md.";
   }
 
   Status run(const NodeRunContext& ctx, std::span<Heightmap* const> outputs) const override {
@@ -87,7 +91,7 @@ class ImageNode final : public NodeType {
 
  private:
   const std::vector<ParamSpec> params_ = {
-      textParam("path", "File", "Heightmap file: .png .tif .exr .asc .r16 .raw (relative to the project folder)"),
+      textParam("path", "File", "Heightmap file: .png .tif .exr .asc .r16 .raw, or a DEM GDAL reads (.tif .hgt ...; relative to the project folder)"),
       enumParam("fit", "Fit", {"auto", "stretch"}, 0,
                 "auto: metres for float files, 0..1 of the format's range for integer files; stretch: lowest..highest to 0..1"),
       floatParam("scale", "Scale", 0.0, 10.0, 1.0, "", "Multiplies the loaded heights"),
