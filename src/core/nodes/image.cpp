@@ -1,6 +1,6 @@
-// Image: a heightmap loaded from a file (PNG 8/16-bit, TIFF, EXR, ESRI .asc, RAW/R16, DEMs through GDAL), resampled to the
-// document size, so generated detail can be stacked on real elevation data. The core knows nothing of files:
-// it asks the loader that src/io registers (core/image_source.hpp, io::registerImageLoader()).
+// Image: a heightmap loaded from a file (PNG 8/16-bit, TIFF, EXR, ESRI .asc, RAW/R16, DEMs through GDAL),
+// resampled to the document size, so generated detail can be stacked on real elevation data. The core knows
+// nothing of files: it asks the loader that src/io registers (core/image_source.hpp, io::registerImageLoader()).
 #include <algorithm>
 #include <cmath>
 
