@@ -10,7 +10,8 @@
 #                     a geographic CRS and a flag without a .tif output: exit 2 too
 #   geotiff_dem_import  a terrain exported in metres, rewritten by GDAL (gdal_translate: float GeoTIFF, Int16
 #                     GeoTIFF, VTP .bt), read by an image node with the same size and max height: the same
-#                     heights in metres (float: within 1 mm; Int16: within the 0.5 m rounding)
+#                     heights in metres (float: within 1 mm; Int16: within the 0.5 m rounding); an SRTM .hgt
+#                     made from it: metres, and its pixel size in metres (`orogen analyze`)
 #   stitch_vrt, stitch_tif  a 193^2 GeoTIFF cut into 3x3 tiles sharing their edge samples (gdal_translate
 #                     -srcwin, one pixel of overlap): the stitched .vrt and .tif give back every sample and the
 #                     geotransform of the whole
@@ -133,6 +134,18 @@ EOF
       # and the heights are metres, not 0..1 of the sample type's range
       json "$d/back.tif.json" "j['max_height_m'] > 100"
     done
+    # SRTM .hgt (Int16 metres, 3 arc-seconds, geographic): heights in metres, the pixel size converted at the
+    # tile's latitude (1/1200 degree at 45.5 N: 65.02 m)
+    gdal_translate -q -ot Int16 -of SRTMHGT -a_srs EPSG:4326 -a_ullr 14.99958333 46.00041667 16.00041667 44.99958333 \
+      -outsize 1201 1201 "$d/whole.tif" "$d/N45E015.hgt" 2>/dev/null || fail "gdal_translate SRTMHGT"
+    "$o" analyze "$d/N45E015.hgt" --json >"$d/hgt.json" 2>&1 || fail "orogen analyze .hgt: $(cat "$d/hgt.json")"
+    json "$d/hgt.json" "j['width'] == 1201 and abs(j['spacing_m'] - 65.02) < 0.01 and j['max_height_m'] == 1.0"
+    python3 - "$d/hgt.json" "$d/whole.tif.json" <<'EOF2' || fail ".hgt heights are not the source's metres"
+import json, sys
+h = json.load(open(sys.argv[1]))['height_m']
+s = json.load(open(sys.argv[2]))
+sys.exit(0 if abs(h['min'] - s['min_height_m']) <= 1 and abs(h['max'] - s['max_height_m']) <= 1 else 1)
+EOF2
     ;;
   stitch_vrt | stitch_tif)
     gen --preset alpine --size 193 --crs EPSG:32633 --origin 500000,4600000 --nodata -9999 -o "$d/whole.tif" || exit 1
