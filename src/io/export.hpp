@@ -92,6 +92,14 @@ struct HeightExportOptions {
   // .tif only: a georeferenced float32 GeoTIFF through GDAL instead of libtiff's plain TIFF (bits must be 0 or
   // 32, no flipY). Other formats ignore it.
   std::optional<GeoTiffOptions> geo;
+  // A tile of a tiled world (orogen generate --tiles, core/tiling.hpp): recorded in the sidecar ("tile"), whose
+  // document content key is then the tile's.
+  struct Tile {
+    int tilesX = 1, tilesY = 1, i = 0, j = 0;
+    std::string pass;  // "single" (exact) or "seam" (blended over `overlap` samples)
+    int overlap = 0;
+  };
+  std::optional<Tile> tile;
 };
 
 struct ExportResult {

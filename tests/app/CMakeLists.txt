@@ -161,6 +161,12 @@ endforeach()
 orogen_cli_test(help_lists_verify 0 "^  verify " -- ${O} --help)
 orogen_cli_test(verify_no_file_argument 2 "^error: file is required" --lines 1 -- ${O} verify)
 
+# ---- tiles (issue 17): one tile of a tiled world, exact for local/radius/range nodes, seam pass for global ones
+# (tests/app/tile_checks.sh, tile_compare.py)
+foreach(case local range global usage)
+  orogen_cli_test(generate_tiles_${case} 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/tile_checks.sh ${O} ${GEN_OUT} ${case})
+endforeach()
+
 # ---- the encoders of one generate run at once (issue 16 item 2): same bytes, the first failure, nothing left --
 foreach(case same fail_one fail_first)
   orogen_cli_test(generate_parallel_exports_${case} 0 "^ok$"
@@ -169,7 +175,8 @@ endforeach()
 
 # ---- GeoTIFF, DEM import and orogen stitch (issue 17 item 3, docs/gis.md): read back with gdal-bin's tools;
 # each case in its own mktemp -d folder (gis_checks.sh)
-foreach(case geotiff_info geotiff_cog geotiff_bad_crs geotiff_dem_import stitch_vrt stitch_tif stitch_refuses)
+foreach(case geotiff_info geotiff_cog geotiff_bad_crs geotiff_dem_import stitch_vrt stitch_tif stitch_refuses
+             stitch_generated_tiles)
   orogen_cli_test(${case} 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/gis_checks.sh ${O} ${case})
 endforeach()
 # GDAL stays out of start-up: `ldd orogen` lists no libgdal, and only a GeoTIFF export loads it.

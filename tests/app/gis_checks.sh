@@ -15,6 +15,8 @@
 #   stitch_vrt, stitch_tif  a 193^2 GeoTIFF cut into 3x3 tiles sharing their edge samples (gdal_translate
 #                     -srcwin, one pixel of overlap): the stitched .vrt and .tif give back every sample and the
 #                     geotransform of the whole
+#   stitch_generated_tiles  the 3x3 tiles of `orogen generate --tiles 3,3 --tile I,J --crs ...` stitch into the
+#                     whole-world GeoTIFF exactly (samples and geotransform)
 #   stitch_refuses    mixed pixel sizes, mixed CRSs (one line naming both files, exit 1), an empty folder (exit 2),
 #                     a mosaic bigger than the free disk (exit 1 naming the bytes, nothing written)
 #   no_gdal_at_start  `orogen` does not link libgdal (ldd), and a PNG export never loads it (LD_DEBUG) while a
@@ -187,6 +189,21 @@ EOF2
     [ $rc = 1 ] && [[ $out == "error: -o $d/out/w.tif: the mosaic is 33x65 float32, 8580 bytes "*"1000 bytes free" ]] ||
       fail "no disk space: exit $rc: $out"
     [ -z "$(ls -A "$d/out")" ] || fail "refused stitches wrote files: $(ls -A "$d/out")"
+    ;;
+  stitch_generated_tiles)
+    # the tiles of `orogen generate --tiles 3,3 --tile I,J` as GeoTIFFs: each lands where the whole world's samples
+    # are, so their mosaic is the whole-world GeoTIFF, sample for sample and with its geotransform
+    gen --preset fbm --size 97 --crs EPSG:32633 --origin 500000,4600000 -o "$d/whole.tif" || exit 1
+    mkdir "$d/tiles"
+    for j in 0 1 2; do
+      for i in 0 1 2; do
+        gen --preset fbm --size 97 --tiles 3,3 --tile $i,$j --crs EPSG:32633 --origin 500000,4600000 \
+          -o "$d/tiles/t_${j}_${i}.tif" || exit 1
+      done
+    done
+    json "$d/tiles/t_1_2.tif.json" "j['tile']['index'] == [2, 1] and j['geotiff']['world_origin_sample'] == {'column': 64, 'row': 32}"
+    out=$("$o" stitch "$d/tiles" -o "$d/world.vrt" 2>&1) || fail "orogen stitch: $out"
+    same_grid "$d/whole.tif" "$d/world.vrt" 0
     ;;
   no_gdal_at_start)
     n=$(ldd "$o" | grep -c gdal)
