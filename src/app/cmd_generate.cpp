@@ -166,9 +166,10 @@ int run(GenerateArgs a) {  // a copy: --tile-naming names the output
     if (!t) return reportError(t.error());
     tile = std::move(*t);
     for (const auto& [flag, value] : {std::pair{"--normal-map", a.normalMap}, std::pair{"--color-map", a.colourMap},
-                                      std::pair{"--splat-maps", a.splatMaps}, std::pair{"--export-paths", a.exportPaths},
-                                      std::pair{"--cache", a.cacheDir}})
+                                      std::pair{"--export-paths", a.exportPaths}, std::pair{"--cache", a.cacheDir}})
       if (!value.empty()) return reportError(Error::usage(std::string(flag) + " is not available with --tiles"));
+    if (tile->pass != TilePass::Single && !a.splatMaps.empty())
+      return reportError(Error::usage("--splat-maps is not available with --pass (the seam pass blends heights only)"));
     if (tile->pass == TilePass::Seam && !a.exports.empty())
       return reportError(Error::usage("--export is not available with --pass seam (the seam pass blends heights only)"));
     if (tile->pass == TilePass::Overlap && (!a.output.empty() || !a.exports.empty()))
@@ -375,6 +376,8 @@ int run(GenerateArgs a) {  // a copy: --tile-naming names the output
       cacheState = "hit";
     }
   }
+  std::shared_ptr<const Heightmap> windowMap;  // a tile's evaluated window, before cropping
+  std::vector<std::shared_ptr<const Heightmap>> windowOutputs;
   if (tile && tile->pass == TilePass::Seam) {
     // Pass 2: the neighbours' overlaps, blended; no evaluation.
     auto blended = seamTile(*tile);
@@ -392,8 +395,10 @@ int run(GenerateArgs a) {  // a copy: --tile-naming names the output
       progress.clear();
       if (auto st = writeOverlap(*tile, *result->heightmap); !st) return reportError(st.error());
     } else if (result) {
-      // The tile out of its window (and its requested ports).
+      // The tile out of its window (and its requested ports); the window stays for the layer weights.
       EvalResult& r = *result;
+      windowMap = r.heightmap;
+      windowOutputs = r.outputs;
       r.heightmap = std::make_shared<const Heightmap>(cropTo(*r.heightmap, tile->rect));
       for (auto& m : r.outputs) m = std::make_shared<const Heightmap>(cropTo(*m, tile->rect));
       r.stats = computeStats(*r.heightmap, nullptr, false);
@@ -474,7 +479,13 @@ int run(GenerateArgs a) {  // a copy: --tile-naming names the output
                                                        &rows, opt.sidecar));
     });
   LayerWeights layerWeights;
-  if (wantLayers) {
+  if (wantLayers && windowMap) {
+    // A tile: the weights over its window (slopes and noise as the whole world has them), cut to the tile.
+    const std::vector<const Heightmap*> masks = layerMasks(doc, windowOutputs, firstMask);
+    layerWeights = cropWeights(computeLayerWeights(doc.materials, doc.terrain, *windowMap, masks, loaded->threads),
+                               tile->rect.x0 - windowMap->originX(), tile->rect.y0 - windowMap->originY(),
+                               map.width(), map.height());
+  } else if (wantLayers) {
     const std::vector<const Heightmap*> masks = layerMasks(doc, result->outputs, firstMask);
     layerWeights = computeLayerWeights(doc.materials, doc.terrain, map, masks, loaded->threads);
   }

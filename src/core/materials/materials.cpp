@@ -226,6 +226,22 @@ Status validateMaterials(std::span<const MaterialLayer> layers) {
   return {};
 }
 
+LayerWeights cropWeights(const LayerWeights& w, int x0, int y0, int width, int height) {
+  LayerWeights out;
+  out.width = width;
+  out.height = height;
+  out.layers = w.layers;
+  out.weights.resize(std::size_t(width) * std::size_t(height) * std::size_t(w.layers));
+  for (int l = 0; l < w.layers; ++l) {
+    const std::span<const float> src = w.layer(l);
+    float* dst = out.weights.data() + std::size_t(l) * std::size_t(width) * std::size_t(height);
+    for (int y = 0; y < height; ++y)
+      std::copy_n(src.data() + std::size_t(y0 + y) * std::size_t(w.width) + std::size_t(x0), width,
+                  dst + std::size_t(y) * std::size_t(width));
+  }
+  return out;
+}
+
 LayerWeights computeLayerWeights(std::span<const MaterialLayer> layers, const TerrainSettings& terrain,
                                  const Heightmap& height, std::span<const Heightmap* const> masks, int threads) {
   LayerWeights out;
@@ -267,7 +283,9 @@ LayerWeights computeLayerWeights(std::span<const MaterialLayer> layers, const Te
           }
           if (m.noise > 0.0f && r > 0.0f && r < 1.0f) {
             const double s = 1.0 / std::max(double(m.noiseScaleMetres), 1e-3);
-            const float nv = fbm(seeds[std::size_t(l)], double(x) * spacing * s, double(y) * spacing * s);
+            // At world positions: a tile's window breaks its edges up as the whole world does.
+            const float nv = fbm(seeds[std::size_t(l)], double(height.originX() + x) * spacing * s,
+                                 double(height.originY() + y) * spacing * s);
             r = m.noise >= 1.0f ? (r > nv ? 1.0f : 0.0f)
                                 : std::clamp((r - m.noise * nv) / (1.0f - m.noise), 0.0f, 1.0f);
           }

@@ -111,6 +111,9 @@ LayerWeights computeLayerWeights(std::span<const MaterialLayer> layers, const Te
                                  const Heightmap& height, std::span<const Heightmap* const> masks,
                                  int threads = 0);
 
+// The weights of the width x height samples from column x0, row y0 of `w` (a tile cut from its window).
+LayerWeights cropWeights(const LayerWeights& w, int x0, int y0, int width, int height);
+
 // The albedo (linear RGB 0..1, 3 floats per sample, row-major) of the weights: sum_l w_l * colour_l, each
 // layer's colour varied by its tint: colour * (1 + tint * (2 n - 1)), clamped to 0..1, where n is a
 // low-frequency fbm (features of 8 * noiseScaleMetres) seeded by `seed` and the layer's name.
