@@ -21,6 +21,7 @@
 #include "app/commands.hpp"
 #include "app/document_args.hpp"
 #include "app/memory_check.hpp"
+#include "app/tile_resume.hpp"
 #include "app/version.hpp"
 #include "core/evaluator.hpp"
 #include "core/materials/materials.hpp"
@@ -58,6 +59,7 @@ struct GenerateArgs {
   std::string splatMaps;             // --splat-maps PREFIX
   std::string cacheDir;              // --cache DIR (io/result_cache.hpp)
   int cacheMaxMb = 1024;             // --cache-max-mb N
+  bool ifChanged = false;            // --if-changed (app/tile_resume.hpp)
 };
 
 // One --export: a node's output (resolved to its id) and the file it goes to.
@@ -287,6 +289,18 @@ int run(const GenerateArgs& a) {
   const std::size_t firstMask = eo.outputs.size();
   if (wantLayers)
     for (PortRef& m : materialMaskOutputs(doc)) eo.outputs.push_back(std::move(m));
+  // --if-changed: an -o OUT that is current (its sidecar's content key and samples hash) is not evaluated again.
+  if (a.ifChanged) {
+    if (a.output.empty()) return reportError(Error::usage("--if-changed: give -o OUT (the file it checks)"));
+    auto key = contentKey(doc);
+    if (!key) return reportError(key.error());
+    auto current = outputIsCurrent(a.output, *key);
+    if (!current) return reportError(current.error());
+    if (*current) {
+      std::cout << "up to date: " << a.output << std::endl;
+      return 0;
+    }
+  }
   // Refuse what this machine cannot hold before any work (the memory the evaluation and the files need).
   {
     double perSample = 0.0;
@@ -506,6 +520,9 @@ Subcommand addGenerateCommand(CLI::App& root) {
                   "else evaluate and store them there (see docs/export.md)");
   cmd->add_option("--cache-max-mb", args->cacheMaxMb,
                   "Most MiB --cache DIR may hold; the least recently used results go first (default 1024)");
+  cmd->add_flag("--if-changed", args->ifChanged,
+                "Skip the work when -o OUT is current: its sidecar records this document's content key and "
+                "the file's samples still match its hash (prints 'up to date: OUT'; see docs/tiles.md)");
   return {cmd, [args]() -> int { return run(*args); }};
 }
 
