@@ -25,7 +25,7 @@ int runCli(int argc, char** argv) {
 
   const Subcommand editor = addEditorCommand(app);
   const Subcommand subcommands[] = {addGenerateCommand(app), addRenderCommand(app), addAnalyzeCommand(app),
-                                     addCompareCommand(app), addVerifyCommand(app)};
+                                     addCompareCommand(app), addVerifyCommand(app), addPlanCommand(app)};
 
   try {
     app.parse(argc, argv);

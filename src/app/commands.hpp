@@ -25,6 +25,7 @@ Subcommand addRenderCommand(CLI::App& root);    // cmd_render.cpp
 Subcommand addAnalyzeCommand(CLI::App& root);   // cmd_analyze.cpp
 Subcommand addCompareCommand(CLI::App& root);   // cmd_compare.cpp
 Subcommand addVerifyCommand(CLI::App& root);    // cmd_verify.cpp
+Subcommand addPlanCommand(CLI::App& root);      // cmd_plan.cpp
 Subcommand addEditorCommand(CLI::App& root);    // cmd_editor.cpp: `orogen [PROJECT]`, the default
 
 // Prints "error: <describe()>" on stderr and returns the error's exit code.

@@ -1,0 +1,687 @@
+// orogen plan PROJECT --tiles N,M --out DIR --runner parallel|slurm|k8s: the jobs of a tiled world, written for a
+// scheduler that already exists (GNU parallel, Slurm, a Kubernetes Indexed Job) instead of a loop of our own
+// (docs/tiles.md, "Running a plan").
+//
+// DIR/project.xml   the document exactly as the jobs evaluate it (after --size/--seed/--set); every job names it,
+//                   so editing the user's project later cannot mix tiles of two documents
+// DIR/jobs.txt      one line per job, the exact command: pass 1 (the tiles, or their overlaps when a global node
+//                   needs a seam pass), then pass 2 (the seam pass); jobs_pass1.txt and jobs_pass2.txt the same
+//                   split by pass; line k (from 0) of a pass is tile I = k % N, J = k / N
+// DIR/outputs_pass1.txt, outputs_pass2.txt   the file each job writes (empty line: none), for resuming
+// DIR/tiles.json    the plan: grid, rects, windows, halo, seam pass, per-job memory, files, commands
+// DIR/run-parallel.sh | run-slurm.sbatch + submit-slurm.sh | job.yaml (+ job-seam.yaml, submit-k8s.sh)
+//
+// Every job that writes a tile carries --if-changed: a tile whose file and sidecar are current is skipped
+// (app/tile_resume.hpp), so a re-run plan only evaluates what is missing or damaged.
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "app/document_args.hpp"
+#include "app/memory_check.hpp"
+#include "app/version.hpp"
+#include "core/evaluator.hpp"
+#include "core/tiling.hpp"
+#include "io/atomic_file.hpp"
+#include "io/export.hpp"
+#include "io/file_util.hpp"
+#include "io/project.hpp"
+#include "io/sample_hash.hpp"
+
+namespace orogen::app {
+namespace fs = std::filesystem;
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// The resident memory of an `orogen generate` process before its maps: /usr/bin/time -f %M of
+// `orogen generate --preset fbm --size 33 -o x.tif` on the Debian 12 build machine peaked at 11.6-11.9 MiB
+// (5 runs, 1 and 2 threads); requests add 12 MiB to the evaluation's estimate. (GDAL, loaded on first use by
+// --geotiff, is not counted: measure it again once GeoTIFF export is in.)
+constexpr std::uint64_t kBaseRssBytes = std::uint64_t(12) << 20;
+constexpr int kPlanVersion = 1;
+
+struct PlanArgs {
+  DocumentArgs doc;
+  std::string tiles;   // --tiles N,M
+  std::string out;     // --out DIR
+  std::string runner;  // --runner parallel|slurm|k8s
+  int tileSize = 0;    // --tile-size S (0: the document's size is the world's)
+  std::string name;    // --name NAME (tile files NAME_I_J.EXT)
+  std::string format = "tif";
+  int overlap = 0;     // --overlap K (0: planTiling's default)
+  std::string orogen;  // --orogen PATH (default: this executable)
+  std::string tile;    // --tile I,J: print that tile's commands, write nothing
+};
+
+enum class Runner { Parallel, Slurm, K8s };
+
+struct Job {
+  int pass = 1;  // 1: the tile (or its overlap, with a seam pass); 2: the seam pass
+  int i = 0, j = 0;
+  TileRect rect, window;
+  std::uint64_t memoryBytes = 0;  // the evaluation and the file (memoryNeed), without the process's base
+  std::string output;             // the file it writes; empty for an overlap job
+  std::string command;            // the exact shell command
+};
+
+struct Plan {
+  fs::path dir;  // absolute
+  std::string orogen;
+  std::string name, format;
+  Runner runner = Runner::Parallel;
+  int tileSize = 0, overlapArg = 0, threads = 0;
+  TileGrid grid;
+  TilingPlan tiling;
+  std::string projectText;
+  std::uint64_t textHash = 0, contentKey = 0;
+  std::vector<Job> pass1, pass2;
+  std::uint64_t maxJobBytes = 0;
+  std::uint64_t requestBytes() const { return maxJobBytes + kBaseRssBytes; }
+  std::uint64_t requestMiB() const { return (requestBytes() + (1u << 20) - 1) >> 20; }
+  int jobsPerPass() const { return grid.tilesX * grid.tilesY; }
+  fs::path projectFile() const { return dir / "project.xml"; }
+  fs::path tilesDir() const { return dir / "tiles"; }
+  fs::path overlapsDir() const { return dir / "overlaps"; }
+};
+
+// ---- shell words -------------------------------------------------------------------------------------------
+
+bool shellSafe(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+         std::string_view("_-./,:=+@%").find(c) != std::string_view::npos;
+}
+// One word for sh: as it is when it needs no quotes, else in single quotes.
+std::string shellQuote(std::string_view s) {
+  if (!s.empty() && std::all_of(s.begin(), s.end(), shellSafe)) return std::string(s);
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+// A word with the placeholders kTileI / kTileJ, for a command that computes the tile: literal parts quoted,
+// the placeholders as "${I}" and "${J}".
+constexpr char kTileI = '\x01', kTileJ = '\x02';
+std::string shellWordWithTile(std::string_view s) {
+  std::string out, part;
+  const auto flush = [&] {
+    if (!part.empty()) out += shellQuote(part);
+    part.clear();
+  };
+  for (char c : s) {
+    if (c == kTileI || c == kTileJ) {
+      flush();
+      out += c == kTileI ? "\"${I}\"" : "\"${J}\"";
+    } else {
+      part += c;
+    }
+  }
+  flush();
+  return out.empty() ? "''" : out;
+}
+std::string joinWords(const std::vector<std::string>& words, bool withTile) {
+  std::string line;
+  for (const std::string& w : words) {
+    if (!line.empty()) line += ' ';
+    line += withTile ? shellWordWithTile(w) : shellQuote(w);
+  }
+  return line;
+}
+
+// ---- the plan ----------------------------------------------------------------------------------------------
+
+Result<std::pair<int, int>> parsePair(const std::string& flag, const std::string& text, const std::string& what) {
+  const auto comma = text.find(',');
+  std::size_t a = 0, b = 0;
+  int x = 0, y = 0;
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument("");
+    x = std::stoi(text.substr(0, comma), &a);
+    y = std::stoi(text.substr(comma + 1), &b);
+  } catch (const std::exception&) {
+    a = 0;
+  }
+  if (comma == std::string::npos || a != comma || a == 0 || b == 0 || comma + 1 + b != text.size())
+    return Error::usage(flag + " " + text + ": expected " + what);
+  return std::pair{x, y};
+}
+
+// The file tile (i, j) is written to; i and j may be the placeholders (k8s).
+std::string tileFile(const Plan& p, const std::string& i, const std::string& j) {
+  return (p.tilesDir() / (p.name + "_" + i + "_" + j + "." + p.format)).string();
+}
+
+// The words of one job after the executable: generate on the plan's project, tile (i, j) given as text.
+std::vector<std::string> jobWords(const Plan& p, int pass, const std::string& i, const std::string& j) {
+  std::vector<std::string> w = {"generate", p.projectFile().string(), "--tiles",
+                                std::to_string(p.grid.tilesX) + "," + std::to_string(p.grid.tilesY), "--tile",
+                                i + "," + j};
+  if (p.tileSize > 0) w.insert(w.end(), {"--tile-size", std::to_string(p.tileSize)});
+  if (p.overlapArg > 0) w.insert(w.end(), {"--overlap", std::to_string(p.overlapArg)});
+  if (p.threads > 0) w.insert(w.end(), {"--threads", std::to_string(p.threads)});
+  if (p.tiling.needsSeamPass) {
+    w.insert(w.end(), {"--pass", pass == 1 ? "overlap" : "seam", "--overlap-dir", p.overlapsDir().string()});
+    if (pass == 1) return w;  // the overlap is not a tile file: nothing to check, nothing to name
+  }
+  // Tiles of one world share one scale: float metres (GeoTIFF, EXR), or integers over 0..max height.
+  if (p.format == "tif") w.push_back("--geotiff");
+  if (p.format == "png" || p.format == "r16") w.insert(w.end(), {"--normalise", "range"});
+  w.insert(w.end(), {"--if-changed", "-o", tileFile(p, i, j)});
+  return w;
+}
+
+// Each job's memory: the document on the tile's window (EvalOptions::window) and its file. Windows come in a
+// few sizes only (corners, edges, inside), so estimates are kept by size: 256 tiles cost 9 estimates.
+class JobMemory {
+ public:
+  JobMemory(const Document& world, double exportPerSample) : world_(world), perSample_(exportPerSample) {}
+  Result<std::uint64_t> operator()(const TileRect& window) {
+    const auto key = std::pair{window.width, window.height};
+    if (auto it = bySize_.find(key); it != bySize_.end()) return it->second;
+    EvalOptions eo;
+    eo.window = window;
+    auto need = memoryNeed(world_, eo, perSample_);
+    if (!need) {
+      // A world past one map's size (kMaxSize) is refused by an estimate that counts the whole world: count
+      // the window as a document of its own (the maps a window evaluation holds).
+      Document w = world_;
+      w.terrain.width = window.width;
+      w.terrain.height = window.height;
+      need = memoryNeed(w, EvalOptions{}, perSample_);
+      if (!need) return std::move(need).error();
+    }
+    bySize_[key] = need->bytes;
+    return need->bytes;
+  }
+
+ private:
+  const Document& world_;
+  double perSample_;
+  std::map<std::pair<int, int>, std::uint64_t> bySize_;
+};
+
+std::string tileText(int v) { return std::to_string(v); }
+
+Status makeJobs(Plan& p, const Document& doc) {
+  Document world = doc;
+  if (p.tileSize > 0) {
+    world.terrain.width = p.grid.worldWidth;
+    world.terrain.height = p.grid.worldHeight;
+  }
+  JobMemory memory(world, exportBytesPerSample(tileFile(p, "0", "0")));
+  const std::string binary = shellQuote(p.orogen);
+  for (int pass = 1; pass <= (p.tiling.needsSeamPass ? 2 : 1); ++pass) {
+    std::vector<Job>& jobs = pass == 1 ? p.pass1 : p.pass2;
+    jobs.reserve(std::size_t(p.jobsPerPass()));
+    for (int j = 0; j < p.grid.tilesY; ++j)
+      for (int i = 0; i < p.grid.tilesX; ++i) {
+        Job job;
+        job.pass = pass;
+        job.i = i;
+        job.j = j;
+        auto rect = tileRect(p.grid, i, j);
+        if (!rect) return std::move(rect).error();
+        job.rect = *rect;
+        job.window = tileWindow(p.grid, p.tiling, job.rect);
+        auto bytes = memory(job.window);
+        if (!bytes) return std::move(bytes).error();
+        job.memoryBytes = *bytes;
+        p.maxJobBytes = std::max(p.maxJobBytes, job.memoryBytes);
+        if (pass == 2 || !p.tiling.needsSeamPass) job.output = tileFile(p, tileText(i), tileText(j));
+        job.command = binary + " " + joinWords(jobWords(p, pass, tileText(i), tileText(j)), false);
+        jobs.push_back(std::move(job));
+      }
+  }
+  return {};
+}
+
+Json rectJson(const TileRect& r) { return {{"x0", r.x0}, {"y0", r.y0}, {"width", r.width}, {"height", r.height}}; }
+
+std::string runnerName(Runner r) { return r == Runner::Parallel ? "parallel" : r == Runner::Slurm ? "slurm" : "k8s"; }
+
+Json planJson(const Plan& p) {
+  Json j;
+  j["plan_version"] = kPlanVersion;
+  j["generator"] = "orogen";
+  j["generator_version"] = kVersion;
+  j["document"] = {{"project", "project.xml"},
+                   {"text_hash", io::hashHex(p.textHash)},
+                   {"content_key", io::hashHex(p.contentKey)}};
+  j["grid"] = {{"tiles_x", p.grid.tilesX},
+               {"tiles_y", p.grid.tilesY},
+               {"tile_size", p.tileSize > 0 ? Json(p.tileSize) : Json(nullptr)},
+               {"world_width", p.grid.worldWidth},
+               {"world_height", p.grid.worldHeight}};
+  j["tiling"] = {{"halo_samples", p.tiling.haloSamples},
+                 {"needs_seam_pass", p.tiling.needsSeamPass},
+                 {"overlap_samples", p.tiling.overlapSamples},
+                 {"overlap_requested", p.overlapArg},
+                 {"global_nodes", p.tiling.globalNodes},
+                 {"range_nodes", p.tiling.rangeNodes}};
+  j["name"] = p.name;
+  j["format"] = p.format;
+  j["runner"] = runnerName(p.runner);
+  j["orogen"] = p.orogen;
+  j["memory"] = {{"per_job_max_bytes", p.maxJobBytes},
+                 {"base_rss_bytes", kBaseRssBytes},
+                 {"request_bytes", p.requestBytes()},
+                 {"request_mib", p.requestMiB()}};
+  j["passes"] = p.tiling.needsSeamPass ? 2 : 1;
+  j["jobs_per_pass"] = p.jobsPerPass();
+  Json jobs = Json::array();
+  int index = 0;
+  for (const std::vector<Job>* pass : {&p.pass1, &p.pass2})
+    for (std::size_t k = 0; k < pass->size(); ++k) {
+      const Job& job = (*pass)[k];
+      jobs.push_back({{"index", index++},
+                      {"pass", job.pass},
+                      {"pass_index", k},
+                      {"tile", {job.i, job.j}},
+                      {"rect", rectJson(job.rect)},
+                      {"window", rectJson(job.window)},
+                      {"memory_bytes", job.memoryBytes},
+                      {"output", job.output.empty() ? Json(nullptr) : Json(job.output)},
+                      {"command", job.command}});
+    }
+  j["jobs"] = std::move(jobs);
+  return j;
+}
+
+// ---- the runners' files ------------------------------------------------------------------------------------
+
+std::string lines(const std::vector<Job>& jobs, bool outputs) {
+  std::string s;
+  s.reserve(jobs.size() * 200);
+  for (const Job& j : jobs) (s += outputs ? j.output : j.command) += '\n';
+  return s;
+}
+
+std::string q(const fs::path& p) { return shellQuote(p.string()); }
+
+std::string parallelScript(const Plan& p) {
+  std::ostringstream s;
+  s << "#!/bin/bash\n"
+       "# Runs the plan's jobs under GNU parallel (written by orogen plan; docs/tiles.md \"Running a plan\").\n"
+       "#   ./run-parallel.sh           run what has not finished: jobs the joblog records as done are skipped,\n"
+       "#                               as are jobs whose tile file has gone missing from it (they run again)\n"
+       "#   ./run-parallel.sh --check   forget the joblogs: every job runs, and --if-changed skips current tiles\n"
+       "#   JOBS=N ./run-parallel.sh    N jobs at once (default: one per core)\n"
+       "# Exit 0 when every job succeeded, else non-zero (failed jobs run again on the next run).\n"
+       "set -u\n"
+       "DIR="
+    << q(p.dir) << "\nOROGEN=" << shellQuote(p.orogen)
+    << "\n"
+       "JOBS=${JOBS:-100%}\n"
+       "cd \"$DIR\" || exit 1\n"
+       "mkdir -p tiles"
+    << (p.tiling.needsSeamPass ? " overlaps" : "")
+    << "\n"
+       "[ \"${1:-}\" = --check ] && rm -f joblog joblog-seam\n"
+       "# Joblog entries (column 1: the job's line number) of jobs whose output file is gone are dropped, so\n"
+       "# --resume-failed runs them again.\n"
+       "forget_missing() {  # JOBLOG OUTPUTS\n"
+       "  [ -f \"$1\" ] || return 0\n"
+       "  local k=0 out missing=\" \"\n"
+       "  while IFS= read -r out; do\n"
+       "    k=$((k + 1))\n"
+       "    [ -n \"$out\" ] && [ ! -e \"$out\" ] && missing+=\"$k \"\n"
+       "  done < \"$2\"\n"
+       "  [ \"$missing\" = \" \" ] && return 0\n"
+       "  awk -F'\\t' -v missing=\"$missing\" 'NR == 1 || index(missing, \" \" $1 \" \") == 0' \"$1\" > \"$1.tmp\" &&\n"
+       "    mv \"$1.tmp\" \"$1\"\n"
+       "}\n"
+       "run_pass() {  # JOBLOG JOBS OUTPUTS\n"
+       "  forget_missing \"$1\" \"$3\"\n"
+       "  parallel --joblog \"$1\" --resume-failed -j \"$JOBS\" < \"$2\"\n"
+       "}\n"
+       "run_pass joblog jobs_pass1.txt outputs_pass1.txt || { echo \"run-parallel.sh: jobs of pass 1 failed "
+       "(see $DIR/joblog)\" >&2; exit 1; }\n";
+  if (p.tiling.needsSeamPass)
+    s << "# The seam pass needs every tile's overlap and its 8 neighbours': it starts once pass 1 succeeded.\n"
+         "run_pass joblog-seam jobs_pass2.txt outputs_pass2.txt || { echo \"run-parallel.sh: jobs of the seam "
+         "pass failed (see $DIR/joblog-seam)\" >&2; exit 1; }\n";
+  if (p.format == "tif")
+    s << "# Mosaic the tiles by their georeference when this orogen has the stitch command.\n"
+         "if \"$OROGEN\" stitch --help >/dev/null 2>&1; then\n"
+         "  \"$OROGEN\" stitch tiles -o world.vrt || exit 1\n"
+         "fi\n";
+  s << "exit 0\n";
+  return s.str();
+}
+
+std::string slurmBatch(const Plan& p) {
+  std::ostringstream s;
+  s << "#!/bin/bash\n"
+       "# One task of an orogen tile plan's job array (written by orogen plan; submit it with submit-slurm.sh).\n"
+       "# Task SLURM_ARRAY_TASK_ID runs line SLURM_ARRAY_TASK_ID + 1 of the jobs file given as $1.\n"
+       "#SBATCH --job-name=orogen-"
+    << p.name << "\n#SBATCH --output=" << (p.dir / "logs" / "slurm-%A_%a.out").string()
+    << "\n"
+       "set -euo pipefail\n"
+       "JOBS_FILE=${1:?usage: sbatch --array=0-K run-slurm.sbatch JOBS_FILE}\n"
+       "line=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" \"$JOBS_FILE\")\n"
+       "[ -n \"$line\" ] || { echo \"no job $SLURM_ARRAY_TASK_ID in $JOBS_FILE\" >&2; exit 2; }\n"
+       "echo \"task $SLURM_ARRAY_TASK_ID: $line\" >&2\n"
+       "exec bash -c \"$line\"\n";
+  return s.str();
+}
+
+std::string slurmSubmit(const Plan& p) {
+  std::ostringstream s;
+  const int last = p.jobsPerPass() - 1;
+  s << "#!/bin/bash\n"
+       "# Submits the plan to Slurm (written by orogen plan; docs/tiles.md \"Running a plan\"): pass 1 as a job\n"
+       "# array of one task per tile"
+    << (p.tiling.needsSeamPass ? ", then the seam pass as a second array that starts after every task of the\n"
+                                 "# first succeeded (--dependency=afterok)"
+                               : "")
+    << ". Arguments are passed to sbatch (e.g. --partition=P).\n"
+       "# Prints the job ids, one a line. Resubmitting skips current tiles (--if-changed in every job).\n"
+       "# --mem: the plan's per-job estimate ("
+    << p.maxJobBytes << " bytes) plus the process's base (" << kBaseRssBytes
+    << " bytes).\n"
+       "set -euo pipefail\n"
+       "DIR="
+    << q(p.dir)
+    << "\n"
+       "mkdir -p \"$DIR/logs\" \"$DIR/tiles\""
+    << (p.tiling.needsSeamPass ? " \"$DIR/overlaps\"" : "")
+    << "\n"
+       "PASS1=$(sbatch --parsable --array=0-"
+    << last << " --mem=" << p.requestMiB()
+    << "M \"$@\" \"$DIR/run-slurm.sbatch\" \"$DIR/jobs_pass1.txt\")\n"
+       "echo \"${PASS1%%;*}\"\n";
+  if (p.tiling.needsSeamPass)
+    s << "PASS2=$(sbatch --parsable --array=0-" << last << " --mem=" << p.requestMiB()
+      << "M --dependency=afterok:\"${PASS1%%;*}\" \"$@\" \"$DIR/run-slurm.sbatch\" \"$DIR/jobs_pass2.txt\")\n"
+         "echo \"${PASS2%%;*}\"\n";
+  return s.str();
+}
+
+std::string k8sName(const std::string& name) {
+  std::string n;
+  for (char c : name) {
+    const char l = char(std::tolower(static_cast<unsigned char>(c)));
+    n += (l >= 'a' && l <= 'z') || (l >= '0' && l <= '9') ? l : '-';
+  }
+  n = n.substr(0, 40);
+  while (!n.empty() && n.back() == '-') n.pop_back();
+  while (!n.empty() && n.front() == '-') n.erase(n.begin());
+  return "orogen-" + (n.empty() ? std::string("world") : n);
+}
+
+// The container's command: the tile from the completion index (I = k % N, J = k / N), then the same words as
+// the jobs file's line k, with `orogen` from the image. "$$" is Kubernetes' escape for "$" (it expands
+// $(VAR) in args itself).
+std::string k8sCommand(const Plan& p, int pass) {
+  std::string cmd = "set -eu; k=$JOB_COMPLETION_INDEX; I=$$((k % " + std::to_string(p.grid.tilesX) +
+                    ")); J=$$((k / " + std::to_string(p.grid.tilesX) + ")); exec orogen ";
+  cmd += joinWords(jobWords(p, pass, std::string(1, kTileI), std::string(1, kTileJ)), true);
+  return cmd;
+}
+
+std::string k8sJob(const Plan& p, int pass) {
+  const std::string name = k8sName(p.name) + (pass == 1 ? "-tiles" : "-seam");
+  const int parallelism = std::min(p.jobsPerPass(), 16);
+  const std::string mem = std::to_string(p.requestMiB()) + "Mi";
+  const auto quoted = [](const std::string& s) { return nlohmann::json(s).dump(); };
+  std::ostringstream s;
+  s << "# Orogen tile plan '" << p.name << "', " << (pass == 1 ? "pass 1: one pod per tile" : "pass 2: the seam pass")
+    << " (written by orogen plan; docs/tiles.md \"Running a plan\").\n"
+       "# Completion index k is tile I = k % "
+    << p.grid.tilesX << ", J = k / " << p.grid.tilesX << " (line k of jobs_pass" << pass
+    << ".txt, from 0).\n"
+       "# Memory: the plan's per-job estimate ("
+    << p.maxJobBytes << " bytes) plus the process's measured base RSS (" << kBaseRssBytes
+    << " bytes, /usr/bin/time -f %M of a tiny generate), in MiB.\n";
+  if (pass == 2)
+    s << "# Apply it once every pod of " << k8sName(p.name)
+      << "-tiles has succeeded (submit-k8s.sh waits for that): each\n# seam job reads its tile's and its 8 "
+         "neighbours' overlaps.\n";
+  s << "apiVersion: batch/v1\n"
+       "kind: Job\n"
+       "metadata:\n"
+       "  name: "
+    << name
+    << "\n"
+       "  labels:\n"
+       "    app: orogen\n"
+       "spec:\n"
+       "  completionMode: Indexed\n"
+       "  completions: "
+    << p.jobsPerPass() << "\n  parallelism: " << parallelism << "\n  backoffLimit: " << p.jobsPerPass()
+    << "\n"
+       "  template:\n"
+       "    metadata:\n"
+       "      labels:\n"
+       "        app: orogen\n"
+       "    spec:\n"
+       "      restartPolicy: Never\n"
+       "      containers:\n"
+       "        - name: orogen\n"
+       "          # A placeholder: an image with orogen on PATH (built from build.sh's Debian 12 packages).\n"
+       "          image: orogen:latest\n"
+       "          command: [\"/bin/sh\", \"-c\"]\n"
+       "          args:\n"
+       "            - "
+    << quoted(k8sCommand(p, pass))
+    << "\n"
+       "          resources:\n"
+       "            requests:\n"
+       "              memory: "
+    << quoted(mem) << "\n              cpu: \"1\"\n            limits:\n              memory: " << quoted(mem)
+    << "\n"
+       "          volumeMounts:\n"
+       "            - name: plan\n"
+       "              mountPath: "
+    << quoted(p.dir.string())
+    << "\n"
+       "      volumes:\n"
+       "        # A placeholder: storage every pod shares, holding the plan folder at the same path.\n"
+       "        - name: plan\n"
+       "          persistentVolumeClaim:\n"
+       "            claimName: orogen-plan\n";
+  return s.str();
+}
+
+std::string k8sSubmit(const Plan& p) {
+  std::ostringstream s;
+  s << "#!/bin/bash\n"
+       "# Applies the plan's Kubernetes Jobs (written by orogen plan): the tiles"
+    << (p.tiling.needsSeamPass ? ", then, once they all succeeded, the seam pass" : "")
+    << ".\nset -euo pipefail\nDIR=" << q(p.dir) << "\nkubectl apply -f \"$DIR/job.yaml\"\n";
+  if (p.tiling.needsSeamPass)
+    s << "kubectl wait --for=condition=complete --timeout=-1s job/" << k8sName(p.name)
+      << "-tiles\nkubectl apply -f \"$DIR/job-seam.yaml\"\n";
+  return s.str();
+}
+
+// ---- the folder --------------------------------------------------------------------------------------------
+
+// DIR may be new, empty, or an earlier plan of the same document and grid (its tiles are kept).
+Status checkOutFolder(const Plan& p, const std::string& flagText) {
+  std::error_code ec;
+  if (!fs::exists(p.dir, ec)) return {};
+  if (!fs::is_directory(p.dir, ec)) return Error::usage("--out " + flagText + ": is not a folder");
+  if (fs::directory_iterator(p.dir, ec) == fs::directory_iterator()) return {};
+  const std::string allowed = ": give a new or empty folder, or the folder of an earlier plan of the same document";
+  auto text = io::readFileBytes(p.dir / "tiles.json", std::uintmax_t(64) << 20);
+  if (!text) return Error::usage("--out " + flagText + ": is not empty and holds no plan (tiles.json)" + allowed);
+  Json old;
+  try {
+    old = Json::parse(*text);
+  } catch (const Json::exception&) {
+    return Error::usage("--out " + flagText + ": its tiles.json is not a plan" + allowed);
+  }
+  const Json now = planJson(p);
+  const auto same = [&](const char* group, const char* key) {
+    return old.contains(group) && old[group].contains(key) && old[group][key] == now[group][key];
+  };
+  if (!same("document", "text_hash"))
+    return Error::usage("--out " + flagText + ": holds a plan of another document" + allowed);
+  for (const char* key : {"tiles_x", "tiles_y", "tile_size", "world_width", "world_height"})
+    if (!same("grid", key)) return Error::usage("--out " + flagText + ": holds a plan of another tile grid" + allowed);
+  if (old.value("name", "") != p.name || old.value("format", "") != p.format)
+    return Error::usage("--out " + flagText + ": holds a plan with other tile files (" + old.value("name", "") +
+                        "_I_J." + old.value("format", "") + ")" + allowed);
+  return {};
+}
+
+Status writeText(const fs::path& file, const std::string& text, bool executable = false) {
+  OROGEN_TRY(io::writeFileAtomically(file, [&](std::ostream& out) -> Status {
+    out.write(text.data(), std::streamsize(text.size()));
+    return {};
+  }));
+  if (executable) {
+    std::error_code ec;
+    fs::permissions(file, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+                    fs::perm_options::add, ec);
+    if (ec) return Error(file.string() + ": cannot make it executable: " + ec.message());
+  }
+  return {};
+}
+
+Status writePlan(const Plan& p) {
+  std::error_code ec;
+  fs::create_directories(p.tilesDir(), ec);
+  if (ec) return Error("--out " + p.dir.string() + ": cannot create " + p.tilesDir().string() + ": " + ec.message());
+  OROGEN_TRY(writeText(p.projectFile(), p.projectText));
+  OROGEN_TRY(writeText(p.dir / "jobs.txt", lines(p.pass1, false) + lines(p.pass2, false)));
+  OROGEN_TRY(writeText(p.dir / "jobs_pass1.txt", lines(p.pass1, false)));
+  OROGEN_TRY(writeText(p.dir / "outputs_pass1.txt", lines(p.pass1, true)));
+  if (!p.pass2.empty()) {
+    OROGEN_TRY(writeText(p.dir / "jobs_pass2.txt", lines(p.pass2, false)));
+    OROGEN_TRY(writeText(p.dir / "outputs_pass2.txt", lines(p.pass2, true)));
+  }
+  OROGEN_TRY(writeText(p.dir / "tiles.json", planJson(p).dump(2) + "\n"));
+  switch (p.runner) {
+    case Runner::Parallel: OROGEN_TRY(writeText(p.dir / "run-parallel.sh", parallelScript(p), true)); break;
+    case Runner::Slurm:
+      OROGEN_TRY(writeText(p.dir / "run-slurm.sbatch", slurmBatch(p), true));
+      OROGEN_TRY(writeText(p.dir / "submit-slurm.sh", slurmSubmit(p), true));
+      break;
+    case Runner::K8s:
+      OROGEN_TRY(writeText(p.dir / "job.yaml", k8sJob(p, 1)));
+      if (p.tiling.needsSeamPass) OROGEN_TRY(writeText(p.dir / "job-seam.yaml", k8sJob(p, 2)));
+      OROGEN_TRY(writeText(p.dir / "submit-k8s.sh", k8sSubmit(p), true));
+      break;
+  }
+  return {};
+}
+
+// The executable the jobs run: --orogen, else this one (a cluster shares its file system).
+std::string selfPath() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("orogen") : self.string();
+}
+
+bool validName(const std::string& n) {
+  return !n.empty() && n.size() <= 64 && std::all_of(n.begin(), n.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+}
+
+std::string defaultName(const PlanArgs& a) {
+  std::string n = !a.doc.project.empty() ? fs::path(a.doc.project).stem().string()
+                  : !a.doc.preset.empty() ? a.doc.preset
+                                          : std::string("world");
+  for (char& c : n)
+    if (!validName(std::string(1, c))) c = '_';
+  return validName(n) ? n : std::string("world");
+}
+
+int run(const PlanArgs& a) {
+  Plan p;
+  if (a.runner == "parallel") p.runner = Runner::Parallel;
+  else if (a.runner == "slurm") p.runner = Runner::Slurm;
+  else if (a.runner == "k8s") p.runner = Runner::K8s;
+  else return reportError(Error::usage("--runner " + a.runner + ": must be parallel, slurm or k8s"));
+  if (a.format != "tif" && a.format != "png" && a.format != "r16" && a.format != "exr")
+    return reportError(Error::usage("--format " + a.format + ": must be tif, png, r16 or exr"));
+  p.format = a.format;
+  p.name = a.name.empty() ? defaultName(a) : a.name;
+  if (!validName(p.name))
+    return reportError(Error::usage("--name " + a.name + ": letters, digits, '_' and '-' only (at most 64)"));
+  if (a.overlap < 0)
+    return reportError(Error::usage("--overlap " + std::to_string(a.overlap) + ": must be 0 (the default) or more"));
+  auto tiles = parsePair("--tiles", a.tiles, "N,M (tiles across and down, e.g. 4,4)");
+  if (!tiles) return reportError(tiles.error());
+  auto loaded = buildDocument(a.doc);
+  if (!loaded) return reportError(loaded.error());
+  const Document& doc = loaded->document;
+  auto grid = makeTileGrid(doc.terrain, tiles->first, tiles->second, a.tileSize);
+  if (!grid) return reportError(grid.error());
+  auto tiling = planTiling(doc, *grid, a.overlap);
+  if (!tiling) return reportError(tiling.error());
+  p.grid = *grid;
+  p.tiling = *tiling;
+  p.tileSize = a.tileSize;
+  p.overlapArg = a.overlap;
+  p.threads = loaded->threads;
+  p.orogen = a.orogen.empty() ? selfPath() : a.orogen;
+  std::error_code ec;
+  p.dir = fs::absolute(a.out, ec).lexically_normal();
+  if (ec) return reportError(Error::usage("--out " + a.out + ": " + ec.message()));
+  if (!p.dir.has_filename() && p.dir != p.dir.root_path()) p.dir = p.dir.parent_path();  // "a/b/" -> "a/b"
+  p.projectText = io::projectToXml(doc, loaded->view ? &*loaded->view : nullptr);
+  p.textHash = io::xxh64(p.projectText);
+  if (auto key = contentKey(doc)) p.contentKey = *key;
+  else return reportError(key.error());
+  if (auto st = makeJobs(p, doc); !st) return reportError(st.error());
+
+  if (!a.tile.empty()) {  // one tile's commands, for re-running it alone
+    auto t = parsePair("--tile", a.tile, "I,J (a tile of the plan, from 0,0)");
+    if (!t) return reportError(t.error());
+    if (auto r = tileRect(p.grid, t->first, t->second); !r) return reportError(r.error());
+    const std::size_t k = std::size_t(t->second) * std::size_t(p.grid.tilesX) + std::size_t(t->first);
+    std::cout << p.pass1[k].command << "\n";
+    if (!p.pass2.empty()) std::cout << p.pass2[k].command << "\n";
+    return 0;
+  }
+  if (auto st = checkOutFolder(p, a.out); !st) return reportError(st.error());
+  printWarnings(*loaded);
+  if (auto st = writePlan(p); !st) return reportError(st.error());
+  const std::size_t jobs = p.pass1.size() + p.pass2.size();
+  std::cerr << "plan: " << p.grid.tilesX << "x" << p.grid.tilesY << " tiles of a " << p.grid.worldWidth << "x"
+            << p.grid.worldHeight << " world, " << jobs << " jobs" << (p.pass2.empty() ? "" : " (tiles, then the seam pass)")
+            << ", up to " << p.requestMiB() << " MiB each; written to " << p.dir.string() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+Subcommand addPlanCommand(CLI::App& root) {
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* cmd = root.add_subcommand(
+      "plan", "Write the jobs of a tiled world for GNU parallel, Slurm or Kubernetes (see docs/tiles.md)");
+  addDocumentOptions(*cmd, args->doc);
+  cmd->add_option("--tiles", args->tiles, "N,M: tiles across (west to east) and down (north to south)")->required();
+  cmd->add_option("--out", args->out, "DIR: the plan folder (new, empty, or an earlier plan of this document)")
+      ->required();
+  cmd->add_option("--runner", args->runner, "parallel (GNU parallel), slurm (sbatch job arrays) or k8s (Indexed Job)")
+      ->required();
+  cmd->add_option("--tile-size", args->tileSize,
+                  "S: samples on a side of every tile (the world is N*(S-1)+1 by M*(S-1)+1); default: the "
+                  "document's size is the world's");
+  cmd->add_option("--name", args->name, "NAME: tile files DIR/tiles/NAME_I_J.EXT (default: the project's name)");
+  cmd->add_option("--format", args->format, "Tile files: tif (GeoTIFF, default), png, r16 or exr");
+  cmd->add_option("--overlap", args->overlap, "K: overlap samples of the seam pass (default: a quarter of a tile)");
+  cmd->add_option("--orogen", args->orogen, "PATH: the orogen the jobs run (default: this one)");
+  cmd->add_option("--tile", args->tile, "I,J: print that tile's job commands (to re-run it alone); writes nothing");
+  return {cmd, [args]() -> int { return run(*args); }};
+}
+
+}  // namespace orogen::app
