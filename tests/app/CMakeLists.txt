@@ -166,3 +166,13 @@ foreach(case same fail_one fail_first)
   orogen_cli_test(generate_parallel_exports_${case} 0 "^ok$"
                   -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_parallel_exports.sh ${O} ${GEN_OUT} ${case})
 endforeach()
+
+# ---- orogen plan (issue 17 item 2): the jobs of a tiled world for GNU parallel, Slurm and Kubernetes ------------
+# The scripts exit 0 (ok), 77 (skipped: says why, e.g. `generate --tiles` not in this build) or 1 (failed).
+function(orogen_plan_test name)
+  add_test(NAME cli.plan_${name} COMMAND ${ARGN})
+  set_tests_properties(cli.plan_${name} PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+endfunction()
+foreach(case files_local files_seam bad k8s)
+  orogen_plan_test(${case} ${CMAKE_CURRENT_SOURCE_DIR}/plan_checks.sh ${O} ${GEN_DATA} ${case})
+endforeach()

@@ -1,0 +1,198 @@
+#!/usr/bin/env bash
+# plan_checks.sh OROGEN DATA CASE: the files `orogen plan` writes (src/app/cmd_plan.cpp, docs/tiles.md
+# "Running a plan"). Works in its own mktemp -d folder; prints "ok" when every check of CASE passed.
+#   files_local  a project of local and radius nodes (fbm + blur): no seam pass, jobs.txt has N*M lines, line
+#                k is tile (k % N, k / N) writing DIR/tiles/NAME_I_J.EXT with --if-changed; project.xml is the
+#                document as evaluated (--set applied); tiles.json agrees; a re-plan keeps finished tiles
+#                (exit 77 while this build's node types do not declare their reach yet)
+#   files_seam   a project with droplet erosion: 2*N*M lines, pass 1 the overlaps, pass 2 the seam jobs;
+#                a 65,536^2 plan (16x16 tiles of 4097) is written in under a second of CPU
+#   bad          zero tiles, more tiles than samples, a tile outside the plan, an unknown runner or format, a
+#                non-empty folder that is not a plan, a plan of another document: exit 2, one line naming
+#                what is allowed, nothing written (nor changed)
+#   k8s          job.yaml (and job-seam.yaml) parse as YAML; the container's command, run with each
+#                JOB_COMPLETION_INDEX, runs exactly that line of the jobs file; memory requests and limits are
+#                the plan's estimate plus the base RSS, in MiB
+set -u
+o=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); data=$(cd "$2" && pwd); case=$3
+t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
+bad=0
+fail() { echo "FAIL: $*"; bad=1; }
+plan() { "$o" plan "$@" >"$t/plan.txt" 2>&1 || { fail "orogen plan $*: $(cat "$t/plan.txt")"; return 1; }; }
+# py FILE.py ARGS: a python3 check that prints FAIL lines
+py() { python3 - "$@"; }
+
+# check_lines DIR N M PASSES: the jobs files of a plan (python: exact words of each line)
+check_lines() {
+  py "$1" "$2" "$3" "$4" "$o" <<'EOF' || bad=1
+import json, shlex, sys
+d, n, m, passes, orogen = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
+plan = json.load(open(f"{d}/tiles.json"))
+lines = open(f"{d}/jobs.txt").read().splitlines()
+bad = []
+if len(lines) != passes * n * m: bad.append(f"jobs.txt has {len(lines)} lines, want {passes}*{n}*{m}")
+if plan["passes"] != passes or plan["tiling"]["needs_seam_pass"] != (passes == 2):
+    bad.append(f"tiles.json passes {plan['passes']}, seam pass {plan['tiling']['needs_seam_pass']}")
+if len(plan["jobs"]) != len(lines): bad.append(f"tiles.json has {len(plan['jobs'])} jobs, jobs.txt {len(lines)}")
+for p in range(1, passes + 1):
+    own = open(f"{d}/jobs_pass{p}.txt").read().splitlines()
+    outs = open(f"{d}/outputs_pass{p}.txt").read().splitlines()
+    if own != lines[(p - 1) * n * m: p * n * m]: bad.append(f"jobs_pass{p}.txt is not its part of jobs.txt")
+    for k, line in enumerate(own):
+        i, j = k % n, k // n
+        w = shlex.split(line)
+        job = plan["jobs"][(p - 1) * n * m + k]
+        if job["command"] != line or job["tile"] != [i, j] or job["pass"] != p:
+            bad.append(f"tiles.json job {(p - 1) * n * m + k} does not match line {k} of pass {p}")
+        want = [orogen, "generate", f"{d}/project.xml", "--tiles", f"{n},{m}", "--tile", f"{i},{j}"]
+        if w[:7] != want: bad.append(f"pass {p} line {k}: {line!r} does not start with {want}")
+        seam = passes == 2
+        if seam and w[w.index("--pass") + 1] != ("overlap" if p == 1 else "seam"):
+            bad.append(f"pass {p} line {k}: wrong --pass: {line!r}")
+        writes = not seam or p == 2
+        out = f"{d}/tiles/{plan['name']}_{i}_{j}.{plan['format']}"
+        if writes:
+            if w[-2:] != ["-o", out] or "--if-changed" not in w: bad.append(f"pass {p} line {k}: {line!r} does not write {out} --if-changed")
+            if outs[k] != out or job["output"] != out: bad.append(f"outputs_pass{p}.txt line {k} is {outs[k]!r}, want {out}")
+        elif "-o" in w or outs[k] != "": bad.append(f"pass 1 line {k} of a seam plan writes a tile: {line!r}")
+        r, win = job["rect"], job["window"]
+        if not (win["x0"] <= r["x0"] and win["y0"] <= r["y0"] and win["x0"] + win["width"] >= r["x0"] + r["width"]
+                and win["y0"] + win["height"] >= r["y0"] + r["height"]):
+            bad.append(f"job {k}: window {win} does not hold its tile {r}")
+mem = plan["memory"]
+if mem["per_job_max_bytes"] != max(j["memory_bytes"] for j in plan["jobs"]) or mem["request_bytes"] != mem["per_job_max_bytes"] + mem["base_rss_bytes"]:
+    bad.append(f"memory: {mem} is not the largest job's estimate plus the base")
+# shared edges: tile i+1 starts on tile i's last column
+rects = {(job["pass"], *job["tile"]): job["rect"] for job in plan["jobs"]}
+for (p, i, j), r in rects.items():
+    east, south = rects.get((p, i + 1, j)), rects.get((p, i, j + 1))
+    if i + 1 < n and (not east or east["x0"] != r["x0"] + r["width"] - 1): bad.append(f"tile {i},{j}: no shared edge with {i+1},{j}")
+    if j + 1 < m and (not south or south["y0"] != r["y0"] + r["height"] - 1): bad.append(f"tile {i},{j}: no shared edge with {i},{j+1}")
+    if i + 1 == n and r["x0"] + r["width"] != plan["grid"]["world_width"]: bad.append(f"tile {i},{j} does not end on the world's east edge")
+    if j + 1 == m and r["y0"] + r["height"] != plan["grid"]["world_height"]: bad.append(f"tile {i},{j} does not end on the world's south edge")
+for b in bad: print("FAIL:", b)
+sys.exit(1 if bad else 0)
+EOF
+}
+
+# one_line_error RC ARGS...: orogen plan exits RC with one "error: " line; the line is left in $t/err.txt
+one_line_error() {
+  local rc=$1; shift
+  "$o" plan "$@" >"$t/err.txt" 2>&1; local got=$?
+  [ "$got" = "$rc" ] || fail "plan $*: exit $got, want $rc: $(cat "$t/err.txt")"
+  [ "$(grep -c '' "$t/err.txt")" = 1 ] && grep -q '^error: ' "$t/err.txt" || fail "plan $*: want one error line: $(cat "$t/err.txt")"
+}
+
+case $case in
+  files_local)
+    d=$t/local
+    plan "$data/tiles_local.xml" --tiles 3,2 --tile-size 33 --out "$d" --runner parallel --set fbm.octaves=3 --name hills --format r16 || exit 1
+    if grep -q '"needs_seam_pass": true' "$d/tiles.json" && grep -A3 '"global_nodes"' "$d/tiles.json" | grep -q '"fbm"'; then
+      echo "SKIP: this build's fbm and blur do not declare their reach (NodeType::reach() is Global by default), so every plan has a seam pass; the core's reach declarations make this test run"
+      exit 77
+    fi
+    check_lines "$d" 3 2 1
+    grep -q '<param key="octaves" value="3"' "$d/project.xml" || fail "project.xml lacks the --set value: $(cat "$d/project.xml")"
+    grep -q '"world_width": 97' "$d/tiles.json" || fail "3 tiles of 33 are not a 97-sample world"
+    [ -x "$d/run-parallel.sh" ] || fail "no executable run-parallel.sh"
+    # A re-plan of the same document rewrites the scripts and keeps the tiles.
+    echo done >"$d/tiles/hills_0_0.r16"
+    rm "$d/run-parallel.sh"
+    plan "$data/tiles_local.xml" --tiles 3,2 --tile-size 33 --out "$d" --runner slurm --set fbm.octaves=3 --name hills --format r16 || exit 1
+    [ "$(cat "$d/tiles/hills_0_0.r16")" = done ] || fail "a re-plan of the same document removed a finished tile"
+    [ -x "$d/submit-slurm.sh" ] && [ -x "$d/run-slurm.sbatch" ] || fail "the re-plan wrote no Slurm scripts"
+    ;;
+  files_seam)
+    d=$t/seam
+    plan "$data/tiles_seam.xml" --tiles 3,2 --out "$d" --runner parallel || exit 1
+    check_lines "$d" 3 2 2
+    grep -q '"hydraulic"' "$d/tiles.json" || fail "tiles.json does not name hydraulic as a global node"
+    grep -q 'run_pass joblog-seam jobs_pass2.txt' "$d/run-parallel.sh" || fail "run-parallel.sh has no seam pass"
+    # 65,536^2: 16x16 tiles of 4097 samples (a 65537^2 world), 512 jobs.
+    start=$(date +%s%N)
+    plan "$data/tiles_seam.xml" --tiles 16,16 --tile-size 4097 --out "$t/big" --runner slurm || exit 1
+    ms=$(( ($(date +%s%N) - start) / 1000000 ))
+    check_lines "$t/big" 16 16 2
+    grep -q '"world_width": 65537' "$t/big/tiles.json" || fail "16 tiles of 4097 are not a 65537-sample world"
+    [ "$ms" -lt 1000 ] || fail "the 65536^2 plan took $ms ms (wanted under 1000)"
+    ;;
+  bad)
+    d=$t/out
+    one_line_error 2 --preset fbm --size 65 --tiles 0,2 --out "$d" --runner parallel
+    grep -q 'must be at least 1,1 tiles' "$t/err.txt" || fail "zero tiles: $(cat "$t/err.txt")"
+    one_line_error 2 --preset fbm --size 65 --tiles 65,2 --out "$d" --runner parallel
+    grep -q 'has room for at most 64,64 tiles' "$t/err.txt" || fail "more tiles than samples: $(cat "$t/err.txt")"
+    one_line_error 2 --preset fbm --size 65 --tiles 2,2 --tile 2,0 --out "$d" --runner parallel
+    grep -q -- '--tile 2,0: must be within 0,0 and 1,1' "$t/err.txt" || fail "tile outside: $(cat "$t/err.txt")"
+    one_line_error 2 --preset fbm --size 65 --tiles 2,2 --out "$d" --runner pbs
+    grep -q -- '--runner pbs: must be parallel, slurm or k8s' "$t/err.txt" || fail "unknown runner: $(cat "$t/err.txt")"
+    one_line_error 2 --preset fbm --size 65 --tiles 2,2 --out "$d" --runner parallel --format bmp
+    grep -q -- '--format bmp: must be tif, png, r16 or exr' "$t/err.txt" || fail "unknown format: $(cat "$t/err.txt")"
+    one_line_error 2 --preset fbm --size 65 --tiles two --out "$d" --runner parallel
+    grep -q -- '--tiles two: expected N,M' "$t/err.txt" || fail "bad --tiles: $(cat "$t/err.txt")"
+    one_line_error 2 --preset fbm --size 65 --tiles 2,2 --tile-size 1 --out "$d" --runner parallel
+    grep -q -- '--tile-size 1: must be between 2 and' "$t/err.txt" || fail "bad --tile-size: $(cat "$t/err.txt")"
+    [ -e "$d" ] && fail "a refused plan wrote $d: $(ls -R "$d")"
+    # A folder with other files, and a plan of another document: refused, left as they were.
+    mkdir -p "$t/other" && echo mine >"$t/other/notes.txt"
+    one_line_error 2 --preset fbm --size 65 --tiles 2,2 --out "$t/other" --runner parallel
+    grep -q 'is not empty and holds no plan' "$t/err.txt" || fail "foreign folder: $(cat "$t/err.txt")"
+    [ "$(ls "$t/other")" = notes.txt ] || fail "a refused plan wrote into a foreign folder: $(ls "$t/other")"
+    plan --preset fbm --size 65 --tiles 2,2 --out "$t/earlier" --runner parallel || exit 1
+    before=$(cd "$t/earlier" && find . -type f -exec sha256sum {} + | sort)
+    one_line_error 2 --preset fbm --size 65 --seed 9 --tiles 2,2 --out "$t/earlier" --runner parallel
+    grep -q 'holds a plan of another document' "$t/err.txt" || fail "another document: $(cat "$t/err.txt")"
+    one_line_error 2 --preset fbm --size 65 --tiles 4,2 --out "$t/earlier" --runner parallel
+    grep -q 'holds a plan of another tile grid' "$t/err.txt" || fail "another grid: $(cat "$t/err.txt")"
+    [ "$(cd "$t/earlier" && find . -type f -exec sha256sum {} + | sort)" = "$before" ] || fail "a refused plan changed the earlier plan"
+    ;;
+  k8s)
+    for project in tiles_local tiles_seam; do
+      d=$t/$project
+      plan "$data/$project.xml" --tiles 3,2 --tile-size 33 --out "$d" --runner k8s --name "$project" || exit 1
+      # A stand-in for the image's orogen: prints its arguments as JSON.
+      mkdir -p "$t/bin"
+      printf '#!/usr/bin/env python3\nimport json, sys\nprint(json.dumps(sys.argv[1:]))\n' >"$t/bin/orogen"
+      chmod +x "$t/bin/orogen"
+      PATH=$t/bin:$PATH py "$d" <<'EOF' || bad=1
+import json, shlex, subprocess, sys, os, re
+import yaml
+d = sys.argv[1]
+plan = json.load(open(f"{d}/tiles.json"))
+n, m = plan["grid"]["tiles_x"], plan["grid"]["tiles_y"]
+bad = []
+files = ["job.yaml"] + (["job-seam.yaml"] if plan["tiling"]["needs_seam_pass"] else [])
+if not plan["tiling"]["needs_seam_pass"] and os.path.exists(f"{d}/job-seam.yaml"): bad.append("job-seam.yaml without a seam pass")
+want_mem = f"{plan['memory']['request_mib']}Mi"
+if plan["memory"]["request_mib"] * 2**20 < plan["memory"]["request_bytes"] or (plan["memory"]["request_mib"] - 1) * 2**20 >= plan["memory"]["request_bytes"]:
+    bad.append(f"request_mib {plan['memory']['request_mib']} is not request_bytes {plan['memory']['request_bytes']} in MiB")
+for p, name in enumerate(files, start=1):
+    docs = [x for x in yaml.safe_load_all(open(f"{d}/{name}")) if x]
+    if len(docs) != 1: bad.append(f"{name}: {len(docs)} documents"); continue
+    job = docs[0]
+    spec = job["spec"]
+    if job["kind"] != "Job" or job["apiVersion"] != "batch/v1": bad.append(f"{name}: not a batch/v1 Job")
+    if spec.get("completionMode") != "Indexed" or spec.get("completions") != n * m: bad.append(f"{name}: not an Indexed Job of {n*m}")
+    c = spec["template"]["spec"]["containers"][0]
+    res = c["resources"]
+    if res["requests"]["memory"] != want_mem or res["limits"]["memory"] != want_mem:
+        bad.append(f"{name}: memory {res} is not the plan's {want_mem}")
+    if c["volumeMounts"][0]["mountPath"] != d: bad.append(f"{name}: the plan folder is not mounted at {d}")
+    lines = open(f"{d}/jobs_pass{p}.txt").read().splitlines()
+    for k in range(n * m):
+        # Kubernetes turns $$ into $ in args, then the container runs command + args.
+        args = [a.replace("$$", "$") for a in c["args"]]
+        out = subprocess.run(c["command"] + args, env=dict(os.environ, JOB_COMPLETION_INDEX=str(k)),
+                             capture_output=True, text=True)
+        got = json.loads(out.stdout) if out.returncode == 0 and out.stdout else None
+        want = shlex.split(lines[k])[1:]
+        if got != want: bad.append(f"{name} index {k}: runs {got} ({out.stderr.strip()}), line {k} is {want}")
+for b in bad: print("FAIL:", b)
+sys.exit(1 if bad else 0)
+EOF
+    done
+    ;;
+  *) echo "unknown case $case"; exit 2 ;;
+esac
+[ $bad = 0 ] && echo ok
+exit $bad
