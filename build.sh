@@ -18,7 +18,7 @@ PACKAGES=(
   libglfw3-dev libimgui-dev libx11-dev libxext-dev libxrandr-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth python3
-  libgdal-dev gdal-bin parallel slurm-wlm munge
+  libgdal-dev gdal-bin parallel slurm-wlm munge python3-yaml
 )
 
 JOBS=$(nproc 2>/dev/null || echo 2)
