@@ -336,7 +336,7 @@ std::string parallelScript(const Plan& p) {
        "  local k=0 out missing=\" \"\n"
        "  while IFS= read -r out; do\n"
        "    k=$((k + 1))\n"
-       "    [ -n \"$out\" ] && [ ! -e \"$out\" ] && missing+=\"$k \"\n"
+       "    [ -n \"$out\" ] && [ ! -f \"$out\" ] && missing+=\"$k \"\n"
        "  done < \"$2\"\n"
        "  [ \"$missing\" = \" \" ] && return 0\n"
        "  awk -F'\\t' -v missing=\"$missing\" 'NR == 1 || index(missing, \" \" $1 \" \") == 0' \"$1\" > \"$1.tmp\" &&\n"

@@ -1,0 +1,124 @@
+#!/usr/bin/env bash
+# plan_parallel.sh OROGEN DATA: a 3x3 plan of a small local/radius project (tiles of 33 samples) run end to end
+# under GNU parallel by the plan's run-parallel.sh (docs/tiles.md "Running a plan"). In its own mktemp -d
+# folder; prints "ok" when every check passed.
+#   - every tile is written, and (with `orogen generate --tiles`) equals the same window of the whole world
+#     evaluated at once (r16 --normalise range, the raw samples compared in python3);
+#   - a second run runs nothing (the joblog: no tile rewritten, the joblog unchanged), and a job's own line
+#     says "up to date: OUT" (--if-changed);
+#   - a deleted tile is written again by the next run, and only it;
+#   - a job that fails makes run-parallel.sh exit non-zero, and the next run runs it again.
+# Without `generate --tiles` in this build the jobs run a stand-in that records them (and honours
+# --if-changed as generate does); the runner's checks still run, then the test exits 77 (skipped).
+set -u
+o=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); data=$(cd "$2" && pwd)
+t=$(mktemp -d); [ -n "${KEEP:-}" ] && echo "$t" || trap 'rm -rf "$t"' EXIT
+bad=0
+fail() { echo "FAIL: $*"; bad=1; }
+
+real=1
+"$o" generate --help 2>/dev/null | grep -qE -- '--tiles' && "$o" generate --help | grep -qE -- '--tile[ ,]' || real=0
+exe=$o
+if [ $real = 0 ]; then
+  exe=$t/bin/orogen-stand-in
+  mkdir -p "$t/bin"
+  cat >"$exe" <<EOF
+#!/bin/bash
+# Stands in for \`orogen generate --tiles\`: records the run in $t/runs.log and writes -o OUT.
+[ "\$1" = stitch ] && exit 1
+out=; ifc=0; prev=
+for a in "\$@"; do [ "\$prev" = -o ] && out=\$a; [ "\$a" = --if-changed ] && ifc=1; prev=\$a; done
+if [ \$ifc = 1 ] && [ -f "\$out" ]; then echo "up to date: \$out"; exit 0; fi
+echo "\$*" >>"$t/runs.log"
+[ -z "\$out" ] || echo "\$*" >"\$out"
+EOF
+  chmod +x "$exe"
+fi
+: >"$t/runs.log"
+runs() { grep -c '' "$t/runs.log"; }
+
+d=$t/plan
+"$o" plan "$data/tiles_local.xml" --tiles 3,3 --tile-size 33 --out "$d" --runner parallel --format r16 --name hills \
+  --orogen "$exe" --threads 1 >"$t/plan.txt" 2>&1 || { echo "FAIL: orogen plan: $(cat "$t/plan.txt")"; exit 1; }
+passes=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['passes'])" "$d/tiles.json")
+outs=$d/outputs_pass$passes.txt
+jobs=$d/jobs_pass$passes.txt
+[ "$(grep -c . "$outs")" = 9 ] || fail "want 9 tile files in $outs: $(cat "$outs")"
+
+# The tiles' names and modification times (ns), to see which a run rewrote.
+stamps() { while IFS= read -r f; do echo "$f $(stat -c %Y.%y "$f" 2>/dev/null || echo missing)"; done <"$outs"; }
+joblines() { cat "$d/joblog" "$d/joblog-seam" 2>/dev/null | grep -c ''; }
+
+# Compares every tile with its window of the whole world (real orogen only).
+same_as_world() {
+  [ $real = 1 ] || return 0
+  python3 - "$d/tiles.json" "$t/whole.r16" <<'EOF' || bad=1
+import json, struct, sys
+plan = json.load(open(sys.argv[1]))
+W, H = plan["grid"]["world_width"], plan["grid"]["world_height"]
+whole = open(sys.argv[2], "rb").read()
+if len(whole) != W * H * 2: print(f"FAIL: whole world has {len(whole)} bytes, want {W*H*2}"); sys.exit(1)
+world = struct.unpack(f"<{W*H}H", whole)
+bad = 0
+last = plan["passes"]
+for job in plan["jobs"]:
+    if job["pass"] != last: continue
+    r = job["rect"]
+    data = open(job["output"], "rb").read()
+    if len(data) != r["width"] * r["height"] * 2:
+        print(f"FAIL: {job['output']}: {len(data)} bytes, want {r['width']}x{r['height']} samples"); bad = 1; continue
+    tile = struct.unpack(f"<{r['width']*r['height']}H", data)
+    differ = sum(1 for y in range(r["height"]) for x in range(r["width"])
+                 if tile[y * r["width"] + x] != world[(r["y0"] + y) * W + r["x0"] + x])
+    if differ: print(f"FAIL: {job['output']}: {differ} samples differ from the whole world's window {r}"); bad = 1
+sys.exit(bad)
+EOF
+}
+
+if [ $real = 1 ]; then
+  "$o" generate "$data/tiles_local.xml" --size 97 --normalise range --threads 1 -o "$t/whole.r16" >"$t/whole.txt" 2>&1 ||
+    fail "whole world: $(cat "$t/whole.txt")"
+fi
+
+# 1. The first run writes every tile.
+JOBS=2 "$d/run-parallel.sh" >"$t/run1.txt" 2>&1 || fail "run-parallel.sh: exit $?: $(tail -5 "$t/run1.txt")"
+while IFS= read -r f; do [ -f "$f" ] || fail "tile $f was not written"; done <"$outs"
+same_as_world
+[ $real = 1 ] || [ "$(runs)" = "$(cat "$d"/jobs_pass*.txt | grep -c '')" ] || fail "the first run ran $(runs) jobs"
+
+# 2. A second run runs nothing new; a job's own line says its tile is up to date.
+before=$(stamps); log_before=$(joblines); runs_before=$(runs)
+sleep 1
+JOBS=2 "$d/run-parallel.sh" >"$t/run2.txt" 2>&1 || fail "second run: exit $?: $(tail -5 "$t/run2.txt")"
+[ "$(stamps)" = "$before" ] || fail "the second run rewrote tiles: $(diff <(echo "$before") <(stamps))"
+[ "$(joblines)" = "$log_before" ] || fail "the second run ran jobs (joblog $log_before -> $(joblines) lines)"
+[ "$(runs)" = "$runs_before" ] || fail "the second run ran $(($(runs) - runs_before)) jobs"
+line=$(sed -n 5p "$jobs")
+out=$(bash -c "$line" 2>&1) || fail "job line 5 failed: $out"
+[ "$out" = "up to date: $(sed -n 5p "$outs")" ] || fail "job line 5 did not report its tile up to date: $out"
+
+# 3. A deleted tile, and only it, is written again.
+victim=$(sed -n 5p "$outs")
+rm "$victim"
+before=$(stamps | grep -v "^$victim "); runs_before=$(runs)
+JOBS=2 "$d/run-parallel.sh" >"$t/run3.txt" 2>&1 || fail "run after deleting a tile: exit $?: $(tail -5 "$t/run3.txt")"
+[ -f "$victim" ] || fail "the deleted tile $victim was not written again"
+[ "$(stamps | grep -v "^$victim ")" = "$before" ] || fail "other tiles were rewritten: $(diff <(echo "$before") <(stamps | grep -v "^$victim "))"
+[ $real = 1 ] || [ "$(runs)" = $((runs_before + 1)) ] || fail "after deleting one tile $(($(runs) - runs_before)) jobs ran, want 1"
+same_as_world
+
+# 4. A failing job (its output is a folder): non-zero exit; the next run runs it again.
+victim=$(sed -n 9p "$outs")
+rm "$victim" && mkdir "$victim"
+JOBS=2 "$d/run-parallel.sh" >"$t/run4.txt" 2>&1 && fail "run-parallel.sh exited 0 with a failing job"
+rmdir "$victim"
+JOBS=2 "$d/run-parallel.sh" >"$t/run5.txt" 2>&1 || fail "run after the failure was fixed: exit $?: $(tail -5 "$t/run5.txt")"
+[ -f "$victim" ] || fail "the failed tile $victim was not run again"
+same_as_world
+
+[ $bad = 0 ] || exit 1
+if [ $real = 0 ]; then
+  echo "SKIP: this orogen's generate has no --tiles/--tile yet: run-parallel.sh's resume checks passed with a stand-in; the tiles' comparison with the whole world runs once the core's tile evaluation is in"
+  exit 77
+fi
+echo ok
