@@ -178,3 +178,6 @@ foreach(case files_local files_seam bad k8s)
 endforeach()
 orogen_plan_test(parallel ${CMAKE_CURRENT_SOURCE_DIR}/plan_parallel.sh ${O} ${GEN_DATA})
 set_tests_properties(cli.plan_parallel PROPERTIES TIMEOUT 300)
+# A real single-node Slurm on localhost (tests/app/slurm_cluster.sh): fails, not skips, when it cannot start.
+orogen_plan_test(slurm ${CMAKE_CURRENT_SOURCE_DIR}/plan_slurm.sh ${O} ${GEN_DATA})
+set_tests_properties(cli.plan_slurm PROPERTIES TIMEOUT 300 RESOURCE_LOCK slurm)
