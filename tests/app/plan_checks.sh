@@ -13,6 +13,8 @@
 #   k8s          job.yaml (and job-seam.yaml) parse as YAML; the container's command, run with each
 #                JOB_COMPLETION_INDEX, runs exactly that line of the jobs file; memory requests and limits are
 #                the plan's estimate plus the base RSS, in MiB
+#   if_changed   generate --if-changed skips a current -o OUT ("up to date: OUT") and writes it again for
+#                another document, a changed sample, a missing sidecar or a truncated file
 set -u
 o=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); data=$(cd "$2" && pwd); case=$3
 t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
@@ -191,6 +193,24 @@ for b in bad: print("FAIL:", b)
 sys.exit(1 if bad else 0)
 EOF
     done
+    ;;
+  if_changed)
+    # generate --if-changed (app/tile_resume.hpp): what each job of a plan runs with.
+    f=$t/w.r16
+    gen_ic() { "$o" generate --preset fbm --size 33 --threads 1 "$@" --if-changed -o "$f" 2>&1; }
+    [ "$(gen_ic)" = "" ] && [ -f "$f" ] || fail "the first run did not write $f quietly"
+    [ "$(gen_ic)" = "up to date: $f" ] || fail "an unchanged document and file: $(gen_ic)"
+    [ "$(gen_ic --seed 5)" = "" ] || fail "another document was not written again"
+    [ "$(gen_ic --seed 5)" = "up to date: $f" ] || fail "the rewritten file is not up to date"
+    python3 -c "import sys; p=sys.argv[1]; b=bytearray(open(p,'rb').read()); b[100]^=1; open(p,'wb').write(b)" "$f"
+    [ "$(gen_ic --seed 5)" = "" ] || fail "a file whose samples changed was reported up to date"
+    [ "$(gen_ic --seed 5)" = "up to date: $f" ] || fail "the repaired file is not up to date"
+    rm "$f.json"
+    [ "$(gen_ic --seed 5)" = "" ] && [ -f "$f.json" ] || fail "a file without its sidecar was not written again"
+    truncate -s 100 "$f"
+    [ "$(gen_ic --seed 5)" = "" ] || fail "a truncated file was reported up to date"
+    "$o" generate --preset fbm --size 33 --if-changed --normal-map "$t/n.png" >"$t/err.txt" 2>&1
+    [ $? = 2 ] && grep -q -- '^error: --if-changed: give -o OUT' "$t/err.txt" || fail "--if-changed without -o: $(cat "$t/err.txt")"
     ;;
   *) echo "unknown case $case"; exit 2 ;;
 esac
