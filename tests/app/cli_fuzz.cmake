@@ -1,18 +1,18 @@
 # The table-driven CLI fuzz test (issue 16 item 3, cli_fuzz.py): every option `--help` lists and every node
 # parameter (orogen_fuzz_schema reads the registry) over absurd, negative, huge, non-numeric and non-finite
 # values; each run works or fails with one line and exit 2. Included from tests/app/CMakeLists.txt in both trees:
-#   Release: generate, analyze, compare, verify, render (lavapipe) and the editor's options (no display: checked up to
+#   Release: generate, analyze, compare, verify, plan, render (lavapipe) and the editor's options (no display: checked up to
 #            the window, which is not opened), every value of every class;
-#   ASan+UBSan (build.sh build_asan; no renderer, no editor): generate, analyze, compare and verify, one value
+#   ASan+UBSan (build.sh build_asan; no renderer, no editor): generate, analyze, compare, verify and plan, one value
 #   per class.
 add_executable(orogen_fuzz_schema ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_schema.cpp)
 target_link_libraries(orogen_fuzz_schema PRIVATE orogen_core orogen_io)
 orogen_project_target(orogen_fuzz_schema)
 
 if(OROGEN_SANITIZE)
-  set(OROGEN_FUZZ_ARGS --parts generate,analyze,compare,verify --sample --timeout 120)
+  set(OROGEN_FUZZ_ARGS --parts generate,analyze,compare,verify,plan --sample --timeout 120)
 else()
-  set(OROGEN_FUZZ_PARTS generate,analyze,compare,verify)
+  set(OROGEN_FUZZ_PARTS generate,analyze,compare,verify,plan)
   if(TARGET orogen_render)
     string(APPEND OROGEN_FUZZ_PARTS ",render")
   endif()

@@ -7,7 +7,7 @@ non-finite values (and path options with nonexistent, unwritable and odd paths).
 (exit 0) or fail with exactly one line on stderr and exit 2 -- exit 1 (a runtime error, one line) only for a
 path that cannot be read or written. Never a signal, a sanitizer report or a hang (a per-run timeout).
 
-  cli_fuzz.py --orogen BIN --schema-tool BIN --work DIR [--parts generate,analyze,compare,render,editor]
+  cli_fuzz.py --orogen BIN --schema-tool BIN --work DIR [--parts generate,analyze,compare,verify,plan,render,editor]
               [--sample] [--jobs N] [--timeout S] [--data DIR]
 
 --sample (the sanitizer tree) keeps one value of each class per option (chosen deterministically from its name);
@@ -52,6 +52,7 @@ def path_classes(work, data):
         "odd-name": [os.path.join(work, "odd name ;$x.png"), "-"],
     }
 
+PLAN_OUT = object()  # base("plan")'s --out, a fresh folder in each command line
 PATH_WORDS = re.compile(r"(?i)\bfile\b|\bPNG\b|\bPATH\b|\bDIR\b|\bPREFIX\b|\.png|\(\.xml\)|^Also (write|save)")
 SANITIZER = re.compile(r"AddressSanitizer|LeakSanitizer|UndefinedBehaviorSanitizer|runtime error:|==\d+==ERROR")
 
@@ -233,6 +234,9 @@ def main():
             return [("a", "fbm"), ("b", "fbm"), ("--size", "33"), ("--stats", None)]
         if part == "verify":
             return [("file", exported)]
+        if part == "plan":  # --out: a new folder for every run (argv), as a plan refuses another plan's folder
+            return [("--preset", "fbm"), ("--size", "33"), ("--tiles", "2,2"), ("--runner", "parallel"),
+                    ("--out", PLAN_OUT)]
         if part == "editor":
             return [("--preset", "fbm"), ("--size", "33"), ("--frames", "1"), ("--window-width", "320"),
                     ("--window-height", "200")]
@@ -242,6 +246,9 @@ def main():
         args = [] if part == "editor" else [part]
         positionals = [v for k, v in pairs if not k.startswith("-")]
         for k, v in pairs:
+            if v is PLAN_OUT:
+                counter[0] += 1
+                v = os.path.join(work, f"plan-{counter[0]}")
             if k.startswith("-"):
                 args += [k] if v is None else [k, v] if not v.startswith("-") or k == "--" else [f"{k}={v}"]
         # "--" keeps values such as "-" or "-1" positional.
