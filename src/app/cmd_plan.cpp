@@ -14,7 +14,6 @@
 // Every job that writes a tile carries --if-changed: a tile whose file and sidecar are current is skipped
 // (app/tile_resume.hpp), so a re-run plan only evaluates what is missing or damaged.
 #include <CLI/CLI.hpp>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -212,8 +211,6 @@ class JobMemory {
   std::map<std::pair<int, int>, std::uint64_t> bySize_;
 };
 
-std::string tileText(int v) { return std::to_string(v); }
-
 Status makeJobs(Plan& p, const Document& doc) {
   Document world = doc;
   if (p.tileSize > 0) {
@@ -239,8 +236,9 @@ Status makeJobs(Plan& p, const Document& doc) {
         if (!bytes) return std::move(bytes).error();
         job.memoryBytes = *bytes;
         p.maxJobBytes = std::max(p.maxJobBytes, job.memoryBytes);
-        if (pass == 2 || !p.tiling.needsSeamPass) job.output = tileFile(p, tileText(i), tileText(j));
-        job.command = binary + " " + joinWords(jobWords(p, pass, tileText(i), tileText(j)), false);
+        const std::string is = std::to_string(i), js = std::to_string(j);
+        if (pass == 2 || !p.tiling.needsSeamPass) job.output = tileFile(p, is, js);
+        job.command = binary + " " + joinWords(jobWords(p, pass, is, js), false);
         jobs.push_back(std::move(job));
       }
   }
@@ -511,7 +509,7 @@ std::string k8sSubmit(const Plan& p) {
 // ---- the folder --------------------------------------------------------------------------------------------
 
 // DIR may be new, empty, or an earlier plan of the same document and grid (its tiles are kept).
-Status checkOutFolder(const Plan& p, const std::string& flagText) {
+Status checkOutFolder(const Plan& p, const Json& now, const std::string& flagText) {
   std::error_code ec;
   if (!fs::exists(p.dir, ec)) return {};
   if (!fs::is_directory(p.dir, ec)) return Error::usage("--out " + flagText + ": is not a folder");
@@ -525,7 +523,6 @@ Status checkOutFolder(const Plan& p, const std::string& flagText) {
   } catch (const Json::exception&) {
     return Error::usage("--out " + flagText + ": its tiles.json is not a plan" + allowed);
   }
-  const Json now = planJson(p);
   const auto same = [&](const char* group, const char* key) {
     return old.contains(group) && old[group].contains(key) && old[group][key] == now[group][key];
   };
@@ -553,7 +550,7 @@ Status writeText(const fs::path& file, const std::string& text, bool executable 
   return {};
 }
 
-Status writePlan(const Plan& p) {
+Status writePlan(const Plan& p, const Json& plan) {
   std::error_code ec;
   fs::create_directories(p.tilesDir(), ec);
   if (ec) return Error("--out " + p.dir.string() + ": cannot create " + p.tilesDir().string() + ": " + ec.message());
@@ -565,7 +562,7 @@ Status writePlan(const Plan& p) {
     OROGEN_TRY(writeText(p.dir / "jobs_pass2.txt", lines(p.pass2, false)));
     OROGEN_TRY(writeText(p.dir / "outputs_pass2.txt", lines(p.pass2, true)));
   }
-  OROGEN_TRY(writeText(p.dir / "tiles.json", planJson(p).dump(2) + "\n"));
+  OROGEN_TRY(writeText(p.dir / "tiles.json", plan.dump(2) + "\n"));
   switch (p.runner) {
     case Runner::Parallel: OROGEN_TRY(writeText(p.dir / "run-parallel.sh", parallelScript(p), true)); break;
     case Runner::Slurm:
@@ -588,18 +585,17 @@ std::string selfPath() {
   return ec ? std::string("orogen") : self.string();
 }
 
-bool validName(const std::string& n) {
-  return !n.empty() && n.size() <= 64 && std::all_of(n.begin(), n.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-  });
+bool nameChar(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
 }
+bool validName(const std::string& n) { return !n.empty() && n.size() <= 64 && std::all_of(n.begin(), n.end(), nameChar); }
 
 std::string defaultName(const PlanArgs& a) {
   std::string n = !a.doc.project.empty() ? fs::path(a.doc.project).stem().string()
                   : !a.doc.preset.empty() ? a.doc.preset
                                           : std::string("world");
   for (char& c : n)
-    if (!validName(std::string(1, c))) c = '_';
+    if (!nameChar(c)) c = '_';
   return validName(n) ? n : std::string("world");
 }
 
@@ -651,9 +647,10 @@ int run(const PlanArgs& a) {
     if (!p.pass2.empty()) std::cout << p.pass2[k].command << "\n";
     return 0;
   }
-  if (auto st = checkOutFolder(p, a.out); !st) return reportError(st.error());
+  const Json plan = planJson(p);
+  if (auto st = checkOutFolder(p, plan, a.out); !st) return reportError(st.error());
   printWarnings(*loaded);
-  if (auto st = writePlan(p); !st) return reportError(st.error());
+  if (auto st = writePlan(p, plan); !st) return reportError(st.error());
   const std::size_t jobs = p.pass1.size() + p.pass2.size();
   std::cerr << "plan: " << p.grid.tilesX << "x" << p.grid.tilesY << " tiles of a " << p.grid.worldWidth << "x"
             << p.grid.worldHeight << " world, " << jobs << " jobs" << (p.pass2.empty() ? "" : " (tiles, then the seam pass)")

@@ -63,7 +63,7 @@ s = [socket.socket() for _ in range(2)]
 for x in s: x.bind(("127.0.0.1", 0))
 print(*[x.getsockname()[1] for x in s])') || die "cannot pick free ports"
   read -r ctld_port slurmd_port <<<"$ports"
-  mem=$(($(free -m | awk '/^Mem:/{print $2}') - 1024))  # total minus 1 GiB
+  mem=$(($(awk '/^MemTotal:/ { print int($2 / 1024) }' /proc/meminfo) - 1024))  # total minus 1 GiB, in MiB
   cpus=$(nproc)
   cat >"$T/etc/slurm.conf" <<EOF
 ClusterName=orogentest
