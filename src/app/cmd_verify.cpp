@@ -20,6 +20,7 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/tile_jobs.hpp"
 #include "app/document_args.hpp"
 #include "app/export_sidecar.hpp"
 #include "core/evaluator.hpp"
@@ -79,6 +80,9 @@ int run(const VerifyArgs& a) {
   auto rec = readRecord(*sidecar, file, *format);
   if (!rec) return reportError(rec.error());
   const Recorded& r = *rec;
+  if (r.tile && r.tilePass != "single")
+    return reportError(Error::usage(file.string() + ": a tile blended by the seam pass: verify it by running the plan's "
+                                    "passes again (orogen verify re-runs single-pass tiles only)"));
   const std::string name = file.string();
 
   // 1. The file as it is now.
@@ -103,7 +107,13 @@ int run(const VerifyArgs& a) {
   const fs::path sideDir = sidecar->path.has_parent_path() ? sidecar->path.parent_path() : fs::path(".");
   doc.baseDir = !r.baseDir.empty() && fs::is_directory(r.baseDir, ec) ? r.baseDir : sideDir.string();
   const std::uint64_t textHash = io::xxh64(r.project);
-  const auto key = contentKey(doc, doc.terrain.width, doc.terrain.height);
+  std::optional<TileJob> tile;
+  if (r.tile) {
+    auto job = prepareTileJob(*r.tile, doc);
+    if (!job) return reportError(Error("its tile does not evaluate: " + job.error().describe()).inFile(name));
+    tile = std::move(*job);
+  }
+  const auto key = tile ? Result<std::uint64_t>(tile->contentKey) : contentKey(doc, doc.terrain.width, doc.terrain.height);
   EvalOptions eo;
   eo.threads = a.threads;
   if (!r.source.empty()) {
@@ -113,9 +123,13 @@ int run(const VerifyArgs& a) {
           Error("its document has no output " + r.source + ": " + ref.error().message()).inFile(name));
     eo.outputs.push_back(*ref);
   }
-  auto result = evaluate(doc, eo);
+  auto result = tile ? evaluateTileJob(*tile, eo) : evaluate(doc, eo);
   if (!result)
     return reportError(Error("its document does not evaluate: " + result.error().describe()).inFile(name));
+  if (tile) {  // the tile out of its window
+    result->heightmap = std::make_shared<const Heightmap>(cropTo(*result->heightmap, tile->rect));
+    for (auto& m : result->outputs) m = std::make_shared<const Heightmap>(cropTo(*m, tile->rect));
+  }
   const Heightmap& map = !r.source.empty() ? *result->outputs.front() : *result->heightmap;
   RowRunner rows(a.threads);
   auto fresh = io::encodeHeightSamples(map, *format, r.options, &rows);

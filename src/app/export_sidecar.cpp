@@ -137,6 +137,20 @@ Result<Recorded> readRecord(const Sidecar& s, const fs::path& file, io::ExportFo
   if (!key) return std::move(key).error();
   r.contentKey = *key;
   if (auto base = s.string("document", "base_dir")) r.baseDir = *base;
+  if (s.json.contains("tile")) {
+    const auto& t = s.json["tile"];
+    try {
+      r.tilePass = t.at("pass");
+      TileArgs a;
+      a.tiles = std::to_string(int(t.at("tiles").at(0))) + "," + std::to_string(int(t.at("tiles").at(1)));
+      a.tile = std::to_string(int(t.at("index").at(0))) + "," + std::to_string(int(t.at("index").at(1)));
+      a.tileSize = t.at("tile_size");
+      a.rangePassSize = t.at("range_pass_size");
+      r.tile = a;
+    } catch (const nlohmann::json::exception&) {
+      return s.malformed("'tile' must have tiles, index, pass, tile_size and range_pass_size", "tile");
+    }
+  }
   return r;
 }
 

@@ -6,9 +6,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 
+#include "app/tile_jobs.hpp"
 #include "core/error.hpp"
 #include "io/export.hpp"
 #include "io/sample_hash.hpp"
@@ -97,6 +99,8 @@ struct Recorded {
   std::uint64_t textHash = 0, contentKey = 0;
   std::string project, baseDir;
   double metresAtZero = 0.0, metresPerValue = 1.0;
+  std::optional<TileArgs> tile;  // a tile of a tiled world (generate --tiles): the flags that made it
+  std::string tilePass;          // its sidecar's tile.pass: "single", or "seam" (blended by the seam pass)
 };
 
 // What the sidecar records of FILE, an export in `format`. Usage errors for sidecars verify cannot use
