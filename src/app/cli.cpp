@@ -26,7 +26,7 @@ int runCli(int argc, char** argv) {
   const Subcommand editor = addEditorCommand(app);
   const Subcommand subcommands[] = {addGenerateCommand(app), addRenderCommand(app), addAnalyzeCommand(app),
                                      addCompareCommand(app), addVerifyCommand(app),
-                                     addStitchCommand(app)};
+                                     addStitchCommand(app), addPlanCommand(app)};
 
   try {
     app.parse(argc, argv);

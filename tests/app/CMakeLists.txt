@@ -185,3 +185,17 @@ orogen_cli_test(help_lists_stitch 0 "^  stitch " -- ${O} --help)
 orogen_cli_test(stitch_not_a_folder 2 "^error: .*absent: not a folder$" --lines 1 -- ${O} stitch ${GEN_DATA}/absent -o x.vrt)
 orogen_cli_test(stitch_bad_extension 2 "^error: -o x\\.png: the mosaic is a \\.vrt \\(GDAL VRT\\) or a \\.tif \\(one GeoTIFF\\)$" --lines 1
                 -- ${O} stitch ${GEN_DATA} -o x.png)
+# ---- orogen plan (issue 17 item 2): the jobs of a tiled world for GNU parallel, Slurm and Kubernetes ------------
+# The scripts exit 0 (ok) or 1 (failed).
+function(orogen_plan_test name)
+  add_test(NAME cli.plan_${name} COMMAND ${ARGN})
+  set_tests_properties(cli.plan_${name} PROPERTIES LABELS cli)
+endfunction()
+foreach(case files_local files_seam bad k8s if_changed)
+  orogen_plan_test(${case} ${CMAKE_CURRENT_SOURCE_DIR}/plan_checks.sh ${O} ${GEN_DATA} ${case})
+endforeach()
+orogen_plan_test(parallel ${CMAKE_CURRENT_SOURCE_DIR}/plan_parallel.sh ${O} ${GEN_DATA})
+set_tests_properties(cli.plan_parallel PROPERTIES TIMEOUT 300)
+# A real single-node Slurm on localhost (tests/app/slurm_cluster.sh): fails, not skips, when it cannot start.
+orogen_plan_test(slurm ${CMAKE_CURRENT_SOURCE_DIR}/plan_slurm.sh ${O} ${GEN_DATA})
+set_tests_properties(cli.plan_slurm PROPERTIES TIMEOUT 300 RESOURCE_LOCK slurm)
