@@ -38,6 +38,7 @@
 #include "io/export.hpp"
 #include "io/file_util.hpp"
 #include "io/project.hpp"
+#include "io/tile_pack.hpp"
 #include "io/sample_hash.hpp"
 
 namespace orogen::app {
@@ -64,6 +65,7 @@ struct PlanArgs {
   int overlap = 0;     // --overlap K (0: planTiling's default)
   std::string orogen;  // --orogen PATH (default: this executable)
   std::string tile;    // --tile I,J: print that tile's commands, write nothing
+  std::string tileNaming;  // --tile-naming unreal|unity|godot (io/tile_pack.hpp)
 };
 
 enum class Runner { Parallel, Slurm, K8s };
@@ -81,6 +83,7 @@ struct Plan {
   fs::path dir;  // absolute
   std::string orogen;
   std::string name, format;
+  io::TileEngine engine = io::TileEngine::None;  // --tile-naming: the engine names and encodes the tiles
   Runner runner = Runner::Parallel;
   int tileSize = 0, overlapArg = 0, threads = 0;
   TileGrid grid;
@@ -157,8 +160,12 @@ Result<std::pair<int, int>> parsePair(const std::string& flag, const std::string
   return std::pair{x, y};
 }
 
-// The file tile (i, j) is written to; i and j may be the placeholders (k8s).
+// The file tile (i, j) is written to; i and j may be the placeholders (k8s) except with --tile-naming.
 std::string tileFile(const Plan& p, const std::string& i, const std::string& j) {
+  if (p.engine != io::TileEngine::None) {
+    auto f = io::engineTileFile(p.engine, p.name, p.grid, std::stoi(i), std::stoi(j), {});
+    return (p.tilesDir() / (f ? f->fileName : p.name)).string();  // checked by checkEnginePack in run()
+  }
   return (p.tilesDir() / (p.name + "_" + i + "_" + j + "." + p.format)).string();
 }
 
@@ -173,6 +180,11 @@ std::vector<std::string> jobWords(const Plan& p, int pass, const std::string& i,
   if (p.tiling.needsSeamPass) {
     w.insert(w.end(), {"--pass", pass == 1 ? "overlap" : "seam", "--overlap-dir", p.overlapsDir().string()});
     if (pass == 1) return w;  // the overlap is not a tile file: nothing to check, nothing to name
+  }
+  if (p.engine != io::TileEngine::None) {  // generate names the file from the pack's DIR/NAME
+    w.insert(w.end(), {"--tile-naming", std::string(io::tileEngineName(p.engine)), "--if-changed", "-o",
+                       (p.tilesDir() / p.name).string()});
+    return w;
   }
   // Tiles of one world share one scale: float metres (GeoTIFF, EXR), or integers over 0..max height.
   if (p.format == "tif") w.push_back("--geotiff");
@@ -350,11 +362,9 @@ std::string parallelScript(const Plan& p) {
     s << "# The seam pass needs every tile's overlap and its 8 neighbours': it starts once pass 1 succeeded.\n"
          "run_pass joblog-seam jobs_pass2.txt outputs_pass2.txt || { echo \"run-parallel.sh: jobs of the seam "
          "pass failed (see $DIR/joblog-seam)\" >&2; exit 1; }\n";
-  if (p.format == "tif")
-    s << "# Mosaic the tiles by their georeference when this orogen has the stitch command.\n"
-         "if \"$OROGEN\" stitch --help >/dev/null 2>&1; then\n"
-         "  \"$OROGEN\" stitch tiles -o world.vrt || exit 1\n"
-         "fi\n";
+  if (p.format == "tif" && p.engine == io::TileEngine::None)
+    s << "# Mosaic the tiles by their georeference (orogen stitch, docs/gis.md).\n"
+         "\"$OROGEN\" stitch tiles -o world.vrt || exit 1\n";
   s << "exit 0\n";
   return s.str();
 }
@@ -622,6 +632,12 @@ int run(const PlanArgs& a) {
   if (!grid) return reportError(grid.error());
   auto tiling = planTiling(doc, *grid, a.overlap);
   if (!tiling) return reportError(tiling.error());
+  if (!a.tileNaming.empty()) {
+    auto e = io::parseTileEngine(a.tileNaming);
+    if (!e) return reportError(e.error());
+    p.engine = *e;
+    if (auto st = io::checkEnginePack(p.engine, *grid, doc.terrain); !st) return reportError(st.error());
+  }
   p.grid = *grid;
   p.tiling = *tiling;
   p.tileSize = a.tileSize;
@@ -675,6 +691,9 @@ Subcommand addPlanCommand(CLI::App& root) {
                   "document's size is the world's");
   cmd->add_option("--name", args->name, "NAME: tile files DIR/tiles/NAME_I_J.EXT (default: the project's name)");
   cmd->add_option("--format", args->format, "Tile files: tif (GeoTIFF, default), png, r16 or exr");
+  cmd->add_option("--tile-naming", args->tileNaming,
+                  "unreal, unity or godot: the tiles named, sized and encoded as that engine's tiled import expects, "
+                  "with DIR/tiles/NAME.pack.json (replaces --format; docs/engine-tiles.md)");
   cmd->add_option("--overlap", args->overlap, "K: overlap samples of the seam pass (default: a quarter of a tile)");
   cmd->add_option("--orogen", args->orogen, "PATH: the orogen the jobs run (default: this one)");
   cmd->add_option("--tile", args->tile, "I,J: print that tile's job commands (to re-run it alone); writes nothing");

@@ -92,9 +92,6 @@ Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc) {
   auto plan = planTiling(doc, job.grid, a.overlap);
   if (!plan) return std::move(plan).error();
   job.plan = std::move(*plan);
-  // Material layers measure slopes one sample each way: a window one sample wider gives the tile's edge
-  // samples the whole world's slopes (splat maps).
-  if (!doc.materials.empty()) job.plan.haloSamples += 1;
   job.window = tileWindow(job.grid, job.plan, job.rect);
   if (job.window.width > kMaxSize || job.window.height > kMaxSize)
     return Error::usage("--tiles " + a.tiles + ": tile " + a.tile + " with its halo is " +

@@ -85,6 +85,9 @@ Result<TilingPlan> planTiling(const Document& document, const TileGrid& grid, in
     plan.overlapSamples = std::max(0, std::min(overlap > 0 ? overlap : std::max(32, side / 4), side - 2));
     halo += plan.overlapSamples;
   }
+  // Material layers measure slopes one sample each way: a window one sample wider gives the tile's edge
+  // samples the whole world's slopes (splat maps).
+  if (!document.materials.empty()) halo += 1;
   plan.haloSamples = int(std::min<std::int64_t>(halo, kMaxWorldSize));
   return plan;
 }

@@ -7,6 +7,8 @@
 #                (fails if this build's node types claim no reach)
 #   files_seam   a project with droplet erosion: 2*N*M lines, pass 1 the overlaps, pass 2 the seam jobs;
 #                a 65,536^2 plan (16x16 tiles of 4097) is written in under a second of CPU
+#   pack         --tile-naming unreal: the jobs leave naming to generate; the pack's files, names, sizes and
+#                NAME.pack.json after run-parallel.sh; a size Unity refuses exits 2 and writes nothing
 #   bad          zero tiles, more tiles than samples, a tile outside the plan, an unknown runner or format, a
 #                non-empty folder that is not a plan, a plan of another document: exit 2, one line naming
 #                what is allowed, nothing written (nor changed)
@@ -117,6 +119,23 @@ case $case in
     check_lines "$t/big" 16 16 2
     grep -q '"world_width": 65537' "$t/big/tiles.json" || fail "16 tiles of 4097 are not a 65537-sample world"
     [ "$ms" -lt 1000 ] || fail "the 65536^2 plan took $ms ms (wanted under 1000)"
+    ;;
+  pack)
+    # --tile-naming: the jobs let generate name and encode each tile for the engine; run-parallel.sh writes
+    # the Unreal pack (names, 127-sample tiles, NAME.pack.json) and resumes it.
+    d=$t/pack
+    plan --preset alpine --tiles 2,2 --tile-size 127 --out "$d" --runner parallel --name alps --tile-naming unreal || exit 1
+    grep -q -- "--tile-naming unreal --if-changed -o $d/tiles/alps\$" "$d/jobs_pass1.txt" || fail "jobs: $(head -1 "$d/jobs_pass1.txt")"
+    [ "$(sed -n 4p "$d/outputs_pass1.txt")" = "$d/tiles/alps_x1_y1.png" ] || fail "outputs: $(cat "$d/outputs_pass1.txt")"
+    JOBS=2 "$d/run-parallel.sh" >"$t/run.txt" 2>&1 || fail "run-parallel.sh: $(tail -3 "$t/run.txt")"
+    for f in alps_x0_y0.png alps_x1_y0.png alps_x0_y1.png alps_x1_y1.png alps.pack.json; do
+      [ -f "$d/tiles/$f" ] || fail "the pack has no $f: $(ls "$d/tiles")"
+    done
+    grep -q '"width": 127' "$d/tiles/alps_x1_y1.png.json" || fail "an Unreal tile of 127 is not 127 wide"
+    JOBS=2 "$d/run-parallel.sh" >"$t/run2.txt" 2>&1 || fail "second run: $(tail -3 "$t/run2.txt")"
+    one_line_error 2 --preset alpine --tiles 2,2 --tile-size 100 --out "$t/pack2" --runner parallel --tile-naming unity
+    grep -q -- '--tile-size 100: Unity tiles must be one of 33, 65' "$t/err.txt" || fail "bad Unity size: $(cat "$t/err.txt")"
+    [ -e "$t/pack2" ] && fail "a refused pack plan wrote $t/pack2"
     ;;
   bad)
     d=$t/out

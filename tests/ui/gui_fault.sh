@@ -13,9 +13,14 @@ fail() { echo "gui_fault: FAIL: $*"; exit 1; }
 n=1 failed=0
 while :; do
   log="$OUT/point-$n.log"
-  OROGEN_TEST_FAIL_AT=$n timeout 90 xvfb-run -a -s "-screen 0 800x500x24" "$BIN" --preset fbm --frames 2 \
-    --window-width 800 --window-height 500 >"$log" 2>&1
-  rc=$?
+  for try in 1 2 3; do
+    OROGEN_TEST_FAIL_AT=$n timeout 90 xvfb-run -a -s "-screen 0 800x500x24" "$BIN" --preset fbm --frames 2 \
+      --window-width 800 --window-height 500 >"$log" 2>&1
+    rc=$?
+    # Exit 5 is xvfb-run's own, when removing its temporary folder fails (its cleanup races the server it has
+    # not yet stopped, seen on loaded machines): orogen's exit code is lost, so that run is repeated.
+    [ "$rc" -eq 5 ] && grep -q '^xvfb-run: error: problem while cleaning up temporary directory$' "$log" || break
+  done
   if [ "$rc" -eq 0 ]; then
     grep -q '^error:' "$log" && fail "point $n: exit 0 but an error line"
     break
