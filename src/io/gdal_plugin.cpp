@@ -1,11 +1,10 @@
 #include "io/gdal_plugin.hpp"
 
-#include <dlfcn.h>
-
 #include <atomic>
 #include <mutex>
 
 #include "io/file_util.hpp"
+#include "io/module_loader.hpp"
 
 namespace orogen::io {
 namespace fs = std::filesystem;
@@ -20,43 +19,14 @@ std::atomic<bool> gLoaded{false};
 
 const Loaded& module() {
   static const Loaded loaded = [] {
-    Loaded l;
-    std::vector<fs::path> candidates;
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    const char* name = "liborogen_gdal.so";
-    if (!ec) {
-      candidates.push_back(exe.parent_path() / name);
-      candidates.push_back(exe.parent_path().parent_path() / "lib" / "orogen" / name);
-    }
 #ifdef OROGEN_GDAL_MODULE_PATH
-    candidates.emplace_back(OROGEN_GDAL_MODULE_PATH);
+    const char* buildPath = OROGEN_GDAL_MODULE_PATH;
+#else
+    const char* buildPath = nullptr;
 #endif
-    std::string tried;
-    for (const fs::path& c : candidates) {
-      if (!fs::exists(c, ec)) {
-        tried += (tried.empty() ? "" : ", ") + c.string();
-        continue;
-      }
-      void* handle = ::dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL);
-      if (!handle) {
-        const char* why = ::dlerror();
-        l.error = "cannot load " + c.string() + ": " + (why ? why : "?");
-        continue;
-      }
-      using Fn = const GdalModuleApi* (*)();
-      auto fn = reinterpret_cast<Fn>(::dlsym(handle, "orogen_gdal_module"));
-      const GdalModuleApi* api = fn ? fn() : nullptr;
-      if (!api || api->version != kGdalModuleVersion) {
-        l.error = c.string() + " is not a matching Orogen GDAL module (rebuild Orogen)";
-        continue;
-      }
-      l.api = api;
-      gLoaded = true;
-      return l;
-    }
-    if (l.error.empty()) l.error = "the GDAL module liborogen_gdal.so is missing (looked in: " + tried + ")";
-    return l;
+    const LoadedModule m = loadModule("liborogen_gdal.so", "orogen_gdal_module", kGdalModuleVersion, buildPath, "GDAL");
+    if (m.api) gLoaded = true;
+    return Loaded{static_cast<const GdalModuleApi*>(m.api), m.error};
   }();
   return loaded;
 }

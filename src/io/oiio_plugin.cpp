@@ -1,10 +1,9 @@
 #include "io/oiio_plugin.hpp"
 
-#include <dlfcn.h>
-
 #include <mutex>
 
 #include "io/file_util.hpp"
+#include "io/module_loader.hpp"
 
 namespace orogen::io {
 namespace fs = std::filesystem;
@@ -17,42 +16,13 @@ struct Loaded {
 
 const Loaded& module() {
   static const Loaded loaded = [] {
-    Loaded l;
-    std::vector<fs::path> candidates;
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    const char* name = "liborogen_oiio.so";
-    if (!ec) {
-      candidates.push_back(exe.parent_path() / name);
-      candidates.push_back(exe.parent_path().parent_path() / "lib" / "orogen" / name);
-    }
 #ifdef OROGEN_OIIO_MODULE_PATH
-    candidates.emplace_back(OROGEN_OIIO_MODULE_PATH);
+    const char* buildPath = OROGEN_OIIO_MODULE_PATH;
+#else
+    const char* buildPath = nullptr;
 #endif
-    std::string tried;
-    for (const fs::path& c : candidates) {
-      if (!fs::exists(c, ec)) {
-        tried += (tried.empty() ? "" : ", ") + c.string();
-        continue;
-      }
-      void* handle = ::dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL);
-      if (!handle) {
-        const char* why = ::dlerror();
-        l.error = "cannot load " + c.string() + ": " + (why ? why : "?");
-        continue;
-      }
-      using Fn = const OiioModuleApi* (*)();
-      auto fn = reinterpret_cast<Fn>(::dlsym(handle, "orogen_oiio_module"));
-      const OiioModuleApi* api = fn ? fn() : nullptr;
-      if (!api || api->version != kOiioModuleVersion) {
-        l.error = c.string() + " is not a matching Orogen image module (rebuild Orogen)";
-        continue;
-      }
-      l.api = api;
-      return l;
-    }
-    if (l.error.empty()) l.error = "the OpenImageIO module liborogen_oiio.so is missing (looked in: " + tried + ")";
-    return l;
+    const LoadedModule m = loadModule("liborogen_oiio.so", "orogen_oiio_module", kOiioModuleVersion, buildPath, "image");
+    return Loaded{static_cast<const OiioModuleApi*>(m.api), m.error};
   }();
   return loaded;
 }
