@@ -22,6 +22,7 @@
 #include "app/document_args.hpp"
 #include "app/geo_args.hpp"
 #include "app/memory_check.hpp"
+#include "app/progress_line.hpp"
 #include "app/tile_resume.hpp"
 #include "app/tile_jobs.hpp"
 #include "app/version.hpp"
@@ -87,64 +88,6 @@ Result<PortExport> parseExport(const Document& doc, const std::string& text) {
     return Error::usage("--export " + text + ": " + ref->text() + " is a 0..1 mask, not heights: use an image format");
   return e;
 }
-
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-// "\rgenerating  42%" on stderr once the work has taken over a second, only when stderr is a terminal.
-class ProgressLine {
- public:
-  explicit ProgressLine(std::string label) : label_(std::move(label)), enabled_(::isatty(2) == 1) {
-    // OROGEN_PROGRESS_AFTER_MS: the delay before the line appears (tests set 0 to see it on quick runs).
-    if (const char* ms = std::getenv("OROGEN_PROGRESS_AFTER_MS")) delayMs_ = std::max(0.0, std::atof(ms));
-  }
-  ~ProgressLine() { clear(); }
-  void update(float fraction) {
-    if (!enabled_) return;
-    const double elapsed = msSince(start_);
-    if (elapsed < delayMs_) return;
-    const int pct = std::clamp(int(fraction * 100.0f), 0, 100);
-    if (pct == last_.load(std::memory_order_relaxed)) return;
-    std::lock_guard lock(mutex_);
-    if (pct <= last_) return;
-    last_ = pct;
-    if (node_.empty())
-      std::fprintf(stderr, "\r%s %3d%%\033[K", label_.c_str(), pct);
-    else
-      std::fprintf(stderr, "\r%s %3d%% (%s)\033[K", label_.c_str(), pct, node_.c_str());
-    std::fflush(stderr);
-    shown_ = true;
-  }
-  // The node being worked on, shown after the percentage.
-  void setNode(std::string node) {
-    std::lock_guard lock(mutex_);
-    node_ = std::move(node);
-  }
-  // Starts a phase without a percentage ("exporting"), shown at once if a progress line is already up.
-  void setPhase(std::string label) {
-    std::lock_guard lock(mutex_);
-    label_ = std::move(label);
-    if (shown_) {
-      std::fprintf(stderr, "\r%s...\033[K", label_.c_str());
-      std::fflush(stderr);
-    }
-  }
-  void clear() {
-    std::lock_guard lock(mutex_);
-    if (shown_) std::fprintf(stderr, "\r\033[K");
-    shown_ = false;
-  }
-
- private:
-  std::string label_;
-  std::string node_;
-  bool enabled_;
-  double delayMs_ = 1000.0;
-  Clock::time_point start_ = Clock::now();
-  std::mutex mutex_;
-  std::atomic<int> last_{-1};
-  bool shown_ = false;
-};
 
 Status checkWritable(const std::string& flag, const std::string& file) {
   const fs::path p(file);
@@ -392,34 +335,18 @@ int run(GenerateArgs a) {  // a copy: --tile-naming names the output
   }
   std::shared_ptr<const Heightmap> windowMap;  // a tile's evaluated window, before cropping
   std::vector<std::shared_ptr<const Heightmap>> windowOutputs;
-  if (tile && tile->pass == TilePass::Seam) {
-    // Pass 2: the neighbours' overlaps, blended; no evaluation.
-    auto blended = seamTile(*tile);
-    if (!blended) {
-      progress.clear();
-      return reportError(blended.error());
-    }
-    EvalResult r;
-    r.stats = computeStats(*blended, nullptr, false);
-    r.heightmap = std::make_shared<const Heightmap>(std::move(*blended));
-    result = std::move(r);
-  } else if (tile) {
-    result = evaluateTileJob(*tile, eo);
-    if (result && overlapPass) {
-      progress.clear();
-      if (auto st = writeOverlap(*tile, *result->heightmap); !st) return reportError(st.error());
-    } else if (result) {
-      // The tile out of its window (and its requested ports); the window stays for the layer weights.
-      EvalResult& r = *result;
-      windowMap = r.heightmap;
-      windowOutputs = r.outputs;
-      r.heightmap = std::make_shared<const Heightmap>(cropTo(*r.heightmap, tile->rect));
-      for (auto& m : r.outputs) m = std::make_shared<const Heightmap>(cropTo(*m, tile->rect));
-      r.stats = computeStats(*r.heightmap, nullptr, false);
-      if (tile->plan.needsSeamPass)
+  if (tile) {
+    auto run = runTileJob(*tile, eo);
+    if (run) {
+      result = std::move(run->result);
+      windowMap = std::move(run->window);
+      windowOutputs = std::move(run->windowOutputs);
+      if (tile->pass == TilePass::Single && tile->plan.needsSeamPass)
         std::cerr << "warning: node '" << tile->plan.globalNodes.front()
                   << "' reaches the whole world: neighbouring tiles join exactly only through the seam pass "
                      "(--pass overlap for every tile, then --pass seam; orogen plan writes both)\n";
+    } else {
+      result = std::move(run).error();
     }
   } else if (!cached) {
     result = evaluate(doc, eo);

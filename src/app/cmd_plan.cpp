@@ -31,6 +31,7 @@
 #include "app/commands.hpp"
 #include "app/document_args.hpp"
 #include "app/memory_check.hpp"
+#include "app/plan_model.hpp"
 #include "app/version.hpp"
 #include "core/evaluator.hpp"
 #include "core/tiling.hpp"
@@ -43,122 +44,9 @@
 
 namespace orogen::app {
 namespace fs = std::filesystem;
-namespace {
+using namespace plan;
 
-using Json = nlohmann::ordered_json;
-
-// The resident memory of an `orogen generate` process before its maps: /usr/bin/time -f %M of
-// `orogen generate --preset fbm --size 33 -o x.tif` on the Debian 12 build machine peaked at 11.6-11.9 MiB
-// (5 runs, 1 and 2 threads); requests add 12 MiB to the evaluation's estimate. (GDAL, loaded on first use by
-// --geotiff, is not counted: measure it again once GeoTIFF export is in.)
-constexpr std::uint64_t kBaseRssBytes = std::uint64_t(12) << 20;
-constexpr int kPlanVersion = 1;
-
-struct PlanArgs {
-  DocumentArgs doc;
-  std::string tiles;   // --tiles N,M
-  std::string out;     // --out DIR
-  std::string runner;  // --runner parallel|slurm|k8s
-  int tileSize = 0;    // --tile-size S (0: the document's size is the world's)
-  std::string name;    // --name NAME (tile files NAME_I_J.EXT)
-  std::string format = "tif";
-  int overlap = 0;     // --overlap K (0: planTiling's default)
-  std::string orogen;  // --orogen PATH (default: this executable)
-  std::string tile;    // --tile I,J: print that tile's commands, write nothing
-  std::string tileNaming;  // --tile-naming unreal|unity|godot (io/tile_pack.hpp)
-};
-
-enum class Runner { Parallel, Slurm, K8s };
-
-struct Job {
-  int pass = 1;  // 1: the tile (or its overlap, with a seam pass); 2: the seam pass
-  int i = 0, j = 0;
-  TileRect rect, window;
-  std::uint64_t memoryBytes = 0;  // the evaluation and the file (memoryNeed), without the process's base
-  std::string output;             // the file it writes; empty for an overlap job
-  std::string command;            // the exact shell command
-};
-
-struct Plan {
-  fs::path dir;  // absolute
-  std::string orogen;
-  std::string name, format;
-  io::TileEngine engine = io::TileEngine::None;  // --tile-naming: the engine names and encodes the tiles
-  Runner runner = Runner::Parallel;
-  int tileSize = 0, overlapArg = 0, threads = 0;
-  TileGrid grid;
-  TilingPlan tiling;
-  std::string projectText;
-  std::uint64_t textHash = 0, contentKey = 0;
-  std::vector<Job> pass1, pass2;
-  std::uint64_t maxJobBytes = 0;
-  std::uint64_t requestBytes() const { return maxJobBytes + kBaseRssBytes; }
-  std::uint64_t requestMiB() const { return (requestBytes() + (1u << 20) - 1) >> 20; }
-  int jobsPerPass() const { return grid.tilesX * grid.tilesY; }
-  fs::path projectFile() const { return dir / "project.xml"; }
-  fs::path tilesDir() const { return dir / "tiles"; }
-  fs::path overlapsDir() const { return dir / "overlaps"; }
-};
-
-// ---- shell words -------------------------------------------------------------------------------------------
-
-bool shellSafe(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-         std::string_view("_-./,:=+@%").find(c) != std::string_view::npos;
-}
-// One word for sh: as it is when it needs no quotes, else in single quotes.
-std::string shellQuote(std::string_view s) {
-  if (!s.empty() && std::all_of(s.begin(), s.end(), shellSafe)) return std::string(s);
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-// A word with the placeholders kTileI / kTileJ, for a command that computes the tile: literal parts quoted,
-// the placeholders as "${I}" and "${J}".
-constexpr char kTileI = '\x01', kTileJ = '\x02';
-std::string shellWordWithTile(std::string_view s) {
-  std::string out, part;
-  const auto flush = [&] {
-    if (!part.empty()) out += shellQuote(part);
-    part.clear();
-  };
-  for (char c : s) {
-    if (c == kTileI || c == kTileJ) {
-      flush();
-      out += c == kTileI ? "\"${I}\"" : "\"${J}\"";
-    } else {
-      part += c;
-    }
-  }
-  flush();
-  return out.empty() ? "''" : out;
-}
-std::string joinWords(const std::vector<std::string>& words, bool withTile) {
-  std::string line;
-  for (const std::string& w : words) {
-    if (!line.empty()) line += ' ';
-    line += withTile ? shellWordWithTile(w) : shellQuote(w);
-  }
-  return line;
-}
-
-// ---- the plan ----------------------------------------------------------------------------------------------
-
-Result<std::pair<int, int>> parsePair(const std::string& flag, const std::string& text, const std::string& what) {
-  const auto comma = text.find(',');
-  std::size_t a = 0, b = 0;
-  int x = 0, y = 0;
-  try {
-    if (comma == std::string::npos) throw std::invalid_argument("");
-    x = std::stoi(text.substr(0, comma), &a);
-    y = std::stoi(text.substr(comma + 1), &b);
-  } catch (const std::exception&) {
-    a = 0;
-  }
-  if (comma == std::string::npos || a != comma || a == 0 || b == 0 || comma + 1 + b != text.size())
-    return Error::usage(flag + " " + text + ": expected " + what);
-  return std::pair{x, y};
-}
+namespace plan {
 
 // The file tile (i, j) is written to; i and j may be the placeholders (k8s) except with --tile-naming.
 std::string tileFile(const Plan& p, const std::string& i, const std::string& j) {
@@ -191,6 +79,46 @@ std::vector<std::string> jobWords(const Plan& p, int pass, const std::string& i,
   if (p.format == "png" || p.format == "r16") w.insert(w.end(), {"--normalise", "range"});
   w.insert(w.end(), {"--if-changed", "-o", tileFile(p, i, j)});
   return w;
+}
+
+}  // namespace plan
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr int kPlanVersion = 1;
+
+struct PlanArgs {
+  DocumentArgs doc;
+  std::string tiles;   // --tiles N,M
+  std::string out;     // --out DIR
+  std::string runner;  // --runner parallel|slurm|k8s
+  int tileSize = 0;    // --tile-size S (0: the document's size is the world's)
+  std::string name;    // --name NAME (tile files NAME_I_J.EXT)
+  std::string format = "tif";
+  int overlap = 0;     // --overlap K (0: planTiling's default)
+  std::string orogen;  // --orogen PATH (default: this executable)
+  std::string tile;    // --tile I,J: print that tile's commands, write nothing
+  std::string tileNaming;  // --tile-naming unreal|unity|godot (io/tile_pack.hpp)
+};
+
+// ---- the plan ----------------------------------------------------------------------------------------------
+
+Result<std::pair<int, int>> parsePair(const std::string& flag, const std::string& text, const std::string& what) {
+  const auto comma = text.find(',');
+  std::size_t a = 0, b = 0;
+  int x = 0, y = 0;
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument("");
+    x = std::stoi(text.substr(0, comma), &a);
+    y = std::stoi(text.substr(comma + 1), &b);
+  } catch (const std::exception&) {
+    a = 0;
+  }
+  if (comma == std::string::npos || a != comma || a == 0 || b == 0 || comma + 1 + b != text.size())
+    return Error::usage(flag + " " + text + ": expected " + what);
+  return std::pair{x, y};
 }
 
 // Each job's memory: the document on the tile's window (EvalOptions::window) and its file. Windows come in a
@@ -307,213 +235,6 @@ Json planJson(const Plan& p) {
     }
   j["jobs"] = std::move(jobs);
   return j;
-}
-
-// ---- the runners' files ------------------------------------------------------------------------------------
-
-std::string lines(const std::vector<Job>& jobs, bool outputs) {
-  std::string s;
-  s.reserve(jobs.size() * 200);
-  for (const Job& j : jobs) (s += outputs ? j.output : j.command) += '\n';
-  return s;
-}
-
-std::string q(const fs::path& p) { return shellQuote(p.string()); }
-
-std::string parallelScript(const Plan& p) {
-  std::ostringstream s;
-  s << "#!/bin/bash\n"
-       "# Runs the plan's jobs under GNU parallel (written by orogen plan; docs/tiles.md \"Running a plan\").\n"
-       "#   ./run-parallel.sh           run what has not finished: jobs the joblog records as done are skipped,\n"
-       "#                               as are jobs whose tile file has gone missing from it (they run again)\n"
-       "#   ./run-parallel.sh --check   forget the joblogs: every job runs, and --if-changed skips current tiles\n"
-       "#   JOBS=N ./run-parallel.sh    N jobs at once (default: one per core)\n"
-       "# Exit 0 when every job succeeded, else non-zero (failed jobs run again on the next run).\n"
-       "set -u\n"
-       "DIR="
-    << q(p.dir) << "\nOROGEN=" << shellQuote(p.orogen)
-    << "\n"
-       "JOBS=${JOBS:-100%}\n"
-       "cd \"$DIR\" || exit 1\n"
-       "mkdir -p tiles"
-    << (p.tiling.needsSeamPass ? " overlaps" : "")
-    << "\n"
-       "[ \"${1:-}\" = --check ] && rm -f joblog joblog-seam\n"
-       "# Joblog entries (column 1: the job's line number) of jobs whose output file is gone are dropped, so\n"
-       "# --resume-failed runs them again.\n"
-       "forget_missing() {  # JOBLOG OUTPUTS\n"
-       "  [ -f \"$1\" ] || return 0\n"
-       "  local k=0 out missing=\" \"\n"
-       "  while IFS= read -r out; do\n"
-       "    k=$((k + 1))\n"
-       "    [ -n \"$out\" ] && [ ! -f \"$out\" ] && missing+=\"$k \"\n"
-       "  done < \"$2\"\n"
-       "  [ \"$missing\" = \" \" ] && return 0\n"
-       "  awk -F'\\t' -v missing=\"$missing\" 'NR == 1 || index(missing, \" \" $1 \" \") == 0' \"$1\" > \"$1.tmp\" &&\n"
-       "    mv \"$1.tmp\" \"$1\"\n"
-       "}\n"
-       "run_pass() {  # JOBLOG JOBS OUTPUTS\n"
-       "  forget_missing \"$1\" \"$3\"\n"
-       "  parallel --joblog \"$1\" --resume-failed -j \"$JOBS\" < \"$2\"\n"
-       "}\n"
-       "run_pass joblog jobs_pass1.txt outputs_pass1.txt || { echo \"run-parallel.sh: jobs of pass 1 failed "
-       "(see $DIR/joblog)\" >&2; exit 1; }\n";
-  if (p.tiling.needsSeamPass)
-    s << "# The seam pass needs every tile's overlap and its 8 neighbours': it starts once pass 1 succeeded.\n"
-         "run_pass joblog-seam jobs_pass2.txt outputs_pass2.txt || { echo \"run-parallel.sh: jobs of the seam "
-         "pass failed (see $DIR/joblog-seam)\" >&2; exit 1; }\n";
-  if (p.format == "tif" && p.engine == io::TileEngine::None)
-    s << "# Mosaic the tiles by their georeference (orogen stitch, docs/gis.md).\n"
-         "\"$OROGEN\" stitch tiles -o world.vrt || exit 1\n";
-  s << "exit 0\n";
-  return s.str();
-}
-
-std::string slurmBatch(const Plan& p) {
-  std::ostringstream s;
-  s << "#!/bin/bash\n"
-       "# One task of an orogen tile plan's job array (written by orogen plan; submit it with submit-slurm.sh).\n"
-       "# Task SLURM_ARRAY_TASK_ID runs line SLURM_ARRAY_TASK_ID + 1 of the jobs file given as $1.\n"
-       "#SBATCH --job-name=orogen-"
-    << p.name << "\n#SBATCH --output=" << (p.dir / "logs" / "slurm-%A_%a.out").string()
-    << "\n"
-       "set -euo pipefail\n"
-       "JOBS_FILE=${1:?usage: sbatch --array=0-K run-slurm.sbatch JOBS_FILE}\n"
-       "line=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" \"$JOBS_FILE\")\n"
-       "[ -n \"$line\" ] || { echo \"no job $SLURM_ARRAY_TASK_ID in $JOBS_FILE\" >&2; exit 2; }\n"
-       "echo \"task $SLURM_ARRAY_TASK_ID: $line\" >&2\n"
-       "exec bash -c \"$line\"\n";
-  return s.str();
-}
-
-std::string slurmSubmit(const Plan& p) {
-  std::ostringstream s;
-  const int last = p.jobsPerPass() - 1;
-  s << "#!/bin/bash\n"
-       "# Submits the plan to Slurm (written by orogen plan; docs/tiles.md \"Running a plan\"): pass 1 as a job\n"
-       "# array of one task per tile"
-    << (p.tiling.needsSeamPass ? ", then the seam pass as a second array that starts after every task of the\n"
-                                 "# first succeeded (--dependency=afterok)"
-                               : "")
-    << ". Arguments are passed to sbatch (e.g. --partition=P).\n"
-       "# Prints the job ids, one a line. Resubmitting skips current tiles (--if-changed in every job).\n"
-       "# --mem: the plan's per-job estimate ("
-    << p.maxJobBytes << " bytes) plus the process's base (" << kBaseRssBytes
-    << " bytes).\n"
-       "set -euo pipefail\n"
-       "DIR="
-    << q(p.dir)
-    << "\n"
-       "mkdir -p \"$DIR/logs\" \"$DIR/tiles\""
-    << (p.tiling.needsSeamPass ? " \"$DIR/overlaps\"" : "")
-    << "\n"
-       "PASS1=$(sbatch --parsable --array=0-"
-    << last << " --mem=" << p.requestMiB()
-    << "M \"$@\" \"$DIR/run-slurm.sbatch\" \"$DIR/jobs_pass1.txt\")\n"
-       "echo \"${PASS1%%;*}\"\n";
-  if (p.tiling.needsSeamPass)
-    s << "PASS2=$(sbatch --parsable --array=0-" << last << " --mem=" << p.requestMiB()
-      << "M --dependency=afterok:\"${PASS1%%;*}\" \"$@\" \"$DIR/run-slurm.sbatch\" \"$DIR/jobs_pass2.txt\")\n"
-         "echo \"${PASS2%%;*}\"\n";
-  return s.str();
-}
-
-std::string k8sName(const std::string& name) {
-  std::string n;
-  for (char c : name) {
-    const char l = char(std::tolower(static_cast<unsigned char>(c)));
-    n += (l >= 'a' && l <= 'z') || (l >= '0' && l <= '9') ? l : '-';
-  }
-  n = n.substr(0, 40);
-  while (!n.empty() && n.back() == '-') n.pop_back();
-  while (!n.empty() && n.front() == '-') n.erase(n.begin());
-  return "orogen-" + (n.empty() ? std::string("world") : n);
-}
-
-// The container's command: the tile from the completion index (I = k % N, J = k / N), then the same words as
-// the jobs file's line k, with `orogen` from the image. "$$" is Kubernetes' escape for "$" (it expands
-// $(VAR) in args itself).
-std::string k8sCommand(const Plan& p, int pass) {
-  std::string cmd = "set -eu; k=$JOB_COMPLETION_INDEX; I=$$((k % " + std::to_string(p.grid.tilesX) +
-                    ")); J=$$((k / " + std::to_string(p.grid.tilesX) + ")); exec orogen ";
-  cmd += joinWords(jobWords(p, pass, std::string(1, kTileI), std::string(1, kTileJ)), true);
-  return cmd;
-}
-
-std::string k8sJob(const Plan& p, int pass) {
-  const std::string name = k8sName(p.name) + (pass == 1 ? "-tiles" : "-seam");
-  const int parallelism = std::min(p.jobsPerPass(), 16);
-  const std::string mem = std::to_string(p.requestMiB()) + "Mi";
-  const auto quoted = [](const std::string& s) { return nlohmann::json(s).dump(); };
-  std::ostringstream s;
-  s << "# Orogen tile plan '" << p.name << "', " << (pass == 1 ? "pass 1: one pod per tile" : "pass 2: the seam pass")
-    << " (written by orogen plan; docs/tiles.md \"Running a plan\").\n"
-       "# Completion index k is tile I = k % "
-    << p.grid.tilesX << ", J = k / " << p.grid.tilesX << " (line k of jobs_pass" << pass
-    << ".txt, from 0).\n"
-       "# Memory: the plan's per-job estimate ("
-    << p.maxJobBytes << " bytes) plus the process's measured base RSS (" << kBaseRssBytes
-    << " bytes, /usr/bin/time -f %M of a tiny generate), in MiB.\n";
-  if (pass == 2)
-    s << "# Apply it once every pod of " << k8sName(p.name)
-      << "-tiles has succeeded (submit-k8s.sh waits for that): each\n# seam job reads its tile's and its 8 "
-         "neighbours' overlaps.\n";
-  s << "apiVersion: batch/v1\n"
-       "kind: Job\n"
-       "metadata:\n"
-       "  name: "
-    << name
-    << "\n"
-       "  labels:\n"
-       "    app: orogen\n"
-       "spec:\n"
-       "  completionMode: Indexed\n"
-       "  completions: "
-    << p.jobsPerPass() << "\n  parallelism: " << parallelism << "\n  backoffLimit: " << p.jobsPerPass()
-    << "\n"
-       "  template:\n"
-       "    metadata:\n"
-       "      labels:\n"
-       "        app: orogen\n"
-       "    spec:\n"
-       "      restartPolicy: Never\n"
-       "      containers:\n"
-       "        - name: orogen\n"
-       "          # A placeholder: an image with orogen on PATH (built from build.sh's Debian 12 packages).\n"
-       "          image: orogen:latest\n"
-       "          command: [\"/bin/sh\", \"-c\"]\n"
-       "          args:\n"
-       "            - "
-    << quoted(k8sCommand(p, pass))
-    << "\n"
-       "          resources:\n"
-       "            requests:\n"
-       "              memory: "
-    << quoted(mem) << "\n              cpu: \"1\"\n            limits:\n              memory: " << quoted(mem)
-    << "\n"
-       "          volumeMounts:\n"
-       "            - name: plan\n"
-       "              mountPath: "
-    << quoted(p.dir.string())
-    << "\n"
-       "      volumes:\n"
-       "        # A placeholder: storage every pod shares, holding the plan folder at the same path.\n"
-       "        - name: plan\n"
-       "          persistentVolumeClaim:\n"
-       "            claimName: orogen-plan\n";
-  return s.str();
-}
-
-std::string k8sSubmit(const Plan& p) {
-  std::ostringstream s;
-  s << "#!/bin/bash\n"
-       "# Applies the plan's Kubernetes Jobs (written by orogen plan): the tiles"
-    << (p.tiling.needsSeamPass ? ", then, once they all succeeded, the seam pass" : "")
-    << ".\nset -euo pipefail\nDIR=" << q(p.dir) << "\nkubectl apply -f \"$DIR/job.yaml\"\n";
-  if (p.tiling.needsSeamPass)
-    s << "kubectl wait --for=condition=complete --timeout=-1s job/" << k8sName(p.name)
-      << "-tiles\nkubectl apply -f \"$DIR/job-seam.yaml\"\n";
-  return s.str();
 }
 
 // ---- the folder --------------------------------------------------------------------------------------------

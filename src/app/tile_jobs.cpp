@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/hash.hpp"
+#include "core/stats.hpp"
 #include "io/atomic_file.hpp"
 
 namespace orogen::app {
@@ -154,6 +155,31 @@ Result<EvalResult> evaluateTileJob(const TileJob& job, EvalOptions options) {
     ranges = std::move(*r);
   }
   return evaluateTileWindow(job.world, job.grid, job.plan, job.rect, ranges, std::move(options));
+}
+
+Result<TileRun> runTileJob(const TileJob& job, const EvalOptions& options) {
+  TileRun run;
+  if (job.pass == TilePass::Seam) {
+    auto blended = seamTile(job);
+    if (!blended) return std::move(blended).error();
+    run.result.stats = computeStats(*blended, nullptr, false);
+    run.result.heightmap = std::make_shared<const Heightmap>(std::move(*blended));
+    return run;
+  }
+  auto r = evaluateTileJob(job, options);
+  if (!r) return std::move(r).error();
+  run.result = std::move(*r);
+  if (job.pass == TilePass::Overlap) {
+    OROGEN_TRY(writeOverlap(job, *run.result.heightmap));
+    return run;
+  }
+  EvalResult& e = run.result;
+  run.window = e.heightmap;
+  run.windowOutputs = e.outputs;
+  e.heightmap = std::make_shared<const Heightmap>(cropTo(*e.heightmap, job.rect));
+  for (auto& m : e.outputs) m = std::make_shared<const Heightmap>(cropTo(*m, job.rect));
+  e.stats = computeStats(*e.heightmap, nullptr, false);
+  return run;
 }
 
 fs::path overlapFile(const fs::path& dir, int i, int j) {

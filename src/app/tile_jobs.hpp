@@ -63,6 +63,16 @@ Result<EngineOutput> engineOutput(const TileJob& job, const std::string& output,
 // Evaluates the tile's window (with the coarse range pass when the plan has Range nodes).
 Result<EvalResult> evaluateTileJob(const TileJob& job, EvalOptions options);
 
+// What generate runs for the job: pass 2 blends the overlaps (no evaluation); pass 1 evaluates the window and
+// writes it to the overlap folder; one pass evaluates and cuts the tile (and its requested ports) out of the
+// window, which it keeps (the material layers' weights are computed over it).
+struct TileRun {
+  EvalResult result;  // the tile (pass 1: the window)
+  std::shared_ptr<const Heightmap> window;  // one pass: the evaluated window
+  std::vector<std::shared_ptr<const Heightmap>> windowOutputs;
+};
+Result<TileRun> runTileJob(const TileJob& job, const EvalOptions& options);
+
 // Pass 1's file: DIR/overlap_I_J.f32 (the window's samples, float32 little-endian, rows north to south) and
 // DIR/overlap_I_J.json (grid, tile, window, the job's content key), both written atomically.
 std::filesystem::path overlapFile(const std::filesystem::path& dir, int i, int j);

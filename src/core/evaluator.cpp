@@ -340,14 +340,10 @@ Result<TerrainSettings> evaluatedTerrain(const Document& doc, int width, int hei
   if (width > 0) terrain.width = width;
   if (height > 0) terrain.height = height;
   if (window.width > 0) {
-    // A window of a world up to kMaxWorldSize: the world's settings are checked at a size validate() takes.
+    // A window of a world up to kMaxWorldSize (its other settings were validated above).
     if (terrain.width > kMaxWorldSize || terrain.height > kMaxWorldSize)
       return Error::usage("world of " + std::to_string(terrain.width) + "x" + std::to_string(terrain.height) +
                           " samples: at most " + std::to_string(kMaxWorldSize) + " on a side");
-    TerrainSettings check = terrain;
-    check.width = std::min(check.width, kMaxSize);
-    check.height = std::min(check.height, kMaxSize);
-    OROGEN_TRY(check.validate());
     if (window.x0 < 0 || window.y0 < 0 || window.width < kMinSize || window.height < kMinSize ||
         window.width > kMaxSize || window.height > kMaxSize || window.x0 + window.width > terrain.width ||
         window.y0 + window.height > terrain.height)
