@@ -14,9 +14,20 @@ Result<WorldRanges> worldRanges(const Document& document, const TileGrid& grid, 
   // The whole world at most coarseSize on its long side, the other side in proportion (both at least 2).
   const int longSide = std::max(grid.worldWidth, grid.worldHeight);
   const int target = std::max(kMinSize, std::min({coarseSize, longSide, kMaxSize}));
+  // Only the range nodes and what feeds them run (not, say, the erosion after a normalise).
+  Document upstream = document;
+  upstream.nodes.clear();
+  upstream.materials.clear();
+  for (const Node& n : document.nodes)
+    for (const std::string& id : plan.rangeNodes)
+      if (n.id == id || document.dependsOn(id, n.id)) {
+        upstream.nodes.push_back(n);
+        break;
+      }
   EvalOptions opt;
   opt.threads = threads;
   opt.recordInputRanges = true;
+  for (const std::string& id : plan.rangeNodes) opt.outputs.push_back(PortRef{id, {}});
   if (target == longSide) {
     opt.width = grid.worldWidth;
     opt.height = grid.worldHeight;
@@ -25,7 +36,7 @@ Result<WorldRanges> worldRanges(const Document& document, const TileGrid& grid, 
     opt.width = std::max(kMinSize, int(std::lround(double(grid.worldWidth - 1) * scale)) + 1);
     opt.height = std::max(kMinSize, int(std::lround(double(grid.worldHeight - 1) * scale)) + 1);
   }
-  auto r = evaluate(document, opt);
+  auto r = evaluate(upstream, opt);
   if (!r) return std::move(r).error();
   return std::move(r->inputRanges);
 }
