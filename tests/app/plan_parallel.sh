@@ -8,32 +8,25 @@
 #     says "up to date: OUT" (--if-changed);
 #   - a deleted tile is written again by the next run, and only it;
 #   - a job that fails makes run-parallel.sh exit non-zero, and the next run runs it again.
-# Without `generate --tiles` in this build the jobs run a stand-in that records them (and honours
-# --if-changed as generate does); with a stand-in the test fails.
+# The jobs run orogen through a recorder that counts the runs that evaluated something.
 set -u
 o=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); data=$(cd "$2" && pwd)
 t=$(mktemp -d); [ -n "${KEEP:-}" ] && echo "$t" || trap 'rm -rf "$t"' EXIT
 bad=0
 fail() { echo "FAIL: $*"; bad=1; }
 
-real=1
-"$o" generate --help 2>/dev/null | grep -qE -- '--tiles' && "$o" generate --help | grep -qE -- '--tile[ ,]' || real=0
-exe=$o
-if [ $real = 0 ]; then
-  exe=$t/bin/orogen-stand-in
-  mkdir -p "$t/bin"
-  cat >"$exe" <<EOF
+# The jobs run orogen through a recorder: every run that did work (not "up to date: OUT") is a line of
+# runs.log, so the test can count what each run of the plan evaluated.
+exe=$t/bin/orogen-recorder
+mkdir -p "$t/bin"
+cat >"$exe" <<EOF
 #!/bin/bash
-# Stands in for \`orogen generate --tiles\`: records the run in $t/runs.log and writes -o OUT.
-[ "\$1" = stitch ] && exit 1
-out=; ifc=0; prev=
-for a in "\$@"; do [ "\$prev" = -o ] && out=\$a; [ "\$a" = --if-changed ] && ifc=1; prev=\$a; done
-if [ \$ifc = 1 ] && [ -f "\$out" ]; then echo "up to date: \$out"; exit 0; fi
-echo "\$*" >>"$t/runs.log"
-[ -z "\$out" ] || echo "\$*" >"\$out"
+out=\$("$o" "\$@" 2>&1); rc=\$?
+printf '%s\\n' "\$out"
+case "\$out" in "up to date: "*) ;; *) [ "\$1" = generate ] && echo "\$*" >>"$t/runs.log" ;; esac
+exit \$rc
 EOF
-  chmod +x "$exe"
-fi
+chmod +x "$exe"
 : >"$t/runs.log"
 runs() { grep -c '' "$t/runs.log"; }
 
@@ -49,9 +42,8 @@ jobs=$d/jobs_pass$passes.txt
 stamps() { while IFS= read -r f; do echo "$f $(stat -c %Y.%y "$f" 2>/dev/null || echo missing)"; done <"$outs"; }
 joblines() { cat "$d/joblog" "$d/joblog-seam" 2>/dev/null | grep -c ''; }
 
-# Compares every tile with its window of the whole world (real orogen only).
+# Compares every tile with its window of the whole world.
 same_as_world() {
-  [ $real = 1 ] || return 0
   python3 - "$d/tiles.json" "$t/whole.r16" <<'EOF' || bad=1
 import json, struct, sys
 plan = json.load(open(sys.argv[1]))
@@ -75,16 +67,14 @@ sys.exit(bad)
 EOF
 }
 
-if [ $real = 1 ]; then
-  "$o" generate "$data/tiles_local.xml" --size 97 --normalise range --threads 1 -o "$t/whole.r16" >"$t/whole.txt" 2>&1 ||
-    fail "whole world: $(cat "$t/whole.txt")"
-fi
+"$o" generate "$data/tiles_local.xml" --size 97 --normalise range --threads 1 -o "$t/whole.r16" >"$t/whole.txt" 2>&1 ||
+  fail "whole world: $(cat "$t/whole.txt")"
 
 # 1. The first run writes every tile.
 JOBS=2 "$d/run-parallel.sh" >"$t/run1.txt" 2>&1 || fail "run-parallel.sh: exit $?: $(tail -5 "$t/run1.txt")"
 while IFS= read -r f; do [ -f "$f" ] || fail "tile $f was not written"; done <"$outs"
 same_as_world
-[ $real = 1 ] || [ "$(runs)" = "$(cat "$d"/jobs_pass*.txt | grep -c '')" ] || fail "the first run ran $(runs) jobs"
+[ "$(runs)" = "$(cat "$d"/jobs_pass*.txt | grep -c '')" ] || fail "the first run ran $(runs) jobs"
 
 # 2. A second run runs nothing new; a job's own line says its tile is up to date.
 before=$(stamps); log_before=$(joblines); runs_before=$(runs)
@@ -104,7 +94,7 @@ before=$(stamps | grep -v "^$victim "); runs_before=$(runs)
 JOBS=2 "$d/run-parallel.sh" >"$t/run3.txt" 2>&1 || fail "run after deleting a tile: exit $?: $(tail -5 "$t/run3.txt")"
 [ -f "$victim" ] || fail "the deleted tile $victim was not written again"
 [ "$(stamps | grep -v "^$victim ")" = "$before" ] || fail "other tiles were rewritten: $(diff <(echo "$before") <(stamps | grep -v "^$victim "))"
-[ $real = 1 ] || [ "$(runs)" = $((runs_before + 1)) ] || fail "after deleting one tile $(($(runs) - runs_before)) jobs ran, want 1"
+[ "$(runs)" = $((runs_before + 1)) ] || fail "after deleting one tile $(($(runs) - runs_before)) jobs ran, want 1"
 same_as_world
 
 # 4. A failing job (its output is a folder): non-zero exit; the next run runs it again.
@@ -117,8 +107,4 @@ JOBS=2 "$d/run-parallel.sh" >"$t/run5.txt" 2>&1 || fail "run after the failure w
 same_as_world
 
 [ $bad = 0 ] || exit 1
-if [ $real = 0 ]; then
-  echo "FAIL: this orogen's generate has no --tiles/--tile yet: run-parallel.sh's resume checks passed with a stand-in; the tiles' comparison with the whole world runs once the core's tile evaluation is in"
-  exit 1
-fi
 echo ok

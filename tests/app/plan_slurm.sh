@@ -6,11 +6,9 @@
 #   - every array task of both passes COMPLETED, with the plan's --mem;
 #   - the seam array depends on the tile array (afterok) and none of its tasks started before the last
 #     task of pass 1 ended;
-#   - every task ran its own line of the jobs file, and every tile file was written (with
-#     `orogen generate --tiles`: 33x33 r16 samples, after every overlap file; a resubmitted job is
-#     "up to date").
-# A cluster that does not start fails the test. Without `generate --tiles` in this build the jobs run a
-# stand-in that records them; the scheduling checks still run, then the test fails.
+#   - every task ran its own line of the jobs file (through a recorder of orogen's runs), and every tile
+#     file was written (33x33 r16 samples, after every overlap file; a resubmitted job is "up to date").
+# A cluster that does not start fails the test.
 set -u
 o=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); data=$(cd "$2" && pwd)
 here=$(cd "$(dirname "$0")" && pwd)
@@ -22,25 +20,19 @@ fail() { echo "FAIL: $*"; bad=1; }
 "$here/slurm_cluster.sh" start "$t/slurm" || { echo "FAIL: the Slurm cluster did not start"; exit 1; }
 . "$t/slurm/env"
 
-real=1
-"$o" generate --help 2>/dev/null | grep -qE -- '--tiles' && "$o" generate --help | grep -qE -- '--tile[ ,]' || real=0
-exe=$o
-if [ $real = 0 ]; then
-  exe=$t/bin/orogen-stand-in
-  mkdir -p "$t/bin"
-  cat >"$exe" <<EOF
+# The jobs run orogen through a recorder: "START_NS END_NS ARGS" of every run in runs.log. The last tile's
+# overlap is held back 3 s, so a seam job not held back by afterok would start while it runs.
+exe=$t/bin/orogen-recorder
+mkdir -p "$t/bin"
+cat >"$exe" <<EOF
 #!/bin/bash
-# Stands in for \`orogen generate --tiles\`: records "START_NS END_NS ARGS" in $t/runs.log, writes -o OUT.
 start=\$(date +%s%N)
-out=; prev=
-for a in "\$@"; do [ "\$prev" = -o ] && out=\$a; prev=\$a; done
-# The last tile's overlap takes longest, so a seam job not held back by afterok would start while it runs.
-case " \$* " in *" --tile 2,1 "*"--pass overlap"*) sleep 3 ;; *) sleep 0.3 ;; esac
-[ -z "\$out" ] || echo "\$*" >"\$out"
+case " \$* " in *" --tile 2,1 "*"--pass overlap"*) sleep 3 ;; esac
+"$o" "\$@"; rc=\$?
 echo "\$start \$(date +%s%N) \$*" >>"$t/runs.log"
+exit \$rc
 EOF
-  chmod +x "$exe"
-fi
+chmod +x "$exe"
 
 d=$t/plan
 "$o" plan "$data/tiles_seam.xml" --tiles 3,2 --tile-size 33 --out "$d" --runner slurm --format r16 --name eroded \
@@ -94,9 +86,8 @@ grep -q -- "--dependency=afterok:\"\${PASS1%%;\*}\" .*jobs_pass2.txt" "$d/submit
 case $dep in "" | *afterok:${pass1}*) ;; *) fail "the seam array's dependency is '$dep', not afterok:$pass1" ;; esac
 
 while IFS= read -r f; do [ -n "$f" ] && { [ -f "$f" ] || fail "tile $f was not written"; }; done <"$d/outputs_pass2.txt"
-if [ $real = 0 ]; then
-  # Each task ran its own line, once; every seam job started after the last overlap job ended.
-  python3 - "$t/runs.log" "$d" <<'EOF' || bad=1
+# Each task ran its own line, once; every seam job started after the last overlap job ended.
+python3 - "$t/runs.log" "$d" <<'EOF' || bad=1
 import sys
 runs = [l.rstrip("\n").split(" ", 2) for l in open(sys.argv[1])]
 bad = []
@@ -110,8 +101,7 @@ if ends1 and starts2 and min(starts2) < max(ends1): bad.append("a seam job start
 for b in bad: print("FAIL:", b)
 sys.exit(1 if bad else 0)
 EOF
-else
-  python3 - "$d/outputs_pass2.txt" "$d" <<'EOF' || bad=1
+python3 - "$d/outputs_pass2.txt" "$d" <<'EOF' || bad=1
 import os, sys
 tiles = [l for l in open(sys.argv[1]).read().splitlines() if l]
 overlaps = [os.path.join(r, f) for r, _, fs in os.walk(f"{sys.argv[2]}/overlaps") for f in fs]
@@ -124,13 +114,8 @@ if overlaps and tiles and min(os.path.getmtime(t) for t in tiles) < max(os.path.
 for b in bad: print("FAIL:", b)
 sys.exit(1 if bad else 0)
 EOF
-  line=$(sed -n 1p "$d/jobs_pass2.txt")
-  out=$(bash -c "$line" 2>&1)
-  [ "$out" = "up to date: $(sed -n 1p "$d/outputs_pass2.txt")" ] || fail "a finished seam job run again says: $out"
-fi
+line=$(sed -n 1p "$d/jobs_pass2.txt")
+out=$(bash -c "$line" 2>&1)
+[ "$out" = "up to date: $(sed -n 1p "$d/outputs_pass2.txt")" ] || fail "a finished seam job run again says: $out"
 [ $bad = 0 ] || { tail -5 "$t/slurm/log/slurmctld.log"; ls "$d/logs" && tail -3 "$d"/logs/* | tail -20; exit 1; }
-if [ $real = 0 ]; then
-  echo "FAIL: this orogen's generate has no --tiles/--tile yet: the Slurm arrays, --mem and the afterok seam pass were checked with a stand-in; real tiles run once the core's tile evaluation is in"
-  exit 1
-fi
 echo ok
