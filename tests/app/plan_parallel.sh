@@ -7,7 +7,8 @@
 #   - a second run runs nothing (the joblog: no tile rewritten, the joblog unchanged), and a job's own line
 #     says "up to date: OUT" (--if-changed);
 #   - a deleted tile is written again by the next run, and only it;
-#   - a job that fails makes run-parallel.sh exit non-zero, and the next run runs it again.
+#   - a job that fails makes run-parallel.sh exit non-zero, and the next run runs it again;
+#   - a plan of GeoTIFF tiles stitches itself into world.vrt, which GDAL reads back as the whole world's samples.
 # The jobs run orogen through a recorder that counts the runs that evaluated something.
 set -u
 o=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); data=$(cd "$2" && pwd)
@@ -105,6 +106,19 @@ rmdir "$victim"
 JOBS=2 "$d/run-parallel.sh" >"$t/run5.txt" 2>&1 || fail "run after the failure was fixed: exit $?: $(tail -5 "$t/run5.txt")"
 [ -f "$victim" ] || fail "the failed tile $victim was not run again"
 same_as_world
+
+# 5. GeoTIFF tiles (the default format): run-parallel.sh stitches them into world.vrt, which GDAL reads back as
+# exactly the whole world's float32 metres (both through gdal_translate to raw ENVI float32).
+g=$t/geo
+"$o" plan "$data/tiles_local.xml" --tiles 3,3 --tile-size 33 --out "$g" --runner parallel --name hills \
+  --threads 1 >"$t/plan-geo.txt" 2>&1 || fail "orogen plan (GeoTIFF): $(cat "$t/plan-geo.txt")"
+JOBS=2 "$g/run-parallel.sh" >"$t/run-geo.txt" 2>&1 || fail "run-parallel.sh (GeoTIFF): $(tail -5 "$t/run-geo.txt")"
+[ -f "$g/world.vrt" ] || fail "run-parallel.sh wrote no world.vrt: $(ls "$g")"
+"$o" generate "$data/tiles_local.xml" --size 97 --threads 1 --geotiff -o "$t/whole.tif" >"$t/whole-geo.txt" 2>&1 ||
+  fail "whole world GeoTIFF: $(cat "$t/whole-geo.txt")"
+gdal_translate -q -of ENVI -ot Float32 "$g/world.vrt" "$t/mosaic.bin" && gdal_translate -q -of ENVI -ot Float32 "$t/whole.tif" "$t/whole.bin" ||
+  fail "gdal_translate failed"
+cmp -s "$t/mosaic.bin" "$t/whole.bin" || fail "the stitched world.vrt differs from the whole world ($(stat -c %s "$t/mosaic.bin") vs $(stat -c %s "$t/whole.bin") bytes)"
 
 [ $bad = 0 ] || exit 1
 echo ok
