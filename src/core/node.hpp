@@ -40,7 +40,7 @@ enum class NodeCategory { Generator, Filter, Combiner };
 // How far a node's output at a sample depends on other samples (tiles, see core/tiling.hpp):
 //   Local:  on the sample's world position and its inputs at the same sample only (noise, shapes, pointwise
 //           filters, combiners);
-//   Radius: on its inputs within NodeType::reachSamples() samples (blur, warp, slope, thermal erosion);
+//   Radius: on its inputs within NodeType::reachSamples() samples (blur, warp, slope);
 //   Range:  on the sample and its input's minimum and maximum over the whole world (normalise, remap): tiles
 //           get the world's range from a coarse pass over the whole world;
 //   Global: on the whole input (droplet erosion, flow routing, depression filling).
@@ -112,7 +112,9 @@ class NodeType {
   // tiles (TileEvaluation.* checks every registered type).
   virtual Reach reach() const { return Reach::Global; }
   // For Reach::Radius: how many samples away an output sample's inputs may lie, at these values and this
-  // sample spacing (metres). Tile windows grow by it.
+  // sample spacing (metres). Tile windows grow by it. For Reach::Global: how far one step of the work
+  // reaches directly (a droplet's path and brush, thermal relaxation's steps), 0 if there is no such bound:
+  // the seam pass's default overlap (core/tiling.hpp).
   virtual int reachSamples(const ParamSet& params, double spacingMetres) const {
     (void)params;
     (void)spacingMetres;

@@ -65,7 +65,7 @@ Result<TilingPlan> planTiling(const Document& document, const TileGrid& grid, in
   const Node* terrainNode = document.outputNode();
   if (!terrainNode) return plan;
   const double spacing = document.terrain.sizeMetres / double(grid.worldWidth - 1);
-  std::int64_t halo = 0;
+  std::int64_t halo = 0, globalReach = 0;
   for (const Node& n : document.nodes) {
     if (!n.enabled || !n.type || (&n != terrainNode && !document.dependsOn(terrainNode->id, n.id))) continue;
     if (const std::string_view why = n.type->untileable(); !why.empty())
@@ -75,14 +75,20 @@ Result<TilingPlan> planTiling(const Document& document, const TileGrid& grid, in
       case Reach::Local: break;
       case Reach::Radius: halo += n.type->reachSamples(n.params, spacing); break;
       case Reach::Range: plan.rangeNodes.push_back(n.id); break;
-      case Reach::Global: plan.globalNodes.push_back(n.id); break;
+      case Reach::Global:
+        plan.globalNodes.push_back(n.id);
+        globalReach = std::max<std::int64_t>(globalReach, n.type->reachSamples(n.params, spacing));
+        break;
     }
   }
   if (!plan.globalNodes.empty()) {
     plan.needsSeamPass = grid.tilesX * grid.tilesY > 1;
     // The smallest tile's side; the seam blend needs overlap <= side - 2 (only direct neighbours overlap).
     const int side = std::min((grid.worldWidth - 1) / grid.tilesX, (grid.worldHeight - 1) / grid.tilesY) + 1;
-    plan.overlapSamples = std::max(0, std::min(overlap > 0 ? overlap : std::max(32, side / 4), side - 2));
+    // Default: the global nodes' direct reach (a droplet's path), else a quarter tile; at least 32.
+    const std::int64_t fallback = globalReach > 0 ? globalReach : side / 4;
+    const std::int64_t want = overlap > 0 ? overlap : std::max<std::int64_t>(32, fallback);
+    plan.overlapSamples = int(std::max<std::int64_t>(0, std::min<std::int64_t>(want, side - 2)));
     halo += plan.overlapSamples;
   }
   // Material layers measure slopes one sample each way: a window one sample wider gives the tile's edge

@@ -55,7 +55,9 @@ struct TilingPlan {
   std::vector<std::string> globalNodes;  // ids of the global nodes that run
   std::vector<std::string> rangeNodes;   // ids of the range nodes that run (they need the world's range)
 };
-// overlap <= 0: the default overlap for global nodes (a quarter of a tile, at least 32 samples).
+// overlap <= 0: the default overlap for global nodes: the largest direct reach among them
+// (NodeType::reachSamples(): a droplet's lifetime and brush, thermal's steps), else a quarter of a tile; at
+// least 32 samples, at most the smallest tile's side - 2.
 // Usage error for a node type that cannot be tiled at all, naming it.
 Result<TilingPlan> planTiling(const Document& document, const TileGrid& grid, int overlap = 0);
 

@@ -207,6 +207,30 @@ TEST(TileEvaluation, WindowsOfALargerWorldThanOneMap) {
   EXPECT_EQ(*k1, r->contentKey);
 }
 
+// The seam pass's default overlap: a droplet's reach (lifetime + brush) for hydraulic, a quarter tile for a
+// node without a bound (stream power), the value asked for otherwise.
+TEST(TileGrid, DefaultOverlapFollowsTheGlobalNodesReach) {
+  Document d;
+  (void)d.addNode("fbm");
+  (void)d.addNode("hydraulic");
+  auto grid = makeTileGrid(d.terrain, 4, 4, 4097);  // 16385 samples over 10 km
+  ASSERT_TRUE(grid);
+  auto plan = planTiling(d, *grid);
+  ASSERT_TRUE(plan);
+  const double spacing = 10000.0 / 16384.0;
+  EXPECT_EQ(plan->overlapSamples, int(std::ceil((300.0 + 30.0) / spacing)) + 1);
+  EXPECT_EQ(plan->haloSamples, plan->overlapSamples);
+  auto asked = planTiling(d, *grid, 100);
+  ASSERT_TRUE(asked);
+  EXPECT_EQ(asked->overlapSamples, 100);
+  Document sp;
+  (void)sp.addNode("fbm");
+  (void)sp.addNode("stream-power");
+  auto quarter = planTiling(sp, *grid);
+  ASSERT_TRUE(quarter);
+  EXPECT_EQ(quarter->overlapSamples, 4097 / 4);
+}
+
 TEST(TileEvaluation, UntileableTypesAreRefusedByName) {
   Document d;
   (void)d.addNode("diamond-square");

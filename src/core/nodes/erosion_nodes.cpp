@@ -65,6 +65,10 @@ class HydraulicNode final : public NodeType {
     params_.push_back(seedParam());
   }
   std::string_view type() const override { return "hydraulic"; }
+  // A droplet travels at most its lifetime and erodes within its brush: the seam pass's overlap.
+  int reachSamples(const ParamSet& p, double spacingMetres) const override {
+    return int(std::min(std::ceil((p.get("lifetime") + p.get("radius")) / spacingMetres), 1.0e6)) + 1;
+  }
   double scratchBytesPerSample() const override { return 5.0; }  // bench/node_memory.sh: 4
   std::string_view label() const override { return "Hydraulic erosion"; }
   std::string_view help() const override {
@@ -122,6 +126,10 @@ class ThermalNode final : public NodeType {
  public:
   ThermalNode() : params_(specsFrom(kThermalFields, erosion::kThermalParamInfo)) {}
   std::string_view type() const override { return "thermal"; }
+  // Material moves about one sample per relaxation step (iterations count steps at 10 m).
+  int reachSamples(const ParamSet& p, double spacingMetres) const override {
+    return int(std::min(std::ceil(p.get("iterations") * erosion::kReferenceStepMetres / spacingMetres), 1.0e6)) + 1;
+  }
   double scratchBytesPerSample() const override { return 4.0; }  // bench/node_memory.sh: 2.2-3.1
   std::string_view label() const override { return "Thermal erosion"; }
   std::string_view help() const override {
