@@ -13,6 +13,7 @@
 #include "core/hash.hpp"
 #include "core/node.hpp"
 #include "core/nodes/all_nodes.hpp"
+#include "core/nodes/toolbox_util.hpp"
 #include "core/noise/subdivision.hpp"
 #include "core/parallel.hpp"
 
@@ -43,32 +44,10 @@ class TerraceNode final : public NodeType {
     const float smooth = ctx.params.getFloat("smoothness");
     const double uneven = ctx.params.get("uneven");
 
-    // Input range (min/max are order-independent, so any split gives the same answer).
-    std::vector<float> rowMin(static_cast<std::size_t>(h)), rowMax(static_cast<std::size_t>(h));
-    if (!ctx.rows.forRows(h, [&](int y0, int y1) {
-          for (int y = y0; y < y1; ++y) {
-            const float* r = in.row(y);
-            constexpr int kLanes = 8;  // independent lanes, so the compiler can vectorise the reduction
-            float mn[kLanes], mx[kLanes];
-            for (int j = 0; j < kLanes; ++j) mn[j] = mx[j] = r[0];
-            int x = 0;
-            for (; x + kLanes <= w; x += kLanes)
-              for (int j = 0; j < kLanes; ++j) {
-                mn[j] = r[x + j] < mn[j] ? r[x + j] : mn[j];
-                mx[j] = r[x + j] > mx[j] ? r[x + j] : mx[j];
-              }
-            for (; x < w; ++x) {
-              mn[0] = std::min(mn[0], r[x]);
-              mx[0] = std::max(mx[0], r[x]);
-            }
-            rowMin[std::size_t(y)] = *std::min_element(mn, mn + kLanes);
-            rowMax[std::size_t(y)] = *std::max_element(mx, mx + kLanes);
-          }
-        }))
-      return Error::cancelled();
-    // On a tile, the world's range (NodeRunContext::worldRange), so every tile cuts the same bands.
-    const float mn = ctx.worldRange ? ctx.worldRange->first : *std::min_element(rowMin.begin(), rowMin.end());
-    const float mx = ctx.worldRange ? ctx.worldRange->second : *std::max_element(rowMax.begin(), rowMax.end());
+    // Input range (on a tile the world's, so every tile cuts the same bands).
+    auto mm = toolbox::minMax(ctx, in);
+    if (!mm) return std::move(mm).error();
+    const float mn = mm->min, mx = mm->max;
     const float range = mx - mn;
     if (!(range > 0.0f)) {  // flat input: nothing to terrace
       std::copy(in.data().begin(), in.data().end(), out.data().begin());

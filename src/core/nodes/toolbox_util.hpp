@@ -102,13 +102,21 @@ inline Result<MinMax> minMax(const NodeRunContext& ctx, const Heightmap& map) {
   OROGEN_TRY(forRows(ctx, map.height(), [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float* r = map.row(y);
-      float a = r[0], b = r[0];
-      for (int x = 1; x < w; ++x) {
-        a = std::min(a, r[x]);
-        b = std::max(b, r[x]);
+      constexpr int kLanes = 8;  // independent lanes, so the compiler can vectorise the reduction
+      float a[kLanes], b[kLanes];
+      for (int j = 0; j < kLanes; ++j) a[j] = b[j] = r[0];
+      int x = 0;
+      for (; x + kLanes <= w; x += kLanes)
+        for (int j = 0; j < kLanes; ++j) {
+          a[j] = r[x + j] < a[j] ? r[x + j] : a[j];
+          b[j] = r[x + j] > b[j] ? r[x + j] : b[j];
+        }
+      for (; x < w; ++x) {
+        a[0] = std::min(a[0], r[x]);
+        b[0] = std::max(b[0], r[x]);
       }
-      lo[std::size_t(y)] = a;
-      hi[std::size_t(y)] = b;
+      lo[std::size_t(y)] = *std::min_element(a, a + kLanes);
+      hi[std::size_t(y)] = *std::max_element(b, b + kLanes);
     }
   }));
   return MinMax{*std::min_element(lo.begin(), lo.end()), *std::max_element(hi.begin(), hi.end())};
