@@ -16,10 +16,7 @@ class MidpointNode final : public NodeType {
   std::string_view label() const override { return "Midpoint displacement"; }
   std::string_view help() const override { return "Square subdivision: each edge midpoint from its two endpoints and each centre from its four corners, displaced by a shrinking random amount"; }
   NodeCategory category() const override { return NodeCategory::Generator; }
-  std::string_view untileable() const override {
-    return "its lattice and its height range belong to one map, so tiles would not join; use fbm, ridged or "
-           "simplex noise for tiled worlds";
-  }
+  std::string_view untileable() const override { return kSubdivisionUntileable; }
   std::span<const ParamSpec> ownParams() const override { return params_; }
   std::string_view notes() const override {
     return "Like `diamond-square` but each edge midpoint averages only its edge's two endpoints (square subdivision), which shows the grid's axes more. Sizes: generated at the smallest 2^n+1 ≥ max(W, H) and cropped to the top-left W×H (not resampled). Corners keep their seeded raw heights; `tileable` makes 2^n+1 results seamless. Amplitude as for `diamond-square`: the map spans exactly `elevation` ± `amplitude` (its actual raw range is mapped onto it).";

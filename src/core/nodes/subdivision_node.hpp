@@ -7,6 +7,10 @@
 namespace orogen::nodes {
 
 std::vector<ParamSpec> subdivisionParams();
+// Why neither can be tiled (NodeType::untileable()).
+inline constexpr std::string_view kSubdivisionUntileable =
+    "its lattice and its height range belong to one map, so tiles would not join; use fbm, ridged or simplex "
+    "noise for tiled worlds";
 Status runSubdivision(const NodeRunContext& ctx, bool diamondSquare, Heightmap& out);
 
 }  // namespace orogen::nodes
