@@ -32,6 +32,7 @@
 #include "app/document_args.hpp"
 #include "app/memory_check.hpp"
 #include "app/plan_model.hpp"
+#include "app/tile_jobs.hpp"
 #include "app/version.hpp"
 #include "core/evaluator.hpp"
 #include "core/tiling.hpp"
@@ -105,21 +106,6 @@ struct PlanArgs {
 
 // ---- the plan ----------------------------------------------------------------------------------------------
 
-Result<std::pair<int, int>> parsePair(const std::string& flag, const std::string& text, const std::string& what) {
-  const auto comma = text.find(',');
-  std::size_t a = 0, b = 0;
-  int x = 0, y = 0;
-  try {
-    if (comma == std::string::npos) throw std::invalid_argument("");
-    x = std::stoi(text.substr(0, comma), &a);
-    y = std::stoi(text.substr(comma + 1), &b);
-  } catch (const std::exception&) {
-    a = 0;
-  }
-  if (comma == std::string::npos || a != comma || a == 0 || b == 0 || comma + 1 + b != text.size())
-    return Error::usage(flag + " " + text + ": expected " + what);
-  return std::pair{x, y};
-}
 
 // Each job's memory: the document on the tile's window (EvalOptions::window) and its file. Windows come in a
 // few sizes only (corners, edges, inside), so estimates are kept by size: 256 tiles cost 9 estimates.
@@ -131,16 +117,8 @@ class JobMemory {
     if (auto it = bySize_.find(key); it != bySize_.end()) return it->second;
     EvalOptions eo;
     eo.window = window;
-    auto need = memoryNeed(world_, eo, perSample_);
-    if (!need) {
-      // A world past one map's size (kMaxSize) is refused by an estimate that counts the whole world: count
-      // the window as a document of its own (the maps a window evaluation holds).
-      Document w = world_;
-      w.terrain.width = window.width;
-      w.terrain.height = window.height;
-      need = memoryNeed(w, EvalOptions{}, perSample_);
-      if (!need) return std::move(need).error();
-    }
+    auto need = memoryNeed(world_, eo, perSample_);  // the window's maps, in a world of any size
+    if (!need) return std::move(need).error();
     bySize_[key] = need->bytes;
     return need->bytes;
   }
@@ -344,7 +322,7 @@ int run(const PlanArgs& a) {
     return reportError(Error::usage("--name " + a.name + ": letters, digits, '_' and '-' only (at most 64)"));
   if (a.overlap < 0)
     return reportError(Error::usage("--overlap " + std::to_string(a.overlap) + ": must be 0 (the default) or more"));
-  auto tiles = parsePair("--tiles", a.tiles, "N,M (tiles across and down, e.g. 4,4)");
+  auto tiles = parseIntPair("--tiles", a.tiles, "N,M (tiles across and down, e.g. 4,4)");
   if (!tiles) return reportError(tiles.error());
   auto loaded = buildDocument(a.doc);
   if (!loaded) return reportError(loaded.error());
@@ -376,7 +354,7 @@ int run(const PlanArgs& a) {
   if (auto st = makeJobs(p, doc); !st) return reportError(st.error());
 
   if (!a.tile.empty()) {  // one tile's commands, for re-running it alone
-    auto t = parsePair("--tile", a.tile, "I,J (a tile of the plan, from 0,0)");
+    auto t = parseIntPair("--tile", a.tile, "I,J (a tile of the plan, from 0,0)");
     if (!t) return reportError(t.error());
     if (auto r = tileRect(p.grid, t->first, t->second); !r) return reportError(r.error());
     const std::size_t k = std::size_t(t->second) * std::size_t(p.grid.tilesX) + std::size_t(t->first);

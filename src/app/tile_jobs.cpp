@@ -14,8 +14,16 @@ namespace orogen::app {
 namespace fs = std::filesystem;
 namespace {
 
-// "A,B" as two integers; a usage error naming the flag and the form otherwise.
-Result<std::pair<int, int>> parsePair(const std::string& flag, const std::string& text, const char* form) {
+Status checkOverlapDir(const TileJob& job) {
+  std::error_code ec;
+  if (!fs::is_directory(job.overlapDir, ec))
+    return Error("--overlap-dir " + job.overlapDir.string() + ": folder does not exist");
+  return {};
+}
+
+}  // namespace
+
+Result<std::pair<int, int>> parseIntPair(const std::string& flag, const std::string& text, const std::string& form) {
   const auto comma = text.find(',');
   const auto bad = [&] { return Error::usage(flag + " " + text + ": expected " + form); };
   if (comma == std::string::npos) return bad();
@@ -27,15 +35,6 @@ Result<std::pair<int, int>> parsePair(const std::string& flag, const std::string
   if (ra.ec != std::errc() || ra.ptr != s + comma || rb.ec != std::errc() || rb.ptr != end) return bad();
   return std::pair{a, b};
 }
-
-Status checkOverlapDir(const TileJob& job) {
-  std::error_code ec;
-  if (!fs::is_directory(job.overlapDir, ec))
-    return Error("--overlap-dir " + job.overlapDir.string() + ": folder does not exist");
-  return {};
-}
-
-}  // namespace
 
 void addTileOptions(CLI::App& cmd, TileArgs& a) {
   cmd.add_option("--tiles", a.tiles, "Cut the world into N,M tiles (west-east, north-south); needs --tile");
@@ -71,9 +70,9 @@ Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc) {
   }
   if (a.tile.empty())
     return Error::usage("--tiles " + a.tiles + " needs --tile I,J (orogen plan writes the job for every tile)");
-  auto n = parsePair("--tiles", a.tiles, "N,M (tiles west-east, north-south), e.g. 4,4");
+  auto n = parseIntPair("--tiles", a.tiles, "N,M (tiles west-east, north-south), e.g. 4,4");
   if (!n) return std::move(n).error();
-  auto ij = parsePair("--tile", a.tile, "I,J (0,0 is the north-west tile), e.g. 0,0");
+  auto ij = parseIntPair("--tile", a.tile, "I,J (0,0 is the north-west tile), e.g. 0,0");
   if (!ij) return std::move(ij).error();
   if (a.overlap < 0 || a.overlap > kMaxSize)
     return Error::usage("--overlap " + std::to_string(a.overlap) + ": must be between 0 (the default) and " +

@@ -30,6 +30,8 @@ struct TileArgs {
   std::string tileNaming;   // --tile-naming unreal|unity|godot (io/tile_pack.hpp)
 };
 void addTileOptions(CLI::App& cmd, TileArgs& args);
+// "A,B" as two integers (--tiles N,M, --tile I,J; generate and plan): a usage error "FLAG TEXT: expected FORM".
+Result<std::pair<int, int>> parseIntPair(const std::string& flag, const std::string& text, const std::string& form);
 bool tilesRequested(const TileArgs& args);
 
 enum class TilePass { Single, Overlap, Seam };
