@@ -10,6 +10,9 @@ namespace orogen {
 namespace {
 // First sample of part k of `parts` along an axis of `samples` (shared edges: part k ends where k+1 starts).
 int partStart(int samples, int parts, int k) { return int(std::int64_t(samples - 1) * k / parts); }
+// The smallest and largest part's samples (parts differ by at most one).
+int smallestPart(int samples, int parts) { return (samples - 1) / parts + 1; }
+int largestPart(int samples, int parts) { return int((std::int64_t(samples - 1) + parts - 1) / parts) + 1; }
 }  // namespace
 
 Result<TileGrid> makeTileGrid(const TerrainSettings& terrain, int tilesX, int tilesY, int tileSize) {
@@ -40,8 +43,7 @@ Result<TileGrid> makeTileGrid(const TerrainSettings& terrain, int tilesX, int ti
                         std::to_string(g.worldWidth) + "x" + std::to_string(g.worldHeight) +
                         " samples has room for at most " + std::to_string(g.worldWidth - 1) + "," +
                         std::to_string(g.worldHeight - 1) + " tiles");
-  const int maxTileW = partStart(g.worldWidth, tilesX, 1) + 1 + 1, maxTileH = partStart(g.worldHeight, tilesY, 1) + 1 + 1;
-  if (maxTileW - 1 > kMaxSize || maxTileH - 1 > kMaxSize)
+  if (largestPart(g.worldWidth, tilesX) > kMaxSize || largestPart(g.worldHeight, tilesY) > kMaxSize)
     return Error::usage("--tiles " + std::to_string(tilesX) + "," + std::to_string(tilesY) + ": tiles of a " +
                         std::to_string(g.worldWidth) + "x" + std::to_string(g.worldHeight) +
                         " world would exceed " + std::to_string(kMaxSize) + " samples on a side: use more tiles");
@@ -84,7 +86,7 @@ Result<TilingPlan> planTiling(const Document& document, const TileGrid& grid, in
   if (!plan.globalNodes.empty()) {
     plan.needsSeamPass = grid.tilesX * grid.tilesY > 1;
     // The smallest tile's side; the seam blend needs overlap <= side - 2 (only direct neighbours overlap).
-    const int side = std::min((grid.worldWidth - 1) / grid.tilesX, (grid.worldHeight - 1) / grid.tilesY) + 1;
+    const int side = std::min(smallestPart(grid.worldWidth, grid.tilesX), smallestPart(grid.worldHeight, grid.tilesY));
     // Default: the global nodes' direct reach (a droplet's path), else a quarter tile; at least 32.
     const std::int64_t fallback = globalReach > 0 ? globalReach : side / 4;
     const std::int64_t want = overlap > 0 ? overlap : std::max<std::int64_t>(32, fallback);

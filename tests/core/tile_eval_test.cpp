@@ -105,6 +105,15 @@ TEST(TileGrid, BadRequestsNameWhatIsAllowed) {
   EXPECT_NE(tileRect(*g, 2, 0).error().message().find("within 0,0 and 1,1"), std::string::npos);
   EXPECT_FALSE(makeTileGrid(t, 2, 2, 1));
   EXPECT_NE(makeTileGrid(t, 1000, 1000, 4097).error().message().find("at most"), std::string::npos);
+  // 32770 samples in 2 tiles: tiles of 16385 and 16386 samples, the second past one map.
+  TerrainSettings wide;
+  wide.width = 32770;
+  wide.height = 9;
+  auto tooWide = makeTileGrid(wide, 2, 1);
+  ASSERT_FALSE(tooWide);
+  EXPECT_NE(tooWide.error().message().find("would exceed 16385 samples on a side"), std::string::npos);
+  wide.width = 32769;  // two tiles of 16385
+  EXPECT_TRUE(makeTileGrid(wide, 2, 1));
 }
 
 // The promise of every Local and Radius type: each tile is bit-identical to the whole world's window, for
