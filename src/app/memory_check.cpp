@@ -37,14 +37,16 @@ Status checkMemory(const Document& doc, const EvalOptions& eo, double exportByte
   const auto available = availableMemory();
   if (!available || need->bytes <= available->bytes) return {};
   const TerrainSettings& t = doc.terrain;
-  const int w = eo.width > 0 ? eo.width : t.width, h = eo.height > 0 ? eo.height : t.height;
+  const bool window = eo.window.width > 0;  // a tile's window: its own size
+  const int w = window ? eo.window.width : eo.width > 0 ? eo.width : t.width;
+  const int h = window ? eo.window.height : eo.height > 0 ? eo.height : t.height;
   const MemoryEstimate& e = need->evaluation;
   std::string where = std::to_string(e.peakMaps) + (e.peakMaps == 1 ? " map" : " maps") + " of " + formatBytes(e.mapBytes);
   if (!e.peakNode.empty()) where += " at node '" + e.peakNode + "'";
   if (need->bytes > e.peakBytes) where += "; the result and its exports " + formatBytes(need->bytes);
   return Error(std::to_string(w) + "x" + std::to_string(h) + " needs about " + formatBytes(need->bytes) + " (" + where +
                "), but only " + formatBytes(available->bytes) + " is available (" + available->source +
-               "): try a smaller --size");
+               (window ? "): try more tiles or a smaller --tile-size" : "): try a smaller --size"));
 }
 
 }  // namespace orogen::app

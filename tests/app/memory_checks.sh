@@ -25,6 +25,12 @@ for c in "render --preset alpine --size 16385 -o $OUT/big.png" "analyze --preset
     || fail "$c: unexpected output: $msg"
 done
 [ ! -e "$OUT/big.png" ] || fail "render wrote a file"
+# A tile job counts its window, and says so: a 16385² tile of a 32769² world.
+msg=$( (ulimit -v 1500000; exec "$O" generate --preset fbm --tiles 2,2 --tile 1,0 --tile-size 16385 -o "$OUT/tile.r16") 2>&1); rc=$?
+[ "$rc" = 1 ] || fail "tile: exit $rc, expected 1: $msg"
+printf '%s\n' "$msg" | grep -Eq "^error: 16385x16385 needs about 2\.0 GiB .*\(ulimit -v\): try more tiles or a smaller --tile-size$" \
+  || fail "tile: unexpected output: $msg"
+[ ! -e "$OUT/tile.r16" ] || fail "a refused tile wrote its file"
 msg=$( (ulimit -v 1500000; exec "$O" generate --preset alpine --size 2049 -o "$OUT/fits.r16") 2>&1) || fail "2049² under the same limit: $msg"
 [ -s "$OUT/fits.r16" ] || fail "2049² wrote nothing"
 echo ok
