@@ -130,11 +130,7 @@ class JobMemory {
 };
 
 Status makeJobs(Plan& p, const Document& doc) {
-  Document world = doc;
-  if (p.tileSize > 0) {
-    world.terrain.width = p.grid.worldWidth;
-    world.terrain.height = p.grid.worldHeight;
-  }
+  const Document world = worldDocument(doc, p.grid);
   JobMemory memory(world, exportBytesPerSample(tileFile(p, "0", "0")));
   const std::string binary = shellQuote(p.orogen);
   for (int pass = 1; pass <= (p.tiling.needsSeamPass ? 2 : 1); ++pass) {

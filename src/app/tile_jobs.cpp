@@ -121,9 +121,7 @@ Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc) {
     job.engine = *e;
     OROGEN_TRY(io::checkEnginePack(job.engine, job.grid, doc.terrain));
   }
-  job.world = doc;
-  job.world.terrain.width = job.grid.worldWidth;
-  job.world.terrain.height = job.grid.worldHeight;
+  job.world = worldDocument(doc, job.grid);
   auto key = contentKey(job.world, 0, 0, job.window);
   if (!key) return std::move(key).error();
   Hasher h;

@@ -43,13 +43,10 @@ Result<WorldRanges> worldRanges(const Document& document, const TileGrid& grid, 
 
 Result<EvalResult> evaluateTileWindow(const Document& document, const TileGrid& grid, const TilingPlan& plan,
                                       const TileRect& tile, const WorldRanges& ranges, EvalOptions options) {
-  Document world = document;
-  world.terrain.width = grid.worldWidth;
-  world.terrain.height = grid.worldHeight;
   options.width = options.height = 0;
   options.window = tileWindow(grid, plan, tile);
   options.worldRanges = ranges;
-  return evaluate(world, options);
+  return evaluate(worldDocument(document, grid), options);
 }
 
 Heightmap cropTo(const Heightmap& map, const TileRect& rect) {

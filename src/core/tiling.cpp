@@ -50,6 +50,13 @@ Result<TileGrid> makeTileGrid(const TerrainSettings& terrain, int tilesX, int ti
   return g;
 }
 
+Document worldDocument(const Document& document, const TileGrid& grid) {
+  Document world = document;
+  world.terrain.width = grid.worldWidth;
+  world.terrain.height = grid.worldHeight;
+  return world;
+}
+
 Result<TileRect> tileRect(const TileGrid& grid, int i, int j) {
   if (i < 0 || i >= grid.tilesX || j < 0 || j >= grid.tilesY)
     return Error::usage("--tile " + std::to_string(i) + "," + std::to_string(j) + ": must be within 0,0 and " +

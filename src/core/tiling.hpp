@@ -44,6 +44,9 @@ struct TileRect {
 // past kMaxSize.
 Result<TileGrid> makeTileGrid(const TerrainSettings& terrain, int tilesX, int tilesY, int tileSize = 0);
 
+// The document with the grid's world size (its terrain's width and height), the one tile jobs evaluate.
+Document worldDocument(const Document& document, const TileGrid& grid);
+
 // Tile (i, j): i counts west to east (0..N-1), j north to south (0..M-1). Usage error outside the grid.
 Result<TileRect> tileRect(const TileGrid& grid, int i, int j);
 
