@@ -138,6 +138,8 @@ int run(const VerifyArgs& a) {
   const bool sameSize = fresh->width == stored->width && fresh->height == stored->height;
   const Difference diff = sameSize ? differ(*fresh, *stored) : Difference{stored->count(), INFINITY};
 
+  // An input file that is not as it was at export explains a difference better than any key.
+  const std::string inputChange = r.inputs ? changedInput(*r.inputs, io::exportInputs(doc)) : std::string();
   const bool fileOk = fileHash == r.samplesHash;
   const bool textOk = textHash == r.textHash;
   const bool freshOk = freshHash == r.samplesHash;
@@ -168,6 +170,7 @@ int run(const VerifyArgs& a) {
     j["recomputed_samples_hash"] = io::hashHex(freshHash);
     j["document_text_matches"] = textOk;
     j["content_key_matches"] = key && *key == r.contentKey;
+    j["changed_input"] = inputChange.empty() ? Json(nullptr) : Json(inputChange);
     j["samples"] = stored->count();
     j["differing_samples"] = diff.count;
     j["max_difference_file_units"] = std::isfinite(diff.maxUnits) ? Json(diff.maxUnits) : Json(nullptr);
@@ -195,9 +198,10 @@ int run(const VerifyArgs& a) {
     std::cerr << "error: " << name << ": the heights its document gives differ from the export: " << howMuch()
               << " (samples xxh64 " << io::hashHex(freshHash) << ", recorded " << io::hashHex(r.samplesHash)
               << ")"
-              << (key && *key != r.contentKey
-                      ? "; the document's content key changed too (this Orogen reads it differently)"
-                      : "")
+              << (!inputChange.empty() ? "; " + inputChange
+                  : key && *key != r.contentKey
+                      ? std::string("; the document's content key changed too (this Orogen reads it differently)")
+                      : std::string())
               << "\n";
     return 1;
   }

@@ -137,6 +137,26 @@ Result<Recorded> readRecord(const Sidecar& s, const fs::path& file, io::ExportFo
   if (!key) return std::move(key).error();
   r.contentKey = *key;
   if (auto base = s.string("document", "base_dir")) r.baseDir = *base;
+  if (s.json.contains("export") && s.json["export"].contains("options_key")) {
+    auto optionsKey = s.hash("export", "options_key");
+    if (!optionsKey) return std::move(optionsKey).error();
+    r.optionsKey = *optionsKey;
+  }
+  if (s.json["document"].contains("inputs")) {
+    std::vector<io::ExportDocument::Input> inputs;
+    try {
+      for (const Json& in : s.json["document"].at("inputs")) {
+        io::ExportDocument::Input i{in.at("node"), in.at("parameter"), in.at("path"), std::nullopt};
+        std::uint64_t hash = 0;
+        if (!in.at("bytes").is_null() && io::parseHashHex(in.at("xxh64").get<std::string>(), hash))
+          i.digest = io::FileDigest{in.at("bytes").get<std::uint64_t>(), hash};
+        inputs.push_back(std::move(i));
+      }
+    } catch (const nlohmann::json::exception&) {
+      return s.malformed("'document.inputs' must list node, parameter, path, bytes and xxh64", "inputs");
+    }
+    r.inputs = std::move(inputs);
+  }
   if (s.json.contains("tile")) {
     const auto& t = s.json["tile"];
     try {
@@ -152,6 +172,31 @@ Result<Recorded> readRecord(const Sidecar& s, const fs::path& file, io::ExportFo
     }
   }
   return r;
+}
+
+std::string changedInput(const std::vector<io::ExportDocument::Input>& recorded,
+                         const std::vector<io::ExportDocument::Input>& now) {
+  const auto name = [](const io::ExportDocument::Input& in) {
+    return "input file " + in.path + " (node '" + in.node + "', parameter '" + in.parameter + "')";
+  };
+  const auto digest = [](const std::optional<io::FileDigest>& d) {
+    return d ? std::to_string(d->bytes) + " bytes, xxh64 " + io::hashHex(d->hash) : std::string("unreadable");
+  };
+  for (const io::ExportDocument::Input& r : recorded) {
+    const auto it = std::find_if(now.begin(), now.end(), [&](const io::ExportDocument::Input& n) {
+      return n.node == r.node && n.parameter == r.parameter;
+    });
+    if (it == now.end()) return name(r) + " is no longer read by the document";
+    if (it->path != r.path) return name(r) + " is now " + it->path;
+    if (it->digest != r.digest || !r.digest)
+      return name(r) + " changed since the export: " + digest(it->digest) + ", recorded " + digest(r.digest);
+  }
+  for (const io::ExportDocument::Input& n : now)
+    if (std::none_of(recorded.begin(), recorded.end(), [&](const io::ExportDocument::Input& r) {
+          return n.node == r.node && n.parameter == r.parameter;
+        }))
+      return name(n) + " was not read at the export";
+  return {};
 }
 
 Result<io::EncodedSamples> readFileSamples(const fs::path& file, const Recorded& r,

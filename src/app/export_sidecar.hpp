@@ -101,7 +101,16 @@ struct Recorded {
   double metresAtZero = 0.0, metresPerValue = 1.0;
   std::optional<TileArgs> tile;  // a tile of a tiled world (generate --tiles): the flags that made it
   std::string tilePass;          // its sidecar's tile.pass: "single", or "seam" (blended by the seam pass)
+  std::optional<std::uint64_t> optionsKey;  // export.options_key (io::exportOptionsKey); absent in older sidecars
+  std::optional<std::vector<io::ExportDocument::Input>> inputs;  // document.inputs; absent in older sidecars
 };
+
+// The first input of `recorded` whose file is not as it was at export (another size or hash, unreadable, or
+// no longer read by the document: `now` is exportInputs() of the document as it is), as a sentence for an
+// error ("input file /p/dem.png (node 'dem', parameter 'path') changed since the export: ..."); empty when
+// every input is as recorded.
+std::string changedInput(const std::vector<io::ExportDocument::Input>& recorded,
+                         const std::vector<io::ExportDocument::Input>& now);
 
 // What the sidecar records of FILE, an export in `format`. Usage errors for sidecars verify cannot use
 // (another kind, no samples hash, no document) and malformed fields (FILE.json:LINE).

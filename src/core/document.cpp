@@ -2,8 +2,30 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 namespace orogen {
+
+std::string Document::documentPath(std::string_view path) const {
+  namespace fs = std::filesystem;
+  fs::path p{std::string(path)};
+  std::error_code ec;
+  if (p.is_relative()) p = fs::absolute(baseDir.empty() ? fs::path(".") : fs::path(baseDir), ec) / p;
+  fs::path canonical = fs::weakly_canonical(p, ec);
+  return (ec ? p.lexically_normal() : canonical).string();
+}
+
+std::vector<Document::InputFile> Document::inputFiles() const {
+  std::vector<InputFile> files;
+  for (const Node& n : nodes) {
+    if (!n.enabled) continue;
+    const auto schema = n.params.schema();
+    for (std::size_t i = 0; i < schema.size(); ++i)
+      if (schema[i].isFile && !n.params.texts()[i].empty())
+        files.push_back({n.id, std::string(schema[i].key), documentPath(n.params.texts()[i])});
+  }
+  return files;
+}
 
 Status TerrainSettings::validate() const {
   const auto size = [](const char* what, int v) -> Status {

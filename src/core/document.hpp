@@ -76,6 +76,19 @@ class Document {
   // the editor from its project path at each evaluation). Empty: the current folder.
   std::string baseDir;
 
+  // A file a node of the document reads (a fileParam() of an enabled node): its canonical absolute path,
+  // resolved against baseDir (documentPath()), whatever the project or the command line wrote.
+  struct InputFile {
+    std::string node;  // the node's id
+    std::string key;   // its parameter
+    std::string path;  // canonical, absolute
+  };
+  // Every input file of the enabled nodes, in document order.
+  std::vector<InputFile> inputFiles() const;
+  // `path` (a file parameter's text) as the absolute, canonical path a node reads (std::filesystem's
+  // weakly_canonical: "./a.png", "b/../a.png" and "/abs/a.png" are one path; a missing file keeps its name).
+  std::string documentPath(std::string_view path) const;
+
   // Appends a node of `type` with default parameters, a fresh id derived from the type name ("fbm",
   // "fbm-2", ...) and the type's label as name, its input linked to the node that was last (a stack: each
   // node works on the one before; for types with an input). Fails for an unknown type (naming the known ones).

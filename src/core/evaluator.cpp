@@ -184,13 +184,8 @@ struct InputKey {
 };
 
 std::uint64_t nodeKey(const TerrainSettings& t, int width, int height, const TileRect& window, const Node& n,
-                      const std::array<InputKey, kSlotCount>& inputs, std::string_view baseDir) {
+                      const std::array<InputKey, kSlotCount>& inputs, const Document& doc) {
   Hasher h;
-  // A node that names a file (a text parameter: the image node's path) reads another file in another project
-  // folder; the folder does not matter to the others, so moving a project re-reads only its files.
-  bool namesFile = false;
-  for (const std::string& s : n.params.texts()) namesFile |= !s.empty();
-  if (namesFile) h.add(baseDir);
   h.add(std::uint64_t(width)).add(std::uint64_t(height)).add(t.sizeMetres).add(t.maxHeightMetres);
   if (window.width > 0)  // a window of the world: where it is (the whole world's keys are unchanged)
     h.add(std::string_view("window")).add(std::uint64_t(window.x0)).add(std::uint64_t(window.y0))
@@ -198,7 +193,13 @@ std::uint64_t nodeKey(const TerrainSettings& t, int width, int height, const Til
   h.add(std::uint64_t(t.seed)).add(n.typeName());
   if (n.type && n.type->usesSeaLevel()) h.add(std::uint64_t(t.hasSea)).add(t.hasSea ? t.seaLevelMetres : 0.0);
   for (double v : n.params.values()) h.add(v);
-  for (const std::string& s : n.params.texts()) h.add(std::string_view(s));
+  // A file parameter counts by the file it names (its canonical path), not by how the project spells it, so
+  // "dem.png", "./dem.png" and "/abs/dem.png" give one key, and the same text in another folder another key.
+  const auto schema = n.params.schema();
+  for (std::size_t i = 0; i < schema.size(); ++i) {
+    const std::string& s = n.params.texts()[i];
+    h.add(std::string_view(schema[i].isFile && !s.empty() ? doc.documentPath(s) : s));
+  }
   for (const InputKey& in : inputs) h.add(in.key).add(std::uint64_t(in.port));
   return h.value();
 }
@@ -315,7 +316,7 @@ Result<Plan> makePlan(const Document& doc, const TerrainSettings& terrain, const
       const Source& src = plan.inputs[i][s];
       if (src.node >= 0) keys[s] = {plan.keys[std::size_t(src.node)], src.port};
     }
-    plan.keys[i] = nodeKey(terrain, terrain.width, terrain.height, window, doc.nodes[i], keys, doc.baseDir);
+    plan.keys[i] = nodeKey(terrain, terrain.width, terrain.height, window, doc.nodes[i], keys, doc);
   }
   Hasher flat;
   flat.add(std::string_view("flat")).add(std::uint64_t(terrain.width)).add(std::uint64_t(terrain.height));

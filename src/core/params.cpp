@@ -77,6 +77,12 @@ ParamSpec textParam(std::string_view key, std::string_view label, std::string_vi
   return ParamSpec{key, label, ParamType::Text, 0.0, 0.0, 0.0, "", help, {}, false};
 }
 
+ParamSpec fileParam(std::string_view key, std::string_view label, std::string_view help) {
+  ParamSpec s = textParam(key, label, help);
+  s.isFile = true;
+  return s;
+}
+
 Status validateParam(const ParamSpec& spec, double value) {
   if (spec.type == ParamType::Text) return {};
   const auto bad = [&](std::string what) {

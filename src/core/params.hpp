@@ -30,6 +30,7 @@ struct ParamSpec {
   std::string_view help;   // one line, shown as tooltip and in docs/nodes.md
   std::vector<std::string_view> choices;  // Enum only: the names of the values, index == value
   bool isSeed = false;     // the editor shows a dice button
+  bool isFile = false;     // Text only: a file the node reads (relative to Document::baseDir)
 
   // "between 1 and 16" / "one of: replace, add, ..." / "true or false"
   std::string allowedRange() const;
@@ -46,6 +47,9 @@ ParamSpec enumParam(std::string_view key, std::string_view label, std::vector<st
                     int def, std::string_view help);
 // A text parameter (default empty), e.g. a file path. Its numeric value is unused.
 ParamSpec textParam(std::string_view key, std::string_view label, std::string_view help);
+// A text parameter naming a file the node reads: cache and content keys cover the file's canonical path
+// (not how the project spells it), and sidecars record the file's size and hash (Document::inputFiles()).
+ParamSpec fileParam(std::string_view key, std::string_view label, std::string_view help);
 
 // Checks one value against its spec: finite, in range, integral for Int/Bool/Enum.
 Status validateParam(const ParamSpec& spec, double value);

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cassert>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -15,6 +16,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::atomic<bool> gFailForTesting{false};
+std::atomic<WriteBatch*> gOpenBatch{nullptr};
 
 fs::path temporaryPathFor(const fs::path& path) {
   std::random_device rd;
@@ -33,6 +35,8 @@ Status syncFile(const fs::path& path) {
   return {};
 }
 
+Status replaceWith(const fs::path& path, const fs::path& tmp, const AtomicWriteOptions& options);
+
 Status finish(const fs::path& path, const fs::path& tmp, const AtomicWriteOptions& options) {
   std::error_code ec;
   if (auto st = syncFile(tmp); !st) {
@@ -43,6 +47,86 @@ Status finish(const fs::path& path, const fs::path& tmp, const AtomicWriteOption
     fs::remove(tmp, ec);
     return Error("simulated failure before rename").inFile(path.string());
   }
+  if (WriteBatch* batch = gOpenBatch.load(); batch && !options.outsideBatch) {
+    batch->stage({path, tmp, options});
+    return {};
+  }
+  return replaceWith(path, tmp, options);
+}
+
+}  // namespace
+
+WriteBatch::WriteBatch() {
+  WriteBatch* none = nullptr;
+  [[maybe_unused]] const bool first = gOpenBatch.compare_exchange_strong(none, this);
+  assert(first && "one WriteBatch at a time");
+}
+
+WriteBatch::~WriteBatch() {
+  WriteBatch* self = this;
+  gOpenBatch.compare_exchange_strong(self, nullptr);
+  if (done_) return;
+  std::error_code ec;
+  for (const Staged& s : staged_) fs::remove(s.tmp, ec);
+}
+
+void WriteBatch::stage(Staged s) {
+  std::lock_guard lock(mutex_);
+  staged_.push_back(std::move(s));
+}
+
+std::vector<fs::path> WriteBatch::targets() const {
+  std::lock_guard lock(mutex_);
+  std::vector<fs::path> t;
+  for (const Staged& s : staged_) t.push_back(s.target);
+  return t;
+}
+
+Status WriteBatch::commit() {
+  WriteBatch* self = this;
+  gOpenBatch.compare_exchange_strong(self, nullptr);  // later writes go straight to their files
+  std::lock_guard lock(mutex_);
+  done_ = true;
+  // Each target that exists keeps its previous file as a hard link until every rename has succeeded.
+  struct Landed {
+    fs::path target, previous;  // previous: empty when the target was new
+  };
+  std::vector<Landed> landed;
+  std::error_code ec;
+  const auto undo = [&] {
+    std::error_code ignored;
+    for (auto it = landed.rbegin(); it != landed.rend(); ++it) {
+      if (it->previous.empty()) fs::remove(it->target, ignored);
+      else fs::rename(it->previous, it->target, ignored);
+    }
+  };
+  for (std::size_t i = 0; i < staged_.size(); ++i) {
+    const Staged& s = staged_[i];
+    Landed l{s.target, {}};
+    if (fs::is_regular_file(s.target, ec)) {
+      fs::path previous = temporaryPathFor(s.target);
+      previous += ".prev";
+      if (::link(s.target.c_str(), previous.c_str()) == 0) l.previous = previous;
+    }
+    Status st = replaceWith(s.target, s.tmp, s.options);
+    if (!st) {
+      std::error_code ignored;
+      if (!l.previous.empty()) fs::remove(l.previous, ignored);
+      undo();
+      for (std::size_t j = i + 1; j < staged_.size(); ++j) fs::remove(staged_[j].tmp, ignored);
+      return st;
+    }
+    landed.push_back(std::move(l));
+  }
+  for (const Landed& l : landed)
+    if (!l.previous.empty()) fs::remove(l.previous, ec);
+  return {};
+}
+
+namespace {
+
+Status replaceWith(const fs::path& path, const fs::path& tmp, const AtomicWriteOptions& options) {
+  std::error_code ec;
   if (options.keepBackup && fs::exists(path, ec)) {
     fs::path bak = path;
     bak += ".bak";

@@ -12,6 +12,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "core/hash.hpp"
 #include "core/huge_pages.hpp"
 #include "core/normals.hpp"
 #include "core/parallel.hpp"
@@ -830,7 +831,8 @@ void addContentHashes(Json& j, const Heightmap& map, ExportFormat format, const 
                  {"bits", effectiveBits(format, opt)},
                  {"normalise", opt.normalisation == Normalisation::Range ? "range" : "minmax"},
                  {"flip_y", opt.flipY},
-                 {"big_endian", opt.bigEndian && format == ExportFormat::Raw}};
+                 {"big_endian", opt.bigEndian && format == ExportFormat::Raw},
+                 {"options_key", hashHex(exportOptionsKey(format, opt))}};
   EncodedSamples header;
   std::optional<XxhStream> hash;  // begun at the first piece, once `header` is filled in
   const auto piece = [&](const void* data, std::size_t bytes) {
@@ -856,6 +858,14 @@ void addContentHashes(Json& j, const Heightmap& map, ExportFormat format, const 
                      {"text_hash", hashHex(xxh64(d.projectText))},
                      {"base_dir", d.baseDir},
                      {"project", d.projectText}};
+    Json inputs = Json::array();
+    for (const ExportDocument::Input& in : d.inputs)
+      inputs.push_back({{"node", in.node},
+                        {"parameter", in.parameter},
+                        {"path", in.path},
+                        {"bytes", in.digest ? Json(in.digest->bytes) : Json(nullptr)},
+                        {"xxh64", in.digest ? Json(hashHex(in.digest->hash)) : Json(nullptr)}});
+    j["document"]["inputs"] = std::move(inputs);
   }
 }
 
@@ -873,6 +883,26 @@ Result<EncodedSamples> encodeRaster(const Heightmap& map, ExportFormat format, c
 }
 
 }  // namespace
+
+std::uint64_t exportOptionsKey(ExportFormat format, const HeightExportOptions& opt) {
+  Hasher h;
+  h.add(std::string_view("export-options 1")).add(exportFormatName(format));
+  h.add(std::uint64_t(effectiveBits(format, opt))).add(std::uint64_t(opt.normalisation == Normalisation::Range));
+  h.add(std::uint64_t(opt.flipY)).add(std::uint64_t(opt.bigEndian && format == ExportFormat::Raw));
+  h.add(std::uint64_t(format == ExportFormat::Png ? opt.pngCompression : 0));
+  h.add(std::uint64_t(opt.mask)).add(std::string_view(opt.source));
+  h.add(std::uint64_t(opt.seaLevelMetres.has_value())).add(opt.seaLevelMetres.value_or(0.0));
+  h.add(std::uint64_t(opt.geo.has_value() && format == ExportFormat::Tiff));
+  if (opt.geo && format == ExportFormat::Tiff)
+    h.add(std::string_view(opt.geo->crs)).add(opt.geo->originX).add(opt.geo->originY)
+        .add(std::uint64_t(opt.geo->nodata.has_value())).add(opt.geo->nodata.value_or(0.0)).add(std::uint64_t(opt.geo->cog));
+  h.add(std::uint64_t(opt.tile.has_value()));
+  if (opt.tile)
+    h.add(std::uint64_t(opt.tile->tilesX)).add(std::uint64_t(opt.tile->tilesY)).add(std::uint64_t(opt.tile->i))
+        .add(std::uint64_t(opt.tile->j)).add(std::string_view(opt.tile->pass)).add(std::uint64_t(opt.tile->overlap))
+        .add(std::uint64_t(opt.tile->tileSize)).add(std::uint64_t(opt.tile->rangePassSize));
+  return h.value();
+}
 
 Result<EncodedSamples> encodeHeightSamples(const Heightmap& map, ExportFormat format,
                                            const HeightExportOptions& options, RowRunner* rows) {

@@ -50,7 +50,17 @@ struct ExportDocument {
   std::uint64_t contentKey = 0;   // core contentKey(document, width, height)
   std::string baseDir;            // absolute folder relative image paths resolve against (Document::baseDir)
   std::string generatorVersion;   // e.g. "0.9.0"
+  // Each file the document read (Document::inputFiles()) as it was at export: sidecar "document"."inputs",
+  // so `generate --if-changed` sees an edited input and `orogen verify` names the one that changed.
+  struct Input {
+    std::string node, parameter, path;  // path: canonical
+    std::optional<FileDigest> digest;   // nullopt: the file could not be read
+    bool operator==(const Input&) const = default;
+  };
+  std::vector<Input> inputs;
 };
+// The inputs of `document` as they are now (their files read and hashed).
+std::vector<ExportDocument::Input> exportInputs(const Document& document);
 // The record of `document` as it is evaluated (export_document.cpp). `view` (optional) goes into the text.
 std::shared_ptr<const ExportDocument> makeExportDocument(const Document& document, const ViewSettings* view,
                                                          std::string generatorVersion);
@@ -144,6 +154,11 @@ Result<EncodedSamples> encodeHeightSamples(const Heightmap& map, ExportFormat fo
 
 // Sidecars written before sample hashes have no "samples" (sidecar_version 1); this build writes 2.
 inline constexpr int kSidecarVersion = 2;
+
+// The hash of every export option that shapes a raster file's bytes in `format` (bits as written, scaling,
+// row and byte order, PNG compression, mask and source, sea level, georeferencing, the tile's place and pass):
+// sidecar "export"."options_key", which `generate --if-changed` compares with the options it was given.
+std::uint64_t exportOptionsKey(ExportFormat format, const HeightExportOptions& options);
 
 // The sidecar path for an export: "x.png" -> "x.png.json".
 std::filesystem::path sidecarPath(const std::filesystem::path& path);

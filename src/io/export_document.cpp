@@ -20,7 +20,15 @@ std::shared_ptr<const ExportDocument> makeExportDocument(const Document& documen
     folder = folder.parent_path();  // "a/b/" -> "a/b"
   d->baseDir = ec ? document.baseDir : folder.string();
   d->generatorVersion = std::move(generatorVersion);
+  d->inputs = exportInputs(document);
   return d;
+}
+
+std::vector<ExportDocument::Input> exportInputs(const Document& document) {
+  std::vector<ExportDocument::Input> inputs;
+  for (const Document::InputFile& f : document.inputFiles())
+    inputs.push_back({f.node, f.key, f.path, fileDigest(f.path)});
+  return inputs;
 }
 
 }  // namespace orogen::io

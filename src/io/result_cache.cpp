@@ -56,11 +56,9 @@ Result<std::uint64_t> resultCacheKey(const Document& document) {
   if (!key) return std::move(key).error();
   Hasher h;
   bool images = false;
-  for (const Node& n : document.nodes) {
-    if (!n.enabled || n.typeName() != "image") continue;
+  for (const Document::InputFile& f : document.inputFiles()) {
     images = true;
-    fs::path p = n.params.getText("path");
-    if (p.is_relative() && !document.baseDir.empty()) p = fs::path(document.baseDir) / p;
+    const fs::path p = f.path;  // canonical: one key however the project spells it
     std::error_code ec;
     const std::uintmax_t size = fs::file_size(p, ec);
     const auto mtime = ec ? fs::file_time_type{} : fs::last_write_time(p, ec);
@@ -140,7 +138,7 @@ Status writeCachedResult(const fs::path& dir, std::uint64_t key, const Heightmap
     out.write(bytes.data(), std::streamsize(bytes.size()));
     out.write(reinterpret_cast<const char*>(&sum), sizeof sum);
     return {};
-  });
+  }, {.outsideBatch = true});  // a cache entry, not an output of the run: stored at once
 }
 
 int trimResultCache(const fs::path& dir, std::uint64_t maxBytes, std::uint64_t keep) {

@@ -18,7 +18,7 @@
 namespace orogen::io {
 
 // The key of `document`'s final heights: the evaluator's content key at the document's size, mixed with the
-// size and modification time of every file an enabled image node reads (relative paths against baseDir), so
+// size and modification time of every file an enabled node reads (Document::inputFiles(): canonical paths), so
 // an edited image is a new key. Errors only when the content key cannot be computed (an invalid document).
 Result<std::uint64_t> resultCacheKey(const Document& document);
 

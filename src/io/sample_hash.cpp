@@ -7,7 +7,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <memory>
 #include <new>
+#include <vector>
 
 namespace orogen::io {
 
@@ -104,6 +107,24 @@ std::uint64_t sampleHash(const EncodedSamples& s) {
 }
 
 std::uint64_t xxh64(std::string_view bytes) { return XXH64(bytes.data(), bytes.size(), 0); }
+
+std::optional<FileDigest> fileDigest(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::unique_ptr<XXH64_state_t, decltype(&XXH64_freeState)> st(XXH64_createState(), XXH64_freeState);
+  XXH64_reset(st.get(), 0);
+  std::vector<char> buf(std::size_t(1) << 20);
+  FileDigest d;
+  while (in) {
+    in.read(buf.data(), std::streamsize(buf.size()));
+    const auto n = std::size_t(in.gcount());
+    XXH64_update(st.get(), buf.data(), n);
+    d.bytes += n;
+  }
+  if (in.bad()) return std::nullopt;
+  d.hash = XXH64_digest(st.get());
+  return d;
+}
 
 std::string hashHex(std::uint64_t h) {
   char buf[17];

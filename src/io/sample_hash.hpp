@@ -12,6 +12,8 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -61,6 +63,14 @@ class XxhStream {
 };
 // xxh64 (seed 0) of any bytes: the sidecar's document text hash.
 std::uint64_t xxh64(std::string_view bytes);
+// A file's size and xxh64 (seed 0) of its bytes, read in 1 MiB pieces: what a sidecar records of each file
+// the document read (ExportDocument::inputs). nullopt when the file cannot be read.
+struct FileDigest {
+  std::uint64_t bytes = 0;
+  std::uint64_t hash = 0;
+  bool operator==(const FileDigest&) const = default;
+};
+std::optional<FileDigest> fileDigest(const std::filesystem::path& file);
 // 16 lowercase hex digits, and back (nullopt-like: false when `text` is not 16 hex digits).
 std::string hashHex(std::uint64_t h);
 bool parseHashHex(std::string_view text, std::uint64_t& out);

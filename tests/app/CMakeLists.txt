@@ -79,6 +79,8 @@ orogen_cli_test(generate_unwritable_folder 1 "^error: -o /nonexistent-orogen/x\\
                 -- ${O} generate --preset fbm --size 33 -o /nonexistent-orogen/x.png)
 orogen_cli_test(generate_unwritable_leaves_nothing 0 "^ok$"
                 -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_unwritable.sh ${O} ${GEN_OUT})
+# A run that fails on a full disk (a real small tmpfs) leaves every earlier file as it was (issue 26 item 1).
+orogen_cli_test(generate_disk_full_keeps_files 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_disk_full.sh ${O})
 orogen_cli_test(generate_help_lists_flags 0 "--normal-map" -- ${O} generate --help)
 
 # ---- node ports (issue 12): --export NODE[:PORT]=FILE for every erosion port and image format

@@ -214,22 +214,87 @@ EOF
     done
     ;;
   if_changed)
-    # generate --if-changed (app/tile_resume.hpp): what each job of a plan runs with.
+    # generate --if-changed (app/tile_resume.hpp): what each job of a plan runs with. A stale file says why
+    # on stderr and is written again; a current one prints "up to date: OUT" and nothing else.
     f=$t/w.r16
     gen_ic() { "$o" generate --preset fbm --size 33 --threads 1 "$@" --if-changed -o "$f" 2>&1; }
-    [ "$(gen_ic)" = "" ] && [ -f "$f" ] || fail "the first run did not write $f quietly"
+    stale() { echo "--if-changed: $f is out of date ($1); writing it again"; }
+    [ "$(gen_ic)" = "$(stale "no file")" ] && [ -f "$f" ] || fail "the first run: $(gen_ic)"
     [ "$(gen_ic)" = "up to date: $f" ] || fail "an unchanged document and file: $(gen_ic)"
-    [ "$(gen_ic --seed 5)" = "" ] || fail "another document was not written again"
+    [ "$(gen_ic --seed 5)" = "$(stale "made from another document")" ] || fail "another document: $(gen_ic --seed 5)"
     [ "$(gen_ic --seed 5)" = "up to date: $f" ] || fail "the rewritten file is not up to date"
     python3 -c "import sys; p=sys.argv[1]; b=bytearray(open(p,'rb').read()); b[100]^=1; open(p,'wb').write(b)" "$f"
-    [ "$(gen_ic --seed 5)" = "" ] || fail "a file whose samples changed was reported up to date"
+    [ "$(gen_ic --seed 5)" = "$(stale "its samples do not match its sidecar")" ] || fail "a file whose samples changed: $(gen_ic --seed 5)"
     [ "$(gen_ic --seed 5)" = "up to date: $f" ] || fail "the repaired file is not up to date"
     rm "$f.json"
-    [ "$(gen_ic --seed 5)" = "" ] && [ -f "$f.json" ] || fail "a file without its sidecar was not written again"
+    [ "$(gen_ic --seed 5)" = "$(stale "no sidecar")" ] && [ -f "$f.json" ] || fail "a file without its sidecar was not written again"
     truncate -s 100 "$f"
-    [ "$(gen_ic --seed 5)" = "" ] || fail "a truncated file was reported up to date"
+    [ "$(gen_ic --seed 5)" = "$(stale "its samples do not match its sidecar")" ] || fail "a truncated file was reported up to date"
     "$o" generate --preset fbm --size 33 --if-changed --normal-map "$t/n.png" >"$t/err.txt" 2>&1
     [ $? = 2 ] && grep -q -- '^error: --if-changed: give -o OUT' "$t/err.txt" || fail "--if-changed without -o: $(cat "$t/err.txt")"
+
+    # Export options shape the bytes (issue 26 item 4): --bits 8 --normalise range --flip-y was "up to date"
+    # with a 16-bit, unflipped file.
+    f=$t/b.png
+    gen_ic >/dev/null
+    [ "$(gen_ic)" = "up to date: $f" ] || fail "b.png: an unchanged run: $(gen_ic)"
+    [ "$(gen_ic --bits 8 --normalise range --flip-y)" = "$(stale "written with other export options")" ] ||
+      fail "other export options: $(gen_ic --bits 8 --normalise range --flip-y)"
+    py "$f" <<'PY' || fail "b.png was not rewritten as 8-bit and flipped"
+import json, sys
+j = json.load(open(sys.argv[1] + ".json"))
+assert j["export"]["bits"] == 8 and j["export"]["flip_y"] is True and j["export"]["normalise"] == "range", j["export"]
+assert open(sys.argv[1], "rb").read(25)[24] == 8, "the PNG's bit depth"
+PY
+    [ "$(gen_ic --bits 8 --normalise range --flip-y)" = "up to date: $f" ] || fail "the 8-bit file is not up to date"
+    [ "$(gen_ic --bits 8 --normalise range --flip-y --png-compression 9)" = "$(stale "written with other export options")" ] ||
+      fail "another PNG compression level is other bytes"
+    # Every --export file counts too: a missing one is written again.
+    gen_ic --export "fbm=$t/e.png" >/dev/null
+    [ "$(gen_ic --export "fbm=$t/e.png")" = "up to date: $f" ] || fail "-o and --export current: $(gen_ic --export "fbm=$t/e.png")"
+    rm "$t/e.png"
+    [ "$(gen_ic --export "fbm=$t/e.png")" = "--if-changed: $t/e.png is out of date (no file); writing it again" ] && [ -f "$t/e.png" ] ||
+      fail "a missing --export file was not written again"
+
+    # An input file's content (issue 26 items 4, 5): an image node's file replaced is stale; the project's
+    # path spelled three ways is one key (it was three).
+    d=$t/img; mkdir -p "$d/sub"
+    "$o" generate --preset fbm --size 33 --no-sidecar -o "$d/in.png" >/dev/null 2>&1 || fail "the image input"
+    cat >"$d/img.xml" <<'XML'
+<?xml version="1.0" encoding="UTF-8"?>
+<orogen-project version="1">
+  <terrain width="33" height="33" size-m="1000" max-height-m="200" seed="7"/>
+  <node id="dem" type="image" name="DEM" enabled="true">
+    <param key="path" value="sub/../in.png"/>
+  </node>
+</orogen-project>
+XML
+    f=$d/out.png
+    img_ic() { "$o" generate "$1" --threads 1 --if-changed -o "$f" 2>&1; }
+    img_ic "$d/img.xml" >/dev/null
+    for spelling in "$d/img.xml" "img.xml" "./img.xml" "sub/../img.xml"; do
+      [ "$(cd "$d" && img_ic "$spelling")" = "up to date: $f" ] || fail "project spelled $spelling: $(cd "$d" && img_ic "$spelling")"
+    done
+    # --cache keys on the same canonical paths: the second spelling is a hit.
+    "$o" generate "$d/img.xml" --cache "$t/cache" --stats -o "$t/c1.png" 2>/dev/null | grep -q '"cache":"miss"' || fail "--cache: the first run is not a miss"
+    (cd "$d/sub" && "$o" generate ../img.xml --cache "$t/cache" --stats -o "$t/c2.png" 2>/dev/null) | grep -q '"cache":"hit"' ||
+      fail "--cache: the project spelled ../img.xml from another folder is not a hit"
+    (cd "$d" && "$o" verify out.png --json >"$t/v.json" 2>&1) || fail "verify of a matching file: $(cat "$t/v.json")"
+    py "$t/v.json" <<'PY' || fail "verify: the content key does not match for a matching file"
+import json, sys
+j = json.loads(open(sys.argv[1]).readline())
+assert j["ok"] and j["content_key_matches"] and j["changed_input"] is None, j
+PY
+    "$o" generate --preset fbm --size 33 --seed 9 --no-sidecar -o "$d/in.png" >/dev/null 2>&1
+    "$o" verify "$f" >"$t/v.txt" 2>&1 && fail "verify passed after its input file changed"
+    grep -q "input file $d/in.png (node 'dem', parameter 'path') changed since the export" "$t/v.txt" ||
+      fail "verify does not name the changed input: $(cat "$t/v.txt")"
+    grep -q "reads it differently" "$t/v.txt" && fail "verify blames Orogen for a changed input: $(cat "$t/v.txt")"
+    case $(img_ic "$d/img.xml") in
+      "--if-changed: $f is out of date (input file $d/in.png (node 'dem', parameter 'path') changed since the export: "*) ;;
+      *) fail "a replaced input file: $(img_ic "$d/img.xml")" ;;
+    esac
+    [ "$(img_ic "$d/img.xml")" = "up to date: $f" ] || fail "the file made from the new input is not up to date"
     ;;
   *) echo "unknown case $case"; exit 2 ;;
 esac

@@ -98,5 +98,55 @@ TEST_F(AtomicFile, MissingFolderIsAClearError) {
   EXPECT_NE(st.error().message().find("does not exist"), std::string::npos);
 }
 
+// issue 26 item 1: the files of one run land together, or none does.
+TEST_F(AtomicFile, BatchLandsOnlyAtCommit) {
+  ASSERT_TRUE(writeText(dir / "a.txt", "old a"));
+  {
+    WriteBatch batch;
+    ASSERT_TRUE(writeText(dir / "a.txt", "new a"));
+    ASSERT_TRUE(writeText(dir / "b.txt", "new b"));
+    EXPECT_EQ(slurp(dir / "a.txt"), "old a") << "a staged write must not replace the file before commit()";
+    EXPECT_FALSE(fs::exists(dir / "b.txt"));
+    EXPECT_EQ(batch.targets().size(), 2u);
+    ASSERT_TRUE(batch.commit());
+  }
+  EXPECT_EQ(slurp(dir / "a.txt"), "new a");
+  EXPECT_EQ(slurp(dir / "b.txt"), "new b");
+  EXPECT_EQ(fileCount(), 2u) << "no temporary or previous-version files left behind";
+}
+
+TEST_F(AtomicFile, BatchWithoutCommitKeepsEveryOldFile) {
+  ASSERT_TRUE(writeText(dir / "a.txt", "precious"));
+  {
+    WriteBatch batch;
+    ASSERT_TRUE(writeText(dir / "a.txt", "replacement"));
+    ASSERT_TRUE(writeText(dir / "new.txt", "never lands"));
+    // the run fails here: the batch goes out of scope uncommitted
+  }
+  EXPECT_EQ(slurp(dir / "a.txt"), "precious");
+  EXPECT_FALSE(fs::exists(dir / "new.txt"));
+  EXPECT_EQ(fileCount(), 1u) << "the staged temporary files are removed";
+  // Writes after the batch go straight to their files again.
+  ASSERT_TRUE(writeText(dir / "a.txt", "direct"));
+  EXPECT_EQ(slurp(dir / "a.txt"), "direct");
+}
+
+TEST_F(AtomicFile, BatchRenameFailureRestoresTheFilesItReplaced) {
+  ASSERT_TRUE(writeText(dir / "a.txt", "old a"));
+  fs::create_directories(dir / "blocked.json" / "inside");  // a folder where a file must go: its rename fails
+  WriteBatch batch;
+  ASSERT_TRUE(writeText(dir / "a.txt", "new a"));
+  ASSERT_TRUE(writeText(dir / "fresh.txt", "fresh"));
+  ASSERT_TRUE(writeText(dir / "blocked.json", "sidecar"));
+  auto st = batch.commit();
+  ASSERT_FALSE(st);
+  EXPECT_NE(st.error().message().find("cannot replace"), std::string::npos) << st.error().describe();
+  EXPECT_EQ(st.error().context().file, (dir / "blocked.json").string());
+  EXPECT_EQ(slurp(dir / "a.txt"), "old a") << "a file the batch had already replaced gets its old version back";
+  EXPECT_FALSE(fs::exists(dir / "fresh.txt")) << "a new file of the failed batch is removed";
+  EXPECT_TRUE(fs::is_directory(dir / "blocked.json" / "inside"));
+  EXPECT_EQ(fileCount(), 2u) << "a.txt and the folder, nothing else";
+}
+
 }  // namespace
 }  // namespace orogen::io

@@ -94,7 +94,7 @@ class ImageNode final : public NodeType {
 
  private:
   const std::vector<ParamSpec> params_ = {
-      textParam("path", "File", "Heightmap file: .png .tif .exr .asc .r16 .raw, or a DEM GDAL reads (.tif .hgt ...; relative to the project folder)"),
+      fileParam("path", "File", "Heightmap file: .png .tif .exr .asc .r16 .raw, or a DEM GDAL reads (.tif .hgt ...; relative to the project folder)"),
       enumParam("fit", "Fit", {"auto", "stretch"}, 0,
                 "auto: metres for float files, 0..1 of the format's range for integer files; stretch: lowest..highest to 0..1"),
       floatParam("scale", "Scale", 0.0, 10.0, 1.0, "", "Multiplies the loaded heights"),
