@@ -15,6 +15,7 @@
 #include "app/document_args.hpp"
 #include "core/evaluator.hpp"
 #include "core/materials/materials.hpp"
+#include "io/atomic_file.hpp"
 #include "io/export.hpp"
 
 #if defined(OROGEN_HAVE_RENDER)
@@ -78,6 +79,9 @@ Status parseCamera(const std::string& text, OrbitCamera& cam) {
 }
 
 int run(const RenderArgs& a) {
+  // The picture and --heightmap land together at the end, or neither does (a failed render keeps the files of
+  // an earlier run).
+  io::WriteBatch batch;
   // Check the flags before evaluating anything.
   if (a.output.empty()) return reportError(Error::usage("-o SHOT.png is required"));
   if (fs::path(a.output).extension() != ".png") return reportError(Error::usage("-o " + a.output + ": must be a .png file"));
@@ -203,6 +207,7 @@ int run(const RenderArgs& a) {
   if (validated && render::Context::validationMessageCount() > 0)
     return reportError(Error(std::to_string(render::Context::validationMessageCount()) +
                              " Vulkan validation message(s) (see the 'vulkan:' lines above)"));
+  if (auto st = batch.commit(); !st) return reportError(st.error());
   return 0;
 }
 #endif

@@ -86,8 +86,13 @@ if(TARGET orogen)
   # validation message (nothing leaked), for every point until the run succeeds; also by step name.
   add_test(NAME render.cli_fail_at COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_fail_at.sh $<TARGET_FILE:orogen>
                                             ${CMAKE_CURRENT_BINARY_DIR}/cli-fail)
+  # A render that fails leaves the --heightmap file of an earlier run as it was (io::WriteBatch).
+  add_test(NAME render.cli_failed_render_keeps_files COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_failed_render_keeps_files.sh
+                                                             $<TARGET_FILE:orogen> ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(render.cli_failed_render_keeps_files PROPERTIES PASS_REGULAR_EXPRESSION "^ok")
   set_tests_properties(render.cli_sizes render.cli_no_driver render.cli_bad_shading render.cli_bad_exaggeration
                        render.cli_bad_view render.cli_unknown_view render.cli_needs_output render.cli_fail_at
+                       render.cli_failed_render_keeps_files
                        PROPERTIES LABELS "render;cli" ENVIRONMENT "${OROGEN_RENDER_TEST_ENV}")
 endif()
 
