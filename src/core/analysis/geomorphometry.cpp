@@ -4,57 +4,47 @@
 #include <cmath>
 #include <limits>
 
+#include "core/analysis/channels.hpp"
 #include "core/erosion/flow_routing.hpp"
+#include "core/hydrology/fill.hpp"
 
 namespace orogen::analysis {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Least squares of y on x over log-binned data: x is binned in steps of 0.1 (decades when x = log10),
-// y averaged per bin; bins with fewer than kMinBinCells cells are dropped.
-LogFit binnedFit(const std::vector<double>& x, const std::vector<double>& y) {
-  LogFit f;
-  f.exponent = std::numeric_limits<double>::quiet_NaN();
-  if (x.empty()) return f;
-  const double x0 = *std::min_element(x.begin(), x.end());
-  const double x1 = *std::max_element(x.begin(), x.end());
-  const int nb = std::max(1, int(std::floor((x1 - x0) / 0.1)) + 1);
-  std::vector<double> sx(std::size_t(nb), 0.0), sy(std::size_t(nb), 0.0);
-  std::vector<std::uint64_t> cnt(std::size_t(nb), 0);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const std::size_t b = std::size_t(std::min(nb - 1, int((x[i] - x0) / 0.1)));
-    sx[b] += x[i];
-    sy[b] += y[i];
-    ++cnt[b];
-  }
-  std::vector<double> bx, by;
-  for (int b = 0; b < nb; ++b)
-    if (cnt[std::size_t(b)] >= std::uint64_t(kMinBinCells)) {
-      bx.push_back(sx[std::size_t(b)] / double(cnt[std::size_t(b)]));
-      by.push_back(sy[std::size_t(b)] / double(cnt[std::size_t(b)]));
-      f.cells += cnt[std::size_t(b)];
+// Depressions of `original`: connected regions (8 neighbours) of cells `filled` raised, their cells and the
+// deepest fill in metres (z: metres per unit).
+void countDepressions(const Heightmap& original, const Heightmap& filled, double z, TerrainReport& r) {
+  const int w = original.width(), hh = original.height();
+  const std::size_t n = original.sampleCount();
+  const auto raised = [&](std::size_t i) { return filled.data()[i] > original.data()[i]; };
+  std::vector<std::uint8_t> seen(n, 0);
+  std::vector<std::size_t> queue;
+  for (std::size_t s = 0; s < n; ++s) {
+    if (seen[s] || !raised(s)) continue;
+    ++r.depressions;
+    seen[s] = 1;
+    queue.assign(1, s);
+    while (!queue.empty()) {
+      const std::size_t i = queue.back();
+      queue.pop_back();
+      ++r.depressionCells;
+      r.deepestDepressionMetres =
+          std::max(r.deepestDepressionMetres, (double(filled.data()[i]) - double(original.data()[i])) * z);
+      const int x = int(i % std::size_t(w)), y = int(i / std::size_t(w));
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= hh) continue;
+          const std::size_t j = std::size_t(ny) * std::size_t(w) + std::size_t(nx);
+          if (seen[j] || !raised(j)) continue;
+          seen[j] = 1;
+          queue.push_back(j);
+        }
     }
-  f.bins = int(bx.size());
-  if (bx.size() < 3) return f;
-  const double n = double(bx.size());
-  double mx = 0.0, my = 0.0;
-  for (std::size_t i = 0; i < bx.size(); ++i) {
-    mx += bx[i];
-    my += by[i];
   }
-  mx /= n;
-  my /= n;
-  double sxx = 0.0, sxy = 0.0, syy = 0.0;
-  for (std::size_t i = 0; i < bx.size(); ++i) {
-    sxx += (bx[i] - mx) * (bx[i] - mx);
-    sxy += (bx[i] - mx) * (by[i] - my);
-    syy += (by[i] - my) * (by[i] - my);
-  }
-  if (sxx <= 0.0) return f;
-  f.exponent = sxy / sxx;
-  f.r2 = syy > 0.0 ? (sxy * sxy) / (sxx * syy) : 1.0;
-  return f;
+  r.depressionAreaFraction = double(r.depressionCells) / double(n);
 }
 
 }  // namespace
@@ -118,67 +108,21 @@ Result<TerrainReport> analyzeTerrain(const Heightmap& map, RowRunner& rows) {
   }
   r.meanSlopeDegrees = slopeSum / double(n);
 
-  // Pits on the raw surface.
-  r.pits = erosion::countPits(map);
-  const double interior = double(std::max(0, w - 2)) * double(std::max(0, hh - 2));
-  r.pitFraction = interior > 0.0 ? double(r.pits) / interior : 0.0;
+  // Depressions: what filling raises.
+  Heightmap filled = map;
+  OROGEN_TRY(hydrology::fillDepressions(filled, false, rows));
+  countDepressions(map, filled, z, r);
 
-  // Flow with depressions handled.
+  // Channels on the routing of the filled surface.
   erosion::FlowGraph g;
-  OROGEN_TRY(erosion::routeFlow(map, g, rows));
-  r.depressionsResolved = g.pitsResolved;
+  OROGEN_TRY(erosion::routeFlow(filled, g, rows));
+  r.flatsResolved = g.pitsResolved;
   std::vector<std::uint32_t> cells;
   erosion::drainageCells(g, cells, rows);
-  const double cellArea = dx * dx;
-  r.channelThresholdM2 = std::max(1.0e5, 25.0 * cellArea);
-  // Longest upstream flow path to each cell (metres), in reverse stack order.
-  std::vector<double> longest(n, 0.0);
-  for (std::size_t k = n; k-- > 0;) {
-    const std::int32_t i = g.stack[k];
-    const std::int32_t rc = g.receiver[std::size_t(i)];
-    if (rc == i) continue;
-    const double l = longest[std::size_t(i)] + g.receiverDistance(i) * dx;
-    if (l > longest[std::size_t(rc)]) longest[std::size_t(rc)] = l;
-  }
   if (rows.cancelled()) return Error::cancelled();
-  std::vector<double> la, ls, ll;
-  double channelLength = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double a = double(cells[i]) * cellArea;
-    if (a < r.channelThresholdM2) continue;
-    ++r.channelCells;
-    const std::int32_t rc = g.receiver[i];
-    if (rc == std::int32_t(i)) continue;  // an outlet: no length beyond the map
-    const double len = g.receiverDistance(std::int32_t(i)) * dx;
-    channelLength += len;
-    const double drop = (double(map.data()[i]) - double(map.data()[std::size_t(rc)])) * z;
-    const double la10 = std::log10(a);
-    if (drop > 0.0) {
-      la.push_back(la10);
-      ls.push_back(std::log10(drop / len));
-    }
-    if (longest[i] > 0.0) ll.push_back(std::log10(longest[i]));
-    else ll.push_back(std::numeric_limits<double>::quiet_NaN());
-  }
-  const double mapAreaKm2 = double(w - 1) * double(hh - 1) * cellArea * 1e-6;
-  r.drainageDensityPerKm = mapAreaKm2 > 0.0 ? channelLength * 1e-3 / mapAreaKm2 : 0.0;
-  r.concavity = binnedFit(la, ls);
-  r.concavity.exponent = -r.concavity.exponent;
-  // Hack: every channel cell (not outlets) with a path upstream.
-  std::vector<double> ha, hl;
-  {
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double a = double(cells[i]) * cellArea;
-      if (a < r.channelThresholdM2 || g.receiver[i] == std::int32_t(i)) continue;
-      if (!std::isnan(ll[k])) {
-        ha.push_back(std::log10(a));
-        hl.push_back(ll[k]);
-      }
-      ++k;
-    }
-  }
-  r.hack = binnedFit(ha, hl);
+  std::vector<double> metresFilled(n);
+  for (std::size_t i = 0; i < n; ++i) metresFilled[i] = double(filled.data()[i]) * z;
+  measureChannels(metresFilled, g, cells, dx, r);
   return r;
 }
 
