@@ -4,10 +4,13 @@
 //   orogen analyze [PROJECT.xml | HEIGHTMAP | --preset NAME] [--size N] [--seed N] [--set ...] [--threads N]
 //                  [--json] [--size-metres M] [--max-height M] [--raw-size WxH] [--big-endian]
 //
-// A HEIGHTMAP (.png .tif .exr .asc .r16 .raw: anything io::importHeightmap reads) is imported; integer
-// formats carry no unit, so --max-height (default 2000 m) says what their top value stands for, and
+// A HEIGHTMAP (.png .tif .exr .asc .r16 .raw: anything io::importHeightmap reads) is imported. When the
+// sidecar Orogen wrote beside it (FILE.json, docs/export.md) is there, its units are used: metres per pixel,
+// and the heights its normalisation records (an integer sample's metres), flipped back if it was exported
+// --flip-y, so the file measures as the terrain that was exported. Without one (or with --no-sidecar),
+// integer formats carry no unit: --max-height (default 2000 m) says what their top value stands for, and
 // --size-metres (default: the file's, else 10000 m) the X extent. Exit 0 ok, 1 runtime error (an unreadable
-// file is named), 2 bad usage.
+// file is named), 2 bad usage (a malformed sidecar is named with its line).
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -19,11 +22,13 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/export_sidecar.hpp"
 #include "app/memory_check.hpp"
 #include "app/document_args.hpp"
 #include "core/analysis/geomorphometry.hpp"
 #include "core/evaluator.hpp"
 #include "core/parallel.hpp"
+#include "io/export.hpp"
 #include "io/image_import.hpp"
 
 namespace orogen::app {
@@ -37,6 +42,8 @@ struct AnalyzeArgs {
   double maxHeight = 2000.0;    // integer heightmap files: metres of their top value
   std::string rawSize;          // WxH
   bool bigEndian = false;
+  bool noSidecar = false;       // ignore FILE.json
+  bool maxHeightGiven = false, sizeMetresGiven = false;
 };
 
 // Published ranges (low, high) and where they come from.
@@ -46,9 +53,9 @@ struct Range {
 };
 constexpr Range kHypsometry{0.35, 0.6, "0.35-0.6 mature relief; >0.6 young, <0.35 old (Strahler 1952)"};
 constexpr Range kSlope{5.0, 30.0, "5-30 deg: hills ~5-15, mountain ranges ~20-30 (Montgomery & Brandon 2002)"};
-constexpr Range kPits{0.0, 0.001, "~0: natural surfaces drain; pits are DEM artefacts, karst or glacial"};
+constexpr Range kDepressions{0.0, 0.01, "<1% of the area (a rough bound): fluvial relief drains; karst, glacial, DEM artefacts"};
 constexpr Range kDrainage{2.0, 30.0, "~2-30 km/km^2 for this threshold; up to 100s in badlands"};
-constexpr Range kTheta{0.4, 0.6, "0.4-0.6 (Flint 1974; Whipple 2004)"};
+constexpr Range kTheta{0.4, 0.6, "0.4-0.6 (Flint 1974; Whipple 2004)"};  // chi and slope-area alike
 constexpr Range kHack{0.5, 0.6, "0.5-0.6 (Hack 1957: 0.6; Rigon et al. 1996: 0.57)"};
 
 nlohmann::ordered_json num(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
@@ -92,6 +99,80 @@ std::string bars(const analysis::Histogram& h) {
   return s;
 }
 
+// The units FILE's sidecar records, applied to `map` as imported from FILE: the spacing (metres_per_pixel),
+// the heights in metres (integer samples: height_at_value_min_m + v * (max - min) with v = value / value_max,
+// as the importer reads them; float and text samples are metres already), rows flipped back if the export
+// was --flip-y. Returns false if there is no sidecar; usage errors for a malformed one (FILE.json:LINE).
+Result<bool> applySidecar(const fs::path& file, Heightmap& map) {
+  std::error_code ec;
+  if (!fs::is_regular_file(io::sidecarPath(file), ec)) return false;
+  auto sc = readSidecar(file);
+  if (!sc) return std::move(sc).error();
+  const Sidecar& s = *sc;
+  auto generator = s.string("", "generator");
+  if (!generator) return std::move(generator).error();
+  if (*generator != "orogen") return s.malformed("generator is '" + *generator + "', not orogen", "generator");
+  auto kind = s.string("", "kind");
+  if (!kind) return std::move(kind).error();
+  if (*kind != "heightmap")
+    return Error::usage(file.string() + ": its sidecar says it is a " + *kind +
+                        " export; analyze measures heightmaps (--no-sidecar to measure it anyway)");
+  auto w = s.integer("", "width");
+  if (!w) return std::move(w).error();
+  auto h = s.integer("", "height");
+  if (!h) return std::move(h).error();
+  if (*w != map.width() || *h != map.height())
+    return s.malformed("width/height " + std::to_string(*w) + "x" + std::to_string(*h) + " but the file is " +
+                           std::to_string(map.width()) + "x" + std::to_string(map.height()),
+                       "width");
+  auto spacing = s.number("", "metres_per_pixel");
+  if (!spacing) return std::move(spacing).error();
+  if (!(*spacing > 0.0) || *spacing > 1e6) return s.malformed("'metres_per_pixel' must be above 0 and at most 1e6", "metres_per_pixel");
+  auto type = s.string("", "sample_type");
+  if (!type) return std::move(type).error();
+  auto mode = s.string("normalisation", "mode");
+  if (!mode) return std::move(mode).error();
+  double lo = 0.0, hi = 1.0;  // metres at the importer's 0 and 1
+  if (*type == "uint8" || *type == "uint16") {
+    auto vlo = s.number("normalisation", "height_at_value_min_m");
+    if (!vlo) return std::move(vlo).error();
+    auto vhi = s.number("normalisation", "height_at_value_max_m");
+    if (!vhi) return std::move(vhi).error();
+    lo = *vlo;
+    hi = *vhi;
+  } else if (*type != "float32" && *type != "text") {
+    return s.malformed("'sample_type' must be uint8, uint16, float32 or text", "sample_type");
+  } else if (map.extent().maxHeightMetres != 1.0) {
+    return s.malformed("'sample_type' is " + *type + " but the file holds integer samples", "sample_type");
+  }
+  bool flip = false;
+  if (s.json.contains("export")) {
+    auto f = s.boolean("export", "flip_y");
+    if (!f) return std::move(f).error();
+    flip = *f;
+  }
+  // Heights in metres, stored as a fraction of the largest |height| (the map's unit must be above 0).
+  const std::size_t n = map.sampleCount();
+  std::vector<double> metres(n);
+  double top = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    metres[i] = lo + double(map.data()[i]) * (hi - lo);
+    top = std::max(top, std::abs(metres[i]));
+  }
+  if (auto setting = s.json.find("max_height_setting_m");
+      setting != s.json.end() && setting->is_number() && setting->get<double>() >= top)
+    top = setting->get<double>();  // the document's unit, when it covers every height
+  if (!(top > 0.0)) top = 1.0;
+  Heightmap out(map.width(), map.height(), {*spacing * double(map.width() - 1), top});
+  for (int y = 0; y < map.height(); ++y) {
+    const int sy = flip ? map.height() - 1 - y : y;
+    for (int x = 0; x < map.width(); ++x)
+      out.at(x, y) = float(metres[std::size_t(sy) * std::size_t(map.width()) + std::size_t(x)] / top);
+  }
+  map = std::move(out);
+  return true;
+}
+
 int run(const AnalyzeArgs& a) {
   const DocumentArgs& d = a.doc;
   const auto number = [](double v) {
@@ -112,6 +193,7 @@ int run(const AnalyzeArgs& a) {
   const bool isFile = !d.project.empty() && fs::path(d.project).extension() != ".xml";
   Heightmap map;
   std::string source;
+  std::string unitsFrom = "document";  // "document", "flags" or the sidecar's path
   int threads = d.threads;
   if (isFile) {
     if (!d.preset.empty()) return reportError(Error::usage("give either a heightmap file or --preset, not both"));
@@ -129,10 +211,22 @@ int run(const AnalyzeArgs& a) {
       return reportError(e.inFile(d.project));
     }
     map = std::move(*img);
+    unitsFrom.clear();
+    if (!a.noSidecar) {
+      auto used = applySidecar(d.project, map);
+      if (!used) return reportError(used.error());
+      if (*used && (a.maxHeightGiven || a.sizeMetresGiven))
+        return reportError(Error::usage(d.project + ": its sidecar " + io::sidecarPath(d.project).filename().string() +
+                                        " gives its units; --max-height and --size-metres need --no-sidecar"));
+      unitsFrom = *used ? io::sidecarPath(d.project).string() : std::string();
+    }
     WorldExtent ext = map.extent();
-    if (ext.maxHeightMetres == 0.0) ext.maxHeightMetres = a.maxHeight;  // integer formats: 0..1 of the top
-    if (a.sizeMetres > 0.0) ext.sizeMetres = a.sizeMetres;
-    map.setExtent(ext);
+    if (unitsFrom.empty()) {
+      if (ext.maxHeightMetres == 0.0) ext.maxHeightMetres = a.maxHeight;  // integer formats: 0..1 of the top
+      if (a.sizeMetres > 0.0) ext.sizeMetres = a.sizeMetres;
+      map.setExtent(ext);
+      unitsFrom = "flags";
+    }
     source = d.project;
   } else {
     auto loaded = buildDocument(d);
@@ -157,6 +251,7 @@ int run(const AnalyzeArgs& a) {
   if (a.json) {
     nlohmann::ordered_json j;
     j["source"] = source;
+    j["units_from"] = unitsFrom;
     j["width"] = r.width;
     j["height"] = r.height;
     j["spacing_m"] = r.spacingMetres;
@@ -167,18 +262,28 @@ int run(const AnalyzeArgs& a) {
     j["slope_deg"] = {{"mean", r.meanSlopeDegrees}, {"histogram", histogram(r.slopeHistogram)},
                       {"published", {kSlope.lo, kSlope.hi}}};
     j["hypsometric_integral"] = {{"value", r.hypsometricIntegral}, {"published", {kHypsometry.lo, kHypsometry.hi}}};
-    j["pits"] = {{"count", r.pits}, {"fraction", r.pitFraction}, {"published", {kPits.lo, kPits.hi}}};
+    j["depressions"] = {{"count", r.depressions}, {"cells", r.depressionCells},
+                        {"area_m2", double(r.depressionCells) * r.spacingMetres * r.spacingMetres},
+                        {"area_fraction", r.depressionAreaFraction}, {"deepest_m", r.deepestDepressionMetres},
+                        {"published", {kDepressions.lo, kDepressions.hi}}};
     j["channels"] = {{"threshold_m2", r.channelThresholdM2}, {"cells", r.channelCells}};
     j["drainage_density_km_per_km2"] = {{"value", r.drainageDensityPerKm}, {"published", {kDrainage.lo, kDrainage.hi}}};
-    j["concavity"] = fit(r.concavity, "theta", kTheta);
+    j["concavity"] = {{"method", "chi"}, {"theta", num(r.concavity.theta)}, {"r2", num(r.concavity.r2)},
+                      {"steepness", num(r.concavity.steepness)}, {"reference_area_m2", analysis::kChiReferenceAreaM2},
+                      {"cells", r.concavity.cells}, {"published", {kTheta.lo, kTheta.hi}}};
+    j["concavity_slope_area"] = fit(r.slopeArea, "theta", kTheta);
+    j["concavity_slope_area"]["reach_m"] = r.slopeReachMetres;
     j["hack"] = fit(r.hack, "exponent", kHack);
-    j["depressions_resolved"] = r.depressionsResolved;
+    j["flats_resolved"] = r.flatsResolved;
     std::cout << j.dump(2) << std::endl;
     return 0;
   }
 
-  std::printf("Terrain analysis of %s: %d x %d samples, %.4g m spacing, %.6g m wide, 1.0 = %.6g m\n\n", source.c_str(),
+  std::printf("Terrain analysis of %s: %d x %d samples, %.4g m spacing, %.6g m wide, 1.0 = %.6g m\n", source.c_str(),
               r.width, r.height, r.spacingMetres, map.extent().sizeMetres, r.maxHeightMetres);
+  if (isFile)
+    std::printf("  units from %s\n", unitsFrom == "flags" ? "--max-height / --size-metres (no sidecar read)" : unitsFrom.c_str());
+  std::printf("\n");
   std::printf("  %-28s %-22s    %s\n", "measure", "value", "real landscapes (ok / lo / hi: inside, below, above)");
   const auto row = [](const char* name, const std::string& value, const char* v, const char* range) {
     std::printf("  %-28s %-22s %s %s\n", name, value.c_str(), v, range);
@@ -186,12 +291,16 @@ int run(const AnalyzeArgs& a) {
   row("height min / mean / max", fmt("%.0f", r.minMetres) + " / " + fmt("%.0f", r.meanMetres) + " / " + fmt("%.0f m", r.maxMetres), "  ", "");
   row("hypsometric integral", fmt("%.3f", r.hypsometricIntegral), verdict(r.hypsometricIntegral, kHypsometry), kHypsometry.text);
   row("mean slope", fmt("%.1f deg", r.meanSlopeDegrees), verdict(r.meanSlopeDegrees, kSlope), kSlope.text);
-  row("closed pits", fmt("%.4f %%", r.pitFraction * 100.0) + " (" + std::to_string(r.pits) + ")", verdict(r.pitFraction, kPits), kPits.text);
+  row("depressions (area)", fmt("%.3f %%", r.depressionAreaFraction * 100.0) + " (" + std::to_string(r.depressions) + ")",
+      verdict(r.depressionAreaFraction, kDepressions), kDepressions.text);
   row("drainage density", fmt("%.2f km/km^2", r.drainageDensityPerKm), verdict(r.drainageDensityPerKm, kDrainage), kDrainage.text);
-  row("concavity theta (Flint)", fmt("%.3f", r.concavity.exponent) + fmt(" (R^2 %.2f)", r.concavity.r2), verdict(r.concavity.exponent, kTheta), kTheta.text);
+  row("concavity theta (chi)", fmt("%.3f", r.concavity.theta) + fmt(" (R^2 %.2f)", r.concavity.r2), verdict(r.concavity.theta, kTheta), kTheta.text);
+  row("concavity theta (S-A)", fmt("%.3f", r.slopeArea.exponent) + fmt(" (R^2 %.2f)", r.slopeArea.r2), verdict(r.slopeArea.exponent, kTheta),
+      fmt("slope over %.0f m downstream", r.slopeReachMetres).c_str());
   row("Hack exponent h", fmt("%.3f", r.hack.exponent) + fmt(" (R^2 %.2f)", r.hack.r2), verdict(r.hack.exponent, kHack), kHack.text);
-  std::printf("\n  channels: drainage area >= %.3g km^2 (%llu cells); %d pits/flats routed through their passes\n",
-              r.channelThresholdM2 * 1e-6, (unsigned long long)r.channelCells, r.depressionsResolved);
+  std::printf("\n  channels: drainage area >= %.3g km^2 (%llu cells), routed over the filled surface (%d flat cells);"
+              " depressions: the deepest %.3g m\n",
+              r.channelThresholdM2 * 1e-6, (unsigned long long)r.channelCells, r.flatsResolved, r.deepestDepressionMetres);
   std::printf("  heights %s  %.0f..%.0f m\n", bars(r.heightHistogram).c_str(), r.heightHistogram.min, r.heightHistogram.max);
   std::printf("  slopes  %s  0..90 deg (5 deg bins)\n", bars(r.slopeHistogram).c_str());
   return 0;
@@ -202,15 +311,22 @@ int run(const AnalyzeArgs& a) {
 Subcommand addAnalyzeCommand(CLI::App& root) {
   auto args = std::make_shared<AnalyzeArgs>();
   CLI::App* cmd = root.add_subcommand(
-      "analyze", "Measure a terrain (hypsometry, slopes, pits, drainage density, Flint's and Hack's laws)");
+      "analyze", "Measure a terrain (hypsometry, slopes, depressions, drainage density, Flint's and Hack's laws)");
   addDocumentOptions(*cmd, args->doc);
   cmd->get_option("project")->description("Project file (.xml) or heightmap (.png .tif .exr .asc .r16 .raw)");
   cmd->add_flag("--json", args->json, "Print the measures as JSON on stdout");
-  cmd->add_option("--size-metres", args->sizeMetres, "Heightmap files: X extent in metres (default: the file's, else 10000)");
-  cmd->add_option("--max-height", args->maxHeight, "Integer heightmap files: metres of the top value (default 2000)");
+  CLI::Option* sizeOpt = cmd->add_option("--size-metres", args->sizeMetres,
+                                         "Heightmap files without a sidecar: X extent in metres (default: the file's, else 10000)");
+  CLI::Option* maxOpt = cmd->add_option("--max-height", args->maxHeight,
+                                        "Integer heightmap files without a sidecar: metres of the top value (default 2000)");
+  cmd->add_flag("--no-sidecar", args->noSidecar, "Heightmap files: ignore FILE.json (the units Orogen recorded)");
   cmd->add_option("--raw-size", args->rawSize, "RAW/R16 files: WxH (default: a square grid)");
   cmd->add_flag("--big-endian", args->bigEndian, "RAW/R16 files: big-endian bytes");
-  return {cmd, [args]() -> int { return run(*args); }};
+  return {cmd, [args, sizeOpt, maxOpt]() -> int {
+            args->sizeMetresGiven = sizeOpt->count() > 0;
+            args->maxHeightGiven = maxOpt->count() > 0;
+            return run(*args);
+          }};
 }
 
 }  // namespace orogen::app

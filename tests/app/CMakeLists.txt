@@ -89,7 +89,7 @@ orogen_cli_test(generate_export_paths 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/ge
 
 # ---- orogen analyze ------------------------------------------------------------------------------------
 orogen_cli_test(analyze_json 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/analyze_checks.sh ${O} ${GEN_OUT})
-orogen_cli_test(analyze_table 0 "concavity theta \\(Flint\\) +[0-9.-]+ .*0\\.4-0\\.6"
+orogen_cli_test(analyze_table 0 "concavity theta \\(chi\\) +[0-9.]+ \\(R\\^2 [0-9.]+\\) +(ok|lo|hi) 0\\.4-0\\.6"
                 -- ${O} analyze --preset alpine --size 65)
 orogen_cli_test(help_lists_analyze 0 "^  analyze " -- ${O} --help)
 orogen_cli_test(analyze_missing_file 1 "^error: .*absent\\.png: no such file$" --lines 1
