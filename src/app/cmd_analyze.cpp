@@ -134,6 +134,8 @@ Result<bool> applySidecar(const fs::path& file, Heightmap& map) {
   if (!mode) return std::move(mode).error();
   double lo = 0.0, hi = 1.0;  // metres at the importer's 0 and 1
   if (*type == "uint8" || *type == "uint16") {
+    if (map.extent().maxHeightMetres != 0.0)
+      return s.malformed("'sample_type' is " + *type + " but the file holds heights in metres", "sample_type");
     auto vlo = s.number("normalisation", "height_at_value_min_m");
     if (!vlo) return std::move(vlo).error();
     auto vhi = s.number("normalisation", "height_at_value_max_m");
