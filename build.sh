@@ -19,6 +19,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth python3
   libgdal-dev gdal-bin parallel slurm-wlm munge python3-yaml
+  python-matplotlib-data
 )
 
 JOBS=$(nproc 2>/dev/null || echo 2)

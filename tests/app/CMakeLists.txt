@@ -89,6 +89,9 @@ orogen_cli_test(generate_export_paths 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/ge
 
 # ---- orogen analyze ------------------------------------------------------------------------------------
 orogen_cli_test(analyze_json 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/analyze_checks.sh ${O} ${GEN_OUT})
+# a real 3" DEM (python-matplotlib-data, in build.sh's PACKAGES): theta by chi and slope-area, Hack, depressions
+orogen_cli_test(analyze_real_dem 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/analyze_real_dem.sh ${O} ${GEN_OUT}
+                /usr/share/matplotlib/mpl-data/sample_data/jacksboro_fault_dem.npz)
 orogen_cli_test(analyze_table 0 "concavity theta \\(chi\\) +[0-9.]+ \\(R\\^2 [0-9.]+\\) +(ok|lo|hi) 0\\.4-0\\.6"
                 -- ${O} analyze --preset alpine --size 65)
 orogen_cli_test(help_lists_analyze 0 "^  analyze " -- ${O} --help)
