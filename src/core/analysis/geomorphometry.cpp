@@ -109,12 +109,14 @@ Result<TerrainReport> analyzeTerrain(const Heightmap& map, RowRunner& rows) {
   r.meanSlopeDegrees = slopeSum / double(n);
 
   // Depressions: what filling raises.
+  // One pooled graph for the fill's routing and the filled surface's (its buffers are reused, not cleared anew).
+  erosion::FlowGraphLease lease;
+  erosion::FlowGraph& g = *lease;
   Heightmap filled = map;
-  OROGEN_TRY(hydrology::fillDepressions(filled, false, rows));
+  OROGEN_TRY(hydrology::fillDepressions(filled, false, g, rows));
   countDepressions(map, filled, z, r);
 
   // Channels on the routing of the filled surface.
-  erosion::FlowGraph g;
   OROGEN_TRY(erosion::routeFlow(filled, g, rows));
   r.flatsResolved = g.pitsResolved;
   std::vector<std::uint32_t> cells;
