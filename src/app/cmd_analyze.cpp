@@ -236,7 +236,8 @@ int run(const AnalyzeArgs& a) {
     printWarnings(*loaded);
     EvalOptions eo;
     eo.threads = loaded->threads;
-    if (auto st = checkMemory(loaded->document, eo, 0); !st) return reportError(st.error());  // memory_check.hpp
+    // memory_check.hpp: the evaluation, then the analysis beside its result
+    if (auto st = checkMemory(loaded->document, eo, analysis::kAnalysisBytesPerSample); !st) return reportError(st.error());
     auto result = evaluate(loaded->document, eo);
     if (!result) return reportError(result.error());
     map = *result->heightmap;

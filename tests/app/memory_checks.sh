@@ -21,7 +21,9 @@ for c in "render --preset alpine --size 16385 -o $OUT/big.png" "analyze --preset
   # shellcheck disable=SC2086
   msg=$( (ulimit -v 1500000; exec "$O" $c) 2>&1); rc=$?
   [ "$rc" = 1 ] || fail "$c: exit $rc, expected 1: $msg"
-  printf '%s\n' "$msg" | grep -Eq "^error: (A: )?16385x16385 needs about 2\.0 GiB .*\(ulimit -v\): try a smaller --size$" \
+  # analyze adds its own 80 bytes a sample (kAnalysisBytesPerSample) to the evaluation's 2.0 GiB: 21.0 GiB
+  need='2\.0'; [ "${c%% *}" = analyze ] && need='21\.0'
+  printf '%s\n' "$msg" | grep -Eq "^error: (A: )?16385x16385 needs about $need GiB .*\(ulimit -v\): try a smaller --size$" \
     || fail "$c: unexpected output: $msg"
 done
 [ ! -e "$OUT/big.png" ] || fail "render wrote a file"

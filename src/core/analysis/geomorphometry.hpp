@@ -99,6 +99,13 @@ struct TerrainReport {
   int flatsResolved = 0;              // flat cells of the filled surface (lakes, plateaus) routed to outlets
 };
 
+// What analyzeTerrain holds beyond the map, per sample, for the caller's memory check (counted from the
+// code, not measured): the filled copy (4), one FlowGraph (receiver, stack, receiver positions, basin labels,
+// donor masks, chunk copies: 25), drainage counts (4), filled heights in metres (8), the chi pass's entry and
+// outlet height (12), upstream lengths (8), and the channel cells' fit data (at most ~10 % of the cells
+// are channels: ~8), rounded up.
+inline constexpr double kAnalysisBytesPerSample = 80.0;
+
 // Needs extent().maxHeightMetres > 0 and sizeMetres > 0 (an imported integer image has no height unit:
 // the caller sets the extent it means, as `orogen analyze` does). Errors: cancelled, or a bad extent.
 Result<TerrainReport> analyzeTerrain(const Heightmap& height, RowRunner& rows);
