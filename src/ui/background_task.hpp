@@ -42,6 +42,8 @@ class BackgroundTask {
   // The finished job's status, once (std::nullopt while running or when already taken).
   std::optional<Status> takeFinished();
   void cancel() { cancel_.cancel(); }
+  // The token cancel() sets (reset by start()): for a job that hands it on, e.g. to EvalOptions::cancel.
+  const CancelToken& cancelToken() const { return cancel_; }
   // Blocks until the running job (if any) has finished (tests, shutdown).
   void wait();
 

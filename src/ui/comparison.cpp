@@ -1,15 +1,15 @@
 #include "ui/comparison.hpp"
 
-#include <chrono>
 #include <cmath>
 
 #include "core/evaluator.hpp"
 
 namespace orogen::ui {
 
-Result<ComparisonSide> evaluateSide(const Document& document, std::string label, int threads) {
+Result<ComparisonSide> evaluateSide(const Document& document, std::string label, int threads, const CancelToken* cancel) {
   EvalOptions eo;
   eo.threads = threads;
+  eo.cancel = cancel;
   const std::vector<PortRef> water = document.waterSources();
   eo.outputs = water;
   const std::vector<PortRef> masks = materialMaskOutputs(document);
@@ -41,70 +41,117 @@ const char* Comparison::modeName(Mode m) {
   return "?";
 }
 
-Status Comparison::start(ComparisonSide a, ComparisonSide b) {
+struct Comparison::Prepared {
+  ComparisonSide a, b;
+  compare::DifferenceStats stats;
+  std::shared_ptr<const Heightmap> difference;
+  bool bResampled = false;
+};
+
+struct Comparison::Request {
+  BackgroundTask task;
+  std::shared_ptr<std::optional<Result<Prepared>>> out = std::make_shared<std::optional<Result<Prepared>>>();
+};
+
+Comparison::SideJob Comparison::ready(ComparisonSide side) {
+  return [side = std::move(side)](const CancelToken&) -> Result<ComparisonSide> { return side; };
+}
+
+Comparison::Comparison() = default;
+
+Comparison::~Comparison() {
+  if (pending_) pending_->task.cancel();
+  for (auto& r : retiring_) r->task.cancel();
+  // The BackgroundTasks join their threads as they are destroyed.
+}
+
+Result<Comparison::Prepared> Comparison::prepare(ComparisonSide a, ComparisonSide b) {
   if (!a.heights || !b.heights) return Error::usage("both A and B need a terrain");
-  if (auto st = compare::checkComparable(a.terrain, b.terrain); !st) return st;
+  if (auto st = compare::checkComparable(a.terrain, b.terrain); !st) return std::move(st).error();
   auto onto = compare::resampleOnto(*a.heights, *b.heights);
   if (!onto) return std::move(onto).error();
   auto stats = compare::differenceStats(*a.heights, *onto, a.terrain.maxHeightMetres);
   if (!stats) return std::move(stats).error();
   auto diff = compare::differenceMetres(*a.heights, *onto, a.terrain.maxHeightMetres);
   if (!diff) return std::move(diff).error();
-  bResampled_ = onto->width() != b.heights->width() || onto->height() != b.heights->height();
-  a_ = std::move(a);
-  b_ = std::move(b);
-  stats_ = *stats;
-  difference_ = std::make_shared<const Heightmap>(std::move(*diff));
+  Prepared p;
+  p.bResampled = onto->width() != b.heights->width() || onto->height() != b.heights->height();
+  p.a = std::move(a);
+  p.b = std::move(b);
+  p.stats = *stats;
+  p.difference = std::make_shared<const Heightmap>(std::move(*diff));
+  return p;
+}
+
+void Comparison::apply(Prepared p) {
+  a_ = std::move(p.a);
+  b_ = std::move(p.b);
+  stats_ = p.stats;
+  difference_ = std::move(p.difference);
+  bResampled_ = p.bResampled;
   active_ = true;
   ++serial_;
+}
+
+Status Comparison::start(ComparisonSide a, ComparisonSide b) {
+  auto p = prepare(std::move(a), std::move(b));
+  if (!p) return std::move(p).error();
+  apply(std::move(*p));
   return {};
 }
 
-void Comparison::request(std::future<Result<ComparisonSide>> a, std::future<Result<ComparisonSide>> b) {
-  readyA_.reset();
-  readyB_.reset();
-  pendingA_ = std::move(a);
-  pendingB_ = std::move(b);
+void Comparison::request(SideJob a, SideJob b) {
+  cancel();
+  auto r = std::make_unique<Request>();
+  const CancelToken& cancelled = r->task.cancelToken();
+  (void)r->task.start(
+      "Comparing",  // a new task: never busy
+      [a = std::move(a), b = std::move(b), out = r->out, &cancelled](RowRunner&) -> Status {
+        const auto side = [&](const SideJob& job, const char* name) -> Result<ComparisonSide> {
+          auto s = job(cancelled);
+          if (!s && !s.error().isCancelled()) return Error(std::string(name) + ": " + s.error().describe(), s.error().kind());
+          return s;
+        };
+        auto sa = side(a, "A");
+        if (!sa) return std::move(sa).error();
+        if (cancelled.cancelled()) return Error::cancelled();
+        auto sb = side(b, "B");
+        if (!sb) return std::move(sb).error();
+        if (cancelled.cancelled()) return Error::cancelled();
+        *out = prepare(std::move(*sa), std::move(*sb));  // B - A here, not on the UI thread
+        return {};
+      },
+      1);
+  pending_ = std::move(r);
 }
 
-void Comparison::request(ComparisonSide a, std::future<Result<ComparisonSide>> b) {
-  pendingA_.reset();
-  readyA_ = std::move(a);
-  readyB_.reset();
-  pendingB_ = std::move(b);
-}
-
-void Comparison::request(std::future<Result<ComparisonSide>> a, ComparisonSide b) {
-  readyA_.reset();
-  pendingA_ = std::move(a);
-  pendingB_.reset();
-  readyB_ = std::move(b);
+void Comparison::cancel() {
+  if (!pending_) return;
+  pending_->task.cancel();
+  retiring_.push_back(std::move(pending_));
 }
 
 std::optional<Status> Comparison::poll() {
-  const auto take = [](std::optional<std::future<Result<ComparisonSide>>>& p,
-                       std::optional<Result<ComparisonSide>>& ready) {
-    if (p && p->wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
-      ready = p->get();
-      p.reset();
-    }
-  };
-  take(pendingA_, readyA_);
-  take(pendingB_, readyB_);
-  return tryStart();
+  std::erase_if(retiring_, [](const std::unique_ptr<Request>& r) { return !r->task.state().busy; });
+  if (!pending_) return std::nullopt;
+  std::optional<Status> st = pending_->task.takeFinished();
+  if (!st) return std::nullopt;
+  std::unique_ptr<Request> r = std::move(pending_);
+  r->task.wait();  // it has finished: this only reaps its thread
+  if (!*st) return st;
+  if (!*r->out) return Status(Error("the comparison ended without a result"));
+  Result<Prepared> p = std::move(**r->out);
+  if (!p) return Status(std::move(p).error());
+  apply(std::move(*p));
+  return Status{};
 }
 
-std::optional<Status> Comparison::tryStart() {
-  if (pendingA_ || pendingB_ || !readyA_ || !readyB_) return std::nullopt;
-  Result<ComparisonSide> a = std::move(*readyA_), b = std::move(*readyB_);
-  readyA_.reset();
-  readyB_.reset();
-  if (!a) return Status(Error("A: " + a.error().describe(), a.error().kind()));
-  if (!b) return Status(Error("B: " + b.error().describe(), b.error().kind()));
-  return start(std::move(*a), std::move(*b));
+void Comparison::waitForRequest() {
+  if (pending_) pending_->task.wait();
 }
 
 void Comparison::exit() {
+  cancel();  // a request still loading would come back on screen
   if (!active_) return;
   active_ = false;
   a_ = {};

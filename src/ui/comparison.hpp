@@ -4,12 +4,15 @@
 // metres. Headless: the model the Compare panel edits and the editor loop reads (editor_app.cpp puts A, B or
 // the difference into the viewports, a second Viewport3D only while side by side).
 //
-// Threads: UI thread; a project file's side is loaded and evaluated on a std::async thread (request()),
-// picked up by poll().
+// Threads: UI thread. request() runs the sides' jobs (a project file loaded and evaluated, a history entry's
+// document evaluated) and then B - A on a BackgroundTask (ui/background_task.hpp); poll() picks the finished
+// comparison up (a move: nothing is computed on the UI thread). A new request() or cancel() cancels the
+// running one without waiting for it: its thread is left to stop (the evaluation sees the cancel within one
+// block of rows) and is reaped by a later poll(). start() is the synchronous form (tests, one-off callers).
 #pragma once
 
 #include <cstdint>
-#include <future>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,6 +22,8 @@
 #include "core/document.hpp"
 #include "core/heightmap.hpp"
 #include "core/materials/materials.hpp"
+#include "core/parallel.hpp"
+#include "ui/background_task.hpp"
 
 namespace orogen::ui {
 
@@ -33,27 +38,42 @@ struct ComparisonSide {
 };
 
 // Evaluates `document` at full resolution as the editor does (the final terrain, its water and the material
-// layers' masks) into a side called `label`. Any thread.
-Result<ComparisonSide> evaluateSide(const Document& document, std::string label, int threads = 0);
+// layers' masks) into a side called `label`. Any thread; `cancel` (may be null) stops it (Error::cancelled()).
+Result<ComparisonSide> evaluateSide(const Document& document, std::string label, int threads = 0,
+                                    const CancelToken* cancel = nullptr);
 
 class Comparison {
  public:
   enum class Mode { SideBySide, Difference, AOnly, BOnly };
   static const char* modeName(Mode m);
 
-  // Starts comparing (or replaces both sides): checks they are comparable (core/compare checkComparable: the same
-  // size in metres and maximum height; B of another resolution is resampled onto A's grid) and computes B - A
-  // and its statistics. On an error the comparison is left as it was.
+  // What makes a side, run on the comparison's worker thread; it should stop early when `cancel` is set.
+  using SideJob = std::function<Result<ComparisonSide>(const CancelToken& cancel)>;
+  // A side that is already there (the current terrain) as a job.
+  static SideJob ready(ComparisonSide side);
+
+  Comparison();
+  ~Comparison();  // cancels a running request and joins its threads (the editor's exit)
+  Comparison(const Comparison&) = delete;
+  Comparison& operator=(const Comparison&) = delete;
+
+  // Starts comparing (or replaces both sides) at once, on the calling thread: checks they are comparable
+  // (core/compare checkComparable: the same size in metres and maximum height; B of another resolution is
+  // resampled onto A's grid) and computes B - A and its statistics. On an error the comparison is left as it was.
   Status start(ComparisonSide a, ComparisonSide b);
-  // Loads a side on a worker: `job` runs on a std::async thread; poll() starts the comparison once both
-  // requested sides are there (a side given directly is ready at once).
-  void request(std::future<Result<ComparisonSide>> a, std::future<Result<ComparisonSide>> b);
-  void request(ComparisonSide a, std::future<Result<ComparisonSide>> b);
-  void request(std::future<Result<ComparisonSide>> a, ComparisonSide b);
-  // Picks up finished loads; returns the outcome of the start they led to (nullopt: nothing finished).
+  // The same on a worker: runs `a`, then `b`, then B - A on a BackgroundTask; poll() shows the result. A request
+  // still running is cancelled (not waited for: its result is dropped).
+  void request(SideJob a, SideJob b);
+  // Cancels the running request (the Compare window's Cancel); the comparison on screen stays.
+  void cancel();
+  // Picks up a finished request; returns its outcome (nullopt: nothing finished). Also reaps cancelled threads.
   std::optional<Status> poll();
-  bool loading() const { return pendingA_.has_value() || pendingB_.has_value(); }
-  // Back to the normal view.
+  bool loading() const { return pending_ != nullptr; }
+  // Requests cancelled and not yet ended (their threads still run; poll() reaps them).
+  std::size_t stopping() const { return retiring_.size(); }
+  // Blocks until the running request has finished (tests).
+  void waitForRequest();
+  // Back to the normal view (a request still running is cancelled).
   void exit();
   bool active() const { return active_; }
 
@@ -79,7 +99,10 @@ class Comparison {
   static std::vector<float> albedoOf(const Heightmap& differenceMetres, double range, int width, int height);
 
  private:
-  std::optional<Status> tryStart();
+  struct Prepared;  // a request's outcome: the sides, B - A and its statistics
+  struct Request;
+  static Result<Prepared> prepare(ComparisonSide a, ComparisonSide b);
+  void apply(Prepared p);
   bool active_ = false;
   Mode mode_ = Mode::Difference;
   double userRange_ = 0.0;
@@ -88,8 +111,8 @@ class Comparison {
   std::shared_ptr<const Heightmap> difference_;
   bool bResampled_ = false;
   std::uint64_t serial_ = 0;
-  std::optional<std::future<Result<ComparisonSide>>> pendingA_, pendingB_;
-  std::optional<Result<ComparisonSide>> readyA_, readyB_;
+  std::unique_ptr<Request> pending_;
+  std::vector<std::unique_ptr<Request>> retiring_;  // cancelled, their threads not ended yet
 };
 
 }  // namespace orogen::ui

@@ -8,7 +8,6 @@
 
 #include <cstdio>
 #include <ctime>
-#include <future>
 
 #include "io/project.hpp"
 #include "ui/panels_internal.hpp"
@@ -37,16 +36,16 @@ std::optional<ComparisonSide> currentSide(const EditorModel& m) {
   return s;
 }
 
-// A project file loaded and evaluated on a worker thread.
-std::future<Result<ComparisonSide>> fileSide(const std::string& path) {
-  return std::async(std::launch::async, [path]() -> Result<ComparisonSide> {
+// A project file loaded and evaluated on the comparison's worker thread.
+Comparison::SideJob fileSide(const std::string& path) {
+  return [path](const CancelToken& cancel) -> Result<ComparisonSide> {
     if (path.empty()) return Error::usage("no project file given");
     auto p = io::loadProject(path);
     if (!p) return std::move(p).error();
     Document doc = std::move(p->document);
     doc.baseDir = std::filesystem::path(path).parent_path().string();
-    return evaluateSide(doc, std::filesystem::path(path).filename().string());
-  });
+    return evaluateSide(doc, std::filesystem::path(path).filename().string(), 0, &cancel);
+  };
 }
 
 std::string entryLabel(const HistoryEntry& e) {
@@ -58,25 +57,25 @@ std::string entryLabel(const HistoryEntry& e) {
   return "History #" + std::to_string(e.id) + " " + buf;
 }
 
-// A history entry's terrain: its document (the project text it keeps) evaluated on a worker thread.
-std::future<Result<ComparisonSide>> historySide(const EditorModel& m, std::uint64_t id) {
+// A history entry's terrain: its document (the project text it keeps) evaluated on the worker thread.
+Comparison::SideJob historySide(const EditorModel& m, std::uint64_t id) {
   const HistoryEntry* e = m.terrainHistory().find(id);
   if (!e)
-    return std::async(std::launch::deferred, [id]() -> Result<ComparisonSide> {
+    return [id](const CancelToken&) -> Result<ComparisonSide> {
       return Error::usage("history entry #" + std::to_string(id) + " is not in the history");
-    });
+    };
   std::string text = e->documentText, label = entryLabel(*e);
   std::string baseDir = m.projectPath().parent_path().string();
-  return std::async(std::launch::async, [text = std::move(text), label = std::move(label), baseDir]() -> Result<ComparisonSide> {
+  return [text = std::move(text), label = std::move(label), baseDir](const CancelToken& cancel) -> Result<ComparisonSide> {
     auto p = io::parseProject(text, label);
     if (!p) return std::move(p).error();
     Document doc = std::move(p->document);
     doc.baseDir = baseDir;  // image paths resolve against the project's folder, as for the document
-    return evaluateSide(doc, label);
-  });
+    return evaluateSide(doc, label, 0, &cancel);
+  };
 }
 
-std::future<Result<ComparisonSide>> sideFor(const EditorModel& m, const UiState& ui, int i) {
+Comparison::SideJob sideFor(const EditorModel& m, const UiState& ui, int i) {
   return ui.compareSource[i] == 2 ? historySide(m, ui.compareEntry[i]) : fileSide(ui.comparePath[i]);
 }
 
@@ -92,15 +91,9 @@ void startComparison(EditorModel& m, UiState& ui) {
   ui.compareLive[0] = !fileA;
   ui.compareLive[1] = !fileB;
   ui.compareCurrentSerial = m.terrain().serial;
-  if (!fileA && !fileB) {
-    if (auto st = c.start(*cur, *cur); !st) ui.compareError = st.error().describe();
-  } else if (fileA && fileB) {
-    c.request(sideFor(m, ui, 0), sideFor(m, ui, 1));
-  } else if (fileA) {
-    c.request(sideFor(m, ui, 0), *cur);
-  } else {
-    c.request(*cur, sideFor(m, ui, 1));
-  }
+  // Everything (the sides' evaluations and B - A) on the comparison's worker; a request still running is
+  // cancelled, not waited for.
+  c.request(fileA ? sideFor(m, ui, 0) : Comparison::ready(*cur), fileB ? sideFor(m, ui, 1) : Comparison::ready(*cur));
 }
 
 void sourceRow(const char* side, int i, UiState& ui, const EditorModel& m) {
@@ -150,9 +143,8 @@ void drawCompare(EditorModel& m, UiState& ui, const ImVec2& viewPos) {
       m.terrain().serial != ui.compareCurrentSerial) {
     if (auto cur = currentSide(m)) {
       ui.compareCurrentSerial = m.terrain().serial;
-      ComparisonSide a = ui.compareLive[0] ? *cur : c.a();
-      ComparisonSide b = ui.compareLive[1] ? *cur : c.b();
-      if (auto st = c.start(std::move(a), std::move(b)); !st) ui.compareError = st.error().describe();
+      // B - A of the new terrain on the worker (at 4097² it takes longer than a frame).
+      c.request(Comparison::ready(ui.compareLive[0] ? *cur : c.a()), Comparison::ready(ui.compareLive[1] ? *cur : c.b()));
     }
   }
   if (!ui.compareOpen) return;
@@ -170,10 +162,15 @@ void drawCompare(EditorModel& m, UiState& ui, const ImVec2& viewPos) {
                    ImGuiWindowFlags_NoCollapse);
   sourceRow("A", 0, ui, m);
   sourceRow("B", 1, ui, m);
-  ImGui::BeginDisabled(c.loading());
-  if (ImGui::Button(c.loading() ? "Loading..." : c.active() ? "Compare again" : "Compare")) startComparison(m, ui);
-  ImGui::EndDisabled();
-  helpTooltip("Evaluate A and B and show B - A");
+  if (ImGui::Button(c.active() || c.loading() ? "Compare again" : "Compare")) startComparison(m, ui);
+  helpTooltip("Evaluate A and B and show B - A (a comparison still loading is cancelled and started again)");
+  if (c.loading()) {
+    ImGui::SameLine();
+    ImGui::TextUnformatted("Loading...");
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) c.cancel();
+    helpTooltip("Stop loading; the comparison on screen (if any) stays");
+  }
   if (c.active()) {
     ImGui::SameLine();
     if (ImGui::Button("Exit")) c.exit();

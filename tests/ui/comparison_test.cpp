@@ -4,8 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
 
 namespace orogen::ui {
@@ -132,7 +135,7 @@ TEST(Comparison, SidesLoadedOnAWorker) {
   auto a = evaluateSide(doc, "doc");
   ASSERT_TRUE(a) << a.error().describe();
   EXPECT_EQ(a->heights->width(), 33);
-  c.request(*a, std::async(std::launch::async, [changed] { return evaluateSide(changed, "changed"); }));
+  c.request(Comparison::ready(*a), [changed](const CancelToken& cancel) { return evaluateSide(changed, "changed", 0, &cancel); });
   EXPECT_TRUE(c.loading());
   auto st = waitPoll(c);
   ASSERT_TRUE(st.has_value());
@@ -143,19 +146,134 @@ TEST(Comparison, SidesLoadedOnAWorker) {
   EXPECT_GT(c.stats().maxAbsMetres, 1.0);  // octaves 2 against the default: a real difference
 
   // The same document on both sides: zero.
-  c.request(std::async(std::launch::async, [doc] { return evaluateSide(doc, "again"); }), *a);
+  c.request([doc](const CancelToken& cancel) { return evaluateSide(doc, "again", 0, &cancel); }, Comparison::ready(*a));
   st = waitPoll(c);
   ASSERT_TRUE(st && *st);
   EXPECT_EQ(c.stats().maxAbsMetres, 0.0);
   EXPECT_EQ(c.a().label, "again");
 
   // A side that fails names its side; the comparison on screen stays.
-  c.request(*a, std::async(std::launch::async, []() -> Result<ComparisonSide> { return Error("cannot open project"); }));
+  c.request(Comparison::ready(*a), [](const CancelToken&) -> Result<ComparisonSide> { return Error("cannot open project"); });
   st = waitPoll(c);
   ASSERT_TRUE(st.has_value());
   ASSERT_FALSE(*st);
   EXPECT_EQ(st->error().describe(), "B: cannot open project");
   EXPECT_TRUE(c.active());
+}
+
+// A gate a side's job waits at: the test decides when the background work may finish, so what the UI-thread
+// calls do meanwhile is checked without timing anything. The wait is bounded (kGateLimit) only so that code
+// that waits on the job (the old std::future replacement) ends the test with a failure instead of a hang.
+constexpr auto kGateLimit = std::chrono::seconds(20);
+struct Gate {
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool open = false, entered = false;
+  std::atomic<bool> finished{false}, sawCancel{false};
+  void enterAndWait(const CancelToken& cancel) {
+    std::unique_lock lock(mutex);
+    entered = true;
+    cv.notify_all();
+    cv.wait_for(lock, kGateLimit, [&] { return open; });
+    sawCancel = cancel.cancelled();
+    finished = true;
+  }
+  void waitEntered() {
+    std::unique_lock lock(mutex);
+    cv.wait(lock, [&] { return entered; });
+  }
+  void release() {
+    std::lock_guard lock(mutex);
+    open = true;
+    cv.notify_all();
+  }
+};
+
+// Compare started twice in a row (issue 26 item 10): the second request() returns while the first one's
+// evaluation is still held at its gate (the old code replaced a std::async future, whose destructor waited
+// for the evaluation to end), cancels it, and only the second comparison reaches the screen.
+TEST(Comparison, ASecondRequestDoesNotWaitForTheFirst) {
+  Comparison c;
+  Gate gate;
+  c.request(
+      [&gate](const CancelToken& cancel) -> Result<ComparisonSide> {
+        gate.enterAndWait(cancel);
+        return flatSide("first", 3, 3, 0.5f);
+      },
+      Comparison::ready(flatSide("B", 3, 3, 0.25f)));
+  gate.waitEntered();
+  c.request(Comparison::ready(flatSide("second", 3, 3, 0.5f)), Comparison::ready(flatSide("B", 3, 3, 0.75f)));
+  EXPECT_FALSE(gate.finished) << "request() waited for the previous request's evaluation";
+  EXPECT_TRUE(c.loading());
+  EXPECT_EQ(c.stopping(), 1u);  // the first one: cancelled, still running
+  gate.release();
+  auto st = waitPoll(c);
+  ASSERT_TRUE(st && *st);
+  EXPECT_EQ(c.a().label, "second");
+  EXPECT_DOUBLE_EQ(c.stats().meanMetres, 250.0);
+  while (c.stopping() > 0) {  // reaped by poll() once its thread ended
+    (void)c.poll();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_TRUE(gate.sawCancel);
+  EXPECT_FALSE(c.poll().has_value());  // the first comparison's result never arrives
+  EXPECT_EQ(c.a().label, "second");
+}
+
+// Cancel (the Compare window's button): returns at once, the evaluation sees the cancel, the comparison on
+// screen stays, and nothing arrives later.
+TEST(Comparison, CancelStopsALoadWithoutWaiting) {
+  Comparison c;
+  ASSERT_TRUE(c.start(flatSide("A", 3, 3, 0.5f), flatSide("B", 3, 3, 0.25f)));
+  const std::uint64_t serial = c.serial();
+  Gate gate;
+  c.request(Comparison::ready(flatSide("A2", 3, 3, 0.5f)), [&gate](const CancelToken& cancel) -> Result<ComparisonSide> {
+    gate.enterAndWait(cancel);
+    if (cancel.cancelled()) return Error::cancelled();
+    return flatSide("B2", 3, 3, 0.0f);
+  });
+  gate.waitEntered();
+  c.cancel();
+  EXPECT_FALSE(gate.finished) << "cancel() waited for the evaluation";
+  EXPECT_FALSE(c.loading());
+  gate.release();
+  while (c.stopping() > 0) {
+    EXPECT_FALSE(c.poll().has_value());
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_TRUE(gate.sawCancel);
+  EXPECT_EQ(c.serial(), serial);
+  EXPECT_EQ(c.b().label, "B");
+  // A real evaluation cancelled mid-way ends with Error::cancelled() from evaluateSide.
+  CancelToken t;
+  t.cancel();
+  Document doc;
+  doc.terrain.width = doc.terrain.height = 33;
+  ASSERT_TRUE(doc.addNode("fbm"));
+  auto r = evaluateSide(doc, "x", 0, &t);
+  ASSERT_FALSE(r);
+  EXPECT_TRUE(r.error().isCancelled());
+}
+
+// B - A is computed on the worker: request() with two ready sides returns before the difference exists (the
+// old code computed it in Comparison::start() on the UI thread, also when the current side followed an edit).
+TEST(Comparison, TheDifferenceIsComputedOffTheCallingThread) {
+  Comparison c;
+  Gate gate;
+  c.request(Comparison::ready(flatSide("A", 65, 65, 0.5f)), [&gate](const CancelToken& cancel) -> Result<ComparisonSide> {
+    gate.enterAndWait(cancel);
+    return flatSide("B", 65, 65, 0.25f);
+  });
+  gate.waitEntered();
+  EXPECT_FALSE(c.poll().has_value());  // poll() does not wait for the worker either
+  EXPECT_FALSE(c.active());
+  EXPECT_FALSE(c.difference());
+  gate.release();
+  c.waitForRequest();
+  auto st = c.poll();
+  ASSERT_TRUE(st && *st);
+  ASSERT_TRUE(c.difference());
+  EXPECT_FLOAT_EQ(c.difference()->at(10, 10), -250.0f);
 }
 
 }  // namespace
