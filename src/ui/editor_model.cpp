@@ -18,11 +18,13 @@ EditorModel::EditorModel(ProjectCodec codec, Options options)
   }
   applyHistorySettings();
   terrainHistory_.setDeferredWrites(true);  // written by autosave() at the end of the frame (flushHistory())
+  if (options_.historyWriteHook) terrainHistory_.setWriterHookForTesting(options_.historyWriteHook);
 }
 
 EditorModel::~EditorModel() {
   scheduler_.cancelAll();
   flushHistory();
+  waitForRecoveryWrites();
 }
 
 void EditorModel::setStatus(std::string message, bool isError) {
@@ -166,7 +168,8 @@ Status EditorModel::saveAs(const fs::path& path) {
     setStatus("History not saved: " + st.error().describe(), true);
   projectPath_ = path;
   settings_.addRecent(path);
-  if (recovery_) recovery_->discard();
+  if (recovery_) runRecoveryOp([r = *recovery_] { r.discard(); return Status{}; });
+  recoveryWritten_ = false;
   setStatus("Saved " + path.string());
   return {};
 }
@@ -200,25 +203,58 @@ Status EditorModel::restoreRecovery() {
 }
 
 void EditorModel::discardRecovery() {
-  if (recovery_) recovery_->discard();
+  if (recovery_) runRecoveryOp([r = *recovery_] { r.discard(); return Status{}; });
   recoveryUndecided_ = false;
 }
 
+// The recovery file's writes and removals, in order, on recoveryWriter_'s thread: one at a time; what comes
+// while one runs waits in recoveryNext_, replaced by anything newer (only the last state matters).
+void EditorModel::runRecoveryOp(std::function<Status()> op) {
+  pollRecoveryWriter();
+  if (recoveryWriter_.state().busy) {
+    recoveryNext_ = std::move(op);
+    return;
+  }
+  (void)recoveryWriter_.start("Autosave", [op = std::move(op), hook = options_.recoveryWriteHook](RowRunner&) {
+    if (hook) hook();
+    return op();
+  }, 1);
+}
+
+void EditorModel::pollRecoveryWriter() {
+  if (std::optional<Status> st = recoveryWriter_.takeFinished(); st && !*st)
+    setStatus("Autosave failed: " + st->error().describe(), true);
+  if (recoveryNext_ && !recoveryWriter_.state().busy) {
+    std::function<Status()> next = std::move(recoveryNext_);
+    recoveryNext_ = nullptr;
+    runRecoveryOp(std::move(next));
+  }
+}
+
+void EditorModel::waitForRecoveryWrites() {
+  while (true) {
+    recoveryWriter_.wait();
+    pollRecoveryWriter();
+    if (!recoveryNext_ && !recoveryWriter_.state().busy) return;
+  }
+}
+
 bool EditorModel::autosave(EvalClock::time_point now) {
-  flushHistory();
+  flushHistory();  // does not wait for the previous heights write
+  pollRecoveryWriter();
   if (!recovery_ || !codec_.toText || recoveryUndecided_) return false;
   if (!dirty()) {
     if (recoveryWritten_) {
-      recovery_->discard();
+      runRecoveryOp([r = *recovery_] { r.discard(); return Status{}; });
       recoveryWritten_ = false;
     }
     return false;
   }
-  if (!autosave_.update(history_.revision() + viewRevision_, dirty(), now)) return false;
-  if (auto st = recovery_->write(codec_.toText(document(), &view_), projectPath_.string()); !st) {
-    setStatus("Autosave failed: " + st.error().describe(), true);
-    return false;
-  }
+  if (!autosave_.update(history_.revision() + viewRevision_, dirty(), now)) return false;  // unchanged, or not quiet yet
+  // The text here (a few kB of XML), the file on the writer thread.
+  runRecoveryOp([r = *recovery_, text = codec_.toText(document(), &view_), path = projectPath_.string()] {
+    return r.write(text, path);
+  });
   recoveryWritten_ = true;
   return true;
 }
@@ -227,6 +263,7 @@ void EditorModel::shutdown() {
   scheduler_.cancelAll();
   flushHistory();
   export_.wait();  // a running export finishes: the user asked for that file
+  waitForRecoveryWrites();
   if (recovery_ && !recoveryUndecided_) recovery_->discard();  // an unanswered restore offer stays
   (void)saveSettings();
 }
@@ -244,6 +281,7 @@ bool EditorModel::update() {
   if (viewedEntry_ && history_.revision() != historyViewRevision_) stopViewingHistory();  // an edit: back to the document
   // A history entry shown or left since the last call (viewHistoryEntry(), stopViewingHistory()).
   bool changed = terrain().serial != reportedSerial_;
+  if (pollHeightsRead()) changed = true;
   std::optional<EvalOutput> out = scheduler_.takeResult();
   if (out && takeHistoryResult(*out)) {
     out.reset();
@@ -332,10 +370,13 @@ bool EditorModel::update() {
       submittedOutput_ = shownOutput_;
       cancelled_ = false;
     };
-    if (quality == EvalQuality::Full && shownOutput_.empty() && showFromResultCache(snapshot, rev)) {
-      markSubmitted(std::make_shared<const Document>(snapshot));
-      reportedSerial_ = terrain().serial;
-      return true;
+    if (quality == EvalQuality::Full && shownOutput_.empty()) {
+      const CacheLookup found = showFromResultCache(snapshot, rev);
+      if (found != CacheLookup::Missing) {  // on screen, or its saved heights on their way (pollHeightsRead)
+        markSubmitted(std::make_shared<const Document>(snapshot));
+        reportedSerial_ = terrain().serial;
+        return found == CacheLookup::Shown || changed;
+      }
     }
     std::vector<PortRef> outputs;
     if (!shownOutput_.empty()) outputs.push_back(shownOutput_);
@@ -371,8 +412,15 @@ void EditorModel::showOutput(PortRef output) { shownOutput_ = std::move(output);
 
 void EditorModel::waitForTerrain() {
   (void)update();
-  scheduler_.waitIdle();
-  (void)update();
+  // A history heights read that ends may submit an evaluation (a damaged file): one more round after it.
+  bool reading = true;
+  while (reading) {
+    reading = heightsRead_ != nullptr;
+    if (heightsRead_) heightsRead_->task.wait();
+    scheduler_.waitIdle();
+    (void)update();
+    reading = reading || heightsRead_ != nullptr;
+  }
 }
 
 std::string EditorModel::documentFolder() const {
@@ -476,6 +524,8 @@ void EditorModel::applyHistorySettings() {
 void EditorModel::loadHistoryFor(const fs::path& projectPath) {
   stopViewingHistory();
   historyExport_.reset();
+  if (heightsRead_) staleReads_.push_back(std::move(heightsRead_));  // the other project's: dropped when done
+  notOnDiskKey_ = 0;
   const bool onDisk = !projectPath.empty() && options_.historyOnDisk;
   if (auto warning = terrainHistory_.load(onDisk ? TerrainHistory::folderFor(projectPath) : fs::path()))
     setStatus(*warning, true);
@@ -533,7 +583,7 @@ void EditorModel::recordTerrain(const RequestLayout& layout, bool hasShown, doub
   e.width = terrain_.heightmap->width();
   e.height = terrain_.heightmap->height();
   e.evalMilliseconds = evalMilliseconds;
-  e.thumbnail = makeThumbnail(*terrain_.heightmap, kHistoryThumbnailSize);
+  e.thumbnail = historyThumbnail(layout);
   e.documentText = codec_.toText(doc, nullptr);
   e.heights = terrain_.heightmap;
   e.heightStats = terrain_.stats;
@@ -542,32 +592,91 @@ void EditorModel::recordTerrain(const RequestLayout& layout, bool hasShown, doub
   if (error) setStatus("History not saved: " + error->describe(), true);
 }
 
-const ResultCache::Item* EditorModel::historyHeights(std::uint64_t key, const Document& document) {
-  // The newest entries' heights saved beside the project (NAME.history/heights/): a few ms to read at 1025².
-  auto saved = terrainHistory_.readHeights(key);
-  if (!saved) {
-    setStatus("History: " + saved.error().describe() + "; evaluating it again", true);
-    return nullptr;
+// The history entry's thumbnail without a pass over the map on this thread: the one the worker made of the
+// output node (EvalScheduler::Options::thumbnailSize), or for a terrain from the cache the thumbnail of the
+// entry it came from. Only when neither exists (an output node that is disabled, thumbnails off) is it made
+// here (about 1 ms at 1025², 16 ms at 4097²).
+Thumbnail EditorModel::historyThumbnail(const RequestLayout& layout) const {
+  const Thumbnail* made = nullptr;
+  if (terrain_.fromCache) {
+    for (const HistoryEntry& e : terrainHistory_.entries())
+      if (e.contentKey == terrain_.historyKey && e.thumbnail.width > 0) made = &e.thumbnail;
+  } else if (const Node* out = layout.document ? layout.document->outputNode() : nullptr; out && out->enabled) {
+    if (auto it = terrain_.thumbnails.find(out->id); it != terrain_.thumbnails.end() && it->second) made = it->second.get();
   }
-  if (!*saved) return nullptr;
-  ResultCache::Item item;
-  item.key = key;
-  item.heightmap = std::make_shared<const Heightmap>(std::move((*saved)->heightmap));
-  item.stats = (*saved)->stats;
-  if (auto ck = contentKey(document)) item.contentKey = *ck;
-  item.document = std::make_shared<const Document>(document);
-  item.baseDir = document.baseDir;
-  resultCache_.put(std::move(item));
-  return resultCache_.find(key);
+  if (made && std::max(made->width, made->height) == std::min(kHistoryThumbnailSize, std::max(terrain_.heightmap->width(),
+                                                                                               terrain_.heightmap->height())))
+    return *made;
+  return makeThumbnail(*terrain_.heightmap, kHistoryThumbnailSize);
 }
 
-bool EditorModel::showFromResultCache(const Document& snapshot, std::uint64_t revision) {
+void EditorModel::startHeightsRead(std::uint64_t key, std::uint64_t entry, const Document& document, std::uint64_t revision) {
+  if (heightsRead_) staleReads_.push_back(std::move(heightsRead_));  // not waited for: reaped when done
+  auto r = std::make_unique<HeightsRead>();
+  r->key = key;
+  r->entry = entry;
+  r->revision = revision;
+  r->document = std::make_shared<const Document>(document);
+  r->result = std::make_shared<Result<std::optional<io::CachedResult>>>(std::optional<io::CachedResult>{});
+  (void)r->task.start("Reading history heights",
+                      [dir = terrainHistory_.heightsFolder(), key, out = r->result, hook = options_.heightsReadHook](RowRunner&) {
+                        if (hook) hook();
+                        *out = TerrainHistory::readSavedHeights(dir, key);  // the read and its checksum, here
+                        return Status{};
+                      },
+                      1);
+  heightsRead_ = std::move(r);
+}
+
+bool EditorModel::pollHeightsRead() {
+  std::erase_if(staleReads_, [](const std::unique_ptr<HeightsRead>& r) { return !r->task.state().busy; });
+  if (!heightsRead_ || !heightsRead_->task.takeFinished()) return false;
+  std::unique_ptr<HeightsRead> r = std::move(heightsRead_);
+  r->task.wait();  // finished: reaps its thread
+  Result<std::optional<io::CachedResult>>& saved = *r->result;
+  const bool forDocument = r->entry == 0;
+  if (saved && *saved) {
+    ResultCache::Item item;
+    item.key = r->key;
+    item.heightmap = std::make_shared<const Heightmap>(std::move((*saved)->heightmap));
+    item.stats = (*saved)->stats;
+    if (auto ck = contentKey(*r->document)) item.contentKey = *ck;
+    item.document = r->document;
+    item.baseDir = r->document->baseDir;
+    resultCache_.put(std::move(item));
+  } else {
+    if (!saved) setStatus("History: " + saved.error().describe() + "; evaluating it again", true);
+    notOnDiskKey_ = r->key;
+  }
+  const ResultCache::Item* item = resultCache_.find(r->key);
+  if (forDocument) {
+    // Still the document's terrain to show: from the cache now, or evaluated (the next submission).
+    if (history_.revision() == r->revision) evaluateAgain();
+    return false;
+  }
+  if (viewedEntry_ != r->entry) return false;  // no longer viewed: the heights stay in the cache
+  if (item) {
+    showHistoryItem(*item, *r->document);
+    return true;
+  }
+  if (const HistoryEntry* e = terrainHistory_.find(r->entry)) evaluateHistoryEntry(*e, *r->document);
+  return false;
+}
+
+EditorModel::CacheLookup EditorModel::showFromResultCache(const Document& snapshot, std::uint64_t revision) {
   auto key = documentContentKey(snapshot);
-  if (!key) return false;
+  if (!key) return CacheLookup::Missing;
   const bool extras = needsExtras(snapshot);
   const ResultCache::Item* item = resultCache_.findFor(*key, snapshot, snapshot.baseDir, extras);
-  if (!item && !extras) item = historyHeights(*key, snapshot);
-  if (!item) return false;
+  if (!item && !extras && *key != notOnDiskKey_ && terrainHistory_.mayHaveHeights(*key)) {
+    // Saved beside the project: read on a worker (64 MiB and its checksum at 4097²), shown when it is done.
+    scheduler_.cancelAll();  // what the worker does is for an older document
+    staleTicket_ = lastTicket_;
+    requestLayout_.clear();
+    startHeightsRead(*key, 0, snapshot, revision);
+    return CacheLookup::Reading;
+  }
+  if (!item) return CacheLookup::Missing;
   // What the worker still does or holds is for older documents: drop it.
   scheduler_.cancelAll();
   staleTicket_ = lastTicket_;
@@ -596,7 +705,7 @@ bool EditorModel::showFromResultCache(const Document& snapshot, std::uint64_t re
   RequestLayout layout;
   layout.document = std::make_shared<const Document>(snapshot);
   recordTerrain(layout, false, item->evalMilliseconds);
-  return true;
+  return CacheLookup::Shown;
 }
 
 void EditorModel::showHistoryItem(const ResultCache::Item& item, const Document& document) {
@@ -697,11 +806,11 @@ Status EditorModel::viewHistoryEntry(std::uint64_t id) {
     return {};
   }
   if (historyTicket_ && historyTicketEntry_ == id) return {};  // already on its way
-  if (!needsExtras(*doc))
-    if (const ResultCache::Item* item = historyHeights(entry->contentKey, *doc)) {
-      showHistoryItem(*item, *doc);
-      return {};
-    }
+  if (heightsRead_ && heightsRead_->entry == id) return {};    // its heights are being read
+  if (!needsExtras(*doc) && entry->contentKey != notOnDiskKey_ && terrainHistory_.mayHaveHeights(entry->contentKey)) {
+    startHeightsRead(entry->contentKey, id, *doc, 0);  // shown by update() when read (historyLoading())
+    return {};
+  }
   evaluateHistoryEntry(*entry, *doc);
   return {};
 }

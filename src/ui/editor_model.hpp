@@ -7,9 +7,13 @@
 //   - update() hands the document to the EvalScheduler whenever it changed (a low-resolution preview while a
 //     slider is dragged, full resolution otherwise) and picks up finished heightmaps;
 //   - file operations go through a ProjectCodec (io's XML format in the app; a stub in some tests);
-//   - autosave writes a recovery file a little after each change; a clean exit removes it.
+//   - autosave writes a recovery file a little after each change, on a thread of its own (a write still
+//     running is not waited for: the newest text is written after it); a clean exit removes it;
+//   - the history's saved heights are read and checked on a thread of their own (viewing or restoring an
+//     entry whose terrain is only on disk): the terrain appears when the read is done.
 //
-// Threads: UI thread only (the scheduler owns the worker).
+// Threads: UI thread only (the scheduler, the export, the recovery writer and the heights reader own their
+// threads).
 #pragma once
 
 #include <chrono>
@@ -91,6 +95,9 @@ class EditorModel {
     // The terrain history is saved beside the project (NAME.history/); false: in memory only (scripted runs,
     // which leave no trace unless OROGEN_HISTORY_ON_DISK is set).
     bool historyOnDisk = true;
+    // Tests: called on the worker threads before they write the recovery file, write the history's heights
+    // and read them (to hold the work at a gate while the test checks that the UI-thread calls returned).
+    std::function<void()> recoveryWriteHook, historyWriteHook, heightsReadHook;
   };
   EditorModel(ProjectCodec codec, Options options);
   ~EditorModel();
@@ -145,8 +152,12 @@ class EditorModel {
   bool recoveryAvailable() const;
   Status restoreRecovery();  // loads it as an unsaved document
   void discardRecovery();
-  // Writes the recovery file when the autosave timer says so; returns true if it wrote.
+  // Once a frame: hands the history's new entries to their writer (flushHistory()) and, when the autosave timer
+  // says so (the document changed and stayed quiet), the project text to the recovery writer thread; returns
+  // true if it started (or queued) a recovery write. Never waits for a write.
   bool autosave(EvalClock::time_point now = EvalClock::now());
+  // Blocks until the recovery writer is idle (tests, shutdown).
+  void waitForRecoveryWrites();
   // Clean exit: removes the recovery file (unless a restore offer is still unanswered), saves the settings.
   void shutdown();
 
@@ -215,7 +226,11 @@ class EditorModel {
   Status viewHistoryEntry(std::uint64_t id);
   void stopViewingHistory();                              // "Back": the document's terrain again
   std::uint64_t viewedHistoryEntry() const { return viewedEntry_; }  // 0: none
-  bool historyViewPending() const { return historyTicket_ != 0; }
+  bool historyViewPending() const { return historyTicket_ != 0 || historyLoading(); }
+  // The viewed entry's heights are being read from NAME.history/heights/ (the banner says "loading").
+  bool historyLoading() const { return heightsRead_ && heightsRead_->entry != 0 && heightsRead_->entry == viewedEntry_; }
+  // A history heights read is running (for a viewed entry or for the document's terrain).
+  bool heightsReadPending() const { return heightsRead_ != nullptr; }
   // Makes entry `id`'s document the current one as one undo step ("Restore history entry N").
   Status restoreHistoryEntry(std::uint64_t id);
   // Writes entry `id`'s heightmap as startExport() does; an entry not in the cache is evaluated first.
@@ -279,8 +294,15 @@ class EditorModel {
   bool statusIsError_ = false;
   // ---- terrain history
   std::optional<Document> historyDocument(const HistoryEntry& entry);
-  bool showFromResultCache(const Document& snapshot, std::uint64_t revision);
-  const ResultCache::Item* historyHeights(std::uint64_t key, const Document& document);
+  enum class CacheLookup { Missing, Shown, Reading };
+  CacheLookup showFromResultCache(const Document& snapshot, std::uint64_t revision);
+  // Reads the heights of key `key` saved in the history on a worker; pollHeightsRead() puts them in the result
+  // cache and shows them (entry != 0: viewing that entry; else the document's terrain at `revision`).
+  void startHeightsRead(std::uint64_t key, std::uint64_t entry, const Document& document, std::uint64_t revision);
+  bool pollHeightsRead();
+  void runRecoveryOp(std::function<Status()> op);
+  void pollRecoveryWriter();
+  Thumbnail historyThumbnail(const RequestLayout& layout) const;
   void recordTerrain(const RequestLayout& layout, bool hasShown, double evalMilliseconds);
   bool takeHistoryResult(EvalOutput& out);
   void evaluateHistoryEntry(const HistoryEntry& entry, const Document& document);
@@ -307,6 +329,17 @@ class EditorModel {
     io::HeightExportOptions options;
   };
   std::optional<HistoryExport> historyExport_;  // waits for the entry's evaluation
+  struct HeightsRead {
+    std::uint64_t key = 0, entry = 0, revision = 0;
+    std::shared_ptr<const Document> document;
+    std::shared_ptr<Result<std::optional<io::CachedResult>>> result;
+    BackgroundTask task;
+  };
+  std::unique_ptr<HeightsRead> heightsRead_;                 // the wanted read (null: none)
+  std::vector<std::unique_ptr<HeightsRead>> staleReads_;     // superseded, still reading: reaped when done
+  std::uint64_t notOnDiskKey_ = 0;  // a read found no (good) file for it: evaluate instead
+  BackgroundTask recoveryWriter_;
+  std::function<Status()> recoveryNext_;  // written once the running write ended (coalesced: the newest)
 
   std::filesystem::path exportPath_;
   std::optional<Status> lastExport_;

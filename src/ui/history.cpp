@@ -1,6 +1,8 @@
 #include "ui/history.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
@@ -178,16 +180,16 @@ const HistoryEntry* TerrainHistory::record(HistoryEntry entry, std::optional<Err
 
 namespace {
 
-struct PendingHeights {
-  std::uint64_t key;
-  std::shared_ptr<const Heightmap> heights;
-  HeightStats stats;
-};
-
 // Writes the heights and then keeps only `keep` (the newest entries' keys) within `budget` bytes.
-Status writeHeights(const fs::path& dir, const std::vector<PendingHeights>& pending, const std::set<std::uint64_t>& keep,
-                    std::uint64_t budget, std::uint64_t newest) {
-  for (const PendingHeights& p : pending) OROGEN_TRY(io::writeCachedResult(dir, p.key, *p.heights, p.stats));
+// Stops between files once `stop` is set (clear()).
+template <class Pending>
+Status writeHeights(const fs::path& dir, const std::vector<Pending>& pending, const std::set<std::uint64_t>& keep,
+                    std::uint64_t budget, std::uint64_t newest, const std::atomic<bool>& stop) {
+  for (const Pending& p : pending) {
+    if (stop) return {};
+    OROGEN_TRY(io::writeCachedResult(dir, p.key, *p.heights, p.stats));
+  }
+  if (stop) return {};
   std::error_code ec;
   for (const auto& f : fs::directory_iterator(dir, ec)) {
     const std::string name = f.path().filename().string();
@@ -202,43 +204,78 @@ Status writeHeights(const fs::path& dir, const std::vector<PendingHeights>& pend
 
 }  // namespace
 
-void TerrainHistory::waitForWrites() {
+void TerrainHistory::reapWriter(bool wait) {
   if (!heightsWriter_.valid()) return;
+  if (!wait && heightsWriter_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
   if (Status st = heightsWriter_.get(); !st) writeError_ = std::move(st.error());
 }
 
+void TerrainHistory::waitForWrites() {
+  reapWriter(true);
+  if (queuedHeights_.empty()) return;
+  startHeightsWriter();
+  reapWriter(true);
+}
+
+bool TerrainHistory::mayHaveHeights(std::uint64_t key) const {
+  if (folder_.empty()) return false;
+  for (std::size_t i = entries_.size(), n = 0; i > 0 && n < kHeightsKept; --i, ++n)
+    if (entries_[i - 1].contentKey == key) return true;
+  return false;
+}
+
+void TerrainHistory::startHeightsWriter() {
+  if (heightsWriter_.valid() || queuedHeights_.empty()) return;
+  std::vector<PendingHeights> pending = std::move(queuedHeights_);
+  queuedHeights_.clear();
+  if (folder_.empty() || entries_.empty()) return;
+  // Only the newest kHeightsKept entries' heights, and only what fits beside the entries in the disk cap.
+  std::set<std::uint64_t> keep;
+  for (std::size_t i = entries_.size(); i > 0 && keep.size() < kHeightsKept; --i) keep.insert(entries_[i - 1].contentKey);
+  std::erase_if(pending, [&](const PendingHeights& p) { return !keep.count(p.key); });  // older meanwhile
+  const std::uint64_t used = diskBytes();
+  const std::uint64_t budget = used < limits_.maxDiskBytes ? limits_.maxDiskBytes - used : 0;
+  writerStop_ = std::make_shared<std::atomic<bool>>(false);
+  heightsWriter_ = std::async(std::launch::async, [dir = folder_ / "heights", pending = std::move(pending),
+                                                   keep = std::move(keep), budget, newest = entries_.back().contentKey,
+                                                   hook = writerHook_, stop = writerStop_] {
+    if (hook) hook();
+    return writeHeights(dir, pending, keep, budget, newest, *stop);
+  });
+}
+
 Status TerrainHistory::flush() {
-  waitForWrites();
+  reapWriter(false);  // never waits: a running writer takes the queue when it is done
   if (writeError_) {
     Error e = std::move(*writeError_);
     writeError_.reset();
     return e;
   }
-  if (folder_.empty() || (unwritten_.empty() && droppedOnDisk_.empty())) return {};
-  const std::vector<std::uint64_t> ids = std::move(unwritten_);
-  unwritten_.clear();
-  std::vector<PendingHeights> pending;
-  for (std::uint64_t id : ids)
-    for (HistoryEntry& e : entries_)
-      if (e.id == id) {  // not dropped by the caps meanwhile
-        OROGEN_TRY(writeEntry(e));
-        if (e.heights && entries_.size() - std::size_t(&e - entries_.data()) <= kHeightsKept)
-          pending.push_back({e.contentKey, std::move(e.heights), e.heightStats});
-        e.heights.reset();
-      }
-  OROGEN_TRY(writeIndex());
-  for (std::uint64_t d : droppedOnDisk_) removeFiles(d);
-  droppedOnDisk_.clear();
-  if (!pending.empty()) {
-    // Only the newest kHeightsKept entries' heights, and only what fits beside the entries in the disk cap.
-    std::set<std::uint64_t> keep;
-    for (std::size_t i = entries_.size(); i > 0 && keep.size() < kHeightsKept; --i) keep.insert(entries_[i - 1].contentKey);
-    const std::uint64_t used = diskBytes();
-    const std::uint64_t budget = used < limits_.maxDiskBytes ? limits_.maxDiskBytes - used : 0;
-    heightsWriter_ = std::async(std::launch::async, writeHeights, folder_ / "heights", std::move(pending),
-                                std::move(keep), budget, entries_.back().contentKey);
+  if (folder_.empty()) return {};
+  if (!unwritten_.empty() || !droppedOnDisk_.empty()) {
+    const std::vector<std::uint64_t> ids = std::move(unwritten_);
+    unwritten_.clear();
+    for (std::uint64_t id : ids)
+      for (HistoryEntry& e : entries_)
+        if (e.id == id) {  // not dropped by the caps meanwhile
+          OROGEN_TRY(writeEntry(e));
+          if (e.heights && entries_.size() - std::size_t(&e - entries_.data()) <= kHeightsKept) {
+            std::erase_if(queuedHeights_, [&](const PendingHeights& p) { return p.key == e.contentKey; });
+            queuedHeights_.push_back({e.contentKey, std::move(e.heights), e.heightStats});
+          }
+          e.heights.reset();
+        }
+    OROGEN_TRY(writeIndex());
+    for (std::uint64_t d : droppedOnDisk_) removeFiles(d);
+    droppedOnDisk_.clear();
   }
+  startHeightsWriter();  // unless the previous one still runs
   return {};
+}
+
+Result<std::optional<io::CachedResult>> TerrainHistory::readSavedHeights(const fs::path& heightsFolder, std::uint64_t key) {
+  if (heightsFolder.empty()) return std::optional<io::CachedResult>{};
+  return io::readCachedResult(heightsFolder, key);
 }
 
 Result<std::optional<io::CachedResult>> TerrainHistory::readHeights(std::uint64_t key) {
@@ -248,7 +285,9 @@ Result<std::optional<io::CachedResult>> TerrainHistory::readHeights(std::uint64_
 }
 
 Status TerrainHistory::clear() {
-  waitForWrites();
+  // Not waited for: the running writer stops after its current file (which the next writer's trim removes).
+  queuedHeights_.clear();
+  if (writerStop_) *writerStop_ = true;
   const std::vector<HistoryEntry> old = std::move(entries_);
   entries_.clear();
   unwritten_.clear();
@@ -263,8 +302,8 @@ Status TerrainHistory::clear() {
 }
 
 std::optional<std::string> TerrainHistory::load(const fs::path& folder) {
-  waitForWrites();
-  (void)flush();  // what the previous folder still waits for
+  (void)flush();  // what the previous folder still waits for (its heights writer goes on alone)
+  queuedHeights_.clear();  // heights the running writer had no time for yet: evaluated again if asked for
   entries_.clear();
   unwritten_.clear();
   droppedOnDisk_.clear();
@@ -344,7 +383,7 @@ std::optional<std::string> TerrainHistory::load(const fs::path& folder) {
 }
 
 Status TerrainHistory::moveTo(const fs::path& folder) {
-  waitForWrites();
+  // Not waiting for the heights writer: it writes into the old folder (its queue goes to the new one).
   if (folder == folder_) return flush();
   (void)flush();
   unwritten_.clear();

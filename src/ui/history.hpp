@@ -9,11 +9,14 @@
 //   - ResultCache: LRU of evaluated terrains by content key, bounded by bytes (the entries' heightmaps, and
 //     the water and material-mask maps that came with them).
 //
-// Threads: UI thread only.
+// Threads: UI thread only, except readSavedHeights() (any thread). The heights files are written on a thread
+// of TerrainHistory's own (flush()).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <future>
 #include <list>
 #include <memory>
@@ -88,14 +91,29 @@ class TerrainHistory {
   // it at the end of a frame, after the new terrain went to the screen, and when it closes or switches
   // projects). Without, record() writes at once.
   void setDeferredWrites(bool defer) { deferWrites_ = defer; }
+  // flush() never waits: it writes the entries' small files and the index, and hands the heights to a thread
+  // of its own (a 4097² entry is 64 MiB). While that thread still writes, the new heights wait in a queue and
+  // a later flush() (the next frame's) starts them, only those still among the newest kHeightsKept (coalesced).
   Status flush();
-  // flush() writes the heights files on a thread of its own (a 4097² entry is 64 MiB: no stall of the UI);
-  // whatever reads, clears or moves the folder waits for it first (and the destructor). Its error comes from
-  // the next flush().
+  // Blocks until the heights writer is done and the queue is written (the destructor; tests). Its error comes
+  // from the next flush(). clear(), load() and moveTo() do not wait: the writer keeps its own folder and list
+  // (clear() stops it after its current file).
   void waitForWrites();
+  // Heights still queued or being written (nothing to wait for: false).
+  bool writing() const { return heightsWriter_.valid() || !queuedHeights_.empty(); }
   // The heights saved for content key `key` (heights/KEY.orc), if this history has them. An error: the file
-  // is damaged (io::readCachedResult).
+  // is damaged (io::readCachedResult). Waits for the writer: tests; the editor reads with readSavedHeights()
+  // on a worker.
   Result<std::optional<io::CachedResult>> readHeights(std::uint64_t key);
+  // Where the heights files are (empty: in memory only), and their reading on any thread: a file not
+  // written yet (queued, or the writer's) reads as absent; a damaged one is an error.
+  std::filesystem::path heightsFolder() const { return folder_.empty() ? folder_ : folder_ / "heights"; }
+  static Result<std::optional<io::CachedResult>> readSavedHeights(const std::filesystem::path& heightsFolder,
+                                                                  std::uint64_t key);
+  // Whether the newest kHeightsKept entries include one of key `key` (whose heights may be on disk).
+  bool mayHaveHeights(std::uint64_t key) const;
+  // Tests: called on the writer thread before it writes (to hold it at a gate).
+  void setWriterHookForTesting(std::function<void()> hook) { writerHook_ = std::move(hook); }
 
   void setLimits(const HistoryLimits& limits);
   const HistoryLimits& limits() const { return limits_; }
@@ -116,6 +134,13 @@ class TerrainHistory {
   Status writeIndex() const;
   void removeFiles(std::uint64_t id) const;
   void enforceLimits(std::vector<std::uint64_t>* dropped);
+  void reapWriter(bool wait);
+  void startHeightsWriter();
+  struct PendingHeights {
+    std::uint64_t key;
+    std::shared_ptr<const Heightmap> heights;
+    HeightStats stats;
+  };
 
   std::vector<HistoryEntry> entries_;
   std::vector<std::uint64_t> unwritten_;     // recorded, files not written yet (deferred writes)
@@ -125,7 +150,10 @@ class TerrainHistory {
   HistoryLimits limits_;
   std::filesystem::path folder_;
   std::future<Status> heightsWriter_;
+  std::vector<PendingHeights> queuedHeights_;  // flushed while the writer still ran: its next job
   std::optional<Error> writeError_;  // of the last heights writer, for the next flush()
+  std::function<void()> writerHook_;
+  std::shared_ptr<std::atomic<bool>> writerStop_;  // the running writer's: set by clear()
 };
 
 // Evaluated terrains by content key, least recently used dropped first once their bytes pass the limit.

@@ -169,7 +169,9 @@ void drawHistoryBanner(EditorModel& m, ImVec2 pos) {
                    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoFocusOnAppearing);
   ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.4f, 1.0f), "Viewing history entry %llu%s%s",
                      static_cast<unsigned long long>(id), e ? (" of " + clockText(e->unixMilliseconds)).c_str() : "",
-                     m.historyViewPending() ? " (generating...)" : "");
+                     m.historyLoading()       ? " (loading...)"
+                     : m.historyViewPending() ? " (generating...)"
+                                              : "");
   ImGui::SameLine();
   if (ImGui::SmallButton("Restore")) m.queue([&m, id] { (void)m.restoreHistoryEntry(id); });
   helpTooltip("Make it the current document (one undo step)");

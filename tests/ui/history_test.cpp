@@ -10,11 +10,13 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <thread>
 
 #include "core/hash.hpp"
 #include "ui/edit_commands.hpp"
 #include "ui/editor_model.hpp"
 #include "ui/project_codec.hpp"
+#include "test_gate.hpp"
 
 namespace fs = std::filesystem;
 
@@ -349,6 +351,206 @@ TEST(History, ExportOfAnEntryWritesItsHeightmap) {
   ASSERT_TRUE(st && *st) << (st ? st->error().describe() : "no export");
   EXPECT_EQ(fs::file_size(dir / "e2.r16"), 65u * 65u * 2u);
   m.waitForHistoryWrites();  // the heights files are written on a thread of their own
+  fs::remove_all(dir);
+}
+
+// ---- The UI thread does not wait (issue 26 item 10). Each worker is held at a gate (test_gate.hpp) while the
+// test checks that the UI-thread call returned; the old code did the work in that call (or waited for it).
+
+using testing::Gate;
+
+std::shared_ptr<Heightmap> rampMap(int side, float k) {
+  auto h = std::make_shared<Heightmap>(side, side, TerrainSettings{}.extent(), 0.0f);
+  for (int y = 0; y < side; ++y)
+    for (int x = 0; x < side; ++x) h->at(x, y) = k * float(x + y) / float(2 * side);
+  return h;
+}
+
+HistoryEntry entryWithHeights(std::uint64_t key, float k) {
+  HistoryEntry e;
+  e.contentKey = key;
+  e.width = e.height = 33;
+  e.documentText = "<orogen/>";
+  e.thumbnail = makeThumbnail(*rampMap(33, k), kHistoryThumbnailSize);
+  e.heights = rampMap(33, k);
+  e.heightStats.min = 0.0f;
+  e.heightStats.max = k;
+  return e;
+}
+
+// flush() (each frame's autosave) hands the heights to the writer and returns while the previous write is
+// still running; what comes meanwhile is written after it (coalesced), and the destructor's wait writes all.
+TEST(HistoryWrites, FlushDoesNotWaitForThePreviousHeightsWrite) {
+  const fs::path dir = freshDir("flushwait");
+  Gate gate;
+  {
+    TerrainHistory h;
+    h.setDeferredWrites(true);
+    ASSERT_FALSE(h.load(dir / "p.history").has_value());
+    h.setWriterHookForTesting([&gate] { gate.pass(); });
+    ASSERT_TRUE(h.record(entryWithHeights(0x11, 1.0f)));
+    ASSERT_TRUE(h.flush().ok());  // starts the writer: it waits at the gate
+    gate.waitEntered();
+    ASSERT_TRUE(h.record(entryWithHeights(0x22, 0.5f)));
+    ASSERT_TRUE(h.record(entryWithHeights(0x33, 0.25f)));
+    ASSERT_TRUE(h.flush().ok());
+    EXPECT_EQ(gate.finished, 0) << "flush() waited for the previous heights write";
+    EXPECT_TRUE(h.writing());
+    EXPECT_TRUE(fs::exists(dir / "p.history" / "3.xml"));  // the entries' small files: written at once
+    EXPECT_TRUE(h.flush().ok());  // another frame: still nothing waits
+    EXPECT_EQ(gate.finished, 0);
+    EXPECT_EQ(gate.enteredCount(), 1);  // one writer at a time
+    gate.release();
+    h.waitForWrites();
+    EXPECT_FALSE(h.writing());
+    EXPECT_EQ(gate.enteredCount(), 2);  // the queued two in one more write
+    for (std::uint64_t key : {0x11, 0x22, 0x33}) {
+      auto r = h.readHeights(key);
+      ASSERT_TRUE(r.ok());
+      ASSERT_TRUE(r->has_value()) << key;
+      EXPECT_EQ((*r)->heightmap.width(), 33);
+    }
+  }
+  fs::remove_all(dir);
+}
+
+// A project whose history has heights on disk only (a restart): reopened with the read held at a gate.
+struct SavedHistory {
+  fs::path dir, project;
+  std::vector<std::uint64_t> hashes, keys;
+};
+
+SavedHistory saveTenEdits(const std::string& name) {
+  SavedHistory s;
+  s.dir = freshDir(name);
+  s.project = s.dir / "peaks.xml";
+  EditorModel m(projectCodecFromIo(), {});
+  m.newDocument(fbmDoc());
+  m.waitForTerrain();
+  EXPECT_TRUE(m.saveAs(s.project).ok());
+  s.hashes = tenEdits(m);
+  for (const HistoryEntry& e : m.terrainHistory().entries()) s.keys.push_back(e.contentKey);
+  m.flushHistory();
+  m.waitForHistoryWrites();
+  return s;
+}
+
+// Viewing an entry whose heights are only on disk: viewHistoryEntry() and update() return while the read (and
+// its checksum) is held on the worker; the banner says loading; the terrain comes once the read is done,
+// without an evaluation. The old code read the 64 MiB file (at 4097²) inside viewHistoryEntry().
+TEST(HistoryWrites, ViewingReadsTheSavedHeightsOnAWorker) {
+  const SavedHistory saved = saveTenEdits("viewread");
+  Gate gate;
+  EditorModel::Options o;
+  o.heightsReadHook = [&gate] { gate.pass(); };
+  EditorModel m(projectCodecFromIo(), o);
+  ASSERT_TRUE(m.open(saved.project).ok());
+  m.waitForTerrain();  // entry 1's document (the saved project); not on disk: evaluated
+  const std::uint64_t jobs = m.evalStatus().jobsStarted;
+  const std::uint64_t serial = m.terrain().serial;
+  ASSERT_TRUE(m.viewHistoryEntry(7).ok());
+  EXPECT_EQ(gate.finished, 0) << "viewHistoryEntry() read the heights on the UI thread";
+  EXPECT_EQ(m.viewedHistoryEntry(), 7u);
+  EXPECT_TRUE(m.historyLoading());
+  EXPECT_TRUE(m.historyViewPending());
+  gate.waitEntered();
+  (void)m.update();  // a frame meanwhile: returns, shows the document's terrain still
+  EXPECT_EQ(gate.finished, 0);
+  EXPECT_EQ(m.terrain().serial, serial);
+  gate.release();
+  m.waitForTerrain();
+  EXPECT_FALSE(m.historyLoading());
+  EXPECT_EQ(m.viewedHistoryEntry(), 7u);
+  EXPECT_TRUE(m.terrain().fromCache);
+  EXPECT_EQ(heightsHash(*m.terrain().heightmap), saved.hashes[6]);
+  EXPECT_EQ(m.evalStatus().jobsStarted, jobs);  // from the disk, no evaluation
+  fs::remove_all(saved.dir);
+}
+
+// Restoring such an entry (a new document revision whose terrain is on disk): the same, through update().
+TEST(HistoryWrites, RestoringReadsTheSavedHeightsOnAWorker) {
+  const SavedHistory saved = saveTenEdits("restoreread");
+  Gate gate;
+  EditorModel::Options o;
+  o.heightsReadHook = [&gate] { gate.pass(); };
+  EditorModel m(projectCodecFromIo(), o);
+  ASSERT_TRUE(m.open(saved.project).ok());
+  m.waitForTerrain();
+  const std::uint64_t jobs = m.evalStatus().jobsStarted;
+  ASSERT_TRUE(m.restoreHistoryEntry(8).ok());
+  (void)m.update();  // the frame after the restore: starts the read, returns
+  EXPECT_EQ(gate.finished, 0) << "update() read the heights on the UI thread";
+  EXPECT_TRUE(m.heightsReadPending());
+  EXPECT_FALSE(m.terrainUpToDate());
+  (void)m.update();
+  EXPECT_EQ(gate.finished, 0);
+  gate.release();
+  m.waitForTerrain();
+  EXPECT_TRUE(m.terrainUpToDate());
+  EXPECT_TRUE(m.terrain().fromCache);
+  EXPECT_EQ(m.evalStatus().jobsStarted, jobs);
+  EXPECT_EQ(heightsHash(*m.terrain().heightmap), saved.hashes[7]);
+  EXPECT_EQ(m.terrain().historyKey, saved.keys[7]);
+  // A damaged file: read on the worker too, then evaluated to the same heights, with one warning.
+  {
+    std::fstream f(saved.dir / "peaks.history" / "heights" / io::resultCacheFile({}, saved.keys[6]).filename(),
+                   std::ios::in | std::ios::out | std::ios::binary);
+    ASSERT_TRUE(f.good());
+    f.seekp(200);
+    f.put('\x5a');
+  }
+  ASSERT_TRUE(m.restoreHistoryEntry(7).ok());
+  m.waitForTerrain();
+  EXPECT_TRUE(m.terrainUpToDate()) << m.statusMessage() << " rev " << m.terrain().revision << " " << m.history().revision();
+  EXPECT_FALSE(m.terrain().fromCache);
+  EXPECT_EQ(heightsHash(*m.terrain().heightmap), saved.hashes[6]);
+  EXPECT_GT(m.evalStatus().jobsStarted, jobs);
+  fs::remove_all(saved.dir);
+}
+
+// autosave(), called at the end of every frame, neither waits for the history's heights writer nor writes the
+// recovery file itself: both run on their own threads; while one write runs the newest text waits (coalesced).
+TEST(HistoryWrites, AutosaveNeverWaitsForAWrite) {
+  const fs::path dir = freshDir("autosave");
+  Gate heights, recovery;
+  EditorModel::Options o;
+  o.configDir = dir / "config";
+  o.autosaveQuiet = std::chrono::milliseconds(1000);
+  o.historyWriteHook = [&heights] { heights.pass(); };
+  o.recoveryWriteHook = [&recovery] { recovery.pass(); };
+  {
+    EditorModel m(projectCodecFromIo(), o);
+    m.newDocument(fbmDoc());
+    ASSERT_TRUE(m.saveAs(dir / "p.xml").ok());  // removes the recovery file: on the writer, held at the gate
+    recovery.waitEntered();
+    m.waitForTerrain();
+    (void)m.autosave();  // writes entry 1's files, hands its heights to the writer
+    heights.waitEntered();
+    for (int i = 1; i <= 2; ++i) {
+      ASSERT_TRUE(m.execute(cmd::setParam("fbm", "frequency", 1.0 + i)).ok());
+      m.waitForTerrain();
+      const auto now = EvalClock::now();
+      (void)m.autosave(now);  // the timer takes note of the change
+      EXPECT_TRUE(m.autosave(now + std::chrono::seconds(30 * i)));
+      EXPECT_EQ(heights.finished, 0) << "autosave() waited for the heights write";
+      EXPECT_EQ(recovery.finished, 0) << "autosave() wrote the recovery file on the UI thread";
+    }
+    EXPECT_EQ(recovery.enteredCount(), 1);  // the two texts wait for the running removal; the second replaced the first
+    heights.release();
+    recovery.release();
+    m.waitForRecoveryWrites();
+    m.waitForHistoryWrites();
+    EXPECT_EQ(recovery.enteredCount(), 2);
+    RecoveryFile r(o.configDir);
+    auto text = r.read();
+    ASSERT_TRUE(text.ok()) << text.error().describe();
+    EXPECT_NE(text->text.find("key=\"frequency\" value=\"3\""), std::string::npos) << text->text;  // the newest
+    for (const HistoryEntry& e : m.terrainHistory().entries()) {
+      auto h = m.terrainHistory().heightsFolder();
+      EXPECT_TRUE(fs::exists(io::resultCacheFile(h, e.contentKey))) << e.id;
+    }
+    m.shutdown();
+  }
   fs::remove_all(dir);
 }
 
