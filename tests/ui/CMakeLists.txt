@@ -96,3 +96,9 @@ endif()
 if(TARGET orogen_ui)
   orogen_gtest(ui_history_panel_tests SOURCES history_panel_test.cpp LIBS orogen_ui PkgConfig::OROGEN_TEST_IMGUI LABELS ui)
 endif()
+
+# Numbers, not a test: the longest UI-thread call during a history restore from disk and a compare started
+# twice (tests/ui/ui_wait_timing.cpp; docs/history.md).
+add_executable(ui_wait_timing ui_wait_timing.cpp)
+target_link_libraries(ui_wait_timing PRIVATE orogen_editor_model)
+orogen_project_target(ui_wait_timing)

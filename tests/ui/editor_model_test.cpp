@@ -230,6 +230,7 @@ TEST(EditorModel, AutosaveRecoveryAfterACrash) {
     ASSERT_TRUE(m.execute(cmd::setParam("constant", "height", 0.125)).ok());
     EXPECT_TRUE(m.autosave());
     EXPECT_FALSE(m.autosave());  // nothing new
+    m.waitForRecoveryWrites();   // written on a thread of its own
     EXPECT_TRUE(fs::exists(dir / "recovery.xml"));
     // "Crash": no shutdown().
   }
@@ -248,6 +249,7 @@ TEST(EditorModel, AutosaveRecoveryAfterACrash) {
     ASSERT_TRUE(m.execute(cmd::setEnabled("constant", false)).ok());
     EXPECT_TRUE(m.autosave());
     ASSERT_TRUE(m.saveAs((dir / "saved.xml").string()).ok());
+    m.waitForRecoveryWrites();
     EXPECT_FALSE(m.recoveryAvailable());  // a save makes the recovery file pointless
   }
   fs::remove_all(dir);
@@ -341,6 +343,7 @@ TEST(EditorModel, UnansweredRestoreOfferKeepsTheRecoveryFile) {
     ASSERT_TRUE(m.restoreRecovery().ok());
     EXPECT_DOUBLE_EQ(m.document().nodes[0].params.get("height"), 0.25);
     m.discardRecovery();
+    m.waitForRecoveryWrites();
     EXPECT_FALSE(m.recoveryAvailable());
   }
   fs::remove_all(dir);
