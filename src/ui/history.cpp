@@ -1,7 +1,6 @@
 #include "ui/history.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cinttypes>
 #include <cstdio>
@@ -107,8 +106,7 @@ void TerrainHistory::setLimits(const HistoryLimits& limits) {
   limits_.maxEntries = std::max<std::size_t>(limits_.maxEntries, 1);
   std::vector<std::uint64_t> dropped;
   enforceLimits(&dropped);
-  if (!dropped.empty() && !folder_.empty() && writeIndex().ok())
-    for (std::uint64_t id : dropped) removeFiles(id);
+  if (!dropped.empty() && !folder_.empty()) queueIndexAndRemovals(dropped);
 }
 
 void TerrainHistory::enforceLimits(std::vector<std::uint64_t>* dropped) {
@@ -121,18 +119,40 @@ void TerrainHistory::enforceLimits(std::vector<std::uint64_t>* dropped) {
   }
 }
 
-Status TerrainHistory::writeEntry(const HistoryEntry& e) {
+namespace {
+
+Status writeEntryFiles(const fs::path& folder, const HistoryEntry& e) {
   std::error_code ec;
-  fs::create_directories(folder_, ec);
-  if (ec) return Error("cannot create the history folder '" + folder_.string() + "': " + ec.message());
-  OROGEN_TRY(io::writeFileAtomically(documentFile(folder_, e.id), [&](std::ostream& out) -> Status {
+  fs::create_directories(folder, ec);
+  if (ec) return Error("cannot create the history folder '" + folder.string() + "': " + ec.message());
+  OROGEN_TRY(io::writeFileAtomically(documentFile(folder, e.id), [&](std::ostream& out) -> Status {
     out << e.documentText;
     return {};
   }));
-  return writeThumb(thumbFile(folder_, e.id), e.thumbnail);
+  return writeThumb(thumbFile(folder, e.id), e.thumbnail);
 }
 
-Status TerrainHistory::writeIndex() const {
+Status writeIndexFile(const fs::path& folder, const std::string& text) {
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) return Error("cannot create the history folder '" + folder.string() + "': " + ec.message());
+  return io::writeFileAtomically(folder / TerrainHistory::kIndexName, [&](std::ostream& out) -> Status {
+    out << text;
+    return {};
+  });
+}
+
+void removeEntryFiles(const fs::path& folder, std::uint64_t id) {
+  std::error_code ec;
+  fs::remove(documentFile(folder, id), ec);
+  fs::remove(thumbFile(folder, id), ec);
+}
+
+}  // namespace
+
+Status TerrainHistory::writeEntry(const HistoryEntry& e) { return writeEntryFiles(folder_, e); }
+
+std::string TerrainHistory::indexText() const {
   nlohmann::json j;
   j["format"] = "orogen-history";
   j["version"] = 1;
@@ -146,19 +166,23 @@ Status TerrainHistory::writeIndex() const {
                     {"height", e.height},
                     {"eval_ms", e.evalMilliseconds}});
   j["entries"] = std::move(list);
-  std::error_code ec;
-  fs::create_directories(folder_, ec);
-  if (ec) return Error("cannot create the history folder '" + folder_.string() + "': " + ec.message());
-  return io::writeFileAtomically(folder_ / kIndexName, [&](std::ostream& out) -> Status {
-    out << j.dump(1) << "\n";
-    return {};
-  });
+  return j.dump(1) + "\n";
 }
 
-void TerrainHistory::removeFiles(std::uint64_t id) const {
-  std::error_code ec;
-  fs::remove(documentFile(folder_, id), ec);
-  fs::remove(thumbFile(folder_, id), ec);
+Status TerrainHistory::writeIndex() const { return writeIndexFile(folder_, indexText()); }
+
+TerrainHistory::WriteBatch& TerrainHistory::batch() {
+  if (batches_.empty() || batches_.back().folder != folder_) {
+    batches_.emplace_back();
+    batches_.back().folder = folder_;
+  }
+  return batches_.back();
+}
+
+void TerrainHistory::queueIndexAndRemovals(const std::vector<std::uint64_t>& dropped) {
+  WriteBatch& b = batch();
+  b.index = indexText();
+  b.remove.insert(b.remove.end(), dropped.begin(), dropped.end());
 }
 
 const HistoryEntry* TerrainHistory::record(HistoryEntry entry, std::optional<Error>* error) {
@@ -178,43 +202,41 @@ const HistoryEntry* TerrainHistory::record(HistoryEntry entry, std::optional<Err
   return find(id);
 }
 
-namespace {
-
-// Writes the heights and then keeps only `keep` (the newest entries' keys) within `budget` bytes.
-// Stops between files once `stop` is set (clear()).
-template <class Pending>
-Status writeHeights(const fs::path& dir, const std::vector<Pending>& pending, const std::set<std::uint64_t>& keep,
-                    std::uint64_t budget, std::uint64_t newest, const std::atomic<bool>& stop) {
-  for (const Pending& p : pending) {
-    if (stop) return {};
-    OROGEN_TRY(io::writeCachedResult(dir, p.key, *p.heights, p.stats));
-  }
-  if (stop) return {};
+// One batch, in order: the entries' files, the index, the removals, the heights, the trim of heights/.
+Status TerrainHistory::runBatch(const WriteBatch& b) {
+  for (const HistoryEntry& e : b.entries) OROGEN_TRY(writeEntryFiles(b.folder, e));
+  if (b.index) OROGEN_TRY(writeIndexFile(b.folder, *b.index));
+  for (std::uint64_t id : b.remove) removeEntryFiles(b.folder, id);
+  const fs::path dir = b.folder / "heights";
   std::error_code ec;
+  if (b.removeHeights) fs::remove_all(dir, ec);
+  for (const PendingHeights& p : b.heights)
+    if (!b.trim || b.keep.count(p.key)) OROGEN_TRY(io::writeCachedResult(dir, p.key, *p.heights, p.stats));
+  if (!b.trim) return {};
   for (const auto& f : fs::directory_iterator(dir, ec)) {
     const std::string name = f.path().filename().string();
     char* end = nullptr;
     const std::uint64_t key = std::strtoull(name.c_str(), &end, 16);
-    if (f.path().extension() == ".orc" && std::string(end) == ".orc" && keep.count(key)) continue;
+    if (f.path().extension() == ".orc" && std::string(end) == ".orc" && b.keep.count(key)) continue;
     fs::remove(f.path(), ec);
   }
-  (void)io::trimResultCache(dir, budget, newest);
+  (void)io::trimResultCache(dir, b.budget, b.newest);
   return {};
 }
 
-}  // namespace
-
 void TerrainHistory::reapWriter(bool wait) {
-  if (!heightsWriter_.valid()) return;
-  if (!wait && heightsWriter_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
-  if (Status st = heightsWriter_.get(); !st) writeError_ = std::move(st.error());
+  if (!writer_.valid()) return;
+  if (!wait && writer_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  if (Status st = writer_.get(); !st) writeError_ = std::move(st.error());
+  writerFolder_.clear();
 }
 
 void TerrainHistory::waitForWrites() {
-  reapWriter(true);
-  if (queuedHeights_.empty()) return;
-  startHeightsWriter();
-  reapWriter(true);
+  for (;;) {
+    reapWriter(true);
+    if (batches_.empty()) return;
+    startWriter();
+  }
 }
 
 bool TerrainHistory::mayHaveHeights(std::uint64_t key) const {
@@ -224,52 +246,57 @@ bool TerrainHistory::mayHaveHeights(std::uint64_t key) const {
   return false;
 }
 
-void TerrainHistory::startHeightsWriter() {
-  if (heightsWriter_.valid() || queuedHeights_.empty()) return;
-  std::vector<PendingHeights> pending = std::move(queuedHeights_);
-  queuedHeights_.clear();
-  if (folder_.empty() || entries_.empty()) return;
-  // Only the newest kHeightsKept entries' heights, and only what fits beside the entries in the disk cap.
-  std::set<std::uint64_t> keep;
-  for (std::size_t i = entries_.size(); i > 0 && keep.size() < kHeightsKept; --i) keep.insert(entries_[i - 1].contentKey);
-  std::erase_if(pending, [&](const PendingHeights& p) { return !keep.count(p.key); });  // older meanwhile
-  const std::uint64_t used = diskBytes();
-  const std::uint64_t budget = used < limits_.maxDiskBytes ? limits_.maxDiskBytes - used : 0;
-  writerStop_ = std::make_shared<std::atomic<bool>>(false);
-  heightsWriter_ = std::async(std::launch::async, [dir = folder_ / "heights", pending = std::move(pending),
-                                                   keep = std::move(keep), budget, newest = entries_.back().contentKey,
-                                                   hook = writerHook_, stop = writerStop_] {
+void TerrainHistory::startWriter() {
+  if (writer_.valid() || batches_.empty()) return;
+  WriteBatch b = std::move(batches_.front());
+  batches_.pop_front();
+  writerFolder_ = b.folder;
+  writer_ = std::async(std::launch::async, [b = std::move(b), hook = writerHook_] {
     if (hook) hook();
-    return writeHeights(dir, pending, keep, budget, newest, *stop);
+    return runBatch(b);
   });
 }
 
 Status TerrainHistory::flush() {
-  reapWriter(false);  // never waits: a running writer takes the queue when it is done
+  reapWriter(false);  // never waits: a running batch is followed by the next at a later flush
   if (writeError_) {
     Error e = std::move(*writeError_);
     writeError_.reset();
     return e;
   }
-  if (folder_.empty()) return {};
-  if (!unwritten_.empty() || !droppedOnDisk_.empty()) {
+  if (!folder_.empty() && (!unwritten_.empty() || !droppedOnDisk_.empty())) {
+    WriteBatch& b = batch();
     const std::vector<std::uint64_t> ids = std::move(unwritten_);
     unwritten_.clear();
     for (std::uint64_t id : ids)
       for (HistoryEntry& e : entries_)
         if (e.id == id) {  // not dropped by the caps meanwhile
-          OROGEN_TRY(writeEntry(e));
+          HistoryEntry files;
+          files.id = e.id;
+          files.documentText = e.documentText;
+          files.thumbnail = e.thumbnail;
+          b.entries.push_back(std::move(files));
           if (e.heights && entries_.size() - std::size_t(&e - entries_.data()) <= kHeightsKept) {
-            std::erase_if(queuedHeights_, [&](const PendingHeights& p) { return p.key == e.contentKey; });
-            queuedHeights_.push_back({e.contentKey, std::move(e.heights), e.heightStats});
+            std::erase_if(b.heights, [&](const PendingHeights& p) { return p.key == e.contentKey; });
+            b.heights.push_back({e.contentKey, std::move(e.heights), e.heightStats});
           }
           e.heights.reset();
         }
-    OROGEN_TRY(writeIndex());
-    for (std::uint64_t d : droppedOnDisk_) removeFiles(d);
+    b.index = indexText();
+    b.remove.insert(b.remove.end(), droppedOnDisk_.begin(), droppedOnDisk_.end());
     droppedOnDisk_.clear();
+    if (!b.heights.empty()) {
+      // Only the newest kHeightsKept entries' heights, and only what fits beside the entries in the disk cap.
+      b.trim = true;
+      b.keep.clear();
+      for (std::size_t i = entries_.size(); i > 0 && b.keep.size() < kHeightsKept; --i) b.keep.insert(entries_[i - 1].contentKey);
+      std::erase_if(b.heights, [&](const PendingHeights& p) { return !b.keep.count(p.key); });  // older meanwhile
+      const std::uint64_t used = diskBytes();
+      b.budget = used < limits_.maxDiskBytes ? limits_.maxDiskBytes - used : 0;
+      b.newest = entries_.back().contentKey;
+    }
   }
-  startHeightsWriter();  // unless the previous one still runs
+  startWriter();  // unless the previous batch still runs
   return {};
 }
 
@@ -285,25 +312,32 @@ Result<std::optional<io::CachedResult>> TerrainHistory::readHeights(std::uint64_
 }
 
 Status TerrainHistory::clear() {
-  // Not waited for: the running writer stops after its current file (which the next writer's trim removes).
-  queuedHeights_.clear();
-  if (writerStop_) *writerStop_ = true;
+  // Queued behind what the writer still does (not waited for): the empty index, then every file goes.
   const std::vector<HistoryEntry> old = std::move(entries_);
   entries_.clear();
   unwritten_.clear();
-  for (std::uint64_t d : droppedOnDisk_) removeFiles(d);
+  if (folder_.empty()) {
+    droppedOnDisk_.clear();
+    return {};
+  }
+  WriteBatch& b = batch();
+  b.heights.clear();
+  b.trim = false;
+  b.removeHeights = true;
+  std::vector<std::uint64_t> ids = std::move(droppedOnDisk_);
   droppedOnDisk_.clear();
-  if (folder_.empty()) return {};
-  OROGEN_TRY(writeIndex());
-  for (const HistoryEntry& e : old) removeFiles(e.id);
-  std::error_code ec;
-  fs::remove_all(folder_ / "heights", ec);
+  for (const HistoryEntry& e : old) ids.push_back(e.id);
+  queueIndexAndRemovals(ids);
+  startWriter();
   return {};
 }
 
 std::optional<std::string> TerrainHistory::load(const fs::path& folder) {
-  (void)flush();  // what the previous folder still waits for (its heights writer goes on alone)
-  queuedHeights_.clear();  // heights the running writer had no time for yet: evaluated again if asked for
+  (void)flush();  // what the previous folder still waits for: written by the writer in the background
+  // Reading a folder with writes still queued for it (the same project opened again): they go first.
+  const bool pendingHere = !folder.empty() && (writerFolder_ == folder || std::any_of(batches_.begin(), batches_.end(),
+                                                                                      [&](const WriteBatch& b) { return b.folder == folder; }));
+  if (pendingHere) waitForWrites();
   entries_.clear();
   unwritten_.clear();
   droppedOnDisk_.clear();
@@ -367,8 +401,10 @@ std::optional<std::string> TerrainHistory::load(const fs::path& folder) {
     nextId_ = nextId;
     std::vector<std::uint64_t> dropped;
     enforceLimits(&dropped);  // the limits may be lower than when it was written
-    if (!dropped.empty() && writeIndex().ok())
-      for (std::uint64_t id : dropped) removeFiles(id);
+    if (!dropped.empty()) {
+      queueIndexAndRemovals(dropped);
+      startWriter();
+    }
     return std::nullopt;
   }
   const fs::path aside = folder.string() + ".damaged-" + utcStamp();
@@ -383,9 +419,11 @@ std::optional<std::string> TerrainHistory::load(const fs::path& folder) {
 }
 
 Status TerrainHistory::moveTo(const fs::path& folder) {
-  // Not waiting for the heights writer: it writes into the old folder (its queue goes to the new one).
+  // Not waiting for the writer: its batches keep their folder (the old one). The new folder is written here.
   if (folder == folder_) return flush();
   (void)flush();
+  if (writerFolder_ == folder || std::any_of(batches_.begin(), batches_.end(), [&](const WriteBatch& b) { return b.folder == folder; }))
+    waitForWrites();  // Save As onto a folder with writes still queued for it
   unwritten_.clear();
   droppedOnDisk_.clear();
   folder_ = folder;

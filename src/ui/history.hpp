@@ -13,14 +13,15 @@
 // of TerrainHistory's own (flush()).
 #pragma once
 
-#include <atomic>
 #include <cstdint>
+#include <deque>
 #include <filesystem>
 #include <functional>
 #include <future>
 #include <list>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -91,16 +92,17 @@ class TerrainHistory {
   // it at the end of a frame, after the new terrain went to the screen, and when it closes or switches
   // projects). Without, record() writes at once.
   void setDeferredWrites(bool defer) { deferWrites_ = defer; }
-  // flush() never waits: it writes the entries' small files and the index, and hands the heights to a thread
-  // of its own (a 4097² entry is 64 MiB). While that thread still writes, the new heights wait in a queue and
-  // a later flush() (the next frame's) starts them, only those still among the newest kHeightsKept (coalesced).
+  // flush() never waits and writes nothing itself: the entries' files, the index, the removals and the
+  // heights (64 MiB an entry at 4097², each file written atomically with an fsync) go to a writer thread of
+  // TerrainHistory's own, as one batch. While the writer still runs, what comes meanwhile is merged into the
+  // next batch (the newest index, only the heights still among the newest kHeightsKept: coalesced), which a
+  // later flush() (the next frame's) starts. clear() and the caps' removals go through the same queue, in order.
   Status flush();
-  // Blocks until the heights writer is done and the queue is written (the destructor; tests). Its error comes
-  // from the next flush(). clear(), load() and moveTo() do not wait: the writer keeps its own folder and list
-  // (clear() stops it after its current file).
+  // Blocks until every queued batch is written (the destructor; Open of a folder with writes pending; tests).
+  // Its error comes from the next flush().
   void waitForWrites();
-  // Heights still queued or being written (nothing to wait for: false).
-  bool writing() const { return heightsWriter_.valid() || !queuedHeights_.empty(); }
+  // Batches queued or being written (nothing to wait for: false).
+  bool writing() const { return writer_.valid() || !batches_.empty(); }
   // The heights saved for content key `key` (heights/KEY.orc), if this history has them. An error: the file
   // is damaged (io::readCachedResult). Waits for the writer: tests; the editor reads with readSavedHeights()
   // on a worker.
@@ -132,15 +134,30 @@ class TerrainHistory {
  private:
   Status writeEntry(const HistoryEntry& e);
   Status writeIndex() const;
-  void removeFiles(std::uint64_t id) const;
+  std::string indexText() const;
   void enforceLimits(std::vector<std::uint64_t>* dropped);
   void reapWriter(bool wait);
-  void startHeightsWriter();
+  void startWriter();
   struct PendingHeights {
     std::uint64_t key;
     std::shared_ptr<const Heightmap> heights;
     HeightStats stats;
   };
+  // What the writer thread does in one go, in this order: entries' files, the index, removals, the heights.
+  struct WriteBatch {
+    std::filesystem::path folder;
+    std::vector<HistoryEntry> entries;  // their id, document text and thumbnail (no heights)
+    std::optional<std::string> index;   // the newest index.json text
+    std::vector<std::uint64_t> remove;  // entries whose files go
+    bool removeHeights = false;         // heights/ goes (clear())
+    std::vector<PendingHeights> heights;
+    bool trim = false;  // then heights/ keeps only `keep`, within `budget` bytes (`newest` stays)
+    std::set<std::uint64_t> keep;
+    std::uint64_t budget = 0, newest = 0;
+  };
+  WriteBatch& batch();  // the last queued batch for folder_, or a new one
+  void queueIndexAndRemovals(const std::vector<std::uint64_t>& dropped);
+  static Status runBatch(const WriteBatch& b);
 
   std::vector<HistoryEntry> entries_;
   std::vector<std::uint64_t> unwritten_;     // recorded, files not written yet (deferred writes)
@@ -149,11 +166,11 @@ class TerrainHistory {
   std::uint64_t nextId_ = 1;
   HistoryLimits limits_;
   std::filesystem::path folder_;
-  std::future<Status> heightsWriter_;
-  std::vector<PendingHeights> queuedHeights_;  // flushed while the writer still ran: its next job
-  std::optional<Error> writeError_;  // of the last heights writer, for the next flush()
+  std::future<Status> writer_;
+  std::filesystem::path writerFolder_;  // the running batch's
+  std::deque<WriteBatch> batches_;      // waiting for the writer, oldest first
+  std::optional<Error> writeError_;     // of the last batch that failed, for the next flush()
   std::function<void()> writerHook_;
-  std::shared_ptr<std::atomic<bool>> writerStop_;  // the running writer's: set by clear()
 };
 
 // Evaluated terrains by content key, least recently used dropped first once their bytes pass the limit.

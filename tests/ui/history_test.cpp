@@ -189,6 +189,7 @@ TEST(History, ReloadsAfterARestart) {
     saved = m.terrainHistory().entries();
     ASSERT_EQ(saved.size(), 11u);
     m.flushHistory();  // the editor calls it at the end of each frame
+    m.waitForHistoryWrites();  // written on the history's writer thread
     EXPECT_TRUE(fs::exists(dir / "peaks.history" / "index.json"));
     EXPECT_TRUE(fs::exists(dir / "peaks.history" / "1.xml"));
     EXPECT_TRUE(fs::exists(dir / "peaks.history" / "11.thumb"));
@@ -247,6 +248,7 @@ TEST(History, TheCapsEvictTheOldest) {
   m.waitForTerrain();
   tenEdits(m);
   m.flushHistory();
+  m.waitForHistoryWrites();  // the files are written on the history's writer thread
   const auto& e = m.terrainHistory().entries();
   ASSERT_EQ(e.size(), 3u);
   EXPECT_EQ(e[0].id, 9u);
@@ -324,6 +326,7 @@ TEST(History, ADamagedFolderIsSetAsideWithOneWarningAndTheProjectOpens) {
   EXPECT_TRUE(m.terrainUpToDate());
   EXPECT_EQ(m.terrainHistory().entries().size(), 1u);
   m.flushHistory();
+  m.waitForHistoryWrites();
   EXPECT_TRUE(fs::exists(dir / "d.history" / "index.json"));
 
   // A missing entry file is damage too.
@@ -396,14 +399,15 @@ TEST(HistoryWrites, FlushDoesNotWaitForThePreviousHeightsWrite) {
     ASSERT_TRUE(h.flush().ok());
     EXPECT_EQ(gate.finished, 0) << "flush() waited for the previous heights write";
     EXPECT_TRUE(h.writing());
-    EXPECT_TRUE(fs::exists(dir / "p.history" / "3.xml"));  // the entries' small files: written at once
+    EXPECT_FALSE(fs::exists(dir / "p.history" / "3.xml"));  // the entries' files too wait for the writer
     EXPECT_TRUE(h.flush().ok());  // another frame: still nothing waits
     EXPECT_EQ(gate.finished, 0);
     EXPECT_EQ(gate.enteredCount(), 1);  // one writer at a time
     gate.release();
     h.waitForWrites();
     EXPECT_FALSE(h.writing());
-    EXPECT_EQ(gate.enteredCount(), 2);  // the queued two in one more write
+    EXPECT_EQ(gate.enteredCount(), 2);  // the queued two in one more batch
+    EXPECT_TRUE(fs::exists(dir / "p.history" / "3.xml"));
     for (std::uint64_t key : {0x11, 0x22, 0x33}) {
       auto r = h.readHeights(key);
       ASSERT_TRUE(r.ok());
