@@ -150,161 +150,163 @@ void drawAddMenu(EditorModel& m, State& st) {
   ImGui::EndPopup();
 }
 
-}  // namespace
+// What one frame of the canvas works with: the shown document, the canvas area and the mouse in canvas units.
+struct Frame {
+  const Document& doc;
+  canvas::View& view;
+  Vec2 origin, size;
+  Vec2 mc;           // the mouse in canvas units
+  float portRadius;  // canvas units: 9 screen pixels
+  bool hovered, active;
+};
 
-void drawGraphCanvas(EditorModel& m, UiState& ui) {
-  State& st = ui.graph;
-  ImGuiIO& io = ImGui::GetIO();
-  const Document& doc = shownDocument(m, st);
-  const std::size_t n = doc.nodes.size();
-  st.focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
-
-  // The selection follows the stack's (EditorModel::select); ids that went away drop out.
+// The selection follows the stack's (EditorModel::select); ids that went away drop out.
+void syncSelection(EditorModel& m, State& st, const Document& doc) {
   std::erase_if(st.selection, [&doc](const std::string& id) { return doc.findNode(id) == nullptr; });
   if (m.selectedId() != st.lastPrimary) {
     st.lastPrimary = m.selectedId();
     if (!contains(st.selection, m.selectedId()))
       st.selection = m.selectedId().empty() ? std::vector<std::string>{} : std::vector<std::string>{m.selectedId()};
   }
+}
 
-  const ImVec2 originI = ImGui::GetCursorScreenPos();
-  const ImVec2 sizeI(std::max(ImGui::GetContentRegionAvail().x, 1.0f), std::max(ImGui::GetContentRegionAvail().y, 1.0f));
-  const Vec2 origin = vec(originI), size = vec(sizeI);
-  ImGui::InvisibleButton("##graph-canvas", sizeI,
-                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                             ImGuiButtonFlags_MouseButtonMiddle);
-  const bool hovered = ImGui::IsItemHovered();
-  const bool active = ImGui::IsItemActive();
-  canvas::View& view = st.view;
-
-  const auto bounds = canvas::graphBounds(doc);
-  if ((!st.framed || st.frameRequested) && bounds) {
-    view.frame(*bounds, size);
-    st.framed = true;
-  }
-  st.frameRequested = false;
-
+// Pan (middle or right drag) and zoom (wheel, toward the cursor); a right click that did not pan opens the
+// add menu where it was.
+void handlePanZoomAndMenu(State& st, const ImGuiIO& io, const Frame& f) {
+  canvas::View& view = f.view;
   const Vec2 mouse = vec(io.MousePos);
-  const Vec2 mc = view.toCanvas(mouse, origin);
-  const float portRadius = 9.0f / view.zoom;  // canvas units: 9 screen pixels
-
-  // ---- pan and zoom
-  if (hovered && io.MouseWheel != 0.0f) view.zoomAt(mouse, origin, std::pow(1.15f, io.MouseWheel));
-  if (active && (ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f) || ImGui::IsMouseDragging(ImGuiMouseButton_Right, 2.0f)))
+  if (f.hovered && io.MouseWheel != 0.0f) view.zoomAt(mouse, f.origin, std::pow(1.15f, io.MouseWheel));
+  if (f.active && (ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f) || ImGui::IsMouseDragging(ImGuiMouseButton_Right, 2.0f)))
     view.pan = {view.pan.x + io.MouseDelta.x, view.pan.y + io.MouseDelta.y};
-  // A right click that did not pan opens the add menu where it was.
-  if (hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Right) && io.MouseDragMaxDistanceSqr[1] < 16.0f &&
+  if (f.hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Right) && io.MouseDragMaxDistanceSqr[1] < 16.0f &&
       st.drag == State::Drag::None) {
-    st.menuAt = mc;
+    st.menuAt = f.mc;
     st.search.clear();
     st.menuJustOpened = true;
     ImGui::OpenPopup("graph-add");
   }
+}
 
-  // ---- left button: ports (links), nodes (select, drag), empty space (box select)
-  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && st.drag == State::Drag::None) {
-    st.dragStart = mc;
-    st.dragMoved = false;
-    st.detached.reset();
-    if (const auto port = canvas::hitPort(doc, mc, portRadius)) {
-      st.drag = State::Drag::Link;
-      st.linkFrom = *port;
-      if (!port->output) {
-        const Node& consumer = doc.nodes[std::size_t(port->node)];
-        if (const auto from = canvas::producerPort(doc, consumer.link(port->slot))) {
-          st.linkFrom = *from;  // dragging the link off its input: the producer's end stays
-          st.detached = canvas::LinkHit{port->node, port->slot};
-        }
+// A left press on a node: Ctrl toggles it in the selection, else it becomes the selection unless already in
+// it; a selected node starts a drag of the whole selection.
+void pressNode(EditorModel& m, State& st, const ImGuiIO& io, const Document& doc, int hit) {
+  const std::string id = doc.nodes[std::size_t(hit)].id;
+  if (io.KeyCtrl) {
+    if (contains(st.selection, id))
+      std::erase(st.selection, id);
+    else
+      st.selection.push_back(id);
+  } else if (!contains(st.selection, id)) {
+    st.selection = {id};
+  }
+  if (!contains(st.selection, id)) return;
+  m.queue([&m, id] { m.select(id); });
+  st.drag = State::Drag::Nodes;
+  st.dragOrigins.clear();
+  for (const std::string& s : st.selection)
+    if (const Node* sn = doc.findNode(s)) st.dragOrigins.emplace_back(s, Vec2{sn->x, sn->y});
+  // The clicked node first: its snapped position sets the offset of all.
+  std::stable_partition(st.dragOrigins.begin(), st.dragOrigins.end(), [&id](const auto& o) { return o.first == id; });
+}
+
+// Left button pressed: on a port a link drag (off an input: the link detached, its producer's end fixed), on a
+// node select/drag, on empty space a box selection.
+void handleLeftPress(EditorModel& m, State& st, const ImGuiIO& io, const Frame& f) {
+  if (!(f.hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && st.drag == State::Drag::None)) return;
+  const Document& doc = f.doc;
+  st.dragStart = f.mc;
+  st.dragMoved = false;
+  st.detached.reset();
+  if (const auto port = canvas::hitPort(doc, f.mc, f.portRadius)) {
+    st.drag = State::Drag::Link;
+    st.linkFrom = *port;
+    if (!port->output) {
+      const Node& consumer = doc.nodes[std::size_t(port->node)];
+      if (const auto from = canvas::producerPort(doc, consumer.link(port->slot))) {
+        st.linkFrom = *from;  // dragging the link off its input: the producer's end stays
+        st.detached = canvas::LinkHit{port->node, port->slot};
       }
-    } else if (const int hit = canvas::hitNode(doc, mc); hit >= 0) {
-      const std::string id = doc.nodes[std::size_t(hit)].id;
-      if (io.KeyCtrl) {
-        if (contains(st.selection, id))
-          std::erase(st.selection, id);
-        else
-          st.selection.push_back(id);
-      } else if (!contains(st.selection, id)) {
-        st.selection = {id};
-      }
-      if (contains(st.selection, id)) {
-        m.queue([&m, id] { m.select(id); });
-        st.drag = State::Drag::Nodes;
-        st.dragOrigins.clear();
-        for (const std::string& s : st.selection)
-          if (const Node* sn = doc.findNode(s)) st.dragOrigins.emplace_back(s, Vec2{sn->x, sn->y});
-        // The clicked node first: its snapped position sets the offset of all.
-        std::stable_partition(st.dragOrigins.begin(), st.dragOrigins.end(),
-                              [&id](const auto& o) { return o.first == id; });
-      }
+    }
+  } else if (const int hit = canvas::hitNode(doc, f.mc); hit >= 0) {
+    pressNode(m, st, io, doc, hit);
+  } else {
+    st.drag = State::Drag::Box;
+    if (!io.KeyCtrl) st.selection.clear();
+  }
+}
+
+// Dragging nodes: the selection moves by the snapped offset of the clicked node (one command per change).
+void handleNodeDrag(EditorModel& m, State& st, const Frame& f) {
+  if (!(st.drag == State::Drag::Nodes && ImGui::IsMouseDown(ImGuiMouseButton_Left) && !st.dragOrigins.empty())) return;
+  const Vec2 mc = f.mc;
+  if (std::hypot(mc.x - st.dragStart.x, mc.y - st.dragStart.y) * f.view.zoom > 3.0f) st.dragMoved = true;
+  if (!st.dragMoved) return;
+  const Vec2 first = st.dragOrigins.front().second;
+  const Vec2 snapped = canvas::snapToGrid({first.x + mc.x - st.dragStart.x, first.y + mc.y - st.dragStart.y});
+  const Vec2 d{snapped.x - first.x, snapped.y - first.y};
+  std::vector<std::pair<std::string, Vec2>> positions;
+  bool changed = false;
+  for (const auto& [id, p] : st.dragOrigins) {
+    positions.emplace_back(id, Vec2{p.x + d.x, p.y + d.y});
+    const Node* cur = f.doc.findNode(id);
+    changed |= !cur || cur->x != p.x + d.x || cur->y != p.y + d.y || !cur->placed;
+  }
+  if (changed) m.queue(withLayout(st, m.document(), cmd::moveNodes(std::move(positions))));
+}
+
+// A link dropped: on another port it connects (or moves the detached link there), refused links say why on
+// the status line; dropped on nothing, a detached link is removed; back on its own input nothing changes.
+void dropLink(EditorModel& m, State& st, const Frame& f) {
+  const Document& doc = f.doc;
+  const auto target = canvas::hitPort(doc, f.mc, f.portRadius);
+  const bool sameInput = target && st.detached && !target->output && target->node == st.detached->node &&
+                         target->slot == st.detached->slot;
+  if (sameInput) return;
+  if (target && !(*target == st.linkFrom)) {
+    auto edit = canvas::connection(doc, st.linkFrom, *target);
+    if (!edit) {
+      m.setStatus("Link refused: " + edit.error().describe(), true);
+    } else if (st.detached) {
+      const std::string from = doc.nodes[std::size_t(st.detached->node)].id;
+      m.queue(withLayout(st, m.document(),
+                         cmd::sequence("Move link to " + edit->consumer,
+                                       {cmd::setLink(from, st.detached->slot, {}),
+                                        cmd::setLink(edit->consumer, edit->slot, edit->link)})));
     } else {
-      st.drag = State::Drag::Box;
-      if (!io.KeyCtrl) st.selection.clear();
+      m.queue(withLayout(st, m.document(), cmd::setLink(edit->consumer, edit->slot, edit->link)));
     }
+  } else if (!target && st.detached) {
+    m.queue(withLayout(st, m.document(), cmd::setLink(doc.nodes[std::size_t(st.detached->node)].id, st.detached->slot, {})));
   }
+}
 
-  if (st.drag == State::Drag::Nodes && ImGui::IsMouseDown(ImGuiMouseButton_Left) && !st.dragOrigins.empty()) {
-    if (std::hypot(mc.x - st.dragStart.x, mc.y - st.dragStart.y) * view.zoom > 3.0f) st.dragMoved = true;
-    if (st.dragMoved) {
-      const Vec2 first = st.dragOrigins.front().second;
-      const Vec2 snapped = canvas::snapToGrid({first.x + mc.x - st.dragStart.x, first.y + mc.y - st.dragStart.y});
-      const Vec2 d{snapped.x - first.x, snapped.y - first.y};
-      std::vector<std::pair<std::string, Vec2>> positions;
-      bool changed = false;
-      for (const auto& [id, p] : st.dragOrigins) {
-        positions.emplace_back(id, Vec2{p.x + d.x, p.y + d.y});
-        const Node* cur = doc.findNode(id);
-        changed |= !cur || cur->x != p.x + d.x || cur->y != p.y + d.y || !cur->placed;
+// Left button released: ends a node drag (one undo step), a box selection or a link drag.
+void handleRelease(EditorModel& m, State& st, const Frame& f) {
+  if (st.drag == State::Drag::None || ImGui::IsMouseDown(ImGuiMouseButton_Left)) return;
+  switch (st.drag) {
+    case State::Drag::Nodes:
+      if (st.dragMoved) m.queue([&m] { m.endInteraction(); });  // the drag is one undo step
+      break;
+    case State::Drag::Box: {
+      const auto ids = canvas::boxSelect(f.doc, canvas::spanned(st.dragStart, f.mc));
+      for (const std::string& id : ids)
+        if (!contains(st.selection, id)) st.selection.push_back(id);
+      if (!st.selection.empty() && !contains(st.selection, m.selectedId())) {
+        const std::string id = st.selection.front();
+        m.queue([&m, id] { m.select(id); });
       }
-      if (changed) m.queue(withLayout(st, m.document(), cmd::moveNodes(std::move(positions))));
+      break;
     }
+    case State::Drag::Link: dropLink(m, st, f); break;
+    case State::Drag::None: break;
   }
+  st.drag = State::Drag::None;
+  st.detached.reset();
+}
 
-  if (st.drag != State::Drag::None && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-    switch (st.drag) {
-      case State::Drag::Nodes:
-        if (st.dragMoved) m.queue([&m] { m.endInteraction(); });  // the drag is one undo step
-        break;
-      case State::Drag::Box: {
-        const auto ids = canvas::boxSelect(doc, canvas::spanned(st.dragStart, mc));
-        for (const std::string& id : ids)
-          if (!contains(st.selection, id)) st.selection.push_back(id);
-        if (!st.selection.empty() && !contains(st.selection, m.selectedId())) {
-          const std::string id = st.selection.front();
-          m.queue([&m, id] { m.select(id); });
-        }
-        break;
-      }
-      case State::Drag::Link: {
-        const auto target = canvas::hitPort(doc, mc, portRadius);
-        const bool sameInput = target && st.detached && !target->output && target->node == st.detached->node &&
-                               target->slot == st.detached->slot;
-        if (sameInput) break;
-        if (target && !(*target == st.linkFrom)) {
-          auto edit = canvas::connection(doc, st.linkFrom, *target);
-          if (!edit) {
-            m.setStatus("Link refused: " + edit.error().describe(), true);
-          } else if (st.detached) {
-            const std::string from = doc.nodes[std::size_t(st.detached->node)].id;
-            m.queue(withLayout(st, m.document(),
-                               cmd::sequence("Move link to " + edit->consumer,
-                                             {cmd::setLink(from, st.detached->slot, {}),
-                                              cmd::setLink(edit->consumer, edit->slot, edit->link)})));
-          } else {
-            m.queue(withLayout(st, m.document(), cmd::setLink(edit->consumer, edit->slot, edit->link)));
-          }
-        } else if (!target && st.detached) {
-          m.queue(withLayout(st, m.document(),
-                             cmd::setLink(doc.nodes[std::size_t(st.detached->node)].id, st.detached->slot, {})));
-        }
-        break;
-      }
-      case State::Drag::None: break;
-    }
-    st.drag = State::Drag::None;
-    st.detached.reset();
-  }
-
-  // ---- keys while the canvas has focus
+// Keys while the canvas has focus: Delete, Ctrl+D (duplicate the selection), F (frame the graph).
+void handleKeys(EditorModel& m, State& st, const ImGuiIO& io, const Frame& f, const std::optional<canvas::Rect>& bounds) {
+  const Document& doc = f.doc;
   if (st.focused && !io.WantTextInput && !st.selection.empty()) {
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false)) {
       m.queue(withLayout(st, m.document(), cmd::removeNodes(st.selection)));
@@ -324,38 +326,38 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
     }
   }
   if (st.focused && !io.WantTextInput && !io.KeyCtrl && ImGui::IsKeyPressed(key::kF, false) && bounds)
-    view.frame(*bounds, size);
+    f.view.frame(*bounds, f.size);
+}
 
-  drawAddMenu(m, st);
+// How the drawing is done this frame: what is visible (culling) and the level of detail. Small boxes (a
+// zoomed-out graph of hundreds of nodes) are plain rectangles with square ports, links a few straight
+// segments, all without anti-aliasing fringes (each fringe is more triangles for a software rasteriser to
+// set up); tiny ones have no ports at all.
+struct Look {
+  canvas::Rect visible;  // what is on screen, in canvas units
+  float z, thick;
+  bool coarse, tiny;
+};
 
-  // ---- drawing
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  const ImVec2 endI(originI.x + sizeI.x, originI.y + sizeI.y);
-  dl->PushClipRect(originI, endI, true);
-  const int vtxStart = dl->VtxBuffer.Size;
-  // The background is the window's own (panels.cpp sets its colour): one fill of the area less per frame.
-  // Grid: a line every 5 grid steps, while they are at least 16 px apart.
-  const float gridPx = graph::kGridStep * 5.0f * view.zoom;
-  if (gridPx >= 16.0f) {
-    for (float x = std::fmod(view.pan.x, gridPx); x < size.x; x += gridPx)
-      dl->AddLine(ImVec2(origin.x + x, origin.y), ImVec2(origin.x + x, origin.y + size.y), IM_COL32(34, 37, 43, 255));
-    for (float y = std::fmod(view.pan.y, gridPx); y < size.y; y += gridPx)
-      dl->AddLine(ImVec2(origin.x, origin.y + y), ImVec2(origin.x + size.x, origin.y + y), IM_COL32(34, 37, 43, 255));
-  }
-  // What is on screen, in canvas units (culling).
-  const canvas::Rect visible{view.toCanvas(origin, origin), view.toCanvas({origin.x + size.x, origin.y + size.y}, origin)};
-  const float z = view.zoom;
-  const float thick = std::clamp(2.0f * z, 1.0f, 3.0f);
-  // Level of detail: small boxes (a zoomed-out graph of hundreds of nodes) are plain rectangles with square
-  // ports, links a few straight segments, all without anti-aliasing fringes (each fringe is more triangles
-  // for a software rasteriser to set up); tiny ones have no ports at all.
-  const bool coarse = z < 0.5f, tiny = z < 0.3f;
-  const ImDrawListFlags savedFlags = dl->Flags;
-  if (coarse) dl->Flags &= ~(ImDrawListFlags_AntiAliasedLines | ImDrawListFlags_AntiAliasedLinesUseTex | ImDrawListFlags_AntiAliasedFill);
+// Grid: a line every 5 grid steps, while they are at least 16 px apart. (The background is the window's own,
+// panels.cpp sets its colour: one fill of the area less per frame.)
+void drawGrid(ImDrawList* dl, const Frame& f) {
+  const Vec2 origin = f.origin, size = f.size;
+  const float gridPx = graph::kGridStep * 5.0f * f.view.zoom;
+  if (gridPx < 16.0f) return;
+  for (float x = std::fmod(f.view.pan.x, gridPx); x < size.x; x += gridPx)
+    dl->AddLine(ImVec2(origin.x + x, origin.y), ImVec2(origin.x + x, origin.y + size.y), IM_COL32(34, 37, 43, 255));
+  for (float y = std::fmod(f.view.pan.y, gridPx); y < size.y; y += gridPx)
+    dl->AddLine(ImVec2(origin.x, origin.y + y), ImVec2(origin.x + size.x, origin.y + y), IM_COL32(34, 37, 43, 255));
+}
 
-  // Links under the boxes.
-  const auto hoveredLink = hovered && st.drag == State::Drag::None ? canvas::hitLink(doc, mc, 6.0f / z) : std::nullopt;
-  for (std::size_t i = 0; i < n; ++i) {
+// Links under the boxes; the one under the mouse highlighted; the one being dragged off its input left out.
+void drawLinks(ImDrawList* dl, const State& st, const Frame& f, const Look& look) {
+  const Document& doc = f.doc;
+  const canvas::View& view = f.view;
+  const auto hoveredLink =
+      f.hovered && st.drag == State::Drag::None ? canvas::hitLink(doc, f.mc, 6.0f / look.z) : std::nullopt;
+  for (std::size_t i = 0; i < doc.nodes.size(); ++i) {
     const Node& c = doc.nodes[i];
     if (!c.type) continue;
     for (const SlotSpec& s : c.type->inputSlots()) {
@@ -368,129 +370,200 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
                                         canvas::portPosition(c, PortHit{int(i), false, s.slot, 0}));
       const canvas::Rect hull{{std::min({cv[0].x, cv[1].x, cv[2].x, cv[3].x}), std::min({cv[0].y, cv[1].y, cv[2].y, cv[3].y})},
                               {std::max({cv[0].x, cv[1].x, cv[2].x, cv[3].x}), std::max({cv[0].y, cv[1].y, cv[2].y, cv[3].y})}};
-      if (!hull.overlaps(visible)) continue;
+      if (!hull.overlaps(look.visible)) continue;
       const bool hot = hoveredLink && hoveredLink->node == int(i) && hoveredLink->slot == s.slot;
       const float a = c.enabled ? 0.85f : 0.35f;
-      dl->AddBezierCubic(im(view.toScreen(cv[0], origin)), im(view.toScreen(cv[1], origin)),
-                         im(view.toScreen(cv[2], origin)), im(view.toScreen(cv[3], origin)),
+      dl->AddBezierCubic(im(view.toScreen(cv[0], f.origin)), im(view.toScreen(cv[1], f.origin)),
+                         im(view.toScreen(cv[2], f.origin)), im(view.toScreen(cv[3], f.origin)),
                          hot ? rgba(255, 210, 90, 1.0f) : (from->port == 0 ? slotColour(s.slot, a) : portColour(1, a)),
-                         hot ? thick + 1.5f : thick, tiny ? 6 : coarse ? 10 : 0);
+                         hot ? look.thick + 1.5f : look.thick, look.tiny ? 6 : look.coarse ? 10 : 0);
     }
   }
+}
 
-  const Error* evalError = m.evaluationError();
-  const std::string& outputId = doc.nodes.empty() ? std::string() : doc.nodes.back().id;
+// A node's input ports (left, with their slot names) and output ports (right, with their names).
+void drawPorts(ImDrawList* dl, const Frame& f, const Look& look, const Node& node, std::size_t i, float a, float fontPx) {
+  const float z = look.z;
+  ImFont* font = ImGui::GetFont();
+  const float r = std::max(4.5f * z, 2.0f);
+  const auto dot = [&](ImVec2 q, ImU32 col, bool filled) {
+    if (look.coarse)
+      dl->AddRectFilled(ImVec2(q.x - r, q.y - r), ImVec2(q.x + r, q.y + r), col);
+    else if (filled)
+      dl->AddCircleFilled(q, r, col, 12);
+    else
+      dl->AddCircle(q, r, col, 12, 1.5f);
+  };
+  const bool labels = fontPx >= 9.0f;
+  const float labelPx = fontPx * 0.85f;
+  const auto slots = node.type->inputSlots();
+  for (std::size_t k = 0; k < slots.size(); ++k) {
+    const PortHit port{int(i), false, slots[k].slot, 0};
+    const ImVec2 q = im(f.view.toScreen(canvas::portPosition(node, port), f.origin));
+    const bool linked = !node.link(slots[k].slot).empty();
+    dot(q, slotColour(slots[k].slot, a), linked);
+    if (labels)
+      dl->AddText(font, labelPx, ImVec2(q.x + r + 3 * z, q.y - labelPx * 0.5f), rgba(190, 190, 195, a),
+                  std::string(slots[k].key).c_str());
+  }
+  const auto outputs = node.type->outputs();
+  for (std::size_t k = 0; k < outputs.size(); ++k) {
+    const PortHit port{int(i), true, Slot::Input, int(k)};
+    const ImVec2 q = im(f.view.toScreen(canvas::portPosition(node, port), f.origin));
+    dot(q, portColour(int(k), a), true);
+    if (labels) {
+      const std::string name(outputs[k].name);
+      const float w = font->CalcTextSizeA(labelPx, 1e9f, 0.0f, name.c_str()).x;
+      dl->AddText(font, labelPx, ImVec2(q.x - r - 3 * z - w, q.y - labelPx * 0.5f), rgba(190, 190, 195, a), name.c_str());
+    }
+  }
+}
+
+// One node's box: header (its category's colour, title), frames (the terrain output, selection, a failed
+// evaluation), ports, and its output's thumbnail (from the worker; a grey square until the first result).
+void drawNode(ImDrawList* dl, EditorModel& m, const State& st, const Frame& f, const Look& look, std::size_t i,
+              bool isOutput, const Error* evalError) {
+  const Node& node = f.doc.nodes[i];
+  const canvas::Rect box = canvas::nodeBox(node);
+  const float z = look.z;
   ImFont* font = ImGui::GetFont();
   const float fontPx = ImGui::GetFontSize() * std::min(z, 1.6f);
-  int drawn = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Node& node = doc.nodes[i];
-    const canvas::Rect box = canvas::nodeBox(node);
-    if (!box.overlaps(visible)) continue;  // off screen
-    ++drawn;
-    const float a = node.enabled ? 1.0f : 0.4f;  // disabled nodes dimmed
-    const ImVec2 p0 = im(view.toScreen(box.min, origin)), p1 = im(view.toScreen(box.max, origin));
-    const float round = coarse ? 0.0f : std::min(4.0f * z, 4.0f);
-    const float headerBottom = p0.y + graph::kHeaderHeight * z;
-    dl->AddRectFilled(p0, p1, rgba(40, 43, 50, 0.95f * a), round);
-    dl->AddRectFilled(p0, ImVec2(p1.x, headerBottom), headerColour(node.type, a), round, ImDrawFlags_RoundCornersTop);
-    const bool selected = contains(st.selection, node.id);
-    const bool failed = evalError && evalError->context().node == node.id;
-    if (node.id == outputId) {  // the terrain output: a second frame and a tag
-      dl->AddRect(ImVec2(p0.x - 4 * z, p0.y - 4 * z), ImVec2(p1.x + 4 * z, p1.y + 4 * z), rgba(90, 200, 255, a), round,
-                  0, std::max(1.5f * z, 1.0f));
-      if (fontPx >= 6.0f)
-        dl->AddText(font, fontPx, ImVec2(p0.x, p0.y - fontPx - 6 * z), rgba(90, 200, 255, a), "terrain output");
-    }
-    if (failed) dl->AddRect(p0, p1, rgba(255, 90, 80, 1.0f), round, 0, 2.0f);
-    if (selected)
-      dl->AddRect(p0, p1, node.id == m.selectedId() ? rgba(255, 205, 70, 1.0f) : rgba(230, 180, 60, 0.8f), round, 0,
-                  node.id == m.selectedId() ? 2.5f : 1.5f);
-    else if (!failed && !coarse)
-      dl->AddRect(p0, p1, rgba(70, 74, 84, a), round);
-    if (fontPx >= 6.0f) {
-      const std::string title = (failed ? "(!) " : "") + nodeDisplay(node) + (node.enabled ? "" : " (off)");
-      const ImVec4 clip(p0.x, p0.y, p1.x - 4 * z, headerBottom);
-      dl->AddText(font, fontPx, ImVec2(p0.x + 6 * z, p0.y + (graph::kHeaderHeight * z - fontPx) * 0.5f),
-                  rgba(240, 240, 240, a), title.c_str(), nullptr, 0.0f, &clip);
-    }
-    if (node.type && !tiny) {
-      const float r = std::max(4.5f * z, 2.0f);
-      const auto dot = [&](ImVec2 q, ImU32 col, bool filled) {
-        if (coarse)
-          dl->AddRectFilled(ImVec2(q.x - r, q.y - r), ImVec2(q.x + r, q.y + r), col);
-        else if (filled)
-          dl->AddCircleFilled(q, r, col, 12);
-        else
-          dl->AddCircle(q, r, col, 12, 1.5f);
-      };
-      const bool labels = fontPx >= 9.0f;
-      const float labelPx = fontPx * 0.85f;
-      const auto slots = node.type->inputSlots();
-      for (std::size_t k = 0; k < slots.size(); ++k) {
-        const PortHit port{int(i), false, slots[k].slot, 0};
-        const ImVec2 q = im(view.toScreen(canvas::portPosition(node, port), origin));
-        const bool linked = !node.link(slots[k].slot).empty();
-        dot(q, slotColour(slots[k].slot, a), linked);
-        if (labels)
-          dl->AddText(font, labelPx, ImVec2(q.x + r + 3 * z, q.y - labelPx * 0.5f), rgba(190, 190, 195, a),
-                      std::string(slots[k].key).c_str());
-      }
-      const auto outputs = node.type->outputs();
-      for (std::size_t k = 0; k < outputs.size(); ++k) {
-        const PortHit port{int(i), true, Slot::Input, int(k)};
-        const ImVec2 q = im(view.toScreen(canvas::portPosition(node, port), origin));
-        dot(q, portColour(int(k), a), true);
-        if (labels) {
-          const std::string name(outputs[k].name);
-          const float w = font->CalcTextSizeA(labelPx, 1e9f, 0.0f, name.c_str()).x;
-          dl->AddText(font, labelPx, ImVec2(q.x - r - 3 * z - w, q.y - labelPx * 0.5f), rgba(190, 190, 195, a),
-                      name.c_str());
-        }
-      }
-    }
-    // The output's thumbnail (from the worker; a grey square until the node's first result arrives).
-    const Vec2 to = graph::thumbnailOffset(node.type);
-    const ImVec2 t0 = im(view.toScreen({node.x + to.x, node.y + to.y}, origin));
-    const ImVec2 t1(t0.x + graph::kThumbnailSize * z, t0.y + graph::kThumbnailSize * z);
-    const auto thumb = m.documentTerrain().thumbnails.find(node.id);
-    if (thumb != m.documentTerrain().thumbnails.end() && thumb->second) {
-      // About one cell per 4 pixels, at most 16 x 16: a zoomed-out graph of hundreds of nodes stays cheap.
-      drawThumbnail(dl, t0, t1, *thumb->second, std::clamp(int((t1.x - t0.x) / 4.0f), 1, 16));
-      if (!node.enabled) dl->AddRectFilled(t0, t1, rgba(40, 43, 50, 0.6f));
-    } else {
-      dl->AddRectFilled(t0, t1, rgba(60, 62, 68, a));
-    }
+  const float a = node.enabled ? 1.0f : 0.4f;  // disabled nodes dimmed
+  const ImVec2 p0 = im(f.view.toScreen(box.min, f.origin)), p1 = im(f.view.toScreen(box.max, f.origin));
+  const float round = look.coarse ? 0.0f : std::min(4.0f * z, 4.0f);
+  const float headerBottom = p0.y + graph::kHeaderHeight * z;
+  dl->AddRectFilled(p0, p1, rgba(40, 43, 50, 0.95f * a), round);
+  dl->AddRectFilled(p0, ImVec2(p1.x, headerBottom), headerColour(node.type, a), round, ImDrawFlags_RoundCornersTop);
+  const bool selected = contains(st.selection, node.id);
+  const bool failed = evalError && evalError->context().node == node.id;
+  if (isOutput) {  // the terrain output: a second frame and a tag
+    dl->AddRect(ImVec2(p0.x - 4 * z, p0.y - 4 * z), ImVec2(p1.x + 4 * z, p1.y + 4 * z), rgba(90, 200, 255, a), round, 0,
+                std::max(1.5f * z, 1.0f));
+    if (fontPx >= 6.0f) dl->AddText(font, fontPx, ImVec2(p0.x, p0.y - fontPx - 6 * z), rgba(90, 200, 255, a), "terrain output");
   }
+  if (failed) dl->AddRect(p0, p1, rgba(255, 90, 80, 1.0f), round, 0, 2.0f);
+  if (selected)
+    dl->AddRect(p0, p1, node.id == m.selectedId() ? rgba(255, 205, 70, 1.0f) : rgba(230, 180, 60, 0.8f), round, 0,
+                node.id == m.selectedId() ? 2.5f : 1.5f);
+  else if (!failed && !look.coarse)
+    dl->AddRect(p0, p1, rgba(70, 74, 84, a), round);
+  if (fontPx >= 6.0f) {
+    const std::string title = (failed ? "(!) " : "") + nodeDisplay(node) + (node.enabled ? "" : " (off)");
+    const ImVec4 clip(p0.x, p0.y, p1.x - 4 * z, headerBottom);
+    dl->AddText(font, fontPx, ImVec2(p0.x + 6 * z, p0.y + (graph::kHeaderHeight * z - fontPx) * 0.5f),
+                rgba(240, 240, 240, a), title.c_str(), nullptr, 0.0f, &clip);
+  }
+  if (node.type && !look.tiny) drawPorts(dl, f, look, node, i, a, fontPx);
+  const Vec2 to = graph::thumbnailOffset(node.type);
+  const ImVec2 t0 = im(f.view.toScreen({node.x + to.x, node.y + to.y}, f.origin));
+  const ImVec2 t1(t0.x + graph::kThumbnailSize * z, t0.y + graph::kThumbnailSize * z);
+  const auto thumb = m.documentTerrain().thumbnails.find(node.id);
+  if (thumb != m.documentTerrain().thumbnails.end() && thumb->second) {
+    // About one cell per 4 pixels, at most 16 x 16: a zoomed-out graph of hundreds of nodes stays cheap.
+    drawThumbnail(dl, t0, t1, *thumb->second, std::clamp(int((t1.x - t0.x) / 4.0f), 1, 16));
+    if (!node.enabled) dl->AddRectFilled(t0, t1, rgba(40, 43, 50, 0.6f));
+  } else {
+    dl->AddRectFilled(t0, t1, rgba(60, 62, 68, a));
+  }
+}
 
-  // The link being dragged, from its fixed port to the cursor.
-  if (st.drag == State::Drag::Link && st.linkFrom.node >= 0 && std::size_t(st.linkFrom.node) < n) {
-    const Vec2 fixed = canvas::portPosition(doc.nodes[std::size_t(st.linkFrom.node)], st.linkFrom);
-    const auto cv = st.linkFrom.output ? canvas::linkCurve(fixed, mc) : canvas::linkCurve(mc, fixed);
-    dl->AddBezierCubic(im(view.toScreen(cv[0], origin)), im(view.toScreen(cv[1], origin)),
-                       im(view.toScreen(cv[2], origin)), im(view.toScreen(cv[3], origin)), rgba(255, 210, 90, 1.0f),
-                       thick + 0.5f, 0);
+// The link being dragged (from its fixed port to the cursor) and the selection box.
+void drawDragOverlays(ImDrawList* dl, const State& st, const ImGuiIO& io, const Frame& f, const Look& look) {
+  const canvas::View& view = f.view;
+  if (st.drag == State::Drag::Link && st.linkFrom.node >= 0 && std::size_t(st.linkFrom.node) < f.doc.nodes.size()) {
+    const Vec2 fixed = canvas::portPosition(f.doc.nodes[std::size_t(st.linkFrom.node)], st.linkFrom);
+    const auto cv = st.linkFrom.output ? canvas::linkCurve(fixed, f.mc) : canvas::linkCurve(f.mc, fixed);
+    dl->AddBezierCubic(im(view.toScreen(cv[0], f.origin)), im(view.toScreen(cv[1], f.origin)),
+                       im(view.toScreen(cv[2], f.origin)), im(view.toScreen(cv[3], f.origin)), rgba(255, 210, 90, 1.0f),
+                       look.thick + 0.5f, 0);
   }
   if (st.drag == State::Drag::Box) {
-    const ImVec2 b0 = im(view.toScreen(st.dragStart, origin)), b1 = io.MousePos;
+    const ImVec2 b0 = im(view.toScreen(st.dragStart, f.origin)), b1 = io.MousePos;
     dl->AddRectFilled(ImVec2(std::min(b0.x, b1.x), std::min(b0.y, b1.y)), ImVec2(std::max(b0.x, b1.x), std::max(b0.y, b1.y)),
                       IM_COL32(255, 205, 70, 40));
     dl->AddRect(ImVec2(std::min(b0.x, b1.x), std::min(b0.y, b1.y)), ImVec2(std::max(b0.x, b1.x), std::max(b0.y, b1.y)),
                 IM_COL32(255, 205, 70, 160));
   }
-  dl->Flags = savedFlags;
+}
+
+// The info line at the bottom (nodes, how many were drawn, zoom, vertices, the keys) and the empty hint.
+void drawInfoLine(ImDrawList* dl, const Frame& f, int drawn, int vertices) {
+  const std::size_t n = f.doc.nodes.size();
   char info[160];
   std::snprintf(info, sizeof info,
                 "%zu nodes (%d drawn), zoom %.0f%%, %d vertices  |  right-click: add  F: frame all  Del  Ctrl+D", n,
-                drawn, double(z) * 100.0, dl->VtxBuffer.Size - vtxStart);
-  const ImVec2 infoAt(origin.x + 8, origin.y + size.y - ImGui::GetFontSize() - 6);
+                drawn, double(f.view.zoom) * 100.0, vertices);
+  const ImVec2 infoAt(f.origin.x + 8, f.origin.y + f.size.y - ImGui::GetFontSize() - 6);
   const ImVec2 infoSize = ImGui::CalcTextSize(info);
   dl->AddRectFilled(ImVec2(infoAt.x - 4, infoAt.y - 2), ImVec2(infoAt.x + infoSize.x + 4, infoAt.y + infoSize.y + 2),
                     IM_COL32(22, 24, 28, 220));
   dl->AddText(infoAt, IM_COL32(150, 150, 160, 255), info);
   if (n == 0)
-    dl->AddText(ImVec2(origin.x + 20, origin.y + 20), IM_COL32(170, 170, 180, 255), "Empty: right-click to add a node");
+    dl->AddText(ImVec2(f.origin.x + 20, f.origin.y + 20), IM_COL32(170, 170, 180, 255), "Empty: right-click to add a node");
+}
+
+// All the drawing, clipped to the canvas.
+void drawCanvas(EditorModel& m, const State& st, const ImGuiIO& io, const Frame& f) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 originI = im(f.origin), endI(f.origin.x + f.size.x, f.origin.y + f.size.y);
+  dl->PushClipRect(originI, endI, true);
+  const int vtxStart = dl->VtxBuffer.Size;
+  drawGrid(dl, f);
+  Look look;
+  look.visible = {f.view.toCanvas(f.origin, f.origin), f.view.toCanvas({f.origin.x + f.size.x, f.origin.y + f.size.y}, f.origin)};
+  look.z = f.view.zoom;
+  look.thick = std::clamp(2.0f * look.z, 1.0f, 3.0f);
+  look.coarse = look.z < 0.5f;
+  look.tiny = look.z < 0.3f;
+  const ImDrawListFlags savedFlags = dl->Flags;
+  if (look.coarse)
+    dl->Flags &= ~(ImDrawListFlags_AntiAliasedLines | ImDrawListFlags_AntiAliasedLinesUseTex | ImDrawListFlags_AntiAliasedFill);
+  drawLinks(dl, st, f, look);
+  const Error* evalError = m.evaluationError();
+  const std::string& outputId = f.doc.nodes.empty() ? std::string() : f.doc.nodes.back().id;
+  int drawn = 0;
+  for (std::size_t i = 0; i < f.doc.nodes.size(); ++i) {
+    if (!canvas::nodeBox(f.doc.nodes[i]).overlaps(look.visible)) continue;  // off screen
+    ++drawn;
+    drawNode(dl, m, st, f, look, i, f.doc.nodes[i].id == outputId, evalError);
+  }
+  drawDragOverlays(dl, st, io, f, look);
+  dl->Flags = savedFlags;
+  drawInfoLine(dl, f, drawn, dl->VtxBuffer.Size - vtxStart);
   dl->PopClipRect();
+}
+
+}  // namespace
+
+void drawGraphCanvas(EditorModel& m, UiState& ui) {
+  State& st = ui.graph;
+  ImGuiIO& io = ImGui::GetIO();
+  const Document& doc = shownDocument(m, st);
+  st.focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
+  syncSelection(m, st, doc);
+
+  const ImVec2 originI = ImGui::GetCursorScreenPos();
+  const ImVec2 sizeI(std::max(ImGui::GetContentRegionAvail().x, 1.0f), std::max(ImGui::GetContentRegionAvail().y, 1.0f));
+  ImGui::InvisibleButton("##graph-canvas", sizeI,
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                             ImGuiButtonFlags_MouseButtonMiddle);
+  Frame f{doc, st.view, vec(originI), vec(sizeI), {}, 0.0f, ImGui::IsItemHovered(), ImGui::IsItemActive()};
+  const auto bounds = canvas::graphBounds(doc);
+  if ((!st.framed || st.frameRequested) && bounds) {
+    f.view.frame(*bounds, f.size);
+    st.framed = true;
+  }
+  st.frameRequested = false;
+  f.mc = f.view.toCanvas(vec(io.MousePos), f.origin);
+  f.portRadius = 9.0f / f.view.zoom;
+
+  handlePanZoomAndMenu(st, io, f);
+  handleLeftPress(m, st, io, f);
+  handleNodeDrag(m, st, f);
+  handleRelease(m, st, f);
+  handleKeys(m, st, io, f, bounds);
+  drawAddMenu(m, st);
+  drawCanvas(m, st, io, f);
 }
 
 }  // namespace orogen::ui::panels
