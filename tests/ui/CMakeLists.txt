@@ -99,6 +99,10 @@ endif()
 
 # Numbers, not a test: the longest UI-thread call during a history restore from disk and a compare started
 # twice (tests/ui/ui_wait_timing.cpp; docs/history.md).
+# -DOROGEN_WAIT_TIMING_OLD_API=ON builds it against the old std::future Comparison API (the baseline).
 add_executable(ui_wait_timing ui_wait_timing.cpp)
 target_link_libraries(ui_wait_timing PRIVATE orogen_editor_model)
+if(OROGEN_WAIT_TIMING_OLD_API)
+  target_compile_definitions(ui_wait_timing PRIVATE OROGEN_OLD_COMPARISON_API)
+endif()
 orogen_project_target(ui_wait_timing)

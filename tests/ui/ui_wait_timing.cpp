@@ -8,7 +8,8 @@
 //      "frame" until the terrain is on screen (the longest call, the number of frames, the total);
 //   3. a compare started twice in a row (a file-like side evaluated at SIZE², the other the current terrain):
 //      the second request() and each poll() until the comparison is on screen.
-// Built from the old sources (the std::future Comparison API) with -DOROGEN_OLD_COMPARISON_API for the baseline.
+// Built from the old sources (the std::future Comparison API) with cmake -DOROGEN_WAIT_TIMING_OLD_API=ON for
+// the baseline.
 #include <unistd.h>
 
 #include <chrono>
