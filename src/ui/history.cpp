@@ -150,8 +150,6 @@ void removeEntryFiles(const fs::path& folder, std::uint64_t id) {
 
 }  // namespace
 
-Status TerrainHistory::writeEntry(const HistoryEntry& e) { return writeEntryFiles(folder_, e); }
-
 std::string TerrainHistory::indexText() const {
   nlohmann::json j;
   j["format"] = "orogen-history";
@@ -168,8 +166,6 @@ std::string TerrainHistory::indexText() const {
   j["entries"] = std::move(list);
   return j.dump(1) + "\n";
 }
-
-Status TerrainHistory::writeIndex() const { return writeIndexFile(folder_, indexText()); }
 
 TerrainHistory::WriteBatch& TerrainHistory::batch() {
   if (batches_.empty() || batches_.back().folder != folder_) {
@@ -204,6 +200,10 @@ const HistoryEntry* TerrainHistory::record(HistoryEntry entry, std::optional<Err
 
 // One batch, in order: the entries' files, the index, the removals, the heights, the trim of heights/.
 Status TerrainHistory::runBatch(const WriteBatch& b) {
+  if (b.replaceFolder) {
+    std::error_code ec;
+    if (fs::exists(b.folder, ec)) fs::remove_all(b.folder, ec);
+  }
   for (const HistoryEntry& e : b.entries) OROGEN_TRY(writeEntryFiles(b.folder, e));
   if (b.index) OROGEN_TRY(writeIndexFile(b.folder, *b.index));
   for (std::uint64_t id : b.remove) removeEntryFiles(b.folder, id);
@@ -419,7 +419,7 @@ std::optional<std::string> TerrainHistory::load(const fs::path& folder) {
 }
 
 Status TerrainHistory::moveTo(const fs::path& folder) {
-  // Not waiting for the writer: its batches keep their folder (the old one). The new folder is written here.
+  // Not waiting for the writer: its batches keep their folder (the old one).
   if (folder == folder_) return flush();
   (void)flush();
   if (writerFolder_ == folder || std::any_of(batches_.begin(), batches_.end(), [&](const WriteBatch& b) { return b.folder == folder; }))
@@ -428,18 +428,20 @@ Status TerrainHistory::moveTo(const fs::path& folder) {
   droppedOnDisk_.clear();
   folder_ = folder;
   if (folder.empty()) return {};
-  std::error_code ec;
-  // Another project's history under that name is replaced, as its project file is (Save As over it).
-  if (fs::exists(folder, ec)) fs::remove_all(folder, ec);
-  for (const HistoryEntry& e : entries_)
-    if (auto st = writeEntry(e); !st) {
-      folder_.clear();
-      return st;
-    }
-  if (auto st = writeIndex(); !st) {
-    folder_.clear();
-    return st;
+  // All entries to the new folder, on the writer too (a file and an fsync each: seconds for 100 entries).
+  // Another project's history under that name is replaced, as its project file is (Save As over it). A write
+  // error comes from the next flush().
+  WriteBatch& b = batch();
+  b.replaceFolder = true;
+  for (const HistoryEntry& e : entries_) {
+    HistoryEntry files;
+    files.id = e.id;
+    files.documentText = e.documentText;
+    files.thumbnail = e.thumbnail;
+    b.entries.push_back(std::move(files));
   }
+  b.index = indexText();
+  startWriter();
   return {};
 }
 

@@ -127,13 +127,11 @@ class TerrainHistory {
   // missing or unreadable entry file) is renamed to FOLDER.damaged-YYYYMMDD-HHMMSS and the history starts
   // empty: the returned string is the one warning to show. Empty `folder`: an empty history in memory.
   std::optional<std::string> load(const std::filesystem::path& folder);
-  // Keeps the entries in memory and saves them all to `folder` from now on (Save As of a project). Returns
-  // the error of the first write that failed (the history then stays in memory).
+  // Keeps the entries in memory and saves them all to `folder` from now on (Save As of a project), on the
+  // writer thread like flush(): a write error comes from the next flush().
   Status moveTo(const std::filesystem::path& folder);
 
  private:
-  Status writeEntry(const HistoryEntry& e);
-  Status writeIndex() const;
   std::string indexText() const;
   void enforceLimits(std::vector<std::uint64_t>* dropped);
   void reapWriter(bool wait);
@@ -146,6 +144,7 @@ class TerrainHistory {
   // What the writer thread does in one go, in this order: entries' files, the index, removals, the heights.
   struct WriteBatch {
     std::filesystem::path folder;
+    bool replaceFolder = false;         // first remove what the folder holds (moveTo: Save As over another)
     std::vector<HistoryEntry> entries;  // their id, document text and thumbnail (no heights)
     std::optional<std::string> index;   // the newest index.json text
     std::vector<std::uint64_t> remove;  // entries whose files go

@@ -307,6 +307,7 @@ TEST(EditorModel, SavesRealProjectFilesThroughIo) {
   std::ofstream(dir / "bad.xml") << "<orogen><nodes>";
   EXPECT_FALSE(m.open(dir / "bad.xml").ok());
   EXPECT_EQ(m.document(), saved);
+  m.waitForHistoryWrites();  // the history beside the project is written on a thread of its own
   fs::remove_all(dir);
 }
 #endif
@@ -474,6 +475,7 @@ TEST(EditorModel, AViewTheEditorSavesAlwaysLoadsAgain) {
   ASSERT_TRUE(other.open(dir / "v.xml").ok()) << other.statusMessage();
   EXPECT_FLOAT_EQ(other.view().exaggeration, 100.0f);
   EXPECT_FLOAT_EQ(other.view().thresholds.sandHeight, -10.0f);
+  m.waitForHistoryWrites();  // the history beside the project is written on a thread of its own
   fs::remove_all(dir);
 }
 #endif
@@ -498,6 +500,7 @@ TEST(EditorModel, ImageNodePathsResolveAgainstTheProjectFolder) {
   m.waitForTerrain();
   ASSERT_TRUE(m.terrainUpToDate()) << (m.evaluationError() ? m.evaluationError()->describe() : "");
   EXPECT_NEAR(m.terrain().heightmap->at(4, 4), 0.75f, 1e-4);
+  m.waitForHistoryWrites();  // the history beside the project is written on a thread of its own
   fs::remove_all(dir);
 }
 #endif
