@@ -10,7 +10,10 @@ EditorModel::EditorModel(ProjectCodec codec, Options options)
     : codec_(std::move(codec)),
       options_(std::move(options)),
       autosave_(options_.autosaveQuiet),
-      scheduler_(options_.eval) {
+      scheduler_([o = options_.eval]() mutable {
+        o.finalThumbnailSize = kHistoryThumbnailSize;  // the history entries' thumbnails, made on the worker
+        return o;
+      }()) {
   if (!options_.configDir.empty()) {
     settings_ = EditorSettings::load(options_.configDir / "editor.ini");
     recovery_.emplace(options_.configDir);
@@ -321,6 +324,7 @@ bool EditorModel::update() {
           if (r.thumbnails[i]) terrain_.thumbnails[layout.document->nodes[i].id] = r.thumbnails[i];
       }
       terrain_.timings = std::move(r.timings);
+      if (out->quality == EvalQuality::Full) terrain_.thumbnail = out->finalThumbnail;
       terrain_.evalMilliseconds = out->evalMilliseconds;
       terrain_.requested = out->requested;
       terrain_.fromCache = false;
@@ -560,8 +564,11 @@ void EditorModel::recordTerrain(const RequestLayout& layout, bool hasShown, doub
     auto key = documentContentKey(doc);
     if (!key) return;
     terrain_.historyKey = *key;
+  }
+  if (!terrain_.thumbnail) terrain_.thumbnail = std::make_shared<const Thumbnail>(historyThumbnail(layout));
+  if (!terrain_.fromCache) {
     ResultCache::Item item;
-    item.key = *key;
+    item.key = terrain_.historyKey;
     item.heightmap = terrain_.heightmap;
     item.stats = terrain_.stats;
     item.contentKey = terrain_.contentKey;
@@ -573,6 +580,7 @@ void EditorModel::recordTerrain(const RequestLayout& layout, bool hasShown, doub
     }
     item.document = layout.document;
     item.baseDir = doc.baseDir;
+    item.thumbnail = terrain_.thumbnail;
     resultCache_.put(std::move(item));
   }
   if (!codec_.toText) return;
@@ -583,7 +591,7 @@ void EditorModel::recordTerrain(const RequestLayout& layout, bool hasShown, doub
   e.width = terrain_.heightmap->width();
   e.height = terrain_.heightmap->height();
   e.evalMilliseconds = evalMilliseconds;
-  e.thumbnail = historyThumbnail(layout);
+  e.thumbnail = *terrain_.thumbnail;
   e.documentText = codec_.toText(doc, nullptr);
   e.heights = terrain_.heightmap;
   e.heightStats = terrain_.stats;
@@ -592,21 +600,13 @@ void EditorModel::recordTerrain(const RequestLayout& layout, bool hasShown, doub
   if (error) setStatus("History not saved: " + error->describe(), true);
 }
 
-// The history entry's thumbnail without a pass over the map on this thread: the one the worker made of the
-// output node (EvalScheduler::Options::thumbnailSize), or for a terrain from the cache the thumbnail of the
-// entry it came from. Only when neither exists (an output node that is disabled, thumbnails off) is it made
-// here (about 1 ms at 1025², 16 ms at 4097²).
-Thumbnail EditorModel::historyThumbnail(const RequestLayout& layout) const {
-  const Thumbnail* made = nullptr;
-  if (terrain_.fromCache) {
-    for (const HistoryEntry& e : terrainHistory_.entries())
-      if (e.contentKey == terrain_.historyKey && e.thumbnail.width > 0) made = &e.thumbnail;
-  } else if (const Node* out = layout.document ? layout.document->outputNode() : nullptr; out && out->enabled) {
-    if (auto it = terrain_.thumbnails.find(out->id); it != terrain_.thumbnails.end() && it->second) made = it->second.get();
-  }
-  if (made && std::max(made->width, made->height) == std::min(kHistoryThumbnailSize, std::max(terrain_.heightmap->width(),
-                                                                                               terrain_.heightmap->height())))
-    return *made;
+// The thumbnail of a terrain that came without one (TerrainResult::thumbnail): for one from the cache or the
+// disk, the thumbnail of the history entry of that key; only when there is none (an entry dropped by the caps
+// whose heights are still cached without a thumbnail, or thumbnails turned off) is it made here (about 1 ms at
+// 1025², 16 ms at 4097²).
+Thumbnail EditorModel::historyThumbnail(const RequestLayout&) const {
+  for (const HistoryEntry& e : terrainHistory_.entries())
+    if (e.contentKey == terrain_.historyKey && e.thumbnail.width > 0) return e.thumbnail;
   return makeThumbnail(*terrain_.heightmap, kHistoryThumbnailSize);
 }
 
@@ -643,6 +643,8 @@ bool EditorModel::pollHeightsRead() {
     if (auto ck = contentKey(*r->document)) item.contentKey = *ck;
     item.document = r->document;
     item.baseDir = r->document->baseDir;
+    for (const HistoryEntry& e : terrainHistory_.entries())
+      if (e.contentKey == r->key && e.thumbnail.width > 0) item.thumbnail = std::make_shared<const Thumbnail>(e.thumbnail);
     resultCache_.put(std::move(item));
   } else {
     if (!saved) setStatus("History: " + saved.error().describe() + "; evaluating it again", true);
@@ -694,6 +696,7 @@ EditorModel::CacheLookup EditorModel::showFromResultCache(const Document& snapsh
   terrain_.terrainSettings = snapshot.terrain;
   terrain_.stats = item->stats;
   terrain_.timings.clear();
+  terrain_.thumbnail = item->thumbnail;
   terrain_.evalMilliseconds = 0.0;
   terrain_.requested = lastEdit_;
   terrain_.historyKey = *key;
@@ -721,6 +724,7 @@ void EditorModel::showHistoryItem(const ResultCache::Item& item, const Document&
   t.materialMasks = extras ? item.materialMasks : std::vector<std::shared_ptr<const Heightmap>>(document.materials.size());
   t.terrainSettings = document.terrain;
   t.stats = item.stats;
+  t.thumbnail = item.thumbnail;
   t.requested = viewRequested_;
   t.historyKey = item.key;
   t.contentKey = item.contentKey;
@@ -776,6 +780,7 @@ bool EditorModel::takeHistoryResult(EvalOutput& out) {
       if (o.get() == masks[l]) item.materialMasks[l] = o;
   item.document = layout.document;
   item.baseDir = layout.document->baseDir;
+  item.thumbnail = out.finalThumbnail;
   if (viewedEntry_ == id) showHistoryItem(item, *layout.document);
   std::shared_ptr<const Heightmap> map = item.heightmap;
   resultCache_.put(std::move(item));

@@ -77,6 +77,9 @@ struct TerrainResult {
   // the newest full-resolution result (previews keep the previous ones).
   std::unordered_map<std::string, std::shared_ptr<const Thumbnail>> thumbnails;
   std::vector<NodeTiming> timings;
+  // The final terrain's thumbnail (kHistoryThumbnailSize), made off the UI thread: by the worker with a
+  // full-resolution result, or kept with a cached one; null if none was made.
+  std::shared_ptr<const Thumbnail> thumbnail;
   double evalMilliseconds = 0.0;
   EvalClock::time_point requested;  // when the edit that asked for it happened
   // Terrain history (ui/history.hpp): the key of the history and the result cache (io::resultCacheKey(): the

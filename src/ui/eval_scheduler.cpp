@@ -119,6 +119,18 @@ void EvalScheduler::run() {
     const auto t0 = EvalClock::now();
     Result<EvalResult> result = evaluate(job.document, eo);
     const double ms = std::chrono::duration<double, std::milli>(EvalClock::now() - t0).count();
+    std::shared_ptr<const Thumbnail> finalThumbnail;
+    if (result.ok() && job.quality == EvalQuality::Full && options_.finalThumbnailSize > 0 && result->heightmap) {
+      // The output node's thumbnail is the final terrain's when that node ran (enabled) at the same size.
+      const std::size_t last = job.document.nodes.size();
+      const Node* out = job.document.outputNode();
+      const auto& thumbs = result->thumbnails;
+      if (out && out->enabled && options_.thumbnailSize == options_.finalThumbnailSize && last > 0 &&
+          thumbs.size() == last && thumbs[last - 1])
+        finalThumbnail = thumbs[last - 1];
+      else
+        finalThumbnail = std::make_shared<const Thumbnail>(makeThumbnail(*result->heightmap, options_.finalThumbnailSize));
+    }
     --concurrent_;
 
     lock.lock();
@@ -129,7 +141,7 @@ void EvalScheduler::run() {
     } else {
       ++counters_.jobsFinished;
       finished_ = EvalOutput{job.ticket, job.revision, job.quality, std::move(result), job.requested, ms,
-                             std::move(job.outputs)};
+                             std::move(job.outputs), std::move(finalThumbnail)};
     }
     // Wake the consumer before reporting idle, so waitIdle() returning implies the wake happened.
     if (std::function<void()> wake = wake_; wake && !cancelled) {

@@ -40,6 +40,9 @@ struct EvalOutput {
   EvalClock::time_point requested;  // when submit() was called
   double evalMilliseconds = 0.0;    // worker time for this job
   std::vector<PortRef> outputs;     // the outputs asked for (result->outputs holds them)
+  // Full evaluations: the final terrain's thumbnail (Options::finalThumbnailSize), made on the worker (the
+  // output node's own when it has that size), for the history; null otherwise.
+  std::shared_ptr<const Thumbnail> finalThumbnail;
 };
 
 struct EvalStatus {
@@ -64,6 +67,8 @@ class EvalScheduler {
     // Full evaluations make a thumbnail of each node's height this many samples on a side (the graph
     // canvas), on the worker, kept in its cache with the node's maps; 0: none.
     int thumbnailSize = 64;
+    // ... and of the final terrain this many samples on a side (EvalOutput::finalThumbnail); 0: none.
+    int finalThumbnailSize = 64;
   };
   EvalScheduler();
   explicit EvalScheduler(Options options);

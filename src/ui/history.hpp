@@ -190,6 +190,7 @@ class ResultCache {
     std::vector<std::shared_ptr<const Heightmap>> materialMasks;
     std::shared_ptr<const Document> document;
     std::string baseDir;
+    std::shared_ptr<const Thumbnail> thumbnail;  // the history's thumbnail of the heights (null: none yet)
     std::size_t bytes = 0;  // computed by put()
   };
 

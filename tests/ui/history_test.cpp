@@ -558,5 +558,32 @@ TEST(HistoryWrites, AutosaveNeverWaitsForAWrite) {
   fs::remove_all(dir);
 }
 
+// The history entry's thumbnail is the one the worker made (the output node's, shared, not made again on the
+// UI thread); with the output node disabled the worker makes one of the final terrain; a terrain from the
+// cache takes its entry's.
+TEST(HistoryWrites, TheEntryThumbnailComesFromTheWorker) {
+  EditorModel m(projectCodecFromIo(), {});
+  m.newDocument(fbmDoc());
+  m.waitForTerrain();
+  ASSERT_TRUE(m.terrain().thumbnail);
+  EXPECT_EQ(m.terrain().thumbnail.get(), m.terrain().thumbnails.at("fbm").get());  // the same object
+  EXPECT_EQ(m.terrainHistory().newest()->thumbnail, *m.terrain().thumbnail);
+  EXPECT_EQ(*m.terrain().thumbnail, makeThumbnail(*m.terrain().heightmap, kHistoryThumbnailSize));
+  ASSERT_TRUE(m.addNode("terrace").ok());
+  ASSERT_TRUE(m.execute(cmd::setEnabled(m.document().nodes.back().id, false)).ok());
+  ASSERT_TRUE(m.execute(cmd::setParam("fbm", "frequency", 2.0)).ok());
+  m.waitForTerrain();
+  ASSERT_TRUE(m.terrain().thumbnail);
+  EXPECT_EQ(m.terrain().thumbnails.count(m.document().nodes.back().id), 0u);  // the disabled node made none
+  EXPECT_EQ(*m.terrain().thumbnail, makeThumbnail(*m.terrain().heightmap, kHistoryThumbnailSize));
+  EXPECT_EQ(m.terrainHistory().newest()->thumbnail, *m.terrain().thumbnail);
+  const std::uint64_t firstKey = m.terrainHistory().entries().front().contentKey;
+  ASSERT_TRUE(m.restoreHistoryEntry(1).ok());
+  m.waitForTerrain();
+  ASSERT_TRUE(m.terrain().fromCache);
+  EXPECT_EQ(m.terrain().historyKey, firstKey);
+  EXPECT_EQ(m.terrainHistory().newest()->thumbnail, m.terrainHistory().entries().front().thumbnail);
+}
+
 }  // namespace
 }  // namespace orogen::ui
