@@ -10,7 +10,10 @@ EditorModel::EditorModel(ProjectCodec codec, Options options)
     : codec_(std::move(codec)),
       options_(std::move(options)),
       autosave_(options_.autosaveQuiet),
-      scheduler_(options_.eval) {
+      scheduler_([o = options_.eval]() mutable {
+        o.finalThumbnailSize = kHistoryThumbnailSize;  // the history entries' thumbnails, made on the worker
+        return o;
+      }()) {
   if (!options_.configDir.empty()) {
     settings_ = EditorSettings::load(options_.configDir / "editor.ini");
     recovery_.emplace(options_.configDir);
@@ -18,11 +21,13 @@ EditorModel::EditorModel(ProjectCodec codec, Options options)
   }
   applyHistorySettings();
   terrainHistory_.setDeferredWrites(true);  // written by autosave() at the end of the frame (flushHistory())
+  if (options_.historyWriteHook) terrainHistory_.setWriterHookForTesting(options_.historyWriteHook);
 }
 
 EditorModel::~EditorModel() {
   scheduler_.cancelAll();
   flushHistory();
+  waitForRecoveryWrites();
 }
 
 void EditorModel::setStatus(std::string message, bool isError) {
@@ -166,7 +171,8 @@ Status EditorModel::saveAs(const fs::path& path) {
     setStatus("History not saved: " + st.error().describe(), true);
   projectPath_ = path;
   settings_.addRecent(path);
-  if (recovery_) recovery_->discard();
+  if (recovery_) runRecoveryOp([r = *recovery_] { r.discard(); return Status{}; });
+  recoveryWritten_ = false;
   setStatus("Saved " + path.string());
   return {};
 }
@@ -200,25 +206,58 @@ Status EditorModel::restoreRecovery() {
 }
 
 void EditorModel::discardRecovery() {
-  if (recovery_) recovery_->discard();
+  if (recovery_) runRecoveryOp([r = *recovery_] { r.discard(); return Status{}; });
   recoveryUndecided_ = false;
 }
 
+// The recovery file's writes and removals, in order, on recoveryWriter_'s thread: one at a time; what comes
+// while one runs waits in recoveryNext_, replaced by anything newer (only the last state matters).
+void EditorModel::runRecoveryOp(std::function<Status()> op) {
+  pollRecoveryWriter();
+  if (recoveryWriter_.state().busy) {
+    recoveryNext_ = std::move(op);
+    return;
+  }
+  (void)recoveryWriter_.start("Autosave", [op = std::move(op), hook = options_.recoveryWriteHook](RowRunner&) {
+    if (hook) hook();
+    return op();
+  }, 1);
+}
+
+void EditorModel::pollRecoveryWriter() {
+  if (std::optional<Status> st = recoveryWriter_.takeFinished(); st && !*st)
+    setStatus("Autosave failed: " + st->error().describe(), true);
+  if (recoveryNext_ && !recoveryWriter_.state().busy) {
+    std::function<Status()> next = std::move(recoveryNext_);
+    recoveryNext_ = nullptr;
+    runRecoveryOp(std::move(next));
+  }
+}
+
+void EditorModel::waitForRecoveryWrites() {
+  while (true) {
+    recoveryWriter_.wait();
+    pollRecoveryWriter();
+    if (!recoveryNext_ && !recoveryWriter_.state().busy) return;
+  }
+}
+
 bool EditorModel::autosave(EvalClock::time_point now) {
-  flushHistory();
+  flushHistory();  // does not wait for the previous heights write
+  pollRecoveryWriter();
   if (!recovery_ || !codec_.toText || recoveryUndecided_) return false;
   if (!dirty()) {
     if (recoveryWritten_) {
-      recovery_->discard();
+      runRecoveryOp([r = *recovery_] { r.discard(); return Status{}; });
       recoveryWritten_ = false;
     }
     return false;
   }
-  if (!autosave_.update(history_.revision() + viewRevision_, dirty(), now)) return false;
-  if (auto st = recovery_->write(codec_.toText(document(), &view_), projectPath_.string()); !st) {
-    setStatus("Autosave failed: " + st.error().describe(), true);
-    return false;
-  }
+  if (!autosave_.update(history_.revision() + viewRevision_, dirty(), now)) return false;  // unchanged, or not quiet yet
+  // The text here (a few kB of XML), the file on the writer thread.
+  runRecoveryOp([r = *recovery_, text = codec_.toText(document(), &view_), path = projectPath_.string()] {
+    return r.write(text, path);
+  });
   recoveryWritten_ = true;
   return true;
 }
@@ -227,6 +266,7 @@ void EditorModel::shutdown() {
   scheduler_.cancelAll();
   flushHistory();
   export_.wait();  // a running export finishes: the user asked for that file
+  waitForRecoveryWrites();
   if (recovery_ && !recoveryUndecided_) recovery_->discard();  // an unanswered restore offer stays
   (void)saveSettings();
 }
@@ -244,6 +284,7 @@ bool EditorModel::update() {
   if (viewedEntry_ && history_.revision() != historyViewRevision_) stopViewingHistory();  // an edit: back to the document
   // A history entry shown or left since the last call (viewHistoryEntry(), stopViewingHistory()).
   bool changed = terrain().serial != reportedSerial_;
+  if (pollHeightsRead()) changed = true;
   std::optional<EvalOutput> out = scheduler_.takeResult();
   if (out && takeHistoryResult(*out)) {
     out.reset();
@@ -283,6 +324,7 @@ bool EditorModel::update() {
           if (r.thumbnails[i]) terrain_.thumbnails[layout.document->nodes[i].id] = r.thumbnails[i];
       }
       terrain_.timings = std::move(r.timings);
+      if (out->quality == EvalQuality::Full) terrain_.thumbnail = out->finalThumbnail;
       terrain_.evalMilliseconds = out->evalMilliseconds;
       terrain_.requested = out->requested;
       terrain_.fromCache = false;
@@ -332,10 +374,13 @@ bool EditorModel::update() {
       submittedOutput_ = shownOutput_;
       cancelled_ = false;
     };
-    if (quality == EvalQuality::Full && shownOutput_.empty() && showFromResultCache(snapshot, rev)) {
-      markSubmitted(std::make_shared<const Document>(snapshot));
-      reportedSerial_ = terrain().serial;
-      return true;
+    if (quality == EvalQuality::Full && shownOutput_.empty()) {
+      const CacheLookup found = showFromResultCache(snapshot, rev);
+      if (found != CacheLookup::Missing) {  // on screen, or its saved heights on their way (pollHeightsRead)
+        markSubmitted(std::make_shared<const Document>(snapshot));
+        reportedSerial_ = terrain().serial;
+        return found == CacheLookup::Shown || changed;
+      }
     }
     std::vector<PortRef> outputs;
     if (!shownOutput_.empty()) outputs.push_back(shownOutput_);
@@ -371,8 +416,15 @@ void EditorModel::showOutput(PortRef output) { shownOutput_ = std::move(output);
 
 void EditorModel::waitForTerrain() {
   (void)update();
-  scheduler_.waitIdle();
-  (void)update();
+  // A history heights read that ends may submit an evaluation (a damaged file): one more round after it.
+  bool reading = true;
+  while (reading) {
+    reading = heightsRead_ != nullptr;
+    if (heightsRead_) heightsRead_->task.wait();
+    scheduler_.waitIdle();
+    (void)update();
+    reading = reading || heightsRead_ != nullptr;
+  }
 }
 
 std::string EditorModel::documentFolder() const {
@@ -448,316 +500,6 @@ std::optional<Status> EditorModel::takeExportResult() {
 void EditorModel::setWakeCallback(std::function<void()> wake) {
   scheduler_.setWakeCallback(wake);
   export_.setWakeCallback(std::move(wake));
-}
-
-// ---- terrain history (ui/history.hpp, docs/history.md)
-
-namespace {
-std::int64_t unixMillisecondsNow() {
-  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-// The outputs the editor asks for with the final terrain: the water ports, then the material layers' masks.
-bool needsExtras(const Document& d) { return !d.waterSources().empty() || !materialMaskOutputs(d).empty(); }
-}  // namespace
-
-void EditorModel::flushHistory() {
-  if (auto st = terrainHistory_.flush(); !st) setStatus("History not saved: " + st.error().describe(), true);
-}
-
-void EditorModel::applyHistorySettings() {
-  HistoryLimits limits;
-  limits.maxEntries = std::size_t(std::max(settings_.historyMaxEntries, 1));
-  limits.maxDiskBytes = std::uint64_t(std::max(settings_.historyDiskMiB, 1)) << 20;
-  terrainHistory_.setLimits(limits);
-  resultCache_.setMaxBytes(std::size_t(std::max(settings_.historyCacheMiB, 0)) << 20);
-}
-
-void EditorModel::loadHistoryFor(const fs::path& projectPath) {
-  stopViewingHistory();
-  historyExport_.reset();
-  const bool onDisk = !projectPath.empty() && options_.historyOnDisk;
-  if (auto warning = terrainHistory_.load(onDisk ? TerrainHistory::folderFor(projectPath) : fs::path()))
-    setStatus(*warning, true);
-}
-
-std::uint64_t EditorModel::nextSerial() {
-  serialFloor_ = std::max({serialFloor_, terrain_.serial, viewTerrain_ ? viewTerrain_->serial : 0}) + 1;
-  return serialFloor_;
-}
-
-std::optional<Document> EditorModel::historyDocument(const HistoryEntry& entry) {
-  if (!codec_.parse) {
-    setStatus("this build cannot read project files", true);
-    return std::nullopt;
-  }
-  const fs::path name = (terrainHistory_.folder().empty() ? fs::path("history") : terrainHistory_.folder()) /
-                        (std::to_string(entry.id) + ".xml");
-  auto project = codec_.parse(entry.documentText, name.string());
-  if (!project) {
-    setStatus("History entry " + std::to_string(entry.id) + ": " + project.error().describe(), true);
-    return std::nullopt;
-  }
-  Document d = std::move(project->document);
-  d.baseDir = documentFolder();
-  return d;
-}
-
-void EditorModel::recordTerrain(const RequestLayout& layout, bool hasShown, double evalMilliseconds) {
-  const Document& doc = *layout.document;
-  if (!terrain_.heightmap) return;
-  if (!terrain_.fromCache) {
-    auto key = documentContentKey(doc);
-    if (!key) return;
-    terrain_.historyKey = *key;
-    ResultCache::Item item;
-    item.key = *key;
-    item.heightmap = terrain_.heightmap;
-    item.stats = terrain_.stats;
-    item.contentKey = terrain_.contentKey;
-    item.evalMilliseconds = evalMilliseconds;
-    item.extrasComplete = !hasShown;  // while a port is shown, the water and masks were not evaluated
-    if (!hasShown) {
-      item.water = terrain_.water;
-      item.materialMasks = terrain_.materialMasks;
-    }
-    item.document = layout.document;
-    item.baseDir = doc.baseDir;
-    resultCache_.put(std::move(item));
-  }
-  if (!codec_.toText) return;
-  if (const HistoryEntry* newest = terrainHistory_.newest(); newest && newest->contentKey == terrain_.historyKey) return;
-  HistoryEntry e;
-  e.unixMilliseconds = unixMillisecondsNow();
-  e.contentKey = terrain_.historyKey;
-  e.width = terrain_.heightmap->width();
-  e.height = terrain_.heightmap->height();
-  e.evalMilliseconds = evalMilliseconds;
-  e.thumbnail = makeThumbnail(*terrain_.heightmap, kHistoryThumbnailSize);
-  e.documentText = codec_.toText(doc, nullptr);
-  e.heights = terrain_.heightmap;
-  e.heightStats = terrain_.stats;
-  std::optional<Error> error;
-  (void)terrainHistory_.record(std::move(e), &error);
-  if (error) setStatus("History not saved: " + error->describe(), true);
-}
-
-const ResultCache::Item* EditorModel::historyHeights(std::uint64_t key, const Document& document) {
-  // The newest entries' heights saved beside the project (NAME.history/heights/): a few ms to read at 1025².
-  auto saved = terrainHistory_.readHeights(key);
-  if (!saved) {
-    setStatus("History: " + saved.error().describe() + "; evaluating it again", true);
-    return nullptr;
-  }
-  if (!*saved) return nullptr;
-  ResultCache::Item item;
-  item.key = key;
-  item.heightmap = std::make_shared<const Heightmap>(std::move((*saved)->heightmap));
-  item.stats = (*saved)->stats;
-  if (auto ck = contentKey(document)) item.contentKey = *ck;
-  item.document = std::make_shared<const Document>(document);
-  item.baseDir = document.baseDir;
-  resultCache_.put(std::move(item));
-  return resultCache_.find(key);
-}
-
-bool EditorModel::showFromResultCache(const Document& snapshot, std::uint64_t revision) {
-  auto key = documentContentKey(snapshot);
-  if (!key) return false;
-  const bool extras = needsExtras(snapshot);
-  const ResultCache::Item* item = resultCache_.findFor(*key, snapshot, snapshot.baseDir, extras);
-  if (!item && !extras) item = historyHeights(*key, snapshot);
-  if (!item) return false;
-  // What the worker still does or holds is for older documents: drop it.
-  scheduler_.cancelAll();
-  staleTicket_ = lastTicket_;
-  requestLayout_.clear();
-  terrain_.serial = nextSerial();
-  terrain_.revision = revision;
-  terrain_.quality = EvalQuality::Full;
-  terrain_.heightmap = item->heightmap;
-  terrain_.shown = item->heightmap;
-  terrain_.shownOutput = {};
-  terrain_.water = extras ? item->water : nullptr;
-  terrain_.materials = snapshot.materials;
-  terrain_.materialMasks = extras ? item->materialMasks
-                                  : std::vector<std::shared_ptr<const Heightmap>>(snapshot.materials.size());
-  terrain_.terrainSettings = snapshot.terrain;
-  terrain_.stats = item->stats;
-  terrain_.timings.clear();
-  terrain_.evalMilliseconds = 0.0;
-  terrain_.requested = lastEdit_;
-  terrain_.historyKey = *key;
-  terrain_.contentKey = item->contentKey;
-  terrain_.fromCache = true;
-  if (statusIsError_ && status_.starts_with("Evaluation failed")) setStatus("");
-  evalError_.reset();
-  // On screen now: recorded as a terrain the editor showed (unless it is the newest entry already).
-  RequestLayout layout;
-  layout.document = std::make_shared<const Document>(snapshot);
-  recordTerrain(layout, false, item->evalMilliseconds);
-  return true;
-}
-
-void EditorModel::showHistoryItem(const ResultCache::Item& item, const Document& document) {
-  TerrainResult t;
-  t.serial = nextSerial();
-  t.revision = ~std::uint64_t(0);  // no revision of the document
-  t.quality = EvalQuality::Full;
-  t.heightmap = item.heightmap;
-  t.shown = item.heightmap;
-  const bool extras = item.extrasComplete && needsExtras(document);
-  t.water = extras ? item.water : nullptr;
-  t.materials = document.materials;
-  t.materialMasks = extras ? item.materialMasks : std::vector<std::shared_ptr<const Heightmap>>(document.materials.size());
-  t.terrainSettings = document.terrain;
-  t.stats = item.stats;
-  t.requested = viewRequested_;
-  t.historyKey = item.key;
-  t.contentKey = item.contentKey;
-  t.fromCache = true;
-  viewTerrain_ = std::move(t);
-  serialFloor_ = viewTerrain_->serial;
-}
-
-void EditorModel::evaluateHistoryEntry(const HistoryEntry& entry, const Document& document) {
-  std::vector<PortRef> outputs = document.waterSources();
-  const std::size_t water = outputs.size();
-  for (PortRef& mask : materialMaskOutputs(document)) outputs.push_back(std::move(mask));
-  auto evaluated = std::make_shared<const Document>(document);
-  const std::uint64_t ticket = scheduler_.submit(document, ~std::uint64_t(0), EvalQuality::Full, EvalClock::now(),
-                                                 std::move(outputs));
-  lastTicket_ = ticket;
-  requestLayout_[ticket] = {false, water, std::move(evaluated)};
-  historyTicket_ = ticket;
-  historyTicketEntry_ = entry.id;
-  // That submit cancelled the document's own evaluation if one ran: it is asked for again afterwards.
-  if (!terrainUpToDate()) evaluateAgain();  // submitted again afterwards
-}
-
-bool EditorModel::takeHistoryResult(EvalOutput& out) {
-  if (out.ticket <= staleTicket_) return true;  // superseded by a cached terrain
-  if (historyTicket_ == 0 || out.ticket != historyTicket_) return false;
-  const std::uint64_t id = historyTicketEntry_;
-  historyTicket_ = historyTicketEntry_ = 0;
-  const auto found = requestLayout_.find(out.ticket);
-  const RequestLayout layout = found != requestLayout_.end() ? found->second : RequestLayout{};
-  requestLayout_.erase(requestLayout_.begin(), requestLayout_.upper_bound(out.ticket));
-  if (!out.result.ok() || !layout.document) {
-    setStatus("History entry " + std::to_string(id) + ": evaluation failed: " + out.result.error().describe(), true);
-    historyExport_.reset();
-    return true;
-  }
-  EvalResult& r = out.result.value();
-  const HistoryEntry* entry = terrainHistory_.find(id);
-  auto key = documentContentKey(*layout.document);
-  ResultCache::Item item;
-  item.key = key ? *key : (entry ? entry->contentKey : 0);
-  item.heightmap = r.heightmap;
-  item.stats = r.stats;
-  item.contentKey = r.contentKey;
-  item.evalMilliseconds = out.evalMilliseconds;
-  item.extrasComplete = true;
-  const std::size_t water = std::min(layout.waterPorts, r.outputs.size());
-  item.water = waterSurface(std::span(r.outputs).subspan(0, water));
-  item.materialMasks.assign(layout.document->materials.size(), nullptr);
-  const std::vector<const Heightmap*> masks = layerMasks(*layout.document, r.outputs, water);
-  for (std::size_t l = 0; l < masks.size() && l < item.materialMasks.size(); ++l)
-    for (const auto& o : r.outputs)
-      if (o.get() == masks[l]) item.materialMasks[l] = o;
-  item.document = layout.document;
-  item.baseDir = layout.document->baseDir;
-  if (viewedEntry_ == id) showHistoryItem(item, *layout.document);
-  std::shared_ptr<const Heightmap> map = item.heightmap;
-  resultCache_.put(std::move(item));
-  if (historyExport_ && historyExport_->id == id) {
-    const HistoryExport ex = *historyExport_;
-    historyExport_.reset();
-    if (auto st = startExportOf(map, ex.path, ex.options); !st) setStatus("Export failed: " + st.error().describe(), true);
-  }
-  return true;
-}
-
-Status EditorModel::viewHistoryEntry(std::uint64_t id) {
-  const HistoryEntry* entry = terrainHistory_.find(id);
-  if (!entry) return Error("no history entry " + std::to_string(id));
-  std::optional<Document> doc = historyDocument(*entry);
-  if (!doc) return Error(status_);
-  viewedEntry_ = id;
-  historyViewRevision_ = history_.revision();
-  viewRequested_ = EvalClock::now();
-  if (const ResultCache::Item* item = resultCache_.findFor(entry->contentKey, *doc, doc->baseDir, needsExtras(*doc))) {
-    if (historyTicket_ && historyTicketEntry_ != id) {  // an older pick still evaluating: not needed now
-      scheduler_.cancelAll();
-      staleTicket_ = std::max(staleTicket_, historyTicket_);
-      historyTicket_ = historyTicketEntry_ = 0;
-      if (!terrainUpToDate()) evaluateAgain();  // submitted again afterwards
-    }
-    showHistoryItem(*item, *doc);
-    return {};
-  }
-  if (historyTicket_ && historyTicketEntry_ == id) return {};  // already on its way
-  if (!needsExtras(*doc))
-    if (const ResultCache::Item* item = historyHeights(entry->contentKey, *doc)) {
-      showHistoryItem(*item, *doc);
-      return {};
-    }
-  evaluateHistoryEntry(*entry, *doc);
-  return {};
-}
-
-void EditorModel::stopViewingHistory() {
-  if (!viewedEntry_ && !viewTerrain_) return;
-  viewedEntry_ = 0;
-  if (historyTicket_ && !historyExport_) {  // its evaluation is no longer wanted
-    scheduler_.cancelAll();
-    staleTicket_ = std::max(staleTicket_, historyTicket_);
-    historyTicket_ = historyTicketEntry_ = 0;
-    if (!terrainUpToDate()) evaluateAgain();  // submitted again afterwards
-  }
-  if (viewTerrain_) {
-    viewTerrain_.reset();
-    terrain_.serial = nextSerial();  // the viewport takes the document's terrain again
-    terrain_.requested = EvalClock::now();
-  }
-}
-
-Status EditorModel::restoreHistoryEntry(std::uint64_t id) {
-  const HistoryEntry* entry = terrainHistory_.find(id);
-  if (!entry) return Error("no history entry " + std::to_string(id));
-  std::optional<Document> doc = historyDocument(*entry);
-  if (!doc) return Error(status_);
-  if (*doc == document()) {
-    stopViewingHistory();
-    setStatus("History entry " + std::to_string(id) + " is the current document");
-    return {};
-  }
-  OROGEN_TRY(execute(cmd::replaceDocument(std::move(*doc), "Restore history entry " + std::to_string(id))));
-  stopViewingHistory();
-  setStatus("Restored history entry " + std::to_string(id) + " (Undo goes back)");
-  return {};
-}
-
-Status EditorModel::exportHistoryEntry(std::uint64_t id, const fs::path& path, const io::HeightExportOptions& options) {
-  const HistoryEntry* entry = terrainHistory_.find(id);
-  if (!entry) return Error("no history entry " + std::to_string(id));
-  if (const ResultCache::Item* item = resultCache_.find(entry->contentKey)) return startExportOf(item->heightmap, path, options);
-  if (export_.state().busy) return Error("an export is still running (" + export_.state().label + ")");
-  if (auto f = io::exportFormatFor(path); !f) return std::move(f).error();
-  std::optional<Document> doc = historyDocument(*entry);
-  if (!doc) return Error(status_);
-  historyExport_ = HistoryExport{id, path, options};
-  if (!(historyTicket_ && historyTicketEntry_ == id)) evaluateHistoryEntry(*entry, *doc);
-  setStatus("Evaluating history entry " + std::to_string(id) + " to export it...");
-  return {};
-}
-
-Status EditorModel::clearHistory() {
-  stopViewingHistory();
-  historyExport_.reset();
-  OROGEN_TRY(terrainHistory_.clear());
-  setStatus("History cleared");
-  return {};
 }
 
 }  // namespace orogen::ui

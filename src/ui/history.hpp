@@ -9,15 +9,19 @@
 //   - ResultCache: LRU of evaluated terrains by content key, bounded by bytes (the entries' heightmaps, and
 //     the water and material-mask maps that came with them).
 //
-// Threads: UI thread only.
+// Threads: UI thread only, except readSavedHeights() (any thread). The heights files are written on a thread
+// of TerrainHistory's own (flush()).
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <filesystem>
+#include <functional>
 #include <future>
 #include <list>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -88,14 +92,30 @@ class TerrainHistory {
   // it at the end of a frame, after the new terrain went to the screen, and when it closes or switches
   // projects). Without, record() writes at once.
   void setDeferredWrites(bool defer) { deferWrites_ = defer; }
+  // flush() never waits and writes nothing itself: the entries' files, the index, the removals and the
+  // heights (64 MiB an entry at 4097², each file written atomically with an fsync) go to a writer thread of
+  // TerrainHistory's own, as one batch. While the writer still runs, what comes meanwhile is merged into the
+  // next batch (the newest index, only the heights still among the newest kHeightsKept: coalesced), which a
+  // later flush() (the next frame's) starts. clear() and the caps' removals go through the same queue, in order.
   Status flush();
-  // flush() writes the heights files on a thread of its own (a 4097² entry is 64 MiB: no stall of the UI);
-  // whatever reads, clears or moves the folder waits for it first (and the destructor). Its error comes from
-  // the next flush().
+  // Blocks until every queued batch is written (the destructor; Open of a folder with writes pending; tests).
+  // Its error comes from the next flush().
   void waitForWrites();
+  // Batches queued or being written (nothing to wait for: false).
+  bool writing() const { return writer_.valid() || !batches_.empty(); }
   // The heights saved for content key `key` (heights/KEY.orc), if this history has them. An error: the file
-  // is damaged (io::readCachedResult).
+  // is damaged (io::readCachedResult). Waits for the writer: tests; the editor reads with readSavedHeights()
+  // on a worker.
   Result<std::optional<io::CachedResult>> readHeights(std::uint64_t key);
+  // Where the heights files are (empty: in memory only), and their reading on any thread: a file not
+  // written yet (queued, or the writer's) reads as absent; a damaged one is an error.
+  std::filesystem::path heightsFolder() const { return folder_.empty() ? folder_ : folder_ / "heights"; }
+  static Result<std::optional<io::CachedResult>> readSavedHeights(const std::filesystem::path& heightsFolder,
+                                                                  std::uint64_t key);
+  // Whether the newest kHeightsKept entries include one of key `key` (whose heights may be on disk).
+  bool mayHaveHeights(std::uint64_t key) const;
+  // Tests: called on the writer thread before it writes (to hold it at a gate).
+  void setWriterHookForTesting(std::function<void()> hook) { writerHook_ = std::move(hook); }
 
   void setLimits(const HistoryLimits& limits);
   const HistoryLimits& limits() const { return limits_; }
@@ -107,15 +127,36 @@ class TerrainHistory {
   // missing or unreadable entry file) is renamed to FOLDER.damaged-YYYYMMDD-HHMMSS and the history starts
   // empty: the returned string is the one warning to show. Empty `folder`: an empty history in memory.
   std::optional<std::string> load(const std::filesystem::path& folder);
-  // Keeps the entries in memory and saves them all to `folder` from now on (Save As of a project). Returns
-  // the error of the first write that failed (the history then stays in memory).
+  // Keeps the entries in memory and saves them all to `folder` from now on (Save As of a project), on the
+  // writer thread like flush(): a write error comes from the next flush().
   Status moveTo(const std::filesystem::path& folder);
 
  private:
-  Status writeEntry(const HistoryEntry& e);
-  Status writeIndex() const;
-  void removeFiles(std::uint64_t id) const;
+  std::string indexText() const;
   void enforceLimits(std::vector<std::uint64_t>* dropped);
+  void reapWriter(bool wait);
+  void startWriter();
+  struct PendingHeights {
+    std::uint64_t key;
+    std::shared_ptr<const Heightmap> heights;
+    HeightStats stats;
+  };
+  // What the writer thread does in one go, in this order: entries' files, the index, removals, the heights.
+  struct WriteBatch {
+    std::filesystem::path folder;
+    bool replaceFolder = false;         // first remove what the folder holds (moveTo: Save As over another)
+    std::vector<HistoryEntry> entries;  // their id, document text and thumbnail (no heights)
+    std::optional<std::string> index;   // the newest index.json text
+    std::vector<std::uint64_t> remove;  // entries whose files go
+    bool removeHeights = false;         // heights/ goes (clear())
+    std::vector<PendingHeights> heights;
+    bool trim = false;  // then heights/ keeps only `keep`, within `budget` bytes (`newest` stays)
+    std::set<std::uint64_t> keep;
+    std::uint64_t budget = 0, newest = 0;
+  };
+  WriteBatch& batch();  // the last queued batch for folder_, or a new one
+  void queueIndexAndRemovals(const std::vector<std::uint64_t>& dropped);
+  static Status runBatch(const WriteBatch& b);
 
   std::vector<HistoryEntry> entries_;
   std::vector<std::uint64_t> unwritten_;     // recorded, files not written yet (deferred writes)
@@ -124,8 +165,11 @@ class TerrainHistory {
   std::uint64_t nextId_ = 1;
   HistoryLimits limits_;
   std::filesystem::path folder_;
-  std::future<Status> heightsWriter_;
-  std::optional<Error> writeError_;  // of the last heights writer, for the next flush()
+  std::future<Status> writer_;
+  std::filesystem::path writerFolder_;  // the running batch's
+  std::deque<WriteBatch> batches_;      // waiting for the writer, oldest first
+  std::optional<Error> writeError_;     // of the last batch that failed, for the next flush()
+  std::function<void()> writerHook_;
 };
 
 // Evaluated terrains by content key, least recently used dropped first once their bytes pass the limit.
@@ -146,6 +190,7 @@ class ResultCache {
     std::vector<std::shared_ptr<const Heightmap>> materialMasks;
     std::shared_ptr<const Document> document;
     std::string baseDir;
+    std::shared_ptr<const Thumbnail> thumbnail;  // the history's thumbnail of the heights (null: none yet)
     std::size_t bytes = 0;  // computed by put()
   };
 

@@ -230,6 +230,7 @@ TEST(EditorModel, AutosaveRecoveryAfterACrash) {
     ASSERT_TRUE(m.execute(cmd::setParam("constant", "height", 0.125)).ok());
     EXPECT_TRUE(m.autosave());
     EXPECT_FALSE(m.autosave());  // nothing new
+    m.waitForRecoveryWrites();   // written on a thread of its own
     EXPECT_TRUE(fs::exists(dir / "recovery.xml"));
     // "Crash": no shutdown().
   }
@@ -248,6 +249,7 @@ TEST(EditorModel, AutosaveRecoveryAfterACrash) {
     ASSERT_TRUE(m.execute(cmd::setEnabled("constant", false)).ok());
     EXPECT_TRUE(m.autosave());
     ASSERT_TRUE(m.saveAs((dir / "saved.xml").string()).ok());
+    m.waitForRecoveryWrites();
     EXPECT_FALSE(m.recoveryAvailable());  // a save makes the recovery file pointless
   }
   fs::remove_all(dir);
@@ -305,6 +307,7 @@ TEST(EditorModel, SavesRealProjectFilesThroughIo) {
   std::ofstream(dir / "bad.xml") << "<orogen><nodes>";
   EXPECT_FALSE(m.open(dir / "bad.xml").ok());
   EXPECT_EQ(m.document(), saved);
+  m.waitForHistoryWrites();  // the history beside the project is written on a thread of its own
   fs::remove_all(dir);
 }
 #endif
@@ -341,6 +344,7 @@ TEST(EditorModel, UnansweredRestoreOfferKeepsTheRecoveryFile) {
     ASSERT_TRUE(m.restoreRecovery().ok());
     EXPECT_DOUBLE_EQ(m.document().nodes[0].params.get("height"), 0.25);
     m.discardRecovery();
+    m.waitForRecoveryWrites();
     EXPECT_FALSE(m.recoveryAvailable());
   }
   fs::remove_all(dir);
@@ -471,6 +475,7 @@ TEST(EditorModel, AViewTheEditorSavesAlwaysLoadsAgain) {
   ASSERT_TRUE(other.open(dir / "v.xml").ok()) << other.statusMessage();
   EXPECT_FLOAT_EQ(other.view().exaggeration, 100.0f);
   EXPECT_FLOAT_EQ(other.view().thresholds.sandHeight, -10.0f);
+  m.waitForHistoryWrites();  // the history beside the project is written on a thread of its own
   fs::remove_all(dir);
 }
 #endif
@@ -495,6 +500,7 @@ TEST(EditorModel, ImageNodePathsResolveAgainstTheProjectFolder) {
   m.waitForTerrain();
   ASSERT_TRUE(m.terrainUpToDate()) << (m.evaluationError() ? m.evaluationError()->describe() : "");
   EXPECT_NEAR(m.terrain().heightmap->at(4, 4), 0.75f, 1e-4);
+  m.waitForHistoryWrites();  // the history beside the project is written on a thread of its own
   fs::remove_all(dir);
 }
 #endif
