@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace orogen {
 namespace {
@@ -13,6 +14,22 @@ std::string formatNumber(double v) {
   auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
   assert(ec == std::errc());
   return std::string(buf, end);
+}
+
+std::string knownKeys(std::span<const ParamSpec> schema) {
+  std::string known;
+  for (const auto& s : schema) {
+    if (!known.empty()) known += ", ";
+    known += s.key;
+  }
+  return known;
+}
+
+// A read of a key the schema lacks is a programmer error (a typo in a node's code), in every build: the
+// index would be -1.
+[[noreturn]] void throwUnknownKey(const char* function, std::span<const ParamSpec> schema, std::string_view key) {
+  throw std::logic_error(std::string("ParamSet::") + function + ": unknown parameter '" + std::string(key) +
+                         "' (known: " + knownKeys(schema) + ")");
 }
 
 }  // namespace
@@ -139,7 +156,7 @@ ParamSet::ParamSet(std::span<const ParamSpec> schema) : schema_(schema) {
 
 const std::string& ParamSet::getText(std::string_view key) const {
   const int i = indexOf(key);
-  assert(i >= 0 && "ParamSet::getText: key is not in this node type's schema");
+  if (i < 0) throwUnknownKey("getText", schema_, key);
   return texts_[std::size_t(i)];
 }
 
@@ -153,14 +170,16 @@ Status ParamSet::setText(std::string_view key, std::string text) {
 }
 
 std::string ParamSet::format(std::size_t index) const {
-  assert(index < schema_.size());
+  if (index >= schema_.size())
+    throw std::logic_error("ParamSet::format: parameter index " + std::to_string(index) + " is not below " +
+                           std::to_string(schema_.size()) + " (known: " + knownKeys(schema_) + ")");
   if (schema_[index].type == ParamType::Text) return texts_[index];
   return formatParamValue(schema_[index], values_[index]);
 }
 
 std::string ParamSet::format(std::string_view key) const {
   const int i = indexOf(key);
-  assert(i >= 0 && "ParamSet::format: key is not in this node type's schema");
+  if (i < 0) throwUnknownKey("format", schema_, key);
   return format(std::size_t(i));
 }
 
@@ -177,18 +196,13 @@ const ParamSpec* ParamSet::spec(std::string_view key) const {
 
 double ParamSet::get(std::string_view key) const {
   const int i = indexOf(key);
-  assert(i >= 0 && "ParamSet::get: key is not in this node type's schema");
+  if (i < 0) throwUnknownKey("get", schema_, key);
   return values_[std::size_t(i)];
 }
 
 namespace {
 Error unknownKey(std::span<const ParamSpec> schema, std::string_view key) {
-  std::string known;
-  for (const auto& s : schema) {
-    if (!known.empty()) known += ", ";
-    known += s.key;
-  }
-  return Error::usage("unknown parameter (known: " + known + ")").forParameter(std::string(key));
+  return Error::usage("unknown parameter (known: " + knownKeys(schema) + ")").forParameter(std::string(key));
 }
 }  // namespace
 
@@ -215,7 +229,7 @@ Status ParamSet::setFromText(std::string_view key, std::string_view text) {
 
 void ParamSet::resetToDefault(std::string_view key) {
   const int i = indexOf(key);
-  assert(i >= 0 && "ParamSet::resetToDefault: key is not in this node type's schema");
+  if (i < 0) throwUnknownKey("resetToDefault", schema_, key);
   values_[std::size_t(i)] = schema_[std::size_t(i)].defaultValue;
 }
 

@@ -77,7 +77,9 @@ class ParamSet {
   std::string format(std::string_view key) const;
   std::string format(std::size_t index) const;
 
-  // Typed reads. The key must exist in the schema (asserted: a typo is a programmer error).
+  // Typed reads. The key must exist in the schema: an unknown key (a typo in a node's code, a programmer
+  // error) throws std::logic_error naming the key and the known keys, in every build. So do getText(),
+  // format() and resetToDefault() with an unknown key or index.
   double get(std::string_view key) const;
   float getFloat(std::string_view key) const { return float(get(key)); }
   int getInt(std::string_view key) const { return int(get(key)); }

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace orogen {
 namespace {
@@ -52,6 +55,35 @@ TEST(Params, UnknownKeyListsKnownKeys) {
   ASSERT_FALSE(st);
   EXPECT_NE(st.error().message().find("known: octaves, gain, tile, mode"), std::string::npos)
       << st.error().describe();
+}
+
+// A read of a key the schema lacks is a programmer error: it must stop in every build (Release had only an
+// assert, then read values_[-1]) and say which key and which keys exist.
+void expectUnknownKeyThrows(const std::function<void()>& read, const std::string& what) {
+  try {
+    read();
+    ADD_FAILURE() << what << ": an unknown key did not throw";
+  } catch (const std::logic_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'octave'"), std::string::npos) << m;
+    EXPECT_NE(m.find("known: octaves, gain, tile, mode"), std::string::npos) << m;
+  }
+}
+
+TEST(Params, ReadingAnUnknownKeyThrowsInEveryBuild) {
+  ParamSet p(schema());
+  expectUnknownKeyThrows([&] { (void)p.get("octave"); }, "get");
+  expectUnknownKeyThrows([&] { (void)p.getInt("octave"); }, "getInt");
+  expectUnknownKeyThrows([&] { (void)p.getFloat("octave"); }, "getFloat");
+  expectUnknownKeyThrows([&] { (void)p.getBool("octave"); }, "getBool");
+  expectUnknownKeyThrows([&] { (void)p.getText("octave"); }, "getText");
+  expectUnknownKeyThrows([&] { (void)p.format("octave"); }, "format");
+  expectUnknownKeyThrows([&] { p.resetToDefault("octave"); }, "resetToDefault");
+  EXPECT_THROW((void)p.format(std::size_t(4)), std::logic_error);
+  // An empty set (a node without parameters) has no keys at all.
+  const ParamSet none;
+  EXPECT_THROW((void)none.get("octaves"), std::logic_error);
+  EXPECT_EQ(p.getInt("octaves"), 6) << "known keys still read";
 }
 
 TEST(Params, ParsesTextForEveryType) {
