@@ -1,10 +1,13 @@
-#include "render/terrain_mesh.hpp"
+#include "core/terrain_mesh.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <mutex>
 
-namespace orogen::render {
+#include "core/parallel.hpp"
+
+namespace orogen::mesh {
 namespace {
 
 // RTIN state for one build.
@@ -215,4 +218,76 @@ MeshData buildTerrainMesh(const Heightmap& map, const MeshOptions& options, floa
   return out;
 }
 
-}  // namespace orogen::render
+double meshMaxErrorMetres(const Heightmap& map, const MeshData& mesh, RowRunner* rows) {
+  const int w = map.width();
+  const double mh = map.extent().maxHeightMetres;
+  const std::size_t triangles = mesh.triangleCount();
+  constexpr std::size_t kChunk = 4096;  // triangles per parallel block
+  const int chunks = int((triangles + kChunk - 1) / kChunk);
+  std::mutex mutex;
+  double worst = 0.0;
+  const auto body = [&](int c0, int c1) {
+    double local = 0.0;
+    const std::size_t t1 = std::min(triangles, std::size_t(c1) * kChunk);
+    for (std::size_t t = std::size_t(c0) * kChunk; t < t1; ++t) {
+      std::int64_t x[3], y[3];
+      double hv[3];
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t v = mesh.indices[t * 3 + std::size_t(k)];
+        x[k] = mesh.vertices[std::size_t(v) * 2];
+        y[k] = mesh.vertices[std::size_t(v) * 2 + 1];
+        hv[k] = map.at(int(x[k]), int(y[k]));
+      }
+      // Barycentric weights n_k / det in exact integer arithmetic: a sample on an edge or a vertex is inside
+      // (a vertex gets weights 1, 0, 0 exactly, so its height is exact).
+      const std::int64_t det = (y[1] - y[2]) * (x[0] - x[2]) + (x[2] - x[1]) * (y[0] - y[2]);
+      if (det == 0) continue;  // degenerate: holds no sample of its own
+      const std::int64_t sign = det > 0 ? 1 : -1;
+      const auto [xlo, xhi] = std::minmax({x[0], x[1], x[2]});
+      const auto [ylo, yhi] = std::minmax({y[0], y[1], y[2]});
+      for (std::int64_t sy = ylo; sy <= yhi; ++sy) {
+        const float* row = map.row(int(sy));
+        for (std::int64_t sx = xlo; sx <= xhi; ++sx) {
+          const std::int64_t n0 = (y[1] - y[2]) * (sx - x[2]) + (x[2] - x[1]) * (sy - y[2]);
+          const std::int64_t n1 = (y[2] - y[0]) * (sx - x[2]) + (x[0] - x[2]) * (sy - y[2]);
+          const std::int64_t n2 = det - n0 - n1;
+          if (n0 * sign < 0 || n1 * sign < 0 || n2 * sign < 0) continue;
+          const double surface = (double(n0) * hv[0] + double(n1) * hv[1] + double(n2) * hv[2]) / double(det);
+          local = std::max(local, std::fabs(double(row[sx]) - surface));
+        }
+      }
+    }
+    std::lock_guard lock(mutex);
+    worst = std::max(worst, local);
+  };
+  if (rows)
+    rows->forRows(chunks, body);
+  else
+    body(0, chunks);
+  (void)w;
+  return worst * mh;
+}
+
+MeshData buildErrorBoundedMesh(const Heightmap& map, double maxErrorMetres, RowRunner* rows, double* measuredMetres) {
+  MeshOptions o;
+  o.mode = MeshOptions::Mode::Adaptive;
+  // The RTIN's own bound lets nested errors add up (see the header): halve its threshold until every sample
+  // is within the bound; at most a few rounds on real terrain, the full grid (exact) as the last resort.
+  double threshold = maxErrorMetres;
+  for (int round = 0; round < 12 && isRtinSize(map.width(), map.height()); ++round, threshold *= 0.5) {
+    o.maxErrorMetres = float(threshold);
+    if (!(o.maxErrorMetres > 0.0f)) break;
+    MeshData m = buildTerrainMesh(map, o);
+    const double measured = meshMaxErrorMetres(map, m, rows);
+    if (measured <= maxErrorMetres) {
+      if (measuredMetres) *measuredMetres = measured;
+      return m;
+    }
+  }
+  o.mode = MeshOptions::Mode::Full;
+  MeshData m = buildTerrainMesh(map, o);
+  if (measuredMetres) *measuredMetres = meshMaxErrorMetres(map, m, rows);
+  return m;
+}
+
+}  // namespace orogen::mesh
