@@ -45,10 +45,13 @@ class ProgressLine {
     std::lock_guard lock(mutex_);
     node_ = std::move(node);
   }
-  // Starts a phase without a percentage ("exporting"), shown at once if a progress line is already up.
+  // Starts a phase ("exporting"), shown at once without a percentage if a progress line is already up; its
+  // update() calls then count from 0 % again (a mesh export reports its own progress) and name no node.
   void setPhase(std::string label) {
     std::lock_guard lock(mutex_);
     label_ = std::move(label);
+    node_.clear();
+    last_ = -1;
     if (shown_) {
       std::fprintf(stderr, "\r%s...\033[K", label_.c_str());
       std::fflush(stderr);

@@ -1,7 +1,5 @@
 #include "io/export.hpp"
 
-#include <tiny_gltf.h>
-
 #include <algorithm>
 #include <cassert>
 #include <charconv>
@@ -20,6 +18,7 @@
 #include "io/exr_codec.hpp"
 #include "io/file_util.hpp"
 #include "io/gdal_plugin.hpp"
+#include "io/mesh_export.hpp"
 #include "io/png_codec.hpp"
 #include "io/tiff_codec.hpp"
 
@@ -211,11 +210,6 @@ void appendFloat(std::string& s, float v) {
   auto r = std::to_chars(buf, buf + sizeof buf, v);
   s.append(buf, r.ptr);
 }
-void appendUint(std::string& s, std::uint64_t v) {
-  char buf[24];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  s.append(buf, r.ptr);
-}
 
 Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, ExportFormat format,
                                   const HeightExportOptions& opt, RowRunner* rows) {
@@ -387,212 +381,20 @@ Result<ExportResult> exportGeoTiff(const Heightmap& map, const fs::path& path, c
   return result;
 }
 
-struct MeshData {
-  int w = 0, h = 0;
-  std::vector<float> positions;  // xyz per vertex
-  std::vector<float> normals;
-  std::vector<float> uvs;        // glTF convention: v = 0 at the north edge
-  float minP[3] = {0, 0, 0}, maxP[3] = {0, 0, 0};
-};
-
-MeshData buildMesh(const Heightmap& full, int resolution, RowRunner* rows) {
-  Heightmap resampled;
-  const Heightmap* map = &full;
-  if (resolution >= 2 && resolution != full.width()) {
-    const int rw = std::min(resolution, kMaxSize);
-    const int rh = std::clamp(int(std::lround(double(full.height() - 1) * double(rw - 1) / double(full.width() - 1))) + 1,
-                              kMinSize, kMaxSize);
-    resampled = full.resampled(rw, rh);
-    map = &resampled;
-  }
-  MeshData m;
-  m.w = map->width();
-  m.h = map->height();
-  const std::size_t n = map->sampleCount();
-  m.positions.resize(n * 3);
-  m.uvs.resize(n * 2);
-  const auto normals = computeNormals(*map, 1.0f, rows);
-  m.normals.resize(n * 3);
-  const double sp = map->spacingMetres();
-  const double halfX = map->widthMetres() / 2.0, halfZ = map->depthMetres() / 2.0;
-  const double mh = map->extent().maxHeightMetres;
-  eachRow(rows, m.h, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const float* src = map->row(y);
-      for (int x = 0; x < m.w; ++x) {
-        const std::size_t i = std::size_t(y) * std::size_t(m.w) + std::size_t(x);
-        m.positions[i * 3 + 0] = float(double(x) * sp - halfX);
-        m.positions[i * 3 + 1] = float(double(src[x]) * mh);
-        m.positions[i * 3 + 2] = float(double(y) * sp - halfZ);
-        std::memcpy(&m.normals[i * 3], normals[i].data(), sizeof(float) * 3);
-        m.uvs[i * 2 + 0] = float(double(x) / double(m.w - 1));
-        m.uvs[i * 2 + 1] = float(double(y) / double(m.h - 1));
-      }
-    }
-  });
-  const HeightRange r = rangeOf(*map);
-  m.minP[0] = float(-halfX);
-  m.maxP[0] = float(double(m.w - 1) * sp - halfX);
-  m.minP[1] = float(double(r.lo) * mh);
-  m.maxP[1] = float(double(r.hi) * mh);
-  m.minP[2] = float(-halfZ);
-  m.maxP[2] = float(double(m.h - 1) * sp - halfZ);
-  return m;
-}
-
-Status writeObj(const MeshData& m, const fs::path& path, RowRunner* rows) {
-  const std::string header = "# Orogen terrain mesh: metres, +Y up, +X east, +Z south\no terrain\n";
-  // Vertex lines for each row, then face lines for each row of quads.
-  const int faceRows = m.h - 1;
-  return writeTextRows(path, header, m.h + faceRows, [&](int r, std::string& s) {
-    if (r < m.h) {
-      s.reserve(std::size_t(m.w) * 90);
-      for (int x = 0; x < m.w; ++x) {
-        const std::size_t i = std::size_t(r) * std::size_t(m.w) + std::size_t(x);
-        const auto vec3 = [&](const char* tag, const float* v) {
-          s += tag;
-          for (int c = 0; c < 3; ++c) {
-            if (c) s += ' ';
-            appendFloat(s, v[c]);
-          }
-        };
-        vec3("v ", &m.positions[i * 3]);
-        vec3("\nvn ", &m.normals[i * 3]);
-        s += "\nvt ";
-        appendFloat(s, m.uvs[i * 2]);
-        s += ' ';
-        appendFloat(s, 1.0f - m.uvs[i * 2 + 1]);
-        s += '\n';
-      }
-      return;
-    }
-    const int y = r - m.h;
-    s.reserve(std::size_t(m.w) * 120);
-    const auto corner = [&](std::uint64_t idx) {
-      appendUint(s, idx);
-      s += '/';
-      appendUint(s, idx);
-      s += '/';
-      appendUint(s, idx);
-    };
-    for (int x = 0; x + 1 < m.w; ++x) {
-      const std::uint64_t i00 = std::uint64_t(y) * std::uint64_t(m.w) + std::uint64_t(x) + 1;  // 1-based
-      const std::uint64_t i10 = i00 + 1, i01 = i00 + std::uint64_t(m.w), i11 = i01 + 1;
-      s += "f ";
-      corner(i00);
-      s += ' ';
-      corner(i01);
-      s += ' ';
-      corner(i10);
-      s += "\nf ";
-      corner(i10);
-      s += ' ';
-      corner(i01);
-      s += ' ';
-      corner(i11);
-      s += '\n';
-    }
-  }, rows);
-}
-
-Status writeGlb(const MeshData& m, const fs::path& path) {
-  const std::size_t n = std::size_t(m.w) * std::size_t(m.h);
-  const std::size_t quads = std::size_t(m.w - 1) * std::size_t(m.h - 1);
-  const std::size_t bytes = n * (3 + 3 + 2) * 4 + quads * 6 * 4;
-  if (bytes > (std::size_t(1) << 31))
-    return Error::usage("a " + std::to_string(m.w) + "x" + std::to_string(m.h) +
-                        " mesh is too large for .glb (over 2 GiB): choose a lower mesh resolution");
-  tinygltf::Model model;
-  model.asset.version = "2.0";
-  model.asset.generator = "Orogen";
-  tinygltf::Buffer buffer;
-  buffer.data.resize(bytes);
-  unsigned char* p = buffer.data.data();
-  const std::size_t posOff = 0, nrmOff = n * 12, uvOff = n * 24, idxOff = n * 32;
-  std::memcpy(p + posOff, m.positions.data(), n * 12);
-  std::memcpy(p + nrmOff, m.normals.data(), n * 12);
-  std::memcpy(p + uvOff, m.uvs.data(), n * 8);
-  auto* idx = reinterpret_cast<std::uint32_t*>(p + idxOff);
-  std::size_t k = 0;
-  for (int y = 0; y + 1 < m.h; ++y)
-    for (int x = 0; x + 1 < m.w; ++x) {
-      const auto i00 = std::uint32_t(std::size_t(y) * std::size_t(m.w) + std::size_t(x));
-      const auto i10 = i00 + 1, i01 = i00 + std::uint32_t(m.w), i11 = i01 + 1;
-      idx[k++] = i00, idx[k++] = i01, idx[k++] = i10;
-      idx[k++] = i10, idx[k++] = i01, idx[k++] = i11;
-    }
-  model.buffers.push_back(std::move(buffer));
-  const auto view = [&](std::size_t offset, std::size_t length, int target) {
-    tinygltf::BufferView v;
-    v.buffer = 0;
-    v.byteOffset = offset;
-    v.byteLength = length;
-    v.target = target;
-    model.bufferViews.push_back(v);
-    return int(model.bufferViews.size() - 1);
-  };
-  const auto accessor = [&](int bufferView, int componentType, std::size_t count, int type) {
-    tinygltf::Accessor a;
-    a.bufferView = bufferView;
-    a.componentType = componentType;
-    a.count = count;
-    a.type = type;
-    model.accessors.push_back(a);
-    return int(model.accessors.size() - 1);
-  };
-  const int pos = accessor(view(posOff, n * 12, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_FLOAT, n,
-                           TINYGLTF_TYPE_VEC3);
-  model.accessors[std::size_t(pos)].minValues = {m.minP[0], m.minP[1], m.minP[2]};
-  model.accessors[std::size_t(pos)].maxValues = {m.maxP[0], m.maxP[1], m.maxP[2]};
-  const int nrm = accessor(view(nrmOff, n * 12, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_FLOAT, n,
-                           TINYGLTF_TYPE_VEC3);
-  const int uv = accessor(view(uvOff, n * 8, TINYGLTF_TARGET_ARRAY_BUFFER), TINYGLTF_COMPONENT_TYPE_FLOAT, n,
-                          TINYGLTF_TYPE_VEC2);
-  const int ind = accessor(view(idxOff, quads * 24, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
-                           TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, quads * 6, TINYGLTF_TYPE_SCALAR);
-  tinygltf::Primitive prim;
-  prim.attributes["POSITION"] = pos;
-  prim.attributes["NORMAL"] = nrm;
-  prim.attributes["TEXCOORD_0"] = uv;
-  prim.indices = ind;
-  prim.mode = TINYGLTF_MODE_TRIANGLES;
-  tinygltf::Mesh mesh;
-  mesh.name = "terrain";
-  mesh.primitives.push_back(prim);
-  model.meshes.push_back(mesh);
-  tinygltf::Node node;
-  node.name = "terrain";
-  node.mesh = 0;
-  model.nodes.push_back(node);
-  tinygltf::Scene scene;
-  scene.nodes = {0};
-  model.scenes.push_back(scene);
-  model.defaultScene = 0;
-  return writeFileAtomically(path, [&](std::ostream& out) -> Status {
-    tinygltf::TinyGLTF gltf;
-    if (!gltf.WriteGltfSceneToStream(&model, out, false, true)) return Error("cannot encode the glTF mesh");
-    return {};
-  });
-}
-
 Result<ExportResult> exportMesh(const Heightmap& map, const fs::path& path, ExportFormat format,
                                 const HeightExportOptions& opt, RowRunner* rows) {
-  if (opt.meshResolution == 1 || opt.meshResolution < 0 || opt.meshResolution > kMaxSize)
-    return Error::usage("mesh resolution " + std::to_string(opt.meshResolution) + ": must be 0 (full) or between " +
-                        std::to_string(kMinSize) + " and " + std::to_string(kMaxSize));
-  const MeshData m = buildMesh(map, opt.meshResolution, rows);
-  if (format == ExportFormat::Obj)
-    OROGEN_TRY(writeObj(m, path, rows));
-  else
-    OROGEN_TRY(writeGlb(m, path));
+  auto m = writeMeshFile(map, path, format, opt, rows);  // mesh_export.cpp
+  if (!m) return std::move(m).error();
   ExportResult result;
   Json j = baseSidecar(map, path, "mesh", rangeOf(map));
   if (!opt.source.empty()) j["source"] = opt.source;
   j["sea_level_m"] = opt.seaLevelMetres ? Json(*opt.seaLevelMetres) : Json(nullptr);
   j["format"] = exportFormatName(format);
-  j["vertices"] = {{"x", m.w}, {"z", m.h}, {"count", std::size_t(m.w) * std::size_t(m.h)}};
-  j["triangles"] = std::size_t(m.w - 1) * std::size_t(m.h - 1) * 2;
-  j["mesh_metres_per_vertex"] = map.widthMetres() / double(m.w - 1);
+  j["vertices"] = {{"x", m->gridWidth}, {"z", m->gridHeight}, {"count", m->vertices}};
+  j["triangles"] = m->triangles;
+  j["mesh_metres_per_vertex"] = map.widthMetres() / double(m->gridWidth - 1);
+  if (m->errorBounded)  // an RTIN over that grid: x and z are the grid's, vertices its samples kept
+    j["mesh_error_m"] = {{"triangulation", "rtin"}, {"bound", opt.meshErrorMetres}, {"measured", m->measuredErrorMetres}};
   j["axes"] = {{"up", "+Y"}, {"east", "+X"}, {"south", "+Z"}, {"units", "metres"}, {"origin", "centre"}};
   if (opt.sidecar) OROGEN_TRY(writeSidecar(path, j, result));
   return result;

@@ -8,12 +8,14 @@
 //     (Normalisation::MinMax, the default: full precision) or 0..maxHeightMetres (Normalisation::Range);
 //   - float heights (32-bit TIFF, EXR) and .asc: metres;
 //   - meshes: metres, +Y up, +X east, +Z south, centred on the origin; counter-clockwise front faces seen from
-//     above; UV (0,0) at the north-west corner in glTF (v down) and (0,1) in OBJ (v up).
+//     above; UV (0,0) at the north-west corner in glTF (v down) and (0,1) in OBJ (v up); written in blocks
+//     formatted in parallel (mesh_export.hpp).
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -78,6 +80,13 @@ struct HeightExportOptions {
   bool bigEndian = false;     // RAW only (Unity "Mac" byte order)
   bool flipY = false;         // raster formats: write row 0 = south instead of north
   int meshResolution = 0;     // meshes: vertices along X (0 = one per sample); Z follows the aspect ratio
+  // Meshes: > 0: instead of the full grid, an error-bounded RTIN mesh (core/terrain_mesh.hpp, the renderer's
+  // triangulation) whose surface lies within this many metres of every sample of the (meshResolution) grid,
+  // which must then be square with 2^n + 1 samples (65, 129, ..., 4097). 0: the full grid.
+  double meshErrorMetres = 0.0;
+  // Progress of this export in [0, 1], called from worker threads (keep it cheap and thread-safe). Meshes
+  // report it a block at a time; other formats do not call it yet.
+  std::function<void(float)> progress;
   int pngCompression = 1;     // zlib level 0-9 (1: fast, and heightmaps barely shrink at higher levels)
   bool sidecar = true;        // write PATH.json
   std::string source;         // what is written, "NODE" or "NODE:PORT" (sidecar "source"); empty: the terrain
