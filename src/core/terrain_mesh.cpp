@@ -219,7 +219,6 @@ MeshData buildTerrainMesh(const Heightmap& map, const MeshOptions& options, floa
 }
 
 double meshMaxErrorMetres(const Heightmap& map, const MeshData& mesh, RowRunner* rows) {
-  const int w = map.width();
   const double mh = map.extent().maxHeightMetres;
   const std::size_t triangles = mesh.triangleCount();
   constexpr std::size_t kChunk = 4096;  // triangles per parallel block
@@ -264,7 +263,6 @@ double meshMaxErrorMetres(const Heightmap& map, const MeshData& mesh, RowRunner*
     rows->forRows(chunks, body);
   else
     body(0, chunks);
-  (void)w;
   return worst * mh;
 }
 
@@ -273,16 +271,33 @@ MeshData buildErrorBoundedMesh(const Heightmap& map, double maxErrorMetres, RowR
   o.mode = MeshOptions::Mode::Adaptive;
   // The RTIN's own bound lets nested errors add up (see the header): halve its threshold until every sample
   // is within the bound; at most a few rounds on real terrain, the full grid (exact) as the last resort.
-  double threshold = maxErrorMetres;
-  for (int round = 0; round < 12 && isRtinSize(map.width(), map.height()); ++round, threshold *= 0.5) {
+  // Then two bisection steps between the passing threshold and the failing one above it: fewer vertices.
+  double threshold = maxErrorMetres, failed = 0.0;
+  for (int round = 0; round < 12 && isRtinSize(map.width(), map.height()); ++round) {
     o.maxErrorMetres = float(threshold);
     if (!(o.maxErrorMetres > 0.0f)) break;
     MeshData m = buildTerrainMesh(map, o);
-    const double measured = meshMaxErrorMetres(map, m, rows);
-    if (measured <= maxErrorMetres) {
-      if (measuredMetres) *measuredMetres = measured;
-      return m;
+    double measured = meshMaxErrorMetres(map, m, rows);
+    if (measured > maxErrorMetres) {
+      failed = threshold;
+      threshold *= 0.5;
+      continue;
     }
+    for (int step = 0; step < 2 && failed > 0.0; ++step) {
+      const double mid = 0.5 * (threshold + failed);
+      o.maxErrorMetres = float(mid);
+      MeshData looser = buildTerrainMesh(map, o);
+      const double e = meshMaxErrorMetres(map, looser, rows);
+      if (e <= maxErrorMetres) {
+        threshold = mid;
+        m = std::move(looser);
+        measured = e;
+      } else {
+        failed = mid;
+      }
+    }
+    if (measuredMetres) *measuredMetres = measured;
+    return m;
   }
   o.mode = MeshOptions::Mode::Full;
   MeshData m = buildTerrainMesh(map, o);

@@ -76,8 +76,8 @@ double meshMaxErrorMetres(const Heightmap& map, const MeshData& mesh, RowRunner*
 
 // An RTIN mesh of `map` (square, 2^n + 1 samples: isRtinSize) whose surface lies within maxErrorMetres
 // (> 0) of every sample, by meshMaxErrorMetres(): built as buildTerrainMesh(Adaptive) and, while a sample is
-// further away than the bound, rebuilt with a tighter RTIN threshold (at worst the full grid, which is
-// exact). `measuredMetres` (optional) gets the final mesh's meshMaxErrorMetres().
+// further away than the bound, rebuilt with half the RTIN threshold, then bisected twice towards the last
+// threshold that failed (fewer vertices); at worst the full grid, which is exact. `measuredMetres` (optional) gets the final mesh's meshMaxErrorMetres().
 MeshData buildErrorBoundedMesh(const Heightmap& map, double maxErrorMetres, RowRunner* rows = nullptr,
                                double* measuredMetres = nullptr);
 

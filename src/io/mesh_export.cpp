@@ -351,6 +351,11 @@ Status writeObj(const MeshSource& src, const fs::path& path, const HeightExportO
   });
 }
 
+std::string shortest(double v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
 }  // namespace
 
 Result<MeshFileInfo> writeMeshFile(const Heightmap& full, const fs::path& path, ExportFormat format,
@@ -359,7 +364,7 @@ Result<MeshFileInfo> writeMeshFile(const Heightmap& full, const fs::path& path, 
     return Error::usage("mesh resolution " + std::to_string(opt.meshResolution) + ": must be 0 (full) or between " +
                         std::to_string(kMinSize) + " and " + std::to_string(kMaxSize));
   if (!(opt.meshErrorMetres >= 0.0) || !std::isfinite(opt.meshErrorMetres))
-    return Error::usage("mesh error " + std::to_string(opt.meshErrorMetres) +
+    return Error::usage("mesh error " + shortest(opt.meshErrorMetres) +
                         " m: must be 0 (the full grid) or a positive number of metres");
   Heightmap resampled;
   const Heightmap* map = &full;
