@@ -6,7 +6,7 @@
 #      seconds of the whole process (/usr/bin/time), and its export_ms (--stats);
 #   2. the image node: the fbm preset's terrain at 2049^2 with and without an image node that adds a
 #      2049^2 16-bit PNG; evaluate_ms (--stats) of both and their difference;
-#      (FORMATS="png exr" io_timing.sh ... picks formats; the meshes take long: a 4097^2 OBJ is ~1.5 GB of
+#      (FORMATS="png exr" io_timing.sh ... picks formats; the meshes take long: a 4097^2 OBJ is ~4.1 GB of
 #      text)
 #   3. a multi-file export (height + normal map + colour map + --export NODE=FILE) with its encoders in
 #      parallel (--threads 0) and one after another (--threads 1: one thread for everything, so it also
