@@ -267,16 +267,49 @@ double meshMaxErrorMetres(const Heightmap& map, const MeshData& mesh, RowRunner*
 }
 
 MeshData buildErrorBoundedMesh(const Heightmap& map, double maxErrorMetres, RowRunner* rows, double* measuredMetres) {
-  MeshOptions o;
-  o.mode = MeshOptions::Mode::Adaptive;
+  const auto finish = [&](MeshData m, double measured) {
+    if (measuredMetres) *measuredMetres = measured;
+    return m;
+  };
+  if (!isRtinSize(map.width(), map.height()) || !(maxErrorMetres > 0.0)) {
+    MeshOptions full;
+    full.mode = MeshOptions::Mode::Full;
+    MeshData m = buildTerrainMesh(map, full);
+    const double measured = meshMaxErrorMetres(map, m, rows);
+    return finish(std::move(m), measured);
+  }
+  // The RTIN's errors depend on the heights only: computed once; each threshold below only re-emits, exactly
+  // as buildTerrainMesh(Adaptive, maxErrorMetres = threshold) would.
+  thread_local std::vector<float> errScratch;
+  thread_local std::vector<std::uint32_t> vertexScratch;
+  Rtin r{nullptr, 0, errScratch, vertexScratch};
+  r.h = map.data().data();
+  r.size = map.width();
+  r.computeErrors();
+  if (r.vertexOf.size() != std::size_t(r.size) * std::size_t(r.size))
+    r.vertexOf.assign(std::size_t(r.size) * std::size_t(r.size), 0u);
+  const float metresPerUnit = float(map.extent().maxHeightMetres);
+  const auto emitAt = [&](double thresholdMetres) {
+    MeshData out;
+    out.mapWidth = map.width();
+    out.mapHeight = map.height();
+    out.adaptive = true;
+    r.out = &out;
+    r.threshold = float(thresholdMetres) / metresPerUnit;
+    const int t = r.size - 1;
+    r.emit(0, 0, t, t, t, 0);
+    r.emit(t, t, 0, 0, 0, t);
+    for (std::size_t v = 0; v < out.vertices.size(); v += 2)  // leave the scratch all-zero again
+      r.vertexOf[std::size_t(out.vertices[v + 1]) * std::size_t(r.size) + out.vertices[v]] = 0;
+    r.out = nullptr;
+    return out;
+  };
   // The RTIN's own bound lets nested errors add up (see the header): halve its threshold until every sample
-  // is within the bound; at most a few rounds on real terrain, the full grid (exact) as the last resort.
-  // Then two bisection steps between the passing threshold and the failing one above it: fewer vertices.
+  // is within the bound, then bisect twice between that threshold and the failing one above it (fewer
+  // vertices); the full grid (exact) as the last resort.
   double threshold = maxErrorMetres, failed = 0.0;
-  for (int round = 0; round < 12 && isRtinSize(map.width(), map.height()); ++round) {
-    o.maxErrorMetres = float(threshold);
-    if (!(o.maxErrorMetres > 0.0f)) break;
-    MeshData m = buildTerrainMesh(map, o);
+  for (int round = 0; round < 12 && float(threshold) > 0.0f; ++round) {
+    MeshData m = emitAt(threshold);
     double measured = meshMaxErrorMetres(map, m, rows);
     if (measured > maxErrorMetres) {
       failed = threshold;
@@ -285,8 +318,7 @@ MeshData buildErrorBoundedMesh(const Heightmap& map, double maxErrorMetres, RowR
     }
     for (int step = 0; step < 2 && failed > 0.0; ++step) {
       const double mid = 0.5 * (threshold + failed);
-      o.maxErrorMetres = float(mid);
-      MeshData looser = buildTerrainMesh(map, o);
+      MeshData looser = emitAt(mid);
       const double e = meshMaxErrorMetres(map, looser, rows);
       if (e <= maxErrorMetres) {
         threshold = mid;
@@ -296,13 +328,13 @@ MeshData buildErrorBoundedMesh(const Heightmap& map, double maxErrorMetres, RowR
         failed = mid;
       }
     }
-    if (measuredMetres) *measuredMetres = measured;
-    return m;
+    return finish(std::move(m), measured);
   }
-  o.mode = MeshOptions::Mode::Full;
-  MeshData m = buildTerrainMesh(map, o);
-  if (measuredMetres) *measuredMetres = meshMaxErrorMetres(map, m, rows);
-  return m;
+  MeshOptions full;
+  full.mode = MeshOptions::Mode::Full;
+  MeshData m = buildTerrainMesh(map, full);
+  const double measured = meshMaxErrorMetres(map, m, rows);
+  return finish(std::move(m), measured);
 }
 
 }  // namespace orogen::mesh
