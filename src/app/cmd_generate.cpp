@@ -3,6 +3,7 @@
 // (generate_outputs.cpp), and commit them all at once (io::WriteBatch).
 #include <CLI/CLI.hpp>
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -77,6 +78,7 @@ Status resolveExportOptions(GenerateArgs& a, GeneratePlan& plan) {
   opt.bigEndian = a.bigEndian;
   opt.flipY = a.flipY;
   opt.meshResolution = a.meshResolution;
+  opt.meshErrorMetres = a.meshError;
   opt.pngCompression = a.pngCompression;
   const Document& doc = plan.document();
   if (doc.terrain.hasSea) opt.seaLevelMetres = doc.terrain.seaLevelMetres;
@@ -133,7 +135,15 @@ Status checkOutputFile(const GenerateArgs& a) {
                          : f == io::ExportFormat::Raw  ? "16"
                                                        : "32"));
   if (a.bigEndian && f != io::ExportFormat::Raw) return Error::usage("--big-endian applies to .r16/.raw output only");
+  if (a.meshError != 0.0 && !io::isMeshFormat(f))
+    return Error::usage("--mesh-error applies to .obj/.glb output only");
   return checkWritable("-o", a.output);
+}
+
+std::string shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 // The flags that need no document: ranges and choices.
@@ -150,6 +160,9 @@ Status checkFlagValues(const GenerateArgs& a) {
     if (fs::exists(a.cacheDir, ec) && !fs::is_directory(a.cacheDir, ec))
       return Error::usage("--cache " + a.cacheDir + ": is not a folder");
   }
+  if (!std::isfinite(a.meshError) || a.meshError < 0.0 || a.meshError > 1e6)
+    return Error::usage("--mesh-error " + shortest(a.meshError) +
+                        ": must be 0 (every sample) or a positive number of metres up to 1000000");
   if (a.meshResolution < 0 || a.meshResolution == 1 || a.meshResolution > kMaxSize)
     return Error::usage("--mesh-resolution " + std::to_string(a.meshResolution) + ": must be 0 (full) or between 2 and " +
                         std::to_string(kMaxSize));
@@ -198,6 +211,14 @@ Result<GeneratePlan> validate(GenerateArgs& a) {
   plan.options.geo = std::move(*geo);
   OROGEN_TRY(checkOtherOutputs(a, plan));
   if (a.ifChanged && a.output.empty()) return Error::usage("--if-changed: give -o OUT (the file it checks)");
+  if (a.meshError > 0.0 && a.meshResolution == 0) {
+    // The error-bounded mesh needs a square grid of 2^n + 1 samples: say so before evaluating.
+    const TerrainSettings& t = plan.tile ? plan.tile->world.terrain : plan.document().terrain;
+    const int w = plan.tile ? plan.tile->rect.width : t.width, h = plan.tile ? plan.tile->rect.height : t.height;
+    if (w != h || w < 3 || ((w - 1) & (w - 2)) != 0)
+      return Error::usage("--mesh-error needs a square grid of 2^n + 1 samples (65, 129, ..., 4097), not " +
+                          std::to_string(w) + "x" + std::to_string(h) + ": give --size or --mesh-resolution");
+  }
   if (a.doc.size.empty() && !a.output.empty() && !plan.tile) {
     // Sizes an engine would reject matter for the engine formats even when they come from the project.
     const auto f = io::exportFormatFor(a.output);
@@ -388,6 +409,7 @@ int run(GenerateArgs a) {  // a copy: --tile-naming names the output
     std::vector<std::string> warnings;
     if (!plan.overlapPass()) {
       progress.setPhase("exporting");
+      plan.options.progress = [&progress](float f) { progress.update(f); };  // meshes report it
       const auto t1 = Clock::now();
       if (auto st = writeOutputs(a, plan, *ev, warnings); !st) {
         progress.clear();
@@ -419,6 +441,9 @@ Subcommand addGenerateCommand(CLI::App& root) {
   cmd->add_flag("--big-endian", args->bigEndian, "RAW/R16: big-endian bytes (Unity 'Mac')");
   cmd->add_flag("--flip-y", args->flipY, "Write row 0 = south instead of north");
   cmd->add_option("--mesh-resolution", args->meshResolution, "OBJ/GLB: vertices along X (default: full)");
+  cmd->add_option("--mesh-error", args->meshError,
+                  "OBJ/GLB: METRES: an error-bounded RTIN mesh within METRES of every sample (a square grid "
+                  "of 2^n+1 samples; default 0: every sample)");
   cmd->add_option("--png-compression", args->pngCompression, "PNG zlib level 0-9 (default 1)");
   cmd->add_option("--normal-map", args->normalMap, "Also write a normal map (.png)");
   cmd->add_option("--normal-convention", args->normalConvention, "opengl (default) or directx");

@@ -31,6 +31,7 @@ struct GenerateArgs {
   bool bigEndian = false;
   bool flipY = false;
   int meshResolution = 0;
+  double meshError = 0.0;            // --mesh-error METRES (0: the full grid)
   int pngCompression = 1;
   bool noSidecar = false;
   bool stats = false;

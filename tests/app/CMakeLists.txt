@@ -79,6 +79,23 @@ orogen_cli_test(generate_unwritable_folder 1 "^error: -o /nonexistent-orogen/x\\
                 -- ${O} generate --preset fbm --size 33 -o /nonexistent-orogen/x.png)
 orogen_cli_test(generate_unwritable_leaves_nothing 0 "^ok$"
                 -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_unwritable.sh ${O} ${GEN_OUT})
+# --mesh-error METRES (issue 26, mesh exports): the error-bounded mesh, its bound kept and reported; bad values
+# and sizes are usage errors before any evaluation.
+orogen_cli_test(generate_mesh_error 0 "^ok$" -- python3 -c "
+import json, subprocess, sys
+out = sys.argv[1] + '/bounded.glb'
+subprocess.run([sys.argv[2], 'generate', '--preset', 'alpine', '--size', '129', '--mesh-error', '2', '-o', out], check=True)
+m = json.load(open(out + '.json'))
+e = m['mesh_error_m']
+assert e['bound'] == 2 and 0 < e['measured'] <= 2, e
+assert m['vertices']['count'] < 129 * 129, m['vertices']
+print('ok')" ${GEN_OUT} ${O})
+orogen_cli_test(generate_mesh_error_size 2 "^error: --mesh-error needs a square grid of 2\\^n \\+ 1 samples \\(65, 129, \\.\\.\\., 4097\\), not 100x100" --lines 1
+                -- ${O} generate --preset fbm --size 100 --mesh-error 1 -o ${GEN_OUT}/m.glb)
+orogen_cli_test(generate_mesh_error_negative 2 "^error: --mesh-error -1: must be 0 \\(every sample\\) or a positive number of metres" --lines 1
+                -- ${O} generate --preset fbm --size 65 --mesh-error -1 -o ${GEN_OUT}/m.glb)
+orogen_cli_test(generate_mesh_error_raster 2 "^error: --mesh-error applies to \\.obj/\\.glb output only$" --lines 1
+                -- ${O} generate --preset fbm --size 65 --mesh-error 1 -o ${GEN_OUT}/m.png)
 # A run that fails on a full disk (a real small tmpfs) leaves every earlier file as it was (issue 26 item 1).
 orogen_cli_test(generate_disk_full_keeps_files 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_disk_full.sh ${O})
 orogen_cli_test(generate_help_lists_flags 0 "--normal-map" -- ${O} generate --help)
