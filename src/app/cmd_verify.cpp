@@ -109,7 +109,10 @@ int run(const VerifyArgs& a) {
   const std::uint64_t textHash = io::xxh64(r.project);
   std::optional<TileJob> tile;
   if (r.tile) {
-    auto job = prepareTileJob(*r.tile, doc);
+    std::vector<PortRef> source;  // an exported port: the plan covers what it reads (its halo), as generate's did
+    if (!r.source.empty())
+      if (auto ref = doc.findOutput(r.source)) source.push_back(*ref);
+    auto job = prepareTileJob(*r.tile, doc, source);
     if (!job) return reportError(Error("its tile does not evaluate: " + job.error().describe()).inFile(name));
     tile = std::move(*job);
   }

@@ -57,7 +57,17 @@ bool tilesRequested(const TileArgs& a) {
          !a.overlapDir.empty() || a.rangePassSize != kRangePassSize || !a.tileNaming.empty();
 }
 
-Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc) {
+std::vector<PortRef> exportOutputs(const Document& doc, const std::vector<std::string>& exports) {
+  std::vector<PortRef> out;
+  for (const std::string& text : exports) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos) continue;
+    if (auto ref = doc.findOutput(std::string_view(text).substr(0, eq))) out.push_back(std::move(*ref));
+  }
+  return out;
+}
+
+Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc, const std::vector<PortRef>& outputs) {
   if (a.tiles.empty()) {  // name the flag that was given
     const char* flag = !a.tile.empty()                      ? "--tile"
                        : a.tileSize != 0                    ? "--tile-size"
@@ -89,7 +99,7 @@ Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc) {
   job.i = ij->first;
   job.j = ij->second;
   job.rect = *rect;
-  auto plan = planTiling(doc, job.grid, a.overlap);
+  auto plan = planTiling(doc, job.grid, a.overlap, outputs);
   if (!plan) return std::move(plan).error();
   job.plan = std::move(*plan);
   job.window = tileWindow(job.grid, job.plan, job.rect);

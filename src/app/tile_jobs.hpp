@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/document.hpp"
 #include "core/error.hpp"
@@ -51,7 +52,14 @@ struct TileJob {
 };
 
 // Checks the flags against the document (usage errors, exit 2: what is allowed) and describes the job.
-Result<TileJob> prepareTileJob(const TileArgs& args, const Document& document);
+// `outputs`: the ports the job exports besides the terrain (--export): the plan covers what they read too
+// (planTiling()), so their windows get their halos and an untileable node feeding one is refused.
+Result<TileJob> prepareTileJob(const TileArgs& args, const Document& document,
+                               const std::vector<PortRef>& outputs = {});
+
+// The ports of --export NODE[:PORT]=FILE arguments, for prepareTileJob(); texts that do not parse or name
+// no output are left out (parsing the exports reports them).
+std::vector<PortRef> exportOutputs(const Document& document, const std::vector<std::string>& exports);
 
 // --tile-naming: `-o DIR/NAME` names the pack; the tile's file is DIR/ + the engine's name for it, written
 // with the engine's options (format, bits, byte order, flip; the user's --bits, --flip-y, --big-endian and

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "core/materials/materials.hpp"
 #include "core/node.hpp"
 
 namespace orogen {
@@ -69,14 +70,27 @@ Result<TileRect> tileRect(const TileGrid& grid, int i, int j) {
   return r;
 }
 
-Result<TilingPlan> planTiling(const Document& document, const TileGrid& grid, int overlap) {
+Result<TilingPlan> planTiling(const Document& document, const TileGrid& grid, int overlap,
+                              std::span<const PortRef> outputs) {
   TilingPlan plan;
-  const Node* terrainNode = document.outputNode();
-  if (!terrainNode) return plan;
+  // What the job evaluates: the terrain, every requested output and every material layer's mask source.
+  std::vector<std::string> roots;
+  if (const Node* terrainNode = document.outputNode()) roots.push_back(terrainNode->id);
+  for (const PortRef& ref : outputs) {
+    if (!document.findNode(ref.node))
+      return Error::usage("output '" + ref.text() + "': no node '" + ref.node + "' in this document");
+    roots.push_back(ref.node);
+  }
+  for (const PortRef& ref : materialMaskOutputs(document)) roots.push_back(ref.node);
+  const auto used = [&](const Node& n) {
+    for (const std::string& root : roots)
+      if (n.id == root || document.dependsOn(root, n.id)) return true;
+    return false;
+  };
   const double spacing = document.terrain.sizeMetres / double(grid.worldWidth - 1);
   std::int64_t halo = 0, globalReach = 0;
   for (const Node& n : document.nodes) {
-    if (!n.enabled || !n.type || (&n != terrainNode && !document.dependsOn(terrainNode->id, n.id))) continue;
+    if (!n.enabled || !n.type || !used(n)) continue;
     if (const std::string_view why = n.type->untileable(); !why.empty())
       return Error::usage("node '" + n.id + "' (" + std::string(n.type->type()) + ") cannot be tiled: " +
                           std::string(why));

@@ -14,11 +14,13 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "core/document.hpp"
 #include "core/error.hpp"
+#include "core/port_ref.hpp"
 
 namespace orogen {
 
@@ -61,8 +63,12 @@ struct TilingPlan {
 // overlap <= 0: the default overlap for global nodes: the largest direct reach among them
 // (NodeType::reachSamples(): a droplet's lifetime and brush, thermal's steps), else a quarter of a tile; at
 // least 32 samples, at most the smallest tile's side - 2.
-// Usage error for a node type that cannot be tiled at all, naming it.
-Result<TilingPlan> planTiling(const Document& document, const TileGrid& grid, int overlap = 0);
+// The plan covers every node the job evaluates: what the terrain (the last node), each of `outputs` (the
+// --export ports) and each material layer's mask reads, so an exported blur gets its halo and an exported
+// diamond-square is refused like a terrain one.
+// Usage error for a node type that cannot be tiled at all, naming it, or for an output naming no node.
+Result<TilingPlan> planTiling(const Document& document, const TileGrid& grid, int overlap = 0,
+                              std::span<const PortRef> outputs = {});
 
 // The window tile (i, j) is evaluated on: its rect grown by plan.haloSamples, clipped to the world.
 TileRect tileWindow(const TileGrid& grid, const TilingPlan& plan, const TileRect& tile);

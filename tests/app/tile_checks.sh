@@ -11,6 +11,9 @@
 #   global   hydraulic + thermal erosion: pass 1 (--pass overlap) for every tile, then pass 2 (--pass seam):
 #            shared edges identical, RMSE against the whole world within 1.5 x the RMSE between two whole worlds
 #            whose droplets differ only in seed (the erosion's own noise)
+#   exports  a blur that feeds only an --export gets its halo (each tile's export bit-identical to the whole
+#            world's), a diamond-square that feeds only an --export is refused (exit 2, naming it), orogen
+#            verify re-runs an exported tile, and orogen plan's windows cover a material mask's source
 #   packs    --tile-naming unreal|unity|godot: a 2x2 pack per engine, the engine's file names and sizes and one
 #            NAME.pack.json
 #   usage    bad requests: exit 2, one line naming what is allowed, nothing written
@@ -99,6 +102,43 @@ global)
   # One pass for a global document: it works, and says that edges need the seam pass.
   gen "$d/p.xml" --tiles 3,2 --tile 1,1 -o "$d/single.asc"
   grep -q "warning: node 'rain' reaches the whole world" "$d/gen.txt" || fail "no warning for one pass of a global document"
+  ;;
+exports)
+  # The terrain ("out") reads nothing; blur "soft" and diamond-square "lattice" run only when exported.
+  project "$d/p.xml" '<node id="base" type="fbm"/>' \
+    '<node id="soft" type="blur" input="base"><param key="radius" value="400"/></node>' \
+    '<node id="lattice" type="diamond-square"/>' '<node id="out" type="ridged"/>'
+  gen "$d/p.xml" -o "$d/whole.asc" --no-sidecar --export "soft=$d/whole_soft.asc"
+  for ((j = 0; j < 2; j++)); do for ((i = 0; i < 3; i++)); do
+    gen "$d/p.xml" --tiles 3,2 --tile "$i,$j" -o "$d/t_${i}_${j}.asc" --export "soft=$d/s_${i}_${j}.asc"
+  done; done
+  python3 "$here/tile_compare.py" "$d/whole_soft.asc" "$d"/s_*.asc >"$d/cmp.txt" ||
+    fail "exported blur tiles differ from the whole world's: $(grep FAIL "$d/cmp.txt")"
+  python3 "$here/tile_compare.py" "$d/whole.asc" "$d"/t_*.asc >"$d/cmp.txt" ||
+    fail "terrain tiles next to an export differ: $(grep FAIL "$d/cmp.txt")"
+  "$o" verify "$d/s_1_1.asc" >"$d/verify.txt" 2>&1 || fail "verify of an exported tile: $(cat "$d/verify.txt")"
+  # An exported diamond-square cannot be tiled (the terrain alone can: it does not read it).
+  "$o" generate "$d/p.xml" --tiles 3,2 --tile 0,0 -o "$d/x.asc" --export "lattice=$d/y.asc" >"$d/err.txt" 2>&1
+  [ $? = 2 ] && grep -q "^error: node 'lattice' (diamond-square) cannot be tiled" "$d/err.txt" ||
+    fail "an exported diamond-square: $(cat "$d/err.txt")"
+  [ -e "$d/x.asc" ] || [ -e "$d/y.asc" ] && fail "a refused export wrote a file"
+  # orogen plan: a material layer masked by the blur widens every window by the blur's reach (+1 for the
+  # layers' slopes), as generate's jobs do; without the layer the terrain's windows are the tiles.
+  windows() {  # windows PROJECT: tile 1,0's rect and window from a plan's tiles.json
+    rm -rf "$d/plan"
+    "$o" plan "$1" --tiles 3,2 --out "$d/plan" --runner parallel >"$d/plan.txt" 2>&1 || { fail "plan: $(cat "$d/plan.txt")"; return; }
+    python3 -c 'import json,sys; t=[t for t in json.load(open(sys.argv[1]))["jobs"] if t["tile"]==[1,0]][0]
+r=lambda q: (q["x0"], q["y0"], q["width"], q["height"]); print(*r(t["rect"]), *r(t["window"]))' \
+      "$d/plan/tiles.json"
+  }
+  grep -v '</orogen-project>' "$d/p.xml" >"$d/m.xml"
+  printf '  <materials><layer name="moss" colour="0.2 0.4 0.1" mask="soft"/></materials>\n</orogen-project>\n' >>"$d/m.xml"
+  read -r x0 y0 w h wx0 wy0 ww wh <<<"$(windows "$d/p.xml")"
+  [ "$wx0 $wy0 $ww $wh" = "$x0 $y0 $w $h" ] || fail "plan of the terrain alone: window $wx0 $wy0 $ww $wh of tile $x0 $y0 $w $h"
+  read -r x0 y0 w h wx0 wy0 ww wh <<<"$(windows "$d/m.xml")"
+  reach=$(( (8000 / 160 + 400 - 1) / (8000 / 160) ))  # the blur's radius in samples (50 m spacing), rounded up
+  [ "$wx0" -le $((x0 - reach - 1)) ] && [ "$ww" -ge $((w + 2 * reach + 2)) ] ||
+    fail "plan with a layer masked by the blur: window $wx0 $wy0 $ww $wh of tile $x0 $y0 $w $h (reach $reach)"
   ;;
 packs)
   # --tile-naming: every tile of a 2 x 2 pack per engine, named and encoded as the engine's tiled import expects,

@@ -4,6 +4,7 @@
 // and the seam pass of Global types gives neighbouring tiles identical shared edges.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -248,6 +249,97 @@ TEST(TileEvaluation, UntileableTypesAreRefusedByName) {
   auto plan = planTiling(d, *grid);
   ASSERT_FALSE(plan);
   EXPECT_NE(plan.error().message().find("cannot be tiled"), std::string::npos);
+}
+
+// A document whose terrain (the last node, a constant) reads nothing: fbm "base" feeds blur "soft" and
+// diamond-square "lattice" stands alone. They run only when exported (or as a material mask).
+Document sideOutputsDoc() {
+  Document d;
+  d.terrain.width = 97;
+  d.terrain.height = 71;
+  (void)d.addNode("fbm");
+  d.nodes.back().id = "base";
+  (void)d.addNode("blur");
+  d.nodes.back().id = "soft";
+  d.nodes.back().link(Slot::Input) = PortRef{"base", {}};
+  EXPECT_TRUE(d.nodes.back().params.set("radius", 900.0));
+  (void)d.addNode("diamond-square");
+  d.nodes.back().id = "lattice";
+  (void)d.addNode("constant");
+  d.nodes.back().link(Slot::Input) = PortRef{};
+  return d;
+}
+
+// Issue 26 item 6: an exported node gets the plan the terrain would (its halo), an exported untileable
+// node is refused, and so is a material layer's mask source, without being asked for.
+TEST(TileEvaluation, ExportedOutputsArePlannedLikeTheTerrain) {
+  const Document d = sideOutputsDoc();
+  auto grid = makeTileGrid(d.terrain, 3, 2);
+  ASSERT_TRUE(grid);
+  const double spacing = d.terrain.sizeMetres / 96.0;
+  const int blurReach = d.findNode("soft")->type->reachSamples(d.findNode("soft")->params, spacing);
+  ASSERT_GT(blurReach, 4);
+  auto terrainOnly = planTiling(d, *grid);
+  ASSERT_TRUE(terrainOnly) << terrainOnly.error().describe();
+  EXPECT_EQ(terrainOnly->haloSamples, 0);
+  const std::vector<PortRef> soft{PortRef{"soft", {}}};
+  auto plan = planTiling(d, *grid, 0, soft);
+  ASSERT_TRUE(plan) << plan.error().describe();
+  EXPECT_EQ(plan->haloSamples, blurReach);
+  auto tile = tileRect(*grid, 1, 1);
+  ASSERT_TRUE(tile);
+  const TileRect w = tileWindow(*grid, *plan, *tile);
+  EXPECT_EQ(w.x0, tile->x0 - blurReach);
+  EXPECT_EQ(w.width, std::min(tile->width + 2 * blurReach, 97 - w.x0));
+
+  // Tiled, the exported blur is the whole world's at every sample (within float rounding).
+  EvalOptions opt;
+  opt.threads = 2;
+  opt.outputs = soft;
+  auto whole = evaluate(d, opt);
+  ASSERT_TRUE(whole) << whole.error().describe();
+  const auto worstDifference = [&](const TilingPlan& p) {
+    double worst = 0.0;
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 3; ++i) {
+        auto rect = tileRect(*grid, i, j);
+        auto r = evaluateTileWindow(d, *grid, p, *rect, {}, opt);
+        EXPECT_TRUE(r) << r.error().describe();
+        if (!r) return double(INFINITY);
+        const std::vector<float> got = samples(cropTo(*r->outputs[0], *rect));
+        const std::vector<float> want = windowOf(*whole->outputs[0], *rect);
+        for (std::size_t k = 0; k < got.size(); ++k) worst = std::max(worst, double(std::fabs(got[k] - want[k])));
+      }
+    return worst;
+  };
+  // (Heights are in units of the maximum height, 2000 m.)
+  EXPECT_LE(worstDifference(*plan), 1e-6);
+  // The terrain's plan (no halo) cuts the blur off at the tile edges: tens of metres off (what this guards).
+  EXPECT_GT(worstDifference(*terrainOnly), 5e-3);
+
+  // An exported diamond-square cannot be tiled: refused by name, as a terrain one is.
+  const std::vector<PortRef> lattice{PortRef{"lattice", {}}};
+  auto refused = planTiling(d, *grid, 0, lattice);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().kind(), Error::Kind::Usage);
+  EXPECT_NE(refused.error().message().find("node 'lattice' (diamond-square) cannot be tiled"), std::string::npos)
+      << refused.error().message();
+  auto unknown = planTiling(d, *grid, 0, std::vector<PortRef>{PortRef{"nothing", {}}});
+  ASSERT_FALSE(unknown);
+  EXPECT_NE(unknown.error().message().find("no node 'nothing'"), std::string::npos);
+
+  // A material layer's mask is planned without being asked for: its blur's halo (+1 for the slopes), and a
+  // diamond-square mask is refused.
+  Document masked = d;
+  MaterialLayer layer;
+  layer.name = "moss";
+  layer.mask = PortRef{"soft", {}};
+  masked.materials.push_back(layer);
+  auto maskPlan = planTiling(masked, *grid);
+  ASSERT_TRUE(maskPlan) << maskPlan.error().describe();
+  EXPECT_EQ(maskPlan->haloSamples, blurReach + 1);
+  masked.materials.back().mask = PortRef{"lattice", {}};
+  EXPECT_FALSE(planTiling(masked, *grid));
 }
 
 // Global types (erosion, hydrology): pass 1 evaluates overlapping windows, the seam pass blends them. The
