@@ -107,7 +107,7 @@ int run(GenerateArgs a) {  // a copy: --tile-naming names the output
   // --tiles N,M --tile I,J: one tile of a tiled world (app/tile_jobs.hpp).
   std::optional<TileJob> tile;
   if (tilesRequested(a.tiles)) {
-    auto t = prepareTileJob(a.tiles, loaded->document);
+    auto t = prepareTileJob(a.tiles, loaded->document, exportOutputs(loaded->document, a.exports));
     if (!t) return reportError(t.error());
     tile = std::move(*t);
     for (const auto& [flag, value] : {std::pair{"--normal-map", a.normalMap}, std::pair{"--color-map", a.colourMap},
