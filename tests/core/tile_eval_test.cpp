@@ -1,11 +1,14 @@
 // Tiles (issue 17): a tile of the world evaluated on its own window must be what the whole world has there,
 // as each node type's reach promises (core/tiling.hpp). Every registered type is checked at its defaults and
 // at each of its modes: Local and Radius types bit for bit, Range types bit for bit given the world's range,
-// and the seam pass of Global types gives neighbouring tiles identical shared edges.
+// and the seam pass of Global types gives neighbouring tiles identical shared edges and a world within each
+// type's stated distance of the whole world's (docs/tiles.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -342,66 +345,188 @@ TEST(TileEvaluation, ExportedOutputsArePlannedLikeTheTerrain) {
   EXPECT_FALSE(planTiling(masked, *grid));
 }
 
+// How close a tiled output is to the whole world's: over every sample of every tile.
+struct Closeness {
+  double rmse = 0.0, worst = 0.0;  // as fractions of the whole world's range of that output
+};
+Closeness closeness(const std::vector<Heightmap>& tiles, const Heightmap& whole) {
+  const auto [lo, hi] = std::minmax_element(whole.data().begin(), whole.data().end());
+  const double range = std::max(double(*hi - *lo), 1e-9);
+  double sq = 0.0, worst = 0.0;
+  std::size_t n = 0;
+  for (const Heightmap& t : tiles)
+    for (int y = 0; y < t.height(); ++y)
+      for (int x = 0; x < t.width(); ++x) {
+        const double d = double(t.at(x, y)) - double(whole.at(t.originX() + x, t.originY() + y));
+        sq += d * d;
+        worst = std::max(worst, std::fabs(d));
+        ++n;
+      }
+  return {std::sqrt(sq / double(std::max<std::size_t>(n, 1))) / range, worst / range};
+}
+
+// A global type's document for the closeness test: docFor() at 97x71 over 10 km, with what the type needs to
+// do something there (a sea for coast, strokes for lsystem, points for path).
+Document globalDoc(const NodeType& type) {
+  Document d = docFor(type, 97, 71);
+  ParamSet& p = d.nodes.back().params;
+  if (type.type() == "coast") {
+    d.terrain.hasSea = true;
+    d.terrain.seaLevelMetres = 600.0;
+  } else if (type.type() == "lsystem") {
+    EXPECT_TRUE(p.setText("axiom", "X"));
+    EXPECT_TRUE(p.setText("rules", "X=F[+X]F[-X]+X"));
+    EXPECT_TRUE(p.set("step", 900.0));
+    EXPECT_TRUE(p.set("width", 200.0));
+    EXPECT_TRUE(p.set("falloff", 300.0));
+    EXPECT_TRUE(p.set("start_y", 9500.0));
+    EXPECT_TRUE(p.set("depth", -150.0));
+  } else if (type.type() == "path") {
+    EXPECT_TRUE(p.setText("points", "800 900, 4000 6000, 9200 3500"));
+    EXPECT_TRUE(p.set("width", 150.0));
+    EXPECT_TRUE(p.set("bank", 300.0));
+  }
+  return d;
+}
+
+// What one global type's tiles give against the whole world: the height of the seam pass's world (pass 1's
+// overlapping windows blended, as orogen plan runs it) and each port of a tile's own pass-1 window (what a
+// single-pass tile exports).
+struct GlobalTiles {
+  Closeness height;
+  std::vector<Closeness> ports;
+  bool edgesEqual = true;
+  std::string error;  // an evaluation failed
+};
+GlobalTiles tileGlobal(const Document& d, int tilesX, int tilesY, int overlap) {
+  GlobalTiles out;
+  const NodeType& type = *d.nodes.back().type;
+  EvalOptions opt;
+  opt.threads = 2;
+  for (const PortSpec& p : type.outputs())
+    if (p.name != std::string_view(kHeightPort)) opt.outputs.push_back(PortRef{"subject", std::string(p.name)});
+  auto whole = evaluate(d, opt);
+  if (!whole) {
+    out.error = "whole world: " + whole.error().describe();
+    return out;
+  }
+  auto grid = makeTileGrid(d.terrain, tilesX, tilesY);
+  auto plan = planTiling(d, *grid, overlap);
+  if (!plan) {
+    out.error = "plan: " + plan.error().describe();
+    return out;
+  }
+  std::vector<Heightmap> windows;
+  std::vector<TileRect> tiles;
+  std::vector<std::vector<Heightmap>> ports(opt.outputs.size());
+  for (int j = 0; j < tilesY; ++j)
+    for (int i = 0; i < tilesX; ++i) {
+      const TileRect rect = *tileRect(*grid, i, j);
+      auto r = evaluateTileWindow(d, *grid, *plan, rect, {}, opt);
+      if (!r) {
+        out.error = "tile: " + r.error().describe();
+        return out;
+      }
+      tiles.push_back(rect);
+      windows.push_back(*r->heightmap);
+      for (std::size_t k = 0; k < ports.size(); ++k) ports[k].push_back(cropTo(*r->outputs[k], rect));
+    }
+  std::vector<OverlapWindow> sources;
+  for (std::size_t k = 0; k < windows.size(); ++k) {
+    const Heightmap& w = windows[k];
+    sources.push_back({tiles[k], TileRect{w.originX(), w.originY(), w.width(), w.height()},
+                       [&w](int y, int x, int count, float* dst) -> Status {
+                         std::memcpy(dst, w.row(y - w.originY()) + (x - w.originX()), std::size_t(count) * 4);
+                         return {};
+                       }});
+  }
+  std::vector<Heightmap> finals;
+  for (const TileRect& t : tiles) {
+    WorldExtent e = windows[0].extent();
+    e.originX = t.x0;
+    e.originY = t.y0;
+    auto f = blendSeams(t, plan->overlapSamples, sources, e);
+    if (!f) {
+      out.error = "seam pass: " + f.error().describe();
+      return out;
+    }
+    finals.push_back(std::move(*f));
+  }
+  // Shared columns (tile i, i+1) and rows (tile j, j+1) are identical.
+  for (int j = 0; j < tilesY; ++j)
+    for (int i = 0; i < tilesX; ++i) {
+      const Heightmap& a = finals[std::size_t(j * tilesX + i)];
+      if (i + 1 < tilesX) {
+        const Heightmap& b = finals[std::size_t(j * tilesX + i + 1)];
+        for (int y = 0; y < a.height(); ++y) out.edgesEqual &= a.at(a.width() - 1, y) == b.at(0, y);
+      }
+      if (j + 1 < tilesY) {
+        const Heightmap& b = finals[std::size_t((j + 1) * tilesX + i)];
+        for (int x = 0; x < a.width(); ++x) out.edgesEqual &= a.at(x, a.height() - 1) == b.at(x, 0);
+      }
+    }
+  out.height = closeness(finals, *whole->heightmap);
+  for (std::size_t k = 0; k < ports.size(); ++k) out.ports.push_back(closeness(ports[k], *whole->outputs[k]));
+  return out;
+}
+
 // Global types (erosion, hydrology): pass 1 evaluates overlapping windows, the seam pass blends them. The
-// tiles' shared edges are then identical, and the world they make is close to the whole world's.
-TEST(TileEvaluation, SeamPassGivesGlobalTypesIdenticalEdges) {
+// tiles' shared edges are identical, and the world they make is close to the whole world's: within the
+// figure docs/tiles.md states for the type (RMSE as a fraction of the output's range: the seam pass's height,
+// and the worst port of a tile's own window). Every tileable global type is checked (one missing from the
+// table fails), and each bound is below what the node itself changes in the world, so tiles that skipped the
+// node (or most of its work) fail; a node that passes its height through unchanged must give it exactly.
+TEST(TileEvaluation, GlobalTypesCloseToTheWholeWorld) {
+  struct Bound {
+    std::string_view type;
+    double heightRmse, portRmse;  // fractions of the whole world's range
+  };
+  // 97x71 over 10 km, 3x2 tiles, overlap 31 (the most tiles of 33 samples allow); measured x ~1.3.
+  constexpr std::array<Bound, 9> kBounds{{
+      {"hydraulic", 0.0045, 0.040},
+      {"thermal", 0.00005, 0.0065},
+      {"stream-power", 0.085, 0.21},
+      {"coast", 0.00001, 0.0},
+      {"lsystem", 0.060, 0.0},
+      {"path", 0.018, 0.29},
+      {"fill", 0.012, 0.037},
+      {"flow", 0.0, 0.016},
+      {"rivers", 0.012, 0.016},
+  }};
   int checked = 0;
   for (const NodeType* type : NodeRegistry::instance().all()) {
     if (type->reach() != Reach::Global || !type->untileable().empty()) continue;
     SCOPED_TRACE(std::string(type->type()));
-    Document d = docFor(*type, 97, 71);
-    if (type->type() == "coast") {
-      d.terrain.hasSea = true;
-      d.terrain.seaLevelMetres = 600.0;
-    }
-    auto grid = makeTileGrid(d.terrain, 3, 2);
-    ASSERT_TRUE(grid);
-    auto plan = planTiling(d, *grid);
-    ASSERT_TRUE(plan);
-    ASSERT_TRUE(plan->needsSeamPass);
-    std::vector<Heightmap> windows;
-    std::vector<TileRect> tiles;
-    bool ok = true;
-    for (int j = 0; j < 2 && ok; ++j)
-      for (int i = 0; i < 3 && ok; ++i) {
-        auto rect = tileRect(*grid, i, j);
-        auto r = evaluateTileWindow(d, *grid, *plan, *rect, {}, {});
-        ok = bool(r);
-        if (!ok) break;
-        tiles.push_back(*rect);
-        windows.push_back(*r->heightmap);
-      }
-    if (!ok) continue;  // e.g. lsystem without an axiom: an error, whole or tiled
-    std::vector<OverlapWindow> sources;
-    for (std::size_t k = 0; k < windows.size(); ++k) {
-      const Heightmap& w = windows[k];
-      sources.push_back({tiles[k], TileRect{w.originX(), w.originY(), w.width(), w.height()},
-                         [&w](int y, int x, int count, float* out) -> Status {
-                           std::memcpy(out, w.row(y - w.originY()) + (x - w.originX()), std::size_t(count) * 4);
-                           return {};
-                         }});
-    }
-    std::vector<Heightmap> finals;
-    for (const TileRect& t : tiles) {
-      auto f = blendSeams(t, plan->overlapSamples, sources, windows[0].extent());
-      ASSERT_TRUE(f) << f.error().describe();
-      finals.push_back(std::move(*f));
-    }
-    // Shared columns (tile i, i+1) and rows (tile j, j+1) are identical.
-    for (int j = 0; j < 2; ++j)
-      for (int i = 0; i < 2; ++i) {
-        const Heightmap& a = finals[std::size_t(j * 3 + i)];
-        const Heightmap& b = finals[std::size_t(j * 3 + i + 1)];
-        for (int y = 0; y < a.height(); ++y) ASSERT_EQ(a.at(a.width() - 1, y), b.at(0, y)) << "row " << y;
-      }
-    for (int i = 0; i < 3; ++i) {
-      const Heightmap& a = finals[std::size_t(i)];
-      const Heightmap& b = finals[std::size_t(3 + i)];
-      for (int x = 0; x < a.width(); ++x) ASSERT_EQ(a.at(x, a.height() - 1), b.at(x, 0)) << "column " << x;
-    }
+    const auto bound = std::find_if(kBounds.begin(), kBounds.end(), [&](const Bound& b) { return b.type == type->type(); });
+    ASSERT_NE(bound, kBounds.end()) << "no closeness bound for global type " << type->type() << " (docs/tiles.md)";
+    const Document d = globalDoc(*type);
+    const GlobalTiles t = tileGlobal(d, 3, 2, 31);
     ++checked;
+    if (!t.error.empty()) {
+      ADD_FAILURE() << t.error;
+      continue;
+    }
+    EXPECT_TRUE(t.edgesEqual) << "the seam pass gives neighbouring tiles different shared edges";
+    // What the node does to the world: its output against its input, both whole.
+    Document without = d;
+    without.nodes.back().enabled = false;
+    auto before = evaluate(without), after = evaluate(d);
+    ASSERT_TRUE(before && after);
+    const Closeness effect = closeness({*before->heightmap}, *after->heightmap);
+    std::printf("%-13s height rmse %.6f max %.6f (node's effect %.6f)", std::string(type->type()).c_str(),
+                t.height.rmse, t.height.worst, effect.rmse);
+    double worstPort = 0.0;
+    for (const Closeness& c : t.ports) worstPort = std::max(worstPort, c.rmse);
+    std::printf(", worst port rmse %.6f\n", worstPort);
+    if (effect.rmse == 0.0) {
+      EXPECT_EQ(t.height.worst, 0.0) << "a pass-through height must tile exactly";
+    } else {
+      EXPECT_LT(bound->heightRmse, effect.rmse) << "the bound could not see the node skipped";
+    }
+    EXPECT_LE(t.height.rmse, bound->heightRmse);
+    EXPECT_LE(worstPort, bound->portRmse);
   }
-  EXPECT_GE(checked, 6);
+  EXPECT_EQ(checked, int(kBounds.size()));
 }
 
 }  // namespace
