@@ -146,6 +146,9 @@ Result<Recorded> readRecord(const Sidecar& s, const fs::path& file, io::ExportFo
       a.tile = std::to_string(int(t.at("index").at(0))) + "," + std::to_string(int(t.at("index").at(1)));
       a.tileSize = t.at("tile_size");
       a.rangePassSize = t.at("range_pass_size");
+      // The overlap the tile was made with (0 without a global node): a global node without a bounded reach
+      // has no default (core/tiling.hpp), and the window depends on it.
+      a.overlap = t.value("overlap", 0);
       r.tile = a;
     } catch (const nlohmann::json::exception&) {
       return s.malformed("'tile' must have tiles, index, pass, tile_size and range_pass_size", "tile");

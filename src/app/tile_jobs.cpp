@@ -42,7 +42,7 @@ void addTileOptions(CLI::App& cmd, TileArgs& a) {
   cmd.add_option("--tile-size", a.tileSize,
                  "Samples on a tile's side (tiles share edges: the world is N*(S-1)+1 wide); default: the document's size is the world's");
   cmd.add_option("--overlap", a.overlap,
-                 "Global nodes (erosion, hydrology): samples each tile's window overlaps its neighbours (default: the nodes' reach, e.g. a droplet's lifetime and brush, else a quarter tile; at least 32)");
+                 "Global nodes (erosion, hydrology): samples each tile's window overlaps its neighbours (default: the nodes' reach, e.g. a droplet's lifetime and brush; at least 32). Nodes without a bounded reach (stream-power, fill, flow, rivers, path, lsystem) have no default: giving it accepts approximate tiles (docs/tiles.md)");
   cmd.add_option("--pass", a.pass,
                  "Global nodes: 'overlap' writes the tile's window to --overlap-dir, 'seam' blends the neighbours' overlaps into -o");
   cmd.add_option("--overlap-dir", a.overlapDir, "Folder of the overlap files --pass overlap writes and --pass seam reads");

@@ -71,7 +71,14 @@ std::string nodesReferenceMarkdown() {
       // On tiles (docs/tiles.md): what a sample depends on.
       md += "\nReach on tiles: ";
       md += reachName(t->reach());
-      if (!t->untileable().empty()) md += " (cannot be tiled: " + std::string(t->untileable()) + ")";
+      if (!t->untileable().empty()) {
+        md += " (cannot be tiled: " + std::string(t->untileable()) + ")";
+      } else if (t->reach() == Reach::Global) {
+        // The seam pass's default overlap is the reach; without a bound there is none (core/tiling.hpp).
+        md += t->reachSamples(ParamSet(t->schema()), 10.0) > 0
+                  ? " (bounded: the seam pass's default overlap is its reach)"
+                  : " (no bounded reach: tiles need an explicit `--overlap` and are approximate, docs/tiles.md)";
+      }
       md += ".\n";
       md += "\n| key | label | type | allowed | default | unit | help |\n";
       md += "| --- | --- | --- | --- | --- | --- | --- |\n";

@@ -14,6 +14,30 @@ int partStart(int samples, int parts, int k) { return int(std::int64_t(samples -
 // The smallest and largest part's samples (parts differ by at most one).
 int smallestPart(int samples, int parts) { return (samples - 1) / parts + 1; }
 int largestPart(int samples, int parts) { return int((std::int64_t(samples - 1) + parts - 1) / parts) + 1; }
+
+// Global types without a bounded reach (NodeType::reachSamples() 0: drainage, filling, strokes and paths
+// graded over the whole world): how far their seam-pass tiles were from the whole world at a quarter tile of
+// overlap, the old default (bench/tile_closeness.sh, docs/tiles.md "How close to the whole world").
+std::string measuredTileError(std::string_view type) {
+  struct Measured {
+    std::string_view type, rmse, max, where;
+  };
+  static constexpr Measured kMeasured[] = {
+      {"stream-power", "12.6", "54", "river-valleys, 257², 2x2 tiles, overlap 32"},
+      {"fill", "4.1", "25", "fbm, 257², 2x2 tiles, overlap 32"},
+      {"rivers", "4.0", "25", "fbm, 257², 2x2 tiles, overlap 32"},
+      {"lsystem", "8.5", "16", "fbm, 257², 2x2 tiles, overlap 32"},
+      {"path", "1.5", "15", "fbm, 257², 2x2 tiles, overlap 32"},
+  };
+  if (type == "flow")
+    return "its height passes through exactly, its flow port is off by RMSE 1.2 % of its range (fbm, 97x71, "
+           "3x2 tiles, overlap 31)";
+  for (const Measured& m : kMeasured)
+    if (m.type == type)
+      return "RMSE " + std::string(m.rmse) + " % of the relief, up to " + std::string(m.max) + " % at a sample (" +
+             std::string(m.where) + ")";
+  return "not measured";
+}
 }  // namespace
 
 Result<TileGrid> makeTileGrid(const TerrainSettings& terrain, int tilesX, int tilesY, int tileSize) {
@@ -89,6 +113,7 @@ Result<TilingPlan> planTiling(const Document& document, const TileGrid& grid, in
   };
   const double spacing = document.terrain.sizeMetres / double(grid.worldWidth - 1);
   std::int64_t halo = 0, globalReach = 0;
+  const Node* unbounded = nullptr;  // the first global node without a bounded reach
   for (const Node& n : document.nodes) {
     if (!n.enabled || !n.type || !used(n)) continue;
     if (const std::string_view why = n.type->untileable(); !why.empty())
@@ -98,17 +123,28 @@ Result<TilingPlan> planTiling(const Document& document, const TileGrid& grid, in
       case Reach::Local: break;
       case Reach::Radius: halo += n.type->reachSamples(n.params, spacing); break;
       case Reach::Range: plan.rangeNodes.push_back(n.id); break;
-      case Reach::Global:
+      case Reach::Global: {
         plan.globalNodes.push_back(n.id);
-        globalReach = std::max<std::int64_t>(globalReach, n.type->reachSamples(n.params, spacing));
+        const int reach = n.type->reachSamples(n.params, spacing);
+        if (reach <= 0 && !unbounded) unbounded = &n;
+        globalReach = std::max<std::int64_t>(globalReach, reach);
         break;
+      }
     }
   }
   if (!plan.globalNodes.empty()) {
     plan.needsSeamPass = grid.tilesX * grid.tilesY > 1;
     // The smallest tile's side; the seam blend needs overlap <= side - 2 (only direct neighbours overlap).
     const int side = std::min(smallestPart(grid.worldWidth, grid.tilesX), smallestPart(grid.worldHeight, grid.tilesY));
-    // Default: the global nodes' direct reach (a droplet's path), else a quarter tile; at least 32.
+    // A node whose reach has no bound is only approximated by any overlap: no default, the user opts in.
+    if (unbounded && plan.needsSeamPass && overlap <= 0)
+      return Error::usage("node '" + unbounded->id + "' (" + std::string(unbounded->type->type()) +
+                          ") reaches the whole world, so its tiles differ from the whole world (measured: " +
+                          measuredTileError(unbounded->type->type()) +
+                          "; docs/tiles.md): give --overlap N (at most " + std::to_string(std::max(1, side - 2)) +
+                          " samples here; more is closer) to accept approximate tiles, or evaluate the world whole");
+    // Default: the global nodes' direct reach (a droplet's path); at least 32. (A quarter tile when none has
+    // one: only for a single tile, where no seam pass runs.)
     const std::int64_t fallback = globalReach > 0 ? globalReach : side / 4;
     const std::int64_t want = overlap > 0 ? overlap : std::max<std::int64_t>(32, fallback);
     plan.overlapSamples = int(std::max<std::int64_t>(0, std::min<std::int64_t>(want, side - 2)));

@@ -10,7 +10,8 @@
 // on its window: the tile grown by a halo (the sum of the plan's radii, plus overlapSamples when a global node
 // runs), clipped to the world, then cropped. Without global nodes that is bit-identical to the same window of
 // the whole-world evaluation. With them, tiles are evaluated with overlapping windows (pass 1) and a seam pass
-// (pass 2) blends each tile with its neighbours' overlaps, so shared edges agree exactly.
+// (pass 2) blends each tile with its neighbours' overlaps, so shared edges agree exactly. The plan covers
+// every node a job evaluates: what the terrain, the exported ports and the material masks read.
 #pragma once
 
 #include <cstdint>
@@ -61,8 +62,11 @@ struct TilingPlan {
   std::vector<std::string> rangeNodes;   // ids of the range nodes that run (they need the world's range)
 };
 // overlap <= 0: the default overlap for global nodes: the largest direct reach among them
-// (NodeType::reachSamples(): a droplet's lifetime and brush, thermal's steps), else a quarter of a tile; at
-// least 32 samples, at most the smallest tile's side - 2.
+// (NodeType::reachSamples(): a droplet's lifetime and brush, thermal's steps, the coast's band); at least 32
+// samples, at most the smallest tile's side - 2. A global node without a bounded reach (reachSamples() 0:
+// stream power, drainage, filling, rivers, paths, L-systems) has no default: with more than one tile, a usage
+// error that gives the error measured for its type (docs/tiles.md) and asks for an explicit overlap, which
+// accepts approximate tiles.
 // The plan covers every node the job evaluates: what the terrain (the last node), each of `outputs` (the
 // --export ports) and each material layer's mask reads, so an exported blur gets its halo and an exported
 // diamond-square is refused like a terrain one.

@@ -163,7 +163,7 @@ orogen_cli_test(verify_no_file_argument 2 "^error: file is required" --lines 1 -
 
 # ---- tiles (issue 17): one tile of a tiled world, exact for local/radius/range nodes, seam pass for global ones
 # (tests/app/tile_checks.sh, tile_compare.py)
-foreach(case local range global exports packs usage)
+foreach(case local range global exports stream packs usage)
   orogen_cli_test(generate_tiles_${case} 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/tile_checks.sh ${O} ${GEN_OUT} ${case})
 endforeach()
 

@@ -14,6 +14,10 @@
 #   exports  a blur that feeds only an --export gets its halo (each tile's export bit-identical to the whole
 #            world's), a diamond-square that feeds only an --export is refused (exit 2, naming it), orogen
 #            verify re-runs an exported tile, and orogen plan's windows cover a material mask's source
+#   stream   stream-power (a global node without a bounded reach, issue 26 item 8): the default overlap is
+#            refused by generate and plan (exit 2, the measured error and --overlap N); with --overlap 32 the
+#            seam pass of river-valleys at 129², 2x2 tiles, is within the RMSE docs/tiles.md states (36 m);
+#            orogen verify re-runs a single-pass tile with its recorded overlap
 #   packs    --tile-naming unreal|unity|godot: a 2x2 pack per engine, the engine's file names and sizes and one
 #            NAME.pack.json
 #   usage    bad requests: exit 2, one line naming what is allowed, nothing written
@@ -140,6 +144,37 @@ r=lambda q: (q["x0"], q["y0"], q["width"], q["height"]); print(*r(t["rect"]), *r
   [ "$wx0" -le $((x0 - reach - 1)) ] && [ "$ww" -ge $((w + 2 * reach + 2)) ] ||
     fail "plan with a layer masked by the blur: window $wx0 $wy0 $ww $wh of tile $x0 $y0 $w $h (reach $reach)"
   ;;
+stream)
+  # expect_refused ARGS...: exit 2, the one-line refusal
+  expect_refused() {
+    local out rc
+    out=$("$o" "$@" 2>&1); rc=$?
+    [ $rc = 2 ] && [ "$(printf '%s\n' "$out" | grep -c '')" = 1 ] &&
+      printf '%s\n' "$out" | grep -q "^error: node 'stream-power' (stream-power) reaches the whole world, so its tiles differ from the whole world (measured: RMSE 12.6 % of the relief, .*give --overlap N (at most 63 samples here; more is closer) to accept approximate tiles" ||
+      fail "$*: exit $rc: $out"
+  }
+  rv=(--preset river-valleys --size 129)
+  expect_refused generate "${rv[@]}" --tiles 2,2 --tile 0,0 -o "$d/x.asc"
+  expect_refused generate "${rv[@]}" --tiles 2,2 --tile 0,0 --pass overlap --overlap-dir "$d"
+  expect_refused plan "${rv[@]}" --tiles 2,2 --out "$d/plan" --runner parallel
+  [ -e "$d/x.asc" ] || [ -e "$d/plan" ] && fail "a refused request wrote files"
+  gen "${rv[@]}" -o "$d/whole.asc" --no-sidecar
+  mkdir -p "$d/ov"
+  for ((j = 0; j < 2; j++)); do for ((i = 0; i < 2; i++)); do
+    gen "${rv[@]}" --tiles 2,2 --tile "$i,$j" --overlap 32 --pass overlap --overlap-dir "$d/ov"
+  done; done
+  for ((j = 0; j < 2; j++)); do for ((i = 0; i < 2; i++)); do
+    gen "${rv[@]}" --tiles 2,2 --tile "$i,$j" --overlap 32 --pass seam --overlap-dir "$d/ov" -o "$d/t_${i}_${j}.asc"
+  done; done
+  # Measured 28.6 m (of 381 m relief); 44.7 m with --overlap 16.
+  python3 "$here/tile_compare.py" --edges --total-rmse 36 "$d/whole.asc" "$d"/t_*.asc >"$d/cmp.txt" ||
+    fail "stream-power tiles with --overlap 32: $(grep -E 'FAIL|total' "$d/cmp.txt")"
+  "$o" plan "${rv[@]}" --tiles 2,2 --overlap 32 --out "$d/plan" --runner parallel >"$d/plan.txt" 2>&1 ||
+    fail "plan with --overlap 32: $(cat "$d/plan.txt")"
+  # orogen verify re-runs a single-pass tile with the overlap its sidecar records (there is no default).
+  gen "${rv[@]}" --tiles 2,2 --tile 1,0 --overlap 32 -o "$d/single.asc"
+  "$o" verify "$d/single.asc" >"$d/verify.txt" 2>&1 || fail "verify of a stream-power tile: $(cat "$d/verify.txt")"
+  ;;
 packs)
   # --tile-naming: every tile of a 2 x 2 pack per engine, named and encoded as the engine's tiled import expects,
   # with one NAME.pack.json
@@ -191,8 +226,8 @@ usage)
   expect 'at most 1048577 on a side' --preset fbm --tiles 100,100 --tile 0,0 --tile-size 16385 -o "$d/out/x.png"
   expect "^error: node 'diamond-square' \(diamond-square\) cannot be tiled" --preset diamond-square --tiles 2,2 --tile 0,0 -o "$d/out/x.png"
   expect '^error: --pass seam: this document has no global node' --preset fbm --tiles 2,2 --tile 0,0 --pass seam --overlap-dir "$d" -o "$d/out/x.png"
-  expect '^error: --pass overlap needs --overlap-dir DIR$' --preset eroded-alps --tiles 2,2 --tile 0,0 --pass overlap
-  expect '^error: --pass sideways: must be overlap or seam$' --preset eroded-alps --tiles 2,2 --tile 0,0 --pass sideways -o "$d/out/x.png"
+  expect '^error: --pass overlap needs --overlap-dir DIR$' --preset eroded-alps --tiles 2,2 --tile 0,0 --overlap 64 --pass overlap
+  expect '^error: --pass sideways: must be overlap or seam$' --preset eroded-alps --tiles 2,2 --tile 0,0 --overlap 64 --pass sideways -o "$d/out/x.png"
   expect '^error: --normal-map is not available with --tiles$' --preset fbm --tiles 2,2 --tile 0,0 -o "$d/out/x.png" --normal-map "$d/out/n.png"
   expect '^error: --normalise minmax would scale every tile' --preset fbm --tiles 2,2 --tile 0,0 -o "$d/out/x.png" --normalise minmax
   expect '^error: --tile needs --tiles N,M \(and --tile I,J\)$' --preset fbm --tile 0,0 -o "$d/out/x.png"

@@ -220,8 +220,9 @@ TEST(TileEvaluation, WindowsOfALargerWorldThanOneMap) {
   EXPECT_EQ(*k1, r->contentKey);
 }
 
-// The seam pass's default overlap: a droplet's reach (lifetime + brush) for hydraulic, a quarter tile for a
-// node without a bound (stream power), the value asked for otherwise.
+// The seam pass's default overlap: a droplet's reach (lifetime + brush) for hydraulic, the value asked for
+// otherwise. A node without a bound (stream power) has no default: refused, saying what was measured and how
+// to opt in (issue 26 item 8), but tiled with an explicit overlap, and whole (1x1) without one.
 TEST(TileGrid, DefaultOverlapFollowsTheGlobalNodesReach) {
   Document d;
   (void)d.addNode("fbm");
@@ -239,9 +240,37 @@ TEST(TileGrid, DefaultOverlapFollowsTheGlobalNodesReach) {
   Document sp;
   (void)sp.addNode("fbm");
   (void)sp.addNode("stream-power");
-  auto quarter = planTiling(sp, *grid);
-  ASSERT_TRUE(quarter);
-  EXPECT_EQ(quarter->overlapSamples, 4097 / 4);
+  auto refused = planTiling(sp, *grid);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().kind(), Error::Kind::Usage);
+  EXPECT_NE(refused.error().message().find("node 'stream-power' (stream-power) reaches the whole world, so its "
+                                           "tiles differ from the whole world (measured: RMSE "),
+            std::string::npos)
+      << refused.error().message();
+  EXPECT_NE(refused.error().message().find("give --overlap N (at most 4095 samples here"), std::string::npos)
+      << refused.error().message();
+  auto asked2 = planTiling(sp, *grid, 1024);
+  ASSERT_TRUE(asked2) << asked2.error().describe();
+  EXPECT_EQ(asked2->overlapSamples, 1024);
+  auto one = makeTileGrid(sp.terrain, 1, 1);
+  ASSERT_TRUE(one);
+  EXPECT_TRUE(planTiling(sp, *one));
+  // Every global type without a bounded reach is refused likewise; those with one (droplets, relaxation
+  // steps, the coast's band) get it as their default.
+  for (const NodeType* type : NodeRegistry::instance().all()) {
+    if (type->reach() != Reach::Global || !type->untileable().empty()) continue;
+    SCOPED_TRACE(std::string(type->type()));
+    Document g = docFor(*type, 97, 71);
+    auto small = makeTileGrid(g.terrain, 2, 2);
+    ASSERT_TRUE(small);
+    const bool bounded = type->reachSamples(g.nodes.back().params, 10000.0 / 96.0) > 0;
+    auto p = planTiling(g, *small);
+    EXPECT_EQ(bool(p), bounded);
+    if (!p) {
+      EXPECT_EQ(p.error().message().find("not measured"), std::string::npos) << p.error().message();
+    }
+    EXPECT_TRUE(planTiling(g, *small, 20));
+  }
 }
 
 TEST(TileEvaluation, UntileableTypesAreRefusedByName) {
