@@ -77,7 +77,8 @@ std::string nodesReferenceMarkdown() {
         // The seam pass's default overlap is the reach; without a bound there is none (core/tiling.hpp).
         md += t->reachSamples(ParamSet(t->schema()), 10.0) > 0
                   ? " (bounded: the seam pass's default overlap is its reach)"
-                  : " (no bounded reach: tiles need an explicit `--overlap` and are approximate, docs/tiles.md)";
+                  : " (no bounded reach: tiles need an explicit `--overlap` and are approximate, "
+                    "docs/tiles.md)";
       }
       md += ".\n";
       md += "\n| key | label | type | allowed | default | unit | help |\n";

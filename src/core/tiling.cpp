@@ -34,8 +34,8 @@ std::string measuredTileError(std::string_view type) {
            "3x2 tiles, overlap 31)";
   for (const Measured& m : kMeasured)
     if (m.type == type)
-      return "RMSE " + std::string(m.rmse) + " % of the relief, up to " + std::string(m.max) + " % at a sample (" +
-             std::string(m.where) + ")";
+      return "RMSE " + std::string(m.rmse) + " % of the relief, up to " + std::string(m.max) +
+             " % at a sample (" + std::string(m.where) + ")";
   return "not measured";
 }
 }  // namespace
@@ -138,11 +138,12 @@ Result<TilingPlan> planTiling(const Document& document, const TileGrid& grid, in
     const int side = std::min(smallestPart(grid.worldWidth, grid.tilesX), smallestPart(grid.worldHeight, grid.tilesY));
     // A node whose reach has no bound is only approximated by any overlap: no default, the user opts in.
     if (unbounded && plan.needsSeamPass && overlap <= 0)
-      return Error::usage("node '" + unbounded->id + "' (" + std::string(unbounded->type->type()) +
-                          ") reaches the whole world, so its tiles differ from the whole world (measured: " +
-                          measuredTileError(unbounded->type->type()) +
-                          "; docs/tiles.md): give --overlap N (at most " + std::to_string(std::max(1, side - 2)) +
-                          " samples here; more is closer) to accept approximate tiles, or evaluate the world whole");
+      return Error::usage(
+          "node '" + unbounded->id + "' (" + std::string(unbounded->type->type()) +
+          ") reaches the whole world, so its tiles differ from the whole world (measured: " +
+          measuredTileError(unbounded->type->type()) + "; docs/tiles.md): give --overlap N (at most " +
+          std::to_string(std::max(1, side - 2)) +
+          " samples here; more is closer) to accept approximate tiles, or evaluate the world whole");
     // Default: the global nodes' direct reach (a droplet's path); at least 32. (A quarter tile when none has
     // one: only for a single tile, where no seam pass runs.)
     const std::int64_t fallback = globalReach > 0 ? globalReach : side / 4;

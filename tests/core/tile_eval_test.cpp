@@ -3,6 +3,8 @@
 // at each of its modes: Local and Radius types bit for bit, Range types bit for bit given the world's range,
 // and the seam pass of Global types gives neighbouring tiles identical shared edges and a world within each
 // type's stated distance of the whole world's (docs/tiles.md).
+#include "core/tile_eval.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,7 +18,6 @@
 #include "core/evaluator.hpp"
 #include "core/image_source.hpp"
 #include "core/node.hpp"
-#include "core/tile_eval.hpp"
 #include "core/tiling.hpp"
 #include "node_variants.hpp"
 
@@ -243,9 +244,10 @@ TEST(TileGrid, DefaultOverlapFollowsTheGlobalNodesReach) {
   auto refused = planTiling(sp, *grid);
   ASSERT_FALSE(refused);
   EXPECT_EQ(refused.error().kind(), Error::Kind::Usage);
-  EXPECT_NE(refused.error().message().find("node 'stream-power' (stream-power) reaches the whole world, so its "
-                                           "tiles differ from the whole world (measured: RMSE "),
-            std::string::npos)
+  EXPECT_NE(
+      refused.error().message().find("node 'stream-power' (stream-power) reaches the whole world, so its "
+                                     "tiles differ from the whole world (measured: RMSE "),
+      std::string::npos)
       << refused.error().message();
   EXPECT_NE(refused.error().message().find("give --overlap N (at most 4095 samples here"), std::string::npos)
       << refused.error().message();
@@ -340,7 +342,8 @@ TEST(TileEvaluation, ExportedOutputsArePlannedLikeTheTerrain) {
         if (!r) return double(INFINITY);
         const std::vector<float> got = samples(cropTo(*r->outputs[0], *rect));
         const std::vector<float> want = windowOf(*whole->outputs[0], *rect);
-        for (std::size_t k = 0; k < got.size(); ++k) worst = std::max(worst, double(std::fabs(got[k] - want[k])));
+        for (std::size_t k = 0; k < got.size(); ++k)
+          worst = std::max(worst, double(std::fabs(got[k] - want[k])));
       }
     return worst;
   };
@@ -354,7 +357,8 @@ TEST(TileEvaluation, ExportedOutputsArePlannedLikeTheTerrain) {
   auto refused = planTiling(d, *grid, 0, lattice);
   ASSERT_FALSE(refused);
   EXPECT_EQ(refused.error().kind(), Error::Kind::Usage);
-  EXPECT_NE(refused.error().message().find("node 'lattice' (diamond-square) cannot be tiled"), std::string::npos)
+  EXPECT_NE(refused.error().message().find("node 'lattice' (diamond-square) cannot be tiled"),
+            std::string::npos)
       << refused.error().message();
   auto unknown = planTiling(d, *grid, 0, std::vector<PortRef>{PortRef{"nothing", {}}});
   ASSERT_FALSE(unknown);
@@ -433,7 +437,8 @@ GlobalTiles tileGlobal(const Document& d, int tilesX, int tilesY, int overlap) {
   EvalOptions opt;
   opt.threads = 2;
   for (const PortSpec& p : type.outputs())
-    if (p.name != std::string_view(kHeightPort)) opt.outputs.push_back(PortRef{"subject", std::string(p.name)});
+    if (p.name != std::string_view(kHeightPort))
+      opt.outputs.push_back(PortRef{"subject", std::string(p.name)});
   auto whole = evaluate(d, opt);
   if (!whole) {
     out.error = "whole world: " + whole.error().describe();
@@ -526,8 +531,10 @@ TEST(TileEvaluation, GlobalTypesCloseToTheWholeWorld) {
   for (const NodeType* type : NodeRegistry::instance().all()) {
     if (type->reach() != Reach::Global || !type->untileable().empty()) continue;
     SCOPED_TRACE(std::string(type->type()));
-    const auto bound = std::find_if(kBounds.begin(), kBounds.end(), [&](const Bound& b) { return b.type == type->type(); });
-    ASSERT_NE(bound, kBounds.end()) << "no closeness bound for global type " << type->type() << " (docs/tiles.md)";
+    const auto bound =
+        std::find_if(kBounds.begin(), kBounds.end(), [&](const Bound& b) { return b.type == type->type(); });
+    ASSERT_NE(bound, kBounds.end()) << "no closeness bound for global type " << type->type()
+                                    << " (docs/tiles.md)";
     const Document d = globalDoc(*type);
     const GlobalTiles t = tileGlobal(d, 3, 2, 31);
     ++checked;

@@ -70,8 +70,8 @@ class CoastNode final : public NodeType {
     };
   }
   std::string_view type() const override { return "coast"; }
-  // The mask is 0 beyond `band` of the shoreline, and a crossing lies between two samples: a sample depends on
-  // the input within band + 1 sample (the seam pass's default overlap, core/tiling.hpp).
+  // The mask is 0 beyond `band` of the shoreline, and a crossing lies between two samples: a sample depends
+  // on the input within band + 1 sample (the seam pass's default overlap, core/tiling.hpp).
   int reachSamples(const ParamSet& p, double spacingMetres) const override {
     return int(std::min(std::ceil(p.get("band") / spacingMetres), 1.0e6)) + 2;
   }
