@@ -53,7 +53,8 @@ bool writesOutputs(const GenerateArgs& a, const GeneratePlan& plan) {
 // --tiles: the job, and the flags a tile cannot take.
 Status prepareTile(const GenerateArgs& a, GeneratePlan& plan) {
   if (!tilesRequested(a.tiles)) return {};
-  auto t = prepareTileJob(a.tiles, plan.document());
+  // Planned from every output the run writes (the --export ports and the material masks), not only the terrain.
+  auto t = prepareTileJob(a.tiles, plan.document(), exportOutputs(plan.document(), a.exports));
   if (!t) return std::move(t).error();
   plan.tile = std::move(*t);
   const TilePass pass = plan.tile->pass;

@@ -42,7 +42,7 @@ void addTileOptions(CLI::App& cmd, TileArgs& a) {
   cmd.add_option("--tile-size", a.tileSize,
                  "Samples on a tile's side (tiles share edges: the world is N*(S-1)+1 wide); default: the document's size is the world's");
   cmd.add_option("--overlap", a.overlap,
-                 "Global nodes (erosion, hydrology): samples each tile's window overlaps its neighbours (default: the nodes' reach, e.g. a droplet's lifetime and brush, else a quarter tile; at least 32)");
+                 "Global nodes (erosion, hydrology): samples each tile's window overlaps its neighbours (default: the nodes' reach, e.g. a droplet's lifetime and brush; at least 32). Nodes without a bounded reach (stream-power, fill, flow, rivers, path, lsystem) have no default: giving it accepts approximate tiles (docs/tiles.md)");
   cmd.add_option("--pass", a.pass,
                  "Global nodes: 'overlap' writes the tile's window to --overlap-dir, 'seam' blends the neighbours' overlaps into -o");
   cmd.add_option("--overlap-dir", a.overlapDir, "Folder of the overlap files --pass overlap writes and --pass seam reads");
@@ -57,7 +57,17 @@ bool tilesRequested(const TileArgs& a) {
          !a.overlapDir.empty() || a.rangePassSize != kRangePassSize || !a.tileNaming.empty();
 }
 
-Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc) {
+std::vector<PortRef> exportOutputs(const Document& doc, const std::vector<std::string>& exports) {
+  std::vector<PortRef> out;
+  for (const std::string& text : exports) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos) continue;
+    if (auto ref = doc.findOutput(std::string_view(text).substr(0, eq))) out.push_back(std::move(*ref));
+  }
+  return out;
+}
+
+Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc, const std::vector<PortRef>& outputs) {
   if (a.tiles.empty()) {  // name the flag that was given
     const char* flag = !a.tile.empty()                      ? "--tile"
                        : a.tileSize != 0                    ? "--tile-size"
@@ -89,7 +99,7 @@ Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc) {
   job.i = ij->first;
   job.j = ij->second;
   job.rect = *rect;
-  auto plan = planTiling(doc, job.grid, a.overlap);
+  auto plan = planTiling(doc, job.grid, a.overlap, outputs);
   if (!plan) return std::move(plan).error();
   job.plan = std::move(*plan);
   job.window = tileWindow(job.grid, job.plan, job.rect);
