@@ -35,8 +35,9 @@ struct HugePageAllocator {
     const std::size_t bytes = n * sizeof(T);
     if (bytes < kHugePageMinBytes) return std::allocator<T>().allocate(n);
     const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
-    void* p = std::aligned_alloc(kHugePageBytes, rounded);
-    if (!p) throw std::bad_alloc();
+    // The aligned global operator new (not aligned_alloc): a test's counting operator new sees these buffers
+    // too (EvaluatorMemory.DeclaredScratchCoversWhatEachNodeAllocates).
+    void* p = ::operator new(rounded, std::align_val_t(kHugePageBytes));
     adviseHugePages(p, rounded);
     return static_cast<T*>(p);
   }
@@ -44,7 +45,7 @@ struct HugePageAllocator {
     if (n * sizeof(T) < kHugePageMinBytes) {
       std::allocator<T>().deallocate(p, n);
     } else {
-      std::free(p);
+      ::operator delete(p, std::align_val_t(kHugePageBytes));
     }
   }
   template <class U>

@@ -105,8 +105,9 @@ class NodeType {
   // the evaluator then fills them first. EvaluatorPoison.* checks every type's answer.
   virtual bool needsZeroedOutputs() const { return false; }
   // Memory run() needs besides its outputs, in bytes per sample of the map (flow graphs, queues, copies):
-  // estimateMemory() adds it at this node. Measured at 2049² with its ports asked for, rounded up
-  // (bench/node_memory.sh).
+  // estimateMemory() adds it at this node. EvaluatorMemory.DeclaredScratchCoversWhatEachNodeAllocates counts
+  // what run() allocates (257² to 513², every port asked for) and holds this figure to it: at least the
+  // measured growth per sample, at most 1.5x it + 1 byte. (bench/node_memory.sh gives resident bytes at 2049².)
   virtual double scratchBytesPerSample() const { return 0.0; }
   // Its reach (see Reach). Global unless the type says otherwise: a type that claims less must be exact on
   // tiles (TileEvaluation.* checks every registered type).

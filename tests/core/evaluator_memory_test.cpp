@@ -1,14 +1,74 @@
 // estimateMemory() (issue 16: big worlds fail cleanly) predicts the maps an evaluation holds at its worst
 // moment from the plan alone; these tests hold it to what the evaluator really holds (the map pool's count
 // of maps handed out and not returned), for chains, branches, requested outputs, ports and a flat input.
+//
+// DeclaredScratchCoversWhatEachNodeAllocates holds every type's scratchBytesPerSample() to what its run()
+// really allocates: this file replaces the global operator new/delete of the core_tests binary with ones that
+// count the bytes live (malloc_usable_size, so delete needs no size) and, while a measurement runs, the most
+// live at once. The flow graphs and other large buffers (HugePageAllocator) go through the aligned
+// operator new, so they count too.
 #include <gtest/gtest.h>
+#include <malloc.h>
 
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <new>
 #include <string>
 #include <vector>
 
 #include "core/document.hpp"
+#include "core/erosion/flow_routing.hpp"
 #include "core/evaluator.hpp"
+#include "core/hash.hpp"
 #include "core/node.hpp"
+#include "core/parallel.hpp"
+#include "node_variants.hpp"
+
+namespace {
+
+std::atomic<long long> gLiveBytes{0};
+std::atomic<long long> gPeakBytes{0};
+std::atomic<bool> gTrackPeak{false};
+
+void* counted(void* p) {
+  if (!p) throw std::bad_alloc();
+  const long long live = gLiveBytes.fetch_add(static_cast<long long>(malloc_usable_size(p)), std::memory_order_relaxed) +
+                         static_cast<long long>(malloc_usable_size(p));
+  if (gTrackPeak.load(std::memory_order_relaxed)) {
+    long long peak = gPeakBytes.load(std::memory_order_relaxed);
+    while (live > peak && !gPeakBytes.compare_exchange_weak(peak, live, std::memory_order_relaxed)) {
+    }
+  }
+  return p;
+}
+void uncounted(void* p) noexcept {
+  if (!p) return;
+  gLiveBytes.fetch_sub(static_cast<long long>(malloc_usable_size(p)), std::memory_order_relaxed);
+  std::free(p);
+}
+void* alignedAlloc(std::size_t n, std::align_val_t a) {
+  const std::size_t al = std::max(static_cast<std::size_t>(a), sizeof(void*));
+  void* p = nullptr;
+  if (posix_memalign(&p, al, n ? n : 1) != 0) p = nullptr;
+  return counted(p);
+}
+
+}  // namespace
+
+void* operator new(std::size_t n) { return counted(std::malloc(n ? n : 1)); }
+void* operator new[](std::size_t n) { return counted(std::malloc(n ? n : 1)); }
+void* operator new(std::size_t n, std::align_val_t a) { return alignedAlloc(n, a); }
+void* operator new[](std::size_t n, std::align_val_t a) { return alignedAlloc(n, a); }
+void operator delete(void* p) noexcept { uncounted(p); }
+void operator delete[](void* p) noexcept { uncounted(p); }
+void operator delete(void* p, std::size_t) noexcept { uncounted(p); }
+void operator delete[](void* p, std::size_t) noexcept { uncounted(p); }
+void operator delete(void* p, std::align_val_t) noexcept { uncounted(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { uncounted(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { uncounted(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { uncounted(p); }
 
 namespace orogen {
 namespace {
@@ -87,6 +147,98 @@ TEST(EvaluatorMemory, ScratchMemoryAndSizeScaleTheBytes) {
   auto s = estimateMemory(d, small);
   ASSERT_TRUE(s);
   EXPECT_EQ(s->mapBytes, 1025u * 1025u * 4u);
+}
+
+// The most bytes live at once while `fn` ran, beyond those live when it started.
+template <class F>
+long long peakBytesDuring(F&& fn) {
+  const long long before = gLiveBytes.load();
+  gPeakBytes.store(before);
+  gTrackPeak.store(true);
+  fn();
+  gTrackPeak.store(false);
+  return gPeakBytes.load() - before;
+}
+
+struct RunPeak {
+  std::string error;  // empty: ran
+  long long bytes = 0;
+};
+
+// `type` at its defaults (testing::docFor: fbm and ridged inputs) at n x n on 10 km: the peak bytes its run()
+// allocated beyond its outputs, every port asked for, on 2 threads, from an empty flow-graph pool.
+RunPeak runPeak(const NodeType& type, int n) {
+  Document d = testing::docFor(type, n, n);
+  Node& node = d.nodes.back();
+  if (type.type() == "hydraulic") {
+    EXPECT_TRUE(node.params.set("droplets", 100.0));  // fewer droplets, the same buffers
+  }
+  if (type.type() == "path") {  // at its defaults (no points) the path passes its input through
+    EXPECT_TRUE(node.params.setFromText("points", "500 700, 4000 6000, 9500 9000"));
+  }
+  Document inputs = d;
+  inputs.nodes.pop_back();
+  EvalOptions io;
+  io.threads = 2;
+  io.outputs = {PortRef{"base", {}}, PortRef{"base2", {}}};
+  auto in = evaluate(inputs, io);
+  EXPECT_TRUE(in) << in.error().describe();
+  if (!in) return {"inputs failed", 0};
+  std::vector<Heightmap> maps;
+  for (std::size_t p = 0; p < type.outputs().size(); ++p) maps.emplace_back(n, n, d.terrain.extent());
+  std::vector<Heightmap*> out;
+  for (Heightmap& m : maps) out.push_back(&m);
+  RowRunner rows(2);
+  const std::uint64_t seed = mixSeed(d.terrain.seed, 0);
+  const Heightmap* input = type.category() == NodeCategory::Generator ? nullptr : in->outputs[0].get();
+  const Heightmap* input2 = type.hasSlot(Slot::Input2) ? in->outputs[1].get() : nullptr;
+  NodeRunContext ctx{node.params, d.terrain, seed, input, input2, rows, d.baseDir};
+  erosion::FlowGraphLease::releaseIdle();
+  RunPeak r;
+  r.bytes = peakBytesDuring([&] {
+    auto st = type.run(ctx, out);
+    if (!st) r.error = st.error().describe();
+  });
+  erosion::FlowGraphLease::releaseIdle();
+  return r;
+}
+
+TEST(EvaluatorMemory, TheCountingAllocatorSeesHeapAndHugePageBuffers) {
+  std::vector<char> small;
+  HugeVector<std::int32_t> big;
+  const long long peak = peakBytesDuring([&] {
+    small.resize(1000);
+    big.resize(std::size_t(2) << 20);  // 8 MiB: on huge pages, through the aligned operator new
+  });
+  EXPECT_GE(peak, 1000 + (8ll << 20));
+  EXPECT_LT(peak, (8ll << 20) + (4ll << 20));
+}
+
+// estimateMemory() adds scratchBytesPerSample() x samples at each node: that figure must cover what run()
+// allocates, per sample, and not overstate it by much (or big worlds are refused for nothing). Measured as the
+// growth of the peak from 257² to 513² over the growth in samples, so buffers of a fixed size (droplet batches,
+// brushes) and of a few rows drop out, as they do at 2049², where the declared figures were measured.
+TEST(EvaluatorMemory, DeclaredScratchCoversWhatEachNodeAllocates) {
+  constexpr int kSmall = 257, kLarge = 513;
+  constexpr double kMaxOverstatement = 1.5;  // declared <= 1.5 x measured + 1 byte
+  constexpr double kSlackBytes = 0.25;       // what a type declaring 0 may still allocate a sample (row buffers)
+  const double samples = double(kLarge) * kLarge - double(kSmall) * kSmall;
+  int checked = 0;
+  for (const NodeType* type : NodeRegistry::instance().all()) {
+    SCOPED_TRACE(std::string(type->type()));
+    const RunPeak small = runPeak(*type, kSmall);
+    const RunPeak large = runPeak(*type, kLarge);
+    ASSERT_EQ(small.error, large.error);
+    if (!small.error.empty()) continue;  // e.g. the image node without a file
+    const double measured = std::max(0.0, double(large.bytes - small.bytes) / samples);
+    const double declared = type->scratchBytesPerSample();
+    std::printf("%-16s declared %5.1f B/sample, measured %6.2f (peak %lld B at %d², %lld B at %d²)\n",
+                std::string(type->type()).c_str(), declared, measured, small.bytes, kSmall, large.bytes, kLarge);
+    EXPECT_LE(measured, declared + kSlackBytes) << "run() allocates more than scratchBytesPerSample() declares";
+    EXPECT_LE(declared, kMaxOverstatement * measured + 1.0) << "scratchBytesPerSample() overstates what run() allocates";
+    ++checked;
+  }
+  EXPECT_GT(checked, 40) << "most types run at their defaults";
 }
 
 }  // namespace

@@ -632,6 +632,15 @@ FlowGraphLease::~FlowGraphLease() {
   pool.idle.push_back(std::move(graph_));
 }
 
+void FlowGraphLease::releaseIdle() {
+  std::vector<std::unique_ptr<FlowGraph>> idle;
+  GraphPool& pool = GraphPool::instance();
+  {
+    std::lock_guard lock(pool.mutex);
+    idle.swap(pool.idle);
+  }
+}
+
 bool forEachChunk(std::span<const std::int32_t> order, RowRunner& rows, const std::function<void(int)>& fn) {
   // One task per thread (forRows blocks hold up to 16 "rows"), each pulling chunks from a shared counter.
   constexpr int kSpread = 16;

@@ -98,6 +98,9 @@ class FlowGraphLease {
   FlowGraph& operator*() { return *graph_; }
   FlowGraph* operator->() { return graph_.get(); }
 
+  // Frees the idle graphs (tests that measure what a node allocates start from an empty pool).
+  static void releaseIdle();
+
   static constexpr std::size_t kMaxIdle = 2;
   static constexpr std::size_t kMaxIdleBytes = std::size_t(1) << 30;
 

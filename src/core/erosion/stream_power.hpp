@@ -23,9 +23,11 @@
 // runs per stack chunk (complete outlet trees, written only by their own task); diffusion writes each cell
 // from the previous substep. Bit-identical for any thread count.
 //
-// Memory beyond the in/out heightmap: about 37 bytes a cell: double heights (8) and diffusion buffer (8,
-// when D > 0), receivers (4), stack (4) and its per-chunk copy (4), drainage counts (4), basin labels (4),
-// donor masks (1); 37 MiB at 1025^2, 592 MiB at 4097^2. The flow and erosion maps reuse these buffers.
+// Memory beyond the in/out heightmap: buffers of 49 bytes a cell: double heights (8) and diffusion buffer
+// (8), receivers (4), stack (4) and receiver positions (4) and their per-chunk copies (8, grown by doubling:
+// up to 8 more allocated), drainage counts in grid and stack order (8), basin labels (4), donor masks (1).
+// 59 bytes a cell allocated at 513² (EvaluatorMemory.DeclaredScratchCoversWhatEachNodeAllocates; the node
+// declares 60). The flow and erosion maps reuse these buffers.
 #pragma once
 
 #include <string>

@@ -69,7 +69,9 @@ class HydraulicNode final : public NodeType {
   int reachSamples(const ParamSet& p, double spacingMetres) const override {
     return int(std::min(std::ceil((p.get("lifetime") + p.get("radius")) / spacingMetres), 1.0e6)) + 1;
   }
-  double scratchBytesPerSample() const override { return 5.0; }  // bench/node_memory.sh: 4
+  // Beyond its outputs only fixed-size buffers (a droplet batch, ~1.3 MB; the brush): none per sample
+  // (EvaluatorMemory.DeclaredScratchCoversWhatEachNodeAllocates measures what run() allocates).
+  double scratchBytesPerSample() const override { return 0.0; }
   std::string_view label() const override { return "Hydraulic erosion"; }
   std::string_view help() const override {
     return "Droplets run downhill, picking up sediment and laying it down: gullies, channels, fans";
@@ -130,7 +132,8 @@ class ThermalNode final : public NodeType {
   int reachSamples(const ParamSet& p, double spacingMetres) const override {
     return int(std::min(std::ceil(p.get("iterations") * erosion::kReferenceStepMetres / spacingMetres), 1.0e6)) + 1;
   }
-  double scratchBytesPerSample() const override { return 4.0; }  // bench/node_memory.sh: 2.2-3.1
+  // The double buffer (4) plus ~50 padded rows a running task (EvaluatorMemory.Declared*: 4.27 at 513², 2 threads).
+  double scratchBytesPerSample() const override { return 5.0; }
   std::string_view label() const override { return "Thermal erosion"; }
   std::string_view help() const override {
     return "Material slides down where the slope is steeper than the talus angle: scree slopes, softened cliffs";
@@ -187,7 +190,9 @@ class StreamPowerNode final : public NodeType {
  public:
   StreamPowerNode() : params_(specsFrom(kStreamPowerFields, erosion::streamPowerParamTable())) {}
   std::string_view type() const override { return "stream-power"; }
-  double scratchBytesPerSample() const override { return 56.0; }  // bench/node_memory.sh: 51.6
+  // Allocated by run() (EvaluatorMemory.Declared*: 59.0 at 513²; docs/erosion.md lists the buffers); resident
+  // at 2049² 51.6 (bench/node_memory.sh: the chunk lists' spare capacity is never touched).
+  double scratchBytesPerSample() const override { return 60.0; }
   std::string_view label() const override { return "Stream-power erosion"; }
   std::string_view help() const override {
     return "Landscape evolution: uplift, rivers cutting by the stream-power law and hillslope diffusion (dendritic "
