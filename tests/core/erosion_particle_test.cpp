@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "core/erosion/hydraulic.hpp"
+#include "core/erosion/port_scale.hpp"
 #include "core/erosion/thermal.hpp"
 #include "core/parallel.hpp"
 #include "core/terrain_fixtures.hpp"
@@ -137,24 +138,30 @@ TEST(HydraulicErosion, BitIdenticalForAnyThreadCount) {
   EXPECT_FALSE(ref == in);
 }
 
-TEST(HydraulicErosion, MasksAreNormalisedAndMatchTheChange) {
+// The ports are in world units (port_scale.hpp): erosion and deposition the net change in metres over their
+// fixed scale, flow a drainage area. (Each used to be divided by its map's maximum, so its largest value was 1
+// whatever happened, and a tile's mask differed from the world's.)
+TEST(HydraulicErosion, MasksAreMetresOverAFixedScale) {
   Heightmap h = world(129, 5000.0, 1000.0, hills);
   const Heightmap in = h;
   Heightmap flow(129, 129), ero(129, 129), dep(129, 129);
   RowRunner rows(2);
   auto r = erosion::hydraulic(smallParams(), h, HydraulicMaps{&flow, &ero, &dep}, rows);
   ASSERT_TRUE(r) << r.error().describe();
-  float mf = 0, me = 0, md = 0;
+  int partial = 0, flowing = 0;
   for (std::size_t i = 0; i < h.sampleCount(); ++i) {
     const float f = flow.data()[i], e = ero.data()[i], d = dep.data()[i], dh = h.data()[i] - in.data()[i];
-    ASSERT_TRUE(f >= 0.0f && f <= 1.0f && e >= 0.0f && e <= 1.0f && d >= 0.0f && d <= 1.0f);
+    ASSERT_TRUE(f >= 0.0f && f <= 1.0f);
+    const double metres = double(dh) * 1000.0;
+    ASSERT_EQ(e, erosion::depthPort(-metres, erosion::kHydraulicErosionScaleMetres)) << i;
+    ASSERT_EQ(d, erosion::depthPort(metres, erosion::kHydraulicDepositionScaleMetres)) << i;
     if (dh > 0) { EXPECT_TRUE(d > 0 && e == 0); }
     if (dh < 0) { EXPECT_TRUE(e > 0 && d == 0); }
-    mf = std::max(mf, f), me = std::max(me, e), md = std::max(md, d);
+    partial += (e > 0.0f && e < 1.0f) || (d > 0.0f && d < 1.0f);
+    flowing += f > 0.0f;
   }
-  EXPECT_EQ(mf, 1.0f);
-  EXPECT_EQ(me, 1.0f);
-  EXPECT_EQ(md, 1.0f);
+  EXPECT_GT(partial, 1000) << "the scale does not saturate every changed sample";
+  EXPECT_GT(flowing, 100) << "droplets from more than 100 m² pass some samples";
 }
 
 TEST(HydraulicErosion, SpeedNeverGoesNaNClimbing) {

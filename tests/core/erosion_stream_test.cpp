@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "core/erosion/flow_routing.hpp"
+#include "core/erosion/port_scale.hpp"
 #include "core/erosion/stream_power.hpp"
 #include "core/hydrology/fill.hpp"
 #include "terrain_fixtures.hpp"
@@ -310,7 +311,72 @@ void expectBitIdentical(double diffusivity) {
   }
   for (float v : refFlow.data()) ASSERT_TRUE(v >= 0.0f && v <= 1.0f);
   for (float v : refErosion.data()) ASSERT_TRUE(v >= 0.0f && v <= 1.0f);
-  EXPECT_FLOAT_EQ(*std::max_element(refErosion.data().begin(), refErosion.data().end()), 1.0f);
+}
+
+// The ports are in world units (port_scale.hpp): erosion is the metres removed over its fixed scale, so the
+// map's largest value is the report's maximum over that scale (not 1, as when each map was divided by its
+// own maximum); flow is the drainage area's transfer, the same at every cell that drains as much.
+TEST(StreamPower, PortsAreMetresAndSquareMetresOverFixedScales) {
+  StreamPowerParams p;
+  p.durationYears = 5 * p.timeStepYears;
+  const Heightmap init = fixtures::noiseTerrain(129, 5);
+  Heightmap h = init, flow(129, 129), erosion(129, 129);
+  RowRunner rows(2);
+  auto r = streamPower(p, h, {&flow, &erosion}, rows);
+  ASSERT_TRUE(r) << r.error().describe();
+  ASSERT_GT(r->maxErosionMetres, 0.0);
+  EXPECT_FLOAT_EQ(*std::max_element(erosion.data().begin(), erosion.data().end()),
+                  depthPort(r->maxErosionMetres, kStreamPowerErosionScaleMetres));
+  // No time steps: the flow of the input, routed in metres as the solver does.
+  p.durationYears = 0.0;
+  h = init;
+  ASSERT_TRUE(streamPower(p, h, {&flow, nullptr}, rows));
+  StreamPowerSolver solver(p, 129, 129, init.spacingMetres());
+  for (std::size_t i = 0; i < init.sampleCount(); ++i)
+    solver.metres()[i] = double(init.data()[i]) * init.extent().maxHeightMetres;
+  ASSERT_TRUE(solver.route(rows));
+  const std::vector<std::uint32_t>& cells = solver.drainageCells();
+  const double cellArea = init.spacingMetres() * init.spacingMetres();
+  int channels = 0;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    ASSERT_EQ(flow.data()[i], flowPort(cells[i] * cellArea, kStreamPowerFlowLowM2, kStreamPowerFlowHighM2)) << i;
+    channels += flow.data()[i] > 0.0f;
+  }
+  EXPECT_GT(channels, 100);
+  EXPECT_EQ(flowPort(1.0e4, 1.0e4, 1.0e8), 0.0f);
+  EXPECT_FLOAT_EQ(flowPort(1.0e6, 1.0e4, 1.0e8), 0.5f);
+  EXPECT_EQ(flowPort(1.0e9, 1.0e4, 1.0e8), 1.0f);
+}
+
+// A V-shaped valley on 1 km, 0.3 |x - 500 m| + 0.05 y (metres), draining north: its floor collects the whole
+// map's width, a drainage area in m² that does not depend on the resolution, and its sides drain less than a
+// hectare. At 129² and 513² (no time steps: the routing of the input) the flow ports agree at the same world
+// positions within 0.01 wherever the floor drains at least 100 m of valley (near its head a coarse cell's own
+// area is a larger part of what drains there). Over log(cells) / log(samples) (before) they differed by up
+// to 0.09 (the sides: a cell draining only itself is 0 at both sizes, one fine cell from the edge 0.09).
+TEST(StreamPower, FlowPortAgreesAtTwoResolutions) {
+  const auto flowOf = [](int n) {
+    Heightmap h(n, n, WorldExtent{1000.0, 1000.0});
+    const double s = h.spacingMetres();
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) h.at(x, y) = float((0.3 * std::fabs(x * s - 500.0) + 0.05 * y * s) / 1000.0);
+    StreamPowerParams p;
+    p.durationYears = 0.0;
+    Heightmap flow(n, n);
+    RowRunner rows(2);
+    EXPECT_TRUE(streamPower(p, h, {&flow, nullptr}, rows));
+    return flow;
+  };
+  const Heightmap coarse = flowOf(129), fine = flowOf(513);
+  double worst = 0.0;
+  float floorFlow = 0.0f;
+  for (int y = 0; y < 129; ++y) {
+    if (y * 1000.0 / 128.0 > 900.0) break;
+    for (int x = 0; x < 129; ++x) worst = std::max(worst, double(std::fabs(coarse.at(x, y) - fine.at(4 * x, 4 * y))));
+    floorFlow = std::max(floorFlow, coarse.at(64, y));
+  }
+  EXPECT_GT(floorFlow, 0.45f) << "the valley floor drains the map (1 km², 0.5)";
+  EXPECT_LE(worst, 0.01);
 }
 
 // D dt / dx^2 = 0.66 (ADI) and 0.16 (explicit) on a 129^2, 10 km grid.

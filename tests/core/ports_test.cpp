@@ -2,8 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
 
 #include "core/document.hpp"
+#include "core/erosion/port_scale.hpp"
 #include "core/evaluator.hpp"
 
 namespace orogen {
@@ -63,7 +67,8 @@ TEST(Ports, RequestedOutputIsTheNodesMask) {
   const Heightmap& talus = *r->outputs[0];
   const auto [lo, hi] = std::minmax_element(talus.data().begin(), talus.data().end());
   EXPECT_GE(*lo, 0.0f);
-  EXPECT_FLOAT_EQ(*hi, 1.0f) << "a mask is 0..1 and something came to rest";
+  EXPECT_GT(*hi, 0.0f) << "something came to rest";
+  EXPECT_LE(*hi, 1.0f) << "a mask is 0..1";
   // The radial node's height is the input of the erosion, not the eroded result.
   EXPECT_NE(*r->outputs[1], *r->heightmap);
   auto alone = evaluate([&] {
@@ -156,6 +161,91 @@ TEST(Ports, BadOutputsAndLinksAreUsageErrorsNamingThePorts) {
   ASSERT_FALSE(v);
   EXPECT_NE(v.error().describe().find("a radial node has no port 'talus' (ports: height)"), std::string::npos)
       << v.error().describe();
+}
+
+// ---- erosion ports in world units (issue 26, item 9): a port is the same on a tile as on the whole world
+// where the algorithm's reach allows, and the same at two resolutions where the erosion is.
+
+// Two radial cones on flat ground: a steep, tall one on the east, a lower one on the west; `then` adds the
+// erosion node under test.
+Document twoCones(int w, int h, double sizeMetres, double eastRadius, double westRadius) {
+  Document d;
+  d.terrain.width = w;
+  d.terrain.height = h;
+  d.terrain.sizeMetres = sizeMetres;
+  d.terrain.maxHeightMetres = 1000.0;
+  EXPECT_TRUE(d.addNode("radial"));
+  EXPECT_TRUE(d.nodes[0].params.setFromText("profile", "cone"));
+  EXPECT_TRUE(d.nodes[0].params.set("center_x", 0.75));
+  EXPECT_TRUE(d.nodes[0].params.set("radius", eastRadius));
+  EXPECT_TRUE(d.addNode("radial"));
+  EXPECT_TRUE(d.nodes[1].params.setFromText("profile", "cone"));
+  EXPECT_TRUE(d.nodes[1].params.setFromText("blend", "max"));
+  EXPECT_TRUE(d.nodes[1].params.set("center_x", 0.2));
+  EXPECT_TRUE(d.nodes[1].params.set("radius", westRadius));
+  EXPECT_TRUE(d.nodes[1].params.set("height", 0.4));
+  return d;
+}
+
+// The port of the last node over the whole world and over the window [0, winW) x [0, h) (a west tile and
+// its halo); calls check(x, y, world, window) at every sample of the window.
+void compareWindow(const Document& d, const std::string& port, int winW,
+                   const std::function<void(int, int, float, float)>& check) {
+  EvalOptions o;
+  o.outputs = {PortRef::parse(port)};
+  auto whole = evaluate(d, o);
+  ASSERT_TRUE(whole) << whole.error().describe();
+  o.window = TileRect{0, 0, winW, d.terrain.height};
+  auto tile = evaluate(d, o);
+  ASSERT_TRUE(tile) << tile.error().describe();
+  const Heightmap& a = *whole->outputs[0];
+  const Heightmap& b = *tile->outputs[0];
+  ASSERT_EQ(b.width(), winW);
+  for (int y = 0; y < d.terrain.height; ++y)
+    for (int x = 0; x < winW; ++x) check(x, y, a.at(x, y), b.at(x, y));
+}
+
+// Thermal relaxation reaches `iterations` samples (13 here): beyond that from the window's inner edge a
+// tile's heights are the world's bit for bit, and so must its talus port be. Scaled by each map's maximum
+// (before) the tile's mask, which does not hold the east cone's scree, read up to 3x the world's.
+TEST(Ports, ThermalTalusOnATileIsTheWorldsAwayFromItsEdge) {
+  Document d = twoCones(97, 65, 1500.0, 300.0, 250.0);  // 15.6 m spacing; 1000 m over 300 m: far past 35°
+  ASSERT_TRUE(d.addNode("thermal"));
+  ASSERT_TRUE(d.nodes[2].params.set("iterations", 20));  // 13 steps at 15.6 m
+  const int winW = 49, reach = 14;
+  int compared = 0, nonZero = 0;
+  compareWindow(d, "thermal:talus", winW, [&](int x, int y, float world, float tile) {
+    if (x >= winW - 1 - reach) return;
+    ++compared;
+    nonZero += world > 0.0f;
+    ASSERT_EQ(world, tile) << x << "," << y;
+  });
+  EXPECT_GT(compared, 2000);
+  EXPECT_GT(nonZero, 100) << "the west cone sheds scree inside the compared part";
+}
+
+// Drainage area on a cone's flanks comes from the flank above only: inside the window it is the world's
+// (stream power with no time steps routes the input). The flat ground between the cones drains to the
+// edges, a global reach: it is left out. Over log(window cells) (before) every tile sample differed.
+TEST(Ports, StreamPowerFlowOnATileIsTheWorldsOnTheHillsItHoldsWhole) {
+  Document d = twoCones(97, 65, 30000.0, 6000.0, 5000.0);  // 312 m spacing: every cell is over a hectare
+  ASSERT_TRUE(d.addNode("stream-power"));
+  ASSERT_TRUE(d.nodes[2].params.set("duration", 0.0));
+  auto input = evaluate([&] {
+    Document cones = d;
+    cones.nodes.pop_back();
+    return cones;
+  }());
+  ASSERT_TRUE(input);
+  const int winW = 49;
+  int compared = 0;
+  compareWindow(d, "stream-power:flow", winW, [&](int x, int y, float world, float tile) {
+    if (x == 0 || y == 0 || y == 64 || x >= winW - 1 || !(input->heightmap->at(x, y) > 0.0f)) return;
+    ++compared;
+    ASSERT_GT(world, 0.0f) << x << "," << y;
+    ASSERT_FLOAT_EQ(world, tile) << x << "," << y;
+  });
+  EXPECT_GT(compared, 500);
 }
 
 }  // namespace

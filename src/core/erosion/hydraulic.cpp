@@ -7,6 +7,7 @@
 // order) so that their long dependency chains overlap (~1.6x); floor() is an int conversion of
 // non-negative positions.
 #include "core/erosion/hydraulic.hpp"
+#include "core/erosion/port_scale.hpp"
 
 #include <algorithm>
 #include <cfloat>
@@ -320,23 +321,6 @@ Status checkParams(const HydraulicParams& p) {
   return {};
 }
 
-// Max of f(i) >= 0 over the map, rows in parallel, exact (max is order independent).
-template <class F>
-float parallelMax(RowRunner& rows, int W, int H, F f) {
-  std::vector<float> rowMax(std::size_t(H), 0.0f);
-  rows.forRows(H, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      float m = 0.0f;
-      for (int x = 0; x < W; ++x) {
-        const float v = f(std::size_t(y) * std::size_t(W) + std::size_t(x));
-        m = v > m ? v : m;
-      }
-      rowMax[std::size_t(y)] = m;
-    }
-  });
-  return *std::max_element(rowMax.begin(), rowMax.end());
-}
-
 }  // namespace
 
 std::uint64_t dropletCount(const HydraulicParams& p, const Heightmap& height) {
@@ -489,16 +473,16 @@ Result<HydraulicReport> hydraulic(const HydraulicParams& p, Heightmap& height, c
     }
   }
 
-  // Masks.
+  // Masks, in world units (port_scale.hpp): nothing here depends on the map's maximum or size.
   rows.setStage(0.95f, 1.0f);
   float* h = height.data().data();
   if (maps.flow) {
+    // F / (droplets per m² x initial water): the area whose droplets' water passed the sample, in m².
+    const double perM2 = p.dropletsPerKm2 * 1e-6 * p.initialWater;
+    const double toArea = perM2 > 0.0 ? 1.0 / perM2 : 0.0;
     float* f = maps.flow->data().data();
-    const float mx = parallelMax(rows, W, H, [&](std::size_t i) { return f[i]; });
-    const float lmx = std::log1p(mx);
     rows.forRows(H, [&](int y0, int y1) {
-      for (std::size_t i = std::size_t(y0) * W; i < std::size_t(y1) * W; ++i)
-        f[i] = mx > 0.0f ? std::min(std::log1p(f[i]) / lmx, 1.0f) : 0.0f;
+      for (std::size_t i = std::size_t(y0) * W; i < std::size_t(y1) * W; ++i) f[i] = flowPort(double(f[i]) * toArea, kHydraulicFlowLowM2, kHydraulicFlowHighM2);
     });
   }
   if (orig) {
@@ -509,17 +493,11 @@ Result<HydraulicReport> hydraulic(const HydraulicParams& p, Heightmap& height, c
       for (std::size_t i = std::size_t(y0) * W; i < std::size_t(y1) * W; ++i) {
         float net = h[i] - o[i];
         if (!(std::fabs(net) <= FLT_MAX)) net = 0.0f;
-        if (de) de[i] = net > 0.0f ? net : 0.0f;
-        if (er) er[i] = net < 0.0f ? -net : 0.0f;
+        const double metres = double(net) * Hm;
+        if (de) de[i] = depthPort(metres, kHydraulicDepositionScaleMetres);
+        if (er) er[i] = depthPort(-metres, kHydraulicErosionScaleMetres);
       }
     });
-    for (float* m : {er, de}) {
-      if (!m) continue;
-      const float mx = parallelMax(rows, W, H, [&](std::size_t i) { return m[i]; });
-      rows.forRows(H, [&](int y0, int y1) {  // a division, so that the maximum maps to exactly 1
-        for (std::size_t i = std::size_t(y0) * W; i < std::size_t(y1) * W; ++i) m[i] = mx > 0.0f ? m[i] / mx : 0.0f;
-      });
-    }
   }
   rows.setStage(0.0f, 1.0f);
   if (rows.cancelled()) return Error::cancelled();

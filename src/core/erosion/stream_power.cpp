@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/erosion/port_scale.hpp"
+
 namespace orogen::erosion {
 namespace {
 constexpr double kFillMetres = 1e-6;   // a filled cell sits this far above its receiver
@@ -392,24 +394,24 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
   }
   rep.meanHeightChangeMetres = total / double(hm.size());
   if (maps.erosion) {
-    const double inv = rep.maxErosionMetres > 0.0 ? 1.0 / rep.maxErosionMetres : 0.0;
-    float* out = maps.erosion->data().data();
+    float* out = maps.erosion->data().data();  // metres over a fixed scale (port_scale.hpp)
     rows.forRows(hh, [&](int y0, int y1) {
       for (int y = y0; y < y1; ++y)
         for (int x = 0; x < w; ++x) {
           const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-          out[i] = (x > 0 && y > 0 && x < w - 1 && y < hh - 1) ? float(eroded(i) * inv) : 0.0f;
+          const bool interior = x > 0 && y > 0 && x < w - 1 && y < hh - 1;
+          out[i] = interior ? depthPort(eroded(i), kStreamPowerErosionScaleMetres) : 0.0f;
         }
     });
   }
   if (maps.flow) {
     OROGEN_TRY(solver.route(rows));
     const std::vector<std::uint32_t>& cells = solver.drainageCells();
-    const double invLogN = 1.0 / std::log(double(hm.size()));
+    const double cellArea = dx * dx;  // drainage area in m² (port_scale.hpp)
     float* out = maps.flow->data().data();
     rows.forRows(hh, [&](int y0, int y1) {
       for (std::size_t i = std::size_t(y0) * std::size_t(w); i < std::size_t(y1) * std::size_t(w); ++i)
-        out[i] = float(std::log(double(cells[i])) * invLogN);
+        out[i] = flowPort(double(cells[i]) * cellArea, kStreamPowerFlowLowM2, kStreamPowerFlowHighM2);
     });
   }
   if (rows.cancelled()) return Error::cancelled();

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/erosion/port_scale.hpp"
 #include "core/erosion/thermal.hpp"
 
 HWY_BEFORE_NAMESPACE();
@@ -251,24 +252,13 @@ Result<ThermalReport> thermal(const ThermalParams& p, Heightmap& height, Heightm
       std::memcpy(h + std::size_t(y0) * W, from + std::size_t(y0) * W, sizeof(float) * std::size_t(W) * std::size_t(y1 - y0));
     });
   }
-  if (talus) {
+  if (talus) {  // metres come to rest over a fixed scale (port_scale.hpp)
     float* t = talus->data().data();
-    std::vector<float> rowMax(std::size_t(H), 0.0f);
     rows.forRows(H, [&](int y0, int y1) {
-      for (int y = y0; y < y1; ++y) {
-        float mx = 0.0f;
-        for (std::size_t i = std::size_t(y) * W; i < std::size_t(y + 1) * W; ++i) {
-          float g = h[i] - t[i];
-          if (!(g > 0.0f && g <= FLT_MAX)) g = 0.0f;
-          t[i] = g;
-          mx = g > mx ? g : mx;
-        }
-        rowMax[std::size_t(y)] = mx;
+      for (std::size_t i = std::size_t(y0) * W; i < std::size_t(y1) * W; ++i) {
+        const float g = h[i] - t[i];
+        t[i] = g > 0.0f && g <= FLT_MAX ? depthPort(double(g) * Hm, kThermalTalusScaleMetres) : 0.0f;
       }
-    });
-    const float mx = *std::max_element(rowMax.begin(), rowMax.end());
-    rows.forRows(H, [&](int y0, int y1) {  // a division, so that the maximum maps to exactly 1
-      for (std::size_t i = std::size_t(y0) * W; i < std::size_t(y1) * W; ++i) t[i] = mx > 0.0f ? t[i] / mx : 0.0f;
     });
   }
   rows.setStage(0.0f, 1.0f);

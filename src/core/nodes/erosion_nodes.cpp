@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/erosion/hydraulic.hpp"
+#include "core/erosion/port_scale.hpp"
 #include "core/erosion/stream_power.hpp"
 #include "core/erosion/thermal.hpp"
 #include "core/node.hpp"
@@ -35,6 +36,14 @@ std::vector<ParamSpec> specsFrom(std::span<const Field> fields, std::span<const 
   return out;
 }
 
+// The ports' help texts (and docs/nodes.md, generated from them) state the fixed scales of port_scale.hpp.
+static_assert(erosion::kHydraulicFlowLowM2 == 1.0e2 && erosion::kHydraulicFlowHighM2 == 1.0e6, "update the help");
+static_assert(erosion::kStreamPowerFlowLowM2 == 1.0e4 && erosion::kStreamPowerFlowHighM2 == 1.0e8, "update the help");
+static_assert(erosion::kHydraulicErosionScaleMetres == 100.0, "update the hydraulic erosion port's help");
+static_assert(erosion::kHydraulicDepositionScaleMetres == 40.0, "update the hydraulic deposition port's help");
+static_assert(erosion::kThermalTalusScaleMetres == 50.0, "update the talus port's help");
+static_assert(erosion::kStreamPowerErosionScaleMetres == 2000.0, "update the stream-power erosion port's help");
+
 // ---- hydraulic (droplets)
 
 constexpr std::array<Field, 12> kHydraulicFields{{
@@ -53,9 +62,11 @@ constexpr std::array<Field, 12> kHydraulicFields{{
 }};
 
 constexpr std::array<PortSpec, 3> kHydraulicPorts{{
-    {"flow", "Flow", "0..1: where water ran (log of the droplets' water passing each sample, over its maximum)"},
-    {"erosion", "Erosion", "0..1: material removed (over its maximum)"},
-    {"deposition", "Deposition", "0..1: material laid down (over its maximum)"},
+    {"flow", "Flow",
+     "0..1: where water ran: the area whose droplets' water passed each sample, log10(A / 100 m²) / 4 (0 at 100 m² "
+     "or less, 1 at 1 km² or more)"},
+    {"erosion", "Erosion", "0..1: metres of material removed / 100 m (1 at 100 m or more)"},
+    {"deposition", "Deposition", "0..1: metres of material laid down / 40 m (1 at 40 m or more)"},
 }};
 
 class HydraulicNode final : public NodeType {
@@ -121,7 +132,7 @@ constexpr std::array<Field, 3> kThermalFields{{
 }};
 
 constexpr std::array<PortSpec, 1> kThermalPorts{{
-    {"talus", "Talus", "0..1: where material came to rest (over its maximum): scree at the foot of slopes"},
+    {"talus", "Talus", "0..1: metres of material come to rest / 50 m (1 at 50 m or more): scree at the foot of slopes"},
 }};
 
 class ThermalNode final : public NodeType {
@@ -182,8 +193,9 @@ constexpr std::array<Field, 8> kStreamPowerFields{{
 }};
 
 constexpr std::array<PortSpec, 2> kStreamPowerPorts{{
-    {"flow", "Flow", "0..1: drainage area, log(A / cell area) / log(cells): the river network"},
-    {"erosion", "Erosion", "0..1: material removed over the run (over its maximum)"},
+    {"flow", "Flow",
+     "0..1: drainage area A, log10(A / 1 ha) / 4: 0 at 1 ha or less, 1 at 100 km² or more: the river network"},
+    {"erosion", "Erosion", "0..1: metres removed over the run (uplift included) / 2000 m (1 at 2000 m or more)"},
 }};
 
 class StreamPowerNode final : public NodeType {
