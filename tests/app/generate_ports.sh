@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # generate_ports.sh OROGEN OUTDIR DATADIR: `orogen generate --export NODE[:PORT]=FILE` for every erosion node
 # and port of data/erosion_small.xml, in every heightmap image format: each file and its sidecar exist, the
-# sidecar names the source and (for a mask) says "mask" with values in 0..1 (the maximum above 0.5); a height port
+# sidecar names the source and (for a mask) says "mask" with values in 0..1, not all 0 (ports are in world units
+# over fixed scales, docs/erosion.md: on this small world some stay well under 1); a height port
 # exports in metres; bad exports are usage errors (exit 2) that name the allowed ports. Prints "ok".
 set -u
 o=$1; d=$2/ports; data=$3
@@ -25,7 +26,7 @@ for port in stream-power:flow stream-power:erosion hydraulic:flow hydraulic:eros
     [ "$(side "$f.json" kind)" = mask ] || fail "$f.json: kind is not mask"
     [ "$(side "$f.json" source)" = "$port" ] || fail "$f.json: source is not $port"
     lo=$(side "$f.json" min_height_m); hi=$(side "$f.json" max_height_m)
-    awk -v lo="$lo" -v hi="$hi" 'BEGIN { exit !(lo >= 0 && hi > 0.5 && hi <= 1) }' || fail "$f.json: values $lo..$hi, not a 0..1 mask"
+    awk -v lo="$lo" -v hi="$hi" 'BEGIN { exit !(lo >= 0 && hi > 0 && hi <= 1) }' || fail "$f.json: values $lo..$hi, not a 0..1 mask"
   done
 done
 [ "$(side "$d/thermal-height.exr.json" kind)" = heightmap ] || fail "the height port is not written as heights"

@@ -80,13 +80,14 @@ struct HydraulicParams {
   std::uint64_t seed = 1;
 };
 
-// Optional outputs, each already allocated at the height's size (else ignored), filled with 0..1:
-//   flow:       log(1 + F) / log(1 + max F), F = sum over droplet steps of the droplet's water at its
-//               nearest node (where water ran; log-scaled so that channels and slopes both show);
-//   erosion:    max(0, input - output) / max over the map (net material removed);
-//   deposition: max(0, output - input) / max over the map (net material added).
-// The maxima are exact (order independent), so the masks do not depend on the thread count. An all-zero
-// quantity gives an all-zero mask.
+// Optional outputs, each already allocated at the height's size (else ignored), filled with 0..1 by the
+// fixed transfers of port_scale.hpp (world units: nothing depends on the map's maximum or size):
+//   flow:       flowPort(A, 100 m², 1 km²), A = F / (droplets per m² x initial water) in m², F = sum over
+//               droplet steps of the droplet's water at its nearest node (where water ran);
+//   erosion:    max(0, input - output) in metres / 100 m, clamped (net material removed);
+//   deposition: max(0, output - input) in metres / 40 m, clamped (net material added).
+// Each is per sample, so the masks do not depend on the thread count. An all-zero quantity gives an
+// all-zero mask.
 struct HydraulicMaps {
   Heightmap* flow = nullptr;
   Heightmap* erosion = nullptr;

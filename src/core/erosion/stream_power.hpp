@@ -66,11 +66,11 @@ Status validate(const StreamPowerParams& p);
 
 // Optional extra outputs, sized like the height map (the caller allocates; nullptr = not wanted).
 struct StreamPowerMaps {
-  // Drainage area of the final surface, log-scaled to 0..1: log(A / cellArea) / log(width * height),
-  // i.e. 0 = a cell that drains only itself, 1 = the whole grid through one cell.
+  // Drainage area A of the final surface in m², log-scaled to 0..1 between fixed bounds (port_scale.hpp):
+  // log10(A / 1 ha) / 4, clamped: 0 = a hectare or less drains here, 1 = 100 km² or more.
   Heightmap* flow = nullptr;
-  // Material removed over the run, (h_start + U t - h_end) in metres, clamped at 0 and divided by its
-  // maximum over the map (0..1; all zero when nothing was eroded). Edges are 0.
+  // Material removed over the run, (h_start + U t - h_end) in metres, clamped at 0, over 2000 m (clamped
+  // to 1; all zero when nothing was eroded). Edges are 0.
   Heightmap* erosion = nullptr;
 };
 

@@ -35,7 +35,7 @@ struct ThermalReport {
 };
 
 // talus (optional, allocated at the height's size, else an error): where material came to rest,
-// max(0, output - input) / max over the map (0 everywhere if nothing moved).
+// max(0, output - input) in metres / 50 m, clamped to 1 (port_scale.hpp; 0 everywhere if nothing moved).
 Result<ThermalReport> thermal(const ThermalParams& p, Heightmap& height, Heightmap* talus, RowRunner& rows);
 
 inline constexpr ErosionParamInfo kThermalParamInfo[] = {
