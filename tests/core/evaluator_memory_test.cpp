@@ -61,6 +61,27 @@ void* operator new(std::size_t n) { return counted(std::malloc(n ? n : 1)); }
 void* operator new[](std::size_t n) { return counted(std::malloc(n ? n : 1)); }
 void* operator new(std::size_t n, std::align_val_t a) { return alignedAlloc(n, a); }
 void* operator new[](std::size_t n, std::align_val_t a) { return alignedAlloc(n, a); }
+// The nothrow forms too (std::stable_sort's buffer): otherwise the runtime's (ASan's) would allocate what ours frees.
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return counted(std::malloc(n ? n : 1));
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
+void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  try {
+    return alignedAlloc(n, a);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t& t) noexcept { return operator new(n, a, t); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { uncounted(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { uncounted(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { uncounted(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { uncounted(p); }
 void operator delete(void* p) noexcept { uncounted(p); }
 void operator delete[](void* p) noexcept { uncounted(p); }
 void operator delete(void* p, std::size_t) noexcept { uncounted(p); }
