@@ -9,17 +9,60 @@
 #include <tuple>
 #include <type_traits>
 
+#include "core/erosion/flow_pits.hpp"
 #include "core/erosion/receivers_simd.hpp"
 
 namespace orogen::erosion {
+
+namespace detail {
+
+// donors[c] bit k set when neighbour k of c has c as its receiver (edge cells are never donors).
+void computeDonorMasks(const std::int32_t* rcv, int w, int hh, std::uint8_t* donors, RowRunner& rows) {
+  const std::int32_t off[8] = {-w, w, -1, 1, -w - 1, -w + 1, w - 1, w + 1};
+  const auto edgeAware = [&](int x, int y) {
+    const std::int32_t c = y * w + x;
+    unsigned m = 0;
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kDx[k], ny = y + kDy[k];
+      if (nx <= 0 || ny <= 0 || nx >= w - 1 || ny >= hh - 1) continue;
+      m |= unsigned(rcv[ny * w + nx] == c) << k;
+    }
+    donors[c] = std::uint8_t(m);
+  };
+  rows.forRows(hh, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      if (y < 2 || y >= hh - 2 || w < 5) {
+        for (int x = 0; x < w; ++x) edgeAware(x, y);
+        continue;
+      }
+      for (int x : {0, 1, w - 2, w - 1}) edgeAware(x, y);
+      // Every neighbour is interior: a branch-free loop over the row the compiler vectorises.
+      const std::int32_t base = y * w;
+      const std::int32_t* r[8];
+      for (int k = 0; k < 8; ++k) r[k] = rcv + base + off[k];
+      std::uint8_t* out = donors + base;
+      for (std::int32_t x = 2; x < w - 2; ++x) {
+        const std::int32_t c = base + x;
+        out[x] = std::uint8_t(unsigned(r[0][x] == c) | unsigned(r[1][x] == c) << 1 | unsigned(r[2][x] == c) << 2 |
+                              unsigned(r[3][x] == c) << 3 | unsigned(r[4][x] == c) << 4 | unsigned(r[5][x] == c) << 5 |
+                              unsigned(r[6][x] == c) << 6 | unsigned(r[7][x] == c) << 7);
+      }
+    }
+  });
+}
+
+}  // namespace detail
+
 namespace {
+
+using detail::computeDonorMasks;
+using detail::kDx;
+using detail::kDy;
+using detail::resolvePits;
 
 constexpr double kInvSqrt2 = 0.70710678118654752440;
 constexpr int kChunks = 64;  // fixed: the stack layout must not depend on the thread count
 
-// Neighbour order N, S, W, E, NW, NE, SW, SE (dx, dy).
-constexpr int kDx[8] = {0, 0, -1, 1, -1, 1, -1, 1};
-constexpr int kDy[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
 
 // Steepest descent by receiversRow (Highway, the same rule for float and double grids). Also counts, per row,
 // the interior cells left without a lower neighbour (pits and flats).
@@ -60,348 +103,6 @@ inline void appendTreeMasked(std::int32_t root, int w, const std::uint8_t* donor
       out.push_back(c + off[__builtin_ctz(m)]);
     }
   }
-}
-
-// donors[c] bit k set when neighbour k of c has c as its receiver (edge cells are never donors).
-void computeDonorMasks(const std::int32_t* rcv, int w, int hh, std::uint8_t* donors, RowRunner& rows) {
-  const std::int32_t off[8] = {-w, w, -1, 1, -w - 1, -w + 1, w - 1, w + 1};
-  const auto edgeAware = [&](int x, int y) {
-    const std::int32_t c = y * w + x;
-    unsigned m = 0;
-    for (int k = 0; k < 8; ++k) {
-      const int nx = x + kDx[k], ny = y + kDy[k];
-      if (nx <= 0 || ny <= 0 || nx >= w - 1 || ny >= hh - 1) continue;
-      m |= unsigned(rcv[ny * w + nx] == c) << k;
-    }
-    donors[c] = std::uint8_t(m);
-  };
-  rows.forRows(hh, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      if (y < 2 || y >= hh - 2 || w < 5) {
-        for (int x = 0; x < w; ++x) edgeAware(x, y);
-        continue;
-      }
-      for (int x : {0, 1, w - 2, w - 1}) edgeAware(x, y);
-      // Every neighbour is interior: a branch-free loop over the row the compiler vectorises.
-      const std::int32_t base = y * w;
-      const std::int32_t* r[8];
-      for (int k = 0; k < 8; ++k) r[k] = rcv + base + off[k];
-      std::uint8_t* out = donors + base;
-      for (std::int32_t x = 2; x < w - 2; ++x) {
-        const std::int32_t c = base + x;
-        out[x] = std::uint8_t(unsigned(r[0][x] == c) | unsigned(r[1][x] == c) << 1 | unsigned(r[2][x] == c) << 2 |
-                              unsigned(r[3][x] == c) << 3 | unsigned(r[4][x] == c) << 4 | unsigned(r[5][x] == c) << 5 |
-                              unsigned(r[6][x] == c) << 6 | unsigned(r[7][x] == c) << 7);
-      }
-    }
-  });
-}
-
-using Link = FlowGraph::PassLink;
-
-// Basin graph + MST + carving (Cordonnier et al. 2019). Changes receivers so every cell reaches an edge.
-// Pits that touch at equal height (a flat) form one basin, so a plateau or a flat sea costs one basin, not
-// one per cell; its cells are routed by a breadth-first search over the flat (see flow_routing.hpp).
-// Returns the number of pits rerouted, or -1 if cancelled (checked every 1024 pits and between phases,
-// so a cancel is seen within milliseconds even when pit basins cover a 16k map).
-template <class T>
-int resolvePits(const T* h, int w, int hh, const std::vector<std::int32_t>& rowPits, FlowGraph& g, RowRunner& rows) {
-  std::int32_t* rcv = g.receiver.data();
-  std::vector<std::int32_t> pits;
-  for (int y = 1; y < hh - 1; ++y)
-    for (int x = 1; x < w - 1 && rowPits[std::size_t(y)] > 0; ++x) {
-      const std::int32_t i = y * w + x;
-      if (rcv[i] == i) pits.push_back(i);
-    }
-  if (pits.empty()) return 0;
-  HugeVector<std::int32_t>& label = g.scratchLabel;  // all 0 on entry
-  const std::int32_t off[8] = {-w, w, -1, 1, -w - 1, -w + 1, w - 1, w + 1};
-
-  // Flats: union the pits that touch a pit of the same height (union by the smaller index: deterministic).
-  // Components are numbered by their first pit in row order; compPits lists each one's pits in row order.
-  const std::size_t np = pits.size();
-  std::vector<std::int32_t> up(np);
-  std::iota(up.begin(), up.end(), 0);
-  const auto findPit = [&](std::int32_t v) {
-    while (up[std::size_t(v)] != v) {
-      up[std::size_t(v)] = up[std::size_t(up[std::size_t(v)])];
-      v = up[std::size_t(v)];
-    }
-    return v;
-  };
-  for (std::size_t p = 0; p < np; ++p) label[std::size_t(pits[p])] = std::int32_t(p + 1);
-  for (std::size_t p = 0; p < np; ++p) {
-    const std::int32_t c = pits[p];
-    for (const std::int32_t o : {std::int32_t(1), w - 1, w, w + 1}) {  // E, SW, S, SE: every touching pair once
-      const std::int32_t n = c + o;
-      const std::int32_t ln = label[std::size_t(n)];
-      if (ln == 0 || !(h[n] == h[c])) continue;
-      const std::int32_t a = findPit(std::int32_t(p)), b = findPit(ln - 1);
-      if (a != b) up[std::size_t(std::max(a, b))] = std::min(a, b);
-    }
-  }
-  for (std::size_t p = 0; p < np; ++p) label[std::size_t(pits[p])] = 0;
-  std::vector<std::int32_t> compOf(np), compStart;
-  std::int32_t nComp = 0;
-  {
-    std::vector<std::int32_t> idOfRoot(np, -1);
-    for (std::size_t p = 0; p < np; ++p) {
-      const std::int32_t r = findPit(std::int32_t(p));
-      if (idOfRoot[std::size_t(r)] < 0) idOfRoot[std::size_t(r)] = nComp++;
-      compOf[p] = idOfRoot[std::size_t(r)];
-    }
-  }
-  compStart.assign(std::size_t(nComp) + 1, 0);
-  for (std::size_t p = 0; p < np; ++p) ++compStart[std::size_t(compOf[p]) + 1];
-  for (std::int32_t u = 0; u < nComp; ++u) compStart[std::size_t(u) + 1] += compStart[std::size_t(u)];
-  std::vector<std::int32_t> compPits(np);
-  {
-    std::vector<std::int32_t> fill(compStart.begin(), compStart.end() - 1);
-    for (std::size_t p = 0; p < np; ++p) compPits[std::size_t(fill[std::size_t(compOf[p])]++)] = pits[p];
-  }
-  if (rows.cancelled()) return -1;
-
-  // Label every cell of a pit basin with its basin (component + 1): depth first from the pits over the donors,
-  // in parallel over fixed groups of basins (each writes only its own basins' cells).
-  g.scratchDonors.resize(std::size_t(w) * std::size_t(hh));
-  computeDonorMasks(rcv, w, hh, g.scratchDonors.data(), rows);
-  const std::uint8_t* donors = g.scratchDonors.data();
-  const int groups = std::min<int>(nComp, 1024);
-  rows.forRows(groups, [&](int g0, int g1) {
-    std::vector<std::int32_t> todo;
-    for (int gi = g0; gi < g1 && !rows.cancelled(); ++gi) {
-      const auto u0 = std::int32_t(std::int64_t(nComp) * gi / groups);
-      const auto u1 = std::int32_t(std::int64_t(nComp) * (gi + 1) / groups);
-      for (std::int32_t u = u0; u < u1; ++u)
-        for (std::int32_t k = compStart[std::size_t(u)]; k < compStart[std::size_t(u) + 1]; ++k) {
-          todo.assign(1, compPits[std::size_t(k)]);
-          label[std::size_t(todo[0])] = u + 1;
-          while (!todo.empty()) {
-            const std::int32_t c = todo.back();
-            todo.pop_back();
-            for (unsigned m = donors[c]; m != 0; m &= m - 1) {
-              const std::int32_t d = c + off[__builtin_ctz(m)];
-              label[std::size_t(d)] = u + 1;
-              todo.push_back(d);
-            }
-          }
-        }
-    }
-  });
-  const auto clearLabels = [&] {  // serially after a cancel (forRows would then do nothing)
-    const bool all = rows.forRows(hh, [&](int y0, int y1) {
-      std::fill(label.begin() + std::ptrdiff_t(y0) * w, label.begin() + std::ptrdiff_t(y1) * w, 0);
-    });
-    if (!all) std::fill(label.begin(), label.end(), 0);
-  };
-  if (rows.cancelled()) {
-    clearLabels();
-    return -1;
-  }
-
-  // Candidate passes: every pair of neighbouring cells in different basins (each pair once), as a link from
-  // the pit-basin side (between two pit basins, from the lower label); per pair of basins only the lowest
-  // pass is kept (ties by cell index, the order Kruskal uses). Gathered in parallel over fixed blocks of
-  // rows, each keeping its lowest pass per pair in a hash table; the per-pair minimum does not depend on
-  // the blocks.
-  std::vector<Link>& links = g.scratchLinks;
-  links.clear();
-  constexpr int kBlockRows = 16;
-  const int blocks = (hh + kBlockRows - 1) / kBlockRows;
-  std::vector<std::vector<Link>> blockLinks(static_cast<std::size_t>(blocks));
-  const auto better = [](const Link& p, const Link& q) {
-    return std::tie(p.weight, p.ca, p.cb) < std::tie(q.weight, q.ca, q.cb);
-  };
-  rows.forRows(blocks, [&](int b0, int b1) {
-    std::vector<std::uint64_t> keys;  // open addressing; 0 = empty (a >= 1)
-    std::vector<std::int32_t> slotOf;
-    for (int bi = b0; bi < b1 && !rows.cancelled(); ++bi) {
-      std::vector<Link>& out = blockLinks[std::size_t(bi)];
-      keys.assign(256, 0);
-      slotOf.assign(256, -1);
-      std::size_t mask = 255;
-      std::uint64_t lastKey = 0;  // boundaries run along rows: most passes belong to the pair just seen
-      std::int32_t lastSlot = -1;
-      const auto add = [&](const Link& l) {
-        const std::uint64_t key = std::uint64_t(std::uint32_t(l.a)) << 32 | std::uint32_t(l.b);
-        if (key == lastKey) {
-          Link& cur = out[std::size_t(lastSlot)];
-          if (better(l, cur)) cur = l;
-          return;
-        }
-        lastKey = key;
-        std::size_t s = std::size_t((key * 0x9E3779B97F4A7C15ull) >> 32) & mask;
-        while (keys[s] != 0 && keys[s] != key) s = (s + 1) & mask;
-        if (keys[s] == key) {
-          lastSlot = slotOf[s];
-          Link& cur = out[std::size_t(lastSlot)];
-          if (better(l, cur)) cur = l;
-          return;
-        }
-        keys[s] = key;
-        lastSlot = slotOf[s] = std::int32_t(out.size());
-        out.push_back(l);
-        if (out.size() * 2 > keys.size()) {  // grow: rehash the block's links
-          keys.assign(keys.size() * 2, 0);
-          slotOf.assign(keys.size(), -1);
-          mask = keys.size() - 1;
-          for (std::size_t j = 0; j < out.size(); ++j) {
-            const std::uint64_t k2 = std::uint64_t(std::uint32_t(out[j].a)) << 32 | std::uint32_t(out[j].b);
-            std::size_t t = std::size_t((k2 * 0x9E3779B97F4A7C15ull) >> 32) & mask;
-            while (keys[t] != 0) t = (t + 1) & mask;
-            keys[t] = k2;
-            slotOf[t] = std::int32_t(j);
-          }
-        }
-      };
-      const int y0 = bi * kBlockRows, y1 = std::min(hh, y0 + kBlockRows);
-      for (int y = y0; y < y1; ++y)
-        for (int x = 0; x < w; ++x) {
-          const std::int32_t c = y * w + x;
-          const std::int32_t lc = label[std::size_t(c)];
-          // E, SW, S, SE: every neighbouring pair once.
-          for (int j : {3, 6, 1, 7}) {
-            const int nx = x + kDx[j], ny = y + kDy[j];
-            if (nx < 0 || nx >= w || ny >= hh) continue;
-            const std::int32_t n = c + off[j];
-            const std::int32_t ln = label[std::size_t(n)];
-            if (ln == lc) continue;
-            const double weight = std::max(double(h[c]), double(h[n]));
-            const bool fromC = ln == 0 || (lc != 0 && lc < ln);
-            add(fromC ? Link{weight, lc, ln, c, n} : Link{weight, ln, lc, n, c});
-          }
-        }
-    }
-  });
-  if (rows.cancelled()) {
-    clearLabels();
-    return -1;
-  }
-  {
-    std::size_t total = 0;
-    for (const auto& b : blockLinks) total += b.size();
-    links.reserve(total);
-    for (auto& b : blockLinks) {
-      links.insert(links.end(), b.begin(), b.end());
-      std::vector<Link>().swap(b);
-    }
-  }
-  std::sort(links.begin(), links.end(), [](const Link& p, const Link& q) {
-    return std::tie(p.a, p.b, p.weight, p.ca, p.cb) < std::tie(q.a, q.b, q.weight, q.ca, q.cb);
-  });
-  const auto samePair = [](const Link& p, const Link& q) { return p.a == q.a && p.b == q.b; };
-  links.erase(std::unique(links.begin(), links.end(), samePair), links.end());
-  std::sort(links.begin(), links.end(), better);
-  // Kruskal.
-  const std::size_t nb = std::size_t(nComp) + 1;
-  std::vector<std::int32_t> parent(nb);
-  std::iota(parent.begin(), parent.end(), 0);
-  const auto find = [&](std::int32_t v) {
-    while (parent[std::size_t(v)] != v) {
-      parent[std::size_t(v)] = parent[std::size_t(parent[std::size_t(v)])];
-      v = parent[std::size_t(v)];
-    }
-    return v;
-  };
-  std::vector<std::int32_t> adjStart(nb + 1, 0);
-  std::vector<Link> tree;
-  tree.reserve(nb);
-  for (const Link& l : links) {
-    const std::int32_t ra = find(l.a), rb = find(l.b);
-    if (ra == rb) continue;
-    parent[std::size_t(ra)] = rb;
-    tree.push_back(l);
-    if (tree.size() + 1 == nb) break;
-  }
-  // Orient from basin 0 (breadth first) and carve each pit basin towards its parent. level[u]: the spill
-  // level of basin u (the highest pass on its way out: max of its pass and its parent's level).
-  for (const Link& l : tree) {
-    ++adjStart[std::size_t(l.a) + 1];
-    ++adjStart[std::size_t(l.b) + 1];
-  }
-  for (std::size_t i = 0; i < nb; ++i) adjStart[i + 1] += adjStart[i];
-  std::vector<std::int32_t> adj(std::size_t(adjStart[nb]));
-  {
-    std::vector<std::int32_t> fill(adjStart.begin(), adjStart.end() - 1);
-    for (std::int32_t t = 0; t < std::int32_t(tree.size()); ++t) {
-      adj[std::size_t(fill[std::size_t(tree[std::size_t(t)].a)]++)] = t;
-      adj[std::size_t(fill[std::size_t(tree[std::size_t(t)].b)]++)] = t;
-    }
-  }
-  std::vector<char> seen(nb, 0);
-  std::vector<std::int32_t> todo;
-  std::vector<double> level(nb, -std::numeric_limits<double>::infinity());
-  std::vector<std::int32_t> queue{0};
-  seen[0] = 1;
-  // Breadth first over a flat's pits from the cells already routed (todo), layer by layer, each pit taking
-  // the cell that reached it: first across the layer's straight (N, S, W, E) steps, then its diagonal ones, so
-  // a flat drains straight towards its outlets where it can.
-  const auto routeFlat = [&](std::int32_t lc) {
-    for (std::size_t begin = 0; begin < todo.size();) {
-      const std::size_t end = todo.size();
-      for (const int j0 : {0, 4})
-        for (std::size_t qi = begin; qi < end; ++qi) {
-          const std::int32_t c = todo[qi];
-          for (int j = j0; j < j0 + 4; ++j) {
-            const std::int32_t m = c + off[j];
-            // An unrouted pit of the flat?
-            if (label[std::size_t(m)] != lc || rcv[m] != m || !(h[m] == h[c])) continue;
-            rcv[m] = c;
-            todo.push_back(m);
-          }
-        }
-      begin = end;
-    }
-  };
-  for (std::size_t qi = 0; qi < queue.size(); ++qi) {
-    const std::int32_t v = queue[qi];
-    for (std::int32_t e = adjStart[std::size_t(v)]; e < adjStart[std::size_t(v) + 1]; ++e) {
-      const Link& l = tree[std::size_t(adj[std::size_t(e)])];
-      const std::int32_t u = l.a == v ? l.b : l.a;
-      if (seen[std::size_t(u)]) continue;
-      seen[std::size_t(u)] = 1;
-      level[std::size_t(u)] = std::max(l.weight, level[std::size_t(v)]);
-      queue.push_back(u);
-      todo.clear();
-      const std::int32_t p0 = compStart[std::size_t(u) - 1], p1 = compStart[std::size_t(u)];
-      if (p1 - p0 > 1) {
-        // A flat of several pits drains, where it can, over every edge it shares at its own height with
-        // ground that is already routed out no higher (a basin oriented before this one, or one draining
-        // straight to the edge): each pit of the flat then drains to the nearest such edge, not all of them
-        // through one pass. (Its level is then its own height, and its MST pass is one of these edges.)
-        for (std::int32_t k = p0; k < p1; ++k) {
-          const std::int32_t c = compPits[std::size_t(k)];
-          if (rcv[c] != c) continue;
-          for (int j = 0; j < 8; ++j) {
-            const std::int32_t n = c + off[j];
-            const std::int32_t ln = label[std::size_t(n)];
-            if (ln == std::int32_t(u) || !(h[n] == h[c])) continue;
-            if (ln != 0 && !(seen[std::size_t(ln)] && level[std::size_t(ln)] <= double(h[c]))) continue;
-            rcv[c] = n;
-            todo.push_back(c);
-            break;
-          }
-        }
-      }
-      if (todo.empty()) {
-        // Pass cell inside basin u, its neighbour in the parent basin v: reverse the receivers from the pass
-        // down to the pit it drained to.
-        std::int32_t cur = l.a == u ? l.ca : l.cb;
-        std::int32_t prev = l.a == u ? l.cb : l.ca;
-        while (rcv[cur] != cur) {
-          const std::int32_t next = rcv[cur];
-          rcv[cur] = prev;
-          prev = cur;
-          cur = next;
-        }
-        rcv[cur] = prev;
-        todo.push_back(cur);
-      }
-      routeFlat(std::int32_t(u));
-    }
-  }
-  clearLabels();
-  return int(np);
 }
 
 template <class T>
@@ -542,6 +243,15 @@ FlowGraphLease::~FlowGraphLease() {
     pool.idle.erase(pool.idle.begin());
   }
   pool.idle.push_back(std::move(graph_));
+}
+
+void FlowGraphLease::releaseIdle() {
+  std::vector<std::unique_ptr<FlowGraph>> idle;
+  GraphPool& pool = GraphPool::instance();
+  {
+    std::lock_guard lock(pool.mutex);
+    idle.swap(pool.idle);
+  }
 }
 
 bool forEachChunk(std::span<const std::int32_t> order, RowRunner& rows, const std::function<void(int)>& fn) {

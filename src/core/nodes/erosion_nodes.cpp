@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/erosion/hydraulic.hpp"
+#include "core/erosion/port_scale.hpp"
 #include "core/erosion/stream_power.hpp"
 #include "core/erosion/thermal.hpp"
 #include "core/node.hpp"
@@ -35,6 +36,14 @@ std::vector<ParamSpec> specsFrom(std::span<const Field> fields, std::span<const 
   return out;
 }
 
+// The ports' help texts (and docs/nodes.md, generated from them) state the fixed scales of port_scale.hpp.
+static_assert(erosion::kHydraulicFlowLowM2 == 1.0e2 && erosion::kHydraulicFlowHighM2 == 1.0e6, "update the help");
+static_assert(erosion::kStreamPowerFlowLowM2 == 1.0e4 && erosion::kStreamPowerFlowHighM2 == 1.0e8, "update the help");
+static_assert(erosion::kHydraulicErosionScaleMetres == 100.0, "update the hydraulic erosion port's help");
+static_assert(erosion::kHydraulicDepositionScaleMetres == 40.0, "update the hydraulic deposition port's help");
+static_assert(erosion::kThermalTalusScaleMetres == 50.0, "update the talus port's help");
+static_assert(erosion::kStreamPowerErosionScaleMetres == 2000.0, "update the stream-power erosion port's help");
+
 // ---- hydraulic (droplets)
 
 constexpr std::array<Field, 12> kHydraulicFields{{
@@ -53,9 +62,11 @@ constexpr std::array<Field, 12> kHydraulicFields{{
 }};
 
 constexpr std::array<PortSpec, 3> kHydraulicPorts{{
-    {"flow", "Flow", "0..1: where water ran (log of the droplets' water passing each sample, over its maximum)"},
-    {"erosion", "Erosion", "0..1: material removed (over its maximum)"},
-    {"deposition", "Deposition", "0..1: material laid down (over its maximum)"},
+    {"flow", "Flow",
+     "0..1: where water ran: the area whose droplets' water passed each sample, log10(A / 100 m²) / 4 (0 at 100 m² "
+     "or less, 1 at 1 km² or more)"},
+    {"erosion", "Erosion", "0..1: metres of material removed / 100 m (1 at 100 m or more)"},
+    {"deposition", "Deposition", "0..1: metres of material laid down / 40 m (1 at 40 m or more)"},
 }};
 
 class HydraulicNode final : public NodeType {
@@ -69,7 +80,9 @@ class HydraulicNode final : public NodeType {
   int reachSamples(const ParamSet& p, double spacingMetres) const override {
     return int(std::min(std::ceil((p.get("lifetime") + p.get("radius")) / spacingMetres), 1.0e6)) + 1;
   }
-  double scratchBytesPerSample() const override { return 5.0; }  // bench/node_memory.sh: 4
+  // Beyond its outputs only fixed-size buffers (a droplet batch, ~1.3 MB; the brush): none per sample
+  // (EvaluatorMemory.DeclaredScratchCoversWhatEachNodeAllocates measures what run() allocates).
+  double scratchBytesPerSample() const override { return 0.0; }
   std::string_view label() const override { return "Hydraulic erosion"; }
   std::string_view help() const override {
     return "Droplets run downhill, picking up sediment and laying it down: gullies, channels, fans";
@@ -119,7 +132,7 @@ constexpr std::array<Field, 3> kThermalFields{{
 }};
 
 constexpr std::array<PortSpec, 1> kThermalPorts{{
-    {"talus", "Talus", "0..1: where material came to rest (over its maximum): scree at the foot of slopes"},
+    {"talus", "Talus", "0..1: metres of material come to rest / 50 m (1 at 50 m or more): scree at the foot of slopes"},
 }};
 
 class ThermalNode final : public NodeType {
@@ -130,7 +143,8 @@ class ThermalNode final : public NodeType {
   int reachSamples(const ParamSet& p, double spacingMetres) const override {
     return int(std::min(std::ceil(p.get("iterations") * erosion::kReferenceStepMetres / spacingMetres), 1.0e6)) + 1;
   }
-  double scratchBytesPerSample() const override { return 4.0; }  // bench/node_memory.sh: 2.2-3.1
+  // The double buffer (4) plus ~50 padded rows a running task (EvaluatorMemory.Declared*: 4.27 at 513², 2 threads).
+  double scratchBytesPerSample() const override { return 5.0; }
   std::string_view label() const override { return "Thermal erosion"; }
   std::string_view help() const override {
     return "Material slides down where the slope is steeper than the talus angle: scree slopes, softened cliffs";
@@ -179,15 +193,18 @@ constexpr std::array<Field, 8> kStreamPowerFields{{
 }};
 
 constexpr std::array<PortSpec, 2> kStreamPowerPorts{{
-    {"flow", "Flow", "0..1: drainage area, log(A / cell area) / log(cells): the river network"},
-    {"erosion", "Erosion", "0..1: material removed over the run (over its maximum)"},
+    {"flow", "Flow",
+     "0..1: drainage area A, log10(A / 1 ha) / 4: 0 at 1 ha or less, 1 at 100 km² or more: the river network"},
+    {"erosion", "Erosion", "0..1: metres removed over the run (uplift included) / 2000 m (1 at 2000 m or more)"},
 }};
 
 class StreamPowerNode final : public NodeType {
  public:
   StreamPowerNode() : params_(specsFrom(kStreamPowerFields, erosion::streamPowerParamTable())) {}
   std::string_view type() const override { return "stream-power"; }
-  double scratchBytesPerSample() const override { return 56.0; }  // bench/node_memory.sh: 51.6
+  // Allocated by run() (EvaluatorMemory.Declared*: 59.0 at 513²; docs/erosion.md lists the buffers); resident
+  // at 2049² 51.6 (bench/node_memory.sh: the chunk lists' spare capacity is never touched).
+  double scratchBytesPerSample() const override { return 60.0; }
   std::string_view label() const override { return "Stream-power erosion"; }
   std::string_view help() const override {
     return "Landscape evolution: uplift, rivers cutting by the stream-power law and hillslope diffusion (dendritic "
