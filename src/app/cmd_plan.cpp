@@ -25,6 +25,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -35,6 +36,7 @@
 #include "app/tile_jobs.hpp"
 #include "app/version.hpp"
 #include "core/evaluator.hpp"
+#include "core/tile_eval.hpp"
 #include "core/tiling.hpp"
 #include "io/atomic_file.hpp"
 #include "io/export.hpp"
@@ -107,31 +109,39 @@ struct PlanArgs {
 // ---- the plan ----------------------------------------------------------------------------------------------
 
 
-// Each job's memory: the document on the tile's window (EvalOptions::window) and its file. Windows come in a
-// few sizes only (corners, edges, inside), so estimates are kept by size: 256 tiles cost 9 estimates.
+// Each job's memory: the document on the tile's window (EvalOptions::window) and its file, plus the tile cut
+// out of the window (a single-pass job holds both). Windows come in a few sizes only (corners, edges,
+// inside), so estimates are kept by size: 256 tiles cost 9 estimates.
 class JobMemory {
  public:
   JobMemory(const Document& world, double exportPerSample) : world_(world), perSample_(exportPerSample) {}
-  Result<std::uint64_t> operator()(const TileRect& window) {
-    const auto key = std::pair{window.width, window.height};
+  Result<std::uint64_t> operator()(const TileRect& window, const TileRect& tile, bool crops) {
+    const auto key = std::tuple{window.width, window.height, crops ? tile.width : 0, crops ? tile.height : 0};
     if (auto it = bySize_.find(key); it != bySize_.end()) return it->second;
     EvalOptions eo;
     eo.window = window;
     auto need = memoryNeed(world_, eo, perSample_);  // the window's maps, in a world of any size
     if (!need) return std::move(need).error();
-    bySize_[key] = need->bytes;
-    return need->bytes;
+    const std::uint64_t crop = crops ? std::uint64_t(tile.width) * std::uint64_t(tile.height) * sizeof(float) : 0;
+    bySize_[key] = need->bytes + crop;
+    return need->bytes + crop;
   }
 
  private:
   const Document& world_;
   double perSample_;
-  std::map<std::pair<int, int>, std::uint64_t> bySize_;
+  std::map<std::tuple<int, int, int, int>, std::uint64_t> bySize_;
 };
 
 Status makeJobs(Plan& p, const Document& doc) {
   const Document world = worldDocument(doc, p.grid);
   JobMemory memory(world, exportBytesPerSample(tileFile(p, "0", "0")));
+  if (p.engine == io::TileEngine::None && p.format == "tif") p.baseBytes = kBaseRssBytes + kGdalRssBytes;
+  auto rangePass = worldRangesMemory(world, p.grid, p.tiling);
+  if (!rangePass) return std::move(rangePass).error();
+  // Its peak, and one map of it more: the pool and the allocator keep its pages while the window is evaluated
+  // (mesas at 2049^2 as 2x2 tiles: 42 MiB over the base and the window, against a 32 MiB peak).
+  if (!p.tiling.rangeNodes.empty()) p.rangePassBytes = rangePass->peakBytes + rangePass->mapBytes;
   const std::string binary = shellQuote(p.orogen);
   for (int pass = 1; pass <= (p.tiling.needsSeamPass ? 2 : 1); ++pass) {
     std::vector<Job>& jobs = pass == 1 ? p.pass1 : p.pass2;
@@ -146,7 +156,7 @@ Status makeJobs(Plan& p, const Document& doc) {
         if (!rect) return std::move(rect).error();
         job.rect = *rect;
         job.window = tileWindow(p.grid, p.tiling, job.rect);
-        auto bytes = memory(job.window);
+        auto bytes = memory(job.window, job.rect, !p.tiling.needsSeamPass);
         if (!bytes) return std::move(bytes).error();
         job.memoryBytes = *bytes;
         p.maxJobBytes = std::max(p.maxJobBytes, job.memoryBytes);
@@ -187,7 +197,9 @@ Json planJson(const Plan& p) {
   j["runner"] = runnerName(p.runner);
   j["orogen"] = p.orogen;
   j["memory"] = {{"per_job_max_bytes", p.maxJobBytes},
-                 {"base_rss_bytes", kBaseRssBytes},
+                 {"base_rss_bytes", p.baseBytes},
+                 {"range_pass_bytes", p.rangePassBytes},
+                 {"margin_percent", kRequestMarginPercent},
                  {"request_bytes", p.requestBytes()},
                  {"request_mib", p.requestMiB()}};
   j["passes"] = p.tiling.needsSeamPass ? 2 : 1;
@@ -257,8 +269,10 @@ Status writeText(const fs::path& file, const std::string& text, bool executable 
 
 Status writePlan(const Plan& p, const Json& plan) {
   std::error_code ec;
-  fs::create_directories(p.tilesDir(), ec);
-  if (ec) return Error("--out " + p.dir.string() + ": cannot create " + p.tilesDir().string() + ": " + ec.message());
+  for (const fs::path& sub : {p.tilesDir(), p.tiling.needsSeamPass ? p.overlapsDir() : p.tilesDir()}) {
+    fs::create_directories(sub, ec);
+    if (ec) return Error("--out " + p.dir.string() + ": cannot create " + sub.string() + ": " + ec.message());
+  }
   OROGEN_TRY(writeText(p.projectFile(), p.projectText));
   OROGEN_TRY(writeText(p.dir / "jobs.txt", lines(p.pass1, false) + lines(p.pass2, false)));
   OROGEN_TRY(writeText(p.dir / "jobs_pass1.txt", lines(p.pass1, false)));

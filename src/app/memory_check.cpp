@@ -12,8 +12,10 @@ double exportBytesPerSample(const std::filesystem::path& file) {
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   if (ext == ".r16" || ext == ".raw") return 4.0;           // 16- or 32-bit samples
   if (ext == ".png") return 6.0;                            // 16-bit or RGB samples + zlib output
-  if (ext == ".tif" || ext == ".tiff") return 8.0;          // up to float samples + the encoder's strips
-  if (ext == ".exr") return 8.0;                            // float samples + compressed chunks
+  // Float formats: /usr/bin/time -f %M of a 1025^2 fbm written as GeoTIFF (GDAL) and EXR held 11.6-12 bytes a
+  // sample more than the result's map (a float copy, the encoder's blocks and compressed chunks).
+  if (ext == ".tif" || ext == ".tiff") return 12.0;
+  if (ext == ".exr") return 12.0;
   if (ext == ".asc") return 16.0;                           // text: up to ~14 characters a sample
   if (ext == ".obj" || ext == ".glb") return 64.0;          // vertex (position, normal) + two triangles
   return 8.0;

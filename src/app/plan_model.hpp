@@ -14,18 +14,23 @@
 namespace orogen::app::plan {
 namespace fs = std::filesystem;
 
-// The resident memory of an `orogen generate` process before its maps: /usr/bin/time -f %M of
-// `orogen generate --preset fbm --size 33 -o x.tif` on the Debian 12 build machine peaked at 11.6-11.9 MiB
-// (5 runs, 1 and 2 threads); requests add 12 MiB to the evaluation's estimate. (GDAL, loaded on first use by
-// --geotiff, is not counted: measure it again once GeoTIFF export is in.)
-constexpr std::uint64_t kBaseRssBytes = std::uint64_t(12) << 20;
+// The resident memory of an `orogen generate` process before its maps, /usr/bin/time -f %M on the Debian 12
+// build machine (3 runs each, 1 and 2 threads): `generate --preset fbm --size 33 -o x.r16` (or .png, .exr)
+// peaked at 11.7-12.3 MiB; with `--geotiff -o x.tif`, which loads GDAL (and its drivers' libraries), at
+// 51.1-52.0 MiB. A job that writes GeoTIFF tiles counts both.
+constexpr std::uint64_t kBaseRssBytes = std::uint64_t(13) << 20;
+constexpr std::uint64_t kGdalRssBytes = std::uint64_t(40) << 20;
+// The request is the largest job's estimate (its window's evaluation or its tile's crop and encoding, the
+// coarse range pass, the process's base) plus this margin, in percent (docs/tiles.md "Memory per job"):
+// per-thread allocator arenas and stacks, the C library's and GDAL's caches the estimate does not model.
+constexpr std::uint64_t kRequestMarginPercent = 25;
 enum class Runner { Parallel, Slurm, K8s };
 
 struct Job {
   int pass = 1;  // 1: the tile (or its overlap, with a seam pass); 2: the seam pass
   int i = 0, j = 0;
   TileRect rect, window;
-  std::uint64_t memoryBytes = 0;  // the evaluation and the file (memoryNeed), without the process's base
+  std::uint64_t memoryBytes = 0;  // the evaluation, the crop and the file (memoryNeed), without the base
   std::string output;             // the file it writes; empty for an overlap job
   std::string command;            // the exact shell command
 };
@@ -43,7 +48,10 @@ struct Plan {
   std::uint64_t textHash = 0, contentKey = 0;
   std::vector<Job> pass1, pass2;
   std::uint64_t maxJobBytes = 0;
-  std::uint64_t requestBytes() const { return maxJobBytes + kBaseRssBytes; }
+  std::uint64_t baseBytes = kBaseRssBytes;  // + kGdalRssBytes when the jobs write GeoTIFF
+  std::uint64_t rangePassBytes = 0;          // the coarse range pass every job runs (0: none)
+  std::uint64_t estimateBytes() const { return maxJobBytes + baseBytes + rangePassBytes; }
+  std::uint64_t requestBytes() const { return estimateBytes() + estimateBytes() * kRequestMarginPercent / 100; }
   std::uint64_t requestMiB() const { return (requestBytes() + (1u << 20) - 1) >> 20; }
   int jobsPerPass() const { return grid.tilesX * grid.tilesY; }
   fs::path projectFile() const { return dir / "project.xml"; }

@@ -149,9 +149,9 @@ std::string slurmSubmit(const Plan& p) {
                                : "")
     << ". Arguments are passed to sbatch (e.g. --partition=P).\n"
        "# Prints the job ids, one a line. Resubmitting skips current tiles (--if-changed in every job).\n"
-       "# --mem: the plan's per-job estimate ("
-    << p.maxJobBytes << " bytes) plus the process's base (" << kBaseRssBytes
-    << " bytes).\n"
+       "# --mem: the plan's request, tiles.json's memory.request_mib (the largest job's estimate, "
+    << p.maxJobBytes << " bytes,\n# the process's base, " << p.baseBytes << ", the coarse range pass, " << p.rangePassBytes
+    << ", plus " << kRequestMarginPercent << "%).\n"
        "set -euo pipefail\n"
        "DIR="
     << q(p.dir)
@@ -186,9 +186,12 @@ std::string k8sName(const std::string& name) {
 // The container's command: the tile from the completion index (I = k % N, J = k / N), then the same words as
 // the jobs file's line k, with `orogen` from the image. "$$" is Kubernetes' escape for "$" (it expands
 // $(VAR) in args itself).
+// The pod makes the plan's folders first: the volume need not hold them (a fresh claim, or a plan folder copied
+// without its empty folders).
 std::string k8sCommand(const Plan& p, int pass) {
   std::string cmd = "set -eu; k=$JOB_COMPLETION_INDEX; I=$$((k % " + std::to_string(p.grid.tilesX) +
-                    ")); J=$$((k / " + std::to_string(p.grid.tilesX) + ")); exec orogen ";
+                    ")); J=$$((k / " + std::to_string(p.grid.tilesX) + ")); mkdir -p " + q(p.tilesDir()) +
+                    (p.tiling.needsSeamPass ? " " + q(p.overlapsDir()) : std::string()) + "; exec orogen ";
   cmd += joinWords(jobWords(p, pass, std::string(1, kTileI), std::string(1, kTileJ)), true);
   return cmd;
 }
@@ -205,9 +208,9 @@ std::string k8sJob(const Plan& p, int pass) {
        "# Completion index k is tile I = k % "
     << p.grid.tilesX << ", J = k / " << p.grid.tilesX << " (line k of jobs_pass" << pass
     << ".txt, from 0).\n"
-       "# Memory: the plan's per-job estimate ("
-    << p.maxJobBytes << " bytes) plus the process's measured base RSS (" << kBaseRssBytes
-    << " bytes, /usr/bin/time -f %M of a tiny generate), in MiB.\n";
+       "# Memory: the plan's request, tiles.json's memory.request_mib (the largest job's estimate, "
+    << p.maxJobBytes << " bytes,\n# the process's base, " << p.baseBytes << ", the coarse range pass, " << p.rangePassBytes
+    << ", plus " << kRequestMarginPercent << "%).\n";
   if (pass == 2)
     s << "# Apply it once every pod of " << k8sName(p.name)
       << "-tiles has succeeded (submit-k8s.sh waits for that): each\n# seam job reads its tile's and its 8 "
@@ -259,14 +262,43 @@ std::string k8sJob(const Plan& p, int pass) {
 }
 
 std::string k8sSubmit(const Plan& p) {
+  const std::string tiles = k8sName(p.name) + "-tiles", seam = k8sName(p.name) + "-seam";
   std::ostringstream s;
   s << "#!/bin/bash\n"
-       "# Applies the plan's Kubernetes Jobs (written by orogen plan): the tiles"
+       "# Applies the plan's Kubernetes Jobs (written by orogen plan; docs/tiles.md \"Running a plan\"): the tiles"
     << (p.tiling.needsSeamPass ? ", then, once they all succeeded, the seam pass" : "")
-    << ".\nset -euo pipefail\nDIR=" << q(p.dir) << "\nkubectl apply -f \"$DIR/job.yaml\"\n";
+    << ",\n"
+       "# waiting for each Job to complete or fail (kubectl get, every POLL seconds, default 10). Exit 0 when\n"
+       "# every Job completed; 1 when one failed (the seam pass is not applied after a failed pass 1) or when\n"
+       "# its status cannot be read 6 times in a row.\n"
+       "set -euo pipefail\n"
+       "DIR="
+    << q(p.dir)
+    << "\n"
+       "POLL=${POLL:-10}\n"
+       "# wait_job NAME: until its Complete or Failed condition is True.\n"
+       "wait_job() {\n"
+       "  local state errors=0\n"
+       "  while :; do\n"
+       "    if state=$(kubectl get \"job/$1\" -o 'jsonpath={.status.conditions[?(@.status==\"True\")].type}'); then\n"
+       "      errors=0\n"
+       "      case \" $state \" in\n"
+       "        *\" Failed \"*) echo \"submit-k8s.sh: job/$1 failed (kubectl describe job/$1; kubectl logs job/$1)\" >&2; return 1 ;;\n"
+       "        *\" Complete \"*) echo \"submit-k8s.sh: job/$1 complete\" >&2; return 0 ;;\n"
+       "      esac\n"
+       "    else\n"
+       "      errors=$((errors + 1))\n"
+       "      [ \"$errors\" -lt 6 ] || { echo \"submit-k8s.sh: cannot read the status of job/$1\" >&2; return 1; }\n"
+       "    fi\n"
+       "    sleep \"$POLL\"\n"
+       "  done\n"
+       "}\n"
+       "kubectl apply -f \"$DIR/job.yaml\"\n"
+       "wait_job "
+    << tiles << " || exit 1\n";
   if (p.tiling.needsSeamPass)
-    s << "kubectl wait --for=condition=complete --timeout=-1s job/" << k8sName(p.name)
-      << "-tiles\nkubectl apply -f \"$DIR/job-seam.yaml\"\n";
+    s << "kubectl apply -f \"$DIR/job-seam.yaml\"\nwait_job " << seam << " || exit 1\n";
+  s << "exit 0\n";
   return s.str();
 }
 

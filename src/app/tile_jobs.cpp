@@ -14,10 +14,17 @@ namespace orogen::app {
 namespace fs = std::filesystem;
 namespace {
 
-Status checkOverlapDir(const TileJob& job) {
+// The overlap folder: pass 1 creates it (with its parents), pass 2 needs it. The error names the folder as its
+// file, so it is not blamed on the project (generate names the project for errors without a file).
+Status checkOverlapDir(const TileJob& job, bool create) {
   std::error_code ec;
-  if (!fs::is_directory(job.overlapDir, ec))
-    return Error("--overlap-dir " + job.overlapDir.string() + ": folder does not exist");
+  if (fs::is_directory(job.overlapDir, ec)) return {};
+  if (!create)
+    return Error("--overlap-dir: no such folder (pass 1, --pass overlap, writes it)").inFile(job.overlapDir.string());
+  fs::create_directories(job.overlapDir, ec);
+  if (ec || !fs::is_directory(job.overlapDir, ec))
+    return Error("--overlap-dir: cannot create the folder" + (ec ? ": " + ec.message() : std::string()))
+        .inFile(job.overlapDir.string());
   return {};
 }
 
@@ -198,7 +205,7 @@ std::uint64_t planKey(const TileJob& job) {
 }  // namespace
 
 Status writeOverlap(const TileJob& job, const Heightmap& window) {
-  OROGEN_TRY(checkOverlapDir(job));
+  OROGEN_TRY(checkOverlapDir(job, true));
   const fs::path file = overlapFile(job.overlapDir, job.i, job.j);
   OROGEN_TRY(io::writeFileAtomically(file, [&](std::ostream& out) -> Status {
     static_assert(std::endian::native == std::endian::little, "overlap files are little-endian float32");
@@ -222,7 +229,7 @@ Status writeOverlap(const TileJob& job, const Heightmap& window) {
 }
 
 Result<Heightmap> seamTile(const TileJob& job) {
-  OROGEN_TRY(checkOverlapDir(job));
+  OROGEN_TRY(checkOverlapDir(job, false));
   const std::string want = std::to_string(planKey(job));
   struct Open {
     TileRect tile, window;

@@ -7,15 +7,19 @@
 
 namespace orogen {
 
-Result<WorldRanges> worldRanges(const Document& document, const TileGrid& grid, const TilingPlan& plan,
-                                int coarseSize, int threads) {
-  WorldRanges ranges;
-  if (plan.rangeNodes.empty()) return ranges;
-  // The whole world at most coarseSize on its long side, the other side in proportion (both at least 2).
+namespace {
+// The coarse pass: the range nodes and what feeds them (not, say, the erosion after a normalise), on the whole
+// world at most coarseSize on its long side, the other side in proportion (both at least 2).
+struct RangePass {
+  Document upstream;
+  EvalOptions options;
+};
+RangePass rangePass(const Document& document, const TileGrid& grid, const TilingPlan& plan, int coarseSize,
+                    int threads) {
   const int longSide = std::max(grid.worldWidth, grid.worldHeight);
   const int target = std::max(kMinSize, std::min({coarseSize, longSide, kMaxSize}));
-  // Only the range nodes and what feeds them run (not, say, the erosion after a normalise).
-  Document upstream = document;
+  RangePass pass{document, {}};
+  Document& upstream = pass.upstream;
   upstream.nodes.clear();
   upstream.materials.clear();
   for (const Node& n : document.nodes)
@@ -24,7 +28,7 @@ Result<WorldRanges> worldRanges(const Document& document, const TileGrid& grid, 
         upstream.nodes.push_back(n);
         break;
       }
-  EvalOptions opt;
+  EvalOptions& opt = pass.options;
   opt.threads = threads;
   opt.recordInputRanges = true;
   for (const std::string& id : plan.rangeNodes) opt.outputs.push_back(PortRef{id, {}});
@@ -36,9 +40,25 @@ Result<WorldRanges> worldRanges(const Document& document, const TileGrid& grid, 
     opt.width = std::max(kMinSize, int(std::lround(double(grid.worldWidth - 1) * scale)) + 1);
     opt.height = std::max(kMinSize, int(std::lround(double(grid.worldHeight - 1) * scale)) + 1);
   }
-  auto r = evaluate(upstream, opt);
+  return pass;
+}
+}  // namespace
+
+Result<WorldRanges> worldRanges(const Document& document, const TileGrid& grid, const TilingPlan& plan,
+                                int coarseSize, int threads) {
+  WorldRanges ranges;
+  if (plan.rangeNodes.empty()) return ranges;
+  RangePass pass = rangePass(document, grid, plan, coarseSize, threads);
+  auto r = evaluate(pass.upstream, pass.options);
   if (!r) return std::move(r).error();
   return std::move(r->inputRanges);
+}
+
+Result<MemoryEstimate> worldRangesMemory(const Document& document, const TileGrid& grid, const TilingPlan& plan,
+                                         int coarseSize) {
+  if (plan.rangeNodes.empty()) return MemoryEstimate{};
+  RangePass pass = rangePass(document, grid, plan, coarseSize, 0);
+  return estimateMemory(pass.upstream, pass.options);
 }
 
 Result<EvalResult> evaluateTileWindow(const Document& document, const TileGrid& grid, const TilingPlan& plan,

@@ -24,6 +24,11 @@ inline constexpr int kRangePassSize = 2049;
 Result<WorldRanges> worldRanges(const Document& document, const TileGrid& grid, const TilingPlan& plan,
                                 int coarseSize = kRangePassSize, int threads = 0);
 
+// What that pass holds at its worst moment (estimateMemory() of it; nothing without Range nodes). A tile job
+// that runs it keeps those pages (the map pool, the allocator) while it evaluates its window.
+Result<MemoryEstimate> worldRangesMemory(const Document& document, const TileGrid& grid, const TilingPlan& plan,
+                                         int coarseSize = kRangePassSize);
+
 // Evaluates tile (i, j)'s window (tileWindow()): `options` with its window and world ranges set. The result
 // is the whole window; cropTo() cuts the tile out of it.
 Result<EvalResult> evaluateTileWindow(const Document& document, const TileGrid& grid, const TilingPlan& plan,

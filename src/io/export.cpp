@@ -51,6 +51,13 @@ HeightRange rangeOf(const Heightmap& map) {
   return r;
 }
 
+// A tile's "tile" record: every flag `orogen verify` and --if-changed need to describe its job again (the same
+// for every format, GeoTIFF included).
+Json tileSidecar(const HeightExportOptions::Tile& t) {
+  return {{"tiles", {t.tilesX, t.tilesY}}, {"index", {t.i, t.j}}, {"pass", t.pass},
+          {"overlap", t.overlap},          {"tile_size", t.tileSize}, {"range_pass_size", t.rangePassSize}};
+}
+
 Json baseSidecar(const Heightmap& map, const fs::path& path, std::string_view kind, const HeightRange& r) {
   const double mh = map.extent().maxHeightMetres;
   Json j;
@@ -241,10 +248,7 @@ Result<ExportResult> exportRaster(const Heightmap& map, const fs::path& path, Ex
   if (format == ExportFormat::Asc) bits = 32;
   Json j = baseSidecar(map, path, opt.mask ? "mask" : "heightmap", range);
   if (!opt.source.empty()) j["source"] = opt.source;
-  if (opt.tile)
-    j["tile"] = {{"tiles", {opt.tile->tilesX, opt.tile->tilesY}}, {"index", {opt.tile->i, opt.tile->j}},
-                 {"pass", opt.tile->pass}, {"overlap", opt.tile->overlap}, {"tile_size", opt.tile->tileSize},
-                 {"range_pass_size", opt.tile->rangePassSize}};
+  if (opt.tile) j["tile"] = tileSidecar(*opt.tile);
   j["sea_level_m"] = opt.seaLevelMetres ? Json(*opt.seaLevelMetres) : Json(nullptr);
   j["format"] = fmtName;
   j["orientation"] = {{"row0", opt.flipY ? "south" : "north"}, {"column0", "west"}};
@@ -379,9 +383,7 @@ Result<ExportResult> exportGeoTiff(const Heightmap& map, const fs::path& path, c
                   {"geotransform", spec.geoTransform},
                   {"area_or_point", "Area"},
                   {"world_origin_sample", {{"column", map.originX()}, {"row", map.originY()}}}};
-  if (opt.tile)
-    j["tile"] = {{"tiles", {opt.tile->tilesX, opt.tile->tilesY}}, {"index", {opt.tile->i, opt.tile->j}},
-                 {"pass", opt.tile->pass}, {"overlap", opt.tile->overlap}};
+  if (opt.tile) j["tile"] = tileSidecar(*opt.tile);
   if (opt.sidecar) addContentHashes(j, map, ExportFormat::Tiff, opt, range, rows);
   if (opt.sidecar) OROGEN_TRY(writeSidecar(path, j, result));
   return result;

@@ -13,8 +13,16 @@
 #                non-empty folder that is not a plan, a plan of another document: exit 2, one line naming
 #                what is allowed, nothing written (nor changed)
 #   k8s          job.yaml (and job-seam.yaml) parse as YAML; the container's command, run with each
-#                JOB_COMPLETION_INDEX, runs exactly that line of the jobs file; memory requests and limits are
-#                the plan's estimate plus the base RSS, in MiB
+#                JOB_COMPLETION_INDEX by the real orogen (found on PATH, as in the image) in a plan folder
+#                without its tiles/ and overlaps/ folders, runs exactly that line of the jobs file, both passes
+#                of a hydraulic-erosion plan, and writes every tile (the jobs file's lines then say "up to
+#                date"); each pod's peak RSS (/usr/bin/time -f %M) is within the memory it requests, and
+#                requests and limits are tiles.json's request in MiB. submit-k8s.sh, with a stand-in kubectl,
+#                exits 0 after both Jobs complete, and exits 1 within 30 s when the first Job failed (without
+#                applying the seam Job)
+#   memory       real jobs of a GeoTIFF fbm plan, a terrace plan (a range node: the coarse range pass) and a
+#                hydraulic plan (both passes) peak (/usr/bin/time -f %M) within the plan's request, as each
+#                runner states it: tiles.json, submit-slurm.sh's --mem, job.yaml's requests and limits
 #   if_changed   generate --if-changed skips a current -o OUT ("up to date: OUT") and writes it again for
 #                another document, a changed sample, a missing sidecar or a truncated file
 set -u
@@ -64,8 +72,9 @@ for p in range(1, passes + 1):
                 and win["y0"] + win["height"] >= r["y0"] + r["height"]):
             bad.append(f"job {k}: window {win} does not hold its tile {r}")
 mem = plan["memory"]
-if mem["per_job_max_bytes"] != max(j["memory_bytes"] for j in plan["jobs"]) or mem["request_bytes"] != mem["per_job_max_bytes"] + mem["base_rss_bytes"]:
-    bad.append(f"memory: {mem} is not the largest job's estimate plus the base")
+est = mem["per_job_max_bytes"] + mem["base_rss_bytes"] + mem["range_pass_bytes"]
+if mem["per_job_max_bytes"] != max(j["memory_bytes"] for j in plan["jobs"]) or mem["request_bytes"] != est + est * mem["margin_percent"] // 100:
+    bad.append(f"memory: {mem} is not the largest job's estimate plus the base and the range pass, plus the margin")
 # shared edges: tile i+1 starts on tile i's last column
 rects = {(job["pass"], *job["tile"]): job["rect"] for job in plan["jobs"]}
 for (p, i, j), r in rects.items():
@@ -168,25 +177,32 @@ case $case in
     [ "$(cd "$t/earlier" && find . -type f -exec sha256sum {} + | sort)" = "$before" ] || fail "a refused plan changed the earlier plan"
     ;;
   k8s)
+    # The image's orogen: the real one, through a stand-in that records its arguments and peak RSS.
+    mkdir -p "$t/bin"
+    cat >"$t/bin/orogen" <<EOF
+#!/bin/bash
+python3 -c 'import json, sys; print(json.dumps(sys.argv[1:]))' "\$@" >"\$ARGS_OUT"
+exec /usr/bin/time -f %M -o "\$RSS_OUT" "$o" "\$@"
+EOF
+    chmod +x "$t/bin/orogen"
     for project in tiles_local tiles_seam; do
       d=$t/$project
-      plan "$data/$project.xml" --tiles 3,2 --tile-size 33 --out "$d" --runner k8s --name "$project" || exit 1
-      # A stand-in for the image's orogen: prints its arguments as JSON.
-      mkdir -p "$t/bin"
-      printf '#!/usr/bin/env python3\nimport json, sys\nprint(json.dumps(sys.argv[1:]))\n' >"$t/bin/orogen"
-      chmod +x "$t/bin/orogen"
-      PATH=$t/bin:$PATH py "$d" <<'EOF' || bad=1
-import json, shlex, subprocess, sys, os, re
+      plan "$data/$project.xml" --tiles 3,2 --tile-size 33 --out "$d" --runner k8s --name "$project" --threads 1 || exit 1
+      rm -rf "$d/tiles" "$d/overlaps"  # a volume that holds the plan's files only: the pods make the folders
+      PATH=$t/bin:$PATH py "$d" "$t" <<'EOF' || bad=1
+import json, shlex, subprocess, sys, os
 import yaml
-d = sys.argv[1]
+d, t = sys.argv[1], sys.argv[2]
 plan = json.load(open(f"{d}/tiles.json"))
 n, m = plan["grid"]["tiles_x"], plan["grid"]["tiles_y"]
 bad = []
-files = ["job.yaml"] + (["job-seam.yaml"] if plan["tiling"]["needs_seam_pass"] else [])
-if not plan["tiling"]["needs_seam_pass"] and os.path.exists(f"{d}/job-seam.yaml"): bad.append("job-seam.yaml without a seam pass")
+seam = plan["tiling"]["needs_seam_pass"]
+files = ["job.yaml"] + (["job-seam.yaml"] if seam else [])
+if not seam and os.path.exists(f"{d}/job-seam.yaml"): bad.append("job-seam.yaml without a seam pass")
 want_mem = f"{plan['memory']['request_mib']}Mi"
 if plan["memory"]["request_mib"] * 2**20 < plan["memory"]["request_bytes"] or (plan["memory"]["request_mib"] - 1) * 2**20 >= plan["memory"]["request_bytes"]:
     bad.append(f"request_mib {plan['memory']['request_mib']} is not request_bytes {plan['memory']['request_bytes']} in MiB")
+peak = 0
 for p, name in enumerate(files, start=1):
     docs = [x for x in yaml.safe_load_all(open(f"{d}/{name}")) if x]
     if len(docs) != 1: bad.append(f"{name}: {len(docs)} documents"); continue
@@ -198,20 +214,97 @@ for p, name in enumerate(files, start=1):
     res = c["resources"]
     if res["requests"]["memory"] != want_mem or res["limits"]["memory"] != want_mem:
         bad.append(f"{name}: memory {res} is not the plan's {want_mem}")
+    limit = int(res["limits"]["memory"].removesuffix("Mi")) * 2**20
     if c["volumeMounts"][0]["mountPath"] != d: bad.append(f"{name}: the plan folder is not mounted at {d}")
     lines = open(f"{d}/jobs_pass{p}.txt").read().splitlines()
     for k in range(n * m):
         # Kubernetes turns $$ into $ in args, then the container runs command + args.
         args = [a.replace("$$", "$") for a in c["args"]]
-        out = subprocess.run(c["command"] + args, env=dict(os.environ, JOB_COMPLETION_INDEX=str(k)),
-                             capture_output=True, text=True)
-        got = json.loads(out.stdout) if out.returncode == 0 and out.stdout else None
+        env = dict(os.environ, JOB_COMPLETION_INDEX=str(k), ARGS_OUT=f"{t}/args.json", RSS_OUT=f"{t}/rss.txt")
+        for f in env["ARGS_OUT"], env["RSS_OUT"]:
+            if os.path.exists(f): os.remove(f)
+        out = subprocess.run(c["command"] + args, env=env, capture_output=True, text=True)
+        got = json.load(open(env["ARGS_OUT"])) if os.path.exists(env["ARGS_OUT"]) else None
         want = shlex.split(lines[k])[1:]
-        if got != want: bad.append(f"{name} index {k}: runs {got} ({out.stderr.strip()}), line {k} is {want}")
+        if got != want: bad.append(f"{name} index {k}: runs {got}, line {k} is {want}")
+        if out.returncode != 0: bad.append(f"{name} index {k}: exit {out.returncode}: {out.stderr.strip()}"); continue
+        rss = int(open(env["RSS_OUT"]).read().split()[-1]) * 1024
+        peak = max(peak, rss)
+        if rss > limit: bad.append(f"{name} index {k}: peak RSS {rss / 2**20:.1f} MiB, over its limit {res['limits']['memory']}")
+last = len(files)
+outs = open(f"{d}/outputs_pass{last}.txt").read().splitlines()
+lines = open(f"{d}/jobs_pass{last}.txt").read().splitlines()
+for k, (line, out) in enumerate(zip(lines, outs)):
+    if not os.path.isfile(out): bad.append(f"the pods wrote no tile {out}"); continue
+    side = json.load(open(out + ".json"))
+    if (side.get("width"), side.get("height")) != (33, 33): bad.append(f"{out}: {side.get('width')}x{side.get('height')}, want 33x33")
+    r = subprocess.run(["bash", "-c", line], capture_output=True, text=True)
+    if r.stdout.strip() != f"up to date: {out}": bad.append(f"line {k} of jobs_pass{last}.txt after the pods: {r.stdout.strip()} {r.stderr.strip()}")
+print(f"{d}: pods peaked at {peak / 2**20:.1f} MiB, the Job requests {want_mem}")
 for b in bad: print("FAIL:", b)
 sys.exit(1 if bad else 0)
 EOF
     done
+    # submit-k8s.sh with a stand-in kubectl: `get` reports the Job's true conditions ($KSTATE); `wait` blocks
+    # until Complete, as kubectl wait --for=condition=complete does for a Job that failed.
+    mkdir -p "$t/kbin"
+    cat >"$t/kbin/kubectl" <<'EOF'
+#!/bin/bash
+echo "$*" >>"$KLOG"
+case $1 in
+  apply) echo "job.batch created" ;;
+  get) printf '%s' "$KSTATE" ;;
+  wait) while :; do case " $KSTATE " in *" Complete "*) exit 0 ;; esac; sleep 1; done ;;
+  *) exit 1 ;;
+esac
+EOF
+    chmod +x "$t/kbin/kubectl"
+    d=$t/tiles_seam
+    KLOG=$t/klog KSTATE="SuccessCriteriaMet Complete" PATH=$t/kbin:$PATH timeout 30 "$d/submit-k8s.sh" >"$t/k.txt" 2>&1
+    rc=$?
+    [ $rc = 0 ] || fail "submit-k8s.sh with Jobs that complete: exit $rc: $(cat "$t/k.txt")"
+    [ "$(grep -c '^apply' "$t/klog")" = 2 ] && grep -q "^apply -f $d/job-seam.yaml" "$t/klog" ||
+      fail "submit-k8s.sh did not apply both Jobs: $(cat "$t/klog")"
+    rm -f "$t/klog"
+    KLOG=$t/klog KSTATE="FailureTarget Failed" PATH=$t/kbin:$PATH timeout 30 "$d/submit-k8s.sh" >"$t/k.txt" 2>&1
+    rc=$?
+    [ $rc = 1 ] || fail "submit-k8s.sh with a failed Job: exit $rc (124: still waiting after 30 s), want 1: $(cat "$t/k.txt")"
+    grep -q 'job-seam.yaml' "$t/klog" && fail "submit-k8s.sh applied the seam Job after the first failed: $(cat "$t/klog")"
+    grep -q 'failed' "$t/k.txt" || fail "submit-k8s.sh did not say the Job failed: $(cat "$t/k.txt")"
+    ;;
+  memory)
+    # Each plan for the three runners (the same request), its jobs run for real in order, every peak RSS within it.
+    check_memory() {  # NAME PLAN-ARGS...
+      local name=$1; shift
+      for r in parallel slurm k8s; do plan "$@" --out "$t/$name-$r" --runner $r --threads 1 || return 1; done
+      py "$t/$name" <<'EOF' || bad=1
+import json, re, subprocess, sys
+import yaml
+base = sys.argv[1]
+plan = json.load(open(f"{base}-parallel/tiles.json"))
+mib = plan["memory"]["request_mib"]
+bad = []
+slurm = re.findall(r"--mem=(\d+)M", open(f"{base}-slurm/submit-slurm.sh").read())
+if not slurm or any(int(x) != mib for x in slurm): bad.append(f"submit-slurm.sh asks --mem={slurm}, tiles.json {mib} MiB")
+for f in ["job.yaml"] + (["job-seam.yaml"] if plan["passes"] == 2 else []):
+    res = yaml.safe_load(open(f"{base}-k8s/{f}"))["spec"]["template"]["spec"]["containers"][0]["resources"]
+    if res["requests"]["memory"] != f"{mib}Mi" or res["limits"]["memory"] != f"{mib}Mi": bad.append(f"{f}: {res}, tiles.json {mib} MiB")
+peak = 0
+for job in plan["jobs"]:  # pass 1, then pass 2
+    r = subprocess.run(["/usr/bin/time", "-f", "%M", "-o", f"{base}.rss", "bash", "-c", job["command"]], capture_output=True, text=True)
+    if r.returncode != 0: bad.append(f"job {job['index']}: exit {r.returncode}: {r.stderr.strip()}"); continue
+    rss = int(open(f"{base}.rss").read().split()[-1]) * 1024
+    peak = max(peak, rss)
+    if rss > mib * 2**20:
+        bad.append(f"job {job['index']} ({job['command'].split(' ', 1)[1]}): peak RSS {rss / 2**20:.1f} MiB, over the plan's request of {mib} MiB")
+print(f"{base}: jobs peaked at {peak / 2**20:.1f} MiB, request {mib} MiB ({plan['memory']})")
+for b in bad: print("FAIL:", b)
+sys.exit(1 if bad else 0)
+EOF
+    }
+    check_memory fbm --preset fbm --tiles 2,2 --size 65
+    check_memory terrace --preset mesas --tiles 2,2 --size 513 --format r16
+    check_memory eroded "$data/tiles_seam.xml" --tiles 2,2 --tile-size 65
     ;;
   if_changed)
     # generate --if-changed (app/tile_resume.hpp): what each job of a plan runs with.

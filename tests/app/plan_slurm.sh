@@ -7,7 +7,8 @@
 #   - the seam array depends on the tile array (afterok) and none of its tasks started before the last
 #     task of pass 1 ended;
 #   - every task ran its own line of the jobs file (through a recorder of orogen's runs), and every tile
-#     file was written (33x33 r16 samples, after every overlap file; a resubmitted job is "up to date").
+#     file was written (33x33 r16 samples, after every overlap file; a resubmitted job is "up to date");
+#   - every task's peak RSS (/usr/bin/time -f %M in the recorder) is within the --mem it was given.
 # A cluster that does not start fails the test.
 set -u
 o=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); data=$(cd "$2" && pwd)
@@ -28,8 +29,9 @@ cat >"$exe" <<EOF
 #!/bin/bash
 start=\$(date +%s%N)
 case " \$* " in *" --tile 2,1 "*"--pass overlap"*) sleep 3 ;; esac
-"$o" "\$@"; rc=\$?
+/usr/bin/time -f %M -o "$t/rss.\$\$" "$o" "\$@"; rc=\$?
 echo "\$start \$(date +%s%N) \$*" >>"$t/runs.log"
+echo "\$(tail -1 "$t/rss.\$\$") \$*" >>"$t/rss.log"
 exit \$rc
 EOF
 chmod +x "$exe"
@@ -111,6 +113,19 @@ for t in tiles:
     if os.path.getsize(t) != 33 * 33 * 2: bad.append(f"{t}: {os.path.getsize(t)} bytes, want 33x33 r16")
 if overlaps and tiles and min(os.path.getmtime(t) for t in tiles) < max(os.path.getmtime(o) for o in overlaps):
     bad.append("a tile was written before the last overlap")
+for b in bad: print("FAIL:", b)
+sys.exit(1 if bad else 0)
+EOF
+# Every task's peak RSS (/usr/bin/time -f %M, KiB) within the --mem Slurm gave it (this cluster does not
+# enforce it: no cgroups).
+python3 - "$t/rss.log" "$d/tiles.json" <<'EOF' || bad=1
+import json, sys
+plan = json.load(open(sys.argv[2]))
+mib = plan["memory"]["request_mib"]
+rss = [(int(l.split(" ", 1)[0]), l.split(" ", 1)[1].strip()) for l in open(sys.argv[1])]
+bad = [f"{args}: peak RSS {k / 1024:.1f} MiB, over --mem={mib}M" for k, args in rss if k * 1024 > mib * 2**20]
+print(f"tasks peaked at {max(k for k, _ in rss) / 1024:.1f} MiB, --mem={mib}M")
+if len(rss) != 2 * plan["jobs_per_pass"]: bad.append(f"{len(rss)} runs measured, want {2 * plan['jobs_per_pass']}")
 for b in bad: print("FAIL:", b)
 sys.exit(1 if bad else 0)
 EOF
