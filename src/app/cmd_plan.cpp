@@ -267,12 +267,37 @@ Status writeText(const fs::path& file, const std::string& text, bool executable 
   return {};
 }
 
+// A joblog (run-parallel.sh) records which lines of its jobs file succeeded: for a plan whose jobs changed (another
+// --overlap, --threads, --orogen...) it would skip jobs that never ran. Pass 1's change drops both (the seam
+// pass reads pass 1's overlaps); true when one was dropped.
+Result<bool> dropStaleJoblogs(const Plan& p) {
+  const auto changed = [&](const char* file, const std::vector<Job>& jobs) {
+    auto old = io::readFileBytes(p.dir / file, std::uintmax_t(256) << 20);
+    return !old || *old != lines(jobs, false);
+  };
+  const bool pass1 = changed("jobs_pass1.txt", p.pass1);
+  const bool pass2 = pass1 || (!p.pass2.empty() && changed("jobs_pass2.txt", p.pass2));
+  bool dropped = false;
+  for (const auto& [log, stale] : {std::pair{"joblog", pass1}, std::pair{"joblog-seam", pass2}}) {
+    if (!stale) continue;
+    std::error_code ec;
+    if (fs::remove(p.dir / log, ec)) dropped = true;
+    if (ec) return Error("--out " + p.dir.string() + ": cannot remove the stale " + (p.dir / log).string() + ": " + ec.message());
+  }
+  return dropped;
+}
+
 Status writePlan(const Plan& p, const Json& plan) {
   std::error_code ec;
   for (const fs::path& sub : {p.tilesDir(), p.tiling.needsSeamPass ? p.overlapsDir() : p.tilesDir()}) {
     fs::create_directories(sub, ec);
     if (ec) return Error("--out " + p.dir.string() + ": cannot create " + sub.string() + ": " + ec.message());
   }
+  auto dropped = dropStaleJoblogs(p);
+  if (!dropped) return std::move(dropped).error();
+  if (*dropped)
+    std::cerr << "plan: the jobs differ from the earlier plan's: its joblogs are dropped (run-parallel.sh runs every "
+                 "job; --if-changed skips the tiles that are current)\n";
   OROGEN_TRY(writeText(p.projectFile(), p.projectText));
   OROGEN_TRY(writeText(p.dir / "jobs.txt", lines(p.pass1, false) + lines(p.pass2, false)));
   OROGEN_TRY(writeText(p.dir / "jobs_pass1.txt", lines(p.pass1, false)));

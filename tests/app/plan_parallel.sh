@@ -9,6 +9,8 @@
 #   - a deleted tile is written again by the next run, and only it;
 #   - a job that fails makes run-parallel.sh exit non-zero, and the next run runs it again;
 #   - a plan of GeoTIFF tiles stitches itself into world.vrt, which GDAL reads back as the whole world's samples.
+#   - a re-plan with another --overlap (a seam plan) drops the joblogs, so the next run runs every job; one
+#     with the same jobs keeps them.
 # The jobs run orogen through a recorder that counts the runs that evaluated something.
 set -u
 o=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); data=$(cd "$2" && pwd)
@@ -119,6 +121,32 @@ JOBS=2 "$g/run-parallel.sh" >"$t/run-geo.txt" 2>&1 || fail "run-parallel.sh (Geo
 gdal_translate -q -of ENVI -ot Float32 "$g/world.vrt" "$t/mosaic.bin" && gdal_translate -q -of ENVI -ot Float32 "$t/whole.tif" "$t/whole.bin" ||
   fail "gdal_translate failed"
 cmp -s "$t/mosaic.bin" "$t/whole.bin" || fail "the stitched world.vrt differs from the whole world ($(stat -c %s "$t/mosaic.bin") vs $(stat -c %s "$t/whole.bin") bytes)"
+
+# 6. A re-plan of the same folder with another --overlap (a seam plan) drops its joblogs: the next run runs
+# every job again (the joblogs' lines would say "done" for jobs that never ran with this overlap), and the
+# tiles come out with the new overlap. A re-plan with the same jobs keeps them: the next run runs nothing.
+s=$t/seam
+seam_plan() {
+  "$o" plan "$data/tiles_seam.xml" --tiles 2,2 --tile-size 33 --out "$s" --runner parallel --format r16 --name eroded \
+    --orogen "$exe" --threads 1 "$@" >"$t/plan-seam.txt" 2>&1 || fail "orogen plan (seam) $*: $(cat "$t/plan-seam.txt")"
+}
+overlaps() {
+  python3 -c "import json,sys; print(*sorted({json.load(open(f + '.json'))['tile']['overlap'] for f in open(sys.argv[1]).read().split()}))" \
+    "$s/outputs_pass2.txt"
+}
+seam_plan --overlap 20
+JOBS=2 "$s/run-parallel.sh" >"$t/run-seam1.txt" 2>&1 || fail "run-parallel.sh (seam): $(tail -5 "$t/run-seam1.txt")"
+[ "$(overlaps)" = 20 ] || fail "the seam plan's tiles have overlap $(overlaps), want 20"
+seam_plan --overlap 20
+grep -q 'joblogs are dropped' "$t/plan-seam.txt" && fail "a re-plan with the same jobs dropped the joblogs: $(cat "$t/plan-seam.txt")"
+runs_before=$(runs)
+JOBS=2 "$s/run-parallel.sh" >"$t/run-seam2.txt" 2>&1 || fail "run-parallel.sh (seam, same plan): $(tail -5 "$t/run-seam2.txt")"
+[ "$(runs)" = "$runs_before" ] || fail "the unchanged seam plan ran $(($(runs) - runs_before)) jobs again"
+seam_plan --overlap 12
+runs_before=$(runs)
+JOBS=2 "$s/run-parallel.sh" >"$t/run-seam3.txt" 2>&1 || fail "run-parallel.sh (seam, --overlap 12): $(tail -5 "$t/run-seam3.txt")"
+[ "$(runs)" = $((runs_before + 8)) ] || fail "after a re-plan with --overlap 12, $(($(runs) - runs_before)) jobs ran, want all 8"
+[ "$(overlaps)" = 12 ] || fail "after a re-plan with --overlap 12 the tiles have overlap $(overlaps)"
 
 [ $bad = 0 ] || exit 1
 echo ok
