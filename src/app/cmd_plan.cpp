@@ -68,6 +68,7 @@ std::vector<std::string> jobWords(const Plan& p, int pass, const std::string& i,
   if (p.tileSize > 0) w.insert(w.end(), {"--tile-size", std::to_string(p.tileSize)});
   if (p.overlapArg > 0) w.insert(w.end(), {"--overlap", std::to_string(p.overlapArg)});
   if (p.threads > 0) w.insert(w.end(), {"--threads", std::to_string(p.threads)});
+  if (p.recordsRanges()) w.insert(w.end(), {"--ranges", p.rangesFile().string()});
   if (p.tiling.needsSeamPass) {
     w.insert(w.end(), {"--pass", pass == 1 ? "overlap" : "seam", "--overlap-dir", p.overlapsDir().string()});
     if (pass == 1) return w;  // the overlap is not a tile file: nothing to check, nothing to name
@@ -137,11 +138,9 @@ Status makeJobs(Plan& p, const Document& doc) {
   const Document world = worldDocument(doc, p.grid);
   JobMemory memory(world, exportBytesPerSample(tileFile(p, "0", "0")));
   if (p.engine == io::TileEngine::None && p.format == "tif") p.baseBytes = kBaseRssBytes + kGdalRssBytes;
-  auto rangePass = worldRangesMemory(world, p.grid, p.tiling);
-  if (!rangePass) return std::move(rangePass).error();
-  // Its peak, and one map of it more: the pool and the allocator keep its pages while the window is evaluated
-  // (mesas at 2049^2 as 2x2 tiles: 42 MiB over the base and the window, against a 32 MiB peak).
-  if (!p.tiling.rangeNodes.empty()) p.rangePassBytes = rangePass->peakBytes + rangePass->mapBytes;
+  // The coarse range pass runs once, here (recordRanges), not in the jobs: p.rangePassBytes stays 0. (A job that
+  // ran it would hold its peak and one map of it more: the pool and the allocator keep its pages while the
+  // window is evaluated; mesas at 2049^2 as 2x2 tiles: 42 MiB over the base and the window.)
   const std::string binary = shellQuote(p.orogen);
   for (int pass = 1; pass <= (p.tiling.needsSeamPass ? 2 : 1); ++pass) {
     std::vector<Job>& jobs = pass == 1 ? p.pass1 : p.pass2;
@@ -221,6 +220,24 @@ Json planJson(const Plan& p) {
     }
   j["jobs"] = std::move(jobs);
   return j;
+}
+
+// The Range nodes' world ranges, once for the whole plan: one coarse range pass (core/tile_eval.hpp) here
+// instead of one in every job. The plan is the one step every runner has in common (a first job would need
+// its own array and dependency in Slurm and a third Job to wait for in Kubernetes), and the jobs' memory
+// request no longer holds the pass. DIR/ranges.json is what the jobs read (--ranges); tiles.json shows it.
+Status recordRanges(Plan& p, const Document& doc, Json& plan) {
+  if (!p.recordsRanges()) return {};
+  const Document world = worldDocument(doc, p.grid);
+  std::cerr << "plan: the range pass (the whole world at up to " << kRangePassSize << " samples a side), once for "
+            << p.jobsPerPass() << " tiles\n";
+  auto ranges = worldRanges(world, p.grid, p.tiling, kRangePassSize, p.threads);
+  if (!ranges) return std::move(ranges).error();
+  p.rangesText = rangesFileText(world, p.grid, kRangePassSize, *ranges);
+  plan["ranges"] = {{"file", p.rangesFile().filename().string()},
+                    {"range_pass_size", kRangePassSize},
+                    {"ranges", Json::parse(p.rangesText)["ranges"]}};
+  return {};
 }
 
 // ---- the folder --------------------------------------------------------------------------------------------
@@ -306,6 +323,7 @@ Status writePlan(const Plan& p, const Json& plan) {
     OROGEN_TRY(writeText(p.dir / "jobs_pass2.txt", lines(p.pass2, false)));
     OROGEN_TRY(writeText(p.dir / "outputs_pass2.txt", lines(p.pass2, true)));
   }
+  if (p.recordsRanges()) OROGEN_TRY(writeText(p.rangesFile(), p.rangesText));
   OROGEN_TRY(writeText(p.dir / "tiles.json", plan.dump(2) + "\n"));
   switch (p.runner) {
     case Runner::Parallel: OROGEN_TRY(writeText(p.dir / "run-parallel.sh", parallelScript(p), true)); break;
@@ -397,9 +415,10 @@ int run(const PlanArgs& a) {
     if (!p.pass2.empty()) std::cout << p.pass2[k].command << "\n";
     return 0;
   }
-  const Json plan = planJson(p);
+  Json plan = planJson(p);
   if (auto st = checkOutFolder(p, plan, a.out); !st) return reportError(st.error());
   printWarnings(*loaded);
+  if (auto st = recordRanges(p, doc, plan); !st) return reportError(st.error());
   if (auto st = writePlan(p, plan); !st) return reportError(st.error());
   const std::size_t jobs = p.pass1.size() + p.pass2.size();
   std::cerr << "plan: " << p.grid.tilesX << "x" << p.grid.tilesY << " tiles of a " << p.grid.worldWidth << "x"

@@ -45,11 +45,12 @@ struct Plan {
   TileGrid grid;
   TilingPlan tiling;
   std::string projectText;
+  std::string rangesText;  // DIR/ranges.json (recordsRanges())
   std::uint64_t textHash = 0, contentKey = 0;
   std::vector<Job> pass1, pass2;
   std::uint64_t maxJobBytes = 0;
   std::uint64_t baseBytes = kBaseRssBytes;  // + kGdalRssBytes when the jobs write GeoTIFF
-  std::uint64_t rangePassBytes = 0;          // the coarse range pass every job runs (0: none)
+  std::uint64_t rangePassBytes = 0;          // a coarse range pass in every job (0: none, or recorded once)
   std::uint64_t estimateBytes() const { return maxJobBytes + baseBytes + rangePassBytes; }
   std::uint64_t requestBytes() const { return estimateBytes() + estimateBytes() * kRequestMarginPercent / 100; }
   std::uint64_t requestMiB() const { return (requestBytes() + (1u << 20) - 1) >> 20; }
@@ -57,6 +58,10 @@ struct Plan {
   fs::path projectFile() const { return dir / "project.xml"; }
   fs::path tilesDir() const { return dir / "tiles"; }
   fs::path overlapsDir() const { return dir / "overlaps"; }
+  // The Range nodes' world ranges, computed once by orogen plan: every job reads them (--ranges) instead of
+  // running the coarse range pass itself.
+  fs::path rangesFile() const { return dir / "ranges.json"; }
+  bool recordsRanges() const { return !tiling.rangeNodes.empty(); }
 };
 
 // ---- shell words (plan_runners.cpp) ------------------------------------------------------------------------

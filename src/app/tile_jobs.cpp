@@ -1,8 +1,10 @@
 #include "app/tile_jobs.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -57,11 +59,104 @@ void addTileOptions(CLI::App& cmd, TileArgs& a) {
                  "unreal, unity or godot: name, size and encode the tile as that engine's tiled import expects; -o DIR/NAME names the pack (docs/engine-tiles.md)");
   cmd.add_option("--range-pass-size", a.rangePassSize,
                  "Range nodes (normalise, terrace, ...): the world's range comes from the whole world at this many samples a side (default 2049; exact for worlds no larger)");
+  cmd.add_option("--ranges", a.rangesFile,
+                 "FILE: the Range nodes' world ranges, computed once by orogen plan (DIR/ranges.json), instead of this job's own coarse range pass");
 }
 
 bool tilesRequested(const TileArgs& a) {
   return !a.tiles.empty() || !a.tile.empty() || a.tileSize != 0 || a.overlap != 0 || !a.pass.empty() ||
-         !a.overlapDir.empty() || a.rangePassSize != kRangePassSize || !a.tileNaming.empty();
+         !a.overlapDir.empty() || a.rangePassSize != kRangePassSize || !a.tileNaming.empty() || !a.rangesFile.empty();
+}
+
+namespace {
+
+std::uint64_t rangesHash(const WorldRanges& ranges) {
+  std::vector<std::pair<std::string, std::pair<float, float>>> sorted(ranges.begin(), ranges.end());
+  std::sort(sorted.begin(), sorted.end());
+  Hasher h;
+  h.add(std::string_view("ranges"));
+  for (const auto& [id, r] : sorted) h.add(std::string_view(id)).add(double(r.first)).add(double(r.second));
+  return h.value();
+}
+
+// The job's ranges: read from --ranges, else the coarse range pass (not for a seam pass: it evaluates nothing).
+Status resolveRanges(TileJob& job, const TileArgs& a) {
+  job.rangePassSize = a.rangePassSize;
+  if (job.plan.rangeNodes.empty()) {
+    if (!a.rangesFile.empty())
+      return Error::usage("--ranges " + a.rangesFile +
+                          ": this document has no Range node (normalise, invert, power, terrace): leave it out");
+    job.rangesKnown = true;  // none to know
+    return {};
+  }
+  if (!a.rangesFile.empty()) {
+    auto r = readRangesFile(a.rangesFile, job.world, job.grid, job.plan, a.rangePassSize);
+    if (!r) return std::move(r).error();
+    job.ranges = std::move(*r);
+    job.rangesKnown = true;
+    return {};
+  }
+  if (job.pass == TilePass::Seam) return {};
+  std::cerr << "note: range pass: the whole world at up to " << a.rangePassSize << " samples a side for node '"
+            << job.plan.rangeNodes.front() << "' (orogen plan runs it once for all tiles: --ranges FILE)\n";
+  auto r = worldRanges(job.world, job.grid, job.plan, a.rangePassSize, 0);
+  if (!r) return std::move(r).error();
+  job.ranges = std::move(*r);
+  job.rangesKnown = true;
+  return {};
+}
+
+}  // namespace
+
+std::uint64_t rangesWorldKey(const Document& world, const TileGrid& grid, int rangePassSize) {
+  auto whole = contentKey(world, 0, 0, TileRect{0, 0, 2, 2});  // every node's type, values and links
+  Hasher h;
+  h.add(std::string_view("world-ranges")).add(whole ? *whole : 0).add(std::uint64_t(grid.worldWidth));
+  h.add(std::uint64_t(grid.worldHeight)).add(std::uint64_t(rangePassSize));
+  return h.value();
+}
+
+std::string rangesFileText(const Document& world, const TileGrid& grid, int rangePassSize, const WorldRanges& ranges) {
+  nlohmann::ordered_json j;
+  j["generator"] = "orogen";
+  j["kind"] = "world-ranges";
+  j["world_key"] = std::to_string(rangesWorldKey(world, grid, rangePassSize));
+  j["range_pass_size"] = rangePassSize;
+  j["world"] = {grid.worldWidth, grid.worldHeight};
+  std::vector<std::pair<std::string, std::pair<float, float>>> sorted(ranges.begin(), ranges.end());
+  std::sort(sorted.begin(), sorted.end());
+  nlohmann::ordered_json r = nlohmann::ordered_json::object();
+  // A float widened to double prints its shortest round-trip digits: it reads back as the same float.
+  for (const auto& [id, mm] : sorted) r[id] = {double(mm.first), double(mm.second)};
+  j["ranges"] = std::move(r);
+  return j.dump(2) + "\n";
+}
+
+Result<WorldRanges> readRangesFile(const fs::path& file, const Document& world, const TileGrid& grid,
+                                   const TilingPlan& plan, int rangePassSize) {
+  const std::string name = "--ranges " + file.string();
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return Error::usage(name + ": cannot be read (orogen plan writes it: DIR/ranges.json)");
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || j.value("kind", "") != "world-ranges" || !j.contains("ranges") ||
+      !j["ranges"].is_object() || !j.contains("world_key") || !j["world_key"].is_string())
+    return Error::usage(name + ": not an Orogen ranges file (orogen plan writes DIR/ranges.json)");
+  if (j.value("range_pass_size", 0) != rangePassSize)
+    return Error::usage(name + ": written with --range-pass-size " + std::to_string(j.value("range_pass_size", 0)) +
+                        ", this job has " + std::to_string(rangePassSize));
+  if (j["world_key"].get<std::string>() != std::to_string(rangesWorldKey(world, grid, rangePassSize)))
+    return Error::usage(name + ": the ranges of another document or world size (run orogen plan again)");
+  WorldRanges ranges;
+  for (const auto& [id, r] : j["ranges"].items()) {
+    if (!r.is_array() || r.size() != 2 || !r[0].is_number() || !r[1].is_number())
+      return Error::usage(name + ": node '" + id + "': want [MIN, MAX]");
+    ranges[id] = {r[0].get<float>(), r[1].get<float>()};
+  }
+  for (const std::string& id : plan.rangeNodes)
+    if (!ranges.count(id)) return Error::usage(name + ": has no range for node '" + id + "' (run orogen plan again)");
+  if (ranges.size() != plan.rangeNodes.size())
+    return Error::usage(name + ": names nodes that are not this document's Range nodes (run orogen plan again)");
+  return ranges;
 }
 
 Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc) {
@@ -72,6 +167,7 @@ Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc) {
                        : !a.pass.empty()                    ? "--pass"
                        : !a.overlapDir.empty()              ? "--overlap-dir"
                        : !a.tileNaming.empty()              ? "--tile-naming"
+                       : !a.rangesFile.empty()              ? "--ranges"
                                                             : "--range-pass-size";
     return Error::usage(std::string(flag) + " needs --tiles N,M (and --tile I,J)");
   }
@@ -129,14 +225,15 @@ Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc) {
     OROGEN_TRY(io::checkEnginePack(job.engine, job.grid, doc.terrain));
   }
   job.world = worldDocument(doc, job.grid);
+  OROGEN_TRY(resolveRanges(job, a));
   auto key = contentKey(job.world, 0, 0, job.window);
   if (!key) return std::move(key).error();
   Hasher h;
   h.add(std::string_view("tile")).add(*key).add(std::uint64_t(job.grid.tilesX)).add(std::uint64_t(job.grid.tilesY));
   h.add(std::uint64_t(job.i)).add(std::uint64_t(job.j)).add(std::uint64_t(job.plan.overlapSamples));
   h.add(std::uint64_t(job.pass)).add(std::uint64_t(job.plan.rangeNodes.empty() ? 0 : a.rangePassSize));
+  if (job.rangesKnown && !job.plan.rangeNodes.empty()) h.add(rangesHash(job.ranges));
   job.contentKey = h.value();
-  job.rangePassSize = a.rangePassSize;
   return job;
 }
 
@@ -152,13 +249,8 @@ Result<EngineOutput> engineOutput(const TileJob& job, const std::string& output,
 }
 
 Result<EvalResult> evaluateTileJob(const TileJob& job, EvalOptions options) {
-  WorldRanges ranges;
-  if (!job.plan.rangeNodes.empty()) {
-    auto r = worldRanges(job.world, job.grid, job.plan, job.rangePassSize, options.threads);
-    if (!r) return std::move(r).error();
-    ranges = std::move(*r);
-  }
-  return evaluateTileWindow(job.world, job.grid, job.plan, job.rect, ranges, std::move(options));
+  if (!job.rangesKnown) return Error("tile " + std::to_string(job.i) + "," + std::to_string(job.j) + ": no world ranges");
+  return evaluateTileWindow(job.world, job.grid, job.plan, job.rect, job.ranges, std::move(options));
 }
 
 Result<TileRun> runTileJob(const TileJob& job, const EvalOptions& options) {

@@ -28,6 +28,7 @@ struct TileArgs {
   std::string overlapDir;   // --overlap-dir DIR
   int rangePassSize = kRangePassSize;  // --range-pass-size N
   std::string tileNaming;   // --tile-naming unreal|unity|godot (io/tile_pack.hpp)
+  std::string rangesFile;   // --ranges FILE: the coarse range pass's result (orogen plan's DIR/ranges.json)
 };
 void addTileOptions(CLI::App& cmd, TileArgs& args);
 // "A,B" as two integers (--tiles N,M, --tile I,J; generate and plan): a usage error "FLAG TEXT: expected FORM".
@@ -48,7 +49,23 @@ struct TileJob {
   std::uint64_t contentKey = 0;  // of this tile's samples (the window's key, the tile, the pass)
   int rangePassSize = kRangePassSize;
   io::TileEngine engine = io::TileEngine::None;  // --tile-naming
+  // The Range nodes' world ranges: from --ranges FILE, else from the coarse range pass, run by prepareTileJob
+  // (all cores); none for a document without Range nodes, or for a seam pass without --ranges (it evaluates
+  // nothing). They are part of contentKey, so tiles of other ranges are stale.
+  WorldRanges ranges;
+  bool rangesKnown = false;
 };
+
+// The ranges file (`orogen plan` writes DIR/ranges.json once, every job reads it with --ranges): the ranges of
+// every Range node, keyed to the world (its document, grid and range pass size), so a file of another
+// document or grid is refused. JSON: {"kind": "world-ranges", "world_key", "range_pass_size",
+// "ranges": {NODE: [MIN, MAX]}}, floats written so that they read back bit-identical.
+std::uint64_t rangesWorldKey(const Document& world, const TileGrid& grid, int rangePassSize);
+std::string rangesFileText(const Document& world, const TileGrid& grid, int rangePassSize, const WorldRanges& ranges);
+// A usage error (exit 2) naming FILE for a missing, malformed or foreign file, or one whose nodes are not
+// exactly `plan`'s Range nodes.
+Result<WorldRanges> readRangesFile(const std::filesystem::path& file, const Document& world, const TileGrid& grid,
+                                   const TilingPlan& plan, int rangePassSize);
 
 // Checks the flags against the document (usage errors, exit 2: what is allowed) and describes the job.
 Result<TileJob> prepareTileJob(const TileArgs& args, const Document& document);
@@ -62,7 +79,7 @@ struct EngineOutput {
 };
 Result<EngineOutput> engineOutput(const TileJob& job, const std::string& output, const io::HeightExportOptions& base);
 
-// Evaluates the tile's window (with the coarse range pass when the plan has Range nodes).
+// Evaluates the tile's window (with the job's world ranges when the plan has Range nodes).
 Result<EvalResult> evaluateTileJob(const TileJob& job, EvalOptions options);
 
 // What generate runs for the job: pass 2 blends the overlaps (no evaluation); pass 1 evaluates the window and

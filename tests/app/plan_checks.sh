@@ -23,6 +23,11 @@
 #   memory       real jobs of a GeoTIFF fbm plan, a terrace plan (a range node: the coarse range pass) and a
 #                hydraulic plan (both passes) peak (/usr/bin/time -f %M) within the plan's request, as each
 #                runner states it: tiles.json, submit-slurm.sh's --mem, job.yaml's requests and limits
+#   ranges       a plan with a Range node (mesas: terrace) runs the coarse range pass once (DIR/ranges.json,
+#                also in tiles.json); its jobs read it (--ranges) and do not run the pass ("note: range pass"
+#                is absent), and their tiles are bit-identical, with the same content key, to standalone tiles
+#                that computed the ranges; changed ranges make a tile stale; a foreign or malformed file, or
+#                --ranges for a document without Range nodes or without --tiles: exit 2
 #   if_changed   generate --if-changed skips a current -o OUT ("up to date: OUT") and writes it again for
 #                another document, a changed sample, a missing sidecar or a truncated file
 set -u
@@ -305,6 +310,63 @@ EOF
     check_memory fbm --preset fbm --tiles 2,2 --size 65
     check_memory terrace --preset mesas --tiles 2,2 --size 513 --format r16
     check_memory eroded "$data/tiles_seam.xml" --tiles 2,2 --tile-size 65
+    ;;
+  ranges)
+    # A plan with a Range node (mesas: terrace) runs the coarse range pass once and records it; its jobs read it.
+    d=$t/mesas
+    plan --preset mesas --size 129 --tiles 2,2 --out "$d" --runner parallel --format r16 --threads 1 || exit 1
+    grep -q 'the range pass' "$t/plan.txt" || fail "orogen plan did not say it ran the range pass: $(cat "$t/plan.txt")"
+    [ -f "$d/ranges.json" ] || { fail "the plan wrote no ranges.json: $(ls "$d")"; exit 1; }
+    python3 - "$d" <<'EOF' || bad=1
+import json, sys
+d = sys.argv[1]
+plan, ranges = json.load(open(f"{d}/tiles.json")), json.load(open(f"{d}/ranges.json"))
+bad = []
+if plan.get("ranges", {}).get("ranges") != ranges["ranges"] or set(ranges["ranges"]) != set(plan["tiling"]["range_nodes"]):
+    bad.append(f"tiles.json's ranges {plan.get('ranges')} are not ranges.json's {ranges['ranges']} for {plan['tiling']['range_nodes']}")
+for job in plan["jobs"]:
+    if f"--ranges {d}/ranges.json" not in job["command"]: bad.append(f"job {job['index']} does not read the ranges: {job['command']}")
+for b in bad: print("FAIL:", b)
+sys.exit(1 if bad else 0)
+EOF
+    for k in 1 2 3 4; do
+      line=$(sed -n ${k}p "$d/jobs_pass1.txt"); out=$(sed -n ${k}p "$d/outputs_pass1.txt")
+      i=$(((k - 1) % 2)); j=$(((k - 1) / 2))
+      bash -c "$line" >"$t/job.txt" 2>&1 || fail "job $k: $(cat "$t/job.txt")"
+      grep -q 'note: range pass' "$t/job.txt" && fail "job $k ran the range pass itself: $(cat "$t/job.txt")"
+      # The same tile by a standalone generate, which runs the pass itself (and says so): the same bytes, the same key.
+      "$o" generate --preset mesas --size 129 --tiles 2,2 --tile $i,$j --normalise range --threads 1 -o "$t/own_$k.r16" >"$t/own.txt" 2>&1 ||
+        fail "standalone tile $i,$j: $(cat "$t/own.txt")"
+      grep -q "note: range pass: .*node 'steps'" "$t/own.txt" || fail "a standalone tile did not say it ran the range pass: $(cat "$t/own.txt")"
+      cmp -s "$out" "$t/own_$k.r16" || fail "tile $i,$j from the recorded ranges differs from the one that computed them"
+      key() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['document']['content_key'])" "$1.json"; }
+      [ "$(key "$out")" = "$(key "$t/own_$k.r16")" ] || fail "tile $i,$j: content key $(key "$out") from the recorded ranges, $(key "$t/own_$k.r16") computed"
+    done
+    line=$(sed -n 1p "$d/jobs_pass1.txt"); out=$(sed -n 1p "$d/outputs_pass1.txt")
+    [ "$(bash -c "$line" 2>&1)" = "up to date: $out" ] || fail "a finished job run again is not up to date: $(bash -c "$line" 2>&1)"
+    # Other ranges make the tile stale: it is written again, from them.
+    cp "$d/ranges.json" "$t/ranges.orig"
+    python3 - "$d/ranges.json" <<'EOF'
+import json, sys
+j = json.load(open(sys.argv[1]))
+for r in j["ranges"].values(): r[1] = r[1] * 1.25
+json.dump(j, open(sys.argv[1], "w"), indent=2)
+EOF
+    got=$(bash -c "$line" 2>&1)
+    [ "$got" != "up to date: $out" ] || fail "changed ranges left the tile up to date"
+    cmp -s "$out" "$t/own_1.r16" && fail "the tile from changed ranges has the old samples"
+    cp "$t/ranges.orig" "$d/ranges.json"
+    # A ranges file of another document, a malformed one, and --ranges for a document without Range nodes: exit 2.
+    plan --preset mesas --size 129 --seed 5 --tiles 2,2 --out "$t/other" --runner parallel --format r16 || exit 1
+    "$o" generate --preset mesas --size 129 --tiles 2,2 --tile 0,0 --ranges "$t/other/ranges.json" -o "$t/x.r16" >"$t/err.txt" 2>&1
+    [ $? = 2 ] && grep -q -- "--ranges $t/other/ranges.json: the ranges of another document" "$t/err.txt" || fail "foreign ranges: $(cat "$t/err.txt")"
+    echo '{"kind": "nothing"}' >"$t/bad.json"
+    "$o" generate --preset mesas --size 129 --tiles 2,2 --tile 0,0 --ranges "$t/bad.json" -o "$t/x.r16" >"$t/err.txt" 2>&1
+    [ $? = 2 ] && grep -q 'not an Orogen ranges file' "$t/err.txt" || fail "malformed ranges: $(cat "$t/err.txt")"
+    "$o" generate --preset fbm --size 129 --tiles 2,2 --tile 0,0 --ranges "$d/ranges.json" -o "$t/x.r16" >"$t/err.txt" 2>&1
+    [ $? = 2 ] && grep -q 'this document has no Range node' "$t/err.txt" || fail "ranges without a Range node: $(cat "$t/err.txt")"
+    "$o" generate --preset fbm --size 129 --ranges "$d/ranges.json" -o "$t/x.r16" >"$t/err.txt" 2>&1
+    [ $? = 2 ] && grep -q -- '--ranges needs --tiles' "$t/err.txt" || fail "--ranges without --tiles: $(cat "$t/err.txt")"
     ;;
   if_changed)
     # generate --if-changed (app/tile_resume.hpp): what each job of a plan runs with.
