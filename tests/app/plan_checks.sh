@@ -19,7 +19,7 @@
 #                date"); each pod's peak RSS (/usr/bin/time -f %M) is within the memory it requests, and
 #                requests and limits are tiles.json's request in MiB. submit-k8s.sh, with a stand-in kubectl,
 #                exits 0 after both Jobs complete, and exits 1 within 30 s when the first Job failed (without
-#                applying the seam Job)
+#                applying the seam Job); a seam job without the overlap folder names that folder and flag only
 #   memory       real jobs of a GeoTIFF fbm plan, a terrace plan (a range node: the coarse range pass) and a
 #                hydraulic plan (both passes) peak (/usr/bin/time -f %M) within the plan's request, as each
 #                runner states it: tiles.json, submit-slurm.sh's --mem, job.yaml's requests and limits
@@ -265,6 +265,11 @@ esac
 EOF
     chmod +x "$t/kbin/kubectl"
     d=$t/tiles_seam
+    # A seam job without the overlap folder: the error names the folder and flag, not the project.
+    rm -rf "$d/overlaps" "$d/tiles"/tiles_seam_0_0.*
+    bash -c "$(sed -n 1p "$d/jobs_pass2.txt")" >"$t/err.txt" 2>&1
+    [ $? = 1 ] && [ "$(cat "$t/err.txt")" = "error: $d/overlaps: --overlap-dir: no such folder (pass 1, --pass overlap, writes it)" ] ||
+      fail "a seam job without its overlap folder: $(cat "$t/err.txt")"
     KLOG=$t/klog KSTATE="SuccessCriteriaMet Complete" PATH=$t/kbin:$PATH timeout 30 "$d/submit-k8s.sh" >"$t/k.txt" 2>&1
     rc=$?
     [ $rc = 0 ] || fail "submit-k8s.sh with Jobs that complete: exit $rc: $(cat "$t/k.txt")"
