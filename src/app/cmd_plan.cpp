@@ -25,6 +25,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -35,6 +36,7 @@
 #include "app/tile_jobs.hpp"
 #include "app/version.hpp"
 #include "core/evaluator.hpp"
+#include "core/tile_eval.hpp"
 #include "core/tiling.hpp"
 #include "io/atomic_file.hpp"
 #include "io/export.hpp"
@@ -66,6 +68,7 @@ std::vector<std::string> jobWords(const Plan& p, int pass, const std::string& i,
   if (p.tileSize > 0) w.insert(w.end(), {"--tile-size", std::to_string(p.tileSize)});
   if (p.overlapArg > 0) w.insert(w.end(), {"--overlap", std::to_string(p.overlapArg)});
   if (p.threads > 0) w.insert(w.end(), {"--threads", std::to_string(p.threads)});
+  if (p.recordsRanges()) w.insert(w.end(), {"--ranges", p.rangesFile().string()});
   if (p.tiling.needsSeamPass) {
     w.insert(w.end(), {"--pass", pass == 1 ? "overlap" : "seam", "--overlap-dir", p.overlapsDir().string()});
     if (pass == 1) return w;  // the overlap is not a tile file: nothing to check, nothing to name
@@ -107,31 +110,37 @@ struct PlanArgs {
 // ---- the plan ----------------------------------------------------------------------------------------------
 
 
-// Each job's memory: the document on the tile's window (EvalOptions::window) and its file. Windows come in a
-// few sizes only (corners, edges, inside), so estimates are kept by size: 256 tiles cost 9 estimates.
+// Each job's memory: the document on the tile's window (EvalOptions::window) and its file, plus the tile cut
+// out of the window (a single-pass job holds both). Windows come in a few sizes only (corners, edges,
+// inside), so estimates are kept by size: 256 tiles cost 9 estimates.
 class JobMemory {
  public:
   JobMemory(const Document& world, double exportPerSample) : world_(world), perSample_(exportPerSample) {}
-  Result<std::uint64_t> operator()(const TileRect& window) {
-    const auto key = std::pair{window.width, window.height};
+  Result<std::uint64_t> operator()(const TileRect& window, const TileRect& tile, bool crops) {
+    const auto key = std::tuple{window.width, window.height, crops ? tile.width : 0, crops ? tile.height : 0};
     if (auto it = bySize_.find(key); it != bySize_.end()) return it->second;
     EvalOptions eo;
     eo.window = window;
     auto need = memoryNeed(world_, eo, perSample_);  // the window's maps, in a world of any size
     if (!need) return std::move(need).error();
-    bySize_[key] = need->bytes;
-    return need->bytes;
+    const std::uint64_t crop = crops ? std::uint64_t(tile.width) * std::uint64_t(tile.height) * sizeof(float) : 0;
+    bySize_[key] = need->bytes + crop;
+    return need->bytes + crop;
   }
 
  private:
   const Document& world_;
   double perSample_;
-  std::map<std::pair<int, int>, std::uint64_t> bySize_;
+  std::map<std::tuple<int, int, int, int>, std::uint64_t> bySize_;
 };
 
 Status makeJobs(Plan& p, const Document& doc) {
   const Document world = worldDocument(doc, p.grid);
   JobMemory memory(world, exportBytesPerSample(tileFile(p, "0", "0")));
+  if (p.engine == io::TileEngine::None && p.format == "tif") p.baseBytes = kBaseRssBytes + kGdalRssBytes;
+  // The coarse range pass runs once, here (recordRanges), not in the jobs: p.rangePassBytes stays 0. (A job that
+  // ran it would hold its peak and one map of it more: the pool and the allocator keep its pages while the
+  // window is evaluated; mesas at 2049^2 as 2x2 tiles: 42 MiB over the base and the window.)
   const std::string binary = shellQuote(p.orogen);
   for (int pass = 1; pass <= (p.tiling.needsSeamPass ? 2 : 1); ++pass) {
     std::vector<Job>& jobs = pass == 1 ? p.pass1 : p.pass2;
@@ -146,7 +155,7 @@ Status makeJobs(Plan& p, const Document& doc) {
         if (!rect) return std::move(rect).error();
         job.rect = *rect;
         job.window = tileWindow(p.grid, p.tiling, job.rect);
-        auto bytes = memory(job.window);
+        auto bytes = memory(job.window, job.rect, !p.tiling.needsSeamPass);
         if (!bytes) return std::move(bytes).error();
         job.memoryBytes = *bytes;
         p.maxJobBytes = std::max(p.maxJobBytes, job.memoryBytes);
@@ -187,7 +196,9 @@ Json planJson(const Plan& p) {
   j["runner"] = runnerName(p.runner);
   j["orogen"] = p.orogen;
   j["memory"] = {{"per_job_max_bytes", p.maxJobBytes},
-                 {"base_rss_bytes", kBaseRssBytes},
+                 {"base_rss_bytes", p.baseBytes},
+                 {"range_pass_bytes", p.rangePassBytes},
+                 {"margin_percent", kRequestMarginPercent},
                  {"request_bytes", p.requestBytes()},
                  {"request_mib", p.requestMiB()}};
   j["passes"] = p.tiling.needsSeamPass ? 2 : 1;
@@ -209,6 +220,24 @@ Json planJson(const Plan& p) {
     }
   j["jobs"] = std::move(jobs);
   return j;
+}
+
+// The Range nodes' world ranges, once for the whole plan: one coarse range pass (core/tile_eval.hpp) here
+// instead of one in every job. The plan is the one step every runner has in common (a first job would need
+// its own array and dependency in Slurm and a third Job to wait for in Kubernetes), and the jobs' memory
+// request no longer holds the pass. DIR/ranges.json is what the jobs read (--ranges); tiles.json shows it.
+Status recordRanges(Plan& p, const Document& doc, Json& plan) {
+  if (!p.recordsRanges()) return {};
+  const Document world = worldDocument(doc, p.grid);
+  std::cerr << "plan: the range pass (the whole world at up to " << kRangePassSize << " samples a side), once for "
+            << p.jobsPerPass() << " tiles\n";
+  auto ranges = worldRanges(world, p.grid, p.tiling, kRangePassSize, p.threads);
+  if (!ranges) return std::move(ranges).error();
+  p.rangesText = rangesFileText(world, p.grid, kRangePassSize, *ranges);
+  plan["ranges"] = {{"file", p.rangesFile().filename().string()},
+                    {"range_pass_size", kRangePassSize},
+                    {"ranges", Json::parse(p.rangesText)["ranges"]}};
+  return {};
 }
 
 // ---- the folder --------------------------------------------------------------------------------------------
@@ -255,10 +284,37 @@ Status writeText(const fs::path& file, const std::string& text, bool executable 
   return {};
 }
 
+// A joblog (run-parallel.sh) records which lines of its jobs file succeeded: for a plan whose jobs changed (another
+// --overlap, --threads, --orogen...) it would skip jobs that never ran. Pass 1's change drops both (the seam
+// pass reads pass 1's overlaps); true when one was dropped.
+Result<bool> dropStaleJoblogs(const Plan& p) {
+  const auto changed = [&](const char* file, const std::vector<Job>& jobs) {
+    auto old = io::readFileBytes(p.dir / file, std::uintmax_t(256) << 20);
+    return !old || *old != lines(jobs, false);
+  };
+  const bool pass1 = changed("jobs_pass1.txt", p.pass1);
+  const bool pass2 = pass1 || (!p.pass2.empty() && changed("jobs_pass2.txt", p.pass2));
+  bool dropped = false;
+  for (const auto& [log, stale] : {std::pair{"joblog", pass1}, std::pair{"joblog-seam", pass2}}) {
+    if (!stale) continue;
+    std::error_code ec;
+    if (fs::remove(p.dir / log, ec)) dropped = true;
+    if (ec) return Error("--out " + p.dir.string() + ": cannot remove the stale " + (p.dir / log).string() + ": " + ec.message());
+  }
+  return dropped;
+}
+
 Status writePlan(const Plan& p, const Json& plan) {
   std::error_code ec;
-  fs::create_directories(p.tilesDir(), ec);
-  if (ec) return Error("--out " + p.dir.string() + ": cannot create " + p.tilesDir().string() + ": " + ec.message());
+  for (const fs::path& sub : {p.tilesDir(), p.tiling.needsSeamPass ? p.overlapsDir() : p.tilesDir()}) {
+    fs::create_directories(sub, ec);
+    if (ec) return Error("--out " + p.dir.string() + ": cannot create " + sub.string() + ": " + ec.message());
+  }
+  auto dropped = dropStaleJoblogs(p);
+  if (!dropped) return std::move(dropped).error();
+  if (*dropped)
+    std::cerr << "plan: the jobs differ from the earlier plan's: its joblogs are dropped (run-parallel.sh runs every "
+                 "job; --if-changed skips the tiles that are current)\n";
   OROGEN_TRY(writeText(p.projectFile(), p.projectText));
   OROGEN_TRY(writeText(p.dir / "jobs.txt", lines(p.pass1, false) + lines(p.pass2, false)));
   OROGEN_TRY(writeText(p.dir / "jobs_pass1.txt", lines(p.pass1, false)));
@@ -267,6 +323,7 @@ Status writePlan(const Plan& p, const Json& plan) {
     OROGEN_TRY(writeText(p.dir / "jobs_pass2.txt", lines(p.pass2, false)));
     OROGEN_TRY(writeText(p.dir / "outputs_pass2.txt", lines(p.pass2, true)));
   }
+  if (p.recordsRanges()) OROGEN_TRY(writeText(p.rangesFile(), p.rangesText));
   OROGEN_TRY(writeText(p.dir / "tiles.json", plan.dump(2) + "\n"));
   switch (p.runner) {
     case Runner::Parallel: OROGEN_TRY(writeText(p.dir / "run-parallel.sh", parallelScript(p), true)); break;
@@ -358,9 +415,10 @@ int run(const PlanArgs& a) {
     if (!p.pass2.empty()) std::cout << p.pass2[k].command << "\n";
     return 0;
   }
-  const Json plan = planJson(p);
+  Json plan = planJson(p);
   if (auto st = checkOutFolder(p, plan, a.out); !st) return reportError(st.error());
   printWarnings(*loaded);
+  if (auto st = recordRanges(p, doc, plan); !st) return reportError(st.error());
   if (auto st = writePlan(p, plan); !st) return reportError(st.error());
   const std::size_t jobs = p.pass1.size() + p.pass2.size();
   std::cerr << "plan: " << p.grid.tilesX << "x" << p.grid.tilesY << " tiles of a " << p.grid.worldWidth << "x"
