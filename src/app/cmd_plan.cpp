@@ -447,7 +447,8 @@ Subcommand addPlanCommand(CLI::App& root) {
   cmd->add_option("--tile-naming", args->tileNaming,
                   "unreal, unity or godot: the tiles named, sized and encoded as that engine's tiled import expects, "
                   "with DIR/tiles/NAME.pack.json (replaces --format; docs/engine-tiles.md)");
-  cmd->add_option("--overlap", args->overlap, "K: overlap samples of the seam pass (default: the global nodes' reach, e.g. a droplet's lifetime, else a quarter tile)");
+  cmd->add_option("--overlap", args->overlap, "K: overlap samples of the seam pass (default: the global nodes' reach, e.g. a droplet's lifetime; "
+                  "required for nodes without a bounded reach such as stream-power, whose tiles are then approximate)");
   cmd->add_option("--orogen", args->orogen, "PATH: the orogen the jobs run (default: this one)");
   cmd->add_option("--tile", args->tile, "I,J: print that tile's job commands (to re-run it alone); writes nothing");
   return {cmd, [args]() -> int { return run(*args); }};
