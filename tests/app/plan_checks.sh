@@ -268,7 +268,8 @@ EOF
     # A seam job without the overlap folder: the error names the folder and flag, not the project.
     rm -rf "$d/overlaps" "$d/tiles"/tiles_seam_0_0.*
     bash -c "$(sed -n 1p "$d/jobs_pass2.txt")" >"$t/err.txt" 2>&1
-    [ $? = 1 ] && [ "$(cat "$t/err.txt")" = "error: $d/overlaps: --overlap-dir: no such folder (pass 1, --pass overlap, writes it)" ] ||
+    # (--if-changed first says why the missing tile is written; then the one error line)
+    [ $? = 1 ] && [ "$(grep -v '^--if-changed: .* is out of date (no file); writing it again$' "$t/err.txt")" = "error: $d/overlaps: --overlap-dir: no such folder (pass 1, --pass overlap, writes it)" ] ||
       fail "a seam job without its overlap folder: $(cat "$t/err.txt")"
     KLOG=$t/klog KSTATE="SuccessCriteriaMet Complete" PATH=$t/kbin:$PATH timeout 30 "$d/submit-k8s.sh" >"$t/k.txt" 2>&1
     rc=$?
