@@ -40,7 +40,6 @@ Result<PortExport> parseExport(const Document& doc, const std::string& text) {
   if (!format) return Error::usage("--export " + format.error().message());
   if (e.mask && io::isMeshFormat(*format))
     return Error::usage("--export " + text + ": " + ref->text() + " is a 0..1 mask, not heights: use an image format");
-  OROGEN_TRY(checkWritable("--export", e.file));
   return e;
 }
 
@@ -54,7 +53,9 @@ bool writesOutputs(const GenerateArgs& a, const GeneratePlan& plan) {
 Status prepareTile(const GenerateArgs& a, GeneratePlan& plan) {
   if (!tilesRequested(a.tiles)) return {};
   // Planned from every output the run writes (the --export ports and the material masks), not only the terrain.
-  auto t = prepareTileJob(a.tiles, plan.document(), exportOutputs(plan.document(), a.exports));
+  std::vector<PortRef> outputs;
+  for (const PortExport& e : plan.portExports) outputs.push_back(e.ref);
+  auto t = prepareTileJob(a.tiles, plan.document(), outputs);
   if (!t) return std::move(t).error();
   plan.tile = std::move(*t);
   const TilePass pass = plan.tile->pass;
@@ -187,11 +188,7 @@ Status checkOtherOutputs(const GenerateArgs& a, GeneratePlan& plan) {
   }
   if (!a.saveProject.empty()) OROGEN_TRY(checkWritable("--save-project", a.saveProject));
   if (!a.splatMaps.empty()) OROGEN_TRY(io::checkSplatExport(plan.document().materials, a.splatMaps));
-  for (const std::string& text : a.exports) {
-    auto e = parseExport(plan.document(), text);
-    if (!e) return std::move(e).error();
-    plan.portExports.push_back(std::move(e).value());
-  }
+  for (const PortExport& e : plan.portExports) OROGEN_TRY(checkWritable("--export", e.file));
   return {};
 }
 
@@ -201,6 +198,12 @@ Result<GeneratePlan> validate(GenerateArgs& a) {
   if (!loaded) return std::move(loaded).error();
   GeneratePlan plan;
   plan.loaded = std::move(*loaded);
+  // The --export outputs first: a tile job is planned from them too.
+  for (const std::string& text : a.exports) {
+    auto e = parseExport(plan.document(), text);
+    if (!e) return std::move(e).error();
+    plan.portExports.push_back(std::move(e).value());
+  }
   OROGEN_TRY(prepareTile(a, plan));
   if (!writesOutputs(a, plan) && a.saveProject.empty())
     return Error::usage("nothing to write: give -o OUT.{png,tif,exr,r16,raw,asc,obj,glb}");
@@ -272,12 +275,7 @@ Result<bool> upToDate(const GenerateArgs& a, const GeneratePlan& plan) {
   }
   keys.inputs = plan.options.document ? plan.options.document->inputs : io::exportInputs(plan.document());
   std::vector<std::pair<std::string, io::HeightExportOptions>> files{{a.output, plan.options}};
-  for (const PortExport& e : plan.portExports) {
-    io::HeightExportOptions po = plan.options;
-    po.source = e.ref.text();
-    po.mask = e.mask;
-    files.emplace_back(e.file, po);
-  }
+  for (const PortExport& e : plan.portExports) files.emplace_back(e.file, plan.exportOptions(e));
   for (const auto& [file, options] : files) {
     auto format = io::exportFormatFor(file);
     if (!format) return std::move(format).error();

@@ -110,10 +110,7 @@ Status writeOutputs(const GenerateArgs& a, const GeneratePlan& plan, const Evalu
   for (std::size_t i = 0; i < plan.portExports.size(); ++i)
     jobs.push_back([&, i] {
       const PortExport& e = plan.portExports[i];
-      io::HeightExportOptions po = opt;
-      po.source = e.ref.text();
-      po.mask = e.mask;
-      return exported(io::exportHeightmap(*result.outputs[i], e.file, po, &rows));
+      return exported(io::exportHeightmap(*result.outputs[i], e.file, plan.exportOptions(e), &rows));
     });
   if (plan.pathFormat) jobs.push_back([&] { return fromStatus(writePaths(a, plan, result)); });
 

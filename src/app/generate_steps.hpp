@@ -74,6 +74,13 @@ struct GeneratePlan {
   std::size_t firstMask = 0;        // where the layer masks start in eval.outputs
 
   const Document& document() const { return loaded.document; }
+  // The options an --export file is written with: -o's, for its source and as a mask when it is a port.
+  io::HeightExportOptions exportOptions(const PortExport& e) const {
+    io::HeightExportOptions o = options;
+    o.source = e.ref.text();
+    o.mask = e.mask;
+    return o;
+  }
   bool overlapPass() const { return tile && tile->pass == TilePass::Overlap; }
 };
 

@@ -159,16 +159,6 @@ Result<WorldRanges> readRangesFile(const fs::path& file, const Document& world, 
   return ranges;
 }
 
-std::vector<PortRef> exportOutputs(const Document& doc, const std::vector<std::string>& exports) {
-  std::vector<PortRef> out;
-  for (const std::string& text : exports) {
-    const auto eq = text.find('=');
-    if (eq == std::string::npos) continue;
-    if (auto ref = doc.findOutput(std::string_view(text).substr(0, eq))) out.push_back(std::move(*ref));
-  }
-  return out;
-}
-
 Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc, const std::vector<PortRef>& outputs) {
   if (a.tiles.empty()) {  // name the flag that was given
     const char* flag = !a.tile.empty()                      ? "--tile"

@@ -74,10 +74,6 @@ Result<WorldRanges> readRangesFile(const std::filesystem::path& file, const Docu
 Result<TileJob> prepareTileJob(const TileArgs& args, const Document& document,
                                const std::vector<PortRef>& outputs = {});
 
-// The ports of --export NODE[:PORT]=FILE arguments, for prepareTileJob(); texts that do not parse or name
-// no output are left out (parsing the exports reports them).
-std::vector<PortRef> exportOutputs(const Document& document, const std::vector<std::string>& exports);
-
 // --tile-naming: `-o DIR/NAME` names the pack; the tile's file is DIR/ + the engine's name for it, written
 // with the engine's options (format, bits, byte order, flip; the user's --bits, --flip-y, --big-endian and
 // --normalise are refused with it), and DIR/NAME.pack.json describes the whole pack (every job writes the same).
