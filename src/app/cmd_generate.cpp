@@ -243,7 +243,7 @@ void planOutputs(const GenerateArgs& a, GeneratePlan& plan) {
   if (plan.pathFormat) {
     for (const Node& n : doc.nodes) {
       if (!n.enabled || n.typeName() != "path") continue;
-      const PortRef in = n.link(Slot::Input);
+      const PortRef in = n.link(kInputKey);
       const int output = in.empty() ? -1 : int(eo.outputs.size());
       if (!in.empty()) eo.outputs.push_back(in);
       plan.pathInputs.push_back({&n, in, output});

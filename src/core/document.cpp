@@ -3,8 +3,30 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 namespace orogen {
+
+const PortRef& Node::link(std::string_view key) const {
+  static const PortRef kNone;
+  const int i = type ? type->inputIndex(key) : -1;
+  return i >= 0 && std::size_t(i) < links.size() ? links[std::size_t(i)] : kNone;
+}
+
+PortRef& Node::link(std::string_view key) {
+  const int i = type ? type->inputIndex(key) : -1;
+  if (i < 0) throw std::logic_error(type ? noSuchInput(*type, key).message() : "a node without a type has no inputs");
+  if (links.size() <= std::size_t(i)) links.resize(type->inputs().size());
+  return links[std::size_t(i)];
+}
+
+bool Node::sameLinks(const Node& o) const {
+  const std::size_t n = std::max(links.size(), o.links.size());
+  static const PortRef kNone;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!((i < links.size() ? links[i] : kNone) == (i < o.links.size() ? o.links[i] : kNone))) return false;
+  return true;
+}
 
 std::string Document::documentPath(std::string_view path) const {
   namespace fs = std::filesystem;
@@ -101,7 +123,7 @@ Result<Node> Document::makeNode(std::string_view type) const {
 Result<Node*> Document::addNode(std::string_view type) {
   auto n = makeNode(type);
   if (!n) return std::move(n).error();
-  if (!nodes.empty() && n->type->hasSlot(Slot::Input)) n->link(Slot::Input) = PortRef{nodes.back().id, {}};
+  if (!nodes.empty() && n->type->hasInput(kInputKey)) n->link(kInputKey) = PortRef{nodes.back().id, {}};
   nodes.push_back(std::move(n).value());
   return &nodes.back();
 }
@@ -177,11 +199,12 @@ Status Document::validate() const {
     for (std::size_t j = 0; j < i; ++j)
       if (nodes[j].id == n.id) return Error::usage("duplicate node id").inNode(n.id);
   }
-  for (const Node& n : nodes)
-    for (const SlotSpec& slot : allSlots()) {
-      const PortRef& link = n.link(slot.slot);
-      if (!link.empty()) OROGEN_TRY(validateLink(n, slot.slot, link, false));
-    }
+  for (const Node& n : nodes) {
+    if (n.links.size() > n.type->inputs().size())
+      return Error::usage("more links than the type's inputs").inNode(n.id);
+    for (std::size_t k = 0; k < n.links.size(); ++k)
+      if (!n.links[k].empty()) OROGEN_TRY(validateLink(n, n.type->inputs()[k].key, n.links[k], false));
+  }
   // A cycle: depth-first search over the links, the path on the stack names it.
   enum class Mark { None, OnPath, Done };
   std::vector<Mark> mark(nodes.size(), Mark::None);
@@ -246,21 +269,14 @@ Status Document::validateMaterialMask(const MaterialLayer& layer) const {
   return {};
 }
 
-Status Document::validateLink(const Node& n, Slot slot, const PortRef& link) const {
-  return validateLink(n, slot, link, true);
+Status Document::validateLink(const Node& n, std::string_view input, const PortRef& link) const {
+  return validateLink(n, input, link, true);
 }
 
-Status Document::validateLink(const Node& n, Slot slot, const PortRef& link, bool checkCycle) const {
-  const SlotSpec& spec = slotSpec(slot);
-  if (n.type && !n.type->hasSlot(slot)) {
-    std::string keys;
-    for (const SlotSpec& s : n.type->inputSlots()) keys += (keys.empty() ? "" : ", ") + std::string(s.key);
-    return Error::usage("a " + std::string(n.typeName()) + " node has no " + std::string(spec.key) + " (it has: " +
-                        keys + ")")
-        .inNode(n.id);
-  }
+Status Document::validateLink(const Node& n, std::string_view input, const PortRef& link, bool checkCycle) const {
+  if (n.type && !n.type->hasInput(input)) return std::move(noSuchInput(*n.type, input).inNode(n.id));
   const int k = indexOf(link.node);
-  const std::string what = std::string(spec.key) + " '" + link.text() + "'";
+  const std::string what = std::string(input) + " '" + link.text() + "'";
   if (k < 0) {
     std::string ids;
     for (const Node& o : nodes)

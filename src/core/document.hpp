@@ -44,24 +44,30 @@ struct Node {
   const NodeType* type = nullptr;
   bool enabled = true;
   ParamSet params;
-  std::array<PortRef, kSlotCount> links;  // by Slot; only the type's inputSlots() may be set
+  // The links of the type's inputs, by NodeType::inputs() index (empty: unlinked). link() reads and writes
+  // one by key; the vector may be shorter than inputs() (the rest are empty).
+  std::vector<PortRef> links;
   // Where the node's box sits on the graph canvas (canvas units, +y down). Not part of the evaluation (nor of
   // the content key); `placed` false: no position yet (core/graph_layout places it).
   float x = 0.0f, y = 0.0f;
   bool placed = false;
 
-  const PortRef& link(Slot slot) const { return links[std::size_t(slot)]; }
-  PortRef& link(Slot slot) { return links[std::size_t(slot)]; }
+  // The link of input `key`: empty for a key the type lacks (reading); writing one the type lacks is a
+  // programmer error (std::logic_error naming the type's inputs).
+  const PortRef& link(std::string_view key) const;
+  PortRef& link(std::string_view key);
 
   std::string_view typeName() const { return type ? type->type() : std::string_view("?"); }
   bool operator==(const Node& o) const {
     return id == o.id && name == o.name && type == o.type && enabled == o.enabled && params == o.params &&
-           links == o.links && x == o.x && y == o.y && placed == o.placed;
+           sameLinks(o) && x == o.x && y == o.y && placed == o.placed;
   }
   // Equal as far as the heights and ports are concerned: everything but the name and the canvas position.
   bool evaluatesLike(const Node& o) const {
-    return id == o.id && type == o.type && enabled == o.enabled && params == o.params && links == o.links;
+    return id == o.id && type == o.type && enabled == o.enabled && params == o.params && sameLinks(o);
   }
+  // Equal links, input by input (a missing trailing entry is an empty link).
+  bool sameLinks(const Node& o) const;
 };
 
 class Document {
@@ -122,8 +128,8 @@ class Document {
   Status validate() const;
   // Checks one link of `consumer` (a node of this document, or one about to be added) as validate() does,
   // including that it would not close a cycle: for edits before they are applied, and for the project reader.
-  Status validateLink(const Node& consumer, Slot slot, const PortRef& link) const;
-  // True when node `id`'s inputs (all slots, transitively) include node `upstream`'s output.
+  Status validateLink(const Node& consumer, std::string_view input, const PortRef& link) const;
+  // True when node `id`'s inputs (all of them, transitively) include node `upstream`'s output.
   bool dependsOn(std::string_view id, std::string_view upstream) const;
   // The node whose height is the terrain: the last node of the order (disabled nodes pass their input
   // through, so a disabled last node shows what feeds it). Null for an empty document.
@@ -133,7 +139,7 @@ class Document {
   Status validateMaterialMask(const MaterialLayer& layer) const;
 
  private:
-  Status validateLink(const Node& consumer, Slot slot, const PortRef& link, bool checkCycle) const;
+  Status validateLink(const Node& consumer, std::string_view input, const PortRef& link, bool checkCycle) const;
 
  public:
   // Equal content (baseDir is where the document lives, not what it is).

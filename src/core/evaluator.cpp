@@ -184,7 +184,7 @@ struct InputKey {
 };
 
 std::uint64_t nodeKey(const TerrainSettings& t, int width, int height, const TileRect& window, const Node& n,
-                      const std::array<InputKey, kSlotCount>& inputs, const Document& doc) {
+                      const std::vector<InputKey>& inputs, const Document& doc) {
   Hasher h;
   h.add(std::uint64_t(width)).add(std::uint64_t(height)).add(t.sizeMetres).add(t.maxHeightMetres);
   if (window.width > 0)  // a window of the world: where it is (the whole world's keys are unchanged)
@@ -236,7 +236,7 @@ struct Source {
 // which order, what each reads, which ports are wanted, and every node's cache key.
 struct Plan {
   std::vector<std::size_t> order;                          // needed enabled nodes, inputs first
-  std::vector<std::array<Source, kSlotCount>> inputs;      // by node index
+  std::vector<std::vector<Source>> inputs;                 // by node index, by NodeType::inputs() index
   std::vector<std::vector<bool>> wanted;                   // by node index, by port
   std::vector<std::uint64_t> keys;                         // by node index (needed nodes only)
   Source output;                                           // the terrain
@@ -251,7 +251,7 @@ Source resolve(const Document& doc, const PortRef& link) {
     const int port = n.type->outputIndex(ref.port);
     if (n.enabled) return {int(k), port};
     if (port != 0) return {};     // a disabled node's own ports: none
-    ref = n.link(Slot::Input);   // its height: what feeds it, passed through
+    ref = n.link(kInputKey);     // its height: what feeds it, passed through
   }
 }
 
@@ -264,7 +264,9 @@ Result<Plan> makePlan(const Document& doc, const TerrainSettings& terrain, const
   plan.keys.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     plan.wanted[i].assign(doc.nodes[i].type->outputs().size(), false);
-    for (const SlotSpec& slot : allSlots()) plan.inputs[i][std::size_t(slot.slot)] = resolve(doc, doc.nodes[i].link(slot.slot));
+    const Node& node = doc.nodes[i];
+    plan.inputs[i].resize(node.type->inputs().size());
+    for (std::size_t k = 0; k < node.links.size(); ++k) plan.inputs[i][k] = resolve(doc, node.links[k]);
   }
   // Needed: what the terrain and the requested outputs read, transitively.
   std::vector<bool> needed(n, false);
@@ -311,8 +313,8 @@ Result<Plan> makePlan(const Document& doc, const TerrainSettings& terrain, const
         for (const Source& s : plan.inputs[i]) waiting[i] -= s.node == int(next);
   }
   for (std::size_t i : plan.order) {
-    std::array<InputKey, kSlotCount> keys{};
-    for (std::size_t s = 0; s < kSlotCount; ++s) {
+    std::vector<InputKey> keys(plan.inputs[i].size());
+    for (std::size_t s = 0; s < keys.size(); ++s) {
       const Source& src = plan.inputs[i][s];
       if (src.node >= 0) keys[s] = {plan.keys[std::size_t(src.node)], src.port};
     }
@@ -406,8 +408,15 @@ bool replacesInput(const Node& n) {
 }
 
 // A node without an input that still reads one (a filter, a blending generator, a mask) reads a flat map.
-bool needsFlatInput(const Node& n, const std::array<Source, kSlotCount>& in) {
-  return in[std::size_t(Slot::Input)].node < 0 && (!replacesInput(n) || in[std::size_t(Slot::Mask)].node >= 0);
+// The source of input `key` (a key the type has) among a node's resolved inputs.
+const Source& inputSource(const Node& n, const std::vector<Source>& in, std::string_view key) {
+  static const Source kNone;
+  const int k = n.type->inputIndex(key);
+  return k < 0 ? kNone : in[std::size_t(k)];
+}
+
+bool needsFlatInput(const Node& n, const std::vector<Source>& in) {
+  return inputSource(n, in, kInputKey).node < 0 && (!replacesInput(n) || inputSource(n, in, kMaskKey).node >= 0);
 }
 
 // The maps node i's run gets: its height and the other wanted ports.
@@ -518,11 +527,18 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
     const NodeCategory cat = type.category();
 
     const auto& src = plan.inputs[i];
-    const std::shared_ptr<const Heightmap> in1 = mapOf(src[std::size_t(Slot::Input)]);
-    const std::shared_ptr<const Heightmap> in2 = mapOf(src[std::size_t(Slot::Input2)]);
-    const std::shared_ptr<const Heightmap> mask = mapOf(src[std::size_t(Slot::Mask)]);
-    if (cat == NodeCategory::Combiner && !in2)
-      return Error::usage("combiner needs a second input (input2)").inNode(node.id);
+    const std::shared_ptr<const Heightmap> in1 = mapOf(inputSource(node, src, kInputKey));
+    const std::shared_ptr<const Heightmap> in2 = mapOf(inputSource(node, src, kInput2Key));
+    const std::shared_ptr<const Heightmap> mask = mapOf(inputSource(node, src, kMaskKey));
+    std::vector<const Heightmap*> inputMaps(src.size());
+    for (std::size_t k = 0; k < src.size(); ++k) {
+      inputMaps[k] = mapOf(src[k]).get();
+      const InputSpec& spec = type.inputs()[k];
+      if (spec.required && !inputMaps[k])
+        return Error::usage("a " + std::string(type.type()) + " node needs its " + std::string(spec.key) + " (" +
+                            std::string(spec.label) + ") linked")
+            .inNode(node.id);
+    }
     const BlendMode blendMode =
         cat == NodeCategory::Generator ? BlendMode(node.params.getInt(kBlendKey)) : BlendMode::Replace;
     const float blendWeight = cat == NodeCategory::Generator ? node.params.getFloat(kWeightKey) : 1.0f;
@@ -562,6 +578,7 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
       const Heightmap* ctxInput = inputPtr ? inputPtr : (cat == NodeCategory::Generator ? nullptr : &zeroMap());
       rows.setProgressSpan(spanBegin, spanEnd);
       NodeRunContext ctx{node.params, terrain, seed, ctxInput, in2.get(), rows, doc.baseDir};
+      ctx.inputs = inputMaps;
       if (windowed && type.reach() == Reach::Range)
         if (auto r = opt.worldRanges.find(node.id); r != opt.worldRanges.end()) ctx.worldRange = &r->second;
       auto st = type.run(ctx, out);

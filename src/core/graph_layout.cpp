@@ -14,7 +14,7 @@ namespace graph {
 
 int portRows(const NodeType* type) {
   if (!type) return 1;
-  return std::max<int>({1, int(type->inputSlots().size()), int(type->outputs().size())});
+  return std::max<int>({1, int(type->inputs().size()), int(type->outputs().size())});
 }
 
 Vec2 boxSize(const NodeType* type) {
@@ -59,7 +59,7 @@ int layoutGraph(Document& doc, std::string_view only) {
     onPath[root] = 1;
     while (!stack.empty()) {
       Frame& f = stack.back();
-      if (f.slot < kSlotCount) {
+      if (f.slot < doc.nodes[f.node].links.size()) {
         const PortRef& link = doc.nodes[f.node].links[f.slot++];
         if (link.empty()) continue;
         const auto it = index.find(link.node);

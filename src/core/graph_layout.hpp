@@ -40,7 +40,7 @@ inline constexpr float kRowGap = 20.0f;        // layoutGraph(): between boxes i
 int portRows(const NodeType* type);
 // Width and height of the box of a node of `type` (null: a box with one row, as for an unknown type).
 Vec2 boxSize(const NodeType* type);
-// Offsets from the box's top-left corner: input slot number `i` of type->inputSlots() (left edge), output
+// Offsets from the box's top-left corner: input slot number `i` of type->inputs() (left edge), output
 // port number `i` of type->outputs() (right edge).
 Vec2 inputPortOffset(int i);
 Vec2 outputPortOffset(int i);

@@ -11,8 +11,8 @@
 //   Combiner:  run() writes f(input, input2) into `out`.
 // Any node may have a mask input: out = input + (out - input) * clamp(mask, 0, 1).
 //
-// Ports. A node type declares its inputs (slots: `input`, `input2`, `mask`, by category) and its outputs
-// (ports) as tables, like its parameters. Output port 0 is always `height`; a type may add named ports,
+// Ports. A node type declares its inputs (InputSpec: `input`, `input2`, `mask` by category, then its own, such
+// as stream-power's `uplift`) and its outputs (ports) as tables, like its parameters. Output port 0 is always `height`; a type may add named ports,
 // typically 0..1 masks such as the erosion nodes' `flow`. Any input of any node may name `NODE:PORT`
 // (plain `NODE` = its height); blend and mask apply to the height port only.
 #pragma once
@@ -48,19 +48,20 @@ enum class Reach { Local, Radius, Range, Global };
 std::string_view reachName(Reach r);
 std::string_view categoryName(NodeCategory c);
 
-// The input slots a node can have. A node type lists the ones it uses (NodeType::inputSlots()).
-enum class Slot { Input = 0, Input2 = 1, Mask = 2 };
-inline constexpr std::size_t kSlotCount = 3;
-struct SlotSpec {
-  Slot slot;
-  std::string_view key;    // in files, on the command line and in the editor: "input", "input2", "mask"
-  std::string_view label;  // "Input", "Second input", "Mask"
-  std::string_view help;
+// One input of a node type, declared in a table like its parameters (NodeType::inputs()). Links are by key:
+// in files (an attribute of <node>), on the command line (--set/--link) and in the editor (one socket each).
+struct InputSpec {
+  std::string_view key;        // [a-z][a-z0-9_]*, unique in the type, not a <node> attribute (id, type, name...)
+  std::string_view label;      // "Uplift"
+  std::string_view help;       // one line: what the input's map means
+  bool required = false;       // an empty link is an error (a combiner's second input)
+  std::string_view whenEmpty;  // what an empty link stands for: "a flat map at 0", "everywhere"
 };
-// Every slot, in order (index == Slot value).
-std::span<const SlotSpec> allSlots();
-const SlotSpec& slotSpec(Slot slot);
-std::optional<Slot> findSlot(std::string_view key);
+// The keys every category uses: a generator's and a filter's `input` (what it blends onto or works on), a
+// combiner's `input2`, every node's `mask`.
+inline constexpr std::string_view kInputKey = "input";
+inline constexpr std::string_view kInput2Key = "input2";
+inline constexpr std::string_view kMaskKey = "mask";
 
 // An output of a node type. Port 0 of every type is `height`.
 struct PortSpec {
@@ -81,6 +82,9 @@ struct NodeRunContext {
   // For Reach::Range types evaluated on a window of the world (a tile): the input's minimum and maximum over
   // the whole world, from a coarse pass (EvalOptions::worldRanges); null: the input's own.
   const std::pair<float, float>* worldRange = nullptr;
+  // Every declared input's map by NodeType::inputs() index (input, input2 and mask included); null where the
+  // link is empty (an optional input: see its InputSpec::whenEmpty).
+  std::span<const Heightmap* const> inputs = {};
 };
 
 class NodeType {
@@ -124,9 +128,8 @@ class NodeType {
   // Non-empty: why this type cannot be evaluated in tiles at all (a per-map lattice, say); tile requests
   // of a document that runs it are refused with this text.
   virtual std::string_view untileable() const { return {}; }
-  // Input slots this type uses. Default by category: generators input (what they blend onto) + mask,
-  // filters input + mask, combiners input + input2 + mask.
-  virtual std::span<const SlotSpec> inputSlots() const;
+  // Inputs beyond the category's (none by default): run() reads them through NodeRunContext::inputs.
+  virtual std::span<const InputSpec> ownInputs() const { return {}; }
 
   // Fills the outputs: out[i] is outputs()[i] (out.size() == outputs().size()), each allocated at the
   // document size with the world extent set, its samples unwritten (recycled or fresh memory; NaN in tests):
@@ -140,7 +143,12 @@ class NodeType {
   std::span<const PortSpec> outputs() const;
   // Index of a port in outputs(): "" and "height" are 0; -1 if the type has no such port.
   int outputIndex(std::string_view port) const;
-  bool hasSlot(Slot slot) const;
+  // The inputs: `input` (and a combiner's `input2`), then ownInputs(), then `mask`. Built by the NodeRegistry
+  // (a type outside the registry has its category's only).
+  std::span<const InputSpec> inputs() const;
+  // Index of an input in inputs(); -1 if the type has no such input.
+  int inputIndex(std::string_view key) const;
+  bool hasInput(std::string_view key) const { return inputIndex(key) >= 0; }
 
   // Own parameters followed by the common ones for this category (`blend`, `weight` for generators).
   // Built once by the NodeRegistry's constructor (a function-local static: thread-safe), lives as long as the
@@ -150,6 +158,7 @@ class NodeType {
  private:
   mutable std::vector<ParamSpec> schema_;  // filled by NodeRegistry::NodeRegistry() (node.cpp)
   mutable std::vector<PortSpec> outputs_;  // likewise
+  mutable std::vector<InputSpec> inputs_;  // likewise
   friend class NodeRegistry;
 };
 
@@ -161,6 +170,9 @@ enum class BlendMode { Replace = 0, Add, Subtract, Multiply, Max, Min };
 inline constexpr std::string_view kBlendKey = "blend";
 inline constexpr std::string_view kWeightKey = "weight";
 inline constexpr std::string_view kSeedKey = "seed";
+
+// "a TYPE node has no input 'KEY' (inputs: input, mask, ...)": the one message for an input a type lacks.
+Error noSuchInput(const NodeType& type, std::string_view key);
 
 // All node types, registered once on first use (nodes/all_nodes.cpp lists them).
 class NodeRegistry {

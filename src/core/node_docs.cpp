@@ -61,8 +61,8 @@ std::string nodesReferenceMarkdown() {
         md += "\n";
       }
       md += "\nInputs: ";
-      for (const SlotSpec& slot : t->inputSlots())
-        md += std::string(&slot == t->inputSlots().data() ? "" : ", ") + "`" + std::string(slot.key) + "`";
+      for (const InputSpec& slot : t->inputs())
+        md += std::string(&slot == t->inputs().data() ? "" : ", ") + "`" + std::string(slot.key) + "`";
       md += ". Output ports: ";
       for (const PortSpec& port : t->outputs())
         md += std::string(&port == t->outputs().data() ? "" : "; ") + "`" + std::string(port.name) + "` (" +

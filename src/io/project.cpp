@@ -2,6 +2,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -204,10 +205,6 @@ class Reader {
   }
 
   Status node(const tx::XMLElement* e, const Document& doc, Node& n) const {
-    if (version_ >= 3)
-      OROGEN_TRY(checkAttributes(e, {"id", "type", "name", "enabled", "input", "input2", "mask", "x", "y"}));
-    else
-      OROGEN_TRY(checkAttributes(e, {"id", "type", "name", "enabled", "input", "input2", "mask"}));
     OROGEN_TRY(checkChildren(e, {"param"}, "param"));
     const char* id = e->Attribute("id");
     if (!id) return fail(e, "<node> needs an id attribute");
@@ -222,6 +219,14 @@ class Reader {
       Error err = unknownNodeType(type);
       return fail(e, "node '" + n.id + "': " + err.message());
     }
+    // The attributes: the node's own, then one per input of its type (by key), and the category inputs of any
+    // type (a link its type lacks is then refused by name, below).
+    std::vector<std::string_view> known{"id", "type", "name", "enabled"};
+    if (version_ >= 3) known.insert(known.end(), {"x", "y"});
+    for (std::string_view k : {kInputKey, kInput2Key, kMaskKey}) known.push_back(k);
+    for (const InputSpec& in : n.type->inputs())
+      if (std::find(known.begin(), known.end(), in.key) == known.end()) known.push_back(in.key);
+    OROGEN_TRY(checkAttributesIn(e, known));
     n.name = e->Attribute("name") ? e->Attribute("name") : std::string(n.type->label());
     OROGEN_TRY(boolean(e, "enabled", n.enabled));
     // The canvas position: both or neither (a node without one is placed by layoutGraph()).
@@ -231,14 +236,17 @@ class Reader {
     OROGEN_TRY(number(e, "x", n.x, -kMaxCanvasCoordinate, kMaxCanvasCoordinate));
     OROGEN_TRY(number(e, "y", n.y, -kMaxCanvasCoordinate, kMaxCanvasCoordinate));
     n.params = ParamSet(n.type->schema());
-    for (const SlotSpec& slot : allSlots()) {
-      const char* v = e->Attribute(std::string(slot.key).c_str());
-      if (v && *v) n.link(slot.slot) = PortRef::parse(v);
+    for (std::string_view key : known) {
+      if (key == "id" || key == "type" || key == "name" || key == "enabled" || key == "x" || key == "y") continue;
+      const char* v = e->Attribute(std::string(key).c_str());
+      if (!v || !*v) continue;
+      if (!n.type->hasInput(key)) return fail(e, "node '" + n.id + "': " + noSuchInput(*n.type, key).message());
+      n.link(key) = PortRef::parse(v);
     }
     // Before version 3 an empty input meant "the enabled node above": the link to the node above (a disabled
     // node passes its input through, so the chain reads the same nodes).
-    if (version_ < 3 && n.link(Slot::Input).empty() && n.type->hasSlot(Slot::Input) && !doc.nodes.empty())
-      n.link(Slot::Input) = PortRef{doc.nodes.back().id, {}};
+    if (version_ < 3 && n.link(kInputKey).empty() && n.type->hasInput(kInputKey) && !doc.nodes.empty())
+      n.link(kInputKey) = PortRef{doc.nodes.back().id, {}};
     std::vector<std::string_view> seen;
     for (const tx::XMLElement* p = e->FirstChildElement("param"); p; p = p->NextSiblingElement("param")) {
       OROGEN_TRY(checkAttributes(p, {"key", "value"}));
@@ -372,10 +380,10 @@ Result<Project> parseProject(std::string_view xml, const std::string& fileName) 
   }
   // Links may name any node (also one further down): checked once all are read, at the line of their node.
   for (std::size_t i = 0; i < doc.nodes.size(); ++i)
-    for (const SlotSpec& slot : allSlots()) {
+    for (const InputSpec& slot : doc.nodes[i].type->inputs()) {
       const Node& n = doc.nodes[i];
-      if (n.link(slot.slot).empty()) continue;
-      if (auto st = doc.validateLink(n, slot.slot, n.link(slot.slot)); !st)
+      if (n.link(slot.key).empty()) continue;
+      if (auto st = doc.validateLink(n, slot.key, n.link(slot.key)); !st)
         return r.fail(nodeElements[i], "node '" + n.id + "': " + st.error().message());
     }
   if (const auto* e = root->FirstChildElement("materials")) OROGEN_TRY(r.materials(e, doc, doc.materials));
@@ -427,8 +435,8 @@ std::string projectToXml(const Document& doc, const ViewSettings* view) {
     w.attr("type", n.typeName());
     w.attr("name", std::string_view(n.name));
     w.attr("enabled", n.enabled);
-    for (const SlotSpec& slot : allSlots())
-      if (!n.link(slot.slot).empty()) w.attr(slot.key, std::string_view(n.link(slot.slot).text()));
+    for (const InputSpec& slot : n.type->inputs())
+      if (!n.link(slot.key).empty()) w.attr(slot.key, std::string_view(n.link(slot.key).text()));
     if (n.placed) {
       w.attr("x", (long long)std::lround(n.x));
       w.attr("y", (long long)std::lround(n.y));

@@ -21,8 +21,8 @@ EditCommand addNode(Node node, int index) {
             const int n = int(doc.nodes.size());
             const int at = index < 0 || index > n ? n : index;
             doc.nodes.insert(doc.nodes.begin() + at, node);
-            for (const SlotSpec& slot : allSlots())
-              if (!node.link(slot.slot).empty()) OROGEN_TRY(doc.validateLink(node, slot.slot, node.link(slot.slot)));
+            for (const InputSpec& in : node.type->inputs())
+              if (!node.link(in.key).empty()) OROGEN_TRY(doc.validateLink(node, in.key, node.link(in.key)));
             layoutGraph(doc, node.id);  // without a canvas position it gets one (no other node moves)
             return {};
           }};
@@ -31,7 +31,7 @@ EditCommand addNode(Node node, int index) {
 namespace {
 
 bool readsHeightOf(const Node& n, const std::string& id) {
-  const PortRef& in = n.link(Slot::Input);
+  const PortRef& in = n.link(kInputKey);
   return in.node == id && in.port.empty();
 }
 
@@ -40,11 +40,11 @@ bool readsHeightOf(const Node& n, const std::string& id) {
 void spliceIn(Document& doc, std::size_t at) {
   Node& n = doc.nodes[at];
   const std::string above = at > 0 ? doc.nodes[at - 1].id : std::string();
-  if (n.type->hasSlot(Slot::Input)) n.link(Slot::Input) = PortRef{above, {}};
+  if (n.type->hasInput(kInputKey)) n.link(kInputKey) = PortRef{above, {}};
   if (at + 1 < doc.nodes.size()) {
     Node& below = doc.nodes[at + 1];
-    if (below.type->hasSlot(Slot::Input) && (above.empty() ? below.link(Slot::Input).empty() : readsHeightOf(below, above)))
-      below.link(Slot::Input) = PortRef{doc.nodes[at].id, {}};
+    if (below.type->hasInput(kInputKey) && (above.empty() ? below.link(kInputKey).empty() : readsHeightOf(below, above)))
+      below.link(kInputKey) = PortRef{doc.nodes[at].id, {}};
   }
 }
 
@@ -77,7 +77,7 @@ EditCommand removeNode(std::string id) {
   return {"Remove " + id, {}, [id](Document& doc) -> Status {
             const int i = doc.indexOf(id);
             if (i < 0) return Error("no node '" + id + "' (it was removed)");
-            const PortRef input = doc.nodes[std::size_t(i)].link(Slot::Input);
+            const PortRef input = doc.nodes[std::size_t(i)].link(kInputKey);
             doc.nodes.erase(doc.nodes.begin() + i);
             unlinkEverywhere(doc, id, input);
             return {};
@@ -120,7 +120,7 @@ EditCommand moveNode(std::string id, int delta) {
             Node moved = std::move(doc.nodes[std::size_t(i)]);
             doc.nodes.erase(doc.nodes.begin() + i);
             if (std::size_t(i) < doc.nodes.size() && readsHeightOf(doc.nodes[std::size_t(i)], id))
-              doc.nodes[std::size_t(i)].link(Slot::Input) = moved.link(Slot::Input);
+              doc.nodes[std::size_t(i)].link(kInputKey) = moved.link(kInputKey);
             doc.nodes.insert(doc.nodes.begin() + j, std::move(moved));
             spliceIn(doc, std::size_t(j));
             if (auto st = doc.validate(); !st)
@@ -190,8 +190,8 @@ EditCommand setMaterials(std::vector<MaterialLayer> layers, std::string dragKey)
           }};
 }
 
-EditCommand setLink(std::string id, Slot slot, PortRef link) {
-  const std::string what = std::string(slotSpec(slot).key) + " of " + id;
+EditCommand setLink(std::string id, std::string_view slot, PortRef link) {
+  const std::string what = std::string(slot) + " of " + id;
   return {link.empty() ? "Unlink " + what : "Link " + what + " to " + link.text(), {},
           [id, slot, link](Document& doc) -> Status {
             const int i = doc.indexOf(id);

@@ -48,7 +48,7 @@ EditCommand setTerrain(TerrainSettings settings, std::string dragKey = {});
 EditCommand setMaterials(std::vector<MaterialLayer> layers, std::string dragKey = {});
 // Links one input slot of node `id` to NODE[:PORT] (an empty link: none). Refused (nothing changes) if the
 // link names no node, a port the node's type lacks, a slot this node's type lacks, or would form a cycle.
-EditCommand setLink(std::string id, Slot slot, PortRef link);
+EditCommand setLink(std::string id, std::string_view slot, PortRef link);
 // "NODE.KEY=VALUE" (NODE: id or unique name; VALUE as in files) as a setParam/setText command.
 Result<EditCommand> fromAssignment(const Document& doc, std::string_view assignment);
 

@@ -9,11 +9,11 @@ namespace orogen::ui::canvas {
 namespace {
 
 // Index of `slot` in the type's slot table (its row on the box); -1 if the type lacks it.
-int slotRow(const NodeType* type, Slot slot) {
+int slotRow(const NodeType* type, std::string_view slot) {
   if (!type) return -1;
-  const auto slots = type->inputSlots();
+  const auto slots = type->inputs();
   for (std::size_t i = 0; i < slots.size(); ++i)
-    if (slots[i].slot == slot) return int(i);
+    if (slots[i].key == slot) return int(i);
   return -1;
 }
 
@@ -81,7 +81,7 @@ std::optional<PortHit> producerPort(const Document& doc, const PortRef& link) {
   if (i < 0 || !doc.nodes[std::size_t(i)].type) return std::nullopt;
   const int port = doc.nodes[std::size_t(i)].type->outputIndex(link.port);
   if (port < 0) return std::nullopt;
-  return PortHit{i, true, Slot::Input, port};
+  return PortHit{i, true, kInputKey, port};
 }
 
 int hitNode(const Document& doc, Vec2 p) {
@@ -107,9 +107,9 @@ std::optional<PortHit> hitPort(const Document& doc, Vec2 p, float radius) {
     const Rect b = nodeBox(n);
     if (p.x < b.min.x - radius || p.x > b.max.x + radius || p.y < b.min.y - radius || p.y > b.max.y + radius)
       continue;
-    for (const SlotSpec& s : n.type->inputSlots()) consider(n, PortHit{int(i), false, s.slot, 0});
+    for (const InputSpec& s : n.type->inputs()) consider(n, PortHit{int(i), false, s.key, 0});
     for (std::size_t k = 0; k < n.type->outputs().size(); ++k)
-      consider(n, PortHit{int(i), true, Slot::Input, int(k)});
+      consider(n, PortHit{int(i), true, kInputKey, int(k)});
   }
   return best;
 }
@@ -138,13 +138,13 @@ std::optional<LinkHit> hitLink(const Document& doc, Vec2 p, float tolerance) {
   for (std::size_t i = 0; i < doc.nodes.size(); ++i) {
     const Node& n = doc.nodes[i];
     if (!n.type) continue;
-    for (const SlotSpec& s : n.type->inputSlots()) {
-      const PortRef& link = n.link(s.slot);
+    for (const InputSpec& s : n.type->inputs()) {
+      const PortRef& link = n.link(s.key);
       if (link.empty()) continue;
       const auto from = producerPort(doc, link);
       if (!from) continue;
       const auto c = linkCurve(portPosition(doc.nodes[std::size_t(from->node)], *from),
-                               portPosition(n, PortHit{int(i), false, s.slot, 0}));
+                               portPosition(n, PortHit{int(i), false, s.key, 0}));
       // The curve lies inside its control points' box: skip it when `p` is far from that box.
       const Rect hull{{std::min({c[0].x, c[1].x, c[2].x, c[3].x}) - bestD, std::min({c[0].y, c[1].y, c[2].y, c[3].y}) - bestD},
                       {std::max({c[0].x, c[1].x, c[2].x, c[3].x}) + bestD, std::max({c[0].y, c[1].y, c[2].y, c[3].y}) + bestD}};
@@ -156,7 +156,7 @@ std::optional<LinkHit> hitLink(const Document& doc, Vec2 p, float tolerance) {
         const float d = distanceToSegment(p, a, b);
         if (d <= bestD) {
           bestD = d;
-          best = LinkHit{int(i), s.slot};
+          best = LinkHit{int(i), s.key};
         }
         a = b;
       }
@@ -179,7 +179,7 @@ std::optional<std::string> cyclePath(const Document& doc, std::string_view consu
   seen[std::size_t(start)] = 1;
   while (!stack.empty()) {
     Frame& f = stack.back();
-    if (f.slot >= kSlotCount) {
+    if (f.slot >= doc.nodes[std::size_t(f.node)].links.size()) {
       stack.pop_back();
       continue;
     }
@@ -208,9 +208,8 @@ Result<LinkEdit> connection(const Document& doc, const PortHit& a, const PortHit
   if (!valid(out.node) || !valid(in.node)) return Error("cannot link: no such node");
   const Node& producer = doc.nodes[std::size_t(out.node)];
   const Node& consumer = doc.nodes[std::size_t(in.node)];
-  if (!consumer.type->hasSlot(in.slot))
-    return Error("a " + std::string(consumer.typeName()) + " node has no " + std::string(slotSpec(in.slot).key) +
-                 " input");
+  if (!consumer.type->hasInput(in.slot))
+    return Error(noSuchInput(*consumer.type, in.slot).message());
   const auto outputs = producer.type->outputs();
   if (out.port < 0 || std::size_t(out.port) >= outputs.size())
     return Error("a " + std::string(producer.typeName()) + " node has no output port " + std::to_string(out.port));

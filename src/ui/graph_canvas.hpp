@@ -53,7 +53,7 @@ std::optional<Rect> graphBounds(const Document& doc);
 struct PortHit {
   int node = -1;  // index in Document::nodes
   bool output = false;
-  Slot slot = Slot::Input;  // inputs
+  std::string_view slot = kInputKey;  // inputs
   int port = 0;             // outputs
   bool operator==(const PortHit&) const = default;
 };
@@ -76,7 +76,7 @@ Vec2 bezierPoint(const std::array<Vec2, 4>& c, float t);
 // The link nearest to `p` within `tolerance` (canvas units): which slot of which node.
 struct LinkHit {
   int node = -1;
-  Slot slot = Slot::Input;
+  std::string_view slot = kInputKey;
   bool operator==(const LinkHit&) const = default;
 };
 std::optional<LinkHit> hitLink(const Document& doc, Vec2 p, float tolerance);
@@ -91,7 +91,7 @@ std::optional<std::string> cyclePath(const Document& doc, std::string_view consu
 // would form a cycle (naming it).
 struct LinkEdit {
   std::string consumer;
-  Slot slot = Slot::Input;
+  std::string_view slot = kInputKey;
   PortRef link;
 };
 Result<LinkEdit> connection(const Document& doc, const PortHit& a, const PortHit& b);

@@ -41,13 +41,11 @@ ImU32 headerColour(const NodeType* t, float a) {
   return rgba(90, 90, 90, a);
 }
 
-ImU32 slotColour(Slot s, float a) {
-  switch (s) {
-    case Slot::Input: return rgba(220, 220, 220, a);
-    case Slot::Input2: return rgba(235, 200, 110, a);
-    case Slot::Mask: return rgba(190, 140, 230, a);
-  }
-  return rgba(220, 220, 220, a);
+ImU32 slotColour(std::string_view s, float a) {
+  if (s == kInput2Key) return rgba(235, 200, 110, a);
+  if (s == kMaskKey) return rgba(190, 140, 230, a);
+  if (s == kInputKey) return rgba(220, 220, 220, a);
+  return rgba(140, 215, 150, a);  // a type's own inputs (uplift, erodibility...)
 }
 
 ImU32 portColour(int port, float a) { return port == 0 ? rgba(220, 220, 220, a) : rgba(110, 190, 240, a); }
@@ -360,22 +358,22 @@ void drawLinks(ImDrawList* dl, const State& st, const Frame& f, const Look& look
   for (std::size_t i = 0; i < doc.nodes.size(); ++i) {
     const Node& c = doc.nodes[i];
     if (!c.type) continue;
-    for (const SlotSpec& s : c.type->inputSlots()) {
-      const PortRef& link = c.link(s.slot);
+    for (const InputSpec& s : c.type->inputs()) {
+      const PortRef& link = c.link(s.key);
       if (link.empty()) continue;
-      if (st.detached && st.detached->node == int(i) && st.detached->slot == s.slot) continue;  // being dragged
+      if (st.detached && st.detached->node == int(i) && st.detached->slot == s.key) continue;  // being dragged
       const auto from = canvas::producerPort(doc, link);
       if (!from) continue;
       const auto cv = canvas::linkCurve(canvas::portPosition(doc.nodes[std::size_t(from->node)], *from),
-                                        canvas::portPosition(c, PortHit{int(i), false, s.slot, 0}));
+                                        canvas::portPosition(c, PortHit{int(i), false, s.key, 0}));
       const canvas::Rect hull{{std::min({cv[0].x, cv[1].x, cv[2].x, cv[3].x}), std::min({cv[0].y, cv[1].y, cv[2].y, cv[3].y})},
                               {std::max({cv[0].x, cv[1].x, cv[2].x, cv[3].x}), std::max({cv[0].y, cv[1].y, cv[2].y, cv[3].y})}};
       if (!hull.overlaps(look.visible)) continue;
-      const bool hot = hoveredLink && hoveredLink->node == int(i) && hoveredLink->slot == s.slot;
+      const bool hot = hoveredLink && hoveredLink->node == int(i) && hoveredLink->slot == s.key;
       const float a = c.enabled ? 0.85f : 0.35f;
       dl->AddBezierCubic(im(view.toScreen(cv[0], f.origin)), im(view.toScreen(cv[1], f.origin)),
                          im(view.toScreen(cv[2], f.origin)), im(view.toScreen(cv[3], f.origin)),
-                         hot ? rgba(255, 210, 90, 1.0f) : (from->port == 0 ? slotColour(s.slot, a) : portColour(1, a)),
+                         hot ? rgba(255, 210, 90, 1.0f) : (from->port == 0 ? slotColour(s.key, a) : portColour(1, a)),
                          hot ? look.thick + 1.5f : look.thick, look.tiny ? 6 : look.coarse ? 10 : 0);
     }
   }
@@ -396,19 +394,19 @@ void drawPorts(ImDrawList* dl, const Frame& f, const Look& look, const Node& nod
   };
   const bool labels = fontPx >= 9.0f;
   const float labelPx = fontPx * 0.85f;
-  const auto slots = node.type->inputSlots();
+  const auto slots = node.type->inputs();
   for (std::size_t k = 0; k < slots.size(); ++k) {
-    const PortHit port{int(i), false, slots[k].slot, 0};
+    const PortHit port{int(i), false, slots[k].key, 0};
     const ImVec2 q = im(f.view.toScreen(canvas::portPosition(node, port), f.origin));
-    const bool linked = !node.link(slots[k].slot).empty();
-    dot(q, slotColour(slots[k].slot, a), linked);
+    const bool linked = !node.link(slots[k].key).empty();
+    dot(q, slotColour(slots[k].key, a), linked);
     if (labels)
       dl->AddText(font, labelPx, ImVec2(q.x + r + 3 * z, q.y - labelPx * 0.5f), rgba(190, 190, 195, a),
                   std::string(slots[k].key).c_str());
   }
   const auto outputs = node.type->outputs();
   for (std::size_t k = 0; k < outputs.size(); ++k) {
-    const PortHit port{int(i), true, Slot::Input, int(k)};
+    const PortHit port{int(i), true, kInputKey, int(k)};
     const ImVec2 q = im(f.view.toScreen(canvas::portPosition(node, port), f.origin));
     dot(q, portColour(int(k), a), true);
     if (labels) {

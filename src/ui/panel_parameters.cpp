@@ -24,15 +24,15 @@ std::string linkDisplay(const Node& n, std::string_view port) {
 
 // A picker for one input slot: every output port of every other node that does not depend on this one (a
 // link from those would form a cycle).
-void drawLinkCombo(EditorModel& m, const Node& node, const SlotSpec& slot) {
+void drawLinkCombo(EditorModel& m, const Node& node, const InputSpec& slot) {
   const Document& doc = m.document();
-  const PortRef& current = node.link(slot.slot);
+  const PortRef& current = node.link(slot.key);
   const Node* cur = current.empty() ? nullptr : doc.findNode(current.node);
   const char* emptyName = "(none)";
   const std::string preview = cur ? linkDisplay(*cur, current.port) : std::string(emptyName);
   const std::string label(slot.label);
   if (ImGui::BeginCombo(label.c_str(), preview.c_str())) {
-    if (ImGui::Selectable(emptyName, current.empty())) m.queue(cmd::setLink(node.id, slot.slot, {}));
+    if (ImGui::Selectable(emptyName, current.empty())) m.queue(cmd::setLink(node.id, slot.key, {}));
     for (int i = 0; i < int(doc.nodes.size()); ++i) {
       const Node& o = doc.nodes[std::size_t(i)];
       if (o.id == node.id || doc.dependsOn(o.id, node.id)) continue;
@@ -40,7 +40,7 @@ void drawLinkCombo(EditorModel& m, const Node& node, const SlotSpec& slot) {
         const PortRef ref = PortRef::to(o.id, port.name);
         ImGui::PushID(i);
         if (ImGui::Selectable(linkDisplay(o, port.name).c_str(), current == ref))
-          m.queue(cmd::setLink(node.id, slot.slot, ref));
+          m.queue(cmd::setLink(node.id, slot.key, ref));
         if (ImGui::IsItemHovered() && !port.help.empty()) ImGui::SetTooltip("%s", std::string(port.help).c_str());
         ImGui::PopID();
       }
@@ -157,7 +157,7 @@ void drawParameters(EditorModel& m, UiState& ui) {
 
   if (ImGui::TreeNode("Inputs")) {
     if (node->type)
-      for (const SlotSpec& slot : node->type->inputSlots()) drawLinkCombo(m, *node, slot);
+      for (const InputSpec& slot : node->type->inputs()) drawLinkCombo(m, *node, slot);
     ImGui::TreePop();
   }
 }

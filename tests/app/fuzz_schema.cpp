@@ -54,8 +54,8 @@ int main(int argc, char** argv) {
     base->id = "base";
     (void)base->params.set("octaves", 3.0);
     node->id = "n";
-    if (t->hasSlot(Slot::Input)) node->link(Slot::Input) = PortRef{"base", {}};
-    if (t->hasSlot(Slot::Input2)) node->link(Slot::Input2) = PortRef{"base", {}};
+    if (t->hasInput(kInputKey)) node->link(kInputKey) = PortRef{"base", {}};
+    if (t->hasInput(kInput2Key)) node->link(kInput2Key) = PortRef{"base", {}};
     // Text parameters whose default does not evaluate, set to a working start (the other runs change them).
     if (t->type() == "image" && !image.empty()) (void)node->params.setText("path", image);
     if (t->type() == "lsystem") {

@@ -58,13 +58,13 @@ TEST(Document, ValidateRejectsBadLinks) {
   Document d;
   ASSERT_TRUE(d.addNode("constant"));
   ASSERT_TRUE(d.addNode("constant"));
-  d.nodes[0].link(Slot::Mask) = PortRef::parse("constant-2");  // below, not above
+  d.nodes[0].link(kMaskKey) = PortRef::parse("constant-2");  // below, not above
   auto st = d.validate();
   ASSERT_FALSE(st);
   EXPECT_EQ(st.error().context().node, "constant");
-  d.nodes[0].link(Slot::Mask) = PortRef::parse("missing");
+  d.nodes[0].link(kMaskKey) = PortRef::parse("missing");
   EXPECT_FALSE(d.validate());
-  d.nodes[0].link(Slot::Mask) = {};
+  d.nodes[0].link(kMaskKey) = {};
   d.nodes[1].id = "constant";
   EXPECT_FALSE(d.validate()) << "duplicate ids";
   d.nodes[1].id = "bad id";

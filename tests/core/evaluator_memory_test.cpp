@@ -129,10 +129,10 @@ TEST(EvaluatorMemory, AChainHoldsTwoMapsWhateverItsLength) {
 
 TEST(EvaluatorMemory, BranchesKeepAMapUntilItsLastReaderRan) {
   Document d = chain({"fbm", "terrace", "blur"});  // fbm feeds terrace and (below) blur
-  d.nodes[2].link(Slot::Input) = PortRef{d.nodes[0].id, {}};
+  d.nodes[2].link(kInputKey) = PortRef{d.nodes[0].id, {}};
   (void)d.addNode("max");
-  d.nodes[3].link(Slot::Input) = PortRef{d.nodes[1].id, {}};
-  d.nodes[3].link(Slot::Input2) = PortRef{d.nodes[2].id, {}};
+  d.nodes[3].link(kInputKey) = PortRef{d.nodes[1].id, {}};
+  d.nodes[3].link(kInput2Key) = PortRef{d.nodes[2].id, {}};
   const Peak p = measure(d);
   EXPECT_EQ(p.measured, 3) << "blur runs with fbm, terrace and its own output alive";
   EXPECT_EQ(p.estimate.peakMaps, p.measured);
@@ -212,7 +212,7 @@ RunPeak runPeak(const NodeType& type, int n) {
   RowRunner rows(2);
   const std::uint64_t seed = mixSeed(d.terrain.seed, 0);
   const Heightmap* input = type.category() == NodeCategory::Generator ? nullptr : in->outputs[0].get();
-  const Heightmap* input2 = type.hasSlot(Slot::Input2) ? in->outputs[1].get() : nullptr;
+  const Heightmap* input2 = type.hasInput(kInput2Key) ? in->outputs[1].get() : nullptr;
   NodeRunContext ctx{node.params, d.terrain, seed, input, input2, rows, d.baseDir};
   erosion::FlowGraphLease::releaseIdle();
   RunPeak r;

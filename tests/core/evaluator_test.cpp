@@ -77,13 +77,13 @@ TEST(EvaluatorGraph, InputsRunFirstWhateverTheOrderAndUnusedNodesDoNotRun) {
   ASSERT_TRUE(add->params.set("height", 0.25));
   ASSERT_TRUE(add->params.setFromText("blend", "add"));
   Node* unused = *d.addNode("constant");
-  unused->link(Slot::Input) = {};
+  unused->link(kInputKey) = {};
   Node* base = *d.addNode("constant");
-  base->link(Slot::Input) = {};
+  base->link(kInputKey) = {};
   ASSERT_TRUE(base->params.set("height", 0.5));
-  d.nodes[0].link(Slot::Input) = PortRef{d.nodes[2].id, {}};
+  d.nodes[0].link(kInputKey) = PortRef{d.nodes[2].id, {}};
   Node* out = *d.addNode("blur");
-  out->link(Slot::Input) = PortRef{d.nodes[0].id, {}};
+  out->link(kInputKey) = PortRef{d.nodes[0].id, {}};
   ASSERT_TRUE(d.validate()) << d.validate().error().describe();
   auto r = evaluate(d);
   ASSERT_TRUE(r) << r.error().describe();
@@ -107,13 +107,13 @@ TEST(EvaluatorGraph, ADisabledNodePassesItsInputThroughAndADisabledLastNodeShows
 
 TEST(EvaluatorGraph, ACycleIsRefusedNamingIt) {
   auto d = twoConstants(0.5, 0.25, "add");
-  d.nodes[0].link(Slot::Input) = PortRef{d.nodes[1].id, {}};
+  d.nodes[0].link(kInputKey) = PortRef{d.nodes[1].id, {}};
   const Status st = d.validate();
   ASSERT_FALSE(st);
   EXPECT_NE(st.error().message().find("cycle (constant <- constant-2 <- constant)"), std::string::npos)
       << st.error().message();
   EXPECT_FALSE(evaluate(d));
-  d.nodes[0].link(Slot::Input) = PortRef{d.nodes[0].id, {}};
+  d.nodes[0].link(kInputKey) = PortRef{d.nodes[0].id, {}};
   EXPECT_NE(d.validate().error().message().find("cannot take its own output"), std::string::npos);
 }
 
@@ -131,7 +131,7 @@ TEST(EvaluatorGraph, TheContentKeyFollowsTheHeightsNotNamesPositionsOrUnusedNode
   Document extra = d;
   ASSERT_TRUE(extra.addNode("ridged"));
   std::swap(extra.nodes[1], extra.nodes[2]);  // the ridged node in the middle, read by nothing
-  extra.nodes[1].link(Slot::Input) = {};
+  extra.nodes[1].link(kInputKey) = {};
   EXPECT_EQ(*contentKey(extra), key);
   Document changed = d;
   ASSERT_TRUE(changed.nodes[0].params.set("height", 0.4));
@@ -188,11 +188,11 @@ TEST(EvaluatorGraph, OnlyWaterTheTerrainReadsIsWater) {
   ASSERT_TRUE(d.addNode("blur"));
   ASSERT_EQ(d.waterSources(), std::vector<PortRef>{PortRef::parse("fill:water")});
   ASSERT_TRUE(d.addNode("fill"));     // a second fill off to the side: the terrain does not read it
-  d.nodes.back().link(Slot::Input) = PortRef::parse("ridged");
+  d.nodes.back().link(kInputKey) = PortRef::parse("ridged");
   std::swap(d.nodes[2], d.nodes[3]);  // order: ridged, fill, fill-2, blur (the terrain)
   ASSERT_TRUE(d.validate());
   EXPECT_EQ(d.waterSources(), std::vector<PortRef>{PortRef::parse("fill:water")});
-  d.nodes[3].link(Slot::Input) = PortRef::parse("fill-2");  // now the terrain reads the second one only
+  d.nodes[3].link(kInputKey) = PortRef::parse("fill-2");  // now the terrain reads the second one only
   EXPECT_EQ(d.waterSources(), std::vector<PortRef>{PortRef::parse("fill-2:water")});
 }
 
@@ -217,11 +217,11 @@ TEST(Evaluator, MaskLimitsWhereANodeApplies) {
   Document d = twoConstants(0.5, 0.25, "add");
   ASSERT_TRUE(d.addNode("constant"));  // the mask: 0 everywhere
   std::swap(d.nodes[1], d.nodes[2]);  // order: base, mask, adder
-  d.nodes[1].link(Slot::Input) = {};  // the mask stands alone
+  d.nodes[1].link(kInputKey) = {};  // the mask stands alone
   d.nodes[1].params = ParamSet(d.nodes[1].type->schema());
   ASSERT_TRUE(d.nodes[1].params.set("height", 0.0));
-  d.nodes[2].link(Slot::Input) = PortRef::parse(d.nodes[0].id);
-  d.nodes[2].link(Slot::Mask) = PortRef::parse(d.nodes[1].id);
+  d.nodes[2].link(kInputKey) = PortRef::parse(d.nodes[0].id);
+  d.nodes[2].link(kMaskKey) = PortRef::parse(d.nodes[1].id);
   ASSERT_TRUE(d.validate());
   EXPECT_FLOAT_EQ(evalAt(d), 0.5f) << "mask 0: node has no effect";
   ASSERT_TRUE(d.nodes[1].params.set("height", 1.0));
@@ -354,7 +354,7 @@ Document loggingStack(const NodeType& type, int nodes) {
     n.name = n.id;
     n.type = &type;
     n.params = ParamSet(type.schema());
-    if (i > 0) n.link(Slot::Input) = PortRef{d.nodes.back().id, {}};  // a stack: each works on the one before
+    if (i > 0) n.link(kInputKey) = PortRef{d.nodes.back().id, {}};  // a stack: each works on the one before
     d.nodes.push_back(std::move(n));
   }
   return d;

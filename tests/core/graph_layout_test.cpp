@@ -39,8 +39,8 @@ TEST(GraphLayout, BoxHasARowPerPortAndRoomForTheThumbnail) {
   const NodeType* fbm = NodeRegistry::instance().find("fbm");
   const NodeType* hydraulic = NodeRegistry::instance().find("hydraulic");
   ASSERT_TRUE(fbm && hydraulic);
-  const int fbmRows = std::max<int>(fbm->inputSlots().size(), fbm->outputs().size());
-  const int hydRows = std::max<int>(hydraulic->inputSlots().size(), hydraulic->outputs().size());
+  const int fbmRows = std::max<int>(fbm->inputs().size(), fbm->outputs().size());
+  const int hydRows = std::max<int>(hydraulic->inputs().size(), hydraulic->outputs().size());
   ASSERT_GT(hydRows, fbmRows) << "the erosion node has more ports (flow, erosion, ...)";
   EXPECT_EQ(graph::portRows(fbm), fbmRows);
   EXPECT_FLOAT_EQ(graph::boxSize(hydraulic).y - graph::boxSize(fbm).y, float(hydRows - fbmRows) * graph::kPortRowHeight);
@@ -58,13 +58,13 @@ TEST(GraphLayout, PlacesEveryNodeInColumnsByDepthWithoutOverlap) {
   add(d, "fbm");                                   // source
   add(d, "ridged");                                // source
   Node& blend = add(d, "add");                     // fbm + ridged
-  blend.link(Slot::Input) = PortRef::to("fbm", "height");
-  blend.link(Slot::Input2) = PortRef::to("ridged", "height");
+  blend.link(kInputKey) = PortRef::to("fbm", "height");
+  blend.link(kInput2Key) = PortRef::to("ridged", "height");
   Node& erode = add(d, "hydraulic");
-  erode.link(Slot::Input) = PortRef::to("add", "height");
+  erode.link(kInputKey) = PortRef::to("add", "height");
   Node& terrace = add(d, "terrace");
-  terrace.link(Slot::Input) = PortRef::to("hydraulic", "height");
-  terrace.link(Slot::Mask) = PortRef::to("hydraulic", "flow");
+  terrace.link(kInputKey) = PortRef::to("hydraulic", "height");
+  terrace.link(kMaskKey) = PortRef::to("hydraulic", "flow");
   add(d, "perlin");  // another source, after the others in document order
   for (int k = 0; k < 12; ++k) add(d, "constant");  // a tall column of sources
   for (const Node& n : d.nodes) ASSERT_FALSE(n.placed);
@@ -94,7 +94,7 @@ TEST(GraphLayout, PlacedNodesStayAndNewOnesGoAroundThem) {
   Document d;
   add(d, "fbm");
   Node& t = add(d, "terrace");
-  t.link(Slot::Input) = PortRef::to("fbm", "height");
+  t.link(kInputKey) = PortRef::to("fbm", "height");
   // A node the user put exactly where the layout would put the first source.
   Node& p = add(d, "perlin");
   p.x = 0.0f;
@@ -114,7 +114,7 @@ TEST(GraphLayout, PlacedNodesStayAndNewOnesGoAroundThem) {
 TEST(GraphLayout, OnlyOneNodeLeavesTheOthersUnplaced) {
   Document d;
   add(d, "fbm");
-  add(d, "terrace").link(Slot::Input) = PortRef::to("fbm", "height");
+  add(d, "terrace").link(kInputKey) = PortRef::to("fbm", "height");
   add(d, "perlin");
   EXPECT_EQ(layoutGraph(d, "terrace"), 1);
   EXPECT_TRUE(d.findNode("terrace")->placed);
@@ -130,8 +130,8 @@ TEST(GraphLayout, ACycleDoesNotHangTheLayout) {
   Document d;  // documents refuse cycles; the layout still ends on one (a damaged file before validation)
   add(d, "terrace");
   add(d, "terrace");
-  d.nodes[0].link(Slot::Input) = PortRef::to(d.nodes[1].id, "height");
-  d.nodes[1].link(Slot::Input) = PortRef::to(d.nodes[0].id, "height");
+  d.nodes[0].link(kInputKey) = PortRef::to(d.nodes[1].id, "height");
+  d.nodes[1].link(kInputKey) = PortRef::to(d.nodes[0].id, "height");
   EXPECT_EQ(layoutGraph(d), 2);
   expectNoOverlap(d);
 }

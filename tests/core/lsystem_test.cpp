@@ -363,7 +363,7 @@ TEST(LSystem, NodeCarvesValleysIntoItsInputThroughTheEvaluator) {
   // Without an input the strokes stand on a flat 0.
   Document alone = d;
   alone.nodes.erase(alone.nodes.begin());
-  alone.nodes[0].link(Slot::Input) = {};
+  alone.nodes[0].link(kInputKey) = {};
   auto r3 = evaluate(alone, one);
   ASSERT_TRUE(r3) << r3.error().describe();
   const auto [lo, hi] = std::minmax_element(r3->heightmap->data().begin(), r3->heightmap->data().end());

@@ -21,12 +21,12 @@ inline Document docFor(const NodeType& type, int width = 65, int height = 49) {
   d.nodes.back().id = "base";
   (void)d.addNode("ridged");
   d.nodes.back().id = "base2";
-  d.nodes.back().link(Slot::Input) = PortRef{};
+  d.nodes.back().link(kInputKey) = PortRef{};
   (void)d.addNode(std::string(type.type()));
   Node& n = d.nodes.back();
   n.id = "subject";
-  n.link(Slot::Input) = PortRef{"base", {}};
-  if (type.hasSlot(Slot::Input2)) n.link(Slot::Input2) = PortRef{"base2", {}};
+  n.link(kInputKey) = PortRef{"base", {}};
+  if (type.hasInput(kInput2Key)) n.link(kInput2Key) = PortRef{"base2", {}};
   return d;
 }
 

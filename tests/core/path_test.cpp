@@ -526,10 +526,10 @@ TEST(PathNode, InvertedPathMaskProtectsTheBedFromErosionAfterIt) {
   Document d = pathDocument(129, kPoints);
   ASSERT_TRUE(d.addNode("invert"));
   d.nodes.back().id = "off-path";
-  d.nodes.back().link(Slot::Input) = PortRef::parse("path:path");
+  d.nodes.back().link(kInputKey) = PortRef::parse("path:path");
   ASSERT_TRUE(d.addNode("thermal"));
-  d.nodes.back().link(Slot::Input) = PortRef::parse("path");
-  d.nodes.back().link(Slot::Mask) = PortRef::parse("off-path");
+  d.nodes.back().link(kInputKey) = PortRef::parse("path");
+  d.nodes.back().link(kMaskKey) = PortRef::parse("off-path");
   ASSERT_TRUE(d.nodes.back().params.set("talus", 20.0));
   ASSERT_TRUE(d.validate()) << d.validate().error().describe();
   EvalOptions o;

@@ -84,7 +84,7 @@ TEST(Ports, AMaskLinkedToAPortLimitsTheNode) {
   Document d = steepWithThermal();
   ASSERT_TRUE(d.addNode("constant"));
   ASSERT_TRUE(d.nodes[2].params.set("height", 1.0));
-  d.nodes[2].link(Slot::Mask) = PortRef::parse("thermal:talus");
+  d.nodes[2].link(kMaskKey) = PortRef::parse("thermal:talus");
   ASSERT_TRUE(d.validate());
   EvalOptions o;
   o.outputs = {PortRef::parse("thermal:talus"), PortRef::parse("thermal")};
@@ -102,13 +102,13 @@ TEST(Ports, AMaskLinkedToAPortLimitsTheNode) {
 TEST(Ports, CacheIsKeyedByPortAndRunsAgainForAPortItSkipped) {
   Document d = steepWithThermal();
   ASSERT_TRUE(d.addNode("constant"));
-  d.nodes[2].link(Slot::Mask) = PortRef::parse("thermal");  // masked by the height
+  d.nodes[2].link(kMaskKey) = PortRef::parse("thermal");  // masked by the height
   EvalCache cache;
   EvalOptions o;
   o.cache = &cache;
   auto byHeight = evaluate(d, o);
   ASSERT_TRUE(byHeight);
-  d.nodes[2].link(Slot::Mask) = PortRef::parse("thermal:talus");
+  d.nodes[2].link(kMaskKey) = PortRef::parse("thermal:talus");
   auto byTalus = evaluate(d, o);
   ASSERT_TRUE(byTalus);
   EXPECT_NE(*byHeight->heightmap, *byTalus->heightmap) << "the port is part of the consumer's cache key";
@@ -156,7 +156,7 @@ TEST(Ports, BadOutputsAndLinksAreUsageErrorsNamingThePorts) {
 
   Document bad = steepWithThermal();
   ASSERT_TRUE(bad.addNode("constant"));
-  bad.nodes[2].link(Slot::Mask) = PortRef::parse("radial:talus");
+  bad.nodes[2].link(kMaskKey) = PortRef::parse("radial:talus");
   auto v = bad.validate();
   ASSERT_FALSE(v);
   EXPECT_NE(v.error().describe().find("a radial node has no port 'talus' (ports: height)"), std::string::npos)

@@ -33,8 +33,8 @@ Document docFor(const std::string& type, int w, int h) {
   const std::string gradId = grad->id;
   auto n = d.addNode(type);
   EXPECT_TRUE(n) << n.error().describe();
-  (*n)->link(Slot::Input) = PortRef::parse(grainId);
-  if ((*n)->type->category() == NodeCategory::Combiner) (*n)->link(Slot::Input2) = PortRef::parse(gradId);
+  (*n)->link(kInputKey) = PortRef::parse(grainId);
+  if ((*n)->type->category() == NodeCategory::Combiner) (*n)->link(kInput2Key) = PortRef::parse(gradId);
   return d;
 }
 
@@ -106,9 +106,9 @@ TEST(ToolboxResolution, WorldCoordinateNodesDoNotDependOnResolution) {
       if ((*n)->type->category() == NodeCategory::Combiner) {
         ASSERT_TRUE(d.addNode("linear-gradient"));
         std::swap(d.nodes[1], d.nodes[2]);  // radial, gradient, combiner
-        d.nodes[1].link(Slot::Input) = {};  // the gradient stands alone
-        d.nodes[2].link(Slot::Input) = PortRef::parse(d.nodes[0].id);
-        d.nodes[2].link(Slot::Input2) = PortRef::parse(d.nodes[1].id);
+        d.nodes[1].link(kInputKey) = {};  // the gradient stands alone
+        d.nodes[2].link(kInputKey) = PortRef::parse(d.nodes[0].id);
+        d.nodes[2].link(kInput2Key) = PortRef::parse(d.nodes[1].id);
       }
       if (std::string_view(type) == "voronoi") { ASSERT_TRUE(d.nodes.back().params.setFromText("mode", "cones")); }
       if (std::string_view(type) == "worley") { ASSERT_TRUE(d.nodes.back().params.set("cell_size", 2000.0)); }

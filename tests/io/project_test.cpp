@@ -32,8 +32,8 @@ Document sampleDocument() {
   b->enabled = false;
   EXPECT_TRUE(b->params.setFromText("blend", "add"));
   EXPECT_TRUE(b->params.set("weight", 0.3333333333333333));
-  b->link(Slot::Input) = PortRef::parse(a->id);
-  b->link(Slot::Mask) = PortRef::parse(a->id);
+  b->link(kInputKey) = PortRef::parse(a->id);
+  b->link(kMaskKey) = PortRef::parse(a->id);
   return d;
 }
 
@@ -153,7 +153,7 @@ TEST(Project, LinksMayNameANodeFurtherDownButNotFormACycle) {
   auto below = parseProject(std::string(kHead3) + "  <node id=\"a\" type=\"blur\" input=\"b\"/>\n" +
                                 "  <node id=\"b\" type=\"constant\"/>\n</orogen-project>\n", "t.xml");
   ASSERT_TRUE(below.ok()) << below.error().describe();
-  EXPECT_EQ(below->document.nodes[0].link(Slot::Input).node, "b");
+  EXPECT_EQ(below->document.nodes[0].link(kInputKey).node, "b");
   const std::string cycle = errorOf(std::string(kHead3) + "  <node id=\"a\" type=\"blur\" input=\"b\"/>\n" +
                                     "  <node id=\"b\" type=\"blur\" input=\"a\"/>\n</orogen-project>\n");
   EXPECT_EQ(cycle, "t.xml:3: node 'a': input 'b' would form a cycle: 'b' already depends on this node's output") << cycle;
@@ -166,12 +166,12 @@ TEST(Project, OldFilesLinkEachEmptyInputToTheNodeAboveAndVersion3KeepsItEmpty) {
                            "  <node id=\"c\" type=\"ridged\"/>\n</orogen-project>\n";
   auto old = parseProject(std::string(kHead) + body, "t.xml");
   ASSERT_TRUE(old.ok()) << old.error().describe();
-  EXPECT_TRUE(old->document.nodes[0].link(Slot::Input).empty());  // nothing above the first
-  EXPECT_EQ(old->document.nodes[1].link(Slot::Input).node, "a");
-  EXPECT_EQ(old->document.nodes[2].link(Slot::Input).node, "b");  // a generator blends with its input
+  EXPECT_TRUE(old->document.nodes[0].link(kInputKey).empty());  // nothing above the first
+  EXPECT_EQ(old->document.nodes[1].link(kInputKey).node, "a");
+  EXPECT_EQ(old->document.nodes[2].link(kInputKey).node, "b");  // a generator blends with its input
   auto v3 = parseProject(std::string(kHead3) + body, "t.xml");
   ASSERT_TRUE(v3.ok()) << v3.error().describe();
-  for (const Node& n : v3->document.nodes) EXPECT_TRUE(n.link(Slot::Input).empty()) << n.id;
+  for (const Node& n : v3->document.nodes) EXPECT_TRUE(n.link(kInputKey).empty()) << n.id;
   // Saved, the old file's links are written out, so it reads the same as version 3.
   auto again = parseProject(projectToXml(old->document, nullptr), "t.xml");
   ASSERT_TRUE(again.ok());
@@ -207,7 +207,7 @@ TEST(ProjectErrors, LinkToAPortTheNodeLacks) {
   EXPECT_EQ(e, "t.xml:4: node 'b': mask 'a:flow': a constant node has no port 'flow' (ports: height)") << e;
   const std::string slot = errorOf(std::string(kHead) + "  <node id=\"a\" type=\"constant\"/>\n" +
                                    "  <node id=\"b\" type=\"constant\" input2=\"a\"/>\n</orogen-project>\n");
-  EXPECT_EQ(slot, "t.xml:4: node 'b': a constant node has no input2 (it has: input, mask)") << slot;
+  EXPECT_EQ(slot, "t.xml:4: node 'b': a constant node has no input 'input2' (inputs: input, mask)") << slot;
 }
 
 TEST(ProjectErrors, OtherMistakes) {

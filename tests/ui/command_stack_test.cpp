@@ -178,30 +178,30 @@ TEST(EditCommands, ConnectDisconnectAndRefuseACycleEachUndoable) {
   CommandStack s(threeNodes());
   const Document start = s.document();
   // Connect: the blur's mask to the constant (a node two up), then its input to a node it did not read.
-  ASSERT_TRUE(s.execute(cmd::setLink("blur", Slot::Mask, PortRef::parse("constant"))).ok());
-  EXPECT_EQ(s.document().findNode("blur")->link(Slot::Mask).node, "constant");
+  ASSERT_TRUE(s.execute(cmd::setLink("blur", kMaskKey, PortRef::parse("constant"))).ok());
+  EXPECT_EQ(s.document().findNode("blur")->link(kMaskKey).node, "constant");
   EXPECT_EQ(s.undoDescription(), "Link mask of blur to constant");
   // Disconnect.
-  ASSERT_TRUE(s.execute(cmd::setLink("ridged", Slot::Input, {})).ok());
-  EXPECT_TRUE(s.document().findNode("ridged")->link(Slot::Input).empty());
+  ASSERT_TRUE(s.execute(cmd::setLink("ridged", kInputKey, {})).ok());
+  EXPECT_TRUE(s.document().findNode("ridged")->link(kInputKey).empty());
   EXPECT_EQ(s.undoDescription(), "Unlink input of ridged");
   // A cycle: the constant reading the blur, which reads (through its mask) the constant. Refused, nothing
   // changes, no step recorded.
   const Document before = s.document();
-  const Status cycle = s.execute(cmd::setLink("constant", Slot::Input, PortRef::parse("blur")));
+  const Status cycle = s.execute(cmd::setLink("constant", kInputKey, PortRef::parse("blur")));
   ASSERT_FALSE(cycle.ok());
   EXPECT_EQ(cycle.error().message(), "input 'blur' would form a cycle: 'blur' already depends on this node's output");
   EXPECT_EQ(s.document(), before);
   EXPECT_EQ(s.undoCount(), 2u);
   // Itself, a missing node, a port it lacks, a slot its type lacks: refused too.
-  EXPECT_FALSE(s.execute(cmd::setLink("blur", Slot::Input, PortRef::parse("blur"))).ok());
-  EXPECT_FALSE(s.execute(cmd::setLink("blur", Slot::Input, PortRef::parse("nothing"))).ok());
-  EXPECT_FALSE(s.execute(cmd::setLink("blur", Slot::Input, PortRef::parse("ridged:flow"))).ok());
-  EXPECT_FALSE(s.execute(cmd::setLink("blur", Slot::Input2, PortRef::parse("ridged"))).ok());
+  EXPECT_FALSE(s.execute(cmd::setLink("blur", kInputKey, PortRef::parse("blur"))).ok());
+  EXPECT_FALSE(s.execute(cmd::setLink("blur", kInputKey, PortRef::parse("nothing"))).ok());
+  EXPECT_FALSE(s.execute(cmd::setLink("blur", kInputKey, PortRef::parse("ridged:flow"))).ok());
+  EXPECT_FALSE(s.execute(cmd::setLink("blur", kInput2Key, PortRef::parse("ridged"))).ok());
   EXPECT_EQ(s.undoCount(), 2u);
   // A link to a node further down the order is fine (no cycle): the constant now works on the blur...
-  ASSERT_TRUE(s.execute(cmd::setLink("blur", Slot::Mask, {})).ok());
-  ASSERT_TRUE(s.execute(cmd::setLink("constant", Slot::Input, PortRef::parse("blur"))).ok());
+  ASSERT_TRUE(s.execute(cmd::setLink("blur", kMaskKey, {})).ok());
+  ASSERT_TRUE(s.execute(cmd::setLink("constant", kInputKey, PortRef::parse("blur"))).ok());
   EXPECT_TRUE(s.document().validate());
   // Undo and redo each step exactly.
   const Document after = s.document();
@@ -217,40 +217,40 @@ TEST(EditCommands, StackEditsKeepTheChain) {
   auto n = s.document().makeNode("terrace");
   ASSERT_TRUE(n.ok());
   ASSERT_TRUE(s.execute(cmd::insertNode(*n, 2)).ok());
-  EXPECT_EQ(s.document().findNode("terrace")->link(Slot::Input).node, "ridged");
-  EXPECT_EQ(s.document().findNode("blur")->link(Slot::Input).node, "terrace");
+  EXPECT_EQ(s.document().findNode("terrace")->link(kInputKey).node, "ridged");
+  EXPECT_EQ(s.document().findNode("blur")->link(kInputKey).node, "terrace");
   // Move it up one: out of the chain (the blur reads the ridged again), in above the ridged.
   ASSERT_TRUE(s.execute(cmd::moveNode("terrace", -1)).ok());
   EXPECT_EQ(s.document().nodes[1].id, "terrace");
-  EXPECT_EQ(s.document().findNode("terrace")->link(Slot::Input).node, "constant");
-  EXPECT_EQ(s.document().findNode("ridged")->link(Slot::Input).node, "terrace");
-  EXPECT_EQ(s.document().findNode("blur")->link(Slot::Input).node, "ridged");
+  EXPECT_EQ(s.document().findNode("terrace")->link(kInputKey).node, "constant");
+  EXPECT_EQ(s.document().findNode("ridged")->link(kInputKey).node, "terrace");
+  EXPECT_EQ(s.document().findNode("blur")->link(kInputKey).node, "ridged");
   // Remove it: what read it reads its input.
   ASSERT_TRUE(s.execute(cmd::removeNode("terrace")).ok());
-  EXPECT_EQ(s.document().findNode("ridged")->link(Slot::Input).node, "constant");
+  EXPECT_EQ(s.document().findNode("ridged")->link(kInputKey).node, "constant");
   EXPECT_EQ(s.document(), threeNodes());
   // The canvas's add keeps the node's own links (none) and changes nothing else.
   auto lone = s.document().makeNode("terrace");
   ASSERT_TRUE(s.execute(cmd::addNode(*lone, 2)).ok());
-  EXPECT_TRUE(s.document().findNode("terrace")->link(Slot::Input).empty());
-  EXPECT_EQ(s.document().findNode("blur")->link(Slot::Input).node, "ridged");
+  EXPECT_TRUE(s.document().findNode("terrace")->link(kInputKey).empty());
+  EXPECT_EQ(s.document().findNode("blur")->link(kInputKey).node, "ridged");
   // Duplicate: the copy works on the original, the node below on the copy.
   ASSERT_TRUE(s.execute(cmd::duplicateNode("ridged", "ridged-2")).ok());
-  EXPECT_EQ(s.document().findNode("ridged-2")->link(Slot::Input).node, "ridged");
+  EXPECT_EQ(s.document().findNode("ridged-2")->link(kInputKey).node, "ridged");
 }
 
 TEST(EditCommands, MoveThatBreaksALinkIsRefusedAndRemoveClearsLinks) {
   Document d = oneConstant();
   ASSERT_TRUE(d.addNode("constant").ok());
-  d.nodes[1].link(Slot::Mask) = PortRef::parse("constant");
+  d.nodes[1].link(kMaskKey) = PortRef::parse("constant");
   CommandStack s(d);
   auto st = s.execute(cmd::moveNode("constant-2", -1));
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.error().describe().find("cannot move"), std::string::npos);
   ASSERT_TRUE(s.execute(cmd::removeNode("constant")).ok());
-  EXPECT_EQ(s.document().nodes[0].link(Slot::Mask).text(), "");
+  EXPECT_EQ(s.document().nodes[0].link(kMaskKey).text(), "");
   ASSERT_TRUE(s.undo());
-  EXPECT_EQ(s.document().nodes[1].link(Slot::Mask).text(), "constant");
+  EXPECT_EQ(s.document().nodes[1].link(kMaskKey).text(), "constant");
 }
 
 TEST(EditCommands, SetLinkIsValidated) {
@@ -258,16 +258,16 @@ TEST(EditCommands, SetLinkIsValidated) {
   ASSERT_TRUE(d.addNode("constant").ok());
   ASSERT_TRUE(d.addNode("add").ok());
   CommandStack s(d);
-  EXPECT_FALSE(s.execute(cmd::setLink("constant", Slot::Input, PortRef::parse("constant-2"))).ok());  // below
-  EXPECT_FALSE(s.execute(cmd::setLink("constant-2", Slot::Mask, PortRef::parse("constant:flow"))).ok());  // no port
-  EXPECT_FALSE(s.execute(cmd::setLink("constant-2", Slot::Input2, PortRef::parse("constant"))).ok());  // no slot
+  EXPECT_FALSE(s.execute(cmd::setLink("constant", kInputKey, PortRef::parse("constant-2"))).ok());  // below
+  EXPECT_FALSE(s.execute(cmd::setLink("constant-2", kMaskKey, PortRef::parse("constant:flow"))).ok());  // no port
+  EXPECT_FALSE(s.execute(cmd::setLink("constant-2", kInput2Key, PortRef::parse("constant"))).ok());  // no slot
   EXPECT_FALSE(s.canUndo());
-  ASSERT_TRUE(s.execute(cmd::setLink("constant-2", Slot::Mask, PortRef::parse("constant:height"))).ok());
-  EXPECT_EQ(s.document().nodes[1].link(Slot::Mask).text(), "constant");  // ":height" is the plain link
-  ASSERT_TRUE(s.execute(cmd::setLink("add", Slot::Input2, PortRef::parse("constant"))).ok());
-  EXPECT_EQ(s.document().nodes[2].link(Slot::Input2).text(), "constant");
+  ASSERT_TRUE(s.execute(cmd::setLink("constant-2", kMaskKey, PortRef::parse("constant:height"))).ok());
+  EXPECT_EQ(s.document().nodes[1].link(kMaskKey).text(), "constant");  // ":height" is the plain link
+  ASSERT_TRUE(s.execute(cmd::setLink("add", kInput2Key, PortRef::parse("constant"))).ok());
+  EXPECT_EQ(s.document().nodes[2].link(kInput2Key).text(), "constant");
   s.undo();
-  EXPECT_TRUE(s.document().nodes[2].link(Slot::Input2).empty());
+  EXPECT_TRUE(s.document().nodes[2].link(kInput2Key).empty());
 }
 
 TEST(EditCommands, TerrainSettingsValidatedAndMerged) {

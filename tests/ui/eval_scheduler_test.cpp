@@ -261,7 +261,7 @@ TEST(EvalScheduler, ErrorsAreReportedAndWakeIsCalled) {
   std::atomic<int> wakes{0};
   s.setWakeCallback([&] { ++wakes; });
   Document bad = bigDoc(33, 1);
-  bad.nodes[0].link(Slot::Input) = PortRef::parse("missing");
+  bad.nodes[0].link(kInputKey) = PortRef::parse("missing");
   s.submit(bad, 1, EvalQuality::Full);
   s.waitIdle();
   auto out = s.takeResult();

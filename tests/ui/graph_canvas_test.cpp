@@ -28,8 +28,8 @@ Document chain() {
   EXPECT_TRUE(d.addNode("terrace"));
   EXPECT_TRUE(d.addNode("hydraulic"));
   EXPECT_TRUE(d.addNode("perlin"));
-  d.nodes[1].link(Slot::Input) = PortRef::to("fbm", "height");
-  d.nodes[2].link(Slot::Input) = PortRef::to("terrace", "height");
+  d.nodes[1].link(kInputKey) = PortRef::to("fbm", "height");
+  d.nodes[2].link(kInputKey) = PortRef::to("terrace", "height");
   place(d.nodes[0], 0, 0);
   place(d.nodes[1], 300, 0);
   place(d.nodes[2], 600, 0);
@@ -103,18 +103,18 @@ TEST(GraphCanvas, HitTestsFindNodesAndPorts) {
   EXPECT_EQ(canvas::hitNode(d, {250, 20}), -1);
 
   // terrace's input port on its left edge, hydraulic's second output (flow, ...) on its right edge.
-  const Vec2 in = canvas::portPosition(d.nodes[1], PortHit{1, false, Slot::Input, 0});
+  const Vec2 in = canvas::portPosition(d.nodes[1], PortHit{1, false, kInputKey, 0});
   EXPECT_FLOAT_EQ(in.x, 300.0f);
   auto h = canvas::hitPort(d, {in.x - 3, in.y + 2}, 8.0f);
   ASSERT_TRUE(h);
-  EXPECT_EQ(*h, (PortHit{1, false, Slot::Input, 0}));
-  const Vec2 out1 = canvas::portPosition(d.nodes[2], PortHit{2, true, Slot::Input, 1});
+  EXPECT_EQ(*h, (PortHit{1, false, kInputKey, 0}));
+  const Vec2 out1 = canvas::portPosition(d.nodes[2], PortHit{2, true, kInputKey, 1});
   h = canvas::hitPort(d, {out1.x + 1, out1.y}, 8.0f);
   ASSERT_TRUE(h);
-  EXPECT_EQ(*h, (PortHit{2, true, Slot::Input, 1}));
+  EXPECT_EQ(*h, (PortHit{2, true, kInputKey, 1}));
   EXPECT_FALSE(canvas::hitPort(d, {out1.x + 20, out1.y}, 8.0f));
   // terrace's mask port is the row below its input.
-  const Vec2 mask = canvas::portPosition(d.nodes[1], PortHit{1, false, Slot::Mask, 0});
+  const Vec2 mask = canvas::portPosition(d.nodes[1], PortHit{1, false, kMaskKey, 0});
   EXPECT_FLOAT_EQ(mask.y - in.y, graph::kPortRowHeight);
 }
 
@@ -128,26 +128,26 @@ TEST(GraphCanvas, BoxSelectTakesTheBoxesItTouches) {
 
 TEST(GraphCanvas, LinkHitFollowsTheCurve) {
   const Document d = chain();
-  const Vec2 from = canvas::portPosition(d.nodes[0], PortHit{0, true, Slot::Input, 0});
-  const Vec2 to = canvas::portPosition(d.nodes[1], PortHit{1, false, Slot::Input, 0});
+  const Vec2 from = canvas::portPosition(d.nodes[0], PortHit{0, true, kInputKey, 0});
+  const Vec2 to = canvas::portPosition(d.nodes[1], PortHit{1, false, kInputKey, 0});
   const auto c = canvas::linkCurve(from, to);
   const Vec2 mid = canvas::bezierPoint(c, 0.5f);
   auto hit = canvas::hitLink(d, {mid.x, mid.y + 2}, 5.0f);
   ASSERT_TRUE(hit);
-  EXPECT_EQ(*hit, (canvas::LinkHit{1, Slot::Input}));
+  EXPECT_EQ(*hit, (canvas::LinkHit{1, kInputKey}));
   EXPECT_FALSE(canvas::hitLink(d, {mid.x, mid.y + 40}, 5.0f));
 }
 
 TEST(GraphCanvas, ConnectionRulesRefuseIncompatiblePortsAndCycles) {
   const Document d = chain();
-  const PortHit fbmOut{0, true, Slot::Input, 0}, terraceIn{1, false, Slot::Input, 0};
-  const PortHit hydFlow{2, true, Slot::Input, 1}, perlinMask{3, false, Slot::Mask, 0};
+  const PortHit fbmOut{0, true, kInputKey, 0}, terraceIn{1, false, kInputKey, 0};
+  const PortHit hydFlow{2, true, kInputKey, 1}, perlinMask{3, false, kMaskKey, 0};
   // Either direction of the drag gives the same link.
   for (auto [a, b] : {std::pair{hydFlow, perlinMask}, std::pair{perlinMask, hydFlow}}) {
     auto e = canvas::connection(d, a, b);
     ASSERT_TRUE(e) << e.error().describe();
     EXPECT_EQ(e->consumer, "perlin");
-    EXPECT_EQ(e->slot, Slot::Mask);
+    EXPECT_EQ(e->slot, kMaskKey);
     EXPECT_EQ(e->link.text(), "hydraulic:" + std::string(d.nodes[2].type->outputs()[1].name));
   }
   auto e = canvas::connection(d, fbmOut, hydFlow);
@@ -157,16 +157,16 @@ TEST(GraphCanvas, ConnectionRulesRefuseIncompatiblePortsAndCycles) {
   ASSERT_FALSE(e);
   EXPECT_NE(e.error().message().find("input to an input"), std::string::npos);
   // fbm is a generator: it has no second input.
-  ASSERT_FALSE(d.nodes[0].type->hasSlot(Slot::Input2));
-  e = canvas::connection(d, hydFlow, PortHit{0, false, Slot::Input2, 0});
+  ASSERT_FALSE(d.nodes[0].type->hasInput(kInput2Key));
+  e = canvas::connection(d, hydFlow, PortHit{0, false, kInput2Key, 0});
   ASSERT_FALSE(e);
-  EXPECT_NE(e.error().message().find("has no input2 input"), std::string::npos) << e.error().message();
+  EXPECT_NE(e.error().message().find("has no input 'input2'"), std::string::npos) << e.error().message();
   // hydraulic into fbm's input: fbm -> terrace -> hydraulic -> fbm.
-  e = canvas::connection(d, PortHit{2, true, Slot::Input, 0}, PortHit{0, false, Slot::Input, 0});
+  e = canvas::connection(d, PortHit{2, true, kInputKey, 0}, PortHit{0, false, kInputKey, 0});
   ASSERT_FALSE(e);
   EXPECT_NE(e.error().message().find("cycle fbm -> terrace -> hydraulic -> fbm"), std::string::npos)
       << e.error().message();
-  e = canvas::connection(d, PortHit{1, true, Slot::Input, 0}, PortHit{1, false, Slot::Mask, 0});
+  e = canvas::connection(d, PortHit{1, true, kInputKey, 0}, PortHit{1, false, kMaskKey, 0});
   ASSERT_FALSE(e) << "a node into itself";
   EXPECT_NE(e.error().message().find("cycle"), std::string::npos);
   EXPECT_FALSE(canvas::cyclePath(d, "hydraulic", "fbm")) << "downstream of its producer: no cycle";
@@ -174,19 +174,19 @@ TEST(GraphCanvas, ConnectionRulesRefuseIncompatiblePortsAndCycles) {
 
 TEST(GraphCanvas, ConnectAndDisconnectAreOneUndoStepEach) {
   CommandStack s(chain());
-  auto e = canvas::connection(s.document(), PortHit{2, true, Slot::Input, 1}, PortHit{3, false, Slot::Mask, 0});
+  auto e = canvas::connection(s.document(), PortHit{2, true, kInputKey, 1}, PortHit{3, false, kMaskKey, 0});
   ASSERT_TRUE(e);
   ASSERT_TRUE(s.execute(cmd::setLink(e->consumer, e->slot, e->link)));
-  EXPECT_EQ(s.document().nodes[3].link(Slot::Mask), e->link);
-  ASSERT_TRUE(s.execute(cmd::setLink("terrace", Slot::Input, {})));  // dragged off and dropped
-  EXPECT_TRUE(s.document().nodes[1].link(Slot::Input).empty());
+  EXPECT_EQ(s.document().nodes[3].link(kMaskKey), e->link);
+  ASSERT_TRUE(s.execute(cmd::setLink("terrace", kInputKey, {})));  // dragged off and dropped
+  EXPECT_TRUE(s.document().nodes[1].link(kInputKey).empty());
   EXPECT_EQ(s.undoCount(), 2u);
   s.undo();
-  EXPECT_EQ(s.document().nodes[1].link(Slot::Input).text(), "fbm");
+  EXPECT_EQ(s.document().nodes[1].link(kInputKey).text(), "fbm");
   s.undo();
-  EXPECT_TRUE(s.document().nodes[3].link(Slot::Mask).empty());
+  EXPECT_TRUE(s.document().nodes[3].link(kMaskKey).empty());
   s.redo();
-  EXPECT_EQ(s.document().nodes[3].link(Slot::Mask), e->link);
+  EXPECT_EQ(s.document().nodes[3].link(kMaskKey), e->link);
 }
 
 TEST(GraphCanvas, MovingNodesMergesOneDragIntoOneStep) {
@@ -217,7 +217,7 @@ TEST(GraphCanvas, RemoveNodesClearsLinksToThemInOneStep) {
   ASSERT_TRUE(s.execute(cmd::removeNodes({"fbm", "perlin"})));
   EXPECT_EQ(s.undoCount(), 1u);
   ASSERT_EQ(s.document().nodes.size(), 2u);
-  EXPECT_TRUE(s.document().findNode("terrace")->link(Slot::Input).empty());
+  EXPECT_TRUE(s.document().findNode("terrace")->link(kInputKey).empty());
   EXPECT_TRUE(s.document().validate());
   s.undo();
   EXPECT_EQ(s.document(), chain());
@@ -236,9 +236,9 @@ TEST(GraphCanvas, DuplicateKeepsInputsAndRewiresInternalLinks) {
   const Node* t2 = r.findNode("terrace-2");
   const Node* h2 = r.findNode("hydraulic-2");
   ASSERT_TRUE(t2 && h2);
-  EXPECT_EQ(t2->link(Slot::Input).text(), "fbm") << "a copy keeps its input from outside the copied set";
-  EXPECT_EQ(h2->link(Slot::Input).text(), "terrace-2") << "a link inside the set names the copy";
-  EXPECT_EQ(r.findNode("hydraulic")->link(Slot::Input).text(), "terrace") << "the originals are untouched";
+  EXPECT_EQ(t2->link(kInputKey).text(), "fbm") << "a copy keeps its input from outside the copied set";
+  EXPECT_EQ(h2->link(kInputKey).text(), "terrace-2") << "a link inside the set names the copy";
+  EXPECT_EQ(r.findNode("hydraulic")->link(kInputKey).text(), "terrace") << "the originals are untouched";
   EXPECT_EQ(t2->x, 300.0f + graph::kGridStep);
   EXPECT_EQ(t2->y, graph::kGridStep);
   EXPECT_EQ(t2->name, r.findNode("terrace")->name + " copy");
