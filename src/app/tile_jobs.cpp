@@ -226,7 +226,7 @@ Result<TileJob> prepareTileJob(const TileArgs& a, const Document& doc, const std
   }
   job.world = worldDocument(doc, job.grid);
   OROGEN_TRY(resolveRanges(job, a));
-  auto key = contentKey(job.world, 0, 0, job.window);
+  auto key = contentKey(job.world, 0, 0, job.window, &job.ranges);
   if (!key) return std::move(key).error();
   Hasher h;
   h.add(std::string_view("tile")).add(*key).add(std::uint64_t(job.grid.tilesX)).add(std::uint64_t(job.grid.tilesY));

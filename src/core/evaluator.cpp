@@ -177,14 +177,31 @@ void applyMask(const Heightmap& input, const Heightmap& mask, Heightmap& out, Ro
   });
 }
 
+// A driven parameter's value at each sample: min + (max - min) * map, clamped to the parameter's range (in
+// double, so a map of 1 with min 0 and max v gives float(v): the bits of the undriven value).
+void drivenValues(const ParamSpec& spec, const ParamDriver& d, const Heightmap& map, Heightmap& out, RowRunner& rows) {
+  const int w = out.width();
+  rows.forRows(out.height(), [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* m = map.row(y);
+      float* o = out.row(y);
+      for (int x = 0; x < w; ++x) o[x] = float(std::clamp(d.min + (d.max - d.min) * double(m[x]), spec.min, spec.max));
+    }
+  });
+}
+
 // An input as the node's key sees it: the producer's key and the port it reads.
 struct InputKey {
   std::uint64_t key = 0;
   int port = 0;
 };
 
+using RangeMap = std::unordered_map<std::string, std::pair<float, float>>;
+
+// inputs: input, input2, mask (zero where the type has none: the keys of the three-slot model), the type's own
+// inputs, then the maps driving parameters.
 std::uint64_t nodeKey(const TerrainSettings& t, int width, int height, const TileRect& window, const Node& n,
-                      const std::vector<InputKey>& inputs, const Document& doc) {
+                      const std::vector<InputKey>& inputs, const Document& doc, const std::pair<float, float>* range) {
   Hasher h;
   h.add(std::uint64_t(width)).add(std::uint64_t(height)).add(t.sizeMetres).add(t.maxHeightMetres);
   if (window.width > 0)  // a window of the world: where it is (the whole world's keys are unchanged)
@@ -201,6 +218,9 @@ std::uint64_t nodeKey(const TerrainSettings& t, int width, int height, const Til
     h.add(std::string_view(schema[i].isFile && !s.empty() ? doc.documentPath(s) : s));
   }
   for (const InputKey& in : inputs) h.add(in.key).add(std::uint64_t(in.port));
+  for (std::size_t i = 0; i < schema.size(); ++i)
+    if (const ParamDriver* d = n.params.driver(i)) h.add(std::string_view("driver")).add(std::uint64_t(i)).add(d->min).add(d->max);
+  if (range) h.add(std::string_view("world range")).add(double(range->first)).add(double(range->second));
   return h.value();
 }
 
@@ -236,7 +256,9 @@ struct Source {
 // which order, what each reads, which ports are wanted, and every node's cache key.
 struct Plan {
   std::vector<std::size_t> order;                          // needed enabled nodes, inputs first
-  std::vector<std::vector<Source>> inputs;                 // by node index, by NodeType::inputs() index
+  // By node index: its inputs by NodeType::inputs() index, then the maps driving its parameters (drivers).
+  std::vector<std::vector<Source>> inputs;
+  std::vector<std::vector<std::size_t>> drivers;           // by node index: schema indices of driven parameters
   std::vector<std::vector<bool>> wanted;                   // by node index, by port
   std::vector<std::uint64_t> keys;                         // by node index (needed nodes only)
   Source output;                                           // the terrain
@@ -255,11 +277,19 @@ Source resolve(const Document& doc, const PortRef& link) {
   }
 }
 
+// The world range a Range node of a window evaluation uses (EvalOptions::worldRanges); null: its own.
+const std::pair<float, float>* worldRangeOf(const Node& n, const TileRect& window, const RangeMap* ranges) {
+  if (window.width <= 0 || !ranges || n.type->reach() != Reach::Range) return nullptr;
+  const auto r = ranges->find(n.id);
+  return r == ranges->end() ? nullptr : &r->second;
+}
+
 Result<Plan> makePlan(const Document& doc, const TerrainSettings& terrain, const std::vector<PortRef>& outputs,
-                      const TileRect& window = {}) {
+                      const TileRect& window = {}, const RangeMap* ranges = nullptr) {
   const std::size_t n = doc.nodes.size();
   Plan plan;
   plan.inputs.resize(n);
+  plan.drivers.resize(n);
   plan.wanted.resize(n);
   plan.keys.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -267,6 +297,14 @@ Result<Plan> makePlan(const Document& doc, const TerrainSettings& terrain, const
     const Node& node = doc.nodes[i];
     plan.inputs[i].resize(node.type->inputs().size());
     for (std::size_t k = 0; k < node.links.size(); ++k) plan.inputs[i][k] = resolve(doc, node.links[k]);
+    for (std::size_t p = 0; p < node.params.schema().size(); ++p)
+      if (const ParamDriver* d = node.params.driver(p)) {
+        const Source s = resolve(doc, d->link);
+        if (s.node < 0)  // a disabled producer's own port, or a chain ending in nothing: the value stays
+          continue;
+        plan.drivers[i].push_back(p);
+        plan.inputs[i].push_back(s);
+      }
   }
   // Needed: what the terrain and the requested outputs read, transitively.
   std::vector<bool> needed(n, false);
@@ -313,12 +351,22 @@ Result<Plan> makePlan(const Document& doc, const TerrainSettings& terrain, const
         for (const Source& s : plan.inputs[i]) waiting[i] -= s.node == int(next);
   }
   for (std::size_t i : plan.order) {
-    std::vector<InputKey> keys(plan.inputs[i].size());
-    for (std::size_t s = 0; s < keys.size(); ++s) {
-      const Source& src = plan.inputs[i][s];
-      if (src.node >= 0) keys[s] = {plan.keys[std::size_t(src.node)], src.port};
+    const NodeType& type = *doc.nodes[i].type;
+    const auto keyOf = [&](std::size_t k) {
+      const Source& src = plan.inputs[i][k];
+      return src.node >= 0 ? InputKey{plan.keys[std::size_t(src.node)], src.port} : InputKey{};
+    };
+    std::vector<InputKey> keys;
+    for (std::string_view key : {kInputKey, kInput2Key, kMaskKey}) {
+      const int k = type.inputIndex(key);
+      keys.push_back(k < 0 ? InputKey{} : keyOf(std::size_t(k)));
     }
-    plan.keys[i] = nodeKey(terrain, terrain.width, terrain.height, window, doc.nodes[i], keys, doc);
+    for (std::size_t k = 0; k < plan.inputs[i].size(); ++k) {
+      const std::string_view key = k < type.inputs().size() ? type.inputs()[k].key : std::string_view();
+      if (key != kInputKey && key != kInput2Key && key != kMaskKey) keys.push_back(keyOf(k));
+    }
+    plan.keys[i] = nodeKey(terrain, terrain.width, terrain.height, window, doc.nodes[i], keys, doc,
+                           worldRangeOf(doc.nodes[i], window, ranges));
   }
   Hasher flat;
   flat.add(std::string_view("flat")).add(std::uint64_t(terrain.width)).add(std::uint64_t(terrain.height));
@@ -378,10 +426,11 @@ void setUnwrittenMapFill(std::optional<float> value) { MapPool::instance().setFi
 MapCounters mapCounters() { return MapPool::instance().counters(); }
 void resetMapPeak() { MapPool::instance().resetPeak(); }
 
-Result<std::uint64_t> contentKey(const Document& doc, int width, int height, const TileRect& window) {
+Result<std::uint64_t> contentKey(const Document& doc, int width, int height, const TileRect& window,
+                                 const RangeMap* worldRanges) {
   auto terrain = evaluatedTerrain(doc, width, height, window);
   if (!terrain) return std::move(terrain).error();
-  auto plan = makePlan(doc, *terrain, {}, window);
+  auto plan = makePlan(doc, *terrain, {}, window, worldRanges);
   if (!plan) return std::move(plan).error();
   return plan->outputKey;
 }
@@ -432,7 +481,7 @@ Result<MemoryEstimate> estimateMemory(const Document& doc, const EvalOptions& op
   auto terrainOr = evaluatedTerrain(doc, opt.width, opt.height, opt.window);
   if (!terrainOr) return std::move(terrainOr).error();
   const TerrainSettings& terrain = *terrainOr;
-  auto planOr = makePlan(doc, terrain, opt.outputs, opt.window);
+  auto planOr = makePlan(doc, terrain, opt.outputs, opt.window, &opt.worldRanges);
   if (!planOr) return std::move(planOr).error();
   const Plan& plan = *planOr;
   MemoryEstimate e;
@@ -453,11 +502,12 @@ Result<MemoryEstimate> estimateMemory(const Document& doc, const EvalOptions& op
     }
     alive[i] = portMaps(plan, i);
     live += alive[i];
-    const std::uint64_t bytes =
-        std::uint64_t(live) * e.mapBytes + std::uint64_t(node.type->scratchBytesPerSample() * double(samples));
+    const int driven = int(plan.drivers[i].size());  // the driven parameters' value maps, while the node runs
+    const std::uint64_t bytes = std::uint64_t(live + driven) * e.mapBytes +
+                                std::uint64_t(node.type->scratchBytesPerSample() * double(samples));
     if (bytes > e.peakBytes) {
       e.peakBytes = bytes;
-      e.peakMaps = live;
+      e.peakMaps = live + driven;
       e.peakNode = node.id;
     }
     for (const Source& s : plan.inputs[i])
@@ -481,7 +531,7 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
   const bool windowed = opt.window.width > 0;
   const int W = windowed ? opt.window.width : terrain.width, H = windowed ? opt.window.height : terrain.height;
   const WorldExtent extent = mapExtent(terrain, opt.window);
-  auto planOr = makePlan(doc, terrain, opt.outputs, opt.window);
+  auto planOr = makePlan(doc, terrain, opt.outputs, opt.window, &opt.worldRanges);
   if (!planOr) return std::move(planOr).error();
   const Plan& plan = *planOr;
 
@@ -530,8 +580,8 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
     const std::shared_ptr<const Heightmap> in1 = mapOf(inputSource(node, src, kInputKey));
     const std::shared_ptr<const Heightmap> in2 = mapOf(inputSource(node, src, kInput2Key));
     const std::shared_ptr<const Heightmap> mask = mapOf(inputSource(node, src, kMaskKey));
-    std::vector<const Heightmap*> inputMaps(src.size());
-    for (std::size_t k = 0; k < src.size(); ++k) {
+    std::vector<const Heightmap*> inputMaps(type.inputs().size());
+    for (std::size_t k = 0; k < inputMaps.size(); ++k) {
       inputMaps[k] = mapOf(src[k]).get();
       const InputSpec& spec = type.inputs()[k];
       if (spec.required && !inputMaps[k])
@@ -576,11 +626,23 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
                          : mixSeed(terrain.seed, 0);
       // Generators ignore ctx.input; filters get the flat map when they have no input.
       const Heightmap* ctxInput = inputPtr ? inputPtr : (cat == NodeCategory::Generator ? nullptr : &zeroMap());
+      // Driven parameters: each sample's value, min + (max - min) * map clamped to the parameter's range.
+      std::vector<std::shared_ptr<Heightmap>> driverMaps;
+      std::vector<const Heightmap*> drivers;
+      for (std::size_t d = 0; d < plan.drivers[i].size(); ++d) {
+        const std::size_t p = plan.drivers[i][d];
+        if (drivers.size() <= p) drivers.resize(p + 1, nullptr);
+        driverMaps.push_back(pool.acquire(W, H, extent, rows, false));
+        drivenValues(node.params.schema()[p], *node.params.driver(p), *mapOf(src[inputMaps.size() + d]),
+                     *driverMaps.back(), rows);
+        drivers[p] = driverMaps.back().get();
+      }
       rows.setProgressSpan(spanBegin, spanEnd);
       NodeRunContext ctx{node.params, terrain, seed, ctxInput, in2.get(), rows, doc.baseDir};
       ctx.inputs = inputMaps;
-      if (windowed && type.reach() == Reach::Range)
-        if (auto r = opt.worldRanges.find(node.id); r != opt.worldRanges.end()) ctx.worldRange = &r->second;
+      ctx.drivers = drivers;
+      ctx.window = extent;
+      ctx.worldRange = worldRangeOf(node, opt.window, &opt.worldRanges);
       auto st = type.run(ctx, out);
       if (st && opt.recordInputRanges && type.reach() == Reach::Range && ctxInput) {
         const HeightStats s = computeStats(*ctxInput, &rows, false);

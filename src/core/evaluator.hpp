@@ -118,8 +118,10 @@ Result<EvalResult> evaluate(const Document& document, const EvalOptions& options
 // settings, and the types, values and links of the nodes that feed the output (not names, canvas positions,
 // material layers or unused nodes). Computed without evaluating; equal to EvalResult::contentKey. For the
 // editor's history and `orogen generate --cache`. (A file a node reads counts by its path, not its contents.)
-// With a window (a tile's, core/tiling.hpp), the key of that window of the world.
-Result<std::uint64_t> contentKey(const Document& document, int width = 0, int height = 0, const TileRect& window = {});
+// With a window (a tile's, core/tiling.hpp), the key of that window of the world, given the world ranges its
+// Range nodes use (EvalOptions::worldRanges).
+Result<std::uint64_t> contentKey(const Document& document, int width = 0, int height = 0, const TileRect& window = {},
+                                 const std::unordered_map<std::string, std::pair<float, float>>* worldRanges = nullptr);
 
 // What evaluate(document, options) will hold in memory at its worst moment, from the plan alone (no node
 // runs): the maps alive at once (outputs still to be read, the node's new outputs, a flat input) plus that

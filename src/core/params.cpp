@@ -239,4 +239,41 @@ void ParamSet::resetToDefault(std::string_view key) {
   values_[std::size_t(i)] = schema_[std::size_t(i)].defaultValue;
 }
 
+const ParamDriver* ParamSet::driver(std::size_t index) const {
+  return index < drivers_.size() && !drivers_[index].empty() ? &drivers_[index] : nullptr;
+}
+
+const ParamDriver* ParamSet::driver(std::string_view key) const {
+  const int i = indexOf(key);
+  return i < 0 ? nullptr : driver(std::size_t(i));
+}
+
+bool ParamSet::hasDrivers() const {
+  for (const ParamDriver& d : drivers_)
+    if (!d.empty()) return true;
+  return false;
+}
+
+Status ParamSet::setDriver(std::string_view key, ParamDriver d) {
+  const int i = indexOf(key);
+  std::string perSample;
+  for (const ParamSpec& s : schema_)
+    if (s.perSample) perSample += (perSample.empty() ? "" : ", ") + std::string(s.key);
+  const std::string which = perSample.empty() ? "none of this node's parameters can be" : "these can: " + perSample;
+  if (i < 0) return Error::usage("unknown parameter '" + std::string(key) + "' (known: " + knownKeys(schema_) + ")");
+  const ParamSpec& spec = schema_[std::size_t(i)];
+  if (!spec.perSample)
+    return Error::usage("parameter '" + std::string(key) + "' cannot be driven by a map (" + which + ")");
+  if (!d.empty()) {
+    for (double v : {d.min, d.max})
+      if (!std::isfinite(v) || v < spec.min || v > spec.max)
+        return Error::usage("parameter '" + std::string(key) + "': map range " + formatNumber(d.min) + ".." +
+                            formatNumber(d.max) + " must lie " + spec.allowedRange());
+  }
+  if (drivers_.size() < values_.size()) drivers_.resize(values_.size());
+  drivers_[std::size_t(i)] = std::move(d);
+  if (!hasDrivers()) drivers_.clear();  // so a set without drivers compares equal to a fresh one
+  return {};
+}
+
 }  // namespace orogen

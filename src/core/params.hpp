@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/port_ref.hpp"
 
 namespace orogen {
 
@@ -31,6 +32,8 @@ struct ParamSpec {
   std::vector<std::string_view> choices;  // Enum only: the names of the values, index == value
   bool isSeed = false;     // the editor shows a dice button
   bool isFile = false;     // Text only: a file the node reads (relative to Document::baseDir)
+  // Float only: the type reads it sample by sample (NodeRun::field), so a map may drive it (ParamDriver).
+  bool perSample = false;
 
   // "between 1 and 16" / "one of: replace, add, ..." / "true or false"
   std::string allowedRange() const;
@@ -59,6 +62,16 @@ Result<double> parseParamValue(const ParamSpec& spec, std::string_view text);
 
 // Canonical text for files: shortest decimal that round-trips, "true"/"false", enum choice names.
 std::string formatParamValue(const ParamSpec& spec, double value);
+
+// A map driving a per-sample parameter (ParamSpec::perSample): at each sample the value is
+// min + (max - min) * map, clamped to the parameter's allowed range. Unlinked: the parameter's own value.
+struct ParamDriver {
+  PortRef link;      // NODE or NODE:PORT (a 0..1 mask port, typically)
+  double min = 0.0;  // the value where the map is 0
+  double max = 1.0;  // ... and where it is 1
+  bool empty() const { return link.empty(); }
+  bool operator==(const ParamDriver&) const = default;
+};
 
 // The values of one node, in schema order. The schema outlives the set (it is static per node type).
 class ParamSet {
@@ -94,12 +107,23 @@ class ParamSet {
   Status setFromText(std::string_view key, std::string_view text);
   void resetToDefault(std::string_view key);
 
-  bool operator==(const ParamSet& other) const { return values_ == other.values_ && texts_ == other.texts_; }
+  // The map driving a per-sample parameter, by schema index; null when none (the parameter's own value).
+  const ParamDriver* driver(std::size_t index) const;
+  const ParamDriver* driver(std::string_view key) const;
+  bool hasDrivers() const;
+  // Drives `key` (a per-sample parameter: others are refused, naming the ones that can) by a map; min and max
+  // must lie in the parameter's range. An empty link clears it. Errors name the parameter and the range.
+  Status setDriver(std::string_view key, ParamDriver driver);
+
+  bool operator==(const ParamSet& other) const {
+    return values_ == other.values_ && texts_ == other.texts_ && drivers_ == other.drivers_;
+  }
 
  private:
   std::span<const ParamSpec> schema_;
   std::vector<double> values_;
   std::vector<std::string> texts_;  // parallel to values_; only Text parameters use it
+  std::vector<ParamDriver> drivers_;  // parallel to values_ once a driver is set (else empty)
 };
 
 }  // namespace orogen

@@ -4,37 +4,28 @@
 #include "core/nodes/fractal_node.hpp"
 
 namespace orogen::nodes {
-namespace {
-
-class FbmNode final : public NodeType {
- public:
-  std::string_view type() const override { return "fbm"; }
-  std::string_view label() const override { return "fBm (octave Perlin)"; }
-  std::string_view help() const override { return "Fractal Brownian motion: octaves of Perlin noise, each finer and fainter"; }
-  NodeCategory category() const override { return NodeCategory::Generator; }
-  Reach reach() const override { return Reach::Local; }
-  std::span<const ParamSpec> ownParams() const override { return params_; }
-  std::string_view notes() const override {
-    return "Sum of `octaves` Perlin layers; octave k has frequency `frequency` × `lacunarity`^k and weight `persistence`^k, each with its own seed. The sum is divided by the sum of the weights, so the output stays within `elevation` ± `amplitude`; with one octave it is exactly the `perlin` node.";
-  }
-
-  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> outputs) const override {
-    Heightmap& out = *outputs[0];
-    return runFractal(ctx, fractalSettings(ctx, noise::FractalKind::Fbm), out);
-  }
-
- private:
-  const std::vector<ParamSpec> params_ = {
-      octavesParam(8), frequencyParam(0.3), lacunarityParam(), persistenceParam(), amplitudeParam(0.5),
-      elevationParam(0.5), offsetXParam(), offsetYParam(), seedParam(),
-  };
-};
-
-}  // namespace
 
 const NodeType& fbmNode() {
-  static const FbmNode node;
-  return node;
+  static const auto type = [] {
+    NodeTypeBuilder b("fbm", "fBm (octave Perlin)", NodeCategory::Generator,
+                      "Fractal Brownian motion: octaves of Perlin noise, each finer and fainter");
+    FractalParams f;
+    f.kind = noise::FractalKind::Fbm;
+    f.octaves = b.spec<int>(octavesParam(8));
+    f.frequency = b.spec<double>(frequencyParam(0.3));
+    f.lacunarity = b.spec<double>(lacunarityParam());
+    f.persistence = b.spec<double>(persistenceParam());
+    f.amplitude = b.fieldSpec(amplitudeParam(0.5));
+    f.elevation = b.spec<double>(elevationParam(0.5));
+    f.offsetX = b.spec<double>(offsetXParam());
+    f.offsetY = b.spec<double>(offsetYParam());
+    b.seed();
+    b.notes("Sum of `octaves` Perlin layers; octave k has frequency `frequency` × `lacunarity`^k and weight `persistence`^k, each with its own seed. The sum is divided by the sum of the weights, so the output stays within `elevation` ± `amplitude`; with one octave it is exactly the `perlin` node.");
+    b.reach(Reach::Local);
+    b.run([f](const NodeRun& r) { return runFractal(r, f); });
+    return b.build();
+  }();
+  return *type;
 }
 
 }  // namespace orogen::nodes

@@ -1,6 +1,5 @@
 #include "core/nodes/fractal_node.hpp"
 
-#include "core/parallel.hpp"
 
 namespace orogen::nodes {
 
@@ -46,32 +45,27 @@ ParamSpec sharpnessParam() {
                     "smoother valleys");
 }
 
-noise::FractalSettings fractalSettings(const NodeRunContext& ctx, noise::FractalKind kind) {
-  const ParamSet& p = ctx.params;
+Status runFractal(const NodeRun& r, const FractalParams& f) {
   noise::FractalSettings s;
-  s.kind = kind;
-  s.frequencyPerKm = p.get("frequency");
-  s.amplitude = p.get("amplitude");
-  s.elevation = p.get("elevation");
-  s.offsetXMetres = p.get("offset_x");
-  s.offsetYMetres = p.get("offset_y");
-  s.seed = ctx.seed;
-  if (p.indexOf("octaves") >= 0) s.octaves = p.getInt("octaves");
-  if (p.indexOf("lacunarity") >= 0) s.lacunarity = p.get("lacunarity");
-  if (p.indexOf("persistence") >= 0) s.persistence = p.get("persistence");
-  if (p.indexOf("offset") >= 0) s.ridgeOffset = p.get("offset");
-  if (p.indexOf("sharpness") >= 0) s.ridgeGain = p.get("sharpness");
-  return s;
-}
-
-Status runFractal(const NodeRunContext& ctx, const noise::FractalSettings& s, Heightmap& out) {
-  const double spacing = out.spacingMetres();
-  const int w = out.width(), ox = out.originX(), oy = out.originY();
-  if (!ctx.rows.forRows(out.height(), [&](int y0, int y1) {
-        for (int y = y0; y < y1; ++y) noise::fractalRow(s, spacing, oy + y, w, out.row(y), ox);
-      }))
-    return Error::cancelled();
-  return {};
+  s.kind = f.kind;
+  s.frequencyPerKm = r[f.frequency];
+  s.elevation = r[f.elevation];
+  s.offsetXMetres = r[f.offsetX];
+  s.offsetYMetres = r[f.offsetY];
+  s.seed = r.seed();
+  if (f.octaves.index >= 0) s.octaves = r[f.octaves];
+  if (f.lacunarity.index >= 0) s.lacunarity = r[f.lacunarity];
+  if (f.persistence.index >= 0) s.persistence = r[f.persistence];
+  if (f.ridgeOffset.index >= 0) s.ridgeOffset = r[f.ridgeOffset];
+  if (f.sharpness.index >= 0) s.ridgeGain = r[f.sharpness];
+  const RowField amplitude = r.field(f.amplitude);
+  s.amplitude = amplitude.value();
+  Heightmap& out = r.height();
+  const double spacing = r.spacing();
+  const int w = r.width();
+  return r.forEachRow([&](int y) {
+    noise::fractalRow(s, spacing, r.worldY(y), w, out.row(y), r.worldX(0), amplitude.varies() ? amplitude.row(y) : nullptr);
+  });
 }
 
 }  // namespace orogen::nodes

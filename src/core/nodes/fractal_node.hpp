@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/node.hpp"
+#include "core/node_builder.hpp"
 #include "core/noise/fractal.hpp"
 
 namespace orogen::nodes {
@@ -18,11 +19,17 @@ ParamSpec persistenceParam();
 ParamSpec ridgeOffsetParam();
 ParamSpec sharpnessParam();
 
-// Reads the parameters present in ctx.params (frequency, amplitude, elevation, offset_x, offset_y and,
-// if present, octaves, lacunarity, persistence, offset, sharpness) into settings of the given kind.
-noise::FractalSettings fractalSettings(const NodeRunContext& ctx, noise::FractalKind kind);
+// The parameters of a fractal node, as its builder declared them (index -1: the type has none; the
+// FractalSettings default then applies). The amplitude varies per sample: a map may drive it.
+struct FractalParams {
+  noise::FractalKind kind = noise::FractalKind::Fbm;
+  ParamHandle<double> frequency, elevation, offsetX, offsetY, lacunarity, persistence, ridgeOffset, sharpness;
+  ParamHandle<int> octaves;
+  FieldHandle amplitude;
+};
 
-// Fills `out` row by row in parallel. Returns Error::cancelled() if cancelled.
-Status runFractal(const NodeRunContext& ctx, const noise::FractalSettings& s, Heightmap& out);
+// Fills the node's height row by row in parallel, each row's amplitude from its field. Error::cancelled() if
+// cancelled.
+Status runFractal(const NodeRun& r, const FractalParams& f);
 
 }  // namespace orogen::nodes

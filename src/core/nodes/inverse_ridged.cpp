@@ -4,37 +4,30 @@
 #include "core/nodes/fractal_node.hpp"
 
 namespace orogen::nodes {
-namespace {
-
-class InverseRidgedNode final : public NodeType {
- public:
-  std::string_view type() const override { return "inverse-ridged"; }
-  std::string_view label() const override { return "Inverse ridged"; }
-  std::string_view help() const override { return "Ridged multifractal turned upside down: sharp valleys and gullies between rounded highs"; }
-  NodeCategory category() const override { return NodeCategory::Generator; }
-  Reach reach() const override { return Reach::Local; }
-  std::span<const ParamSpec> ownParams() const override { return params_; }
-  std::string_view notes() const override {
-    return "The ridged multifractal flipped: output = `elevation` + `amplitude` × (1 - ridged), in [`elevation`, `elevation` + `amplitude`]. Same parameters as `ridged`.";
-  }
-
-  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> outputs) const override {
-    Heightmap& out = *outputs[0];
-    return runFractal(ctx, fractalSettings(ctx, noise::FractalKind::InverseRidged), out);
-  }
-
- private:
-  const std::vector<ParamSpec> params_ = {
-      octavesParam(8), frequencyParam(0.3), lacunarityParam(), persistenceParam(), ridgeOffsetParam(),
-      sharpnessParam(), amplitudeParam(1.0), elevationParam(0.0), offsetXParam(), offsetYParam(), seedParam(),
-  };
-};
-
-}  // namespace
 
 const NodeType& inverseRidgedNode() {
-  static const InverseRidgedNode node;
-  return node;
+  static const auto type = [] {
+    NodeTypeBuilder b("inverse-ridged", "Inverse ridged", NodeCategory::Generator,
+                      "Ridged multifractal turned upside down: sharp valleys and gullies between rounded highs");
+    FractalParams f;
+    f.kind = noise::FractalKind::InverseRidged;
+    f.octaves = b.spec<int>(octavesParam(8));
+    f.frequency = b.spec<double>(frequencyParam(0.3));
+    f.lacunarity = b.spec<double>(lacunarityParam());
+    f.persistence = b.spec<double>(persistenceParam());
+    f.ridgeOffset = b.spec<double>(ridgeOffsetParam());
+    f.sharpness = b.spec<double>(sharpnessParam());
+    f.amplitude = b.fieldSpec(amplitudeParam(1.0));
+    f.elevation = b.spec<double>(elevationParam(0.0));
+    f.offsetX = b.spec<double>(offsetXParam());
+    f.offsetY = b.spec<double>(offsetYParam());
+    b.seed();
+    b.notes("The ridged multifractal flipped: output = `elevation` + `amplitude` × (1 - ridged), in [`elevation`, `elevation` + `amplitude`]. Same parameters as `ridged`.");
+    b.reach(Reach::Local);
+    b.run([f](const NodeRun& r) { return runFractal(r, f); });
+    return b.build();
+  }();
+  return *type;
 }
 
 }  // namespace orogen::nodes

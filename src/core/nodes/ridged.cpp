@@ -4,37 +4,30 @@
 #include "core/nodes/fractal_node.hpp"
 
 namespace orogen::nodes {
-namespace {
-
-class RidgedNode final : public NodeType {
- public:
-  std::string_view type() const override { return "ridged"; }
-  std::string_view label() const override { return "Ridged multifractal"; }
-  std::string_view help() const override { return "Musgrave ridged multifractal: sharp mountain ridges, 1 - |noise| sharpened and weighted by the previous octave"; }
-  NodeCategory category() const override { return NodeCategory::Generator; }
-  Reach reach() const override { return Reach::Local; }
-  std::span<const ParamSpec> ownParams() const override { return params_; }
-  std::string_view notes() const override {
-    return "Musgrave's ridged multifractal: per octave signal = (`offset` - \\|noise\\|)², multiplied by a weight = clamp(previous signal × `sharpness`, 0, 1), weighted by `persistence`^k and summed; normalised by `offset`² × the sum of weights into [0, 1]. Output = `elevation` + `amplitude` × that, so it is never below `elevation`.";
-  }
-
-  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> outputs) const override {
-    Heightmap& out = *outputs[0];
-    return runFractal(ctx, fractalSettings(ctx, noise::FractalKind::Ridged), out);
-  }
-
- private:
-  const std::vector<ParamSpec> params_ = {
-      octavesParam(8), frequencyParam(0.3), lacunarityParam(), persistenceParam(), ridgeOffsetParam(),
-      sharpnessParam(), amplitudeParam(1.0), elevationParam(0.0), offsetXParam(), offsetYParam(), seedParam(),
-  };
-};
-
-}  // namespace
 
 const NodeType& ridgedNode() {
-  static const RidgedNode node;
-  return node;
+  static const auto type = [] {
+    NodeTypeBuilder b("ridged", "Ridged multifractal", NodeCategory::Generator,
+                      "Musgrave ridged multifractal: sharp mountain ridges, 1 - |noise| sharpened and weighted by the previous octave");
+    FractalParams f;
+    f.kind = noise::FractalKind::Ridged;
+    f.octaves = b.spec<int>(octavesParam(8));
+    f.frequency = b.spec<double>(frequencyParam(0.3));
+    f.lacunarity = b.spec<double>(lacunarityParam());
+    f.persistence = b.spec<double>(persistenceParam());
+    f.ridgeOffset = b.spec<double>(ridgeOffsetParam());
+    f.sharpness = b.spec<double>(sharpnessParam());
+    f.amplitude = b.fieldSpec(amplitudeParam(1.0));
+    f.elevation = b.spec<double>(elevationParam(0.0));
+    f.offsetX = b.spec<double>(offsetXParam());
+    f.offsetY = b.spec<double>(offsetYParam());
+    b.seed();
+    b.notes("Musgrave's ridged multifractal: per octave signal = (`offset` - \\|noise\\|)², multiplied by a weight = clamp(previous signal × `sharpness`, 0, 1), weighted by `persistence`^k and summed; normalised by `offset`² × the sum of weights into [0, 1]. Output = `elevation` + `amplitude` × that, so it is never below `elevation`.");
+    b.reach(Reach::Local);
+    b.run([f](const NodeRun& r) { return runFractal(r, f); });
+    return b.build();
+  }();
+  return *type;
 }
 
 }  // namespace orogen::nodes

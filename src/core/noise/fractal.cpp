@@ -1,5 +1,7 @@
 #include <bit>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/hash.hpp"
 #include "core/noise/fractal.hpp"
@@ -62,7 +64,7 @@ void fractalRowScalar(const RowJob& job) {
         weight = minf(s * job.ridgeGain, 1.0f);  // s >= 0 and gain >= 0: no lower clamp needed
       }
     }
-    job.out[x] = job.bias + sum * job.scale;
+    job.out[x] = job.bias[x] + sum * job.scale[x];
   }
 }
 
@@ -105,7 +107,8 @@ OctaveRow octaveRow(double freqPerMetre, double spacing, double ox, double oy, i
 
 }  // namespace detail
 
-void fractalRow(const FractalSettings& s, double spacingMetres, int y, int width, float* out, int x0) {
+void fractalRow(const FractalSettings& s, double spacingMetres, int y, int width, float* out, int x0,
+                const float* amplitudeRow) {
   using namespace detail;
   const int octaves = s.octaves < 1 ? 1 : (s.octaves > kMaxOctaves ? kMaxOctaves : s.octaves);
   OctaveRow oct[kMaxOctaves];
@@ -126,20 +129,35 @@ void fractalRow(const FractalSettings& s, double spacingMetres, int y, int width
   job.width = width;
   job.x0 = x0;
   job.out = out;
-  switch (s.kind) {
-    case FractalKind::Fbm:
-      job.scale = float(s.amplitude / ampSum);
-      job.bias = float(s.elevation);
-      break;
-    case FractalKind::Ridged:
-      job.scale = float(s.amplitude / (s.ridgeOffset * s.ridgeOffset * ampSum));
-      job.bias = float(s.elevation);
-      break;
-    case FractalKind::InverseRidged:
-      job.scale = float(-s.amplitude / (s.ridgeOffset * s.ridgeOffset * ampSum));
-      job.bias = float(s.elevation + s.amplitude);
-      break;
+  // Each sample's scale and bias from its amplitude (the expressions of a constant amplitude, in double).
+  const auto scaleOf = [&](double amplitude) {
+    switch (s.kind) {
+      case FractalKind::Fbm: return float(amplitude / ampSum);
+      case FractalKind::Ridged: return float(amplitude / (s.ridgeOffset * s.ridgeOffset * ampSum));
+      case FractalKind::InverseRidged: return float(-amplitude / (s.ridgeOffset * s.ridgeOffset * ampSum));
+    }
+    return 0.0f;
+  };
+  const auto biasOf = [&](double amplitude) {
+    return s.kind == FractalKind::InverseRidged ? float(s.elevation + amplitude) : float(s.elevation);
+  };
+  thread_local std::vector<float> scale, bias;
+  const std::size_t padded = std::size_t(width + kRowPad);
+  if (scale.size() < padded) {
+    scale.resize(padded);
+    bias.resize(padded);
   }
+  if (!amplitudeRow) {
+    std::fill(scale.begin(), scale.begin() + std::ptrdiff_t(padded), scaleOf(s.amplitude));
+    std::fill(bias.begin(), bias.begin() + std::ptrdiff_t(padded), biasOf(s.amplitude));
+  } else {
+    for (int x = 0; x < width; ++x) {
+      scale[std::size_t(x)] = scaleOf(double(amplitudeRow[x]));
+      bias[std::size_t(x)] = biasOf(double(amplitudeRow[x]));
+    }
+  }
+  job.scale = scale.data();
+  job.bias = bias.data();
   if (scalarForced())
     fractalRowScalar(job);
   else
@@ -161,7 +179,10 @@ float perlin(double x, double y, std::uint32_t seed) {
   o.fy1 = fy - 1.0f;
   o.v = fade(fy);
   float out = 0.0f;
+  const float one = 1.0f, zero = 0.0f;
   RowJob job;
+  job.scale = &one;
+  job.bias = &zero;
   job.oct = &o;
   job.width = 1;
   job.out = &out;

@@ -54,7 +54,10 @@ struct FractalSettings {
 // the world origin plus the settings' offset).
 // x0: the world column of out[0] (a window of a larger world, a tile): the samples are those of columns
 // x0 .. x0 + width - 1 of the whole row, bit for bit.
-void fractalRow(const FractalSettings& s, double spacingMetres, int y, int width, float* out, int x0 = 0);
+// amplitudeRow (optional, `width` values): each sample's own amplitude instead of s.amplitude (a map-driven
+// amplitude, NodeRun::field); the same kernel runs either way.
+void fractalRow(const FractalSettings& s, double spacingMetres, int y, int width, float* out, int x0 = 0,
+                const float* amplitudeRow = nullptr);
 
 // Single-sample Perlin noise at noise-space coordinates (cells), for tests and tools: scalar reference.
 float perlin(double x, double y, std::uint32_t seed);

@@ -38,12 +38,16 @@ struct RowJob {
   const OctaveRow* oct = nullptr;
   float ridgeOffset = 1.0f;
   float ridgeGain = 2.0f;
-  float scale = 1.0f;  // out = bias + sum * scale
-  float bias = 0.0f;
+  // out[x] = bias[x] + sum * scale[x]: per sample, so an amplitude may vary along the row. Both hold at least
+  // width rounded up to kRowPad values (the SIMD kernel reads whole vectors).
+  const float* scale = nullptr;
+  const float* bias = nullptr;
   int width = 0;
   int x0 = 0;  // world column of out[0]
   float* out = nullptr;
 };
+
+inline constexpr int kRowPad = 64;
 
 inline float fade(float t) { return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f); }
 

@@ -108,7 +108,6 @@ HWY_INLINE void RowT(const RowJob& job) {
   }
   const VF tx = hn::Load(df, gradX), ty = hn::Load(df, gradY);
   const VF offset = hn::Set(df, job.ridgeOffset), gain = hn::Set(df, job.ridgeGain);
-  const VF scale = hn::Set(df, job.scale), bias = hn::Set(df, job.bias);
   HWY_ALIGN float tail[hn::MaxLanes(df)];
 
   int x = 0;
@@ -124,8 +123,9 @@ HWY_INLINE void RowT(const RowJob& job) {
       Accumulate<kKind>(df, n0, o.amp, offset, gain, sum0, weight0);
       Accumulate<kKind>(df, n1, o.amp, offset, gain, sum1, weight1);
     }
-    hn::StoreU(hn::Add(bias, hn::Mul(sum0, scale)), df, job.out + x);
-    hn::StoreU(hn::Add(bias, hn::Mul(sum1, scale)), df, job.out + x + N);
+    hn::StoreU(hn::Add(hn::LoadU(df, job.bias + x), hn::Mul(sum0, hn::LoadU(df, job.scale + x))), df, job.out + x);
+    hn::StoreU(hn::Add(hn::LoadU(df, job.bias + x + N), hn::Mul(sum1, hn::LoadU(df, job.scale + x + N))), df,
+               job.out + x + N);
   }
   for (; x < job.width; x += N) {
     const auto vi = hn::Iota(di, job.x0 + x);
@@ -135,7 +135,7 @@ HWY_INLINE void RowT(const RowJob& job) {
       const OctaveRow& o = job.oct[k];
       Accumulate<kKind>(df, NoiseOctave(df, o, vi, vx, tx, ty), o.amp, offset, gain, sum, weight);
     }
-    const VF r = hn::Add(bias, hn::Mul(sum, scale));
+    const VF r = hn::Add(hn::LoadU(df, job.bias + x), hn::Mul(sum, hn::LoadU(df, job.scale + x)));
     if (x + N <= job.width) {
       hn::StoreU(r, df, job.out + x);
     } else {
