@@ -20,6 +20,15 @@ PortRef& Node::link(std::string_view key) {
   return links[std::size_t(i)];
 }
 
+std::vector<PortRef> Node::upstream() const {
+  std::vector<PortRef> out;
+  for (const PortRef& l : links)
+    if (!l.empty()) out.push_back(l);
+  for (const ParamDriver& d : params.drivers())
+    if (!d.empty()) out.push_back(d.link);
+  return out;
+}
+
 bool Node::sameLinks(const Node& o) const {
   const std::size_t n = std::max(links.size(), o.links.size());
   static const PortRef kNone;
@@ -204,6 +213,9 @@ Status Document::validate() const {
       return Error::usage("more links than the type's inputs").inNode(n.id);
     for (std::size_t k = 0; k < n.links.size(); ++k)
       if (!n.links[k].empty()) OROGEN_TRY(validateLink(n, n.type->inputs()[k].key, n.links[k], false));
+    const auto drivers = n.params.drivers();
+    for (std::size_t p = 0; p < drivers.size(); ++p)
+      if (!drivers[p].empty()) OROGEN_TRY(validateDriver(n, n.params.schema()[p].key, drivers[p], false));
   }
   // A cycle: depth-first search over the links, the path on the stack names it.
   enum class Mark { None, OnPath, Done };
@@ -213,8 +225,7 @@ Status Document::validate() const {
   const auto visit = [&](const auto& self, std::size_t i) -> bool {
     mark[i] = Mark::OnPath;
     path.push_back(i);
-    for (const PortRef& link : nodes[i].links) {
-      if (link.empty()) continue;
+    for (const PortRef& link : nodes[i].upstream()) {
       const std::size_t k = std::size_t(indexOf(link.node));
       if (mark[k] == Mark::OnPath) {
         const auto from = std::find(path.begin(), path.end(), k);
@@ -246,8 +257,7 @@ bool Document::dependsOn(std::string_view id, std::string_view upstream) const {
   while (!todo.empty()) {
     const Node& n = nodes[todo.back()];
     todo.pop_back();
-    for (const PortRef& link : n.links) {
-      if (link.empty()) continue;
+    for (const PortRef& link : n.upstream()) {
       if (link.node == upstream) return true;
       const int k = indexOf(link.node);
       if (k >= 0 && !seen[std::size_t(k)]) {
@@ -290,6 +300,84 @@ Status Document::validateLink(const Node& n, std::string_view input, const PortR
   if (checkCycle && dependsOn(link.node, n.id))
     return Error::usage(what + " would form a cycle: '" + link.node + "' already depends on this node's output")
         .inNode(n.id);
+  return {};
+}
+
+Status Document::validateDriver(const Node& n, std::string_view key, const ParamDriver& d, bool checkCycle) const {
+  const ParamSpec* spec = n.params.spec(key);
+  if (!spec || !spec->perSample) {
+    ParamSet probe = n.params;  // its error names the parameters that can be driven
+    Status st = probe.setDriver(key, d);
+    Error e = st ? Error::usage("parameter '" + std::string(key) + "' cannot be driven by a map") : std::move(st.error());
+    return std::move(e.inNode(n.id));
+  }
+  if (!(d.min >= spec->min && d.min <= spec->max && d.max >= spec->min && d.max <= spec->max))
+    return Error::usage("parameter '" + std::string(key) + "': map range must lie " + spec->allowedRange()).inNode(n.id);
+  // The link itself as an input's would be (the node and port exist, no cycle), named by the parameter.
+  const int k = indexOf(d.link.node);
+  const std::string what = "parameter " + std::string(key) + "'s map '" + d.link.text() + "'";
+  if (k < 0) return Error::usage(what + " names no node").inNode(n.id);
+  const NodeType* producer = nodes[std::size_t(k)].type;
+  if (producer && producer->outputIndex(d.link.port) < 0)
+    return Error::usage(what + ": " + noSuchPort(*producer, d.link.port).message()).inNode(n.id);
+  if (d.link.node == n.id) return Error::usage(what + ": a node cannot take its own output").inNode(n.id);
+  if (checkCycle && dependsOn(d.link.node, n.id))
+    return Error::usage(what + " would form a cycle: '" + d.link.node + "' already depends on this node's output")
+        .inNode(n.id);
+  return {};
+}
+
+Status Document::applyLink(std::string_view assignment) {
+  auto a = parseAssignment(assignment);
+  if (!a) return Error::usage("link '" + std::string(assignment) + "': expected NODE.KEY=OTHER[:PORT][,MIN,MAX]");
+  auto found = findByIdOrName(a->node);
+  if (!found) return std::move(found).error();
+  Node& node = nodes[std::size_t(indexOf((*found)->id))];
+  std::string_view target = a->value, range;
+  if (const auto comma = target.find(','); comma != std::string_view::npos) {
+    range = target.substr(comma + 1);
+    target = target.substr(0, comma);
+  }
+  PortRef link;
+  if (!target.empty()) {
+    auto ref = findOutput(target);
+    if (!ref) return std::move(ref.error().inNode(node.id));
+    link = *ref;
+  }
+  if (node.type->hasInput(a->key)) {
+    if (!range.empty())
+      return Error::usage("link '" + std::string(assignment) + "': " + std::string(a->key) +
+                          " is an input: it takes no MIN,MAX").inNode(node.id);
+    if (!link.empty()) OROGEN_TRY(validateLink(node, a->key, link));
+    node.link(a->key) = link;
+    return {};
+  }
+  const ParamSpec* spec = node.params.spec(a->key);
+  if (!spec || !spec->perSample) {
+    std::string keys;
+    for (const InputSpec& in : node.type->inputs()) keys += (keys.empty() ? "" : ", ") + std::string(in.key);
+    for (const ParamSpec& p : node.params.schema())
+      if (p.perSample) keys += ", " + std::string(p.key);
+    return Error::usage("link '" + std::string(assignment) + "': a " + std::string(node.typeName()) +
+                        " node has no input or per-sample parameter '" + std::string(a->key) + "' (it has: " + keys +
+                        ")").inNode(node.id);
+  }
+  ParamDriver d{link, spec->min, node.params.get(a->key)};
+  if (!range.empty()) {
+    const auto comma = range.find(',');
+    const ParamSpec rangeSpec = floatParam(spec->key, spec->label, spec->min, spec->max, 0.0, spec->unit, spec->help);
+    auto lo = parseParamValue(rangeSpec, range.substr(0, comma));
+    auto hi = comma == std::string_view::npos ? Result<double>(Error::usage("expected MIN,MAX"))
+                                              : parseParamValue(rangeSpec, range.substr(comma + 1));
+    if (!lo || !hi)
+      return Error::usage("link '" + std::string(assignment) + "': MIN,MAX must be two numbers " +
+                          spec->allowedRange()).inNode(node.id);
+    d.min = *lo;
+    d.max = *hi;
+  }
+  if (!link.empty()) OROGEN_TRY(validateDriver(node, a->key, d, true));
+  auto st = node.params.setDriver(a->key, link.empty() ? ParamDriver{} : d);
+  if (!st) return std::move(st.error().inNode(node.id));
   return {};
 }
 

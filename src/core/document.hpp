@@ -68,6 +68,8 @@ struct Node {
   }
   // Equal links, input by input (a missing trailing entry is an empty link).
   bool sameLinks(const Node& o) const;
+  // Every map this node reads: its inputs' links, then the maps driving its parameters (empty ones skipped).
+  std::vector<PortRef> upstream() const;
 };
 
 class Document {
@@ -121,6 +123,10 @@ class Document {
 
   // Applies "NODE.KEY=VALUE" (NODE: id or unique name), validated against the schema.
   Status applySetting(std::string_view assignment);
+  // Applies "NODE.KEY=OTHER[:PORT][,MIN,MAX]" (--link): KEY an input of NODE's type (links it; MIN, MAX not
+  // allowed), or a per-sample parameter (driven by that map over MIN..MAX; default: the parameter's minimum
+  // to its value). An empty OTHER unlinks. Checked as validateLink() does.
+  Status applyLink(std::string_view assignment);
 
   // Structural checks: unique valid ids, every node has a type, links only in the type's slots, naming an
   // existing node and a port that node's type has, and no cycle of links; the material layers
@@ -140,6 +146,12 @@ class Document {
 
  private:
   Status validateLink(const Node& consumer, std::string_view input, const PortRef& link, bool checkCycle) const;
+
+ public:
+  // Checks a map driving parameter `key` of `consumer` (a per-sample parameter, its range, and its link as
+  // validateLink() checks an input's): for validate(), the project reader, --link and edits.
+  Status validateDriver(const Node& consumer, std::string_view key, const ParamDriver& driver,
+                        bool checkCycle = true) const;
 
  public:
   // Equal content (baseDir is where the document lives, not what it is).

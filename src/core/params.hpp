@@ -111,6 +111,9 @@ class ParamSet {
   const ParamDriver* driver(std::size_t index) const;
   const ParamDriver* driver(std::string_view key) const;
   bool hasDrivers() const;
+  // Every driver slot by schema index (empty: undriven); writable for relinking (a renamed or removed node).
+  std::span<const ParamDriver> drivers() const { return drivers_; }
+  std::span<ParamDriver> drivers() { return drivers_; }
   // Drives `key` (a per-sample parameter: others are refused, naming the ones that can) by a map; min and max
   // must lie in the parameter's range. An empty link clears it. Errors name the parameter and the range.
   Status setDriver(std::string_view key, ParamDriver driver);

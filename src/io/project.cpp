@@ -249,7 +249,7 @@ class Reader {
       n.link(kInputKey) = PortRef{doc.nodes.back().id, {}};
     std::vector<std::string_view> seen;
     for (const tx::XMLElement* p = e->FirstChildElement("param"); p; p = p->NextSiblingElement("param")) {
-      OROGEN_TRY(checkAttributes(p, {"key", "value"}));
+      OROGEN_TRY(checkAttributes(p, {"key", "value", "link", "min", "max"}));
       OROGEN_TRY(checkChildren(p, {}));
       const char* key = p->Attribute("key");
       const char* value = p->Attribute("value");
@@ -258,6 +258,18 @@ class Reader {
         if (s == key) return fail(p, "node '" + n.id + "': parameter '" + key + "' is set twice");
       seen.emplace_back(key);
       Status st = n.params.setFromText(key, value);
+      // A map driving it: link="NODE[:PORT]" min=".." max=".." (both; the link is checked once every node is read).
+      if (st && p->Attribute("link")) {
+        const ParamSpec* spec = n.params.spec(key);
+        ParamDriver d{PortRef::parse(p->Attribute("link")), 0.0, 0.0};
+        if (!p->Attribute("min") || !p->Attribute("max"))
+          return fail(p, "node '" + n.id + "': parameter '" + key + "' has a link: give its min and max too");
+        OROGEN_TRY(number(p, "min", d.min, spec->min, spec->max));
+        OROGEN_TRY(number(p, "max", d.max, spec->min, spec->max));
+        st = n.params.setDriver(key, d);
+      } else if (st && (p->Attribute("min") || p->Attribute("max"))) {
+        return fail(p, "node '" + n.id + "': parameter '" + key + "': min and max belong to a link");
+      }
       if (!st) {
         Error err = std::move(st.error());
         err.inNode(n.id).inFile(file_, p->GetLineNum()).withKind(Error::Kind::Runtime);
@@ -386,6 +398,14 @@ Result<Project> parseProject(std::string_view xml, const std::string& fileName) 
       if (auto st = doc.validateLink(n, slot.key, n.link(slot.key)); !st)
         return r.fail(nodeElements[i], "node '" + n.id + "': " + st.error().message());
     }
+  for (std::size_t i = 0; i < doc.nodes.size(); ++i) {
+    const Node& n = doc.nodes[i];
+    const auto drivers = n.params.drivers();
+    for (std::size_t k = 0; k < drivers.size(); ++k)
+      if (!drivers[k].empty())
+        if (auto st = doc.validateDriver(n, n.params.schema()[k].key, drivers[k]); !st)
+          return r.fail(nodeElements[i], "node '" + n.id + "': " + st.error().message());
+  }
   if (const auto* e = root->FirstChildElement("materials")) OROGEN_TRY(r.materials(e, doc, doc.materials));
   if (const auto* e = root->FirstChildElement("view")) {
     ViewSettings view;
@@ -451,6 +471,11 @@ std::string projectToXml(const Document& doc, const ViewSettings* view) {
       w.open(2, "param");
       w.attr("key", schema[i].key);
       w.attr("value", std::string_view(n.params.format(i)));
+      if (const ParamDriver* d = n.params.driver(i)) {
+        w.attr("link", std::string_view(d->link.text()));
+        w.attr("min", d->min);
+        w.attr("max", d->max);
+      }
       w.closeEmpty();
     }
     w.end(1, "node");
