@@ -121,19 +121,19 @@ std::vector<float> gaussianWeights(double radiusPx, int R) {
 }
 
 // Blurs `in` into `out` (same size). radius in metres; below half a sample it copies.
-Status gaussianBlur(const NodeRunContext& ctx, const Heightmap& in, Heightmap& out, double radiusMetres) {
+Status gaussianBlur(const NodeRun& r, const Heightmap& in, Heightmap& out, double radiusMetres) {
   const int W = in.width(), H = in.height();
   const double radiusPx = radiusMetres / in.spacingMetres();
   const int R = std::min(int(std::ceil(radiusPx)), std::max(in.worldWidth(), in.worldHeight()));
   if (radiusPx < 0.5 || R < 1) {
-    return forRows(ctx, H, [&](int y0, int y1) {
+    return forRows(r, H, [&](int y0, int y1) {
       std::memcpy(out.row(y0), in.row(y0), sizeof(float) * std::size_t(W) * std::size_t(y1 - y0));
     });
   }
   const std::vector<float> w = gaussianWeights(radiusPx, R);
   const auto vertical = HWY_DYNAMIC_DISPATCH(VerticalPass);
   const auto horizontal = HWY_DYNAMIC_DISPATCH(HorizontalPass);
-  return forRows(ctx, H, [&](int y0, int y1) {
+  return forRows(r, H, [&](int y0, int y1) {
     std::vector<const float*> rows(std::size_t(2 * R + 1));
     std::vector<float> padded(std::size_t(W + 2 * R));
     for (int y = y0; y < y1; ++y) {
@@ -152,54 +152,62 @@ Status gaussianBlur(const NodeRunContext& ctx, const Heightmap& in, Heightmap& o
 }  // namespace toolbox
 
 namespace {
-using toolbox::ToolboxNode;
 
-// The kernel's half-width in samples (gaussianBlur's R).
-int blurReach(const ParamSet& p, double spacingMetres) {
-  return int(std::min(std::ceil(p.get("radius") / spacingMetres), double(kMaxSize)));
+// The blur radius, and the kernel's half-width in samples it gives (gaussianBlur's R): the types' reach.
+ParamSpec radiusParam(double def, std::string_view help) {
+  return floatParam("radius", "Radius", 0.0, 10000.0, def, "m", help);
+}
+NodeTypeBuilder::ReachFn blurReach(ParamHandle<double> radius) {
+  return [=](const NodeValues& v, double spacingMetres) {
+    return int(std::min(std::ceil(v[radius] / spacingMetres), double(kMaxSize)));
+  };
 }
 
-Status runBlur(const NodeRunContext& ctx, Heightmap& out) {
-  return toolbox::gaussianBlur(ctx, *ctx.input, out, ctx.params.get("radius"));
-}
-
-Status runSharpen(const NodeRunContext& ctx, Heightmap& out) {
-  const float amount = ctx.params.getFloat("amount");
-  OROGEN_TRY(toolbox::gaussianBlur(ctx, *ctx.input, out, ctx.params.get("radius")));
-  const Heightmap& in = *ctx.input;
-  const int w = out.width();
-  return toolbox::forRows(ctx, out.height(), [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const float* s = in.row(y);
-      float* o = out.row(y);
-      for (int x = 0; x < w; ++x) o[x] = s[x] + amount * (s[x] - o[x]);
-    }
-  });
-}
 }  // namespace
 
 const NodeType& blurNode() {
-  static const ToolboxNode node{
-      "blur", "Gaussian blur", "Smooths the terrain with a Gaussian kernel (radius in metres)",
-      NodeCategory::Filter,
-      {floatParam("radius", "Radius", 0.0, 10000.0, 100.0, "m",
-                  "Reach of the kernel (3 standard deviations); detail smaller than this is smoothed away")},
-      &runBlur,
-      "Separable Gaussian with σ = `radius` / 3 (the kernel reaches `radius`, converted to samples "
-      "with the terrain's spacing, so the result does not depend on the resolution), weights "
-      "normalised to sum 1, edges clamped. A flat field stays flat and the mean is kept (up to edge "
-      "effects). Highway SIMD, bit-identical on every target.", Reach::Radius, &blurReach};
-  return node;
+  static const auto type = [] {
+    NodeTypeBuilder b("blur", "Gaussian blur", NodeCategory::Filter,
+                      "Smooths the terrain with a Gaussian kernel (radius in metres)");
+    const auto radius = b.spec<double>(radiusParam(
+        100.0, "Reach of the kernel (3 standard deviations); detail smaller than this is smoothed away"));
+    b.notes("Separable Gaussian with σ = `radius` / 3 (the kernel reaches `radius`, converted to samples "
+            "with the terrain's spacing, so the result does not depend on the resolution), weights "
+            "normalised to sum 1, edges clamped. A flat field stays flat and the mean is kept (up to edge "
+            "effects). Highway SIMD, bit-identical on every target.");
+    b.reach(Reach::Radius, blurReach(radius));
+    b.run([=](const NodeRun& r) { return toolbox::gaussianBlur(r, r.input(), r.height(), r[radius]); });
+    return b.build();
+  }();
+  return *type;
 }
 
 const NodeType& sharpenNode() {
-  static const ToolboxNode node{
-      "sharpen", "Sharpen", "Exaggerates detail smaller than a radius (unsharp mask)", NodeCategory::Filter,
-      {floatParam("radius", "Radius", 0.0, 10000.0, 50.0, "m", "Size of the detail to exaggerate"),
-       floatParam("amount", "Amount", 0.0, 10.0, 1.0, "", "0 = no change; 1 doubles the fine detail")},
-      &runSharpen,
-      "Unsharp mask: out = h + `amount` × (h - blur(h, `radius`)). Flat areas are unchanged.", Reach::Radius, &blurReach};
-  return node;
+  static const auto type = [] {
+    NodeTypeBuilder b("sharpen", "Sharpen", NodeCategory::Filter,
+                      "Exaggerates detail smaller than a radius (unsharp mask)");
+    const auto radius = b.spec<double>(radiusParam(50.0, "Size of the detail to exaggerate"));
+    const auto amount =
+        b.spec<float>(floatParam("amount", "Amount", 0.0, 10.0, 1.0, "", "0 = no change; 1 doubles the fine detail"));
+    b.notes("Unsharp mask: out = h + `amount` × (h - blur(h, `radius`)). Flat areas are unchanged.");
+    b.reach(Reach::Radius, blurReach(radius));
+    b.run([=](const NodeRun& r) -> Status {
+      const float a = r[amount];
+      const Heightmap& in = r.input();
+      Heightmap& out = r.height();
+      OROGEN_TRY(toolbox::gaussianBlur(r, in, out, r[radius]));
+      const int w = out.width();
+      return toolbox::forRows(r, out.height(), [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+          const float* s = in.row(y);
+          float* o = out.row(y);
+          for (int x = 0; x < w; ++x) o[x] = s[x] + a * (s[x] - o[x]);
+        }
+      });
+    });
+    return b.build();
+  }();
+  return *type;
 }
 
 }  // namespace orogen::nodes

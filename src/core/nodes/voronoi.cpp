@@ -55,15 +55,21 @@ std::vector<VoronoiSite> voronoiSites(double sizeX, double sizeZ, int cells, dou
 
 namespace {
 
-Status runVoronoi(const NodeRunContext& ctx, Heightmap& out) {
-  const int W = out.width(), H = out.height();
+struct VoronoiParams {
+  ParamHandle<int> mode, cells;
+  ParamHandle<double> minRadius;
+  ParamHandle<float> amplitude, elevation;
+};
+
+Status runVoronoi(const NodeRun& r, const VoronoiParams& p) {
+  Heightmap& out = r.height();
+  const int W = r.width(), H = r.rowCount();
   // Sites over the whole world and positions in world metres: a tile computes the world's samples.
-  const double sp = out.spacingMetres(), sizeX = out.extent().sizeMetres, sizeZ = out.worldDepthMetres();
-  const int ox = out.originX(), oy = out.originY();
-  const bool cones = ctx.params.getInt("mode") == 1;
-  const auto sites =
-      toolbox::voronoiSites(sizeX, sizeZ, ctx.params.getInt("cells"), ctx.params.get("min_radius"), ctx.seed);
-  const float amp = ctx.params.getFloat("amplitude"), elev = ctx.params.getFloat("elevation");
+  const double sp = r.spacing(), sizeX = out.extent().sizeMetres, sizeZ = out.worldDepthMetres();
+  const int ox = r.worldX(0), oy = r.worldY(0);
+  const bool cones = r[p.mode] == 1;
+  const auto sites = toolbox::voronoiSites(sizeX, sizeZ, r[p.cells], r[p.minRadius], r.seed());
+  const float amp = r[p.amplitude], elev = r[p.elevation];
   // Bucket grid of about one site per bucket. Each bucket gets the list of sites that can be the nearest
   // or second-nearest for some point inside it: F2 anywhere in the bucket is at most F2 at a corner plus
   // the bucket's diagonal, so every site farther than that from the bucket is skipped. Exact.
@@ -108,7 +114,7 @@ Status runVoronoi(const NodeRunContext& ctx, Heightmap& out) {
   const double c = b / fine;
   const int cw = bw * fine, ch = bh * fine;
   std::vector<std::vector<int>> candidates(std::size_t(cw) * std::size_t(ch));
-  OROGEN_TRY(toolbox::forRows(ctx, ch, [&](int j0, int j1) {
+  OROGEN_TRY(toolbox::forRows(r, ch, [&](int j0, int j1) {
     for (int j = j0; j < j1; ++j)
       for (int i = 0; i < cw; ++i) {
         const double x0 = i * c, z0 = j * c, x1 = x0 + c, z1 = z0 + c;
@@ -129,7 +135,7 @@ Status runVoronoi(const NodeRunContext& ctx, Heightmap& out) {
         std::sort(list.begin(), list.end());
       }
   }));
-  return toolbox::forRows(ctx, H, [&](int y0, int y1) {
+  return toolbox::forRows(r, H, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       float* o = out.row(y);
       const double pz = double(oy + y) * sp;
@@ -166,21 +172,27 @@ Status runVoronoi(const NodeRunContext& ctx, Heightmap& out) {
 }  // namespace
 
 const NodeType& voronoiNode() {
-  static const toolbox::ToolboxNode node{
-      "voronoi", "Voronoi cells", "Scattered cells, each a flat plateau of random height or a cone",
-      NodeCategory::Generator,
-      {enumParam("mode", "Mode", {"plateaus", "cones"}, 0,
-                 "plateaus: each cell one random height; cones: 1 at the cell's site falling to 0 at its border"),
-       intParam("cells", "Cells", 1, 100000, 64, "Number of cells over the whole terrain"),
-       floatParam("min_radius", "Minimum cell radius", 0.0, 100000.0, 200.0, "m",
-                  "Sites are at least twice this far apart, so every cell contains a disc of this radius"),
-       amplitudeParam(1.0), elevationParam(0.0), seedParam()},
-      &runVoronoi,
-      "Sites are placed by dart throwing over the terrain's world extent (seeded, at most 40 tries per cell): "
-      "if `min_radius` is too large for `cells` to fit, fewer cells are made. Because the sites are in "
-      "metres, the same document at any resolution has the same cells. Cones: 1 - 2·F1/(F1 + F2), exactly 0 "
-      "on the borders between cells. Output = `elevation` + `amplitude` × value.", Reach::Local};
-  return node;
+  static const auto type = [] {
+    NodeTypeBuilder b("voronoi", "Voronoi cells", NodeCategory::Generator,
+                      "Scattered cells, each a flat plateau of random height or a cone");
+    VoronoiParams p;
+    p.mode = b.enumParam("mode", "Mode", {"plateaus", "cones"}, 0,
+                         "plateaus: each cell one random height; cones: 1 at the cell's site falling to 0 at its border");
+    p.cells = b.intParam("cells", "Cells", 1, 100000, 64, "Number of cells over the whole terrain");
+    p.minRadius = b.param("min_radius", "Minimum cell radius", 0.0, 100000.0, 200.0, "m",
+                          "Sites are at least twice this far apart, so every cell contains a disc of this radius");
+    p.amplitude = b.spec<float>(amplitudeParam(1.0));
+    p.elevation = b.spec<float>(elevationParam(0.0));
+    b.seed();
+    b.notes("Sites are placed by dart throwing over the terrain's world extent (seeded, at most 40 tries per cell): "
+            "if `min_radius` is too large for `cells` to fit, fewer cells are made. Because the sites are in "
+            "metres, the same document at any resolution has the same cells. Cones: 1 - 2·F1/(F1 + F2), exactly 0 "
+            "on the borders between cells. Output = `elevation` + `amplitude` × value.");
+    b.reach(Reach::Local);
+    b.run([=](const NodeRun& r) { return runVoronoi(r, p); });
+    return b.build();
+  }();
+  return *type;
 }
 
 }  // namespace orogen::nodes
