@@ -121,22 +121,23 @@ inline float dropletSpeedAfter(float speed, float gain) {
 Result<HydraulicReport> hydraulic(const HydraulicParams& p, Heightmap& height, const HydraulicMaps& maps,
                                   RowRunner& rows);
 
-// Parameter table for the node wrapper's ParamSpec (key, unit, range, default, help). The defaults equal
-// HydraulicParams{}; `seed` is an integer parameter in [0, 2^32).
+// Parameter table for the node wrapper's ParamSpec (key, unit, range, default, help), in HydraulicParams'
+// order (checkParams validates by position): the keys are the hydraulic node's, which finds each row by key.
+// The defaults equal HydraulicParams{}; `seed` is an integer parameter in [0, 2^32).
 inline constexpr ErosionParamInfo kHydraulicParamInfo[] = {
-    {"dropletsPerKm2", "1/km²", 0.0, 1.0e6, 10000.0,
+    {"droplets", "1/km²", 0.0, 1.0e6, 10000.0,
      "Droplets per square kilometre (10,000 ≈ one per sample at 1025² on 10 km); more = deeper erosion"},
-    {"radiusMetres", "m", 0.0, 1000.0, 30.0, "Radius of the erosion brush; larger = wider, smoother channels"},
+    {"radius", "m", 0.0, 1000.0, 30.0, "Radius of the erosion brush; larger = wider, smoother channels"},
     {"inertia", "", 0.0, 1.0, 0.05, "Per 10 m: how much a droplet keeps its direction (0 = straight downhill)"},
     {"capacity", "", 0.0, 64.0, 4.0, "Sediment a droplet can carry per unit of slope × speed × water"},
-    {"minCapacity", "", 0.0, 1.0, 0.01, "Least capacity, so droplets on flat ground still carry a little"},
-    {"erodeSpeed", "", 0.0, 1.0, 0.3, "Per 10 m: fraction of the free capacity taken from the ground"},
-    {"depositSpeed", "", 0.0, 1.0, 0.3, "Per 10 m: fraction of the excess sediment dropped"},
+    {"min_capacity", "", 0.0, 1.0, 0.01, "Least capacity, so droplets on flat ground still carry a little"},
+    {"erode_speed", "", 0.0, 1.0, 0.3, "Per 10 m: fraction of the free capacity taken from the ground"},
+    {"deposit_speed", "", 0.0, 1.0, 0.3, "Per 10 m: fraction of the excess sediment dropped"},
     {"evaporation", "", 0.0, 1.0, 0.01, "Per 10 m: fraction of the water that evaporates"},
     {"gravity", "", 0.0, 100.0, 4.0, "Speed² a droplet gains per 10 m of drop (and loses climbing)"},
-    {"maxLifetime", "m", 0.0, 100000.0, 300.0, "Path length a droplet lives before it vanishes"},
-    {"initialWater", "", 0.001, 100.0, 1.0, "Water a droplet starts with"},
-    {"initialSpeed", "", 0.0, 100.0, 1.0, "Speed a droplet starts with"},
+    {"lifetime", "m", 0.0, 100000.0, 300.0, "Path length a droplet lives before it vanishes"},
+    {"initial_water", "", 0.001, 100.0, 1.0, "Water a droplet starts with"},
+    {"initial_speed", "", 0.0, 100.0, 1.0, "Speed a droplet starts with"},
     {"seed", "", 0.0, 4294967295.0, 1.0, "Random seed of the droplet start positions"},
 };
 

@@ -38,8 +38,10 @@ struct ThermalReport {
 // max(0, output - input) in metres / 50 m, clamped to 1 (port_scale.hpp; 0 everywhere if nothing moved).
 Result<ThermalReport> thermal(const ThermalParams& p, Heightmap& height, Heightmap* talus, RowRunner& rows);
 
+// Parameter table for the thermal node (found by key; its keys are the node's), in ThermalParams' order
+// (thermal() validates by position).
 inline constexpr ErosionParamInfo kThermalParamInfo[] = {
-    {"talusDegrees", "°", 0.0, 89.0, 35.0, "Angle of repose: steeper slopes shed material until they reach it"},
+    {"talus", "°", 0.0, 89.0, 35.0, "Angle of repose: steeper slopes shed material until they reach it"},
     {"iterations", "", 0.0, 10000.0, 50.0, "Relaxation steps; more = closer to the talus angle everywhere"},
     {"strength", "", 0.0, 1.0, 0.5, "Fraction of the excess moved per iteration (1 = fastest, may ripple)"},
 };
