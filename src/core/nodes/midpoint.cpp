@@ -8,33 +8,19 @@
 #include "core/nodes/subdivision_node.hpp"
 
 namespace orogen::nodes {
-namespace {
-
-class MidpointNode final : public NodeType {
- public:
-  std::string_view type() const override { return "midpoint"; }
-  std::string_view label() const override { return "Midpoint displacement"; }
-  std::string_view help() const override { return "Square subdivision: each edge midpoint from its two endpoints and each centre from its four corners, displaced by a shrinking random amount"; }
-  NodeCategory category() const override { return NodeCategory::Generator; }
-  std::string_view untileable() const override { return kSubdivisionUntileable; }
-  std::span<const ParamSpec> ownParams() const override { return params_; }
-  std::string_view notes() const override {
-    return "Like `diamond-square` but each edge midpoint averages only its edge's two endpoints (square subdivision), which shows the grid's axes more. Sizes: generated at the smallest 2^n+1 ≥ max(W, H) and cropped to the top-left W×H (not resampled). Corners keep their seeded raw heights; `tileable` makes 2^n+1 results seamless. Amplitude as for `diamond-square`: the map spans exactly `elevation` ± `amplitude` (its actual raw range is mapped onto it).";
-  }
-
-  Status run(const NodeRunContext& ctx, std::span<Heightmap* const> out) const override {
-    return runSubdivision(ctx, false, *out[0]);
-  }
-
- private:
-  const std::vector<ParamSpec> params_ = subdivisionParams();
-};
-
-}  // namespace
 
 const NodeType& midpointNode() {
-  static const MidpointNode node;
-  return node;
+  static const auto type = [] {
+    NodeTypeBuilder b("midpoint", "Midpoint displacement", NodeCategory::Generator,
+                      "Square subdivision: each edge midpoint from its two endpoints and each centre from its four corners, displaced by a shrinking random amount");
+    const SubdivisionParams p = declareSubdivisionParams(b);
+    b.notes("Like `diamond-square` but each edge midpoint averages only its edge's two endpoints (square subdivision), which shows the grid's axes more. Sizes: generated at the smallest 2^n+1 ≥ max(W, H) and cropped to the top-left W×H (not resampled). Corners keep their seeded raw heights; `tileable` makes 2^n+1 results seamless. Amplitude as for `diamond-square`: the map spans exactly `elevation` ± `amplitude` (its actual raw range is mapped onto it).");
+    b.reach(Reach::Global);
+    b.untileable(kSubdivisionUntileable);
+    b.run([=](const NodeRun& r) { return runSubdivision(r, p, false); });
+    return b.build();
+  }();
+  return *type;
 }
 
 }  // namespace orogen::nodes

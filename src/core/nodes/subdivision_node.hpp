@@ -3,14 +3,21 @@
 #pragma once
 
 #include "core/node.hpp"
+#include "core/node_builder.hpp"
 
 namespace orogen::nodes {
 
-std::vector<ParamSpec> subdivisionParams();
+// The parameters both types declare, in this order (roughness, tileable, amplitude, elevation, seed).
+struct SubdivisionParams {
+  ParamHandle<double> roughness, amplitude;
+  ParamHandle<bool> tileable;
+  ParamHandle<float> elevation;
+};
+SubdivisionParams declareSubdivisionParams(NodeTypeBuilder& b);
 // Why neither can be tiled (NodeType::untileable()).
 inline constexpr std::string_view kSubdivisionUntileable =
     "its lattice and its height range belong to one map, so tiles would not join; use fbm, ridged or simplex "
     "noise for tiled worlds";
-Status runSubdivision(const NodeRunContext& ctx, bool diamondSquare, Heightmap& out);
+Status runSubdivision(const NodeRun& r, const SubdivisionParams& p, bool diamondSquare);
 
 }  // namespace orogen::nodes
