@@ -199,8 +199,8 @@ int run(const AnalyzeArgs& a) {
   int threads = d.threads;
   if (isFile) {
     if (!d.preset.empty()) return reportError(Error::usage("give either a heightmap file or --preset, not both"));
-    if (!d.size.empty() || !d.seed.empty() || !d.sets.empty())
-      return reportError(Error::usage(d.project + ": --size, --seed and --set apply to projects and presets, not heightmap files"));
+    if (!d.size.empty() || !d.seed.empty() || !d.sets.empty() || !d.links.empty())
+      return reportError(Error::usage(d.project + ": --size, --seed, --set and --link apply to projects and presets, not heightmap files"));
     if (auto st = checkThreads(d.threads); !st) return reportError(st.error());
     ImageLoadRequest req;
     req.path = d.project;

@@ -26,11 +26,17 @@ void addDocumentOptions(CLI::App& cmd, DocumentArgs& args, bool withThreads) {
   cmd.add_option("--sea-level", args.seaLevel, "Sea level in metres (-100000 to 100000), or none");
   cmd.add_option("--set", args.sets, "NODE.KEY=VALUE (node id or unique name); repeatable")
       ->allow_extra_args(false);
+  cmd.add_option("--link", args.links,
+                 "NODE.KEY=OTHER[:PORT][,MIN,MAX]: link input KEY of NODE to OTHER's output, or drive a per-sample "
+                 "parameter KEY by that map (MIN where it is 0, MAX where it is 1; default: the parameter's minimum "
+                 "to its value); an empty OTHER unlinks; after every --set; repeatable")
+      ->allow_extra_args(false);
   if (withThreads) cmd.add_option("--threads", args.threads, "Worker threads (default: all cores)");
 }
 
 bool hasDocumentChanges(const DocumentArgs& args) {
-  return !args.size.empty() || !args.seed.empty() || !args.seaLevel.empty() || !args.sets.empty();
+  return !args.size.empty() || !args.seed.empty() || !args.seaLevel.empty() || !args.sets.empty() ||
+         !args.links.empty();
 }
 
 Status checkThreads(int threads) {
@@ -98,6 +104,13 @@ Result<LoadedDocument> buildDocument(const DocumentArgs& args) {
     if (!st) {
       Error err = std::move(st.error());
       return Error::usage("--set " + s + ": " + err.describe());
+    }
+  }
+  for (const std::string& s : args.links) {
+    Status st = doc.applyLink(s);
+    if (!st) {
+      Error err = std::move(st.error());
+      return Error::usage("--link " + s + ": " + err.describe());
     }
   }
   return out;

@@ -1,7 +1,7 @@
 // Flags every terrain-producing command takes (`generate`, `render`, `analyze` and the editor, `orogen
 // [PROJECT]`), and how they become a Document:
 //   [PROJECT.xml | --preset NAME] [--size N|WxH|engine-preset] [--seed N] [--sea-level M|none]
-//   [--set NODE.KEY=VALUE]... [--threads N]   (the editor: all but --threads)
+//   [--set NODE.KEY=VALUE]... [--link NODE.KEY=OTHER[:PORT][,MIN,MAX]]... [--threads N]   (the editor: all but --threads)
 //
 // Usage:
 //   auto args = std::make_shared<DocumentArgs>();
@@ -34,6 +34,7 @@ struct DocumentArgs {
   std::string seed;               // --seed N (text: parsed by buildDocument for a clear message)
   std::string seaLevel;           // --sea-level METRES | none
   std::vector<std::string> sets;  // --set NODE.KEY=VALUE, in order
+  std::vector<std::string> links;  // --link NODE.KEY=OTHER[:PORT][,MIN,MAX], in order, after the sets
   int threads = 0;                // --threads N (0 = all cores)
 };
 
@@ -41,7 +42,7 @@ struct DocumentArgs {
 // passes withThreads = false (its worker threads are its own).
 void addDocumentOptions(CLI::App& cmd, DocumentArgs& args, bool withThreads = true);
 
-// True when any of --size, --seed, --sea-level or --set was given (changes to the loaded document).
+// True when any of --size, --seed, --sea-level, --set or --link was given (changes to the loaded document).
 bool hasDocumentChanges(const DocumentArgs& args);
 
 struct LoadedDocument {

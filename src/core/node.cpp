@@ -105,33 +105,36 @@ static std::vector<ParamSpec> commonParams(NodeCategory c) {
   return out;
 }
 
+void NodeRegistry::prepare(const NodeType& type) {
+  const NodeType* t = &type;
+  auto& schema = t->schema_;
+  schema.assign(t->ownParams().begin(), t->ownParams().end());
+  for (auto& p : commonParams(t->category())) schema.push_back(std::move(p));
+  t->outputs_.assign(1, kHeightPortSpec);
+  t->outputs_.insert(t->outputs_.end(), t->ownOutputs().begin(), t->ownOutputs().end());
+  // Inputs: the category's first input(s), the type's own, the mask last.
+  const auto base = categoryInputs(t->category());
+  t->inputs_.assign(base.begin(), base.end() - 1);
+  t->inputs_.insert(t->inputs_.end(), t->ownInputs().begin(), t->ownInputs().end());
+  t->inputs_.push_back(base.back());
+  for (std::size_t i = 0; i < t->inputs_.size(); ++i) {
+    const std::string_view key = t->inputs_[i].key;
+    if (!validInputKey(key))
+      throw std::logic_error("node type " + std::string(t->type()) + ": input key '" + std::string(key) +
+                             "' is not [a-z][a-z0-9_]* or is a reserved <node> attribute");
+    for (std::size_t j = 0; j < i; ++j)
+      if (t->inputs_[j].key == key)
+        throw std::logic_error("node type " + std::string(t->type()) + ": input '" + std::string(key) + "' twice");
+    for (const ParamSpec& p : t->schema_)
+      if (p.key == key)
+        throw std::logic_error("node type " + std::string(t->type()) + ": '" + std::string(key) +
+                               "' is both an input and a parameter");
+  }
+}
+
 NodeRegistry::NodeRegistry() {
   types_ = nodes::allNodeTypes();
-  for (const NodeType* t : types_) {
-    auto& schema = t->schema_;
-    schema.assign(t->ownParams().begin(), t->ownParams().end());
-    for (auto& p : commonParams(t->category())) schema.push_back(std::move(p));
-    t->outputs_.assign(1, kHeightPortSpec);
-    t->outputs_.insert(t->outputs_.end(), t->ownOutputs().begin(), t->ownOutputs().end());
-    // Inputs: the category's first input(s), the type's own, the mask last.
-    const auto base = categoryInputs(t->category());
-    t->inputs_.assign(base.begin(), base.end() - 1);
-    t->inputs_.insert(t->inputs_.end(), t->ownInputs().begin(), t->ownInputs().end());
-    t->inputs_.push_back(base.back());
-    for (std::size_t i = 0; i < t->inputs_.size(); ++i) {
-      const std::string_view key = t->inputs_[i].key;
-      if (!validInputKey(key))
-        throw std::logic_error("node type " + std::string(t->type()) + ": input key '" + std::string(key) +
-                               "' is not [a-z][a-z0-9_]* or is a reserved <node> attribute");
-      for (std::size_t j = 0; j < i; ++j)
-        if (t->inputs_[j].key == key)
-          throw std::logic_error("node type " + std::string(t->type()) + ": input '" + std::string(key) + "' twice");
-      for (const ParamSpec& p : t->schema_)
-        if (p.key == key)
-          throw std::logic_error("node type " + std::string(t->type()) + ": '" + std::string(key) +
-                                 "' is both an input and a parameter");
-    }
-  }
+  for (const NodeType* t : types_) prepare(*t);
 }
 
 const NodeRegistry& NodeRegistry::instance() {

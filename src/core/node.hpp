@@ -187,6 +187,9 @@ class NodeRegistry {
   static const NodeRegistry& instance();
 
   const NodeType* find(std::string_view type) const;
+  // Builds a type's full schema, ports and inputs (and checks its input keys: std::logic_error). The registry
+  // does it for its types; NodeTypeBuilder::build() for every type it makes (a test's, too).
+  static void prepare(const NodeType& type);
   std::span<const NodeType* const> all() const { return types_; }
 
  private:

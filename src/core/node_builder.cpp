@@ -213,6 +213,7 @@ std::unique_ptr<const NodeType> NodeTypeBuilder::build() {
   if (!d_->reachSet) d_->fail("no reach declared (NodeTypeBuilder::reach: local, radius, range or global)");
   if (t.reach_ == Reach::Radius && !t.reachFn_) d_->fail("a radius reach needs its samples function");
   if (!d_->error.empty()) throw std::logic_error(d_->error);
+  NodeRegistry::prepare(t);
   return std::move(d_->type);
 }
 

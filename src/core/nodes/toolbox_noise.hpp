@@ -80,7 +80,5 @@ struct VoronoiSite {
 };
 std::vector<VoronoiSite> voronoiSites(double sizeX, double sizeZ, int cells, double minRadius, std::uint64_t seed);
 
-// Reads the shared parameters (see noiseParams()) into settings.
-NoiseSettings noiseSettings(const NodeRunContext& ctx, Basis basis);
 
 }  // namespace orogen::nodes::toolbox

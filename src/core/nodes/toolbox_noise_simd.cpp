@@ -449,29 +449,5 @@ Status runNoise(const NodeRunContext& ctx, const NoiseSettings& s, Heightmap& ou
   return {};
 }
 
-NoiseSettings noiseSettings(const NodeRunContext& ctx, Basis basis) {
-  const ParamSet& p = ctx.params;
-  NoiseSettings s;
-  s.basis = basis;
-  s.seed = ctx.seed;
-  s.amplitude = p.get("amplitude");
-  s.elevation = p.get("elevation");
-  s.offsetXMetres = p.get("offset_x");
-  s.offsetYMetres = p.get("offset_y");
-  if (p.indexOf("frequency") >= 0) s.frequencyPerKm = p.get("frequency");
-  if (p.indexOf("cell_size") >= 0) s.frequencyPerKm = 1000.0 / p.get("cell_size");
-  if (p.indexOf("octaves") >= 0) s.octaves = p.getInt("octaves");
-  if (p.indexOf("lacunarity") >= 0) s.lacunarity = p.get("lacunarity");
-  if (p.indexOf("persistence") >= 0) s.persistence = p.get("persistence");
-  if (p.indexOf("fractal") >= 0) s.fractal = Fractal(p.getInt("fractal"));
-  if (p.indexOf("warp") >= 0) s.warpStrengthMetres = p.get("warp");
-  if (p.indexOf("warp_frequency") >= 0) s.warpFrequencyPerKm = p.get("warp_frequency");
-  if (p.indexOf("interpolation") >= 0) s.interp = Interp(p.getInt("interpolation"));
-  if (p.indexOf("metric") >= 0) s.metric = Metric(p.getInt("metric"));
-  if (p.indexOf("value") >= 0) s.cell = CellValue(p.getInt("value"));
-  if (p.indexOf("jitter") >= 0) s.jitter = p.getFloat("jitter");
-  return s;
-}
-
 }  // namespace orogen::nodes::toolbox
 #endif  // HWY_ONCE
