@@ -72,6 +72,7 @@ Status TerrainSettings::validate() const {
 std::vector<PortRef> Document::waterSources() const {
   std::vector<PortRef> out;
   const Node* terrainNode = outputNode();
+  if (!terrainNode) return out;
   for (const Node& n : nodes)
     if (n.enabled && n.type && n.type->outputIndex("water") > 0 &&
         (&n == terrainNode || dependsOn(terrainNode->id, n.id)))
@@ -80,7 +81,9 @@ std::vector<PortRef> Document::waterSources() const {
 }
 
 bool Document::evaluatesLike(const Document& o) const {
-  if (!(terrain == o.terrain) || !(materials == o.materials) || nodes.size() != o.nodes.size()) return false;
+  if (!(terrain == o.terrain) || !(materials == o.materials) || nodes.size() != o.nodes.size() ||
+      !(output == o.output) || !(namedOutputs == o.namedOutputs))
+    return false;
   for (std::size_t i = 0; i < nodes.size(); ++i)
     if (!nodes[i].evaluatesLike(o.nodes[i])) return false;
   return true;
@@ -123,7 +126,8 @@ Result<Node> Document::makeNode(std::string_view type) const {
 Result<Node*> Document::addNode(std::string_view type) {
   auto n = makeNode(type);
   if (!n) return std::move(n).error();
-  if (!nodes.empty() && n->type->hasInput(kInputKey)) n->link(kInputKey) = PortRef{nodes.back().id, {}};
+  if (!output.empty() && n->type->hasInput(kInputKey)) n->link(kInputKey) = output;
+  output = PortRef{n->id, {}};
   nodes.push_back(std::move(n).value());
   return &nodes.back();
 }
@@ -160,7 +164,40 @@ Result<const Node*> Document::findByIdOrName(std::string_view idOrName) const {
   return found;
 }
 
+bool isValidOutputName(std::string_view name) {
+  if (name.empty() || name.size() > 64) return false;
+  for (char c : name)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-')) return false;
+  return true;
+}
+
+const NamedOutput* Document::findNamedOutput(std::string_view name) const {
+  for (const NamedOutput& o : namedOutputs)
+    if (o.name == name) return &o;
+  return nullptr;
+}
+
+std::string Document::namedOutputList() const {
+  std::string list;
+  for (const NamedOutput& o : namedOutputs) list += (list.empty() ? "outputs." : ", outputs.") + o.name;
+  return list.empty() ? "none" : list;
+}
+
+void Document::unlinkOutputs(std::string_view id, const PortRef& input) {
+  if (output.node == id) output = output.port.empty() ? input : PortRef{};
+  for (NamedOutput& o : namedOutputs)
+    if (o.link.node == id) o.link = o.link.port.empty() ? input : PortRef{};
+}
+
 Result<PortRef> Document::findOutput(std::string_view text) const {
+  if (text.starts_with("outputs.") && !findNode(text.substr(0, text.find(':')))) {
+    const std::string_view name = text.substr(8);
+    if (const NamedOutput* o = findNamedOutput(name)) {
+      if (o->link.empty()) return Error::usage("output 'outputs." + std::string(name) + "' is not linked to a node");
+      return o->link;
+    }
+    return Error::usage("no output 'outputs." + std::string(name) + "' (named outputs: " + namedOutputList() + ")");
+  }
   PortRef ref = PortRef::parse(text);
   auto node = findByIdOrName(ref.node);
   if (!node) return std::move(node).error();
@@ -232,8 +269,31 @@ Status Document::validate() const {
     if (mark[i] == Mark::None && visit(visit, i))
       return Error::usage("the links form a cycle (" + cycle + "): a node cannot depend on its own output")
           .inNode(nodes[path.front()].id);
+  OROGEN_TRY(validateOutput("output", output));
+  for (std::size_t i = 0; i < namedOutputs.size(); ++i) {
+    const NamedOutput& o = namedOutputs[i];
+    if (!isValidOutputName(o.name))
+      return Error::usage("output name '" + o.name + "' is not valid: use 1-64 of a-z, 0-9 and '-'");
+    for (std::size_t j = 0; j < i; ++j)
+      if (namedOutputs[j].name == o.name) return Error::usage("duplicate output name 'outputs." + o.name + "'");
+    OROGEN_TRY(validateOutput("output 'outputs." + o.name + "'", o.link));
+  }
   OROGEN_TRY(validateMaterials(materials));
   for (const MaterialLayer& m : materials) OROGEN_TRY(validateMaterialMask(m));
+  return {};
+}
+
+Status Document::validateOutput(std::string_view what, const PortRef& link) const {
+  if (link.empty()) return {};
+  const std::string text = std::string(what) + " '" + link.text() + "'";
+  const Node* n = findNode(link.node);
+  if (!n) {
+    std::string ids;
+    for (const Node& o : nodes) ids += (ids.empty() ? "" : ", ") + o.id;
+    return Error::usage(text + " names no node (nodes: " + (ids.empty() ? "none" : ids) + ")");
+  }
+  if (n->type && n->type->outputIndex(link.port) < 0)
+    return Error::usage(text + ": " + noSuchPort(*n->type, link.port).message());
   return {};
 }
 

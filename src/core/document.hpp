@@ -70,10 +70,28 @@ struct Node {
   bool sameLinks(const Node& o) const;
 };
 
+// A named output of the document (`outputs.NAME` for --export, engine packs): a link to one node's port.
+struct NamedOutput {
+  std::string name;  // [a-z0-9-]+, unique within the document
+  PortRef link;
+  bool operator==(const NamedOutput&) const = default;
+};
+// "rock-mask": 1-64 of [a-z0-9-].
+bool isValidOutputName(std::string_view name);
+
 class Document {
  public:
   TerrainSettings terrain;
   std::vector<Node> nodes;
+  // The terrain: the port the document's output node reads (empty: a flat terrain). Explicit, so the
+  // document order (the stack) never decides which node is the terrain. A disabled node it names passes its
+  // input through, as for any link.
+  PortRef output;
+  // Further outputs by name (`outputs.NAME` on the command line, in engine packs), in the file's order.
+  std::vector<NamedOutput> namedOutputs;
+  // Where the output's box sits on the graph canvas (as Node::x/y/placed; not part of the evaluation).
+  float outputX = 0.0f, outputY = 0.0f;
+  bool outputPlaced = false;
   // Surface material layers, bottom (the base) first (core/materials/materials.hpp). They do not change the
   // heightmap and are not part of any node's cache key.
   std::vector<MaterialLayer> materials;
@@ -96,8 +114,9 @@ class Document {
   std::string documentPath(std::string_view path) const;
 
   // Appends a node of `type` with default parameters, a fresh id derived from the type name ("fbm",
-  // "fbm-2", ...) and the type's label as name, its input linked to the node that was last (a stack: each
-  // node works on the one before; for types with an input). Fails for an unknown type (naming the known ones).
+  // "fbm-2", ...) and the type's label as name, its input linked to the current output (a stack: each
+  // node works on the one before; for types with an input), and makes it the output. Fails for an unknown
+  // type (naming the known ones).
   Result<Node*> addNode(std::string_view type);
   // A node built like addNode() but not inserted (for commands that insert it elsewhere).
   Result<Node> makeNode(std::string_view type) const;
@@ -114,8 +133,13 @@ class Document {
   Result<const Node*> findByIdOrName(std::string_view idOrName) const;
 
   // "NODE" or "NODE:PORT" (NODE: an id or a unique name) as a link by id, checked: the node exists and its
-  // type has the port (errors name the allowed ones). For --export, the editor's --show.
+  // type has the port (errors name the allowed ones); "outputs.NAME": the named output's link (an unknown
+  // name: an error listing the document's named outputs). For --export, the editor's --show.
   Result<PortRef> findOutput(std::string_view text) const;
+  // The named output `name` (without "outputs."); null if none.
+  const NamedOutput* findNamedOutput(std::string_view name) const;
+  // "outputs.a, outputs.b" (or "none"): for messages.
+  std::string namedOutputList() const;
 
   std::string uniqueId(std::string_view base) const;
 
@@ -123,17 +147,24 @@ class Document {
   Status applySetting(std::string_view assignment);
 
   // Structural checks: unique valid ids, every node has a type, links only in the type's slots, naming an
-  // existing node and a port that node's type has, and no cycle of links; the material layers
+  // existing node and a port that node's type has, and no cycle of links; the output and the named outputs
+  // (valid unique names, links as validateOutput() checks them); the material layers
   // (validateMaterials() and each mask through validateMaterialMask()).
   Status validate() const;
   // Checks one link of `consumer` (a node of this document, or one about to be added) as validate() does,
   // including that it would not close a cycle: for edits before they are applied, and for the project reader.
   Status validateLink(const Node& consumer, std::string_view input, const PortRef& link) const;
+  // Checks an output's link (Document::output, a named output's) as validate() does: empty, or naming an
+  // existing node and a port its type has. Errors start with `what` ("output", "output 'outputs.NAME'").
+  Status validateOutput(std::string_view what, const PortRef& link) const;
   // True when node `id`'s inputs (all of them, transitively) include node `upstream`'s output.
   bool dependsOn(std::string_view id, std::string_view upstream) const;
-  // The node whose height is the terrain: the last node of the order (disabled nodes pass their input
-  // through, so a disabled last node shows what feeds it). Null for an empty document.
-  const Node* outputNode() const { return nodes.empty() ? nullptr : &nodes.back(); }
+  // The node `output` names (disabled nodes pass their input through, so a disabled output node shows what
+  // feeds it). Null when the output is empty (a flat terrain) or names no node.
+  const Node* outputNode() const { return output.empty() ? nullptr : findNode(output.node); }
+  // Takes node `id` out of the outputs: one that read its height reads `input` instead (what the node read),
+  // one that read another port of it reads nothing. For removing a node (as its consumers' links are).
+  void unlinkOutputs(std::string_view id, const PortRef& input);
   // Checks a material layer's mask (when set) as findOutput() does: it names an existing node by id and a
   // port its type has. Errors name the layer. For validate(), the project reader and edits.
   Status validateMaterialMask(const MaterialLayer& layer) const;
@@ -143,7 +174,11 @@ class Document {
 
  public:
   // Equal content (baseDir is where the document lives, not what it is).
-  bool operator==(const Document& o) const { return terrain == o.terrain && nodes == o.nodes && materials == o.materials; }
+  bool operator==(const Document& o) const {
+    return terrain == o.terrain && nodes == o.nodes && materials == o.materials && output == o.output &&
+           namedOutputs == o.namedOutputs && outputX == o.outputX && outputY == o.outputY &&
+           outputPlaced == o.outputPlaced;
+  }
   // Equal for evaluation and display: the same terrain, materials and nodes up to names and canvas positions
   // (Node::evaluatesLike). A move on the graph canvas changes the document but needs no new evaluation.
   bool evaluatesLike(const Document& o) const;

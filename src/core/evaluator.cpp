@@ -279,7 +279,7 @@ Result<Plan> makePlan(const Document& doc, const TerrainSettings& terrain, const
       todo.push_back(std::size_t(s.node));
     }
   };
-  if (const Node* out = doc.outputNode()) plan.output = resolve(doc, PortRef{out->id, {}});
+  plan.output = resolve(doc, doc.output);  // the output adds nothing to the key: old documents keep theirs
   need(plan.output);
   for (const PortRef& ref : outputs) {
     const int k = doc.indexOf(ref.node);

@@ -108,8 +108,8 @@ struct EvalResult {
   std::unordered_map<std::string, std::pair<float, float>> inputRanges;
 };
 
-// Evaluates the document: the terrain is the last node's height (Document::outputNode(); a disabled node
-// passes its input through; a flat zero map for an empty document). Only the nodes it and options.outputs
+// Evaluates the document: the terrain is the port Document::output names (a disabled node passes its input
+// through; a flat zero map for an empty output). Only the nodes it and options.outputs
 // need run, inputs first (among ready nodes, in document order). Errors carry the node id; a cancel returns
 // Error::cancelled() promptly.
 Result<EvalResult> evaluate(const Document& document, const EvalOptions& options = {});

@@ -99,7 +99,7 @@ Result<TilingPlan> planTiling(const Document& document, const TileGrid& grid, in
   TilingPlan plan;
   // What the job evaluates: the terrain, every requested output and every material layer's mask source.
   std::vector<std::string> roots;
-  if (const Node* terrainNode = document.outputNode()) roots.push_back(terrainNode->id);
+  if (const Node* terrainNode = document.outputNode()) roots.push_back(terrainNode->id);  // Document::output
   for (const PortRef& ref : outputs) {
     if (!document.findNode(ref.node))
       return Error::usage("output '" + ref.text() + "': no node '" + ref.node + "' in this document");

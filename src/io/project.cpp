@@ -122,11 +122,12 @@ class Reader {
 
   // Every child element of `e` must be in `known`; each may appear at most once unless `repeatable`.
   Status checkChildren(const tx::XMLElement* e, std::initializer_list<std::string_view> known,
-                       std::string_view repeatable = {}) const {
-    return checkChildrenIn(e, known, repeatable);
+                       std::string_view repeatable = {}, std::string_view repeatable2 = {}) const {
+    return checkChildrenIn(e, known, repeatable, repeatable2);
   }
   template <class List>
-  Status checkChildrenIn(const tx::XMLElement* e, const List& known, std::string_view repeatable = {}) const {
+  Status checkChildrenIn(const tx::XMLElement* e, const List& known, std::string_view repeatable = {},
+                         std::string_view repeatable2 = {}) const {
     std::vector<std::string_view> seen;
     for (const tx::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
       const std::string_view name = c->Name();
@@ -138,7 +139,7 @@ class Reader {
         return fail(c, "unknown element <" + std::string(name) + "> inside <" + e->Name() + "> (allowed: " +
                            list + ")");
       }
-      if (name != repeatable) {
+      if (name != repeatable && (repeatable2.empty() || name != repeatable2)) {
         for (auto s : seen)
           if (s == name) return fail(c, "duplicate element <" + std::string(name) + ">");
         seen.push_back(name);
@@ -296,6 +297,41 @@ class Reader {
     return {};
   }
 
+  // <output input="NODE[:PORT]" x=".." y=".."/> (the terrain; no input: flat) or <output name="NAME"
+  // input=".."/> (a named output). Links are checked against every node (the outputs follow the nodes).
+  Status output(const tx::XMLElement* e, Document& doc, bool& sawTerrain) const {
+    OROGEN_TRY(checkAttributes(e, {"name", "input", "x", "y"}));
+    OROGEN_TRY(checkChildren(e, {}));
+    const char* name = e->Attribute("name");
+    const char* input = e->Attribute("input");
+    PortRef link;
+    if (input && *input) {
+      auto ref = doc.findOutput(input);  // a hand-written file may name the node by its unique display name
+      if (!ref || std::string_view(input).starts_with("outputs."))
+        return fail(e, std::string(name ? "output 'outputs." + std::string(name) + "'" : "<output>") + " input '" +
+                           input + "': " + (ref ? "an output cannot read another output" : ref.error().message()));
+      link = *ref;
+    }
+    if (name) {
+      if (e->Attribute("x") || e->Attribute("y"))
+        return fail(e, "output '" + std::string(name) + "': a named output has no canvas position (x, y)");
+      if (!isValidOutputName(name))
+        return fail(e, "output name '" + std::string(name) + "' is not valid: use 1-64 of a-z, 0-9 and '-'");
+      if (doc.findNamedOutput(name)) return fail(e, "duplicate output name 'outputs." + std::string(name) + "'");
+      doc.namedOutputs.push_back({name, std::move(link)});
+      return {};
+    }
+    if (sawTerrain) return fail(e, "a second <output> without a name: the document has one terrain output");
+    sawTerrain = true;
+    if ((e->Attribute("x") != nullptr) != (e->Attribute("y") != nullptr))
+      return fail(e, "<output>: give both x and y (its position on the graph canvas) or neither");
+    doc.outputPlaced = e->Attribute("x") != nullptr;
+    OROGEN_TRY(number(e, "x", doc.outputX, -kMaxCanvasCoordinate, kMaxCanvasCoordinate));
+    OROGEN_TRY(number(e, "y", doc.outputY, -kMaxCanvasCoordinate, kMaxCanvasCoordinate));
+    doc.output = std::move(link);
+    return {};
+  }
+
   // <view>: one element per group of the view field table (core/view_settings.hpp), one attribute per field.
   Status view(const tx::XMLElement* e, ViewSettings& v) const {
     OROGEN_TRY(checkAttributes(e, {}));
@@ -365,7 +401,14 @@ Result<Project> parseProject(std::string_view xml, const std::string& fileName) 
     return r.fail(root, "format version " + std::to_string(v) + " is newer than this Orogen reads (" +
                             std::to_string(kProjectFormatVersion) + "): update Orogen to open this file");
   OROGEN_TRY(r.checkAttributes(root, {"version"}));
-  OROGEN_TRY(r.checkChildren(root, {"terrain", "node", "materials", "view"}, "node"));
+  if (v >= 4) {
+    OROGEN_TRY(r.checkChildren(root, {"terrain", "node", "output", "materials", "view"}, "node", "output"));
+    if (const auto* o = root->FirstChildElement("output"))  // the outputs follow the nodes
+      if (const auto* late = o->NextSiblingElement("node"))
+        return r.fail(late, "<node> after an <output>: the outputs follow the nodes");
+  } else {
+    OROGEN_TRY(r.checkChildren(root, {"terrain", "node", "materials", "view"}, "node"));
+  }
 
   Project project;
   Document& doc = project.document;
@@ -386,6 +429,16 @@ Result<Project> parseProject(std::string_view xml, const std::string& fileName) 
       if (auto st = doc.validateLink(n, slot.key, n.link(slot.key)); !st)
         return r.fail(nodeElements[i], "node '" + n.id + "': " + st.error().message());
     }
+  if (v >= 4) {
+    bool sawTerrain = false;
+    for (const auto* e = root->FirstChildElement("output"); e; e = e->NextSiblingElement("output"))
+      OROGEN_TRY(r.output(e, doc, sawTerrain));
+    if (!sawTerrain)
+      return r.fail(root, "no <output> element: a version 4 file names its terrain with <output input=\"NODE\"/> "
+                          "(<output/> for a flat terrain)");
+  } else if (!doc.nodes.empty()) {
+    doc.output = PortRef{doc.nodes.back().id, {}};  // before version 4 the terrain was the last node
+  }
   if (const auto* e = root->FirstChildElement("materials")) OROGEN_TRY(r.materials(e, doc, doc.materials));
   if (const auto* e = root->FirstChildElement("view")) {
     ViewSettings view;
@@ -454,6 +507,19 @@ std::string projectToXml(const Document& doc, const ViewSettings* view) {
       w.closeEmpty();
     }
     w.end(1, "node");
+  }
+  w.open(1, "output");
+  if (!doc.output.empty()) w.attr("input", std::string_view(doc.output.text()));
+  if (doc.outputPlaced) {
+    w.attr("x", (long long)std::lround(doc.outputX));
+    w.attr("y", (long long)std::lround(doc.outputY));
+  }
+  w.closeEmpty();
+  for (const NamedOutput& o : doc.namedOutputs) {
+    w.open(1, "output");
+    w.attr("name", std::string_view(o.name));
+    if (!o.link.empty()) w.attr("input", std::string_view(o.link.text()));
+    w.closeEmpty();
   }
   if (!doc.materials.empty()) {
     w.open(1, "materials");

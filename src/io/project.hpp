@@ -18,8 +18,9 @@
 namespace orogen::io {
 
 // The newest version this build reads and writes (1: no ports; 2: an empty input is the enabled node above;
-// 3: links are explicit (empty: none) and nodes have canvas positions).
-inline constexpr int kProjectFormatVersion = 3;
+// 3: links are explicit (empty: none) and nodes have canvas positions; 4: the terrain is an explicit
+// <output> element (before: the last node), and named outputs). Older files read as before, bit for bit.
+inline constexpr int kProjectFormatVersion = 4;
 
 struct Project {
   Document document;

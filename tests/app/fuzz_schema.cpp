@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
     }
     doc.nodes.push_back(std::move(*base));
     doc.nodes.push_back(std::move(*node));
+    doc.output = PortRef{"n", {}};  // the terrain: the fuzzed node
     const std::filesystem::path project = dir / (std::string(t->type()) + ".xml");
     if (auto st = io::saveProject(project, doc); !st) {
       std::fprintf(stderr, "orogen_fuzz_schema: %s\n", st.error().describe().c_str());

@@ -71,6 +71,66 @@ TEST(Document, ValidateRejectsBadLinks) {
   EXPECT_FALSE(d.validate()) << "invalid characters";
 }
 
+// Issue 27: the terrain is Document::output, not the last node.
+TEST(DocumentOutput, AddNodeMakesTheNewNodeTheOutputAndReadsTheOldOne) {
+  Document d;
+  EXPECT_EQ(d.outputNode(), nullptr);
+  ASSERT_TRUE(d.addNode("fbm"));
+  EXPECT_EQ(d.output, PortRef::parse("fbm"));
+  d.output = {};  // a flat terrain: the next node reads nothing
+  ASSERT_TRUE(d.addNode("terrace"));
+  EXPECT_TRUE(d.nodes[1].link(kInputKey).empty());
+  EXPECT_EQ(d.output, PortRef::parse("terrace"));
+  d.output = PortRef::parse("fbm");
+  ASSERT_TRUE(d.addNode("blur"));
+  EXPECT_EQ(d.nodes[2].link(kInputKey), PortRef::parse("fbm")) << "the current output, not the last node";
+  EXPECT_EQ(d.outputNode(), &d.nodes[2]);
+}
+
+TEST(DocumentOutput, ValidateRefusesAnOutputNamingAMissingNodeOrPort) {
+  Document d;
+  ASSERT_TRUE(d.addNode("fbm"));
+  ASSERT_TRUE(d.addNode("thermal"));
+  ASSERT_TRUE(d.validate());
+  d.output = PortRef::parse("gone");
+  auto st = d.validate();
+  ASSERT_FALSE(st);
+  EXPECT_EQ(st.error().message(), "output 'gone' names no node (nodes: fbm, thermal)");
+  d.output = PortRef::parse("fbm:flow");
+  st = d.validate();
+  ASSERT_FALSE(st);
+  EXPECT_EQ(st.error().message(), "output 'fbm:flow': a fbm node has no port 'flow' (ports: height)");
+  d.output = PortRef::parse("thermal:talus");
+  EXPECT_TRUE(d.validate());
+  d.namedOutputs = {{"rock-mask", PortRef::parse("thermal:nope")}};
+  st = d.validate();
+  ASSERT_FALSE(st);
+  EXPECT_EQ(st.error().message().substr(0, 42), "output 'outputs.rock-mask' 'thermal:nope':");
+  d.namedOutputs = {{"Rock", PortRef::parse("thermal")}};
+  EXPECT_FALSE(d.validate());
+  d.namedOutputs = {{"a", PortRef::parse("thermal")}, {"a", PortRef::parse("fbm")}};
+  st = d.validate();
+  ASSERT_FALSE(st);
+  EXPECT_EQ(st.error().message(), "duplicate output name 'outputs.a'");
+}
+
+TEST(DocumentOutput, NamedOutputsResolveAndRemovingTheOutputsNodeRelinks) {
+  Document d;
+  ASSERT_TRUE(d.addNode("fbm"));
+  ASSERT_TRUE(d.addNode("thermal"));
+  d.namedOutputs = {{"rock-mask", PortRef::parse("thermal:talus")}, {"base", PortRef::parse("thermal")}};
+  EXPECT_EQ(*d.findOutput("outputs.rock-mask"), PortRef::parse("thermal:talus"));
+  auto none = d.findOutput("outputs.nope");
+  ASSERT_FALSE(none);
+  EXPECT_EQ(none.error().message(), "no output 'outputs.nope' (named outputs: outputs.rock-mask, outputs.base)");
+  EXPECT_EQ(*d.findOutput("thermal:talus"), PortRef::parse("thermal:talus")) << "node ports as before";
+  // The thermal node goes: what read its height reads its input, what read another port reads nothing.
+  d.unlinkOutputs("thermal", d.nodes[1].link(kInputKey));
+  EXPECT_EQ(d.output, PortRef::parse("fbm"));
+  EXPECT_EQ(d.namedOutputs[1].link, PortRef::parse("fbm"));
+  EXPECT_TRUE(d.namedOutputs[0].link.empty());
+}
+
 TEST(Document, TerrainSettingsValidated) {
   TerrainSettings t;
   EXPECT_TRUE(t.validate());

@@ -199,6 +199,7 @@ RunPeak runPeak(const NodeType& type, int n) {
   }
   Document inputs = d;
   inputs.nodes.pop_back();
+  inputs.output = PortRef{"base", {}};
   EvalOptions io;
   io.threads = 2;
   io.outputs = {PortRef{"base", {}}, PortRef{"base2", {}}};

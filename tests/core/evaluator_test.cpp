@@ -132,6 +132,7 @@ TEST(EvaluatorGraph, TheContentKeyFollowsTheHeightsNotNamesPositionsOrUnusedNode
   ASSERT_TRUE(extra.addNode("ridged"));
   std::swap(extra.nodes[1], extra.nodes[2]);  // the ridged node in the middle, read by nothing
   extra.nodes[1].link(kInputKey) = {};
+  extra.output = PortRef{extra.nodes[2].id, {}};  // the adder stays the terrain
   EXPECT_EQ(*contentKey(extra), key);
   Document changed = d;
   ASSERT_TRUE(changed.nodes[0].params.set("height", 0.4));
@@ -167,6 +168,7 @@ TEST(EvaluatorGraph, ThumbnailsOfEveryEvaluatedNodeComeFromTheCacheWhenItDidNotR
     Document g;
     g.terrain = d.terrain;
     g.nodes.push_back(d.nodes[0]);
+    g.output = PortRef{g.nodes[0].id, {}};
     return *evaluate(g)->heightmap;
   }();
   EXPECT_EQ(*r->thumbnails[0], makeThumbnail(grad, 32));
@@ -190,6 +192,7 @@ TEST(EvaluatorGraph, OnlyWaterTheTerrainReadsIsWater) {
   ASSERT_TRUE(d.addNode("fill"));     // a second fill off to the side: the terrain does not read it
   d.nodes.back().link(kInputKey) = PortRef::parse("ridged");
   std::swap(d.nodes[2], d.nodes[3]);  // order: ridged, fill, fill-2, blur (the terrain)
+  d.output = PortRef::parse("blur");
   ASSERT_TRUE(d.validate());
   EXPECT_EQ(d.waterSources(), std::vector<PortRef>{PortRef::parse("fill:water")});
   d.nodes[3].link(kInputKey) = PortRef::parse("fill-2");  // now the terrain reads the second one only
@@ -217,6 +220,7 @@ TEST(Evaluator, MaskLimitsWhereANodeApplies) {
   Document d = twoConstants(0.5, 0.25, "add");
   ASSERT_TRUE(d.addNode("constant"));  // the mask: 0 everywhere
   std::swap(d.nodes[1], d.nodes[2]);  // order: base, mask, adder
+  d.output = PortRef{d.nodes[2].id, {}};  // the adder is the terrain
   d.nodes[1].link(kInputKey) = {};  // the mask stands alone
   d.nodes[1].params = ParamSet(d.nodes[1].type->schema());
   ASSERT_TRUE(d.nodes[1].params.set("height", 0.0));
@@ -357,6 +361,7 @@ Document loggingStack(const NodeType& type, int nodes) {
     if (i > 0) n.link(kInputKey) = PortRef{d.nodes.back().id, {}};  // a stack: each works on the one before
     d.nodes.push_back(std::move(n));
   }
+  if (!d.nodes.empty()) d.output = PortRef{d.nodes.back().id, {}};
   return d;
 }
 

@@ -25,6 +25,7 @@ inline Document docFor(const NodeType& type, int width = 65, int height = 49) {
   (void)d.addNode(std::string(type.type()));
   Node& n = d.nodes.back();
   n.id = "subject";
+  d.output = PortRef{"subject", {}};  // the terrain (addNode named it by its old id)
   n.link(kInputKey) = PortRef{"base", {}};
   if (type.hasInput(kInput2Key)) n.link(kInput2Key) = PortRef{"base2", {}};
   return d;

@@ -74,6 +74,7 @@ TEST(Ports, RequestedOutputIsTheNodesMask) {
   auto alone = evaluate([&] {
     Document one = d;
     one.nodes.pop_back();
+    one.output = PortRef{one.nodes.back().id, {}};  // the terrain: the radial node
     return one;
   }());
   ASSERT_TRUE(alone);
@@ -234,6 +235,7 @@ TEST(Ports, StreamPowerFlowOnATileIsTheWorldsOnTheHillsItHoldsWhole) {
   auto input = evaluate([&] {
     Document cones = d;
     cones.nodes.pop_back();
+    cones.output = PortRef{cones.nodes.back().id, {}};
     return cones;
   }());
   ASSERT_TRUE(input);

@@ -295,10 +295,12 @@ Document sideOutputsDoc() {
   d.nodes.back().id = "base";
   (void)d.addNode("blur");
   d.nodes.back().id = "soft";
+  d.output = PortRef{"soft", {}};
   d.nodes.back().link(kInputKey) = PortRef{"base", {}};
   EXPECT_TRUE(d.nodes.back().params.set("radius", 900.0));
   (void)d.addNode("diamond-square");
   d.nodes.back().id = "lattice";
+  d.output = PortRef{"lattice", {}};
   (void)d.addNode("constant");
   d.nodes.back().link(kInputKey) = PortRef{};
   return d;

@@ -178,9 +178,127 @@ TEST(Project, OldFilesLinkEachEmptyInputToTheNodeAboveAndVersion3KeepsItEmpty) {
   EXPECT_EQ(again->document, old->document);
 }
 
+// A canonical version 3 file as this build writes it: version 4, the terrain output on the last node.
+std::string upgradedToV4(std::string xml) {
+  const auto v = xml.find("version=\"3\"", xml.find("<orogen-project"));
+  if (v == std::string::npos) return xml;
+  xml.replace(v, 11, "version=\"4\"");
+  std::string last;
+  for (auto at = xml.find("<node id=\""); at != std::string::npos; at = xml.find("<node id=\"", at + 1))
+    last = xml.substr(at + 10, xml.find('"', at + 10) - at - 10);
+  auto at = xml.find("  <materials>");
+  if (at == std::string::npos) at = xml.find("  <view>");
+  if (at == std::string::npos) at = xml.find("</orogen-project>");
+  xml.insert(at, last.empty() ? std::string("  <output/>\n") : "  <output input=\"" + last + "\"/>\n");
+  return xml;
+}
+
+// Issue 27: an old (version 3) file's terrain is its last node; read into the explicit output, it evaluates
+// to the same heights with the same content key as the node itself, and a save writes version 4.
+TEST(ProjectOutput, AVersion3FileGetsAnOutputOnItsLastNode) {
+  const std::string v3 = std::string(kHead3) +
+                         "  <terrain width=\"33\" height=\"33\" size-m=\"1000\" max-height-m=\"100\" seed=\"3\"/>\n"
+                         "  <node id=\"base\" type=\"fbm\" name=\"Base\" enabled=\"true\"/>\n"
+                         "  <node id=\"side\" type=\"ridged\" name=\"Side\" enabled=\"true\"/>\n"
+                         "  <node id=\"top\" type=\"terrace\" name=\"Top\" enabled=\"true\" input=\"base\"/>\n"
+                         "</orogen-project>\n";
+  auto p = parseProject(v3, "old.xml");
+  ASSERT_TRUE(p) << p.error().describe();
+  const Document& d = p->document;
+  EXPECT_EQ(d.output, PortRef::parse("top"));
+  ASSERT_NE(d.outputNode(), nullptr);
+  EXPECT_EQ(d.outputNode()->id, "top");
+  EXPECT_TRUE(d.namedOutputs.empty());
+  // The same heights and key as the last node itself (as before version 4: EvalOptions::outputs of "top").
+  EvalOptions opt;
+  opt.outputs = {PortRef::parse("top")};
+  auto r = evaluate(d, opt);
+  ASSERT_TRUE(r) << r.error().describe();
+  EXPECT_EQ(*r->heightmap, *r->outputs[0]);
+  Document asStack;  // the same nodes built as a stack: Document::addNode keeps the last node the output
+  asStack.terrain = d.terrain;
+  ASSERT_TRUE(asStack.addNode("fbm"));
+  ASSERT_TRUE(asStack.addNode("ridged"));
+  ASSERT_TRUE(asStack.addNode("terrace"));
+  asStack.nodes[0].id = "base";
+  asStack.nodes[1].id = "side";
+  asStack.nodes[2].id = "top";
+  asStack.nodes[1].link(kInputKey) = {};
+  asStack.nodes[2].link(kInputKey) = PortRef::parse("base");
+  asStack.output = PortRef::parse("top");
+  EXPECT_EQ(*contentKey(d), *contentKey(asStack));
+  EXPECT_EQ(*contentKey(d), r->contentKey);
+  // The output adds nothing to the key: a key computed before version 4 (the last node's) is unchanged.
+  Document lastOnly = d;
+  lastOnly.output = PortRef::parse("side");
+  EXPECT_NE(*contentKey(lastOnly), *contentKey(d)) << "the output decides the terrain, not the order";
+  const std::string saved = projectToXml(d);
+  EXPECT_NE(saved.find("<orogen-project version=\"4\">"), std::string::npos);
+  EXPECT_NE(saved.find("  <output input=\"top\"/>\n"), std::string::npos) << saved;
+  // An empty version 3 document: a flat terrain, no output.
+  auto empty = parseProject(std::string(kHead3) + "</orogen-project>\n", "e.xml");
+  ASSERT_TRUE(empty);
+  EXPECT_TRUE(empty->document.output.empty());
+}
+
+// Version 4: the terrain output and named outputs round-trip (not the last node; a port; a canvas position).
+TEST(ProjectOutput, OutputAndNamedOutputsRoundTrip) {
+  Document d;
+  ASSERT_TRUE(d.addNode("fbm"));
+  ASSERT_TRUE(d.addNode("thermal"));
+  ASSERT_TRUE(d.addNode("ridged"));  // last, but not the terrain
+  d.output = PortRef::parse("thermal");
+  d.outputX = 420.0f;
+  d.outputY = -40.0f;
+  d.outputPlaced = true;
+  d.namedOutputs = {{"rock-mask", PortRef::parse("thermal:talus")}, {"ridges", PortRef::parse("ridged")}};
+  ASSERT_TRUE(d.validate()) << d.validate().error().describe();
+  const std::string xml = projectToXml(d);
+  EXPECT_NE(xml.find("  <output input=\"thermal\" x=\"420\" y=\"-40\"/>\n"
+                     "  <output name=\"rock-mask\" input=\"thermal:talus\"/>\n"
+                     "  <output name=\"ridges\" input=\"ridged\"/>\n"),
+            std::string::npos)
+      << xml;
+  auto p = parseProject(xml, "a.xml");
+  ASSERT_TRUE(p) << p.error().describe();
+  EXPECT_EQ(p->document, d);
+  EXPECT_EQ(projectToXml(p->document), xml);
+  EXPECT_EQ(*p->document.findOutput("outputs.rock-mask"), PortRef::parse("thermal:talus"));
+  Document flat;
+  ASSERT_TRUE(flat.addNode("fbm"));
+  flat.output = {};
+  auto q = parseProject(projectToXml(flat), "b.xml");
+  ASSERT_TRUE(q) << q.error().describe();
+  EXPECT_TRUE(q->document.output.empty()) << "<output/>: a flat terrain";
+}
+
+TEST(ProjectOutput, ABadOutputElementIsAFileLineError) {
+  const std::string head = std::string("<?xml version=\"1.0\"?>\n<orogen-project version=\"4\">\n") +
+                           "  <node id=\"a\" type=\"thermal\"/>\n";
+  EXPECT_EQ(errorOf(head + "  <output input=\"b\"/>\n</orogen-project>\n"),
+            "t.xml:4: <output> input 'b': no node with id or name 'b' (ids: a)");
+  EXPECT_EQ(errorOf(head + "  <output input=\"a:flow\"/>\n</orogen-project>\n").substr(0, 48),
+            "t.xml:4: <output> input 'a:flow': a thermal node");
+  EXPECT_EQ(errorOf(head + "</orogen-project>\n").substr(0, 25), "t.xml:2: no <output> elem");
+  EXPECT_EQ(errorOf(head + "  <output input=\"a\"/>\n  <output input=\"a\"/>\n</orogen-project>\n"),
+            "t.xml:5: a second <output> without a name: the document has one terrain output");
+  EXPECT_EQ(errorOf(head + "  <output input=\"a\"/>\n  <output name=\"Rock\" input=\"a\"/>\n</orogen-project>\n"),
+            "t.xml:5: output name 'Rock' is not valid: use 1-64 of a-z, 0-9 and '-'");
+  EXPECT_EQ(errorOf(head + "  <output input=\"a\"/>\n  <output name=\"m\" input=\"a\"/>\n"
+                           "  <output name=\"m\" input=\"a\"/>\n</orogen-project>\n"),
+            "t.xml:6: duplicate output name 'outputs.m'");
+  EXPECT_EQ(errorOf(head + "  <output input=\"a\" z=\"1\"/>\n</orogen-project>\n"),
+            "t.xml:4: <output>: unknown attribute 'z' (known: name, input, x, y)");
+  EXPECT_EQ(errorOf(head + "  <output input=\"a\"/>\n  <node id=\"b\" type=\"fbm\"/>\n</orogen-project>\n"),
+            "t.xml:5: <node> after an <output>: the outputs follow the nodes");
+  // Version 3 has no <output> element.
+  EXPECT_EQ(errorOf(std::string(kHead3) + "  <output input=\"a\"/>\n</orogen-project>\n").substr(0, 40),
+            "t.xml:3: unknown element <output> inside");
+}
+
 TEST(ProjectErrors, NewerFormatVersion) {
-  const std::string e = errorOf("<?xml version=\"1.0\"?>\n\n<orogen-project version=\"4\">\n</orogen-project>\n");
-  EXPECT_EQ(e, "t.xml:3: format version 4 is newer than this Orogen reads (3): update Orogen to open this file");
+  const std::string e = errorOf("<?xml version=\"1.0\"?>\n\n<orogen-project version=\"5\">\n</orogen-project>\n");
+  EXPECT_EQ(e, "t.xml:3: format version 5 is newer than this Orogen reads (4): update Orogen to open this file");
 }
 
 TEST(ProjectErrors, CanvasPositionsNeedBothCoordinatesAndAreRefusedInOldFiles) {
@@ -289,8 +407,9 @@ TEST(Presets, EveryPresetLoadsRoundTripsAndEvaluates) {
     ASSERT_FALSE(xml.empty());
     auto p = parseProject(xml, name + ".xml");
     ASSERT_TRUE(p) << p.error().describe();
-    // Presets are stored in canonical form, so a save reproduces them byte for byte.
-    EXPECT_EQ(projectToXml(p->document, p->view ? &*p->view : nullptr), xml);
+    // Presets are stored in canonical form (version 3), so a save reproduces them byte for byte, upgraded:
+    // version 4 and an <output> on the last node after the nodes.
+    EXPECT_EQ(projectToXml(p->document, p->view ? &*p->view : nullptr), upgradedToV4(std::string(xml)));
     auto loaded = loadPreset(name);
     ASSERT_TRUE(loaded) << loaded.error().describe();
     EvalOptions opt;

@@ -144,6 +144,7 @@ Document probeDoc(const ProbeFilter& probe, std::uint32_t tag) {
   n.type = &probe;
   n.params = ParamSet(probe.schema());
   d.nodes.push_back(std::move(n));
+  d.output = PortRef{"probe", {}};
   return d;
 }
 
