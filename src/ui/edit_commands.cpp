@@ -21,6 +21,7 @@ EditCommand addNode(Node node, int index) {
             const int n = int(doc.nodes.size());
             const int at = index < 0 || index > n ? n : index;
             doc.nodes.insert(doc.nodes.begin() + at, node);
+            if (n == 0 && doc.output.empty()) doc.output = PortRef{node.id, {}};  // the first node is the terrain
             for (const InputSpec& in : node.type->inputs())
               if (!node.link(in.key).empty()) OROGEN_TRY(doc.validateLink(node, in.key, node.link(in.key)));
             layoutGraph(doc, node.id);  // without a canvas position it gets one (no other node moves)
@@ -36,8 +37,10 @@ bool readsHeightOf(const Node& n, const std::string& id) {
 }
 
 // Puts the node at `at` into the stack's chain: it works on the node above (when its type has an input), and
-// the node below, if it worked on that one, now works on this one.
-void spliceIn(Document& doc, std::size_t at) {
+// the node below, if it worked on that one, now works on this one. With `followOutput` the document's output
+// is treated like a node below: if it read the node above (or was empty with nothing above), it now reads
+// this one (adding below the terrain makes the new node the terrain, as Document::addNode does).
+void spliceIn(Document& doc, std::size_t at, bool followOutput) {
   Node& n = doc.nodes[at];
   const std::string above = at > 0 ? doc.nodes[at - 1].id : std::string();
   if (n.type->hasInput(kInputKey)) n.link(kInputKey) = PortRef{above, {}};
@@ -46,6 +49,8 @@ void spliceIn(Document& doc, std::size_t at) {
     if (below.type->hasInput(kInputKey) && (above.empty() ? below.link(kInputKey).empty() : readsHeightOf(below, above)))
       below.link(kInputKey) = PortRef{doc.nodes[at].id, {}};
   }
+  if (followOutput && (above.empty() ? doc.output.empty() : doc.output == PortRef{above, {}}))
+    doc.output = PortRef{doc.nodes[at].id, {}};
 }
 
 // Takes node `id` out of every link: what read its height reads its input instead (as when it is disabled);
@@ -56,6 +61,7 @@ void unlinkEverywhere(Document& doc, const std::string& id, const PortRef& input
       if (link.node == id) link = link.port.empty() ? input : PortRef{};
   for (MaterialLayer& m : doc.materials)
     if (m.mask.node == id) m.mask = {};
+  doc.unlinkOutputs(id, input);
 }
 
 }  // namespace
@@ -67,7 +73,7 @@ EditCommand insertNode(Node node, int index) {
             const int n = int(doc.nodes.size());
             const std::size_t at = std::size_t(index < 0 || index > n ? n : index);
             doc.nodes.insert(doc.nodes.begin() + std::ptrdiff_t(at), node);
-            spliceIn(doc, at);
+            spliceIn(doc, at, true);
             layoutGraph(doc, node.id);  // without a canvas position it gets one (no other node moves)
             return {};
           }};
@@ -94,7 +100,7 @@ EditCommand duplicateNode(std::string id, std::string newId) {
             copy.name += " copy";
             copy.placed = false;
             doc.nodes.insert(doc.nodes.begin() + i + 1, std::move(copy));
-            spliceIn(doc, std::size_t(i) + 1);
+            spliceIn(doc, std::size_t(i) + 1, true);
             layoutGraph(doc, newId);  // the copy gets a canvas position of its own
             return {};
           }};
@@ -122,7 +128,7 @@ EditCommand moveNode(std::string id, int delta) {
             if (std::size_t(i) < doc.nodes.size() && readsHeightOf(doc.nodes[std::size_t(i)], id))
               doc.nodes[std::size_t(i)].link(kInputKey) = moved.link(kInputKey);
             doc.nodes.insert(doc.nodes.begin() + j, std::move(moved));
-            spliceIn(doc, std::size_t(j));
+            spliceIn(doc, std::size_t(j), false);  // the output stays: moving never changes the terrain node
             if (auto st = doc.validate(); !st)
               return Error("cannot move '" + id + "' there: " + st.error().describe());
             return {};
@@ -199,6 +205,32 @@ EditCommand setLink(std::string id, std::string_view slot, PortRef link) {
             Node& n = doc.nodes[std::size_t(i)];
             if (!link.empty()) OROGEN_TRY(doc.validateLink(n, slot, link));
             n.link(slot) = link;
+            return {};
+          }};
+}
+
+EditCommand setOutput(std::string name, PortRef link) {
+  const std::string what = name.empty() ? std::string("the terrain output") : "output 'outputs." + name + "'";
+  return {link.empty() ? "Unlink " + what : "Link " + what + " to " + link.text(), {},
+          [name, link](Document& doc) -> Status {
+            PortRef* target = &doc.output;
+            if (!name.empty()) {
+              target = nullptr;
+              for (NamedOutput& o : doc.namedOutputs)
+                if (o.name == name) target = &o.link;
+              if (!target) return Error("no output 'outputs." + name + "' (named outputs: " + doc.namedOutputList() + ")");
+            }
+            OROGEN_TRY(doc.validateOutput(name.empty() ? "output" : "output 'outputs." + name + "'", link));
+            *target = link;
+            return {};
+          }};
+}
+
+EditCommand moveOutput(Vec2 position) {
+  return {"Move the output", "move:output", [position](Document& doc) -> Status {
+            doc.outputX = position.x;
+            doc.outputY = position.y;
+            doc.outputPlaced = true;
             return {};
           }};
 }
@@ -290,9 +322,7 @@ EditCommand duplicateNodes(std::vector<std::string> ids, std::vector<std::string
               copy.placed = true;
               copies.push_back(std::move(copy));
             }
-            const int last = *std::max_element(at.begin(), at.end());
-            int insertAt = last + 1;
-            if (insertAt == int(doc.nodes.size())) insertAt = last;  // keep the terrain output node last
+            const int insertAt = *std::max_element(at.begin(), at.end()) + 1;  // the output stays as it is
             doc.nodes.insert(doc.nodes.begin() + insertAt, std::make_move_iterator(copies.begin()),
                              std::make_move_iterator(copies.end()));
             return {};

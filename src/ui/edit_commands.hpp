@@ -12,13 +12,17 @@
 namespace orogen::ui::cmd {
 
 // Inserts `node` (e.g. from Document::makeNode) at `index` (clamped; -1 = at the end) with the links it has
-// (checked; none changes elsewhere): the graph canvas's add.
+// (checked; none changes elsewhere; the output stays, but the first node of an empty document becomes the
+// terrain): the graph canvas's add.
 EditCommand addNode(Node node, int index = -1);
 // Inserts `node` at `index` into the stack's chain: it works on the node above (its input), and the node
-// below, if it worked on that one, now works on this one. The stack panel's add.
+// below, if it worked on that one, now works on this one; likewise the document's output: if it read the
+// node above, the new node becomes the terrain (adding below the output node, as Document::addNode does).
+// The stack panel's add.
 EditCommand insertNode(Node node, int index = -1);
 // Removes the node. What read its height reads its input instead (as when it is disabled), what read its
-// other ports reads nothing, and material layer masks that named it are cleared.
+// other ports reads nothing, and material layer masks that named it are cleared; the same for the document's
+// output and named outputs (removing the terrain node makes what it read the terrain).
 EditCommand removeNode(std::string id);
 // Inserts a copy below the node with a fresh id (`newId`, from Document::uniqueId) and the name "NAME copy",
 // into the stack's chain (insertNode): the copy works on the original, the node below on the copy.
@@ -26,7 +30,8 @@ EditCommand duplicateNode(std::string id, std::string newId);
 EditCommand renameNode(std::string id, std::string name);
 // Moves the node `delta` places up (negative) or down the stack, keeping the chain: the node below it now
 // works on its input, and it works on its new neighbour above (the node below the new place on it, if that
-// one worked on the neighbour). Fails (nothing changes) if that would form a cycle of links.
+// one worked on the neighbour). Fails (nothing changes) if that would form a cycle of links. Never changes
+// Document::output: which node is the terrain does not depend on the order.
 EditCommand moveNode(std::string id, int delta);
 EditCommand setEnabled(std::string id, bool enabled);
 // How an edit joins the undo history. Only the frames of one continuous drag of one control (a slider held,
@@ -49,6 +54,12 @@ EditCommand setMaterials(std::vector<MaterialLayer> layers, std::string dragKey 
 // Links one input slot of node `id` to NODE[:PORT] (an empty link: none). Refused (nothing changes) if the
 // link names no node, a port the node's type lacks, a slot this node's type lacks, or would form a cycle.
 EditCommand setLink(std::string id, std::string_view slot, PortRef link);
+// Links the document's output (`name` empty: the terrain, Document::output) or named output `name` to
+// NODE[:PORT] (empty: none, a flat terrain). Refused (nothing changes) if the link names no node or a port
+// the node's type lacks, or there is no named output `name`. The graph canvas's link into the output box.
+EditCommand setOutput(std::string name, PortRef link);
+// Moves the output's box on the graph canvas (Document::outputX/Y; frames of one drag merge).
+EditCommand moveOutput(Vec2 position);
 // "NODE.KEY=VALUE" (NODE: id or unique name; VALUE as in files) as a setParam/setText command.
 Result<EditCommand> fromAssignment(const Document& doc, std::string_view assignment);
 
@@ -62,8 +73,8 @@ EditCommand removeNodes(std::vector<std::string> ids);
 std::vector<std::string> duplicateIds(const Document& doc, const std::vector<std::string>& ids);
 // Copies the nodes as one step: copy k gets newIds[k] and the name "NAME copy", keeps its inputs, except
 // that a link to another copied node names that node's copy; the copies sit one grid step (graph::kGridStep)
-// right of and below their originals, and go after the last original in the document order (before it when
-// that is the last node, so the terrain output stays the same).
+// right of and below their originals, and go after the last original in the document order (the output
+// stays the same).
 EditCommand duplicateNodes(std::vector<std::string> ids, std::vector<std::string> newIds);
 // Several commands as one undo step (applied in order; any error leaves the document unchanged).
 EditCommand sequence(std::string description, std::vector<EditCommand> commands);

@@ -82,7 +82,8 @@ void EditorModel::endInteraction() {
 
 void EditorModel::fixSelection() {
   if (!selected_.empty() && document().findNode(selected_)) return;
-  selected_ = document().nodes.empty() ? std::string() : document().nodes.back().id;
+  const Node* out = document().outputNode();  // the terrain's node, else the last of the order
+  selected_ = out ? out->id : document().nodes.empty() ? std::string() : document().nodes.back().id;
 }
 
 Status EditorModel::addNode(std::string_view type) {

@@ -122,12 +122,14 @@ void EvalScheduler::run() {
     std::shared_ptr<const Thumbnail> finalThumbnail;
     if (result.ok() && job.quality == EvalQuality::Full && options_.finalThumbnailSize > 0 && result->heightmap) {
       // The output node's thumbnail is the final terrain's when that node ran (enabled) at the same size.
-      const std::size_t last = job.document.nodes.size();
+      // (Its height port: Document::output may name another port, whose thumbnail is not the height's.)
       const Node* out = job.document.outputNode();
+      const int at = out ? job.document.indexOf(out->id) : -1;
       const auto& thumbs = result->thumbnails;
-      if (out && out->enabled && options_.thumbnailSize == options_.finalThumbnailSize && last > 0 &&
-          thumbs.size() == last && thumbs[last - 1])
-        finalThumbnail = thumbs[last - 1];
+      if (out && out->enabled && job.document.output.port.empty() &&
+          options_.thumbnailSize == options_.finalThumbnailSize && at >= 0 &&
+          thumbs.size() == job.document.nodes.size() && thumbs[std::size_t(at)])
+        finalThumbnail = thumbs[std::size_t(at)];
       else
         finalThumbnail = std::make_shared<const Thumbnail>(makeThumbnail(*result->heightmap, options_.finalThumbnailSize));
     }

@@ -84,6 +84,59 @@ std::optional<PortHit> producerPort(const Document& doc, const PortRef& link) {
   return PortHit{i, true, kInputKey, port};
 }
 
+Rect outputBox(const Document& doc) {
+  const float h = graph::kHeaderHeight + float(doc.namedOutputs.size() + 1) * graph::kPortRowHeight + graph::kPadding;
+  const float w = graph::kBoxWidth * 0.75f;
+  Vec2 at{doc.outputX, doc.outputY};
+  if (!doc.outputPlaced) {
+    const auto b = graphBounds(doc);
+    const Node* out = doc.outputNode();
+    at = {b ? b->max.x + graph::kColumnGap : 0.0f, out ? out->y : b ? b->min.y : 0.0f};
+  }
+  return {at, {at.x + w, at.y + h}};
+}
+
+Vec2 outputSocket(const Document& doc, int row) {
+  const Rect b = outputBox(doc);
+  const Vec2 off = graph::inputPortOffset(row);
+  return {b.min.x + off.x, b.min.y + off.y};
+}
+
+const PortRef* outputLink(const Document& doc, int row) {
+  if (row == 0) return &doc.output;
+  if (row > 0 && std::size_t(row) <= doc.namedOutputs.size()) return &doc.namedOutputs[std::size_t(row) - 1].link;
+  return nullptr;
+}
+
+std::vector<std::size_t> stackOrder(const Document& doc) {
+  // Kahn's algorithm taking the first ready node in document order each time (a cycle, which validate()
+  // refuses, leaves its nodes in document order at the end).
+  const std::size_t n = doc.nodes.size();
+  std::vector<int> waiting(n, 0);
+  std::vector<std::vector<std::size_t>> readers(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (const PortRef& link : doc.nodes[i].links) {
+      const int k = link.empty() ? -1 : doc.indexOf(link.node);
+      if (k < 0 || std::size_t(k) == i) continue;
+      ++waiting[i];
+      readers[std::size_t(k)].push_back(i);
+    }
+  std::vector<std::size_t> order;
+  std::vector<char> done(n, 0);
+  while (order.size() < n) {
+    std::size_t next = n;
+    for (std::size_t i = 0; i < n && next == n; ++i)
+      if (!done[i] && waiting[i] == 0) next = i;
+    if (next == n)
+      for (std::size_t i = 0; i < n && next == n; ++i)
+        if (!done[i]) next = i;
+    done[next] = 1;
+    order.push_back(next);
+    for (std::size_t r : readers[next]) --waiting[r];
+  }
+  return order;
+}
+
 int hitNode(const Document& doc, Vec2 p) {
   for (int i = int(doc.nodes.size()) - 1; i >= 0; --i)
     if (nodeBox(doc.nodes[std::size_t(i)]).contains(p)) return i;
@@ -110,6 +163,14 @@ std::optional<PortHit> hitPort(const Document& doc, Vec2 p, float radius) {
     for (const InputSpec& s : n.type->inputs()) consider(n, PortHit{int(i), false, s.key, 0});
     for (std::size_t k = 0; k < n.type->outputs().size(); ++k)
       consider(n, PortHit{int(i), true, kInputKey, int(k)});
+  }
+  for (int row = 0; row <= int(doc.namedOutputs.size()); ++row) {  // the output box's sockets
+    const Vec2 q = outputSocket(doc, row);
+    const float d = std::hypot(q.x - p.x, q.y - p.y);
+    if (d <= bestD) {
+      bestD = d;
+      best = PortHit{kOutputBox, false, kInputKey, row};
+    }
   }
   return best;
 }
@@ -205,6 +266,14 @@ Result<LinkEdit> connection(const Document& doc, const PortHit& a, const PortHit
   const PortHit& out = a.output ? a : b;
   const PortHit& in = a.output ? b : a;
   const auto valid = [&](int i) { return i >= 0 && std::size_t(i) < doc.nodes.size() && doc.nodes[std::size_t(i)].type; };
+  if (in.node == kOutputBox) {  // into the output box: the terrain or a named output reads the port
+    if (!valid(out.node) || !outputLink(doc, in.port)) return Error("cannot link: no such node or output");
+    const Node& producer = doc.nodes[std::size_t(out.node)];
+    const auto outputs = producer.type->outputs();
+    if (out.port < 0 || std::size_t(out.port) >= outputs.size())
+      return Error("a " + std::string(producer.typeName()) + " node has no output port " + std::to_string(out.port));
+    return LinkEdit{{}, kInputKey, PortRef::to(producer.id, outputs[std::size_t(out.port)].name), in.port};
+  }
   if (!valid(out.node) || !valid(in.node)) return Error("cannot link: no such node");
   const Node& producer = doc.nodes[std::size_t(out.node)];
   const Node& consumer = doc.nodes[std::size_t(in.node)];

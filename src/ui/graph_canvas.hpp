@@ -63,6 +63,20 @@ Vec2 portPosition(const Node& n, const PortHit& port);
 // not in the document.
 std::optional<PortHit> producerPort(const Document& doc, const PortRef& link);
 
+// The output box (Document::output and the named outputs, issue 27): "Output" with one input socket per
+// output, row 0 the terrain, row k named output k - 1. Its sockets are PortHits with node kOutputBox (an
+// input, port: the row). At Document::outputX/Y when outputPlaced, else right of the graph at the height of
+// the output's node.
+inline constexpr int kOutputBox = -2;
+Rect outputBox(const Document& doc);
+Vec2 outputSocket(const Document& doc, int row);
+// The link of output row `row` (Document::output, a named output's); null for a row there is not.
+const PortRef* outputLink(const Document& doc, int row);
+
+// The stack panel's order (issue 27): every node after the nodes it reads (inputs above their consumers),
+// otherwise the document order (a stack built top to bottom shows as it is). Indices into Document::nodes.
+std::vector<std::size_t> stackOrder(const Document& doc);
+
 // The topmost node whose box contains `p` (the last in document order: drawn last); -1 if none.
 int hitNode(const Document& doc, Vec2 p);
 // The port nearest to `p` within `radius` (canvas units); nullopt if none.
@@ -93,6 +107,7 @@ struct LinkEdit {
   std::string consumer;
   std::string_view slot = kInputKey;
   PortRef link;
+  int outputRow = -1;  // >= 0: into the output box's row instead (consumer empty): cmd::setOutput
 };
 Result<LinkEdit> connection(const Document& doc, const PortHit& a, const PortHit& b);
 

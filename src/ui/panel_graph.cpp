@@ -98,7 +98,7 @@ EditCommand withLayout(const State& st, const Document& doc, EditCommand command
 }
 
 // The add menu: a search field and the matching node types by category; the new node goes where the menu
-// opened, before the last node of the order (the terrain output stays the same).
+// opened, at the end of the order (the terrain output stays the same: Document::output names it).
 void drawAddMenu(EditorModel& m, State& st) {
   ImGui::SetNextWindowSizeConstraints(ImVec2(240, 0), ImVec2(420, 380));  // a long list scrolls
   if (!ImGui::BeginPopup("graph-add")) return;
@@ -134,8 +134,7 @@ void drawAddMenu(EditorModel& m, State& st) {
       n.x = at.x;
       n.y = at.y;
       n.placed = true;
-      const int count = int(m.document().nodes.size());
-      EditCommand add = withLayout(st, m.document(), cmd::addNode(n, count > 0 ? count - 1 : -1));
+      EditCommand add = withLayout(st, m.document(), cmd::addNode(n, -1));
       m.queue([&m, &st, add, id = n.id] {
         if (m.execute(add)) {
           m.select(id);
@@ -218,7 +217,7 @@ void handleLeftPress(EditorModel& m, State& st, const ImGuiIO& io, const Frame& 
   if (const auto port = canvas::hitPort(doc, f.mc, f.portRadius)) {
     st.drag = State::Drag::Link;
     st.linkFrom = *port;
-    if (!port->output) {
+    if (!port->output && port->node >= 0) {
       const Node& consumer = doc.nodes[std::size_t(port->node)];
       if (const auto from = canvas::producerPort(doc, consumer.link(port->slot))) {
         st.linkFrom = *from;  // dragging the link off its input: the producer's end stays
@@ -264,6 +263,9 @@ void dropLink(EditorModel& m, State& st, const Frame& f) {
     auto edit = canvas::connection(doc, st.linkFrom, *target);
     if (!edit) {
       m.setStatus("Link refused: " + edit.error().describe(), true);
+    } else if (edit->outputRow >= 0) {  // into the output box: the terrain (row 0) or a named output
+      const std::string name = edit->outputRow == 0 ? std::string() : doc.namedOutputs[std::size_t(edit->outputRow) - 1].name;
+      m.queue(withLayout(st, m.document(), cmd::setOutput(name, edit->link)));
     } else if (st.detached) {
       const std::string from = doc.nodes[std::size_t(st.detached->node)].id;
       m.queue(withLayout(st, m.document(),
@@ -500,6 +502,41 @@ void drawInfoLine(ImDrawList* dl, const Frame& f, int drawn, int vertices) {
     dl->AddText(ImVec2(f.origin.x + 20, f.origin.y + 20), IM_COL32(170, 170, 180, 255), "Empty: right-click to add a node");
 }
 
+// The output box: "Output" with one socket per output (the terrain, then the named outputs) and the links
+// into them.
+void drawOutputBox(ImDrawList* dl, const Frame& f, const Look& look) {
+  const canvas::Rect box = canvas::outputBox(f.doc);
+  if (!box.overlaps(look.visible)) return;
+  const float z = look.z;
+  ImFont* font = ImGui::GetFont();
+  const float fontPx = ImGui::GetFontSize() * std::min(z, 1.6f);
+  const ImVec2 p0 = im(f.view.toScreen(box.min, f.origin)), p1 = im(f.view.toScreen(box.max, f.origin));
+  dl->AddRectFilled(p0, p1, rgba(40, 43, 50, 0.95f), 4.0f * std::min(z, 1.0f));
+  dl->AddRectFilled(p0, ImVec2(p1.x, p0.y + graph::kHeaderHeight * z), rgba(50, 120, 160, 1.0f), 4.0f * std::min(z, 1.0f),
+                    ImDrawFlags_RoundCornersTop);
+  dl->AddRect(p0, p1, rgba(90, 200, 255, 1.0f), 4.0f * std::min(z, 1.0f), 0, std::max(1.5f * z, 1.0f));
+  if (fontPx >= 6.0f)
+    dl->AddText(font, fontPx, ImVec2(p0.x + 6 * z, p0.y + (graph::kHeaderHeight * z - fontPx) * 0.5f),
+                rgba(240, 240, 240, 1.0f), "Output");
+  for (int row = 0; row <= int(f.doc.namedOutputs.size()); ++row) {
+    const Vec2 socket = canvas::outputSocket(f.doc, row);
+    const ImVec2 s = im(f.view.toScreen(socket, f.origin));
+    dl->AddCircleFilled(s, std::max(4.0f * z, 2.0f), rgba(200, 200, 210, 1.0f));
+    if (fontPx >= 6.0f && !look.tiny) {
+      const std::string label = row == 0 ? std::string("terrain") : f.doc.namedOutputs[std::size_t(row) - 1].name;
+      dl->AddText(font, fontPx, ImVec2(s.x + 8 * z, s.y - fontPx * 0.5f), rgba(210, 210, 220, 1.0f), label.c_str());
+    }
+    const PortRef* link = canvas::outputLink(f.doc, row);
+    if (!link || link->empty()) continue;
+    const auto from = canvas::producerPort(f.doc, *link);
+    if (!from) continue;
+    const auto cv = canvas::linkCurve(canvas::portPosition(f.doc.nodes[std::size_t(from->node)], *from), socket);
+    dl->AddBezierCubic(im(f.view.toScreen(cv[0], f.origin)), im(f.view.toScreen(cv[1], f.origin)),
+                       im(f.view.toScreen(cv[2], f.origin)), im(f.view.toScreen(cv[3], f.origin)),
+                       rgba(90, 200, 255, 1.0f), look.thick, 0);
+  }
+}
+
 // All the drawing, clipped to the canvas.
 void drawCanvas(EditorModel& m, const State& st, const ImGuiIO& io, const Frame& f) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -517,8 +554,9 @@ void drawCanvas(EditorModel& m, const State& st, const ImGuiIO& io, const Frame&
   if (look.coarse)
     dl->Flags &= ~(ImDrawListFlags_AntiAliasedLines | ImDrawListFlags_AntiAliasedLinesUseTex | ImDrawListFlags_AntiAliasedFill);
   drawLinks(dl, st, f, look);
+  drawOutputBox(dl, f, look);
   const Error* evalError = m.evaluationError();
-  const std::string& outputId = f.doc.nodes.empty() ? std::string() : f.doc.nodes.back().id;
+  const std::string& outputId = f.doc.output.node;
   int drawn = 0;
   for (std::size_t i = 0; i < f.doc.nodes.size(); ++i) {
     if (!canvas::nodeBox(f.doc.nodes[i]).overlaps(look.visible)) continue;  // off screen

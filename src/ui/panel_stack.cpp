@@ -11,6 +11,7 @@
 
 #include "core/node.hpp"
 #include "ui/edit_commands.hpp"
+#include "ui/graph_canvas.hpp"
 
 namespace orogen::ui::panels {
 
@@ -65,7 +66,9 @@ void drawStack(EditorModel& m, UiState& ui) {
   const float rowH = ImGui::GetFrameHeightWithSpacing();
   const float listH = std::clamp(rowH * float(doc.nodes.size()) + 8.0f, rowH * 3.0f, rowH * 10.0f);
   ImGui::BeginChild("stack-list", ImVec2(0, listH), true);
-  for (std::size_t i = 0; i < doc.nodes.size(); ++i) {
+  // In the graph's order (inputs above their consumers); the terrain's node is marked. Moves act on the
+  // document order and never change which node is the terrain (Document::output).
+  for (const std::size_t i : canvas::stackOrder(doc)) {
     const Node& n = doc.nodes[i];
     ImGui::PushID(n.id.c_str());
     bool enabled = n.enabled;
@@ -85,7 +88,9 @@ void drawStack(EditorModel& m, UiState& ui) {
     } else {
       const Error* err = m.evaluationError();
       const bool failed = err && err->context().node == n.id;  // this node stopped the evaluation
-      const std::string label = (failed ? "(!) " : "") + nodeDisplay(n) + "  (" + std::string(n.typeName()) + ")";
+      const bool terrain = doc.output.node == n.id;
+      const std::string label = (failed ? "(!) " : "") + nodeDisplay(n) + "  (" + std::string(n.typeName()) + ")" +
+                                (terrain ? "  -> terrain" : "");
       if (failed) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
       const bool clicked =
           ImGui::Selectable(label.c_str(), m.selectedId() == n.id, ImGuiSelectableFlags_AllowDoubleClick);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/evaluator.hpp"
 #include "ui/edit_commands.hpp"
 
 namespace orogen::ui {
@@ -237,6 +238,74 @@ TEST(EditCommands, StackEditsKeepTheChain) {
   // Duplicate: the copy works on the original, the node below on the copy.
   ASSERT_TRUE(s.execute(cmd::duplicateNode("ridged", "ridged-2")).ok());
   EXPECT_EQ(s.document().findNode("ridged-2")->link(kInputKey).node, "ridged");
+}
+
+// Issue 27: the terrain is Document::output. Moving a node in the stack never changes which node it is:
+// a side node moved below the terrain's node does not become the terrain, nor does the terrain's node moved
+// above it stop being the terrain, and the heights stay the same.
+TEST(EditCommands, MovingANodeInTheStackLeavesTheOutputAndTheTerrain) {
+  Document d;
+  d.terrain.width = d.terrain.height = 33;
+  ASSERT_TRUE(d.addNode("fbm"));
+  ASSERT_TRUE(d.addNode("terrace"));  // the terrain: terrace(fbm)
+  auto side = d.makeNode("ridged");
+  ASSERT_TRUE(side);
+  CommandStack s(d);
+  ASSERT_TRUE(s.execute(cmd::addNode(*side, 1)).ok());  // the canvas's add: no links, the output stays
+  ASSERT_EQ(s.document().output, PortRef::parse("terrace"));
+  const auto terrain = [&] {
+    auto r = evaluate(s.document());
+    EXPECT_TRUE(r) << r.error().describe();
+    return r ? *r->heightmap : Heightmap();
+  };
+  const Heightmap before = terrain();
+  ASSERT_TRUE(s.execute(cmd::moveNode("ridged", +1)).ok());  // fbm, terrace, ridged: ridged is last
+  EXPECT_EQ(s.document().nodes.back().id, "ridged");
+  EXPECT_EQ(s.document().output, PortRef::parse("terrace"));
+  EXPECT_EQ(terrain(), before);
+  ASSERT_TRUE(s.execute(cmd::moveNode("ridged", -1)).ok());   // fbm, ridged, terrace: the terrace reads it
+  EXPECT_EQ(s.document().output, PortRef::parse("terrace"));
+  ASSERT_TRUE(s.execute(cmd::moveNode("terrace", -1)).ok());  // fbm, terrace(fbm), ridged: ridged last again
+  EXPECT_EQ(s.document().output, PortRef::parse("terrace"));
+  EXPECT_EQ(s.document().findNode("terrace")->link(kInputKey), PortRef::parse("fbm"));
+  EXPECT_EQ(terrain(), before);
+}
+
+// The output's link is an undoable edit (the graph canvas's link into the output box); removing the output's
+// node makes what it read the terrain; adding on the terrain's node (the stack's add) makes the new node it.
+TEST(EditCommands, SetOutputIsValidatedUndoableAndFollowsRemoveAndInsert) {
+  CommandStack s(threeNodes());  // constant <- ridged <- blur (the output)
+  const Document start = s.document();
+  ASSERT_TRUE(s.execute(cmd::setOutput("", PortRef::parse("ridged"))).ok());
+  EXPECT_EQ(s.document().output, PortRef::parse("ridged"));
+  EXPECT_EQ(s.undoDescription(), "Link the terrain output to ridged");
+  const Status bad = s.execute(cmd::setOutput("", PortRef::parse("nothing")));
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message(), "output 'nothing' names no node (nodes: constant, ridged, blur)");
+  EXPECT_FALSE(s.execute(cmd::setOutput("", PortRef::parse("ridged:flow"))).ok());
+  EXPECT_FALSE(s.execute(cmd::setOutput("mask", PortRef::parse("ridged"))).ok()) << "no such named output";
+  EXPECT_EQ(s.undoCount(), 1u);
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.document(), start);
+  // Remove the output's node: its input becomes the terrain.
+  ASSERT_TRUE(s.execute(cmd::removeNode("blur")).ok());
+  EXPECT_EQ(s.document().output, PortRef::parse("ridged"));
+  ASSERT_TRUE(s.undo());
+  // Insert below the output's node: the new node is the terrain; inserted above it: not.
+  auto t = s.document().makeNode("terrace");
+  ASSERT_TRUE(s.execute(cmd::insertNode(*t, -1)).ok());
+  EXPECT_EQ(s.document().output, PortRef::parse("terrace"));
+  ASSERT_TRUE(s.undo());
+  ASSERT_TRUE(s.execute(cmd::insertNode(*t, 1)).ok());
+  EXPECT_EQ(s.document().output, PortRef::parse("blur"));
+  ASSERT_TRUE(s.undo());
+  // Named outputs: linked and unlinked by name.
+  Document named = start;
+  named.namedOutputs = {{"rock-mask", {}}};
+  CommandStack n(named);
+  ASSERT_TRUE(n.execute(cmd::setOutput("rock-mask", PortRef::parse("constant"))).ok());
+  EXPECT_EQ(n.document().namedOutputs[0].link, PortRef::parse("constant"));
+  EXPECT_EQ(*n.document().findOutput("outputs.rock-mask"), PortRef::parse("constant"));
 }
 
 TEST(EditCommands, MoveThatBreaksALinkIsRefusedAndRemoveClearsLinks) {

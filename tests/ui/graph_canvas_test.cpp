@@ -243,15 +243,71 @@ TEST(GraphCanvas, DuplicateKeepsInputsAndRewiresInternalLinks) {
   EXPECT_EQ(t2->y, graph::kGridStep);
   EXPECT_EQ(t2->name, r.findNode("terrace")->name + " copy");
   EXPECT_LT(r.indexOf("terrace-2"), r.indexOf("hydraulic-2"));
-  EXPECT_EQ(r.nodes.back().id, "perlin") << "the last node of the order stays the terrain output";
+  EXPECT_EQ(r.output, d.output) << "the terrain output stays the same";
   EXPECT_TRUE(r.validate()) << r.validate().error().describe();
-  // Duplicating the last node keeps it last.
-  ASSERT_TRUE(s.execute(cmd::duplicateNodes({"perlin"}, cmd::duplicateIds(s.document(), {"perlin"}))));
-  EXPECT_EQ(s.document().nodes.back().id, "perlin");
-  EXPECT_TRUE(s.document().findNode("perlin-2"));
+  // Duplicating the output's node keeps the output where it was (the copy goes after it).
+  ASSERT_TRUE(s.execute(cmd::duplicateNodes({d.output.node}, cmd::duplicateIds(s.document(), {d.output.node}))));
+  EXPECT_EQ(s.document().output, d.output);
+  EXPECT_EQ(s.document().indexOf(d.output.node + "-2"), s.document().indexOf(d.output.node) + 1);
   s.undo();
   s.undo();
   EXPECT_EQ(s.document(), d);
+}
+
+// Issue 27: the output box. Dragging a node's port onto its terrain socket (either way) asks for
+// cmd::setOutput; the socket is hit where it is drawn; the edit is undoable and changes the terrain.
+TEST(GraphCanvas, LinkingIntoTheOutputBoxSetsTheTerrain) {
+  Document d = chain();  // the terrain: perlin (the last added)
+  d.namedOutputs = {{"rock-mask", {}}};
+  CommandStack s(d);
+  const canvas::Rect box = canvas::outputBox(d);
+  EXPECT_GT(box.min.x, canvas::graphBounds(d)->max.x) << "right of the graph";
+  const Vec2 terrainSocket = canvas::outputSocket(d, 0);
+  const auto hit = canvas::hitPort(d, terrainSocket, 4.0f);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(*hit, (canvas::PortHit{canvas::kOutputBox, false, kInputKey, 0}));
+  const auto maskHit = canvas::hitPort(d, canvas::outputSocket(d, 1), 4.0f);
+  ASSERT_TRUE(maskHit);
+  EXPECT_EQ(maskHit->port, 1);
+  const canvas::PortHit hydraulicHeight{d.indexOf("hydraulic"), true, kInputKey, 0};
+  for (const bool reversed : {false, true}) {
+    auto edit = reversed ? canvas::connection(d, *hit, hydraulicHeight) : canvas::connection(d, hydraulicHeight, *hit);
+    ASSERT_TRUE(edit) << edit.error().describe();
+    EXPECT_EQ(edit->outputRow, 0);
+    EXPECT_EQ(edit->link, PortRef::parse("hydraulic"));
+  }
+  EXPECT_FALSE(canvas::connection(d, *hit, canvas::PortHit{d.indexOf("fbm"), false, kInputKey, 0}))
+      << "an input to the output's input";
+  ASSERT_TRUE(s.execute(cmd::setOutput("", canvas::connection(d, hydraulicHeight, *hit)->link)).ok());
+  EXPECT_EQ(s.document().output, PortRef::parse("hydraulic"));
+  EXPECT_EQ(s.document().outputNode()->id, "hydraulic");
+  // A port into the named output's socket.
+  const canvas::PortHit hydraulicPort1{d.indexOf("hydraulic"), true, kInputKey, 1};
+  auto named = canvas::connection(d, hydraulicPort1, *maskHit);
+  ASSERT_TRUE(named) << named.error().describe();
+  EXPECT_EQ(named->outputRow, 1);
+  ASSERT_TRUE(s.execute(cmd::setOutput("rock-mask", named->link)).ok());
+  EXPECT_EQ(s.document().namedOutputs[0].link.node, "hydraulic");
+  EXPECT_FALSE(s.document().namedOutputs[0].link.port.empty());
+  s.undo();
+  s.undo();
+  EXPECT_EQ(s.document(), d);
+  // A placed output box sits where the document says.
+  Document placed = d;
+  placed.outputX = -500.0f;
+  placed.outputY = 80.0f;
+  placed.outputPlaced = true;
+  EXPECT_EQ(canvas::outputBox(placed).min, (Vec2{-500.0f, 80.0f}));
+}
+
+// The stack panel orders by the graph: a node reading one further down the document shows below it.
+TEST(GraphCanvas, StackOrderPutsInputsAboveTheirConsumers) {
+  Document d = chain();  // fbm, terrace(fbm), hydraulic(terrace), perlin
+  EXPECT_EQ(canvas::stackOrder(d), (std::vector<std::size_t>{0, 1, 2, 3}));
+  d.nodes[3].link(kInputKey) = {};  // perlin stands alone; the terrace's mask reads it (below in the document)
+  d.nodes[1].link(kMaskKey) = PortRef::parse("perlin");
+  ASSERT_TRUE(d.validate()) << d.validate().error().describe();
+  EXPECT_EQ(canvas::stackOrder(d), (std::vector<std::size_t>{0, 3, 1, 2}));
 }
 
 TEST(GraphCanvas, AddNodeWithoutAPositionGetsOneThatOverlapsNothing) {
