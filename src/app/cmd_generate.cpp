@@ -31,7 +31,7 @@ namespace {
 Result<PortExport> parseExport(const Document& doc, const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-    return Error::usage("--export " + text + ": expected NODE[:PORT]=FILE");
+    return Error::usage("--export " + text + ": expected NODE[:PORT]=FILE or outputs.NAME=FILE");
   auto ref = doc.findOutput(std::string_view(text).substr(0, eq));
   if (!ref) return Error::usage("--export " + text + ": " + ref.error().message());
   if (!doc.findNode(ref->node)->enabled) return Error::usage("--export " + text + ": node '" + ref->node + "' is disabled");
@@ -453,7 +453,8 @@ Subcommand addGenerateCommand(CLI::App& root) {
   cmd->add_option("--save-project", args->saveProject, "Also save the resulting document as a project file");
   cmd->add_option("--export", args->exports,
                   "NODE[:PORT]=FILE: also write a node's output (its height, or a port such as "
-                  "stream-power:flow, a 0..1 mask) in any heightmap format, with its sidecar (repeatable)");
+                  "stream-power:flow, a 0..1 mask) in any heightmap format, with its sidecar (repeatable); "
+                  "outputs.NAME=FILE: the project's named output NAME");
   cmd->add_option("--splat-maps", args->splatMaps,
                   "PREFIX: also write the material layers' weights: PREFIX_splat0.png... (RGBA, four layers "
                   "each, Unity), PREFIX_LAYER.png (grayscale, Unreal) and PREFIX.json (see docs/materials.md)");

@@ -103,6 +103,12 @@ orogen_cli_test(generate_help_lists_flags 0 "--normal-map" -- ${O} generate --he
 # ---- node ports (issue 12): --export NODE[:PORT]=FILE for every erosion port and image format
 orogen_cli_test(generate_export_ports 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_ports.sh ${O} ${GEN_OUT} ${GEN_DATA})
 
+# ---- the explicit output (issue 27): --export outputs.NAME writes a named output; an unknown name lists them
+orogen_cli_test(generate_named_output 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_outputs.sh ${O} ${GEN_OUT} ${GEN_DATA})
+orogen_cli_test(generate_unknown_named_output 2 "^error: --export outputs.nope=.*: no output 'outputs.nope' \\(named outputs: outputs.rock-mask\\)$"
+                --lines 1 -- ${O} generate ${GEN_DATA}/named_outputs.xml -o ${GEN_OUT}/unknown-output.png
+                --export outputs.nope=${GEN_OUT}/nope.png)
+
 # ---- path node (issue 13): --export-paths FILE.{geojson,csv}, the beds' grade along the polylines
 orogen_cli_test(generate_export_paths 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_paths.sh ${O} ${GEN_OUT} ${GEN_DATA})
 
