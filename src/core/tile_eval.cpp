@@ -28,6 +28,10 @@ RangePass rangePass(const Document& document, const TileGrid& grid, const Tiling
         upstream.nodes.push_back(n);
         break;
       }
+  // Its terrain: the last node it keeps (a range node or one feeding one: needed anyway), as before the
+  // output was explicit; the named outputs may name nodes it left out.
+  upstream.output = upstream.nodes.empty() ? PortRef{} : PortRef{upstream.nodes.back().id, {}};
+  upstream.namedOutputs.clear();
   EvalOptions& opt = pass.options;
   opt.threads = threads;
   opt.recordInputRanges = true;
