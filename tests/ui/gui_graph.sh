@@ -46,7 +46,8 @@ node "$OUT/add.xml" terrace | grep -q 'type="terrace"' || fail "add: no terrace 
 [ "$(input_of "$OUT/add.xml" terrace)" = hills ] || fail "add: Terracing should read Hills"
 [ "$(input_of "$OUT/add.xml" out)" = terrace ] || fail "add: Out should read Terracing"
 order=$(grep -o '<node id="[a-z0-9-]*"' "$OUT/add.xml" | cut -d'"' -f2 | tr '\n' ' ')
-[ "$order" = "hills terrace out " ] || fail "add: the new node goes before the terrain output: order $order"
+[ "$order" = "hills out terrace " ] || fail "add: the new node goes at the end of the order: order $order"
+grep -q '<output input="out"' "$OUT/add.xml" || fail "add: the terrain output should stay Out (issue 27)"
 "$BIN" generate "$DATA/graph_edit.xml" -o "$OUT/before.r16" >/dev/null 2>&1 || fail "generate the original"
 "$BIN" generate "$OUT/add.xml" -o "$OUT/after.r16" >/dev/null 2>&1 || fail "generate the edited project"
 ! cmp -s "$OUT/before.r16" "$OUT/after.r16" || fail "add: the terrain did not change"
