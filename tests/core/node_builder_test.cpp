@@ -234,6 +234,7 @@ TEST(NodeTypeBuilder, TheDocumentedExampleWorksAndIsTileExact) {
   d.nodes[1].link(kInputKey) = {};
   d.nodes.push_back(nodeOf(ripples, "ripples", "fbm"));
   d.nodes.back().link("damping") = PortRef{"radial", {}};
+  d.output = PortRef{"ripples", {}};
   ASSERT_TRUE(d.validate()) << d.validate().error().describe();
   const Heightmap base = evalOk(d);
   link(d, "ripples.height=radial,0,0.05");
