@@ -182,6 +182,19 @@ void BM_EvaluateMidpoint(benchmark::State& state) { evaluateDoc(state, doc(int(s
 // `orogen generate --stats` doing the same work.
 BENCHMARK(BM_EvaluateFbm8)->Args({1025, 1})->Args({1025, 2})->Args({4097, 2})->Args({16385, 2})->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 
+// A map-driven amplitude against a constant one (issue 27: at most 10 % more): radial, then an 8-octave fBm
+// reading it; last_node_ms is the fBm node's time with its amplitude driven by the radial map (third argument
+// 1: the value map's fill included) or its own value (0). Both runs evaluate the radial node.
+void BM_FbmDrivenAmplitude(benchmark::State& state) {
+  orogen::Document d = doc(int(state.range(0)), {"radial", "fbm"});
+  if (state.range(2) != 0 && !d.applyLink("fbm.amplitude=radial,0,0.5")) {
+    state.SkipWithError("--link failed");
+    return;
+  }
+  evaluateDoc(state, d);
+}
+BENCHMARK(BM_FbmDrivenAmplitude)->Args({1025, 2, 0})->Args({1025, 2, 1})->Args({1025, 1, 0})->Args({1025, 1, 1})->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+
 // The evaluation's statistics of the final map (min, max, mean, stddev), and with the editor's histogram.
 void BM_Stats(benchmark::State& state) {
   const int n = int(state.range(0));

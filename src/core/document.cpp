@@ -425,13 +425,16 @@ Status Document::applyLink(std::string_view assignment) {
   ParamDriver d{link, spec->min, node.params.get(a->key)};
   if (!range.empty()) {
     const auto comma = range.find(',');
-    const ParamSpec rangeSpec = floatParam(spec->key, spec->label, spec->min, spec->max, 0.0, spec->unit, spec->help);
+    // Any finite numbers here; the range check below names the allowed one.
+    const ParamSpec rangeSpec = floatParam(spec->key, spec->label, -1.0e300, 1.0e300, 0.0, spec->unit, spec->help);
     auto lo = parseParamValue(rangeSpec, range.substr(0, comma));
     auto hi = comma == std::string_view::npos ? Result<double>(Error::usage("expected MIN,MAX"))
                                               : parseParamValue(rangeSpec, range.substr(comma + 1));
     if (!lo || !hi)
       return Error::usage("link '" + std::string(assignment) + "': MIN,MAX must be two numbers " +
                           spec->allowedRange()).inNode(node.id);
+    if (auto st = ParamSet(node.params).setDriver(a->key, ParamDriver{link.empty() ? PortRef{node.id, {}} : link, *lo, *hi}); !st)
+      return std::move(st.error().inNode(node.id));
     d.min = *lo;
     d.max = *hi;
   }

@@ -177,19 +177,6 @@ void applyMask(const Heightmap& input, const Heightmap& mask, Heightmap& out, Ro
   });
 }
 
-// A driven parameter's value at each sample: min + (max - min) * map, clamped to the parameter's range (in
-// double, so a map of 1 with min 0 and max v gives float(v): the bits of the undriven value).
-void drivenValues(const ParamSpec& spec, const ParamDriver& d, const Heightmap& map, Heightmap& out, RowRunner& rows) {
-  const int w = out.width();
-  rows.forRows(out.height(), [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const float* m = map.row(y);
-      float* o = out.row(y);
-      for (int x = 0; x < w; ++x) o[x] = float(std::clamp(d.min + (d.max - d.min) * double(m[x]), spec.min, spec.max));
-    }
-  });
-}
-
 // An input as the node's key sees it: the producer's key and the port it reads.
 struct InputKey {
   std::uint64_t key = 0;
@@ -502,12 +489,11 @@ Result<MemoryEstimate> estimateMemory(const Document& doc, const EvalOptions& op
     }
     alive[i] = portMaps(plan, i);
     live += alive[i];
-    const int driven = int(plan.drivers[i].size());  // the driven parameters' value maps, while the node runs
-    const std::uint64_t bytes = std::uint64_t(live + driven) * e.mapBytes +
-                                std::uint64_t(node.type->scratchBytesPerSample() * double(samples));
+    const std::uint64_t bytes =
+        std::uint64_t(live) * e.mapBytes + std::uint64_t(node.type->scratchBytesPerSample() * double(samples));
     if (bytes > e.peakBytes) {
       e.peakBytes = bytes;
-      e.peakMaps = live + driven;
+      e.peakMaps = live;
       e.peakNode = node.id;
     }
     for (const Source& s : plan.inputs[i])
@@ -626,16 +612,12 @@ Result<EvalResult> evaluate(const Document& doc, const EvalOptions& opt) {
                          : mixSeed(terrain.seed, 0);
       // Generators ignore ctx.input; filters get the flat map when they have no input.
       const Heightmap* ctxInput = inputPtr ? inputPtr : (cat == NodeCategory::Generator ? nullptr : &zeroMap());
-      // Driven parameters: each sample's value, min + (max - min) * map clamped to the parameter's range.
-      std::vector<std::shared_ptr<Heightmap>> driverMaps;
+      // Driven parameters: their maps as they are (NodeRun::field computes each row's values).
       std::vector<const Heightmap*> drivers;
       for (std::size_t d = 0; d < plan.drivers[i].size(); ++d) {
         const std::size_t p = plan.drivers[i][d];
         if (drivers.size() <= p) drivers.resize(p + 1, nullptr);
-        driverMaps.push_back(pool.acquire(W, H, extent, rows, false));
-        drivenValues(node.params.schema()[p], *node.params.driver(p), *mapOf(src[inputMaps.size() + d]),
-                     *driverMaps.back(), rows);
-        drivers[p] = driverMaps.back().get();
+        drivers[p] = mapOf(src[inputMaps.size() + d]).get();
       }
       rows.setProgressSpan(spanBegin, spanEnd);
       NodeRunContext ctx{node.params, terrain, seed, ctxInput, in2.get(), rows, doc.baseDir};

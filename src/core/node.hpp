@@ -85,9 +85,9 @@ struct NodeRunContext {
   // Every declared input's map by NodeType::inputs() index (input, input2 and mask included); null where the
   // link is empty (an optional input: see its InputSpec::whenEmpty).
   std::span<const Heightmap* const> inputs = {};
-  // The maps driving per-sample parameters (ParamDriver), by schema index, already holding each sample's value
-  // (min + (max - min) * map, clamped to the parameter's range); null or missing: the parameter's own value.
-  // Types read them through NodeRun::field (core/node_builder.hpp).
+  // The maps driving per-sample parameters (ParamDriver), by schema index, as their producers made them; null
+  // or missing: the parameter's own value. Types read them through NodeRun::field (core/node_builder.hpp),
+  // which applies the driver's range row by row.
   std::span<const Heightmap* const> drivers = {};
   // Where this evaluation's maps lie in the world: the world's size, spacing and the maps' origin (a tile's
   // window; 0, 0 for the whole world). Part of every node's cache key, as the world ranges are.

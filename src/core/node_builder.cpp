@@ -19,14 +19,35 @@ const Heightmap* NodeRun::input(InputHandle h) const {
   return std::size_t(h.index) < ctx_.inputs.size() ? ctx_.inputs[std::size_t(h.index)] : nullptr;
 }
 
+const float* RowField::drivenRow(int y) const {
+  // One buffer per parameter per thread: rows of one field on one thread are asked for one after another.
+  thread_local std::vector<std::vector<float>> buffers;
+  if (buffers.size() <= std::size_t(index_)) buffers.resize(std::size_t(index_) + 1);
+  std::vector<float>& buf = buffers[std::size_t(index_)];
+  const int w = map_->width();
+  if (buf.size() < std::size_t(w)) buf.resize(std::size_t(w));
+  const float* m = map_->row(y);
+  float* o = buf.data();
+  for (int x = 0; x < w; ++x) {
+    const float v = lo_ + span_ * m[x];
+    o[x] = v < floor_ ? floor_ : (v > ceil_ ? ceil_ : v);
+  }
+  return o;
+}
+
 RowField NodeRun::field(FieldHandle h) const {
   RowField f;
   const std::size_t i = std::size_t(h.index);
   f.value_ = ctx_.params.values()[i];
-  if (i < ctx_.drivers.size() && ctx_.drivers[i]) {
-    const Heightmap& m = *ctx_.drivers[i];
-    f.data_ = m.row(0);
-    f.stride_ = std::ptrdiff_t(m.width());
+  f.index_ = h.index;
+  const ParamDriver* d = ctx_.params.driver(i);
+  if (d && i < ctx_.drivers.size() && ctx_.drivers[i]) {
+    const ParamSpec& spec = ctx_.params.schema()[i];
+    f.map_ = ctx_.drivers[i];
+    f.lo_ = float(d->min);
+    f.span_ = float(d->max) - float(d->min);
+    f.floor_ = float(spec.min);
+    f.ceil_ = float(spec.max);
     return f;
   }
   // Undriven: one row holding the value, read by every row. (Kept by this NodeRun, which outlives run().)
@@ -34,7 +55,7 @@ RowField NodeRun::field(FieldHandle h) const {
   if (self.constants_.size() <= i) self.constants_.resize(i + 1);
   std::vector<float>& row = self.constants_[i];
   row.assign(std::size_t(width()), float(f.value_));
-  f.data_ = row.data();
+  f.constant_ = row.data();
   return f;
 }
 

@@ -50,19 +50,23 @@ struct PortHandle {
   int index = -1;
 };
 
-// A per-sample parameter's values, row by row: the driving map's (already min + (max - min) * map, clamped to
-// the parameter's range) or, undriven, the parameter's value in every column of a shared row. Node code reads
-// row(y)[x] either way: one code path for a constant and a map.
+// A per-sample parameter's values, row by row: driven, min + (max - min) * map clamped to the parameter's
+// range (in float), computed for the row asked for; undriven, the parameter's value in every column of a shared
+// row. Node code reads row(y)[x] either way: one code path for a constant and a map. Take the row pointer once
+// per row: it stays valid until the next row() of this field on this thread.
 class RowField {
  public:
-  const float* row(int y) const { return data_ + std::ptrdiff_t(y) * stride_; }
-  bool varies() const { return stride_ != 0; }
+  const float* row(int y) const { return map_ ? drivenRow(y) : constant_; }
+  bool varies() const { return map_ != nullptr; }
   double value() const { return value_; }  // the parameter's own value (the slider), exact
 
  private:
   friend class NodeRun;
-  const float* data_ = nullptr;
-  std::ptrdiff_t stride_ = 0;
+  const float* drivenRow(int y) const;
+  const float* constant_ = nullptr;  // undriven: width copies of float(value)
+  const Heightmap* map_ = nullptr;   // driven: the driving map as it is
+  float lo_ = 0.0f, span_ = 0.0f, floor_ = 0.0f, ceil_ = 0.0f;
+  int index_ = 0;                    // the parameter's schema index (which thread buffer)
   double value_ = 0.0;
 };
 

@@ -63,11 +63,20 @@ std::string nodesReferenceMarkdown() {
       md += "\nInputs: ";
       for (const InputSpec& slot : t->inputs())
         md += std::string(&slot == t->inputs().data() ? "" : ", ") + "`" + std::string(slot.key) + "`";
+      // A type's own inputs say what they are (the category's are the same everywhere).
+      for (const InputSpec& in : t->ownInputs())
+        md += " (`" + std::string(in.key) + "`: " + cell(in.help) + (in.required ? "; required" : "") +
+              (in.whenEmpty.empty() ? std::string() : "; empty: " + std::string(in.whenEmpty)) + ")";
       md += ". Output ports: ";
       for (const PortSpec& port : t->outputs())
         md += std::string(&port == t->outputs().data() ? "" : "; ") + "`" + std::string(port.name) + "` (" +
               cell(port.help) + ")";
       md += ".\n";
+      std::string driven;
+      for (const ParamSpec& p : t->schema())
+        if (p.perSample) driven += (driven.empty() ? "`" : ", `") + std::string(p.key) + "`";
+      if (!driven.empty())
+        md += "\nA map may drive " + driven + " (`--link NODE.KEY=OTHER[:PORT][,MIN,MAX]`, docs/file-format.md).\n";
       // On tiles (docs/tiles.md): what a sample depends on.
       md += "\nReach on tiles: ";
       md += reachName(t->reach());

@@ -54,11 +54,15 @@ void spliceIn(Document& doc, std::size_t at, bool followOutput) {
 }
 
 // Takes node `id` out of every link: what read its height reads its input instead (as when it is disabled);
-// what read its other ports reads nothing; material masks that named it are cleared.
+// what read its other ports reads nothing; a parameter it drove takes its own value again; material masks
+// that named it are cleared.
 void unlinkEverywhere(Document& doc, const std::string& id, const PortRef& input) {
-  for (Node& n : doc.nodes)
+  for (Node& n : doc.nodes) {
     for (PortRef& link : n.links)
       if (link.node == id) link = link.port.empty() ? input : PortRef{};
+    for (ParamDriver& d : n.params.drivers())
+      if (d.link.node == id) d.link = d.link.port.empty() ? input : PortRef{};
+  }
   for (MaterialLayer& m : doc.materials)
     if (m.mask.node == id) m.mask = {};
   doc.unlinkOutputs(id, input);
@@ -196,6 +200,20 @@ EditCommand setMaterials(std::vector<MaterialLayer> layers, std::string dragKey)
           }};
 }
 
+EditCommand setDriver(std::string id, std::string key, ParamDriver driver, Merge merge) {
+  const std::string what = id + "." + key;
+  std::string mergeKey = merge == Merge::Drag ? "driver:" + what : std::string();
+  return {driver.empty() ? "Unlink the map of " + what : "Drive " + what + " by " + driver.link.text(),
+          std::move(mergeKey), [id, key, driver](Document& doc) -> Status {
+            auto n = find(doc, id);
+            if (!n) return std::move(n).error();
+            if (!driver.empty()) OROGEN_TRY(doc.validateDriver(**n, key, driver));
+            auto st = (*n)->params.setDriver(key, driver);
+            if (!st) return std::move(st.error().inNode(id));
+            return {};
+          }};
+}
+
 EditCommand setLink(std::string id, std::string_view slot, PortRef link) {
   const std::string what = std::string(slot) + " of " + id;
   return {link.empty() ? "Unlink " + what : "Link " + what + " to " + link.text(), {},
@@ -317,6 +335,9 @@ EditCommand duplicateNodes(std::vector<std::string> ids, std::vector<std::string
               for (PortRef& link : copy.links)
                 for (std::size_t j = 0; j < ids.size(); ++j)
                   if (!link.empty() && link.node == ids[j]) link.node = newIds[j];
+              for (ParamDriver& d : copy.params.drivers())
+                for (std::size_t j = 0; j < ids.size(); ++j)
+                  if (!d.empty() && d.link.node == ids[j]) d.link.node = newIds[j];
               copy.x += graph::kGridStep;
               copy.y += graph::kGridStep;
               copy.placed = true;

@@ -44,6 +44,9 @@ EditCommand setParam(std::string id, std::string key, double value, Merge merge 
 // Merge::Drag (a path point dragged in the viewport) the frames of the drag merge into one step.
 EditCommand setText(std::string id, std::string key, std::string text, Merge merge = Merge::Separate);
 EditCommand resetParam(std::string id, std::string key);
+// Drives per-sample parameter `key` of node `id` by a map (ParamDriver; an empty link: its own value again),
+// checked as Document::validateDriver() checks it. Merge::Drag merges a dragged range into one undo step.
+EditCommand setDriver(std::string id, std::string key, ParamDriver driver, Merge merge = Merge::Separate);
 // Replaces the terrain settings. `dragKey` (non-empty only while one field is dragged, e.g. "size") merges the
 // frames of that drag into one undo step; empty: a step of its own.
 EditCommand setTerrain(TerrainSettings settings, std::string dragKey = {});

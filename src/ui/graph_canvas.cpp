@@ -115,7 +115,7 @@ std::vector<std::size_t> stackOrder(const Document& doc) {
   std::vector<int> waiting(n, 0);
   std::vector<std::vector<std::size_t>> readers(n);
   for (std::size_t i = 0; i < n; ++i)
-    for (const PortRef& link : doc.nodes[i].links) {
+    for (const PortRef& link : doc.nodes[i].upstream()) {
       const int k = link.empty() ? -1 : doc.indexOf(link.node);
       if (k < 0 || std::size_t(k) == i) continue;
       ++waiting[i];

@@ -50,6 +50,42 @@ void drawLinkCombo(EditorModel& m, const Node& node, const InputSpec& slot) {
   helpTooltip(std::string(slot.help).c_str());
 }
 
+// The map driving a per-sample parameter (the "Map" popup beside its slider): a source picker like an input's,
+// and the values where the map is 0 and 1.
+void drawDriverEditor(EditorModel& m, const Node& node, const ParamSpec& spec) {
+  const Document& doc = m.document();
+  const std::string key(spec.key);
+  const ParamDriver* cur = node.params.driver(key);
+  ParamDriver d = cur ? *cur : ParamDriver{{}, spec.min, node.params.get(key)};
+  const Node* src = d.empty() ? nullptr : doc.findNode(d.link.node);
+  const std::string preview = src ? linkDisplay(*src, d.link.port) : std::string("(none: the slider's value)");
+  if (ImGui::BeginCombo("Map", preview.c_str())) {
+    if (ImGui::Selectable("(none: the slider's value)", d.empty())) m.queue(cmd::setDriver(node.id, key, {}));
+    for (int i = 0; i < int(doc.nodes.size()); ++i) {
+      const Node& o = doc.nodes[std::size_t(i)];
+      if (o.id == node.id || doc.dependsOn(o.id, node.id)) continue;
+      for (const PortSpec& port : o.type->outputs()) {
+        ParamDriver next = d;
+        next.link = PortRef::to(o.id, port.name);
+        ImGui::PushID(i);
+        if (ImGui::Selectable(linkDisplay(o, port.name).c_str(), d.link == next.link))
+          m.queue(cmd::setDriver(node.id, key, next));
+        ImGui::PopID();
+      }
+    }
+    ImGui::EndCombo();
+  }
+  helpTooltip("Drive this parameter by a map: at each sample its value is\n"
+              "the value at 0 + (the value at 1 - the value at 0) x the map");
+  if (d.empty()) return;
+  ParamDriver next = d;
+  bool changed = ImGui::SliderScalar("Value at 0", ImGuiDataType_Double, &next.min, &spec.min, &spec.max, "%.3f",
+                                     ImGuiSliderFlags_AlwaysClamp);
+  changed |= ImGui::SliderScalar("Value at 1", ImGuiDataType_Double, &next.max, &spec.min, &spec.max, "%.3f",
+                                 ImGuiSliderFlags_AlwaysClamp);
+  if (changed && !(next == d)) m.queue(cmd::setDriver(node.id, key, next, cmd::Merge::Drag));
+}
+
 // Which of this node's outputs the viewport and the 2D preview show (or the final terrain).
 void drawShowOutputCombo(EditorModel& m, const Node& node) {
   const PortRef& shown = m.shownOutput();
@@ -104,6 +140,16 @@ void drawParameters(EditorModel& m, UiState& ui) {
                                 ImGuiSliderFlags_AlwaysClamp) && v != value)
           m.queue(cmd::setParam(node->id, key, v, cmd::Merge::Drag));
         trackSlider(ui, m);
+        if (spec.perSample) {  // a map may drive it: the socket beside the slider
+          ImGui::SameLine();
+          if (ImGui::SmallButton(ps.driver(i) ? "Map*" : "Map")) ImGui::OpenPopup("driver");
+          helpTooltip(ps.driver(i) ? "Driven by a map (click to change)" : "Drive this parameter by a map");
+          if (ImGui::BeginPopup("driver")) {
+            drawDriverEditor(m, *node, spec);
+            if (ImGui::IsMouseReleased(0)) m.endInteraction();
+            ImGui::EndPopup();
+          }
+        }
         break;
       }
       case ParamType::Int: {

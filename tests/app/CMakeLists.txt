@@ -105,6 +105,14 @@ orogen_cli_test(generate_export_ports 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/ge
 
 # ---- the explicit output (issue 27): --export outputs.NAME writes a named output; an unknown name lists them
 orogen_cli_test(generate_named_output 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_outputs.sh ${O} ${GEN_OUT} ${GEN_DATA})
+# --link (issue 27 item 2): a map-driven parameter from the command line, saved and read back; bad links exit 2.
+orogen_cli_test(generate_link_param 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/link_param.sh ${O} ${GEN_OUT})
+orogen_cli_test(generate_link_not_per_sample 2 "^error: --link flanks.octaves=island: .*no input or per-sample parameter 'octaves' \\(it has: input, mask, amplitude\\)"
+                --lines 1 -- ${O} generate --preset volcanic-island --size 65 -o ${GEN_OUT}/bad-link.png
+                --link flanks.octaves=island)
+orogen_cli_test(generate_link_bad_range 2 "^error: --link flanks.amplitude=island,0,9: .*map range 0..9 must lie between 0 and 4"
+                --lines 1 -- ${O} generate --preset volcanic-island --size 65 -o ${GEN_OUT}/bad-range.png
+                --link flanks.amplitude=island,0,9)
 orogen_cli_test(generate_unknown_named_output 2 "^error: --export outputs.nope=.*: no output 'outputs.nope' \\(named outputs: outputs.rock-mask\\)$"
                 --lines 1 -- ${O} generate ${GEN_DATA}/named_outputs.xml -o ${GEN_OUT}/unknown-output.png
                 --export outputs.nope=${GEN_OUT}/nope.png)

@@ -28,11 +28,12 @@ inline const NodeType& ripplesNode() {
       const double k = 2.0 * 3.14159265358979 * r.spacing() / r[wavelength];
       return r.forEachRow([&](int y) {
         const float* in = r.input().row(y);
+        const float* hy = h.row(y);  // this row's wave heights (the map's, or the slider's everywhere)
         float* out = r.height().row(y);
         for (int x = 0; x < r.width(); ++x) {
           const float wave = float(std::sin(k * double(r.worldX(x))));  // world position: tile-exact
           const float keep = damp ? 1.0f - std::clamp(damp->row(y)[x], 0.0f, 1.0f) : 1.0f;
-          out[x] = in[x] + h.row(y)[x] * wave * keep;
+          out[x] = in[x] + hy[x] * wave * keep;
           if (crest) crest->row(y)[x] = 0.5f + 0.5f * wave;
         }
       });

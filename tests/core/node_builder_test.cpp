@@ -164,7 +164,7 @@ TEST(ParamDrivers, UnlinkingReturnsThePlainNodeAndItsKey) {
   EXPECT_FALSE(d.nodes[1].params.hasDrivers());
 }
 
-TEST(ParamDrivers, MemoryEstimateCountsTheValueMap) {
+TEST(ParamDrivers, MemoryEstimateHoldsTheDrivingMap) {
   Document d = terrain(257, 257);
   ASSERT_TRUE(d.addNode("radial"));
   ASSERT_TRUE(d.addNode("fbm"));
@@ -176,7 +176,7 @@ TEST(ParamDrivers, MemoryEstimateCountsTheValueMap) {
   resetMapPeak();
   (void)evalOk(d);
   EXPECT_EQ(plain->peakMaps, 1);   // fbm alone (nothing reads radial)
-  EXPECT_EQ(driven->peakMaps, 3);  // radial, fbm's height and the amplitude's value map at once
+  EXPECT_EQ(driven->peakMaps, 2);  // radial (read row by row while fbm runs) and fbm's height
   EXPECT_EQ(mapCounters().peak, driven->peakMaps);
 }
 

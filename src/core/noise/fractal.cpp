@@ -151,10 +151,20 @@ void fractalRow(const FractalSettings& s, double spacingMetres, int y, int width
     std::fill(scale.begin(), scale.begin() + std::ptrdiff_t(padded), scaleOf(s.amplitude));
     std::fill(bias.begin(), bias.begin() + std::ptrdiff_t(padded), biasOf(s.amplitude));
   } else {
-    for (int x = 0; x < width; ++x) {
-      scale[std::size_t(x)] = scaleOf(double(amplitudeRow[x]));
-      bias[std::size_t(x)] = biasOf(double(amplitudeRow[x]));
-    }
+    // scaleOf() and biasOf() with the kind hoisted out of the loop, so it vectorises (the same operations:
+    // -a / d is -(a / d) exactly).
+    const double den = s.kind == FractalKind::Fbm ? ampSum : s.ridgeOffset * s.ridgeOffset * ampSum;
+    float* sc = scale.data();
+    float* bi = bias.data();
+    const bool inverse = s.kind == FractalKind::InverseRidged;
+    if (scalarForced())
+      for (int x = 0; x < width; ++x) sc[x] = float((inverse ? -1.0 : 1.0) * double(amplitudeRow[x]) / den);
+    else
+      scaleRowSimd(amplitudeRow, width, inverse ? -1.0 : 1.0, den, sc);
+    if (inverse)
+      for (int x = 0; x < width; ++x) bi[x] = float(s.elevation + double(amplitudeRow[x]));
+    else
+      std::fill(bi, bi + width, float(s.elevation));
   }
   job.scale = scale.data();
   job.bias = bias.data();

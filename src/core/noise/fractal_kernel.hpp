@@ -53,6 +53,8 @@ inline float fade(float t) { return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f)
 
 void fractalRowScalar(const RowJob& job);
 void fractalRowSimd(const RowJob& job);  // dynamic dispatch
+// out[x] = float(sign * double(amp[x]) / den) for x < width (a varying amplitude's scales; dynamic dispatch).
+void scaleRowSimd(const float* amp, int width, double sign, double den, float* out);
 bool scalarForced();
 
 }  // namespace orogen::noise::detail

@@ -152,6 +152,21 @@ void FractalRowImpl(const RowJob& job) {
     RowT<FractalKind::Ridged>(job);  // inverse ridged differs only in bias/scale
 }
 
+// out[x] = float(sign * double(amp[x]) / den): each lane's division is IEEE's (correctly rounded), so the
+// result is the scalar expression's, whatever the width.
+void ScaleRowImpl(const float* amp, int width, double sign, double den, float* out) {
+  const hn::ScalableTag<double> dd;
+  const hn::Rebind<float, decltype(dd)> dfh;
+  const int N = int(hn::Lanes(dd));
+  const auto vs = hn::Set(dd, sign), vden = hn::Set(dd, den);
+  int x = 0;
+  for (; x + N <= width; x += N) {
+    const auto a = hn::PromoteTo(dd, hn::LoadU(dfh, amp + x));
+    hn::StoreU(hn::DemoteTo(dfh, hn::Div(hn::Mul(vs, a), vden)), dfh, out + x);
+  }
+  for (; x < width; ++x) out[x] = float(sign * double(amp[x]) / den);
+}
+
 const char* TargetNameImpl() { return hwy::TargetName(HWY_TARGET); }
 
 }  // namespace orogen::noise::detail::HWY_NAMESPACE
@@ -164,6 +179,7 @@ namespace orogen::noise {
 namespace detail {
 
 HWY_EXPORT(FractalRowImpl);
+HWY_EXPORT(ScaleRowImpl);
 HWY_EXPORT(TargetNameImpl);
 
 namespace {
@@ -173,6 +189,9 @@ std::atomic<bool> gScalarForced{false};
 bool scalarForced() { return gScalarForced.load(std::memory_order_relaxed); }
 
 void fractalRowSimd(const RowJob& job) { HWY_DYNAMIC_DISPATCH(FractalRowImpl)(job); }
+void scaleRowSimd(const float* amp, int width, double sign, double den, float* out) {
+  HWY_DYNAMIC_DISPATCH(ScaleRowImpl)(amp, width, sign, den, out);
+}
 
 }  // namespace detail
 
