@@ -230,6 +230,10 @@ Status Document::applySetting(std::string_view assignment) {
   auto found = findByIdOrName(a->node);
   if (!found) return std::move(found).error();
   Node& node = nodes[std::size_t(indexOf((*found)->id))];
+  if (node.type->hasInput(a->key) && !node.params.spec(a->key))
+    return Error::usage("'" + std::string(a->key) + "' is an input of this " + std::string(node.typeName()) +
+                        " node, not a parameter: link it with --link " + std::string(a->node) + "." +
+                        std::string(a->key) + "=OTHER[:PORT]").inNode(node.id);
   auto st = node.params.setFromText(a->key, a->value);
   if (!st) return std::move(st.error().inNode(node.id));
   return {};

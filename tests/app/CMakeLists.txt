@@ -110,6 +110,9 @@ orogen_cli_test(generate_link_param 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/link
 orogen_cli_test(generate_link_not_per_sample 2 "^error: --link flanks.octaves=island: .*no input or per-sample parameter 'octaves' \\(it has: input, mask, amplitude\\)"
                 --lines 1 -- ${O} generate --preset volcanic-island --size 65 -o ${GEN_OUT}/bad-link.png
                 --link flanks.octaves=island)
+orogen_cli_test(generate_set_an_input 2 "^error: --set flanks.mask=island: .*'mask' is an input of this ridged node, not a parameter: link it with --link flanks.mask=OTHER"
+                --lines 1 -- ${O} generate --preset volcanic-island --size 65 -o ${GEN_OUT}/set-input.png
+                --set flanks.mask=island)
 orogen_cli_test(generate_link_bad_range 2 "^error: --link flanks.amplitude=island,0,9: .*map range 0..9 must lie between 0 and 4"
                 --lines 1 -- ${O} generate --preset volcanic-island --size 65 -o ${GEN_OUT}/bad-range.png
                 --link flanks.amplitude=island,0,9)

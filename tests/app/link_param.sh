@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # link_param.sh OROGEN OUT: --link drives a per-sample parameter by a map (the terrain changes), the driver is
 # saved in the project (<param ... link= min= max=>) and the saved project gives the same heights; unlinking
-# gives the plain terrain back. Prints "ok".
+# gives the plain terrain back; --link links an input too. Prints "ok".
 set -eu
 O=$1; OUT=$2/link; rm -rf "$OUT"; mkdir -p "$OUT"
 G=("$O" generate --preset volcanic-island --size 129 --no-sidecar)
@@ -14,4 +14,7 @@ grep -q 'key="amplitude" value="[^"]*" link="island" min="0" max="0.6"' "$OUT/dr
 cmp -s "$OUT/driven.asc" "$OUT/saved.asc" || { echo "FAIL: the saved project evaluates differently"; exit 1; }
 "$O" generate "$OUT/driven.xml" --no-sidecar --link flanks.amplitude= -o "$OUT/unlinked.asc" >/dev/null
 cmp -s "$OUT/plain.asc" "$OUT/unlinked.asc" || { echo "FAIL: unlinking does not give the plain terrain"; exit 1; }
+# --link also (un)links an input by key: the flanks without their mask change the terrain.
+"${G[@]}" --link flanks.mask= -o "$OUT/masked.asc" >/dev/null
+if cmp -s "$OUT/plain.asc" "$OUT/masked.asc"; then echo "FAIL: --link of an input changed nothing"; exit 1; fi
 echo ok

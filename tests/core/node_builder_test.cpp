@@ -284,3 +284,31 @@ TEST(NodeTypeBuilder, ArchitectureDocShowsTheCompiledExample) {
 
 }  // namespace
 }  // namespace orogen
+
+namespace orogen {
+namespace {
+
+// The world range a Range node gets on a tile is part of its cache key: one cache, two ranges, two results
+// (with the range left out of the key the second evaluation reused the first's maps).
+TEST(RunContext, WorldRangesArePartOfTheCacheKey) {
+  Document d = terrain(129, 129);
+  ASSERT_TRUE(d.addNode("fbm"));
+  ASSERT_TRUE(d.addNode("normalise"));
+  EvalCache cache;
+  EvalOptions opt;
+  opt.cache = &cache;
+  opt.window = TileRect{32, 32, 48, 48};
+  opt.worldRanges["normalise"] = {0.2f, 0.8f};
+  const Heightmap a = evalOk(d, opt);
+  const auto keyA = *contentKey(d, 0, 0, opt.window, &opt.worldRanges);
+  opt.worldRanges["normalise"] = {0.1f, 0.9f};
+  const Heightmap b = evalOk(d, opt);
+  const auto keyB = *contentKey(d, 0, 0, opt.window, &opt.worldRanges);
+  EXPECT_NE(keyA, keyB);
+  EXPECT_FALSE(sameBits(a, b)) << "the second range must not reuse the first's cached maps";
+  opt.cache = nullptr;
+  EXPECT_TRUE(sameBits(b, evalOk(d, opt)));
+}
+
+}  // namespace
+}  // namespace orogen

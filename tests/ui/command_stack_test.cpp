@@ -212,6 +212,33 @@ TEST(EditCommands, ConnectDisconnectAndRefuseACycleEachUndoable) {
   EXPECT_EQ(s.document(), after);
 }
 
+// A parameter driven by a map (issue 27): set, ranged by a drag (one step), refused where it cannot be, undone,
+// and taken back to its own value when the driving node is removed.
+TEST(EditCommands, DriveAParameterByAMapUndoably) {
+  CommandStack s(threeNodes());
+  const Document start = s.document();
+  ASSERT_TRUE(s.execute(cmd::setDriver("ridged", "amplitude", {PortRef::parse("constant"), 0.0, 0.5})).ok());
+  EXPECT_EQ(s.undoDescription(), "Drive ridged.amplitude by constant");
+  ASSERT_NE(s.document().findNode("ridged")->params.driver("amplitude"), nullptr);
+  // Dragging the range: the frames merge into one step.
+  ASSERT_TRUE(s.execute(cmd::setDriver("ridged", "amplitude", {PortRef::parse("constant"), 0.1, 0.5}, cmd::Merge::Drag)).ok());
+  ASSERT_TRUE(s.execute(cmd::setDriver("ridged", "amplitude", {PortRef::parse("constant"), 0.2, 0.5}, cmd::Merge::Drag)).ok());
+  s.closeMerge();
+  EXPECT_EQ(s.undoCount(), 2u);
+  EXPECT_EQ(s.document().findNode("ridged")->params.driver("amplitude")->min, 0.2);
+  // Refused: a parameter that cannot vary per sample, a range outside the parameter's, a cycle.
+  EXPECT_FALSE(s.execute(cmd::setDriver("ridged", "octaves", {PortRef::parse("constant"), 1, 2})).ok());
+  EXPECT_FALSE(s.execute(cmd::setDriver("ridged", "amplitude", {PortRef::parse("constant"), 0, 9})).ok());
+  EXPECT_FALSE(s.execute(cmd::setDriver("ridged", "amplitude", {PortRef::parse("blur"), 0, 1})).ok());
+  EXPECT_EQ(s.undoCount(), 2u);
+  // Removing the driving node: the parameter takes its own value again (the constant had no input).
+  ASSERT_TRUE(s.execute(cmd::removeNode("constant")).ok());
+  EXPECT_EQ(s.document().findNode("ridged")->params.driver("amplitude"), nullptr);
+  EXPECT_TRUE(s.document().validate());
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.document(), start);
+}
+
 TEST(EditCommands, StackEditsKeepTheChain) {
   CommandStack s(threeNodes());
   // Insert between the ridged and the blur: works on the ridged, the blur now works on it.
