@@ -443,7 +443,6 @@ bool replacesInput(const Node& n) {
          n.params.getFloat(kWeightKey) == 1.0f;
 }
 
-// A node without an input that still reads one (a filter, a blending generator, a mask) reads a flat map.
 // The source of input `key` (a key the type has) among a node's resolved inputs.
 const Source& inputSource(const Node& n, const std::vector<Source>& in, std::string_view key) {
   static const Source kNone;
@@ -451,6 +450,7 @@ const Source& inputSource(const Node& n, const std::vector<Source>& in, std::str
   return k < 0 ? kNone : in[std::size_t(k)];
 }
 
+// A node without an input that still reads one (a filter, a blending generator, a mask) reads a flat map.
 bool needsFlatInput(const Node& n, const std::vector<Source>& in) {
   return inputSource(n, in, kInputKey).node < 0 && (!replacesInput(n) || inputSource(n, in, kMaskKey).node >= 0);
 }

@@ -50,10 +50,9 @@ RowField NodeRun::field(FieldHandle h) const {
     f.ceil_ = float(spec.max);
     return f;
   }
-  // Undriven: one row holding the value, read by every row. (Kept by this NodeRun, which outlives run().)
-  auto& self = const_cast<NodeRun&>(*this);
-  if (self.constants_.size() <= i) self.constants_.resize(i + 1);
-  std::vector<float>& row = self.constants_[i];
+  // Undriven: one row holding the value, read by every row (kept by this NodeRun, which lives through run()).
+  if (constants_.size() <= i) constants_.resize(i + 1);
+  std::vector<float>& row = constants_[i];
   row.assign(std::size_t(width()), float(f.value_));
   f.constant_ = row.data();
   return f;

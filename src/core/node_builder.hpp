@@ -107,6 +107,7 @@ class NodeRun : public NodeValues {
   // An input's map: null when unlinked (for `input`, filters and combiners get a flat map instead).
   const Heightmap* input(InputHandle h) const;
   const Heightmap& input() const { return *ctx_.input; }  // the primary input (filters, combiners)
+  // A per-sample parameter's rows. Call it on run()'s thread, before the row loop (not from the rows).
   RowField field(FieldHandle h) const;
   std::uint64_t seed() const { return ctx_.seed; }
   RowRunner& rows() const { return ctx_.rows; }
@@ -138,7 +139,7 @@ class NodeRun : public NodeValues {
   const NodeRunContext& ctx_;
   std::span<Heightmap* const> out_;
   WorldExtent window_;  // ctx.window; a run outside the evaluator (a test's): the height map's own
-  std::vector<std::vector<float>> constants_;  // the shared rows of undriven fields, by schema index
+  mutable std::vector<std::vector<float>> constants_;  // the shared rows of undriven fields, by schema index
 };
 
 class NodeTypeBuilder {
