@@ -44,8 +44,11 @@ int layoutGraph(Document& doc, std::string_view only) {
   std::map<std::string, std::size_t, std::less<>> index;
   for (std::size_t i = 0; i < n; ++i) index.emplace(doc.nodes[i].id, i);
 
-  // Longest path from a source, by memoised depth-first search over the links (a cycle, which documents
-  // refuse, would end the walk instead of looping: a node on the current path counts as depth 0).
+  // Longest path from a source, by memoised depth-first search over the links and the maps driving
+  // parameters (a cycle, which documents refuse, would end the walk instead of looping: a node on the current
+  // path counts as depth 0).
+  std::vector<std::vector<PortRef>> upstream(n);
+  for (std::size_t i = 0; i < n; ++i) upstream[i] = doc.nodes[i].upstream();
   std::vector<int> depth(n, -1);
   std::vector<char> onPath(n, 0);
   struct Frame {
@@ -59,9 +62,8 @@ int layoutGraph(Document& doc, std::string_view only) {
     onPath[root] = 1;
     while (!stack.empty()) {
       Frame& f = stack.back();
-      if (f.slot < doc.nodes[f.node].links.size()) {
-        const PortRef& link = doc.nodes[f.node].links[f.slot++];
-        if (link.empty()) continue;
+      if (f.slot < upstream[f.node].size()) {
+        const PortRef& link = upstream[f.node][f.slot++];
         const auto it = index.find(link.node);
         if (it == index.end() || onPath[it->second]) continue;
         if (depth[it->second] >= 0) {

@@ -378,6 +378,19 @@ void drawLinks(ImDrawList* dl, const State& st, const Frame& f, const Look& look
                          hot ? rgba(255, 210, 90, 1.0f) : (from->port == 0 ? slotColour(s.key, a) : portColour(1, a)),
                          hot ? look.thick + 1.5f : look.thick, look.tiny ? 6 : look.coarse ? 10 : 0);
     }
+    // Maps driving parameters (edited in the Parameters panel): thin green curves into the box's header.
+    for (const ParamDriver& d : c.params.drivers()) {
+      if (d.empty()) continue;
+      const auto from = canvas::producerPort(doc, d.link);
+      if (!from) continue;
+      const canvas::Rect box = canvas::nodeBox(c);
+      const auto cv = canvas::linkCurve(canvas::portPosition(doc.nodes[std::size_t(from->node)], *from),
+                                        {box.min.x, box.min.y + graph::kHeaderHeight * 0.5f});
+      const float a = c.enabled ? 0.7f : 0.3f;
+      dl->AddBezierCubic(im(view.toScreen(cv[0], f.origin)), im(view.toScreen(cv[1], f.origin)),
+                         im(view.toScreen(cv[2], f.origin)), im(view.toScreen(cv[3], f.origin)),
+                         rgba(140, 215, 150, a), std::max(1.0f, look.thick * 0.6f), look.tiny ? 6 : look.coarse ? 10 : 0);
+    }
   }
 }
 
@@ -584,7 +597,13 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                              ImGuiButtonFlags_MouseButtonMiddle);
   Frame f{doc, st.view, vec(originI), vec(sizeI), {}, 0.0f, ImGui::IsItemHovered(), ImGui::IsItemActive()};
-  const auto bounds = canvas::graphBounds(doc);
+  // Framing shows the Output box too (it sits right of the nodes).
+  auto bounds = canvas::graphBounds(doc);
+  if (bounds) {
+    const canvas::Rect out = canvas::outputBox(doc);
+    bounds->min = {std::min(bounds->min.x, out.min.x), std::min(bounds->min.y, out.min.y)};
+    bounds->max = {std::max(bounds->max.x, out.max.x), std::max(bounds->max.y, out.max.y)};
+  }
   if ((!st.framed || st.frameRequested) && bounds) {
     f.view.frame(*bounds, f.size);
     st.framed = true;

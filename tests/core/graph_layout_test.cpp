@@ -136,5 +136,16 @@ TEST(GraphLayout, ACycleDoesNotHangTheLayout) {
   expectNoOverlap(d);
 }
 
+// A map driving a parameter is an edge too: the driven node goes right of its map.
+TEST(GraphLayout, ADriverPutsTheDrivenNodeRightOfItsMap) {
+  Document d;
+  add(d, "radial");
+  add(d, "fbm");
+  ASSERT_TRUE(d.nodes[1].params.setDriver("amplitude", {PortRef{d.nodes[0].id, {}}, 0.0, 0.5}));
+  EXPECT_EQ(layoutGraph(d), 2);
+  EXPECT_GT(d.nodes[1].x, d.nodes[0].x);
+  expectNoOverlap(d);
+}
+
 }  // namespace
 }  // namespace orogen

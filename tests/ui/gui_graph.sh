@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # GUI graph canvas test: the real editor under Xvfb on lavapipe with validation on, driven by real X11 input
 # (OROGEN_TEST_INPUT, see gui_camera.sh), on a copy of tests/ui/data/graph_edit.xml (Hills -> Out). The
-# canvas window sits over the lower part of the 3D view (1600x900: Hills' box at about 805,637, Out's at
-# 1025,637, both at zoom 1; their height outputs at 965,667 and 1185,667, Out's input at 1025,667). Each
+# canvas window sits over the lower part of the 3D view (1600x900, framed with the Output box right of Out:
+# Hills' box at about 715,637, Out's at 935,637, both at zoom 1; their height outputs at 875,667 and 1095,667, Out's input at 935,667). Each
 # run ends with Ctrl+S, so the project file says what the canvas did.
 #   add: a right-click on empty canvas, "terrace" typed into the menu's search, Enter: a Terracing node
-#     where the menu opened (its input at 905,807, its output at 1065,807), before Out in the order;
+#     where the menu opened (its input at 815,807, its output at 975,807), before Out in the order;
 #     dragging Hills' output to its input and its output onto Out's input links Hills -> Terracing -> Out:
 #     three undo steps, and the saved project's terrain (orogen generate) differs from the original's;
 #   refuse: then Out's output dragged onto Hills' input (a cycle) and Terracing's output onto Hills' output
@@ -34,9 +34,9 @@ run() {
 node() { grep "<node id=\"$2\"" "$1"; }
 input_of() { node "$1" "$2" | sed -n 's/.* input="\([^"]*\)".*/\1/p'; }
 
-add="move 900 780; wait; down 3; up 3; wait; wait; type terrace; key Return; wait; wait"
-link1="move 965 667; wait; down 1; move 940 720; move 905 800; move 905 807; wait; up 1; wait"
-link2="move 1065 807; wait; down 1; move 1040 740; move 1025 667; wait; up 1; wait"
+add="move 810 780; wait; down 3; up 3; wait; wait; type terrace; key Return; wait; wait"
+link1="move 875 667; wait; down 1; move 850 720; move 815 800; move 815 807; wait; up 1; wait"
+link2="move 975 807; wait; down 1; move 950 740; move 935 667; wait; up 1; wait"
 save="wait; ctrl s; wait; wait"
 
 steps=$(run add "$add; $link1; $link2; $save")
@@ -53,9 +53,9 @@ grep -q '<output input="out"' "$OUT/add.xml" || fail "add: the terrain output sh
 ! cmp -s "$OUT/before.r16" "$OUT/after.r16" || fail "add: the terrain did not change"
 echo "add: the saved project's terrain differs from the original's"
 
-cycle="move 1185 667; wait; down 1; move 1000 600; move 805 667; wait; up 1; wait"
-outout="move 1065 807; wait; down 1; move 1000 700; move 965 667; wait; up 1; wait"
-detach="move 1025 667; wait; down 1; move 1100 560; move 1150 550; wait; up 1; wait"
+cycle="move 1095 667; wait; down 1; move 910 600; move 715 667; wait; up 1; wait"
+outout="move 975 807; wait; down 1; move 910 700; move 875 667; wait; up 1; wait"
+detach="move 935 667; wait; down 1; move 1010 560; move 1060 550; wait; up 1; wait"
 dup="ctrl d; wait"
 steps=$(run refuse "$add; $link1; $link2; $cycle; $outout; $detach; $dup; $save")
 echo "refuse: undo steps $steps; $(grep '<node' "$OUT/refuse.xml" | tr -s ' ' | tr '\n' ' ')"
@@ -67,13 +67,13 @@ echo "refuse: undo steps $steps; $(grep '<node' "$OUT/refuse.xml" | tr -s ' ' | 
 
 # move: Hills dragged by its header 60 px right and 40 px down (snapped to the 20-unit grid at zoom 1): one
 # undo step for the whole drag, and the new position in the saved file.
-drag="move 850 645; wait; down 1; move 860 650; move 880 660; move 900 672; move 910 685; wait; up 1; wait"
+drag="move 760 645; wait; down 1; move 770 650; move 790 660; move 810 672; move 820 685; wait; up 1; wait"
 steps=$(run move "$drag; $save")
 echo "move: undo steps $steps; $(node "$OUT/move.xml" hills | tr -s ' ')"
 [ "$steps" = 1 ] || fail "move: want 1 undo step for the drag, got '$steps'"
 node "$OUT/move.xml" hills | grep -q 'x="60" y="40"' || fail "move: Hills should be saved at x=60 y=40"
 
-box="move 700 600; wait; down 1; move 760 650; move 880 700; wait; up 1; wait; key Delete; wait"
+box="move 610 600; wait; down 1; move 670 650; move 790 700; wait; up 1; wait; key Delete; wait"
 steps=$(run delete "$box; $save")
 echo "delete: undo steps $steps; $(grep '<node' "$OUT/delete.xml" | tr -s ' ' | tr '\n' ' ')"
 [ "$steps" = 1 ] || fail "delete: want 1 undo step, got '$steps'"
