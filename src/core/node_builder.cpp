@@ -29,8 +29,7 @@ const float* RowField::drivenRow(int y) const {
   const float* m = map_->row(y);
   float* o = buf.data();
   for (int x = 0; x < w; ++x) {
-    const float v = lo_ + span_ * m[x];
-    o[x] = v < floor_ ? floor_ : (v > ceil_ ? ceil_ : v);
+    o[x] = std::min(std::max(lo_ + span_ * m[x], floor_), ceil_);  // minps/maxps
   }
   return o;
 }

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "core/evaluator.hpp"
+#include "core/noise/fractal.hpp"
 #include "example_node.hpp"
 
 namespace orogen {
@@ -117,6 +118,29 @@ TEST(ParamDrivers, AGradientVariesTheResultMonotonically) {
     previous = swing;
   }
   EXPECT_GT(previous, 0.05);
+}
+
+// A driven amplitude gives the same bits on every SIMD target and the scalar reference (odd width: tails).
+TEST(ParamDrivers, ADrivenAmplitudeIsTheSameOnEverySimdTarget) {
+  std::vector<Heightmap> reference;
+  for (const std::string& target : noise::simdTargets()) {
+    ASSERT_TRUE(noise::forceSimdTarget(target)) << target;
+    std::size_t i = 0;
+    for (const char* type : {"fbm", "ridged", "inverse-ridged"}) {
+      Document d = terrain(203, 9);
+      ASSERT_TRUE(d.addNode("linear-gradient"));
+      ASSERT_TRUE(d.addNode(type));
+      d.nodes[1].link(kInputKey) = {};
+      link(d, std::string(type) + ".amplitude=linear-gradient,0.1,1.7");
+      const Heightmap m = evalOk(d);
+      if (reference.size() <= i)
+        reference.push_back(m);
+      else
+        EXPECT_TRUE(sameBits(m, reference[i])) << target << " differs for " << type;
+      ++i;
+    }
+  }
+  ASSERT_TRUE(noise::forceSimdTarget(""));
 }
 
 TEST(ParamDrivers, ErrorsNameTheParameterAndWhatIsAllowed) {

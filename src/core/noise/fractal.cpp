@@ -64,7 +64,7 @@ void fractalRowScalar(const RowJob& job) {
         weight = minf(s * job.ridgeGain, 1.0f);  // s >= 0 and gain >= 0: no lower clamp needed
       }
     }
-    job.out[x] = job.bias[x] + sum * job.scale[x];
+    job.out[x] = (job.biasRow ? job.biasRow[x] : job.bias) + sum * (job.scaleRow ? job.scaleRow[x] : job.scale);
   }
 }
 
@@ -129,7 +129,7 @@ void fractalRow(const FractalSettings& s, double spacingMetres, int y, int width
   job.width = width;
   job.x0 = x0;
   job.out = out;
-  // Each sample's scale and bias from its amplitude (the expressions of a constant amplitude, in double).
+  // The scale and bias of the amplitude (in double), or with amplitudeRow each sample's, the same expressions.
   const auto scaleOf = [&](double amplitude) {
     switch (s.kind) {
       case FractalKind::Fbm: return float(amplitude / ampSum);
@@ -141,16 +141,15 @@ void fractalRow(const FractalSettings& s, double spacingMetres, int y, int width
   const auto biasOf = [&](double amplitude) {
     return s.kind == FractalKind::InverseRidged ? float(s.elevation + amplitude) : float(s.elevation);
   };
-  thread_local std::vector<float> scale, bias;
-  const std::size_t padded = std::size_t(width + kRowPad);
-  if (scale.size() < padded) {
-    scale.resize(padded);
-    bias.resize(padded);
-  }
-  if (!amplitudeRow) {
-    std::fill(scale.begin(), scale.begin() + std::ptrdiff_t(padded), scaleOf(s.amplitude));
-    std::fill(bias.begin(), bias.begin() + std::ptrdiff_t(padded), biasOf(s.amplitude));
-  } else {
+  job.scale = scaleOf(s.amplitude);
+  job.bias = biasOf(s.amplitude);
+  if (amplitudeRow) {
+    thread_local std::vector<float> scale, bias;
+    const std::size_t padded = std::size_t(width + kRowPad);
+    if (scale.size() < padded) {
+      scale.resize(padded);
+      bias.resize(padded);
+    }
     // scaleOf() and biasOf() with the kind hoisted out of the loop, so it vectorises (the same operations:
     // -a / d is -(a / d) exactly).
     const double den = s.kind == FractalKind::Fbm ? ampSum : s.ridgeOffset * s.ridgeOffset * ampSum;
@@ -161,13 +160,12 @@ void fractalRow(const FractalSettings& s, double spacingMetres, int y, int width
       for (int x = 0; x < width; ++x) sc[x] = float((inverse ? -1.0 : 1.0) * double(amplitudeRow[x]) / den);
     else
       scaleRowSimd(amplitudeRow, width, inverse ? -1.0 : 1.0, den, sc);
-    if (inverse)
+    job.scaleRow = sc;
+    if (inverse) {  // only inverse ridged's bias depends on the amplitude
       for (int x = 0; x < width; ++x) bi[x] = float(s.elevation + double(amplitudeRow[x]));
-    else
-      std::fill(bi, bi + width, float(s.elevation));
+      job.biasRow = bi;
+    }
   }
-  job.scale = scale.data();
-  job.bias = bias.data();
   if (scalarForced())
     fractalRowScalar(job);
   else
@@ -189,10 +187,7 @@ float perlin(double x, double y, std::uint32_t seed) {
   o.fy1 = fy - 1.0f;
   o.v = fade(fy);
   float out = 0.0f;
-  const float one = 1.0f, zero = 0.0f;
   RowJob job;
-  job.scale = &one;
-  job.bias = &zero;
   job.oct = &o;
   job.width = 1;
   job.out = &out;

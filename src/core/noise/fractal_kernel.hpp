@@ -38,10 +38,13 @@ struct RowJob {
   const OctaveRow* oct = nullptr;
   float ridgeOffset = 1.0f;
   float ridgeGain = 2.0f;
-  // out[x] = bias[x] + sum * scale[x]: per sample, so an amplitude may vary along the row. Both hold at least
-  // width rounded up to kRowPad values (the SIMD kernel reads whole vectors).
-  const float* scale = nullptr;
-  const float* bias = nullptr;
+  // out[x] = bias + sum * scale: the constants, or with scaleRow (a varying amplitude) per sample,
+  // bias[x] + sum * scale[x] (biasRow only where the bias varies too: inverse ridged; else the constant).
+  // Rows hold at least width + kRowPad values (the SIMD kernel reads whole vectors).
+  float scale = 1.0f;
+  float bias = 0.0f;
+  const float* scaleRow = nullptr;
+  const float* biasRow = nullptr;
   int width = 0;
   int x0 = 0;  // world column of out[0]
   float* out = nullptr;

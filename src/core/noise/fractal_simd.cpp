@@ -91,7 +91,7 @@ HWY_INLINE void Accumulate(DF df, VF n, float amp, VF offset, VF gain, VF& sum, 
   }
 }
 
-template <FractalKind kKind>
+template <FractalKind kKind, bool kScaleRow, bool kBiasRow>
 HWY_INLINE void RowT(const RowJob& job) {
   const hn::ScalableTag<float> df;
   const hn::RebindToSigned<decltype(df)> di;
@@ -108,6 +108,14 @@ HWY_INLINE void RowT(const RowJob& job) {
   }
   const VF tx = hn::Load(df, gradX), ty = hn::Load(df, gradY);
   const VF offset = hn::Set(df, job.ridgeOffset), gain = hn::Set(df, job.ridgeGain);
+  // The scale and bias: constants, or (a varying amplitude) loaded per sample.
+  const VF scaleC = hn::Set(df, job.scale), biasC = hn::Set(df, job.bias);
+  const auto scaleAt = [&](int i) {
+    if constexpr (kScaleRow) return hn::LoadU(df, job.scaleRow + i); else return scaleC;
+  };
+  const auto biasAt = [&](int i) {
+    if constexpr (kBiasRow) return hn::LoadU(df, job.biasRow + i); else return biasC;
+  };
   HWY_ALIGN float tail[hn::MaxLanes(df)];
 
   int x = 0;
@@ -123,9 +131,8 @@ HWY_INLINE void RowT(const RowJob& job) {
       Accumulate<kKind>(df, n0, o.amp, offset, gain, sum0, weight0);
       Accumulate<kKind>(df, n1, o.amp, offset, gain, sum1, weight1);
     }
-    hn::StoreU(hn::Add(hn::LoadU(df, job.bias + x), hn::Mul(sum0, hn::LoadU(df, job.scale + x))), df, job.out + x);
-    hn::StoreU(hn::Add(hn::LoadU(df, job.bias + x + N), hn::Mul(sum1, hn::LoadU(df, job.scale + x + N))), df,
-               job.out + x + N);
+    hn::StoreU(hn::Add(biasAt(x), hn::Mul(sum0, scaleAt(x))), df, job.out + x);
+    hn::StoreU(hn::Add(biasAt(x + N), hn::Mul(sum1, scaleAt(x + N))), df, job.out + x + N);
   }
   for (; x < job.width; x += N) {
     const auto vi = hn::Iota(di, job.x0 + x);
@@ -135,7 +142,7 @@ HWY_INLINE void RowT(const RowJob& job) {
       const OctaveRow& o = job.oct[k];
       Accumulate<kKind>(df, NoiseOctave(df, o, vi, vx, tx, ty), o.amp, offset, gain, sum, weight);
     }
-    const VF r = hn::Add(hn::LoadU(df, job.bias + x), hn::Mul(sum, hn::LoadU(df, job.scale + x)));
+    const VF r = hn::Add(biasAt(x), hn::Mul(sum, scaleAt(x)));
     if (x + N <= job.width) {
       hn::StoreU(r, df, job.out + x);
     } else {
@@ -146,10 +153,13 @@ HWY_INLINE void RowT(const RowJob& job) {
 }
 
 void FractalRowImpl(const RowJob& job) {
+  // Inverse ridged differs from ridged only in bias/scale.
   if (job.kind == FractalKind::Fbm)
-    RowT<FractalKind::Fbm>(job);
+    job.scaleRow ? RowT<FractalKind::Fbm, true, false>(job) : RowT<FractalKind::Fbm, false, false>(job);
+  else if (!job.scaleRow)
+    RowT<FractalKind::Ridged, false, false>(job);
   else
-    RowT<FractalKind::Ridged>(job);  // inverse ridged differs only in bias/scale
+    job.biasRow ? RowT<FractalKind::Ridged, true, true>(job) : RowT<FractalKind::Ridged, true, false>(job);
 }
 
 // out[x] = float(sign * double(amp[x]) / den): each lane's division is IEEE's (correctly rounded), so the
