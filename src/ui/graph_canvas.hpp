@@ -122,9 +122,10 @@ struct State {
   bool framed = false;  // the view was fitted to the graph once (on first show)
   bool frameRequested = false;
   bool focused = false;  // the canvas window has keyboard focus (F frames the graph, not the terrain)
-  enum class Drag { None, Box, Nodes, Link } drag = Drag::None;
+  enum class Drag { None, Box, Nodes, Link, Output } drag = Drag::None;
   Vec2 dragStart;  // canvas units
   std::vector<std::pair<std::string, Vec2>> dragOrigins;  // Drag::Nodes: each node's position at the start
+  Vec2 outputOrigin;  // Drag::Output: the Output box's corner at the start
   bool dragMoved = false;
   PortHit linkFrom;                // Drag::Link: the port the drag holds on to
   std::optional<LinkHit> detached;  // Drag::Link: the link being dragged off its input port

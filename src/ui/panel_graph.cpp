@@ -226,10 +226,24 @@ void handleLeftPress(EditorModel& m, State& st, const ImGuiIO& io, const Frame& 
     }
   } else if (const int hit = canvas::hitNode(doc, f.mc); hit >= 0) {
     pressNode(m, st, io, doc, hit);
+  } else if (const canvas::Rect out = canvas::outputBox(doc);
+             f.mc.x >= out.min.x && f.mc.x <= out.max.x && f.mc.y >= out.min.y && f.mc.y <= out.max.y) {
+    st.drag = State::Drag::Output;  // the Output box moves like a node (cmd::moveOutput)
+    st.outputOrigin = out.min;
   } else {
     st.drag = State::Drag::Box;
     if (!io.KeyCtrl) st.selection.clear();
   }
+}
+
+// Dragging the Output box: snapped to the grid like a node, one undo step for the drag.
+void handleOutputDrag(EditorModel& m, State& st, const Frame& f) {
+  if (!(st.drag == State::Drag::Output && ImGui::IsMouseDown(ImGuiMouseButton_Left))) return;
+  const Vec2 mc = f.mc;
+  if (std::hypot(mc.x - st.dragStart.x, mc.y - st.dragStart.y) * f.view.zoom > 3.0f) st.dragMoved = true;
+  if (!st.dragMoved) return;
+  const Vec2 to = canvas::snapToGrid({st.outputOrigin.x + mc.x - st.dragStart.x, st.outputOrigin.y + mc.y - st.dragStart.y});
+  if (!f.doc.outputPlaced || f.doc.outputX != to.x || f.doc.outputY != to.y) m.queue(cmd::moveOutput(to));
 }
 
 // Dragging nodes: the selection moves by the snapped offset of the clicked node (one command per change).
@@ -285,6 +299,7 @@ void handleRelease(EditorModel& m, State& st, const Frame& f) {
   if (st.drag == State::Drag::None || ImGui::IsMouseDown(ImGuiMouseButton_Left)) return;
   switch (st.drag) {
     case State::Drag::Nodes:
+    case State::Drag::Output:
       if (st.dragMoved) m.queue([&m] { m.endInteraction(); });  // the drag is one undo step
       break;
     case State::Drag::Box: {
@@ -615,6 +630,7 @@ void drawGraphCanvas(EditorModel& m, UiState& ui) {
   handlePanZoomAndMenu(st, io, f);
   handleLeftPress(m, st, io, f);
   handleNodeDrag(m, st, f);
+  handleOutputDrag(m, st, f);
   handleRelease(m, st, f);
   handleKeys(m, st, io, f, bounds);
   drawAddMenu(m, st);

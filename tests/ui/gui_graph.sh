@@ -11,7 +11,7 @@
 #   refuse: then Out's output dragged onto Hills' input (a cycle) and Terracing's output onto Hills' output
 #     (output to output) change nothing; dragging Out's input link off to empty space unlinks it (one
 #     step); Ctrl+D duplicates the selected Terracing (keeping its input: terrace-2 reads hills);
-#   move: dragging Hills' header moves it on the grid, one undo step, saved in the file;
+#   move: dragging Hills' header moves it on the grid, one undo step, saved in the file; so does the Output box;
 #   delete: a box drawn from empty space over Hills selects it, Delete removes it: Out has no input left.
 #   gui_graph.sh OROGEN OUT_DIR
 set -u
@@ -72,6 +72,14 @@ steps=$(run move "$drag; $save")
 echo "move: undo steps $steps; $(node "$OUT/move.xml" hills | tr -s ' ')"
 [ "$steps" = 1 ] || fail "move: want 1 undo step for the drag, got '$steps'"
 node "$OUT/move.xml" hills | grep -q 'x="60" y="40"' || fail "move: Hills should be saved at x=60 y=40"
+
+# output: the Output box (right of Out, at canvas 440,0) dragged by its header 40 px right and 60 px down: one
+# undo step, its position in the saved <output> element.
+odrag="move 1175 645; wait; down 1; move 1185 655; move 1200 680; move 1215 705; wait; up 1; wait"
+steps=$(run output "$odrag; $save")
+echo "output: undo steps $steps; $(grep '<output' "$OUT/output.xml" | tr -s ' ')"
+[ "$steps" = 1 ] || fail "output: want 1 undo step for the drag, got '$steps'"
+grep -q '<output input="out" x="480" y="60"' "$OUT/output.xml" || fail "output: the Output box should be saved at x=480 y=60"
 
 box="move 610 600; wait; down 1; move 670 650; move 790 700; wait; up 1; wait; key Delete; wait"
 steps=$(run delete "$box; $save")
