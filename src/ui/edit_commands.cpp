@@ -227,6 +227,27 @@ EditCommand setLink(std::string id, std::string_view slot, PortRef link) {
           }};
 }
 
+EditCommand addNamedOutput(std::string name, PortRef link) {
+  return {"Add output 'outputs." + name + "'", {}, [name, link](Document& doc) -> Status {
+            if (!isValidOutputName(name))
+              return Error("output name '" + name + "': use 1-64 lower-case letters, digits or '-'");
+            if (doc.findNamedOutput(name)) return Error("there is already an output 'outputs." + name + "'");
+            OROGEN_TRY(doc.validateOutput("output 'outputs." + name + "'", link));
+            doc.namedOutputs.push_back({name, link});
+            return {};
+          }};
+}
+
+EditCommand removeNamedOutput(std::string name) {
+  return {"Remove output 'outputs." + name + "'", {}, [name](Document& doc) -> Status {
+            const auto it = std::find_if(doc.namedOutputs.begin(), doc.namedOutputs.end(),
+                                         [&](const NamedOutput& o) { return o.name == name; });
+            if (it == doc.namedOutputs.end()) return Error("no output 'outputs." + name + "'");
+            doc.namedOutputs.erase(it);
+            return {};
+          }};
+}
+
 EditCommand setOutput(std::string name, PortRef link) {
   const std::string what = name.empty() ? std::string("the terrain output") : "output 'outputs." + name + "'";
   return {link.empty() ? "Unlink " + what : "Link " + what + " to " + link.text(), {},

@@ -61,6 +61,9 @@ EditCommand setLink(std::string id, std::string_view slot, PortRef link);
 // NODE[:PORT] (empty: none, a flat terrain). Refused (nothing changes) if the link names no node or a port
 // the node's type lacks, or there is no named output `name`. The graph canvas's link into the output box.
 EditCommand setOutput(std::string name, PortRef link);
+// Adds named output `name` ([a-z0-9-]+, not taken) reading `link` (may be empty), or removes it: one step each.
+EditCommand addNamedOutput(std::string name, PortRef link);
+EditCommand removeNamedOutput(std::string name);
 // Moves the output's box on the graph canvas (Document::outputX/Y; frames of one drag merge).
 EditCommand moveOutput(Vec2 position);
 // "NODE.KEY=VALUE" (NODE: id or unique name; VALUE as in files) as a setParam/setText command.

@@ -39,6 +39,61 @@ void drawAddMenu(EditorModel& m) {
   }
 }
 
+// A picker of what an output reads: any node's output port, or none.
+void drawOutputCombo(EditorModel& m, const std::string& name, const PortRef& current) {
+  const Document& doc = m.document();
+  const Node* cur = current.empty() ? nullptr : doc.findNode(current.node);
+  std::string preview = cur ? nodeDisplay(*cur) : std::string("(none: flat)");
+  if (cur && !current.port.empty()) preview += " : " + current.port;
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::BeginCombo("##source", preview.c_str())) {
+    if (ImGui::Selectable("(none: flat)", current.empty())) m.queue(cmd::setOutput(name, {}));
+    for (int i = 0; i < int(doc.nodes.size()); ++i) {
+      const Node& o = doc.nodes[std::size_t(i)];
+      for (const PortSpec& port : o.type->outputs()) {
+        const PortRef ref = PortRef::to(o.id, port.name);
+        std::string label = nodeDisplay(o) + (ref.port.empty() ? "" : " : " + ref.port);
+        ImGui::PushID(i);
+        if (ImGui::Selectable(label.c_str(), current == ref)) m.queue(cmd::setOutput(name, ref));
+        ImGui::PopID();
+      }
+    }
+    ImGui::EndCombo();
+  }
+}
+
+// The document's outputs: the terrain and the named ones (--export outputs.NAME=FILE), each with what it
+// reads; named outputs can be added and removed.
+void drawOutputs(EditorModel& m, UiState& ui) {
+  if (!ImGui::TreeNode("Outputs")) return;
+  const Document& doc = m.document();
+  ImGui::TextUnformatted("terrain");
+  ImGui::SameLine(110.0f);
+  ImGui::PushID("terrain");
+  drawOutputCombo(m, {}, doc.output);
+  ImGui::PopID();
+  for (const NamedOutput& o : doc.namedOutputs) {
+    ImGui::PushID(o.name.c_str());
+    if (ImGui::SmallButton("x")) m.queue(cmd::removeNamedOutput(o.name));
+    helpTooltip("Remove this output");
+    ImGui::SameLine();
+    ImGui::TextUnformatted(o.name.c_str());
+    ImGui::SameLine(110.0f);
+    drawOutputCombo(m, o.name, o.link);
+    ImGui::PopID();
+  }
+  ImGui::SetNextItemWidth(120.0f);
+  ImGui::InputTextWithHint("##new-output", "name", ui.outputNameBuffer, sizeof ui.outputNameBuffer);
+  ImGui::SameLine();
+  if (ImGui::Button("Add output") && ui.outputNameBuffer[0]) {
+    const Node* sel = m.selectedNode();
+    m.queue(cmd::addNamedOutput(ui.outputNameBuffer, sel ? PortRef{sel->id, {}} : PortRef{}));
+    ui.outputNameBuffer[0] = '\0';
+  }
+  helpTooltip("A named output reading the selected node: --export outputs.NAME=FILE writes it");
+  ImGui::TreePop();
+}
+
 }  // namespace
 
 void drawStack(EditorModel& m, UiState& ui) {
@@ -127,6 +182,7 @@ void drawStack(EditorModel& m, UiState& ui) {
     ImGui::PopID();
   }
   ImGui::EndChild();
+  drawOutputs(m, ui);
 }
 
 }  // namespace orogen::ui::panels

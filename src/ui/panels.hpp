@@ -37,6 +37,7 @@ struct UiState {
   bool openRecoveryPopup = false;
   bool sliderActive = false;           // a parameter slider is held this frame
   char renameBuffer[128] = {};
+  char outputNameBuffer[65] = {};  // the Stack panel's "Add output" name
   std::string renaming;                // node id being renamed
   float sidebarWidth = 390.0f;
   // Viewport rectangle (framebuffer pixels) computed by drawEditor().

@@ -239,6 +239,26 @@ TEST(EditCommands, DriveAParameterByAMapUndoably) {
   EXPECT_EQ(s.document(), start);
 }
 
+// Named outputs from the editor (the Stack panel's Outputs): added, relinked, refused when bad, removed, undone.
+TEST(EditCommands, NamedOutputsAreAddedLinkedAndRemovedUndoably) {
+  CommandStack s(threeNodes());
+  const Document start = s.document();
+  ASSERT_TRUE(s.execute(cmd::addNamedOutput("rock-mask", PortRef::parse("ridged"))).ok());
+  ASSERT_NE(s.document().findNamedOutput("rock-mask"), nullptr);
+  EXPECT_EQ(s.document().findNamedOutput("rock-mask")->link.node, "ridged");
+  ASSERT_TRUE(s.execute(cmd::setOutput("rock-mask", PortRef::parse("constant"))).ok());
+  EXPECT_EQ(s.document().findNamedOutput("rock-mask")->link.node, "constant");
+  EXPECT_FALSE(s.execute(cmd::addNamedOutput("rock-mask", {})).ok()) << "taken";
+  EXPECT_FALSE(s.execute(cmd::addNamedOutput("Rock Mask", {})).ok()) << "not [a-z0-9-]";
+  EXPECT_FALSE(s.execute(cmd::addNamedOutput("x", PortRef::parse("nothing"))).ok()) << "no such node";
+  EXPECT_FALSE(s.execute(cmd::removeNamedOutput("nope")).ok());
+  EXPECT_EQ(s.undoCount(), 2u);
+  ASSERT_TRUE(s.execute(cmd::removeNamedOutput("rock-mask")).ok());
+  EXPECT_TRUE(s.document().namedOutputs.empty());
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.document(), start);
+}
+
 TEST(EditCommands, StackEditsKeepTheChain) {
   CommandStack s(threeNodes());
   // Insert between the ridged and the blur: works on the ridged, the blur now works on it.
