@@ -22,7 +22,7 @@ if(TARGET orogen_render)
   pkg_check_modules(OROGEN_X11 REQUIRED IMPORTED_TARGET x11 xext)
   add_library(orogen_ui STATIC editor_app.cpp panels.cpp panel_common.cpp panel_menu.cpp panel_stack.cpp
                                panel_parameters.cpp panel_terrain.cpp panel_materials.cpp panel_view.cpp panel_info.cpp
-                               panel_dialogs.cpp panel_compare.cpp panel_graph.cpp panel_history.cpp platform_glfw.cpp path_editor.cpp viewport.cpp window_renderer.cpp
+                               panel_dialogs.cpp panel_compare.cpp panel_graph.cpp panel_graph_draw.cpp panel_history.cpp platform_glfw.cpp path_editor.cpp viewport.cpp window_renderer.cpp
                                x11_present.cpp)
   target_link_libraries(orogen_ui PUBLIC orogen_editor_model orogen_render orogen_io
                         PRIVATE PkgConfig::OROGEN_IMGUI PkgConfig::OROGEN_GLFW PkgConfig::OROGEN_X11)
