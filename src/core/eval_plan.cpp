@@ -75,11 +75,10 @@ Result<Plan> makePlan(const Document& doc, const TerrainSettings& terrain, const
     for (std::size_t k = 0; k < node.links.size(); ++k) plan.inputs[i][k] = resolve(doc, node.links[k]);
     for (std::size_t p = 0; p < node.params.schema().size(); ++p)
       if (const ParamDriver* d = node.params.driver(p)) {
-        const Source s = resolve(doc, d->link);
-        if (s.node < 0)  // a disabled producer's own port, or a chain ending in nothing: the value stays
-          continue;
+        // Unresolved (a disabled producer's own port, a chain ending in nothing): an empty source, so the
+        // parameter keeps its value and the keys of the other drivers keep their places.
         plan.drivers[i].push_back(p);
-        plan.inputs[i].push_back(s);
+        plan.inputs[i].push_back(resolve(doc, d->link));
       }
   }
   // Needed: what the terrain and the requested outputs read, transitively.

@@ -87,7 +87,7 @@ struct NodeRunContext {
   std::span<const Heightmap* const> inputs = {};
   // The maps driving per-sample parameters (ParamDriver), by schema index, as their producers made them; null
   // or missing: the parameter's own value. Types read them through NodeRun::field (core/node_builder.hpp),
-  // which applies the driver's range row by row.
+  // which applies the driver's range row by row (the map clamped to 0..1).
   std::span<const Heightmap* const> drivers = {};
   // Where this evaluation's maps lie in the world: the world's size, spacing and the maps' origin (a tile's
   // window; 0, 0 for the whole world). Part of every node's cache key, as the world ranges are.

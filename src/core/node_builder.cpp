@@ -29,7 +29,9 @@ const float* RowField::drivenRow(int y) const {
   const float* m = map_->row(y);
   float* o = buf.data();
   for (int x = 0; x < w; ++x) {
-    o[x] = std::min(std::max(lo_ + span_ * m[x], floor_), ceil_);  // minps/maxps
+    // The map clamped to 0..1, so the value stays between the driver's min and max (what a reach covers).
+    const float t = std::min(std::max(m[x], 0.0f), 1.0f);
+    o[x] = std::min(std::max(lo_ + span_ * t, floor_), ceil_);  // minps/maxps
   }
   return o;
 }

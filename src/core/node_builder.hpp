@@ -50,10 +50,11 @@ struct PortHandle {
   int index = -1;
 };
 
-// A per-sample parameter's values, row by row: driven, min + (max - min) * map clamped to the parameter's
-// range (in float), computed for the row asked for; undriven, the parameter's value in every column of a shared
-// row. Node code reads row(y)[x] either way: one code path for a constant and a map. Take the row pointer once
-// per row: it stays valid until the next row() of this field on this thread.
+// A per-sample parameter's values, row by row: driven, min + (max - min) * clamp(map, 0, 1), clamped to the
+// parameter's range (in float), computed for the row asked for; undriven, the parameter's value in every column
+// of a shared row. Node code reads row(y)[x] either way: one code path for a constant and a map. Take the row
+// pointer once per row: the buffer is per thread and per schema index (shared by every field of that index on
+// the thread), so it stays valid until the next row() of such a field on this thread.
 class RowField {
  public:
   const float* row(int y) const { return map_ ? drivenRow(y) : constant_; }

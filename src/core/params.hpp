@@ -64,7 +64,8 @@ Result<double> parseParamValue(const ParamSpec& spec, std::string_view text);
 std::string formatParamValue(const ParamSpec& spec, double value);
 
 // A map driving a per-sample parameter (ParamSpec::perSample): at each sample the value is
-// min + (max - min) * map, clamped to the parameter's allowed range. Unlinked: the parameter's own value.
+// min + (max - min) * clamp(map, 0, 1), clamped to the parameter's allowed range (so it never leaves
+// min..max: reach functions rely on it). Unlinked: the parameter's own value.
 struct ParamDriver {
   PortRef link;      // NODE or NODE:PORT (a 0..1 mask port, typically)
   double min = 0.0;  // the value where the map is 0

@@ -60,8 +60,13 @@ void unlinkEverywhere(Document& doc, const std::string& id, const PortRef& input
   for (Node& n : doc.nodes) {
     for (PortRef& link : n.links)
       if (link.node == id) link = link.port.empty() ? input : PortRef{};
-    for (ParamDriver& d : n.params.drivers())
-      if (d.link.node == id) d.link = d.link.port.empty() ? input : PortRef{};
+    const auto drivers = n.params.drivers();
+    for (std::size_t p = 0; p < drivers.size(); ++p)
+      if (drivers[p].link.node == id) {
+        ParamDriver d = drivers[p];
+        d.link = d.link.port.empty() ? input : PortRef{};
+        (void)n.params.setDriver(n.params.schema()[p].key, d.empty() ? ParamDriver{} : d);  // range already valid
+      }
   }
   for (MaterialLayer& m : doc.materials)
     if (m.mask.node == id) m.mask = {};
@@ -214,13 +219,16 @@ EditCommand setDriver(std::string id, std::string key, ParamDriver driver, Merge
           }};
 }
 
-EditCommand setLink(std::string id, std::string_view slot, PortRef link) {
-  const std::string what = std::string(slot) + " of " + id;
+EditCommand setLink(std::string id, std::string_view input, PortRef link) {
+  std::string slot(input);  // owned: the command outlives the caller's string
+  const std::string what = slot + " of " + id;
   return {link.empty() ? "Unlink " + what : "Link " + what + " to " + link.text(), {},
           [id, slot, link](Document& doc) -> Status {
             const int i = doc.indexOf(id);
             if (i < 0) return Error("no node '" + id + "' (it was removed)");
             Node& n = doc.nodes[std::size_t(i)];
+            if (!n.type || !n.type->hasInput(slot))
+              return n.type ? noSuchInput(*n.type, slot) : Error("node '" + id + "' has no type");
             if (!link.empty()) OROGEN_TRY(doc.validateLink(n, slot, link));
             n.link(slot) = link;
             return {};
@@ -266,7 +274,7 @@ EditCommand setOutput(std::string name, PortRef link) {
 }
 
 EditCommand moveOutput(Vec2 position) {
-  return {"Move the output", "move:output", [position](Document& doc) -> Status {
+  return {"Move the output", "output box: move", [position](Document& doc) -> Status {
             doc.outputX = position.x;
             doc.outputY = position.y;
             doc.outputPlaced = true;

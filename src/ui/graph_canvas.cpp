@@ -227,29 +227,31 @@ std::optional<LinkHit> hitLink(const Document& doc, Vec2 p, float tolerance) {
 }
 
 std::optional<std::string> cyclePath(const Document& doc, std::string_view consumer, std::string_view producer) {
-  // Depth-first from the producer up its inputs; reaching the consumer means the producer depends on it.
+  // Depth-first from the producer up its inputs and drivers; reaching the consumer means the producer depends
+  // on it.
   if (consumer == producer) return std::string(consumer) + " -> " + std::string(consumer);
   struct Frame {
     int node;
     std::size_t slot;
+    std::vector<PortRef> upstream;  // the node's links and drivers (Node::upstream)
   };
   const int start = doc.indexOf(producer);
   if (start < 0) return std::nullopt;
   std::vector<char> seen(doc.nodes.size(), 0);
-  std::vector<Frame> stack{{start, 0}};
+  std::vector<Frame> stack;
+  stack.push_back({start, 0, doc.nodes[std::size_t(start)].upstream()});
   seen[std::size_t(start)] = 1;
   while (!stack.empty()) {
     Frame& f = stack.back();
-    if (f.slot >= doc.nodes[std::size_t(f.node)].links.size()) {
+    if (f.slot >= f.upstream.size()) {
       stack.pop_back();
       continue;
     }
-    const PortRef& link = doc.nodes[std::size_t(f.node)].links[f.slot++];
-    if (link.empty()) continue;
+    const PortRef link = f.upstream[f.slot++];
     const int j = doc.indexOf(link.node);
     if (j < 0 || seen[std::size_t(j)]) continue;
     seen[std::size_t(j)] = 1;
-    stack.push_back({j, 0});
+    stack.push_back({j, 0, doc.nodes[std::size_t(j)].upstream()});
     if (link.node == consumer) {
       // stack: producer <- ... <- consumer (each the input of the one before). Data flows the other way.
       std::string path;

@@ -106,10 +106,21 @@ void drawStack(EditorModel& m, UiState& ui) {
   ImGui::SameLine();
   if (ImGui::Button("Duplicate")) m.queue([&m] { (void)m.duplicateSelected(); });
   ImGui::SameLine();
-  if (ImGui::ArrowButton("##up", ImGuiDir_Up) && sel) m.queue(cmd::moveNode(sel->id, -1));
+  // Up and down go to the row shown above or below (the list is in the graph's order, which can differ from
+  // the document's): the node moves to that node's place in the order.
+  const std::vector<std::size_t> order = canvas::stackOrder(doc);
+  const auto moveToRow = [&](int step) {
+    const int at = sel ? doc.indexOf(sel->id) : -1;
+    const auto it = std::find(order.begin(), order.end(), std::size_t(at));
+    if (it == order.end()) return;
+    const std::ptrdiff_t row = (it - order.begin()) + step;
+    if (row < 0 || row >= std::ptrdiff_t(order.size())) return;
+    m.queue(cmd::moveNode(sel->id, int(order[std::size_t(row)]) - at));
+  };
+  if (ImGui::ArrowButton("##up", ImGuiDir_Up)) moveToRow(-1);
   helpTooltip("Move up");
   ImGui::SameLine();
-  if (ImGui::ArrowButton("##down", ImGuiDir_Down) && sel) m.queue(cmd::moveNode(sel->id, +1));
+  if (ImGui::ArrowButton("##down", ImGuiDir_Down)) moveToRow(+1);
   helpTooltip("Move down");
   ImGui::SameLine();
   if (ImGui::Button("Rename") && sel) {
@@ -123,7 +134,7 @@ void drawStack(EditorModel& m, UiState& ui) {
   ImGui::BeginChild("stack-list", ImVec2(0, listH), true);
   // In the graph's order (inputs above their consumers); the terrain's node is marked. Moves act on the
   // document order and never change which node is the terrain (Document::output).
-  for (const std::size_t i : canvas::stackOrder(doc)) {
+  for (const std::size_t i : order) {
     const Node& n = doc.nodes[i];
     ImGui::PushID(n.id.c_str());
     bool enabled = n.enabled;

@@ -143,6 +143,45 @@ TEST(ParamDrivers, ADrivenAmplitudeIsTheSameOnEverySimdTarget) {
   ASSERT_TRUE(noise::forceSimdTarget(""));
 }
 
+// The map is clamped to 0..1: a map of 2 drives like a map of 1 (the driver's max), and a map reaching 20 keeps
+// warp's strength within its driver's range, so warp's reach holds and tiles stay exact (a review found 510 m
+// errors on tiles with the map unclamped).
+TEST(ParamDrivers, AMapBeyondOneDrivesAtTheDriversMaxAndTilesStayExact) {
+  Document one = terrain(97, 61);
+  ASSERT_TRUE(one.addNode("fbm"));
+  ASSERT_TRUE(one.addNode("constant"));
+  one.nodes[1].link(kInputKey) = {};
+  set(one, "constant.height=1");
+  ASSERT_TRUE(one.addNode("warp"));
+  one.nodes[2].link(kInputKey) = PortRef{"fbm", {}};
+  link(one, "warp.strength=constant,0,250");
+  Document two = one;
+  set(two, "constant.height=2");
+  EXPECT_TRUE(sameBits(evalOk(one), evalOk(two)));
+
+  Document d = terrain(161, 97);
+  ASSERT_TRUE(d.addNode("fbm"));
+  ASSERT_TRUE(d.addNode("linear-gradient"));
+  d.nodes[1].link(kInputKey) = {};
+  ASSERT_TRUE(d.addNode("remap"));  // the gradient stretched to 0..20
+  set(d, "remap.to_high=2");
+  ASSERT_TRUE(d.addNode("remap"));
+  d.nodes[3].link(kInputKey) = PortRef{"remap", {}};
+  set(d, "remap-2.to_high=2");
+  set(d, "remap-2.from_high=0.2");
+  ASSERT_TRUE(d.addNode("warp"));
+  d.nodes[4].link(kInputKey) = PortRef{"fbm", {}};
+  link(d, "warp.strength=remap-2,0,200");
+  const Heightmap whole = evalOk(d);
+  const int reach = d.nodes[4].type->reachSamples(d.nodes[4].params, d.terrain.sizeMetres / 160.0);
+  EvalOptions opt;
+  const int x0 = 60, y0 = 30, w = 40, h = 40;  // a tile, and its window grown by warp's reach
+  opt.window = TileRect{x0 - reach, y0 - reach, w + 2 * reach, h + 2 * reach};
+  const Heightmap part = evalOk(d, opt);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) ASSERT_EQ(part.at(x + reach, y + reach), whole.at(x0 + x, y0 + y)) << x << "," << y;
+}
+
 TEST(ParamDrivers, ErrorsNameTheParameterAndWhatIsAllowed) {
   Document d = terrain(65, 65);
   ASSERT_TRUE(d.addNode("radial"));

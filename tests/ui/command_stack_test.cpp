@@ -234,6 +234,7 @@ TEST(EditCommands, DriveAParameterByAMapUndoably) {
   // Removing the driving node: the parameter takes its own value again (the constant had no input).
   ASSERT_TRUE(s.execute(cmd::removeNode("constant")).ok());
   EXPECT_EQ(s.document().findNode("ridged")->params.driver("amplitude"), nullptr);
+  EXPECT_TRUE(s.document().findNode("ridged")->params.drivers().empty()) << "equal to a set that never had one";
   EXPECT_TRUE(s.document().validate());
   for (int i = 0; i < 3; ++i) ASSERT_TRUE(s.undo());
   EXPECT_EQ(s.document(), start);

@@ -364,5 +364,19 @@ TEST(GraphCanvas, AnOldFileGetsALayoutWithoutOverlaps) {
   EXPECT_EQ(again->document, d);
 }
 
+// A cycle through a map driving a parameter is named like one through links.
+TEST(GraphCanvas, CyclePathFollowsDrivers) {
+  Document d;
+  d.terrain.width = d.terrain.height = 33;
+  ASSERT_TRUE(d.addNode("radial"));
+  ASSERT_TRUE(d.addNode("fbm"));
+  d.nodes[1].links = {};
+  ASSERT_TRUE(d.nodes[1].params.setDriver("amplitude", {PortRef{"radial", {}}, 0.0, 1.0}));
+  // Linking fbm into radial's mask: radial would read fbm, which reads radial through its amplitude.
+  const auto cycle = canvas::cyclePath(d, "radial", "fbm");
+  ASSERT_TRUE(cycle.has_value());
+  EXPECT_EQ(*cycle, "radial -> fbm -> radial");
+}
+
 }  // namespace
 }  // namespace orogen::ui
