@@ -349,8 +349,11 @@ Status Document::validateLink(const Node& n, std::string_view input, const PortR
 
 Status Document::validateLink(const Node& n, std::string_view input, const PortRef& link, bool checkCycle) const {
   if (n.type && !n.type->hasInput(input)) return std::move(noSuchInput(*n.type, input).inNode(n.id));
+  return checkUpstream(n, std::string(input) + " '" + link.text() + "'", link, checkCycle);
+}
+
+Status Document::checkUpstream(const Node& n, const std::string& what, const PortRef& link, bool checkCycle) const {
   const int k = indexOf(link.node);
-  const std::string what = std::string(input) + " '" + link.text() + "'";
   if (k < 0) {
     std::string ids;
     for (const Node& o : nodes)
@@ -368,27 +371,10 @@ Status Document::validateLink(const Node& n, std::string_view input, const PortR
 }
 
 Status Document::validateDriver(const Node& n, std::string_view key, const ParamDriver& d, bool checkCycle) const {
-  const ParamSpec* spec = n.params.spec(key);
-  if (!spec || !spec->perSample) {
-    ParamSet probe = n.params;  // its error names the parameters that can be driven
-    Status st = probe.setDriver(key, d);
-    Error e = st ? Error::usage("parameter '" + std::string(key) + "' cannot be driven by a map") : std::move(st.error());
-    return std::move(e.inNode(n.id));
-  }
-  if (!(d.min >= spec->min && d.min <= spec->max && d.max >= spec->min && d.max <= spec->max))
-    return Error::usage("parameter '" + std::string(key) + "': map range must lie " + spec->allowedRange()).inNode(n.id);
+  if (auto st = n.params.checkDrivable(key); !st) return std::move(st.error().inNode(n.id));
+  if (auto st = n.params.checkDriverRange(key, d.min, d.max); !st) return std::move(st.error().inNode(n.id));
   // The link itself as an input's would be (the node and port exist, no cycle), named by the parameter.
-  const int k = indexOf(d.link.node);
-  const std::string what = "parameter " + std::string(key) + "'s map '" + d.link.text() + "'";
-  if (k < 0) return Error::usage(what + " names no node").inNode(n.id);
-  const NodeType* producer = nodes[std::size_t(k)].type;
-  if (producer && producer->outputIndex(d.link.port) < 0)
-    return Error::usage(what + ": " + noSuchPort(*producer, d.link.port).message()).inNode(n.id);
-  if (d.link.node == n.id) return Error::usage(what + ": a node cannot take its own output").inNode(n.id);
-  if (checkCycle && dependsOn(d.link.node, n.id))
-    return Error::usage(what + " would form a cycle: '" + d.link.node + "' already depends on this node's output")
-        .inNode(n.id);
-  return {};
+  return checkUpstream(n, "parameter " + std::string(key) + "'s map '" + d.link.text() + "'", d.link, checkCycle);
 }
 
 Status Document::applyLink(std::string_view assignment) {
@@ -437,8 +423,7 @@ Status Document::applyLink(std::string_view assignment) {
     if (!lo || !hi)
       return Error::usage("link '" + std::string(assignment) + "': MIN,MAX must be two numbers " +
                           spec->allowedRange()).inNode(node.id);
-    if (auto st = ParamSet(node.params).setDriver(a->key, ParamDriver{link.empty() ? PortRef{node.id, {}} : link, *lo, *hi}); !st)
-      return std::move(st.error().inNode(node.id));
+    if (auto st = node.params.checkDriverRange(a->key, *lo, *hi); !st) return std::move(st.error().inNode(node.id));
     d.min = *lo;
     d.max = *hi;
   }

@@ -177,6 +177,9 @@ class Document {
 
  private:
   Status validateLink(const Node& consumer, std::string_view input, const PortRef& link, bool checkCycle) const;
+  // What an input's and a driver's link have in common: the node exists (the error lists them), it has the
+  // port, it is not `consumer` itself, and (checkCycle) it does not depend on `consumer`. `what` names the link.
+  Status checkUpstream(const Node& consumer, const std::string& what, const PortRef& link, bool checkCycle) const;
 
  public:
   // Checks a map driving parameter `key` of `consumer` (a per-sample parameter, its range, and its link as

@@ -254,22 +254,30 @@ bool ParamSet::hasDrivers() const {
   return false;
 }
 
-Status ParamSet::setDriver(std::string_view key, ParamDriver d) {
+Status ParamSet::checkDrivable(std::string_view key) const {
   const int i = indexOf(key);
+  if (i < 0) return Error::usage("unknown parameter '" + std::string(key) + "' (known: " + knownKeys(schema_) + ")");
+  if (schema_[std::size_t(i)].perSample) return {};
   std::string perSample;
   for (const ParamSpec& s : schema_)
     if (s.perSample) perSample += (perSample.empty() ? "" : ", ") + std::string(s.key);
   const std::string which = perSample.empty() ? "none of this node's parameters can be" : "these can: " + perSample;
-  if (i < 0) return Error::usage("unknown parameter '" + std::string(key) + "' (known: " + knownKeys(schema_) + ")");
-  const ParamSpec& spec = schema_[std::size_t(i)];
-  if (!spec.perSample)
-    return Error::usage("parameter '" + std::string(key) + "' cannot be driven by a map (" + which + ")");
-  if (!d.empty()) {
-    for (double v : {d.min, d.max})
-      if (!std::isfinite(v) || v < spec.min || v > spec.max)
-        return Error::usage("parameter '" + std::string(key) + "': map range " + formatNumber(d.min) + ".." +
-                            formatNumber(d.max) + " must lie " + spec.allowedRange());
-  }
+  return Error::usage("parameter '" + std::string(key) + "' cannot be driven by a map (" + which + ")");
+}
+
+Status ParamSet::checkDriverRange(std::string_view key, double min, double max) const {
+  const ParamSpec& spec = *this->spec(key);  // checkDrivable() first
+  for (double v : {min, max})
+    if (!std::isfinite(v) || v < spec.min || v > spec.max)
+      return Error::usage("parameter '" + std::string(key) + "': map range " + formatNumber(min) + ".." +
+                          formatNumber(max) + " must lie " + spec.allowedRange());
+  return {};
+}
+
+Status ParamSet::setDriver(std::string_view key, ParamDriver d) {
+  OROGEN_TRY(checkDrivable(key));
+  if (!d.empty()) OROGEN_TRY(checkDriverRange(key, d.min, d.max));
+  const int i = indexOf(key);
   if (drivers_.size() < values_.size()) drivers_.resize(values_.size());
   drivers_[std::size_t(i)] = std::move(d);
   if (!hasDrivers()) drivers_.clear();  // so a set without drivers compares equal to a fresh one

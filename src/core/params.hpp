@@ -118,6 +118,10 @@ class ParamSet {
   // Drives `key` (a per-sample parameter: others are refused, naming the ones that can) by a map; min and max
   // must lie in the parameter's range. An empty link clears it. Errors name the parameter and the range.
   Status setDriver(std::string_view key, ParamDriver driver);
+  // setDriver()'s checks: `key` names a per-sample parameter (else the error names those that are), and
+  // min..max lies in its range (call checkDrivable() first).
+  Status checkDrivable(std::string_view key) const;
+  Status checkDriverRange(std::string_view key, double min, double max) const;
 
   bool operator==(const ParamSet& other) const {
     return values_ == other.values_ && texts_ == other.texts_ && drivers_ == other.drivers_;
