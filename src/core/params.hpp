@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -34,6 +35,9 @@ struct ParamSpec {
   bool isFile = false;     // Text only: a file the node reads (relative to Document::baseDir)
   // Float only: the type reads it sample by sample (NodeRun::field), so a map may drive it (ParamDriver).
   bool perSample = false;
+  // The value a project file that lacks this key means: the behaviour from before the parameter existed, so an
+  // old file evaluates as it did (files written since always carry every key). Unset: the default.
+  std::optional<double> absentInFile = std::nullopt;
 
   // "between 1 and 16" / "one of: replace, add, ..." / "true or false"
   std::string allowedRange() const;

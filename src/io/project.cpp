@@ -277,6 +277,11 @@ class Reader {
         return err;
       }
     }
+    // A parameter the file lacks keeps the behaviour it had before the parameter existed (ParamSpec::absentInFile).
+    const auto schema = n.params.schema();
+    for (std::size_t i = 0; i < schema.size(); ++i)
+      if (schema[i].absentInFile && std::find(seen.begin(), seen.end(), schema[i].key) == seen.end())
+        (void)n.params.set(schema[i].key, *schema[i].absentInFile);
     return {};
   }
 

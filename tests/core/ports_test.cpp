@@ -232,6 +232,7 @@ TEST(Ports, StreamPowerFlowOnATileIsTheWorldsOnTheHillsItHoldsWhole) {
   Document d = twoCones(97, 65, 30000.0, 6000.0, 5000.0);  // 312 m spacing: every cell is over a hectare
   ASSERT_TRUE(d.addNode("stream-power"));
   ASSERT_TRUE(d.nodes[2].params.set("duration", 0.0));
+  ASSERT_TRUE(d.nodes[2].params.set("amount", 0.0));  // run for `duration`: no steps
   auto input = evaluate([&] {
     Document cones = d;
     cones.nodes.pop_back();

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <memory>
 
+#include "core/erosion/multiscale.hpp"
 #include "core/erosion/port_scale.hpp"
 
 namespace orogen::erosion {
@@ -131,23 +134,39 @@ const std::vector<ErosionParamInfo>& streamPowerParamTable() {
       {"time_step", "yr", 1.0, 1.0e7, 2.0e4, "Implicit time step (incision is unconditionally stable)"},
       {"duration", "yr", 0.0, 1.0e9, 1.0e6, "Simulated time; steps = ceil(duration / time_step)"},
       {"channel_area", "m²", 0.0, 1.0e8, 1.0e4,
-       "Least drainage area incision uses: below it (near divides) slopes follow this area, so any resolution "
-       "whose cells are smaller gives the same valleys"},
+       "Where channels begin: with a critical slope, no incision where less drains (hillslopes move by transport "
+       "alone); without one, the least area incision uses (slopes near divides follow it)"},
+      {"amount", "-", 0.0, 4.0, 0.3,
+       "How far the landscape evolves, as a share of its response time (the time a knickpoint takes from base level "
+       "to the divides): 0.2-0.5 weathers the mountains you drew, 1 and more reaches steady state; 0 = run for "
+       "`duration`"},
+      {"uplift_follows", "-", 0.0, 1.0, 1.0,
+       "Where rock rises: 0 = uplift everywhere alike, 1 = in proportion to the uplift map (by default the input's "
+       "own heights, so mountains stay where you drew them)"},
+      {"evolution_grid", "samples", 0.0, 4097.0, 257.0,
+       "Samples along the long side of the grid the large forms evolve on (then a short run at full resolution adds "
+       "the detail): previews and finals share one evolution; 0 = the map's own grid"},
+      {"critical_slope", "°", 0.0, 80.0, 40.0,
+       "Hillslope angle at which soil transport runs away (nonlinear transport, Roering et al. 1999): rounded "
+       "hilltops, steepening towards this angle; 0 = linear diffusion"},
   };
   return t;
 }
 
 Status validate(const StreamPowerParams& p) {
-  const double v[] = {p.upliftMetresPerYear, p.erodibility, p.m,           p.n,
-                      p.diffusivity,        p.timeStepYears, p.durationYears, p.channelAreaM2};
+  const double v[] = {p.upliftMetresPerYear, p.erodibility,   p.m,           p.n,
+                      p.diffusivity,        p.timeStepYears, p.durationYears, p.channelAreaM2,
+                      p.amount,             p.upliftFollows, double(p.evolutionGrid), p.criticalSlopeDegrees};
+  static_assert(sizeof v / sizeof v[0] == 12, "one value per table row");
   const auto& t = streamPowerParamTable();
   for (std::size_t i = 0; i < t.size(); ++i)
     if (!(v[i] >= t[i].min && v[i] <= t[i].max))
       return Error::usage("value " + std::to_string(v[i]) + " is out of range (" + std::to_string(t[i].min) + " to " +
                           std::to_string(t[i].max) + ")")
           .forParameter(t[i].key);
+  if (p.evolutionGrid == 1) return Error::usage("an evolution grid of 1 sample is not a grid: 0 or at least 2").forParameter("evolution_grid");
   // Each step costs a full routing pass: 10^9 one-year steps (both in range) would run for days.
-  if (const double steps = std::ceil(p.durationYears / p.timeStepYears - 1e-9); steps > kMaxStreamPowerSteps)
+  if (const double steps = std::ceil(p.durationYears / p.timeStepYears - 1e-9); p.amount == 0.0 && steps > kMaxStreamPowerSteps)
     return Error::usage("duration " + formatYears(p.durationYears) + " yr / time_step " + formatYears(p.timeStepYears) +
                         " yr = " + formatYears(steps) + " steps: at most " + std::to_string(kMaxStreamPowerSteps) +
                         " (raise time_step or lower duration)")
@@ -158,15 +177,28 @@ Status validate(const StreamPowerParams& p) {
 StreamPowerSolver::StreamPowerSolver(const StreamPowerParams& params, int width, int height, double spacingMetres)
     : p_(params), w_(width), hh_(height), dx_(spacingMetres) {
   h_.assign(std::size_t(w_) * std::size_t(hh_), 0.0);
+  configureTimeStep();
+  powLut_.resize(kLut);
+  const double minCells = p_.channelAreaM2 / (dx_ * dx_);
+  // Linear hillslopes: below the channel area incision sees the channel area. Nonlinear: no incision there.
+  const bool threshold = p_.criticalSlopeDegrees > 0.0;
+  for (std::size_t c = 0; c < kLut; ++c)
+    powLut_[c] = threshold ? (double(c) < minCells ? 0.0 : std::pow(double(c), p_.m))
+                           : std::pow(std::max(double(c), minCells), p_.m);
+}
+
+void StreamPowerSolver::setTimeStep(double years) {
+  p_.timeStepYears = years;
+  configureTimeStep();
+}
+
+void StreamPowerSolver::configureTimeStep() {
   const double r = p_.diffusivity * p_.timeStepYears / (dx_ * dx_);
   // ADI is stable for any r; substeps keep r <= 4 for accuracy (the highest mode still decays by >= 0.6 a
   // substep instead of ringing).
   // Where one explicit FTCS step is stable (r <= 0.25) it is used instead (a third of ADI's cost).
   explicitDiffusion_ = r <= 0.25;
   substeps_ = p_.diffusivity > 0.0 ? (explicitDiffusion_ ? 1 : std::max(1, int(std::ceil(r / 4.0 - 1e-12)))) : 0;
-  powLut_.resize(kLut);
-  const double minCells = p_.channelAreaM2 / (dx_ * dx_);
-  for (std::size_t c = 0; c < kLut; ++c) powLut_[c] = std::pow(std::max(double(c), minCells), p_.m);
 }
 
 // Thomas-algorithm coefficients for the constant tridiagonal system -q u[i-1] + (1 + 2q) u[i] - q u[i+1] = d[i],
@@ -283,12 +315,42 @@ Status StreamPowerSolver::route(RowRunner& rows) {
   return {};
 }
 
+Result<double> StreamPowerSolver::responseTimeYears(RowRunner& rows) {
+  OROGEN_TRY(route(rows));
+  if (!(p_.erodibility > 0.0)) return std::numeric_limits<double>::infinity();
+  const std::size_t n = h_.size();
+  // Travel times in stack order (receivers first), serial: one pass of cheap arithmetic (at the evolution
+  // grid's size, done once a run).
+  std::vector<double> t(n, 0.0);
+  const double cellArea = dx_ * dx_;
+  const double minCells = std::max(1.0, p_.channelAreaM2 / cellArea);
+  for (std::int32_t i : graph_.stack) {
+    const std::int32_t r = graph_.receiver[std::size_t(i)];
+    if (r == i) continue;
+    const double len = dx_ * graph_.receiverDistance(i);
+    const double area = std::max(double(cells_[std::size_t(i)]), minCells) * cellArea;
+    double c = p_.erodibility * std::pow(area, p_.m);
+    if (p_.n != 1.0) c *= std::pow(std::max((h_[std::size_t(i)] - h_[std::size_t(r)]) / len, 1e-3), p_.n - 1.0);
+    t[std::size_t(i)] = t[std::size_t(r)] + len / c;
+  }
+  std::nth_element(t.begin(), t.begin() + std::ptrdiff_t(n * 99 / 100), t.end());
+  return t[n * 99 / 100];
+}
+
 Status StreamPowerSolver::step(RowRunner& rows) {
   const double dt = p_.timeStepYears;
   const double uplift = p_.upliftMetresPerYear * dt;
   double* h = h_.data();
   // Uplift first (interior only): routing sees the uplifted surface, as the incision does.
-  if (uplift != 0.0)
+  if (!uplift_.empty())
+    rows.forRows(hh_ - 2, [&](int y0, int y1) {
+      for (int y = y0 + 1; y < y1 + 1; ++y) {
+        double* r = h + std::size_t(y) * std::size_t(w_);
+        const double* u = uplift_.data() + std::size_t(y) * std::size_t(w_);
+        for (int x = 1; x < w_ - 1; ++x) r[x] += u[x] * dt;
+      }
+    });
+  else if (uplift != 0.0)
     rows.forRows(hh_ - 2, [&](int y0, int y1) {
       for (int y = y0 + 1; y < y1 + 1; ++y) {
         double* r = h + std::size_t(y) * std::size_t(w_);
@@ -337,42 +399,42 @@ Status StreamPowerSolver::step(RowRunner& rows) {
   return {};
 }
 
-Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap& height, const StreamPowerMaps& maps,
-                                      RowRunner& rows) {
-  OROGEN_TRY(validate(params));
-  const int w = height.width(), hh = height.height();
-  if ((maps.flow && (maps.flow->width() != w || maps.flow->height() != hh)) ||
-      (maps.erosion && (maps.erosion->width() != w || maps.erosion->height() != hh)))
-    return Error("stream power: output maps must match the height map's size");
-  const double zScale = height.extent().maxHeightMetres;
-  if (!(zScale > 0.0)) return Error("stream power: the terrain's maximum height must be above 0 m");
-  const double dx = height.spacingMetres();
-  StreamPowerSolver solver(params, w, hh, dx);
-  std::vector<double>& hm = solver.metres();
-  const float* in = height.data().data();
-  rows.setStage(0.0f, 0.0f);  // set-up reports nothing
-  rows.forRows(hh, [&](int y0, int y1) {
-    for (std::size_t i = std::size_t(y0) * std::size_t(w); i < std::size_t(y1) * std::size_t(w); ++i) hm[i] = double(in[i]) * zScale;
-  });
-  if (rows.cancelled()) return Error::cancelled();
+namespace {
+// Full-resolution steps after an evolution on a coarser grid: the last of the run's steps, so small valleys
+// are cut into the interpolated surface at the map's own resolution.
+constexpr int kDetailSteps = 2;
 
-  StreamPowerReport rep;
-  rep.steps = params.durationYears > 0.0 ? int(std::ceil(params.durationYears / params.timeStepYears - 1e-9)) : 0;
-  rep.diffusionSubsteps = solver.diffusionSubsteps();
-  for (int s = 0; s < rep.steps; ++s) {
+// Runs `steps` steps, reporting over [from, to] of the node's span.
+Status runSteps(StreamPowerSolver& solver, int steps, RowRunner& rows, float from, float to) {
+  for (int s = 0; s < steps; ++s) {
     if (rows.cancelled()) return Error::cancelled();
-    // The step's parallel passes report within its slice; the step's end reports (s + 1) / steps.
-    rows.setStage(float(s) / float(rep.steps), float(s + 1) / float(rep.steps));
+    const float a = from + (to - from) * float(s) / float(steps), b = from + (to - from) * float(s + 1) / float(steps);
+    rows.setStage(a, b);  // the step's parallel passes report within its slice; its end reports b
     OROGEN_TRY(solver.step(rows));
-    rows.report(float(s + 1) / float(rep.steps));
+    rows.report(b);
   }
-  rows.setStage(1.0f, 1.0f);  // the output passes below add nothing
-  rep.years = double(rep.steps) * params.timeStepYears;
-  rep.pitsResolvedLastStep = solver.pitsResolvedLastStep();
+  return {};
+}
 
-  // Outputs. Erosion: h_start + U t - h_end on interior cells (max per row, then in row order).
+// Uplift rates (m/yr) of a grid from its pattern samples: U ((1 − f) + f clamp(p, 0, 1)) (in place allowed).
+void upliftRates(const StreamPowerParams& p, std::span<const double> pattern, std::vector<double>& out) {
+  out.resize(pattern.size());
+  const double f = p.upliftFollows;
+  for (std::size_t i = 0; i < pattern.size(); ++i)
+    out[i] = p.upliftMetresPerYear * ((1.0 - f) + f * std::clamp(pattern[i], 0.0, 1.0));
+}
+
+// The outputs of a run: `hm` (metres) into `height`, the erosion and flow maps, the report's figures.
+// Erosion: h_start + U t − h_end on interior cells (max per row, then in row order).
+Result<StreamPowerReport> finishStreamPower(const StreamPowerParams& params, StreamPowerReport rep,
+                                            const std::vector<double>& hm, std::span<const double> rates,
+                                            Heightmap& height, const StreamPowerMaps& maps, RowRunner& rows) {
+  const int w = height.width(), hh = height.height();
+  const double zScale = height.extent().maxHeightMetres, dx = height.spacingMetres();
+  const float* in = height.data().data();
   const double upliftTotal = params.upliftMetresPerYear * rep.years;
-  const auto eroded = [&](std::size_t i) { return std::max(0.0, double(in[i]) * zScale + upliftTotal - hm[i]); };
+  const auto uplifted = [&](std::size_t i) { return rates.empty() ? upliftTotal : rates[i] * rep.years; };
+  const auto eroded = [&](std::size_t i) { return std::max(0.0, double(in[i]) * zScale + uplifted(i) - hm[i]); };
   std::vector<double> rowMax(std::size_t(hh), 0.0), rowSum(std::size_t(hh), 0.0);
   rows.forRows(hh, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
@@ -405,8 +467,11 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
     });
   }
   if (maps.flow) {
-    OROGEN_TRY(solver.route(rows));
-    const std::vector<std::uint32_t>& cells = solver.drainageCells();
+    FlowGraphLease graph;
+    OROGEN_TRY(routeFlow(std::span<const double>(hm), w, hh, *graph, rows));
+    std::vector<std::uint32_t> cells;
+    erosion::drainageCells(*graph, cells, rows);
+    if (rows.cancelled()) return Error::cancelled();
     const double cellArea = dx * dx;  // drainage area in m² (port_scale.hpp)
     float* out = maps.flow->data().data();
     rows.forRows(hh, [&](int y0, int y1) {
@@ -420,6 +485,112 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
   const double inv = 1.0 / zScale;
   for (std::size_t i = 0; i < hm.size(); ++i) outH[i] = float(hm[i] * inv);
   return rep;
+}
+}  // namespace
+
+Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap& height, const StreamPowerMaps& maps,
+                                      RowRunner& rows, const Heightmap* upliftPattern) {
+  OROGEN_TRY(validate(params));
+  const int w = height.width(), hh = height.height();
+  if ((maps.flow && (maps.flow->width() != w || maps.flow->height() != hh)) ||
+      (maps.erosion && (maps.erosion->width() != w || maps.erosion->height() != hh)) ||
+      (upliftPattern && (upliftPattern->width() != w || upliftPattern->height() != hh)))
+    return Error("stream power: output and uplift maps must match the height map's size");
+  const double zScale = height.extent().maxHeightMetres;
+  if (!(zScale > 0.0)) return Error("stream power: the terrain's maximum height must be above 0 m");
+  const double dx = height.spacingMetres();
+  const std::size_t count = std::size_t(w) * std::size_t(hh);
+  const float* in = height.data().data();
+  rows.setStage(0.0f, 0.0f);  // set-up reports nothing
+  std::vector<double> full(count);
+  rows.forRows(hh, [&](int y0, int y1) {
+    for (std::size_t i = std::size_t(y0) * std::size_t(w); i < std::size_t(y1) * std::size_t(w); ++i) full[i] = double(in[i]) * zScale;
+  });
+  if (rows.cancelled()) return Error::cancelled();
+  // Uplift rates at full resolution from the pattern (the map, else the input's normalised heights): made
+  // when needed, so that no full-size pattern is held beside the solver.
+  const bool patterned = params.upliftFollows > 0.0;
+  const auto fullRates = [&](std::vector<double>& out) {
+    out.resize(count);
+    const float* src = upliftPattern ? upliftPattern->data().data() : in;
+    for (std::size_t i = 0; i < count; ++i) out[i] = std::isfinite(src[i]) ? double(src[i]) : 0.0;
+    upliftRates(params, out, out);
+  };
+
+  const GridSize g = params.evolutionGrid > 0 ? evolutionGridSize(w, hh, params.evolutionGrid) : GridSize{w, hh};
+  const bool coarse = g.width != w || g.height != hh;
+  const double dxEvolution = coarse ? dx * double(std::max(w, hh) - 1) / double(std::max(g.width, g.height) - 1) : dx;
+  StreamPowerReport rep;
+  rep.evolutionWidth = g.width;
+  rep.evolutionHeight = g.height;
+  std::vector<double> coarseStart, rates;  // rates: the final grid's uplift rates (empty: uniform)
+  int steps = 0, detailSteps = 0;
+  double dt = params.timeStepYears;
+  {
+    auto evoSolver = std::make_unique<StreamPowerSolver>(params, g.width, g.height, dxEvolution);
+    StreamPowerSolver& evo = *evoSolver;
+    if (coarse) {
+      downsampleGrid(full, w, hh, evo.metres(), g, rows);
+      coarseStart = evo.metres();
+      if (patterned) {
+        std::vector<double> rates;
+        fullRates(rates);
+        evo.upliftRates().resize(std::size_t(g.width) * std::size_t(g.height));
+        downsampleGrid(rates, w, hh, evo.upliftRates(), g, rows);
+      }
+    } else {
+      evo.metres() = full;
+      if (patterned) fullRates(evo.upliftRates());
+    }
+    if (rows.cancelled()) return Error::cancelled();
+    if (params.amount > 0.0) {
+      auto tau = evo.responseTimeYears(rows);
+      if (!tau) return std::move(tau).error();
+      rep.responseTimeYears = *tau;
+      const double years = std::isfinite(*tau) ? params.amount * *tau : 0.0;
+      steps = years > 0.0 ? std::clamp(int(std::ceil(years / params.timeStepYears - 1e-9)), 1, kMaxAmountSteps) : 0;
+      if (steps > 0) dt = years / double(steps);
+      evo.setTimeStep(dt);
+    } else {
+      steps = params.durationYears > 0.0 ? int(std::ceil(params.durationYears / params.timeStepYears - 1e-9)) : 0;
+    }
+    detailSteps = coarse ? std::min(kDetailSteps, steps) : 0;
+    const int evoSteps = steps - detailSteps;
+    // Progress by work: cells times steps on each grid.
+    const double evoWork = double(evoSteps) * double(g.width) * double(g.height);
+    const double total = evoWork + double(detailSteps) * double(count);
+    const float split = total > 0.0 ? float(evoWork / total) : 1.0f;
+    OROGEN_TRY(runSteps(evo, evoSteps, rows, 0.0f, split));
+    rep.diffusionSubsteps = evo.diffusionSubsteps();
+    rep.pitsResolvedLastStep = evo.pitsResolvedLastStep();
+    if (coarse) {
+      for (std::size_t i = 0; i < coarseStart.size(); ++i) coarseStart[i] = evo.metres()[i] - coarseStart[i];
+      addUpsampledGrid(coarseStart, g, full, w, hh, rows);  // the evolution's change, at full resolution
+      std::vector<double>().swap(coarseStart);
+    } else {
+      full.swap(evo.metres());
+      rates.swap(evo.upliftRates());
+    }
+    evoSolver.reset();  // freed before the full-resolution solver
+    rows.setStage(split, split);
+    if (rows.cancelled()) return Error::cancelled();
+    if (coarse) {
+      // The last steps at full resolution.
+      StreamPowerSolver detail(params, w, hh, dx);
+      detail.metres().swap(full);
+      std::vector<double>().swap(full);  // the solver's own zeros
+      if (patterned) fullRates(detail.upliftRates());
+      detail.setTimeStep(dt);
+      OROGEN_TRY(runSteps(detail, detailSteps, rows, split, 1.0f));
+      rep.pitsResolvedLastStep = detail.pitsResolvedLastStep();
+      full.swap(detail.metres());
+      rates.swap(detail.upliftRates());
+    }
+  }
+  rep.steps = steps;
+  rows.setStage(1.0f, 1.0f);  // the output passes below add nothing
+  rep.years = double(rep.steps) * dt;
+  return finishStreamPower(params, rep, full, rates, height, maps, rows);
 }
 
 }  // namespace orogen::erosion

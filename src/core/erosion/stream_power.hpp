@@ -53,13 +53,33 @@ struct StreamPowerParams {
   // slope is set by this area, not by the cell area, so the result does not depend on the resolution
   // once this is at least the coarsest cell's area (e.g. 6,000 m² for 129² on 10 km).
   double channelAreaM2 = 1.0e4;
+  // The fields below default to the behaviour from before they existed (and so does a project file that
+  // lacks them, ParamSpec::absentInFile); the node's defaults (the table) are the new behaviour.
+  // How far: > 0 runs for amount × the response time (responseTimeYears(): the time a knickpoint from base
+  // level takes to reach the divides), in at most kMaxAmountSteps steps; 0 runs for durationYears.
+  double amount = 0.0;
+  // Where rock rises: U at a cell is U × ((1 − f) + f × p), p the uplift pattern (streamPower()'s
+  // `upliftPattern`: the input's own normalised heights, or a map) clamped to 0..1. 0 = uniform.
+  double upliftFollows = 0.0;
+  // Samples along the long side of the grid the evolution runs on (0 = the map's own): the map is area-
+  // averaged onto it, evolved, and the change is added back at full resolution by bicubic interpolation,
+  // followed by a short run at full resolution for the detail (multiscale.hpp).
+  int evolutionGrid = 0;
+  // Hillslopes: 0 = linear diffusion D∇²h, and incision on every cell (drainage below channelAreaM2 counts as
+  // channelAreaM2). > 0: nonlinear transport q = D∇h / (1 − (|∇h| / Sc)²) with Sc = tan(this) (hillslope.hpp),
+  // and no incision where less than channelAreaM2 drains (the hillslopes are shaped by transport alone).
+  double criticalSlopeDegrees = 0.0;
 };
+
+// With StreamPowerParams::amount the run takes at most this many time steps (the step grows instead).
+inline constexpr int kMaxAmountSteps = 60;
 
 // The most time steps one run may take (ceil(duration / time_step)); more is refused by validate().
 inline constexpr int kMaxStreamPowerSteps = 10000;
 
-// The parameter table (for the node's ParamSpec): key, unit, range, default, help; the defaults equal
-// StreamPowerParams{}.
+// The parameter table (for the node's ParamSpec): key, unit, range, default, help. The first eight rows'
+// defaults equal StreamPowerParams{}; the later rows' are the node's (StreamPowerParams{} keeps the behaviour
+// from before they existed, as does a file that lacks them).
 const std::vector<ErosionParamInfo>& streamPowerParamTable();
 // Checks every value against the table; errors name the parameter (Error::usage, forParameter(key)).
 Status validate(const StreamPowerParams& p);
@@ -77,6 +97,8 @@ struct StreamPowerMaps {
 struct StreamPowerReport {
   int steps = 0;
   double years = 0.0;
+  double responseTimeYears = 0.0;  // when run by amount (0 otherwise)
+  int evolutionWidth = 0, evolutionHeight = 0;  // the grid the evolution ran on
   int diffusionSubsteps = 0;      // per step
   double maxErosionMetres = 0.0;  // the maximum behind the erosion map
   double meanHeightChangeMetres = 0.0;
@@ -86,8 +108,10 @@ struct StreamPowerReport {
 // Evolves `height` in place (normalised heights; extent() gives sizeMetres and maxHeightMetres). Reports
 // progress per step (rows.report(step / steps)); returns Error::cancelled() within one step (a forRows block
 // inside a step). `height` is unchanged when cancelled or invalid.
+// `upliftPattern` (0..1 where rock rises, sized like `height`; nullptr = the input heights themselves) is
+// used where params.upliftFollows > 0.
 Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap& height, const StreamPowerMaps& maps,
-                                      RowRunner& rows);
+                                      RowRunner& rows, const Heightmap* upliftPattern = nullptr);
 
 // The pieces, for benchmarks and tests: state for repeated steps on one grid.
 class StreamPowerSolver {
@@ -96,6 +120,15 @@ class StreamPowerSolver {
   StreamPowerSolver(const StreamPowerSolver&) = delete;
   StreamPowerSolver& operator=(const StreamPowerSolver&) = delete;
   std::vector<double>& metres() { return h_; }  // current heights in metres, row-major
+  // Uplift rate per cell in m/yr (row-major; edges are ignored); empty = params.upliftMetresPerYear everywhere.
+  std::vector<double>& upliftRates() { return uplift_; }
+  // Sets the time step of the following steps (the constructor's is params.timeStepYears).
+  void setTimeStep(double years);
+  double timeStep() const { return p_.timeStepYears; }
+  // The response time of the current surface (years): routed as it stands, the time a knickpoint from base
+  // level takes to climb each cell's flow path at the stream-power celerity K A^m S^(n-1) (n = 1: K A^m),
+  // summed from the outlet; the 99th percentile over the cells.
+  Result<double> responseTimeYears(RowRunner& rows);
   // One time step: uplift, routing, diffusion, drainage area, incision.
   Status step(RowRunner& rows);
   // Routes the current heights and counts their drainage area (drainageCells()), without a step.
@@ -110,10 +143,11 @@ class StreamPowerSolver {
   int w_, hh_;
   double dx_;
   int substeps_;
-  std::vector<double> h_, tmp_;
+  std::vector<double> h_, tmp_, uplift_;
   std::vector<std::uint32_t> cells_;       // drainage cells in grid order (route())
   std::vector<std::uint32_t> stackCells_;  // drainage cells in stack order (step(), scratch)
   std::vector<double> powLut_;  // count^m for small counts
+  void configureTimeStep();
   void diffuseAdi(RowRunner& rows);
   void diffuseExplicit(RowRunner& rows);
   bool explicitDiffusion_ = false;

@@ -171,6 +171,19 @@ const NodeType& streamPowerNode() {
     const auto timeStep = param("time_step", "Time step");
     const auto duration = param("duration", "Duration");
     const auto channelArea = param("channel_area", "Channel area");
+    // Added with issue 28: a file without them keeps the behaviour from before (ParamSpec::absentInFile).
+    const auto legacyParam = [&](std::string_view key, std::string_view label, ParamType type = ParamType::Float) {
+      ParamSpec s = tableParam(table, "stream-power", key, label, type);
+      s.absentInFile = 0.0;
+      return b.spec<double>(s);
+    };
+    const auto amount = legacyParam("amount", "How far");
+    const auto upliftFollows = legacyParam("uplift_follows", "Uplift follows map");
+    const auto evolutionGrid = legacyParam("evolution_grid", "Evolution grid", ParamType::Int);
+    const auto criticalSlope = legacyParam("critical_slope", "Critical slope");
+    const InputHandle upliftMap = b.input({"uplift_map", "Uplift map",
+                                           "0..1: where rock rises (uplift × the map, as far as uplift_follows says)",
+                                           false, "the node's own input: mountains rise where they are"});
     const PortHandle flow = b.port(
         "flow", "Flow",
         "0..1: drainage area A, log10(A / 1 ha) / 4: 0 at 1 ha or less, 1 at 100 km² or more: the river network");
@@ -193,8 +206,12 @@ const NodeType& streamPowerNode() {
       sp.timeStepYears = r[timeStep];
       sp.durationYears = r[duration];
       sp.channelAreaM2 = r[channelArea];
+      sp.amount = r[amount];
+      sp.upliftFollows = r[upliftFollows];
+      sp.evolutionGrid = int(r[evolutionGrid]);
+      sp.criticalSlopeDegrees = r[criticalSlope];
       copyInput(r.context(), r.height());
-      auto res = erosion::streamPower(sp, r.height(), {r.port(flow), r.port(erosionPort)}, r.rows());
+      auto res = erosion::streamPower(sp, r.height(), {r.port(flow), r.port(erosionPort)}, r.rows(), r.input(upliftMap));
       if (!res) return std::move(res).error();
       return {};
     });
