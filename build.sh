@@ -19,7 +19,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth python3
   libgdal-dev gdal-bin parallel slurm-wlm munge python3-yaml
-  python-matplotlib-data
+  python-matplotlib-data libfftw3-dev
 )
 
 JOBS=$(nproc 2>/dev/null || echo 2)

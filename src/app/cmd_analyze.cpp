@@ -15,9 +15,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -44,6 +46,9 @@ struct AnalyzeArgs {
   bool bigEndian = false;
   bool noSidecar = false;       // ignore FILE.json
   bool maxHeightGiven = false, sizeMetresGiven = false;
+  std::string reference;        // --reference FILE|PROJECT.xml
+  std::string referencePreset;  // --reference-preset NAME
+  std::string referenceSeed;    // --reference-seed N (documents)
 };
 
 // Published ranges (low, high) and where they come from.
@@ -57,6 +62,14 @@ constexpr Range kDepressions{0.0, 0.01, "<1% of the area (a rough bound): fluvia
 constexpr Range kDrainage{2.0, 30.0, "~2-30 km/km^2 for this threshold; up to 100s in badlands"};
 constexpr Range kTheta{0.4, 0.6, "0.4-0.6 (Flint 1974; Whipple 2004)"};  // chi and slope-area alike
 constexpr Range kHack{0.5, 0.6, "0.5-0.6 (Hack 1957: 0.6; Rigon et al. 1996: 0.57)"};
+
+// The realism figures of the real 3" DEM (the Jacksboro fault sample, resampled to 80 m cells by
+// tools/dem/npz_to_heightmap.py; measured by bench/realism_table.sh), printed beside a map's own.
+struct RealDem {
+  const char* name;
+  double iqr, modeShare, flatShare, hilltop, rb, beta, alignment;
+};
+constexpr RealDem kRealDem{"real 3\" DEM (Cumberland Mts, 80 m)", 11.8, 0.217, 0.047, -1.88, 4.25, 5.69, 0.225};
 
 nlohmann::ordered_json num(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
 
@@ -175,6 +188,147 @@ Result<bool> applySidecar(const fs::path& file, Heightmap& map) {
   return true;
 }
 
+// Whether theta is set by a parameter: an enabled stream-power node's m / n is the concavity its steady
+// state has by construction, so the measured theta echoes it (issue 28 item 7). The last such node counts.
+struct ThetaSource {
+  bool byParameter = false;
+  std::string node;
+  double m = 0.0, n = 1.0;
+};
+
+ThetaSource thetaSource(const std::optional<Document>& doc) {
+  ThetaSource t;
+  if (!doc) return t;
+  for (const Node& node : doc->nodes)
+    if (node.enabled && node.typeName() == "stream-power") {
+      t.byParameter = true;
+      t.node = node.id;
+      t.m = node.params.get("m");
+      t.n = node.params.get("n");
+    }
+  return t;
+}
+
+// Figures the realism measures read on the real 3" DEM (Jacksboro fault, Cumberland Mountains, resampled to
+// 80 m: bench/realism_table.sh), shown beside each figure; docs/erosion.md (A realism report).
+nlohmann::ordered_json realismJson(const analysis::RealismReport& q, const ThetaSource& t, double corr) {
+  nlohmann::ordered_json j;
+  j["slope_p25_deg"] = num(q.slope.p25);
+  j["slope_p75_deg"] = num(q.slope.p75);
+  j["slope_iqr_deg"] = num(q.slope.iqr);
+  j["slope_mode_deg"] = num(q.slope.mode);
+  j["slope_mode_share"] = num(q.slope.modeShare);
+  j["flat_share"] = num(q.slope.flatShare);
+  j["hilltop_curvature_per_km"] = num(q.hilltopCurvaturePerKm);
+  j["hilltop_radius_m"] = q.hilltopRadiusMetres;
+  j["hilltop_cells"] = q.hilltopCells;
+  j["strahler_streams"] = q.streamsPerOrder;
+  j["bifurcation_ratio"] = num(q.bifurcationRatio);
+  j["spectral_slope"] = num(q.spectrum.beta);
+  j["spectral_r2"] = num(q.spectrum.r2);
+  j["spectral_wavelength_m"] = {q.spectrum.minWavelengthMetres, q.spectrum.maxWavelengthMetres};
+  j["grid_alignment_share"] = num(q.alignment.share);
+  j["grid_alignment_reach_m"] = q.alignment.reachMetres;
+  j["lowpass_correlation"] = num(corr);
+  j["theta_set_by_parameter"] = t.byParameter;
+  if (t.byParameter) {
+    j["theta_parameter"] = {{"node", t.node}, {"m", t.m}, {"n", t.n}, {"m_over_n", t.m / t.n}};
+  }
+  return j;
+}
+
+// The realism rows of the text report, each beside the real DEM's figure (kRealDem).
+void printRealism(const analysis::RealismReport& q, const ThetaSource& t, double corr, const std::string& ref) {
+  std::printf("\n  %-28s %-22s    %s\n", "realism", "value", kRealDem.name);
+  const auto row = [](const char* name, const std::string& value, const std::string& real) {
+    std::printf("  %-28s %-22s    %s\n", name, value.c_str(), real.c_str());
+  };
+  row("slope IQR (p25..p75)", fmt("%.1f deg", q.slope.iqr) + fmt(" (%.1f", q.slope.p25) + fmt("..%.1f)", q.slope.p75),
+      fmt("%.1f deg", kRealDem.iqr));
+  row("share within 2.5 deg of mode", fmt("%.1f %%", q.slope.modeShare * 100.0) + fmt(" (mode %.1f)", q.slope.mode),
+      fmt("%.1f %%", kRealDem.modeShare * 100.0));
+  row("flats (slope < 2 deg)", fmt("%.2f %%", q.slope.flatShare * 100.0), fmt("%.2f %%", kRealDem.flatShare * 100.0));
+  row("hilltop curvature", fmt("%.2f /km", q.hilltopCurvaturePerKm) + fmt(" (R %.0f m)", q.hilltopRadiusMetres),
+      fmt("%.2f /km", kRealDem.hilltop));
+  std::string streams;
+  for (std::size_t k = 0; k < q.streamsPerOrder.size(); ++k) streams += (k ? "," : "") + std::to_string(q.streamsPerOrder[k]);
+  row("bifurcation ratio Rb", fmt("%.2f", q.bifurcationRatio) + " (N " + streams + ")", fmt("%.2f", kRealDem.rb));
+  row("spectral slope beta", fmt("%.2f", q.spectrum.beta) + fmt(" (%.0f", q.spectrum.minWavelengthMetres) +
+      fmt("..%.0f m)", q.spectrum.maxWavelengthMetres), fmt("%.2f", kRealDem.beta));
+  row("grid-aligned channels", fmt("%.1f %%", q.alignment.share * 100.0) + fmt(" (reach %.0f m)", q.alignment.reachMetres),
+      fmt("%.1f %% (uniform directions 11.1 %%)", kRealDem.alignment * 100.0));
+  if (!ref.empty()) row("low-pass (2 km) correlation", fmt("%.3f", corr), "with " + ref);
+  if (t.byParameter)
+    std::printf("\n  theta %.3g = stream-power m/n (%s: m %.3g, n %.3g): set by a parameter, not evidence\n", t.m / t.n,
+                t.node.c_str(), t.m, t.n);
+}
+
+// The analysed (or reference) terrain: a heightmap file with its units, or a document evaluated.
+struct Loaded {
+  Heightmap map;
+  std::string source;
+  std::string unitsFrom = "document";  // "document", "flags" or the sidecar's path
+  int threads = 0;
+  bool isFile = false;
+  std::optional<Document> document;
+};
+
+Result<Loaded> loadTerrain(const AnalyzeArgs& a, const DocumentArgs& d, int rawW, int rawH) {
+  Loaded l;
+  l.isFile = !d.project.empty() && fs::path(d.project).extension() != ".xml";
+  l.threads = d.threads;
+  if (!l.isFile) {
+    auto loaded = buildDocument(d);
+    if (!loaded) return std::move(loaded).error();
+    printWarnings(*loaded);
+    EvalOptions eo;
+    eo.threads = loaded->threads;
+    // memory_check.hpp: the evaluation, then the analysis beside its result
+    OROGEN_TRY(checkMemory(loaded->document, eo, analysis::kAnalysisBytesPerSample));
+    auto result = evaluate(loaded->document, eo);
+    if (!result) return std::move(result).error();
+    l.map = *result->heightmap;
+    l.map.setExtent(loaded->document.terrain.extent());
+    l.source = loaded->source;
+    l.threads = loaded->threads;
+    l.document = std::move(loaded->document);
+    return l;
+  }
+  if (!d.preset.empty()) return Error::usage("give either a heightmap file or --preset, not both");
+  if (!d.size.empty() || !d.seed.empty() || !d.sets.empty() || !d.links.empty())
+    return Error::usage(d.project + ": --size, --seed, --set and --link apply to projects and presets, not heightmap files");
+  OROGEN_TRY(checkThreads(d.threads));
+  ImageLoadRequest req;
+  req.path = d.project;
+  req.rawWidth = rawW;
+  req.rawHeight = rawH;
+  req.rawBigEndian = a.bigEndian;
+  auto img = io::importHeightmap(req);
+  if (!img) {
+    Error e = std::move(img).error();
+    return e.inFile(d.project);
+  }
+  l.map = std::move(*img);
+  l.unitsFrom.clear();
+  if (!a.noSidecar) {
+    auto used = applySidecar(d.project, l.map);
+    if (!used) return std::move(used).error();
+    if (*used && (a.maxHeightGiven || a.sizeMetresGiven))
+      return Error::usage(d.project + ": its sidecar " + io::sidecarPath(d.project).filename().string() +
+                          " gives its units; --max-height and --size-metres need --no-sidecar");
+    l.unitsFrom = *used ? io::sidecarPath(d.project).string() : std::string();
+  }
+  WorldExtent ext = l.map.extent();
+  if (l.unitsFrom.empty()) {
+    if (ext.maxHeightMetres == 0.0) ext.maxHeightMetres = a.maxHeight;  // integer formats: 0..1 of the top
+    if (a.sizeMetres > 0.0) ext.sizeMetres = a.sizeMetres;
+    l.map.setExtent(ext);
+    l.unitsFrom = "flags";
+  }
+  l.source = d.project;
+  return l;
+}
+
 int run(const AnalyzeArgs& a) {
   const DocumentArgs& d = a.doc;
   const auto number = [](double v) {
@@ -186,70 +340,47 @@ int run(const AnalyzeArgs& a) {
     return reportError(Error::usage("--max-height " + number(a.maxHeight) + ": must be above 0 and at most 100000 (metres)"));
   if (!(a.sizeMetres >= 0.0) || a.sizeMetres > 1e7)
     return reportError(Error::usage("--size-metres " + number(a.sizeMetres) + ": must be above 0 and at most 1e7 (0: the file's)"));
+  if (!a.reference.empty() && !a.referencePreset.empty())
+    return reportError(Error::usage("give either --reference or --reference-preset, not both"));
+  if (!a.referenceSeed.empty() && a.reference.empty() == a.referencePreset.empty())
+    return reportError(Error::usage("--reference-seed needs --reference PROJECT.xml or --reference-preset"));
   int rawW = 0, rawH = 0;
   if (!a.rawSize.empty()) {
     char tail = 0;
     if (std::sscanf(a.rawSize.c_str(), "%dx%d%c", &rawW, &rawH, &tail) != 2 || rawW < 2 || rawH < 2)
       return reportError(Error::usage("--raw-size " + a.rawSize + ": expected WxH, e.g. 1025x1025"));
   }
-  const bool isFile = !d.project.empty() && fs::path(d.project).extension() != ".xml";
-  Heightmap map;
-  std::string source;
-  std::string unitsFrom = "document";  // "document", "flags" or the sidecar's path
-  int threads = d.threads;
-  if (isFile) {
-    if (!d.preset.empty()) return reportError(Error::usage("give either a heightmap file or --preset, not both"));
-    if (!d.size.empty() || !d.seed.empty() || !d.sets.empty() || !d.links.empty())
-      return reportError(Error::usage(d.project + ": --size, --seed, --set and --link apply to projects and presets, not heightmap files"));
-    if (auto st = checkThreads(d.threads); !st) return reportError(st.error());
-    ImageLoadRequest req;
-    req.path = d.project;
-    req.rawWidth = rawW;
-    req.rawHeight = rawH;
-    req.rawBigEndian = a.bigEndian;
-    auto img = io::importHeightmap(req);
-    if (!img) {
-      Error e = std::move(img).error();
-      return reportError(e.inFile(d.project));
-    }
-    map = std::move(*img);
-    unitsFrom.clear();
-    if (!a.noSidecar) {
-      auto used = applySidecar(d.project, map);
-      if (!used) return reportError(used.error());
-      if (*used && (a.maxHeightGiven || a.sizeMetresGiven))
-        return reportError(Error::usage(d.project + ": its sidecar " + io::sidecarPath(d.project).filename().string() +
-                                        " gives its units; --max-height and --size-metres need --no-sidecar"));
-      unitsFrom = *used ? io::sidecarPath(d.project).string() : std::string();
-    }
-    WorldExtent ext = map.extent();
-    if (unitsFrom.empty()) {
-      if (ext.maxHeightMetres == 0.0) ext.maxHeightMetres = a.maxHeight;  // integer formats: 0..1 of the top
-      if (a.sizeMetres > 0.0) ext.sizeMetres = a.sizeMetres;
-      map.setExtent(ext);
-      unitsFrom = "flags";
-    }
-    source = d.project;
-  } else {
-    auto loaded = buildDocument(d);
-    if (!loaded) return reportError(loaded.error());
-    printWarnings(*loaded);
-    EvalOptions eo;
-    eo.threads = loaded->threads;
-    // memory_check.hpp: the evaluation, then the analysis beside its result
-    if (auto st = checkMemory(loaded->document, eo, analysis::kAnalysisBytesPerSample); !st) return reportError(st.error());
-    auto result = evaluate(loaded->document, eo);
-    if (!result) return reportError(result.error());
-    map = *result->heightmap;
-    map.setExtent(loaded->document.terrain.extent());
-    source = loaded->source;
-    threads = loaded->threads;
-  }
+  auto loaded = loadTerrain(a, d, rawW, rawH);
+  if (!loaded) return reportError(loaded.error());
+  const Heightmap& map = loaded->map;
+  const std::string& source = loaded->source;
+  const std::string& unitsFrom = loaded->unitsFrom;
+  const bool isFile = loaded->isFile;
+  const int threads = loaded->threads;
+  const ThetaSource theta = thetaSource(loaded->document);
 
   RowRunner rows(threads);
   auto rep = analysis::analyzeTerrain(map, rows);
   if (!rep) return reportError(rep.error().inFile(isFile ? source : std::string()));
   const analysis::TerrainReport& r = *rep;
+  double corr = std::numeric_limits<double>::quiet_NaN();
+  std::string referenceSource;
+  if (!a.reference.empty() || !a.referencePreset.empty()) {
+    DocumentArgs rd;
+    rd.project = a.reference;
+    rd.preset = a.referencePreset;
+    rd.threads = threads;
+    rd.seed = a.referenceSeed;
+    if (rd.project.empty() || fs::path(rd.project).extension() == ".xml")  // evaluated on this map's grid
+      rd.size = std::to_string(map.width()) + "x" + std::to_string(map.height());
+    AnalyzeArgs ra;  // a reference file: its sidecar's units, else the defaults
+    auto ref = loadTerrain(ra, rd, 0, 0);
+    if (!ref) return reportError(ref.error());
+    referenceSource = ref->source;
+    auto c = analysis::lowpassCorrelation(map, ref->map, rows);
+    if (!c) return reportError(c.error());
+    corr = *c;
+  }
 
   if (a.json) {
     nlohmann::ordered_json j;
@@ -278,6 +409,8 @@ int run(const AnalyzeArgs& a) {
     j["concavity_slope_area"]["reach_m"] = r.slopeReachMetres;
     j["hack"] = fit(r.hack, "exponent", kHack);
     j["flats_resolved"] = r.flatsResolved;
+    j["realism"] = realismJson(r.realism, theta, corr);
+    if (!referenceSource.empty()) j["realism"]["reference"] = referenceSource;
     std::cout << j.dump(2) << std::endl;
     return 0;
   }
@@ -306,6 +439,7 @@ int run(const AnalyzeArgs& a) {
               r.channelThresholdM2 * 1e-6, (unsigned long long)r.channelCells, r.flatsResolved, r.deepestDepressionMetres);
   std::printf("  heights %s  %.0f..%.0f m\n", bars(r.heightHistogram).c_str(), r.heightHistogram.min, r.heightHistogram.max);
   std::printf("  slopes  %s  0..90 deg (5 deg bins)\n", bars(r.slopeHistogram).c_str());
+  printRealism(r.realism, theta, corr, referenceSource);
   return 0;
 }
 
@@ -325,6 +459,11 @@ Subcommand addAnalyzeCommand(CLI::App& root) {
   cmd->add_flag("--no-sidecar", args->noSidecar, "Heightmap files: ignore FILE.json (the units Orogen recorded)");
   cmd->add_option("--raw-size", args->rawSize, "RAW/R16 files: WxH (default: a square grid)");
   cmd->add_flag("--big-endian", args->bigEndian, "RAW/R16 files: big-endian bytes");
+  cmd->add_option("--reference", args->reference,
+                  "A second terrain (heightmap file or project .xml) for the low-pass (2 km) correlation: evaluated at "
+                  "this map's size, or resampled onto its grid");
+  cmd->add_option("--reference-preset", args->referencePreset, "The reference as a built-in preset (as --reference)");
+  cmd->add_option("--reference-seed", args->referenceSeed, "The reference document's seed (default: its own)");
   return {cmd, [args, sizeOpt, maxOpt]() -> int {
             args->sizeMetresGiven = sizeOpt->count() > 0;
             args->maxHeightGiven = maxOpt->count() > 0;

@@ -2,5 +2,8 @@
 file(GLOB_RECURSE OROGEN_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(orogen_core STATIC ${OROGEN_CORE_SOURCES})
 target_include_directories(orogen_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(orogen_core PUBLIC Threads::Threads TBB::tbb PRIVATE hwy::hwy)
+# FFTW (Debian libfftw3-dev, in build.sh's PACKAGES): the realism report's power spectrum (analysis/realism.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+target_link_libraries(orogen_core PUBLIC Threads::Threads TBB::tbb PRIVATE hwy::hwy PkgConfig::FFTW3)
 orogen_project_target(orogen_core)

@@ -125,6 +125,11 @@ Result<TerrainReport> analyzeTerrain(const Heightmap& map, RowRunner& rows) {
   std::vector<double> metresFilled(n);
   for (std::size_t i = 0; i < n; ++i) metresFilled[i] = double(filled.data()[i]) * z;
   measureChannels(metresFilled, g, cells, dx, r);
+  std::vector<std::uint8_t> channel(n);
+  for (std::size_t i = 0; i < n; ++i) channel[i] = double(cells[i]) * dx * dx >= r.channelThresholdM2 ? 1 : 0;
+  auto realism = measureRealism(map, g, channel, rows);
+  if (!realism) return std::move(realism).error();
+  r.realism = std::move(*realism);
   return r;
 }
 

@@ -38,6 +38,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/analysis/realism.hpp"
 #include "core/error.hpp"
 #include "core/heightmap.hpp"
 #include "core/parallel.hpp"
@@ -97,6 +98,7 @@ struct TerrainReport {
   double slopeReachMetres = 0.0;
   LogFit hack;                        // h
   int flatsResolved = 0;              // flat cells of the filled surface (lakes, plateaus) routed to outlets
+  RealismReport realism;              // realism.hpp: slope spread, flats, hilltops, Rb, spectrum, alignment
 };
 
 // What analyzeTerrain holds beyond the map, per sample, for the caller's memory check (counted from the
