@@ -128,6 +128,9 @@ orogen_cli_test(analyze_json 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/analyze_che
 # a real 3" DEM (python-matplotlib-data, in build.sh's PACKAGES): theta by chi and slope-area, Hack, depressions
 orogen_cli_test(analyze_real_dem 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/analyze_real_dem.sh ${O} ${GEN_OUT}
                 /usr/share/matplotlib/mpl-data/sample_data/jacksboro_fault_dem.npz)
+# the realism report against the same real DEM at 80 m (tools/dem/npz_to_heightmap.py), --reference, theta's source
+orogen_cli_test(analyze_realism 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/analyze_realism.sh ${O} ${GEN_OUT}
+                /usr/share/matplotlib/mpl-data/sample_data/jacksboro_fault_dem.npz ${PROJECT_SOURCE_DIR})
 orogen_cli_test(analyze_table 0 "concavity theta \\(chi\\) +[0-9.]+ \\(R\\^2 [0-9.]+\\) +(ok|lo|hi) 0\\.4-0\\.6"
                 -- ${O} analyze --preset alpine --size 65)
 orogen_cli_test(help_lists_analyze 0 "^  analyze " -- ${O} --help)
