@@ -16,7 +16,9 @@
 //     R is fixed in metres, so the fit sees the same hillslope scale at any cell size. A hilltop cell: no
 //     D8 neighbour drains into it on the routing analyzeTerrain uses (the filled surface), it is not a
 //     channel, it is a crest in at least one of the four lines through it (x, y, both diagonals: at least as
-//     high as both neighbours on the line and higher than one), and its whole window lies inside the map;
+//     high as both neighbours on the line and higher than one), one of its 8 neighbours drains to another
+//     channel link (a divide: a cell's basin is the last cell of the first channel link down its path, a
+//     link ending where its receiver is a junction or the edge), and its whole window lies inside the map;
 //   - Strahler orders on the D8 channel network (channel: drainage area >= the report's channel threshold):
 //     a channel cell with no channel donor has order 1; else the largest order of its channel donors, plus 1
 //     when two or more donors have that order. A stream of order k ends at a cell of order k whose receiver
