@@ -64,10 +64,64 @@ constexpr double kInvSqrt2 = 0.70710678118654752440;
 constexpr int kChunks = 64;  // fixed: the stack layout must not depend on the thread count
 
 
-// Steepest descent by receiversRow (Highway, the same rule for float and double grids). Also counts, per row,
-// the interior cells left without a lower neighbour (pits and flats).
+// splitmix64's finaliser: a bijection of 64-bit words with full avalanche.
+inline std::uint64_t mix64(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+// Randomised receivers of row y (flow_routing.hpp): each interior cell drains to one of its strictly lower
+// neighbours with probability proportional to slope^p, drawn from a hash of (cell, seed); cells without a
+// strictly lower neighbour stay their own receiver (the same cells as D8's pits: the same slopes, the same
+// strict comparison, NaN never lower). Returns the number of such cells.
 template <class T>
-void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, std::vector<std::int32_t>& rowPits, RowRunner& rows) {
+std::int32_t randomReceiversRow(const T* h, int w, int y, std::int32_t* rcv, std::uint64_t seedKey, double p) {
+  const std::int32_t off[8] = {-w, w, -1, 1, -w - 1, -w + 1, w - 1, w + 1};
+  const std::int32_t base = std::int32_t(y) * w;
+  const bool linear = p == 1.0;
+  std::int32_t pits = 0;
+  for (int x = 1; x < w - 1; ++x) {
+    const std::int32_t i = base + x;
+    const double hi = double(h[i]);
+    double s[8];
+    double best = 0.0;
+    for (int k = 0; k < 8; ++k) {
+      const double drop = hi - double(h[i + off[k]]);
+      s[k] = k < 4 ? drop : drop * kInvSqrt2;
+      best = s[k] > best ? s[k] : best;
+    }
+    if (!(best > 0.0)) {
+      rcv[i] = i;
+      ++pits;
+      continue;
+    }
+    double total = 0.0;
+    for (int k = 0; k < 8; ++k) {  // weights; 0 for neighbours not strictly lower (and NaN)
+      s[k] = s[k] > 0.0 ? (linear ? s[k] : std::pow(s[k] / best, p)) : 0.0;
+      total += s[k];
+    }
+    const double u = double(mix64(seedKey + std::uint64_t(std::uint32_t(i))) >> 11) * 0x1.0p-53;  // [0, 1)
+    const double target = u * total;
+    double acc = 0.0;
+    int pick = 0;
+    for (int k = 0; k < 8; ++k) {  // the first k whose cumulative weight passes target (else the last lower one)
+      if (!(s[k] > 0.0)) continue;
+      pick = k;
+      acc += s[k];
+      if (target < acc) break;
+    }
+    rcv[i] = i + off[pick];
+  }
+  return pits;
+}
+
+// Steepest descent by receiversRow (Highway, the same rule for float and double grids), or the randomised
+// receivers. Also counts, per row, the interior cells left without a lower neighbour (pits and flats).
+template <class T>
+void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, std::vector<std::int32_t>& rowPits, RowRunner& rows,
+                      const RouteOptions& options) {
+  const std::uint64_t seedKey = mix64(options.randomSeed ^ 0x6A09E667F3BCC909ull);
   rowPits.assign(std::size_t(hh), 0);
   rows.forRows(hh, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
@@ -78,7 +132,9 @@ void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, std::vector<
       }
       rcv[rowBase] = rowBase;
       rcv[rowBase + w - 1] = rowBase + w - 1;
-      rowPits[std::size_t(y)] = receiversRow(h, w, y, rcv);
+      rowPits[std::size_t(y)] = options.randomReceivers
+                                    ? randomReceiversRow(h, w, y, rcv, seedKey, options.randomExponent)
+                                    : receiversRow(h, w, y, rcv);
     }
   });
 }
@@ -107,6 +163,8 @@ inline void appendTreeMasked(std::int32_t root, int w, const std::uint8_t* donor
 
 template <class T>
 Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows, RouteOptions options) {
+  if (options.randomReceivers && !(std::isfinite(options.randomExponent) && options.randomExponent >= 0.0))
+    return Error::usage("flow routing: randomExponent must be finite and >= 0");
   const bool resolveDepressions = options.resolveDepressions;
   const std::size_t n = std::size_t(w) * std::size_t(hh);
   g.width = w;
@@ -115,7 +173,7 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows, Route
   g.stack.resize(n);
   if (g.scratchLabel.size() != n) g.scratchLabel.assign(n, 0);
   std::vector<std::int32_t> rowPits;
-  computeReceivers(h, w, hh, g.receiver.data(), rowPits, rows);
+  computeReceivers(h, w, hh, g.receiver.data(), rowPits, rows, options);
   if (rows.cancelled()) return Error::cancelled();
   g.pitsResolved = 0;
   g.sinks = 0;

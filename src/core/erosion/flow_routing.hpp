@@ -7,6 +7,19 @@
 // distance ((h_i - h_n) / d, d = spacing or spacing * sqrt 2); ties keep the first neighbour in the fixed
 // order N, S, W, E, NW, NE, SW, SE. All four edges are outlets (base level): receiver[i] == i.
 //
+// Randomised receivers (RouteOptions::randomReceivers, opt-in; off by default, and then every result is the
+// D8 above bit for bit): D8 locks channels onto the 8 grid directions (parallel diagonal channels, straight
+// axis-aligned valleys, L-shaped scarps). With the option each interior cell drains to ONE of its strictly
+// lower neighbours, picked with probability proportional to slope^p (slope = drop / distance as above,
+// p = randomExponent, 1 by default; p -> infinity tends to D8, p = 0 picks uniformly), by a counter-based
+// hash of (cell index, randomSeed) compared with the cumulative weights in the fixed neighbour order. The
+// graph is still a single-receiver tree (what the implicit stream-power solver needs); on a plane the mean
+// flow direction follows the true gradient instead of the nearest grid direction, and a new seed per time
+// step averages the grid directions out of the channels (as the random-receiver variants of fastscape and
+// Schwanghart et al.). The same seed gives the same graph for any thread count; pits (cells without a
+// strictly lower neighbour) are exactly D8's, so the depression handling below is unchanged. Scalar (the
+// D8 rule stays in Highway): see docs/erosion.md ("Routing") for its cost.
+//
 // Depressions: interior cells without a strictly lower neighbour (pits, flats) are resolved with the basin
 // graph of Cordonnier, Bovy & Braun (2019), "carve" variant: every pit's basin is linked to its neighbour
 // basins through its lowest pass (max of the two cells' heights), a minimum spanning tree (Kruskal) rooted at
@@ -120,10 +133,17 @@ struct RouteOptions {
   bool resolveDepressions = true;
   // false: leave receiverPos empty (saves 8 bytes a cell of writes and memory when no pass needs it).
   bool receiverPositions = true;
+  // true: randomised receivers (see the top of this file) instead of D8 steepest descent. randomSeed picks
+  // the graph (pass a new one per time step to average grid directions out); randomExponent (finite, >= 0)
+  // is p in the slope^p weights. Both are ignored when randomReceivers is false.
+  bool randomReceivers = false;
+  std::uint64_t randomSeed = 0;
+  double randomExponent = 1.0;
 };
 
 // Routes flow over `height` (only the values matter; spacing is uniform). Fills receiver, stack, chunkStart,
-// chunkOrder and receiverPos. Returns Error::cancelled() if the runner was cancelled.
+// chunkOrder and receiverPos. Returns Error::cancelled() if the runner was cancelled, Error::usage() for a
+// randomExponent that is negative or not finite.
 Status routeFlow(const Heightmap& height, FlowGraph& graph, RowRunner& rows, RouteOptions options = {});
 // The same on a double-precision grid (row-major, width * height values), for solvers working in metres.
 Status routeFlow(std::span<const double> height, int width, int heightRows, FlowGraph& graph, RowRunner& rows,
