@@ -1,8 +1,10 @@
 // Stream-power erosion and flow routing (src/core/erosion). Run (Release):
-//   ./build/bench/erosion_stream_bench --benchmark_filter='StreamPower|FlowRouting' --benchmark_repetitions=5
+//   ./build/bench/erosion_stream_bench --benchmark_filter='StreamPower|FlowRouting|RouteFlow' --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true
 // BM_StreamPowerStep/SIZE/THREADS: one implicit step (uplift, routing with pits, drainage area, incision,
 // diffusion) on a 10 km x 2000 m noise terrain, 20 steps in (rivers formed), default parameters.
+// BM_FlowRouting/SIZE/THREADS, BM_RouteFlowRandom/SIZE/THREADS: routeFlow on raw noise (8 401 pits at 1025²),
+// D8 and randomised receivers.
 // BM_StreamPowerBaselineStep/SIZE: the serial double-precision fastscapelib port (stream_power_baseline.hpp).
 #include <benchmark/benchmark.h>
 
@@ -62,5 +64,22 @@ void BM_FlowRouting(benchmark::State& state) {
   state.counters["pits"] = g.pitsResolved;
 }
 BENCHMARK(BM_FlowRouting)->Args({1025, 1})->Args({1025, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same with randomised receivers (RouteOptions::randomReceivers), a new seed every call as a solver would.
+void BM_RouteFlowRandom(benchmark::State& state) {
+  const int size = int(state.range(0));
+  RowRunner rows(int(state.range(1)));
+  const Heightmap m = terrain(size);
+  erosion::FlowGraph g;
+  erosion::RouteOptions o;
+  o.randomReceivers = true;
+  for (auto _ : state) {
+    ++o.randomSeed;
+    auto st = erosion::routeFlow(m, g, rows, o);
+    benchmark::DoNotOptimize(st);
+  }
+  state.counters["pits"] = g.pitsResolved;
+}
+BENCHMARK(BM_RouteFlowRandom)->Args({1025, 1})->Args({1025, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

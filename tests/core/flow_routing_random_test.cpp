@@ -48,7 +48,9 @@ PathStats tracePaths(const FlowGraph& g, double degrees) {
   int paths = 0;
   for (int y0 = 4; y0 < g.height / 2; y0 += 16) {
     std::vector<std::int32_t> path{y0 * g.width + 4};
-    while (g.receiver[std::size_t(path.back())] != path.back()) path.push_back(g.receiver[std::size_t(path.back())]);
+    while (g.receiver[std::size_t(path.back())] != path.back() && path.size() < 4 * std::size_t(g.width))
+      path.push_back(g.receiver[std::size_t(path.back())]);
+    EXPECT_LT(path.size(), 2 * std::size_t(g.width)) << "a cycle in the receivers";
     const auto dx = [&](std::size_t a, std::size_t b) { return double(path[b] % g.width - path[a] % g.width); };
     const auto dy = [&](std::size_t a, std::size_t b) { return double(path[b] / g.width - path[a] / g.width); };
     const double overall = std::atan2(dy(0, path.size() - 1), dx(0, path.size() - 1)) * 180.0 / kPi;
@@ -211,7 +213,7 @@ std::vector<std::int32_t> referenceD8(const Heightmap& m) {
 
 TEST(FlowRoutingRandom, DefaultOptionsAreD8BitForBit) {
   Heightmap m = fixtures::noiseTerrain(101, 7, 4.0, 8);
-  for (int x = 20; x < 40; ++x) m.at(x, 50) = m.at(19, 50);  // some exact ties
+  for (float& v : m.data()) v = std::round(v * 512.0f) / 512.0f;  // exact ties and flats
   RowRunner rows(2);
   FlowGraph sinks, def, off;
   ASSERT_TRUE(routeFlow(m, sinks, rows, {false, true}));

@@ -86,9 +86,10 @@ std::int32_t randomReceiversRow(const T* h, int w, int y, std::int32_t* rcv, std
     const double hi = double(h[i]);
     double s[8];
     double best = 0.0;
-    for (int k = 0; k < 8; ++k) {
+    for (int k = 0; k < 8; ++k) {  // weights: slopes, 0 for neighbours not strictly lower (and NaN)
       const double drop = hi - double(h[i + off[k]]);
-      s[k] = k < 4 ? drop : drop * kInvSqrt2;
+      const double sk = k < 4 ? drop : drop * kInvSqrt2;
+      s[k] = sk > 0.0 ? sk : 0.0;
       best = s[k] > best ? s[k] : best;
     }
     if (!(best > 0.0)) {
@@ -96,22 +97,23 @@ std::int32_t randomReceiversRow(const T* h, int w, int y, std::int32_t* rcv, std
       ++pits;
       continue;
     }
-    double total = 0.0;
-    for (int k = 0; k < 8; ++k) {  // weights; 0 for neighbours not strictly lower (and NaN)
-      s[k] = s[k] > 0.0 ? (linear ? s[k] : std::pow(s[k] / best, p)) : 0.0;
-      total += s[k];
+    if (!linear)
+      for (int k = 0; k < 8; ++k) s[k] = s[k] > 0.0 ? std::pow(s[k] / best, p) : 0.0;
+    // The first k whose cumulative weight passes target = u * total: the count of cumulative weights <= target
+    // (a neighbour of weight 0 never ends the count); the last positive weight if rounding puts target at the
+    // total.
+    double c[8], acc = 0.0;
+    int last = 0;
+    for (int k = 0; k < 8; ++k) {
+      acc += s[k];
+      c[k] = acc;
+      last = s[k] > 0.0 ? k : last;
     }
     const double u = double(mix64(seedKey + std::uint64_t(std::uint32_t(i))) >> 11) * 0x1.0p-53;  // [0, 1)
-    const double target = u * total;
-    double acc = 0.0;
-    int pick = 0;
-    for (int k = 0; k < 8; ++k) {  // the first k whose cumulative weight passes target (else the last lower one)
-      if (!(s[k] > 0.0)) continue;
-      pick = k;
-      acc += s[k];
-      if (target < acc) break;
-    }
-    rcv[i] = i + off[pick];
+    const double target = u * acc;
+    int count = 0;
+    for (int k = 0; k < 8; ++k) count += c[k] <= target ? 1 : 0;
+    rcv[i] = i + off[std::min(count, last)];
   }
   return pits;
 }
