@@ -6,11 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <string>
 #include <numbers>
 #include <vector>
 
 #include "core/erosion/flow_routing.hpp"
 #include "terrain_fixtures.hpp"
+#include "toolbox_test_util.hpp"
 
 namespace orogen::erosion {
 namespace {
@@ -252,6 +255,36 @@ TEST(FlowRoutingRandom, ExponentGoesFromUniformToSteepest) {
   FlowGraph bad;
   EXPECT_FALSE(routeFlow(m, bad, rows, randomOptions(1, true, -1.0)));
   EXPECT_FALSE(routeFlow(m, bad, rows, randomOptions(1, true, std::nan(""))));
+}
+
+// The Highway pick (slope^1 weights): every SIMD target, float and double grids, a width whose scalar tail
+// differs with the lane count (63 interior cells: 62 + 1, 60 + 3, 56 + 7),
+// ties, a flat and NaN cells give the same receivers, and the same pits as D8.
+TEST(FlowRoutingRandom, VectorisedPickIsTheSameOnEveryTarget) {
+  const Heightmap noise = fixtures::noiseTerrain(67, 3);
+  Heightmap m(65, 41, noise.extent());
+  for (int y = 0; y < 41; ++y)
+    for (int x = 0; x < 65; ++x) m.at(x, y) = std::round(noise.at(x, y) * 40.0f);
+  for (int y = 10; y < 20; ++y)
+    for (int x = 30; x < 45; ++x) m.at(x, y) = 7.0f;
+  m.at(12, 9) = std::numeric_limits<float>::quiet_NaN();
+  m.at(50, 30) = std::numeric_limits<float>::quiet_NaN();
+  std::vector<double> d(m.data().begin(), m.data().end());
+  RowRunner rows(2);
+  FlowGraph first, d8;
+  ASSERT_TRUE(routeFlow(m, first, rows, randomOptions(5, false)));
+  ASSERT_TRUE(routeFlow(m, d8, rows, {false, true}));
+  ASSERT_GT(d8.sinks, 0);
+  for (std::size_t i = 0; i < first.size(); ++i)
+    ASSERT_EQ(first.receiver[i] == std::int32_t(i), d8.receiver[i] == std::int32_t(i)) << "cell " << i;
+  const auto targets = toolbox_test::forEachSimdTarget([&](const std::string& target) {
+    FlowGraph gf, gd;
+    ASSERT_TRUE(routeFlow(m, gf, rows, randomOptions(5, false)));
+    ASSERT_TRUE(routeFlow(std::span<const double>(d), 65, 41, gd, rows, randomOptions(5, false)));
+    EXPECT_EQ(gf.receiver, first.receiver) << "float, " << target;
+    EXPECT_EQ(gd.receiver, first.receiver) << "double, " << target;
+  });
+  EXPECT_FALSE(targets.empty());
 }
 
 }  // namespace

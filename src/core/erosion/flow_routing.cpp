@@ -71,22 +71,22 @@ inline std::uint64_t mix64(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
-// Randomised receivers of row y (flow_routing.hpp): each interior cell drains to one of its strictly lower
-// neighbours with probability proportional to slope^p, drawn from a hash of (cell, seed); cells without a
-// strictly lower neighbour stay their own receiver (the same cells as D8's pits: the same slopes, the same
-// strict comparison, NaN never lower). Returns the number of such cells.
+// Randomised receivers of row y with slope^p weights, p != 1 (p == 1: randomReceiversRow in receivers_simd.cpp,
+// the same rule with the weights the slopes): each interior cell drains to one of its strictly lower neighbours
+// with probability proportional to slope^p, u[x] in [0, 1) drawing it; cells without a strictly lower
+// neighbour stay their own receiver (the same cells as D8's pits: the same slopes, the same strict comparison,
+// NaN never lower). Returns the number of such cells.
 template <class T>
-std::int32_t randomReceiversRow(const T* h, int w, int y, std::int32_t* rcv, std::uint64_t seedKey, double p) {
+std::int32_t randomReceiversRowPow(const T* h, int w, int y, const double* u, double p, std::int32_t* rcv) {
   const std::int32_t off[8] = {-w, w, -1, 1, -w - 1, -w + 1, w - 1, w + 1};
   const std::int32_t base = std::int32_t(y) * w;
-  const bool linear = p == 1.0;
   std::int32_t pits = 0;
   for (int x = 1; x < w - 1; ++x) {
     const std::int32_t i = base + x;
     const double hi = double(h[i]);
     double s[8];
     double best = 0.0;
-    for (int k = 0; k < 8; ++k) {  // weights: slopes, 0 for neighbours not strictly lower (and NaN)
+    for (int k = 0; k < 8; ++k) {  // slopes, 0 for neighbours not strictly lower (and NaN)
       const double drop = hi - double(h[i + off[k]]);
       const double sk = k < 4 ? drop : drop * kInvSqrt2;
       s[k] = sk > 0.0 ? sk : 0.0;
@@ -97,20 +97,17 @@ std::int32_t randomReceiversRow(const T* h, int w, int y, std::int32_t* rcv, std
       ++pits;
       continue;
     }
-    if (!linear)
-      for (int k = 0; k < 8; ++k) s[k] = s[k] > 0.0 ? std::pow(s[k] / best, p) : 0.0;
     // The first k whose cumulative weight passes target = u * total: the count of cumulative weights <= target
     // (a neighbour of weight 0 never ends the count); the last positive weight if rounding puts target at the
-    // total.
+    // total. Weights (slope / steepest)^p: no overflow, the steepest 1.
     double c[8], acc = 0.0;
     int last = 0;
     for (int k = 0; k < 8; ++k) {
-      acc += s[k];
+      acc += s[k] > 0.0 ? std::pow(s[k] / best, p) : 0.0;
       c[k] = acc;
       last = s[k] > 0.0 ? k : last;
     }
-    const double u = double(mix64(seedKey + std::uint64_t(std::uint32_t(i))) >> 11) * 0x1.0p-53;  // [0, 1)
-    const double target = u * acc;
+    const double target = u[x] * acc;
     int count = 0;
     for (int k = 0; k < 8; ++k) count += c[k] <= target ? 1 : 0;
     rcv[i] = i + off[std::min(count, last)];
@@ -134,9 +131,16 @@ void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, std::vector<
       }
       rcv[rowBase] = rowBase;
       rcv[rowBase + w - 1] = rowBase + w - 1;
-      rowPits[std::size_t(y)] = options.randomReceivers
-                                    ? randomReceiversRow(h, w, y, rcv, seedKey, options.randomExponent)
-                                    : receiversRow(h, w, y, rcv);
+      if (!options.randomReceivers) {
+        rowPits[std::size_t(y)] = receiversRow(h, w, y, rcv);
+        continue;
+      }
+      thread_local std::vector<double> u;  // u[x] in [0, 1): a hash of (cell, seed), the cell's draw
+      u.resize(std::size_t(w));
+      for (int x = 1; x < w - 1; ++x) u[std::size_t(x)] = double(mix64(seedKey + std::uint32_t(rowBase + x)) >> 11) * 0x1.0p-53;
+      rowPits[std::size_t(y)] = options.randomExponent == 1.0
+                                    ? randomReceiversRow(h, w, y, u.data(), rcv)
+                                    : randomReceiversRowPow(h, w, y, u.data(), options.randomExponent, rcv);
     }
   });
 }
