@@ -34,7 +34,8 @@ std::vector<double> plane(int size, double degrees) {
   const double a = degrees * kPi / 180.0;
   std::vector<double> h(std::size_t(size) * std::size_t(size));
   for (int y = 0; y < size; ++y)
-    for (int x = 0; x < size; ++x) h[std::size_t(y) * std::size_t(size) + std::size_t(x)] = 1000.0 - (x * std::cos(a) + y * std::sin(a));
+    for (int x = 0; x < size; ++x)
+      h[std::size_t(y) * std::size_t(size) + std::size_t(x)] = 1000.0 - (x * std::cos(a) + y * std::sin(a));
   return h;
 }
 

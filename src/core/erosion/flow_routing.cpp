@@ -137,7 +137,8 @@ void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, std::vector<
       }
       thread_local std::vector<double> u;  // u[x] in [0, 1): a hash of (cell, seed), the cell's draw
       u.resize(std::size_t(w));
-      for (int x = 1; x < w - 1; ++x) u[std::size_t(x)] = double(mix64(seedKey + std::uint32_t(rowBase + x)) >> 11) * 0x1.0p-53;
+      for (int x = 1; x < w - 1; ++x)
+        u[std::size_t(x)] = double(mix64(seedKey + std::uint32_t(rowBase + x)) >> 11) * 0x1.0p-53;
       rowPits[std::size_t(y)] = options.randomExponent == 1.0
                                     ? randomReceiversRow(h, w, y, u.data(), rcv)
                                     : randomReceiversRowPow(h, w, y, u.data(), options.randomExponent, rcv);

@@ -17,8 +17,8 @@
 // flow direction follows the true gradient instead of the nearest grid direction, and a new seed per time
 // step averages the grid directions out of the channels (as the random-receiver variants of fastscape and
 // Schwanghart et al.). The same seed gives the same graph for any thread count; pits (cells without a
-// strictly lower neighbour) are exactly D8's, so the depression handling below is unchanged. Scalar (the
-// D8 rule stays in Highway): see docs/erosion.md ("Routing") for its cost.
+// strictly lower neighbour) are exactly D8's, so the depression handling below is unchanged. p = 1 is
+// vectorised with Highway (receivers_simd.hpp), other p are scalar; cost in docs/erosion.md ("Routing").
 //
 // Depressions: interior cells without a strictly lower neighbour (pits, flats) are resolved with the basin
 // graph of Cordonnier, Bovy & Braun (2019), "carve" variant: every pit's basin is linked to its neighbour

@@ -105,7 +105,8 @@ std::int32_t RandomReceiversRowT(const T* h, int w, int y, const double* u, std:
     }
     const auto target = hn::Mul(hn::LoadU(d, u + x), acc);
     auto count = zero;
-    for (int k = 0; k < 8; ++k) count = hn::Add(count, hn::IfThenElseZero(hn::Le(hn::Load(d, cum + k * N), target), one));
+    for (int k = 0; k < 8; ++k)
+      count = hn::Add(count, hn::IfThenElseZero(hn::Le(hn::Load(d, cum + k * N), target), one));
     const auto pick = hn::IfThenElse(hn::Gt(acc, zero), hn::Min(count, last), none);
     hn::Store(pick, d, chosen);
     for (int j = 0; j < N; ++j) {

@@ -1,7 +1,7 @@
-// Steepest-descent (D8) and randomised receivers of one grid row, vectorised with Highway (flow_routing.cpp uses it for every
-// grid: double precision, the stream-power solver's hot path, and float, the hydrology nodes'). Bit-identical to the scalar rule in
-// flow_routing.cpp on every SIMD target: the same exact double subtractions and products, compared
-// strictly in the same neighbour order.
+// Steepest-descent (D8) and randomised receivers of one grid row, vectorised with Highway (flow_routing.cpp
+// uses it for every grid: double precision, the stream-power solver's hot path, and float, the hydrology
+// nodes'). Bit-identical to the scalar rule (the scalar tail of each row) on every SIMD target: the same exact
+// double subtractions and products, compared strictly in the same neighbour order.
 #pragma once
 
 #include <cstdint>
