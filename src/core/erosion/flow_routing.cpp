@@ -64,10 +64,63 @@ constexpr double kInvSqrt2 = 0.70710678118654752440;
 constexpr int kChunks = 64;  // fixed: the stack layout must not depend on the thread count
 
 
-// Steepest descent by receiversRow (Highway, the same rule for float and double grids). Also counts, per row,
-// the interior cells left without a lower neighbour (pits and flats).
+// splitmix64's finaliser: a bijection of 64-bit words with full avalanche.
+inline std::uint64_t mix64(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+// Randomised receivers of row y with slope^p weights, p != 1 (p == 1: randomReceiversRow in receivers_simd.cpp,
+// the same rule with the weights the slopes): each interior cell drains to one of its strictly lower neighbours
+// with probability proportional to slope^p, u[x] in [0, 1) drawing it; cells without a strictly lower
+// neighbour stay their own receiver (the same cells as D8's pits: the same slopes, the same strict comparison,
+// NaN never lower). Returns the number of such cells.
 template <class T>
-void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, std::vector<std::int32_t>& rowPits, RowRunner& rows) {
+std::int32_t randomReceiversRowPow(const T* h, int w, int y, const double* u, double p, std::int32_t* rcv) {
+  const std::int32_t off[8] = {-w, w, -1, 1, -w - 1, -w + 1, w - 1, w + 1};
+  const std::int32_t base = std::int32_t(y) * w;
+  std::int32_t pits = 0;
+  for (int x = 1; x < w - 1; ++x) {
+    const std::int32_t i = base + x;
+    const double hi = double(h[i]);
+    double s[8];
+    double best = 0.0;
+    for (int k = 0; k < 8; ++k) {  // slopes, 0 for neighbours not strictly lower (and NaN)
+      const double drop = hi - double(h[i + off[k]]);
+      const double sk = k < 4 ? drop : drop * kInvSqrt2;
+      s[k] = sk > 0.0 ? sk : 0.0;
+      best = s[k] > best ? s[k] : best;
+    }
+    if (!(best > 0.0)) {
+      rcv[i] = i;
+      ++pits;
+      continue;
+    }
+    // The first k whose cumulative weight passes target = u * total: the count of cumulative weights <= target
+    // (a neighbour of weight 0 never ends the count); the last positive weight if rounding puts target at the
+    // total. Weights (slope / steepest)^p: no overflow, the steepest 1.
+    double c[8], acc = 0.0;
+    int last = 0;
+    for (int k = 0; k < 8; ++k) {
+      acc += s[k] > 0.0 ? std::pow(s[k] / best, p) : 0.0;
+      c[k] = acc;
+      last = s[k] > 0.0 ? k : last;
+    }
+    const double target = u[x] * acc;
+    int count = 0;
+    for (int k = 0; k < 8; ++k) count += c[k] <= target ? 1 : 0;
+    rcv[i] = i + off[std::min(count, last)];
+  }
+  return pits;
+}
+
+// Steepest descent by receiversRow (Highway, the same rule for float and double grids), or the randomised
+// receivers. Also counts, per row, the interior cells left without a lower neighbour (pits and flats).
+template <class T>
+void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, std::vector<std::int32_t>& rowPits, RowRunner& rows,
+                      const RouteOptions& options) {
+  const std::uint64_t seedKey = mix64(options.randomSeed ^ 0x6A09E667F3BCC909ull);
   rowPits.assign(std::size_t(hh), 0);
   rows.forRows(hh, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
@@ -78,7 +131,17 @@ void computeReceivers(const T* h, int w, int hh, std::int32_t* rcv, std::vector<
       }
       rcv[rowBase] = rowBase;
       rcv[rowBase + w - 1] = rowBase + w - 1;
-      rowPits[std::size_t(y)] = receiversRow(h, w, y, rcv);
+      if (!options.randomReceivers) {
+        rowPits[std::size_t(y)] = receiversRow(h, w, y, rcv);
+        continue;
+      }
+      thread_local std::vector<double> u;  // u[x] in [0, 1): a hash of (cell, seed), the cell's draw
+      u.resize(std::size_t(w));
+      for (int x = 1; x < w - 1; ++x)
+        u[std::size_t(x)] = double(mix64(seedKey + std::uint32_t(rowBase + x)) >> 11) * 0x1.0p-53;
+      rowPits[std::size_t(y)] = options.randomExponent == 1.0
+                                    ? randomReceiversRow(h, w, y, u.data(), rcv)
+                                    : randomReceiversRowPow(h, w, y, u.data(), options.randomExponent, rcv);
     }
   });
 }
@@ -107,6 +170,8 @@ inline void appendTreeMasked(std::int32_t root, int w, const std::uint8_t* donor
 
 template <class T>
 Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows, RouteOptions options) {
+  if (options.randomReceivers && !(std::isfinite(options.randomExponent) && options.randomExponent >= 0.0))
+    return Error::usage("flow routing: randomExponent must be finite and >= 0");
   const bool resolveDepressions = options.resolveDepressions;
   const std::size_t n = std::size_t(w) * std::size_t(hh);
   g.width = w;
@@ -115,7 +180,7 @@ Status routeImpl(const T* h, int w, int hh, FlowGraph& g, RowRunner& rows, Route
   g.stack.resize(n);
   if (g.scratchLabel.size() != n) g.scratchLabel.assign(n, 0);
   std::vector<std::int32_t> rowPits;
-  computeReceivers(h, w, hh, g.receiver.data(), rowPits, rows);
+  computeReceivers(h, w, hh, g.receiver.data(), rowPits, rows, options);
   if (rows.cancelled()) return Error::cancelled();
   g.pitsResolved = 0;
   g.sinks = 0;
