@@ -44,6 +44,7 @@
     <param key="uplift_follows" value="0"/>
     <param key="evolution_grid" value="0"/>
     <param key="critical_slope" value="0"/>
+    <param key="random_routing" value="false"/>
   </node>
   <node id="thermal" type="thermal" name="Slumping" enabled="true" input="stream-power" x="660" y="0">
     <param key="talus" value="38"/>

@@ -57,6 +57,7 @@
     <param key="uplift_follows" value="0"/>
     <param key="evolution_grid" value="0"/>
     <param key="critical_slope" value="0"/>
+    <param key="random_routing" value="false"/>
   </node>
   <node id="thermal" type="thermal" name="Scree" enabled="true" input="stream-power" x="880" y="0">
     <param key="talus" value="38"/>

@@ -27,6 +27,7 @@
     <param key="uplift_follows" value="0"/>
     <param key="evolution_grid" value="0"/>
     <param key="critical_slope" value="0"/>
+    <param key="random_routing" value="false"/>
   </node>
   <node id="channels" type="rivers" name="Channels" enabled="true" input="stream-power" x="440" y="0">
     <param key="threshold" value="1.5"/>

@@ -149,6 +149,9 @@ const std::vector<ErosionParamInfo>& streamPowerParamTable() {
       {"critical_slope", "°", 0.0, 80.0, 40.0,
        "Hillslope angle at which soil transport runs away (nonlinear transport, Roering et al. 1999): rounded "
        "hilltops, steepening towards this angle; 0 = linear diffusion"},
+      {"random_routing", "-", 0.0, 1.0, 1.0,
+       "Route each step to a random lower neighbour, weighted by its slope, instead of the steepest: channels "
+       "wander freely instead of following the grid's 8 directions"},
   };
   return t;
 }
@@ -156,8 +159,9 @@ const std::vector<ErosionParamInfo>& streamPowerParamTable() {
 Status validate(const StreamPowerParams& p) {
   const double v[] = {p.upliftMetresPerYear, p.erodibility,   p.m,           p.n,
                       p.diffusivity,        p.timeStepYears, p.durationYears, p.channelAreaM2,
-                      p.amount,             p.upliftFollows, double(p.evolutionGrid), p.criticalSlopeDegrees};
-  static_assert(sizeof v / sizeof v[0] == 12, "one value per table row");
+                      p.amount,             p.upliftFollows, double(p.evolutionGrid), p.criticalSlopeDegrees,
+                      p.randomRouting ? 1.0 : 0.0};
+  static_assert(sizeof v / sizeof v[0] == 13, "one value per table row");
   const auto& t = streamPowerParamTable();
   for (std::size_t i = 0; i < t.size(); ++i)
     if (!(v[i] >= t[i].min && v[i] <= t[i].max))
@@ -358,7 +362,10 @@ Status StreamPowerSolver::step(RowRunner& rows) {
       }
     });
   if (rows.cancelled()) return Error::cancelled();
-  OROGEN_TRY(routeFlow(std::span<const double>(h_), w_, hh_, graph_, rows));
+  RouteOptions route;
+  route.randomReceivers = p_.randomRouting;
+  route.randomSeed = ++stepsTaken_;
+  OROGEN_TRY(routeFlow(std::span<const double>(h_), w_, hh_, graph_, rows, route));
 
   // Hillslope diffusion (explicit FTCS or Peaceman-Rachford ADI substeps); edges stay at base level. Between
   // routing and incision (operator splitting with the routing of the step's start): the incision pass

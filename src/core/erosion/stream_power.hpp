@@ -69,6 +69,9 @@ struct StreamPowerParams {
   // channelAreaM2). > 0: nonlinear transport q = D∇h / (1 − (|∇h| / Sc)²) with Sc = tan(this) (hillslope.hpp),
   // and no incision where less than channelAreaM2 drains (the hillslopes are shaped by transport alone).
   double criticalSlopeDegrees = 0.0;
+  // Each step routes to a random lower neighbour, weighted by the slope to it (flow_routing.hpp, a new seed a
+  // step), instead of the steepest: channels no longer lock onto the 8 grid directions.
+  bool randomRouting = false;
 };
 
 // With StreamPowerParams::amount the run takes at most this many time steps (the step grows instead).
@@ -154,6 +157,7 @@ class StreamPowerSolver {
   std::vector<double> adiCx_, adiInvX_, adiCy_, adiInvY_;  // Thomas coefficients along rows and columns
   double adiQ_ = -1.0;
   FlowGraph graph_;
+  std::uint64_t stepsTaken_ = 0;  // seeds the random routing
 };
 
 }  // namespace orogen::erosion

@@ -181,6 +181,7 @@ const NodeType& streamPowerNode() {
     const auto upliftFollows = legacyParam("uplift_follows", "Uplift follows map");
     const auto evolutionGrid = legacyParam("evolution_grid", "Evolution grid", ParamType::Int);
     const auto criticalSlope = legacyParam("critical_slope", "Critical slope");
+    const auto randomRouting = legacyParam("random_routing", "Random routing", ParamType::Bool);
     const InputHandle upliftMap = b.input({"uplift_map", "Uplift map",
                                            "0..1: where rock rises (uplift × the map, as far as uplift_follows says)",
                                            false, "the node's own input: mountains rise where they are"});
@@ -210,6 +211,7 @@ const NodeType& streamPowerNode() {
       sp.upliftFollows = r[upliftFollows];
       sp.evolutionGrid = int(r[evolutionGrid]);
       sp.criticalSlopeDegrees = r[criticalSlope];
+      sp.randomRouting = r[randomRouting] != 0.0;
       copyInput(r.context(), r.height());
       auto res = erosion::streamPower(sp, r.height(), {r.port(flow), r.port(erosionPort)}, r.rows(), r.input(upliftMap));
       if (!res) return std::move(res).error();
