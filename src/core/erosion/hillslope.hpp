@@ -1,0 +1,92 @@
+// Nonlinear hillslope transport (Roering, Kirchner & Dietrich 1999):
+//
+//   dh/dt = -div q,   q = -K(S) grad h,   K(S) = D / (1 - (S / Sc)^2),   S = |grad h|
+//
+// so the flux F(S) = K(S) S rises sharply as the slope S nears the critical slope Sc: hilltops are convex
+// (curvature -U/D at a divide under uplift U), lower slopes straight, approaching Sc.
+//
+// Regularised law. Beyond S0 = r0 Sc the flux continues as its tangent line, F(S) = F(S0) + T0 (S - S0),
+// where r0 is chosen so the tangent there is T0 = dF/dS = kMaxTangentRatio * D (1000 D: r0 = 0.9776), so
+// the law is C1, finite for any slope and both conductances below are bounded by 1000 D. Slopes beyond Sc
+// are not forbidden but carry a flux 1000 times the linear one: they relax within a step or two towards
+// (and, with a step long enough to drain them, somewhat below) Sc, monotonically, without oscillation.
+//
+// Scheme (one step of dt, heights in metres): a Newton-linearised backward-Euler step, split by direction.
+// On each cell face f (between cells i and j, j the +x or +y side) from the surface at the start of the step:
+//   Sn = (h_j - h_i) / dx (across the face), St = the face-parallel gradient (central differences of the
+//   two cells, averaged), S^2 = Sn^2 + St^2; K = F(S) / S (secant), T = dF/dS (tangent);
+//   G_f = K + (T - K) Sn^2 / S^2   the derivative of the face flux with respect to Sn (Newton).
+// The face flux is linearised as  F_f(new) = G_f Sn(new) - (G_f - K) Sn(old), giving
+//   (I - dt Dx G Dx) u  = h_old + the explicit part of the x faces     rows implicit    (Thomas per row)
+//   (I - dt Dy G Dy) h' = u     + the explicit part of the y faces     columns implicit (Thomas per column)
+// (first-order Lie splitting, both halves backward Euler). Each half is a tridiagonal M-matrix solve, so
+// the step is unconditionally stable; Newton makes the linear amplification of every mode
+// (1 + mu (G-K)) / (1 + mu G), in (0, 1], for any dt: no ringing, no Picard-style 2-cycles at large dt
+// with slopes near Sc (where frozen-K Picard oscillates once d ln K / d ln S > 1). The cost per step is
+// fixed (one pass of each sweep, no sub-steps): linear in the samples at any dt and resolution.
+// Steady states of the discrete law are fixed points of the step (exact for any dt in 1-D: the face flux
+// equals U times the distance from the divide to the face). Splitting error: O(dt) transients in 2-D.
+//
+// Known limitation (work in progress): the explicit part (G - K) Sn(old) is anti-diffusive, so on rough
+// ground with slopes well beyond Sc the step can undershoot the old minimum by ~1 m at dt = 1e5 yr (no
+// strict maximum principle) and flanks at 3 Sc oblique to the grid drain over several steps
+// (hillslope_test's DISABLED_LongStepOnSteepSlopesIsStableAndBounded). A frozen-K (Picard) step has the
+// maximum principle but builds non-draining staircases near Sc at large dt (worse).
+//
+// Edges: the first and last row and column are fixed (base level, Dirichlet); what flows into them is
+// lastBoundaryOutflowM3() (so interior volume change == -outflow to round-off). Flux form: conservative.
+//
+// Determinism: each row (then each block of columns) is solved by one task from data no other task writes;
+// the outflow is summed per row and per column, then in index order. Bit-identical for any thread count.
+// Cancellation: checked between the passes (and per block of rows within them); when cancelled h is
+// unchanged (the result is built in scratch and copied into h only once both sweeps completed).
+//
+// Memory: three double scratch maps (24 bytes a sample: the row-sweep result, face coefficients, explicit
+// face fluxes) plus 8 bytes per row and column; allocated on construction, so steps allocate nothing.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+
+namespace orogen::erosion {
+
+struct HillslopeParams {
+  double diffusivity = 0.01;    // D, m^2 / yr (the low-slope, linear limit)
+  double criticalSlope = 1.2;   // Sc, m / m
+};
+
+// The tangent of the flux law is capped at this times D (the regularisation above).
+inline constexpr double kMaxTangentRatio = 1000.0;
+
+class NonlinearHillslope {
+ public:
+  NonlinearHillslope(int width, int height, double spacingMetres);
+  NonlinearHillslope(const NonlinearHillslope&) = delete;
+  NonlinearHillslope& operator=(const NonlinearHillslope&) = delete;
+
+  // Advances h (metres, row-major width*height) by dt years. Edge rows/columns are fixed (base level).
+  // Deterministic and bit-identical for any thread count; returns Error::cancelled() if cancelled (h is
+  // then unchanged). Error::usage for D < 0, Sc <= 0, dt < 0, non-finite values or a wrong h size.
+  Status step(std::span<double> h, const HillslopeParams& p, double dtYears, RowRunner& rows);
+  // Linearised implicit solves per step (always 1: one Newton-linearised split step, no sub-steps).
+  int lastIterations() const { return iterations_; }
+  // Volume (m^3) that crossed from the interior into the fixed edges during the last step (negative: in).
+  double lastBoundaryOutflowM3() const { return outflow_; }
+  // Scratch bytes per sample (for the node's memory declaration).
+  static constexpr int kScratchBytesPerSample = 24;
+
+ private:
+  int w_, hh_;
+  double dx_;
+  std::vector<double> u_;   // row-sweep result, then the column sweep's forward values and result
+  std::vector<double> a_;   // per face: dt G / dx^2 (x faces of a row while it is swept, then y faces)
+  std::vector<double> c_;   // per face: explicit flux dt (G - K) / dx^2 (h_j - h_i); Thomas scratch
+  std::vector<double> rowOut_, colOut_;  // outflow per row (x sweep) and per column (y sweep)
+  int iterations_ = 0;
+  double outflow_ = 0.0;
+};
+
+}  // namespace orogen::erosion
