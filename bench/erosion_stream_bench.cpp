@@ -3,11 +3,14 @@
 //       --benchmark_report_aggregates_only=true
 // BM_StreamPowerStep/SIZE/THREADS: one implicit step (uplift, routing with pits, drainage area, incision,
 // diffusion) on a 10 km x 2000 m noise terrain, 20 steps in (rivers formed), default parameters.
+// BM_NonlinearHillslopeStep/SIZE/THREADS: one nonlinear hillslope step (hillslope.hpp), dt 2e4 yr, defaults,
+// on the same terrain.
 // BM_StreamPowerBaselineStep/SIZE: the serial double-precision fastscapelib port (stream_power_baseline.hpp).
 #include <benchmark/benchmark.h>
 
 #include "../tests/core/terrain_fixtures.hpp"
 #include "core/erosion/flow_routing.hpp"
+#include "core/erosion/hillslope.hpp"
 #include "core/erosion/stream_power.hpp"
 #include "core/hydrology/fill.hpp"
 #include "stream_power_baseline.hpp"
@@ -33,6 +36,21 @@ void BM_StreamPowerStep(benchmark::State& state) {
   state.counters["substeps"] = s.diffusionSubsteps();
 }
 BENCHMARK(BM_StreamPowerStep)->Args({1025, 1})->Args({1025, 2})->Args({4097, 1})->Args({4097, 2})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_NonlinearHillslopeStep(benchmark::State& state) {
+  const int size = int(state.range(0));
+  RowRunner rows(int(state.range(1)));
+  const Heightmap init = terrain(size);
+  erosion::NonlinearHillslope s(size, size, init.spacingMetres());
+  std::vector<double> h(init.sampleCount());
+  for (std::size_t i = 0; i < h.size(); ++i) h[i] = double(init.data()[i]) * init.extent().maxHeightMetres;
+  for (auto _ : state) {
+    auto st = s.step(h, erosion::HillslopeParams{}, 2.0e4, rows);
+    benchmark::DoNotOptimize(st);
+  }
+}
+BENCHMARK(BM_NonlinearHillslopeStep)->Args({1025, 1})->Args({1025, 2})->Args({4097, 2})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_StreamPowerBaselineStep(benchmark::State& state) {
