@@ -45,6 +45,7 @@
     <param key="evolution_grid" value="0"/>
     <param key="critical_slope" value="0"/>
     <param key="random_routing" value="false"/>
+    <param key="channel_width" value="0"/>
   </node>
   <node id="thermal" type="thermal" name="Slumping" enabled="true" input="stream-power" x="660" y="0">
     <param key="talus" value="38"/>

@@ -28,6 +28,7 @@
     <param key="evolution_grid" value="0"/>
     <param key="critical_slope" value="0"/>
     <param key="random_routing" value="false"/>
+    <param key="channel_width" value="0"/>
   </node>
   <node id="channels" type="rivers" name="Channels" enabled="true" input="stream-power" x="440" y="0">
     <param key="threshold" value="1.5"/>

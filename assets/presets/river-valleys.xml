@@ -28,6 +28,7 @@
     <param key="evolution_grid" value="0"/>
     <param key="critical_slope" value="0"/>
     <param key="random_routing" value="false"/>
+    <param key="channel_width" value="0"/>
   </node>
   <materials>
     <layer name="grass" colour="0.29 0.44 0.2" tint="0.25" noise-scale-m="80"/>

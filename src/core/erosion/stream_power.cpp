@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
+#include <chrono>
 #include <memory>
 
 #include "core/erosion/multiscale.hpp"
@@ -152,6 +154,9 @@ const std::vector<ErosionParamInfo>& streamPowerParamTable() {
       {"random_routing", "-", 0.0, 1.0, 1.0,
        "Route each step to a random lower neighbour, weighted by its slope, instead of the steepest: channels "
        "wander freely instead of following the grid's 8 directions"},
+      {"channel_width", "m", 0.0, 500.0, 10.0,
+       "Width of a river draining 1 km²; rivers widen as the square root of their drainage area and their bed "
+       "becomes the valley floor (0 = one sample wide)"},
   };
   return t;
 }
@@ -160,8 +165,8 @@ Status validate(const StreamPowerParams& p) {
   const double v[] = {p.upliftMetresPerYear, p.erodibility,   p.m,           p.n,
                       p.diffusivity,        p.timeStepYears, p.durationYears, p.channelAreaM2,
                       p.amount,             p.upliftFollows, double(p.evolutionGrid), p.criticalSlopeDegrees,
-                      p.randomRouting ? 1.0 : 0.0};
-  static_assert(sizeof v / sizeof v[0] == 13, "one value per table row");
+                      p.randomRouting ? 1.0 : 0.0, p.channelWidthMetres};
+  static_assert(sizeof v / sizeof v[0] == 14, "one value per table row");
   const auto& t = streamPowerParamTable();
   for (std::size_t i = 0; i < t.size(); ++i)
     if (!(v[i] >= t[i].min && v[i] <= t[i].max))
@@ -182,10 +187,12 @@ StreamPowerSolver::StreamPowerSolver(const StreamPowerParams& params, int width,
     : p_(params), w_(width), hh_(height), dx_(spacingMetres) {
   h_.assign(std::size_t(w_) * std::size_t(hh_), 0.0);
   configureTimeStep();
+  if (p_.criticalSlopeDegrees > 0.0 && p_.diffusivity > 0.0)
+    hillslope_ = std::make_unique<NonlinearHillslope>(w_, hh_, dx_);
   powLut_.resize(kLut);
   const double minCells = p_.channelAreaM2 / (dx_ * dx_);
   // Linear hillslopes: below the channel area incision sees the channel area. Nonlinear: no incision there.
-  const bool threshold = p_.criticalSlopeDegrees > 0.0;
+  const bool threshold = p_.criticalSlopeDegrees > 0.0 && !std::getenv("OROGEN_SP_FLOOR");
   for (std::size_t c = 0; c < kLut; ++c)
     powLut_[c] = threshold ? (double(c) < minCells ? 0.0 : std::pow(double(c), p_.m))
                            : std::pow(std::max(double(c), minCells), p_.m);
@@ -341,6 +348,42 @@ Result<double> StreamPowerSolver::responseTimeYears(RowRunner& rows) {
   return t[n * 99 / 100];
 }
 
+void StreamPowerSolver::widenChannels() {
+  // Serial over the stack: a min of fixed values (the channel heights the incision left, in stack order in
+  // tmp_) is the same in any order, and only the few wide channels write.
+  const double cellArea = dx_ * dx_;
+  const double minCells = std::max(1.0, p_.channelAreaM2 / cellArea);
+  // half width in cells: 0.5 w / dx with w = W1 sqrt(A / 1 km²); A in cells: W1 sqrt(cells cellArea / 1e6)
+  const double halfPerSqrtCell = 0.5 * p_.channelWidthMetres * std::sqrt(cellArea / 1.0e6) / dx_;
+  const double floorRise = kFloorSlope * dx_;  // per cell of distance
+  const double* hs = tmp_.data();
+  double* h = h_.data();
+  const std::int32_t* st = graph_.stack.data();
+  const std::size_t n = h_.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const double cnt = double(stackCells_[k]);
+    if (cnt < minCells) continue;
+    const double r = halfPerSqrtCell * std::sqrt(cnt);
+    if (r < 1.0) continue;
+    const int ri = int(std::min(r, 64.0));
+    const std::int32_t i = st[k];
+    const int x0 = i % w_, y0 = i / w_;
+    const double hc = hs[k];
+    for (int dy = -ri; dy <= ri; ++dy) {
+      const int y = y0 + dy;
+      if (y <= 0 || y >= hh_ - 1) continue;
+      for (int dx = -ri; dx <= ri; ++dx) {
+        const int x = x0 + dx;
+        if (x <= 0 || x >= w_ - 1) continue;
+        const double d = std::sqrt(double(dx * dx + dy * dy));
+        if (d > r) continue;
+        double& t = h[std::size_t(y) * std::size_t(w_) + std::size_t(x)];
+        t = std::min(t, hc + floorRise * d);
+      }
+    }
+  }
+}
+
 Status StreamPowerSolver::step(RowRunner& rows) {
   const double dt = p_.timeStepYears;
   const double uplift = p_.upliftMetresPerYear * dt;
@@ -370,7 +413,8 @@ Status StreamPowerSolver::step(RowRunner& rows) {
   // Hillslope diffusion (explicit FTCS or Peaceman-Rachford ADI substeps); edges stay at base level. Between
   // routing and incision (operator splitting with the routing of the step's start): the incision pass
   // then fills any pit the diffusion made (the fill rule), so the next step's routing starts without pits.
-  if (substeps_ > 0) {
+  // Nonlinear hillslopes come after the incision instead (below): the step ends with walls relaxed.
+  if (!hillslope_ && substeps_ > 0) {
     tmp_.resize(h_.size());
     for (int s = 0; s < substeps_; ++s) {
       if (explicitDiffusion_) diffuseExplicit(rows);
@@ -402,6 +446,11 @@ Status StreamPowerSolver::step(RowRunner& rows) {
     inciseTrees(job, graph_.chunkStart[std::size_t(c)], graph_.chunkStart[std::size_t(c) + 1], rows);
   });
   if (rows.cancelled()) return Error::cancelled();
+  if (p_.channelWidthMetres > 0.0) widenChannels();
+  if (hillslope_) {
+    const HillslopeParams hp{p_.diffusivity, std::tan(p_.criticalSlopeDegrees * 3.14159265358979323846 / 180.0)};
+    OROGEN_TRY(hillslope_->step(h_, hp, p_.timeStepYears, rows));
+  }
 
   return {};
 }
@@ -509,6 +558,9 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
   const std::size_t count = std::size_t(w) * std::size_t(hh);
   const float* in = height.data().data();
   rows.setStage(0.0f, 0.0f);  // set-up reports nothing
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto ms = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); };
+  const bool debug = std::getenv("OROGEN_SP_DEBUG") != nullptr;
   std::vector<double> full(count);
   rows.forRows(hh, [&](int y0, int y1) {
     for (std::size_t i = std::size_t(y0) * std::size_t(w); i < std::size_t(y1) * std::size_t(w); ++i) full[i] = double(in[i]) * zScale;
@@ -550,12 +602,13 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
       if (patterned) fullRates(evo.upliftRates());
     }
     if (rows.cancelled()) return Error::cancelled();
+    if (debug) std::fprintf(stderr, "sp: setup %.1f ms\n", ms());
     if (params.amount > 0.0) {
       auto tau = evo.responseTimeYears(rows);
       if (!tau) return std::move(tau).error();
       rep.responseTimeYears = *tau;
       const double years = std::isfinite(*tau) ? params.amount * *tau : 0.0;
-      steps = years > 0.0 ? std::clamp(int(std::ceil(years / params.timeStepYears - 1e-9)), 1, kMaxAmountSteps) : 0;
+      steps = years > 0.0 ? std::clamp(int(std::ceil(years / params.timeStepYears - 1e-9)), kMinAmountSteps, kMaxAmountSteps) : 0;
       if (steps > 0) dt = years / double(steps);
       evo.setTimeStep(dt);
     } else {
@@ -567,7 +620,9 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
     const double evoWork = double(evoSteps) * double(g.width) * double(g.height);
     const double total = evoWork + double(detailSteps) * double(count);
     const float split = total > 0.0 ? float(evoWork / total) : 1.0f;
+    if (debug) std::fprintf(stderr, "sp: tau %.1f ms\n", ms());
     OROGEN_TRY(runSteps(evo, evoSteps, rows, 0.0f, split));
+    if (debug) std::fprintf(stderr, "sp: evolution %.1f ms\n", ms());
     rep.diffusionSubsteps = evo.diffusionSubsteps();
     rep.pitsResolvedLastStep = evo.pitsResolvedLastStep();
     if (coarse) {
@@ -588,13 +643,16 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
       std::vector<double>().swap(full);  // the solver's own zeros
       if (patterned) fullRates(detail.upliftRates());
       detail.setTimeStep(dt);
+      if (debug) std::fprintf(stderr, "sp: upsampled %.1f ms\n", ms());
       OROGEN_TRY(runSteps(detail, detailSteps, rows, split, 1.0f));
+      if (debug) std::fprintf(stderr, "sp: detail %.1f ms\n", ms());
       rep.pitsResolvedLastStep = detail.pitsResolvedLastStep();
       full.swap(detail.metres());
       rates.swap(detail.upliftRates());
     }
   }
   rep.steps = steps;
+  if (debug) std::fprintf(stderr, "sp: tau %g steps %d dt %g grid %dx%d detail %d\n", rep.responseTimeYears, steps, dt, g.width, g.height, detailSteps);
   rows.setStage(1.0f, 1.0f);  // the output passes below add nothing
   rep.years = double(rep.steps) * dt;
   return finishStreamPower(params, rep, full, rates, height, maps, rows);

@@ -30,6 +30,7 @@
 // declares 60). The flow and erosion maps reuse these buffers.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,7 @@
 #include "core/error.hpp"
 #include "core/heightmap.hpp"
 #include "core/erosion/flow_routing.hpp"
+#include "core/erosion/hillslope.hpp"
 #include "core/parallel.hpp"
 
 namespace orogen::erosion {
@@ -72,9 +74,19 @@ struct StreamPowerParams {
   // Each step routes to a random lower neighbour, weighted by the slope to it (flow_routing.hpp, a new seed a
   // step), instead of the steepest: channels no longer lock onto the 8 grid directions.
   bool randomRouting = false;
+  // Channel width from discharge (hydraulic geometry, w ∝ A^0.5): the width in metres of a river draining
+  // 1 km²; after each incision the ground within half its width of a channel cell comes down to the channel's
+  // height (plus kFloorSlope per metre, so the floor drains to it): a river spans several cells and its valley
+  // has a floor. 0 = one cell.
+  double channelWidthMetres = 0.0;
 };
 
-// With StreamPowerParams::amount the run takes at most this many time steps (the step grows instead).
+// The cross slope of a widened channel's floor towards the channel (m/m).
+inline constexpr double kFloorSlope = 0.005;
+
+// With StreamPowerParams::amount the run takes this many time steps at least (the step shrinks) and at most
+// (the step grows): enough for hillslopes and channels to respond to each other, at a bounded cost.
+inline constexpr int kMinAmountSteps = 20;
 inline constexpr int kMaxAmountSteps = 60;
 
 // The most time steps one run may take (ceil(duration / time_step)); more is refused by validate().
@@ -151,12 +163,14 @@ class StreamPowerSolver {
   std::vector<std::uint32_t> stackCells_;  // drainage cells in stack order (step(), scratch)
   std::vector<double> powLut_;  // count^m for small counts
   void configureTimeStep();
+  void widenChannels();
   void diffuseAdi(RowRunner& rows);
   void diffuseExplicit(RowRunner& rows);
   bool explicitDiffusion_ = false;
   std::vector<double> adiCx_, adiInvX_, adiCy_, adiInvY_;  // Thomas coefficients along rows and columns
   double adiQ_ = -1.0;
   FlowGraph graph_;
+  std::unique_ptr<NonlinearHillslope> hillslope_;  // with a critical slope
   std::uint64_t stepsTaken_ = 0;  // seeds the random routing
 };
 

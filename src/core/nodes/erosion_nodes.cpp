@@ -182,6 +182,7 @@ const NodeType& streamPowerNode() {
     const auto evolutionGrid = legacyParam("evolution_grid", "Evolution grid", ParamType::Int);
     const auto criticalSlope = legacyParam("critical_slope", "Critical slope");
     const auto randomRouting = legacyParam("random_routing", "Random routing", ParamType::Bool);
+    const auto channelWidth = legacyParam("channel_width", "Channel width");
     const InputHandle upliftMap = b.input({"uplift_map", "Uplift map",
                                            "0..1: where rock rises (uplift × the map, as far as uplift_follows says)",
                                            false, "the node's own input: mountains rise where they are"});
@@ -194,9 +195,11 @@ const NodeType& streamPowerNode() {
             "steepest-descent flow with depressions carved through their passes; the terrain's edges are base "
             "level. Heights in metres, times in years. See docs/erosion.md.");
     b.reach(Reach::Global);
-    // Allocated by run() (EvaluatorMemory.Declared*: 59.0 at 513²; docs/erosion.md lists the buffers); resident
-    // at 2049² 51.6 (bench/node_memory.sh: the chunk lists' spare capacity is never touched).
-    b.scratch(60.0);
+    // Allocated by run() (EvaluatorMemory.Declared*: 80.0 at 513² with the defaults: the full-resolution detail
+    // steps hold heights, their copy and uplift rates (24), drainage in stack order (4), the flow graph (~29) and
+    // the nonlinear hillslope's scratch (24); the coarse evolution grid is freed before). The legacy path (a file
+    // without the new parameters) allocated 59.
+    b.scratch(84.0);
     b.run([=](const NodeRun& r) -> Status {
       erosion::StreamPowerParams sp;
       sp.upliftMetresPerYear = r[uplift];
@@ -212,6 +215,7 @@ const NodeType& streamPowerNode() {
       sp.evolutionGrid = int(r[evolutionGrid]);
       sp.criticalSlopeDegrees = r[criticalSlope];
       sp.randomRouting = r[randomRouting] != 0.0;
+      sp.channelWidthMetres = r[channelWidth];
       copyInput(r.context(), r.height());
       auto res = erosion::streamPower(sp, r.height(), {r.port(flow), r.port(erosionPort)}, r.rows(), r.input(upliftMap));
       if (!res) return std::move(res).error();
