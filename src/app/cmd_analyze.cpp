@@ -67,9 +67,9 @@ constexpr Range kHack{0.5, 0.6, "0.5-0.6 (Hack 1957: 0.6; Rigon et al. 1996: 0.5
 // tools/dem/npz_to_heightmap.py; measured by bench/realism_table.sh), printed beside a map's own.
 struct RealDem {
   const char* name;
-  double iqr, modeShare, flatShare, hilltop, rb, beta, alignment;
+  double iqr, modeShare, flatShare, steepShare, hilltop, rb, beta, alignment;
 };
-constexpr RealDem kRealDem{"real 3\" DEM (Cumberland Mts, 80 m)", 11.8, 0.217, 0.047, -1.88, 4.25, 5.69, 0.225};
+constexpr RealDem kRealDem{"real 3\" DEM (Cumberland Mts, 80 m)", 11.8, 0.217, 0.047, 0.0, -1.88, 4.25, 5.69, 0.225};
 
 nlohmann::ordered_json num(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
 
@@ -219,6 +219,7 @@ nlohmann::ordered_json realismJson(const analysis::RealismReport& q, const Theta
   j["slope_mode_deg"] = num(q.slope.mode);
   j["slope_mode_share"] = num(q.slope.modeShare);
   j["flat_share"] = num(q.slope.flatShare);
+  j["steep_share"] = num(q.slope.steepShare);
   j["hilltop_curvature_per_km"] = num(q.hilltopCurvaturePerKm);
   j["hilltop_radius_m"] = q.hilltopRadiusMetres;
   j["hilltop_cells"] = q.hilltopCells;
@@ -248,6 +249,7 @@ void printRealism(const analysis::RealismReport& q, const ThetaSource& t, double
   row("share within 2.5 deg of mode", fmt("%.1f %%", q.slope.modeShare * 100.0) + fmt(" (mode %.1f)", q.slope.mode),
       fmt("%.1f %%", kRealDem.modeShare * 100.0));
   row("flats (slope < 2 deg)", fmt("%.2f %%", q.slope.flatShare * 100.0), fmt("%.2f %%", kRealDem.flatShare * 100.0));
+  row("walls (slope > 60 deg)", fmt("%.3f %%", q.slope.steepShare * 100.0), fmt("%.3f %%", kRealDem.steepShare * 100.0));
   row("hilltop curvature", fmt("%.2f /km", q.hilltopCurvaturePerKm) + fmt(" (R %.0f m)", q.hilltopRadiusMetres),
       fmt("%.2f /km", kRealDem.hilltop));
   std::string streams;

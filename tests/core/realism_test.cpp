@@ -36,6 +36,11 @@ TEST(Realism, APlaneHasNoSlopeSpread) {
   // A 1-degree plane is all flat.
   const double g = std::tan(kPi / 180.0);
   EXPECT_DOUBLE_EQ(slopeSpread(slopeDegrees(plane(17, 17, 30.0, g, 0.0), 17, 17, 30.0, rows)).flatShare, 1.0);
+  EXPECT_DOUBLE_EQ(s.steepShare, 0.0);
+  // A 61-degree wall is all steep, a 59-degree one not.
+  for (const double deg : {61.0, 59.0})
+    EXPECT_DOUBLE_EQ(slopeSpread(slopeDegrees(plane(17, 17, 30.0, std::tan(deg * kPi / 180.0), 0.0), 17, 17, 30.0, rows)).steepShare,
+                     deg > 60.0 ? 1.0 : 0.0);
 }
 
 TEST(Realism, SlopePercentilesInterpolate) {

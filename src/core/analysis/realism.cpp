@@ -167,10 +167,11 @@ SlopeSpread slopeSpread(const std::vector<float>& slopes) {
   r.p75 = quantile(0.75);
   r.iqr = r.p75 - r.p25;
   std::array<std::uint64_t, 91> bins{};
-  std::uint64_t flats = 0;
+  std::uint64_t flats = 0, steep = 0;
   for (float v : s) {
     ++bins[std::size_t(std::clamp(int(v), 0, 90))];
     if (double(v) < kFlatSlopeDegrees) ++flats;
+    if (double(v) > kSteepSlopeDegrees) ++steep;
   }
   const std::size_t best = std::size_t(std::max_element(bins.begin(), bins.end()) - bins.begin());
   r.mode = double(best) + 0.5;
@@ -179,6 +180,7 @@ SlopeSpread slopeSpread(const std::vector<float>& slopes) {
     if (std::abs(double(v) - r.mode) <= kModeHalfWidthDegrees) ++near;
   r.modeShare = double(near) / double(s.size());
   r.flatShare = double(flats) / double(s.size());
+  r.steepShare = double(steep) / double(s.size());
   return r;
 }
 

@@ -10,6 +10,7 @@
 //     slope is the centre of the most populated 1-degree bin [k, k + 1) (ties: the lower bin), the mode share
 //     the fraction of cells with |slope - mode| <= kModeHalfWidthDegrees (2.5);
 //   - flat share: the fraction of cells with slope < kFlatSlopeDegrees (2);
+//   - steep share: the fraction of cells with slope > kSteepSlopeDegrees (60): walls no soil or scree holds;
 //   - hilltop curvature (after Hurst et al. 2012): the Laplacian of z = a x^2 + b y^2 + c xy + d x + e y + f
 //     fitted by least squares (x, y in metres) over every cell within R = hilltopRadiusMetres(dx) = max(100 m,
 //     2 cells) of a hilltop cell: 2a + 2b, in 1/m, reported x 1000 (per km), the mean over the hilltop cells.
@@ -58,6 +59,7 @@ struct FlowGraph;
 namespace orogen::analysis {
 
 inline constexpr double kFlatSlopeDegrees = 2.0;
+inline constexpr double kSteepSlopeDegrees = 60.0;  // steeper than any soil or scree slope stands
 inline constexpr double kModeHalfWidthDegrees = 2.5;
 inline constexpr double kHilltopRadiusMetres = 100.0;
 inline constexpr double kSpectrumMaxWavelengthMetres = 1000.0;
@@ -74,6 +76,7 @@ struct SlopeSpread {
   double mode = 0.0;                        // degrees: the centre of the fullest 1-degree bin
   double modeShare = 0.0;                   // cells within +-2.5 degrees of the mode
   double flatShare = 0.0;                   // cells under 2 degrees
+  double steepShare = 0.0;                  // cells over kSteepSlopeDegrees (walls, cliffs)
 };
 
 struct Spectrum {
