@@ -107,9 +107,10 @@ TEST(NonlinearHillslope, SteadyStateIsApproachedWithoutOscillating) {
   for (std::size_t k = 1; k < divide.size(); ++k) ASSERT_GE(divide[k], divide[k - 1] - 1e-9) << "step " << k;
 }
 
-// DISABLED: fails today (see hillslope.hpp, "Known limitation"): the Newton step's explicit part undershoots by
-// ~1 m on rough steep ground, and diagonal flanks above Sc drain slowly.
-TEST(NonlinearHillslope, DISABLED_LongStepOnSteepSlopesIsStableAndBounded) {
+// Rough cone, flanks at 3 Sc, dt = 1e5 yr: no new extrema (the limiter), flanks relaxed to Sc within 10 steps
+// (the critical-slope projection). Broken on purpose: without the limiter the minimum drops (by 0.08 m at step
+// 1; by 0.8 m with neither fix); without the projection the face slope is still 1.5 Sc after 10 steps.
+TEST(NonlinearHillslope, LongStepOnSteepSlopesIsStableAndBounded) {
   const int w = 65, hh = 65;
   const double dx = 10.0, sc = 1.2;
   const HillslopeParams p{0.01, sc};
@@ -138,6 +139,47 @@ TEST(NonlinearHillslope, DISABLED_LongStepOnSteepSlopesIsStableAndBounded) {
     hi = nhi;
   }
   EXPECT_LT(maxFaceSlope(h, w, hh, dx), 1.05 * sc);  // the steep flanks relaxed to Sc
+}
+
+// Largest gradient over all 2x2 blocks of cells (the mean x and y differences of each block): direction-free,
+// so a slope diagonal to the grid counts fully (axis faces see it / sqrt 2).
+double maxBlockGradient(const std::vector<double>& h, int w, int hh, double dx) {
+  double s = 0.0;
+  for (int y = 0; y + 1 < hh; ++y)
+    for (int x = 0; x + 1 < w; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x), W = std::size_t(w);
+      const double gx = 0.5 * (h[i + 1] - h[i] + h[i + W + 1] - h[i + W]);
+      const double gy = 0.5 * (h[i + W] - h[i] + h[i + W + 1] - h[i + 1]);
+      s = std::max(s, std::hypot(gx, gy) / dx);
+    }
+  return s;
+}
+
+// A smooth cone with flanks at 2 Sc (Sc = tan 40 deg) in every direction, diagonals included, on a 129^2
+// grid, dt = 1e5 yr: within N = 4 steps no 2x2 block is steeper than 1.1 Sc, and extrema never grow.
+// (Measured: 1.67, 1.17, 1.11, 1.04 Sc after steps 1-4. Broken on purpose, without the projection: 3.7 Sc.)
+TEST(NonlinearHillslope, SteepConeRelaxesToTheCriticalSlopeInEveryDirection) {
+  const int w = 129, hh = 129;
+  const double dx = 10.0, sc = 0.8391;
+  std::vector<double> h(std::size_t(w * hh));
+  for (int y = 0; y < hh; ++y)
+    for (int x = 0; x < w; ++x) {
+      const bool edge = x == 0 || y == 0 || x == w - 1 || y == hh - 1;
+      h[std::size_t(y * w + x)] = edge ? 0.0 : std::max(0.0, 2.0 * sc * (300.0 - std::hypot(x - 64.0, y - 64.0) * dx));
+    }
+  ASSERT_GT(maxBlockGradient(h, w, hh, dx), 1.99 * sc);
+  NonlinearHillslope solver(w, hh, dx);
+  RowRunner rows(2);
+  double hi = *std::max_element(h.begin(), h.end());
+  for (int s = 0; s < 4; ++s) {
+    ASSERT_TRUE(solver.step(h, HillslopeParams{0.01, sc}, 1.0e5, rows).ok());
+    const double nhi = *std::max_element(h.begin(), h.end());
+    EXPECT_LE(nhi, hi + 1e-9) << "step " << s;
+    EXPECT_GE(*std::min_element(h.begin(), h.end()), -1e-9) << "step " << s;
+    hi = nhi;
+  }
+  EXPECT_LE(maxBlockGradient(h, w, hh, dx), 1.1 * sc);
+  EXPECT_GT(hi, 150.0);  // relaxed, not flattened
 }
 
 TEST(NonlinearHillslope, InteriorVolumeChangeEqualsTheFluxIntoTheEdges) {

@@ -53,6 +53,7 @@
 
 namespace orogen::erosion {
 
+struct FaceLaw;
 struct HillslopeParams {
   double diffusivity = 0.01;    // D, m^2 / yr (the low-slope, linear limit)
   double criticalSlope = 1.2;   // Sc, m / m
@@ -60,6 +61,8 @@ struct HillslopeParams {
 
 // The tangent of the flux law is capped at this times D (the regularisation above).
 inline constexpr double kMaxTangentRatio = 1000.0;
+// The critical-slope projection caps a face's normal slope at sqrt(Sc^2 - St^2), but not below this times Sc.
+inline constexpr double kMinCapFraction = 0.7071067811865476;
 
 class NonlinearHillslope {
  public:
@@ -79,6 +82,8 @@ class NonlinearHillslope {
   static constexpr int kScratchBytesPerSample = 24;
 
  private:
+  bool implicitStep(const FaceLaw& law, const double* s, RowRunner& rows);
+  bool projectSteepSlopes(double criticalSlope, RowRunner& rows);
   int w_, hh_;
   double dx_;
   std::vector<double> u_;   // row-sweep result, then the column sweep's forward values and result
