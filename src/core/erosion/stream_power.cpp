@@ -136,8 +136,8 @@ const std::vector<ErosionParamInfo>& streamPowerParamTable() {
       {"time_step", "yr", 1.0, 1.0e7, 2.0e4, "Implicit time step (incision is unconditionally stable)"},
       {"duration", "yr", 0.0, 1.0e9, 1.0e6, "Simulated time; steps = ceil(duration / time_step)"},
       {"channel_area", "m²", 0.0, 1.0e8, 1.0e4,
-       "Where channels begin: with a critical slope, no incision where less drains (hillslopes move by transport "
-       "alone); without one, the least area incision uses (slopes near divides follow it)"},
+       "Least drainage area incision uses: below it (near divides) slopes follow this area, so any resolution "
+       "whose cells are smaller gives the same valleys"},
       {"amount", "-", 0.0, 4.0, 0.3,
        "How far the landscape evolves, as a share of its response time (the time a knickpoint takes from base level "
        "to the divides): 0.2-0.5 weathers the mountains you drew, 1 and more reaches steady state; 0 = run for "
@@ -191,11 +191,7 @@ StreamPowerSolver::StreamPowerSolver(const StreamPowerParams& params, int width,
     hillslope_ = std::make_unique<NonlinearHillslope>(w_, hh_, dx_);
   powLut_.resize(kLut);
   const double minCells = p_.channelAreaM2 / (dx_ * dx_);
-  // Linear hillslopes: below the channel area incision sees the channel area. Nonlinear: no incision there.
-  const bool threshold = p_.criticalSlopeDegrees > 0.0 && !std::getenv("OROGEN_SP_FLOOR");
-  for (std::size_t c = 0; c < kLut; ++c)
-    powLut_[c] = threshold ? (double(c) < minCells ? 0.0 : std::pow(double(c), p_.m))
-                           : std::pow(std::max(double(c), minCells), p_.m);
+  for (std::size_t c = 0; c < kLut; ++c) powLut_[c] = std::pow(std::max(double(c), minCells), p_.m);
 }
 
 void StreamPowerSolver::setTimeStep(double years) {

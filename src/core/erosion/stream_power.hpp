@@ -67,9 +67,8 @@ struct StreamPowerParams {
   // averaged onto it, evolved, and the change is added back at full resolution by bicubic interpolation,
   // followed by a short run at full resolution for the detail (multiscale.hpp).
   int evolutionGrid = 0;
-  // Hillslopes: 0 = linear diffusion D∇²h, and incision on every cell (drainage below channelAreaM2 counts as
-  // channelAreaM2). > 0: nonlinear transport q = D∇h / (1 − (|∇h| / Sc)²) with Sc = tan(this) (hillslope.hpp),
-  // and no incision where less than channelAreaM2 drains (the hillslopes are shaped by transport alone).
+  // Hillslopes: 0 = linear diffusion D∇²h (ADI or FTCS, before the incision); > 0: nonlinear transport
+  // q = D∇h / (1 − (|∇h| / Sc)²) with Sc = tan(this) (hillslope.hpp), after the incision.
   double criticalSlopeDegrees = 0.0;
   // Each step routes to a random lower neighbour, weighted by the slope to it (flow_routing.hpp, a new seed a
   // step), instead of the steepest: channels no longer lock onto the 8 grid directions.
