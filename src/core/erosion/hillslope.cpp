@@ -67,11 +67,17 @@ struct Line {
   int n;
   std::size_t at(int k) const { return base + std::size_t(k) * stride; }
 };
+struct RowLine {  // stride 1
+  std::size_t base;
+  int n;
+  std::size_t at(int k) const { return base + std::size_t(k); }
+};
 
 // Backward-Euler tridiagonal solve along a line (Thomas): (1 + a_k-1/2 + a_k+1/2) v_k - a_k-1/2 v_k-1 -
 // a_k+1/2 v_k+1 = r_k + c_k-1/2 - c_k+1/2, ends v = r. e overwrites a of the face k - 1/2 once read; r may
 // alias v. Returns the outflow into the two ends (height units: times dx^2 for m^3).
-double solveLine(const Line& l, const double* r, double* v, double* a, const double* c) {
+template <class L>
+double solveLine(const L& l, const double* r, double* v, double* a, const double* c) {
   const int n = l.n;
   const double aFirst = a[l.at(0)], aLast = a[l.at(n - 2)], cFirst = c[l.at(0)], cLast = c[l.at(n - 2)];
   const double rFirst = r[l.at(0)], rLast = r[l.at(n - 1)];
@@ -102,8 +108,8 @@ double solveLine(const Line& l, const double* r, double* v, double* a, const dou
 // faces are set again, Picard). With every right-hand side in range, the tridiagonal M-matrix solve (unit
 // row sums, ends in range) gives values within [lo, hi]: no new extrema, sweep by sweep.
 constexpr int kLimiterRounds = 8;
-template <class Face>
-void limitLine(const Line& l, const double* r, double lo, double hi, const double* c, const Face& picard) {
+template <class L, class Face>
+void limitLine(const L& l, const double* r, double lo, double hi, const double* c, const Face& picard) {
   for (int round = 0;; ++round) {
     bool changed = false;
     for (int k = 1; k < l.n - 1; ++k) {
@@ -119,7 +125,8 @@ void limitLine(const Line& l, const double* r, double lo, double hi, const doubl
   }
 }
 
-bool outside(const Line& l, const double* v, double lo, double hi) {
+template <class L>
+bool outside(const L& l, const double* v, double lo, double hi) {
   for (int k = 1; k < l.n - 1; ++k)
     if (v[l.at(k)] < lo || v[l.at(k)] > hi) return true;
   return false;
@@ -132,7 +139,7 @@ double sweepRow(const FaceLaw& law, const double* s, double* u, double* a, doubl
     law.eval(s[i + 1] - s[i], 0.25 * (s[i + W] - s[i - W] + s[i + W + 1] - s[i - W + 1]), newton, a[i], c[i]);
     if (!newton) c[i] = 0.0;
   };
-  const Line l{o, 1, w};
+  const RowLine l{o, w};
   for (int x = 0; x < w - 1; ++x) face(o + std::size_t(x), true);
   const double out = solveLine(l, s, u, a, c);
   const auto [loIt, hiIt] = std::minmax_element(s + o, s + o + W);
@@ -200,6 +207,21 @@ void sweepColumns(const FaceLaw& law, const double* s, double* u, double* a, dou
   }
 }
 
+constexpr double kCapSlack = 1.0 + 1e-6;  // (on squares) faces within this of the cap are left alone
+
+// Which directions of a line are steeper than the caps somewhere: bit 1 for sign +1 (v_k - v_k+1 > cap),
+// bit 2 for sign -1. The caps are at least floor2 (on squares), so most faces need no cap.
+template <class L, class CapSq>
+int steepSigns(const L& l, const double* v, double floor2, const CapSq& capSq) {
+  int signs = 0;
+  const double pre = floor2 * kCapSlack;
+  for (int k = 0; k + 1 < l.n; ++k) {
+    const double d = v[l.at(k)] - v[l.at(k + 1)];
+    if (d * d > pre && d * d > capSq(k) * kCapSlack) signs |= d > 0.0 ? 1 : 2;
+  }
+  return signs;
+}
+
 // Critical-slope projection of one grid line (cells base + k stride, k = 0..n-1, both ends fixed): the
 // mass-conserving L2 projection (isotonic regression, pool-adjacent-violators) onto
 // sign (v_k - v_k+1) <= cap_k, i.e. g_k = sign v_k + sum_{j<k} cap_j non-decreasing, clipped to the fixed
@@ -207,17 +229,10 @@ void sweepColumns(const FaceLaw& law, const double* s, double* u, double* a, dou
 // range of its old values (no new extrema). Returns the interior volume lost to the ends (height units).
 // Scratch: cum[cell] = sum of caps, sums[cell] = a block's sum of g at its first cell, and the block's link
 // (the previous block's first k) in v at its first cell (v_k is consumed once pushed).
-constexpr double kCapSlack = 1.0 + 1e-6;  // (on squares) faces within this of the cap are left alone
-template <class CapSq>
-double projectLine(double* v, double* cum, double* sums, std::size_t base, std::size_t stride, int n, double sign,
-                   const CapSq& capSq) {
-  const auto at = [&](int k) { return base + std::size_t(k) * stride; };
-  bool any = false;
-  for (int k = 0; k + 1 < n && !any; ++k) {
-    const double d = sign * (v[at(k)] - v[at(k + 1)]);
-    any = d > 0.0 && d * d > capSq(k) * kCapSlack;
-  }
-  if (!any) return 0.0;
+template <class L, class CapSq>
+double projectLine(const L& l, double* v, double* cum, double* sums, double sign, const CapSq& capSq) {
+  const int n = l.n;
+  const auto at = [&](int k) { return l.at(k); };
   double before = 0.0;
   for (int k = 1; k < n - 1; ++k) before += v[at(k)];
   const double gLo = sign * v[at(0)];
@@ -254,6 +269,16 @@ double projectLine(double* v, double* cum, double* sums, std::size_t base, std::
     if (p >= 1) topSum = sums[at(p)];
   }
   return before - after;
+}
+
+// Both directions of one line; returns the volume lost to its ends (height units).
+template <class L, class CapSq>
+double projectBothWays(const L& l, double* v, double* cum, double* sums, double floor2, const CapSq& capSq) {
+  const int signs = steepSigns(l, v, floor2, capSq);
+  if (signs == 0) return 0.0;
+  double out = (signs & 1) ? projectLine(l, v, cum, sums, 1.0, capSq) : 0.0;
+  if ((signs & 2) || ((signs & 1) && (steepSigns(l, v, floor2, capSq) & 2))) out += projectLine(l, v, cum, sums, -1.0, capSq);
+  return out;
 }
 
 }  // namespace
@@ -325,8 +350,7 @@ bool NonlinearHillslope::projectSteepSlopes(double sc, RowRunner& rows) {
               const double t = 0.25 * (u[i + W] - u[i - W] + u[i + W + 1] - u[i - W + 1]);
               return std::max(cap2 - t * t, floor2);
             };
-            rowOut_[std::size_t(first + 2 * j)] +=
-                projectLine(u, cum, sums, o, 1, w, 1.0, capSq) + projectLine(u, cum, sums, o, 1, w, -1.0, capSq);
+            rowOut_[std::size_t(first + 2 * j)] += projectBothWays(RowLine{o, w}, u, cum, sums, floor2, capSq);
           }
         }))
       return false;
@@ -341,7 +365,7 @@ bool NonlinearHillslope::projectSteepSlopes(double sc, RowRunner& rows) {
               const double t = 0.25 * (u[i + 1] - u[i - 1] + u[i + W + 1] - u[i + W - 1]);
               return std::max(cap2 - t * t, floor2);
             };
-            colOut_[x] += projectLine(u, cum, sums, x, W, hh, 1.0, capSq) + projectLine(u, cum, sums, x, W, hh, -1.0, capSq);
+            colOut_[x] += projectBothWays(Line{x, W, hh}, u, cum, sums, floor2, capSq);
           }
         }))
       return false;
