@@ -468,12 +468,25 @@ Status runSteps(StreamPowerSolver& solver, int steps, RowRunner& rows, float fro
   return {};
 }
 
-// Uplift rates (m/yr) of a grid from its pattern samples: U ((1 − f) + f clamp(p, 0, 1)) (in place allowed).
-void upliftRates(const StreamPowerParams& p, std::span<const double> pattern, std::vector<double>& out) {
+// Uplift rates (m/yr) of a w x h grid from its pattern samples: U ((1 − f) + f clamp(p, 0, 1)) (in place
+// allowed), tapered to 0 towards the base-level edges over kUpliftTaper of the long side (smoothstep): a
+// mountain rising beside a fixed edge would otherwise end in a cliff there.
+constexpr double kUpliftTaper = 0.04;
+void upliftRates(const StreamPowerParams& p, std::span<const double> pattern, int w, int h, std::vector<double>& out) {
   out.resize(pattern.size());
   const double f = p.upliftFollows;
-  for (std::size_t i = 0; i < pattern.size(); ++i)
-    out[i] = p.upliftMetresPerYear * ((1.0 - f) + f * std::clamp(pattern[i], 0.0, 1.0));
+  const double band = kUpliftTaper * double(std::max(w, h) - 1);
+  const auto ramp = [&](int d) {
+    const double t = std::clamp(double(d) / band, 0.0, 1.0);
+    return t * t * (3.0 - 2.0 * t);
+  };
+  for (int y = 0; y < h; ++y) {
+    const double ry = ramp(std::min(y, h - 1 - y));
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+      out[i] = p.upliftMetresPerYear * ((1.0 - f) + f * std::clamp(pattern[i], 0.0, 1.0)) * ry * ramp(std::min(x, w - 1 - x));
+    }
+  }
 }
 
 // The outputs of a run: `hm` (metres) into `height`, the erosion and flow maps, the report's figures.
@@ -569,7 +582,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
     out.resize(count);
     const float* src = upliftPattern ? upliftPattern->data().data() : in;
     for (std::size_t i = 0; i < count; ++i) out[i] = std::isfinite(src[i]) ? double(src[i]) : 0.0;
-    upliftRates(params, out, out);
+    upliftRates(params, out, w, hh, out);
   };
 
   const GridSize g = params.evolutionGrid > 0 ? evolutionGridSize(w, hh, params.evolutionGrid) : GridSize{w, hh};

@@ -62,6 +62,7 @@ struct StreamPowerParams {
   double amount = 0.0;
   // Where rock rises: U at a cell is U × ((1 − f) + f × p), p the uplift pattern (streamPower()'s
   // `upliftPattern`: the input's own normalised heights, or a map) clamped to 0..1. 0 = uniform.
+  // The patterned uplift tapers to 0 over the 4 % of the long side next to the base-level edges.
   double upliftFollows = 0.0;
   // Samples along the long side of the grid the evolution runs on (0 = the map's own): the map is area-
   // averaged onto it, evolved, and the change is added back at full resolution by bicubic interpolation,
