@@ -257,7 +257,7 @@ void expectSteadyState(double m, double nExp) {
   RowRunner rows(2);
   double change = 0.0;
   for (int step = 0; step < 3000; ++step) {
-    const std::vector<double> before = s.metres();
+    const std::vector<double> before(s.metres().begin(), s.metres().end());
     ASSERT_TRUE(s.step(rows));
     change = 0.0;
     for (std::size_t i = 0; i < before.size(); ++i) change = std::max(change, std::abs(s.metres()[i] - before[i]));
@@ -420,7 +420,7 @@ TEST(StreamPower, DiffusionLeavesAPlaneAlone) {
     StreamPowerSolver solver(p, w, h, 10.0);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) solver.metres()[std::size_t(y * w + x)] = 100.0 + 3.0 * x + 7.0 * y;
-    const std::vector<double> start = solver.metres();
+    const std::vector<double> start(solver.metres().begin(), solver.metres().end());
     RowRunner rows(2);
     for (int step = 0; step < 10; ++step) ASSERT_TRUE(solver.step(rows));
     for (std::size_t i = 0; i < start.size(); ++i) ASSERT_NEAR(solver.metres()[i], start[i], 1e-9) << "dt " << timeStep << " cell " << i;

@@ -186,7 +186,7 @@ Heightmap steadyState(double m, double spacing, int n, bool rounded) {
   RowRunner rows(2);
   std::vector<double> before;
   for (int step = 0; step < 2000; ++step) {  // until the heights stop changing
-    if (step % 50 == 0) before = s.metres();
+    if (step % 50 == 0) before.assign(s.metres().begin(), s.metres().end());
     EXPECT_TRUE(s.step(rows));
     if (step % 50 != 0) continue;
     double change = 0.0;

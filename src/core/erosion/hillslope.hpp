@@ -57,6 +57,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/huge_pages.hpp"
 #include "core/parallel.hpp"
 
 namespace orogen::erosion {
@@ -95,9 +96,9 @@ class NonlinearHillslope {
   bool projectSteepSlopes(double criticalSlope, RowRunner& rows);
   int w_, hh_;
   double dx_;
-  std::vector<double> u_;   // row-sweep result, then the column sweep's forward values and result
-  std::vector<double> a_;   // per face: dt G / dx^2 (x faces of a row while it is swept, then y faces)
-  std::vector<double> c_;   // per face: explicit flux dt (G - K) / dx^2 (h_j - h_i); Thomas scratch
+  HugeVector<double> u_;   // row-sweep result, then the column sweep's forward values and result
+  HugeVector<double> a_;   // per face: dt G / dx^2 (x faces of a row while it is swept, then y faces)
+  HugeVector<double> c_;   // per face: explicit flux dt (G - K) / dx^2 (h_j - h_i); Thomas scratch
   std::vector<double> rowOut_, colOut_;  // outflow per row (x sweep) and per column (y sweep)
   int iterations_ = 0;
   double outflow_ = 0.0;

@@ -315,7 +315,7 @@ void StreamPowerSolver::diffuseAdi(RowRunner& rows) {
 }
 
 Status StreamPowerSolver::route(RowRunner& rows) {
-  std::vector<std::uint32_t>().swap(stackCells_);  // the steps' scratch: give it back before cells_ grows
+  HugeVector<std::uint32_t>().swap(stackCells_);  // the steps' scratch: give it back before cells_ grows
   OROGEN_TRY(routeFlow(std::span<const double>(h_), w_, hh_, graph_, rows));
   erosion::drainageCells(graph_, cells_, rows);
   if (rows.cancelled()) return Error::cancelled();
@@ -472,7 +472,7 @@ Status runSteps(StreamPowerSolver& solver, int steps, RowRunner& rows, float fro
 // allowed), tapered to 0 towards the base-level edges over kUpliftTaper of the long side (smoothstep): a
 // mountain rising beside a fixed edge would otherwise end in a cliff there.
 constexpr double kUpliftTaper = 0.04;
-void upliftRates(const StreamPowerParams& p, std::span<const double> pattern, int w, int h, std::vector<double>& out) {
+void upliftRates(const StreamPowerParams& p, std::span<const double> pattern, int w, int h, HugeVector<double>& out) {
   out.resize(pattern.size());
   const double f = p.upliftFollows;
   const double band = kUpliftTaper * double(std::max(w, h) - 1);
@@ -492,7 +492,7 @@ void upliftRates(const StreamPowerParams& p, std::span<const double> pattern, in
 // The outputs of a run: `hm` (metres) into `height`, the erosion and flow maps, the report's figures.
 // Erosion: h_start + U t − h_end on interior cells (max per row, then in row order).
 Result<StreamPowerReport> finishStreamPower(const StreamPowerParams& params, StreamPowerReport rep,
-                                            const std::vector<double>& hm, std::span<const double> rates,
+                                            std::span<const double> hm, std::span<const double> rates,
                                             Heightmap& height, const StreamPowerMaps& maps, RowRunner& rows) {
   const int w = height.width(), hh = height.height();
   const double zScale = height.extent().maxHeightMetres, dx = height.spacingMetres();
@@ -570,7 +570,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
   const auto t0 = std::chrono::steady_clock::now();
   const auto ms = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); };
   const bool debug = std::getenv("OROGEN_SP_DEBUG") != nullptr;
-  std::vector<double> full(count);
+  HugeVector<double> full(count);
   rows.forRows(hh, [&](int y0, int y1) {
     for (std::size_t i = std::size_t(y0) * std::size_t(w); i < std::size_t(y1) * std::size_t(w); ++i) full[i] = double(in[i]) * zScale;
   });
@@ -578,7 +578,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
   // Uplift rates at full resolution from the pattern (the map, else the input's normalised heights): made
   // when needed, so that no full-size pattern is held beside the solver.
   const bool patterned = params.upliftFollows > 0.0;
-  const auto fullRates = [&](std::vector<double>& out) {
+  const auto fullRates = [&](HugeVector<double>& out) {
     out.resize(count);
     const float* src = upliftPattern ? upliftPattern->data().data() : in;
     for (std::size_t i = 0; i < count; ++i) out[i] = std::isfinite(src[i]) ? double(src[i]) : 0.0;
@@ -591,7 +591,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
   StreamPowerReport rep;
   rep.evolutionWidth = g.width;
   rep.evolutionHeight = g.height;
-  std::vector<double> coarseStart, rates;  // rates: the final grid's uplift rates (empty: uniform)
+  HugeVector<double> coarseStart, rates;  // rates: the final grid's uplift rates (empty: uniform)
   int steps = 0, detailSteps = 0;
   double dt = params.timeStepYears;
   {
@@ -601,7 +601,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
       downsampleGrid(full, w, hh, evo.metres(), g, rows);
       coarseStart = evo.metres();
       if (patterned) {
-        std::vector<double> rates;
+        HugeVector<double> rates;
         fullRates(rates);
         evo.upliftRates().resize(std::size_t(g.width) * std::size_t(g.height));
         downsampleGrid(rates, w, hh, evo.upliftRates(), g, rows);
@@ -637,7 +637,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
     if (coarse) {
       for (std::size_t i = 0; i < coarseStart.size(); ++i) coarseStart[i] = evo.metres()[i] - coarseStart[i];
       addUpsampledGrid(coarseStart, g, full, w, hh, rows);  // the evolution's change, at full resolution
-      std::vector<double>().swap(coarseStart);
+      HugeVector<double>().swap(coarseStart);
     } else {
       full.swap(evo.metres());
       rates.swap(evo.upliftRates());
@@ -649,7 +649,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
       // The last steps at full resolution.
       StreamPowerSolver detail(params, w, hh, dx);
       detail.metres().swap(full);
-      std::vector<double>().swap(full);  // the solver's own zeros
+      HugeVector<double>().swap(full);  // the solver's own zeros
       if (patterned) fullRates(detail.upliftRates());
       detail.setTimeStep(dt);
       if (debug) std::fprintf(stderr, "sp: upsampled %.1f ms\n", ms());

@@ -37,6 +37,7 @@
 #include "core/erosion/param_info.hpp"
 #include "core/error.hpp"
 #include "core/heightmap.hpp"
+#include "core/huge_pages.hpp"
 #include "core/erosion/flow_routing.hpp"
 #include "core/erosion/hillslope.hpp"
 #include "core/parallel.hpp"
@@ -134,9 +135,9 @@ class StreamPowerSolver {
   StreamPowerSolver(const StreamPowerParams& params, int width, int height, double spacingMetres);
   StreamPowerSolver(const StreamPowerSolver&) = delete;
   StreamPowerSolver& operator=(const StreamPowerSolver&) = delete;
-  std::vector<double>& metres() { return h_; }  // current heights in metres, row-major
+  HugeVector<double>& metres() { return h_; }  // current heights in metres, row-major
   // Uplift rate per cell in m/yr (row-major; edges are ignored); empty = params.upliftMetresPerYear everywhere.
-  std::vector<double>& upliftRates() { return uplift_; }
+  HugeVector<double>& upliftRates() { return uplift_; }
   // Sets the time step of the following steps (the constructor's is params.timeStepYears).
   void setTimeStep(double years);
   double timeStep() const { return p_.timeStepYears; }
@@ -158,9 +159,10 @@ class StreamPowerSolver {
   int w_, hh_;
   double dx_;
   int substeps_;
-  std::vector<double> h_, tmp_, uplift_;
+  // Full-size buffers on huge pages (core/huge_pages.hpp): their first touch is otherwise a large share of a run.
+  HugeVector<double> h_, tmp_, uplift_;
   std::vector<std::uint32_t> cells_;       // drainage cells in grid order (route())
-  std::vector<std::uint32_t> stackCells_;  // drainage cells in stack order (step(), scratch)
+  HugeVector<std::uint32_t> stackCells_;  // drainage cells in stack order (step(), scratch)
   std::vector<double> powLut_;  // count^m for small counts
   void configureTimeStep();
   void widenChannels();
