@@ -4,115 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/erosion/incision.hpp"
 #include "core/erosion/port_scale.hpp"
 
 namespace orogen::erosion {
-namespace {
-constexpr double kFillMetres = 1e-6;   // a filled cell sits this far above its receiver
-constexpr double kNewtonTol = 1e-6;    // metres
-constexpr std::size_t kLut = 4096;     // count^m tabulated below this many cells
-constexpr std::int32_t kAhead = 32;    // the stack is known: fetch the heights this many cells ahead
-struct Incision {
-  double* h;               // grid order
-  double* hs;              // the new heights in stack order (scratch)
-  std::uint32_t* a;        // drainage cells in stack order (scratch)
-  const std::int32_t* st;  // stack
-  const std::int32_t* rp;  // stack position of each entry's receiver
-  const double* lut;  // max(count, minCells)^m below kLut
-  double minCells;    // channelAreaM2 / cell area
-  double fOrth, fDiag;  // K dt cellArea^m / L^n for the two neighbour distances
-  double m, n;
-  int w;
-  bool linear, erode;
-};
-
-// Drainage area then implicit incision over stack[b, e) (complete outlet trees). Everything a cell needs of
-// its receiver (drainage, new height) is kept in stack order, where the receiver sits a few entries
-// earlier: the only scattered access is the cell's own height. Plain locals so the hot loops keep
-// everything in registers.
-void inciseTrees(const Incision& job, std::int32_t b, std::int32_t e, const RowRunner& rows) {
-  // A chunk can hold a basin of a quarter of the map: look for a cancel every 64k cells (the result of a
-  // cancelled step is thrown away).
-  double* const h = job.h;
-  double* const hs = job.hs;
-  std::uint32_t* const a = job.a;
-  const std::int32_t* const st = job.st;
-  const std::int32_t* const rp = job.rp;
-  std::fill(a + b, a + e, 0u);
-  for (std::int32_t k = e - 1; k >= b; --k) {  // donors (later in the stack) have added theirs already
-    if (((e - k) & 0xFFFF) == 0 && rows.cancelled()) return;
-    const std::uint32_t ak = a[k] + 1;
-    a[k] = ak;
-    if (rp[k] != k) a[rp[k]] += ak;
-  }
-  if (!job.erode) return;
-  const double* const lut = job.lut;
-  const double fOrth = job.fOrth, fDiag = job.fDiag, m = job.m, nExp = job.n;
-  const std::int32_t w = job.w;
-  const auto factor = [&](std::int32_t k, std::int32_t i, std::int32_t r) {
-    const std::int32_t d = r - i;
-    const bool orth = d == 1 || d == -1 || d == w || d == -w;
-    const std::uint32_t cnt = a[k];
-    const double am = cnt < kLut ? lut[cnt] : std::pow(std::max(double(cnt), job.minCells), m);
-    return (orth ? fOrth : fDiag) * am;
-  };
-  if (job.linear) {
-    for (std::int32_t k = b; k < e; ++k) {
-      if (((k - b) & 0xFFFF) == 0xFFFF && rows.cancelled()) return;
-      if (k + kAhead < e) __builtin_prefetch(h + st[k + kAhead], 1);
-      const std::int32_t i = st[k];
-      const std::int32_t q = rp[k];
-      const double h0 = h[i];
-      if (q == k) {
-        hs[k] = h0;
-        continue;
-      }
-      // F and 1 / (1 + F) do not depend on the receiver: the division stays off the dependency chain
-      // that runs down the stack (h[i] needs h[r], computed just before).
-      const double f = factor(k, i, st[q]);
-      const double inv = 1.0 / (1.0 + f);
-      const double hr = hs[q];
-      const double v = h0 <= hr ? hr + kFillMetres  // on a carved path inside a depression: fill
-                                : (h0 + f * hr) * inv;
-      hs[k] = v;
-      h[i] = v;
-    }
-    return;
-  }
-  for (std::int32_t k = b; k < e; ++k) {
-    if (((k - b) & 0xFFFF) == 0xFFFF && rows.cancelled()) return;
-    if (k + kAhead < e) __builtin_prefetch(h + st[k + kAhead], 1);
-    const std::int32_t i = st[k];
-    const std::int32_t q = rp[k];
-    const double h0 = h[i];
-    if (q == k) {
-      hs[k] = h0;
-      continue;
-    }
-    const double hr = hs[q];
-    double v;
-    if (h0 <= hr) {
-      v = hr + kFillMetres;
-    } else {
-      const double f = factor(k, i, st[q]);
-      const double d0 = h0 - hr;
-      double dk = d0;
-      for (int it = 0; it < 50; ++it) {
-        const double fd = f * std::pow(dk, nExp);
-        const double res = dk + fd - d0;
-        if (std::abs(res) <= kNewtonTol) break;
-        const double next = dk - res / (1.0 + nExp * fd / dk);
-        dk = next > 0.0 ? next : 0.5 * dk;
-      }
-      v = hr + dk;
-    }
-    hs[k] = v;
-    h[i] = v;
-  }
-}
-
-}  // namespace
-
 namespace {
 std::string formatYears(double v) {
   char buf[32];
@@ -164,9 +59,9 @@ StreamPowerSolver::StreamPowerSolver(const StreamPowerParams& params, int width,
   // Where one explicit FTCS step is stable (r <= 0.25) it is used instead (a third of ADI's cost).
   explicitDiffusion_ = r <= 0.25;
   substeps_ = p_.diffusivity > 0.0 ? (explicitDiffusion_ ? 1 : std::max(1, int(std::ceil(r / 4.0 - 1e-12)))) : 0;
-  powLut_.resize(kLut);
+  powLut_.resize(kIncisionLut);
   const double minCells = p_.channelAreaM2 / (dx_ * dx_);
-  for (std::size_t c = 0; c < kLut; ++c) powLut_[c] = std::pow(std::max(double(c), minCells), p_.m);
+  for (std::size_t c = 0; c < kIncisionLut; ++c) powLut_[c] = std::pow(std::max(double(c), minCells), p_.m);
 }
 
 // Thomas-algorithm coefficients for the constant tridiagonal system -q u[i-1] + (1 + 2q) u[i] - q u[i+1] = d[i],
