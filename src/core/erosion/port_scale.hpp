@@ -29,6 +29,7 @@ inline constexpr double kHydraulicErosionScaleMetres = 100.0;     // hydraulic:e
 inline constexpr double kHydraulicDepositionScaleMetres = 40.0;   // hydraulic:deposition 1: 40 m laid down
 inline constexpr double kThermalTalusScaleMetres = 50.0;          // thermal:talus 1: 50 m come to rest
 inline constexpr double kStreamPowerErosionScaleMetres = 2000.0;  // stream-power:erosion 1: 2000 m removed
+inline constexpr double kStreamPowerDepositionScaleMetres = 50.0;  // stream-power:deposition 1: 50 m laid down
 
 // Drainage area (m²) -> 0..1 between lowM2 (0) and highM2 (1); 0 for a non-finite or non-positive area.
 inline float flowPort(double areaM2, double lowM2, double highM2) {

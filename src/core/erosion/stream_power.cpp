@@ -28,13 +28,17 @@ const std::vector<ErosionParamInfo>& streamPowerParamTable() {
       {"channel_area", "m²", 0.0, 1.0e8, 1.0e4,
        "Least drainage area incision uses: below it (near divides) slopes follow this area, so any resolution "
        "whose cells are smaller gives the same valleys"},
+      {"deposition", "-", 0.0, 10.0, 0.0,
+       "Erosion-deposition G (Davy & Lague): rivers lay down G x the sediment they carry over the area they drain; "
+       "0 = nothing deposited, about 1 = flat valley floors and fans where steep valleys open out"},
   };
   return t;
 }
 
 Status validate(const StreamPowerParams& p) {
   const double v[] = {p.upliftMetresPerYear, p.erodibility, p.m,           p.n,
-                      p.diffusivity,        p.timeStepYears, p.durationYears, p.channelAreaM2};
+                      p.diffusivity,        p.timeStepYears, p.durationYears, p.channelAreaM2,
+                      p.deposition};
   const auto& t = streamPowerParamTable();
   for (std::size_t i = 0; i < t.size(); ++i)
     if (!(v[i] >= t[i].min && v[i] <= t[i].max))
@@ -224,12 +228,35 @@ Status StreamPowerSolver::step(RowRunner& rows) {
                      w_,
                      p_.n == 1.0,
                      p_.erodibility > 0.0};
-  forEachChunk(graph_.chunkOrder, rows, [&](int c) {
-    inciseTrees(job, graph_.chunkStart[std::size_t(c)], graph_.chunkStart[std::size_t(c) + 1], rows);
-  });
+  if (p_.deposition > 0.0) {
+    dep_.ht.resize(h_.size());
+    dep_.qin.resize(h_.size());
+    dep_.iterations.assign(std::size_t(graph_.chunkCount()), 0);
+    dep_.out.assign(std::size_t(graph_.chunkCount()), 0.0);
+    const Deposition dj{p_.deposition, &dep_};
+    forEachChunk(graph_.chunkOrder, rows, [&](int c) {
+      depositTrees(job, dj, c, graph_.chunkStart[std::size_t(c)], graph_.chunkStart[std::size_t(c) + 1], rows);
+    });
+  } else {
+    forEachChunk(graph_.chunkOrder, rows, [&](int c) {
+      inciseTrees(job, graph_.chunkStart[std::size_t(c)], graph_.chunkStart[std::size_t(c) + 1], rows);
+    });
+  }
   if (rows.cancelled()) return Error::cancelled();
 
   return {};
+}
+
+int StreamPowerSolver::depositionIterationsLastStep() const {
+  int most = 0;
+  for (const int n : dep_.iterations) most = std::max(most, n);
+  return most;
+}
+
+double StreamPowerSolver::sedimentOutLastStepM3() const {
+  double sum = 0.0;
+  for (const double v : dep_.out) sum += v;  // chunk order: fixed
+  return sum * dx_ * dx_;
 }
 
 Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap& height, const StreamPowerMaps& maps,
@@ -237,7 +264,8 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
   OROGEN_TRY(validate(params));
   const int w = height.width(), hh = height.height();
   if ((maps.flow && (maps.flow->width() != w || maps.flow->height() != hh)) ||
-      (maps.erosion && (maps.erosion->width() != w || maps.erosion->height() != hh)))
+      (maps.erosion && (maps.erosion->width() != w || maps.erosion->height() != hh)) ||
+      (maps.deposition && (maps.deposition->width() != w || maps.deposition->height() != hh)))
     return Error("stream power: output maps must match the height map's size");
   const double zScale = height.extent().maxHeightMetres;
   if (!(zScale > 0.0)) return Error("stream power: the terrain's maximum height must be above 0 m");
@@ -260,6 +288,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
     rows.setStage(float(s) / float(rep.steps), float(s + 1) / float(rep.steps));
     OROGEN_TRY(solver.step(rows));
     rows.report(float(s + 1) / float(rep.steps));
+    rep.depositionIterationsMax = std::max(rep.depositionIterationsMax, solver.depositionIterationsLastStep());
   }
   rows.setStage(1.0f, 1.0f);  // the output passes below add nothing
   rep.years = double(rep.steps) * params.timeStepYears;
@@ -296,6 +325,18 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
           const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
           const bool interior = x > 0 && y > 0 && x < w - 1 && y < hh - 1;
           out[i] = interior ? depthPort(eroded(i), kStreamPowerErosionScaleMetres) : 0.0f;
+        }
+    });
+  }
+  if (maps.deposition) {
+    float* out = maps.deposition->data().data();  // metres over a fixed scale (port_scale.hpp)
+    rows.forRows(hh, [&](int y0, int y1) {
+      for (int y = y0; y < y1; ++y)
+        for (int x = 0; x < w; ++x) {
+          const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+          const bool interior = x > 0 && y > 0 && x < w - 1 && y < hh - 1;
+          const double laid = hm[i] - double(in[i]) * zScale - upliftTotal;
+          out[i] = interior ? depthPort(laid, kStreamPowerDepositionScaleMetres) : 0.0f;
         }
     });
   }

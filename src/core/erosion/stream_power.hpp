@@ -37,6 +37,7 @@
 #include "core/error.hpp"
 #include "core/heightmap.hpp"
 #include "core/erosion/flow_routing.hpp"
+#include "core/erosion/incision.hpp"
 #include "core/parallel.hpp"
 
 namespace orogen::erosion {
@@ -53,6 +54,9 @@ struct StreamPowerParams {
   // slope is set by this area, not by the cell area, so the result does not depend on the resolution
   // once this is at least the coarsest cell's area (e.g. 6,000 m² for 129² on 10 km).
   double channelAreaM2 = 1.0e4;
+  // G of the erosion-deposition law (Davy & Lague 2009): + (G / A) Qs, Qs the sediment from upstream
+  // (incision.hpp). 0 = detachment-limited (nothing is deposited); ~1 = flat valley floors and fans.
+  double deposition = 0.0;
 };
 
 // The most time steps one run may take (ceil(duration / time_step)); more is refused by validate().
@@ -72,6 +76,9 @@ struct StreamPowerMaps {
   // Material removed over the run, (h_start + U t - h_end) in metres, clamped at 0, over 2000 m (clamped
   // to 1; all zero when nothing was eroded). Edges are 0.
   Heightmap* erosion = nullptr;
+  // Material laid down over the run, (h_end - h_start - U t) in metres, clamped at 0, over 50 m (clamped to
+  // 1). Edges are 0. Deposition by rivers (G > 0), also lakes filled and valleys filled by diffusion.
+  Heightmap* deposition = nullptr;
 };
 
 struct StreamPowerReport {
@@ -81,6 +88,7 @@ struct StreamPowerReport {
   double maxErosionMetres = 0.0;  // the maximum behind the erosion map
   double meanHeightChangeMetres = 0.0;
   int pitsResolvedLastStep = 0;
+  int depositionIterationsMax = 0;  // erosion-deposition: most Gauss-Seidel passes one chunk took (0: G = 0)
 };
 
 // Evolves `height` in place (normalised heights; extent() gives sizeMetres and maxHeightMetres). Reports
@@ -104,6 +112,10 @@ class StreamPowerSolver {
   int diffusionSubsteps() const { return substeps_; }
   int pitsResolvedLastStep() const { return graph_.pitsResolved; }
   const FlowGraph& graph() const { return graph_; }
+  // Erosion-deposition (G > 0) in the last step: most Gauss-Seidel passes of a chunk, and the sediment
+  // volume (m³) that left through the outlets (0 when G = 0).
+  int depositionIterationsLastStep() const;
+  double sedimentOutLastStepM3() const;
 
  private:
   StreamPowerParams p_;
@@ -120,6 +132,7 @@ class StreamPowerSolver {
   std::vector<double> adiCx_, adiInvX_, adiCy_, adiInvY_;  // Thomas coefficients along rows and columns
   double adiQ_ = -1.0;
   FlowGraph graph_;
+  DepositionScratch dep_;
 };
 
 }  // namespace orogen::erosion

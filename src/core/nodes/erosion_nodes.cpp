@@ -40,6 +40,7 @@ static_assert(erosion::kHydraulicErosionScaleMetres == 100.0, "update the hydrau
 static_assert(erosion::kHydraulicDepositionScaleMetres == 40.0, "update the hydraulic deposition port's help");
 static_assert(erosion::kThermalTalusScaleMetres == 50.0, "update the talus port's help");
 static_assert(erosion::kStreamPowerErosionScaleMetres == 2000.0, "update the stream-power erosion port's help");
+static_assert(erosion::kStreamPowerDepositionScaleMetres == 50.0, "update the stream-power deposition port's help");
 
 }  // namespace
 
@@ -171,11 +172,16 @@ const NodeType& streamPowerNode() {
     const auto timeStep = param("time_step", "Time step");
     const auto duration = param("duration", "Duration");
     const auto channelArea = param("channel_area", "Channel area");
+    const auto deposition = param("deposition", "Deposition G");
     const PortHandle flow = b.port(
         "flow", "Flow",
         "0..1: drainage area A, log10(A / 1 ha) / 4: 0 at 1 ha or less, 1 at 100 km² or more: the river network");
     const PortHandle erosionPort =
         b.port("erosion", "Erosion", "0..1: metres removed over the run (uplift included) / 2000 m (1 at 2000 m or more)");
+    const PortHandle depositionPort = b.port(
+        "deposition", "Deposition",
+        "0..1: metres laid down over the run (rise above the uplift: river sediment with Deposition G > 0, "
+        "filled lakes) / 50 m (1 at 50 m or more)");
     b.notes("dh/dt = U − K·A^m·S^n + D·∇²h, solved with the implicit O(n) scheme of Braun & Willett (2013) on D8 "
             "steepest-descent flow with depressions carved through their passes; the terrain's edges are base "
             "level. Heights in metres, times in years. See docs/erosion.md.");
@@ -193,8 +199,9 @@ const NodeType& streamPowerNode() {
       sp.timeStepYears = r[timeStep];
       sp.durationYears = r[duration];
       sp.channelAreaM2 = r[channelArea];
+      sp.deposition = r[deposition];
       copyInput(r.context(), r.height());
-      auto res = erosion::streamPower(sp, r.height(), {r.port(flow), r.port(erosionPort)}, r.rows());
+      auto res = erosion::streamPower(sp, r.height(), {r.port(flow), r.port(erosionPort), r.port(depositionPort)}, r.rows());
       if (!res) return std::move(res).error();
       return {};
     });
