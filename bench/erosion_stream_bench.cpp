@@ -1,8 +1,9 @@
 // Stream-power erosion and flow routing (src/core/erosion). Run (Release):
 //   ./build/bench/erosion_stream_bench --benchmark_filter='StreamPower|FlowRouting' --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true
-// BM_StreamPowerStep/SIZE/THREADS: one implicit step (uplift, routing with pits, drainage area, incision,
-// diffusion) on a 10 km x 2000 m noise terrain, 20 steps in (rivers formed), default parameters.
+// BM_StreamPowerStep/SIZE/THREADS/G: one implicit step (uplift, routing with pits, drainage area, incision,
+// diffusion) on a 10 km x 2000 m noise terrain, 20 steps in (rivers formed), default parameters but the
+// erosion-deposition G (0: detachment-limited; counter gs: Gauss-Seidel passes of the slowest chunk).
 // BM_StreamPowerBaselineStep/SIZE: the serial double-precision fastscapelib port (stream_power_baseline.hpp).
 #include <benchmark/benchmark.h>
 
@@ -22,6 +23,7 @@ void BM_StreamPowerStep(benchmark::State& state) {
   RowRunner rows(int(state.range(1)));
   const Heightmap init = terrain(size);
   erosion::StreamPowerParams p;
+  p.deposition = double(state.range(2));
   erosion::StreamPowerSolver s(p, size, size, init.spacingMetres());
   for (std::size_t i = 0; i < init.sampleCount(); ++i) s.metres()[i] = double(init.data()[i]) * init.extent().maxHeightMetres;
   for (int k = 0; k < 20; ++k) (void)s.step(rows);
@@ -31,8 +33,10 @@ void BM_StreamPowerStep(benchmark::State& state) {
   }
   state.counters["pits"] = s.pitsResolvedLastStep();
   state.counters["substeps"] = s.diffusionSubsteps();
+  state.counters["gs"] = s.depositionIterationsLastStep();
 }
-BENCHMARK(BM_StreamPowerStep)->Args({1025, 1})->Args({1025, 2})->Args({4097, 1})->Args({4097, 2})
+BENCHMARK(BM_StreamPowerStep)->Args({1025, 1, 0})->Args({1025, 2, 0})->Args({4097, 1, 0})->Args({4097, 2, 0})
+    ->Args({1025, 1, 1})->Args({1025, 2, 1})->Args({4097, 1, 1})->Args({4097, 2, 1})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_StreamPowerBaselineStep(benchmark::State& state) {
