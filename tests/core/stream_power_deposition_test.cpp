@@ -60,8 +60,7 @@ TEST(StreamPowerDeposition, SteadyChannelSlopeIsDavyLague) {
     EXPECT_NEAR(slope0, expected0, 0.03 * expected0) << "row " << y;
     EXPECT_GT(s1.metres()[std::size_t(y * 3 + 1)], s0.metres()[std::size_t(y * 3 + 1)]) << "aggraded, row " << y;
   }
-  EXPECT_LE(s1.depositionIterationsLastStep(), kDepositionMaxIterations);
-  EXPECT_GE(s1.depositionIterationsLastStep(), 2);
+  EXPECT_EQ(s1.depositionIterationsLastStep(), 1);  // n = 1, nothing filled: one exact pass
 }
 
 // A steep V-shaped valley (rows y >= kMouth; its flanks also shed onto the plain along the range front, so
@@ -108,7 +107,8 @@ TEST(StreamPowerDeposition, FanFormsAtTheValleyMouth) {
       for (float v : dep.data()) ASSERT_EQ(v, 0.0f);
       continue;
     }
-    EXPECT_GE(r->depositionIterationsMax, 2);
+    EXPECT_GE(r->depositionIterationsMax, 1);
+    EXPECT_LE(r->depositionIterationsMax, 3);
     // Thickest at the mouth (metres), thinning all the way down the fan; nothing laid down in the valley.
     EXPECT_GT(at(kAxis, kMouth - 1), 5.0);
     for (int y = kMouth - 1; y > 3; --y) EXPECT_GT(at(kAxis, y), at(kAxis, y - 1)) << "row " << y;
@@ -145,6 +145,56 @@ TEST(StreamPowerDeposition, MassErodedIsDepositedPlusOut) {
   EXPECT_NEAR(eroded, deposited + out, 1e-4 * eroded) << "eroded " << eroded << " deposited " << deposited;
 }
 
+// n = 1 is solved exactly, not to a tolerance: after a step every cell satisfies its implicit equation
+// h (1 + F) = h* + c qin + F h_receiver, c = min(G / cells, 1), qin = what its donors pass on (their qin plus
+// h* - h), or is filled (h_receiver + 1e-6 m, h* + c qin not above h_receiver). A noise terrain with pits
+// (filled cells) and basins of thousands of cells, where Gauss-Seidel took 20 passes to get within 1 mm.
+TEST(StreamPowerDeposition, LinearSolveSatisfiesTheImplicitEquations) {
+  StreamPowerParams p;
+  p.deposition = 1.0;
+  p.diffusivity = 0.0;
+  p.channelAreaM2 = 0.0;
+  const Heightmap init = fixtures::noiseTerrain(129, 3);
+  const int n = 129;
+  const double dx = init.spacingMetres(), top = init.extent().maxHeightMetres;
+  StreamPowerSolver s(p, n, n, dx);
+  for (std::size_t i = 0; i < init.sampleCount(); ++i) s.metres()[i] = double(init.data()[i]) * top;
+  RowRunner rows(2);
+  for (int k = 0; k < 4; ++k) ASSERT_TRUE(s.step(rows));
+  std::vector<double> ht = s.metres();
+  for (int y = 1; y < n - 1; ++y)
+    for (int x = 1; x < n - 1; ++x) ht[std::size_t(y * n + x)] += p.upliftMetresPerYear * p.timeStepYears;
+  ASSERT_TRUE(s.step(rows));
+  const std::vector<double>& h = s.metres();
+  const FlowGraph& g = s.graph();
+  std::vector<double> cells(h.size(), 0.0), qin(h.size(), 0.0);
+  for (std::size_t k = g.stack.size(); k-- > 0;) {  // donors first
+    const std::int32_t i = g.stack[k], r = g.receiver[std::size_t(i)];
+    cells[std::size_t(i)] += 1.0;
+    if (r == i) continue;
+    cells[std::size_t(r)] += cells[std::size_t(i)];
+    qin[std::size_t(r)] += qin[std::size_t(i)] + ht[std::size_t(i)] - h[std::size_t(i)];
+  }
+  int filled = 0;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    const std::int32_t r = g.receiver[i];
+    if (r == std::int32_t(i)) continue;
+    const double e0 = ht[i] + std::min(p.deposition / cells[i], 1.0) * qin[i], hr = h[std::size_t(r)];
+    if (e0 <= hr) {
+      ++filled;
+      EXPECT_NEAR(h[i], hr + 1e-6, 1e-9);
+      continue;
+    }
+    const double f = p.erodibility * p.timeStepYears * std::pow(cells[i] * dx * dx, p.m) /
+                     (g.receiverDistance(std::int32_t(i)) * dx);
+    worst = std::max(worst, std::abs(h[i] * (1.0 + f) - (e0 + f * hr)) / (1.0 + f));
+  }
+  EXPECT_GT(filled, 0);
+  EXPECT_LT(worst, 1e-7) << "metres";
+  EXPECT_GE(s.depositionIterationsLastStep(), 1);
+}
+
 // G -> 0 is the detachment-limited solver (the unchanged code path at G = 0), bit for bit.
 TEST(StreamPowerDeposition, VanishingGIsTheDetachmentLimitedBits) {
   StreamPowerParams p;
@@ -156,7 +206,7 @@ TEST(StreamPowerDeposition, VanishingGIsTheDetachmentLimitedBits) {
   p.deposition = 1e-300;
   auto r = streamPower(p, b, {}, rows);
   ASSERT_TRUE(r);
-  EXPECT_EQ(r->depositionIterationsMax, 2);
+  EXPECT_EQ(r->depositionIterationsMax, 1);
   EXPECT_FALSE(a == init);
   EXPECT_TRUE(a == b);
 }

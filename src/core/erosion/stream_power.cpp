@@ -229,10 +229,7 @@ Status StreamPowerSolver::step(RowRunner& rows) {
                      p_.n == 1.0,
                      p_.erodibility > 0.0};
   if (p_.deposition > 0.0) {
-    dep_.ht.resize(h_.size());
-    dep_.qin.resize(h_.size());
-    dep_.iterations.assign(std::size_t(graph_.chunkCount()), 0);
-    dep_.out.assign(std::size_t(graph_.chunkCount()), 0.0);
+    dep_.resize(h_.size(), graph_.chunkCount(), job.linear);
     const Deposition dj{p_.deposition, &dep_};
     forEachChunk(graph_.chunkOrder, rows, [&](int c) {
       depositTrees(job, dj, c, graph_.chunkStart[std::size_t(c)], graph_.chunkStart[std::size_t(c) + 1], rows);
