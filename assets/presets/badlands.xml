@@ -40,6 +40,7 @@
     <param key="time_step" value="20000"/>
     <param key="duration" value="4e+05"/>
     <param key="channel_area" value="3000"/>
+    <param key="deposition" value="0"/>
   </node>
   <node id="thermal" type="thermal" name="Slumping" enabled="true" input="stream-power" x="660" y="0">
     <param key="talus" value="38"/>

@@ -53,6 +53,7 @@
     <param key="time_step" value="20000"/>
     <param key="duration" value="1e+06"/>
     <param key="channel_area" value="15000"/>
+    <param key="deposition" value="0"/>
   </node>
   <node id="thermal" type="thermal" name="Scree" enabled="true" input="stream-power" x="880" y="0">
     <param key="talus" value="38"/>

@@ -23,6 +23,7 @@
     <param key="time_step" value="50000"/>
     <param key="duration" value="1e+06"/>
     <param key="channel_area" value="10000"/>
+    <param key="deposition" value="0"/>
   </node>
   <node id="channels" type="rivers" name="Channels" enabled="true" input="stream-power" x="440" y="0">
     <param key="threshold" value="1.5"/>

@@ -23,6 +23,7 @@
     <param key="time_step" value="50000"/>
     <param key="duration" value="1e+06"/>
     <param key="channel_area" value="10000"/>
+    <param key="deposition" value="0"/>
   </node>
   <materials>
     <layer name="grass" colour="0.29 0.44 0.2" tint="0.25" noise-scale-m="80"/>
