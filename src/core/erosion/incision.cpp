@@ -187,7 +187,7 @@ inline double incisionFactor(const Incision& job, std::int32_t k, std::int32_t q
 // Affine pass (n == 1), donors first. With qin = qc + qd h (qc, qd summed from the donors' outgoing fluxes)
 // a cell solves to h = alpha + beta h_receiver, alpha = (h* + c qc) / (1 + F - c qd), beta = F / (1 + F - c qd)
 // (filled: alpha = kFillMetres, beta = 1), and passes on qin + h* - h = (qc + h* + (qd - 1) alpha) +
-// (qd - 1) beta h_receiver. Leaves P = h* + c qc in qc (qd stays) for the substitution. qc and dq are zero on
+// (qd - 1) beta h_receiver. Leaves P = h* + c qc in qc and c qd in dq for the substitution. qc and dq are zero on
 // entry. First: also the drainage counts (job.a, zero on entry), the stack-order copy of h* and the guess of
 // the filled set (the cells filled last step, by grid index).
 template <bool First>
@@ -219,17 +219,18 @@ void depositionAffine(const Incision& job, double g, DepositionScratch& s, std::
     if (q == k) continue;
     const double c = std::min(g / double(a[k]), 1.0);
     const double gk = qc[k], dk = dq[k];
-    const double p = ht[k] + c * gk;
+    const double p = ht[k] + c * gk, cd = c * dk;
     double alpha = kFillMetres, beta = 1.0;
     if (!filled[k]) {
       const double f = incisionFactor(job, k, q);
-      const double inv = 1.0 / (1.0 + f - c * dk);
+      const double inv = 1.0 / (1.0 + f - cd);
       alpha = p * inv;
       beta = f * inv;
     }
     qc[q] += gk + ht[k] + (dk - 1.0) * alpha;
     dq[q] += (dk - 1.0) * beta;
     qc[k] = p;
+    dq[k] = cd;
   }
 }
 
@@ -267,7 +268,7 @@ Substituted depositionSubstitute(const Incision& job, double g, DepositionScratc
     }
     const std::int32_t q = rp[k];
     const std::int32_t i = st[k];
-    const double p = qc[k], dk = dq[k];
+    const double p = qc[k], cd = dq[k];
     qc[k] = 0.0;
     dq[k] = 0.0;
     if (q == k) {
@@ -275,7 +276,6 @@ Substituted depositionSubstitute(const Incision& job, double g, DepositionScratc
       filledGrid[i] = 0;
       continue;
     }
-    const double cd = std::min(g / double(a[k]), 1.0) * dk;
     const double hr = hs[q];
     const bool fill = p + cd * hr <= hr;
     const double f = fill ? 0.0 : incisionFactor(job, k, q);
@@ -283,6 +283,7 @@ Substituted depositionSubstitute(const Incision& job, double g, DepositionScratc
     if (fill != bool(filled[k])) {
       const double other = fill ? (p + incisionFactor(job, k, q) * hr) / (1.0 + incisionFactor(job, k, q) - cd)
                                 : hr + kFillMetres;
+      const double dk = cd / std::min(g / double(a[k]), 1.0);
       r.bound += std::min(g / double(a[q]), 1.0) * (1.0 - dk) * std::abs(v - other);
       filled[k] = fill;
     }

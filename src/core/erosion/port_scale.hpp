@@ -29,7 +29,9 @@ inline constexpr double kHydraulicErosionScaleMetres = 100.0;     // hydraulic:e
 inline constexpr double kHydraulicDepositionScaleMetres = 40.0;   // hydraulic:deposition 1: 40 m laid down
 inline constexpr double kThermalTalusScaleMetres = 50.0;          // thermal:talus 1: 50 m come to rest
 inline constexpr double kStreamPowerErosionScaleMetres = 2000.0;  // stream-power:erosion 1: 2000 m removed
-inline constexpr double kStreamPowerDepositionScaleMetres = 50.0;  // stream-power:deposition 1: 50 m laid down
+// stream-power:deposition 1: 22 m laid down, the 90th percentile of the non-zero samples of river-valleys at
+// 513² with deposition 1 and uplift 0 (docs/erosion.md; with its uplift nothing rises above U t).
+inline constexpr double kStreamPowerDepositionScaleMetres = 22.0;
 
 // Drainage area (m²) -> 0..1 between lowM2 (0) and highM2 (1); 0 for a non-finite or non-positive area.
 inline float flowPort(double areaM2, double lowM2, double highM2) {

@@ -76,7 +76,7 @@ struct StreamPowerMaps {
   // Material removed over the run, (h_start + U t - h_end) in metres, clamped at 0, over 2000 m (clamped
   // to 1; all zero when nothing was eroded). Edges are 0.
   Heightmap* erosion = nullptr;
-  // Material laid down over the run, (h_end - h_start - U t) in metres, clamped at 0, over 50 m (clamped to
+  // Material laid down over the run, (h_end - h_start - U t) in metres, clamped at 0, over 22 m (clamped to
   // 1). Edges are 0. Deposition by rivers (G > 0), also lakes filled and valleys filled by diffusion.
   Heightmap* deposition = nullptr;
 };

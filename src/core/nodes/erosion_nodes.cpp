@@ -40,7 +40,7 @@ static_assert(erosion::kHydraulicErosionScaleMetres == 100.0, "update the hydrau
 static_assert(erosion::kHydraulicDepositionScaleMetres == 40.0, "update the hydraulic deposition port's help");
 static_assert(erosion::kThermalTalusScaleMetres == 50.0, "update the talus port's help");
 static_assert(erosion::kStreamPowerErosionScaleMetres == 2000.0, "update the stream-power erosion port's help");
-static_assert(erosion::kStreamPowerDepositionScaleMetres == 50.0, "update the stream-power deposition port's help");
+static_assert(erosion::kStreamPowerDepositionScaleMetres == 22.0, "update the stream-power deposition port's help");
 
 }  // namespace
 
@@ -181,14 +181,16 @@ const NodeType& streamPowerNode() {
     const PortHandle depositionPort = b.port(
         "deposition", "Deposition",
         "0..1: metres laid down over the run (rise above the uplift: river sediment with Deposition G > 0, "
-        "filled lakes) / 50 m (1 at 50 m or more)");
+        "filled lakes) / 22 m (1 at 22 m or more)");
     b.notes("dh/dt = U − K·A^m·S^n + D·∇²h, solved with the implicit O(n) scheme of Braun & Willett (2013) on D8 "
             "steepest-descent flow with depressions carved through their passes; the terrain's edges are base "
             "level. Heights in metres, times in years. See docs/erosion.md.");
     b.reach(Reach::Global);
-    // Allocated by run() (EvaluatorMemory.Declared*: 59.0 at 513²; docs/erosion.md lists the buffers); resident
-    // at 2049² 51.6 (bench/node_memory.sh: the chunk lists' spare capacity is never touched).
-    b.scratch(60.0);
+    // Allocated by run() (EvaluatorMemory.Declared*: 59.0 at 513² with the defaults; docs/erosion.md lists the
+    // buffers); resident at 2049² 51.6 (bench/node_memory.sh: the chunk lists' spare capacity is never
+    // touched). Deposition G > 0 adds 26 (n = 1; 16 otherwise: DepositionScratch), declared here: one figure
+    // per type, so the defaults are overstated by 26 (within the test's 1.5x).
+    b.scratch(86.0);
     b.run([=](const NodeRun& r) -> Status {
       erosion::StreamPowerParams sp;
       sp.upliftMetresPerYear = r[uplift];
