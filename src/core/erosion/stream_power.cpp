@@ -9,115 +9,10 @@
 #include <memory>
 
 #include "core/erosion/multiscale.hpp"
+#include "core/erosion/incision.hpp"
 #include "core/erosion/port_scale.hpp"
 
 namespace orogen::erosion {
-namespace {
-constexpr double kFillMetres = 1e-6;   // a filled cell sits this far above its receiver
-constexpr double kNewtonTol = 1e-6;    // metres
-constexpr std::size_t kLut = 4096;     // count^m tabulated below this many cells
-constexpr std::int32_t kAhead = 32;    // the stack is known: fetch the heights this many cells ahead
-struct Incision {
-  double* h;               // grid order
-  double* hs;              // the new heights in stack order (scratch)
-  std::uint32_t* a;        // drainage cells in stack order (scratch)
-  const std::int32_t* st;  // stack
-  const std::int32_t* rp;  // stack position of each entry's receiver
-  const double* lut;  // max(count, minCells)^m below kLut
-  double minCells;    // channelAreaM2 / cell area
-  double fOrth, fDiag;  // K dt cellArea^m / L^n for the two neighbour distances
-  double m, n;
-  int w;
-  bool linear, erode;
-};
-
-// Drainage area then implicit incision over stack[b, e) (complete outlet trees). Everything a cell needs of
-// its receiver (drainage, new height) is kept in stack order, where the receiver sits a few entries
-// earlier: the only scattered access is the cell's own height. Plain locals so the hot loops keep
-// everything in registers.
-void inciseTrees(const Incision& job, std::int32_t b, std::int32_t e, const RowRunner& rows) {
-  // A chunk can hold a basin of a quarter of the map: look for a cancel every 64k cells (the result of a
-  // cancelled step is thrown away).
-  double* const h = job.h;
-  double* const hs = job.hs;
-  std::uint32_t* const a = job.a;
-  const std::int32_t* const st = job.st;
-  const std::int32_t* const rp = job.rp;
-  std::fill(a + b, a + e, 0u);
-  for (std::int32_t k = e - 1; k >= b; --k) {  // donors (later in the stack) have added theirs already
-    if (((e - k) & 0xFFFF) == 0 && rows.cancelled()) return;
-    const std::uint32_t ak = a[k] + 1;
-    a[k] = ak;
-    if (rp[k] != k) a[rp[k]] += ak;
-  }
-  if (!job.erode) return;
-  const double* const lut = job.lut;
-  const double fOrth = job.fOrth, fDiag = job.fDiag, m = job.m, nExp = job.n;
-  const std::int32_t w = job.w;
-  const auto factor = [&](std::int32_t k, std::int32_t i, std::int32_t r) {
-    const std::int32_t d = r - i;
-    const bool orth = d == 1 || d == -1 || d == w || d == -w;
-    const std::uint32_t cnt = a[k];
-    const double am = cnt < kLut ? lut[cnt] : std::pow(std::max(double(cnt), job.minCells), m);
-    return (orth ? fOrth : fDiag) * am;
-  };
-  if (job.linear) {
-    for (std::int32_t k = b; k < e; ++k) {
-      if (((k - b) & 0xFFFF) == 0xFFFF && rows.cancelled()) return;
-      if (k + kAhead < e) __builtin_prefetch(h + st[k + kAhead], 1);
-      const std::int32_t i = st[k];
-      const std::int32_t q = rp[k];
-      const double h0 = h[i];
-      if (q == k) {
-        hs[k] = h0;
-        continue;
-      }
-      // F and 1 / (1 + F) do not depend on the receiver: the division stays off the dependency chain
-      // that runs down the stack (h[i] needs h[r], computed just before).
-      const double f = factor(k, i, st[q]);
-      const double inv = 1.0 / (1.0 + f);
-      const double hr = hs[q];
-      const double v = h0 <= hr ? hr + kFillMetres  // on a carved path inside a depression: fill
-                                : (h0 + f * hr) * inv;
-      hs[k] = v;
-      h[i] = v;
-    }
-    return;
-  }
-  for (std::int32_t k = b; k < e; ++k) {
-    if (((k - b) & 0xFFFF) == 0xFFFF && rows.cancelled()) return;
-    if (k + kAhead < e) __builtin_prefetch(h + st[k + kAhead], 1);
-    const std::int32_t i = st[k];
-    const std::int32_t q = rp[k];
-    const double h0 = h[i];
-    if (q == k) {
-      hs[k] = h0;
-      continue;
-    }
-    const double hr = hs[q];
-    double v;
-    if (h0 <= hr) {
-      v = hr + kFillMetres;
-    } else {
-      const double f = factor(k, i, st[q]);
-      const double d0 = h0 - hr;
-      double dk = d0;
-      for (int it = 0; it < 50; ++it) {
-        const double fd = f * std::pow(dk, nExp);
-        const double res = dk + fd - d0;
-        if (std::abs(res) <= kNewtonTol) break;
-        const double next = dk - res / (1.0 + nExp * fd / dk);
-        dk = next > 0.0 ? next : 0.5 * dk;
-      }
-      v = hr + dk;
-    }
-    hs[k] = v;
-    h[i] = v;
-  }
-}
-
-}  // namespace
-
 namespace {
 std::string formatYears(double v) {
   char buf[32];
@@ -157,6 +52,9 @@ const std::vector<ErosionParamInfo>& streamPowerParamTable() {
       {"channel_width", "m", 0.0, 500.0, 10.0,
        "Width of a river draining 1 km²; rivers widen as the square root of their drainage area and their bed "
        "becomes the valley floor (0 = one sample wide)"},
+      {"deposition", "-", 0.0, 10.0, 1.0,
+       "Erosion-deposition G (Davy & Lague): rivers lay down G x the sediment they carry over the area they drain; "
+       "0 = nothing deposited, about 1 = flat valley floors and fans where steep valleys open out"},
   };
   return t;
 }
@@ -165,8 +63,8 @@ Status validate(const StreamPowerParams& p) {
   const double v[] = {p.upliftMetresPerYear, p.erodibility,   p.m,           p.n,
                       p.diffusivity,        p.timeStepYears, p.durationYears, p.channelAreaM2,
                       p.amount,             p.upliftFollows, double(p.evolutionGrid), p.criticalSlopeDegrees,
-                      p.randomRouting ? 1.0 : 0.0, p.channelWidthMetres};
-  static_assert(sizeof v / sizeof v[0] == 14, "one value per table row");
+                      p.randomRouting ? 1.0 : 0.0, p.channelWidthMetres, p.deposition};
+  static_assert(sizeof v / sizeof v[0] == 15, "one value per table row");
   const auto& t = streamPowerParamTable();
   for (std::size_t i = 0; i < t.size(); ++i)
     if (!(v[i] >= t[i].min && v[i] <= t[i].max))
@@ -189,9 +87,9 @@ StreamPowerSolver::StreamPowerSolver(const StreamPowerParams& params, int width,
   configureTimeStep();
   if (p_.criticalSlopeDegrees > 0.0 && p_.diffusivity > 0.0)
     hillslope_ = std::make_unique<NonlinearHillslope>(w_, hh_, dx_);
-  powLut_.resize(kLut);
+  powLut_.resize(kIncisionLut);
   const double minCells = p_.channelAreaM2 / (dx_ * dx_);
-  for (std::size_t c = 0; c < kLut; ++c) powLut_[c] = std::pow(std::max(double(c), minCells), p_.m);
+  for (std::size_t c = 0; c < kIncisionLut; ++c) powLut_[c] = std::pow(std::max(double(c), minCells), p_.m);
 }
 
 void StreamPowerSolver::setTimeStep(double years) {
@@ -438,9 +336,17 @@ Status StreamPowerSolver::step(RowRunner& rows) {
                      w_,
                      p_.n == 1.0,
                      p_.erodibility > 0.0};
-  forEachChunk(graph_.chunkOrder, rows, [&](int c) {
-    inciseTrees(job, graph_.chunkStart[std::size_t(c)], graph_.chunkStart[std::size_t(c) + 1], rows);
-  });
+  if (p_.deposition > 0.0) {
+    dep_.resize(h_.size(), graph_.chunkCount(), job.linear);
+    const Deposition dj{p_.deposition, &dep_};
+    forEachChunk(graph_.chunkOrder, rows, [&](int c) {
+      depositTrees(job, dj, c, graph_.chunkStart[std::size_t(c)], graph_.chunkStart[std::size_t(c) + 1], rows);
+    });
+  } else {
+    forEachChunk(graph_.chunkOrder, rows, [&](int c) {
+      inciseTrees(job, graph_.chunkStart[std::size_t(c)], graph_.chunkStart[std::size_t(c) + 1], rows);
+    });
+  }
   if (rows.cancelled()) return Error::cancelled();
   if (p_.channelWidthMetres > 0.0) widenChannels();
   if (hillslope_) {
@@ -451,19 +357,32 @@ Status StreamPowerSolver::step(RowRunner& rows) {
   return {};
 }
 
+int StreamPowerSolver::depositionIterationsLastStep() const {
+  int most = 0;
+  for (const int n : dep_.iterations) most = std::max(most, n);
+  return most;
+}
+
+double StreamPowerSolver::sedimentOutLastStepM3() const {
+  double sum = 0.0;
+  for (const double v : dep_.out) sum += v;  // chunk order: fixed
+  return sum * dx_ * dx_;
+}
+
 namespace {
 // Full-resolution steps after an evolution on a coarser grid: the last of the run's steps, so small valleys
 // are cut into the interpolated surface at the map's own resolution.
 constexpr int kDetailSteps = 2;
 
 // Runs `steps` steps, reporting over [from, to] of the node's span.
-Status runSteps(StreamPowerSolver& solver, int steps, RowRunner& rows, float from, float to) {
+Status runSteps(StreamPowerSolver& solver, int steps, RowRunner& rows, float from, float to, StreamPowerReport& rep) {
   for (int s = 0; s < steps; ++s) {
     if (rows.cancelled()) return Error::cancelled();
     const float a = from + (to - from) * float(s) / float(steps), b = from + (to - from) * float(s + 1) / float(steps);
     rows.setStage(a, b);  // the step's parallel passes report within its slice; its end reports b
     OROGEN_TRY(solver.step(rows));
     rows.report(b);
+    rep.depositionIterationsMax = std::max(rep.depositionIterationsMax, solver.depositionIterationsLastStep());
   }
   return {};
 }
@@ -531,6 +450,18 @@ Result<StreamPowerReport> finishStreamPower(const StreamPowerParams& params, Str
         }
     });
   }
+  if (maps.deposition) {
+    float* out = maps.deposition->data().data();  // metres over a fixed scale (port_scale.hpp)
+    rows.forRows(hh, [&](int y0, int y1) {
+      for (int y = y0; y < y1; ++y)
+        for (int x = 0; x < w; ++x) {
+          const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+          const bool interior = x > 0 && y > 0 && x < w - 1 && y < hh - 1;
+          const double laid = hm[i] - double(in[i]) * zScale - uplifted(i);
+          out[i] = interior ? depthPort(laid, kStreamPowerDepositionScaleMetres) : 0.0f;
+        }
+    });
+  }
   if (maps.flow) {
     FlowGraphLease graph;
     OROGEN_TRY(routeFlow(std::span<const double>(hm), w, hh, *graph, rows));
@@ -559,6 +490,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
   const int w = height.width(), hh = height.height();
   if ((maps.flow && (maps.flow->width() != w || maps.flow->height() != hh)) ||
       (maps.erosion && (maps.erosion->width() != w || maps.erosion->height() != hh)) ||
+      (maps.deposition && (maps.deposition->width() != w || maps.deposition->height() != hh)) ||
       (upliftPattern && (upliftPattern->width() != w || upliftPattern->height() != hh)))
     return Error("stream power: output and uplift maps must match the height map's size");
   const double zScale = height.extent().maxHeightMetres;
@@ -630,7 +562,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
     const double total = evoWork + double(detailSteps) * double(count);
     const float split = total > 0.0 ? float(evoWork / total) : 1.0f;
     if (debug) std::fprintf(stderr, "sp: tau %.1f ms\n", ms());
-    OROGEN_TRY(runSteps(evo, evoSteps, rows, 0.0f, split));
+    OROGEN_TRY(runSteps(evo, evoSteps, rows, 0.0f, split, rep));
     if (debug) std::fprintf(stderr, "sp: evolution %.1f ms\n", ms());
     rep.diffusionSubsteps = evo.diffusionSubsteps();
     rep.pitsResolvedLastStep = evo.pitsResolvedLastStep();
@@ -653,7 +585,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
       if (patterned) fullRates(detail.upliftRates());
       detail.setTimeStep(dt);
       if (debug) std::fprintf(stderr, "sp: upsampled %.1f ms\n", ms());
-      OROGEN_TRY(runSteps(detail, detailSteps, rows, split, 1.0f));
+      OROGEN_TRY(runSteps(detail, detailSteps, rows, split, 1.0f, rep));
       if (debug) std::fprintf(stderr, "sp: detail %.1f ms\n", ms());
       rep.pitsResolvedLastStep = detail.pitsResolvedLastStep();
       full.swap(detail.metres());

@@ -40,6 +40,7 @@
 #include "core/huge_pages.hpp"
 #include "core/erosion/flow_routing.hpp"
 #include "core/erosion/hillslope.hpp"
+#include "core/erosion/incision.hpp"
 #include "core/parallel.hpp"
 
 namespace orogen::erosion {
@@ -80,6 +81,9 @@ struct StreamPowerParams {
   // height (plus kFloorSlope per metre, so the floor drains to it): a river spans several cells and its valley
   // has a floor. 0 = one cell.
   double channelWidthMetres = 0.0;
+  // G of the erosion-deposition law (Davy & Lague 2009): + (G / A) Qs, Qs the sediment from upstream
+  // (incision.hpp). 0 = detachment-limited (nothing is deposited); ~1 = flat valley floors and fans.
+  double deposition = 0.0;
 };
 
 // The cross slope of a widened channel's floor towards the channel (m/m).
@@ -108,6 +112,9 @@ struct StreamPowerMaps {
   // Material removed over the run, (h_start + U t - h_end) in metres, clamped at 0, over 2000 m (clamped
   // to 1; all zero when nothing was eroded). Edges are 0.
   Heightmap* erosion = nullptr;
+  // Material laid down over the run, (h_end - h_start - U t) in metres, clamped at 0, over 22 m (clamped to
+  // 1). Edges are 0. Deposition by rivers (G > 0), also lakes filled and valleys filled by diffusion.
+  Heightmap* deposition = nullptr;
 };
 
 struct StreamPowerReport {
@@ -119,6 +126,7 @@ struct StreamPowerReport {
   double maxErosionMetres = 0.0;  // the maximum behind the erosion map
   double meanHeightChangeMetres = 0.0;
   int pitsResolvedLastStep = 0;
+  int depositionIterationsMax = 0;  // erosion-deposition: most Gauss-Seidel passes one chunk took (0: G = 0)
 };
 
 // Evolves `height` in place (normalised heights; extent() gives sizeMetres and maxHeightMetres). Reports
@@ -153,6 +161,10 @@ class StreamPowerSolver {
   int diffusionSubsteps() const { return substeps_; }
   int pitsResolvedLastStep() const { return graph_.pitsResolved; }
   const FlowGraph& graph() const { return graph_; }
+  // Erosion-deposition (G > 0) in the last step: most Gauss-Seidel passes of a chunk, and the sediment
+  // volume (m³) that left through the outlets (0 when G = 0).
+  int depositionIterationsLastStep() const;
+  double sedimentOutLastStepM3() const;
 
  private:
   StreamPowerParams p_;
@@ -174,6 +186,7 @@ class StreamPowerSolver {
   FlowGraph graph_;
   std::unique_ptr<NonlinearHillslope> hillslope_;  // with a critical slope
   std::uint64_t stepsTaken_ = 0;  // seeds the random routing
+  DepositionScratch dep_;
 };
 
 }  // namespace orogen::erosion

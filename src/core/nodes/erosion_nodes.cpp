@@ -40,6 +40,7 @@ static_assert(erosion::kHydraulicErosionScaleMetres == 100.0, "update the hydrau
 static_assert(erosion::kHydraulicDepositionScaleMetres == 40.0, "update the hydraulic deposition port's help");
 static_assert(erosion::kThermalTalusScaleMetres == 50.0, "update the talus port's help");
 static_assert(erosion::kStreamPowerErosionScaleMetres == 2000.0, "update the stream-power erosion port's help");
+static_assert(erosion::kStreamPowerDepositionScaleMetres == 22.0, "update the stream-power deposition port's help");
 
 }  // namespace
 
@@ -186,20 +187,25 @@ const NodeType& streamPowerNode() {
     const InputHandle upliftMap = b.input({"uplift_map", "Uplift map",
                                            "0..1: where rock rises (uplift × the map, as far as uplift_follows says)",
                                            false, "the node's own input: mountains rise where they are"});
+    const auto deposition = legacyParam("deposition", "Deposition G");
     const PortHandle flow = b.port(
         "flow", "Flow",
         "0..1: drainage area A, log10(A / 1 ha) / 4: 0 at 1 ha or less, 1 at 100 km² or more: the river network");
     const PortHandle erosionPort =
         b.port("erosion", "Erosion", "0..1: metres removed over the run (uplift included) / 2000 m (1 at 2000 m or more)");
+    const PortHandle depositionPort = b.port(
+        "deposition", "Deposition",
+        "0..1: metres laid down over the run (rise above the uplift: river sediment with Deposition G > 0, "
+        "filled lakes) / 22 m (1 at 22 m or more)");
     b.notes("dh/dt = U − K·A^m·S^n + D·∇²h, solved with the implicit O(n) scheme of Braun & Willett (2013) on D8 "
             "steepest-descent flow with depressions carved through their passes; the terrain's edges are base "
             "level. Heights in metres, times in years. See docs/erosion.md.");
     b.reach(Reach::Global);
     // Allocated by run() (EvaluatorMemory.Declared*: 80.0 at 513² with the defaults: the full-resolution detail
     // steps hold heights, their copy and uplift rates (24), drainage in stack order (4), the flow graph (~29) and
-    // the nonlinear hillslope's scratch (24); the coarse evolution grid is freed before). The legacy path (a file
-    // without the new parameters) allocated 59.
-    b.scratch(84.0);
+    // the nonlinear hillslope's scratch (24); the coarse evolution grid is freed before). Deposition G > 0 adds
+    // 26 (n = 1; 16 otherwise: DepositionScratch). The legacy path (a file without the new parameters) allocated 59.
+    b.scratch(110.0);
     b.run([=](const NodeRun& r) -> Status {
       erosion::StreamPowerParams sp;
       sp.upliftMetresPerYear = r[uplift];
@@ -216,8 +222,10 @@ const NodeType& streamPowerNode() {
       sp.criticalSlopeDegrees = r[criticalSlope];
       sp.randomRouting = r[randomRouting] != 0.0;
       sp.channelWidthMetres = r[channelWidth];
+      sp.deposition = r[deposition];
       copyInput(r.context(), r.height());
-      auto res = erosion::streamPower(sp, r.height(), {r.port(flow), r.port(erosionPort)}, r.rows(), r.input(upliftMap));
+      auto res = erosion::streamPower(sp, r.height(), {r.port(flow), r.port(erosionPort), r.port(depositionPort)},
+                                      r.rows(), r.input(upliftMap));
       if (!res) return std::move(res).error();
       return {};
     });
