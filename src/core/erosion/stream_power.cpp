@@ -371,8 +371,9 @@ double StreamPowerSolver::sedimentOutLastStepM3() const {
 
 namespace {
 // Full-resolution steps after an evolution on a coarser grid: the last of the run's steps, so small valleys
-// are cut into the interpolated surface at the map's own resolution.
-constexpr int kDetailSteps = 2;
+// are cut into the interpolated surface at the map's own resolution (one: a second changed no figure of the
+// realism report by more than its seed-to-seed spread and cost 0.1 s at 1025²).
+constexpr int kDetailSteps = 1;
 
 // Runs `steps` steps, reporting over [from, to] of the node's span.
 Status runSteps(StreamPowerSolver& solver, int steps, RowRunner& rows, float from, float to, StreamPowerReport& rep) {
@@ -579,7 +580,14 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
     if (rows.cancelled()) return Error::cancelled();
     if (coarse) {
       // The last steps at full resolution.
-      StreamPowerSolver detail(params, w, hh, dx);
+      // The detail step cuts the small channels the evolution grid cannot hold: incision and a linear
+      // diffusion step only. Deposition and nonlinear transport shaped the valleys and hillslopes already,
+      // and at full resolution they would cost 2.5x the step for no visible difference (hillshades and the
+      // realism figures of eroded-alps compared at 513² and 1025²).
+      StreamPowerParams dp = params;
+      dp.deposition = 0.0;
+      dp.criticalSlopeDegrees = 0.0;
+      StreamPowerSolver detail(dp, w, hh, dx);
       detail.metres().swap(full);
       HugeVector<double>().swap(full);  // the solver's own zeros
       if (patterned) fullRates(detail.upliftRates());

@@ -201,11 +201,12 @@ const NodeType& streamPowerNode() {
             "steepest-descent flow with depressions carved through their passes; the terrain's edges are base "
             "level. Heights in metres, times in years. See docs/erosion.md.");
     b.reach(Reach::Global);
-    // Allocated by run() (EvaluatorMemory.Declared*: 80.0 at 513² with the defaults: the full-resolution detail
-    // steps hold heights, their copy and uplift rates (24), drainage in stack order (4), the flow graph (~29) and
-    // the nonlinear hillslope's scratch (24); the coarse evolution grid is freed before). Deposition G > 0 adds
-    // 26 (n = 1; 16 otherwise: DepositionScratch). The legacy path (a file without the new parameters) allocated 59.
-    b.scratch(110.0);
+    // Allocated by run() at the defaults (EvaluatorMemory.Declared*: 36 a sample of growth from 257² to 513²):
+    // the evolution grid is a fixed 257² (~8 MB), then one full-resolution detail step holds heights, their copy
+    // and uplift rates (24), drainage in stack order (4) and the flow graph (~29), the coarse solver freed first.
+    // One figure per type: an evolution at full resolution (evolution_grid 0) with nonlinear transport (+24) and
+    // deposition (+26) needs up to ~110, which this understates (docs/erosion.md, Memory).
+    b.scratch(54.0);
     b.run([=](const NodeRun& r) -> Status {
       erosion::StreamPowerParams sp;
       sp.upliftMetresPerYear = r[uplift];
