@@ -41,8 +41,9 @@ const std::vector<ErosionParamInfo>& streamPowerParamTable() {
        "Where rock rises: 0 = uplift everywhere alike, 1 = in proportion to the uplift map (by default the input's "
        "own heights, so mountains stay where you drew them)"},
       {"evolution_grid", "samples", 0.0, 4097.0, 257.0,
-       "Samples along the long side of the grid the large forms evolve on (then a short run at full resolution adds "
-       "the detail): previews and finals share one evolution; 0 = the map's own grid"},
+       "Samples along the long side of the grid the landscape evolves on (its change is added to the input at full "
+       "resolution, then one hillslope step relaxes the detail): previews and finals share one evolution; 0 = the "
+       "map's own grid"},
       {"critical_slope", "°", 0.0, 80.0, 40.0,
        "Hillslope angle at which soil transport runs away (nonlinear transport, Roering et al. 1999): rounded "
        "hilltops, steepening towards this angle; 0 = linear diffusion"},
@@ -370,10 +371,8 @@ double StreamPowerSolver::sedimentOutLastStepM3() const {
 }
 
 namespace {
-// Full-resolution steps after an evolution on a coarser grid: the last of the run's steps, so small valleys
-// are cut into the interpolated surface at the map's own resolution (one: a second changed no figure of the
-// realism report by more than its seed-to-seed spread and cost 0.1 s at 1025²).
-constexpr int kDetailSteps = 1;
+// The critical slope of the full-resolution finish when the run's hillslopes are linear.
+constexpr double kFinishCriticalSlopeDegrees = 40.0;
 
 // Runs `steps` steps, reporting over [from, to] of the node's span.
 Status runSteps(StreamPowerSolver& solver, int steps, RowRunner& rows, float from, float to, StreamPowerReport& rep) {
@@ -525,7 +524,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
   rep.evolutionWidth = g.width;
   rep.evolutionHeight = g.height;
   HugeVector<double> coarseStart, rates;  // rates: the final grid's uplift rates (empty: uniform)
-  int steps = 0, detailSteps = 0;
+  int steps = 0;
   double dt = params.timeStepYears;
   {
     auto evoSolver = std::make_unique<StreamPowerSolver>(params, g.width, g.height, dxEvolution);
@@ -556,11 +555,10 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
     } else {
       steps = params.durationYears > 0.0 ? int(std::ceil(params.durationYears / params.timeStepYears - 1e-9)) : 0;
     }
-    detailSteps = coarse ? std::min(kDetailSteps, steps) : 0;
-    const int evoSteps = steps - detailSteps;
-    // Progress by work: cells times steps on each grid.
+    const int evoSteps = steps;
+    // Progress by work: cells times steps on the evolution grid, then one step's worth at full resolution.
     const double evoWork = double(evoSteps) * double(g.width) * double(g.height);
-    const double total = evoWork + double(detailSteps) * double(count);
+    const double total = evoWork + (coarse ? double(count) : 0.0);
     const float split = total > 0.0 ? float(evoWork / total) : 1.0f;
     if (debug) std::fprintf(stderr, "sp: tau %.1f ms\n", ms());
     OROGEN_TRY(runSteps(evo, evoSteps, rows, 0.0f, split, rep));
@@ -579,29 +577,22 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
     rows.setStage(split, split);
     if (rows.cancelled()) return Error::cancelled();
     if (coarse) {
-      // The last steps at full resolution.
-      // The detail step cuts the small channels the evolution grid cannot hold: incision and a linear
-      // diffusion step only. Deposition and nonlinear transport shaped the valleys and hillslopes already,
-      // and at full resolution they would cost 2.5x the step for no visible difference (hillshades and the
-      // realism figures of eroded-alps compared at 513² and 1025²).
-      StreamPowerParams dp = params;
-      dp.deposition = 0.0;
-      dp.criticalSlopeDegrees = 0.0;
-      StreamPowerSolver detail(dp, w, hh, dx);
-      detail.metres().swap(full);
-      HugeVector<double>().swap(full);  // the solver's own zeros
-      if (patterned) fullRates(detail.upliftRates());
-      detail.setTimeStep(dt);
-      if (debug) std::fprintf(stderr, "sp: upsampled %.1f ms\n", ms());
-      OROGEN_TRY(runSteps(detail, detailSteps, rows, split, 1.0f, rep));
-      if (debug) std::fprintf(stderr, "sp: detail %.1f ms\n", ms());
-      rep.pitsResolvedLastStep = detail.pitsResolvedLastStep();
-      full.swap(detail.metres());
-      rates.swap(detail.upliftRates());
+      // At full resolution one nonlinear hillslope step of the run's time step finishes the surface: it
+      // relaxes the input's detail onto the evolved valleys and hillslopes and caps every slope at the
+      // critical slope. An incision step here (tried: the run's last step at full resolution) cut one-sample
+      // slots with walls over 60° into the valley floors and cost 2-3x as much (eroded-alps at 513² and 1025²).
+      if (patterned) fullRates(rates);
+      if (params.diffusivity > 0.0) {
+        NonlinearHillslope finish(w, hh, dx);
+        const double sc = params.criticalSlopeDegrees > 0.0 ? params.criticalSlopeDegrees : kFinishCriticalSlopeDegrees;
+        const HillslopeParams hp{params.diffusivity, std::tan(sc * 3.14159265358979323846 / 180.0)};
+        OROGEN_TRY(finish.step(full, hp, dt, rows));
+      }
+      if (debug) std::fprintf(stderr, "sp: finish %.1f ms\n", ms());
     }
   }
   rep.steps = steps;
-  if (debug) std::fprintf(stderr, "sp: tau %g steps %d dt %g grid %dx%d detail %d\n", rep.responseTimeYears, steps, dt, g.width, g.height, detailSteps);
+  if (debug) std::fprintf(stderr, "sp: tau %g steps %d dt %g grid %dx%d\n", rep.responseTimeYears, steps, dt, g.width, g.height);
   rows.setStage(1.0f, 1.0f);  // the output passes below add nothing
   rep.years = double(rep.steps) * dt;
   return finishStreamPower(params, rep, full, rates, height, maps, rows);

@@ -67,8 +67,9 @@ struct StreamPowerParams {
   // The patterned uplift tapers to 0 over the 4 % of the long side next to the base-level edges.
   double upliftFollows = 0.0;
   // Samples along the long side of the grid the evolution runs on (0 = the map's own): the map is area-
-  // averaged onto it, evolved, and the change is added back at full resolution by bicubic interpolation,
-  // followed by a short run at full resolution for the detail (multiscale.hpp).
+  // averaged onto it, evolved, and the change is added back at full resolution by bicubic interpolation
+  // (multiscale.hpp), then one nonlinear hillslope step of the time step relaxes the full-resolution detail
+  // (critical slope: criticalSlopeDegrees, or 40° where the run's hillslopes are linear).
   int evolutionGrid = 0;
   // Hillslopes: 0 = linear diffusion D∇²h (ADI or FTCS, before the incision); > 0: nonlinear transport
   // q = D∇h / (1 − (|∇h| / Sc)²) with Sc = tan(this) (hillslope.hpp), after the incision.

@@ -201,12 +201,12 @@ const NodeType& streamPowerNode() {
             "steepest-descent flow with depressions carved through their passes; the terrain's edges are base "
             "level. Heights in metres, times in years. See docs/erosion.md.");
     b.reach(Reach::Global);
-    // Allocated by run() at the defaults (EvaluatorMemory.Declared*: 36 a sample of growth from 257² to 513²):
-    // the evolution grid is a fixed 257² (~8 MB), then one full-resolution detail step holds heights, their copy
-    // and uplift rates (24), drainage in stack order (4) and the flow graph (~29), the coarse solver freed first.
-    // One figure per type: an evolution at full resolution (evolution_grid 0) with nonlinear transport (+24) and
-    // deposition (+26) needs up to ~110, which this understates (docs/erosion.md, Memory).
-    b.scratch(54.0);
+    // Allocated by run() at the defaults (EvaluatorMemory.Declared*: 25 a sample of growth from 257² to 513²):
+    // the evolution grid is a fixed 257² (~10 MB with its flow graph, hillslope and deposition scratch), then at
+    // full resolution heights and uplift rates (16) and the finishing hillslope step's scratch (24). One figure
+    // per type: the flow port adds a flow graph (~33), and an evolution at full resolution (evolution_grid 0)
+    // with nonlinear transport and deposition needs up to ~110, which this understates (docs/erosion.md).
+    b.scratch(38.0);
     b.run([=](const NodeRun& r) -> Status {
       erosion::StreamPowerParams sp;
       sp.upliftMetresPerYear = r[uplift];
