@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<orogen-project version="3">
+<orogen-project version="4">
   <terrain width="1025" height="1025" size-m="3000" max-height-m="500" seed="7"/>
   <node id="ridged" type="ridged" name="Gullied ridges" enabled="true" x="0" y="0">
     <param key="octaves" value="7"/>
@@ -16,47 +16,28 @@
     <param key="blend" value="replace"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="hydraulic" type="hydraulic" name="Rills" enabled="true" input="ridged" x="220" y="0">
-    <param key="droplets" value="20000"/>
-    <param key="radius" value="30"/>
-    <param key="inertia" value="0.05"/>
-    <param key="capacity" value="2"/>
-    <param key="min_capacity" value="0.01"/>
-    <param key="erode_speed" value="0.3"/>
-    <param key="deposit_speed" value="0.3"/>
-    <param key="evaporation" value="0.01"/>
-    <param key="gravity" value="4"/>
-    <param key="lifetime" value="150"/>
-    <param key="initial_water" value="1"/>
-    <param key="initial_speed" value="1"/>
-    <param key="seed" value="0"/>
-  </node>
-  <node id="stream-power" type="stream-power" name="Gullies" enabled="true" input="hydraulic" x="440" y="0">
+  <node id="stream-power" type="stream-power" name="Gullies" enabled="true" input="ridged" x="220" y="0">
     <param key="uplift" value="0.002"/>
     <param key="erodibility" value="2e-04"/>
     <param key="m" value="0.45"/>
     <param key="n" value="1"/>
-    <param key="diffusivity" value="0.001"/>
+    <param key="diffusivity" value="0.06"/>
     <param key="time_step" value="20000"/>
     <param key="duration" value="4e+05"/>
     <param key="channel_area" value="3000"/>
-    <param key="amount" value="0"/>
-    <param key="uplift_follows" value="0"/>
-    <param key="evolution_grid" value="0"/>
-    <param key="critical_slope" value="0"/>
-    <param key="random_routing" value="false"/>
-    <param key="channel_width" value="0"/>
-    <param key="deposition" value="0"/>
+    <param key="amount" value="1"/>
+    <param key="uplift_follows" value="1"/>
+    <param key="evolution_grid" value="257"/>
+    <param key="critical_slope" value="45"/>
+    <param key="random_routing" value="true"/>
+    <param key="channel_width" value="20"/>
+    <param key="deposition" value="1"/>
   </node>
-  <node id="thermal" type="thermal" name="Slumping" enabled="true" input="stream-power" x="660" y="0">
-    <param key="talus" value="38"/>
-    <param key="iterations" value="100"/>
-    <param key="strength" value="0.5"/>
-  </node>
+  <output input="stream-power"/>
   <materials>
     <layer name="clay" colour="0.66 0.5 0.38" tint="0.2" noise-scale-m="30"/>
     <layer name="rock" colour="0.72 0.56 0.42" tint="0.15" slope-min-deg="30" slope-soft-deg="8" noise="0.4" noise-scale-m="15"/>
-    <layer name="sediment" colour="0.78 0.7 0.56" opacity="0.9" mask="hydraulic:deposition"/>
+    <layer name="sediment" colour="0.78 0.7 0.56" opacity="0.9" mask="stream-power:deposition"/>
     <layer name="wet" colour="0.45 0.38 0.3" slope-max-deg="6" slope-soft-deg="6" opacity="0.6" mask="stream-power:flow"/>
   </materials>
   <view>

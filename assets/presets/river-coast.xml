@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<orogen-project version="3">
+<orogen-project version="4">
   <terrain width="1025" height="1025" size-m="10000" max-height-m="2000" seed="3" sea-level-m="390"/>
   <node id="fbm" type="fbm" name="Uplands" enabled="true" x="0" y="0">
     <param key="octaves" value="8"/>
@@ -15,21 +15,21 @@
     <param key="weight" value="1"/>
   </node>
   <node id="stream-power" type="stream-power" name="Rivers" enabled="true" input="fbm" x="220" y="0">
-    <param key="uplift" value="0.002"/>
+    <param key="uplift" value="0.02"/>
     <param key="erodibility" value="1e-04"/>
     <param key="m" value="0.45"/>
     <param key="n" value="1"/>
-    <param key="diffusivity" value="0.01"/>
+    <param key="diffusivity" value="0.03"/>
     <param key="time_step" value="50000"/>
     <param key="duration" value="1e+06"/>
-    <param key="channel_area" value="10000"/>
-    <param key="amount" value="0"/>
-    <param key="uplift_follows" value="0"/>
-    <param key="evolution_grid" value="0"/>
-    <param key="critical_slope" value="0"/>
-    <param key="random_routing" value="false"/>
-    <param key="channel_width" value="0"/>
-    <param key="deposition" value="0"/>
+    <param key="channel_area" value="50000"/>
+    <param key="amount" value="0.6"/>
+    <param key="uplift_follows" value="1"/>
+    <param key="evolution_grid" value="257"/>
+    <param key="critical_slope" value="40"/>
+    <param key="random_routing" value="true"/>
+    <param key="channel_width" value="100"/>
+    <param key="deposition" value="1"/>
   </node>
   <node id="channels" type="rivers" name="Channels" enabled="true" input="stream-power" x="440" y="0">
     <param key="threshold" value="1.5"/>
@@ -42,6 +42,7 @@
     <param key="water_fill" value="0.8"/>
     <param key="lake_area" value="0.25"/>
   </node>
+  <output input="channels"/>
   <materials>
     <layer name="grass" colour="0.29 0.44 0.2" tint="0.25" noise-scale-m="80"/>
     <layer name="sand" colour="0.76 0.7 0.52" height-max-m="400" height-soft-m="20"/>

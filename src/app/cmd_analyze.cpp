@@ -377,7 +377,10 @@ int run(const AnalyzeArgs& a) {
       rd.size = std::to_string(map.width()) + "x" + std::to_string(map.height());
     AnalyzeArgs ra;  // a reference file: its sidecar's units, else the defaults
     auto ref = loadTerrain(ra, rd, 0, 0);
-    if (!ref) return reportError(ref.error());
+    if (!ref) {
+      if (a.referencePreset.empty()) return reportError(ref.error());
+      return reportError(Error::usage("--reference-preset: " + ref.error().message()));
+    }
     referenceSource = ref->source;
     auto c = analysis::lowpassCorrelation(map, ref->map, rows);
     if (!c) return reportError(c.error());

@@ -32,9 +32,11 @@ py "r['theta_set_by_parameter'] is False and r['lowpass_correlation'] is None" |
 corr() { "$o" analyze "$@" --json | python3 -c "import json, sys; print(json.load(sys.stdin)['realism']['lowpass_correlation'])"; }
 c=$(corr "$d/rv.exr" --reference "$d/rv.exr"); python3 -c "import sys; sys.exit(0 if abs($c - 1) < 1e-9 else 1)" || fail "self $c"
 c=$(corr --preset river-valleys --size 129 --reference "$d/rv.exr"); python3 -c "import sys; sys.exit(0 if $c > 0.999 else 1)" || fail "preset vs its file $c"
-c=$(corr "$d/rv.exr" --reference "$d/rv9.exr"); python3 -c "import sys; sys.exit(0 if abs($c) < 0.5 else 1)" || fail "other seed $c"
+# Two seeds of one eroded preset share the dome of a landscape raised against base-level edges (about 0.5 at
+# 2 km), so "unrelated" is below 0.7 here.
+c=$(corr "$d/rv.exr" --reference "$d/rv9.exr"); python3 -c "import sys; sys.exit(0 if abs($c) < 0.7 else 1)" || fail "other seed $c"
 c=$(corr --preset river-valleys --size 129 --reference-preset river-valleys --reference-seed 9)
-python3 -c "import sys; sys.exit(0 if abs($c) < 0.5 else 1)" || fail "--reference-seed $c"
+python3 -c "import sys; sys.exit(0 if abs($c) < 0.7 else 1)" || fail "--reference-seed $c"
 msg=$("$o" analyze "$d/rv.exr" --reference "$d/absent.exr" 2>&1); rc=$?
 [ "$rc" = 1 ] && printf '%s\n' "$msg" | grep -q 'absent\.exr' || fail "missing reference: $rc $msg"
 # theta echoes stream-power's m / n: said in text and JSON.

@@ -166,8 +166,8 @@ stream)
   for ((j = 0; j < 2; j++)); do for ((i = 0; i < 2; i++)); do
     gen "${rv[@]}" --tiles 2,2 --tile "$i,$j" --overlap 32 --pass seam --overlap-dir "$d/ov" -o "$d/t_${i}_${j}.asc"
   done; done
-  # Measured 28.6 m (of 381 m relief); 44.7 m with --overlap 16.
-  python3 "$here/tile_compare.py" --edges --total-rmse 36 "$d/whole.asc" "$d"/t_*.asc >"$d/cmp.txt" ||
+  # Measured 51.5 m of 625 m relief (8.2 %; the preset before issue 28: 28.6 m of 381 m, 7.5 %).
+  python3 "$here/tile_compare.py" --edges --total-rmse 60 "$d/whole.asc" "$d"/t_*.asc >"$d/cmp.txt" ||
     fail "stream-power tiles with --overlap 32: $(grep -E 'FAIL|total' "$d/cmp.txt")"
   "$o" plan "${rv[@]}" --tiles 2,2 --overlap 32 --out "$d/plan" --runner parallel >"$d/plan.txt" 2>&1 ||
     fail "plan with --overlap 32: $(cat "$d/plan.txt")"

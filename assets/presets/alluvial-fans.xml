@@ -1,0 +1,56 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<orogen-project version="4">
+  <terrain width="1025" height="1025" size-m="8000" max-height-m="1500" seed="2"/>
+  <node id="range" type="ridged" name="Range" enabled="true" x="0" y="0">
+    <param key="octaves" value="7"/>
+    <param key="frequency" value="0.35"/>
+    <param key="lacunarity" value="2"/>
+    <param key="persistence" value="0.5"/>
+    <param key="offset" value="1"/>
+    <param key="sharpness" value="2"/>
+    <param key="amplitude" value="0.4"/>
+    <param key="elevation" value="0.55"/>
+    <param key="offset_x" value="0"/>
+    <param key="offset_y" value="0"/>
+    <param key="seed" value="0"/>
+    <param key="blend" value="replace"/>
+    <param key="weight" value="1"/>
+  </node>
+  <node id="front" type="radial" name="Mountain block" enabled="true" input="range" x="220" y="0">
+    <param key="profile" value="island"/>
+    <param key="center_x" value="0.5"/>
+    <param key="center_y" value="0.6"/>
+    <param key="radius" value="3400"/>
+    <param key="falloff" value="0.55"/>
+    <param key="height" value="1"/>
+    <param key="blend" value="multiply"/>
+    <param key="weight" value="1"/>
+  </node>
+  <node id="basin" type="clamp" name="Basin floor" enabled="true" input="front" x="440" y="0">
+    <param key="low" value="0.04"/>
+    <param key="high" value="1"/>
+  </node>
+  <node id="stream-power" type="stream-power" name="Fans" enabled="true" input="basin" x="660" y="0">
+    <param key="uplift" value="0.001"/>
+    <param key="erodibility" value="5e-05"/>
+    <param key="m" value="0.45"/>
+    <param key="n" value="1"/>
+    <param key="diffusivity" value="0.1"/>
+    <param key="time_step" value="20000"/>
+    <param key="duration" value="1e+06"/>
+    <param key="channel_area" value="30000"/>
+    <param key="amount" value="1"/>
+    <param key="uplift_follows" value="1"/>
+    <param key="evolution_grid" value="257"/>
+    <param key="critical_slope" value="40"/>
+    <param key="random_routing" value="true"/>
+    <param key="channel_width" value="60"/>
+    <param key="deposition" value="2"/>
+  </node>
+  <output input="stream-power"/>
+  <materials>
+    <layer name="scrub" colour="0.55 0.5 0.36" tint="0.2" noise-scale-m="60"/>
+    <layer name="rock" colour="0.52 0.44 0.38" tint="0.15" slope-min-deg="28" slope-soft-deg="8" noise="0.4" noise-scale-m="30"/>
+    <layer name="gravel" colour="0.74 0.68 0.56" opacity="0.9" mask="stream-power:deposition"/>
+  </materials>
+</orogen-project>
