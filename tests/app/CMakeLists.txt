@@ -131,6 +131,7 @@ orogen_cli_test(analyze_real_dem 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/analyze
 # the realism report against the same real DEM at 80 m (tools/dem/npz_to_heightmap.py), --reference, theta's source
 orogen_cli_test(analyze_realism 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/analyze_realism.sh ${O} ${GEN_OUT}
                 /usr/share/matplotlib/mpl-data/sample_data/jacksboro_fault_dem.npz ${PROJECT_SOURCE_DIR})
+orogen_cli_test(erosion_presets_realism 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/erosion_presets_realism.sh ${O} ${GEN_OUT})
 orogen_cli_test(analyze_table 0 "concavity theta \\(chi\\) +[0-9.]+ \\(R\\^2 [0-9.]+\\) +(ok|lo|hi) 0\\.4-0\\.6"
                 -- ${O} analyze --preset alpine --size 65)
 orogen_cli_test(help_lists_analyze 0 "^  analyze " -- ${O} --help)
