@@ -21,7 +21,7 @@ print("%-22s %6.1f %7s %6s %6s %7s %6s %6s %6s %6s %5s" % (sys.argv[1], j["spaci
 printf '%-22s %6s %7s %6s %6s %7s %6s %6s %6s %6s %5s\n' map dx_m iqr_deg mode mode_sh flats% ht/km Rb beta aligned theta
 python3 "$here/tools/dem/npz_to_heightmap.py" "$npz" "$tmp/dem.asc" 2>/dev/null
 "$o" analyze "$tmp/dem.asc" --json | row "real DEM (80 m)"
-for p in eroded-alps river-valleys badlands river-coast; do
+for p in eroded-alps river-valleys river-coast badlands alluvial-fans; do
   for s in $sizes; do
     "$o" analyze --preset "$p" --size "$s" --json | row "$p $s"
   done

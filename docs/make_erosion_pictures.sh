@@ -19,7 +19,7 @@ if [[ -z "${VK_ICD_FILENAMES:-}" && -f "$lvp" ]] && ! command -v nvidia-smi > /d
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$tmp}"
-for p in eroded-alps badlands river-valleys; do
+for p in eroded-alps badlands river-valleys alluvial-fans; do
   "$orogen" render --preset "$p" --width 480 --height 300 -o "$out/$p-after.png"
   sed -E 's/(type="(hydraulic|thermal|stream-power)"[^>]*)enabled="true"/\1enabled="false"/' \
     "$root/assets/presets/$p.xml" > "$tmp/$p-before.xml"

@@ -76,24 +76,26 @@ Figures compare(const std::string& preset, const std::string& before) {
 
 TEST(ErosionPresets, ErodedAlpsLookAlikeAtEveryResolution) {
   const Figures f = compare("eroded-alps", "foothills");
-  EXPECT_LT(f.heightRmseMetres / f.relief, 0.08);  // stream power's D8 valleys move by a cell (94 m at 129²)
-  EXPECT_LT(f.changeRatio, 0.6);
+  // 2.5 % and 0.22 measured (129² evolves on its own grid, 513² on the 257² evolution grid; 513² vs 2049², which
+  // share it: 0.83 %, 0.067; before issue 28 5.5 % and 8.5 %).
+  EXPECT_LT(f.heightRmseMetres / f.relief, 0.04);
+  EXPECT_LT(f.changeRatio, 0.3);
 }
 
 TEST(ErosionPresets, BadlandsLookAlikeAtEveryResolution) {
   const Figures f = compare("badlands", "ridged");
   // 3 km at 129² is 23 m a sample for gullies a few samples wide at 513²: the coarse preview is the least
   // alike of the three (docs/erosion.md has the 513² vs 2049² figure).
-  EXPECT_LT(f.heightRmseMetres / f.relief, 0.3);
-  EXPECT_LT(f.changeRatio, 0.9);
+  EXPECT_LT(f.heightRmseMetres / f.relief, 0.05);  // 3.3 % and 0.18 measured (before issue 28: 18 %, 0.60)
+  EXPECT_LT(f.changeRatio, 0.3);
 }
 
 TEST(ErosionPresets, RiverValleysLookAlikeAtEveryResolution) {
   const Figures f = compare("river-valleys", "fbm");
   // Stream power routes flow cell by cell (D8): the valleys sit where they do at both sizes, but divides and
   // channel beds move by a cell, which at 129² is 78 m.
-  EXPECT_LT(f.heightRmseMetres / f.relief, 0.15);
-  EXPECT_LT(f.changeRatio, 0.6);
+  EXPECT_LT(f.heightRmseMetres / f.relief, 0.06);  // 4.0 % and 0.11 measured (before issue 28: 11 %, 0.53)
+  EXPECT_LT(f.changeRatio, 0.2);
 }
 
 }  // namespace
