@@ -120,6 +120,9 @@ class NodeType {
   // what run() allocates (257² to 513², every port asked for) and holds this figure to it: at least the
   // measured growth per sample, at most 1.5x it + 1 byte. (bench/node_memory.sh gives resident bytes at 2049².)
   virtual double scratchBytesPerSample() const { return 0.0; }
+  // The same for a node's own values, where they change what run() holds (the evaluator's memory estimate
+  // asks this one); by default the figure above.
+  virtual double scratchBytesPerSample(const ParamSet& /*params*/) const { return scratchBytesPerSample(); }
   // Its reach (see Reach). Global unless the type says otherwise: a type that claims less must be exact on
   // tiles (TileEvaluation.* checks every registered type).
   virtual Reach reach() const { return Reach::Global; }

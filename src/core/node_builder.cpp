@@ -102,6 +102,7 @@ class BuiltNodeType final : public NodeType {
   NodeTypeBuilder::ReachFn reachFn_;
   NodeTypeBuilder::RunFn run_;
   double scratch_ = 0.0;
+  NodeTypeBuilder::ScratchFn scratchFn_;
   bool seaLevel_ = false, zeroed_ = false;
 
   std::string_view type() const override { return type_; }
@@ -115,6 +116,9 @@ class BuiltNodeType final : public NodeType {
   bool usesSeaLevel() const override { return seaLevel_; }
   bool needsZeroedOutputs() const override { return zeroed_; }
   double scratchBytesPerSample() const override { return scratch_; }
+  double scratchBytesPerSample(const ParamSet& params) const override {
+    return scratchFn_ ? scratchFn_(NodeValues(params)) : scratch_;
+  }
   Reach reach() const override { return reach_; }
   int reachSamples(const ParamSet& params, double spacingMetres) const override {
     return reachFn_ ? reachFn_(NodeValues(params), spacingMetres) : 0;
@@ -223,6 +227,10 @@ void NodeTypeBuilder::reach(Reach r, ReachFn samples) {
 }
 
 void NodeTypeBuilder::scratch(double bytesPerSample) { d_->type->scratch_ = bytesPerSample; }
+void NodeTypeBuilder::scratch(double bytesPerSample, ScratchFn fn) {
+  d_->type->scratch_ = bytesPerSample;
+  d_->type->scratchFn_ = std::move(fn);
+}
 void NodeTypeBuilder::usesSeaLevel() { d_->type->seaLevel_ = true; }
 void NodeTypeBuilder::needsZeroedOutputs() { d_->type->zeroed_ = true; }
 void NodeTypeBuilder::untileable(std::string_view why) { d_->type->untileable_ = why; }

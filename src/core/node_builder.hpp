@@ -183,6 +183,9 @@ class NodeTypeBuilder {
   // Reach (see Reach). Radius and Global types give how many samples away an output depends on its inputs.
   void reach(Reach r, ReachFn samples = {});
   void scratch(double bytesPerSample);  // memory run() needs besides its outputs (NodeType::scratchBytesPerSample)
+  // Where the values change it: `bytesPerSample` at the defaults, `fn` for a node's own values.
+  using ScratchFn = std::function<double(const NodeValues&)>;
+  void scratch(double bytesPerSample, ScratchFn fn);
   void usesSeaLevel();
   void needsZeroedOutputs();
   void untileable(std::string_view why);

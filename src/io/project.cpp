@@ -281,7 +281,8 @@ class Reader {
     const auto schema = n.params.schema();
     for (std::size_t i = 0; i < schema.size(); ++i)
       if (schema[i].absentInFile && std::find(seen.begin(), seen.end(), schema[i].key) == seen.end())
-        (void)n.params.set(schema[i].key, *schema[i].absentInFile);
+        if (Status st = n.params.set(schema[i].key, *schema[i].absentInFile); !st)
+          return fail(e, "node '" + n.id + "': " + st.error().message());
     return {};
   }
 

@@ -132,6 +132,14 @@ orogen_cli_test(analyze_real_dem 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/analyze
 orogen_cli_test(analyze_realism 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/analyze_realism.sh ${O} ${GEN_OUT}
                 /usr/share/matplotlib/mpl-data/sample_data/jacksboro_fault_dem.npz ${PROJECT_SOURCE_DIR})
 orogen_cli_test(erosion_presets_realism 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/erosion_presets_realism.sh ${O} ${GEN_OUT})
+# Project files from before issue 28 (the presets as they were, without the new stream-power keys) give the old
+# heights to the last bit: the statistics the binary of fc9c024 printed for them at 1025².
+orogen_cli_test(generate_legacy_stream_power 0 "\"min\":300\\.84967613220215,\"max\":764\\.2617225646973,\"mean\":487\\.9345436906616"
+                -- ${O} generate ${CMAKE_CURRENT_SOURCE_DIR}/data/river-valleys-before-issue28.xml --size 1025 --stats
+                -o ${GEN_OUT}/legacy-rv.r16)
+orogen_cli_test(generate_legacy_eroded_alps 0 "\"min\":1022\\.9626893997192,\"max\":2306\\.4608573913574,\"mean\":1519\\.1124496606617"
+                -- ${O} generate ${CMAKE_CURRENT_SOURCE_DIR}/data/eroded-alps-before-issue28.xml --size 1025 --stats
+                -o ${GEN_OUT}/legacy-alps.r16)
 orogen_cli_test(analyze_table 0 "concavity theta \\(chi\\) +[0-9.]+ \\(R\\^2 [0-9.]+\\) +(ok|lo|hi) 0\\.4-0\\.6"
                 -- ${O} analyze --preset alpine --size 65)
 orogen_cli_test(help_lists_analyze 0 "^  analyze " -- ${O} --help)

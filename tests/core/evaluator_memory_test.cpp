@@ -161,7 +161,10 @@ TEST(EvaluatorMemory, ScratchMemoryAndSizeScaleTheBytes) {
   EXPECT_GT(sp.scratchBytesPerSample(), 0.0) << "erosion allocates flow graphs beside its output";
   const std::uint64_t samples = 16385ull * 16385ull;
   EXPECT_EQ(e->mapBytes, samples * 4u);
-  EXPECT_EQ(e->peakBytes, 2u * e->mapBytes + std::uint64_t(sp.scratchBytesPerSample() * double(samples)));
+  // The node's own values decide (stream power's evolution grid and hillslopes change what it holds).
+  const double scratch = sp.scratchBytesPerSample(d.nodes[1].params);
+  EXPECT_GE(scratch, sp.scratchBytesPerSample());
+  EXPECT_EQ(e->peakBytes, 2u * e->mapBytes + std::uint64_t(scratch * double(samples)));
   EXPECT_EQ(e->peakNode, d.nodes[1].id);
   EvalOptions small;
   small.width = small.height = 1025;

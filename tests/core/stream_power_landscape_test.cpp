@@ -104,14 +104,33 @@ TEST(StreamPowerLandscape, FilesWithoutTheNewParametersKeepTheOldBehaviour) {
   EXPECT_EQ(r->responseTimeYears, 0.0);
 }
 
+TEST(StreamPowerLandscape, NoStepsLeaveTheMapAloneOnAnEvolutionGrid) {
+  // amount 0 and duration 0: nothing runs, not even the full-resolution finish.
+  const Heightmap input = fixtures::noiseTerrain(129, 4, 3.0, 6);
+  Heightmap h = input;
+  StreamPowerParams p = landscape();
+  p.evolutionGrid = 65;
+  p.criticalSlopeDegrees = 40.0;
+  p.upliftFollows = 1.0;
+  p.durationYears = 0.0;
+  RowRunner rows(2);
+  auto r = streamPower(p, h, {}, rows);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->steps, 0);
+  EXPECT_TRUE(h == input);
+}
+
 TEST(Multiscale, APlaneGoesDownAndUpUnchanged) {
-  const int w = 129, hh = 97;
+  const int w = 257, hh = 193;
   std::vector<double> fine(std::size_t(w) * hh);
   for (int y = 0; y < hh; ++y)
     for (int x = 0; x < w; ++x) fine[std::size_t(y) * w + x] = 3.0 * x - 2.0 * y + 7.0;
-  const GridSize g = evolutionGridSize(w, hh, 33);
-  EXPECT_EQ(g.width, 33);
-  EXPECT_EQ(g.height, 25);
+  const GridSize g = evolutionGridSize(w, hh, 65);
+  EXPECT_EQ(g.width, 65);
+  EXPECT_EQ(g.height, 49);
+  // A narrow map keeps its own grid (its coarse short side would be 2 samples), as does one at most as big.
+  EXPECT_EQ(evolutionGridSize(7, 1000, 257).width, 7);
+  EXPECT_EQ(evolutionGridSize(200, 150, 257).width, 200);
   std::vector<double> coarse(std::size_t(g.width) * g.height);
   RowRunner rows(2);
   downsampleGrid(fine, w, hh, coarse, g, rows);
@@ -128,7 +147,7 @@ TEST(Multiscale, APlaneGoesDownAndUpUnchanged) {
     for (int x = 8; x < w - 8; ++x) ASSERT_NEAR(up[std::size_t(y) * w + x], 3.0 * x - 2.0 * y, 1e-9);
   // Corners land on corners.
   EXPECT_NEAR(up[0], 0.0, 1e-12);
-  EXPECT_NEAR(up[fine.size() - 1], 3.0 * 128 - 2.0 * 96, 1e-9);
+  EXPECT_NEAR(up[fine.size() - 1], 3.0 * 256 - 2.0 * 192, 1e-9);
 }
 
 TEST(StreamPowerLandscape, AnEvolutionGridMakesPreviewAndFinalAgree) {

@@ -154,8 +154,11 @@ std::vector<float> slopeDegrees(const std::vector<double>& z, int w, int h, doub
 
 SlopeSpread slopeSpread(const std::vector<float>& slopes) {
   SlopeSpread r;
-  if (slopes.empty()) return r;
-  std::vector<float> s = slopes;
+  std::vector<float> s;  // non-finite slopes (from non-finite heights) are left out
+  s.reserve(slopes.size());
+  for (float v : slopes)
+    if (std::isfinite(v)) s.push_back(v);
+  if (s.empty()) return r;
   std::sort(s.begin(), s.end());
   const auto quantile = [&](double q) {
     const double pos = q * double(s.size() - 1);

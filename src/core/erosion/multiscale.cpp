@@ -10,7 +10,10 @@ GridSize evolutionGridSize(int width, int height, int longSide) {
   const int longest = std::max(width, height);
   if (longSide <= 1 || longSide >= longest) return {width, height};
   const double f = double(longest - 1) / double(longSide - 1);
-  return {std::max(2, int(std::lround(double(width - 1) / f)) + 1), std::max(2, int(std::lround(double(height - 1) / f)) + 1)};
+  const GridSize g{int(std::lround(double(width - 1) / f)) + 1, int(std::lround(double(height - 1) / f)) + 1};
+  // A narrow map's short side would be a handful of samples, its cells far from square: evolve it as it is.
+  if (std::min(g.width, g.height) < kMinEvolutionSide) return {width, height};
+  return g;
 }
 
 namespace {

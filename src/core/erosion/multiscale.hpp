@@ -21,7 +21,9 @@ struct GridSize {
 };
 
 // The coarse grid for `longSide` samples on the map's long side (never more than the map's): the other side
-// keeps the map's aspect (rounded), so the spacing differs by less than one part in the short side's samples.
+// keeps the map's aspect (rounded), so the two spacings differ by up to half a coarse cell over the short side
+// (under 1/(2 kMinEvolutionSide)). A grid whose short side would be under kMinEvolutionSide is the map's own.
+inline constexpr int kMinEvolutionSide = 32;
 GridSize evolutionGridSize(int width, int height, int longSide);
 
 void downsampleGrid(std::span<const double> fine, int width, int height, std::span<double> coarse, GridSize c,

@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
-#include <chrono>
 #include <memory>
+#include <numbers>
 
 #include "core/erosion/multiscale.hpp"
 #include "core/erosion/incision.hpp"
@@ -105,6 +104,9 @@ void StreamPowerSolver::configureTimeStep() {
   // Where one explicit FTCS step is stable (r <= 0.25) it is used instead (a third of ADI's cost).
   explicitDiffusion_ = r <= 0.25;
   substeps_ = p_.diffusivity > 0.0 ? (explicitDiffusion_ ? 1 : std::max(1, int(std::ceil(r / 4.0 - 1e-12)))) : 0;
+  // A run by amount picks its own step: bound what a long one costs (ADI stays stable; its highest modes are
+  // then damped less exactly).
+  if (p_.amount > 0.0) substeps_ = std::min(substeps_, kMaxAmountSubsteps);
 }
 
 // Thomas-algorithm coefficients for the constant tridiagonal system -q u[i-1] + (1 + 2q) u[i] - q u[i+1] = d[i],
@@ -235,10 +237,18 @@ Result<double> StreamPowerSolver::responseTimeYears(RowRunner& rows) {
     if (r == i) continue;
     const double len = dx_ * graph_.receiverDistance(i);
     const double area = std::max(double(cells_[std::size_t(i)]), minCells) * cellArea;
-    double c = p_.erodibility * std::pow(area, p_.m);
-    if (p_.n != 1.0) c *= std::pow(std::max((h_[std::size_t(i)] - h_[std::size_t(r)]) / len, 1e-3), p_.n - 1.0);
-    t[std::size_t(i)] = t[std::size_t(r)] + len / c;
+    const double kam = p_.erodibility * std::pow(area, p_.m);
+    double c = kam;
+    if (p_.n != 1.0) {
+      // The celerity at the steady-state slope (U / (K A^m))^(1/n) (the current slope where nothing rises).
+      const double u = uplift_.empty() ? p_.upliftMetresPerYear : uplift_[std::size_t(i)];
+      const double s = u > 0.0 ? std::pow(u / kam, 1.0 / p_.n) : (h_[std::size_t(i)] - h_[std::size_t(r)]) / len;
+      c *= std::pow(std::max(s, 1e-6), p_.n - 1.0);
+    }
+    const double step = len / c;
+    t[std::size_t(i)] = t[std::size_t(r)] + (std::isfinite(step) ? step : 0.0);
   }
+  std::vector<std::uint32_t>().swap(cells_);  // only the travel times were wanted
   std::nth_element(t.begin(), t.begin() + std::ptrdiff_t(n * 99 / 100), t.end());
   return t[n * 99 / 100];
 }
@@ -351,7 +361,7 @@ Status StreamPowerSolver::step(RowRunner& rows) {
   if (rows.cancelled()) return Error::cancelled();
   if (p_.channelWidthMetres > 0.0) widenChannels();
   if (hillslope_) {
-    const HillslopeParams hp{p_.diffusivity, std::tan(p_.criticalSlopeDegrees * 3.14159265358979323846 / 180.0)};
+    const HillslopeParams hp{p_.diffusivity, std::tan(p_.criticalSlopeDegrees * std::numbers::pi / 180.0)};
     OROGEN_TRY(hillslope_->step(h_, hp, p_.timeStepYears, rows));
   }
 
@@ -499,9 +509,6 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
   const std::size_t count = std::size_t(w) * std::size_t(hh);
   const float* in = height.data().data();
   rows.setStage(0.0f, 0.0f);  // set-up reports nothing
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto ms = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); };
-  const bool debug = std::getenv("OROGEN_SP_DEBUG") != nullptr;
   HugeVector<double> full(count);
   rows.forRows(hh, [&](int y0, int y1) {
     for (std::size_t i = std::size_t(y0) * std::size_t(w); i < std::size_t(y1) * std::size_t(w); ++i) full[i] = double(in[i]) * zScale;
@@ -533,17 +540,17 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
       downsampleGrid(full, w, hh, evo.metres(), g, rows);
       coarseStart = evo.metres();
       if (patterned) {
-        HugeVector<double> rates;
-        fullRates(rates);
+        HugeVector<double> fineRates;
+        fullRates(fineRates);
         evo.upliftRates().resize(std::size_t(g.width) * std::size_t(g.height));
-        downsampleGrid(rates, w, hh, evo.upliftRates(), g, rows);
+        downsampleGrid(fineRates, w, hh, evo.upliftRates(), g, rows);
       }
     } else {
-      evo.metres() = full;
+      evo.metres().swap(full);  // the input stays in `height` for the outputs
+      HugeVector<double>().swap(full);
       if (patterned) fullRates(evo.upliftRates());
     }
     if (rows.cancelled()) return Error::cancelled();
-    if (debug) std::fprintf(stderr, "sp: setup %.1f ms\n", ms());
     if (params.amount > 0.0) {
       auto tau = evo.responseTimeYears(rows);
       if (!tau) return std::move(tau).error();
@@ -560,9 +567,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
     const double evoWork = double(evoSteps) * double(g.width) * double(g.height);
     const double total = evoWork + (coarse ? double(count) : 0.0);
     const float split = total > 0.0 ? float(evoWork / total) : 1.0f;
-    if (debug) std::fprintf(stderr, "sp: tau %.1f ms\n", ms());
     OROGEN_TRY(runSteps(evo, evoSteps, rows, 0.0f, split, rep));
-    if (debug) std::fprintf(stderr, "sp: evolution %.1f ms\n", ms());
     rep.diffusionSubsteps = evo.diffusionSubsteps();
     rep.pitsResolvedLastStep = evo.pitsResolvedLastStep();
     if (coarse) {
@@ -576,7 +581,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
     evoSolver.reset();  // freed before the full-resolution solver
     rows.setStage(split, split);
     if (rows.cancelled()) return Error::cancelled();
-    if (coarse) {
+    if (coarse && steps > 0) {
       // At full resolution one nonlinear hillslope step of the run's time step finishes the surface: it
       // relaxes the input's detail onto the evolved valleys and hillslopes and caps every slope at the
       // critical slope. An incision step here (tried: the run's last step at full resolution) cut one-sample
@@ -585,14 +590,12 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
       if (params.diffusivity > 0.0) {
         NonlinearHillslope finish(w, hh, dx);
         const double sc = params.criticalSlopeDegrees > 0.0 ? params.criticalSlopeDegrees : kFinishCriticalSlopeDegrees;
-        const HillslopeParams hp{params.diffusivity, std::tan(sc * 3.14159265358979323846 / 180.0)};
+        const HillslopeParams hp{params.diffusivity, std::tan(sc * std::numbers::pi / 180.0)};
         OROGEN_TRY(finish.step(full, hp, dt, rows));
       }
-      if (debug) std::fprintf(stderr, "sp: finish %.1f ms\n", ms());
     }
   }
   rep.steps = steps;
-  if (debug) std::fprintf(stderr, "sp: tau %g steps %d dt %g grid %dx%d\n", rep.responseTimeYears, steps, dt, g.width, g.height);
   rows.setStage(1.0f, 1.0f);  // the output passes below add nothing
   rep.years = double(rep.steps) * dt;
   return finishStreamPower(params, rep, full, rates, height, maps, rows);

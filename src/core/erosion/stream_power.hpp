@@ -94,6 +94,8 @@ inline constexpr double kFloorSlope = 0.005;
 // (the step grows): enough for hillslopes and channels to respond to each other, at a bounded cost.
 inline constexpr int kMinAmountSteps = 20;
 inline constexpr int kMaxAmountSteps = 60;
+// ... and at most this many linear-diffusion substeps a step.
+inline constexpr int kMaxAmountSubsteps = 64;
 
 // The most time steps one run may take (ceil(duration / time_step)); more is refused by validate().
 inline constexpr int kMaxStreamPowerSteps = 10000;

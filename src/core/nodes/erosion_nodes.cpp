@@ -201,12 +201,17 @@ const NodeType& streamPowerNode() {
             "steepest-descent flow with depressions carved through their passes; the terrain's edges are base "
             "level. Heights in metres, times in years. See docs/erosion.md.");
     b.reach(Reach::Global);
-    // Allocated by run() at the defaults (EvaluatorMemory.Declared*: 25 a sample of growth from 257² to 513²):
-    // the evolution grid is a fixed 257² (~10 MB with its flow graph, hillslope and deposition scratch), then at
-    // full resolution heights and uplift rates (16) and the finishing hillslope step's scratch (24). One figure
-    // per type: the flow port adds a flow graph (~33), and an evolution at full resolution (evolution_grid 0)
-    // with nonlinear transport and deposition needs up to ~110, which this understates (docs/erosion.md).
-    b.scratch(38.0);
+    // Allocated by run() (EvaluatorMemory.Declared*): at the defaults 25 a sample of growth from 257² to 513²:
+    // the evolution grid is a fixed 257² (~10 MB with its flow graph, hillslope and deposition scratch), then
+    // at full resolution heights and uplift rates (16) and the finishing hillslope step's scratch (24). The
+    // flow port adds a leased flow graph and drainage (~33) after the run. On the map's own grid
+    // (evolution_grid 0, as in files from before issue 28) the solver holds 59 (measured before), nonlinear
+    // hillslopes 24 more, deposition 26 more, uplift rates 8.
+    b.scratch(38.0, [=](const NodeValues& v) {
+      if (v[evolutionGrid] > 0.0) return 50.0;  // with the flow port's graph after the run
+      return 60.0 + (v[criticalSlope] > 0.0 && v[diffusivity] > 0.0 ? 24.0 : 0.0) + (v[deposition] > 0.0 ? 26.0 : 0.0) +
+             (v[upliftFollows] > 0.0 ? 8.0 : 0.0);
+    });
     b.run([=](const NodeRun& r) -> Status {
       erosion::StreamPowerParams sp;
       sp.upliftMetresPerYear = r[uplift];
