@@ -21,8 +21,8 @@ for c in "render --preset alpine --size 16385 -o $OUT/big.png" "analyze --preset
   # shellcheck disable=SC2086
   msg=$( (ulimit -v 1500000; exec "$O" $c) 2>&1); rc=$?
   [ "$rc" = 1 ] || fail "$c: exit $rc, expected 1: $msg"
-  # analyze adds its own 80 bytes a sample (kAnalysisBytesPerSample) to the evaluation's 2.0 GiB: 21.0 GiB
-  need='2\.0'; [ "${c%% *}" = analyze ] && need='21\.0'
+  # analyze adds its own 125 bytes a sample (kAnalysisBytesPerSample) to the evaluation's 2.0 GiB: 32.3 GiB
+  need='2\.0'; [ "${c%% *}" = analyze ] && need='32\.3'
   printf '%s\n' "$msg" | grep -Eq "^error: (A: )?16385x16385 needs about $need GiB .*\(ulimit -v\): try a smaller --size$" \
     || fail "$c: unexpected output: $msg"
 done

@@ -105,8 +105,10 @@ struct TerrainReport {
 // code, not measured): the filled copy (4), one FlowGraph (receiver, stack, receiver positions, basin labels,
 // donor masks, chunk copies: 25), drainage counts (4), filled heights in metres (8), the chi pass's entry and
 // outlet height (12), upstream lengths (8), and the channel cells' fit data (at most ~10 % of the cells
-// are channels: ~8), rounded up.
-inline constexpr double kAnalysisBytesPerSample = 80.0;
+// are channels: ~8), rounded up; and the realism pass (realism.hpp), counted from its code: heights in metres
+// (8), slopes and their sorted copy (8), masks and basin labels (~12), the FFT's buffers (16), with the
+// flow buffers above still alive: 45 more. (A --reference adds its map and the low-pass copies, not counted.)
+inline constexpr double kAnalysisBytesPerSample = 125.0;
 
 // Needs extent().maxHeightMetres > 0 and sizeMetres > 0 (an imported integer image has no height unit:
 // the caller sets the extent it means, as `orogen analyze` does). Errors: cancelled, or a bad extent.
