@@ -440,8 +440,30 @@ Result<double> lowpassCorrelation(const Heightmap& map, const Heightmap& ref, Ro
           (refAt(x0, y0) * (1.0 - fx) + refAt(x1, y0) * fx) * (1.0 - fy) + (refAt(x0, y1) * (1.0 - fx) + refAt(x1, y1) * fx) * fy;
     }
   }
-  const double sigmaCells = kLowpassWavelengthMetres / (2.0 * kPi) / map.spacingMetres();
-  if (!gaussianBlur(a, w, h, sigmaCells, rows) || !gaussianBlur(b, w, h, sigmaCells, rows)) return Error::cancelled();
+  double sigmaCells = kLowpassWavelengthMetres / (2.0 * kPi) / map.spacingMetres();
+  // A wide blur runs on block means of f x f cells (f = sigma / 4, so the blur still spans 12+ blocks each way):
+  // the low-passed field has no detail at that scale, and a 3-sigma kernel of 130 cells (4097² on 10 km) would
+  // cost 10^11 multiply-adds.
+  if (const int f = int(sigmaCells / 4.0); f >= 2) {
+    const int bw = (w + f - 1) / f, bh = (h + f - 1) / f;
+    const auto blocks = [&](const std::vector<double>& v) {
+      std::vector<double> out(std::size_t(bw) * std::size_t(bh), 0.0), n(out.size(), 0.0);
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const std::size_t k = std::size_t(y / f) * std::size_t(bw) + std::size_t(x / f);
+          out[k] += v[std::size_t(y) * std::size_t(w) + std::size_t(x)];
+          n[k] += 1.0;
+        }
+      for (std::size_t k = 0; k < out.size(); ++k) out[k] /= n[k];
+      return out;
+    };
+    a = blocks(a);
+    b = blocks(b);
+    sigmaCells /= double(f);
+    if (!gaussianBlur(a, bw, bh, sigmaCells, rows) || !gaussianBlur(b, bw, bh, sigmaCells, rows)) return Error::cancelled();
+  } else if (!gaussianBlur(a, w, h, sigmaCells, rows) || !gaussianBlur(b, w, h, sigmaCells, rows)) {
+    return Error::cancelled();
+  }
   double ma = 0.0, mb = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     ma += a[i];

@@ -41,7 +41,8 @@
 //   - low-pass correlation (lowpassCorrelation): the reference resampled bilinearly onto this map's grid
 //     (its corners on this map's corners), both in metres blurred by a Gaussian of sigma = 2000 m / (2 pi)
 //     = 318.3 m (its response at 2 km wavelength is e^-1/2; the kernel is cut at 3 sigma and renormalised
-//     at the map edges), then Pearson's r over all cells (NaN when either has no spread).
+//     at the map edges), then Pearson's r over all cells (NaN when either has no spread). Where sigma is 8
+//     cells or more both maps are first averaged in blocks of floor(sigma / 4) cells and blurred there.
 // Every pass is deterministic: the parallel ones write their own rows, the reductions run in row order.
 #pragma once
 
