@@ -10,6 +10,38 @@ constexpr double kFillMetres = 1e-6;   // a filled cell sits this far above its 
 constexpr double kNewtonTol = 1e-6;    // metres
 constexpr std::size_t kLut = kIncisionLut;
 constexpr std::int32_t kAhead = 32;    // the stack is known: fetch the heights this many cells ahead
+
+// F = K dt A^m / L^n of a cell: the job's constants copied into a local, so the hot loops keep them in
+// registers (writes through the height pointers cannot alias them).
+struct Factor {
+  const std::uint32_t* a;  // drainage cells in stack order
+  const double* lut;
+  double minCells, fOrth, fDiag, m;
+  std::int32_t w;
+  explicit Factor(const Incision& job)
+      : a(job.a), lut(job.lut), minCells(job.minCells), fOrth(job.fOrth), fDiag(job.fDiag), m(job.m), w(job.w) {}
+  // Stack entry k, grid cell i, draining to grid cell r.
+  double operator()(std::int32_t k, std::int32_t i, std::int32_t r) const {
+    const std::int32_t d = r - i;
+    const bool orth = d == 1 || d == -1 || d == w || d == -w;
+    const std::uint32_t cnt = a[k];
+    const double am = cnt < kLut ? lut[cnt] : std::pow(std::max(double(cnt), minCells), m);
+    return (orth ? fOrth : fDiag) * am;
+  }
+};
+
+// The drop d to the receiver solving d + F d^n = d0 (n != 1): Newton iterations to |residual| <= kNewtonTol.
+double newtonDrop(double f, double d0, double n) {
+  double dk = d0;
+  for (int it = 0; it < 50; ++it) {
+    const double fd = f * std::pow(dk, n);
+    const double res = dk + fd - d0;
+    if (std::abs(res) <= kNewtonTol) break;
+    const double next = dk - res / (1.0 + n * fd / dk);
+    dk = next > 0.0 ? next : 0.5 * dk;
+  }
+  return dk;
+}
 }  // namespace
 
 // Drainage area then implicit incision over stack[b, e) (complete outlet trees). Everything a cell needs of
@@ -32,16 +64,8 @@ void inciseTrees(const Incision& job, std::int32_t b, std::int32_t e, const RowR
     if (rp[k] != k) a[rp[k]] += ak;
   }
   if (!job.erode) return;
-  const double* const lut = job.lut;
-  const double fOrth = job.fOrth, fDiag = job.fDiag, m = job.m, nExp = job.n;
-  const std::int32_t w = job.w;
-  const auto factor = [&](std::int32_t k, std::int32_t i, std::int32_t r) {
-    const std::int32_t d = r - i;
-    const bool orth = d == 1 || d == -1 || d == w || d == -w;
-    const std::uint32_t cnt = a[k];
-    const double am = cnt < kLut ? lut[cnt] : std::pow(std::max(double(cnt), job.minCells), m);
-    return (orth ? fOrth : fDiag) * am;
-  };
+  const Factor factor(job);
+  const double nExp = job.n;
   if (job.linear) {
     for (std::int32_t k = b; k < e; ++k) {
       if (((k - b) & 0xFFFF) == 0xFFFF && rows.cancelled()) return;
@@ -80,27 +104,13 @@ void inciseTrees(const Incision& job, std::int32_t b, std::int32_t e, const RowR
     if (h0 <= hr) {
       v = hr + kFillMetres;
     } else {
-      const double f = factor(k, i, st[q]);
-      const double d0 = h0 - hr;
-      double dk = d0;
-      for (int it = 0; it < 50; ++it) {
-        const double fd = f * std::pow(dk, nExp);
-        const double res = dk + fd - d0;
-        if (std::abs(res) <= kNewtonTol) break;
-        const double next = dk - res / (1.0 + nExp * fd / dk);
-        dk = next > 0.0 ? next : 0.5 * dk;
-      }
-      v = hr + dk;
+      v = hr + newtonDrop(factor(k, i, st[q]), h0 - hr, nExp);
     }
     hs[k] = v;
     h[i] = v;
   }
 }
 
-
-}  // namespace orogen::erosion
-
-namespace orogen::erosion {
 namespace {
 
 // One receivers-first height pass of erosion-deposition: h* + G qin / count in place of h*. Reads qin and
@@ -111,9 +121,8 @@ double depositionHeights(const Incision& job, double g, const double* ht, double
   const std::uint32_t* const a = job.a;
   const std::int32_t* const st = job.st;
   const std::int32_t* const rp = job.rp;
-  const double* const lut = job.lut;
-  const double fOrth = job.fOrth, fDiag = job.fDiag, m = job.m, nExp = job.n;
-  const std::int32_t w = job.w;
+  const Factor factor(job);
+  const double nExp = job.n;
   const bool linear = job.linear, erode = job.erode;
   double change = 0.0;
   for (std::int32_t k = b; k < e; ++k) {
@@ -135,24 +144,9 @@ double depositionHeights(const Incision& job, double g, const double* ht, double
     } else if (!erode) {
       v = e0;
     } else {
-      const std::int32_t d = st[q] - st[k];
-      const bool orth = d == 1 || d == -1 || d == w || d == -w;
-      const double am = cnt < kLut ? lut[cnt] : std::pow(std::max(double(cnt), job.minCells), m);
-      const double f = (orth ? fOrth : fDiag) * am;
-      if (linear) {
-        v = (e0 + f * hr) * (1.0 / (1.0 + f));  // as inciseTrees: G -> 0 gives its bits
-      } else {
-        const double d0 = e0 - hr;
-        double dk = d0;
-        for (int it = 0; it < 50; ++it) {
-          const double fd = f * std::pow(dk, nExp);
-          const double res = dk + fd - d0;
-          if (std::abs(res) <= kNewtonTol) break;
-          const double next = dk - res / (1.0 + nExp * fd / dk);
-          dk = next > 0.0 ? next : 0.5 * dk;
-        }
-        v = hr + dk;
-      }
+      const double f = factor(k, st[k], st[q]);
+      v = linear ? (e0 + f * hr) * (1.0 / (1.0 + f))  // as inciseTrees: G -> 0 gives its bits
+                 : hr + newtonDrop(f, e0 - hr, nExp);
     }
     change = std::max(change, std::abs(v - hs[k]));
     hs[k] = v;
@@ -176,12 +170,7 @@ void depositionFlux(const Incision& job, const double* ht, double* qin, std::int
 
 // F of cell k draining to stack entry q (0 without erosion), as inciseTrees computes it.
 inline double incisionFactor(const Incision& job, std::int32_t k, std::int32_t q) {
-  if (!job.erode) return 0.0;
-  const std::int32_t d = job.st[q] - job.st[k];
-  const bool orth = d == 1 || d == -1 || d == job.w || d == -job.w;
-  const std::uint32_t cnt = job.a[k];
-  const double am = cnt < kLut ? job.lut[cnt] : std::pow(std::max(double(cnt), job.minCells), job.m);
-  return (orth ? job.fOrth : job.fDiag) * am;
+  return job.erode ? Factor(job)(k, job.st[k], job.st[q]) : 0.0;
 }
 
 // Affine pass (n == 1), donors first. With qin = qc + qd h (qc, qd summed from the donors' outgoing fluxes)
