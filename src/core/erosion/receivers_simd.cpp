@@ -13,8 +13,18 @@ HWY_BEFORE_NAMESPACE();
 namespace orogen::erosion::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// T: double (loaded as is) or float (promoted to double lane by lane: the scalar rule's exact double
+// Heights as double lanes: double loaded as is, float promoted lane by lane (the scalar rule's exact double
 // subtractions).
+template <class D, class T>
+HWY_INLINE hn::Vec<D> LoadDoubles(D d, const T* p) {
+  if constexpr (std::is_same_v<T, double>) {
+    return hn::LoadU(d, p);
+  } else {
+    return hn::PromoteTo(d, hn::LoadU(hn::Rebind<float, D>(), p));
+  }
+}
+
+// T: double or float (LoadDoubles).
 template <class T>
 std::int32_t ReceiversRowT(const T* h, int w, int y, std::int32_t* rcv) {
   constexpr double kInvSqrt2 = 0.70710678118654752440;
@@ -26,13 +36,7 @@ std::int32_t ReceiversRowT(const T* h, int w, int y, std::int32_t* rcv) {
   const int N = int(hn::Lanes(d));
   HWY_ALIGN double chosen[HWY_MAX_BYTES / sizeof(double)];
   const auto zero = hn::Zero(d), invSqrt2 = hn::Set(d, kInvSqrt2);
-  const auto load = [&](const T* p) {
-    if constexpr (std::is_same_v<T, double>) {
-      return hn::LoadU(d, p);
-    } else {
-      return hn::PromoteTo(d, hn::LoadU(hn::Rebind<float, decltype(d)>(), p));
-    }
-  };
+  const auto load = [&](const T* p) { return LoadDoubles(d, p); };
   for (; x + N <= w - 1; x += N) {
     const std::int32_t i = base + x;
     const auto hi = load(h + i);
@@ -84,13 +88,7 @@ std::int32_t RandomReceiversRowT(const T* h, int w, int y, const double* u, std:
   HWY_ALIGN double chosen[HWY_MAX_BYTES / sizeof(double)];
   HWY_ALIGN double cum[8 * HWY_MAX_BYTES / sizeof(double)];  // cumulative weights, one vector per neighbour
   const auto zero = hn::Zero(d), invSqrt2 = hn::Set(d, kInvSqrt2), one = hn::Set(d, 1.0), none = hn::Set(d, 8.0);
-  const auto load = [&](const T* p) {
-    if constexpr (std::is_same_v<T, double>) {
-      return hn::LoadU(d, p);
-    } else {
-      return hn::PromoteTo(d, hn::LoadU(hn::Rebind<float, decltype(d)>(), p));
-    }
-  };
+  const auto load = [&](const T* p) { return LoadDoubles(d, p); };
   for (; x + N <= w - 1; x += N) {
     const std::int32_t i = base + x;
     const auto hi = load(h + i);
