@@ -10,6 +10,7 @@
 #include "core/erosion/port_scale.hpp"
 #include "core/erosion/stream_power.hpp"
 #include "core/hydrology/fill.hpp"
+#include "d8_reference.hpp"
 #include "terrain_fixtures.hpp"
 #include "toolbox_test_util.hpp"
 
@@ -153,28 +154,6 @@ TEST(FlowRouting, PitInABowlDrainsToTheEdge) {
   EXPECT_GT(cells[std::size_t(i)], std::uint32_t(n * n / 2)) << "the whole bowl drains out through one pass";
 }
 
-// The steepest-descent rule, scalar: the reference for the vectorised receivers.
-std::vector<std::int32_t> scalarReceivers(const Heightmap& m) {
-  const int w = m.width(), h = m.height();
-  std::vector<std::int32_t> r(m.sampleCount());
-  const int dx[8] = {0, 0, -1, 1, -1, 1, -1, 1}, dy[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const std::int32_t i = y * w + x;
-      r[std::size_t(i)] = i;
-      if (x == 0 || y == 0 || x == w - 1 || y == h - 1) continue;
-      double best = 0.0;
-      for (int k = 0; k < 8; ++k) {
-        const double drop = double(m.at(x, y)) - double(m.at(x + dx[k], y + dy[k]));
-        const double s = k < 4 ? drop : drop * 0.70710678118654752440;
-        if (s > best) {
-          best = s;
-          r[std::size_t(i)] = (y + dy[k]) * w + x + dx[k];
-        }
-      }
-    }
-  return r;
-}
 
 // Both paths (double precision, the stream-power solver's, and float, the hydrology nodes') pick receivers with
 // Highway. On the same values, with ties (heights rounded to whole metres), flats, NaN cells and a width that
@@ -189,7 +168,7 @@ TEST(FlowRouting, VectorisedReceiversMatchTheScalarRuleOnEveryTarget) {
   m.at(12, 9) = std::numeric_limits<float>::quiet_NaN();
   m.at(50, 30) = std::numeric_limits<float>::quiet_NaN();
   std::vector<double> d(m.data().begin(), m.data().end());
-  const std::vector<std::int32_t> reference = scalarReceivers(m);
+  const std::vector<std::int32_t> reference = fixtures::d8Receivers(m);
   RowRunner rows(2);
   FlowGraph first;
   ASSERT_TRUE(routeFlow(m, first, rows));

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/erosion/flow_routing.hpp"
+#include "d8_reference.hpp"
 #include "terrain_fixtures.hpp"
 #include "toolbox_test_util.hpp"
 
@@ -192,28 +193,6 @@ TEST(FlowRoutingRandom, ThreadsAgreeSeedsRepeatAndDiffer) {
   }
 }
 
-// The D8 rule written out (flow_routing.hpp): the steepest drop / distance, first of equals, none not lower.
-std::vector<std::int32_t> referenceD8(const Heightmap& m) {
-  const int w = m.width(), hh = m.height();
-  const int dx[8] = {0, 0, -1, 1, -1, 1, -1, 1}, dy[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
-  std::vector<std::int32_t> r(m.sampleCount());
-  for (int y = 0; y < hh; ++y)
-    for (int x = 0; x < w; ++x) {
-      const std::int32_t i = y * w + x;
-      r[std::size_t(i)] = i;
-      if (x == 0 || y == 0 || x == w - 1 || y == hh - 1) continue;
-      double best = 0.0;
-      for (int k = 0; k < 8; ++k) {
-        const double drop = double(m.at(x, y)) - double(m.at(x + dx[k], y + dy[k]));
-        const double s = k < 4 ? drop : drop * 0.70710678118654752440;
-        if (s > best) {
-          best = s;
-          r[std::size_t(i)] = (y + dy[k]) * w + x + dx[k];
-        }
-      }
-    }
-  return r;
-}
 
 TEST(FlowRoutingRandom, DefaultOptionsAreD8BitForBit) {
   Heightmap m = fixtures::noiseTerrain(101, 7, 4.0, 8);
@@ -221,7 +200,7 @@ TEST(FlowRoutingRandom, DefaultOptionsAreD8BitForBit) {
   RowRunner rows(2);
   FlowGraph sinks, def, off;
   ASSERT_TRUE(routeFlow(m, sinks, rows, {false, true}));
-  const std::vector<std::int32_t> ref = referenceD8(m);
+  const std::vector<std::int32_t> ref = fixtures::d8Receivers(m);
   EXPECT_TRUE(std::equal(sinks.receiver.begin(), sinks.receiver.end(), ref.begin(), ref.end()));
   ASSERT_TRUE(routeFlow(m, def, rows));
   RouteOptions o;
