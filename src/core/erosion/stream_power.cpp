@@ -449,29 +449,22 @@ Result<StreamPowerReport> finishStreamPower(const StreamPowerParams& params, Str
     total += rowSum[std::size_t(y)];
   }
   rep.meanHeightChangeMetres = total / double(hm.size());
-  if (maps.erosion) {
-    float* out = maps.erosion->data().data();  // metres over a fixed scale (port_scale.hpp)
+  // A port of metres per cell over its fixed scale (port_scale.hpp); the edges are 0.
+  const auto depthMap = [&](Heightmap* map, const auto& metres, double scale) {
+    if (!map) return;
+    float* out = map->data().data();
     rows.forRows(hh, [&](int y0, int y1) {
       for (int y = y0; y < y1; ++y)
         for (int x = 0; x < w; ++x) {
           const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
           const bool interior = x > 0 && y > 0 && x < w - 1 && y < hh - 1;
-          out[i] = interior ? depthPort(eroded(i), kStreamPowerErosionScaleMetres) : 0.0f;
+          out[i] = interior ? depthPort(metres(i), scale) : 0.0f;
         }
     });
-  }
-  if (maps.deposition) {
-    float* out = maps.deposition->data().data();  // metres over a fixed scale (port_scale.hpp)
-    rows.forRows(hh, [&](int y0, int y1) {
-      for (int y = y0; y < y1; ++y)
-        for (int x = 0; x < w; ++x) {
-          const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-          const bool interior = x > 0 && y > 0 && x < w - 1 && y < hh - 1;
-          const double laid = hm[i] - double(in[i]) * zScale - uplifted(i);
-          out[i] = interior ? depthPort(laid, kStreamPowerDepositionScaleMetres) : 0.0f;
-        }
-    });
-  }
+  };
+  depthMap(maps.erosion, eroded, kStreamPowerErosionScaleMetres);
+  depthMap(maps.deposition, [&](std::size_t i) { return hm[i] - double(in[i]) * zScale - uplifted(i); },
+           kStreamPowerDepositionScaleMetres);
   if (maps.flow) {
     FlowGraphLease graph;
     OROGEN_TRY(routeFlow(std::span<const double>(hm), w, hh, *graph, rows));
@@ -562,12 +555,11 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
     } else {
       steps = params.durationYears > 0.0 ? int(std::ceil(params.durationYears / params.timeStepYears - 1e-9)) : 0;
     }
-    const int evoSteps = steps;
     // Progress by work: cells times steps on the evolution grid, then one step's worth at full resolution.
-    const double evoWork = double(evoSteps) * double(g.width) * double(g.height);
+    const double evoWork = double(steps) * double(g.width) * double(g.height);
     const double total = evoWork + (coarse ? double(count) : 0.0);
     const float split = total > 0.0 ? float(evoWork / total) : 1.0f;
-    OROGEN_TRY(runSteps(evo, evoSteps, rows, 0.0f, split, rep));
+    OROGEN_TRY(runSteps(evo, steps, rows, 0.0f, split, rep));
     rep.diffusionSubsteps = evo.diffusionSubsteps();
     rep.pitsResolvedLastStep = evo.pitsResolvedLastStep();
     if (coarse) {
@@ -578,7 +570,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
       full.swap(evo.metres());
       rates.swap(evo.upliftRates());
     }
-    evoSolver.reset();  // freed before the full-resolution solver
+    evoSolver.reset();  // freed before the full-resolution finish
     rows.setStage(split, split);
     if (rows.cancelled()) return Error::cancelled();
     if (coarse && steps > 0) {
