@@ -507,8 +507,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
     for (std::size_t i = std::size_t(y0) * std::size_t(w); i < std::size_t(y1) * std::size_t(w); ++i) full[i] = double(in[i]) * zScale;
   });
   if (rows.cancelled()) return Error::cancelled();
-  // Uplift rates at full resolution from the pattern (the map, else the input's normalised heights): made
-  // when needed, so that no full-size pattern is held beside the solver.
+  // Uplift rates at full resolution from the pattern (the map, else the input's normalised heights).
   const bool patterned = params.upliftFollows > 0.0;
   const auto fullRates = [&](HugeVector<double>& out) {
     out.resize(count);
@@ -532,11 +531,10 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
     if (coarse) {
       downsampleGrid(full, w, hh, evo.metres(), g, rows);
       coarseStart = evo.metres();
-      if (patterned) {
-        HugeVector<double> fineRates;
-        fullRates(fineRates);
+      if (patterned) {  // kept for the outputs: the finish below holds it anyway, so the peak is the same
+        fullRates(rates);
         evo.upliftRates().resize(std::size_t(g.width) * std::size_t(g.height));
-        downsampleGrid(fineRates, w, hh, evo.upliftRates(), g, rows);
+        downsampleGrid(rates, w, hh, evo.upliftRates(), g, rows);
       }
     } else {
       evo.metres().swap(full);  // the input stays in `height` for the outputs
@@ -578,7 +576,6 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
       // relaxes the input's detail onto the evolved valleys and hillslopes and caps every slope at the
       // critical slope. An incision step here (tried: the run's last step at full resolution) cut one-sample
       // slots with walls over 60° into the valley floors and cost 2-3x as much (eroded-alps at 513² and 1025²).
-      if (patterned) fullRates(rates);
       if (params.diffusivity > 0.0) {
         NonlinearHillslope finish(w, hh, dx);
         const double sc = params.criticalSlopeDegrees > 0.0 ? params.criticalSlopeDegrees : kFinishCriticalSlopeDegrees;
