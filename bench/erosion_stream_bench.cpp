@@ -8,6 +8,8 @@
 // D8 and randomised receivers.
 // BM_NonlinearHillslopeStep/SIZE/THREADS: one nonlinear hillslope step (hillslope.hpp), dt 2e4 yr, defaults,
 // on the same terrain.
+// BM_RelaxSteepFaces/SIZE/THREADS: NonlinearHillslope::relaxSteepFaces at Sc 40°, a visit per sample, on the same
+// terrain after one hillslope step (the stream-power finish): each iteration starts from that surface again.
 // BM_StreamPowerBaselineStep/SIZE: the serial double-precision fastscapelib port (stream_power_baseline.hpp).
 #include <benchmark/benchmark.h>
 
@@ -58,6 +60,26 @@ void BM_NonlinearHillslopeStep(benchmark::State& state) {
 }
 BENCHMARK(BM_NonlinearHillslopeStep)->Args({1025, 1})->Args({1025, 2})->Args({4097, 2})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_RelaxSteepFaces(benchmark::State& state) {
+  const int size = int(state.range(0));
+  RowRunner rows(int(state.range(1)));
+  const Heightmap init = terrain(size);
+  erosion::NonlinearHillslope s(size, size, init.spacingMetres());
+  std::vector<double> start(init.sampleCount());
+  for (std::size_t i = 0; i < start.size(); ++i) start[i] = double(init.data()[i]) * init.extent().maxHeightMetres;
+  const double sc = 0.8391;  // tan 40°
+  (void)s.step(start, erosion::HillslopeParams{0.2, sc}, 2.0e4, rows);
+  std::vector<double> h = start;
+  for (auto _ : state) {
+    state.PauseTiming();
+    h = start;
+    state.ResumeTiming();
+    auto left = s.relaxSteepFaces(h, sc, h.size(), rows);
+    benchmark::DoNotOptimize(left);
+  }
+}
+BENCHMARK(BM_RelaxSteepFaces)->Args({1025, 2})->Args({4097, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_StreamPowerBaselineStep(benchmark::State& state) {
   const int size = int(state.range(0));

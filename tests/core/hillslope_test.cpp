@@ -240,6 +240,52 @@ TEST(NonlinearHillslope, CancelledStepLeavesHeightsUnchanged) {
   }
 }
 
+// What one step leaves steep (a rough 3 Sc cone after a single long step) is relaxed cell by cell to the cap on
+// every face, conserving mass, touching nothing that was not steep, the same for any thread count.
+TEST(NonlinearHillslope, RelaxSteepFacesCapsEveryFace) {
+  const int w = 97, hh = 97;
+  const double dx = 10.0, sc = 0.84;  // 40 degrees
+  std::vector<double> h(std::size_t(w * hh));
+  for (int y = 0; y < hh; ++y)
+    for (int x = 0; x < w; ++x) {
+      const double r = std::hypot(x - 40.0, y - 52.0) * dx;
+      const std::size_t i = std::size_t(y * w + x);
+      h[i] = std::max(0.0, 3.0 * sc * (250.0 - r)) + 2.0 * noise01(i);
+      if (x == 0 || y == 0 || x == w - 1 || y == hh - 1) h[i] = 1.0;
+    }
+  NonlinearHillslope solver(w, hh, dx);
+  RowRunner rows(2);
+  ASSERT_TRUE(solver.step(h, HillslopeParams{0.01, sc}, 2.0e4, rows).ok());
+  ASSERT_GT(maxFaceSlope(h, w, hh, dx), 1.5 * sc);  // one step leaves steep faces
+  const std::vector<double> before = h;
+  std::vector<double> serial = h;
+  auto left = solver.relaxSteepFaces(h, sc, h.size(), rows);
+  ASSERT_TRUE(left.ok());
+  EXPECT_EQ(*left, 0u);
+  EXPECT_LE(maxFaceSlope(h, w, hh, dx), sc * (1.0 + 1e-6));
+  double change = 0.0;
+  for (int y = 1; y < hh - 1; ++y)
+    for (int x = 1; x < w - 1; ++x) change += h[std::size_t(y * w + x)] - before[std::size_t(y * w + x)];
+  EXPECT_NEAR(change * dx * dx, -solver.lastBoundaryOutflowM3(), 1e-6 * 250.0 * 250.0 * 3.0);
+  // Far from the cone nothing was steep: nothing moved (relaxed to Sc, the 250 m cone of 3 Sc spreads to 3^(1/3)
+  // 250 = 360 m).
+  for (int y = 0; y < hh; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (std::hypot(x - 40.0, y - 52.0) * dx > 420.0) {
+        ASSERT_EQ(h[std::size_t(y * w + x)], before[std::size_t(y * w + x)]) << x << "," << y;
+      }
+    }
+  RowRunner one(1);
+  ASSERT_TRUE(solver.relaxSteepFaces(serial, sc, serial.size(), one).ok());
+  EXPECT_TRUE(serial == h);
+  // A budget too small leaves cells steep, and says how many.
+  std::vector<double> partial = before;
+  auto some = solver.relaxSteepFaces(partial, sc, 10, rows);
+  ASSERT_TRUE(some.ok());
+  EXPECT_GT(*some, 0u);
+  EXPECT_FALSE(solver.relaxSteepFaces(partial, 0.0, 10, rows).ok());
+}
+
 TEST(NonlinearHillslope, RefusesBadParameters) {
   NonlinearHillslope solver(4, 4, 1.0);
   std::vector<double> h(16, 0.0), wrong(15, 0.0);

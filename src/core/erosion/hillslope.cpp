@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace orogen::erosion {
@@ -400,13 +401,91 @@ Status NonlinearHillslope::step(std::span<double> h, const HillslopeParams& p, d
   };
   if (!rows.forRows(hh, copyRows)) copyRows(0, hh);
 
-  double out = 0.0;
-  for (int y = 0; y < hh; ++y) out += rowOut_[std::size_t(y)];
-  colOut_[0] = colOut_[W - 1] = 0.0;
-  for (int x = 0; x < w; ++x) out += colOut_[std::size_t(x)];
-  outflow_ = out * dx_ * dx_;
+  outflow_ = sumOutflow();
   iterations_ = 1;
   return {};
+}
+
+double NonlinearHillslope::sumOutflow() {
+  double out = 0.0;
+  for (int y = 0; y < hh_; ++y) out += rowOut_[std::size_t(y)];
+  colOut_[0] = colOut_[std::size_t(w_) - 1] = 0.0;
+  for (int x = 0; x < w_; ++x) out += colOut_[std::size_t(x)];
+  return out * dx_ * dx_;
+}
+
+Result<std::size_t> NonlinearHillslope::relaxSteepFaces(std::span<double> h, double criticalSlope,
+                                                        std::size_t maxVisits, RowRunner& rows) {
+  outflow_ = 0.0;
+  if (h.size() != u_.size()) return Error::usage("hillslope: the height span does not match the grid");
+  if (!(criticalSlope > 0.0) || !std::isfinite(criticalSlope))
+    return Error::usage("hillslope: critical slope must be finite and > 0").forParameter("critical_slope");
+  const int w = w_, hh = hh_;
+  if (w < 3 || hh < 3) return std::size_t(0);
+  const std::size_t W = std::size_t(w);
+  const double cap = criticalSlope * dx_, limit = cap * kCapSlack;
+  const auto interior = [&](std::size_t i) {
+    const std::size_t x = i % W, y = i / W;
+    return x > 0 && y > 0 && x + 1 < W && y + 1 < std::size_t(hh);
+  };
+  // A cell is steep if a face to a 4-neighbour drops more than the cap, either way (interior cells only).
+  const auto steep = [&](std::size_t i) {
+    const double v = h[i];
+    for (const std::size_t n : {i - W, i - 1, i + 1, i + W})
+      if (std::abs(v - h[n]) > limit) return true;
+    return false;
+  };
+  // The first scan: per row, then gathered in row order. a_ marks queued cells (1.0).
+  double* queued = a_.data();
+  std::vector<std::vector<std::uint32_t>> found{std::size_t(hh)};
+  if (!rows.forRows(hh, [&](int y0, int y1) {
+        for (int y = std::max(y0, 1); y < std::min(y1, hh - 1); ++y)
+          for (int x = 1; x < w - 1; ++x) {
+            const std::size_t i = std::size_t(y) * W + std::size_t(x);
+            queued[i] = 0.0;
+            if (steep(i)) found[std::size_t(y)].push_back(std::uint32_t(i));
+          }
+      }))
+    return Error::cancelled();
+  std::vector<std::uint32_t> queue;
+  for (auto& f : found) queue.insert(queue.end(), f.begin(), f.end());
+  std::vector<std::vector<std::uint32_t>>().swap(found);
+  for (const std::uint32_t i : queue) queued[i] = 1.0;
+  const auto push = [&](std::size_t i) {
+    if (!interior(i) || queued[i] != 0.0) return;
+    queued[i] = 1.0;
+    queue.push_back(std::uint32_t(i));
+  };
+  double out = 0.0;
+  std::size_t head = 0, visits = 0;
+  for (; head < queue.size() && visits < maxVisits; ++head, ++visits) {
+    if ((visits & 0xffff) == 0 && rows.cancelled()) return Error::cancelled();
+    const std::size_t i = queue[head];
+    queued[i] = 0.0;
+    for (const std::size_t n : {i - W, i - 1, i + 1, i + W}) {
+      const double d = h[i] - h[n];
+      if (std::abs(d) <= limit) continue;
+      const std::size_t hi = d > 0.0 ? i : n, lo = d > 0.0 ? n : i;
+      const double excess = std::abs(d) - cap;
+      if (interior(lo) && interior(hi)) {
+        h[hi] -= 0.5 * excess;
+        h[lo] += 0.5 * excess;
+      } else if (interior(hi)) {  // onto a fixed edge: it leaves
+        h[hi] -= excess;
+        out += excess;
+      } else {                    // from a fixed edge: the interior cell comes up to the cap
+        h[lo] += excess;
+        out -= excess;
+      }
+      push(hi);  // a visit looks at all four faces of the cell: its changed neighbours' too
+      push(lo);
+    }
+  }
+  std::size_t left = 0;
+  for (std::size_t k = head; k < queue.size(); ++k)
+    if (steep(queue[k])) ++left;
+  outflow_ = out * dx_ * dx_;
+  return left;
 }
 
 }  // namespace orogen::erosion

@@ -83,6 +83,14 @@ class NonlinearHillslope {
   // Deterministic and bit-identical for any thread count; returns Error::cancelled() if cancelled (h is
   // then unchanged). Error::usage for D < 0, Sc <= 0, dt < 0, non-finite values or a wrong h size.
   Status step(std::span<double> h, const HillslopeParams& p, double dtYears, RowRunner& rows);
+  // What the projection leaves steep, cell by cell: every face between 4-neighbours dropping more than
+  // criticalSlope * spacing gets half its excess moved across it (all of it next to a fixed edge: outflow), and
+  // the two cells are looked at again (all four faces of each), from a worklist in a fixed order (sequential, so
+  // deterministic), at most maxVisits cell visits. The first scan is parallel and linear in the samples; the
+  // rest costs what is steep. Returns the cells still steep (0: every face within the cap, so every
+  // central-difference gradient within sqrt 2 Sc). h changes only where steep; mass conserved up to the edges
+  // (lastBoundaryOutflowM3()). Cancelled: Error::cancelled(), h partly relaxed (finite, within its old range).
+  Result<std::size_t> relaxSteepFaces(std::span<double> h, double criticalSlope, std::size_t maxVisits, RowRunner& rows);
   // Linearised implicit solves per step (always 1: one Newton-linearised split step, no sub-steps; the
   // limiter's re-solves of single lines are not counted).
   int lastIterations() const { return iterations_; }
@@ -94,6 +102,7 @@ class NonlinearHillslope {
  private:
   bool implicitStep(const FaceLaw& law, const double* s, RowRunner& rows);
   bool projectSteepSlopes(double criticalSlope, RowRunner& rows);
+  double sumOutflow();
   int w_, hh_;
   double dx_;
   HugeVector<double> u_;   // row-sweep result, then the column sweep's forward values and result

@@ -381,6 +381,8 @@ double StreamPowerSolver::sedimentOutLastStepM3() const {
 }
 
 namespace {
+// The most cells the full-resolution finish relaxes (NonlinearHillslope::relaxSteepFaces), per sample.
+constexpr std::size_t kFinishRelaxVisitsPerSample = 1;
 // The critical slope of the full-resolution finish when the run's hillslopes are linear.
 constexpr double kFinishCriticalSlopeDegrees = 40.0;
 
@@ -415,6 +417,26 @@ void upliftRates(const StreamPowerParams& p, std::span<const double> pattern, in
       const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
       out[i] = p.upliftMetresPerYear * ((1.0 - f) + f * std::clamp(pattern[i], 0.0, 1.0)) * ry * ramp(std::min(x, w - 1 - x));
     }
+  }
+}
+
+// Clamps each edge cell to within `maxDrop` metres of its inner neighbour (the diagonal one at the corners).
+void capEdgeSlopes(std::span<double> h, int w, int hh, double maxDrop) {
+  if (w < 3 || hh < 3) return;
+  const std::size_t W = std::size_t(w);
+  const auto clampTo = [&](int x, int y, int nx, int ny) {
+    const double n = h[std::size_t(ny) * W + std::size_t(nx)];
+    double& e = h[std::size_t(y) * W + std::size_t(x)];
+    e = std::clamp(e, n - maxDrop, n + maxDrop);
+  };
+  for (int x = 0; x < w; ++x) {
+    const int nx = std::clamp(x, 1, w - 2);
+    clampTo(x, 0, nx, 1);
+    clampTo(x, hh - 1, nx, hh - 2);
+  }
+  for (int y = 1; y < hh - 1; ++y) {
+    clampTo(0, y, 1, y);
+    clampTo(w - 1, y, w - 2, y);
   }
 }
 
@@ -581,9 +603,19 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
         const double sc = params.criticalSlopeDegrees > 0.0 ? params.criticalSlopeDegrees : kFinishCriticalSlopeDegrees;
         const HillslopeParams hp{params.diffusivity, std::tan(sc * std::numbers::pi / 180.0)};
         OROGEN_TRY(finish.step(full, hp, dt, rows));
+        // One step's projection leaves faces near 2 Sc where the input's detail is steep across the grid's
+        // diagonals (0.06-0.3 % of eroded-alps' cells over 60° at 1025²): those are relaxed cell by cell.
+        auto left = finish.relaxSteepFaces(full, hp.criticalSlope, count * kFinishRelaxVisitsPerSample, rows);
+        if (!left) return std::move(left).error();
       }
     }
   }
+  // The edges are held at their input heights through the run while the cells inside them erode (rivers
+  // along the edge, no uplift there): the output's edges follow their inner neighbours to within the critical
+  // slope instead of standing as a one-cell wall around the map.
+  const double edgeSc = params.criticalSlopeDegrees > 0.0 ? params.criticalSlopeDegrees : kFinishCriticalSlopeDegrees;
+  if (steps > 0 && (coarse || params.criticalSlopeDegrees > 0.0))
+    capEdgeSlopes(full, w, hh, std::tan(edgeSc * std::numbers::pi / 180.0) * dx);
   rep.steps = steps;
   rows.setStage(1.0f, 1.0f);  // the output passes below add nothing
   rep.years = double(rep.steps) * dt;
