@@ -20,17 +20,36 @@
     <param key="profile" value="island"/>
     <param key="center_x" value="0.5"/>
     <param key="center_y" value="0.6"/>
-    <param key="radius" value="3400"/>
+    <param key="radius" value="4300"/>
     <param key="falloff" value="0.55"/>
     <param key="height" value="1"/>
     <param key="blend" value="multiply"/>
     <param key="weight" value="1"/>
   </node>
-  <node id="basin" type="clamp" name="Basin floor" enabled="true" input="front" x="440" y="0">
-    <param key="low" value="0.04"/>
-    <param key="high" value="1"/>
+  <node id="bajada" type="radial" name="Bajada" enabled="true" input="front" x="440" y="0">
+    <param key="profile" value="cone"/>
+    <param key="center_x" value="0.5"/>
+    <param key="center_y" value="0.6"/>
+    <param key="radius" value="12000"/>
+    <param key="falloff" value="0.5"/>
+    <param key="height" value="0.2"/>
+    <param key="blend" value="max"/>
+    <param key="weight" value="1"/>
   </node>
-  <node id="stream-power" type="stream-power" name="Fans" enabled="true" input="basin" x="660" y="0">
+  <node id="basin" type="fbm" name="Basin floor" enabled="true" input="bajada" x="660" y="0">
+    <param key="octaves" value="6"/>
+    <param key="frequency" value="0.8"/>
+    <param key="lacunarity" value="2"/>
+    <param key="persistence" value="0.5"/>
+    <param key="amplitude" value="0.03"/>
+    <param key="elevation" value="0"/>
+    <param key="offset_x" value="0"/>
+    <param key="offset_y" value="0"/>
+    <param key="seed" value="7"/>
+    <param key="blend" value="add"/>
+    <param key="weight" value="1"/>
+  </node>
+  <node id="stream-power" type="stream-power" name="Fans" enabled="true" input="basin" x="880" y="0">
     <param key="uplift" value="0.001"/>
     <param key="erodibility" value="5e-05"/>
     <param key="m" value="0.45"/>
@@ -47,7 +66,20 @@
     <param key="channel_width" value="60"/>
     <param key="deposition" value="2"/>
   </node>
-  <output input="stream-power"/>
+  <node id="bars" type="fbm" name="Bars and swales" enabled="true" input="stream-power" x="1100" y="0">
+    <param key="octaves" value="4"/>
+    <param key="frequency" value="4"/>
+    <param key="lacunarity" value="2"/>
+    <param key="persistence" value="0.5"/>
+    <param key="amplitude" value="0.004"/>
+    <param key="elevation" value="0"/>
+    <param key="offset_x" value="0"/>
+    <param key="offset_y" value="0"/>
+    <param key="seed" value="11"/>
+    <param key="blend" value="add"/>
+    <param key="weight" value="1"/>
+  </node>
+  <output input="bars"/>
   <materials>
     <layer name="scrub" colour="0.55 0.5 0.36" tint="0.2" noise-scale-m="60"/>
     <layer name="rock" colour="0.52 0.44 0.38" tint="0.15" slope-min-deg="28" slope-soft-deg="8" noise="0.4" noise-scale-m="30"/>

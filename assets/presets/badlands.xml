@@ -21,7 +21,7 @@
     <param key="erodibility" value="2e-04"/>
     <param key="m" value="0.45"/>
     <param key="n" value="1"/>
-    <param key="diffusivity" value="0.06"/>
+    <param key="diffusivity" value="0.07"/>
     <param key="time_step" value="20000"/>
     <param key="duration" value="4e+05"/>
     <param key="channel_area" value="3000"/>

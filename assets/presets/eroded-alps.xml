@@ -38,7 +38,7 @@
     <param key="time_step" value="20000"/>
     <param key="duration" value="1e+06"/>
     <param key="channel_area" value="50000"/>
-    <param key="amount" value="0.4"/>
+    <param key="amount" value="0.28"/>
     <param key="uplift_follows" value="1"/>
     <param key="evolution_grid" value="257"/>
     <param key="critical_slope" value="40"/>

@@ -28,7 +28,7 @@
     <param key="evolution_grid" value="257"/>
     <param key="critical_slope" value="40"/>
     <param key="random_routing" value="true"/>
-    <param key="channel_width" value="100"/>
+    <param key="channel_width" value="150"/>
     <param key="deposition" value="1"/>
   </node>
   <node id="channels" type="rivers" name="Channels" enabled="true" input="stream-power" x="440" y="0">

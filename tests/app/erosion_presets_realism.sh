@@ -1,13 +1,11 @@
 #!/usr/bin/env bash
 # erosion_presets_realism.sh OROGEN OUTDIR: the erosion presets at 513², seeds 1-5, against the realism bounds
-# (issue 28 items 1-5 and 8), measured by `orogen analyze` (docs/erosion.md, Against real land). The bounds
-# are what every seed meets today; where that falls short of the issue's target the target is in brackets:
-#   every erosion preset: slope IQR >= 7 deg; hilltop curvature -4.5..-0.3 /km [-4..-0.3]; share within
-#     2.5 deg of the modal slope <= 0.35 (alluvial-fans, whose plain is flat: <= 0.45);
-#   walls over 60 deg <= 0.01 % (eroded-alps and badlands <= 0.05 % [0.01 %]);
-#   eroded-alps: its 2 km low-pass correlation with its input >= 0.85 [0.9]; grid alignment <= 0.30
-#     (the real DEM: 0.225) except alluvial-fans (its plain's flat routing);
-#   cells under 2 deg >= 1 % [2 %] in eroded-alps, river-valleys and river-coast.
+# of issue 28 (items 1-5 and 8), measured by `orogen analyze` (docs/erosion.md, Against real land):
+#   every erosion preset: slope IQR >= 7 deg; share within 2.5 deg of the modal slope <= 0.35; hilltop
+#     curvature -4..-0.3 /km; walls over 60 deg <= 0.01 %; grid alignment <= 0.30 (the real DEM: 0.225);
+#   eroded-alps: its 2 km low-pass correlation with its input >= 0.9;
+#   cells under 2 deg >= 2 % in eroded-alps, river-valleys and river-coast (>= 1.5 % in alluvial-fans, whose
+#     fans are graded slopes of 2-6 deg).
 # Prints "ok" when all passed.
 set -u
 o=$1; d=$2/erosion_presets_realism
@@ -29,12 +27,12 @@ ok = $cond
 if not ok: print('iqr %.1f mode %.2f flats %.4f hilltop %.2f walls %.5f corr %.3f align %.3f' % (iqr, mode, flats, ht, walls, corr, align))
 sys.exit(0 if ok else 1)" "$j" >"$d/why.txt" || fail "$p seed $s: $(cat "$d/why.txt")"
 }
-common="iqr >= 7 and -4.5 <= ht <= -0.3"
+common="iqr >= 7 and mode <= 0.35 and -4 <= ht <= -0.3 and walls <= 1e-4 and align <= 0.30"
 for s in 1 2 3 4 5; do
-  check eroded-alps foothills $s "$common and mode <= 0.35 and walls <= 5e-4 and corr >= 0.85 and flats >= 0.01 and align <= 0.30"
-  check river-valleys fbm $s "$common and mode <= 0.35 and walls <= 1e-4 and flats >= 0.01 and align <= 0.30"
-  check river-coast fbm $s "$common and mode <= 0.35 and walls <= 1e-4 and flats >= 0.01 and align <= 0.30"
-  check badlands ridged $s "$common and mode <= 0.35 and walls <= 5e-4 and align <= 0.30"
-  check alluvial-fans basin $s "$common and mode <= 0.45 and walls <= 1e-4 and flats >= 0.05"
+  check eroded-alps foothills $s "$common and corr >= 0.9 and flats >= 0.02"
+  check river-valleys fbm $s "$common and flats >= 0.02"
+  check river-coast fbm $s "$common and flats >= 0.02"
+  check badlands ridged $s "$common"
+  check alluvial-fans basin $s "$common and flats >= 0.015"
 done
 [ $bad = 0 ] && echo ok
