@@ -51,6 +51,8 @@ std::vector<const NodeType*> allNodeTypes() {
       &fillNode(),
       &flowNode(),
       &riversNode(),
+      &sculptNode(),
+      &paintNode(),
   };
 }
 

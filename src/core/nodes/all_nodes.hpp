@@ -61,6 +61,9 @@ const NodeType& pathNode();
 const NodeType& fillNode();
 const NodeType& flowNode();
 const NodeType& riversNode();
+// Sculpt and paint (sculpt_nodes.cpp, core/sculpt/): strokes painted by hand, a surface and a 0..1 `mask` port.
+const NodeType& sculptNode();
+const NodeType& paintNode();
 
 std::vector<const NodeType*> allNodeTypes();
 
