@@ -3,7 +3,7 @@
 add_library(orogen_editor_model STATIC
   background_task.cpp command_stack.cpp edit_commands.cpp editor_model.cpp editor_model_history.cpp editor_settings.cpp
   eval_scheduler.cpp
-  comparison.cpp history.cpp graph_canvas.cpp)
+  comparison.cpp history.cpp graph_canvas.cpp editor_layout.cpp)
 target_include_directories(orogen_editor_model PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orogen_editor_model PUBLIC orogen_core orogen_io Threads::Threads)
 # The io-backed project codec, once io's project format exists in the tree.
