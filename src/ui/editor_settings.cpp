@@ -1,6 +1,8 @@
 #include "ui/editor_settings.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -46,6 +48,12 @@ EditorSettings EditorSettings::load(const fs::path& file) {
     if (v.empty() || *end != '\0' || n < lo || n > hi) return fallback;
     return int(n);
   };
+  // A finite number, all of `v`; else `fallback` (sanitized() then clamps it to its range).
+  const auto toFloat = [](const std::string& v, float fallback) {
+    float f = 0.0f;
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), f);
+    return ec == std::errc() && end == v.data() + v.size() && std::isfinite(f) ? f : fallback;
+  };
   while (std::getline(in, line)) {
     const auto eq = line.find('=');
     if (eq == std::string::npos || line.starts_with('#')) continue;
@@ -58,7 +66,12 @@ EditorSettings EditorSettings::load(const fs::path& file) {
     else if (key == "history_max_entries") s.historyMaxEntries = toInt(value, 1, 100000, s.historyMaxEntries);
     else if (key == "history_disk_mb") s.historyDiskMiB = toInt(value, 1, 1 << 20, s.historyDiskMiB);
     else if (key == "history_cache_mb") s.historyCacheMiB = toInt(value, 0, 1 << 20, s.historyCacheMiB);
+    else if (key == "layout_sidebar_width") s.layout.sidebarWidth = toFloat(value, s.layout.sidebarWidth);
+    else if (key == "layout_graph_fraction") s.layout.graphFraction = toFloat(value, s.layout.graphFraction);
+    else if (key == "layout_graph" && (value == "0" || value == "1")) s.layout.graphVisible = value == "1";
+    else if (key == "layout_graph_place") (void)parseGraphPlace(value, s.layout.graphPlace);
   }
+  s.layout = sanitized(s.layout);
   return s;
 }
 
@@ -73,6 +86,15 @@ Status EditorSettings::save(const fs::path& file) const {
     out << "last_folder=" << lastFolder << "\n";
     out << "history_max_entries=" << historyMaxEntries << "\nhistory_disk_mb=" << historyDiskMiB
         << "\nhistory_cache_mb=" << historyCacheMiB << "\n";
+    // Shortest text that reads back as the same float.
+    const auto number = [](float v) {
+      char b[32];
+      const auto r = std::to_chars(b, b + sizeof b, v);
+      return std::string(b, r.ptr);
+    };
+    out << "layout_sidebar_width=" << number(layout.sidebarWidth) << "\nlayout_graph_fraction="
+        << number(layout.graphFraction) << "\nlayout_graph=" << (layout.graphVisible ? 1 : 0)
+        << "\nlayout_graph_place=" << graphPlaceName(layout.graphPlace) << "\n";
     for (const std::string& r : recentFiles) out << "recent=" << r << "\n";
     return {};
   });

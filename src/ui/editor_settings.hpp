@@ -1,4 +1,4 @@
-// Editor settings kept between runs: window size, recent files, last folder. One small key=value file,
+// Editor settings kept between runs: window size, the panels' splits, recent files, last folder. One small key=value file,
 // editor.ini, in the editor's config folder (configDir()). Written atomically; a missing or damaged file
 // gives the defaults.
 #pragma once
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "ui/editor_layout.hpp"
 
 namespace orogen::ui {
 
@@ -28,6 +29,9 @@ struct EditorSettings {
   int historyMaxEntries = 100;
   int historyDiskMiB = 256;
   int historyCacheMiB = 512;
+  // The panels' splits (ui/editor_layout.hpp): layout_sidebar_width, layout_graph_fraction, layout_graph
+  // (shown or not), layout_graph_place (below, beside). A damaged value gives its default.
+  LayoutSplits layout;
 
   // Moves `path` (made absolute) to the front of the recent list, trimming to kMaxRecent; sets lastFolder.
   void addRecent(const std::filesystem::path& path);

@@ -18,6 +18,10 @@ TEST(EditorSettings, RoundTripAndDefaultsForDamagedFiles) {
   s.windowWidth = 800;
   s.windowHeight = 600;
   s.vsync = false;
+  s.layout.sidebarWidth = 431.25f;
+  s.layout.graphFraction = 0.3337f;
+  s.layout.graphVisible = false;
+  s.layout.graphPlace = GraphPlace::Beside;
   for (int i = 0; i < 12; ++i) s.addRecent("/x/f" + std::to_string(i) + ".xml");
   s.addRecent("/x/f5.xml");
   ASSERT_EQ(s.recentFiles.size(), EditorSettings::kMaxRecent);
@@ -31,6 +35,20 @@ TEST(EditorSettings, RoundTripAndDefaultsForDamagedFiles) {
   EXPECT_EQ(d.windowWidth, 1600);
   EXPECT_EQ(d.windowHeight, 900);
   EXPECT_FALSE(d.vsync);
+
+  // Damaged layout values: each gives its default (or is clamped into its range), never a crash.
+  std::ofstream(file) << "layout_sidebar_width=nan\nlayout_graph_fraction=0.5x\nlayout_graph=yes\n"
+                         "layout_graph_place=left\n";
+  EXPECT_EQ(EditorSettings::load(file).layout, LayoutSplits{});
+  std::ofstream(file) << "layout_sidebar_width=1e30\nlayout_graph_fraction=-3\nlayout_graph=0\n"
+                         "layout_graph_place=beside\nlayout_sidebar_width=\n";
+  const LayoutSplits l = EditorSettings::load(file).layout;
+  EXPECT_EQ(l.sidebarWidth, LayoutSplits::kMaxSidebarWidth);
+  EXPECT_EQ(l.graphFraction, LayoutSplits::kMinGraphFraction);
+  EXPECT_FALSE(l.graphVisible);
+  EXPECT_EQ(l.graphPlace, GraphPlace::Beside);
+  std::ofstream(file) << "layout_graph_fraction=inf\nlayout_sidebar_width=-inf\n";
+  EXPECT_EQ(EditorSettings::load(file).layout, LayoutSplits{});
   fs::remove_all(dir);
 }
 
