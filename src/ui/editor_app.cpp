@@ -189,6 +189,7 @@ class EditorSession {
       : launch_(launch), scripted_(launch.frames > 0), model_(model), window_(window), ctx_(ctx),
         makeDefault_(std::move(makeDefault)), wr_(ctx, window, model.settings().vsync), vp_(ctx) {
     vp_.setColorFormat(wr_.colorFormat());
+    ui_.graph.visible = model_.settings().layout.graphVisible;  // editor.ini's layout (drawEditor keeps it)
     model_.setWakeCallback([] { Window::postEmptyEvent(); });
     vp_.setWakeCallback([] { Window::postEmptyEvent(); });  // vp_ (and its jobs) end before the window
   }
@@ -698,6 +699,7 @@ class EditorSession {
       std::fprintf(stderr, "orogen: compare off, second view %s\n", vpB_ ? "on" : "off");
     }
     std::fprintf(stderr, "orogen: window title %s\n", model_.windowTitle().c_str());
+    std::fprintf(stderr, "orogen: layout %s\n", describeLayout(ui_.layout, model_.settings().layout).c_str());
     const OrbitCamera& c = model_.view().camera;
     std::fprintf(stderr, "orogen: camera yaw %.2f pitch %.2f distance %.1f target %.1f,%.1f,%.1f\n", c.yawDegrees,
                  c.pitchDegrees, c.distance, c.targetX, c.targetY, c.targetZ);

@@ -59,6 +59,9 @@ void drawMenuBar(EditorModel& m, UiState& ui, UiRequests& req, const std::functi
     if (ImGui::MenuItem("Frame terrain", "F")) req.frameTerrain = true;
     if (ImGui::MenuItem("Compare...", nullptr, ui.compareOpen)) ui.compareOpen = !ui.compareOpen;
     ImGui::MenuItem("Graph canvas", nullptr, &ui.graph.visible);
+    bool beside = m.settings().layout.graphPlace == GraphPlace::Beside;  // editor_layout.hpp
+    if (ImGui::MenuItem("Graph beside the view", nullptr, &beside, ui.graph.visible))
+      m.settings().layout.graphPlace = beside ? GraphPlace::Beside : GraphPlace::Below;
     bool vsync = m.settings().vsync;
     if (ImGui::MenuItem("Vsync", nullptr, &vsync)) {
       m.settings().vsync = vsync;

@@ -1,4 +1,5 @@
-// The editor's frame layout: sidebar of panels, the transparent viewport window, status bar, modals.
+// The editor's frame layout: the splits of editor_layout.hpp (sidebar | 3D view | graph below or beside, with
+// draggable splitters between them), the status bar, modals.
 // Each panel lives in its own file (panel_*.cpp, declared in panels_internal.hpp).
 #include "ui/panels.hpp"
 
@@ -63,6 +64,122 @@ void drawStatusBar(EditorModel& m, const ImVec2& pos, const ImVec2& size) {
   ImGui::End();
 }
 
+
+// Places the next window exactly on `r` (a layout rect: no move, no resize; a window smaller than ImGui's
+// minimum size is allowed, so the rects stay apart in a tiny window).
+void placeNextWindow(const LayoutRect& r) {
+  ImGui::SetNextWindowPos(ImVec2(r.x, r.y));
+  ImGui::SetNextWindowSize(ImVec2(std::max(r.w, 1.0f), std::max(r.h, 1.0f)));
+}
+constexpr ImGuiWindowFlags kFixedWindow = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                          ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse;
+
+// A splitter bar over `r` (`betweenColumns`: it separates left from right and is dragged sideways); true
+// while it is being dragged. `grab`: where the press fell from the bar's middle (set on the press), so the
+// bar keeps its place under the mouse instead of jumping its middle there.
+bool splitterBar(const char* id, const LayoutRect& r, bool betweenColumns, float& grab) {
+  if (r.empty()) return false;
+  placeNextWindow(r);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1, 1));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
+  ImGui::Begin(id, nullptr,
+               kFixedWindow | ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground |
+                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoFocusOnAppearing |
+                   ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoNav);
+  ImGui::InvisibleButton("##bar", ImVec2(std::max(r.w, 1.0f), std::max(r.h, 1.0f)));
+  const bool active = ImGui::IsItemActive(), hovered = ImGui::IsItemHovered();
+  if (ImGui::IsItemActivated()) {
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    grab = betweenColumns ? mouse.x - (r.x + r.w * 0.5f) : mouse.y - (r.y + r.h * 0.5f);
+  }
+  if (active || hovered) ImGui::SetMouseCursor(betweenColumns ? ImGuiMouseCursor_ResizeEW : ImGuiMouseCursor_ResizeNS);
+  const ImGuiCol col = active ? ImGuiCol_SeparatorActive : hovered ? ImGuiCol_SeparatorHovered : ImGuiCol_Separator;
+  ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(r.x, r.y), ImVec2(r.right(), r.bottom()), ImGui::GetColorU32(col));
+  ImGui::End();
+  ImGui::PopStyleVar(3);
+  return active;
+}
+
+// The sidebar: the stack, parameters and the other panels, one below the other.
+void drawSidebar(EditorModel& m, UiState& ui, const Viewport3D& vp, const LayoutRect& r) {
+  placeNextWindow(r);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1, 1));
+  ImGui::Begin("Sidebar", nullptr, kFixedWindow | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  ImGui::PopStyleVar();
+  ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+  if (ImGui::CollapsingHeader("Stack", ImGuiTreeNodeFlags_DefaultOpen)) drawStack(m, ui);
+  if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) drawParameters(m, ui);
+  if (ImGui::CollapsingHeader("Terrain", ImGuiTreeNodeFlags_DefaultOpen)) drawTerrain(m, ui);
+  if (ImGui::CollapsingHeader("Materials")) drawMaterials(m, ui);
+  if (ImGui::CollapsingHeader("View")) drawView(m, ui);
+  if (ImGui::CollapsingHeader("Info", ImGuiTreeNodeFlags_DefaultOpen)) drawInfo(m, ui, vp);
+  if (ImGui::CollapsingHeader("History", ImGuiTreeNodeFlags_DefaultOpen)) drawHistory(m, ui);
+  ImGui::PopItemWidth();
+  ImGui::End();
+}
+
+// The 3D view's rect: a transparent window (the picture is blitted underneath the UI, window_renderer.hpp)
+// whose button takes the mouse for the camera and the path editor; the error or wait text over it.
+void drawViewWindow(EditorModel& m, UiState& ui, const Viewport3D& vp, const LayoutRect& r) {
+  const ImVec2 vpPos(r.x, r.y), vpSize(r.w, r.h);
+  placeNextWindow(r);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1, 1));
+  ImGui::Begin("##viewport", nullptr,
+               kFixedWindow | ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground |
+                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollWithMouse);
+  ImGui::InvisibleButton("##view3d", ImVec2(std::max(vpSize.x, 1.0f), std::max(vpSize.y, 1.0f)),
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                             ImGuiButtonFlags_MouseButtonMiddle);
+  ui.viewportActive = ImGui::IsItemActive() && !r.empty();
+  ui.viewportHovered = (ImGui::IsItemHovered() && !r.empty()) || ui.viewportActive;
+  if (const Error* e = m.evaluationError()) {
+    // A failing node (e.g. an image whose file is missing): say so over the last good terrain, or alone.
+    ImGui::SetCursorPos(ImVec2(20, 20));
+    ImGui::PushTextWrapPos(std::max(vpSize.x - 40.0f, 200.0f));
+    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "The terrain could not be generated:\n%s%s",
+                       e->describe().c_str(), vp.hasTerrain() ? "\n(showing the last terrain that worked)" : "");
+    ImGui::PopTextWrapPos();
+  } else if (!vp.hasTerrain()) {
+    ImGui::SetCursorPos(ImVec2(20, 20));
+    ImGui::TextDisabled("Generating terrain...");
+  }
+  drawCompareOverlay(ui, vpPos, vpSize);
+  ImGui::End();
+  ImGui::PopStyleVar(2);
+  drawCompare(m, ui, vpPos);
+  drawHistoryBanner(m, ImVec2(vpPos.x + 10.0f, vpPos.y + 10.0f));
+  const ImVec2 fs = ImGui::GetIO().DisplayFramebufferScale;
+  ui.viewX = vpPos.x * fs.x;
+  ui.viewY = vpPos.y * fs.y;
+  ui.viewW = vpSize.x * fs.x;
+  ui.viewH = vpSize.y * fs.y;
+}
+
+// The graph canvas in its own split (below or beside the 3D view, never over it); its title bar's x closes
+// it (View > Graph canvas brings it back).
+void drawGraphWindow(EditorModel& m, UiState& ui, const LayoutRect& r) {
+  // Too small for its title bar and a canvas (a tiny main window): the split stays empty.
+  if (r.h < ImGui::GetFrameHeight() * 2.0f || r.w < ImGui::GetFrameHeight() * 2.0f) {
+    ui.graph.focused = false;
+    return;
+  }
+  placeNextWindow(r);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(2, 2));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1, 1));
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(22, 24, 28, 255));  // the canvas's background
+  if (ImGui::Begin("Graph", &ui.graph.visible,
+                   kFixedWindow | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse |
+                       ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoBringToFrontOnFocus))
+    drawGraphCanvas(m, ui);
+  else
+    ui.graph.focused = false;
+  ImGui::End();
+  ImGui::PopStyleColor();
+  ImGui::PopStyleVar(2);
+}
+
 }  // namespace
 
 void confirmUnsaved(EditorModel& model, UiState& ui, std::function<void()> action) {
@@ -80,86 +197,32 @@ void drawEditor(EditorModel& m, UiState& ui, UiRequests& req, const Viewport3D& 
   handleShortcuts(m, ui, req, makeDefault);
   drawMenuBar(m, ui, req, makeDefault);
 
+  // The splits (editor_layout.hpp): sidebar | 3D view | graph below or beside, tiling the window between the
+  // menu and status bars. The splitters are dragged first, so this frame's panels already use the new splits.
   const ImGuiViewport* mv = ImGui::GetMainViewport();
   const float statusH = ImGui::GetFrameHeight() + ImGui::GetStyle().WindowPadding.y * 2.0f;
   const ImVec2 work = mv->WorkPos, size = mv->WorkSize;
-  const float sideW = std::min(ui.sidebarWidth * ImGui::GetIO().FontGlobalScale, size.x * 0.5f);
-  ImGui::SetNextWindowPos(work);
-  ImGui::SetNextWindowSize(ImVec2(sideW, size.y - statusH));
-  ImGui::Begin("Sidebar", nullptr,
-               ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoCollapse);
-  ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
-  if (ImGui::CollapsingHeader("Stack", ImGuiTreeNodeFlags_DefaultOpen)) drawStack(m, ui);
-  if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) drawParameters(m, ui);
-  if (ImGui::CollapsingHeader("Terrain", ImGuiTreeNodeFlags_DefaultOpen)) drawTerrain(m, ui);
-  if (ImGui::CollapsingHeader("Materials")) drawMaterials(m, ui);
-  if (ImGui::CollapsingHeader("View")) drawView(m, ui);
-  if (ImGui::CollapsingHeader("Info", ImGuiTreeNodeFlags_DefaultOpen)) drawInfo(m, ui, vp);
-  if (ImGui::CollapsingHeader("History", ImGuiTreeNodeFlags_DefaultOpen)) drawHistory(m, ui);
-  ImGui::PopItemWidth();
-  // Drag the sidebar's right edge to resize it.
-  ui.sidebarWidth = std::clamp(ImGui::GetWindowWidth() / ImGui::GetIO().FontGlobalScale, 260.0f, 900.0f);
-  ImGui::End();
+  const float scale = ImGui::GetIO().FontGlobalScale;
+  LayoutSplits& splits = m.settings().layout;
+  splits.graphVisible = ui.graph.visible;
+  const LayoutRect area{work.x, work.y, size.x, std::max(size.y - statusH, 0.0f)};
+  ui.layout = layoutEditor(area, splits, scale);
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  if (splitterBar("##split-sidebar", ui.layout.sidebarSplitter, true, ui.splitterGrab[0]))
+    splits = dragSidebarSplitter(area, splits, mouse.x - ui.splitterGrab[0], scale);
+  const bool beside = splits.graphPlace == GraphPlace::Beside;
+  if (splits.graphVisible && splitterBar("##split-graph", ui.layout.graphSplitter, beside, ui.splitterGrab[1]))
+    splits = dragGraphSplitter(area, splits, mouse.x - (beside ? ui.splitterGrab[1] : 0.0f),
+                               mouse.y - (beside ? 0.0f : ui.splitterGrab[1]), scale);
+  ui.layout = layoutEditor(area, splits, scale);
+  const EditorLayout& L = ui.layout;
 
-  // The viewport: a transparent window; the 3D picture is blitted underneath the UI (window_renderer.hpp).
-  const ImVec2 vpPos(work.x + sideW, work.y), vpSize(size.x - sideW, size.y - statusH);
-  ImGui::SetNextWindowPos(vpPos);
-  ImGui::SetNextWindowSize(vpSize);
-  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
-  ImGui::Begin("##viewport", nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoMove |
-                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus |
-                   ImGuiWindowFlags_NoScrollWithMouse);
-  ImGui::InvisibleButton("##view3d", ImVec2(std::max(vpSize.x, 1.0f), std::max(vpSize.y, 1.0f)),
-                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                             ImGuiButtonFlags_MouseButtonMiddle);
-  ui.viewportActive = ImGui::IsItemActive();
-  ui.viewportHovered = ImGui::IsItemHovered() || ui.viewportActive;
-  if (const Error* e = m.evaluationError()) {
-    // A failing node (e.g. an image whose file is missing): say so over the last good terrain, or alone.
-    ImGui::SetCursorPos(ImVec2(20, 20));
-    ImGui::PushTextWrapPos(std::max(vpSize.x - 40.0f, 200.0f));
-    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "The terrain could not be generated:\n%s%s",
-                       e->describe().c_str(), vp.hasTerrain() ? "\n(showing the last terrain that worked)" : "");
-    ImGui::PopTextWrapPos();
-  } else if (!vp.hasTerrain()) {
-    ImGui::SetCursorPos(ImVec2(20, 20));
-    ImGui::TextDisabled("Generating terrain...");
-  }
-  drawCompareOverlay(ui, vpPos, vpSize);
-  ImGui::End();
-  ImGui::PopStyleVar();
-  drawCompare(m, ui, vpPos);
-  drawHistoryBanner(m, ImVec2(vpPos.x + 10.0f, vpPos.y + 10.0f));
-  const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
-  ui.viewX = vpPos.x * scale.x;
-  ui.viewY = vpPos.y * scale.y;
-  ui.viewW = vpSize.x * scale.x;
-  ui.viewH = vpSize.y * scale.y;
-
-  // The graph canvas: a window over the lower part of the 3D view (moved, resized or closed at will; View >
-  // Graph canvas brings it back), back at its place when the main window changes size.
-  if (ui.graph.visible) {
-    const bool relayout = ui.graph.laidOutFor.x != size.x || ui.graph.laidOutFor.y != size.y;
-    ui.graph.laidOutFor = {size.x, size.y};
-    const float h = std::round(vpSize.y * 0.4f);
-    ImGui::SetNextWindowPos(ImVec2(vpPos.x + 6.0f, vpPos.y + vpSize.y - h - 6.0f), relayout ? ImGuiCond_Always : ImGuiCond_Appearing);
-    ImGui::SetNextWindowSize(ImVec2(vpSize.x - 12.0f, h), relayout ? ImGuiCond_Always : ImGuiCond_Appearing);
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(2, 2));
-    ImGui::PushStyleColor(ImGuiCol_WindowBg, IM_COL32(22, 24, 28, 255));  // the canvas's background
-    if (ImGui::Begin("Graph", &ui.graph.visible,
-                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoSavedSettings |
-                         ImGuiWindowFlags_NoFocusOnAppearing))
-      drawGraphCanvas(m, ui);
-    else
-      ui.graph.focused = false;
-    ImGui::End();
-    ImGui::PopStyleColor();
-    ImGui::PopStyleVar();
-  } else {
+  drawSidebar(m, ui, vp, L.sidebar);
+  drawViewWindow(m, ui, vp, L.view);
+  if (ui.graph.visible)
+    drawGraphWindow(m, ui, L.graph);
+  else
     ui.graph.focused = false;
-  }
 
   if (auto st = m.takeExportResult(); st && !*st) showError(ui, "Export failed", st->error().describe());
   drawStatusBar(m, ImVec2(work.x, work.y + size.y - statusH), ImVec2(size.x, statusH));

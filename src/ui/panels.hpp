@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ui/comparison.hpp"
+#include "ui/editor_layout.hpp"
 #include "ui/editor_model.hpp"
 #include "ui/graph_canvas.hpp"
 #include "ui/viewport.hpp"
@@ -39,8 +40,11 @@ struct UiState {
   char renameBuffer[128] = {};
   char outputNameBuffer[65] = {};  // the Stack panel's "Add output" name
   std::string renaming;                // node id being renamed
-  float sidebarWidth = 390.0f;
-  // Viewport rectangle (framebuffer pixels) computed by drawEditor().
+  // This frame's panel rects (logical pixels; editor_layout.hpp), from the window's size and the splits in
+  // EditorModel::settings().layout, computed by drawEditor().
+  EditorLayout layout;
+  float splitterGrab[2] = {0, 0};  // the sidebar's and the graph's splitter: the press's offset from its middle
+  // The 3D view's rectangle (framebuffer pixels): layout.view times the framebuffer scale.
   float viewX = 0, viewY = 0, viewW = 0, viewH = 0;
   bool viewportHovered = false;
   bool viewportActive = false;  // a mouse button went down on the 3D view and is held

@@ -43,6 +43,11 @@ if(TARGET orogen_ui AND TARGET orogen AND OROGEN_XVFB_RUN)
   add_test(NAME gui.graph COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_graph.sh $<TARGET_FILE:orogen>
                                   ${CMAKE_CURRENT_BINARY_DIR}/gui-graph)
   set_tests_properties(gui.graph PROPERTIES LABELS gui TIMEOUT 300)
+  # The panels as splits (issue 29 item 5): the graph below or beside the 3D view, never over it; dragged
+  # splitters kept in editor.ini across a restart; damaged values give the default layout.
+  add_test(NAME gui.layout COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_layout.sh $<TARGET_FILE:orogen>
+                                   $<TARGET_FILE:gui_shot_check> ${CMAKE_CURRENT_BINARY_DIR}/gui-layout)
+  set_tests_properties(gui.layout PROPERTIES LABELS gui TIMEOUT 300)
   # The image node in the editor: a project that generate evaluates shows; a missing file ends the run with
   # the error instead of a 120 s wait.
   add_test(NAME gui.image_node COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_image_node.sh $<TARGET_FILE:orogen>

@@ -7,6 +7,8 @@
 #   right-drag pans: the target moves, yaw, pitch and distance stay;
 #   F frames the terrain again (distance 0: fitted);
 #   a double-click sets the orbit target on the terrain (a point at terrain height, 521..1487 m for fbm).
+# The pointer positions lie in the 3D view of the default layout at 1600x900 (x 395..1600, y 19..522, the
+# graph canvas below it; ui/editor_layout.hpp).
 #   gui_camera.sh OROGEN OUT_DIR
 set -u
 BIN=$1 OUT=$2
@@ -21,7 +23,7 @@ run() {
   ! grep -q '^vulkan:' "$OUT/$1.txt" || { cat "$OUT/$1.txt"; fail "$1: validation messages"; }
   sed -n 's/^orogen: camera yaw \(.*\) pitch \(.*\) distance \(.*\) target \(.*\),\(.*\),\(.*\)$/\1 \2 \3 \4 \5 \6/p' "$OUT/$1.txt"
 }
-orbit="move 900 450; down 1; move 950 470; move 1000 490; up 1"
+orbit="move 900 230; down 1; move 950 250; move 1000 270; up 1"
 read -r y p d tx ty tz <<<"$(run orbit "$orbit; wait")"
 echo "orbit: yaw $y pitch $p distance $d target $tx,$ty,$tz"
 [ "$y" = -75.00 ] && [ "$p" = 47.00 ] || fail "orbit: want yaw -75.00 pitch 47.00"
@@ -30,7 +32,7 @@ read -r y p d tx ty tz <<<"$(run zoom "$orbit; wheel 2; wait")"
 echo "zoom: distance $d target $tx,$ty,$tz"
 awk -v d="$d" -v d0="$d0" 'BEGIN { exit !(d > 0.7225 * d0 - 1 && d < 0.7225 * d0 + 1) }' || fail "zoom: want $d0 * 0.7225"
 [ "$tx,$tz" != "0.0,0.0" ] || fail "zoom: the target did not move toward the cursor"
-read -r y p d tx ty tz <<<"$(run pan "move 900 450; down 3; move 1000 450; up 3; wait")"
+read -r y p d tx ty tz <<<"$(run pan "move 900 270; down 3; move 1000 270; up 3; wait")"
 echo "pan: yaw $y pitch $p distance $d target $tx,$ty,$tz"
 [ "$y" = -45.00 ] && [ "$p" = 35.00 ] || fail "pan: yaw/pitch changed"
 [ "$tx,$tz" != "0.0,0.0" ] || fail "pan: the target did not move"
@@ -40,7 +42,7 @@ echo "frame: yaw $y distance $d"
 # The double-click waits for the start-up pictures first: its two clicks must fall within ImGui's 0.3 s, and a
 # frame of the first refinement on a loaded machine can take longer than that.
 settle=$(printf 'wait; %.0s' $(seq 30))
-read -r y p d tx ty tz <<<"$(run pick "${settle}move 1000 500; click2; wait")"
+read -r y p d tx ty tz <<<"$(run pick "${settle}move 1000 290; click2; wait")"
 echo "double-click: target $tx,$ty,$tz"
 awk -v y="$ty" 'BEGIN { exit !(y > 521 && y < 1487) }' || fail "double-click: the target is not on the terrain"
 echo "gui_camera: ok"

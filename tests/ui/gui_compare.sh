@@ -22,10 +22,11 @@ rm -rf "$OUT" && mkdir -p "$OUT"
 gui_env "$OUT"
 fail() { echo "gui_compare: FAIL: $*"; exit 1; }
 "$BIN" generate --preset fbm --size 257 --save-project "$OUT/p.xml" >/dev/null 2>&1 || fail "cannot write the project"
-# Layout at 1600x900, scale 1: the sidebar is 390 px wide, the menu bar 19 px high, the status bar 31 px; the
-# view is x 390..1600, y 19..869. The Compare window sits at the view's top left + 10 (panel_compare.cpp);
-# the legend at 120 px from the view's right edge, 60 px below its top, 22 x 240 (kLegend* in panels_internal.hpp).
-TERRAIN="750 330 1250 500"  # inside the fitted terrain, above the graph canvas (the lower 40 % of the view)
+# Layout at 1600x900, scale 1 (ui/editor_layout.hpp): the sidebar is 390 px wide and its splitter 5, the menu
+# bar 19 px high; the view is x 395..1600, y 19..522, the graph canvas below it. The Compare window sits at the
+# view's top left + 10 (panel_compare.cpp); the legend at 120 px from the view's right edge, 60 px below its
+# top, 22 x 240 (kLegend* in panels_internal.hpp).
+TERRAIN="900 250 1100 400"  # inside the fitted terrain, right of the Compare window
 LEGEND="1480 79 22 240"
 open_compare="move 113 10; down 1; up 1; wait; wait; move 140 50; wait; down 1; up 1; wait; wait"
 press_compare="move 435 134; wait; down 1; up 1; wait; wait"

@@ -4,16 +4,21 @@
 //   - the 3D view (right of the sidebar) is not one flat colour: many distinct colours, and a good share of
 //     pixels that differ from the sky/background colour in its top-right corner.
 // Prints what it measured; exit 0 when it looks right, 1 when not, 2 on bad usage.
+// gui_shot_check SHOT.png --dark-share X Y W H: prints "dark share S", the share of pixels in the rectangle
+// (inset by 10 px) whose brightest channel is below 70 (the graph canvas's background is 22,24,28); exit 0.
 #include <stb_image.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <set>
+#include <string>
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: gui_shot_check SHOT.png SIDEBAR_WIDTH\n");
+  const bool darkShareMode = argc == 7 && std::string(argv[2]) == "--dark-share";
+  if (argc != 3 && !darkShareMode) {
+    std::fprintf(stderr, "usage: gui_shot_check SHOT.png SIDEBAR_WIDTH | SHOT.png --dark-share X Y W H\n");
     return 2;
   }
   int w = 0, h = 0, n = 0;
@@ -21,6 +26,19 @@ int main(int argc, char** argv) {
   if (!px) {
     std::fprintf(stderr, "gui_shot_check: cannot read %s\n", argv[1]);
     return 1;
+  }
+  if (darkShareMode) {
+    const int rx = std::atoi(argv[3]), ry = std::atoi(argv[4]), rw = std::atoi(argv[5]), rh = std::atoi(argv[6]);
+    long dark = 0, total = 0;
+    for (int y = std::max(ry + 10, 0); y < std::min(ry + rh - 10, h); ++y)
+      for (int x = std::max(rx + 10, 0); x < std::min(rx + rw - 10, w); ++x) {
+        const unsigned char* p = px + (std::size_t(y) * std::size_t(w) + std::size_t(x)) * 3;
+        dark += std::max({p[0], p[1], p[2]}) < 70;
+        ++total;
+      }
+    stbi_image_free(px);
+    std::printf("dark share %.3f\n", total ? double(dark) / double(total) : 0.0);
+    return 0;
   }
   const int side = std::atoi(argv[2]);
   const auto at = [&](int x, int y) { return px + (std::size_t(y) * std::size_t(w) + std::size_t(x)) * 3; };
