@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # GUI graph canvas test: the real editor under Xvfb on lavapipe with validation on, driven by real X11 input
 # (OROGEN_TEST_INPUT, see gui_camera.sh), on a copy of tests/ui/data/graph_edit.xml (Hills -> Out). The
-# canvas window sits over the lower part of the 3D view (1600x900, framed with the Output box right of Out:
+# canvas is the split below the 3D view (1600x900: x 395..1600, y 527..865; framed with the Output box right of Out:
 # Hills' box at about 715,637, Out's at 935,637, both at zoom 1; their height outputs at 875,667 and 1095,667, Out's input at 935,667). Each
 # run ends with Ctrl+S, so the project file says what the canvas did.
 #   add: a right-click on empty canvas, "terrace" typed into the menu's search, Enter: a Terracing node
