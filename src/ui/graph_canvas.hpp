@@ -117,7 +117,6 @@ Vec2 snapToGrid(Vec2 p);
 // The canvas's state between frames (part of UiState; not in the document).
 struct State {
   bool visible = true;
-  Vec2 laidOutFor;  // the main window's size the canvas window was placed for (panels.cpp)
   View view;
   bool framed = false;  // the view was fitted to the graph once (on first show)
   bool frameRequested = false;
