@@ -48,6 +48,7 @@ std::vector<const NodeType*> allNodeTypes() {
       &coastNode(),
       &lsystemNode(),
       &pathNode(),
+      &stampNode(),
       &fillNode(),
       &flowNode(),
       &riversNode(),

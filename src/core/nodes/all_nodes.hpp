@@ -57,6 +57,8 @@ const NodeType& coastNode();
 const NodeType& lsystemNode();
 // Paths (path_node.cpp, core/paths/): a road or trail carved along a spline, with `path` and `banks` ports.
 const NodeType& pathNode();
+// Stamps (stamp.cpp, core/stamp/): a built-in shape or an image placed at a position, rotation and size.
+const NodeType& stampNode();
 // Hydrology (hydrology_nodes.cpp): depression filling, drainage area, river channels.
 const NodeType& fillNode();
 const NodeType& flowNode();
