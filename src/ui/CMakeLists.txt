@@ -3,7 +3,8 @@
 add_library(orogen_editor_model STATIC
   background_task.cpp command_stack.cpp edit_commands.cpp editor_model.cpp editor_model_history.cpp editor_settings.cpp
   eval_scheduler.cpp
-  comparison.cpp history.cpp graph_canvas.cpp)
+  comparison.cpp history.cpp graph_canvas.cpp
+  stamp_edit.cpp)
 target_include_directories(orogen_editor_model PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(orogen_editor_model PUBLIC orogen_core orogen_io Threads::Threads)
 # The io-backed project codec, once io's project format exists in the tree.
@@ -23,7 +24,7 @@ if(TARGET orogen_render)
   add_library(orogen_ui STATIC editor_app.cpp panels.cpp panel_common.cpp panel_menu.cpp panel_stack.cpp
                                panel_parameters.cpp panel_terrain.cpp panel_materials.cpp panel_view.cpp panel_info.cpp
                                panel_dialogs.cpp panel_compare.cpp panel_graph.cpp panel_graph_draw.cpp panel_history.cpp platform_glfw.cpp path_editor.cpp viewport.cpp window_renderer.cpp
-                               x11_present.cpp)
+                               x11_present.cpp stamp_editor.cpp)
   target_link_libraries(orogen_ui PUBLIC orogen_editor_model orogen_render orogen_io
                         PRIVATE PkgConfig::OROGEN_IMGUI PkgConfig::OROGEN_GLFW PkgConfig::OROGEN_X11)
   orogen_project_target(orogen_ui)

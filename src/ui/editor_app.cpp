@@ -33,6 +33,7 @@
 #include "ui/path_editor.hpp"
 #include "ui/platform.hpp"
 #include "ui/project_codec.hpp"
+#include "ui/stamp_editor.hpp"
 #include "ui/viewport.hpp"
 #include "ui/window_renderer.hpp"
 
@@ -384,7 +385,8 @@ class EditorSession {
     ImGui::NewFrame();
     drawEditor(model_, ui_, req_, vp_, makeDefault_);
     const bool comparing = ui_.compare->active();
-    const bool pathHoldsMouse = !comparing && paths_.update(model_, ui_, vp_, model_.view());
+    const bool pathHoldsMouse = !comparing && (paths_.update(model_, ui_, vp_, model_.view()) |
+                                               stamps_.update(model_, ui_, vp_, model_.view()));
     std::optional<ViewSettings> moved;
     if (vpB_) {  // side by side: one camera for both halves (orbit either, both move); picks in the half under the mouse
       UiState half = ui_;
@@ -704,6 +706,9 @@ class EditorSession {
     for (const Node& n : model_.document().nodes)
       if (n.type && n.type->type() == "path")
         std::fprintf(stderr, "orogen: path %s points %s\n", n.id.c_str(), n.params.getText("points").c_str());
+      else if (n.type && n.type->type() == "stamp")
+        std::fprintf(stderr, "orogen: stamp %s x %.17g y %.17g rotation %.17g\n", n.id.c_str(), n.params.get("x"),
+                     n.params.get("y"), n.params.get("rotation"));
   }
 
   void rememberWindowSize() {
@@ -729,6 +734,7 @@ class EditorSession {
   bool reupload_ = false;            // put the current terrain back into the viewport (after a comparison)
   CameraController camera_;
   PathEditor paths_;
+  StampEditor stamps_;  // the selected stamp node's handle (ui/stamp_editor.hpp)
   UiState ui_;
   UiRequests req_;
   std::string title_;
