@@ -709,6 +709,8 @@ class EditorSession {
       else if (n.type && n.type->type() == "stamp")
         std::fprintf(stderr, "orogen: stamp %s x %.17g y %.17g rotation %.17g\n", n.id.c_str(), n.params.get("x"),
                      n.params.get("y"), n.params.get("rotation"));
+    if (const auto& h = stamps_.lastScreen())
+      std::fprintf(stderr, "orogen: stamp handle centre %.0f %.0f knob %.0f %.0f\n", h->centreX, h->centreY, h->knobX, h->knobY);
   }
 
   void rememberWindowSize() {

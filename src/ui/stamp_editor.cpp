@@ -34,6 +34,7 @@ bool StampEditor::update(EditorModel& m, const UiState& ui, const Viewport3D& vp
   if (!placement || !node->enabled || !vp.hasTerrain() || !m.shownOutput().node.empty()) {
     nodeId_.clear();
     reset();
+    screen_.reset();
     return false;
   }
   if (nodeId_ != node->id) {
@@ -58,6 +59,8 @@ bool StampEditor::update(EditorModel& m, const UiState& ui, const Viewport3D& vp
   };
   const auto knob = stamp::knobPosition(frame);
   const std::optional<ImVec2> centreAt = onScreen(p.x, p.y), knobAt = onScreen(knob[0], knob[1]);
+  screen_.reset();
+  if (centreAt && knobAt) screen_ = Screen{centreAt->x, centreAt->y, knobAt->x, knobAt->y};
 
   if (dragging_ == Grip::None) {
     hovered_ = Grip::None;

@@ -48,6 +48,12 @@ class StampEditor {
 
   // The node being edited (empty: the selected node is not an enabled stamp).
   const std::string& nodeId() const { return nodeId_; }
+  // Where the centre and the knob were drawn last frame (logical pixels; nullopt: not on screen): GUI tests
+  // aim their drags with it (the editor's exit report).
+  struct Screen {
+    float centreX = 0, centreY = 0, knobX = 0, knobY = 0;
+  };
+  const std::optional<Screen>& lastScreen() const { return screen_; }
 
  private:
   enum class Grip { None, Centre, Knob };
@@ -55,7 +61,8 @@ class StampEditor {
   std::string nodeId_;
   Grip dragging_ = Grip::None;
   Grip hovered_ = Grip::None;
-  double grabX_ = 0.0, grabY_ = 0.0;  // centre minus the first pick of a centre drag (no jump on the press)
+  double grabX_ = 0.0, grabY_ = 0.0;
+  std::optional<Screen> screen_;  // centre minus the first pick of a centre drag (no jump on the press)
 };
 
 }  // namespace orogen::ui

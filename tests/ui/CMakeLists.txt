@@ -39,6 +39,10 @@ if(TARGET orogen_ui AND TARGET orogen AND OROGEN_XVFB_RUN)
   add_test(NAME gui.path_edit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_path_edit.sh $<TARGET_FILE:orogen>
                                       ${CMAKE_CURRENT_BINARY_DIR}/gui-path-edit)
   set_tests_properties(gui.path_edit PROPERTIES LABELS gui TIMEOUT 300)
+  # The stamp's handle: its centre dragged, its knob turned and both undone, by real X11 input.
+  add_test(NAME gui.stamp_edit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_stamp_edit.sh $<TARGET_FILE:orogen>
+                                       ${CMAKE_CURRENT_BINARY_DIR}/gui-stamp-edit)
+  set_tests_properties(gui.stamp_edit PROPERTIES LABELS gui TIMEOUT 300)
   # The graph canvas driven by real X11 input: add a node from the right-click menu by typing, link it, refuse
   # a cycle, detach, duplicate, box select and delete; each run saved with Ctrl+S and the file checked.
   add_test(NAME gui.graph COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_graph.sh $<TARGET_FILE:orogen>
