@@ -262,11 +262,11 @@ TEST(NonlinearHillslope, RelaxSteepFacesCapsEveryFace) {
   auto left = solver.relaxSteepFaces(h, sc, h.size(), rows);
   ASSERT_TRUE(left.ok());
   EXPECT_EQ(*left, 0u);
-  EXPECT_LE(maxFaceSlope(h, w, hh, dx), sc * (1.0 + 1e-6));
+  EXPECT_LE(maxFaceSlope(h, w, hh, dx), sc * 1.01 * (1.0 + 1e-9));
   double change = 0.0;
   for (int y = 1; y < hh - 1; ++y)
     for (int x = 1; x < w - 1; ++x) change += h[std::size_t(y * w + x)] - before[std::size_t(y * w + x)];
-  EXPECT_NEAR(change * dx * dx, -solver.lastBoundaryOutflowM3(), 1e-6 * 250.0 * 250.0 * 3.0);
+  EXPECT_NEAR(change * dx * dx, 0.0, 1e-9 * 250.0 * 250.0 * 3.0 * dx * dx);  // interior mass kept
   // Far from the cone nothing was steep: nothing moved (relaxed to Sc, the 250 m cone of 3 Sc spreads to 3^(1/3)
   // 250 = 360 m).
   for (int y = 0; y < hh; ++y)

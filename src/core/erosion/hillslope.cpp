@@ -209,6 +209,8 @@ void sweepColumns(const FaceLaw& law, const double* s, double* u, double* a, dou
 }
 
 constexpr double kCapSlack = 1.0 + 1e-6;  // (on squares) faces within this of the cap are left alone
+// relaxSteepFaces() leaves faces within 1 % of the cap: closer, it creeps on (each visit halves an excess).
+constexpr double kRelaxSlack = 1.01;
 
 // Which directions of a line are steeper than the caps somewhere: bit 1 for sign +1 (v_k - v_k+1 > cap),
 // bit 2 for sign -1. The caps are at least floor2 (on squares), so most faces need no cap.
@@ -423,7 +425,7 @@ Result<std::size_t> NonlinearHillslope::relaxSteepFaces(std::span<double> h, dou
   const int w = w_, hh = hh_;
   if (w < 3 || hh < 3) return std::size_t(0);
   const std::size_t W = std::size_t(w);
-  const double cap = criticalSlope * dx_, limit = cap * kCapSlack;
+  const double cap = criticalSlope * dx_, limit = cap * kRelaxSlack;
   const auto interior = [&](std::size_t i) {
     const std::size_t x = i % W, y = i / W;
     return x > 0 && y > 0 && x + 1 < W && y + 1 < std::size_t(hh);
@@ -432,7 +434,7 @@ Result<std::size_t> NonlinearHillslope::relaxSteepFaces(std::span<double> h, dou
   const auto steep = [&](std::size_t i) {
     const double v = h[i];
     for (const std::size_t n : {i - W, i - 1, i + 1, i + W})
-      if (std::abs(v - h[n]) > limit) return true;
+      if (std::abs(v - h[n]) > limit && interior(n)) return true;
     return false;
   };
   // The first scan: per row, then gathered in row order. a_ marks queued cells (1.0).
@@ -456,7 +458,6 @@ Result<std::size_t> NonlinearHillslope::relaxSteepFaces(std::span<double> h, dou
     queued[i] = 1.0;
     queue.push_back(std::uint32_t(i));
   };
-  double out = 0.0;
   std::size_t head = 0, visits = 0;
   for (; head < queue.size() && visits < maxVisits; ++head, ++visits) {
     if ((visits & 0xffff) == 0 && rows.cancelled()) return Error::cancelled();
@@ -465,18 +466,11 @@ Result<std::size_t> NonlinearHillslope::relaxSteepFaces(std::span<double> h, dou
     for (const std::size_t n : {i - W, i - 1, i + 1, i + W}) {
       const double d = h[i] - h[n];
       if (std::abs(d) <= limit) continue;
+      if (!interior(n)) continue;  // a fixed edge would feed its neighbour without end: the caller moves edges
       const std::size_t hi = d > 0.0 ? i : n, lo = d > 0.0 ? n : i;
       const double excess = std::abs(d) - cap;
-      if (interior(lo) && interior(hi)) {
-        h[hi] -= 0.5 * excess;
-        h[lo] += 0.5 * excess;
-      } else if (interior(hi)) {  // onto a fixed edge: it leaves
-        h[hi] -= excess;
-        out += excess;
-      } else {                    // from a fixed edge: the interior cell comes up to the cap
-        h[lo] += excess;
-        out -= excess;
-      }
+      h[hi] -= 0.5 * excess;
+      h[lo] += 0.5 * excess;
       push(hi);  // a visit looks at all four faces of the cell: its changed neighbours' too
       push(lo);
     }
@@ -484,7 +478,6 @@ Result<std::size_t> NonlinearHillslope::relaxSteepFaces(std::span<double> h, dou
   std::size_t left = 0;
   for (std::size_t k = head; k < queue.size(); ++k)
     if (steep(queue[k])) ++left;
-  outflow_ = out * dx_ * dx_;
   return left;
 }
 

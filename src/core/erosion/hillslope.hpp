@@ -83,13 +83,15 @@ class NonlinearHillslope {
   // Deterministic and bit-identical for any thread count; returns Error::cancelled() if cancelled (h is
   // then unchanged). Error::usage for D < 0, Sc <= 0, dt < 0, non-finite values or a wrong h size.
   Status step(std::span<double> h, const HillslopeParams& p, double dtYears, RowRunner& rows);
-  // What the projection leaves steep, cell by cell: every face between 4-neighbours dropping more than
-  // criticalSlope * spacing gets half its excess moved across it (all of it next to a fixed edge: outflow), and
-  // the two cells are looked at again (all four faces of each), from a worklist in a fixed order (sequential, so
-  // deterministic), at most maxVisits cell visits. The first scan is parallel and linear in the samples; the
-  // rest costs what is steep. Returns the cells still steep (0: every face within the cap, so every
-  // central-difference gradient within sqrt 2 Sc). h changes only where steep; mass conserved up to the edges
-  // (lastBoundaryOutflowM3()). Cancelled: Error::cancelled(), h partly relaxed (finite, within its old range).
+  // What the projection leaves steep, cell by cell: every face between interior 4-neighbours dropping more than
+  // 1.01 criticalSlope * spacing gets half its excess moved across it and the two cells are looked at again (all
+  // four faces of each), from a worklist in a fixed order (sequential, so deterministic), at most maxVisits cell
+  // visits. Faces to the fixed edges are left alone (an edge would feed its neighbour without end: the caller
+  // moves the edges). The first scan is parallel and linear in the samples; the rest costs what is steep
+  // (eroded-alps at 1025²: 0.13-0.44 visits a sample). Returns the cells still steep (0: every interior face
+  // within 1.01 of the cap, so every interior central-difference gradient within 1.01 sqrt 2 Sc). h changes only
+  // where steep; interior mass conserved exactly. Cancelled: Error::cancelled(), h partly relaxed (finite,
+  // within its old range).
   Result<std::size_t> relaxSteepFaces(std::span<double> h, double criticalSlope, std::size_t maxVisits, RowRunner& rows);
   // Linearised implicit solves per step (always 1: one Newton-linearised split step, no sub-steps; the
   // limiter's re-solves of single lines are not counted).
