@@ -3,7 +3,7 @@
 # erosion preset and size, and for the real 3" DEM (Jacksboro fault, python-matplotlib-data, converted to
 # 80 m cells by tools/dem/npz_to_heightmap.py), for tuning the presets against real land.
 #   bench/realism_table.sh build/orogen "513 1025"
-set -eu
+set -euo pipefail
 o=${1:-build/orogen}; sizes=${2:-513 1025}
 here=$(cd "$(dirname "$0")/.." && pwd)
 npz=/usr/share/matplotlib/mpl-data/sample_data/jacksboro_fault_dem.npz

@@ -8,7 +8,7 @@
 #    (tools/dem/crop.py; CROP=nw, the default: from its north-west corner; CROP=relief: the window of largest
 #    height variance) | the preset at 80 m cells (--size round(size_m / 80) + 1), 200 px high (nearest).
 #    The table gives both crops' figures.
-set -eu
+set -euo pipefail
 o=${1:-build/orogen}; crop=${CROP:-nw}
 here=$(cd "$(dirname "$0")/.." && pwd)
 out="$here/docs/images/erosion"
@@ -18,7 +18,7 @@ declare -A input=([eroded-alps]=foothills [river-valleys]=fbm [river-coast]=fbm 
 row() { python3 "$here/tools/dem/realism_row.py" "$@"; }
 gen() {  # PRESET SIZE: $tmp/PRESET-SIZE.asc and its input node's heights, then its realism row
   "$o" generate --preset "$1" --size "$2" --seed 1 --export "${input[$1]}=$tmp/in.exr" -o "$tmp/$1-$2.asc" \
-    --no-sidecar >/dev/null 2>&1
+    --no-sidecar >/dev/null 2>"$tmp/err" || { cat "$tmp/err" >&2; exit 1; }
   "$o" analyze "$tmp/$1-$2.asc" --json --reference "$tmp/in.exr" | row "$1 $2²"
 }
 python3 "$here/tools/dem/npz_to_heightmap.py" /usr/share/matplotlib/mpl-data/sample_data/jacksboro_fault_dem.npz \

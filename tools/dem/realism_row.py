@@ -12,7 +12,10 @@ if sys.argv[1:2] == ["--header"]:
     print(FMT % ("map", "dx_m", "iqr_deg", "mode", "mode_sh", "flats%", "walls%", "ht/km", "Rb", "beta", "aligned",
                  "corr", "theta"))
     sys.exit(0)
-j = json.load(sys.stdin)
+try:
+    j = json.load(sys.stdin)
+except ValueError:
+    sys.exit("realism_row.py: %s: no JSON from orogen analyze" % sys.argv[1])
 r = j["realism"]
 f = lambda v, p, k=1: "-" if v is None else p % (v * k)
 print(FMT % (sys.argv[1], "%.1f" % j["spacing_m"], f(r["slope_iqr_deg"], "%.1f"), f(r["slope_mode_deg"], "%.1f"),
