@@ -436,7 +436,7 @@ TEST(StreamPower, RejectsOutOfRangeParameters) {
   auto r = streamPower(p, h, {}, rows);
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().context().parameter, "n");
-  EXPECT_EQ(streamPowerParamTable().size(), 15u);
+  EXPECT_EQ(streamPowerParamTable().size(), 16u);
   p.n = 1.0;
   p.channelAreaM2 = -1.0;
   r = streamPower(p, h, {}, rows);

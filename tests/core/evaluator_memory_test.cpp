@@ -244,13 +244,16 @@ TEST(EvaluatorMemory, TheCountingAllocatorSeesHeapAndHugePageBuffers) {
 // growth of the peak from 257² to 513² over the growth in samples, so buffers of a fixed size (droplet batches,
 // brushes) and of a few rows drop out, as they do at 2049², where the declared figures were measured.
 TEST(EvaluatorMemory, DeclaredScratchCoversWhatEachNodeAllocates) {
-  constexpr int kSmall = 257, kLarge = 513;
   constexpr double kMaxOverstatement = 1.5;  // declared <= 1.5 x measured + 1 byte
   constexpr double kSlackBytes = 0.25;       // what a type declaring 0 may still allocate a sample (row buffers)
-  const double samples = double(kLarge) * kLarge - double(kSmall) * kSmall;
   int checked = 0;
   for (const NodeType* type : NodeRegistry::instance().all()) {
     SCOPED_TRACE(std::string(type->type()));
+    // Stream power evolves on a fixed grid of 257² (plus its open edges' band) once the map is larger: at 257² the
+    // map is that grid, so it is measured from 513² to 1025².
+    const bool fixedGrid = type->type() == "stream-power";
+    const int kSmall = fixedGrid ? 513 : 257, kLarge = fixedGrid ? 1025 : 513;
+    const double samples = double(kLarge) * kLarge - double(kSmall) * kSmall;
     const RunPeak small = runPeak(*type, kSmall);
     const RunPeak large = runPeak(*type, kLarge);
     ASSERT_EQ(small.error, large.error);

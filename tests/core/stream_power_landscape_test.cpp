@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 #include "core/erosion/multiscale.hpp"
@@ -222,6 +224,52 @@ TEST(StreamPowerLandscape, ChannelsWidenAsTheSquareRootOfTheirArea) {
   for (int y : {40, 120}) EXPECT_NEAR(floorWidth(y), expected(y), 25.0) << "row " << y;
   EXPECT_GT(floorWidth(40), floorWidth(120) * 1.2);
   EXPECT_GT(floorWidth(40), 30.0) << "several cells";
+}
+
+// Base-level edges hold the map's edge cells at their heights while the land inside erodes (every edge cell
+// an outlet). Open edges evolve the land with a mirrored band around it: the edge cells change as the cells
+// beside them do, and the rim is as rough as the inside (the comb of short gullies at base-level edges is gone).
+TEST(StreamPowerLandscape, OpenEdgesLetTheEdgesEvolve) {
+  const Heightmap input = fixtures::noiseTerrain(129, 4, 3.0, 6);
+  struct Rim {
+    double edgeOverNext;  // mean |change| of the edge cells / of the cells 1-3 samples in
+    double rimCurvature;  // mean |Laplacian| 1-6 samples in / from 20 samples in
+  };
+  const auto run = [&](bool open) {
+    Heightmap h = input;
+    StreamPowerParams p = landscape();  // as eroded-alps, on a grid of half the map's
+    p.upliftFollows = 1.0;
+    p.amount = 0.3;
+    p.evolutionGrid = 65;
+    p.criticalSlopeDegrees = 40.0;
+    p.randomRouting = true;
+    p.channelWidthMetres = 150.0;
+    p.deposition = 1.0;
+    p.openEdges = open;
+    RowRunner rows(2);
+    auto r = streamPower(p, h, {}, rows);
+    EXPECT_TRUE(r) << r.error().message();
+    double edge = 0.0, next = 0.0, rim = 0.0, inside = 0.0;
+    int ne = 0, nn = 0, nr = 0, ni = 0;
+    for (int y = 0; y < 129; ++y)
+      for (int x = 0; x < 129; ++x) {
+        const int d = std::min({x, y, 128 - x, 128 - y});
+        const double change = std::abs(double(input.at(x, y) - h.at(x, y)));
+        if (d == 0) edge += change, ++ne;
+        else if (d <= 3) next += change, ++nn;
+        if (d == 0) continue;
+        const double lap = std::abs(double(h.at(x - 1, y) + h.at(x + 1, y) + h.at(x, y - 1) + h.at(x, y + 1) - 4.0f * h.at(x, y)));
+        if (d <= 6) rim += lap, ++nr;
+        else if (d >= 20) inside += lap, ++ni;
+      }
+    return Rim{(edge / ne) / (next / nn), (rim / nr) / (inside / ni)};
+  };
+  const Rim base = run(false), open = run(true);
+  std::printf("edge change / next: base-level %.2f, open %.2f; rim curvature / inside: base-level %.2f, open %.2f\n",
+              base.edgeOverNext, open.edgeOverNext, base.rimCurvature, open.rimCurvature);
+  EXPECT_LT(base.edgeOverNext, 0.3) << "base-level edges stay put";
+  EXPECT_GT(open.edgeOverNext, 0.6) << "open edges evolve with the land beside them";
+  EXPECT_LT(open.rimCurvature, 1.2);
 }
 
 }  // namespace

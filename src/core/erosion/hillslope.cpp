@@ -437,31 +437,35 @@ Result<std::size_t> NonlinearHillslope::relaxSteepFaces(std::span<double> h, dou
       if (std::abs(v - h[n]) > limit && interior(n)) return true;
     return false;
   };
-  // The first scan: per row, then gathered in row order. a_ marks queued cells (1.0).
+  // The worklist: a ring of cell indices in c_ (each cell at most once in it: a_ marks queued cells with 1.0), so
+  // the relaxation allocates nothing. The first scan marks the steep cells in parallel; they join in row order.
   double* queued = a_.data();
-  std::vector<std::vector<std::uint32_t>> found{std::size_t(hh)};
+  double* ring = c_.data();
+  const std::size_t capacity = c_.size();
   if (!rows.forRows(hh, [&](int y0, int y1) {
         for (int y = std::max(y0, 1); y < std::min(y1, hh - 1); ++y)
           for (int x = 1; x < w - 1; ++x) {
             const std::size_t i = std::size_t(y) * W + std::size_t(x);
-            queued[i] = 0.0;
-            if (steep(i)) found[std::size_t(y)].push_back(std::uint32_t(i));
+            queued[i] = steep(i) ? 1.0 : 0.0;
           }
       }))
     return Error::cancelled();
-  std::vector<std::uint32_t> queue;
-  for (auto& f : found) queue.insert(queue.end(), f.begin(), f.end());
-  std::vector<std::vector<std::uint32_t>>().swap(found);
-  for (const std::uint32_t i : queue) queued[i] = 1.0;
+  std::size_t head = 0, size = 0;
+  for (int y = 1; y < hh - 1; ++y)
+    for (int x = 1; x < w - 1; ++x) {
+      const std::size_t i = std::size_t(y) * W + std::size_t(x);
+      if (queued[i] != 0.0) ring[size++] = double(i);
+    }
   const auto push = [&](std::size_t i) {
     if (!interior(i) || queued[i] != 0.0) return;
     queued[i] = 1.0;
-    queue.push_back(std::uint32_t(i));
+    ring[(head + size++) % capacity] = double(i);
   };
-  std::size_t head = 0, visits = 0;
-  for (; head < queue.size() && visits < maxVisits; ++head, ++visits) {
+  for (std::size_t visits = 0; size > 0 && visits < maxVisits; ++visits) {
     if ((visits & 0xffff) == 0 && rows.cancelled()) return Error::cancelled();
-    const std::size_t i = queue[head];
+    const std::size_t i = std::size_t(ring[head]);
+    head = (head + 1) % capacity;
+    --size;
     queued[i] = 0.0;
     for (const std::size_t n : {i - W, i - 1, i + 1, i + W}) {
       const double d = h[i] - h[n];
@@ -476,8 +480,8 @@ Result<std::size_t> NonlinearHillslope::relaxSteepFaces(std::span<double> h, dou
     }
   }
   std::size_t left = 0;
-  for (std::size_t k = head; k < queue.size(); ++k)
-    if (steep(queue[k])) ++left;
+  for (std::size_t k = 0; k < size; ++k)
+    if (steep(std::size_t(ring[(head + k) % capacity]))) ++left;
   return left;
 }
 

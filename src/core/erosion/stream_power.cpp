@@ -55,6 +55,9 @@ const std::vector<ErosionParamInfo>& streamPowerParamTable() {
       {"deposition", "-", 0.0, 10.0, 1.0,
        "Erosion-deposition G (Davy & Lague): rivers lay down G x the sediment they carry over the area they drain; "
        "0 = nothing deposited, about 1 = flat valley floors and fans where steep valleys open out"},
+      {"open_edges", "-", 0.0, 1.0, 1.0,
+       "The land goes on past the map's edges while it erodes (mirrored), so rivers leave the map as from a crop of "
+       "a larger one; off: the edges are a fixed base level, as at a sea shore, and short gullies run to every edge"},
   };
   return t;
 }
@@ -63,8 +66,8 @@ Status validate(const StreamPowerParams& p) {
   const double v[] = {p.upliftMetresPerYear, p.erodibility,   p.m,           p.n,
                       p.diffusivity,        p.timeStepYears, p.durationYears, p.channelAreaM2,
                       p.amount,             p.upliftFollows, double(p.evolutionGrid), p.criticalSlopeDegrees,
-                      p.randomRouting ? 1.0 : 0.0, p.channelWidthMetres, p.deposition};
-  static_assert(sizeof v / sizeof v[0] == 15, "one value per table row");
+                      p.randomRouting ? 1.0 : 0.0, p.channelWidthMetres, p.deposition, p.openEdges ? 1.0 : 0.0};
+  static_assert(sizeof v / sizeof v[0] == 16, "one value per table row");
   const auto& t = streamPowerParamTable();
   for (std::size_t i = 0; i < t.size(); ++i)
     if (!(v[i] >= t[i].min && v[i] <= t[i].max))
@@ -401,11 +404,10 @@ Status runSteps(StreamPowerSolver& solver, int steps, RowRunner& rows, float fro
 
 // Uplift rates (m/yr) of a w x h grid from its pattern samples: U ((1 − f) + f clamp(p, 0, 1)) (in place
 // allowed), tapered to 0 towards the base-level edges over kUpliftTaper of the long side (smoothstep): a
-// mountain rising beside a fixed edge would otherwise end in a cliff there.
+// mountain rising beside a fixed edge would otherwise end in a cliff there. Open edges: the taper is left to
+// taperUplift() on the padded grid.
 constexpr double kUpliftTaper = 0.04;
-void upliftRates(const StreamPowerParams& p, std::span<const double> pattern, int w, int h, HugeVector<double>& out) {
-  out.resize(pattern.size());
-  const double f = p.upliftFollows;
+void taperUplift(std::span<double> out, int w, int h) {
   const double band = kUpliftTaper * double(std::max(w, h) - 1);
   const auto ramp = [&](int d) {
     const double t = std::clamp(double(d) / band, 0.0, 1.0);
@@ -414,9 +416,46 @@ void upliftRates(const StreamPowerParams& p, std::span<const double> pattern, in
   for (int y = 0; y < h; ++y) {
     const double ry = ramp(std::min(y, h - 1 - y));
     for (int x = 0; x < w; ++x) {
-      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-      out[i] = p.upliftMetresPerYear * ((1.0 - f) + f * std::clamp(pattern[i], 0.0, 1.0)) * ry * ramp(std::min(x, w - 1 - x));
+      double& v = out[std::size_t(y) * std::size_t(w) + std::size_t(x)];
+      v = v * ry * ramp(std::min(x, w - 1 - x));
     }
+  }
+}
+void upliftRates(const StreamPowerParams& p, std::span<const double> pattern, int w, int h, HugeVector<double>& out,
+                 bool taper) {
+  out.resize(pattern.size());
+  const double f = p.upliftFollows;
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = p.upliftMetresPerYear * ((1.0 - f) + f * std::clamp(pattern[i], 0.0, 1.0));
+  if (taper) taperUplift(out, w, h);
+}
+
+// Open edges: the evolution grid g gets kOpenEdgePad of its long side of mirrored land on every side (at least
+// the uplift taper's band, so the taper and the gullies that base level cuts lie outside the map).
+constexpr double kOpenEdgePad = 0.06;
+int openEdgePad(GridSize g) { return std::max(2, int(std::ceil(kOpenEdgePad * double(std::max(g.width, g.height) - 1)))); }
+// `src` (g) into the middle of `dst` (g + 2 pad each way), the pad mirrored about the edge samples.
+void padMirrored(std::span<const double> src, GridSize g, int pad, HugeVector<double>& dst) {
+  const int pw = g.width + 2 * pad, ph = g.height + 2 * pad;
+  dst.resize(std::size_t(pw) * std::size_t(ph));
+  const auto reflect = [](int i, int n) {
+    if (n == 1) return 0;
+    while (i < 0 || i >= n) i = i < 0 ? -i : 2 * (n - 1) - i;
+    return i;
+  };
+  for (int y = 0; y < ph; ++y) {
+    const int sy = reflect(y - pad, g.height);
+    for (int x = 0; x < pw; ++x)
+      dst[std::size_t(y) * std::size_t(pw) + std::size_t(x)] =
+          src[std::size_t(sy) * std::size_t(g.width) + std::size_t(reflect(x - pad, g.width))];
+  }
+}
+// The middle g of a padded grid.
+void cropPad(std::span<const double> src, GridSize g, int pad, HugeVector<double>& dst) {
+  const std::size_t pw = std::size_t(g.width + 2 * pad);
+  dst.resize(std::size_t(g.width) * std::size_t(g.height));
+  for (int y = 0; y < g.height; ++y) {
+    const double* row = src.data() + (std::size_t(y + pad) * pw + std::size_t(pad));
+    std::copy(row, row + g.width, dst.data() + std::size_t(y) * std::size_t(g.width));
   }
 }
 
@@ -535,7 +574,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
     out.resize(count);
     const float* src = upliftPattern ? upliftPattern->data().data() : in;
     for (std::size_t i = 0; i < count; ++i) out[i] = std::isfinite(src[i]) ? double(src[i]) : 0.0;
-    upliftRates(params, out, w, hh, out);
+    upliftRates(params, out, w, hh, out, !params.openEdges);
   };
 
   const GridSize g = params.evolutionGrid > 0 ? evolutionGridSize(w, hh, params.evolutionGrid) : GridSize{w, hh};
@@ -544,25 +583,40 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
   StreamPowerReport rep;
   rep.evolutionWidth = g.width;
   rep.evolutionHeight = g.height;
+  const int pad = params.openEdges ? openEdgePad(g) : 0;
+  const GridSize pg{g.width + 2 * pad, g.height + 2 * pad};  // the grid the land evolves on
   HugeVector<double> coarseStart, rates;  // rates: the final grid's uplift rates (empty: uniform)
   int steps = 0;
   double dt = params.timeStepYears;
   {
-    auto evoSolver = std::make_unique<StreamPowerSolver>(params, g.width, g.height, dxEvolution);
+    auto evoSolver = std::make_unique<StreamPowerSolver>(params, pg.width, pg.height, dxEvolution);
     StreamPowerSolver& evo = *evoSolver;
+    HugeVector<double> grid;  // the evolution grid's start (coarse), or its rates, before padding
     if (coarse) {
-      downsampleGrid(full, w, hh, evo.metres(), g, rows);
-      coarseStart = evo.metres();
+      coarseStart.resize(std::size_t(g.width) * std::size_t(g.height));
+      downsampleGrid(full, w, hh, coarseStart, g, rows);
+      if (pad > 0) padMirrored(coarseStart, g, pad, evo.metres());
+      else evo.metres() = coarseStart;
       if (patterned) {  // kept for the outputs: the finish below holds it anyway, so the peak is the same
         fullRates(rates);
-        evo.upliftRates().resize(std::size_t(g.width) * std::size_t(g.height));
-        downsampleGrid(rates, w, hh, evo.upliftRates(), g, rows);
+        grid.resize(std::size_t(g.width) * std::size_t(g.height));
+        downsampleGrid(rates, w, hh, grid, g, rows);
+        if (pad > 0) padMirrored(grid, g, pad, evo.upliftRates());
+        else evo.upliftRates().swap(grid);
+      }
+    } else if (pad > 0) {
+      padMirrored(full, g, pad, evo.metres());
+      if (patterned) {
+        fullRates(grid);
+        padMirrored(grid, g, pad, evo.upliftRates());
       }
     } else {
       evo.metres().swap(full);  // the input stays in `height` for the outputs
       HugeVector<double>().swap(full);
       if (patterned) fullRates(evo.upliftRates());
     }
+    HugeVector<double>().swap(grid);
+    if (pad > 0 && patterned) taperUplift(evo.upliftRates(), pg.width, pg.height);
     if (rows.cancelled()) return Error::cancelled();
     if (params.amount > 0.0) {
       auto tau = evo.responseTimeYears(rows);
@@ -576,19 +630,23 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
       steps = params.durationYears > 0.0 ? int(std::ceil(params.durationYears / params.timeStepYears - 1e-9)) : 0;
     }
     // Progress by work: cells times steps on the evolution grid, then one step's worth at full resolution.
-    const double evoWork = double(steps) * double(g.width) * double(g.height);
+    const double evoWork = double(steps) * double(pg.width) * double(pg.height);
     const double total = evoWork + (coarse ? double(count) : 0.0);
     const float split = total > 0.0 ? float(evoWork / total) : 1.0f;
     OROGEN_TRY(runSteps(evo, steps, rows, 0.0f, split, rep));
     rep.diffusionSubsteps = evo.diffusionSubsteps();
     rep.pitsResolvedLastStep = evo.pitsResolvedLastStep();
+    HugeVector<double> evolved;  // the map's part of the evolution grid
+    if (pad > 0) cropPad(evo.metres(), g, pad, evolved);
+    else evolved.swap(evo.metres());
     if (coarse) {
-      for (std::size_t i = 0; i < coarseStart.size(); ++i) coarseStart[i] = evo.metres()[i] - coarseStart[i];
+      for (std::size_t i = 0; i < coarseStart.size(); ++i) coarseStart[i] = evolved[i] - coarseStart[i];
       addUpsampledGrid(coarseStart, g, full, w, hh, rows);  // the evolution's change, at full resolution
       HugeVector<double>().swap(coarseStart);
     } else {
-      full.swap(evo.metres());
-      rates.swap(evo.upliftRates());
+      full.swap(evolved);
+      if (pad > 0 && patterned) cropPad(evo.upliftRates(), g, pad, rates);
+      else rates.swap(evo.upliftRates());
     }
     evoSolver.reset();  // freed before the full-resolution finish
     rows.setStage(split, split);

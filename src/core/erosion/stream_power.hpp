@@ -85,6 +85,10 @@ struct StreamPowerParams {
   // G of the erosion-deposition law (Davy & Lague 2009): + (G / A) Qs, Qs the sediment from upstream
   // (incision.hpp). 0 = detachment-limited (nothing is deposited); ~1 = flat valley floors and fans.
   double deposition = 0.0;
+  // The land continues past the map's edges while it evolves: the evolution grid gets kOpenEdgePad (6 %) of its
+  // long side of mirrored land on every side, cropped after the run (the uplift taper lies in that band). Off: the
+  // map's edges are base level.
+  bool openEdges = false;
 };
 
 // The cross slope of a widened channel's floor towards the channel (m/m).

@@ -188,6 +188,7 @@ const NodeType& streamPowerNode() {
                                            "0..1: where rock rises (uplift × the map, as far as uplift_follows says)",
                                            false, "the node's own input: mountains rise where they are"});
     const auto deposition = legacyParam("deposition", "Deposition G");
+    const auto openEdges = legacyParam("open_edges", "Open edges", ParamType::Bool);
     const PortHandle flow = b.port(
         "flow", "Flow",
         "0..1: drainage area A, log10(A / 1 ha) / 4: 0 at 1 ha or less, 1 at 100 km² or more: the river network");
@@ -199,18 +200,20 @@ const NodeType& streamPowerNode() {
         "filled lakes) / 22 m (1 at 22 m or more)");
     b.notes("dh/dt = U − K·A^m·S^n + D·∇²h, solved with the implicit O(n) scheme of Braun & Willett (2013) on D8 "
             "steepest-descent flow with depressions carved through their passes; the terrain's edges are base "
-            "level. Heights in metres, times in years. See docs/erosion.md.");
+            "level, or with open edges the land goes on past them (mirrored) while it evolves. Heights in metres, times in years. See docs/erosion.md.");
     b.reach(Reach::Global);
-    // Allocated by run() (EvaluatorMemory.Declared*): at the defaults 25 a sample of growth from 257² to 513²:
-    // the evolution grid is a fixed 257² (~10 MB with its flow graph, hillslope and deposition scratch), then
-    // at full resolution heights and uplift rates (16) and the finishing hillslope step's scratch (24). The
-    // flow port adds a leased flow graph and drainage (~33) after the run. On the map's own grid
-    // (evolution_grid 0, as in files from before issue 28) the solver holds 59 (measured before), nonlinear
-    // hillslopes 24 more, deposition 26 more, uplift rates 8.
-    b.scratch(38.0, [=](const NodeValues& v) {
-      if (v[evolutionGrid] > 0.0) return 50.0;  // with the flow port's graph after the run
-      return 60.0 + (v[criticalSlope] > 0.0 && v[diffusivity] > 0.0 ? 24.0 : 0.0) + (v[deposition] > 0.0 ? 26.0 : 0.0) +
-             (v[upliftFollows] > 0.0 ? 8.0 : 0.0);
+    // Allocated by run() (EvaluatorMemory.Declared*, measured from 513² to 1025²: at 257² the map is the evolution
+    // grid itself): at the defaults 67 a sample with every port wanted. The evolution grid is a fixed 257² plus its
+    // open edges' band (~14 MB with its flow graph, hillslope and deposition scratch); then at full resolution the
+    // heights and uplift rates (16), the finishing hillslope step's scratch (24, freed before the outputs) and the
+    // flow port's leased flow graph with its drainage (~50, after the run, beside the heights and rates). On the
+    // map's own grid (evolution_grid 0, as in files from before issue 28) the solver holds 59 (measured before),
+    // nonlinear hillslopes 24 more, deposition 26 more, uplift rates 8; open edges make that grid 1.25x larger.
+    b.scratch(70.0, [=](const NodeValues& v) {
+      if (v[evolutionGrid] > 0.0) return 70.0;
+      const double own = 60.0 + (v[criticalSlope] > 0.0 && v[diffusivity] > 0.0 ? 24.0 : 0.0) +
+                         (v[deposition] > 0.0 ? 26.0 : 0.0) + (v[upliftFollows] > 0.0 ? 8.0 : 0.0);
+      return v[openEdges] > 0.0 ? 1.26 * own + 16.0 : own;  // + the unpadded heights and rates beside the grid
     });
     b.run([=](const NodeRun& r) -> Status {
       erosion::StreamPowerParams sp;
@@ -229,6 +232,7 @@ const NodeType& streamPowerNode() {
       sp.randomRouting = r[randomRouting] != 0.0;
       sp.channelWidthMetres = r[channelWidth];
       sp.deposition = r[deposition];
+      sp.openEdges = r[openEdges] != 0.0;
       copyInput(r.context(), r.height());
       auto res = erosion::streamPower(sp, r.height(), {r.port(flow), r.port(erosionPort), r.port(depositionPort)},
                                       r.rows(), r.input(upliftMap));
