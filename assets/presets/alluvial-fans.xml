@@ -65,6 +65,7 @@
     <param key="random_routing" value="true"/>
     <param key="channel_width" value="60"/>
     <param key="deposition" value="2"/>
+    <param key="open_edges" value="true"/>
   </node>
   <node id="bars" type="fbm" name="Bars and swales" enabled="true" input="stream-power" x="1100" y="0">
     <param key="octaves" value="4"/>
