@@ -124,6 +124,8 @@ orogen_cli_test(generate_unknown_named_output 2 "^error: --export outputs.nope=.
 orogen_cli_test(generate_export_paths 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_paths.sh ${O} ${GEN_OUT} ${GEN_DATA})
 # Sculpt and paint (issue 29): strokes applied by generate, the mask baked to 16-bit PNG/EXR, the project round trip.
 orogen_cli_test(generate_sculpt 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_sculpt.sh ${O} ${GEN_OUT} ${GEN_DATA})
+# ... the sculpt delta and the paint mask baked to 16-bit PNG/EXR and loaded back through the `layer` parameter.
+orogen_cli_test(generate_sculpt_bake 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_sculpt_bake.sh ${O} ${GEN_OUT} ${GEN_DATA})
 
 # ---- orogen analyze ------------------------------------------------------------------------------------
 orogen_cli_test(analyze_json 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/analyze_checks.sh ${O} ${GEN_OUT})
