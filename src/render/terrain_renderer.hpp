@@ -107,6 +107,12 @@ class TerrainRenderer {
   // resolution before a mesh for the new heights is built. nullopt (nothing changed) for another size or
   // before the first setTerrain(). Waits for the queue to be idle.
   std::optional<TerrainUploadStats> retexture(const Heightmap& map, const TerrainTextures& textures);
+  // A brush stroke drawn live: takes `map`'s heights (a map of the current size) for samples [x0, x1) x [y0, y1)
+  // and recomputes the gradient texels that depend on them, in place (terrain_region.cpp); the mesh, light,
+  // albedo and height range stay. Its cost follows the region, not the map. The gradient mips above level 0 are
+  // averaged from the kept half floats (a full upload averages floats: they may differ in the last bit). False
+  // (nothing done) for another size or before the first setTerrain(). Waits for the queue to be idle.
+  bool updateRegion(const Heightmap& map, int x0, int y0, int x1, int y1);
   // Replaces only the mesh (same heightmap, e.g. a view-dependent mesh for a new camera): no texture upload.
   // Waits for the queue to be idle. Needs hasTerrain() and a mesh built for the current heightmap's size.
   TerrainUploadStats updateMesh(MeshData mesh);

@@ -11,6 +11,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/src/io/project.cpp)
   target_sources(orogen_editor_model PRIVATE project_codec.cpp)
   target_compile_definitions(orogen_editor_model PUBLIC OROGEN_HAVE_PROJECT_IO=1)
 endif()
+target_sources(orogen_editor_model PRIVATE brush_stroke.cpp)  # the 3D view's brush, headless
 orogen_project_target(orogen_editor_model)
 
 # orogen_ui: the window, the ImGui panels and the 3D viewport on top of the model and the renderer.
@@ -26,5 +27,6 @@ if(TARGET orogen_render)
                                x11_present.cpp)
   target_link_libraries(orogen_ui PUBLIC orogen_editor_model orogen_render orogen_io
                         PRIVATE PkgConfig::OROGEN_IMGUI PkgConfig::OROGEN_GLFW PkgConfig::OROGEN_X11)
+  target_sources(orogen_ui PRIVATE brush_editor.cpp viewport_region.cpp)  # brushing in the 3D view
   orogen_project_target(orogen_ui)
 endif()

@@ -30,6 +30,7 @@
 #include "ui/edit_commands.hpp"
 #include "ui/editor_model.hpp"
 #include "ui/panels.hpp"
+#include "ui/brush_editor.hpp"
 #include "ui/path_editor.hpp"
 #include "ui/platform.hpp"
 #include "ui/project_codec.hpp"
@@ -234,7 +235,7 @@ class EditorSession {
     scriptStart_ = lastFrame_ = Clock::now();
     while (true) {
       waitForWork();
-      const auto frameStart = Clock::now();
+      const auto frameStart = frameStart_ = Clock::now();
       if (window_.shouldClose()) {
         if (model_.dirty() && !scripted_) {
           window_.setShouldClose(false);
@@ -262,6 +263,8 @@ class EditorSession {
       renderOffscreenShot();
       const auto cpuEnd = Clock::now();
       drawFrame(last);
+      brush_.presented(Clock::now());
+      if (brush_.stats().strokes) ui_.brushReport = brush_.report();
       recordMetrics(frameStart, cpuEnd, draggedThisFrame);
       (void)model_.autosave();
       if (scripted_ && scriptedStep(last)) break;
@@ -385,6 +388,7 @@ class EditorSession {
     drawEditor(model_, ui_, req_, vp_, makeDefault_);
     const bool comparing = ui_.compare->active();
     const bool pathHoldsMouse = !comparing && paths_.update(model_, ui_, vp_, model_.view());
+    const bool brushHoldsMouse = !comparing && brush_.update(model_, ui_, vp_, model_.view(), frameStart_);
     std::optional<ViewSettings> moved;
     if (vpB_) {  // side by side: one camera for both halves (orbit either, both move); picks in the half under the mouse
       UiState half = ui_;
@@ -396,7 +400,8 @@ class EditorSession {
       }
       moved = camera_.update(model_.view(), half, right ? *vpB_ : vp_, req_.frameTerrain, false, false);
     } else {
-      moved = camera_.update(model_.view(), ui_, vp_, req_.frameTerrain, pathHoldsMouse, !comparing && !paths_.nodeId().empty());
+      moved = camera_.update(model_.view(), ui_, vp_, req_.frameTerrain, pathHoldsMouse || brushHoldsMouse,
+                             !comparing && (!paths_.nodeId().empty() || !brush_.nodeId().empty()));
     }
     if (moved) model_.setView(*moved, false);
     req_.frameTerrain = false;
@@ -444,7 +449,9 @@ class EditorSession {
   void runScriptedExport() {
     if (launch_.exportPath.empty() || exportDone_) return;
     if (!exportStarted_) {
-      if (!editsApplied_ || (drag_ && !dragDone_) || !model_.terrainUpToDate() || !firstShown()) return;
+      if (!editsApplied_ || (drag_ && !dragDone_) || !model_.terrainUpToDate() || !firstShown() ||
+          window_.testInputPending() || brush_.stroking())  // after the scripted input's strokes
+        return;
       if (auto st = model_.startExport(launch_.exportPath, {}); !st) {
         std::cerr << "error: --export " << launch_.exportPath << ": " << st.error().describe() << "\n";
         exitCode_ = 1;
@@ -697,6 +704,7 @@ class EditorSession {
     } else {
       std::fprintf(stderr, "orogen: compare off, second view %s\n", vpB_ ? "on" : "off");
     }
+    if (brush_.stats().strokes) std::fprintf(stderr, "orogen: brush: %s\n", brush_.report().c_str());
     std::fprintf(stderr, "orogen: window title %s\n", model_.windowTitle().c_str());
     const OrbitCamera& c = model_.view().camera;
     std::fprintf(stderr, "orogen: camera yaw %.2f pitch %.2f distance %.1f target %.1f,%.1f,%.1f\n", c.yawDegrees,
@@ -729,6 +737,8 @@ class EditorSession {
   bool reupload_ = false;            // put the current terrain back into the viewport (after a comparison)
   CameraController camera_;
   PathEditor paths_;
+  BrushEditor brush_;
+  Clock::time_point frameStart_{};
   UiState ui_;
   UiRequests req_;
   std::string title_;

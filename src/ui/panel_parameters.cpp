@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include "core/node.hpp"
+#include "ui/brush_editor.hpp"
 #include "ui/edit_commands.hpp"
 
 namespace orogen::ui::panels {
@@ -121,6 +122,9 @@ void drawParameters(EditorModel& m, UiState& ui) {
     ImGui::TextWrapped("%s", err->describe().c_str());
     ImGui::PopStyleColor();
   }
+  if (node->type && (node->type->type() == "sculpt" || node->type->type() == "paint"))  // brushing in the 3D view
+    drawBrushSettings(ui.brush, node->type->type() == "sculpt" ? sculpt::StrokeSet::Sculpt : sculpt::StrokeSet::Paint,
+                      m.document().terrain.sizeMetres, ui.brushReport);
   const ParamSet& ps = node->params;
   const auto schema = ps.schema();
   ImGui::PushItemWidth(std::max(120.0f, ImGui::GetContentRegionAvail().x - 150.0f * ImGui::GetIO().FontGlobalScale));

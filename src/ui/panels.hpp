@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "ui/brush_stroke.hpp"
 #include "ui/comparison.hpp"
 #include "ui/editor_model.hpp"
 #include "ui/graph_canvas.hpp"
@@ -60,6 +61,10 @@ struct UiState {
   std::string compareError;
   bool compareLive[2] = {false, false};  // A, B are the current terrain: they follow its new results
   std::uint64_t compareCurrentSerial = 0;  // TerrainResult::serial they show
+  // The 3D view's brush (ui/brush_editor.hpp): its settings, shown with a sculpt or paint node's parameters, and
+  // the strokes' speed so far.
+  BrushSettings brush;
+  std::string brushReport;
 };
 
 // Draws the whole UI for one frame. `makeDefault` builds the document File > New starts from.

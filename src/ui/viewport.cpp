@@ -96,6 +96,7 @@ void Viewport3D::setTerrain(const std::shared_ptr<const Heightmap>& map, const s
   if (reframe) bounds_ = std::move(b);
   ++terrainVersion_;
   backKey_.reset();
+  live_.reset();
   // The fine mesh is built once the quick picture is on its way (record() queues it, pollFineBuild starts
   // it), so the build does not compete with it for the CPU (on lavapipe the GPU is the CPU too).
   fineQueued_ = false;
@@ -467,6 +468,8 @@ bool Viewport3D::record(VkCommandBuffer cmd, const ViewSettings& view, std::uint
   const bool fineWanted = desired && fineVersion_ == terrainVersion_ && fineOptions_ == *desired &&
                           fine_.hasTerrain() && fine_.lighting() == lightWanted_;
   Key wanted{resolved, width, height, terrainVersion_, fineWanted, fineWanted ? fineMeshSerial_ : coarseSerial_};
+  wanted.region = regionSerial_;
+  if (redrawRegion(cmd, resolved, width, height, wanted)) return true;  // a live brush stroke's new part
 
   if (frontKey_ && *frontKey_ == wanted) {
     busy_ = building_.has_value() || fineQueued_ || quick_.has_value();  // keep polling until the jobs end

@@ -49,6 +49,8 @@ struct ViewportStats {
   int retextureMisses = 0;  // ... of them the fine renderer did not take (another size)
   int partialRedraws = 0;   // ... of them redrawn only where they changed
   double lastPartialPixels = 0.0;  // the last one's share of the picture (0..1)
+  int liveRegions = 0, liveRedraws = 0;  // brush regions uploaded (updateRegion) and redrawn
+  double lastRegionUploadMs = 0.0;
 };
 
 class Viewport3D {
@@ -116,6 +118,17 @@ class Viewport3D {
   void frameTime(double ms);
   const ViewportStats& stats() const { return stats_; }
 
+  // A brush stroke drawn live (ui/brush_stroke.hpp, viewport_region.cpp): `map` is the shown terrain (same size)
+  // with samples [x0, x1) x [y0, y1) changed, `before` the terrain the front picture shows. Only those samples
+  // are re-uploaded (TerrainRenderer::updateRegion) and only their pixels redrawn on the next record(): the cost
+  // follows the region. The viewport shows `map` from then on; the caller must not change a map it handed over
+  // while a helper job may read it, so this refuses (false: nothing done, try again next frame) while a job
+  // runs or would start, or while the front picture is not the fine picture of the current terrain.
+  bool updateRegion(std::shared_ptr<const Heightmap> map, std::shared_ptr<const Heightmap> before, int x0, int y0,
+                    int x1, int y1);
+  // The terrain the view shows (null before the first).
+  const std::shared_ptr<const Heightmap>& shownMap() const { return map_; }
+
   // Camera helpers for the controller (use the full terrain when present).
   OrbitCamera resolvedCamera(const ViewSettings& view, float aspect) const;
   // Ray cast from normalised viewport coordinates (0..1, y down) against the heightmap. World metres.
@@ -136,6 +149,7 @@ class Viewport3D {
     std::uint64_t terrain = 0;
     bool fine = false;
     std::uint64_t mesh = 0;  // fine: fineMeshSerial_ of the mesh drawn
+    std::uint64_t region = 0;  // regionSerial_: live brush regions drawn
     bool operator==(const Key&) const = default;
   };
   void ensureTarget(std::unique_ptr<render::OffscreenTarget>& t, std::uint32_t w, std::uint32_t h);
@@ -191,6 +205,18 @@ class Viewport3D {
   // when it is most of the picture or partly behind the camera (redraw it all).
   std::optional<VkRect2D> dirtyPixels(const DirtyRegion& d, const ViewSettings& view, std::uint32_t width,
                                       std::uint32_t height) const;
+  // Live brush regions uploaded since the front picture (updateRegion), redrawn by redrawRegion().
+  struct LiveRegion {
+    GridRect rect;
+    std::shared_ptr<const Heightmap> before;
+  };
+  std::optional<LiveRegion> live_;
+  std::uint64_t regionSerial_ = 0;
+  // record()'s step for live_: redraws its pixels in the front picture when it shows `wanted` but for them.
+  bool redrawRegion(VkCommandBuffer cmd, const ViewSettings& resolved, std::uint32_t width, std::uint32_t height,
+                    const Key& wanted);
+  // `c` grown over every fine-mesh triangle with a vertex in it and by `reach` samples (clipped to `map`).
+  GridRect grownByMesh(const GridRect& c, const Heightmap& map, int reach) const;
   std::shared_ptr<const Heightmap> fineMap_, fineWater_;  // what the fine renderer's textures hold
   std::optional<RetextureJob> retexture_;
   // The fine renderer's light for a new sun or exaggeration (same heights).

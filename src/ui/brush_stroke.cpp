@@ -1,0 +1,148 @@
+#include "ui/brush_stroke.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "core/parallel.hpp"
+
+namespace orogen::ui {
+namespace {
+
+using sculpt::Brush;
+using sculpt::StrokeSet;
+
+constexpr std::array<Brush, 5> kSculptBrushes = {Brush::Raise, Brush::Smooth, Brush::Flatten, Brush::Roughen,
+                                                 Brush::Erase};
+constexpr std::array<Brush, 5> kPaintBrushes = {Brush::Paint, Brush::Erase, Brush::Smooth, Brush::FillHeight,
+                                                Brush::FillSlope};
+
+double roundTo(double v, double unit) { return std::round(v / unit) * unit; }
+
+// Strength in metres (raise, roughen) or 0..1 (the others).
+bool metresStrength(Brush b) { return b == Brush::Raise || b == Brush::Roughen; }
+
+}  // namespace
+
+std::span<const Brush> editorBrushes(StrokeSet set) {
+  return set == StrokeSet::Sculpt ? std::span<const Brush>(kSculptBrushes) : std::span<const Brush>(kPaintBrushes);
+}
+
+Brush effectiveBrush(const BrushSettings& s, BrushModifiers mods, StrokeSet set) {
+  if (mods.smooth) return Brush::Smooth;
+  const Brush b = set == StrokeSet::Sculpt ? s.sculptBrush : s.paintBrush;
+  if (set == StrokeSet::Paint && mods.invert) {
+    if (b == Brush::Paint) return Brush::Erase;
+    if (b == Brush::Erase) return Brush::Paint;
+  }
+  return b;
+}
+
+sculpt::Stroke makeStroke(const BrushSettings& s, BrushModifiers mods, StrokeSet set, double widthMetres) {
+  sculpt::Stroke k;
+  k.brush = effectiveBrush(s, mods, set);
+  k.radius = std::clamp(roundTo(s.radiusFor(widthMetres), 0.01), kMinBrushRadius, sculpt::kMaxRadiusMetres);
+  k.falloff = std::clamp(roundTo(s.falloff, 0.01), 0.0, 1.0);
+  if (metresStrength(k.brush)) {
+    k.strength = std::clamp(roundTo(s.heightMetres, 0.01), 0.0, sculpt::kMaxStrengthMetres);
+    if (k.brush == Brush::Raise && mods.invert) k.strength = -k.strength;
+  } else {
+    k.strength = std::clamp(roundTo(s.amount, 0.001), 0.0, 1.0);
+  }
+  if (k.brush == Brush::Smooth || k.brush == Brush::Roughen) k.scale = std::max(0.01, roundTo(k.radius / 4.0, 0.01));
+  if (k.brush == Brush::Flatten && s.typedHeight) k.height = roundTo(s.flattenHeight, 0.01);
+  if (k.brush == Brush::FillHeight || k.brush == Brush::FillSlope) {
+    const double top = k.brush == Brush::FillSlope ? 90.0 : sculpt::kMaxHeightValueMetres;
+    k.low = std::clamp(s.low, k.brush == Brush::FillSlope ? 0.0 : -top, top);
+    k.high = std::clamp(std::max(s.high, s.low), k.low, top);
+  }
+  return k;
+}
+
+double steppedRadius(double radius, int steps) {
+  return std::clamp(roundTo(radius * std::pow(kBrushRadiusStep, double(steps)), 0.01), kMinBrushRadius,
+                    sculpt::kMaxRadiusMetres);
+}
+
+void stepStrength(BrushSettings& s, Brush brush, float notches) {
+  if (metresStrength(brush))
+    s.heightMetres = std::clamp(roundTo(s.heightMetres * std::pow(1.1, double(notches)), 0.01), 0.01,
+                                sculpt::kMaxStrengthMetres);
+  else
+    s.amount = std::clamp(roundTo(s.amount + 0.05 * double(notches), 0.001), 0.0, 1.0);
+}
+
+std::string describeBrush(const sculpt::Stroke& k) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%.*s r=%g m f=%g s=%g%s", int(sculpt::brushName(k.brush).size()),
+                sculpt::brushName(k.brush).data(), k.radius, k.falloff, k.strength, metresStrength(k.brush) ? " m" : "");
+  return buf;
+}
+
+sculpt::StrokePoint roundedPoint(double x, double y) { return {roundTo(x, 0.01), roundTo(y, 0.01)}; }
+
+void LiveStroke::begin(const BrushSettings& s, BrushModifiers mods, StrokeSet set, sculpt::StrokePoint p,
+                       std::shared_ptr<const Heightmap> shown) {
+  active_ = true;
+  set_ = set;
+  stroke_ = makeStroke(s, mods, set, shown ? shown->widthMetres() : 1000.0);
+  stroke_.points.assign(1, roundedPoint(p.x, p.y));
+  preview_ = stroke_;
+  applied_ = 0;
+  samplesApplied_ = 0;
+  original_ = std::move(shown);
+  surface_.reset();
+  if (set != StrokeSet::Sculpt || !original_) return;
+  surface_ = std::make_shared<Heightmap>(*original_);  // the one copy of the map a stroke makes
+  if (stroke_.brush == Brush::Flatten && !stroke_.height) {
+    // The live view flattens to the shown terrain's height at the first point (the node: to its own surface's).
+    const double h = original_->spacingMetres();
+    const double gx = std::clamp(p.x / h - original_->originX(), 0.0, double(original_->width() - 1));
+    const double gy = std::clamp(p.y / h - original_->originY(), 0.0, double(original_->height() - 1));
+    preview_.height = double(original_->sampleBilinear(gx, gy)) * original_->extent().maxHeightMetres;
+  }
+}
+
+bool LiveStroke::moveTo(sculpt::StrokePoint p) {
+  if (!active_ || stroke_.points.size() >= sculpt::kMaxStrokePoints) return false;
+  const sculpt::StrokePoint q = roundedPoint(p.x, p.y), last = stroke_.points.back();
+  if (std::hypot(q.x - last.x, q.y - last.y) < stroke_.radius * kPointSpacing) return false;
+  stroke_.points.push_back(q);
+  return true;
+}
+
+sculpt::SampleRect LiveStroke::applyNew(RowRunner& rows) {
+  if (!surface_ || applied_ >= stroke_.points.size()) return {};
+  // The new segments (from the last applied point on) and what they change.
+  sculpt::Stroke part = stroke_;
+  part.points.assign(stroke_.points.begin() + std::ptrdiff_t(applied_ == 0 ? 0 : applied_ - 1), stroke_.points.end());
+  const Heightmap& o = *original_;
+  const sculpt::SampleRect c = sculpt::strokeFootprint(part, o);
+  preview_.points = stroke_.points;
+  applied_ = stroke_.points.size();
+  if (c.empty()) return {};
+  // A window of the shown terrain over it, with the reach the brush reads around it (at least 2 x 2 samples).
+  const int reach = std::min(sculpt::strokeReachSamples(preview_, o.spacingMetres()), 1 << 14);
+  sculpt::SampleRect w{std::max(0, c.x0 - reach), std::max(0, c.y0 - reach), std::min(o.width(), c.x1 + reach),
+                       std::min(o.height(), c.y1 + reach)};
+  if (w.x1 - w.x0 < 2) (w.x0 > 0 ? w.x0 : w.x1) += w.x0 > 0 ? -1 : 1;
+  if (w.y1 - w.y0 < 2) (w.y0 > 0 ? w.y0 : w.y1) += w.y0 > 0 ? -1 : 1;
+  WorldExtent ext = o.extent();
+  ext.worldWidth = o.worldWidth();
+  ext.worldHeight = o.worldHeight();
+  ext.originX = o.originX() + w.x0;
+  ext.originY = o.originY() + w.y0;
+  Heightmap base(w.x1 - w.x0, w.y1 - w.y0, ext, Heightmap::Uninitialised{});
+  for (int y = w.y0; y < w.y1; ++y)
+    std::memcpy(base.row(y - w.y0), o.row(y) + w.x0, sizeof(float) * std::size_t(w.x1 - w.x0));
+  Heightmap out = base;
+  if (!sculpt::applySculptStroke(preview_, base, o.extent().maxHeightMetres, out, rows)) return {};
+  for (int y = c.y0; y < c.y1; ++y)
+    std::memcpy(surface_->row(y) + c.x0, out.row(y - w.y0) + (c.x0 - w.x0), sizeof(float) * std::size_t(c.x1 - c.x0));
+  samplesApplied_ += c.area();
+  return c;
+}
+
+}  // namespace orogen::ui

@@ -1,0 +1,113 @@
+// The 3D view's brush without a window (docs/sculpting.md, "In the editor"): the brush settings, the stroke a
+// drag builds, and the in-progress stroke applied to a copy of the shown terrain on its new part only.
+//
+//   BrushSettings s;                         // UiState::brush: what the Parameters panel shows
+//   LiveStroke live;
+//   live.begin(s, modifiers, StrokeSet::Sculpt, p0, shown);  // left button down on the terrain
+//   live.moveTo(p);                          // each mouse move: a point every radius / 4 (world metres)
+//   SampleRect changed = live.applyNew(rows); // sculpt: the samples of live.surface() that changed since
+//   ...                                      // the last call (hand them to Viewport3D::updateRegion)
+//   auto text = sculpt::appendStroke(set, node.strokes, live.stroke());  // release: one cmd::setText
+//
+// applyNew() costs the new segments' footprint (plus the smooth brush's reach), never the map: it copies the
+// shown terrain there into a window (a map placed in the world, core/heightmap.hpp), applies the whole stroke
+// to the window (its samples depend only on their distance to the polyline, so the window gets exactly what the
+// whole map would) and copies the changed samples back. The surface copy is made once, at begin().
+// Threads: the caller's (the UI thread); `rows` runs the rows of big footprints.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "core/heightmap.hpp"
+#include "core/sculpt/strokes.hpp"
+
+namespace orogen {
+class RowRunner;
+}
+
+namespace orogen::ui {
+
+// The brush the 3D view paints with (per editor session; the Parameters panel edits it).
+struct BrushSettings {
+  sculpt::Brush sculptBrush = sculpt::Brush::Raise;  // the sculpt node's brush (raise, smooth, flatten, roughen, erase)
+  sculpt::Brush paintBrush = sculpt::Brush::Paint;   // the paint node's (paint, erase, smooth, fill-height, fill-slope)
+  double radiusMetres = 0.0;   // 0: 3 % of the terrain's width, set the first time a terrain is brushed
+  double falloff = 0.5;        // 0..1
+  double heightMetres = 20.0;  // raise and roughen: metres per stroke, 0..1e5
+  double amount = 0.5;         // the other brushes: 0..1
+  bool typedHeight = false;    // flatten: to flattenHeight, else to the height where the stroke began
+  double flattenHeight = 0.0;  // metres
+  double low = 0.0, high = 1000.0;  // fill-height (metres) / fill-slope (degrees)
+
+  // The radius for a terrain `widthMetres` across (the automatic one while radiusMetres is 0).
+  double radiusFor(double widthMetres) const { return radiusMetres > 0.0 ? radiusMetres : 0.03 * widthMetres; }
+};
+
+// Keys held while a stroke starts: Shift inverts (raise <-> lower, paint <-> erase), Ctrl smooths.
+struct BrushModifiers {
+  bool invert = false, smooth = false;
+};
+
+inline constexpr double kMinBrushRadius = 0.5;       // metres
+inline constexpr double kBrushRadiusStep = 1.25;     // `[` and `]`: the radius divided or multiplied by this
+inline constexpr double kPointSpacing = 0.25;        // a stroke point every radius * this (metres)
+
+// The brushes the editor offers for a node's set (ramp is typed in the strokes text for now).
+std::span<const sculpt::Brush> editorBrushes(sculpt::StrokeSet set);
+// The brush a stroke paints with: the set's brush, Ctrl: smooth, Shift: paint <-> erase (raise lowers through
+// its strength instead).
+sculpt::Brush effectiveBrush(const BrushSettings& s, BrushModifiers mods, sculpt::StrokeSet set);
+// The stroke (no points yet) for the settings, modifiers and a terrain `widthMetres` wide; its values rounded
+// as a user would type them (radius to a centimetre). A flatten stroke without a typed height leaves `h` out, so
+// the node flattens to its own surface's height at the first point.
+sculpt::Stroke makeStroke(const BrushSettings& s, BrushModifiers mods, sculpt::StrokeSet set, double widthMetres);
+// The radius after `steps` presses of ] (negative: [), within kMinBrushRadius..kMaxRadiusMetres.
+double steppedRadius(double radius, int steps);
+// Strength after `notches` of Alt+wheel: raise/roughen metres by 10 % a notch, the others by 0.05, clamped.
+void stepStrength(BrushSettings& s, sculpt::Brush brush, float notches);
+// "raise r=120 s=20 m" style summary for the status line and the panel.
+std::string describeBrush(const sculpt::Stroke& stroke);
+
+// A point rounded to a centimetre (what strokes store).
+sculpt::StrokePoint roundedPoint(double xMetres, double yMetres);
+
+class LiveStroke {
+ public:
+  // Starts a stroke at `p` (world metres) on `shown` (the terrain the view shows: the sculpt stroke is applied to
+  // a copy of it). set == Paint: the mask is not shown on the terrain, so nothing is applied (surface() stays null).
+  void begin(const BrushSettings& s, BrushModifiers mods, sculpt::StrokeSet set, sculpt::StrokePoint p,
+             std::shared_ptr<const Heightmap> shown);
+  bool active() const { return active_; }
+  // Adds `p` when it lies at least radius * kPointSpacing from the last point (true: added). Up to
+  // sculpt::kMaxStrokePoints points; further moves are ignored.
+  bool moveTo(sculpt::StrokePoint p);
+  // Applies the points added since the last call to surface(); returns the samples that changed (empty: none,
+  // or a paint stroke).
+  sculpt::SampleRect applyNew(RowRunner& rows);
+  // The stroke to store (its points in world metres; flatten without a typed height leaves `h` out).
+  const sculpt::Stroke& stroke() const { return stroke_; }
+  sculpt::StrokeSet set() const { return set_; }
+  // The shown terrain with the stroke so far (null for paint strokes, or before begin()).
+  std::shared_ptr<const Heightmap> surface() const { return surface_; }
+  std::shared_ptr<const Heightmap> original() const { return original_; }
+  // Ends the stroke (the caller stores stroke() first); the surface copy stays readable until the next begin().
+  void end() { active_ = false; }
+  // Samples written by applyNew() over the whole stroke (the live view's cost).
+  long long samplesApplied() const { return samplesApplied_; }
+
+ private:
+  bool active_ = false;
+  sculpt::StrokeSet set_ = sculpt::StrokeSet::Sculpt;
+  sculpt::Stroke stroke_;   // stored
+  sculpt::Stroke preview_;  // applied: flatten gets its height from the shown terrain
+  std::size_t applied_ = 0;  // points of stroke_ applied to surface_
+  std::shared_ptr<const Heightmap> original_;
+  std::shared_ptr<Heightmap> surface_;
+  long long samplesApplied_ = 0;
+};
+
+}  // namespace orogen::ui
