@@ -1,6 +1,7 @@
 # Editor model tests: headless (no window, no Vulkan), the same command API the ImGui panels use.
 orogen_gtest(ui_model_tests SOURCES command_stack_test.cpp editor_model_test.cpp eval_scheduler_test.cpp
-             editor_settings_test.cpp comparison_test.cpp graph_canvas_test.cpp LIBS orogen_editor_model LABELS ui)
+             editor_settings_test.cpp comparison_test.cpp graph_canvas_test.cpp brush_stroke_test.cpp
+             LIBS orogen_editor_model LABELS ui)
 
 # GUI smoke test: the real editor under Xvfb on lavapipe with validation on (tests/ui/gui_smoke.sh).
 find_program(OROGEN_XVFB_RUN xvfb-run)

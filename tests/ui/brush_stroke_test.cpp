@@ -1,0 +1,116 @@
+// The 3D view's brush without a window (ui/brush_stroke.hpp): the stroke a drag builds, the modifiers, and the
+// live view's incremental application against the whole stroke applied once.
+#include "ui/brush_stroke.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/parallel.hpp"
+
+namespace orogen::ui {
+namespace {
+
+using sculpt::Brush;
+using sculpt::StrokeSet;
+
+std::shared_ptr<const Heightmap> hills(int n, double sizeMetres) {
+  WorldExtent e;
+  e.sizeMetres = sizeMetres;
+  e.maxHeightMetres = 1000.0;
+  auto m = std::make_shared<Heightmap>(n, n, e);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) m->at(x, y) = float(0.3 + 0.2 * std::sin(x * 0.05) * std::cos(y * 0.07));
+  return m;
+}
+
+// A drag from (x0, y) to (x1, y) in `steps` mouse moves, applied after each move as the editor does.
+LiveStroke drag(const BrushSettings& s, BrushModifiers mods, StrokeSet set, std::shared_ptr<const Heightmap> map,
+                double x0, double x1, double y, int steps, RowRunner& rows) {
+  LiveStroke live;
+  live.begin(s, mods, set, {x0, y}, std::move(map));
+  (void)live.applyNew(rows);
+  for (int i = 1; i <= steps; ++i) {
+    live.moveTo({x0 + (x1 - x0) * i / steps, y + 3.0 * std::sin(i * 0.7)});
+    (void)live.applyNew(rows);
+  }
+  return live;
+}
+
+TEST(BrushStroke, ModifiersInvertAndSmooth) {
+  BrushSettings s;
+  s.radiusMetres = 40.0;
+  s.heightMetres = 12.0;
+  EXPECT_EQ(makeStroke(s, {}, StrokeSet::Sculpt, 1000).brush, Brush::Raise);
+  EXPECT_EQ(makeStroke(s, {}, StrokeSet::Sculpt, 1000).strength, 12.0);
+  EXPECT_EQ(makeStroke(s, {true, false}, StrokeSet::Sculpt, 1000).strength, -12.0);  // Shift lowers
+  EXPECT_EQ(makeStroke(s, {false, true}, StrokeSet::Sculpt, 1000).brush, Brush::Smooth);  // Ctrl smooths
+  EXPECT_EQ(makeStroke(s, {false, true}, StrokeSet::Sculpt, 1000).scale, 10.0);  // sigma radius / 4
+  EXPECT_EQ(makeStroke(s, {}, StrokeSet::Paint, 1000).brush, Brush::Paint);
+  EXPECT_EQ(makeStroke(s, {true, false}, StrokeSet::Paint, 1000).brush, Brush::Erase);  // Shift erases
+  s.paintBrush = Brush::Erase;
+  EXPECT_EQ(makeStroke(s, {true, false}, StrokeSet::Paint, 1000).brush, Brush::Paint);
+  // The automatic radius (3 % of the width), [ ] steps and Alt+wheel strength steps stay in range.
+  BrushSettings a;
+  EXPECT_DOUBLE_EQ(makeStroke(a, {}, StrokeSet::Sculpt, 4000).radius, 120.0);
+  EXPECT_DOUBLE_EQ(steppedRadius(100.0, 1), 125.0);
+  EXPECT_DOUBLE_EQ(steppedRadius(100.0, -1), 80.0);
+  EXPECT_DOUBLE_EQ(steppedRadius(0.5, -3), kMinBrushRadius);
+  stepStrength(a, Brush::Smooth, 30.0f);
+  EXPECT_EQ(a.amount, 1.0);
+  stepStrength(a, Brush::Raise, 1.0f);
+  EXPECT_DOUBLE_EQ(a.heightMetres, 22.0);
+}
+
+TEST(BrushStroke, PointsEveryQuarterRadiusRoundedToCentimetres) {
+  BrushSettings s;
+  s.radiusMetres = 40.0;
+  LiveStroke live;
+  live.begin(s, {}, StrokeSet::Paint, {100.004, 200.0}, hills(65, 640.0));
+  EXPECT_EQ(live.surface(), nullptr);  // a mask is not shown on the terrain
+  EXPECT_FALSE(live.moveTo({105.0, 200.0}));  // 5 m < 10 m
+  EXPECT_TRUE(live.moveTo({111.0, 200.0}));
+  ASSERT_EQ(live.stroke().points.size(), 2u);
+  EXPECT_EQ(live.stroke().points[0].x, 100.0);
+  auto text = sculpt::appendStroke(StrokeSet::Paint, "", live.stroke());
+  ASSERT_TRUE(text.ok());
+  EXPECT_EQ(*text, "paint r=40 f=0.5 s=0.5: 100 200, 111 200");
+}
+
+// What the live view shows after every mouse move is what the node makes of the stored stroke, bit for bit,
+// for the brushes whose samples depend on their distance to the polyline (and smooth's reach).
+TEST(BrushStroke, LiveViewEqualsTheWholeStrokeAppliedOnce) {
+  RowRunner rows(2);
+  for (Brush b : {Brush::Raise, Brush::Smooth, Brush::Flatten}) {
+    BrushSettings s;
+    s.sculptBrush = b;
+    s.radiusMetres = 60.0;
+    s.heightMetres = 25.0;
+    s.amount = 0.8;
+    const auto map = hills(257, 2560.0);
+    LiveStroke live = drag(s, {}, StrokeSet::Sculpt, map, 300.0, 2100.0, 1200.0, 40, rows);
+    ASSERT_GT(live.stroke().points.size(), 20u);
+    sculpt::Stroke whole = live.stroke();
+    if (b == Brush::Flatten)  // the live view flattens to the shown surface's height at the first point
+      whole.height = double(map->sampleBilinear(30.0, 120.0)) * 1000.0;
+    Heightmap expect = *map;
+    ASSERT_TRUE(sculpt::applySculptStroke(whole, *map, 1000.0, expect, rows));
+    EXPECT_TRUE(expect == *live.surface()) << sculpt::brushName(b);
+    EXPECT_FALSE(expect == *map) << sculpt::brushName(b);
+  }
+}
+
+// The live view's cost follows the brush: the same stroke on a map 4 x as wide (same spacing) recomputes the
+// same number of samples.
+TEST(BrushStroke, LiveCostFollowsTheFootprintNotTheMap) {
+  RowRunner rows(1);
+  BrushSettings s;
+  s.radiusMetres = 50.0;
+  const LiveStroke small = drag(s, {}, StrokeSet::Sculpt, hills(257, 2560.0), 500.0, 1500.0, 800.0, 30, rows);
+  const LiveStroke big = drag(s, {}, StrokeSet::Sculpt, hills(1025, 10240.0), 500.0, 1500.0, 800.0, 30, rows);
+  EXPECT_EQ(small.samplesApplied(), big.samplesApplied());
+  EXPECT_LT(small.samplesApplied(), 257LL * 257LL);
+}
+
+}  // namespace
+}  // namespace orogen::ui
