@@ -19,7 +19,8 @@ constexpr std::array<Brush, 5> kSculptBrushes = {Brush::Raise, Brush::Smooth, Br
 constexpr std::array<Brush, 5> kPaintBrushes = {Brush::Paint, Brush::Erase, Brush::Smooth, Brush::FillHeight,
                                                 Brush::FillSlope};
 
-double roundTo(double v, double unit) { return std::round(v / unit) * unit; }
+// v to a multiple of 1 / perUnit, as the shortest decimal of it reads back (n / 100, not n * 100.0).
+double roundTo(double v, double perUnit) { return std::round(v * perUnit) / perUnit; }
 
 // Strength in metres (raise, roughen) or 0..1 (the others).
 bool metresStrength(Brush b) { return b == Brush::Raise || b == Brush::Roughen; }
@@ -43,16 +44,16 @@ Brush effectiveBrush(const BrushSettings& s, BrushModifiers mods, StrokeSet set)
 sculpt::Stroke makeStroke(const BrushSettings& s, BrushModifiers mods, StrokeSet set, double widthMetres) {
   sculpt::Stroke k;
   k.brush = effectiveBrush(s, mods, set);
-  k.radius = std::clamp(roundTo(s.radiusFor(widthMetres), 0.01), kMinBrushRadius, sculpt::kMaxRadiusMetres);
-  k.falloff = std::clamp(roundTo(s.falloff, 0.01), 0.0, 1.0);
+  k.radius = std::clamp(roundTo(s.radiusFor(widthMetres), 100.0), kMinBrushRadius, sculpt::kMaxRadiusMetres);
+  k.falloff = std::clamp(roundTo(s.falloff, 100.0), 0.0, 1.0);
   if (metresStrength(k.brush)) {
-    k.strength = std::clamp(roundTo(s.heightMetres, 0.01), 0.0, sculpt::kMaxStrengthMetres);
+    k.strength = std::clamp(roundTo(s.heightMetres, 100.0), 0.0, sculpt::kMaxStrengthMetres);
     if (k.brush == Brush::Raise && mods.invert) k.strength = -k.strength;
   } else {
-    k.strength = std::clamp(roundTo(s.amount, 0.001), 0.0, 1.0);
+    k.strength = std::clamp(roundTo(s.amount, 1000.0), 0.0, 1.0);
   }
-  if (k.brush == Brush::Smooth || k.brush == Brush::Roughen) k.scale = std::max(0.01, roundTo(k.radius / 4.0, 0.01));
-  if (k.brush == Brush::Flatten && s.typedHeight) k.height = roundTo(s.flattenHeight, 0.01);
+  if (k.brush == Brush::Smooth || k.brush == Brush::Roughen) k.scale = std::max(0.01, roundTo(k.radius / 4.0, 100.0));
+  if (k.brush == Brush::Flatten && s.typedHeight) k.height = roundTo(s.flattenHeight, 100.0);
   if (k.brush == Brush::FillHeight || k.brush == Brush::FillSlope) {
     const double top = k.brush == Brush::FillSlope ? 90.0 : sculpt::kMaxHeightValueMetres;
     k.low = std::clamp(s.low, k.brush == Brush::FillSlope ? 0.0 : -top, top);
@@ -62,16 +63,16 @@ sculpt::Stroke makeStroke(const BrushSettings& s, BrushModifiers mods, StrokeSet
 }
 
 double steppedRadius(double radius, int steps) {
-  return std::clamp(roundTo(radius * std::pow(kBrushRadiusStep, double(steps)), 0.01), kMinBrushRadius,
+  return std::clamp(roundTo(radius * std::pow(kBrushRadiusStep, double(steps)), 100.0), kMinBrushRadius,
                     sculpt::kMaxRadiusMetres);
 }
 
 void stepStrength(BrushSettings& s, Brush brush, float notches) {
   if (metresStrength(brush))
-    s.heightMetres = std::clamp(roundTo(s.heightMetres * std::pow(1.1, double(notches)), 0.01), 0.01,
+    s.heightMetres = std::clamp(roundTo(s.heightMetres * std::pow(1.1, double(notches)), 100.0), 0.01,
                                 sculpt::kMaxStrengthMetres);
   else
-    s.amount = std::clamp(roundTo(s.amount + 0.05 * double(notches), 0.001), 0.0, 1.0);
+    s.amount = std::clamp(roundTo(s.amount + 0.05 * double(notches), 1000.0), 0.0, 1.0);
 }
 
 std::string describeBrush(const sculpt::Stroke& k) {
@@ -81,7 +82,7 @@ std::string describeBrush(const sculpt::Stroke& k) {
   return buf;
 }
 
-sculpt::StrokePoint roundedPoint(double x, double y) { return {roundTo(x, 0.01), roundTo(y, 0.01)}; }
+sculpt::StrokePoint roundedPoint(double x, double y) { return {roundTo(x, 100.0), roundTo(y, 100.0)}; }
 
 void LiveStroke::begin(const BrushSettings& s, BrushModifiers mods, StrokeSet set, sculpt::StrokePoint p,
                        std::shared_ptr<const Heightmap> shown) {

@@ -712,6 +712,8 @@ class EditorSession {
     for (const Node& n : model_.document().nodes)
       if (n.type && n.type->type() == "path")
         std::fprintf(stderr, "orogen: path %s points %s\n", n.id.c_str(), n.params.getText("points").c_str());
+      else if (n.type && (n.type->type() == "sculpt" || n.type->type() == "paint"))
+        std::fprintf(stderr, "orogen: strokes %s %s\n", n.id.c_str(), n.params.getText("strokes").c_str());
   }
 
   void rememberWindowSize() {

@@ -39,6 +39,11 @@ if(TARGET orogen_ui AND TARGET orogen AND OROGEN_XVFB_RUN)
   add_test(NAME gui.path_edit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_path_edit.sh $<TARGET_FILE:orogen>
                                       ${CMAKE_CURRENT_BINARY_DIR}/gui-path-edit)
   set_tests_properties(gui.path_edit PROPERTIES LABELS gui TIMEOUT 300)
+  # Sculpt strokes brushed in the 3D view by real X11 input: raise, smooth, lower, undo, redo, save, reopen, and
+  # the editor's export equal to `orogen generate` on the saved project.
+  add_test(NAME gui.brush COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_brush.sh $<TARGET_FILE:orogen>
+                                  ${CMAKE_CURRENT_BINARY_DIR}/gui-brush)
+  set_tests_properties(gui.brush PROPERTIES LABELS gui TIMEOUT 300)
   # The graph canvas driven by real X11 input: add a node from the right-click menu by typing, link it, refuse
   # a cycle, detach, duplicate, box select and delete; each run saved with Ctrl+S and the file checked.
   add_test(NAME gui.graph COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui_graph.sh $<TARGET_FILE:orogen>

@@ -70,11 +70,12 @@ TEST(BrushStroke, PointsEveryQuarterRadiusRoundedToCentimetres) {
   EXPECT_EQ(live.surface(), nullptr);  // a mask is not shown on the terrain
   EXPECT_FALSE(live.moveTo({105.0, 200.0}));  // 5 m < 10 m
   EXPECT_TRUE(live.moveTo({111.0, 200.0}));
-  ASSERT_EQ(live.stroke().points.size(), 2u);
+  EXPECT_TRUE(live.moveTo({144.170004, 1024.8}));  // n / 100, not n * 0.01: "144.17", not "144.17000000000002"
+  ASSERT_EQ(live.stroke().points.size(), 3u);
   EXPECT_EQ(live.stroke().points[0].x, 100.0);
   auto text = sculpt::appendStroke(StrokeSet::Paint, "", live.stroke());
   ASSERT_TRUE(text.ok());
-  EXPECT_EQ(*text, "paint r=40 f=0.5 s=0.5: 100 200, 111 200");
+  EXPECT_EQ(*text, "paint r=40 f=0.5 s=0.5: 100 200, 111 200, 144.17 1024.8");
 }
 
 // What the live view shows after every mouse move is what the node makes of the stored stroke, bit for bit,
