@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# The brush's speed in the real editor (issue 29: while a stroke is drawn, >= 30 fps and <= 50 ms from a mouse
+# move to the stroke on screen at 1025^2, >= 20 fps at 4097^2, on lavapipe): one 60-move raise stroke by real X11
+# input (a move a frame) over fBm hills seen from above, at each size; prints the editor's own figures
+# ("orogen: brush: ... fps ... move to screen mean ... max ..."). The fps is over the frames presented while the
+# stroke was drawn; move to screen runs from the start of the frame that took a mouse move to the end of the
+# present that shows it (an event that arrives mid-frame also waits for that frame to end).
+# Fails only below loose floors (a shared machine), so the figures are for reading:
+#   [NO_VALIDATION=1] [SETTLE=FRAMES] gui_brush_timing.sh OROGEN OUT_DIR [SIZES...]   (default sizes: 1025 4097)
+set -u
+BIN=$1 OUT=$2
+shift 2
+SIZES=${*:-1025 4097}
+rm -rf "$OUT" && mkdir -p "$OUT"
+. "$(dirname "$0")/gui_common.sh"
+gui_env "$OUT"
+# NO_VALIDATION=1: the figures without the validation layer (what a user's editor runs with).
+[ -z "${NO_VALIDATION:-}" ] || unset OROGEN_VALIDATION
+fail() { echo "gui_brush_timing: FAIL: $*"; exit 1; }
+moves=""
+for i in $(seq 0 59); do moves="$moves move $((720 + i * 8)) $((380 + (i % 7) * 3));"; done
+# The start-up pictures first (the live view needs the fine picture on screen), then the stroke.
+settle=$(printf 'wait; %.0s' $(seq "${SETTLE:-150}"))
+steps="move 720 380; $settle down 1; $moves up 1; wait; wait"
+for n in $SIZES; do
+  cat >"$OUT/p$n.xml" <<XML
+<?xml version="1.0" encoding="UTF-8"?>
+<orogen-project version="2">
+  <terrain width="$n" height="$n" size-m="10000" max-height-m="2000" seed="7"/>
+  <node id="hills" type="fbm" name="Hills" enabled="true"/>
+  <node id="shape" type="sculpt" name="Shape" enabled="true"/>
+  <view><camera yaw="0" pitch="60" distance="0"/></view>
+</orogen-project>
+XML
+  OROGEN_TEST_INPUT="$steps" timeout 240 xvfb-run -a -s "-screen 0 1600x900x24" "$BIN" "$OUT/p$n.xml" --frames 3 \
+    --window-width 1600 --window-height 900 >"$OUT/log$n.txt" 2>&1 || { tail -5 "$OUT/log$n.txt"; fail "$n: orogen failed"; }
+  ! grep -q '^vulkan:' "$OUT/log$n.txt" || fail "$n: validation messages"
+  line=$(sed -n 's/^orogen: brush: //p' "$OUT/log$n.txt")
+  [ -n "$line" ] || fail "$n: no brush report (no stroke?)"
+  echo "$n^2: $line"
+  fps=$(sed -n 's/.* \([0-9.]*\) fps .*/\1/p' <<<"$line")
+  awk -v f="$fps" 'BEGIN { exit !(f >= 5) }' || fail "$n: $fps fps while stroking"
+done
+echo "gui_brush_timing: ok"
