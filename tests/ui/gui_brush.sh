@@ -27,10 +27,12 @@ run() {
 }
 nstrokes() { awk -F'; ' '{ print NF }' <<<"$1"; }
 stroke() { awk -F'; ' -v i="$2" '{ print $i }' <<<"$1"; }
-line="move 650 452; move 700 455; move 750 450; move 800 445; move 850 450; move 900 455; move 950 450; move 1000 450"
-raise="move 600 450; wait; wait; down 1; $line; up 1; wait; wait"
-smooth="move 600 450; wait; ctrldown; wait; down 1; $line; up 1; wait; ctrlup; wait"
-lower="move 600 380; wait; wait; key bracketright; wait; keydown Shift_L; wait; down 1; move 700 380; move 800 380; up 1; wait; keyup Shift_L; wait"
+# The 3D view is the rectangle right of the sidebar above the graph (view 395,19 1205x503 at 1600x900): the
+# strokes run across the middle of the terrain there.
+line="move 900 272; move 925 275; move 950 270; move 975 265; move 1000 270; move 1025 275; move 1050 270; move 1075 270"
+raise="move 875 270; wait; wait; down 1; $line; up 1; wait; wait"
+smooth="move 875 270; wait; ctrldown; wait; down 1; $line; up 1; wait; ctrlup; wait"
+lower="move 875 220; wait; wait; key bracketright; wait; keydown Shift_L; wait; down 1; move 940 220; move 1000 220; up 1; wait; keyup Shift_L; wait"
 
 cp "$DATA/brush_edit.xml" "$OUT/p.xml"
 a=$(run raise "$OUT/p.xml" "$raise; ctrl s; wait; wait" --export "$OUT/editor.png")

@@ -18,10 +18,11 @@ gui_env "$OUT"
 [ -z "${NO_VALIDATION:-}" ] || unset OROGEN_VALIDATION
 fail() { echo "gui_brush_timing: FAIL: $*"; exit 1; }
 moves=""
-for i in $(seq 0 59); do moves="$moves move $((720 + i * 8)) $((380 + (i % 7) * 3));"; done
+# Across the middle of the 3D view (view 395,19 1205x503 at 1600x900, the graph below it).
+for i in $(seq 0 59); do moves="$moves move $((820 + i * 6)) $((260 + (i % 7) * 3));"; done
 # The start-up pictures first (the live view needs the fine picture on screen), then the stroke.
 settle=$(printf 'wait; %.0s' $(seq "${SETTLE:-150}"))
-steps="move 720 380; $settle down 1; $moves up 1; wait; wait"
+steps="move 820 260; $settle down 1; $moves up 1; wait; wait"
 for n in $SIZES; do
   cat >"$OUT/p$n.xml" <<XML
 <?xml version="1.0" encoding="UTF-8"?>
