@@ -124,6 +124,9 @@ orogen_cli_test(generate_unknown_named_output 2 "^error: --export outputs.nope=.
 orogen_cli_test(generate_export_paths 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_paths.sh ${O} ${GEN_OUT} ${GEN_DATA})
 # Sculpt and paint (issue 29): strokes applied by generate, the mask baked to 16-bit PNG/EXR, the project round trip.
 orogen_cli_test(generate_sculpt 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_sculpt.sh ${O} ${GEN_OUT} ${GEN_DATA})
+# docs/sculpting.md's example projects (issue 29 item 7) evaluate, and the valley-town plateau is flat.
+orogen_cli_test(sculpt_examples 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/sculpt_examples.sh ${O} ${GEN_OUT}
+                ${PROJECT_SOURCE_DIR}/docs/examples)
 
 # ---- orogen analyze ------------------------------------------------------------------------------------
 orogen_cli_test(analyze_json 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/analyze_checks.sh ${O} ${GEN_OUT})
