@@ -1,4 +1,4 @@
-// Moving and turning the selected `stamp` node in the 3D view (docs/stamps.md, "The handle"):
+// Moving and turning the selected `stamp` node in the 3D view (docs/sculpting.md, "Stamps", "The handle"):
 //   - a ring on the terrain at the stamp's footprint (a circle for the round shapes, a square for the others,
 //     the `aspect` applied; an image's own proportions are not known to the view: the ring shows size x aspect),
 //     a handle at its centre and a rotation knob on its length's axis (core/stamp kKnobU);

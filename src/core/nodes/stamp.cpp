@@ -1,5 +1,5 @@
 // Stamp: a built-in shape or an image placed on the input at a position, rotation and size in world metres
-// (core/stamp/stamp.hpp has the formulas, docs/stamps.md the guide). Only the footprint's samples are computed;
+// (core/stamp/stamp.hpp has the formulas, docs/sculpting.md "Stamps" the guide). Only the footprint is computed;
 // every other sample is the input, bit for bit.
 #include <algorithm>
 #include <cmath>
@@ -76,7 +76,7 @@ const NodeType& stampNode() {
             "- in); min: in + w (min(in, s) - in); replace: in + w (s - in). Outside the footprint (a disc for peak, "
             "crater and mesa, a square for the others) the input passes unchanged. An image is sampled bilinearly, "
             "its lowest..highest sample giving f = 0..1, row 0 at v = -1. Everything is in world metres, so every "
-            "resolution and every tile gets the same stamp. The formulas: src/core/stamp/stamp.hpp; docs/stamps.md.");
+            "resolution and every tile gets the same stamp. The formulas: src/core/stamp/stamp.hpp; docs/sculpting.md#stamps.");
     b.reach(Reach::Local);
     b.run([=](const NodeRun& r) -> Status {
       const stamp::Shape sh = r[shape];

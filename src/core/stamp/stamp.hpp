@@ -1,5 +1,5 @@
-// Stamps: a shape placed on a terrain (the `stamp` node, docs/stamps.md), and the geometry its 3D-view
-// handle uses (src/ui/stamp_editor.hpp).
+// Stamps: a shape placed on a terrain (the `stamp` node, docs/sculpting.md "Stamps"), and the geometry its
+// 3D-view handle uses (src/ui/stamp_editor.hpp).
 //
 // Everything here is a pure function of its arguments, in world metres as core/paths/path.hpp describes them:
 //   x east, 0 at the west edge; y south, 0 at the north edge. Heights are metres.
