@@ -126,6 +126,9 @@ orogen_cli_test(generate_export_paths 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/ge
 orogen_cli_test(generate_sculpt 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_sculpt.sh ${O} ${GEN_OUT} ${GEN_DATA})
 # ... the sculpt delta and the paint mask baked to 16-bit PNG/EXR and loaded back through the `layer` parameter.
 orogen_cli_test(generate_sculpt_bake 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/generate_sculpt_bake.sh ${O} ${GEN_OUT} ${GEN_DATA})
+# docs/sculpting.md's example projects (issue 29 item 7) evaluate, and the valley-town plateau is flat.
+orogen_cli_test(sculpt_examples 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/sculpt_examples.sh ${O} ${GEN_OUT}
+                ${PROJECT_SOURCE_DIR}/docs/examples)
 
 # ---- orogen analyze ------------------------------------------------------------------------------------
 orogen_cli_test(analyze_json 0 "^ok$" -- ${CMAKE_CURRENT_SOURCE_DIR}/analyze_checks.sh ${O} ${GEN_OUT})
