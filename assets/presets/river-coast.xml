@@ -30,7 +30,7 @@
     <param key="random_routing" value="true"/>
     <param key="channel_width" value="150"/>
     <param key="deposition" value="1"/>
-    <param key="open_edges" value="true"/>
+    <param key="open_edges" value="false"/>
   </node>
   <node id="channels" type="rivers" name="Channels" enabled="true" input="stream-power" x="440" y="0">
     <param key="threshold" value="1.5"/>

@@ -30,7 +30,7 @@
     <param key="random_routing" value="true"/>
     <param key="channel_width" value="150"/>
     <param key="deposition" value="1"/>
-    <param key="open_edges" value="true"/>
+    <param key="open_edges" value="false"/>
   </node>
   <output input="stream-power"/>
   <materials>
