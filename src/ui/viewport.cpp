@@ -217,27 +217,8 @@ void Viewport3D::pollRetexture() {
   const Heightmap& map = *job.map;
   if (!r.changed->empty()) {
     // Pixels change where the surface moved: over every mesh triangle with a vertex on a changed sample
-    // (its whole face moves), and around the changed samples by the reach of the fragment stage's reads (the
-    // ray correction's 8 samples, the gradients' stencil; the coarse gradient mips add a pixel or two, the
-    // screen margin of dirtyPixels()).
-    const GridRect& c = *r.changed;
-    constexpr int kReach = 10;
-    GridRect g{std::max(0, c.x0 - kReach), std::max(0, c.y0 - kReach), std::min(map.width() - 1, c.x1 + kReach),
-               std::min(map.height() - 1, c.y1 + kReach)};
-    const render::MeshData& mesh = fine_.mesh();
-    const auto inside = [&](std::uint32_t v) {
-      const int x = mesh.vertices[2 * v], y = mesh.vertices[2 * v + 1];
-      return x >= c.x0 && x <= c.x1 && y >= c.y0 && y <= c.y1;
-    };
-    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-      const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], e = mesh.indices[t + 2];
-      if (!inside(a) && !inside(b) && !inside(e)) continue;
-      for (std::uint32_t v : {a, b, e}) {
-        const int x = mesh.vertices[2 * v], y = mesh.vertices[2 * v + 1];
-        g = {std::min(g.x0, x), std::min(g.y0, y), std::max(g.x1, x), std::max(g.y1, y)};
-      }
-    }
-    d.rect = g;
+    // (its whole face moves), and around the changed samples by the reach of the fragment stage's reads.
+    d.rect = grownByMesh(*r.changed, map, kFragmentReach);
     d.old = old;
   }
   dirty_ = d;

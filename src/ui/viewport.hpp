@@ -216,6 +216,9 @@ class Viewport3D {
   bool redrawRegion(VkCommandBuffer cmd, const ViewSettings& resolved, std::uint32_t width, std::uint32_t height,
                     const Key& wanted);
   // `c` grown over every fine-mesh triangle with a vertex in it and by `reach` samples (clipped to `map`).
+  // How far around a changed sample the fragment stage reads (the ray correction's 8 samples, the gradients'
+  // stencil; the coarse gradient mips add a pixel or two, the screen margin of dirtyPixels()).
+  static constexpr int kFragmentReach = 10;
   GridRect grownByMesh(const GridRect& c, const Heightmap& map, int reach) const;
   std::shared_ptr<const Heightmap> fineMap_, fineWater_;  // what the fine renderer's textures hold
   std::optional<RetextureJob> retexture_;

@@ -67,7 +67,7 @@ bool Viewport3D::redrawRegion(VkCommandBuffer cmd, const ViewSettings& resolved,
   // The pixels the moved surface covers: every mesh triangle with a vertex in the region (its face moves) and
   // the fragment stage's reads around it, as for a retextured terrain's partial redraw.
   DirtyRegion d;
-  d.rect = grownByMesh(live_->rect, *map_, 10);
+  d.rect = grownByMesh(live_->rect, *map_, kFragmentReach);
   d.old = live_->before;
   live_.reset();
   const std::optional<VkRect2D> px = dirtyPixels(d, resolved, width, height);
