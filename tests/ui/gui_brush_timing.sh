@@ -6,7 +6,8 @@
 # stroke was drawn; move to screen runs from the start of the frame that took a mouse move to the end of the
 # present that shows it (an event that arrives mid-frame also waits for that frame to end).
 # Fails only below loose floors (a shared machine), so the figures are for reading:
-#   [NO_VALIDATION=1] [SETTLE=FRAMES] gui_brush_timing.sh OROGEN OUT_DIR [SIZES...]   (default sizes: 1025 4097)
+#   [NO_VALIDATION=1] [SETTLE=FRAMES] [GROW=N] gui_brush_timing.sh OROGEN OUT_DIR [SIZES...]   (default sizes: 1025 4097)
+# GROW=N presses `]` N times first: the radius x 1.25^N (10: 300 m -> 2.8 km, over a quarter of the 10 km map).
 set -u
 BIN=$1 OUT=$2
 shift 2
@@ -22,7 +23,9 @@ moves=""
 for i in $(seq 0 59); do moves="$moves move $((820 + i * 6)) $((260 + (i % 7) * 3));"; done
 # The start-up pictures first (the live view needs the fine picture on screen), then the stroke.
 settle=$(printf 'wait; %.0s' $(seq "${SETTLE:-150}"))
-steps="move 820 260; $settle down 1; $moves up 1; wait; wait"
+grow=""
+for i in $(seq 1 "${GROW:-0}"); do grow="$grow key bracketright; wait;"; done
+steps="move 820 260; $settle $grow down 1; $moves up 1; wait; wait"
 for n in $SIZES; do
   cat >"$OUT/p$n.xml" <<XML
 <?xml version="1.0" encoding="UTF-8"?>
