@@ -27,7 +27,7 @@
     <param key="channel_area" value="3000"/>
     <param key="amount" value="1"/>
     <param key="uplift_follows" value="1"/>
-    <param key="evolution_grid" value="257"/>
+    <param key="evolution_grid" value="193"/>
     <param key="critical_slope" value="45"/>
     <param key="random_routing" value="true"/>
     <param key="channel_width" value="20"/>

@@ -38,13 +38,13 @@
     <param key="time_step" value="20000"/>
     <param key="duration" value="1e+06"/>
     <param key="channel_area" value="50000"/>
-    <param key="amount" value="0.28"/>
+    <param key="amount" value="0.23"/>
     <param key="uplift_follows" value="1"/>
-    <param key="evolution_grid" value="257"/>
+    <param key="evolution_grid" value="193"/>
     <param key="critical_slope" value="40"/>
     <param key="random_routing" value="true"/>
-    <param key="channel_width" value="150"/>
-    <param key="deposition" value="1"/>
+    <param key="channel_width" value="175"/>
+    <param key="deposition" value="0.75"/>
     <param key="open_edges" value="true"/>
   </node>
   <output input="stream-power"/>
