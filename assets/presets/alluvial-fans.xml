@@ -72,7 +72,7 @@
     <param key="frequency" value="4"/>
     <param key="lacunarity" value="2"/>
     <param key="persistence" value="0.5"/>
-    <param key="amplitude" value="0.004"/>
+    <param key="amplitude" value="0.006"/>
     <param key="elevation" value="0"/>
     <param key="offset_x" value="0"/>
     <param key="offset_y" value="0"/>
