@@ -84,32 +84,42 @@ bool BrushEditor::update(EditorModel& m, UiState& ui, Viewport3D& vp, const View
 
   if (!live_.active() && ui.viewportHovered && ImGui::IsMouseClicked(0) && at && !io.KeyAlt) {
     live_.begin(s, mods, *set, *at, vp.shownMap());
-    pending_ = {};
+    liveTerrain_ = vp.terrainVersion();
+    pending_ = shown_ = {};
     if (stats_.strokes == 0 || msBetween(lastPresent_, frameStart) > 1000.0) lastPresent_ = frameStart;
     strokeStart_ = frameStart;
   }
   if (live_.active()) {
     strokeFrame_ = true;
     if (at && ImGui::IsMouseDown(0)) live_.moveTo(*at);
+    if (vp.terrainVersion() != liveTerrain_) {  // an evaluation landed mid-stroke: draw on the new terrain
+      live_.rebase(vp.shownMap());
+      liveTerrain_ = vp.terrainVersion();
+      pending_ = shown_ = {};
+    }
     const sculpt::SampleRect r = live_.applyNew(rows_);
     if (!r.empty()) moveFrame_ = frameStart;
     pending_ = unite(pending_, r);
     if (!pending_.empty() && live_.surface() &&
         vp.updateRegion(live_.surface(), live_.original(), pending_.x0, pending_.y0, pending_.x1, pending_.y1)) {
+      shown_ = unite(shown_, pending_);
       pending_ = {};
       uploadedThisFrame_ = true;
     }
-    if (!ImGui::IsMouseDown(0)) finishStroke(m, node->params.getText("strokes"));
+    if (!ImGui::IsMouseDown(0)) finishStroke(m, vp, node->params.getText("strokes"));
   }
   drawCursor(ui, vp, view, at, live_.active() ? live_.stroke() : makeStroke(s, mods, *set, width));
   return live_.active();
 }
 
-void BrushEditor::finishStroke(EditorModel& m, const std::string& text) {
+void BrushEditor::finishStroke(EditorModel& m, Viewport3D& vp, const std::string& text) {
   auto next = sculpt::appendStroke(live_.set(), text, live_.stroke());
-  if (!next)
+  if (!next) {
     m.setStatus("node '" + nodeId_ + "': parameter 'strokes': " + next.error().describe(), true);
-  else
+    // Nothing re-evaluates: put the terrain from before the stroke back where the live view changed it.
+    if (!shown_.empty() && live_.original())
+      vp.updateRegion(live_.original(), live_.surface(), shown_.x0, shown_.y0, shown_.x1, shown_.y1);
+  } else
     m.queue(cmd::setText(nodeId_, "strokes", std::move(*next), cmd::Merge::Separate));
   stats_.samplesApplied += live_.samplesApplied();
   ++stats_.strokes;
@@ -204,7 +214,8 @@ void drawBrushSettings(BrushSettings& s, sculpt::StrokeSet set, double widthMetr
     ImGui::SliderScalar("Strength", ImGuiDataType_Double, &s.amount, &zero, &one, "%.3f", ImGuiSliderFlags_AlwaysClamp);
   if (b == sculpt::Brush::Flatten) {
     ImGui::Checkbox("Typed height", &s.typedHeight);
-    if (s.typedHeight) ImGui::InputDouble("Height (m)", &s.flattenHeight, 1.0, 10.0, "%.2f");
+    if (s.typedHeight && ImGui::InputDouble("Height (m)", &s.flattenHeight, 1.0, 10.0, "%.2f"))
+      s.flattenHeight = std::clamp(s.flattenHeight, -sculpt::kMaxHeightValueMetres, sculpt::kMaxHeightValueMetres);
   }
   if (b == sculpt::Brush::FillHeight || b == sculpt::Brush::FillSlope) {
     ImGui::InputDouble(b == sculpt::Brush::FillSlope ? "Low (deg)" : "Low (m)", &s.low, 1.0, 10.0, "%.1f");

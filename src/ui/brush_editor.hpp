@@ -10,6 +10,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -56,13 +57,15 @@ class BrushEditor {
   std::string report() const;  // one line: strokes, fps, move-to-screen latency
 
  private:
-  void finishStroke(EditorModel& m, const std::string& text);
+  void finishStroke(EditorModel& m, Viewport3D& vp, const std::string& text);
   void drawCursor(const UiState& ui, const Viewport3D& vp, const ViewSettings& view, std::optional<sculpt::StrokePoint> at,
                   const sculpt::Stroke& brush) const;
   std::string nodeId_;
   LiveStroke live_;
   RowRunner rows_{0};
   sculpt::SampleRect pending_;  // applied to the copy, not yet uploaded
+  sculpt::SampleRect shown_;    // uploaded during this stroke (put back if the stroke is refused)
+  std::uint64_t liveTerrain_ = 0;  // the viewport's terrain version the stroke is drawn on
   bool uploadedThisFrame_ = false;
   bool strokeFrame_ = false;    // this frame belongs to a stroke
   Clock::time_point moveFrame_{}, strokeStart_{}, lastPresent_{};

@@ -114,6 +114,13 @@ bool LiveStroke::moveTo(sculpt::StrokePoint p) {
   return true;
 }
 
+void LiveStroke::rebase(std::shared_ptr<const Heightmap> shown) {
+  if (!active_ || !shown) return;
+  original_ = std::move(shown);
+  applied_ = 0;
+  if (set_ == StrokeSet::Sculpt) surface_ = std::make_shared<Heightmap>(*original_);
+}
+
 sculpt::SampleRect LiveStroke::applyNew(RowRunner& rows) {
   if (!surface_ || applied_ >= stroke_.points.size()) return {};
   // The new segments (from the last applied point on) and what they change.

@@ -82,6 +82,9 @@ class LiveStroke {
   void begin(const BrushSettings& s, BrushModifiers mods, sculpt::StrokeSet set, sculpt::StrokePoint p,
              std::shared_ptr<const Heightmap> shown);
   bool active() const { return active_; }
+  // A new terrain came on screen while the stroke is drawn: the stroke so far is applied again on a copy of it
+  // (the next applyNew() returns the whole stroke's footprint).
+  void rebase(std::shared_ptr<const Heightmap> shown);
   // Adds `p` when it lies at least radius * kPointSpacing from the last point (true: added). Up to
   // sculpt::kMaxStrokePoints points; further moves are ignored.
   bool moveTo(sculpt::StrokePoint p);

@@ -148,6 +148,7 @@ void Viewport3D::pollQuick() {
 }
 
 bool Viewport3D::startRetexture() {
+  detachLiveSurface();
   if (retexture_ || !fine_.hasTerrain() || fineOptions_ != fineDesired_ || fine_.mesh().mapWidth != map_->width() ||
       fine_.mesh().mapHeight != map_->height())
     return false;
@@ -279,6 +280,7 @@ std::optional<VkRect2D> Viewport3D::dirtyPixels(const DirtyRegion& d, const View
 }
 
 void Viewport3D::startRelight() {
+  detachLiveSurface();
   RelightJob job;
   job.version = fineVersion_;
   job.params = lightWanted_;
@@ -307,6 +309,7 @@ void Viewport3D::setColorFormat(VkFormat format) {
 }
 
 void Viewport3D::startFineBuild() {
+  detachLiveSurface();
   fineQueued_ = false;
   FineJob job;
   job.map = map_;

@@ -215,6 +215,10 @@ class Viewport3D {
   // record()'s step for live_: redraws its pixels in the front picture when it shows `wanted` but for them.
   bool redrawRegion(VkCommandBuffer cmd, const ViewSettings& resolved, std::uint32_t width, std::uint32_t height,
                     const Key& wanted);
+  // updateRegion() shares the brush's live surface as map_ and fineMap_ while the brush goes on writing it (on the
+  // UI thread): before a helper job reads either, they become a copy of it that nobody writes.
+  void detachLiveSurface();
+  const Heightmap* liveSurface_ = nullptr;
   // `c` grown over every fine-mesh triangle with a vertex in it and by `reach` samples (clipped to `map`).
   // How far around a changed sample the fragment stage reads (the ray correction's 8 samples, the gradients'
   // stencil; the coarse gradient mips add a pixel or two, the screen margin of dirtyPixels()).

@@ -26,6 +26,17 @@ Viewport3D::GridRect Viewport3D::grownByMesh(const GridRect& c, const Heightmap&
   return g;
 }
 
+void Viewport3D::detachLiveSurface() {
+  if (!liveSurface_) return;
+  std::shared_ptr<const Heightmap> copy;
+  for (std::shared_ptr<const Heightmap>* p : {&map_, &fineMap_})
+    if (p->get() == liveSurface_) {
+      if (!copy) copy = std::make_shared<const Heightmap>(**p);
+      *p = copy;
+    }
+  liveSurface_ = nullptr;
+}
+
 bool Viewport3D::updateRegion(std::shared_ptr<const Heightmap> map, std::shared_ptr<const Heightmap> before, int x0,
                               int y0, int x1, int y1) {
   if (!map || !map_ || map->width() != map_->width() || map->height() != map_->height()) return false;
@@ -43,6 +54,7 @@ bool Viewport3D::updateRegion(std::shared_ptr<const Heightmap> map, std::shared_
   ++stats_.liveRegions;
   map_ = map;
   fineMap_ = map;
+  liveSurface_ = map.get();
   const GridRect r{x0, y0, x1 - 1, y1 - 1};
   if (live_) {
     const GridRect& o = live_->rect;

@@ -69,6 +69,19 @@ TEST(SculptStrokes, TextRoundTripsBitForBit) {
   EXPECT_EQ(*appended, "raise r=40 f=0.5 s=-3: 1 2; " + sculpt::formatStroke(strokes[3]));
 }
 
+// A smooth stroke whose sigma spans the world: its kernel is capped at kMaxBlurTaps a side (it used to take
+// 3 sigma / spacing taps: 6 GB and hours for sigma 1e6 m), so it finishes, and smooths.
+TEST(SculptBrushes, AHugeSmoothKernelIsCapped) {
+  EXPECT_EQ(sculpt::blurTaps(1.0e6, 1.0), sculpt::kMaxBlurTaps);
+  EXPECT_EQ(sculpt::blurTaps(1.0e6, 1.0e-3), sculpt::kMaxBlurTaps);  // 3e9: past int, still capped
+  EXPECT_EQ(sculpt::blurTaps(10.0, 5.0), 6);
+  const auto r = evaluate(strokeDoc("sculpt", "smooth r=1000000 scale=1000000 s=1: 2000 2000"), {});
+  ASSERT_TRUE(r) << r.error().describe();
+  const auto bare = evaluate(strokeDoc("sculpt", ""), {});
+  ASSERT_TRUE(bare);
+  EXPECT_FALSE(*r->heightmap == *bare->heightmap);
+}
+
 TEST(SculptStrokes, BadInputIsRefusedNamingTheStroke) {
   const std::string ok = "raise r=10: 1 1; ";
   const auto message = [&](const std::string& second, StrokeSet set = StrokeSet::Sculpt) {
@@ -90,6 +103,9 @@ TEST(SculptStrokes, BadInputIsRefusedNamingTheStroke) {
   EXPECT_EQ(message("raise f=0.5: 1 2"), "stroke 2: no radius: give r=METRES");
   EXPECT_EQ(message("raise r=5 1: 2"), "stroke 2: unknown setting '1' for brush 'raise' (expected KEY=VALUE, keys: r, f, s)");
   EXPECT_EQ(message("raise r=5:"), "stroke 2: no points after ':'");
+  // A noise or blur scale too small to sample (an out-of-range integer in the noise lattice) is refused.
+  EXPECT_EQ(message("roughen r=300 scale=1e-300 s=10: 100 100"),
+            "stroke 2: scale must be between 0.01 and 1e+06 m, found 1e-300");
   EXPECT_EQ(message(""), "stroke 2: empty (two ';' in a row, or one at the start or end)");
   // A million points: refused before reading them.
   std::string million = "raise r=5: 1 1";

@@ -82,7 +82,8 @@ TEST(BrushStroke, PointsEveryQuarterRadiusRoundedToCentimetres) {
 // for the brushes whose samples depend on their distance to the polyline (and smooth's reach).
 TEST(BrushStroke, LiveViewEqualsTheWholeStrokeAppliedOnce) {
   RowRunner rows(2);
-  for (Brush b : {Brush::Raise, Brush::Smooth, Brush::Flatten}) {
+  // Roughen too: its noise is seeded by the stroke's first point, so the pattern drawn first is the one stored.
+  for (Brush b : {Brush::Raise, Brush::Smooth, Brush::Flatten, Brush::Roughen}) {
     BrushSettings s;
     s.sculptBrush = b;
     s.radiusMetres = 60.0;
@@ -99,6 +100,23 @@ TEST(BrushStroke, LiveViewEqualsTheWholeStrokeAppliedOnce) {
     EXPECT_TRUE(expect == *live.surface()) << sculpt::brushName(b);
     EXPECT_FALSE(expect == *map) << sculpt::brushName(b);
   }
+}
+
+// A terrain that comes on screen mid-stroke (an evaluation landing): the stroke so far is drawn again on it.
+TEST(BrushStroke, ANewTerrainMidStrokeIsDrawnOn) {
+  RowRunner rows(2);
+  BrushSettings s;
+  s.radiusMetres = 60.0;
+  s.heightMetres = 10.0;
+  LiveStroke live = drag(s, {}, StrokeSet::Sculpt, hills(257, 2560.0), 300.0, 2100.0, 1200.0, 20, rows);
+  const auto next = hills(513, 2560.0);  // another size too: a preview, then the full terrain
+  live.rebase(next);
+  const sculpt::SampleRect r = live.applyNew(rows);
+  EXPECT_FALSE(r.empty());
+  Heightmap expect = *next;
+  ASSERT_TRUE(sculpt::applySculptStroke(live.stroke(), *next, 1000.0, expect, rows));
+  EXPECT_TRUE(expect == *live.surface());
+  EXPECT_EQ(live.original().get(), next.get());
 }
 
 // The live view's cost follows the brush: the same stroke on a map 4 x as wide (same spacing) recomputes the

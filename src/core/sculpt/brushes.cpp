@@ -87,11 +87,11 @@ double sampleAt(const Heightmap& m, StrokePoint p) {
   return (a + (b - a) * tx) * (1.0 - ty) + (c + (d - c) * tx) * ty;
 }
 
-// A Gaussian blur (sigma metres, truncated at 3 sigma, edges clamped to the map) of `m` over `r`: row-major,
+// A Gaussian blur (sigma metres, truncated at 3 sigma or kMaxBlurTaps samples, edges clamped to the map) of `m` over `r`: row-major,
 // r's width. Reads up to 3 sigma beyond r.
 bool blurRect(const Heightmap& m, const SampleRect& r, double sigma, RowRunner& rows, std::vector<float>& out) {
   const double h = m.spacingMetres();
-  const int k = int(std::ceil(3.0 * sigma / h));
+  const int k = blurTaps(sigma, h);
   const int rw = r.x1 - r.x0, rh = r.y1 - r.y0;
   out.assign(std::size_t(rw) * std::size_t(rh), 0.0f);
   std::vector<double> g(std::size_t(2 * k + 1));

@@ -194,7 +194,7 @@ Status validateStroke(StrokeSet set, const Stroke& s, std::size_t index) {
   }
   if (s.height) OROGEN_TRY(range("h", *s.height, -kMaxHeightValueMetres, kMaxHeightValueMetres, " m", false));
   if (s.height2) OROGEN_TRY(range("h2", *s.height2, -kMaxHeightValueMetres, kMaxHeightValueMetres, " m", false));
-  if (usesScale(s.brush)) OROGEN_TRY(range("scale", s.scale, 0.0, kMaxRadiusMetres, " m", true));
+  if (usesScale(s.brush)) OROGEN_TRY(range("scale", s.scale, kMinScaleMetres, kMaxRadiusMetres, " m", false));
   if (s.brush == Brush::FillSlope) {
     OROGEN_TRY(range("lo", s.low, 0.0, 90.0, " degrees", false));
     OROGEN_TRY(range("hi", s.high, 0.0, 90.0, " degrees", false));
@@ -332,10 +332,15 @@ double distanceToStroke(const Stroke& s, StrokePoint p) {
   return std::sqrt(best);
 }
 
+int blurTaps(double sigmaMetres, double spacingMetres) {
+  const double k = std::ceil(3.0 * sigmaMetres / spacingMetres);
+  return std::isfinite(k) ? int(std::clamp(k, 0.0, double(kMaxBlurTaps))) : kMaxBlurTaps;
+}
+
 std::uint64_t strokeSeed(const Stroke& s) {
   Hasher h;
   h.add(std::uint64_t(s.brush)).add(s.radius).add(s.falloff).add(s.strength).add(s.scale);
-  for (const StrokePoint& p : s.points) h.add(p.x).add(p.y);
+  if (!s.points.empty()) h.add(s.points.front().x).add(s.points.front().y);
   return h.value();
 }
 

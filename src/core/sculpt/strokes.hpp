@@ -49,7 +49,8 @@ using StrokePoint = paths::PathPoint;  // world metres, see above
 // brushWeight); h the surface before the stroke; s the stroke's strength.
 //   sculpt brushes (the sculpt node's surface):
 //     raise       h + w * s                     s: metres, signed (negative lowers), |s| <= 1e5
-//     smooth      h + (blur(h) - h) * w * s     s: 0..1; blur: a Gaussian of sigma `scale` metres (default
+//     smooth      h + (blur(h) - h) * w * s     s: 0..1; blur: a Gaussian of sigma `scale` metres (its taps
+//                                               capped at kMaxBlurTaps a side: wider, the truncated kernel; default
 //                                               radius / 4), truncated at 3 sigma (its reach), edges clamped
 //     flatten     h + (H - h) * w * s           s: 0..1; H = `height` metres, or, without one, the surface's
 //                                               height at the stroke's first point (bilinear, before this stroke)
@@ -84,7 +85,7 @@ struct Stroke {
   double strength = 1.0;   // see the brushes above (metres for raise and roughen, else 0..1)
   std::optional<double> height;   // flatten: target height; ramp: height at the first point (metres)
   std::optional<double> height2;  // ramp: height at the last point (metres)
-  double scale = 5.0;      // smooth: the blur's sigma; roughen: the noise's feature size (metres, > 0)
+  double scale = 5.0;      // smooth: the blur's sigma; roughen: the noise's feature size (metres, >= 0.01)
   double low = 0.0;        // fill-height (metres) / fill-slope (degrees): the selected range, low <= high
   double high = 0.0;
   std::vector<StrokePoint> points;  // >= 1; one point: a disk
@@ -96,6 +97,8 @@ inline constexpr std::size_t kMaxStrokePoints = 100000;     // per stroke
 inline constexpr std::size_t kMaxTotalPoints = 2000000;     // over all strokes of a node
 inline constexpr std::size_t kMaxStrokes = 100000;
 inline constexpr double kMaxRadiusMetres = 1.0e6;
+inline constexpr int kMaxBlurTaps = 256;               // the smooth brush's kernel, samples each side
+inline constexpr double kMinScaleMetres = 0.01;        // smooth sigma, roughen feature size
 inline constexpr double kMaxHeightValueMetres = 1.0e6;      // |height|, |height2|, |low|, |high|, |raise s|
 inline constexpr double kMaxStrengthMetres = 1.0e5;
 
@@ -138,7 +141,12 @@ Result<std::string> appendStroke(StrokeSet set, std::string_view text, const Str
 double brushWeight(const Stroke& stroke, double distanceMetres);
 // The distance from p to the stroke's polyline (to its point, for one point), metres.
 double distanceToStroke(const Stroke& stroke, StrokePoint p);
-// The seed of a roughen stroke's noise: a hash of its brush, values and points.
+// The smooth brush's Gaussian taps on each side: ceil(3 sigma / spacing), at most kMaxBlurTaps (computed in double,
+// so no sigma overflows it).
+int blurTaps(double sigmaMetres, double spacingMetres);
+
+// The seed of a roughen stroke's noise: a hash of its brush, values and first point (not the points after it, so
+// the editor's live view, drawn while points are still added, has the stored stroke's pattern).
 std::uint64_t strokeSeed(const Stroke& stroke);
 
 // Samples of a map, [x0, x1) x [y0, y1) in the map's own columns and rows.
