@@ -84,6 +84,30 @@ std::string describeBrush(const sculpt::Stroke& k) {
 
 sculpt::StrokePoint roundedPoint(double x, double y) { return {roundTo(x, 100.0), roundTo(y, 100.0)}; }
 
+BrushSettings sanitized(BrushSettings s) {
+  const BrushSettings d;
+  const auto offered = [](sculpt::StrokeSet set, sculpt::Brush b) {
+    for (const sculpt::Brush o : editorBrushes(set))
+      if (o == b) return true;
+    return false;
+  };
+  if (!offered(sculpt::StrokeSet::Sculpt, s.sculptBrush)) s.sculptBrush = d.sculptBrush;
+  if (!offered(sculpt::StrokeSet::Paint, s.paintBrush)) s.paintBrush = d.paintBrush;
+  const auto clamp = [](double v, double lo, double hi, double fallback) {
+    return std::isfinite(v) ? std::clamp(v, lo, hi) : fallback;
+  };
+  s.radiusMetres = s.radiusMetres > 0.0 ? clamp(s.radiusMetres, kMinBrushRadius, sculpt::kMaxRadiusMetres, 0.0) : 0.0;
+  s.falloff = clamp(s.falloff, 0.0, 1.0, d.falloff);
+  s.heightMetres = clamp(s.heightMetres, 0.0, sculpt::kMaxStrengthMetres, d.heightMetres);
+  s.amount = clamp(s.amount, 0.0, 1.0, d.amount);
+  const double hmax = sculpt::kMaxHeightValueMetres;
+  s.flattenHeight = clamp(s.flattenHeight, -hmax, hmax, d.flattenHeight);
+  s.low = clamp(s.low, -hmax, hmax, d.low);
+  s.high = clamp(s.high, -hmax, hmax, d.high);
+  if (s.low > s.high) std::swap(s.low, s.high);
+  return s;
+}
+
 void LiveStroke::begin(const BrushSettings& s, BrushModifiers mods, StrokeSet set, sculpt::StrokePoint p,
                        std::shared_ptr<const Heightmap> shown) {
   active_ = true;

@@ -45,7 +45,13 @@ struct BrushSettings {
 
   // The radius for a terrain `widthMetres` across (the automatic one while radiusMetres is 0).
   double radiusFor(double widthMetres) const { return radiusMetres > 0.0 ? radiusMetres : 0.03 * widthMetres; }
+  bool operator==(const BrushSettings&) const = default;
 };
+
+// The settings clamped to their ranges (radius 0 = automatic or kMinBrushRadius..1e6 m, falloff and amount 0..1,
+// strength 0..1e5 m, heights within sculpt::kMaxHeightValueMetres, low <= high; a brush the editor does not
+// offer for its set: the default): what editor.ini reads back.
+BrushSettings sanitized(BrushSettings s);
 
 // Keys held while a stroke starts: Shift inverts (raise <-> lower, paint <-> erase), Ctrl smooths.
 struct BrushModifiers {

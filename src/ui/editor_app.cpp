@@ -192,6 +192,7 @@ class EditorSession {
         makeDefault_(std::move(makeDefault)), wr_(ctx, window, model.settings().vsync), vp_(ctx) {
     vp_.setColorFormat(wr_.colorFormat());
     ui_.graph.visible = model_.settings().layout.graphVisible;  // editor.ini's layout (drawEditor keeps it)
+    ui_.brush = model_.settings().brush;  // editor.ini's brush (buildUi() keeps it there)
     model_.setWakeCallback([] { Window::postEmptyEvent(); });
     vp_.setWakeCallback([] { Window::postEmptyEvent(); });  // vp_ (and its jobs) end before the window
   }
@@ -392,6 +393,7 @@ class EditorSession {
     const bool pathHoldsMouse = !comparing && (paths_.update(model_, ui_, vp_, model_.view()) |
                                                stamps_.update(model_, ui_, vp_, model_.view()));
     const bool brushHoldsMouse = !comparing && brush_.update(model_, ui_, vp_, model_.view(), frameStart_);
+    model_.settings().brush = ui_.brush;  // saved with editor.ini at exit
     std::optional<ViewSettings> moved;
     if (vpB_) {  // side by side: one camera for both halves (orbit either, both move); picks in the half under the mouse
       UiState half = ui_;

@@ -54,6 +54,11 @@ EditorSettings EditorSettings::load(const fs::path& file) {
     const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), f);
     return ec == std::errc() && end == v.data() + v.size() && std::isfinite(f) ? f : fallback;
   };
+  const auto toDouble = [](const std::string& v, double fallback) {
+    double f = 0.0;
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), f);
+    return ec == std::errc() && end == v.data() + v.size() && std::isfinite(f) ? f : fallback;
+  };
   while (std::getline(in, line)) {
     const auto eq = line.find('=');
     if (eq == std::string::npos || line.starts_with('#')) continue;
@@ -70,8 +75,19 @@ EditorSettings EditorSettings::load(const fs::path& file) {
     else if (key == "layout_graph_fraction") s.layout.graphFraction = toFloat(value, s.layout.graphFraction);
     else if (key == "layout_graph" && (value == "0" || value == "1")) s.layout.graphVisible = value == "1";
     else if (key == "layout_graph_place") (void)parseGraphPlace(value, s.layout.graphPlace);
+    else if (key == "brush_sculpt" || key == "brush_paint") {
+      if (const auto b = sculpt::brushFromName(value)) (key == "brush_sculpt" ? s.brush.sculptBrush : s.brush.paintBrush) = *b;
+    } else if (key == "brush_radius_m") s.brush.radiusMetres = toDouble(value, s.brush.radiusMetres);
+    else if (key == "brush_falloff") s.brush.falloff = toDouble(value, s.brush.falloff);
+    else if (key == "brush_strength_m") s.brush.heightMetres = toDouble(value, s.brush.heightMetres);
+    else if (key == "brush_amount") s.brush.amount = toDouble(value, s.brush.amount);
+    else if (key == "brush_flatten_typed" && (value == "0" || value == "1")) s.brush.typedHeight = value == "1";
+    else if (key == "brush_flatten_m") s.brush.flattenHeight = toDouble(value, s.brush.flattenHeight);
+    else if (key == "brush_low") s.brush.low = toDouble(value, s.brush.low);
+    else if (key == "brush_high") s.brush.high = toDouble(value, s.brush.high);
   }
   s.layout = sanitized(s.layout);
+  s.brush = sanitized(s.brush);
   return s;
 }
 
@@ -95,6 +111,16 @@ Status EditorSettings::save(const fs::path& file) const {
     out << "layout_sidebar_width=" << number(layout.sidebarWidth) << "\nlayout_graph_fraction="
         << number(layout.graphFraction) << "\nlayout_graph=" << (layout.graphVisible ? 1 : 0)
         << "\nlayout_graph_place=" << graphPlaceName(layout.graphPlace) << "\n";
+    const auto real = [](double v) {
+      char b[32];
+      const auto r = std::to_chars(b, b + sizeof b, v);
+      return std::string(b, r.ptr);
+    };
+    out << "brush_sculpt=" << sculpt::brushName(brush.sculptBrush) << "\nbrush_paint=" << sculpt::brushName(brush.paintBrush)
+        << "\nbrush_radius_m=" << real(brush.radiusMetres) << "\nbrush_falloff=" << real(brush.falloff)
+        << "\nbrush_strength_m=" << real(brush.heightMetres) << "\nbrush_amount=" << real(brush.amount)
+        << "\nbrush_flatten_typed=" << (brush.typedHeight ? 1 : 0) << "\nbrush_flatten_m=" << real(brush.flattenHeight)
+        << "\nbrush_low=" << real(brush.low) << "\nbrush_high=" << real(brush.high) << "\n";
     for (const std::string& r : recentFiles) out << "recent=" << r << "\n";
     return {};
   });

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "ui/brush_stroke.hpp"
 #include "ui/editor_layout.hpp"
 
 namespace orogen::ui {
@@ -32,6 +33,9 @@ struct EditorSettings {
   // The panels' splits (ui/editor_layout.hpp): layout_sidebar_width, layout_graph_fraction, layout_graph
   // (shown or not), layout_graph_place (below, beside). A damaged value gives its default.
   LayoutSplits layout;
+  // The 3D view's brush (brush_sculpt, brush_paint: names; brush_radius_m (0: 3 % of the terrain), brush_falloff,
+  // brush_strength_m, brush_amount, brush_flatten_typed, brush_flatten_m, brush_low, brush_high), sanitized().
+  BrushSettings brush;
 
   // Moves `path` (made absolute) to the front of the recent list, trimming to kMaxRecent; sets lastFolder.
   void addRecent(const std::filesystem::path& path);

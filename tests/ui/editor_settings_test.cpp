@@ -22,6 +22,16 @@ TEST(EditorSettings, RoundTripAndDefaultsForDamagedFiles) {
   s.layout.graphFraction = 0.3337f;
   s.layout.graphVisible = false;
   s.layout.graphPlace = GraphPlace::Beside;
+  s.brush.sculptBrush = sculpt::Brush::Flatten;
+  s.brush.paintBrush = sculpt::Brush::FillSlope;
+  s.brush.radiusMetres = 123.456;
+  s.brush.falloff = 0.3;
+  s.brush.heightMetres = 7.25;
+  s.brush.amount = 0.125;
+  s.brush.typedHeight = true;
+  s.brush.flattenHeight = -12.5;
+  s.brush.low = 10.0;
+  s.brush.high = 35.0;
   for (int i = 0; i < 12; ++i) s.addRecent("/x/f" + std::to_string(i) + ".xml");
   s.addRecent("/x/f5.xml");
   ASSERT_EQ(s.recentFiles.size(), EditorSettings::kMaxRecent);
@@ -49,6 +59,21 @@ TEST(EditorSettings, RoundTripAndDefaultsForDamagedFiles) {
   EXPECT_EQ(l.graphPlace, GraphPlace::Beside);
   std::ofstream(file) << "layout_graph_fraction=inf\nlayout_sidebar_width=-inf\n";
   EXPECT_EQ(EditorSettings::load(file).layout, LayoutSplits{});
+  // Damaged brush values: a brush the editor does not offer (ramp) or no brush, numbers out of range or not numbers.
+  std::ofstream(file) << "brush_sculpt=ramp\nbrush_paint=raise\nbrush_radius_m=1e300\nbrush_falloff=2\n"
+                         "brush_strength_m=-4\nbrush_amount=nan\nbrush_flatten_typed=yes\nbrush_flatten_m=x\n"
+                         "brush_low=50\nbrush_high=20\n";
+  const BrushSettings b = EditorSettings::load(file).brush;
+  EXPECT_EQ(b.sculptBrush, BrushSettings{}.sculptBrush);
+  EXPECT_EQ(b.paintBrush, BrushSettings{}.paintBrush);
+  EXPECT_EQ(b.radiusMetres, sculpt::kMaxRadiusMetres);
+  EXPECT_EQ(b.falloff, 1.0);
+  EXPECT_EQ(b.heightMetres, 0.0);
+  EXPECT_EQ(b.amount, BrushSettings{}.amount);
+  EXPECT_FALSE(b.typedHeight);
+  EXPECT_EQ(b.flattenHeight, BrushSettings{}.flattenHeight);
+  EXPECT_EQ(b.low, 20.0);
+  EXPECT_EQ(b.high, 50.0);
   fs::remove_all(dir);
 }
 

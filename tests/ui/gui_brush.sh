@@ -7,6 +7,7 @@
 #   (raised, nothing lowered) and equals `orogen generate` on the saved project byte for byte;
 #   a Ctrl drag over it adds a smooth stroke; Shift with `]` pressed first lowers with a 1.25x radius;
 #   Ctrl+Z removes the smooth stroke (one stroke, one undo step), Ctrl+Y puts it back;
+#   the brush settings are kept in editor.ini (a new run brushes with the radius `]` gave);
 #   reopening the saved project gives the same strokes text, and saving it again the same bytes.
 #   gui_brush.sh OROGEN OUT_DIR
 set -u
@@ -64,6 +65,12 @@ echo "and redone: $d"
 e=$(run lower "$OUT/q.xml" "$lower")
 echo "Shift with ]: $e"
 [[ "$e" == "raise r=75 f=0.5 s=-20: "* ]] || fail "Shift should lower and ] grow the radius to 75 m: '$e'"
+
+# The brush settings are kept in editor.ini: a new run draws with the 75 m radius `]` gave.
+grep -q '^brush_radius_m=75$' "$OUT/config/editor.ini" || fail "editor.ini does not keep the brush radius: $(grep brush_ "$OUT/config/editor.ini" | tr '\n' ' ')"
+cp "$DATA/brush_edit.xml" "$OUT/r.xml"
+g=$(run kept "$OUT/r.xml" "$raise")
+[[ "$g" == "raise r=75 "* ]] || fail "a new run should brush with the kept 75 m radius: '$g'"
 
 cp "$OUT/p.xml" "$OUT/saved.xml"
 f=$(run reopen "$OUT/p.xml" "wait; ctrl s; wait")
