@@ -14,8 +14,8 @@ namespace {
 using sculpt::Brush;
 using sculpt::StrokeSet;
 
-constexpr std::array<Brush, 5> kSculptBrushes = {Brush::Raise, Brush::Smooth, Brush::Flatten, Brush::Roughen,
-                                                 Brush::Erase};
+constexpr std::array<Brush, 6> kSculptBrushes = {Brush::Raise, Brush::Smooth, Brush::Flatten, Brush::Roughen,
+                                                 Brush::Ramp,  Brush::Erase};
 constexpr std::array<Brush, 5> kPaintBrushes = {Brush::Paint, Brush::Erase, Brush::Smooth, Brush::FillHeight,
                                                 Brush::FillSlope};
 
@@ -148,8 +148,12 @@ void LiveStroke::rebase(std::shared_ptr<const Heightmap> shown) {
 sculpt::SampleRect LiveStroke::applyNew(RowRunner& rows) {
   if (!surface_ || applied_ >= stroke_.points.size()) return {};
   // The new segments (from the last applied point on) and what they change.
+  // A ramp's last point sets the grade of the whole ramp: it is applied whole each time (its footprint only
+  // grows with its points, so that covers what the last call changed).
   sculpt::Stroke part = stroke_;
-  part.points.assign(stroke_.points.begin() + std::ptrdiff_t(applied_ == 0 ? 0 : applied_ - 1), stroke_.points.end());
+  const bool whole = stroke_.brush == Brush::Ramp;
+  part.points.assign(stroke_.points.begin() + std::ptrdiff_t(whole || applied_ == 0 ? 0 : applied_ - 1),
+                     stroke_.points.end());
   const Heightmap& o = *original_;
   const sculpt::SampleRect c = sculpt::strokeFootprint(part, o);
   preview_.points = stroke_.points;

@@ -62,7 +62,7 @@ inline constexpr double kMinBrushRadius = 0.5;       // metres
 inline constexpr double kBrushRadiusStep = 1.25;     // `[` and `]`: the radius divided or multiplied by this
 inline constexpr double kPointSpacing = 0.25;        // a stroke point every radius * this (metres)
 
-// The brushes the editor offers for a node's set (ramp is typed in the strokes text for now).
+// The brushes the editor offers for a node's set.
 std::span<const sculpt::Brush> editorBrushes(sculpt::StrokeSet set);
 // The brush a stroke paints with: the set's brush, Ctrl: smooth, Shift: paint <-> erase (raise lowers through
 // its strength instead).

@@ -82,8 +82,9 @@ TEST(BrushStroke, PointsEveryQuarterRadiusRoundedToCentimetres) {
 // for the brushes whose samples depend on their distance to the polyline (and smooth's reach).
 TEST(BrushStroke, LiveViewEqualsTheWholeStrokeAppliedOnce) {
   RowRunner rows(2);
-  // Roughen too: its noise is seeded by the stroke's first point, so the pattern drawn first is the one stored.
-  for (Brush b : {Brush::Raise, Brush::Smooth, Brush::Flatten, Brush::Roughen}) {
+  // Roughen too: its noise is seeded by the stroke's first point, so the pattern drawn first is the one stored;
+  // and ramp, applied whole each time (its last point sets its grade).
+  for (Brush b : {Brush::Raise, Brush::Smooth, Brush::Flatten, Brush::Roughen, Brush::Ramp}) {
     BrushSettings s;
     s.sculptBrush = b;
     s.radiusMetres = 60.0;

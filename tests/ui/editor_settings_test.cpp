@@ -59,8 +59,8 @@ TEST(EditorSettings, RoundTripAndDefaultsForDamagedFiles) {
   EXPECT_EQ(l.graphPlace, GraphPlace::Beside);
   std::ofstream(file) << "layout_graph_fraction=inf\nlayout_sidebar_width=-inf\n";
   EXPECT_EQ(EditorSettings::load(file).layout, LayoutSplits{});
-  // Damaged brush values: a brush the editor does not offer (ramp) or no brush, numbers out of range or not numbers.
-  std::ofstream(file) << "brush_sculpt=ramp\nbrush_paint=raise\nbrush_radius_m=1e300\nbrush_falloff=2\n"
+  // Damaged brush values: a brush the editor does not offer for the set (paint for sculpt) or no brush, numbers out of range or not numbers.
+  std::ofstream(file) << "brush_sculpt=paint\nbrush_paint=raise\nbrush_radius_m=1e300\nbrush_falloff=2\n"
                          "brush_strength_m=-4\nbrush_amount=nan\nbrush_flatten_typed=yes\nbrush_flatten_m=x\n"
                          "brush_low=50\nbrush_high=20\n";
   const BrushSettings b = EditorSettings::load(file).brush;
