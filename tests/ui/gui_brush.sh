@@ -19,12 +19,8 @@ gui_env "$OUT"
 fail() { echo "gui_brush: FAIL: $*"; exit 1; }
 # run NAME PROJECT STEPS [ARGS...]: prints the sculpt node's strokes text
 run() {
-  local name=$1 project=$2 steps=$3
-  shift 3
-  OROGEN_TEST_INPUT="$steps" timeout 120 xvfb-run -a -s "-screen 0 1600x900x24" "$BIN" "$project" --frames 3 \
-    --window-width 1600 --window-height 900 "$@" >"$OUT/$name.txt" 2>&1 || { cat "$OUT/$name.txt"; fail "$name: orogen failed"; }
-  ! grep -q '^vulkan:' "$OUT/$name.txt" || { cat "$OUT/$name.txt"; fail "$name: validation messages"; }
-  sed -n 's/^orogen: strokes shape \(.*\)$/\1/p' "$OUT/$name.txt"
+  gui_scripted "$@"
+  sed -n 's/^orogen: strokes shape \(.*\)$/\1/p' "$OUT/$1.txt"
 }
 nstrokes() { awk -F'; ' '{ print NF }' <<<"$1"; }
 stroke() { awk -F'; ' -v i="$2" '{ print $i }' <<<"$1"; }

@@ -23,6 +23,17 @@ gui_env() {
   fi
 }
 
+# gui_scripted NAME PROJECT STEPS [ARGS...]: the editor on PROJECT for 3 frames after STEPS of real X11 input
+# (OROGEN_TEST_INPUT) in a 1600x900 window, its output in $GUI_OUT/NAME.txt; fails (the caller's `fail`) when
+# it exits non-zero or the validation layer spoke. $BIN is the caller's orogen.
+gui_scripted() {
+  local name=$1 project=$2 steps=$3 log=$GUI_OUT/$1.txt
+  shift 3
+  OROGEN_TEST_INPUT="$steps" timeout 120 xvfb-run -a -s "-screen 0 1600x900x24" "$BIN" "$project" --frames 3 \
+    --window-width 1600 --window-height 900 "$@" >"$log" 2>&1 || { cat "$log"; fail "$name: orogen failed"; }
+  ! grep -q '^vulkan:' "$log" || { cat "$log"; fail "$name: validation messages"; }
+}
+
 gui_xvfb() {
   local secs=$1 screen=$2
   shift 2

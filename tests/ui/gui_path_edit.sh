@@ -17,9 +17,7 @@ gui_env "$OUT"
 fail() { echo "gui_path_edit: FAIL: $*"; exit 1; }
 # run NAME STEPS: prints the trail's points text
 run() {
-  OROGEN_TEST_INPUT="$2" timeout 120 xvfb-run -a -s "-screen 0 1600x900x24" "$BIN" "$DATA/path_edit.xml" --frames 3 \
-    --window-width 1600 --window-height 900 >"$OUT/$1.txt" 2>&1 || { cat "$OUT/$1.txt"; fail "$1: orogen failed"; }
-  ! grep -q '^vulkan:' "$OUT/$1.txt" || { cat "$OUT/$1.txt"; fail "$1: validation messages"; }
+  gui_scripted "$1" "$DATA/path_edit.xml" "$2"
   sed -n 's/^orogen: path trail points \(.*\)$/\1/p' "$OUT/$1.txt"
 }
 npoints() { awk -F', ' '{ print NF }' <<<"$1"; }

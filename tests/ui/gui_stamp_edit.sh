@@ -17,9 +17,7 @@ gui_env "$OUT"
 fail() { echo "gui_stamp_edit: FAIL: $*"; exit 1; }
 # run NAME STEPS: prints "X Y ROTATION" of the stamp at exit; the handle's place goes to $OUT/NAME.handle
 run() {
-  OROGEN_TEST_INPUT="$2" timeout 120 xvfb-run -a -s "-screen 0 1600x900x24" "$BIN" "$DATA/stamp_edit.xml" --frames 3 \
-    --window-width 1600 --window-height 900 >"$OUT/$1.txt" 2>&1 || { cat "$OUT/$1.txt"; fail "$1: orogen failed"; }
-  ! grep -q '^vulkan:' "$OUT/$1.txt" || { cat "$OUT/$1.txt"; fail "$1: validation messages"; }
+  gui_scripted "$1" "$DATA/stamp_edit.xml" "$2"
   sed -n 's/^orogen: stamp handle centre \(.*\) \(.*\) knob \(.*\) \(.*\)$/\1 \2 \3 \4/p' "$OUT/$1.txt" >"$OUT/$1.handle"
   sed -n 's/^orogen: stamp rock x \(.*\) y \(.*\) rotation \(.*\)$/\1 \2 \3/p' "$OUT/$1.txt"
 }
