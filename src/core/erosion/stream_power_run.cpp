@@ -223,30 +223,29 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
   {
     auto evoSolver = std::make_unique<StreamPowerSolver>(params, pg.width, pg.height, dxEvolution);
     StreamPowerSolver& evo = *evoSolver;
-    HugeVector<double> grid;  // the evolution grid's start (coarse), or its rates, before padding
+    // A map of the grid g onto the evolution grid: mirrored into its open edges' band, or as it is (moved
+    // unless `keep`).
+    const auto place = [&](HugeVector<double>& src, HugeVector<double>& dst, bool keep) {
+      if (pad > 0) padMirrored(src, g, pad, dst);
+      else if (keep) dst = src;
+      else dst.swap(src);
+    };
+    HugeVector<double> grid;  // uplift rates on g
     if (coarse) {
       coarseStart.resize(std::size_t(g.width) * std::size_t(g.height));
       downsampleGrid(full, w, hh, coarseStart, g, rows);
-      if (pad > 0) padMirrored(coarseStart, g, pad, evo.metres());
-      else evo.metres() = coarseStart;
+      place(coarseStart, evo.metres(), true);
       if (patterned) {  // kept for the outputs: the finish below holds it anyway, so the peak is the same
         fullRates(rates);
         grid.resize(std::size_t(g.width) * std::size_t(g.height));
         downsampleGrid(rates, w, hh, grid, g, rows);
-        if (pad > 0) padMirrored(grid, g, pad, evo.upliftRates());
-        else evo.upliftRates().swap(grid);
-      }
-    } else if (pad > 0) {
-      padMirrored(full, g, pad, evo.metres());
-      if (patterned) {
-        fullRates(grid);
-        padMirrored(grid, g, pad, evo.upliftRates());
       }
     } else {
-      evo.metres().swap(full);  // the input stays in `height` for the outputs
+      place(full, evo.metres(), false);  // the input stays in `height` for the outputs
       HugeVector<double>().swap(full);
-      if (patterned) fullRates(evo.upliftRates());
+      if (patterned) fullRates(grid);
     }
+    if (patterned) place(grid, evo.upliftRates(), false);
     HugeVector<double>().swap(grid);
     if (pad > 0 && patterned) taperUplift(evo.upliftRates(), pg.width, pg.height);
     if (rows.cancelled()) return Error::cancelled();
