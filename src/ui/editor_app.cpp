@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <thread>
 
 #include <glm/glm.hpp>
 
@@ -172,6 +173,7 @@ Result<DragScript> parseDrag(const std::string& text) {
 struct ScriptMetrics {
   double dragMaxMs = 0, dragSumMs = 0;
   int dragFrames = 0, previewsShown = 0;
+  double previewMaxMs = 0.0, previewSumMs = 0.0;  // from the edit a preview shows to its upload
   double maxFrameMsBusy = 0.0, sumFrameMsBusy = 0.0, maxFrameWorkMsBusy = 0.0;
   int busyFrames = 0;
   double maxCpuMs = 0.0;
@@ -288,8 +290,10 @@ class EditorSession {
     // renderer drawing idle frames would take the CPU from it).
     const bool viewsBusy = (vp_.busy() && !vp_.waitingOnJob()) || (vpB_ && vpB_->busy() && !vpB_->waitingOnJob());
     const bool viewWaits = !viewsBusy && (vp_.waitingOnJob() || (vpB_ && vpB_->waitingOnJob()));
-    const bool animating =
-        (scripted_ && !es.busy && !viewWaits) || viewsBusy || presentPending_ != 0 || redraw_ || ui_.compare->loading();
+    // A scripted drag's frames stand in for the pointer's motion events, which wake an interactive editor
+    // many times a second however busy the worker is: they never wait for the worker.
+    const bool animating = (scripted_ && (!es.busy || dragFrame_ >= 0) && !viewWaits) || viewsBusy ||
+                           presentPending_ != 0 || redraw_ || ui_.compare->loading();
     if (animating)
       window_.waitEvents(0.0);
     else if (viewWaits || ui_.compare->loading())
@@ -299,7 +303,15 @@ class EditorSession {
     else
       window_.waitEvents(model_.dirty() ? 2.5 : -1.0);  // idle; wake up for the autosave when needed
     redraw_ = false;
+    // A slider held while its previews evaluate: the pointer's events would wake the UI as often as they come,
+    // each frame taking the CPU that the preview needs. Pace those frames at kBusyDragFrameMs (40 fps).
+    if (es.busy && model_.interacting()) {
+      const double since = msBetween(frameStart_, Clock::now());
+      if (since < kBusyDragFrameMs)
+        std::this_thread::sleep_for(std::chrono::microseconds(std::int64_t((kBusyDragFrameMs - since) * 1000.0)));
+    }
   }
+  static constexpr double kBusyDragFrameMs = 25.0;
 
   // 2. A finished heightmap from the worker goes to the viewport (and a changed document to the worker).
   void pollTerrain() {
@@ -321,7 +333,12 @@ class EditorSession {
     uploadedSerial_ = model_.terrain().serial;
     shownSerial_ = model_.terrain().serial;
     shownVersion_ = vp_.terrainVersion();
-    if (preview) ++metrics_.previewsShown;
+    if (preview) {
+      ++metrics_.previewsShown;
+      const double age = msBetween(model_.terrain().requested, t0);  // the edit it shows, to its upload
+      metrics_.previewMaxMs = std::max(metrics_.previewMaxMs, age);
+      metrics_.previewSumMs += age;
+    }
     finePendingVersion_ = exactPendingVersion_ = preview ? 0 : shownVersion_;
     if (trace_)
       std::fprintf(stderr, "terrain: eval %.1f ms, taken %.1f ms after the edit, quick upload %.1f ms\n",
@@ -683,9 +700,11 @@ class EditorSession {
     const ScriptMetrics& m = metrics_;
     if (drag_)
       std::fprintf(stderr,
-                   "orogen: drag of %s.%s over %d frames: frame max %.1f ms avg %.1f ms, %d previews shown\n",
+                   "orogen: drag of %s.%s over %d frames: frame max %.1f ms avg %.1f ms, %d previews shown "
+                   "(edit to preview max %.1f ms avg %.1f ms)\n",
                    drag_->node.c_str(), drag_->key.c_str(), m.dragFrames, m.dragMaxMs,
-                   m.dragFrames ? m.dragSumMs / m.dragFrames : 0.0, m.previewsShown);
+                   m.dragFrames ? m.dragSumMs / m.dragFrames : 0.0, m.previewsShown, m.previewMaxMs,
+                   m.previewsShown ? m.previewSumMs / m.previewsShown : 0.0);
     if (!launch_.exportPath.empty())
       std::fprintf(stderr, "orogen: export of %s: %d frames drawn while it ran, frame max %.1f ms; %s\n",
                    launch_.exportPath.c_str(), m.exportFrames, m.exportMaxMs, model_.statusMessage().c_str());

@@ -120,6 +120,7 @@ class EditorModel {
   void endInteraction();
   // True while a slider is held (evaluations are previews). The UI sets it each frame.
   void setInteracting(bool interacting) { interacting_ = interacting; }
+  bool interacting() const { return interacting_; }
 
   // Adds a node of `type` below the selected one (or at the end) and selects it.
   Status addNode(std::string_view type);
