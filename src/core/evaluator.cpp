@@ -240,7 +240,8 @@ Result<MemoryEstimate> estimateMemory(const Document& doc, const EvalOptions& op
     alive[i] = portMaps(plan, i);
     live += alive[i];
     const std::uint64_t bytes =
-        std::uint64_t(live) * e.mapBytes + std::uint64_t(node.type->scratchBytesPerSample(node.params) * double(samples));
+        std::uint64_t(live) * e.mapBytes + std::uint64_t(node.type->scratchBytesPerSample(node.params) * double(samples)) +
+        node.type->fixedScratchBytes(node.params, doc.baseDir);
     if (bytes > e.peakBytes) {
       e.peakBytes = bytes;
       e.peakMaps = live;

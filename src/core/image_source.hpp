@@ -4,6 +4,7 @@
 // paths resolve against travels with each request (Document::baseDir), not with the loader.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -27,5 +28,14 @@ using ImageLoader = std::function<Result<Heightmap>(const ImageLoadRequest&)>;
 // Set once at start-up by the application, before any evaluation (not thread-safe against evaluation).
 void setImageLoader(ImageLoader loader);
 const ImageLoader& imageLoader();  // empty if none registered
+
+// What loading an image holds at its peak, in bytes (the decoded heightmap, the decoder's buffers and, for
+// text and RAW files, the file's bytes), read from the file's header without decoding it: memory estimates
+// (estimateMemory) add it at the nodes that load images. Registered with the loader (io::registerImageLoader, io::probeLoadBytes).
+using ImageProber = std::function<Result<std::uint64_t>(const ImageLoadRequest&)>;
+void setImageProber(ImageProber prober);
+// The prober's figure for `request`; 0 when no prober is registered or the header cannot be read (the run
+// itself then reports the file's error).
+std::uint64_t imageLoadBytes(const ImageLoadRequest& request);
 
 }  // namespace orogen

@@ -123,6 +123,10 @@ class NodeType {
   // The same for a node's own values, where they change what run() holds (the evaluator's memory estimate
   // asks this one); by default the figure above.
   virtual double scratchBytesPerSample(const ParamSet& /*params*/) const { return scratchBytesPerSample(); }
+  // Memory run() holds at its peak that does not grow with the map: an image file it loads (decoded at the
+  // file's size, core/image_source.hpp imageLoadBytes). `baseDir`: the document's folder, for relative paths.
+  // estimateMemory() adds it at this node; ImageMemory.* (tests/io) holds it to what a load allocates.
+  virtual std::uint64_t fixedScratchBytes(const ParamSet& /*params*/, std::string_view /*baseDir*/) const { return 0; }
   // Its reach (see Reach). Global unless the type says otherwise: a type that claims less must be exact on
   // tiles (TileEvaluation.* checks every registered type).
   virtual Reach reach() const { return Reach::Global; }

@@ -103,6 +103,7 @@ class BuiltNodeType final : public NodeType {
   NodeTypeBuilder::RunFn run_;
   double scratch_ = 0.0;
   NodeTypeBuilder::ScratchFn scratchFn_;
+  NodeTypeBuilder::FixedScratchFn fixedScratchFn_;
   bool seaLevel_ = false, zeroed_ = false;
 
   std::string_view type() const override { return type_; }
@@ -118,6 +119,9 @@ class BuiltNodeType final : public NodeType {
   double scratchBytesPerSample() const override { return scratch_; }
   double scratchBytesPerSample(const ParamSet& params) const override {
     return scratchFn_ ? scratchFn_(NodeValues(params)) : scratch_;
+  }
+  std::uint64_t fixedScratchBytes(const ParamSet& params, std::string_view baseDir) const override {
+    return fixedScratchFn_ ? fixedScratchFn_(NodeValues(params), baseDir) : 0;
   }
   Reach reach() const override { return reach_; }
   int reachSamples(const ParamSet& params, double spacingMetres) const override {
@@ -227,6 +231,7 @@ void NodeTypeBuilder::reach(Reach r, ReachFn samples) {
 }
 
 void NodeTypeBuilder::scratch(double bytesPerSample) { d_->type->scratch_ = bytesPerSample; }
+void NodeTypeBuilder::fixedScratch(FixedScratchFn fn) { d_->type->fixedScratchFn_ = std::move(fn); }
 void NodeTypeBuilder::scratch(double bytesPerSample, ScratchFn fn) {
   d_->type->scratch_ = bytesPerSample;
   d_->type->scratchFn_ = std::move(fn);

@@ -186,6 +186,9 @@ class NodeTypeBuilder {
   // Where the values change it: `bytesPerSample` at the defaults, `fn` for a node's own values.
   using ScratchFn = std::function<double(const NodeValues&)>;
   void scratch(double bytesPerSample, ScratchFn fn);
+  // Memory of a fixed size run() holds at its peak (NodeType::fixedScratchBytes): an image it loads.
+  using FixedScratchFn = std::function<std::uint64_t(const NodeValues&, std::string_view baseDir)>;
+  void fixedScratch(FixedScratchFn fn);
   void usesSeaLevel();
   void needsZeroedOutputs();
   void untileable(std::string_view why);

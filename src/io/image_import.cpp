@@ -215,8 +215,52 @@ Result<Heightmap> loadRaw(const fs::path& path, int w, int h, bool bigEndian) {
   return map;
 }
 
-// ESRI ASCII grid: a header (ncols, nrows, xllcorner|xllcenter, yllcorner|yllcenter, cellsize,
-// optional NODATA_value) then nrows lines of ncols numbers, the first line being the north edge.
+// The header of an ESRI ASCII grid: ncols, nrows, xllcorner|xllcenter, yllcorner|yllcenter, cellsize, optional
+// NODATA_value. Parsed from `p` (left after it), counting lines in `line`.
+struct AscHeader {
+  long long ncols = -1, nrows = -1;
+  double cellsize = -1.0, nodata = 0.0;
+  bool hasNodata = false;
+};
+
+void skipAscSpace(const char*& p, const char* end, int& line) {
+  while (p < end && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n' || *p == ',')) {
+    if (*p == '\n') ++line;
+    ++p;
+  }
+}
+
+Error ascError(const fs::path& path, int line, const std::string& what) {
+  return Error("ESRI ASCII grid: " + what).inFile(path.string(), line);
+}
+
+Result<AscHeader> parseAscHeader(const fs::path& path, const char*& p, const char* end, int& line) {
+  AscHeader h;
+  for (;;) {
+    skipAscSpace(p, end, line);
+    if (p >= end || !std::isalpha(static_cast<unsigned char>(*p))) break;
+    const char* k = p;
+    while (p < end && (std::isalnum(static_cast<unsigned char>(*p)) || *p == '_')) ++p;
+    std::string key(k, p);
+    std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    skipAscSpace(p, end, line);
+    double v = 0.0;
+    auto r = std::from_chars(p, end, v);
+    if (r.ec != std::errc() || !std::isfinite(v)) return ascError(path, line, "header '" + key + "' needs a number");
+    p = r.ptr;
+    if (key == "ncols") h.ncols = (long long)v;
+    else if (key == "nrows") h.nrows = (long long)v;
+    else if (key == "cellsize") h.cellsize = v;
+    else if (key == "nodata_value") { h.nodata = v; h.hasNodata = true; }
+    else if (key != "xllcorner" && key != "yllcorner" && key != "xllcenter" && key != "yllcenter")
+      return ascError(path, line, "unknown header '" + key + "'");
+  }
+  if (h.ncols < 0 || h.nrows < 0) return ascError(path, line, "missing ncols or nrows");
+  return h;
+}
+
+// ESRI ASCII grid: its header (parseAscHeader) then nrows lines of ncols numbers, the first line being the
+// north edge.
 Result<Heightmap> loadAsc(const fs::path& path) {
   const std::string file = path.string();
   auto bytes = readFileBytes(path, kMaxFileBytes);
@@ -224,36 +268,13 @@ Result<Heightmap> loadAsc(const fs::path& path) {
   const char* p = bytes->data();
   const char* end = p + bytes->size();
   int line = 1;
-  const auto skipSpace = [&] {
-    while (p < end && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n' || *p == ',')) {
-      if (*p == '\n') ++line;
-      ++p;
-    }
-  };
-  const auto bad = [&](const std::string& what) { return Error("ESRI ASCII grid: " + what).inFile(file, line); };
-  long long ncols = -1, nrows = -1;
-  double cellsize = -1.0, nodata = 0.0;
-  bool hasNodata = false;
-  for (;;) {
-    skipSpace();
-    if (p >= end || !std::isalpha(static_cast<unsigned char>(*p))) break;
-    const char* k = p;
-    while (p < end && (std::isalnum(static_cast<unsigned char>(*p)) || *p == '_')) ++p;
-    std::string key(k, p);
-    std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    skipSpace();
-    double v = 0.0;
-    auto r = std::from_chars(p, end, v);
-    if (r.ec != std::errc() || !std::isfinite(v)) return bad("header '" + key + "' needs a number");
-    p = r.ptr;
-    if (key == "ncols") ncols = (long long)v;
-    else if (key == "nrows") nrows = (long long)v;
-    else if (key == "cellsize") cellsize = v;
-    else if (key == "nodata_value") { nodata = v; hasNodata = true; }
-    else if (key != "xllcorner" && key != "yllcorner" && key != "xllcenter" && key != "yllcenter")
-      return bad("unknown header '" + key + "'");
-  }
-  if (ncols < 0 || nrows < 0) return bad("missing ncols or nrows");
+  const auto skipSpace = [&] { skipAscSpace(p, end, line); };
+  const auto bad = [&](const std::string& what) { return ascError(path, line, what); };
+  auto header = parseAscHeader(path, p, end, line);
+  if (!header) return std::move(header).error();
+  const long long ncols = header->ncols, nrows = header->nrows;
+  const double cellsize = header->cellsize, nodata = header->nodata;
+  const bool hasNodata = header->hasNodata;
   if (!sizeOk(ncols, nrows)) return tooLarge(file, ncols, nrows);
   WorldExtent ext;
   ext.maxHeightMetres = 1.0;
@@ -317,7 +338,56 @@ Result<Heightmap> importHeightmap(const ImageLoadRequest& req) {
   return oiio;
 }
 
+Result<std::uint64_t> probeLoadBytes(const ImageLoadRequest& req) {
+  if (req.path.empty()) return Error::usage("no image file given");
+  const fs::path path = resolve(req.path, req.baseDir);
+  std::error_code ec;
+  const std::uintmax_t fileBytes = fs::file_size(path, ec);
+  if (ec) return Error("no such file").inFile(path.string());
+  const std::string ext = lowerExtension(path);
+  // Each loader's peak a pixel: PNG decodes into the heightmap (4 bytes); TIFF, EXR and GDAL decode into floats
+  // and copy them into it (8); RAW and .asc hold the file's bytes beside it. Plus 64 KiB for rows, names and
+  // the allocator's headers.
+  const auto peak = [](int bytesPerPixel, long long w, long long h, std::uint64_t file = 0) -> std::uint64_t {
+    return 64 * 1024 + std::uint64_t(bytesPerPixel) * std::uint64_t(std::max(0LL, w)) * std::uint64_t(std::max(0LL, h)) + file;
+  };
+  if (ext == ".raw" || ext == ".r16") {
+    if (req.rawWidth > 0 && req.rawHeight > 0) return peak(4, req.rawWidth, req.rawHeight, fileBytes);
+    return peak(4, (long long)(fileBytes / 2), 1, fileBytes);  // a square 16-bit grid
+  }
+  if (ext == ".asc") {
+    std::ifstream in(path, std::ios::binary);
+    std::string head(4096, '\0');
+    in.read(head.data(), std::streamsize(head.size()));
+    head.resize(std::size_t(in.gcount()));
+    const char* p = head.data();
+    int line = 1;
+    auto h = parseAscHeader(path, p, head.data() + head.size(), line);
+    if (!h) return std::move(h).error();
+    return peak(4, h->ncols, h->nrows, fileBytes);
+  }
+  if (ext == ".png") {
+    auto size = readPngInto(path, 0, [](int, int) -> float* { return nullptr; });
+    if (!size) return std::move(size).error();
+    return peak(4, size->width, size->height);
+  }
+  if ((ext == ".tif" || ext == ".tiff") && !isGeoTiff(path)) {
+    DecodedImage img;
+    std::string error;
+    if (readTiff(path, 0, img, error) == TiffRead::Ok) return peak(8, img.width, img.height);
+  }
+  if (ext == ".exr") {
+    auto img = readExr(path, 0);
+    if (!img) return std::move(img).error();
+    return peak(8, img->width, img->height);
+  }
+  auto info = gdalInfo(path);  // DEMs, and anything else a loader hands to GDAL or OpenImageIO
+  if (!info) return std::move(info).error();
+  return peak(8, info->width, info->height);
+}
+
 void registerImageLoader() {
+  setImageProber([](const ImageLoadRequest& req) { return probeLoadBytes(req); });
   struct Cache {
     std::mutex mutex;
     std::list<CacheEntry> entries;  // most recent first, at most 4

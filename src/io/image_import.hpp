@@ -9,6 +9,7 @@
 // crashes (tests/io feed random and truncated bytes to every loader under ASan+UBSan).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 
 #include "core/error.hpp"
@@ -19,6 +20,10 @@ namespace orogen::io {
 
 // Loads `request.path` (relative paths resolve against `request.baseDir`; empty = the current folder).
 Result<Heightmap> importHeightmap(const ImageLoadRequest& request);
+
+// What importHeightmap(request) holds at its peak, in bytes, from the file's header (core/image_source.hpp's
+// ImageProber; registerImageLoader registers it). ImageMemory.* (tests/io) measures each format's figure.
+Result<std::uint64_t> probeLoadBytes(const ImageLoadRequest& request);
 
 // Registers importHeightmap (with a small cache of recently decoded files, kept from a file's second load on)
 // as the core's image loader

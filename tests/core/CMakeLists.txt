@@ -1,2 +1,2 @@
 file(GLOB OROGEN_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-orogen_gtest(core_tests SOURCES ${OROGEN_CORE_TEST_SOURCES} LIBS orogen_core LABELS core)
+orogen_gtest(core_tests SOURCES ${OROGEN_CORE_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/../common/counting_new.cpp LIBS orogen_core LABELS core)

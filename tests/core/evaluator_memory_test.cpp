@@ -3,18 +3,10 @@
 // of maps handed out and not returned), for chains, branches, requested outputs, ports and a flat input.
 //
 // DeclaredScratchCoversWhatEachNodeAllocates holds every type's scratchBytesPerSample() to what its run()
-// really allocates: this file replaces the global operator new/delete of the core_tests binary with ones that
-// count the bytes live (malloc_usable_size, so delete needs no size) and, while a measurement runs, the most
-// live at once. The flow graphs and other large buffers (HugePageAllocator) go through the aligned
-// operator new, so they count too.
+// really allocates, counted by tests/common/counting_new.cpp (the core_tests binary's operator new/delete).
 #include <gtest/gtest.h>
-#include <malloc.h>
-
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
-#include <cstdlib>
-#include <new>
 #include <string>
 #include <vector>
 
@@ -23,73 +15,9 @@
 #include "core/evaluator.hpp"
 #include "core/hash.hpp"
 #include "core/node.hpp"
+#include "common/counting_new.hpp"
 #include "core/parallel.hpp"
 #include "node_variants.hpp"
-
-namespace {
-
-std::atomic<long long> gLiveBytes{0};
-std::atomic<long long> gPeakBytes{0};
-std::atomic<bool> gTrackPeak{false};
-
-void* counted(void* p) {
-  if (!p) throw std::bad_alloc();
-  const long long live = gLiveBytes.fetch_add(static_cast<long long>(malloc_usable_size(p)), std::memory_order_relaxed) +
-                         static_cast<long long>(malloc_usable_size(p));
-  if (gTrackPeak.load(std::memory_order_relaxed)) {
-    long long peak = gPeakBytes.load(std::memory_order_relaxed);
-    while (live > peak && !gPeakBytes.compare_exchange_weak(peak, live, std::memory_order_relaxed)) {
-    }
-  }
-  return p;
-}
-void uncounted(void* p) noexcept {
-  if (!p) return;
-  gLiveBytes.fetch_sub(static_cast<long long>(malloc_usable_size(p)), std::memory_order_relaxed);
-  std::free(p);
-}
-void* alignedAlloc(std::size_t n, std::align_val_t a) {
-  const std::size_t al = std::max(static_cast<std::size_t>(a), sizeof(void*));
-  void* p = nullptr;
-  if (posix_memalign(&p, al, n ? n : 1) != 0) p = nullptr;
-  return counted(p);
-}
-
-}  // namespace
-
-void* operator new(std::size_t n) { return counted(std::malloc(n ? n : 1)); }
-void* operator new[](std::size_t n) { return counted(std::malloc(n ? n : 1)); }
-void* operator new(std::size_t n, std::align_val_t a) { return alignedAlloc(n, a); }
-void* operator new[](std::size_t n, std::align_val_t a) { return alignedAlloc(n, a); }
-// The nothrow forms too (std::stable_sort's buffer): otherwise the runtime's (ASan's) would allocate what ours frees.
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  try {
-    return counted(std::malloc(n ? n : 1));
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
-void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  try {
-    return alignedAlloc(n, a);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t& t) noexcept { return operator new(n, a, t); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { uncounted(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { uncounted(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { uncounted(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { uncounted(p); }
-void operator delete(void* p) noexcept { uncounted(p); }
-void operator delete[](void* p) noexcept { uncounted(p); }
-void operator delete(void* p, std::size_t) noexcept { uncounted(p); }
-void operator delete[](void* p, std::size_t) noexcept { uncounted(p); }
-void operator delete(void* p, std::align_val_t) noexcept { uncounted(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { uncounted(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { uncounted(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { uncounted(p); }
 
 namespace orogen {
 namespace {
@@ -173,17 +101,6 @@ TEST(EvaluatorMemory, ScratchMemoryAndSizeScaleTheBytes) {
   EXPECT_EQ(s->mapBytes, 1025u * 1025u * 4u);
 }
 
-// The most bytes live at once while `fn` ran, beyond those live when it started.
-template <class F>
-long long peakBytesDuring(F&& fn) {
-  const long long before = gLiveBytes.load();
-  gPeakBytes.store(before);
-  gTrackPeak.store(true);
-  fn();
-  gTrackPeak.store(false);
-  return gPeakBytes.load() - before;
-}
-
 struct RunPeak {
   std::string error;  // empty: ran
   long long bytes = 0;
@@ -220,7 +137,7 @@ RunPeak runPeak(const NodeType& type, int n) {
   NodeRunContext ctx{node.params, d.terrain, seed, input, input2, rows, d.baseDir};
   erosion::FlowGraphLease::releaseIdle();
   RunPeak r;
-  r.bytes = peakBytesDuring([&] {
+  r.bytes = testing::peakBytesDuring([&] {
     auto st = type.run(ctx, out);
     if (!st) r.error = st.error().describe();
   });
@@ -231,7 +148,7 @@ RunPeak runPeak(const NodeType& type, int n) {
 TEST(EvaluatorMemory, TheCountingAllocatorSeesHeapAndHugePageBuffers) {
   std::vector<char> small;
   HugeVector<std::int32_t> big;
-  const long long peak = peakBytesDuring([&] {
+  const long long peak = testing::peakBytesDuring([&] {
     small.resize(1000);
     big.resize(std::size_t(2) << 20);  // 8 MiB: on huge pages, through the aligned operator new
   });

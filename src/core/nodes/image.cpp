@@ -36,6 +36,9 @@ const NodeType& imageNode() {
             "nodata and NaN samples become the raster's lowest height, and the geotransform's pixel size is the "
             "loaded map's spacing (`orogen analyze FILE` shows it); see docs/gis.md.");
     b.reach(Reach::Local);
+    b.fixedScratch([=](const NodeValues& v, std::string_view baseDir) {
+      return imageLoadBytes({v[path], v[rawWidth], v[rawHeight], v[bigEndian], std::string(baseDir)});
+    });
     b.run([=](const NodeRun& r) -> Status {
       Heightmap& out = r.height();
       const std::string& file = r[path];

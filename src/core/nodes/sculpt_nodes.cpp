@@ -8,6 +8,7 @@
 #include "core/node_builder.hpp"
 #include "core/nodes/all_nodes.hpp"
 #include "core/nodes/node_util.hpp"
+#include "core/image_source.hpp"
 #include "core/sculpt/layer.hpp"
 #include "core/sculpt/strokes.hpp"
 
@@ -26,17 +27,26 @@ bool hasBrush(const std::vector<sculpt::Stroke>& strokes, sculpt::Brush brush) {
   return std::any_of(strokes.begin(), strokes.end(), [=](const sculpt::Stroke& s) { return s.brush == brush; });
 }
 
-// Scratch: a smooth stroke as wide as the map holds its blur (a float) and the blur's first pass (a double); a
-// layer its image (about a float a sample) and, for the sculpt node's erase strokes, the layered input (a float).
+// Scratch: a smooth stroke as wide as the map holds its blur (a float) and the blur's first pass (a double); with
+// a layer, the sculpt node's erase strokes hold the layered input (a float). The layer's image: layerImageScratch.
 NodeTypeBuilder::ScratchFn strokesScratch(sculpt::StrokeSet set, ParamHandle<std::string> strokes,
                                           ParamHandle<std::string> layer) {
   return [=](const NodeValues& v) {
     auto parsed = sculpt::parseStrokes(set, v[strokes]);
     if (!parsed) return 0.0;
     double bytes = hasBrush(*parsed, sculpt::Brush::Smooth) ? 12.0 : 0.0;
-    if (!v[layer].empty())
-      bytes += set == sculpt::StrokeSet::Sculpt && hasBrush(*parsed, sculpt::Brush::Erase) ? 8.0 : 4.0;
+    if (!v[layer].empty() && set == sculpt::StrokeSet::Sculpt && hasBrush(*parsed, sculpt::Brush::Erase)) bytes += 4.0;
     return bytes;
+  };
+}
+
+// The layer image, decoded at its own size while run() applies it.
+NodeTypeBuilder::FixedScratchFn layerImageScratch(ParamHandle<std::string> layer) {
+  return [=](const NodeValues& v, std::string_view baseDir) -> std::uint64_t {
+    ImageLoadRequest req;
+    req.path = v[layer];
+    req.baseDir = std::string(baseDir);
+    return imageLoadBytes(req);
   };
 }
 
@@ -99,6 +109,7 @@ const NodeType& sculptNode() {
             "clip. See docs/sculpting.md.");
     b.reach(Reach::Radius, strokesReach(sculpt::StrokeSet::Sculpt, strokes));
     b.scratch(0.0, strokesScratch(sculpt::StrokeSet::Sculpt, strokes, layer));
+    b.fixedScratch(layerImageScratch(layer));
     b.run([=](const NodeRun& r) -> Status {
       auto parsed = sculpt::parseStrokes(sculpt::StrokeSet::Sculpt, r[strokes]);
       if (!parsed) return std::move(parsed).error().forParameter("strokes");
@@ -140,6 +151,7 @@ const NodeType& paintNode() {
             "input's height (metres) or slope (degrees) lies in `lo`..`hi`. It stays in 0..1. See docs/sculpting.md.");
     b.reach(Reach::Radius, strokesReach(sculpt::StrokeSet::Paint, strokes));
     b.scratch(0.0, strokesScratch(sculpt::StrokeSet::Paint, strokes, layer));
+    b.fixedScratch(layerImageScratch(layer));
     b.run([=](const NodeRun& r) -> Status {
       auto parsed = sculpt::parseStrokes(sculpt::StrokeSet::Paint, r[strokes]);
       if (!parsed) return std::move(parsed).error().forParameter("strokes");

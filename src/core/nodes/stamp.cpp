@@ -78,6 +78,13 @@ const NodeType& stampNode() {
             "its lowest..highest sample giving f = 0..1, row 0 at v = -1. Everything is in world metres, so every "
             "resolution and every tile gets the same stamp. The formulas: src/core/stamp/stamp.hpp; docs/sculpting.md#stamps.");
     b.reach(Reach::Local);
+    b.fixedScratch([=](const NodeValues& v, std::string_view baseDir) -> std::uint64_t {
+      if (v[shape] != stamp::Shape::Image) return 0;
+      ImageLoadRequest req;
+      req.path = v[image];
+      req.baseDir = std::string(baseDir);
+      return imageLoadBytes(req);
+    });
     b.run([=](const NodeRun& r) -> Status {
       const stamp::Shape sh = r[shape];
       std::optional<StampImage> img;
