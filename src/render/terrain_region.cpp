@@ -1,5 +1,6 @@
 // TerrainRenderer::updateRegion: a rectangle of the heightmap re-uploaded in place (the 3D view's live brush).
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <vector>
 
@@ -22,30 +23,64 @@ float unhalf(std::uint16_t v) { return glm::unpackHalf1x16(v); }
 
 }  // namespace
 
-bool TerrainRenderer::updateRegion(const Heightmap& map, int x0, int y0, int x1, int y1) {
+void TerrainRenderer::fillBlockGradients(const Heightmap& map, int x0, int y0, int x1, int y1, int s, float scale,
+                                         float spacing) {
+  const int w = mapWidth_, h = mapHeight_;
+  for (int by = y0; by < y1; by += s) {
+    const int ya = std::max(0, by - s), yb = std::min(h - 1, by + s);
+    const float *ra = map.row(ya), *rb = map.row(yb);
+    const float invZ = scale / (float(yb - ya) * spacing);
+    std::uint16_t* row = gradHalves_.data() + 2 * std::size_t(by) * std::size_t(w);
+    const float* r = map.row(by);
+    for (int bx = x0; bx < x1; bx += s) {
+      const int xa = std::max(0, bx - s), xb = std::min(w - 1, bx + s);
+      const std::uint16_t gx = half((r[xb] - r[xa]) * scale / (float(xb - xa) * spacing));
+      const std::uint16_t gz = half((rb[bx] - ra[bx]) * invZ);
+      for (int x = bx; x < std::min(bx + s, x1); ++x) {
+        row[2 * x] = gx;
+        row[2 * x + 1] = gz;
+      }
+    }
+    for (int y = by + 1; y < std::min(by + s, y1); ++y)
+      std::memcpy(gradHalves_.data() + 2 * std::size_t(y) * std::size_t(w) + 2 * std::size_t(x0), row + 2 * x0,
+                  sizeof(std::uint16_t) * 2 * std::size_t(x1 - x0));
+  }
+}
+
+bool TerrainRenderer::updateRegion(const Heightmap& map, int x0, int y0, int x1, int y1, int stride) {
   const int w = mapWidth_, h = mapHeight_;
   if (!hasTerrain() || map.width() != w || map.height() != h || !heights_ || !gradients_ || gradHalves_.empty() ||
       w < 2 || h < 2)
     return false;
   x0 = std::clamp(x0, 0, w), x1 = std::clamp(x1, 0, w), y0 = std::clamp(y0, 0, h), y1 = std::clamp(y1, 0, h);
   if (x1 <= x0 || y1 <= y0) return true;
-  // Level 0: the central differences (as fillGradients) of the samples beside the changed ones too.
+  const int s = std::max(1, stride);
+  // Level 0: the central differences (as fillGradients) of the samples beside the changed ones too; with a
+  // stride, over whole blocks, the heights with them.
   std::vector<TexelRect> rects;
   std::vector<std::size_t> offsets;  // texel offset of each level in gradHalves_ (2 halves a texel)
   TexelRect g{std::max(0, x0 - 1), std::max(0, y0 - 1), std::min(w, x1 + 1), std::min(h, y1 + 1)};
+  if (s > 1) {
+    g = {g.x0 / s * s, g.y0 / s * s, std::min(w, (g.x1 + s - 1) / s * s), std::min(h, (g.y1 + s - 1) / s * s)};
+    x0 = g.x0, y0 = g.y0, x1 = g.x1, y1 = g.y1;
+  }
   const float scale = float(map.extent().maxHeightMetres), spacing = float(map.spacingMetres());
-  for (int y = g.y0; y < g.y1; ++y) {
-    const int ya = std::max(0, y - 1), yb = std::min(h - 1, y + 1);
-    const float *r = map.row(y), *ra = map.row(ya), *rb = map.row(yb);
-    const float invZ = scale / (float(yb - ya) * spacing);
-    const float invX = scale / (2.0f * spacing), invEdge = scale / spacing;
-    std::uint16_t* out = gradHalves_.data() + std::size_t(y) * std::size_t(w) * 2;
-    for (int x = g.x0; x < g.x1; ++x) {
-      const float dx = x == 0 ? (r[1] - r[0]) * invEdge
-                       : x == w - 1 ? (r[w - 1] - r[w - 2]) * invEdge
-                                    : (r[x + 1] - r[x - 1]) * invX;
-      out[2 * x] = half(dx);
-      out[2 * x + 1] = half((rb[x] - ra[x]) * invZ);
+  if (s > 1) {
+    fillBlockGradients(map, g.x0, g.y0, g.x1, g.y1, s, scale, spacing);
+  } else {
+    for (int y = g.y0; y < g.y1; ++y) {
+      const int ya = std::max(0, y - 1), yb = std::min(h - 1, y + 1);
+      const float *r = map.row(y), *ra = map.row(ya), *rb = map.row(yb);
+      const float invZ = scale / (float(yb - ya) * spacing);
+      const float invX = scale / (2.0f * spacing), invEdge = scale / spacing;
+      std::uint16_t* out = gradHalves_.data() + std::size_t(y) * std::size_t(w) * 2;
+      for (int x = g.x0; x < g.x1; ++x) {
+        const float dx = x == 0 ? (r[1] - r[0]) * invEdge
+                         : x == w - 1 ? (r[w - 1] - r[w - 2]) * invEdge
+                                      : (r[x + 1] - r[x - 1]) * invX;
+        out[2 * x] = half(dx);
+        out[2 * x + 1] = half((rb[x] - ra[x]) * invZ);
+      }
     }
   }
   rects.push_back(g);
@@ -58,6 +93,24 @@ bool TerrainRenderer::updateRegion(const Heightmap& map, int x0, int y0, int x1,
     TexelRect n{std::min(p.x0 / 2, nw - 1), std::min(p.y0 / 2, nh - 1), std::min(nw, (p.x1 - 1) / 2 + 1),
                 std::min(nh, (p.y1 - 1) / 2 + 1)};
     const std::size_t dx = lw > 1 ? 2 : 0;
+    const int level = int(rects.size());
+    // Within the stride a texel's level-0 texels all lie in one block: its average is the block's value.
+    if ((1 << level) <= s) {
+      for (int y = n.y0; y < n.y1; ++y) {
+        const std::uint16_t* src = gradHalves_.data() + 2 * std::size_t(std::min(y << level, h - 1)) * std::size_t(w);
+        std::uint16_t* o = gradHalves_.data() + 2 * (here + std::size_t(y) * std::size_t(nw));
+        for (int x = n.x0; x < n.x1; ++x) {
+          const std::size_t i = 2 * std::size_t(std::min(x << level, w - 1));
+          o[2 * x] = src[i];
+          o[2 * x + 1] = src[i + 1];
+        }
+      }
+      rects.push_back(n);
+      offsets.push_back(here);
+      lw = nw;
+      lh = nh;
+      continue;
+    }
     for (int y = n.y0; y < n.y1; ++y) {
       const std::uint16_t* ra = gradHalves_.data() + 2 * (below + std::size_t(std::min(2 * y, lh - 1)) * std::size_t(lw));
       const std::uint16_t* rb = gradHalves_.data() + 2 * (below + std::size_t(std::min(2 * y + 1, lh - 1)) * std::size_t(lw));
@@ -84,6 +137,8 @@ bool TerrainRenderer::updateRegion(const Heightmap& map, int x0, int y0, int x1,
   auto* base = static_cast<std::uint8_t*>(staging_.mapped());
   const bool lit = lightTexels_.size() == gradHalves_.size();
   const std::uint16_t one = half(1.0f);
+  std::array<std::uint16_t, 256> light{};  // half(v / 255): the same bits, without a conversion a texel
+  for (int v = 0; v < 256; ++v) light[std::size_t(v)] = half(float(v) / 255.0f);
   std::vector<VkBufferImageCopy> copies;
   VkDeviceSize at = 0;
   for (std::size_t l = 0; l < rects.size(); ++l) {
@@ -95,8 +150,8 @@ bool TerrainRenderer::updateRegion(const Heightmap& map, int x0, int y0, int x1,
         const std::size_t t = offsets[l] + std::size_t(y) * std::size_t(lw) + std::size_t(x);
         out[0] = gradHalves_[2 * t];
         out[1] = gradHalves_[2 * t + 1];
-        out[2] = lit ? half(float(lightTexels_[2 * t]) / 255.0f) : one;
-        out[3] = lit ? half(float(lightTexels_[2 * t + 1]) / 255.0f) : one;
+        out[2] = lit ? light[lightTexels_[2 * t]] : one;
+        out[3] = lit ? light[lightTexels_[2 * t + 1]] : one;
       }
     VkBufferImageCopy c{};
     c.bufferOffset = at;
@@ -108,11 +163,18 @@ bool TerrainRenderer::updateRegion(const Heightmap& map, int x0, int y0, int x1,
   }
   const Heightmap* water = water_ && water_->width() == w && water_->height() == h ? water_.get() : nullptr;
   auto* hs = reinterpret_cast<float*>(base + heightsAt);
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) {
-      *hs++ = map.at(x, y);
-      if (heightsHaveWater_) *hs++ = water ? water->at(x, y) : 0.0f;
+  for (int y = y0; y < y1; ++y) {
+    const float* r = map.row(y) + x0;
+    if (!heightsHaveWater_) {
+      std::memcpy(hs, r, sizeof(float) * std::size_t(x1 - x0));
+      hs += x1 - x0;
+      continue;
     }
+    for (int x = x0; x < x1; ++x) {
+      *hs++ = r[x - x0];
+      *hs++ = water ? water->at(x, y) : 0.0f;
+    }
+  }
   VkBufferImageCopy hc{};
   hc.bufferOffset = heightsAt;
   hc.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};

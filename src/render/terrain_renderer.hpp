@@ -112,7 +112,11 @@ class TerrainRenderer {
   // albedo and height range stay. Its cost follows the region, not the map. The gradient mips above level 0 are
   // averaged from the kept half floats (a full upload averages floats: they may differ in the last bit). False
   // (nothing done) for another size or before the first setTerrain(). Waits for the queue to be idle.
-  bool updateRegion(const Heightmap& map, int x0, int y0, int x1, int y1);
+  // stride > 1 (a power of two, the live preview of a big brush): the heights are still every sample's, but the
+  // gradients are computed once per stride x stride block of the region grown to whole blocks (at the block's
+  // first sample, from the samples a stride away) and the block filled with them, as are the mip levels up to
+  // the stride's; the work that is per sample is then a copy. A later full upload restores the exact texels.
+  bool updateRegion(const Heightmap& map, int x0, int y0, int x1, int y1, int stride = 1);
   // Replaces only the mesh (same heightmap, e.g. a view-dependent mesh for a new camera): no texture upload.
   // Waits for the queue to be idle. Needs hasTerrain() and a mesh built for the current heightmap's size.
   TerrainUploadStats updateMesh(MeshData mesh);
@@ -171,6 +175,8 @@ class TerrainRenderer {
   // CPU copies of the surface texture's two halves (RGBA16F: the gradients and the light), so a new light
   // re-packs it without recomputing the gradients: the RG16F gradient mip chain and the RG8 light chain.
   std::vector<std::uint16_t> gradHalves_;
+  // updateRegion()'s stride > 1: the level-0 gradients of [x0, x1) x [y0, y1) (whole blocks) per block.
+  void fillBlockGradients(const Heightmap& map, int x0, int y0, int x1, int y1, int stride, float scale, float spacing);
   std::vector<std::uint8_t> lightTexels_;
   static VkDeviceSize surfaceBytes(int width, int height);  // the RGBA16F chain
   // Records the copy of a whole mip chain (levels one after the other from `offset`, tightly packed) into

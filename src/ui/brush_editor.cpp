@@ -100,10 +100,13 @@ bool BrushEditor::update(EditorModel& m, UiState& ui, Viewport3D& vp, const View
     const sculpt::SampleRect r = live_.applyNew(rows_);
     if (!r.empty()) moveFrame_ = frameStart;
     pending_ = unite(pending_, r);
+    if (!r.empty()) pendingStride_ = std::max(pendingStride_, live_.stride());
     if (!pending_.empty() && live_.surface() &&
-        vp.updateRegion(live_.surface(), live_.original(), pending_.x0, pending_.y0, pending_.x1, pending_.y1)) {
+        vp.updateRegion(live_.surface(), live_.original(), pending_.x0, pending_.y0, pending_.x1, pending_.y1,
+                        pendingStride_)) {
       shown_ = unite(shown_, pending_);
       pending_ = {};
+      pendingStride_ = 1;
       uploadedThisFrame_ = true;
     }
     if (!ImGui::IsMouseDown(0)) finishStroke(m, vp, node->params.getText("strokes"));

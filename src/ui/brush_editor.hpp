@@ -64,6 +64,7 @@ class BrushEditor {
   LiveStroke live_;
   RowRunner rows_{0};
   sculpt::SampleRect pending_;  // applied to the copy, not yet uploaded
+  int pendingStride_ = 1;       // ... at this stride (LiveStroke::stride())
   sculpt::SampleRect shown_;    // uploaded during this stroke (put back if the stroke is refused)
   std::uint64_t liveTerrain_ = 0;  // the viewport's terrain version the stroke is drawn on
   bool uploadedThisFrame_ = false;

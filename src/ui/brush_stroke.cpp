@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <vector>
 
 #include "core/parallel.hpp"
 
@@ -108,6 +109,12 @@ BrushSettings sanitized(BrushSettings s) {
   return s;
 }
 
+int liveStride(long long area, long long budget) {
+  int s = 1;
+  while (s < kMaxLiveStride && area > budget * (long long)s * s) s *= 2;
+  return s;
+}
+
 void LiveStroke::begin(const BrushSettings& s, BrushModifiers mods, StrokeSet set, sculpt::StrokePoint p,
                        std::shared_ptr<const Heightmap> shown) {
   active_ = true;
@@ -117,6 +124,7 @@ void LiveStroke::begin(const BrushSettings& s, BrushModifiers mods, StrokeSet se
   preview_ = stroke_;
   applied_ = 0;
   samplesApplied_ = 0;
+  stride_ = 1;
   original_ = std::move(shown);
   surface_.reset();
   if (set != StrokeSet::Sculpt || !original_) return;
@@ -142,6 +150,7 @@ void LiveStroke::rebase(std::shared_ptr<const Heightmap> shown) {
   if (!active_ || !shown) return;
   original_ = std::move(shown);
   applied_ = 0;
+  stride_ = 1;
   if (set_ == StrokeSet::Sculpt) surface_ = std::make_shared<Heightmap>(*original_);
 }
 
@@ -159,8 +168,10 @@ sculpt::SampleRect LiveStroke::applyNew(RowRunner& rows) {
   preview_.points = stroke_.points;
   applied_ = stroke_.points.size();
   if (c.empty()) return {};
-  // A window of the shown terrain over it, with the reach the brush reads around it (at least 2 x 2 samples).
   const int reach = std::min(sculpt::strokeReachSamples(preview_, o.spacingMetres()), 1 << 14);
+  stride_ = std::max(stride_, liveStride(c.area(), budget_));
+  if (stride_ > 1) return applyStrided(c, reach, rows) ? c : sculpt::SampleRect{};
+  // A window of the shown terrain over it, with the reach the brush reads around it (at least 2 x 2 samples).
   sculpt::SampleRect w{std::max(0, c.x0 - reach), std::max(0, c.y0 - reach), std::min(o.width(), c.x1 + reach),
                        std::min(o.height(), c.y1 + reach)};
   if (w.x1 - w.x0 < 2) (w.x0 > 0 ? w.x0 : w.x1) += w.x0 > 0 ? -1 : 1;
@@ -179,6 +190,58 @@ sculpt::SampleRect LiveStroke::applyNew(RowRunner& rows) {
     std::memcpy(surface_->row(y) + c.x0, out.row(y - w.y0) + (c.x0 - w.x0), sizeof(float) * std::size_t(c.x1 - c.x0));
   samplesApplied_ += c.area();
   return c;
+}
+
+bool LiveStroke::applyStrided(const sculpt::SampleRect& c, int reach, RowRunner& rows) {
+  const Heightmap& o = *original_;
+  const int s = stride_, ox = o.originX(), oy = o.originY();
+  // The world's lattice of every s-th sample (its last point may lie up to s - 1 samples past the world's edge:
+  // the distances there are still right, the heights are the edge's).
+  const int lw = (o.worldWidth() - 2) / s + 2, lh = (o.worldHeight() - 2) / s + 2;
+  const int rc = (reach + s - 1) / s + 1;  // the brush's reach in lattice samples (and the bilinear neighbour)
+  const int i0 = std::max(0, (ox + c.x0) / s - rc), i1 = std::min(lw, (ox + c.x1 - 1) / s + 2 + rc);
+  const int j0 = std::max(0, (oy + c.y0) / s - rc), j1 = std::min(lh, (oy + c.y1 - 1) / s + 2 + rc);
+  WorldExtent ext = o.extent();
+  ext.sizeMetres = o.spacingMetres() * double(s) * double(lw - 1);
+  ext.worldWidth = lw;
+  ext.worldHeight = lh;
+  ext.originX = i0;
+  ext.originY = j0;
+  Heightmap base(i1 - i0, j1 - j0, ext, Heightmap::Uninitialised{});
+  for (int j = j0; j < j1; ++j) {
+    const float* in = o.row(std::clamp(j * s - oy, 0, o.height() - 1));
+    float* out = base.row(j - j0);
+    for (int i = i0; i < i1; ++i) out[i - i0] = in[std::clamp(i * s - ox, 0, o.width() - 1)];
+  }
+  Heightmap lattice = base;
+  if (!sculpt::applySculptStroke(preview_, base, o.extent().maxHeightMetres, lattice, rows)) return false;
+  samplesApplied_ += lattice.width() * (long long)lattice.height();
+  // The change on the lattice, bilinear between its points, added to the shown terrain's own samples.
+  std::vector<float> delta(std::size_t(base.width()) * std::size_t(base.height()));
+  for (int j = 0; j < base.height(); ++j)
+    for (int i = 0; i < base.width(); ++i)
+      delta[std::size_t(j) * std::size_t(base.width()) + std::size_t(i)] = lattice.row(j)[i] - base.row(j)[i];
+  const std::size_t dw = std::size_t(base.width());
+  const float inv = 1.0f / float(s);
+  int shift = 0;
+  while ((1 << shift) < s) ++shift;
+  const auto doRows = [&](int ya, int yb) {
+    for (int y = c.y0 + ya; y < c.y0 + yb; ++y) {
+      const int j = ((oy + y) >> shift) - j0;
+      const float ty = float((oy + y) & (s - 1)) * inv;
+      const float* d0 = delta.data() + std::size_t(j) * dw;
+      const float* d1 = delta.data() + std::size_t(std::min(j + 1, base.height() - 1)) * dw;
+      const float* in = o.row(y);
+      float* out = surface_->row(y);
+      for (int x = c.x0; x < c.x1; ++x) {
+        const int i = ((ox + x) >> shift) - i0, i2 = std::min(i + 1, base.width() - 1);
+        const float tx = float((ox + x) & (s - 1)) * inv;
+        const float a = d0[i] + (d0[i2] - d0[i]) * tx, b = d1[i] + (d1[i2] - d1[i]) * tx;
+        out[x] = in[x] + (a + (b - a) * ty);
+      }
+    }
+  };
+  return rows.forRows(c.y1 - c.y0, doRows);
 }
 
 }  // namespace orogen::ui

@@ -16,6 +16,7 @@
 // Threads: the caller's (the UI thread); `rows` runs the rows of big footprints.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -61,6 +62,15 @@ struct BrushModifiers {
 inline constexpr double kMinBrushRadius = 0.5;       // metres
 inline constexpr double kBrushRadiusStep = 1.25;     // `[` and `]`: the radius divided or multiplied by this
 inline constexpr double kPointSpacing = 0.25;        // a stroke point every radius * this (metres)
+// The live view's budget: samples a stroke computes (and the view re-shades) a frame. A new part whose
+// footprint is larger is previewed at a stride (liveStride()); the node's evaluation after the stroke gives the
+// exact full-resolution result.
+inline constexpr long long kLiveSampleBudget = 1LL << 19;
+inline constexpr int kMaxLiveStride = 64;
+
+// The stride (1, 2, 4, ... kMaxLiveStride) at which a footprint of `area` samples fits in `budget`: the smallest
+// s with area / s² <= budget.
+int liveStride(long long area, long long budget = kLiveSampleBudget);
 
 // The brushes the editor offers for a node's set.
 std::span<const sculpt::Brush> editorBrushes(sculpt::StrokeSet set);
@@ -95,8 +105,15 @@ class LiveStroke {
   // sculpt::kMaxStrokePoints points; further moves are ignored.
   bool moveTo(sculpt::StrokePoint p);
   // Applies the points added since the last call to surface(); returns the samples that changed (empty: none,
-  // or a paint stroke).
+  // or a paint stroke). A new part whose footprint exceeds the budget is a preview: the stroke is applied on the
+  // world samples at multiples of stride() (at most budget() of them) and its change interpolated bilinearly
+  // between them onto the full-resolution samples (the shown terrain's detail stays); below the budget (stride
+  // 1) it is exact. The stride never drops within a stroke (a rebase() starts again at 1).
   sculpt::SampleRect applyNew(RowRunner& rows);
+  // The stride of the last applyNew() (1: exact).
+  int stride() const { return stride_; }
+  void setBudget(long long samples) { budget_ = std::max(1LL, samples); }  // tests; kLiveSampleBudget
+  long long budget() const { return budget_; }
   // The stroke to store (its points in world metres; flatten without a typed height leaves `h` out).
   const sculpt::Stroke& stroke() const { return stroke_; }
   sculpt::StrokeSet set() const { return set_; }
@@ -117,6 +134,10 @@ class LiveStroke {
   std::shared_ptr<const Heightmap> original_;
   std::shared_ptr<Heightmap> surface_;
   long long samplesApplied_ = 0;
+  int stride_ = 1;
+  long long budget_ = kLiveSampleBudget;
+  // applyNew()'s preview at stride_ over the changed samples `c` (reading `reach` samples around them).
+  bool applyStrided(const sculpt::SampleRect& c, int reach, RowRunner& rows);
 };
 
 }  // namespace orogen::ui

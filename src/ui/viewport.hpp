@@ -124,8 +124,9 @@ class Viewport3D {
   // follows the region. The viewport shows `map` from then on; the caller must not change a map it handed over
   // while a helper job may read it, so this refuses (false: nothing done, try again next frame) while a job
   // runs or would start, or while the front picture is not the fine picture of the current terrain.
+  // stride > 1: the live preview of a big brush (TerrainRenderer::updateRegion's stride: its gradients per block).
   bool updateRegion(std::shared_ptr<const Heightmap> map, std::shared_ptr<const Heightmap> before, int x0, int y0,
-                    int x1, int y1);
+                    int x1, int y1, int stride = 1);
   // The terrain the view shows (null before the first).
   const std::shared_ptr<const Heightmap>& shownMap() const { return map_; }
 

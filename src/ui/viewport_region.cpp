@@ -38,7 +38,7 @@ void Viewport3D::detachLiveSurface() {
 }
 
 bool Viewport3D::updateRegion(std::shared_ptr<const Heightmap> map, std::shared_ptr<const Heightmap> before, int x0,
-                              int y0, int x1, int y1) {
+                              int y0, int x1, int y1, int stride) {
   if (!map || !map_ || map->width() != map_->width() || map->height() != map_->height()) return false;
   // No helper job may hold map_ (the caller goes on changing `map`), none may be due to start, and the front
   // picture must be the fine one of this terrain with the current mesh (only its pixels are redrawn).
@@ -49,13 +49,15 @@ bool Viewport3D::updateRegion(std::shared_ptr<const Heightmap> map, std::shared_
   if (!quiet || !frontCurrent) return false;
   if (x1 <= x0 || y1 <= y0) return true;
   const auto t0 = std::chrono::steady_clock::now();
-  if (!fine_.updateRegion(*map, x0, y0, x1, y1)) return false;
+  if (!fine_.updateRegion(*map, x0, y0, x1, y1, stride)) return false;
   stats_.lastRegionUploadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ++stats_.liveRegions;
   map_ = map;
   fineMap_ = map;
   liveSurface_ = map.get();
-  const GridRect r{x0, y0, x1 - 1, y1 - 1};
+  const int grown = stride > 1 ? stride : 0;  // the renderer's whole blocks around the rectangle
+  const GridRect r{std::max(0, x0 - grown), std::max(0, y0 - grown), std::min(map->width() - 1, x1 - 1 + grown),
+                   std::min(map->height() - 1, y1 - 1 + grown)};
   if (live_) {
     const GridRect& o = live_->rect;
     live_->rect = {std::min(o.x0, r.x0), std::min(o.y0, r.y0), std::max(o.x1, r.x1), std::max(o.y1, r.y1)};

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/parallel.hpp"
 
@@ -130,6 +131,63 @@ TEST(BrushStroke, LiveCostFollowsTheFootprintNotTheMap) {
   const LiveStroke big = drag(s, {}, StrokeSet::Sculpt, hills(1025, 10240.0), 500.0, 1500.0, 800.0, 30, rows);
   EXPECT_EQ(small.samplesApplied(), big.samplesApplied());
   EXPECT_LT(small.samplesApplied(), 257LL * 257LL);
+}
+
+// A brush much bigger than the budget (a quarter of the map) is previewed at a stride: each mouse move computes at
+// most about the budget's samples, the preview stays close to the exact stroke (the change is interpolated, the
+// terrain's own detail kept), nothing outside the footprint moves, and the stroke stored is the exact one's.
+TEST(BrushStroke, BigBrushesArePreviewedAtAStrideWithinTheBudget) {
+  RowRunner rows(2);
+  EXPECT_EQ(liveStride(1000, 1000), 1);
+  EXPECT_EQ(liveStride(1001, 1000), 2);
+  EXPECT_EQ(liveStride(16000, 1000), 4);
+  EXPECT_EQ(liveStride(1LL << 40, 1), kMaxLiveStride);
+  for (Brush b : {Brush::Raise, Brush::Flatten, Brush::Smooth, Brush::Roughen}) {
+    BrushSettings s;
+    s.sculptBrush = b;
+    s.radiusMetres = 2560.0;  // a quarter of the 10 km map: ~260k samples under it at 1025²
+    s.heightMetres = 100.0;
+    s.amount = 1.0;
+    s.typedHeight = true;
+    s.flattenHeight = 700.0;
+    const auto map = hills(1025, 10240.0);
+    const long long budget = 1 << 15;
+    LiveStroke live, exact;
+    live.setBudget(budget);
+    exact.setBudget(1LL << 40);
+    live.begin(s, {}, StrokeSet::Sculpt, {2000.0, 5000.0}, map);
+    exact.begin(s, {}, StrokeSet::Sculpt, {2000.0, 5000.0}, map);
+    sculpt::SampleRect all;
+    long long most = 0;
+    for (int i = 0; i <= 12; ++i) {
+      const sculpt::StrokePoint p{2000.0 + 500.0 * i, 5000.0 + 200.0 * std::sin(i)};
+      if (i) live.moveTo(p), exact.moveTo(p);
+      const long long before = live.samplesApplied();
+      const sculpt::SampleRect r = live.applyNew(rows);
+      (void)exact.applyNew(rows);
+      most = std::max(most, live.samplesApplied() - before);
+      if (!r.empty()) all = all.empty() ? r : sculpt::SampleRect{std::min(all.x0, r.x0), std::min(all.y0, r.y0),
+                                                                 std::max(all.x1, r.x1), std::max(all.y1, r.y1)};
+    }
+    const std::string name(sculpt::brushName(b));
+    EXPECT_GE(live.stride(), 4) << name;
+    EXPECT_EQ(exact.stride(), 1) << name;
+    EXPECT_LE(most, 2 * budget) << name;  // the lattice: the footprint / stride², its reach and a neighbour
+    EXPECT_TRUE(live.stroke() == exact.stroke()) << name;  // what is stored does not depend on the preview
+    double worst = 0.0;
+    bool outsideKept = true;
+    for (int y = 0; y < map->height(); ++y)
+      for (int x = 0; x < map->width(); ++x) {
+        const bool inside = x >= all.x0 && x < all.x1 && y >= all.y0 && y < all.y1;
+        if (!inside) outsideKept = outsideKept && live.surface()->at(x, y) == map->at(x, y);
+        worst = std::max(worst, std::abs(double(live.surface()->at(x, y)) - exact.surface()->at(x, y)) * 1000.0);
+      }
+    EXPECT_TRUE(outsideKept) << name;
+    // Raise and flatten: the weight's curvature over 4 samples; smooth and roughen: their detail at 4 samples.
+    EXPECT_LT(worst, b == Brush::Raise ? 1.0 : 10.0) << name << ": the preview is " << worst << " m off";
+    std::printf("%s: stride %d, at most %lld samples a move, %.3f m off\n", name.c_str(), live.stride(), most, worst);
+    EXPECT_FALSE(*live.surface() == *map) << name;
+  }
 }
 
 }  // namespace

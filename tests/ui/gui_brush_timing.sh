@@ -7,7 +7,9 @@
 # present that shows it (an event that arrives mid-frame also waits for that frame to end).
 # Fails only below loose floors (a shared machine), so the figures are for reading:
 #   [NO_VALIDATION=1] [SETTLE=FRAMES] [GROW=N] gui_brush_timing.sh OROGEN OUT_DIR [SIZES...]   (default sizes: 1025 4097)
-# GROW=N presses `]` N times first: the radius x 1.25^N (10: 300 m -> 2.8 km, over a quarter of the 10 km map).
+# GROW=N presses `]` N times first: the radius x 1.25^N. GROW=10 is the quarter-map case: 300 m -> 2.8 km, over a
+# quarter of the 10 km map (about 5 M samples under the brush at 4097^2, 330 k at 1025^2), where the live view
+# previews at a stride (ui/brush_stroke.hpp). Each size starts from the default brush (a fresh editor.ini).
 set -u
 BIN=$1 OUT=$2
 shift 2
@@ -27,6 +29,7 @@ grow=""
 for i in $(seq 1 "${GROW:-0}"); do grow="$grow key bracketright; wait;"; done
 steps="move 820 260; $settle $grow down 1; $moves up 1; wait; wait"
 for n in $SIZES; do
+  rm -rf "$OUT/config"  # the brush radius is kept in editor.ini: each size grows it from the default
   cat >"$OUT/p$n.xml" <<XML
 <?xml version="1.0" encoding="UTF-8"?>
 <orogen-project version="2">
@@ -41,7 +44,7 @@ XML
   ! grep -q '^vulkan:' "$OUT/log$n.txt" || fail "$n: validation messages"
   line=$(sed -n 's/^orogen: brush: //p' "$OUT/log$n.txt")
   [ -n "$line" ] || fail "$n: no brush report (no stroke?)"
-  echo "$n^2: $line"
+  echo "$n^2: $line ($(sed -n 's/^orogen: strokes shape \([a-z]* r=[0-9.]*\).*/\1 m/p' "$OUT/log$n.txt"))"
   fps=$(sed -n 's/.* \([0-9.]*\) fps .*/\1/p' <<<"$line")
   awk -v f="$fps" 'BEGIN { exit !(f >= 5) }' || fail "$n: $fps fps while stroking"
 done
