@@ -20,6 +20,7 @@ PACKAGES=(
   xvfb xauth python3
   libgdal-dev gdal-bin parallel slurm-wlm munge python3-yaml
   python-matplotlib-data libfftw3-dev
+  pybind11-dev python3-dev python3-numpy
 )
 
 JOBS=$(nproc 2>/dev/null || echo 2)
@@ -56,7 +57,7 @@ build_asan() {
   # sanitizers.
   log "building the core and io tests and orogen (no renderer, no editor) with AddressSanitizer + UndefinedBehaviorSanitizer into build/asan/"
   cmake -S "$ROOT" -B "$ROOT/build/asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOROGEN_SANITIZE=ON \
-    -DOROGEN_WITH_RENDER=OFF -DOROGEN_WITH_UI=OFF -DOROGEN_WITH_APP=ON -DOROGEN_WITH_BENCH=OFF >/dev/null
+    -DOROGEN_WITH_RENDER=OFF -DOROGEN_WITH_UI=OFF -DOROGEN_WITH_APP=ON -DOROGEN_WITH_BENCH=OFF -DOROGEN_WITH_PYTHON=OFF >/dev/null
   cmake --build "$ROOT/build/asan" -j "$JOBS"
 }
 

@@ -6,7 +6,7 @@ list(REMOVE_ITEM OROGEN_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 # Everything but main() lives in a library so tests can drive the CLI in-process too.
 add_library(orogen_app STATIC ${OROGEN_APP_SOURCES})
 target_include_directories(orogen_app PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/gen)
-target_link_libraries(orogen_app PUBLIC orogen_core orogen_io CLI11::CLI11)
+target_link_libraries(orogen_app PUBLIC orogen_core orogen_io orogen_tasks CLI11::CLI11)
 if(TARGET orogen_render)
   target_link_libraries(orogen_app PUBLIC orogen_render)
   target_compile_definitions(orogen_app PUBLIC OROGEN_HAVE_RENDER=1)

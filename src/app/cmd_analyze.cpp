@@ -32,10 +32,15 @@
 #include "core/parallel.hpp"
 #include "io/export.hpp"
 #include "io/image_import.hpp"
+#include "tasks/analysis_json.hpp"
 
 namespace orogen::app {
 namespace fs = std::filesystem;
 namespace {
+// The published ranges, the real DEM's figures and the JSON report live in tasks/analysis_json.hpp (the
+// Python module's orogen.analyze() gives the same report).
+using tasks::kDepressions, tasks::kDrainage, tasks::kHack, tasks::kHypsometry, tasks::kRealDem, tasks::kSlope,
+    tasks::kTheta, tasks::Range, tasks::ThetaSource, tasks::thetaSource;
 
 struct AnalyzeArgs {
   DocumentArgs doc;
@@ -50,46 +55,6 @@ struct AnalyzeArgs {
   std::string referencePreset;  // --reference-preset NAME
   std::string referenceSeed;    // --reference-seed N (documents)
 };
-
-// Published ranges (low, high) and where they come from.
-struct Range {
-  double lo, hi;
-  const char* text;
-};
-constexpr Range kHypsometry{0.35, 0.6, "0.35-0.6 mature relief; >0.6 young, <0.35 old (Strahler 1952)"};
-constexpr Range kSlope{5.0, 30.0, "5-30 deg: hills ~5-15, mountain ranges ~20-30 (Montgomery & Brandon 2002)"};
-constexpr Range kDepressions{0.0, 0.01, "<1% of the area (a rough bound): fluvial relief drains; karst, glacial, DEM artefacts"};
-constexpr Range kDrainage{2.0, 30.0, "~2-30 km/km^2 for this threshold; up to 100s in badlands"};
-constexpr Range kTheta{0.4, 0.6, "0.4-0.6 (Flint 1974; Whipple 2004)"};  // chi and slope-area alike
-constexpr Range kHack{0.5, 0.6, "0.5-0.6 (Hack 1957: 0.6; Rigon et al. 1996: 0.57)"};
-
-// The realism figures of the real 3" DEM (the Jacksboro fault sample, resampled to 80 m cells by
-// tools/dem/npz_to_heightmap.py; measured by bench/realism_table.sh), printed beside a map's own.
-struct RealDem {
-  const char* name;
-  double iqr, modeShare, flatShare, steepShare, hilltop, rb, beta, alignment;
-};
-constexpr RealDem kRealDem{"real 3\" DEM (Cumberland Mts, 80 m)", 11.8, 0.217, 0.047, 0.0, -1.88, 4.25, 5.69, 0.225};
-
-nlohmann::ordered_json num(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
-
-nlohmann::ordered_json histogram(const analysis::Histogram& h) {
-  nlohmann::ordered_json j;
-  j["min"] = h.min;
-  j["max"] = h.max;
-  j["counts"] = h.counts;
-  return j;
-}
-
-nlohmann::ordered_json fit(const analysis::LogFit& f, const char* key, const Range& r) {
-  nlohmann::ordered_json j;
-  j[key] = num(f.exponent);
-  j["r2"] = num(f.r2);
-  j["bins"] = f.bins;
-  j["cells"] = f.cells;
-  j["published"] = {r.lo, r.hi};
-  return j;
-}
 
 std::string fmt(const char* f, double v) {
   if (!std::isfinite(v)) return "n/a";
@@ -186,56 +151,6 @@ Result<bool> applySidecar(const fs::path& file, Heightmap& map) {
   }
   map = std::move(out);
   return true;
-}
-
-// Whether theta is set by a parameter: an enabled stream-power node's m / n is the concavity its steady
-// state has by construction, so the measured theta echoes it (issue 28 item 7). The last such node counts.
-struct ThetaSource {
-  bool byParameter = false;
-  std::string node;
-  double m = 0.0, n = 1.0;
-};
-
-ThetaSource thetaSource(const std::optional<Document>& doc) {
-  ThetaSource t;
-  if (!doc) return t;
-  for (const Node& node : doc->nodes)
-    if (node.enabled && node.typeName() == "stream-power") {
-      t.byParameter = true;
-      t.node = node.id;
-      t.m = node.params.get("m");
-      t.n = node.params.get("n");
-    }
-  return t;
-}
-
-// Figures the realism measures read on the real 3" DEM (Jacksboro fault, Cumberland Mountains, resampled to
-// 80 m: bench/realism_table.sh), shown beside each figure; docs/erosion.md (A realism report).
-nlohmann::ordered_json realismJson(const analysis::RealismReport& q, const ThetaSource& t, double corr) {
-  nlohmann::ordered_json j;
-  j["slope_p25_deg"] = num(q.slope.p25);
-  j["slope_p75_deg"] = num(q.slope.p75);
-  j["slope_iqr_deg"] = num(q.slope.iqr);
-  j["slope_mode_deg"] = num(q.slope.mode);
-  j["slope_mode_share"] = num(q.slope.modeShare);
-  j["flat_share"] = num(q.slope.flatShare);
-  j["steep_share"] = num(q.slope.steepShare);
-  j["hilltop_curvature_per_km"] = num(q.hilltopCurvaturePerKm);
-  j["hilltop_radius_m"] = q.hilltopRadiusMetres;
-  j["hilltop_cells"] = q.hilltopCells;
-  j["strahler_streams"] = q.streamsPerOrder;
-  j["bifurcation_ratio"] = num(q.bifurcationRatio);
-  j["spectral_slope"] = num(q.spectrum.beta);
-  j["spectral_r2"] = num(q.spectrum.r2);
-  j["spectral_wavelength_m"] = {q.spectrum.minWavelengthMetres, q.spectrum.maxWavelengthMetres};
-  j["grid_alignment_share"] = num(q.alignment.share);
-  j["grid_alignment_reach_m"] = q.alignment.reachMetres;
-  j["lowpass_correlation"] = num(corr);
-  j["theta_set_by_parameter"] = t.byParameter;
-  if (t.byParameter) {
-    j["theta_parameter"] = {{"node", t.node}, {"m", t.m}, {"n", t.n}, {"m_over_n", t.m / t.n}};
-  }
-  return j;
 }
 
 // The realism rows of the text report, each beside the real DEM's figure (kRealDem).
@@ -388,34 +303,8 @@ int run(const AnalyzeArgs& a) {
   }
 
   if (a.json) {
-    nlohmann::ordered_json j;
-    j["source"] = source;
-    j["units_from"] = unitsFrom;
-    j["width"] = r.width;
-    j["height"] = r.height;
-    j["spacing_m"] = r.spacingMetres;
-    j["size_m"] = map.extent().sizeMetres;
-    j["max_height_m"] = r.maxHeightMetres;
-    j["height_m"] = {{"min", r.minMetres}, {"mean", r.meanMetres}, {"max", r.maxMetres},
-                     {"histogram", histogram(r.heightHistogram)}};
-    j["slope_deg"] = {{"mean", r.meanSlopeDegrees}, {"histogram", histogram(r.slopeHistogram)},
-                      {"published", {kSlope.lo, kSlope.hi}}};
-    j["hypsometric_integral"] = {{"value", r.hypsometricIntegral}, {"published", {kHypsometry.lo, kHypsometry.hi}}};
-    j["depressions"] = {{"count", r.depressions}, {"cells", r.depressionCells},
-                        {"area_m2", double(r.depressionCells) * r.spacingMetres * r.spacingMetres},
-                        {"area_fraction", r.depressionAreaFraction}, {"deepest_m", r.deepestDepressionMetres},
-                        {"published", {kDepressions.lo, kDepressions.hi}}};
-    j["channels"] = {{"threshold_m2", r.channelThresholdM2}, {"cells", r.channelCells}};
-    j["drainage_density_km_per_km2"] = {{"value", r.drainageDensityPerKm}, {"published", {kDrainage.lo, kDrainage.hi}}};
-    j["concavity"] = {{"method", "chi"}, {"theta", num(r.concavity.theta)}, {"r2", num(r.concavity.r2)},
-                      {"steepness", num(r.concavity.steepness)}, {"reference_area_m2", analysis::kChiReferenceAreaM2},
-                      {"cells", r.concavity.cells}, {"published", {kTheta.lo, kTheta.hi}}};
-    j["concavity_slope_area"] = fit(r.slopeArea, "theta", kTheta);
-    j["concavity_slope_area"]["reach_m"] = r.slopeReachMetres;
-    j["hack"] = fit(r.hack, "exponent", kHack);
-    j["flats_resolved"] = r.flatsResolved;
-    j["realism"] = realismJson(r.realism, theta, corr);
-    if (!referenceSource.empty()) j["realism"]["reference"] = referenceSource;
+    const nlohmann::ordered_json j =
+        tasks::analysisJson(r, map, theta, corr, {source, unitsFrom, referenceSource});
     std::cout << j.dump(2) << std::endl;
     return 0;
   }

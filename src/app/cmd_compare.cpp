@@ -26,6 +26,7 @@
 #include "core/compare/diff_image.hpp"
 #include "core/evaluator.hpp"
 #include "io/export.hpp"
+#include "tasks/compare_json.hpp"
 
 namespace orogen::app {
 namespace fs = std::filesystem;
@@ -91,8 +92,6 @@ Status evaluateSide(Side& s, const std::string& which) {
   return {};
 }
 
-nlohmann::ordered_json num(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
-
 std::string rangeText(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
@@ -135,17 +134,7 @@ int run(const CompareArgs& c) {
     if (auto st = io::writeRgbaPng(c.output, im.width, im.height, im.rgba); !st) return reportError(st.error());
   }
   if (c.stats) {
-    nlohmann::ordered_json j;
-    j["mean_m"] = num(stats->meanMetres);
-    j["mean_abs_m"] = num(stats->meanAbsMetres);
-    j["min_m"] = num(stats->minMetres);
-    j["max_m"] = num(stats->maxMetres);
-    j["max_abs_m"] = num(stats->maxAbsMetres);
-    j["rmse_m"] = num(stats->rmseMetres);
-    j["width"] = stats->width;
-    j["height"] = stats->height;
-    j["range_m"] = range;
-    j["b_resampled"] = resampled;
+    const nlohmann::ordered_json j = tasks::compareStatsJson(*stats, range, resampled);
     std::cout << j.dump() << std::endl;
   }
   return 0;

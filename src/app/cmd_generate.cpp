@@ -23,6 +23,7 @@
 #include "io/project.hpp"
 #include "io/result_cache.hpp"
 #include "io/splat_export.hpp"
+#include "tasks/export_options.hpp"
 
 namespace orogen::app {
 namespace fs = std::filesystem;
@@ -83,11 +84,13 @@ Status resolveExportOptions(GenerateArgs& a, GeneratePlan& plan) {
   opt.meshErrorMetres = a.meshError;
   opt.pngCompression = a.pngCompression;
   const Document& doc = plan.document();
-  if (doc.terrain.hasSea) opt.seaLevelMetres = doc.terrain.seaLevelMetres;
-  opt.sidecar = !a.noSidecar;
-  // The sidecars record the document as evaluated, for `orogen verify` (cmd_verify.cpp).
-  if (opt.sidecar)
-    opt.document = io::makeExportDocument(doc, plan.loaded.view ? &*plan.loaded.view : nullptr, kVersion);
+  {  // the sea level and the sidecar's record of the document (shared with the Python module's export)
+    const io::HeightExportOptions d =
+        tasks::documentExportOptions(doc, plan.loaded.view ? &*plan.loaded.view : nullptr, kVersion, !a.noSidecar);
+    opt.seaLevelMetres = d.seaLevelMetres;
+    opt.sidecar = d.sidecar;
+    opt.document = d.document;
+  }
   if (opt.sidecar && tile) {
     // The sidecar's key is the tile's (a plan's resume compares it), its "tile" where it sits.
     auto d = std::make_shared<io::ExportDocument>(*opt.document);
@@ -114,9 +117,9 @@ Status resolveExportOptions(GenerateArgs& a, GeneratePlan& plan) {
     a.output = out->file.string();
     opt = out->options;
   }
-  if (normalise == "minmax") opt.normalisation = io::Normalisation::MinMax;
-  else if (normalise == "range") opt.normalisation = io::Normalisation::Range;
-  else return Error::usage("--normalise " + normalise + ": must be minmax or range");
+  auto mode = tasks::parseNormalisation(normalise);
+  if (!mode) return std::move(mode).error();
+  opt.normalisation = *mode;
   return {};
 }
 
@@ -125,20 +128,7 @@ Status checkOutputFile(const GenerateArgs& a) {
   if (a.output.empty()) return {};
   auto format = io::exportFormatFor(a.output);
   if (!format) return Error::usage("-o " + format.error().message());
-  const int b = a.bits;
-  const auto f = *format;
-  const bool bitsOk = b == 0 || io::isMeshFormat(f) || (f == io::ExportFormat::Png && (b == 8 || b == 16)) ||
-                      (f == io::ExportFormat::Tiff && (b == 16 || b == 32)) || (f == io::ExportFormat::Exr && b == 32) ||
-                      (f == io::ExportFormat::Raw && b == 16) || (f == io::ExportFormat::Asc && b == 32);
-  if (!bitsOk)
-    return Error::usage("--bits " + std::to_string(b) + ": " + std::string(io::exportFormatName(f)) + " takes " +
-                        (f == io::ExportFormat::Png    ? "8 or 16"
-                         : f == io::ExportFormat::Tiff ? "16 or 32"
-                         : f == io::ExportFormat::Raw  ? "16"
-                                                       : "32"));
-  if (a.bigEndian && f != io::ExportFormat::Raw) return Error::usage("--big-endian applies to .r16/.raw output only");
-  if (a.meshError != 0.0 && !io::isMeshFormat(f))
-    return Error::usage("--mesh-error applies to .obj/.glb output only");
+  OROGEN_TRY(tasks::checkExportFormatOptions(*format, a.bits, a.bigEndian, a.meshError));
   return checkWritable("-o", a.output);
 }
 

@@ -24,6 +24,7 @@
 #include "render/headless.hpp"
 #include "render/terrain_mesh.hpp"
 #include "render/vk_check.hpp"
+#include "tasks/render_document.hpp"
 #endif
 
 namespace orogen::app {
@@ -142,9 +143,7 @@ int run(const RenderArgs& a) {
 
   EvalOptions eo;
   eo.threads = loaded->threads;
-  const std::vector<PortRef> water = loaded->document.waterSources();  // lakes and rivers, drawn as water
-  eo.outputs.insert(eo.outputs.end(), water.begin(), water.end());
-  for (PortRef& m : materialMaskOutputs(loaded->document)) eo.outputs.push_back(std::move(m));  // layer masks
+  eo.outputs = tasks::renderOutputs(loaded->document);  // lakes and rivers, the layers' masks
   // The evaluation's own memory (app/memory_check.hpp); the mesh and textures come on top.
   if (auto st = checkMemory(loaded->document, eo, 0); !st) return reportError(st.error());
   const auto t0 = std::chrono::steady_clock::now();
@@ -157,36 +156,15 @@ int run(const RenderArgs& a) {
     if (!r) return reportError(r.error());
   }
 
-  // A camera given with a distance orbits the terrain's centre (a fitted camera finds its own target).
-  if (view.camera.distance > 0.0f && a.camera.size()) {
-    OrbitCamera fit = view.camera;
-    fit.distance = 0.0f;
-    const float aspect = float(a.width) / float(a.height);
-    fit = render::resolveCamera(fit, render::terrainBounds(map, view.exaggeration), aspect);
-    view.camera.targetX = fit.targetX;
-    view.camera.targetY = fit.targetY;
-    view.camera.targetZ = fit.targetZ;
-  }
-
   render::ContextOptions co;
   co.validation = a.validate;
   co.gpuIndex = a.gpu;
   auto ctx = render::Context::create(co);
   if (!ctx) return reportError(ctx.error());
-  render::RenderRequest req;
-  req.width = std::uint32_t(a.width);
-  req.height = std::uint32_t(a.height);
-  req.view = view;
+  render::RenderRequest req =
+      tasks::renderRequest(loaded->document, *result, 0, view, !a.camera.empty(), a.width, a.height, loaded->threads);
   req.mesh = *mesh;
   req.frames = frames;
-  if (loaded->document.terrain.hasSea) req.seaLevelMetres = loaded->document.terrain.seaLevelMetres;
-  req.water = waterSurface(std::span(result->outputs).first(water.size()));
-  if (!loaded->document.materials.empty()) {
-    const Document& doc = loaded->document;
-    const std::vector<const Heightmap*> masks = layerMasks(doc, result->outputs, water.size());
-    req.albedo = std::make_shared<const std::vector<float>>(
-        materialAlbedo(doc.materials, doc.terrain, map, masks, loaded->threads));
-  }
   if (a.meshErrorPixels > 0.0f) req.maxErrorPixels = a.meshErrorPixels;
   const render::RenderResult rendered = render::renderOffscreen(**ctx, map, req);
   if (auto st = io::writeRgbaPng(a.output, int(rendered.image.width), int(rendered.image.height), rendered.image.rgba); !st) return reportError(st.error());

@@ -1,0 +1,177 @@
+// The module itself: errors, arrays over core maps, the in-memory image registry, and PYBIND11_MODULE.
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <thread>
+#include <map>
+#include <mutex>
+#include <string_view>
+
+#include "core/image_source.hpp"
+#include "core/terrain_size.hpp"
+#include "io/image_import.hpp"
+#include "py_common.hpp"
+
+namespace orogen::python {
+
+void raise(const Error& e) {
+  if (e.isCancelled()) {
+    PyErr_SetNone(PyExc_KeyboardInterrupt);
+    throw py::error_already_set();
+  }
+  if (e.kind() == Error::Kind::Usage) throw py::value_error(e.describe());
+  throw std::runtime_error(e.describe());
+}
+
+namespace {
+struct MapHolder {
+  std::shared_ptr<const Heightmap> map;
+};
+constexpr const char* kCapsuleName = "orogen.map";
+}  // namespace
+
+py::array heightArray(std::shared_ptr<const Heightmap> map) {
+  const Heightmap* raw = map.get();
+  auto* holder = new MapHolder{std::move(map)};
+  py::capsule base(holder, kCapsuleName, [](PyObject* cap) {
+    delete static_cast<MapHolder*>(PyCapsule_GetPointer(cap, kCapsuleName));
+  });
+  const py::ssize_t h = raw->height(), w = raw->width();
+  py::array a(py::dtype::of<float>(), {h, w}, {py::ssize_t(sizeof(float)) * w, py::ssize_t(sizeof(float))},
+              raw->data().data(), base);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+
+const Heightmap* mapOf(const py::handle& array) {
+  if (!py::isinstance<py::array>(array)) return nullptr;
+  PyObject* base = py::detail::array_proxy(array.ptr())->base;
+  if (!base || !PyCapsule_CheckExact(base) || std::string_view(PyCapsule_GetName(base) ? PyCapsule_GetName(base) : "") != kCapsuleName)
+    return nullptr;
+  return static_cast<MapHolder*>(PyCapsule_GetPointer(base, kCapsuleName))->map.get();
+}
+
+Heightmap mapFromArray(const py::handle& obj, double metresPerPixel, double maxHeight, const char* what) {
+  const auto arr = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
+  if (!arr) throw py::value_error(std::string(what) + ": expected an array of numbers");
+  if (arr.ndim() != 2)
+    throw py::value_error(std::string(what) + ": expected a 2-D array (rows, columns), not " +
+                          std::to_string(arr.ndim()) + "-D");
+  const py::ssize_t h = arr.shape(0), w = arr.shape(1);
+  if (h < kMinSize || w < kMinSize || h > kMaxSize || w > kMaxSize)
+    throw py::value_error(std::string(what) + ": " + std::to_string(w) + "x" + std::to_string(h) +
+                          ": each side must be between " + std::to_string(kMinSize) + " and " + std::to_string(kMaxSize));
+  if (!(metresPerPixel > 0.0) || metresPerPixel > 1e6)
+    throw py::value_error("metres_per_pixel " + py::str(py::float_(metresPerPixel)).cast<std::string>() +
+                          ": must be above 0 and at most 1000000");
+  const double* src = arr.data();
+  const std::size_t n = std::size_t(w) * std::size_t(h);
+  double top = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(src[i]))
+      throw py::value_error(std::string(what) + ": sample (" + std::to_string(i % std::size_t(w)) + ", " +
+                            std::to_string(i / std::size_t(w)) + ") is not finite");
+    top = std::max(top, std::abs(src[i]));
+  }
+  const double unit = maxHeight > 0.0 ? maxHeight : std::max(top, 1e-6);
+  Heightmap map(int(w), int(h), {metresPerPixel * double(w - 1), unit});
+  float* dst = map.data().data();
+  for (std::size_t i = 0; i < n; ++i) dst[i] = float(src[i] / unit);
+  return map;
+}
+
+// ---- the worker threads ----------------------------------------------------------------------------------
+namespace {
+struct Workers {
+  std::mutex mutex;
+  std::condition_variable wake;
+  std::deque<std::function<void()>> jobs;
+  std::size_t idle = 0;
+
+  void loop() {
+    std::unique_lock lock(mutex);
+    for (;;) {
+      ++idle;
+      wake.wait(lock, [&] { return !jobs.empty(); });
+      --idle;
+      std::function<void()> job = std::move(jobs.front());
+      jobs.pop_front();
+      lock.unlock();
+      job();
+      lock.lock();
+    }
+  }
+};
+Workers& workers() {
+  static Workers* w = new Workers;  // never destroyed: its threads wait in it until the process ends
+  return *w;
+}
+}  // namespace
+
+void runOnWorker(std::function<void()> job) {
+  Workers& w = workers();
+  std::lock_guard lock(w.mutex);
+  w.jobs.push_back(std::move(job));
+  if (w.jobs.size() > w.idle) std::thread([&w] { w.loop(); }).detach();
+  else w.wake.notify_one();
+}
+
+// ---- set_image()'s arrays --------------------------------------------------------------------------------
+namespace {
+constexpr std::string_view kArrayPrefix = "python-array:";
+struct ArrayImages {
+  std::mutex mutex;
+  std::map<std::string, std::pair<std::weak_ptr<const std::string>, std::shared_ptr<const Heightmap>>> maps;
+  std::uint64_t next = 1;
+};
+ArrayImages& arrayImages() {
+  static ArrayImages* images = new ArrayImages;  // never destroyed: loaders may run at interpreter exit
+  return *images;
+}
+}  // namespace
+
+std::shared_ptr<const std::string> storeArrayImage(Heightmap map) {
+  ArrayImages& a = arrayImages();
+  std::lock_guard lock(a.mutex);
+  for (auto it = a.maps.begin(); it != a.maps.end();)  // drop the entries of documents that are gone
+    it = it->second.first.expired() ? a.maps.erase(it) : std::next(it);
+  auto key = std::make_shared<const std::string>(std::string(kArrayPrefix) + std::to_string(a.next++));
+  a.maps[*key] = {key, std::make_shared<const Heightmap>(std::move(map))};
+  return key;
+}
+
+void registerArrayImages() {
+  io::registerImageLoader();
+  ImageLoader files = imageLoader();
+  setImageLoader([files](const ImageLoadRequest& req) -> Result<Heightmap> {
+    if (std::string_view(req.path).substr(0, kArrayPrefix.size()) != kArrayPrefix) return files(req);
+    ArrayImages& a = arrayImages();
+    std::lock_guard lock(a.mutex);
+    auto it = a.maps.find(req.path);
+    if (it == a.maps.end() || it->second.first.expired())
+      return Error::usage(req.path + ": this array was given to another document (set_image() again)");
+    return *it->second.second;
+  });
+}
+
+}  // namespace orogen::python
+
+PYBIND11_MODULE(orogen, m) {
+  using namespace orogen::python;
+  m.doc() = "Orogen terrains from Python: documents, evaluation to NumPy arrays (metres), exports, analysis, "
+            "comparison and headless rendering. See docs/python.md.";
+  m.attr("__version__") = OROGEN_VERSION;
+  registerArrayImages();
+  defineDocument(m);
+  defineEvaluate(m);
+  defineTasks(m);
+  m.def(
+      "_map_address",
+      [](const py::handle& a) -> std::uintptr_t {
+        const orogen::Heightmap* map = mapOf(a);
+        return map ? reinterpret_cast<std::uintptr_t>(map->data().data()) : 0;
+      },
+      py::arg("array"), "Tests: the address of the core map an array from Result shares memory with (0 for other arrays).");
+}
