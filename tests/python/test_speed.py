@@ -12,13 +12,13 @@ from common import cli, orogen
 
 class Overhead(unittest.TestCase):
     def test_python_adds_little_to_the_clis_evaluate_ms(self):
-        doc = orogen.Document.preset("alpine")
+        doc = orogen.Document.preset("river-valleys")
         doc.evaluate(size=1025)  # warm the map pool, as the CLI's one evaluation is not
         best_py = min(self._timed(doc) for _ in range(3))
         with tempfile.TemporaryDirectory() as d:
             runs = []
             for _ in range(3):
-                _, out, _ = cli("generate", "--preset", "alpine", "--size", "1025", "--stats", "-o", os.path.join(d, "x.png"))
+                _, out, _ = cli("generate", "--preset", "river-valleys", "--size", "1025", "--stats", "-o", os.path.join(d, "x.png"))
                 runs.append(json.loads(out.splitlines()[-1])["evaluate_ms"])
         best_cli = min(runs)
         print(f"\npython evaluate() {best_py:.1f} ms, CLI evaluate_ms {best_cli:.1f} ms "
