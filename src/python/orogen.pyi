@@ -9,8 +9,8 @@ Units: heights in metres, distances in metres, sizes in samples. Arrays are row-
 column 0 the west edge (as Orogen's exports). Evaluation is deterministic: the same document, size and seed give
 the same bits from Python, the CLI (`orogen generate`) and the editor, for any thread count.
 
-Errors: bad values and bad files raise ValueError (the CLI's message, e.g. "node 'ridges' (fbm): parameter
-'octaves': 40 is out of range: must be between 1 and 16"); failures at run time (a file that cannot be written,
+Errors: bad values and bad files raise ValueError (the CLI's message, e.g. "node 'ridges': parameter 'octaves':
+value 40 is out of range: must be an integer between 1 and 16"); failures at run time (a file that cannot be written,
 no Vulkan device) raise RuntimeError; Ctrl+C during evaluate() raises KeyboardInterrupt within 100 ms.
 See docs/python.md.
 """
@@ -109,8 +109,9 @@ class Result:
     """The `outputs` asked of evaluate(), by the text given ("stream-power:flow"): H x W float32, as the port
     is defined (docs/nodes.md: masks 0..1); a node's height port in metres."""
     colour: Optional[npt.NDArray[np.float32]]
-    """H x W x 3 float32 linear RGB of the document's material layers (their albedo, as `generate --color-map`
-    paints them unlit), or None when the document has no layers."""
+    """H x W x 3 float32 linear RGB of the document's material layers (their albedo, as `orogen render` paints
+    them), or None when the document has no layers. Computed on first use (not part of evaluate()'s time),
+    then kept."""
     content_key: int
     """The content key (equal keys, equal heights): the history's and `generate --cache`'s key."""
     evaluate_ms: float
@@ -200,7 +201,7 @@ class Document:
 
     def set_image(self, node: str, array: npt.ArrayLike, metres_per_pixel: Optional[float] = 30.0) -> None:
         """Feeds an H x W array of heights in metres (a DEM read with GDAL or rasterio) to image node `node`
-        instead of a file: it is copied once, as float32; the node resamples it to the terrain's size as it
+        instead of a file: it is copied once, as float32 (fit set to auto); the node resamples it to the terrain's size as it
         does a file (fit=auto: metres / max_height). metres_per_pixel (if not None) sets the terrain's world
         size to (W - 1) * metres_per_pixel, so the DEM keeps its scale. A document saved afterwards names the
         array as "python-array:..." (it cannot be loaded elsewhere). ValueError for a node that is not an
@@ -222,11 +223,13 @@ class Document:
         document's. seed: the global seed (0..4294967295); None: the document's. threads: worker threads
         (0: all cores). outputs: further ports to hand back in Result.outputs ("NODE:PORT", "NODE",
         "outputs.NAME"). window: (x0, y0, width, height) in samples of the world (size), to evaluate a part of
-        it exactly as the whole world has it. progress: called on the calling thread with (fraction 0..1,
-        the node being worked on) about every 20 ms.
+        it placed as the whole world has it (nodes that scale by their input's range, normalise, use the
+        window's own range). progress: called on the calling thread with (fraction 0..1, the node being
+        worked on) when it changed, at most every 10 ms, and once with 1.0 at the end.
 
         The GIL is released while the core works (other Python threads run); Ctrl+C (KeyboardInterrupt)
-        cancels it within 100 ms. ValueError for a bad argument (the CLI's message), RuntimeError for an
+        cancels it within 100 ms (the module polls every 10 ms; a node's own cancel checks bound the rest:
+        the stream-power node checks about every 0.5 s at 4097^2). ValueError for a bad argument (the CLI's message), RuntimeError for an
         evaluation error (naming the node)."""
 
 
