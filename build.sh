@@ -18,9 +18,14 @@ PACKAGES=(
   libglfw3-dev libimgui-dev libx11-dev libxext-dev libxrandr-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth python3
+  blender
   libgdal-dev gdal-bin parallel slurm-wlm munge python3-yaml
   python-matplotlib-data libfftw3-dev
 )
+
+# Installed when the distribution has them; their tests say they are skipped otherwise (Blender: the add-on's
+# test, tests/blender).
+OPTIONAL_PACKAGES=(blender)
 
 JOBS=$(nproc 2>/dev/null || echo 2)
 
@@ -41,6 +46,16 @@ install_packages() {
     sudo=(sudo)
   fi
   "${sudo[@]}" apt-get update -qq
+  local wanted=()
+  for p in "${missing[@]}"; do
+    if [[ " ${OPTIONAL_PACKAGES[*]} " == *" $p "* ]] && ! apt-cache show "$p" >/dev/null 2>&1; then
+      log "package $p is not available here: skipping it (its tests will say they are skipped)"
+      continue
+    fi
+    wanted+=("$p")
+  done
+  missing=("${wanted[@]}")
+  [ ${#missing[@]} -eq 0 ] && return 0
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 

@@ -1,0 +1,129 @@
+"""The Blender add-on, headless: run by run_blender_test.sh as
+  blender -b --factory-startup --python-exit-code 1 --python test_addon.py -- ZIP REFDIR OUTDIR
+REFDIR holds what `orogen generate --preset alpine --size 129 --seed 3` wrote: ref.asc (+ .json), ref.png
+(+ .json) and ref-octaves6.asc (the same with --set ridges.octaves=6). Any failure exits 1."""
+import json
+import os
+import sys
+
+import bpy
+import numpy as np
+
+ZIP, REF, OUT = sys.argv[sys.argv.index("--") + 1:][:3]
+failures = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what, flush=True)
+    if not ok:
+        failures.append(what)
+    return ok
+
+
+def read_asc(path):
+    """An ESRI ASCII grid's samples (float32, row 0 = north): its text is each float's shortest decimal."""
+    return np.loadtxt(path, skiprows=6, dtype=np.float64).astype(np.float32)
+
+
+def heights(obj):
+    co = np.empty(len(obj.data.vertices) * 3, dtype=np.float32)
+    obj.data.vertices.foreach_get("co", co)
+    return co.reshape(-1, 3)
+
+
+def param(obj, node_id, key):
+    return next(p for p in obj.orogen_terrain.params if p.node_id == node_id and p.key == key)
+
+
+def install():
+    user_scripts = os.environ["BLENDER_USER_SCRIPTS"]
+    bpy.ops.preferences.addon_install(filepath=ZIP, overwrite=True)
+    bpy.ops.preferences.addon_enable(module="orogen_terrain")
+    import orogen_terrain  # noqa: PLC0415
+    orogen = orogen_terrain.engine.module()
+    check(orogen is not None, f"the add-on imports orogen {orogen_terrain.engine.import_error()}")
+    check("orogen_terrain" in bpy.context.preferences.addons, "the add-on is enabled")
+    check(orogen_terrain.__file__.startswith(user_scripts), f"the add-on runs from the zip's install: "
+          f"{orogen_terrain.__file__}")
+    print("orogen module:", orogen.__file__, flush=True)
+    return orogen_terrain
+
+
+def check_grid(obj, side, ref, what):
+    """Vertex count, extents, the north-west vertex and every height against the CLI's export."""
+    co = heights(obj)
+    w, h = side["width"], side["height"]
+    sx, sy = side["size_m"]["x"], side["size_m"]["z"]
+    check(len(co) == w * h, f"{what}: {len(co)} vertices == {w} x {h}")
+    check(np.isclose(co[:, 0].min(), -sx / 2) and np.isclose(co[:, 0].max(), sx / 2), f"{what}: X spans "
+          f"{co[:, 0].min():g}..{co[:, 0].max():g} == -+{sx / 2:g} m")
+    check(np.isclose(co[:, 1].min(), -sy / 2) and np.isclose(co[:, 1].max(), sy / 2), f"{what}: Y spans "
+          f"{co[:, 1].min():g}..{co[:, 1].max():g} == -+{sy / 2:g} m")
+    check(abs(co[:, 2].min() - side["min_height_m"]) < 1e-3 and abs(co[:, 2].max() - side["max_height_m"]) < 1e-3,
+          f"{what}: Z spans {co[:, 2].min():.4f}..{co[:, 2].max():.4f} == the sidecar's "
+          f"{side['min_height_m']:.4f}..{side['max_height_m']:.4f} m")
+    nw = co[0]
+    check(nw[0] == np.float32(-sx / 2) and nw[1] == np.float32(sy / 2) and nw[2] == ref[0, 0],
+          f"{what}: the north-west vertex {tuple(nw)} == (-X/2, +Y/2, {ref[0, 0]})")
+    check(np.array_equal(co[:, 2].reshape(h, w), ref), f"{what}: every height equals the CLI's .asc")
+
+
+def main():
+    install()
+    side = json.load(open(os.path.join(REF, "ref.asc.json")))
+    ref = read_asc(os.path.join(REF, "ref.asc"))
+    r = bpy.ops.mesh.orogen_terrain_add(source="PRESET", preset="alpine", size=129, seed=3)
+    check(r == {"FINISHED"}, f"Add > Mesh > Orogen Terrain: {r}")
+    obj = bpy.context.active_object
+    me_ptr, obj_ptr = obj.data.as_pointer(), obj.as_pointer()
+    check_grid(obj, side, ref, "alpine 129 seed 3")
+    s = obj.orogen_terrain
+    check("<orogen-project" in s.project, "the project text lives in the object")
+    check(any(n.node_id == "ridges" for n in s.nodes) and len(s.params) > 10,
+          f"the panel lists {len(s.nodes)} nodes and {len(s.params)} parameters")
+    attr = obj.data.color_attributes.get("orogen_colour")
+    check(attr is not None and len(attr.data) == len(obj.data.vertices), "material layers: a colour attribute")
+    mat = obj.data.materials[0] if obj.data.materials else None
+    check(mat is not None and any(n.type == "VERTEX_COLOR" and n.layer_name == "orogen_colour"
+                                  for n in mat.node_tree.nodes), "its material reads the colour attribute")
+    before = heights(obj)[:, 2].copy()
+
+    octaves = param(obj, "ridges", "octaves")
+    octaves.int_value = 6  # the panel's update: doc.set + regenerate
+    after = heights(obj)[:, 2]
+    check(bpy.context.active_object.as_pointer() == obj_ptr and obj.data.as_pointer() == me_ptr,
+          "a parameter change keeps the object and its mesh datablock")
+    check(not np.array_equal(before, after), "ridges.octaves=6 changes the heights")
+    check(np.array_equal(after.reshape(ref.shape), read_asc(os.path.join(REF, "ref-octaves6.asc"))),
+          "ridges.octaves=6 equals orogen generate --set ridges.octaves=6")
+    check('key="octaves" value="6"' in s.project, "the object's project text has the new value")
+
+    octaves.int_value = 99  # refused by the core's validation: put back, message shown
+    check(octaves.int_value == 6 and "octaves" in s.error, f"a bad value is refused: '{s.error}'")
+    octaves.int_value = 8
+    check_grid(obj, side, ref, "back to octaves 8")
+
+    png = os.path.join(OUT, "addon.png")
+    r = bpy.ops.object.orogen_export_heightmap(filepath=png, bits="16")
+    check(r == {"FINISHED"}, f"export: {r}")
+    same = open(png, "rb").read() == open(os.path.join(REF, "ref.png"), "rb").read()
+    check(same, "the add-on's PNG export has the bytes of orogen generate's")
+    mine, theirs = (json.load(open(p + ".json")) for p in (png, os.path.join(REF, "ref.png")))
+    check(mine.get("samples") == theirs.get("samples"), "its sidecar's samples hash equals the CLI's")
+
+    blend, name = os.path.join(OUT, "terrain.blend"), obj.name
+    bpy.ops.wm.save_as_mainfile(filepath=blend)
+    bpy.ops.wm.open_mainfile(filepath=blend)
+    obj = bpy.data.objects[name]
+    bpy.context.view_layer.objects.active = obj
+    obj.data.vertices[0].co.z = -1.0
+    r = bpy.ops.object.orogen_regenerate()
+    check(r == {"FINISHED"}, "a reopened .blend regenerates from the project text it kept")
+    check_grid(obj, side, ref, "reopened")
+
+
+main()
+if failures:
+    print(f"{len(failures)} check(s) failed:\n  " + "\n  ".join(failures), flush=True)
+    sys.exit(1)
+print("all Blender add-on checks passed", flush=True)

@@ -1,0 +1,158 @@
+"""A terrain object: its document (the project text in `obj.orogen_terrain.project`), its parameters'
+panel items, and regeneration of its mesh in place."""
+import bpy
+
+from . import engine, terrain_mesh
+
+documents = engine.Documents()
+_results = {}   # object pointer -> ((text, size, seed), result): the last evaluation, for the export
+_quiet = [0]    # > 0 while the add-on itself writes panel values: their update callbacks do nothing
+
+
+class Quiet:
+    def __enter__(self):
+        _quiet[0] += 1
+
+    def __exit__(self, *exc):
+        _quiet[0] -= 1
+
+
+def quiet():
+    return _quiet[0] > 0
+
+
+def addon_paths():
+    """The add-on preference's module folder, if any."""
+    addon = bpy.context.preferences.addons.get(__package__)
+    path = getattr(addon.preferences, "module_path", "") if addon else ""
+    return [bpy.path.abspath(path)] if path else []
+
+
+def require_module():
+    m = engine.module(addon_paths())
+    if m is None:
+        raise RuntimeError(engine.import_error())
+    return m
+
+
+def document(obj):
+    s = obj.orogen_terrain
+    require_module()
+    return documents.get(obj.as_pointer(), s.project, s.base_dir)
+
+
+def store(obj, doc):
+    """Saves the document's text into the object (what a .blend keeps)."""
+    text = engine.to_text(doc)
+    obj.orogen_terrain.project = text
+    documents.put(obj.as_pointer(), text, doc)
+
+
+def fill_params(obj, doc):
+    """The panel's node and parameter items from the document."""
+    s = obj.orogen_terrain
+    expanded = {n.node_id: n.expanded for n in s.nodes}
+    with Quiet():
+        s.params.clear()
+        s.nodes.clear()
+        for n in doc.nodes:
+            item = s.nodes.add()
+            item.node_id, item.node_name, item.node_type = n.id, n.name or n.id, n.type
+            item.expanded = expanded.get(n.id, False)
+        for d in engine.describe(doc):
+            p = s.params.add()
+            p.node_id, p.key, p.label, p.kind = d["node_id"], d["key"], d["label"], d["kind"]
+            p.min, p.max, p.unit, p.help, p.allowed = d["min"], d["max"], d["unit"], d["help"], d["allowed"]
+            p.choices = "\n".join(d["choices"])
+            write_value(p, d["value"])
+
+
+def write_value(p, value):
+    with Quiet():
+        if p.kind == "FLOAT":
+            p.float_value = float(value)
+        elif p.kind == "INT":
+            p.int_value = int(value)
+        elif p.kind == "BOOL":
+            p.bool_value = value if isinstance(value, bool) else str(value).lower() in ("1", "true", "yes", "on")
+        elif p.kind == "ENUM":
+            p.enum_value = str(value)
+        else:
+            p.text_value = str(value)
+
+
+def read_value(p):
+    return {"FLOAT": lambda: p.float_value, "INT": lambda: p.int_value, "BOOL": lambda: p.bool_value,
+            "ENUM": lambda: p.enum_value, "TEXT": lambda: p.text_value}[p.kind]()
+
+
+def regenerate(obj):
+    """Evaluates the object's document and puts it into its mesh (same object, same mesh datablock)."""
+    s = obj.orogen_terrain
+    doc = document(obj)
+    result, ms = engine.evaluate(doc, s.size, s.seed)
+    sx, sy = engine.world_size(result)
+    terrain_mesh.apply_heights(obj.data, result.heights, sx, sy)
+    colour = getattr(result, "colour", None) if s.use_colours else None
+    has_colour = terrain_mesh.apply_colours(obj.data, colour)
+    terrain_mesh.ensure_material(obj, has_colour)
+    _results[obj.as_pointer()] = ((s.project, s.size, s.seed), result)
+    h, w = result.heights.shape
+    s.status = f"{w} x {h} vertices, {sx:g} x {sy:g} m, evaluated in {ms:.0f} ms"
+    s.error = ""
+    return result
+
+
+def result(obj):
+    """The evaluation the mesh shows (evaluated again if the cached one is not the current document's)."""
+    s = obj.orogen_terrain
+    hit = _results.get(obj.as_pointer())
+    if hit is not None and hit[0] == (s.project, s.size, s.seed):
+        return hit[1]
+    return regenerate(obj)
+
+
+def regenerate_reporting(obj):
+    """regenerate(), its failure kept in the panel's error line instead of raised."""
+    try:
+        regenerate(obj)
+        return True
+    except (RuntimeError, ValueError) as e:
+        obj.orogen_terrain.error = str(e)
+        return False
+
+
+def set_param(p):
+    """A panel item's new value: set in the document with the core's validation, then regenerated; a
+    refused value is put back and the core's message shown."""
+    obj = p.id_data
+    doc = document(obj)
+    try:
+        doc.set(f"{p.node_id}.{p.key}", read_value(p))
+    except ValueError as e:
+        obj.orogen_terrain.error = str(e)
+        write_value(p, engine.param_value(doc, p.node_id, p.key))
+        return
+    store(obj, doc)
+    regenerate_reporting(obj)
+
+
+def create(context, kind, name_or_path, size, seed, name="Orogen Terrain"):
+    """A new terrain object at the 3D cursor from a preset or project file."""
+    require_module()
+    doc, base_dir, label = engine.open_source(kind, name_or_path)
+    me = bpy.data.meshes.new(name)
+    obj = bpy.data.objects.new(name, me)
+    context.collection.objects.link(obj)
+    obj.location = context.scene.cursor.location
+    for o in context.selected_objects:
+        o.select_set(False)
+    obj.select_set(True)
+    context.view_layer.objects.active = obj
+    s = obj.orogen_terrain
+    with Quiet():
+        s.base_dir, s.source, s.size, s.seed = base_dir, label, size, seed
+    store(obj, doc)
+    fill_params(obj, doc)
+    regenerate(obj)
+    return obj
