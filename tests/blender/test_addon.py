@@ -86,6 +86,8 @@ def main():
     mat = obj.data.materials[0] if obj.data.materials else None
     check(mat is not None and any(n.type == "VERTEX_COLOR" and n.layer_name == "orogen_colour"
                                   for n in mat.node_tree.nodes), "its material reads the colour attribute")
+    uv = obj.data.uv_layers.get("UVMap")
+    check(uv is not None and tuple(uv.data[0].uv) == (0.0, 1.0), "a UV map with the north-west corner at (0, 1)")
     before = heights(obj)[:, 2].copy()
 
     octaves = param(obj, "ridges", "octaves")

@@ -154,5 +154,15 @@ def create(context, kind, name_or_path, size, seed, name="Orogen Terrain"):
         s.base_dir, s.source, s.size, s.seed = base_dir, label, size, seed
     store(obj, doc)
     fill_params(obj, doc)
-    regenerate(obj)
+    res = regenerate(obj)
+    fit_view_clipping(context, max(engine.world_size(res)))
     return obj
+
+
+def fit_view_clipping(context, extent):
+    """Kilometres of terrain lie beyond the 3D views' default 1000 m clip distance: push it out."""
+    screen = getattr(context, "screen", None)
+    for area in screen.areas if screen else ():
+        for space in area.spaces:
+            if space.type == "VIEW_3D" and space.clip_end < 4.0 * extent:
+                space.clip_end = 4.0 * extent

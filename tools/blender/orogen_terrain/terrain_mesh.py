@@ -46,9 +46,20 @@ def apply_heights(me, heights, size_x, size_y):
         me.polygons.foreach_set("loop_start", np.arange(0, quads.size, 4, dtype=np.int32))
         me.polygons.foreach_set("loop_total", np.full(len(quads), 4, dtype=np.int32))
         me.polygons.foreach_set("use_smooth", np.ones(len(quads), dtype=bool))
+        add_uvs(me, quads, w, h)
         me["orogen_grid"] = (w, h)
     me.vertices.foreach_set("co", co.ravel())
     me.update(calc_edges=not same)
+
+
+def add_uvs(me, quads, w, h):
+    """UV map "UVMap": the heightmap image's layout (u west to east, v south to north, so an exported
+    colour or normal map, row 0 north, drapes over it as it is)."""
+    u = np.arange(w, dtype=np.float32) / (w - 1)
+    v = 1.0 - np.arange(h, dtype=np.float32) / (h - 1)
+    uv = np.stack(np.broadcast_arrays(u[None, :], v[:, None]), axis=-1).reshape(-1, 2)
+    layer = me.uv_layers.new(name="UVMap")
+    layer.data.foreach_set("uv", uv[quads.ravel()].ravel())
 
 
 def apply_colours(me, colour):
