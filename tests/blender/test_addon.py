@@ -35,6 +35,39 @@ def param(obj, node_id, key):
     return next(p for p in obj.orogen_terrain.params if p.node_id == node_id and p.key == key)
 
 
+class Layout:
+    """Stands in for a panel's layout (panels are not drawn in background mode): records what draw() puts in
+    and checks that every prop() names a property its data has."""
+
+    def __init__(self, log):
+        self.log = log
+
+    def prop(self, data, name, **_kw):
+        ok = name in data.bl_rna.properties
+        self.log.append(("prop", name, ok))
+
+    def label(self, text="", **_kw):
+        self.log.append(("label", text, True))
+
+    def operator(self, idname, **_kw):
+        mod, op = idname.split(".")
+        self.log.append(("operator", idname, hasattr(getattr(bpy.ops, mod), op)))
+
+    def __getattr__(self, _name):  # row(), column(), box(), split(): more of the same
+        return lambda *a, **k: self
+
+
+def check_panel(mod, obj):
+    log = []
+    cls = mod.ui.VIEW3D_PT_orogen_terrain
+    panel = type("P", (), {"layout": Layout(log), "draw_node": staticmethod(cls.draw_node)})()
+    cls.draw(panel, bpy.context)
+    bad = [e for e in log if not e[2]]
+    props = sum(1 for e in log if e[0] == "prop")
+    check(not bad and props > len(obj.orogen_terrain.nodes) + 3,
+          f"the panel draws {props} properties, every one known: {bad or 'ok'}")
+
+
 def install():
     user_scripts = os.environ["BLENDER_USER_SCRIPTS"]
     bpy.ops.preferences.addon_install(filepath=ZIP, overwrite=True)
@@ -69,7 +102,7 @@ def check_grid(obj, side, ref, what):
 
 
 def main():
-    install()
+    mod = install()
     side = json.load(open(os.path.join(REF, "ref.asc.json")))
     ref = read_asc(os.path.join(REF, "ref.asc"))
     r = bpy.ops.mesh.orogen_terrain_add(source="PRESET", preset="alpine", size=129, seed=3)
@@ -88,6 +121,9 @@ def main():
                                   for n in mat.node_tree.nodes), "its material reads the colour attribute")
     uv = obj.data.uv_layers.get("UVMap")
     check(uv is not None and tuple(uv.data[0].uv) == (0.0, 1.0), "a UV map with the north-west corner at (0, 1)")
+    for n in s.nodes:
+        n.expanded = True
+    check_panel(mod, obj)
     before = heights(obj)[:, 2].copy()
 
     octaves = param(obj, "ridges", "octaves")

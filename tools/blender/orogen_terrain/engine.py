@@ -148,6 +148,8 @@ def describe(doc):
             value = p.value
             if kind == "ENUM" and not isinstance(value, str) and choices:
                 value = choices[int(value)]
+            if kind == "INT" and not -2**31 <= int(value) < 2**31:  # beyond a Blender int: edited as text
+                kind, value = "TEXT", str(value)
             out.append(dict(node_id=n.id, node_name=n.name or n.id, node_type=n.type, key=key,
                             label=str(getattr(p, "label", "") or key), kind=kind, value=value,
                             min=float(getattr(p, "min", 0.0) or 0.0), max=float(getattr(p, "max", 0.0) or 0.0),

@@ -82,7 +82,9 @@ def write_value(p, value):
 
 
 def read_value(p):
-    return {"FLOAT": lambda: p.float_value, "INT": lambda: p.int_value, "BOOL": lambda: p.bool_value,
+    """The item's value for doc.set(): a float property holds float32, so its shortest 7-digit decimal
+    (0.13, not 0.12999999523) is what the user typed."""
+    return {"FLOAT": lambda: float(f"{p.float_value:.7g}"), "INT": lambda: p.int_value, "BOOL": lambda: p.bool_value,
             "ENUM": lambda: p.enum_value, "TEXT": lambda: p.text_value}[p.kind]()
 
 
