@@ -6,8 +6,9 @@
 set -euo pipefail
 orogen=$1 zip=$2
 here=$(cd "$(dirname "$0")" && pwd)
-if ! command -v blender >/dev/null; then
-  echo "SKIPPED: blender is not installed (Debian package 'blender'; ./build.sh installs it)"
+blender=${BLENDER:-blender}  # the Blender to run ($BLENDER: another one)
+if ! command -v "$blender" >/dev/null; then
+  echo "SKIPPED: $blender is not installed (Debian package 'blender'; ./build.sh installs it)"
   exit 77
 fi
 if [ ! -f "$zip" ]; then
@@ -28,4 +29,4 @@ args=(generate --preset alpine --size 129 --seed 3)
 "$orogen" "${args[@]}" -o "$tmp/ref/ref.png" >/dev/null
 "$orogen" "${args[@]}" --set ridges.octaves=6 -o "$tmp/ref/ref-octaves6.asc" >/dev/null
 BLENDER_USER_CONFIG=$tmp/config BLENDER_USER_SCRIPTS=$tmp/scripts \
-  blender -b --factory-startup --python-exit-code 1 --python "$here/test_addon.py" -- "$zip" "$tmp/ref" "$tmp/out"
+  "$blender" -b --factory-startup --python-exit-code 1 --python "$here/test_addon.py" -- "$zip" "$tmp/ref" "$tmp/out"
