@@ -79,6 +79,9 @@ def install():
     check(orogen_terrain.__file__.startswith(user_scripts), f"the add-on runs from the zip's install: "
           f"{orogen_terrain.__file__}")
     print("orogen module:", orogen.__file__, flush=True)
+    if not os.environ.get("OROGEN_PYTHONPATH"):  # then the zip's own copy, not one elsewhere on sys.path
+        lib = os.path.join(os.path.dirname(orogen_terrain.__file__), "lib")
+        check(orogen.__file__.startswith(lib + os.sep), f"orogen is imported from the add-on's lib/")
     return orogen_terrain
 
 
