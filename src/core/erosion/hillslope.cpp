@@ -296,6 +296,16 @@ NonlinearHillslope::NonlinearHillslope(int width, int height, double spacingMetr
   colOut_.resize(std::size_t(w_));
 }
 
+bool NonlinearHillslope::zeroScratch(RowRunner& rows) {
+  if (zeroed_) return true;
+  const std::size_t W = std::size_t(w_);
+  zeroed_ = rows.forRows(hh_, [&](int y0, int y1) {
+    const std::size_t a = std::size_t(y0) * W, b = std::size_t(y1) * W;
+    for (Scratch* v : {&u_, &a_, &c_}) std::fill(v->begin() + std::ptrdiff_t(a), v->begin() + std::ptrdiff_t(b), 0.0);
+  });
+  return zeroed_;
+}
+
 bool NonlinearHillslope::implicitStep(const FaceLaw& law, const double* s, RowRunner& rows) {
   const int w = w_, hh = hh_;
   const std::size_t W = std::size_t(w);
@@ -389,6 +399,7 @@ Status NonlinearHillslope::step(std::span<double> h, const HillslopeParams& p, d
   if (rows.cancelled()) return Error::cancelled();
   const int w = w_, hh = hh_;
   if (w < 3 || hh < 3 || dtYears == 0.0 || p.diffusivity == 0.0) return {};
+  if (!zeroScratch(rows)) return Error::cancelled();
   const std::size_t W = std::size_t(w);
   if (!implicitStep(makeLaw(p, dtYears, dx_), h.data(), rows)) return Error::cancelled();
   if (!projectSteepSlopes(p.criticalSlope, rows)) return Error::cancelled();
@@ -424,6 +435,7 @@ Result<std::size_t> NonlinearHillslope::relaxSteepFaces(std::span<double> h, dou
     return Error::usage("hillslope: critical slope must be finite and > 0").forParameter("critical_slope");
   const int w = w_, hh = hh_;
   if (w < 3 || hh < 3) return std::size_t(0);
+  if (!zeroScratch(rows)) return Error::cancelled();
   const std::size_t W = std::size_t(w);
   const double cap = criticalSlope * dx_, limit = cap * kRelaxSlack;
   const auto interior = [&](std::size_t i) {

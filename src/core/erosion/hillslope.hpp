@@ -107,9 +107,14 @@ class NonlinearHillslope {
   double sumOutflow();
   int w_, hh_;
   double dx_;
-  HugeVector<double> u_;   // row-sweep result, then the column sweep's forward values and result
-  HugeVector<double> a_;   // per face: dt G / dx^2 (x faces of a row while it is swept, then y faces)
-  HugeVector<double> c_;   // per face: explicit flux dt (G - K) / dx^2 (h_j - h_i); Thomas scratch
+  // Zero-filled on first use, in parallel (zeroScratch): at 4097² the three are 400 MB, whose first touch in the
+  // constructor took longer than a cancel may wait.
+  using Scratch = std::vector<double, UninitHugePageAllocator<double>>;
+  Scratch u_;   // row-sweep result, then the column sweep's forward values and result
+  Scratch a_;   // per face: dt G / dx^2 (x faces of a row while it is swept, then y faces)
+  Scratch c_;   // per face: explicit flux dt (G - K) / dx^2 (h_j - h_i); Thomas scratch
+  bool zeroed_ = false;
+  bool zeroScratch(RowRunner& rows);  // false if cancelled
   std::vector<double> rowOut_, colOut_;  // outflow per row (x sweep) and per column (y sweep)
   int iterations_ = 0;
   double outflow_ = 0.0;

@@ -34,8 +34,7 @@ Status runSteps(StreamPowerSolver& solver, int steps, RowRunner& rows, float fro
   return {};
 }
 
-// Uplift rates (m/yr) of a w x h grid from its pattern samples: U ((1 − f) + f clamp(p, 0, 1)) (in place
-// allowed), tapered to 0 towards the base-level edges over kUpliftTaper of the long side (smoothstep): a
+// Uplift rates (m/yr) of a w x h grid from its pattern samples: U ((1 − f) + f clamp(p, 0, 1)), tapered to 0 towards the base-level edges over kUpliftTaper of the long side (smoothstep): a
 // mountain rising beside a fixed edge would otherwise end in a cliff there. Open edges: the taper is left to
 // taperUplift() on the padded grid.
 constexpr double kUpliftTaper = 0.04;
@@ -53,12 +52,19 @@ void taperUplift(std::span<double> out, int w, int h) {
     }
   }
 }
-void upliftRates(const StreamPowerParams& p, std::span<const double> pattern, int w, int h, HugeVector<double>& out,
-                 bool taper) {
-  out.resize(pattern.size());
+// The pattern `src` (w x h, non-finite samples as 0) into `out`, in row blocks. False if cancelled.
+bool upliftRates(const StreamPowerParams& p, const float* src, int w, int h, HugeVector<double>& out, bool taper,
+                 RowRunner& rows) {
+  out.resize(std::size_t(w) * std::size_t(h));
   const double f = p.upliftFollows;
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = p.upliftMetresPerYear * ((1.0 - f) + f * std::clamp(pattern[i], 0.0, 1.0));
-  if (taper) taperUplift(out, w, h);
+  const bool done = rows.forRows(h, [&](int y0, int y1) {
+    for (std::size_t i = std::size_t(y0) * std::size_t(w); i < std::size_t(y1) * std::size_t(w); ++i) {
+      const double v = std::isfinite(src[i]) ? double(src[i]) : 0.0;
+      out[i] = p.upliftMetresPerYear * ((1.0 - f) + f * std::clamp(v, 0.0, 1.0));
+    }
+  });
+  if (done && taper) taperUplift(out, w, h);
+  return done;
 }
 
 // Open edges: the evolution grid g gets kOpenEdgePad of its long side of mirrored land on every side (at least
@@ -203,10 +209,7 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
   // Uplift rates at full resolution from the pattern (the map, else the input's normalised heights).
   const bool patterned = params.upliftFollows > 0.0;
   const auto fullRates = [&](HugeVector<double>& out) {
-    out.resize(count);
-    const float* src = upliftPattern ? upliftPattern->data().data() : in;
-    for (std::size_t i = 0; i < count; ++i) out[i] = std::isfinite(src[i]) ? double(src[i]) : 0.0;
-    upliftRates(params, out, w, hh, out, !params.openEdges);
+    return upliftRates(params, upliftPattern ? upliftPattern->data().data() : in, w, hh, out, !params.openEdges, rows);
   };
 
   const GridSize g = params.evolutionGrid > 0 ? evolutionGridSize(w, hh, params.evolutionGrid) : GridSize{w, hh};
@@ -236,14 +239,14 @@ Result<StreamPowerReport> streamPower(const StreamPowerParams& params, Heightmap
       downsampleGrid(full, w, hh, coarseStart, g, rows);
       place(coarseStart, evo.metres(), true);
       if (patterned) {  // kept for the outputs: the finish below holds it anyway, so the peak is the same
-        fullRates(rates);
+        if (!fullRates(rates)) return Error::cancelled();
         grid.resize(std::size_t(g.width) * std::size_t(g.height));
         downsampleGrid(rates, w, hh, grid, g, rows);
       }
     } else {
       place(full, evo.metres(), false);  // the input stays in `height` for the outputs
       HugeVector<double>().swap(full);
-      if (patterned) fullRates(grid);
+      if (patterned && !fullRates(grid)) return Error::cancelled();
     }
     if (patterned) place(grid, evo.upliftRates(), false);
     HugeVector<double>().swap(grid);
