@@ -1,5 +1,5 @@
 # build/orogen_terrain.zip: the Blender add-on, with the compiled orogen module and its stubs in the add-on's
-# lib/ so that Blender imports it from the add-on's own folder (docs/blender.md). Without the module target
+# lib/ so that Blender imports it from the add-on's own folder (docs/python.md, Blender). Without the module target
 # the zip holds the add-on alone (it then finds the module through $OROGEN_PYTHONPATH or its preference).
 file(GLOB OROGEN_ADDON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/orogen_terrain/*.py)
 set(OROGEN_ADDON_ZIP ${PROJECT_BINARY_DIR}/orogen_terrain.zip)

@@ -1,4 +1,4 @@
-"""Orogen Terrain: Orogen's terrains as live Blender meshes (docs/blender.md)."""
+"""Orogen Terrain: Orogen's terrains as live Blender meshes (docs/python.md, Blender)."""
 
 bl_info = {
     "name": "Orogen Terrain",

@@ -74,7 +74,7 @@ def from_text(text, base_dir=""):
         return m.Document.from_xml(text, base_dir=base_dir)
     # Document.load() resolves relative paths against the file's folder: the text goes through a temporary
     # file in base_dir when it can be written there, else in the temporary folder (then only absolute input
-    # paths keep working: docs/blender.md, Limits).
+    # paths keep working: docs/python.md, Blender, Limits).
     folder = base_dir if base_dir and os.access(base_dir, os.W_OK) else None
     fd, path = tempfile.mkstemp(prefix=".orogen-blender-", suffix=".xml", dir=folder)
     try:

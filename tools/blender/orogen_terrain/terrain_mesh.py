@@ -1,6 +1,6 @@
 """The terrain's grid mesh, its colour attribute and its material.
 
-Axes (docs/blender.md): Blender X is east (a row's samples, west to east), Y is north (row 0, the
+Axes (docs/python.md, Blender): Blender X is east (a row's samples, west to east), Y is north (row 0, the
 heightmap's first, is the north edge at +Y), Z is up, heights in metres above 0 m; 1 Blender unit = 1 m.
 The grid is centred on the object's origin: the north-west sample is vertex 0 at (-X/2, +Y/2, h[0, 0]).
 """
