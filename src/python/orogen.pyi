@@ -143,6 +143,11 @@ class Document:
         """A project file (.xml). Relative image paths resolve against its folder. ValueError for a file that
         cannot be read or parsed (FILE:LINE: message)."""
 
+    @staticmethod
+    def from_xml(text: str, base_dir: str = "") -> "Document":
+        """A document from a project file's text (what to_xml() gives). Relative image paths resolve against
+        base_dir (empty: the current folder). ValueError for text that cannot be parsed (<xml text>:LINE: message)."""
+
     def save(self, path: str) -> None:
         """Writes the project file (atomically). RuntimeError when it cannot be written."""
 

@@ -281,6 +281,15 @@ void defineDocument(py::module_& m) {
             return fromProject(std::move(p), std::filesystem::path(path).parent_path().string(), path);
           },
           py::arg("path"), "A project file (.xml); relative image paths resolve against its folder.")
+      .def_static(
+          "from_xml",
+          [](const std::string& text, const std::string& baseDir) {
+            auto p = io::parseProject(text, "<xml text>");
+            if (!p) throw py::value_error(p.error().describe());
+            return fromProject(std::move(p), baseDir, "xml text");
+          },
+          py::arg("text"), py::arg("base_dir") = "",
+          "A document from a project file's text (to_xml()); relative image paths resolve against base_dir.")
       .def(
           "save", [](const PyDocument& d, const std::string& path) { check(io::saveProject(path, d.doc, d.view ? &*d.view : nullptr)); },
           py::arg("path"), "Writes the project file (atomically).")

@@ -11,3 +11,7 @@ foreach(name api bits cancel leak speed)
                        ENVIRONMENT "OROGEN_PYTHONPATH=${PROJECT_BINARY_DIR}/python;OROGEN_BIN=$<TARGET_FILE:orogen>;PYTHONDONTWRITEBYTECODE=1")
 endforeach()
 set_tests_properties(python.speed python.cancel PROPERTIES RUN_SERIAL TRUE)
+# One malloc arena: whichever worker thread first frees into a new arena would otherwise step the resident
+# size by an arena's pages at a moment that depends on the machine's load (seen once: a +8 MiB step), which is
+# not a per-call leak. With one arena, growth after the first 10 calls is what the calls keep.
+set_property(TEST python.leak APPEND PROPERTY ENVIRONMENT "MALLOC_ARENA_MAX=1")

@@ -77,6 +77,13 @@ class Documents(unittest.TestCase):
             with self.assertRaises(ValueError) as e:
                 orogen.Document.load(path)
             self.assertIn("a.xml", str(e.exception))
+        # The text round trip, relative image paths against base_dir.
+        again = orogen.Document.from_xml(doc.to_xml())
+        self.assertEqual(again.to_xml(), doc.to_xml())
+        self.assertEqual(again.get("ridges.octaves"), 4)
+        with self.assertRaises(ValueError) as e:
+            orogen.Document.from_xml("<orogen-project")
+        self.assertIn("xml text", str(e.exception))
 
 
 class Evaluation(unittest.TestCase):

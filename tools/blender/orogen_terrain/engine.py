@@ -7,7 +7,6 @@ long as its text is unchanged (an undo or a reopened .blend brings back older te
 """
 import os
 import sys
-import tempfile
 import time
 
 # The compiled module ships inside the add-on, in lib/ (orogen.cpython-*.so and orogen.pyi): lib/ rather
@@ -58,31 +57,12 @@ def presets():
 
 def to_text(doc):
     """The document's project XML."""
-    if hasattr(doc, "to_xml"):
-        return doc.to_xml()
-    with tempfile.TemporaryDirectory(prefix="orogen-blender-") as d:
-        path = os.path.join(d, "project.xml")
-        doc.save(path)
-        with open(path, encoding="utf-8") as f:
-            return f.read()
+    return doc.to_xml()
 
 
 def from_text(text, base_dir=""):
     """A document from project XML; relative file paths in it resolve against base_dir."""
-    m = module()
-    if hasattr(m.Document, "from_xml"):
-        return m.Document.from_xml(text, base_dir=base_dir)
-    # Document.load() resolves relative paths against the file's folder: the text goes through a temporary
-    # file in base_dir when it can be written there, else in the temporary folder (then only absolute input
-    # paths keep working: docs/python.md, Blender, Limits).
-    folder = base_dir if base_dir and os.access(base_dir, os.W_OK) else None
-    fd, path = tempfile.mkstemp(prefix=".orogen-blender-", suffix=".xml", dir=folder)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        return m.Document.load(path)
-    finally:
-        os.unlink(path)
+    return module().Document.from_xml(text, base_dir=base_dir)
 
 
 def open_source(kind, name_or_path):
