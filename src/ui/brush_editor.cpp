@@ -38,6 +38,13 @@ std::optional<sculpt::StrokeSet> strokeSetOf(const Node* node) {
   return std::nullopt;
 }
 
+// The node's own maps from the evaluation on screen (null when it was not evaluated for this node).
+LiveNodeMaps nodeMaps(const EditorModel& m, const std::string& id) {
+  const TerrainResult& t = m.terrain();
+  if (t.brushNode != id) return {};
+  return {t.brushInput, t.brushOutput};
+}
+
 }  // namespace
 
 bool BrushEditor::update(EditorModel& m, UiState& ui, Viewport3D& vp, const ViewSettings& view,
@@ -83,7 +90,7 @@ bool BrushEditor::update(EditorModel& m, UiState& ui, Viewport3D& vp, const View
     }
 
   if (!live_.active() && ui.viewportHovered && ImGui::IsMouseClicked(0) && at && !io.KeyAlt) {
-    live_.begin(s, mods, *set, *at, vp.shownMap());
+    live_.begin(s, mods, *set, *at, vp.shownMap(), nodeMaps(m, node->id));
     liveTerrain_ = vp.terrainVersion();
     pending_ = shown_ = {};
     if (stats_.strokes == 0 || msBetween(lastPresent_, frameStart) > 1000.0) lastPresent_ = frameStart;
@@ -93,7 +100,7 @@ bool BrushEditor::update(EditorModel& m, UiState& ui, Viewport3D& vp, const View
     strokeFrame_ = true;
     if (at && ImGui::IsMouseDown(0)) live_.moveTo(*at);
     if (vp.terrainVersion() != liveTerrain_) {  // an evaluation landed mid-stroke: draw on the new terrain
-      live_.rebase(vp.shownMap());
+      live_.rebase(vp.shownMap(), nodeMaps(m, node->id));
       liveTerrain_ = vp.terrainVersion();
       pending_ = shown_ = {};
     }

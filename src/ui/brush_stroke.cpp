@@ -116,7 +116,7 @@ int liveStride(long long area, long long budget) {
 }
 
 void LiveStroke::begin(const BrushSettings& s, BrushModifiers mods, StrokeSet set, sculpt::StrokePoint p,
-                       std::shared_ptr<const Heightmap> shown) {
+                       std::shared_ptr<const Heightmap> shown, LiveNodeMaps node) {
   active_ = true;
   set_ = set;
   stroke_ = makeStroke(s, mods, set, shown ? shown->widthMetres() : 1000.0);
@@ -126,15 +126,44 @@ void LiveStroke::begin(const BrushSettings& s, BrushModifiers mods, StrokeSet se
   samplesApplied_ = 0;
   stride_ = 1;
   original_ = std::move(shown);
-  surface_.reset();
-  if (set != StrokeSet::Sculpt || !original_) return;
-  surface_ = std::make_shared<Heightmap>(*original_);  // the one copy of the map a stroke makes
+  node_ = std::move(node);
+  setUp();
+}
+
+void LiveStroke::setUp() {
+  src_ = base_ = from_ = nullptr;
+  out_.reset();
+  preview_.height = stroke_.height;
+  if (!original_) return;
+  const auto fits = [&](const std::shared_ptr<const Heightmap>& m) {
+    return m && m->width() == original_->width() && m->height() == original_->height() &&
+           m->originX() == original_->originX() && m->originY() == original_->originY();
+  };
+  if (set_ == StrokeSet::Sculpt) {
+    if (stroke_.brush == Brush::Erase) {  // shows what it restores: (input - output) * weight on the shown terrain
+      if (!fits(node_.input) || !fits(node_.output)) return;
+      src_ = node_.output;
+      base_ = node_.input;
+    } else {
+      src_ = original_;
+    }
+    from_ = original_;
+  } else {
+    const bool fill = stroke_.brush == Brush::FillHeight || stroke_.brush == Brush::FillSlope;
+    if (!fits(node_.output) || (fill && !fits(node_.input))) return;
+    src_ = from_ = node_.output;
+    if (fill) base_ = node_.input;
+  }
+  out_ = std::make_shared<Heightmap>(*from_);  // the one copy of the map a stroke makes
   if (stroke_.brush == Brush::Flatten && !stroke_.height) {
-    // The live view flattens to the shown terrain's height at the first point (the node: to its own surface's).
-    const double h = original_->spacingMetres();
-    const double gx = std::clamp(p.x / h - original_->originX(), 0.0, double(original_->width() - 1));
-    const double gy = std::clamp(p.y / h - original_->originY(), 0.0, double(original_->height() - 1));
-    preview_.height = double(original_->sampleBilinear(gx, gy)) * original_->extent().maxHeightMetres;
+    // The node flattens to its own surface's height at the first point (its output before this stroke); without
+    // it, the shown terrain's.
+    const Heightmap& m = node_.output ? *node_.output : *original_;
+    const sculpt::StrokePoint q = stroke_.points.front();
+    const double h = m.spacingMetres();
+    const double gx = std::clamp(q.x / h - m.originX(), 0.0, double(m.width() - 1));
+    const double gy = std::clamp(q.y / h - m.originY(), 0.0, double(m.height() - 1));
+    preview_.height = double(m.sampleBilinear(gx, gy)) * m.extent().maxHeightMetres;
   }
 }
 
@@ -146,16 +175,23 @@ bool LiveStroke::moveTo(sculpt::StrokePoint p) {
   return true;
 }
 
-void LiveStroke::rebase(std::shared_ptr<const Heightmap> shown) {
+void LiveStroke::rebase(std::shared_ptr<const Heightmap> shown, LiveNodeMaps node) {
   if (!active_ || !shown) return;
   original_ = std::move(shown);
+  node_ = std::move(node);
   applied_ = 0;
   stride_ = 1;
-  if (set_ == StrokeSet::Sculpt) surface_ = std::make_shared<Heightmap>(*original_);
+  setUp();
+}
+
+bool LiveStroke::applyTo(const Heightmap& base, Heightmap& map, RowRunner& rows) const {
+  if (set_ == StrokeSet::Paint)
+    return sculpt::applyPaintStroke(preview_, base, base_ ? base_->extent().maxHeightMetres : 1.0, map, rows);
+  return sculpt::applySculptStroke(preview_, base, original_->extent().maxHeightMetres, map, rows);
 }
 
 sculpt::SampleRect LiveStroke::applyNew(RowRunner& rows) {
-  if (!surface_ || applied_ >= stroke_.points.size()) return {};
+  if (!out_ || applied_ >= stroke_.points.size()) return {};
   // The new segments (from the last applied point on) and what they change.
   // A ramp's last point sets the grade of the whole ramp: it is applied whole each time (its footprint only
   // grows with its points, so that covers what the last call changed).
@@ -181,13 +217,25 @@ sculpt::SampleRect LiveStroke::applyNew(RowRunner& rows) {
   ext.worldHeight = o.worldHeight();
   ext.originX = o.originX() + w.x0;
   ext.originY = o.originY() + w.y0;
-  Heightmap base(w.x1 - w.x0, w.y1 - w.y0, ext, Heightmap::Uninitialised{});
-  for (int y = w.y0; y < w.y1; ++y)
-    std::memcpy(base.row(y - w.y0), o.row(y) + w.x0, sizeof(float) * std::size_t(w.x1 - w.x0));
+  const auto window = [&](const Heightmap& m) {
+    Heightmap win(w.x1 - w.x0, w.y1 - w.y0, ext, Heightmap::Uninitialised{});
+    for (int y = w.y0; y < w.y1; ++y)
+      std::memcpy(win.row(y - w.y0), m.row(y) + w.x0, sizeof(float) * std::size_t(w.x1 - w.x0));
+    return win;
+  };
+  const Heightmap base = window(*src_);
   Heightmap out = base;
-  if (!sculpt::applySculptStroke(preview_, base, o.extent().maxHeightMetres, out, rows)) return {};
-  for (int y = c.y0; y < c.y1; ++y)
-    std::memcpy(surface_->row(y) + c.x0, out.row(y - w.y0) + (c.x0 - w.x0), sizeof(float) * std::size_t(c.x1 - c.x0));
+  if (!applyTo(base_ ? window(*base_) : base, out, rows)) return {};
+  for (int y = c.y0; y < c.y1; ++y) {
+    const float* r = out.row(y - w.y0) + (c.x0 - w.x0);
+    if (src_ == from_) {  // the stroke's own result
+      std::memcpy(out_->row(y) + c.x0, r, sizeof(float) * std::size_t(c.x1 - c.x0));
+      continue;
+    }
+    const float *b = base.row(y - w.y0) + (c.x0 - w.x0), *f = from_->row(y) + c.x0;
+    float* o2 = out_->row(y) + c.x0;
+    for (int x = 0; x < c.x1 - c.x0; ++x) o2[x] = f[x] + (r[x] - b[x]);  // its change, on the shown terrain
+  }
   samplesApplied_ += c.area();
   return c;
 }
@@ -207,14 +255,18 @@ bool LiveStroke::applyStrided(const sculpt::SampleRect& c, int reach, RowRunner&
   ext.worldHeight = lh;
   ext.originX = i0;
   ext.originY = j0;
-  Heightmap base(i1 - i0, j1 - j0, ext, Heightmap::Uninitialised{});
-  for (int j = j0; j < j1; ++j) {
-    const float* in = o.row(std::clamp(j * s - oy, 0, o.height() - 1));
-    float* out = base.row(j - j0);
-    for (int i = i0; i < i1; ++i) out[i - i0] = in[std::clamp(i * s - ox, 0, o.width() - 1)];
-  }
+  const auto latticeOf = [&](const Heightmap& m) {
+    Heightmap l(i1 - i0, j1 - j0, ext, Heightmap::Uninitialised{});
+    for (int j = j0; j < j1; ++j) {
+      const float* in = m.row(std::clamp(j * s - oy, 0, o.height() - 1));
+      float* out = l.row(j - j0);
+      for (int i = i0; i < i1; ++i) out[i - i0] = in[std::clamp(i * s - ox, 0, o.width() - 1)];
+    }
+    return l;
+  };
+  const Heightmap base = latticeOf(*src_);
   Heightmap lattice = base;
-  if (!sculpt::applySculptStroke(preview_, base, o.extent().maxHeightMetres, lattice, rows)) return false;
+  if (!applyTo(base_ ? latticeOf(*base_) : base, lattice, rows)) return false;
   samplesApplied_ += lattice.width() * (long long)lattice.height();
   // The change on the lattice, bilinear between its points, added to the shown terrain's own samples.
   std::vector<float> delta(std::size_t(base.width()) * std::size_t(base.height()));
@@ -225,19 +277,21 @@ bool LiveStroke::applyStrided(const sculpt::SampleRect& c, int reach, RowRunner&
   const float inv = 1.0f / float(s);
   int shift = 0;
   while ((1 << shift) < s) ++shift;
+  const bool paint = set_ == StrokeSet::Paint;
   const auto doRows = [&](int ya, int yb) {
     for (int y = c.y0 + ya; y < c.y0 + yb; ++y) {
       const int j = ((oy + y) >> shift) - j0;
       const float ty = float((oy + y) & (s - 1)) * inv;
       const float* d0 = delta.data() + std::size_t(j) * dw;
       const float* d1 = delta.data() + std::size_t(std::min(j + 1, base.height() - 1)) * dw;
-      const float* in = o.row(y);
-      float* out = surface_->row(y);
+      const float* in = from_->row(y);
+      float* out = out_->row(y);
       for (int x = c.x0; x < c.x1; ++x) {
         const int i = ((ox + x) >> shift) - i0, i2 = std::min(i + 1, base.width() - 1);
         const float tx = float((ox + x) & (s - 1)) * inv;
         const float a = d0[i] + (d0[i2] - d0[i]) * tx, b = d1[i] + (d1[i2] - d1[i]) * tx;
         out[x] = in[x] + (a + (b - a) * ty);
+        if (paint) out[x] = std::clamp(out[x], 0.0f, 1.0f);
       }
     }
   };

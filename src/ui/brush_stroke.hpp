@@ -5,8 +5,9 @@
 //   LiveStroke live;
 //   live.begin(s, modifiers, StrokeSet::Sculpt, p0, shown);  // left button down on the terrain
 //   live.moveTo(p);                          // each mouse move: a point every radius / 4 (world metres)
-//   SampleRect changed = live.applyNew(rows); // sculpt: the samples of live.surface() that changed since
-//   ...                                      // the last call (hand them to Viewport3D::updateRegion)
+//   SampleRect changed = live.applyNew(rows); // the samples of live.surface() (sculpt) or live.mask() (paint)
+//   ...                                      // that changed since the last call (Viewport3D::updateRegion /
+//                                            // updateTint)
 //   auto text = sculpt::appendStroke(set, node.strokes, live.stroke());  // release: one cmd::setText
 //
 // applyNew() costs the new segments' footprint (plus the smooth brush's reach), never the map: it copies the
@@ -54,6 +55,18 @@ struct BrushSettings {
 // offer for its set: the default): what editor.ini reads back.
 BrushSettings sanitized(BrushSettings s);
 
+// The brushed node's own maps, from the evaluation the shown terrain came from (TerrainResult::brushInput /
+// brushOutput): what a live stroke needs besides the shown terrain so that it shows what the node will make.
+//   sculpt: `input` the node's input height, `output` its height output (before the stroke): flatten takes its
+//           height from `output`; erase shows (input - output) * weight added to the shown terrain;
+//   paint:  `input` its input height (the fill brushes read it), `output` its mask: the stroke is applied to a
+//           copy of the mask (LiveStroke::mask()), which the view tints the terrain with.
+// Null maps (or maps of another size than the shown terrain's, for erase and paint): the live view falls back
+// to the shown terrain's height (flatten) or shows only the path (erase, paint).
+struct LiveNodeMaps {
+  std::shared_ptr<const Heightmap> input, output;
+};
+
 // Keys held while a stroke starts: Shift inverts (raise <-> lower, paint <-> erase), Ctrl smooths.
 struct BrushModifiers {
   bool invert = false, smooth = false;
@@ -93,19 +106,20 @@ sculpt::StrokePoint roundedPoint(double xMetres, double yMetres);
 
 class LiveStroke {
  public:
-  // Starts a stroke at `p` (world metres) on `shown` (the terrain the view shows: the sculpt stroke is applied to
-  // a copy of it). set == Paint: the mask is not shown on the terrain, so nothing is applied (surface() stays null).
+  // Starts a stroke at `p` (world metres) on `shown` (the terrain the view shows: a sculpt stroke is applied to
+  // a copy of it) with the node's own maps (LiveNodeMaps). set == Paint: the stroke is applied to a copy of the
+  // node's mask (mask(); surface() stays null), or to nothing without one.
   void begin(const BrushSettings& s, BrushModifiers mods, sculpt::StrokeSet set, sculpt::StrokePoint p,
-             std::shared_ptr<const Heightmap> shown);
+             std::shared_ptr<const Heightmap> shown, LiveNodeMaps node = {});
   bool active() const { return active_; }
   // A new terrain came on screen while the stroke is drawn: the stroke so far is applied again on a copy of it
-  // (the next applyNew() returns the whole stroke's footprint).
-  void rebase(std::shared_ptr<const Heightmap> shown);
+  // and of the node's new maps (the next applyNew() returns the whole stroke's footprint).
+  void rebase(std::shared_ptr<const Heightmap> shown, LiveNodeMaps node = {});
   // Adds `p` when it lies at least radius * kPointSpacing from the last point (true: added). Up to
   // sculpt::kMaxStrokePoints points; further moves are ignored.
   bool moveTo(sculpt::StrokePoint p);
-  // Applies the points added since the last call to surface(); returns the samples that changed (empty: none,
-  // or a paint stroke). A new part whose footprint exceeds the budget is a preview: the stroke is applied on the
+  // Applies the points added since the last call to surface() (or mask()); returns the samples that changed
+  // (empty: none, or a stroke the view does not show: erase or paint without the node's maps). A new part whose footprint exceeds the budget is a preview: the stroke is applied on the
   // world samples at multiples of stride() (at most budget() of them) and its change interpolated bilinearly
   // between them onto the full-resolution samples (the shown terrain's detail stays); below the budget (stride
   // 1) it is exact. The stride never drops within a stroke (a rebase() starts again at 1).
@@ -117,9 +131,15 @@ class LiveStroke {
   // The stroke to store (its points in world metres; flatten without a typed height leaves `h` out).
   const sculpt::Stroke& stroke() const { return stroke_; }
   sculpt::StrokeSet set() const { return set_; }
-  // The shown terrain with the stroke so far (null for paint strokes, or before begin()).
-  std::shared_ptr<const Heightmap> surface() const { return surface_; }
+  // The shown terrain with the stroke so far (null for paint strokes, an erase without the node's maps, or
+  // before begin()).
+  std::shared_ptr<const Heightmap> surface() const { return set_ == sculpt::StrokeSet::Sculpt ? out_ : nullptr; }
   std::shared_ptr<const Heightmap> original() const { return original_; }
+  // Paint: the node's mask with the stroke so far (null without the node's mask), and the mask before it.
+  std::shared_ptr<const Heightmap> mask() const { return set_ == sculpt::StrokeSet::Paint ? out_ : nullptr; }
+  std::shared_ptr<const Heightmap> maskBefore() const { return set_ == sculpt::StrokeSet::Paint ? from_ : nullptr; }
+  // The height a flatten stroke without a typed height flattens to (metres; nullopt for other strokes).
+  std::optional<double> flattenHeight() const { return preview_.height; }
   // Ends the stroke (the caller stores stroke() first); the surface copy stays readable until the next begin().
   void end() { active_ = false; }
   // Samples written by applyNew() over the whole stroke (the live view's cost).
@@ -130,14 +150,23 @@ class LiveStroke {
   sculpt::StrokeSet set_ = sculpt::StrokeSet::Sculpt;
   sculpt::Stroke stroke_;   // stored
   sculpt::Stroke preview_;  // applied: flatten gets its height from the shown terrain
-  std::size_t applied_ = 0;  // points of stroke_ applied to surface_
-  std::shared_ptr<const Heightmap> original_;
-  std::shared_ptr<Heightmap> surface_;
+  std::size_t applied_ = 0;  // points of stroke_ applied to out_
+  std::shared_ptr<const Heightmap> original_;  // the shown terrain
+  LiveNodeMaps node_;
+  // What applyNew() computes: the stroke applied to `src_` (reading `base_` for erase and the fill brushes; null:
+  // src_ itself), its change added to `from_` in `out_` (a copy of from_). Sculpt: src_ = from_ = the shown
+  // terrain (erase: src_ the node's output, base_ its input); paint: src_ = from_ = the node's mask, base_ its
+  // input. Null out_: nothing is shown.
+  std::shared_ptr<const Heightmap> src_, base_, from_;
+  std::shared_ptr<Heightmap> out_;
+  void setUp();  // src_, base_, from_, out_ and flatten's height from original_ and node_
   long long samplesApplied_ = 0;
   int stride_ = 1;
   long long budget_ = kLiveSampleBudget;
   // applyNew()'s preview at stride_ over the changed samples `c` (reading `reach` samples around them).
   bool applyStrided(const sculpt::SampleRect& c, int reach, RowRunner& rows);
+  // The stroke applied to `src` with `base` (the sculpt or paint brush, as the set says).
+  bool applyTo(const Heightmap& base, Heightmap& map, RowRunner& rows) const;
 };
 
 }  // namespace orogen::ui

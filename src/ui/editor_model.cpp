@@ -301,6 +301,9 @@ bool EditorModel::update() {
       const auto found = requestLayout_.find(out->ticket);
       const RequestLayout layout = found != requestLayout_.end() ? found->second : RequestLayout{};
       requestLayout_.erase(requestLayout_.begin(), requestLayout_.upper_bound(out->ticket));
+      const auto foundBrush = brushLayout_.find(out->ticket);
+      const BrushLayout brushAt = foundBrush != brushLayout_.end() ? foundBrush->second : BrushLayout{};
+      brushLayout_.erase(brushLayout_.begin(), brushLayout_.upper_bound(out->ticket));
       const bool hasShown = layout.shown;
       const std::size_t firstWater = hasShown ? 1 : 0;
       const std::size_t waterPorts = std::min(layout.waterPorts, r.outputs.size() - std::min(firstWater, r.outputs.size()));
@@ -317,6 +320,13 @@ bool EditorModel::update() {
             if (o.get() == masks[l]) terrain_.materialMasks[l] = o;
       }
       if (!terrain_.shownOutput.port.empty()) terrain_.shown = maskRelief(*terrain_.shown);
+      terrain_.brushNode.clear();
+      terrain_.brushInput = terrain_.brushOutput = nullptr;
+      if (!brushAt.ports.empty() && brushAt.first + brushAt.ports.size() <= r.outputs.size()) {
+        terrain_.brushNode = brushAt.ports.front().node;
+        terrain_.brushOutput = r.outputs[brushAt.first];
+        if (brushAt.ports.size() > 1) terrain_.brushInput = r.outputs[brushAt.first + 1];
+      }
       terrain_.stats = r.stats;
       terrain_.contentKey = r.contentKey;
       if (out->quality == EvalQuality::Full && layout.document) {
@@ -351,9 +361,11 @@ bool EditorModel::update() {
   const std::uint64_t rev = history_.revision();
   const EvalQuality quality = interacting_ ? EvalQuality::Preview : EvalQuality::Full;
   const std::string baseDir = documentFolder();
+  const std::vector<PortRef> brush = brushPorts();
   // A move on the graph canvas or a rename changes the document, not its terrain: the submitted evaluation
   // stands for the new revision too.
   if (rev != submittedRevision_ && submittedDocument_ && baseDir == submittedBaseDir_ && shownOutput_ == submittedOutput_ &&
+      brush == submittedBrush_ &&
       !(quality == EvalQuality::Full && submittedQuality_ == EvalQuality::Preview) &&
       document().evaluatesLike(*submittedDocument_)) {
     if (terrain_.revision == submittedRevision_) terrain_.revision = rev;
@@ -361,7 +373,7 @@ bool EditorModel::update() {
     submittedRevision_ = rev;
   }
   if (historyTicket_ == 0 &&  // a history entry's evaluation runs first (ui/history.hpp)
-      (rev != submittedRevision_ || baseDir != submittedBaseDir_ || shownOutput_ != submittedOutput_ ||
+      (rev != submittedRevision_ || baseDir != submittedBaseDir_ || shownOutput_ != submittedOutput_ || brush != submittedBrush_ ||
        (quality == EvalQuality::Full && submittedQuality_ == EvalQuality::Preview))) {
     Document snapshot = document();
     snapshot.baseDir = baseDir;  // image paths resolve against the project's folder, as in `orogen generate`
@@ -373,9 +385,14 @@ bool EditorModel::update() {
       submittedQuality_ = quality;
       submittedBaseDir_ = baseDir;
       submittedOutput_ = shownOutput_;
+      submittedBrush_ = brush;
+      if (brush.empty()) {  // no node is brushed: its maps are not kept (a cached terrain comes without them)
+        terrain_.brushNode.clear();
+        terrain_.brushInput = terrain_.brushOutput = nullptr;
+      }
       cancelled_ = false;
     };
-    if (quality == EvalQuality::Full && shownOutput_.empty()) {
+    if (quality == EvalQuality::Full && shownOutput_.empty() && brush.empty()) {  // the cache holds no node maps
       const CacheLookup found = showFromResultCache(snapshot, rev);
       if (found != CacheLookup::Missing) {  // on screen, or its saved heights on their way (pollHeightsRead)
         markSubmitted(std::make_shared<const Document>(snapshot));
@@ -390,10 +407,13 @@ bool EditorModel::update() {
     // The material layers' masks, after the water (while the final terrain is shown).
     if (shownOutput_.empty())
       for (PortRef& mask : materialMaskOutputs(snapshot)) outputs.push_back(std::move(mask));
+    const std::size_t brushFirst = outputs.size();
+    outputs.insert(outputs.end(), brush.begin(), brush.end());
     auto evaluated = std::make_shared<const Document>(snapshot);
     const std::uint64_t ticket = scheduler_.submit(std::move(snapshot), rev, quality, lastEdit_, std::move(outputs));
     lastTicket_ = ticket;
     requestLayout_[ticket] = {!shownOutput_.empty(), water.size(), evaluated};
+    if (!brush.empty()) brushLayout_[ticket] = {brushFirst, brush};
     markSubmitted(std::move(evaluated));
   }
   reportedSerial_ = terrain().serial;
@@ -414,6 +434,17 @@ void EditorModel::evaluateAgain() {
 }
 
 void EditorModel::showOutput(PortRef output) { shownOutput_ = std::move(output); }
+
+std::vector<PortRef> EditorModel::brushPorts() const {
+  const Node* n = selectedNode();
+  if (!n || !n->type || !n->enabled || !shownOutput_.empty() || viewedEntry_) return {};
+  const std::string_view type = n->type->type();
+  if (type != "sculpt" && type != "paint") return {};
+  std::vector<PortRef> ports{PortRef::to(n->id, type == "paint" ? "mask" : "height")};
+  const PortRef in = n->links.empty() ? PortRef{} : n->links.front();
+  if (const Node* from = in.empty() ? nullptr : document().findNode(in.node); from && from->enabled) ports.push_back(in);
+  return ports;
+}
 
 void EditorModel::waitForTerrain() {
   (void)update();

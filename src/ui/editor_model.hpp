@@ -82,6 +82,11 @@ struct TerrainResult {
   std::shared_ptr<const Thumbnail> thumbnail;
   double evalMilliseconds = 0.0;
   EvalClock::time_point requested;  // when the edit that asked for it happened
+  // While a sculpt or paint node is selected for brushing (EditorModel::brushPorts()): that node's id, its input
+  // height and its own output (sculpt: the height, paint: the `mask` port) from this evaluation, for the live
+  // stroke (ui/brush_stroke.hpp LiveNodeMaps); empty and null otherwise (or where the input is unlinked).
+  std::string brushNode;
+  std::shared_ptr<const Heightmap> brushInput, brushOutput;
   // Terrain history (ui/history.hpp): the key of the history and the result cache (io::resultCacheKey(): the
   // content key, with the files image nodes read); fromCache: taken from the result cache, not evaluated
   // (evalMilliseconds is 0).
@@ -194,6 +199,11 @@ class EditorModel {
   // not saved). If the node goes away or is disabled, the view falls back to the final terrain.
   void showOutput(PortRef output);
   const PortRef& shownOutput() const { return shownOutput_; }
+  // The ports a live stroke reads (TerrainResult::brushInput / brushOutput), asked of the evaluation besides the
+  // others while the selected node is an enabled sculpt or paint node and the final terrain is shown: its own
+  // output (sculpt: height, paint: mask), then its input's link (when linked to an enabled node). Empty
+  // otherwise, so other selections evaluate exactly as before.
+  std::vector<PortRef> brushPorts() const;
   // The folder relative paths of the document resolve against (the project file's; "" when untitled).
   std::string documentFolder() const;
   // Edit-to-screen latency: the UI calls presented(serial) when a result first appears on screen.
@@ -289,6 +299,13 @@ class EditorModel {
     std::shared_ptr<const Document> document;
   };
   std::map<std::uint64_t, RequestLayout> requestLayout_;
+  // Per ticket that asked for brushPorts(): where they start in its outputs (they come last), and the ports.
+  struct BrushLayout {
+    std::size_t first = 0;
+    std::vector<PortRef> ports;
+  };
+  std::map<std::uint64_t, BrushLayout> brushLayout_;
+  std::vector<PortRef> submittedBrush_;
   bool cancelled_ = false;
   EvalClock::time_point lastEdit_ = EvalClock::now();
   TerrainResult terrain_;

@@ -190,5 +190,133 @@ TEST(BrushStroke, BigBrushesArePreviewedAtAStrideWithinTheBudget) {
   }
 }
 
+// The sculpt node's maps for a flatten or erase stroke: its input `hills`, its output the input with an earlier
+// raise stroke; `shown`: what the view shows (the final terrain: the output, or the output with nodes after it).
+struct SculptCase {
+  std::shared_ptr<const Heightmap> input, output;
+  sculpt::Stroke earlier;
+};
+SculptCase sculptCase(RowRunner& rows) {
+  SculptCase c;
+  c.input = hills(257, 2560.0);
+  c.earlier.brush = Brush::Raise;
+  c.earlier.radius = 300.0;
+  c.earlier.strength = 120.0;
+  c.earlier.points = {{600.0, 1200.0}, {1800.0, 1250.0}};
+  auto out = std::make_shared<Heightmap>(*c.input);
+  EXPECT_TRUE(sculpt::applySculptStroke(c.earlier, *c.input, 1000.0, *out, rows));
+  c.output = out;
+  return c;
+}
+
+// Flatten without a typed height: the live view flattens to the height the node will use (its output before the
+// stroke at the first point), not the shown terrain's: with the sculpt node last the live surface is the node's
+// evaluated output (within 1 cm; here bit for bit), and with a node after it that raises everything by 50 m the
+// flattened core is still the node's height.
+TEST(BrushStroke, FlattenLiveUsesTheNodesOwnHeight) {
+  RowRunner rows(2);
+  const SculptCase c = sculptCase(rows);
+  BrushSettings s;
+  s.sculptBrush = Brush::Flatten;
+  s.radiusMetres = 120.0;
+  s.falloff = 0.3;
+  s.amount = 1.0;
+  auto raised = std::make_shared<Heightmap>(*c.output);
+  for (float& v : raised->data()) v += 0.05f;  // 50 m
+  for (const auto& shown : {c.output, std::shared_ptr<const Heightmap>(raised)}) {
+    LiveStroke live;
+    live.begin(s, {}, StrokeSet::Sculpt, {700.0, 1000.0}, shown, {c.input, c.output});
+    (void)live.applyNew(rows);
+    for (int i = 1; i <= 20; ++i) {
+      live.moveTo({700.0 + 60.0 * i, 1000.0 + 20.0 * i});
+      (void)live.applyNew(rows);
+    }
+    ASSERT_EQ(live.stroke().height, std::nullopt);  // stored without a height: the node finds it
+    const std::vector<sculpt::Stroke> strokes{c.earlier, live.stroke()};
+    Heightmap node = *c.input;
+    ASSERT_TRUE(sculpt::applySculptStrokes(strokes, *c.input, 1000.0, node, rows));
+    double worst = 0.0, core = 0.0;
+    for (int y = 0; y < node.height(); ++y)
+      for (int x = 0; x < node.width(); ++x) {
+        const double d = (double(live.surface()->at(x, y)) - node.at(x, y)) * 1000.0;
+        if (shown == c.output) worst = std::max(worst, std::abs(d));
+        const double dist = sculpt::distanceToStroke(live.stroke(), {x * 10.0, y * 10.0});
+        if (dist <= 120.0 * 0.7) core = std::max(core, std::abs(d));  // the flattened core: the node's height
+      }
+    EXPECT_LT(worst, 0.01) << "the live surface is " << worst << " m off the node's output";
+    EXPECT_LT(core, 0.01) << "the flattened core is " << core << " m off the node's height";
+  }
+}
+
+// Erase shows the strokes it removes disappearing: (input - output) * weight added to the shown terrain, at once.
+TEST(BrushStroke, EraseLiveShowsWhatItRemoves) {
+  RowRunner rows(2);
+  const SculptCase c = sculptCase(rows);
+  BrushSettings s;
+  s.sculptBrush = Brush::Erase;
+  s.radiusMetres = 150.0;
+  s.amount = 1.0;
+  LiveStroke live = [&] {
+    LiveStroke l;
+    l.begin(s, {}, StrokeSet::Sculpt, {800.0, 1200.0}, c.output, {c.input, c.output});
+    EXPECT_FALSE(l.applyNew(rows).empty());  // the first point shows at once
+    for (int i = 1; i <= 16; ++i) {
+      l.moveTo({800.0 + 50.0 * i, 1200.0});
+      (void)l.applyNew(rows);
+    }
+    return l;
+  }();
+  ASSERT_NE(live.surface(), nullptr);
+  const std::vector<sculpt::Stroke> strokes{c.earlier, live.stroke()};
+  Heightmap node = *c.input;
+  ASSERT_TRUE(sculpt::applySculptStrokes(strokes, *c.input, 1000.0, node, rows));
+  double worst = 0.0;
+  for (int y = 0; y < node.height(); ++y)
+    for (int x = 0; x < node.width(); ++x)
+      worst = std::max(worst, std::abs(double(live.surface()->at(x, y)) - node.at(x, y)) * 1000.0);
+  EXPECT_LT(worst, 0.001) << "the live erase is " << worst << " m off the node's result";
+  EXPECT_FALSE(node == *c.output);
+  // Without the node's maps: only the path shows (nothing to restore to).
+  LiveStroke bare;
+  bare.begin(s, {}, StrokeSet::Sculpt, {800.0, 1200.0}, c.output);
+  EXPECT_TRUE(bare.applyNew(rows).empty());
+}
+
+// A paint stroke is applied live to a copy of the node's mask (the view tints the terrain with it): what the node
+// makes of the stored stroke, bit for bit, for paint and the fill brushes (which read the node's input).
+TEST(BrushStroke, PaintLiveAppliesTheStrokeToTheNodesMask) {
+  RowRunner rows(2);
+  const auto input = hills(257, 2560.0);
+  auto mask = std::make_shared<Heightmap>(257, 257, input->extent());
+  sculpt::Stroke earlier;
+  earlier.brush = Brush::Paint;
+  earlier.radius = 200.0;
+  earlier.strength = 0.6;
+  earlier.points = {{500.0, 500.0}, {1500.0, 900.0}};
+  ASSERT_TRUE(sculpt::applyPaintStroke(earlier, *input, 1000.0, *mask, rows));
+  for (Brush b : {Brush::Paint, Brush::Erase, Brush::FillHeight}) {
+    BrushSettings s;
+    s.paintBrush = b;
+    s.radiusMetres = 90.0;
+    s.amount = 0.7;
+    s.low = 250.0;
+    s.high = 420.0;
+    LiveStroke live = drag(s, {}, StrokeSet::Paint, input, 400.0, 1700.0, 700.0, 30, rows);
+    EXPECT_EQ(live.mask(), nullptr);  // without the node's mask: only the path shows
+    live.begin(s, {}, StrokeSet::Paint, {400.0, 700.0}, input, {input, mask});
+    EXPECT_FALSE(live.applyNew(rows).empty());
+    for (int i = 1; i <= 30; ++i) {
+      live.moveTo({400.0 + 1300.0 * i / 30, 700.0 + 3.0 * std::sin(i * 0.7)});
+      (void)live.applyNew(rows);
+    }
+    ASSERT_NE(live.mask(), nullptr) << sculpt::brushName(b);
+    EXPECT_EQ(live.surface(), nullptr);  // the heights do not change
+    Heightmap expect = *mask;
+    ASSERT_TRUE(sculpt::applyPaintStroke(live.stroke(), *input, 1000.0, expect, rows));
+    EXPECT_TRUE(expect == *live.mask()) << sculpt::brushName(b);
+    EXPECT_FALSE(expect == *mask) << sculpt::brushName(b);
+  }
+}
+
 }  // namespace
 }  // namespace orogen::ui

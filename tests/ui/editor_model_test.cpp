@@ -458,6 +458,47 @@ TEST(EditorModel, ShowsANodesOutputInsteadOfTheFinalTerrain) {
   EXPECT_NE(m.statusMessage().find("no longer there"), std::string::npos) << m.statusMessage();
 }
 
+// A selected sculpt or paint node's own output and input come with the terrain (for the live brush), asked of the
+// evaluation only while such a node is selected: the terrain itself and its content key do not change.
+TEST(EditorModel, ASelectedSculptNodesOwnMapsComeWithTheTerrain) {
+  testing::MemoryCodec mem;
+  EditorModel m(mem.codec(), {});
+  Document d;
+  d.terrain.width = d.terrain.height = 33;
+  ASSERT_TRUE(d.addNode("constant").ok());
+  ASSERT_TRUE(d.nodes[0].params.set("height", 0.25).ok());
+  ASSERT_TRUE(d.addNode("sculpt").ok());
+  ASSERT_TRUE(d.nodes[1].params.setText("strokes", "raise r=2000 f=0 s=100: 5000 5000").ok());
+  ASSERT_TRUE(d.addNode("paint").ok());
+  m.newDocument(d);
+  m.select("constant");
+  m.waitForTerrain();
+  EXPECT_TRUE(m.terrain().brushNode.empty());
+  EXPECT_EQ(m.terrain().brushOutput, nullptr);
+  const std::uint64_t key = m.terrain().contentKey;
+  const float top = m.terrain().heightmap->at(16, 16);
+  m.select("sculpt");
+  EXPECT_FALSE(m.brushPorts().empty());
+  m.waitForTerrain();
+  ASSERT_EQ(m.terrain().brushNode, "sculpt");
+  ASSERT_NE(m.terrain().brushOutput, nullptr);
+  ASSERT_NE(m.terrain().brushInput, nullptr);
+  EXPECT_FLOAT_EQ(m.terrain().brushInput->at(16, 16), 0.25f);  // the constant
+  EXPECT_FLOAT_EQ(m.terrain().brushOutput->at(16, 16), top);   // raised (the paint node passes it on)
+  EXPECT_GT(top, 0.25f);
+  EXPECT_EQ(m.terrain().contentKey, key);
+  m.select("paint");
+  m.waitForTerrain();
+  ASSERT_EQ(m.terrain().brushNode, "paint");
+  ASSERT_NE(m.terrain().brushOutput, nullptr);
+  EXPECT_EQ(m.terrain().brushOutput->at(16, 16), 0.0f);  // its mask: nothing painted
+  EXPECT_FLOAT_EQ(m.terrain().brushInput->at(16, 16), top);
+  m.select("constant");
+  m.waitForTerrain();
+  EXPECT_TRUE(m.terrain().brushNode.empty());
+  EXPECT_EQ(m.terrain().contentKey, key);
+}
+
 #ifdef OROGEN_HAVE_PROJECT_IO
 // Regression (issue 11): the View panel let a typed value past the file's range into the view (e.g. an
 // exaggeration of 500), and the project saved with it no longer opened. Views are clamped to the table's ranges.
