@@ -28,6 +28,8 @@ layout(set = 0, binding = 1) uniform sampler2D heights;    // R32F normalised he
 // (core/lighting): one trilinear fetch gives the smooth normal and the light.
 layout(set = 0, binding = 2) uniform sampler2D gradients;
 layout(set = 0, binding = 3) uniform sampler2D albedo;     // RGBA8 mips: the material layers' colour (core/materials)
+// R8, one level: a live paint stroke's mask (TerrainRenderer::updateTint), the terrain tinted red by it; 1x1: none.
+layout(set = 0, binding = 4) uniform sampler2D tint;
 
 // The haze's colour along unit direction d: the sky's gradient without the sun (the twin of hazeColour() in
 // src/core/shading.cpp).

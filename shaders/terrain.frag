@@ -152,6 +152,7 @@ void main() {
     c = textureLod(albedo, (g + 0.5) * scale, floor(lod + 0.5)).rgb;
   }
   else c = surfaceColour(mode, height, n);
+  if (textureSize(tint, 0).x > 1) c = mix(c, vec3(0.85, 0.12, 0.08), 0.6 * textureLod(tint, (g + 0.5) * scale, 0.0).r);
   // Real metres of water above this point (no exaggeration): the sea, or a lake's or river's level
   // (bilinear over the samples, 0 where dry, so the level sinks below the ground at a shore between two
   // samples and the shoreline is smooth); derivatives taken in uniform control flow.

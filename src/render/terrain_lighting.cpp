@@ -192,9 +192,9 @@ void TerrainRenderer::uploadTexture(GpuImage& image, VkFormat format, int width,
 
 void TerrainRenderer::bindSet() {
   VkDescriptorBufferInfo ub{uniforms_.handle(), 0, VK_WHOLE_SIZE};
-  const GpuImage* images[3] = {&heights_, &gradients_, &albedoImage_};
-  VkDescriptorImageInfo info[3]{};
-  VkWriteDescriptorSet w[4]{};
+  const GpuImage* images[4] = {&heights_, &gradients_, &albedoImage_, &tintImage_};
+  VkDescriptorImageInfo info[4]{};
+  VkWriteDescriptorSet w[5]{};
   std::uint32_t n = 0;
   w[n].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
   w[n].dstSet = set_;
@@ -203,7 +203,7 @@ void TerrainRenderer::bindSet() {
   w[n].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
   w[n].pBufferInfo = &ub;
   ++n;
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 4; ++i) {
     if (!*images[i]) continue;  // not made yet (bound once it is)
     info[i] = {i == 0 ? sampler_.get() : linearSampler_.get(), images[i]->view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     w[n].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;

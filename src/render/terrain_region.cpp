@@ -197,4 +197,69 @@ bool TerrainRenderer::updateRegion(const Heightmap& map, int x0, int y0, int x1,
   return true;
 }
 
+bool TerrainRenderer::copyTint(const Heightmap* mask, int x0, int y0, int x1, int y1) {
+  const int w = mapWidth_, h = mapHeight_;
+  x0 = std::clamp(x0, 0, w), x1 = std::clamp(x1, 0, w), y0 = std::clamp(y0, 0, h), y1 = std::clamp(y1, 0, h);
+  if (x1 <= x0 || y1 <= y0) return true;
+  ctx_.waitIdle();
+  const bool fresh = tintImage_.width() != std::uint32_t(w) || tintImage_.height() != std::uint32_t(h);
+  if (fresh)
+    tintImage_ = GpuImage(ctx_, std::uint32_t(w), std::uint32_t(h), VK_FORMAT_R8_UNORM,
+                          VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1);
+  const VkDeviceSize bytes = VkDeviceSize(x1 - x0) * VkDeviceSize(y1 - y0);
+  if (staging_.size() < bytes) staging_ = GpuBuffer(ctx_, bytes + bytes / 2, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+  auto* out = static_cast<std::uint8_t*>(staging_.mapped());
+  for (int y = y0; y < y1; ++y) {
+    if (!mask) {
+      std::memset(out, 0, std::size_t(x1 - x0));
+      out += x1 - x0;
+      continue;
+    }
+    const float* r = mask->row(y);
+    for (int x = x0; x < x1; ++x) *out++ = std::uint8_t(std::clamp(r[x], 0.0f, 1.0f) * 255.0f + 0.5f);
+  }
+  VkBufferImageCopy c{};
+  c.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  c.imageOffset = {x0, y0, 0};
+  c.imageExtent = {std::uint32_t(x1 - x0), std::uint32_t(y1 - y0), 1};
+  ctx_.submitAndWait([&](VkCommandBuffer cmd) {
+    if (fresh) {  // zero on the GPU, then the rectangle
+      transitionImage(cmd, tintImage_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1);
+      const VkClearColorValue zero{};
+      const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+      vkCmdClearColorImage(cmd, tintImage_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &all);
+    } else {
+      transitionImage(cmd, tintImage_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1);
+    }
+    vkCmdCopyBufferToImage(cmd, staging_.handle(), tintImage_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &c);
+    transitionImage(cmd, tintImage_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, 1);
+  });
+  if (fresh) bindSet();
+  return true;
+}
+
+bool TerrainRenderer::updateTint(const Heightmap& mask, int x0, int y0, int x1, int y1) {
+  if (!hasTerrain() || mask.width() != mapWidth_ || mask.height() != mapHeight_) return false;
+  if (!copyTint(&mask, x0, y0, x1, y1)) return false;
+  const auto& t = tinted_;
+  tinted_ = t.x1 > t.x0 ? decltype(tinted_){std::min(t.x0, x0), std::min(t.y0, y0), std::max(t.x1, x1), std::max(t.y1, y1)}
+                        : decltype(tinted_){x0, y0, x1, y1};
+  return true;
+}
+
+void TerrainRenderer::resetTint() {
+  static const std::uint8_t kNoTint = 0;
+  uploadTexture(tintImage_, VK_FORMAT_R8_UNORM, 1, 1, 1, {}, &kNoTint);
+  tinted_ = {};
+}
+
+void TerrainRenderer::clearTint() {
+  if (!hasTint()) return;
+  (void)copyTint(nullptr, tinted_.x0, tinted_.y0, tinted_.x1, tinted_.y1);
+  tinted_ = {};
+}
+
 }  // namespace orogen::render

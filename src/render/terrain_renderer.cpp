@@ -56,16 +56,17 @@ UniqueShaderModule makeModule(VkDevice d, const std::uint32_t* code, std::size_t
 
 TerrainRenderer::TerrainRenderer(const Context& ctx) : ctx_(ctx) {
   const VkDevice d = ctx.device();
-  VkDescriptorSetLayoutBinding bindings[4]{};
+  VkDescriptorSetLayoutBinding bindings[5]{};
   bindings[0] = {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
                  VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   bindings[1] = {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
                  nullptr};
   bindings[2] = {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   bindings[3] = {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  bindings[4] = {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   VkDescriptorSetLayoutCreateInfo sl{};
   sl.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-  sl.bindingCount = 4;
+  sl.bindingCount = 5;
   sl.pBindings = bindings;
   setLayout_ = createDeviceHandle<UniqueDescriptorSetLayout>(d, vkCreateDescriptorSetLayout, sl,
                                                              "vkCreateDescriptorSetLayout (terrain)");
@@ -77,7 +78,7 @@ TerrainRenderer::TerrainRenderer(const Context& ctx) : ctx_(ctx) {
   pl.pushConstantRangeCount = 1;
   pl.pPushConstantRanges = &push;
   layout_ = createDeviceHandle<UniquePipelineLayout>(d, vkCreatePipelineLayout, pl, "vkCreatePipelineLayout (terrain)");
-  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 3}};
+  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4}};
   VkDescriptorPoolCreateInfo dp{};
   dp.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
   dp.maxSets = 1;
@@ -117,6 +118,7 @@ TerrainRenderer::TerrainRenderer(const Context& ctx) : ctx_(ctx) {
   uniforms_ = GpuBuffer(ctx, sizeof(TerrainUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                         false);
   setAlbedo(nullptr);  // the palette until layers come
+  resetTint();  // no live paint stroke
 }
 
 TerrainRenderer::~TerrainRenderer() {
@@ -498,6 +500,7 @@ TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData* mesh,
   s.meshUploaded = !sameTopology;
 
   if (sizeChanged) setAlbedo(nullptr);  // another size no longer fits
+  if (sizeChanged && tintImage_.width() != 1) resetTint();
   bindSet();
   s.triangles = mesh_.triangleCount();
   s.uploadMs = msSince(t0);

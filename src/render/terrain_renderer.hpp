@@ -117,6 +117,14 @@ class TerrainRenderer {
   // first sample, from the samples a stride away) and the block filled with them, as are the mip levels up to
   // the stride's; the work that is per sample is then a copy. A later full upload restores the exact texels.
   bool updateRegion(const Heightmap& map, int x0, int y0, int x1, int y1, int stride = 1);
+  // A paint stroke drawn live: the terrain is tinted red by `mask` (0..1, a map of the current size) over samples
+  // [x0, x1) x [y0, y1) (terrain_region.cpp): an R8 texture of the map's size, made (cleared on the GPU) the first
+  // time, then only the rectangle converted and copied, so the cost follows the region. clearTint() zeroes what
+  // was tinted (the rectangles' union). A new heightmap size drops the texture. False for another size or before
+  // the first setTerrain(). Waits for the queue to be idle.
+  bool updateTint(const Heightmap& mask, int x0, int y0, int x1, int y1);
+  void clearTint();
+  bool hasTint() const { return tinted_.x1 > tinted_.x0; }
   // Replaces only the mesh (same heightmap, e.g. a view-dependent mesh for a new camera): no texture upload.
   // Waits for the queue to be idle. Needs hasTerrain() and a mesh built for the current heightmap's size.
   TerrainUploadStats updateMesh(MeshData mesh);
@@ -185,6 +193,12 @@ class TerrainRenderer {
                                  int bytesPerTexel);
   void writeSurface(std::uint16_t* out) const;            // surfaceBytes() bytes
   bool hasAlbedo_ = false;
+  GpuImage tintImage_;  // R8: the live paint stroke's mask (1x1: none)
+  struct {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  } tinted_;  // the samples updateTint() wrote since the last clearTint()
+  bool copyTint(const Heightmap* mask, int x0, int y0, int x1, int y1);  // null mask: zeros
+  void resetTint();  // the 1x1 "no tint" texture
   // Uploads `texels` (a mip chain of `bytesPerTexel` texels) into `image` (made anew for another size or
   // format) and rebinds the set; empty texels: the 1x1 `fallback` texel.
   void uploadTexture(GpuImage& image, VkFormat format, int width, int height, int bytesPerTexel,

@@ -51,11 +51,18 @@ bool BrushEditor::update(EditorModel& m, UiState& ui, Viewport3D& vp, const View
                          Clock::time_point frameStart) {
   uploadedThisFrame_ = false;
   strokeFrame_ = false;
+  // A paint stroke's tint stays until the node's evaluation after it is on screen (or the stroke was refused).
+  if (tinted_ && !live_.active() && vp.terrainVersion() != liveTerrain_) {
+    vp.clearTint();
+    tinted_ = false;
+  }
   const Node* node = m.selectedNode();
   const std::optional<sculpt::StrokeSet> set = strokeSetOf(node);
   if (!set || !vp.hasTerrain() || !m.shownOutput().node.empty() || !vp.shownMap() ||
       (live_.active() && nodeId_ != node->id)) {
     live_.end();  // a stroke whose node went away is dropped
+    if (tinted_) vp.clearTint();
+    tinted_ = false;
     nodeId_.clear();
     pending_ = {};
     return false;
@@ -108,9 +115,12 @@ bool BrushEditor::update(EditorModel& m, UiState& ui, Viewport3D& vp, const View
     if (!r.empty()) moveFrame_ = frameStart;
     pending_ = unite(pending_, r);
     if (!r.empty()) pendingStride_ = std::max(pendingStride_, live_.stride());
-    if (!pending_.empty() && live_.surface() &&
-        vp.updateRegion(live_.surface(), live_.original(), pending_.x0, pending_.y0, pending_.x1, pending_.y1,
-                        pendingStride_)) {
+    const bool tint = !pending_.empty() && live_.mask() &&
+                      vp.updateTint(*live_.mask(), pending_.x0, pending_.y0, pending_.x1, pending_.y1);
+    tinted_ = tinted_ || tint;
+    if (tint || (!pending_.empty() && live_.surface() &&
+                 vp.updateRegion(live_.surface(), live_.original(), pending_.x0, pending_.y0, pending_.x1, pending_.y1,
+                                 pendingStride_))) {
       shown_ = unite(shown_, pending_);
       pending_ = {};
       pendingStride_ = 1;
@@ -127,7 +137,9 @@ void BrushEditor::finishStroke(EditorModel& m, Viewport3D& vp, const std::string
   if (!next) {
     m.setStatus("node '" + nodeId_ + "': parameter 'strokes': " + next.error().describe(), true);
     // Nothing re-evaluates: put the terrain from before the stroke back where the live view changed it.
-    if (!shown_.empty() && live_.original())
+    if (tinted_) vp.clearTint();
+    tinted_ = false;
+    if (!shown_.empty() && live_.surface() && live_.original())
       vp.updateRegion(live_.original(), live_.surface(), shown_.x0, shown_.y0, shown_.x1, shown_.y1);
   } else
     m.queue(cmd::setText(nodeId_, "strokes", std::move(*next), cmd::Merge::Separate));

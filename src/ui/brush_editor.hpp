@@ -68,6 +68,7 @@ class BrushEditor {
   sculpt::SampleRect shown_;    // uploaded during this stroke (put back if the stroke is refused)
   std::uint64_t liveTerrain_ = 0;  // the viewport's terrain version the stroke is drawn on
   bool uploadedThisFrame_ = false;
+  bool tinted_ = false;         // the view shows a paint stroke's tint (Viewport3D::updateTint)
   bool strokeFrame_ = false;    // this frame belongs to a stroke
   Clock::time_point moveFrame_{}, strokeStart_{}, lastPresent_{};
   BrushStats stats_;

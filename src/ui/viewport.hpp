@@ -127,6 +127,11 @@ class Viewport3D {
   // stride > 1: the live preview of a big brush (TerrainRenderer::updateRegion's stride: its gradients per block).
   bool updateRegion(std::shared_ptr<const Heightmap> map, std::shared_ptr<const Heightmap> before, int x0, int y0,
                     int x1, int y1, int stride = 1);
+  // A paint stroke drawn live: the terrain tinted by `mask` (0..1, the shown terrain's size) over samples [x0, x1)
+  // x [y0, y1) (TerrainRenderer::updateTint), only their pixels redrawn; refused (false) when updateRegion would be.
+  // clearTint(): the tint taken off (its pixels redrawn with the next picture).
+  bool updateTint(const Heightmap& mask, int x0, int y0, int x1, int y1);
+  void clearTint();
   // The terrain the view shows (null before the first).
   const std::shared_ptr<const Heightmap>& shownMap() const { return map_; }
 
@@ -219,6 +224,8 @@ class Viewport3D {
   // updateRegion() shares the brush's live surface as map_ and fineMap_ while the brush goes on writing it (on the
   // UI thread): before a helper job reads either, they become a copy of it that nobody writes.
   void detachLiveSurface();
+  bool liveReady() const;             // updateRegion()'s conditions: no helper job, the front picture fine and current
+  void addLiveRect(const GridRect& r, std::shared_ptr<const Heightmap> before);  // to live_, for redrawRegion()
   const Heightmap* liveSurface_ = nullptr;
   // `c` grown over every fine-mesh triangle with a vertex in it and by `reach` samples (clipped to `map`).
   // How far around a changed sample the fragment stage reads (the ray correction's 8 samples, the gradients'

@@ -37,16 +37,47 @@ void Viewport3D::detachLiveSurface() {
   liveSurface_ = nullptr;
 }
 
-bool Viewport3D::updateRegion(std::shared_ptr<const Heightmap> map, std::shared_ptr<const Heightmap> before, int x0,
-                              int y0, int x1, int y1, int stride) {
-  if (!map || !map_ || map->width() != map_->width() || map->height() != map_->height()) return false;
+bool Viewport3D::liveReady() const {
   // No helper job may hold map_ (the caller goes on changing `map`), none may be due to start, and the front
   // picture must be the fine one of this terrain with the current mesh (only its pixels are redrawn).
   const bool quiet = !building_ && !retexture_ && !relight_ && !fineQueued_ && !fineMeshStale_ && !mapIsPreview_;
   const bool frontCurrent = frontKey_ && frontFine_ && frontKey_->fine && frontKey_->terrain == terrainVersion_ &&
                             frontKey_->mesh == fineMeshSerial_ && fineVersion_ == terrainVersion_ &&
                             fine_.hasTerrain();
-  if (!quiet || !frontCurrent) return false;
+  return quiet && frontCurrent;
+}
+
+void Viewport3D::addLiveRect(const GridRect& r, std::shared_ptr<const Heightmap> before) {
+  if (live_) {
+    const GridRect& o = live_->rect;
+    live_->rect = {std::min(o.x0, r.x0), std::min(o.y0, r.y0), std::max(o.x1, r.x1), std::max(o.y1, r.y1)};
+  } else {
+    live_ = LiveRegion{r, std::move(before)};
+  }
+  ++regionSerial_;
+  busy_ = true;  // the caller draws a frame for it
+}
+
+bool Viewport3D::updateTint(const Heightmap& mask, int x0, int y0, int x1, int y1) {
+  if (!map_ || mask.width() != map_->width() || mask.height() != map_->height() || !liveReady()) return false;
+  if (x1 <= x0 || y1 <= y0) return true;
+  if (!fine_.updateTint(mask, x0, y0, x1, y1)) return false;
+  addLiveRect({std::max(0, x0), std::max(0, y0), std::min(map_->width() - 1, x1 - 1), std::min(map_->height() - 1, y1 - 1)},
+              map_);
+  return true;
+}
+
+void Viewport3D::clearTint() {
+  if (!fine_.hasTint()) return;
+  fine_.clearTint();
+  frontKey_.reset();  // the whole picture is drawn again
+  busy_ = true;
+}
+
+bool Viewport3D::updateRegion(std::shared_ptr<const Heightmap> map, std::shared_ptr<const Heightmap> before, int x0,
+                              int y0, int x1, int y1, int stride) {
+  if (!map || !map_ || map->width() != map_->width() || map->height() != map_->height()) return false;
+  if (!liveReady()) return false;
   if (x1 <= x0 || y1 <= y0) return true;
   const auto t0 = std::chrono::steady_clock::now();
   if (!fine_.updateRegion(*map, x0, y0, x1, y1, stride)) return false;
@@ -58,14 +89,7 @@ bool Viewport3D::updateRegion(std::shared_ptr<const Heightmap> map, std::shared_
   const int grown = stride > 1 ? stride : 0;  // the renderer's whole blocks around the rectangle
   const GridRect r{std::max(0, x0 - grown), std::max(0, y0 - grown), std::min(map->width() - 1, x1 - 1 + grown),
                    std::min(map->height() - 1, y1 - 1 + grown)};
-  if (live_) {
-    const GridRect& o = live_->rect;
-    live_->rect = {std::min(o.x0, r.x0), std::min(o.y0, r.y0), std::max(o.x1, r.x1), std::max(o.y1, r.y1)};
-  } else {
-    live_ = LiveRegion{r, std::move(before)};
-  }
-  ++regionSerial_;
-  busy_ = true;  // the caller draws a frame for it
+  addLiveRect(r, std::move(before));
   return true;
 }
 

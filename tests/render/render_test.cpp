@@ -33,6 +33,41 @@ RenderRequest request(const ViewSettings& v, std::uint32_t w = 160, std::uint32_
   return r;
 }
 
+// A live paint stroke's tint (TerrainRenderer::updateTint): the samples under the mask turn redder, the rest of
+// the picture keeps its bits, and clearTint() gives the untinted picture back bit for bit.
+TEST(Render, ALivePaintStrokesTintReddensItsMaskAndClearsBitForBit) {
+  Heightmap map(65, 65, WorldExtent{1000.0, 500.0}, 0.5f);
+  const ViewSettings view = topDownView(250.0f);
+  TerrainRenderer r(context());
+  r.setTerrain(map, MeshOptions{}, view.exaggeration);
+  OffscreenTarget t(context(), 160, 90);
+  const auto draw = [&] {
+    context().submitAndWait([&](VkCommandBuffer cmd) { r.record(cmd, t.target(), view); });
+    return t.readback();
+  };
+  const std::vector<std::uint8_t> before = draw();
+  Heightmap mask(65, 65, map.extent(), 0.0f);
+  for (int y = 0; y < 65; ++y)
+    for (int x = 0; x < 20; ++x) mask.at(x, y) = 1.0f;
+  ASSERT_TRUE(r.updateTint(mask, 0, 0, 30, 65));  // the rectangle only: it holds the whole mask
+  EXPECT_TRUE(r.hasTint());
+  const std::vector<std::uint8_t> tinted = draw();
+  ASSERT_EQ(tinted.size(), before.size());
+  int redder = 0, same = 0, other = 0;
+  for (std::size_t i = 0; i + 3 < tinted.size(); i += 4) {
+    const int dr = int(tinted[i]) - before[i], dg = int(tinted[i + 1]) - before[i + 1];
+    if (dr == 0 && dg == 0 && tinted[i + 2] == before[i + 2]) ++same;
+    else if (int(tinted[i]) - tinted[i + 1] > int(before[i]) - before[i + 1] + 20) ++redder;
+    else ++other;
+  }
+  EXPECT_GT(redder, 300);
+  EXPECT_GT(same, 1000);  // the untinted part
+  EXPECT_LT(other, redder / 3) << "pixels changed but not tinted (the mask's edge: bilinear)";
+  r.clearTint();
+  EXPECT_FALSE(r.hasTint());
+  EXPECT_TRUE(draw() == before);
+}
+
 TEST(Render, FlatHeightmapIsOneUniformColour) {
   Heightmap map(65, 65, WorldExtent{1000.0, 500.0}, 0.5f);
   const ViewSettings view = topDownView(250.0f);

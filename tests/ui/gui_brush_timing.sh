@@ -6,7 +6,8 @@
 # stroke was drawn; move to screen runs from the start of the frame that took a mouse move to the end of the
 # present that shows it (an event that arrives mid-frame also waits for that frame to end).
 # Fails only below loose floors (a shared machine), so the figures are for reading:
-#   [NO_VALIDATION=1] [SETTLE=FRAMES] [GROW=N] gui_brush_timing.sh OROGEN OUT_DIR [SIZES...]   (default sizes: 1025 4097)
+#   [NO_VALIDATION=1] [SETTLE=FRAMES] [GROW=N] [NODE=paint] gui_brush_timing.sh OROGEN OUT_DIR [SIZES...]
+# (default sizes: 1025 4097). NODE=paint: a paint node's stroke instead (the live view tints the terrain by its mask).
 # GROW=N presses `]` N times first: the radius x 1.25^N. GROW=10 is the quarter-map case: 300 m -> 2.8 km, over a
 # quarter of the 10 km map (about 5 M samples under the brush at 4097^2, 330 k at 1025^2), where the live view
 # previews at a stride (ui/brush_stroke.hpp). Each size starts from the default brush (a fresh editor.ini).
@@ -35,7 +36,7 @@ for n in $SIZES; do
 <orogen-project version="2">
   <terrain width="$n" height="$n" size-m="10000" max-height-m="2000" seed="7"/>
   <node id="hills" type="fbm" name="Hills" enabled="true"/>
-  <node id="shape" type="sculpt" name="Shape" enabled="true"/>
+  <node id="shape" type="${NODE:-sculpt}" name="Shape" enabled="true"/>
   <view><camera yaw="0" pitch="60" distance="0"/></view>
 </orogen-project>
 XML
