@@ -197,7 +197,7 @@ bool TerrainRenderer::updateRegion(const Heightmap& map, int x0, int y0, int x1,
   return true;
 }
 
-bool TerrainRenderer::copyTint(const Heightmap* mask, int x0, int y0, int x1, int y1) {
+bool TerrainRenderer::copyTint(const Heightmap& mask, int x0, int y0, int x1, int y1) {
   const int w = mapWidth_, h = mapHeight_;
   x0 = std::clamp(x0, 0, w), x1 = std::clamp(x1, 0, w), y0 = std::clamp(y0, 0, h), y1 = std::clamp(y1, 0, h);
   if (x1 <= x0 || y1 <= y0) return true;
@@ -210,12 +210,7 @@ bool TerrainRenderer::copyTint(const Heightmap* mask, int x0, int y0, int x1, in
   if (staging_.size() < bytes) staging_ = GpuBuffer(ctx_, bytes + bytes / 2, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
   auto* out = static_cast<std::uint8_t*>(staging_.mapped());
   for (int y = y0; y < y1; ++y) {
-    if (!mask) {
-      std::memset(out, 0, std::size_t(x1 - x0));
-      out += x1 - x0;
-      continue;
-    }
-    const float* r = mask->row(y);
+    const float* r = mask.row(y);
     for (int x = x0; x < x1; ++x) *out++ = std::uint8_t(std::clamp(r[x], 0.0f, 1.0f) * 255.0f + 0.5f);
   }
   VkBufferImageCopy c{};
@@ -229,6 +224,9 @@ bool TerrainRenderer::copyTint(const Heightmap* mask, int x0, int y0, int x1, in
       const VkClearColorValue zero{};
       const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
       vkCmdClearColorImage(cmd, tintImage_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &all);
+      // The clear and the copy write the same image: the copy waits for the clear.
+      transitionImage(cmd, tintImage_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1);
     } else {
       transitionImage(cmd, tintImage_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1);
@@ -243,7 +241,7 @@ bool TerrainRenderer::copyTint(const Heightmap* mask, int x0, int y0, int x1, in
 
 bool TerrainRenderer::updateTint(const Heightmap& mask, int x0, int y0, int x1, int y1) {
   if (!hasTerrain() || mask.width() != mapWidth_ || mask.height() != mapHeight_) return false;
-  if (!copyTint(&mask, x0, y0, x1, y1)) return false;
+  if (!copyTint(mask, x0, y0, x1, y1)) return false;
   const auto& t = tinted_;
   tinted_ = t.x1 > t.x0 ? decltype(tinted_){std::min(t.x0, x0), std::min(t.y0, y0), std::max(t.x1, x1), std::max(t.y1, y1)}
                         : decltype(tinted_){x0, y0, x1, y1};
@@ -256,10 +254,11 @@ void TerrainRenderer::resetTint() {
   tinted_ = {};
 }
 
-void TerrainRenderer::clearTint() {
-  if (!hasTint()) return;
-  (void)copyTint(nullptr, tinted_.x0, tinted_.y0, tinted_.x1, tinted_.y1);
-  tinted_ = {};
+bool TerrainRenderer::clearTint() {
+  if (tintImage_.width() <= 1) return false;
+  // Back to the 1x1 "no tint" texture, which the fragment stage skips (a map-sized one costs a fetch a pixel).
+  resetTint();
+  return true;
 }
 
 }  // namespace orogen::render

@@ -119,11 +119,11 @@ class TerrainRenderer {
   bool updateRegion(const Heightmap& map, int x0, int y0, int x1, int y1, int stride = 1);
   // A paint stroke drawn live: the terrain is tinted red by `mask` (0..1, a map of the current size) over samples
   // [x0, x1) x [y0, y1) (terrain_region.cpp): an R8 texture of the map's size, made (cleared on the GPU) the first
-  // time, then only the rectangle converted and copied, so the cost follows the region. clearTint() zeroes what
-  // was tinted (the rectangles' union). A new heightmap size drops the texture. False for another size or before
+  // time, then only the rectangle converted and copied, so the cost follows the region. clearTint() drops it for
+  // the 1x1 "no tint" texture, which the fragment stage skips. A new heightmap size drops it too. False for another size or before
   // the first setTerrain(). Waits for the queue to be idle.
   bool updateTint(const Heightmap& mask, int x0, int y0, int x1, int y1);
-  void clearTint();
+  bool clearTint();  // true if a tint was there (the picture changes)
   bool hasTint() const { return tinted_.x1 > tinted_.x0; }
   // Replaces only the mesh (same heightmap, e.g. a view-dependent mesh for a new camera): no texture upload.
   // Waits for the queue to be idle. Needs hasTerrain() and a mesh built for the current heightmap's size.
@@ -197,7 +197,7 @@ class TerrainRenderer {
   struct {
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   } tinted_;  // the samples updateTint() wrote since the last clearTint()
-  bool copyTint(const Heightmap* mask, int x0, int y0, int x1, int y1);  // null mask: zeros
+  bool copyTint(const Heightmap& mask, int x0, int y0, int x1, int y1);
   void resetTint();  // the 1x1 "no tint" texture
   // Uploads `texels` (a mip chain of `bytesPerTexel` texels) into `image` (made anew for another size or
   // format) and rebinds the set; empty texels: the 1x1 `fallback` texel.

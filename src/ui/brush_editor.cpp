@@ -38,10 +38,11 @@ std::optional<sculpt::StrokeSet> strokeSetOf(const Node* node) {
   return std::nullopt;
 }
 
-// The node's own maps from the evaluation on screen (null when it was not evaluated for this node).
+// The node's own maps from the evaluation on screen (null when it was not evaluated for this node, or is of an
+// earlier revision: a stroke, an undo or a redo whose evaluation has not landed yet).
 LiveNodeMaps nodeMaps(const EditorModel& m, const std::string& id) {
   const TerrainResult& t = m.terrain();
-  if (t.brushNode != id) return {};
+  if (t.brushNode != id || t.revision != m.history().revision()) return {};
   return {t.brushInput, t.brushOutput};
 }
 
@@ -51,8 +52,9 @@ bool BrushEditor::update(EditorModel& m, UiState& ui, Viewport3D& vp, const View
                          Clock::time_point frameStart) {
   uploadedThisFrame_ = false;
   strokeFrame_ = false;
-  // A paint stroke's tint stays until the node's evaluation after it is on screen (or the stroke was refused).
-  if (tinted_ && !live_.active() && vp.terrainVersion() != liveTerrain_) {
+  // A paint stroke's tint stays until the evaluation of its own revision (or a later one) is on screen (or the
+  // stroke was refused).
+  if (tinted_ && !live_.active() && m.terrain().revision > tintRevision_ && vp.terrainVersion() != liveTerrain_) {
     vp.clearTint();
     tinted_ = false;
   }
@@ -65,6 +67,7 @@ bool BrushEditor::update(EditorModel& m, UiState& ui, Viewport3D& vp, const View
     tinted_ = false;
     nodeId_.clear();
     pending_ = {};
+    pendingStride_ = 1;
     return false;
   }
   nodeId_ = node->id;
@@ -100,6 +103,7 @@ bool BrushEditor::update(EditorModel& m, UiState& ui, Viewport3D& vp, const View
     live_.begin(s, mods, *set, *at, vp.shownMap(), nodeMaps(m, node->id));
     liveTerrain_ = vp.terrainVersion();
     pending_ = shown_ = {};
+    pendingStride_ = shownStride_ = 1;
     if (stats_.strokes == 0 || msBetween(lastPresent_, frameStart) > 1000.0) lastPresent_ = frameStart;
     strokeStart_ = frameStart;
   }
@@ -110,6 +114,7 @@ bool BrushEditor::update(EditorModel& m, UiState& ui, Viewport3D& vp, const View
       live_.rebase(vp.shownMap(), nodeMaps(m, node->id));
       liveTerrain_ = vp.terrainVersion();
       pending_ = shown_ = {};
+      pendingStride_ = shownStride_ = 1;
     }
     const sculpt::SampleRect r = live_.applyNew(rows_);
     if (!r.empty()) moveFrame_ = frameStart;
@@ -122,6 +127,7 @@ bool BrushEditor::update(EditorModel& m, UiState& ui, Viewport3D& vp, const View
                  vp.updateRegion(live_.surface(), live_.original(), pending_.x0, pending_.y0, pending_.x1, pending_.y1,
                                  pendingStride_))) {
       shown_ = unite(shown_, pending_);
+      shownStride_ = std::max(shownStride_, pendingStride_);
       pending_ = {};
       pendingStride_ = 1;
       uploadedThisFrame_ = true;
@@ -139,10 +145,16 @@ void BrushEditor::finishStroke(EditorModel& m, Viewport3D& vp, const std::string
     // Nothing re-evaluates: put the terrain from before the stroke back where the live view changed it.
     if (tinted_) vp.clearTint();
     tinted_ = false;
-    if (!shown_.empty() && live_.surface() && live_.original())
-      vp.updateRegion(live_.original(), live_.surface(), shown_.x0, shown_.y0, shown_.x1, shown_.y1);
-  } else
+    // A strided upload wrote block gradients up to a stride beyond its samples: put those back too.
+    if (!shown_.empty() && live_.surface() && live_.original()) {
+      const int g = shownStride_ > 1 ? shownStride_ : 0, W = live_.original()->width(), H = live_.original()->height();
+      vp.updateRegion(live_.original(), live_.surface(), std::max(0, shown_.x0 - g), std::max(0, shown_.y0 - g),
+                      std::min(W, shown_.x1 + g), std::min(H, shown_.y1 + g));
+    }
+  } else {
     m.queue(cmd::setText(nodeId_, "strokes", std::move(*next), cmd::Merge::Separate));
+  }
+  tintRevision_ = m.history().revision();  // the stroke's own revision comes after it
   stats_.samplesApplied += live_.samplesApplied();
   ++stats_.strokes;
   live_.end();

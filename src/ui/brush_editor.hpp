@@ -66,6 +66,8 @@ class BrushEditor {
   sculpt::SampleRect pending_;  // applied to the copy, not yet uploaded
   int pendingStride_ = 1;       // ... at this stride (LiveStroke::stride())
   sculpt::SampleRect shown_;    // uploaded during this stroke (put back if the stroke is refused)
+  int shownStride_ = 1;         // ... at most at this stride
+  std::uint64_t tintRevision_ = 0;  // the document's revision before the last stroke (its tint waits for a later one)
   std::uint64_t liveTerrain_ = 0;  // the viewport's terrain version the stroke is drawn on
   bool uploadedThisFrame_ = false;
   bool tinted_ = false;         // the view shows a paint stroke's tint (Viewport3D::updateTint)

@@ -305,7 +305,7 @@ class EditorSession {
     redraw_ = false;
     // A slider held while its previews evaluate: the pointer's events would wake the UI as often as they come,
     // each frame taking the CPU that the preview needs. Pace those frames at kBusyDragFrameMs (40 fps).
-    if (es.busy && model_.interacting()) {
+    if (model_.interacting() && model_.evalStatus().busy) {  // read again: the worker may have woken us with a result
       const double since = msBetween(frameStart_, Clock::now());
       if (since < kBusyDragFrameMs)
         std::this_thread::sleep_for(std::chrono::microseconds(std::int64_t((kBusyDragFrameMs - since) * 1000.0)));

@@ -292,6 +292,20 @@ bool EditorModel::update() {
     changed = true;
   }
   if (out) {
+    if (const auto b = brushLayout_.find(out->ticket); b != brushLayout_.end() && b->second.mapsOnly) {
+      const BrushLayout at = b->second;
+      brushLayout_.erase(brushLayout_.begin(), brushLayout_.upper_bound(out->ticket));
+      requestLayout_.erase(requestLayout_.begin(), requestLayout_.upper_bound(out->ticket));
+      // The maps of the document on screen, else asked again (an edit replaced the job, or it failed: the
+      // terrain's own evaluation shows any error).
+      if (out->result.ok() && out->revision == terrain_.revision && takeBrushMaps(at, out->result.value().outputs))
+        changed = true;
+      else
+        submittedBrush_.clear();
+      out.reset();
+    }
+  }
+  if (out) {
     if (out->result.ok()) {
       EvalResult& r = out->result.value();
       terrain_.serial += 1;
@@ -322,11 +336,7 @@ bool EditorModel::update() {
       if (!terrain_.shownOutput.port.empty()) terrain_.shown = maskRelief(*terrain_.shown);
       terrain_.brushNode.clear();
       terrain_.brushInput = terrain_.brushOutput = nullptr;
-      if (!brushAt.ports.empty() && brushAt.first + brushAt.ports.size() <= r.outputs.size()) {
-        terrain_.brushNode = brushAt.ports.front().node;
-        terrain_.brushOutput = r.outputs[brushAt.first];
-        if (brushAt.ports.size() > 1) terrain_.brushInput = r.outputs[brushAt.first + 1];
-      }
+      (void)takeBrushMaps(brushAt, r.outputs);
       terrain_.stats = r.stats;
       terrain_.contentKey = r.contentKey;
       if (out->quality == EvalQuality::Full && layout.document) {
@@ -365,16 +375,26 @@ bool EditorModel::update() {
   // A move on the graph canvas or a rename changes the document, not its terrain: the submitted evaluation
   // stands for the new revision too.
   if (rev != submittedRevision_ && submittedDocument_ && baseDir == submittedBaseDir_ && shownOutput_ == submittedOutput_ &&
-      brush == submittedBrush_ &&
       !(quality == EvalQuality::Full && submittedQuality_ == EvalQuality::Preview) &&
       document().evaluatesLike(*submittedDocument_)) {
     if (terrain_.revision == submittedRevision_) terrain_.revision = rev;
     if (evalError_ && evalError_->revision == submittedRevision_) evalError_->revision = rev;
     submittedRevision_ = rev;
   }
-  if (historyTicket_ == 0 &&  // a history entry's evaluation runs first (ui/history.hpp)
-      (rev != submittedRevision_ || baseDir != submittedBaseDir_ || shownOutput_ != submittedOutput_ || brush != submittedBrush_ ||
-       (quality == EvalQuality::Full && submittedQuality_ == EvalQuality::Preview))) {
+  const bool sameTerrain = rev == submittedRevision_ && baseDir == submittedBaseDir_ && shownOutput_ == submittedOutput_ &&
+                           !(quality == EvalQuality::Full && submittedQuality_ == EvalQuality::Preview);
+  // Only the brushed node changed (a sculpt or paint node selected or left): its maps come by a job of their own,
+  // once the worker is idle, so the terrain's job is not restarted and the terrain not uploaded again.
+  if (historyTicket_ == 0 && sameTerrain && brush != submittedBrush_) {
+    if (brush.empty()) {
+      submittedBrush_.clear();
+      terrain_.brushNode.clear();
+      terrain_.brushInput = terrain_.brushOutput = nullptr;
+    } else if (!scheduler_.status().busy && terrain_.revision == rev && terrain_.quality == EvalQuality::Full) {
+      submitBrushMaps(brush, baseDir);
+    }
+  }
+  if (historyTicket_ == 0 && !sameTerrain) {
     Document snapshot = document();
     snapshot.baseDir = baseDir;  // image paths resolve against the project's folder, as in `orogen generate`
     // What this revision's terrain comes from (a job, or the result cache), for the checks above.
@@ -386,16 +406,20 @@ bool EditorModel::update() {
       submittedBaseDir_ = baseDir;
       submittedOutput_ = shownOutput_;
       submittedBrush_ = brush;
-      if (brush.empty()) {  // no node is brushed: its maps are not kept (a cached terrain comes without them)
+      if (brush.empty()) {  // no node is brushed: its maps are not kept
         terrain_.brushNode.clear();
         terrain_.brushInput = terrain_.brushOutput = nullptr;
       }
       cancelled_ = false;
     };
-    if (quality == EvalQuality::Full && shownOutput_.empty() && brush.empty()) {  // the cache holds no node maps
+    if (quality == EvalQuality::Full && shownOutput_.empty()) {
       const CacheLookup found = showFromResultCache(snapshot, rev);
       if (found != CacheLookup::Missing) {  // on screen, or its saved heights on their way (pollHeightsRead)
         markSubmitted(std::make_shared<const Document>(snapshot));
+        // A cached terrain comes without the brushed node's maps: a maps job follows once it is shown.
+        submittedBrush_.clear();
+        terrain_.brushNode.clear();
+        terrain_.brushInput = terrain_.brushOutput = nullptr;
         reportedSerial_ = terrain().serial;
         return found == CacheLookup::Shown || changed;
       }
@@ -418,6 +442,25 @@ bool EditorModel::update() {
   }
   reportedSerial_ = terrain().serial;
   return changed;
+}
+
+// The brushed node's maps from a result's outputs (BrushLayout::first on): false if they are not there.
+bool EditorModel::takeBrushMaps(const BrushLayout& at, std::vector<std::shared_ptr<const Heightmap>>& outputs) {
+  if (at.ports.empty() || at.first + at.ports.size() > outputs.size()) return false;
+  terrain_.brushNode = at.ports.front().node;
+  terrain_.brushOutput = outputs[at.first];
+  terrain_.brushInput = at.ports.size() > 1 ? outputs[at.first + 1] : nullptr;
+  return true;
+}
+
+void EditorModel::submitBrushMaps(const std::vector<PortRef>& brush, const std::string& baseDir) {
+  Document snapshot = document();
+  snapshot.baseDir = baseDir;
+  // Full quality, as the terrain on screen: the upstream nodes come from the evaluation cache.
+  const std::uint64_t ticket = scheduler_.submit(std::move(snapshot), history_.revision(), EvalQuality::Full, lastEdit_, brush);
+  lastTicket_ = ticket;
+  brushLayout_[ticket] = {0, brush, true};
+  submittedBrush_ = brush;
 }
 
 void EditorModel::cancelEvaluation() {
@@ -448,14 +491,15 @@ std::vector<PortRef> EditorModel::brushPorts() const {
 
 void EditorModel::waitForTerrain() {
   (void)update();
-  // A history heights read that ends may submit an evaluation (a damaged file): one more round after it.
-  bool reading = true;
-  while (reading) {
-    reading = heightsRead_ != nullptr;
+  // A history heights read that ends may submit an evaluation (a damaged file), and a terrain shown may submit
+  // the brushed node's maps: one more round after each.
+  bool again = true;
+  while (again) {
+    const bool reading = heightsRead_ != nullptr;
     if (heightsRead_) heightsRead_->task.wait();
     scheduler_.waitIdle();
     (void)update();
-    reading = reading || heightsRead_ != nullptr;
+    again = reading || heightsRead_ != nullptr || scheduler_.status().busy;
   }
 }
 

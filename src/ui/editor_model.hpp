@@ -303,7 +303,12 @@ class EditorModel {
   struct BrushLayout {
     std::size_t first = 0;
     std::vector<PortRef> ports;
+    // A job for the maps alone (the node selected after its terrain was shown): its result leaves the terrain
+    // as it is (no new serial, nothing re-uploaded) and only fills in the brush maps.
+    bool mapsOnly = false;
   };
+  bool takeBrushMaps(const BrushLayout& at, std::vector<std::shared_ptr<const Heightmap>>& outputs);
+  void submitBrushMaps(const std::vector<PortRef>& brush, const std::string& baseDir);
   std::map<std::uint64_t, BrushLayout> brushLayout_;
   std::vector<PortRef> submittedBrush_;
   bool cancelled_ = false;

@@ -68,8 +68,7 @@ bool Viewport3D::updateTint(const Heightmap& mask, int x0, int y0, int x1, int y
 }
 
 void Viewport3D::clearTint() {
-  if (!fine_.hasTint()) return;
-  fine_.clearTint();
+  if (!fine_.clearTint()) return;
   frontKey_.reset();  // the whole picture is drawn again
   busy_ = true;
 }

@@ -477,9 +477,11 @@ TEST(EditorModel, ASelectedSculptNodesOwnMapsComeWithTheTerrain) {
   EXPECT_EQ(m.terrain().brushOutput, nullptr);
   const std::uint64_t key = m.terrain().contentKey;
   const float top = m.terrain().heightmap->at(16, 16);
+  const std::uint64_t serial = m.terrain().serial;
   m.select("sculpt");
   EXPECT_FALSE(m.brushPorts().empty());
   m.waitForTerrain();
+  EXPECT_EQ(m.terrain().serial, serial) << "selecting the node re-evaluated and re-showed the terrain";
   ASSERT_EQ(m.terrain().brushNode, "sculpt");
   ASSERT_NE(m.terrain().brushOutput, nullptr);
   ASSERT_NE(m.terrain().brushInput, nullptr);
@@ -497,6 +499,21 @@ TEST(EditorModel, ASelectedSculptNodesOwnMapsComeWithTheTerrain) {
   m.waitForTerrain();
   EXPECT_TRUE(m.terrain().brushNode.empty());
   EXPECT_EQ(m.terrain().contentKey, key);
+  EXPECT_EQ(m.terrain().serial, serial);
+  // An edit and its undo with the node selected: the undo's terrain comes from the result cache, its maps after it,
+  // and they are the current revision's.
+  m.select("sculpt");
+  m.waitForTerrain();
+  ASSERT_TRUE(m.execute(cmd::setParam("constant", "height", 0.5, cmd::Merge::Separate)));
+  m.waitForTerrain();
+  ASSERT_NE(m.terrain().brushInput, nullptr);
+  EXPECT_FLOAT_EQ(m.terrain().brushInput->at(16, 16), 0.5f);
+  ASSERT_TRUE(m.undo());
+  m.waitForTerrain();
+  EXPECT_EQ(m.terrain().revision, m.history().revision());
+  ASSERT_EQ(m.terrain().brushNode, "sculpt");
+  ASSERT_NE(m.terrain().brushInput, nullptr);
+  EXPECT_FLOAT_EQ(m.terrain().brushInput->at(16, 16), 0.25f) << "the maps of the terrain before the undo";
 }
 
 #ifdef OROGEN_HAVE_PROJECT_IO
