@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <deque>
 #include <thread>
+#include <pthread.h>
 #include <map>
 #include <mutex>
 #include <string_view>
@@ -104,9 +105,17 @@ struct Workers {
     }
   }
 };
+// Never destroyed: its threads wait in it until the process ends. A child made by fork() has none of those
+// threads, and the mutex may have been held by one of them: the child handler below abandons the inherited
+// state (its idle count would send jobs to threads that do not exist there, a hang) for a new, empty one.
+Workers* gWorkers = nullptr;
+std::once_flag gWorkersOnce;
 Workers& workers() {
-  static Workers* w = new Workers;  // never destroyed: its threads wait in it until the process ends
-  return *w;
+  std::call_once(gWorkersOnce, [] {
+    gWorkers = new Workers;
+    pthread_atfork(nullptr, nullptr, [] { gWorkers = new Workers; });  // the old one leaks: a few bytes
+  });
+  return *gWorkers;
 }
 }  // namespace
 
@@ -143,6 +152,9 @@ std::shared_ptr<const std::string> storeArrayImage(Heightmap map) {
 }
 
 void registerArrayImages() {
+  // fork() while another thread holds the registry's lock would leave it locked in the child for good.
+  pthread_atfork([] { arrayImages().mutex.lock(); }, [] { arrayImages().mutex.unlock(); },
+                 [] { arrayImages().mutex.unlock(); });
   io::registerImageLoader();
   ImageLoader files = imageLoader();
   setImageLoader([files](const ImageLoadRequest& req) -> Result<Heightmap> {
