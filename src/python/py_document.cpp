@@ -205,8 +205,12 @@ void setImage(PyDocument& d, const std::string& nodeName, const py::handle& arra
     throw py::value_error("set_image(): " + std::to_string(map.width()) + " columns at " + shortest(mpp) +
                           " m per pixel make a world " + shortest(worldMetres) + " m wide: must be between " +
                           shortest(kMinWorldMetres) + " and " + shortest(kMaxWorldMetres));
-  std::shared_ptr<const std::string> key = storeArrayImage(std::move(map));
   Node* target = d.doc.findNode(n->id);
+  // One array per image node: drop this document's hold on the node's previous one first, so the registry
+  // frees it (unless a Result's document still holds it) when the new one is stored.
+  const std::string& old = target->params.getText("path");
+  std::erase_if(d.arrays, [&](const std::shared_ptr<const std::string>& k) { return *k == old; });
+  std::shared_ptr<const std::string> key = storeArrayImage(std::move(map));
   check(target->params.setText("path", *key));
   check(target->params.set("fit", 0.0));  // auto: metres
   if (!metresPerPixel.is_none()) d.doc.terrain.sizeMetres = worldMetres;
