@@ -4,6 +4,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <deque>
+#include <limits>
 #include <thread>
 #include <pthread.h>
 #include <map>
@@ -24,6 +25,29 @@ void raise(const Error& e) {
   }
   if (e.kind() == Error::Kind::Usage) throw py::value_error(e.describe());
   throw std::runtime_error(e.describe());
+}
+
+void typeError(const py::handle& value, const std::string& name, const std::string& takes) {
+  throw py::type_error(name + ": expected " + takes + ", not " + std::string(Py_TYPE(value.ptr())->tp_name));
+}
+
+long long intArg(const py::handle& value, const std::string& name, const std::string& takes) {
+  if (PyBool_Check(value.ptr()) || !PyIndex_Check(value.ptr())) typeError(value, name, takes);
+  const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr()));
+  if (!index) throw py::error_already_set();
+  int overflow = 0;
+  const long long v = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+  if (overflow) return overflow > 0 ? std::numeric_limits<long long>::max() : std::numeric_limits<long long>::min();
+  return v;
+}
+
+double realArg(const py::handle& value, const std::string& name, const std::string& takes) {
+  PyObject* o = value.ptr();
+  const bool number = PyFloat_Check(o) || PyIndex_Check(o) || (Py_TYPE(o)->tp_as_number && Py_TYPE(o)->tp_as_number->nb_float);
+  if (PyBool_Check(o) || PyUnicode_Check(o) || PyBytes_Check(o) || !number) typeError(value, name, takes);
+  const double v = PyFloat_AsDouble(o);  // an int too large for a double: OverflowError
+  if (v == -1.0 && PyErr_Occurred()) throw py::error_already_set();
+  return v;
 }
 
 namespace {

@@ -204,11 +204,12 @@ class Document:
         after "--set NODE.KEY=VALUE: "), naming the node, the key and the allowed range. The terrain keys of
         get() are set the same way (terrain.seed, terrain.width, ...)."""
 
-    def set_image(self, node: str, array: npt.ArrayLike, metres_per_pixel: Optional[float] = 30.0) -> None:
+    def set_image(self, node: str, array: npt.ArrayLike, metres_per_pixel: Optional[float] = ...) -> None:
         """Feeds an H x W array of heights in metres (a DEM read with GDAL or rasterio) to image node `node`
         instead of a file: it is copied once, as float32 (fit set to auto); the node resamples it to the terrain's size as it
-        does a file (fit=auto: metres / max_height). metres_per_pixel (if not None) sets the terrain's world
-        size to (W - 1) * metres_per_pixel, so the DEM keeps its scale. A document saved afterwards names the
+        does a file (fit=auto: metres / max_height). metres_per_pixel must be given: a number sets the terrain's
+        world size to (W - 1) * metres_per_pixel, so the DEM keeps its scale; None keeps the world size. Each
+        call replaces the node's previous array. A document saved afterwards names the
         array as "python-array:..." (it cannot be loaded elsewhere). ValueError for a node that is not an
         image node, an array that is not 2-D, smaller than 2 x 2, larger than 16385 on a side, or holds a
         non-finite value."""
@@ -218,7 +219,7 @@ class Document:
         size: Union[None, int, Tuple[int, int], str] = None,
         seed: Optional[int] = None,
         threads: int = 0,
-        outputs: Optional[Sequence[str]] = None,
+        outputs: Union[None, str, Sequence[str]] = None,
         window: Optional[Tuple[int, int, int, int]] = None,
         progress: Optional[Callable[[float, str], None]] = None,
     ) -> Result:
@@ -258,7 +259,7 @@ def export(
     default: 16 for PNG/TIFF/RAW, 32 for EXR), 8 or 16 for PNG, 16 or 32 (float metres) for TIFF, 32 for EXR.
     normalise: "minmax" (integer formats span the lowest..highest point) or "range" (0..max height).
     From a Result the file and its sidecar (document included, so `orogen verify` checks it) equal the
-    CLI's for the same document, size and seed. From an array (metres) give metres_per_pixel (default 1) and
+    CLI's for the same document, size and seed. From an array (metres) give metres_per_pixel (ValueError without it) and
     optionally max_height (default: the array's highest point). Returns {"path", "sidecar", "warnings"}.
     ValueError for bad options (the CLI's message), RuntimeError when the file cannot be written."""
 

@@ -40,6 +40,14 @@ inline void check(const Status& st) {
   if (!st) raise(st.error());
 }
 
+// Arguments of the wrong Python type: TypeError "NAME: expected TAKES, not TYPE" instead of pybind's
+// "Unable to cast Python instance". intArg takes an int or NumPy integer (not bool); one beyond the range of
+// long long saturates, so the caller's range check names the allowed range. realArg takes an int, float or
+// NumPy number (not bool or str).
+[[noreturn]] void typeError(const py::handle& value, const std::string& name, const std::string& takes);
+long long intArg(const py::handle& value, const std::string& name, const std::string& takes);
+double realArg(const py::handle& value, const std::string& name, const std::string& takes);
+
 // A document as Python holds it: the core's Document, the project's view settings, and the arrays it was
 // given through set_image() (their keys in the in-memory image registry, dropped with the document).
 struct PyDocument {

@@ -198,10 +198,13 @@ void setImage(PyDocument& d, const std::string& nodeName, const py::handle& arra
   if (n->typeName() != "image")
     throw py::value_error("node '" + n->id + "' is a " + std::string(n->typeName()) +
                           " node: set_image() feeds image nodes only");
-  const double mpp = metresPerPixel.is_none() ? 1.0 : metresPerPixel.cast<double>();
+  if (metresPerPixel.is(py::ellipsis()))  // not given: the old default (30 m) set a world size silently
+    throw py::value_error("set_image(): give metres_per_pixel: the array's metres per pixel (None keeps the world size)");
+  const bool keepSize = metresPerPixel.is_none();
+  const double mpp = keepSize ? 1.0 : realArg(metresPerPixel, "metres_per_pixel", "a number of metres or None");
   Heightmap map = mapFromArray(array, mpp, 0.0, "set_image()");
   const double worldMetres = mpp * double(map.width() - 1);
-  if (!metresPerPixel.is_none() && !(worldMetres >= kMinWorldMetres && worldMetres <= kMaxWorldMetres))
+  if (!keepSize && !(worldMetres >= kMinWorldMetres && worldMetres <= kMaxWorldMetres))
     throw py::value_error("set_image(): " + std::to_string(map.width()) + " columns at " + shortest(mpp) +
                           " m per pixel make a world " + shortest(worldMetres) + " m wide: must be between " +
                           shortest(kMinWorldMetres) + " and " + shortest(kMaxWorldMetres));
@@ -213,7 +216,7 @@ void setImage(PyDocument& d, const std::string& nodeName, const py::handle& arra
   std::shared_ptr<const std::string> key = storeArrayImage(std::move(map));
   check(target->params.setText("path", *key));
   check(target->params.set("fit", 0.0));  // auto: metres
-  if (!metresPerPixel.is_none()) d.doc.terrain.sizeMetres = worldMetres;
+  if (!keepSize) d.doc.terrain.sizeMetres = worldMetres;
   d.arrays.push_back(std::move(key));
 }
 
@@ -325,7 +328,7 @@ void defineDocument(py::module_& m) {
       .def("get", &getValue, py::arg("key"), "The value of \"NODE.KEY\" (or \"terrain.KEY\"), typed as Param.value.")
       .def("set", &setValue, py::arg("key"), py::arg("value"),
            "Sets \"NODE.KEY\" as `orogen generate --set NODE.KEY=VALUE` does; ValueError with the CLI's message.")
-      .def("set_image", &setImage, py::arg("node"), py::arg("array"), py::arg("metres_per_pixel") = 30.0,
+      .def("set_image", &setImage, py::arg("node"), py::arg("array"), py::arg("metres_per_pixel") = py::ellipsis(),
            "Feeds an H x W array of heights in metres to image node `node` instead of a file.")
       .def("__repr__", [](const PyDocument& d) {
         return "<orogen.Document " + std::to_string(d.doc.terrain.width) + "x" + std::to_string(d.doc.terrain.height) +

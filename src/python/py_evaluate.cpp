@@ -36,15 +36,16 @@ std::shared_ptr<const Heightmap> inMetres(const Heightmap& map, RowRunner& rows)
 
 void applySize(Document& doc, const py::object& size) {
   if (size.is_none()) return;
+  static const std::string kTakes = "N, (width, height), \"WxH\" or an engine preset";
   std::string text;
-  if (py::isinstance<py::int_>(size)) text = py::str(size).cast<std::string>();
-  else if (py::isinstance<py::str>(size)) text = size.cast<std::string>();
+  if (py::isinstance<py::str>(size)) text = size.cast<std::string>();
   else if (py::isinstance<py::tuple>(size) || py::isinstance<py::list>(size)) {
-    const auto wh = size.cast<std::vector<long long>>();
-    if (wh.size() != 2) throw py::value_error("size: expected N, (width, height), \"WxH\" or an engine preset");
-    text = std::to_string(wh[0]) + "x" + std::to_string(wh[1]);
+    const py::sequence wh = py::reinterpret_borrow<py::sequence>(size);
+    if (wh.size() != 2) throw py::value_error("size: expected " + kTakes);
+    text = std::to_string(intArg(wh[0], "size", "whole numbers (width, height)")) + "x" +
+           std::to_string(intArg(wh[1], "size", "whole numbers (width, height)"));
   } else {
-    throw py::value_error("size: expected N, (width, height), \"WxH\" or an engine preset");
+    text = std::to_string(intArg(size, "size", kTakes));
   }
   auto s = parseTerrainSize(text);
   if (!s) throw py::value_error("--size " + s.error().message());
@@ -56,19 +57,34 @@ void applySeed(Document& doc, const py::object& seed) {
   if (seed.is_none()) return;
   const std::string text = py::str(seed).cast<std::string>();
   long long v = -1;
-  if (!py::isinstance<py::int_>(seed) || py::isinstance<py::bool_>(seed) || (v = seed.cast<long long>()) < 0 ||
-      v > 4294967295LL)
+  if (PyBool_Check(seed.ptr()) || !PyIndex_Check(seed.ptr()) || (v = intArg(seed, "seed", "")) < 0 || v > 4294967295LL)
     throw py::value_error("--seed " + text + ": must be a whole number between 0 and 4294967295");
   doc.terrain.seed = std::uint32_t(v);
 }
 
 namespace {
 
+// outputs=: one text or a list (tuple) of texts.
+std::vector<std::string> outputTexts(const py::object& outputs) {
+  static const std::string kTakes = "\"NODE:PORT\" or a list of them";
+  if (py::isinstance<py::str>(outputs)) return {outputs.cast<std::string>()};
+  if (!py::isinstance<py::tuple>(outputs) && !py::isinstance<py::list>(outputs)) typeError(outputs, "outputs", kTakes);
+  std::vector<std::string> texts;
+  for (const py::handle& v : outputs) {
+    if (!py::isinstance<py::str>(v)) typeError(v, "outputs", kTakes);
+    texts.push_back(v.cast<std::string>());
+  }
+  return texts;
+}
+
 TileRect windowOf(const Document& doc, const py::object& window) {
   if (window.is_none()) return {};
-  const auto w = window.cast<std::vector<long long>>();
+  static const std::string kTakes = "(x0, y0, width, height) in samples";
+  if (!py::isinstance<py::tuple>(window) && !py::isinstance<py::list>(window)) typeError(window, "window", kTakes);
+  std::vector<long long> w;
+  for (const py::handle& v : window) w.push_back(intArg(v, "window", kTakes));
   const long long W = doc.terrain.width, H = doc.terrain.height;
-  if (w.size() != 4 || w[0] < 0 || w[1] < 0 || w[2] < kMinSize || w[3] < kMinSize || w[0] + w[2] > W || w[1] + w[3] > H)
+  if (w.size() != 4 || w[0] < 0 || w[1] < 0 || w[2] < kMinSize || w[3] < kMinSize || w[0] > W - w[2] || w[1] > H - w[3])
     throw py::value_error("window: expected (x0, y0, width, height) in samples, at least 2 x 2, inside the " +
                           std::to_string(W) + "x" + std::to_string(H) + " world");
   return {int(w[0]), int(w[1]), int(w[2]), int(w[3])};
@@ -90,7 +106,7 @@ PyResult evaluateDocument(const PyDocument& d, const py::object& size, const py:
   eo.window = windowOf(doc, window);
   if (eo.window.width > 0) out.window = eo.window;
   if (!outputs.is_none())
-    for (const std::string& text : outputs.cast<std::vector<std::string>>()) {
+    for (const std::string& text : outputTexts(outputs)) {
       auto ref = doc.findOutput(text);
       if (!ref) throw py::value_error("outputs: " + text + ": " + ref.error().message());
       if (!doc.findNode(ref->node)->enabled) throw py::value_error("outputs: " + text + ": node '" + ref->node + "' is disabled");

@@ -2,6 +2,7 @@
 // export options and checks, the same render request) on Results or NumPy arrays.
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -47,7 +48,8 @@ py::dict exportHeights(const py::handle& heights, const std::string& path, const
                        const std::string& normalise, bool flipY, bool bigEndian, int meshResolution, double meshError,
                        int pngCompression, bool sidecar, const py::object& metresPerPixel, const py::object& maxHeight) {
   const io::ExportFormat format = take(io::exportFormatFor(path));
-  const int b = bits.is_none() ? 0 : bits.cast<int>();
+  const long long bitsArg = bits.is_none() ? 0 : intArg(bits, "bits", "8, 16, 32 or None (the format's default)");
+  const int b = int(std::clamp<long long>(bitsArg, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
   check(tasks::checkExportFormatOptions(format, b, bigEndian, meshError));
   if (pngCompression < 0 || pngCompression > 9)
     throw py::value_error("--png-compression " + std::to_string(pngCompression) + ": must be between 0 and 9");
@@ -66,8 +68,10 @@ py::dict exportHeights(const py::handle& heights, const std::string& path, const
     const PyDocument& d = r->document;
     opt = tasks::documentExportOptions(d.doc, d.view ? &*d.view : nullptr, OROGEN_VERSION, sidecar);
   } else {
-    const double mpp = metresPerPixel.is_none() ? 1.0 : metresPerPixel.cast<double>();
-    const double top = maxHeight.is_none() ? 0.0 : maxHeight.cast<double>();
+    if (metresPerPixel.is_none())
+      throw py::value_error("export(): give metres_per_pixel with an array (a Result carries its own)");
+    const double mpp = realArg(metresPerPixel, "metres_per_pixel", "a number of metres");
+    const double top = maxHeight.is_none() ? 0.0 : realArg(maxHeight, "max_height", "a number of metres or None");
     if (!maxHeight.is_none() && !(top >= kMinMaxHeightMetres && top <= kMaxMaxHeightMetres))
       throw py::value_error("max_height " + number(top) + ": must be between 0.01 and 100000 metres");
     map = std::make_shared<const Heightmap>(mapFromArray(heights, mpp, top, "export()"));
@@ -119,7 +123,7 @@ py::object analyzeHeights(const py::handle& heights, const py::object& metresPer
     throw py::value_error("--threads " + std::to_string(threads) + ": must be between 0 (all cores) and " + std::to_string(kMaxThreads));
   if (!resultOf(heights) && metresPerPixel.is_none())
     throw py::value_error("analyze(): give metres_per_pixel with an array (a Result carries its own)");
-  const double mpp = metresPerPixel.is_none() ? 1.0 : metresPerPixel.cast<double>();
+  const double mpp = metresPerPixel.is_none() ? 1.0 : realArg(metresPerPixel, "metres_per_pixel", "a number of metres");
   const Terrain t = terrainOf(heights, mpp, "analyze()");
   std::optional<Terrain> ref;
   if (!reference.is_none()) ref = terrainOf(reference, t.map->spacingMetres(), "analyze(reference=...)");

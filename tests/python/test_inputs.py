@@ -35,5 +35,70 @@ class SetImage(unittest.TestCase):
         self.assertEqual(r.heights.shape, (65, 65))
 
 
+class ArgumentTypes(unittest.TestCase):
+    def test_outputs_takes_one_text(self):
+        doc = orogen.Document.preset("alpine")
+        r = doc.evaluate(size=65, outputs="ridges")
+        self.assertEqual(list(r.outputs), ["ridges"])
+        with self.assertRaisesRegex(TypeError, r"^outputs: expected .* not int$"):
+            doc.evaluate(size=65, outputs=[3])
+
+    def test_wrong_types_name_the_argument(self):
+        doc = orogen.Document.preset("alpine")
+        a = np.zeros((9, 9))
+        with tempfile.TemporaryDirectory() as d:
+            png = os.path.join(d, "a.png")
+            cases = [
+                ("size", lambda: doc.evaluate(size=(1.5, 2))),
+                ("size", lambda: doc.evaluate(size=65.0)),
+                ("window", lambda: doc.evaluate(size=65, window="abc")),
+                ("window", lambda: doc.evaluate(size=65, window=(0, 0, 8.5, 8))),
+                ("bits", lambda: orogen.export(a, png, bits="16", metres_per_pixel=1)),
+                ("metres_per_pixel", lambda: orogen.export(a, png, metres_per_pixel="x")),
+                ("max_height", lambda: orogen.export(a, png, metres_per_pixel=1, max_height="x")),
+                ("metres_per_pixel", lambda: orogen.analyze(a, metres_per_pixel="x")),
+                ("metres_per_pixel", lambda: orogen.Document.from_xml(IMAGE_DOC).set_image("dem", a, metres_per_pixel="x")),
+            ]
+            for name, call in cases:
+                with self.subTest(name), self.assertRaisesRegex(TypeError, "^" + name + ": expected "):
+                    call()
+
+    def test_huge_ints_are_out_of_range(self):
+        doc = orogen.Document.preset("alpine")
+        with self.assertRaisesRegex(ValueError, r"^window: expected \(x0, y0, width, height\)"):
+            doc.evaluate(size=65, window=(0, 0, 2**70, 8))
+        with self.assertRaisesRegex(ValueError, r"^--size "):
+            doc.evaluate(size=2**70)
+        with self.assertRaisesRegex(ValueError, r"^--seed "):
+            doc.evaluate(size=65, seed=2**70)
+        with self.assertRaisesRegex(ValueError, r"^--bits "):
+            orogen.export(np.zeros((9, 9)), "never.png", bits=2**70, metres_per_pixel=1)
+
+    def test_numpy_numbers_are_taken(self):
+        doc = orogen.Document.from_xml(IMAGE_DOC)
+        doc.set_image("dem", np.ones((65, 65)), metres_per_pixel=np.float32(30))
+        r = doc.evaluate(size=np.int64(65), seed=np.uint32(3), window=[np.int64(0), 0, 9, 9])
+        self.assertEqual(r.heights.shape, (9, 9))
+
+
+class MetresPerPixel(unittest.TestCase):
+    def test_arrays_need_it(self):
+        a = np.zeros((9, 9))
+        with tempfile.TemporaryDirectory() as d:
+            with self.assertRaisesRegex(ValueError, "metres_per_pixel"):
+                orogen.export(a, os.path.join(d, "a.png"))
+            self.assertFalse(os.listdir(d))
+        doc = orogen.Document.from_xml(IMAGE_DOC)
+        with self.assertRaisesRegex(ValueError, "metres_per_pixel"):
+            doc.set_image("dem", a)
+        doc.set_image("dem", a, metres_per_pixel=None)  # None: keep the world size
+        self.assertEqual(doc.world_size, 1000)
+
+    def test_a_result_carries_it(self):
+        r = orogen.Document.preset("alpine").evaluate(size=65)
+        with tempfile.TemporaryDirectory() as d:
+            self.assertTrue(os.path.exists(orogen.export(r, os.path.join(d, "a.png"))["sidecar"]))
+
+
 if __name__ == "__main__":
     unittest.main()
