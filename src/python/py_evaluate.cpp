@@ -160,11 +160,15 @@ PyResult evaluateDocument(const PyDocument& d, const py::object& size, const py:
 py::object colourArray(PyResult& r) {
   const Document& doc = r.document.doc;
   if (doc.materials.empty()) return py::none();
-  if (!r.colour) {
-    py::gil_scoped_release release;
-    const std::vector<const Heightmap*> masks = layerMasks(doc, r.result.outputs, r.firstMask);
-    r.colour = std::make_shared<const std::vector<float>>(
-        materialAlbedo(doc.materials, doc.terrain, *r.result.heightmap, masks, r.threads));
+  if (!r.colour) {  // checked and assigned under the GIL: two threads may compute it, one result is kept
+    std::shared_ptr<const std::vector<float>> colour;
+    {
+      py::gil_scoped_release release;
+      const std::vector<const Heightmap*> masks = layerMasks(doc, r.result.outputs, r.firstMask);
+      colour = std::make_shared<const std::vector<float>>(
+          materialAlbedo(doc.materials, doc.terrain, *r.result.heightmap, masks, r.threads));
+    }
+    if (!r.colour) r.colour = std::move(colour);
   }
   auto* holder = new std::shared_ptr<const std::vector<float>>(r.colour);
   py::capsule base(holder, [](void* p) { delete static_cast<std::shared_ptr<const std::vector<float>>*>(p); });

@@ -228,6 +228,7 @@ py::array renderDocument(const PyDocument& d, int width, int height, const py::o
       std::string text = py::isinstance<py::bool_>(v) ? (v.cast<bool>() ? "true" : "false") : py::str(v).cast<std::string>();
       if (Status st = setViewField(view, *f, text); !st) throw py::value_error("--view " + name + ": " + st.error().message());
     }
+  const bool cameraGiven = !camera.is_none();  // read here: the work below runs without the GIL
   EvalOptions eo;
   eo.threads = threads;
   eo.outputs = tasks::renderOutputs(doc);
@@ -238,7 +239,7 @@ py::array renderDocument(const PyDocument& d, int width, int height, const py::o
     auto result = evaluate(doc, eo);
     if (!result) return std::move(result).error();
     const render::RenderRequest req =
-        tasks::renderRequest(doc, *result, 0, view, !camera.is_none(), width, height, threads);
+        tasks::renderRequest(doc, *result, 0, view, cameraGiven, width, height, threads);
     auto ctx = render::Context::create({});
     if (!ctx) return std::move(ctx).error();
     try {

@@ -100,5 +100,29 @@ class MetresPerPixel(unittest.TestCase):
             self.assertTrue(os.path.exists(orogen.export(r, os.path.join(d, "a.png"))["sidecar"]))
 
 
+class Threads(unittest.TestCase):
+    def test_colour_read_from_threads_at_once(self):
+        import threading
+        doc = orogen.Document.preset("alpine")
+        for _ in range(5):
+            r = doc.evaluate(size=257)
+            got = [None] * 8
+            start = threading.Barrier(len(got))
+
+            def read(i):
+                start.wait()
+                got[i] = r.colour
+
+            threads = [threading.Thread(target=read, args=(i,)) for i in range(len(got))]
+            for t in threads:
+                t.start()
+            for t in threads:
+                t.join()
+            # one computed colour is kept: every reader sees the same buffer
+            addresses = {g.__array_interface__["data"][0] for g in got}
+            self.assertEqual(len(addresses), 1)
+            self.assertEqual(r.colour.__array_interface__["data"][0], addresses.pop())
+
+
 if __name__ == "__main__":
     unittest.main()
