@@ -13,6 +13,7 @@
 #include "core/parallel.hpp"
 #include "core/terrain_size.hpp"
 #include "py_common.hpp"
+#include "tasks/memory_check.hpp"
 
 namespace orogen::python {
 namespace {
@@ -116,6 +117,9 @@ PyResult evaluateDocument(const PyDocument& d, const py::object& size, const py:
   const std::size_t firstMask = eo.outputs.size();
   for (PortRef& m : materialMaskOutputs(doc)) eo.outputs.push_back(std::move(m));
 
+  // As the CLI: refuse work that does not fit (RuntimeError with its text) rather than fail midway or wake the
+  // OOM killer. 4 bytes a sample on top: the heights in metres, a map of their own.
+  check(tasks::checkMemory(doc, eo, 4.0));
   CancelToken cancel;
   Progress state;
   eo.cancel = &cancel;

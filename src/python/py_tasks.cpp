@@ -15,6 +15,7 @@
 #include "tasks/analysis_json.hpp"
 #include "tasks/compare_json.hpp"
 #include "tasks/export_options.hpp"
+#include "tasks/memory_check.hpp"
 
 #if defined(OROGEN_HAVE_RENDER)
 #include "render/context.hpp"
@@ -232,6 +233,7 @@ py::array renderDocument(const PyDocument& d, int width, int height, const py::o
   EvalOptions eo;
   eo.threads = threads;
   eo.outputs = tasks::renderOutputs(doc);
+  check(tasks::checkMemory(doc, eo, 0));  // as `orogen render`: the evaluation's own memory
   CancelToken cancel;
   eo.cancel = &cancel;
   render::RenderResult rendered;

@@ -3,7 +3,7 @@
 if(NOT TARGET orogen_python)
   return()
 endif()
-foreach(name api bits cancel fork inputs leak speed)
+foreach(name api bits cancel fork inputs leak memory speed)
   add_test(NAME python.${name}
            COMMAND ${OROGEN_PYTHON_EXECUTABLE} -m unittest -v test_${name}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

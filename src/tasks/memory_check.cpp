@@ -1,11 +1,11 @@
-#include "app/memory_check.hpp"
+#include "tasks/memory_check.hpp"
 
 #include <algorithm>
 #include <string>
 
 #include "core/system_memory.hpp"
 
-namespace orogen::app {
+namespace orogen::tasks {
 
 double exportBytesPerSample(const std::filesystem::path& file) {
   std::string ext = file.extension().string();
@@ -51,4 +51,4 @@ Status checkMemory(const Document& doc, const EvalOptions& eo, double exportByte
                (window ? "): try more tiles or a smaller --tile-size" : "): try a smaller --size"));
 }
 
-}  // namespace orogen::app
+}  // namespace orogen::tasks
