@@ -226,7 +226,10 @@ class Tasks(unittest.TestCase):
         try:
             image = orogen.render(doc, 64, 48, camera=(-45, 35, 0), size=65)
         except RuntimeError as e:
-            if "without the renderer" in str(e) or "Vulkan" in str(e) or "GPU" in str(e):
+            # no device here only (render/context.hpp kNoDriverHint, "no suitable Vulkan device"): any other
+            # Vulkan error is a failure
+            if str(e).startswith(("this orogen module was built without the renderer", "no Vulkan driver found",
+                                  "no suitable Vulkan device")):
                 self.skipTest(str(e))
             raise
         self.assertEqual(image.shape, (48, 64, 3))

@@ -14,8 +14,7 @@ FBM_NODES = 40  # chained fBm nodes: ~0.1 s each at 4097^2 on 2 cores, every one
 
 
 def long_document():
-    """A 4097^2 document of nodes that check the core's cancel token every block of rows (the stream-power and
-    fill nodes check it less often: their latency is theirs, see docs/python.md)."""
+    """A 4097^2 document of nodes that check the core's cancel token every block of rows."""
     nodes = []
     for i in range(FBM_NODES):
         link = f' input="f{i - 1}"' if i else ""
@@ -31,25 +30,39 @@ def long_document():
         return orogen.Document.load(path)
 
 
-class Cancel(unittest.TestCase):
-    def test_keyboard_interrupt_cancels_a_4097_evaluation(self):
-        doc = long_document()
-        sent = {}
+def interrupt_at(doc, fraction, **evaluate_args):
+    """Ctrl+C (_thread.interrupt_main) sent from the progress callback once the evaluation is `fraction` done
+    (not after a fixed sleep, which depends on the machine's speed); returns (latency s, fraction sent at)."""
+    sent = {}
 
-        def interrupt():
-            time.sleep(1.0)
-            sent["t"] = time.perf_counter()
+    def progress(f, node):
+        if f >= fraction and "t" not in sent:
+            sent["t"], sent["f"] = time.perf_counter(), f
             _thread.interrupt_main()
 
-        threading.Thread(target=interrupt, daemon=True).start()
-        t0 = time.perf_counter()
-        with self.assertRaises(KeyboardInterrupt):
-            doc.evaluate()
+    try:
+        doc.evaluate(progress=progress, **evaluate_args)
+    except KeyboardInterrupt:
         latency = time.perf_counter() - sent["t"]
-        print(f"\ncancel latency: {latency * 1000:.1f} ms (after {sent['t'] - t0:.2f} s of a 4097^2 evaluation)")
-        self.assertLessEqual(latency, LIMIT_S)
+        return latency, sent["f"]
+    raise AssertionError(f"the evaluation finished: no KeyboardInterrupt (sent: {sent})")
+
+
+class Cancel(unittest.TestCase):
+    def check(self, what, doc, **evaluate_args):
+        for fraction in (0.3, 0.7):
+            latency, f = interrupt_at(doc, fraction, **evaluate_args)
+            print(f"\n{what}: cancel latency {latency * 1000:.1f} ms (sent at {f:.2f} of the evaluation)")
+            self.assertLessEqual(latency, LIMIT_S)
         # The module still works afterwards.
         self.assertEqual(doc.evaluate(size=33).heights.shape, (33, 33))
+
+    def test_keyboard_interrupt_cancels_a_4097_evaluation(self):
+        self.check("4097^2 fBm chain", long_document())
+
+    def test_keyboard_interrupt_cancels_eroded_alps_2049(self):
+        # stream power checks its cancel within ~25 ms (commit ff0e36c, bench/cancel_latency.py)
+        self.check("eroded-alps 2049^2", orogen.Document.preset("eroded-alps"), size=2049)
 
     def test_other_threads_run_while_it_evaluates(self):
         ticks = []
