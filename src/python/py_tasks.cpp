@@ -65,6 +65,10 @@ py::dict exportHeights(const py::handle& heights, const std::string& path, const
   if (const PyResult* r = resultOf(heights)) {
     if (!metresPerPixel.is_none() || !maxHeight.is_none())
       throw py::value_error("export(): a Result carries its metres_per_pixel and max_height: give them for arrays only");
+    if (r->window)  // its sidecar would record the whole world's document and size (`orogen verify` rejects it)
+      throw py::value_error("export(): a Result evaluated with window= cannot be exported with a sidecar: use "
+                            "`orogen generate --tiles` for tiles, or export(np.asarray(r.heights), path, "
+                            "metres_per_pixel=r.metres_per_pixel)");
     map = r->result.heightmap;
     const PyDocument& d = r->document;
     opt = tasks::documentExportOptions(d.doc, d.view ? &*d.view : nullptr, OROGEN_VERSION, sidecar);

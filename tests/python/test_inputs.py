@@ -94,6 +94,14 @@ class MetresPerPixel(unittest.TestCase):
         doc.set_image("dem", a, metres_per_pixel=None)  # None: keep the world size
         self.assertEqual(doc.world_size, 1000)
 
+    def test_a_windowed_result_is_not_exported_as_the_world(self):
+        r = orogen.Document.preset("alpine").evaluate(size=65, window=(8, 8, 17, 17))
+        with tempfile.TemporaryDirectory() as d:
+            with self.assertRaisesRegex(ValueError, "window="):
+                orogen.export(r, os.path.join(d, "w.png"))
+            self.assertFalse(os.listdir(d))
+            orogen.export(np.asarray(r.heights), os.path.join(d, "w.png"), metres_per_pixel=r.metres_per_pixel)
+
     def test_a_result_carries_it(self):
         r = orogen.Document.preset("alpine").evaluate(size=65)
         with tempfile.TemporaryDirectory() as d:
