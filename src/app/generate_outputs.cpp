@@ -96,7 +96,8 @@ Status writeOutputs(const GenerateArgs& a, const GeneratePlan& plan, const Evalu
       const ViewSettings view = plan.loaded.view ? *plan.loaded.view : ViewSettings{};
       std::vector<float> albedo;
       if (plan.wantLayers)
-        albedo = layerAlbedo(doc.materials, layerWeights, doc.terrain.seed, map.spacingMetres(), plan.loaded.threads);
+        albedo = layerAlbedo(doc.materials, layerWeights, doc.terrain.seed, map.spacingMetres(), plan.loaded.threads,
+                             map.originX(), map.originY());
       return exported(io::exportColourMap(map, a.colourMap, view, a.colourMapLit, &rows, opt.sidecar,
                                           opt.seaLevelMetres, albedo));
     });

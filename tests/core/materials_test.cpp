@@ -363,6 +363,38 @@ TEST(MaterialMasks, OutputsAndPointersFollowTheLayers) {
   EXPECT_EQ(layerMasks(d, {}, 0), std::vector<const Heightmap*>(4, nullptr));
 }
 
+// A window of the world (a tile, Python's window=) is coloured as the world is there: the tint's noise is sampled
+// at world positions, not from the window's corner.
+TEST(MaterialAlbedo, AWindowsColourIsTheWorldsThere) {
+  Document d = testutil::oneNode("fbm", 65, 65);
+  MaterialLayer a = layer("a"), b = layer("b");
+  a.tint = 0.5f;
+  a.noiseScaleMetres = 20.0f;
+  b.tint = 0.3f;
+  b.slopeMinDegrees = 10.0f;
+  d.materials = {a, b};
+  auto whole = evaluate(d);
+  ASSERT_TRUE(whole) << whole.error().describe();
+  const std::vector<float> all = materialAlbedo(d.materials, d.terrain, *whole->heightmap, {});
+  EvalOptions opt;
+  opt.window = TileRect{17, 9, 30, 40};
+  auto part = evaluate(d, opt);
+  ASSERT_TRUE(part) << part.error().describe();
+  const Heightmap& m = *part->heightmap;
+  ASSERT_EQ(m.originX(), 17);
+  const std::vector<float> win = materialAlbedo(d.materials, d.terrain, m, {});
+  // Slopes at the window's edge see one side only: compare its interior.
+  double worst = 0.0;
+  for (int y = 1; y + 1 < m.height(); ++y)
+    for (int x = 1; x + 1 < m.width(); ++x)
+      for (int k = 0; k < 3; ++k) {
+        const float v = win[(std::size_t(y) * std::size_t(m.width()) + std::size_t(x)) * 3 + std::size_t(k)];
+        const float w = all[(std::size_t(y + 9) * 65 + std::size_t(x + 17)) * 3 + std::size_t(k)];
+        worst = std::max(worst, double(std::abs(v - w)));
+      }
+  EXPECT_LT(worst, 1e-6) << "the window's tint starts again at its corner";
+}
+
 TEST(MaterialAttributes, WriteOnlyNonDefaultsAndReadThemBack) {
   MaterialLayer m = layer("scree");
   m.colour = {0.29f, 0.45f, 0.2f};

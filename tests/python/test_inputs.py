@@ -102,6 +102,14 @@ class MetresPerPixel(unittest.TestCase):
             self.assertFalse(os.listdir(d))
             orogen.export(np.asarray(r.heights), os.path.join(d, "w.png"), metres_per_pixel=r.metres_per_pixel)
 
+    def test_a_windows_colour_is_the_worlds_there(self):
+        doc = orogen.Document.preset("alpine")
+        whole = doc.evaluate(size=129).colour
+        part = doc.evaluate(size=129, window=(40, 24, 33, 41)).colour
+        self.assertEqual(part.shape, (41, 33, 3))
+        # The interior: slopes at the window's edge see one side only.
+        np.testing.assert_allclose(part[1:-1, 1:-1], whole[25:64, 41:72], atol=1e-6)
+
     def test_a_result_carries_it(self):
         r = orogen.Document.preset("alpine").evaluate(size=65)
         with tempfile.TemporaryDirectory() as d:

@@ -308,11 +308,11 @@ std::vector<float> materialAlbedo(std::span<const MaterialLayer> layers, const T
                                   const Heightmap& height, std::span<const Heightmap* const> masks, int threads) {
   if (layers.empty()) return {};
   const LayerWeights w = computeLayerWeights(layers, terrain, height, masks, threads);
-  return layerAlbedo(layers, w, terrain.seed, height.spacingMetres(), threads);
+  return layerAlbedo(layers, w, terrain.seed, height.spacingMetres(), threads, height.originX(), height.originY());
 }
 
 std::vector<float> layerAlbedo(std::span<const MaterialLayer> layers, const LayerWeights& weights,
-                               std::uint32_t seed, double spacingMetres, int threads) {
+                               std::uint32_t seed, double spacingMetres, int threads, int originX, int originY) {
   assert(std::size_t(weights.layers) == layers.size() && "layerAlbedo: weights of other layers");
   const int w = weights.width, h = weights.height;
   const std::size_t n = std::size_t(w) * std::size_t(h);
@@ -332,7 +332,8 @@ std::vector<float> layerAlbedo(std::span<const MaterialLayer> layers, const Laye
           float f = 1.0f;
           if (m.tint > 0.0f) {
             const double s = 1.0 / (8.0 * std::max(double(m.noiseScaleMetres), 1e-3));
-            f = 1.0f + m.tint * (2.0f * fbm(seeds[l], double(x) * spacingMetres * s, double(y) * spacingMetres * s) - 1.0f);
+            f = 1.0f + m.tint * (2.0f * fbm(seeds[l], double(x + originX) * spacingMetres * s,
+                                            double(y + originY) * spacingMetres * s) - 1.0f);
           }
           for (int k = 0; k < 3; ++k) c[k] += wl * std::clamp(m.colour[std::size_t(k)] * f, 0.0f, 1.0f);
         }

@@ -117,12 +117,14 @@ LayerWeights cropWeights(const LayerWeights& w, int x0, int y0, int width, int h
 // The albedo (linear RGB 0..1, 3 floats per sample, row-major) of the weights: sum_l w_l * colour_l, each
 // layer's colour varied by its tint: colour * (1 + tint * (2 n - 1)), clamped to 0..1, where n is a
 // low-frequency fbm (features of 8 * noiseScaleMetres) seeded by `seed` and the layer's name.
-// `spacingMetres`: metres between samples (Heightmap::spacingMetres()).
+// `spacingMetres`: metres between samples (Heightmap::spacingMetres()); `originX`, `originY`: the world sample
+// of the weights' first one (Heightmap::originX/Y(): a tile or window), so a tile's tint is the world's there.
 std::vector<float> layerAlbedo(std::span<const MaterialLayer> layers, const LayerWeights& weights,
-                               std::uint32_t seed, double spacingMetres, int threads = 0);
+                               std::uint32_t seed, double spacingMetres, int threads = 0, int originX = 0,
+                               int originY = 0);
 
 // The albedo of `layers` over `height` in one call: layerAlbedo(layers, computeLayerWeights(...), terrain.seed,
-// height.spacingMetres()); empty without layers. What the renderer paints (orogen render, the editor's view).
+// height.spacingMetres(), threads, height.originX(), height.originY()); empty without layers. What the renderer paints (orogen render, the editor's view).
 std::vector<float> materialAlbedo(std::span<const MaterialLayer> layers, const TerrainSettings& terrain,
                                   const Heightmap& height, std::span<const Heightmap* const> masks, int threads = 0);
 
