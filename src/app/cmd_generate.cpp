@@ -132,18 +132,10 @@ Status checkOutputFile(const GenerateArgs& a) {
   return checkWritable("-o", a.output);
 }
 
-std::string shortest(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 // The flags that need no document: ranges and choices.
 Status checkFlagValues(const GenerateArgs& a) {
   if (a.normalConvention != "opengl" && a.normalConvention != "directx")
     return Error::usage("--normal-convention " + a.normalConvention + ": must be opengl or directx");
-  if (a.pngCompression < 0 || a.pngCompression > 9)
-    return Error::usage("--png-compression " + std::to_string(a.pngCompression) + ": must be between 0 and 9");
   if (a.cacheMaxMb < 1 || a.cacheMaxMb > (1 << 20))
     return Error::usage("--cache-max-mb " + std::to_string(a.cacheMaxMb) + ": must be between 1 and " +
                         std::to_string(1 << 20));
@@ -152,13 +144,7 @@ Status checkFlagValues(const GenerateArgs& a) {
     if (fs::exists(a.cacheDir, ec) && !fs::is_directory(a.cacheDir, ec))
       return Error::usage("--cache " + a.cacheDir + ": is not a folder");
   }
-  if (!std::isfinite(a.meshError) || a.meshError < 0.0 || a.meshError > 1e6)
-    return Error::usage("--mesh-error " + shortest(a.meshError) +
-                        ": must be 0 (every sample) or a positive number of metres up to 1000000");
-  if (a.meshResolution < 0 || a.meshResolution == 1 || a.meshResolution > kMaxSize)
-    return Error::usage("--mesh-resolution " + std::to_string(a.meshResolution) + ": must be 0 (full) or between 2 and " +
-                        std::to_string(kMaxSize));
-  return {};
+  return tasks::checkExportValues(a.pngCompression, a.meshError, a.meshResolution);
 }
 
 // The other files: normal and colour maps, paths, the saved project, splat maps, --export.

@@ -52,13 +52,7 @@ py::dict exportHeights(const py::handle& heights, const std::string& path, const
   const long long bitsArg = bits.is_none() ? 0 : intArg(bits, "bits", "8, 16, 32 or None (the format's default)");
   const int b = int(std::clamp<long long>(bitsArg, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
   check(tasks::checkExportFormatOptions(format, b, bigEndian, meshError));
-  if (pngCompression < 0 || pngCompression > 9)
-    throw py::value_error("--png-compression " + std::to_string(pngCompression) + ": must be between 0 and 9");
-  if (!std::isfinite(meshError) || meshError < 0.0 || meshError > 1e6)
-    throw py::value_error("--mesh-error " + number(meshError) + ": must be 0 (every sample) or a positive number of metres up to 1000000");
-  if (meshResolution < 0 || meshResolution == 1 || meshResolution > kMaxSize)
-    throw py::value_error("--mesh-resolution " + std::to_string(meshResolution) + ": must be 0 (full) or between 2 and " +
-                          std::to_string(kMaxSize));
+  check(tasks::checkExportValues(pngCompression, meshError, meshResolution));
   const io::Normalisation mode = take(tasks::parseNormalisation(normalise));
   std::shared_ptr<const Heightmap> map;
   io::HeightExportOptions opt;

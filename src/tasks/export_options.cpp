@@ -1,5 +1,11 @@
 #include "tasks/export_options.hpp"
 
+#include <charconv>
+#include <cmath>
+#include <string>
+
+#include "core/heightmap.hpp"
+
 namespace orogen::tasks {
 
 io::HeightExportOptions documentExportOptions(const Document& doc, const ViewSettings* view,
@@ -25,6 +31,21 @@ Status checkExportFormatOptions(io::ExportFormat f, int b, bool bigEndian, doubl
   if (bigEndian && f != io::ExportFormat::Raw) return Error::usage("--big-endian applies to .r16/.raw output only");
   if (meshErrorMetres != 0.0 && !io::isMeshFormat(f))
     return Error::usage("--mesh-error applies to .obj/.glb output only");
+  return {};
+}
+
+Status checkExportValues(int pngCompression, double meshErrorMetres, int meshResolution) {
+  if (pngCompression < 0 || pngCompression > 9)
+    return Error::usage("--png-compression " + std::to_string(pngCompression) + ": must be between 0 and 9");
+  if (!std::isfinite(meshErrorMetres) || meshErrorMetres < 0.0 || meshErrorMetres > 1e6) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, meshErrorMetres);
+    return Error::usage("--mesh-error " + std::string(buf, r.ptr) +
+                        ": must be 0 (every sample) or a positive number of metres up to 1000000");
+  }
+  if (meshResolution < 0 || meshResolution == 1 || meshResolution > kMaxSize)
+    return Error::usage("--mesh-resolution " + std::to_string(meshResolution) + ": must be 0 (full) or between 2 and " +
+                        std::to_string(kMaxSize));
   return {};
 }
 

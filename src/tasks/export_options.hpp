@@ -22,6 +22,10 @@ io::HeightExportOptions documentExportOptions(const Document& document, const Vi
 // as `orogen generate` words them ("--bits 12: png takes 8 or 16").
 Status checkExportFormatOptions(io::ExportFormat format, int bits, bool bigEndian, double meshErrorMetres);
 
+// --png-compression 0..9, --mesh-error M (0 or up to 1e6 metres) and --mesh-resolution R (0 or 2..kMaxSize):
+// usage errors as `orogen generate` words them.
+Status checkExportValues(int pngCompression, double meshErrorMetres, int meshResolution);
+
 // --normalise minmax|range.
 Result<io::Normalisation> parseNormalisation(const std::string& text);
 
