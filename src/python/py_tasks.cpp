@@ -2,6 +2,7 @@
 // export options and checks, the same render request) on Results or NumPy arrays.
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -14,6 +15,7 @@
 #include "tasks/analysis_json.hpp"
 #include "tasks/compare_json.hpp"
 #include "tasks/export_options.hpp"
+#include "tasks/memory_check.hpp"
 
 #if defined(OROGEN_HAVE_RENDER)
 #include "render/context.hpp"
@@ -47,27 +49,28 @@ py::dict exportHeights(const py::handle& heights, const std::string& path, const
                        const std::string& normalise, bool flipY, bool bigEndian, int meshResolution, double meshError,
                        int pngCompression, bool sidecar, const py::object& metresPerPixel, const py::object& maxHeight) {
   const io::ExportFormat format = take(io::exportFormatFor(path));
-  const int b = bits.is_none() ? 0 : bits.cast<int>();
+  const long long bitsArg = bits.is_none() ? 0 : intArg(bits, "bits", "8, 16, 32 or None (the format's default)");
+  const int b = int(std::clamp<long long>(bitsArg, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
   check(tasks::checkExportFormatOptions(format, b, bigEndian, meshError));
-  if (pngCompression < 0 || pngCompression > 9)
-    throw py::value_error("--png-compression " + std::to_string(pngCompression) + ": must be between 0 and 9");
-  if (!std::isfinite(meshError) || meshError < 0.0 || meshError > 1e6)
-    throw py::value_error("--mesh-error " + number(meshError) + ": must be 0 (every sample) or a positive number of metres up to 1000000");
-  if (meshResolution < 0 || meshResolution == 1 || meshResolution > kMaxSize)
-    throw py::value_error("--mesh-resolution " + std::to_string(meshResolution) + ": must be 0 (full) or between 2 and " +
-                          std::to_string(kMaxSize));
+  check(tasks::checkExportValues(pngCompression, meshError, meshResolution));
   const io::Normalisation mode = take(tasks::parseNormalisation(normalise));
   std::shared_ptr<const Heightmap> map;
   io::HeightExportOptions opt;
   if (const PyResult* r = resultOf(heights)) {
     if (!metresPerPixel.is_none() || !maxHeight.is_none())
       throw py::value_error("export(): a Result carries its metres_per_pixel and max_height: give them for arrays only");
+    if (r->window)  // its sidecar would record the whole world's document and size (`orogen verify` rejects it)
+      throw py::value_error("export(): a Result evaluated with window= cannot be exported with a sidecar: use "
+                            "`orogen generate --tiles` for tiles, or export(np.asarray(r.heights), path, "
+                            "metres_per_pixel=r.metres_per_pixel)");
     map = r->result.heightmap;
     const PyDocument& d = r->document;
     opt = tasks::documentExportOptions(d.doc, d.view ? &*d.view : nullptr, OROGEN_VERSION, sidecar);
   } else {
-    const double mpp = metresPerPixel.is_none() ? 1.0 : metresPerPixel.cast<double>();
-    const double top = maxHeight.is_none() ? 0.0 : maxHeight.cast<double>();
+    if (metresPerPixel.is_none())
+      throw py::value_error("export(): give metres_per_pixel with an array (a Result carries its own)");
+    const double mpp = realArg(metresPerPixel, "metres_per_pixel", "a number of metres");
+    const double top = maxHeight.is_none() ? 0.0 : realArg(maxHeight, "max_height", "a number of metres or None");
     if (!maxHeight.is_none() && !(top >= kMinMaxHeightMetres && top <= kMaxMaxHeightMetres))
       throw py::value_error("max_height " + number(top) + ": must be between 0.01 and 100000 metres");
     map = std::make_shared<const Heightmap>(mapFromArray(heights, mpp, top, "export()"));
@@ -119,7 +122,7 @@ py::object analyzeHeights(const py::handle& heights, const py::object& metresPer
     throw py::value_error("--threads " + std::to_string(threads) + ": must be between 0 (all cores) and " + std::to_string(kMaxThreads));
   if (!resultOf(heights) && metresPerPixel.is_none())
     throw py::value_error("analyze(): give metres_per_pixel with an array (a Result carries its own)");
-  const double mpp = metresPerPixel.is_none() ? 1.0 : metresPerPixel.cast<double>();
+  const double mpp = metresPerPixel.is_none() ? 1.0 : realArg(metresPerPixel, "metres_per_pixel", "a number of metres");
   const Terrain t = terrainOf(heights, mpp, "analyze()");
   std::optional<Terrain> ref;
   if (!reference.is_none()) ref = terrainOf(reference, t.map->spacingMetres(), "analyze(reference=...)");
@@ -224,9 +227,11 @@ py::array renderDocument(const PyDocument& d, int width, int height, const py::o
       std::string text = py::isinstance<py::bool_>(v) ? (v.cast<bool>() ? "true" : "false") : py::str(v).cast<std::string>();
       if (Status st = setViewField(view, *f, text); !st) throw py::value_error("--view " + name + ": " + st.error().message());
     }
+  const bool cameraGiven = !camera.is_none();  // read here: the work below runs without the GIL
   EvalOptions eo;
   eo.threads = threads;
   eo.outputs = tasks::renderOutputs(doc);
+  check(tasks::checkMemory(doc, eo, 0));  // as `orogen render`: the evaluation's own memory
   CancelToken cancel;
   eo.cancel = &cancel;
   render::RenderResult rendered;
@@ -234,7 +239,7 @@ py::array renderDocument(const PyDocument& d, int width, int height, const py::o
     auto result = evaluate(doc, eo);
     if (!result) return std::move(result).error();
     const render::RenderRequest req =
-        tasks::renderRequest(doc, *result, 0, view, !camera.is_none(), width, height, threads);
+        tasks::renderRequest(doc, *result, 0, view, cameraGiven, width, height, threads);
     auto ctx = render::Context::create({});
     if (!ctx) return std::move(ctx).error();
     try {
