@@ -104,8 +104,34 @@ def check_grid(obj, side, ref, what):
     check(np.array_equal(co[:, 2].reshape(h, w), ref), f"{what}: every height equals the CLI's .asc")
 
 
+MISSING_IMAGE = """<?xml version="1.0" encoding="UTF-8"?>
+<orogen-project version="3">
+  <terrain width="65" height="65" size-m="1000" max-height-m="500" seed="1"/>
+  <node id="dem" type="image" name="DEM" enabled="true" x="0" y="0"><param key="path" value="missing.png"/></node>
+</orogen-project>
+"""
+
+
+def check_failed_add():
+    """A project whose evaluation fails (an image node's file is missing): the Add is cancelled with the
+    error, and leaves no object, mesh or material behind."""
+    path = os.path.join(OUT, "missing-image.xml")
+    with open(path, "w") as f:
+        f.write(MISSING_IMAGE)
+    counts = lambda: (len(bpy.data.objects), len(bpy.data.meshes), len(bpy.data.materials))  # noqa: E731
+    before = counts()
+    try:
+        r = bpy.ops.mesh.orogen_terrain_add(source="FILE", filepath=path, size=65)
+    except RuntimeError as e:  # bpy.ops raises the operator's ERROR report as RuntimeError
+        r = str(e)
+    check("no such file" in str(r), f"a failed Add is cancelled with the error: {r}")
+    check(counts() == before, f"a failed Add leaves nothing behind: {before} -> {counts()} objects, meshes, "
+          "materials")
+
+
 def main():
     mod = install()
+    check_failed_add()
     side = json.load(open(os.path.join(REF, "ref.asc.json")))
     ref = read_asc(os.path.join(REF, "ref.asc"))
     r = bpy.ops.mesh.orogen_terrain_add(source="PRESET", preset="alpine", size=129, seed=3)

@@ -140,25 +140,43 @@ def set_param(p):
 
 
 def create(context, kind, name_or_path, size, seed, name="Orogen Terrain"):
-    """A new terrain object at the 3D cursor from a preset or project file."""
+    """A new terrain object at the 3D cursor from a preset or project file. It is evaluated before it is
+    linked into the scene: when that fails the object and its mesh are removed and the error raised."""
     require_module()
     doc, base_dir, label = engine.open_source(kind, name_or_path)
     me = bpy.data.meshes.new(name)
     obj = bpy.data.objects.new(name, me)
+    try:
+        s = obj.orogen_terrain
+        with Quiet():
+            s.base_dir, s.source, s.size, s.seed = base_dir, label, size, seed
+        store(obj, doc)
+        fill_params(obj, doc)
+        res = regenerate(obj)
+    except BaseException:
+        discard(obj)
+        raise
     context.collection.objects.link(obj)
     obj.location = context.scene.cursor.location
     for o in context.selected_objects:
         o.select_set(False)
     obj.select_set(True)
     context.view_layer.objects.active = obj
-    s = obj.orogen_terrain
-    with Quiet():
-        s.base_dir, s.source, s.size, s.seed = base_dir, label, size, seed
-    store(obj, doc)
-    fill_params(obj, doc)
-    res = regenerate(obj)
     fit_view_clipping(context, max(engine.world_size(res)))
     return obj
+
+
+def discard(obj):
+    """Removes a terrain object that never made it into the scene, with its mesh and the add-on's material."""
+    key, me = obj.as_pointer(), obj.data
+    documents.forget(key)
+    _results.pop(key, None)
+    mats = [m for m in me.materials if m is not None]
+    bpy.data.objects.remove(obj)
+    bpy.data.meshes.remove(me)
+    for m in mats:
+        if m.users == 0:
+            bpy.data.materials.remove(m)
 
 
 def fit_view_clipping(context, extent):
