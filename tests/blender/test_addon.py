@@ -129,9 +129,33 @@ def check_failed_add():
           "materials")
 
 
+def check_aspect(orogen):
+    """A 257 x 129, 20 km project keeps its aspect: at Size 129 it is 129 x 65 vertices over 20000 x 10000 m
+    (the module's evaluate at size=(129, 65)); with the project's own size, 257 x 129."""
+    doc = orogen.Document.preset("alpine")
+    for k, v in (("terrain.width", 257), ("terrain.height", 129), ("terrain.size_m", 20000)):
+        doc.set(k, v)
+    path = os.path.join(OUT, "wide.xml")
+    doc.save(path)
+    for own, (w, h) in ((False, (129, 65)), (True, (257, 129))):
+        r = bpy.ops.mesh.orogen_terrain_add(source="FILE", filepath=path, size=129, own_size=own, seed=3)
+        obj = bpy.context.active_object
+        co = heights(obj)
+        what = f"a 257 x 129 project at size 129{' (its own size)' if own else ''}"
+        check(r == {"FINISHED"} and len(co) == w * h, f"{what}: {len(co)} vertices == {w} x {h}")
+        span = (float(co[:, 0].max() - co[:, 0].min()), float(co[:, 1].max() - co[:, 1].min()))
+        check(np.allclose(span, (20000, 10000)), f"{what}: spans {span[0]:g} x {span[1]:g} m == 20000 x 10000")
+        ref = orogen.Document.load(path).evaluate(size=(w, h), seed=3).heights
+        check(np.array_equal(co[:, 2].reshape(h, w), ref), f"{what}: heights equal evaluate(size=({w}, {h}))")
+        me = obj.data
+        bpy.data.objects.remove(obj)
+        bpy.data.meshes.remove(me)
+
+
 def main():
     mod = install()
     check_failed_add()
+    check_aspect(mod.engine.module())
     side = json.load(open(os.path.join(REF, "ref.asc.json")))
     ref = read_asc(os.path.join(REF, "ref.asc"))
     r = bpy.ops.mesh.orogen_terrain_add(source="PRESET", preset="alpine", size=129, seed=3)

@@ -147,10 +147,26 @@ def param_value(doc, node_id, key):
 
 # ---- evaluation -----------------------------------------------------------------------------------------
 
+def samples(project_size, size):
+    """(width, height) to evaluate a project of project_size (W, H) at: size None keeps it; else the longer
+    side gets `size` samples and the other its share of the intervals, rounded (257 x 129 at 129: 129 x 65),
+    so the world keeps its aspect (the module then keeps the world's width in metres)."""
+    pw, ph = (int(v) for v in project_size)
+    if size is None:
+        return pw, ph
+    size = int(size)
+    if pw == ph:
+        return size, size
+    long_side, short_side = max(pw, ph), min(pw, ph)
+    other = max(2, 1 + int((size - 1) * (short_side - 1) / (long_side - 1) + 0.5))
+    return (size, other) if pw > ph else (other, size)
+
+
 def evaluate(doc, size, seed):
-    """(result, milliseconds): the document at size x size samples; seed < 0 keeps the project's seed."""
+    """(result, milliseconds): the document at samples(doc.size, size) (size None: the project's own
+    width x height); seed < 0 keeps the project's seed."""
     t0 = time.perf_counter()
-    result = doc.evaluate(size=int(size), seed=None if seed < 0 else int(seed), threads=0)
+    result = doc.evaluate(size=samples(doc.size, size), seed=None if seed < 0 else int(seed), threads=0)
     return result, (time.perf_counter() - t0) * 1000.0
 
 

@@ -1,6 +1,6 @@
 """Operators: add a terrain, regenerate it, export its heightmap, save its project."""
 import bpy
-from bpy.props import EnumProperty, IntProperty, StringProperty
+from bpy.props import BoolProperty, EnumProperty, IntProperty, StringProperty
 from bpy_extras.io_utils import ExportHelper
 
 from . import engine, terrain
@@ -32,8 +32,10 @@ class OROGEN_OT_add_terrain(bpy.types.Operator):
                                              ("FILE", "Project file", "An Orogen project (.xml)")])
     preset: EnumProperty(name="Preset", items=_presets)
     filepath: StringProperty(name="Project file", subtype="FILE_PATH")
-    size: IntProperty(name="Size", description="Samples (vertices) along each side", default=257, min=2,
-                      max=4097, soft_max=2049)
+    size: IntProperty(name="Size", description="Samples (vertices) along the longer side; the other side in "
+                      "proportion (the project's aspect)", default=257, min=2, max=4097, soft_max=2049)
+    own_size: BoolProperty(name="Project's size", default=False,
+                           description="The project's own width x height samples instead of Size")
     seed: IntProperty(name="Seed", description="The global seed (-1: the project's own)", default=-1, min=-1)
 
     def execute(self, context):
@@ -43,7 +45,7 @@ class OROGEN_OT_add_terrain(bpy.types.Operator):
             self.report({"ERROR"}, "Orogen Terrain: choose a preset or a project file")
             return {"CANCELLED"}
         try:
-            terrain.create(context, kind, name, self.size, self.seed)
+            terrain.create(context, kind, name, None if self.own_size else self.size, self.seed)
         except (RuntimeError, ValueError, OSError) as e:
             self.report({"ERROR"}, f"Orogen Terrain: {e}")
             return {"CANCELLED"}

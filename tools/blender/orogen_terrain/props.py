@@ -60,8 +60,11 @@ class OrogenTerrainSettings(bpy.types.PropertyGroup):
     base_dir: StringProperty(name="Base folder", description="Relative input paths resolve against it",
                              subtype="DIR_PATH")
     source: StringProperty(name="Source", description="The preset or project file it was created from")
-    size: IntProperty(name="Size", description="Samples (vertices) along each side", default=257, min=2,
-                      max=4097, soft_max=2049, update=_settings_changed)
+    size: IntProperty(name="Size", description="Samples (vertices) along the longer side; the other side in "
+                      "proportion (the project's aspect)", default=257, min=2, max=4097, soft_max=2049,
+                      update=_settings_changed)
+    own_size: BoolProperty(name="Project's size", default=False, update=_settings_changed,
+                           description="The project's own width x height samples instead of Size")
     seed: IntProperty(name="Seed", description="The global seed (-1: the project's own)", default=-1, min=-1,
                       update=_settings_changed)
     use_colours: BoolProperty(name="Material colours", default=True, update=_settings_changed,

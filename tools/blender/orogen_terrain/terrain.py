@@ -88,17 +88,22 @@ def read_value(p):
             "ENUM": lambda: p.enum_value, "TEXT": lambda: p.text_value}[p.kind]()
 
 
+def key(s):
+    """What an evaluation depends on: the project text, the size and the seed."""
+    return s.project, (None if s.own_size else s.size), s.seed
+
+
 def regenerate(obj):
     """Evaluates the object's document and puts it into its mesh (same object, same mesh datablock)."""
     s = obj.orogen_terrain
     doc = document(obj)
-    result, ms = engine.evaluate(doc, s.size, s.seed)
+    result, ms = engine.evaluate(doc, None if s.own_size else s.size, s.seed)
     sx, sy = engine.world_size(result)
     terrain_mesh.apply_heights(obj.data, result.heights, sx, sy)
     colour = getattr(result, "colour", None) if s.use_colours else None
     has_colour = terrain_mesh.apply_colours(obj.data, colour)
     terrain_mesh.ensure_material(obj, has_colour)
-    _results[obj.as_pointer()] = ((s.project, s.size, s.seed), result)
+    _results[obj.as_pointer()] = (key(s), result)
     h, w = result.heights.shape
     s.status = f"{w} x {h} vertices, {sx:g} x {sy:g} m, evaluated in {ms:.0f} ms"
     s.error = ""
@@ -109,7 +114,7 @@ def result(obj):
     """The evaluation the mesh shows (evaluated again if the cached one is not the current document's)."""
     s = obj.orogen_terrain
     hit = _results.get(obj.as_pointer())
-    if hit is not None and hit[0] == (s.project, s.size, s.seed):
+    if hit is not None and hit[0] == key(s):
         return hit[1]
     return regenerate(obj)
 
@@ -141,7 +146,7 @@ def set_param(p):
 
 def create(context, kind, name_or_path, size, seed, name="Orogen Terrain"):
     """A new terrain object at the 3D cursor from a preset or project file. It is evaluated before it is
-    linked into the scene: when that fails the object and its mesh are removed and the error raised."""
+    linked into the scene. size None: the project's own width x height: when that fails the object and its mesh are removed and the error raised."""
     require_module()
     doc, base_dir, label = engine.open_source(kind, name_or_path)
     me = bpy.data.meshes.new(name)
@@ -149,7 +154,9 @@ def create(context, kind, name_or_path, size, seed, name="Orogen Terrain"):
     try:
         s = obj.orogen_terrain
         with Quiet():
-            s.base_dir, s.source, s.size, s.seed = base_dir, label, size, seed
+            s.base_dir, s.source, s.seed = base_dir, label, seed
+            s.own_size = size is None
+            s.size = max(doc.size) if size is None else size
         store(obj, doc)
         fill_params(obj, doc)
         res = regenerate(obj)

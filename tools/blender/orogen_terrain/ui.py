@@ -33,7 +33,10 @@ class VIEW3D_PT_orogen_terrain(bpy.types.Panel):
         layout = self.layout
         layout.label(text=s.source or "(project)", icon="RNDCURVE")
         col = layout.column(align=True)
-        col.prop(s, "size")
+        col.prop(s, "own_size")
+        sub = col.row(align=True)
+        sub.enabled = not s.own_size
+        sub.prop(s, "size")
         col.prop(s, "seed")
         layout.prop(s, "use_colours")
         row = layout.row(align=True)
