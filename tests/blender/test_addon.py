@@ -202,6 +202,17 @@ def main():
     mine, theirs = (json.load(open(p + ".json")) for p in (png, os.path.join(REF, "ref.png")))
     check(mine.get("samples") == theirs.get("samples"), "its sidecar's samples hash equals the CLI's")
 
+    for ext in ("png", "exr", "asc"):  # the default bits (Auto): each format's own
+        path = os.path.join(OUT, f"auto.{ext}")
+        try:
+            r = bpy.ops.object.orogen_export_heightmap(filepath=path)
+        except RuntimeError as e:
+            r = str(e)
+        check(r == {"FINISHED"} and os.path.exists(path + ".json"), f"export .{ext} with the default bits: {r}")
+    check(open(os.path.join(OUT, "auto.png"), "rb").read() == open(os.path.join(REF, "ref.png"), "rb").read(),
+          "the default bits' PNG is orogen generate's (16-bit)")
+    check(np.array_equal(read_asc(os.path.join(OUT, "auto.asc")), ref), "the default bits' .asc is the CLI's")
+
     blend, name = os.path.join(OUT, "terrain.blend"), obj.name
     bpy.ops.wm.save_as_mainfile(filepath=blend)
     bpy.ops.wm.open_mainfile(filepath=blend)

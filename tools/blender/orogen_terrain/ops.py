@@ -77,7 +77,8 @@ class OROGEN_OT_export_heightmap(bpy.types.Operator, ExportHelper):
     filename_ext = ".png"
     filter_glob: StringProperty(default="*.png;*.tif;*.tiff;*.exr;*.r16;*.raw;*.asc", options={"HIDDEN"})
     check_extension = None  # keep the extension typed: it picks the format
-    bits: EnumProperty(name="Bits", default="16", items=[
+    bits: EnumProperty(name="Bits", default="AUTO", items=[
+        ("AUTO", "Auto", "The format's default: 16-bit integer PNG, TIFF and RAW; 32-bit float EXR and ASC"),
         ("16", "16", "16-bit integer (PNG, TIFF, RAW)"), ("8", "8", "8-bit PNG"),
         ("32", "32", "32-bit float TIFF (EXR and ASC are always float)")])
 
@@ -89,7 +90,7 @@ class OROGEN_OT_export_heightmap(bpy.types.Operator, ExportHelper):
         obj = _terrain_object(context)
         try:
             m = terrain.require_module()
-            m.export(terrain.result(obj), self.filepath, bits=int(self.bits))
+            m.export(terrain.result(obj), self.filepath, bits=None if self.bits == "AUTO" else int(self.bits))
         except (RuntimeError, ValueError, OSError) as e:
             self.report({"ERROR"}, f"Orogen export: {e}")
             return {"CANCELLED"}
