@@ -152,6 +152,26 @@ def check_aspect(orogen):
         bpy.data.meshes.remove(me)
 
 
+def check_user_material(obj):
+    """The add-on edits only the material it made (tagged); a user's material in its slot is left alone."""
+    ours = obj.data.materials[0]
+    check(bool(ours.get("orogen_terrain")), "the add-on's material carries its tag")
+    user = bpy.data.materials.new("User rock")
+    user.use_nodes = True
+    bsdf = next(n for n in user.node_tree.nodes if n.type == "BSDF_PRINCIPLED")
+    bsdf.inputs["Roughness"].default_value = 0.25
+    bsdf.inputs["Base Color"].default_value = (0.8, 0.1, 0.1, 1.0)
+    obj.data.materials[0] = user
+    r = bpy.ops.object.orogen_regenerate()
+    kept = (round(bsdf.inputs["Roughness"].default_value, 4),
+            tuple(round(v, 4) for v in bsdf.inputs["Base Color"].default_value),
+            sorted(n.type for n in user.node_tree.nodes))
+    check(r == {"FINISHED"} and obj.data.materials[0] == user and kept == (0.25, (0.8, 0.1, 0.1, 1.0),
+          ["BSDF_PRINCIPLED", "OUTPUT_MATERIAL"]), f"regenerate leaves a user's material alone: {kept}")
+    obj.data.materials[0] = ours
+    bpy.data.materials.remove(user)
+
+
 def main():
     mod = install()
     check_failed_add()
@@ -193,6 +213,8 @@ def main():
     check(octaves.int_value == 6 and "octaves" in s.error, f"a bad value is refused: '{s.error}'")
     octaves.int_value = 8
     check_grid(obj, side, ref, "back to octaves 8")
+
+    check_user_material(obj)
 
     png = os.path.join(OUT, "addon.png")
     r = bpy.ops.object.orogen_export_heightmap(filepath=png, bits="16")

@@ -145,8 +145,9 @@ def set_param(p):
 
 
 def create(context, kind, name_or_path, size, seed, name="Orogen Terrain"):
-    """A new terrain object at the 3D cursor from a preset or project file. It is evaluated before it is
-    linked into the scene. size None: the project's own width x height: when that fails the object and its mesh are removed and the error raised."""
+    """A new terrain object at the 3D cursor from a preset or project file (size None: at the project's own
+    width x height). It is evaluated before it is linked into the scene: when that fails the object and its
+    mesh are removed and the error raised."""
     require_module()
     doc, base_dir, label = engine.open_source(kind, name_or_path)
     me = bpy.data.meshes.new(name)

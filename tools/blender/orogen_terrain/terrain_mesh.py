@@ -9,6 +9,8 @@ import numpy as np
 
 COLOUR_ATTRIBUTE = "orogen_colour"
 MATERIAL_NAME = "Orogen Terrain"
+MATERIAL_TAG = "orogen_terrain"  # custom property on the material the add-on made (the only one it edits)
+GREY = (0.45, 0.42, 0.38, 1.0)
 
 
 def grid_positions(heights, size_x, size_y):
@@ -80,19 +82,29 @@ def apply_colours(me, colour):
 
 
 def ensure_material(obj, has_colour):
-    """The object's first material: a Principled BSDF whose base colour is the colour attribute (or a
-    plain grey when the document has no material layers)."""
+    """The object's first material. One the add-on made (tagged with the custom property MATERIAL_TAG) is a
+    Principled BSDF whose base colour is the colour attribute (or a plain grey when the document has no
+    material layers); any other material is the user's and left as it is. Without any, the add-on's is made."""
     me = obj.data
     mat = me.materials[0] if len(me.materials) else None
     if mat is None:
         mat = bpy.data.materials.new(MATERIAL_NAME)
+        mat[MATERIAL_TAG] = True
         mat.use_nodes = True
-        me.materials.append(mat)
+        bsdf = next((n for n in mat.node_tree.nodes if n.type == "BSDF_PRINCIPLED"), None)
+        if bsdf is not None:
+            bsdf.inputs["Roughness"].default_value = 0.9
+            bsdf.inputs["Base Color"].default_value = GREY
+        if len(me.materials):
+            me.materials[0] = mat
+        else:
+            me.materials.append(mat)
+    if not mat.get(MATERIAL_TAG) or mat.node_tree is None:
+        return mat
     nodes, links = mat.node_tree.nodes, mat.node_tree.links
     bsdf = next((n for n in nodes if n.type == "BSDF_PRINCIPLED"), None)
     if bsdf is None:
         return mat
-    bsdf.inputs["Roughness"].default_value = 0.9
     attr = nodes.get("Orogen Colour")
     if has_colour and attr is None:
         attr = nodes.new("ShaderNodeVertexColor")
@@ -100,8 +112,7 @@ def ensure_material(obj, has_colour):
         attr.layer_name = COLOUR_ATTRIBUTE
         attr.location = (bsdf.location.x - 300, bsdf.location.y)
         links.new(attr.outputs["Color"], bsdf.inputs["Base Color"])
-    elif not has_colour:
-        if attr is not None:
-            nodes.remove(attr)
-        bsdf.inputs["Base Color"].default_value = (0.45, 0.42, 0.38, 1.0)
+    elif not has_colour and attr is not None:
+        nodes.remove(attr)
+        bsdf.inputs["Base Color"].default_value = GREY
     return mat
