@@ -138,7 +138,7 @@ def check_aspect(orogen):
     path = os.path.join(OUT, "wide.xml")
     doc.save(path)
     for own, (w, h) in ((False, (129, 65)), (True, (257, 129))):
-        r = bpy.ops.mesh.orogen_terrain_add(source="FILE", filepath=path, size=129, own_size=own, seed=3)
+        r = bpy.ops.mesh.orogen_terrain_add(source="FILE", filepath=path, size=129, own_size=own, seed="3")
         obj = bpy.context.active_object
         co = heights(obj)
         what = f"a 257 x 129 project at size 129{' (its own size)' if own else ''}"
@@ -172,13 +172,38 @@ def check_user_material(obj):
     bpy.data.materials.remove(user)
 
 
+def check_seeds(orogen):
+    """Seeds run to 4294967295 (beyond a Blender int): accepted by Add and the panel; out of range refused
+    with the allowed range and put back; -1 is the project's own."""
+    def ref(seed):
+        return orogen.Document.preset("alpine").evaluate(size=65, seed=seed).heights.ravel()
+    r = bpy.ops.mesh.orogen_terrain_add(source="PRESET", preset="alpine", size=65, seed="4294967295")
+    obj = bpy.context.active_object
+    s = obj.orogen_terrain
+    check(r == {"FINISHED"} and np.array_equal(heights(obj)[:, 2], ref(4294967295)),
+          f"Add with seed 4294967295: {r}, the module's heights for that seed")
+    s.seed = "4294967296"
+    check(s.seed == "4294967295" and "0 to 4294967295" in s.error, f"seed 4294967296 is refused: '{s.error}'")
+    s.seed = "-1"
+    check(np.array_equal(heights(obj)[:, 2], ref(None)), "seed -1: the project's own seed")
+    try:
+        r = bpy.ops.mesh.orogen_terrain_add(source="PRESET", preset="alpine", size=65, seed="-2")
+    except RuntimeError as e:
+        r = str(e)
+    check("0 to 4294967295" in str(r), f"Add with seed -2 is refused: {r}")
+    me = obj.data
+    bpy.data.objects.remove(obj)
+    bpy.data.meshes.remove(me)
+
+
 def main():
     mod = install()
     check_failed_add()
     check_aspect(mod.engine.module())
+    check_seeds(mod.engine.module())
     side = json.load(open(os.path.join(REF, "ref.asc.json")))
     ref = read_asc(os.path.join(REF, "ref.asc"))
-    r = bpy.ops.mesh.orogen_terrain_add(source="PRESET", preset="alpine", size=129, seed=3)
+    r = bpy.ops.mesh.orogen_terrain_add(source="PRESET", preset="alpine", size=129, seed="3")
     check(r == {"FINISHED"}, f"Add > Mesh > Orogen Terrain: {r}")
     obj = bpy.context.active_object
     me_ptr, obj_ptr = obj.data.as_pointer(), obj.as_pointer()

@@ -162,6 +162,21 @@ def samples(project_size, size):
     return (size, other) if pw > ph else (other, size)
 
 
+SEED_MAX = 4294967295  # seeds are unsigned 32-bit integers; -1 stands for the project's own
+
+
+def parse_seed(text):
+    """The seed typed as text (a Blender int stops at 2^31 - 1): -1 or 0..4294967295, else ValueError."""
+    try:
+        value = int(str(text).strip())
+    except ValueError:
+        value = None
+    if value is None or not -1 <= value <= SEED_MAX:
+        raise ValueError(f"Seed '{text}' is not allowed: -1 (the project's own) or an integer "
+                         f"from 0 to {SEED_MAX}")
+    return value
+
+
 def evaluate(doc, size, seed):
     """(result, milliseconds): the document at samples(doc.size, size) (size None: the project's own
     width x height); seed < 0 keeps the project's seed."""

@@ -36,7 +36,8 @@ class OROGEN_OT_add_terrain(bpy.types.Operator):
                       "proportion (the project's aspect)", default=257, min=2, max=4097, soft_max=2049)
     own_size: BoolProperty(name="Project's size", default=False,
                            description="The project's own width x height samples instead of Size")
-    seed: IntProperty(name="Seed", description="The global seed (-1: the project's own)", default=-1, min=-1)
+    seed: StringProperty(name="Seed", default="-1",
+                         description="The global seed, 0 to 4294967295 (-1: the project's own)")
 
     def execute(self, context):
         kind = self.source
@@ -45,7 +46,8 @@ class OROGEN_OT_add_terrain(bpy.types.Operator):
             self.report({"ERROR"}, "Orogen Terrain: choose a preset or a project file")
             return {"CANCELLED"}
         try:
-            terrain.create(context, kind, name, None if self.own_size else self.size, self.seed)
+            seed = engine.parse_seed(self.seed)
+            terrain.create(context, kind, name, None if self.own_size else self.size, seed)
         except (RuntimeError, ValueError, OSError) as e:
             self.report({"ERROR"}, f"Orogen Terrain: {e}")
             return {"CANCELLED"}

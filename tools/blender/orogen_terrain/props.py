@@ -27,6 +27,11 @@ def _settings_changed(self, _context):
         terrain.regenerate_reporting(self.id_data)
 
 
+def _seed_changed(self, _context):
+    if not terrain.quiet():
+        terrain.set_seed(self)
+
+
 class OrogenParam(bpy.types.PropertyGroup):
     node_id: StringProperty()
     key: StringProperty()
@@ -65,8 +70,9 @@ class OrogenTerrainSettings(bpy.types.PropertyGroup):
                       update=_settings_changed)
     own_size: BoolProperty(name="Project's size", default=False, update=_settings_changed,
                            description="The project's own width x height samples instead of Size")
-    seed: IntProperty(name="Seed", description="The global seed (-1: the project's own)", default=-1, min=-1,
-                      update=_settings_changed)
+    seed: StringProperty(name="Seed", default="-1", update=_seed_changed,
+                         description="The global seed, 0 to 4294967295 (-1: the project's own)")
+    seed_ok: StringProperty(default="-1")  # the last accepted seed, put back when a typed one is refused
     use_colours: BoolProperty(name="Material colours", default=True, update=_settings_changed,
                               description="The material layers' colours as the colour attribute")
     nodes: CollectionProperty(type=OrogenNode)

@@ -90,14 +90,14 @@ def read_value(p):
 
 def key(s):
     """What an evaluation depends on: the project text, the size and the seed."""
-    return s.project, (None if s.own_size else s.size), s.seed
+    return s.project, (None if s.own_size else s.size), s.seed_ok
 
 
 def regenerate(obj):
     """Evaluates the object's document and puts it into its mesh (same object, same mesh datablock)."""
     s = obj.orogen_terrain
     doc = document(obj)
-    result, ms = engine.evaluate(doc, None if s.own_size else s.size, s.seed)
+    result, ms = engine.evaluate(doc, None if s.own_size else s.size, engine.parse_seed(s.seed_ok))
     sx, sy = engine.world_size(result)
     terrain_mesh.apply_heights(obj.data, result.heights, sx, sy)
     colour = getattr(result, "colour", None) if s.use_colours else None
@@ -144,6 +144,22 @@ def set_param(p):
     regenerate_reporting(obj)
 
 
+def set_seed(s):
+    """The panel's seed text: a valid one is kept (as its plain decimal) and regenerates; a refused one is
+    put back and the message shown."""
+    try:
+        value = engine.parse_seed(s.seed)
+    except ValueError as e:
+        s.error = str(e)
+        with Quiet():
+            s.seed = s.seed_ok
+        return
+    with Quiet():
+        s.seed = s.seed_ok = str(value)
+    if s.project:
+        regenerate_reporting(s.id_data)
+
+
 def create(context, kind, name_or_path, size, seed, name="Orogen Terrain"):
     """A new terrain object at the 3D cursor from a preset or project file (size None: at the project's own
     width x height). It is evaluated before it is linked into the scene: when that fails the object and its
@@ -155,7 +171,7 @@ def create(context, kind, name_or_path, size, seed, name="Orogen Terrain"):
     try:
         s = obj.orogen_terrain
         with Quiet():
-            s.base_dir, s.source, s.seed = base_dir, label, seed
+            s.base_dir, s.source, s.seed, s.seed_ok = base_dir, label, str(seed), str(seed)
             s.own_size = size is None
             s.size = max(doc.size) if size is None else size
         store(obj, doc)
