@@ -196,8 +196,24 @@ def check_seeds(orogen):
     bpy.data.meshes.remove(me)
 
 
+def check_preset_items(mod):
+    """The Add operator's preset list: a placeholder while the module cannot be imported, the presets once it
+    can (not the placeholder cached for good)."""
+    ops, engine = mod.ops, mod.engine
+    real_module = engine.module
+    ops._preset_items.clear()  # as if first listed while the module was missing
+    ops._presets_found[0] = False
+    engine.module = lambda *_a: None
+    missing = [i[1] for i in ops._presets(None, bpy.context)]
+    engine.module = real_module
+    present = [i[0] for i in ops._presets(None, bpy.context)]
+    check(missing == ["(orogen module not found)"] and "alpine" in present,
+          f"the preset list follows the module: {missing} without it, {len(present)} presets with it")
+
+
 def main():
     mod = install()
+    check_preset_items(mod)
     check_failed_add()
     check_aspect(mod.engine.module())
     check_seeds(mod.engine.module())

@@ -5,14 +5,19 @@ from bpy_extras.io_utils import ExportHelper
 
 from . import engine, terrain
 
-_preset_items = []
+_preset_items = []  # Blender needs dynamic enum items kept alive: this list, refilled in place
+_presets_found = [False]
 
 
 def _presets(_self, _context):
-    if not _preset_items:
+    """The presets, listed once the module is found; until then a placeholder naming the import error,
+    looked up again on every call (so a module folder set in the preferences later is picked up)."""
+    if not _presets_found[0]:
         names = engine.presets() if engine.module(terrain.addon_paths()) else []
+        _preset_items.clear()
         _preset_items.extend((n, n, f"The {n} preset") for n in names)
-        if not _preset_items:
+        _presets_found[0] = bool(names)
+        if not names:
             _preset_items.append(("", "(orogen module not found)", engine.import_error()))
     return _preset_items
 
