@@ -25,9 +25,15 @@ def register():
     for c in ops.CLASSES + ui.CLASSES:
         bpy.utils.register_class(c)
     bpy.types.VIEW3D_MT_mesh_add.append(ui.menu_add)
+    for h in (bpy.app.handlers.undo_post, bpy.app.handlers.redo_post):
+        h.append(terrain.undo_changed)
 
 
 def unregister():
+    terrain.cancel_pending()
+    for h in (bpy.app.handlers.undo_post, bpy.app.handlers.redo_post):
+        if terrain.undo_changed in h:
+            h.remove(terrain.undo_changed)
     bpy.types.VIEW3D_MT_mesh_add.remove(ui.menu_add)
     for c in reversed(ops.CLASSES + ui.CLASSES):
         bpy.utils.unregister_class(c)

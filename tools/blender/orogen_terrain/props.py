@@ -24,7 +24,7 @@ def _param_changed(self, _context):
 
 def _settings_changed(self, _context):
     if not terrain.quiet() and self.project:
-        terrain.regenerate_reporting(self.id_data)
+        terrain.schedule(self.id_data)
 
 
 def _seed_changed(self, _context):

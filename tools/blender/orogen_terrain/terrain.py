@@ -1,12 +1,18 @@
 """A terrain object: its document (the project text in `obj.orogen_terrain.project`), its parameters'
 panel items, and regeneration of its mesh in place."""
+import zlib
+
 import bpy
+from bpy.app.handlers import persistent
 
 from . import engine, terrain_mesh
 
 documents = engine.Documents()
 _results = {}   # object pointer -> ((text, size, seed), result): the last evaluation, for the export
 _quiet = [0]    # > 0 while the add-on itself writes panel values: their update callbacks do nothing
+_pending = set()  # pointers of the objects whose regeneration waits for the debounce timer
+DELAY_S = 0.2   # a panel change regenerates this long after the last one (a dragged slider: once)
+MESH_KEY = "orogen_key"  # custom property on the mesh: key_text() of the evaluation it shows
 
 
 class Quiet:
@@ -93,9 +99,63 @@ def key(s):
     return s.project, (None if s.own_size else s.size), s.seed_ok
 
 
+def key_text(s):
+    """key(s) as a short stable text (CRC-32), kept on the mesh so that undo can tell a stale mesh."""
+    project, size, seed = key(s)
+    return f"{zlib.crc32(f'{size} {seed} '.encode() + project.encode()):08x}"
+
+
+def schedule(obj):
+    """Regenerates obj DELAY_S after the last call (the panel's update callbacks): a slider's every step
+    does not evaluate on the interface thread, only its last."""
+    _pending.add(obj.as_pointer())
+    if bpy.app.timers.is_registered(_flush_timer):
+        bpy.app.timers.unregister(_flush_timer)
+    bpy.app.timers.register(_flush_timer, first_interval=DELAY_S)
+
+
+def flush():
+    """Regenerates now every terrain a change has scheduled (what the timer does; scripts that change
+    parameters and read the mesh at once call it, as no timer runs while a script does)."""
+    if bpy.app.timers.is_registered(_flush_timer):
+        bpy.app.timers.unregister(_flush_timer)
+    keys = set(_pending)
+    _pending.clear()
+    for obj in bpy.data.objects if keys else ():
+        if obj.as_pointer() in keys and obj.type == "MESH" and obj.orogen_terrain.project:
+            regenerate_reporting(obj)
+    for window in getattr(bpy.context.window_manager, "windows", ()) if keys else ():
+        for area in window.screen.areas:
+            if area.type == "VIEW_3D":
+                area.tag_redraw()
+
+
+def _flush_timer():
+    flush()
+    return None  # once
+
+
+def cancel_pending():
+    """Drops scheduled regenerations (the add-on being disabled)."""
+    _pending.clear()
+    if bpy.app.timers.is_registered(_flush_timer):
+        bpy.app.timers.unregister(_flush_timer)
+
+
+@persistent
+def undo_changed(*_args):
+    """After an undo or redo: a terrain whose mesh is not its document's (a step saved between a change and
+    its delayed regeneration) is scheduled again."""
+    for obj in bpy.data.objects:
+        s = obj.orogen_terrain if obj.type == "MESH" else None
+        if s is not None and s.project and obj.data.get(MESH_KEY) != key_text(s):
+            schedule(obj)
+
+
 def regenerate(obj):
     """Evaluates the object's document and puts it into its mesh (same object, same mesh datablock)."""
     s = obj.orogen_terrain
+    _pending.discard(obj.as_pointer())
     doc = document(obj)
     result, ms = engine.evaluate(doc, None if s.own_size else s.size, engine.parse_seed(s.seed_ok))
     sx, sy = engine.world_size(result)
@@ -104,6 +164,7 @@ def regenerate(obj):
     has_colour = terrain_mesh.apply_colours(obj.data, colour)
     terrain_mesh.ensure_material(obj, has_colour)
     _results[obj.as_pointer()] = (key(s), result)
+    obj.data[MESH_KEY] = key_text(s)
     h, w = result.heights.shape
     s.status = f"{w} x {h} vertices, {sx:g} x {sy:g} m, evaluated in {ms:.0f} ms"
     s.error = ""
@@ -141,7 +202,7 @@ def set_param(p):
         write_value(p, engine.param_value(doc, p.node_id, p.key))
         return
     store(obj, doc)
-    regenerate_reporting(obj)
+    schedule(obj)
 
 
 def set_seed(s):
@@ -157,7 +218,7 @@ def set_seed(s):
     with Quiet():
         s.seed = s.seed_ok = str(value)
     if s.project:
-        regenerate_reporting(s.id_data)
+        schedule(s.id_data)
 
 
 def create(context, kind, name_or_path, size, seed, name="Orogen Terrain"):
