@@ -15,7 +15,7 @@ bpy.ops.preferences.addon_install(filepath=ZIP, overwrite=True)
 bpy.ops.preferences.addon_enable(module="orogen_terrain")
 for obj in list(bpy.data.objects):  # the factory scene's cube, camera and light
     bpy.data.objects.remove(obj)
-r = bpy.ops.mesh.orogen_terrain_add(source="PRESET", preset="alpine", size=513, seed=3)
+r = bpy.ops.mesh.orogen_terrain_add(source="PRESET", preset="alpine", size=513, seed="3")
 assert r == {"FINISHED"}, r
 terrain = bpy.context.active_object
 print(terrain.orogen_terrain.status, flush=True)
