@@ -147,10 +147,41 @@ def param_value(doc, node_id, key):
 
 # ---- evaluation -----------------------------------------------------------------------------------------
 
+def samples(project_size, size):
+    """(width, height) to evaluate a project of project_size (W, H) at: size None keeps it; else the longer
+    side gets `size` samples and the other its share of the intervals, rounded (257 x 129 at 129: 129 x 65),
+    so the world keeps its aspect (the module then keeps the world's width in metres)."""
+    pw, ph = (int(v) for v in project_size)
+    if size is None:
+        return pw, ph
+    size = int(size)
+    if pw == ph:
+        return size, size
+    long_side, short_side = max(pw, ph), min(pw, ph)
+    other = max(2, 1 + int((size - 1) * (short_side - 1) / (long_side - 1) + 0.5))
+    return (size, other) if pw > ph else (other, size)
+
+
+SEED_MAX = 4294967295  # seeds are unsigned 32-bit integers; -1 stands for the project's own
+
+
+def parse_seed(text):
+    """The seed typed as text (a Blender int stops at 2^31 - 1): -1 or 0..4294967295, else ValueError."""
+    try:
+        value = int(str(text).strip())
+    except ValueError:
+        value = None
+    if value is None or not -1 <= value <= SEED_MAX:
+        raise ValueError(f"Seed '{text}' is not allowed: -1 (the project's own) or an integer "
+                         f"from 0 to {SEED_MAX}")
+    return value
+
+
 def evaluate(doc, size, seed):
-    """(result, milliseconds): the document at size x size samples; seed < 0 keeps the project's seed."""
+    """(result, milliseconds): the document at samples(doc.size, size) (size None: the project's own
+    width x height); seed < 0 keeps the project's seed."""
     t0 = time.perf_counter()
-    result = doc.evaluate(size=int(size), seed=None if seed < 0 else int(seed), threads=0)
+    result = doc.evaluate(size=samples(doc.size, size), seed=None if seed < 0 else int(seed), threads=0)
     return result, (time.perf_counter() - t0) * 1000.0
 
 

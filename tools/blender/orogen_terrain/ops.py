@@ -1,18 +1,23 @@
 """Operators: add a terrain, regenerate it, export its heightmap, save its project."""
 import bpy
-from bpy.props import EnumProperty, IntProperty, StringProperty
+from bpy.props import BoolProperty, EnumProperty, IntProperty, StringProperty
 from bpy_extras.io_utils import ExportHelper
 
 from . import engine, terrain
 
-_preset_items = []
+_preset_items = []  # Blender needs dynamic enum items kept alive: this list, refilled in place
+_presets_found = [False]
 
 
 def _presets(_self, _context):
-    if not _preset_items:
+    """The presets, listed once the module is found; until then a placeholder naming the import error,
+    looked up again on every call (so a module folder set in the preferences later is picked up)."""
+    if not _presets_found[0]:
         names = engine.presets() if engine.module(terrain.addon_paths()) else []
+        _preset_items.clear()
         _preset_items.extend((n, n, f"The {n} preset") for n in names)
-        if not _preset_items:
+        _presets_found[0] = bool(names)
+        if not names:
             _preset_items.append(("", "(orogen module not found)", engine.import_error()))
     return _preset_items
 
@@ -32,9 +37,12 @@ class OROGEN_OT_add_terrain(bpy.types.Operator):
                                              ("FILE", "Project file", "An Orogen project (.xml)")])
     preset: EnumProperty(name="Preset", items=_presets)
     filepath: StringProperty(name="Project file", subtype="FILE_PATH")
-    size: IntProperty(name="Size", description="Samples (vertices) along each side", default=257, min=2,
-                      max=4097, soft_max=2049)
-    seed: IntProperty(name="Seed", description="The global seed (-1: the project's own)", default=-1, min=-1)
+    size: IntProperty(name="Size", description="Samples (vertices) along the longer side; the other side in "
+                      "proportion (the project's aspect)", default=257, min=2, max=4097, soft_max=2049)
+    own_size: BoolProperty(name="Project's size", default=False,
+                           description="The project's own width x height samples instead of Size")
+    seed: StringProperty(name="Seed", default="-1",
+                         description="The global seed, 0 to 4294967295 (-1: the project's own)")
 
     def execute(self, context):
         kind = self.source
@@ -43,7 +51,8 @@ class OROGEN_OT_add_terrain(bpy.types.Operator):
             self.report({"ERROR"}, "Orogen Terrain: choose a preset or a project file")
             return {"CANCELLED"}
         try:
-            terrain.create(context, kind, name, self.size, self.seed)
+            seed = engine.parse_seed(self.seed)
+            terrain.create(context, kind, name, None if self.own_size else self.size, seed)
         except (RuntimeError, ValueError, OSError) as e:
             self.report({"ERROR"}, f"Orogen Terrain: {e}")
             return {"CANCELLED"}
@@ -75,7 +84,8 @@ class OROGEN_OT_export_heightmap(bpy.types.Operator, ExportHelper):
     filename_ext = ".png"
     filter_glob: StringProperty(default="*.png;*.tif;*.tiff;*.exr;*.r16;*.raw;*.asc", options={"HIDDEN"})
     check_extension = None  # keep the extension typed: it picks the format
-    bits: EnumProperty(name="Bits", default="16", items=[
+    bits: EnumProperty(name="Bits", default="AUTO", items=[
+        ("AUTO", "Auto", "The format's default: 16-bit integer PNG, TIFF and RAW; 32-bit float EXR and ASC"),
         ("16", "16", "16-bit integer (PNG, TIFF, RAW)"), ("8", "8", "8-bit PNG"),
         ("32", "32", "32-bit float TIFF (EXR and ASC are always float)")])
 
@@ -87,7 +97,7 @@ class OROGEN_OT_export_heightmap(bpy.types.Operator, ExportHelper):
         obj = _terrain_object(context)
         try:
             m = terrain.require_module()
-            m.export(terrain.result(obj), self.filepath, bits=int(self.bits))
+            m.export(terrain.result(obj), self.filepath, bits=None if self.bits == "AUTO" else int(self.bits))
         except (RuntimeError, ValueError, OSError) as e:
             self.report({"ERROR"}, f"Orogen export: {e}")
             return {"CANCELLED"}

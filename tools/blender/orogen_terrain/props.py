@@ -24,7 +24,12 @@ def _param_changed(self, _context):
 
 def _settings_changed(self, _context):
     if not terrain.quiet() and self.project:
-        terrain.regenerate_reporting(self.id_data)
+        terrain.schedule(self.id_data)
+
+
+def _seed_changed(self, _context):
+    if not terrain.quiet():
+        terrain.set_seed(self)
 
 
 class OrogenParam(bpy.types.PropertyGroup):
@@ -60,10 +65,14 @@ class OrogenTerrainSettings(bpy.types.PropertyGroup):
     base_dir: StringProperty(name="Base folder", description="Relative input paths resolve against it",
                              subtype="DIR_PATH")
     source: StringProperty(name="Source", description="The preset or project file it was created from")
-    size: IntProperty(name="Size", description="Samples (vertices) along each side", default=257, min=2,
-                      max=4097, soft_max=2049, update=_settings_changed)
-    seed: IntProperty(name="Seed", description="The global seed (-1: the project's own)", default=-1, min=-1,
+    size: IntProperty(name="Size", description="Samples (vertices) along the longer side; the other side in "
+                      "proportion (the project's aspect)", default=257, min=2, max=4097, soft_max=2049,
                       update=_settings_changed)
+    own_size: BoolProperty(name="Project's size", default=False, update=_settings_changed,
+                           description="The project's own width x height samples instead of Size")
+    seed: StringProperty(name="Seed", default="-1", update=_seed_changed,
+                         description="The global seed, 0 to 4294967295 (-1: the project's own)")
+    seed_ok: StringProperty(default="-1")  # the last accepted seed, put back when a typed one is refused
     use_colours: BoolProperty(name="Material colours", default=True, update=_settings_changed,
                               description="The material layers' colours as the colour attribute")
     nodes: CollectionProperty(type=OrogenNode)
