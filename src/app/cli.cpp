@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <new>
 #include <string>
 
 #include "app/commands.hpp"
@@ -44,9 +45,16 @@ int runCli(int argc, char** argv) {
     return 2;
   }
 
-  for (const Subcommand& s : subcommands)
-    if (s.app->parsed()) return s.run();
-  return editor.run();
+  // Running out of memory where no estimate foresaw it (a renderer's buffers, a library's): one line and exit 1,
+  // not an abort. Every file is written atomically, so nothing half-written is left behind.
+  try {
+    for (const Subcommand& s : subcommands)
+      if (s.app->parsed()) return s.run();
+    return editor.run();
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory (try a smaller --size, or free memory)\n";
+    return 1;
+  }
 }
 
 }  // namespace orogen::app
