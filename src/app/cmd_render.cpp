@@ -65,20 +65,6 @@ std::string jsonString(const std::string& s) {
   return out + "\"";
 }
 
-Status parseCamera(const std::string& text, OrbitCamera& cam) {
-  float v[3];
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%f,%f,%f%c", &v[0], &v[1], &v[2], &tail) != 3 || !std::isfinite(v[0]) ||
-      !std::isfinite(v[1]) || !std::isfinite(v[2]))
-    return Error::usage("--camera " + text + ": expected YAW,PITCH,DISTANCE in degrees, degrees, metres (0 = fit)");
-  if (v[1] < -89.0f || v[1] > 89.0f) return Error::usage("--camera " + text + ": pitch must be between -89 and 89");
-  if (v[2] < 0.0f) return Error::usage("--camera " + text + ": distance must be >= 0 (0 = fit the terrain)");
-  cam.yawDegrees = v[0];
-  cam.pitchDegrees = v[1];
-  cam.distance = v[2];
-  return {};
-}
-
 int run(const RenderArgs& a) {
   // The picture and --heightmap land together at the end, or neither does (a failed render keeps the files of
   // an earlier run).
@@ -136,7 +122,7 @@ int run(const RenderArgs& a) {
   printWarnings(*loaded);
   ViewSettings view = loaded->view ? *loaded->view : ViewSettings{};
   if (!a.camera.empty()) {
-    if (auto st = parseCamera(a.camera, view.camera); !st) return reportError(st.error());
+    if (auto st = tasks::parseCamera(a.camera, view.camera); !st) return reportError(st.error());
   }
   for (const auto& [field, value] : viewEdits) (void)setViewField(view, *field, value);  // checked above
   if (a.wireframe) view.wireframe = true;

@@ -185,24 +185,14 @@ py::object compareHeights(const py::handle& a, const py::handle& b) {
 #if defined(OROGEN_HAVE_RENDER)
 void applyCamera(ViewSettings& view, const py::object& camera) {
   if (camera.is_none()) return;
-  std::vector<float> v;
-  std::string text;
   if (py::isinstance<py::str>(camera)) {
-    text = camera.cast<std::string>();
-    float f[3];
-    char tail = 0;
-    if (std::sscanf(text.c_str(), "%f,%f,%f%c", &f[0], &f[1], &f[2], &tail) == 3) v.assign(f, f + 3);
-  } else {
-    v = camera.cast<std::vector<float>>();
-    for (std::size_t i = 0; i < v.size(); ++i) text += (i ? "," : "") + number(v[i]);
+    check(tasks::parseCamera(camera.cast<std::string>(), view.camera));
+    return;
   }
-  if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
-    throw py::value_error("--camera " + text + ": expected YAW,PITCH,DISTANCE in degrees, degrees, metres (0 = fit)");
-  if (v[1] < -89.0f || v[1] > 89.0f) throw py::value_error("--camera " + text + ": pitch must be between -89 and 89");
-  if (v[2] < 0.0f) throw py::value_error("--camera " + text + ": distance must be >= 0 (0 = fit the terrain)");
-  view.camera.yawDegrees = v[0];
-  view.camera.pitchDegrees = v[1];
-  view.camera.distance = v[2];
+  const std::vector<float> v = camera.cast<std::vector<float>>();
+  std::string text;
+  for (std::size_t i = 0; i < v.size(); ++i) text += (i ? "," : "") + number(v[i]);
+  check(tasks::setCamera(v, text, view.camera));
 }
 
 py::array renderDocument(const PyDocument& d, int width, int height, const py::object& camera, const py::object& size,

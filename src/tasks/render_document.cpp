@@ -1,11 +1,31 @@
 #include "tasks/render_document.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <span>
 
 #include "core/materials/materials.hpp"
 #include "render/camera.hpp"
 
 namespace orogen::tasks {
+
+Status setCamera(std::span<const float> v, const std::string& text, OrbitCamera& camera) {
+  if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+    return Error::usage("--camera " + text + ": expected YAW,PITCH,DISTANCE in degrees, degrees, metres (0 = fit)");
+  if (v[1] < -89.0f || v[1] > 89.0f) return Error::usage("--camera " + text + ": pitch must be between -89 and 89");
+  if (v[2] < 0.0f) return Error::usage("--camera " + text + ": distance must be >= 0 (0 = fit the terrain)");
+  camera.yawDegrees = v[0];
+  camera.pitchDegrees = v[1];
+  camera.distance = v[2];
+  return {};
+}
+
+Status parseCamera(const std::string& text, OrbitCamera& camera) {
+  float v[3];
+  char tail = 0;
+  const bool three = std::sscanf(text.c_str(), "%f,%f,%f%c", &v[0], &v[1], &v[2], &tail) == 3;
+  return setCamera(std::span<const float>(v, three ? 3 : 0), text, camera);
+}
 
 std::vector<PortRef> renderOutputs(const Document& doc) {
   std::vector<PortRef> out = doc.waterSources();  // lakes and rivers, drawn as water

@@ -4,14 +4,23 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "core/document.hpp"
+#include "core/error.hpp"
 #include "core/evaluator.hpp"
 #include "core/view_settings.hpp"
 #include "render/headless.hpp"
 
 namespace orogen::tasks {
+
+// --camera YAW,PITCH,DISTANCE (degrees, degrees, metres; 0 = fit) into `camera`: usage errors as `orogen render`
+// words them. setCamera takes the numbers themselves (three, or the same error; `text`: how they read, for the
+// message).
+Status parseCamera(const std::string& text, OrbitCamera& camera);
+Status setCamera(std::span<const float> values, const std::string& text, OrbitCamera& camera);
 
 // The ports to append to EvalOptions::outputs for rendering: Document::waterSources(), then the material
 // layers' masks (materialMaskOutputs()).
