@@ -197,10 +197,10 @@ bool TerrainRenderer::updateRegion(const Heightmap& map, int x0, int y0, int x1,
   return true;
 }
 
-bool TerrainRenderer::copyTint(const Heightmap& mask, int x0, int y0, int x1, int y1) {
+void TerrainRenderer::copyTint(const Heightmap& mask, int x0, int y0, int x1, int y1) {
   const int w = mapWidth_, h = mapHeight_;
   x0 = std::clamp(x0, 0, w), x1 = std::clamp(x1, 0, w), y0 = std::clamp(y0, 0, h), y1 = std::clamp(y1, 0, h);
-  if (x1 <= x0 || y1 <= y0) return true;
+  if (x1 <= x0 || y1 <= y0) return;
   ctx_.waitIdle();
   const bool fresh = tintImage_.width() != std::uint32_t(w) || tintImage_.height() != std::uint32_t(h);
   if (fresh)
@@ -236,26 +236,21 @@ bool TerrainRenderer::copyTint(const Heightmap& mask, int x0, int y0, int x1, in
                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, 1);
   });
   if (fresh) bindSet();
-  return true;
 }
 
 bool TerrainRenderer::updateTint(const Heightmap& mask, int x0, int y0, int x1, int y1) {
   if (!hasTerrain() || mask.width() != mapWidth_ || mask.height() != mapHeight_) return false;
-  if (!copyTint(mask, x0, y0, x1, y1)) return false;
-  const auto& t = tinted_;
-  tinted_ = t.x1 > t.x0 ? decltype(tinted_){std::min(t.x0, x0), std::min(t.y0, y0), std::max(t.x1, x1), std::max(t.y1, y1)}
-                        : decltype(tinted_){x0, y0, x1, y1};
+  copyTint(mask, x0, y0, x1, y1);
   return true;
 }
 
 void TerrainRenderer::resetTint() {
   static const std::uint8_t kNoTint = 0;
   uploadTexture(tintImage_, VK_FORMAT_R8_UNORM, 1, 1, 1, {}, &kNoTint);
-  tinted_ = {};
 }
 
 bool TerrainRenderer::clearTint() {
-  if (tintImage_.width() <= 1) return false;
+  if (!hasTint()) return false;
   // Back to the 1x1 "no tint" texture, which the fragment stage skips (a map-sized one costs a fetch a pixel).
   resetTint();
   return true;

@@ -500,7 +500,7 @@ TerrainUploadStats TerrainRenderer::upload(const Heightmap& map, MeshData* mesh,
   s.meshUploaded = !sameTopology;
 
   if (sizeChanged) setAlbedo(nullptr);  // another size no longer fits
-  if (sizeChanged && tintImage_.width() != 1) resetTint();
+  if (sizeChanged && hasTint()) resetTint();
   bindSet();
   s.triangles = mesh_.triangleCount();
   s.uploadMs = msSince(t0);

@@ -120,11 +120,11 @@ class TerrainRenderer {
   // A paint stroke drawn live: the terrain is tinted red by `mask` (0..1, a map of the current size) over samples
   // [x0, x1) x [y0, y1) (terrain_region.cpp): an R8 texture of the map's size, made (cleared on the GPU) the first
   // time, then only the rectangle converted and copied, so the cost follows the region. clearTint() drops it for
-  // the 1x1 "no tint" texture, which the fragment stage skips. A new heightmap size drops it too. False for another size or before
-  // the first setTerrain(). Waits for the queue to be idle.
+  // the 1x1 "no tint" texture, which the fragment stage skips. A new heightmap size drops it too. False for
+  // another size or before the first setTerrain(). Waits for the queue to be idle.
   bool updateTint(const Heightmap& mask, int x0, int y0, int x1, int y1);
   bool clearTint();  // true if a tint was there (the picture changes)
-  bool hasTint() const { return tinted_.x1 > tinted_.x0; }
+  bool hasTint() const { return tintImage_.width() > 1; }
   // Replaces only the mesh (same heightmap, e.g. a view-dependent mesh for a new camera): no texture upload.
   // Waits for the queue to be idle. Needs hasTerrain() and a mesh built for the current heightmap's size.
   TerrainUploadStats updateMesh(MeshData mesh);
@@ -194,10 +194,7 @@ class TerrainRenderer {
   void writeSurface(std::uint16_t* out) const;            // surfaceBytes() bytes
   bool hasAlbedo_ = false;
   GpuImage tintImage_;  // R8: the live paint stroke's mask (1x1: none)
-  struct {
-    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  } tinted_;  // the samples updateTint() wrote since the last clearTint()
-  bool copyTint(const Heightmap& mask, int x0, int y0, int x1, int y1);
+  void copyTint(const Heightmap& mask, int x0, int y0, int x1, int y1);
   void resetTint();  // the 1x1 "no tint" texture
   // Uploads `texels` (a mip chain of `bytesPerTexel` texels) into `image` (made anew for another size or
   // format) and rebinds the set; empty texels: the 1x1 `fallback` texel.

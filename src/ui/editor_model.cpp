@@ -334,8 +334,7 @@ bool EditorModel::update() {
             if (o.get() == masks[l]) terrain_.materialMasks[l] = o;
       }
       if (!terrain_.shownOutput.port.empty()) terrain_.shown = maskRelief(*terrain_.shown);
-      terrain_.brushNode.clear();
-      terrain_.brushInput = terrain_.brushOutput = nullptr;
+      dropBrushMaps();
       (void)takeBrushMaps(brushAt, r.outputs);
       terrain_.stats = r.stats;
       terrain_.contentKey = r.contentKey;
@@ -388,8 +387,7 @@ bool EditorModel::update() {
   if (historyTicket_ == 0 && sameTerrain && brush != submittedBrush_) {
     if (brush.empty()) {
       submittedBrush_.clear();
-      terrain_.brushNode.clear();
-      terrain_.brushInput = terrain_.brushOutput = nullptr;
+      dropBrushMaps();
     } else if (!scheduler_.status().busy && terrain_.revision == rev && terrain_.quality == EvalQuality::Full) {
       submitBrushMaps(brush, baseDir);
     }
@@ -407,8 +405,7 @@ bool EditorModel::update() {
       submittedOutput_ = shownOutput_;
       submittedBrush_ = brush;
       if (brush.empty()) {  // no node is brushed: its maps are not kept
-        terrain_.brushNode.clear();
-        terrain_.brushInput = terrain_.brushOutput = nullptr;
+        dropBrushMaps();
       }
       cancelled_ = false;
     };
@@ -418,8 +415,7 @@ bool EditorModel::update() {
         markSubmitted(std::make_shared<const Document>(snapshot));
         // A cached terrain comes without the brushed node's maps: a maps job follows once it is shown.
         submittedBrush_.clear();
-        terrain_.brushNode.clear();
-        terrain_.brushInput = terrain_.brushOutput = nullptr;
+        dropBrushMaps();
         reportedSerial_ = terrain().serial;
         return found == CacheLookup::Shown || changed;
       }
@@ -442,6 +438,11 @@ bool EditorModel::update() {
   }
   reportedSerial_ = terrain().serial;
   return changed;
+}
+
+void EditorModel::dropBrushMaps() {
+  terrain_.brushNode.clear();
+  terrain_.brushInput = terrain_.brushOutput = nullptr;
 }
 
 // The brushed node's maps from a result's outputs (BrushLayout::first on): false if they are not there.

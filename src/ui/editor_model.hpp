@@ -308,6 +308,7 @@ class EditorModel {
     bool mapsOnly = false;
   };
   bool takeBrushMaps(const BrushLayout& at, std::vector<std::shared_ptr<const Heightmap>>& outputs);
+  void dropBrushMaps();  // the terrain without the brushed node's maps
   void submitBrushMaps(const std::vector<PortRef>& brush, const std::string& baseDir);
   std::map<std::uint64_t, BrushLayout> brushLayout_;
   std::vector<PortRef> submittedBrush_;
