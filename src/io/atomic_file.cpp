@@ -9,7 +9,6 @@
 #include <cstring>
 #include <fstream>
 #include <random>
-#include <system_error>
 
 namespace orogen::io {
 namespace fs = std::filesystem;
@@ -47,14 +46,6 @@ Status finish(const fs::path& path, const fs::path& tmp, const AtomicWriteOption
   if (gFailForTesting.load()) {
     fs::remove(tmp, ec);
     return Error("simulated failure before rename").inFile(path.string());
-  }
-  // A folder where the file goes can never be replaced by it: refused here, before a batch stages the file, so
-  // it fails its own writer (a batch commits in the order parallel writers finished, and would report whichever
-  // of two such targets came first), with the message the rename gives.
-  if (fs::is_directory(path, ec)) {
-    fs::remove(tmp, ec);
-    return Error("cannot replace the file: " + std::make_error_code(std::errc::is_a_directory).message())
-        .inFile(path.string());
   }
   if (WriteBatch* batch = gOpenBatch.load(); batch && !options.outsideBatch) {
     batch->stage({path, tmp, options});
