@@ -110,21 +110,31 @@ Heightmap mapFromArray(const py::handle& obj, double metresPerPixel, double maxH
 // ---- the worker threads ----------------------------------------------------------------------------------
 namespace {
 struct Workers {
+  struct Job {
+    std::function<void()> work, done;
+  };
   std::mutex mutex;
   std::condition_variable wake;
-  std::deque<std::function<void()>> jobs;
+  std::deque<Job> jobs;
   std::size_t idle = 0;
 
   void loop() {
     std::unique_lock lock(mutex);
+    ++idle;
     for (;;) {
-      ++idle;
       wake.wait(lock, [&] { return !jobs.empty(); });
       --idle;
-      std::function<void()> job = std::move(jobs.front());
+      Job job = std::move(jobs.front());
       jobs.pop_front();
       lock.unlock();
-      job();
+      job.work();
+      lock.lock();
+      // Idle again before the caller learns the job is done: its next job then finds this thread, instead of
+      // starting one more (under load the caller often came back first, and threads piled up: +5 MiB over
+      // 500 evaluations).
+      ++idle;
+      lock.unlock();
+      job.done();
       lock.lock();
     }
   }
@@ -143,10 +153,10 @@ Workers& workers() {
 }
 }  // namespace
 
-void runOnWorker(std::function<void()> job) {
+void runOnWorker(std::function<void()> work, std::function<void()> done) {
   Workers& w = workers();
   std::lock_guard lock(w.mutex);
-  w.jobs.push_back(std::move(job));
+  w.jobs.push_back({std::move(work), std::move(done)});
   if (w.jobs.size() > w.idle) std::thread([&w] { w.loop(); }).detach();
   else w.wake.notify_one();
 }

@@ -95,9 +95,10 @@ struct Progress {
   bool changed = false;
 };
 
-// Runs `job` on one of the module's worker threads: an idle one, or a new one when every worker is busy
-// (threads are kept: a new thread per evaluation costs resident memory over thousands of calls).
-void runOnWorker(std::function<void()> job);
+// Runs `work` on one of the module's worker threads: an idle one, or a new one when every worker is busy
+// (threads are kept: a new thread per evaluation costs resident memory over thousands of calls); then `done`
+// on it, once the thread counts as idle again (where the caller is told the work finished).
+void runOnWorker(std::function<void()> work, std::function<void()> done);
 
 // Runs `work` on a worker thread with the GIL released, polling signals and reporting progress every
 // 10 ms on this thread. A KeyboardInterrupt (or an exception from the callback) cancels the work through
@@ -106,8 +107,10 @@ template <class Work>
 auto runCancellable(Work work, CancelToken& cancel, Progress& progress, const py::object& callback) {
   using R = decltype(work());
   auto task = std::make_shared<std::packaged_task<R()>>(std::move(work));
-  std::future<R> done = task->get_future();
-  runOnWorker([task] { (*task)(); });
+  std::future<R> result = task->get_future();
+  auto finished = std::make_shared<std::promise<void>>();
+  std::future<void> done = finished->get_future();
+  runOnWorker([task] { (*task)(); }, [finished] { finished->set_value(); });
   std::optional<py::error_already_set> raised;
   for (;;) {
     std::future_status status;
@@ -138,7 +141,8 @@ auto runCancellable(Work work, CancelToken& cancel, Progress& progress, const py
     }
   }
   if (raised) throw std::move(*raised);
-  return done.get();
+  done.get();
+  return result.get();
 }
 
 void defineDocument(py::module_& m);  // py_document.cpp
